@@ -1,0 +1,3 @@
+from tonguepipe.cli import main
+
+main()

@@ -1,0 +1,59 @@
+"""The ``tonguepipe`` command: one sub-command group per stage, each a thin wrapper over a library call.
+
+This is the only place where library exceptions become messages: :func:`main` prints
+``error: <message>`` on one line to stderr and exits non-zero. Heavy libraries are imported inside the
+command functions, so ``tonguepipe --help`` stays fast.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import click
+import typer
+
+from tonguepipe.errors import TonguepipeError
+
+from . import analyse, anatomy, assign, deck, demo, export, harvest, mesh, study
+
+app = typer.Typer(
+    name="tonguepipe",
+    help="Finite-element research on the human tongue: anatomy -> mesh -> assign -> deck -> runs -> store -> analysis.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+app.add_typer(anatomy.app, name="anatomy")
+app.add_typer(mesh.app, name="mesh")
+app.add_typer(assign.app, name="assign")
+app.add_typer(deck.app, name="deck")
+app.add_typer(study.app, name="study")
+app.add_typer(analyse.app, name="analyse")
+app.add_typer(export.app, name="export")
+harvest.register(app)
+demo.register(app)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the console script; returns (and exits with) the exit code."""
+    try:
+        app(args=argv, standalone_mode=False)
+    except TonguepipeError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        code = exc.exit_code
+    except click.exceptions.Exit as exc:
+        code = exc.exit_code
+    except click.exceptions.Abort:
+        print("error: aborted", file=sys.stderr)
+        code = 130
+    except click.ClickException as exc:
+        exc.show()
+        code = exc.exit_code
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        code = 130
+    else:
+        code = 0
+    if argv is None:
+        sys.exit(code)
+    return code

@@ -1,0 +1,48 @@
+"""Typed exceptions of the library.
+
+Everything the library raises on purpose derives from :class:`TonguepipeError`; the CLI translates
+them, in one place (``tonguepipe.cli.main``), into a one-line message and a non-zero exit code.
+Messages name the file (or object) and the problem, so they read well on their own.
+"""
+
+
+class TonguepipeError(Exception):
+    """Base class: a problem the user can act on (bad input, missing file, failed run...)."""
+
+    exit_code = 2
+
+
+class InputFileError(TonguepipeError):
+    """A file is missing, unreadable or malformed. Say which file and what is wrong."""
+
+
+class AnatomyError(TonguepipeError):
+    """An anatomy folder or volume is inconsistent (wrong shape, empty region, bad fibres)."""
+
+
+class MeshError(TonguepipeError):
+    """A mesh is invalid (inverted elements, non-manifold surface, bad node/element files)."""
+
+
+class AssignError(TonguepipeError):
+    """AssignProperties failed: unknown muscle or control, bad scheme, mesh outside the volume."""
+
+
+class DeckError(TonguepipeError):
+    """A FEBio deck could not be written or read back."""
+
+
+class StudyError(TonguepipeError):
+    """A study or design is invalid (unknown control, levels out of range, name clash)."""
+
+
+class DispatchError(TonguepipeError):
+    """Runs could not be dispatched (unreachable scheduler, missing solver binary)."""
+
+
+class StoreError(TonguepipeError):
+    """The results store is missing, unreadable or inconsistent."""
+
+
+class AnalysisError(TonguepipeError):
+    """An analysis cannot be done on the data given (too few runs, mismatched meshes)."""
