@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import sys
 
-import click
 import typer
 
 from tonguepipe.errors import TonguepipeError
@@ -35,25 +34,22 @@ demo.register(app)
 
 
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the console script; returns (and exits with) the exit code."""
+    """Entry point of the console script; returns (and, from the shell, exits with) the exit code.
+
+    Typer/click handle usage errors themselves (exit 2); a :class:`TonguepipeError` raised by the library
+    becomes ``error: <message>`` on stderr with the exception's exit code.
+    """
     try:
-        app(args=argv, standalone_mode=False)
+        app(args=argv, prog_name="tonguepipe")
+        code = 0
+    except SystemExit as exc:  # click's standalone mode always ends this way
+        code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     except TonguepipeError as exc:
         print(f"error: {exc}", file=sys.stderr)
-        code = exc.exit_code
-    except click.exceptions.Exit as exc:
-        code = exc.exit_code
-    except click.exceptions.Abort:
-        print("error: aborted", file=sys.stderr)
-        code = 130
-    except click.ClickException as exc:
-        exc.show()
         code = exc.exit_code
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)
         code = 130
-    else:
-        code = 0
     if argv is None:
         sys.exit(code)
     return code
