@@ -1,0 +1,194 @@
+"""AssignProperties (SPEC §3, dissertation §4.4, §4.6, App. A.2): tissue, control, fibre per element and
+the attachment node sets, for a mesh in an anatomy. Pure computation on arrays; no files written here
+(``tonguepipe.deck.model_dir`` writes the model folder).
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tonguepipe.errors import AssignError
+from tonguepipe.frame import voxel_to_mm
+from tonguepipe.model import Anatomy, Mesh
+
+from . import upstream
+from .attachments import NodeSets, attachment_sets
+from .laminae import CentreLine, GGBounds, centre_slice, fit_centre_line, fit_gg_bounds
+from .properties import CODE_TO_TISSUE, FIBRE_FILE, MUCOSA, TISSUES, centre_codes
+from .schemes import Geometry, Scheme, control_index
+
+log = logging.getLogger(__name__)
+
+TV_CODES = (5, 8)
+OVERLAP_CODE = 8
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """The result of AssignProperties on one mesh; per-element arrays are (n_el,) in mesh order.
+
+    tissue: index into TISSUES (GG HG SG TV VR SL IL mucosa). code: consolidated grid code 1..8 used.
+    how: 0 centre voxel, 1 26-neighbour mode, 2 wider search. tv_lamina / gg_lamina: lamina index or −1.
+    control: index into scheme.controls, −1 for mucosa. fibre: (n_el, 3) unit vectors, 0 for mucosa.
+    nodes: fixed / hyoid / mandible sets. shift_per_mm: set name -> (3,) displacement per mm of shift.
+    """
+
+    scheme: Scheme
+    tissue: np.ndarray
+    code: np.ndarray
+    how: np.ndarray
+    tv_lamina: np.ndarray
+    gg_lamina: np.ndarray
+    control: np.ndarray
+    fibre: np.ndarray
+    volume: np.ndarray
+    nodes: NodeSets
+    geometry: Geometry
+    centre_line: CentreLine
+    gg_bounds: GGBounds
+    hyoid: bool
+    shift_per_mm: dict[str, list[float]] = field(default_factory=dict)
+    n_laminae: int = 100
+    m_laminae: int = 20
+
+    @property
+    def control_names(self) -> list[str]:
+        return self.scheme.control_names
+
+    def control_counts(self) -> dict[str, int]:
+        counts = np.bincount(self.control[self.control >= 0], minlength=len(self.control_names))
+        return {n: int(c) for n, c in zip(self.control_names, counts, strict=True)}
+
+    def tissue_counts(self) -> dict[str, int]:
+        counts = np.bincount(self.tissue, minlength=len(TISSUES))
+        return {n: int(c) for n, c in zip(TISSUES, counts, strict=True)}
+
+    def tissue_volumes(self) -> dict[str, float]:
+        vol = np.bincount(self.tissue, weights=self.volume, minlength=len(TISSUES))
+        return {n: float(v) for n, v in zip(TISSUES, vol, strict=True)}
+
+
+def _centroid_mm(anatomy: Anatomy, site: str) -> np.ndarray | None:
+    vox = anatomy.attachments.get(site)
+    if vox is None or len(vox) == 0:
+        return None
+    return voxel_to_mm(np.asarray(vox, float), shape=anatomy.shape, spacing=anatomy.spacing).mean(axis=0)
+
+
+def anatomy_geometry(anatomy: Anatomy, grid: np.ndarray) -> Geometry:
+    """Midsagittal plane (centre slice of the TV label), which side is left, and the GG fan's landmarks."""
+    i_c = centre_slice(np.isin(grid, TV_CODES))
+    x_mid = anatomy.spacing * i_c
+    lefts = [c for c in (_centroid_mm(anatomy, s) for s in ("sg_styloid_left", "hg_hyoid_left")) if c is not None]
+    rights = [c for c in (_centroid_mm(anatomy, s) for s in ("sg_styloid_right", "hg_hyoid_right")) if c is not None]
+    left_low = True
+    if lefts and rights:
+        left_low = bool(np.mean([c[0] for c in lefts]) <= np.mean([c[0] for c in rights]))
+    return Geometry(
+        x_mid=float(x_mid),
+        left_is_low_x=left_low,
+        gg_origin=_centroid_mm(anatomy, "gg_mandible"),
+        gg_hyoid=_centroid_mm(anatomy, "gg_hyoid"),
+    )
+
+
+def shift_directions(scheme: Scheme, anatomy: Anatomy) -> dict[str, list[float]]:
+    """Displacement per mm of ``shift_mm`` for the hyoid and mandible node sets (SPEC §3, §6.1.1, §6.2.3)."""
+    if scheme.shift == "geniohyoid":
+        hy = _centroid_mm(anatomy, "hyoid")
+        hy = _centroid_mm(anatomy, "gg_hyoid") if hy is None else hy
+        md = _centroid_mm(anatomy, "gg_mandible")
+        if hy is None or md is None:
+            raise AssignError(f"scheme {scheme.name!r}: the geniohyoid line needs the hyoid and gg_mandible sites")
+        d = md - hy
+        d[0] = 0.0  # no side-to-side movement (§6.2.3)
+        if np.linalg.norm(d) == 0:
+            raise AssignError("anatomy: hyoid and mandibular symphysis coincide in the sagittal plane")
+        d = d / np.linalg.norm(d)
+        return {"hyoid": [float(v) for v in d], "mandible": [0.0, 0.0, 0.0]}
+    return {"hyoid": [0.0, 1.0, -1.0], "mandible": [0.0, 1.0, -1.0]}
+
+
+def assign_properties(
+    anatomy: Anatomy,
+    mesh: Mesh,
+    scheme: Scheme,
+    *,
+    hyoid: bool = False,
+    n_laminae: int = 100,
+    m_laminae: int = 20,
+    radius_mm: float = 2.0,
+) -> Assignment:
+    """Run AssignProperties (SPEC §3) on ``mesh`` in ``anatomy`` with the control ``scheme``.
+
+    Raises AssignError on bad input (mesh outside the volume, empty attachment site, a scheme that does
+    not partition the muscle elements, missing fibre field).
+    """
+    if n_laminae < 1 or m_laminae < 1:
+        raise AssignError("the numbers of laminae N and M must be at least 1")
+    hyoid = hyoid or scheme.hyoid
+    grid = upstream.consolidate(anatomy.labels)
+    centres = mesh.centroids
+    cc = centre_codes(grid, centres, anatomy.spacing)
+    code = cc.codes
+    tissue = CODE_TO_TISSUE[code]  # TV (5) and GG∩TV (8) are refined by the laminae below
+
+    # TV laminae (step 3) on the centre sagittal slice of the TV label (codes 5 and 8).
+    line = fit_centre_line(np.isin(grid, TV_CODES), anatomy.spacing)
+    tv_lamina = np.full(len(code), -1, dtype=np.int64)
+    in_tv = np.isin(code, TV_CODES)
+    tv_lamina[in_tv] = line.lamina(centres[in_tv][:, 1:], n_laminae)
+    tissue[(code == 5) & (tv_lamina % 2 == 1)] = TISSUES.index("VR")
+
+    # GG/VR interdigitation (step 4) of the overlap.
+    bounds = fit_gg_bounds(np.isin(grid, (2, OVERLAP_CODE)), anatomy.spacing)
+    gg_lamina = np.full(len(code), -1, dtype=np.int64)
+    over = code == OVERLAP_CODE
+    gg_lamina[over] = bounds.lamina(centres[over][:, :2], m_laminae)
+    tissue[over] = np.where(gg_lamina[over] % 2 == 1, TISSUES.index("VR"), TISSUES.index("GG"))
+
+    geo = anatomy_geometry(anatomy, grid)
+    control = control_index(scheme, tissue, centres, geo)
+
+    # Fibres (step 5): that muscle's control vectors, or the control's fixed fibre.
+    fibre = np.zeros((len(code), 3))
+    for t, muscle in enumerate(TISSUES[:MUCOSA]):
+        sel = np.flatnonzero(tissue == t)
+        if not sel.size:
+            continue
+        field_ = anatomy.fibres.get(FIBRE_FILE[muscle])
+        if field_ is None or len(field_.loc) == 0:
+            raise AssignError(f"anatomy: no fibre control vectors fibres/{FIBRE_FILE[muscle]}_loc.txt for {muscle}")
+        fibre[sel] = upstream.interpolate(field_, centres[sel])
+    for k, c in enumerate(scheme.controls):
+        if c.fibre is not None:
+            fibre[control == k] = c.fibre
+    norms = np.linalg.norm(fibre, axis=1)
+    bad = (tissue != MUCOSA) & ~(norms > 0)
+    if bad.any():
+        raise AssignError(f"fibre interpolation gave {int(bad.sum())} zero or NaN fibre vectors")
+    fibre[tissue != MUCOSA] /= norms[tissue != MUCOSA, None]
+
+    nodes = attachment_sets(mesh.points, anatomy.attachments, anatomy.shape, anatomy.spacing, hyoid=hyoid, radius_mm=radius_mm)
+    return Assignment(
+        scheme=scheme,
+        tissue=tissue,
+        code=code,
+        how=cc.how,
+        tv_lamina=tv_lamina,
+        gg_lamina=gg_lamina,
+        control=control,
+        fibre=fibre,
+        volume=np.abs(mesh.signed_volumes),
+        nodes=nodes,
+        geometry=geo,
+        centre_line=line,
+        gg_bounds=bounds,
+        hyoid=hyoid,
+        shift_per_mm=shift_directions(scheme, anatomy) if hyoid else {},
+        n_laminae=n_laminae,
+        m_laminae=m_laminae,
+    )

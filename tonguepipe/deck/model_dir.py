@@ -1,0 +1,173 @@
+"""Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb, the App. A.2 fragments,
+model.json, surface_nodes.txt, element_order.txt and assignment.npz (per-element arrays for `assign info`
+and `assign render`)."""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.assign.core import Assignment
+from tonguepipe.assign.properties import MUCOSA, TISSUES
+from tonguepipe.model import Mesh
+
+from .shared import Domain, SharedModel, write_shared_model
+from .stream import atomic_write_bytes, atomic_write_text
+
+#: How many element ids the aux fragment lists per diagnostic.
+AUX_LIST_LIMIT = 2000
+
+
+def mesh_hash(node_file: Path | None, element_file: Path | None, mesh: Mesh) -> str:
+    """sha256 of the node file's bytes then the element file's; of the arrays when the files are absent."""
+    h = hashlib.sha256()
+    if node_file is not None and element_file is not None and node_file.is_file() and element_file.is_file():
+        h.update(node_file.read_bytes())
+        h.update(element_file.read_bytes())
+    else:
+        h.update(np.ascontiguousarray(mesh.points, dtype="<f8").tobytes())
+        h.update(np.ascontiguousarray(mesh.tets, dtype="<i8").tobytes())
+    return h.hexdigest()
+
+
+def shared_model_of(a: Assignment, mesh: Mesh, comment: str = "") -> SharedModel:
+    """The domains (one per non-empty control, then mucosa) and node sets of an assignment."""
+    domains = []
+    for k, name in enumerate(a.control_names):
+        idx = np.flatnonzero(a.control == k)
+        if idx.size:
+            domains.append(Domain(name, idx, a.fibre[idx]))
+    muc = np.flatnonzero(a.tissue == MUCOSA)
+    if muc.size:
+        domains.append(Domain("mucosa", muc, None))
+    return SharedModel(
+        points=mesh.points,
+        tets=mesh.tets,
+        domains=domains,
+        fixed=a.nodes.fixed,
+        hyoid=a.nodes.hyoid if a.hyoid else None,
+        mandible=a.nodes.mandible if a.hyoid else None,
+        comment=comment,
+        aux=aux_lines(a),
+    )
+
+
+def aux_lines(a: Assignment) -> list[str]:
+    """Diagnostics of the aux fragment (App. A.2: 'for debugging purposes')."""
+    lines = [
+        f"scheme {a.scheme.name}: {len(a.control_names)} controls; laminae N = {a.n_laminae}, M = {a.m_laminae}",
+        f"midsagittal plane x = {a.geometry.x_mid:.4f} mm; left is {'x < x_mid' if a.geometry.left_is_low_x else 'x > x_mid'}",
+        f"TV centre line: slice x = {a.centre_line.x_mm:.4f} mm, length over TV {a.centre_line.s1 - a.centre_line.s0:.3f} mm",
+        f"GG bounds: left x = {a.gg_bounds.left[0]:.4f} + {a.gg_bounds.left[1]:.6f} y, right x = {a.gg_bounds.right[0]:.4f} + {a.gg_bounds.right[1]:.6f} y",
+    ]
+    for how, what in ((1, "26-neighbour mode"), (2, "wider neighbour search (up to 2 mm)")):
+        ids = np.flatnonzero(a.how == how)
+        lines.append(f"elements assigned by the {what}: {ids.size}")
+        if ids.size:
+            shown = ",".join(map(str, (ids[:AUX_LIST_LIMIT] + 1).tolist()))
+            first = f" (first {AUX_LIST_LIMIT})" if ids.size > AUX_LIST_LIMIT else ""
+            lines.append(f"  mesh element numbers (1-based){first}: {shown}")
+    for site, ids in a.nodes.per_site.items():
+        lines.append(f"attachment {site}: {ids.size} nodes within 2 mm")
+        if ids.size == 0:
+            lines.append(f"  WARNING: no mesh node near attachment site {site}")
+    return lines
+
+
+def write_model_dir(
+    a: Assignment,
+    mesh: Mesh,
+    out_dir: str | Path,
+    *,
+    base: str = "mesh",
+    mesh_hash_hex: str = "",
+    mesh_source: str = "",
+    anatomy_source: str = "",
+) -> dict:
+    """Write the model folder and return its model.json dict."""
+    from tonguepipe.mesh.surface import boundary_nodes
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    comment = f"tonguepipe shared model: scheme {a.scheme.name}, mesh sha256 {mesh_hash_hex[:16]}; run decks read these sections with from="
+    shared = shared_model_of(a, mesh, comment)
+    paths = write_shared_model(shared, out, base)
+    order = shared.element_order
+    atomic_write_text(out / "element_order.txt", "\n".join(map(str, order.tolist())) + "\n")
+    surf = boundary_nodes(mesh.tets)
+    atomic_write_text(out / "surface_nodes.txt", "\n".join(map(str, surf.tolist())) + "\n")
+    buf = io.BytesIO()
+    np.savez_compressed(
+        buf, tissue=a.tissue, code=a.code, how=a.how, tv_lamina=a.tv_lamina, gg_lamina=a.gg_lamina,
+        control=a.control, fibre=a.fibre, centres=mesh.centroids,
+    )
+    atomic_write_bytes(out / "assignment.npz", buf.getvalue())
+    y = mesh.points[:, 1]
+    tip = int(np.flatnonzero(y == y.max())[0])
+    counts = a.control_counts()
+    info = {
+        "scheme": a.scheme.name,
+        "controls": a.control_names,
+        "control_elements": counts,
+        "n_nodes": mesh.n_nodes,
+        "n_el": mesh.n_el,
+        "mesh_hash": mesh_hash_hex,
+        "tip_node": tip,
+        "surface_nodes_file": "surface_nodes.txt",
+        "fixed_nodes": {s: int(v.size) for s, v in a.nodes.per_site.items()},
+        "hyoid": bool(a.hyoid),
+        "node_ids_1based": True,
+        "model_file": "model.feb",
+        "element_order_file": "element_order.txt",
+        "assignment_file": "assignment.npz",
+        "domains": [d.name for d in shared.domains],
+        "empty_controls": [n for n in a.control_names if counts[n] == 0],
+        "fixed_total": int(a.nodes.fixed.size),
+        "hyoid_nodes": int(a.nodes.hyoid.size) if a.hyoid else 0,
+        "mandible_nodes": int(a.nodes.mandible.size) if a.hyoid else 0,
+        "shift_per_mm": a.shift_per_mm,
+        "shift": a.scheme.shift,
+        "midsagittal_x_mm": a.geometry.x_mid,
+        "muscle_elements": a.tissue_counts(),
+        "muscle_volumes_mm3": {k: round(v, 6) for k, v in a.tissue_volumes().items()},
+        "fallback_elements": {"neighbours26": int((a.how == 1).sum()), "wider": int((a.how == 2).sum())},
+        "n_laminae": a.n_laminae,
+        "m_laminae": a.m_laminae,
+        "fragments": {k: p.name for k, p in paths.items() if k != "model"},
+        "mesh": mesh_source,
+        "anatomy": anatomy_source,
+        "tissues": list(TISSUES),
+    }
+    atomic_write_text(out / "model.json", json.dumps(info, indent=1, sort_keys=False) + "\n")
+    return info
+
+
+def build_model_dir(
+    mesh_base: str | Path,
+    anatomy_dir: str | Path,
+    scheme: str | Path,
+    out_dir: str | Path,
+    *,
+    hyoid: bool = False,
+    n_laminae: int = 100,
+    m_laminae: int = 20,
+) -> tuple[dict, Assignment]:
+    """`tonguepipe assign`: read the mesh and anatomy, run AssignProperties, write the model folder."""
+    from tonguepipe.assign import assign_properties, load_scheme, upstream
+
+    sch = load_scheme(scheme)
+    anatomy = upstream.read_anatomy(anatomy_dir)
+    mesh = upstream.read_mesh(mesh_base)
+    node_file, elem_file = upstream.mesh_files(mesh_base)
+    a = assign_properties(anatomy, mesh, sch, hyoid=hyoid, n_laminae=n_laminae, m_laminae=m_laminae)
+    resolved = upstream.mesh_base(mesh_base)
+    base = (resolved or Path(mesh_base).with_suffix("")).name
+    info = write_model_dir(
+        a, mesh, out_dir, base=base, mesh_hash_hex=mesh_hash(node_file, elem_file, mesh),
+        mesh_source=str(mesh_base), anatomy_source=str(anatomy_dir),
+    )
+    return info, a

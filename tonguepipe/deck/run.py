@@ -1,0 +1,203 @@
+"""One small run deck per activation pattern (SPEC §4–§5, FEBIO.md §3c): Control, Material, LoadData and
+Output written here; Mesh, MeshDomains, MeshData and Boundary pulled in from the shared model with FEBio's
+section include ``<Section from="REL/model.feb"/>``. FEBio opens ``from=`` paths relative to its working
+directory, so the path written is relative to the run folder: start FEBio (or tonguepipe-solve) there.
+
+Levels are MPa per control; a control's material has ``<ascl lc="n">1</ascl>`` and its curve ramps from
+0 to level/0.35 (full activation, 0.35 MPa, is ascl 1). With a bone shift, a first phase [0, 0.1] s moves
+the hyoid/mandible nodes along their curves and activation ramps over [0.1, 0.2] s (reference deck
+dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto stepper (max_retries 5,
+opt_iter 10, dtmin 0.001, dtmax 0.01); "fixed": 20 steps of 0.005 s per phase, no time_stepper.
+The logfile records ``ux;uy;uz`` of every node (no set) at t = 0 and the final time (every step with
+``record_every_step``), and Cauchy stresses of every element with ``stresses`` (element ids are FEBio's:
+see the model's element_order.txt). Same inputs -> same bytes.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+from tonguepipe.assign.modelfile import load_model
+from tonguepipe.errors import DeckError
+
+from .shared import N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD
+from .stream import atomic_write_text
+from .templates import fmt, render, set_text, template
+
+FULL_ACTIVATION_MPA = 0.35
+PHASE_S = 0.1
+STEPPING = {"auto": (10, 0.01), "fixed": (20, 0.005)}
+#: Output stride when only the first and final records are wanted (larger than any step count).
+FINAL_ONLY_STRIDE = 100000
+
+
+def _levels(model: dict, levels: Mapping[str, float]) -> dict[str, float]:
+    controls = model["controls"]
+    unknown = [k for k in levels if k not in controls]
+    if unknown:
+        raise DeckError(f"unknown control(s) {unknown} for scheme {model['scheme']!r} (controls: {' '.join(controls)})")
+    out = {}
+    for name in controls:
+        v = levels.get(name, 0.0)
+        try:
+            v = float(v)
+        except (TypeError, ValueError) as exc:
+            raise DeckError(f"control {name}: level {v!r} is not a number") from exc
+        if not math.isfinite(v) or v < 0:
+            raise DeckError(f"control {name}: level {v} MPa must be finite and >= 0")
+        out[name] = v
+    return out
+
+
+def _shift_vectors(model: dict, shift_mm) -> dict[str, tuple[float, float, float]]:
+    """{set: (dx, dy, dz) mm} from a run's shift: a number s (times the model's shift_per_mm), or a
+    mapping {"hyoid": (dx, dy, dz), "mandible": (...)} in mm."""
+    if shift_mm is None:
+        return {}
+    if not model.get("hyoid"):
+        raise DeckError(f"model {model['model_dir']}: a bone shift needs a model built with --hyoid")
+    if isinstance(shift_mm, Mapping):
+        out = {}
+        for k, v in shift_mm.items():
+            if k not in ("hyoid", "mandible"):
+                raise DeckError(f"shift: unknown bone set {k!r} (hyoid, mandible)")
+            vec = tuple(float(x) for x in v)
+            if len(vec) != 3 or not all(math.isfinite(x) for x in vec):
+                raise DeckError(f"shift of {k}: need 3 finite numbers (mm)")
+            out[k] = vec
+        return out
+    try:
+        s = float(shift_mm)
+    except (TypeError, ValueError) as exc:
+        raise DeckError(f"shift {shift_mm!r} is not a number (mm)") from exc
+    if not math.isfinite(s):
+        raise DeckError(f"shift {s} mm is not finite")
+    per = model.get("shift_per_mm", {})
+    return {k: tuple(s * float(x) for x in per.get(k, (0.0, 0.0, 0.0))) for k in ("hyoid", "mandible")}
+
+
+def _curve(lc_id: int, name: str, points: Sequence[tuple[float, float]]) -> str:
+    el = template("load_controller.xml")
+    el.set("id", str(lc_id))
+    el.set("name", name)
+    pts = el.find("points")
+    for child in list(pts):
+        pts.remove(child)
+    for t, v in points:
+        pt = pts.makeelement("pt", {})
+        pt.text = f"{fmt(t)},{fmt(v)}"
+        pts.append(pt)
+    return render(el, 2)
+
+
+def _control(n_steps: int, dt: float, stepping: str, stride: int, plot: bool) -> str:
+    el = template("control.xml")
+    set_text(el, "time_steps", n_steps)
+    set_text(el, "step_size", fmt(dt))
+    set_text(el, "output_stride", stride)
+    set_text(el, "plot_level", "PLOT_MAJOR_ITRS" if plot else "PLOT_NEVER")
+    if stepping == "fixed":
+        el.remove(el.find("time_stepper"))
+    return render(el, 1)
+
+
+def run_deck_text(
+    model: dict,
+    levels: Mapping[str, float],
+    rel_model: str,
+    *,
+    stepping: str = "auto",
+    shift_mm=None,
+    record_every_step: bool = False,
+    stresses: bool = False,
+    plot: bool = False,
+) -> str:
+    """The run deck as text (see the module docstring); ``rel_model`` is the path written in from=."""
+    if stepping not in STEPPING:
+        raise DeckError(f"stepping must be 'auto' or 'fixed', not {stepping!r}")
+    lv = _levels(model, levels)
+    shifts = _shift_vectors(model, shift_mm)
+    two_phase = any(any(v != 0 for v in vec) for vec in shifts.values())
+    per_phase, dt = STEPPING[stepping]
+    n_steps = per_phase * (2 if two_phase else 1)
+    stride = 1 if record_every_step else FINAL_ONLY_STRIDE
+    domains = model.get("domains") or model["controls"] + ["mucosa"]
+    hyoid = bool(model.get("hyoid"))
+    first_lc = N_SHIFT_CURVES + 1 if hyoid else 1
+    lc_of = {name: first_lc + k for k, name in enumerate(model["controls"])}
+
+    desc = ", ".join(f"{k}={fmt(v)}" for k, v in lv.items() if v)
+    head = (
+        f"tonguepipe run deck: scheme {model['scheme']}, mesh sha256 {model['mesh_hash'][:16]}, "
+        f"levels (MPa) {desc or 'none'}, stepping {stepping}"
+        + (f", shift {', '.join(f'{k}=' + ','.join(fmt(x) for x in v) for k, v in shifts.items())} mm" if two_phase else "")
+    )
+    out = [XML_HEAD, '<febio_spec version="4.0">\n', f"\t<!-- {head.replace('--', '- -')} -->\n", '\t<Module type="solid"/>\n']
+    out.append(_control(n_steps, dt, stepping, stride, plot))
+    out.append("\t<Material>\n")
+    mat_id = 1
+    for name in domains:
+        if name == "mucosa":
+            el = template("material_mucosa.xml")
+        else:
+            el = template("material_muscle.xml")
+            el.set("name", name)
+            el.find("active_contraction/ascl").set("lc", str(lc_of[name]))
+        el.set("id", str(mat_id))
+        mat_id += 1
+        out.append(render(el, 2))
+    out.append("\t</Material>\n")
+    for section in ("Mesh", "MeshDomains", "MeshData", "Boundary"):
+        out.append(f'\t<{section} from="{rel_model}"/>\n')
+    out.append("\t<LoadData>\n")
+    if hyoid:
+        for (bone, dof), lc in sorted(SHIFT_CURVES.items(), key=lambda kv: kv[1]):
+            d = shifts.get(bone, (0.0, 0.0, 0.0))["xyz".index(dof)] if two_phase else 0.0
+            out.append(_curve(lc, f"shift_{bone}_{dof}", [(0.0, 0.0), (PHASE_S, d)]))
+    for name in model["controls"]:
+        a = lv[name] / FULL_ACTIVATION_MPA
+        pts = [(0.0, 0.0), (PHASE_S, 0.0), (2 * PHASE_S, a)] if two_phase else [(0.0, 0.0), (PHASE_S, a)]
+        out.append(_curve(lc_of[name], f"act_{name}", pts))
+    out.append("\t</LoadData>\n")
+    out.append("\t<Output>\n")
+    if plot:
+        out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'
+                   '\t\t\t<var type="relative volume"/>\n\t\t</plotfile>\n')
+    out.append('\t\t<logfile>\n\t\t\t<node_data data="ux;uy;uz"/>\n')
+    if stresses:
+        out.append('\t\t\t<element_data data="sx;sy;sz;sxy;syz;sxz"/>\n')
+    out.append("\t\t</logfile>\n\t</Output>\n</febio_spec>\n")
+    return "".join(out)
+
+
+def write_run_deck(
+    model_dir: str | Path,
+    levels: Mapping[str, float],
+    out_dir: str | Path,
+    *,
+    stepping: str = "auto",
+    shift_mm=None,
+    record_every_step: bool = False,
+    stresses: bool = False,
+    plot: bool = False,
+) -> Path:
+    """Write ``out_dir/run.feb`` for the model folder ``model_dir`` (docs/INTERFACES.md §3).
+
+    levels: MPa per control name (missing = 0; unknown names raise DeckError). shift_mm: None, a number
+    (times the model's shift_per_mm: (0, s, −s) for hyoid and mandible, or s along the geniohyoid line
+    for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: also write FEBio's
+    plotfile (off by default: PLOT_NEVER keeps big studies small).
+    """
+    model = load_model(model_dir)
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    model_feb = Path(model["model_dir"]) / model.get("model_file", "model.feb")
+    rel = os.path.relpath(model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
+    text = run_deck_text(
+        model, levels, rel, stepping=stepping, shift_mm=shift_mm,
+        record_every_step=record_every_step, stresses=stresses, plot=plot,
+    )
+    return atomic_write_text(out_dir / "run.feb", text)

@@ -1,0 +1,149 @@
+"""The shared model of a (mesh, scheme): Mesh, MeshDomains, MeshData and Boundary, streamed to text.
+
+One file per model, ``model.feb`` (FEBio spec 4.0), that every run deck pulls in with FEBio's section
+include (``<Mesh from="REL/model.feb"/>`` …), plus the dissertation's fragments (App. A.2) which are
+exactly the sections of that file: ``<base>_geometry.txt`` (Mesh and MeshDomains), ``_elementdata.txt``
+(MeshData: fibres), ``_boundaries.txt`` (Boundary) and ``_aux.txt`` (diagnostics as XML comments).
+
+Element ids are 1..n_el in domain order (each Elements part holds a contiguous id range, as in FEBio's
+reference decks); ``element_order`` maps them back to the mesh's element indices. Node ids are the
+mesh's order, 1..n_nodes. Materials are not here: a run deck defines one per domain name.
+
+Boundary (load-curve ids are fixed so that the shared file does not depend on a run):
+* ``fixed``: zero displacement of all three dofs.
+* with the hyoid option, node sets ``hyoid`` and ``mandible`` each get three prescribed displacements
+  (dof x, y, z, value 1, absolute) on load curves 1–3 (hyoid) and 4–6 (mandible); a run deck defines
+  those curves (all zero unless it shifts the bones) and numbers its activation curves from 7.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import DeckError
+
+from .stream import atomic_write_text, element_block, fibre_block, id_list, node_block
+from .templates import render, template
+
+XML_HEAD = '<?xml version="1.0" encoding="ISO-8859-1"?>\n'
+#: Load-curve ids of the bone shifts, by (set, dof).
+SHIFT_CURVES = {("hyoid", d): k + 1 for k, d in enumerate("xyz")} | {("mandible", d): k + 4 for k, d in enumerate("xyz")}
+N_SHIFT_CURVES = 6
+
+
+@dataclass(frozen=True)
+class Domain:
+    """One Elements part / SolidDomain: a name (= material name), mesh element indices (m,), and unit
+    fibres (m, 3) or None for a passive (mucosa) domain."""
+
+    name: str
+    elements: np.ndarray
+    fibres: np.ndarray | None = None
+
+
+@dataclass(frozen=True)
+class SharedModel:
+    """Everything model.feb holds. points (n_nodes, 3) mm; tets (n_el, 4) 0-based mesh order."""
+
+    points: np.ndarray
+    tets: np.ndarray
+    domains: list[Domain]
+    fixed: np.ndarray
+    hyoid: np.ndarray | None = None
+    mandible: np.ndarray | None = None
+    comment: str = ""
+    aux: list[str] = field(default_factory=list)
+
+    @property
+    def element_order(self) -> np.ndarray:
+        """(n_el,) mesh element index of FEBio element id k+1."""
+        return np.concatenate([d.elements for d in self.domains]).astype(np.int64)
+
+
+def _check(model: SharedModel) -> None:
+    order = model.element_order
+    n_el = len(model.tets)
+    if len(order) != n_el or not np.array_equal(np.sort(order), np.arange(n_el)):
+        raise DeckError("shared model: the domains must hold every element exactly once")
+    for d in model.domains:
+        if len(d.elements) == 0:
+            raise DeckError(f"shared model: domain {d.name!r} is empty")
+        if d.fibres is not None and d.fibres.shape != (len(d.elements), 3):
+            raise DeckError(f"shared model: domain {d.name!r} needs one fibre per element")
+
+
+def geometry_text(model: SharedModel) -> str:
+    """The Mesh and MeshDomains sections (the _geometry fragment)."""
+    out = ["\t<Mesh>\n", '\t\t<Nodes name="all">\n', node_block(model.points), "\t\t</Nodes>\n"]
+    first = 1
+    for d in model.domains:
+        out += [f'\t\t<Elements type="tet4" name="{d.name}">\n', element_block(model.tets[d.elements], first), "\t\t</Elements>\n"]
+        first += len(d.elements)
+    for name, ids in (("fixed", model.fixed), ("hyoid", model.hyoid), ("mandible", model.mandible)):
+        if ids is not None and len(ids):
+            out.append(f'\t\t<NodeSet name="{name}">{id_list(ids)}</NodeSet>\n')
+    out.append("\t</Mesh>\n\t<MeshDomains>\n")
+    out += [f'\t\t<SolidDomain name="{d.name}" mat="{d.name}"/>\n' for d in model.domains]
+    out.append("\t</MeshDomains>\n")
+    return "".join(out)
+
+
+def elementdata_text(model: SharedModel) -> str:
+    """The MeshData section: one ``ElementData type="fiber"`` per fibred domain (the _elementdata fragment)."""
+    out = ["\t<MeshData>\n"]
+    for d in model.domains:
+        if d.fibres is None:
+            continue
+        f = np.asarray(d.fibres, float)
+        f = f / np.maximum(np.linalg.norm(f, axis=1, keepdims=True), 1e-300)
+        out += [f'\t\t<ElementData type="fiber" elem_set="{d.name}">\n', fibre_block(f), "\t\t</ElementData>\n"]
+    out.append("\t</MeshData>\n")
+    return "".join(out)
+
+
+def boundary_text(model: SharedModel) -> str:
+    """The Boundary section (the _boundaries fragment)."""
+    out = ["\t<Boundary>\n"]
+    if len(model.fixed):
+        bc = template("bc_fixed.xml")
+        bc.set("name", "fix")
+        bc.set("node_set", "fixed")
+        out.append(render(bc, 2))
+    for name, ids in (("hyoid", model.hyoid), ("mandible", model.mandible)):
+        if ids is None or not len(ids):
+            continue
+        for dof in "xyz":
+            bc = template("bc_prescribed.xml")
+            bc.set("name", f"{name}_{dof}")
+            bc.set("node_set", name)
+            bc.find("dof").text = dof
+            bc.find("value").set("lc", str(SHIFT_CURVES[(name, dof)]))
+            out.append(render(bc, 2))
+    out.append("\t</Boundary>\n")
+    return "".join(out)
+
+
+def aux_text(model: SharedModel) -> str:
+    """Diagnostics as XML comments (the _aux fragment)."""
+    lines = [line.replace("--", "- -") for line in model.aux]
+    return "".join(f"<!-- {line} -->\n" for line in lines)
+
+
+def write_shared_model(model: SharedModel, out_dir: str | Path, base: str) -> dict[str, Path]:
+    """Write ``out_dir/model.feb`` and the four ``<base>_*.txt`` fragments; returns their paths by role."""
+    _check(model)
+    out_dir = Path(out_dir)
+    geo, data, bnd, aux = geometry_text(model), elementdata_text(model), boundary_text(model), aux_text(model)
+    comment = model.comment.replace("--", "- -")
+    feb = "".join([XML_HEAD, '<febio_spec version="4.0">\n', f"\t<!-- {comment} -->\n", geo, data, bnd, "</febio_spec>\n"])
+    paths = {
+        "model": atomic_write_text(out_dir / "model.feb", feb),
+        "geometry": atomic_write_text(out_dir / f"{base}_geometry.txt", geo),
+        "elementdata": atomic_write_text(out_dir / f"{base}_elementdata.txt", data),
+        "boundaries": atomic_write_text(out_dir / f"{base}_boundaries.txt", bnd),
+        "aux": atomic_write_text(out_dir / f"{base}_aux.txt", aux),
+    }
+    return paths

@@ -1,0 +1,51 @@
+"""The small hand-edited XML pieces in templates/ (control, materials, load curves, boundary conditions).
+
+Each is parsed once with lxml (comments dropped), copied, filled in and serialised with tab indentation,
+so the small structure of a deck is data that can be edited without touching code.
+"""
+
+from __future__ import annotations
+
+import copy
+from functools import cache
+
+from lxml import etree
+
+from tonguepipe.config import TEMPLATES_DIR
+from tonguepipe.errors import DeckError
+
+
+@cache
+def _parsed(name: str) -> etree._Element:
+    path = TEMPLATES_DIR / name
+    if not path.is_file():
+        raise DeckError(f"{path}: deck template missing")
+    parser = etree.XMLParser(remove_comments=True, remove_blank_text=True)
+    return etree.parse(str(path), parser).getroot()
+
+
+def template(name: str) -> etree._Element:
+    """A fresh copy of the root element of templates/<name>."""
+    return copy.deepcopy(_parsed(name))
+
+
+def set_text(el: etree._Element, path: str, value) -> None:
+    """Set the text of the child at ``path`` (must exist in the template)."""
+    child = el.find(path)
+    if child is None:
+        raise DeckError(f"deck template <{el.tag}> has no <{path}>")
+    child.text = str(value)
+
+
+def render(el: etree._Element, depth: int) -> str:
+    """Serialise ``el`` with tab indentation, every line indented ``depth`` tabs, ending in a newline."""
+    el = copy.deepcopy(el)
+    etree.indent(el, space="\t")
+    text = etree.tostring(el, encoding="unicode")
+    pad = "\t" * depth
+    return "".join(pad + line + "\n" for line in text.splitlines())
+
+
+def fmt(x: float) -> str:
+    """A number as the deck writes it (%.12g, −0 as 0)."""
+    return "%.12g" % (float(x) + 0.0)
