@@ -1,0 +1,54 @@
+"""Uncoupled Mooney-Rivlin, FEBio's ``Mooney-Rivlin`` (FEBIO.md §3a), reference numpy path.
+
+W̃ = c1 (Ĩ1 − 3) + c2 (Ĩ2 − 3); σ̃ = (2/J) dev[(c1 + c2 Ĩ1) B̃ − c2 B̃²];
+𝕔̃ = −(2/3)(σ̃⊗I + I⊗σ̃) + (4/(3J)) W_C (𝕀 − I⊗I/3) + 𝕔_w (exact tangent of W̃).
+F is (..., 3, 3); c1, c2 in MPa (scalars or (...) arrays).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .tensors import I3, I4, IxI, dev, dyad, odot, scal, scal4, trace
+
+
+def invariants(F: np.ndarray):
+    """J (...), B̃ (..., 3, 3), Ĩ1, Ĩ2, B̃² of F."""
+    J = np.linalg.det(F)
+    B = F @ np.swapaxes(F, -1, -2)
+    Bt = B * scal(J ** (-2.0 / 3.0))
+    Bt2 = Bt @ Bt
+    I1 = trace(Bt)
+    I2 = 0.5 * (I1 * I1 - trace(Bt2))
+    return J, Bt, I1, I2, Bt2
+
+
+def energy(F: np.ndarray, c1, c2) -> np.ndarray:
+    """Deviatoric strain energy W̃ per reference volume, MPa."""
+    _, _, I1, I2, _ = invariants(F)
+    return c1 * (I1 - 3.0) + c2 * (I2 - 3.0)
+
+
+def dev_stress(F: np.ndarray, c1, c2) -> np.ndarray:
+    """σ̃ (..., 3, 3), MPa."""
+    J, Bt, I1, _, Bt2 = invariants(F)
+    T = scal(c1 + c2 * I1) * Bt - scal(c2) * Bt2
+    return scal(2.0 / J) * dev(T)
+
+
+def dev_tangent(F: np.ndarray, c1, c2) -> np.ndarray:
+    """𝕔̃ (..., 3,3,3,3) as FEBio 4.11 computes it."""
+    J, Bt, I1, I2, Bt2 = invariants(F)
+    s = dev_stress(F, c1, c2)
+    c1 = np.broadcast_to(c1, J.shape)
+    c2 = np.broadcast_to(c2, J.shape)
+    WC = c1 * I1 + 2.0 * c2 * I2
+    CWWC = 2.0 * c2 * I2
+    M = scal(c2) * (scal(I1) * Bt - Bt2)
+    Ib = np.broadcast_to(I3, s.shape)
+    cw = (
+        scal4(4.0 * c2 / J) * (dyad(Bt, Bt) - odot(Bt, Bt))
+        - scal4(4.0 / (3.0 * J)) * (dyad(M, Ib) + dyad(Ib, M))
+        + scal4(4.0 / (9.0 * J) * CWWC) * IxI
+    )
+    return -2.0 / 3.0 * (dyad(s, Ib) + dyad(Ib, s)) + scal4(4.0 / (3.0 * J) * WC) * (I4 - IxI / 3.0) + cw

@@ -1,0 +1,81 @@
+"""Passive fibre of FEBio's ``trans iso Mooney-Rivlin`` (FEUncoupledFiberExpLinear, FEBIO.md §3a).
+
+Fibre function s(λ̃) = λ̃ dF2/dλ̃ of the deviatoric fibre stretch λ̃ = J^(-1/3)|F a0|:
+0 below 1, c3 (exp(c4(λ̃−1)) − 1) on [1, lam_max), c5 λ̃ + c6 above (c6 makes s continuous).
+σ̃_f = (1/J) dev(s a⊗a) with a the current unit fibre. ``effective_c3`` applies FEBio 4.6+'s c3 = 0 rule
+(c3 := c5/c4·exp(−c4(lam_max − 1)); 0/0 gives NaN exactly as FEBio does).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.special import expi
+
+from .tensors import I3, I4, IxI, dev, dyad, scal, scal4, sym_outer
+
+
+def effective_c3(c3: float, c4: float, c5: float, lam_max: float) -> float:
+    """FEBio ≥ 4.6: c3 = 0 means 'slope-continuous toe': c3 = (c5/c4) exp(−c4 (lam_max − 1))."""
+    if c3 != 0.0:
+        return float(c3)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return float(np.float64(c5) / np.float64(c4) * np.exp(-c4 * (lam_max - 1.0)))
+
+
+def c6_of(c3, c4, c5, lam_max):
+    """The constant that makes s continuous at lam_max."""
+    return c3 * (np.exp(c4 * (lam_max - 1.0)) - 1.0) - c5 * lam_max
+
+
+def fibre_kinematics(F: np.ndarray, a0: np.ndarray):
+    """J (...), λ̃ (...), current unit fibre a (..., 3) for reference fibres a0 (..., 3) (unit)."""
+    J = np.linalg.det(F)
+    Fa = np.einsum("...ij,...j->...i", F, a0)
+    lam = np.linalg.norm(Fa, axis=-1)
+    return J, J ** (-1.0 / 3.0) * lam, Fa / lam[..., None]
+
+
+def fibre_s_cn(lt, c3, c4, c5, lam_max):
+    """s(λ̃) and cn = λ̃ s′ − 2 s (both (...)); c3 must already be the effective c3."""
+    lt = np.asarray(lt, dtype=float)
+    c6 = c6_of(c3, c4, c5, lam_max)
+    e = np.exp(c4 * (lt - 1.0))
+    toe = (lt >= 1.0) & (lt < lam_max)
+    lin = lt >= lam_max
+    s = np.where(toe, c3 * (e - 1.0), np.where(lin, c5 * lt + c6, 0.0))
+    cn = np.where(toe, c3 * (2.0 + e * (c4 * lt - 2.0)), np.where(lin, -c5 * lt - 2.0 * c6, 0.0))
+    return s, cn
+
+
+def fibre_energy(lt, c3, c4, c5, lam_max):
+    """F2(λ̃) (used for output and tests; c4 > 0 needed for the Ei form)."""
+    lt = np.asarray(lt, dtype=float)
+    c6 = c6_of(c3, c4, c5, lam_max)
+
+    def toe(x):
+        return c3 * np.exp(-c4) * (expi(c4 * x) - expi(c4)) - c3 * np.log(x)
+
+    above = c5 * (lt - lam_max) + c6 * np.log(lt / lam_max) + toe(lam_max)
+    return np.where(lt < 1.0, 0.0, np.where(lt < lam_max, toe(np.maximum(lt, 1.0)), above))
+
+
+def fibre_like_dev(s, cn, a, J):
+    """σ = (1/J) dev(s a⊗a) and its consistent deviatoric tangent, given s, cn = λ̃ s′ − 2 s (FEBIO.md §3a/b).
+
+    Shared by the passive fibre and the uncoupled active contraction (s → T).
+    """
+    A = sym_outer(a)
+    Ib = np.broadcast_to(I3, A.shape)
+    sigma = scal(s / J) * dev(A)
+    AI = dyad(A, Ib) + dyad(Ib, A)
+    c = scal4(1.0 / J) * (
+        scal4(cn) * (dyad(A, A) - AI / 3.0 + IxI / 9.0) + scal4(2.0 * s / 3.0) * (I4 + IxI / 3.0 - AI)
+    )
+    return sigma, c
+
+
+def fibre_dev(F, a0, c3, c4, c5, lam_max):
+    """Passive fibre σ̃_f (..., 3, 3) and 𝕔_f (..., 3,3,3,3); c3 effective."""
+    J, lt, a = fibre_kinematics(F, a0)
+    s, cn = fibre_s_cn(lt, c3, c4, c5, lam_max)
+    return fibre_like_dev(s, cn, a, J)

@@ -1,0 +1,443 @@
+"""Mechanics of the bundled solver: domains, kinematics, assembly (the PHYSICS/DRIVER interface).
+
+FEBio 4.11's definitions (FEBIO.md §3a, §3b, §3f): spatial Cauchy stress and FEBio's spatial tangent 𝕔 (the
+pressure terms p(I⊗I − 2𝕀) + J U″ I⊗I included), plus the geometric (initial-stress) stiffness; residual and
+stiffness integrated in the current configuration; tet4 with one Gauss point (it locks, as FEBio's does); hex8
+with 2×2×2 points, three-field for uncoupled materials (FEBio's default). FEBio's (inconsistent) coupled
+active-contraction tangent is the default, so the assembled K is symmetric, as with FEBio's
+``symmetric_stiffness``; ``ActiveSpec.consistent_tangent=True`` gives the exact, non-symmetric one
+(``Mechanics.symmetric`` then is False).
+
+Interface (docs: /work/prompts/solver_common.md):
+    mech = Mechanics(X, domains, free, prescribed=None)
+    f = mech.internal_force(u, ascl)                 # (n_nodes, 3); FEBio's residual is R = f_ext − f
+    K_ff, K_fp = mech.stiffness(u, ascl)             # CSR, free dofs node-major (np.flatnonzero(free.ravel()))
+    out = mech.element_output(u, ascl)               # per domain {"stress": (m, 6) [xx,yy,zz,xy,yz,xz], "J": (m,)}
+Backward-compatible extras: ``force_and_stiffness(u, ascl) -> (f, K_ff, K_fp)`` (one pass, cheaper than two
+calls), ``backend="auto"|"numba"|"numpy"`` (auto = numba when importable; numpy is the reference path the
+tests compare against), the attributes ``free_dofs``, ``prescribed_dofs``, ``n_free``, ``n_prescribed``,
+``symmetric``.
+UT4 (backward-compatible extension): ``Domain(..., formulation="ut4", ut4_alpha=0.05, ut4_iso_stab=False,
+ut4_node_fibre=None)`` on tet4 is FEBio's ``ut4-solid`` (nodally integrated tet with α-stabilisation, see
+``elements.UT4Patch``; numpy path for both backends). The nodal material points take their fibre from the
+first element at the node unless ``ut4_node_fibre`` (3,) is given: FEBio 4.11 ignores ``mat_axis`` at the
+UT4 nodes (FEBIO.md §3g), so to reproduce it pass the unrotated local fibre (e.g. (1, 0, 0)).
+``ascl[d]`` is domain d's activation scale (float or (m,) array); domains without active contraction ignore it.
+Threads: numba kernels run single-threaded unless TONGUEPIPE_SOLVER_THREADS > 1 is set (the dispatcher runs
+one solve per core).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from scipy import sparse
+
+from . import elements
+from .elements import NegativeJacobian
+from .materials import response, trans_iso, uncoupled
+from .materials.tensors import dev, to_voigt6
+
+__all__ = ["ActiveSpec", "MaterialSpec", "Domain", "Mechanics", "NegativeJacobian"]
+
+
+@dataclass
+class ActiveSpec:
+    """FEBio's active_contraction block (Guccione); ``uncoupled`` selects 'uncoupled active_contraction'."""
+
+    Tmax: float = 1.0
+    ca0: float = 1.0
+    camax: float = 0.0
+    beta: float = 0.0
+    l0: float = 0.0
+    refl: float = 0.0
+    uncoupled: bool = False
+    consistent_tangent: bool = False
+
+
+@dataclass
+class MaterialSpec:
+    """One material: kind 'mooney-rivlin' | 'trans-iso-mooney-rivlin' | 'neo-hookean' (MPa)."""
+
+    kind: str
+    c1: float = 0.0
+    c2: float = 0.0
+    k: float = 0.0
+    pressure_model: str = "default"
+    c3: float = 0.0
+    c4: float = 0.0
+    c5: float = 0.0
+    lam_max: float = 1.0
+    E: float = 0.0
+    v: float = 0.0
+    active: ActiveSpec | None = None
+
+
+@dataclass
+class Domain:
+    """A set of elements of one type and one material (FEBio SolidDomain).
+
+    conn (m, nen) int 0-based in FEBio node order; fibres (m, 3) unit reference fibres a0 (Q applied) or None;
+    formulation "auto" (FEBio's default), "displacement", "three-field" or "ut4" (tet4; ut4_* options).
+    """
+
+    name: str
+    elem_type: str
+    conn: np.ndarray
+    material: MaterialSpec
+    fibres: np.ndarray | None = None
+    formulation: str = "auto"
+    ut4_alpha: float = 0.05
+    ut4_iso_stab: bool = False
+    ut4_node_fibre: np.ndarray | None = None
+    _prep: dict = field(default_factory=dict, repr=False, compare=False)
+
+
+def _check_domain(d: Domain, n_nodes: int) -> None:
+    """Clear one-line errors for bad domain input."""
+    if d.elem_type not in ("tet4", "hex8"):
+        raise ValueError(f"domain {d.name!r}: unsupported element type {d.elem_type!r} (tet4, hex8)")
+    nen = elements.nodes_per_element(d.elem_type)
+    if d.conn.ndim != 2 or d.conn.shape[1] != nen:
+        raise ValueError(f"domain {d.name!r}: conn must be (m, {nen}), got {d.conn.shape}")
+    if d.conn.size and (d.conn.min() < 0 or d.conn.max() >= n_nodes):
+        raise ValueError(f"domain {d.name!r}: node index out of range 0..{n_nodes - 1}")
+    if d.material.kind not in response.KINDS:
+        raise ValueError(f"domain {d.name!r}: unknown material kind {d.material.kind!r}")
+    if response.is_uncoupled(d.material) and not d.material.k > 0:
+        raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
+    if d.material.kind == "trans-iso-mooney-rivlin":
+        if d.fibres is None or np.shape(d.fibres) != (len(d.conn), 3):
+            raise ValueError(f"domain {d.name!r}: trans-iso material needs fibres (m, 3)")
+
+
+class _Pattern:
+    """CSR sparsity of K_ff and K_fp, built once, plus per-node-pair scatter positions.
+
+    Unique node pairs p = (r, c) over all elements; dof entry (3r+i, 3c+j) of pair p has position
+    pos_ff[9p + 3i + j] in K_ff.data (−1 if not both free) and pos_fp[...] in K_fp.data.
+    """
+
+    def __init__(self, n_nodes: int, conns: list[np.ndarray], free: np.ndarray, presc: np.ndarray,
+                 extra_pairs: list[tuple[np.ndarray, np.ndarray]] = ()):
+        keys = [(c[:, :, None].astype(np.int64) * n_nodes + c[:, None, :]).ravel() for c in conns]
+        keys += [r.astype(np.int64) * n_nodes + c for r, c in extra_pairs]  # e.g. UT4 node stars
+        allkeys = np.concatenate(keys) if keys else np.zeros(0, np.int64)
+        upairs, inv = np.unique(allkeys, return_inverse=True)
+        self.n_nodes = n_nodes
+        self.upairs = upairs
+        self.pair_index = []
+        start = 0
+        for c in conns:
+            m, nen = c.shape
+            self.pair_index.append(inv[start : start + m * nen * nen].reshape(m, nen, nen).astype(np.int64))
+            start += m * nen * nen
+        r = upairs // n_nodes
+        cc = upairs % n_nodes
+        rdof = (3 * r[:, None, None] + np.arange(3)[None, :, None]) + 0 * np.arange(3)[None, None, :]
+        cdof = (3 * cc[:, None, None] + np.arange(3)[None, None, :]) + 0 * np.arange(3)[None, :, None]
+        rdof = rdof.ravel()
+        cdof = cdof.ravel()
+        freef = free.ravel()
+        prescf = presc.ravel()
+        feq = np.full(3 * n_nodes, -1, np.int64)
+        feq[freef] = np.arange(int(freef.sum()))
+        peq = np.full(3 * n_nodes, -1, np.int64)
+        peq[prescf] = np.arange(int(prescf.sum()))
+        self.n_free = int(freef.sum())
+        self.n_presc = int(prescf.sum())
+        self.pos_ff, self.K_ff_shape = self._csr(feq[rdof], feq[cdof], self.n_free, self.n_free, "ff")
+        self.pos_fp, self.K_fp_shape = self._csr(feq[rdof], peq[cdof], self.n_free, self.n_presc, "fp")
+
+    def _csr(self, rows, cols, nr, nc, tag):
+        ok = (rows >= 0) & (cols >= 0)
+        idx = np.flatnonzero(ok)
+        key = rows[idx] * max(nc, 1) + cols[idx]
+        order = np.argsort(key, kind="stable")
+        pos = np.full(len(rows), -1, np.int64)
+        pos[idx[order]] = np.arange(len(idx))
+        srows = rows[idx[order]]
+        indptr = np.zeros(nr + 1, np.int64)
+        np.cumsum(np.bincount(srows, minlength=nr), out=indptr[1:])
+        setattr(self, f"indices_{tag}", cols[idx[order]].astype(np.int32))
+        setattr(self, f"indptr_{tag}", indptr.astype(np.int32 if len(idx) < 2**31 else np.int64))
+        setattr(self, f"nnz_{tag}", len(idx))
+        return pos, (nr, nc)
+
+    def pair_positions(self, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+        """Positions (k, 3, 3) in [K_ff.data | K_fp.data] of the 3×3 blocks of node pairs (rows, cols); −1 none."""
+        p = np.searchsorted(self.upairs, rows.astype(np.int64) * self.n_nodes + cols)
+        ij = 3 * np.arange(3)[:, None] + np.arange(3)[None, :]
+        return self._comb()[9 * p[:, None, None] + ij[None]]
+
+    def _comb(self) -> np.ndarray:
+        if not hasattr(self, "_comb_arr"):
+            self._comb_arr = np.where(
+                self.pos_ff >= 0, self.pos_ff, np.where(self.pos_fp >= 0, self.nnz_ff + self.pos_fp, -1)
+            )
+        return self._comb_arr
+
+    def combined_map(self, d: int) -> np.ndarray:
+        """int32/int64 (m, (3nen)²) positions of domain d's element entries in [K_ff.data | K_fp.data] (−1 none).
+
+        Built lazily once; the numba scatter reads it sequentially (faster than going through node pairs).
+        """
+        if not hasattr(self, "_cmaps"):
+            self._cmaps = {}
+        if d not in self._cmaps:
+            comb = self._comb()
+            big = self.nnz_ff + self.nnz_fp >= 2**31 - 1
+            comb = comb.astype(np.int64 if big else np.int32)
+            pi = self.pair_index[d]
+            m, nen, _ = pi.shape
+            ij = 3 * np.arange(3)[:, None] + np.arange(3)[None, :]
+            cm = np.empty((m, 3 * nen, 3 * nen), dtype=comb.dtype)
+            for a in range(nen):  # per node row block: keeps the int64 temporaries small
+                idx = 9 * pi[:, a, None, :, None] + ij[None, :, None, :]  # (m, i, b, j)
+                cm[:, 3 * a : 3 * a + 3, :] = comb[idx].reshape(m, 3, 3 * nen)
+            self._cmaps[d] = cm.reshape(m, -1)
+        return self._cmaps[d]
+
+    def matrices(self, data_ff: np.ndarray, data_fp: np.ndarray):
+        """Wrap filled data arrays as CSR matrices (no copies of the pattern arrays)."""
+        K_ff = sparse.csr_matrix((data_ff, self.indices_ff, self.indptr_ff), shape=self.K_ff_shape)
+        K_fp = sparse.csr_matrix((data_fp, self.indices_fp, self.indptr_fp), shape=self.K_fp_shape)
+        return K_ff, K_fp
+
+
+class Mechanics:
+    """Internal force, tangent stiffness and element output of a set of domains (see module docstring)."""
+
+    def __init__(
+        self,
+        X: np.ndarray,
+        domains: list[Domain],
+        free: np.ndarray,
+        prescribed: np.ndarray | None = None,
+        *,
+        backend: str = "auto",
+    ):
+        self.X = np.ascontiguousarray(X, dtype=float)
+        n = len(self.X)
+        self.n_nodes = n
+        self.free = np.asarray(free, dtype=bool).reshape(n, 3)
+        self.prescribed = (
+            np.zeros((n, 3), bool) if prescribed is None else np.asarray(prescribed, bool).reshape(n, 3)
+        )
+        if (self.free & self.prescribed).any():
+            raise ValueError("a dof cannot be both free and prescribed")
+        if backend not in ("auto", "numba", "numpy"):
+            raise ValueError(f"unknown backend {backend!r} (auto, numba, numpy)")
+        if backend == "auto":
+            backend = "numba" if _kernels_available() else "numpy"
+        self.backend = backend
+        self.domains = list(domains)
+        for d in self.domains:
+            _check_domain(d, n)
+            self._prepare(d)
+        self.free_dofs = np.flatnonzero(self.free.ravel())
+        self.prescribed_dofs = np.flatnonzero(self.prescribed.ravel())
+        self.n_free = len(self.free_dofs)
+        self.n_prescribed = len(self.prescribed_dofs)
+        self.symmetric = not any(
+            d.material.active is not None and d.material.active.consistent_tangent and not d.material.active.uncoupled
+            for d in self.domains
+        )
+        extra = [(d._prep["ut4"].pair_rows, d._prep["ut4"].pair_cols) for d in self.domains if "ut4" in d._prep]
+        self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
+        if backend == "numba":
+            from . import kernels
+
+            kernels.set_threads_from_env()
+            self._kernels = kernels
+
+    # ------------------------------------------------------------------ setup
+    def _prepare(self, d: Domain) -> None:
+        conn = np.ascontiguousarray(d.conn, dtype=np.int64)
+        G, w0 = elements.reference_gradients(self.X[conn], d.elem_type)
+        mat = d.material
+        unc = response.is_uncoupled(mat)
+        a0 = None
+        if mat.kind == "trans-iso-mooney-rivlin":
+            a0 = np.ascontiguousarray(d.fibres, dtype=float)
+        d._prep = {
+            "conn": conn,
+            "G": np.ascontiguousarray(G),
+            "w0": np.ascontiguousarray(w0),
+            "a0": a0,
+            "formulation": elements.resolve_formulation(d.formulation, d.elem_type, unc),
+            "pm": uncoupled.pressure_model_code(mat.pressure_model) if unc else 0,
+            "c3eff": trans_iso.effective_c3(mat.c3, mat.c4, mat.c5, mat.lam_max),
+        }
+        if d._prep["formulation"] == "ut4":
+            d._prep["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
+
+    def _ascl(self, ascl, di: int, m: int) -> np.ndarray:
+        a = 0.0 if ascl is None else ascl[di]
+        return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), (m,)))
+
+    # ------------------------------------------------------------------ numpy reference path
+    def _domain_numpy(self, di: int, x: np.ndarray, ascl, want_K: bool):
+        """Point quantities and element arrays of domain di: returns dict with fe, Ke, sigma, J."""
+        d = self.domains[di]
+        P = d._prep
+        conn, G, w0 = P["conn"], P["G"], P["w0"]
+        m, ngp = w0.shape
+        F = elements.deformation_gradient(x[conn], G)
+        J = np.linalg.det(F)
+        bad = (J <= 0.0).any(axis=1)
+        if bad.any():
+            raise NegativeJacobian(int(bad.sum()), d.name)
+        Finv = np.linalg.inv(F)
+        g = np.einsum("mqaJ,mqJj->mqaj", G, Finv)
+        dv = J * w0
+        a0 = None if P["a0"] is None else np.broadcast_to(P["a0"][:, None, :], (m, ngp, 3))
+        asc = np.broadcast_to(self._ascl(ascl, di, m)[:, None], (m, ngp))
+        mat = d.material
+        flat = F.reshape(-1, 3, 3)
+        a0f = None if a0 is None else a0.reshape(-1, 3)
+        ascf = asc.reshape(-1)
+        spec = _EffectiveSpec(mat, P["c3eff"])
+        K_dil = None
+        if P["formulation"] == "three-field":
+            sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
+            V = w0.sum(axis=1)
+            Jbar = dv.sum(axis=1) / V
+            pbar = uncoupled.dU(Jbar, mat.k, P["pm"])
+            sigma = sd.reshape(m, ngp, 3, 3) + elements.pressure_stress(pbar)
+            c = None
+            if want_K:
+                c = cd.reshape(m, ngp, 3, 3, 3, 3) + elements.pressure_tangent_three_field(pbar)
+                gh = np.einsum("mqai,mq->mai", g, dv)
+                K_dil = (uncoupled.ddU(Jbar, mat.k, P["pm"]) / V, gh)
+        else:
+            sigma, c = response.total(spec, flat, a0f, ascf, tangent=want_K)
+            sigma = sigma.reshape(m, ngp, 3, 3)
+            c = None if c is None else c.reshape(m, ngp, 3, 3, 3, 3)
+        s_int, c_int = sigma, c
+        if P["formulation"] == "ut4":  # the element part carries α of the stress (α dev σ with iso_stab)
+            alpha = float(d.ut4_alpha)
+            if d.ut4_iso_stab:
+                s_int = alpha * dev(sigma)
+                c_int = None if c is None else alpha * (c - elements.cvol(c, sigma))
+            else:
+                s_int = alpha * sigma
+                c_int = None if c is None else alpha * c
+        fe, Ke = elements.element_arrays_numpy(s_int, c_int, g, dv, K_dil=K_dil, want_K=want_K)
+        return {"fe": fe, "Ke": Ke, "sigma": sigma, "J": J}
+
+    def _evaluate_numpy(self, u, ascl, want_K: bool):
+        x = self.X + u
+        f = np.zeros((self.n_nodes, 3))
+        pat = self.pattern
+        data = np.zeros(pat.nnz_ff + pat.nnz_fp)
+        for di in range(len(self.domains)):
+            self._add_domain_numpy(di, x, ascl, want_K, f, data)
+        if not want_K:
+            return f, None, None
+        return (f,) + pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])
+
+    def _add_domain_numpy(self, di: int, x, ascl, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+        """Add domain di's internal forces into f and its stiffness into data = [K_ff.data | K_fp.data]."""
+        d = self.domains[di]
+        r = self._domain_numpy(di, x, ascl, want_K)
+        np.add.at(f, d._prep["conn"], r["fe"])
+        if want_K:
+            cmap = self.pattern.combined_map(di).ravel()
+            ok = cmap >= 0
+            np.add.at(data, cmap[ok], r["Ke"].reshape(-1)[ok])
+        if "ut4" in d._prep:
+            self._add_ut4_nodal(di, x, ascl, want_K, f, data)
+
+    def _add_ut4_nodal(self, di: int, x, ascl, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+        """The nodal part of a UT4 domain: (1 − α) of the nodal stress (or σ − α dev σ with iso_stab)."""
+        d = self.domains[di]
+        P = d._prep
+        patch: elements.UT4Patch = P["ut4"]
+        F = patch.nodal_F(x)
+        J = np.linalg.det(F)
+        if (J <= 0.0).any():
+            raise NegativeJacobian(int((J <= 0.0).sum()), f"{d.name} (UT4 nodes)")
+        first = patch.first_element
+        a0 = None
+        if P["a0"] is not None:
+            a0 = P["a0"][first] if d.ut4_node_fibre is None else np.broadcast_to(
+                np.asarray(d.ut4_node_fibre, float) / np.linalg.norm(d.ut4_node_fibre), (len(first), 3))
+        asc = self._ascl(ascl, di, len(d.conn))[first]
+        sigma, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, asc, tangent=want_K)
+        alpha = float(d.ut4_alpha)
+        if d.ut4_iso_stab:
+            s_n = sigma - alpha * dev(sigma)
+            c_n = None if c is None else (1.0 - alpha) * c + alpha * elements.cvol(c, sigma)
+        else:
+            s_n = (1.0 - alpha) * sigma
+            c_n = None if c is None else (1.0 - alpha) * c
+        f_star, blocks = patch.nodal_forces_and_blocks(F, s_n, c_n, want_K)
+        np.add.at(f, patch.star_n, f_star)
+        if want_K:
+            if "ut4_pos" not in P:
+                P["ut4_pos"] = self.pattern.pair_positions(patch.pair_rows, patch.pair_cols).ravel()
+            pos = P["ut4_pos"]
+            ok = pos >= 0
+            np.add.at(data, pos[ok], blocks.reshape(-1)[ok])
+
+    # ------------------------------------------------------------------ public interface
+    def _check_u(self, u) -> np.ndarray:
+        u = np.ascontiguousarray(u, dtype=float)
+        if u.shape != (self.n_nodes, 3):
+            u = u.reshape(self.n_nodes, 3)
+        return u
+
+    def force_and_stiffness(self, u, ascl=None):
+        """(f_int (n_nodes, 3), K_ff, K_fp) in one pass."""
+        u = self._check_u(u)
+        if self.backend == "numpy":
+            return self._evaluate_numpy(u, ascl, True)
+        return self._kernels.evaluate(self, u, ascl, True)
+
+    def internal_force(self, u, ascl=None) -> np.ndarray:
+        """Internal nodal forces f_int (n_nodes, 3), N; raises NegativeJacobian."""
+        u = self._check_u(u)
+        if self.backend == "numpy":
+            return self._evaluate_numpy(u, ascl, False)[0]
+        return self._kernels.evaluate(self, u, ascl, False)[0]
+
+    def stiffness(self, u, ascl=None):
+        """(K_ff (n_free, n_free), K_fp (n_free, n_prescribed)) CSR tangent stiffness, N/mm."""
+        _, K_ff, K_fp = self.force_and_stiffness(u, ascl)
+        return K_ff, K_fp
+
+    def element_output(self, u, ascl=None) -> list[dict]:
+        """Per domain {"stress": (m, 6) Cauchy [xx,yy,zz,xy,yz,xz] point average, "J": (m,) point average}."""
+        u = self._check_u(u)
+        x = self.X + u
+        out = []
+        for di in range(len(self.domains)):
+            if self.backend == "numba" and "ut4" not in self.domains[di]._prep:
+                _, _, J, sigma = self._kernels.domain_arrays(self, di, x, ascl, False)
+            else:
+                r = self._domain_numpy(di, x, ascl, want_K=False)
+                J, sigma = r["J"], r["sigma"]
+            out.append({"stress": to_voigt6(sigma.mean(axis=1)), "J": J.mean(axis=1)})
+        return out
+
+
+class _EffectiveSpec:
+    """A MaterialSpec view with FEBio's effective c3 (the c3 = 0 rule applied once)."""
+
+    def __init__(self, spec: MaterialSpec, c3eff: float):
+        self._spec = spec
+        self.c3 = c3eff
+
+    def __getattr__(self, name):
+        return getattr(self._spec, name)
+
+
+def _kernels_available() -> bool:
+    """True when the numba kernels import (numba installed and the module present)."""
+    try:
+        from . import kernels  # noqa: F401
+    except ImportError:
+        return False
+    return True
