@@ -1,1 +1,8 @@
-"""solver."""
+"""tonguepipe.solver: a FEBio-compatible nonlinear static solver (imports nothing else from tonguepipe).
+
+Entry points: ``tonguepipe-solve`` / ``python -m tonguepipe.solver`` (FEBio's flags) and
+``tonguepipe.solver.api.solve(deck, log=None, plot=None, *, silent=True) -> SolveResult``.
+Modules: feb (deck reader), fe_model (model objects), loadcurve, newton (BFGS/Newton, line search),
+timestepper (auto time stepper, retries), logfile (FEBio's log format), plot (VTU), and PHYSICS's
+mechanics / elements / materials / linsolve / kernels.
+"""

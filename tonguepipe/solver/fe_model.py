@@ -1,0 +1,202 @@
+"""The solver's model objects, as read from a deck by :mod:`tonguepipe.solver.feb`.
+
+Plain dataclasses with arrays inside; no I/O and no numerics. Ids inside are 0-based indices into
+``FEModel.X`` (nodes) and into each domain's ``conn`` (elements); FEBio's 1-based ids are kept in
+``node_ids`` / ``elem_ids`` for the logfile.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .loadcurve import LoadCurve
+
+
+class FebError(Exception):
+    """Base class of the solver's own errors (the solver imports nothing else from tonguepipe)."""
+
+
+class FebInputError(FebError):
+    """The deck is malformed or uses something outside the supported subset (FEBio: input error)."""
+
+
+@dataclass
+class TimeStepperSettings:
+    """``<time_stepper>``: FEBio's auto time stepper (defaults = FEBio's when the tag is present)."""
+
+    max_retries: int = 5
+    opt_iter: int = 11
+    dtmin: float = 0.0
+    dtmax: float = 0.1
+    dtmax_lc: int | None = None      # must-point curve id (``<dtmax lc="n">``)
+    aggressiveness: int = 0
+    cutback: float = 0.5
+    dtforce: bool = False
+
+
+@dataclass
+class SolverSettings:
+    """``<solver type="solid">``: Newton/BFGS and convergence settings (FEBio 4.11 defaults)."""
+
+    dtol: float = 0.001
+    etol: float = 0.01
+    rtol: float = 0.0
+    lstol: float = 0.9
+    lsmin: float = 0.01
+    lsiter: int = 5
+    max_refs: int = 15
+    reform_each_time_step: bool = True
+    diverge_reform: bool = True
+    min_residual: float = 1e-20
+    max_residual: float = 0.0
+    qn_method: str = "BFGS"           # "BFGS" | "full Newton"
+    max_ups: int = 10                 # 0 = full Newton
+    cmax: float = 1e5
+    linear_solver: str = "auto"
+
+
+@dataclass
+class ControlSettings:
+    """``<Control>`` of one analysis step."""
+
+    time_steps: int = 10
+    step_size: float = 0.1
+    time_stepper: TimeStepperSettings | None = None
+    solver: SolverSettings = field(default_factory=SolverSettings)
+    output_level: str = "OUTPUT_MAJOR_ITRS"
+    output_stride: int = 1
+    plot_level: str = "PLOT_MAJOR_ITRS"
+
+
+@dataclass
+class FixedBC:
+    """Zero displacement of ``dofs`` (subset of 0, 1, 2) on ``nodes`` (0-based)."""
+
+    name: str
+    nodes: np.ndarray
+    dofs: tuple[int, ...]
+
+
+@dataclass
+class PrescribedBC:
+    """u[nodes, dof] = scale × lc(t) (+ the value at step activation when ``relative``)."""
+
+    name: str
+    nodes: np.ndarray
+    dof: int
+    scale: float
+    lc: int | None
+    relative: bool = False
+
+
+@dataclass
+class NodalLoad:
+    """A nodal force ``value × lc(t)`` (value (3,)) on every node of ``nodes``."""
+
+    name: str
+    nodes: np.ndarray
+    value: np.ndarray
+    lc: int | None
+
+
+@dataclass
+class MaterialDef:
+    """A material as read: FEBio's type, its parameters, fibre and active-contraction properties."""
+
+    mat_id: int
+    name: str
+    kind: str                          # "mooney-rivlin" | "trans-iso-mooney-rivlin" | "neo-hookean"
+    params: dict[str, float]
+    fibre: np.ndarray | None = None    # (3,) constant fibre (type="vector"), local coordinates
+    fibre_user: bool = False           # type="user"/"map": per-element ElementData expected
+    active: dict[str, float] | None = None
+    active_uncoupled: bool = False
+    ascl: float = 0.0
+    ascl_lc: int | None = None
+    sourceline: int | None = None
+
+
+@dataclass
+class DomainDef:
+    """One SolidDomain: its elements (connectivity 0-based, FEBio node order) and material."""
+
+    name: str
+    elem_type: str                     # "tet4" | "hex8"
+    conn: np.ndarray                   # (m, nen) int64
+    elem_ids: np.ndarray               # (m,) FEBio element ids
+    material: str | None = None        # material name
+    formulation: str = "auto"          # "auto" | "displacement" | "three-field" | "ut4"
+    fibres: np.ndarray | None = None   # (m, 3) per-element fibre, local coordinates (not normalised)
+    mat_axis: np.ndarray | None = None  # (m, 3, 3) per-element Q (columns e1, e2, e3), or None
+    uniform_axis: np.ndarray | None = None  # (3, 3) Q from <mat_axis> inside <SolidDomain>
+    ut4_alpha: float = 0.05            # ut4-solid <alpha>: weight of the element (stabilising) part
+    ut4_iso_stab: bool = False         # ut4-solid <iso_stab>: stabilise the deviatoric stress only
+
+
+@dataclass
+class OutputRequest:
+    """One ``<node_data>`` / ``<element_data>`` line of the logfile."""
+
+    kind: str                          # "node" | "element"
+    variables: list[str]
+    data: str                          # the data string as written (for ``Data = ...``)
+    items: np.ndarray | None = None    # 0-based node indices / global element indices; None = all
+    file: str | None = None
+    delim: str = " "
+    name: str | None = None
+    comments: bool = True
+    fmt: str | None = None
+
+
+@dataclass
+class StepDef:
+    """One analysis step: its control block and the BCs/loads defined inside it."""
+
+    name: str
+    control: ControlSettings
+    fixed: list[FixedBC] = field(default_factory=list)
+    prescribed: list[PrescribedBC] = field(default_factory=list)
+    loads: list[NodalLoad] = field(default_factory=list)
+
+
+@dataclass
+class FEModel:
+    """Everything the solver needs from a deck."""
+
+    path: str
+    spec: str
+    X: np.ndarray                      # (n_nodes, 3) reference coordinates
+    node_ids: np.ndarray               # (n_nodes,) FEBio node ids
+    materials: dict[str, MaterialDef]
+    domains: list[DomainDef]
+    nodesets: dict[str, np.ndarray]
+    elemsets: dict[str, np.ndarray]    # name -> global element indices (0-based, domain order)
+    load_curves: dict[int, LoadCurve]
+    steps: list[StepDef]
+    fixed: list[FixedBC] = field(default_factory=list)        # global (Boundary section)
+    prescribed: list[PrescribedBC] = field(default_factory=list)
+    loads: list[NodalLoad] = field(default_factory=list)
+    outputs: list[OutputRequest] = field(default_factory=list)
+    log_file: str | None = None        # <logfile file="..."> (main log override)
+
+    @property
+    def n_nodes(self) -> int:
+        return len(self.X)
+
+    @property
+    def n_elements(self) -> int:
+        return sum(len(d.conn) for d in self.domains)
+
+    def elem_ids(self) -> np.ndarray:
+        """(n_el,) FEBio ids of all elements in domain order (the global element order)."""
+        if not self.domains:
+            return np.zeros(0, dtype=np.int64)
+        return np.concatenate([d.elem_ids for d in self.domains])
+
+    def curve_value(self, lc: int | None, t: float) -> float:
+        """lc(t), or 1 when no curve is attached (a constant parameter)."""
+        if lc is None:
+            return 1.0
+        return self.load_curves[lc].value(t)

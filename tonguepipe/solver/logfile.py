@@ -1,0 +1,353 @@
+"""FEBio-format log file: header, iteration history, Data Records and the end-of-run statistics.
+
+Layout as FEBio 4.11 writes it (FEBIO.md §3d), so that one harvester reads both solvers' logs:
+
+* a Data Record: blank line, ``Data Record #k``, 75 ``=``, ``Step = n``, ``Time = t`` (``%.9g``),
+  ``Data = <data or name>``, then ``<id> v1 v2 ...`` rows, values to 12 significant digits
+  (C++ stream default formatting = ``%.12g``); with ``file=`` the main log gets the header plus
+  ``File = name`` and the file gets ``*Step  = n`` / ``*Time  = t`` / ``*Data  = ...`` and rows;
+* the end-of-run counters with the value at column 55;
+* ``N O R M A L   T E R M I N A T I O N`` / ``E R R O R   T E R M I N A T I O N``.
+
+Files are written to a temporary file in the same folder and renamed into place on ``close()``
+(atomic); separate record files (``file=``) go to the log's folder (the deck's folder when there is no
+log file).
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .fe_model import FEModel, OutputRequest
+
+RULE = "=" * 75
+BANNER = (
+    "===========================================================================\n"
+    "  tonguepipe-solve: a FEBio-compatible solver (FEBio 4.11 log format)\n"
+    "===========================================================================\n"
+)
+
+
+def fmt(v: float) -> str:
+    """A value as FEBio's log writes it: C++ ostream default formatting, precision 12."""
+    return f"{v:.12g}"
+
+
+def counter_line(label: str, value) -> str:
+    """``\\t<label> ....... : value`` with the value at column 55 (1-based), FEBio's layout."""
+    head = "\t" + label + " "
+    return head + "." * max(52 - len(head), 1) + " : " + str(value)
+
+
+class _AtomicText:
+    """A text file written in memory-backed chunks to a temp file, renamed into place on close."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=str(path.parent))
+        self.tmp = tmp
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)     # mkstemp makes 0600; a log should be as readable as any file
+        self.fh = os.fdopen(fd, "w", encoding="utf-8", newline="\n")
+
+    def write(self, text: str) -> None:
+        self.fh.write(text)
+
+    def close(self, keep: bool = True) -> None:
+        self.fh.close()
+        if keep:
+            os.replace(self.tmp, self.path)
+        else:
+            os.unlink(self.tmp)
+
+
+class LogWriter:
+    """The main log (optional) plus echo to stdout unless silent."""
+
+    def __init__(self, path: str | os.PathLike | None, *, echo: bool = False):
+        self.path = Path(path) if path is not None else None
+        self.file = _AtomicText(self.path) if self.path is not None else None
+        self.echo = echo
+        self.extra: dict[str, _AtomicText] = {}
+
+    def write(self, text: str, *, screen: bool = True) -> None:
+        if self.file is not None:
+            self.file.write(text)
+        if self.echo and screen:      # data records go to the log only, as in FEBio
+            sys.stdout.write(text)
+
+    def extra_file(self, name: str, base: Path) -> _AtomicText:
+        if name not in self.extra:
+            p = Path(name)
+            if not p.is_absolute():
+                p = (self.path.parent if self.path is not None else base) / p
+            self.extra[name] = _AtomicText(p)
+        return self.extra[name]
+
+    def close(self, keep: bool = True) -> None:
+        if self.file is not None:
+            self.file.close(keep)
+            self.file = None
+        for f in self.extra.values():
+            f.close(keep)
+        self.extra = {}
+
+
+# ------------------------------------------------------------------------------------------------
+
+def write_header(log: LogWriter, model: FEModel, *, deck: str, plot: str | None, n_materials: int):
+    log.write(BANNER + "\n\n\n\n\n")
+    log.write(" FILES USED\n" + RULE + "\n")
+    log.write(f"\tInput file : {deck}\n")
+    log.write(f"\tPlot file  : {plot or '(none)'}\n")
+    log.write(f"\tLog file   : {log.path if log.path is not None else '(none)'}\n\n\n")
+    log.write(" MESH INFO\n" + RULE + "\n")
+    log.write(counter_line("Number of materials", n_materials) + "\n")
+    log.write(counter_line("Number of domains", len(model.domains)) + "\n")
+    log.write(counter_line("Number of nodes", model.n_nodes) + "\n")
+    log.write(counter_line("Number of solid elements", model.n_elements) + "\n\n\n")
+    log.write(" MODULE\n" + RULE + "\n\tModule type ....................................... : solid\n\n\n")
+    c = model.steps[0].control
+    log.write(" CONTROL DATA\n" + RULE + "\n")
+    rows = [("analysis", "STATIC (0)"), ("time_steps", c.time_steps), ("step_size", fmt_g(c.step_size)),
+            ("output_level", c.output_level), ("output_stride", c.output_stride)]
+    for k, v in rows:
+        log.write(_param(k, v))
+    ts = c.time_stepper
+    log.write(_param("Auto time stepper activated", "yes" if ts else "no"))
+    if ts:
+        for k in ("max_retries", "opt_iter", "dtmin", "dtmax", "aggressiveness", "cutback"):
+            v = getattr(ts, k)
+            log.write(_param("  " + k, fmt_g(v) if isinstance(v, float) else v))
+    s = c.solver
+    log.write(" SOLVER PARAMETERS\n" + RULE + "\n")
+    for k in ("dtol", "etol", "rtol", "lstol", "lsmin", "lsiter", "max_refs", "reform_each_time_step",
+              "diverge_reform", "min_residual", "max_residual", "qn_method", "max_ups", "cmax"):
+        v = getattr(s, k)
+        if isinstance(v, bool):
+            v = f"{'yes' if v else 'no'} ({int(v)})"
+        elif isinstance(v, float):
+            v = fmt_g(v)
+        log.write(_param(k, v))
+    log.write("\n\n\n")
+
+
+def fmt_g(v: float) -> str:
+    return f"{v:g}"
+
+
+def _param(label: str, value) -> str:
+    head = "\t" + label + " "
+    return head + "." * max(52 - len(head), 1) + " : " + str(value) + "\n"
+
+
+def write_statistics(log: LogWriter, steps: int, iters: int, rhs: int, reforms: int) -> None:
+    avg = iters / steps if steps else 0
+    log.write("\n\n N O N L I N E A R   I T E R A T I O N   I N F O R M A T I O N\n\n")
+    log.write(counter_line("Number of time steps completed", steps) + "\n\n")
+    log.write(counter_line("Total number of equilibrium iterations", iters) + "\n\n")
+    log.write(counter_line("Average number of equilibrium iterations", f"{avg:g}") + "\n\n")
+    log.write(counter_line("Total number of right hand evaluations", rhs) + "\n\n")
+    log.write(counter_line("Total number of stiffness reformations", reforms) + "\n\n")
+    log.write("\n L I N E A R   S O L V E R   S T A T S\n\n")
+    log.write("\tTotal calls to linear solver ........ : 0\n\n")
+    log.write("\tAvg iterations per solve ............ : 0\n\n")
+
+
+def write_termination(log: LogWriter, ok: bool, wall: float, *, input_s: float = 0.0) -> None:
+    """Elapsed time, FEBio's timing block (input, solve, total in ``H:MM:SS (x sec)``) and the end line."""
+    solve_s = max(wall - input_s, 0.0)
+    log.write(f"\tTime in linear solver: {_hms(solve_s)}\n\n\n Elapsed time : {_hms(wall)}\n\n")
+    log.write(" T I M I N G   I N F O R M A T I O N\n\n")
+    for label, sec in (("Input time", input_s), ("Solve time", solve_s), ("Total elapsed time", wall)):
+        head = f"\t{label} "
+        log.write(head + "." * max(34 - len(head), 1) + f" : {_hms(sec)} ({sec:g} sec)\n\n")
+    log.write("\n N O R M A L   T E R M I N A T I O N\n\n" if ok else
+              "\n E R R O R   T E R M I N A T I O N\n\n")
+
+
+def _hms(sec: float) -> str:
+    s = int(round(sec))
+    return f"{s // 3600}:{(s // 60) % 60:02d}:{s % 60:02d}"
+
+
+# ------------------------------------------------------------------------------------------------
+
+class DataRecorder:
+    """Writes the logfile's Data Records from a converged state.
+
+    ``record(step, time, u, elem_out, reaction)``: u (n_nodes, 3) displacement; elem_out the list of
+    per-domain dicts of Mechanics.element_output; reaction (n_nodes, 3) nodal reaction forces.
+    """
+
+    def __init__(self, model: FEModel, log: LogWriter):
+        self.model = model
+        self.log = log
+        self.elem_ids = model.elem_ids()
+        self.base = Path(model.path).parent
+        self.records: list[dict] = []   # in-memory copy of the last record of each request
+
+    def needs_elements(self) -> bool:
+        return any(r.kind == "element" for r in self.model.outputs)
+
+    def record(self, step: int, time: float, u: np.ndarray, elem_out: list[dict] | None,
+               reaction: np.ndarray | None) -> None:
+        self.records = []
+        for k, req in enumerate(self.model.outputs, start=1):
+            ids, table = self._table(req, u, elem_out, reaction)
+            self.records.append({"step": step, "time": time, "ids": ids, "values": table})
+            self._write(k, req, step, time, ids, table)
+
+    def _table(self, req: OutputRequest, u, elem_out, reaction):
+        m = self.model
+        if req.kind == "node":
+            idx = np.arange(m.n_nodes) if req.items is None else req.items
+            x = m.X + u
+            cols = []
+            for v in req.variables:
+                c = "xyz".index(v[-1])
+                if v in ("x", "y", "z"):
+                    cols.append(x[idx, c])
+                elif v[0] == "u":
+                    cols.append(u[idx, c])
+                elif v[0] in "va":
+                    cols.append(np.zeros(len(idx)))
+                else:  # Rx Ry Rz
+                    cols.append(np.zeros(len(idx)) if reaction is None else reaction[idx, c])
+            return m.node_ids[idx], np.column_stack(cols)
+        stress = np.concatenate([o["stress"] for o in elem_out])
+        J = np.concatenate([o["J"] for o in elem_out])
+        idx = np.arange(len(stress)) if req.items is None else req.items
+        cols = []
+        comp = {"sx": 0, "sy": 1, "sz": 2, "sxy": 3, "syz": 4, "sxz": 5}
+        for v in req.variables:
+            if v in comp:
+                cols.append(stress[idx, comp[v]])
+            elif v == "J":
+                cols.append(J[idx])
+            elif v in ("s1", "s2", "s3"):
+                cols.append(_principal(stress[idx])[:, int(v[1]) - 1])
+            elif v == "effective stress":
+                cols.append(_von_mises(stress[idx]))
+            else:  # x y z: current element centroid
+                cols.append(self._centroids(u)[idx, "xyz".index(v)])
+        return self.elem_ids[idx], np.column_stack(cols)
+
+    def _centroids(self, u) -> np.ndarray:
+        x = self.model.X + u
+        return np.concatenate([x[d.conn].mean(axis=1) for d in self.model.domains])
+
+    def _write(self, k, req, step, time, ids, table):
+        data = req.name or req.data
+        head = f"\nData Record #{k}\n{RULE}\nStep = {step}\nTime = {time:.9g}\nData = {data}\n"
+        rows = _rows(ids, table, req.delim, req.fmt)
+        if req.file is None:
+            self.log.write(head + rows, screen=False)   # no closing blank line (FEBio's layout)
+            return
+        self.log.write(head + f"File = {req.file}\n", screen=False)
+        f = self.log.extra_file(req.file, self.base)
+        if req.comments:
+            f.write(f"*Step  = {step}\n*Time  = {time:.9g}\n*Data  = {data}\n")
+        f.write(rows)
+
+
+def _rows(ids: np.ndarray, table: np.ndarray, delim: str, fmt_spec: str | None) -> str:
+    if fmt_spec:
+        out = []
+        for row_no, (i, vals) in enumerate(zip(ids.tolist(), table.tolist(), strict=False), start=1):
+            out.append(_custom(fmt_spec, int(i), row_no, vals))
+        return "".join(out)
+    lines = [delim.join([str(int(i))] + [fmt(v) for v in vals])
+             for i, vals in zip(ids.tolist(), table.tolist(), strict=False)]
+    return "\n".join(lines) + ("\n" if lines else "")
+
+
+def _custom(spec: str, ident: int, row: int, vals: list[float]) -> str:
+    """FEBio's ``format``: %i id, %l 1-based row, %g next value, %t tab, %n newline."""
+    out, it, i = [], iter(vals), 0
+    while i < len(spec):
+        if spec[i] == "%" and i + 1 < len(spec):
+            c = spec[i + 1]
+            out.append({"i": str(ident), "l": str(row), "t": "\t", "n": "\n"}.get(c, "")
+                       if c != "g" else fmt(next(it, 0.0)))
+            i += 2
+        else:
+            out.append(spec[i])
+            i += 1
+    text = "".join(out)
+    return text if text.endswith("\n") else text + "\n"
+
+
+def _full(s6: np.ndarray) -> np.ndarray:
+    xx, yy, zz, xy, yz, xz = (s6[:, i] for i in range(6))
+    return np.stack([np.stack([xx, xy, xz], -1), np.stack([xy, yy, yz], -1),
+                     np.stack([xz, yz, zz], -1)], -2)
+
+
+def _principal(s6: np.ndarray) -> np.ndarray:
+    return np.linalg.eigvalsh(_full(s6))[:, ::-1]
+
+
+def _von_mises(s6: np.ndarray) -> np.ndarray:
+    xx, yy, zz, xy, yz, xz = (s6[:, i] for i in range(6))
+    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2)
+                   + 3.0 * (xy**2 + yz**2 + xz**2))
+
+
+# ------------------------------------------------------------------------------------------------
+
+def read_log(text: str) -> dict:
+    """Parse a FEBio-format log (ours or FEBio's): records and end-of-run counters.
+
+    Returns {"records": [{"k", "step", "time", "data", "ids" (n,), "values" (n, v)}...],
+    "counters": {"time_steps", "iterations", "rhs", "reforms"}, "normal": bool, "error": bool}.
+    A record ends at the first line that is not ``id value...`` (FEBio's last record may have no
+    closing blank line).
+    """
+    lines = text.splitlines()
+    records = []
+    i = 0
+    keys = {"Number of time steps completed": "time_steps",
+            "Total number of equilibrium iterations": "iterations",
+            "Total number of right hand evaluations": "rhs",
+            "Total number of stiffness reformations": "reforms"}
+    counters: dict[str, int] = {}
+    while i < len(lines):
+        ln = lines[i]
+        if ln.startswith("Data Record #"):
+            k = int(ln.split("#")[1])
+            step = int(lines[i + 2].split("=")[1])
+            t = float(lines[i + 3].split("=")[1])
+            data = lines[i + 4].split("=", 1)[1].strip()
+            j = i + 5
+            ids, vals = [], []
+            while j < len(lines):
+                parts = lines[j].split()
+                if not parts or not parts[0].isdigit():
+                    break
+                try:
+                    row = [float(p) for p in parts[1:]]
+                except ValueError:
+                    break
+                ids.append(int(parts[0]))
+                vals.append(row)
+                j += 1
+            records.append({"k": k, "step": step, "time": t, "data": data,
+                            "ids": np.array(ids, dtype=np.int64), "values": np.array(vals)})
+            i = j
+            continue
+        s = ln.strip()
+        for label, key in keys.items():
+            if s.startswith(label):
+                counters[key] = int(float(ln[54:].strip().lstrip(":").strip() or s.split(":")[-1]))
+        i += 1
+    return {"records": records, "counters": counters,
+            "normal": "N O R M A L   T E R M I N A T I O N" in text,
+            "error": "E R R O R   T E R M I N A T I O N" in text}

@@ -1,0 +1,348 @@
+"""One time step of FEBio's nonlinear solution strategy (FEBIO.md §3e): BFGS (Matthies-Strang) or full
+Newton, FEBio's line search, its convergence tests and its counters.
+
+Vectors live on the free equations only (np.flatnonzero(free.ravel()) order). FEBio also numbers the
+prescribed dofs, but their rows are identity rows with zero right-hand side, so they never change a norm
+or an update: leaving them out changes nothing.
+
+Per step (FEBio's PrepStep / QNInit / Quasin):
+* the prescribed increment Δu_p = value(t_new) − u_p(old) is held back; the stiffness reform at the
+  start of the step (state = the old one) also gives F_d = −K_fp·Δu_p;
+* R0 = f_ext(t_new) − f_int(u_old) + F_d; every later evaluation has the prescribed dofs at their new
+  values (FEBio's Update enforces the BCs in full, whatever the line-search step);
+* iteration k: Δu = K̂⁻¹R0, line search s, U += sΔu, R1; tests; otherwise BFGS update or reform;
+  R0 = R1.
+Counters follow FEBio: every residual evaluation is one RHS evaluation (an evaluation that hits a
+negative Jacobian is not counted: FEBio throws before it assembles); every factorisation is one
+reformation; ``iterations`` counts completed iterations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .fe_model import SolverSettings
+from .mechanics import Mechanics, NegativeJacobian
+
+
+class StepFailed(Exception):
+    """The current attempt failed (FEBio: negative Jacobian, NaN, max reformations...)."""
+
+
+@dataclass
+class StepProblem:
+    """What one time step needs: the start state, the new prescribed values, loads and activation.
+
+    u_old (n_nodes, 3) total displacement at the start of the step; presc_new (n_presc,) the prescribed
+    dof values at t_new (in np.flatnonzero(prescribed.ravel()) order); f_ext (n_nodes, 3) nodal loads at
+    t_new; ascl per domain at t_new.
+    """
+
+    t: float
+    u_old: np.ndarray
+    presc_new: np.ndarray
+    f_ext: np.ndarray
+    ascl: list
+    reform_now: bool = True
+
+
+@dataclass
+class StepOutcome:
+    converged: bool
+    u: np.ndarray
+    iterations: int
+    rhs: int
+    reforms: int
+    message: str = ""
+
+
+def _box(kind: str, lines: list[str]) -> str:
+    """FEBio's framed WARNING/ERROR message box."""
+    width = 73
+    left = (width - 2 - len(kind)) // 2 - 1
+    out = ["", " " + "*" * width, " *" + (" " * left + kind).ljust(width - 2) + "*"]
+    for ln in lines:
+        out.append(" * " + ln.ljust(width - 3) + "*")
+    out.append(" " + "*" * width)
+    return "\n".join(out) + "\n"
+
+
+class NewtonSolver:
+    """FEBio's Quasin loop for one Mechanics (one set of free/prescribed dofs)."""
+
+    def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
+                 node_ids: np.ndarray):
+        self.mech = mech
+        self.s = settings
+        self.lin = linear_solver
+        self.log = log
+        self.node_ids = node_ids
+        self.free_dofs = np.flatnonzero(mech.free.ravel())
+        self.presc_dofs = np.flatnonzero(mech.prescribed.ravel())
+        self.first_reform_done = False
+        self.K_fp = None
+        self._k_bad = False
+        self.n_equations = len(self.free_dofs) + len(self.presc_dofs)
+
+    # ------------------------------------------------------------------ evaluations
+    def _u_with(self, x_free: np.ndarray) -> np.ndarray:
+        u = self._u_template.copy()
+        u.ravel()[self.free_dofs] = x_free
+        return u
+
+    def _residual(self, u: np.ndarray) -> np.ndarray:
+        f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
+        self.n_rhs += 1
+        return (self._fext - f).ravel()[self.free_dofs]
+
+    def _reform(self, u: np.ndarray, *, want_force: bool = False):
+        if self.n_ref >= self.s.max_refs:
+            raise StepFailed("Max nr of reformations reached.")
+        self.log.write(f"Reforming stiffness matrix: reformation #{self.n_ref + 1}\n\n")
+        if hasattr(self.mech, "force_and_stiffness"):
+            f, K_ff, K_fp = self.mech.force_and_stiffness(u, self._ascl)
+        else:
+            K_ff, K_fp = self.mech.stiffness(u, self._ascl)
+            f = None
+        if not self.first_reform_done:
+            self.log.write("===== reforming stiffness matrix:\n"
+                           f"\tNr of equations ........................... : {self.n_equations}\n"
+                           f"\tNr of nonzeroes in stiffness matrix ....... : {K_ff.nnz}\n")
+            self.first_reform_done = True
+        # a NaN/inf matrix must not reach Pardiso (it crashes); FEBio's skyline factors it into NaN and
+        # the NaN then shows in the residual or solution check: keep that behaviour
+        self._k_bad = not np.all(np.isfinite(K_ff.data))
+        if not self._k_bad:
+            try:
+                self.lin.factor(K_ff)
+            except Exception as exc:   # singular matrix or backend failure: a failed attempt
+                raise StepFailed(f"Linear solver failed: {exc}") from None
+        self.K_fp = K_fp
+        self.n_ref += 1
+        self.n_ref_total_attempt += 1
+        self.V: list[np.ndarray] = []
+        self.W: list[np.ndarray] = []
+        return f
+
+    # ------------------------------------------------------------------ BFGS
+    def _solve(self, R: np.ndarray) -> np.ndarray:
+        if self._k_bad:
+            return np.full_like(R, np.nan)
+        tmp = R.copy()
+        for v, w in zip(reversed(self.V), reversed(self.W), strict=False):
+            tmp += (w @ tmp) * v
+        try:
+            x = np.asarray(self.lin.solve(tmp), dtype=float).ravel()
+        except Exception:   # the linear solver refuses non-finite output: FEBio's NaN-in-solution case
+            return np.full_like(R, np.nan)
+        for v, w in zip(self.V, self.W, strict=False):
+            x += (v @ x) * w
+        return x
+
+    def _bfgs_update(self, s: float, du: np.ndarray, R0: np.ndarray, R1: np.ndarray) -> bool:
+        d = s * du
+        g = R0 - R1
+        h = s * R0
+        dg = d @ g
+        dh = d @ h
+        if dg == 0.0 or dh == 0.0:
+            return False
+        c = math.sqrt(abs(dg / dh))
+        if c > self.s.cmax:
+            return False
+        self.V.append(-c * h - g)
+        self.W.append(d / dg)
+        return True
+
+    # ------------------------------------------------------------------ line search
+    def _line_search(self, x0: np.ndarray, du: np.ndarray, R0: np.ndarray):
+        """FEBio's line search from the free state x0 along du. Returns (s, R1, x_new)."""
+        s = 1.0
+        lstol, lsmin, nmax = self.s.lstol, self.s.lsmin, self.s.lsiter
+        if lstol <= 0:
+            x = x0 + du
+            return 1.0, self._residual(self._u_with(x)), x
+        r0 = du @ R0
+        rmin = abs(r0)
+        smin = s
+        n = 0
+        while True:
+            x = x0 + s * du
+            R1 = self._residual(self._u_with(x))
+            if s < lsmin:
+                # NIKE3D's rule, as FEBio: take half a step and hope for the best
+                s = 0.5
+                x = x0 + s * du
+                R1 = self._residual(self._u_with(x))
+                return s, R1, x
+            r1 = du @ R1
+            if n == 0 or abs(r1) < rmin:
+                smin = s
+                rmin = abs(r1)
+            r = 0.0 if abs(r1) < 1e-20 else abs(r1 / r0)
+            if r > lstol:
+                a = r0 / r1
+                A = 1.0 + a * (s - 1.0)
+                B = a * s * s
+                D = B * B - 4.0 * A * B
+                if D >= 0:
+                    s = (B + math.sqrt(D)) / (2.0 * A)
+                    if s < 0:
+                        s = (B - math.sqrt(D)) / (2.0 * A)
+                    if s < 0:
+                        s = 0.0
+                else:
+                    s = 0.5 * B / A
+                n += 1
+            if not (r > lstol and n < nmax):
+                break
+        if n >= nmax:
+            s = smin
+            x = x0 + s * du
+            R1 = self._residual(self._u_with(x))
+        return s, R1, x
+
+    # ------------------------------------------------------------------ the step
+    def solve_step(self, p: StepProblem) -> StepOutcome:
+        """Solve one time step; never raises for a failed attempt (returns converged=False)."""
+        self.n_rhs = 0
+        self.n_ref = 0
+        self.n_ref_total_attempt = 0
+        self.n_iter = 0
+        self._ascl = p.ascl
+        self._fext = p.f_ext
+        u_old = p.u_old
+        try:
+            return self._quasin(p, u_old)
+        except NegativeJacobian as exc:
+            n = getattr(exc, "n_elements", None)
+            msg = "Negative jacobian detected." if not n or n == 1 else f"{n} negative jacobians detected."
+            self.log.write(_box("ERROR", [msg]))
+            return self._failed(u_old, msg)
+        except StepFailed as exc:
+            self.log.write(_box("ERROR", str(exc).split("\n")))
+            return self._failed(u_old, str(exc))
+        except FloatingPointError as exc:
+            self.log.write(_box("ERROR", [str(exc)]))
+            return self._failed(u_old, str(exc))
+
+    def _failed(self, u_old, msg) -> StepOutcome:
+        return StepOutcome(False, u_old, self.n_iter, self.n_rhs, self.n_ref, msg)
+
+    def _nan_message(self, R: np.ndarray, what: str) -> str:
+        i = int(np.flatnonzero(~np.isfinite(R))[0])
+        dof = int(self.free_dofs[i])
+        node, comp = divmod(dof, 3)
+        return (f"NAN detected in {what} vector at index {i}.\n"
+                f"Node id = {int(self.node_ids[node])}, dof = {comp} ('{'xyz'[comp]}')")
+
+    def _quasin(self, p: StepProblem, u_old: np.ndarray) -> StepOutcome:
+        s_ = self.s
+        presc = self.presc_dofs
+        # the state used by every evaluation after the first update: prescribed dofs at their new value
+        self._u_template = u_old.copy()
+        self._u_template.ravel()[presc] = p.presc_new
+        du_p = p.presc_new - u_old.ravel()[presc]
+        x0 = u_old.ravel()[self.free_dofs].copy()
+
+        # QNInit: reform at the old state (gives F_d), then the initial residual
+        if p.reform_now or s_.max_ups == 0 or self.K_fp is None:
+            f = self._reform(u_old)
+            if f is None:
+                f = self.mech.internal_force(u_old, self._ascl)
+        else:
+            f = self.mech.internal_force(u_old, self._ascl)
+        self.n_rhs += 1
+        R0 = (p.f_ext - f).ravel()[self.free_dofs]
+        if len(presc):
+            R0 = R0 - self.K_fp @ du_p
+        U = np.zeros_like(x0)
+        x = x0
+        normRi = normEi = normEm = normUi = 0.0
+        while True:
+            self.log.write(f" {self.n_iter + 1}\n")
+            if not np.all(np.isfinite(R0)):
+                raise StepFailed(self._nan_message(R0, "residual"))
+            du = self._solve(R0)
+            if not np.all(np.isfinite(du)):
+                raise StepFailed(self._nan_message(du, "solution"))
+            s, R1, x = self._line_search(x, du, R0)
+            U += s * du
+            normR1 = float(R1 @ R1)
+            normu = float(du @ du) * s * s
+            normU = float(U @ U)
+            normE1 = s * abs(float(du @ R1))
+            if math.isnan(normR1):
+                raise StepFailed(self._nan_message(R1, "residual"))
+            if self.n_iter == 0:
+                normRi = abs(float(R0 @ R0))
+                normEi = abs(float(du @ R0))
+                normEm = normEi
+                normUi = float(du @ du)
+            conv = True
+            if s_.rtol > 0 and normR1 > s_.rtol * normRi:
+                conv = False
+            if s_.dtol > 0 and normu > (s_.dtol * s_.dtol) * normU:
+                conv = False
+            if s_.etol > 0 and normE1 > s_.etol * normEi:
+                conv = False
+            if s_.lstol > 0 and s < s_.lsmin:
+                conv = False
+            if s_.diverge_reform and normE1 > normEm:
+                conv = False
+            self._print_status(p.t, s, normRi, normR1, normEi, normE1, normUi, normU, normu)
+            if s_.max_residual > 0 and normR1 >= s_.max_residual:
+                raise StepFailed("Max residual exceeded.")
+            if not conv and normR1 < s_.min_residual:
+                self.log.write(_box("WARNING", ["No force acting on the system."]))
+                conv = True
+            if not conv:
+                force = False
+                if s_.lstol > 0 and s < s_.lsmin:
+                    self.log.write(_box("WARNING", ["Zero linestep size. Stiffness matrix will now be "
+                                                    "reformed"]))
+                    force = True
+                elif s_.diverge_reform and normE1 > normEm:
+                    self.log.write(_box("WARNING", ["Problem is diverging. Stiffness matrix will now "
+                                                    "be reformed"]))
+                    normEm = normE1
+                    normEi = normE1
+                    normRi = normR1
+                    force = True
+                self._qn_update(force, s, du, R0, R1, x)
+                R0 = R1
+            self.n_iter += 1
+            if conv:
+                break
+        self.log.write("\nconvergence summary\n")
+        return StepOutcome(True, self._u_with(x), self.n_iter, self.n_rhs, self.n_ref)
+
+    def _qn_update(self, force: bool, s, du, R0, R1, x) -> None:
+        reform = force or self.s.max_ups == 0
+        if not reform and len(self.V) >= self.s.max_ups - 1:
+            self.log.write(_box("WARNING", ["Max nr of iterations reached.",
+                                            "Stiffness matrix will now be reformed."]))
+            reform = True
+        if not reform and not self._bfgs_update(s, du, R0, R1):
+            self.log.write(_box("WARNING", ["The BFGS update has failed.",
+                                            "Stiffness matrix will now be reformed."]))
+            reform = True
+        if reform:
+            self._reform(self._u_with(x))
+
+    def _print_status(self, t, s, normRi, normR1, normEi, normE1, normUi, normU, normu) -> None:
+        s_ = self.s
+        self.log.write(
+            f" Nonlinear solution status: time= {t:g}\n"
+            f"\tstiffness updates             = {len(self.V)}\n"
+            f"\tright hand side evaluations   = {self.n_rhs}\n"
+            f"\tstiffness matrix reformations = {self.n_ref}\n"
+            f"\tstep from line search         = {s:f}\n"
+            "\tconvergence norms :     INITIAL         CURRENT         REQUIRED\n"
+            f"\t   residual         {normRi:15.6e} {normR1:15.6e} {s_.rtol * normRi:15.6e} \n"
+            f"\t   energy           {normEi:15.6e} {normE1:15.6e} {s_.etol * normEi:15.6e} \n"
+            f"\t   displacement     {normUi:15.6e} {normu:15.6e} "
+            f"{s_.dtol * s_.dtol * normU:15.6e} \n")

@@ -1,0 +1,292 @@
+"""The analysis loop: steps, FEBio's auto time stepper (FEBIO.md §3e), retries with state restore, output.
+
+Auto time stepper (present only when the deck has ``<time_stepper>``):
+* start with dt = step_size clamped to [dtmin, dtmax]; march to t_end = t_start + time_steps·step_size;
+* after a converged step of n iterations, from dt_prev (the last dt before must-point clipping) and
+  σ = √(opt_iter/n): grow dt_prev + (dtmax − dt_prev)·min(0.2, σ − 1), capped at 5·dt_prev and dtmax;
+  or shrink dt_prev − (dt_prev − dtmin)(1 − σ), then max(·, dtmin), min(·, dtmax); dtforce → dtmax;
+* then clip to the next must point (the x values of the ``<dtmax lc>`` curve, whose value gives dtmax(t),
+  and the end time);
+* a failed attempt restores the start-of-step state; aggressiveness 0 cuts dt by Δ = dt_first/(max_retries+1)
+  (fixed at the first retry), 1 multiplies by cutback; dtmin is not enforced on retries; after max_retries
+  retries: "Max. nr of retries reached." and error termination. The retry counter resets on convergence.
+Without a time stepper: fixed steps; a failed step is an error termination.
+
+Counters: the totals add the counts of converged attempts, plus those of the last attempt when the run
+ends in error (FEBio restores its counters with the state on a retry; c08c/c10 confirm).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .fe_model import FEModel, StepDef, TimeStepperSettings
+from .logfile import DataRecorder, LogWriter
+from .mechanics import Domain, Mechanics
+from .newton import NewtonSolver, StepProblem
+
+
+@dataclass
+class RunSummary:
+    ok: bool
+    message: str
+    time_steps: int = 0
+    iterations: int = 0
+    rhs_evaluations: int = 0
+    reformations: int = 0
+    time: float = 0.0
+    u: np.ndarray | None = None
+    last_record_written: bool = True
+    record_times: list[float] = field(default_factory=list)
+
+
+class _Masks:
+    """Fixed / prescribed dof masks and prescribed values of one analysis step."""
+
+    def __init__(self, model: FEModel, step: StepDef, u_start: np.ndarray):
+        n = model.n_nodes
+        self.fixed = np.zeros((n, 3), bool)
+        self.prescribed = np.zeros((n, 3), bool)
+        for bc in model.fixed + step.fixed:
+            for d in bc.dofs:
+                self.fixed[bc.nodes, d] = True
+        self.bcs = model.prescribed + step.prescribed
+        for bc in self.bcs:
+            self.prescribed[bc.nodes, bc.dof] = True
+        self.fixed &= ~self.prescribed
+        self.free = ~(self.fixed | self.prescribed)
+        self.presc_dofs = np.flatnonzero(self.prescribed.ravel())
+        # relative BCs add the value at step activation
+        self.offset = {id(bc): (u_start[bc.nodes, bc.dof].copy() if bc.relative else 0.0)
+                       for bc in self.bcs}
+        self._pos = np.full(3 * n, -1, np.int64)
+        self._pos[self.presc_dofs] = np.arange(len(self.presc_dofs))
+
+    def key(self):
+        return (self.fixed.tobytes(), self.prescribed.tobytes())
+
+    def values(self, model: FEModel, t: float) -> np.ndarray:
+        """(n_presc,) prescribed dof values at time t."""
+        out = np.zeros(len(self.presc_dofs))
+        for bc in self.bcs:
+            v = bc.scale * model.curve_value(bc.lc, t) + self.offset[id(bc)]
+            out[self._pos[3 * bc.nodes + bc.dof]] = v
+        return out
+
+
+def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
+    """(n_nodes, 3) external nodal forces at time t."""
+    f = np.zeros((model.n_nodes, 3))
+    for ld in model.loads + step.loads:
+        np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
+    return f
+
+
+def activation(model: FEModel, t: float) -> list[float]:
+    """ascl per domain at time t: nominal ascl × lc(t) (0 for domains without active contraction)."""
+    out = []
+    for d in model.domains:
+        md = model.materials[d.material]
+        out.append(md.ascl * model.curve_value(md.ascl_lc, t) if md.active is not None else 0.0)
+    return out
+
+
+class Analysis:
+    """Runs all steps of a model; writes the iteration history and records to the log."""
+
+    def __init__(self, model: FEModel, domains: list[Domain], log: LogWriter, recorder: DataRecorder,
+                 make_linear_solver, *, backend: str = "auto"):
+        self.model = model
+        self.domains = domains
+        self.log = log
+        self.rec = recorder
+        self.make_linear_solver = make_linear_solver
+        self.backend = backend
+        self.steps_done = 0
+        self.totals = [0, 0, 0]     # iterations, rhs, reforms
+        self.record_times: list[float] = []
+        self._mech_key = None
+        self.solver: NewtonSolver | None = None
+        self.mech: Mechanics | None = None
+
+    # ------------------------------------------------------------------ output
+    def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
+        if not self.model.outputs:
+            return
+        elem_out = self.mech.element_output(u, ascl) if self.rec.needs_elements() else None
+        reaction = None
+        if any(r.kind == "node" and any(v.startswith("R") for v in r.variables)
+               for r in self.model.outputs):
+            # reaction forces live on the constrained dofs only (fixed and prescribed), as FEBio's Rx/Ry/Rz
+            reaction = np.where(self.mech.free, 0.0, self.mech.internal_force(u, ascl))
+        self.rec.record(self.steps_done, t, u, elem_out, reaction)
+        self.record_times.append(t)
+
+    def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
+        key = masks.key()
+        if key != self._mech_key:
+            kw = {"backend": self.backend} if self.backend != "auto" else {}
+            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            lin = self.make_linear_solver(step.control.solver.linear_solver,
+                                          getattr(self.mech, "symmetric", True))
+            self.solver = NewtonSolver(self.mech, step.control.solver, lin, self.log,
+                                       node_ids=self.model.node_ids)
+            self._mech_key = key
+        else:
+            self.solver.s = step.control.solver
+        return self.solver
+
+    # ------------------------------------------------------------------ the run
+    def run(self) -> RunSummary:
+        model = self.model
+        u = np.zeros((model.n_nodes, 3))
+        t = 0.0
+        first = True
+        last_written_step = -1
+        for step in model.steps:
+            masks = _Masks(model, step, u)
+            solver = self._solver_for(masks, step)
+            c = step.control
+            if first:
+                if c.output_level.upper() == "OUTPUT_MAJOR_ITRS":
+                    self._write_record(t, u, activation(model, t))
+                    last_written_step = 0
+                first = False
+            t_end = t + c.time_steps * c.step_size
+            ok, u, t, last_written_step, msg = self._run_step(step, masks, solver, u, t, t_end,
+                                                              last_written_step)
+            if not ok:
+                return self._summary(False, msg, t, u, last_written_step)
+        return self._summary(True, "", t, u, last_written_step)
+
+    def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
+        return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,
+                          last_record_written=(last_written_step == self.steps_done),
+                          record_times=self.record_times)
+
+    def write_final_record(self, t: float, u: np.ndarray) -> None:
+        """FEBio writes the final record after the statistics when it was not on the stride."""
+        if self.model.steps[-1].control.output_level.upper() == "OUTPUT_MAJOR_ITRS":
+            self._write_record(t, u, activation(self.model, t))
+
+    def _run_step(self, step: StepDef, masks: _Masks, solver: NewtonSolver, u, t, t_end,
+                  last_written):
+        model, c = self.model, step.control
+        ts = c.time_stepper
+        eps = abs(t_end) * 1e-7 if t_end != 0 else 1e-12
+        dt = c.step_size
+        must = _must_points(model, ts, t, t_end)
+        if ts is not None:
+            dt = min(max(dt, ts.dtmin), self._dtmax(ts, t))
+        dt_prev = dt
+        if ts is not None:
+            dt = self._clip_must(must, t, dt, eps, announce=False)
+        retries = 0
+        ddt = 0.0
+        prev_failed = False
+        while t_end - t > eps:
+            t_new = t + dt
+            self.log.write(f"\n===== beginning time step {self.steps_done + 1} : {t_new:g} =====\n\n\n")
+            ascl = activation(model, t_new)
+            problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
+                                  f_ext=nodal_loads(model, step, t_new), ascl=ascl,
+                                  reform_now=c.solver.reform_each_time_step or prev_failed)
+            out = solver.solve_step(problem)
+            if out.converged:
+                self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
+                u = out.u
+                t = t_new
+                self.steps_done += 1
+                self._add(out)
+                prev_failed = False
+                retries = 0
+                final = not (t_end - t > eps)
+                at_must = any(abs(t - tm) <= eps for tm in must)
+                if self._record_now(c, final, at_must):
+                    self._write_record(t, u, ascl)
+                    last_written = self.steps_done
+                if ts is not None and not final:
+                    dt, dt_prev = self._next_dt(ts, out.iterations, dt, dt_prev, t)
+                    dt = self._clip_must(must, t, dt, eps, announce=True)
+                elif ts is None and not final and t + dt > t_end + eps:
+                    dt = t_end - t
+                continue
+            # failed attempt
+            self.log.write(f"\n\n------- failed to converge at time : {t_new:g}\n\n")
+            prev_failed = True
+            if ts is None:
+                self._add(out)
+                return False, u, t, last_written, f"failed to converge at time {t_new:g}: {out.message}"
+            if retries >= ts.max_retries:
+                self.log.write("Max. nr of retries reached.\n\n")
+                self._add(out)
+                return False, u, t, last_written, (f"Max. nr of retries reached at time {t_new:g} "
+                                                   f"({out.message})")
+            if retries == 0:
+                ddt = dt / (ts.max_retries + 1)
+            dt = dt - ddt if ts.aggressiveness == 0 else dt * ts.cutback
+            dt_prev = dt
+            retries += 1
+            self.log.write(f"Retrying time step. Retry attempt {retries} of max {ts.max_retries}\n\n")
+            self.log.write(f"\nAUTO STEPPER: retry step, dt = {dt:g}\n\n")
+        return True, u, t, last_written, ""
+
+    def _add(self, out) -> None:
+        self.totals[0] += out.iterations
+        self.totals[1] += out.rhs
+        self.totals[2] += out.reforms
+
+    def _record_now(self, c, final: bool, at_must: bool = False) -> bool:
+        level = c.output_level.upper()
+        if level == "OUTPUT_NEVER":
+            return False
+        if level == "OUTPUT_FINAL":
+            return final
+        if level == "OUTPUT_MUST_POINTS":
+            return at_must or final
+        # FEBio writes the final record separately (after the statistics) when it is off the stride
+        return self.steps_done % max(1, c.output_stride) == 0
+
+    def _dtmax(self, ts: TimeStepperSettings, t: float) -> float:
+        if ts.dtmax_lc is not None:
+            return self.model.load_curves[ts.dtmax_lc].value(t)
+        return ts.dtmax
+
+    def _next_dt(self, ts: TimeStepperSettings, niter: int, dt: float, dt_prev: float, t: float):
+        dtmax = self._dtmax(ts, t)
+        dtn = dt_prev
+        if ts.dtforce:
+            dtn = dtmax
+        elif niter > 0:
+            scale = math.sqrt(ts.opt_iter / niter)
+            if scale >= 1:
+                dtn = dtn + (dtmax - dtn) * min(0.2, scale - 1)
+                dtn = min(dtn, 5.0 * dt_prev, dtmax)
+            else:
+                dtn = dtn - (dtn - ts.dtmin) * (1.0 - scale)
+                dtn = min(max(dtn, ts.dtmin), dtmax)
+        if dtn > dt:
+            self.log.write(f"\nAUTO STEPPER: increasing time step, dt = {dtn:g}\n\n")
+        elif dtn < dt:
+            self.log.write(f"\nAUTO STEPPER: decreasing time step, dt = {dtn:g}\n\n")
+        return dtn, dtn
+
+    def _clip_must(self, must: list[float], t: float, dt: float, eps: float, *, announce: bool) -> float:
+        for tm in must:
+            if tm > t + eps:
+                if t + dt > tm:
+                    dt = tm - t
+                    if announce:
+                        self.log.write(f"MUST POINT CONTROLLER: adjusting time step. dt = {dt:g}\n\n")
+                break
+        return dt
+
+
+def _must_points(model: FEModel, ts: TimeStepperSettings | None, t0: float, t_end: float) -> list[float]:
+    pts = [t_end]
+    if ts is not None and ts.dtmax_lc is not None:
+        pts += [float(x) for x in model.load_curves[ts.dtmax_lc].times if t0 < x < t_end]
+    return sorted(set(pts))
