@@ -2,6 +2,7 @@
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 import typer
@@ -42,3 +43,11 @@ def test_unknown_command_is_a_usage_error():
     proc = subprocess.run([sys.executable, "-m", "tonguepipe", "no-such-stage"], capture_output=True, text=True)
     assert proc.returncode == 2
     assert "No such command" in proc.stderr
+
+
+def test_study_path_takes_bare_names_under_runs_and_paths_as_given(tmp_path):
+    from tonguepipe.config import RUNS_DIR, study_path
+
+    assert study_path("d1") == RUNS_DIR / "d1"
+    assert study_path("runs/d1") == Path("runs/d1")  # not runs/runs/d1
+    assert study_path(tmp_path / "new") == tmp_path / "new"

@@ -12,8 +12,9 @@ TEMPLATES_DIR = Path(__file__).resolve().parent.parent / "templates"
 
 
 def study_path(name_or_path: str | os.PathLike) -> Path:
-    """A study's folder: the argument itself if it is an existing folder, else ``RUNS_DIR/<name>``."""
+    """A study's folder: a bare name means ``RUNS_DIR/<name>``; anything with a folder in it (``runs/d1``,
+    ``./d1``, an absolute path) or an existing folder is taken as the path itself."""
     p = Path(name_or_path)
-    if p.is_dir():
+    if p.is_dir() or p.is_absolute() or len(p.parts) > 1 or str(name_or_path).startswith("."):
         return p
     return RUNS_DIR / p

@@ -1,7 +1,59 @@
 """`tonguepipe demo`: the main job on the embedded default (the README's first command)."""
 
+from __future__ import annotations
+
+from pathlib import Path
+
 import typer
 
 
 def register(app: typer.Typer) -> None:
     """Add the `demo` command to the main app."""
+
+    @app.command("demo")
+    def demo(
+        out: Path = typer.Option(Path("runs/demo"), "--out", help="output folder (steps found there are reused)"),
+        jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes"),
+        nodes: int = typer.Option(3000, "--nodes", help="target node count of the coarse mesh"),
+        design: str = typer.Option("D1", "--design", help="design to run (D1: 127 runs)"),
+        quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
+    ) -> None:
+        """phantom -> coarse mesh -> symmetric scheme -> D1 -> local runs (bundled solver) -> harvest -> summary."""
+        from tonguepipe.cli.study import _progress
+        from tonguepipe.studies.demo import run_demo
+
+        say = (lambda m: None) if quiet else typer.echo
+        bar = {}
+
+        def on_start(total: int) -> None:
+            bar["prog"], bar["advance"] = _progress(total, quiet)
+            if bar["prog"] is not None:
+                bar["prog"].start()
+
+        try:
+            res = run_demo(out, jobs=jobs, nodes=nodes, design=design, say=say, on_start=on_start,
+                           on_result=lambda rec: bar["advance"](rec))
+        finally:
+            if bar.get("prog") is not None:
+                bar["prog"].stop()
+        typer.echo(f"demo {res.study}: {res.n_runs} runs, {res.ok} ok, {res.failed} failed; "
+                   f"wall time {res.wall_time:.1f} s (runs {res.run_wall_time:.1f} s this time, "
+                   f"solver total {res.solver_seconds:.1f} s)")
+        typer.echo("tongue-tip displacement of each single-muscle run (mm):")
+        for muscle, mag, u in res.tip:
+            typer.echo(f"  {muscle:3s} |u| = {mag:6.2f}   u = ({u[0]:+.2f}, {u[1]:+.2f}, {u[2]:+.2f})")
+        for rid, why in list(res.failures.items())[:10]:
+            typer.echo(f"  failed {rid}: {why}")
+        typer.echo(f"results store: {res.study / 'results.h5'}")
+        _analyse(res.study)
+
+
+def _analyse(study: Path) -> None:
+    """The demo ends with the PCA and the regressions of its study (tables and figures in <study>/analysis)."""
+    from tonguepipe.analysis.commands import pca, regress
+    from tonguepipe.cli.analyse import print_pca, print_regress
+
+    typer.echo("PCA of the surface postures:")
+    print_pca(pca(study))
+    typer.echo("linear regressions:")
+    print_regress(regress(study))

@@ -1,0 +1,25 @@
+"""`tonguepipe demo`: the whole chain (slow: phantom, mesh and 127 solver runs), and its resume."""
+
+from __future__ import annotations
+
+import pytest
+
+from tonguepipe.cli import main
+from tonguepipe.store import open_results
+from tonguepipe.studies.demo import run_demo
+
+
+@pytest.mark.slow
+def test_demo_runs_the_chain_and_resumes(tmp_path, capsys):
+    out = tmp_path / "demo"
+    assert main(["demo", "--out", str(out), "-q"]) == 0
+    text = capsys.readouterr().out
+    assert "127 runs" in text and "tongue-tip displacement" in text
+    with open_results(out / "d1") as r:
+        assert r.n_runs == 127 and r.completed == 127
+        n_ok = int(r.ok.sum())
+    assert n_ok >= 120
+    again = run_demo(out)
+    assert all(again.steps[s] == 0.0 for s in ("phantom", "mesh", "assign", "study"))
+    assert again.ok >= n_ok and again.n_runs == 127
+    assert len(again.tip) == 7  # one tip displacement per single-muscle run

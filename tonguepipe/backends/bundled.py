@@ -1,0 +1,103 @@
+"""The bundled Python solver (tonguepipe.solver, docs/INTERFACES.md §4), in-process or as tonguepipe-solve.
+
+In-process is the default: a worker imports the solver (and compiles its kernels) once and reuses them
+for every run, which keeps the per-run dispatch overhead small. A timeout is enforced with SIGALRM when
+the call runs in a process's main thread (joblib/loky workers and Slurm tasks); elsewhere (a thread of a
+Dask worker) the run goes to a ``tonguepipe-solve`` subprocess so that it can be killed.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import shutil
+import signal
+import sys
+import threading
+import time
+from pathlib import Path
+
+from tonguepipe.errors import DispatchError
+
+from .base import SolverRun, pin_threads, thread_env
+from .subproc import run_process
+
+
+class _Timeout(BaseException):
+    """Raised by the alarm handler; a BaseException so the solver's own `except Exception` lets it pass."""
+
+
+@contextlib.contextmanager
+def _alarm(seconds: float | None):
+    if not seconds:
+        yield
+        return
+
+    def handler(signum, frame):
+        raise _Timeout()
+
+    old = signal.signal(signal.SIGALRM, handler)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+@contextlib.contextmanager
+def _cwd(path: Path):
+    old = os.getcwd()
+    os.chdir(path)
+    try:
+        yield
+    finally:
+        os.chdir(old)
+
+
+def solver_command() -> list[str]:
+    """How to start the bundled solver as a program (the console script, else ``python -m``)."""
+    exe = shutil.which("tonguepipe-solve") or str(Path(sys.executable).with_name("tonguepipe-solve"))
+    if Path(exe).exists():
+        return [exe]
+    return [sys.executable, "-m", "tonguepipe.solver.cli"]
+
+
+class BundledBackend:
+    name = "bundled"
+
+    def __init__(self, mode: str = "auto"):
+        if mode not in ("auto", "inprocess", "subprocess"):
+            raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
+        self.mode = mode
+
+    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1) -> SolverRun:
+        in_main = threading.current_thread() is threading.main_thread()
+        mode = self.mode
+        if mode == "auto":
+            mode = "inprocess" if (in_main or not timeout) else "subprocess"
+        if mode == "subprocess":
+            cmd = [*solver_command(), "-i", deck.name, "-o", log.name, "-silent"]
+            return run_process(cmd, cwd=deck.parent, log=log, timeout=timeout, env=thread_env(threads))
+        return self._run_inprocess(deck, log, timeout if in_main else None, threads)
+
+    def _run_inprocess(self, deck: Path, log: Path, timeout: float | None, threads: int) -> SolverRun:
+        pin_threads(threads)
+        try:
+            from tonguepipe.solver.api import solve
+        except ImportError as exc:
+            raise DispatchError(f"the bundled solver is not available ({exc})") from exc
+        t0 = time.perf_counter()
+        try:
+            with _cwd(deck.parent), _alarm(timeout):
+                res = solve(deck.name, log=log.name, plot=None, silent=True)
+        except _Timeout:
+            return SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=time.perf_counter() - t0,
+                             timed_out=True, message=f"timeout after {timeout:g} s")
+        except Exception as exc:  # a solver bug or unreadable deck: a failed run, never a dead worker
+            return SolverRun(log=log, returncode=1, wall_time=time.perf_counter() - t0,
+                             message=f"{type(exc).__name__}: {exc}"[:300])
+        counters = tuple(int(getattr(res, k, 0) or 0) for k in
+                         ("time_steps", "iterations", "rhs_evaluations", "reformations"))
+        return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,
+                         message=str(getattr(res, "message", "") or ""), counters=counters)  # type: ignore[arg-type]

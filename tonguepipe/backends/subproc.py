@@ -1,0 +1,33 @@
+"""Run a solver executable in a work folder with a timeout, killing its whole process group on expiry."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+from .base import SolverRun
+
+
+def run_process(cmd: list[str], *, cwd: Path, log: Path, timeout: float | None, env: dict) -> SolverRun:
+    """Run ``cmd`` in ``cwd``; stdout/stderr go to ``<log>.out`` (FEBio's -silent hides input errors there)."""
+    out = log.with_name(log.name + ".out")
+    t0 = time.perf_counter()
+    with open(out, "wb") as fh:
+        proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=fh, stderr=subprocess.STDOUT,
+                                start_new_session=True)
+        try:
+            rc = proc.wait(timeout=timeout)
+            timed_out = False
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            rc = proc.wait()
+            timed_out = True
+    wall = time.perf_counter() - t0
+    tail = out.read_text(errors="replace")[-400:].strip() if out.exists() else ""
+    if out.exists() and out.stat().st_size == 0:
+        out.unlink()
+    return SolverRun(log=log, returncode=rc, wall_time=wall, timed_out=timed_out,
+                     message=tail.splitlines()[-1] if tail else "")

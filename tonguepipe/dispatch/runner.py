@@ -1,0 +1,142 @@
+"""The per-run function every dispatch target calls: run a deck, judge it from its log, retry once with
+the fallback stepping (SPEC §5: fixed 20 x 0.005 s), and write done.json last, atomically.
+
+A failure keeps its reason (timeout, crash, negative Jacobian, error termination) in done.json and in the
+run's history.jsonl; nothing is dropped. A run folder without done.json is unfinished and reruns.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import socket
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from tonguepipe.backends.base import SolverRun, get_backend
+from tonguepipe.errors import InputFileError, TonguepipeError
+from tonguepipe.harvest import parse_log
+from tonguepipe.studies.study import DONE_FILE, FALLBACK_DIR, atomic_write_text
+
+LOG_NAME = "run.log"
+
+
+@dataclass(frozen=True)
+class RunTask:
+    """Everything a worker needs for one run (picklable; no open files, no study object)."""
+
+    run_dir: str
+    run_id: str
+    backend: str = "bundled"
+    backend_options: tuple = ()
+    timeout: float | None = None
+    threads: int = 1
+    fallback: bool = True
+    #: archive as the run ends: final arrays to final.npz, logs gzipped without their data rows, so a big
+    #: study never holds every run's text log at once
+    archive: bool = True
+
+
+def judge(sr: SolverRun) -> dict:
+    """One attempt's verdict from what the backend saw and what its log says (the parsed log, if any,
+    under the private key ``_log``)."""
+    attempt = {"returncode": sr.returncode, "wall_time": round(sr.wall_time, 4), "log": sr.log.name,
+               "message": sr.message, "counters": list(sr.counters) if sr.counters else None}
+    if sr.timed_out:
+        return {**attempt, "status": "failed", "reason": "timeout"}
+    if not sr.log.exists():
+        why = f"crash (exit code {sr.returncode}, no log)" if sr.returncode else "no log written"
+        if sr.message:
+            why += f": {sr.message}"
+        return {**attempt, "status": "failed", "reason": why}
+    try:
+        lg = parse_log(sr.log)
+    except (InputFileError, TonguepipeError) as exc:
+        return {**attempt, "status": "failed", "reason": f"unreadable log: {exc}"}
+    attempt["_log"] = lg
+    if lg.counters:
+        attempt["counters"] = list(lg.counters)
+    if lg.ok and sr.returncode == 0 and lg.final("ux;uy;uz") is not None:
+        return {**attempt, "status": "ok", "reason": ""}
+    if lg.ok and lg.final("ux;uy;uz") is None:
+        return {**attempt, "status": "failed", "reason": "no displacement record in the log"}
+    if lg.termination == "none" and sr.returncode < 0:
+        reason = f"crash (killed by signal {-sr.returncode})"
+    elif lg.termination == "none":
+        reason = f"crash (exit code {sr.returncode}, log ends without a termination line)"
+    else:
+        reason = lg.reason
+    return {**attempt, "status": "failed", "reason": reason, "negative_jacobians": lg.negative_jacobians}
+
+
+def execute_run(task: RunTask) -> dict:
+    """Run one study run to completion (with its one fallback retry) and write its done.json.
+
+    Returns the done record: status, reason, attempts, counters, wall_time (s, solver time summed over
+    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver).
+    """
+    t_start = time.perf_counter()
+    run_dir = Path(task.run_dir)
+    backend = get_backend(task.backend, **dict(task.backend_options))
+    stale = run_dir / DONE_FILE
+    if stale.exists():
+        stale.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
+    attempts = []
+    decks = [("auto", run_dir / "run.feb")]
+    if task.fallback and (run_dir / FALLBACK_DIR / "run.feb").is_file():
+        decks.append(("fixed", run_dir / FALLBACK_DIR / "run.feb"))
+    for stepping, deck in decks:
+        log = deck.parent / LOG_NAME
+        for old in (log, log.with_name(LOG_NAME + ".gz")):
+            if old.exists():
+                old.unlink()
+        cpu0 = _cpu_seconds()
+        sr = backend.run(deck, log=log, timeout=task.timeout, threads=task.threads)
+        cpu = _cpu_seconds() - cpu0
+        verdict = judge(sr)
+        verdict["cpu_time"] = round(cpu, 4)
+        verdict["stepping"] = stepping
+        verdict["log"] = str(log.relative_to(run_dir))
+        attempts.append(verdict)
+        if verdict["status"] == "ok":
+            break
+    parsed = [a.pop("_log", None) for a in attempts]
+    last = attempts[-1]
+    solver_wall = sum(a["wall_time"] for a in attempts)
+    done = {
+        "run_id": task.run_id,
+        "status": last["status"],
+        "reason": "" if last["status"] == "ok" else "; ".join(f"{a['stepping']}: {a['reason']}" for a in attempts),
+        "message": "retried with fixed stepping" if len(attempts) > 1 and last["status"] == "ok" else "",
+        "log": last["log"],
+        "counters": last.get("counters") or [0, 0, 0, 0],
+        "wall_time": round(solver_wall, 4),
+        "cpu_time": round(sum(a["cpu_time"] for a in attempts), 4),
+        "attempts": attempts,
+        "backend": task.backend,
+        "threads": task.threads,
+        "host": socket.gethostname(),
+        "pid": os.getpid(),
+        "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+    }
+    if task.archive:
+        from tonguepipe.harvest import archive_run
+
+        archive_run(run_dir, done, log=parsed[-1])
+    done["overhead"] = round(time.perf_counter() - t_start - solver_wall, 4)
+    with open(run_dir / "history.jsonl", "a") as fh:
+        fh.write(json.dumps({k: done[k] for k in ("status", "reason", "wall_time", "backend", "finished")}) + "\n")
+    atomic_write_text(run_dir / DONE_FILE, json.dumps(done, indent=1))  # last: the run is now finished
+    return done
+
+
+def _cpu_seconds() -> float:
+    """CPU seconds used so far by this process (all threads) and its waited-for children (a solver
+    subprocess): unlike wall time, this does not grow when other jobs share the cores."""
+    t = os.times()
+    return t.user + t.system + t.children_user + t.children_system
+
+
+def task_dict(task: RunTask) -> dict:
+    return asdict(task)

@@ -1,0 +1,455 @@
+"""Logfiles -> arrays -> the results store.
+
+:func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, FEBIO.md §3d): its data
+records, the end-of-run counters and how the run terminated. :func:`harvest_study` puts every finished run
+of a study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote) and
+gzips each harvested log; ``rebuild=True`` throws the store away and rebuilds it from the run folders.
+"""
+
+from __future__ import annotations
+
+import gzip
+import os
+import re
+from dataclasses import dataclass, field
+from functools import cached_property
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import InputFileError, StoreError
+
+NORMAL = "normal"
+ERROR = "error"
+UNFINISHED = "none"  # no termination banner: the solver crashed or was killed
+
+_COUNTER_LABELS = (
+    "Number of time steps completed",
+    "Total number of equilibrium iterations",
+    "Total number of right hand evaluations",
+    "Total number of stiffness reformations",
+)
+_RECORD_RE = re.compile(r"^Data Record #(\d+)\s*$")
+_ROW_RE = re.compile(r"^\s*[+-]?\d+[ ,;\t]")
+
+
+@dataclass
+class Record:
+    """One data record: ``Data Record #k`` at ``step``/``time``; ``ids`` (n,) FEBio ids, ``values`` (n, m)."""
+
+    number: int
+    step: int
+    time: float
+    data: str
+    rows: list[str] = field(repr=False, default_factory=list)
+    file: str | None = None
+
+    @cached_property
+    def _table(self) -> np.ndarray:
+        if not self.rows:
+            return np.zeros((0, 1 + len(self.columns)))
+        text = " ".join(self.rows).replace(",", " ").replace(";", " ").replace("\t", " ")
+        flat = np.array(text.split(), dtype=np.float64)
+        n = len(self.rows)
+        if flat.size % n:
+            raise InputFileError(f"data record #{self.number} ({self.data}) has ragged rows")
+        return flat.reshape(n, flat.size // n)
+
+    @property
+    def columns(self) -> list[str]:
+        return [c.strip() for c in self.data.split(";") if c.strip()]
+
+    @property
+    def ids(self) -> np.ndarray:
+        return self._table[:, 0].astype(np.int64)
+
+    @property
+    def values(self) -> np.ndarray:
+        return self._table[:, 1:]
+
+
+@dataclass
+class LogResult:
+    """What a log says: records in file order, counters (steps, iterations, RHS evaluations,
+    reformations; None where the summary is missing), termination (normal/error/none), the count of
+    negative-Jacobian messages, FEBio's total elapsed time (s, or None) and the error lines seen."""
+
+    path: Path
+    records: list[Record]
+    counters: tuple[int, int, int, int] | None
+    termination: str
+    negative_jacobians: int = 0
+    elapsed: float | None = None
+    errors: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.termination == NORMAL
+
+    def final(self, data: str = "ux;uy;uz") -> Record | None:
+        """The last record whose data string is ``data`` (None if there is none)."""
+        want = data.replace(" ", "")
+        for rec in reversed(self.records):
+            if rec.data.replace(" ", "") == want:
+                return rec
+        return None
+
+    @property
+    def reason(self) -> str:
+        """A short failure reason ('' when the run terminated normally)."""
+        if self.ok:
+            return ""
+        if self.negative_jacobians:
+            return "negative Jacobian"
+        if self.termination == ERROR:
+            return "error termination"
+        return "crash (no termination line in the log)"
+
+
+def read_text(path: Path) -> str:
+    """A log's text; ``.gz`` logs are decompressed. :class:`InputFileError` if missing or unreadable."""
+    try:
+        if path.suffix == ".gz":
+            with gzip.open(path, "rt", errors="replace") as fh:
+                return fh.read()
+        return path.read_text(errors="replace")
+    except (OSError, EOFError) as exc:
+        raise InputFileError(f"{path}: cannot read the log ({exc})") from exc
+
+
+def parse_log(path: str | os.PathLike) -> LogResult:
+    """Parse a FEBio-format logfile (``.log`` or ``.log.gz``).
+
+    A record is its 5 header lines then rows ``id v1 … vN``; it ends at the first line that is not a row
+    (FEBio writes the last record after the end-of-run statistics with no closing blank line when the last
+    step is off the output stride, FEBIO.md §3g), so the whole file is scanned.
+    """
+    path = Path(path)
+    lines = read_text(path).splitlines()
+    records: list[Record] = []
+    counters: list[int | None] = [None] * 4
+    termination = UNFINISHED
+    negative = 0
+    elapsed = None
+    errors: list[str] = []
+    i, n = 0, len(lines)
+    while i < n:
+        line = lines[i]
+        m = _RECORD_RE.match(line)
+        if m:
+            rec, i = _read_record(lines, i, int(m.group(1)), path)
+            records.append(rec)
+            continue
+        s = line.strip()
+        if s:
+            _scan_line(s, counters, errors)
+            if "negative jacobian" in s.lower():
+                negative += 1
+            elif s.startswith("N O R M A L   T E R M I N A T I O N"):
+                termination = NORMAL
+            elif s.startswith("E R R O R   T E R M I N A T I O N"):
+                termination = ERROR
+            elif s.startswith("Total elapsed time"):
+                mm = re.search(r"\(([\d.eE+-]+) sec\)", s)
+                elapsed = float(mm.group(1)) if mm else None
+        i += 1
+    for rec in records:
+        if rec.file is not None:
+            _load_separate_file(rec, path.parent)
+    have = all(c is not None for c in counters)
+    return LogResult(
+        path=path,
+        records=records,
+        counters=tuple(counters) if have else None,  # type: ignore[arg-type]
+        termination=termination,
+        negative_jacobians=negative,
+        elapsed=elapsed,
+        errors=errors,
+    )
+
+
+def _scan_line(s: str, counters: list[int | None], errors: list[str]) -> None:
+    for k, label in enumerate(_COUNTER_LABELS):
+        if s.startswith(label):
+            # FEBio puts the value at column 55; splitting on ':' reads the same and tolerates tabs.
+            try:
+                counters[k] = int(s.rsplit(":", 1)[1].strip())
+            except (IndexError, ValueError):
+                pass
+            return
+    if s.startswith("*") and len(s) > 4 and "ERROR" not in s and "*****" not in s:
+        text = s.strip("* ").strip()
+        if text and len(errors) < 20:
+            errors.append(text)
+
+
+def _read_record(lines: list[str], i: int, number: int, path: Path) -> tuple[Record, int]:
+    """Read the record whose ``Data Record #`` line is ``lines[i]``; returns it and the next index."""
+    header: dict[str, str] = {}
+    j = i + 1
+    while j < len(lines) and j <= i + 6:
+        s = lines[j].strip()
+        if s.startswith("=") or not s:
+            j += 1
+            continue
+        key, sep, val = s.partition("=")
+        if not sep or key.strip() not in ("Step", "Time", "Data", "File"):
+            break
+        header[key.strip()] = val.strip()
+        j += 1
+    try:
+        step, time = int(header["Step"]), float(header["Time"])
+    except (KeyError, ValueError) as exc:
+        raise InputFileError(f"{path}: line {i + 1}: data record #{number} has a bad header") from exc
+    rows = []
+    while j < len(lines) and _ROW_RE.match(lines[j]):
+        rows.append(lines[j])
+        j += 1
+    rec = Record(number=number, step=step, time=time, data=header.get("Data", ""), rows=rows,
+                 file=header.get("File"))
+    return rec, j
+
+
+def _load_separate_file(rec: Record, folder: Path) -> None:
+    """Fill a ``file=`` record's rows from its separate file: the block of the same step (``*Step  = n``)."""
+    p = folder / rec.file
+    if not p.exists():
+        return
+    blocks = read_text(p).split("*Step")
+    for block in blocks[1:]:
+        head, _, body = block.partition("\n")
+        try:
+            step = int(head.split("=")[1])
+        except (IndexError, ValueError):
+            continue
+        if step == rec.step:
+            rec.rows = [ln for ln in body.splitlines() if _ROW_RE.match(ln)]
+
+
+def displacements_from(log: LogResult, node_ids: np.ndarray) -> np.ndarray:
+    """(n_nodes, 3) float32 final ``ux;uy;uz`` in the order of ``node_ids`` (FEBio ids).
+
+    :class:`InputFileError` if the log has no displacement record or misses nodes.
+    """
+    raw = final_arrays(log)
+    return _reorder(raw["node_ids"], raw["displacements"], node_ids, "displacement", log.path)
+
+
+# ------------------------------------------------------------------------------------ studies -> store
+
+FINAL_ARRAYS = "final.npz"
+
+
+def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
+    """Compress ``run.log`` to ``run.log.gz`` atomically, then remove the original; returns the .gz path.
+
+    ``strip_records`` drops the data rows (their values are kept in final.npz and the store), keeping the
+    record headers, the iteration history and the summary: a harvested 46k-node run then takes a few kB
+    of log instead of ~1 MB.
+    """
+    gz = log.with_name(log.name + ".gz")
+    tmp = gz.with_name(f".{gz.name}.{os.getpid()}.tmp")
+    with open(log, errors="replace") as src, gzip.open(tmp, "wt", compresslevel=6) as dst:
+        dropped = 0
+        for line in src:
+            if strip_records and _ROW_RE.match(line):
+                dropped += 1
+                continue
+            if dropped:
+                dst.write(f"({dropped} data rows moved to {FINAL_ARRAYS})\n")
+                dropped = 0
+            dst.write(line)
+        if dropped:
+            dst.write(f"({dropped} data rows moved to {FINAL_ARRAYS})\n")
+    os.replace(tmp, gz)
+    log.unlink()
+    return gz
+
+
+def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
+    """The final records of a log as raw arrays in log order: node_ids, displacements (n, 3) float32 and,
+    if recorded, element_ids, stresses (m, 6) float32. InputFileError if there is no displacement record."""
+    rec = log.final("ux;uy;uz")
+    if rec is None:
+        raise InputFileError(f"{log.path}: no 'ux;uy;uz' data record")
+    if rec.values.shape[1] != 3:
+        raise InputFileError(f"{log.path}: displacement record has {rec.values.shape[1]} columns, expected 3")
+    out = {"node_ids": rec.ids, "displacements": rec.values.astype(np.float32)}
+    for r in reversed(log.records):
+        if r.columns[:6] == ["sx", "sy", "sz", "sxy", "syz", "sxz"]:
+            out["element_ids"], out["stresses"] = r.ids, r.values[:, :6].astype(np.float32)
+            break
+    return out
+
+
+def save_final(run_dir: Path, arrays: dict[str, np.ndarray]) -> Path:
+    """Write final.npz (compressed) atomically."""
+    path = run_dir / FINAL_ARRAYS
+    tmp = run_dir / f".{FINAL_ARRAYS}.{os.getpid()}.tmp.npz"
+    arrays = dict(arrays)
+    for key in ("node_ids", "element_ids"):
+        ids = arrays.get(key)
+        # ids 1..n in order (FEBio's usual numbering) are kept as their count: 8 bytes, not 8 per row
+        if ids is not None and np.array_equal(ids, np.arange(1, len(ids) + 1)):
+            arrays[key] = np.array([len(ids)], dtype=np.int64)
+            arrays[key + "_is_range"] = np.array(True)
+    for key in ("displacements", "stresses"):
+        if key in arrays:
+            # byte-shuffle float32 (HDF5's shuffle filter by hand): zlib then gains ~18 % instead of ~5 %
+            a = np.ascontiguousarray(arrays.pop(key), dtype=np.float32)
+            arrays[key + "_shuffled"] = a.view(np.uint8).reshape(-1, 4).T.copy()
+            arrays[key + "_shape"] = np.array(a.shape, dtype=np.int64)
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+    return path
+
+
+def _reorder(ids: np.ndarray, values: np.ndarray, want: np.ndarray, what: str, where) -> np.ndarray:
+    """Rows of ``values`` (keyed by FEBio ``ids``) in the order of ``want``; InputFileError if some miss."""
+    lookup = np.full(max(int(ids.max(initial=0)), int(np.max(want, initial=0))) + 1, -1, np.int64)
+    lookup[ids] = np.arange(len(ids))
+    rows = lookup[np.asarray(want, np.int64)]
+    if (rows < 0).any():
+        raise InputFileError(f"{where}: {what} record misses {(rows < 0).sum()} of the model's ids")
+    return values[rows]
+
+
+def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_stresses: bool):
+    """(displacements (n_nodes, 3) float32, stresses (n_el, 6) or None, counters or None) of a finished ok
+    run, in the model's node order: from its log if still there, else final.npz (archived), else the
+    gzipped log. InputFileError if none has the final displacements."""
+    log_path = run_dir / done.get("log", "run.log")
+    npz = run_dir / FINAL_ARRAYS
+    gz = Path(str(log_path) + ".gz")
+    counters = None
+    if log_path.exists() or (gz.exists() and not npz.exists()):
+        lg = parse_log(log_path if log_path.exists() else gz)
+        raw, counters, where = final_arrays(lg), lg.counters, lg.path
+    elif npz.exists():
+        with np.load(npz) as z:
+            raw, where = {k: z[k] for k in z.files}, npz
+        for key in ("displacements", "stresses"):
+            if key + "_shuffled" in raw:
+                b = np.ascontiguousarray(raw.pop(key + "_shuffled").T)
+                raw[key] = b.view(np.float32).reshape(tuple(raw.pop(key + "_shape")))
+        for key in ("node_ids", "element_ids"):
+            if raw.pop(key + "_is_range", False):
+                raw[key] = np.arange(1, int(raw[key][0]) + 1, dtype=np.int64)
+    else:
+        raise InputFileError(f"{run_dir}: finished run has neither its log nor {FINAL_ARRAYS}")
+    u = _reorder(raw["node_ids"], raw["displacements"], node_ids, "displacement", where).astype(np.float32)
+    s = None
+    if want_stresses and "stresses" in raw:
+        s = np.full((n_el, 6), np.nan, np.float32)
+        s[raw["element_ids"] - 1] = raw["stresses"]
+    return u, s, counters
+
+
+def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: bool = True,
+                  strip_records: bool = True, progress=None) -> dict:
+    """Harvest every finished run of a study into ``<study>/results.h5``; returns counts.
+
+    Runs already in the store are skipped (a rerun after a kill finishes the job); ``rebuild`` creates the
+    store anew from the run folders. After a run is in the store (flushed) its final arrays go to
+    final.npz and its logs are gzipped (``strip_records``: without the data rows). ``progress(done,
+    total)`` is called after each run. Returns {"harvested", "ok", "failed", "pending", "store"}.
+    """
+    from tonguepipe import studies
+    from tonguepipe.store import STORE_NAME, StoreWriter
+
+    st = studies.load_study(study)
+    path = st.folder / STORE_NAME
+    for stale in st.folder.glob(f".{STORE_NAME}.*.tmp"):
+        stale.unlink()  # left by a harvest killed while it created the store
+    writer = None
+    if path.exists() and not rebuild:
+        try:
+            writer = StoreWriter.open(path)
+            if writer.run_ids != st.run_ids:
+                writer.close()
+                writer = None
+        except StoreError:
+            writer = None  # unreadable (killed mid-flush): rebuilt from the run folders below
+    if writer is None:
+        writer = _create_store(st, path)
+    counts = {"harvested": 0, "ok": 0, "failed": 0, "pending": 0, "store": str(path)}
+    try:
+        node_ids = writer._f["node_ids"][...]
+        n_el = int(writer._f["tets"].shape[0])
+        status = writer.status
+        total = len(st.run_ids)
+        for idx, rid in enumerate(st.run_ids):
+            run_dir = st.run_dir(rid)
+            done = studies.read_done(run_dir)
+            if done is None:
+                counts["pending"] += 1
+            else:
+                if status[idx] == "pending":
+                    _harvest_run(writer, idx, run_dir, done, node_ids, n_el)
+                    counts["harvested"] += 1
+                if compress:
+                    archive_run(run_dir, done, strip_records=strip_records)
+            if progress is not None:
+                progress(idx + 1, total)
+        final = writer.status
+        counts["ok"] = int((final == "ok").sum())
+        counts["failed"] = int((final == "failed").sum())
+    finally:
+        writer.close()
+    return counts
+
+
+def _create_store(st, path: Path):
+    from tonguepipe.store import StoreWriter
+
+    mesh = st.mesh_arrays()
+    return StoreWriter.create(
+        path,
+        study=st.name,
+        design=st.design,
+        scheme=st.scheme,
+        mesh_hash=st.mesh_hash,
+        controls=st.controls,
+        run_id=st.run_ids,
+        activations=st.activations,
+        points=mesh["points"],
+        tets=mesh["tets"],
+        node_ids=mesh["node_ids"],
+        surface_nodes=mesh["surface_nodes"],
+        with_stresses=bool(st.options.get("stresses", False)),
+        extra_attrs={"options": st.options},
+    )
+
+
+def _harvest_run(writer, idx: int, run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int) -> None:
+    """Write one finished run (per its done.json) into the store; an unreadable result becomes failed."""
+    counters = tuple(done.get("counters") or (0, 0, 0, 0))
+    wall = float(done.get("wall_time", float("nan")))
+    if done.get("status") != "ok":
+        writer.write_run(idx, status="failed", message=done.get("reason") or "failed", counters=counters,
+                         wall_time=wall)
+        return
+    try:
+        u, s, log_counters = run_arrays(run_dir, done, node_ids, n_el, writer.has_stresses)
+    except InputFileError as exc:
+        writer.write_run(idx, status="failed", message=f"harvest: {exc}", counters=counters, wall_time=wall)
+        return
+    writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
+                     wall_time=wall, displacements=u, stresses=s)
+
+
+def archive_run(run_dir: Path, done: dict, *, strip_records: bool = True, log: LogResult | None = None) -> None:
+    """Keep an ok run's final arrays in final.npz, then gzip every log of the run folder (data rows
+    stripped when ``strip_records``). Called by the worker as a run ends and by harvest for any log left."""
+    logs = sorted(run_dir.rglob("*.log"))
+    if not logs:
+        return
+    if done.get("status") == "ok" and strip_records:
+        try:
+            if log is None:
+                log = parse_log(run_dir / done.get("log", "run.log"))
+            save_final(run_dir, final_arrays(log))
+        except InputFileError:
+            strip_records = False  # keep the whole log: it is all there is
+    for p in logs:
+        gzip_log(p, strip_records=strip_records and done.get("status") == "ok")

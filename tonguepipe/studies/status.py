@@ -1,0 +1,71 @@
+"""What a study's run folders say: counts by status, failures with reasons, wall time per run."""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .study import Study, load_study, read_done
+
+
+@dataclass
+class StudyStatus:
+    name: str
+    total: int
+    counts: dict[str, int]
+    failures: list[tuple[str, str, str]] = field(default_factory=list)  # (run_id, label, reason)
+    wall_times: np.ndarray = field(default_factory=lambda: np.zeros(0))  # s, finished runs
+    retried_ok: int = 0
+    harvested: int | None = None
+
+    def text(self, show: int = 20) -> str:
+        c = self.counts
+        lines = [f"study {self.name}: {self.total} runs: {c.get('ok', 0)} ok, {c.get('failed', 0)} failed, "
+                 f"{c.get('pending', 0)} pending"
+                 + (f" ({self.retried_ok} ok only after the fixed-stepping retry)" if self.retried_ok else "")]
+        if self.wall_times.size:
+            w = self.wall_times
+            lines.append(f"wall time per run: mean {w.mean():.2f} s, median {np.median(w):.2f} s, "
+                         f"max {w.max():.2f} s, total {w.sum():.1f} s")
+        if self.harvested is not None:
+            lines.append(f"results.h5: {self.harvested} runs harvested")
+        for rid, label, why in self.failures[:show]:
+            lines.append(f"  failed {rid}{f' ({label})' if label else ''}: {why}")
+        if len(self.failures) > show:
+            lines.append(f"  ... and {len(self.failures) - show} more failures")
+        return "\n".join(lines)
+
+
+def study_status(study: str | os.PathLike | Study) -> StudyStatus:
+    st = study if isinstance(study, Study) else load_study(study)
+    counts = {"ok": 0, "failed": 0, "pending": 0}
+    failures, walls, retried = [], [], 0
+    seen = set()
+    for k, rid in enumerate(st.run_ids):
+        if rid in seen:
+            continue
+        seen.add(rid)
+        done = read_done(st.run_dir(rid))
+        if done is None:
+            counts["pending"] += 1
+            continue
+        s = done.get("status", "failed")
+        counts[s] = counts.get(s, 0) + 1
+        walls.append(float(done.get("wall_time", np.nan)))
+        if s != "ok":
+            failures.append((rid, st.labels[k], done.get("reason", "")))
+        elif len(done.get("attempts", [])) > 1:
+            retried += 1
+    harvested = None
+    store = st.folder / "results.h5"
+    if store.exists():
+        try:
+            from tonguepipe.store import open_results
+
+            with open_results(store) as r:
+                harvested = r.completed
+        except Exception:  # status must work even when the store is being written
+            harvested = None
+    return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested)
