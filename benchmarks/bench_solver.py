@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEV = Path("/work/shared/reference/febio/dev")
+DEV = Path(__file__).resolve().parents[2] / "shared/reference/febio/dev"
 OUT = ROOT / "benchmarks" / "results" / "solver.txt"
 
 _HEADER_LINES: list[str] = []

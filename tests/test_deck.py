@@ -7,6 +7,7 @@ import json
 
 import numpy as np
 import pytest
+from _paths import REFERENCE_FEBIO
 
 from tonguepipe.assign import TISSUES, assign_properties, load_model, load_scheme
 from tonguepipe.assign.testdata import block_anatomy, box_mesh
@@ -190,7 +191,7 @@ def test_load_model_rejects_a_bad_model_json(sym, tmp_path):
         load_model(tmp_path)
 
 
-REFERENCE = __import__("pathlib").Path("/work/shared/reference/febio/dev")
+REFERENCE = REFERENCE_FEBIO / "dev"
 
 
 @pytest.mark.skipif(not REFERENCE.is_dir(), reason="FEBio reference decks not available")

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _paths import REFERENCE_FEBIO
 
 from tonguepipe.solver import cli
 from tonguepipe.solver.api import solve
@@ -23,7 +24,7 @@ from tonguepipe.solver.feb import FebInputError, parse_id_list, read_feb
 from tonguepipe.solver.loadcurve import LoadCurve
 from tonguepipe.solver.logfile import counter_line, fmt, read_log
 
-REF = Path("/work/shared/reference/febio")
+REF = REFERENCE_FEBIO
 TE01 = REF / "testsuite" / "te01"
 needs_ref = pytest.mark.skipif(not TE01.exists(), reason="FEBio reference decks not available")
 

@@ -20,12 +20,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _paths import REFERENCE_FEBIO
 
 from tonguepipe.solver import cli
 from tonguepipe.solver.api import solve
 from tonguepipe.solver.logfile import read_log
 
-REF = Path("/work/shared/reference/febio")
+REF = REFERENCE_FEBIO
 pytestmark = pytest.mark.skipif(not REF.exists(), reason="FEBio reference decks not available")
 
 DEV_OK = ["c01_passive_pull", "c02_sl", "c03_tv_vr", "c04_gg", "c05_all_half", "c06_hyoid_then_sl",

@@ -13,8 +13,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _paths import REFERENCE_FEBIO
 
-REF = Path("/work/shared/reference/febio")
+REF = REFERENCE_FEBIO
 pytestmark = pytest.mark.skipif(not REF.is_dir(), reason="FEBio reference decks not available")
 
 

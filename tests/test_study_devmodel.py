@@ -17,8 +17,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
+from _paths import REFERENCE_FEBIO
 
-REF = Path("/work/shared/reference/febio/dev")
+REF = REFERENCE_FEBIO / "dev"
 DEV_CONTROLS = ["SL", "TV", "VR", "GG"]
 
 
