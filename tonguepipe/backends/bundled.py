@@ -29,17 +29,24 @@ class _Timeout(BaseException):
 
 @contextlib.contextmanager
 def _alarm(seconds: float | None):
+    """Raise _Timeout in the main thread after ``seconds``; yields a dict whose "fired" says if it rang.
+
+    Code that catches everything (numba's compiler, for one, during a worker's first, cold-cache call)
+    can swallow the exception; the flag lets the caller still report the run as timed out.
+    """
+    state = {"fired": False}
     if not seconds:
-        yield
+        yield state
         return
 
     def handler(signum, frame):
+        state["fired"] = True
         raise _Timeout()
 
     old = signal.signal(signal.SIGALRM, handler)
     signal.setitimer(signal.ITIMER_REAL, seconds)
     try:
-        yield
+        yield state
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
         signal.signal(signal.SIGALRM, old)
@@ -88,15 +95,20 @@ class BundledBackend:
         except ImportError as exc:
             raise DispatchError(f"the bundled solver is not available ({exc})") from exc
         t0 = time.perf_counter()
+        timed_out = SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=0.0, timed_out=True,
+                              message=f"timeout after {timeout:g} s" if timeout else "timeout")
         try:
-            with _cwd(deck.parent), _alarm(timeout):
+            with _cwd(deck.parent), _alarm(timeout) as alarm:
                 res = solve(deck.name, log=log.name, plot=None, silent=True)
         except _Timeout:
-            return SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=time.perf_counter() - t0,
-                             timed_out=True, message=f"timeout after {timeout:g} s")
+            timed_out.wall_time = time.perf_counter() - t0
+            return timed_out
         except Exception as exc:  # a solver bug or unreadable deck: a failed run, never a dead worker
             return SolverRun(log=log, returncode=1, wall_time=time.perf_counter() - t0,
                              message=f"{type(exc).__name__}: {exc}"[:300])
+        if alarm["fired"]:  # the alarm rang but something swallowed it: the run still overran its time
+            timed_out.wall_time = time.perf_counter() - t0
+            return timed_out
         counters = tuple(int(getattr(res, k, 0) or 0) for k in
                          ("time_steps", "iterations", "rhs_evaluations", "reformations"))
         return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,
