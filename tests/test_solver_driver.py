@@ -1,4 +1,4 @@
-"""DRIVER part of the bundled solver: reader, load curves, log format, time stepper, CLI, input errors.
+"""The bundled solver's driver: reader, load curves, log format, time stepper, CLI, input errors.
 
 Small decks written here (a unit cube of six tets, MR or trans-iso MR); FEBio's TestSuite te01 for the
 log layout. Parity with FEBio's numbers is in test_solver_parity.py.

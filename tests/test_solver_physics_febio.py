@@ -1,4 +1,4 @@
-"""The physics against FEBio 4.11 itself: reference decks solved end to end (reader, stepper: the DRIVER's).
+"""The physics against FEBio 4.11 itself: reference decks solved end to end (with the solver's own reader and stepper).
 
 The Newton path (iteration counts) depends on the stiffness FEBio assembles, so equal counts check the
 tangents; equal displacements check the stresses. fi01 also checks that the reference gradients follow

@@ -14,6 +14,8 @@ a few million entries at a time). Tests check that they agree.
 
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 from scipy.spatial import cKDTree
 
@@ -86,6 +88,10 @@ def _interpolate_block(q, nearest, loc, loc_sq, dirs, sign, r2) -> np.ndarray:
     weights = alpha * sign[nearest]
     return weights @ dirs
 
+
+# pip's `tbb` wheel (pulled in by MKL) is older than numba's TBB layer wants; numba then says so on every
+# parallel launch and uses its OpenMP/workqueue layer instead, which is what we want anyway.
+warnings.filterwarnings("ignore", message="The TBB threading layer requires TBB version")
 
 _KERNEL = None
 

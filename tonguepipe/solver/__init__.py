@@ -3,6 +3,6 @@
 Entry points: ``tonguepipe-solve`` / ``python -m tonguepipe.solver`` (FEBio's flags) and
 ``tonguepipe.solver.api.solve(deck, log=None, plot=None, *, silent=True) -> SolveResult``.
 Modules: feb (deck reader), fe_model (model objects), loadcurve, newton (BFGS/Newton, line search),
-timestepper (auto time stepper, retries), logfile (FEBio's log format), plot (VTU), and PHYSICS's
+timestepper (auto time stepper, retries), logfile (FEBio's log format), plot (VTU), and the physics:
 mechanics / elements / materials / linsolve / kernels.
 """

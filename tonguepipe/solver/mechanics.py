@@ -1,4 +1,4 @@
-"""Mechanics of the bundled solver: domains, kinematics, assembly (the PHYSICS/DRIVER interface).
+"""Mechanics of the bundled solver: domains, kinematics, assembly (the interface between the physics and the solution driver).
 
 FEBio 4.11's definitions (FEBIO.md §3a, §3b, §3f): spatial Cauchy stress and FEBio's spatial tangent 𝕔 (the
 pressure terms p(I⊗I − 2𝕀) + J U″ I⊗I included), plus the geometric (initial-stress) stiffness; residual and
