@@ -101,7 +101,11 @@ def run_study(
     if backend == "febio":  # fail before any worker starts if the binary is missing
         from tonguepipe.backends.febio import find_febio
 
-        find_febio((backend_options or {}).get("executable"))
+        exe = find_febio((backend_options or {}).get("executable"))
+        if target == "local":
+            # Local workers get the binary found here: loky reuses worker processes, whose environment
+            # (PATH, TONGUEPIPE_FEBIO) may predate this call. Remote (Dask) workers look it up themselves.
+            backend_options = {**(backend_options or {}), "executable": exe}
     sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
     tasks = select_tasks(st, force=force, slice_=sl, backend=backend, backend_options=backend_options,
                          timeout=timeout, threads=threads, archive=archive)
