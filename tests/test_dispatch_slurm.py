@@ -89,7 +89,7 @@ def slurm_cluster(tmp_path_factory):
                 break
             time.sleep(0.5)
         else:
-            pytest.skip(f"single-node Slurm did not come up: {(d / 'slurmctld.log').read_text()[-500:]}")
+            pytest.fail(f"single-node Slurm did not come up: {(d / 'slurmctld.log').read_text()[-500:]}")
         yield conf
     finally:
         for pidfile in reversed(started):  # stop only the daemons this fixture started, by pid

@@ -6,10 +6,11 @@ Each function takes arrays and a path, writes the PNG atomically and returns the
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
+
+from tonguepipe.atomic import atomic_path
 
 #: View directions (elev, azim) in the mesh frame (x left-right, y anterior +, z superior +).
 VIEWS = {"right": (0.0, 0.0), "front": (0.0, 90.0), "top": (90.0, -90.0)}
@@ -27,15 +28,10 @@ def _plt():
 def _save(fig, path: str | os.PathLike) -> Path:
     """Write a figure to ``path`` through a temp file in the same folder, then close it."""
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=path.parent)
-    os.close(fd)
     try:
-        fig.savefig(tmp, dpi=110, bbox_inches="tight")
-        os.replace(tmp, path)
+        with atomic_path(path) as tmp:
+            fig.savefig(tmp, dpi=110, bbox_inches="tight", format="png")
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
         _plt().close(fig)
     return path
 

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnatomyError
 from tonguepipe.model import Anatomy
 
@@ -122,11 +123,9 @@ def render_anatomy(
     )
     fig.tight_layout(rect=(0, 0.06, 1, 0.95))
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp.png")
-    fig.savefig(tmp, dpi=dpi)
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, dpi=dpi, format="png")
     plt.close(fig)
-    os.replace(tmp, out)
     return out
 
 

@@ -7,11 +7,11 @@ none); a second panel colours the same cut by control.
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import InputFileError
 
 from .modelfile import load_model
@@ -75,9 +75,7 @@ def render_model(model_dir: str | Path, out: str | Path, *, half_thickness_mm: f
                  + (" (midline)" if offset_mm == 0 else f" (midline {offset_mm:+g} mm)"))
     fig.tight_layout()
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = out.with_name(f".{out.name}.tmp")  # atomic: write beside the target, then replace it
-    fig.savefig(tmp, format="png", bbox_inches="tight")
+    with atomic_path(out) as tmp:
+        fig.savefig(tmp, format="png", bbox_inches="tight")
     plt.close(fig)
-    os.replace(tmp, out)
     return out

@@ -13,10 +13,10 @@ import numpy as np
 
 from tonguepipe.assign.core import Assignment
 from tonguepipe.assign.properties import MUCOSA, TISSUES
+from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.model import Mesh
 
 from .shared import Domain, SharedModel, write_shared_model
-from .stream import atomic_write_bytes, atomic_write_text
 
 #: How many element ids the aux fragment lists per diagnostic.
 AUX_LIST_LIMIT = 2000

@@ -21,10 +21,10 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from tonguepipe.assign.modelfile import load_model
+from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
 
 from .shared import N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD
-from .stream import atomic_write_text
 from .templates import fmt, render, set_text, template
 
 FULL_ACTIVATION_MPA = 0.35

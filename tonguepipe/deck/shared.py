@@ -23,9 +23,10 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
 
-from .stream import atomic_write_text, element_block, fibre_block, id_list, node_block
+from .stream import element_block, fibre_block, id_list, node_block
 from .templates import render, template
 
 XML_HEAD = '<?xml version="1.0" encoding="ISO-8859-1"?>\n'

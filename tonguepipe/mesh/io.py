@@ -15,13 +15,11 @@ Other formats (``.vtu``, ``.msh``, ``.inp``, ``.vtk``, ``.xdmf`` …) go through
 from __future__ import annotations
 
 import os
-import tempfile
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import InputFileError, MeshError
 from tonguepipe.model import Mesh
 
@@ -80,24 +78,6 @@ def is_meshio_path(path: str | os.PathLike) -> bool:
 
 
 # --------------------------------------------------------------------------------------------- atomic
-@contextmanager
-def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
-    """Yield a temp path in the target's folder (same suffix); on success it replaces ``target``."""
-    target = Path(target)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=target.suffix or ".tmp", dir=target.parent)
-    os.close(fd)
-    tmp_path = Path(tmp)
-    # mkstemp makes 0600 files; give the result the usual umask-based mode of a new file.
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp_path, 0o666 & ~umask)
-    try:
-        yield tmp_path
-        os.replace(tmp_path, target)
-    finally:
-        if tmp_path.exists():
-            tmp_path.unlink()
 
 
 def write_text_atomic(path: str | os.PathLike, text: str) -> None:

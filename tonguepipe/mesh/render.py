@@ -53,7 +53,7 @@ def render(
     import matplotlib.pyplot as plt
     from matplotlib.collections import PolyCollection
 
-    from tonguepipe.mesh.io import atomic_path
+    from tonguepipe.atomic import atomic_path
 
     faces = surface.boundary_faces(mesh.tets)
     points = np.asarray(mesh.points, dtype=float)

@@ -29,6 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_write_text as _atomic_write_text
 from tonguepipe.errors import InputFileError, StudyError
 
 from .designs import Design, make_design
@@ -51,13 +52,8 @@ SECONDS_PER_NODE = 1.5e-3
 
 
 def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temp file in the same folder and os.replace (never half-written)."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    with open(tmp, "w") as fh:
-        fh.write(text)
-        fh.flush()
-        os.fsync(fh.fileno())
-    os.replace(tmp, path)
+    """Study files and completion markers: atomic and fsync'ed, so a finished run survives a crash."""
+    _atomic_write_text(path, text, durable=True)
 
 
 def sha256_file(path: Path) -> str:
