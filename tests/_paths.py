@@ -20,3 +20,11 @@ def _shared() -> Path:
 
 SHARED = _shared()
 REFERENCE_FEBIO = SHARED / "reference" / "febio"
+
+
+def logged_febio_run(summary: dict) -> dict:
+    """The FEBio run of a reference folder's summary.json whose log the folder holds.
+
+    The small decks were run with two FEBio builds (``skyline`` wrote the log); the large deck with Pardiso only.
+    """
+    return summary["runs"][summary.get("log_build", "skyline")]

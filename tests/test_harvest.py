@@ -13,6 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _paths import logged_febio_run
 from test_study_devmodel import REF, dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import run_study
@@ -27,7 +28,7 @@ CASES = sorted(p.name for p in REF.iterdir() if p.is_dir())
 @pytest.mark.parametrize("case", CASES)
 def test_parse_log_matches_febio_reference_summaries(case):
     summary = json.loads((REF / case / "summary.json").read_text())
-    run = summary["runs"]["skyline"]
+    run = logged_febio_run(summary)
     lg = parse_log(REF / case / "febio.log.gz")
     assert lg.ok == run["normal_termination"]
     assert lg.counters == (run["steps"], run["equilibrium_iterations"], run["rhs_evaluations"],

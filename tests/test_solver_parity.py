@@ -20,7 +20,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO
+from _paths import REFERENCE_FEBIO, logged_febio_run
 
 from tonguepipe.solver import cli
 from tonguepipe.solver.api import solve
@@ -44,9 +44,10 @@ UNSUPPORTED = {
 }
 
 
+
 def _ref_counts(folder: Path) -> tuple:
     if (folder / "summary.json").exists():
-        run = json.loads((folder / "summary.json").read_text())["runs"]["skyline"]
+        run = logged_febio_run(json.loads((folder / "summary.json").read_text()))
         return (run["steps"], run["equilibrium_iterations"], run["rhs_evaluations"],
                 run["stiffness_reformations"])
     gold = json.loads((folder.parent / "summary.json").read_text())[folder.name]["gold"]

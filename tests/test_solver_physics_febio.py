@@ -13,10 +13,11 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO
+from _paths import REFERENCE_FEBIO, logged_febio_run
 
 REF = REFERENCE_FEBIO
 pytestmark = pytest.mark.skipif(not REF.is_dir(), reason="FEBio reference decks not available")
+
 
 
 def last_node_record(text: str) -> np.ndarray:
@@ -44,7 +45,7 @@ def counts_of(case: str) -> tuple[int, int, int, int]:
         s = json.loads((REF / "testsuite" / "summary.json").read_text())[case.split("/")[1]]["febio_4_11_skyline"]
         keys = ("time_steps", "equilibrium_iterations", "rhs_evaluations", "stiffness_reformations")
     else:
-        s = json.loads((REF / case / "summary.json").read_text())["runs"]["skyline"]
+        s = logged_febio_run(json.loads((REF / case / "summary.json").read_text()))
         keys = ("steps", "equilibrium_iterations", "rhs_evaluations", "stiffness_reformations")
     return tuple(int(s[k]) for k in keys)
 
