@@ -11,14 +11,18 @@ from __future__ import annotations
 
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
+from . import memory
+from .fast import STRATEGIES
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
 from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
+from .memory import InsufficientMemory
+from .timing import Timings
 
 
 @dataclass
@@ -38,6 +42,12 @@ class SolveResult:
     node_ids: np.ndarray | None = None      # (n_nodes,) FEBio node ids
     log: str | None = None
     records: list = field(default_factory=list)   # last record of each logfile request
+    strategy: str = "exact"                 # the strategy that produced the answer
+    fallback_reason: str = ""               # why the fast strategy handed over to the exact path
+    threads: int = 1
+    timings: dict = field(default_factory=dict)   # phase -> {"s": seconds, "calls": n} (timing.Timings)
+    linear_stats: dict | None = None        # linsolve.LinearStats of the last linear solver
+    krylov_iterations: int = 0              # fast strategy: preconditioned Krylov iterations in all
 
     @property
     def exit_code(self) -> int:
@@ -102,82 +112,109 @@ def _reference_fibres(d, md) -> np.ndarray:
     return np.ascontiguousarray(f)
 
 
-def _prime_pardiso() -> None:
-    """Point pypardiso at MKL once (PYPARDISO_MKL_RT).
+def _linear_solver_factory(options: SolveOptions):
+    """make(kind, symmetric, node_of_eq, single=False) -> LinearSolver, with this solve's Pardiso options."""
+    from .linsolve import LinearSolver, PardisoOptions
 
-    Without it every PyPardisoSolver() searches sys.prefix recursively for mkl_rt: about 1 s per
-    stiffness reformation on this machine, more than the factorisation itself.
+    base = options.linear or PardisoOptions()
+
+    def make(kind: str, symmetric: bool, node_of_eq=None, *, single: bool = False):
+        k = kind if kind in ("pardiso", "superlu", "amg") else "auto"
+        return LinearSolver(k, symmetric=symmetric, node_of_eq=node_of_eq,
+                            options=replace(base, single=single or base.single,
+                                            memory_limit=options.memory_limit))
+
+    return make
+
+
+@dataclass
+class SolveOptions:
+    """How :func:`solve` runs a deck (everything but the deck and the output files).
+
+    * ``strategy``: ``"exact"`` (default) follows FEBio 4.11's path: the same time steps, iterations, RHS
+      evaluations and reformations as FEBio, displacements equal to round-off. ``"fast"`` reaches the
+      deck's convergence tolerances at the final time with far fewer factorisations (large load steps, a
+      predictor, Newton–Krylov on a reused single-precision factor: :mod:`tonguepipe.solver.fast`), and
+      reruns the deck on the exact path when it fails (``fallback``).
+    * ``threads``: threads of MKL (Pardiso) and of the numba element loop; None = $TONGUEPIPE_SOLVER_THREADS
+      or 1 (the default in studies: one worker per core).
+    * ``linear``: :class:`tonguepipe.solver.linsolve.PardisoOptions` of the exact path (and the base of the
+      fast one).
+    * ``fast``: :class:`tonguepipe.solver.fast.FastOptions`.
+    * ``u0``: (n_nodes, 3) start guess of the fast strategy's first load step (e.g. a neighbouring run's
+      answer); the exact path ignores it, as FEBio starts from zero.
+    * ``memory_limit``: bytes this solve may use (None: $TONGUEPIPE_SOLVER_MEMORY, e.g. ``2G``, else what
+      the machine has); a model that needs more is refused before the solve starts.
     """
-    # MKL loads here (lazily): one thread per solve unless asked otherwise (see cli._single_threaded_by_default)
-    os.environ.setdefault("MKL_NUM_THREADS", os.environ.get("TONGUEPIPE_SOLVER_THREADS", "1"))
-    if os.environ.get("PYPARDISO_MKL_RT"):
-        return
-    import glob
-    import sys
 
-    for pattern in (f"{sys.prefix}/lib/libmkl_rt.so*", f"{sys.prefix}/lib/libmkl_rt*.dylib",
-                    f"{sys.prefix}/Library/bin/mkl_rt*.dll"):
-        hits = sorted(glob.glob(pattern), key=len)
-        if hits:
-            os.environ["PYPARDISO_MKL_RT"] = hits[0]
-            return
-    try:
-        import pypardiso
-
-        os.environ["PYPARDISO_MKL_RT"] = pypardiso.PyPardisoSolver().libmkl._name
-    except Exception:   # no MKL: linsolve falls back to SuperLU/AMG
-        pass
-
-
-def _linear_solver_factory(kind: str, symmetric: bool):
-    from .linsolve import LinearSolver
-
-    _prime_pardiso()
-
-    k = kind if kind in ("pardiso", "superlu", "amg") else "auto"
-    return LinearSolver(k, symmetric=symmetric)
+    strategy: str = "exact"
+    threads: int | None = None
+    linear: object | None = None
+    fast: object | None = None
+    fallback: bool = True
+    u0: np.ndarray | None = None
+    memory_limit: float | None = None
 
 
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
           plot: str | os.PathLike | None = None, *, silent: bool = True,
-          backend: str = "auto") -> SolveResult:
-    """Solve a deck; write the FEBio-format log (``log``) and a VTU of the final state (``plot``)."""
-    from .timestepper import Analysis
+          backend: str = "auto", strategy: str | None = None, threads: int | None = None,
+          options: SolveOptions | None = None) -> SolveResult:
+    """Solve a deck; write the FEBio-format log (``log``) and a VTU of the final state (``plot``).
 
+    ``strategy`` (``"exact"`` | ``"fast"``) and ``threads`` override the fields of ``options``.
+    """
+    opts = options or SolveOptions()
+    if strategy is not None:
+        opts = replace(opts, strategy=strategy)
+    if threads is not None:
+        opts = replace(opts, threads=threads)
     t0 = time.perf_counter()
+    if opts.strategy not in STRATEGIES:
+        return SolveResult(False, f"unknown strategy {opts.strategy!r} ({', '.join(STRATEGIES)})",
+                           status="input error")
+    timings = Timings()
     try:
-        model = read_feb(deck)
-        domains = build_domains(model)
-        _check_initial_state(model, domains)
+        with timings("read"):
+            model = read_feb(deck)
+            domains = build_domains(model)
+            _check_initial_state(model, domains)
+            _check_memory(model, opts)
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
+    n_threads = _apply_threads(opts.threads)
     if log == "auto":   # the CLI without -o: <logfile file="..."> if the deck names one, else deck.log
         log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
-    logw = LogWriter(log, echo=not silent)
-    write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
-                 n_materials=len(model.materials))
-    rec = DataRecorder(model, logw)
-    ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
-    try:
-        summary = ana.run()
-    except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
-        from .timestepper import RunSummary
-
-        logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
-        summary = RunSummary(False, f"internal error: {type(exc).__name__}: {exc}", ana.steps_done,
-                             *ana.totals, u=None)
-    write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
-                     summary.reformations)
-    if summary.ok and not summary.last_record_written:
-        ana.write_final_record(summary.time, summary.u)
-    wall = time.perf_counter() - t0
-    write_termination(logw, summary.ok, wall, input_s=input_s)
-    logw.close(keep=True)
+    strategy_used = opts.strategy
+    fallback_reason = ""
+    ana, summary, logw, rec = _run(model, domains, deck, log, plot, silent, backend, opts, timings)
+    if opts.strategy == "fast" and not isinstance(summary, InsufficientMemory) and not summary.ok \
+            and opts.fallback:
+        # the fast strategy gave up (or its run failed): FEBio's path decides, from scratch
+        fallback_reason = summary.message
+        logw.close(keep=False)
+        strategy_used = "exact (fast strategy fell back)"
+        ana, summary, logw, rec = _run(model, domains, deck, log, plot, silent, backend,
+                                       replace(opts, strategy="exact"), timings,
+                                       note=f"the fast strategy failed: {fallback_reason}")
+    if isinstance(summary, InsufficientMemory):
+        logw.close(keep=False)
+        return SolveResult(False, f"{model.path}: {summary}", status="input error",
+                           wall_time=time.perf_counter() - t0)
+    with timings("log"):
+        write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
+                         summary.reformations)
+        if summary.ok and not summary.last_record_written:
+            ana.write_final_record(summary.time, summary.u)
+        wall = time.perf_counter() - t0
+        write_termination(logw, summary.ok, wall, input_s=input_s, timings=timings)
+        logw.close(keep=True)
     if plot is not None:
         from .plot import write_vtu
 
         write_vtu(plot, model, summary.u, ana.mech, summary.time)
+    lin = getattr(getattr(ana, "solver", None), "lin", None)
     return SolveResult(
         ok=summary.ok,
         message="normal termination" if summary.ok else summary.message,
@@ -186,7 +223,73 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall_time=time.perf_counter() - t0,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
-        log=None if log is None else str(log), records=rec.records)
+        log=None if log is None else str(log), records=rec.records,
+        strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
+        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict(),
+        krylov_iterations=getattr(ana, "krylov_iterations", 0))
+
+
+def _run(model, domains, deck, log, plot, silent, backend, opts: SolveOptions, timings: Timings,
+         note: str = ""):
+    """One attempt at the whole analysis with one strategy: (analysis, summary, log writer, recorder)."""
+    from .fast import FastAnalysis, FastStrategyFailed
+    from .timestepper import Analysis, RunSummary
+
+    logw = LogWriter(log, echo=not silent)
+    write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
+                 n_materials=len(model.materials))
+    logw.write(f" STRATEGY: {opts.strategy}" + (f" ({note})" if note else "") + "\n\n")
+    rec = DataRecorder(model, logw)
+    make = _linear_solver_factory(opts)
+    if opts.strategy == "fast":
+        ana = FastAnalysis(model, domains, logw, rec, make, backend=backend, timings=timings,
+                           options=opts.fast, u0=opts.u0)
+    else:
+        ana = Analysis(model, domains, logw, rec, make, backend=backend, timings=timings)
+    try:
+        summary = ana.run()
+    except InsufficientMemory as exc:
+        summary = exc
+    except FastStrategyFailed as exc:
+        logw.write(f"\n\nFAST STRATEGY FAILED: {exc}\n")
+        summary = RunSummary(False, f"fast strategy failed: {exc}", ana.steps_done, *ana.totals, u=None)
+    except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
+        logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
+        summary = RunSummary(False, f"internal error: {type(exc).__name__}: {exc}", ana.steps_done,
+                             *ana.totals, u=None)
+    finally:
+        lin = getattr(getattr(ana, "solver", None), "lin", None)
+        if lin is not None:
+            lin.release()     # the factor's memory goes now, not whenever the analysis is collected
+    return ana, summary, logw, rec
+
+
+def _apply_threads(threads: int | None) -> int:
+    """Set MKL's and numba's thread counts for this solve; returns the count."""
+    n = threads
+    if n is None:
+        try:
+            n = int(os.environ.get("TONGUEPIPE_SOLVER_THREADS", "1"))
+        except ValueError:
+            n = 1
+    n = max(1, int(n))
+    os.environ["TONGUEPIPE_SOLVER_THREADS"] = str(n)      # read by the numba kernels at set-up
+    try:
+        from . import pardiso
+
+        pardiso.set_threads(n)
+    except OSError:       # no MKL: SuperLU/AMG
+        pass
+    return n
+
+
+def _check_memory(model: FEModel, opts: SolveOptions) -> None:
+    """Refuse a model that cannot fit (InsufficientMemory) before anything big is allocated."""
+    single = opts.strategy == "fast" and getattr(opts.fast, "single", True)
+    n_eq = 3 * model.n_nodes      # an upper bound: fixed dofs are not known before the masks
+    est = memory.estimate_model(model.n_nodes, model.n_elements, n_eq, single=single)
+    memory.apply_limit(est, opts.memory_limit)
+    memory.check_model(est, str(model.path))
 
 
 def _check_initial_state(model: FEModel, domains) -> None:

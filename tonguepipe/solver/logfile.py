@@ -161,14 +161,30 @@ def write_statistics(log: LogWriter, steps: int, iters: int, rhs: int, reforms: 
     log.write("\tAvg iterations per solve ............ : 0\n\n")
 
 
-def write_termination(log: LogWriter, ok: bool, wall: float, *, input_s: float = 0.0) -> None:
-    """Elapsed time, FEBio's timing block (input, solve, total in ``H:MM:SS (x sec)``) and the end line."""
+# the solver's phases (timing.Timings) in FEBio's timing-block rows
+_PHASE_LABELS = (("records", "IO-time (plot, dmp, data)"), ("stiffness", "evaluating stiffness"),
+                 ("residual", "evaluating residual"), ("analyse", "symbolic factorisation"),
+                 ("factor", "numeric factorisation"), ("solve", "back-substitution"),
+                 ("krylov", "Krylov iterations"))
+
+
+def write_termination(log: LogWriter, ok: bool, wall: float, *, input_s: float = 0.0,
+                      timings=None) -> None:
+    """Elapsed time, FEBio's timing block (input, solve, total in ``H:MM:SS (x sec)``) and the end line.
+
+    With ``timings`` (a timing.Timings), the solve's phases follow "Solve time" as FEBio's indented rows.
+    """
     solve_s = max(wall - input_s, 0.0)
-    log.write(f"\tTime in linear solver: {_hms(solve_s)}\n\n\n Elapsed time : {_hms(wall)}\n\n")
+    sec = {} if timings is None else timings.seconds
+    linear = sum(sec.get(k, 0.0) for k in ("factor", "solve", "krylov")) if sec else solve_s
+    log.write(f"\tTime in linear solver: {_hms(linear)}\n\n\n Elapsed time : {_hms(wall)}\n\n")
     log.write(" T I M I N G   I N F O R M A T I O N\n\n")
-    for label, sec in (("Input time", input_s), ("Solve time", solve_s), ("Total elapsed time", wall)):
+    rows = [("Input time", input_s), ("Solve time", solve_s)]
+    rows += [("   " + label, sec[k]) for k, label in _PHASE_LABELS if k in sec]
+    rows.append(("Total elapsed time", wall))
+    for label, s in rows:
         head = f"\t{label} "
-        log.write(head + "." * max(34 - len(head), 1) + f" : {_hms(sec)} ({sec:g} sec)\n\n")
+        log.write(head + "." * max(34 - len(head), 1) + f" : {_hms(s)} ({s:g} sec)\n\n")
     log.write("\n N O R M A L   T E R M I N A T I O N\n\n" if ok else
               "\n E R R O R   T E R M I N A T I O N\n\n")
 

@@ -26,6 +26,8 @@ import numpy as np
 
 from .fe_model import SolverSettings
 from .mechanics import Mechanics, NegativeJacobian
+from .memory import InsufficientMemory
+from .timing import Timings
 
 
 class StepFailed(Exception):
@@ -74,8 +76,9 @@ class NewtonSolver:
     """FEBio's Quasin loop for one Mechanics (one set of free/prescribed dofs)."""
 
     def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
-                 node_ids: np.ndarray):
+                 node_ids: np.ndarray, timings: Timings | None = None):
         self.mech = mech
+        self.timings = timings if timings is not None else Timings()
         self.s = settings
         self.lin = linear_solver
         self.log = log
@@ -94,7 +97,8 @@ class NewtonSolver:
         return u
 
     def _residual(self, u: np.ndarray) -> np.ndarray:
-        f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
+        with self.timings("residual"):
+            f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
         self.n_rhs += 1
         return (self._fext - f).ravel()[self.free_dofs]
 
@@ -102,11 +106,12 @@ class NewtonSolver:
         if self.n_ref >= self.s.max_refs:
             raise StepFailed("Max nr of reformations reached.")
         self.log.write(f"Reforming stiffness matrix: reformation #{self.n_ref + 1}\n\n")
-        if hasattr(self.mech, "force_and_stiffness"):
-            f, K_ff, K_fp = self.mech.force_and_stiffness(u, self._ascl)
-        else:
-            K_ff, K_fp = self.mech.stiffness(u, self._ascl)
-            f = None
+        with self.timings("stiffness"):
+            if hasattr(self.mech, "force_and_stiffness"):
+                f, K_ff, K_fp = self.mech.force_and_stiffness(u, self._ascl)
+            else:
+                K_ff, K_fp = self.mech.stiffness(u, self._ascl)
+                f = None
         if not self.first_reform_done:
             self.log.write("===== reforming stiffness matrix:\n"
                            f"\tNr of equations ........................... : {self.n_equations}\n"
@@ -117,7 +122,10 @@ class NewtonSolver:
         self._k_bad = not np.all(np.isfinite(K_ff.data))
         if not self._k_bad:
             try:
-                self.lin.factor(K_ff)
+                with self.timings("factor"):
+                    self.lin.factor(K_ff)
+            except InsufficientMemory:
+                raise
             except Exception as exc:   # singular matrix or backend failure: a failed attempt
                 raise StepFailed(f"Linear solver failed: {exc}") from None
         self.K_fp = K_fp
@@ -135,7 +143,8 @@ class NewtonSolver:
         for v, w in zip(reversed(self.V), reversed(self.W), strict=False):
             tmp += (w @ tmp) * v
         try:
-            x = np.asarray(self.lin.solve(tmp), dtype=float).ravel()
+            with self.timings("solve"):
+                x = np.asarray(self.lin.solve(tmp), dtype=float).ravel()
         except Exception:   # the linear solver refuses non-finite output: FEBio's NaN-in-solution case
             return np.full_like(R, np.nan)
         for v, w in zip(self.V, self.W, strict=False):
@@ -252,9 +261,11 @@ class NewtonSolver:
         if p.reform_now or s_.max_ups == 0 or self.K_fp is None:
             f = self._reform(u_old)
             if f is None:
-                f = self.mech.internal_force(u_old, self._ascl)
+                with self.timings("residual"):
+                    f = self.mech.internal_force(u_old, self._ascl)
         else:
-            f = self.mech.internal_force(u_old, self._ascl)
+            with self.timings("residual"):
+                f = self.mech.internal_force(u_old, self._ascl)
         self.n_rhs += 1
         R0 = (p.f_ext - f).ravel()[self.free_dofs]
         if len(presc):

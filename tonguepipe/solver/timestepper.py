@@ -27,6 +27,7 @@ from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .newton import NewtonSolver, StepProblem
+from .timing import Timings
 
 
 @dataclass
@@ -98,8 +99,9 @@ class Analysis:
     """Runs all steps of a model; writes the iteration history and records to the log."""
 
     def __init__(self, model: FEModel, domains: list[Domain], log: LogWriter, recorder: DataRecorder,
-                 make_linear_solver, *, backend: str = "auto"):
+                 make_linear_solver, *, backend: str = "auto", timings: Timings | None = None):
         self.model = model
+        self.timings = timings if timings is not None else Timings()
         self.domains = domains
         self.log = log
         self.rec = recorder
@@ -116,6 +118,10 @@ class Analysis:
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
         if not self.model.outputs:
             return
+        with self.timings("records"):
+            self._write_record_now(t, u, ascl)
+
+    def _write_record_now(self, t: float, u: np.ndarray, ascl) -> None:
         elem_out = self.mech.element_output(u, ascl) if self.rec.needs_elements() else None
         reaction = None
         if any(r.kind == "node" and any(v.startswith("R") for v in r.variables)
@@ -128,16 +134,26 @@ class Analysis:
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
         key = masks.key()
         if key != self._mech_key:
-            kw = {"backend": self.backend} if self.backend != "auto" else {}
-            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            self._new_mechanics(masks)
             lin = self.make_linear_solver(step.control.solver.linear_solver,
-                                          getattr(self.mech, "symmetric", True))
+                                          getattr(self.mech, "symmetric", True), self._node_of_eq())
             self.solver = NewtonSolver(self.mech, step.control.solver, lin, self.log,
-                                       node_ids=self.model.node_ids)
+                                       node_ids=self.model.node_ids, timings=self.timings)
             self._mech_key = key
         else:
             self.solver.s = step.control.solver
         return self.solver
+
+    def _new_mechanics(self, masks: _Masks) -> None:
+        kw = {"backend": self.backend} if self.backend != "auto" else {}
+        if self.solver is not None:       # the old factorisation's memory goes before the new one's
+            self.solver.lin.release()
+        with self.timings("setup"):
+            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+
+    def _node_of_eq(self) -> np.ndarray:
+        """The node of each free equation (Pardiso's 3×3 node blocks)."""
+        return np.flatnonzero(self.mech.free.ravel()) // 3
 
     # ------------------------------------------------------------------ the run
     def run(self) -> RunSummary:
