@@ -60,3 +60,77 @@ def test_singular_matrix_is_a_typed_error(kind):
     K = sparse.csr_matrix(np.diag([1.0, 0.0, 2.0]))  # an unconnected dof: an empty row
     with pytest.raises(LinearSolverError):
         LinearSolver(kind).factor(K)
+
+
+# ------------------------------------------------------------------ Pardiso through ctypes (issue 10)
+
+needs_mkl = pytest.mark.skipif(not pardiso_available(), reason="MKL Pardiso not available")
+
+
+def elastic_like(n_nodes=40, seed=1, shift=0.0):
+    """An SPD matrix with 3×3 node blocks (a random node graph), minus ``shift``·diag(K) to make it indefinite."""
+    rng = np.random.default_rng(seed)
+    n = 3 * n_nodes
+    pairs = rng.integers(0, n_nodes, (4 * n_nodes, 2))
+    rows, cols, vals = [], [], []
+    for a, b in pairs:
+        B = rng.standard_normal((3, 3))
+        for i in range(3):
+            for j in range(3):
+                rows += [3 * a + i, 3 * b + j]
+                cols += [3 * b + j, 3 * a + i]
+                vals += [B[i, j], B[i, j]]
+    A = sparse.csr_matrix((vals, (rows, cols)), shape=(n, n))
+    K = (A @ A.T + sparse.eye(n)).tocsr()
+    return (K - shift * sparse.diags(K.diagonal())).tocsr()
+
+
+@needs_mkl
+def test_pardiso_blocks_with_padded_nodes_solve_exactly():
+    """3×3 node blocks where some nodes have 1 or 2 free equations (identity padding) = plain CSR."""
+    from tonguepipe.solver.linsolve import PardisoOptions
+
+    K = elastic_like()
+    keep = np.ones(K.shape[0], bool)
+    keep[[0, 1, 5, 30, 31, 32, 100]] = False          # node 0 keeps 1 dof, node 1 two, node 10 none
+    Kf = K[keep][:, keep].tocsr()
+    node_of_eq = np.flatnonzero(keep) // 3
+    b = np.linspace(1, 2, Kf.shape[0])
+    x_ref = np.linalg.solve(Kf.toarray(), b)
+    for opts in (PardisoOptions(), PardisoOptions(blocks=False), PardisoOptions(cholesky_first=False)):
+        ls = LinearSolver("pardiso", node_of_eq=node_of_eq, options=opts)
+        ls.factor(Kf)
+        assert np.abs(ls.solve(b) - x_ref).max() <= 1e-10 * np.abs(x_ref).max()
+
+
+@needs_mkl
+def test_pardiso_analyses_a_pattern_once_and_switches_to_ldlt_when_not_positive_definite():
+    K = elastic_like()
+    node_of_eq = np.arange(K.shape[0]) // 3
+    ls = LinearSolver("pardiso", node_of_eq=node_of_eq)
+    b = np.ones(K.shape[0])
+    for scale in (1.0, 2.0, 3.0):                 # new values, same pattern: no new analysis
+        ls.factor((scale * K).tocsr())
+        assert np.linalg.norm(scale * K @ ls.solve(b) - b) <= 1e-10 * np.linalg.norm(b)
+    assert ls.stats.analyses == 1 and ls.stats.factorisations == 3 and ls.stats.mtypes == [2, 2, 2]
+    Kind = elastic_like(shift=0.9)                 # indefinite: Cholesky fails, LDLᵀ takes over for good
+    assert np.linalg.eigvalsh(Kind.toarray()).min() < 0
+    ls.factor(Kind)
+    ls.factor(K)
+    assert ls.stats.mtypes[-2:] == [-2, -2] and ls.stats.failed_factorisations == 1
+    assert np.linalg.norm(K @ ls.solve(b) - b) <= 1e-10 * np.linalg.norm(b)
+
+
+@needs_mkl
+def test_single_precision_factor_is_refined_to_double_accuracy():
+    from tonguepipe.solver.linsolve import PardisoOptions
+
+    K = elastic_like(n_nodes=60)
+    ls = LinearSolver("pardiso", node_of_eq=np.arange(K.shape[0]) // 3, options=PardisoOptions(single=True))
+    ls.factor(K)
+    b = np.cos(np.arange(K.shape[0]))
+    raw = ls.precondition(b)                       # the factor alone: single-precision accuracy
+    assert 1e-12 < np.linalg.norm(K @ raw - b) / np.linalg.norm(b) < 1e-3
+    x = ls.solve(b)                                # refined against the double K
+    assert np.linalg.norm(K @ x - b) <= 1e-11 * np.linalg.norm(b)
+    assert ls.stats.refine_steps >= 1

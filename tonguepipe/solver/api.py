@@ -47,7 +47,6 @@ class SolveResult:
     threads: int = 1
     timings: dict = field(default_factory=dict)   # phase -> {"s": seconds, "calls": n} (timing.Timings)
     linear_stats: dict | None = None        # linsolve.LinearStats of the last linear solver
-    krylov_iterations: int = 0              # fast strategy: preconditioned Krylov iterations in all
 
     @property
     def exit_code(self) -> int:
@@ -179,6 +178,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
             model = read_feb(deck)
             domains = build_domains(model)
             _check_initial_state(model, domains)
+            memory.release_free_heap()     # the parsed XML's freed pages
             _check_memory(model, opts)
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
@@ -225,8 +225,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
         log=None if log is None else str(log), records=rec.records,
         strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
-        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict(),
-        krylov_iterations=getattr(ana, "krylov_iterations", 0))
+        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict())
 
 
 def _run(model, domains, deck, log, plot, silent, backend, opts: SolveOptions, timings: Timings,

@@ -1,6 +1,7 @@
 """``tonguepipe-solve``: the bundled solver with FEBio's command-line interface.
 
     tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+                     [-strategy exact|fast] [-threads N] [-memory SIZE]
 
 Exit status 0 on normal termination, 1 on an input error or an error termination (as FEBio).
 """
@@ -11,6 +12,7 @@ import sys
 from pathlib import Path
 
 USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+                        [-strategy exact|fast] [-threads N] [-memory SIZE]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks.
@@ -21,6 +23,12 @@ auto time stepper) for spec-4.0 and spec-2.5 decks.
   -p file      plot of the final state as a VTU file (VTK XML; NOT FEBio's binary .xplt)
   -silent      no screen output (an input error is still reported on stderr, one line)
   -nosplash    no banner
+  -strategy S  exact (default): FEBio 4.11's path (its time steps, iterations and reformations);
+               fast: the deck's convergence test at the final time with few factorisations (large
+               load steps, BFGS on a kept single-precision factor); falls back to exact if it fails
+  -threads N   threads for Pardiso and the element loop (default $TONGUEPIPE_SOLVER_THREADS or 1)
+  -memory SIZE refuse a model that needs more than SIZE (e.g. 2G; default: the machine's free memory,
+               or $TONGUEPIPE_SOLVER_MEMORY)
   -noconfig, -config file   accepted and ignored (FEBio's febio.xml)
   -h, --help   this text
 
@@ -33,12 +41,35 @@ class UsageError(Exception):
 
 
 def parse_args(argv: list[str]) -> dict:
-    opts = {"input": None, "log": None, "plot": None, "silent": False, "nosplash": False}
+    opts = {"input": None, "log": None, "plot": None, "silent": False, "nosplash": False,
+            "strategy": "exact", "threads": None, "memory": None}
     i = 0
     while i < len(argv):
         a = argv[i]
+        if a.startswith("--") and "=" in a:          # --strategy=fast
+            a, val = a.split("=", 1)
+            argv = argv[:i] + [a, val] + argv[i + 1:]
         if a in ("-h", "--help", "-help"):
             opts["help"] = True
+        elif a in ("-strategy", "--strategy", "-threads", "--threads", "-memory", "--memory"):
+            if i + 1 >= len(argv):
+                raise UsageError(f"option {a} needs a value")
+            key, val = a.lstrip("-"), argv[i + 1]
+            if key == "strategy" and val not in ("exact", "fast"):
+                raise UsageError(f"-strategy {val}: expected exact or fast")
+            if key == "threads":
+                if not val.isdigit() or int(val) < 1:
+                    raise UsageError(f"-threads {val}: expected a positive integer")
+                val = int(val)
+            if key == "memory":
+                from .memory import parse_size
+
+                try:
+                    val = parse_size(val)
+                except ValueError as exc:
+                    raise UsageError(str(exc)) from None
+            opts[key] = val
+            i += 1
         elif a in ("-i", "-o", "-p", "-config"):
             if i + 1 >= len(argv):
                 raise UsageError(f"option {a} needs a file name")
@@ -59,6 +90,18 @@ def parse_args(argv: list[str]) -> dict:
             raise UsageError(f"unexpected argument {a}")
         i += 1
     return opts
+
+
+def _threads_env(n: int | None) -> None:
+    """-threads N: MKL, OpenMP, OpenBLAS and the element loop get N threads (set before numpy loads)."""
+    import os
+
+    if n is None:
+        _single_threaded_by_default()
+        return
+    os.environ["TONGUEPIPE_SOLVER_THREADS"] = str(n)
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ[var] = str(n)
 
 
 def _single_threaded_by_default() -> None:
@@ -88,8 +131,8 @@ def main(argv: list[str] | None = None) -> int:
     if opts["input"] is None:
         print(f"error: no input file (-i deck.feb)\n\n{USAGE}", file=sys.stderr)
         return 1
-    _single_threaded_by_default()
-    from .api import solve
+    _threads_env(opts["threads"])
+    from .api import SolveOptions, solve
 
     deck = Path(opts["input"])
     if not deck.exists() and deck.suffix != ".feb" and Path(str(deck) + ".feb").exists():
@@ -97,7 +140,8 @@ def main(argv: list[str] | None = None) -> int:
     log = opts["log"] or "auto"      # FEBio's default: <logfile file=...> or the deck name with .log
     if not opts["silent"] and not opts["nosplash"]:
         print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
-    result = solve(deck, log=log, plot=opts["plot"], silent=opts["silent"])
+    options = SolveOptions(strategy=opts["strategy"], threads=opts["threads"], memory_limit=opts["memory"])
+    result = solve(deck, log=log, plot=opts["plot"], silent=opts["silent"], options=options)
     if result.status == "input error":
         print(f"error: {result.message}", file=sys.stderr)
     elif not result.ok:

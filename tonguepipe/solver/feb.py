@@ -1137,6 +1137,7 @@ class _Reader:
             elemsets[name] = np.array([pos[int(i)] for i in ids], dtype=np.int64)
         for req in self.outputs:
             ctx, rec = req._ctx_el  # type: ignore[attr-defined]
+            del req._ctx_el     # an lxml element keeps the whole parsed deck alive (400 MB at 46k nodes)
             if isinstance(req.items, tuple):
                 try:
                     req.items = np.array([pos[int(i)] for i in req.items[1]], dtype=np.int64)

@@ -162,10 +162,10 @@ def write_statistics(log: LogWriter, steps: int, iters: int, rhs: int, reforms: 
 
 
 # the solver's phases (timing.Timings) in FEBio's timing-block rows
-_PHASE_LABELS = (("records", "IO-time (plot, dmp, data)"), ("stiffness", "evaluating stiffness"),
-                 ("residual", "evaluating residual"), ("analyse", "symbolic factorisation"),
-                 ("factor", "numeric factorisation"), ("solve", "back-substitution"),
-                 ("krylov", "Krylov iterations"))
+_PHASE_LABELS = (("setup", "initialisation (pattern)"), ("records", "IO-time (plot, dmp, data)"),
+                 ("stiffness", "evaluating stiffness"), ("residual", "evaluating residual"),
+                 ("analyse", "symbolic factorisation"), ("factor", "numeric factorisation"),
+                 ("solve", "back-substitution"))
 
 
 def write_termination(log: LogWriter, ok: bool, wall: float, *, input_s: float = 0.0,
@@ -176,7 +176,7 @@ def write_termination(log: LogWriter, ok: bool, wall: float, *, input_s: float =
     """
     solve_s = max(wall - input_s, 0.0)
     sec = {} if timings is None else timings.seconds
-    linear = sum(sec.get(k, 0.0) for k in ("factor", "solve", "krylov")) if sec else solve_s
+    linear = sum(sec.get(k, 0.0) for k in ("analyse", "factor", "solve")) if sec else solve_s
     log.write(f"\tTime in linear solver: {_hms(linear)}\n\n\n Elapsed time : {_hms(wall)}\n\n")
     log.write(" T I M I N G   I N F O R M A T I O N\n\n")
     rows = [("Input time", input_s), ("Solve time", solve_s)]
@@ -280,9 +280,19 @@ def _rows(ids: np.ndarray, table: np.ndarray, delim: str, fmt_spec: str | None) 
         for row_no, (i, vals) in enumerate(zip(ids.tolist(), table.tolist(), strict=False), start=1):
             out.append(_custom(fmt_spec, int(i), row_no, vals))
         return "".join(out)
-    lines = [delim.join([str(int(i))] + [fmt(v) for v in vals])
-             for i, vals in zip(ids.tolist(), table.tolist(), strict=False)]
-    return "\n".join(lines) + ("\n" if lines else "")
+    n, k = table.shape if table.ndim == 2 else (len(ids), 0)
+    if n == 0:
+        return ""
+    # one %-format per block of rows: the same text as fmt() per value ("%.12g" is what f"{v:.12g}"
+    # gives), about 3x faster on the 258k-element records of the 46k-node deck
+    line = "%d" + (delim.replace("%", "%%") + "%.12g") * k + "\n"
+    flat = np.column_stack([np.asarray(ids, dtype=np.int64).astype(object), table.astype(object)])
+    out = []
+    step = 4096
+    for a in range(0, n, step):
+        block = flat[a:a + step]
+        out.append((line * len(block)) % tuple(block.ravel().tolist()))
+    return "".join(out)
 
 
 def _custom(spec: str, ident: int, row: int, vals: list[float]) -> str:

@@ -68,6 +68,28 @@ def available_bytes() -> float:
     return avail
 
 
+def release_free_heap() -> None:
+    """Give the C heap's free pages back to the OS (glibc malloc_trim; a no-op elsewhere).
+
+    Parsing the 46k-node deck leaves ~400 MB of freed libxml2 memory in the heap, which glibc keeps (and
+    numpy's large arrays, mapped separately, never reuse); trimming after reading drops RSS to ~70 MB.
+    """
+    global _LIBC
+    if _LIBC is None:
+        try:
+            import ctypes
+
+            _LIBC = ctypes.CDLL("libc.so.6")
+            _LIBC.malloc_trim.argtypes = [ctypes.c_size_t]
+        except (OSError, AttributeError):
+            _LIBC = False
+    if _LIBC:
+        _LIBC.malloc_trim(0)
+
+
+_LIBC = None
+
+
 def rss_bytes() -> float:
     """Current resident set size of this process (bytes)."""
     try:

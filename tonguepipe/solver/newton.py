@@ -20,6 +20,7 @@ reformation; ``iterations`` counts completed iterations.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -49,6 +50,8 @@ class StepProblem:
     f_ext: np.ndarray
     ascl: list
     reform_now: bool = True
+    u_guess: np.ndarray | None = None      # fast strategy: start state (a predictor); FEBio starts at u_old
+    final: bool = False                    # fast strategy: the last load step (extra accuracy test)
 
 
 @dataclass
@@ -76,9 +79,23 @@ class NewtonSolver:
     """FEBio's Quasin loop for one Mechanics (one set of free/prescribed dofs)."""
 
     def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
-                 node_ids: np.ndarray, timings: Timings | None = None):
+                 node_ids: np.ndarray, timings: Timings | None = None, raw_factor: bool = False,
+                 final_dtol: float = 0.0, reset_norms_on_divergence: bool = True,
+                 reform_below_s: float = 0.0, reform_after_short: int = 2, backtrack: int = 0):
+        """The fast strategy's knobs (FEBio's path uses none): ``raw_factor`` applies the factor as it is
+        (a single-precision one unrefined: BFGS corrects it); ``final_dtol``: in a step marked ``final``,
+        also require ‖sΔu‖ ≤ final_dtol·‖u‖ (u the total displacement); ``reset_norms_on_divergence``
+        False keeps the step's first norms as the reference after a divergence (FEBio resets them to the
+        diverged values, which can let a blown-up iterate pass the relative tests)."""
+        self.reset_norms_on_divergence = reset_norms_on_divergence
+        self.reform_below_s = reform_below_s
+        self.reform_after_short = reform_after_short
+        self.backtrack = backtrack
+        self._short = 0
         self.mech = mech
         self.timings = timings if timings is not None else Timings()
+        self.raw_factor = raw_factor
+        self.final_dtol = final_dtol
         self.s = settings
         self.lin = linear_solver
         self.log = log
@@ -122,18 +139,31 @@ class NewtonSolver:
         self._k_bad = not np.all(np.isfinite(K_ff.data))
         if not self._k_bad:
             try:
-                with self.timings("factor"):
-                    self.lin.factor(K_ff)
+                self._timed_factor(K_ff)
             except InsufficientMemory:
                 raise
             except Exception as exc:   # singular matrix or backend failure: a failed attempt
                 raise StepFailed(f"Linear solver failed: {exc}") from None
         self.K_fp = K_fp
+        self._short = 0
         self.n_ref += 1
         self.n_ref_total_attempt += 1
         self.V: list[np.ndarray] = []
         self.W: list[np.ndarray] = []
         return f
+
+    def _timed_factor(self, K_ff) -> None:
+        """lin.factor(K), its seconds split into the symbolic analysis and the numeric factorisation."""
+        stats = getattr(self.lin, "stats", None)
+        a0 = stats.analyse_s if stats is not None else 0.0
+        t0 = time.perf_counter()
+        try:
+            self.lin.factor(K_ff)
+        finally:
+            da = (stats.analyse_s - a0) if stats is not None else 0.0
+            if da:
+                self.timings.add("analyse", da)
+            self.timings.add("factor", time.perf_counter() - t0 - da)
 
     # ------------------------------------------------------------------ BFGS
     def _solve(self, R: np.ndarray) -> np.ndarray:
@@ -144,7 +174,8 @@ class NewtonSolver:
             tmp += (w @ tmp) * v
         try:
             with self.timings("solve"):
-                x = np.asarray(self.lin.solve(tmp), dtype=float).ravel()
+                apply = self.lin.precondition if self.raw_factor else self.lin.solve
+                x = np.asarray(apply(tmp), dtype=float).ravel()
         except Exception:   # the linear solver refuses non-finite output: FEBio's NaN-in-solution case
             return np.full_like(R, np.nan)
         for v, w in zip(self.V, self.W, strict=False):
@@ -172,21 +203,16 @@ class NewtonSolver:
         s = 1.0
         lstol, lsmin, nmax = self.s.lstol, self.s.lsmin, self.s.lsiter
         if lstol <= 0:
-            x = x0 + du
-            return 1.0, self._residual(self._u_with(x)), x
+            return self._eval(x0, du, 1.0)
         r0 = du @ R0
         rmin = abs(r0)
         smin = s
         n = 0
         while True:
-            x = x0 + s * du
-            R1 = self._residual(self._u_with(x))
+            s, R1, x = self._eval(x0, du, s)
             if s < lsmin:
                 # NIKE3D's rule, as FEBio: take half a step and hope for the best
-                s = 0.5
-                x = x0 + s * du
-                R1 = self._residual(self._u_with(x))
-                return s, R1, x
+                return self._eval(x0, du, 0.5)
             r1 = du @ R1
             if n == 0 or abs(r1) < rmin:
                 smin = s
@@ -209,10 +235,20 @@ class NewtonSolver:
             if not (r > lstol and n < nmax):
                 break
         if n >= nmax:
-            s = smin
-            x = x0 + s * du
-            R1 = self._residual(self._u_with(x))
+            s, R1, x = self._eval(x0, du, smin)
         return s, R1, x
+
+    def _eval(self, x0: np.ndarray, du: np.ndarray, s: float):
+        """(s, R(x0 + s·du), x0 + s·du); with ``backtrack`` (fast strategy) s is halved while the
+        state inverts elements (FEBio fails the attempt at once)."""
+        for _ in range(self.backtrack):
+            x = x0 + s * du
+            try:
+                return s, self._residual(self._u_with(x)), x
+            except NegativeJacobian:
+                s *= 0.5
+        x = x0 + s * du
+        return s, self._residual(self._u_with(x)), x
 
     # ------------------------------------------------------------------ the step
     def solve_step(self, p: StepProblem) -> StepOutcome:
@@ -221,6 +257,11 @@ class NewtonSolver:
         self.n_ref = 0
         self.n_ref_total_attempt = 0
         self.n_iter = 0
+        # FEBio zeroes the BFGS update count at every step (FENewtonSolver::Quasin), reformed or not
+        self.V = []
+        self.W = []
+        self._short = 0
+        self._short_rule = self.reform_below_s > 0     # fast strategy: reform on short line searches
         self._ascl = p.ascl
         self._fext = p.f_ext
         u_old = p.u_old
@@ -248,16 +289,46 @@ class NewtonSolver:
         return (f"NAN detected in {what} vector at index {i}.\n"
                 f"Node id = {int(self.node_ids[node])}, dof = {comp} ('{'xyz'[comp]}')")
 
+    def _start_residual(self, p: StepProblem, u_start: np.ndarray, f: np.ndarray) -> np.ndarray:
+        """R0 = f_ext − f_int(u_start) − K_fp·(u_p,new − u_p,start) on the free equations (FEBio's F_d)."""
+        R0 = (p.f_ext - f).ravel()[self.free_dofs]
+        if len(self.presc_dofs):
+            R0 = R0 - self.K_fp @ (p.presc_new - u_start.ravel()[self.presc_dofs])
+        return R0
+
+    def _guess_residual(self, p: StepProblem) -> np.ndarray | None:
+        try:
+            with self.timings("residual"):
+                f = self.mech.internal_force(p.u_guess, self._ascl)
+        except NegativeJacobian:
+            return None
+        self.n_rhs += 1
+        return self._start_residual(p, p.u_guess, f)
+
+    def _choose_start(self, p: StepProblem, x_old, R_old):
+        """The start (x0, R0, K̂⁻¹R0) closer to equilibrium in K's energy norm: R·K̂⁻¹R estimates
+        (u − u*)ᵀK(u − u*); a residual norm alone misjudges a guess whose error sits in stiff
+        (near-incompressible) modes."""
+        R_guess = self._guess_residual(p)
+        du_old = self._solve(R_old)
+        if R_guess is None:
+            self.log.write("FAST STRATEGY: predictor rejected (it inverts elements)\n")
+            return x_old, R_old, du_old
+        du_guess = self._solve(R_guess)
+        if abs(float(du_guess @ R_guess)) < abs(float(du_old @ R_old)):
+            return p.u_guess.ravel()[self.free_dofs].copy(), R_guess, du_guess
+        self.log.write("FAST STRATEGY: predictor rejected (farther from equilibrium)\n")
+        return x_old, R_old, du_old
+
     def _quasin(self, p: StepProblem, u_old: np.ndarray) -> StepOutcome:
         s_ = self.s
         presc = self.presc_dofs
         # the state used by every evaluation after the first update: prescribed dofs at their new value
         self._u_template = u_old.copy()
         self._u_template.ravel()[presc] = p.presc_new
-        du_p = p.presc_new - u_old.ravel()[presc]
-        x0 = u_old.ravel()[self.free_dofs].copy()
+        x_old = u_old.ravel()[self.free_dofs]
 
-        # QNInit: reform at the old state (gives F_d), then the initial residual
+        # QNInit: reform at the start state (gives F_d), then the initial residual
         if p.reform_now or s_.max_ups == 0 or self.K_fp is None:
             f = self._reform(u_old)
             if f is None:
@@ -267,17 +338,21 @@ class NewtonSolver:
             with self.timings("residual"):
                 f = self.mech.internal_force(u_old, self._ascl)
         self.n_rhs += 1
-        R0 = (p.f_ext - f).ravel()[self.free_dofs]
-        if len(presc):
-            R0 = R0 - self.K_fp @ du_p
-        U = np.zeros_like(x0)
+        R0 = self._start_residual(p, u_old, f)
+        x0 = x_old.copy()
+        du_first = None
+        if p.u_guess is not None:       # fast strategy: a predicted start, taken when it is closer
+            x0, R0, du_first = self._choose_start(p, x0, R0)
+        U = x0 - x_old        # the step's increment so far (zero on FEBio's path)
         x = x0
+        final_dtol2 = self.final_dtol ** 2 if p.final else 0.0
         normRi = normEi = normEm = normUi = 0.0
         while True:
             self.log.write(f" {self.n_iter + 1}\n")
             if not np.all(np.isfinite(R0)):
                 raise StepFailed(self._nan_message(R0, "residual"))
-            du = self._solve(R0)
+            du = self._solve(R0) if du_first is None else du_first
+            du_first = None
             if not np.all(np.isfinite(du)):
                 raise StepFailed(self._nan_message(du, "solution"))
             s, R1, x = self._line_search(x, du, R0)
@@ -304,6 +379,8 @@ class NewtonSolver:
                 conv = False
             if s_.diverge_reform and normE1 > normEm:
                 conv = False
+            if final_dtol2 > 0 and normu > final_dtol2 * float(x @ x):
+                conv = False
             self._print_status(p.t, s, normRi, normR1, normEi, normE1, normUi, normU, normu)
             if s_.max_residual > 0 and normR1 >= s_.max_residual:
                 raise StepFailed("Max residual exceeded.")
@@ -320,9 +397,16 @@ class NewtonSolver:
                     self.log.write(_box("WARNING", ["Problem is diverging. Stiffness matrix will now "
                                                     "be reformed"]))
                     normEm = normE1
-                    normEi = normE1
-                    normRi = normR1
+                    if self.reset_norms_on_divergence:     # FEBio; the fast strategy keeps the step's
+                        normEi = normE1
+                        normRi = normR1
                     force = True
+                self._short = self._short + 1 if 0 < s < self.reform_below_s else 0
+                if not force and self._short >= self.reform_after_short and self._short_rule:
+                    self.log.write("FAST STRATEGY: short line-search steps: reforming\n")
+                    force = True
+                    self._short_rule = False    # once per load step: reforms far from equilibrium
+                    # can be worse than the start's factor (overdriven decks thrash otherwise)
                 self._qn_update(force, s, du, R0, R1, x)
                 R0 = R1
             self.n_iter += 1

@@ -26,6 +26,7 @@ import numpy as np
 from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
+from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
 from .timing import Timings
 
@@ -150,6 +151,7 @@ class Analysis:
             self.solver.lin.release()
         with self.timings("setup"):
             self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            release_free_heap()      # the pattern build's temporaries
 
     def _node_of_eq(self) -> np.ndarray:
         """The node of each free equation (Pardiso's 3×3 node blocks)."""

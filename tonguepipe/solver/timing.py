@@ -9,8 +9,8 @@ Phases used by the solver (``SolveResult.timings``, the log's timing block, the 
 ``read`` (deck reading and model set-up), ``setup`` (mechanics: reference gradients, sparsity pattern),
 ``stiffness`` (tangent + force assembly at a reformation), ``residual`` (internal force evaluations),
 ``analyse`` (Pardiso ordering + symbolic factorisation), ``factor`` (numeric factorisation),
-``solve`` (back-substitutions, with their refinement), ``krylov`` (the fast strategy's preconditioned
-iterations, back-substitutions inside), ``records`` (logfile data records), ``log`` (the rest of the log).
+``solve`` (back-substitutions, with their refinement), ``records`` (logfile data records), ``log`` (the
+end-of-run statistics and the timing block).
 """
 
 from __future__ import annotations
