@@ -63,7 +63,7 @@ def test_deck_write_and_check(model, tmp_path, capsys):
     (["deck", "write", "--model", "{model}", "--set", "XX=0.35", "--out", "{tmp}/r"], "unknown control"),
     (["deck", "write", "--model", "{model}", "--set", "SL", "--out", "{tmp}/r"], "CONTROL=MPa"),
     (["deck", "write", "--model", "{tmp}/nomodel", "--out", "{tmp}/r"], "model.json"),
-    (["assign", "--mesh", "{inputs}/box", "--anatomy", "{inputs}/anatomy", "--scheme", "nosuch", "--out", "{tmp}/m"], "unknown scheme"),
+    (["assign", "--mesh", "{inputs}/box", "--anatomy", "{inputs}/anatomy", "--scheme", "nosuch", "--out", "{tmp}/m"], "neither a built-in scheme"),
     (["assign", "--mesh", "{inputs}/nomesh", "--anatomy", "{inputs}/anatomy", "--out", "{tmp}/m"], "nomesh"),
 ])
 def test_bad_input_is_one_line_and_non_zero(model, inputs, tmp_path, capsys, argv, msg):

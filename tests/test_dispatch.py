@@ -115,10 +115,13 @@ def test_slurm_array_script_tasks_run_by_hand_complete_the_study(study4, tmp_pat
     script = Path(s.script)
     text = script.read_text()
     assert "#SBATCH --array=0-2" in text and "--slice" in text and "OMP_NUM_THREADS=1" in text
+    codes = []
     for i in range(3):
         env = {**os.environ, "SLURM_ARRAY_TASK_ID": str(i)}
         proc = subprocess.run(["bash", str(script)], env=env, capture_output=True, text=True)
-        assert proc.returncode == 0, proc.stderr
+        assert proc.returncode in (0, 3), proc.stderr
+        codes.append(proc.returncode)
+    assert sorted(codes) == [0, 0, 3]  # the task holding the crashing run says so (3: finished, runs failed)
     assert all(read_done(study4.run_dir(r)) is not None for r in study4.run_ids)
     assert main(["harvest", str(study4.folder), "-q"]) == 0
     with open_results(study4.folder) as r:

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from test_study_devmodel import REF, dev_model, levels_csv
 
-from tonguepipe.backends.base import get_backend
+from tonguepipe.backends import get_backend
 from tonguepipe.dispatch import run_study
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.errors import DispatchError

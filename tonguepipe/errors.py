@@ -3,13 +3,29 @@
 Everything the library raises on purpose derives from :class:`TonguepipeError`; the CLI translates
 them, in one place (``tonguepipe.cli.main``), into a one-line message and a non-zero exit code.
 Messages name the file (or object) and the problem, so they read well on their own.
+
+Exit codes (docs/cli.md): 0 ok, 1 input or data error (every error below unless it says otherwise),
+2 usage (:class:`UsageError`, as click's own usage errors), 3 finished but some runs failed
+(:class:`RunsFailed`), 130 interrupted.
 """
 
 
 class TonguepipeError(Exception):
     """Base class: a problem the user can act on (bad input, missing file, failed run...)."""
 
+    exit_code = 1
+
+
+class UsageError(TonguepipeError):
+    """The command line itself is wrong: options that do not go together, a malformed option value."""
+
     exit_code = 2
+
+
+class RunsFailed(TonguepipeError):
+    """The command finished its work, but some of the runs (or meshes of a series) failed."""
+
+    exit_code = 3
 
 
 class InputFileError(TonguepipeError):

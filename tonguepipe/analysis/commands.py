@@ -93,6 +93,7 @@ def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset
                     return SurfaceSubset(node_ids=z["node_ids"].astype(np.int64), faces=z["faces"].astype(np.int64))
         except (OSError, KeyError, ValueError):
             log.warning("ignoring unreadable surface-subset cache %s", cache)
+    log.info("surface subset of the mesh (decimation, once per mesh)")
     sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
     if cache is not None:
         cache.parent.mkdir(parents=True, exist_ok=True)
@@ -156,6 +157,7 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
         idx = np.flatnonzero(ok)
         if idx.size == 0:
             raise AnalysisError(f"{name}: no completed runs (of {status.size}) to analyse")
+        log.info("%s: reading %d postures", name, idx.size)
         disp = np.asarray(res.displacements(runs=idx, nodes=subset.node_ids), dtype=np.float64)
         ref = points[subset.node_ids]
         X = stack_postures(ref, disp)
@@ -455,7 +457,9 @@ def nets(study_dir, *, test=None, basis=None, n_components: int = DEFAULT_COMPON
     out_dir = _out_dir(data, out)
     P = _projected(pbasis, data, n_components)
     all_sets = {data.study: (data.activations, P), **sets}
+    log.info("training the 7-7-7 network (%d seeds)", restarts)
     fwd = train_net(data.activations, P, FORWARD_HIDDEN, seed=seed, restarts=restarts, max_iter=max_iter)
+    log.info("training the 20-7 network (%d seeds)", restarts)
     bwd = train_net(P, data.activations, BACKWARD_HIDDEN, seed=seed, restarts=restarts, max_iter=max_iter)
     params = _params(n_components)
     names = list(all_sets)
@@ -516,6 +520,7 @@ def hull(study_dir, *, against=None, test=None, basis=None, n_components: int = 
         o = load_postures(st, subset=data.subset, mesh_hash=data.mesh_hash)
         Q = basis.scores(o.X, n_components)
         inb = hull_mod.in_box(S, Q)
+        log.info("hull test of %d points (%s)", len(Q), method)
         inh = hull_mod.in_hull(S, Q, method=method)
         rows.append([o.study, o.n_ok, int(inb.sum()), int(inh.sum()), int((inb & ~inh).sum())])
         result_sets[o.study] = {"n": o.n_ok, "in_box": int(inb.sum()), "in_hull": int(inh.sum()),

@@ -58,18 +58,3 @@ def pin_threads(threads: int) -> None:
             numba.set_num_threads(max(1, min(int(threads), numba.config.NUMBA_NUM_THREADS)))
         except (AttributeError, ValueError, RuntimeError):
             pass
-
-
-def get_backend(name: str, **options) -> Backend:
-    """The backend registered under ``name`` (bundled, febio); :class:`DispatchError` if unknown."""
-    from tonguepipe.errors import DispatchError
-
-    if name == "bundled":
-        from .bundled import BundledBackend
-
-        return BundledBackend(**options)
-    if name == "febio":
-        from .febio import FebioBackend
-
-        return FebioBackend(**options)
-    raise DispatchError(f"unknown backend {name!r}; known: bundled, febio")

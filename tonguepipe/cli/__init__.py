@@ -1,8 +1,9 @@
 """The ``tonguepipe`` command: one sub-command group per stage, each a thin wrapper over a library call.
 
-This is the only place where library exceptions become messages: :func:`main` prints
-``error: <message>`` on one line to stderr and exits non-zero. Heavy libraries are imported inside the
-command functions, so ``tonguepipe --help`` stays fast.
+This is the only place where exceptions become messages: :func:`main` prints ``error: <message>`` on one
+line to stderr and exits with the code of docs/cli.md: 0 ok, 1 input or data error, 2 usage, 3 finished
+but some runs failed, 130 interrupted. Heavy libraries are imported inside the command functions, so
+``tonguepipe --help`` (and shell completion) stays fast.
 """
 
 from __future__ import annotations
@@ -10,7 +11,9 @@ from __future__ import annotations
 import sys
 
 import typer
+from typer._click.exceptions import ClickException, UsageError
 
+from tonguepipe import __version__
 from tonguepipe.errors import TonguepipeError
 
 from . import analyse, anatomy, assign, deck, demo, harvest, mesh, study
@@ -19,9 +22,28 @@ app = typer.Typer(
     name="tonguepipe",
     help="Finite-element research on the human tongue: anatomy -> mesh -> assign -> deck -> runs -> store -> analysis.",
     no_args_is_help=True,
-    add_completion=False,
+    add_completion=True,
     pretty_exceptions_enable=False,
 )
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"tonguepipe {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                 help="print the version and exit"),
+) -> None:
+    """Finite-element research on the human tongue: anatomy -> mesh -> assign -> deck -> runs -> store -> analysis.
+
+    Exit codes: 0 ok, 1 input or data error, 2 usage error, 3 finished but some runs failed (docs/cli.md).
+    """
+
+
 app.add_typer(anatomy.app, name="anatomy")
 app.add_typer(mesh.app, name="mesh")
 app.add_typer(assign.app, name="assign")
@@ -32,21 +54,34 @@ harvest.register(app)
 demo.register(app)
 
 
+def usage_line(exc: UsageError) -> str:
+    """click's usage error as one line: the message and where the command's help is."""
+    msg = " ".join(exc.format_message().split())
+    where = exc.ctx.command_path if exc.ctx is not None else "tonguepipe"
+    return f"error: {msg} (see `{where} --help`)"
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns (and, from the shell, exits with) the exit code.
 
-    Typer/click handle usage errors themselves (exit 2); a :class:`TonguepipeError` raised by the library
-    becomes ``error: <message>`` on stderr with the exception's exit code.
+    Usage errors (click's and :class:`tonguepipe.errors.UsageError`) and library errors both become one
+    ``error:`` line on stderr; the exit code is the exception's.
     """
     try:
-        app(args=argv, prog_name="tonguepipe")
-        code = 0
-    except SystemExit as exc:  # click's standalone mode always ends this way
+        rv = app(args=argv, prog_name="tonguepipe", standalone_mode=False)
+        code = rv if isinstance(rv, int) else 0
+    except UsageError as exc:
+        print(usage_line(exc), file=sys.stderr)
+        code = 2
+    except ClickException as exc:  # e.g. a file that click itself could not open
+        print(f"error: {' '.join(exc.format_message().split())}", file=sys.stderr)
+        code = exc.exit_code or 1
+    except SystemExit as exc:  # click ends this way on a closed output pipe (| head) and in completion
         code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
     except TonguepipeError as exc:
         print(f"error: {exc}", file=sys.stderr)
         code = exc.exit_code
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, typer.Abort):
         print("error: interrupted", file=sys.stderr)
         code = 130
     if argv is None:

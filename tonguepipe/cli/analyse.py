@@ -10,6 +10,9 @@ from pathlib import Path
 
 import typer
 
+from .choices import HullMethod
+from .output import echo_json, steps
+
 app = typer.Typer(help="Analyses of tongue postures: PCA, regressions, networks, hull, extremes, report.",
                   no_args_is_help=True)
 
@@ -19,6 +22,7 @@ _BASIS = typer.Option(None, "--basis", help="take the parameters from this study
 _K = typer.Option(7, "--components", "-k", min=1, help="PCA components kept")
 _OUT = typer.Option(None, "--out", help="output folder (default <study>/analysis)")
 _NOFIG = typer.Option(False, "--no-figures", help="tables only, no PNG figures")
+_JSON = typer.Option(False, "--json", help="print the result (the numbers of the tables) as JSON")
 
 
 def _fmt(values, digits: int = 4) -> str:
@@ -33,11 +37,13 @@ def _excluded(res: dict) -> None:
 
 @app.command("pca")
 def pca_cmd(study: str, against: str = _AGAINST, components: int = _K, out: Path = _OUT,
-            no_figures: bool = _NOFIG) -> None:
+            no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
     """PCA of STUDY's surface postures; with --against, that study projected onto STUDY's basis."""
     from tonguepipe.analysis.commands import pca
 
-    print_pca(pca(study, against=against, n_components=components, out=out, figures=not no_figures))
+    with steps("analyse pca", json_out):
+        r = pca(study, against=against, n_components=components, out=out, figures=not no_figures)
+    echo_json(r) if json_out else print_pca(r)
 
 
 def print_pca(r: dict) -> None:
@@ -59,12 +65,14 @@ def print_pca(r: dict) -> None:
 @app.command("regress")
 def regress_cmd(study: str, against: str = _AGAINST, test: str = _TEST, basis: str = _BASIS,
                 compare: str = typer.Option(None, "--compare", help="a study whose scaled coefficients are drawn beside"),
-                components: int = _K, out: Path = _OUT, no_figures: bool = _NOFIG) -> None:
+                components: int = _K, out: Path = _OUT, no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
     """Linear regressions both ways, adjusted r² on STUDY, AGAINST − STUDY and TEST."""
     from tonguepipe.analysis.commands import regress
 
-    print_regress(regress(study, against=against, test=test, basis=basis, compare=compare,
-                          n_components=components, out=out, figures=not no_figures))
+    with steps("analyse regress", json_out):
+        r = regress(study, against=against, test=test, basis=basis, compare=compare, n_components=components,
+                    out=out, figures=not no_figures)
+    echo_json(r) if json_out else print_regress(r)
 
 
 def print_regress(r: dict) -> None:
@@ -81,12 +89,16 @@ def print_regress(r: dict) -> None:
 def nets_cmd(study: str, test: str = _TEST, basis: str = _BASIS, components: int = _K,
              seed: int = typer.Option(0, "--seed", help="first seed (initialisation and validation split)"),
              restarts: int = typer.Option(5, "--restarts", min=1, help="seeds tried; best validation score kept"),
-             out: Path = _OUT, no_figures: bool = _NOFIG) -> None:
+             out: Path = _OUT, no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
     """Neural networks 7-7-7 (activations -> parameters) and 20-7 (parameters -> activations)."""
     from tonguepipe.analysis.commands import nets
 
-    r = nets(study, test=test, basis=basis, n_components=components, seed=seed, restarts=restarts, out=out,
-          figures=not no_figures)
+    with steps("analyse nets", json_out):
+        r = nets(study, test=test, basis=basis, n_components=components, seed=seed, restarts=restarts, out=out,
+                 figures=not no_figures)
+    if json_out:
+        echo_json(r)
+        return
     for direction, label in (("forward", "7-7-7 activations -> parameters"), ("backward", "20-7 parameters -> activations")):
         typer.echo(f"adjusted r², {label}:")
         for s in r["sets"]:
@@ -96,13 +108,18 @@ def nets_cmd(study: str, test: str = _TEST, basis: str = _BASIS, components: int
 
 @app.command("hull")
 def hull_cmd(study: str, against: str = _AGAINST, test: str = _TEST, basis: str = _BASIS, components: int = _K,
-             method: str = typer.Option("auto", "--method", help="auto, lp or facets"),
-             out: Path = _OUT, no_figures: bool = _NOFIG) -> None:
+             method: HullMethod = typer.Option(HullMethod.auto, "--method",
+                                               help="point-in-hull test: auto, lp (linear programs) or facets (qhull)"),
+             out: Path = _OUT, no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
     """Min/max box and convex hull of STUDY's parameters; which runs of AGAINST and TEST are inside."""
     from tonguepipe.analysis.commands import hull
 
-    r = hull(study, against=against, test=test, basis=basis, n_components=components, method=method, out=out,
-             figures=not no_figures)
+    with steps("analyse hull", json_out):
+        r = hull(study, against=against, test=test, basis=basis, n_components=components, method=method.value,
+                 out=out, figures=not no_figures)
+    if json_out:
+        echo_json(r)
+        return
     for name, s in r["sets"].items():
         typer.echo(f"{name}: {s['in_box']} of {s['n']} in the box, {s['in_hull']} in the hull")
     typer.echo(f"  written to {r['out']}")
@@ -110,20 +127,27 @@ def hull_cmd(study: str, against: str = _AGAINST, test: str = _TEST, basis: str 
 
 @app.command("extremes")
 def extremes_cmd(study: str, against: str = _AGAINST, basis: str = _BASIS, components: int = _K,
-                 out: Path = _OUT, no_figures: bool = _NOFIG) -> None:
+                 out: Path = _OUT, no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
     """Activation patterns at each parameter's min and max (Table 5.7) and range comparisons."""
     from tonguepipe.analysis.commands import extremes
 
-    r = extremes(study, against=against, basis=basis, n_components=components, out=out, figures=not no_figures)
+    with steps("analyse extremes", json_out):
+        r = extremes(study, against=against, basis=basis, n_components=components, out=out, figures=not no_figures)
+    if json_out:
+        echo_json(r)
+        return
     for p, side, a in r["patterns"]:
         typer.echo(f"  {p} {side}: {_fmt(a, 3)}")
     typer.echo(f"  written to {r['out']}")
 
 
 @app.command("report")
-def report_cmd(study: str, out: Path = _OUT) -> None:
+def report_cmd(study: str, out: Path = _OUT, json_out: bool = _JSON) -> None:
     """Assemble the tables and figures under <study>/analysis into report.md and report.html."""
     from tonguepipe.analysis.report import build_report
 
     md, html = build_report(study, out=out)
+    if json_out:
+        echo_json({"markdown": str(md), "html": str(html)})
+        return
     typer.echo(f"wrote {md} and {html}")

@@ -10,7 +10,10 @@ from pathlib import Path
 
 import typer
 
-from tonguepipe.errors import AssignError
+from tonguepipe.errors import UsageError
+
+from .choices import SCHEME_HELP, complete_scheme, scheme_value
+from .output import echo_json
 
 app = typer.Typer(help="AssignProperties: muscles, laminae, fibres, attachments, control schemes -> model folder.",
                   invoke_without_command=True, no_args_is_help=False)
@@ -39,7 +42,8 @@ def assign(
     ctx: typer.Context,
     mesh: Path = typer.Option(None, "--mesh", help="mesh base path (BASE_node.ascii, BASE_element.ascii) or mesh folder"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (SPEC §1)"),
-    scheme: str = typer.Option("symmetric", "--scheme", help="built-in scheme name (see `assign schemes`) or a scheme .toml file"),
+    scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
+                               help=SCHEME_HELP + " (see `assign schemes`)"),
     scheme_file: Path = typer.Option(None, "--scheme-file", help="a compartments scheme file (same as --scheme FILE)"),
     out: Path = typer.Option(None, "--out", help="model folder to write"),
     hyoid: bool = typer.Option(False, "--hyoid", help="hyoid and mandible nodes get prescribed displacements instead of being fixed"),
@@ -54,13 +58,11 @@ def assign(
         raise typer.Exit(0)
     missing = [n for n, v in (("--mesh", mesh), ("--anatomy", anatomy), ("--out", out)) if v is None]
     if missing:
-        raise AssignError(f"assign needs {' '.join(missing)}")
+        raise UsageError(f"assign needs {' '.join(missing)}")
     from tonguepipe.deck.model_dir import build_model_dir
 
     if scheme_file is not None:
         scheme = str(scheme_file)
-    elif scheme == "compartments":
-        raise AssignError("scheme 'compartments' needs a scheme file: --scheme-file FILE.toml")
     info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation)
     print_summary(info)
     typer.echo(f"wrote {out}/model.feb, {out}/model.json and the fragments {', '.join(info['fragments'].values())}")
@@ -79,11 +81,16 @@ def schemes() -> None:
 
 
 @app.command("info")
-def info(model_dir: Path = typer.Argument(..., help="a model folder written by `tonguepipe assign`")) -> None:
+def info(model_dir: Path = typer.Argument(..., help="a model folder written by `tonguepipe assign`"),
+         json_out: bool = typer.Option(False, "--json", help="print the model's summary as JSON")) -> None:
     """List a model's controls and their element counts (and the rest of its summary)."""
     from tonguepipe.assign import load_model
 
-    print_summary(load_model(model_dir))
+    info = load_model(model_dir)
+    if json_out:
+        echo_json(info)
+        return
+    print_summary(info)
 
 
 @app.command("render")

@@ -6,6 +6,8 @@ from pathlib import Path
 
 import typer
 
+from .choices import Design
+
 
 def register(app: typer.Typer) -> None:
     """Add the `demo` command to the main app."""
@@ -15,7 +17,7 @@ def register(app: typer.Typer) -> None:
         out: Path = typer.Option(Path("runs/demo"), "--out", help="output folder (steps found there are reused)"),
         jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes"),
         nodes: int = typer.Option(3000, "--nodes", help="target node count of the coarse mesh"),
-        design: str = typer.Option("D1", "--design", help="design to run (D1: 127 runs)"),
+        design: Design = typer.Option(Design.D1, "--design", case_sensitive=False, help="design to run (D1: 127 runs)"),
         quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
     ) -> None:
         """phantom -> coarse mesh -> symmetric scheme -> D1 -> local runs (bundled solver) -> harvest -> summary."""
@@ -31,7 +33,7 @@ def register(app: typer.Typer) -> None:
                 bar["prog"].start()
 
         try:
-            res = run_demo(out, jobs=jobs, nodes=nodes, design=design, say=say, on_start=on_start,
+            res = run_demo(out, jobs=jobs, nodes=nodes, design=design.value, say=say, on_start=on_start,
                            on_result=lambda rec: bar["advance"](rec))
         finally:
             if bar.get("prog") is not None:
@@ -46,6 +48,11 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"  failed {rid}: {why}")
         typer.echo(f"results store: {res.study / 'results.h5'}")
         _analyse(res.study)
+        if res.failed:
+            from tonguepipe.errors import RunsFailed
+
+            raise RunsFailed(f"demo: {res.failed} of {res.n_runs} runs failed; reasons: "
+                             f"tonguepipe study status {res.study}")
 
 
 def _analyse(study: Path) -> None:

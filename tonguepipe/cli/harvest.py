@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from .output import echo_json
+
 
 def register(app: typer.Typer) -> None:
     """Add the `harvest` command to the main app."""
@@ -16,11 +18,14 @@ def register(app: typer.Typer) -> None:
                                           "move to final.npz, the store's source for --rebuild)"),
         no_compress: bool = typer.Option(False, "--no-compress", help="leave the logs as they are"),
         quiet: bool = typer.Option(False, "--quiet", "-q"),
+        json_out: bool = typer.Option(False, "--json", help="print the counts as JSON"),
     ) -> None:
         """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run)."""
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(name, rebuild=rebuild, compress=not no_compress, strip_records=not keep_records)
-        if not quiet:
+        if json_out:
+            echo_json(counts)
+        elif not quiet:
             typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
                        f"{counts['failed']} failed, {counts['pending']} pending")

@@ -10,7 +10,9 @@ from pathlib import Path
 
 import typer
 
-from tonguepipe.errors import MeshError
+from tonguepipe.errors import MeshError, RunsFailed, UsageError
+
+from .output import echo_json, steps
 
 app = typer.Typer(
     help="Tetrahedral meshes of the tongue: build, series, info, render, convert.", no_args_is_help=True
@@ -67,10 +69,12 @@ def build_cmd(
     from tonguepipe.mesh.series import load_anatomy, write_folder
 
     if (nodes is None) == (edge is None):
-        raise MeshError("mesh build: give exactly one of --nodes N or --edge MM")
+        raise UsageError("mesh build: give exactly one of --nodes N or --edge MM")
     anat, source = load_anatomy(anatomy)
-    result = build(anat, BuildOptions(target_nodes=nodes, edge_length=edge, seed=seed, threads=threads))
-    folder = write_folder(result, out, source=source)
+    with steps("mesh build", quiet) as stage:
+        result = build(anat, BuildOptions(target_nodes=nodes, edge_length=edge, seed=seed, threads=threads))
+        stage("writing the mesh folder")
+        folder = write_folder(result, out, source=source)
     if not quiet:
         _echo_report(result.report, f"mesh written to {folder}/ ({result.info['time_total_s']:.1f} s)")
 
@@ -92,7 +96,7 @@ def series_cmd(
     try:
         targets = [int(t) for t in nodes.replace(" ", "").split(",") if t]
     except ValueError:
-        raise MeshError(f"mesh series: --nodes must be comma-separated integers, got {nodes!r}") from None
+        raise UsageError(f"mesh series: --nodes must be comma-separated integers, got {nodes!r}") from None
 
     def show(row: dict) -> None:
         if not quiet:
@@ -106,9 +110,7 @@ def series_cmd(
         typer.echo(f"summary: {out / 'summary.csv'}, {out / 'summary.md'}")
     failed = [r for r in rows if r["status"] != "ok"]
     if failed:
-        raise MeshError(
-            f"mesh series: {len(failed)} of {len(rows)} meshes failed (see {out / 'summary.csv'})"
-        )
+        raise RunsFailed(f"mesh series: {len(failed)} of {len(rows)} meshes failed (see {out / 'summary.csv'})")
 
 
 @app.command("info")
@@ -118,7 +120,6 @@ def info_cmd(
     json_out: bool = typer.Option(False, "--json", help="print the report as JSON"),
 ) -> None:
     """Check a mesh and print its quality report; exits non-zero if the mesh is invalid."""
-    import json
 
     import numpy as np
 
@@ -138,7 +139,7 @@ def info_cmd(
             reference = doc.get("info", {}).get("tissue_voxel_volume_mm3")
     rep = quality.report(m, reference_volume=reference)
     if json_out:
-        typer.echo(json.dumps(rep, indent=2))
+        echo_json(rep)
     else:
         _echo_report(rep, f"{mesh}")
     if not rep["valid"]:

@@ -6,6 +6,9 @@ from pathlib import Path
 
 import typer
 
+from .choices import SCHEME_HELP, Backend, Cluster, Design, Target, complete_scheme, scheme_value
+from .output import echo_json, progress_bar, say_to
+
 app = typer.Typer(help="Studies: a design of runs on a model, dispatched locally, on Dask or on Slurm.",
                   no_args_is_help=True)
 
@@ -13,60 +16,73 @@ app = typer.Typer(help="Studies: a design of runs on a model, dispatched locally
 def _levels(text: str | None) -> list[float] | None:
     if not text:
         return None
-    from tonguepipe.errors import StudyError
+    from tonguepipe.errors import UsageError
 
     try:
         return [float(x) for x in text.split(",") if x.strip()]
     except ValueError:
-        raise StudyError(f"--levels {text!r}: give numbers in MPa separated by commas, e.g. 0,0.175,0.35") from None
+        raise UsageError(f"--levels {text!r}: give numbers in MPa separated by commas, e.g. 0,0.175,0.35") from None
+
+
+def plan_dict(plan, jobs: int) -> dict:
+    """What `study create` (or its --dry-run) prints with --json."""
+    from tonguepipe.dispatch.resources import MEM_BASE_MB, MEM_PER_NODE_KB
+    from tonguepipe.studies.study import SECONDS_PER_NODE
+
+    return {"name": plan.name, "folder": str(plan.folder), "design": plan.design.name, "runs": plan.design.n_runs,
+            "controls": list(plan.design.controls), "nodes": plan.n_nodes, "elements": plan.n_el,
+            "store_bytes": plan.store_bytes, "run_folders_bytes": plan.run_folders_bytes,
+            "peak_log_bytes": plan.peak_log_bytes, "cpu_seconds": round(plan.cpu_seconds, 1),
+            "hours_on_workers": round(plan.cpu_seconds / max(jobs, 1) / 3600, 3), "workers": jobs,
+            "seconds_per_run": round(SECONDS_PER_NODE * plan.n_nodes, 2),
+            "memory_per_run_mb": MEM_BASE_MB + -(-plan.n_nodes * MEM_PER_NODE_KB // 1024),
+            "created": plan.created, "reused": plan.reused}
 
 
 @app.command("create")
 def create(
     name: str = typer.Argument(..., help="study name (a folder under runs/) or a path"),
-    design: str = typer.Option(..., "--design", "-d", help="D1 D2 test D3 D4 D5 single hydrostat abd-el-malek "
-                               "halle styloglossus meshval levels sobol lhs csv"),
+    design: Design = typer.Option(..., "--design", "-d", case_sensitive=False, help="the design (SPEC §6)"),
     mesh: Path = typer.Option(None, "--mesh", help="mesh folder or base (assigned now with --scheme)"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (default: the mesh's own)"),
-    scheme: str = typer.Option("symmetric", "--scheme", help="control scheme for --mesh"),
+    scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
+                               help=SCHEME_HELP + " (for --mesh)"),
     hyoid: bool = typer.Option(False, "--hyoid", help="prescribed hyoid/jaw sets (for shift designs)"),
     model: Path = typer.Option(None, "--model", help="an existing model folder (from `tonguepipe assign`)"),
     csv: Path = typer.Option(None, "--csv", help="design csv: header of control names, one row per run (MPa)"),
     levels: str = typer.Option(None, "--levels", help="levels per control for --design levels, e.g. 0,0.35"),
-    samples: int = typer.Option(None, "--samples", help="run count for test/sobol/lhs"),
+    samples: int = typer.Option(None, "--samples", min=1, help="run count for test/sobol/lhs"),
     seed: int = typer.Option(0, "--seed", help="seed for test/sobol/lhs"),
     from_study: str = typer.Option(None, "--from-study", help="D3: the D2 study whose store gives the patterns"),
     stresses: bool = typer.Option(False, "--stresses", help="also record element stresses"),
     dry_run: bool = typer.Option(False, "--dry-run", help="print run count, disk and time estimates only"),
     force: bool = typer.Option(False, "--force", help="allow a design over the size cap / replace a study's inputs"),
-    jobs: int = typer.Option(2, "--jobs", help="workers assumed by the time estimate"),
+    jobs: int = typer.Option(2, "--jobs", min=1, help="workers assumed by the time estimate"),
+    json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
 ) -> None:
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
     from tonguepipe.studies import create_study
 
-    plan = create_study(name, design=design, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
+    plan = create_study(name, design=design.value, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
                         hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
-                        from_study=from_study, stresses=stresses, dry_run=dry_run, force=force, log=typer.echo)
+                        from_study=from_study, stresses=stresses, dry_run=dry_run, force=force,
+                        log=say_to(json_out))
+    if json_out:
+        echo_json(plan_dict(plan, jobs))
+        return
     typer.echo(plan.summary(jobs))
     if plan.created:
         typer.echo(f"wrote {plan.folder} ({plan.design.n_runs} runs, {plan.reused} run folders reused)")
 
 
 def _progress(total: int, quiet: bool):
-    """A rich progress bar (runs done / failed, ETA) and the callback that advances it."""
+    """A progress bar of runs (done / failed, ETA) on stderr and the callback that advances it."""
     if quiet or total == 0:
         return None, lambda rec: None
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+    from rich.progress import MofNCompleteColumn, TextColumn, TimeRemainingColumn
 
-    prog = Progress(TextColumn("runs"), BarColumn(), MofNCompleteColumn(), TextColumn("failed {task.fields[failed]}"),
-                    TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn())
+    prog = progress_bar(TextColumn("runs"), MofNCompleteColumn(), TextColumn("failed {task.fields[failed]}"),
+                        TextColumn("ETA"), TimeRemainingColumn())
     task = prog.add_task("runs", total=total, failed=0)
     failed = [0]
 
@@ -78,68 +94,152 @@ def _progress(total: int, quiet: bool):
     return prog, advance
 
 
+class _Bar:
+    """The run progress bar, drawn only once `run_study` has checked its options and chosen the runs."""
+
+    def __init__(self, quiet: bool):
+        self.quiet, self.prog, self.advance = quiet, None, (lambda rec: None)
+
+    def start(self, total: int) -> None:
+        self.prog, self.advance = _progress(total, self.quiet)
+        if self.prog is not None:
+            self.prog.start()
+
+    def stop(self) -> None:
+        if self.prog is not None:
+            self.prog.stop()
+
+
 @app.command("run")
 def run(
     name: str = typer.Argument(..., help="study name or folder"),
-    target: str = typer.Option("local", "--target", "-t", help="local (joblib), dask or slurm"),
-    jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes (local/dask) or array tasks (slurm)"),
-    backend: str = typer.Option("bundled", "--backend", help="bundled (tonguepipe-solve) or febio"),
+    target: Target = typer.Option(Target.local, "--target", "-t", help="local (joblib), dask or slurm (job array)"),
+    jobs: int = typer.Option(2, "--jobs", "-j", min=1,
+                             help="worker processes (local), workers (dask) or array tasks (slurm)"),
+    backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
     febio: str = typer.Option(None, "--febio", help="FEBio executable (default: $TONGUEPIPE_FEBIO, febio4 on PATH)"),
-    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
-    threads: int = typer.Option(1, "--threads", help="solver threads per worker (OMP/MKL/NUMBA_NUM_THREADS)"),
+    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt (> 0)"),
+    threads: int = typer.Option(1, "--threads", min=1, help="solver threads per worker (OMP/MKL/NUMBA_NUM_THREADS)"),
     force: bool = typer.Option(False, "--force", help="rerun every run, finished ones too"),
     slice_: str = typer.Option(None, "--slice", help="i/n: only every n-th run from the i-th (Slurm array tasks)"),
-    scheduler: str = typer.Option(None, "--scheduler", help="dask scheduler address (default: a LocalCluster on 127.0.0.1)"),
-    submit: bool = typer.Option(True, "--submit/--no-submit", help="slurm: submit the job script with sbatch"),
-    harvest: bool = typer.Option(True, "--harvest/--no-harvest", help="harvest into results.h5 afterwards (local/dask)"),
+    runs_from: Path = typer.Option(None, "--runs-from", help="only the run ids listed in this file, one per line "
+                                   "(with --slice: every n-th of them)"),
+    scheduler: str = typer.Option(None, "--scheduler", help="dask: a scheduler address, e.g. tcp://head:8786"),
+    cluster: Cluster = typer.Option(None, "--cluster", help="dask: where the workers come from: local "
+                                    "(a LocalCluster, the default) or slurm (dask-jobqueue)"),
+    time_: str = typer.Option(None, "--time", help="slurm, dask --cluster slurm: time limit per task, minutes "
+                              "or [D-]HH:MM:SS (default: the estimate with a margin)"),
+    mem: str = typer.Option(None, "--mem", help="slurm, dask --cluster slurm: memory per task, e.g. 3G "
+                            "(default: the estimate with a margin)"),
+    partition: str = typer.Option(None, "--partition", "-p", help="slurm: partition (queue)"),
+    account: str = typer.Option(None, "--account", "-A", help="slurm: account to charge"),
+    sbatch_opt: list[str] = typer.Option([], "--sbatch-opt", help="slurm: one more sbatch option, e.g. "
+                                         "--sbatch-opt=--qos=long (repeatable)"),
+    throttle: int = typer.Option(None, "--throttle", help="slurm: at most N array tasks running at once (%N)"),
+    submit: bool = typer.Option(True, "--submit/--no-submit", help="slurm: submit the scripts with sbatch"),
+    harvest: bool = typer.Option(True, "--harvest/--no-harvest", help="harvest into results.h5 afterwards "
+                                 "(slurm: a harvest job after the array, --dependency=afterany)"),
     archive: bool = typer.Option(True, "--archive/--no-archive", help="as each run ends: final arrays to final.npz, "
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
+    json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
 ) -> None:
-    """Run the study's missing and failed runs (each failure is retried once with fixed stepping)."""
-    from tonguepipe.dispatch import run_study
+    """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
+
+    Exit code 3 when every run was tried but some failed (their reasons: `tonguepipe study status`).
+    """
+    from tonguepipe.dispatch import ClusterResources, read_run_list, run_study
+    from tonguepipe.errors import RunsFailed
     from tonguepipe.studies import load_study
 
+    resources = ClusterResources.from_options(time=time_, mem=mem, partition=partition, account=account,
+                                              sbatch_opts=sbatch_opt, throttle=throttle)
     st = load_study(name)
-    opts = {"executable": febio} if (backend == "febio" and febio) else {}
-    total = len(set(st.run_ids))
-    prog, advance = _progress(total if target != "slurm" else 0, quiet)
-    if prog is not None:
-        prog.start()
+    run_ids = read_run_list(runs_from, st) if runs_from is not None else None
+    opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
+    bar = _Bar(quiet or json_out or target == Target.slurm)
     try:
-        summary = run_study(st, target=target, jobs=jobs, backend=backend, backend_options=opts, timeout=timeout,
-                            threads=threads, force=force, slice_=slice_, scheduler=scheduler, submit=submit,
-                            archive=archive, on_result=advance)
+        summary = run_study(st, target=target.value, jobs=jobs, backend=backend.value, backend_options=opts,
+                            timeout=timeout, threads=threads, force=force, slice_=slice_, run_ids=run_ids,
+                            scheduler=scheduler, cluster=None if cluster is None else cluster.value,
+                            resources=resources, submit=submit, harvest_job=harvest, archive=archive,
+                            on_start=bar.start, on_result=lambda rec: bar.advance(rec))
     finally:
-        if prog is not None:
-            prog.stop()
-    if target == "slurm":
-        if summary.script:
-            typer.echo(f"job script {summary.script}" + (f"; submitted as job {summary.job_id}" if summary.job_id else ""))
-            typer.echo(f"harvest later with: tonguepipe harvest {st.folder}")
-        else:
-            typer.echo("nothing to run: every run is finished")
+        bar.stop()
+    if target == Target.slurm:
+        _report_submission(st, summary, json_out)
         return
-    if not quiet or summary.failed:
-        typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done, "
-                   f"{summary.selected} run in {summary.wall_time:.1f} s")
-        for rid, why in list(summary.failures.items())[:20]:
-            typer.echo(f"  failed {rid}: {why}")
-    if harvest and slice_ is None:
+    counts = None
+    if harvest and slice_ is None and runs_from is None:
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(st.folder)
-        if not quiet:
+    if json_out:
+        echo_json({**summary.as_dict(), "store": counts})
+    else:
+        if not quiet or summary.failed:
+            typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done, "
+                       f"{summary.selected} run in {summary.wall_time:.1f} s")
+            for rid, why in list(summary.failures.items())[:20]:
+                typer.echo(f"  failed {rid}: {why}")
+        if counts is not None and not quiet:
             typer.echo(f"store {counts['store']}: {counts['ok']} ok, {counts['failed']} failed, "
                        f"{counts['pending']} pending")
+    if summary.failed:
+        raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
+                         f"tonguepipe study status {st.folder}")
+
+
+def _report_submission(st, summary, json_out: bool) -> None:
+    if json_out:
+        echo_json(summary.as_dict())
+        return
+    if not summary.script:
+        typer.echo("nothing to run: every run is finished")
+        return
+    r = summary.resources
+    typer.echo(f"job script {summary.script}: {r['runs']} runs in {r['n_tasks']} array tasks, per task "
+               f"time {r['time']} ({r['time_from']}), memory {r['mem']} ({r['mem_from']}), {r['cpus']} CPU(s)")
+    if summary.job_id:
+        typer.echo(f"submitted array job {summary.job_id}"
+                   + (f"; harvest job {summary.harvest_job_id} runs after it" if summary.harvest_job_id else ""))
+        typer.echo(f"follow it with: tonguepipe study status {st.folder}")
+    else:
+        typer.echo(f"not submitted; submit with: sbatch {summary.script}, then "
+                   f"sbatch --dependency=afterany:<job id> {r['harvest_script']}")
+
+
+def status_dict(s, slurm: dict | None) -> dict:
+    """What `study status --json` prints."""
+    import numpy as np
+
+    w = s.wall_times
+    return {"name": s.name, "total": s.total, "counts": dict(s.counts), "retried_ok": s.retried_ok,
+            "harvested": s.harvested,
+            "wall_time": None if not w.size else {"mean": float(np.mean(w)), "median": float(np.median(w)),
+                                                  "max": float(np.max(w)), "total": float(np.sum(w))},
+            "failures": [{"run_id": rid, "label": label, "reason": why} for rid, label, why in s.failures],
+            "slurm": slurm}
 
 
 @app.command("status")
 def status(
     name: str = typer.Argument(..., help="study name or folder"),
-    show: int = typer.Option(20, "--failures", help="how many failures to list"),
+    show: int = typer.Option(20, "--failures", min=0, help="how many failures to list"),
+    json_out: bool = typer.Option(False, "--json", help="print the status as JSON"),
 ) -> None:
-    """Counts by status, failures with their reasons, wall time per run."""
+    """Counts by status, failures with their reasons, wall time per run; for a study submitted to Slurm,
+    its jobs as sacct (or squeue) sees them."""
+    from tonguepipe.dispatch.slurm import slurm_status, status_text
+    from tonguepipe.studies import load_study
     from tonguepipe.studies.status import study_status
 
-    typer.echo(study_status(name).text(show))
+    st = load_study(name)
+    s = study_status(st)
+    slurm = slurm_status(st)
+    if json_out:
+        echo_json(status_dict(s, slurm))
+        return
+    typer.echo(s.text(show))
+    if slurm is not None:
+        typer.echo(status_text(slurm))

@@ -1,10 +1,14 @@
-"""Dispatch a study's runs: local (joblib processes), dask (a distributed scheduler) or slurm (job array).
+"""Dispatch a study's runs: local (joblib processes), dask (a distributed scheduler, a LocalCluster or
+Slurm workers) or slurm (a job array and a dependent harvest job).
 
 All targets call the same per-run function, :func:`tonguepipe.dispatch.runner.execute_run`. Only runs that
 are missing or failed are dispatched (``force`` reruns all); ``slice_`` = (i, n) takes every n-th run
 from the i-th (how a Slurm array task picks its share).
 """
 
-from .plan import RunSummary, run_study, select_tasks
+from .plan import TARGETS, check_options, run_study
+from .resources import ClusterResources
+from .selection import RunSummary, parse_slice, read_run_list, select_tasks
 
-__all__ = ["RunSummary", "run_study", "select_tasks"]
+__all__ = ["TARGETS", "ClusterResources", "RunSummary", "check_options", "parse_slice", "read_run_list",
+           "run_study", "select_tasks"]

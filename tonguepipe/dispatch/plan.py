@@ -1,70 +1,45 @@
-"""Choosing the runs to do and handing them to a target."""
+"""Choosing the runs to do and handing them to a target (local, dask, slurm)."""
 
 from __future__ import annotations
 
 import os
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
 
-from tonguepipe.errors import DispatchError
-from tonguepipe.studies import Study, load_study, read_done
+from tonguepipe.errors import UsageError
+from tonguepipe.studies import Study, load_study
 
-from .runner import RunTask
+from .resources import ClusterResources
+from .selection import RunSummary, parse_slice, select_tasks
 
 TARGETS = ("local", "dask", "slurm")
 
 
-@dataclass
-class RunSummary:
-    """The outcome of one `study run` call: counts, failures (run_id -> reason) and wall time (s)."""
+def check_options(*, target: str, backend: str, timeout: float | None, threads: int, jobs: int,
+                  scheduler: str | None, cluster: str | None) -> None:
+    """Every option checked before any work (or progress bar) starts; :class:`UsageError` on the first bad one."""
+    from tonguepipe.backends import BACKENDS
 
-    total: int
-    selected: int
-    ok: int = 0
-    failed: int = 0
-    skipped: int = 0
-    wall_time: float = 0.0
-    failures: dict[str, str] = field(default_factory=dict)
-    script: str | None = None
-    job_id: str | None = None
-    records: list[dict] = field(default_factory=list)
+    from .dask_cluster import CLUSTERS, check_scheduler
 
-
-def parse_slice(text: str | None) -> tuple[int, int] | None:
-    """'3/8' -> (3, 8); None stays None. :class:`DispatchError` on a malformed slice."""
-    if text is None:
-        return None
-    try:
-        i, n = (int(x) for x in str(text).split("/"))
-    except ValueError:
-        raise DispatchError(f"slice {text!r}: write it as i/n, e.g. 0/4") from None
-    if n < 1 or not 0 <= i < n:
-        raise DispatchError(f"slice {text!r}: need 0 <= i < n")
-    return i, n
-
-
-def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | None = None,
-                 backend: str = "bundled", backend_options: dict | None = None, timeout: float | None = None,
-                 threads: int = 1, only_failed: bool = False, archive: bool = True) -> list[RunTask]:
-    """The runs to dispatch: each unique run id once, unfinished or failed ones (all with ``force``)."""
-    seen, tasks = set(), []
-    for k, rid in enumerate(st.run_ids):
-        if rid in seen:
-            continue
-        seen.add(rid)
-        if slice_ is not None and k % slice_[1] != slice_[0]:
-            continue
-        done = read_done(st.run_dir(rid))
-        if not force:
-            if done is not None and done.get("status") == "ok":
-                continue
-            if only_failed and done is None:
-                continue
-        tasks.append(RunTask(run_dir=str(st.run_dir(rid).resolve()), run_id=rid, backend=backend,
-                             backend_options=tuple(sorted((backend_options or {}).items())), timeout=timeout,
-                             threads=threads, archive=archive))
-    return tasks
+    if target not in TARGETS:
+        raise UsageError(f"unknown target {target!r}; known: {', '.join(TARGETS)}")
+    if backend not in BACKENDS:
+        raise UsageError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
+    if timeout is not None and not timeout > 0:
+        raise UsageError(f"--timeout {timeout:g}: must be a positive number of seconds")
+    if threads < 1 or jobs < 1:
+        raise UsageError("--threads and --jobs must be at least 1")
+    if cluster is not None and cluster not in CLUSTERS:
+        raise UsageError(f"unknown cluster {cluster!r}; known: {', '.join(CLUSTERS)}")
+    if cluster == "slurm" and target != "dask":
+        raise UsageError("--cluster slurm goes with --target dask (for a job array use --target slurm)")
+    if scheduler is not None:
+        if target != "dask":
+            raise UsageError("--scheduler goes with --target dask")
+        if cluster == "slurm":
+            raise UsageError("give either --scheduler (an existing Dask scheduler) or --cluster slurm, not both")
+        check_scheduler(scheduler)
 
 
 def run_study(
@@ -78,26 +53,33 @@ def run_study(
     threads: int = 1,
     force: bool = False,
     slice_: str | tuple[int, int] | None = None,
+    run_ids: Sequence[str] | None = None,
     scheduler: str | None = None,
+    cluster: str | None = None,
+    resources: ClusterResources | None = None,
     submit: bool = True,
+    harvest_job: bool = True,
     array_size: int | None = None,
     archive: bool = True,
+    on_start: Callable[[int], None] | None = None,
     on_result: Callable[[dict], None] | None = None,
 ) -> RunSummary:
     """Run the study's missing and failed runs on ``target``; returns a :class:`RunSummary`.
 
-    ``on_result(done_record)`` is called as each run finishes (progress bars live in the CLI).
+    ``on_start(n)`` is called once the options are checked and the ``n`` runs to do are chosen, before the
+    first one starts; ``on_result(done_record)`` as each run finishes (progress bars live in the CLI).
     ``archive``: each worker moves its run's final arrays to final.npz and gzips the logs as the run
-    ends (harvest does it otherwise).
+    ends (harvest does it otherwise). Slurm: ``resources`` (time, memory, partition, ...) per array task,
+    ``harvest_job`` submits the dependent harvest job; Dask: ``cluster="slurm"`` gets workers from Slurm.
     """
-    if target not in TARGETS:
-        raise DispatchError(f"unknown target {target!r}; known: {', '.join(TARGETS)}")
+    check_options(target=target, backend=backend, timeout=timeout, threads=threads, jobs=array_size or jobs,
+                  scheduler=scheduler, cluster=cluster)
     st = study if isinstance(study, Study) else load_study(study)
     if target == "slurm":
         from .slurm import submit_array
 
         return submit_array(st, jobs=array_size or jobs, backend=backend, timeout=timeout, threads=threads,
-                            force=force, submit=submit)
+                            force=force, submit=submit, resources=resources, harvest=harvest_job)
     if backend == "febio":  # fail before any worker starts if the binary is missing
         from tonguepipe.backends.febio import find_febio
 
@@ -108,9 +90,9 @@ def run_study(
             backend_options = {**(backend_options or {}), "executable": exe}
     sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
     tasks = select_tasks(st, force=force, slice_=sl, backend=backend, backend_options=backend_options,
-                         timeout=timeout, threads=threads, archive=archive)
+                         timeout=timeout, threads=threads, archive=archive, run_ids=run_ids)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(tasks))
-    summary.skipped = summary.total - len(tasks) if sl is None else 0
+    summary.skipped = summary.total - len(tasks) if sl is None and run_ids is None else 0
     t0 = time.perf_counter()
 
     def collect(rec: dict) -> None:
@@ -123,6 +105,12 @@ def run_study(
         if on_result is not None:
             on_result(rec)
 
+    if target == "dask":
+        from .dask_cluster import _distributed
+
+        _distributed()  # a missing extra is one line, before anything starts
+    if on_start is not None:
+        on_start(len(tasks))
     if tasks:
         if target == "local":
             from .local import run_local
@@ -131,6 +119,16 @@ def run_study(
         else:
             from .dask_cluster import run_dask
 
-            run_dask(tasks, scheduler=scheduler, jobs=jobs, threads=threads, on_result=collect)
+            slurm = None
+            if cluster == "slurm":
+                from .slurm import SLURM_DIR, job_name
+
+                per_worker = -(-len(tasks) // max(1, jobs))
+                res = (resources or ClusterResources()).resolve(st, per_worker, timeout=timeout, threads=threads)
+                slurm = {"name": job_name(st, "-dask"), "resources": res,
+                         "log_dir": st.folder.resolve() / SLURM_DIR / "dask"}
+                summary.resources = res
+            run_dask(tasks, scheduler=scheduler, jobs=jobs, threads=threads, on_result=collect,
+                     cluster=cluster or "local", slurm=slurm)
     summary.wall_time = time.perf_counter() - t0
     return summary

@@ -14,7 +14,8 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from tonguepipe.backends.base import SolverRun, get_backend
+from tonguepipe.backends import get_backend
+from tonguepipe.backends.base import SolverRun
 from tonguepipe.errors import InputFileError, TonguepipeError
 from tonguepipe.harvest import parse_log
 from tonguepipe.studies.study import DONE_FILE, FALLBACK_DIR, atomic_write_text

@@ -341,6 +341,7 @@ def build(anatomy: Anatomy, options: BuildOptions) -> BuildResult:
     if options.edge_length is not None and not options.edge_length > 0:
         raise MeshError(f"mesh build: edge length must be > 0 mm, got {options.edge_length}")
     t0 = time.perf_counter()
+    log.info("tissue mask")
     raw = tissue_mask(anatomy)
     mask, voxel_change = clean_mask(raw)
     voxel_volume = float(np.count_nonzero(mask)) * anatomy.spacing**3
@@ -349,11 +350,14 @@ def build(anatomy: Anatomy, options: BuildOptions) -> BuildResult:
     if sigma is None:
         # Smooth at the element scale: features much thinner than h cannot be meshed smoothly anyway.
         sigma = max(1.0, SIGMA_PER_H * h / anatomy.spacing)
+    log.info("surface: marching cubes and Taubin smoothing")
     points_s, faces_s = extract_surface(
         mask, anatomy.spacing, sigma_voxels=sigma, taubin_iterations=options.taubin_iterations
     )
     n_mc_faces = int(faces_s.shape[0])
+    log.info("surface: decimation")
     points_s, faces_s = decimate_surface(points_s, faces_s, 0.8 * h)
+    log.info("tetrahedra at h = %.4f mm", h)
     normals_s = _vertex_normals(points_s, faces_s)
     surface_area = float(surface.face_normals(points_s, faces_s)[1].sum())
     t_surface = time.perf_counter() - t0
@@ -377,6 +381,7 @@ def build(anatomy: Anatomy, options: BuildOptions) -> BuildResult:
         log.info("volume error %+.2f %%: offsetting the surface by %.4f mm", 100 * error, offset)
     t_tets = time.perf_counter() - t0 - t_surface
     mesh = Mesh(points=points, tets=tets)
+    log.info("quality checks")
     rep = quality.check(mesh, reference_volume=voxel_volume, name="built mesh")
     if options.target_nodes is not None and abs(mesh.n_nodes / options.target_nodes - 1) > 0.10:
         raise MeshError(

@@ -18,6 +18,7 @@ import numpy as np
 
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
+from .interrupt import SolveAborted, acknowledge
 from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
 
 
@@ -161,6 +162,12 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
     try:
         summary = ana.run()
+    except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's time limit, a closed stdout)
+        from .timestepper import RunSummary
+
+        acknowledge()
+        logw.write(f"\n\nStopped: {exc}\n")
+        summary = RunSummary(False, f"stopped: {exc}", ana.steps_done, *ana.totals, u=None)
     except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
         from .timestepper import RunSummary
 

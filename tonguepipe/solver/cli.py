@@ -1,64 +1,153 @@
-"""``tonguepipe-solve``: the bundled solver with FEBio's command-line interface.
+"""``tonguepipe-solve``: the bundled solver with FEBio's command-line interface, a drop-in for ``febio4``.
 
-    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash] [-time_limit S]
 
-Exit status 0 on normal termination, 1 on an input error or an error termination (as FEBio).
+It accepts every flag a script may pass to febio4 (``-i -o -p -silent -nosplash -noconfig -config F
+-noappend -no_log -task=solve -g -break B -norun -info [F] -version``), honours those that mean something
+here and says once, on stderr, which it ignores. Exit status: 0 normal termination, 1 input error or error
+termination (as FEBio), 2 usage error (one ``error:`` line; FEBio itself exits 1 there).
 """
 
 from __future__ import annotations
 
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 
-USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash] [-time_limit S]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
-auto time stepper) for spec-4.0 and spec-2.5 decks.
+auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scripts.
 
-  -i file      input deck (".feb" is added when missing; a bare file name also works)
-  -o file      log file in FEBio's format (default: the deck's <logfile file=...>, else the deck
-               name with .log)
-  -p file      plot of the final state as a VTU file (VTK XML; NOT FEBio's binary .xplt)
-  -silent      no screen output (an input error is still reported on stderr, one line)
-  -nosplash    no banner
-  -noconfig, -config file   accepted and ignored (FEBio's febio.xml)
-  -h, --help   this text
+  -i file        input deck (".feb" is added when missing; a bare file name also works)
+  -o file        log file in FEBio's format (default: the deck's <logfile file=...>, else the deck
+                 name with .log)
+  -p file        plot of the final state as a VTU file (VTK XML; NOT FEBio's binary .xplt)
+  -silent        no screen output (an input error is still reported on stderr, one line)
+  -nosplash      no banner
+  -no_log        write no log file
+  -norun         stop after reading the command line (with -info: print the version only)
+  -info [file]   print the version information (to the file if given), then go on
+  -task=solve    the only task there is (other FEBio tasks are a usage error)
+  -time_limit S  stop the solve after S seconds of wall time: the log ends with E R R O R
+                 T E R M I N A T I O N and the reason, exit status 1 (also --time-limit S)
+  -version, --version   print the version and exit
+  -noconfig, -config file, -noappend, -g, -g1, -g2, -break B, -no_title, -dump[=n] [file],
+  -dump_stride=n, -output_negative_jacobians[=n]
+                 accepted for scripts written for FEBio and ignored (one note on stderr says so)
+  -h, --help     this text
 
-Exit status: 0 = N O R M A L   T E R M I N A T I O N, 1 = input error or E R R O R   T E R M I N A T I O N.
+Exit status: 0 = N O R M A L   T E R M I N A T I O N, 1 = input error or E R R O R   T E R M I N A T I O N,
+2 = usage error.
 """
+
+#: FEBio's flags that take the next argument and mean nothing here.
+_IGNORED_WITH_VALUE = ("-config", "-cnf", "-break")
+#: FEBio's flags without an argument that mean nothing here.
+_IGNORED = ("-noconfig", "-noappend", "-g", "-g1", "-g2", "-no_title")
+#: FEBio's tasks other than solve, which the bundled solver does not do.
+_OTHER_TASKS = {"-r": "restart", "-d": "diagnose", "-s": "optimize"}
 
 
 class UsageError(Exception):
     pass
 
 
-def parse_args(argv: list[str]) -> dict:
-    opts = {"input": None, "log": None, "plot": None, "silent": False, "nosplash": False}
+@dataclass
+class Options:
+    input: str | None = None
+    log: str | None = None
+    plot: str | None = None
+    silent: bool = False
+    nosplash: bool = False
+    no_log: bool = False
+    norun: bool = False
+    info: bool = False
+    info_file: str | None = None
+    version: bool = False
+    help: bool = False
+    time_limit: float | None = None
+    ignored: list[str] = field(default_factory=list)
+
+
+def _value(argv: list[str], i: int, flag: str) -> str:
+    if i + 1 >= len(argv):
+        raise UsageError(f"option {flag} needs a value")
+    return argv[i + 1]
+
+
+def parse_args(argv: list[str]) -> Options:
+    """FEBio's command line (FEBioApp::ParseCmdLine) as the bundled solver understands it."""
+    o = Options()
     i = 0
     while i < len(argv):
         a = argv[i]
         if a in ("-h", "--help", "-help"):
-            opts["help"] = True
-        elif a in ("-i", "-o", "-p", "-config"):
-            if i + 1 >= len(argv):
-                raise UsageError(f"option {a} needs a file name")
-            key = {"-i": "input", "-o": "log", "-p": "plot", "-config": "config"}[a]
-            opts[key] = argv[i + 1]
+            o.help = True
+        elif a in ("-version", "--version"):
+            o.version = True
+        elif a in ("-i", "-o", "-p"):
+            setattr(o, {"-i": "input", "-o": "log", "-p": "plot"}[a], _value(argv, i, a))
             i += 1
+        elif a in ("-time_limit", "--time-limit") or a.startswith(("-time_limit=", "--time-limit=")):
+            text = a.split("=", 1)[1] if "=" in a else _value(argv, i, a)
+            i += 0 if "=" in a else 1
+            try:
+                o.time_limit = float(text)
+            except ValueError:
+                raise UsageError(f"{a.split('=')[0]} {text!r}: give seconds, e.g. 3600") from None
+            if not o.time_limit > 0:
+                raise UsageError(f"{a.split('=')[0]} {text!r}: must be a positive number of seconds")
         elif a == "-silent":
-            opts["silent"] = True
+            o.silent = True
         elif a == "-nosplash":
-            opts["nosplash"] = True
-        elif a == "-noconfig":
-            pass
+            o.nosplash = True
+        elif a == "-no_log":
+            o.no_log = True
+        elif a == "-norun":
+            o.norun = True
+        elif a == "-info":
+            o.info = True
+            if i + 1 < len(argv) and not argv[i + 1].startswith("-"):
+                o.info_file = argv[i + 1]
+                i += 1
+        elif a.startswith("-task"):
+            if not a.startswith("-task="):
+                raise UsageError(f"option {a}: write it as -task=solve")
+            if a[6:] != "solve":
+                raise UsageError(f"task {a[6:]!r} is not supported: tonguepipe-solve only solves (-task=solve)")
+            if i + 1 < len(argv) and not argv[i + 1].startswith("-"):
+                raise UsageError(f"-task=solve takes no control file (got {argv[i + 1]!r})")
+        elif a in _OTHER_TASKS:
+            raise UsageError(f"option {a} ({_OTHER_TASKS[a]}) is not supported: tonguepipe-solve only solves")
+        elif a in _IGNORED_WITH_VALUE:
+            o.ignored.append(f"{a} {_value(argv, i, a)}")
+            i += 1
+        elif a in _IGNORED or a.startswith(("-dump_stride=", "-output_negative_jacobians")):
+            o.ignored.append(a)
+        elif a.startswith("-dump"):
+            o.ignored.append(a)
+            if i + 1 < len(argv) and not argv[i + 1].startswith("-"):
+                o.ignored[-1] += f" {argv[i + 1]}"
+                i += 1
         elif a.startswith("-"):
-            raise UsageError(f"unknown option {a}")
-        elif opts["input"] is None:
-            opts["input"] = a
+            raise UsageError(f"unknown option {a} (see tonguepipe-solve -h)")
+        elif o.input is None:
+            o.input = a
         else:
             raise UsageError(f"unexpected argument {a}")
         i += 1
-    return opts
+    return o
+
+
+def version_text() -> str:
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        v = version("tonguepipe")
+    except PackageNotFoundError:  # run from a source tree that was never installed
+        v = "unknown"
+    return f"tonguepipe-solve {v} (FEBio 4.11 definitions)"
 
 
 def _single_threaded_by_default() -> None:
@@ -75,34 +164,77 @@ def _single_threaded_by_default() -> None:
         os.environ.setdefault(var, n)
 
 
+def _not_a_file(path: str | None, flag: str) -> str | None:
+    """Why an output path cannot be written, checked before the solve starts (None if it can)."""
+    if path is None:
+        return None
+    p = Path(path)
+    if p.is_dir():
+        return f"{flag} {path}: is a directory; give a file name"
+    if p.parent != Path("") and p.parent.exists() and not p.parent.is_dir():
+        return f"{flag} {path}: {p.parent} is not a directory"
+    return None
+
+
+def _info(o: Options) -> None:
+    text = version_text() + "\n"
+    if o.info_file:
+        try:
+            Path(o.info_file).write_text(text)
+            return
+        except OSError:
+            pass  # as FEBio: an unwritable info file falls back to the screen
+    sys.stdout.write(text)
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     try:
-        opts = parse_args(argv)
+        o = parse_args(argv)
     except UsageError as exc:
-        print(f"error: {exc}\n\n{USAGE}", file=sys.stderr)
-        return 1
-    if opts.get("help"):
+        print(f"error: {exc}", file=sys.stderr)
+        return 2
+    if o.help:
         print(USAGE)
         return 0
-    if opts["input"] is None:
-        print(f"error: no input file (-i deck.feb)\n\n{USAGE}", file=sys.stderr)
-        return 1
+    if o.version:
+        print(version_text())
+        return 0
+    if o.info:
+        _info(o)
+    if o.norun:
+        return 0
+    if o.input is None:
+        print("error: no input file (-i deck.feb; see tonguepipe-solve -h)", file=sys.stderr)
+        return 2
+    if o.ignored and not o.silent:
+        print(f"tonguepipe-solve: ignoring FEBio options that mean nothing here: {', '.join(o.ignored)}",
+              file=sys.stderr)
+    for why in (_not_a_file(o.log, "-o"), _not_a_file(o.plot, "-p")):
+        if why:
+            print(f"error: {why}", file=sys.stderr)
+            return 1
     _single_threaded_by_default()
     from .api import solve
+    from .interrupt import SolveAborted, guarded_stdout, wall_time_limit
 
-    deck = Path(opts["input"])
+    deck = Path(o.input)
     if not deck.exists() and deck.suffix != ".feb" and Path(str(deck) + ".feb").exists():
         deck = Path(str(deck) + ".feb")
-    log = opts["log"] or "auto"      # FEBio's default: <logfile file=...> or the deck name with .log
-    if not opts["silent"] and not opts["nosplash"]:
-        print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
-    result = solve(deck, log=log, plot=opts["plot"], silent=opts["silent"])
+    log = None if o.no_log else (o.log or "auto")  # FEBio's default: <logfile file=...> or the deck name with .log
+    with guarded_stdout() as out:
+        try:
+            if not o.silent and not o.nosplash:
+                print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
+            with wall_time_limit(o.time_limit):
+                result = solve(deck, log=log, plot=o.plot, silent=o.silent)
+        except SolveAborted as exc:  # before the log was opened (the banner, the deck being read)
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
     if result.status == "input error":
         print(f"error: {result.message}", file=sys.stderr)
-    elif not result.ok:
-        if not opts["silent"]:
-            print(f"error termination: {result.message}", file=sys.stderr)
+    elif not result.ok and not (o.silent or out.closed_pipe):
+        print(f"error termination: {result.message}", file=sys.stderr)
     return result.exit_code
 
 

@@ -1,0 +1,64 @@
+"""The closed choice lists of the command line (``--target``, ``--backend``, ``--cluster``, ``--design``,
+``--method``) as Enums, so help shows them, completion offers them and a wrong value is a usage error.
+
+They mirror the library's registries (``dispatch.TARGETS``, ``backends.BACKENDS``, ``dispatch.dask_cluster
+.CLUSTERS``, ``studies.DESIGNS`` + csv, the hull methods) instead of importing them, because those modules
+load numpy and scipy and ``tonguepipe --help`` (and every TAB of shell completion) must stay fast;
+tests/test_cli_conventions.py checks that each list equals its registry. ``--scheme`` takes a built-in
+name or a file, so it is a checked value with completion rather than an Enum (:func:`scheme_value`).
+"""
+
+from __future__ import annotations
+
+from enum import Enum, StrEnum
+from pathlib import Path
+
+import typer
+
+from tonguepipe.config import TEMPLATES_DIR
+
+
+class Target(StrEnum):
+    local = "local"
+    dask = "dask"
+    slurm = "slurm"
+
+
+class Backend(StrEnum):
+    bundled = "bundled"
+    febio = "febio"
+
+
+class Cluster(StrEnum):
+    local = "local"
+    slurm = "slurm"
+
+
+Design = Enum("Design", {n: n for n in ("D1", "D2", "test", "D3", "D4", "D5", "single", "hydrostat",
+                                           "abd-el-malek", "halle", "styloglossus", "meshval", "levels", "sobol",
+                                           "lhs", "csv")}, type=str)  # noqa: UP042 (functional form: names such as abd-el-malek)
+
+
+class HullMethod(StrEnum):
+    auto = "auto"
+    lp = "lp"
+    facets = "facets"
+
+
+def builtin_schemes() -> list[str]:
+    """The scheme names shipped in templates/schemes/ (the same glob as tonguepipe.assign.schemes)."""
+    return sorted(p.stem for p in (TEMPLATES_DIR / "schemes").glob("*.toml"))
+
+
+def scheme_value(value: str) -> str:
+    """A built-in scheme name or an existing scheme file; anything else is a usage error naming the choices."""
+    if value in builtin_schemes() or Path(value).is_file():
+        return value
+    raise typer.BadParameter(f"{value!r} is neither a built-in scheme ({', '.join(builtin_schemes())}) nor a file")
+
+
+def complete_scheme(incomplete: str) -> list[str]:
+    return [n for n in builtin_schemes() if n.startswith(incomplete)]
+
+
+SCHEME_HELP = "control scheme: " + ", ".join(builtin_schemes()) + ", or a scheme .toml file"

@@ -1,0 +1,98 @@
+"""Stopping a solve from outside its loops: a wall-time limit and a closed standard output.
+
+Both raise :class:`SolveAborted`, a BaseException, so that no ``except Exception`` inside the solver (the
+linear solver's fallbacks, for one) can swallow it; :func:`tonguepipe.solver.api.solve` catches it, ends
+the log with FEBio's E R R O R   T E R M I N A T I O N and the reason, and returns an error-termination
+result. Used by ``tonguepipe-solve`` (``-time_limit``, and ``tonguepipe-solve ... | head``).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import sys
+import threading
+
+
+class SolveAborted(BaseException):  # noqa: N818 (it is a stop, not an error of the deck)
+    """The solve was stopped from outside: the message says why (it goes into the log and the result)."""
+
+
+def acknowledge() -> None:
+    """The stop is being handled: no more alarms (the repeating one of :func:`wall_time_limit`)."""
+    if threading.current_thread() is threading.main_thread():
+        signal.setitimer(signal.ITIMER_REAL, 0)
+
+
+@contextlib.contextmanager
+def wall_time_limit(seconds: float | None):
+    """Raise :class:`SolveAborted` in the main thread once ``seconds`` of wall time have passed.
+
+    The alarm repeats every second after it first rings, so one swallowed by code that catches everything
+    (numba's compiler on a cold cache does) is raised again; whoever handles the stop calls
+    :func:`acknowledge` first, so the log can still be finished."""
+    if not seconds or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def ring(signum, frame):
+        raise SolveAborted(f"wall-time limit of {seconds:g} s reached")
+
+    old = signal.signal(signal.SIGALRM, ring)
+    signal.setitimer(signal.ITIMER_REAL, seconds, 1.0)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+class GuardedStdout:
+    """sys.stdout for the log echo: a reader that goes away (``| head``) stops the solve with
+    :class:`SolveAborted` instead of a BrokenPipeError traceback; everything written after that is dropped."""
+
+    def __init__(self, stream):
+        self.stream = stream
+        self.closed_pipe = False
+
+    def write(self, text: str) -> int:
+        if self.closed_pipe:
+            return len(text)
+        try:
+            return self.stream.write(text)
+        except BrokenPipeError:
+            self._close()
+            raise SolveAborted("standard output closed (broken pipe)") from None
+
+    def flush(self) -> None:
+        if self.closed_pipe:
+            return
+        try:
+            self.stream.flush()
+        except BrokenPipeError:
+            self._close()
+
+    def _close(self) -> None:
+        self.closed_pipe = True
+        # the interpreter flushes stdout once more at exit: point the descriptor at /dev/null so that last
+        # flush cannot fail either (the recipe of the Python documentation for SIGPIPE)
+        with contextlib.suppress(OSError, ValueError):
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, self.stream.fileno())
+            os.close(devnull)
+
+    def __getattr__(self, name):
+        return getattr(self.stream, name)
+
+
+@contextlib.contextmanager
+def guarded_stdout():
+    """Replace sys.stdout by a :class:`GuardedStdout` for the duration; yields the guard."""
+    old = sys.stdout
+    guard = GuardedStdout(old)
+    sys.stdout = guard
+    try:
+        yield guard
+    finally:
+        sys.stdout = old
