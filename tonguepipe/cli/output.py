@@ -45,6 +45,11 @@ def _console():
     return Console(stderr=True)
 
 
+def on_terminal() -> bool:
+    """Whether progress can be drawn: stderr is a terminal (or FORCE_COLOR says to act as one)."""
+    return _console().is_terminal
+
+
 def progress_bar(*columns):
     """A rich Progress on stderr: a bar, the given columns, elapsed time."""
     from rich.progress import BarColumn, Progress, TimeElapsedColumn
@@ -54,17 +59,18 @@ def progress_bar(*columns):
 
 @contextlib.contextmanager
 def steps(title: str, quiet: bool = False, *, logger: str = "tonguepipe") -> Iterator[Callable[[str], None]]:
-    """Progress of a long call on stderr: a spinner showing the current stage, and a line with the time of
-    each stage once it ends (plain lines only, where stderr is not a terminal). The stages are the
-    library's INFO log messages under ``logger`` (the library logs as it goes; the CLI shows it), and
-    whatever the caller passes to the yielded ``stage(name)``."""
-    if quiet:
+    """Progress of a long call on a terminal's stderr: a spinner showing the current stage, and a line with
+    the time of each stage once it ends. The stages are the library's INFO log messages under ``logger``
+    (the library logs as it goes; the CLI shows it) and whatever the caller passes to the yielded
+    ``stage(name)``. Off a terminal (a pipe, a batch job's log) it shows nothing, so stderr keeps only
+    warnings and the one-line error (``FORCE_COLOR=1`` counts as a terminal, as for rich)."""
+    console = _console()
+    if quiet or not console.is_terminal:
         yield lambda name: None
         return
-    console = _console()
     state = {"name": None, "t": time.perf_counter(), "live": None}
 
-    def stage(name: str) -> None:
+    def stage(name: str | None) -> None:
         if state["name"] is not None:
             console.print(f"  {title}: {state['name']} ({time.perf_counter() - state['t']:.1f} s)", highlight=False,
                           markup=False)
@@ -85,7 +91,7 @@ def steps(title: str, quiet: bool = False, *, logger: str = "tonguepipe") -> Ite
     if lg.getEffectiveLevel() > logging.INFO:
         lg.setLevel(logging.INFO)
     try:
-        with console.status(title) if console.is_terminal else contextlib.nullcontext() as live:
+        with console.status(title) as live:
             state["live"] = live
             try:
                 yield stage

@@ -76,8 +76,10 @@ def create(
 
 
 def _progress(total: int, quiet: bool):
-    """A progress bar of runs (done / failed, ETA) on stderr and the callback that advances it."""
-    if quiet or total == 0:
+    """A progress bar of runs (done / failed, ETA) on a terminal's stderr and the callback that advances it."""
+    from .output import on_terminal
+
+    if quiet or total == 0 or not on_terminal():
         return None, lambda rec: None
     from rich.progress import MofNCompleteColumn, TextColumn, TimeRemainingColumn
 

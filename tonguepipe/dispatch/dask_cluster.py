@@ -11,6 +11,7 @@ from __future__ import annotations
 import contextlib
 import os
 import re
+import shlex
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -18,6 +19,7 @@ from pathlib import Path
 from tonguepipe.backends.base import THREAD_VARIABLES, pin_threads
 from tonguepipe.errors import DispatchError, UsageError
 
+from .resources import directive_value
 from .runner import RunTask, execute_run
 
 CLUSTERS = ("local", "slurm")
@@ -52,15 +54,31 @@ def slurm_cluster(*, name: str, jobs: int, threads: int, resources: dict, log_di
         # retire a worker before Slurm's time limit kills it mid-run; adapt() below starts its successor
         worker_args = ["--lifetime", f"{resources['time_s'] - 240}s", "--lifetime-stagger", "60s"]
     log_dir.mkdir(parents=True, exist_ok=True)
+    logs = [f"--output={directive_value(str(log_dir / 'worker-%j.out'), 'log folder')}",
+            f"--error={directive_value(str(log_dir / 'worker-%j.err'), 'log folder')}"]
     cluster = SLURMCluster(
         cores=1, processes=1, job_cpu=int(threads), memory=f"{int(resources['mem_mb'])}MiB",
         walltime=resources["time"], queue=resources.get("partition"), account=resources.get("account"),
-        job_extra_directives=list(resources.get("sbatch_opts", ())),
+        job_extra_directives=[*logs, *resources.get("sbatch_opts", ())],
         job_script_prologue=[f"export {v}={int(threads)}" for v in THREAD_VARIABLES],
-        worker_extra_args=worker_args, log_directory=str(log_dir), python=sys.executable, job_name=name,
+        worker_extra_args=worker_args, log_directory=None, python=shlex.quote(sys.executable), job_name=name,
     )
+    try:
+        _check_worker_job(cluster.job_script(), log_dir / "worker.sh")
+    except BaseException:
+        cluster.close()
+        raise
     cluster.adapt(minimum_jobs=int(jobs), maximum_jobs=int(jobs))
     return cluster
+
+
+def _check_worker_job(text: str, path: Path) -> None:
+    """Ask sbatch whether it would take the worker job (``--test-only`` submits nothing): a directive it
+    rejects or resources no node has fail here, in one line, instead of Dask waiting for workers forever."""
+    from .slurm import sbatch_test
+
+    path.write_text(text)
+    sbatch_test(path, "the Dask worker job")
 
 
 @contextlib.contextmanager

@@ -138,10 +138,23 @@ def submissions(st: Study) -> list[dict]:
     return out
 
 
-def _sbatch(args: list[str], script: Path) -> str:
+def _sbatch_exe(script: Path) -> str:
     sbatch = shutil.which("sbatch")
     if sbatch is None:
         raise DispatchError(f"sbatch not found on PATH; the job script is written at {script}: submit it on the cluster")
+    return sbatch
+
+
+def sbatch_test(script: Path, what: str) -> None:
+    """``sbatch --test-only``: would Slurm take this job? :class:`DispatchError` with its reason if not."""
+    proc = subprocess.run([_sbatch_exe(script), "--test-only", str(script)], capture_output=True, text=True)
+    if proc.returncode != 0:
+        why = (proc.stderr.strip() or proc.stdout.strip()).splitlines()
+        raise DispatchError(f"Slurm refuses {what} ({script}): {why[-1] if why else f'exit code {proc.returncode}'}")
+
+
+def _sbatch(args: list[str], script: Path) -> str:
+    sbatch = _sbatch_exe(script)
     proc = subprocess.run([sbatch, "--parsable", *args, str(script)], capture_output=True, text=True)
     if proc.returncode != 0:
         why = (proc.stderr.strip() or proc.stdout.strip()).splitlines()

@@ -162,7 +162,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
     try:
         summary = ana.run()
-    except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's time limit, a closed stdout)
+    except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's wall-time limit)
         from .timestepper import RunSummary
 
         acknowledge()

@@ -200,6 +200,9 @@ def main(argv: list[str] | None = None) -> int:
     if o.version:
         print(version_text())
         return 0
+    if o.ignored and not o.silent:
+        print(f"tonguepipe-solve: ignoring FEBio options that mean nothing here: {', '.join(o.ignored)}",
+              file=sys.stderr)
     if o.info:
         _info(o)
     if o.norun:
@@ -207,9 +210,6 @@ def main(argv: list[str] | None = None) -> int:
     if o.input is None:
         print("error: no input file (-i deck.feb; see tonguepipe-solve -h)", file=sys.stderr)
         return 2
-    if o.ignored and not o.silent:
-        print(f"tonguepipe-solve: ignoring FEBio options that mean nothing here: {', '.join(o.ignored)}",
-              file=sys.stderr)
     for why in (_not_a_file(o.log, "-o"), _not_a_file(o.plot, "-p")):
         if why:
             print(f"error: {why}", file=sys.stderr)
@@ -228,7 +228,7 @@ def main(argv: list[str] | None = None) -> int:
                 print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
             with wall_time_limit(o.time_limit):
                 result = solve(deck, log=log, plot=o.plot, silent=o.silent)
-        except SolveAborted as exc:  # before the log was opened (the banner, the deck being read)
+        except SolveAborted as exc:  # the limit rang before the log was opened (the deck being read)
             print(f"error: {exc}", file=sys.stderr)
             return 1
     if result.status == "input error":

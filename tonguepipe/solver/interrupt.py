@@ -1,9 +1,10 @@
-"""Stopping a solve from outside its loops: a wall-time limit and a closed standard output.
+"""What ``tonguepipe-solve`` does about the world outside a solve: a wall-time limit, a closed stdout.
 
-Both raise :class:`SolveAborted`, a BaseException, so that no ``except Exception`` inside the solver (the
-linear solver's fallbacks, for one) can swallow it; :func:`tonguepipe.solver.api.solve` catches it, ends
-the log with FEBio's E R R O R   T E R M I N A T I O N and the reason, and returns an error-termination
-result. Used by ``tonguepipe-solve`` (``-time_limit``, and ``tonguepipe-solve ... | head``).
+The limit raises :class:`SolveAborted`, a BaseException, so that no ``except Exception`` inside the solver
+(the linear solver's fallbacks, for one) can swallow it; :func:`tonguepipe.solver.api.solve` catches it,
+ends the log with FEBio's E R R O R   T E R M I N A T I O N and the reason, and returns an error-termination
+result. A reader that goes away (``tonguepipe-solve ... | head``) only ends the screen echo: the solve goes
+on and writes its whole log, so an expensive run is not lost to a pipe.
 """
 
 from __future__ import annotations
@@ -49,8 +50,8 @@ def wall_time_limit(seconds: float | None):
 
 
 class GuardedStdout:
-    """sys.stdout for the log echo: a reader that goes away (``| head``) stops the solve with
-    :class:`SolveAborted` instead of a BrokenPipeError traceback; everything written after that is dropped."""
+    """sys.stdout for the log echo: once the reader has gone away (``| head``) everything written is
+    dropped, instead of a BrokenPipeError traceback in the middle of the solve."""
 
     def __init__(self, stream):
         self.stream = stream
@@ -63,7 +64,7 @@ class GuardedStdout:
             return self.stream.write(text)
         except BrokenPipeError:
             self._close()
-            raise SolveAborted("standard output closed (broken pipe)") from None
+            return len(text)
 
     def flush(self) -> None:
         if self.closed_pipe:
