@@ -30,9 +30,10 @@ test-all: $(STAMP)  ## every test, the slow end-to-end ones included
 bench: $(STAMP)  ## run the benchmark scripts; results land in benchmarks/results/
 	@for f in benchmarks/bench_*.py; do echo "== $$f"; $(BIN)/python $$f || exit 1; done
 
-lint: $(STAMP)  ## ruff
+lint: $(STAMP)  ## ruff, and the layering contract of pyproject.toml (import-linter)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check . || true
+	$(BIN)/lint-imports
 
 clean:  ## remove build leftovers (keeps .venv and runs/)
-	rm -rf build dist *.egg-info .pytest_cache .ruff_cache
+	rm -rf build dist *.egg-info .pytest_cache .ruff_cache .import_linter_cache .grimp_cache

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import platform
 import shutil
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -63,8 +64,10 @@ def bench_phantom(lines, tmp: Path) -> None:
 
 
 def bench_synthetic(lines, tmp: Path) -> None:
+    sys.path.insert(0, str(ROOT / "tests"))     # the hand-built block volume is a test fixture
+    from block_model import block_anatomy, box_mesh
+
     from tonguepipe.assign import assign_properties, load_scheme
-    from tonguepipe.assign.testdata import block_anatomy, box_mesh
     from tonguepipe.deck.model_dir import write_model_dir
     from tonguepipe.deck.run import write_run_deck
 

@@ -1,25 +1,47 @@
-"""Where the project's shared material lives, for tests that compare with FEBio's reference results.
+"""Where the tests find FEBio's reference results.
 
-The shared folder sits beside the checkout (``<repo>/../shared``) on developers' machines and in CI;
-``TONGUEPIPE_SHARED`` overrides it.
+- The tongue reference cases (our own decks with FEBio 4.11's logs of them) are carried in ``tests/data/febio/dev``
+  (see tests/data/README.md), so every tongue parity test runs on a clone of the project alone.
+- FEBio's TestSuite decks are not carried (their repository states no licence): they stay in the shared
+  folder beside the checkout (``<repo>/../shared``) or where ``TONGUEPIPE_SHARED`` points, and the tests on them
+  skip, saying so, where that folder is absent.
 """
 
+from __future__ import annotations
+
+import atexit
+import gzip
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
+import pytest
+
 REPO = Path(__file__).resolve().parents[1]
+DEV = REPO / "tests" / "data" / "febio" / "dev"
+DEV_CASES = sorted(p.name for p in DEV.iterdir() if p.is_dir())
+
+SHARED = Path(os.environ.get("TONGUEPIPE_SHARED") or REPO.parent / "shared")
+TESTSUITE = SHARED / "reference" / "febio" / "testsuite"
+needs_testsuite = pytest.mark.skipif(
+    not TESTSUITE.is_dir(),
+    reason=f"FEBio TestSuite decks not found at {TESTSUITE} (not carried: their repository states no "
+           "licence; put the shared folder beside the checkout or set TONGUEPIPE_SHARED)")
+
+_unpacked: dict[str, Path] = {}
 
 
-def _shared() -> Path:
-    candidates = [os.environ.get("TONGUEPIPE_SHARED"), REPO.parent / "shared", "/work/shared"]
-    for c in candidates:
-        if c and (Path(c) / "reference" / "febio").is_dir():
-            return Path(c)
-    return REPO.parent / "shared"
-
-
-SHARED = _shared()
-REFERENCE_FEBIO = SHARED / "reference" / "febio"
+def dev_deck(case: str) -> Path:
+    """The reference deck of a DEV case as a plain ``deck.feb`` (unpacked once per test process)."""
+    if case not in _unpacked:
+        folder = Path(tempfile.mkdtemp(prefix=f"tonguepipe-{case}-"))
+        atexit.register(shutil.rmtree, folder, True)
+        deck = folder / "deck.feb"
+        with gzip.open(DEV / case / "deck.feb.gz", "rb") as src, open(deck, "wb") as dst:
+            shutil.copyfileobj(src, dst)
+        _unpacked[case] = deck
+    return _unpacked[case]
 
 
 def logged_febio_run(summary: dict) -> dict:

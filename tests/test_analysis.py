@@ -234,7 +234,7 @@ def test_decimated_surface_is_a_subset_of_mesh_nodes():
 
 
 def test_surface_subset_of_a_gmsh_sphere_keeps_real_vertices():
-    gmsh = pytest.importorskip("gmsh")
+    import gmsh  # a base dependency: a broken install must fail here, not skip
     gmsh.initialize()
     try:
         gmsh.option.setNumber("General.Terminal", 0)

@@ -1,16 +1,16 @@
-"""AssignProperties on a hand-built volume and mesh where the right answers are known (testdata.py)."""
+"""AssignProperties on a hand-built volume and mesh where the right answers are known (block_model.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
+from block_model import FIBRES, SHAPE, block_anatomy, box_mesh
 
 from tonguepipe.assign import TISSUES, assign_properties, load_scheme
 from tonguepipe.assign.attachments import attachment_sets
 from tonguepipe.assign.laminae import fit_centre_line, fit_gg_bounds
 from tonguepipe.assign.properties import centre_codes
 from tonguepipe.assign.schemes import builtin_schemes, parse_scheme
-from tonguepipe.assign.testdata import FIBRES, SHAPE, block_anatomy, box_mesh
 from tonguepipe.errors import AssignError
 from tonguepipe.frame import voxel_to_mm
 from tonguepipe.model import Anatomy, Mesh

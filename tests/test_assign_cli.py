@@ -5,15 +5,15 @@ from __future__ import annotations
 import json
 
 import pytest
+from block_model import block_anatomy, box_mesh
 
 from tonguepipe import cli
-from tonguepipe.assign.testdata import block_anatomy, box_mesh
+from tonguepipe.anatomy import formats
+from tonguepipe.mesh import io as mesh_io
 
 
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
-    formats = pytest.importorskip("tonguepipe.anatomy.formats")
-    mesh_io = pytest.importorskip("tonguepipe.mesh.io")
     root = tmp_path_factory.mktemp("cli")
     formats.write_anatomy(block_anatomy(), root / "anatomy")
     mesh_io.write_ascii(box_mesh(), root / "box")

@@ -7,10 +7,10 @@ import json
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO
+from _paths import DEV_CASES, dev_deck
+from block_model import block_anatomy, box_mesh
 
 from tonguepipe.assign import TISSUES, assign_properties, load_model, load_scheme
-from tonguepipe.assign.testdata import block_anatomy, box_mesh
 from tonguepipe.deck.model_dir import write_model_dir
 from tonguepipe.deck.reader import read_deck
 from tonguepipe.deck.run import write_run_deck
@@ -191,16 +191,18 @@ def test_load_model_rejects_a_bad_model_json(sym, tmp_path):
         load_model(tmp_path)
 
 
-REFERENCE = REFERENCE_FEBIO / "dev"
-
-
-@pytest.mark.skipif(not REFERENCE.is_dir(), reason="FEBio reference decks not available")
 def test_validator_accepts_febios_own_reference_decks_and_flags_c3_zero():
-    decks = sorted(p for p in REFERENCE.glob("c*/deck.feb") if p.parent.name != "c09_sl_spec25")  # 2.5: not ours
-    assert decks
-    for p in decks:
-        problems = check_deck(p)
-        if p.parent.name == "c10_sl_c3zero":
+    # spec 2.5 (c09) is not a deck of ours; the 45k-node deck has its own (slow) test
+    cases = [c for c in DEV_CASES if c not in ("c09_sl_spec25", "c02_sl_large")]
+    assert len(cases) == 15
+    for case in cases:
+        problems = check_deck(dev_deck(case))
+        if case == "c10_sl_c3zero":
             assert any("c3 = 0" in q for q in problems)
         else:
-            assert problems == [], (p, problems)
+            assert problems == [], (case, problems)
+
+
+@pytest.mark.slow
+def test_validator_accepts_the_large_reference_deck():
+    assert check_deck(dev_deck("c02_sl_large")) == []

@@ -7,9 +7,9 @@ import sys
 from pathlib import Path
 
 import pytest
+from block_model import block_anatomy, box_mesh
 
 from tonguepipe.assign import assign_properties, load_scheme
-from tonguepipe.assign.testdata import block_anatomy, box_mesh
 from tonguepipe.deck.model_dir import write_model_dir
 from tonguepipe.deck.run import write_run_deck
 
@@ -17,7 +17,6 @@ from tonguepipe.deck.run import write_run_deck
 @pytest.mark.slow
 @pytest.mark.parametrize("shift", [None, 2.0])
 def test_bundled_solver_runs_our_deck_in_the_run_folder(tmp_path, shift):
-    pytest.importorskip("tonguepipe.solver.api")
     mesh = box_mesh(n=(6, 11, 5))
     a = assign_properties(block_anatomy(), mesh, load_scheme("symmetric"), hyoid=True)
     write_model_dir(a, mesh, tmp_path / "model", base="box", mesh_hash_hex="0" * 64)

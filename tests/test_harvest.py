@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import logged_febio_run
+from _paths import DEV_CASES, logged_febio_run
 from test_study_devmodel import REF, dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import run_study
@@ -22,10 +22,8 @@ from tonguepipe.harvest import displacements_from, harvest_study, parse_log
 from tonguepipe.store import open_results
 from tonguepipe.studies import create_study, load_study
 
-CASES = sorted(p.name for p in REF.iterdir() if p.is_dir())
 
-
-@pytest.mark.parametrize("case", CASES)
+@pytest.mark.parametrize("case", DEV_CASES)
 def test_parse_log_matches_febio_reference_summaries(case):
     summary = json.loads((REF / case / "summary.json").read_text())
     run = logged_febio_run(summary)
@@ -54,7 +52,8 @@ def test_failure_reasons_from_logs(tmp_path):
     assert parse_log(REF / "c08c_sl_ascl100" / "febio.log.gz").reason == "negative Jacobian"
     assert parse_log(REF / "c10_sl_c3zero" / "febio.log.gz").reason == "error termination"
     cut = tmp_path / "cut.log"
-    cut.write_text(gzip.open(REF / "c02_sl" / "febio.log.gz", "rt").read()[:200_000])
+    text = gzip.open(REF / "c02_sl" / "febio.log.gz", "rt").read()
+    cut.write_text(text[: text.index("Number of time steps completed") // 2])   # killed mid-run, mid-record
     lg = parse_log(cut)
     assert lg.termination == "none" and lg.reason.startswith("crash") and lg.counters is None
     with pytest.raises(InputFileError, match="cannot read"):

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO
+from _paths import DEV, TESTSUITE, needs_testsuite
 
 from tonguepipe.solver import cli
 from tonguepipe.solver.api import solve
@@ -24,9 +24,7 @@ from tonguepipe.solver.feb import FebInputError, parse_id_list, read_feb
 from tonguepipe.solver.loadcurve import LoadCurve
 from tonguepipe.solver.logfile import counter_line, fmt, read_log
 
-REF = REFERENCE_FEBIO
-TE01 = REF / "testsuite" / "te01"
-needs_ref = pytest.mark.skipif(not TE01.exists(), reason="FEBio reference decks not available")
+TE01 = TESTSUITE / "te01"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -320,9 +318,8 @@ def test_value_formatting_is_cpp_precision_12():
     assert fmt(0.0) == "0" and fmt(1.0) == "1" and fmt(1e-20) == "1e-20"
 
 
-@needs_ref
 def test_counter_lines_match_febio_byte_for_byte():
-    ref = [ln.rstrip("\n") for ln in gzip.open(REF / "dev/c02_sl/febio.log.gz", "rt")
+    ref = [ln.rstrip("\n") for ln in gzip.open(DEV / "c02_sl/febio.log.gz", "rt")
            if "Total number of" in ln or "Number of time steps completed" in ln]
     ours = [counter_line("Number of time steps completed", 11),
             counter_line("Total number of equilibrium iterations", 82),
@@ -332,7 +329,7 @@ def test_counter_lines_match_febio_byte_for_byte():
     assert all(ln[55:].strip().isdigit() and ln[52:55] == " : " for ln in ours)
 
 
-@needs_ref
+@needs_testsuite
 def test_te01_log_layout_matches_febio(tmp_path):
     log = tmp_path / "te01.log"
     r = solve(TE01 / "deck.feb", log=log)
@@ -517,7 +514,7 @@ TE01_25 = """<?xml version="1.0"?>
 """
 
 
-@needs_ref
+@needs_testsuite
 def test_te01_in_spec25_with_a_nodal_load_equals_the_40_deck(tmp_path):
     a = solve(TE01 / "deck.feb", log=tmp_path / "a.log")
     b = solve(write(tmp_path, TE01_25, "te01_25.feb"), log=tmp_path / "b.log")

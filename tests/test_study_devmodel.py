@@ -1,7 +1,7 @@
 """Helpers shared by the study/dispatch/harvest tests, and checks of them.
 
-``dev_model`` turns FEBio's DEV reference deck (1,886 nodes, controls SL TV VR GG) into a model folder
-that the real deck writer accepts, so studies can be built without the anatomy/mesh/assign stages.
+``dev_model`` turns the DEV reference deck c02_sl (tests/data/febio/dev; 1,886 nodes, controls SL TV VR GG)
+into a model folder that the real deck writer accepts, so studies can be built without the anatomy/mesh/assign stages.
 ``fake_febio`` writes a test double for the external FEBio program: it replays FEBio's own reference
 logs (normal termination, error termination with negative Jacobians, or a crash) chosen by the deck's
 levels, so the febio backend, the retry rule and the harvester are exercised on real FEBio output.
@@ -17,9 +17,9 @@ import sys
 from pathlib import Path
 
 import numpy as np
-from _paths import REFERENCE_FEBIO
+from _paths import DEV, dev_deck
 
-REF = REFERENCE_FEBIO / "dev"
+REF = DEV
 DEV_CONTROLS = ["SL", "TV", "VR", "GG"]
 
 
@@ -28,7 +28,7 @@ def dev_model(folder: Path) -> Path:
     from tonguepipe.studies import read_feb_mesh
 
     folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(REF / "c02_sl" / "deck.feb", folder / "model.feb")
+    shutil.copy(dev_deck("c02_sl"), folder / "model.feb")
     mesh = read_feb_mesh(folder / "model.feb")
     np.savetxt(folder / "surface_nodes.txt", mesh["surface_nodes"], fmt="%d")
     model = {

@@ -1,6 +1,6 @@
 """Small hand-built inputs with known answers: a box volume of labelled blocks and a structured tet mesh.
 
-Used by the tests and handy for trying the commands without the phantom. Spacing 1 mm, shape
+Used by the assign, deck and CLI tests (and benchmarks/bench_assign.py). Spacing 1 mm, shape
 (30, 50, 24) voxels; z = K − 1 − k (SPEC §1 frame with K = 24). The blocks (voxel index ranges, inclusive):
 
 * tongue body i 3..26, j 3..46, k 3..20; a one-voxel mucosa shell around it;
