@@ -71,17 +71,23 @@ def _disp_records(parsed: dict) -> dict:
     return {r["time"]: r for r in parsed["records"] if r["data"] == "ux;uy;uz"}
 
 
-def assert_displacements_match(ref: dict, ours: dict) -> int:
-    """Compare every coinciding record; returns how many were compared."""
-    R, O = _disp_records(ref), _disp_records(ours)
-    umax = max(np.linalg.norm(r["values"], axis=1).max() for r in R.values())
-    tol = 1e-6 * umax + 1e-9
-    n = 0
+def coinciding_records(ref: dict, ours: dict, kind: str):
+    """(time, reference record, our record) for each reference record of ``kind`` ('ux' node displacements,
+    'sx' element stress and J) that one of ours matches in time (to 1e-9 relative)."""
+    R = {r["time"]: r for r in ref["records"] if r["data"].startswith(kind)}
+    O = {r["time"]: r for r in ours["records"] if r["data"].startswith(kind)}
     for t, r in R.items():
         match = [o for o in O if abs(o - t) <= 1e-9 * max(1.0, abs(t))]
-        if not match:
-            continue
-        o = O[match[0]]
+        if match:
+            yield t, r, O[match[0]]
+
+
+def assert_displacements_match(ref: dict, ours: dict) -> int:
+    """Compare every coinciding record; returns how many were compared."""
+    umax = max(np.linalg.norm(r["values"], axis=1).max() for r in _disp_records(ref).values())
+    tol = 1e-6 * umax + 1e-9
+    n = 0
+    for t, r, o in coinciding_records(ref, ours, "ux"):
         np.testing.assert_array_equal(o["ids"], r["ids"])
         diff = np.abs(o["values"] - r["values"]).max()
         assert diff <= tol, f"t={t}: max|du| = {diff:.3e} > {tol:.3e}"
@@ -93,14 +99,8 @@ def assert_element_records_match(ref: dict, ours: dict) -> int:
     """Cauchy stress and J of every coinciding element record: 1e-6 of the largest value + 1e-9, for the
     elements the reference record holds (a stripped reference log keeps a subset). Returns how many records
     were compared; at least one must be."""
-    R = {r["time"]: r for r in ref["records"] if r["data"].startswith("sx")}
-    O = {r["time"]: r for r in ours["records"] if r["data"].startswith("sx")}
     n = 0
-    for t, r in R.items():
-        match = [o for o in O if abs(o - t) <= 1e-9 * max(1.0, abs(t))]
-        if not match:
-            continue
-        o = O[match[0]]
+    for t, r, o in coinciding_records(ref, ours, "sx"):
         assert len(r["ids"]) > 0, f"t={t}: the reference element record is empty"
         rows = np.searchsorted(o["ids"], r["ids"]).clip(max=len(o["ids"]) - 1)
         assert (o["ids"][rows] == r["ids"]).all(), f"t={t}: our element record lacks elements of the reference"
