@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_study_devmodel import REF, dev_model, levels_csv
+from test_study_devmodel import dev_model, levels_csv
 
 from tonguepipe.backends.base import get_backend
 from tonguepipe.dispatch import run_study
@@ -60,4 +60,3 @@ def test_bundled_solver_reproduces_febio_on_the_dev_deck(tmp_path):
         tip = r.displacements(nodes=[130])[0, 0]
         np.testing.assert_array_equal(r.counters[0], [11, 82, 98, 13])
     np.testing.assert_allclose(tip, [0.0698939904731, -5.49573106099, 9.1800422046], atol=1e-4)
-    assert REF.exists()

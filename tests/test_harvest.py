@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import DEV_CASES, logged_febio_run
-from test_study_devmodel import REF, dev_model, fake_febio, levels_csv
+from _paths import DEV, DEV_CASES, logged_febio_run
+from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import run_study
 from tonguepipe.errors import InputFileError
@@ -25,9 +25,9 @@ from tonguepipe.studies import create_study, load_study
 
 @pytest.mark.parametrize("case", DEV_CASES)
 def test_parse_log_matches_febio_reference_summaries(case):
-    summary = json.loads((REF / case / "summary.json").read_text())
+    summary = json.loads((DEV / case / "summary.json").read_text())
     run = logged_febio_run(summary)
-    lg = parse_log(REF / case / "febio.log.gz")
+    lg = parse_log(DEV / case / "febio.log.gz")
     assert lg.ok == run["normal_termination"]
     assert lg.counters == (run["steps"], run["equilibrium_iterations"], run["rhs_evaluations"],
                            run["stiffness_reformations"])
@@ -41,7 +41,7 @@ def test_parse_log_matches_febio_reference_summaries(case):
 
 def test_the_final_record_after_the_statistics_is_read():
     # c02: the last step (11) is off the output stride, so FEBio writes its records after the summary.
-    lg = parse_log(REF / "c02_sl" / "febio.log.gz")
+    lg = parse_log(DEV / "c02_sl" / "febio.log.gz")
     last = lg.final()
     assert last.step == 11 and last.time == 0.1 and last.values.shape == (1886, 3)
     stress = [r for r in lg.records if r.data.startswith("sx")][-1]
@@ -49,10 +49,10 @@ def test_the_final_record_after_the_statistics_is_read():
 
 
 def test_failure_reasons_from_logs(tmp_path):
-    assert parse_log(REF / "c08c_sl_ascl100" / "febio.log.gz").reason == "negative Jacobian"
-    assert parse_log(REF / "c10_sl_c3zero" / "febio.log.gz").reason == "error termination"
+    assert parse_log(DEV / "c08c_sl_ascl100" / "febio.log.gz").reason == "negative Jacobian"
+    assert parse_log(DEV / "c10_sl_c3zero" / "febio.log.gz").reason == "error termination"
     cut = tmp_path / "cut.log"
-    text = gzip.open(REF / "c02_sl" / "febio.log.gz", "rt").read()
+    text = gzip.open(DEV / "c02_sl" / "febio.log.gz", "rt").read()
     cut.write_text(text[: text.index("Number of time steps completed") // 2])   # killed mid-run, mid-record
     lg = parse_log(cut)
     assert lg.termination == "none" and lg.reason.startswith("crash") and lg.counters is None
@@ -61,7 +61,7 @@ def test_failure_reasons_from_logs(tmp_path):
 
 
 def test_displacements_follow_the_model_node_order():
-    lg = parse_log(REF / "c02_sl" / "febio.log.gz")
+    lg = parse_log(DEV / "c02_sl" / "febio.log.gz")
     u = displacements_from(lg, np.array([131, 1]))
     assert u.dtype == np.float32
     np.testing.assert_allclose(u[0], [0.0698939904731, -5.49573106099, 9.1800422046], rtol=1e-6)
@@ -85,7 +85,7 @@ def test_harvest_fills_the_store_gzips_logs_and_rebuilds_identically(tmp_path, m
     run_study(st, backend="febio", jobs=1, archive=False)
     counts = harvest_study(st.folder)
     assert (counts["ok"], counts["failed"], counts["pending"]) == (3, 1, 0)
-    ref = parse_log(REF / "c02_sl" / "febio.log.gz").final()
+    ref = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
     with open_results(st.folder) as r:
         assert r.completed == 4 and list(r.status) == ["ok", "ok", "ok", "failed"]
         assert "crash" in r.message[3]
@@ -130,7 +130,7 @@ def test_kill_9_during_harvest_then_rerun_gives_each_run_once_and_a_readable_sto
     proc.wait()
     assert len(list(st.folder.glob("runs/*/final.npz"))) < 11  # it was killed mid-way
     assert subprocess.run(cmd).returncode == 0
-    ref = parse_log(REF / "c02_sl" / "febio.log.gz").final()
+    ref = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
     with open_results(st.folder) as r:
         assert r.completed == r.n_runs == 12 and "pending" not in set(r.status)
         assert len(set(r.run_id)) == 12 and int(r.ok.sum()) == 11
@@ -148,7 +148,7 @@ def test_runs_archived_by_the_workers_harvest_and_rebuild_from_final_npz(tmp_pat
     failed_dir = st.run_dir(st.run_ids[2])
     assert not (failed_dir / "final.npz").exists() and (failed_dir / "run.log.gz").is_file()
     harvest_study(st.folder)
-    ref = parse_log(REF / "c02_sl" / "febio.log.gz").final()
+    ref = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
     with open_results(st.folder) as r:
         assert list(r.status) == ["ok", "ok", "failed"]
         np.testing.assert_allclose(r.displacements(runs=[0])[0][ref.ids - 1], ref.values.astype(np.float32))

@@ -164,12 +164,12 @@ def test_a_design_over_the_size_cap_needs_force(tmp_path, monkeypatch):
 
 def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     """D3 from a store: the 14 patterns are rows of the store's activations (Table 5.7's rule)."""
-    from test_study_devmodel import REF
+    from _paths import dev_deck
 
     from tonguepipe.store import write_results
     from tonguepipe.studies import read_feb_mesh
 
-    mesh = read_feb_mesh(REF / "c02_sl" / "deck.feb")
+    mesh = read_feb_mesh(dev_deck("c02_sl"))
     d1 = make_design("D1", SYM)
     rng = np.random.default_rng(0)
     fields = rng.normal(size=(7, len(mesh["points"]), 3))

@@ -19,7 +19,6 @@ from pathlib import Path
 import numpy as np
 from _paths import DEV, dev_deck
 
-REF = DEV
 DEV_CONTROLS = ["SL", "TV", "VR", "GG"]
 
 
@@ -78,7 +77,7 @@ def fake_febio(folder: Path) -> Path:
     """An executable ``febio4`` test double in ``folder`` (see the module docstring)."""
     folder.mkdir(parents=True, exist_ok=True)
     exe = folder / "febio4"
-    exe.write_text(FAKE.format(python=sys.executable, ref=REF))
+    exe.write_text(FAKE.format(python=sys.executable, ref=DEV))
     exe.chmod(exe.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
     return exe
 
