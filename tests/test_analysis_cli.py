@@ -175,6 +175,22 @@ def test_cli_pca_then_report(studies, capsys):
     assert "<table>" in html and "pca_pareto.png" in html and "D2 − D1" in html
 
 
+def test_every_analyse_command_prints_its_result_as_json(studies, capsys):
+    import json
+
+    runs = [("pca", ["--against", studies["D2"], "-k", "2"], "explained"),
+            ("regress", ["--test", studies["test"], "-k", "2"], "forward"),
+            ("nets", ["-k", "2", "--restarts", "1"], "validation_scores"),
+            ("hull", ["--test", studies["test"], "-k", "2", "--method", "lp"], "sets"),
+            ("extremes", ["-k", "2"], "patterns")]
+    for cmd, extra, key in runs:
+        assert main(["analyse", cmd, studies["D1"], *extra, "--no-figures", "--json"]) == 0, cmd
+        doc = json.loads(capsys.readouterr().out)
+        assert key in doc and doc["out"], cmd
+    assert main(["analyse", "report", studies["D1"], "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["html"].endswith("report.html")
+
+
 def test_failed_runs_are_excluded_and_counted(studies, capsys):
     r = commands.pca(studies["D1f"], n_components=7, figures=False)
     assert r["n_used"] == 12 and r["excluded"] == {"failed": 2, "pending": 1}

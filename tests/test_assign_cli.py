@@ -50,6 +50,9 @@ def test_assign_info_and_schemes(model, capsys):
     assert code == 0 and "SL" in out and "control" in out
     code, out, _ = _run(capsys, "assign", "schemes")
     assert code == 0 and "halle" in out and "AGG PGG" in out
+    code, out, _ = _run(capsys, "assign", "info", model, "--json")
+    doc = json.loads(out)
+    assert code == 0 and "SL" in doc["controls"] and doc["control_elements"]["SL"] > 0
 
 
 def test_deck_write_and_check(model, tmp_path, capsys):

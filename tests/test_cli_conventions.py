@@ -11,7 +11,8 @@ import sys
 from pathlib import Path
 
 import pytest
-from test_study_devmodel import REF, dev_model, fake_febio, levels_csv
+from _paths import dev_deck
+from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import __version__
 from tonguepipe.cli import main
@@ -159,7 +160,7 @@ def test_a_closed_output_pipe_ends_quietly(study4):
 def deck(tmp_path):
     import shutil
 
-    shutil.copy(REF / "c02_sl" / "deck.feb", tmp_path / "deck.feb")
+    shutil.copy(dev_deck("c02_sl"), tmp_path / "deck.feb")
     return tmp_path / "deck.feb"
 
 

@@ -26,6 +26,7 @@ class RunSummary:
     skipped: int = 0
     wall_time: float = 0.0
     failures: dict[str, str] = field(default_factory=dict)
+    busy: int = 0  # of the skipped: held by another process when their turn came (per-run locks)
     script: str | None = None
     job_id: str | None = None
     harvest_job_id: str | None = None
