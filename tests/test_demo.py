@@ -12,13 +12,14 @@ from tonguepipe.studies.demo import run_demo
 @pytest.mark.slow
 def test_demo_runs_the_chain_and_resumes(tmp_path, capsys):
     out = tmp_path / "demo"
-    assert main(["demo", "--out", str(out), "-q"]) == 0
+    code = main(["demo", "--out", str(out), "-q"])
     text = capsys.readouterr().out
     assert "127 runs" in text and "tongue-tip displacement" in text
     with open_results(out / "d1") as r:
         assert r.n_runs == 127 and r.completed == 127
         n_ok = int(r.ok.sum())
     assert n_ok >= 120
+    assert code == (0 if n_ok == 127 else 3)  # 3: the demo finished but some runs failed
     again = run_demo(out)
     assert all(again.steps[s] == 0.0 for s in ("phantom", "mesh", "assign", "study"))
     assert again.ok >= n_ok and again.n_runs == 127

@@ -43,7 +43,10 @@ def pca_cmd(study: str, against: str = _AGAINST, components: int = _K, out: Path
 
     with steps("analyse pca", json_out):
         r = pca(study, against=against, n_components=components, out=out, figures=not no_figures)
-    echo_json(r) if json_out else print_pca(r)
+    if json_out:
+        echo_json(r)
+    else:
+        print_pca(r)
 
 
 def print_pca(r: dict) -> None:
@@ -72,7 +75,10 @@ def regress_cmd(study: str, against: str = _AGAINST, test: str = _TEST, basis: s
     with steps("analyse regress", json_out):
         r = regress(study, against=against, test=test, basis=basis, compare=compare, n_components=components,
                     out=out, figures=not no_figures)
-    echo_json(r) if json_out else print_regress(r)
+    if json_out:
+        echo_json(r)
+    else:
+        print_regress(r)
 
 
 def print_regress(r: dict) -> None:
