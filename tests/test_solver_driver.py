@@ -435,7 +435,7 @@ def test_cli_exit_codes_and_plot(tmp_path, capsys):
     assert not (tmp_path / "bad.log").exists()
     assert cli.main(["-i", str(tmp_path / "missing.feb"), "-silent"]) == 1
     assert cli.main(["--help"]) == 0
-    assert "VTU" in capsys.readouterr().out
+    assert ".xplt" in (out := capsys.readouterr().out) and ".vtu" in out
 
 
 def test_python_m_entry_point(tmp_path):

@@ -141,14 +141,19 @@ def _linear_solver_factory(kind: str, symmetric: bool):
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
           plot: str | os.PathLike | None = None, *, silent: bool = True,
           backend: str = "auto") -> SolveResult:
-    """Solve a deck; write the FEBio-format log (``log``) and a VTU of the final state (``plot``)."""
+    """Solve a deck; write the FEBio-format log (``log``) and the plot file ``plot`` (``.xplt``: FEBio's
+    plot file with the deck's plot states; ``.vtu``: the final state; any other suffix is an input error)."""
+    from .plot import check_plot_name, open_plot
     from .timestepper import Analysis
 
     t0 = time.perf_counter()
     try:
+        if plot is not None:
+            check_plot_name(plot)
         model = read_feb(deck)
         domains = build_domains(model)
         _check_initial_state(model, domains)
+        plot_out = None if plot is None else open_plot(plot, model, software=_software())
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
@@ -159,6 +164,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
                  n_materials=len(model.materials))
     rec = DataRecorder(model, logw)
     ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
+    ana.plot = plot_out
     try:
         summary = ana.run()
     except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
@@ -174,10 +180,8 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     wall = time.perf_counter() - t0
     write_termination(logw, summary.ok, wall, input_s=input_s)
     logw.close(keep=True)
-    if plot is not None:
-        from .plot import write_vtu
-
-        write_vtu(plot, model, summary.u, ana.mech, summary.time)
+    if plot_out is not None:
+        plot_out.close()
     return SolveResult(
         ok=summary.ok,
         message="normal termination" if summary.ok else summary.message,
@@ -187,6 +191,16 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
         log=None if log is None else str(log), records=rec.records)
+
+
+def _software() -> str:
+    """The plot file's software string (the installed distribution's version; the solver imports no pipeline)."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return f"tonguepipe-solve {version('tonguepipe')} (FEBio 4.11 definitions)"
+    except PackageNotFoundError:
+        return "tonguepipe-solve (FEBio 4.11 definitions)"
 
 
 def _check_initial_state(model: FEModel, domains) -> None:

@@ -1,6 +1,6 @@
 """``tonguepipe-solve``: the bundled solver with FEBio's command-line interface.
 
-    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash]
 
 Exit status 0 on normal termination, 1 on an input error or an error termination (as FEBio).
 """
@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash]
+USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks.
@@ -18,7 +18,8 @@ auto time stepper) for spec-4.0 and spec-2.5 decks.
   -i file      input deck (".feb" is added when missing; a bare file name also works)
   -o file      log file in FEBio's format (default: the deck's <logfile file=...>, else the deck
                name with .log)
-  -p file      plot of the final state as a VTU file (VTK XML; NOT FEBio's binary .xplt)
+  -p file      plot file: .xplt = FEBio's binary plot file (FEBio Studio) with the states of the
+               deck's plot_level; .vtu = the final state for ParaView; other suffixes are an error
   -silent      no screen output (an input error is still reported on stderr, one line)
   -nosplash    no banner
   -noconfig, -config file   accepted and ignored (FEBio's febio.xml)

@@ -68,6 +68,9 @@ class ControlSettings:
     output_level: str = "OUTPUT_MAJOR_ITRS"
     output_stride: int = 1
     plot_level: str = "PLOT_MAJOR_ITRS"
+    plot_stride: int = 1
+    plot_range: tuple[int, int] = (0, -1)   # FEBio's first/last time step to plot (fixed stepping only)
+    plot_zero_state: bool = False
 
 
 @dataclass
@@ -151,6 +154,15 @@ class OutputRequest:
 
 
 @dataclass
+class PlotRequest:
+    """``<plotfile>``: the variables FEBio's plot file stores (none = FEBio's defaults) and its zlib flag."""
+
+    variables: list[tuple[str, int | None]] = field(default_factory=list)  # (type, deck line)
+    compression: int = 0
+    file: str | None = None
+
+
+@dataclass
 class StepDef:
     """One analysis step: its control block and the BCs/loads defined inside it."""
 
@@ -180,6 +192,8 @@ class FEModel:
     loads: list[NodalLoad] = field(default_factory=list)
     outputs: list[OutputRequest] = field(default_factory=list)
     log_file: str | None = None        # <logfile file="..."> (main log override)
+    plot: PlotRequest = field(default_factory=PlotRequest)
+    surfaces: dict[str, list[np.ndarray]] = field(default_factory=dict)  # name -> facets (0-based nodes)
 
     @property
     def n_nodes(self) -> int:

@@ -30,6 +30,7 @@ from .fe_model import (
     MaterialDef,
     NodalLoad,
     OutputRequest,
+    PlotRequest,
     PrescribedBC,
     SolverSettings,
     StepDef,
@@ -61,7 +62,7 @@ NODE_VARIABLES = {"x", "y", "z", "ux", "uy", "uz", "vx", "vy", "vz", "ax", "ay",
 ELEMENT_VARIABLES = {"sx", "sy", "sz", "sxy", "syz", "sxz", "s1", "s2", "s3", "effective stress",
                      "J", "x", "y", "z"}
 # Control settings accepted and ignored: they change output or performance, not the answer.
-_IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_solve", "print_level",
+_IGNORED_CONTROL = {"adaptor_re_solve", "print_level",
                     "output_stride", "plot_level", "output_level", "optimize_bw", "title",
                     "restart", "cmax", "use_three_field_hex"}
 _IGNORED_SOLVER = {"symmetric_stiffness", "equation_scheme", "equation_order", "optimize_bw",
@@ -234,6 +235,9 @@ class _Reader:
         self.elemsets_ids: dict[str, np.ndarray] = {}  # name -> FEBio element ids
         self.surfaces: set[str] = set()
         self.surface_node_ids: dict[str, np.ndarray] = {}  # name -> FEBio node ids of its faces (unique)
+        self.surface_facets: dict[str, list[list[int]]] = {}  # name -> facets as FEBio node ids
+        self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
+        self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
         self.fibre_maps: dict[str, str] = {}           # material name -> fiber type="map" data name
         self.materials: dict[str, MaterialDef] = {}
@@ -311,7 +315,14 @@ class _Reader:
             elif t == "output_stride":
                 c.output_stride = max(1, _int(ctx, ch))
             elif t == "plot_level":
-                c.plot_level = _text(ch)
+                c.plot_level = _text(ch).upper()
+            elif t == "plot_stride":
+                c.plot_stride = max(1, _int(ctx, ch))
+            elif t == "plot_range":
+                r = _vector(ctx, ch, 2)
+                c.plot_range = (int(r[0]), int(r[1]))
+            elif t == "plot_zero_state":
+                c.plot_zero_state = _bool(ctx, ch)
             elif t == "time_stepper":
                 c.time_stepper = self._time_stepper(ctx, ch)
             elif t == "solver":
@@ -536,10 +547,12 @@ class _Reader:
             elif t == "ElementSet":
                 self.elemsets_ids[self._name(ctx, ch)] = np.array(
                     self._set_ids(ctx, ch, ("e", "elem")), dtype=np.int64)
+                self.elemset_order.append(self._name(ctx, ch))
             elif t == "Surface":
                 self._surface(ctx, ch)
             elif t == "PartList":
                 self.partlists[self._name(ctx, ch)] = [p.strip() for p in _text(ch).split(",") if p.strip()]
+                self.elemset_order.append("@part_list:" + self._name(ctx, ch))
             else:
                 raise _fail(ctx, ch, "unsupported Mesh entry")
 
@@ -549,6 +562,7 @@ class _Reader:
         name = el.get("name", "")
         self.surfaces.add(name)
         ids = []
+        facets = self.surface_facets.setdefault(name, [])
         for f in _children(el):
             if f.tag not in SURFACE_FACE_NODES:
                 raise _fail(ctx, f, f"unsupported surface facet {f.tag!r} "
@@ -560,6 +574,7 @@ class _Reader:
             if len(nid) != SURFACE_FACE_NODES[f.tag]:
                 raise _fail(ctx, f, f"expected {SURFACE_FACE_NODES[f.tag]} node ids")
             ids.extend(nid)
+            facets.append(nid)
         self.surface_node_ids[name] = np.unique(np.array(ids, dtype=np.int64))
 
     def _surface_nodes(self, ctx, el, name: str) -> np.ndarray:
@@ -614,6 +629,8 @@ class _Reader:
             self.node_index[nid] = base + i
         self.coords.append(xyz)
         self.node_id_list.append(ids)
+        if el.get("name"):   # FEBio makes a node set of a named <Nodes> section
+            self.nodesets[el.get("name")] = np.arange(base, base + len(ids), dtype=np.int64)
 
     def _elements(self, ctx, el):
         etype = (el.get("type") or "").lower()
@@ -648,6 +665,7 @@ class _Reader:
                             "ctx": ctx}
         self.part_order.append(name)
         self.elemsets_ids[name] = ids
+        self.elemset_order.append(name)
         if self.spec == "2.5":
             formulation = "auto" if ut4 is None else "ut4"
             self._add_domain(ctx, el, name, self._material_by_id(ctx, el, mat), formulation, None,
@@ -1030,13 +1048,29 @@ class _Reader:
     def _output_section(self, ctx, el):
         for ch in _children(el):
             if ch.tag == "plotfile":
-                continue   # FEBio's binary plot: we write a VTU on -p instead
+                self._plotfile(ctx, ch)
+                continue
             if ch.tag != "logfile":
                 raise _fail(ctx, ch, "unsupported Output entry")
             _check_attrs(ctx, ch, {"file"})
             self.log_file = ch.get("file")
             for rec in _children(ch):
                 self.outputs.append(self._output_request(ctx, rec))
+
+    def _plotfile(self, ctx, el):
+        """``<plotfile>``: the variables and compression of the plot file (checked by the writer on ``-p``)."""
+        _check_attrs(ctx, el, {"type", "file"})
+        if el.get("type", "febio") not in ("febio", "vtk"):
+            raise _fail(ctx, el, f"unsupported plotfile type {el.get('type')!r}")
+        self.plot.file = el.get("file")
+        for ch in _children(el):
+            if ch.tag == "var":
+                _check_attrs(ctx, ch, {"type"})
+                self.plot.variables.append((ch.get("type") or "", ch.sourceline))
+            elif ch.tag == "compression":
+                self.plot.compression = _int(ctx, ch)
+            else:
+                raise _fail(ctx, ch, "unsupported plotfile entry")
 
     def _output_request(self, ctx, rec) -> OutputRequest:
         if rec.tag not in ("node_data", "element_data"):
@@ -1129,7 +1163,15 @@ class _Reader:
         if len(pos) != len(all_ids):
             raise FebInputError(f"{self.path}: duplicate element ids")
         elemsets = {}
-        for name, ids in self.elemsets_ids.items():
+        for name in self.elemset_order:     # FEBio's order; part lists are their parts' elements
+            if name.startswith("@part_list:"):
+                parts = self.partlists[name.split(":", 1)[1]]
+                missing = [p for p in parts if p not in self.elemsets_ids]
+                if missing:
+                    raise FebInputError(f"{self.path}: PartList {name[11:]!r} names unknown part {missing[0]!r}")
+                ids = np.concatenate([self.elemsets_ids[p] for p in parts])
+            else:
+                ids = self.elemsets_ids[name]
             missing = [int(i) for i in ids if int(i) not in pos]
             if missing:
                 raise FebInputError(f"{self.path}: ElementSet {name!r} refers to missing element "
@@ -1147,7 +1189,17 @@ class _Reader:
                        materials=self.materials, domains=self.domains, nodesets=self.nodesets,
                        elemsets=elemsets, load_curves=self.curves, steps=steps, fixed=self.fixed,
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
-                       log_file=self.log_file)
+                       log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets())
+
+    def _surface_facets(self) -> dict[str, list[np.ndarray]]:
+        """Each <Surface>'s facets as 0-based node indices (the plot file's surface sections)."""
+        out = {}
+        for name, facets in self.surface_facets.items():
+            try:
+                out[name] = [np.array([self.node_index[i] for i in f], dtype=np.int64) for f in facets]
+            except KeyError as exc:
+                raise FebInputError(f"{self.path}: Surface {name!r} refers to missing node {exc.args[0]}") from None
+        return out
 
 
 def axes_from_a_d(a: np.ndarray, d: np.ndarray) -> np.ndarray:

@@ -111,6 +111,8 @@ class Analysis:
         self._mech_key = None
         self.solver: NewtonSolver | None = None
         self.mech: Mechanics | None = None
+        self.plot = None          # the -p output (solver.plot): told of each step start and converged state
+        self.step_index = 0
 
     # ------------------------------------------------------------------ output
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
@@ -146,7 +148,12 @@ class Analysis:
         t = 0.0
         first = True
         last_written_step = -1
-        for step in model.steps:
+        if self.plot is not None:
+            self.plot.begin(self)
+        for i, step in enumerate(model.steps):
+            self.step_index = i
+            if self.plot is not None:
+                self.plot.step_active(i, t, u)
             masks = _Masks(model, step, u)
             solver = self._solver_for(masks, step)
             c = step.control
@@ -160,6 +167,10 @@ class Analysis:
                                                               last_written_step)
             if not ok:
                 return self._summary(False, msg, t, u, last_written_step)
+            if self.plot is not None:
+                self.plot.step_solved(i, t, u, activation(model, t))
+        if self.plot is not None:
+            self.plot.solved(len(model.steps) - 1, t, u, activation(model, t))
         return self._summary(True, "", t, u, last_written_step)
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
@@ -208,6 +219,8 @@ class Analysis:
                 if self._record_now(c, final, at_must):
                     self._write_record(t, u, ascl)
                     last_written = self.steps_done
+                if self.plot is not None:
+                    self.plot.converged(self.step_index, t, u, ascl)
                 if ts is not None and not final:
                     dt, dt_prev = self._next_dt(ts, out.iterations, dt, dt_prev, t)
                     dt = self._clip_must(must, t, dt, eps, announce=True)

@@ -1,0 +1,192 @@
+"""`tonguepipe-solve -p`: FEBio's .xplt against FEBio's own, the VTU through meshio, unwritable plot names.
+
+The two block decks of tests/data/xplt carry the .xplt FEBio 4.11 wrote for them, so the chunk-by-chunk
+comparison runs without FEBio; where FEBio is found (PATH, $TONGUEPIPE_FEBIO or ../shared/febio) it also
+writes them afresh, and the tongue deck c02 is compared under ``-m slow``.
+"""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+from _paths import REFERENCE_FEBIO, SHARED
+
+from tonguepipe.solver import cli
+from tonguepipe.solver import xplt as X
+from tonguepipe.solver.api import solve
+
+DATA = Path(__file__).parent / "data" / "xplt"
+DECKS = ("block_tet", "block_hex")
+
+
+def _febio() -> str | None:
+    for c in (os.environ.get("TONGUEPIPE_FEBIO"), shutil.which("febio4"), str(SHARED / "febio" / "bin" / "febio4")):
+        if c and Path(c).is_file() and os.access(c, os.X_OK):
+            return c
+    return None
+
+
+def _walk(a: X.Chunk, b: X.Chunk, path: str, rtol: float) -> None:
+    """Same chunk ids and nesting; same leaf sizes; ints and strings equal, floats to round-off."""
+    here = f"{path}/{a.id:#010x}"
+    assert a.id == b.id, f"{here}: chunk {a.id:#010x} where FEBio has {b.id:#010x}"
+    if b.children is not None:
+        assert a.children is not None, f"{here}: a leaf where FEBio has a branch"
+        assert [c.id for c in a.children] == [c.id for c in b.children], f"{here}: children differ"
+        for ca, cb in zip(a.children, b.children, strict=True):
+            _walk(ca, cb, here, rtol)
+        return
+    if a.id == X.HDR_SOFTWARE:
+        assert a.data.startswith("tonguepipe-solve") and b.data.startswith("FEBio")
+        return
+    assert a.size == b.size, f"{here}: {a.size} bytes where FEBio has {b.size}"
+    if a.id in (X.FACET, X.FACE):   # i+1, node count, the nodes; FEBio leaves the unused slots unset
+        n = 2 + int(b.data[1])
+        np.testing.assert_array_equal(a.data[:n], b.data[:n], err_msg=here)
+    elif a.id == X.NODE_COORDS:
+        ra, rb = np.asarray(a.data).reshape(-1, 4), np.asarray(b.data).reshape(-1, 4)
+        np.testing.assert_array_equal(ra[:, 0].view("<i4"), rb[:, 0].view("<i4"), err_msg=here)
+        np.testing.assert_allclose(ra[:, 1:], rb[:, 1:], rtol=1e-7, err_msg=here)
+    elif isinstance(b.data, bytes):   # state data blocks: float32 values
+        fa, fb = np.frombuffer(a.data, "<f4"), np.frombuffer(b.data, "<f4")
+        scale = max(float(np.abs(fb).max(initial=0.0)), 1e-30)
+        assert np.abs(fa - fb).max(initial=0.0) <= rtol * scale, f"{here}: values differ beyond {rtol:g}·max"
+    elif isinstance(b.data, np.ndarray) and b.data.dtype.kind == "f":
+        np.testing.assert_allclose(a.data, b.data, rtol=1e-6, err_msg=here)
+    elif isinstance(b.data, np.ndarray):
+        np.testing.assert_array_equal(a.data, b.data, err_msg=here)
+    else:
+        assert a.data == b.data, here
+
+
+def assert_same_plot(ours: Path, febio: Path, rtol: float = 1e-6) -> None:
+    a, b = X.read_xplt(ours), X.read_xplt(febio)
+    assert a.compression == b.compression
+    assert [c.id for c in a.chunks] == [c.id for c in b.chunks], "different states"
+    for ca, cb in zip(a.chunks, b.chunks, strict=True):
+        _walk(ca, cb, "", rtol)
+
+
+def _solve_plot(deck: Path, out: Path) -> Path:
+    plot = out / f"{deck.stem}.xplt"
+    res = solve(deck, log=out / f"{deck.stem}.log", plot=plot)
+    assert res.ok, res.message
+    return plot
+
+
+@pytest.mark.parametrize("name", DECKS)
+def test_xplt_matches_febio_checked_in(name, tmp_path):
+    ours = _solve_plot(DATA / f"{name}.feb", tmp_path)
+    assert_same_plot(ours, DATA / f"{name}.febio.xplt")
+
+
+def test_xplt_states_follow_the_plot_settings(tmp_path):
+    """plot_stride 2 over 5 auto steps: t = 0, 0.4, 0.8, then the final state with status 2; two steps, the
+    second PLOT_FINAL: every step of the first, only the end of the second; compression flag set."""
+    tet = X.read_xplt(_solve_plot(DATA / "block_tet.feb", tmp_path))
+    np.testing.assert_allclose(tet.times(), [0, 0.4, 0.8, 1.0], rtol=1e-6)
+    status = [int(s.first(X.STATE_HEADER).first(X.STATE_STATUS).data[0]) for s in tet.states]
+    assert status == [0, 0, 0, 2]
+    assert [v[1] for v in tet.variables] == ["displacement", "stress", "relative volume"]
+    assert [d["name"] for d in tet.domains()] == ["muscle", "mucosa"]
+    u = tet.state_data(3, "displacement")[0]
+    assert u.shape == (45, 3) and np.abs(u).max() > 0.5
+    hexa = X.read_xplt(_solve_plot(DATA / "block_hex.feb", tmp_path))
+    assert hexa.compression == 1
+    np.testing.assert_allclose(hexa.times(), [0, 0.25, 0.5, 0.75, 1.0, 1.75], rtol=1e-6)
+    assert [v[1] for v in hexa.variables] == ["displacement", "stress"]
+
+
+def test_plot_never_writes_no_plot(tmp_path):
+    text = (DATA / "block_tet.feb").read_text().replace("PLOT_MAJOR_ITRS", "PLOT_NEVER")
+    deck = tmp_path / "never.feb"
+    deck.write_text(text)
+    res = solve(deck, plot=tmp_path / "never.xplt")
+    assert res.ok and not (tmp_path / "never.xplt").exists()
+
+
+def test_unsupported_plot_variable_is_an_input_error(tmp_path):
+    text = (DATA / "block_tet.feb").read_text().replace('<var type="relative volume"/>',
+                                                        '<var type="strain energy density"/>')
+    deck = tmp_path / "sed.feb"
+    deck.write_text(text)
+    res = solve(deck, plot=tmp_path / "sed.xplt")
+    assert res.status == "input error" and "strain energy density" in res.message and "sed.feb:" in res.message
+    assert not list(tmp_path.glob("*.xplt")) and not list(tmp_path.glob(".sed.xplt*"))
+    assert solve(deck).ok   # without -p the variable does not matter
+
+
+@pytest.mark.parametrize("name", ["run.vtk", "run.plt", "run"])
+def test_unwritable_plot_name_is_a_one_line_error(name, tmp_path, capsys):
+    rc = cli.main(["-i", str(DATA / "block_tet.feb"), "-o", str(tmp_path / "x.log"), "-p", str(tmp_path / name),
+                   "-silent"])
+    err = capsys.readouterr().err.strip()
+    assert rc == 1 and len(err.splitlines()) == 1 and ".xplt" in err and ".vtu" in err
+    assert not (tmp_path / name).exists() and not (tmp_path / "x.log").exists()
+
+
+def test_vtu_through_meshio_is_the_final_state(tmp_path):
+    """-p run.vtu: binary compressed VTU whose fields equal the .xplt's final state (round trip by meshio)."""
+    import meshio
+
+    deck = DATA / "block_tet.feb"
+    assert solve(deck, plot=tmp_path / "run.vtu").ok
+    head = (tmp_path / "run.vtu").read_bytes()[:2000]
+    assert b'compressor="vtkZLibDataCompressor"' in head and b'format="binary"' in head
+    m = meshio.read(tmp_path / "run.vtu")
+    plot = X.read_xplt(_solve_plot(deck, tmp_path))
+    ids, coords = plot.node_coordinates()
+    np.testing.assert_allclose(m.points, coords, rtol=1e-6)
+    np.testing.assert_allclose(m.point_data["displacement"], plot.state_data(3, "displacement")[0], rtol=1e-5,
+                               atol=1e-6)
+    stress = np.concatenate(m.cell_data["stress"])
+    np.testing.assert_allclose(stress, np.concatenate(plot.state_data(3, "stress")), rtol=1e-5, atol=1e-7)
+    J = np.concatenate(m.cell_data["J"])
+    np.testing.assert_allclose(J, np.concatenate(plot.state_data(3, "relative volume")).ravel(), rtol=1e-6)
+    assert {c.type for c in m.cells} == {"tetra"}
+    np.testing.assert_array_equal(np.concatenate(m.cell_data["domain"]), np.repeat([0, 1], 48))
+    assert float(m.field_data["time"][0]) == pytest.approx(1.0)
+
+
+def test_reader_rejects_what_is_not_a_plot(tmp_path):
+    bad = tmp_path / "bad.xplt"
+    bad.write_bytes(b"not a plot file")
+    with pytest.raises(ValueError, match="not an FEBio plot file"):
+        X.read_xplt(bad)
+    cut = tmp_path / "cut.xplt"
+    cut.write_bytes((DATA / "block_tet.febio.xplt").read_bytes()[:5000])
+    with pytest.raises(ValueError):
+        X.read_xplt(cut)
+
+
+febio = pytest.mark.skipif(_febio() is None, reason="FEBio not found (PATH, $TONGUEPIPE_FEBIO, ../shared/febio)")
+
+
+def _febio_plot(deck: Path, out: Path) -> Path:
+    local = out / deck.name
+    shutil.copy(deck, local)
+    env = {**os.environ, "OMP_NUM_THREADS": "1"}
+    subprocess.run([_febio(), "-i", local.name, "-o", "febio.log", "-p", "febio.xplt", "-silent"], cwd=out,
+                   env=env, check=True, capture_output=True, timeout=600)
+    return out / "febio.xplt"
+
+
+@febio
+@pytest.mark.parametrize("name", DECKS)
+def test_xplt_matches_febio_run_now(name, tmp_path):
+    assert_same_plot(_solve_plot(DATA / f"{name}.feb", tmp_path), _febio_plot(DATA / f"{name}.feb", tmp_path))
+
+
+@febio
+@pytest.mark.slow
+@pytest.mark.parametrize("case", ["dev/c02_sl", "dev/c09_sl_spec25", "dev/c08c_sl_ascl100"])
+def test_xplt_matches_febio_reference_decks(case, tmp_path):
+    deck = REFERENCE_FEBIO / case / "deck.feb"
+    if not deck.is_file():
+        pytest.skip(f"{deck} not available")
+    assert_same_plot(_solve_plot(deck, tmp_path), _febio_plot(deck, tmp_path))
