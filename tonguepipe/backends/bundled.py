@@ -73,10 +73,11 @@ def solver_command() -> list[str]:
 class BundledBackend:
     name = "bundled"
 
-    def __init__(self, mode: str = "auto"):
+    def __init__(self, mode: str = "auto", plot: bool = False):
         if mode not in ("auto", "inprocess", "subprocess"):
             raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
         self.mode = mode
+        self.plot = plot   # write the deck's plot file beside it (run.xplt), as FEBio does
 
     def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1) -> SolverRun:
         in_main = threading.current_thread() is threading.main_thread()
@@ -85,6 +86,8 @@ class BundledBackend:
             mode = "inprocess" if (in_main or not timeout) else "subprocess"
         if mode == "subprocess":
             cmd = [*solver_command(), "-i", deck.name, "-o", log.name, "-silent"]
+            if self.plot:
+                cmd[-1:-1] = ["-p", deck.with_suffix(".xplt").name]
             return run_process(cmd, cwd=deck.parent, log=log, timeout=timeout, env=thread_env(threads))
         return self._run_inprocess(deck, log, timeout if in_main else None, threads)
 
@@ -99,7 +102,8 @@ class BundledBackend:
                               message=f"timeout after {timeout:g} s" if timeout else "timeout")
         try:
             with _cwd(deck.parent), _alarm(timeout) as alarm:
-                res = solve(deck.name, log=log.name, plot=None, silent=True)
+                res = solve(deck.name, log=log.name, plot=deck.with_suffix(".xplt").name if self.plot else None,
+                            silent=True)
         except _Timeout:
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out

@@ -1,4 +1,7 @@
-"""Real FEBio (febio4, or febio3) as an external program: ``febio4 -i run.feb -o run.log -silent``."""
+"""Real FEBio (febio4, or febio3) as an external program: ``febio4 -i run.feb -o run.log -silent``.
+
+FEBio writes the deck's plot file (``run.xplt``) unless the deck says ``PLOT_NEVER``; it is kept with
+``plot=True`` (``study run --plot``) and removed otherwise: the store holds what the pipeline uses."""
 
 from __future__ import annotations
 

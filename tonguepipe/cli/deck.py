@@ -33,7 +33,7 @@ def write(
     shift: float = typer.Option(None, "--shift", help="bone shift, mm (model built with --hyoid): (0, s, -s) or along the geniohyoid line"),
     every_step: bool = typer.Option(False, "--every-step", help="log displacements at every step, not just the final time"),
     stresses: bool = typer.Option(False, "--stresses", help="also log element stresses"),
-    plot: bool = typer.Option(False, "--plot", help="let FEBio write its plotfile"),
+    plot: bool = typer.Option(False, "--plot", help="plot file with every converged step (default: the final state)"),
     out: Path = typer.Option(..., "--out", help="run folder; the deck is OUT/run.feb"),
 ) -> None:
     """Write OUT/run.feb: `febio4 -i run.feb` (started in OUT) and tonguepipe-solve run it as it is."""

@@ -94,6 +94,8 @@ def run(
     harvest: bool = typer.Option(True, "--harvest/--no-harvest", help="harvest into results.h5 afterwards (local/dask)"),
     archive: bool = typer.Option(True, "--archive/--no-archive", help="as each run ends: final arrays to final.npz, "
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
+    plot: bool = typer.Option(False, "--plot", help="keep each run's plot file, runs/<id>/run.xplt (FEBio Studio): "
+                              "the states the deck's plot_level asks for"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
 ) -> None:
     """Run the study's missing and failed runs (each failure is retried once with fixed stepping)."""
@@ -102,6 +104,9 @@ def run(
 
     st = load_study(name)
     opts = {"executable": febio} if (backend == "febio" and febio) else {}
+    if plot:
+        _check_plots(st)
+        opts["plot"] = True
     total = len(set(st.run_ids))
     prog, advance = _progress(total if target != "slurm" else 0, quiet)
     if prog is not None:
@@ -132,6 +137,17 @@ def run(
         if not quiet:
             typer.echo(f"store {counts['store']}: {counts['ok']} ok, {counts['failed']} failed, "
                        f"{counts['pending']} pending")
+
+
+def _check_plots(st) -> None:
+    """Decks written before plot files were part of a run say PLOT_NEVER: --plot would keep nothing."""
+    from tonguepipe.errors import StudyError
+
+    for rid in st.run_ids[:1]:
+        deck = st.run_dir(rid) / "run.feb"
+        if deck.is_file() and "PLOT_NEVER" in deck.read_text(errors="replace"):
+            raise StudyError(f"study {st.name}: its decks say plot_level PLOT_NEVER, so --plot would write no "
+                             "plot files; create the study again (its decks then plot the final state)")
 
 
 @app.command("status")

@@ -10,7 +10,9 @@ dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto steppe
 opt_iter 10, dtmin 0.001, dtmax 0.01); "fixed": 20 steps of 0.005 s per phase, no time_stepper.
 The logfile records ``ux;uy;uz`` of every node (no set) at t = 0 and the final time (every step with
 ``record_every_step``), and Cauchy stresses of every element with ``stresses`` (element ids are FEBio's:
-see the model's element_order.txt). Same inputs -> same bytes.
+see the model's element_order.txt). The plot file (``<plotfile>``: displacement, stress, relative volume,
+zlib-compressed) holds the reference and the final state (``PLOT_FINAL``), every converged step with
+``plot``; a solver writes it only when asked (``-p``, ``study run --plot``). Same inputs -> same bytes.
 """
 
 from __future__ import annotations
@@ -98,7 +100,7 @@ def _control(n_steps: int, dt: float, stepping: str, stride: int, plot: bool) ->
     set_text(el, "time_steps", n_steps)
     set_text(el, "step_size", fmt(dt))
     set_text(el, "output_stride", stride)
-    set_text(el, "plot_level", "PLOT_MAJOR_ITRS" if plot else "PLOT_NEVER")
+    set_text(el, "plot_level", "PLOT_MAJOR_ITRS" if plot else "PLOT_FINAL")
     if stepping == "fixed":
         el.remove(el.find("time_stepper"))
     return render(el, 1)
@@ -163,9 +165,8 @@ def run_deck_text(
         out.append(_curve(lc_of[name], f"act_{name}", pts))
     out.append("\t</LoadData>\n")
     out.append("\t<Output>\n")
-    if plot:
-        out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'
-                   '\t\t\t<var type="relative volume"/>\n\t\t</plotfile>\n')
+    out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'
+               '\t\t\t<var type="relative volume"/>\n\t\t\t<compression>1</compression>\n\t\t</plotfile>\n')
     out.append('\t\t<logfile>\n\t\t\t<node_data data="ux;uy;uz"/>\n')
     if stresses:
         out.append('\t\t\t<element_data data="sx;sy;sz;sxy;syz;sxz"/>\n')
@@ -188,8 +189,8 @@ def write_run_deck(
 
     levels: MPa per control name (missing = 0; unknown names raise DeckError). shift_mm: None, a number
     (times the model's shift_per_mm: (0, s, −s) for hyoid and mandible, or s along the geniohyoid line
-    for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: also write FEBio's
-    plotfile (off by default: PLOT_NEVER keeps big studies small).
+    for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: the plot file holds
+    every converged step (default: the reference and the final state only, which keeps plotted studies small).
     """
     model = load_model(model_dir)
     out_dir = Path(out_dir)
