@@ -93,3 +93,17 @@ def test_render_writes_a_png(model, tmp_path, capsys):
     code, out, err = _run(capsys, "assign", "render", model, "--out", tmp_path / "map.png")
     assert code == 0, err
     assert (tmp_path / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_model_vtu_round_trips_through_meshio(model):
+    """model.vtu holds the assignment for ParaView: the same per-element arrays as assignment.npz."""
+    import meshio
+    import numpy as np
+
+    m = meshio.read(model / "model.vtu")
+    info = json.loads((model / "model.json").read_text())
+    assert info["vtu_file"] == "model.vtu" and m.points.shape == (info["n_nodes"], 3)
+    with np.load(model / "assignment.npz") as z:
+        for key in ("control", "tissue", "fibre", "tv_lamina", "gg_lamina"):
+            np.testing.assert_array_equal(np.concatenate(m.cell_data[key]), z[key], err_msg=key)
+    assert int(m.point_data["fixed"].sum()) == info["fixed_total"]

@@ -1,6 +1,6 @@
 """Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb, the App. A.2 fragments,
-model.json, surface_nodes.txt, element_order.txt and assignment.npz (per-element arrays for `assign info`
-and `assign render`)."""
+model.json, surface_nodes.txt, element_order.txt, assignment.npz (per-element arrays for `assign info`
+and `assign render`) and model.vtu (the same for ParaView)."""
 
 from __future__ import annotations
 
@@ -20,6 +20,7 @@ from .shared import Domain, SharedModel, write_shared_model
 
 #: How many element ids the aux fragment lists per diagnostic.
 AUX_LIST_LIMIT = 2000
+MODEL_VTU = "model.vtu"
 
 
 def mesh_hash(node_file: Path | None, element_file: Path | None, mesh: Mesh) -> str:
@@ -78,6 +79,27 @@ def aux_lines(a: Assignment) -> list[str]:
     return lines
 
 
+def write_model_vtu(a: Assignment, mesh: Mesh, path: Path) -> Path:
+    """The assignment for ParaView, in mesh order: cell data ``control`` (index into model.json's
+    ``controls``, −1 = none), ``tissue`` (index into ``tissues``), ``fibre`` (unit vectors), ``tv_lamina``
+    and ``gg_lamina`` (−1 outside TV/GG); point data ``fixed`` (1 at bone attachments) and, for a model
+    with bone shifts, ``hyoid`` and ``mandible``."""
+    from tonguepipe.solver.vtu import write_vtu
+
+    def mark(idx) -> np.ndarray:
+        m = np.zeros(mesh.n_nodes, dtype=np.uint8)
+        m[np.asarray(idx, dtype=np.int64)] = 1
+        return m
+
+    points = {"fixed": mark(a.nodes.fixed)}
+    if a.hyoid:
+        points |= {"hyoid": mark(a.nodes.hyoid), "mandible": mark(a.nodes.mandible)}
+    cells = {"control": a.control, "tissue": a.tissue, "fibre": a.fibre, "tv_lamina": a.tv_lamina,
+             "gg_lamina": a.gg_lamina}
+    return write_vtu(path, mesh.points, [("tetra", mesh.tets)], point_data=points,
+                     cell_data={k: [np.asarray(v)] for k, v in cells.items()})
+
+
 def write_model_dir(
     a: Assignment,
     mesh: Mesh,
@@ -106,6 +128,7 @@ def write_model_dir(
         control=a.control, fibre=a.fibre, centres=mesh.centroids,
     )
     atomic_write_bytes(out / "assignment.npz", buf.getvalue())
+    write_model_vtu(a, mesh, out / MODEL_VTU)
     y = mesh.points[:, 1]
     tip = int(np.flatnonzero(y == y.max())[0])
     counts = a.control_counts()
@@ -124,6 +147,7 @@ def write_model_dir(
         "model_file": "model.feb",
         "element_order_file": "element_order.txt",
         "assignment_file": "assignment.npz",
+        "vtu_file": MODEL_VTU,
         "domains": [d.name for d in shared.domains],
         "empty_controls": [n for n in a.control_names if counts[n] == 0],
         "fixed_total": int(a.nodes.fixed.size),
