@@ -94,3 +94,20 @@ def test_meshio_file_without_tets_is_rejected(tmp_path):
     meshio.write(path, meshio.Mesh(np.eye(3), [("triangle", np.array([[0, 1, 2]]))]))
     with pytest.raises(MeshError, match="no linear tetrahedra"):
         mio.read_mesh(path)
+
+
+def test_xdmf_and_its_hdf5_are_written_under_their_final_names(tmp_path, cube, capsys):
+    """`mesh convert m m.xdmf`: m.xdmf names m.h5, both are there, and no temporary file is left."""
+    from tonguepipe import cli
+
+    base = tmp_path / "m"
+    mio.write_ascii(cube, base)
+    out = tmp_path / "out"
+    assert cli.main(["mesh", "convert", str(base), str(out / "m.xdmf")]) == 0
+    assert "m.h5" in capsys.readouterr().out
+    assert sorted(p.name for p in out.iterdir()) == ["m.h5", "m.xdmf"]
+    assert "m.h5:/" in (out / "m.xdmf").read_text()
+    back = mio.read_mesh(out / "m.xdmf")
+    assert np.allclose(back.points, cube.points) and np.array_equal(back.tets, cube.tets)
+    mio.write_mesh(cube, out / "m.xdmf")   # a second write replaces both
+    assert sorted(p.name for p in out.iterdir()) == ["m.h5", "m.xdmf"]

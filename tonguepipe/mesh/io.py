@@ -248,15 +248,22 @@ def to_meshio(mesh: Mesh, *, cell_data: dict[str, np.ndarray] | None = None):
 
 
 def write_meshio(mesh: Mesh, path: str | os.PathLike, *, cell_data=None) -> Path:
-    """Write any meshio format, chosen by the extension, atomically."""
+    """Write any meshio format, chosen by the extension, atomically.
+
+    XDMF keeps its arrays in an HDF5 file beside it that the XML names (``m.xdmf`` -> ``m.h5``): both are
+    written under their final names in a temporary folder beside the target and moved into place, the
+    HDF5 file first, so the XDMF never names a file that is not there.
+    """
     import meshio
 
     path = Path(path)
+    try:
+        fmt = meshio._helpers._filetypes_from_path(path)[0]  # the target's format, not the temp's
+    except (AttributeError, KeyError, IndexError, ValueError):
+        fmt = None
+    if fmt == "xdmf":
+        return _write_with_sidecars(mesh, path, cell_data)[-1]
     with atomic_path(path) as tmp:
-        try:
-            fmt = meshio._helpers._filetypes_from_path(path)[0]  # the target's format, not the temp's
-        except (AttributeError, KeyError, IndexError, ValueError):
-            fmt = None
         try:
             meshio.write(tmp, to_meshio(mesh, cell_data=cell_data), file_format=fmt)
         except (meshio.WriteError, KeyError, ValueError) as exc:
@@ -264,8 +271,36 @@ def write_meshio(mesh: Mesh, path: str | os.PathLike, *, cell_data=None) -> Path
     return path
 
 
+def _write_with_sidecars(mesh: Mesh, path: Path, cell_data) -> list[Path]:
+    """Write ``path`` and the files it refers to (XDMF's HDF5) in a temp folder, then move each into place;
+    returns the files written, ``path`` last."""
+    import shutil
+    import tempfile
+
+    import meshio
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", dir=path.parent))
+    try:
+        try:
+            meshio.write(tmp / path.name, to_meshio(mesh, cell_data=cell_data), file_format="xdmf")
+        except (meshio.WriteError, KeyError, ValueError) as exc:
+            raise InputFileError(f"{path}: cannot write mesh ({exc})") from None
+        umask = os.umask(0)
+        os.umask(umask)
+        files = sorted(tmp.iterdir(), key=lambda f: f.name == path.name)   # the XDMF itself last
+        for f in files:
+            os.chmod(f, 0o666 & ~umask)
+            os.replace(f, path.parent / f.name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return [path.parent / f.name for f in files]
+
+
 def write_mesh(mesh: Mesh, base: str | os.PathLike) -> list[Path]:
     """Write a mesh: a meshio file if ``base`` ends in a meshio extension, else the App. A.2 pair."""
     if is_meshio_path(base):
+        if Path(base).suffix.lower() in (".xdmf", ".xmf"):
+            return _write_with_sidecars(mesh, Path(base), None)
         return [write_meshio(mesh, base)]
     return list(write_ascii(mesh, base))
