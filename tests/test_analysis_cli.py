@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
 
-from tonguepipe.analysis import commands
+from tonguepipe.analysis import commands, postures
 from tonguepipe.analysis.extremes import extreme_patterns
 from tonguepipe.cli import main
 from tonguepipe.errors import AnalysisError
@@ -94,8 +94,8 @@ def test_regress_command_tables(studies):
 def test_regress_adjusted_r2_follows_the_formula_on_the_test_set(studies):
     from tonguepipe.analysis.pca import fit_pca
 
-    d1 = commands.load_postures(studies["D1"])
-    t = commands.load_postures(studies["test"], subset=d1.subset, mesh_hash=d1.mesh_hash)
+    d1 = postures.load_postures(studies["D1"])
+    t = postures.load_postures(studies["test"], subset=d1.subset, mesh_hash=d1.mesh_hash)
     basis = fit_pca(d1.X)
     P1, Pt = basis.scores(d1.X, 7), basis.scores(t.X, 7)
     A1 = np.column_stack([np.ones(len(P1)), d1.activations])

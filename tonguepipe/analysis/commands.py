@@ -1,21 +1,15 @@
-"""The I/O layer of the analyses: read results stores, call the pure functions, write tables and figures.
+"""The analysis commands: read postures, call the pure functions, write tables and figures.
 
-Every command reads ``<study>/results.h5`` (``tonguepipe.store.open_results``), keeps the runs whose status
-is ``ok`` (failed and pending runs are excluded *and counted*: the count is in the returned dict, in the
-tables' notes and in a log warning) and writes under ``<study>/analysis/``. Postures are the deformed
-positions of the surface subset (``subset.py``), computed once per mesh and cached in
-``analysis/surface_subset.npz``; a second study (``against``, ``test``, ``basis``) must share the mesh
-(same ``mesh_hash``) and is read on the first study's subset.
+Each command loads its studies through :mod:`.postures` (ok runs only, exclusions counted) and writes
+under ``<study>/analysis/`` (or ``out``): CSV and Markdown tables, PNG figures and a JSON summary.
 """
 
 from __future__ import annotations
 
-import hashlib
 import json
 import logging
 import os
 import tempfile
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -25,171 +19,14 @@ from tonguepipe.errors import AnalysisError
 from . import extremes as ext
 from . import hull as hull_mod
 from . import plots
-from .pca import DEFAULT_COMPONENTS, PCABasis, align_signs, fit_pca, parameter_ranges, project, stack_postures
+from .pca import DEFAULT_COMPONENTS, PCABasis, align_signs, parameter_ranges, project
+from .postures import Postures, basis_of, load_postures, study_and_basis
 from .regression import adjusted_r2, fit_linear, new_patterns, regress_both, scale_to_unit
-from .subset import TARGET_FACES, SurfaceSubset, surface_subset
 from .tables import atomic_write_text, write_table
 
 log = logging.getLogger(__name__)
 
-SUBSET_FILE = "surface_subset.npz"
 MAX_TABLE_COMPONENTS = 30
-
-
-# ----------------------------------------------------------------------------------------------- loading
-@dataclass(frozen=True)
-class Postures:
-    """The usable runs of one study on a surface subset.
-
-    X: (n_ok, 3·n_sub) deformed coordinates (mm); activations: (n_ok, n_controls) MPa; run_ids: (n_ok,);
-    rest: (3·n_sub,) the reference (undeformed) posture; excluded: status -> count of runs left out.
-    """
-
-    study: str
-    folder: Path | None
-    controls: list[str]
-    run_ids: np.ndarray
-    activations: np.ndarray
-    X: np.ndarray
-    rest: np.ndarray
-    subset: SurfaceSubset
-    mesh_hash: str
-    n_runs: int
-    excluded: dict[str, int] = field(default_factory=dict)
-
-    @property
-    def n_ok(self) -> int:
-        return int(self.X.shape[0])
-
-    @property
-    def n_excluded(self) -> int:
-        return int(sum(self.excluded.values()))
-
-    def exclusion_note(self) -> str:
-        if not self.n_excluded:
-            return f"{self.study}: all {self.n_runs} runs used."
-        parts = ", ".join(f"{v} {k}" for k, v in sorted(self.excluded.items()))
-        return f"{self.study}: {self.n_ok} of {self.n_runs} runs used; excluded {self.n_excluded} ({parts})."
-
-
-def _mesh_key(res) -> str:
-    """The mesh identity of a store: its ``mesh_hash`` attribute, else a hash of points and tets."""
-    h = getattr(res, "mesh_hash", None)
-    if h:
-        return str(h)
-    d = hashlib.sha256(np.ascontiguousarray(res.points, dtype=np.float64).tobytes())
-    d.update(np.ascontiguousarray(res.tets, dtype=np.int64).tobytes())
-    return "arrays:" + d.hexdigest()
-
-
-def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset:
-    """The surface subset of a store's mesh, read from / written to ``<folder>/analysis`` when known."""
-    key = _mesh_key(res)
-    cache = folder / "analysis" / SUBSET_FILE if folder is not None else None
-    if cache is not None and cache.is_file():
-        try:
-            with np.load(cache) as z:
-                if str(z["mesh_hash"]) == key and int(z["target_faces"]) == target_faces:
-                    return SurfaceSubset(node_ids=z["node_ids"].astype(np.int64), faces=z["faces"].astype(np.int64))
-        except (OSError, KeyError, ValueError):
-            log.warning("ignoring unreadable surface-subset cache %s", cache)
-    sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
-    if cache is not None:
-        cache.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(suffix=".npz", dir=cache.parent)
-        os.close(fd)
-        try:
-            np.savez(tmp, node_ids=sub.node_ids, faces=sub.faces, mesh_hash=key, target_faces=target_faces)
-            os.replace(tmp, cache)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
-    return sub
-
-
-def _open(study_or_results):
-    """(results, folder or None, owned) for a Results object, a study name/folder or a results.h5 path."""
-    if hasattr(study_or_results, "displacements"):
-        return study_or_results, None, False
-    from tonguepipe.config import study_path
-    from tonguepipe.store import open_results
-
-    p = Path(study_or_results)
-    if p.suffix == ".h5" and p.is_file():
-        folder, h5 = p.parent, p
-    else:
-        folder = study_path(study_or_results)
-        h5 = folder / "results.h5"
-    if not h5.is_file():
-        raise AnalysisError(f"{study_or_results}: no results store at {h5}")
-    return open_results(h5), folder, True
-
-
-def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh_hash: str | None = None,
-                  target_faces: int = TARGET_FACES) -> Postures:
-    """Read a study's ok runs as postures on ``subset`` (computed from its own mesh when None).
-
-    ``mesh_hash``: the mesh the subset belongs to; a study on another mesh raises AnalysisError.
-    """
-    res, folder, owned = _open(study_or_results)
-    try:
-        name = str(getattr(res, "study", None) or (folder.name if folder else "study"))
-        key = _mesh_key(res)
-        if mesh_hash is not None and key != mesh_hash:
-            raise AnalysisError(
-                f"{name}: its mesh ({key[:12]}…) differs from the first study's ({mesh_hash[:12]}…); "
-                "postures on different meshes cannot be compared"
-            )
-        if subset is None:
-            subset = _cached_subset(res, folder, target_faces)
-        points = np.asarray(res.points, dtype=np.float64)
-        if subset.node_ids.size and subset.node_ids.max() >= points.shape[0]:
-            raise AnalysisError(f"{name}: surface subset refers to node {subset.node_ids.max()}, mesh has {points.shape[0]}")
-        status = np.asarray(res.status).astype(str)
-        ok = status == "ok"
-        excluded: dict[str, int] = {}
-        for s in np.unique(status[~ok]):
-            excluded[str(s)] = int((status == s).sum())
-        if excluded:
-            log.warning("%s: excluding %d of %d runs (%s)", name, int((~ok).sum()), status.size,
-                        ", ".join(f"{v} {k}" for k, v in excluded.items()))
-        idx = np.flatnonzero(ok)
-        if idx.size == 0:
-            raise AnalysisError(f"{name}: no completed runs (of {status.size}) to analyse")
-        disp = np.asarray(res.displacements(runs=idx, nodes=subset.node_ids), dtype=np.float64)
-        ref = points[subset.node_ids]
-        X = stack_postures(ref, disp)
-        if not np.all(np.isfinite(X)):
-            bad = int((~np.isfinite(X).all(axis=1)).sum())
-            raise AnalysisError(f"{name}: {bad} runs marked ok have non-finite displacements")
-        run_ids = _run_ids(res, folder, status.size)
-        return Postures(
-            study=name, folder=folder, controls=list(res.controls), run_ids=run_ids[idx],
-            activations=np.asarray(res.activations, dtype=np.float64)[idx], X=X, rest=ref.reshape(-1),
-            subset=subset, mesh_hash=key, n_runs=int(status.size), excluded=excluded,
-        )
-    finally:
-        if owned:
-            res.close()
-
-
-def _run_ids(res, folder: Path | None, n: int) -> np.ndarray:
-    """(n,) run ids: the Results attribute if it has one, else the store's ``run_id`` dataset, else numbers."""
-    for attr in ("run_id", "run_ids"):
-        v = getattr(res, attr, None)
-        if v is not None and len(v) == n:
-            return np.asarray(v).astype(str)
-    path = getattr(res, "path", None) or (folder / "results.h5" if folder is not None else None)
-    if path is not None and Path(path).is_file():
-        import h5py
-
-        try:
-            with h5py.File(path, "r") as f:
-                if "run_id" in f and f["run_id"].shape[0] == n:
-                    return f["run_id"].asstr()[...] if f["run_id"].dtype.kind == "O" else np.asarray(f["run_id"]).astype(str)
-        except OSError:
-            pass
-    return np.array([f"run{i:05d}" for i in range(n)])
 
 
 def _out_dir(data: Postures, out: str | os.PathLike | None) -> Path:
@@ -201,19 +38,6 @@ def _out_dir(data: Postures, out: str | os.PathLike | None) -> Path:
         raise AnalysisError(f"{data.study}: no study folder known; pass out=")
     d.mkdir(parents=True, exist_ok=True)
     return d
-
-
-def _basis_of(data: Postures, n_components: int) -> PCABasis:
-    if data.n_ok < n_components + 1:
-        raise AnalysisError(
-            f"{data.study}: {data.n_ok} usable runs are too few for {n_components} components (need ≥ {n_components + 1})"
-        )
-    basis = fit_pca(data.X, min_runs=n_components + 1)
-    if basis.components.shape[0] < n_components:
-        raise AnalysisError(
-            f"{data.study}: the postures span only {basis.components.shape[0]} dimensions; cannot keep {n_components} components"
-        )
-    return basis
 
 
 def _params(k: int) -> list[str]:
@@ -243,7 +67,7 @@ def pca(study_dir, *, against=None, n_components: int = DEFAULT_COMPONENTS, out=
     """
     data = load_postures(study_dir)
     out_dir = _out_dir(data, out)
-    basis = _basis_of(data, n_components)
+    basis = basis_of(data, n_components)
     k = n_components
     e, cum = basis.explained, basis.cumulative
     # The table stops at MAX_TABLE_COMPONENTS rows (the Pareto diagrams show 20); pca.json has them all.
@@ -318,15 +142,6 @@ def _posture_figures(out_dir: Path, basis: PCABasis, S: np.ndarray, rest: np.nda
                        title=f"{data.study}: p{j + 1} at its minimum and maximum")
 
 
-def _study_and_basis(study_dir, basis_study, n_components: int) -> tuple[Postures, PCABasis, str]:
-    """A study's postures and the PCA basis its parameters come from (its own, or ``basis_study``'s)."""
-    data = load_postures(study_dir)
-    if basis_study is None:
-        return data, _basis_of(data, n_components), ""
-    b = load_postures(basis_study, subset=data.subset, mesh_hash=data.mesh_hash)
-    return data, _basis_of(b, n_components), f" Parameters on the basis of {b.study}. " + b.exclusion_note()
-
-
 # ----------------------------------------------------------------------------------------------- regress
 def _projected(basis: PCABasis, data: Postures, k: int) -> np.ndarray:
     return basis.scores(data.X, k)
@@ -335,7 +150,7 @@ def _projected(basis: PCABasis, data: Postures, k: int) -> np.ndarray:
 def _fitting_and_sets(study_dir, against, test, basis_study, n_components):
     data = load_postures(study_dir)
     bdata = data if basis_study is None else load_postures(basis_study, subset=data.subset, mesh_hash=data.mesh_hash)
-    basis = _basis_of(bdata, n_components)
+    basis = basis_of(bdata, n_components)
     sets: dict[str, tuple[np.ndarray, np.ndarray]] = {}
     notes = [data.exclusion_note()]
     if basis_study is not None:
@@ -386,7 +201,7 @@ def regress(study_dir, *, against=None, test=None, basis=None, compare=None,
     coefs = {data.study: _scaled_coefficients(data.activations, P)}
     if compare is not None:
         cdata = load_postures(compare, subset=data.subset, mesh_hash=data.mesh_hash)
-        cbasis = _basis_of(cdata, n_components)
+        cbasis = basis_of(cdata, n_components)
         A_c, present = _columns_by_muscle(cdata, data.controls)
         # The sign of a component is arbitrary: align each with this basis's component it most resembles.
         sign = align_signs(cbasis.components[:n_components], pbasis.components[:n_components])
@@ -502,7 +317,7 @@ def hull(study_dir, *, against=None, test=None, basis=None, n_components: int = 
          method: str = "auto", out=None, figures: bool = True) -> dict:
     """Range of the sample (§5.4): box and convex hull of the study's parameters; which runs of ``against``
     and ``test`` fall inside each. Writes hull_box.{csv,md}, hull_membership.{csv,md}, hull_p1p2.png."""
-    data, basis, basis_note = _study_and_basis(study_dir, basis, n_components)
+    data, basis, basis_note = study_and_basis(study_dir, basis, n_components)
     out_dir = _out_dir(data, out)
     S = basis.scores(data.X, n_components)
     lo, hi = hull_mod.box(S)
@@ -539,7 +354,7 @@ def extremes(study_dir, *, against=None, basis=None, n_components: int = DEFAULT
     """Table 5.7 (activation patterns at each parameter's min/max), intrinsic-only vs extrinsic-only ranges
     (Fig. 6.61) and single-muscle ranges as a fraction of the full range (Fig. 6.35), the single-muscle runs
     taken from the study itself and, if given, from ``against`` (e.g. the `single` study)."""
-    data, basis, basis_note = _study_and_basis(study_dir, basis, n_components)
+    data, basis, basis_note = study_and_basis(study_dir, basis, n_components)
     out_dir = _out_dir(data, out)
     S = basis.scores(data.X, n_components)
     table = ext.extreme_rows(S)

@@ -38,9 +38,9 @@ def extreme_patterns(results, n_components: int = 7, *, basis=None) -> list[tupl
     ``[(param, "min"|"max", activations (n_controls,))]``, minima p1..pk then maxima: the 14 patterns of
     Table 5.7 for k = 7, from which design D3 is built.
     """
-    from tonguepipe.analysis.commands import _study_and_basis  # the I/O layer
+    from .postures import study_and_basis
 
-    data, pca_basis, _ = _study_and_basis(results, basis, n_components)
+    data, pca_basis, _ = study_and_basis(results, basis, n_components)
     S = pca_basis.scores(data.X, n_components)
     return [(p, side, data.activations[i].copy()) for p, side, i in extreme_rows(S)]
 
