@@ -172,7 +172,27 @@ def test_cli_pca_then_report(studies, capsys):
                  "--no-figures"]) == 0
     assert main(["analyse", "report", studies["D1"]]) == 0
     html = open(f"{studies['D1']}/analysis/report.html").read()
-    assert "<table>" in html and "pca_pareto.png" in html and "D2 − D1" in html
+    assert "<table>" in html and "D2 − D1" in html and "Provenance" in html
+    assert "Postures of the principal components" in html and "One muscle at a time" in html
+    md = open(f"{studies['D1']}/analysis/report.md").read()
+    assert "](pca_pareto.png)" in md and "](report_postures.png)" in md
+
+
+def test_the_report_is_one_file_that_links_nothing_outside(studies):
+    """Every image is inlined as a data: URI; no src/href/url() points anywhere else."""
+    import re
+
+    from tonguepipe.analysis.report import build_report
+
+    commands.pca(studies["D2"], n_components=3)
+    commands.regress(studies["D2"], test=studies["test"], n_components=3, figures=False)
+    _, html_path = build_report(studies["D2"])
+    html = html_path.read_text()
+    srcs = re.findall(r"""(?:src|href)\s*=\s*['"]([^'"]*)""", html)
+    assert len(srcs) >= 3 and all(s.startswith("data:image/png;base64,") for s in srcs)
+    assert not re.search(r"https?://|url\(|<link|<script|@import", html, re.IGNORECASE)
+    for alt in ("postures", "single-muscle runs", "pca_pareto"):
+        assert f"<img alt='{alt}' src='data:image/png;base64," in html
 
 
 def test_failed_runs_are_excluded_and_counted(studies, capsys):
@@ -220,5 +240,5 @@ def test_markdown_to_html_tables_and_images():
     from tonguepipe.analysis.report import markdown_to_html
 
     page = markdown_to_html("# T\n\n| a | b |\n|---|---|\n| 1 | <2> |\n\n![x](x.png)\nsome text\n")
-    assert "<h1>T</h1>" in page and "<td>&lt;2&gt;</td>" in page and "src='x.png'" in page
-    assert "<p>some text</p>" in page
+    assert "<h1>T</h1>" in page and "<td>&lt;2&gt;</td>" in page and "x: figure not available" in page
+    assert "<p>some text</p>" in page and "src=" not in page

@@ -14,7 +14,11 @@ def test_demo_runs_the_chain_and_resumes(tmp_path, capsys):
     out = tmp_path / "demo"
     assert main(["demo", "--out", str(out), "-q"]) == 0
     text = capsys.readouterr().out
-    assert "127 runs" in text and "tongue-tip displacement" in text
+    assert "127 runs" in text and "tongue-tip displacement" in text and "report:" in text
+    html = (out / "d1" / "analysis" / "report.html").read_text()
+    assert "One muscle at a time" in html and "Neural networks" in html and "http" not in html
+    assert len(list((out / "d1" / "runs").glob("*/run.xplt"))) >= 120          # FEBio Studio
+    assert len(list((out / "d1" / "export" / "vtu").glob("*.vtu"))) == 7      # ParaView: the singles
     with open_results(out / "d1") as r:
         assert r.n_runs == 127 and r.completed == 127
         n_ok = int(r.ok.sum())

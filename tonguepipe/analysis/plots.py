@@ -182,3 +182,107 @@ def coefficients(named_coefs: dict[str, np.ndarray], controls: list[str], param:
     ax.set_title(title)
     ax.legend()
     return _save(fig, path)
+
+
+#: Cutting planes of the posture outlines: (title, plane normal axis, screen axes, screen labels).
+SECTIONS = (("mid-sagittal", 0, (1, 2), ("y anterior (mm)", "z superior (mm)")),
+            ("coronal", 1, (0, 2), ("x (mm)", "z superior (mm)")))
+
+
+def posture_sections(rest: np.ndarray, modes: list[tuple[str, np.ndarray, np.ndarray]], faces: np.ndarray, path,
+                     *, planes: tuple[float, float], title: str) -> Path:
+    """Overlaid outlines of postures cut by the mid-sagittal plane x = planes[0] and the coronal plane
+    y = planes[1]: per row the rest shape (black) and a component's −2σ (thin) and +2σ (thick) postures,
+    coloured by the displacement from rest |u| (mm) with one colour bar.
+
+    rest: (n, 3) mm; modes: [(label, minus (n, 3), plus (n, 3))]; faces: (m, 3) surface triangles.
+    """
+    from matplotlib.collections import LineCollection
+    from matplotlib.lines import Line2D
+
+    from .sections import plane_section
+
+    plt = _plt()
+    mags = [np.linalg.norm(P - rest, axis=1) for _, lo, hi in modes for P in (lo, hi)]
+    vmax = max(float(max((m.max() for m in mags), default=0.0)), 1e-9)
+    norm = plt.Normalize(0.0, vmax)
+    cmap = plt.get_cmap("viridis")
+    allp = np.vstack([rest] + [P for _, lo, hi in modes for P in (lo, hi)])
+    fig, axes = plt.subplots(len(modes), 2, figsize=(9.5, 2.7 * len(modes) + 0.6), squeeze=False,
+                             gridspec_kw={"width_ratios": [np.ptp(allp[:, 1]), np.ptp(allp[:, 0])]})
+    for r, (label, lo, hi) in enumerate(modes):
+        for c, (name, axis, (sx, sy), (xl, yl)) in enumerate(SECTIONS):
+            ax = axes[r][c]
+            seg, _ = plane_section(rest, faces, axis, planes[c])
+            ax.add_collection(LineCollection(seg[:, :, [sx, sy]], colors="k", linewidths=0.9))
+            for P, width in ((lo, 1.0), (hi, 2.4)):   # per-segment dashes would not show: width tells them apart
+                seg, val = plane_section(P, faces, axis, planes[c], np.linalg.norm(P - rest, axis=1))
+                lc = LineCollection(seg[:, :, [sx, sy]], cmap=cmap, norm=norm, linewidths=width)
+                lc.set_array(val.mean(axis=1))
+                ax.add_collection(lc)
+            ax.set_xlim(allp[:, sx].min() - 2, allp[:, sx].max() + 2)
+            ax.set_ylim(allp[:, sy].min() - 2, allp[:, sy].max() + 2)
+            ax.set_aspect("equal")
+            ax.tick_params(labelsize=7)
+            ax.grid(True, lw=0.3, alpha=0.5)
+            if r == len(modes) - 1:
+                ax.set_xlabel(xl, fontsize=8)
+            ax.set_ylabel(yl, fontsize=8)
+            ax.set_title(f"{label}: {name} (at {'xy'[c]} = {planes[c]:.1f} mm)", fontsize=9)
+    handles = [Line2D([], [], color="k", lw=0.9, label="rest"),
+               Line2D([], [], color="grey", lw=1.0, label="−2σ"),
+               Line2D([], [], color="grey", lw=2.4, label="+2σ")]
+    fig.legend(handles=handles, loc="upper right", ncol=3, fontsize=8)
+    fig.suptitle(title, x=0.02, ha="left")
+    fig.tight_layout(rect=(0, 0, 0.9, 0.985))
+    cax = fig.add_axes((0.92, 0.15, 0.018, 0.7))
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax, label="|u| from rest (mm)")
+    return _save(fig, path)
+
+
+def deformed_surfaces(points: np.ndarray, faces: np.ndarray, displacements: list[np.ndarray | None],
+                      labels: list[str], path, *, title: str, cols: int = 4) -> Path:
+    """Tongues seen from the right (anterior to the right), one panel each, coloured by |u| (mm) with one
+    colour bar; a None displacement draws the rest shape in grey. faces: outward boundary triangles."""
+    from matplotlib.collections import PolyCollection
+
+    plt = _plt()
+    P0 = np.asarray(points, float)
+    mags = [np.linalg.norm(u, axis=1) for u in displacements if u is not None]
+    vmax = max(float(max((m.max() for m in mags), default=0.0)), 1e-9)
+    norm = plt.Normalize(0.0, vmax)
+    cmap = plt.get_cmap("viridis")
+    shapes = [P0 if u is None else P0 + u for u in displacements]
+    allp = np.vstack(shapes)
+    rows = int(np.ceil(len(shapes) / cols))
+    fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols, 2.9 * rows + 0.5), squeeze=False)
+    camera = np.array([1.0, 0.0, 0.0])
+    light = np.array([0.75, -0.35, 0.55]) / np.linalg.norm([0.75, -0.35, 0.55])
+    for k, ax in enumerate(axes.ravel()):
+        ax.set_axis_off()
+        if k >= len(shapes):
+            continue
+        P, u = shapes[k], displacements[k]
+        tri = P[faces]
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
+        front = n @ camera > 0
+        order = np.argsort(tri[front].mean(axis=1) @ camera, kind="stable")
+        shade = 0.45 + 0.55 * np.clip(n[front][order] @ light, 0.0, 1.0)
+        if u is None:
+            rgb = np.tile([0.72, 0.72, 0.72], (len(order), 1))
+        else:
+            rgb = cmap(norm(np.linalg.norm(u, axis=1)[faces].mean(axis=1)))[front][order][:, :3]
+        colours = np.column_stack([rgb * shade[:, None], np.ones(len(order))])
+        ax.add_collection(PolyCollection(tri[front][order][:, :, [1, 2]], facecolors=colours, edgecolors=colours,
+                                         linewidths=0.2))
+        ax.set_xlim(allp[:, 1].min() - 2, allp[:, 1].max() + 2)
+        ax.set_ylim(allp[:, 2].min() - 2, allp[:, 2].max() + 2)
+        ax.set_aspect("equal")
+        peak = "" if u is None else f", peak |u| {np.linalg.norm(u, axis=1).max():.1f} mm"
+        ax.set_title(labels[k] + peak, fontsize=9)
+    fig.suptitle(title, x=0.02, ha="left")
+    fig.tight_layout(rect=(0, 0, 0.91, 0.97))
+    cax = fig.add_axes((0.93, 0.15, 0.015, 0.7))
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax, label="|u| (mm)")
+    return _save(fig, path)

@@ -85,8 +85,12 @@ def nets_cmd(study: str, test: str = _TEST, basis: str = _BASIS, components: int
     """Neural networks 7-7-7 (activations -> parameters) and 20-7 (parameters -> activations)."""
     from tonguepipe.analysis.commands import nets
 
-    r = nets(study, test=test, basis=basis, n_components=components, seed=seed, restarts=restarts, out=out,
-          figures=not no_figures)
+    print_nets(nets(study, test=test, basis=basis, n_components=components, seed=seed, restarts=restarts, out=out,
+                    figures=not no_figures))
+
+
+def print_nets(r: dict) -> None:
+    """The adjusted r² tables of a networks result (also printed by the demo)."""
     for direction, label in (("forward", "7-7-7 activations -> parameters"), ("backward", "20-7 parameters -> activations")):
         typer.echo(f"adjusted r², {label}:")
         for s in r["sets"]:

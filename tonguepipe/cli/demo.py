@@ -45,15 +45,23 @@ def register(app: typer.Typer) -> None:
         for rid, why in list(res.failures.items())[:10]:
             typer.echo(f"  failed {rid}: {why}")
         typer.echo(f"results store: {res.study / 'results.h5'}")
+        typer.echo(f"plot files for FEBio Studio: {res.study / 'runs'}/<run id>/run.xplt")
+        if res.pvd is not None:
+            typer.echo(f"single-muscle runs for ParaView: {res.pvd} (any run: tonguepipe export vtu {res.study})")
         _analyse(res.study)
 
 
 def _analyse(study: Path) -> None:
-    """The demo ends with the PCA and the regressions of its study (tables and figures in <study>/analysis)."""
-    from tonguepipe.analysis.commands import pca, regress
-    from tonguepipe.cli.analyse import print_pca, print_regress
+    """The demo ends with the PCA, the regressions, the networks and the report of its study."""
+    from tonguepipe.analysis.commands import nets, pca, regress
+    from tonguepipe.analysis.report import build_report
+    from tonguepipe.cli.analyse import print_nets, print_pca, print_regress
 
     typer.echo("PCA of the surface postures:")
     print_pca(pca(study))
     typer.echo("linear regressions:")
     print_regress(regress(study))
+    typer.echo("neural networks:")
+    print_nets(nets(study))
+    md, html = build_report(study)
+    typer.echo(f"report: {html} (one file, figures inside; Markdown beside it: {md.name})")
