@@ -46,8 +46,11 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"  failed {rid}: {why}")
         typer.echo(f"results store: {res.study / 'results.h5'}")
         typer.echo(f"plot files for FEBio Studio: {res.study / 'runs'}/<run id>/run.xplt")
-        if res.pvd is not None:
-            typer.echo(f"single-muscle runs for ParaView: {res.pvd} (any run: tonguepipe export vtu {res.study})")
+        if res.single_runs:
+            from tonguepipe.export.vtu import export_study_vtu
+
+            pvd = export_study_vtu(res.study, runs=res.single_runs).pvd
+            typer.echo(f"single-muscle runs for ParaView: {pvd} (any run: tonguepipe export vtu {res.study})")
         _analyse(res.study)
 
 

@@ -30,7 +30,7 @@ class DemoResult:
     tip: list[tuple[str, float, np.ndarray]] = field(default_factory=list)  # (muscle, |u| mm, u (3,) mm)
     failures: dict[str, str] = field(default_factory=dict)
     steps: dict[str, float] = field(default_factory=dict)  # step -> seconds (0 when reused)
-    pvd: Path | None = None  # the single-muscle runs as VTU files for ParaView
+    single_runs: list[str] = field(default_factory=list)  # run ids of the single-muscle runs (ok)
 
 
 def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARSE_NODES, design: str = "D1",
@@ -95,13 +95,10 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
             tips.append((muscle, float(np.linalg.norm(u_tip[k])), u_tip[k]))
         solver = float(np.nansum(r.wall_time))
         n_runs = r.n_runs
-        single_ids = [r.run_id[i] for i in single if r.ok[i]]
-    from tonguepipe.export.vtu import export_study_vtu
-
-    pvd = export_study_vtu(st.folder, runs=single_ids).pvd if single_ids else None   # ParaView: the singles
+        single_runs = [r.run_id[i] for i in single if r.ok[i]]
     return DemoResult(out=out, study=st.folder, n_runs=n_runs, ok=ok, failed=failed,
                       wall_time=time.perf_counter() - t0, run_wall_time=summary.wall_time, solver_seconds=solver,
-                      tip=tips, failures=failures, steps=steps, pvd=pvd)
+                      tip=tips, failures=failures, steps=steps, single_runs=single_runs)
 
 
 def _phantom(folder: Path) -> None:
