@@ -244,7 +244,7 @@ def deformed_surfaces(points: np.ndarray, faces: np.ndarray, displacements: list
                       labels: list[str], path, *, title: str, cols: int = 4) -> Path:
     """Tongues seen from the right (anterior to the right), one panel each, coloured by |u| (mm) with one
     colour bar; a None displacement draws the rest shape in grey. faces: outward boundary triangles."""
-    from matplotlib.collections import PolyCollection
+    from tonguepipe.mesh.render import draw_surface
 
     plt = _plt()
     P0 = np.asarray(points, float)
@@ -256,29 +256,16 @@ def deformed_surfaces(points: np.ndarray, faces: np.ndarray, displacements: list
     allp = np.vstack(shapes)
     rows = int(np.ceil(len(shapes) / cols))
     fig, axes = plt.subplots(rows, cols, figsize=(3.3 * cols, 2.9 * rows + 0.5), squeeze=False)
-    camera = np.array([1.0, 0.0, 0.0])
-    light = np.array([0.75, -0.35, 0.55]) / np.linalg.norm([0.75, -0.35, 0.55])
     for k, ax in enumerate(axes.ravel()):
         ax.set_axis_off()
         if k >= len(shapes):
             continue
-        P, u = shapes[k], displacements[k]
-        tri = P[faces]
-        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
-        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-12)
-        front = n @ camera > 0
-        order = np.argsort(tri[front].mean(axis=1) @ camera, kind="stable")
-        shade = 0.45 + 0.55 * np.clip(n[front][order] @ light, 0.0, 1.0)
-        if u is None:
-            rgb = np.tile([0.72, 0.72, 0.72], (len(order), 1))
-        else:
-            rgb = cmap(norm(np.linalg.norm(u, axis=1)[faces].mean(axis=1)))[front][order][:, :3]
-        colours = np.column_stack([rgb * shade[:, None], np.ones(len(order))])
-        ax.add_collection(PolyCollection(tri[front][order][:, :, [1, 2]], facecolors=colours, edgecolors=colours,
-                                         linewidths=0.2))
+        u = displacements[k]
+        rgb = (np.full((len(faces), 3), 0.8) if u is None
+               else cmap(norm(np.linalg.norm(u, axis=1)[faces].mean(axis=1)))[:, :3])
         ax.set_xlim(allp[:, 1].min() - 2, allp[:, 1].max() + 2)
         ax.set_ylim(allp[:, 2].min() - 2, allp[:, 2].max() + 2)
-        ax.set_aspect("equal")
+        draw_surface(ax, shapes[k], faces, "right", rgb)
         peak = "" if u is None else f", peak |u| {np.linalg.norm(u, axis=1).max():.1f} mm"
         ax.set_title(labels[k] + peak, fontsize=9)
     fig.suptitle(title, x=0.02, ha="left")

@@ -1,4 +1,4 @@
-"""`tonguepipe export`: files to open outside tonguepipe (ParaView's VTU/PVD)."""
+"""`tonguepipe export`: files to open outside tonguepipe (ParaView's VTU/PVD) and pictures of them."""
 
 from __future__ import annotations
 
@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-app = typer.Typer(help="Files for other programs: VTU/PVD for ParaView.", no_args_is_help=True)
+app = typer.Typer(help="Files for other programs: VTU/PVD for ParaView, pictures of VTU files.", no_args_is_help=True)
 
 
 @app.command("vtu")
@@ -24,3 +24,19 @@ def vtu(
     if res.skipped:
         typer.echo(f"  skipped {len(res.skipped)} runs that are not ok: "
                    + ", ".join(f"{k} ({v})" for k, v in list(res.skipped.items())[:10]))
+
+
+@app.command("picture")
+def picture(
+    vtu_file: Path = typer.Argument(..., help="a VTU file (export vtu, model.vtu, tonguepipe-solve -p run.vtu)"),
+    out: Path = typer.Option(..., "--out", help="PNG to write"),
+    field: str = typer.Option("von_mises", "--field", help="cell or point field to colour by (vectors: magnitude)"),
+    views: str = typer.Option("right,front", "--views", help="right, front, top, separated by commas"),
+    no_warp: bool = typer.Option(False, "--no-warp", help="draw the reference shape, not the displaced one"),
+) -> None:
+    """The surface of a VTU file coloured by a field, seen from the given sides (ParaView-like)."""
+    from tonguepipe.export.picture import render_vtu
+
+    p = render_vtu(vtu_file, out, field=field, views=tuple(v.strip() for v in views.split(",") if v.strip()),
+                   warp=not no_warp)
+    typer.echo(f"wrote {p}")

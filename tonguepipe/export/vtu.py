@@ -5,9 +5,9 @@
 order, so ParaView's time slider steps through the study. Each VTU (binary, zlib; :mod:`tonguepipe.solver.vtu`)
 is the shared model's mesh in FEBio's element order (one cell block per domain) with
 
-* point data ``displacement`` (mm): the run's final displacement from the results store;
-* cell data ``stress`` (Cauchy, xx yy zz xy yz xz, MPa), ``von_mises`` (MPa), ``J`` (volume ratio) and
-  ``muscle`` (the domain's index in the model's ``domains``, listed in the .pvd's comment);
+* point data ``displacement`` (mm, float32): the run's final displacement from the results store;
+* cell data ``stress`` (Cauchy, xx yy zz xy yz xz, MPa), ``von_mises`` (MPa), ``J`` (volume ratio), all
+  float32, and ``muscle`` (the domain's index in the model's ``domains``, listed in the .pvd's comment);
 * field data ``activation_<control>`` (MPa) for every control, and ``run`` (the row in the design).
 
 Stress and J are the bundled solver's material laws evaluated at the stored final displacement with
@@ -77,15 +77,16 @@ class RunFields:
 
         out = self.fields(u, levels)
         doms = self.model.domains
-        cells = [(VTK_CELL[d.elem_type], d.conn) for d in doms]
+        f32 = np.float32   # the store's precision; halves the files
+        cells = [(VTK_CELL[d.elem_type], d.conn.astype(np.int32)) for d in doms]
         cell_data = {
-            "stress": [o["stress"] for o in out],
-            "von_mises": [von_mises(o["stress"]) for o in out],
-            "J": [o["J"] for o in out],
+            "stress": [o["stress"].astype(f32) for o in out],
+            "von_mises": [von_mises(o["stress"]).astype(f32) for o in out],
+            "J": [o["J"].astype(f32) for o in out],
             "muscle": [np.full(len(d.conn), i, dtype=np.int32) for i, d in enumerate(doms)],
         }
         fields = {f"activation_{k}": v for k, v in levels.items()} | extra
-        return write_vtu(path, self.model.X, cells, point_data={"displacement": np.asarray(u, float)},
+        return write_vtu(path, self.model.X, cells, point_data={"displacement": np.asarray(u, f32)},
                          cell_data=cell_data, field_data=fields)
 
 

@@ -28,14 +28,41 @@ VIEWS = {
 AXIS_NAMES = ("x", "y", "z")
 
 
-def _shade(normals: np.ndarray, camera: np.ndarray) -> np.ndarray:
-    """(n, 4) RGBA face colours: a flesh tone scaled by a Lambert term (light from the camera, above)."""
+FLESH = (0.86, 0.45, 0.45)
+
+
+def _shade(normals: np.ndarray, camera: np.ndarray, base: np.ndarray | None = None) -> np.ndarray:
+    """(n, 4) RGBA face colours: ``base`` (n, 3) RGB (default a flesh tone) scaled by a Lambert term (light
+    from the camera, above)."""
     light = camera + np.array([0.0, 0.0, 0.6]) + 0.3 * np.roll(camera, 1)
     light /= np.linalg.norm(light)
     lambert = np.clip(normals @ light, 0.0, 1.0)
-    base = np.array([0.86, 0.45, 0.45])
-    rgb = base[None, :] * (0.25 + 0.75 * lambert[:, None])
+    base = np.broadcast_to(np.asarray(FLESH if base is None else base, float), (len(normals), 3))
+    rgb = base * (0.25 + 0.75 * lambert[:, None])
     return np.column_stack([rgb, np.ones(len(rgb))])
+
+
+def draw_surface(ax, points: np.ndarray, faces: np.ndarray, view: str = "right",
+                 rgb: np.ndarray | None = None) -> None:
+    """Draw the outward triangles ``faces`` of ``points`` on 2-D axes ``ax`` as seen in ``view``: back faces
+    culled, far to near, Lambert-shaded ``rgb`` (n_faces, 3) colours (default flesh). Sets the screen
+    orientation (mm, equal aspect); the caller sets the limits."""
+    from matplotlib.collections import PolyCollection
+
+    camera, sx, sy, invert = VIEWS[view]
+    points = np.asarray(points, dtype=float)
+    normals, _ = surface.face_normals(points, faces)
+    tri = points[faces]
+    front = normals @ camera > 0  # back-face culling
+    order = np.argsort(tri[front].mean(axis=1) @ camera, kind="stable")  # far first: the painter's algorithm
+    base = None if rgb is None else np.asarray(rgb, float)[front][order]
+    colours = _shade(normals[front][order], camera, base)
+    # Edges in the face colour hide the hairline gaps antialiasing leaves between triangles.
+    ax.add_collection(PolyCollection(tri[front][order][:, :, [sx, sy]], facecolors=colours, edgecolors=colours,
+                                     linewidths=0.2))
+    if invert:
+        ax.invert_xaxis()
+    ax.set_aspect("equal")
 
 
 def render(
@@ -51,29 +78,17 @@ def render(
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from matplotlib.collections import PolyCollection
 
     from tonguepipe.atomic import atomic_path
 
     faces = surface.boundary_faces(mesh.tets)
     points = np.asarray(mesh.points, dtype=float)
-    normals, _ = surface.face_normals(points, faces)
-    tri = points[faces]  # (n_faces, 3 corners, 3)
     fig, axes = plt.subplots(1, len(views), figsize=(4.4 * len(views), 4.4), squeeze=False)
     for ax, name in zip(axes[0], views, strict=True):
-        camera, sx, sy, invert = VIEWS[name]
-        front = normals @ camera > 0  # back-face culling
-        depth = tri[front].mean(axis=1) @ camera
-        order = np.argsort(depth, kind="stable")  # far first: the painter's algorithm
-        polys = tri[front][order][:, :, [sx, sy]]
-        colours = _shade(normals[front][order], camera)
-        # Edges in the face colour hide the hairline gaps antialiasing leaves between triangles.
-        ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors=colours, linewidths=0.2))
+        _, sx, sy, _ = VIEWS[name]
         ax.set_xlim(points[:, sx].min() - 2, points[:, sx].max() + 2)
         ax.set_ylim(points[:, sy].min() - 2, points[:, sy].max() + 2)
-        if invert:
-            ax.invert_xaxis()
-        ax.set_aspect("equal")
+        draw_surface(ax, points, faces, name)
         ax.set_xlabel(f"{AXIS_NAMES[sx]} (mm)")
         ax.set_ylabel(f"{AXIS_NAMES[sy]} (mm)")
         ax.tick_params(labelsize=7)
