@@ -241,4 +241,5 @@ def test_markdown_to_html_tables_and_images():
 
     page = markdown_to_html("# T\n\n| a | b |\n|---|---|\n| 1 | <2> |\n\n![x](x.png)\nsome text\n")
     assert "<h1>T</h1>" in page and "<td>&lt;2&gt;</td>" in page and "x: figure not available" in page
+    assert "<td class='n'>1</td>" in page
     assert "<p>some text</p>" in page and "src=" not in page

@@ -33,6 +33,7 @@ from tonguepipe.errors import AnalysisError
 from .tables import atomic_write_text, markdown_table
 
 POSTURES_PNG = "report_postures.png"
+_NUMBER = re.compile(r"^[-+−]?(\d[\d,]*\.?\d*|\.\d+)([eE][-+]?\d+)?$|^nan$")
 SINGLE_PNG = "report_single_muscle.png"
 
 #: (section title, Markdown tables, figures) in report order.
@@ -180,7 +181,7 @@ def markdown_to_html(md: str, title: str = "tonguepipe report", images: Path | N
     out = [f"<!doctype html><html><head><meta charset='utf-8'><title>{html.escape(title)}</title>",
            "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:0 1em}"
            "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:2px 6px;"
-           "text-align:right}td:first-child,th:first-child{text-align:left}img{max-width:100%}"
+           "text-align:left}td.n{text-align:right}img{max-width:100%}"
            "h1{font-size:1.6em}h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>"]
     lines = md.splitlines()
     i = 0
@@ -203,7 +204,8 @@ def markdown_to_html(md: str, title: str = "tonguepipe report", images: Path | N
             out.append("<table>")
             out.append("<tr>" + "".join(f"<th>{_inline(c)}</th>" for c in rows[0]) + "</tr>")
             for r in rows[2:]:
-                out.append("<tr>" + "".join(f"<td>{_inline(c)}</td>" for c in r) + "</tr>")
+                out.append("<tr>" + "".join(f"<td class='n'>{_inline(c)}</td>" if _NUMBER.match(c)
+                                            else f"<td>{_inline(c)}</td>" for c in r) + "</tr>")
             out.append("</table>")
             continue
         elif line.strip():

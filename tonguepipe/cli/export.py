@@ -33,10 +33,19 @@ def picture(
     field: str = typer.Option("von_mises", "--field", help="cell or point field to colour by (vectors: magnitude)"),
     views: str = typer.Option("right,front", "--views", help="right, front, top, separated by commas"),
     no_warp: bool = typer.Option(False, "--no-warp", help="draw the reference shape, not the displaced one"),
+    value_range: str = typer.Option(None, "--range", help="MIN,MAX of the colour scale (default: the field's range)"),
 ) -> None:
     """The surface of a VTU file coloured by a field, seen from the given sides (ParaView-like)."""
+    from tonguepipe.errors import InputFileError
     from tonguepipe.export.picture import render_vtu
 
+    rng = None
+    if value_range:
+        try:
+            lo, hi = (float(x) for x in value_range.split(","))
+        except ValueError:
+            raise InputFileError(f"--range {value_range!r}: give MIN,MAX, e.g. 0,0.2") from None
+        rng = (lo, hi)
     p = render_vtu(vtu_file, out, field=field, views=tuple(v.strip() for v in views.split(",") if v.strip()),
-                   warp=not no_warp)
+                   warp=not no_warp, value_range=rng)
     typer.echo(f"wrote {p}")

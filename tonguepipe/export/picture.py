@@ -22,8 +22,8 @@ from tonguepipe.errors import InputFileError
 BACKGROUND = (0.32, 0.34, 0.43)   # ParaView's default background
 
 
-def _field(m, name: str) -> tuple[np.ndarray, str]:
-    """(values, "cell"|"point") of a VTU field over the tetra cells or the points; vectors -> magnitude."""
+def _field(m, name: str) -> tuple[np.ndarray, str, str]:
+    """(values, "cell"|"point", label) of a VTU field over the tetra cells or the points; vectors -> |magnitude|."""
     if name in m.cell_data:
         blocks = [b for b, c in zip(m.cell_data[name], m.cells, strict=True) if c.type == "tetra"]
         v, where = np.concatenate(blocks), "cell"
@@ -32,17 +32,19 @@ def _field(m, name: str) -> tuple[np.ndarray, str]:
     else:
         known = sorted(set(m.cell_data) | set(m.point_data))
         raise InputFileError(f"no field {name!r} in the VTU (fields: {', '.join(known)})")
-    v = np.asarray(v)
+    v, label = np.asarray(v), name
     if v.ndim == 2 and v.shape[1] == 3:
-        v = np.linalg.norm(v, axis=1)
+        v, label = np.linalg.norm(v, axis=1), f"|{name}|"
     elif v.ndim == 2:
-        v = v[:, 0]
-    return v, where
+        v, label = v[:, 0], f"{name}[0]"
+    return v, where, label
 
 
 def render_vtu(path: str | os.PathLike, out: str | os.PathLike, *, field: str = "von_mises",
-               views: tuple[str, ...] = ("right", "front"), warp: bool = True, title: str | None = None) -> Path:
-    """Write a PNG of the VTU's surface coloured by ``field``; returns its path (written atomically)."""
+               views: tuple[str, ...] = ("right", "front"), warp: bool = True, title: str | None = None,
+               value_range: tuple[float, float] | None = None) -> Path:
+    """Write a PNG of the VTU's surface coloured by ``field`` (over ``value_range``, default the field's
+    range); returns its path (written atomically)."""
     import meshio
 
     from tonguepipe.analysis.plots import _plt, _save
@@ -61,7 +63,7 @@ def render_vtu(path: str | os.PathLike, out: str | os.PathLike, *, field: str = 
     for v in views:
         if v not in VIEWS:
             raise InputFileError(f"unknown view {v!r} (views: {', '.join(VIEWS)})")
-    values, where = _field(m, field)
+    values, where, label = _field(m, field)
     points = np.asarray(m.points, float)
     if warp and "displacement" in m.point_data:
         points = points + np.asarray(m.point_data["displacement"], float)
@@ -76,7 +78,8 @@ def render_vtu(path: str | os.PathLike, out: str | os.PathLike, *, field: str = 
         rgb = np.array([lut[int(k)] for k in face_value])
     else:
         cmap = plt.get_cmap("coolwarm")
-        norm = plt.Normalize(float(np.min(values)), float(max(np.max(values), np.min(values) + 1e-12)))
+        lo, hi = value_range or (float(np.min(values)), float(np.max(values)))
+        norm = plt.Normalize(lo, max(hi, lo + 1e-12))
         rgb = cmap(norm(face_value))[:, :3]
     fig, axes = plt.subplots(1, len(views), figsize=(4.6 * len(views) + 1.2, 4.4), squeeze=False,
                              facecolor=BACKGROUND)
@@ -88,17 +91,18 @@ def render_vtu(path: str | os.PathLike, out: str | os.PathLike, *, field: str = 
         draw_surface(ax, points, faces, view, rgb)
         ax.set_axis_off()
         ax.set_title(f"from the {view}", color="white", fontsize=10)
-    fig.suptitle(title or f"{path.name}: {field}", color="white", x=0.02, ha="left")
+    fig.suptitle(title or f"{path.name}: {label}", color="white", x=0.02, ha="left")
     if categorical:
         from matplotlib.patches import Patch
 
-        fig.legend(handles=[Patch(color=lut[int(k)], label=str(int(k))) for k in levels], loc="center right",
-                   fontsize=8, title=field, frameon=False, labelcolor="white")
+        leg = fig.legend(handles=[Patch(color=lut[int(k)], label=str(int(k))) for k in levels], loc="center right",
+                         fontsize=8, title=field, frameon=False, labelcolor="white")
+        leg.get_title().set_color("white")
         fig.tight_layout(rect=(0, 0, 0.88, 0.95))
     else:
         fig.tight_layout(rect=(0, 0, 0.9, 0.95))
         cax = fig.add_axes((0.915, 0.15, 0.018, 0.7))
         cb = fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap=cmap), cax=cax)
-        cb.set_label(field, color="white")
+        cb.set_label(label, color="white")
         cb.ax.tick_params(colors="white")
     return _save(fig, out)
