@@ -1,0 +1,228 @@
+"""Everything a Tongue Viewer shows for one study, gathered from its results store and analyses.
+
+A :class:`ViewerModel` holds the study's surface subset (SPEC §7), the PCA basis its parameters come from
+(the study's own, or ``basis``'s as in the dissertation's D2 on P1), the study's parameters and activations,
+the two networks, the two linear regressions and the convex hull of the parameters. Both the App. C files
+(``viewer.py``) and the browser viewer's data (``tonguepipe.viewer.site``) are written from it, and its
+``forward``/``inverse`` methods are the Python evaluation the browser must reproduce (float64).
+
+Networks: ``<study>/analysis/nets.npz`` (from ``tonguepipe analyse nets``) is used when it was trained on
+these activations and parameters (its stored input/output minima and maxima are those of this study on
+this basis); otherwise the networks are trained here with the same code and defaults.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import AnalysisError
+
+log = logging.getLogger(__name__)
+
+#: The browser viewer ships the hull facets while they take at most this many bytes of base64 float64
+#: (≈ 48,000 facets of 7 parameters: the 45,528 of the demo's D1 fit, D2's million do not); beyond, its
+#: range check asks the server's LP (`viewer serve`) and shows the min/max box alone from a plain folder.
+SITE_HULL_BYTES = 3_600_000
+NETS_FILE = "nets.npz"
+
+
+@dataclass(frozen=True)
+class Hull:
+    """The range of the study's parameters: facet rows a with a·x ≤ 1 inside (App. C), or none when qhull
+    could not make them (a flat sample); ``sample`` (n_runs, k) always, for the LP test."""
+
+    rows: np.ndarray | None
+    sample: np.ndarray
+    note: str = ""
+
+    @property
+    def n_facets(self) -> int:
+        return 0 if self.rows is None else int(self.rows.shape[0])
+
+
+@dataclass(frozen=True)
+class ViewerModel:
+    """One study seen through one basis (shapes: n subset nodes, k parameters, c controls, r runs).
+
+    node_ids (n,) 0-based mesh ids; faces (f, 3) right-hand outward, local; rest (n, 3) mm; mean (3n,);
+    components (k_all, 3n) every non-null component of the basis, the first k the parameters;
+    run_ids (r,) the study's ok runs, whose parameters are scores (r, k), activations (r, c) MPa; rest_params (k_all,) the rest posture's
+    parameters; forward/backward: ``analysis.nets.Net``; linear_forward/backward: ``LinearModel``.
+    """
+
+    study: str
+    basis_study: str
+    study_dir: Path | None
+    controls: list[str]
+    n_components: int
+    node_ids: np.ndarray
+    faces: np.ndarray
+    rest: np.ndarray
+    mean: np.ndarray
+    components: np.ndarray
+    variances: np.ndarray
+    total_variance: float
+    run_ids: np.ndarray
+    scores: np.ndarray
+    activations: np.ndarray
+    postures: np.ndarray
+    rest_params: np.ndarray
+    forward_net: object
+    backward_net: object
+    linear_forward: object
+    linear_backward: object
+    hull: Hull
+    mesh_hash: str = ""
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def parameters(self) -> list[str]:
+        return [f"p{j + 1}" for j in range(self.n_components)]
+
+    @property
+    def n_points(self) -> int:
+        return int(self.node_ids.shape[0])
+
+    @property
+    def param_range(self) -> np.ndarray:
+        """(2, k): minima, maxima of the study's parameters."""
+        return np.vstack([self.scores.min(axis=0), self.scores.max(axis=0)])
+
+    @property
+    def u_max(self) -> float:
+        """Largest displacement (mm) of a subset node over the study's runs: the colour scale's top."""
+        d = (self.postures - self.rest.reshape(-1)).reshape(self.postures.shape[0], -1, 3)
+        return float(np.linalg.norm(d, axis=2).max())
+
+    # -- the evaluation the browser reproduces ------------------------------------------------------
+    def posture(self, params: np.ndarray) -> np.ndarray:
+        """(k,) parameters -> (n, 3) mm: mean + Σ p_j · component_j."""
+        p = np.asarray(params, dtype=np.float64).ravel()
+        return (self.mean + p @ self.components[: p.shape[0]]).reshape(-1, 3)
+
+    def forward(self, activations, model: str = "network") -> np.ndarray:
+        """(c,) activations (MPa) -> (k,) parameters by the forward network or linear regression."""
+        a = np.asarray(activations, dtype=np.float64).reshape(1, -1)
+        m = self.forward_net if model == "network" else self.linear_forward
+        return m.predict(a)[0]
+
+    def inverse(self, params, model: str = "network") -> np.ndarray:
+        """(k,) parameters -> (c,) activations by the inverse network or linear regression."""
+        p = np.asarray(params, dtype=np.float64).reshape(1, -1)
+        m = self.backward_net if model == "network" else self.linear_backward
+        return m.predict(p)[0]
+
+    def inside(self, params) -> bool | None:
+        """Is the parameter point inside the study's hull (App. C facets, else LP)?"""
+        from tonguepipe.analysis.hull import in_box, in_hull_lp
+
+        from .viewer_files import inside_hull
+
+        x = np.asarray(params, dtype=np.float64).reshape(1, -1)
+        if not in_box(self.hull.sample, x, tol=1e-9 * max(1.0, float(np.abs(self.hull.sample).max())))[0]:
+            return False
+        if self.hull.rows is not None:
+            return bool(inside_hull(self.hull.rows, x)[0])
+        return bool(in_hull_lp(self.hull.sample, x)[0])
+
+
+def _nets_from_file(path: Path, A: np.ndarray, P: np.ndarray):
+    """The (forward, backward) networks of an ``analyse nets`` nets.npz, or None if they were trained on
+    other data (their scalings are the min/max of what they were trained on)."""
+    from tonguepipe.analysis.nets import Net
+
+    try:
+        with np.load(path) as z:
+            arrays = {k: z[k] for k in z.files}
+    except (OSError, ValueError) as exc:
+        log.warning("ignoring unreadable %s (%s)", path, exc)
+        return None
+    nets = []
+    for tag, X, Y in (("forward", A, P), ("backward", P, A)):
+        n_layers = sum(1 for k in arrays if k.startswith(f"{tag}_W"))
+        try:
+            net = Net(weights=[arrays[f"{tag}_W{i}"] for i in range(n_layers)],
+                      biases=[arrays[f"{tag}_b{i}"] for i in range(n_layers)],
+                      in_min=arrays[f"{tag}_in_min"], in_max=arrays[f"{tag}_in_max"],
+                      out_min=arrays[f"{tag}_out_min"], out_max=arrays[f"{tag}_out_max"], n_iter=0)
+        except KeyError:
+            return None
+        span = np.concatenate([np.ptp(X, axis=0), np.ptp(Y, axis=0)]) + 1e-300
+        ours = np.concatenate([X.min(axis=0), Y.min(axis=0)]), np.concatenate([X.max(axis=0), Y.max(axis=0)])
+        theirs = np.concatenate([net.in_min, net.out_min]), np.concatenate([net.in_max, net.out_max])
+        if n_layers == 0 or theirs[0].shape != ours[0].shape or any(
+                np.max(np.abs(a - b) / span) > 1e-6 for a, b in zip(ours, theirs, strict=True)):
+            return None
+        nets.append(net)
+    return tuple(nets)
+
+
+def load_viewer_model(study, *, basis=None, n_components: int | None = None, nets: str = "auto",
+                      seed: int = 0, restarts: int = 5, hull: bool = True, say=lambda _m: None) -> ViewerModel:
+    """Gather a study's viewer model.
+
+    basis: the study whose PCA gives the parameters (default: the study itself). n_components: parameters
+    (default 7, the dissertation's). nets: "auto" (the study's analysis/nets.npz when it fits, else train),
+    "train" (always train), or a path to a nets.npz. hull: compute the qhull facets (False: LP only).
+    """
+    from tonguepipe.analysis.commands import load_postures
+    from tonguepipe.analysis.hull import hull_facets
+    from tonguepipe.analysis.nets import BACKWARD_HIDDEN, FORWARD_HIDDEN, train_net
+    from tonguepipe.analysis.pca import DEFAULT_COMPONENTS, fit_pca
+    from tonguepipe.analysis.regression import fit_linear
+
+    k = DEFAULT_COMPONENTS if n_components is None else int(n_components)
+    data = load_postures(study)
+    notes = [data.exclusion_note()]
+    bdata = data if basis is None else load_postures(basis, subset=data.subset, mesh_hash=data.mesh_hash)
+    if basis is not None:
+        notes.append(f"Parameters on the basis of {bdata.study}. " + bdata.exclusion_note())
+    if bdata.n_ok < k + 1:
+        raise AnalysisError(f"{bdata.study}: {bdata.n_ok} usable runs are too few for {k} components")
+    pca = fit_pca(bdata.X, min_runs=k + 1)
+    if pca.components.shape[0] < k:
+        raise AnalysisError(f"{bdata.study}: the postures span only {pca.components.shape[0]} dimensions; "
+                            f"cannot keep {k} components")
+    P = pca.scores(data.X, k)
+    A = data.activations
+    rest_params = pca.scores(data.rest[None])[0]
+
+    pair = None
+    if nets == "auto" and data.folder is not None and (data.folder / "analysis" / NETS_FILE).is_file():
+        pair = _nets_from_file(data.folder / "analysis" / NETS_FILE, A, P)
+        if pair is None:
+            say(f"{data.study}: analysis/{NETS_FILE} was trained on other parameters (basis or components); "
+                "training the networks again")
+        else:
+            notes.append(f"Networks from {data.folder / 'analysis' / NETS_FILE}.")
+    elif nets not in ("auto", "train"):
+        pair = _nets_from_file(Path(nets), A, P)
+        if pair is None:
+            raise AnalysisError(f"{nets}: these networks were not trained on {data.study}'s activations and "
+                                "parameters (basis and components must match)")
+        notes.append(f"Networks from {nets}.")
+    if pair is None:
+        say(f"{data.study}: training the networks 7-7-7 and 20-7 ({restarts} seeds from {seed}) ...")
+        pair = (train_net(A, P, FORWARD_HIDDEN, seed=seed, restarts=restarts),
+                train_net(P, A, BACKWARD_HIDDEN, seed=seed, restarts=restarts))
+        notes.append(f"Networks trained for this export (seeds {pair[0].seed} / {pair[1].seed}).")
+
+    rows, hull_note = None, ""
+    if hull:
+        try:
+            rows = hull_facets(P).viewer_rows()
+        except AnalysisError as exc:
+            hull_note = f"no hull facets ({exc}); the range check uses the LP"
+            notes.append(hull_note)
+    return ViewerModel(
+        study=data.study, basis_study=bdata.study, study_dir=data.folder, controls=list(data.controls),
+        n_components=k, node_ids=data.subset.node_ids, faces=data.subset.faces,
+        rest=data.rest.reshape(-1, 3), mean=pca.mean, components=pca.components, variances=pca.variances,
+        total_variance=pca.total_variance, run_ids=data.run_ids, scores=P, activations=A, postures=data.X, rest_params=rest_params,
+        forward_net=pair[0], backward_net=pair[1], linear_forward=fit_linear(A, P), linear_backward=fit_linear(P, A),
+        hull=Hull(rows=rows, sample=P, note=hull_note), mesh_hash=data.mesh_hash, notes=notes,
+    )

@@ -1,0 +1,105 @@
+""""Solve this": the FE posture of the study's model for given activations, on the bundled solver.
+
+A pattern that is already an ok run of the study is read from its results store. Any other pattern gets a
+run folder under ``<study>/viewer/solves/<id>/`` written and run exactly as a study run is (the run deck with
+automatic stepping and the fixed-step fallback, ``dispatch.runner.execute_run``); the id hashes the model
+and both decks, so asking again for the same activations reuses the finished solve.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import shutil
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import DispatchError, StudyError
+
+from . import VIEWER_DIR
+
+SOLVES_DIR = "solves"
+#: Activations above this (MPa) are refused: the dissertation's range is 0-0.35 (0.7 for §6.1.1's SG).
+MAX_ACTIVATION = 1.0
+
+
+@dataclass(frozen=True)
+class FESolution:
+    positions: np.ndarray  # (n, 3) mm, the surface subset's deformed positions
+    source: str  # "study" (a run of the study's store) or "solver"
+    run_id: str
+    seconds: float
+    reused: bool = False
+
+
+def check_activations(controls: list[str], activations: dict) -> dict[str, float]:
+    """Every control named once with a finite level in [0, MAX_ACTIVATION]; missing controls are 0."""
+    if not isinstance(activations, dict):
+        raise StudyError("activations: expected {control: MPa}")
+    unknown = sorted(set(activations) - set(controls))
+    if unknown:
+        raise StudyError(f"activations: unknown control(s) {', '.join(map(str, unknown))}; the study has {', '.join(controls)}")
+    out = {}
+    for c in controls:
+        v = activations.get(c, 0.0)
+        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or not 0 <= v <= MAX_ACTIVATION:
+            raise StudyError(f"activations: {c} = {v!r} is not a level in [0, {MAX_ACTIVATION}] MPa")
+        out[c] = float(v)
+    return out
+
+
+def solve_posture(vm, activations: dict, *, timeout: float | None = 900.0) -> FESolution:
+    """The FE posture of the surface subset for ``activations`` ({control: MPa}) on ``vm``'s study."""
+    from tonguepipe.studies import load_study
+
+    if vm.study_dir is None:
+        raise StudyError(f"{vm.study}: no study folder known; cannot solve")
+    levels = check_activations(vm.controls, activations)
+    a = np.array([levels[c] for c in vm.controls])
+    hit = np.flatnonzero(np.all(np.abs(vm.activations - a) <= 1e-12, axis=1))
+    if hit.size:
+        row = int(hit[0])
+        return FESolution(positions=vm.postures[row].reshape(-1, 3), source="study", run_id=str(vm.run_ids[row]),
+                          seconds=0.0)
+    return _solve(load_study(vm.study_dir), vm, levels, timeout)
+
+
+def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolution:
+    from tonguepipe.deck import write_run_deck
+    from tonguepipe.dispatch.runner import RunTask, execute_run
+    from tonguepipe.harvest import run_arrays
+    from tonguepipe.store import open_results
+    from tonguepipe.studies.study import FALLBACK_DIR, read_done
+
+    root = Path(st.folder) / VIEWER_DIR / SOLVES_DIR
+    root.mkdir(parents=True, exist_ok=True)
+    staging = root / f".staging-{time.monotonic_ns()}"
+    try:
+        write_run_deck(st.model_dir, levels, staging, stepping="auto")
+        write_run_deck(st.model_dir, levels, staging / FALLBACK_DIR, stepping="fixed")
+        h = hashlib.sha256(st.model_hash.encode())
+        for p in (staging / "run.feb", staging / FALLBACK_DIR / "run.feb"):
+            h.update(p.read_bytes())
+        run_id = h.hexdigest()[:16]
+        run_dir = root / run_id
+        if not run_dir.exists():
+            staging.rename(run_dir)
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging, ignore_errors=True)
+    done = read_done(run_dir)
+    reused = done is not None and done.get("status") == "ok"
+    t0 = time.perf_counter()
+    if not reused:
+        done = execute_run(RunTask(run_dir=str(run_dir), run_id=run_id, backend="bundled", timeout=timeout,
+                                   archive=False))
+    if done.get("status") != "ok":
+        raise DispatchError(f"FE solve {run_id} failed: {done.get('reason') or 'unknown reason'} (see {run_dir})")
+    with open_results(st.folder) as res:
+        febio_ids = np.asarray(res.node_ids)[vm.node_ids]
+    u, _s, _c = run_arrays(run_dir, done, febio_ids, 0, False)
+    return FESolution(positions=vm.rest + u.astype(np.float64), source="solver", run_id=run_id,
+                      seconds=float(done.get("wall_time", time.perf_counter() - t0)), reused=reused)

@@ -1,0 +1,179 @@
+// The WebGL side: one three.js scene per panel (the prediction, and the FE solve when there is one), an orbit
+// camera shared by both, the rest shape as a ghost, colour by |u| with the colour bar's map.
+
+import * as THREE from 'three';
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
+
+// viridis, 9 stops (matplotlib's), for |u| from 0 to the scale's top.
+const VIRIDIS = [
+  [0.267, 0.005, 0.329], [0.279, 0.175, 0.483], [0.230, 0.322, 0.546], [0.173, 0.449, 0.558],
+  [0.128, 0.567, 0.551], [0.153, 0.683, 0.503], [0.369, 0.789, 0.383], [0.678, 0.864, 0.190],
+  [0.993, 0.906, 0.144],
+];
+
+// Vertex colours are linear-light in three.js (its output is sRGB): the stops are decoded once.
+const toLinear = (v) => (v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4));
+const VIRIDIS_LINEAR = VIRIDIS.map((c) => c.map(toLinear));
+
+export function colourOf(t, out, o) {
+  const s = Math.min(1, Math.max(0, t)) * (VIRIDIS.length - 1);
+  const i = Math.min(VIRIDIS.length - 2, Math.floor(s));
+  const f = s - i;
+  const a = VIRIDIS_LINEAR[i];
+  const b = VIRIDIS_LINEAR[i + 1];
+  out[o] = a[0] + f * (b[0] - a[0]);
+  out[o + 1] = a[1] + f * (b[1] - a[1]);
+  out[o + 2] = a[2] + f * (b[2] - a[2]);
+}
+
+export function cssGradient() {
+  const stops = VIRIDIS.map((c, i) => `rgb(${c.map((v) => Math.round(255 * v)).join(',')}) ${(100 * i) / (VIRIDIS.length - 1)}%`);
+  return `linear-gradient(to top, ${stops.join(', ')})`;
+}
+
+function surfaceGeometry(nPoints, faces) {
+  const g = new THREE.BufferGeometry();
+  g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
+  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
+  g.setIndex(new THREE.BufferAttribute(faces, 1));
+  return g;
+}
+
+class Panel {
+  constructor(nPoints, faces, rest, label) {
+    this.scene = new THREE.Scene();
+    this.scene.background = new THREE.Color(0xf4f5f7);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x445566, 1.2));
+    this.light = new THREE.DirectionalLight(0xffffff, 2.2);
+    this.scene.add(this.light);
+    this.geometry = surfaceGeometry(nPoints, faces);
+    this.mesh = new THREE.Mesh(this.geometry, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
+    this.scene.add(this.mesh);
+    const ghostGeometry = new THREE.BufferGeometry();
+    ghostGeometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(rest), 3));
+    ghostGeometry.setIndex(new THREE.BufferAttribute(faces, 1));
+    ghostGeometry.computeVertexNormals();
+    this.ghost = new THREE.Mesh(ghostGeometry, new THREE.MeshLambertMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.18, depthWrite: false }));
+    this.ghostEdges = new THREE.LineSegments(new THREE.EdgesGeometry(ghostGeometry, 25), new THREE.LineBasicMaterial({ color: 0x5b6577, transparent: true, opacity: 0.35 }));
+    this.scene.add(this.ghost, this.ghostEdges);
+    this.label = label;
+  }
+
+  /** positions (3n, float64 mm) and colour values t (n, 0..1) into the GPU buffers. */
+  update(positions, t) {
+    const pos = this.geometry.attributes.position.array;
+    const col = this.geometry.attributes.color.array;
+    for (let i = 0; i < positions.length; i++) pos[i] = positions[i];
+    for (let i = 0; i < t.length; i++) colourOf(t[i], col, 3 * i);
+    this.geometry.attributes.position.needsUpdate = true;
+    this.geometry.attributes.color.needsUpdate = true;
+    this.geometry.computeVertexNormals();
+    this.geometry.computeBoundingSphere();
+  }
+
+  setGhost(visible) {
+    this.ghost.visible = visible;
+    this.ghostEdges.visible = visible;
+  }
+}
+
+export class Renderer {
+  /** container: the element to fill; rest (3n float64); faces (Uint32Array 3f). Throws without WebGL. */
+  constructor(container, nPoints, faces, rest) {
+    this.container = container;
+    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    container.appendChild(this.renderer.domElement);
+    this.panels = [new Panel(nPoints, faces, rest, 'prediction')];
+    this.second = new Panel(nPoints, faces, rest, 'FE solve');
+    this.split = false;
+    // centre and size of the rest shape: the camera orbits its centre
+    const box = new THREE.Box3().setFromBufferAttribute(this.panels[0].ghost.geometry.attributes.position);
+    this.centre = box.getCenter(new THREE.Vector3());
+    this.radius = box.getSize(new THREE.Vector3()).length() / 2;
+    this.camera = new THREE.PerspectiveCamera(30, 1, this.radius / 50, this.radius * 50);
+    this.controls = new OrbitControls(this.camera, this.renderer.domElement);
+    this.controls.target.copy(this.centre);
+    this.controls.addEventListener('change', () => this.requestRender());
+    this.pending = false;
+    this.view('sagittal');
+    new ResizeObserver(() => this.resize()).observe(container);
+    this.resize();
+  }
+
+  /** Standard views in the mesh frame of SPEC §1 (x left-right, y anterior +, z superior +). */
+  view(name) {
+    // the bounding sphere (half the box diagonal, which overstates the tongue) fits the 30° field of view;
+    // a panel narrower than 0.9 of its height zooms out in render()
+    const d = this.radius * 3.4;
+    const c = this.centre;
+    const dirs = {
+      sagittal: [[1, 0, 0], [0, 0, 1]], // from the right (+x)
+      coronal: [[0, 1, 0], [0, 0, 1]], // from the front (+y)
+      axial: [[0, 0, 1], [0, 1, 0]], // from the top (+z), anterior up
+      oblique: [[0.8, 0.9, 0.6], [0, 0, 1]],
+    };
+    const [dir, up] = dirs[name] || dirs.sagittal;
+    const v = new THREE.Vector3(...dir).normalize();
+    this.camera.up.set(...up);
+    this.camera.position.set(c.x + d * v.x, c.y + d * v.y, c.z + d * v.z);
+    this.controls.target.copy(c);
+    this.camera.lookAt(c);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  resize() {
+    const w = Math.max(1, this.container.clientWidth);
+    const h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h, false);
+    this.renderer.domElement.style.width = '100%';
+    this.renderer.domElement.style.height = '100%';
+    this.requestRender();
+  }
+
+  setSplit(on) {
+    this.split = on;
+    this.panels = on ? [this.panels[0], this.second] : [this.panels[0]];
+    this.requestRender();
+  }
+
+  setGhost(visible) {
+    this.panels[0].setGhost(visible);
+    this.second.setGhost(visible);
+    this.requestRender();
+  }
+
+  requestRender() {
+    if (this.pending) return;
+    this.pending = true;
+    requestAnimationFrame(() => {
+      this.pending = false;
+      this.render();
+    });
+  }
+
+  /** Draw now (both panels side by side when split). */
+  render() {
+    const r = this.renderer;
+    const size = r.getSize(new THREE.Vector2());
+    const n = this.panels.length;
+    const w = Math.floor(size.x / n);
+    r.setScissorTest(n > 1);
+    this.camera.aspect = w / Math.max(1, size.y);
+    this.camera.zoom = Math.min(1, this.camera.aspect / 0.9);
+    this.camera.updateProjectionMatrix();
+    this.panels.forEach((p, i) => {
+      p.light.position.copy(this.camera.position).sub(this.centre).normalize();
+      r.setViewport(i * w, 0, w, size.y);
+      r.setScissor(i * w, 0, w, size.y);
+      r.render(p.scene, this.camera);
+    });
+  }
+
+  /** Wait until the frame is drawn (for timing): reading a pixel back cannot return before it is. */
+  finish() {
+    const gl = this.renderer.getContext();
+    gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, this.pixel || (this.pixel = new Uint8Array(4)));
+  }
+}
