@@ -58,6 +58,7 @@ def main() -> int:
     with sync_playwright() as pw:
         browser = launch(pw)
         page = open_viewer(browser, site.index.as_uri(), viewport=(1400, 860))
+        lines.append(_agreement(page, vm))
         page.evaluate("tongueViewer.benchmark(50)")  # warm-up: JIT and shader compilation
         for rep in range(3):
             b = page.evaluate(f"tongueViewer.benchmark({MOVES})")
@@ -81,6 +82,32 @@ def main() -> int:
     return 0
 
 
+def _agreement(page, vm) -> str:
+    """Largest |page − Python| (mm) of the surface over random sliders, forward (both models) and inverse."""
+    import numpy as np
+
+    rng = np.random.default_rng(0)
+    worst = {}
+    for mode, model in (("forward", "network"), ("forward", "linear"), ("inverse", "network")):
+        page.evaluate(f"tongueViewer.setMode('{mode}'); tongueViewer.setModel('{model}')")
+        w = 0.0
+        for _ in range(20):
+            if mode == "forward":
+                page.evaluate(f"tongueViewer.setSliders('activations', {rng.uniform(0, 0.35, len(vm.controls)).tolist()})")
+            else:
+                lo, hi = vm.param_range
+                page.evaluate(f"tongueViewer.setSliders('parameters', {rng.uniform(lo, hi).tolist()})")
+            st = page.evaluate("tongueViewer.state()")
+            p = vm.forward(st["activations"], model) if mode == "forward" else np.array(st["params"])
+            w = max(w, float(np.abs(np.array(st["positions"]) - vm.posture(p).ravel()).max()))
+            if mode == "inverse":
+                w = max(w, float(np.abs(np.array(st["activations"]) - vm.inverse(p, model)).max()))
+        worst[f"{mode} {model}"] = w
+    page.evaluate("tongueViewer.setMode('forward'); tongueViewer.setModel('network'); tongueViewer.reset()")
+    return "page vs Python, max |difference| over 20 random slider settings: " + ", ".join(
+        f"{k} {v:.1e}" for k, v in worst.items()) + " (mm; MPa for the inverse activations)"
+
+
 def _solve(browser, vm, site, open_viewer) -> str:
     from tonguepipe.viewer.server import make_server
 
@@ -100,7 +127,8 @@ def _solve(browser, vm, site, open_viewer) -> str:
         shot = REPO / "docs" / "img" / "viewer-demo-d1-solve.png"
         page.screenshot(path=shot)
         page.close()
-        return (f"solve this {SOLVE_PATTERN}: {wall:.1f} s in the page (bundled solver, a fresh run); "
+        how = "reused an earlier solve" if fe["reused"] else f"bundled solver {fe['seconds']:.1f} s"
+        return (f"solve this {SOLVE_PATTERN}: {wall:.1f} s in the page ({how}); "
                 f"|FE - network| max {fe['max']:.3f} mm, RMS {fe['rms']:.3f} mm; screenshot {shot.relative_to(REPO)}")
     finally:
         srv.shutdown()

@@ -12,9 +12,9 @@ import urllib.request
 import numpy as np
 import pytest
 from _browser import launch, open_viewer, sync_playwright
-from test_viewer_export import synthetic_study
+from _viewer_study import viewer_model
 
-from tonguepipe.export.viewer_model import Hull, load_viewer_model
+from tonguepipe.export.viewer_model import Hull
 from tonguepipe.viewer.server import make_server
 from tonguepipe.viewer.site import build_site
 
@@ -22,8 +22,8 @@ TOL = 1e-9  # the issue's bar: the page equals Python's float64 evaluation to 1e
 
 
 @pytest.fixture(scope="module")
-def vm(tmp_path_factory):
-    return load_viewer_model(synthetic_study(tmp_path_factory.mktemp("browser")))
+def vm():
+    return viewer_model()
 
 
 @pytest.fixture(scope="module")

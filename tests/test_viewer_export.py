@@ -5,32 +5,23 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+from _viewer_study import viewer_model, viewer_study
 
-from tonguepipe.analysis import commands
 from tonguepipe.cli import main
+from tonguepipe.errors import AnalysisError
 from tonguepipe.export import viewer_files as vf
 from tonguepipe.export.viewer import export_viewer, full_basis
-from tonguepipe.export.viewer_model import load_viewer_model
-
-
-def synthetic_study(root, name="D2"):
-    """{0, .175, .35}⁴ (80 runs) on the box mesh, with networks trained quickly by `analyse nets`."""
-    points, tets = box_mesh()
-    folder = make_study(root / name, factorial([0, 0.175, 0.35], 4), points, tets, mode_fields(points, 8, seed=4),
-                        quad=1.5)
-    commands.nets(folder, restarts=1, max_iter=300, figures=False)
-    return folder
+from tonguepipe.export.viewer_model import _nets_from_file, load_viewer_model
 
 
 @pytest.fixture(scope="module")
-def study(tmp_path_factory):
-    return synthetic_study(tmp_path_factory.mktemp("viewer"))
+def study():
+    return viewer_study()
 
 
 @pytest.fixture(scope="module")
-def vm(study):
-    return load_viewer_model(study)
+def vm():
+    return viewer_model()
 
 
 @pytest.fixture(scope="module")
@@ -47,10 +38,13 @@ def test_model_uses_the_analysis_networks_and_evaluates_like_them(study, vm):
     x = vm.posture(p)
     assert x.shape == (vm.n_points, 3)
     np.testing.assert_allclose(x.ravel(), vm.mean + p @ vm.components[:7], rtol=0, atol=1e-12)
-    # the networks of another basis (k = 5 here) do not fit: trained again, and said so
-    said = []
-    other = load_viewer_model(study, n_components=5, restarts=1, say=said.append)
-    assert other.forward_net.out_min.shape == (5,) and "trained on other parameters" in said[0]
+    # networks trained on other parameters (k = 5 here, or another basis) are recognised by their scaling
+    nets = study / "analysis" / "nets.npz"
+    assert _nets_from_file(nets, vm.activations, vm.scores) is not None
+    assert _nets_from_file(nets, vm.activations, vm.scores[:, :5]) is None
+    assert _nets_from_file(nets, vm.activations, vm.scores * 1.01) is None
+    with pytest.raises(AnalysisError, match="not trained on D2"):
+        load_viewer_model(study, n_components=5, nets=str(nets))
 
 
 def test_full_basis_is_orthogonal_and_starts_with_the_components(vm):

@@ -116,14 +116,19 @@ class ViewerModel:
         m = self.backward_net if model == "network" else self.linear_backward
         return m.predict(p)[0]
 
-    def inside(self, params) -> bool | None:
+    @property
+    def box_tolerance(self) -> float:
+        """mm by which a parameter may pass the sample's min/max and still count as in the box."""
+        return 1e-9 * max(1.0, float(np.abs(self.hull.sample).max()))
+
+    def inside(self, params) -> bool:
         """Is the parameter point inside the study's hull (App. C facets, else LP)?"""
         from tonguepipe.analysis.hull import in_box, in_hull_lp
 
         from .viewer_files import inside_hull
 
         x = np.asarray(params, dtype=np.float64).reshape(1, -1)
-        if not in_box(self.hull.sample, x, tol=1e-9 * max(1.0, float(np.abs(self.hull.sample).max())))[0]:
+        if not in_box(self.hull.sample, x, tol=self.box_tolerance)[0]:
             return False
         if self.hull.rows is not None:
             return bool(inside_hull(self.hull.rows, x)[0])

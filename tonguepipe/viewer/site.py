@@ -92,6 +92,7 @@ def viewer_data(vm: ViewerModel) -> dict:
         "faces": _b64(vm.faces, "<u4"), "rest": _b64(vm.rest, "<f8"), "mean": _b64(vm.mean, "<f8"),
         "components": _b64(vm.components[:k], "<f8"),
         "param_min": _floats(lo), "param_max": _floats(hi), "param_rest": _floats(rest_p),
+        "box_tolerance": vm.box_tolerance,
         "param_slider_min": _floats(s_lo), "param_slider_max": _floats(s_hi),
         "act_min": _floats(vm.activations.min(axis=0)), "act_slider_max": _floats(vm.activations.max(axis=0)),
         "u_max": vm.u_max,

@@ -137,7 +137,7 @@ function start() {
   let hullRequest = 0;
   function rangeCheck() {
     const x = state.params;
-    const box = outsideBox(D.param_min, D.param_max, x);
+    const box = outsideBox(D.param_min, D.param_max, x, D.box_tolerance);
     if (box.length) return showRange(false, `outside the sampled range: ${box.map((j) => D.parameters[j]).join(', ')} beyond the min/max box`);
     if (hullRows) {
       const h = hullCheck(hullRows, k, x, D.hull.tolerance);
@@ -285,7 +285,7 @@ function start() {
     document.body.classList.add('split');
     $('#fe-colourbar .top').textContent = `${fmt(scale, 2)} mm`;
     $('#fe-colourbar .mid').textContent = `${fmt(scale / 2, 2)}`;
-    const how = info.source === 'study' ? `run ${info.run_id} of the study` : `bundled solver, ${info.seconds.toFixed(1)} s${info.reused ? ' (reused)' : ''}`;
+    const how = info.source === 'study' ? `run ${info.run_id} of the study` : `bundled solver, ${info.seconds.toFixed(1)} s${info.reused ? ', an earlier solve reused' : ''}`;
     $('#fe-info').textContent = `FE posture (${how}) beside the ${state.mode === 'forward' ? state.model : 'requested'} prediction: |FE − prediction| max ${fmt(max, 3)} mm, RMS ${fmt(rms, 3)} mm`;
     $('#fe-info').dataset.max = String(max);
     status('FE solve done');
@@ -311,7 +311,7 @@ function start() {
 
   // ------------------------------------------------------------------------------- scripting interface
   /** Move a slider `moves` times and draw each time, synchronously: ms per move (compute + draw + GPU). */
-  function benchmark(moves = 200) {
+  function benchmark(moves = 200, parts = 'all') {
     const times = [];
     const s = actSliders.length ? actSliders : paramSliders;
     const wasMode = state.mode;
@@ -319,9 +319,11 @@ function start() {
     for (let i = 0; i < moves; i++) {
       const slider = s[i % s.length].input;
       const t0 = performance.now();
-      slider.value = String(Number(slider.min) + ((i * 0.37) % 1) * (Number(slider.max) - Number(slider.min)));
-      slider.dispatchEvent(new Event('input'));
-      if (renderer) {
+      if (parts !== 'draw') {
+        slider.value = String(Number(slider.min) + ((i * 0.37) % 1) * (Number(slider.max) - Number(slider.min)));
+        slider.dispatchEvent(new Event('input'));
+      }
+      if (renderer && parts !== 'compute') {
         renderer.render();
         renderer.finish();
       }
@@ -330,10 +332,42 @@ function start() {
     setMode(wasMode);
     times.sort((a, b) => a - b);
     const q = (f) => times[Math.min(times.length - 1, Math.floor(f * times.length))];
-    return { moves, median: q(0.5), p95: q(0.95), max: times[times.length - 1], webgl: !!renderer, points: n, faces: faces.length / 3 };
+    const canvas = renderer ? renderer.renderer.domElement : null;
+    return {
+      moves, parts, median: q(0.5), p95: q(0.95), max: times[times.length - 1], webgl: !!renderer, points: n, faces: faces.length / 3,
+      software: renderer ? renderer.software : null, antialias: renderer ? renderer.antialias : null,
+      canvas: canvas ? [canvas.width, canvas.height] : null,
+    };
+  }
+
+  /** Drag-like: one slider move per animation frame for `frames` frames; ms between frames (60 Hz = 16.7). */
+  function frameRate(frames = 120) {
+    const s = actSliders;
+    setMode('forward');
+    return new Promise((resolve) => {
+      const stamps = [];
+      let i = 0;
+      const step = (t) => {
+        stamps.push(t);
+        if (i === frames) {
+          const d = stamps.slice(1).map((v, j) => v - stamps[j]).sort((a, b) => a - b);
+          const q = (f) => d[Math.min(d.length - 1, Math.floor(f * d.length))];
+          resolve({ frames, median: q(0.5), p95: q(0.95), max: d[d.length - 1], mean: (stamps[stamps.length - 1] - stamps[0]) / frames });
+          return;
+        }
+        const slider = s[i % s.length].input;
+        slider.value = String(((i * 0.37) % 1) * Number(slider.max));
+        slider.dispatchEvent(new Event('input')); // re-evaluates now; the frame is drawn at the next tick
+        i += 1;
+        requestAnimationFrame(step);
+      };
+      requestAnimationFrame(step);
+    });
   }
 
   window.tongueViewer = {
+    renderer, // the three.js side (render.js), for developers
+    frameRate,
     data: D,
     state: () => ({
       mode: state.mode,

@@ -114,12 +114,9 @@ export function hullCheck(rows, k, x, tol) {
   return { inside: worst <= tol, worst };
 }
 
-/** The min/max box of the sample (analysis.hull.in_box): the parameters outside it, by index. */
-export function outsideBox(lo, hi, x, tol = 1e-9) {
+/** The min/max box of the sample (analysis.hull.in_box, tol in mm): the parameters outside it, by index. */
+export function outsideBox(lo, hi, x, tol) {
   const out = [];
-  for (let j = 0; j < x.length; j++) {
-    const t = tol * Math.max(1, Math.abs(lo[j]), Math.abs(hi[j]));
-    if (x[j] < lo[j] - t || x[j] > hi[j] + t) out.push(j);
-  }
+  for (let j = 0; j < x.length; j++) if (x[j] < lo[j] - tol || x[j] > hi[j] + tol) out.push(j);
   return out;
 }

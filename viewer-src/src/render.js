@@ -11,19 +11,46 @@ const VIRIDIS = [
   [0.993, 0.906, 0.144],
 ];
 
-// Vertex colours are linear-light in three.js (its output is sRGB): the stops are decoded once.
-const toLinear = (v) => (v <= 0.04045 ? v / 12.92 : Math.pow((v + 0.055) / 1.055, 2.4));
-const VIRIDIS_LINEAR = VIRIDIS.map((c) => c.map(toLinear));
-
 export function colourOf(t, out, o) {
   const s = Math.min(1, Math.max(0, t)) * (VIRIDIS.length - 1);
   const i = Math.min(VIRIDIS.length - 2, Math.floor(s));
   const f = s - i;
-  const a = VIRIDIS_LINEAR[i];
-  const b = VIRIDIS_LINEAR[i + 1];
+  const a = VIRIDIS[i];
+  const b = VIRIDIS[i + 1];
   out[o] = a[0] + f * (b[0] - a[0]);
   out[o + 1] = a[1] + f * (b[1] - a[1]);
   out[o + 2] = a[2] + f * (b[2] - a[2]);
+}
+
+// One small shader pair for the surfaces: a head-light's diffuse term per vertex and a pass-through fragment
+// shader, so a frame costs little even where WebGL is drawn on the CPU (SwiftShader): three's lit materials
+// shade every pixel. Colours are sRGB, written as they are (the colour bar shows the same stops).
+const VERTEX = `
+attribute vec3 tint;
+uniform vec3 base;
+uniform float useTint;
+varying vec3 vColour;
+void main() {
+  vec4 mv = modelViewMatrix * vec4(position, 1.0);
+  float d = abs(dot(normalize(normalMatrix * normal), normalize(-mv.xyz)));
+  vec3 c = mix(base, tint, useTint);
+  vColour = c * (0.32 + 0.68 * d) + vec3(0.10) * pow(d, 16.0);
+  gl_Position = projectionMatrix * mv;
+}`;
+const FRAGMENT = `
+uniform float opacity;
+varying vec3 vColour;
+void main() { gl_FragColor = vec4(vColour, opacity); }`;
+
+function surfaceMaterial({ colour = 0x888888, tint = true, opacity = 1 } = {}) {
+  return new THREE.ShaderMaterial({
+    uniforms: { base: { value: new THREE.Color(colour) }, useTint: { value: tint ? 1 : 0 }, opacity: { value: opacity } },
+    vertexShader: VERTEX,
+    fragmentShader: FRAGMENT,
+    side: THREE.DoubleSide,
+    transparent: opacity < 1,
+    depthWrite: opacity >= 1,
+  });
 }
 
 export function cssGradient() {
@@ -34,46 +61,55 @@ export function cssGradient() {
 function surfaceGeometry(nPoints, faces) {
   const g = new THREE.BufferGeometry();
   g.setAttribute('position', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
-  g.setAttribute('color', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
+  g.setAttribute('tint', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
+  g.setAttribute('normal', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
   g.setIndex(new THREE.BufferAttribute(faces, 1));
   return g;
+}
+
+/** Is WebGL drawn on the CPU here (SwiftShader, llvmpipe)? Asked of a throw-away context. */
+function softwareWebGL() {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  const lose = gl.getExtension('WEBGL_lose_context');
+  if (lose) lose.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
 }
 
 class Panel {
   constructor(nPoints, faces, rest, label) {
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f5f7);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x445566, 1.2));
-    this.light = new THREE.DirectionalLight(0xffffff, 2.2);
-    this.scene.add(this.light);
     this.geometry = surfaceGeometry(nPoints, faces);
-    this.mesh = new THREE.Mesh(this.geometry, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
+    this.mesh = new THREE.Mesh(this.geometry, surfaceMaterial());
     this.scene.add(this.mesh);
     const ghostGeometry = new THREE.BufferGeometry();
     ghostGeometry.setAttribute('position', new THREE.BufferAttribute(Float32Array.from(rest), 3));
     ghostGeometry.setIndex(new THREE.BufferAttribute(faces, 1));
     ghostGeometry.computeVertexNormals();
-    this.ghost = new THREE.Mesh(ghostGeometry, new THREE.MeshLambertMaterial({ color: 0x8a94a6, transparent: true, opacity: 0.18, depthWrite: false }));
-    this.ghostEdges = new THREE.LineSegments(new THREE.EdgesGeometry(ghostGeometry, 25), new THREE.LineBasicMaterial({ color: 0x5b6577, transparent: true, opacity: 0.35 }));
-    this.scene.add(this.ghost, this.ghostEdges);
+    ghostGeometry.setAttribute('tint', new THREE.BufferAttribute(new Float32Array(3 * nPoints), 3));
+    this.ghost = new THREE.Mesh(ghostGeometry, surfaceMaterial({ colour: 0x6f7a8e, tint: false, opacity: 0.22 }));
+    // (no outline lines: SwiftShader draws lines slowly, they cost more than the ghost surface itself)
+    this.scene.add(this.ghost);
     this.label = label;
   }
 
   /** positions (3n, float64 mm) and colour values t (n, 0..1) into the GPU buffers. */
   update(positions, t) {
     const pos = this.geometry.attributes.position.array;
-    const col = this.geometry.attributes.color.array;
+    const col = this.geometry.attributes.tint.array;
     for (let i = 0; i < positions.length; i++) pos[i] = positions[i];
     for (let i = 0; i < t.length; i++) colourOf(t[i], col, 3 * i);
     this.geometry.attributes.position.needsUpdate = true;
-    this.geometry.attributes.color.needsUpdate = true;
+    this.geometry.attributes.tint.needsUpdate = true;
     this.geometry.computeVertexNormals();
     this.geometry.computeBoundingSphere();
   }
 
   setGhost(visible) {
     this.ghost.visible = visible;
-    this.ghostEdges.visible = visible;
   }
 }
 
@@ -81,8 +117,13 @@ export class Renderer {
   /** container: the element to fill; rest (3n float64); faces (Uint32Array 3f). Throws without WebGL. */
   constructor(container, nPoints, faces, rest) {
     this.container = container;
-    this.renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-    this.renderer.setPixelRatio(window.devicePixelRatio || 1);
+    // A software rasteriser (SwiftShader, on machines without a GPU) pays for every sample: no MSAA there.
+    const q = new URLSearchParams(location.search);
+    this.software = softwareWebGL();
+    const antialias = q.has('aa') ? q.get('aa') === '1' : !this.software;
+    this.renderer = new THREE.WebGLRenderer({ antialias });
+    this.renderer.setPixelRatio(q.has('scale') ? Number(q.get('scale')) : this.software ? 1 : window.devicePixelRatio || 1);
+    this.antialias = antialias;
     container.appendChild(this.renderer.domElement);
     this.panels = [new Panel(nPoints, faces, rest, 'prediction')];
     this.second = new Panel(nPoints, faces, rest, 'FE solve');
@@ -164,7 +205,6 @@ export class Renderer {
     this.camera.zoom = Math.min(1, this.camera.aspect / 0.9);
     this.camera.updateProjectionMatrix();
     this.panels.forEach((p, i) => {
-      p.light.position.copy(this.camera.position).sub(this.centre).normalize();
       r.setViewport(i * w, 0, w, size.y);
       r.setScissor(i * w, 0, w, size.y);
       r.render(p.scene, this.camera);

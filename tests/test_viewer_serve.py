@@ -1,0 +1,113 @@
+"""`tonguepipe viewer build|serve` from the command line, and "solve this" with the real bundled solver."""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+import urllib.request
+
+import numpy as np
+import pytest
+from _viewer_study import viewer_study
+
+from tonguepipe.cli import main
+
+
+@pytest.fixture(scope="module")
+def study():
+    return viewer_study()
+
+
+def test_cli_viewer_build_writes_a_static_site(study, tmp_path, capsys):
+    assert main(["viewer", "build", str(study), "--out", str(tmp_path / "site")]) == 0
+    out = capsys.readouterr().out
+    assert "hull: facets" in out and "index.html" in out
+    names = sorted(p.name for p in (tmp_path / "site").iterdir())
+    assert names == ["data.js", "index.html", "viewer.css", "viewer.js"]
+    html = (tmp_path / "site" / "index.html").read_text()
+    # nothing from the network: every script and style sheet is a file of the folder
+    assert "http" not in html and '<script src="data.js">' in html
+    data = (tmp_path / "site" / "data.js").read_text()
+    assert data.startswith("window.TONGUEPIPE_VIEWER_DATA = {")
+    d = json.loads(data[len("window.TONGUEPIPE_VIEWER_DATA = "):].rstrip().rstrip(";"))
+    assert d["controls"] == ["GG", "HG", "TV", "SL"] and d["hull"]["method"] == "facets"
+    assert main(["viewer", "build", str(study), "--out", str(tmp_path / "s2"), "--nets", str(tmp_path / "no.npz")]) == 2
+    assert "no.npz" in capsys.readouterr().err
+
+
+def test_cli_viewer_serve_listens_on_localhost_only(study):
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen([sys.executable, "-m", "tonguepipe", "viewer", "serve", str(study), "--port", "0"],
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    try:
+        deadline, url = time.monotonic() + 120, None
+        while url is None and time.monotonic() < deadline:
+            line = proc.stdout.readline()
+            if not line:
+                break
+            if " at http://" in line:
+                url = line.split(" at ", 1)[1].split()[0]
+        assert url and url.startswith("http://127.0.0.1:"), url
+        with urllib.request.urlopen(url + "api/info", timeout=30) as r:
+            info = json.loads(r.read())
+        assert info["mode"] == "serve" and info["study"] == "D2"
+        with urllib.request.urlopen(url, timeout=30) as r:
+            assert b"Tongue Viewer" in r.read()
+        assert os.path.isfile(os.path.join(study, "viewer", "site", "data.js"))  # served from the study's folder
+    finally:
+        proc.terminate()
+        proc.wait(timeout=30)
+
+
+def test_serve_on_a_busy_port_is_a_one_line_error(study, capsys):
+    from tonguepipe.errors import TonguepipeError
+    from tonguepipe.viewer.server import make_server
+
+    class Dummy:
+        pass
+
+    first = make_server(Dummy(), study, port=0)
+    try:
+        with pytest.raises(TonguepipeError, match="cannot listen on 127.0.0.1"):
+            make_server(Dummy(), study, port=first.server_address[1])
+    finally:
+        first.server_close()
+
+
+@pytest.mark.slow
+def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
+    """A study on the DEV model (its store synthetic: the design's runs are not solved), then "solve this"
+    for SL = 0.35, which the design lacks: the bundled solver's posture equals FEBio 4.11's log."""
+    from test_analysis_synth import make_study
+    from test_study_devmodel import REF, dev_model, levels_csv
+
+    from tonguepipe.analysis import commands
+    from tonguepipe.export.viewer_model import load_viewer_model
+    from tonguepipe.harvest import displacements_from, parse_log
+    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.viewer.fe import solve_posture
+
+    if not (REF / "c02_sl" / "febio.log.gz").is_file():
+        pytest.skip(f"no FEBio reference log under {REF}")
+    rng = np.random.default_rng(0)
+    rows = [dict(zip(["SL", "TV", "VR", "GG"], r, strict=True)) for r in rng.uniform(0, 0.35, size=(24, 4)).round(3)]
+    create_study("v", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=dev_model(tmp_path / "m"),
+                 root=tmp_path / "runs")
+    st = load_study(tmp_path / "runs" / "v")
+    mesh = st.mesh_arrays()
+    modes = rng.normal(size=(8, mesh["points"].shape[0], 3))
+    make_study(st.folder, st.activations, mesh["points"], mesh["tets"], modes, controls=st.controls, name="v")
+    commands.nets(st.folder, restarts=1, max_iter=200, figures=False)
+    vm = load_viewer_model(st.folder)
+    t = time.perf_counter()
+    sol = solve_posture(vm, {"SL": 0.35})
+    assert sol.source == "solver" and not sol.reused
+    ref = parse_log(REF / "c02_sl" / "febio.log.gz")
+    u_ref = displacements_from(ref, mesh["node_ids"][vm.node_ids])
+    np.testing.assert_allclose(sol.positions - vm.rest, u_ref, atol=1e-4)
+    again = solve_posture(vm, {"SL": 0.35})
+    assert again.reused and again.run_id == sol.run_id and time.perf_counter() - t < 600
+    np.testing.assert_array_equal(again.positions, sol.positions)
