@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
 
 REPO = Path(__file__).resolve().parents[1]
 MOVES = 300
-PATTERN = [0.35, 0.0, 0.12, 0.0, 0.2, 0.3, 0.0]  # GG, SG, VR, SL: a retracted, lowered, grooved tongue
+PATTERN = [0.306, 0.147, 0.029, 0.324, 0.218, 0.041, 0.04]  # mostly GG, TV, VR: inside D1's range
 SOLVE_PATTERN = {"GG": 0.2, "SL": 0.3, "TV": 0.1}
 
 
@@ -57,14 +57,26 @@ def main() -> int:
                  f"{time.perf_counter() - t:.1f} s")
     with sync_playwright() as pw:
         browser = launch(pw)
+        t = time.perf_counter()
         page = open_viewer(browser, site.index.as_uri(), viewport=(1400, 860))
+        lines.append(f"page load to ready (file://): {time.perf_counter() - t:.2f} s")
         lines.append(_agreement(page, vm))
         page.evaluate("tongueViewer.benchmark(50)")  # warm-up: JIT and shader compilation
         for rep in range(3):
+            cpu = _browser_cpu()
             b = page.evaluate(f"tongueViewer.benchmark({MOVES})")
+            cpu = (_browser_cpu() - cpu) / MOVES * 1e3
             lines.append(f"slider move -> redrawn frame, run {rep + 1}: median {b['median']:.2f} ms, p95 {b['p95']:.2f} ms, "
-                         f"max {b['max']:.2f} ms over {b['moves']} moves ({b['points']} nodes, {b['faces']} triangles, "
-                         f"WebGL {'SwiftShader' if b['webgl'] else 'off'}, 1400 x 860 window)")
+                         f"max {b['max']:.2f} ms over {b['moves']} moves; browser CPU {cpu:.1f} ms per move "
+                         f"({b['points']} nodes, {b['faces']} triangles, WebGL {'software' if b['software'] else 'GPU'}, "
+                         f"antialias {b['antialias']}, canvas {b['canvas'][0]} x {b['canvas'][1]})")
+        for parts, what in (("compute", "re-evaluation alone (network, posture, colours, normals, range check)"),
+                            ("draw", "draw alone")):
+            b = page.evaluate(f"tongueViewer.benchmark({MOVES}, '{parts}')")
+            lines.append(f"{what}: median {b['median']:.2f} ms, p95 {b['p95']:.2f} ms")
+        f = page.evaluate("tongueViewer.frameRate(240)")
+        lines.append(f"one move per animation frame (a drag), 240 frames: frame interval median {f['median']:.1f} ms, "
+                     f"p95 {f['p95']:.1f} ms (60 Hz = 16.7)")
         page.evaluate(f"tongueViewer.setSliders('activations', {PATTERN})")
         page.click("[data-view=sagittal]")
         page.evaluate("tongueViewer.renderNow()")
@@ -80,6 +92,20 @@ def main() -> int:
     print(text, end="")
     (REPO / "benchmarks" / "results" / "viewer.txt").write_text(text)
     return 0
+
+
+def _browser_cpu() -> float:
+    """CPU seconds used so far by this process's children (Playwright's driver and Chromium's processes)."""
+    import psutil
+
+    total = 0.0
+    for p in psutil.Process().children(recursive=True):
+        try:
+            t = p.cpu_times()
+            total += t.user + t.system
+        except psutil.Error:
+            pass
+    return total
 
 
 def _agreement(page, vm) -> str:

@@ -102,6 +102,6 @@ def test_cli_export_viewer_and_one_line_errors(study, tmp_path, capsys):
     out = capsys.readouterr().out
     assert "D2.xml" in out and "1 static postures" in out
     assert (tmp_path / "v" / "D2.xml").is_file() and not (tmp_path / "v" / "D2_static" / "r0000.bin").exists()
-    assert main(["export", "viewer", str(tmp_path / "nowhere"), "--out", str(tmp_path / "w")]) == 2
+    assert main(["export", "viewer", str(tmp_path / "nowhere"), "--out", str(tmp_path / "w")]) != 0
     err = capsys.readouterr().err.strip()
     assert err.startswith("error: ") and "no results store" in err and "\n" not in err

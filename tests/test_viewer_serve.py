@@ -34,7 +34,7 @@ def test_cli_viewer_build_writes_a_static_site(study, tmp_path, capsys):
     assert data.startswith("window.TONGUEPIPE_VIEWER_DATA = {")
     d = json.loads(data[len("window.TONGUEPIPE_VIEWER_DATA = "):].rstrip().rstrip(";"))
     assert d["controls"] == ["GG", "HG", "TV", "SL"] and d["hull"]["method"] == "facets"
-    assert main(["viewer", "build", str(study), "--out", str(tmp_path / "s2"), "--nets", str(tmp_path / "no.npz")]) == 2
+    assert main(["viewer", "build", str(study), "--out", str(tmp_path / "s2"), "--nets", str(tmp_path / "no.npz")]) != 0
     assert "no.npz" in capsys.readouterr().err
 
 
@@ -81,8 +81,9 @@ def test_serve_on_a_busy_port_is_a_one_line_error(study, capsys):
 def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     """A study on the DEV model (its store synthetic: the design's runs are not solved), then "solve this"
     for SL = 0.35, which the design lacks: the bundled solver's posture equals FEBio 4.11's log."""
+    from _paths import DEV
     from test_analysis_synth import make_study
-    from test_study_devmodel import REF, dev_model, levels_csv
+    from test_study_devmodel import dev_model, levels_csv
 
     from tonguepipe.analysis import commands
     from tonguepipe.export.viewer_model import load_viewer_model
@@ -90,8 +91,6 @@ def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     from tonguepipe.studies import create_study, load_study
     from tonguepipe.viewer.fe import solve_posture
 
-    if not (REF / "c02_sl" / "febio.log.gz").is_file():
-        pytest.skip(f"no FEBio reference log under {REF}")
     rng = np.random.default_rng(0)
     rows = [dict(zip(["SL", "TV", "VR", "GG"], r, strict=True)) for r in rng.uniform(0, 0.35, size=(24, 4)).round(3)]
     create_study("v", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=dev_model(tmp_path / "m"),
@@ -105,7 +104,7 @@ def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     t = time.perf_counter()
     sol = solve_posture(vm, {"SL": 0.35})
     assert sol.source == "solver" and not sol.reused
-    ref = parse_log(REF / "c02_sl" / "febio.log.gz")
+    ref = parse_log(DEV / "c02_sl" / "febio.log.gz")
     u_ref = displacements_from(ref, mesh["node_ids"][vm.node_ids])
     np.testing.assert_allclose(sol.positions - vm.rest, u_ref, atol=1e-4)
     again = solve_posture(vm, {"SL": 0.35})

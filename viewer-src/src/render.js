@@ -47,7 +47,9 @@ function surfaceMaterial({ colour = 0x888888, tint = true, opacity = 1 } = {}) {
     uniforms: { base: { value: new THREE.Color(colour) }, useTint: { value: tint ? 1 : 0 }, opacity: { value: opacity } },
     vertexShader: VERTEX,
     fragmentShader: FRAGMENT,
-    side: THREE.DoubleSide,
+    // front faces only: the surfaces are closed and outward (right-hand triangles), so the back faces are
+    // hidden anyway, and skipping them halves SwiftShader's work (a double-sided ghost costs two passes)
+    side: THREE.FrontSide,
     transparent: opacity < 1,
     depthWrite: opacity >= 1,
   });
