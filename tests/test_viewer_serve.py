@@ -35,7 +35,7 @@ def test_cli_viewer_build_writes_a_static_site(study, tmp_path, capsys):
     d = json.loads(data[len("window.TONGUEPIPE_VIEWER_DATA = "):].rstrip().rstrip(";"))
     assert d["controls"] == ["GG", "HG", "TV", "SL"] and d["hull"]["method"] == "facets"
     assert main(["viewer", "build", str(study), "--out", str(tmp_path / "s2"), "--nets", str(tmp_path / "no.npz")]) != 0
-    assert "no.npz" in capsys.readouterr().err
+    assert "no.npz: no such networks file" in capsys.readouterr().err
 
 
 def test_cli_viewer_serve_listens_on_localhost_only(study):

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.errors import AnalysisError
+from tonguepipe.errors import AnalysisError, InputFileError
 
 log = logging.getLogger(__name__)
 
@@ -203,13 +203,15 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
             say(f"{data.study}: analysis/{NETS_FILE} was trained on other parameters (basis or components); "
                 "training the networks again")
         else:
-            notes.append(f"Networks from {data.folder / 'analysis' / NETS_FILE}.")
+            notes.append(f"Networks from analysis/{NETS_FILE} (tonguepipe analyse nets).")
     elif nets not in ("auto", "train"):
+        if not Path(nets).is_file():
+            raise InputFileError(f"{nets}: no such networks file (give auto, train or a nets.npz of `analyse nets`)")
         pair = _nets_from_file(Path(nets), A, P)
         if pair is None:
             raise AnalysisError(f"{nets}: these networks were not trained on {data.study}'s activations and "
                                 "parameters (basis and components must match)")
-        notes.append(f"Networks from {nets}.")
+        notes.append(f"Networks from {Path(nets).name}.")
     if pair is None:
         say(f"{data.study}: training the networks 7-7-7 and 20-7 ({restarts} seeds from {seed}) ...")
         pair = (train_net(A, P, FORWARD_HIDDEN, seed=seed, restarts=restarts),
