@@ -110,3 +110,24 @@ def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     again = solve_posture(vm, {"SL": 0.35})
     assert again.reused and again.run_id == sol.run_id and time.perf_counter() - t < 600
     np.testing.assert_array_equal(again.positions, sol.positions)
+
+
+def test_the_shipped_page_is_built_from_the_committed_sources():
+    """static/BUILD.json hashes viewer-src as build.mjs does: a stale bundle fails here, without Node.js."""
+    import hashlib
+    from pathlib import Path
+
+    from tonguepipe.viewer.site import STATIC
+
+    src = Path(__file__).resolve().parents[1] / "viewer-src"
+    if not src.is_dir():
+        pytest.skip("no viewer-src beside the package (an installed copy)")
+    build = json.loads((STATIC / "BUILD.json").read_text())
+    h = hashlib.sha256()
+    for name in build["inputs"]:
+        h.update(name.encode() + b"\0" + (src / name).read_bytes() + b"\0")
+    expected = sorted([f"src/{p.name}" for p in (src / "src").iterdir()]) + ["build.mjs", "package.json", "package-lock.json"]
+    assert build["inputs"] == expected
+    assert h.hexdigest() == build["sources_sha256"], "rebuild the page: cd viewer-src && npm ci && npm run build"
+    for name in ("index.html", "viewer.css"):
+        assert (STATIC / name).read_bytes() == (src / "src" / name).read_bytes()
