@@ -1,6 +1,6 @@
 """Plot-file benchmark: what writing FEBio's .xplt (and a VTU) adds to a solve, per state.
 
-On the DEV tongue deck c02_sl (1,886 nodes, 8,441 tets; tests/data or ../shared): the mesh section once,
+On the DEV tongue deck c02_sl (1,886 nodes, 8,441 tets, from tests/data): the mesh section once,
 then the state write (uncompressed and zlib, as run decks ask for) and the element output each state needs
 (stress and J at the state, the part -p adds to the solve), medians of 11 states, and the VTU of one state.
 
@@ -20,7 +20,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
-from _paths import REFERENCE_FEBIO  # noqa: E402
+from _paths import dev_deck  # noqa: E402
 
 from tonguepipe.solver.api import build_domains  # noqa: E402
 from tonguepipe.solver.feb import read_feb  # noqa: E402
@@ -39,7 +39,7 @@ def _median_ms(fn, n: int = 11) -> float:
 
 
 def main() -> None:
-    deck = REFERENCE_FEBIO / "dev" / "c02_sl" / "deck.feb"
+    deck = dev_deck("c02_sl")
     m = read_feb(deck)
     mech = Mechanics(m.X, build_domains(m), np.zeros((m.n_nodes, 3), bool))
     ascl = [0.5] * len(m.domains)
@@ -47,7 +47,7 @@ def main() -> None:
     u = 0.05 * np.column_stack([np.sin(m.X[:, 1] / 20), np.cos(m.X[:, 2] / 15), np.sin(m.X[:, 0] / 25)])
     out = mech.element_output(u, ascl)
     load0 = os.getloadavg()
-    lines = [f"# {deck.parent.name}: {m.n_nodes} nodes, {m.n_elements} tets; medians of 11 states"]
+    lines = [f"# c02_sl: {m.n_nodes} nodes, {m.n_elements} tets; medians of 11 states"]
     with tempfile.TemporaryDirectory() as tmp:
         for compression in (0, 1):
             m.plot.compression = compression

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO, SHARED
+from _paths import SHARED, dev_deck
 
 from tonguepipe.solver import cli
 from tonguepipe.solver import xplt as X
@@ -184,9 +184,7 @@ def test_xplt_matches_febio_run_now(name, tmp_path):
 
 @febio
 @pytest.mark.slow
-@pytest.mark.parametrize("case", ["dev/c02_sl", "dev/c09_sl_spec25", "dev/c08c_sl_ascl100"])
+@pytest.mark.parametrize("case", ["c02_sl", "c09_sl_spec25", "c08c_sl_ascl100"])
 def test_xplt_matches_febio_reference_decks(case, tmp_path):
-    deck = REFERENCE_FEBIO / case / "deck.feb"
-    if not deck.is_file():
-        pytest.skip(f"{deck} not available")
+    deck = dev_deck(case)
     assert_same_plot(_solve_plot(deck, tmp_path), _febio_plot(deck, tmp_path))
