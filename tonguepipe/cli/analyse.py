@@ -104,7 +104,12 @@ def nets_cmd(study: str, test: str = _TEST, basis: str = _BASIS, components: int
                  figures=not no_figures)
     if json_out:
         echo_json(r)
-        return
+    else:
+        print_nets(r)
+
+
+def print_nets(r: dict) -> None:
+    """The adjusted r² tables of a networks result (also printed by the demo)."""
     for direction, label in (("forward", "7-7-7 activations -> parameters"), ("backward", "20-7 parameters -> activations")):
         typer.echo(f"adjusted r², {label}:")
         for s in r["sets"]:

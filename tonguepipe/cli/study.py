@@ -143,6 +143,8 @@ def run(
                                  "(slurm: a harvest job after the array, --dependency=afterany)"),
     archive: bool = typer.Option(True, "--archive/--no-archive", help="as each run ends: final arrays to final.npz, "
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
+    plot: bool = typer.Option(False, "--plot", help="keep each run's plot file, runs/<id>/run.xplt (FEBio Studio): "
+                              "the states the deck's plot_level asks for"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
     json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
 ) -> None:
@@ -159,6 +161,9 @@ def run(
     st = load_study(name)
     run_ids = read_run_list(runs_from, st) if runs_from is not None else None
     opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
+    if plot:
+        _check_plots(st)
+        opts["plot"] = True
     bar = _Bar(quiet or json_out or target == Target.slurm)
     try:
         summary = run_study(st, target=target.value, jobs=jobs, backend=backend.value, backend_options=opts,
@@ -222,6 +227,17 @@ def status_dict(s, slurm: dict | None) -> dict:
                                                   "max": float(np.max(w)), "total": float(np.sum(w))},
             "failures": [{"run_id": rid, "label": label, "reason": why} for rid, label, why in s.failures],
             "slurm": slurm}
+
+
+def _check_plots(st) -> None:
+    """Decks written before plot files were part of a run say PLOT_NEVER: --plot would keep nothing."""
+    from tonguepipe.errors import StudyError
+
+    for rid in st.run_ids[:1]:
+        deck = st.run_dir(rid) / "run.feb"
+        if deck.is_file() and "PLOT_NEVER" in deck.read_text(errors="replace"):
+            raise StudyError(f"study {st.name}: its decks say plot_level PLOT_NEVER, so --plot would write no "
+                             "plot files; create the study again (its decks then plot the final state)")
 
 
 @app.command("status")

@@ -79,7 +79,8 @@ def run_study(
         from .slurm import submit_array
 
         return submit_array(st, jobs=array_size or jobs, backend=backend, timeout=timeout, threads=threads,
-                            force=force, submit=submit, resources=resources, harvest=harvest_job)
+                            force=force, submit=submit, resources=resources, harvest=harvest_job,
+                            plot=bool((backend_options or {}).get("plot")))
     if backend == "febio":  # fail before any worker starts if the binary is missing
         from tonguepipe.backends.febio import find_febio
 

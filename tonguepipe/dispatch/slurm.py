@@ -70,7 +70,7 @@ def _resource_pairs(res: dict) -> list[tuple[str, str | None]]:
 
 
 def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout: float | None, threads: int,
-               resources: dict, force: bool = False) -> str:
+               resources: dict, force: bool = False, plot: bool = False) -> str:
     """The text of the sbatch script for ``n_tasks`` array tasks over the runs listed in ``run_list``."""
     folder = st.folder.resolve()
     logs = folder / SLURM_DIR
@@ -81,6 +81,8 @@ def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout
         cmd += ["--timeout", repr(float(timeout))]
     if force:
         cmd += ["--force"]
+    if plot:
+        cmd += ["--plot"]
     for part in cmd:
         check_value(part, "job script argument")
     line = " ".join(shlex.quote(c) for c in cmd) + f' --slice "${{SLURM_ARRAY_TASK_ID}}/{int(n_tasks)}"'
@@ -164,7 +166,7 @@ def _sbatch(args: list[str], script: Path) -> str:
 
 def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, threads: int, force: bool,
                  submit: bool = True, resources: ClusterResources | None = None,
-                 harvest: bool = True) -> RunSummary:
+                 harvest: bool = True, plot: bool = False) -> RunSummary:
     """Write the array script (array size = min(jobs, runs to do)), the harvest script and the run list
     under ``<study>/slurm/``, and submit them with sbatch (the harvest job after the array)."""
     todo = select_tasks(st, force=force, backend=backend)
@@ -182,7 +184,7 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     atomic_write_text(run_list, "".join(t.run_id + "\n" for t in todo))
     script = folder / "job.sh"
     atomic_write_text(script, job_script(st, n_tasks=n_tasks, run_list=run_list, backend=backend, timeout=timeout,
-                                         threads=threads, resources=res, force=force))
+                                         threads=threads, resources=res, force=force, plot=plot))
     script.chmod(0o755)
     hscript = folder / "harvest.sh"
     atomic_write_text(hscript, harvest_script(st, res))

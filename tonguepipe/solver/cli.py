@@ -1,6 +1,6 @@
 """``tonguepipe-solve``: the bundled solver with FEBio's command-line interface, a drop-in for ``febio4``.
 
-    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash] [-time_limit S]
+    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash] [-time_limit S]
 
 It accepts every flag a script may pass to febio4 (``-i -o -p -silent -nosplash -noconfig -config F
 -noappend -no_log -task=solve -g -break B -norun -info [F] -version``), honours those that mean something
@@ -14,7 +14,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.vtu] [-silent] [-nosplash] [-time_limit S]
+USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash]
+                        [-time_limit S]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scripts.
@@ -22,7 +23,8 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -i file        input deck (".feb" is added when missing; a bare file name also works)
   -o file        log file in FEBio's format (default: the deck's <logfile file=...>, else the deck
                  name with .log)
-  -p file        plot of the final state as a VTU file (VTK XML; NOT FEBio's binary .xplt)
+  -p file        plot file: .xplt = FEBio's binary plot file (FEBio Studio) with the states of the
+                 deck's plot_level; .vtu = the final state for ParaView; other suffixes are an error
   -silent        no screen output (an input error is still reported on stderr, one line)
   -nosplash      no banner
   -no_log        write no log file
@@ -188,7 +190,17 @@ def _info(o: Options) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    argv = sys.argv[1:] if argv is None else argv
+    """The console script: FEBio's exit codes (0, 1), 2 for a usage error; a closed stdout is never a traceback."""
+    try:
+        return _main(sys.argv[1:] if argv is None else argv)
+    except BrokenPipeError:  # `tonguepipe-solve -h | head`: the solve itself has its own guard (the echo stops)
+        from .interrupt import GuardedStdout
+
+        GuardedStdout(sys.stdout).close_pipe()
+        return 1
+
+
+def _main(argv: list[str]) -> int:
     try:
         o = parse_args(argv)
     except UsageError as exc:

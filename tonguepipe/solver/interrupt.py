@@ -63,7 +63,7 @@ class GuardedStdout:
         try:
             return self.stream.write(text)
         except BrokenPipeError:
-            self._close()
+            self.close_pipe()
             return len(text)
 
     def flush(self) -> None:
@@ -72,9 +72,10 @@ class GuardedStdout:
         try:
             self.stream.flush()
         except BrokenPipeError:
-            self._close()
+            self.close_pipe()
 
-    def _close(self) -> None:
+    def close_pipe(self) -> None:
+        """The reader has gone: drop all later output (stdout now points at /dev/null)."""
         self.closed_pipe = True
         # the interpreter flushes stdout once more at exit: point the descriptor at /dev/null so that last
         # flush cannot fail either (the recipe of the Python documentation for SIGPIPE)
