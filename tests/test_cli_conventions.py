@@ -173,6 +173,8 @@ def test_solve_version_info_norun_and_usage_errors(tmp_path):
     for flag in ("-version", "--version"):
         p = _solve(flag)
         assert p.returncode == 0 and p.stdout.startswith(f"tonguepipe-solve {__version__}")
+    p = subprocess.run(f"'{BIN / 'tonguepipe-solve'}' -h | head -1", shell=True, capture_output=True, text=True)
+    assert p.stdout.startswith("usage: tonguepipe-solve") and "Traceback" not in p.stderr
     p = _solve("-info", tmp_path / "info.txt", "-norun")
     assert p.returncode == 0 and "FEBio 4.11" in (tmp_path / "info.txt").read_text()
     for argv, says in [(["-foo"], "unknown option -foo"), (["-task=optimize", "x.feb"], "not supported"),
