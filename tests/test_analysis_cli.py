@@ -211,6 +211,13 @@ def test_every_analyse_command_prints_its_result_as_json(studies, capsys):
     assert json.loads(capsys.readouterr().out)["html"].endswith("report.html")
 
 
+def test_long_analyse_steps_show_their_stages_on_a_terminal(studies, capsys, monkeypatch):
+    monkeypatch.setenv("FORCE_COLOR", "1")  # progress is drawn on a terminal only; rich takes this as one
+    assert main(["analyse", "hull", studies["D1"], "--test", studies["test"], "-k", "2", "--no-figures"]) == 0
+    err = capsys.readouterr().err
+    assert "analyse hull: hull test of 30 points (auto) (" in err and "postures (" in err
+
+
 def test_failed_runs_are_excluded_and_counted(studies, capsys):
     r = commands.pca(studies["D1f"], n_components=7, figures=False)
     assert r["n_used"] == 12 and r["excluded"] == {"failed": 2, "pending": 1}

@@ -91,9 +91,13 @@ def anatomy_dir(tmp_path_factory, blob):
     return write_anatomy(blob, tmp_path_factory.mktemp("anat") / "blob")
 
 
-def test_cli_build_info_render_convert(tmp_path, anatomy_dir, capsys):
+def test_cli_build_info_render_convert(tmp_path, anatomy_dir, capsys, monkeypatch):
     out = tmp_path / "m"
+    monkeypatch.setenv("FORCE_COLOR", "1")  # progress is drawn on a terminal only; rich takes this as one
     assert main(["mesh", "build", "--anatomy", str(anatomy_dir), "--nodes", "700", "--out", str(out)]) == 0
+    err = capsys.readouterr().err  # each stage, with its time, once it ends
+    assert "mesh build: surface: marching cubes and Taubin smoothing (" in err and "mesh build: quality checks (" in err
+    monkeypatch.delenv("FORCE_COLOR")
     for name in ("mesh_node.ascii", "mesh_element.ascii", "mesh.json", "mesh.vtu"):
         assert (out / name).is_file()
     doc = json.loads((out / "mesh.json").read_text())
