@@ -161,25 +161,21 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     if log == "auto":   # the CLI without -o: <logfile file="..."> if the deck names one, else deck.log
         log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
     logw = LogWriter(log, echo=not silent)
-    write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
-                 n_materials=len(model.materials))
-    rec = DataRecorder(model, logw)
-    ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
-    ana.plot = plot_out
-    try:
+    rec = ana = None
+    try:   # from here on the log is open: whatever happens, it gets its statistics and termination line
+        write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
+                     n_materials=len(model.materials))
+        rec = DataRecorder(model, logw)
+        ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
+        ana.plot = plot_out
         summary = ana.run()
     except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's wall-time limit)
-        from .timestepper import RunSummary
-
         acknowledge()
         logw.write(f"\n\nStopped: {exc}\n")
-        summary = RunSummary(False, f"stopped: {exc}", ana.steps_done, *ana.totals, u=None)
+        summary = _failed(ana, f"stopped: {exc}")
     except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
-        from .timestepper import RunSummary
-
         logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
-        summary = RunSummary(False, f"internal error: {type(exc).__name__}: {exc}", ana.steps_done,
-                             *ana.totals, u=None)
+        summary = _failed(ana, f"internal error: {type(exc).__name__}: {exc}")
     write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
                      summary.reformations)
     if summary.ok and not summary.last_record_written:
@@ -197,7 +193,15 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall_time=time.perf_counter() - t0,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
-        log=None if log is None else str(log), records=rec.records)
+        log=None if log is None else str(log), records=[] if rec is None else rec.records)
+
+
+def _failed(ana, message: str):
+    """The summary of a run that ended by an exception: the counters reached so far (none before the analysis)."""
+    from .timestepper import RunSummary
+
+    done = (ana.steps_done, *ana.totals) if ana is not None else ()
+    return RunSummary(False, message, *done, u=None)
 
 
 def _software() -> str:
