@@ -21,9 +21,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+from tonguepipe.demo import _assign, _mesh, _phantom  # noqa: E402
 from tonguepipe.dispatch import run_study  # noqa: E402
 from tonguepipe.studies import create_study, load_study  # noqa: E402
-from tonguepipe.studies.demo import _assign, _mesh, _phantom  # noqa: E402
 
 
 def model_dir() -> Path:

@@ -1,6 +1,7 @@
 <!-- A muscle control's material (Table 4.2): uncoupled trans-iso Mooney-Rivlin with no passive fibre
      (c3 = 1e-12, c4 = c5 = 0, lam_max = 1: c3 = 0 is NaN in FEBio >= 4.6, FEBIO.md §3g) and FEBio's default
-     (coupled) active contraction. The writer sets id, name and the ascl load curve. -->
+     (coupled) active contraction. The writer sets id, name, the ascl load curve and Tmax (full activation,
+     tonguepipe.model.FULL_ACTIVATION_MPA). -->
 <material id="1" name="MUSCLE" type="trans iso Mooney-Rivlin">
 	<c1>0.03</c1>
 	<c2>0.01</c2>
@@ -12,7 +13,7 @@
 	<fiber type="user"/>
 	<active_contraction>
 		<ascl lc="1">1</ascl>
-		<Tmax>0.35</Tmax>
+		<Tmax/>
 		<ca0>4.35</ca0>
 		<camax>4.35</camax>
 		<beta>4.75</beta>

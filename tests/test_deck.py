@@ -9,13 +9,14 @@ import numpy as np
 import pytest
 from _paths import REFERENCE_FEBIO
 
-from tonguepipe.assign import TISSUES, assign_properties, load_model, load_scheme
+from tonguepipe.assign import TISSUES, assign_properties, load_scheme
 from tonguepipe.assign.testdata import block_anatomy, box_mesh
 from tonguepipe.deck.model_dir import write_model_dir
 from tonguepipe.deck.reader import read_deck
 from tonguepipe.deck.run import write_run_deck
 from tonguepipe.deck.validate import check_deck, validate_deck
 from tonguepipe.errors import DeckError, InputFileError
+from tonguepipe.layout.model import ModelDir
 
 CONTRACT_KEYS = {"scheme", "controls", "control_elements", "n_nodes", "n_el", "mesh_hash", "tip_node",
                  "surface_nodes_file", "fixed_nodes", "hyoid", "node_ids_1based"}
@@ -46,7 +47,7 @@ def halle(tmp_path_factory, inputs):
 
 def test_model_json_has_the_contract_keys(sym, inputs):
     out, a, info = sym
-    m = load_model(out / "model")
+    m = ModelDir.read(out / "model").info
     assert CONTRACT_KEYS <= set(m)
     assert m["controls"] == ["GG", "HG", "SG", "TV", "VR", "SL", "IL"]
     assert m["control_elements"] == a.control_counts()
@@ -64,25 +65,34 @@ def test_model_json_has_the_contract_keys(sym, inputs):
 
 
 def test_shared_model_parses_back_to_the_same_arrays(sym, inputs):
+    """The solver's reader (the project's one .feb reader) reads the shared model, through a run deck,
+    back to the assignment's arrays; mesh.npz holds the same arrays."""
     out, a, info = sym
     mesh = inputs[1]
-    d = read_deck(out / "model" / "model.feb")
+    d = read_deck(write_run_deck(out / "model", {}, out / "runs" / "readback"))
     order = np.loadtxt(out / "model" / "element_order.txt", dtype=np.int64)
     assert np.array_equal(np.sort(order), np.arange(mesh.n_el))
     assert np.array_equal(d.node_ids, np.arange(1, mesh.n_nodes + 1))
-    assert np.allclose(d.points, mesh.points, rtol=1e-11, atol=1e-11)
-    assert np.array_equal(d.tets, mesh.tets[order])
-    assert np.array_equal(d.elem_ids, np.arange(1, mesh.n_el + 1))
-    for name, (start, stop) in d.parts.items():
-        rows = order[start:stop]
-        if name == "mucosa":
+    assert np.allclose(d.X, mesh.points, rtol=1e-11, atol=1e-11)
+    assert np.array_equal(np.concatenate([dom.conn for dom in d.domains]), mesh.tets[order])
+    assert np.array_equal(d.elem_ids(), np.arange(1, mesh.n_el + 1))
+    start = 0
+    for dom in d.domains:
+        rows = order[start:start + len(dom.conn)]
+        start += len(dom.conn)
+        if dom.name == "mucosa":
             assert np.all(a.tissue[rows] == TISSUES.index("mucosa"))
-            assert name not in d.fibres
+            assert dom.fibres is None
         else:
-            assert np.all(a.control[rows] == info["controls"].index(name))
-            assert np.allclose(d.fibres[name], a.fibre[rows], atol=1e-11)
-    assert np.array_equal(d.node_sets["fixed"], a.nodes.fixed)
-    assert d.domains == {n: n for n in info["domains"]}
+            assert np.all(a.control[rows] == info["controls"].index(dom.name))
+            assert np.allclose(dom.fibres, a.fibre[rows], atol=1e-11)
+    assert np.array_equal(d.nodesets["fixed"], a.nodes.fixed)
+    assert {dom.name: dom.material for dom in d.domains} == {n: n for n in info["domains"]}
+    m = ModelDir.read(out / "model").mesh()
+    assert np.array_equal(m.tets, mesh.tets[order]) and np.array_equal(m.element_order, order)
+    assert np.array_equal(m.points, mesh.points) and np.array_equal(m.fixed_nodes, a.nodes.fixed)
+    assert [info["domains"][k] for k in m.domain[[0, -1]]] == [d.domains[0].name, d.domains[-1].name]
+    assert np.allclose(m.fibres[: len(d.domains[0].conn)], d.domains[0].fibres)
 
 
 def test_run_deck_is_valid_small_and_reads_the_model(sym):
@@ -90,29 +100,31 @@ def test_run_deck_is_valid_small_and_reads_the_model(sym):
     p = write_run_deck(out / "model", {"SL": 0.35, "GG": 0.175}, out / "runs" / "r1")
     assert check_deck(p) == []
     assert p.stat().st_size < 20_000
+    text = p.read_text()
+    assert all(f'<{s} from="../../model/model.feb"/>' in text for s in ("Mesh", "MeshDomains", "MeshData", "Boundary"))
     d = read_deck(p)
-    assert d.includes == {s: "../../model/model.feb" for s in ("Mesh", "MeshDomains", "MeshData", "Boundary")}
-    assert d.control["time_steps"] == "10" and d.control["step_size"] == "0.01" and d.control["has_time_stepper"]
+    c = d.steps[0].control
+    assert c.time_steps == 10 and c.step_size == 0.01 and c.time_stepper is not None
     # One material per domain; each muscle's ascl on its own curve ramping 0 -> level/0.35 over [0, 0.1].
     for name in info["controls"]:
         m = d.materials[name]
-        assert m["type"] == "trans iso Mooney-Rivlin" and m["fiber"] == "user" and m["ascl"] == 1.0
-        assert m["params"]["c3"] == "1e-12" and m["params"]["lam_max"] == "1"
-        pts = d.curves[m["ascl_lc"]]["points"]
+        assert m.kind == "trans-iso-mooney-rivlin" and m.fibre_user and m.ascl == 1.0
+        assert m.params["c3"] == 1e-12 and m.params["lam_max"] == 1 and m.active["Tmax"] == 0.35
+        pts = d.load_curves[m.ascl_lc].points
         level = {"SL": 0.35, "GG": 0.175}.get(name, 0.0)
         assert np.allclose(pts, [[0, 0], [0.1, level / 0.35]])
-    assert d.materials["mucosa"]["type"] == "Mooney-Rivlin"
-    assert {"kind": "node_data", "data": "ux;uy;uz"} in d.logfile
+    assert d.materials["mucosa"].kind == "mooney-rivlin"
+    assert any(r.kind == "node" and r.data == "ux;uy;uz" for r in d.outputs)
 
 
 def test_fixed_stepping_and_every_step_and_stresses(sym):
     out, _, _ = sym
     p = write_run_deck(out / "model", {"TV": 0.35}, out / "runs" / "fixed", stepping="fixed", record_every_step=True, stresses=True)
     d = read_deck(p)
-    assert d.control["time_steps"] == "20" and d.control["step_size"] == "0.005"
-    assert not d.control["has_time_stepper"]
-    assert d.control["output_stride"] == "1"
-    assert any(r["kind"] == "element_data" and r["data"].startswith("sx;sy;sz") for r in d.logfile)
+    c = d.steps[0].control
+    assert c.time_steps == 20 and c.step_size == 0.005 and c.time_stepper is None
+    assert c.output_stride == 1
+    assert any(r.kind == "element" and r.data.startswith("sx;sy;sz") for r in d.outputs)
     validate_deck(p)
 
 
@@ -133,19 +145,19 @@ def test_hyoid_shift_is_a_first_phase_before_activation(halle):
     p = write_run_deck(out / "model", {"SG": 0.35}, out / "runs" / "gh", shift_mm=5.0)
     assert check_deck(p) == []
     d = read_deck(p)
-    assert d.control["time_steps"] == "20"
+    assert d.steps[0].control.time_steps == 20
     direction = np.array(info["shift_per_mm"]["hyoid"])
     for k, dof in enumerate("xyz"):
-        bc = next(b for b in d.bcs if b["name"] == f"hyoid_{dof}")
-        assert bc["type"] == "prescribed displacement" and bc["node_set"] == "hyoid"
-        assert np.allclose(d.curves[bc["lc"]]["points"], [[0, 0], [0.1, 5.0 * direction[k]]], atol=1e-11)
-    sg = d.curves[d.materials["SG"]["ascl_lc"]]["points"]
+        bc = next(b for b in d.prescribed if b.name == f"hyoid_{dof}")
+        assert bc.dof == k and np.array_equal(bc.nodes, d.nodesets["hyoid"])
+        assert np.allclose(d.load_curves[bc.lc].points, [[0, 0], [0.1, 5.0 * direction[k]]], atol=1e-11)
+    sg = d.load_curves[d.materials["SG"].ascl_lc].points
     assert np.allclose(sg, [[0, 0], [0.1, 0], [0.2, 1.0]])
-    assert np.array_equal(d.node_sets["hyoid"], a.nodes.hyoid)
+    assert np.array_equal(d.nodesets["hyoid"], a.nodes.hyoid)
     # Without a shift the hyoid curves are zero (nodes held) and activation is a single phase.
     d0 = read_deck(write_run_deck(out / "model", {"SG": 0.35}, out / "runs" / "noshift"))
-    assert d0.control["time_steps"] == "10"
-    assert all(np.all(d0.curves[lc]["points"][:, 1] == 0) for lc in range(1, 7))
+    assert d0.steps[0].control.time_steps == 10
+    assert all(np.all(d0.load_curves[lc].points[:, 1] == 0) for lc in range(1, 7))
 
 
 def test_unknown_control_and_bad_level_are_errors(sym, halle):
@@ -182,13 +194,13 @@ def test_validator_catches_broken_decks(sym, tmp_path):
     assert any("NOPE" in p for p in check_deck(deck))
 
 
-def test_load_model_rejects_a_bad_model_json(sym, tmp_path):
+def test_model_dir_rejects_a_bad_model_json(sym, tmp_path):
     out, _, _ = sym
     with pytest.raises(InputFileError, match="no model.json"):
-        load_model(tmp_path)
+        ModelDir.read(tmp_path)
     (tmp_path / "model.json").write_text(json.dumps({"scheme": "x"}))
     with pytest.raises(InputFileError, match="missing key"):
-        load_model(tmp_path)
+        ModelDir.read(tmp_path)
 
 
 REFERENCE = REFERENCE_FEBIO / "dev"

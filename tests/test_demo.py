@@ -5,8 +5,8 @@ from __future__ import annotations
 import pytest
 
 from tonguepipe.cli import main
+from tonguepipe.demo import run_demo
 from tonguepipe.store import open_results
-from tonguepipe.studies.demo import run_demo
 
 
 @pytest.mark.slow

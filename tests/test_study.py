@@ -153,7 +153,7 @@ def test_cli_bad_inputs_exit_non_zero_with_one_line(tmp_path, capsys):
 
 
 def test_a_design_over_the_size_cap_needs_force(tmp_path, monkeypatch):
-    import tonguepipe.studies.study as study_mod
+    import tonguepipe.studies.create as study_mod
 
     monkeypatch.setattr(study_mod, "MAX_RUNS", 10)
     model = dev_model(tmp_path / "model")
@@ -166,17 +166,17 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     """D3 from a store: the 14 patterns are rows of the store's activations (Table 5.7's rule)."""
     from test_study_devmodel import REF
 
+    from tonguepipe.deck.reader import model_mesh_of_deck
     from tonguepipe.store import write_results
-    from tonguepipe.studies import read_feb_mesh
 
-    mesh = read_feb_mesh(REF / "c02_sl" / "deck.feb")
+    mesh = model_mesh_of_deck(REF / "c02_sl" / "deck.feb")
     d1 = make_design("D1", SYM)
     rng = np.random.default_rng(0)
-    fields = rng.normal(size=(7, len(mesh["points"]), 3))
+    fields = rng.normal(size=(7, mesh.n_nodes, 3))
     u = np.einsum("rk,knc->rnc", d1.levels, fields).astype(np.float32)
     write_results(tmp_path / "results.h5", study="d2", design="D1", controls=SYM,
-                  run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh["points"],
-                  tets=mesh["tets"], surface_nodes=mesh["surface_nodes"], displacements=u)
+                  run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh.points,
+                  tets=mesh.tets, surface_nodes=mesh.surface_nodes, displacements=u)
     d3 = make_design("D3", ANTI, from_study=str(tmp_path / "results.h5"))
     assert d3.n_runs == 224
     rows = {tuple(r) for r in d1.levels}

@@ -9,14 +9,12 @@ levels, so the febio backend, the retry rule and the harvester are exercised on 
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import stat
 import sys
 from pathlib import Path
 
-import numpy as np
 from _paths import REFERENCE_FEBIO
 
 REF = REFERENCE_FEBIO / "dev"
@@ -24,28 +22,30 @@ DEV_CONTROLS = ["SL", "TV", "VR", "GG"]
 
 
 def dev_model(folder: Path) -> Path:
-    """A model folder (model.feb, model.json, surface_nodes.txt) from the DEV deck c02_sl."""
-    from tonguepipe.studies import read_feb_mesh
+    """A model folder (model.feb, model.json, mesh.npz, ...) from the DEV deck c02_sl."""
+    from tonguepipe.deck.reader import model_mesh_of_deck, read_deck
+    from tonguepipe.layout.model import ModelDir, ModelFiles
 
+    files = ModelFiles(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(REF / "c02_sl" / "deck.feb", folder / "model.feb")
-    mesh = read_feb_mesh(folder / "model.feb")
-    np.savetxt(folder / "surface_nodes.txt", mesh["surface_nodes"], fmt="%d")
+    shutil.copy(REF / "c02_sl" / "deck.feb", files.model_feb)
+    mesh = model_mesh_of_deck(files.model_feb)
+    domains = [d.name for d in read_deck(files.model_feb).domains]
     model = {
         "scheme": "dev",
         "controls": DEV_CONTROLS,
         "control_elements": {"SL": 2000, "TV": 1550, "VR": 1495, "GG": 1970},
-        "n_nodes": int(len(mesh["points"])),
-        "n_el": int(len(mesh["tets"])),
+        "n_nodes": mesh.n_nodes,
+        "n_el": mesh.n_el,
         "mesh_hash": "dev-c02",
         "tip_node": 130,
         "surface_nodes_file": "surface_nodes.txt",
         "fixed_nodes": {"post_patch": 23, "ant_patch": 7},
         "hyoid": False,
         "node_ids_1based": True,
-        "domains": ["SL", "TV", "VR", "GG", "mucosa"],
+        "domains": domains,
     }
-    (folder / "model.json").write_text(json.dumps(model))
+    ModelDir.write(folder, model, mesh)
     return folder
 
 

@@ -1,229 +1,34 @@
 """Logfiles -> arrays -> the results store.
 
-:func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, FEBIO.md §3d): its data
-records, the end-of-run counters and how the run terminated. :func:`harvest_study` puts every finished run
-of a study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote) and
-gzips each harvested log; ``rebuild=True`` throws the store away and rebuilds it from the run folders.
+:func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, FEBIO.md §3d) with the
+solver's log reader (:mod:`tonguepipe.solver.logfile`, the project's one log parser): its data records,
+the end-of-run counters and how the run terminated. :func:`harvest_study` puts every finished run of a
+study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote) and gzips
+each harvested log; ``rebuild=True`` throws the store away and rebuilds it from the run folders.
 """
 
 from __future__ import annotations
 
 import gzip
 import os
-import re
-from dataclasses import dataclass, field
-from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
 from tonguepipe.errors import InputFileError, StoreError
+from tonguepipe.layout.study import FINAL
+from tonguepipe.solver.logfile import ERROR, NORMAL, UNFINISHED, LogReadError, LogResult, Record, is_data_row
+from tonguepipe.solver.logfile import parse_log as _solver_parse_log
 
-NORMAL = "normal"
-ERROR = "error"
-UNFINISHED = "none"  # no termination banner: the solver crashed or was killed
-
-_COUNTER_LABELS = (
-    "Number of time steps completed",
-    "Total number of equilibrium iterations",
-    "Total number of right hand evaluations",
-    "Total number of stiffness reformations",
-)
-_RECORD_RE = re.compile(r"^Data Record #(\d+)\s*$")
-_ROW_RE = re.compile(r"^\s*[+-]?\d+[ ,;\t]")
-
-
-@dataclass
-class Record:
-    """One data record: ``Data Record #k`` at ``step``/``time``; ``ids`` (n,) FEBio ids, ``values`` (n, m)."""
-
-    number: int
-    step: int
-    time: float
-    data: str
-    rows: list[str] = field(repr=False, default_factory=list)
-    file: str | None = None
-
-    @cached_property
-    def _table(self) -> np.ndarray:
-        if not self.rows:
-            return np.zeros((0, 1 + len(self.columns)))
-        text = " ".join(self.rows).replace(",", " ").replace(";", " ").replace("\t", " ")
-        flat = np.array(text.split(), dtype=np.float64)
-        n = len(self.rows)
-        if flat.size % n:
-            raise InputFileError(f"data record #{self.number} ({self.data}) has ragged rows")
-        return flat.reshape(n, flat.size // n)
-
-    @property
-    def columns(self) -> list[str]:
-        return [c.strip() for c in self.data.split(";") if c.strip()]
-
-    @property
-    def ids(self) -> np.ndarray:
-        return self._table[:, 0].astype(np.int64)
-
-    @property
-    def values(self) -> np.ndarray:
-        return self._table[:, 1:]
-
-
-@dataclass
-class LogResult:
-    """What a log says: records in file order, counters (steps, iterations, RHS evaluations,
-    reformations; None where the summary is missing), termination (normal/error/none), the count of
-    negative-Jacobian messages, FEBio's total elapsed time (s, or None) and the error lines seen."""
-
-    path: Path
-    records: list[Record]
-    counters: tuple[int, int, int, int] | None
-    termination: str
-    negative_jacobians: int = 0
-    elapsed: float | None = None
-    errors: list[str] = field(default_factory=list)
-
-    @property
-    def ok(self) -> bool:
-        return self.termination == NORMAL
-
-    def final(self, data: str = "ux;uy;uz") -> Record | None:
-        """The last record whose data string is ``data`` (None if there is none)."""
-        want = data.replace(" ", "")
-        for rec in reversed(self.records):
-            if rec.data.replace(" ", "") == want:
-                return rec
-        return None
-
-    @property
-    def reason(self) -> str:
-        """A short failure reason ('' when the run terminated normally)."""
-        if self.ok:
-            return ""
-        if self.negative_jacobians:
-            return "negative Jacobian"
-        if self.termination == ERROR:
-            return "error termination"
-        return "crash (no termination line in the log)"
-
-
-def read_text(path: Path) -> str:
-    """A log's text; ``.gz`` logs are decompressed. :class:`InputFileError` if missing or unreadable."""
-    try:
-        if path.suffix == ".gz":
-            with gzip.open(path, "rt", errors="replace") as fh:
-                return fh.read()
-        return path.read_text(errors="replace")
-    except (OSError, EOFError) as exc:
-        raise InputFileError(f"{path}: cannot read the log ({exc})") from exc
+__all__ = ["ERROR", "NORMAL", "UNFINISHED", "LogResult", "Record", "harvest_study", "parse_log"]
 
 
 def parse_log(path: str | os.PathLike) -> LogResult:
-    """Parse a FEBio-format logfile (``.log`` or ``.log.gz``).
-
-    A record is its 5 header lines then rows ``id v1 … vN``; it ends at the first line that is not a row
-    (FEBio writes the last record after the end-of-run statistics with no closing blank line when the last
-    step is off the output stride, FEBIO.md §3g), so the whole file is scanned.
-    """
-    path = Path(path)
-    lines = read_text(path).splitlines()
-    records: list[Record] = []
-    counters: list[int | None] = [None] * 4
-    termination = UNFINISHED
-    negative = 0
-    elapsed = None
-    errors: list[str] = []
-    i, n = 0, len(lines)
-    while i < n:
-        line = lines[i]
-        m = _RECORD_RE.match(line)
-        if m:
-            rec, i = _read_record(lines, i, int(m.group(1)), path)
-            records.append(rec)
-            continue
-        s = line.strip()
-        if s:
-            _scan_line(s, counters, errors)
-            if "negative jacobian" in s.lower():
-                negative += 1
-            elif s.startswith("N O R M A L   T E R M I N A T I O N"):
-                termination = NORMAL
-            elif s.startswith("E R R O R   T E R M I N A T I O N"):
-                termination = ERROR
-            elif s.startswith("Total elapsed time"):
-                mm = re.search(r"\(([\d.eE+-]+) sec\)", s)
-                elapsed = float(mm.group(1)) if mm else None
-        i += 1
-    for rec in records:
-        if rec.file is not None:
-            _load_separate_file(rec, path.parent)
-    have = all(c is not None for c in counters)
-    return LogResult(
-        path=path,
-        records=records,
-        counters=tuple(counters) if have else None,  # type: ignore[arg-type]
-        termination=termination,
-        negative_jacobians=negative,
-        elapsed=elapsed,
-        errors=errors,
-    )
-
-
-def _scan_line(s: str, counters: list[int | None], errors: list[str]) -> None:
-    for k, label in enumerate(_COUNTER_LABELS):
-        if s.startswith(label):
-            # FEBio puts the value at column 55; splitting on ':' reads the same and tolerates tabs.
-            try:
-                counters[k] = int(s.rsplit(":", 1)[1].strip())
-            except (IndexError, ValueError):
-                pass
-            return
-    if s.startswith("*") and len(s) > 4 and "ERROR" not in s and "*****" not in s:
-        text = s.strip("* ").strip()
-        if text and len(errors) < 20:
-            errors.append(text)
-
-
-def _read_record(lines: list[str], i: int, number: int, path: Path) -> tuple[Record, int]:
-    """Read the record whose ``Data Record #`` line is ``lines[i]``; returns it and the next index."""
-    header: dict[str, str] = {}
-    j = i + 1
-    while j < len(lines) and j <= i + 6:
-        s = lines[j].strip()
-        if s.startswith("=") or not s:
-            j += 1
-            continue
-        key, sep, val = s.partition("=")
-        if not sep or key.strip() not in ("Step", "Time", "Data", "File"):
-            break
-        header[key.strip()] = val.strip()
-        j += 1
+    """Parse a FEBio-format logfile (``.log`` or ``.log.gz``); :class:`InputFileError` if it cannot be read."""
     try:
-        step, time = int(header["Step"]), float(header["Time"])
-    except (KeyError, ValueError) as exc:
-        raise InputFileError(f"{path}: line {i + 1}: data record #{number} has a bad header") from exc
-    rows = []
-    while j < len(lines) and _ROW_RE.match(lines[j]):
-        rows.append(lines[j])
-        j += 1
-    rec = Record(number=number, step=step, time=time, data=header.get("Data", ""), rows=rows,
-                 file=header.get("File"))
-    return rec, j
-
-
-def _load_separate_file(rec: Record, folder: Path) -> None:
-    """Fill a ``file=`` record's rows from its separate file: the block of the same step (``*Step  = n``)."""
-    p = folder / rec.file
-    if not p.exists():
-        return
-    blocks = read_text(p).split("*Step")
-    for block in blocks[1:]:
-        head, _, body = block.partition("\n")
-        try:
-            step = int(head.split("=")[1])
-        except (IndexError, ValueError):
-            continue
-        if step == rec.step:
-            rec.rows = [ln for ln in body.splitlines() if _ROW_RE.match(ln)]
+        return _solver_parse_log(path)
+    except LogReadError as exc:
+        raise InputFileError(str(exc)) from None
 
 
 def displacements_from(log: LogResult, node_ids: np.ndarray) -> np.ndarray:
@@ -237,7 +42,7 @@ def displacements_from(log: LogResult, node_ids: np.ndarray) -> np.ndarray:
 
 # ------------------------------------------------------------------------------------ studies -> store
 
-FINAL_ARRAYS = "final.npz"
+FINAL_ARRAYS = FINAL
 
 
 def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
@@ -252,7 +57,7 @@ def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
     with open(log, errors="replace") as src, gzip.open(tmp, "wt", compresslevel=6) as dst:
         dropped = 0
         for line in src:
-            if strip_records and _ROW_RE.match(line):
+            if strip_records and is_data_row(line):
                 dropped += 1
                 continue
             if dropped:
@@ -272,13 +77,16 @@ def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
     rec = log.final("ux;uy;uz")
     if rec is None:
         raise InputFileError(f"{log.path}: no 'ux;uy;uz' data record")
-    if rec.values.shape[1] != 3:
-        raise InputFileError(f"{log.path}: displacement record has {rec.values.shape[1]} columns, expected 3")
-    out = {"node_ids": rec.ids, "displacements": rec.values.astype(np.float32)}
-    for r in reversed(log.records):
-        if r.columns[:6] == ["sx", "sy", "sz", "sxy", "syz", "sxz"]:
-            out["element_ids"], out["stresses"] = r.ids, r.values[:, :6].astype(np.float32)
-            break
+    try:
+        if rec.values.shape[1] != 3:
+            raise InputFileError(f"{log.path}: displacement record has {rec.values.shape[1]} columns, expected 3")
+        out = {"node_ids": rec.ids, "displacements": rec.values.astype(np.float32)}
+        for r in reversed(log.records):
+            if r.columns[:6] == ["sx", "sy", "sz", "sxy", "syz", "sxz"]:
+                out["element_ids"], out["stresses"] = r.ids, r.values[:, :6].astype(np.float32)
+                break
+    except LogReadError as exc:  # a record's rows are parsed on first use
+        raise InputFileError(f"{log.path}: {exc}") from None
     return out
 
 
@@ -355,11 +163,11 @@ def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: 
     total)`` is called after each run. Returns {"harvested", "ok", "failed", "pending", "store"}.
     """
     from tonguepipe import studies
-    from tonguepipe.store import STORE_NAME, StoreWriter
+    from tonguepipe.store import StoreWriter
 
     st = studies.load_study(study)
-    path = st.folder / STORE_NAME
-    for stale in st.folder.glob(f".{STORE_NAME}.*.tmp"):
+    path = st.files.store
+    for stale in st.folder.glob(f".{path.name}.*.tmp"):
         stale.unlink()  # left by a harvest killed while it created the store
     writer = None
     if path.exists() and not rebuild:
@@ -402,7 +210,7 @@ def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: 
 def _create_store(st, path: Path):
     from tonguepipe.store import StoreWriter
 
-    mesh = st.mesh_arrays()
+    mesh = st.mesh()
     return StoreWriter.create(
         path,
         study=st.name,
@@ -412,10 +220,10 @@ def _create_store(st, path: Path):
         controls=st.controls,
         run_id=st.run_ids,
         activations=st.activations,
-        points=mesh["points"],
-        tets=mesh["tets"],
-        node_ids=mesh["node_ids"],
-        surface_nodes=mesh["surface_nodes"],
+        points=mesh.points,
+        tets=mesh.tets,
+        node_ids=mesh.node_ids,
+        surface_nodes=mesh.surface_nodes,
         with_stresses=bool(st.options.get("stresses", False)),
         extra_attrs={"options": st.options},
     )

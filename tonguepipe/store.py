@@ -29,8 +29,8 @@ from typing import Any
 import numpy as np
 
 from tonguepipe.errors import StoreError
+from tonguepipe.layout.study import StudyDir
 
-STORE_NAME = "results.h5"
 STATUSES = ("ok", "failed", "pending")
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
@@ -51,7 +51,7 @@ def store_file(study_or_h5: str | os.PathLike) -> Path:
     p = Path(study_or_h5)
     if p.suffix in (".h5", ".hdf5") or p.is_file():
         return p
-    return study_path(p) / STORE_NAME
+    return StudyDir(study_path(p)).store
 
 
 def default_versions() -> dict[str, str]:

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import AnalysisError
+from tonguepipe.layout.study import StudyDir
 
 from . import extremes as ext
 from . import hull as hull_mod
@@ -119,7 +120,7 @@ def _open(study_or_results):
         folder, h5 = p.parent, p
     else:
         folder = study_path(study_or_results)
-        h5 = folder / "results.h5"
+        h5 = StudyDir(folder).store
     if not h5.is_file():
         raise AnalysisError(f"{study_or_results}: no results store at {h5}")
     return open_results(h5), folder, True
@@ -179,7 +180,7 @@ def _run_ids(res, folder: Path | None, n: int) -> np.ndarray:
         v = getattr(res, attr, None)
         if v is not None and len(v) == n:
             return np.asarray(v).astype(str)
-    path = getattr(res, "path", None) or (folder / "results.h5" if folder is not None else None)
+    path = getattr(res, "path", None) or (StudyDir(folder).store if folder is not None else None)
     if path is not None and Path(path).is_file():
         import h5py
 

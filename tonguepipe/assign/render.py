@@ -13,8 +13,8 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import InputFileError
+from tonguepipe.layout.model import ModelDir
 
-from .modelfile import load_model
 from .properties import TISSUES
 
 COLOURS = {"GG": "#1f77b4", "HG": "#2ca02c", "SG": "#9467bd", "TV": "#17becf", "VR": "#d62728",
@@ -32,8 +32,9 @@ def render_model(model_dir: str | Path, out: str | Path, *, half_thickness_mm: f
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    model = load_model(model_dir)
-    npz = Path(model["model_dir"]) / model.get("assignment_file", "assignment.npz")
+    md = ModelDir.read(model_dir)
+    model = md.info
+    npz = md.files.assignment
     if not npz.is_file():
         raise InputFileError(f"{npz}: the model folder has no per-element assignment file")
     a = np.load(npz)

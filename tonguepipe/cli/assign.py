@@ -63,7 +63,10 @@ def assign(
         raise AssignError("scheme 'compartments' needs a scheme file: --scheme-file FILE.toml")
     info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation)
     print_summary(info)
-    typer.echo(f"wrote {out}/model.feb, {out}/model.json and the fragments {', '.join(info['fragments'].values())}")
+    from tonguepipe.layout.model import ModelFiles
+
+    files = ModelFiles(out)
+    typer.echo(f"wrote {files.model_feb}, {files.model_json} and the fragments {', '.join(info['fragments'].values())}")
 
 
 @app.command("schemes")
@@ -81,9 +84,9 @@ def schemes() -> None:
 @app.command("info")
 def info(model_dir: Path = typer.Argument(..., help="a model folder written by `tonguepipe assign`")) -> None:
     """List a model's controls and their element counts (and the rest of its summary)."""
-    from tonguepipe.assign import load_model
+    from tonguepipe.layout.model import ModelDir
 
-    print_summary(load_model(model_dir))
+    print_summary(ModelDir.read(model_dir).info)
 
 
 @app.command("render")

@@ -20,7 +20,7 @@ def register(app: typer.Typer) -> None:
     ) -> None:
         """phantom -> coarse mesh -> symmetric scheme -> D1 -> local runs (bundled solver) -> harvest -> summary."""
         from tonguepipe.cli.study import _progress
-        from tonguepipe.studies.demo import run_demo
+        from tonguepipe.demo import run_demo
 
         say = (lambda m: None) if quiet else typer.echo
         bar = {}
@@ -44,7 +44,9 @@ def register(app: typer.Typer) -> None:
             typer.echo(f"  {muscle:3s} |u| = {mag:6.2f}   u = ({u[0]:+.2f}, {u[1]:+.2f}, {u[2]:+.2f})")
         for rid, why in list(res.failures.items())[:10]:
             typer.echo(f"  failed {rid}: {why}")
-        typer.echo(f"results store: {res.study / 'results.h5'}")
+        from tonguepipe.layout.study import StudyDir
+
+        typer.echo(f"results store: {StudyDir(res.study).store}")
         _analyse(res.study)
 
 

@@ -1,19 +1,17 @@
-"""Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb, the App. A.2 fragments,
-model.json, surface_nodes.txt, element_order.txt and assignment.npz (per-element arrays for `assign info`
-and `assign render`)."""
+"""Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb and the App. A.2 fragments
+here, then model.json, mesh.npz, surface_nodes.txt, element_order.txt and assignment.npz (per-element
+arrays for `assign info` and `assign render`) through :class:`tonguepipe.layout.model.ModelDir`."""
 
 from __future__ import annotations
 
 import hashlib
-import io
-import json
 from pathlib import Path
 
 import numpy as np
 
 from tonguepipe.assign.core import Assignment
 from tonguepipe.assign.properties import MUCOSA, TISSUES
-from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
+from tonguepipe.layout.model import ModelDir, ModelFiles, ModelMesh
 from tonguepipe.model import Mesh
 
 from .shared import Domain, SharedModel, write_shared_model
@@ -91,21 +89,11 @@ def write_model_dir(
     """Write the model folder and return its model.json dict."""
     from tonguepipe.mesh.surface import boundary_nodes
 
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    files = ModelFiles(Path(out_dir))
+    files.folder.mkdir(parents=True, exist_ok=True)
     comment = f"tonguepipe shared model: scheme {a.scheme.name}, mesh sha256 {mesh_hash_hex[:16]}; run decks read these sections with from="
     shared = shared_model_of(a, mesh, comment)
-    paths = write_shared_model(shared, out, base)
-    order = shared.element_order
-    atomic_write_text(out / "element_order.txt", "\n".join(map(str, order.tolist())) + "\n")
-    surf = boundary_nodes(mesh.tets)
-    atomic_write_text(out / "surface_nodes.txt", "\n".join(map(str, surf.tolist())) + "\n")
-    buf = io.BytesIO()
-    np.savez_compressed(
-        buf, tissue=a.tissue, code=a.code, how=a.how, tv_lamina=a.tv_lamina, gg_lamina=a.gg_lamina,
-        control=a.control, fibre=a.fibre, centres=mesh.centroids,
-    )
-    atomic_write_bytes(out / "assignment.npz", buf.getvalue())
+    paths = write_shared_model(shared, files, base)
     y = mesh.points[:, 1]
     tip = int(np.flatnonzero(y == y.max())[0])
     counts = a.control_counts()
@@ -117,13 +105,10 @@ def write_model_dir(
         "n_el": mesh.n_el,
         "mesh_hash": mesh_hash_hex,
         "tip_node": tip,
-        "surface_nodes_file": "surface_nodes.txt",
+        "surface_nodes_file": files.surface_nodes.name,
         "fixed_nodes": {s: int(v.size) for s, v in a.nodes.per_site.items()},
         "hyoid": bool(a.hyoid),
         "node_ids_1based": True,
-        "model_file": "model.feb",
-        "element_order_file": "element_order.txt",
-        "assignment_file": "assignment.npz",
         "domains": [d.name for d in shared.domains],
         "empty_controls": [n for n in a.control_names if counts[n] == 0],
         "fixed_total": int(a.nodes.fixed.size),
@@ -142,8 +127,27 @@ def write_model_dir(
         "anatomy": anatomy_source,
         "tissues": list(TISSUES),
     }
-    atomic_write_text(out / "model.json", json.dumps(info, indent=1, sort_keys=False) + "\n")
-    return info
+    assignment = {"tissue": a.tissue, "code": a.code, "how": a.how, "tv_lamina": a.tv_lamina,
+                  "gg_lamina": a.gg_lamina, "control": a.control, "fibre": a.fibre, "centres": mesh.centroids}
+    return ModelDir.write(files.folder, info, model_mesh(shared, boundary_nodes(mesh.tets)), assignment).info
+
+
+def model_mesh(shared: SharedModel, surface_nodes: np.ndarray) -> ModelMesh:
+    """The shared model's mesh as the arrays of mesh.npz (FEBio element order, see ModelMesh)."""
+    order = shared.element_order
+    domain = np.concatenate([np.full(len(d.elements), k, np.int16) for k, d in enumerate(shared.domains)])
+    fibres = np.concatenate([np.zeros((len(d.elements), 3)) if d.fibres is None else np.asarray(d.fibres, float)
+                             for d in shared.domains])
+    return ModelMesh(
+        points=np.asarray(shared.points, np.float64),
+        node_ids=np.arange(1, len(shared.points) + 1, dtype=np.int64),
+        tets=np.asarray(shared.tets, np.int64)[order],
+        element_order=order,
+        domain=domain,
+        fibres=fibres,
+        surface_nodes=np.asarray(surface_nodes, np.int64),
+        fixed_nodes=np.asarray(shared.fixed, np.int64),
+    )
 
 
 def build_model_dir(

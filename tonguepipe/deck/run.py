@@ -20,25 +20,26 @@ import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from tonguepipe.assign.modelfile import load_model
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
+from tonguepipe.layout.model import ModelDir
+from tonguepipe.layout.study import RunDir
+from tonguepipe.model import FULL_ACTIVATION_MPA
 
 from .shared import N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD
 from .templates import fmt, render, set_text, template
 
-FULL_ACTIVATION_MPA = 0.35
 PHASE_S = 0.1
 STEPPING = {"auto": (10, 0.01), "fixed": (20, 0.005)}
 #: Output stride when only the first and final records are wanted (larger than any step count).
 FINAL_ONLY_STRIDE = 100000
 
 
-def _levels(model: dict, levels: Mapping[str, float]) -> dict[str, float]:
-    controls = model["controls"]
+def _levels(model: ModelDir, levels: Mapping[str, float]) -> dict[str, float]:
+    controls = model.controls
     unknown = [k for k in levels if k not in controls]
     if unknown:
-        raise DeckError(f"unknown control(s) {unknown} for scheme {model['scheme']!r} (controls: {' '.join(controls)})")
+        raise DeckError(f"unknown control(s) {unknown} for scheme {model.scheme!r} (controls: {' '.join(controls)})")
     out = {}
     for name in controls:
         v = levels.get(name, 0.0)
@@ -52,13 +53,13 @@ def _levels(model: dict, levels: Mapping[str, float]) -> dict[str, float]:
     return out
 
 
-def _shift_vectors(model: dict, shift_mm) -> dict[str, tuple[float, float, float]]:
+def _shift_vectors(model: ModelDir, shift_mm) -> dict[str, tuple[float, float, float]]:
     """{set: (dx, dy, dz) mm} from a run's shift: a number s (times the model's shift_per_mm), or a
     mapping {"hyoid": (dx, dy, dz), "mandible": (...)} in mm."""
     if shift_mm is None:
         return {}
-    if not model.get("hyoid"):
-        raise DeckError(f"model {model['model_dir']}: a bone shift needs a model built with --hyoid")
+    if not model.hyoid:
+        raise DeckError(f"model {model.folder}: a bone shift needs a model built with --hyoid")
     if isinstance(shift_mm, Mapping):
         out = {}
         for k, v in shift_mm.items():
@@ -75,7 +76,7 @@ def _shift_vectors(model: dict, shift_mm) -> dict[str, tuple[float, float, float
         raise DeckError(f"shift {shift_mm!r} is not a number (mm)") from exc
     if not math.isfinite(s):
         raise DeckError(f"shift {s} mm is not finite")
-    per = model.get("shift_per_mm", {})
+    per = model.shift_per_mm
     return {k: tuple(s * float(x) for x in per.get(k, (0.0, 0.0, 0.0))) for k in ("hyoid", "mandible")}
 
 
@@ -105,7 +106,7 @@ def _control(n_steps: int, dt: float, stepping: str, stride: int, plot: bool) ->
 
 
 def run_deck_text(
-    model: dict,
+    model: ModelDir,
     levels: Mapping[str, float],
     rel_model: str,
     *,
@@ -124,14 +125,14 @@ def run_deck_text(
     per_phase, dt = STEPPING[stepping]
     n_steps = per_phase * (2 if two_phase else 1)
     stride = 1 if record_every_step else FINAL_ONLY_STRIDE
-    domains = model.get("domains") or model["controls"] + ["mucosa"]
-    hyoid = bool(model.get("hyoid"))
+    domains = model.domains
+    hyoid = model.hyoid
     first_lc = N_SHIFT_CURVES + 1 if hyoid else 1
-    lc_of = {name: first_lc + k for k, name in enumerate(model["controls"])}
+    lc_of = {name: first_lc + k for k, name in enumerate(model.controls)}
 
     desc = ", ".join(f"{k}={fmt(v)}" for k, v in lv.items() if v)
     head = (
-        f"tonguepipe run deck: scheme {model['scheme']}, mesh sha256 {model['mesh_hash'][:16]}, "
+        f"tonguepipe run deck: scheme {model.scheme}, mesh sha256 {model.mesh_hash[:16]}, "
         f"levels (MPa) {desc or 'none'}, stepping {stepping}"
         + (f", shift {', '.join(f'{k}=' + ','.join(fmt(x) for x in v) for k, v in shifts.items())} mm" if two_phase else "")
     )
@@ -146,6 +147,7 @@ def run_deck_text(
             el = template("material_muscle.xml")
             el.set("name", name)
             el.find("active_contraction/ascl").set("lc", str(lc_of[name]))
+            set_text(el, "active_contraction/Tmax", fmt(FULL_ACTIVATION_MPA))
         el.set("id", str(mat_id))
         mat_id += 1
         out.append(render(el, 2))
@@ -157,7 +159,7 @@ def run_deck_text(
         for (bone, dof), lc in sorted(SHIFT_CURVES.items(), key=lambda kv: kv[1]):
             d = shifts.get(bone, (0.0, 0.0, 0.0))["xyz".index(dof)] if two_phase else 0.0
             out.append(_curve(lc, f"shift_{bone}_{dof}", [(0.0, 0.0), (PHASE_S, d)]))
-    for name in model["controls"]:
+    for name in model.controls:
         a = lv[name] / FULL_ACTIVATION_MPA
         pts = [(0.0, 0.0), (PHASE_S, 0.0), (2 * PHASE_S, a)] if two_phase else [(0.0, 0.0), (PHASE_S, a)]
         out.append(_curve(lc_of[name], f"act_{name}", pts))
@@ -184,20 +186,19 @@ def write_run_deck(
     stresses: bool = False,
     plot: bool = False,
 ) -> Path:
-    """Write ``out_dir/run.feb`` for the model folder ``model_dir`` (docs/INTERFACES.md §3).
+    """Write the run deck ``out_dir/run.feb`` for the model folder ``model_dir`` (docs/INTERFACES.md §3).
 
     levels: MPa per control name (missing = 0; unknown names raise DeckError). shift_mm: None, a number
     (times the model's shift_per_mm: (0, s, −s) for hyoid and mandible, or s along the geniohyoid line
     for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: also write FEBio's
     plotfile (off by default: PLOT_NEVER keeps big studies small).
     """
-    model = load_model(model_dir)
+    model = ModelDir.read(model_dir)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    model_feb = Path(model["model_dir"]) / model.get("model_file", "model.feb")
-    rel = os.path.relpath(model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
+    rel = os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
     text = run_deck_text(
         model, levels, rel, stepping=stepping, shift_mm=shift_mm,
         record_every_step=record_every_step, stresses=stresses, plot=plot,
     )
-    return atomic_write_text(out_dir / "run.feb", text)
+    return atomic_write_text(RunDir(out_dir).deck, text)

@@ -25,6 +25,7 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
+from tonguepipe.layout.model import FRAGMENT_ROLES, ModelFiles
 
 from .stream import element_block, fibre_block, id_list, node_block
 from .templates import render, template
@@ -133,18 +134,13 @@ def aux_text(model: SharedModel) -> str:
     return "".join(f"<!-- {line} -->\n" for line in lines)
 
 
-def write_shared_model(model: SharedModel, out_dir: str | Path, base: str) -> dict[str, Path]:
-    """Write ``out_dir/model.feb`` and the four ``<base>_*.txt`` fragments; returns their paths by role."""
+def write_shared_model(model: SharedModel, files: ModelFiles, base: str) -> dict[str, Path]:
+    """Write the model folder's model.feb and its four ``<base>_*.txt`` fragments; returns their paths by role."""
     _check(model)
-    out_dir = Path(out_dir)
     geo, data, bnd, aux = geometry_text(model), elementdata_text(model), boundary_text(model), aux_text(model)
     comment = model.comment.replace("--", "- -")
     feb = "".join([XML_HEAD, '<febio_spec version="4.0">\n', f"\t<!-- {comment} -->\n", geo, data, bnd, "</febio_spec>\n"])
-    paths = {
-        "model": atomic_write_text(out_dir / "model.feb", feb),
-        "geometry": atomic_write_text(out_dir / f"{base}_geometry.txt", geo),
-        "elementdata": atomic_write_text(out_dir / f"{base}_elementdata.txt", data),
-        "boundaries": atomic_write_text(out_dir / f"{base}_boundaries.txt", bnd),
-        "aux": atomic_write_text(out_dir / f"{base}_aux.txt", aux),
-    }
+    paths = {"model": atomic_write_text(files.model_feb, feb)}
+    for role, text in zip(FRAGMENT_ROLES, (geo, data, bnd, aux), strict=True):
+        paths[role] = atomic_write_text(files.fragment(base, role), text)
     return paths

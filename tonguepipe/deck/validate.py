@@ -1,11 +1,14 @@
-"""Structural checks of a deck against what FEBio 4 expects (FEBIO.md §3c), run on our own output.
+"""``deck check``: is a deck one FEBio 4 runs as we mean it? (FEBIO.md §3c)
 
-``check_deck(path)`` returns a list of problems (empty = valid); ``validate_deck(path)`` raises DeckError
-with the first. Checked: spec version; required sections present and in FEBio's section order; node and
-element ids 1-based and contiguous; tet4 connectivity in range and positively oriented; every Elements
-part has a SolidDomain of the same name whose material exists; every fibre ElementData names a domain
-and has one lid 1..m per element of it; every trans-iso material has ``<fiber type="user"/>`` with
-fibre data; every ascl / bc load curve exists; every bc node set exists; material ids 1..n contiguous.
+The deck is read by the solver's reader (:func:`tonguepipe.deck.reader.read_deck`), which rejects what
+FEBio rejects: malformed XML, unknown sections, tags and attributes, undefined materials, load curves,
+node sets and nodes, missing fibre data, include problems. On what it returns, the checks of our own
+decks: spec 4.0; tet4 elements, positively oriented; node and element ids 1..n in order; material ids
+1..n; per-element fibres non-zero; ``c3 = 0`` flagged
+(NaN in FEBio >= 4.6); the logfile records ``ux;uy;uz``.
+
+``check_deck(path)`` returns the problems (empty = valid); ``validate_deck(path)`` raises DeckError with
+the first.
 """
 
 from __future__ import annotations
@@ -16,9 +19,7 @@ import numpy as np
 
 from tonguepipe.errors import DeckError
 
-from .reader import SECTION_ORDER, read_deck
-
-REQUIRED_SECTIONS = ("Module", "Control", "Material", "Mesh", "MeshDomains", "LoadData", "Output")
+from .reader import read_deck
 
 
 def _contiguous(ids: np.ndarray) -> bool:
@@ -26,78 +27,44 @@ def _contiguous(ids: np.ndarray) -> bool:
 
 
 def check_deck(path: str | Path) -> list[str]:
-    """Problems found in the deck at ``path`` (after following its from= includes)."""
-    from lxml import etree
-
+    """Problems found in the deck at ``path`` (after following its includes); [] when it is valid."""
     path = Path(path)
+    if not path.exists():
+        return [f"{path}: no such file"]
+    try:
+        fm = read_deck(path)
+    except DeckError as exc:
+        return [str(exc)]
     problems: list[str] = []
-    root = etree.parse(str(path)).getroot()
-    if root.get("version") != "4.0":
-        problems.append(f"febio_spec version is {root.get('version')!r}, not '4.0'")
-    d = read_deck(path)
-    for s in REQUIRED_SECTIONS:
-        if s not in d.sections:
-            problems.append(f"missing section <{s}>")
-    known = [s for s in d.sections if s in SECTION_ORDER]
-    if [SECTION_ORDER.index(s) for s in known] != sorted(SECTION_ORDER.index(s) for s in known):
-        problems.append(f"sections out of FEBio's order: {known}")
-    unknown = [s for s in d.sections if s not in SECTION_ORDER]
-    if unknown:
-        problems.append(f"unknown sections {unknown}")
-    if not _contiguous(d.node_ids):
+    if fm.spec != "4.0":
+        problems.append(f"febio_spec version is {fm.spec!r}, not '4.0'")
+    if not fm.materials:
+        problems.append("no materials")
+    if not _contiguous(fm.node_ids):
         problems.append("node ids are not 1..n_nodes in order")
-    if not _contiguous(d.elem_ids):
+    if not _contiguous(fm.elem_ids()):
         problems.append("element ids are not 1..n_el in order")
-    if d.tets.size:
-        if d.tets.min() < 0 or d.tets.max() >= len(d.points):
-            problems.append("element connectivity refers to undefined nodes")
-        else:
-            p = d.points[d.tets]
+    if any(d.elem_type != "tet4" for d in fm.domains):
+        problems.append("an Elements part is not tet4")
+    else:
+        for d in fm.domains:
+            p = fm.X[d.conn]
             vol = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0])
             if (vol <= 0).any():
-                problems.append(f"{int((vol <= 0).sum())} elements are not positively oriented")
-    if any(t != "tet4" for t in d.control.get("_elem_types", [])):
-        problems.append("an Elements part is not tet4")
-    for part in d.parts:
-        if part not in d.domains:
-            problems.append(f"Elements part {part!r} has no SolidDomain")
-    for dom, mat in d.domains.items():
-        if dom not in d.parts:
-            problems.append(f"SolidDomain {dom!r} names no Elements part")
-        if mat not in d.materials:
-            problems.append(f"SolidDomain {dom!r}: material {mat!r} is not defined")
-    mat_ids = sorted(m["id"] for m in d.materials.values())
+                problems.append(f"domain {d.name!r}: {int((vol <= 0).sum())} elements are not positively oriented")
+    mat_ids = sorted(m.mat_id for m in fm.materials.values())
     if mat_ids != list(range(1, len(mat_ids) + 1)):
         problems.append(f"material ids {mat_ids} are not 1..n")
-    for name, m in d.materials.items():
-        if m["ascl_lc"] is not None and m["ascl_lc"] not in d.curves:
-            problems.append(f"material {name!r}: ascl load curve {m['ascl_lc']} is not defined")
-        if m["type"] == "trans iso Mooney-Rivlin":
-            doms = [dn for dn, mn in d.domains.items() if mn == name]
-            if m["fiber"] is None:
-                problems.append(f"material {name!r}: trans iso Mooney-Rivlin needs a <fiber> property")
-            for dn in doms:
-                if dn in d.fibres and m["fiber"] != "user":
-                    problems.append(f"material {name!r}: fibre ElementData for {dn!r} needs <fiber type=\"user\"/>")
-                if m["fiber"] == "user" and dn not in d.fibres:
-                    problems.append(f"material {name!r}: domain {dn!r} has no fibre ElementData")
-            if m["params"].get("c3") in ("0", "0.0"):
-                problems.append(f"material {name!r}: c3 = 0 is NaN in FEBio >= 4.6 (write 1e-12)")
-    for es, f in d.fibres.items():
-        if es not in d.domains:
-            problems.append(f"ElementData elem_set {es!r} is not a domain name")
+    for d in fm.domains:
+        m = fm.materials.get(d.material or "")
+        if m is None or m.kind != "trans-iso-mooney-rivlin":
             continue
-        a, b = d.parts.get(es, (0, 0))
-        if len(f) != b - a or not _contiguous(d.fibre_lids[es]):
-            problems.append(f"ElementData {es!r}: {len(f)} fibres with lids not 1..{b - a}")
-        if len(f) and not np.all(np.linalg.norm(f, axis=1) > 0):
-            problems.append(f"ElementData {es!r}: zero fibre vectors")
-    for bc in d.bcs:
-        if bc["node_set"] not in d.node_sets:
-            problems.append(f"bc {bc['name']!r}: node set {bc['node_set']!r} is not defined")
-        if bc["lc"] is not None and bc["lc"] not in d.curves:
-            problems.append(f"bc {bc['name']!r}: load curve {bc['lc']} is not defined")
-    if not any(r["kind"] == "node_data" and "ux" in r.get("data", "") for r in d.logfile):
+        if d.fibres is not None and not np.all(np.linalg.norm(d.fibres, axis=1) > 0):
+            problems.append(f"domain {d.name!r}: zero fibre vectors")
+    for m in fm.materials.values():
+        if m.kind == "trans-iso-mooney-rivlin" and m.params.get("c3", 1.0) == 0:
+            problems.append(f"material {m.name!r}: c3 = 0 is NaN in FEBio >= 4.6 (write 1e-12)")
+    if not any(r.kind == "node" and r.variables[:3] == ["ux", "uy", "uz"] for r in fm.outputs):
         problems.append("logfile does not record ux;uy;uz")
     return problems
 
@@ -107,4 +74,5 @@ def validate_deck(path: str | Path) -> None:
     problems = check_deck(path)
     if problems:
         more = f" (and {len(problems) - 1} more)" if len(problems) > 1 else ""
-        raise DeckError(f"{path}: {problems[0]}{more}")
+        first = problems[0] if problems[0].startswith(str(path)) else f"{path}: {problems[0]}"
+        raise DeckError(f"{first}{more}")

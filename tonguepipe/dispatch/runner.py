@@ -17,9 +17,7 @@ from pathlib import Path
 from tonguepipe.backends.base import SolverRun, get_backend
 from tonguepipe.errors import InputFileError, TonguepipeError
 from tonguepipe.harvest import parse_log
-from tonguepipe.studies.study import DONE_FILE, FALLBACK_DIR, atomic_write_text
-
-LOG_NAME = "run.log"
+from tonguepipe.layout.study import RunDir
 
 
 @dataclass(frozen=True)
@@ -77,18 +75,18 @@ def execute_run(task: RunTask) -> dict:
     attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver).
     """
     t_start = time.perf_counter()
-    run_dir = Path(task.run_dir)
+    run = RunDir(Path(task.run_dir))
+    run_dir = run.folder
     backend = get_backend(task.backend, **dict(task.backend_options))
-    stale = run_dir / DONE_FILE
-    if stale.exists():
-        stale.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
+    if run.done.exists():
+        run.done.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
     attempts = []
-    decks = [("auto", run_dir / "run.feb")]
-    if task.fallback and (run_dir / FALLBACK_DIR / "run.feb").is_file():
-        decks.append(("fixed", run_dir / FALLBACK_DIR / "run.feb"))
+    decks = [("auto", run.deck)]
+    if task.fallback and run.fallback_deck.is_file():
+        decks.append(("fixed", run.fallback_deck))
     for stepping, deck in decks:
-        log = deck.parent / LOG_NAME
-        for old in (log, log.with_name(LOG_NAME + ".gz")):
+        log = run.log_of(deck)
+        for old in (log, log.with_name(log.name + ".gz")):
             if old.exists():
                 old.unlink()
         cpu0 = _cpu_seconds()
@@ -125,9 +123,9 @@ def execute_run(task: RunTask) -> dict:
 
         archive_run(run_dir, done, log=parsed[-1])
     done["overhead"] = round(time.perf_counter() - t_start - solver_wall, 4)
-    with open(run_dir / "history.jsonl", "a") as fh:
+    with open(run.history, "a") as fh:
         fh.write(json.dumps({k: done[k] for k in ("status", "reason", "wall_time", "backend", "finished")}) + "\n")
-    atomic_write_text(run_dir / DONE_FILE, json.dumps(done, indent=1))  # last: the run is now finished
+    run.write_done(done)  # last: the run is now finished
     return done
 
 

@@ -12,8 +12,9 @@ import subprocess
 import sys
 from pathlib import Path
 
+from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DispatchError
-from tonguepipe.studies import Study, atomic_write_text
+from tonguepipe.studies import Study
 
 from .plan import RunSummary, select_tasks
 
@@ -27,7 +28,7 @@ def job_script(st: Study, *, n_tasks: int, backend: str, timeout: float | None, 
                force: bool = False) -> str:
     """The text of the sbatch script for ``n_tasks`` array tasks."""
     folder = st.folder.resolve()
-    logs = folder / "slurm"
+    logs = st.files.slurm.resolve()
     cmd = [*shlex.split(tonguepipe_command()), "study", "run", str(folder), "--target", "local", "--jobs", "1",
            "--threads", str(threads), "--backend", backend, "--quiet"]
     if timeout:
@@ -61,7 +62,7 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     if not todo:
         return summary
     n_tasks = max(1, min(jobs, len(todo)))
-    folder = st.folder / "slurm"
+    folder = st.files.slurm
     folder.mkdir(exist_ok=True)
     script = folder / "job.sh"
     atomic_write_text(script, job_script(st, n_tasks=n_tasks, backend=backend, timeout=timeout, threads=threads,

@@ -9,6 +9,9 @@ Layout as FEBio 4.11 writes it (FEBIO.md §3d), so that one harvester reads both
 * the end-of-run counters with the value at column 55;
 * ``N O R M A L   T E R M I N A T I O N`` / ``E R R O R   T E R M I N A T I O N``.
 
+:func:`parse_log` reads either solver's log back (records, counters, termination): the one log
+parser of the project.
+
 Files are written to a temporary file in the same folder and renamed into place on ``close()``
 (atomic); separate record files (``file=``) go to the log's folder (the deck's folder when there is no
 log file).
@@ -16,14 +19,19 @@ log file).
 
 from __future__ import annotations
 
+import gzip
 import os
+import re
 import sys
 import tempfile
+import zlib
+from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
 
-from .fe_model import FEModel, OutputRequest
+from .fe_model import FebError, FEModel, OutputRequest
 
 RULE = "=" * 75
 BANNER = (
@@ -302,52 +310,245 @@ def _von_mises(s6: np.ndarray) -> np.ndarray:
 
 
 # ------------------------------------------------------------------------------------------------
+# the reader: one parser for both solvers' logs (the pipeline's harvest reads through it)
 
-def read_log(text: str) -> dict:
-    """Parse a FEBio-format log (ours or FEBio's): records and end-of-run counters.
+NORMAL = "normal"
+ERROR = "error"
+UNFINISHED = "none"  # no termination banner: the solver crashed or was killed
+COUNTER_LABELS = (
+    "Number of time steps completed",
+    "Total number of equilibrium iterations",
+    "Total number of right hand evaluations",
+    "Total number of stiffness reformations",
+)
+_RECORD_RE = re.compile(r"^Data Record #(\d+)\s*$")
+_ROW_RE = re.compile(r"^\s*[+-]?\d+[ ,;\t]")
 
-    Returns {"records": [{"k", "step", "time", "data", "ids" (n,), "values" (n, v)}...],
-    "counters": {"time_steps", "iterations", "rhs", "reforms"}, "normal": bool, "error": bool}.
-    A record ends at the first line that is not ``id value...`` (FEBio's last record may have no
-    closing blank line).
+
+class LogReadError(FebError):
+    """A log file is missing, unreadable or malformed."""
+
+
+def is_data_row(line: str) -> bool:
+    """Whether a log line is a data row (``<id> v1 v2 ...``)."""
+    return _ROW_RE.match(line) is not None
+
+
+@dataclass
+class Record:
+    """One data record: ``Data Record #k`` at ``step``/``time``; ``ids`` (n,) FEBio ids, ``values`` (n, m)."""
+
+    number: int
+    step: int
+    time: float
+    data: str
+    rows: list[str] = field(repr=False, default_factory=list)
+    file: str | None = None
+
+    @cached_property
+    def _table(self) -> np.ndarray:
+        if not self.rows:
+            return np.zeros((0, 1 + len(self.columns)))
+        text = " ".join(self.rows).replace(",", " ").replace(";", " ").replace("\t", " ")
+        try:
+            flat = np.array(text.split(), dtype=np.float64)
+        except ValueError:
+            raise LogReadError(f"data record #{self.number} ({self.data}) has a non-numeric value") from None
+        n = len(self.rows)
+        if flat.size % n:
+            raise LogReadError(f"data record #{self.number} ({self.data}) has ragged rows")
+        return flat.reshape(n, flat.size // n)
+
+    @property
+    def columns(self) -> list[str]:
+        return [c.strip() for c in self.data.split(";") if c.strip()]
+
+    @property
+    def ids(self) -> np.ndarray:
+        return self._table[:, 0].astype(np.int64)
+
+    @property
+    def values(self) -> np.ndarray:
+        return self._table[:, 1:]
+
+
+@dataclass
+class LogResult:
+    """What a log says: records in file order, counters (steps, iterations, RHS evaluations,
+    reformations; None where the summary is missing), termination (normal/error/none), the count of
+    negative-Jacobian messages, FEBio's total elapsed time (s, or None) and the error lines seen."""
+
+    path: Path | None
+    records: list[Record]
+    counters: tuple[int, int, int, int] | None
+    termination: str
+    negative_jacobians: int = 0
+    elapsed: float | None = None
+    errors: list[str] = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return self.termination == NORMAL
+
+    def final(self, data: str = "ux;uy;uz") -> Record | None:
+        """The last record whose data string is ``data`` (None if there is none)."""
+        want = data.replace(" ", "")
+        for rec in reversed(self.records):
+            if rec.data.replace(" ", "") == want:
+                return rec
+        return None
+
+    @property
+    def reason(self) -> str:
+        """A short failure reason ('' when the run terminated normally)."""
+        if self.ok:
+            return ""
+        if self.negative_jacobians:
+            return "negative Jacobian"
+        if self.termination == ERROR:
+            return "error termination"
+        return "crash (no termination line in the log)"
+
+
+def read_text(path: Path) -> str:
+    """A log's text; ``.gz`` logs are decompressed. :class:`LogReadError` if missing or unreadable."""
+    try:
+        if path.suffix == ".gz":
+            with gzip.open(path, "rt", errors="replace") as fh:
+                return fh.read()
+        return path.read_text(errors="replace")
+    except (OSError, EOFError, zlib.error) as exc:
+        raise LogReadError(f"{path}: cannot read the log ({exc})") from exc
+
+
+def parse_log(path: str | os.PathLike) -> LogResult:
+    """Parse a FEBio-format logfile (``.log`` or ``.log.gz``; FEBio's own or ours), with the separate
+    files of its ``file=`` records (looked for beside the log)."""
+    path = Path(path)
+    return parse_log_text(read_text(path), path)
+
+
+def parse_log_text(text: str, path: Path | None = None) -> LogResult:
+    """Parse a log's text (``path``: where it came from, for messages and ``file=`` records).
+
+    A record is its 5 header lines then rows ``id v1 … vN``; it ends at the first line that is not a row
+    (FEBio writes the last record after the end-of-run statistics with no closing blank line when the last
+    step is off the output stride, FEBIO.md §3g), so the whole text is scanned.
     """
     lines = text.splitlines()
-    records = []
-    i = 0
-    keys = {"Number of time steps completed": "time_steps",
-            "Total number of equilibrium iterations": "iterations",
-            "Total number of right hand evaluations": "rhs",
-            "Total number of stiffness reformations": "reforms"}
-    counters: dict[str, int] = {}
-    while i < len(lines):
-        ln = lines[i]
-        if ln.startswith("Data Record #"):
-            k = int(ln.split("#")[1])
-            step = int(lines[i + 2].split("=")[1])
-            t = float(lines[i + 3].split("=")[1])
-            data = lines[i + 4].split("=", 1)[1].strip()
-            j = i + 5
-            ids, vals = [], []
-            while j < len(lines):
-                parts = lines[j].split()
-                if not parts or not parts[0].isdigit():
-                    break
-                try:
-                    row = [float(p) for p in parts[1:]]
-                except ValueError:
-                    break
-                ids.append(int(parts[0]))
-                vals.append(row)
-                j += 1
-            records.append({"k": k, "step": step, "time": t, "data": data,
-                            "ids": np.array(ids, dtype=np.int64), "values": np.array(vals)})
-            i = j
+    records: list[Record] = []
+    counters: list[int | None] = [None] * 4
+    termination = UNFINISHED
+    negative = 0
+    elapsed = None
+    errors: list[str] = []
+    i, n = 0, len(lines)
+    while i < n:
+        line = lines[i]
+        m = _RECORD_RE.match(line)
+        if m:
+            rec, i = _read_record(lines, i, int(m.group(1)), path)
+            records.append(rec)
             continue
-        s = ln.strip()
-        for label, key in keys.items():
-            if s.startswith(label):
-                counters[key] = int(float(ln[54:].strip().lstrip(":").strip() or s.split(":")[-1]))
+        s = line.strip()
+        if s:
+            _scan_line(s, counters, errors)
+            if "negative jacobian" in s.lower():
+                negative += 1
+            elif s.startswith("N O R M A L   T E R M I N A T I O N"):
+                termination = NORMAL
+            elif s.startswith("E R R O R   T E R M I N A T I O N"):
+                termination = ERROR
+            elif s.startswith("Total elapsed time"):
+                mm = re.search(r"\(([\d.eE+-]+) sec\)", s)
+                elapsed = float(mm.group(1)) if mm else None
         i += 1
-    return {"records": records, "counters": counters,
-            "normal": "N O R M A L   T E R M I N A T I O N" in text,
-            "error": "E R R O R   T E R M I N A T I O N" in text}
+    if path is not None:
+        for rec in records:
+            if rec.file is not None:
+                _load_separate_file(rec, path.parent)
+    have = all(c is not None for c in counters)
+    return LogResult(
+        path=path,
+        records=records,
+        counters=tuple(counters) if have else None,  # type: ignore[arg-type]
+        termination=termination,
+        negative_jacobians=negative,
+        elapsed=elapsed,
+        errors=errors,
+    )
+
+
+def _scan_line(s: str, counters: list[int | None], errors: list[str]) -> None:
+    for k, label in enumerate(COUNTER_LABELS):
+        if s.startswith(label):
+            # FEBio puts the value at column 55; splitting on ':' reads the same and tolerates tabs.
+            try:
+                counters[k] = int(s.rsplit(":", 1)[1].strip())
+            except (IndexError, ValueError):
+                pass
+            return
+    if s.startswith("*") and len(s) > 4 and "ERROR" not in s and "*****" not in s:
+        text = s.strip("* ").strip()
+        if text and len(errors) < 20:
+            errors.append(text)
+
+
+def _read_record(lines: list[str], i: int, number: int, path: Path | None) -> tuple[Record, int]:
+    """Read the record whose ``Data Record #`` line is ``lines[i]``; returns it and the next index."""
+    header: dict[str, str] = {}
+    j = i + 1
+    while j < len(lines) and j <= i + 6:
+        s = lines[j].strip()
+        if s.startswith("=") or not s:
+            j += 1
+            continue
+        key, sep, val = s.partition("=")
+        if not sep or key.strip() not in ("Step", "Time", "Data", "File"):
+            break
+        header[key.strip()] = val.strip()
+        j += 1
+    try:
+        step, time = int(header["Step"]), float(header["Time"])
+    except (KeyError, ValueError) as exc:
+        raise LogReadError(f"{path or 'log'}: line {i + 1}: data record #{number} has a bad header") from exc
+    rows = []
+    while j < len(lines) and _ROW_RE.match(lines[j]):
+        rows.append(lines[j])
+        j += 1
+    rec = Record(number=number, step=step, time=time, data=header.get("Data", ""), rows=rows,
+                 file=header.get("File"))
+    return rec, j
+
+
+def _load_separate_file(rec: Record, folder: Path) -> None:
+    """Fill a ``file=`` record's rows from its separate file: the block of the same step (``*Step  = n``)."""
+    p = folder / rec.file
+    if not p.is_file():
+        return
+    blocks = read_text(p).split("*Step")
+    for block in blocks[1:]:
+        head, _, body = block.partition("\n")
+        try:
+            step = int(head.split("=")[1])
+        except (IndexError, ValueError):
+            continue
+        if step == rec.step:
+            rec.rows = [ln for ln in body.splitlines() if _ROW_RE.match(ln)]
+
+
+_COUNTER_KEYS = ("time_steps", "iterations", "rhs", "reforms")
+
+
+def read_log(text: str) -> dict:
+    """A log's text as plain data (a view of :func:`parse_log_text`, for tests and scripts).
+
+    Returns {"records": [{"k", "step", "time", "data", "ids" (n,), "values" (n, v)}...],
+    "counters": {"time_steps", "iterations", "rhs", "reforms"} (those present), "normal": bool, "error": bool}.
+    """
+    lg = parse_log_text(text)
+    records = [{"k": r.number, "step": r.step, "time": r.time, "data": r.data, "ids": r.ids, "values": r.values}
+               for r in lg.records]
+    counters = dict(zip(_COUNTER_KEYS, lg.counters, strict=True)) if lg.counters else {}
+    return {"records": records, "counters": counters, "normal": lg.termination == NORMAL,
+            "error": lg.termination == ERROR}

@@ -1,22 +1,16 @@
-"""Studies: designs (SPEC §6) -> a study folder of content-addressed runs (see :mod:`.study`)."""
+"""Studies: designs (SPEC §6) -> a study folder of content-addressed runs.
 
+:mod:`.designs` (the named designs), :mod:`.create` (``create_study``), :mod:`.study` (a study read back),
+:mod:`.status` (what its run folders say). File names: :mod:`tonguepipe.layout.study`.
+"""
+
+from tonguepipe.layout.study import read_done
+
+from .create import MAX_RUNS, Plan, create_study, estimate
 from .designs import DESIGNS, Design, d3_from_patterns, factorial, make_design, read_csv_design, validate
-from .study import (
-    DONE_FILE,
-    FALLBACK_DIR,
-    MAX_RUNS,
-    Plan,
-    Study,
-    atomic_write_text,
-    create_study,
-    estimate,
-    load_study,
-    read_done,
-    read_feb_mesh,
-)
+from .study import Study, load_study
 
 __all__ = [
-    "DESIGNS", "DONE_FILE", "Design", "FALLBACK_DIR", "MAX_RUNS", "Plan", "Study", "atomic_write_text",
-    "create_study", "d3_from_patterns", "estimate", "factorial", "load_study", "make_design",
-    "read_csv_design", "read_done", "read_feb_mesh", "validate",
+    "DESIGNS", "Design", "MAX_RUNS", "Plan", "Study", "create_study", "d3_from_patterns", "estimate",
+    "factorial", "load_study", "make_design", "read_csv_design", "read_done", "validate",
 ]

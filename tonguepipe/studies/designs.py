@@ -17,9 +17,10 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import StudyError
+from tonguepipe.model import FULL_ACTIVATION_MPA
 
-FULL = 0.35  # MPa: full activation (Tmax of Table 4.2)
-HALF = 0.175
+FULL = FULL_ACTIVATION_MPA  # MPa: full activation (Tmax of Table 4.2)
+HALF = FULL / 2
 MAX_LEVEL = 1.0  # MPa: the largest level a design may ask for
 SYMMETRIC = ("GG", "HG", "SG", "TV", "VR", "SL", "IL")
 

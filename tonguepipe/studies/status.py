@@ -7,7 +7,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .study import Study, load_study, read_done
+from tonguepipe.layout.study import read_done
+
+from .study import Study, load_study
 
 
 @dataclass
@@ -59,7 +61,7 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
         elif len(done.get("attempts", [])) > 1:
             retried += 1
     harvested = None
-    store = st.folder / "results.h5"
+    store = st.files.store
     if store.exists():
         try:
             from tonguepipe.store import open_results

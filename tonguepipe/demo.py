@@ -6,7 +6,6 @@ Each step writes into ``out`` and is skipped when its output is already there (r
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -54,9 +53,12 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
         steps[name] = time.perf_counter() - t
         say(f"{name}: {steps[name]:.1f} s")
 
+    from tonguepipe.layout.model import ModelDir, ModelFiles
+    from tonguepipe.layout.study import StudyDir
+
     step("phantom", (anatomy / "anatomy.toml").is_file(), lambda: _phantom(anatomy))
     step("mesh", (mesh / "mesh.json").is_file(), lambda: _mesh(anatomy, mesh, nodes))
-    step("assign", (model / "model.json").is_file(), lambda: _assign(mesh, anatomy, model))
+    step("assign", ModelFiles(model).is_complete(), lambda: _assign(mesh, anatomy, model))
 
     from tonguepipe.dispatch import run_study
     from tonguepipe.harvest import harvest_study
@@ -64,7 +66,7 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     from tonguepipe.studies import create_study, load_study
 
     name = design.lower()
-    step("study", (out / name / "study.json").is_file(),
+    step("study", StudyDir(out / name).is_study(),
          lambda: create_study(name, design=design, model_dir=model, root=out))
     st = load_study(out / name)
     if on_start is not None:
@@ -77,8 +79,7 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     t = time.perf_counter()
     harvest_study(st.folder)
     steps["harvest"] = time.perf_counter() - t
-    model_meta = json.loads((model / "model.json").read_text())
-    tip_node = int(model_meta["tip_node"])
+    tip_node = ModelDir.read(model).tip_node
     with open_results(st.folder) as r:
         ok, failed = int(r.ok.sum()), int((r.status == "failed").sum())
         failures = {rid: msg for rid, msg, s in zip(r.run_id, r.message, r.status, strict=True) if s == "failed"}

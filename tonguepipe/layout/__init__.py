@@ -1,0 +1,9 @@
+"""The on-disk folders, one module each: the only code that knows their file names.
+
+* :mod:`.model`: a model folder (``tonguepipe assign --out``): :class:`~.model.ModelDir`, read and written
+  here, with its mesh as arrays (``mesh.npz``, :class:`~.model.ModelMesh`).
+* :mod:`.study`: a study folder and its run folders: :class:`~.study.StudyDir`, :class:`~.study.RunDir`,
+  the run-id and study-name rules, ``done.json``.
+
+A shared leaf like :mod:`tonguepipe.errors`: every stage may import it; it imports no stage.
+"""

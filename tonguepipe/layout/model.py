@@ -1,0 +1,285 @@
+"""A model folder (docs/INTERFACES.md §3): its file names, ``model.json`` read and written, ``mesh.npz``.
+
+Files of a model folder written by ``tonguepipe assign`` (the deck stage writes ``model.feb`` and the
+App. A.2 fragments through these paths)::
+
+    model.feb            the shared Mesh, MeshDomains, MeshData, Boundary (read by run decks via from=)
+    model.json           the description below (written last: a folder without it is not a model)
+    mesh.npz             the mesh as model.feb holds it, as arrays (:class:`ModelMesh`): no module
+                         parses model.feb to get the mesh back
+    surface_nodes.txt    0-based ids of the boundary nodes, one per line
+    element_order.txt    FEBio element id k+1 -> 0-based mesh element, one per line
+    assignment.npz       per-element arrays of AssignProperties, in mesh order
+    model.vtu            the model for ParaView (written by the export stage)
+    <base>_geometry.txt, _elementdata.txt, _boundaries.txt, _aux.txt   the dissertation's fragments
+
+``model.json`` contract keys: scheme, controls, control_elements, n_nodes, n_el, mesh_hash, tip_node,
+surface_nodes_file, fixed_nodes, hyoid, node_ids_1based; further keys are descriptive (domains,
+shift_per_mm, muscle counts and volumes, ...) and kept in :attr:`ModelDir.info`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
+from tonguepipe.errors import InputFileError
+
+MODEL_FEB = "model.feb"
+MODEL_JSON = "model.json"
+MESH_NPZ = "mesh.npz"
+SURFACE_NODES = "surface_nodes.txt"
+ELEMENT_ORDER = "element_order.txt"
+ASSIGNMENT = "assignment.npz"
+MODEL_VTU = "model.vtu"
+FRAGMENT_ROLES = ("geometry", "elementdata", "boundaries", "aux")
+
+#: model.json keys every model has, with their JSON types.
+REQUIRED = {
+    "scheme": str,
+    "controls": list,
+    "control_elements": dict,
+    "n_nodes": int,
+    "n_el": int,
+    "mesh_hash": str,
+    "tip_node": int,
+    "surface_nodes_file": str,
+    "fixed_nodes": dict,
+    "hyoid": bool,
+    "node_ids_1based": bool,
+}
+
+
+@dataclass(frozen=True)
+class ModelFiles:
+    """The paths of a model folder (whether or not the files exist yet)."""
+
+    folder: Path
+
+    @property
+    def model_feb(self) -> Path:
+        return self.folder / MODEL_FEB
+
+    @property
+    def model_json(self) -> Path:
+        return self.folder / MODEL_JSON
+
+    @property
+    def mesh_npz(self) -> Path:
+        return self.folder / MESH_NPZ
+
+    @property
+    def surface_nodes(self) -> Path:
+        return self.folder / SURFACE_NODES
+
+    @property
+    def element_order(self) -> Path:
+        return self.folder / ELEMENT_ORDER
+
+    @property
+    def assignment(self) -> Path:
+        return self.folder / ASSIGNMENT
+
+    @property
+    def vtu(self) -> Path:
+        return self.folder / MODEL_VTU
+
+    def fragment(self, base: str, role: str) -> Path:
+        """``<base>_<role>.txt``, role one of :data:`FRAGMENT_ROLES`."""
+        return self.folder / f"{base}_{role}.txt"
+
+    def is_complete(self) -> bool:
+        """Whether the folder holds a whole model (model.json is written last)."""
+        return self.model_json.is_file() and self.model_feb.is_file() and self.mesh_npz.is_file()
+
+
+@dataclass(frozen=True)
+class ModelMesh:
+    """The mesh of a model as its model.feb holds it.
+
+    points (n_nodes, 3) mm; node_ids (n_nodes,) FEBio ids; tets (n_el, 4) 0-based node rows, in FEBio
+    element order (row k is element id k+1; the shared model groups elements by domain); element_order
+    (n_el,) the mesh element index of row k; domain (n_el,) index into :attr:`ModelDir.domains`;
+    fibres (n_el, 3) unit fibre of row k (zeros for passive elements); surface_nodes (n_surf,) 0-based;
+    fixed_nodes (n_fixed,) 0-based.
+    """
+
+    points: np.ndarray
+    node_ids: np.ndarray
+    tets: np.ndarray
+    element_order: np.ndarray
+    domain: np.ndarray
+    fibres: np.ndarray
+    surface_nodes: np.ndarray
+    fixed_nodes: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))
+
+    @property
+    def n_nodes(self) -> int:
+        return int(len(self.points))
+
+    @property
+    def n_el(self) -> int:
+        return int(len(self.tets))
+
+    def check(self, where: object = "mesh") -> ModelMesh:
+        """InputFileError if the arrays do not fit together."""
+        n, m = self.n_nodes, self.n_el
+        problems = []
+        if self.points.shape != (n, 3) or not np.isfinite(self.points).all():
+            problems.append("points must be finite (n_nodes, 3)")
+        if self.node_ids.shape != (n,):
+            problems.append("node_ids must be (n_nodes,)")
+        if self.tets.shape != (m, 4) or (m and (self.tets.min() < 0 or self.tets.max() >= n)):
+            problems.append("tets must be (n_el, 4) rows of points")
+        for name in ("element_order", "domain"):
+            if getattr(self, name).shape != (m,):
+                problems.append(f"{name} must be (n_el,)")
+        if self.fibres.shape != (m, 3):
+            problems.append("fibres must be (n_el, 3)")
+        for name in ("surface_nodes", "fixed_nodes"):
+            ids = getattr(self, name)
+            if ids.ndim != 1 or (ids.size and (ids.min() < 0 or ids.max() >= n)):
+                problems.append(f"{name} must be 0-based node ids")
+        if problems:
+            raise InputFileError(f"{where}: {'; '.join(problems)}")
+        return self
+
+    def save(self, path: Path) -> Path:
+        buf = io.BytesIO()
+        np.savez_compressed(buf, **{k: getattr(self, k) for k in _MESH_KEYS})
+        return atomic_write_bytes(path, buf.getvalue())
+
+    @classmethod
+    def load(cls, path: Path) -> ModelMesh:
+        try:
+            with np.load(path) as z:
+                arrays = {k: z[k] for k in _MESH_KEYS}
+        except FileNotFoundError:
+            raise InputFileError(f"{path}: the model has no {MESH_NPZ} (a model folder from an older "
+                                 "tonguepipe: run `tonguepipe assign` again)") from None
+        except (OSError, ValueError, KeyError, EOFError) as exc:  # zip errors are OSError/ValueError
+            raise InputFileError(f"{path}: unreadable mesh arrays ({type(exc).__name__}: {exc})") from None
+        return cls(**arrays).check(path)
+
+
+_MESH_KEYS = ("points", "node_ids", "tets", "element_order", "domain", "fibres", "surface_nodes", "fixed_nodes")
+
+
+@dataclass(frozen=True)
+class ModelDir:
+    """A model folder, read back from its model.json (validated) — see the module docstring.
+
+    ``info`` is the whole model.json (descriptive keys included); the fields are its contract.
+    """
+
+    files: ModelFiles
+    scheme: str
+    controls: tuple[str, ...]
+    domains: tuple[str, ...]
+    control_elements: dict
+    n_nodes: int
+    n_el: int
+    mesh_hash: str
+    tip_node: int
+    hyoid: bool
+    fixed_nodes: dict
+    shift_per_mm: dict
+    info: dict
+
+    @property
+    def folder(self) -> Path:
+        return self.files.folder
+
+    @classmethod
+    def read(cls, folder: str | os.PathLike) -> ModelDir:
+        """The model folder ``folder`` (or its model.json); InputFileError naming the file and the problem."""
+        p = Path(folder)
+        files = ModelFiles(p.parent if p.name == MODEL_JSON else p)
+        path = files.model_json
+        if not path.is_file():
+            raise InputFileError(f"{path}: no {MODEL_JSON} (make one with `tonguepipe assign --out {files.folder}`)")
+        try:
+            data = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
+            raise InputFileError(f"{path}: not valid JSON ({exc})") from exc
+        if not isinstance(data, dict):
+            raise InputFileError(f"{path}: not a JSON object")
+        for key, typ in REQUIRED.items():
+            if key not in data:
+                raise InputFileError(f"{path}: missing key {key!r}")
+            if not isinstance(data[key], typ) or (typ is int and isinstance(data[key], bool)):
+                raise InputFileError(f"{path}: key {key!r} must be {typ.__name__}")
+        if set(data["control_elements"]) != set(data["controls"]):
+            raise InputFileError(f"{path}: control_elements does not name the same controls as controls")
+        if not 0 <= data["tip_node"] < data["n_nodes"]:
+            raise InputFileError(f"{path}: tip_node {data['tip_node']} is not a node of the mesh")
+        if not files.model_feb.is_file():
+            raise InputFileError(f"{files.model_feb}: the shared model named by {path} is missing")
+        controls = tuple(str(c) for c in data["controls"])
+        return cls(
+            files=files,
+            scheme=data["scheme"],
+            controls=controls,
+            domains=tuple(data.get("domains") or (*controls, "mucosa")),
+            control_elements=dict(data["control_elements"]),
+            n_nodes=data["n_nodes"],
+            n_el=data["n_el"],
+            mesh_hash=data["mesh_hash"],
+            tip_node=data["tip_node"],
+            hyoid=data["hyoid"],
+            fixed_nodes=dict(data["fixed_nodes"]),
+            shift_per_mm=dict(data.get("shift_per_mm") or {}),
+            info=data,
+        )
+
+    @staticmethod
+    def write(folder: str | os.PathLike, info: dict, mesh: ModelMesh,
+              assignment: dict[str, np.ndarray] | None = None) -> ModelDir:
+        """Write the model's arrays and text files beside its model.feb, then model.json (last).
+
+        ``info``: the model.json keys (the file-name keys are filled in here); ``mesh``: its
+        :class:`ModelMesh`; ``assignment``: per-element arrays in mesh order (assignment.npz).
+        """
+        files = ModelFiles(Path(folder))
+        files.folder.mkdir(parents=True, exist_ok=True)
+        mesh.check(files.mesh_npz)
+        mesh.save(files.mesh_npz)
+        atomic_write_text(files.element_order, "\n".join(map(str, mesh.element_order.tolist())) + "\n")
+        atomic_write_text(files.surface_nodes, "\n".join(map(str, mesh.surface_nodes.tolist())) + "\n")
+        names = {"surface_nodes_file": SURFACE_NODES, "model_file": MODEL_FEB, "element_order_file": ELEMENT_ORDER,
+                 "mesh_file": MESH_NPZ}
+        if assignment is not None:
+            buf = io.BytesIO()
+            np.savez_compressed(buf, **assignment)
+            atomic_write_bytes(files.assignment, buf.getvalue())
+            names["assignment_file"] = ASSIGNMENT
+        data = {**info, **names}
+        atomic_write_text(files.model_json, json.dumps(data, indent=1, sort_keys=False) + "\n")
+        return ModelDir.read(files.folder)
+
+    def mesh(self) -> ModelMesh:
+        """The mesh arrays (mesh.npz); InputFileError if missing or not this model's."""
+        m = ModelMesh.load(self.files.mesh_npz)
+        if (m.n_nodes, m.n_el) != (self.n_nodes, self.n_el):
+            raise InputFileError(f"{self.files.mesh_npz}: {m.n_nodes} nodes and {m.n_el} elements, but "
+                                 f"{self.files.model_json} says {self.n_nodes} and {self.n_el}")
+        return m
+
+    def model_hash(self) -> str:
+        """sha256 of model.feb: what a run's id is built on."""
+        return sha256_file(self.files.model_feb)
+
+
+def sha256_file(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        while chunk := fh.read(1 << 20):
+            h.update(chunk)
+    return h.hexdigest()

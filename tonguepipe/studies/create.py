@@ -1,0 +1,295 @@
+"""Creating a study: the shared model copied in, the design written, two decks per run, content-addressed.
+
+Layout of what is written: :mod:`tonguepipe.layout.study`. A run's id is the first 16 hex digits of the
+sha256 of its two decks and of the shared model (so the same pattern on the same model is the same run);
+decks are written into a staging folder beside the run folders, hashed, then moved to ``runs/<run_id>``.
+``study.json`` is written last: a folder without it is not a study.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import shutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+
+from tonguepipe.atomic import atomic_write_text
+from tonguepipe.errors import StudyError
+from tonguepipe.layout.model import ModelDir, ModelFiles
+from tonguepipe.layout.study import RunDir, StudyDir
+
+from .designs import Design, make_design
+from .study import design_csv_text
+
+#: Designs larger than this need --force (D2's 2,186 runs pass; a 3^14 factorial does not).
+MAX_RUNS = 3000
+#: Rough solver cost for the dry-run estimate: seconds per node per run on one core. Measured: the bundled
+#: solver on the 3,094-node demo mesh, 2.8 s per D1 run (0.9 ms/node); FEBio on the 1,886-node DEV deck
+#: 1.8-2.9 s (1-1.5 ms/node). Bigger meshes cost more per node (sparse factorisation): 1.5 ms is a floor.
+SECONDS_PER_NODE = 1.5e-3
+
+
+def _durable(path: Path, text: str) -> None:
+    """Study files: atomic and fsync'ed, so a created study survives a crash."""
+    atomic_write_text(path, text, durable=True)
+
+
+def resolve_model(*, model_dir: str | os.PathLike | None, mesh: str | os.PathLike | None,
+                  anatomy: str | os.PathLike | None, scheme: str, hyoid: bool, out: Path) -> Path:
+    """The model to copy into the study: ``model_dir`` as is, or one assigned now from ``mesh``."""
+    if model_dir is not None:
+        src = ModelFiles(Path(model_dir))
+        if not src.is_complete():
+            raise StudyError(f"{src.folder}: not a whole model folder (needs {src.model_json.name}, "
+                             f"{src.model_feb.name} and {src.mesh_npz.name} from `tonguepipe assign`)")
+        return src.folder
+    if mesh is None:
+        raise StudyError("give the model: --model MODEL_DIR, or --mesh MESH (with --anatomy) and --scheme")
+    mesh_p = Path(mesh)
+    if not mesh_p.exists() and not Path(str(mesh_p) + "_node.ascii").exists():
+        raise StudyError(f"{mesh_p}: mesh not found")
+    if anatomy is None:
+        anatomy = _anatomy_of_mesh(mesh_p)
+    return assign_model(mesh_p, Path(anatomy), scheme, hyoid, out)
+
+
+def _anatomy_of_mesh(mesh: Path) -> Path:
+    """The anatomy a mesh folder was built from (its mesh.json), so --anatomy may be left out."""
+    mj = (mesh if mesh.is_dir() else mesh.parent) / "mesh.json"
+    try:
+        meta = json.loads(mj.read_text())
+    except (OSError, json.JSONDecodeError):
+        raise StudyError(f"{mesh}: give --anatomy DIR (the mesh's mesh.json does not name its anatomy)") from None
+    src = meta.get("source") if isinstance(meta.get("source"), dict) else {}
+    for key in ("anatomy", "source_anatomy", "source"):
+        v = src.get(key) if key in src else meta.get(key)
+        if isinstance(v, dict):
+            v = v.get("path") or v.get("folder")
+        if isinstance(v, str) and Path(v).is_dir():
+            return Path(v)
+    raise StudyError(f"{mesh}: give --anatomy DIR (the mesh's mesh.json does not name an existing anatomy)")
+
+
+def assign_model(mesh: Path, anatomy: Path, scheme: str, hyoid: bool, out: Path) -> Path:
+    """Run AssignProperties (docs/INTERFACES.md §3) into ``out``; returns ``out``."""
+    try:
+        from tonguepipe.deck.model_dir import build_model_dir
+    except ImportError as exc:
+        raise StudyError(f"AssignProperties is not available ({exc}); give --model MODEL_DIR") from exc
+    build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid)
+    return out
+
+
+# ---------------------------------------------------------------------------------------- create
+
+
+@dataclass
+class Plan:
+    """What `study create` will make (or has made): counts and estimates shown by --dry-run."""
+
+    name: str
+    folder: Path
+    design: Design
+    n_nodes: int
+    n_el: int
+    store_bytes: int
+    run_folders_bytes: int
+    peak_log_bytes: int
+    cpu_seconds: float
+    created: bool = False
+    reused: int = 0
+
+    def summary(self, jobs: int = 2) -> str:
+        return (
+            f"study {self.name}: design {self.design.name}, {self.design.n_runs} runs over "
+            f"{len(self.design.controls)} controls; mesh {self.n_nodes} nodes, {self.n_el} elements\n"
+            f"disk: store {_size(self.store_bytes)} (float32), run folders after harvest "
+            f"{_size(self.run_folders_bytes)} (text logs, only if kept with --no-archive: up to "
+            f"{_size(self.peak_log_bytes)})\n"
+            f"time: about {self.cpu_seconds / 3600:.2f} CPU-hours, {self.cpu_seconds / max(jobs, 1) / 3600:.2f} h "
+            f"on {jobs} workers (estimate: {SECONDS_PER_NODE * 1e3:.1f} ms per node per run)"
+        )
+
+
+def _size(n: float) -> str:
+    for unit, scale in (("GB", 1e9), ("MB", 1e6), ("kB", 1e3)):
+        if n >= scale:
+            return f"{n / scale:.2f} {unit}"
+    return f"{int(n)} B"
+
+
+def estimate(design: Design, n_nodes: int, n_el: int, *, stresses: bool = False, deck_bytes: int = 6000) -> dict:
+    """Disk and time estimates (bytes, CPU seconds) for a design on a mesh.
+
+    Store: n_runs x n_nodes x 3 float32 (+ n_el x 6 float32 stresses). A harvested run folder keeps its
+    decks, a record-stripped gzipped log (~20 kB) and the final arrays compressed (~0.9 of their float32
+    size), so the folders stay under the store. Before harvest a log holds the t = 0 and final records as
+    text (~55 bytes per node and record).
+    """
+    n = design.n_runs
+    per_run = n_nodes * 3 * 4 + (n_el * 6 * 4 if stresses else 0)
+    store = n * per_run + n_nodes * 3 * 8 + n_el * 4 * 8
+    folders = int(n * (0.9 * per_run + 20_000 + 2 * deck_bytes))
+    peak = int(n * (2 * 55 * n_nodes + (2 * 110 * n_el if stresses else 0) + 50_000))
+    return {"store": int(store), "folders": folders, "peak_logs": peak, "cpu_s": n * SECONDS_PER_NODE * n_nodes}
+
+
+DeckWriter = Callable[..., Path]
+
+
+def _default_deck_writer() -> DeckWriter:
+    try:
+        from tonguepipe.deck import write_run_deck
+    except ImportError as exc:
+        raise StudyError(f"tonguepipe.deck.write_run_deck is not available ({exc})") from exc
+    return write_run_deck
+
+
+def _write_decks(writer: DeckWriter, model_dir: Path, levels: dict, out: RunDir, *, shift, stresses) -> None:
+    kwargs = {}
+    if shift is not None:
+        kwargs["shift_mm"] = shift
+    if stresses:
+        kwargs["stresses"] = True
+    writer(model_dir, levels, out.deck.parent, stepping="auto", **kwargs)
+    writer(model_dir, levels, out.fallback_deck.parent, stepping="fixed", **kwargs)
+
+
+def _run_id(tmp: RunDir, model_hash: str) -> str:
+    h = hashlib.sha256(model_hash.encode())
+    for p in tmp.decks:
+        h.update(p.read_bytes())
+    return h.hexdigest()[:16]
+
+
+def create_study(
+    name: str,
+    *,
+    design: str,
+    model_dir: str | os.PathLike | None = None,
+    mesh: str | os.PathLike | None = None,
+    anatomy: str | os.PathLike | None = None,
+    scheme: str = "symmetric",
+    hyoid: bool = False,
+    csv_path: str | os.PathLike | None = None,
+    levels: list[float] | None = None,
+    samples: int | None = None,
+    seed: int = 0,
+    from_study: str | None = None,
+    stresses: bool = False,
+    dry_run: bool = False,
+    force: bool = False,
+    root: str | os.PathLike | None = None,
+    deck_writer: DeckWriter | None = None,
+    log: Callable[[str], None] | None = None,
+) -> Plan:
+    """Create (or complete) the study ``name``: its design, the shared model and two decks per run.
+
+    Re-creating a study with the same inputs only writes what is missing; the same name with different
+    inputs is a :class:`StudyError` unless ``force``. ``dry_run`` only returns the :class:`Plan`.
+    """
+    from tonguepipe.config import study_path
+
+    folder = Path(root) / name if root is not None and not Path(name).is_absolute() else study_path(name)
+    files = StudyDir(folder)
+    name = folder.name
+    say = log or (lambda _msg: None)
+    staging = folder.parent / f".{name}.model.{os.getpid()}"
+    try:
+        src = resolve_model(model_dir=model_dir, mesh=mesh, anatomy=anatomy, scheme=scheme, hyoid=hyoid,
+                            out=staging)
+        model = ModelDir.read(src)
+        controls = list(model.controls)
+        des = make_design(design, controls, csv_path=csv_path, levels=levels, samples=samples, seed=seed,
+                          from_study=from_study)
+        n_nodes, n_el = model.n_nodes, model.n_el
+        est = estimate(des, n_nodes, n_el, stresses=stresses)
+        plan = Plan(name, folder, des, n_nodes, n_el, est["store"], est["folders"], est["peak_logs"], est["cpu_s"])
+        if dry_run:
+            return plan
+        if des.n_runs > MAX_RUNS and not force:
+            raise StudyError(f"design {des.name} has {des.n_runs} runs, over the cap of {MAX_RUNS}: "
+                             "check it with --dry-run, then pass --force")
+        model_hash = model.model_hash()
+        options = {"stresses": bool(stresses), "hyoid": bool(hyoid), "seed": seed, "samples": samples,
+                   "levels": levels, "from_study": from_study, "notes": des.notes}
+        inputs = {"design": des.name, "controls": controls, "model_hash": model_hash,
+                  "levels": des.levels.round(12).tolist(), "shift_mm": list(des.shift_mm), "options": options}
+        inputs_hash = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16]
+        _check_clash(files, inputs_hash, force)
+        files.runs.mkdir(parents=True, exist_ok=True)
+        _install_model(model, files.model, model_hash)
+        run_ids, reused = _write_all_decks(files, des, model_hash, stresses, deck_writer or _default_deck_writer(), say)
+        meta = {
+            "name": name,
+            "design": des.name,
+            "scheme": model.scheme,
+            "controls": controls,
+            "model": files.model.folder.name,
+            "mesh_hash": model.mesh_hash,
+            "model_hash": model_hash,
+            "inputs_hash": inputs_hash,
+            "n_runs": des.n_runs,
+            "options": options,
+            "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        }
+        _durable(files.design_csv, design_csv_text(run_ids, des))
+        # study.json last: a study without it is not a study, so a killed create leaves nothing to trust.
+        _durable(files.study_json, json.dumps(meta, indent=1))
+        plan.created, plan.reused = True, reused
+        return plan
+    finally:
+        if staging.exists():
+            shutil.rmtree(staging, ignore_errors=True)
+
+
+def _check_clash(files: StudyDir, inputs_hash: str, force: bool) -> None:
+    if not files.is_study():
+        return
+    old = json.loads(files.study_json.read_text()).get("inputs_hash")
+    if old != inputs_hash and not force:
+        raise StudyError(f"study {files.name} exists at {files.folder} with different inputs (design, model or "
+                         "options); choose another name or pass --force to replace its design")
+    if old != inputs_hash and files.store.exists():
+        files.store.unlink()  # its rows belong to the old design
+
+
+def _install_model(src: ModelDir, dst: ModelFiles, model_hash: str) -> None:
+    if dst.is_complete() and ModelDir.read(dst.folder).model_hash() == model_hash:
+        return
+    tmp = dst.folder.with_name(f".{dst.folder.name}.{os.getpid()}.tmp")
+    if tmp.exists():
+        shutil.rmtree(tmp)
+    shutil.copytree(src.folder, tmp)
+    if dst.folder.exists():
+        shutil.rmtree(dst.folder)
+    os.replace(tmp, dst.folder)
+
+
+def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bool, writer: DeckWriter,
+                     say: Callable[[str], None]) -> tuple[list[str], int]:
+    """Write each run's decks into a staging folder next to the run folders (same depth, so relative
+    ``from=`` paths stay valid), hash them, and move them to runs/<run_id> unless that exists."""
+    ids, reused = [], 0
+    for i in range(des.n_runs):
+        tmp = files.staging(str(os.getpid()))
+        if tmp.exists():
+            shutil.rmtree(tmp)
+        tmp.mkdir()
+        _write_decks(writer, files.model.folder, des.row_levels(i), RunDir(tmp), shift=des.shift_mm[i],
+                     stresses=stresses)
+        rid = _run_id(RunDir(tmp), model_hash)
+        target = files.run(rid).folder
+        if target.exists():
+            shutil.rmtree(tmp)
+            reused += 1
+        else:
+            os.replace(tmp, target)
+        ids.append(rid)
+        if (i + 1) % 500 == 0:
+            say(f"{i + 1}/{des.n_runs} decks")
+    return ids, reused
