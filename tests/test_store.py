@@ -39,7 +39,8 @@ def test_write_results_roundtrip_has_the_contract_layout(tmp_path):
             assert name in f, name
         assert f["displacements"].dtype == np.float32 and f["displacements"].shape == (5, 40, 3)
         assert f["counters"].dtype == np.int32 and f["activations"].dtype == np.float64
-        assert f.attrs["completed"] == 5 and f.attrs["n_runs"] == 5
+        assert f.attrs["n_runs"] == 5 and "completed" not in f.attrs  # no attribute changes after creation
+        assert f["status"].dtype.kind == "S" and f["message"].dtype.kind == "S"  # fixed length: no heap
         assert f["node_ids"][0] == 1
     with open_results(p) as r:
         assert r.controls == ["C0", "C1", "C2"] and r.study == "s" and r.mesh_hash == "abc"

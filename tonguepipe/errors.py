@@ -44,5 +44,14 @@ class StoreError(TonguepipeError):
     """The results store is missing, unreadable or inconsistent."""
 
 
+class BusyError(TonguepipeError):
+    """Another process holds what this one needs (a study, a run, the results store): try again later.
+
+    Exit code 75 (EX_TEMPFAIL of sysexits.h): nothing is wrong with the input, the same command will
+    work once the other process is done."""
+
+    exit_code = 75
+
+
 class AnalysisError(TonguepipeError):
     """An analysis cannot be done on the data given (too few runs, mismatched meshes)."""

@@ -11,12 +11,15 @@ from __future__ import annotations
 
 import gzip
 import os
+import zipfile
+import zlib
 from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.errors import InputFileError, StoreError
-from tonguepipe.layout.study import FINAL
+from tonguepipe import locks
+from tonguepipe.errors import BusyError, InputFileError
+from tonguepipe.layout.study import FINAL, RunDir
 from tonguepipe.solver.logfile import ERROR, NORMAL, UNFINISHED, LogReadError, LogResult, Record, is_data_row
 from tonguepipe.solver.logfile import parse_log as _solver_parse_log
 
@@ -92,8 +95,8 @@ def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
 
 def save_final(run_dir: Path, arrays: dict[str, np.ndarray]) -> Path:
     """Write final.npz (compressed) atomically."""
-    path = run_dir / FINAL_ARRAYS
-    tmp = run_dir / f".{FINAL_ARRAYS}.{os.getpid()}.tmp.npz"
+    path = RunDir(run_dir).final
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
     arrays = dict(arrays)
     for key in ("node_ids", "element_ids"):
         ids = arrays.get(key)
@@ -122,20 +125,11 @@ def _reorder(ids: np.ndarray, values: np.ndarray, want: np.ndarray, what: str, w
     return values[rows]
 
 
-def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_stresses: bool):
-    """(displacements (n_nodes, 3) float32, stresses (n_el, 6) or None, counters or None) of a finished ok
-    run, in the model's node order: from its log if still there, else final.npz (archived), else the
-    gzipped log. InputFileError if none has the final displacements."""
-    log_path = run_dir / done.get("log", "run.log")
-    npz = run_dir / FINAL_ARRAYS
-    gz = Path(str(log_path) + ".gz")
-    counters = None
-    if log_path.exists() or (gz.exists() and not npz.exists()):
-        lg = parse_log(log_path if log_path.exists() else gz)
-        raw, counters, where = final_arrays(lg), lg.counters, lg.path
-    elif npz.exists():
+def load_final(npz: Path) -> dict[str, np.ndarray]:
+    """The raw arrays of a final.npz (as :func:`save_final` wrote them); InputFileError if unreadable."""
+    try:
         with np.load(npz) as z:
-            raw, where = {k: z[k] for k in z.files}, npz
+            raw = {k: z[k] for k in z.files}
         for key in ("displacements", "stresses"):
             if key + "_shuffled" in raw:
                 b = np.ascontiguousarray(raw.pop(key + "_shuffled").T)
@@ -143,13 +137,38 @@ def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_
         for key in ("node_ids", "element_ids"):
             if raw.pop(key + "_is_range", False):
                 raw[key] = np.arange(1, int(raw[key][0]) + 1, dtype=np.int64)
+        if "displacements" not in raw or "node_ids" not in raw:
+            raise KeyError("displacements")
+    except (OSError, EOFError, ValueError, KeyError, IndexError, TypeError, zipfile.BadZipFile, zlib.error) as exc:
+        raise InputFileError(f"{npz}: unreadable ({type(exc).__name__}: {exc})") from None
+    return raw
+
+
+def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_stresses: bool):
+    """(displacements (n_nodes, 3) float32, stresses (n_el, 6) or None, counters or None) of a finished ok
+    run, in the model's node order: from its log if still there, else final.npz (archived), else the
+    gzipped log. InputFileError if none has the final displacements or a file is unreadable."""
+    run = RunDir(run_dir)
+    log_path = run_dir / str(done.get("log", run.log.name))
+    gz = Path(str(log_path) + ".gz")
+    counters = None
+    if log_path.exists() or (gz.exists() and not run.final.exists()):
+        lg = parse_log(log_path if log_path.exists() else gz)
+        raw, counters, where = final_arrays(lg), lg.counters, lg.path
+    elif run.final.exists():
+        raw, where = load_final(run.final), run.final
     else:
-        raise InputFileError(f"{run_dir}: finished run has neither its log nor {FINAL_ARRAYS}")
+        raise InputFileError(f"{run_dir}: finished run has neither its log nor {run.final.name}")
     u = _reorder(raw["node_ids"], raw["displacements"], node_ids, "displacement", where).astype(np.float32)
+    if u.ndim != 2 or u.shape[1] != 3:
+        raise InputFileError(f"{where}: displacements of shape {u.shape}, expected (n_nodes, 3)")
     s = None
     if want_stresses and "stresses" in raw:
+        ids = np.asarray(raw["element_ids"], np.int64)
+        if ids.size and (ids.min() < 1 or ids.max() > n_el):
+            raise InputFileError(f"{where}: stress record has element ids outside 1..{n_el}")
         s = np.full((n_el, 6), np.nan, np.float32)
-        s[raw["element_ids"] - 1] = raw["stresses"]
+        s[ids - 1] = raw["stresses"]
     return u, s, counters
 
 
@@ -157,54 +176,84 @@ def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: 
                   strip_records: bool = True, progress=None) -> dict:
     """Harvest every finished run of a study into ``<study>/results.h5``; returns counts.
 
-    Runs already in the store are skipped (a rerun after a kill finishes the job); ``rebuild`` creates the
-    store anew from the run folders. After a run is in the store (flushed) its final arrays go to
-    final.npz and its logs are gzipped (``strip_records``: without the data rows). ``progress(done,
-    total)`` is called after each run. Returns {"harvested", "ok", "failed", "pending", "store"}.
+    The store tracks the run folders: a row is (re)harvested whenever its run's done.json differs from the
+    one the row was harvested from (a redone, forced or retried run), so a rerun after a kill finishes the
+    job and a redone run replaces its old row. A store that cannot be used (damaged by a kill, or
+    ``rebuild``) is rebuilt from the run folders into a temporary file that replaces it only when
+    complete. A run whose files cannot be read becomes a failed run "failed to harvest: <why>" (its
+    done.json says so too, so `study run` redoes it), never a crash. The harvest holds the study's lock.
+    After a run is in the store (flushed) its final arrays go to final.npz and its logs are gzipped
+    (``strip_records``: without the data rows). ``progress(done, total)`` is called after each row.
+    Returns {"harvested", "ok", "failed", "pending", "busy", "unreadable", "rebuilt", "store"}.
     """
     from tonguepipe import studies
-    from tonguepipe.store import StoreWriter
 
     st = studies.load_study(study)
+    with locks.hold(st.files.lock, f"study {st.name}"):
+        return _harvest(st, rebuild=rebuild, compress=compress, strip_records=strip_records, progress=progress)
+
+
+def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress) -> dict:
+    from tonguepipe.store import StoreDamaged, StoreWriter
+
     path = st.files.store
-    for stale in st.folder.glob(f".{path.name}.*.tmp"):
-        stale.unlink()  # left by a harvest killed while it created the store
+    for pattern in (f".{path.name}.*", f"..{path.name}.*"):
+        for stale in path.parent.glob(pattern):
+            stale.unlink()  # left by a harvest killed while it built a store (we hold the study: none is live)
+    counts = {"harvested": 0, "ok": 0, "failed": 0, "pending": 0, "busy": 0, "unreadable": 0, "rebuilt": "",
+              "store": str(path)}
     writer = None
     if path.exists() and not rebuild:
         try:
             writer = StoreWriter.open(path)
             if writer.run_ids != st.run_ids:
                 writer.close()
-                writer = None
-        except StoreError:
-            writer = None  # unreadable (killed mid-flush): rebuilt from the run folders below
+                writer, counts["rebuilt"] = None, "its runs are not the study's design"
+        except StoreDamaged as exc:
+            counts["rebuilt"] = str(exc)
+    elif rebuild and path.exists():
+        counts["rebuilt"] = "asked for"
+    target = path
     if writer is None:
-        writer = _create_store(st, path)
-    counts = {"harvested": 0, "ok": 0, "failed": 0, "pending": 0, "store": str(path)}
+        if path.exists():  # build the new store beside the old one; the old one stays until it is complete
+            target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
+        writer = _create_store(st, target)
     try:
-        node_ids = writer._f["node_ids"][...]
-        n_el = int(writer._f["tets"].shape[0])
-        status = writer.status
-        total = len(st.run_ids)
-        for idx, rid in enumerate(st.run_ids):
-            run_dir = st.run_dir(rid)
-            done = studies.read_done(run_dir)
-            if done is None:
-                counts["pending"] += 1
-            else:
-                if status[idx] == "pending":
-                    _harvest_run(writer, idx, run_dir, done, node_ids, n_el)
-                    counts["harvested"] += 1
-                if compress:
-                    archive_run(run_dir, done, strip_records=strip_records)
-            if progress is not None:
-                progress(idx + 1, total)
+        _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
         final = writer.status
-        counts["ok"] = int((final == "ok").sum())
-        counts["failed"] = int((final == "failed").sum())
     finally:
         writer.close()
+    if target != path:
+        os.replace(target, path)
+    counts["ok"] = int((final == "ok").sum())
+    counts["failed"] = int((final == "failed").sum())
+    counts["pending"] = int((final == "pending").sum())
     return counts
+
+
+def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, progress) -> None:
+    """Bring every row of the store up to date with its run folder."""
+    node_ids, n_el = writer.node_ids, writer.n_el
+    stored = writer.stamps
+    total = len(st.run_ids)
+    for idx, rid in enumerate(st.run_ids):
+        run = st.run(rid)
+        stamp = run.done_stamp()
+        # no done.json: unfinished, or being redone (a forced rerun removes it first): the row keeps what it has
+        if stamp and (stamp != stored[idx] or (compress and run.logs())):
+            try:
+                with locks.hold(run.lock, f"run {rid}"):
+                    if stamp != stored[idx]:
+                        done, stamp = run.read_done(), run.done_stamp()
+                        if done is not None:
+                            counts["unreadable"] += _harvest_run(writer, idx, run, done, stamp, node_ids, n_el)
+                            counts["harvested"] += 1
+                    if compress:
+                        archive_run(run.folder, run.read_done() or {}, strip_records=strip_records)
+            except BusyError:  # a worker is solving it right now: its row waits for the next harvest
+                counts["busy"] += 1
+        if progress is not None:
+            progress(idx + 1, total)
 
 
 def _create_store(st, path: Path):
@@ -229,33 +278,39 @@ def _create_store(st, path: Path):
     )
 
 
-def _harvest_run(writer, idx: int, run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int) -> None:
-    """Write one finished run (per its done.json) into the store; an unreadable result becomes failed."""
+def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids: np.ndarray, n_el: int) -> int:
+    """Write one finished run (per its done.json) into the store; returns 1 if its files were unreadable
+    (the run is then failed, in the store and in its done.json: "failed to harvest: <why>"), else 0."""
     counters = tuple(done.get("counters") or (0, 0, 0, 0))
     wall = float(done.get("wall_time", float("nan")))
     if done.get("status") != "ok":
         writer.write_run(idx, status="failed", message=done.get("reason") or "failed", counters=counters,
-                         wall_time=wall)
-        return
+                         wall_time=wall, stamp=stamp)
+        return 0
     try:
-        u, s, log_counters = run_arrays(run_dir, done, node_ids, n_el, writer.has_stresses)
+        u, s, log_counters = run_arrays(run.folder, done, node_ids, n_el, writer.has_stresses)
     except InputFileError as exc:
-        writer.write_run(idx, status="failed", message=f"harvest: {exc}", counters=counters, wall_time=wall)
-        return
+        reason = f"failed to harvest: {exc}"
+        run.write_done({**done, "status": "failed", "reason": reason, "harvest_failed": {"was": done.get("status")}})
+        writer.write_run(idx, status="failed", message=reason, counters=counters, wall_time=wall,
+                         stamp=run.done_stamp())
+        return 1
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
-                     wall_time=wall, displacements=u, stresses=s)
+                     wall_time=wall, displacements=u, stresses=s, stamp=stamp)
+    return 0
 
 
 def archive_run(run_dir: Path, done: dict, *, strip_records: bool = True, log: LogResult | None = None) -> None:
     """Keep an ok run's final arrays in final.npz, then gzip every log of the run folder (data rows
     stripped when ``strip_records``). Called by the worker as a run ends and by harvest for any log left."""
-    logs = sorted(run_dir.rglob("*.log"))
+    run = RunDir(run_dir)
+    logs = run.logs()
     if not logs:
         return
     if done.get("status") == "ok" and strip_records:
         try:
             if log is None:
-                log = parse_log(run_dir / done.get("log", "run.log"))
+                log = parse_log(run_dir / str(done.get("log", run.log.name)))
             save_final(run_dir, final_arrays(log))
         except InputFileError:
             strip_records = False  # keep the whole log: it is all there is

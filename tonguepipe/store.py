@@ -3,23 +3,29 @@
 Layout (h5py, readable by MATLAB, pandas and ParaView users):
 
 * attrs ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (JSON list), ``versions`` (JSON),
-  ``n_runs`` and ``completed`` (how many runs have been harvested, ok or failed).
-* datasets ``run_id`` (n_runs,) str; ``activations`` (n_runs, n_controls) float64 MPa; ``status``
-  (n_runs,) str in {ok, failed, pending}; ``message`` (n_runs,) str; ``counters`` (n_runs, 4) int32
-  (time steps, equilibrium iterations, RHS evaluations, reformations); ``wall_time`` (n_runs,) float64 s;
-  ``displacements`` (n_runs, n_nodes, 3) float32 at the final time (NaN until harvested); ``points``
-  (n_nodes, 3) float64 mm; ``tets`` (n_el, 4) int64 0-based; ``node_ids`` (n_nodes,) int64 FEBio ids;
-  ``surface_nodes`` (n_surf,) int64 0-based; optional ``stresses`` (n_runs, n_el, 6) float32.
+  ``n_runs``.
+* datasets ``run_id`` (n_runs,) fixed-length ASCII; ``activations`` (n_runs, n_controls) float64 MPa;
+  ``status`` (n_runs,) fixed-length ASCII in {ok, failed, pending}; ``message`` (n_runs,) fixed-length
+  UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (n_runs,) the fingerprint of the done.json each row was
+  harvested from ("" = not harvested); ``counters`` (n_runs, 4) int32 (time steps, equilibrium
+  iterations, RHS evaluations, reformations); ``wall_time`` (n_runs,) float64 s; ``displacements``
+  (n_runs, n_nodes, 3) float32 at the final time (NaN until harvested); ``points`` (n_nodes, 3) float64
+  mm; ``tets`` (n_el, 4) int64 0-based; ``node_ids`` (n_nodes,) int64 FEBio ids; ``surface_nodes``
+  (n_surf,) int64 0-based; optional ``stresses`` (n_runs, n_el, 6) float32.
 
-Why it is written this way (NUMERICS.md §6): the per-run arrays are preallocated with one chunk per run
-and the file is flushed after every run, with the ``completed`` counter bumped in the same flush. A
-writer killed without a flush leaves an HDF5 file that cannot be opened at all; with the flush every
-harvested run survives. A new store is built in a temporary file and moved into place, so a store
-either exists whole or not at all.
+Why it is written this way (NUMERICS.md §6): a kill must not damage what is written. Every dataset gets
+its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
+filled with NaN; strings fixed-length, never on HDF5's heap), and no attribute changes afterwards, so
+writing a run touches only that run's raw data: a writer killed at any moment leaves a file whose
+metadata is intact, and a flush after every run keeps each harvested run. A store is created in a
+temporary file and moved into place, so it exists whole or not at all. A file that is not a whole store
+(a copy cut short, a disk that filled up) is reported as :class:`StoreDamaged` (``harvest`` rebuilds it
+from the run folders); a store another process holds open is :class:`~tonguepipe.errors.BusyError`.
 """
 
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 from collections.abc import Sequence
@@ -28,10 +34,14 @@ from typing import Any
 
 import numpy as np
 
-from tonguepipe.errors import StoreError
+from tonguepipe.errors import BusyError, StoreError
 from tonguepipe.layout.study import StudyDir
 
 STATUSES = ("ok", "failed", "pending")
+STATUS_BYTES = 8
+#: Bytes (UTF-8) kept of a run's message; longer messages are cut at a character boundary.
+MESSAGE_BYTES = 240
+STAMP_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
 #: which NUMERICS.md §6 measured 3-4x faster than h5py's fancy indexing on chunked data.
@@ -52,6 +62,57 @@ def store_file(study_or_h5: str | os.PathLike) -> Path:
     if p.suffix in (".h5", ".hdf5") or p.is_file():
         return p
     return StudyDir(study_path(p)).store
+
+
+class StoreDamaged(StoreError):
+    """The file is there but is not a whole results store (cut short, overwritten, a disk that filled up)."""
+
+
+def _is_lock_error(exc: OSError) -> bool:
+    return isinstance(exc, BlockingIOError) or "unable to lock file" in str(exc)
+
+
+def _busy(path: Path) -> BusyError:
+    """The store is locked by another process: name the study's writer if one holds the study lock."""
+    from tonguepipe import locks
+
+    lock = StudyDir(path.parent).lock
+    who = ""
+    if lock.is_file():
+        fd = os.open(lock, os.O_RDONLY | os.O_CLOEXEC)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            who = locks.holder(lock)
+        finally:
+            os.close(fd)
+    if who:
+        return BusyError(f"{path}: the results store is being written: held by {who}; retry when it is done")
+    return BusyError(f"{path}: the results store is open in another process (a reader such as "
+                     "`tonguepipe analyse`, or h5py/MATLAB); close it and retry")
+
+
+def open_h5(path: Path, mode: str):
+    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable)."""
+    try:
+        return _h5py().File(path, mode)
+    except OSError as exc:
+        if _is_lock_error(exc):
+            raise _busy(path) from None
+        if isinstance(exc, FileNotFoundError):
+            raise StoreError(f"{path}: no results store here (run `tonguepipe harvest` first)") from None
+        raise StoreDamaged(f"{path}: cannot read the results store ({exc}); `tonguepipe harvest` rebuilds it "
+                           "from the run folders") from None
+
+
+def _text(values, nbytes: int) -> np.ndarray:
+    """Strings -> fixed-length UTF-8 bytes (each cut to ``nbytes`` at a character boundary)."""
+    out = [str(v).encode("utf-8")[:nbytes].decode("utf-8", "ignore").encode("utf-8") for v in values]
+    return np.array(out, dtype=f"S{nbytes}")
+
+
+def _strings(ds) -> np.ndarray:
+    return np.array([b.decode("utf-8", "replace") for b in ds[...]], dtype=str)
 
 
 def default_versions() -> dict[str, str]:
@@ -79,8 +140,8 @@ class StoreWriter:
     def __init__(self, h5file: Any, path: Path):
         self._f = h5file
         self.path = path
-        status = self._f["status"].asstr()[...]
-        self._status = np.array(status, dtype=object)
+        self._status = np.array(_strings(self._f["status"]), dtype=object)
+        self._stamps = np.array(_strings(self._f["done_stamp"]), dtype=object)
         self.completed = int(np.count_nonzero(self._status != "pending"))
 
     # -- construction
@@ -142,16 +203,16 @@ class StoreWriter:
         path = Path(path)
         if not path.is_file():
             raise StoreError(f"{path}: no results store here")
-        try:
-            f = _h5py().File(path, "r+")
-        except OSError as exc:
-            raise StoreError(f"{path}: cannot open the results store for writing ({exc})") from exc
+        f = open_h5(path, "r+")
         try:
             _check_layout(f, path)
             return cls(f, path)
-        except Exception:
+        except StoreError:
             f.close()
             raise
+        except Exception as exc:  # h5py raises many kinds on a damaged file: all mean the same
+            f.close()
+            raise StoreDamaged(f"{path}: damaged results store ({type(exc).__name__}: {exc})") from None
 
     # -- per-run writes
     @property
@@ -160,12 +221,25 @@ class StoreWriter:
 
     @property
     def run_ids(self) -> list[str]:
-        return list(self._f["run_id"].asstr()[...])
+        return list(_strings(self._f["run_id"]))
 
     @property
     def status(self) -> np.ndarray:
         """(n_runs,) object array of the statuses as written so far."""
         return self._status.copy()
+
+    @property
+    def stamps(self) -> np.ndarray:
+        """(n_runs,) object array: the done.json fingerprint each row was harvested from ("" = none)."""
+        return self._stamps.copy()
+
+    @property
+    def node_ids(self) -> np.ndarray:
+        return self._f["node_ids"][...]
+
+    @property
+    def n_el(self) -> int:
+        return int(self._f["tets"].shape[0])
 
     @property
     def has_stresses(self) -> bool:
@@ -181,12 +255,14 @@ class StoreWriter:
         wall_time: float = float("nan"),
         displacements: np.ndarray | None = None,
         stresses: np.ndarray | None = None,
+        stamp: str = "",
         flush: bool = True,
     ) -> None:
         """Write run ``index`` (0-based row of the design) and flush, so the run survives a kill.
 
-        displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is kept for failed
-        runs). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
+        displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is written for
+        runs without them). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
+        stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
         """
         if status not in STATUSES:
             raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
@@ -200,31 +276,36 @@ class StoreWriter:
                 raise StoreError(
                     f"{self.path}: run {self.run_ids[index]}: displacements {u.shape}, store has ({n_nodes}, 3)"
                 )
-            f["displacements"][index] = u
         elif status == "ok":
             raise StoreError(f"{self.path}: run {index} marked ok without displacements")
-        if stresses is not None and "stresses" in f:
-            s = np.asarray(stresses, dtype=np.float32)
+        else:
+            u = np.full((n_nodes, 3), np.nan, np.float32)  # a redone run's old values must not linger
+        if "stresses" in f:
+            s = np.full(f["stresses"].shape[1:], np.nan, np.float32) if stresses is None else \
+                np.asarray(stresses, dtype=np.float32)
             if s.shape != f["stresses"].shape[1:]:
                 raise StoreError(f"{self.path}: run {index}: stresses {s.shape}, store has {f['stresses'].shape[1:]}")
+        # The status and the stamp vouch for the arrays: they are written after them, in a flush of their
+        # own, and a row being rewritten is first made pending. A kill between any two steps leaves the
+        # row pending or whole, never an old verdict over new (or half-written) arrays.
+        if flush and self._status[index] != "pending":
+            f["status"][index] = _text(["pending"], STATUS_BYTES)[0]
+            f.flush()
+        f["displacements"][index] = u
+        if "stresses" in f:
             f["stresses"][index] = s
         f["counters"][index] = np.asarray(counters, dtype=np.int32)
         f["wall_time"][index] = float(wall_time)
-        f["message"][index] = str(message)
-        # The status is written after the arrays it vouches for, and the counter with it.
-        f["status"][index] = status
-        if self._status[index] == "pending" and status != "pending":
-            self.completed += 1
-        elif self._status[index] != "pending" and status == "pending":
-            self.completed -= 1
-        self._status[index] = status
-        f.attrs["completed"] = self.completed
+        f["message"][index] = _text([message], MESSAGE_BYTES)[0]
         if flush:
             f.flush()
-
-    def set_attr(self, name: str, value: Any) -> None:
-        """Set a top-level attribute (JSON-encodes dicts and lists)."""
-        self._f.attrs[name] = json.dumps(value) if isinstance(value, dict | list) else value
+        f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
+        f["status"][index] = _text([status], STATUS_BYTES)[0]
+        self.completed += (status != "pending") - (self._status[index] != "pending")
+        self._status[index] = status
+        self._stamps[index] = stamp
+        if flush:
+            f.flush()
 
     def flush(self) -> None:
         self._f.flush()
@@ -244,7 +325,6 @@ class StoreWriter:
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
                  node_ids, surface_nodes, with_stresses, versions, extra_attrs) -> None:
     """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN)."""
-    h5py = _h5py()
     n_runs = len(run_id)
     n_nodes = points.shape[0]
     if activations.shape != (n_runs, len(controls)):
@@ -253,7 +333,6 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         raise StoreError(f"points must be (n_nodes, 3), got {points.shape}")
     if tets.ndim != 2 or tets.shape[1] != 4:
         raise StoreError(f"tets must be (n_el, 4), got {tets.shape}")
-    text = h5py.string_dtype()
     f.attrs.update(
         {
             "study": study,
@@ -263,26 +342,20 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
             "controls": json.dumps(list(controls)),
             "versions": json.dumps(versions),
             "n_runs": n_runs,
-            "completed": 0,
         }
     )
     for k, v in extra_attrs.items():
         f.attrs[k] = json.dumps(v) if isinstance(v, dict | list) else v
-    f.create_dataset("run_id", data=np.array(run_id, dtype=object), dtype=text)
+    id_bytes = max([16, *(len(str(r).encode()) for r in run_id)])
+    f.create_dataset("run_id", data=_text(run_id, id_bytes))
     f.create_dataset("activations", data=activations)
-    f.create_dataset("status", data=np.array(["pending"] * n_runs, dtype=object), dtype=text)
-    f.create_dataset("message", data=np.array([""] * n_runs, dtype=object), dtype=text)
+    f.create_dataset("status", data=_text(["pending"] * n_runs, STATUS_BYTES))
+    f.create_dataset("message", data=_text([""] * n_runs, MESSAGE_BYTES))
+    f.create_dataset("done_stamp", data=_text([""] * n_runs, STAMP_BYTES))
     f.create_dataset("counters", data=np.zeros((n_runs, 4), np.int32))
     f["counters"].attrs["columns"] = json.dumps(COUNTER_NAMES)
     f.create_dataset("wall_time", data=np.full(n_runs, np.nan))
-    # One chunk per run: the layout NUMERICS.md §6 kill-tested; NaN marks runs not harvested.
-    f.create_dataset(
-        "displacements",
-        shape=(n_runs, n_nodes, 3),
-        dtype=np.float32,
-        chunks=(1, n_nodes, 3) if n_runs else None,
-        fillvalue=np.float32(np.nan),
-    )
+    _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
     f["displacements"].attrs["units"] = "mm"
     f.create_dataset("points", data=points)
     f["points"].attrs["units"] = "mm"
@@ -292,25 +365,33 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
     f.create_dataset("surface_nodes", data=surf)
     if with_stresses:
-        n_el = tets.shape[0]
-        f.create_dataset(
-            "stresses",
-            shape=(n_runs, n_el, 6),
-            dtype=np.float32,
-            chunks=(1, n_el, 6) if n_runs else None,
-            fillvalue=np.float32(np.nan),
-        )
+        _per_run_dataset(f, "stresses", (n_runs, tets.shape[0], 6))
 
 
-_REQUIRED = ("run_id", "activations", "status", "message", "counters", "wall_time", "displacements",
-             "points", "tets", "node_ids", "surface_nodes")
-_REQUIRED_ATTRS = ("study", "design", "scheme", "mesh_hash", "controls", "versions", "n_runs", "completed")
+def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
+    """A float32 (n_runs, n, k) dataset, one chunk per run, every chunk allocated (and NaN-filled) now:
+    writing a run later changes no metadata (no chunk index to grow), so a kill cannot damage the file."""
+    h5py = _h5py()
+    if shape[0] == 0:
+        f.create_dataset(name, shape=shape, dtype=np.float32)
+        return
+    dcpl = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
+    dcpl.set_chunk((1, *shape[1:]))
+    dcpl.set_fill_value(np.array(np.nan, dtype=np.float32))
+    dcpl.set_alloc_time(h5py.h5d.ALLOC_TIME_EARLY)
+    h5py.h5d.create(f.id, name.encode(), h5py.h5t.IEEE_F32LE, h5py.h5s.create_simple(shape), dcpl=dcpl)
+
+
+_REQUIRED = ("run_id", "activations", "status", "message", "done_stamp", "counters", "wall_time",
+             "displacements", "points", "tets", "node_ids", "surface_nodes")
+_REQUIRED_ATTRS = ("study", "design", "scheme", "mesh_hash", "controls", "versions", "n_runs")
 
 
 def _check_layout(f, path: Path) -> None:
     missing = [k for k in _REQUIRED if k not in f] + [f"attr {k}" for k in _REQUIRED_ATTRS if k not in f.attrs]
     if missing:
-        raise StoreError(f"{path}: not a tonguepipe results store (missing {', '.join(missing)})")
+        raise StoreDamaged(f"{path}: not a whole tonguepipe results store (missing {', '.join(missing)}); "
+                           "`tonguepipe harvest` rebuilds it from the run folders")
 
 
 def write_results(
@@ -397,17 +478,17 @@ class Results:
         self.path = Path(path)
         if not self.path.is_file():
             raise StoreError(f"{self.path}: no results store here (run `tonguepipe harvest` first)")
-        try:
-            self._f = _h5py().File(self.path, "r")
-        except OSError as exc:
-            raise StoreError(f"{self.path}: cannot read the results store ({exc}); rebuild it with "
-                             "`tonguepipe harvest --rebuild`") from exc
+        self._f = open_h5(self.path, "r")
         try:
             _check_layout(self._f, self.path)
             self._load_small()
-        except Exception:
+        except StoreError:
             self._f.close()
             raise
+        except Exception as exc:  # h5py raises many kinds on a damaged file: all mean the same
+            self._f.close()
+            raise StoreDamaged(f"{self.path}: damaged results store ({type(exc).__name__}: {exc}); "
+                               "`tonguepipe harvest` rebuilds it from the run folders") from None
 
     def _load_small(self) -> None:
         f = self._f
@@ -417,11 +498,11 @@ class Results:
         self.scheme = str(self.attrs["scheme"])
         self.mesh_hash = str(self.attrs["mesh_hash"])
         self.controls = list(self.attrs["controls"])
-        self.completed = int(self.attrs["completed"])
-        self.run_id = list(f["run_id"].asstr()[...])
+        self.run_id = list(_strings(f["run_id"]))
         self.activations = f["activations"][...]
-        self.status = np.array(f["status"].asstr()[...], dtype=str)
-        self.message = np.array(f["message"].asstr()[...], dtype=str)
+        self.status = _strings(f["status"])
+        self.completed = int(np.count_nonzero(self.status != "pending"))
+        self.message = _strings(f["message"])
         self.counters = f["counters"][...]
         self.wall_time = f["wall_time"][...]
         self.points = f["points"][...]

@@ -25,15 +25,16 @@ Missing fibre or attachment files are allowed when reading (real data may lack s
 
 from __future__ import annotations
 
+import contextlib
 import math
 import os
-import tempfile
 import tomllib
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnatomyError, InputFileError
 from tonguepipe.frame import ROI_SHAPE, VOXEL_MM
 from tonguepipe.model import ATTACHMENT_SITES, BONE_SITES, FIBRE_FILES, Anatomy, FibreField
@@ -176,6 +177,10 @@ def read_fibre_field(folder: str | os.PathLike, prefix: str, spacing: float = VO
     dirs = read_rows(dir_path, "fibre directions")
     if loc.shape[0] != dirs.shape[0]:
         raise InputFileError(f"{loc_path}: {loc.shape[0]} rows but {dir_path.name} has {dirs.shape[0]}")
+    for path, rows in ((loc_path, loc), (dir_path, dirs)):  # name the file that holds the bad value
+        bad = ~np.isfinite(rows).all(axis=1)
+        if bad.any():
+            raise InputFileError(f"{path}: NaN or infinite value in row {int(np.argmax(bad)) + 1}")
     try:
         validate_fibre_field(loc, dirs, str(dir_path))
     except AnatomyError as exc:
@@ -293,15 +298,29 @@ def read_anatomy(folder: str | os.PathLike) -> Anatomy:
     return Anatomy(labels=labels, spacing=spacing, fibres=fibres, attachments=attachments, meta=meta)
 
 
+#: ``anatomy check``'s tests that a label volume is a segmentation, not noise: at most this share of the
+#: tongue's voxels may also carry the bone bit (bone and tongue tissue do not overlap; random bytes: ~50 %),
+#: and at least this share of labelled voxels must have the same byte as their +i neighbour (segmented
+#: regions are solid; random bytes: ~0.4 %; the phantom: > 90 %).
+MAX_BONE_OVERLAP = 0.01
+MIN_COHERENCE = 0.5
+
+
 def check_anatomy(anatomy: Anatomy, name: str = "anatomy") -> None:
     """Stricter checks than reading (``tonguepipe anatomy check``): every muscle region (bits 1-6) and the
-    mucosa hold voxels, and every attachment voxel lies inside the volume. Raises AnatomyError."""
+    mucosa hold voxels; the volume looks segmented (solid regions, bone apart from the tongue); the six
+    muscle attachment sites are all there, non-empty and inside the volume. Raises AnatomyError."""
     from tonguepipe.model import BIT_REGIONS
 
     counts = bit_counts(anatomy.labels)
     for r in (1, 2, 3, 4, 5, 6, 8):
         if counts[r] == 0:
             raise AnatomyError(f"{name}: region {BIT_REGIONS[r]} (bit {r}) is empty")
+    _check_segmented(anatomy.labels, name)
+    missing = [s for s in ATTACHMENT_SITES if s not in anatomy.attachments]
+    if missing:
+        raise AnatomyError(f"{name}: attachment file(s) missing: "
+                           + ", ".join(f"{ATTACHMENTS_DIR}/{s}.txt" for s in missing))
     for prefix, field in anatomy.fibres.items():
         validate_fibre_field(np.asarray(field.loc), np.asarray(field.dir), f"{name}: fibre field {prefix}")
     shape = np.asarray(anatomy.shape)
@@ -311,6 +330,22 @@ def check_anatomy(anatomy: Anatomy, name: str = "anatomy") -> None:
             raise AnatomyError(f"{name}: attachment site {site} is empty")
         if ((ijk < 0) | (ijk >= shape)).any():
             raise AnatomyError(f"{name}: attachment site {site} has voxels outside the volume")
+
+
+def _check_segmented(labels: np.ndarray, name: str) -> None:
+    """AnatomyError if the label bytes look like noise rather than a segmentation (see MIN_COHERENCE)."""
+    tissue = (labels & np.uint8(0xFF ^ BIT_BONE)) != 0
+    n_tissue = int(np.count_nonzero(tissue))
+    both = int(np.count_nonzero(tissue & ((labels & np.uint8(BIT_BONE)) != 0)))
+    if both > MAX_BONE_OVERLAP * n_tissue:
+        raise AnatomyError(f"{name}: {both} voxels ({100 * both / n_tissue:.0f} % of the tongue) are both bone and "
+                           "tongue tissue: not a segmentation (wrong file, byte order or shape?)")
+    labelled = labels[:-1] != 0
+    same = int(np.count_nonzero(labelled & (labels[:-1] == labels[1:])))
+    share = same / max(int(np.count_nonzero(labelled)), 1)
+    if share < MIN_COHERENCE:
+        raise AnatomyError(f"{name}: only {100 * share:.1f} % of labelled voxels share their neighbour's label: "
+                           "not a segmentation (wrong file, byte order or shape?)")
 
 
 def write_anatomy(anatomy: Anatomy, folder: str | os.PathLike) -> Path:
@@ -341,24 +376,11 @@ def write_anatomy(anatomy: Anatomy, folder: str | os.PathLike) -> Path:
 
 
 # -------------------------------------------------------------------------------------------- helpers
-class _atomic:
-    """Context manager: write to a temp file in the same folder, then os.replace onto ``path``."""
-
-    def __init__(self, path: str | os.PathLike, mode: str):
-        self.path, self.mode = Path(path), mode
-
-    def __enter__(self):
-        fd, self.tmp = tempfile.mkstemp(dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp")
-        self.fh = os.fdopen(fd, self.mode)
-        return self.fh
-
-    def __exit__(self, exc_type, exc, tb):
-        self.fh.close()
-        if exc_type is None:
-            os.replace(self.tmp, self.path)
-        else:
-            os.unlink(self.tmp)
-        return False
+@contextlib.contextmanager
+def _atomic(path: str | os.PathLike, mode: str):
+    """Write to a temp file beside ``path`` (mode rw minus the umask), then os.replace it onto ``path``."""
+    with atomic_path(path) as tmp, open(tmp, mode) as fh:
+        yield fh
 
 
 def _write_rows(path: Path, rows: np.ndarray, fmt: str) -> None:

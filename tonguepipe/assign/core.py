@@ -112,6 +112,22 @@ def shift_directions(scheme: Scheme, anatomy: Anatomy) -> dict[str, list[float]]
     return {"hyoid": [0.0, 1.0, -1.0], "mandible": [0.0, 1.0, -1.0]}
 
 
+def check_mesh(mesh: Mesh) -> None:
+    """AssignError unless the mesh can become a model: finite coordinates, tets over its nodes, every tet
+    positively oriented (FEBio's node order; an inverted tet would only fail later, in the solver)."""
+    pts, tets = np.asarray(mesh.points), np.asarray(mesh.tets)
+    if not np.isfinite(pts).all():
+        raise AssignError("mesh: a node coordinate is NaN or infinite")
+    if tets.size and (tets.min() < 0 or tets.max() >= len(pts)):
+        raise AssignError("mesh: an element refers to a node that does not exist")
+    vol = mesh.signed_volumes
+    bad = np.flatnonzero(vol <= 0)
+    if bad.size:
+        raise AssignError(f"mesh: {bad.size} inverted or flat element(s) (signed volume <= 0), the first is element "
+                          f"{int(bad[0]) + 1} (1-based, volume {float(vol[bad[0]]):.3g} mm³); fix the mesh "
+                          "(or swap two of its nodes) before assigning")
+
+
 def assign_properties(
     anatomy: Anatomy,
     mesh: Mesh,
@@ -129,6 +145,7 @@ def assign_properties(
     """
     if n_laminae < 1 or m_laminae < 1:
         raise AssignError("the numbers of laminae N and M must be at least 1")
+    check_mesh(mesh)
     hyoid = hyoid or scheme.hyoid
     grid = upstream.consolidate(anatomy.labels)
     centres = mesh.centroids

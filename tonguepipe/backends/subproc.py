@@ -5,10 +5,25 @@ from __future__ import annotations
 import os
 import signal
 import subprocess
+import threading
 import time
 from pathlib import Path
 
 from .base import SolverRun
+
+_running: set[int] = set()  # process groups of the solvers this process is running now
+_guard = threading.Lock()
+
+
+def kill_running() -> None:
+    """SIGKILL every solver process group this process started and has not reaped (a dying worker's last act)."""
+    with _guard:
+        groups = list(_running)
+    for pgid in groups:
+        try:
+            os.killpg(pgid, signal.SIGKILL)
+        except OSError:
+            pass
 
 
 def run_process(cmd: list[str], *, cwd: Path, log: Path, timeout: float | None, env: dict) -> SolverRun:
@@ -18,6 +33,8 @@ def run_process(cmd: list[str], *, cwd: Path, log: Path, timeout: float | None, 
     with open(out, "wb") as fh:
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=fh, stderr=subprocess.STDOUT,
                                 start_new_session=True)
+        with _guard:
+            _running.add(proc.pid)
         try:
             rc = proc.wait(timeout=timeout)
             timed_out = False
@@ -25,6 +42,9 @@ def run_process(cmd: list[str], *, cwd: Path, log: Path, timeout: float | None, 
             os.killpg(proc.pid, signal.SIGKILL)
             rc = proc.wait()
             timed_out = True
+        finally:
+            with _guard:
+                _running.discard(proc.pid)
     wall = time.perf_counter() - t0
     tail = out.read_text(errors="replace")[-400:].strip() if out.exists() else ""
     if out.exists() and out.stat().st_size == 0:

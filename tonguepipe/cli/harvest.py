@@ -17,10 +17,25 @@ def register(app: typer.Typer) -> None:
         no_compress: bool = typer.Option(False, "--no-compress", help="leave the logs as they are"),
         quiet: bool = typer.Option(False, "--quiet", "-q"),
     ) -> None:
-        """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run)."""
+        """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run).
+
+        Rows follow their run folders: a redone run is harvested again. A damaged store is rebuilt from the
+        run folders (as --rebuild does), into a temporary file that replaces it once complete.
+        """
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(name, rebuild=rebuild, compress=not no_compress, strip_records=not keep_records)
-        if not quiet:
-            typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
-                       f"{counts['failed']} failed, {counts['pending']} pending")
+        print_counts(counts, quiet)
+
+
+def print_counts(counts: dict, quiet: bool) -> None:
+    """What a harvest did, in two lines at most (the rebuild reason, then the counts)."""
+    if counts["rebuilt"] and counts["rebuilt"] != "asked for":
+        typer.echo(f"rebuilt the store from the run folders: {counts['rebuilt']}", err=True)
+    if quiet:
+        return
+    extra = "".join([f", {counts['unreadable']} failed to harvest (unreadable files; rerun them with "
+                     "`tonguepipe study run`)" if counts["unreadable"] else "",
+                     f", {counts['busy']} being solved now" if counts["busy"] else ""])
+    typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
+               f"{counts['failed']} failed, {counts['pending']} pending{extra}")

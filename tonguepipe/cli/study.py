@@ -71,7 +71,7 @@ def _progress(total: int, quiet: bool):
     failed = [0]
 
     def advance(rec: dict) -> None:
-        if rec["status"] != "ok":
+        if rec["status"] == "failed":
             failed[0] += 1
         prog.update(task, advance=1, failed=failed[0])
 
@@ -85,7 +85,7 @@ def run(
     jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes (local/dask) or array tasks (slurm)"),
     backend: str = typer.Option("bundled", "--backend", help="bundled (tonguepipe-solve) or febio"),
     febio: str = typer.Option(None, "--febio", help="FEBio executable (default: $TONGUEPIPE_FEBIO, febio4 on PATH)"),
-    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
+    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt (> 0)"),
     threads: int = typer.Option(1, "--threads", help="solver threads per worker (OMP/MKL/NUMBA_NUM_THREADS)"),
     force: bool = typer.Option(False, "--force", help="rerun every run, finished ones too"),
     slice_: str = typer.Option(None, "--slice", help="i/n: only every n-th run from the i-th (Slurm array tasks)"),
@@ -96,12 +96,32 @@ def run(
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
 ) -> None:
-    """Run the study's missing and failed runs (each failure is retried once with fixed stepping)."""
-    from tonguepipe.dispatch import run_study
+    """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
+
+    One `study run` (or `harvest`) per study at a time: a second one stops with "busy: held by pid N".
+    A --slice run (a Slurm array task) shares the study with the other slices; each run is locked alone.
+    """
+    import contextlib
+
+    from tonguepipe import locks
+    from tonguepipe.dispatch.plan import check_options
     from tonguepipe.studies import load_study
 
+    check_options(timeout=timeout, jobs=jobs, threads=threads)
     st = load_study(name)
     opts = {"executable": febio} if (backend == "febio" and febio) else {}
+    # held over the runs and the harvest after them, so no other writer slips in between
+    hold = locks.hold(st.files.lock, f"study {st.name}") if slice_ is None else contextlib.nullcontext()
+    with hold:
+        _run_and_harvest(st, target=target, jobs=jobs, backend=backend, opts=opts, timeout=timeout, threads=threads,
+                         force=force, slice_=slice_, scheduler=scheduler, submit=submit, harvest=harvest,
+                         archive=archive, quiet=quiet)
+
+
+def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, scheduler, submit, harvest,
+                     archive, quiet) -> None:
+    from tonguepipe.dispatch import run_study
+
     total = len(set(st.run_ids))
     prog, advance = _progress(total if target != "slurm" else 0, quiet)
     if prog is not None:
@@ -121,17 +141,16 @@ def run(
             typer.echo("nothing to run: every run is finished")
         return
     if not quiet or summary.failed:
-        typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done, "
+        busy = f" ({summary.busy} busy in another process)" if summary.busy else ""
+        typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done{busy}, "
                    f"{summary.selected} run in {summary.wall_time:.1f} s")
         for rid, why in list(summary.failures.items())[:20]:
             typer.echo(f"  failed {rid}: {why}")
     if harvest and slice_ is None:
+        from tonguepipe.cli.harvest import print_counts
         from tonguepipe.harvest import harvest_study
 
-        counts = harvest_study(st.folder)
-        if not quiet:
-            typer.echo(f"store {counts['store']}: {counts['ok']} ok, {counts['failed']} failed, "
-                       f"{counts['pending']} pending")
+        print_counts(harvest_study(st.folder), quiet)
 
 
 @app.command("status")

@@ -20,7 +20,8 @@ def _parsed(name: str) -> etree._Element:
     path = TEMPLATES_DIR / name
     if not path.is_file():
         raise DeckError(f"{path}: deck template missing")
-    parser = etree.XMLParser(remove_comments=True, remove_blank_text=True)
+    # explicit: no entity expansion, no network access, whatever lxml's defaults become
+    parser = etree.XMLParser(remove_comments=True, remove_blank_text=True, resolve_entities=False, no_network=True)
     return etree.parse(str(path), parser).getroot()
 
 

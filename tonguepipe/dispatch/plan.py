@@ -1,16 +1,25 @@
-"""Choosing the runs to do and handing them to a target."""
+"""Choosing the runs to do and handing them to a target.
+
+One dispatcher per study: `run_study` holds the study's lock (``<study>/.lock``) while it dispatches, so a
+second `study run` (or a `harvest`) of the same study stops with "busy: held by pid N". A sliced call
+(``--slice i/n``, how Slurm array tasks share a study) takes no study lock: its tasks run side by side and
+each run is guarded by its own lock in the worker.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import math
 import os
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
+from tonguepipe import locks
 from tonguepipe.errors import DispatchError
-from tonguepipe.studies import Study, load_study, read_done
+from tonguepipe.studies import Study, load_study
 
-from .runner import RunTask
+from .runner import NOT_RUN, RunTask
 
 TARGETS = ("local", "dask", "slurm")
 
@@ -26,6 +35,7 @@ class RunSummary:
     skipped: int = 0
     wall_time: float = 0.0
     failures: dict[str, str] = field(default_factory=dict)
+    busy: int = 0  # of the skipped: held by another process when their turn came
     script: str | None = None
     job_id: str | None = None
     records: list[dict] = field(default_factory=list)
@@ -55,16 +65,28 @@ def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | No
         seen.add(rid)
         if slice_ is not None and k % slice_[1] != slice_[0]:
             continue
-        done = read_done(st.run_dir(rid))
+        run = st.run(rid)
+        stamp = run.done_stamp()
+        done = run.read_done() if stamp else None
         if not force:
             if done is not None and done.get("status") == "ok":
                 continue
             if only_failed and done is None:
                 continue
-        tasks.append(RunTask(run_dir=str(st.run_dir(rid).resolve()), run_id=rid, backend=backend,
+        tasks.append(RunTask(run_dir=str(run.folder.resolve()), run_id=rid, backend=backend,
                              backend_options=tuple(sorted((backend_options or {}).items())), timeout=timeout,
-                             threads=threads, archive=archive))
+                             threads=threads, archive=archive, seen=stamp))
     return tasks
+
+
+def check_options(*, timeout: float | None, jobs: int, threads: int) -> None:
+    """DispatchError unless the timeout is a positive number of seconds and jobs/threads are >= 1."""
+    if timeout is not None and not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
+        raise DispatchError(f"--timeout {timeout!r}: give a positive number of seconds per solver attempt")
+    if int(jobs) < 1:
+        raise DispatchError(f"--jobs {jobs}: need at least 1 worker")
+    if int(threads) < 1:
+        raise DispatchError(f"--threads {threads}: need at least 1 thread per worker")
 
 
 def run_study(
@@ -92,7 +114,18 @@ def run_study(
     """
     if target not in TARGETS:
         raise DispatchError(f"unknown target {target!r}; known: {', '.join(TARGETS)}")
+    check_options(timeout=timeout, jobs=array_size or jobs, threads=threads)
     st = study if isinstance(study, Study) else load_study(study)
+    sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
+    hold = locks.hold(st.files.lock, f"study {st.name}") if sl is None else contextlib.nullcontext()
+    with hold:
+        return _dispatch(st, target=target, jobs=jobs, backend=backend, backend_options=backend_options,
+                         timeout=timeout, threads=threads, force=force, sl=sl, scheduler=scheduler, submit=submit,
+                         array_size=array_size, archive=archive, on_result=on_result)
+
+
+def _dispatch(st: Study, *, target, jobs, backend, backend_options, timeout, threads, force, sl, scheduler, submit,
+              array_size, archive, on_result) -> RunSummary:
     if target == "slurm":
         from .slurm import submit_array
 
@@ -106,7 +139,6 @@ def run_study(
             # Local workers get the binary found here: loky reuses worker processes, whose environment
             # (PATH, TONGUEPIPE_FEBIO) may predate this call. Remote (Dask) workers look it up themselves.
             backend_options = {**(backend_options or {}), "executable": exe}
-    sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
     tasks = select_tasks(st, force=force, slice_=sl, backend=backend, backend_options=backend_options,
                          timeout=timeout, threads=threads, archive=archive)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(tasks))
@@ -117,6 +149,9 @@ def run_study(
         summary.records.append(rec)
         if rec["status"] == "ok":
             summary.ok += 1
+        elif rec["status"] in NOT_RUN:
+            summary.skipped += 1
+            summary.busy += rec["status"] == "busy"
         else:
             summary.failed += 1
             summary.failures[rec["run_id"]] = rec["reason"]

@@ -3,6 +3,11 @@ the fallback stepping (SPEC §5: fixed 20 x 0.005 s), and write done.json last, 
 
 A failure keeps its reason (timeout, crash, negative Jacobian, error termination) in done.json and in the
 run's history.jsonl; nothing is dropped. A run folder without done.json is unfinished and reruns.
+
+One solver per run: the worker holds the run folder's lock (flock) while it works, so a second process
+given the same run (two `study run` at once, Slurm array tasks, a stray worker) reports it ``busy`` and
+leaves it alone; and a run finished by someone else since it was selected (its done.json changed) is
+``skipped``, not solved twice.
 """
 
 from __future__ import annotations
@@ -14,10 +19,14 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from tonguepipe import locks
 from tonguepipe.backends.base import SolverRun, get_backend
-from tonguepipe.errors import InputFileError, TonguepipeError
+from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
 from tonguepipe.harvest import parse_log
 from tonguepipe.layout.study import RunDir
+
+#: Statuses of a record that did not run the solver: another process holds the run / has finished it.
+NOT_RUN = ("busy", "skipped")
 
 
 @dataclass(frozen=True)
@@ -34,6 +43,9 @@ class RunTask:
     #: archive as the run ends: final arrays to final.npz, logs gzipped without their data rows, so a big
     #: study never holds every run's text log at once
     archive: bool = True
+    #: the run's done.json as it was when the run was selected (RunDir.done_stamp; "" = none): if it has
+    #: changed when the worker gets the run, another process has finished it meanwhile
+    seen: str = ""
 
 
 def judge(sr: SolverRun) -> dict:
@@ -72,10 +84,21 @@ def execute_run(task: RunTask) -> dict:
     """Run one study run to completion (with its one fallback retry) and write its done.json.
 
     Returns the done record: status, reason, attempts, counters, wall_time (s, solver time summed over
-    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver).
+    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver);
+    or, without running anything, {run_id, status: "busy" | "skipped", reason}.
     """
-    t_start = time.perf_counter()
     run = RunDir(Path(task.run_dir))
+    try:
+        with locks.hold(run.lock, f"run {task.run_id}"):
+            if run.done_stamp() != task.seen:
+                return {"run_id": task.run_id, "status": "skipped", "reason": "finished meanwhile by another process"}
+            return _execute(task, run)
+    except BusyError as exc:  # the lock is taken: another process solves this run now
+        return {"run_id": task.run_id, "status": "busy", "reason": str(exc)}
+
+
+def _execute(task: RunTask, run: RunDir) -> dict:
+    t_start = time.perf_counter()
     run_dir = run.folder
     backend = get_backend(task.backend, **dict(task.backend_options))
     if run.done.exists():

@@ -9,6 +9,8 @@ Layout::
     <study>/results.h5        the results store (harvest)
     <study>/slurm/            the job-array script and its task logs
     <study>/analysis/         tables, figures and summaries of the analyses
+    <study>/.lock             held (flock) by the one `study run` or `harvest` writing the study
+    <study>/.tonguepipe-study written first by `study create`: the folder is a study (being) created
 
 A run folder::
 
@@ -18,6 +20,7 @@ A run folder::
     final.npz                 the final arrays of an ok run (kept when the log is archived)
     history.jsonl             one line per finished attempt of the run
     done.json                 the verdict, written last and atomically: a run without it is unfinished
+    .lock                     held (flock) by the one worker solving the run
 
 A run's id is the first 16 hex digits of the sha256 of its two decks and of the shared model
 (:data:`RUN_ID_PATTERN`), so the same pattern on the same model is the same run.
@@ -25,6 +28,7 @@ A run's id is the first 16 hex digits of the sha256 of its two decks and of the 
 
 from __future__ import annotations
 
+import hashlib
 import json
 import re
 from dataclasses import dataclass
@@ -42,6 +46,8 @@ RUNS_DIR = "runs"
 STORE = "results.h5"
 SLURM_DIR = "slurm"
 ANALYSIS_DIR = "analysis"
+LOCK = ".lock"
+MARKER = ".tonguepipe-study"
 
 RUN_DECK = "run.feb"
 FALLBACK_DIR = "fallback"
@@ -53,10 +59,23 @@ FINAL = "final.npz"
 #: A run id: 16 lower-case hex digits (a content address).
 RUN_ID_PATTERN = re.compile(r"[0-9a-f]{16}")
 RUN_ID_LENGTH = 16
+#: A study's name (its folder's name): letters, digits, '.', '_', '-', starting with a letter or digit. It
+#: goes into file names, job names and batch scripts, so nothing that a shell or a path would read.
+STUDY_NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
 
 
 def is_run_id(text: str) -> bool:
     return isinstance(text, str) and RUN_ID_PATTERN.fullmatch(text) is not None
+
+
+def check_study_name(name: str) -> str:
+    """``name`` if it is a safe study name (see STUDY_NAME_PATTERN); StudyError saying why not."""
+    if name in ("", ".", ".."):
+        raise StudyError(f"study name {name!r}: give a name (a folder under runs/ or a path ending in one)")
+    if STUDY_NAME_PATTERN.fullmatch(name) is None:
+        raise StudyError(f"study name {name!r}: use letters, digits, '.', '_' and '-' only, starting with a "
+                         "letter or digit (at most 100 characters)")
+    return name
 
 
 @dataclass(frozen=True)
@@ -102,6 +121,10 @@ class RunDir:
     def final(self) -> Path:
         return self.folder / FINAL
 
+    @property
+    def lock(self) -> Path:
+        return self.folder / LOCK
+
     def logs(self) -> list[Path]:
         """Every plain-text log of the run (both decks' folders), sorted."""
         return sorted(self.folder.rglob("*.log"))
@@ -109,6 +132,11 @@ class RunDir:
     def read_done(self) -> dict | None:
         """The run's done.json, or None while it has not finished (or the marker is unreadable)."""
         return read_done(self.folder)
+
+    def done_stamp(self) -> str:
+        """A fingerprint of done.json (16 hex digits of its sha256; "" when there is none): it changes
+        whenever the run is finished anew, which is how harvest and dispatch notice a redone run."""
+        return done_stamp(self.done)
 
     def write_done(self, record: dict) -> None:
         """Write done.json atomically and durably: the run is now finished."""
@@ -125,6 +153,13 @@ def read_done(run_dir: Path) -> dict | None:
     except (OSError, UnicodeDecodeError, json.JSONDecodeError):
         return None  # cannot happen with atomic writes; treat as unfinished so it reruns
     return done if isinstance(done, dict) else None
+
+
+def done_stamp(done_json: Path) -> str:
+    try:
+        return hashlib.sha256(Path(done_json).read_bytes()).hexdigest()[:16]
+    except FileNotFoundError:
+        return ""
 
 
 @dataclass(frozen=True)
@@ -165,8 +200,20 @@ class StudyDir:
     def analysis(self) -> Path:
         return self.folder / ANALYSIS_DIR
 
+    @property
+    def lock(self) -> Path:
+        return self.folder / LOCK
+
+    @property
+    def marker(self) -> Path:
+        return self.folder / MARKER
+
     def is_study(self) -> bool:
         return self.study_json.is_file()
+
+    def is_ours(self) -> bool:
+        """A study, or one whose creation started here (so `study create` may complete it)."""
+        return self.is_study() or self.marker.is_file()
 
     def run(self, run_id: str) -> RunDir:
         """The run folder of ``run_id``; StudyError unless it is a content address (no path tricks)."""

@@ -17,10 +17,11 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 
+from tonguepipe import locks
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelFiles
-from tonguepipe.layout.study import RunDir, StudyDir
+from tonguepipe.layout.study import RunDir, StudyDir, check_study_name
 
 from .designs import Design, make_design
 from .study import design_csv_text
@@ -194,9 +195,12 @@ def create_study(
     """
     from tonguepipe.config import study_path
 
+    given = str(name)
+    check_study_name(given if given in ("", ".", "..") else Path(given).name)
     folder = Path(root) / name if root is not None and not Path(name).is_absolute() else study_path(name)
     files = StudyDir(folder)
     name = folder.name
+    _check_not_foreign(files)
     say = log or (lambda _msg: None)
     staging = folder.parent / f".{name}.model.{os.getpid()}"
     try:
@@ -220,31 +224,56 @@ def create_study(
         inputs = {"design": des.name, "controls": controls, "model_hash": model_hash,
                   "levels": des.levels.round(12).tolist(), "shift_mm": list(des.shift_mm), "options": options}
         inputs_hash = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16]
-        _check_clash(files, inputs_hash, force)
-        files.runs.mkdir(parents=True, exist_ok=True)
-        _install_model(model, files.model, model_hash)
-        run_ids, reused = _write_all_decks(files, des, model_hash, stresses, deck_writer or _default_deck_writer(), say)
-        meta = {
-            "name": name,
-            "design": des.name,
-            "scheme": model.scheme,
-            "controls": controls,
-            "model": files.model.folder.name,
-            "mesh_hash": model.mesh_hash,
-            "model_hash": model_hash,
-            "inputs_hash": inputs_hash,
-            "n_runs": des.n_runs,
-            "options": options,
-            "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
-        }
-        _durable(files.design_csv, design_csv_text(run_ids, des))
-        # study.json last: a study without it is not a study, so a killed create leaves nothing to trust.
-        _durable(files.study_json, json.dumps(meta, indent=1))
+        _claim(files)
+        with locks.hold(files.lock, f"study {name}"):
+            _check_clash(files, inputs_hash, force)
+            files.runs.mkdir(parents=True, exist_ok=True)
+            _install_model(model, files.model, model_hash)
+            run_ids, reused = _write_all_decks(files, des, model_hash, stresses,
+                                               deck_writer or _default_deck_writer(), say)
+            _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids)
         plan.created, plan.reused = True, reused
         return plan
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)
+
+
+def _write_study(files: StudyDir, name: str, des: Design, model: ModelDir, controls: list[str], model_hash: str,
+                 inputs_hash: str, options: dict, run_ids: list[str]) -> None:
+    meta = {
+        "name": name,
+        "design": des.name,
+        "scheme": model.scheme,
+        "controls": controls,
+        "model": files.model.folder.name,
+        "mesh_hash": model.mesh_hash,
+        "model_hash": model_hash,
+        "inputs_hash": inputs_hash,
+        "n_runs": des.n_runs,
+        "options": options,
+        "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+    }
+    _durable(files.design_csv, design_csv_text(run_ids, des))
+    # study.json last: a study without it is not a study, so a killed create leaves nothing to trust.
+    _durable(files.study_json, json.dumps(meta, indent=1))
+
+
+def _check_not_foreign(files: StudyDir) -> None:
+    """StudyError if the folder exists, holds something, and is not a study (nor one being created here)."""
+    if files.folder.exists() and not files.folder.is_dir():
+        raise StudyError(f"{files.folder} exists and is not a folder: choose another name")
+    if files.folder.is_dir() and not files.is_ours() and any(files.folder.iterdir()):
+        raise StudyError(f"{files.folder} exists and is not a study (no {files.study_json.name}): choose another "
+                         "name; nothing there was changed")
+
+
+def _claim(files: StudyDir) -> None:
+    """Make the folder (if new) and mark it as a study being created, so a killed create may be resumed."""
+    _check_not_foreign(files)
+    files.folder.mkdir(parents=True, exist_ok=True)
+    if not files.marker.exists():
+        _durable(files.marker, "a tonguepipe study folder (see study.json)\n")
 
 
 def _check_clash(files: StudyDir, inputs_hash: str, force: bool) -> None:

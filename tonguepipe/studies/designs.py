@@ -183,12 +183,22 @@ def read_csv_design(path: str | Path, controls: Sequence[str]) -> Design:
     path = Path(path)
     if not path.is_file():
         raise StudyError(f"{path}: design CSV not found")
-    with path.open(newline="") as fh:
-        rows = list(csv.reader(fh))
+    try:
+        with path.open(newline="", encoding="utf-8-sig") as fh:  # -sig: a spreadsheet's byte-order mark is fine
+            rows = list(csv.reader(fh))
+    except UnicodeDecodeError as exc:
+        raise StudyError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason}); save the design as "
+                         "CSV text") from None
+    except (csv.Error, OSError) as exc:
+        raise StudyError(f"{path}: not a readable CSV file ({exc})") from None
     rows = [r for r in rows if r and any(x.strip() for x in r) and not r[0].lstrip().startswith("#")]
     if len(rows) < 2:
         raise StudyError(f"{path}: a design CSV needs a header and at least one row")
     header = [h.strip() for h in rows[0]]
+    seen: set[str] = set()
+    dup = [h for h in header if h.lower() in seen or seen.add(h.lower())]
+    if dup:
+        raise StudyError(f"{path}: column {dup[0]!r} appears more than once in the header")
     lookup = {c.lower(): j for j, c in enumerate(controls)}
     extra = {"label", "shift_mm", "run_id"}
     unknown = [h for h in header if h.lower() not in lookup and h.lower() not in extra]

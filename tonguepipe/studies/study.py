@@ -18,7 +18,7 @@ import numpy as np
 
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelMesh
-from tonguepipe.layout.study import RunDir, StudyDir, read_done
+from tonguepipe.layout.study import RUN_ID_LENGTH, RunDir, StudyDir, is_run_id, read_done
 
 from .designs import Design
 
@@ -81,7 +81,12 @@ def load_study(name_or_path: str | os.PathLike) -> Study:
     if not files.is_study():
         raise StudyError(f"{files.folder}: no study here (no {files.study_json.name}); create it with "
                          "`tonguepipe study create`")
-    meta = json.loads(files.study_json.read_text())
+    try:
+        meta = json.loads(files.study_json.read_text())
+        if not isinstance(meta, dict) or not isinstance(meta.get("controls"), list):
+            raise ValueError("not a study description")
+    except (OSError, UnicodeDecodeError, ValueError) as exc:
+        raise StudyError(f"{files.study_json}: unreadable ({exc})") from None
     ids, labels, shifts, A = read_design_csv(files.design_csv, meta["controls"])
     return Study(
         folder=files.folder,
@@ -112,16 +117,29 @@ def design_csv_text(run_ids: list[str], design: Design) -> str:
 
 
 def read_design_csv(path: Path, controls: list[str]) -> tuple[list[str], list[str], list, np.ndarray]:
+    """A study's design.csv (as `study create` wrote it): run ids, labels, shifts, levels (n_runs, n_controls).
+
+    StudyError naming the line for anything else: a run id that is not a content address (a path such as
+    ``../../x`` would point outside the study), a short row, a value that is not a number."""
     try:
-        with path.open(newline="") as fh:
+        with path.open(newline="", encoding="utf-8") as fh:
             rows = list(csv.reader(fh))
-    except OSError as exc:
-        raise StudyError(f"{path}: cannot read the study's design ({exc})") from exc
-    header = rows[0]
-    if header[:3] != ["run_id", "label", "shift_mm"] or header[3:] != list(controls):
+    except (OSError, UnicodeDecodeError, csv.Error) as exc:
+        raise StudyError(f"{path}: cannot read the study's design ({exc})") from None
+    if not rows or rows[0][:3] != ["run_id", "label", "shift_mm"] or rows[0][3:] != list(controls):
         raise StudyError(f"{path}: header does not match the study's controls")
-    ids = [r[0] for r in rows[1:]]
-    labels = [r[1] for r in rows[1:]]
-    shifts = [float(r[2]) if r[2] else None for r in rows[1:]]
-    A = np.array([[float(v) for v in r[3:]] for r in rows[1:]], dtype=np.float64).reshape(len(ids), len(controls))
+    ids, labels, shifts, levels = [], [], [], []
+    for lineno, r in enumerate(rows[1:], start=2):
+        if len(r) != 3 + len(controls):
+            raise StudyError(f"{path}:{lineno}: {len(r)} fields, the header has {3 + len(controls)}")
+        if not is_run_id(r[0]):
+            raise StudyError(f"{path}:{lineno}: run id {r[0]!r} is not {RUN_ID_LENGTH} hex digits")
+        try:
+            shifts.append(float(r[2]) if r[2] else None)
+            levels.append([float(v) for v in r[3:]])
+        except ValueError:
+            raise StudyError(f"{path}:{lineno}: a shift or level is not a number") from None
+        ids.append(r[0])
+        labels.append(r[1])
+    A = np.array(levels, dtype=np.float64).reshape(len(ids), len(controls))
     return ids, labels, shifts, A
