@@ -219,12 +219,17 @@ def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress
             target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
         writer = _create_store(st, target)
     try:
-        _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
-        final = writer.status
-    finally:
-        writer.close()
-    if target != path:
-        os.replace(target, path)
+        try:
+            _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
+            final = writer.status
+        finally:
+            writer.close()
+        if target != path:
+            os.replace(target, path)
+    except BaseException:
+        if target != path:
+            target.unlink(missing_ok=True)  # the old store stays as it was
+        raise
     counts["ok"] = int((final == "ok").sum())
     counts["failed"] = int((final == "failed").sum())
     counts["pending"] = int((final == "pending").sum())

@@ -34,6 +34,12 @@ def holder(path: Path) -> str:
         return ""
 
 
+def held_here(path: str | os.PathLike) -> bool:
+    """Whether this process holds the lock ``path`` now."""
+    with _guard:
+        return str(Path(path).resolve()) in _held
+
+
 @contextlib.contextmanager
 def hold(path: str | os.PathLike, what: str) -> Iterator[None]:
     """Hold the exclusive lock ``path`` for the block; BusyError('<what> is busy: held by ...') if taken."""

@@ -25,9 +25,11 @@ from the run folders); a store another process holds open is :class:`~tonguepipe
 
 from __future__ import annotations
 
+import contextlib
 import fcntl
 import json
 import os
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -78,7 +80,7 @@ def _busy(path: Path) -> BusyError:
 
     lock = StudyDir(path.parent).lock
     who = ""
-    if lock.is_file():
+    if lock.is_file() and not locks.held_here(lock):
         fd = os.open(lock, os.O_RDONLY | os.O_CLOEXEC)
         try:
             fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
@@ -103,6 +105,22 @@ def open_h5(path: Path, mode: str):
             raise StoreError(f"{path}: no results store here (run `tonguepipe harvest` first)") from None
         raise StoreDamaged(f"{path}: cannot read the results store ({exc}); `tonguepipe harvest` rebuilds it "
                            "from the run folders") from None
+
+
+@contextlib.contextmanager
+def _writing(path: Path):
+    """HDF5's write failures as the errors they are: an OSError with its errno (a full disk: ENOSPC, which
+    h5py reports as RuntimeError or OSError with 'errno = 28' in the text), else StoreError."""
+    try:
+        yield
+    except (OSError, RuntimeError) as exc:
+        if isinstance(exc, OSError) and exc.errno and not isinstance(exc, BlockingIOError):
+            raise
+        m = re.search(r"errno = (\d+)", str(exc))
+        if m and int(m.group(1)):
+            code = int(m.group(1))
+            raise OSError(code, os.strerror(code), str(path)) from None
+        raise StoreError(f"{path}: cannot write the results store ({type(exc).__name__}: {exc})") from None
 
 
 def _text(values, nbytes: int) -> np.ndarray:
@@ -173,7 +191,7 @@ class StoreWriter:
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
         try:
-            with _h5py().File(tmp, "w") as f:
+            with _writing(tmp), _h5py().File(tmp, "w") as f:
                 _init_layout(
                     f,
                     study=study,
@@ -268,6 +286,10 @@ class StoreWriter:
             raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
         if not 0 <= index < self.n_runs:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
+        with _writing(self.path):
+            self._write_run(index, status, message, counters, wall_time, displacements, stresses, stamp, flush)
+
+    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, stamp, flush) -> None:
         f = self._f
         n_nodes = f["points"].shape[0]
         if displacements is not None:
@@ -308,12 +330,14 @@ class StoreWriter:
             f.flush()
 
     def flush(self) -> None:
-        self._f.flush()
+        with _writing(self.path):
+            self._f.flush()
 
     def close(self) -> None:
-        if self._f:
-            self._f.close()
-            self._f = None
+        f, self._f = self._f, None
+        if f:
+            with _writing(self.path):
+                f.close()
 
     def __enter__(self) -> StoreWriter:
         return self
