@@ -23,7 +23,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_study_devmodel import REF, dev_model, fake_febio, levels_csv
+from _paths import DEV
+from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import locks
 from tonguepipe.cli import main
@@ -42,7 +43,7 @@ REF_U = None
 def _ref_u() -> np.ndarray:
     global REF_U
     if REF_U is None:
-        rec = parse_log(REF / "c02_sl" / "febio.log.gz").final()
+        rec = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
         REF_U = rec.values[np.argsort(rec.ids)].astype(np.float32)
     return REF_U
 
@@ -472,8 +473,9 @@ def test_anatomy_files_honour_the_umask(tmp_path):
 
 
 def test_assign_rejects_a_mesh_with_an_inverted_tet():
+    from block_model import block_anatomy, box_mesh
+
     from tonguepipe.assign import assign_properties, load_scheme
-    from tonguepipe.assign.testdata import block_anatomy, box_mesh
     from tonguepipe.errors import AssignError
     from tonguepipe.model import Mesh
 
