@@ -177,7 +177,11 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     write_results(tmp_path / "results.h5", study="d2", design="D1", controls=SYM,
                   run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh.points,
                   tets=mesh.tets, surface_nodes=mesh.surface_nodes, displacements=u)
-    d3 = make_design("D3", ANTI, from_study=str(tmp_path / "results.h5"))
+    from tonguepipe.cli.study import _extreme_patterns
+
+    with pytest.raises(StudyError, match="--from-study"):
+        make_design("D3", ANTI)
+    d3 = make_design("D3", ANTI, patterns=_extreme_patterns(str(tmp_path / "results.h5")))
     assert d3.n_runs == 224
     rows = {tuple(r) for r in d1.levels}
     left = [ANTI.index(f"{m}_L") for m in SYMMETRIC]

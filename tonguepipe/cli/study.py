@@ -44,12 +44,24 @@ def create(
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
     from tonguepipe.studies import create_study
 
+    patterns = _extreme_patterns(from_study) if from_study and design.upper() == "D3" else None
     plan = create_study(name, design=design, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
                         hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
-                        from_study=from_study, stresses=stresses, dry_run=dry_run, force=force, log=typer.echo)
+                        from_study=from_study, patterns=patterns, stresses=stresses, dry_run=dry_run, force=force,
+                        log=typer.echo)
     typer.echo(plan.summary(jobs))
     if plan.created:
         typer.echo(f"wrote {plan.folder} ({plan.design.n_runs} runs, {plan.reused} run folders reused)")
+
+
+def _extreme_patterns(store: str):
+    """D3's 14 patterns: each PCA parameter's min and max in the D2 store ``store`` (Table 5.7's rule)."""
+    import numpy as np
+
+    from tonguepipe.analysis.extremes import extreme_patterns
+
+    found = extreme_patterns(store, n_components=7)
+    return np.array([a for _, _, a in found]), [f"{p} {side}" for p, side, _ in found]
 
 
 def _progress(total: int, quiet: bool):

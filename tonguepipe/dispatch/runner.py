@@ -22,8 +22,8 @@ from pathlib import Path
 from tonguepipe import locks
 from tonguepipe.backends.base import SolverRun, get_backend
 from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
-from tonguepipe.harvest import parse_log
 from tonguepipe.layout.study import RunDir
+from tonguepipe.studies.archive import archive_run, parse_log
 
 #: Statuses of a record that did not run the solver: another process holds the run / has finished it.
 NOT_RUN = ("busy", "skipped")
@@ -142,8 +142,6 @@ def _execute(task: RunTask, run: RunDir) -> dict:
         "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
     if task.archive:
-        from tonguepipe.harvest import archive_run
-
         archive_run(run_dir, done, log=parsed[-1])
     done["overhead"] = round(time.perf_counter() - t_start - solver_wall, 4)
     with open(run.history, "a") as fh:

@@ -181,6 +181,7 @@ def create_study(
     samples: int | None = None,
     seed: int = 0,
     from_study: str | None = None,
+    patterns: tuple | None = None,
     stresses: bool = False,
     dry_run: bool = False,
     force: bool = False,
@@ -192,6 +193,8 @@ def create_study(
 
     Re-creating a study with the same inputs only writes what is missing; the same name with different
     inputs is a :class:`StudyError` unless ``force``. ``dry_run`` only returns the :class:`Plan`.
+    ``patterns`` (D3): (patterns (14, 7) MPa, tags), e.g. from ``tonguepipe.analysis.extremes`` on the
+    D2 store ``from_study``.
     """
     from tonguepipe.config import study_path
 
@@ -209,7 +212,7 @@ def create_study(
         model = ModelDir.read(src)
         controls = list(model.controls)
         des = make_design(design, controls, csv_path=csv_path, levels=levels, samples=samples, seed=seed,
-                          from_study=from_study)
+                          from_study=from_study, patterns=patterns)
         n_nodes, n_el = model.n_nodes, model.n_el
         est = estimate(des, n_nodes, n_el, stresses=stresses)
         plan = Plan(name, folder, des, n_nodes, n_el, est["store"], est["folders"], est["peak_logs"], est["cpu_s"])

@@ -367,39 +367,14 @@ def d3_from_patterns(controls, patterns: np.ndarray, tags: Sequence[str] | None 
     return Design("D3", tuple(controls), np.array(rows), tuple(labels))
 
 
-def extreme_patterns_from_store(store, n_components: int = 7) -> tuple[np.ndarray, list[str]]:
-    """The 14 activation patterns at each PCA parameter's min and max of a D2 store (Table 5.7's rule).
-
-    Uses ``tonguepipe.analysis.extremes.extreme_patterns`` when the analysis package provides it; else a
-    numpy PCA of the ok runs' displacements (all nodes). Returns ((2k, 7) MPa, tags like 'p1 min').
-    """
-    try:
-        from tonguepipe.analysis.extremes import extreme_patterns
-
-        found = extreme_patterns(store, n_components=n_components)
-        return np.array([a for _, _, a in found]), [f"{p} {side}" for p, side, _ in found]
-    except ImportError:
-        pass
-    from tonguepipe.store import open_results
-
-    with open_results(store) as r:
-        ok = np.flatnonzero(r.ok)
-        X = r.displacements(runs=ok).reshape(len(ok), -1).astype(np.float64)
-        A = r.activations[ok]
-    if len(ok) <= n_components:
-        raise StudyError(f"design D3: {store} has only {len(ok)} ok runs, need more than {n_components}")
-    Xc = X - X.mean(axis=0)
-    _, _, vt = np.linalg.svd(Xc, full_matrices=False)
-    S = Xc @ vt[:n_components].T
-    lo, hi = S.argmin(axis=0), S.argmax(axis=0)
-    tags = [f"p{k + 1} min" for k in range(n_components)] + [f"p{k + 1} max" for k in range(n_components)]
-    return A[np.concatenate([lo, hi])], tags
-
-
-def _d3(controls, *, from_study: str | None = None, **_):
-    if not from_study:
-        raise StudyError("design D3 takes its 14 extreme patterns from a D2 results store: give --from-study D2NAME")
-    P, tags = extreme_patterns_from_store(from_study)
+def _d3(controls, *, patterns: tuple[np.ndarray, Sequence[str]] | None = None, from_study: str | None = None, **_):
+    """D3: ``patterns`` = (the 14 extreme patterns (14, 7) MPa, their tags), which an analysis of a D2
+    store gives (``tonguepipe.analysis.extremes.extreme_patterns``; `study create --from-study` runs it)."""
+    if patterns is None:
+        where = f" of {from_study}" if from_study else ""
+        raise StudyError(f"design D3 takes its 14 extreme patterns from the PCA of a D2 results store{where}: give "
+                         "--from-study D2NAME (library: patterns=, from tonguepipe.analysis.extremes)")
+    P, tags = patterns
     return d3_from_patterns(controls, P, tags)
 
 

@@ -1,0 +1,136 @@
+"""A finished run's files, kept small: final.npz (writer and reader) and the logs gzipped.
+
+As a run ends its worker (:mod:`tonguepipe.dispatch.runner`) keeps an ok run's final arrays in
+``final.npz`` (compressed float32, byte-shuffled) and gzips its logs without their data rows; harvest does
+the same for any log left. :func:`parse_log` is the solver's log parser
+(:func:`tonguepipe.solver.logfile.parse_log`, the project's one) with its error as :class:`InputFileError`.
+"""
+
+from __future__ import annotations
+
+import gzip
+import os
+import zipfile
+import zlib
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import InputFileError
+from tonguepipe.layout.study import FINAL, RunDir
+from tonguepipe.solver.logfile import LogReadError, LogResult, is_data_row
+from tonguepipe.solver.logfile import parse_log as _solver_parse_log
+
+FINAL_ARRAYS = FINAL
+
+
+def parse_log(path: str | os.PathLike) -> LogResult:
+    """Parse a FEBio-format logfile (``.log`` or ``.log.gz``); :class:`InputFileError` if it cannot be read."""
+    try:
+        return _solver_parse_log(path)
+    except LogReadError as exc:
+        raise InputFileError(str(exc)) from None
+
+
+def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
+    """Compress ``run.log`` to ``run.log.gz`` atomically, then remove the original; returns the .gz path.
+
+    ``strip_records`` drops the data rows (their values are kept in final.npz and the store), keeping the
+    record headers, the iteration history and the summary: a harvested 46k-node run then takes a few kB
+    of log instead of ~1 MB.
+    """
+    gz = log.with_name(log.name + ".gz")
+    tmp = gz.with_name(f".{gz.name}.{os.getpid()}.tmp")
+    with open(log, errors="replace") as src, gzip.open(tmp, "wt", compresslevel=6) as dst:
+        dropped = 0
+        for line in src:
+            if strip_records and is_data_row(line):
+                dropped += 1
+                continue
+            if dropped:
+                dst.write(f"({dropped} data rows moved to {FINAL_ARRAYS})\n")
+                dropped = 0
+            dst.write(line)
+        if dropped:
+            dst.write(f"({dropped} data rows moved to {FINAL_ARRAYS})\n")
+    os.replace(tmp, gz)
+    log.unlink()
+    return gz
+
+
+def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
+    """The final records of a log as raw arrays in log order: node_ids, displacements (n, 3) float32 and,
+    if recorded, element_ids, stresses (m, 6) float32. InputFileError if there is no displacement record."""
+    rec = log.final("ux;uy;uz")
+    if rec is None:
+        raise InputFileError(f"{log.path}: no 'ux;uy;uz' data record")
+    try:
+        if rec.values.shape[1] != 3:
+            raise InputFileError(f"{log.path}: displacement record has {rec.values.shape[1]} columns, expected 3")
+        out = {"node_ids": rec.ids, "displacements": rec.values.astype(np.float32)}
+        for r in reversed(log.records):
+            if r.columns[:6] == ["sx", "sy", "sz", "sxy", "syz", "sxz"]:
+                out["element_ids"], out["stresses"] = r.ids, r.values[:, :6].astype(np.float32)
+                break
+    except LogReadError as exc:  # a record's rows are parsed on first use
+        raise InputFileError(f"{log.path}: {exc}") from None
+    return out
+
+
+def save_final(run_dir: Path, arrays: dict[str, np.ndarray]) -> Path:
+    """Write final.npz (compressed) atomically."""
+    path = RunDir(run_dir).final
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
+    arrays = dict(arrays)
+    for key in ("node_ids", "element_ids"):
+        ids = arrays.get(key)
+        # ids 1..n in order (FEBio's usual numbering) are kept as their count: 8 bytes, not 8 per row
+        if ids is not None and np.array_equal(ids, np.arange(1, len(ids) + 1)):
+            arrays[key] = np.array([len(ids)], dtype=np.int64)
+            arrays[key + "_is_range"] = np.array(True)
+    for key in ("displacements", "stresses"):
+        if key in arrays:
+            # byte-shuffle float32 (HDF5's shuffle filter by hand): zlib then gains ~18 % instead of ~5 %
+            a = np.ascontiguousarray(arrays.pop(key), dtype=np.float32)
+            arrays[key + "_shuffled"] = a.view(np.uint8).reshape(-1, 4).T.copy()
+            arrays[key + "_shape"] = np.array(a.shape, dtype=np.int64)
+    np.savez_compressed(tmp, **arrays)
+    os.replace(tmp, path)
+    return path
+
+
+def load_final(npz: Path) -> dict[str, np.ndarray]:
+    """The raw arrays of a final.npz (as :func:`save_final` wrote them); InputFileError if unreadable."""
+    try:
+        with np.load(npz) as z:
+            raw = {k: z[k] for k in z.files}
+        for key in ("displacements", "stresses"):
+            if key + "_shuffled" in raw:
+                b = np.ascontiguousarray(raw.pop(key + "_shuffled").T)
+                raw[key] = b.view(np.float32).reshape(tuple(raw.pop(key + "_shape")))
+        for key in ("node_ids", "element_ids"):
+            if raw.pop(key + "_is_range", False):
+                raw[key] = np.arange(1, int(raw[key][0]) + 1, dtype=np.int64)
+        if "displacements" not in raw or "node_ids" not in raw:
+            raise KeyError("displacements")
+    except (OSError, EOFError, ValueError, KeyError, IndexError, TypeError, zipfile.BadZipFile, zlib.error) as exc:
+        raise InputFileError(f"{npz}: unreadable ({type(exc).__name__}: {exc})") from None
+    return raw
+
+
+def archive_run(run_dir: Path, done: dict, *, strip_records: bool = True, log: LogResult | None = None) -> None:
+    """Keep an ok run's final arrays in final.npz, then gzip every log of the run folder (data rows
+    stripped when ``strip_records``). Called by the worker as a run ends and by harvest for any log left."""
+    run = RunDir(run_dir)
+    logs = run.logs()
+    if not logs:
+        return
+    if done.get("status") == "ok" and strip_records:
+        try:
+            if log is None:
+                log = parse_log(run_dir / str(done.get("log", run.log.name)))
+            save_final(run_dir, final_arrays(log))
+        except InputFileError:
+            strip_records = False  # keep the whole log: it is all there is
+    for p in logs:
+        gzip_log(p, strip_records=strip_records and done.get("status") == "ok")
