@@ -29,7 +29,7 @@ from test_study_devmodel import dev_model, fake_febio, levels_csv
 from tonguepipe import locks
 from tonguepipe.cli import main
 from tonguepipe.dispatch import run_study
-from tonguepipe.errors import BusyError, DispatchError, StudyError
+from tonguepipe.errors import BusyError, DispatchError, StudyError, TonguepipeError
 from tonguepipe.harvest import harvest_study, parse_log
 from tonguepipe.layout.study import StudyDir
 from tonguepipe.store import StoreDamaged, open_results
@@ -291,7 +291,7 @@ def test_a_folder_that_is_not_a_study_is_never_overwritten(tmp_path, capsys):
     code = main(["study", "create", str(mine), "--design", "csv", "--csv",
                  str(levels_csv(tmp_path / "d.csv", ROWS)), "--model", str(model)])
     err = capsys.readouterr().err
-    assert code == 2 and "is not a study" in err and err.count("\n") == 1
+    assert code == StudyError.exit_code and "is not a study" in err and err.count("\n") == 1
     assert {p: p.read_bytes() for p in (mine / "model").rglob("*") if p.is_file()} == before
     # a study (or one whose creation was killed) is completed as before
     create_study("s", design="csv", csv_path=tmp_path / "d.csv", model_dir=model, root=tmp_path / "runs")
@@ -310,7 +310,7 @@ def test_a_run_id_that_is_a_path_is_refused(tmp_path, monkeypatch):
     with pytest.raises(StudyError, match=r"design.csv:2: run id '../../../victim' is not 16 hex digits"):
         load_study(st.folder)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    assert main(["study", "run", str(st.folder), "--backend", "febio"]) == 2
+    assert main(["study", "run", str(st.folder), "--backend", "febio"]) == StudyError.exit_code
     assert (victim / "keep.log").read_text() == "precious" and not (victim / "done.json").exists()
 
 
@@ -322,7 +322,7 @@ def test_timeout_must_be_positive_and_nothing_is_touched(tmp_path, monkeypatch, 
     for bad in ("-1", "0", "nan"):
         code = main(["study", "run", str(st.folder), "--backend", "febio", "--force", "--timeout", bad])
         err = capsys.readouterr().err
-        assert code == 2 and "--timeout" in err and "positive" in err and err.count("\n") == 1
+        assert code == DispatchError.exit_code and "--timeout" in err and "positive" in err and err.count("\n") == 1
     with pytest.raises(DispatchError, match="positive"):
         run_study(st, backend="febio", force=True, timeout=-1)
     assert {rid: st.run(rid).done.read_bytes() for rid in st.run_ids} == before
@@ -342,7 +342,7 @@ def test_design_csv_that_is_binary_or_repeats_a_column_is_one_error(tmp_path, ca
         code = main(["study", "create", str(tmp_path / what), "--design", "csv", "--csv", str(p),
                      "--model", str(model)])
         err = capsys.readouterr().err
-        assert code == 2 and err.startswith(f"error: {p}") and err.count("\n") == 1, (what, err)
+        assert code == StudyError.exit_code and err.startswith(f"error: {p}") and err.count("\n") == 1, (what, err)
         assert ("more than once" in err) == what.startswith("dup"), err
         assert not (tmp_path / what).exists()
     (tmp_path / "bom.csv").write_bytes(b"\xef\xbb\xbfSL,TV\n0.1,0.2\n")  # a spreadsheet's UTF-8 is fine
@@ -414,6 +414,25 @@ def test_a_full_disk_is_one_line_and_loses_nothing(tmp_path):
             assert list(r.status) == ["ok"] * 3
 
 
+def test_deck_check_on_broken_input_is_one_line(tmp_path, capsys):
+    model = dev_model(tmp_path / "model")
+    assert main(["deck", "write", "--model", str(model), "--set", "SL=0.35", "--out", str(tmp_path / "r")]) == 0
+    good = (tmp_path / "r" / "run.feb").read_text()
+    cases = {
+        "malformed.feb": good[: len(good) // 2],
+        "abc.feb": good.replace("<c1>0.03</c1>", "<c1>abc</c1>", 1),
+    }
+    for name, text in cases.items():
+        (tmp_path / "r" / name).write_text(text)
+    for target in [*(tmp_path / "r" / n for n in cases), tmp_path / "missing.feb", tmp_path]:
+        capsys.readouterr()
+        code = main(["deck", "check", str(target)])
+        err = capsys.readouterr().err
+        assert code == TonguepipeError.exit_code and err.startswith("error: ") and err.count("\n") == 1, (target, err)
+        assert "Traceback" not in err and str(target) in err
+    assert main(["deck", "check", str(tmp_path / "r" / "run.feb")]) == 0
+
+
 # ---------------------------------------------------------------------------- anatomy and mesh files
 
 
@@ -438,7 +457,7 @@ def test_nan_in_a_fibre_file_names_that_file(small_anatomy, tmp_path, capsys):
     lines = loc.read_text().splitlines()
     lines[2] = "nan 1 2"
     loc.write_text("\n".join(lines) + "\n")
-    assert main(["anatomy", "check", str(a)]) == 2
+    assert main(["anatomy", "check", str(a)]) == TonguepipeError.exit_code
     err = capsys.readouterr().err
     assert "gg_loc.txt: NaN or infinite value in row 3" in err and "gg_dir" not in err
 
@@ -449,11 +468,11 @@ def test_anatomy_check_rejects_random_bytes_and_a_missing_attachment(small_anato
     a = _anatomy_copy(small_anatomy, tmp_path / "noise")
     seg = a / "segmentation.raw"
     seg.write_bytes(np.random.default_rng(0).integers(0, 256, seg.stat().st_size, dtype=np.uint8).tobytes())
-    assert main(["anatomy", "check", str(a)]) == 2
+    assert main(["anatomy", "check", str(a)]) == TonguepipeError.exit_code
     assert "not a segmentation" in capsys.readouterr().err
     b = _anatomy_copy(small_anatomy, tmp_path / "noatt")
     (b / "attachments" / "gg_mandible.txt").unlink()
-    assert main(["anatomy", "check", str(b)]) == 2
+    assert main(["anatomy", "check", str(b)]) == TonguepipeError.exit_code
     assert "attachments/gg_mandible.txt" in capsys.readouterr().err
 
 
