@@ -34,14 +34,15 @@ def test_write_results_roundtrip_has_the_contract_layout(tmp_path):
     u = np.random.default_rng(1).normal(size=(5, 40, 3)).astype(np.float32)
     p = write_results(tmp_path / "results.h5", displacements=u, counters=np.ones((5, 4)), wall_time=np.arange(5.0), **a)
     with h5py.File(p) as f:
-        for name in ("run_id", "activations", "status", "message", "counters", "wall_time", "displacements",
-                     "points", "tets", "node_ids", "surface_nodes"):
+        for name in ("run", "control", "node", "xyz", "element", "counter", "surface_node", "activations",
+                     "status", "message", "counters", "wall_time", "displacements", "points", "tets", "element_label",
+                     "fibres", "element_order"):
             assert name in f, name
         assert f["displacements"].dtype == np.float32 and f["displacements"].shape == (5, 40, 3)
         assert f["counters"].dtype == np.int32 and f["activations"].dtype == np.float64
         assert f.attrs["n_runs"] == 5 and "completed" not in f.attrs  # no attribute changes after creation
         assert f["status"].dtype.kind == "S" and f["message"].dtype.kind == "S"  # fixed length: no heap
-        assert f["node_ids"][0] == 1
+        assert f["node"][0] == 1
     with open_results(p) as r:
         assert r.controls == ["C0", "C1", "C2"] and r.study == "s" and r.mesh_hash == "abc"
         assert r.ok.all() and list(r.status) == ["ok"] * 5

@@ -172,6 +172,7 @@ def _create_store(st, path: Path):
     from tonguepipe.store import StoreWriter
 
     mesh = st.mesh()
+    domains = st.model.domains
     return StoreWriter.create(
         path,
         study=st.name,
@@ -185,6 +186,9 @@ def _create_store(st, path: Path):
         tets=mesh.tets,
         node_ids=mesh.node_ids,
         surface_nodes=mesh.surface_nodes,
+        element_label=[domains[k] for k in mesh.domain],
+        fibres=mesh.fibres,
+        element_order=mesh.element_order,
         with_stresses=bool(st.options.get("stresses", False)),
         extra_attrs={"options": st.options},
     )

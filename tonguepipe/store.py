@@ -1,17 +1,24 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (h5py, readable by MATLAB, pandas and ParaView users):
+Layout (``layout`` attribute "tonguepipe results store 2"; netCDF-4 conventions, so h5py, xarray
+(``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
-* attrs ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (JSON list), ``versions`` (JSON),
-  ``n_runs``.
-* datasets ``run_id`` (n_runs,) fixed-length ASCII; ``activations`` (n_runs, n_controls) float64 MPa;
-  ``status`` (n_runs,) fixed-length ASCII in {ok, failed, pending}; ``message`` (n_runs,) fixed-length
-  UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (n_runs,) the fingerprint of the done.json each row was
-  harvested from ("" = not harvested); ``counters`` (n_runs, 4) int32 (time steps, equilibrium
-  iterations, RHS evaluations, reformations); ``wall_time`` (n_runs,) float64 s; ``displacements``
-  (n_runs, n_nodes, 3) float32 at the final time (NaN until harvested); ``points`` (n_nodes, 3) float64
-  mm; ``tets`` (n_el, 4) int64 0-based; ``node_ids`` (n_nodes,) int64 FEBio ids; ``surface_nodes``
-  (n_surf,) int64 0-based; optional ``stresses`` (n_runs, n_el, 6) float32.
+* dimensions, each an HDF5 dimension scale holding its coordinate: ``run`` (run ids), ``control``
+  (control names), ``node`` (FEBio node ids), ``xyz``, ``element`` (FEBio element ids), ``corner`` (0-3),
+  ``counter`` (counter names), ``surface_node`` (0-based node rows of the boundary), ``component``
+  (stress components xx yy zz xy yz xz; stores with stresses).
+* per run: ``activations`` (run, control) float64 MPa; ``status`` (run) in {ok, failed, pending};
+  ``message`` (run) UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (run), the fingerprint of the
+  done.json each row was harvested from; ``counters`` (run, counter) int32; ``wall_time`` (run) s;
+  ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
+  ``stresses`` (run, element, component) float32 MPa.
+* the model: ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
+  ``element_label`` (element) the element's domain (the control driving it, or mucosa); ``fibres``
+  (element, xyz) unit fibre directions; ``element_order`` (element), each element's index in the mesh.
+  Elements are in FEBio's order (grouped by domain, as model.feb and the logs number them), the map to
+  the mesh's order (assignment.npz, mesh files) stored beside them.
+* attributes ``layout``, ``study``, ``design``, ``scheme``, ``mesh_hash``, ``versions`` (JSON), ``n_runs``,
+  ``options`` (JSON); every dataset has ``long_name`` and, where it has one, ``units``.
 
 Why it is written this way (NUMERICS.md §6): a kill must not damage what is written. Every dataset gets
 its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
@@ -179,6 +186,10 @@ class StoreWriter:
         tets: np.ndarray,
         node_ids: np.ndarray | None = None,
         surface_nodes: np.ndarray | None = None,
+        element_label: Sequence[str] | None = None,
+        fibres: np.ndarray | None = None,
+        element_order: np.ndarray | None = None,
+        element_ids: np.ndarray | None = None,
         with_stresses: bool = False,
         versions: dict[str, str] | None = None,
         extra_attrs: dict[str, Any] | None = None,
@@ -186,7 +197,9 @@ class StoreWriter:
         """Create an empty store (every run ``pending``) atomically and return it open for writing.
 
         activations: (n_runs, n_controls) MPa; points: (n_nodes, 3) mm; tets: (n_el, 4) 0-based;
-        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes: 0-based ids (default none).
+        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes: 0-based ids (default none);
+        per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
+        element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el).
         """
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
@@ -205,6 +218,10 @@ class StoreWriter:
                     tets=np.asarray(tets, dtype=np.int64),
                     node_ids=node_ids,
                     surface_nodes=surface_nodes,
+                    element_label=element_label,
+                    fibres=fibres,
+                    element_order=element_order,
+                    element_ids=element_ids,
                     with_stresses=with_stresses,
                     versions=versions if versions is not None else default_versions(),
                     extra_attrs=extra_attrs or {},
@@ -239,7 +256,7 @@ class StoreWriter:
 
     @property
     def run_ids(self) -> list[str]:
-        return list(_strings(self._f["run_id"]))
+        return list(_strings(self._f["run"]))
 
     @property
     def status(self) -> np.ndarray:
@@ -253,7 +270,7 @@ class StoreWriter:
 
     @property
     def node_ids(self) -> np.ndarray:
-        return self._f["node_ids"][...]
+        return self._f["node"][...]
 
     @property
     def n_el(self) -> int:
@@ -346,50 +363,108 @@ class StoreWriter:
         self.close()
 
 
+#: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
+LAYOUT = "tonguepipe results store 2"
+STRESS_COMPONENTS = ("xx", "yy", "zz", "xy", "yz", "xz")
+
+
+def _scale(f, name: str, data: np.ndarray, long_name: str, units: str | None = None):
+    """A dimension: a 1-D dataset that is its own coordinate (HDF5 dimension scale named ``name``)."""
+    ds = f.create_dataset(name, data=data)
+    _describe(ds, long_name, units)
+    ds.make_scale(name)
+    ds.dims[0].label = name  # h5py's ds.dims[i].label, MATLAB's h5info: the dimension's name
+    return ds
+
+
+def _describe(ds, long_name: str, units: str | None = None, **more) -> None:
+    ds.attrs["long_name"] = long_name
+    if units is not None:
+        ds.attrs["units"] = units
+    if ds.dtype.kind == "S":
+        ds.attrs["_Encoding"] = "utf-8"  # netCDF/xarray: decode these bytes as text
+    for k, v in more.items():
+        ds.attrs[k] = v
+
+
+def _attach(ds, *dims) -> None:
+    for i, scale in enumerate(dims):
+        ds.dims[i].attach_scale(scale)
+        ds.dims[i].label = scale.name.lstrip("/")
+
+
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
-                 node_ids, surface_nodes, with_stresses, versions, extra_attrs) -> None:
-    """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN)."""
-    n_runs = len(run_id)
-    n_nodes = points.shape[0]
+                 node_ids, surface_nodes, element_label, fibres, element_order, element_ids, with_stresses,
+                 versions, extra_attrs) -> None:
+    """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN).
+
+    Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
+    run, control, node, xyz, element, corner, component, counter and surface_node are HDF5 dimension scales
+    holding their coordinates (run ids, control names, FEBio node and element ids, ...), every dataset has
+    them attached, a ``long_name`` and, where it has one, ``units``.
+    """
+    n_runs, n_nodes, n_el = len(run_id), points.shape[0], tets.shape[0]
     if activations.shape != (n_runs, len(controls)):
         raise StoreError(f"activations {activations.shape} do not match {n_runs} runs x {len(controls)} controls")
     if points.ndim != 2 or points.shape[1] != 3:
         raise StoreError(f"points must be (n_nodes, 3), got {points.shape}")
     if tets.ndim != 2 or tets.shape[1] != 4:
         raise StoreError(f"tets must be (n_el, 4), got {tets.shape}")
-    f.attrs.update(
-        {
-            "study": study,
-            "design": design,
-            "scheme": scheme,
-            "mesh_hash": mesh_hash,
-            "controls": json.dumps(list(controls)),
-            "versions": json.dumps(versions),
-            "n_runs": n_runs,
-        }
-    )
+    labels = [""] * n_el if element_label is None else [str(x) for x in element_label]
+    fib = np.zeros((n_el, 3)) if fibres is None else np.asarray(fibres, np.float64)
+    order = np.arange(n_el, dtype=np.int64) if element_order is None else np.asarray(element_order, np.int64)
+    eids = np.arange(1, n_el + 1, dtype=np.int64) if element_ids is None else np.asarray(element_ids, np.int64)
+    nids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
+    surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
+    if len(labels) != n_el or fib.shape != (n_el, 3) or order.shape != (n_el,) or eids.shape != (n_el,):
+        raise StoreError(f"element labels, fibres, order and ids must each have one row per element ({n_el})")
+    if nids.shape != (n_nodes,):
+        raise StoreError(f"node_ids must be (n_nodes,) = ({n_nodes},), got {nids.shape}")
+    f.attrs.update({"layout": LAYOUT, "study": study, "design": design, "scheme": scheme, "mesh_hash": mesh_hash,
+                    "versions": json.dumps(versions), "n_runs": n_runs})
     for k, v in extra_attrs.items():
         f.attrs[k] = json.dumps(v) if isinstance(v, dict | list) else v
     id_bytes = max([16, *(len(str(r).encode()) for r in run_id)])
-    f.create_dataset("run_id", data=_text(run_id, id_bytes))
-    f.create_dataset("activations", data=activations)
-    f.create_dataset("status", data=_text(["pending"] * n_runs, STATUS_BYTES))
-    f.create_dataset("message", data=_text([""] * n_runs, MESSAGE_BYTES))
-    f.create_dataset("done_stamp", data=_text([""] * n_runs, STAMP_BYTES))
-    f.create_dataset("counters", data=np.zeros((n_runs, 4), np.int32))
-    f["counters"].attrs["columns"] = json.dumps(COUNTER_NAMES)
-    f.create_dataset("wall_time", data=np.full(n_runs, np.nan))
+    run = _scale(f, "run", _text(run_id, id_bytes), "run id (content address of the run's decks and model)")
+    control = _scale(f, "control", _text(controls, max([1, *(len(c.encode()) for c in controls)])),
+                     "muscle control (activation input)")
+    node = _scale(f, "node", nids, "FEBio node id")
+    xyz = _scale(f, "xyz", _text("xyz", 1), "Cartesian component (mesh frame)")
+    element = _scale(f, "element", eids, "FEBio element id (elements grouped by domain, as in model.feb)")
+    corner = _scale(f, "corner", np.arange(4, dtype=np.int64), "tet4 corner, FEBio node order")
+    counter = _scale(f, "counter", _text(COUNTER_NAMES, 16), "solver counter")
+    surface = _scale(f, "surface_node", surf, "0-based row in node of a boundary node")
+
+    def var(name, data, dims, long_name, units=None, **more):
+        ds = f.create_dataset(name, data=data)
+        _describe(ds, long_name, units, **more)
+        _attach(ds, *dims)
+
+    var("activations", activations, (run, control), "activation level of each control", "MPa")
+    var("status", _text(["pending"] * n_runs, STATUS_BYTES), (run,), "run status",
+        flag_meanings="ok failed pending")
+    var("message", _text([""] * n_runs, MESSAGE_BYTES), (run,), "failure reason or note")
+    var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
+    var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
+    var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
     _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
-    f["displacements"].attrs["units"] = "mm"
-    f.create_dataset("points", data=points)
-    f["points"].attrs["units"] = "mm"
-    f.create_dataset("tets", data=tets)
-    ids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
-    f.create_dataset("node_ids", data=ids)
-    surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
-    f.create_dataset("surface_nodes", data=surf)
+    _describe(f["displacements"], "nodal displacement at the final time (NaN: not harvested)", "mm")
+    _attach(f["displacements"], run, node, xyz)
+    var("points", points, (node, xyz), "reference coordinates (mesh frame)", "mm")
+    var("tets", tets, (element, corner), "element connectivity: 0-based rows in node")
+    var("element_label", _text(labels, max([1, *(len(x.encode()) for x in labels)])), (element,),
+        "domain of the element: the control driving it, or mucosa")
+    var("fibres", fib, (element, xyz), "unit fibre direction (0 for passive elements)", "1")
+    var("element_order", order, (element,), "0-based element index in the mesh (assignment.npz order)")
     if with_stresses:
-        _per_run_dataset(f, "stresses", (n_runs, tets.shape[0], 6))
+        _per_run_dataset(f, "stresses", (n_runs, n_el, 6))
+        f.create_dataset("component", data=_text(STRESS_COMPONENTS, 2))
+        _describe(f["component"], "symmetric tensor component")
+        f["component"].make_scale("component")
+        f["component"].dims[0].label = "component"
+        _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa")
+        _attach(f["stresses"], run, element, f["component"])
+    del surface  # surface_node is a dimension of its own: the coordinate is the data
 
 
 def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
@@ -406,12 +481,17 @@ def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
     h5py.h5d.create(f.id, name.encode(), h5py.h5t.IEEE_F32LE, h5py.h5s.create_simple(shape), dcpl=dcpl)
 
 
-_REQUIRED = ("run_id", "activations", "status", "message", "done_stamp", "counters", "wall_time",
-             "displacements", "points", "tets", "node_ids", "surface_nodes")
-_REQUIRED_ATTRS = ("study", "design", "scheme", "mesh_hash", "controls", "versions", "n_runs")
+_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "activations", "status",
+             "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets", "element_label",
+             "fibres", "element_order")
+_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
 
 
 def _check_layout(f, path: Path) -> None:
+    layout = _decode_attr(f.attrs.get("layout", "tonguepipe results store 1"))
+    if layout != LAYOUT:
+        raise StoreDamaged(f"{path}: a results store of another layout ({layout!r}, this tonguepipe writes "
+                           f"{LAYOUT!r}); `tonguepipe harvest` rebuilds it from the run folders")
     missing = [k for k in _REQUIRED if k not in f] + [f"attr {k}" for k in _REQUIRED_ATTRS if k not in f.attrs]
     if missing:
         raise StoreDamaged(f"{path}: not a whole tonguepipe results store (missing {', '.join(missing)}); "
@@ -438,6 +518,9 @@ def write_results(
     mesh_hash: str = "",
     node_ids: np.ndarray | None = None,
     surface_nodes: np.ndarray | None = None,
+    element_label: Sequence[str] | None = None,
+    fibres: np.ndarray | None = None,
+    element_order: np.ndarray | None = None,
     versions: dict[str, str] | None = None,
 ) -> Path:
     """Build a whole store from arrays in one go (atomic: temp file then rename); returns its path.
@@ -464,6 +547,9 @@ def write_results(
             tets=tets,
             node_ids=node_ids,
             surface_nodes=surface_nodes,
+            element_label=element_label,
+            fibres=fibres,
+            element_order=element_order,
             with_stresses=stresses is not None,
             versions=versions,
         ) as w:
@@ -492,6 +578,7 @@ class Results:
     """A results store opened for reading. Small arrays are loaded at once; displacements on demand.
 
     Attributes: ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (list), ``run_id`` (list),
+    ``element_label`` (n_el,) str, ``fibres`` (n_el, 3), ``element_order`` (n_el,) (store -> mesh element),
     ``activations`` (n_runs, n_controls) MPa, ``status`` (n_runs,) str, ``ok`` (n_runs,) bool,
     ``message``, ``counters`` (n_runs, 4), ``wall_time`` (n_runs,) s, ``points`` (n_nodes, 3) mm,
     ``tets`` (n_el, 4), ``node_ids``, ``surface_nodes``, ``completed``, ``attrs`` (dict, JSON decoded).
@@ -521,8 +608,8 @@ class Results:
         self.design = str(self.attrs["design"])
         self.scheme = str(self.attrs["scheme"])
         self.mesh_hash = str(self.attrs["mesh_hash"])
-        self.controls = list(self.attrs["controls"])
-        self.run_id = list(_strings(f["run_id"]))
+        self.controls = list(_strings(f["control"]))
+        self.run_id = list(_strings(f["run"]))
         self.activations = f["activations"][...]
         self.status = _strings(f["status"])
         self.completed = int(np.count_nonzero(self.status != "pending"))
@@ -531,8 +618,11 @@ class Results:
         self.wall_time = f["wall_time"][...]
         self.points = f["points"][...]
         self.tets = f["tets"][...]
-        self.node_ids = f["node_ids"][...]
-        self.surface_nodes = f["surface_nodes"][...]
+        self.node_ids = f["node"][...]
+        self.surface_nodes = f["surface_node"][...]
+        self.element_label = _strings(f["element_label"])
+        self.fibres = f["fibres"][...]
+        self.element_order = f["element_order"][...]
 
     @property
     def ok(self) -> np.ndarray:

@@ -1,0 +1,116 @@
+"""The results store is what docs/studies.md says: its layout table, and its h5py, xarray and MATLAB snippets.
+
+A real study on the DEV model (FEBio test double, stresses recorded) is harvested; the table is checked
+dataset by dataset (dimensions, type, units), the h5py and xarray snippets are run on the store as they
+are written, and the MATLAB one is checked by layout (every dataset it reads exists with the sizes its
+comments give, in MATLAB's reversed order).
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+from test_study_devmodel import dev_model, fake_febio, levels_csv
+
+from tonguepipe.dispatch import run_study
+from tonguepipe.harvest import harvest_study
+from tonguepipe.studies import create_study, load_study
+
+DOC = Path(__file__).resolve().parents[1] / "docs" / "studies.md"
+DOC_STORE = "runs/d1/results.h5"
+
+
+@pytest.fixture(scope="module")
+def store(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("docs")
+    exe = fake_febio(tmp / "bin")
+    rows = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]  # ok, retried ok, crash, ok
+    create_study("d1", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
+                 root=tmp / "runs", stresses=True)
+    st = load_study(tmp / "runs" / "d1")
+    run_study(st, backend="febio", jobs=1, backend_options={"executable": str(exe)})
+    harvest_study(st.folder)
+    return st.files.store
+
+
+def _snippet(tag: str) -> str:
+    text = DOC.read_text()
+    m = re.search(rf"<!-- tested: {re.escape(tag)} -->\n```\w+\n(.*?)```", text, re.S)
+    assert m, f"docs/studies.md has no snippet tagged {tag!r}"
+    return m.group(1)
+
+
+def _table() -> list[list[str]]:
+    text = DOC.read_text().split("<!-- store-layout:", 1)[1]
+    rows = [ln for ln in text.splitlines()[1:] if ln.startswith("|")]
+    return [[c.strip() for c in ln.strip("|").split("|")] for ln in rows[2:]]
+
+
+TYPES = {"string": "S", "int64": np.int64, "int32": np.int32, "float32": np.float32, "float64": np.float64}
+
+
+def test_the_layout_table_is_the_store(store):
+    documented = set()
+    with h5py.File(store, "r") as f:
+        for name, dims, typ, units, _ in _table():
+            name = name.split()[0].strip("`")
+            documented.add(name)
+            assert name in f, name
+            ds = f[name]
+            assert [d.label for d in ds.dims] == [d.strip() for d in dims.split(",")], name
+            if typ == "string":
+                assert ds.dtype.kind == "S" and ds.attrs["_Encoding"] == "utf-8", name
+            else:
+                assert ds.dtype == TYPES[typ], (name, ds.dtype)
+            assert ds.attrs.get("units", "") == units, name
+            assert ds.attrs["long_name"], name
+        assert documented == set(f), set(f) ^ documented  # every dataset is in the table
+        assert f.attrs["layout"] == "tonguepipe results store 2"
+
+
+def test_the_h5py_snippet_runs(store, capsys):
+    exec(_snippet("h5py").replace(DOC_STORE, str(store)), {})
+    out = capsys.readouterr().out
+    assert out.startswith("node mm (3, 1886, 3)") and "GG" in out
+
+
+def test_the_xarray_snippet_runs_with_named_dimensions(store, capsys):
+    import xarray as xr
+
+    exec(_snippet("xarray").replace(DOC_STORE, str(store)), {})
+    assert capsys.readouterr().out.startswith("mm {'run': 3, 'node': 1886, 'xyz': 3}")
+    with xr.open_dataset(store, engine="h5netcdf") as ds:
+        assert not [d for d in ds.dims if str(d).startswith("phony_dim")]
+        assert set(ds.dims) == {"run", "control", "node", "xyz", "element", "corner", "counter", "surface_node",
+                                "component"}
+        assert list(ds.control.values) == ["SL", "TV", "VR", "GG"] and ds.run.size == 4
+        assert ds.stresses.dims == ("run", "element", "component") and ds.stresses.attrs["units"] == "MPa"
+        # the labels are in the store's element order: a GG element's stress is a GG element's
+        assert set(np.unique(ds.element_label.values)) == {"SL", "TV", "VR", "GG", "mucosa"}
+
+
+MATLAB_SIZES = {"n_runs": "run", "n_nodes": "node", "n_controls": "control", "n_el": "element"}
+
+
+def test_the_matlab_snippet_reads_datasets_that_exist_with_the_sizes_it_says(store):
+    code = _snippet("matlab (by layout)")
+    reads = re.findall(r"h5read\(f, '/(\w+)'\)[^%\n]*(?:%\s*(.*))?", code)
+    assert len(reads) >= 6
+    with h5py.File(store, "r") as f:
+        sizes = {k: f[v].shape[0] for k, v in MATLAB_SIZES.items()}
+        for name, comment in reads:
+            assert name in f, name
+            m = re.match(r"(?:char, )?([\w ]+(?: x [\w ]+)+)", comment or "")
+            if not m:
+                continue
+            want = [int(t) if t.isdigit() else sizes[t] for t in (x.strip() for x in m.group(1).split(" x "))]
+            shape = list(f[name].shape)
+            if f[name].dtype.kind == "S":  # MATLAB: one column of characters per string
+                shape.append(f[name].dtype.itemsize)
+            assert want == shape[::-1], (name, want, shape)
+        for path, attr in re.findall(r"h5readatt\(f, '([^']+)', '(\w+)'\)", code):
+            assert attr in f[path].attrs
