@@ -23,12 +23,13 @@ sys.path.insert(0, str(ROOT))
 
 from tonguepipe.demo import _assign, _mesh, _phantom  # noqa: E402
 from tonguepipe.dispatch import run_study  # noqa: E402
+from tonguepipe.layout.model import ModelDir, ModelFiles  # noqa: E402
 from tonguepipe.studies import create_study, load_study  # noqa: E402
 
 
 def model_dir() -> Path:
     demo = ROOT / "runs" / "demo"
-    if not (demo / "model" / "model.json").is_file():
+    if not ModelFiles(demo / "model").is_complete():
         if not (demo / "anatomy" / "anatomy.toml").is_file():
             _phantom(demo / "anatomy")
         if not (demo / "mesh" / "mesh.json").is_file():
@@ -62,7 +63,7 @@ def main() -> None:
     cpu1 = sum(r["cpu_time"] for r in s1.records) / k
     cpu2 = sum(r["cpu_time"] for r in s2.records) / k
     busy = exec2 / (2 * t2)
-    nodes = int(__import__("json").loads((model / "model.json").read_text())["n_nodes"])
+    nodes = ModelDir.read(model).n_nodes
     lines = [
         f"bench_dispatch: {k} runs of D1 (every {stride}th) on the coarse demo model ({nodes} nodes), bundled solver",
         f"command: .venv/bin/python benchmarks/bench_dispatch.py {n}",

@@ -61,7 +61,9 @@ def test_the_layout_table_is_the_store(store):
             documented.add(name)
             assert name in f, name
             ds = f[name]
-            assert [d.label for d in ds.dims] == [d.strip() for d in dims.split(",")], name
+            # each axis' dimension scale (a dimension's own dataset is its scale)
+            attached = [name] if ds.is_scale else [d[0].name.lstrip("/") if len(d) else "" for d in ds.dims]
+            assert attached == [d.strip() for d in dims.split(",")], name
             if typ == "string":
                 assert ds.dtype.kind == "S" and ds.attrs["_Encoding"] == "utf-8", name
             else:
@@ -75,7 +77,7 @@ def test_the_layout_table_is_the_store(store):
 def test_the_h5py_snippet_runs(store, capsys):
     exec(_snippet("h5py").replace(DOC_STORE, str(store)), {})
     out = capsys.readouterr().out
-    assert out.startswith("node mm (3, 1886, 3)") and "GG" in out
+    assert out.startswith("/node mm (3, 1886, 3)") and "GG" in out
 
 
 def test_the_xarray_snippet_runs_with_named_dimensions(store, capsys):

@@ -373,7 +373,6 @@ def _scale(f, name: str, data: np.ndarray, long_name: str, units: str | None = N
     ds = f.create_dataset(name, data=data)
     _describe(ds, long_name, units)
     ds.make_scale(name)
-    ds.dims[0].label = name  # h5py's ds.dims[i].label, MATLAB's h5info: the dimension's name
     return ds
 
 
@@ -390,7 +389,6 @@ def _describe(ds, long_name: str, units: str | None = None, **more) -> None:
 def _attach(ds, *dims) -> None:
     for i, scale in enumerate(dims):
         ds.dims[i].attach_scale(scale)
-        ds.dims[i].label = scale.name.lstrip("/")
 
 
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
@@ -461,7 +459,6 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         f.create_dataset("component", data=_text(STRESS_COMPONENTS, 2))
         _describe(f["component"], "symmetric tensor component")
         f["component"].make_scale("component")
-        f["component"].dims[0].label = "component"
         _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa")
         _attach(f["stresses"], run, element, f["component"])
     del surface  # surface_node is a dimension of its own: the coordinate is the data
