@@ -29,6 +29,7 @@ class DemoResult:
     tip: list[tuple[str, float, np.ndarray]] = field(default_factory=list)  # (muscle, |u| mm, u (3,) mm)
     failures: dict[str, str] = field(default_factory=dict)
     steps: dict[str, float] = field(default_factory=dict)  # step -> seconds (0 when reused)
+    single_runs: list[str] = field(default_factory=list)  # run ids of the single-muscle runs (ok)
 
 
 def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARSE_NODES, design: str = "D1",
@@ -74,7 +75,9 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
 
         on_start(len(select_tasks(st, backend=backend)))
     t = time.perf_counter()
-    summary = run_study(st, target="local", jobs=jobs, backend=backend, timeout=timeout, on_result=on_result)
+    # plot=True: every run keeps run.xplt (reference and final state) for FEBio Studio
+    summary = run_study(st, target="local", jobs=jobs, backend=backend, backend_options={"plot": True},
+                        timeout=timeout, on_result=on_result)
     steps["runs"] = time.perf_counter() - t
     t = time.perf_counter()
     harvest_study(st.folder)
@@ -93,9 +96,10 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
             tips.append((muscle, float(np.linalg.norm(u_tip[k])), u_tip[k]))
         solver = float(np.nansum(r.wall_time))
         n_runs = r.n_runs
+        single_runs = [r.run_id[i] for i in single if r.ok[i]]
     return DemoResult(out=out, study=st.folder, n_runs=n_runs, ok=ok, failed=failed,
                       wall_time=time.perf_counter() - t0, run_wall_time=summary.wall_time, solver_seconds=solver,
-                      tip=tips, failures=failures, steps=steps)
+                      tip=tips, failures=failures, steps=steps, single_runs=single_runs)
 
 
 def _phantom(folder: Path) -> None:

@@ -106,6 +106,8 @@ def run(
     harvest: bool = typer.Option(True, "--harvest/--no-harvest", help="harvest into results.h5 afterwards (local/dask)"),
     archive: bool = typer.Option(True, "--archive/--no-archive", help="as each run ends: final arrays to final.npz, "
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
+    plot: bool = typer.Option(False, "--plot", help="keep each run's plot file, runs/<id>/run.xplt (FEBio Studio): "
+                              "the states the deck's plot_level asks for"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
 ) -> None:
     """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
@@ -122,6 +124,9 @@ def run(
     check_options(timeout=timeout, jobs=jobs, threads=threads)
     st = load_study(name)
     opts = {"executable": febio} if (backend == "febio" and febio) else {}
+    if plot:
+        _check_plots(st)
+        opts["plot"] = True
     # held over the runs and the harvest after them, so no other writer slips in between
     hold = locks.hold(st.files.lock, f"study {st.name}") if slice_ is None else contextlib.nullcontext()
     with hold:
@@ -163,6 +168,17 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
         from tonguepipe.harvest import harvest_study
 
         print_counts(harvest_study(st.folder), quiet)
+
+
+def _check_plots(st) -> None:
+    """Decks written before plot files were part of a run say PLOT_NEVER: --plot would keep nothing."""
+    from tonguepipe.errors import StudyError
+
+    for rid in st.run_ids[:1]:
+        deck = st.run(rid).deck
+        if deck.is_file() and "PLOT_NEVER" in deck.read_text(errors="replace"):
+            raise StudyError(f"study {st.name}: its decks say plot_level PLOT_NEVER, so --plot would write no "
+                             "plot files; create the study again (its decks then plot the final state)")
 
 
 @app.command("status")

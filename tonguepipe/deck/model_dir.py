@@ -1,6 +1,7 @@
-"""Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb and the App. A.2 fragments
-here, then model.json, mesh.npz, surface_nodes.txt, element_order.txt and assignment.npz (per-element
-arrays for `assign info` and `assign render`) through :class:`tonguepipe.layout.model.ModelDir`."""
+"""Write a model folder (docs/INTERFACES.md §3) from an Assignment: model.feb, the App. A.2 fragments and
+model.vtu (the assignment for ParaView) here, then model.json, mesh.npz, surface_nodes.txt,
+element_order.txt and assignment.npz (per-element arrays for `assign info` and `assign render`) through
+:class:`tonguepipe.layout.model.ModelDir`."""
 
 from __future__ import annotations
 
@@ -76,6 +77,27 @@ def aux_lines(a: Assignment) -> list[str]:
     return lines
 
 
+def write_model_vtu(a: Assignment, mesh: Mesh, path: Path) -> Path:
+    """The assignment for ParaView, in mesh order: cell data ``control`` (index into model.json's
+    ``controls``, −1 = none), ``tissue`` (index into ``tissues``), ``fibre`` (unit vectors), ``tv_lamina``
+    and ``gg_lamina`` (−1 outside TV/GG); point data ``fixed`` (1 at bone attachments) and, for a model
+    with bone shifts, ``hyoid`` and ``mandible``."""
+    from tonguepipe.solver.vtu import write_vtu
+
+    def mark(idx) -> np.ndarray:
+        m = np.zeros(mesh.n_nodes, dtype=np.uint8)
+        m[np.asarray(idx, dtype=np.int64)] = 1
+        return m
+
+    points = {"fixed": mark(a.nodes.fixed)}
+    if a.hyoid:
+        points |= {"hyoid": mark(a.nodes.hyoid), "mandible": mark(a.nodes.mandible)}
+    cells = {"control": a.control, "tissue": a.tissue, "fibre": a.fibre, "tv_lamina": a.tv_lamina,
+             "gg_lamina": a.gg_lamina}
+    return write_vtu(path, mesh.points, [("tetra", mesh.tets)], point_data=points,
+                     cell_data={k: [np.asarray(v)] for k, v in cells.items()})
+
+
 def write_model_dir(
     a: Assignment,
     mesh: Mesh,
@@ -94,6 +116,7 @@ def write_model_dir(
     comment = f"tonguepipe shared model: scheme {a.scheme.name}, mesh sha256 {mesh_hash_hex[:16]}; run decks read these sections with from="
     shared = shared_model_of(a, mesh, comment)
     paths = write_shared_model(shared, files, base)
+    write_model_vtu(a, mesh, files.vtu)
     y = mesh.points[:, 1]
     tip = int(np.flatnonzero(y == y.max())[0])
     counts = a.control_counts()
@@ -109,6 +132,7 @@ def write_model_dir(
         "fixed_nodes": {s: int(v.size) for s, v in a.nodes.per_site.items()},
         "hyoid": bool(a.hyoid),
         "node_ids_1based": True,
+        "vtu_file": files.vtu.name,
         "domains": [d.name for d in shared.domains],
         "empty_controls": [n for n in a.control_names if counts[n] == 0],
         "fixed_total": int(a.nodes.fixed.size),
