@@ -1,37 +1,56 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (h5py, readable by MATLAB, pandas and ParaView users):
+Layout (``layout`` attribute "tonguepipe results store 2"; netCDF-4 conventions, so h5py, xarray
+(``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
-* attrs ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (JSON list), ``versions`` (JSON),
-  ``n_runs`` and ``completed`` (how many runs have been harvested, ok or failed).
-* datasets ``run_id`` (n_runs,) str; ``activations`` (n_runs, n_controls) float64 MPa; ``status``
-  (n_runs,) str in {ok, failed, pending}; ``message`` (n_runs,) str; ``counters`` (n_runs, 4) int32
-  (time steps, equilibrium iterations, RHS evaluations, reformations); ``wall_time`` (n_runs,) float64 s;
-  ``displacements`` (n_runs, n_nodes, 3) float32 at the final time (NaN until harvested); ``points``
-  (n_nodes, 3) float64 mm; ``tets`` (n_el, 4) int64 0-based; ``node_ids`` (n_nodes,) int64 FEBio ids;
-  ``surface_nodes`` (n_surf,) int64 0-based; optional ``stresses`` (n_runs, n_el, 6) float32.
+* dimensions, each an HDF5 dimension scale holding its coordinate: ``run`` (run ids), ``control``
+  (control names), ``node`` (FEBio node ids), ``xyz``, ``element`` (FEBio element ids), ``corner`` (0-3),
+  ``counter`` (counter names), ``surface_node`` (0-based node rows of the boundary), ``component``
+  (stress components xx yy zz xy yz xz; stores with stresses).
+* per run: ``activations`` (run, control) float64 MPa; ``status`` (run) in {ok, failed, pending};
+  ``message`` (run) UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (run), the fingerprint of the
+  done.json each row was harvested from; ``counters`` (run, counter) int32; ``wall_time`` (run) s;
+  ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
+  ``stresses`` (run, element, component) float32 MPa.
+* the model: ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
+  ``element_label`` (element) the element's domain (the control driving it, or mucosa); ``fibres``
+  (element, xyz) unit fibre directions; ``element_order`` (element), each element's index in the mesh.
+  Elements are in FEBio's order (grouped by domain, as model.feb and the logs number them), the map to
+  the mesh's order (assignment.npz, mesh files) stored beside them.
+* attributes ``layout``, ``study``, ``design``, ``scheme``, ``mesh_hash``, ``versions`` (JSON), ``n_runs``,
+  ``options`` (JSON); every dataset has ``long_name`` and, where it has one, ``units``.
 
-Why it is written this way (NUMERICS.md §6): the per-run arrays are preallocated with one chunk per run
-and the file is flushed after every run, with the ``completed`` counter bumped in the same flush. A
-writer killed without a flush leaves an HDF5 file that cannot be opened at all; with the flush every
-harvested run survives. A new store is built in a temporary file and moved into place, so a store
-either exists whole or not at all.
+Why it is written this way (NUMERICS.md §6): a kill must not damage what is written. Every dataset gets
+its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
+filled with NaN; strings fixed-length, never on HDF5's heap), and no attribute changes afterwards, so
+writing a run touches only that run's raw data: a writer killed at any moment leaves a file whose
+metadata is intact, and a flush after every run keeps each harvested run. A store is created in a
+temporary file and moved into place, so it exists whole or not at all. A file that is not a whole store
+(a copy cut short, a disk that filled up) is reported as :class:`StoreDamaged` (``harvest`` rebuilds it
+from the run folders); a store another process holds open is :class:`~tonguepipe.errors.BusyError`.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import json
 import os
+import re
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from tonguepipe.errors import StoreError
+from tonguepipe.errors import BusyError, StoreError
+from tonguepipe.layout.study import StudyDir
 
-STORE_NAME = "results.h5"
 STATUSES = ("ok", "failed", "pending")
+STATUS_BYTES = 8
+#: Bytes (UTF-8) kept of a run's message; longer messages are cut at a character boundary.
+MESSAGE_BYTES = 240
+STAMP_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
 #: which NUMERICS.md §6 measured 3-4x faster than h5py's fancy indexing on chunked data.
@@ -51,7 +70,74 @@ def store_file(study_or_h5: str | os.PathLike) -> Path:
     p = Path(study_or_h5)
     if p.suffix in (".h5", ".hdf5") or p.is_file():
         return p
-    return study_path(p) / STORE_NAME
+    return StudyDir(study_path(p)).store
+
+
+class StoreDamaged(StoreError):
+    """The file is there but is not a whole results store (cut short, overwritten, a disk that filled up)."""
+
+
+def _is_lock_error(exc: OSError) -> bool:
+    return isinstance(exc, BlockingIOError) or "unable to lock file" in str(exc)
+
+
+def _busy(path: Path) -> BusyError:
+    """The store is locked by another process: name the study's writer if one holds the study lock."""
+    from tonguepipe import locks
+
+    lock = StudyDir(path.parent).lock
+    who = ""
+    if lock.is_file() and not locks.held_here(lock):
+        fd = os.open(lock, os.O_RDONLY | os.O_CLOEXEC)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_SH | fcntl.LOCK_NB)
+        except BlockingIOError:
+            who = locks.holder(lock)
+        finally:
+            os.close(fd)
+    if who:
+        return BusyError(f"{path}: the results store is being written: held by {who}; retry when it is done")
+    return BusyError(f"{path}: the results store is open in another process (a reader such as "
+                     "`tonguepipe analyse`, or h5py/MATLAB); close it and retry")
+
+
+def open_h5(path: Path, mode: str):
+    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable)."""
+    try:
+        return _h5py().File(path, mode)
+    except OSError as exc:
+        if _is_lock_error(exc):
+            raise _busy(path) from None
+        if isinstance(exc, FileNotFoundError):
+            raise StoreError(f"{path}: no results store here (run `tonguepipe harvest` first)") from None
+        raise StoreDamaged(f"{path}: cannot read the results store ({exc}); `tonguepipe harvest` rebuilds it "
+                           "from the run folders") from None
+
+
+@contextlib.contextmanager
+def _writing(path: Path):
+    """HDF5's write failures as the errors they are: an OSError with its errno (a full disk: ENOSPC, which
+    h5py reports as RuntimeError or OSError with 'errno = 28' in the text), else StoreError."""
+    try:
+        yield
+    except (OSError, RuntimeError) as exc:
+        if isinstance(exc, OSError) and exc.errno and not isinstance(exc, BlockingIOError):
+            raise
+        m = re.search(r"errno = (\d+)", str(exc))
+        if m and int(m.group(1)):
+            code = int(m.group(1))
+            raise OSError(code, os.strerror(code), str(path)) from None
+        raise StoreError(f"{path}: cannot write the results store ({type(exc).__name__}: {exc})") from None
+
+
+def _text(values, nbytes: int) -> np.ndarray:
+    """Strings -> fixed-length UTF-8 bytes (each cut to ``nbytes`` at a character boundary)."""
+    out = [str(v).encode("utf-8")[:nbytes].decode("utf-8", "ignore").encode("utf-8") for v in values]
+    return np.array(out, dtype=f"S{nbytes}")
+
+
+def _strings(ds) -> np.ndarray:
+    return np.array([b.decode("utf-8", "replace") for b in ds[...]], dtype=str)
 
 
 def default_versions() -> dict[str, str]:
@@ -79,8 +165,8 @@ class StoreWriter:
     def __init__(self, h5file: Any, path: Path):
         self._f = h5file
         self.path = path
-        status = self._f["status"].asstr()[...]
-        self._status = np.array(status, dtype=object)
+        self._status = np.array(_strings(self._f["status"]), dtype=object)
+        self._stamps = np.array(_strings(self._f["done_stamp"]), dtype=object)
         self.completed = int(np.count_nonzero(self._status != "pending"))
 
     # -- construction
@@ -100,6 +186,10 @@ class StoreWriter:
         tets: np.ndarray,
         node_ids: np.ndarray | None = None,
         surface_nodes: np.ndarray | None = None,
+        element_label: Sequence[str] | None = None,
+        fibres: np.ndarray | None = None,
+        element_order: np.ndarray | None = None,
+        element_ids: np.ndarray | None = None,
         with_stresses: bool = False,
         versions: dict[str, str] | None = None,
         extra_attrs: dict[str, Any] | None = None,
@@ -107,12 +197,14 @@ class StoreWriter:
         """Create an empty store (every run ``pending``) atomically and return it open for writing.
 
         activations: (n_runs, n_controls) MPa; points: (n_nodes, 3) mm; tets: (n_el, 4) 0-based;
-        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes: 0-based ids (default none).
+        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes: 0-based ids (default none);
+        per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
+        element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el).
         """
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
         try:
-            with _h5py().File(tmp, "w") as f:
+            with _writing(tmp), _h5py().File(tmp, "w") as f:
                 _init_layout(
                     f,
                     study=study,
@@ -126,6 +218,10 @@ class StoreWriter:
                     tets=np.asarray(tets, dtype=np.int64),
                     node_ids=node_ids,
                     surface_nodes=surface_nodes,
+                    element_label=element_label,
+                    fibres=fibres,
+                    element_order=element_order,
+                    element_ids=element_ids,
                     with_stresses=with_stresses,
                     versions=versions if versions is not None else default_versions(),
                     extra_attrs=extra_attrs or {},
@@ -142,16 +238,16 @@ class StoreWriter:
         path = Path(path)
         if not path.is_file():
             raise StoreError(f"{path}: no results store here")
-        try:
-            f = _h5py().File(path, "r+")
-        except OSError as exc:
-            raise StoreError(f"{path}: cannot open the results store for writing ({exc})") from exc
+        f = open_h5(path, "r+")
         try:
             _check_layout(f, path)
             return cls(f, path)
-        except Exception:
+        except StoreError:
             f.close()
             raise
+        except Exception as exc:  # h5py raises many kinds on a damaged file: all mean the same
+            f.close()
+            raise StoreDamaged(f"{path}: damaged results store ({type(exc).__name__}: {exc})") from None
 
     # -- per-run writes
     @property
@@ -160,12 +256,25 @@ class StoreWriter:
 
     @property
     def run_ids(self) -> list[str]:
-        return list(self._f["run_id"].asstr()[...])
+        return list(_strings(self._f["run"]))
 
     @property
     def status(self) -> np.ndarray:
         """(n_runs,) object array of the statuses as written so far."""
         return self._status.copy()
+
+    @property
+    def stamps(self) -> np.ndarray:
+        """(n_runs,) object array: the done.json fingerprint each row was harvested from ("" = none)."""
+        return self._stamps.copy()
+
+    @property
+    def node_ids(self) -> np.ndarray:
+        return self._f["node"][...]
+
+    @property
+    def n_el(self) -> int:
+        return int(self._f["tets"].shape[0])
 
     @property
     def has_stresses(self) -> bool:
@@ -181,17 +290,23 @@ class StoreWriter:
         wall_time: float = float("nan"),
         displacements: np.ndarray | None = None,
         stresses: np.ndarray | None = None,
+        stamp: str = "",
         flush: bool = True,
     ) -> None:
         """Write run ``index`` (0-based row of the design) and flush, so the run survives a kill.
 
-        displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is kept for failed
-        runs). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
+        displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is written for
+        runs without them). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
+        stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
         """
         if status not in STATUSES:
             raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
         if not 0 <= index < self.n_runs:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
+        with _writing(self.path):
+            self._write_run(index, status, message, counters, wall_time, displacements, stresses, stamp, flush)
+
+    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, stamp, flush) -> None:
         f = self._f
         n_nodes = f["points"].shape[0]
         if displacements is not None:
@@ -200,39 +315,46 @@ class StoreWriter:
                 raise StoreError(
                     f"{self.path}: run {self.run_ids[index]}: displacements {u.shape}, store has ({n_nodes}, 3)"
                 )
-            f["displacements"][index] = u
         elif status == "ok":
             raise StoreError(f"{self.path}: run {index} marked ok without displacements")
-        if stresses is not None and "stresses" in f:
-            s = np.asarray(stresses, dtype=np.float32)
+        else:
+            u = np.full((n_nodes, 3), np.nan, np.float32)  # a redone run's old values must not linger
+        if "stresses" in f:
+            s = np.full(f["stresses"].shape[1:], np.nan, np.float32) if stresses is None else \
+                np.asarray(stresses, dtype=np.float32)
             if s.shape != f["stresses"].shape[1:]:
                 raise StoreError(f"{self.path}: run {index}: stresses {s.shape}, store has {f['stresses'].shape[1:]}")
+        # The status and the stamp vouch for the arrays: they are written after them, in a flush of their
+        # own, and a row being rewritten is first made pending. A kill between any two steps leaves the
+        # row pending or whole, never an old verdict over new (or half-written) arrays.
+        if flush and self._status[index] != "pending":
+            f["status"][index] = _text(["pending"], STATUS_BYTES)[0]
+            f.flush()
+        f["displacements"][index] = u
+        if "stresses" in f:
             f["stresses"][index] = s
         f["counters"][index] = np.asarray(counters, dtype=np.int32)
         f["wall_time"][index] = float(wall_time)
-        f["message"][index] = str(message)
-        # The status is written after the arrays it vouches for, and the counter with it.
-        f["status"][index] = status
-        if self._status[index] == "pending" and status != "pending":
-            self.completed += 1
-        elif self._status[index] != "pending" and status == "pending":
-            self.completed -= 1
+        f["message"][index] = _text([message], MESSAGE_BYTES)[0]
+        if flush:
+            f.flush()
+        f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
+        f["status"][index] = _text([status], STATUS_BYTES)[0]
+        self.completed += (status != "pending") - (self._status[index] != "pending")
         self._status[index] = status
-        f.attrs["completed"] = self.completed
+        self._stamps[index] = stamp
         if flush:
             f.flush()
 
-    def set_attr(self, name: str, value: Any) -> None:
-        """Set a top-level attribute (JSON-encodes dicts and lists)."""
-        self._f.attrs[name] = json.dumps(value) if isinstance(value, dict | list) else value
-
     def flush(self) -> None:
-        self._f.flush()
+        with _writing(self.path):
+            self._f.flush()
 
     def close(self) -> None:
-        if self._f:
-            self._f.close()
-            self._f = None
+        f, self._f = self._f, None
+        if f:
+            with _writing(self.path):
+                f.close()
 
     def __enter__(self) -> StoreWriter:
         return self
@@ -241,76 +363,136 @@ class StoreWriter:
         self.close()
 
 
+#: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
+LAYOUT = "tonguepipe results store 2"
+STRESS_COMPONENTS = ("xx", "yy", "zz", "xy", "yz", "xz")
+
+
+def _scale(f, name: str, data: np.ndarray, long_name: str, units: str | None = None):
+    """A dimension: a 1-D dataset that is its own coordinate (HDF5 dimension scale named ``name``)."""
+    ds = f.create_dataset(name, data=data)
+    _describe(ds, long_name, units)
+    ds.make_scale(name)
+    return ds
+
+
+def _describe(ds, long_name: str, units: str | None = None, **more) -> None:
+    ds.attrs["long_name"] = long_name
+    if units is not None:
+        ds.attrs["units"] = units
+    if ds.dtype.kind == "S":
+        ds.attrs["_Encoding"] = "utf-8"  # netCDF/xarray: decode these bytes as text
+    for k, v in more.items():
+        ds.attrs[k] = v
+
+
+def _attach(ds, *dims) -> None:
+    for i, scale in enumerate(dims):
+        ds.dims[i].attach_scale(scale)
+
+
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
-                 node_ids, surface_nodes, with_stresses, versions, extra_attrs) -> None:
-    """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN)."""
-    h5py = _h5py()
-    n_runs = len(run_id)
-    n_nodes = points.shape[0]
+                 node_ids, surface_nodes, element_label, fibres, element_order, element_ids, with_stresses,
+                 versions, extra_attrs) -> None:
+    """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN).
+
+    Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
+    run, control, node, xyz, element, corner, component, counter and surface_node are HDF5 dimension scales
+    holding their coordinates (run ids, control names, FEBio node and element ids, ...), every dataset has
+    them attached, a ``long_name`` and, where it has one, ``units``.
+    """
+    n_runs, n_nodes, n_el = len(run_id), points.shape[0], tets.shape[0]
     if activations.shape != (n_runs, len(controls)):
         raise StoreError(f"activations {activations.shape} do not match {n_runs} runs x {len(controls)} controls")
     if points.ndim != 2 or points.shape[1] != 3:
         raise StoreError(f"points must be (n_nodes, 3), got {points.shape}")
     if tets.ndim != 2 or tets.shape[1] != 4:
         raise StoreError(f"tets must be (n_el, 4), got {tets.shape}")
-    text = h5py.string_dtype()
-    f.attrs.update(
-        {
-            "study": study,
-            "design": design,
-            "scheme": scheme,
-            "mesh_hash": mesh_hash,
-            "controls": json.dumps(list(controls)),
-            "versions": json.dumps(versions),
-            "n_runs": n_runs,
-            "completed": 0,
-        }
-    )
+    labels = [""] * n_el if element_label is None else [str(x) for x in element_label]
+    fib = np.zeros((n_el, 3)) if fibres is None else np.asarray(fibres, np.float64)
+    order = np.arange(n_el, dtype=np.int64) if element_order is None else np.asarray(element_order, np.int64)
+    eids = np.arange(1, n_el + 1, dtype=np.int64) if element_ids is None else np.asarray(element_ids, np.int64)
+    nids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
+    surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
+    if len(labels) != n_el or fib.shape != (n_el, 3) or order.shape != (n_el,) or eids.shape != (n_el,):
+        raise StoreError(f"element labels, fibres, order and ids must each have one row per element ({n_el})")
+    if nids.shape != (n_nodes,):
+        raise StoreError(f"node_ids must be (n_nodes,) = ({n_nodes},), got {nids.shape}")
+    f.attrs.update({"layout": LAYOUT, "study": study, "design": design, "scheme": scheme, "mesh_hash": mesh_hash,
+                    "versions": json.dumps(versions), "n_runs": n_runs})
     for k, v in extra_attrs.items():
         f.attrs[k] = json.dumps(v) if isinstance(v, dict | list) else v
-    f.create_dataset("run_id", data=np.array(run_id, dtype=object), dtype=text)
-    f.create_dataset("activations", data=activations)
-    f.create_dataset("status", data=np.array(["pending"] * n_runs, dtype=object), dtype=text)
-    f.create_dataset("message", data=np.array([""] * n_runs, dtype=object), dtype=text)
-    f.create_dataset("counters", data=np.zeros((n_runs, 4), np.int32))
-    f["counters"].attrs["columns"] = json.dumps(COUNTER_NAMES)
-    f.create_dataset("wall_time", data=np.full(n_runs, np.nan))
-    # One chunk per run: the layout NUMERICS.md §6 kill-tested; NaN marks runs not harvested.
-    f.create_dataset(
-        "displacements",
-        shape=(n_runs, n_nodes, 3),
-        dtype=np.float32,
-        chunks=(1, n_nodes, 3) if n_runs else None,
-        fillvalue=np.float32(np.nan),
-    )
-    f["displacements"].attrs["units"] = "mm"
-    f.create_dataset("points", data=points)
-    f["points"].attrs["units"] = "mm"
-    f.create_dataset("tets", data=tets)
-    ids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
-    f.create_dataset("node_ids", data=ids)
-    surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
-    f.create_dataset("surface_nodes", data=surf)
+    id_bytes = max([16, *(len(str(r).encode()) for r in run_id)])
+    run = _scale(f, "run", _text(run_id, id_bytes), "run id (content address of the run's decks and model)")
+    control = _scale(f, "control", _text(controls, max([1, *(len(c.encode()) for c in controls)])),
+                     "muscle control (activation input)")
+    node = _scale(f, "node", nids, "FEBio node id")
+    xyz = _scale(f, "xyz", _text("xyz", 1), "Cartesian component (mesh frame)")
+    element = _scale(f, "element", eids, "FEBio element id (elements grouped by domain, as in model.feb)")
+    corner = _scale(f, "corner", np.arange(4, dtype=np.int64), "tet4 corner, FEBio node order")
+    counter = _scale(f, "counter", _text(COUNTER_NAMES, 16), "solver counter")
+    surface = _scale(f, "surface_node", surf, "0-based row in node of a boundary node")
+
+    def var(name, data, dims, long_name, units=None, **more):
+        ds = f.create_dataset(name, data=data)
+        _describe(ds, long_name, units, **more)
+        _attach(ds, *dims)
+
+    var("activations", activations, (run, control), "activation level of each control", "MPa")
+    var("status", _text(["pending"] * n_runs, STATUS_BYTES), (run,), "run status",
+        flag_meanings="ok failed pending")
+    var("message", _text([""] * n_runs, MESSAGE_BYTES), (run,), "failure reason or note")
+    var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
+    var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
+    var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
+    _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
+    _describe(f["displacements"], "nodal displacement at the final time (NaN: not harvested)", "mm")
+    _attach(f["displacements"], run, node, xyz)
+    var("points", points, (node, xyz), "reference coordinates (mesh frame)", "mm")
+    var("tets", tets, (element, corner), "element connectivity: 0-based rows in node")
+    var("element_label", _text(labels, max([1, *(len(x.encode()) for x in labels)])), (element,),
+        "domain of the element: the control driving it, or mucosa")
+    var("fibres", fib, (element, xyz), "unit fibre direction (0 for passive elements)", "1")
+    var("element_order", order, (element,), "0-based element index in the mesh (assignment.npz order)")
     if with_stresses:
-        n_el = tets.shape[0]
-        f.create_dataset(
-            "stresses",
-            shape=(n_runs, n_el, 6),
-            dtype=np.float32,
-            chunks=(1, n_el, 6) if n_runs else None,
-            fillvalue=np.float32(np.nan),
-        )
+        _per_run_dataset(f, "stresses", (n_runs, n_el, 6))
+        f.create_dataset("component", data=_text(STRESS_COMPONENTS, 2))
+        _describe(f["component"], "symmetric tensor component")
+        f["component"].make_scale("component")
+        _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa")
+        _attach(f["stresses"], run, element, f["component"])
+    del surface  # surface_node is a dimension of its own: the coordinate is the data
 
 
-_REQUIRED = ("run_id", "activations", "status", "message", "counters", "wall_time", "displacements",
-             "points", "tets", "node_ids", "surface_nodes")
-_REQUIRED_ATTRS = ("study", "design", "scheme", "mesh_hash", "controls", "versions", "n_runs", "completed")
+def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
+    """A float32 (n_runs, n, k) dataset, one chunk per run, every chunk allocated (and NaN-filled) now:
+    writing a run later changes no metadata (no chunk index to grow), so a kill cannot damage the file."""
+    h5py = _h5py()
+    if shape[0] == 0:
+        f.create_dataset(name, shape=shape, dtype=np.float32)
+        return
+    dcpl = h5py.h5p.create(h5py.h5p.DATASET_CREATE)
+    dcpl.set_chunk((1, *shape[1:]))
+    dcpl.set_fill_value(np.array(np.nan, dtype=np.float32))
+    dcpl.set_alloc_time(h5py.h5d.ALLOC_TIME_EARLY)
+    h5py.h5d.create(f.id, name.encode(), h5py.h5t.IEEE_F32LE, h5py.h5s.create_simple(shape), dcpl=dcpl)
+
+
+_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "activations", "status",
+             "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets", "element_label",
+             "fibres", "element_order")
+_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
 
 
 def _check_layout(f, path: Path) -> None:
+    layout = _decode_attr(f.attrs.get("layout", "tonguepipe results store 1"))
+    if layout != LAYOUT:
+        raise StoreDamaged(f"{path}: a results store of another layout ({layout!r}, this tonguepipe writes "
+                           f"{LAYOUT!r}); `tonguepipe harvest` rebuilds it from the run folders")
     missing = [k for k in _REQUIRED if k not in f] + [f"attr {k}" for k in _REQUIRED_ATTRS if k not in f.attrs]
     if missing:
-        raise StoreError(f"{path}: not a tonguepipe results store (missing {', '.join(missing)})")
+        raise StoreDamaged(f"{path}: not a whole tonguepipe results store (missing {', '.join(missing)}); "
+                           "`tonguepipe harvest` rebuilds it from the run folders")
 
 
 def write_results(
@@ -333,6 +515,9 @@ def write_results(
     mesh_hash: str = "",
     node_ids: np.ndarray | None = None,
     surface_nodes: np.ndarray | None = None,
+    element_label: Sequence[str] | None = None,
+    fibres: np.ndarray | None = None,
+    element_order: np.ndarray | None = None,
     versions: dict[str, str] | None = None,
 ) -> Path:
     """Build a whole store from arrays in one go (atomic: temp file then rename); returns its path.
@@ -359,6 +544,9 @@ def write_results(
             tets=tets,
             node_ids=node_ids,
             surface_nodes=surface_nodes,
+            element_label=element_label,
+            fibres=fibres,
+            element_order=element_order,
             with_stresses=stresses is not None,
             versions=versions,
         ) as w:
@@ -387,6 +575,7 @@ class Results:
     """A results store opened for reading. Small arrays are loaded at once; displacements on demand.
 
     Attributes: ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (list), ``run_id`` (list),
+    ``element_label`` (n_el,) str, ``fibres`` (n_el, 3), ``element_order`` (n_el,) (store -> mesh element),
     ``activations`` (n_runs, n_controls) MPa, ``status`` (n_runs,) str, ``ok`` (n_runs,) bool,
     ``message``, ``counters`` (n_runs, 4), ``wall_time`` (n_runs,) s, ``points`` (n_nodes, 3) mm,
     ``tets`` (n_el, 4), ``node_ids``, ``surface_nodes``, ``completed``, ``attrs`` (dict, JSON decoded).
@@ -397,17 +586,17 @@ class Results:
         self.path = Path(path)
         if not self.path.is_file():
             raise StoreError(f"{self.path}: no results store here (run `tonguepipe harvest` first)")
-        try:
-            self._f = _h5py().File(self.path, "r")
-        except OSError as exc:
-            raise StoreError(f"{self.path}: cannot read the results store ({exc}); rebuild it with "
-                             "`tonguepipe harvest --rebuild`") from exc
+        self._f = open_h5(self.path, "r")
         try:
             _check_layout(self._f, self.path)
             self._load_small()
-        except Exception:
+        except StoreError:
             self._f.close()
             raise
+        except Exception as exc:  # h5py raises many kinds on a damaged file: all mean the same
+            self._f.close()
+            raise StoreDamaged(f"{self.path}: damaged results store ({type(exc).__name__}: {exc}); "
+                               "`tonguepipe harvest` rebuilds it from the run folders") from None
 
     def _load_small(self) -> None:
         f = self._f
@@ -416,18 +605,21 @@ class Results:
         self.design = str(self.attrs["design"])
         self.scheme = str(self.attrs["scheme"])
         self.mesh_hash = str(self.attrs["mesh_hash"])
-        self.controls = list(self.attrs["controls"])
-        self.completed = int(self.attrs["completed"])
-        self.run_id = list(f["run_id"].asstr()[...])
+        self.controls = list(_strings(f["control"]))
+        self.run_id = list(_strings(f["run"]))
         self.activations = f["activations"][...]
-        self.status = np.array(f["status"].asstr()[...], dtype=str)
-        self.message = np.array(f["message"].asstr()[...], dtype=str)
+        self.status = _strings(f["status"])
+        self.completed = int(np.count_nonzero(self.status != "pending"))
+        self.message = _strings(f["message"])
         self.counters = f["counters"][...]
         self.wall_time = f["wall_time"][...]
         self.points = f["points"][...]
         self.tets = f["tets"][...]
-        self.node_ids = f["node_ids"][...]
-        self.surface_nodes = f["surface_nodes"][...]
+        self.node_ids = f["node"][...]
+        self.surface_nodes = f["surface_node"][...]
+        self.element_label = _strings(f["element_label"])
+        self.fibres = f["fibres"][...]
+        self.element_order = f["element_order"][...]
 
     @property
     def ok(self) -> np.ndarray:

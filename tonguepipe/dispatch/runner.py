@@ -3,6 +3,11 @@ the fallback stepping (SPEC §5: fixed 20 x 0.005 s), and write done.json last, 
 
 A failure keeps its reason (timeout, crash, negative Jacobian, error termination) in done.json and in the
 run's history.jsonl; nothing is dropped. A run folder without done.json is unfinished and reruns.
+
+One solver per run: the worker holds the run folder's lock (flock) while it works, so a second process
+given the same run (two `study run` at once, Slurm array tasks, a stray worker) reports it ``busy`` and
+leaves it alone; and a run finished by someone else since it was selected (its done.json changed) is
+``skipped``, not solved twice.
 """
 
 from __future__ import annotations
@@ -14,12 +19,14 @@ import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
+from tonguepipe import locks
 from tonguepipe.backends.base import SolverRun, get_backend
-from tonguepipe.errors import InputFileError, TonguepipeError
-from tonguepipe.harvest import parse_log
-from tonguepipe.studies.study import DONE_FILE, FALLBACK_DIR, atomic_write_text
+from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
+from tonguepipe.layout.study import RunDir
+from tonguepipe.studies.archive import archive_run, parse_log
 
-LOG_NAME = "run.log"
+#: Statuses of a record that did not run the solver: another process holds the run / has finished it.
+NOT_RUN = ("busy", "skipped")
 
 
 @dataclass(frozen=True)
@@ -36,6 +43,9 @@ class RunTask:
     #: archive as the run ends: final arrays to final.npz, logs gzipped without their data rows, so a big
     #: study never holds every run's text log at once
     archive: bool = True
+    #: the run's done.json as it was when the run was selected (RunDir.done_stamp; "" = none): if it has
+    #: changed when the worker gets the run, another process has finished it meanwhile
+    seen: str = ""
 
 
 def judge(sr: SolverRun) -> dict:
@@ -74,21 +84,32 @@ def execute_run(task: RunTask) -> dict:
     """Run one study run to completion (with its one fallback retry) and write its done.json.
 
     Returns the done record: status, reason, attempts, counters, wall_time (s, solver time summed over
-    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver).
+    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver);
+    or, without running anything, {run_id, status: "busy" | "skipped", reason}.
     """
+    run = RunDir(Path(task.run_dir))
+    try:
+        with locks.hold(run.lock, f"run {task.run_id}"):
+            if run.done_stamp() != task.seen:
+                return {"run_id": task.run_id, "status": "skipped", "reason": "finished meanwhile by another process"}
+            return _execute(task, run)
+    except BusyError as exc:  # the lock is taken: another process solves this run now
+        return {"run_id": task.run_id, "status": "busy", "reason": str(exc)}
+
+
+def _execute(task: RunTask, run: RunDir) -> dict:
     t_start = time.perf_counter()
-    run_dir = Path(task.run_dir)
+    run_dir = run.folder
     backend = get_backend(task.backend, **dict(task.backend_options))
-    stale = run_dir / DONE_FILE
-    if stale.exists():
-        stale.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
+    if run.done.exists():
+        run.done.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
     attempts = []
-    decks = [("auto", run_dir / "run.feb")]
-    if task.fallback and (run_dir / FALLBACK_DIR / "run.feb").is_file():
-        decks.append(("fixed", run_dir / FALLBACK_DIR / "run.feb"))
+    decks = [("auto", run.deck)]
+    if task.fallback and run.fallback_deck.is_file():
+        decks.append(("fixed", run.fallback_deck))
     for stepping, deck in decks:
-        log = deck.parent / LOG_NAME
-        for old in (log, log.with_name(LOG_NAME + ".gz")):
+        log = run.log_of(deck)
+        for old in (log, log.with_name(log.name + ".gz")):
             if old.exists():
                 old.unlink()
         cpu0 = _cpu_seconds()
@@ -121,13 +142,11 @@ def execute_run(task: RunTask) -> dict:
         "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
     if task.archive:
-        from tonguepipe.harvest import archive_run
-
         archive_run(run_dir, done, log=parsed[-1])
     done["overhead"] = round(time.perf_counter() - t_start - solver_wall, 4)
-    with open(run_dir / "history.jsonl", "a") as fh:
+    with open(run.history, "a") as fh:
         fh.write(json.dumps({k: done[k] for k in ("status", "reason", "wall_time", "backend", "finished")}) + "\n")
-    atomic_write_text(run_dir / DONE_FILE, json.dumps(done, indent=1))  # last: the run is now finished
+    run.write_done(done)  # last: the run is now finished
     return done
 
 

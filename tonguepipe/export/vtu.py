@@ -108,7 +108,7 @@ def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
         if not ok_rows:
             raise InputFileError(f"{st.name}: no finished (ok) run among the {len(rows)} asked for; "
                                  "run and harvest the study first")
-        deck = st.run_dir(run_ids[ok_rows[0]]) / "run.feb"
+        deck = st.run(run_ids[ok_rows[0]]).deck
         rf = RunFields(deck)
         node_ids = np.asarray(res.node_ids, dtype=np.int64)
         order = _node_order(node_ids, rf.model.node_ids, deck)

@@ -17,9 +17,10 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import StudyError
+from tonguepipe.model import FULL_ACTIVATION_MPA
 
-FULL = 0.35  # MPa: full activation (Tmax of Table 4.2)
-HALF = 0.175
+FULL = FULL_ACTIVATION_MPA  # MPa: full activation (Tmax of Table 4.2)
+HALF = FULL / 2
 MAX_LEVEL = 1.0  # MPa: the largest level a design may ask for
 SYMMETRIC = ("GG", "HG", "SG", "TV", "VR", "SL", "IL")
 
@@ -182,12 +183,22 @@ def read_csv_design(path: str | Path, controls: Sequence[str]) -> Design:
     path = Path(path)
     if not path.is_file():
         raise StudyError(f"{path}: design CSV not found")
-    with path.open(newline="") as fh:
-        rows = list(csv.reader(fh))
+    try:
+        with path.open(newline="", encoding="utf-8-sig") as fh:  # -sig: a spreadsheet's byte-order mark is fine
+            rows = list(csv.reader(fh))
+    except UnicodeDecodeError as exc:
+        raise StudyError(f"{path}: not a UTF-8 text file (byte {exc.start}: {exc.reason}); save the design as "
+                         "CSV text") from None
+    except (csv.Error, OSError) as exc:
+        raise StudyError(f"{path}: not a readable CSV file ({exc})") from None
     rows = [r for r in rows if r and any(x.strip() for x in r) and not r[0].lstrip().startswith("#")]
     if len(rows) < 2:
         raise StudyError(f"{path}: a design CSV needs a header and at least one row")
     header = [h.strip() for h in rows[0]]
+    seen: set[str] = set()
+    dup = [h for h in header if h.lower() in seen or seen.add(h.lower())]
+    if dup:
+        raise StudyError(f"{path}: column {dup[0]!r} appears more than once in the header")
     lookup = {c.lower(): j for j, c in enumerate(controls)}
     extra = {"label", "shift_mm", "run_id"}
     unknown = [h for h in header if h.lower() not in lookup and h.lower() not in extra]
@@ -356,39 +367,14 @@ def d3_from_patterns(controls, patterns: np.ndarray, tags: Sequence[str] | None 
     return Design("D3", tuple(controls), np.array(rows), tuple(labels))
 
 
-def extreme_patterns_from_store(store, n_components: int = 7) -> tuple[np.ndarray, list[str]]:
-    """The 14 activation patterns at each PCA parameter's min and max of a D2 store (Table 5.7's rule).
-
-    Uses ``tonguepipe.analysis.extremes.extreme_patterns`` when the analysis package provides it; else a
-    numpy PCA of the ok runs' displacements (all nodes). Returns ((2k, 7) MPa, tags like 'p1 min').
-    """
-    try:
-        from tonguepipe.analysis.extremes import extreme_patterns
-
-        found = extreme_patterns(store, n_components=n_components)
-        return np.array([a for _, _, a in found]), [f"{p} {side}" for p, side, _ in found]
-    except ImportError:
-        pass
-    from tonguepipe.store import open_results
-
-    with open_results(store) as r:
-        ok = np.flatnonzero(r.ok)
-        X = r.displacements(runs=ok).reshape(len(ok), -1).astype(np.float64)
-        A = r.activations[ok]
-    if len(ok) <= n_components:
-        raise StudyError(f"design D3: {store} has only {len(ok)} ok runs, need more than {n_components}")
-    Xc = X - X.mean(axis=0)
-    _, _, vt = np.linalg.svd(Xc, full_matrices=False)
-    S = Xc @ vt[:n_components].T
-    lo, hi = S.argmin(axis=0), S.argmax(axis=0)
-    tags = [f"p{k + 1} min" for k in range(n_components)] + [f"p{k + 1} max" for k in range(n_components)]
-    return A[np.concatenate([lo, hi])], tags
-
-
-def _d3(controls, *, from_study: str | None = None, **_):
-    if not from_study:
-        raise StudyError("design D3 takes its 14 extreme patterns from a D2 results store: give --from-study D2NAME")
-    P, tags = extreme_patterns_from_store(from_study)
+def _d3(controls, *, patterns: tuple[np.ndarray, Sequence[str]] | None = None, from_study: str | None = None, **_):
+    """D3: ``patterns`` = (the 14 extreme patterns (14, 7) MPa, their tags), which an analysis of a D2
+    store gives (``tonguepipe.analysis.extremes.extreme_patterns``; `study create --from-study` runs it)."""
+    if patterns is None:
+        where = f" of {from_study}" if from_study else ""
+        raise StudyError(f"design D3 takes its 14 extreme patterns from the PCA of a D2 results store{where}: give "
+                         "--from-study D2NAME (library: patterns=, from tonguepipe.analysis.extremes)")
+    P, tags = patterns
     return d3_from_patterns(controls, P, tags)
 
 

@@ -71,17 +71,18 @@ def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolutio
     from tonguepipe.deck import write_run_deck
     from tonguepipe.dispatch.runner import RunTask, execute_run
     from tonguepipe.harvest import run_arrays
+    from tonguepipe.layout.study import RunDir, read_done
     from tonguepipe.store import open_results
-    from tonguepipe.studies.study import FALLBACK_DIR, read_done
 
     root = Path(st.folder) / VIEWER_DIR / SOLVES_DIR
     root.mkdir(parents=True, exist_ok=True)
     staging = root / f".staging-{time.monotonic_ns()}"
     try:
-        write_run_deck(st.model_dir, levels, staging, stepping="auto")
-        write_run_deck(st.model_dir, levels, staging / FALLBACK_DIR, stepping="fixed")
+        decks = RunDir(staging).decks
+        write_run_deck(st.model_dir, levels, decks[0].parent, stepping="auto")
+        write_run_deck(st.model_dir, levels, decks[1].parent, stepping="fixed")
         h = hashlib.sha256(st.model_hash.encode())
-        for p in (staging / "run.feb", staging / FALLBACK_DIR / "run.feb"):
+        for p in decks:
             h.update(p.read_bytes())
         run_id = h.hexdigest()[:16]
         run_dir = root / run_id
