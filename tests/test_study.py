@@ -153,7 +153,7 @@ def test_cli_bad_inputs_exit_non_zero_with_one_line(tmp_path, capsys):
 
 
 def test_a_design_over_the_size_cap_needs_force(tmp_path, monkeypatch):
-    import tonguepipe.studies.study as study_mod
+    import tonguepipe.studies.create as study_mod
 
     monkeypatch.setattr(study_mod, "MAX_RUNS", 10)
     model = dev_model(tmp_path / "model")
@@ -166,18 +166,22 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     """D3 from a store: the 14 patterns are rows of the store's activations (Table 5.7's rule)."""
     from _paths import dev_deck
 
+    from tonguepipe.deck.reader import model_mesh_of_deck
     from tonguepipe.store import write_results
-    from tonguepipe.studies import read_feb_mesh
 
-    mesh = read_feb_mesh(dev_deck("c02_sl"))
+    mesh = model_mesh_of_deck(dev_deck("c02_sl"))
     d1 = make_design("D1", SYM)
     rng = np.random.default_rng(0)
-    fields = rng.normal(size=(7, len(mesh["points"]), 3))
+    fields = rng.normal(size=(7, mesh.n_nodes, 3))
     u = np.einsum("rk,knc->rnc", d1.levels, fields).astype(np.float32)
     write_results(tmp_path / "results.h5", study="d2", design="D1", controls=SYM,
-                  run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh["points"],
-                  tets=mesh["tets"], surface_nodes=mesh["surface_nodes"], displacements=u)
-    d3 = make_design("D3", ANTI, from_study=str(tmp_path / "results.h5"))
+                  run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh.points,
+                  tets=mesh.tets, surface_nodes=mesh.surface_nodes, displacements=u)
+    from tonguepipe.cli.study import _extreme_patterns
+
+    with pytest.raises(StudyError, match="--from-study"):
+        make_design("D3", ANTI)
+    d3 = make_design("D3", ANTI, patterns=_extreme_patterns(str(tmp_path / "results.h5")))
     assert d3.n_runs == 224
     rows = {tuple(r) for r in d1.levels}
     left = [ANTI.index(f"{m}_L") for m in SYMMETRIC]

@@ -22,13 +22,14 @@ from __future__ import annotations
 import base64
 import datetime as dt
 import html
-import json
 import re
 from pathlib import Path
 
 import numpy as np
 
 from tonguepipe.errors import AnalysisError
+from tonguepipe.layout.model import ModelDir
+from tonguepipe.layout.study import StudyDir
 
 from .tables import atomic_write_text, markdown_table
 
@@ -65,7 +66,7 @@ def provenance(study_folder: Path, res) -> list[list[str]]:
         tp = "unknown"
     try:
         st = load_study(study_folder)
-        model = st.model
+        model = st.model.info
     except TonguepipeError:
         st, model = None, {}
     ok = int(np.count_nonzero(res.ok))
@@ -228,12 +229,12 @@ def build_report(study, *, out=None, figures: bool = True) -> tuple[Path, Path]:
         raise AnalysisError(f"{folder}: no analysis tables to report; run the analyses first")
     name = study_folder.name
     rows = None
-    if (study_folder / "results.h5").is_file():
+    files = StudyDir(study_folder)
+    if files.store.is_file():
         with open_results(study_folder) as res:
             rows = provenance(study_folder, res)
             if figures:
-                model = json.loads((study_folder / "model" / "model.json").read_text()) \
-                    if (study_folder / "model" / "model.json").is_file() else {}
+                model = ModelDir.read(files.model.folder).info if files.model.model_json.is_file() else {}
                 posture_figure(folder, res, model)
                 single_muscle_figure(folder, res)
     md = assemble_markdown(folder, name, rows)

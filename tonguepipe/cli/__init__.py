@@ -8,6 +8,8 @@ but some runs failed, 130 interrupted. Heavy libraries are imported inside the c
 
 from __future__ import annotations
 
+import errno
+import os
 import sys
 
 import typer
@@ -66,8 +68,10 @@ def usage_line(exc: UsageError) -> str:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script; returns (and, from the shell, exits with) the exit code.
 
-    Usage errors (click's and :class:`tonguepipe.errors.UsageError`) and library errors both become one
-    ``error:`` line on stderr; the exit code is the exception's.
+    Usage errors (click's and :class:`tonguepipe.errors.UsageError`, exit 2) and library errors both become
+    one ``error:`` line on stderr with the exception's exit code; an operating-system error (a full disk, an
+    unwritable output) ``error: <what>: <file>`` with exit 74 (EX_IOERR). A closed pipe (``tonguepipe ... |
+    head``) ends the command quietly with 141, as a shell's SIGPIPE would.
     """
     try:
         rv = app(args=argv, prog_name="tonguepipe", standalone_mode=False)
@@ -78,14 +82,41 @@ def main(argv: list[str] | None = None) -> int:
     except ClickException as exc:  # e.g. a file that click itself could not open
         print(f"error: {' '.join(exc.format_message().split())}", file=sys.stderr)
         code = exc.exit_code or 1
-    except SystemExit as exc:  # click ends this way on a closed output pipe (| head) and in completion
+    except SystemExit as exc:  # click ends this way in completion, and on a closed output pipe (| head)
         code = exc.code if isinstance(exc.code, int) else (0 if exc.code is None else 1)
+        if type(sys.stdout).__name__ == "PacifyFlushWrapper":  # click's EPIPE handler wrapped stdout: a pipe
+            _silence_stdout()
+            code = 141
     except TonguepipeError as exc:
         print(f"error: {exc}", file=sys.stderr)
         code = exc.exit_code
+    except BrokenPipeError:
+        _silence_stdout()
+        code = 141
+    except OSError as exc:
+        print(f"error: {os_error_message(exc)}", file=sys.stderr)
+        code = 74
     except (KeyboardInterrupt, typer.Abort):
         print("error: interrupted", file=sys.stderr)
         code = 130
     if argv is None:
         sys.exit(code)
     return code
+
+
+def os_error_message(exc: OSError) -> str:
+    """One line for an OSError: what failed and on which file (a full disk says so plainly)."""
+    what = exc.strerror or str(exc) or type(exc).__name__
+    if exc.errno == errno.ENOSPC:
+        what = "no space left on the device (free some and rerun: finished work is kept)"
+    files = [f for f in (exc.filename, exc.filename2) if f]
+    return f"{what}: {' -> '.join(map(str, files))}" if files else what
+
+
+def _silence_stdout() -> None:
+    """After a broken pipe, point stdout at /dev/null so that the interpreter's final flush cannot fail too."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError):
+        pass

@@ -65,7 +65,10 @@ def assign(
         scheme = str(scheme_file)
     info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation)
     print_summary(info)
-    typer.echo(f"wrote {out}/model.feb, {out}/model.json and the fragments {', '.join(info['fragments'].values())}")
+    from tonguepipe.layout.model import ModelFiles
+
+    files = ModelFiles(out)
+    typer.echo(f"wrote {files.model_feb}, {files.model_json} and the fragments {', '.join(info['fragments'].values())}")
 
 
 @app.command("schemes")
@@ -84,9 +87,9 @@ def schemes() -> None:
 def info(model_dir: Path = typer.Argument(..., help="a model folder written by `tonguepipe assign`"),
          json_out: bool = typer.Option(False, "--json", help="print the model's summary as JSON")) -> None:
     """List a model's controls and their element counts (and the rest of its summary)."""
-    from tonguepipe.assign import load_model
+    from tonguepipe.layout.model import ModelDir
 
-    info = load_model(model_dir)
+    info = ModelDir.read(model_dir).info
     if json_out:
         echo_json(info)
         return

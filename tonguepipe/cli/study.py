@@ -63,9 +63,10 @@ def create(
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
     from tonguepipe.studies import create_study
 
+    patterns = _extreme_patterns(from_study) if from_study and design.value.upper() == "D3" else None
     plan = create_study(name, design=design.value, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
                         hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
-                        from_study=from_study, stresses=stresses, dry_run=dry_run, force=force,
+                        from_study=from_study, patterns=patterns, stresses=stresses, dry_run=dry_run, force=force,
                         log=say_to(json_out))
     if json_out:
         echo_json(plan_dict(plan, jobs))
@@ -73,6 +74,16 @@ def create(
     typer.echo(plan.summary(jobs))
     if plan.created:
         typer.echo(f"wrote {plan.folder} ({plan.design.n_runs} runs, {plan.reused} run folders reused)")
+
+
+def _extreme_patterns(store: str):
+    """D3's 14 patterns: each PCA parameter's min and max in the D2 store ``store`` (Table 5.7's rule)."""
+    import numpy as np
+
+    from tonguepipe.analysis.extremes import extreme_patterns
+
+    found = extreme_patterns(store, n_components=7)
+    return np.array([a for _, _, a in found]), [f"{p} {side}" for p, side, _ in found]
 
 
 def _progress(total: int, quiet: bool):
@@ -89,7 +100,7 @@ def _progress(total: int, quiet: bool):
     failed = [0]
 
     def advance(rec: dict) -> None:
-        if rec["status"] != "ok":
+        if rec["status"] == "failed":
             failed[0] += 1
         prog.update(task, advance=1, failed=failed[0])
 
@@ -151,19 +162,39 @@ def run(
     """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
 
     Exit code 3 when every run was tried but some failed (their reasons: `tonguepipe study status`).
+    One `study run` (or `harvest`) per study at a time: a second one stops with "busy: held by pid N".
+    A --slice run (a Slurm array task) shares the study with the other slices; each run is locked alone.
     """
-    from tonguepipe.dispatch import ClusterResources, read_run_list, run_study
-    from tonguepipe.errors import RunsFailed
+    import contextlib
+
+    from tonguepipe import locks
+    from tonguepipe.dispatch import ClusterResources, check_options, read_run_list
     from tonguepipe.studies import load_study
 
     resources = ClusterResources.from_options(time=time_, mem=mem, partition=partition, account=account,
                                               sbatch_opts=sbatch_opt, throttle=throttle)
+    check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
+                  scheduler=scheduler, cluster=None if cluster is None else cluster.value)
     st = load_study(name)
     run_ids = read_run_list(runs_from, st) if runs_from is not None else None
     opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
     if plot:
         _check_plots(st)
         opts["plot"] = True
+    # held over the runs and the harvest after them, so no other writer slips in between
+    hold = locks.hold(st.files.lock, f"study {st.name}") if slice_ is None else contextlib.nullcontext()
+    with hold:
+        _run_and_harvest(st, target=target, jobs=jobs, backend=backend, opts=opts, timeout=timeout, threads=threads,
+                         force=force, slice_=slice_, run_ids=run_ids, scheduler=scheduler, cluster=cluster,
+                         resources=resources, submit=submit, harvest=harvest, archive=archive, quiet=quiet,
+                         json_out=json_out)
+
+
+def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, run_ids, scheduler, cluster,
+                     resources, submit, harvest, archive, quiet, json_out) -> None:
+    from tonguepipe.dispatch import run_study
+    from tonguepipe.errors import RunsFailed
+
     bar = _Bar(quiet or json_out or target == Target.slurm)
     try:
         summary = run_study(st, target=target.value, jobs=jobs, backend=backend.value, backend_options=opts,
@@ -177,7 +208,7 @@ def run(
         _report_submission(st, summary, json_out)
         return
     counts = None
-    if harvest and slice_ is None and runs_from is None:
+    if harvest and slice_ is None and run_ids is None:
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(st.folder)
@@ -185,13 +216,15 @@ def run(
         echo_json({**summary.as_dict(), "store": counts})
     else:
         if not quiet or summary.failed:
-            typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done, "
+            busy = f" ({summary.busy} busy in another process)" if summary.busy else ""
+            typer.echo(f"{summary.ok} ok, {summary.failed} failed, {summary.skipped} already done{busy}, "
                        f"{summary.selected} run in {summary.wall_time:.1f} s")
             for rid, why in list(summary.failures.items())[:20]:
                 typer.echo(f"  failed {rid}: {why}")
-        if counts is not None and not quiet:
-            typer.echo(f"store {counts['store']}: {counts['ok']} ok, {counts['failed']} failed, "
-                       f"{counts['pending']} pending")
+        if counts is not None:
+            from tonguepipe.cli.harvest import print_counts
+
+            print_counts(counts, quiet)
     if summary.failed:
         raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
                          f"tonguepipe study status {st.folder}")
@@ -234,7 +267,7 @@ def _check_plots(st) -> None:
     from tonguepipe.errors import StudyError
 
     for rid in st.run_ids[:1]:
-        deck = st.run_dir(rid) / "run.feb"
+        deck = st.run(rid).deck
         if deck.is_file() and "PLOT_NEVER" in deck.read_text(errors="replace"):
             raise StudyError(f"study {st.name}: its decks say plot_level PLOT_NEVER, so --plot would write no "
                              "plot files; create the study again (its decks then plot the final state)")

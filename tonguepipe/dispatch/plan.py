@@ -1,22 +1,32 @@
-"""Choosing the runs to do and handing them to a target (local, dask, slurm)."""
+"""Choosing the runs to do and handing them to a target (local, dask, slurm).
+
+One dispatcher per study: `run_study` holds the study's lock (``<study>/.lock``) while it dispatches, so a
+second `study run` (or a `harvest`) of the same study stops with "busy: held by pid N". A sliced call
+(``--slice i/n``, how Slurm array tasks share a study) takes no study lock: its tasks run side by side and
+each run is guarded by its own lock in the worker.
+"""
 
 from __future__ import annotations
 
+import contextlib
+import math
 import os
 import time
 from collections.abc import Callable, Sequence
 
+from tonguepipe import locks
 from tonguepipe.errors import UsageError
 from tonguepipe.studies import Study, load_study
 
 from .resources import ClusterResources
+from .runner import NOT_RUN
 from .selection import RunSummary, parse_slice, select_tasks
 
 TARGETS = ("local", "dask", "slurm")
 
 
-def check_options(*, target: str, backend: str, timeout: float | None, threads: int, jobs: int,
-                  scheduler: str | None, cluster: str | None) -> None:
+def check_options(*, timeout: float | None, jobs: int, threads: int, target: str = "local",
+                  backend: str = "bundled", scheduler: str | None = None, cluster: str | None = None) -> None:
     """Every option checked before any work (or progress bar) starts; :class:`UsageError` on the first bad one."""
     from tonguepipe.backends import BACKENDS
 
@@ -26,10 +36,12 @@ def check_options(*, target: str, backend: str, timeout: float | None, threads: 
         raise UsageError(f"unknown target {target!r}; known: {', '.join(TARGETS)}")
     if backend not in BACKENDS:
         raise UsageError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
-    if timeout is not None and not timeout > 0:
-        raise UsageError(f"--timeout {timeout:g}: must be a positive number of seconds")
-    if threads < 1 or jobs < 1:
-        raise UsageError("--threads and --jobs must be at least 1")
+    if timeout is not None and not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
+        raise UsageError(f"--timeout {timeout!r}: must be a positive number of seconds per solver attempt")
+    if int(jobs) < 1:
+        raise UsageError(f"--jobs {jobs}: need at least 1 worker")
+    if int(threads) < 1:
+        raise UsageError(f"--threads {threads}: need at least 1 thread per worker")
     if cluster is not None and cluster not in CLUSTERS:
         raise UsageError(f"unknown cluster {cluster!r}; known: {', '.join(CLUSTERS)}")
     if cluster == "slurm" and target != "dask":
@@ -75,6 +87,17 @@ def run_study(
     check_options(target=target, backend=backend, timeout=timeout, threads=threads, jobs=array_size or jobs,
                   scheduler=scheduler, cluster=cluster)
     st = study if isinstance(study, Study) else load_study(study)
+    sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
+    hold = locks.hold(st.files.lock, f"study {st.name}") if sl is None else contextlib.nullcontext()
+    with hold:
+        return _dispatch(st, target=target, jobs=jobs, backend=backend, backend_options=backend_options,
+                         timeout=timeout, threads=threads, force=force, sl=sl, run_ids=run_ids, scheduler=scheduler,
+                         cluster=cluster, resources=resources, submit=submit, harvest_job=harvest_job,
+                         array_size=array_size, archive=archive, on_start=on_start, on_result=on_result)
+
+
+def _dispatch(st: Study, *, target, jobs, backend, backend_options, timeout, threads, force, sl, run_ids, scheduler,
+              cluster, resources, submit, harvest_job, array_size, archive, on_start, on_result) -> RunSummary:
     if target == "slurm":
         from .slurm import submit_array
 
@@ -89,7 +112,6 @@ def run_study(
             # Local workers get the binary found here: loky reuses worker processes, whose environment
             # (PATH, TONGUEPIPE_FEBIO) may predate this call. Remote (Dask) workers look it up themselves.
             backend_options = {**(backend_options or {}), "executable": exe}
-    sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
     tasks = select_tasks(st, force=force, slice_=sl, backend=backend, backend_options=backend_options,
                          timeout=timeout, threads=threads, archive=archive, run_ids=run_ids)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(tasks))
@@ -100,6 +122,9 @@ def run_study(
         summary.records.append(rec)
         if rec["status"] == "ok":
             summary.ok += 1
+        elif rec["status"] in NOT_RUN:  # another process held the run, or finished it meanwhile
+            summary.skipped += 1
+            summary.busy += rec["status"] == "busy"
         else:
             summary.failed += 1
             summary.failures[rec["run_id"]] = rec["reason"]
@@ -122,12 +147,12 @@ def run_study(
 
             slurm = None
             if cluster == "slurm":
-                from .slurm import SLURM_DIR, job_name
+                from .slurm import job_name
 
                 per_worker = -(-len(tasks) // max(1, jobs))
                 res = (resources or ClusterResources()).resolve(st, per_worker, timeout=timeout, threads=threads)
                 slurm = {"name": job_name(st, "-dask"), "resources": res,
-                         "log_dir": st.folder.resolve() / SLURM_DIR / "dask"}
+                         "log_dir": st.files.slurm.resolve() / "dask"}
                 summary.resources = res
             run_dask(tasks, scheduler=scheduler, jobs=jobs, threads=threads, on_result=collect,
                      cluster=cluster or "local", slurm=slurm)

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from tonguepipe.errors import DispatchError, UsageError
-from tonguepipe.studies import Study, read_done
+from tonguepipe.studies import Study
 
 from .runner import RunTask
 
@@ -81,13 +81,15 @@ def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | No
         seen.add(rid)
         if slice_ is not None and k % slice_[1] != slice_[0]:
             continue
-        done = read_done(st.run_dir(rid))
+        run = st.run(rid)
+        stamp = run.done_stamp()
+        done = run.read_done() if stamp else None
         if not force:
             if done is not None and done.get("status") == "ok":
                 continue
             if only_failed and done is None:
                 continue
-        tasks.append(RunTask(run_dir=str(st.run_dir(rid).resolve()), run_id=rid, backend=backend,
+        tasks.append(RunTask(run_dir=str(run.folder.resolve()), run_id=rid, backend=backend,
                              backend_options=tuple(sorted((backend_options or {}).items())), timeout=timeout,
-                             threads=threads, archive=archive))
+                             threads=threads, archive=archive, seen=stamp))
     return tasks

@@ -31,7 +31,6 @@ from tonguepipe.studies import Study
 from .resources import ClusterResources, check_value, directive_value, format_time
 from .selection import RunSummary, select_tasks
 
-SLURM_DIR = "slurm"
 SUBMISSIONS = "submissions.jsonl"
 #: States of a job that has ended (sacct's words); any other state means it is still queued or running.
 ENDED = {"COMPLETED", "FAILED", "CANCELLED", "TIMEOUT", "OUT_OF_MEMORY", "NODE_FAIL", "PREEMPTED",
@@ -73,7 +72,7 @@ def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout
                resources: dict, force: bool = False, plot: bool = False) -> str:
     """The text of the sbatch script for ``n_tasks`` array tasks over the runs listed in ``run_list``."""
     folder = st.folder.resolve()
-    logs = folder / SLURM_DIR
+    logs = st.files.slurm.resolve()
     cmd = [*tonguepipe_command(), "study", "run", str(folder), "--target", "local", "--jobs", "1",
            "--threads", str(int(threads)), "--backend", backend, "--quiet", "--no-harvest",
            "--runs-from", str(run_list)]
@@ -112,7 +111,7 @@ def harvest_script(st: Study, resources: dict) -> str:
     res = {**resources, "time": format_time(max(600, 300 + HARVEST_TIME_PER_RUN_S * n_runs)),
            "mem": f"{HARVEST_MEM_MB}M"}
     head = _directives([("job-name", job_name(st, "-harvest")), ("ntasks", "1"), ("cpus-per-task", "1"),
-                        *_resource_pairs(res), ("output", f"{folder / SLURM_DIR}/harvest-%j.out"),
+                        *_resource_pairs(res), ("output", f"{st.files.slurm.resolve()}/harvest-%j.out"),
                         ("chdir", str(Path.cwd()))], tuple(resources.get("sbatch_opts", ())))
     cmd = " ".join(shlex.quote(check_value(c, "job script argument"))
                    for c in [*tonguepipe_command(), "harvest", str(folder)])
@@ -126,7 +125,7 @@ set -euo pipefail
 
 def submissions(st: Study) -> list[dict]:
     """Every submission of the study, oldest first (lines of slurm/submissions.jsonl)."""
-    path = st.folder / SLURM_DIR / SUBMISSIONS
+    path = st.files.slurm / SUBMISSIONS
     out = []
     try:
         lines = path.read_text().splitlines()
@@ -177,7 +176,7 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     per_task = -(-len(todo) // n_tasks)
     res = (resources or ClusterResources()).resolve(st, per_task, timeout=timeout, threads=threads)
     res["runs"] = len(todo)
-    folder = st.folder / SLURM_DIR
+    folder = st.files.slurm
     folder.mkdir(exist_ok=True)
     k = len(submissions(st)) + 1
     run_list = (folder / f"runs-{k}.txt").resolve()
