@@ -27,7 +27,7 @@ def _levels(text: str | None) -> list[float] | None:
 def plan_dict(plan, jobs: int) -> dict:
     """What `study create` (or its --dry-run) prints with --json."""
     from tonguepipe.dispatch.resources import MEM_BASE_MB, MEM_PER_NODE_KB
-    from tonguepipe.studies.study import SECONDS_PER_NODE
+    from tonguepipe.studies.create import SECONDS_PER_NODE
 
     return {"name": plan.name, "folder": str(plan.folder), "design": plan.design.name, "runs": plan.design.n_runs,
             "controls": list(plan.design.controls), "nodes": plan.n_nodes, "elements": plan.n_el,
