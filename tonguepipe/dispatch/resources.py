@@ -84,7 +84,7 @@ def per_run_estimate(st: Study) -> tuple[float, int]:
     """(seconds, MB) one run of ``st`` costs: the dry-run time estimate and the memory model above."""
     from tonguepipe.studies.create import SECONDS_PER_NODE
 
-    n_nodes = int(st.model.get("n_nodes", 0) or 0)
+    n_nodes = int(st.model.n_nodes or 0)
     return SECONDS_PER_NODE * n_nodes, MEM_BASE_MB + math.ceil(n_nodes * MEM_PER_NODE_KB / 1024)
 
 
