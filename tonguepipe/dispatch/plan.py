@@ -37,7 +37,8 @@ def check_options(*, timeout: float | None, jobs: int, threads: int, target: str
     if backend not in BACKENDS:
         raise UsageError(f"unknown backend {backend!r}; known: {', '.join(BACKENDS)}")
     if timeout is not None and not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
-        raise UsageError(f"--timeout {timeout!r}: must be a positive number of seconds per solver attempt")
+        shown = f"{timeout:g}" if isinstance(timeout, int | float) else repr(timeout)
+        raise UsageError(f"--timeout {shown}: must be a positive number of seconds per solver attempt")
     if int(jobs) < 1:
         raise UsageError(f"--jobs {jobs}: need at least 1 worker")
     if int(threads) < 1:
