@@ -203,7 +203,12 @@ def test_job_array_with_resources_then_harvest_job_then_sacct_status(cluster_stu
     with open_results(st.folder) as r:
         assert r.completed == 5 and list(r.status) == ["ok", "ok", "failed", "ok", "ok"]
     # status: the runs, and the jobs as sacct (or squeue) reports them
-    _wait(lambda: (slurm_status(st) or {}).get("harvest_state") in ("COMPLETED", "ENDED"), 60, "sacct")
+    def settled() -> bool:  # slurmctld sends job records to slurmdbd asynchronously: wait for all of them
+        s = slurm_status(st) or {}
+        return (s.get("harvest_state") in ("COMPLETED", "ENDED") and sum(s["states"].values()) == 2
+                and not {"PENDING", "RUNNING"} & set(s["states"]))
+
+    _wait(settled, 60, "sacct")
     assert main(["study", "status", str(st.folder), "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc["counts"] == {"ok": 4, "failed": 1, "pending": 0}
@@ -212,7 +217,9 @@ def test_job_array_with_resources_then_harvest_job_then_sacct_status(cluster_stu
     assert slurm["source"] == ("sacct" if slurm_cluster["accounting"] else "squeue")
     if slurm["source"] == "sacct":
         # the task that held the crashing run exited 3 (finished, some runs failed): FAILED in sacct's words
-        assert slurm["states"] == {"COMPLETED": 1, "FAILED": 1} and slurm["tasks_with_failed_runs"] == 1
+        raw = subprocess.run(["sacct", "-j", sub["job_id"], "--noheader", "--parsable2",
+                              "--format=JobID,State,ExitCode,ElapsedRaw,MaxRSS"], capture_output=True, text=True).stdout
+        assert slurm["states"] == {"COMPLETED": 1, "FAILED": 1} and slurm["tasks_with_failed_runs"] == 1, raw
         assert slurm["max_elapsed_s"] >= 0 and slurm["max_rss_mb"] > 0
     assert main(["study", "status", str(st.folder)]) == 0
     text = capsys.readouterr().out
