@@ -29,7 +29,7 @@ from test_study_devmodel import dev_model, fake_febio, levels_csv
 from tonguepipe import locks
 from tonguepipe.cli import main
 from tonguepipe.dispatch import run_study
-from tonguepipe.errors import BusyError, DispatchError, StudyError, TonguepipeError
+from tonguepipe.errors import BusyError, StudyError, TonguepipeError, UsageError
 from tonguepipe.harvest import harvest_study, parse_log
 from tonguepipe.layout.study import StudyDir
 from tonguepipe.store import StoreDamaged, open_results
@@ -322,8 +322,9 @@ def test_timeout_must_be_positive_and_nothing_is_touched(tmp_path, monkeypatch, 
     for bad in ("-1", "0", "nan"):
         code = main(["study", "run", str(st.folder), "--backend", "febio", "--force", "--timeout", bad])
         err = capsys.readouterr().err
-        assert code == DispatchError.exit_code and "--timeout" in err and "positive" in err and err.count("\n") == 1
-    with pytest.raises(DispatchError, match="positive"):
+        # a malformed option value is a usage error (docs/cli.md: exit 2)
+        assert code == UsageError.exit_code == 2 and "--timeout" in err and "positive" in err and err.count("\n") == 1
+    with pytest.raises(UsageError, match="positive"):
         run_study(st, backend="febio", force=True, timeout=-1)
     assert {rid: st.run(rid).done.read_bytes() for rid in st.run_ids} == before
 

@@ -86,6 +86,7 @@ def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset
                     return SurfaceSubset(node_ids=z["node_ids"].astype(np.int64), faces=z["faces"].astype(np.int64))
         except (OSError, KeyError, ValueError):
             log.warning("ignoring unreadable surface-subset cache %s", cache)
+    log.info("surface subset of the mesh (decimation, once per mesh)")
     sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
     if cache is not None:
         cache.parent.mkdir(parents=True, exist_ok=True)
@@ -149,6 +150,7 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
         idx = np.flatnonzero(ok)
         if idx.size == 0:
             raise AnalysisError(f"{name}: no completed runs (of {status.size}) to analyse")
+        log.info("%s: reading %d postures", name, idx.size)
         disp = np.asarray(res.displacements(runs=idx, nodes=subset.node_ids), dtype=np.float64)
         ref = points[subset.node_ids]
         X = stack_postures(ref, disp)

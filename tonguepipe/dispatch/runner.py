@@ -20,7 +20,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from tonguepipe import locks
-from tonguepipe.backends.base import SolverRun, get_backend
+from tonguepipe.backends import get_backend
+from tonguepipe.backends.base import SolverRun
 from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
 from tonguepipe.layout.study import RunDir
 from tonguepipe.studies.archive import archive_run, parse_log
