@@ -192,4 +192,4 @@ def test_cli_strategy_and_threads_options(bar, tmp_path):
         cli.parse_args(["-i", "x.feb", "-strategy", "quick"])
     with pytest.raises(cli.UsageError, match="positive integer"):
         cli.parse_args(["-i", "x.feb", "--threads=0"])
-    assert cli.parse_args(["-i", "x.feb", "--strategy=fast", "-memory", "2G"])["memory"] == 2 * 2**30
+    assert cli.parse_args(["-i", "x.feb", "--strategy=fast", "-memory", "2G"]).memory == 2 * 2**30

@@ -20,6 +20,7 @@ from . import memory
 from .fast import STRATEGIES
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
+from .interrupt import SolveAborted, acknowledge
 from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
 from .memory import InsufficientMemory
 from .timing import Timings
@@ -159,10 +160,13 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
           plot: str | os.PathLike | None = None, *, silent: bool = True,
           backend: str = "auto", strategy: str | None = None, threads: int | None = None,
           options: SolveOptions | None = None) -> SolveResult:
-    """Solve a deck; write the FEBio-format log (``log``) and a VTU of the final state (``plot``).
+    """Solve a deck; write the FEBio-format log (``log``) and the plot file ``plot`` (``.xplt``: FEBio's
+    plot file with the deck's plot states; ``.vtu``: the final state; any other suffix is an input error).
 
     ``strategy`` (``"exact"`` | ``"fast"``) and ``threads`` override the fields of ``options``.
     """
+    from .plot import check_plot_name, open_plot
+
     opts = options or SolveOptions()
     if strategy is not None:
         opts = replace(opts, strategy=strategy)
@@ -174,12 +178,15 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
                            status="input error")
     timings = Timings()
     try:
+        if plot is not None:
+            check_plot_name(plot)
         with timings("read"):
             model = read_feb(deck)
             domains = build_domains(model)
             _check_initial_state(model, domains)
             memory.release_free_heap()     # the parsed XML's freed pages
             _check_memory(model, opts)
+            plot_out = None if plot is None else open_plot(plot, model, software=_software())
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
@@ -188,20 +195,22 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
     strategy_used = opts.strategy
     fallback_reason = ""
-    ana, summary, logw, rec = _run(model, domains, deck, log, plot, silent, backend, opts, timings)
-    if opts.strategy == "fast" and not isinstance(summary, InsufficientMemory) and not summary.ok \
-            and opts.fallback:
+    run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
+    run.go(opts)
+    if (opts.strategy == "fast" and opts.fallback and not run.summary.ok and not run.aborted
+            and not isinstance(run.summary, InsufficientMemory)):
         # the fast strategy gave up (or its run failed): FEBio's path decides, from scratch
-        fallback_reason = summary.message
-        logw.close(keep=False)
+        fallback_reason = run.summary.message
+        run.discard()
         strategy_used = "exact (fast strategy fell back)"
-        ana, summary, logw, rec = _run(model, domains, deck, log, plot, silent, backend,
-                                       replace(opts, strategy="exact"), timings,
-                                       note=f"the fast strategy failed: {fallback_reason}")
-    if isinstance(summary, InsufficientMemory):
-        logw.close(keep=False)
-        return SolveResult(False, f"{model.path}: {summary}", status="input error",
+        plot_out = None if plot is None else open_plot(plot, model, software=_software())
+        run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
+        run.go(replace(opts, strategy="exact"), note=f"the fast strategy failed: {fallback_reason}")
+    if isinstance(run.summary, InsufficientMemory):
+        run.discard()
+        return SolveResult(False, f"{model.path}: {run.summary}", status="input error",
                            wall_time=time.perf_counter() - t0)
+    summary, ana, rec, logw = run.summary, run.ana, run.rec, run.logw
     with timings("log"):
         write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
                          summary.reformations)
@@ -210,10 +219,8 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall = time.perf_counter() - t0
         write_termination(logw, summary.ok, wall, input_s=input_s, timings=timings)
         logw.close(keep=True)
-    if plot is not None:
-        from .plot import write_vtu
-
-        write_vtu(plot, model, summary.u, ana.mech, summary.time)
+    if plot_out is not None:
+        plot_out.close()
     lin = getattr(getattr(ana, "solver", None), "lin", None)
     return SolveResult(
         ok=summary.ok,
@@ -223,44 +230,83 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall_time=time.perf_counter() - t0,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
-        log=None if log is None else str(log), records=rec.records,
+        log=None if log is None else str(log), records=[] if rec is None else rec.records,
         strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
         timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict())
 
 
-def _run(model, domains, deck, log, plot, silent, backend, opts: SolveOptions, timings: Timings,
-         note: str = ""):
-    """One attempt at the whole analysis with one strategy: (analysis, summary, log writer, recorder)."""
-    from .fast import FastAnalysis, FastStrategyFailed
-    from .timestepper import Analysis, RunSummary
+class _Attempt:
+    """One run of the whole analysis with one strategy, its log and plot open until finished or discarded."""
 
-    logw = LogWriter(log, echo=not silent)
-    write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
-                 n_materials=len(model.materials))
-    logw.write(f" STRATEGY: {opts.strategy}" + (f" ({note})" if note else "") + "\n\n")
-    rec = DataRecorder(model, logw)
-    make = _linear_solver_factory(opts)
-    if opts.strategy == "fast":
-        ana = FastAnalysis(model, domains, logw, rec, make, backend=backend, timings=timings,
-                           options=opts.fast, u0=opts.u0)
-    else:
-        ana = Analysis(model, domains, logw, rec, make, backend=backend, timings=timings)
+    def __init__(self, model, domains, deck, log, plot, plot_out, silent, backend, timings: Timings):
+        self.model, self.domains, self.deck, self.log_path = model, domains, deck, log
+        self.plot, self.plot_out, self.backend, self.timings = plot, plot_out, backend, timings
+        self.logw = LogWriter(log, echo=not silent)
+        self.ana = self.rec = None
+        self.summary = None
+        self.aborted = False
+
+    def go(self, opts: SolveOptions, note: str = "") -> None:
+        from .fast import FastAnalysis, FastStrategyFailed
+        from .timestepper import Analysis
+
+        model, logw = self.model, self.logw
+        try:   # from here on the log is open: whatever happens, it gets its statistics and termination line
+            write_header(logw, model, deck=str(Path(self.deck).resolve()),
+                         plot=None if self.plot is None else str(self.plot), n_materials=len(model.materials))
+            logw.write(f" STRATEGY: {opts.strategy}" + (f" ({note})" if note else "") + "\n\n")
+            self.rec = DataRecorder(model, logw)
+            make = _linear_solver_factory(opts)
+            if opts.strategy == "fast":
+                self.ana = FastAnalysis(model, self.domains, logw, self.rec, make, backend=self.backend,
+                                        timings=self.timings, options=opts.fast, u0=opts.u0)
+            else:
+                self.ana = Analysis(model, self.domains, logw, self.rec, make, backend=self.backend,
+                                    timings=self.timings)
+            self.ana.plot = self.plot_out
+            self.summary = self.ana.run()
+        except InsufficientMemory as exc:
+            self.summary = exc
+        except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's wall-time limit)
+            acknowledge()
+            self.aborted = True
+            logw.write(f"\n\nStopped: {exc}\n")
+            self.summary = _failed(self.ana, f"stopped: {exc}")
+        except FastStrategyFailed as exc:
+            logw.write(f"\n\nFAST STRATEGY FAILED: {exc}\n")
+            self.summary = _failed(self.ana, f"fast strategy failed: {exc}")
+        except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
+            logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
+            self.summary = _failed(self.ana, f"internal error: {type(exc).__name__}: {exc}")
+        finally:
+            lin = getattr(getattr(self.ana, "solver", None), "lin", None)
+            if lin is not None:
+                lin.release()     # the factor's memory goes now, not whenever the analysis is collected
+
+    def discard(self) -> None:
+        """Drop this attempt's log and plot file (a fallback writes them anew)."""
+        self.logw.close(keep=False)
+        writer = getattr(self.plot_out, "writer", None)
+        if writer is not None:
+            writer.discard()
+
+
+def _failed(ana, message: str):
+    """The summary of a run that ended by an exception: the counters reached so far (none before the analysis)."""
+    from .timestepper import RunSummary
+
+    done = (ana.steps_done, *ana.totals) if ana is not None else ()
+    return RunSummary(False, message, *done, u=None)
+
+
+def _software() -> str:
+    """The plot file's software string (the installed distribution's version; the solver imports no pipeline)."""
+    from importlib.metadata import PackageNotFoundError, version
+
     try:
-        summary = ana.run()
-    except InsufficientMemory as exc:
-        summary = exc
-    except FastStrategyFailed as exc:
-        logw.write(f"\n\nFAST STRATEGY FAILED: {exc}\n")
-        summary = RunSummary(False, f"fast strategy failed: {exc}", ana.steps_done, *ana.totals, u=None)
-    except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
-        logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
-        summary = RunSummary(False, f"internal error: {type(exc).__name__}: {exc}", ana.steps_done,
-                             *ana.totals, u=None)
-    finally:
-        lin = getattr(getattr(ana, "solver", None), "lin", None)
-        if lin is not None:
-            lin.release()     # the factor's memory goes now, not whenever the analysis is collected
-    return ana, summary, logw, rec
+        return f"tonguepipe-solve {version('tonguepipe')} (FEBio 4.11 definitions)"
+    except PackageNotFoundError:
+        return "tonguepipe-solve (FEBio 4.11 definitions)"
 
 
 def _apply_threads(threads: int | None) -> int:

@@ -58,7 +58,7 @@ class FastOptions:
     predictor: bool = True        # linear extrapolation of the last two converged load steps
     max_cuts: int = 4             # halvings of one load step before the strategy gives up
     max_factorisations: int = 60  # in the whole run, before the strategy gives up
-    reform_below_s: float = 0.6   # reform when the line search cuts the step below this ...
+    reform_below_s: float = 0.0   # > 0: reform when the line search cuts the step below this ...
     reform_after_short: int = 1   # ... in this many iterations in a row (once per load step)
     reform_each_step: bool = True   # reform at every load step's start
     backtrack: int = 8            # line-search halvings on inverted elements (FEBio: none, the attempt fails)
@@ -142,6 +142,8 @@ class FastAnalysis(Analysis):
                 if self._record_now(c, not (t_end - t > eps), at_must):
                     self._write_record(t, u, ascl)
                     last_written = self.steps_done
+                if self.plot is not None:
+                    self.plot.converged(self.step_index, t, u, ascl)
                 dt = min(2.0 * dt_prev, dt_plan)
                 continue
             self.log.write(f"\n\n------- failed to converge at time : {t_new:g}\n\n")

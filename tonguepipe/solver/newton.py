@@ -305,20 +305,46 @@ class NewtonSolver:
         self.n_rhs += 1
         return self._start_residual(p, p.u_guess, f)
 
-    def _choose_start(self, p: StepProblem, x_old, R_old):
-        """The start (x0, R0, K̂⁻¹R0) closer to equilibrium in K's energy norm: R·K̂⁻¹R estimates
-        (u − u*)ᵀK(u − u*); a residual norm alone misjudges a guess whose error sits in stiff
-        (near-incompressible) modes."""
+    def _febio_start(self, p: StepProblem, u_old, x_old):
+        """FEBio's QNInit: reform at the start state (gives F_d), then the initial residual."""
+        if p.reform_now or self.s.max_ups == 0 or self.K_fp is None:
+            f = self._reform(u_old)
+            if f is None:
+                with self.timings("residual"):
+                    f = self.mech.internal_force(u_old, self._ascl)
+        else:
+            with self.timings("residual"):
+                f = self.mech.internal_force(u_old, self._ascl)
+        self.n_rhs += 1
+        return x_old.copy(), self._start_residual(p, u_old, f), None
+
+    def _guess_start(self, p: StepProblem, u_old, x_old):
+        """The fast strategy's start: the guess or u_old, whichever is closer to equilibrium in K's energy
+        norm (R·K̂⁻¹R estimates (u − u*)ᵀK(u − u*); a residual norm alone misjudges a guess whose error sits
+        in stiff, near-incompressible modes). A reform happens at u_old, a converged state: tangents of
+        states away from equilibrium (an extrapolated guess) made BFGS diverge on fi02 and the bar deck.
+        Only a guess given from outside with no factor yet (``SolveOptions.u0``, e.g. a neighbouring run's
+        answer) is reformed at."""
+        x_guess = p.u_guess.ravel()[self.free_dofs].copy()
+        if self.K_fp is None:
+            try:
+                f = self._reform(p.u_guess)
+            except NegativeJacobian:
+                self.log.write("FAST STRATEGY: start guess rejected (it inverts elements)\n")
+                return self._febio_start(p, u_old, x_old)
+            self.n_rhs += 1
+            return x_guess, self._start_residual(p, p.u_guess, f), None
+        x0, R_old, _ = self._febio_start(p, u_old, x_old)
         R_guess = self._guess_residual(p)
         du_old = self._solve(R_old)
         if R_guess is None:
             self.log.write("FAST STRATEGY: predictor rejected (it inverts elements)\n")
-            return x_old, R_old, du_old
+            return x0, R_old, du_old
         du_guess = self._solve(R_guess)
         if abs(float(du_guess @ R_guess)) < abs(float(du_old @ R_old)):
-            return p.u_guess.ravel()[self.free_dofs].copy(), R_guess, du_guess
+            return x_guess, R_guess, du_guess
         self.log.write("FAST STRATEGY: predictor rejected (farther from equilibrium)\n")
-        return x_old, R_old, du_old
+        return x0, R_old, du_old
 
     def _quasin(self, p: StepProblem, u_old: np.ndarray) -> StepOutcome:
         s_ = self.s
@@ -328,21 +354,10 @@ class NewtonSolver:
         self._u_template.ravel()[presc] = p.presc_new
         x_old = u_old.ravel()[self.free_dofs]
 
-        # QNInit: reform at the start state (gives F_d), then the initial residual
-        if p.reform_now or s_.max_ups == 0 or self.K_fp is None:
-            f = self._reform(u_old)
-            if f is None:
-                with self.timings("residual"):
-                    f = self.mech.internal_force(u_old, self._ascl)
-        else:
-            with self.timings("residual"):
-                f = self.mech.internal_force(u_old, self._ascl)
-        self.n_rhs += 1
-        R0 = self._start_residual(p, u_old, f)
-        x0 = x_old.copy()
-        du_first = None
-        if p.u_guess is not None:       # fast strategy: a predicted start, taken when it is closer
-            x0, R0, du_first = self._choose_start(p, x0, R0)
+        if p.u_guess is None:
+            x0, R0, du_first = self._febio_start(p, u_old, x_old)
+        else:                           # fast strategy: a predicted start, taken when it is closer
+            x0, R0, du_first = self._guess_start(p, u_old, x_old)
         U = x0 - x_old        # the step's increment so far (zero on FEBio's path)
         x = x0
         final_dtol2 = self.final_dtol ** 2 if p.final else 0.0
