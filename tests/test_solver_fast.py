@@ -193,3 +193,16 @@ def test_cli_strategy_and_threads_options(bar, tmp_path):
     with pytest.raises(cli.UsageError, match="positive integer"):
         cli.parse_args(["-i", "x.feb", "--threads=0"])
     assert cli.parse_args(["-i", "x.feb", "--strategy=fast", "-memory", "2G"]).memory == 2 * 2**30
+
+
+@pytest.mark.skipif(not pardiso_available(), reason="the analysis reuse is Pardiso's")
+def test_a_shared_linear_solver_keeps_its_analysis_across_solves(bar):
+    """SolveOptions.linear_solver: one LinearSolver for several runs of one mesh (issue 11's workers)."""
+    from tonguepipe.solver.linsolve import LinearSolver, PardisoOptions
+
+    lin = LinearSolver("pardiso", options=PardisoOptions(single=True))
+    runs = [solve(bar["deck"], options=SolveOptions(strategy="fast", linear_solver=lin)) for _ in range(2)]
+    assert all(r.ok for r in runs)
+    assert lin.stats.analyses == 1 and lin.stats.factorisations == sum(r.reformations for r in runs)
+    assert rel_diff(runs[0].displacements, runs[1].displacements) <= 1e-10
+    lin.release()

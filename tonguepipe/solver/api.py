@@ -117,8 +117,13 @@ def _linear_solver_factory(options: SolveOptions):
     from .linsolve import LinearSolver, PardisoOptions
 
     base = options.linear or PardisoOptions()
+    shared = options.linear_solver
 
     def make(kind: str, symmetric: bool, node_of_eq=None, *, single: bool = False):
+        if shared is not None and shared.symmetric == symmetric:
+            if shared.node_of_eq is None and node_of_eq is not None:
+                shared.node_of_eq = np.asarray(node_of_eq, dtype=np.int64)
+            return shared       # the caller's: its pattern analysis is reused when the pattern matches
         k = kind if kind in ("pardiso", "superlu", "amg") else "auto"
         return LinearSolver(k, symmetric=symmetric, node_of_eq=node_of_eq,
                             options=replace(base, single=single or base.single,
@@ -145,6 +150,10 @@ class SolveOptions:
       answer); the exact path ignores it, as FEBio starts from zero.
     * ``memory_limit``: bytes this solve may use (None: $TONGUEPIPE_SOLVER_MEMORY, e.g. ``2G``, else what
       the machine has); a model that needs more is refused before the solve starts.
+    * ``linear_solver``: a :class:`tonguepipe.solver.linsolve.LinearSolver` the caller owns and keeps across
+      solves of one mesh (e.g. one per study worker): Pardiso's ordering and symbolic analysis are done
+      once for all of them, and the object is not released at the end (``.release()`` frees it). Its
+      ``options`` (precision, blocks) are the caller's.
     """
 
     strategy: str = "exact"
@@ -154,6 +163,7 @@ class SolveOptions:
     fallback: bool = True
     u0: np.ndarray | None = None
     memory_limit: float | None = None
+    linear_solver: object | None = None
 
 
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
@@ -280,7 +290,7 @@ class _Attempt:
             self.summary = _failed(self.ana, f"internal error: {type(exc).__name__}: {exc}")
         finally:
             lin = getattr(getattr(self.ana, "solver", None), "lin", None)
-            if lin is not None:
+            if lin is not None and lin is not opts.linear_solver:
                 lin.release()     # the factor's memory goes now, not whenever the analysis is collected
 
     def discard(self) -> None:

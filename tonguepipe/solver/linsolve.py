@@ -329,11 +329,16 @@ class _PardisoPattern:
         return np.array_equal(K.indptr, self.K_indptr) and np.array_equal(K.indices, self.K_indices)
 
     def values(self, K) -> np.ndarray:
-        ext = np.take(K.data, np.maximum(self.src, 0))
-        neg = self.src < 0
-        if neg.any():
-            ext[neg] = self.const[neg]
-        return ext
+        """The Pardiso input's values gathered from K.data (padding and structural zeros from const)."""
+        if not hasattr(self, "_take"):
+            neg = np.flatnonzero(self.src < 0)
+            self._take = np.where(self.src < 0, 0, self.src)
+            self._const_at = (neg, self.const[neg])
+            del self.src, self.const       # 60 MB at 46k nodes, not needed again
+        out = np.take(K.data, self._take)
+        neg, vals = self._const_at
+        out[neg] = vals
+        return out
 
     # -------------------------------------------------------------- phases
     def _new_factor(self, data):

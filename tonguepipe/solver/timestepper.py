@@ -150,7 +150,7 @@ class Analysis:
     def _new_mechanics(self, masks: _Masks) -> None:
         kw = {"backend": self.backend} if self.backend != "auto" else {}
         if self.solver is not None:       # the old factorisation's memory goes before the new one's
-            self.solver.lin.release()
+            self.solver.lin.release()     # (a caller's shared solver keeps nothing of a pattern it lost)
         with self.timings("setup"):
             self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
             release_free_heap()      # the pattern build's temporaries
