@@ -133,6 +133,7 @@ def test_choice_lists_match_the_library_registries():
     from tonguepipe.analysis import hull
     from tonguepipe.assign.schemes import builtin_schemes
     from tonguepipe.backends import BACKENDS
+    from tonguepipe.backends.family import STRATEGIES
     from tonguepipe.cli import choices
     from tonguepipe.dispatch import TARGETS
     from tonguepipe.dispatch.dask_cluster import CLUSTERS
@@ -140,6 +141,7 @@ def test_choice_lists_match_the_library_registries():
 
     assert [m.value for m in choices.Target] == list(TARGETS)
     assert [m.value for m in choices.Backend] == list(BACKENDS)
+    assert [m.value for m in choices.Strategy] == list(STRATEGIES)
     assert [m.value for m in choices.Cluster] == list(CLUSTERS)
     assert [m.value for m in choices.Design] == [*DESIGNS, "csv"]
     assert [m.value for m in choices.HullMethod] == ["auto", "lp", "facets"]

@@ -212,7 +212,7 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
                          stamp=run.done_stamp())
         return 1
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
-                     wall_time=wall, displacements=u, stresses=s, stamp=stamp)
+                     wall_time=wall, displacements=u, stresses=s, stamp=stamp, path=str(done.get("path", "exact")))
     return 0
 
 

@@ -9,7 +9,9 @@ Layout (``layout`` attribute "tonguepipe results store 2"; netCDF-4 conventions,
   (stress components xx yy zz xy yz xz; stores with stresses).
 * per run: ``activations`` (run, control) float64 MPa; ``status`` (run) in {ok, failed, pending};
   ``message`` (run) UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (run), the fingerprint of the
-  done.json each row was harvested from; ``counters`` (run, counter) int32; ``wall_time`` (run) s;
+  done.json each row was harvested from; ``solve_path`` (run) the solution path that produced it (exact,
+  fast, family, exact-fallback, fixed-step; absent in older stores); ``counters`` (run, counter) int32;
+  ``wall_time`` (run) s;
   ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
   ``stresses`` (run, element, component) float32 MPa.
 * the model: ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
@@ -50,6 +52,8 @@ STATUSES = ("ok", "failed", "pending")
 STATUS_BYTES = 8
 #: Bytes (UTF-8) kept of a run's message; longer messages are cut at a character boundary.
 MESSAGE_BYTES = 240
+#: the solution path of a run (done.json "path": exact, fast, family, exact-fallback, fixed-step)
+PATH_BYTES = 16
 STAMP_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
@@ -292,21 +296,26 @@ class StoreWriter:
         stresses: np.ndarray | None = None,
         stamp: str = "",
         flush: bool = True,
+        path: str = "",
     ) -> None:
         """Write run ``index`` (0-based row of the design) and flush, so the run survives a kill.
 
         displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is written for
         runs without them). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
         stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
+        path: which solution path produced the answer (done.json's ``path``; stores written before it
+        existed have no ``solve_path`` dataset and keep none).
         """
         if status not in STATUSES:
             raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
         if not 0 <= index < self.n_runs:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
         with _writing(self.path):
-            self._write_run(index, status, message, counters, wall_time, displacements, stresses, stamp, flush)
+            self._write_run(index, status, message, counters, wall_time, displacements, stresses, stamp, flush,
+                            path)
 
-    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, stamp, flush) -> None:
+    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, stamp, flush,
+                   path="") -> None:
         f = self._f
         n_nodes = f["points"].shape[0]
         if displacements is not None:
@@ -336,6 +345,8 @@ class StoreWriter:
         f["counters"][index] = np.asarray(counters, dtype=np.int32)
         f["wall_time"][index] = float(wall_time)
         f["message"][index] = _text([message], MESSAGE_BYTES)[0]
+        if "solve_path" in f:
+            f["solve_path"][index] = _text([path], PATH_BYTES)[0]
         if flush:
             f.flush()
         f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
@@ -443,6 +454,8 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         flag_meanings="ok failed pending")
     var("message", _text([""] * n_runs, MESSAGE_BYTES), (run,), "failure reason or note")
     var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
+    var("solve_path", _text([""] * n_runs, PATH_BYTES), (run,), "solution path that produced the run",
+        flag_meanings="exact fast family exact-fallback fixed-step")
     var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
     var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
     _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
@@ -611,6 +624,8 @@ class Results:
         self.status = _strings(f["status"])
         self.completed = int(np.count_nonzero(self.status != "pending"))
         self.message = _strings(f["message"])
+        #: (n_runs,) str: exact, fast, family, exact-fallback, fixed-step ("" in stores written before it)
+        self.solve_path = _strings(f["solve_path"]) if "solve_path" in f else np.full(len(self.run_id), "")
         self.counters = f["counters"][...]
         self.wall_time = f["wall_time"][...]
         self.points = f["points"][...]

@@ -27,12 +27,17 @@ class SolverRun:
     timed_out: bool = False
     message: str = ""
     counters: tuple[int, int, int, int] | None = None
+    #: which solution path produced the answer (bundled: exact | fast | family | exact-fallback; febio: exact)
+    path: str = "exact"
+    #: what the path did (the family strategy: predictor, basis size, prediction error, cache use)
+    detail: dict | None = None
 
 
 class Backend(Protocol):
     name: str
 
-    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1) -> SolverRun: ...
+    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
+            strategy: str | None = None) -> SolverRun: ...
 
 
 def thread_env(threads: int, base: dict | None = None) -> dict[str, str]:

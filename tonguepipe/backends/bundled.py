@@ -73,47 +73,85 @@ def solver_command() -> list[str]:
 class BundledBackend:
     name = "bundled"
 
-    def __init__(self, mode: str = "auto", plot: bool = False):
+    def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
+                 predictor: str = "auto", reuse_factor: bool = False, max_ups: int = 30):
+        from .family import STRATEGIES
+
         if mode not in ("auto", "inprocess", "subprocess"):
             raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
+        if strategy not in STRATEGIES:
+            raise DispatchError(f"bundled backend: unknown strategy {strategy!r} ({', '.join(STRATEGIES)})")
         self.mode = mode
         self.plot = plot   # write the deck's plot file beside it (run.xplt), as FEBio does
+        self.strategy = strategy   # exact (FEBio's path) | fast (issue 10, per run) | family (issue 11)
+        self.predictor = predictor
+        self.reuse_factor = reuse_factor
+        self.max_ups = max_ups      # the family strategy's BFGS updates before a refactorisation
 
-    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1) -> SolverRun:
+    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
+            strategy: str | None = None) -> SolverRun:
+        """``strategy`` overrides the backend's for this run (the fixed-step retry runs FEBio's path)."""
+        strategy = strategy or self.strategy
         in_main = threading.current_thread() is threading.main_thread()
         mode = self.mode
         if mode == "auto":
             mode = "inprocess" if (in_main or not timeout) else "subprocess"
         if mode == "subprocess":
+            # a subprocess keeps nothing between runs: the family strategy becomes the per-run fast one
             cmd = [*solver_command(), "-i", deck.name, "-o", log.name, "-silent"]
+            if strategy != "exact":
+                cmd[-1:-1] = ["-strategy", "fast"]
             if self.plot:
                 cmd[-1:-1] = ["-p", deck.with_suffix(".xplt").name]
-            return run_process(cmd, cwd=deck.parent, log=log, timeout=timeout, env=thread_env(threads))
-        return self._run_inprocess(deck, log, timeout if in_main else None, threads)
+            sr = run_process(cmd, cwd=deck.parent, log=log, timeout=timeout, env=thread_env(threads))
+            sr.path = "fast" if strategy != "exact" else "exact"
+            return sr
+        return self._run_inprocess(deck, log, timeout if in_main else None, threads, strategy)
 
-    def _run_inprocess(self, deck: Path, log: Path, timeout: float | None, threads: int) -> SolverRun:
+    def _run_inprocess(self, deck: Path, log: Path, timeout: float | None, threads: int,
+                       strategy: str = "exact") -> SolverRun:
         pin_threads(threads)
         try:
-            from tonguepipe.solver.api import solve
+            from tonguepipe.solver.api import SolveOptions, solve
         except ImportError as exc:
             raise DispatchError(f"the bundled solver is not available ({exc})") from exc
         t0 = time.perf_counter()
         timed_out = SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=0.0, timed_out=True,
-                              message=f"timeout after {timeout:g} s" if timeout else "timeout")
+                              message=f"timeout after {timeout:g} s" if timeout else "timeout", path=strategy)
+        worker, detail, res = None, {}, None
         try:
             with _cwd(deck.parent), _alarm(timeout) as alarm:
+                if strategy == "exact":
+                    opts = SolveOptions()
+                else:
+                    from .family import FamilyOptions, plan
+
+                    fam = FamilyOptions(predictor=self.predictor, reuse_factor=self.reuse_factor,
+                                        max_ups=self.max_ups)
+                    opts, detail, worker = plan(deck, fam, strategy=strategy)
                 res = solve(deck.name, log=log.name, plot=deck.with_suffix(".xplt").name if self.plot else None,
-                            silent=True)
+                            silent=True, options=opts)
         except _Timeout:
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out
         except Exception as exc:  # a solver bug or unreadable deck: a failed run, never a dead worker
             return SolverRun(log=log, returncode=1, wall_time=time.perf_counter() - t0,
-                             message=f"{type(exc).__name__}: {exc}"[:300])
+                             message=f"{type(exc).__name__}: {exc}"[:300], path=strategy)
         if alarm["fired"]:  # the alarm rang but something swallowed it: the run still overran its time
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out
+        if strategy != "exact":
+            from .family import after_solve
+
+            after_solve(worker, deck, res, detail)
+        path = strategy
+        if strategy != "exact" and res.strategy != "fast":
+            path = "exact-fallback"
+            detail["fallback_reason"] = res.fallback_reason
+        elif strategy == "family" and detail.get("predictor", "none") == "none":
+            path = "fast"      # nothing solved yet to predict from: the per-run fast strategy ran
         counters = tuple(int(getattr(res, k, 0) or 0) for k in
                          ("time_steps", "iterations", "rhs_evaluations", "reformations"))
         return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,
-                         message=str(getattr(res, "message", "") or ""), counters=counters)  # type: ignore[arg-type]
+                         message=str(getattr(res, "message", "") or ""), counters=counters,  # type: ignore[arg-type]
+                         path=path, detail=detail or None)

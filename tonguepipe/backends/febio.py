@@ -44,7 +44,8 @@ class FebioBackend:
         self.executable = find_febio(executable)
         self.plot = plot
 
-    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1) -> SolverRun:
+    def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
+            strategy: str | None = None) -> SolverRun:  # FEBio runs its own path: strategy is ignored
         cmd = [self.executable, "-i", deck.name, "-o", log.name, "-silent"]
         if self.plot:
             cmd[5:5] = ["-p", deck.with_suffix(".xplt").name]

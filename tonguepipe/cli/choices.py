@@ -1,7 +1,7 @@
-"""The closed choice lists of the command line (``--target``, ``--backend``, ``--cluster``, ``--design``,
-``--method``) as Enums, so help shows them, completion offers them and a wrong value is a usage error.
+"""The closed choice lists of the command line (``--target``, ``--backend``, ``--strategy``, ``--cluster``,
+``--design``, ``--method``) as Enums, so help shows them, completion offers them and a wrong value is a usage error.
 
-They mirror the library's registries (``dispatch.TARGETS``, ``backends.BACKENDS``, ``dispatch.dask_cluster
+They mirror the library's registries (``dispatch.TARGETS``, ``backends.BACKENDS``, ``backends.family.STRATEGIES``, ``dispatch.dask_cluster
 .CLUSTERS``, ``studies.DESIGNS`` + csv, the hull methods) instead of importing them, because those modules
 load numpy and scipy and ``tonguepipe --help`` (and every TAB of shell completion) must stay fast;
 tests/test_cli_conventions.py checks that each list equals its registry. ``--scheme`` takes a built-in
@@ -27,6 +27,18 @@ class Target(StrEnum):
 class Backend(StrEnum):
     bundled = "bundled"
     febio = "febio"
+
+
+class Strategy(StrEnum):
+    exact = "exact"
+    fast = "fast"
+    family = "family"
+
+
+#: --strategy's help (study create, study run)
+STRATEGY_HELP = ("how the bundled solver solves the runs: exact (FEBio's path, every run on its own), fast "
+                 "(issue 10's per-run fast strategy), family (runs solved together: predictor from the solved "
+                 "runs + full-order correction to the deck's tolerances)")
 
 
 class Cluster(StrEnum):

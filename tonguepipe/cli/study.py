@@ -6,7 +6,17 @@ from pathlib import Path
 
 import typer
 
-from .choices import SCHEME_HELP, Backend, Cluster, Design, Target, complete_scheme, scheme_value
+from .choices import (
+    SCHEME_HELP,
+    STRATEGY_HELP,
+    Backend,
+    Cluster,
+    Design,
+    Strategy,
+    Target,
+    complete_scheme,
+    scheme_value,
+)
 from .output import echo_json, progress_bar, say_to
 
 app = typer.Typer(help="Studies: a design of runs on a model, dispatched locally, on Dask or on Slurm.",
@@ -58,6 +68,8 @@ def create(
     dry_run: bool = typer.Option(False, "--dry-run", help="print run count, disk and time estimates only"),
     force: bool = typer.Option(False, "--force", help="allow a design over the size cap / replace a study's inputs"),
     jobs: int = typer.Option(2, "--jobs", min=1, help="workers assumed by the time estimate"),
+    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (the study's default "
+                                      "for `study run`)"),
     json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
 ) -> None:
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
@@ -67,7 +79,7 @@ def create(
     plan = create_study(name, design=design.value, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
                         hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
                         from_study=from_study, patterns=patterns, stresses=stresses, dry_run=dry_run, force=force,
-                        log=say_to(json_out))
+                        log=say_to(json_out), strategy=strategy.value)
     if json_out:
         echo_json(plan_dict(plan, jobs))
         return
@@ -156,6 +168,10 @@ def run(
                                  "logs gzipped without data rows (keeps disk use near the store's)"),
     plot: bool = typer.Option(False, "--plot", help="keep each run's plot file, runs/<id>/run.xplt (FEBio Studio): "
                               "the states the deck's plot_level asks for"),
+    strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (default: the study's, "
+                                      "set by `study create --strategy`, else exact)"),
+    verify: int = typer.Option(0, "--verify", min=0, help="afterwards re-solve N random runs solved by another "
+                               "strategy along FEBio's path and record the largest relative |Δu| (verify.json)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
     json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
 ) -> None:
@@ -176,8 +192,13 @@ def run(
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   scheduler=scheduler, cluster=None if cluster is None else cluster.value)
     st = load_study(name)
+    strat = strategy.value if strategy is not None else st.strategy
+    check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
+                  strategy=strat)
     run_ids = read_run_list(runs_from, st) if runs_from is not None else None
     opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
+    if strat != "exact":
+        opts["strategy"] = strat
     if plot:
         _check_plots(st)
         opts["plot"] = True
@@ -187,11 +208,11 @@ def run(
         _run_and_harvest(st, target=target, jobs=jobs, backend=backend, opts=opts, timeout=timeout, threads=threads,
                          force=force, slice_=slice_, run_ids=run_ids, scheduler=scheduler, cluster=cluster,
                          resources=resources, submit=submit, harvest=harvest, archive=archive, quiet=quiet,
-                         json_out=json_out)
+                         json_out=json_out, verify=verify)
 
 
 def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, run_ids, scheduler, cluster,
-                     resources, submit, harvest, archive, quiet, json_out) -> None:
+                     resources, submit, harvest, archive, quiet, json_out, verify=0) -> None:
     from tonguepipe.dispatch import run_study
     from tonguepipe.errors import RunsFailed
 
@@ -207,13 +228,18 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
     if target == Target.slurm:
         _report_submission(st, summary, json_out)
         return
+    checked = None
+    if verify and target != Target.slurm:
+        from tonguepipe.dispatch.verify import verify_study
+
+        checked = verify_study(st, verify, jobs=jobs, threads=threads, timeout=timeout)
     counts = None
     if harvest and slice_ is None and run_ids is None:
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(st.folder)
     if json_out:
-        echo_json({**summary.as_dict(), "store": counts})
+        echo_json({**summary.as_dict(), "store": counts, "verify": checked})
     else:
         if not quiet or summary.failed:
             busy = f" ({summary.busy} busy in another process)" if summary.busy else ""
@@ -225,9 +251,16 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
             from tonguepipe.cli.harvest import print_counts
 
             print_counts(counts, quiet)
+    if checked is not None:
+        from tonguepipe.dispatch.verify import verify_text
+
+        typer.echo(verify_text(checked), err=not checked["passed"])
     if summary.failed:
         raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
                          f"tonguepipe study status {st.folder}")
+    if checked is not None and not checked["passed"]:
+        raise RunsFailed(f"verification failed: max |Δu| {checked['max_rel_du']:.2e} of max |u| is over the "
+                         f"tolerance {checked['tolerance']:.0e} ({st.files.verify})")
 
 
 def _report_submission(st, summary, json_out: bool) -> None:
@@ -259,6 +292,9 @@ def status_dict(s, slurm: dict | None) -> dict:
             "wall_time": None if not w.size else {"mean": float(np.mean(w)), "median": float(np.median(w)),
                                                   "max": float(np.max(w)), "total": float(np.sum(w))},
             "failures": [{"run_id": rid, "label": label, "reason": why} for rid, label, why in s.failures],
+            "paths": dict(s.paths),
+            "verification": None if s.verification is None else
+            {k: v for k, v in s.verification.items() if k != "runs"},
             "slurm": slurm}
 
 

@@ -20,15 +20,23 @@ from tonguepipe.studies import Study, load_study
 
 from .resources import ClusterResources
 from .runner import NOT_RUN
-from .selection import RunSummary, parse_slice, select_tasks
+from .selection import RunSummary, family_order, parse_slice, select_tasks
 
 TARGETS = ("local", "dask", "slurm")
 
 
 def check_options(*, timeout: float | None, jobs: int, threads: int, target: str = "local",
-                  backend: str = "bundled", scheduler: str | None = None, cluster: str | None = None) -> None:
+                  backend: str = "bundled", scheduler: str | None = None, cluster: str | None = None,
+                  strategy: str = "exact") -> None:
     """Every option checked before any work (or progress bar) starts; :class:`UsageError` on the first bad one."""
     from tonguepipe.backends import BACKENDS
+    from tonguepipe.backends.family import STRATEGIES
+
+    if strategy not in STRATEGIES:
+        raise UsageError(f"unknown strategy {strategy!r}; known: {', '.join(STRATEGIES)}")
+    if strategy != "exact" and backend != "bundled":
+        raise UsageError(f"--strategy {strategy} needs the bundled solver (FEBio runs its own path): "
+                         "use --backend bundled or --strategy exact")
 
     from .dask_cluster import CLUSTERS, check_scheduler
 
@@ -86,7 +94,7 @@ def run_study(
     ``harvest_job`` submits the dependent harvest job; Dask: ``cluster="slurm"`` gets workers from Slurm.
     """
     check_options(target=target, backend=backend, timeout=timeout, threads=threads, jobs=array_size or jobs,
-                  scheduler=scheduler, cluster=cluster)
+                  scheduler=scheduler, cluster=cluster, strategy=strategy_of(backend_options))
     st = study if isinstance(study, Study) else load_study(study)
     sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
     hold = locks.hold(st.files.lock, f"study {st.name}") if sl is None else contextlib.nullcontext()
@@ -104,7 +112,7 @@ def _dispatch(st: Study, *, target, jobs, backend, backend_options, timeout, thr
 
         return submit_array(st, jobs=array_size or jobs, backend=backend, timeout=timeout, threads=threads,
                             force=force, submit=submit, resources=resources, harvest=harvest_job,
-                            plot=bool((backend_options or {}).get("plot")))
+                            plot=bool((backend_options or {}).get("plot")), strategy=strategy_of(backend_options))
     if backend == "febio":  # fail before any worker starts if the binary is missing
         from tonguepipe.backends.febio import find_febio
 
@@ -115,6 +123,8 @@ def _dispatch(st: Study, *, target, jobs, backend, backend_options, timeout, thr
             backend_options = {**(backend_options or {}), "executable": exe}
     tasks = select_tasks(st, force=force, slice_=sl, backend=backend, backend_options=backend_options,
                          timeout=timeout, threads=threads, archive=archive, run_ids=run_ids)
+    if strategy_of(backend_options) == "family":
+        tasks = family_order(st, tasks)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(tasks))
     summary.skipped = summary.total - len(tasks) if sl is None and run_ids is None else 0
     t0 = time.perf_counter()
@@ -159,3 +169,9 @@ def _dispatch(st: Study, *, target, jobs, backend, backend_options, timeout, thr
                      cluster=cluster or "local", slurm=slurm)
     summary.wall_time = time.perf_counter() - t0
     return summary
+
+
+def strategy_of(backend_options: dict | None) -> str:
+    """The solve strategy a dispatch's backend options ask for (default: FEBio's path)."""
+    return str((backend_options or {}).get("strategy", "exact"))
+

@@ -85,7 +85,9 @@ def execute_run(task: RunTask) -> dict:
     """Run one study run to completion (with its one fallback retry) and write its done.json.
 
     Returns the done record: status, reason, attempts, counters, wall_time (s, solver time summed over
-    attempts), log (relative path of the attempt that counts), overhead (s spent here beyond the solver);
+    attempts), log (relative path of the attempt that counts), path (which solution path produced the
+    answer: exact, fast, family, exact-fallback, fixed-step; each attempt has its own, and the family
+    strategy's details under ``solve``), overhead (s spent here beyond the solver);
     or, without running anything, {run_id, status: "busy" | "skipped", reason}.
     """
     run = RunDir(Path(task.run_dir))
@@ -114,11 +116,16 @@ def _execute(task: RunTask, run: RunDir) -> dict:
             if old.exists():
                 old.unlink()
         cpu0 = _cpu_seconds()
-        sr = backend.run(deck, log=log, timeout=task.timeout, threads=task.threads)
+        # the fixed-step retry is the last resort: FEBio's path on the fixed-step deck, whatever the strategy
+        sr = backend.run(deck, log=log, timeout=task.timeout, threads=task.threads,
+                         strategy="exact" if stepping == "fixed" else None)
         cpu = _cpu_seconds() - cpu0
         verdict = judge(sr)
         verdict["cpu_time"] = round(cpu, 4)
         verdict["stepping"] = stepping
+        verdict["path"] = "fixed-step" if stepping == "fixed" else sr.path
+        if sr.detail:
+            verdict["solve"] = sr.detail
         verdict["log"] = str(log.relative_to(run_dir))
         attempts.append(verdict)
         if verdict["status"] == "ok":
@@ -136,6 +143,7 @@ def _execute(task: RunTask, run: RunDir) -> dict:
         "wall_time": round(solver_wall, 4),
         "cpu_time": round(sum(a["cpu_time"] for a in attempts), 4),
         "attempts": attempts,
+        "path": last["path"],
         "backend": task.backend,
         "threads": task.threads,
         "host": socket.gethostname(),

@@ -29,7 +29,7 @@ from tonguepipe.errors import DispatchError
 from tonguepipe.studies import Study
 
 from .resources import ClusterResources, check_value, directive_value, format_time
-from .selection import RunSummary, select_tasks
+from .selection import RunSummary, family_order, select_tasks
 
 SUBMISSIONS = "submissions.jsonl"
 #: States of a job that has ended (sacct's words); any other state means it is still queued or running.
@@ -69,7 +69,7 @@ def _resource_pairs(res: dict) -> list[tuple[str, str | None]]:
 
 
 def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout: float | None, threads: int,
-               resources: dict, force: bool = False, plot: bool = False) -> str:
+               resources: dict, force: bool = False, plot: bool = False, strategy: str = "exact") -> str:
     """The text of the sbatch script for ``n_tasks`` array tasks over the runs listed in ``run_list``."""
     folder = st.folder.resolve()
     logs = st.files.slurm.resolve()
@@ -82,6 +82,8 @@ def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout
         cmd += ["--force"]
     if plot:
         cmd += ["--plot"]
+    if strategy != "exact":
+        cmd += ["--strategy", strategy]
     for part in cmd:
         check_value(part, "job script argument")
     line = " ".join(shlex.quote(c) for c in cmd) + f' --slice "${{SLURM_ARRAY_TASK_ID}}/{int(n_tasks)}"'
@@ -165,10 +167,12 @@ def _sbatch(args: list[str], script: Path) -> str:
 
 def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, threads: int, force: bool,
                  submit: bool = True, resources: ClusterResources | None = None,
-                 harvest: bool = True, plot: bool = False) -> RunSummary:
+                 harvest: bool = True, plot: bool = False, strategy: str = "exact") -> RunSummary:
     """Write the array script (array size = min(jobs, runs to do)), the harvest script and the run list
     under ``<study>/slurm/``, and submit them with sbatch (the harvest job after the array)."""
     todo = select_tasks(st, force=force, backend=backend)
+    if strategy == "family":   # basis-building runs first in the list, so every task's slice starts with some
+        todo = family_order(st, todo)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(todo))
     if not todo:
         return summary
@@ -183,7 +187,8 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     atomic_write_text(run_list, "".join(t.run_id + "\n" for t in todo))
     script = folder / "job.sh"
     atomic_write_text(script, job_script(st, n_tasks=n_tasks, run_list=run_list, backend=backend, timeout=timeout,
-                                         threads=threads, resources=res, force=force, plot=plot))
+                                         threads=threads, resources=res, force=force, plot=plot,
+                                         strategy=strategy))
     script.chmod(0o755)
     hscript = folder / "harvest.sh"
     atomic_write_text(hscript, harvest_script(st, res))

@@ -9,6 +9,7 @@ Layout::
     <study>/results.h5        the results store (harvest)
     <study>/slurm/            the job-array script and its task logs
     <study>/analysis/         tables, figures and summaries of the analyses
+    <study>/verify.json       `study run --verify N`: runs re-solved along FEBio's path and their |Δu|
     <study>/.lock             held (flock) by the one `study run` or `harvest` writing the study
     <study>/.tonguepipe-study written first by `study create`: the folder is a study (being) created
 
@@ -48,6 +49,7 @@ SLURM_DIR = "slurm"
 ANALYSIS_DIR = "analysis"
 LOCK = ".lock"
 MARKER = ".tonguepipe-study"
+VERIFY = "verify.json"
 
 RUN_DECK = "run.feb"
 FALLBACK_DIR = "fallback"
@@ -207,6 +209,10 @@ class StudyDir:
     @property
     def marker(self) -> Path:
         return self.folder / MARKER
+
+    @property
+    def verify(self) -> Path:
+        return self.folder / VERIFY
 
     def is_study(self) -> bool:
         return self.study_json.is_file()

@@ -154,6 +154,9 @@ class SolveOptions:
       solves of one mesh (e.g. one per study worker): Pardiso's ordering and symbolic analysis are done
       once for all of them, and the object is not released at the end (``.release()`` frees it). Its
       ``options`` (precision, blocks) are the caller's.
+    * ``cache``: a :class:`tonguepipe.solver.reuse.SolverCache` kept across solves of one mesh (a study
+      worker's): the fast strategy takes its Mechanics (pattern), linear solver and, if the cache says
+      ``reuse_factor``, the last run's factor from it. FEBio's path ignores it.
     """
 
     strategy: str = "exact"
@@ -164,6 +167,7 @@ class SolveOptions:
     u0: np.ndarray | None = None
     memory_limit: float | None = None
     linear_solver: object | None = None
+    cache: object | None = None
 
 
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
@@ -205,8 +209,18 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
     strategy_used = opts.strategy
     fallback_reason = ""
+    bad_guess = check_guess(model, opts.u0) if opts.strategy == "fast" and opts.u0 is not None else ""
     run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
-    run.go(opts)
+    if bad_guess:     # a predictor that is not finite or inverts elements never starts a run
+        run.summary = _failed(None, f"predictor rejected: {bad_guess}")
+    else:
+        run.go(opts)
+    if opts.strategy == "fast" and opts.cache is not None:
+        solver = getattr(run.ana, "solver", None)
+        if getattr(run.summary, "ok", False) and solver is not None:
+            opts.cache.keep_factor(opts.cache.key, solver.K_fp)
+        else:
+            opts.cache.drop_factor()
     if (opts.strategy == "fast" and opts.fallback and not run.summary.ok and not run.aborted
             and not isinstance(run.summary, InsufficientMemory)):
         # the fast strategy gave up (or its run failed): FEBio's path decides, from scratch
@@ -215,7 +229,8 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         strategy_used = "exact (fast strategy fell back)"
         plot_out = None if plot is None else open_plot(plot, model, software=_software())
         run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
-        run.go(replace(opts, strategy="exact"), note=f"the fast strategy failed: {fallback_reason}")
+        run.go(replace(opts, strategy="exact", linear_solver=None, cache=None),
+               note=f"the fast strategy failed: {fallback_reason}")
     if isinstance(run.summary, InsufficientMemory):
         run.discard()
         return SolveResult(False, f"{model.path}: {run.summary}", status="input error",
@@ -274,6 +289,8 @@ class _Attempt:
                 self.ana = Analysis(model, self.domains, logw, self.rec, make, backend=self.backend,
                                     timings=self.timings)
             self.ana.plot = self.plot_out
+            if opts.strategy == "fast":
+                self.ana.cache = opts.cache
             self.summary = self.ana.run()
         except InsufficientMemory as exc:
             self.summary = exc
@@ -290,7 +307,7 @@ class _Attempt:
             self.summary = _failed(self.ana, f"internal error: {type(exc).__name__}: {exc}")
         finally:
             lin = getattr(getattr(self.ana, "solver", None), "lin", None)
-            if lin is not None and lin is not opts.linear_solver:
+            if lin is not None and lin is not opts.linear_solver and not (opts.cache and opts.cache.owns(lin)):
                 lin.release()     # the factor's memory goes now, not whenever the analysis is collected
 
     def discard(self) -> None:
@@ -336,6 +353,24 @@ def _apply_threads(threads: int | None) -> int:
     except OSError:       # no MKL: SuperLU/AMG
         pass
     return n
+
+
+def check_guess(model: FEModel, u0) -> str:
+    """Why a start guess (n_nodes, 3) cannot start a solve ("" when it can): wrong shape, not finite, or
+    it inverts elements (J <= 0 at an integration point)."""
+    u = np.asarray(u0, dtype=float)
+    if u.size != 3 * model.n_nodes:
+        return f"it has {u.size} values for {model.n_nodes} nodes"
+    u = u.reshape(model.n_nodes, 3)
+    if not np.all(np.isfinite(u)):
+        return "it is not finite (NaN or inf)"
+    x = model.X + u
+    for d in model.domains:
+        J = reference_jacobians(x[d.conn], d.elem_type)
+        n_bad = int(np.count_nonzero((J <= 0).any(axis=1)))
+        if n_bad:
+            return f"it inverts {n_bad} element(s) of domain {d.name!r}"
+    return ""
 
 
 def _check_memory(model: FEModel, opts: SolveOptions) -> None:

@@ -82,9 +82,12 @@ class FastAnalysis(Analysis):
         key = masks.key()
         if key != self._mech_key:
             self._new_mechanics(masks)
-            lin = self.make_linear_solver(step.control.solver.linear_solver,
-                                          getattr(self.mech, "symmetric", True), self._node_of_eq(),
-                                          single=self.options.single)
+            symmetric = getattr(self.mech, "symmetric", True)
+            if self.cache is not None:
+                lin = self.cache.linear_solver(symmetric, self._node_of_eq())
+            else:
+                lin = self.make_linear_solver(step.control.solver.linear_solver, symmetric, self._node_of_eq(),
+                                              single=self.options.single)
             self.solver = NewtonSolver(self.mech, self.fast_settings(step.control.solver), lin, self.log,
                                        node_ids=self.model.node_ids, timings=self.timings,
                                        raw_factor=True, final_dtol=self.options.final_dtol,
@@ -92,6 +95,9 @@ class FastAnalysis(Analysis):
                                        reform_below_s=self.options.reform_below_s,
                                        reform_after_short=self.options.reform_after_short,
                                        backtrack=self.options.backtrack)
+            if self.cache is not None:
+                # a factor the last run of this mesh left (shared factorisations): BFGS starts from it
+                self.solver.K_fp = self.cache.factor_for(self.cache.key)
             self._mech_key = key
         else:
             self.solver.s = self.fast_settings(step.control.solver)

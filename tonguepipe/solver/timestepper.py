@@ -116,6 +116,7 @@ class Analysis:
         self.mech: Mechanics | None = None
         self.plot = None          # the -p output (solver.plot): told of each step start and converged state
         self.step_index = 0
+        self.cache = None         # a reuse.SolverCache kept across solves (the fast strategy's studies)
 
     # ------------------------------------------------------------------ output
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
@@ -152,8 +153,15 @@ class Analysis:
         if self.solver is not None:       # the old factorisation's memory goes before the new one's
             self.solver.lin.release()     # (a caller's shared solver keeps nothing of a pattern it lost)
         with self.timings("setup"):
-            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
-            release_free_heap()      # the pattern build's temporaries
+            def build():
+                mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+                release_free_heap()      # the pattern build's temporaries
+                return mech
+
+            if self.cache is None:
+                self.mech = build()
+            else:
+                self.mech = self.cache.mechanics(self.model.X, self.domains, masks.free, masks.prescribed, build)
 
     def _node_of_eq(self) -> np.ndarray:
         """The node of each free equation (Pardiso's 3×3 node blocks)."""

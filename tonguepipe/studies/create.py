@@ -188,13 +188,16 @@ def create_study(
     root: str | os.PathLike | None = None,
     deck_writer: DeckWriter | None = None,
     log: Callable[[str], None] | None = None,
+    strategy: str = "exact",
 ) -> Plan:
     """Create (or complete) the study ``name``: its design, the shared model and two decks per run.
 
     Re-creating a study with the same inputs only writes what is missing; the same name with different
     inputs is a :class:`StudyError` unless ``force``. ``dry_run`` only returns the :class:`Plan`.
     ``patterns`` (D3): (patterns (14, 7) MPa, tags), e.g. from ``tonguepipe.analysis.extremes`` on the
-    D2 store ``from_study``.
+    D2 store ``from_study``. ``strategy``: how `study run` solves the runs by default (exact: FEBio's path;
+    fast; family: tonguepipe.backends.family), kept in study.json outside the inputs (it does not change
+    the decks, so re-creating with another strategy only changes the default).
     """
     from tonguepipe.config import study_path
 
@@ -234,7 +237,7 @@ def create_study(
             _install_model(model, files.model, model_hash)
             run_ids, reused = _write_all_decks(files, des, model_hash, stresses,
                                                deck_writer or _default_deck_writer(), say)
-            _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids)
+            _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids, strategy)
         plan.created, plan.reused = True, reused
         return plan
     finally:
@@ -243,7 +246,7 @@ def create_study(
 
 
 def _write_study(files: StudyDir, name: str, des: Design, model: ModelDir, controls: list[str], model_hash: str,
-                 inputs_hash: str, options: dict, run_ids: list[str]) -> None:
+                 inputs_hash: str, options: dict, run_ids: list[str], strategy: str = "exact") -> None:
     meta = {
         "name": name,
         "design": des.name,
@@ -255,6 +258,7 @@ def _write_study(files: StudyDir, name: str, des: Design, model: ModelDir, contr
         "inputs_hash": inputs_hash,
         "n_runs": des.n_runs,
         "options": options,
+        "strategy": strategy,
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
     _durable(files.design_csv, design_csv_text(run_ids, des))

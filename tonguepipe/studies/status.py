@@ -21,6 +21,8 @@ class StudyStatus:
     wall_times: np.ndarray = field(default_factory=lambda: np.zeros(0))  # s, finished runs
     retried_ok: int = 0
     harvested: int | None = None
+    paths: dict[str, int] = field(default_factory=dict)   # ok runs by solution path (done.json "path")
+    verification: dict | None = None                       # verify.json (study run --verify N)
 
     def text(self, show: int = 20) -> str:
         c = self.counts
@@ -33,6 +35,12 @@ class StudyStatus:
                          f"max {w.max():.2f} s, total {w.sum():.1f} s")
         if self.harvested is not None:
             lines.append(f"results.h5: {self.harvested} runs harvested")
+        if self.paths and set(self.paths) != {"exact"}:
+            lines.append("solved by: " + ", ".join(f"{n} {p}" for p, n in sorted(self.paths.items())))
+        if self.verification is not None or set(self.paths) - {"exact", "fixed-step"}:
+            from .verification import verify_text
+
+            lines.append(verify_text(self.verification))
         for rid, label, why in self.failures[:show]:
             lines.append(f"  failed {rid}{f' ({label})' if label else ''}: {why}")
         if len(self.failures) > show:
@@ -43,7 +51,7 @@ class StudyStatus:
 def study_status(study: str | os.PathLike | Study) -> StudyStatus:
     st = study if isinstance(study, Study) else load_study(study)
     counts = {"ok": 0, "failed": 0, "pending": 0}
-    failures, walls, retried = [], [], 0
+    failures, walls, retried, paths = [], [], 0, {}
     seen = set()
     for k, rid in enumerate(st.run_ids):
         if rid in seen:
@@ -58,8 +66,10 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
         walls.append(float(done.get("wall_time", np.nan)))
         if s != "ok":
             failures.append((rid, st.labels[k], done.get("reason", "")))
-        elif len(done.get("attempts", [])) > 1:
-            retried += 1
+        else:
+            path = str(done.get("path", "exact"))
+            paths[path] = paths.get(path, 0) + 1
+            retried += len(done.get("attempts", [])) > 1
     harvested = None
     store = st.files.store
     if store.exists():
@@ -70,4 +80,7 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
                 harvested = r.completed
         except Exception:  # status must work even when the store is being written
             harvested = None
-    return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested)
+    from .verification import read_verify
+
+    return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested,
+                       paths, read_verify(st))

@@ -40,6 +40,7 @@ class Study:
     mesh_hash: str = ""
     model_hash: str = ""
     inputs_hash: str = ""
+    strategy: str = "exact"     # how `study run` solves by default (tonguepipe.backends.family.STRATEGIES)
 
     @property
     def n_runs(self) -> int:
@@ -102,6 +103,7 @@ def load_study(name_or_path: str | os.PathLike) -> Study:
         mesh_hash=meta.get("mesh_hash", ""),
         model_hash=meta.get("model_hash", ""),
         inputs_hash=meta.get("inputs_hash", ""),
+        strategy=str(meta.get("strategy", "exact")),
     )
 
 

@@ -1,0 +1,107 @@
+"""`study run --verify N`: re-solve N randomly chosen runs along FEBio's path and compare (issue 11).
+
+A run solved by the fast or family strategy is a converged solution of the full model, but not the one
+FEBio's own path (its time steps, its convergence history) would have produced. Verification picks N of
+the study's ok runs that another path produced, solves each again with the bundled solver's exact
+strategy (FEBio's path, nothing reused), and records max |u_run − u_exact| / max |u_exact| for each in
+``<study>/verify.json``; runs verified before stay in it, so N can be spent in installments. The study
+passes when every one is within :data:`TOLERANCE`; `study status` and the report show the result, and
+`study run --verify` exits 3 with a one-line error when it does not pass.
+"""
+
+from __future__ import annotations
+
+import json
+import time
+
+import numpy as np
+
+from tonguepipe.atomic import atomic_write_text
+from tonguepipe.studies import Study
+from tonguepipe.studies.verification import TOLERANCE, read_verify, verify_text
+
+__all__ = ["TOLERANCE", "candidates", "read_verify", "verify_run", "verify_study", "verify_text"]
+
+#: Paths that are FEBio's own: nothing to verify.
+PLAIN_PATHS = ("exact", "fixed-step")
+
+
+def candidates(st: Study) -> list[str]:
+    """The study's ok runs solved by another path than FEBio's (family, fast, a fallback counts as plain)."""
+    out = []
+    for rid in dict.fromkeys(st.run_ids):
+        done = st.run(rid).read_done()
+        if done and done.get("status") == "ok" and done.get("path", "exact") not in PLAIN_PATHS \
+                and st.run(rid).final.is_file():
+            out.append(rid)
+    return out
+
+
+def verify_study(st: Study, n: int, *, jobs: int = 1, threads: int = 1, timeout: float | None = None,
+                 seed: int | None = None) -> dict:
+    """Verify ``n`` random accelerated runs not verified yet; returns (and writes) the verify.json record."""
+    old = read_verify(st) or {}
+    done_before = {r["run_id"]: r for r in old.get("runs", [])}
+    pool = [r for r in candidates(st) if r not in done_before]
+    rng = np.random.default_rng(seed)
+    pick = sorted(rng.choice(len(pool), size=min(n, len(pool)), replace=False).tolist()) if pool else []
+    chosen = [pool[i] for i in pick]
+    results = _solve_all(st, chosen, jobs=jobs, threads=threads, timeout=timeout)
+    runs = [*done_before.values(), *results]
+    rel = [r["max_rel_du"] for r in runs if r.get("max_rel_du") is not None]
+    failed = [r for r in runs if r.get("max_rel_du") is None]
+    rec = {
+        "tolerance": TOLERANCE,
+        "n_verified": len(rel),
+        "n_failed": len(failed),
+        "max_rel_du": max(rel) if rel else None,
+        "passed": bool(rel) and not failed and max(rel) <= TOLERANCE,
+        "candidates_left": len(pool) - len(chosen),
+        "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+        "runs": runs,
+    }
+    atomic_write_text(st.files.verify, json.dumps(rec, indent=1))
+    return rec
+
+
+def _solve_all(st: Study, run_ids: list[str], *, jobs: int, threads: int, timeout: float | None) -> list[dict]:
+    dirs = [str(st.run(r).folder.resolve()) for r in run_ids]
+    if not dirs:
+        return []
+    if jobs <= 1 or len(dirs) == 1:
+        return [verify_run(d, threads) for d in dirs]
+    from joblib import Parallel, delayed
+
+    return list(Parallel(n_jobs=min(jobs, len(dirs)), backend="loky")(delayed(verify_run)(d, threads) for d in dirs))
+
+
+def verify_run(run_dir: str, threads: int = 1) -> dict:
+    """Solve one run folder's deck along FEBio's path (no log file) and compare with its final.npz."""
+    import contextlib
+    from pathlib import Path
+
+    from tonguepipe.backends.base import pin_threads
+    from tonguepipe.layout.study import RunDir
+    from tonguepipe.solver.api import solve
+    from tonguepipe.studies.archive import load_final
+
+    pin_threads(threads)
+    run = RunDir(Path(run_dir))
+    done = run.read_done() or {}
+    rec = {"run_id": run.folder.name, "path": done.get("path", "exact")}
+    t0 = time.perf_counter()
+    with contextlib.chdir(run.folder):
+        res = solve(run.deck.name, log=None, strategy="exact", threads=threads)
+    rec["wall_time"] = round(time.perf_counter() - t0, 3)
+    rec["counters"] = [res.time_steps, res.iterations, res.rhs_evaluations, res.reformations]
+    if not res.ok or res.displacements is None:
+        return {**rec, "max_rel_du": None, "reason": res.message}
+    raw = load_final(run.final)
+    u_run = np.asarray(raw["displacements"], dtype=float)
+    ids = np.asarray(raw.get("node_ids", res.node_ids))
+    pos = {int(i): k for k, i in enumerate(res.node_ids)}
+    u_exact = res.displacements[[pos[int(i)] for i in ids]]
+    scale = float(np.abs(u_exact).max()) or 1.0
+    rec["max_rel_du"] = float(np.abs(u_run - u_exact).max() / scale)
+    rec["max_u"] = scale
+    return rec

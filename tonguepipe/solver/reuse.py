@@ -1,0 +1,136 @@
+"""What one process keeps between solves of many decks on one mesh (a study's runs): :class:`SolverCache`.
+
+The runs of a study share the mesh, the materials' structure and the boundary conditions; only the
+activation levels differ. A worker that solves many of them with one ``SolverCache``
+(``SolveOptions.cache``) builds once:
+
+* the :class:`~tonguepipe.solver.mechanics.Mechanics` (reference gradients, CSR pattern of K_ff/K_fp,
+  scatter maps: 2.9 s at 46k nodes), keyed by a hash of everything it is built from (coordinates,
+  connectivity, fibres, material constants, free/prescribed masks), so a deck that differs in any of
+  them gets its own;
+* one :class:`~tonguepipe.solver.linsolve.LinearSolver` (Pardiso's ordering and symbolic analysis once);
+* with ``reuse_factor``, the numeric factor the last solve left in it: the next run's BFGS starts from
+  it (the tangent of a neighbouring run's equilibrium) instead of factoring its own, and refactors only
+  when BFGS runs out of updates or its line search fails (issue 11's "shared factorisations").
+
+Memory stays bounded: one Mechanics and one factor, of the last mesh seen (a new key replaces them).
+Only the fast strategy uses a cache; FEBio's path (``strategy="exact"``) always starts afresh.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class CacheStats:
+    """How often the cache saved work (over its life)."""
+
+    mechanics_built: int = 0
+    mechanics_reused: int = 0
+    factors_reused: int = 0
+
+    def as_dict(self) -> dict:
+        return dict(self.__dict__)
+
+
+class SolverCache:
+    """A worker's Mechanics, linear solver and last factor, for one mesh at a time (see module docstring)."""
+
+    def __init__(self, *, single: bool = True, reuse_factor: bool = False):
+        self.single = single
+        self.reuse_factor = reuse_factor
+        self.stats = CacheStats()
+        self._key: str | None = None
+        self._mech = None
+        self._lin = None
+        self._factor_key: str | None = None   # the Mechanics key the factor in _lin belongs to
+        self._K_fp = None
+
+    # ------------------------------------------------------------------ Mechanics
+    def mechanics(self, X, domains, free, prescribed, build):
+        """The Mechanics of these inputs: the cached one when its key matches, else ``build()`` (kept)."""
+        key = mechanics_key(X, domains, free, prescribed)
+        if key == self._key and self._mech is not None:
+            self.stats.mechanics_reused += 1
+            # the domains were prepared on the cached objects; the new run's Domain objects are equal
+            return self._mech
+        self.forget()
+        self._mech = build()
+        self._key = key
+        self.stats.mechanics_built += 1
+        return self._mech
+
+    @property
+    def key(self) -> str | None:
+        return self._key
+
+    # ------------------------------------------------------------------ linear solver and factor
+    def linear_solver(self, symmetric: bool, node_of_eq):
+        """The cache's LinearSolver (made on first use; Pardiso, single precision if ``single``)."""
+        from .linsolve import LinearSolver, PardisoOptions
+
+        if self._lin is None or self._lin.symmetric != symmetric:
+            if self._lin is not None:
+                self._lin.release()
+            self._lin = LinearSolver("auto", symmetric=symmetric, node_of_eq=node_of_eq,
+                                     options=PardisoOptions(single=self.single))
+            self._factor_key = None
+        return self._lin
+
+    def owns(self, lin) -> bool:
+        return lin is not None and lin is self._lin
+
+    def factor_for(self, key: str | None):
+        """K_fp of a factor left by the last solve of this Mechanics (None: nothing to reuse)."""
+        if not self.reuse_factor or key is None or key != self._factor_key or self._lin is None:
+            return None
+        if not getattr(self._lin, "_factored", False):
+            return None
+        self.stats.factors_reused += 1
+        return self._K_fp
+
+    def keep_factor(self, key: str | None, K_fp) -> None:
+        """Remember that the linear solver now holds a factor of this Mechanics (with its K_fp)."""
+        if key is not None and K_fp is not None and key == self._key:
+            self._factor_key, self._K_fp = key, K_fp
+        else:
+            self._factor_key, self._K_fp = None, None
+
+    def drop_factor(self) -> None:
+        self._factor_key, self._K_fp = None, None
+
+    def forget(self) -> None:
+        """Drop everything (the memory goes now)."""
+        if self._lin is not None:
+            self._lin.release()
+        self._lin = None
+        self._mech = None
+        self._key = None
+        self.drop_factor()
+
+
+def mechanics_key(X, domains, free, prescribed) -> str:
+    """A hash of everything a Mechanics is built from (arrays by content, material constants by value)."""
+    h = hashlib.blake2b(digest_size=16)
+
+    def arr(a) -> None:
+        if a is None:
+            h.update(b"-")
+            return
+        a = np.ascontiguousarray(a)
+        h.update(str((a.dtype.str, a.shape)).encode())
+        h.update(a.data)
+
+    arr(X)
+    arr(np.asarray(free, bool))
+    arr(np.asarray(prescribed, bool))
+    for d in domains:
+        h.update(repr((d.name, d.elem_type, d.formulation, d.ut4_alpha, d.ut4_iso_stab, d.material)).encode())
+        arr(d.conn)
+        arr(d.fibres)
+        arr(d.ut4_node_fibre)
+    return h.hexdigest()

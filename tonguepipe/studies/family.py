@@ -1,0 +1,218 @@
+"""A study's solved runs as a predictor of its unsolved ones (issue 11, the ``family`` strategy).
+
+The runs of a study are quasi-static hyperelastic equilibria of one model, sampled in its control space
+(7 or 14 activations, a bone shift): the final displacement is a smooth function u(c) of the controls.
+:class:`SolvedRuns` holds the displacement fields of runs already solved (read from their ``final.npz``,
+so a restarted worker or a Slurm array task rebuilds it from the runs on disk) and predicts u(c) for a new
+run as a weighted sum of them, ``u ≈ Σ_j w_j u_j``, with weights from one of :data:`PREDICTORS`:
+
+* ``nearest``: the nearest solved run in control space (w = e_j);
+* ``superposition``: the single-control runs, each scaled to the new run's level of its control;
+* ``linear``: least squares u ≈ A·c + b on the k nearest solved runs (k = 2·dim + 1);
+* ``quadratic``: least squares on every solved run with the quadratic monomials of c (no constant:
+  u(0) = 0), ridge-regularised; the ``linear`` fit while there are fewer runs than monomials;
+* ``auto`` (default): ``quadratic`` once it is determined, else ``linear``, else ``nearest``.
+
+Measured on the phantom models (docs/performance.md): quadratic regression is the best predictor once
+~40 runs are solved. The predictor only starts the solve: the answer is always the full model solved to
+the deck's tolerances (``tonguepipe.solver``), so a poor prediction costs time, never accuracy.
+
+Memory is bounded: at most ``max_runs`` fields (float32) are kept; past that, new runs replace the most
+recent ones beyond the first half (the schedule puts the basis-building runs first, so those stay).
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.layout.study import RunDir, StudyDir
+
+from .archive import load_final
+
+PREDICTORS = ("auto", "nearest", "superposition", "linear", "quadratic")
+#: Fields kept per worker at most (46k nodes: 0.55 MB each in float32).
+MAX_RUNS = 400
+RIDGE = 1e-8
+
+
+class SolvedRuns:
+    """Solved runs of one study: coordinates (n, d) and displacement fields (n, n_nodes·3) float32."""
+
+    def __init__(self, study_folder: Path, *, max_runs: int = MAX_RUNS):
+        from .study import load_study
+
+        self.study = load_study(study_folder)
+        self.files = StudyDir(self.study.folder)
+        shifts = np.array([0.0 if s is None else float(s) for s in self.study.shift_mm])
+        coords = np.asarray(self.study.activations, dtype=float)
+        if np.any(shifts != 0):
+            coords = np.column_stack([coords, shifts])
+        self._coords_of = {rid: coords[i] for i, rid in enumerate(self.study.run_ids)}
+        self.max_runs = max_runs
+        self.ids: list[str] = []
+        self.C = np.zeros((0, coords.shape[1]))
+        self.U: np.ndarray | None = None
+        self.node_ids: np.ndarray | None = None
+        self._seen: set[str] = set()
+        self._replaced = 0
+
+    # ------------------------------------------------------------------ the runs
+    def coords(self, run_id: str) -> np.ndarray:
+        return self._coords_of[run_id]
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def add(self, run_id: str, u: np.ndarray, node_ids: np.ndarray | None = None) -> None:
+        """Add a solved run's (n_nodes, 3) displacements (in ``node_ids`` order, if given)."""
+        if run_id in self._seen or run_id not in self._coords_of:
+            return
+        u = np.asarray(u, dtype=np.float32)
+        if node_ids is not None:
+            node_ids = np.asarray(node_ids)
+            if self.node_ids is None:
+                self.node_ids = node_ids.copy()
+            elif not np.array_equal(node_ids, self.node_ids):
+                order = np.argsort(node_ids)
+                pos = np.searchsorted(node_ids[order], self.node_ids)
+                u = u[order[pos]]
+        if not np.all(np.isfinite(u)):
+            return
+        row = u.reshape(1, -1)
+        if self.U is None:
+            self.U = np.empty((0, row.shape[1]), np.float32)
+        if row.shape[1] != self.U.shape[1]:
+            return      # another mesh: not this study's field
+        self._seen.add(run_id)
+        if len(self.ids) < self.max_runs:
+            self.ids.append(run_id)
+            self.C = np.vstack([self.C, self.coords(run_id)])
+            self.U = np.vstack([self.U, row])
+        else:       # bounded: replace the latest beyond the first half (basis-building runs stay)
+            half = self.max_runs // 2
+            k = half + self._replaced % (self.max_runs - half)
+            self._replaced += 1
+            self.ids[k] = run_id
+            self.C[k] = self.coords(run_id)
+            self.U[k] = row
+
+    def refresh(self) -> int:
+        """Load the ok runs on disk not seen yet (solved by this worker's siblings or an earlier
+        `study run`); returns how many were added."""
+        n0 = len(self._seen)
+        for rid in self.study.run_ids:
+            if rid in self._seen:
+                continue
+            run = RunDir(self.files.run(rid).folder)
+            if not run.final.is_file():
+                continue
+            done = _read_json(run.done)
+            if not done or done.get("status") != "ok":
+                continue
+            try:
+                raw = load_final(run.final)
+            except Exception:  # noqa: BLE001 - an unreadable file only means one basis field fewer
+                continue
+            self.add(rid, raw["displacements"], raw.get("node_ids"))
+        return len(self._seen) - n0
+
+    # ------------------------------------------------------------------ prediction
+    def predict(self, c: np.ndarray, method: str = "auto") -> tuple[np.ndarray | None, str]:
+        """(u (n_nodes, 3) float64 or None, the method used) for controls ``c``."""
+        if method not in PREDICTORS:
+            raise ValueError(f"unknown predictor {method!r}; known: {', '.join(PREDICTORS)}")
+        if not len(self):
+            return None, "none"
+        w, used = self.weights(np.asarray(c, dtype=float), method)
+        if w is None:
+            return None, "none"
+        u = (w.astype(np.float64) @ self.U.astype(np.float64)) if len(w) < 64 else \
+            (w.astype(np.float32) @ self.U).astype(np.float64)
+        return u.reshape(-1, 3), used
+
+    def weights(self, c: np.ndarray, method: str) -> tuple[np.ndarray | None, str]:
+        C = self.C
+        n, d = C.shape
+        if method == "auto":
+            method = "quadratic" if n >= _n_quadratic(d) + d else ("linear" if n >= d + 2 else "nearest")
+        if method == "quadratic" and n < _n_quadratic(d):
+            method = "linear"
+        if method == "linear" and n < d + 2:
+            method = "nearest"
+        if method == "nearest":
+            w = np.zeros(n)
+            w[int(np.argmin(np.linalg.norm(C - c, axis=1)))] = 1.0
+            return w, method
+        if method == "superposition":
+            return _superposition(C, c), method
+        if method == "linear":
+            k = min(n, 2 * d + 1)
+            near = np.argsort(np.linalg.norm(C - c, axis=1))[:k]
+            F = np.column_stack([C[near], np.ones(k)])
+            w_near = _ls_weights(F, np.append(c, 1.0))
+            w = np.zeros(n)
+            w[near] = w_near
+            return w, method
+        F = _quadratic(C)
+        return _ls_weights(F, _quadratic(c[None])[0]), method
+
+
+def _n_quadratic(d: int) -> int:
+    return d + d * (d + 1) // 2
+
+
+def _quadratic(C: np.ndarray) -> np.ndarray:
+    """Monomials c_i and c_i c_j (i <= j), no constant (u vanishes with the controls)."""
+    i, j = np.triu_indices(C.shape[1])
+    return np.column_stack([C, C[:, i] * C[:, j]])
+
+
+def _ls_weights(F: np.ndarray, f: np.ndarray) -> np.ndarray:
+    """w with u(c) = wᵀU the ridge least-squares fit of U on the features F, evaluated at f:
+    w = F (FᵀF + λI)⁻¹ f (λ relative to FᵀF's scale)."""
+    G = F.T @ F
+    lam = RIDGE * max(float(np.trace(G)) / len(G), 1e-30)
+    return F @ np.linalg.solve(G + lam * np.eye(len(G)), f)
+
+
+def _superposition(C: np.ndarray, c: np.ndarray) -> np.ndarray | None:
+    """Weights that add up the single-control runs, each scaled to c's level of its control."""
+    w = np.zeros(len(C))
+    nz = np.count_nonzero(C, axis=1)
+    for k in np.flatnonzero(c):
+        cand = np.flatnonzero((nz == 1) & (C[:, k] != 0))
+        if not len(cand):
+            return None
+        j = cand[np.argmin(np.abs(C[cand, k] - c[k]))]
+        w[j] += c[k] / C[j, k]
+    return w
+
+
+def schedule(run_ids: list[str], coords: np.ndarray) -> list[int]:
+    """An order of the runs that feeds the predictor: single-control runs first (lowest level first),
+    then the corners (every active control at the study's highest level), then the rest by the number of
+    active controls. Returns indices into ``run_ids``."""
+    coords = np.asarray(coords, dtype=float)
+    if not len(run_ids):
+        return []
+    top = np.abs(coords).max(axis=0) if coords.size else np.zeros(0)
+    nz = np.count_nonzero(coords, axis=1)
+
+    def key(i: int):
+        c = coords[i]
+        active = np.flatnonzero(c)
+        corner = len(active) > 0 and bool(np.all(np.isclose(np.abs(c[active]), top[active])))
+        group = 0 if nz[i] == 1 else (1 if corner else 2)
+        return (group, int(nz[i]), float(np.abs(c).sum()), i)
+
+    return sorted(range(len(run_ids)), key=key)
+
+
+def _read_json(path: Path) -> dict | None:
+    try:
+        return json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
