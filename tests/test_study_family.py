@@ -1,0 +1,107 @@
+"""The family strategy (issue 11): a study's runs solved together, checked against FEBio's path.
+
+One small study on the DEV model (c02, 1.9k nodes) solved with ``strategy="family"``: the first run by the
+per-run fast strategy, the next ones from the predictor of the runs already solved plus the full-order
+correction. Each must meet the deck's own convergence tests (read from its log) and match FEBio's path
+within 1e-5 · max |u| (``study run --verify``, recorded in verify.json and shown by `study status`); a
+predictor that is NaN falls back to FEBio's path and says so; a new worker rebuilds the basis from disk.
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import re
+
+import numpy as np
+import pytest
+from test_study_devmodel import dev_model, levels_csv
+
+from tonguepipe.backends import family
+from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch.runner import RunTask, execute_run
+from tonguepipe.dispatch.verify import verify_study
+from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies.status import study_status
+
+FAMILY = {"strategy": "family"}
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("family")
+    rows = [{"SL": 0.1}, {"SL": 0.15}, {"SL": 0.2}]
+    create_study("fam", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
+                 root=tmp / "runs", strategy="family")
+    st = load_study(tmp / "runs" / "fam")
+    family.forget_all()
+    summary = run_study(st, backend="bundled", jobs=1, backend_options=FAMILY)
+    return st, summary
+
+
+def _last_norms(log_gz) -> list[tuple[float, float]]:
+    """(current, required) of the energy and displacement norms in the log's last iteration block."""
+    text = gzip.open(log_gz, "rt").read()
+    out = []
+    for name in ("energy", "displacement"):
+        cur, req = re.findall(rf"^\s+{name}\s+\S+\s+(\S+)\s+(\S+)", text, re.M)[-1]
+        out.append((float(cur), float(req)))
+    return out
+
+
+def test_family_runs_meet_the_deck_tolerances_and_match_febios_path(solved):
+    st, summary = solved
+    assert summary.ok == 3 and st.strategy == "family"
+    done = [st.run(r).read_done() for r in st.run_ids]
+    assert [d["path"] for d in done] == ["fast", "family", "family"]   # schedule: lowest level first
+    assert done[2]["attempts"][0]["solve"]["basis"] == 2
+    assert done[2]["attempts"][0]["solve"]["cache"]["mechanics_reused"] >= 1
+    for d in done:
+        for cur, req in _last_norms(st.run(d["run_id"]).folder / "run.log.gz"):
+            assert cur <= req
+    rec = verify_study(st, 2, jobs=1, seed=0)
+    assert rec["n_verified"] == 2 and rec["passed"] and rec["max_rel_du"] <= 1e-5
+    assert json.loads(st.files.verify.read_text())["n_verified"] == 2
+    text = study_status(st).text()
+    assert "solved by: 2 family, 1 fast" in text and "2 run(s) re-solved along FEBio's path" in text
+
+
+def test_a_new_worker_rebuilds_the_basis_from_the_runs_on_disk(solved):
+    st, _ = solved
+    family.forget_all()       # a killed worker's memory is gone; its runs are on disk
+    rid = st.run_ids[1]
+    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
+                              seen=st.run(rid).done_stamp()))
+    detail = rec["attempts"][0]["solve"]
+    assert rec["status"] == "ok" and rec["path"] == "family"
+    assert detail["loaded"] == 2 and detail["predictor"] != "none"     # the other two runs, read from disk
+
+
+def test_a_nan_predictor_falls_back_to_febios_path_and_says_why(solved, monkeypatch):
+    from tonguepipe.studies.family import SolvedRuns
+
+    st, _ = solved
+
+    def bad(self, c, method="auto"):
+        return np.full((len(self.U[0]) // 3, 3), np.nan), "nearest"
+
+    monkeypatch.setattr(SolvedRuns, "predict", bad)
+    rid = st.run_ids[0]
+    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
+                              seen=st.run(rid).done_stamp()))
+    assert rec["status"] == "ok" and rec["path"] == "exact-fallback"
+    assert "not finite" in rec["attempts"][0]["solve"]["fallback_reason"]
+
+
+def test_an_inverting_guess_is_refused_before_any_solve():
+    from _paths import dev_deck
+
+    from tonguepipe.solver.api import check_guess
+    from tonguepipe.solver.feb import read_feb
+
+    model = read_feb(dev_deck("c02_sl"))
+    u = np.zeros((model.n_nodes, 3))
+    assert check_guess(model, u) == ""
+    u[model.domains[0].conn[0, 0]] = 1e3      # one node thrown far through its elements
+    assert "inverts" in check_guess(model, u)
+    assert "3 values" in check_guess(model, np.zeros(3))
