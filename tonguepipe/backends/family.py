@@ -109,6 +109,8 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
 def after_solve(w: _Worker | None, deck: Path, res, detail: dict) -> None:
     """Grow the worker's basis with a converged answer; finish the detail record."""
     u0 = detail.pop("u0", None)
+    if res is not None:     # where the time went (phase -> seconds): the benchmark's per-ingredient figures
+        detail["timings"] = {k: round(v["s"], 3) for k, v in (res.timings or {}).items()}
     if res is None or not res.ok or res.displacements is None:
         return
     u = np.asarray(res.displacements)

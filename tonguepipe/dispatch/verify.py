@@ -22,12 +22,12 @@ from tonguepipe.studies.verification import TOLERANCE, read_verify, verify_text
 
 __all__ = ["TOLERANCE", "candidates", "read_verify", "verify_run", "verify_study", "verify_text"]
 
-#: Paths that are FEBio's own: nothing to verify.
-PLAIN_PATHS = ("exact", "fixed-step")
+#: Paths that are FEBio's own (a fallback included): nothing to verify.
+PLAIN_PATHS = ("exact", "exact-fallback", "fixed-step")
 
 
 def candidates(st: Study) -> list[str]:
-    """The study's ok runs solved by another path than FEBio's (family, fast, a fallback counts as plain)."""
+    """The study's ok runs solved by another path than FEBio's (family, fast)."""
     out = []
     for rid in dict.fromkeys(st.run_ids):
         done = st.run(rid).read_done()

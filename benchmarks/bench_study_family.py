@@ -1,0 +1,178 @@
+"""A study solved as a family against FEBio's path, per run and per study (issue 11).
+
+    .venv/bin/python benchmarks/bench_study_family.py --model runs/model_15k_sym --tag 15k --runs 240 \\
+        --jobs 2 --verify 20 [--strategy family|fast] [--reuse-factor] [--minutes 60]
+
+1. A D2-like sample (``--runs`` rows): the 14 single-muscle rows of D2 plus rows drawn at random (seed 0)
+   from the rest of D2's factorial {0, 0.175, 0.35}^7, in a study on ``--model`` (created or reused:
+   ``bench-family-<tag>``).
+2. ``study run`` with ``--strategy`` on ``--jobs`` workers, in chunks of 10 runs in the family schedule
+   (the loky workers, and so their caches, live across chunks) until every run is done or ``--minutes``
+   have passed; per run: wall and CPU seconds, path, counters, predictor and its error, phase timings.
+3. ``--verify N``: N random accelerated runs re-solved along FEBio's path on the same workers: their
+   walls are the plain per-run baseline (same runs, same invocation), and max |Δu| / max |u| is checked.
+
+Writes ``benchmarks/results/study_family_<tag>.txt`` (appended) and ``.json`` (per-run records), with the
+load average before, during and after. D2 extrapolation: the first 50 runs as measured plus 2,136 runs at
+the mean after the first 50, divided among the workers.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+D2_RUNS = 2186
+
+
+def d2_sample(controls: list[str], n: int, seed: int = 0) -> np.ndarray:
+    from tonguepipe.studies import make_design
+
+    levels = make_design("D2", controls).levels
+    nz = np.count_nonzero(levels, axis=1)
+    singles = np.flatnonzero(nz == 1)
+    rest = np.flatnonzero(nz > 1)
+    pick = np.random.default_rng(seed).choice(rest, size=max(0, n - len(singles)), replace=False)
+    return levels[np.concatenate([singles, np.sort(pick)])]
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--tag", required=True)
+    ap.add_argument("--runs", type=int, default=240)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--verify", type=int, default=20)
+    ap.add_argument("--strategy", default="family", choices=("family", "fast", "exact"))
+    ap.add_argument("--reuse-factor", action="store_true")
+    ap.add_argument("--predictor", default="auto")
+    ap.add_argument("--minutes", type=float, default=None, help="stop dispatching after this long")
+    ap.add_argument("--chunk", type=int, default=10)
+    ap.add_argument("--study", default=None, help="study folder (default runs/bench-family-<tag>)")
+    a = ap.parse_args()
+
+    from tonguepipe.dispatch import run_study
+    from tonguepipe.dispatch.selection import family_order, select_tasks
+    from tonguepipe.dispatch.verify import verify_study
+    from tonguepipe.layout.model import ModelDir
+    from tonguepipe.studies import create_study, load_study
+
+    model = ModelDir.read(Path(a.model))
+    folder = Path(a.study) if a.study else ROOT / "runs" / f"bench-family-{a.tag}"
+    csv = folder.parent / f".{folder.name}.csv"
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    rows = d2_sample(list(model.controls), a.runs)
+    csv.write_text(",".join(model.controls) + "\n" + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
+    create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
+                 strategy=a.strategy, force=True)
+    st = load_study(folder)
+    opts = {"strategy": a.strategy}
+    if a.reuse_factor:
+        opts["reuse_factor"] = True
+    if a.predictor != "auto":
+        opts["predictor"] = a.predictor
+    load0 = os.getloadavg()
+    t0 = time.perf_counter()
+    records, loads = [], []
+    todo = [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts))]
+    deadline = None if a.minutes is None else t0 + 60 * a.minutes
+    for k in range(0, len(todo), a.chunk):
+        if deadline is not None and time.perf_counter() > deadline:
+            break
+        run_study(st, jobs=a.jobs, backend_options=opts, run_ids=todo[k:k + a.chunk], slice_=None,
+                  on_result=lambda rec: (records.append({**rec, "t_done": time.perf_counter() - t0}),
+                                         loads.append(os.getloadavg()[0])))
+        print(f"{len(records)} runs, {time.perf_counter() - t0:.0f} s, load {os.getloadavg()[0]:.2f}", flush=True)
+    t_runs = time.perf_counter() - t0
+    load1 = os.getloadavg()
+    ver = verify_study(st, a.verify, jobs=a.jobs, seed=0) if a.verify else None
+    load2 = os.getloadavg()
+    out = summarise(st, records, ver, a, t_runs, (load0, loads, load1, load2), model)
+    res = ROOT / "benchmarks" / "results"
+    res.mkdir(parents=True, exist_ok=True)
+    with open(res / f"study_family_{a.tag}.txt", "a") as fh:
+        fh.write(out + "\n")
+    (res / f"study_family_{a.tag}.json").write_text(json.dumps(
+        {"records": [_slim(r) for r in records], "verify": ver, "args": vars(a)}, indent=0, default=str))
+    print(out)
+    return 0
+
+
+def _slim(r: dict) -> dict:
+    keep = ("run_id", "status", "path", "counters", "wall_time", "cpu_time", "t_done", "pid")
+    d = {k: r.get(k) for k in keep}
+    a0 = (r.get("attempts") or [{}])[0]
+    d["solve"] = a0.get("solve")
+    return d
+
+
+def summarise(st, records, ver, a, t_runs, loads, model) -> str:
+    load0, during, load1, load2 = loads
+    ok = [r for r in records if r["status"] == "ok"]
+    order = sorted(records, key=lambda r: r["t_done"])
+    wall = np.array([r["wall_time"] for r in order])
+    cpu = np.array([r.get("cpu_time", np.nan) for r in order])
+    paths: dict[str, int] = {}
+    for r in ok:
+        paths[r["path"]] = paths.get(r["path"], 0) + 1
+    lines = [f"## {time.strftime('%Y-%m-%d %H:%M')} {st.name}: {model.n_nodes} nodes, {len(records)} of "
+             f"{st.n_runs} runs (D2-like sample) with --strategy {a.strategy}"
+             f"{' --reuse-factor' if a.reuse_factor else ''}, {a.jobs} workers, 1 thread each",
+             f"command: .venv/bin/python benchmarks/bench_study_family.py {' '.join(sys.argv[1:])}",
+             f"load average before {load0[0]:.2f}/{load0[1]:.2f}/{load0[2]:.2f}, during mean "
+             f"{np.mean(during) if during else float('nan'):.2f} (max {max(during) if during else float('nan'):.2f}), "
+             f"after runs {load1[0]:.2f}, after verify {load2[0]:.2f}",
+             f"ok {len(ok)} / failed {len(records) - len(ok)}; paths: "
+             + ", ".join(f"{n} {p}" for p, n in sorted(paths.items())),
+             f"study wall {t_runs:.0f} s for {len(records)} runs = {t_runs / max(1, len(records)):.1f} s per run "
+             f"of study wall ({a.jobs} workers)"]
+    if len(wall):
+        first, rest = wall[:50], wall[50:]
+        lines.append(f"solver wall per run (one worker): mean {wall.mean():.1f} s, median {np.median(wall):.1f} s; "
+                     f"first 50: {first.mean():.1f} s; after 50: "
+                     + (f"{rest.mean():.1f} s (n = {len(rest)}), CPU {np.nanmean(cpu[50:]):.1f} s" if len(rest) else "n/a"))
+        if len(rest):
+            est = (first.sum() + (D2_RUNS - len(first)) * rest.mean()) / a.jobs
+            lines.append(f"D2 extrapolation ({D2_RUNS} runs, {a.jobs} workers): {est / 3600:.2f} h "
+                         f"(first 50 as measured + {D2_RUNS - len(first)} at the after-50 mean)")
+        errs = [r["attempts"][0].get("solve", {}).get("prediction_error") for r in order[50:]]
+        errs = [e for e in errs if e is not None]
+        if errs:
+            lines.append(f"prediction error max|u0-u|/max|u| after 50: median {np.median(errs):.2e}, "
+                         f"max {np.max(errs):.2e}")
+        cnt = np.array([r["counters"] for r in order[50:]] or [[0, 0, 0, 0]])
+        lines.append("counters after 50 (steps/iterations/RHS/factorisations), mean: "
+                     + "/".join(f"{x:.1f}" for x in cnt.mean(axis=0)))
+        ph: dict[str, list] = {}
+        for r in order[50:]:
+            for k, v in ((r["attempts"][0].get("solve") or {}).get("timings") or {}).items():
+                ph.setdefault(k, []).append(v)
+        if ph:
+            lines.append("phases after 50, mean s per run: " + ", ".join(
+                f"{k} {np.mean(v):.2f}" for k, v in sorted(ph.items(), key=lambda kv: -np.mean(kv[1]))))
+        firsts = [(r["attempts"][0].get("solve") or {}).get("timings", {}) for r in order[:2]]
+        if firsts:
+            lines.append("phases of the first run(s): " + "; ".join(
+                ", ".join(f"{k} {v:.2f}" for k, v in sorted(t.items(), key=lambda kv: -kv[1])[:5]) for t in firsts))
+    if ver:
+        by_id = {r["run_id"]: r for r in records}
+        pairs = [(by_id[v["run_id"]]["wall_time"], v["wall_time"]) for v in ver["runs"]
+                 if v["run_id"] in by_id and v.get("max_rel_du") is not None]
+        lines.append(f"verify: {ver['n_verified']} runs re-solved along FEBio's path, max |Δu|/max|u| = "
+                     f"{ver['max_rel_du']:.2e} (tolerance 1e-5): {'passed' if ver['passed'] else 'FAILED'}")
+        if pairs:
+            acc, plain = np.array(pairs).T
+            lines.append(f"same runs, per run: plain (FEBio's path) {plain.mean():.1f} s, accelerated "
+                         f"{acc.mean():.1f} s: {plain.mean() / acc.mean():.1f}x")
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
