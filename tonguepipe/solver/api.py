@@ -11,15 +11,19 @@ from __future__ import annotations
 
 import os
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
+from . import memory
+from .fast import STRATEGIES
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
 from .interrupt import SolveAborted, acknowledge
 from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
+from .memory import InsufficientMemory
+from .timing import Timings
 
 
 @dataclass
@@ -39,6 +43,11 @@ class SolveResult:
     node_ids: np.ndarray | None = None      # (n_nodes,) FEBio node ids
     log: str | None = None
     records: list = field(default_factory=list)   # last record of each logfile request
+    strategy: str = "exact"                 # the strategy that produced the answer
+    fallback_reason: str = ""               # why the fast strategy handed over to the exact path
+    threads: int = 1
+    timings: dict = field(default_factory=dict)   # phase -> {"s": seconds, "calls": n} (timing.Timings)
+    linear_stats: dict | None = None        # linsolve.LinearStats of the last linear solver
 
     @property
     def exit_code(self) -> int:
@@ -103,88 +112,126 @@ def _reference_fibres(d, md) -> np.ndarray:
     return np.ascontiguousarray(f)
 
 
-def _prime_pardiso() -> None:
-    """Point pypardiso at MKL once (PYPARDISO_MKL_RT).
+def _linear_solver_factory(options: SolveOptions):
+    """make(kind, symmetric, node_of_eq, single=False) -> LinearSolver, with this solve's Pardiso options."""
+    from .linsolve import LinearSolver, PardisoOptions
 
-    Without it every PyPardisoSolver() searches sys.prefix recursively for mkl_rt: about 1 s per
-    stiffness reformation on this machine, more than the factorisation itself.
+    base = options.linear or PardisoOptions()
+    shared = options.linear_solver
+
+    def make(kind: str, symmetric: bool, node_of_eq=None, *, single: bool = False):
+        if shared is not None and shared.symmetric == symmetric:
+            if shared.node_of_eq is None and node_of_eq is not None:
+                shared.node_of_eq = np.asarray(node_of_eq, dtype=np.int64)
+            return shared       # the caller's: its pattern analysis is reused when the pattern matches
+        k = kind if kind in ("pardiso", "superlu", "amg") else "auto"
+        return LinearSolver(k, symmetric=symmetric, node_of_eq=node_of_eq,
+                            options=replace(base, single=single or base.single,
+                                            memory_limit=options.memory_limit))
+
+    return make
+
+
+@dataclass
+class SolveOptions:
+    """How :func:`solve` runs a deck (everything but the deck and the output files).
+
+    * ``strategy``: ``"exact"`` (default) follows FEBio 4.11's path: the same time steps, iterations, RHS
+      evaluations and reformations as FEBio, displacements equal to round-off. ``"fast"`` reaches the
+      deck's convergence tolerances at the final time with far fewer factorisations (large load steps, a
+      predictor, Newton–Krylov on a reused single-precision factor: :mod:`tonguepipe.solver.fast`), and
+      reruns the deck on the exact path when it fails (``fallback``).
+    * ``threads``: threads of MKL (Pardiso) and of the numba element loop; None = $TONGUEPIPE_SOLVER_THREADS
+      or 1 (the default in studies: one worker per core).
+    * ``linear``: :class:`tonguepipe.solver.linsolve.PardisoOptions` of the exact path (and the base of the
+      fast one).
+    * ``fast``: :class:`tonguepipe.solver.fast.FastOptions`.
+    * ``u0``: (n_nodes, 3) start guess of the fast strategy's first load step (e.g. a neighbouring run's
+      answer); the exact path ignores it, as FEBio starts from zero.
+    * ``memory_limit``: bytes this solve may use (None: $TONGUEPIPE_SOLVER_MEMORY, e.g. ``2G``, else what
+      the machine has); a model that needs more is refused before the solve starts.
+    * ``linear_solver``: a :class:`tonguepipe.solver.linsolve.LinearSolver` the caller owns and keeps across
+      solves of one mesh (e.g. one per study worker): Pardiso's ordering and symbolic analysis are done
+      once for all of them, and the object is not released at the end (``.release()`` frees it). Its
+      ``options`` (precision, blocks) are the caller's.
     """
-    # MKL loads here (lazily): one thread per solve unless asked otherwise (see cli._single_threaded_by_default)
-    os.environ.setdefault("MKL_NUM_THREADS", os.environ.get("TONGUEPIPE_SOLVER_THREADS", "1"))
-    if os.environ.get("PYPARDISO_MKL_RT"):
-        return
-    import glob
-    import sys
 
-    for pattern in (f"{sys.prefix}/lib/libmkl_rt.so*", f"{sys.prefix}/lib/libmkl_rt*.dylib",
-                    f"{sys.prefix}/Library/bin/mkl_rt*.dll"):
-        hits = sorted(glob.glob(pattern), key=len)
-        if hits:
-            os.environ["PYPARDISO_MKL_RT"] = hits[0]
-            return
-    try:
-        import pypardiso
-
-        os.environ["PYPARDISO_MKL_RT"] = pypardiso.PyPardisoSolver().libmkl._name
-    except Exception:   # no MKL: linsolve falls back to SuperLU/AMG
-        pass
-
-
-def _linear_solver_factory(kind: str, symmetric: bool):
-    from .linsolve import LinearSolver
-
-    _prime_pardiso()
-
-    k = kind if kind in ("pardiso", "superlu", "amg") else "auto"
-    return LinearSolver(k, symmetric=symmetric)
+    strategy: str = "exact"
+    threads: int | None = None
+    linear: object | None = None
+    fast: object | None = None
+    fallback: bool = True
+    u0: np.ndarray | None = None
+    memory_limit: float | None = None
+    linear_solver: object | None = None
 
 
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
           plot: str | os.PathLike | None = None, *, silent: bool = True,
-          backend: str = "auto") -> SolveResult:
+          backend: str = "auto", strategy: str | None = None, threads: int | None = None,
+          options: SolveOptions | None = None) -> SolveResult:
     """Solve a deck; write the FEBio-format log (``log``) and the plot file ``plot`` (``.xplt``: FEBio's
-    plot file with the deck's plot states; ``.vtu``: the final state; any other suffix is an input error)."""
-    from .plot import check_plot_name, open_plot
-    from .timestepper import Analysis
+    plot file with the deck's plot states; ``.vtu``: the final state; any other suffix is an input error).
 
+    ``strategy`` (``"exact"`` | ``"fast"``) and ``threads`` override the fields of ``options``.
+    """
+    from .plot import check_plot_name, open_plot
+
+    opts = options or SolveOptions()
+    if strategy is not None:
+        opts = replace(opts, strategy=strategy)
+    if threads is not None:
+        opts = replace(opts, threads=threads)
     t0 = time.perf_counter()
+    if opts.strategy not in STRATEGIES:
+        return SolveResult(False, f"unknown strategy {opts.strategy!r} ({', '.join(STRATEGIES)})",
+                           status="input error")
+    timings = Timings()
     try:
         if plot is not None:
             check_plot_name(plot)
-        model = read_feb(deck)
-        domains = build_domains(model)
-        _check_initial_state(model, domains)
-        plot_out = None if plot is None else open_plot(plot, model, software=_software())
+        with timings("read"):
+            model = read_feb(deck)
+            domains = build_domains(model)
+            _check_initial_state(model, domains)
+            memory.release_free_heap()     # the parsed XML's freed pages
+            _check_memory(model, opts)
+            plot_out = None if plot is None else open_plot(plot, model, software=_software())
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
+    n_threads = _apply_threads(opts.threads)
     if log == "auto":   # the CLI without -o: <logfile file="..."> if the deck names one, else deck.log
         log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
-    logw = LogWriter(log, echo=not silent)
-    rec = ana = None
-    try:   # from here on the log is open: whatever happens, it gets its statistics and termination line
-        write_header(logw, model, deck=str(Path(deck).resolve()), plot=None if plot is None else str(plot),
-                     n_materials=len(model.materials))
-        rec = DataRecorder(model, logw)
-        ana = Analysis(model, domains, logw, rec, _linear_solver_factory, backend=backend)
-        ana.plot = plot_out
-        summary = ana.run()
-    except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's wall-time limit)
-        acknowledge()
-        logw.write(f"\n\nStopped: {exc}\n")
-        summary = _failed(ana, f"stopped: {exc}")
-    except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
-        logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
-        summary = _failed(ana, f"internal error: {type(exc).__name__}: {exc}")
-    write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
-                     summary.reformations)
-    if summary.ok and not summary.last_record_written:
-        ana.write_final_record(summary.time, summary.u)
-    wall = time.perf_counter() - t0
-    write_termination(logw, summary.ok, wall, input_s=input_s)
-    logw.close(keep=True)
+    strategy_used = opts.strategy
+    fallback_reason = ""
+    run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
+    run.go(opts)
+    if (opts.strategy == "fast" and opts.fallback and not run.summary.ok and not run.aborted
+            and not isinstance(run.summary, InsufficientMemory)):
+        # the fast strategy gave up (or its run failed): FEBio's path decides, from scratch
+        fallback_reason = run.summary.message
+        run.discard()
+        strategy_used = "exact (fast strategy fell back)"
+        plot_out = None if plot is None else open_plot(plot, model, software=_software())
+        run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
+        run.go(replace(opts, strategy="exact"), note=f"the fast strategy failed: {fallback_reason}")
+    if isinstance(run.summary, InsufficientMemory):
+        run.discard()
+        return SolveResult(False, f"{model.path}: {run.summary}", status="input error",
+                           wall_time=time.perf_counter() - t0)
+    summary, ana, rec, logw = run.summary, run.ana, run.rec, run.logw
+    with timings("log"):
+        write_statistics(logw, summary.time_steps, summary.iterations, summary.rhs_evaluations,
+                         summary.reformations)
+        if summary.ok and not summary.last_record_written:
+            ana.write_final_record(summary.time, summary.u)
+        wall = time.perf_counter() - t0
+        write_termination(logw, summary.ok, wall, input_s=input_s, timings=timings)
+        logw.close(keep=True)
     if plot_out is not None:
         plot_out.close()
+    lin = getattr(getattr(ana, "solver", None), "lin", None)
     return SolveResult(
         ok=summary.ok,
         message="normal termination" if summary.ok else summary.message,
@@ -193,7 +240,65 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall_time=time.perf_counter() - t0,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
-        log=None if log is None else str(log), records=[] if rec is None else rec.records)
+        log=None if log is None else str(log), records=[] if rec is None else rec.records,
+        strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
+        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict())
+
+
+class _Attempt:
+    """One run of the whole analysis with one strategy, its log and plot open until finished or discarded."""
+
+    def __init__(self, model, domains, deck, log, plot, plot_out, silent, backend, timings: Timings):
+        self.model, self.domains, self.deck, self.log_path = model, domains, deck, log
+        self.plot, self.plot_out, self.backend, self.timings = plot, plot_out, backend, timings
+        self.logw = LogWriter(log, echo=not silent)
+        self.ana = self.rec = None
+        self.summary = None
+        self.aborted = False
+
+    def go(self, opts: SolveOptions, note: str = "") -> None:
+        from .fast import FastAnalysis, FastStrategyFailed
+        from .timestepper import Analysis
+
+        model, logw = self.model, self.logw
+        try:   # from here on the log is open: whatever happens, it gets its statistics and termination line
+            write_header(logw, model, deck=str(Path(self.deck).resolve()),
+                         plot=None if self.plot is None else str(self.plot), n_materials=len(model.materials))
+            logw.write(f" STRATEGY: {opts.strategy}" + (f" ({note})" if note else "") + "\n\n")
+            self.rec = DataRecorder(model, logw)
+            make = _linear_solver_factory(opts)
+            if opts.strategy == "fast":
+                self.ana = FastAnalysis(model, self.domains, logw, self.rec, make, backend=self.backend,
+                                        timings=self.timings, options=opts.fast, u0=opts.u0)
+            else:
+                self.ana = Analysis(model, self.domains, logw, self.rec, make, backend=self.backend,
+                                    timings=self.timings)
+            self.ana.plot = self.plot_out
+            self.summary = self.ana.run()
+        except InsufficientMemory as exc:
+            self.summary = exc
+        except SolveAborted as exc:   # stopped from outside (tonguepipe-solve's wall-time limit)
+            acknowledge()
+            self.aborted = True
+            logw.write(f"\n\nStopped: {exc}\n")
+            self.summary = _failed(self.ana, f"stopped: {exc}")
+        except FastStrategyFailed as exc:
+            logw.write(f"\n\nFAST STRATEGY FAILED: {exc}\n")
+            self.summary = _failed(self.ana, f"fast strategy failed: {exc}")
+        except Exception as exc:   # a bug or an unexpected backend failure: still a status, never a crash
+            logw.write(f"\n\nInternal error: {type(exc).__name__}: {exc}\n")
+            self.summary = _failed(self.ana, f"internal error: {type(exc).__name__}: {exc}")
+        finally:
+            lin = getattr(getattr(self.ana, "solver", None), "lin", None)
+            if lin is not None and lin is not opts.linear_solver:
+                lin.release()     # the factor's memory goes now, not whenever the analysis is collected
+
+    def discard(self) -> None:
+        """Drop this attempt's log and plot file (a fallback writes them anew)."""
+        self.logw.close(keep=False)
+        writer = getattr(self.plot_out, "writer", None)
+        if writer is not None:
+            writer.discard()
 
 
 def _failed(ana, message: str):
@@ -212,6 +317,34 @@ def _software() -> str:
         return f"tonguepipe-solve {version('tonguepipe')} (FEBio 4.11 definitions)"
     except PackageNotFoundError:
         return "tonguepipe-solve (FEBio 4.11 definitions)"
+
+
+def _apply_threads(threads: int | None) -> int:
+    """Set MKL's and numba's thread counts for this solve; returns the count."""
+    n = threads
+    if n is None:
+        try:
+            n = int(os.environ.get("TONGUEPIPE_SOLVER_THREADS", "1"))
+        except ValueError:
+            n = 1
+    n = max(1, int(n))
+    os.environ["TONGUEPIPE_SOLVER_THREADS"] = str(n)      # read by the numba kernels at set-up
+    try:
+        from . import pardiso
+
+        pardiso.set_threads(n)
+    except OSError:       # no MKL: SuperLU/AMG
+        pass
+    return n
+
+
+def _check_memory(model: FEModel, opts: SolveOptions) -> None:
+    """Refuse a model that cannot fit (InsufficientMemory) before anything big is allocated."""
+    single = opts.strategy == "fast" and getattr(opts.fast, "single", True)
+    n_eq = 3 * model.n_nodes      # an upper bound: fixed dofs are not known before the masks
+    est = memory.estimate_model(model.n_nodes, model.n_elements, n_eq, single=single)
+    memory.apply_limit(est, opts.memory_limit)
+    memory.check_model(est, str(model.path))
 
 
 def _check_initial_state(model: FEModel, domains) -> None:

@@ -1,6 +1,7 @@
 """``tonguepipe-solve``: the bundled solver with FEBio's command-line interface, a drop-in for ``febio4``.
 
     tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash] [-time_limit S]
+                     [-strategy exact|fast] [-threads N] [-memory SIZE]
 
 It accepts every flag a script may pass to febio4 (``-i -o -p -silent -nosplash -noconfig -config F
 -noappend -no_log -task=solve -g -break B -norun -info [F] -version``), honours those that mean something
@@ -15,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash]
-                        [-time_limit S]
+                        [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scripts.
@@ -33,6 +34,13 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -task=solve    the only task there is (other FEBio tasks are a usage error)
   -time_limit S  stop the solve after S seconds of wall time: the log ends with E R R O R
                  T E R M I N A T I O N and the reason, exit status 1 (also --time-limit S)
+  -strategy S    exact (default): FEBio 4.11's path (its time steps, iterations, RHS evaluations and
+                 reformations, displacements equal to round-off); fast: the deck's convergence test at
+                 the final time with few factorisations (large load steps, BFGS on a kept single-
+                 precision factor), FEBio's path when it fails (also --strategy=S)
+  -threads N     threads for Pardiso and the element loop (default: $TONGUEPIPE_SOLVER_THREADS, else 1)
+  -memory SIZE   refuse a model that needs more than SIZE (e.g. 2G, 1500M) before solving (default: the
+                 machine's available memory, or $TONGUEPIPE_SOLVER_MEMORY)
   -version, --version   print the version and exit
   -noconfig, -config file, -noappend, -g, -g1, -g2, -break B, -no_title, -dump[=n] [file],
   -dump_stride=n, -output_negative_jacobians[=n]
@@ -69,6 +77,9 @@ class Options:
     version: bool = False
     help: bool = False
     time_limit: float | None = None
+    strategy: str = "exact"
+    threads: int | None = None
+    memory: float | None = None
     ignored: list[str] = field(default_factory=list)
 
 
@@ -100,6 +111,11 @@ def parse_args(argv: list[str]) -> Options:
                 raise UsageError(f"{a.split('=')[0]} {text!r}: give seconds, e.g. 3600") from None
             if not o.time_limit > 0:
                 raise UsageError(f"{a.split('=')[0]} {text!r}: must be a positive number of seconds")
+        elif a.split("=", 1)[0] in ("-strategy", "--strategy", "-threads", "--threads", "-memory", "--memory"):
+            flag = a.split("=", 1)[0]
+            text = a.split("=", 1)[1] if "=" in a else _value(argv, i, a)
+            i += 0 if "=" in a else 1
+            _solve_option(o, flag.lstrip("-"), text)
         elif a == "-silent":
             o.silent = True
         elif a == "-nosplash":
@@ -140,6 +156,37 @@ def parse_args(argv: list[str]) -> Options:
             raise UsageError(f"unexpected argument {a}")
         i += 1
     return o
+
+
+def _solve_option(o: Options, key: str, text: str) -> None:
+    """-strategy / -threads / -memory (issue 10's solve options)."""
+    if key == "strategy":
+        if text not in ("exact", "fast"):
+            raise UsageError(f"-strategy {text}: expected exact or fast")
+        o.strategy = text
+    elif key == "threads":
+        if not text.isdigit() or int(text) < 1:
+            raise UsageError(f"-threads {text}: expected a positive integer")
+        o.threads = int(text)
+    else:
+        from .memory import parse_size
+
+        try:
+            o.memory = parse_size(text)
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
+
+
+def _threads_env(n: int | None) -> None:
+    """-threads N: MKL, OpenMP, OpenBLAS and the element loop get N threads (set before numpy loads)."""
+    import os
+
+    if n is None:
+        _single_threaded_by_default()
+        return
+    os.environ["TONGUEPIPE_SOLVER_THREADS"] = str(n)
+    for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
+        os.environ[var] = str(n)
 
 
 def version_text() -> str:
@@ -226,8 +273,8 @@ def _main(argv: list[str]) -> int:
         if why:
             print(f"error: {why}", file=sys.stderr)
             return 1
-    _single_threaded_by_default()
-    from .api import solve
+    _threads_env(o.threads)
+    from .api import SolveOptions, solve
     from .interrupt import SolveAborted, guarded_stdout, wall_time_limit
 
     deck = Path(o.input)
@@ -239,7 +286,8 @@ def _main(argv: list[str]) -> int:
             if not o.silent and not o.nosplash:
                 print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
             with wall_time_limit(o.time_limit):
-                result = solve(deck, log=log, plot=o.plot, silent=o.silent)
+                options = SolveOptions(strategy=o.strategy, threads=o.threads, memory_limit=o.memory)
+                result = solve(deck, log=log, plot=o.plot, silent=o.silent, options=options)
         except SolveAborted as exc:  # the limit rang before the log was opened (the deck being read)
             print(f"error: {exc}", file=sys.stderr)
             return 1
