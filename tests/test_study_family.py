@@ -4,7 +4,7 @@ One small study on the DEV model (c02, 1.9k nodes) solved with ``strategy="famil
 per-run fast strategy, the next ones from the predictor of the runs already solved plus the full-order
 correction. Each must meet the deck's own convergence tests (read from its log) and match FEBio's path
 within 1e-5 · max |u| (``study run --verify``, recorded in verify.json and shown by `study status`); a
-predictor that is NaN falls back to FEBio's path and says so; a new worker rebuilds the basis from disk.
+predictor that is NaN falls back to the per-run fast strategy and says so; a new worker rebuilds the basis from disk.
 """
 
 from __future__ import annotations
@@ -73,11 +73,17 @@ def test_a_new_worker_rebuilds_the_basis_from_the_runs_on_disk(solved):
     rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
                               seen=st.run(rid).done_stamp()))
     detail = rec["attempts"][0]["solve"]
-    assert rec["status"] == "ok" and rec["path"] == "family"
     assert detail["loaded"] == 2 and detail["predictor"] != "none"     # the other two runs, read from disk
+    # no factor of a converged state yet in this process: its first run is the per-run fast strategy ...
+    assert rec["status"] == "ok" and rec["path"] == "fast" and detail["start"] == "no factor to start from"
+    rid = st.run_ids[2]
+    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
+                              seen=st.run(rid).done_stamp()))
+    assert rec["status"] == "ok" and rec["path"] == "family"           # ... whose factor starts the next
+    assert rec["attempts"][0]["solve"]["shared_factor"]
 
 
-def test_a_nan_predictor_falls_back_to_febios_path_and_says_why(solved, monkeypatch):
+def test_a_nan_predictor_falls_back_to_the_per_run_solve_and_says_why(solved, monkeypatch):
     from tonguepipe.studies.family import SolvedRuns
 
     st, _ = solved
@@ -89,8 +95,8 @@ def test_a_nan_predictor_falls_back_to_febios_path_and_says_why(solved, monkeypa
     rid = st.run_ids[0]
     rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
                               seen=st.run(rid).done_stamp()))
-    assert rec["status"] == "ok" and rec["path"] == "exact-fallback"
-    assert "not finite" in rec["attempts"][0]["solve"]["fallback_reason"]
+    assert rec["status"] == "ok" and rec["path"] == "fast-fallback"
+    assert "not finite" in rec["attempts"][0]["solve"]["correction_failed"]
 
 
 def test_an_inverting_guess_is_refused_before_any_solve():

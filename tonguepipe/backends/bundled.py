@@ -74,7 +74,8 @@ class BundledBackend:
     name = "bundled"
 
     def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
-                 predictor: str = "auto", reuse_factor: bool = False, max_ups: int = 30):
+                 predictor: str = "auto", reuse_factor: bool = True, max_ups: int = 30,
+                 reform_near: float = 1e-3):
         from .family import STRATEGIES
 
         if mode not in ("auto", "inprocess", "subprocess"):
@@ -87,6 +88,7 @@ class BundledBackend:
         self.predictor = predictor
         self.reuse_factor = reuse_factor
         self.max_ups = max_ups      # the family strategy's BFGS updates before a refactorisation
+        self.reform_near = reform_near
 
     def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
             strategy: str | None = None) -> SolverRun:
@@ -119,6 +121,7 @@ class BundledBackend:
         timed_out = SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=0.0, timed_out=True,
                               message=f"timeout after {timeout:g} s" if timeout else "timeout", path=strategy)
         worker, detail, res = None, {}, None
+        deck_path = deck.resolve()   # before the chdir: the family state is found from the study folder
         try:
             with _cwd(deck.parent), _alarm(timeout) as alarm:
                 if strategy == "exact":
@@ -127,10 +130,19 @@ class BundledBackend:
                     from .family import FamilyOptions, plan
 
                     fam = FamilyOptions(predictor=self.predictor, reuse_factor=self.reuse_factor,
-                                        max_ups=self.max_ups)
-                    opts, detail, worker = plan(deck, fam, strategy=strategy)
-                res = solve(deck.name, log=log.name, plot=deck.with_suffix(".xplt").name if self.plot else None,
-                            silent=True, options=opts)
+                                        max_ups=self.max_ups, reform_near=self.reform_near)
+                    opts, detail, worker = plan(deck_path, fam, strategy=strategy)
+                plot = deck.with_suffix(".xplt").name if self.plot else None
+                res = solve(deck.name, log=log.name, plot=plot, silent=True, options=opts)
+                if not res.ok and opts.u0 is not None and not opts.fallback:
+                    # the family correction failed: the per-run fast strategy from zero (then FEBio's path)
+                    from .family import fallback_options
+
+                    detail["correction_failed"] = res.message
+                    detail["correction_counters"] = [res.time_steps, res.iterations, res.rhs_evaluations,
+                                                     res.reformations]
+                    res = solve(deck.name, log=log.name, plot=plot, silent=True, options=fallback_options(worker))
+                    res.strategy = "fast-fallback" if res.strategy == "fast" else res.strategy
         except _Timeout:
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out
@@ -143,13 +155,15 @@ class BundledBackend:
         if strategy != "exact":
             from .family import after_solve
 
-            after_solve(worker, deck, res, detail)
+            after_solve(worker, deck_path, res, detail)
         path = strategy
-        if strategy != "exact" and res.strategy != "fast":
+        if strategy != "exact" and res.strategy == "fast-fallback":
+            path = "fast-fallback"
+        elif strategy != "exact" and res.strategy != "fast":
             path = "exact-fallback"
-            detail["fallback_reason"] = res.fallback_reason
-        elif strategy == "family" and detail.get("predictor", "none") == "none":
-            path = "fast"      # nothing solved yet to predict from: the per-run fast strategy ran
+            detail["fallback_reason"] = res.fallback_reason or detail.get("correction_failed", "")
+        elif strategy == "family" and "start" in detail:
+            path = "fast"      # nothing to start a correction from yet: the per-run fast strategy ran
         counters = tuple(int(getattr(res, k, 0) or 0) for k in
                          ("time_steps", "iterations", "rhs_evaluations", "reformations"))
         return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,

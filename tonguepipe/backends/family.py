@@ -31,9 +31,11 @@ STRATEGIES = ("exact", "fast", "family")
 @dataclass
 class FamilyOptions:
     predictor: str = "auto"          # tonguepipe.studies.family.PREDICTORS
-    reuse_factor: bool = False       # start BFGS from the last run's factor (measured: docs/performance.md)
+    reuse_factor: bool = True        # start BFGS from the last run's factor (a converged state's tangent)
     max_ups: int = 30                # BFGS updates before a refactorisation
     steps: int = 1                   # load steps from the predictor to the final load
+    reform_near: float = 1e-3        # refactor once when an update moves u by less than this × |u|
+    refs_cap: int = 3                # a correction needing more factorisations gives up (fast from zero runs)
 
 
 @dataclass
@@ -78,13 +80,20 @@ def forget_all() -> None:
 
 
 def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
-    """(SolveOptions, detail dict, worker) for one run of the family (or per-run fast) strategy."""
+    """(SolveOptions, detail dict, worker) for one run of the family (or per-run fast) strategy.
+
+    The family correction needs a factor of a converged state to start from (the last run's, kept in the
+    cache): a worker's first run, or one after a failed correction, runs the per-run fast strategy (its
+    last factor then serves the next runs). The correction itself has no fallback of its own
+    (``fallback=False``, no load-step cuts): :func:`fallback_options` says what runs when it fails.
+    """
     from tonguepipe.solver.api import SolveOptions
     from tonguepipe.solver.fast import FastOptions
 
     w = worker_for(deck, options)
     detail: dict = {"predictor": "none"}
     if w is None:     # a deck outside a study: the per-run fast strategy
+        detail["start"] = "not in a study"
         return SolveOptions(strategy="fast"), detail, None
     if strategy == "fast":
         return SolveOptions(strategy="fast", cache=w.cache), detail, w
@@ -98,12 +107,23 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
         pass
     detail.update(predictor=used, basis=len(w.runs), loaded=added,
                   predict_s=round(time.perf_counter() - t0, 4))
-    if u0 is None:
+    if u0 is None or (options.reuse_factor and not w.cache.has_factor()):
+        detail["start"] = "no basis yet" if u0 is None else "no factor to start from"
         return SolveOptions(strategy="fast", cache=w.cache), detail, w
-    fast = FastOptions(steps=options.steps, max_ups=options.max_ups,
-                       reform_each_step=not options.reuse_factor)
+    detail["shared_factor"] = bool(options.reuse_factor)
+    fast = FastOptions(steps=options.steps, max_ups=options.max_ups, reform_each_step=not options.reuse_factor,
+                       max_cuts=0, reform_near=options.reform_near if options.reuse_factor else 0.0,
+                       refs_cap=options.refs_cap)
     detail["u0"] = u0
-    return SolveOptions(strategy="fast", u0=u0, cache=w.cache, fast=fast), detail, w
+    return SolveOptions(strategy="fast", u0=u0, cache=w.cache, fast=fast, fallback=False), detail, w
+
+
+def fallback_options(w: _Worker | None):
+    """What runs after a failed family correction: the per-run fast strategy from zero (which falls back
+    to FEBio's path itself)."""
+    from tonguepipe.solver.api import SolveOptions
+
+    return SolveOptions(strategy="fast", cache=None if w is None else w.cache)
 
 
 def after_solve(w: _Worker | None, deck: Path, res, detail: dict) -> None:

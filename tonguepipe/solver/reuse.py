@@ -84,6 +84,11 @@ class SolverCache:
     def owns(self, lin) -> bool:
         return lin is not None and lin is self._lin
 
+    def has_factor(self) -> bool:
+        """True when the linear solver holds a factor of the current Mechanics that may be reused."""
+        return (self.reuse_factor and self._key is not None and self._factor_key == self._key
+                and self._lin is not None and bool(getattr(self._lin, "_factored", False)))
+
     def factor_for(self, key: str | None):
         """K_fp of a factor left by the last solve of this Mechanics (None: nothing to reuse)."""
         if not self.reuse_factor or key is None or key != self._factor_key or self._lin is None:

@@ -11,10 +11,13 @@ run as a weighted sum of them, ``u ≈ Σ_j w_j u_j``, with weights from one of 
 * ``linear``: least squares u ≈ A·c + b on the k nearest solved runs (k = 2·dim + 1);
 * ``quadratic``: least squares on every solved run with the quadratic monomials of c (no constant:
   u(0) = 0), ridge-regularised; the ``linear`` fit while there are fewer runs than monomials;
-* ``auto`` (default): ``quadratic`` once it is determined, else ``linear``, else ``nearest``.
+* ``rbf``: interpolation with a cubic radial basis (r³) and a linear tail, over every solved run;
+* ``rbf-quadratic``: the same with a quadratic tail;
+* ``auto`` (default): ``rbf`` once there are dim + 2 solved runs, else ``superposition``, else ``nearest``.
 
-Measured on the phantom models (docs/performance.md): quadratic regression is the best predictor once
-~40 runs are solved. The predictor only starts the solve: the answer is always the full model solved to
+Measured on the phantom (benchmarks/bench_predictors.py, docs/performance.md): on a D2-like sample the cubic
+RBF is the best or near-best predictor at every stage (median max-norm error 12 % over runs 14–49, 5 %
+after 50, against 24 % / 5.4 % for quadratic least squares, 61 % / 49 % for the nearest run). The predictor only starts the solve: the answer is always the full model solved to
 the deck's tolerances (``tonguepipe.solver``), so a poor prediction costs time, never accuracy.
 
 Memory is bounded: at most ``max_runs`` fields (float32) are kept; past that, new runs replace the most
@@ -32,7 +35,7 @@ from tonguepipe.layout.study import RunDir, StudyDir
 
 from .archive import load_final
 
-PREDICTORS = ("auto", "nearest", "superposition", "linear", "quadratic")
+PREDICTORS = ("auto", "nearest", "superposition", "linear", "quadratic", "rbf", "rbf-quadratic")
 #: Fields kept per worker at most (46k nodes: 0.55 MB each in float32).
 MAX_RUNS = 400
 RIDGE = 1e-8
@@ -137,7 +140,7 @@ class SolvedRuns:
         C = self.C
         n, d = C.shape
         if method == "auto":
-            method = "quadratic" if n >= _n_quadratic(d) + d else ("linear" if n >= d + 2 else "nearest")
+            method = "rbf" if n >= d + 2 else ("superposition" if _superposition(C, c) is not None else "nearest")
         if method == "quadratic" and n < _n_quadratic(d):
             method = "linear"
         if method == "linear" and n < d + 2:
@@ -147,7 +150,10 @@ class SolvedRuns:
             w[int(np.argmin(np.linalg.norm(C - c, axis=1)))] = 1.0
             return w, method
         if method == "superposition":
-            return _superposition(C, c), method
+            w = _superposition(C, c)
+            if w is None:      # a control without a single-control run yet
+                return self.weights(c, "nearest")
+            return w, method
         if method == "linear":
             k = min(n, 2 * d + 1)
             near = np.argsort(np.linalg.norm(C - c, axis=1))[:k]
@@ -156,8 +162,25 @@ class SolvedRuns:
             w = np.zeros(n)
             w[near] = w_near
             return w, method
+        if method in ("rbf", "rbf-quadratic"):
+            return _rbf_weights(C, c, quadratic=method == "rbf-quadratic"), method
         F = _quadratic(C)
         return _ls_weights(F, _quadratic(c[None])[0]), method
+
+
+def _rbf_weights(C: np.ndarray, c: np.ndarray, *, quadratic: bool = False) -> np.ndarray:
+    """Interpolation weights of a cubic radial basis (φ(r) = r³) with a linear (or quadratic) polynomial
+    tail without constant (u(0) = 0): u(c) = Σ λ_j φ(|c − c_j|) + P(c)·β, the system solved for the
+    weights w with u(c) = wᵀU (a small ridge keeps repeated points harmless)."""
+    n = len(C)
+    P = _quadratic(C) if quadratic and n > _n_quadratic(C.shape[1]) else C
+    p = _quadratic(c[None])[0] if P.shape[1] != C.shape[1] else c
+    r = np.linalg.norm(C[:, None, :] - C[None, :, :], axis=2)
+    A = np.block([[r ** 3, P], [P.T, np.zeros((P.shape[1], P.shape[1]))]])
+    A[:n, :n] += RIDGE * max(float(np.abs(A[:n, :n]).max()), 1e-30) * np.eye(n)
+    rhs = np.concatenate([np.linalg.norm(C - c, axis=1) ** 3, p])
+    sol = np.linalg.lstsq(A.T, rhs, rcond=None)[0]
+    return sol[:n]
 
 
 def _n_quadratic(d: int) -> int:
@@ -192,21 +215,18 @@ def _superposition(C: np.ndarray, c: np.ndarray) -> np.ndarray | None:
 
 
 def schedule(run_ids: list[str], coords: np.ndarray) -> list[int]:
-    """An order of the runs that feeds the predictor: single-control runs first (lowest level first),
-    then the corners (every active control at the study's highest level), then the rest by the number of
-    active controls. Returns indices into ``run_ids``."""
+    """An order of the runs that feeds the predictor: the single-control runs first (each muscle's own
+    response, lowest level first), then the rest by their total activation (sum of |c|), so that each
+    run's neighbours in control space, on the side of smaller loads, are mostly solved before it (a
+    continuation through the design). Returns indices into ``run_ids``."""
     coords = np.asarray(coords, dtype=float)
     if not len(run_ids):
         return []
-    top = np.abs(coords).max(axis=0) if coords.size else np.zeros(0)
     nz = np.count_nonzero(coords, axis=1)
+    total = np.abs(coords).sum(axis=1) if coords.size else np.zeros(len(run_ids))
 
     def key(i: int):
-        c = coords[i]
-        active = np.flatnonzero(c)
-        corner = len(active) > 0 and bool(np.all(np.isclose(np.abs(c[active]), top[active])))
-        group = 0 if nz[i] == 1 else (1 if corner else 2)
-        return (group, int(nz[i]), float(np.abs(c).sum()), i)
+        return (0 if nz[i] == 1 else 1, float(total[i]), int(nz[i]), i)
 
     return sorted(range(len(run_ids)), key=key)
 
