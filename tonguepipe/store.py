@@ -10,7 +10,7 @@ Layout (``layout`` attribute "tonguepipe results store 2"; netCDF-4 conventions,
 * per run: ``activations`` (run, control) float64 MPa; ``status`` (run) in {ok, failed, pending};
   ``message`` (run) UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (run), the fingerprint of the
   done.json each row was harvested from; ``solve_path`` (run) the solution path that produced it (exact,
-  fast, family, exact-fallback, fixed-step; absent in older stores); ``counters`` (run, counter) int32;
+  fast, family, fast-fallback, exact-fallback, fixed-step; absent in older stores); ``counters`` (run, counter) int32;
   ``wall_time`` (run) s;
   ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
   ``stresses`` (run, element, component) float32 MPa.
@@ -52,7 +52,7 @@ STATUSES = ("ok", "failed", "pending")
 STATUS_BYTES = 8
 #: Bytes (UTF-8) kept of a run's message; longer messages are cut at a character boundary.
 MESSAGE_BYTES = 240
-#: the solution path of a run (done.json "path": exact, fast, family, exact-fallback, fixed-step)
+#: the solution path of a run (done.json "path": exact, fast, family, fast-fallback, exact-fallback, fixed-step)
 PATH_BYTES = 16
 STAMP_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
@@ -455,7 +455,7 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     var("message", _text([""] * n_runs, MESSAGE_BYTES), (run,), "failure reason or note")
     var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
     var("solve_path", _text([""] * n_runs, PATH_BYTES), (run,), "solution path that produced the run",
-        flag_meanings="exact fast family exact-fallback fixed-step")
+        flag_meanings="exact fast family fast-fallback exact-fallback fixed-step")
     var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
     var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
     _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
@@ -624,7 +624,7 @@ class Results:
         self.status = _strings(f["status"])
         self.completed = int(np.count_nonzero(self.status != "pending"))
         self.message = _strings(f["message"])
-        #: (n_runs,) str: exact, fast, family, exact-fallback, fixed-step ("" in stores written before it)
+        #: (n_runs,) str: exact, fast, family, fast-fallback, exact-fallback, fixed-step ("" in stores written before it)
         self.solve_path = _strings(f["solve_path"]) if "solve_path" in f else np.full(len(self.run_id), "")
         self.counters = f["counters"][...]
         self.wall_time = f["wall_time"][...]

@@ -27,7 +27,7 @@ class SolverRun:
     timed_out: bool = False
     message: str = ""
     counters: tuple[int, int, int, int] | None = None
-    #: which solution path produced the answer (bundled: exact | fast | family | exact-fallback; febio: exact)
+    #: which solution path produced the answer (bundled: exact | fast | family | fast-fallback | exact-fallback; febio: exact)
     path: str = "exact"
     #: what the path did (the family strategy: predictor, basis size, prediction error, cache use)
     detail: dict | None = None

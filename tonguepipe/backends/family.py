@@ -107,9 +107,17 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
         pass
     detail.update(predictor=used, basis=len(w.runs), loaded=added,
                   predict_s=round(time.perf_counter() - t0, 4))
-    if u0 is None or (options.reuse_factor and not w.cache.has_factor()):
-        detail["start"] = "no basis yet" if u0 is None else "no factor to start from"
+    if options.reuse_factor and not w.cache.has_factor():
+        detail["start"] = "no factor to start from"
         return SolveOptions(strategy="fast", cache=w.cache), detail, w
+    if u0 is None and not options.reuse_factor:
+        detail["start"] = "no basis yet"
+        return SolveOptions(strategy="fast", cache=w.cache), detail, w
+    if u0 is None:        # nothing to predict from: the correction starts at zero on the inherited factor
+        u0 = np.zeros((w.runs.U.shape[1] // 3, 3)) if w.runs.U is not None else None
+        if u0 is None:
+            detail["start"] = "no basis yet"
+            return SolveOptions(strategy="fast", cache=w.cache), detail, w
     detail["shared_factor"] = bool(options.reuse_factor)
     fast = FastOptions(steps=options.steps, max_ups=options.max_ups, reform_each_step=not options.reuse_factor,
                        max_cuts=0, reform_near=options.reform_near if options.reuse_factor else 0.0,

@@ -86,7 +86,7 @@ def execute_run(task: RunTask) -> dict:
 
     Returns the done record: status, reason, attempts, counters, wall_time (s, solver time summed over
     attempts), log (relative path of the attempt that counts), path (which solution path produced the
-    answer: exact, fast, family, exact-fallback, fixed-step; each attempt has its own, and the family
+    answer: exact, fast, family, fast-fallback, exact-fallback, fixed-step; each attempt has its own, and the family
     strategy's details under ``solve``), overhead (s spent here beyond the solver);
     or, without running anything, {run_id, status: "busy" | "skipped", reason}.
     """

@@ -13,7 +13,8 @@ run as a weighted sum of them, ``u ≈ Σ_j w_j u_j``, with weights from one of 
   u(0) = 0), ridge-regularised; the ``linear`` fit while there are fewer runs than monomials;
 * ``rbf``: interpolation with a cubic radial basis (r³) and a linear tail, over every solved run;
 * ``rbf-quadratic``: the same with a quadratic tail;
-* ``auto`` (default): ``rbf`` once there are dim + 2 solved runs, else ``superposition``, else ``nearest``.
+* ``auto`` (default): ``rbf`` once there are dim + 2 solved runs, else ``superposition``, else no
+  guess (the correction then starts from zero on the inherited factor).
 
 Measured on the phantom (benchmarks/bench_predictors.py, docs/performance.md): on a D2-like sample the cubic
 RBF is the best or near-best predictor at every stage (median max-norm error 12 % over runs 14–49, 5 %
@@ -139,8 +140,10 @@ class SolvedRuns:
     def weights(self, c: np.ndarray, method: str) -> tuple[np.ndarray | None, str]:
         C = self.C
         n, d = C.shape
-        if method == "auto":
-            method = "rbf" if n >= d + 2 else ("superposition" if _superposition(C, c) is not None else "nearest")
+        if method == "auto":   # the nearest run alone is a poor guess here (61 % off early on): zero instead
+            if n < d + 2 and _superposition(C, c) is None:
+                return None, "none"
+            method = "rbf" if n >= d + 2 else "superposition"
         if method == "quadratic" and n < _n_quadratic(d):
             method = "linear"
         if method == "linear" and n < d + 2:
