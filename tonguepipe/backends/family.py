@@ -36,6 +36,8 @@ class FamilyOptions:
     steps: int = 1                   # load steps from the predictor to the final load
     reform_near: float = 1e-3        # refactor once when an update moves u by less than this × |u|
     refs_cap: int = 3                # a correction needing more factorisations gives up (fast from zero runs)
+    backtrack: int = 30              # line-search halvings on inverted elements (an inherited factor's first
+    #                                  step can be huge: 8 halvings, the fast strategy's, were not enough)
 
 
 @dataclass
@@ -102,10 +104,10 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
     added = w.runs.refresh()
     u0, used = (None, "none")
     try:
-        u0, used = w.runs.predict(w.runs.coords(run_id), options.predictor)
+        u0, used = w.runs.predict(w.runs.coords(run_id), options.predictor, exclude=run_id)
     except KeyError:   # not a run of this study's design
         pass
-    detail.update(predictor=used, basis=len(w.runs), loaded=added,
+    detail.update(predictor=used, basis=len(w.runs) - (run_id in w.runs), loaded=added,
                   predict_s=round(time.perf_counter() - t0, 4))
     if options.reuse_factor and not w.cache.has_factor():
         detail["start"] = "no factor to start from"
@@ -121,7 +123,7 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
     detail["shared_factor"] = bool(options.reuse_factor)
     fast = FastOptions(steps=options.steps, max_ups=options.max_ups, reform_each_step=not options.reuse_factor,
                        max_cuts=0, reform_near=options.reform_near if options.reuse_factor else 0.0,
-                       refs_cap=options.refs_cap)
+                       refs_cap=options.refs_cap, backtrack=options.backtrack)
     detail["u0"] = u0
     return SolveOptions(strategy="fast", u0=u0, cache=w.cache, fast=fast, fallback=False), detail, w
 

@@ -70,6 +70,9 @@ class SolvedRuns:
     def __len__(self) -> int:
         return len(self.ids)
 
+    def __contains__(self, run_id: str) -> bool:
+        return run_id in self._seen
+
     def add(self, run_id: str, u: np.ndarray, node_ids: np.ndarray | None = None) -> None:
         """Add a solved run's (n_nodes, 3) displacements (in ``node_ids`` order, if given)."""
         if run_id in self._seen or run_id not in self._coords_of:
@@ -124,17 +127,25 @@ class SolvedRuns:
         return len(self._seen) - n0
 
     # ------------------------------------------------------------------ prediction
-    def predict(self, c: np.ndarray, method: str = "auto") -> tuple[np.ndarray | None, str]:
-        """(u (n_nodes, 3) float64 or None, the method used) for controls ``c``."""
+    def predict(self, c: np.ndarray, method: str = "auto", exclude: str | None = None
+                ) -> tuple[np.ndarray | None, str]:
+        """(u (n_nodes, 3) float64 or None, the method used) for controls ``c``, from every solved run but
+        ``exclude`` (the run being solved: a forced rerun must not be predicted from its own old answer)."""
         if method not in PREDICTORS:
             raise ValueError(f"unknown predictor {method!r}; known: {', '.join(PREDICTORS)}")
-        if not len(self):
+        keep = np.array([r != exclude for r in self.ids], dtype=bool)
+        if not keep.any():
             return None, "none"
-        w, used = self.weights(np.asarray(c, dtype=float), method)
+        full_C = self.C
+        try:
+            self.C = full_C[keep]
+            w, used = self.weights(np.asarray(c, dtype=float), method)
+        finally:
+            self.C = full_C
         if w is None:
             return None, "none"
-        u = (w.astype(np.float64) @ self.U.astype(np.float64)) if len(w) < 64 else \
-            (w.astype(np.float32) @ self.U).astype(np.float64)
+        U = self.U if keep.all() else self.U[keep]
+        u = (w.astype(np.float64) @ U.astype(np.float64)) if len(w) < 64 else (w.astype(np.float32) @ U).astype(np.float64)
         return u.reshape(-1, 3), used
 
     def weights(self, c: np.ndarray, method: str) -> tuple[np.ndarray | None, str]:
