@@ -88,7 +88,7 @@ def test_a_nan_predictor_falls_back_to_the_per_run_solve_and_says_why(solved, mo
 
     st, _ = solved
 
-    def bad(self, c, method="auto"):
+    def bad(self, c, method="auto", exclude=None):
         return np.full((len(self.U[0]) // 3, 3), np.nan), "nearest"
 
     monkeypatch.setattr(SolvedRuns, "predict", bad)
