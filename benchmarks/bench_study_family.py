@@ -12,7 +12,8 @@
 3. ``--verify N``: N random accelerated runs re-solved along FEBio's path on the same workers: their
    walls are the plain per-run baseline (same runs, same invocation), and max |Δu| / max |u| is checked.
 
-Writes ``benchmarks/results/study_family_<tag>.txt`` (appended) and ``.json`` (per-run records), with the
+Writes ``benchmarks/results/study_family_<tag>.txt`` (appended) and ``study_family_<tag>_<strategy>.json``
+(per-run records), with the
 load average before, during and after. D2 extrapolation: the first 50 runs as measured plus 2,136 runs at
 the mean after the first 50, divided among the workers.
 """
@@ -99,7 +100,7 @@ def main() -> int:
     res.mkdir(parents=True, exist_ok=True)
     with open(res / f"study_family_{a.tag}.txt", "a") as fh:
         fh.write(out + "\n")
-    (res / f"study_family_{a.tag}.json").write_text(json.dumps(
+    (res / f"study_family_{a.tag}_{a.strategy}.json").write_text(json.dumps(
         {"records": [_slim(r) for r in records], "verify": ver, "args": vars(a)}, indent=0, default=str))
     print(out)
     return 0
