@@ -1,4 +1,4 @@
-"""The solver's model objects, as read from a deck by :mod:`tonguepipe.solver.feb`.
+"""The solver's model objects, as read from a deck by :mod:`tonguepipe.solver.feb` (the reader package).
 
 Plain dataclasses with arrays inside; no I/O and no numerics. Ids inside are 0-based indices into
 ``FEModel.X`` (nodes) and into each domain's ``conn`` (elements); FEBio's 1-based ids are kept in

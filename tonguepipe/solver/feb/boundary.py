@@ -1,0 +1,104 @@
+"""``<Boundary>``: zero and prescribed displacements (``FEBioBoundarySection3``; spec 2.5's ``<fix>`` and
+``<prescribe>``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..fe_model import FixedBC, PrescribedBC, StepDef
+from .xml import check_attrs, children, fail, text, to_bool, to_float
+
+DOF = {"x": 0, "y": 1, "z": 2}
+
+
+def nodeset_attr(r, ctx, el) -> np.ndarray:
+    """The nodes an entry applies to: ``node_set="NAME"``, ``"@surface:NAME"`` or ``<node id>`` children."""
+    from .mesh import set_ids, surface_nodes
+
+    ns = el.get("node_set")
+    if ns is None:
+        ids = set_ids(ctx, el, ("node", "n"))
+        if not ids:
+            raise fail(ctx, el, "missing node_set")
+        return r.node_indices(ctx, el, ids)
+    if ns.startswith("@surface:"):
+        return surface_nodes(r, ctx, el, ns.split(":", 1)[1])
+    if ns.startswith("@"):
+        raise fail(ctx, el, f"unsupported node_set reference {ns!r}")
+    if ns not in r.nodesets:
+        raise fail(ctx, el, f"unknown node_set {ns!r}")
+    return r.nodesets[ns]
+
+
+def read_section(r, ctx, el, step: StepDef | None = None) -> None:
+    fixed = step.fixed if step else r.fixed
+    presc = step.prescribed if step else r.prescribed
+    for bc in children(el):
+        if r.spec == "2.5":
+            _bc25(r, ctx, bc, fixed, presc)
+        else:
+            _bc4(r, ctx, bc, fixed, presc)
+
+
+def _bc4(r, ctx, bc, fixed, presc) -> None:
+    if bc.tag != "bc":
+        raise fail(ctx, bc, "unsupported Boundary entry")
+    check_attrs(ctx, bc, {"name", "node_set", "type"})
+    btype = bc.get("type")
+    name = bc.get("name", btype or "bc")
+    nodes = nodeset_attr(r, ctx, bc)
+    if btype == "zero displacement":
+        dofs = []
+        for ch in children(bc):
+            if ch.tag not in ("x_dof", "y_dof", "z_dof"):
+                raise fail(ctx, ch, "unsupported zero displacement setting")
+            if to_bool(ctx, ch):
+                dofs.append("xyz".index(ch.tag[0]))
+        fixed.append(FixedBC(name, nodes, tuple(sorted(dofs))))
+    elif btype == "prescribed displacement":
+        dof, scale, lc, rel = None, 0.0, None, False
+        for ch in children(bc):
+            if ch.tag == "dof":
+                if text(ch) not in DOF:
+                    raise fail(ctx, ch, f"unsupported dof {text(ch)!r} (x, y, z)")
+                dof = DOF[text(ch)]
+            elif ch.tag == "value":
+                scale = to_float(ctx, ch)
+                lc = r.lc_attr(ctx, ch)
+            elif ch.tag == "relative":
+                rel = to_bool(ctx, ch)
+            else:
+                raise fail(ctx, ch, "unsupported prescribed displacement setting")
+        if dof is None:
+            raise fail(ctx, bc, "missing <dof>")
+        presc.append(PrescribedBC(name, nodes, dof, scale, lc, rel))
+    else:
+        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
+
+
+def _bc25(r, ctx, bc, fixed, presc) -> None:
+    dofs_txt = bc.get("bc", "")
+    try:
+        dofs = tuple(sorted(DOF[d.strip()] for d in dofs_txt.split(",")))
+    except KeyError:
+        raise fail(ctx, bc, f"invalid value for attribute bc: {dofs_txt!r}") from None
+    nodes = nodeset_attr(r, ctx, bc)
+    if bc.tag == "fix":
+        fixed.append(FixedBC(f"fix {dofs_txt}", nodes, dofs))
+    elif bc.tag == "prescribe":
+        if len(dofs) != 1:
+            raise fail(ctx, bc, "prescribe takes one dof")
+        scale, lc, rel = 1.0, None, False
+        for ch in children(bc):
+            if ch.tag == "scale":
+                scale = to_float(ctx, ch)
+                lc = r.lc_attr(ctx, ch)
+            elif ch.tag == "relative":
+                rel = to_bool(ctx, ch)
+            elif ch.tag == "node":
+                pass
+            else:
+                raise fail(ctx, ch, "unsupported prescribe setting")
+        presc.append(PrescribedBC(f"prescribe {dofs_txt}", nodes, dofs[0], scale, lc, rel))
+    else:
+        raise fail(ctx, bc, "unsupported Boundary entry")

@@ -1,0 +1,173 @@
+"""``<Control>``: analysis, time steps, the auto time stepper and the solid solver's settings
+(FEBio's ``FEBioControlSection4``; spec 2.5's flat solver tags and ``<integration>`` rules too)."""
+
+from __future__ import annotations
+
+import copy
+
+from ..fe_model import ControlSettings, SolverSettings, TimeStepperSettings
+from .meshdomains import ut4_alpha
+from .xml import children, fail, text, to_bool, to_float, to_int
+
+# Control settings accepted and ignored: they change output or performance, not the answer.
+IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_solve", "print_level",
+                   "output_stride", "plot_level", "output_level", "optimize_bw", "title",
+                   "restart", "cmax", "use_three_field_hex"}
+IGNORED_SOLVER = {"symmetric_stiffness", "equation_scheme", "equation_order", "optimize_bw",
+                  "ls_check_jacobians", "check_zero_diagonal", "zero_diagonal_tol", "force_partition",
+                  "reform_augment", "rhoi", "alpha", "beta", "gamma", "logSolve", "arc_length",
+                  "arc_length_scale", "linear_solver", "output_level"}
+IGNORED_QN = {"max_buffer_size", "cycle_buffer"}
+
+
+def read_section(r, ctx, el) -> None:
+    r.control = read_control(r, ctx, el, ControlSettings())
+    r.control_seen = True
+
+
+def read_control(r, ctx, el, base: ControlSettings) -> ControlSettings:
+    """A ``<Control>`` block on top of ``base`` (a step's control starts from the model's)."""
+    c = copy.deepcopy(base)
+    for ch in children(el):
+        t = ch.tag
+        if t == "analysis":
+            kind = (ch.get("type") or text(ch)).strip().lower()
+            if kind not in ("static", "0", ""):
+                raise fail(ctx, ch, f"unsupported analysis {kind!r} (only STATIC)")
+        elif t == "time_steps":
+            c.time_steps = to_int(ctx, ch)
+        elif t == "step_size":
+            c.step_size = to_float(ctx, ch)
+        elif t == "output_level":
+            c.output_level = text(ch).upper()
+        elif t == "output_stride":
+            c.output_stride = max(1, to_int(ctx, ch))
+        elif t == "plot_level":
+            c.plot_level = text(ch)
+        elif t == "time_stepper":
+            c.time_stepper = _time_stepper(r, ctx, ch)
+        elif t == "solver":
+            if ch.get("type", "solid") != "solid":
+                raise fail(ctx, ch, f"unsupported solver type {ch.get('type')!r}")
+            _solver(ctx, ch, c.solver)
+        elif r.spec == "2.5" and _solver_item(ctx, ch, c.solver):
+            pass
+        elif r.spec == "2.5" and t == "integration":
+            _integration_rules(r, ctx, ch)
+        elif r.spec == "2.5" and t == "use_three_field_tet":
+            raise fail(ctx, ch, "unsupported element formulation option (three-field tets)")
+        elif t in IGNORED_CONTROL:
+            pass
+        else:
+            raise fail(ctx, ch, "unsupported Control setting")
+    return c
+
+
+def _integration_rules(r, ctx, el) -> None:
+    """Spec 2.5 ``<integration><rule elem="tet4">UT4</rule></integration>`` (or ``type="UT4"`` with
+    ``<alpha>``/``<iso_stab>`` children): every tet4 part becomes a UT4 domain (GAUSS1 = the default)."""
+    if r.parts:   # FEBio's builder applies the rule to the parts read after it
+        raise fail(ctx, el, "integration rules after the Geometry section are not supported")
+    for rule in children(el):
+        if rule.tag != "rule":
+            raise fail(ctx, rule, "unsupported integration entry")
+        if (rule.get("elem") or "").lower() != "tet4":
+            raise fail(ctx, rule, f"unsupported integration rule for elem={rule.get('elem')!r} (tet4 only)")
+        kind = (rule.get("type") or text(rule)).upper()
+        if kind == "GAUSS1":
+            r.tet4_ut4 = None
+            continue
+        if kind != "UT4":
+            raise fail(ctx, rule, f"unsupported tet4 integration rule {kind!r} (GAUSS1, UT4)")
+        opts = {}
+        for ch in children(rule):
+            if ch.tag == "alpha":
+                opts["ut4_alpha"] = ut4_alpha(ctx, ch)
+            elif ch.tag == "iso_stab":
+                opts["ut4_iso_stab"] = to_bool(ctx, ch)
+            else:
+                raise fail(ctx, ch, "unsupported UT4 setting")
+        r.tet4_ut4 = opts
+
+
+def _time_stepper(r, ctx, el) -> TimeStepperSettings:
+    ts = TimeStepperSettings()
+    if el.get("type", "default") != "default":
+        raise fail(ctx, el, f"unsupported time_stepper type {el.get('type')!r}")
+    for ch in children(el):
+        t = ch.tag
+        if t == "max_retries":
+            ts.max_retries = to_int(ctx, ch)
+        elif t == "opt_iter":
+            ts.opt_iter = to_int(ctx, ch)
+        elif t == "dtmin":
+            ts.dtmin = to_float(ctx, ch)
+        elif t == "dtmax":
+            if ch.get("lc") is not None:
+                ts.dtmax_lc = int(ch.get("lc"))
+                r.curve_refs.append((ctx, ch, ts.dtmax_lc))
+            if text(ch):
+                ts.dtmax = to_float(ctx, ch)
+        elif t == "aggressiveness":
+            ts.aggressiveness = to_int(ctx, ch)
+        elif t == "cutback":
+            ts.cutback = to_float(ctx, ch)
+        elif t == "dtforce":
+            ts.dtforce = to_bool(ctx, ch)
+        else:
+            raise fail(ctx, ch, "unsupported time_stepper setting")
+    return ts
+
+
+def _solver(ctx, el, s: SolverSettings) -> None:
+    for ch in children(el):
+        if not _solver_item(ctx, ch, s):
+            raise fail(ctx, ch, "unsupported solver setting")
+
+
+def _solver_item(ctx, ch, s: SolverSettings) -> bool:
+    t = ch.tag
+    floats = {"dtol", "etol", "rtol", "lstol", "lsmin", "min_residual", "max_residual", "cmax"}
+    ints = {"lsiter", "max_refs", "max_ups"}
+    bools = {"reform_each_time_step", "diverge_reform"}
+    if t in floats:
+        setattr(s, t, to_float(ctx, ch))
+    elif t in ints:
+        setattr(s, t, to_int(ctx, ch))
+        if t == "max_ups" and s.max_ups == 0:
+            s.qn_method = "full Newton"
+    elif t in bools:
+        setattr(s, t, to_bool(ctx, ch))
+    elif t == "qn_method":
+        kind = ch.get("type", "BFGS")
+        if kind == "BFGS":
+            s.qn_method = "BFGS"
+        elif kind == "full Newton":
+            s.qn_method = "full Newton"
+            s.max_ups = 0
+        else:
+            raise fail(ctx, ch, f"unsupported qn_method {kind!r} (BFGS or full Newton)")
+        for q in children(ch):
+            if q.tag == "max_ups":
+                s.max_ups = to_int(ctx, q)
+            elif q.tag == "cmax":
+                s.cmax = to_float(ctx, q)
+            elif q.tag in IGNORED_QN:
+                pass
+            else:
+                raise fail(ctx, q, "unsupported qn_method setting")
+        if s.qn_method == "full Newton":
+            s.max_ups = 0
+    elif t == "qnmethod":   # spec 2.5
+        kind = text(ch).upper()
+        if kind in ("BFGS", "0"):
+            s.qn_method = "BFGS"
+        else:
+            raise fail(ctx, ch, f"unsupported qnmethod {text(ch)!r} (BFGS only)")
+    elif t == "linear_solver":
+        s.linear_solver = ch.get("type", "auto")
+    elif t in IGNORED_SOLVER:
+        pass
+    else:
+        return False
+    return True

@@ -1,0 +1,46 @@
+"""``<LoadData>``: load curves (spec 4.0 ``<load_controller type="loadcurve">``, spec 2.5 ``<loadcurve>``;
+``FEBioLoadDataSection3``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..loadcurve import LoadCurve
+from .xml import children, fail, text, to_vector
+
+
+def read_section(r, ctx, el) -> None:
+    for lc in children(el):
+        if lc.tag == "load_controller":
+            if lc.get("type") != "loadcurve":
+                raise fail(ctx, lc, f"unsupported load controller type {lc.get('type')!r}")
+            interp, extend, pts = "linear", "constant", []
+            for ch in children(lc):
+                if ch.tag == "interpolate":
+                    interp = text(ch)
+                elif ch.tag == "extend":
+                    extend = text(ch)
+                elif ch.tag == "points":
+                    for p in children(ch):
+                        if p.tag != "pt":
+                            raise fail(ctx, p, "unsupported points entry")
+                        pts.append(to_vector(ctx, p, 2))
+                else:
+                    raise fail(ctx, ch, "unsupported load curve setting")
+        elif lc.tag == "loadcurve":
+            interp = lc.get("type", "linear")
+            extend = lc.get("extend", "constant")
+            pts = []
+            for p in children(lc):
+                if p.tag != "point":
+                    raise fail(ctx, p, "unsupported loadcurve entry")
+                pts.append(to_vector(ctx, p, 2))
+        else:
+            raise fail(ctx, lc, "unsupported LoadData entry")
+        cid = lc.get("id")
+        if cid is None:
+            raise fail(ctx, lc, "missing id attribute")
+        try:
+            r.curves[int(cid)] = LoadCurve(np.array(pts), interp, extend, lc.get("name", ""))
+        except ValueError as exc:
+            raise fail(ctx, lc, str(exc)) from None

@@ -1,0 +1,146 @@
+"""``<Mesh>`` (spec 2.5: ``<Geometry>``): nodes, element parts, node/element sets, surfaces, part lists
+(``FEBioMeshSection4``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .xml import children, fail, parse_id_list, text, to_vector
+
+NODES_PER_ELEMENT = {"tet4": 4, "hex8": 8}
+SURFACE_FACE_NODES = {"tri3": 3, "quad4": 4, "tri6": 6, "quad8": 8, "quad9": 9}
+
+
+def read_section(r, ctx, el) -> None:
+    for ch in children(el):
+        t = ch.tag
+        if t == "Nodes":
+            _nodes(r, ctx, ch)
+        elif t == "Elements":
+            _elements(r, ctx, ch)
+        elif t == "NodeSet":
+            r.nodesets[set_name(ctx, ch)] = r.node_indices(ctx, ch, set_ids(ctx, ch, ("n", "node")))
+        elif t == "ElementSet":
+            r.elemsets_ids[set_name(ctx, ch)] = np.array(set_ids(ctx, ch, ("e", "elem")), dtype=np.int64)
+        elif t == "Surface":
+            _surface(r, ctx, ch)
+        elif t == "PartList":
+            r.partlists[set_name(ctx, ch)] = [p.strip() for p in text(ch).split(",") if p.strip()]
+        else:
+            raise fail(ctx, ch, "unsupported Mesh entry")
+
+
+def _surface(r, ctx, el) -> None:
+    """A <Surface>: its name and the FEBio ids of the nodes of its faces (for @surface: node sets and
+    the surface-to-surface fibre generator)."""
+    name = el.get("name", "")
+    r.surfaces.add(name)
+    ids = []
+    for f in children(el):
+        if f.tag not in SURFACE_FACE_NODES:
+            raise fail(ctx, f, f"unsupported surface facet {f.tag!r} "
+                               f"(supported: {', '.join(SURFACE_FACE_NODES)})")
+        try:
+            nid = [int(v) for v in (f.text or "").split(",")]
+        except ValueError:
+            raise fail(ctx, f, "bad facet node ids") from None
+        if len(nid) != SURFACE_FACE_NODES[f.tag]:
+            raise fail(ctx, f, f"expected {SURFACE_FACE_NODES[f.tag]} node ids")
+        ids.extend(nid)
+    r.surface_node_ids[name] = np.unique(np.array(ids, dtype=np.int64))
+
+
+def surface_nodes(r, ctx, el, name: str) -> np.ndarray:
+    """0-based node indices of a named <Surface>, sorted."""
+    if name not in r.surface_node_ids:
+        raise fail(ctx, el, f"unknown surface {name!r}")
+    return np.sort(r.node_indices(ctx, el, r.surface_node_ids[name].tolist()))
+
+
+def set_name(ctx, el) -> str:
+    name = el.get("name")
+    if not name:
+        raise fail(ctx, el, "missing name attribute")
+    return name
+
+
+def set_ids(ctx, el, child_tags) -> list[int]:
+    """Ids of a set given as ``<n id=".."/>`` children and/or an id-list text."""
+    ids = []
+    for c in children(el):
+        if c.tag not in child_tags:
+            raise fail(ctx, c, "unsupported set entry")
+        if c.get("id") is None:
+            raise fail(ctx, c, "missing id attribute")
+        ids.append(int(c.get("id")))
+    try:
+        ids.extend(parse_id_list(el.text or ""))
+    except ValueError:
+        raise fail(ctx, el, f"bad id list {text(el)[:40]!r}") from None
+    return ids
+
+
+def _nodes(r, ctx, el) -> None:
+    kids = children(el)
+    ids = np.empty(len(kids), dtype=np.int64)
+    texts = []
+    for i, n in enumerate(kids):
+        if n.tag != "node":
+            raise fail(ctx, n, "unsupported Nodes entry")
+        nid = n.get("id")
+        if nid is None:
+            raise fail(ctx, n, "missing id attribute")
+        ids[i] = int(nid)
+        texts.append(n.text or "")
+    try:
+        xyz = np.array(",".join(texts).split(","), dtype=float).reshape(len(kids), 3)
+    except ValueError:
+        for n in kids:   # find the offending node for the message
+            to_vector(ctx, n)
+        raise fail(ctx, el, "bad node coordinates") from None
+    base = sum(len(c) for c in r.coords)
+    for i, nid in enumerate(ids.tolist()):
+        if nid in r.node_index:
+            raise fail(ctx, kids[i], f"duplicate node id {nid}")
+        r.node_index[nid] = base + i
+    r.coords.append(xyz)
+    r.node_id_list.append(ids)
+
+
+def _elements(r, ctx, el) -> None:
+    from .meshdomains import add_domain, material_by_id
+
+    etype = (el.get("type") or "").lower()
+    ut4 = None
+    if r.spec == "2.5" and etype == "ut4":     # spec 2.5: UT4 tets as an element type
+        etype, ut4 = "tet4", dict(r.tet4_ut4 or {})
+    elif r.spec == "2.5" and etype == "tet4" and r.tet4_ut4 is not None:
+        ut4 = dict(r.tet4_ut4)
+    if etype not in NODES_PER_ELEMENT:
+        raise fail(ctx, el, f"unsupported element type {el.get('type')!r} (tet4, hex8)")
+    name = el.get("name") or f"Part{len(r.parts) + 1}"
+    nen = NODES_PER_ELEMENT[etype]
+    kids = children(el)
+    ids = np.empty(len(kids), dtype=np.int64)
+    texts = []
+    for i, e in enumerate(kids):
+        if e.tag != "elem":
+            raise fail(ctx, e, "unsupported Elements entry")
+        ids[i] = int(e.get("id", "0"))
+        texts.append(e.text or "")
+    try:
+        conn = np.array(",".join(texts).split(","), dtype=np.int64).reshape(len(kids), nen)
+    except ValueError:
+        for e in kids:
+            if len((e.text or "").split(",")) != nen:
+                raise fail(ctx, e, f"expected {nen} node ids") from None
+        raise fail(ctx, el, "bad element connectivity") from None
+    if name in r.parts:
+        raise fail(ctx, el, f"duplicate Elements name {name!r}")
+    mat = el.get("mat")
+    r.parts[name] = {"type": etype, "conn_ids": conn, "ids": ids, "mat": mat, "el": el, "ctx": ctx}
+    r.part_order.append(name)
+    r.elemsets_ids[name] = ids
+    if r.spec == "2.5":
+        formulation = "auto" if ut4 is None else "ut4"
+        add_domain(r, ctx, el, name, material_by_id(r, ctx, el, mat), formulation, None, **(ut4 or {}))

@@ -1,0 +1,130 @@
+"""``<MeshData>``: per-element ``fiber`` and ``mat_axis`` data and the generated "surface-to-surface
+vector" fibres (``FEBioMeshDataSection4``). Read after all domains exist (the section may come first
+through ``from=``)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..elements import NegativeJacobian
+from ..fibre_generators import surface_to_surface_vectors
+from .meshdomains import axes_from_a_d
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_vector
+
+
+def read_section(r, ctx, el) -> None:
+    for ch in children(el):
+        if ch.tag != "ElementData":
+            raise fail(ctx, ch, "unsupported MeshData entry")
+        r.elementdata.append((ctx, ch))
+
+
+def element_data(r, ctx, el) -> None:
+    kind = el.get("type") if r.spec == "4.0" else el.get("var")
+    if kind == "surface-to-surface vector" and r.spec == "4.0":
+        _surface_to_surface_data(r, ctx, el)
+        return
+    if kind not in ("fiber", "mat_axis"):
+        raise fail(ctx, el, f"unsupported ElementData {kind or el.get('name')!r} "
+                            f"(supported: fiber, mat_axis)")
+    if el.get("generator") is not None:
+        raise fail(ctx, el, "generated ElementData is not supported")
+    setname = el.get("elem_set")
+    dom = next((d for d in r.domains if d.name == setname), None)
+    if dom is None:
+        raise fail(ctx, el, f"elem_set {setname!r} is not a domain")
+    m = len(dom.conn)
+    rows = children(el)
+    lids = np.empty(len(rows), dtype=np.int64)
+    for i, row in enumerate(rows):
+        if row.tag not in ("e", "elem"):
+            raise fail(ctx, row, "unsupported ElementData entry")
+        lid = row.get("lid")
+        if lid is None:
+            raise fail(ctx, row, "missing lid attribute")
+        lids[i] = int(lid) - 1
+    if np.any(lids < 0) or np.any(lids >= m):
+        bad = rows[int(np.flatnonzero((lids < 0) | (lids >= m))[0])]
+        raise fail(ctx, bad, f"lid out of range 1..{m}")
+    if kind == "fiber":
+        try:
+            vals = np.array(",".join(row.text or "" for row in rows).split(","), dtype=float)
+            vals = vals.reshape(len(rows), 3)
+        except ValueError:
+            for row in rows:
+                to_vector(ctx, row)
+            raise fail(ctx, el, "bad fibre vectors") from None
+        fib = dom.fibres if dom.fibres is not None else np.full((m, 3), np.nan)
+        fib[lids] = vals
+        dom.fibres = fib
+    else:
+        a = np.empty((len(rows), 3))
+        d = np.empty((len(rows), 3))
+        for i, row in enumerate(rows):
+            got = {c.tag: to_vector(ctx, c) for c in children(row)}
+            if set(got) != {"a", "d"}:
+                raise fail(ctx, row, "mat_axis entry needs <a> and <d>")
+            a[i], d[i] = got["a"], got["d"]
+        q = dom.mat_axis if dom.mat_axis is not None else np.tile(np.eye(3), (m, 1, 1))
+        q[lids] = axes_from_a_d(a, d)
+        dom.mat_axis = q
+
+
+def _elem_set_domains(r, ctx, el) -> list:
+    """The domains of an ElementData's elem_set: a domain name or ``@part_list:NAME``."""
+    setname = el.get("elem_set") or ""
+    if setname.startswith("@part_list:"):
+        plist = setname.split(":", 1)[1]
+        if plist not in r.partlists:
+            raise fail(ctx, el, f"unknown part list {plist!r}")
+        names = r.partlists[plist]
+    elif setname.startswith("@"):
+        raise fail(ctx, el, f"unsupported elem_set reference {setname!r}")
+    else:
+        names = [setname]
+    doms = []
+    for nm in names:
+        dom = next((d for d in r.domains if d.name == nm), None)
+        if dom is None:
+            raise fail(ctx, el, f"elem_set {setname!r}: {nm!r} is not a domain")
+        doms.append(dom)
+    return doms
+
+
+def _surface_to_surface_data(r, ctx, el) -> None:
+    """FEBio's "surface-to-surface vector" generator (fibre_generators): per-element fibres."""
+    from .mesh import surface_nodes
+
+    check_attrs(ctx, el, {"name", "elem_set", "type"})
+    doms = _elem_set_domains(r, ctx, el)
+    opts = {"normal": np.array([0.0, 0.0, 1.0]), "cross": False, "in_angle": 0.0, "out_angle": 0.0}
+    surf = {}
+    for ch in children(el):
+        if ch.tag in ("surface1", "surface2"):
+            surf[ch.tag] = surface_nodes(r, ctx, ch, text(ch))
+        elif ch.tag == "normal":
+            opts["normal"] = to_vector(ctx, ch)
+        elif ch.tag == "cross":
+            opts["cross"] = to_bool(ctx, ch)
+        elif ch.tag in ("in_angle", "out_angle"):
+            opts[ch.tag] = to_float(ctx, ch)
+        else:
+            raise fail(ctx, ch, "unsupported surface-to-surface vector setting")
+    if set(surf) != {"surface1", "surface2"}:
+        raise fail(ctx, el, "surface-to-surface vector needs <surface1> and <surface2>")
+    name = el.get("name")
+    for d in doms:
+        want = r.fibre_maps.get(d.material)
+        if want is not None and name != want:
+            raise fail(ctx, el, f"domain {d.name!r}: material {d.material!r} maps fibres from "
+                                f"{want!r}, not {name!r}")
+    X = np.concatenate(r.coords)
+    try:
+        vecs = surface_to_surface_vectors(X, [(d.conn, d.elem_type) for d in doms], surf["surface1"],
+                                          surf["surface2"], **opts)
+    except NegativeJacobian as exc:
+        raise fail(ctx, el, f"surface-to-surface vector: {exc}") from None
+    for d, v in zip(doms, vecs, strict=True):
+        if np.any(np.linalg.norm(v, axis=1) == 0):
+            raise fail(ctx, el, f"domain {d.name!r}: generated fibre vector is zero")
+        d.fibres = v

@@ -1,0 +1,64 @@
+"""``<Output>``: the logfile's node_data / element_data requests (``FEBioOutputSection``); the binary
+``<plotfile>`` request is accepted (``-p`` writes our own plot)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ..fe_model import OutputRequest
+from .xml import check_attrs, children, fail, parse_id_list, text
+
+NODE_VARIABLES = {"x", "y", "z", "ux", "uy", "uz", "vx", "vy", "vz", "ax", "ay", "az",
+                  "Rx", "Ry", "Rz"}
+ELEMENT_VARIABLES = {"sx", "sy", "sz", "sxy", "syz", "sxz", "s1", "s2", "s3", "effective stress",
+                     "J", "x", "y", "z"}
+
+
+def read_section(r, ctx, el) -> None:
+    for ch in children(el):
+        if ch.tag == "plotfile":
+            continue   # FEBio's binary plot: we write a VTU on -p instead
+        if ch.tag != "logfile":
+            raise fail(ctx, ch, "unsupported Output entry")
+        check_attrs(ctx, ch, {"file"})
+        r.log_file = ch.get("file")
+        for rec in children(ch):
+            r.outputs.append(_output_request(r, ctx, rec))
+
+
+def _output_request(r, ctx, rec) -> OutputRequest:
+    if rec.tag not in ("node_data", "element_data"):
+        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data)")
+    kind = "node" if rec.tag == "node_data" else "element"
+    setattr_name = "node_set" if kind == "node" else "elem_set"
+    check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", setattr_name,
+                           "set", "elset"})
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    known = NODE_VARIABLES if kind == "node" else ELEMENT_VARIABLES
+    for v in variables:
+        if v not in known:
+            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r}")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    items = None
+    setname = rec.get(setattr_name) or rec.get("set") or rec.get("elset")
+    if setname is not None:
+        if kind == "node":
+            if setname not in r.nodesets:
+                raise fail(ctx, rec, f"unknown node_set {setname!r}")
+            items = r.nodesets[setname]
+        else:
+            if setname not in r.elemsets_ids:
+                raise fail(ctx, rec, f"unknown elem_set {setname!r}")
+            items = ("ids", r.elemsets_ids[setname])
+    elif text(rec):
+        ids = parse_id_list(text(rec))
+        items = r.node_indices(ctx, rec, ids) if kind == "node" else ("ids", np.array(ids))
+    req = OutputRequest(kind=kind, variables=variables, data=data, file=rec.get("file"),
+                        delim=rec.get("delim", " "), name=rec.get("name"),
+                        comments=rec.get("comments", "on") not in ("off", "0", "false"),
+                        fmt=rec.get("format"))
+    req.items = items  # element ids resolved in Reader._finish (domains may come later)
+    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
+    return req

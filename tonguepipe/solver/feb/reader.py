@@ -1,0 +1,173 @@
+"""The deck reader: the state shared by the section readers, the section dispatch and the final checks.
+
+As FEBio's importer (``FEBioXML/FEBioImport.cpp``) maps each top-level tag to a section class, ``SECTIONS``
+maps it to the function of the module that reads that section; every function takes the reader (the model
+being built), the reading context and the section element.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..fe_model import (
+    ControlSettings,
+    DomainDef,
+    FebInputError,
+    FEModel,
+    FixedBC,
+    MaterialDef,
+    NodalLoad,
+    OutputRequest,
+    PrescribedBC,
+    StepDef,
+)
+from ..loadcurve import LoadCurve
+from . import boundary, control, loaddata, loads, material, mesh, meshdata, meshdomains, output, step
+from .xml import Ctx, expand_sections, fail, parse_file
+
+
+def _module(r: Reader, ctx, el) -> None:
+    if el.get("type", "solid") != "solid":
+        raise fail(ctx, el, f"unsupported module type {el.get('type')!r} (only solid)")
+
+
+def _globals(r: Reader, ctx, el) -> None:
+    from .xml import children
+
+    for c in children(el):
+        if c.tag != "Constants":
+            raise fail(ctx, c, "unsupported Globals entry")
+
+
+SECTIONS = {
+    "Module": _module, "Control": control.read_section, "Globals": _globals,
+    "Material": material.read_section, "Mesh": mesh.read_section, "Geometry": mesh.read_section,
+    "MeshDomains": meshdomains.read_section, "MeshData": meshdata.read_section,
+    "Boundary": boundary.read_section, "Loads": loads.read_section, "LoadData": loaddata.read_section,
+    "Output": output.read_section, "Step": step.read_section,
+}
+
+
+class Reader:
+    """The model being built from one deck (the section readers fill it in)."""
+
+    def __init__(self, path: Path):
+        self.ctx = Ctx(path)
+        self.path = path
+        self.spec = "4.0"
+        self.node_index: dict[int, int] = {}
+        self.coords: list[np.ndarray] = []
+        self.node_id_list: list[np.ndarray] = []
+        self.parts: dict[str, dict] = {}          # name -> {"type", "conn_ids", "ids", "mat", "el", "ctx"}
+        self.part_order: list[str] = []
+        self.nodesets: dict[str, np.ndarray] = {}
+        self.elemsets_ids: dict[str, np.ndarray] = {}  # name -> FEBio element ids
+        self.surfaces: set[str] = set()
+        self.surface_node_ids: dict[str, np.ndarray] = {}  # name -> FEBio node ids of its faces (unique)
+        self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
+        self.fibre_maps: dict[str, str] = {}           # material name -> fiber type="map" data name
+        self.materials: dict[str, MaterialDef] = {}
+        self.mat_by_id: dict[int, str] = {}
+        self.domains: list[DomainDef] = []
+        self.tet4_ut4: dict | None = None         # spec 2.5 <integration> UT4 rule: {"ut4_alpha", "ut4_iso_stab"}
+        self.curves: dict[int, LoadCurve] = {}
+        self.control = ControlSettings()
+        self.control_seen = False
+        self.fixed: list[FixedBC] = []
+        self.prescribed: list[PrescribedBC] = []
+        self.loads: list[NodalLoad] = []
+        self.steps: list[StepDef] = []
+        self.outputs: list[OutputRequest] = []
+        self.elementdata: list = []               # (ctx, el) deferred until domains exist
+        self.curve_refs: list = []                # (ctx, el, lc id) to validate at the end
+        self.log_file: str | None = None
+
+    # -- entry --------------------------------------------------------------------------------
+    def read(self) -> FEModel:
+        root = parse_file(self.ctx, self.path)
+        version = root.get("version", "")
+        if version.startswith("4") or version.startswith("3"):
+            self.spec = "4.0"
+        elif version == "2.5":
+            self.spec = "2.5"
+        else:
+            raise FebInputError(f"{self.path}:{root.sourceline}: unsupported febio_spec version "
+                                f"{version!r} (supported: 4.0, 2.5)")
+        for ctx, sec in expand_sections(self.ctx, root):
+            handler = SECTIONS.get(sec.tag)
+            if handler is None:
+                raise fail(ctx, sec, "unsupported section")
+            handler(self, ctx, sec)
+        return self._finish()
+
+    # -- shared look-ups ------------------------------------------------------------------------
+    def node_indices(self, ctx, el, ids) -> np.ndarray:
+        """0-based node indices of FEBio node ids."""
+        try:
+            return np.array([self.node_index[i] for i in ids], dtype=np.int64)
+        except KeyError as exc:
+            raise fail(ctx, el, f"missing node {exc.args[0]}") from None
+
+    def lc_attr(self, ctx, el) -> int | None:
+        """The ``lc`` attribute of a parameter (checked to exist at the end)."""
+        lc = el.get("lc")
+        if lc is None:
+            return None
+        try:
+            n = int(lc)
+        except ValueError:
+            raise fail(ctx, el, f"bad lc {lc!r}") from None
+        self.curve_refs.append((ctx, el, n))
+        return n
+
+    # -- finish -------------------------------------------------------------------------------
+    def _finish(self) -> FEModel:
+        if not self.coords:
+            raise FebInputError(f"{self.path}: no nodes")
+        if not self.domains:
+            raise FebInputError(f"{self.path}: no solid domains")
+        for ctx, el in self.elementdata:
+            meshdata.element_data(self, ctx, el)
+        for d in self.domains:
+            md = self.materials[d.material]
+            if md.fibre_user and d.fibres is None and d.mat_axis is None:
+                raise FebInputError(f"{self.path}: material {md.name!r} has fiber type 'user' but "
+                                    f"domain {d.name!r} has no fiber ElementData")
+            if d.fibres is not None and np.isnan(d.fibres).any():
+                raise FebInputError(f"{self.path}: fiber ElementData of domain {d.name!r} does not "
+                                    f"cover every element")
+        for ctx, el, n in self.curve_refs:
+            if n not in self.curves:
+                raise fail(ctx, el, f"load curve {n} is not defined")
+        for part in self.parts:
+            if not any(d.name == part for d in self.domains):
+                raise FebInputError(f"{self.path}: Elements part {part!r} has no SolidDomain")
+        X = np.concatenate(self.coords)
+        node_ids = np.concatenate(self.node_id_list)
+        # global element order = domain order; map FEBio element ids -> global index
+        all_ids = np.concatenate([d.elem_ids for d in self.domains])
+        pos = {int(e): i for i, e in enumerate(all_ids.tolist())}
+        if len(pos) != len(all_ids):
+            raise FebInputError(f"{self.path}: duplicate element ids")
+        elemsets = {}
+        for name, ids in self.elemsets_ids.items():
+            missing = [int(i) for i in ids if int(i) not in pos]
+            if missing:
+                raise FebInputError(f"{self.path}: ElementSet {name!r} refers to missing element "
+                                    f"{missing[0]}")
+            elemsets[name] = np.array([pos[int(i)] for i in ids], dtype=np.int64)
+        for req in self.outputs:
+            ctx, rec = req._ctx_el  # type: ignore[attr-defined]
+            if isinstance(req.items, tuple):
+                try:
+                    req.items = np.array([pos[int(i)] for i in req.items[1]], dtype=np.int64)
+                except KeyError as exc:
+                    raise fail(ctx, rec, f"missing element {exc.args[0]}") from None
+        steps = self.steps or [StepDef(name="Step1", control=self.control)]
+        return FEModel(path=str(self.path), spec=self.spec, X=X, node_ids=node_ids,
+                       materials=self.materials, domains=self.domains, nodesets=self.nodesets,
+                       elemsets=elemsets, load_curves=self.curves, steps=steps, fixed=self.fixed,
+                       prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
+                       log_file=self.log_file)
