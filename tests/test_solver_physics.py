@@ -577,3 +577,25 @@ def test_ut4_reduces_to_the_element_for_a_homogeneous_field():
     assert np.allclose(ut4.internal_force(u), plain.internal_force(u), rtol=1e-10, atol=1e-13)
     with pytest.raises(ValueError, match="tet4"):
         Mechanics(X, [Domain("d", "hex8", H, mr(), formulation="ut4")], free)
+
+
+# ----------------------------------------------------------------------------- the numba point laws
+@pytest.mark.parametrize("spec", [mr(), mr(pressure_model="Abaqus"), timr(), timr(active_spec=ActiveSpec(**GUCCIONE)),
+                                  timr(active_spec=ActiveSpec(uncoupled=True, **GUCCIONE)), nh()])
+def test_numba_point_law_equals_its_numpy_reference(spec):
+    """materials.point.material (the law the element kernels call) = response.total, σ and D, to 1e-12."""
+    from tonguepipe.solver.materials import layout, point
+    from tonguepipe.solver.materials.tensors import to_voigt6x6
+
+    kind, prm = layout.pack(spec, trans_iso.effective_c3(spec.c3, spec.c4, spec.c5, spec.lam_max))
+    assert prm.shape == (layout.SIZE,) and kind == layout.KIND_CODES[spec.kind]
+    for _ in range(4):
+        F = random_F()
+        a0 = unit(RNG.standard_normal(3))
+        F = F @ (np.eye(3) + 0.3 * np.outer(a0, a0))   # stretch the fibre into the toe/linear range
+        s, D = np.empty((3, 3)), np.empty((6, 6))
+        point.material(F, np.linalg.det(F), a0, 0.7, kind, prm, False, 0.0, True, s, D, np.empty((11, 3, 3)),
+                       np.empty(3))
+        s_ref, c_ref = response.total(spec, F[None], a0[None], 0.7)
+        np.testing.assert_allclose(s, s_ref[0], rtol=0, atol=1e-12 * np.abs(s_ref).max())
+        np.testing.assert_allclose(D, to_voigt6x6(c_ref)[0], rtol=0, atol=1e-12 * np.abs(c_ref).max())

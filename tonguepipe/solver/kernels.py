@@ -9,26 +9,28 @@ runs on n threads (prange, ``_elements_parallel``, not cached) into a buffer tha
 ``@njit(cache=True)``, no fastmath (FEBio parity: F is formed in FEBio's floating-point order), numpy error
 model (0/0 gives NaN as in C++, e.g. FEBio's c3 = 0 rule). UT4 domains are not handled here (numpy path).
 
-Material codes: 0 Mooney-Rivlin, 1 trans-iso Mooney-Rivlin (+ active), 2 neo-Hookean.
-Parameter vector prm (float64[19]): c1 c2 k pressure_model c3eff c4 c5 lam_max mu lambda has_active Tmax ca0
-camax beta l0 refl active_uncoupled active_consistent.
+The point laws live beside their numpy references in ``materials/`` (``materials.point.material`` dispatches
+on the law code); each material's parameters are one float64 vector with the named slots of
+``materials.layout``.
 """
 
 from __future__ import annotations
 
-import math
 import os
+import sys
 
 import numba
 import numpy as np
 from numba import njit, prange
 
 from .elements import NegativeJacobian
+from .materials import layout as L
+from .materials._jit import JIT as _JIT
+from .materials._jit import drop_stale_caches
+from .materials.point import material as _material
+from .materials.uncoupled import point_ddU as _ddU
+from .materials.uncoupled import point_dU as _dU
 
-VI = np.array([0, 1, 2, 0, 1, 0], dtype=np.int64)
-VJ = np.array([0, 1, 2, 1, 2, 2], dtype=np.int64)
-
-KIND_CODES = {"mooney-rivlin": 0, "trans-iso-mooney-rivlin": 1, "neo-hookean": 2}
 _state = {"parallel": False}
 
 
@@ -43,211 +45,6 @@ def set_threads_from_env() -> None:
         _state["parallel"] = True
     else:
         _state["parallel"] = False
-
-
-_JIT = {"cache": True, "error_model": "numpy"}
-
-
-@njit(**_JIT)
-def _kd(i, j):
-    return 1.0 if i == j else 0.0
-
-
-@njit(**_JIT)
-def _dU(J, K, pm):
-    if pm == 0:
-        return K * math.log(J) / J
-    if pm == 1 or pm == 3:
-        return 0.5 * K * (J - 1.0 / J)
-    return K * (J - 1.0)
-
-
-@njit(**_JIT)
-def _ddU(J, K, pm):
-    if pm == 0:
-        return K * (1.0 - math.log(J)) / (J * J)
-    if pm == 1 or pm == 3:
-        return 0.5 * K * (1.0 + 1.0 / (J * J))
-    return K
-
-
-@njit(**_JIT)
-def _mooney_rivlin(F, J, c1, c2, want_D, s, D, w):
-    """Add σ̃ (3×3) into s and 𝕔̃ (Voigt 6×6) into D; w is (≥5, 3, 3) scratch."""
-    Bt = w[0]
-    Bt2 = w[1]
-    sd = w[2]
-    M = w[3]
-    f = J ** (-2.0 / 3.0)
-    for i in range(3):
-        for j in range(3):
-            Bt[i, j] = f * (F[i, 0] * F[j, 0] + F[i, 1] * F[j, 1] + F[i, 2] * F[j, 2])
-    for i in range(3):
-        for j in range(3):
-            Bt2[i, j] = Bt[i, 0] * Bt[0, j] + Bt[i, 1] * Bt[1, j] + Bt[i, 2] * Bt[2, j]
-    I1 = Bt[0, 0] + Bt[1, 1] + Bt[2, 2]
-    I2 = 0.5 * (I1 * I1 - (Bt2[0, 0] + Bt2[1, 1] + Bt2[2, 2]))
-    a = c1 + c2 * I1
-    trT = (a * I1 - c2 * (Bt2[0, 0] + Bt2[1, 1] + Bt2[2, 2])) / 3.0
-    for i in range(3):
-        for j in range(3):
-            sd[i, j] = 2.0 / J * (a * Bt[i, j] - c2 * Bt2[i, j] - trT * _kd(i, j))
-            s[i, j] += sd[i, j]
-    if not want_D:
-        return
-    for i in range(3):
-        for j in range(3):
-            M[i, j] = c2 * (I1 * Bt[i, j] - Bt2[i, j])
-    WC = c1 * I1 + 2.0 * c2 * I2
-    a1 = 4.0 / (3.0 * J) * WC
-    a2 = 4.0 * c2 / J
-    a3 = 4.0 / (3.0 * J)
-    a4 = 4.0 / (9.0 * J) * 2.0 * c2 * I2
-    for I in range(6):
-        i = VI[I]
-        j = VJ[I]
-        dij = _kd(i, j)
-        for L in range(I, 6):
-            k = VI[L]
-            l = VJ[L]
-            dkl = _kd(k, l)
-            i4 = 0.5 * (_kd(i, k) * _kd(j, l) + _kd(i, l) * _kd(j, k))
-            v = (
-                -2.0 / 3.0 * (sd[i, j] * dkl + dij * sd[k, l])
-                + a1 * (i4 - dij * dkl / 3.0)
-                + a2 * (Bt[i, j] * Bt[k, l] - 0.5 * (Bt[i, k] * Bt[j, l] + Bt[i, l] * Bt[j, k]))
-                - a3 * (M[i, j] * dkl + dij * M[k, l])
-                + a4 * dij * dkl
-            )
-            D[I, L] += v
-            if L != I:
-                D[L, I] += v
-
-
-@njit(**_JIT)
-def _fibre_like(sf, cn, a, J, want_D, s, D):
-    """Add (1/J) dev(sf a⊗a) into s and its consistent deviatoric tangent into D."""
-    for i in range(3):
-        for j in range(3):
-            s[i, j] += sf / J * (a[i] * a[j] - _kd(i, j) / 3.0)
-    if not want_D:
-        return
-    for I in range(6):
-        i = VI[I]
-        j = VJ[I]
-        Aij = a[i] * a[j]
-        dij = _kd(i, j)
-        for L in range(I, 6):
-            k = VI[L]
-            l = VJ[L]
-            Akl = a[k] * a[l]
-            dkl = _kd(k, l)
-            i4 = 0.5 * (_kd(i, k) * _kd(j, l) + _kd(i, l) * _kd(j, k))
-            AI = Aij * dkl + dij * Akl
-            v = (cn * (Aij * Akl - AI / 3.0 + dij * dkl / 9.0) + 2.0 * sf / 3.0 * (i4 + dij * dkl / 3.0 - AI)) / J
-            D[I, L] += v
-            if L != I:
-                D[L, I] += v
-
-
-@njit(**_JIT)
-def _fibre(F, J, a0, ascl, prm, want_D, s, D, av):
-    """Passive exp-linear fibre and the active contraction of trans-iso Mooney-Rivlin (av: (3,) scratch)."""
-    for i in range(3):
-        av[i] = F[i, 0] * a0[0] + F[i, 1] * a0[1] + F[i, 2] * a0[2]
-    lam = math.sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2])
-    for i in range(3):
-        av[i] = av[i] / lam
-    a = av
-    lt = J ** (-1.0 / 3.0) * lam
-    c3 = prm[4]
-    c4 = prm[5]
-    c5 = prm[6]
-    lm = prm[7]
-    if lt >= 1.0:
-        c6 = c3 * (math.exp(c4 * (lm - 1.0)) - 1.0) - c5 * lm
-        if lt < lm:
-            e = math.exp(c4 * (lt - 1.0))
-            sf = c3 * (e - 1.0)
-            cn = c3 * (2.0 + e * (c4 * lt - 2.0))
-        else:
-            sf = c5 * lt + c6
-            cn = -c5 * lt - 2.0 * c6
-        _fibre_like(sf, cn, a, J, want_D, s, D)
-    if prm[10] != 0.0:
-        Tmax = prm[11]
-        ca0 = prm[12]
-        camax = prm[13]
-        if camax <= 0.0:
-            camax = ca0
-        beta = prm[14]
-        dl = prm[16] * lt - prm[15]
-        if ascl > 0.0 and dl >= 0.0:
-            r2 = (camax / ca0) ** 2
-            E = math.expm1(beta * dl)
-            T = Tmax * ascl * E / (E + r2)
-            dT = Tmax * ascl * beta * prm[16] * (E + 1.0) * r2 / ((E + r2) * (E + r2))
-            if prm[17] != 0.0:
-                _fibre_like(T, lt * dT - 2.0 * T, a, J, want_D, s, D)
-            else:
-                for i in range(3):
-                    for j in range(3):
-                        s[i, j] += T * a[i] * a[j]
-                if want_D:
-                    cA = lt * dT - 2.0 * T
-                    cI = (T - lt * dT / 3.0) if prm[18] != 0.0 else 0.0
-                    for I in range(6):
-                        Aij = a[VI[I]] * a[VJ[I]]
-                        for L in range(6):
-                            D[I, L] += cA * Aij * a[VI[L]] * a[VJ[L]] + cI * Aij * _kd(VI[L], VJ[L])
-
-
-@njit(**_JIT)
-def _add_pressure(p, Jupp, want_D, s, D):
-    """σ += p I; 𝕔 += p (I⊗I − 2𝕀) + Jupp I⊗I."""
-    for i in range(3):
-        s[i, i] += p
-    if not want_D:
-        return
-    for I in range(3):
-        for L in range(3):
-            D[I, L] += p + Jupp
-        D[I, I] -= 2.0 * p
-    for I in range(3, 6):
-        D[I, I] -= p
-
-
-@njit(**_JIT)
-def _material(F, J, a0, ascl, kind, prm, three_field, pbar, want_D, s, D, w, av):
-    """σ (3×3) and D (6×6) at one point; pbar is the element pressure of the three-field formulation."""
-    s[:, :] = 0.0
-    if want_D:
-        D[:, :] = 0.0
-    if kind == 2:
-        mu = prm[8]
-        lmb = prm[9]
-        lnJ = math.log(J)
-        for i in range(3):
-            for j in range(3):
-                Bij = F[i, 0] * F[j, 0] + F[i, 1] * F[j, 1] + F[i, 2] * F[j, 2]
-                s[i, j] = mu / J * (Bij - _kd(i, j)) + lmb * lnJ / J * _kd(i, j)
-        if want_D:
-            m2 = 2.0 * (mu - lmb * lnJ) / J
-            for I in range(3):
-                for L in range(3):
-                    D[I, L] = lmb / J
-                D[I, I] += m2
-            for I in range(3, 6):
-                D[I, I] = 0.5 * m2
-        return
-    _mooney_rivlin(F, J, prm[0], prm[1], want_D, s, D, w)
-    if kind == 1:
-        _fibre(F, J, a0, ascl, prm, want_D, s, D, av)
-    pm = int(prm[3])
-    if three_field:
-        _add_pressure(pbar, 0.0, want_D, s, D)
-    else:
-        _add_pressure(_dU(J, prm[2], pm), J * _ddU(J, prm[2], pm), want_D, s, D)
 
 
 @njit(**_JIT)
@@ -322,7 +119,7 @@ def _element(e, x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, Ke
     bad[e] = 0
     pbar = 0.0
     if three_field:
-        pbar = _dU(v / V, prm[2], int(prm[3]))
+        pbar = _dU(v / V, prm[L.K], int(prm[L.PRESSURE_MODEL]))
     for q in range(ngp):
         _defgrad(x, conn, G, e, q, F)
         J = J_out[e, q]
@@ -367,7 +164,7 @@ def _element(e, x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, Ke
                     Ke[ks, 3 * a + 2, 3 * b + k] += hz * DB[2, k] + hy * DB[4, k] + hx * DB[5, k]
                     Ke[ks, 3 * a + k, 3 * b + k] += kg
     if want_K and three_field:
-        kd = _ddU(v / V, prm[2], int(prm[3])) / V
+        kd = _ddU(v / V, prm[L.K], int(prm[L.PRESSURE_MODEL])) / V
         for a in range(nen):
             for i in range(3):
                 for b in range(nen):
@@ -444,32 +241,12 @@ def _scatter(conn, cmap, fe, Ke, want_K, f, data):
                     data[q] += Ke[e, r, c]
 
 
-def material_params(mat, c3eff: float) -> tuple[int, np.ndarray]:
-    """(kind code, prm vector) of a MaterialSpec (see module docstring)."""
-    from .materials import neo_hookean, uncoupled
-
-    prm = np.zeros(19)
-    prm[0:3] = mat.c1, mat.c2, mat.k
-    if mat.kind != "neo-hookean":
-        prm[3] = uncoupled.pressure_model_code(mat.pressure_model)
-    prm[4:8] = c3eff, mat.c4, mat.c5, mat.lam_max
-    if mat.kind == "neo-hookean":
-        prm[8:10] = neo_hookean.lame(mat.E, mat.v)
-    act = mat.active
-    if act is not None and mat.kind == "trans-iso-mooney-rivlin":
-        prm[10] = 1.0
-        prm[11:17] = act.Tmax, act.ca0, act.camax, act.beta, act.l0, act.refl
-        prm[17] = float(bool(act.uncoupled))
-        prm[18] = float(bool(act.consistent_tangent))
-    return KIND_CODES[mat.kind], prm
-
-
 def _domain_setup(mech, di: int):
     d = mech.domains[di]
     P = d._prep
     if "kprm" not in P:
         m = len(P["conn"])
-        P["kprm"] = material_params(d.material, P["c3eff"])
+        P["kprm"] = L.pack(d.material, P["c3eff"])
         P["a0k"] = P["a0"] if P["a0"] is not None else np.zeros((m, 3))
     return d, P
 
@@ -536,3 +313,20 @@ def evaluate(mech, u: np.ndarray, ascl, want_K: bool):
         return f, None, None
     K_ff, K_fp = pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])
     return f, K_ff, K_fp
+
+
+def _cached_dispatchers():
+    """Every cached numba function of the kernels and the point laws (for the stale-cache check)."""
+    import inspect
+
+    from .materials import _jit, active, mooney_rivlin, neo_hookean, point, trans_iso, uncoupled
+
+    mods = [_jit, active, mooney_rivlin, neo_hookean, point, trans_iso, uncoupled, sys.modules[__name__]]
+    out = []
+    for m in mods:
+        out += [f for _, f in inspect.getmembers(m) if isinstance(f, numba.core.dispatcher.Dispatcher)
+                and f.py_func.__module__ == m.__name__ and type(f._cache).__name__ != "NullCache"]
+    return out, [m.__file__ for m in mods]
+
+
+drop_stale_caches(*_cached_dispatchers())

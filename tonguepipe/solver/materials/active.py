@@ -5,14 +5,22 @@ refl·λ̃ < l0. λ̃ = J^(-1/3)|F a0| is the deviatoric fibre stretch, a the cu
 * coupled ``active_contraction`` (FEBio's default class): σ = T a⊗a; FEBio's tangent (λ̃T′ − 2T) a⊗a⊗a⊗a,
   or with ``consistent=True`` the exact linearisation + (T − λ̃T′/3) (a⊗a)⊗I (not major-symmetric).
 * ``uncoupled active_contraction``: σ = (1/J) dev(T a⊗a) with its consistent tangent.
+
+``point_active`` is the same law at one point for the numba element kernels (Voigt D); the numpy functions
+are the reference the tests check it against.
 """
 
 from __future__ import annotations
 
-import numpy as np
+import math
 
+import numpy as np
+from numba import njit
+
+from . import layout as L
+from ._jit import JIT, VI, VJ, kd
 from .tensors import I3, dyad, scal, scal4, sym_outer
-from .trans_iso import fibre_kinematics, fibre_like_dev
+from .trans_iso import fibre_kinematics, fibre_like_dev, point_fibre_like
 
 
 def tension(lt, ascl, Tmax, ca0, camax, beta, l0, refl):
@@ -46,3 +54,33 @@ def uncoupled(F, a0, ascl, Tmax, ca0, camax, beta, l0, refl):
     J, lt, a = fibre_kinematics(F, a0)
     T, dT = tension(lt, ascl, Tmax, ca0, camax, beta, l0, refl)
     return fibre_like_dev(T, lt * dT - 2.0 * T, a, J)
+
+
+@njit(**JIT)
+def point_active(lt, a, J, ascl, prm, want_D, s, D):
+    """Add the active stress and tangent at one point, given λ̃ and the current unit fibre a."""
+    Tmax = prm[L.TMAX]
+    ca0 = prm[L.CA0]
+    camax = prm[L.CAMAX]
+    if camax <= 0.0:
+        camax = ca0
+    beta = prm[L.BETA]
+    dl = prm[L.REFL] * lt - prm[L.L0]
+    if ascl > 0.0 and dl >= 0.0:
+        r2 = (camax / ca0) ** 2
+        E = math.expm1(beta * dl)
+        T = Tmax * ascl * E / (E + r2)
+        dT = Tmax * ascl * beta * prm[L.REFL] * (E + 1.0) * r2 / ((E + r2) * (E + r2))
+        if prm[L.ACTIVE_UNCOUPLED] != 0.0:
+            point_fibre_like(T, lt * dT - 2.0 * T, a, J, want_D, s, D)
+        else:
+            for i in range(3):
+                for j in range(3):
+                    s[i, j] += T * a[i] * a[j]
+            if want_D:
+                cA = lt * dT - 2.0 * T
+                cI = (T - lt * dT / 3.0) if prm[L.ACTIVE_CONSISTENT] != 0.0 else 0.0
+                for I in range(6):
+                    Aij = a[VI[I]] * a[VJ[I]]
+                    for M in range(6):
+                        D[I, M] += cA * Aij * a[VI[M]] * a[VJ[M]] + cI * Aij * kd(VI[M], VJ[M])

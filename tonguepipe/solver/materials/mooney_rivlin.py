@@ -3,12 +3,17 @@
 W̃ = c1 (Ĩ1 − 3) + c2 (Ĩ2 − 3); σ̃ = (2/J) dev[(c1 + c2 Ĩ1) B̃ − c2 B̃²];
 𝕔̃ = −(2/3)(σ̃⊗I + I⊗σ̃) + (4/(3J)) W_C (𝕀 − I⊗I/3) + 𝕔_w (exact tangent of W̃).
 F is (..., 3, 3); c1, c2 in MPa (scalars or (...) arrays).
+
+``point_dev`` is the same law at one point for the numba element kernels (Voigt D, FEBio's order); the
+numpy functions are the reference the tests check it against.
 """
 
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
+from ._jit import JIT, VI, VJ, kd
 from .tensors import I3, I4, IxI, dev, dyad, odot, scal, scal4, trace
 
 
@@ -52,3 +57,56 @@ def dev_tangent(F: np.ndarray, c1, c2) -> np.ndarray:
         + scal4(4.0 / (9.0 * J) * CWWC) * IxI
     )
     return -2.0 / 3.0 * (dyad(s, Ib) + dyad(Ib, s)) + scal4(4.0 / (3.0 * J) * WC) * (I4 - IxI / 3.0) + cw
+
+
+@njit(**JIT)
+def point_dev(F, J, c1, c2, want_D, s, D, w):
+    """Add σ̃ (3×3) into s and 𝕔̃ (Voigt 6×6) into D at one point; w is (≥5, 3, 3) scratch."""
+    Bt = w[0]
+    Bt2 = w[1]
+    sd = w[2]
+    M = w[3]
+    f = J ** (-2.0 / 3.0)
+    for i in range(3):
+        for j in range(3):
+            Bt[i, j] = f * (F[i, 0] * F[j, 0] + F[i, 1] * F[j, 1] + F[i, 2] * F[j, 2])
+    for i in range(3):
+        for j in range(3):
+            Bt2[i, j] = Bt[i, 0] * Bt[0, j] + Bt[i, 1] * Bt[1, j] + Bt[i, 2] * Bt[2, j]
+    I1 = Bt[0, 0] + Bt[1, 1] + Bt[2, 2]
+    I2 = 0.5 * (I1 * I1 - (Bt2[0, 0] + Bt2[1, 1] + Bt2[2, 2]))
+    a = c1 + c2 * I1
+    trT = (a * I1 - c2 * (Bt2[0, 0] + Bt2[1, 1] + Bt2[2, 2])) / 3.0
+    for i in range(3):
+        for j in range(3):
+            sd[i, j] = 2.0 / J * (a * Bt[i, j] - c2 * Bt2[i, j] - trT * kd(i, j))
+            s[i, j] += sd[i, j]
+    if not want_D:
+        return
+    for i in range(3):
+        for j in range(3):
+            M[i, j] = c2 * (I1 * Bt[i, j] - Bt2[i, j])
+    WC = c1 * I1 + 2.0 * c2 * I2
+    a1 = 4.0 / (3.0 * J) * WC
+    a2 = 4.0 * c2 / J
+    a3 = 4.0 / (3.0 * J)
+    a4 = 4.0 / (9.0 * J) * 2.0 * c2 * I2
+    for I in range(6):
+        i = VI[I]
+        j = VJ[I]
+        dij = kd(i, j)
+        for L in range(I, 6):
+            k = VI[L]
+            l = VJ[L]
+            dkl = kd(k, l)
+            i4 = 0.5 * (kd(i, k) * kd(j, l) + kd(i, l) * kd(j, k))
+            v = (
+                -2.0 / 3.0 * (sd[i, j] * dkl + dij * sd[k, l])
+                + a1 * (i4 - dij * dkl / 3.0)
+                + a2 * (Bt[i, j] * Bt[k, l] - 0.5 * (Bt[i, k] * Bt[j, l] + Bt[i, l] * Bt[j, k]))
+                - a3 * (M[i, j] * dkl + dij * M[k, l])
+                + a4 * dij * dkl
+            )
+            D[I, L] += v
+            if L != I:
+                D[L, I] += v

@@ -4,13 +4,21 @@ Fibre function s(λ̃) = λ̃ dF2/dλ̃ of the deviatoric fibre stretch λ̃ = J
 0 below 1, c3 (exp(c4(λ̃−1)) − 1) on [1, lam_max), c5 λ̃ + c6 above (c6 makes s continuous).
 σ̃_f = (1/J) dev(s a⊗a) with a the current unit fibre. ``effective_c3`` applies FEBio 4.6+'s c3 = 0 rule
 (c3 := c5/c4·exp(−c4(lam_max − 1)); 0/0 gives NaN exactly as FEBio does).
+
+``point_fibre_like`` / ``point_fibre`` are the same law at one point for the numba element kernels (Voigt D);
+the numpy functions are the reference the tests check them against.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 from scipy.special import expi
 
+from . import layout as L
+from ._jit import JIT, VI, VJ, kd
 from .tensors import I3, I4, IxI, dev, dyad, scal, scal4, sym_outer
 
 
@@ -79,3 +87,55 @@ def fibre_dev(F, a0, c3, c4, c5, lam_max):
     J, lt, a = fibre_kinematics(F, a0)
     s, cn = fibre_s_cn(lt, c3, c4, c5, lam_max)
     return fibre_like_dev(s, cn, a, J)
+
+
+@njit(**JIT)
+def point_fibre_like(sf, cn, a, J, want_D, s, D):
+    """Add (1/J) dev(sf a⊗a) into s and its consistent deviatoric tangent into D (cn = λ̃ sf′ − 2 sf)."""
+    for i in range(3):
+        for j in range(3):
+            s[i, j] += sf / J * (a[i] * a[j] - kd(i, j) / 3.0)
+    if not want_D:
+        return
+    for I in range(6):
+        i = VI[I]
+        j = VJ[I]
+        Aij = a[i] * a[j]
+        dij = kd(i, j)
+        for M in range(I, 6):
+            k = VI[M]
+            l = VJ[M]
+            Akl = a[k] * a[l]
+            dkl = kd(k, l)
+            i4 = 0.5 * (kd(i, k) * kd(j, l) + kd(i, l) * kd(j, k))
+            AI = Aij * dkl + dij * Akl
+            v = (cn * (Aij * Akl - AI / 3.0 + dij * dkl / 9.0) + 2.0 * sf / 3.0 * (i4 + dij * dkl / 3.0 - AI)) / J
+            D[I, M] += v
+            if M != I:
+                D[M, I] += v
+
+
+@njit(**JIT)
+def point_fibre(F, J, a0, prm, want_D, s, D, av):
+    """Passive exp-linear fibre at one point; leaves the current unit fibre a in av and returns λ̃."""
+    for i in range(3):
+        av[i] = F[i, 0] * a0[0] + F[i, 1] * a0[1] + F[i, 2] * a0[2]
+    lam = math.sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2])
+    for i in range(3):
+        av[i] = av[i] / lam
+    lt = J ** (-1.0 / 3.0) * lam
+    c3 = prm[L.C3]
+    c4 = prm[L.C4]
+    c5 = prm[L.C5]
+    lm = prm[L.LAM_MAX]
+    if lt >= 1.0:
+        c6 = c3 * (math.exp(c4 * (lm - 1.0)) - 1.0) - c5 * lm
+        if lt < lm:
+            e = math.exp(c4 * (lt - 1.0))
+            sf = c3 * (e - 1.0)
+            cn = c3 * (2.0 + e * (c4 * lt - 2.0))
+        else:
+            sf = c5 * lt + c6
+            cn = -c5 * lt - 2.0 * c6
+        point_fibre_like(sf, cn, av, J, want_D, s, D)
+    return lt

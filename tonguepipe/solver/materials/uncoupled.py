@@ -3,12 +3,18 @@
 W = W̃(C̃) + U(J); σ = p I + σ̃ with p = U′(J); 𝕔 = 𝕔̃ + p (I⊗I − 2𝕀) + J U″(J) I⊗I.
 ``pressure_model`` is FEBio's enum, by name or number: 0 "default" K/2 (ln J)², 1 "NIKE3D",
 2 "Abaqus", 3 "Abaqus (GOH)". All functions take J (...) and K (MPa) and are vectorised.
+
+``point_dU``, ``point_ddU`` and ``point_add_pressure`` are the same at one point for the numba kernels.
 """
 
 from __future__ import annotations
 
-import numpy as np
+import math
 
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
 from .tensors import I3, I4, IxI, scal, scal4
 
 PRESSURE_MODELS = {"default": 0, "nike3d": 1, "abaqus": 2, "abaqus (goh)": 3, "abaqus(goh)": 3}
@@ -64,3 +70,38 @@ def add_pressure(sigma_dev, c_dev, J, K, model: int = 0):
     sigma = sigma_dev + scal(p) * I3
     c = c_dev + scal4(p) * (IxI - 2.0 * I4) + scal4(J * ddU(J, K, model)) * IxI
     return sigma, c
+
+
+@njit(**JIT)
+def point_dU(J, K, pm):
+    """p = U′(J) at one point (pm = pressure model code)."""
+    if pm == 0:
+        return K * math.log(J) / J
+    if pm == 1 or pm == 3:
+        return 0.5 * K * (J - 1.0 / J)
+    return K * (J - 1.0)
+
+
+@njit(**JIT)
+def point_ddU(J, K, pm):
+    """U″(J) at one point."""
+    if pm == 0:
+        return K * (1.0 - math.log(J)) / (J * J)
+    if pm == 1 or pm == 3:
+        return 0.5 * K * (1.0 + 1.0 / (J * J))
+    return K
+
+
+@njit(**JIT)
+def point_add_pressure(p, Jupp, want_D, s, D):
+    """σ += p I; 𝕔 += p (I⊗I − 2𝕀) + Jupp I⊗I (Voigt D)."""
+    for i in range(3):
+        s[i, i] += p
+    if not want_D:
+        return
+    for I in range(3):
+        for M in range(3):
+            D[I, M] += p + Jupp
+        D[I, I] -= 2.0 * p
+    for I in range(3, 6):
+        D[I, I] -= p
