@@ -22,6 +22,7 @@ auto time stepper) for spec-4.0 and spec-2.5 decks.
   -silent      no screen output (an input error is still reported on stderr, one line)
   -nosplash    no banner
   -noconfig, -config file   accepted and ignored (FEBio's febio.xml)
+  -task=test   FEBio's TestSuite task (what FEBio's test runner passes): the same solve
   -h, --help   this text
 
 Exit status: 0 = N O R M A L   T E R M I N A T I O N, 1 = input error or E R R O R   T E R M I N A T I O N.
@@ -51,6 +52,11 @@ def parse_args(argv: list[str]) -> dict:
             opts["nosplash"] = True
         elif a == "-noconfig":
             pass
+        elif a.startswith("-task="):
+            # FEBio's TestSuite runner calls febio4 with -task=test: the ordinary solve (FEBio's test task
+            # only adds a solution-norm record when the deck has none, which changes no answer)
+            if a != "-task=test":
+                raise UsageError(f"unsupported task {a[6:]!r} (only -task=test)")
         elif a.startswith("-"):
             raise UsageError(f"unknown option {a}")
         elif opts["input"] is None:
