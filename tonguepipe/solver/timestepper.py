@@ -179,9 +179,9 @@ class Analysis:
         eps = abs(t_end) * 1e-7 if t_end != 0 else 1e-12
         dt = c.step_size
         must = _must_points(model, ts, t, t_end)
-        if ts is not None:
-            dt = min(max(dt, ts.dtmin), self._dtmax(ts, t))
         dt_prev = dt
+        if ts is not None:   # FEBio's AutoTimeStep(0) at the start of a step: dtmin/dtmax clamps
+            dt, dt_prev = self._next_dt(ts, 0, dt, dt, t, announce=False)
         if ts is not None:
             dt = self._clip_must(must, t, dt, eps, announce=False)
         retries = 0
@@ -255,22 +255,33 @@ class Analysis:
             return self.model.load_curves[ts.dtmax_lc].value(t)
         return ts.dtmax
 
-    def _next_dt(self, ts: TimeStepperSettings, niter: int, dt: float, dt_prev: float, t: float):
+    def _next_dt(self, ts: TimeStepperSettings, niter: int, dt: float, dt_prev: float, t: float, *,
+                 announce: bool = True):
+        """FEBio's FETimeStepController::AutoTimeStep: a dtmin or dtmax that is not > 0 sets no bound
+        (a must-point curve can give dtmax(t) = 0)."""
         dtmax = self._dtmax(ts, t)
-        dtn = dt_prev
+        dtn = max(dt_prev, ts.dtmin)
         if ts.dtforce:
             dtn = dtmax
         elif niter > 0:
             scale = math.sqrt(ts.opt_iter / niter)
             if scale >= 1:
                 dtn = dtn + (dtmax - dtn) * min(0.2, scale - 1)
-                dtn = min(dtn, 5.0 * dt_prev, dtmax)
+                dtn = min(dtn, 5.0 * dt_prev)
             else:
                 dtn = dtn - (dtn - ts.dtmin) * (1.0 - scale)
-                dtn = min(max(dtn, ts.dtmin), dtmax)
-        if dtn > dt:
+                if ts.dtmin > 0:
+                    dtn = max(dtn, ts.dtmin)
+            if dtmax > 0:
+                dtn = min(dtn, dtmax)
+        else:
+            if ts.dtmin > 0:
+                dtn = max(dtn, ts.dtmin)
+            if dtmax > 0:
+                dtn = min(dtn, dtmax)
+        if announce and dtn > dt:
             self.log.write(f"\nAUTO STEPPER: increasing time step, dt = {dtn:g}\n\n")
-        elif dtn < dt:
+        elif announce and dtn < dt:
             self.log.write(f"\nAUTO STEPPER: decreasing time step, dt = {dtn:g}\n\n")
         return dtn, dtn
 
