@@ -87,7 +87,9 @@ def run_deck(deck: Path, work: Path, timeout: float) -> dict:
     if log.exists():
         status, counts = _read_counters(log)
         if status:
-            reason = "" if status == "Normal" else _reason(proc.stderr) or "error termination"
+            internal = re.search(r"^Internal error: (.*)$", log.read_text(errors="replace"), re.M)
+            reason = ("" if status == "Normal" else internal.group(1) if internal
+                      else _reason(proc.stderr) or "error termination")
             return {"status": status, "counts": counts, "wall": wall, "reason": reason}
     if proc.returncode != 0 and "Traceback" in proc.stderr:
         last = proc.stderr.strip().splitlines()[-1]

@@ -160,7 +160,7 @@ def test_reader_spec40_and_25_give_the_same_model(tmp_path):
 
 @pytest.mark.parametrize("mutate, needle", [
     (lambda s: s.replace("</Material>", ""), "malformed XML"),
-    (lambda s: s.replace('type="Mooney-Rivlin"', 'type="Ogden"'), "unknown material type 'Ogden'"),
+    (lambda s: s.replace('type="Mooney-Rivlin"', 'type="no such law"'), "unknown material type 'no such law'"),
     (lambda s: re.sub(r'(<elem id="1">)\d+', r'\g<1>99', s, count=1), "missing node 99"),
     (lambda s: s.replace("<SolidDomain name=\"cube\" mat=\"m\"/>",
                          "<SolidDomain name=\"cube\" mat=\"m\" type=\"ut4-solid\"><alpha>1.5</alpha>"

@@ -51,6 +51,9 @@ def build_domains(model: FEModel):
     out = []
     for d in model.domains:
         md = model.materials[d.material]
+        if md.kind == "law":
+            out.append(_law_domain(model, d, md))
+            continue
         p = dict(md.params)
         p.pop("density", None)
         active = None
@@ -66,6 +69,22 @@ def build_domains(model: FEModel):
                           fibres=fibres, formulation=d.formulation, ut4_alpha=d.ut4_alpha,
                           ut4_iso_stab=d.ut4_iso_stab, ut4_node_fibre=node_fibre))
     return out
+
+
+def _law_domain(model: FEModel, d, md):
+    """A domain of a numpy-framework law, with the element axes and fibre data its valuators read."""
+    from .materials.build import build_law
+    from .mechanics import Domain
+
+    try:
+        law = build_law(md.tree, model.curve_value)
+    except ValueError as exc:
+        raise FebInputError(f"material {md.name!r}: {exc}") from None
+    axes = d.mat_axis
+    if axes is None and d.uniform_axis is not None:
+        axes = np.broadcast_to(d.uniform_axis, (len(d.conn), 3, 3))
+    return Domain(name=d.name, elem_type=d.elem_type, conn=d.conn, material=law, formulation=d.formulation,
+                  ut4_alpha=d.ut4_alpha, ut4_iso_stab=d.ut4_iso_stab, axes=axes, elem_fibres=d.fibres)
 
 
 def _ut4_node_fibre(d, md) -> np.ndarray:

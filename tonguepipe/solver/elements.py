@@ -63,6 +63,15 @@ def natural_gradients(elem_type: str, xi: np.ndarray) -> np.ndarray:
     raise ValueError(f"unsupported element type {elem_type!r} (tet4, hex8)")
 
 
+def shape_values(elem_type: str) -> np.ndarray:
+    """N_a at the Gauss points of the element's rule: (ngp, nen)."""
+    xi, _ = gauss_rule(elem_type)
+    if elem_type == "tet4":
+        r, s_, t = xi[:, 0], xi[:, 1], xi[:, 2]
+        return np.stack([1.0 - r - s_ - t, r, s_, t], axis=1)
+    return 0.125 * np.prod(1.0 + _HEX_NODES[None, :, :] * xi[:, None, :], axis=2)
+
+
 def nodes_per_element(elem_type: str) -> int:
     """4 for tet4, 8 for hex8."""
     return {"tet4": 4, "hex8": 8}[elem_type]

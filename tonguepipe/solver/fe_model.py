@@ -102,13 +102,29 @@ class NodalLoad:
 
 
 @dataclass
+class MatNode:
+    """A ``<material>`` (or one of its properties: a sub-material, fibre, axes, ...) as read.
+
+    ``params`` maps a parameter to (value, load-curve id or None), the value being a float, an int, a
+    tuple (vectors, id lists) or a string (enums); ``props`` maps a property to its nodes in deck order.
+    ``where`` is ``file:line`` for messages.
+    """
+
+    type: str
+    tag: str
+    params: dict = field(default_factory=dict)
+    props: dict = field(default_factory=dict)
+    where: str = ""
+
+
+@dataclass
 class MaterialDef:
     """A material as read: FEBio's type, its parameters, fibre and active-contraction properties."""
 
     mat_id: int
     name: str
-    kind: str                          # "mooney-rivlin" | "trans-iso-mooney-rivlin" | "neo-hookean"
-    params: dict[str, float]
+    kind: str                          # "mooney-rivlin" | "trans-iso-mooney-rivlin" | "neo-hookean" | "law"
+    params: dict[str, float]           # the tongue laws' parameters as given (kind != "law")
     fibre: np.ndarray | None = None    # (3,) constant fibre (type="vector"), local coordinates
     fibre_user: bool = False           # type="user"/"map": per-element ElementData expected
     active: dict[str, float] | None = None
@@ -116,6 +132,7 @@ class MaterialDef:
     ascl: float = 0.0
     ascl_lc: int | None = None
     sourceline: int | None = None
+    tree: MatNode | None = None        # the whole material as read (every kind; "law" is built from it)
 
 
 @dataclass

@@ -288,7 +288,7 @@ def evaluate(mech, u: np.ndarray, ascl, want_K: bool):
     pat = mech.pattern
     data = np.zeros(pat.nnz_ff + pat.nnz_fp if want_K else 0)
     for di, d in enumerate(mech.domains):
-        if "ut4" in d._prep:  # UT4 domains: numpy path (node stars)
+        if "ut4" in d._prep or "law" in d._prep:  # UT4 (node stars) and numpy laws: the numpy path
             mech._add_domain_numpy(di, x, ascl, want_K, f, data)
             continue
         cmap = pat.combined_map(di) if want_K else np.zeros((1, 1), np.int32)

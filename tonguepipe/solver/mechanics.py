@@ -37,6 +37,7 @@ from scipy import sparse
 from . import elements
 from .elements import NegativeJacobian
 from .materials import response, trans_iso, uncoupled
+from .materials.base import Law, Points
 from .materials.tensors import dev, to_voigt6
 
 __all__ = ["ActiveSpec", "MaterialSpec", "Domain", "Mechanics", "NegativeJacobian"]
@@ -91,6 +92,8 @@ class Domain:
     ut4_alpha: float = 0.05
     ut4_iso_stab: bool = False
     ut4_node_fibre: np.ndarray | None = None
+    axes: np.ndarray | None = None          # law domains: (m, 3, 3) element local axes (mat_axis), or None
+    elem_fibres: np.ndarray | None = None   # law domains: (m, 3) fiber ElementData (type="user"/"map")
     _prep: dict = field(default_factory=dict, repr=False, compare=False)
 
 
@@ -103,6 +106,10 @@ def _check_domain(d: Domain, n_nodes: int) -> None:
         raise ValueError(f"domain {d.name!r}: conn must be (m, {nen}), got {d.conn.shape}")
     if d.conn.size and (d.conn.min() < 0 or d.conn.max() >= n_nodes):
         raise ValueError(f"domain {d.name!r}: node index out of range 0..{n_nodes - 1}")
+    if is_law(d.material):
+        if d.material.uncoupled and not d.material.param("k", 0.0) > 0:
+            raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
+        return
     if d.material.kind not in response.KINDS:
         raise ValueError(f"domain {d.name!r}: unknown material kind {d.material.kind!r}")
     if response.is_uncoupled(d.material) and not d.material.k > 0:
@@ -233,6 +240,7 @@ class Mechanics:
             backend = "numba" if _kernels_available() else "numpy"
         self.backend = backend
         self.domains = list(domains)
+        self.time = (0.0, 0.0)      # (t, dt) of the evaluations: set_time()
         for d in self.domains:
             _check_domain(d, n)
             self._prepare(d)
@@ -241,8 +249,8 @@ class Mechanics:
         self.n_free = len(self.free_dofs)
         self.n_prescribed = len(self.prescribed_dofs)
         self.symmetric = not any(
-            d.material.active is not None and d.material.active.consistent_tangent and not d.material.active.uncoupled
-            for d in self.domains
+            not is_law(d.material) and d.material.active is not None and d.material.active.consistent_tangent
+            and not d.material.active.uncoupled for d in self.domains
         )
         extra = [(d._prep["ut4"].pair_rows, d._prep["ut4"].pair_cols) for d in self.domains if "ut4" in d._prep]
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
@@ -257,6 +265,9 @@ class Mechanics:
         conn = np.ascontiguousarray(d.conn, dtype=np.int64)
         G, w0 = elements.reference_gradients(self.X[conn], d.elem_type)
         mat = d.material
+        if is_law(mat):
+            self._prepare_law(d, conn, G, w0)
+            return
         unc = response.is_uncoupled(mat)
         a0 = None
         if mat.kind == "trans-iso-mooney-rivlin":
@@ -272,6 +283,80 @@ class Mechanics:
         }
         if d._prep["formulation"] == "ut4":
             d._prep["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
+
+    def _prepare_law(self, d: Domain, conn, G, w0) -> None:
+        """A domain of a numpy law: the point data its valuators read, its history state."""
+        law = d.material
+        m, ngp = w0.shape
+        Xe = self.X[conn]
+        N = elements.shape_values(d.elem_type)
+        rep = np.repeat(np.arange(m), ngp)
+        P = {
+            "conn": conn, "G": np.ascontiguousarray(G), "w0": np.ascontiguousarray(w0), "a0": None,
+            "formulation": elements.resolve_formulation(d.formulation, d.elem_type, law.uncoupled),
+            "law": law, "Xe": Xe[rep], "X0": np.einsum("qa,mai->mqi", N, Xe).reshape(-1, 3),
+            "Q": None if d.axes is None else np.ascontiguousarray(d.axes[rep]),
+            "fib": None if d.elem_fibres is None else np.ascontiguousarray(d.elem_fibres[rep]),
+            "state": {}, "F_prev": np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy(),
+        }
+        if law.uncoupled:
+            P["k"] = law.param("k", 0.0)
+            P["pm"] = uncoupled.pressure_model_code(law.node.params.get("pressure_model", ("default",))[0])
+        d._prep = P
+        if P["formulation"] == "ut4":
+            P["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
+        pts = self._points(d, P["F_prev"])
+        for sub in law.walk():
+            if sub.has_state:
+                sub.init_state(pts)
+
+    def _points(self, d: Domain, F: np.ndarray, *, nodal: bool = False) -> Points:
+        """The material points of a law domain at F (m·ngp, 3, 3); ``nodal``: UT4 node points (no geometry)."""
+        P = d._prep
+        t, dt = self.time
+        if nodal:
+            return Points(F, t=t, dt=dt, state={})
+        return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
+                      F_prev=P["F_prev"])
+
+    def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
+        """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""
+        law = d.material
+        s, c = law.stress_tangent(self._points(d, F, nodal=nodal), want_K)
+        if deviatoric or not law.uncoupled:
+            return s, c
+        P = d._prep
+        J = np.linalg.det(F)
+        if not want_K:
+            return s + uncoupled.dU(J, P["k"], P["pm"])[..., None, None] * np.eye(3), None
+        return uncoupled.add_pressure(s, c, J, P["k"], P["pm"])
+
+    def set_time(self, t: float, dt: float) -> None:
+        """The time and step of the next evaluations (laws with time, rate or history)."""
+        self.time = (float(t), float(dt))
+
+    def commit(self, u) -> None:
+        """A step converged at u: history laws store their state, rate laws the deformation (F_prev)."""
+        x = self.X + self._check_u(u)
+        for d in self.domains:
+            P = d._prep
+            if "law" not in P:
+                continue
+            F = elements.deformation_gradient(x[P["conn"]], P["G"]).reshape(-1, 3, 3)
+            pts = self._points(d, F)
+            for sub in d.material.walk():
+                if sub.has_state:
+                    sub.commit(pts)
+            P["F_prev"] = F
+
+    def history(self) -> list:
+        """The committed history of the law domains (to carry into a Mechanics of the next analysis step)."""
+        return [(d._prep.get("state"), d._prep.get("F_prev")) for d in self.domains]
+
+    def restore_history(self, history: list) -> None:
+        for d, (state, F_prev) in zip(self.domains, history, strict=True):
+            if "law" in d._prep and state is not None:
+                d._prep["state"], d._prep["F_prev"] = state, F_prev
 
     def _ascl(self, ascl, di: int, m: int) -> np.ndarray:
         a = 0.0 if ascl is None else ascl[di]
@@ -298,21 +383,30 @@ class Mechanics:
         flat = F.reshape(-1, 3, 3)
         a0f = None if a0 is None else a0.reshape(-1, 3)
         ascf = asc.reshape(-1)
-        spec = _EffectiveSpec(mat, P["c3eff"])
+        law = "law" in P
+        spec = None if law else _EffectiveSpec(mat, P["c3eff"])
         K_dil = None
         if P["formulation"] == "three-field":
-            sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
+            if law:
+                sd, cd = self._law_response(d, flat, want_K, deviatoric=True)
+                k = P["k"]
+            else:
+                sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
+                k = mat.k
             V = w0.sum(axis=1)
             Jbar = dv.sum(axis=1) / V
-            pbar = uncoupled.dU(Jbar, mat.k, P["pm"])
+            pbar = uncoupled.dU(Jbar, k, P["pm"])
             sigma = sd.reshape(m, ngp, 3, 3) + elements.pressure_stress(pbar)
             c = None
             if want_K:
                 c = cd.reshape(m, ngp, 3, 3, 3, 3) + elements.pressure_tangent_three_field(pbar)
                 gh = np.einsum("mqai,mq->mai", g, dv)
-                K_dil = (uncoupled.ddU(Jbar, mat.k, P["pm"]) / V, gh)
+                K_dil = (uncoupled.ddU(Jbar, k, P["pm"]) / V, gh)
         else:
-            sigma, c = response.total(spec, flat, a0f, ascf, tangent=want_K)
+            if law:
+                sigma, c = self._law_response(d, flat, want_K, deviatoric=False)
+            else:
+                sigma, c = response.total(spec, flat, a0f, ascf, tangent=want_K)
             sigma = sigma.reshape(m, ngp, 3, 3)
             c = None if c is None else c.reshape(m, ngp, 3, 3, 3, 3)
         s_int, c_int = sigma, c
@@ -365,7 +459,10 @@ class Mechanics:
             a0 = P["a0"][first] if d.ut4_node_fibre is None else np.broadcast_to(
                 np.asarray(d.ut4_node_fibre, float) / np.linalg.norm(d.ut4_node_fibre), (len(first), 3))
         asc = self._ascl(ascl, di, len(d.conn))[first]
-        sigma, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, asc, tangent=want_K)
+        if "law" in P:
+            sigma, c = self._law_response(d, F, want_K, deviatoric=False, nodal=True)
+        else:
+            sigma, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, asc, tangent=want_K)
         alpha = float(d.ut4_alpha)
         if d.ut4_iso_stab:
             s_n = sigma - alpha * dev(sigma)
@@ -414,7 +511,7 @@ class Mechanics:
         x = self.X + u
         out = []
         for di in range(len(self.domains)):
-            if self.backend == "numba" and "ut4" not in self.domains[di]._prep:
+            if self.backend == "numba" and not _numpy_only(self.domains[di]):
                 _, _, J, sigma = self._kernels.domain_arrays(self, di, x, ascl, False)
             else:
                 r = self._domain_numpy(di, x, ascl, want_K=False)
@@ -432,6 +529,16 @@ class _EffectiveSpec:
 
     def __getattr__(self, name):
         return getattr(self._spec, name)
+
+
+def is_law(material) -> bool:
+    """A numpy-framework law (materials.base.Law) rather than a MaterialSpec of the numba fast path."""
+    return isinstance(material, Law)
+
+
+def _numpy_only(d: Domain) -> bool:
+    """Domains the numba kernels do not handle: UT4 (node stars) and numpy laws."""
+    return "ut4" in d._prep or "law" in d._prep
 
 
 def _kernels_available() -> bool:

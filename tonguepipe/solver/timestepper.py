@@ -129,7 +129,10 @@ class Analysis:
         key = masks.key()
         if key != self._mech_key:
             kw = {"backend": self.backend} if self.backend != "auto" else {}
+            history = None if self.mech is None else self.mech.history()
             self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            if history is not None:
+                self.mech.restore_history(history)   # history materials carry over into the next step
             lin = self.make_linear_solver(step.control.solver.linear_solver,
                                           getattr(self.mech, "symmetric", True))
             self.solver = NewtonSolver(self.mech, step.control.solver, lin, self.log,
@@ -194,8 +197,10 @@ class Analysis:
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
                                   reform_now=c.solver.reform_each_time_step or prev_failed)
+            self.mech.set_time(t_new, t_new - t)
             out = solver.solve_step(problem)
             if out.converged:
+                self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
                 u = out.u
                 t = t_new

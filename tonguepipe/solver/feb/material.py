@@ -1,25 +1,23 @@
-"""``<Material>``: FEBio's material types, their parameters, fibre and active-contraction properties
-(``FEBioMaterialSection3``)."""
+"""``<Material>``: any registered FEBio material, read generically from the class registry
+(``materials/registry.py``) as FEBio's ``FEBioMaterialSection3`` reads any class through its parameter
+list: parameters (with ``lc`` load curves, checked against FEBio's admissible ranges) and properties (nested
+materials, ``fiber`` and ``mat_axis`` valuators, active contraction, ...), recursively.
+
+The three laws of the tongue model (Mooney-Rivlin, trans iso Mooney-Rivlin with a constant or mapped fibre,
+neo-Hookean) with constant parameters also fill the fields of the numba fast path (``MaterialDef.kind``,
+``params``, ``fibre``, ``active``); every other material is ``kind="law"`` and is built from its tree.
+"""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..fe_model import MaterialDef
-from .xml import check_attrs, children, fail, text, to_float, to_vector
+from ..fe_model import MaterialDef, MatNode
+from ..materials import registry
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_int, to_vector, where
 
-MATERIAL_KINDS = {
-    "mooney-rivlin": "mooney-rivlin",
-    "trans iso mooney-rivlin": "trans-iso-mooney-rivlin",
-    "neo-hookean": "neo-hookean",
-}
-MATERIAL_PARAMS = {
-    "mooney-rivlin": {"c1", "c2", "k", "pressure_model", "density"},
-    "trans-iso-mooney-rivlin": {"c1", "c2", "c3", "c4", "c5", "lam_max", "k", "pressure_model",
-                                "density"},
-    "neo-hookean": {"E", "v", "density"},
-}
-ACTIVE_PARAMS = {"ascl", "Tmax", "ca0", "camax", "beta", "l0", "refl"}
+TONGUE_KINDS = {"Mooney-Rivlin": "mooney-rivlin", "trans iso Mooney-Rivlin": "trans-iso-mooney-rivlin",
+                "neo-Hookean": "neo-hookean"}
 PRESSURE_MODELS = {"default": "default", "0": "default", "nike3d": "NIKE3D", "1": "NIKE3D",
                    "abaqus": "Abaqus", "2": "Abaqus", "abaqus (goh)": "Abaqus (GOH)",
                    "3": "Abaqus (GOH)"}
@@ -35,80 +33,128 @@ def read_section(r, ctx, el) -> None:
 def _material(r, ctx, el) -> None:
     check_attrs(ctx, el, {"id", "name", "type"})
     ftype = (el.get("type") or "").strip()
-    kind = MATERIAL_KINDS.get(ftype.lower())
-    if kind is None:
-        raise fail(ctx, el, f"unknown material type {ftype!r} "
-                            f"(supported: Mooney-Rivlin, trans iso Mooney-Rivlin, neo-Hookean)")
-    mat_id = int(el.get("id", len(r.materials) + 1))
+    ci = _lookup(ftype, ("elastic", "uncoupled"))
+    if ci is None:
+        raise fail(ctx, el, f"unknown material type {ftype!r}")
+    try:
+        mat_id = int(el.get("id", len(r.materials) + 1))
+    except ValueError:
+        raise fail(ctx, el, f"bad material id {el.get('id')!r}") from None
     name = el.get("name") or f"Material{mat_id}"
-    md = MaterialDef(mat_id=mat_id, name=name, kind=kind, params={}, sourceline=el.sourceline)
-    allowed = MATERIAL_PARAMS[kind]
-    for ch in children(el):
-        t = ch.tag
-        if t in allowed:
-            if ch.get("lc") is not None:
-                raise fail(ctx, ch, "a load curve on this material parameter is not supported")
-            if t == "pressure_model":
-                pm = PRESSURE_MODELS.get(text(ch).lower())
-                if pm is None:
-                    raise fail(ctx, ch, f"unknown pressure_model {text(ch)!r}")
-                md.params[t] = pm  # type: ignore[assignment]
-            else:
-                md.params[t] = to_float(ctx, ch)
-        elif t == "fiber" and kind == "trans-iso-mooney-rivlin":
-            _fiber(r, ctx, ch, md)
-        elif t == "active_contraction" and kind == "trans-iso-mooney-rivlin":
-            _active(r, ctx, ch, md)
-        else:
-            raise fail(ctx, ch, f"unrecognized tag for material type {ftype!r}")
-    if kind == "trans-iso-mooney-rivlin" and md.fibre is None and not md.fibre_user:
-        if r.spec == "4.0":
-            raise fail(ctx, el, "trans iso Mooney-Rivlin needs to have property fiber")
-        md.fibre = np.array([1.0, 0.0, 0.0])
-    if kind != "neo-hookean" and md.params.get("k", 0.0) <= 0:
+    node = read_node(r, ctx, el, ci)
+    if ci.category == "uncoupled" and not node.params.get("k", (0.0, None))[0] > 0:
         raise fail(ctx, el, "the bulk modulus k must be > 0")
+    md = MaterialDef(mat_id=mat_id, name=name, kind="law", params={}, sourceline=el.sourceline, tree=node)
+    _tongue_fields(r, md, node)
     if name in r.materials:
         raise fail(ctx, el, f"duplicate material name {name!r}")
     r.materials[name] = md
     r.mat_by_id[mat_id] = name
 
 
-def _fiber(r, ctx, el, md: MaterialDef) -> None:
-    ftype = el.get("type", "vector")
-    if ftype == "vector":
-        vec = [c for c in children(el) if c.tag == "vector"]
-        for c in children(el):
-            if c.tag != "vector":
-                raise fail(ctx, c, "unsupported fiber setting")
-        md.fibre = to_vector(ctx, vec[0]) if vec else to_vector(ctx, el)
-    elif ftype in ("user", "map"):
-        for c in children(el):
-            if c.tag != "map":
-                raise fail(ctx, c, "unsupported fiber setting")
-            r.fibre_maps[md.name or ""] = text(c)
-        md.fibre_user = True
-    else:
-        raise fail(ctx, el, f"unsupported fiber type {ftype!r} (vector, user)")
+def _lookup(type_name: str, categories) -> registry.ClassInfo | None:
+    if "mat3" in categories:
+        params = registry.MAT3.get(type_name)
+        return None if params is None else registry.ClassInfo(type_name, "mat3", "valuators:Mat3", params)
+    ci = registry.info(type_name)
+    return ci if ci is not None and ci.category in categories else None
 
 
-def _active(r, ctx, el, md: MaterialDef) -> None:
-    atype = el.get("type", "active_contraction")
-    if atype == "active_contraction":
-        md.active_uncoupled = False
-    elif atype == "uncoupled active_contraction":
-        md.active_uncoupled = True
-    else:
-        raise fail(ctx, el, f"unsupported active contraction class {atype!r}")
-    md.active = {}
+def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
+    """One registered class at ``el``: its parameters and (recursively) its properties."""
+    node = MatNode(type=ci.name, tag=el.tag, where=where(ctx, el))
     for ch in children(el):
-        if ch.tag not in ACTIVE_PARAMS:
-            raise fail(ctx, ch, "unrecognized active_contraction parameter")
-        if ch.tag == "ascl":
-            md.ascl = to_float(ctx, ch)
-            if ch.get("lc") is not None:
-                md.ascl_lc = int(ch.get("lc"))
-                r.curve_refs.append((ctx, ch, md.ascl_lc))
+        t = ch.tag
+        if t in ci.params:
+            if t in node.params:
+                raise fail(ctx, ch, f"parameter {t!r} given twice")
+            node.params[t] = _param(r, ctx, ch, ci.params[t])
+        elif t in ci.props:
+            prop = ci.props[t]
+            sub_type = ch.get("type") or prop.default_type or t
+            sub = _lookup(sub_type, prop.categories)
+            if sub is None:
+                raise fail(ctx, ch, f"unsupported {t} type {sub_type!r} of material type {ci.name!r}")
+            check_attrs(ctx, ch, {"type", "name", "id"})
+            if t in node.props and not prop.many:
+                raise fail(ctx, ch, f"property {t!r} given twice")
+            sub_node = read_node(r, ctx, ch, sub)
+            if sub.category in ("vec3", "mat3") and not children(ch) and text(ch) and sub.name == "vector":
+                # spec 2.5 and older decks: <fiber type="vector">1,0,0</fiber>
+                sub_node.params["vector"] = (tuple(to_vector(ctx, ch)), None)
+            node.props.setdefault(t, []).append(sub_node)
         else:
-            if ch.get("lc") is not None:
-                raise fail(ctx, ch, "only ascl may carry a load curve")
-            md.active[ch.tag] = to_float(ctx, ch)
+            raise fail(ctx, ch, f"unrecognized tag for material type {ci.name!r}")
+    for t, prop in ci.props.items():
+        if prop.required and t not in node.props:
+            if t == "fiber" and r.spec == "2.5":        # spec 2.5: the fibre defaults to the x axis
+                node.props[t] = [MatNode(type="vector", tag="fiber", where=node.where,
+                                         params={"vector": ((1.0, 0.0, 0.0), None)})]
+                continue
+            raise fail(ctx, el, f"{ci.name} needs to have property {t}")
+    return node
+
+
+def _param(r, ctx, el, p: registry.Param):
+    """(value, lc) of one parameter element, checked against FEBio's range."""
+    if el.get("type") is not None:
+        raise fail(ctx, el, f"parameter of type {el.get('type')!r} (mapped or math values) is not supported")
+    check_attrs(ctx, el, {"lc"} if p.curve else set())
+    lc = r.lc_attr(ctx, el)
+    if p.kind == "float":
+        v = to_float(ctx, el)
+    elif p.kind == "int":
+        v = to_int(ctx, el)
+    elif p.kind == "bool":
+        v = to_bool(ctx, el)
+    elif p.kind == "enum":
+        v = PRESSURE_MODELS.get(text(el).lower()) if p.enums == registry.PRESSURE_MODELS else (
+            text(el) if text(el) in p.enums else None)
+        if v is None:
+            raise fail(ctx, el, f"unknown {el.tag} {text(el)!r} (one of: {', '.join(p.enums)})")
+    elif p.kind == "vec3":
+        v = tuple(to_vector(ctx, el))
+    elif p.kind == "ints":
+        try:
+            v = tuple(int(x) for x in text(el).replace(" ", "").split(","))
+        except ValueError:
+            raise fail(ctx, el, f"expected comma-separated integers, got {text(el)!r}") from None
+        if len(v) != len(p.default):
+            raise fail(ctx, el, f"expected {len(p.default)} integers, got {text(el)!r}")
+    else:
+        v = text(el)
+    bad = p.check(v)
+    if bad is not None:
+        raise fail(ctx, el, f"{el.tag} must be {bad}, got {text(el)!r}")
+    return v, lc
+
+
+def _tongue_fields(r, md: MaterialDef, node: MatNode) -> None:
+    """The fast-path fields of a tongue law with constant parameters and a constant or mapped fibre."""
+    kind = TONGUE_KINDS.get(node.type)
+    if kind is None or any(lc is not None for _, lc in node.params.values()):
+        return
+    fibre = fibre_user = None
+    if kind == "trans-iso-mooney-rivlin":
+        (fib,) = node.props["fiber"]
+        if fib.type == "vector":
+            fibre = np.asarray(fib.params.get("vector", ((1.0, 0.0, 0.0), None))[0], dtype=float)
+        elif fib.type in ("user", "map"):
+            fibre_user = True
+            if "map" in fib.params:
+                r.fibre_maps[md.name] = fib.params["map"][0]
+        else:
+            return
+        act = node.props.get("active_contraction")
+        if act:
+            (a,) = act
+            if any(lc is not None for k, (_, lc) in a.params.items() if k != "ascl"):
+                return
+            md.active = {k: float(v) for k, (v, _) in a.params.items() if k != "ascl"}
+            md.active_uncoupled = a.type == "uncoupled active_contraction"
+            if "ascl" in a.params:
+                md.ascl, md.ascl_lc = float(a.params["ascl"][0]), a.params["ascl"][1]
+    md.kind = kind
+    md.params = {k: (v if k == "pressure_model" else float(v)) for k, (v, _) in node.params.items()}
+    md.fibre = fibre
+    md.fibre_user = bool(fibre_user)

@@ -14,6 +14,7 @@ import numpy as np
 from numba import njit
 
 from ._jit import JIT, VI, VJ, kd
+from .base import Law
 from .tensors import I3, I4, IxI, dev, dyad, odot, scal, scal4, trace
 
 
@@ -110,3 +111,17 @@ def point_dev(F, J, c1, c2, want_D, s, D, w):
             D[I, L] += v
             if L != I:
                 D[L, I] += v
+
+
+class MooneyRivlin(Law):
+    """``Mooney-Rivlin`` as a law of the numpy framework (sub-materials, parameters on load curves)."""
+
+    uncoupled = True
+
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2 = self.value("c1", mp), self.value("c2", mp)
+        s = dev_stress(mp.F, c1, c2)
+        return s, (dev_tangent(mp.F, c1, c2) if want_c else None)
+
+    def energy(self, mp):
+        return energy(mp.F, self.value("c1", mp), self.value("c2", mp))

@@ -14,6 +14,7 @@ import numpy as np
 from numba import njit
 
 from ._jit import JIT, kd
+from .base import Law
 from .tensors import I3, I4, IxI, scal, scal4, trace
 
 
@@ -58,3 +59,14 @@ def point_stress_tangent(F, J, mu, lmb, want_D, s, D):
             D[I, I] += m2
         for I in range(3, 6):
             D[I, I] = 0.5 * m2
+
+
+class NeoHookean(Law):
+    """``neo-Hookean`` as a law of the numpy framework."""
+
+    def stress_tangent(self, mp, want_c=True):
+        s, c = stress_tangent(mp.F, self.value("E", mp), self.value("v", mp))
+        return s, (c if want_c else None)
+
+    def energy(self, mp):
+        return energy(mp.F, self.value("E", mp), self.value("v", mp))

@@ -72,3 +72,38 @@ def scal(x: np.ndarray) -> np.ndarray:
 def scal4(x: np.ndarray) -> np.ndarray:
     """Broadcast a (...) scalar against (..., 3, 3, 3, 3)."""
     return np.asarray(x)[..., None, None, None, None]
+
+
+# --- FEBio's tens4ds building blocks, by FEBio's names (FECore/tens4ds.hpp), so laws read as FEBio's do
+def dyad1s(A: np.ndarray, B: np.ndarray | None = None) -> np.ndarray:
+    """FEBio dyad1s: A⊗A, or A⊗B + B⊗A."""
+    return dyad(A, A) if B is None else dyad(A, B) + dyad(B, A)
+
+
+def dyad4s(A: np.ndarray, B: np.ndarray | None = None) -> np.ndarray:
+    """FEBio dyad4s: A⊙A, or A⊙B + B⊙A."""
+    return odot(A, A) if B is None else odot(A, B) + odot(B, A)
+
+
+def ddot44(C: np.ndarray, D: np.ndarray) -> np.ndarray:
+    """(C : D)_ijkl = C_ijmn D_mnkl."""
+    return np.einsum("...ijmn,...mnkl->...ijkl", C, D)
+
+
+def ddots(C: np.ndarray, D: np.ndarray) -> np.ndarray:
+    """FEBio ddots: C:D + D:C."""
+    return ddot44(C, D) + ddot44(D, C)
+
+
+def trace4(C: np.ndarray) -> np.ndarray:
+    """FEBio tens4ds::tr: C_iijj, shape (...)."""
+    return np.einsum("...iijj->...", C)
+
+
+def deviatoric_tangent(c: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """The deviatoric spatial tangent of an uncoupled law from the tangent c and stress s of its fictitious
+    (distortional) part, as FEBio's uncoupled laws write it:
+    c − ⅓(c:I⊗I + I⊗I:c − I⊗I tr(c)/3) + ⅔((𝕀 − I⊗I/3) tr s − (dev s ⊗ I + I ⊗ dev s))."""
+    Ib = np.broadcast_to(I3, s.shape)
+    return (c - (ddots(c, IxI) - scal4(trace4(c) / 3.0) * IxI) / 3.0
+            + 2.0 / 3.0 * (scal4(trace(s)) * (I4 - IxI / 3.0) - dyad1s(dev(s), Ib)))

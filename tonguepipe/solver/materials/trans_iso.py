@@ -19,6 +19,7 @@ from scipy.special import expi
 
 from . import layout as L
 from ._jit import JIT, VI, VJ, kd
+from .base import Law
 from .tensors import I3, I4, IxI, dev, dyad, scal, scal4, sym_outer
 
 
@@ -139,3 +140,59 @@ def point_fibre(F, J, a0, prm, want_D, s, D, av):
             cn = -c5 * lt - 2.0 * c6
         point_fibre_like(sf, cn, av, J, want_D, s, D)
     return lt
+
+
+class TransIsoMooneyRivlin(Law):
+    """``trans iso Mooney-Rivlin`` as a law of the numpy framework: any fibre valuator, parameters on load
+    curves, active contraction whose ascl is read at the time of the evaluation."""
+
+    uncoupled = True
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
+        act = node.props.get("active_contraction")
+        self.active = build.law(act[0]) if act else None
+
+    def fibre_direction(self, mp) -> np.ndarray:
+        """a0 = Q · unit(fiber) per point (FEBio's FEElasticFiberMaterial::FiberVector)."""
+        f = self.fiber(mp)
+        f = f / np.linalg.norm(f, axis=1, keepdims=True)
+        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
+
+    def stress_tangent(self, mp, want_c=True):
+        from . import mooney_rivlin
+
+        v = {k: self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                  ("c5", 0.0), ("lam_max", 1.0))}
+        F = mp.F
+        a0 = self.fibre_direction(mp)
+        s = mooney_rivlin.dev_stress(F, v["c1"], v["c2"])
+        c = mooney_rivlin.dev_tangent(F, v["c1"], v["c2"]) if want_c else None
+        c3 = effective_c3(v["c3"], v["c4"], v["c5"], v["lam_max"])
+        sf, cf = fibre_dev(F, a0, c3, v["c4"], v["c5"], v["lam_max"])
+        s = s + sf
+        c = None if c is None else c + cf
+        if self.active is not None:
+            sa, ca = self.active.stress_tangent(mp, a0)
+            s = s + sa
+            c = None if c is None else c + ca
+        return s, c
+
+    def children(self):
+        return [] if self.active is None else [self.active]
+
+
+class ActiveContraction(Law):
+    """FEBio's ``active_contraction`` (coupled, the default) and ``uncoupled active_contraction`` as a
+    property of trans iso Mooney-Rivlin (materials/active.py)."""
+
+    def stress_tangent(self, mp, a0):
+        from . import active
+
+        args = [self.value(k, mp, d) for k, d in (("Tmax", 1.0), ("ca0", 1.0), ("camax", 0.0), ("beta", 0.0),
+                                                   ("l0", 0.0), ("refl", 0.0))]
+        ascl = np.full(mp.n, self.value("ascl", mp))
+        if self.name == "uncoupled active_contraction":
+            return active.uncoupled(mp.F, a0, ascl, *args)
+        return active.coupled(mp.F, a0, ascl, *args)

@@ -1,0 +1,140 @@
+"""Verification of the numpy material laws (materials/registry.py), as test_solver_physics verifies the tongue
+laws: each law's stress derives from its strain energy (finite differences), its tangent is the linearisation
+of its stress (the FD Oldroyd rate of τ = Jσ equals J𝕔:d), it is objective (σ(RF) = RσRᵀ, 𝕔 rotates) and
+the reference state is stress free. Uncoupled laws are checked with their U(J) added (k of the case).
+
+Every case is a material as the deck reader builds it (type, parameters, properties), so a law enters this
+file with one line in CASES.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tonguepipe.solver.fe_model import MatNode
+from tonguepipe.solver.materials import uncoupled
+from tonguepipe.solver.materials.base import Points
+from tonguepipe.solver.materials.build import Builder
+from tonguepipe.solver.materials.tensors import I3, ddot4
+
+RNG = np.random.default_rng(18)
+
+
+def node(type_, props=None, **params) -> MatNode:
+    """A MatNode as read from a deck: params name=value, props name=[MatNode, ...]."""
+    return MatNode(type=type_, tag="material", params={k: (v, None) for k, v in params.items()},
+                   props=dict(props or {}), where="test")
+
+
+def vec(x, y, z) -> MatNode:
+    return node("vector", vector=(x, y, z))
+
+
+def angles(theta, phi, tag="mat_axis") -> MatNode:
+    n = node("angles", theta=theta, phi=phi)
+    n.tag = tag
+    return n
+
+
+CASES = {
+    "Ogden": node("Ogden", k=20.0, c1=0.6, m1=2.5, c2=-0.2, m2=-1.5, c3=0.1, m3=4.0),
+    "Ogden unconstrained": node("Ogden unconstrained", cp=5.0, c1=0.6, m1=2.5, c2=0.3, m2=-2.0),
+    "Mooney-Rivlin (law)": node("Mooney-Rivlin", k=10.0, c1=0.4, c2=0.1),
+    "neo-Hookean (law)": node("neo-Hookean", E=1.0, v=0.3),
+    "trans iso Mooney-Rivlin (law, angles fibre)": node(
+        "trans iso Mooney-Rivlin", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0, c1=0.4, c2=0.1, c3=0.2,
+        c4=3.0, c5=4.0, lam_max=1.1),
+}
+
+
+def build(n: MatNode):
+    return Builder(lambda lc, t: 1.0).law(n)
+
+
+def random_F(scale=0.2):
+    while True:
+        F = I3 + scale * RNG.standard_normal((3, 3))
+        if np.linalg.det(F) > 0.3:
+            return F
+
+
+def total(law, n, F, want_c=True):
+    """σ and 𝕔 of the displacement formulation (the pressure of an uncoupled law with the case's k)."""
+    F = np.asarray(F)[None] if np.ndim(F) == 2 else F
+    mp = Points(F, X0=np.zeros((len(F), 3)), Xe=np.zeros((len(F), 8, 3)))
+    s, c = law.stress_tangent(mp, want_c)
+    if law.uncoupled:
+        k = n.params["k"][0]
+        J = np.linalg.det(F)
+        if want_c:
+            s, c = uncoupled.add_pressure(s, c, J, k, 0)
+        else:
+            s = s + uncoupled.dU(J, k, 0)[:, None, None] * I3
+    return s, c
+
+
+def energy(law, n, F):
+    mp = Points(F[None], X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3)))
+    w = law.energy(mp)[0]
+    if law.uncoupled:
+        w = w + uncoupled.U(np.linalg.det(F), n.params["k"][0], 0)
+    return float(w)
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_stress_derives_from_energy(name):
+    n = CASES[name]
+    law = build(n)
+    try:
+        energy(law, n, I3)
+    except NotImplementedError:
+        pytest.skip(f"{name}: no strain energy")
+    h = 1e-6
+    for _ in range(3):
+        F = random_F()
+        dW = np.empty((3, 3))
+        for i in range(3):
+            for j in range(3):
+                E = np.zeros((3, 3))
+                E[i, j] = h
+                dW[i, j] = (energy(law, n, F + E) - energy(law, n, F - E)) / (2 * h)
+        sigma_fd = dW @ F.T / np.linalg.det(F)
+        sigma = total(law, n, F, want_c=False)[0][0]
+        np.testing.assert_allclose(sigma, sigma_fd, atol=1e-7 * max(1.0, np.abs(sigma).max()))
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_tangent_is_the_linearisation_of_the_stress(name):
+    n = CASES[name]
+    law = build(n)
+    h = 1e-6
+    for _ in range(3):
+        F = random_F()
+        s, c = total(law, n, F)
+        s, c = s[0], c[0]
+        J = np.linalg.det(F)
+        tau = J * s
+        l = RNG.standard_normal((3, 3))
+        Fp, Fm = (I3 + h * l) @ F, (I3 - h * l) @ F
+        dtau = (np.linalg.det(Fp) * total(law, n, Fp, False)[0][0]
+                - np.linalg.det(Fm) * total(law, n, Fm, False)[0][0]) / (2 * h)
+        lhs = dtau - l @ tau - tau @ l.T
+        rhs = J * ddot4(c, 0.5 * (l + l.T))
+        assert np.abs(lhs - rhs).max() <= 1e-6 * max(1.0, np.abs(lhs).max()), name
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_objectivity_and_stress_free_reference(name):
+    n = CASES[name]
+    law = build(n)
+    F = random_F()
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    s, c = total(law, n, F)
+    sr, cr = total(law, n, R @ F)
+    np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-10 * np.abs(s).max())
+    np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
+                               atol=1e-10 * np.abs(c).max())
+    s0 = total(law, n, I3, want_c=False)[0]
+    assert np.abs(s0).max() < 1e-12

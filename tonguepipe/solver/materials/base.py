@@ -1,0 +1,120 @@
+"""The numpy material framework: a law evaluates Cauchy stress and FEBio's spatial tangent on a stack of
+material points; composite laws (mixtures, viscoelastic, damage, prestrain) call the laws inside them.
+
+A law is built from a :class:`~tonguepipe.solver.fe_model.MatNode` (the deck's ``<material>`` element as
+read) by :func:`tonguepipe.solver.materials.build.build_law`. The points carry everything FEBio's material
+point offers a law: F and J, the local axes Q of the parent (FEBio's ``GetLocalCS``: the element's
+``mat_axis`` times every enclosing material's own ``mat_axis``), the reference position of each point and the
+reference nodes of its element (for generated fibres), the time and step of the evaluation, and the
+committed history of each law that keeps one.
+
+Uncoupled laws (``uncoupled = True``, FEBio's FEUncoupledMaterial) return the deviatoric stress σ̃ and
+tangent 𝕔̃; the element adds the pressure U′(J) (or the three-field p̄) with the top-level k and
+pressure_model. Shapes: F (N, 3, 3), σ (N, 3, 3), 𝕔 (N, 3, 3, 3, 3), Voigt order is FEBio's.
+
+History (``has_state``): the law reads its committed state from ``mp.state[self]`` (the values at the end of
+the last converged step) and ``commit(mp)`` writes the new state after a step converged, as FEBio's
+material points update at the start of the next step (a failed attempt commits nothing, so a retry starts
+from the same state, as FEBio's restore from its dump).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .tensors import I3
+
+
+class Points:
+    """A stack of N material points of one domain (see the module docstring)."""
+
+    def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, Q: np.ndarray | None = None,
+                 X0: np.ndarray | None = None, Xe: np.ndarray | None = None, fibre: np.ndarray | None = None,
+                 t: float = 0.0, dt: float = 0.0, state: dict | None = None,
+                 F_prev: np.ndarray | None = None):
+        self.F = F
+        self.J = np.linalg.det(F) if J is None else J
+        self.n = len(F)
+        self.Q = np.broadcast_to(I3, F.shape) if Q is None else Q
+        self.X0 = X0            # (N, 3) reference position of each point (FEBio m_r0)
+        self.Xe = Xe            # (N, nen, 3) reference coordinates of each point's element nodes
+        self.fibre = fibre      # (N, 3) the domain's fiber ElementData at each point (type="user"/"map")
+        self.t = t
+        self.dt = dt
+        self.state = {} if state is None else state
+        self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
+
+    def derive(self, **changes) -> Points:
+        """The same points with some fields replaced (e.g. a sub-law's F or axes)."""
+        new = object.__new__(Points)
+        new.__dict__.update(self.__dict__)
+        if "F" in changes and "J" not in changes:
+            changes["J"] = np.linalg.det(changes["F"])
+        new.__dict__.update(changes)
+        return new
+
+
+class Law:
+    """Base of the numpy laws. Subclasses set ``uncoupled`` and implement ``stress_tangent``."""
+
+    uncoupled = False
+    has_state = False
+
+    def __init__(self, node, build):
+        self.node = node
+        self.name = node.type
+        self._curve = build.curve   # lc id, t -> value
+        self.axis = None        # the law's own mat_axis valuator (None: the parent's axes)
+        if "mat_axis" in node.props:
+            self.axis = build.valuator(node.props["mat_axis"][0], "mat_axis")
+
+    # -- parameters ---------------------------------------------------------------------------
+    def param(self, name: str, default: float | None = None) -> float:
+        """A constant parameter (its load curve, if any, is read with ``value``)."""
+        p = self.node.params.get(name)
+        if p is None:
+            if default is None:
+                raise KeyError(name)
+            return float(default)
+        return float(p[0])
+
+    def value(self, name: str, mp: Points, default: float = 0.0) -> float:
+        """A parameter at the time of the evaluation: nominal × lc(t) when it carries a load curve."""
+        p = self.node.params.get(name)
+        if p is None:
+            return float(default)
+        v, lc = p
+        return float(v) if lc is None else float(v) * self._curve(lc, mp.t)
+
+    # -- geometry -----------------------------------------------------------------------------
+    def local_axes(self, mp: Points) -> np.ndarray:
+        """FEBio's GetLocalCS: the parent's axes times this law's own mat_axis."""
+        if self.axis is None:
+            return mp.Q
+        return mp.Q @ self.axis(mp)
+
+    # -- the law ------------------------------------------------------------------------------
+    def stress_tangent(self, mp: Points, want_c: bool = True):
+        raise NotImplementedError
+
+    def stress(self, mp: Points) -> np.ndarray:
+        return self.stress_tangent(mp, False)[0]
+
+    def energy(self, mp: Points) -> np.ndarray:
+        """Strain energy density per reference volume (the tests derive the stress from it)."""
+        raise NotImplementedError(f"{self.name}: no strain energy")
+
+    def init_state(self, mp: Points) -> None:
+        """Put the state at the reference configuration into ``mp.state`` (history laws)."""
+
+    def commit(self, mp: Points) -> None:
+        """Store the state of the converged step (history laws)."""
+
+    def children(self) -> list[Law]:
+        return []
+
+    def walk(self):
+        """This law and every law inside it."""
+        yield self
+        for c in self.children():
+            yield from c.walk()

@@ -1,0 +1,33 @@
+"""Build the numpy law of a material tree as read (``fe_model.MatNode``) from the class registry."""
+
+from __future__ import annotations
+
+import importlib
+
+from . import registry
+from .base import Law
+from .valuators import Mat3, Vec3
+
+
+class Builder:
+    """Instantiates laws and valuators; ``curve(lc, t)`` evaluates the model's load curves."""
+
+    def __init__(self, curve):
+        self.curve = curve
+
+    def law(self, node) -> Law:
+        ci = registry.info(node.type)
+        if ci is None or ci.category in ("vec3", "mat3"):
+            raise ValueError(f"{node.where}: no law for material type {node.type!r}")
+        module, cls = ci.impl.split(":")
+        law = getattr(importlib.import_module(f"{__package__}.{module}"), cls)(node, self)
+        law.uncoupled = ci.category == "uncoupled" if ci.category in ("elastic", "uncoupled") else law.uncoupled
+        return law
+
+    def valuator(self, node, kind: str):
+        return Mat3(node) if kind == "mat_axis" else Vec3(node)
+
+
+def build_law(node, curve) -> Law:
+    """The law of a top-level material."""
+    return Builder(curve).law(node)

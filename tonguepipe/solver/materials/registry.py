@@ -1,0 +1,127 @@
+"""FEBio's material classes that the solver reads: type name, category, parameters (defaults and FEBio's
+admissible ranges, from the classes' ADD_PARAMETER lines) and properties (nested materials, fibre and axes
+valuators, ...), and where the law is implemented (imported only when a model is built).
+
+This is data, like FEBio's class registry: the deck reader (``feb/material.py``) reads any registered class
+generically and checks every parameter against its range; ``build.build_law`` instantiates the law.
+Categories: ``elastic`` (coupled solid), ``uncoupled`` (FEUncoupledMaterial: deviatoric part; the top level
+adds U(J) with its k), ``vec3`` (fibre valuators), ``mat3`` (mat_axis valuators), ``active`` (active
+contraction of trans iso Mooney-Rivlin).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Param:
+    """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
+
+    default: object = 0.0
+    kind: str = "float"          # float | int | bool | enum | vec3 | ints | str
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    ne: float | None = None
+    enums: tuple = ()
+    curve: bool = True           # may carry a load curve (FEBio: volatile parameters)
+
+    def check(self, v) -> str | None:
+        """None if v is admissible, else FEBio's range in words."""
+        if self.kind != "float" and self.kind != "int":
+            return None
+        if not math.isfinite(v):
+            return "a finite number"
+        if self.gt is not None and not v > self.gt:
+            return f"> {self.gt:g}" + (f" and < {self.lt:g}" if self.lt is not None else "")
+        if self.ge is not None and not v >= self.ge:
+            return f">= {self.ge:g}" + (f" and < {self.lt:g}" if self.lt is not None else
+                                        f" and <= {self.le:g}" if self.le is not None else "")
+        if self.lt is not None and not v < self.lt:
+            return f"< {self.lt:g}"
+        if self.le is not None and not v <= self.le:
+            return f"<= {self.le:g}"
+        if self.ne is not None and v == self.ne:
+            return f"!= {self.ne:g}"
+        return None
+
+
+@dataclass(frozen=True)
+class Prop:
+    """A property: the categories of the classes it takes, whether required, whether it repeats."""
+
+    categories: tuple
+    required: bool = True
+    many: bool = False
+    default_type: str | None = None   # the class when the tag has no type attribute
+
+
+@dataclass(frozen=True)
+class ClassInfo:
+    name: str
+    category: str
+    impl: str                          # "module:Class" inside tonguepipe.solver.materials
+    params: dict = field(default_factory=dict)
+    props: dict = field(default_factory=dict)
+
+
+PRESSURE_MODELS = ("default", "NIKE3D", "Abaqus", "Abaqus (GOH)")
+
+DENSITY = {"density": Param(1.0, curve=False)}
+UNCOUPLED = {**DENSITY, "k": Param(0.0, ge=0.0), "pressure_model": Param("default", kind="enum",
+                                                                         enums=PRESSURE_MODELS, curve=False)}
+MAT_AXIS = {"mat_axis": Prop(("mat3",), required=False)}
+FIBER = {"fiber": Prop(("vec3",), default_type="vector")}
+
+CLASSES: dict[str, ClassInfo] = {}
+
+
+def _register(name, category, impl, params=None, props=None):
+    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}))
+
+
+# --- valuators (FECore/FECore.cpp) -----------------------------------------------------------------
+_register("vector", "vec3", "valuators:Vec3", {"vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_register("local", "vec3", "valuators:Vec3", {"local": Param((0, 0), kind="ints", curve=False)})
+_register("angles", "vec3", "valuators:Vec3", {"theta": Param(0.0), "phi": Param(90.0)})
+_register("spherical", "vec3", "valuators:Vec3", {"center": Param((0.0, 0.0, 0.0), kind="vec3", curve=False),
+                                                   "vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_register("user", "vec3", "valuators:Vec3")
+_register("map", "vec3", "valuators:Vec3", {"map": Param("", kind="str", curve=False)})
+MAT3 = {
+    "vector": {"a": Param((1.0, 0.0, 0.0), kind="vec3", curve=False),
+               "d": Param((0.0, 1.0, 0.0), kind="vec3", curve=False)},
+    "angles": {"theta": Param(0.0), "phi": Param(90.0)},
+    "local": {"local": Param((0, 0, 0), kind="ints", curve=False)},
+}
+
+# --- the tongue model's laws (also the numba fast path) ---------------------------------------------
+_register("neo-Hookean", "elastic", "neo_hookean:NeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("Mooney-Rivlin", "uncoupled", "mooney_rivlin:MooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0)})
+_register("trans iso Mooney-Rivlin", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0)},
+          {**FIBER, "active_contraction": Prop(("active",), required=False,
+                                                default_type="active_contraction")})
+_ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
+           "l0": Param(0.0), "refl": Param(0.0)}
+_register("active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
+_register("uncoupled active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
+
+# --- hyperelastic families ----------------------------------------------------------------------
+_OGDEN = {**{f"c{i}": Param(0.0) for i in range(1, 7)}, **{f"m{i}": Param(1.0, ne=0.0) for i in range(1, 7)}}
+_register("Ogden", "uncoupled", "ogden:Ogden", {**UNCOUPLED, **_OGDEN})
+_register("Ogden unconstrained", "elastic", "ogden:OgdenUnconstrained", {**DENSITY, **_OGDEN, "cp": Param(0.0)})
+
+
+def info(type_name: str) -> ClassInfo | None:
+    return CLASSES.get(type_name)
+
+
+def known(category: str) -> list[str]:
+    return sorted(n for n, c in CLASSES.items() if c.category == category)
