@@ -175,7 +175,7 @@ class StepDef:
     control: ControlSettings
     fixed: list[FixedBC] = field(default_factory=list)
     prescribed: list[PrescribedBC] = field(default_factory=list)
-    loads: list[NodalLoad] = field(default_factory=list)
+    loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
 
 
 @dataclass
@@ -194,7 +194,7 @@ class FEModel:
     steps: list[StepDef]
     fixed: list[FixedBC] = field(default_factory=list)        # global (Boundary section)
     prescribed: list[PrescribedBC] = field(default_factory=list)
-    loads: list[NodalLoad] = field(default_factory=list)
+    loads: list = field(default_factory=list)         # NodalLoad and surface.SurfaceLoad
     outputs: list[OutputRequest] = field(default_factory=list)
     log_file: str | None = None        # <logfile file="..."> (main log override)
 

@@ -309,6 +309,7 @@ def evaluate(mech, u: np.ndarray, ascl, want_K: bool):
         nbad = int(bad.sum())
         if nbad:
             raise NegativeJacobian(nbad, d.name)
+    mech._add_surface_loads(x, want_K, f, data)
     if not want_K:
         return f, None, None
     K_ff, K_fp = pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])

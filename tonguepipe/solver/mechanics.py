@@ -224,6 +224,8 @@ class Mechanics:
         prescribed: np.ndarray | None = None,
         *,
         backend: str = "auto",
+        surface_facets: list[np.ndarray] = (),
+        curve=None,
     ):
         self.X = np.ascontiguousarray(X, dtype=float)
         n = len(self.X)
@@ -253,6 +255,10 @@ class Mechanics:
             and not d.material.active.uncoupled for d in self.domains
         )
         extra = [(d._prep["ut4"].pair_rows, d._prep["ut4"].pair_cols) for d in self.domains if "ut4" in d._prep]
+        for c in surface_facets:   # node pairs of the facets of follower surface loads
+            extra.append((np.repeat(c, c.shape[1], axis=1).ravel(), np.tile(c, (1, c.shape[1])).ravel()))
+        self.curve = curve         # lc id, t -> value (load curves of surface loads)
+        self.surface_loads: list = []
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
         if backend == "numba":
             from . import kernels
@@ -330,6 +336,27 @@ class Mechanics:
         if not want_K:
             return s + uncoupled.dU(J, P["k"], P["pm"])[..., None, None] * np.eye(3), None
         return uncoupled.add_pressure(s, c, J, P["k"], P["pm"])
+
+    def set_surface_loads(self, loads: list) -> None:
+        """The surface loads of the current step (their facets must have been given at construction)."""
+        self.surface_loads = list(loads)
+
+    def _add_surface_loads(self, x: np.ndarray, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+        """Surface loads enter as −f_ext in the internal force and with FEBio's K (−∂f_ext/∂x) in the
+        stiffness, so the Newton driver sees FEBio's residual R = f_nodal + f_surface − f_int."""
+        t = self.time[0]
+        for ld in self.surface_loads:
+            fe, Ke = ld.forces(self.X, x, self.curve, t, want_K)
+            np.add.at(f, ld.conn, -fe)
+            if Ke is None:
+                continue
+            nf, nen = ld.conn.shape
+            rows = np.repeat(ld.conn, nen, axis=1).ravel()
+            cols = np.tile(ld.conn, (1, nen)).ravel()
+            pos = self.pattern.pair_positions(rows, cols).reshape(nf, nen, nen, 3, 3)
+            blocks = np.transpose(Ke, (0, 1, 3, 2, 4))    # (nf, a, b, i, j)
+            ok = pos >= 0
+            np.add.at(data, pos[ok], blocks[ok])
 
     def set_time(self, t: float, dt: float) -> None:
         """The time and step of the next evaluations (laws with time, rate or history)."""
@@ -428,6 +455,7 @@ class Mechanics:
         data = np.zeros(pat.nnz_ff + pat.nnz_fp)
         for di in range(len(self.domains)):
             self._add_domain_numpy(di, x, ascl, want_K, f, data)
+        self._add_surface_loads(x, want_K, f, data)
         if not want_K:
             return f, None, None
         return (f,) + pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])
@@ -494,7 +522,8 @@ class Mechanics:
         return self._kernels.evaluate(self, u, ascl, True)
 
     def internal_force(self, u, ascl=None) -> np.ndarray:
-        """Internal nodal forces f_int (n_nodes, 3), N; raises NegativeJacobian."""
+        """Internal nodal forces f_int (n_nodes, 3), N, less the current step's surface loads; raises
+        NegativeJacobian."""
         u = self._check_u(u)
         if self.backend == "numpy":
             return self._evaluate_numpy(u, ascl, False)[0]

@@ -27,6 +27,7 @@ from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .newton import NewtonSolver, StepProblem
+from .surface import SurfaceLoad
 
 
 @dataclass
@@ -81,8 +82,15 @@ def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
     """(n_nodes, 3) external nodal forces at time t."""
     f = np.zeros((model.n_nodes, 3))
     for ld in model.loads + step.loads:
+        if isinstance(ld, SurfaceLoad):
+            continue      # follower loads: evaluated with the internal force (Mechanics)
         np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
     return f
+
+
+def surface_loads(model: FEModel, step: StepDef) -> list[SurfaceLoad]:
+    """The surface loads active in a step."""
+    return [ld for ld in model.loads + step.loads if isinstance(ld, SurfaceLoad)]
 
 
 def activation(model: FEModel, t: float) -> list[float]:
@@ -130,7 +138,9 @@ class Analysis:
         if key != self._mech_key:
             kw = {"backend": self.backend} if self.backend != "auto" else {}
             history = None if self.mech is None else self.mech.history()
-            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
+            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
+                                  surface_facets=facets, curve=self.model.curve_value, **kw)
             if history is not None:
                 self.mech.restore_history(history)   # history materials carry over into the next step
             lin = self.make_linear_solver(step.control.solver.linear_solver,
@@ -140,6 +150,7 @@ class Analysis:
             self._mech_key = key
         else:
             self.solver.s = step.control.solver
+        self.mech.set_surface_loads(surface_loads(self.model, step))
         return self.solver
 
     # ------------------------------------------------------------------ the run

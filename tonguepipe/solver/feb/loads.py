@@ -1,4 +1,9 @@
-"""``<Loads>``: nodal loads (``FEBioLoadsSection3``; spec 2.5's ``<nodal_load bc=..>``)."""
+"""``<Loads>``: nodal loads and surface loads (``FEBioLoadsSection3``; spec 2.5's ``<nodal_load bc=..>``).
+
+Surface loads (solver/surface.py): ``pressure`` (``<pressure lc>``, ``symmetric_stiffness``, ``linear``),
+``traction`` (``<scale lc>``, ``<traction>``, ``linear``) and ``force`` (``<scale lc>``, ``<force>``) on the
+tri3/quad4 facets of a ``<Surface>``; ``shell_bottom`` must be 0 (no shells).
+"""
 
 from __future__ import annotations
 
@@ -6,14 +11,17 @@ import numpy as np
 
 from ..fe_model import NodalLoad, StepDef
 from .boundary import DOF, nodeset_attr
-from .xml import children, fail, text, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_vector
 
 
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
     loads = step.loads if step else r.loads
     for ld in children(el):
+        if ld.tag == "surface_load" and r.spec == "4.0":
+            loads.extend(_surface_load(r, ctx, ld))
+            continue
         if ld.tag != "nodal_load":
-            raise fail(ctx, ld, "unsupported load (only nodal_load)")
+            raise fail(ctx, ld, "unsupported load (nodal_load, surface_load)")
         nodes = nodeset_attr(r, ctx, ld)
         value = np.zeros(3)
         lc = None
@@ -51,3 +59,52 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
         else:
             raise fail(ctx, ld, f"unsupported nodal_load type {ltype!r}")
         loads.append(NodalLoad(ld.get("name", "nodal_load"), nodes, value, lc))
+
+
+SURFACE_LOAD_SETTINGS = {
+    "pressure": {"pressure", "symmetric_stiffness", "linear", "shell_bottom"},
+    "traction": {"scale", "traction", "linear", "shell_bottom"},
+    "force": {"scale", "force", "shell_bottom"},
+}
+
+
+def _surface_load(r, ctx, ld) -> list:
+    """One <surface_load>: a SurfaceLoad per facet type of its surface."""
+    from ..surface import SurfaceLoad
+
+    check_attrs(ctx, ld, {"name", "surface", "type"})
+    kind = ld.get("type")
+    if kind not in SURFACE_LOAD_SETTINGS:
+        raise fail(ctx, ld, f"unsupported surface_load type {kind!r} (pressure, traction, force)")
+    sname = ld.get("surface")
+    if sname not in r.surface_facets:
+        raise fail(ctx, ld, f"unknown surface {sname!r}")
+    value = np.zeros(3) if kind != "pressure" else np.zeros(1)
+    scale, lc, linear, symmetric = 1.0, None, False, True
+    for ch in children(ld):
+        if ch.tag not in SURFACE_LOAD_SETTINGS[kind]:
+            raise fail(ctx, ch, f"unsupported {kind} load setting")
+        if ch.tag == "pressure":
+            value = np.array([to_float(ctx, ch)])
+            lc = r.lc_attr(ctx, ch)
+        elif ch.tag == "scale":
+            scale = to_float(ctx, ch)
+            lc = r.lc_attr(ctx, ch)
+        elif ch.tag in ("traction", "force"):
+            if ch.get("lc") is not None or ch.get("type") is not None:
+                raise fail(ctx, ch, f"a mapped or load-curved {ch.tag} vector is not supported (use <scale lc>)")
+            value = to_vector(ctx, ch)
+        elif ch.tag == "linear":
+            linear = to_bool(ctx, ch)
+        elif ch.tag == "symmetric_stiffness":
+            symmetric = to_bool(ctx, ch)
+        elif ch.tag == "shell_bottom" and to_bool(ctx, ch):
+            raise fail(ctx, ch, "shell_bottom loads are not supported (no shells)")
+    out = []
+    for ftype, ids in r.surface_facets[sname].items():
+        if ftype not in ("tri3", "quad4"):
+            sctx, sel = r.surface_where[sname]
+            raise fail(sctx, sel, f"surface {sname!r}: {ftype} facets cannot carry a surface load (tri3, quad4)")
+        conn = r.node_indices(ctx, ld, ids.ravel().tolist()).reshape(ids.shape)
+        out.append(SurfaceLoad(ld.get("name", kind), kind, ftype, conn, value, scale, lc, linear, symmetric))
+    return out

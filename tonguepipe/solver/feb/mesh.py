@@ -36,6 +36,7 @@ def _surface(r, ctx, el) -> None:
     name = el.get("name", "")
     r.surfaces.add(name)
     ids = []
+    facets: dict[str, list] = {}
     for f in children(el):
         if f.tag not in SURFACE_FACE_NODES:
             raise fail(ctx, f, f"unsupported surface facet {f.tag!r} "
@@ -47,7 +48,10 @@ def _surface(r, ctx, el) -> None:
         if len(nid) != SURFACE_FACE_NODES[f.tag]:
             raise fail(ctx, f, f"expected {SURFACE_FACE_NODES[f.tag]} node ids")
         ids.extend(nid)
+        facets.setdefault(f.tag, []).append(nid)
     r.surface_node_ids[name] = np.unique(np.array(ids, dtype=np.int64))
+    r.surface_facets[name] = {k: np.array(v, dtype=np.int64) for k, v in facets.items()}
+    r.surface_where[name] = (ctx, el)
 
 
 def surface_nodes(r, ctx, el, name: str) -> np.ndarray:

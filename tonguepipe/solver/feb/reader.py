@@ -66,6 +66,8 @@ class Reader:
         self.elemsets_ids: dict[str, np.ndarray] = {}  # name -> FEBio element ids
         self.surfaces: set[str] = set()
         self.surface_node_ids: dict[str, np.ndarray] = {}  # name -> FEBio node ids of its faces (unique)
+        self.surface_facets: dict[str, dict] = {}      # name -> {facet type: (nf, nen) FEBio node ids}
+        self.surface_where: dict[str, tuple] = {}      # name -> (ctx, element) for messages
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
         self.fibre_maps: dict[str, str] = {}           # material name -> fiber type="map" data name
         self.materials: dict[str, MaterialDef] = {}
