@@ -124,8 +124,10 @@ def test_loadcurve_linear_step_and_extensions():
     lin = LoadCurve(pts)
     assert lin.value(0.5) == pytest.approx(1.0)
     assert lin.value(-1) == 0.0 and lin.value(5) == 2.0          # constant extension
-    assert LoadCurve(pts, "step").value(0.5) == 0.0
-    assert LoadCurve(pts, "step").value(1.0) == 2.0
+    # FEBio's STEP takes the value of the next point (PointCurve::value; TestSuite mi35 depends on it)
+    assert LoadCurve(np.array([[0, 1], [1, 3], [2, 5]]), "step").value(0.5) == 3.0
+    assert LoadCurve(np.array([[0, 1], [1, 3], [2, 5]]), "step").value(1.0) == 5.0
+    assert LoadCurve(pts, "smooth step").value(0.5) == pytest.approx(1.0)
     ex = LoadCurve(pts, extend="extrapolate")
     assert ex.value(-1) == pytest.approx(-2.0) and ex.value(3) == pytest.approx(2.0)
     rep = LoadCurve(pts, extend="repeat")

@@ -45,7 +45,28 @@ CASES = {
     "trans iso Mooney-Rivlin (law, angles fibre)": node(
         "trans iso Mooney-Rivlin", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0, c1=0.4, c2=0.1, c3=0.2,
         c4=3.0, c5=4.0, lam_max=1.1),
+    "Veronda-Westmann": node("Veronda-Westmann", k=10.0, c1=0.3, c2=1.5),
+    "Arruda-Boyce": node("Arruda-Boyce", k=10.0, mu=0.5, N=4.0),
+    "Holmes-Mow": node("Holmes-Mow", E=1.0, v=0.3, beta=1.5),
+    "uncoupled Holmes-Mow": node("uncoupled Holmes-Mow", k=10.0, mu=0.4, beta=1.2),
+    # FEYeoh's stress misses the factor i+1 of ∂W̃/∂Ĩ1 beyond c1 (we reproduce FEBio): c1, c2 only here
+    "Yeoh (c1 only: FEBio's stress)": node("Yeoh", k=10.0, c1=0.5),
+    "orthotropic elastic": node("orthotropic elastic", {"mat_axis": [angles(30.0, 70.0)]}, E1=1.0, E2=2.0,
+                                E3=3.0, G12=0.6, G23=0.5, G31=0.4, v12=0.3, v23=0.2, v31=0.1),
+    "Fung orthotropic": node("Fung orthotropic", {"mat_axis": [angles(10.0, 80.0)]}, k=20.0, E1=1.0, E2=1.5,
+                             E3=1.2, G12=0.6, G23=0.5, G31=0.4, v12=0.2, v23=0.2, v31=0.2, c=1.0),
+    "Fung-ortho-compressible": node("Fung-ortho-compressible", E1=1.0, E2=1.5, E3=1.2, G12=0.6, G23=0.5,
+                                    G31=0.4, v12=0.2, v23=0.2, v31=0.2, c=1.0, k=5.0),
+    "isotropic elastic": node("isotropic elastic", E=1.0, v=0.3),
+    "isotropic Hencky (stress)": node("isotropic Hencky", E=1.0, v=0.3),
+    "coupled trans-iso Mooney-Rivlin": node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                            c1=0.4, c2=0.1, c3=0.2, c4=3.0, c5=4.0, lam_max=1.2, k=5.0),
+    "trans iso Veronda-Westmann": node(
+        "trans iso Veronda-Westmann", {"fiber": [angles(20.0, 50.0, "fiber")]}, k=10.0, c1=0.4, c2=1.1, c3=0.2,
+        c4=3.0, c5=4.0, lam_max=1.1),
 }
+# FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)"}
 
 
 def build(n: MatNode):
@@ -106,6 +127,8 @@ def test_stress_derives_from_energy(name):
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_tangent_is_the_linearisation_of_the_stress(name):
+    if name in INCONSISTENT_TANGENT:
+        pytest.skip(f"{name}: FEBio's tangent is not the linearisation (reproduced)")
     n = CASES[name]
     law = build(n)
     h = 1e-6

@@ -55,6 +55,7 @@ class SolverSettings:
     max_ups: int = 10                 # 0 = full Newton
     cmax: float = 1e5
     linear_solver: str = "auto"
+    log_solve: bool = False           # FEBio's logSolve: Aggarwal's log transform of the residual
 
 
 @dataclass

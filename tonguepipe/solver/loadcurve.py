@@ -1,13 +1,19 @@
-"""FEBio load curves (``<load_controller type="loadcurve">`` in spec 4.0, ``<loadcurve>`` in 2.5).
+"""FEBio load curves (``<load_controller type="loadcurve">`` in spec 4.0, ``<loadcurve>`` in 2.5), evaluated
+exactly as FEBio's PointCurve::value and ExtendValue (FECore/PointCurve.cpp).
 
-A curve is a sorted table of points (t_i, y_i) with an interpolation rule between the points and an
-extension rule outside [t_0, t_n]:
+A curve is a sorted table of points (t_i, y_i). At a time equal to the first or last x: that y. Inside, with
+n the first point whose x is greater than t (FEBio's binarySearch):
 
-* interpolate: ``LINEAR`` (piecewise linear), ``STEP`` (the value of the last point at or before t),
-  ``SMOOTH`` (cubic Hermite through the points with Catmull-Rom tangents; one-sided at the ends).
-* extend: ``CONSTANT`` (hold the end values), ``EXTRAPOLATE`` (continue the end segments linearly),
-  ``REPEAT`` (periodic), ``REPEAT OFFSET`` (periodic, each period shifted by y_n - y_0).
+* ``LINEAR``: y_{n-1} + (y_n − y_{n-1})(t − t_{n-1})/(t_n − t_{n-1});
+* ``STEP``: y_n (the value of the NEXT point: a step curve jumps at the start of each interval);
+* ``SMOOTH``: 2 points linear, 3 points the quadratic through them, more: the quadratic of the first three (first
+  interval) or last three (last interval) points, else the linear blend of the two quadratics through
+  (n−2, n−1, n) and (n−1, n, n+1);
+* ``SMOOTH STEP``: y_{n-1} + (y_n − y_{n-1}) w³ (10 − 15w + 6w²), w the position in the interval.
 
+Outside [t_0, t_N] (extend): ``CONSTANT`` holds the end values; ``EXTRAPOLATE`` continues the end segment
+(LINEAR), holds the ends (STEP, SMOOTH STEP) or continues the secant over the last 0.1 % of the range
+(SMOOTH); ``REPEAT`` shifts t by the period until inside; ``REPEAT OFFSET`` also adds the rise y_N − y_0 per period.
 FEBio scales a parameter as ``value × lc(t)``; the curve itself knows nothing of the parameter.
 """
 
@@ -17,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-INTERPOLATIONS = ("linear", "step", "smooth")
+INTERPOLATIONS = ("linear", "step", "smooth", "smooth step")
 EXTENSIONS = ("constant", "extrapolate", "repeat", "repeat offset")
 
 
@@ -52,56 +58,80 @@ class LoadCurve:
     def value(self, t: float) -> float:
         """The curve's value at time t (float)."""
         x, y = self.points[:, 0], self.points[:, 1]
-        if len(x) == 1:
+        N = len(x) - 1
+        if N == 0:
             return float(y[0])
-        t0, t1 = x[0], x[-1]
-        if t < t0 or t > t1:
-            if self.extend == "constant":
-                return float(y[0] if t < t0 else y[-1])
-            if self.extend == "extrapolate":
-                if t < t0:
-                    return float(y[0] + (t - t0) * _slope(x[0], x[1], y[0], y[1]))
-                return float(y[-1] + (t - t1) * _slope(x[-2], x[-1], y[-2], y[-1]))
-            period = t1 - t0
-            if period <= 0:
-                return float(y[-1])
-            k = np.floor((t - t0) / period)
-            tr = t - k * period
-            base = self._inside(tr)
-            if self.extend == "repeat offset":
-                base += k * (y[-1] - y[0])
-            return float(base)
+        if t == x[0]:
+            return float(y[0])
+        if t == x[N]:
+            return float(y[N])
+        if t < x[0] or t > x[N]:
+            return float(self._extend(t))
         return float(self._inside(t))
 
     def _inside(self, t: float) -> float:
         x, y = self.points[:, 0], self.points[:, 1]
-        i = int(np.searchsorted(x, t, side="right")) - 1
-        i = min(max(i, 0), len(x) - 2)
-        if self.interpolate == "step":
-            return float(y[i + 1] if t >= x[i + 1] else y[i])
-        h = x[i + 1] - x[i]
-        if h <= 0:
-            return float(y[i + 1])
-        s = (t - x[i]) / h
+        npts = len(x)
+        n = int(np.searchsorted(x, t, side="right"))      # FEBio's binarySearch: first x > t
         if self.interpolate == "linear":
-            return float(y[i] + s * (y[i + 1] - y[i]))
-        # smooth: cubic Hermite with Catmull-Rom tangents (one-sided differences at the ends)
-        m0 = _tangent(x, y, i)
-        m1 = _tangent(x, y, i + 1)
-        h00 = 2 * s**3 - 3 * s**2 + 1
-        h10 = s**3 - 2 * s**2 + s
-        h01 = -2 * s**3 + 3 * s**2
-        h11 = s**3 - s**2
-        return float(h00 * y[i] + h10 * h * m0 + h01 * y[i + 1] + h11 * h * m1)
+            return _lerp(t, x[n - 1], y[n - 1], x[n], y[n])
+        if self.interpolate == "step":
+            return y[n]
+        if self.interpolate == "smooth step":
+            w = (t - x[n - 1]) / (x[n] - x[n - 1])
+            w2 = w * w
+            return y[n - 1] + (y[n] - y[n - 1]) * (w * w2) * (10.0 - 15.0 * w + 6.0 * w2)
+        # smooth
+        if npts == 2:
+            return _lerp(t, x[0], y[0], x[1], y[1])
+        if npts == 3:
+            return _qerp(t, x[0], y[0], x[1], y[1], x[2], y[2])
+        if n == 1:
+            return _qerp(t, x[0], y[0], x[1], y[1], x[2], y[2])
+        if n == npts - 1:
+            return _qerp(t, x[n - 2], y[n - 2], x[n - 1], y[n - 1], x[n], y[n])
+        q1 = _qerp(t, x[n - 2], y[n - 2], x[n - 1], y[n - 1], x[n], y[n])
+        q2 = _qerp(t, x[n - 1], y[n - 1], x[n], y[n], x[n + 1], y[n + 1])
+        return _lerp(t, x[n - 1], q1, x[n], q2)
+
+    def _extend(self, t: float) -> float:
+        x, y = self.points[:, 0], self.points[:, 1]
+        N = len(x) - 1
+        Dt = x[N] - x[0]
+        dt = 0.001 * Dt
+        if dt == 0:
+            return y[0]
+        if self.extend == "constant":
+            return y[0] if t < x[0] else y[N]
+        if self.extend == "extrapolate":
+            if self.interpolate in ("step", "smooth step"):
+                return y[0] if t < x[0] else y[N]
+            if self.interpolate == "linear":
+                if t < x[0]:
+                    return _lerp(t, x[0], y[0], x[1], y[1])
+                return _lerp(t, x[N - 1], y[N - 1], x[N], y[N])
+            if t < x[0]:
+                return _lerp(t, x[0], y[0], x[0] + dt, self.value(x[0] + dt))
+            return _lerp(t, x[N] - dt, self.value(x[N] - dt), x[N], y[N])
+        k = 0
+        if t < x[0]:
+            while t < x[0]:
+                t += Dt
+                k -= 1
+        else:
+            while t > x[N]:
+                t -= Dt
+                k += 1
+        off = k * (y[N] - y[0]) if self.extend == "repeat offset" else 0.0
+        return self.value(t) + off
 
 
-def _slope(xa: float, xb: float, ya: float, yb: float) -> float:
-    return 0.0 if xb == xa else (yb - ya) / (xb - xa)
+def _lerp(t, t0, f0, t1, f1):
+    return f0 + (f1 - f0) * (t - t0) / (t1 - t0)
 
 
-def _tangent(x: np.ndarray, y: np.ndarray, i: int) -> float:
-    if i == 0:
-        return _slope(x[0], x[1], y[0], y[1])
-    if i == len(x) - 1:
-        return _slope(x[-2], x[-1], y[-2], y[-1])
-    return _slope(x[i - 1], x[i + 1], y[i - 1], y[i + 1])
+def _qerp(t, t0, f0, t1, f1, t2, f2):
+    q0 = ((t2 - t) * (t1 - t)) / ((t2 - t0) * (t1 - t0))
+    q1 = ((t2 - t) * (t - t0)) / ((t2 - t1) * (t1 - t0))
+    q2 = ((t - t1) * (t - t0)) / ((t2 - t1) * (t2 - t0))
+    return f0 * q0 + f1 * q1 + f2 * q2

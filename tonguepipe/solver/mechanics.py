@@ -259,6 +259,7 @@ class Mechanics:
             extra.append((np.repeat(c, c.shape[1], axis=1).ravel(), np.tile(c, (1, c.shape[1])).ravel()))
         self.curve = curve         # lc id, t -> value (load curves of surface loads)
         self.surface_loads: list = []
+        self.surface_force = None  # (n_nodes, 3) the surface loads of the last evaluation (logSolve)
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
         if backend == "numba":
             from . import kernels
@@ -345,9 +346,11 @@ class Mechanics:
         """Surface loads enter as −f_ext in the internal force and with FEBio's K (−∂f_ext/∂x) in the
         stiffness, so the Newton driver sees FEBio's residual R = f_nodal + f_surface − f_int."""
         t = self.time[0]
+        self.surface_force = np.zeros_like(f) if self.surface_loads else None
         for ld in self.surface_loads:
             fe, Ke = ld.forces(self.X, x, self.curve, t, want_K)
             np.add.at(f, ld.conn, -fe)
+            np.add.at(self.surface_force, ld.conn, fe)
             if Ke is None:
                 continue
             nf, nen = ld.conn.shape

@@ -47,6 +47,7 @@ class StepProblem:
     f_ext: np.ndarray
     ascl: list
     reform_now: bool = True
+    steps_in_analysis_step: int = 0     # time steps already completed in this analysis step (logSolve)
 
 
 @dataclass
@@ -96,7 +97,24 @@ class NewtonSolver:
     def _residual(self, u: np.ndarray) -> np.ndarray:
         f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
         self.n_rhs += 1
-        return (self._fext - f).ravel()[self.free_dofs]
+        return self._rhs(f)
+
+    def _rhs(self, f: np.ndarray) -> np.ndarray:
+        """R = f_ext − f on the free dofs; with ``logSolve`` from the second time step of an analysis step
+        on, FEBio's (Aggarwal's) log transform R_i ← f_i ln(e_i/f_i) where the external force e_i and the
+        internal force f_i (surface loads counted as external) have the same sign and both exceed 1e-8
+        (FESolidSolver2::Residual)."""
+        R = (self._fext - f).ravel()[self.free_dofs]
+        if not self._log_residual:
+            return R
+        fs = getattr(self.mech, "surface_force", None)
+        fint = (f if fs is None else f + fs).ravel()[self.free_dofs]
+        Fi = -fint                      # FEBio's m_Fint: the residual after the internal forces only
+        tol = 1e-8
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = (Fi - R) / Fi
+            use = (np.abs(R - Fi) > tol) & (np.abs(Fi) > tol) & (ratio > 0)
+            return np.where(use, -Fi * np.log(np.where(use, ratio, 1.0)), R)
 
     def _reform(self, u: np.ndarray, *, want_force: bool = False):
         if self.n_ref >= self.s.max_refs:
@@ -214,6 +232,7 @@ class NewtonSolver:
         self.n_iter = 0
         self._ascl = p.ascl
         self._fext = p.f_ext
+        self._log_residual = bool(self.s.log_solve and p.steps_in_analysis_step > 0)
         u_old = p.u_old
         try:
             return self._quasin(p, u_old)
@@ -256,7 +275,7 @@ class NewtonSolver:
         else:
             f = self.mech.internal_force(u_old, self._ascl)
         self.n_rhs += 1
-        R0 = (p.f_ext - f).ravel()[self.free_dofs]
+        R0 = self._rhs(f)
         if len(presc):
             R0 = R0 - self.K_fp @ du_p
         U = np.zeros_like(x0)

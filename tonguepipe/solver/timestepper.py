@@ -201,13 +201,15 @@ class Analysis:
         retries = 0
         ddt = 0.0
         prev_failed = False
+        steps_here = 0
         while t_end - t > eps:
             t_new = t + dt
             self.log.write(f"\n===== beginning time step {self.steps_done + 1} : {t_new:g} =====\n\n\n")
             ascl = activation(model, t_new)
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
-                                  reform_now=c.solver.reform_each_time_step or prev_failed)
+                                  reform_now=c.solver.reform_each_time_step or prev_failed,
+                                  steps_in_analysis_step=steps_here)
             self.mech.set_time(t_new, t_new - t)
             out = solver.solve_step(problem)
             if out.converged:
@@ -216,6 +218,7 @@ class Analysis:
                 u = out.u
                 t = t_new
                 self.steps_done += 1
+                steps_here += 1
                 self._add(out)
                 prev_failed = False
                 retries = 0

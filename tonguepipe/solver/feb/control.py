@@ -15,8 +15,8 @@ IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_s
                    "restart", "cmax", "use_three_field_hex"}
 IGNORED_SOLVER = {"symmetric_stiffness", "equation_scheme", "equation_order", "optimize_bw",
                   "ls_check_jacobians", "check_zero_diagonal", "zero_diagonal_tol", "force_partition",
-                  "reform_augment", "rhoi", "alpha", "beta", "gamma", "logSolve", "arc_length",
-                  "arc_length_scale", "linear_solver", "output_level"}
+                  "reform_augment", "rhoi", "alpha", "beta", "gamma", "arc_length_scale", "linear_solver",
+                  "output_level"}
 IGNORED_QN = {"max_buffer_size", "cycle_buffer"}
 
 
@@ -164,6 +164,11 @@ def _solver_item(ctx, ch, s: SolverSettings) -> bool:
             s.qn_method = "BFGS"
         else:
             raise fail(ctx, ch, f"unsupported qnmethod {text(ch)!r} (BFGS only)")
+    elif t == "logSolve":
+        s.log_solve = to_bool(ctx, ch)
+    elif t == "arc_length":
+        if to_float(ctx, ch) != 0:
+            raise fail(ctx, ch, "the arc-length method is not supported")
     elif t == "linear_solver":
         s.linear_solver = ch.get("type", "auto")
     elif t in IGNORED_SOLVER:

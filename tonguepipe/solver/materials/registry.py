@@ -108,6 +108,11 @@ _register("trans iso Mooney-Rivlin", "uncoupled", "trans_iso:TransIsoMooneyRivli
            "c5": Param(0.0), "lam_max": Param(1.0)},
           {**FIBER, "active_contraction": Prop(("active",), required=False,
                                                 default_type="active_contraction")})
+_register("trans iso Veronda-Westmann", "uncoupled", "trans_iso:TransIsoVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0)},
+          {**FIBER, "active_contraction": Prop(("active",), required=False,
+                                                default_type="active_contraction")})
 _ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
            "l0": Param(0.0), "refl": Param(0.0)}
 _register("active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
@@ -117,6 +122,33 @@ _register("uncoupled active_contraction", "active", "trans_iso:ActiveContraction
 _OGDEN = {**{f"c{i}": Param(0.0) for i in range(1, 7)}, **{f"m{i}": Param(1.0, ne=0.0) for i in range(1, 7)}}
 _register("Ogden", "uncoupled", "ogden:Ogden", {**UNCOUPLED, **_OGDEN})
 _register("Ogden unconstrained", "elastic", "ogden:OgdenUnconstrained", {**DENSITY, **_OGDEN, "cp": Param(0.0)})
+
+_register("Veronda-Westmann", "uncoupled", "veronda_westmann:VerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0), "c2": Param(0.0, gt=0.0)})
+_register("Arruda-Boyce", "uncoupled", "arruda_boyce:ArrudaBoyce",
+          {**UNCOUPLED, "mu": Param(0.0, gt=0.0), "N": Param(1.0, gt=0.0)})
+_register("Holmes-Mow", "elastic", "holmes_mow:HolmesMow",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5), "beta": Param(0.0, ge=0.0)})
+_register("uncoupled Holmes-Mow", "uncoupled", "holmes_mow:HolmesMowUncoupled",
+          {**UNCOUPLED, "mu": Param(0.0, gt=0.0), "beta": Param(0.0, ge=0.0)})
+_register("Yeoh", "uncoupled", "yeoh:Yeoh", {**UNCOUPLED, **{f"c{i}": Param(0.0) for i in range(1, 7)}})
+_ORTHO = {"E1": Param(0.0, gt=0.0), "E2": Param(0.0, gt=0.0), "E3": Param(0.0, gt=0.0),
+          "G12": Param(0.0, ge=0.0), "G23": Param(0.0, ge=0.0), "G31": Param(0.0, ge=0.0),
+          "v12": Param(0.0), "v23": Param(0.0), "v31": Param(0.0)}
+_register("orthotropic elastic", "elastic", "orthotropic:OrthoElastic", {**DENSITY, **_ORTHO}, MAT_AXIS)
+_register("Fung orthotropic", "uncoupled", "orthotropic:FungOrthotropic",
+          {**UNCOUPLED, **_ORTHO, "c": Param(0.0, gt=0.0, curve=False)}, MAT_AXIS)
+_register("Fung-ortho-compressible", "elastic", "orthotropic:FungOrthoCompressible",
+          {**DENSITY, **_ORTHO, "G12": Param(0.0), "G23": Param(0.0), "G31": Param(0.0),
+           "c": Param(0.0, gt=0.0, curve=False), "k": Param(0.0, gt=0.0, curve=False)}, MAT_AXIS)
+
+
+_ISO = {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)}
+_register("isotropic elastic", "elastic", "isotropic_elastic:IsotropicElastic", _ISO)
+_register("isotropic Hencky", "elastic", "isotropic_elastic:IsotropicHencky", _ISO)
+_register("coupled trans-iso Mooney-Rivlin", "elastic", "coupled_trans_iso:CoupledTransIsoMooneyRivlin",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0, ge=1.0), "k": Param(0.0, gt=0.0)}, FIBER)
 
 
 def info(type_name: str) -> ClassInfo | None:

@@ -160,15 +160,19 @@ class TransIsoMooneyRivlin(Law):
         f = f / np.linalg.norm(f, axis=1, keepdims=True)
         return np.einsum("nij,nj->ni", self.local_axes(mp), f)
 
-    def stress_tangent(self, mp, want_c=True):
+    def isotropic(self, mp, c1, c2, want_c):
+        """The isotropic (matrix) part: Mooney-Rivlin."""
         from . import mooney_rivlin
 
+        return (mooney_rivlin.dev_stress(mp.F, c1, c2),
+                mooney_rivlin.dev_tangent(mp.F, c1, c2) if want_c else None)
+
+    def stress_tangent(self, mp, want_c=True):
         v = {k: self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
                                                   ("c5", 0.0), ("lam_max", 1.0))}
         F = mp.F
         a0 = self.fibre_direction(mp)
-        s = mooney_rivlin.dev_stress(F, v["c1"], v["c2"])
-        c = mooney_rivlin.dev_tangent(F, v["c1"], v["c2"]) if want_c else None
+        s, c = self.isotropic(mp, v["c1"], v["c2"], want_c)
         c3 = effective_c3(v["c3"], v["c4"], v["c5"], v["lam_max"])
         sf, cf = fibre_dev(F, a0, c3, v["c4"], v["c5"], v["lam_max"])
         s = s + sf
@@ -181,6 +185,36 @@ class TransIsoMooneyRivlin(Law):
 
     def children(self):
         return [] if self.active is None else [self.active]
+
+    def isotropic_energy(self, mp, c1, c2):
+        from . import mooney_rivlin
+
+        return mooney_rivlin.energy(mp.F, c1, c2)
+
+    def energy(self, mp):
+        v = {k: self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                  ("c5", 0.0), ("lam_max", 1.0))}
+        _, lt, _ = fibre_kinematics(mp.F, self.fibre_direction(mp))
+        c3 = effective_c3(v["c3"], v["c4"], v["c5"], v["lam_max"])
+        return self.isotropic_energy(mp, v["c1"], v["c2"]) + fibre_energy(lt, c3, v["c4"], v["c5"], v["lam_max"])
+
+
+class TransIsoVerondaWestmann(TransIsoMooneyRivlin):
+    """``trans iso Veronda-Westmann`` (FETransIsoVerondaWestmann): the Veronda-Westmann matrix with the same
+    exp-linear fibre (FEUncoupledFiberExpLinear) and optional active contraction as trans iso Mooney-Rivlin."""
+
+    def isotropic(self, mp, c1, c2, want_c):
+        from . import invariants
+
+        B, B2, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        W1 = c1 * c2 * np.exp(c2 * (I1 - 3.0))
+        return invariants.response(B, B2, I1, I2, mp.J, W1, -0.5 * c1 * c2, c2 * W1, want_c)
+
+    def isotropic_energy(self, mp, c1, c2):
+        from . import invariants
+
+        _, _, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        return c1 * (np.exp(c2 * (I1 - 3.0)) - 1.0) - c1 * c2 * (I2 - 3.0) / 2.0
 
 
 class ActiveContraction(Law):

@@ -1,0 +1,60 @@
+"""FEBio's ``coupled trans-iso Mooney-Rivlin`` (FECoupledTransIsoMooneyRivlin, coupled).
+
+Fibre a0 = unit(fiber) in global coordinates (FEBio does not rotate it by the local axes), λ = |F a0|,
+a = F a0/λ, A = a⊗a. σ = (2/J)[(c1 + c2 I1) B − c2 B² − (c1 + 2c2) I] + (W_λ/J) A (λ > 1) + (k ln J/J) I with
+W_λ = c3 (exp(c4(λ − 1)) − 1) below lam_max, c5 λ + c6 above (c6 = c3(exp(c4(lam_max − 1)) − 1) − c5 lam_max);
+𝕔 = (4c2/J)(B⊗B − B⊙B) + (4(c1 + 2c2)/J) 𝕀 + (4 W44 λ⁴/J) A⊗A + (U′ + J U″) I⊗I − 2U′ 𝕀, U′ = k ln J/J,
+U″ = k(1 − ln J)/J², W44 = (F_λλ − F_λ/λ)/(4λ²), F_λ = W_λ/λ and F_λλ its derivative in λ.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .base import Law
+from .tensors import I3, I4, IxI, dyad, odot, scal, scal4, trace
+
+
+class CoupledTransIsoMooneyRivlin(Law):
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
+
+    def _p(self, mp):
+        return [self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                   ("c5", 0.0), ("lam_max", 1.0), ("k", 0.0))]
+
+    def _fibre(self, mp):
+        a0 = self.fiber(mp)
+        a0 = a0 / np.linalg.norm(a0, axis=1, keepdims=True)
+        a = np.einsum("nij,nj->ni", mp.F, a0)
+        lam = np.linalg.norm(a, axis=1)
+        return a / lam[:, None], lam
+
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2, c3, c4, c5, flam, K = self._p(mp)
+        J = mp.J
+        B = mp.F @ np.swapaxes(mp.F, -1, -2)
+        B2 = B @ B
+        I1 = trace(B)
+        a, l = self._fibre(mp)
+        A = np.einsum("ni,nj->nij", a, a)
+        s = (B * scal(c1 + I1 * c2) - c2 * B2 - (c1 + 2.0 * c2) * I3) * scal(2.0 / J)
+        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
+        toe = l < flam
+        on = l > 1.0
+        Wl = np.where(toe, c3 * (np.exp(c4 * (l - 1.0)) - 1.0), c5 * l + c6)
+        s = s + A * scal(np.where(on, Wl / J, 0.0))
+        s = s + scal(K * np.log(J) / J) * I3
+        if not want_c:
+            return s, None
+        c = scal4(4.0 * c2 / J) * (dyad(B, B) - odot(B, B)) + scal4(4.0 * (c1 + 2.0 * c2) / J) * I4
+        e = np.exp(c4 * (l - 1.0))
+        Fl = np.where(toe, c3 * (e - 1.0) / l, c5 + c6 / l)
+        Fll = np.where(toe, -c3 * (e - 1.0) / (l * l) + c3 * c4 * e / l, -c6 / (l * l))
+        W44 = (Fll - Fl / l) / (4 * l * l)
+        I4f = l * l
+        c = c + scal4(np.where(on, 4.0 * W44 * I4f * I4f / J, 0.0)) * dyad(A, A)
+        UJ = K * np.log(J) / J
+        UJJ = K * (1 - np.log(J)) / (J * J)
+        return s, c + scal4(UJ + J * UJJ) * IxI - scal4(2.0 * UJ) * I4
