@@ -64,9 +64,32 @@ CASES = {
     "trans iso Veronda-Westmann": node(
         "trans iso Veronda-Westmann", {"fiber": [angles(20.0, 50.0, "fiber")]}, k=10.0, c1=0.4, c2=1.1, c3=0.2,
         c4=3.0, c5=4.0, lam_max=1.1),
+    "fiber-exp-linear": node("fiber-exp-linear", {"fiber": [vec(1.0, 0.3, 0.0)]}, c3=0.3, c4=4.0, c5=5.0,
+                             **{"lambda": 1.15}),
+    "uncoupled fiber-exp-linear": node("uncoupled fiber-exp-linear", {"fiber": [angles(40.0, 80.0, "fiber")]},
+                                       k=5.0, c3=0.0, c4=4.0, c5=5.0, **{"lambda": 1.1}),
+    "solid mixture (neo-Hookean + fiber-exp-linear, mat_axis)": node(
+        "solid mixture", {"solid": [node("neo-Hookean", E=1.0, v=0.3),
+                                    node("fiber-exp-linear", {"fiber": [vec(1.0, 0.0, 0.0)]}, c3=0.3, c4=4.0,
+                                         c5=5.0, **{"lambda": 1.15})],
+                          "mat_axis": [angles(30.0, 60.0)]}),
+    "uncoupled solid mixture (MR + uncoupled fiber-exp-linear)": node(
+        "uncoupled solid mixture", {"solid": [node("Mooney-Rivlin", c1=0.3, c2=0.1),
+                                              node("uncoupled fiber-exp-linear", {"fiber": [vec(0.0, 1.0, 1.0)]},
+                                                   c3=0.2, c4=3.0, c5=4.0, **{"lambda": 1.2})]}, k=8.0),
+    "prescribed uniaxial active contraction": node("prescribed uniaxial active contraction",
+                                                   {"mat_axis": [angles(0.0, 90.0)]}, T0=0.5),
+    "prescribed trans iso active contraction": node("prescribed trans iso active contraction", T0=0.5),
+    "uncoupled prescribed isotropic active contraction": node("uncoupled prescribed isotropic active contraction",
+                                                              k=5.0, T0=0.5),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
-INCONSISTENT_TANGENT = {"isotropic Hencky (stress)"}
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
+                        "prescribed trans iso active contraction",
+                        "uncoupled prescribed isotropic active contraction"}
+# ... and these have no reference-state-free stress or energy by design (an active stress)
+ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
+          "uncoupled prescribed isotropic active contraction"}
 
 
 def build(n: MatNode):
@@ -159,5 +182,6 @@ def test_objectivity_and_stress_free_reference(name):
     np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-10 * np.abs(s).max())
     np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
                                atol=1e-10 * np.abs(c).max())
-    s0 = total(law, n, I3, want_c=False)[0]
-    assert np.abs(s0).max() < 1e-12
+    if name not in ACTIVE:
+        s0 = total(law, n, I3, want_c=False)[0]
+        assert np.abs(s0).max() < 1e-12

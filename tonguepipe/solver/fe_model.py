@@ -51,9 +51,12 @@ class SolverSettings:
     diverge_reform: bool = True
     min_residual: float = 1e-20
     max_residual: float = 0.0
-    qn_method: str = "BFGS"           # "BFGS" | "full Newton"
+    qn_method: str = "BFGS"           # "BFGS" | "full Newton" | "Broyden"
     max_ups: int = 10                 # 0 = full Newton
     cmax: float = 1e5
+    max_buffer_size: int = 0          # quasi-Newton update buffer (0: max_ups)
+    cycle_buffer: bool = True
+    symmetric_stiffness: bool = True  # False: FEBio's "non-symmetric" matrix (unsymmetric factorisation)
     linear_solver: str = "auto"
     log_solve: bool = False           # FEBio's logSolve: Aggarwal's log transform of the residual
 

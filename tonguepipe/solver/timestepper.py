@@ -23,11 +23,15 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .broyden import BroydenSolver
 from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .newton import NewtonSolver, StepProblem
 from .surface import SurfaceLoad
+
+#: the quasi-Newton strategies by FEBio's qn_method name (full Newton: BFGS's solver with max_ups = 0)
+QN_SOLVERS = {"BFGS": NewtonSolver, "full Newton": NewtonSolver, "Broyden": BroydenSolver}
 
 
 @dataclass
@@ -134,7 +138,8 @@ class Analysis:
         self.record_times.append(t)
 
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
-        key = masks.key()
+        settings = step.control.solver
+        key = masks.key() + (settings.qn_method, settings.symmetric_stiffness)
         if key != self._mech_key:
             kw = {"backend": self.backend} if self.backend != "auto" else {}
             history = None if self.mech is None else self.mech.history()
@@ -143,13 +148,13 @@ class Analysis:
                                   surface_facets=facets, curve=self.model.curve_value, **kw)
             if history is not None:
                 self.mech.restore_history(history)   # history materials carry over into the next step
-            lin = self.make_linear_solver(step.control.solver.linear_solver,
-                                          getattr(self.mech, "symmetric", True))
-            self.solver = NewtonSolver(self.mech, step.control.solver, lin, self.log,
-                                       node_ids=self.model.node_ids)
+            lin = self.make_linear_solver(settings.linear_solver,
+                                          getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness)
+            self.solver = QN_SOLVERS[settings.qn_method](self.mech, settings, lin, self.log,
+                                                        node_ids=self.model.node_ids)
             self._mech_key = key
         else:
-            self.solver.s = step.control.solver
+            self.solver.s = settings
         self.mech.set_surface_loads(surface_loads(self.model, step))
         return self.solver
 

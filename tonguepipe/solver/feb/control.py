@@ -13,11 +13,11 @@ from .xml import children, fail, text, to_bool, to_float, to_int
 IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_solve", "print_level",
                    "output_stride", "plot_level", "output_level", "optimize_bw", "title",
                    "restart", "cmax", "use_three_field_hex"}
-IGNORED_SOLVER = {"symmetric_stiffness", "equation_scheme", "equation_order", "optimize_bw",
+IGNORED_SOLVER = {"equation_scheme", "equation_order", "optimize_bw",
                   "ls_check_jacobians", "check_zero_diagonal", "zero_diagonal_tol", "force_partition",
                   "reform_augment", "rhoi", "alpha", "beta", "gamma", "arc_length_scale", "linear_solver",
                   "output_level"}
-IGNORED_QN = {"max_buffer_size", "cycle_buffer"}
+SYMMETRY = {"symmetric": True, "1": True, "preferred": True, "non-symmetric": False, "0": False}
 
 
 def read_section(r, ctx, el) -> None:
@@ -140,30 +140,41 @@ def _solver_item(ctx, ch, s: SolverSettings) -> bool:
         setattr(s, t, to_bool(ctx, ch))
     elif t == "qn_method":
         kind = ch.get("type", "BFGS")
-        if kind == "BFGS":
-            s.qn_method = "BFGS"
+        if kind in ("BFGS", "Broyden"):
+            s.qn_method = kind
         elif kind == "full Newton":
             s.qn_method = "full Newton"
             s.max_ups = 0
         else:
-            raise fail(ctx, ch, f"unsupported qn_method {kind!r} (BFGS or full Newton)")
+            raise fail(ctx, ch, f"unsupported qn_method {kind!r} (BFGS, Broyden, full Newton)")
         for q in children(ch):
             if q.tag == "max_ups":
                 s.max_ups = to_int(ctx, q)
             elif q.tag == "cmax":
                 s.cmax = to_float(ctx, q)
-            elif q.tag in IGNORED_QN:
-                pass
+            elif q.tag == "max_buffer_size":
+                s.max_buffer_size = to_int(ctx, q)
+            elif q.tag == "cycle_buffer":
+                s.cycle_buffer = to_bool(ctx, q)
             else:
                 raise fail(ctx, q, "unsupported qn_method setting")
+        if s.qn_method == "BFGS" and 0 < s.max_buffer_size < s.max_ups - 1:
+            raise fail(ctx, ch, "a BFGS max_buffer_size smaller than max_ups - 1 is not supported")
         if s.qn_method == "full Newton":
             s.max_ups = 0
     elif t == "qnmethod":   # spec 2.5
         kind = text(ch).upper()
         if kind in ("BFGS", "0"):
             s.qn_method = "BFGS"
+        elif kind in ("BROYDEN", "1"):
+            s.qn_method = "Broyden"
         else:
-            raise fail(ctx, ch, f"unsupported qnmethod {text(ch)!r} (BFGS only)")
+            raise fail(ctx, ch, f"unsupported qnmethod {text(ch)!r} (BFGS, BROYDEN)")
+    elif t == "symmetric_stiffness":
+        sym = SYMMETRY.get(text(ch).lower())
+        if sym is None:
+            raise fail(ctx, ch, f"unknown symmetric_stiffness {text(ch)!r}")
+        s.symmetric_stiffness = sym
     elif t == "logSolve":
         s.log_solve = to_bool(ctx, ch)
     elif t == "arc_length":

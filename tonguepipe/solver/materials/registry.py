@@ -151,6 +151,26 @@ _register("coupled trans-iso Mooney-Rivlin", "elastic", "coupled_trans_iso:Coupl
            "c5": Param(0.0), "lam_max": Param(1.0, ge=1.0), "k": Param(0.0, gt=0.0)}, FIBER)
 
 
+# --- mixtures and their components --------------------------------------------------------------
+_register("solid mixture", "elastic", "mixture:SolidMixture", DENSITY,
+          {"solid": Prop(("elastic",), many=True), **MAT_AXIS})
+_register("uncoupled solid mixture", "uncoupled", "mixture:UncoupledSolidMixture", UNCOUPLED,
+          {"solid": Prop(("uncoupled",), many=True), **MAT_AXIS})
+for _name, _cat in (("prescribed uniaxial active contraction", "elastic"),
+                    ("prescribed trans iso active contraction", "elastic"),
+                    ("prescribed isotropic active contraction", "elastic"),
+                    ("uncoupled prescribed uniaxial active contraction", "uncoupled"),
+                    ("uncoupled prescribed trans iso active contraction", "uncoupled"),
+                    ("uncoupled prescribed isotropic active contraction", "uncoupled")):
+    _register(_name, _cat, "prescribed_active:PrescribedActiveContraction",
+              {**(UNCOUPLED if _cat == "uncoupled" else DENSITY), "T0": Param(0.0)},
+              {} if "isotropic" in _name else MAT_AXIS)
+_FEL = {"c3": Param(0.0, ge=0.0), "c4": Param(0.0, ge=0.0), "c5": Param(0.0, ge=0.0), "lambda": Param(1.0, ge=1.0)}
+_register("fiber-exp-linear", "elastic", "fibres:FiberExpLinear", {**DENSITY, **_FEL}, {**FIBER, **MAT_AXIS})
+_register("uncoupled fiber-exp-linear", "uncoupled", "fibres:UncoupledFiberExpLinear", {**UNCOUPLED, **_FEL},
+          {**FIBER, **MAT_AXIS})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 

@@ -1,0 +1,37 @@
+"""FEBio's prescribed active contractions (FEPrescribedActiveContraction*.cpp): an active stress with T0 (on a
+load curve) and, as FEBio has it, NO stiffness (their Tangent is zero), so these laws are not hyperelastic
+and their tangent is not the linearisation of their stress. n0 = Q e1 (the local x axis), n = F n0, N = n⊗n.
+
+* ``prescribed uniaxial active contraction``: σ = T0 N / J;
+* ``prescribed trans iso active contraction``: σ = T0 (B − N) / J;
+* ``prescribed isotropic active contraction``: σ = T0 B / J;
+* the ``uncoupled`` variants return the same tensors as their deviatoric stress (FEBio does not take dev()),
+  with zero deviatoric tangent.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .base import Law
+from .tensors import scal
+
+
+class PrescribedActiveContraction(Law):
+    consistent_tangent = False
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        kind = node.type.removeprefix("uncoupled ")
+        self.kind = kind.split(" ")[1]            # uniaxial | trans | isotropic
+
+    def stress_tangent(self, mp, want_c=True):
+        T0 = self.value("T0", mp)
+        F, J = mp.F, mp.J
+        if self.kind == "isotropic":
+            s = (F @ np.swapaxes(F, -1, -2)) * scal(T0 / J)
+        else:
+            n = np.einsum("nij,nj->ni", F, self.local_axes(mp)[:, :, 0])
+            N = np.einsum("ni,nj->nij", n, n)
+            s = N * scal(T0 / J) if self.kind == "uniaxial" else (F @ np.swapaxes(F, -1, -2) - N) * scal(T0 / J)
+        return s, (np.zeros(s.shape + (3, 3)) if want_c else None)
