@@ -312,10 +312,7 @@ class Mechanics:
         d._prep = P
         if P["formulation"] == "ut4":
             P["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
-        pts = self._points(d, P["F_prev"])
-        for sub in law.walk():
-            if sub.has_state:
-                sub.init_state(pts)
+        law.init_state_tree(self._points(d, P["F_prev"]))
 
     def _points(self, d: Domain, F: np.ndarray, *, nodal: bool = False) -> Points:
         """The material points of a law domain at F (m·ngp, 3, 3); ``nodal``: UT4 node points (no geometry)."""
@@ -373,10 +370,7 @@ class Mechanics:
             if "law" not in P:
                 continue
             F = elements.deformation_gradient(x[P["conn"]], P["G"]).reshape(-1, 3, 3)
-            pts = self._points(d, F)
-            for sub in d.material.walk():
-                if sub.has_state:
-                    sub.commit(pts)
+            d.material.commit_tree(self._points(d, F))
             P["F_prev"] = F
 
     def history(self) -> list:

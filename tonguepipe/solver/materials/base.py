@@ -44,6 +44,21 @@ class Points:
         self.state = {} if state is None else state
         self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
 
+    def take(self, rows: np.ndarray, **changes) -> Points:
+        """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""
+        new = object.__new__(Points)
+        new.__dict__.update(self.__dict__)
+        for k in ("F", "J", "Q", "X0", "Xe", "fibre", "F_prev"):
+            v = getattr(self, k)
+            if v is not None and k not in changes:
+                setattr(new, k, np.asarray(v)[rows])
+        new.n = len(rows)
+        new.state = {}
+        new.__dict__.update(changes)
+        if "F" in changes and "J" not in changes:
+            new.J = np.linalg.det(changes["F"])
+        return new
+
     def derive(self, **changes) -> Points:
         """The same points with some fields replaced (e.g. a sub-law's F or axes)."""
         new = object.__new__(Points)
@@ -112,6 +127,25 @@ class Law:
 
     def children(self) -> list[Law]:
         return []
+
+    def child_points(self, mp: Points) -> Points:
+        """The points the laws inside this one see (a mixture passes its local axes on)."""
+        return mp
+
+    def init_state_tree(self, mp: Points) -> None:
+        """init_state of this law and every law inside it."""
+        if self.has_state:
+            self.init_state(mp)
+        for c in self.children():
+            c.init_state_tree(self.child_points(mp))
+
+    def commit_tree(self, mp: Points) -> None:
+        """commit of this law and every law inside it (outer laws first: they read the inner laws'
+        committed state of the step that converged, as FEBio's material points update in that order)."""
+        if self.has_state:
+            self.commit(mp)
+        for c in self.children():
+            c.commit_tree(self.child_points(mp))
 
     def walk(self):
         """This law and every law inside it."""

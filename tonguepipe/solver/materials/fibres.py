@@ -72,3 +72,57 @@ class UncoupledFiberExpLinear(_Fibre):
         c3, c4, c5, lam1 = self._c(mp)
         _, lt, _ = fibre_kinematics(mp.F, self.a0(mp))
         return fibre_energy(lt, c3, c4, c5, lam1)
+
+
+class FiberPowLinear(_Fibre):
+    """``fiber-pow-linear`` (FEFiberPowLinear, coupled) and, as ``uncoupled = True``, ``fiber-pow-linear-uncoupled``
+    (FEFiberPowLinearUC, on C̃ and F̃): with I_n = n0·C n0, I0 = lam0², ξ = E/(4(β−1)) I0^(−3/2) (I0−1)^(2−β),
+    b = ξ (I0−1)^(β−1) + E/(2√I0): for I_n ≥ 1 (``tension_only``, the default) σ = s_n N/J, N = n⊗n,
+    n = F n0/√I_n, s_n = 2 I_n ξ (I_n−1)^(β−1) below I0, 2b I_n − E √I_n above; 𝕔 = c_n/J N⊗N with
+    c_n = 4 I_n² ξ (β−1)(I_n−1)^(β−2) below I0, E √I_n above (the uncoupled law: dev σ and FEBio's projection);
+    W = ξ/β (I_n−1)^β below I0, b(I_n − I0) − E(√I_n − √I0) + ξ/β (I0−1)^β above."""
+
+    def _consts(self, mp):
+        E, lam0, beta = self.value("E", mp), self.value("lam0", mp, 1.0), self.value("beta", mp, 2.0)
+        I0 = lam0 * lam0
+        ksi = E / 4 / (beta - 1) * I0 ** (-1.5) * (I0 - 1) ** (2 - beta)
+        b = ksi * (I0 - 1) ** (beta - 1) + E / 2 / np.sqrt(I0)
+        return E, beta, I0, ksi, b
+
+    def _F(self, mp):
+        return mp.F * scal(mp.J ** (-1.0 / 3.0)) if self.uncoupled else mp.F
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dev, deviatoric_tangent
+
+        E, beta, I0, ksi, b = self._consts(mp)
+        F = self._F(mp)
+        n0 = self.a0(mp)
+        nt = np.einsum("nij,nj->ni", F, n0)
+        In = np.einsum("ni,ni->n", nt, nt)
+        on = (In - 1 >= 0) if (self.uncoupled or self.param("tension_only", 1.0)) else np.ones(len(In), bool)
+        nt = nt / np.sqrt(In)[:, None]
+        N = np.einsum("ni,nj->nij", nt, nt)
+        J = mp.J
+        with np.errstate(invalid="ignore", divide="ignore"):
+            toe = In < I0
+            x = np.maximum(In - 1, 0.0)
+            sn = np.where(toe, 2 * In * ksi * x ** (beta - 1), 2 * b * In - E * np.sqrt(In))
+            s = N * scal(np.where(on, sn / J, 0.0))
+            if not want_c:
+                return (dev(s) if self.uncoupled else s), None
+            cn = np.where(toe, 4 * In * In * ksi * (beta - 1) * x ** (beta - 2), E * np.sqrt(In))
+            c = scal4(np.where(on, cn / J, 0.0)) * dyad(N, N)
+        if self.uncoupled:
+            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
+        return s, c
+
+    def energy(self, mp):
+        E, beta, I0, ksi, b = self._consts(mp)
+        F = self._F(mp)
+        nt = np.einsum("nij,nj->ni", F, self.a0(mp))
+        In = np.einsum("ni,ni->n", nt, nt)
+        with np.errstate(invalid="ignore"):
+            w = np.where(In < I0, ksi / beta * np.maximum(In - 1, 0.0) ** beta,
+                         b * (In - I0) - E * (np.sqrt(In) - np.sqrt(I0)) + ksi / beta * (I0 - 1) ** beta)
+        return np.where(In - 1 >= 0, w, 0.0)

@@ -21,8 +21,10 @@ class SolidMixture(Law):
     def children(self):
         return list(self.parts)
 
-    def _sub(self, mp):
+    def child_points(self, mp):
         return mp if self.axis is None else mp.derive(Q=self.local_axes(mp))
+
+    _sub = child_points
 
     def stress_tangent(self, mp, want_c=True):
         sub = self._sub(mp)

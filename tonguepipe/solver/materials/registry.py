@@ -171,6 +171,63 @@ _register("uncoupled fiber-exp-linear", "uncoupled", "fibres:UncoupledFiberExpLi
           {**FIBER, **MAT_AXIS})
 
 
+# --- viscoelasticity ---------------------------------------------------------------------------
+_register("viscoelastic", "elastic", "viscoelastic:ViscoElastic",
+          {**DENSITY, "g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)},
+           **{f"t{i}": Param(1.0) for i in range(1, 7)}},
+          {"elastic": Prop(("elastic",))})
+
+
+# --- reactive viscoelasticity (bond relaxation functions: relaxation.py) -------------------------
+_RVE = {"wmin": Param(0.0, ge=0.0, le=1.0), "kinetics": Param(1, kind="int", ge=1, le=2),
+        "trigger": Param(0, kind="int", ge=0, le=2), "emin": Param(0.0, ge=0.0)}
+_register("reactive viscoelastic", "elastic", "rve:ReactiveViscoelastic", {**DENSITY, **_RVE},
+          {"elastic": Prop(("elastic",)), "bond": Prop(("elastic",)), "relaxation": Prop(("relaxation",)),
+           "recruitment": Prop(("cdf",), required=False)})
+_register("uncoupled reactive viscoelastic", "uncoupled", "rve:UncoupledReactiveViscoelastic",
+          {**UNCOUPLED, **_RVE},
+          {"elastic": Prop(("uncoupled",)), "bond": Prop(("uncoupled",)), "relaxation": Prop(("relaxation",)),
+           "recruitment": Prop(("cdf",), required=False)})
+_FN = {"tau": Prop(("function",)), "tau1": Prop(("function",)), "tau2": Prop(("function",)),
+       "beta": Prop(("function",))}
+for _name, _params, _props in (
+        ("relaxation-exponential", {"tau": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-exp-distortion", {"tau0": Param(0.0, gt=0.0), "tau1": Param(0.0, ge=0.0),
+                                       "alpha": Param(1.0, ge=0.0)}, {}),
+        ("relaxation-Fung", {"tau1": Param(0.0, gt=0.0), "tau2": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-power", {"tau": Param(0.0, gt=0.0), "beta": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-CSexp", {"tau": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-CSexp-dist-user", {}, {"tau": _FN["tau"]}),
+        ("relaxation-Malkin-dist-user", {}, {k: _FN[k] for k in ("tau1", "tau2", "beta")})):
+    _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
+_register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
+
+
+# --- damage (damage.py) and the fibre laws of the damage decks -----------------------------------
+_register("fiber-pow-linear", "elastic", "fibres:FiberPowLinear",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0),
+           "tension_only": Param(True, kind="bool", curve=False)}, {**FIBER, **MAT_AXIS})
+_register("fiber-pow-linear-uncoupled", "uncoupled", "fibres:FiberPowLinear",
+          {**UNCOUPLED, "E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0)},
+          {**FIBER, **MAT_AXIS})
+_DAMAGE_PROPS = {"damage": Prop(("cdf",)), "criterion": Prop(("criterion",))}
+_register("elastic damage", "elastic", "damage:ElasticDamage", DENSITY,
+          {"elastic": Prop(("elastic",)), **_DAMAGE_PROPS})
+_register("uncoupled elastic damage", "uncoupled", "damage:UncoupledElasticDamage", UNCOUPLED,
+          {"elastic": Prop(("uncoupled",)), **_DAMAGE_PROPS})
+_DMAX = {"Dmax": Param(1.0, ge=0.0, le=1.0)}
+for _name, _params in (("CDF Simo", {"a": Param(0.0, gt=0.0), "b": Param(0.0, ge=0.0, le=1.0)}),
+                       ("CDF log-normal", {"mu": Param(1.0, gt=0.0), "sigma": Param(1.0, gt=0.0)}),
+                       ("CDF Weibull", {"alpha": Param(1.0, ge=0.0), "mu": Param(1.0, ge=0.0), "ploc": Param(0.0)}),
+                       ("CDF step", {"mu": Param(1.0, ge=0.0)}),
+                       ("CDF quintic", {"mumin": Param(0.0, ge=0.0), "mumax": Param(1.0)})):
+    _register(_name, "cdf", "damage:cdf", {**_DMAX, **_params})
+for _name in ("DC Simo", "DC strain energy density", "DC specific strain energy", "DC von Mises stress",
+              "DC max shear stress", "DC max normal stress", "DC max normal Lagrange strain",
+              "DC octahedral shear strain"):
+    _register(_name, "criterion", "damage:ElasticDamage")
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 
