@@ -20,9 +20,9 @@ import numpy as np
 
 from . import special
 
-_Ei = special.vectorize(special.expint_Ei)
-_k1 = special.vectorize(special.k1)
-_Q = special.vectorize(special.gamma_inc_Q)
+_Ei = special.Ei
+_k1 = special.K1
+_Q = special.Q
 
 
 def distortion(U: np.ndarray) -> np.ndarray:

@@ -2,7 +2,8 @@
 (they are Numerical-Recipes-style approximations, some only good to ~1e-7, so a library's exact function would
 move iteration counts): expint_Ei (FECore/expint_Ei.cpp), the modified Bessel functions i1 and k1
 (FECore/besselIK.cpp) and the incomplete Gamma function gamma_inc_Q (FECore/gamma.cpp: the NON-regularised
-upper Γ(a, x), and 0 for a < 0 or x < 0, as FEBio returns). Scalar functions; ``vectorize`` maps them on arrays.
+upper Γ(a, x), and 0 for a < 0 or x < 0, as FEBio returns). Scalar functions compiled by numba (the same IEEE
+arithmetic and libm calls as FEBio's C++); ``Ei``, ``K1`` and ``Q`` are their array versions.
 """
 
 from __future__ import annotations
@@ -10,12 +11,15 @@ from __future__ import annotations
 import math
 import sys
 
-import numpy as np
+from numba import njit, vectorize
+
+_JIT = {"cache": True, "error_model": "numpy"}
 
 _EPS = sys.float_info.epsilon
 _EULER = 0.5772156649015328606065120900824024310421
 
 
+@njit(**_JIT)
 def expint_Ei(x: float) -> float:
     """FEBio's Ei(x) for x ≠ 0 (series below |ln(10 eps)|, asymptotic above)."""
     MAXITER = 100
@@ -46,6 +50,7 @@ def expint_Ei(x: float) -> float:
     return ei * math.exp(x) / x
 
 
+@njit(**_JIT)
 def i1(x: float) -> float:
     ax = abs(x)
     if ax < 3.75:
@@ -62,6 +67,7 @@ def i1(x: float) -> float:
     return -ans if x < 0.0 else ans
 
 
+@njit(**_JIT)
 def k1(x: float) -> float:
     if x <= 2.0:
         y = x * x / 4.0
@@ -76,6 +82,7 @@ _GLN = (76.18009172947146, -86.50532032941677, 24.01409824083091, -1.23173957245
         0.1208650973866179e-2, -0.5395239384953e-5)
 
 
+@njit(**_JIT)
 def gammaln(x: float) -> float:
     z = x
     gln = x + 5.5
@@ -87,6 +94,7 @@ def gammaln(x: float) -> float:
     return -gln + math.log(2.5066282746310005 * s / x)
 
 
+@njit(**_JIT)
 def _gser(a: float, x: float):
     ITMAX, EPS = 100, 3e-7
     gln = gammaln(a)
@@ -104,6 +112,7 @@ def _gser(a: float, x: float):
     return 0.0, gln
 
 
+@njit(**_JIT)
 def _gcf(a: float, x: float):
     ITMAX, EPS = 100, 3e-7
     FPMIN = 10 * _EPS
@@ -129,6 +138,7 @@ def _gcf(a: float, x: float):
     return math.exp(-x + a * math.log(x) - gln) * h, gln
 
 
+@njit(**_JIT)
 def gamma_inc_Q(a: float, x: float) -> float:
     """FEBio's upper incomplete Gamma function Γ(a, x) (not regularised); 0 unless a, x >= 0."""
     if x >= 0 and a >= 0:
@@ -140,7 +150,17 @@ def gamma_inc_Q(a: float, x: float) -> float:
     return 0.0
 
 
-def vectorize(f):
-    """f applied elementwise to arrays (float64)."""
-    vf = np.vectorize(f, otypes=[float])
-    return lambda *args: vf(*args)
+
+@vectorize(["float64(float64)"], cache=True)
+def Ei(x):
+    return expint_Ei(x)
+
+
+@vectorize(["float64(float64)"], cache=True)
+def K1(x):
+    return k1(x)
+
+
+@vectorize(["float64(float64, float64)"], cache=True)
+def Q(a, x):
+    return gamma_inc_Q(a, x)
