@@ -59,6 +59,8 @@ class SolverSettings:
     symmetric_stiffness: bool = True  # False: FEBio's "non-symmetric" matrix (unsymmetric factorisation)
     linear_solver: str = "auto"
     log_solve: bool = False           # FEBio's logSolve: Aggarwal's log transform of the residual
+    beta: float = 0.25                # Newmark β, γ: FEBio's Newtonian viscous solid tangent uses γ/(β Δt)
+    gamma: float = 0.5
 
 
 @dataclass

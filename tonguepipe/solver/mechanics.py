@@ -243,6 +243,7 @@ class Mechanics:
         self.backend = backend
         self.domains = list(domains)
         self.time = (0.0, 0.0)      # (t, dt) of the evaluations: set_time()
+        self.newmark = (0.25, 0.5)  # the solver's Newmark β, γ (FEBio's viscous-solid tangents)
         for d in self.domains:
             _check_domain(d, n)
             self._prepare(d)
@@ -321,7 +322,7 @@ class Mechanics:
         if nodal:
             return Points(F, t=t, dt=dt, state={})
         return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
-                      F_prev=P["F_prev"])
+                      F_prev=P["F_prev"], newmark=self.newmark)
 
     def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
         """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""

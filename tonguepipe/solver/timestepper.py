@@ -156,6 +156,7 @@ class Analysis:
         else:
             self.solver.s = settings
         self.mech.set_surface_loads(surface_loads(self.model, step))
+        self.mech.newmark = (settings.beta, settings.gamma)
         return self.solver
 
     # ------------------------------------------------------------------ the run

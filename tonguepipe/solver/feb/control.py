@@ -15,7 +15,7 @@ IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_s
                    "restart", "cmax", "use_three_field_hex"}
 IGNORED_SOLVER = {"equation_scheme", "equation_order", "optimize_bw",
                   "ls_check_jacobians", "check_zero_diagonal", "zero_diagonal_tol", "force_partition",
-                  "reform_augment", "rhoi", "alpha", "beta", "gamma", "arc_length_scale", "linear_solver",
+                  "reform_augment", "rhoi", "alpha", "arc_length_scale", "linear_solver",
                   "output_level"}
 SYMMETRY = {"symmetric": True, "1": True, "preferred": True, "non-symmetric": False, "0": False}
 
@@ -127,7 +127,7 @@ def _solver(ctx, el, s: SolverSettings) -> None:
 
 def _solver_item(ctx, ch, s: SolverSettings) -> bool:
     t = ch.tag
-    floats = {"dtol", "etol", "rtol", "lstol", "lsmin", "min_residual", "max_residual", "cmax"}
+    floats = {"dtol", "etol", "rtol", "lstol", "lsmin", "min_residual", "max_residual", "cmax", "beta", "gamma"}
     ints = {"lsiter", "max_refs", "max_ups"}
     bools = {"reform_each_time_step", "diverge_reform"}
     if t in floats:

@@ -31,7 +31,7 @@ class Points:
     def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, Q: np.ndarray | None = None,
                  X0: np.ndarray | None = None, Xe: np.ndarray | None = None, fibre: np.ndarray | None = None,
                  t: float = 0.0, dt: float = 0.0, state: dict | None = None,
-                 F_prev: np.ndarray | None = None):
+                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5)):
         self.F = F
         self.J = np.linalg.det(F) if J is None else J
         self.n = len(F)
@@ -43,6 +43,7 @@ class Points:
         self.dt = dt
         self.state = {} if state is None else state
         self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
+        self.newmark_beta, self.newmark_gamma = newmark   # the solver's β, γ (FEBio's viscous tangents)
 
     def take(self, rows: np.ndarray, **changes) -> Points:
         """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""

@@ -228,6 +228,11 @@ for _name in ("DC Simo", "DC strain energy density", "DC specific strain energy"
     _register(_name, "criterion", "damage:ElasticDamage")
 
 
+_VISC = {"kappa": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0), "secant_tangent": Param(False, kind="bool", curve=False)}
+_register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid", {**DENSITY, **_VISC})
+_register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 
