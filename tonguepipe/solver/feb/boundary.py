@@ -46,6 +46,8 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
     check_attrs(ctx, bc, {"name", "node_set", "type"})
     btype = bc.get("type")
     name = bc.get("name", btype or "bc")
+    if btype not in ("zero displacement", "prescribed displacement"):
+        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
     nodes = nodeset_attr(r, ctx, bc)
     if btype == "zero displacement":
         dofs = []

@@ -104,8 +104,7 @@ def _time_stepper(r, ctx, el) -> TimeStepperSettings:
             ts.dtmin = to_float(ctx, ch)
         elif t == "dtmax":
             if ch.get("lc") is not None:
-                ts.dtmax_lc = int(ch.get("lc"))
-                r.curve_refs.append((ctx, ch, ts.dtmax_lc))
+                ts.dtmax_lc = r.lc_attr(ctx, ch)
             if text(ch):
                 ts.dtmax = to_float(ctx, ch)
         elif t == "aggressiveness":

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..loadcurve import LoadCurve
-from .xml import children, fail, text, to_vector
+from .xml import children, fail, text, to_id, to_vector
 
 
 def read_section(r, ctx, el) -> None:
@@ -40,7 +40,13 @@ def read_section(r, ctx, el) -> None:
         cid = lc.get("id")
         if cid is None:
             raise fail(ctx, lc, "missing id attribute")
+        n = to_id(ctx, lc, cid, "load curve id")
+        if n in r.curves:
+            raise fail(ctx, lc, f"duplicate load curve id {n}")
+        values = np.array(pts).reshape(-1, 2)
+        if not np.isfinite(values).all():
+            raise fail(ctx, lc, "load curve points must be finite numbers")
         try:
-            r.curves[int(cid)] = LoadCurve(np.array(pts), interp, extend, lc.get("name", ""))
+            r.curves[n] = LoadCurve(values, interp, extend, lc.get("name", ""))
         except ValueError as exc:
             raise fail(ctx, lc, str(exc)) from None

@@ -14,8 +14,16 @@ import numpy as np
 
 from ..fe_model import MaterialDef, MatNode
 from ..materials import registry
-from .xml import check_attrs, children, fail, text, to_bool, to_float, to_int, to_vector, where
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_int, to_vector, where
 
+# Admissibility beyond FEBio's declared ranges (FEBio would start such a run and fail or give nonsense):
+# the Mooney-Rivlin matrix needs a positive initial shear modulus 2(c1 + c2).
+ADMISSIBLE = {
+    "Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be > 0 (the initial "
+                      "shear modulus is 2(c1 + c2))"),
+    "trans iso Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be > 0 (the "
+                                "initial shear modulus is 2(c1 + c2))"),
+}
 TONGUE_KINDS = {"Mooney-Rivlin": "mooney-rivlin", "trans iso Mooney-Rivlin": "trans-iso-mooney-rivlin",
                 "neo-Hookean": "neo-hookean"}
 PRESSURE_MODELS = {"default": "default", "0": "default", "nike3d": "NIKE3D", "1": "NIKE3D",
@@ -36,10 +44,7 @@ def _material(r, ctx, el) -> None:
     ci = _lookup(ftype, ("elastic", "uncoupled"))
     if ci is None:
         raise fail(ctx, el, f"unknown material type {ftype!r}")
-    try:
-        mat_id = int(el.get("id", len(r.materials) + 1))
-    except ValueError:
-        raise fail(ctx, el, f"bad material id {el.get('id')!r}") from None
+    mat_id = to_id(ctx, el, el.get("id", str(len(r.materials) + 1)), "material id")
     name = el.get("name") or f"Material{mat_id}"
     node = read_node(r, ctx, el, ci)
     if ci.category == "uncoupled" and not node.params.get("k", (0.0, None))[0] > 0:
@@ -85,6 +90,17 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             node.props.setdefault(t, []).append(sub_node)
         else:
             raise fail(ctx, ch, f"unrecognized tag for material type {ci.name!r}")
+    for t, prm in ci.params.items():      # FEBio validates every parameter, given or default
+        if t not in node.params and prm.kind in ("float", "int"):
+            bad = prm.check(prm.default)
+            if bad is not None:
+                raise fail(ctx, el, f"{ci.name} needs parameter {t} ({t} must be {bad}; FEBio's default is "
+                                    f"{prm.default:g})")
+    rule = ADMISSIBLE.get(ci.name)
+    if rule is not None:
+        values = {k: v for k, (v, _) in node.params.items() if isinstance(v, (int, float))}
+        if not rule[0](values):
+            raise fail(ctx, el, f"{ci.name}: {rule[1]}")
     for t, prop in ci.props.items():
         if prop.required and t not in node.props:
             if t == "fiber" and r.spec == "2.5":        # spec 2.5: the fibre defaults to the x axis

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .xml import children, fail, parse_id_list, text, to_vector
+from .xml import MAX_ID, children, fail, parse_id_list, text, to_id, to_ids, to_vector
 
 NODES_PER_ELEMENT = {"tet4": 4, "hex8": 8}
 SURFACE_FACE_NODES = {"tri3": 3, "quad4": 4, "tri6": 6, "quad8": 8, "quad9": 9}
@@ -41,10 +41,7 @@ def _surface(r, ctx, el) -> None:
         if f.tag not in SURFACE_FACE_NODES:
             raise fail(ctx, f, f"unsupported surface facet {f.tag!r} "
                                f"(supported: {', '.join(SURFACE_FACE_NODES)})")
-        try:
-            nid = [int(v) for v in (f.text or "").split(",")]
-        except ValueError:
-            raise fail(ctx, f, "bad facet node ids") from None
+        nid = to_ids(ctx, f, f.text or "", "facet node id")
         if len(nid) != SURFACE_FACE_NODES[f.tag]:
             raise fail(ctx, f, f"expected {SURFACE_FACE_NODES[f.tag]} node ids")
         ids.extend(nid)
@@ -76,7 +73,7 @@ def set_ids(ctx, el, child_tags) -> list[int]:
             raise fail(ctx, c, "unsupported set entry")
         if c.get("id") is None:
             raise fail(ctx, c, "missing id attribute")
-        ids.append(int(c.get("id")))
+        ids.append(to_id(ctx, c, c.get("id")))
     try:
         ids.extend(parse_id_list(el.text or ""))
     except ValueError:
@@ -94,7 +91,7 @@ def _nodes(r, ctx, el) -> None:
         nid = n.get("id")
         if nid is None:
             raise fail(ctx, n, "missing id attribute")
-        ids[i] = int(nid)
+        ids[i] = to_id(ctx, n, nid, "node id")
         texts.append(n.text or "")
     try:
         xyz = np.array(",".join(texts).split(","), dtype=float).reshape(len(kids), 3)
@@ -102,6 +99,9 @@ def _nodes(r, ctx, el) -> None:
         for n in kids:   # find the offending node for the message
             to_vector(ctx, n)
         raise fail(ctx, el, "bad node coordinates") from None
+    bad = ~np.isfinite(xyz).all(axis=1)
+    if bad.any():
+        raise fail(ctx, kids[int(np.flatnonzero(bad)[0])], "node coordinates must be finite numbers")
     base = sum(len(c) for c in r.coords)
     for i, nid in enumerate(ids.tolist()):
         if nid in r.node_index:
@@ -130,13 +130,15 @@ def _elements(r, ctx, el) -> None:
     for i, e in enumerate(kids):
         if e.tag != "elem":
             raise fail(ctx, e, "unsupported Elements entry")
-        ids[i] = int(e.get("id", "0"))
+        ids[i] = to_id(ctx, e, e.get("id"), "element id")
         texts.append(e.text or "")
     try:
         conn = np.array(",".join(texts).split(","), dtype=np.int64).reshape(len(kids), nen)
-    except ValueError:
+        if len(kids) and (conn.min() < 1 or conn.max() > MAX_ID):
+            raise ValueError("node id out of range")
+    except (ValueError, OverflowError):
         for e in kids:
-            if len((e.text or "").split(",")) != nen:
+            if len(to_ids(ctx, e, e.text or "", "node id")) != nen:
                 raise fail(ctx, e, f"expected {nen} node ids") from None
         raise fail(ctx, el, "bad element connectivity") from None
     if name in r.parts:

@@ -9,7 +9,7 @@ import numpy as np
 from ..elements import NegativeJacobian
 from ..fibre_generators import surface_to_surface_vectors
 from .meshdomains import axes_from_a_d
-from .xml import check_attrs, children, fail, text, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_vector
 
 
 def read_section(r, ctx, el) -> None:
@@ -42,7 +42,7 @@ def element_data(r, ctx, el) -> None:
         lid = row.get("lid")
         if lid is None:
             raise fail(ctx, row, "missing lid attribute")
-        lids[i] = int(lid) - 1
+        lids[i] = to_id(ctx, row, lid, "lid") - 1
     if np.any(lids < 0) or np.any(lids >= m):
         bad = rows[int(np.flatnonzero((lids < 0) | (lids >= m))[0])]
         raise fail(ctx, bad, f"lid out of range 1..{m}")
@@ -54,6 +54,8 @@ def element_data(r, ctx, el) -> None:
             for row in rows:
                 to_vector(ctx, row)
             raise fail(ctx, el, "bad fibre vectors") from None
+        if not np.isfinite(vals).all():
+            raise fail(ctx, el, "fibre vectors must be finite numbers")
         fib = dom.fibres if dom.fibres is not None else np.full((m, 3), np.nan)
         fib[lids] = vals
         dom.fibres = fib

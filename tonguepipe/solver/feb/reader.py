@@ -25,7 +25,7 @@ from ..fe_model import (
 )
 from ..loadcurve import LoadCurve
 from . import boundary, control, loaddata, loads, material, mesh, meshdata, meshdomains, output, step
-from .xml import Ctx, expand_sections, fail, parse_file
+from .xml import Ctx, expand_sections, fail, parse_file, to_id
 
 
 def _module(r: Reader, ctx, el) -> None:
@@ -117,10 +117,7 @@ class Reader:
         lc = el.get("lc")
         if lc is None:
             return None
-        try:
-            n = int(lc)
-        except ValueError:
-            raise fail(ctx, el, f"bad lc {lc!r}") from None
+        n = to_id(ctx, el, lc, "lc")
         self.curve_refs.append((ctx, el, n))
         return n
 

@@ -50,16 +50,39 @@ def text(el) -> str:
 def to_float(ctx, el, s: str | None = None) -> float:
     s = text(el) if s is None else s.strip()
     try:
-        return float(s)
+        v = float(s)
     except ValueError:
-        raise fail(ctx, el, f"expected a number, got {s!r}") from None
+        raise fail(ctx, el, f"expected a number, got {s[:40]!r}") from None
+    if not np.isfinite(v):
+        raise fail(ctx, el, f"expected a finite number, got {s[:40]!r}")
+    return v
 
 
 def to_int(ctx, el) -> int:
     v = to_float(ctx, el)
-    if v != int(v):
+    if not np.isfinite(v) or v != int(v):
         raise fail(ctx, el, f"expected an integer, got {text(el)!r}")
     return int(v)
+
+
+MAX_ID = 2**31 - 1     # FEBio keeps ids in C ints
+
+
+def to_id(ctx, el, s: str | None, what: str = "id") -> int:
+    """A positive integer id below 2^31 (node, element, set, material and load-curve ids)."""
+    s = "" if s is None else s.strip()
+    try:
+        v = int(s)
+    except ValueError:
+        raise fail(ctx, el, f"{what} must be an integer, got {s[:40]!r}") from None
+    if not 0 < v <= MAX_ID:
+        raise fail(ctx, el, f"{what} {s[:40]} is out of range (1 to {MAX_ID})")
+    return v
+
+
+def to_ids(ctx, el, s: str, what: str = "id") -> list[int]:
+    """Comma-separated ids (element connectivity, facets)."""
+    return [to_id(ctx, el, tok, what) for tok in (s or "").split(",")]
 
 
 def to_bool(ctx, el) -> bool:
@@ -76,9 +99,11 @@ def to_vector(ctx, el, n: int = 3, s: str | None = None) -> np.ndarray:
     try:
         v = np.array([float(p) for p in s.replace(";", ",").split(",")], dtype=float)
     except ValueError:
-        raise fail(ctx, el, f"expected {n} comma-separated numbers, got {s!r}") from None
+        raise fail(ctx, el, f"expected {n} comma-separated numbers, got {s[:60]!r}") from None
     if len(v) != n:
-        raise fail(ctx, el, f"expected {n} comma-separated numbers, got {s!r}")
+        raise fail(ctx, el, f"expected {n} comma-separated numbers, got {s[:60]!r}")
+    if not np.isfinite(v).all():
+        raise fail(ctx, el, f"expected {n} finite numbers, got {s[:60]!r}")
     return v
 
 
@@ -89,38 +114,51 @@ def check_attrs(ctx, el, allowed: set[str]) -> None:
 
 
 def parse_id_list(s: str) -> list[int]:
-    """FEBio id list text: ``"1, 2, 3"``, ``"1:10"`` (inclusive) or ``"1:20:2"``; commas or blanks."""
+    """FEBio id list text: ``"1, 2, 3"``, ``"1:10"`` (inclusive) or ``"1:20:2"``; commas or blanks.
+    ValueError for anything else, ids outside 1..2^31−1 and ranges of more than 10^8 ids."""
     out: list[int] = []
     for tok in re.split(r"[,\s]+", s.strip()):
         if not tok:
             continue
         if ":" in tok:
             parts = [int(p) for p in tok.split(":")]
+            if len(parts) not in (2, 3):
+                raise ValueError(f"bad id range {tok!r}")
             step = parts[2] if len(parts) == 3 else 1
+            if step <= 0 or parts[0] < 1 or parts[1] > MAX_ID or (parts[1] - parts[0]) // step > 10**8:
+                raise ValueError(f"bad id range {tok!r}")
             out.extend(range(parts[0], parts[1] + 1, step))
         else:
-            out.append(int(tok))
+            v = int(tok)
+            if not 0 < v <= MAX_ID:
+                raise ValueError(f"id {tok} is out of range (1 to {MAX_ID})")
+            out.append(v)
     return out
 
 
 def parse_file(ctx: Ctx, path: Path, referrer=None):
     """The root ``<febio_spec>`` of a deck file."""
     try:
-        parser = etree.XMLParser(remove_comments=True, huge_tree=True)
+        # a deck is data: no entity expansion (billion laughs, external files), no network access
+        parser = etree.XMLParser(remove_comments=True, huge_tree=True, resolve_entities=False, no_network=True,
+                                 load_dtd=False)
         tree = etree.parse(str(path), parser)
     except OSError as exc:
         prefix = f"{where(ctx, referrer)}: " if referrer is not None else ""
         raise FebInputError(f"{prefix}cannot open {path}: {exc}") from None
     except etree.XMLSyntaxError as exc:
         raise FebInputError(f"{path}: malformed XML: {exc}") from None
+    except (ValueError, etree.LxmlError) as exc:   # e.g. a NUL byte in the text
+        raise FebInputError(f"{path}: unreadable XML: {exc}") from None
     root = tree.getroot()
     if root.tag != "febio_spec":
         raise FebInputError(f"{path}:{root.sourceline}: root tag is <{root.tag}>, expected <febio_spec>")
     return root
 
 
-def resolve_from(ctx: Ctx, el):
-    """A section with ``from="file"``: the same section read from that file."""
+def resolve_from(ctx: Ctx, el, seen: tuple = ()):
+    """A section with ``from="file"``: the same section read from that file (which may itself point on with
+    ``from=``; a chain that comes back to a file it passed through is an input error naming the cycle)."""
     ref = el.get("from")
     if ref is None:
         return el
@@ -130,19 +168,24 @@ def resolve_from(ctx: Ctx, el):
     for cand in candidates:
         if cand.is_file():
             key = str(cand.resolve())
+            chain = seen or (str(ctx.path.resolve()),)
+            if key in chain:
+                raise fail(ctx, el, "from= cycle: " + " -> ".join(Path(c).name for c in chain + (key,)))
             if key not in ctx.cache:
                 ctx.cache[key] = parse_file(ctx, cand, el)
             other = ctx.cache[key]
             found = [c for c in children(other) if c.tag == el.tag]
             if not found:
                 raise fail(ctx, el, f"section <{el.tag}> not found in {cand}")
-            return found[0]
+            return resolve_from(Ctx(cand, ctx.cache), found[0], chain + (key,))
     raise fail(ctx, el, f"cannot open from= file {ref!r} (tried the working directory and {ctx.folder})")
 
 
 def expand_sections(ctx: Ctx, root) -> list:
-    """Top-level sections with ``<Include>`` spliced in and ``from=`` resolved: [(ctx, element)]."""
+    """Top-level sections with ``<Include>`` spliced in (recursively; a deck that includes itself, directly
+    or through others, is an input error naming the cycle) and ``from=`` resolved: [(ctx, element)]."""
     out = []
+    chain = ctx.chain or (str(ctx.path.resolve()),)
     for el in children(root):
         if el.tag == "Include":
             name = text(el)
@@ -151,10 +194,11 @@ def expand_sections(ctx: Ctx, root) -> list:
                 p = ctx.folder / p
             if not p.is_file():
                 raise fail(ctx, el, f"include file {name!r} not found ({p})")
+            key = str(p.resolve())
+            if key in chain:
+                raise fail(ctx, el, "Include cycle: " + " -> ".join(Path(c).name for c in chain + (key,)))
             inc = parse_file(ctx, p, el)
-            sub = Ctx(p, ctx.cache)
-            for s in children(inc):
-                out.append((sub, resolve_from(sub, s)))
+            out.extend(expand_sections(Ctx(p, ctx.cache, chain + (key,)), inc))
         else:
             out.append((ctx, resolve_from(ctx, el)))
     return out

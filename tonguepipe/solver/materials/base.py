@@ -90,15 +90,15 @@ class Law:
         p = self.node.params.get(name)
         if p is None:
             if default is None:
-                raise KeyError(name)
+                default = _registry_default(self.node.type, name)
             return float(default)
         return float(p[0])
 
-    def value(self, name: str, mp: Points, default: float = 0.0) -> float:
+    def value(self, name: str, mp: Points, default: float | None = None) -> float:
         """A parameter at the time of the evaluation: nominal × lc(t) when it carries a load curve."""
         p = self.node.params.get(name)
         if p is None:
-            return float(default)
+            return float(default if default is not None else _registry_default(self.node.type, name))
         v, lc = p
         return float(v) if lc is None else float(v) * self._curve(lc, mp.t)
 
@@ -153,3 +153,13 @@ class Law:
         yield self
         for c in self.children():
             yield from c.walk()
+
+
+def _registry_default(type_name: str, param: str) -> float:
+    """FEBio's default of a parameter the deck leaves out (materials/registry.py)."""
+    from .registry import info
+
+    ci = info(type_name)
+    if ci is None or param not in ci.params:
+        raise KeyError(f"{type_name}: no parameter {param!r}")
+    return float(ci.params[param].default)

@@ -25,8 +25,11 @@ _erfc = np.vectorize(math.erfc, otypes=[float])
 
 def cdf(node, X: np.ndarray) -> np.ndarray:
     """The CDF value at X (N,) (not yet scaled by Dmax)."""
+    from .registry import info
+
     k = node.type
-    p = {n: float(v) for n, (v, _) in node.params.items()}
+    p = {n: float(prm.default) for n, prm in info(k).params.items()}
+    p.update({n: float(v) for n, (v, _) in node.params.items()})
     X = np.asarray(X, dtype=float)
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
         if k == "CDF Simo":

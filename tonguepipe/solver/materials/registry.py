@@ -30,23 +30,19 @@ class Param:
     curve: bool = True           # may carry a load curve (FEBio: volatile parameters)
 
     def check(self, v) -> str | None:
-        """None if v is admissible, else FEBio's range in words."""
+        """None if v is admissible, else FEBio's range in words (e.g. ">= -1 and < 0.5")."""
         if self.kind != "float" and self.kind != "int":
             return None
-        if not math.isfinite(v):
-            return "a finite number"
-        if self.gt is not None and not v > self.gt:
-            return f"> {self.gt:g}" + (f" and < {self.lt:g}" if self.lt is not None else "")
-        if self.ge is not None and not v >= self.ge:
-            return f">= {self.ge:g}" + (f" and < {self.lt:g}" if self.lt is not None else
-                                        f" and <= {self.le:g}" if self.le is not None else "")
-        if self.lt is not None and not v < self.lt:
-            return f"< {self.lt:g}"
-        if self.le is not None and not v <= self.le:
-            return f"<= {self.le:g}"
-        if self.ne is not None and v == self.ne:
-            return f"!= {self.ne:g}"
-        return None
+        bounds = [f"{op} {b:g}" for op, b in ((">", self.gt), (">=", self.ge), ("<", self.lt), ("<=", self.le))
+                  if b is not None]
+        if self.ne is not None:
+            bounds.append(f"!= {self.ne:g}")
+        ok = (math.isfinite(v) and (self.gt is None or v > self.gt) and (self.ge is None or v >= self.ge)
+              and (self.lt is None or v < self.lt) and (self.le is None or v <= self.le)
+              and (self.ne is None or v != self.ne))
+        if ok:
+            return None
+        return " and ".join(bounds) if bounds and math.isfinite(v) else "a finite number"
 
 
 @dataclass(frozen=True)

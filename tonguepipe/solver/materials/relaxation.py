@@ -38,8 +38,12 @@ class Relaxation:
     """One relaxation function of a MatNode (type, params, function-valued properties)."""
 
     def __init__(self, node):
+        from .registry import info
+
         self.kind = node.type
-        self.p = {k: float(v) for k, (v, _) in node.params.items() if isinstance(v, (int, float))}
+        defaults = {k: prm.default for k, prm in info(node.type).params.items()}
+        self.p = {k: float(v) for k, v in defaults.items()}
+        self.p.update({k: float(v) for k, (v, _) in node.params.items() if isinstance(v, (int, float))})
         self.f = {k: _function(n[0]) for k, n in node.props.items()}
 
     def __call__(self, t: np.ndarray, U: np.ndarray) -> np.ndarray:
