@@ -82,14 +82,21 @@ CASES = {
     "prescribed trans iso active contraction": node("prescribed trans iso active contraction", T0=0.5),
     "uncoupled prescribed isotropic active contraction": node("uncoupled prescribed isotropic active contraction",
                                                               k=5.0, T0=0.5),
+    "kinematic growth (area)": node("kinematic growth", {"elastic": [node("neo-Hookean", **{"E": 1.0, "v": 0.3})],
+                                                         "growth": [node("area growth", {"fiber": [vec(0, 0, 1)]},
+                                                                         multiplier=1.3)]}),
+    "orthotropic CLE": node("orthotropic CLE", {"mat_axis": [angles(20.0, 70.0)]}, lp11=2.0, lm11=0.2, lp22=1.0,
+                            lm22=0.1, lp33=1.0, lm33=0.1, l12=0.1, l23=0.1, l31=0.1, mu1=0.2, mu2=0.1, mu3=0.1),
+    "cubic CLE": node("cubic CLE", lp1=1.0, lm1=0.2, l2=0.1, mu=0.2),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
                         "prescribed trans iso active contraction",
-                        "uncoupled prescribed isotropic active contraction"}
+                        "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
+                        "orthotropic CLE", "cubic CLE"}
 # ... and these have no reference-state-free stress or energy by design (an active stress)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
-          "uncoupled prescribed isotropic active contraction"}
+          "uncoupled prescribed isotropic active contraction", "kinematic growth (area)"}
 
 
 def build(n: MatNode):

@@ -229,6 +229,24 @@ _register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid",
 _register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
 
 
+# --- kinematic growth (growth.py) ------------------------------------------------------------------
+_register("kinematic growth", "elastic", "growth:KinematicGrowth", DENSITY,
+          {"elastic": Prop(("elastic",)), "growth": Prop(("growth",)), **MAT_AXIS})
+_GFIB = {"fiber": Prop(("vec3",), required=False, default_type="vector")}
+_register("volume growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("area growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("fiber growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("general growth", "growth", "growth:KinematicGrowth", {"iso": Param(1.0), "ani": Param(1.0)}, _GFIB)
+
+
+# --- conewise linear elasticity (cle.py) ---------------------------------------------------------
+_register("orthotropic CLE", "elastic", "cle:OrthotropicCLE",
+          {**DENSITY, **{k: Param(0.0) for k in ("lp11", "lm11", "lp22", "lm22", "lp33", "lm33", "l12", "l23", "l31")},
+           **{k: Param(0.0, ge=0.0) for k in ("mu1", "mu2", "mu3")}}, MAT_AXIS)
+_register("cubic CLE", "elastic", "cle:CubicCLE",
+          {**DENSITY, "lp1": Param(0.0), "lm1": Param(0.0), "l2": Param(0.0), "mu": Param(0.0, ge=0.0)}, MAT_AXIS)
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 
