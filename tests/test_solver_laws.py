@@ -88,6 +88,9 @@ CASES = {
     "orthotropic CLE": node("orthotropic CLE", {"mat_axis": [angles(20.0, 70.0)]}, lp11=2.0, lm11=0.2, lp22=1.0,
                             lm22=0.1, lp33=1.0, lm33=0.1, l12=0.1, l23=0.1, l31=0.1, mu1=0.2, mu2=0.1, mu3=0.1),
     "cubic CLE": node("cubic CLE", lp1=1.0, lm1=0.2, l2=0.1, mu=0.2),
+    "EFD Mooney-Rivlin": node("EFD Mooney-Rivlin", k=10.0, c1=0.5, c2=0.1, beta=(3.0, 3.0, 3.0), ksi=(3.0, 20.0, 20.0)),
+    "EFD Veronda-Westmann": node("EFD Veronda-Westmann", k=10.0, c1=0.5, c2=0.5, beta=(3.0, 4.0, 5.0),
+                                 ksi=(3.0, 2.0, 1.0)),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",

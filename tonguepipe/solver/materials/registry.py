@@ -247,6 +247,15 @@ _register("cubic CLE", "elastic", "cle:CubicCLE",
           {**DENSITY, "lp1": Param(0.0), "lm1": Param(0.0), "l2": Param(0.0), "mu": Param(0.0, ge=0.0)}, MAT_AXIS)
 
 
+# --- ellipsoidal fibre distributions (efd.py) ---------------------------------------------------------
+_EFDP = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3",
+                                                                                 curve=False)}
+_register("EFD Mooney-Rivlin", "uncoupled", "efd:EFDMooneyRivlin", {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0),
+                                                                   **_EFDP})
+_register("EFD Veronda-Westmann", "uncoupled", "efd:EFDVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), **_EFDP})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 

@@ -1,0 +1,145 @@
+"""FEBio's ellipsoidal fibre distribution of uncoupled laws (FEEFDUncoupled) and the ``EFD Mooney-Rivlin`` /
+``EFD Veronda-Westmann`` laws (the matrix plus the distribution, FEEFDMooneyRivlin/FEEFDVerondaWestmann).
+
+Fibres n0 of the unit sphere on FEBio's 45-point rule of one octant (``XYZ2`` below, from FEBio's
+FEBioMech/geodesic.h, MIT licence) with weights w_n, mirrored into the four quadrants (±x, ±y, z) and the other
+half sphere (factor 2); ξ_n = 1/√Σ(n0_i/ξ_i)², β_n likewise. With F̃ = J^(−1/3) F, n = F̃ Q n0, I_n = n·n, for
+fibres in tension (I_n > 1): W_λ = β_n ξ_n (I_n − 1)^(β_n − 1), W_λλ = β_n(β_n − 1) ξ_n (I_n − 1)^(β_n − 2);
+σ̃ = dev(4/J Σ w_n W_λ n⊗n), 𝕔̃ = FEBio's projection of 8/J Σ w_n W_λλ n⊗n⊗n⊗n with s = 4/J Σ w_n W_λ n⊗n.
+W̃ = 2 Σ w_n ξ_n (I_n − 1)^β_n.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import invariants, mooney_rivlin
+from .base import Law
+from .tensors import dev, deviatoric_tangent, dyad, scal, scal4
+
+XYZ2 = np.array([
+    (1.0, 0.0, 0.0, 0.003394024),
+    (0.0, 1.0, 0.0, 0.003394024),
+    (0.0, 0.0, 1.0, 0.003394024),
+    (0.7071068, 0.7071068, 0.0, 0.02550091),
+    (0.0, 0.7071068, 0.7071068, 0.02550091),
+    (0.7071068, 0.0, 0.7071068, 0.02550091),
+    (0.9486833, 0.3162278, 0.0, 0.0180476),
+    (0.3162278, 0.9486833, 0.0, 0.0180476),
+    (0.0, 0.9486833, 0.3162278, 0.0180476),
+    (0.0, 0.3162278, 0.9486833, 0.0180476),
+    (0.9486833, 0.0, 0.3162278, 0.0180476),
+    (0.3162278, 0.0, 0.9486833, 0.0180476),
+    (0.4082483, 0.8164966, 0.4082483, 0.06535968),
+    (0.4082483, 0.4082483, 0.8164966, 0.06535968),
+    (0.8164966, 0.4082483, 0.4082483, 0.06535968),
+    (0.9899495, 0.1414214, 0.0, 0.01273219),
+    (0.8574929, 0.5144958, 0.0, 0.02322682),
+    (0.5144958, 0.8574929, 0.0, 0.02322682),
+    (0.1414214, 0.9899495, 0.0, 0.01273219),
+    (0.0, 0.9899495, 0.1414214, 0.01273219),
+    (0.0, 0.8574929, 0.5144958, 0.02322682),
+    (0.0, 0.5144958, 0.8574929, 0.02322682),
+    (0.0, 0.1414214, 0.9899495, 0.01273219),
+    (0.9899495, 0.0, 0.1414214, 0.01273219),
+    (0.8574929, 0.0, 0.5144958, 0.02322682),
+    (0.5144958, 0.0, 0.8574929, 0.02322682),
+    (0.1414214, 0.0, 0.9899495, 0.01273219),
+    (0.5883484, 0.7844645, 0.1961161, 0.05866665),
+    (0.1961161, 0.7844645, 0.5883484, 0.05866665),
+    (0.5883484, 0.1961161, 0.7844645, 0.05866665),
+    (0.1961161, 0.5883484, 0.7844645, 0.05866665),
+    (0.7844645, 0.5883484, 0.1961161, 0.05866665),
+    (0.7844645, 0.1961161, 0.5883484, 0.05866665),
+    (0.9128709, 0.3651484, 0.1825742, 0.04814243),
+    (0.9128709, 0.1825742, 0.3651484, 0.04814243),
+    (0.9733285, 0.1622214, 0.1622214, 0.03438731),
+    (0.1622214, 0.9733285, 0.1622214, 0.03438731),
+    (0.1825742, 0.9128709, 0.3651484, 0.04814243),
+    (0.3651484, 0.9128709, 0.1825742, 0.04814243),
+    (0.1825742, 0.3651484, 0.9128709, 0.04814243),
+    (0.1622214, 0.1622214, 0.9733285, 0.03438731),
+    (0.3651484, 0.1825742, 0.9128709, 0.04814243),
+    (0.6396021, 0.4264014, 0.6396021, 0.07332545),
+    (0.4264014, 0.6396021, 0.6396021, 0.07332545),
+    (0.6396021, 0.6396021, 0.4264014, 0.07332545)
+])
+QUADRANTS = np.array([[1, 1, 1], [-1, 1, 1], [-1, -1, 1], [1, -1, 1]], dtype=float)
+
+
+class _EFD(Law):
+    uncoupled = True
+
+    def _vec(self, name):
+        v = self.node.params.get(name, ((1.0, 1.0, 1.0), None))[0]
+        v = (float(v),) * 3 if isinstance(v, (int, float)) else v
+        return np.asarray(v, dtype=float)
+
+    def distribution(self, mp, want_c):
+        ksi, beta = self._vec("ksi"), self._vec("beta")
+        J = mp.J
+        Fd = mp.F * scal(J ** (-1.0 / 3.0))
+        Q = self.local_axes(mp)
+        S = np.zeros((mp.n, 3, 3))
+        C = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
+        for x, y, z, wn in XYZ2:
+            a = np.array([x, y, z])
+            ksi_n = 1.0 / np.sqrt((a[0] / ksi[0]) ** 2 + (a[1] / ksi[1]) ** 2 + (a[2] / ksi[2]) ** 2)
+            beta_n = 1.0 / np.sqrt((a[0] / beta[0]) ** 2 + (a[1] / beta[1]) ** 2 + (a[2] / beta[2]) ** 2)
+            for sgn in QUADRANTS:
+                n0e = np.einsum("nij,j->ni", Q, sgn * a)
+                nt = np.einsum("nij,nj->ni", Fd, n0e)
+                In = np.einsum("ni,ni->n", nt, nt)
+                on = In > 1.0
+                x1 = np.where(on, In - 1.0, 1.0)
+                N = np.einsum("ni,nj->nij", nt, nt)
+                Wl = np.where(on, beta_n * ksi_n * x1 ** (beta_n - 1.0), 0.0)
+                S = S + N * scal(2.0 / J * Wl * wn)
+                if want_c:
+                    Wll = np.where(on, beta_n * (beta_n - 1.0) * ksi_n * x1 ** (beta_n - 2.0), 0.0)
+                    C = C + dyad(N, N) * scal4(4.0 / J * Wll * wn)
+        S = S * 2.0
+        if not want_c:
+            return dev(S), None
+        return dev(S), deviatoric_tangent(C * 2.0, S)
+
+    def distribution_energy(self, mp):
+        ksi, beta = self._vec("ksi"), self._vec("beta")
+        Fd = mp.F * scal(mp.J ** (-1.0 / 3.0))
+        Q = self.local_axes(mp)
+        w = np.zeros(mp.n)
+        for x, y, z, wn in XYZ2:
+            a = np.array([x, y, z])
+            ksi_n = 1.0 / np.sqrt((a[0] / ksi[0]) ** 2 + (a[1] / ksi[1]) ** 2 + (a[2] / ksi[2]) ** 2)
+            beta_n = 1.0 / np.sqrt((a[0] / beta[0]) ** 2 + (a[1] / beta[1]) ** 2 + (a[2] / beta[2]) ** 2)
+            for sgn in QUADRANTS:
+                nt = np.einsum("nij,nj->ni", Fd, np.einsum("nij,j->ni", Q, sgn * a))
+                In = np.einsum("ni,ni->n", nt, nt)
+                w = w + np.where(In > 1.0, ksi_n * np.where(In > 1.0, In - 1.0, 0.0) ** beta_n, 0.0) * wn
+        return 2.0 * w
+
+
+class EFDMooneyRivlin(_EFD):
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2 = self.value("c1", mp), self.value("c2", mp)
+        s, c = self.distribution(mp, want_c)
+        s = mooney_rivlin.dev_stress(mp.F, c1, c2) + s
+        return s, (None if c is None else mooney_rivlin.dev_tangent(mp.F, c1, c2) + c)
+
+    def energy(self, mp):
+        return mooney_rivlin.energy(mp.F, self.value("c1", mp), self.value("c2", mp)) + self.distribution_energy(mp)
+
+
+class EFDVerondaWestmann(_EFD):
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2 = self.value("c1", mp), self.value("c2", mp)
+        B, B2, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        W1 = c1 * c2 * np.exp(c2 * (I1 - 3.0))
+        sv, cv = invariants.response(B, B2, I1, I2, mp.J, W1, -0.5 * c1 * c2, c2 * W1, want_c)
+        s, c = self.distribution(mp, want_c)
+        return sv + s, (None if c is None else cv + c)
+
+    def energy(self, mp):
+        c1, c2 = self.value("c1", mp), self.value("c2", mp)
+        _, _, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        return (c1 * (np.exp(c2 * (I1 - 3.0)) - 1.0) - c1 * c2 * (I2 - 3.0) / 2.0) + self.distribution_energy(mp)
