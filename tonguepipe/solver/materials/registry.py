@@ -172,6 +172,10 @@ _register("viscoelastic", "elastic", "viscoelastic:ViscoElastic",
           {**DENSITY, "g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)},
            **{f"t{i}": Param(1.0) for i in range(1, 7)}},
           {"elastic": Prop(("elastic",))})
+_register("viscoelastic damage", "elastic", "viscoelastic:ViscoElasticDamage",
+          {**DENSITY, "g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)},
+           **{f"t{i}": Param(1.0) for i in range(1, 7)}},
+          {"elastic": Prop(("elastic",))})
 
 
 # --- reactive viscoelasticity (bond relaxation functions: relaxation.py) -------------------------

@@ -78,3 +78,45 @@ class ViscoElastic(Law):
         se, _ = self.base.stress_tangent(mp, False)
         Se = pull_back(mp.F, mp.J, se)
         mp.state[self] = {"Sep": Se, "Hp": self._history(mp, Se)}
+
+
+class ViscoElasticDamage(ViscoElastic):
+    """``viscoelastic damage`` (FEViscoElasticDamage): the Prony series on the undamaged stress of an ``elastic
+    damage`` law, the result and the scaled tangent multiplied by (1 − D) of that damage law."""
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        from .damage import ElasticDamage
+
+        if not isinstance(self.base, ElasticDamage):
+            raise ValueError("the elastic material of viscoelastic damage must be an elastic damage material")
+        self.damaged = self.base
+
+    def _elastic(self, mp, want_c):
+        return self.damaged.base.stress_tangent(mp, want_c)
+
+    def stress_tangent(self, mp, want_c=True):
+        dt = mp.dt
+        se, ce = self._elastic(mp, want_c)
+        if dt == 0:
+            return np.zeros_like(se), ce
+        D = self.damaged.damage(mp)
+        Se = pull_back(mp.F, mp.J, se)
+        S = Se * self.g0
+        for gi, Hi in zip(self.g, self._history(mp, Se), strict=True):
+            S = S + Hi * gi
+        s = push_forward(mp.F, mp.J, S) * (1 - D)[:, None, None]
+        if not want_c:
+            return s, None
+        f = self.g0
+        for i in range(MAX_TERMS):
+            g = np.exp(-dt / self.t[i])
+            f += self.g[i] * (1.0 - g) / (dt / self.t[i])
+        return s, ce * (f * (1 - D))[:, None, None, None, None]
+
+    def commit(self, mp):
+        if mp.dt == 0:
+            return
+        se, _ = self._elastic(mp, False)
+        Se = pull_back(mp.F, mp.J, se)
+        mp.state[self] = {"Sep": Se, "Hp": self._history(mp, Se)}
