@@ -126,3 +126,84 @@ class FiberPowLinear(_Fibre):
             w = np.where(In < I0, ksi / beta * np.maximum(In - 1, 0.0) ** beta,
                          b * (In - I0) - E * (np.sqrt(In) - np.sqrt(I0)) + ksi / beta * (I0 - 1) ** beta)
         return np.where(In - 1 >= 0, w, 0.0)
+
+
+class FiberCDF(_Fibre):
+    """``fiber-CDF`` (FEFiberCDF) and ``fiber-CDF-uncoupled`` (FEFiberCDFUncoupled, on C̃ and F̃, dev and FEBio's
+    projection): a fibre whose stiffness follows the ``cdf`` (the damage CDFs, without Dmax) of I_n − 1, integrated
+    by the trapezoidal rule along the loading path from the last converged step (FEFiberCDFMaterialPoint: steps of
+    at most 0.01 in I_n − 1), d2s = max(cdf, 0), ds = ∫ d2s, sed = ∫ ds. For I_n − 1 ≥ eps (machine epsilon):
+    σ = 2 W_l/J n⊗n with W_l = E/4 ds (I_n − 1), 𝕔 = 4 W_ll/J n⊗n⊗n⊗n with W_ll = E/4 d2s, n = F n0."""
+
+    has_state = True
+    consistent_tangent = False
+    DI_MAX = 1e-2
+
+    def init_state(self, mp):
+        z = np.zeros(mp.n)
+        mp.state[self] = {"In_1": z.copy(), "sed": z.copy(), "ds": z.copy(), "d2s": z.copy()}
+
+    def _F(self, mp):
+        return mp.F * scal(mp.J ** (-1.0 / 3.0)) if self.uncoupled else mp.F
+
+    def _cdf(self, X):
+        from .damage import cdf
+
+        return cdf(self.node.props["cdf"][0], X)
+
+    def _integrate(self, mp, In_1):
+        """(sed_t, ds_t, d2s_t) along the path from the committed state to In_1 (points in tension)."""
+        st = mp.state[self]
+        sed_p, ds_p, d2s_p, I_p = st["sed"].copy(), st["ds"].copy(), st["d2s"].copy(), st["In_1"].copy()
+        big = np.abs(In_1 - I_p) > self.DI_MAX
+        # a single step where the increment is small (FEFiberCDFMaterialPoint::Integrate)
+        d2s_t = np.maximum(self._cdf(In_1), 0.0)
+        dIn = In_1 - I_p
+        sed_t = sed_p + ds_p * dIn + 0.25 * dIn * dIn * (d2s_t + d2s_p)
+        ds_t = ds_p + 0.5 * dIn * (d2s_t + d2s_p)
+        for i in np.flatnonzero(big):       # sub-steps of DI_MAX (FEFiberCDF::Integrate)
+            Ip, d2p, dsp, sp = I_p[i], d2s_p[i], ds_p[i], sed_p[i]
+            while True:
+                It = min(Ip + self.DI_MAX, In_1[i]) if In_1[i] > Ip else In_1[i]
+                d = It - Ip
+                d2t = float(self._cdf(np.array([It]))[0])
+                sp = sp + dsp * d + 0.25 * d * d * (d2t + d2p)
+                dsp = dsp + 0.5 * d * (d2t + d2p)
+                Ip, d2p = It, d2t
+                if not It < In_1[i]:
+                    break
+            sed_t[i], ds_t[i], d2s_t[i] = sp, dsp, d2p
+        return sed_t, ds_t, d2s_t
+
+    def _trial(self, mp):
+        F = self._F(mp)
+        n0 = self.a0(mp)
+        C = np.swapaxes(F, -1, -2) @ F
+        In_1 = np.einsum("ni,nij,nj->n", n0, C, n0) - 1.0
+        on = In_1 >= np.finfo(float).eps
+        st = mp.state[self]
+        sed, ds, d2s = st["sed"].copy(), st["ds"].copy(), np.where(In_1 <= 0, 0.0, st["d2s"])
+        if on.any():
+            s_t, ds_t, d2_t = self._integrate(mp, In_1)
+            sed, ds, d2s = np.where(on, s_t, sed), np.where(on, ds_t, ds), np.where(on, d2_t, d2s)
+        return F, n0, In_1, on, sed, ds, d2s
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dev, deviatoric_tangent
+
+        F, n0, In_1, on, _, ds, d2s = self._trial(mp)
+        ksi = self.value("E", mp) / 4
+        nt = np.einsum("nij,nj->ni", F, n0)
+        N = np.einsum("ni,nj->nij", nt, nt)
+        J = mp.J
+        s = N * scal(np.where(on, 2.0 * ksi * ds * In_1 / J, 0.0))
+        if not want_c:
+            return (dev(s) if self.uncoupled else s), None
+        c = dyad(N, N) * scal4(np.where(on, 4.0 * ksi * d2s / J, 0.0))
+        if self.uncoupled:
+            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
+        return s, c
+
+    def commit(self, mp):
+        _, _, In_1, _, sed, ds, d2s = self._trial(mp)
+        mp.state[self] = {"In_1": In_1, "sed": sed, "ds": ds, "d2s": d2s}

@@ -260,6 +260,12 @@ _register("EFD Veronda-Westmann", "uncoupled", "efd:EFDVerondaWestmann",
           {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), **_EFDP})
 
 
+_register("fiber-CDF", "elastic", "fibres:FiberCDF", {**DENSITY, "E": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
+_register("fiber-CDF-uncoupled", "uncoupled", "fibres:FiberCDF", {**UNCOUPLED, "E": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 
