@@ -5,15 +5,15 @@ from __future__ import annotations
 import json
 
 import pytest
+from block_model import block_anatomy, box_mesh
 
 from tonguepipe import cli
-from tonguepipe.assign.testdata import block_anatomy, box_mesh
+from tonguepipe.anatomy import formats
+from tonguepipe.mesh import io as mesh_io
 
 
 @pytest.fixture(scope="module")
 def inputs(tmp_path_factory):
-    formats = pytest.importorskip("tonguepipe.anatomy.formats")
-    mesh_io = pytest.importorskip("tonguepipe.mesh.io")
     root = tmp_path_factory.mktemp("cli")
     formats.write_anatomy(block_anatomy(), root / "anatomy")
     mesh_io.write_ascii(box_mesh(), root / "box")
@@ -50,6 +50,9 @@ def test_assign_info_and_schemes(model, capsys):
     assert code == 0 and "SL" in out and "control" in out
     code, out, _ = _run(capsys, "assign", "schemes")
     assert code == 0 and "halle" in out and "AGG PGG" in out
+    code, out, _ = _run(capsys, "assign", "info", model, "--json")
+    doc = json.loads(out)
+    assert code == 0 and "SL" in doc["controls"] and doc["control_elements"]["SL"] > 0
 
 
 def test_deck_write_and_check(model, tmp_path, capsys):
@@ -63,7 +66,7 @@ def test_deck_write_and_check(model, tmp_path, capsys):
     (["deck", "write", "--model", "{model}", "--set", "XX=0.35", "--out", "{tmp}/r"], "unknown control"),
     (["deck", "write", "--model", "{model}", "--set", "SL", "--out", "{tmp}/r"], "CONTROL=MPa"),
     (["deck", "write", "--model", "{tmp}/nomodel", "--out", "{tmp}/r"], "model.json"),
-    (["assign", "--mesh", "{inputs}/box", "--anatomy", "{inputs}/anatomy", "--scheme", "nosuch", "--out", "{tmp}/m"], "unknown scheme"),
+    (["assign", "--mesh", "{inputs}/box", "--anatomy", "{inputs}/anatomy", "--scheme", "nosuch", "--out", "{tmp}/m"], "neither a built-in scheme"),
     (["assign", "--mesh", "{inputs}/nomesh", "--anatomy", "{inputs}/anatomy", "--out", "{tmp}/m"], "nomesh"),
 ])
 def test_bad_input_is_one_line_and_non_zero(model, inputs, tmp_path, capsys, argv, msg):
@@ -93,3 +96,17 @@ def test_render_writes_a_png(model, tmp_path, capsys):
     code, out, err = _run(capsys, "assign", "render", model, "--out", tmp_path / "map.png")
     assert code == 0, err
     assert (tmp_path / "map.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_model_vtu_round_trips_through_meshio(model):
+    """model.vtu holds the assignment for ParaView: the same per-element arrays as assignment.npz."""
+    import meshio
+    import numpy as np
+
+    m = meshio.read(model / "model.vtu")
+    info = json.loads((model / "model.json").read_text())
+    assert info["vtu_file"] == "model.vtu" and m.points.shape == (info["n_nodes"], 3)
+    with np.load(model / "assignment.npz") as z:
+        for key in ("control", "tissue", "fibre", "tv_lamina", "gg_lamina"):
+            np.testing.assert_array_equal(np.concatenate(m.cell_data[key]), z[key], err_msg=key)
+    assert int(m.point_data["fixed"].sum()) == info["fixed_total"]

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import REFERENCE_FEBIO
+from _paths import DEV, TESTSUITE, needs_testsuite
 
 from tonguepipe.solver import cli
 from tonguepipe.solver.api import solve
@@ -24,9 +24,7 @@ from tonguepipe.solver.feb import FebInputError, parse_id_list, read_feb
 from tonguepipe.solver.loadcurve import LoadCurve
 from tonguepipe.solver.logfile import counter_line, fmt, read_log
 
-REF = REFERENCE_FEBIO
-TE01 = REF / "testsuite" / "te01"
-needs_ref = pytest.mark.skipif(not TE01.exists(), reason="FEBio reference decks not available")
+TE01 = TESTSUITE / "te01"
 
 
 # ------------------------------------------------------------------------------------------------
@@ -322,9 +320,8 @@ def test_value_formatting_is_cpp_precision_12():
     assert fmt(0.0) == "0" and fmt(1.0) == "1" and fmt(1e-20) == "1e-20"
 
 
-@needs_ref
 def test_counter_lines_match_febio_byte_for_byte():
-    ref = [ln.rstrip("\n") for ln in gzip.open(REF / "dev/c02_sl/febio.log.gz", "rt")
+    ref = [ln.rstrip("\n") for ln in gzip.open(DEV / "c02_sl/febio.log.gz", "rt")
            if "Total number of" in ln or "Number of time steps completed" in ln]
     ours = [counter_line("Number of time steps completed", 11),
             counter_line("Total number of equilibrium iterations", 82),
@@ -334,7 +331,7 @@ def test_counter_lines_match_febio_byte_for_byte():
     assert all(ln[55:].strip().isdigit() and ln[52:55] == " : " for ln in ours)
 
 
-@needs_ref
+@needs_testsuite
 def test_te01_log_layout_matches_febio(tmp_path):
     log = tmp_path / "te01.log"
     r = solve(TE01 / "deck.feb", log=log)
@@ -437,7 +434,7 @@ def test_cli_exit_codes_and_plot(tmp_path, capsys):
     assert not (tmp_path / "bad.log").exists()
     assert cli.main(["-i", str(tmp_path / "missing.feb"), "-silent"]) == 1
     assert cli.main(["--help"]) == 0
-    assert "VTU" in capsys.readouterr().out
+    assert ".xplt" in (out := capsys.readouterr().out) and ".vtu" in out
 
 
 def test_python_m_entry_point(tmp_path):
@@ -519,7 +516,7 @@ TE01_25 = """<?xml version="1.0"?>
 """
 
 
-@needs_ref
+@needs_testsuite
 def test_te01_in_spec25_with_a_nodal_load_equals_the_40_deck(tmp_path):
     a = solve(TE01 / "deck.feb", log=tmp_path / "a.log")
     b = solve(write(tmp_path, TE01_25, "te01_25.feb"), log=tmp_path / "b.log")

@@ -1,7 +1,7 @@
 """Helpers shared by the study/dispatch/harvest tests, and checks of them.
 
-``dev_model`` turns FEBio's DEV reference deck (1,886 nodes, controls SL TV VR GG) into a model folder
-that the real deck writer accepts, so studies can be built without the anatomy/mesh/assign stages.
+``dev_model`` turns the DEV reference deck c02_sl (tests/data/febio/dev; 1,886 nodes, controls SL TV VR GG)
+into a model folder that the real deck writer accepts, so studies can be built without the anatomy/mesh/assign stages.
 ``fake_febio`` writes a test double for the external FEBio program: it replays FEBio's own reference
 logs (normal termination, error termination with negative Jacobians, or a crash) chosen by the deck's
 levels, so the febio backend, the retry rule and the harvester are exercised on real FEBio output.
@@ -9,43 +9,42 @@ levels, so the febio backend, the retry rule and the harvester are exercised on 
 
 from __future__ import annotations
 
-import json
 import os
 import shutil
 import stat
 import sys
 from pathlib import Path
 
-import numpy as np
-from _paths import REFERENCE_FEBIO
+from _paths import DEV, dev_deck
 
-REF = REFERENCE_FEBIO / "dev"
 DEV_CONTROLS = ["SL", "TV", "VR", "GG"]
 
 
 def dev_model(folder: Path) -> Path:
-    """A model folder (model.feb, model.json, surface_nodes.txt) from the DEV deck c02_sl."""
-    from tonguepipe.studies import read_feb_mesh
+    """A model folder (model.feb, model.json, mesh.npz, ...) from the DEV deck c02_sl."""
+    from tonguepipe.deck.reader import model_mesh_of_deck, read_deck
+    from tonguepipe.layout.model import ModelDir, ModelFiles
 
+    files = ModelFiles(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    shutil.copy(REF / "c02_sl" / "deck.feb", folder / "model.feb")
-    mesh = read_feb_mesh(folder / "model.feb")
-    np.savetxt(folder / "surface_nodes.txt", mesh["surface_nodes"], fmt="%d")
+    shutil.copy(dev_deck("c02_sl"), files.model_feb)
+    mesh = model_mesh_of_deck(files.model_feb)
+    domains = [d.name for d in read_deck(files.model_feb).domains]
     model = {
         "scheme": "dev",
         "controls": DEV_CONTROLS,
         "control_elements": {"SL": 2000, "TV": 1550, "VR": 1495, "GG": 1970},
-        "n_nodes": int(len(mesh["points"])),
-        "n_el": int(len(mesh["tets"])),
+        "n_nodes": mesh.n_nodes,
+        "n_el": mesh.n_el,
         "mesh_hash": "dev-c02",
         "tip_node": 130,
         "surface_nodes_file": "surface_nodes.txt",
         "fixed_nodes": {"post_patch": 23, "ant_patch": 7},
         "hyoid": False,
         "node_ids_1based": True,
-        "domains": ["SL", "TV", "VR", "GG", "mucosa"],
+        "domains": domains,
     }
-    (folder / "model.json").write_text(json.dumps(model))
+    ModelDir.write(folder, model, mesh)
     return folder
 
 
@@ -78,7 +77,7 @@ def fake_febio(folder: Path) -> Path:
     """An executable ``febio4`` test double in ``folder`` (see the module docstring)."""
     folder.mkdir(parents=True, exist_ok=True)
     exe = folder / "febio4"
-    exe.write_text(FAKE.format(python=sys.executable, ref=REF))
+    exe.write_text(FAKE.format(python=sys.executable, ref=DEV))
     exe.chmod(exe.stat().st_mode | stat.S_IXUSR | stat.S_IXGRP | stat.S_IXOTH)
     return exe
 

@@ -7,10 +7,10 @@ import copy
 
 from ..fe_model import ControlSettings, SolverSettings, TimeStepperSettings
 from .meshdomains import ut4_alpha
-from .xml import children, fail, text, to_bool, to_float, to_int
+from .xml import children, fail, text, to_bool, to_float, to_int, to_vector
 
 # Control settings accepted and ignored: they change output or performance, not the answer.
-IGNORED_CONTROL = {"plot_zero_state", "plot_range", "plot_stride", "adaptor_re_solve", "print_level",
+IGNORED_CONTROL = {"adaptor_re_solve", "print_level",
                    "output_stride", "plot_level", "output_level", "optimize_bw", "title",
                    "restart", "cmax", "use_three_field_hex"}
 IGNORED_SOLVER = {"equation_scheme", "equation_order", "optimize_bw",
@@ -43,7 +43,14 @@ def read_control(r, ctx, el, base: ControlSettings) -> ControlSettings:
         elif t == "output_stride":
             c.output_stride = max(1, to_int(ctx, ch))
         elif t == "plot_level":
-            c.plot_level = text(ch)
+            c.plot_level = text(ch).upper()
+        elif t == "plot_stride":
+            c.plot_stride = max(1, to_int(ctx, ch))
+        elif t == "plot_range":
+            rng = to_vector(ctx, ch, 2)
+            c.plot_range = (int(rng[0]), int(rng[1]))
+        elif t == "plot_zero_state":
+            c.plot_zero_state = to_bool(ctx, ch)
         elif t == "time_stepper":
             c.time_stepper = _time_stepper(r, ctx, ch)
         elif t == "solver":

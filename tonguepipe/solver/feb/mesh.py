@@ -22,10 +22,12 @@ def read_section(r, ctx, el) -> None:
             r.nodesets[set_name(ctx, ch)] = r.node_indices(ctx, ch, set_ids(ctx, ch, ("n", "node")))
         elif t == "ElementSet":
             r.elemsets_ids[set_name(ctx, ch)] = np.array(set_ids(ctx, ch, ("e", "elem")), dtype=np.int64)
+            r.elemset_order.append(set_name(ctx, ch))
         elif t == "Surface":
             _surface(r, ctx, ch)
         elif t == "PartList":
             r.partlists[set_name(ctx, ch)] = [p.strip() for p in text(ch).split(",") if p.strip()]
+            r.elemset_order.append("@part_list:" + set_name(ctx, ch))
         else:
             raise fail(ctx, ch, "unsupported Mesh entry")
 
@@ -37,6 +39,7 @@ def _surface(r, ctx, el) -> None:
     r.surfaces.add(name)
     ids = []
     facets: dict[str, list] = {}
+    ordered = r.surface_facet_list.setdefault(name, [])
     for f in children(el):
         if f.tag not in SURFACE_FACE_NODES:
             raise fail(ctx, f, f"unsupported surface facet {f.tag!r} "
@@ -46,6 +49,7 @@ def _surface(r, ctx, el) -> None:
             raise fail(ctx, f, f"expected {SURFACE_FACE_NODES[f.tag]} node ids")
         ids.extend(nid)
         facets.setdefault(f.tag, []).append(nid)
+        ordered.append(nid)
     r.surface_node_ids[name] = np.unique(np.array(ids, dtype=np.int64))
     r.surface_facets[name] = {k: np.array(v, dtype=np.int64) for k, v in facets.items()}
     r.surface_where[name] = (ctx, el)
@@ -109,6 +113,8 @@ def _nodes(r, ctx, el) -> None:
         r.node_index[nid] = base + i
     r.coords.append(xyz)
     r.node_id_list.append(ids)
+    if el.get("name"):   # FEBio makes a node set of a named <Nodes> section
+        r.nodesets[el.get("name")] = np.arange(base, base + len(ids), dtype=np.int64)
 
 
 def _elements(r, ctx, el) -> None:
@@ -147,6 +153,7 @@ def _elements(r, ctx, el) -> None:
     r.parts[name] = {"type": etype, "conn_ids": conn, "ids": ids, "mat": mat, "el": el, "ctx": ctx}
     r.part_order.append(name)
     r.elemsets_ids[name] = ids
+    r.elemset_order.append(name)
     if r.spec == "2.5":
         formulation = "auto" if ut4 is None else "ut4"
         add_domain(r, ctx, el, name, material_by_id(r, ctx, el, mat), formulation, None, **(ut4 or {}))

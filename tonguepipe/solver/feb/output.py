@@ -1,12 +1,12 @@
-"""``<Output>``: the logfile's node_data / element_data requests (``FEBioOutputSection``); the binary
-``<plotfile>`` request is accepted (``-p`` writes our own plot)."""
+"""``<Output>``: the logfile's node_data / element_data requests and the ``<plotfile>``'s variables and
+compression (``FEBioOutputSection``; the plot file is written on ``-p``)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ..fe_model import OutputRequest
-from .xml import check_attrs, children, fail, parse_id_list, text
+from .xml import check_attrs, children, fail, parse_id_list, text, to_int
 
 NODE_VARIABLES = {"x", "y", "z", "ux", "uy", "uz", "vx", "vy", "vz", "ax", "ay", "az",
                   "Rx", "Ry", "Rz"}
@@ -17,13 +17,30 @@ ELEMENT_VARIABLES = {"sx", "sy", "sz", "sxy", "syz", "sxz", "s1", "s2", "s3", "e
 def read_section(r, ctx, el) -> None:
     for ch in children(el):
         if ch.tag == "plotfile":
-            continue   # FEBio's binary plot: we write a VTU on -p instead
+            _plotfile(r, ctx, ch)
+            continue
         if ch.tag != "logfile":
             raise fail(ctx, ch, "unsupported Output entry")
         check_attrs(ctx, ch, {"file"})
         r.log_file = ch.get("file")
         for rec in children(ch):
             r.outputs.append(_output_request(r, ctx, rec))
+
+
+def _plotfile(r, ctx, el) -> None:
+    """``<plotfile>``: the variables and compression of the plot file (checked by the writer on ``-p``)."""
+    check_attrs(ctx, el, {"type", "file"})
+    if el.get("type", "febio") not in ("febio", "vtk"):
+        raise fail(ctx, el, f"unsupported plotfile type {el.get('type')!r}")
+    r.plot.file = el.get("file")
+    for ch in children(el):
+        if ch.tag == "var":
+            check_attrs(ctx, ch, {"type"})
+            r.plot.variables.append((ch.get("type") or "", ch.sourceline))
+        elif ch.tag == "compression":
+            r.plot.compression = to_int(ctx, ch)
+        else:
+            raise fail(ctx, ch, "unsupported plotfile entry")
 
 
 def _output_request(r, ctx, rec) -> OutputRequest:

@@ -20,6 +20,7 @@ from ..fe_model import (
     MaterialDef,
     NodalLoad,
     OutputRequest,
+    PlotRequest,
     PrescribedBC,
     StepDef,
 )
@@ -67,7 +68,10 @@ class Reader:
         self.surfaces: set[str] = set()
         self.surface_node_ids: dict[str, np.ndarray] = {}  # name -> FEBio node ids of its faces (unique)
         self.surface_facets: dict[str, dict] = {}      # name -> {facet type: (nf, nen) FEBio node ids}
+        self.surface_facet_list: dict[str, list[list[int]]] = {}  # name -> facets as FEBio node ids, in order
         self.surface_where: dict[str, tuple] = {}      # name -> (ctx, element) for messages
+        self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
+        self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
         self.fibre_maps: dict[str, str] = {}           # material name -> fiber type="map" data name
         self.materials: dict[str, MaterialDef] = {}
@@ -151,7 +155,15 @@ class Reader:
         if len(pos) != len(all_ids):
             raise FebInputError(f"{self.path}: duplicate element ids")
         elemsets = {}
-        for name, ids in self.elemsets_ids.items():
+        for name in self.elemset_order:     # FEBio's order; part lists are their parts' elements
+            if name.startswith("@part_list:"):
+                parts = self.partlists[name.split(":", 1)[1]]
+                missing = [p for p in parts if p not in self.elemsets_ids]
+                if missing:
+                    raise FebInputError(f"{self.path}: PartList {name[11:]!r} names unknown part {missing[0]!r}")
+                ids = np.concatenate([self.elemsets_ids[p] for p in parts])
+            else:
+                ids = self.elemsets_ids[name]
             missing = [int(i) for i in ids if int(i) not in pos]
             if missing:
                 raise FebInputError(f"{self.path}: ElementSet {name!r} refers to missing element "
@@ -169,4 +181,14 @@ class Reader:
                        materials=self.materials, domains=self.domains, nodesets=self.nodesets,
                        elemsets=elemsets, load_curves=self.curves, steps=steps, fixed=self.fixed,
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
-                       log_file=self.log_file)
+                       log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets())
+
+    def _surface_facets(self) -> dict[str, list[np.ndarray]]:
+        """Each <Surface>'s facets as 0-based node indices (the plot file's surface sections)."""
+        out = {}
+        for name, facets in self.surface_facet_list.items():
+            try:
+                out[name] = [np.array([self.node_index[i] for i in f], dtype=np.int64) for f in facets]
+            except KeyError as exc:
+                raise FebInputError(f"{self.path}: Surface {name!r} refers to missing node {exc.args[0]}") from None
+        return out

@@ -6,7 +6,6 @@ Each step writes into ``out`` and is skipped when its output is already there (r
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -30,6 +29,7 @@ class DemoResult:
     tip: list[tuple[str, float, np.ndarray]] = field(default_factory=list)  # (muscle, |u| mm, u (3,) mm)
     failures: dict[str, str] = field(default_factory=dict)
     steps: dict[str, float] = field(default_factory=dict)  # step -> seconds (0 when reused)
+    single_runs: list[str] = field(default_factory=list)  # run ids of the single-muscle runs (ok)
 
 
 def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARSE_NODES, design: str = "D1",
@@ -54,9 +54,12 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
         steps[name] = time.perf_counter() - t
         say(f"{name}: {steps[name]:.1f} s")
 
+    from tonguepipe.layout.model import ModelDir, ModelFiles
+    from tonguepipe.layout.study import StudyDir
+
     step("phantom", (anatomy / "anatomy.toml").is_file(), lambda: _phantom(anatomy))
     step("mesh", (mesh / "mesh.json").is_file(), lambda: _mesh(anatomy, mesh, nodes))
-    step("assign", (model / "model.json").is_file(), lambda: _assign(mesh, anatomy, model))
+    step("assign", ModelFiles(model).is_complete(), lambda: _assign(mesh, anatomy, model))
 
     from tonguepipe.dispatch import run_study
     from tonguepipe.harvest import harvest_study
@@ -64,7 +67,7 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     from tonguepipe.studies import create_study, load_study
 
     name = design.lower()
-    step("study", (out / name / "study.json").is_file(),
+    step("study", StudyDir(out / name).is_study(),
          lambda: create_study(name, design=design, model_dir=model, root=out))
     st = load_study(out / name)
     if on_start is not None:
@@ -72,13 +75,14 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
 
         on_start(len(select_tasks(st, backend=backend)))
     t = time.perf_counter()
-    summary = run_study(st, target="local", jobs=jobs, backend=backend, timeout=timeout, on_result=on_result)
+    # plot=True: every run keeps run.xplt (reference and final state) for FEBio Studio
+    summary = run_study(st, target="local", jobs=jobs, backend=backend, backend_options={"plot": True},
+                        timeout=timeout, on_result=on_result)
     steps["runs"] = time.perf_counter() - t
     t = time.perf_counter()
     harvest_study(st.folder)
     steps["harvest"] = time.perf_counter() - t
-    model_meta = json.loads((model / "model.json").read_text())
-    tip_node = int(model_meta["tip_node"])
+    tip_node = ModelDir.read(model).tip_node
     with open_results(st.folder) as r:
         ok, failed = int(r.ok.sum()), int((r.status == "failed").sum())
         failures = {rid: msg for rid, msg, s in zip(r.run_id, r.message, r.status, strict=True) if s == "failed"}
@@ -92,9 +96,10 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
             tips.append((muscle, float(np.linalg.norm(u_tip[k])), u_tip[k]))
         solver = float(np.nansum(r.wall_time))
         n_runs = r.n_runs
+        single_runs = [r.run_id[i] for i in single if r.ok[i]]
     return DemoResult(out=out, study=st.folder, n_runs=n_runs, ok=ok, failed=failed,
                       wall_time=time.perf_counter() - t0, run_wall_time=summary.wall_time, solver_seconds=solver,
-                      tip=tips, failures=failures, steps=steps)
+                      tip=tips, failures=failures, steps=steps, single_runs=single_runs)
 
 
 def _phantom(folder: Path) -> None:
