@@ -197,6 +197,17 @@ class StepDef:
 
 
 @dataclass
+class SpringDef:
+    """One ``<discrete>`` of the ``<Discrete>`` section: the node pairs of a ``<DiscreteSet>`` (0-based,
+    first node first) and their discrete material (a ``MatNode`` of the registry's "discrete" classes)."""
+
+    name: str
+    pairs: np.ndarray                  # (k, 2) node indices
+    material: MatNode
+    where: str = ""
+
+
+@dataclass
 class FEModel:
     """Everything the solver needs from a deck."""
 
@@ -217,6 +228,7 @@ class FEModel:
     log_file: str | None = None        # <logfile file="..."> (main log override)
     plot: PlotRequest = field(default_factory=PlotRequest)
     surfaces: dict[str, list[np.ndarray]] = field(default_factory=dict)  # name -> facets (0-based nodes)
+    springs: list[SpringDef] = field(default_factory=list)    # discrete springs (Discrete section)
 
     @property
     def n_nodes(self) -> int:

@@ -69,6 +69,19 @@ class LoadCurve:
             return float(self._extend(t))
         return float(self._inside(t))
 
+    def derive(self, t: float) -> float:
+        """dy/dt as FEBio's PointCurve::derive for these interpolations: a central difference with
+        h = 1e-9 (t_N − t_0) inside, the one-sided second-order difference from t_N on and below t_0."""
+        x = self.points[:, 0]
+        if len(x) <= 1:
+            return 0.0
+        h = (x[-1] - x[0]) * 1e-9
+        if t >= x[-1]:
+            return (self.value(t - 2 * h) - 4 * self.value(t - h) + 3 * self.value(t)) / (2 * h)
+        if t < x[0]:
+            return (-self.value(t + 2 * h) + 4 * self.value(t + h) - 3 * self.value(t)) / (2 * h)
+        return (self.value(t + h) - self.value(t - h)) / (2 * h)
+
     def _inside(self, t: float) -> float:
         x, y = self.points[:, 0], self.points[:, 1]
         npts = len(x)

@@ -226,6 +226,7 @@ class Mechanics:
         backend: str = "auto",
         surface_facets: list[np.ndarray] = (),
         curve=None,
+        springs: list = (),
     ):
         self.X = np.ascontiguousarray(X, dtype=float)
         n = len(self.X)
@@ -258,6 +259,10 @@ class Mechanics:
         extra = [(d._prep["ut4"].pair_rows, d._prep["ut4"].pair_cols) for d in self.domains if "ut4" in d._prep]
         for c in surface_facets:   # node pairs of the facets of follower surface loads
             extra.append((np.repeat(c, c.shape[1], axis=1).ravel(), np.tile(c, (1, c.shape[1])).ravel()))
+        self.springs = list(springs)   # discrete.SpringSet: node-pair springs (the Discrete section)
+        for sp in self.springs:
+            c = sp.conn
+            extra.append((np.repeat(c, 2, axis=1).ravel(), np.tile(c, (1, 2)).ravel()))
         self.curve = curve         # lc id, t -> value (load curves of surface loads)
         self.surface_loads: list = []
         self.surface_force = None  # (n_nodes, 3) the surface loads of the last evaluation (logSolve)
@@ -341,23 +346,33 @@ class Mechanics:
         self.surface_loads = list(loads)
 
     def _add_surface_loads(self, x: np.ndarray, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
-        """Surface loads enter as −f_ext in the internal force and with FEBio's K (−∂f_ext/∂x) in the
-        stiffness, so the Newton driver sees FEBio's residual R = f_nodal + f_surface − f_int."""
+        """Discrete springs add to f_int and K as they are. Surface loads enter as −f_ext in the internal
+        force and with FEBio's K (−∂f_ext/∂x) in the stiffness, so the Newton driver sees FEBio's residual
+        R = f_nodal + f_surface − f_int."""
         t = self.time[0]
+        for sp in self.springs:    # springs are internal forces: f_int and K as they are
+            self._add_pairs(sp.conn, *sp.forces(self.X, x, t, want_K), f, data)
         self.surface_force = np.zeros_like(f) if self.surface_loads else None
         for ld in self.surface_loads:
             fe, Ke = ld.forces(self.X, x, self.curve, t, want_K)
             np.add.at(f, ld.conn, -fe)
             np.add.at(self.surface_force, ld.conn, fe)
-            if Ke is None:
-                continue
-            nf, nen = ld.conn.shape
-            rows = np.repeat(ld.conn, nen, axis=1).ravel()
-            cols = np.tile(ld.conn, (1, nen)).ravel()
-            pos = self.pattern.pair_positions(rows, cols).reshape(nf, nen, nen, 3, 3)
-            blocks = np.transpose(Ke, (0, 1, 3, 2, 4))    # (nf, a, b, i, j)
-            ok = pos >= 0
-            np.add.at(data, pos[ok], blocks[ok])
+            if Ke is not None:   # (nf, a, i, b, j) -> (nf, a, b, i, j)
+                self._add_pairs(ld.conn, None, np.transpose(Ke, (0, 1, 3, 2, 4)), None, data)
+
+    def _add_pairs(self, conn, fe, Ke, f, data) -> None:
+        """Add the nodal forces fe (n, nen, 3) into f and the 3×3 blocks Ke (n, nen, nen, 3, 3) of node
+        groups conn (n, nen) into data."""
+        if fe is not None:
+            np.add.at(f, conn, fe)
+        if Ke is None:
+            return
+        nf, nen = conn.shape
+        rows = np.repeat(conn, nen, axis=1).ravel()
+        cols = np.tile(conn, (1, nen)).ravel()
+        pos = self.pattern.pair_positions(rows, cols).reshape(nf, nen, nen, 3, 3)
+        ok = pos >= 0
+        np.add.at(data, pos[ok], Ke[ok])
 
     def set_time(self, t: float, dt: float) -> None:
         """The time and step of the next evaluations (laws with time, rate or history)."""

@@ -28,6 +28,7 @@ from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .newton import NewtonSolver, StepProblem
+from .discrete import build_springs
 from .surface import SurfaceLoad
 
 #: the quasi-Newton strategies by FEBio's qn_method name (full Newton: BFGS's solver with max_ups = 0)
@@ -147,7 +148,8 @@ class Analysis:
             history = None if self.mech is None else self.mech.history()
             facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
             self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
-                                  surface_facets=facets, curve=self.model.curve_value, **kw)
+                                  surface_facets=facets, curve=self.model.curve_value,
+                                  springs=build_springs(self.model, self.model.curve_value), **kw)
             if history is not None:
                 self.mech.restore_history(history)   # history materials carry over into the next step
             lin = self.make_linear_solver(settings.linear_solver,

@@ -124,12 +124,23 @@ def _param(r, ctx, el, p: registry.Param):
     elif p.kind == "bool":
         v = to_bool(ctx, el)
     elif p.kind == "enum":
-        v = PRESSURE_MODELS.get(text(el).lower()) if p.enums == registry.PRESSURE_MODELS else (
-            text(el) if text(el) in p.enums else None)
+        v = PRESSURE_MODELS.get(text(el).lower()) if p.enums == registry.PRESSURE_MODELS else next(
+            (e for e in p.enums if e.lower() == text(el).lower()), None)
         if v is None:
             raise fail(ctx, el, f"unknown {el.tag} {text(el)!r} (one of: {', '.join(p.enums)})")
     elif p.kind == "vec3":
         v = tuple(to_vector(ctx, el))
+    elif p.kind == "points":      # <points><pt>x,y</pt>...</points>, sorted by x
+        pts = []
+        for pt in children(el):
+            if pt.tag != "pt":
+                raise fail(ctx, pt, "unsupported points entry (pt)")
+            pts.append(tuple(to_vector(ctx, pt, 2)))
+        if not pts:
+            raise fail(ctx, el, "no points")
+        if any(b[0] < a[0] for a, b in zip(pts, pts[1:])):
+            raise fail(ctx, el, "points are not sorted by x")
+        v = tuple(pts)
     elif p.kind == "ints":
         try:
             v = tuple(int(x) for x in text(el).replace(" ", "").split(","))

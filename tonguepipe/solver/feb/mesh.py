@@ -25,6 +25,8 @@ def read_section(r, ctx, el) -> None:
             r.elemset_order.append(set_name(ctx, ch))
         elif t == "Surface":
             _surface(r, ctx, ch)
+        elif t == "DiscreteSet":
+            _discrete_set(r, ctx, ch)
         elif t == "PartList":
             r.partlists[set_name(ctx, ch)] = [p.strip() for p in text(ch).split(",") if p.strip()]
             r.elemset_order.append("@part_list:" + set_name(ctx, ch))
@@ -53,6 +55,22 @@ def _surface(r, ctx, el) -> None:
     r.surface_node_ids[name] = np.unique(np.array(ids, dtype=np.int64))
     r.surface_facets[name] = {k: np.array(v, dtype=np.int64) for k, v in facets.items()}
     r.surface_where[name] = (ctx, el)
+
+
+def _discrete_set(r, ctx, el) -> None:
+    """A <DiscreteSet>: node pairs ``<delem>n1,n2</delem>`` (FEBio ids; the springs of a <discrete>)."""
+    name = set_name(ctx, el)
+    pairs = []
+    for d in children(el):
+        if d.tag != "delem":
+            raise fail(ctx, d, "unsupported DiscreteSet entry (delem)")
+        nid = to_ids(ctx, d, d.text or "", "node id")
+        if len(nid) != 2:
+            raise fail(ctx, d, "expected 2 node ids")
+        pairs.append(r.node_indices(ctx, d, nid))
+    if name in r.discrete_sets:
+        raise fail(ctx, el, f"duplicate DiscreteSet name {name!r}")
+    r.discrete_sets[name] = np.array(pairs, dtype=np.int64).reshape(-1, 2)
 
 
 def surface_nodes(r, ctx, el, name: str) -> np.ndarray:

@@ -25,7 +25,7 @@ from ..fe_model import (
     StepDef,
 )
 from ..loadcurve import LoadCurve
-from . import boundary, control, loaddata, loads, material, mesh, meshdata, meshdomains, output, step
+from . import boundary, control, discrete, loaddata, loads, material, mesh, meshdata, meshdomains, output, step
 from .xml import Ctx, expand_sections, fail, parse_file, to_id
 
 
@@ -46,7 +46,8 @@ SECTIONS = {
     "Module": _module, "Control": control.read_section, "Globals": _globals,
     "Material": material.read_section, "Mesh": mesh.read_section, "Geometry": mesh.read_section,
     "MeshDomains": meshdomains.read_section, "MeshData": meshdata.read_section,
-    "Boundary": boundary.read_section, "Loads": loads.read_section, "LoadData": loaddata.read_section,
+    "Boundary": boundary.read_section, "Loads": loads.read_section, "Discrete": discrete.read_section,
+    "LoadData": loaddata.read_section,
     "Output": output.read_section, "Step": step.read_section,
 }
 
@@ -70,6 +71,8 @@ class Reader:
         self.surface_facets: dict[str, dict] = {}      # name -> {facet type: (nf, nen) FEBio node ids}
         self.surface_facet_list: dict[str, list[list[int]]] = {}  # name -> facets as FEBio node ids, in order
         self.surface_where: dict[str, tuple] = {}      # name -> (ctx, element) for messages
+        self.discrete_sets: dict[str, np.ndarray] = {}  # <DiscreteSet name>: (k, 2) node indices
+        self.springs: list = []                   # fe_model.SpringDef of the <Discrete> section
         self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
         self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
@@ -181,7 +184,8 @@ class Reader:
                        materials=self.materials, domains=self.domains, nodesets=self.nodesets,
                        elemsets=elemsets, load_curves=self.curves, steps=steps, fixed=self.fixed,
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
-                       log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets())
+                       log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
+                       springs=self.springs)
 
     def _surface_facets(self) -> dict[str, list[np.ndarray]]:
         """Each <Surface>'s facets as 0-based node indices (the plot file's surface sections)."""

@@ -20,7 +20,7 @@ class Param:
     """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
 
     default: object = 0.0
-    kind: str = "float"          # float | int | bool | enum | vec3 | ints | str
+    kind: str = "float"          # float | int | bool | enum | vec3 | ints | str | points
     gt: float | None = None
     ge: float | None = None
     lt: float | None = None
@@ -201,6 +201,22 @@ for _name, _params, _props in (
         ("relaxation-Malkin-dist-user", {}, {k: _FN[k] for k in ("tau1", "tau2", "beta")})):
     _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
 _register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
+# FECore/FEPointFunction.cpp: a point curve as a function of the deformation (the interpolations of
+# loadcurve.LoadCurve; FEBio's cubic spline, control points, approximation and C2-smooth are not built)
+_register("point", "function", "loadcurve:LoadCurve", {
+    "interpolate": Param("linear", kind="enum", enums=("linear", "step", "smooth", "smooth-step"), curve=False),
+    "extend": Param("constant", kind="enum", enums=("constant", "extrapolate", "repeat", "repeat offset"),
+                    curve=False),
+    "points": Param((), kind="points", curve=False)})
+
+
+# --- discrete springs (FEBioMech/FESpringMaterial.cpp, FENonlinearSpring.cpp; solver/discrete.py) -----------
+_register("linear spring", "discrete", "discrete:LinearSpring", {"E": Param(1.0, gt=0.0)})
+_register("tension-only linear spring", "discrete", "discrete:TensionOnlyLinearSpring", {"E": Param(0.0, gt=0.0)})
+_register("nonlinear spring", "discrete", "discrete:NonlinearSpring", {
+    "scale": Param(1.0), "measure": Param("elongation", kind="enum", enums=("elongation", "strain", "stretch"),
+                                          curve=False)},
+    {"force": Prop(("function",))})
 
 
 # --- damage (damage.py) and the fibre laws of the damage decks -----------------------------------
