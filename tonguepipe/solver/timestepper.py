@@ -24,11 +24,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .broyden import BroydenSolver
+from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .newton import NewtonSolver, StepProblem
-from .discrete import build_springs
 from .surface import SurfaceLoad
 
 #: the quasi-Newton strategies by FEBio's qn_method name (full Newton: BFGS's solver with max_ups = 0)

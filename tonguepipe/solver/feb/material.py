@@ -138,7 +138,7 @@ def _param(r, ctx, el, p: registry.Param):
             pts.append(tuple(to_vector(ctx, pt, 2)))
         if not pts:
             raise fail(ctx, el, "no points")
-        if any(b[0] < a[0] for a, b in zip(pts, pts[1:])):
+        if any(b[0] < a[0] for a, b in zip(pts, pts[1:], strict=False)):
             raise fail(ctx, el, "points are not sorted by x")
         v = tuple(pts)
     elif p.kind == "ints":

@@ -25,7 +25,19 @@ from ..fe_model import (
     StepDef,
 )
 from ..loadcurve import LoadCurve
-from . import boundary, control, discrete, loaddata, loads, material, mesh, meshdata, meshdomains, output, step
+from . import (
+    boundary,
+    control,
+    discrete,
+    loaddata,
+    loads,
+    material,
+    mesh,
+    meshdata,
+    meshdomains,
+    output,
+    step,
+)
 from .xml import Ctx, expand_sections, fail, parse_file, to_id
 
 
