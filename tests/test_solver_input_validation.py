@@ -134,3 +134,28 @@ def test_fuzzed_decks_raise_only_input_errors(tmp_path):
             assert str(exc).strip() and "\n" not in str(exc).strip(), f"not one line: {exc!r}"
             outcomes["input error"] += 1
     assert outcomes["input error"] > 100 and outcomes["ok"] > 10, outcomes
+
+
+def _prestrain_deck(map_name="lam", n_rows=None):
+    """The cube with a prestrain elastic material whose in-situ stretch is mapped from ElementData."""
+    s = cube_deck()
+    n_el = s.count("<elem id=")
+    rows = "".join(f'<e lid="{i + 1}">1.02</e>' for i in range(n_el if n_rows is None else n_rows))
+    mat = ('type="prestrain elastic"><elastic type="coupled trans-iso Mooney-Rivlin"><c1>1</c1><c2>0.5</c2>'
+           '<c3>0.5</c3><c4>5</c4><c5>20</c5><lam_max>1.1</lam_max><k>50</k><fiber type="vector">'
+           '<vector>0,0,1</vector></fiber></elastic><prestrain type="in-situ stretch">'
+           f'<stretch type="map">{map_name}</stretch></prestrain>')
+    s = s.replace('type="Mooney-Rivlin"><c1>1</c1><c2>0.5</c2><k>50</k>', mat)
+    return s.replace("<Boundary>", f'<MeshData><ElementData name="lam" elem_set="cube">{rows}</ElementData>'
+                                   f"</MeshData><Boundary>")
+
+
+def test_mapped_parameters_need_their_element_data(tmp_path):
+    model = check_deck(write(tmp_path, _prestrain_deck()))
+    assert model.domains[0].maps["lam"].shape == (len(model.domains[0].conn),)
+    with pytest.raises(FebInputError, match="no ElementData 'lamb' on domain 'cube'"):
+        check_deck(write(tmp_path, _prestrain_deck(map_name="lamb")))
+    with pytest.raises(FebInputError, match="ElementData 'lam' does not cover every element"):
+        check_deck(write(tmp_path, _prestrain_deck(n_rows=3)))
+    r = solve(write(tmp_path, _prestrain_deck()), log=tmp_path / "x.log")
+    assert r.ok, r.message

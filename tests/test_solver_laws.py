@@ -91,15 +91,27 @@ CASES = {
     "EFD Mooney-Rivlin": node("EFD Mooney-Rivlin", k=10.0, c1=0.5, c2=0.1, beta=(3.0, 3.0, 3.0), ksi=(3.0, 20.0, 20.0)),
     "EFD Veronda-Westmann": node("EFD Veronda-Westmann", k=10.0, c1=0.5, c2=0.5, beta=(3.0, 4.0, 5.0),
                                  ksi=(3.0, 2.0, 1.0)),
+    "prestrain elastic (in-situ stretch)": node("prestrain elastic", {
+        "elastic": [node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 1.0, 0.0)]}, c1=1.0, c2=0.2, c3=0.5,
+                         c4=5.0, c5=20.0, lam_max=1.1, k=10.0)],
+        "prestrain": [node("in-situ stretch", stretch=1.05, isochoric=True)]}),
+    "prestrain elastic (gradient)": node("prestrain elastic", {
+        "elastic": [node("neo-Hookean", E=1.0, v=0.3)],
+        "prestrain": [node("prestrain gradient", ramp=0.7, F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]}),
+    "uncoupled prestrain elastic": node("uncoupled prestrain elastic", {
+        "elastic": [node("Mooney-Rivlin", c1=1.0, c2=0.2, k=10.0)],
+        "prestrain": [node("prestrain gradient", F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]},
+        k=10.0),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
                         "prescribed trans iso active contraction",
                         "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
                         "orthotropic CLE", "cubic CLE"}
-# ... and these have no reference-state-free stress or energy by design (an active stress)
+# ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
-          "uncoupled prescribed isotropic active contraction", "kinematic growth (area)"}
+          "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
+          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic"}
 
 
 def build(n: MatNode):

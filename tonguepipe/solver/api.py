@@ -85,7 +85,8 @@ def _law_domain(model: FEModel, d, md):
     if axes is None and d.uniform_axis is not None:
         axes = np.broadcast_to(d.uniform_axis, (len(d.conn), 3, 3))
     return Domain(name=d.name, elem_type=d.elem_type, conn=d.conn, material=law, formulation=d.formulation,
-                  ut4_alpha=d.ut4_alpha, ut4_iso_stab=d.ut4_iso_stab, axes=axes, elem_fibres=d.fibres)
+                  ut4_alpha=d.ut4_alpha, ut4_iso_stab=d.ut4_iso_stab, axes=axes, elem_fibres=d.fibres,
+                  elem_maps=d.maps)
 
 
 def _ut4_node_fibre(d, md) -> np.ndarray:

@@ -110,6 +110,13 @@ class NodalLoad:
     lc: int | None
 
 
+@dataclass(frozen=True)
+class MappedValue:
+    """A material parameter given as ``<p type="map">NAME</p>``: the values of the named ElementData."""
+
+    name: str
+
+
 @dataclass
 class MatNode:
     """A ``<material>`` (or one of its properties: a sub-material, fibre, axes, ...) as read.
@@ -159,6 +166,7 @@ class DomainDef:
     uniform_axis: np.ndarray | None = None  # (3, 3) Q from <mat_axis> inside <SolidDomain>
     ut4_alpha: float = 0.05            # ut4-solid <alpha>: weight of the element (stabilising) part
     ut4_iso_stab: bool = False         # ut4-solid <iso_stab>: stabilise the deviatoric stress only
+    maps: dict = field(default_factory=dict)  # named ElementData: name -> (m,), (m, 3) or (m, 3, 3) values
 
 
 @dataclass

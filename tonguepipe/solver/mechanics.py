@@ -94,6 +94,7 @@ class Domain:
     ut4_node_fibre: np.ndarray | None = None
     axes: np.ndarray | None = None          # law domains: (m, 3, 3) element local axes (mat_axis), or None
     elem_fibres: np.ndarray | None = None   # law domains: (m, 3) fiber ElementData (type="user"/"map")
+    elem_maps: dict = field(default_factory=dict)  # law domains: named ElementData, name -> (m, ...) values
     _prep: dict = field(default_factory=dict, repr=False, compare=False)
 
 
@@ -311,6 +312,7 @@ class Mechanics:
             "Q": None if d.axes is None else np.ascontiguousarray(d.axes[rep]),
             "fib": None if d.elem_fibres is None else np.ascontiguousarray(d.elem_fibres[rep]),
             "state": {}, "F_prev": np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy(),
+            "maps": {k: np.ascontiguousarray(np.asarray(v)[rep]) for k, v in d.elem_maps.items()},
         }
         if law.uncoupled:
             P["k"] = law.param("k", 0.0)
@@ -327,7 +329,7 @@ class Mechanics:
         if nodal:
             return Points(F, t=t, dt=dt, state={})
         return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
-                      F_prev=P["F_prev"], newmark=self.newmark)
+                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"])
 
     def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
         """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""

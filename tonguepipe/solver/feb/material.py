@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..fe_model import MaterialDef, MatNode
+from ..fe_model import MappedValue, MaterialDef, MatNode
 from ..materials import registry
 from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_int, to_vector, where
 
@@ -113,8 +113,15 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
 
 def _param(r, ctx, el, p: registry.Param):
     """(value, lc) of one parameter element, checked against FEBio's range."""
+    if el.get("type") == "map" and p.mapped:     # named ElementData, checked when the domains are known
+        check_attrs(ctx, el, {"type"})
+        if not text(el):
+            raise fail(ctx, el, "type=\"map\" needs the name of an ElementData")
+        r.param_maps.append((ctx, el, text(el)))
+        return MappedValue(text(el)), None
     if el.get("type") is not None:
-        raise fail(ctx, el, f"parameter of type {el.get('type')!r} (mapped or math values) is not supported")
+        raise fail(ctx, el, f"parameter of type {el.get('type')!r} (mapped or math values) is not supported"
+                            + ("" if el.get("type") != "map" else f" for {el.tag}"))
     check_attrs(ctx, el, {"lc"} if p.curve else set())
     lc = r.lc_attr(ctx, el)
     if p.kind == "float":
@@ -130,6 +137,8 @@ def _param(r, ctx, el, p: registry.Param):
             raise fail(ctx, el, f"unknown {el.tag} {text(el)!r} (one of: {', '.join(p.enums)})")
     elif p.kind == "vec3":
         v = tuple(to_vector(ctx, el))
+    elif p.kind == "mat3":          # FEBio's mat3d: 9 numbers, row by row
+        v = tuple(to_vector(ctx, el, 9))
     elif p.kind == "points":      # <points><pt>x,y</pt>...</points>, sorted by x
         pts = []
         for pt in children(el):

@@ -24,6 +24,9 @@ def element_data(r, ctx, el) -> None:
     if kind == "surface-to-surface vector" and r.spec == "4.0":
         _surface_to_surface_data(r, ctx, el)
         return
+    if kind is None and r.spec == "4.0" and el.get("name"):
+        _named_data(r, ctx, el)
+        return
     if kind not in ("fiber", "mat_axis"):
         raise fail(ctx, el, f"unsupported ElementData {kind or el.get('name')!r} "
                             f"(supported: fiber, mat_axis)")
@@ -70,6 +73,42 @@ def element_data(r, ctx, el) -> None:
         q = dom.mat_axis if dom.mat_axis is not None else np.tile(np.eye(3), (m, 1, 1))
         q[lids] = axes_from_a_d(a, d)
         dom.mat_axis = q
+
+
+DATA_TYPES = {"scalar": (), "vec3": (3,), "mat3": (3, 3)}
+
+
+def _named_data(r, ctx, el) -> None:
+    """Named ElementData (``data_type`` scalar, vec3 or mat3 — row by row): the values of ``type="map"``
+    material parameters, kept on each domain of the elem_set by element."""
+    check_attrs(ctx, el, {"name", "elem_set", "data_type"})
+    dtype = el.get("data_type", "scalar")
+    if dtype not in DATA_TYPES:
+        raise fail(ctx, el, f"unsupported data_type {dtype!r} (scalar, vec3, mat3)")
+    shape = DATA_TYPES[dtype]
+    n = int(np.prod(shape)) if shape else 1
+    doms = _elem_set_domains(r, ctx, el)
+    sizes = [len(d.conn) for d in doms]
+    out = [np.full((m,) + shape, np.nan) for m in sizes]
+    for row in children(el):
+        if row.tag not in ("e", "elem"):
+            raise fail(ctx, row, "unsupported ElementData entry")
+        lid = row.get("lid")
+        if lid is None:
+            raise fail(ctx, row, "missing lid attribute")
+        k = to_id(ctx, row, lid, "lid") - 1
+        if k >= sum(sizes):
+            raise fail(ctx, row, f"lid out of range 1..{sum(sizes)}")
+        v = to_float(ctx, row) if n == 1 else to_vector(ctx, row, n).reshape(shape)
+        if not np.isfinite(v).all():
+            raise fail(ctx, row, "ElementData values must be finite numbers")
+        for di, m in enumerate(sizes):    # lids run over the set's domains in order
+            if k < m:
+                out[di][k] = v
+                break
+            k -= m
+    for d, v in zip(doms, out, strict=True):
+        d.maps[el.get("name")] = v
 
 
 def _elem_set_domains(r, ctx, el) -> list:

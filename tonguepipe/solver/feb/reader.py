@@ -85,6 +85,7 @@ class Reader:
         self.surface_where: dict[str, tuple] = {}      # name -> (ctx, element) for messages
         self.discrete_sets: dict[str, np.ndarray] = {}  # <DiscreteSet name>: (k, 2) node indices
         self.springs: list = []                   # fe_model.SpringDef of the <Discrete> section
+        self.param_maps: list = []                # (ctx, el, ElementData name) of type="map" parameters
         self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
         self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
@@ -156,6 +157,7 @@ class Reader:
             if d.fibres is not None and np.isnan(d.fibres).any():
                 raise FebInputError(f"{self.path}: fiber ElementData of domain {d.name!r} does not "
                                     f"cover every element")
+        self._check_param_maps()
         for ctx, el, n in self.curve_refs:
             if n not in self.curves:
                 raise fail(ctx, el, f"load curve {n} is not defined")
@@ -199,6 +201,19 @@ class Reader:
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
                        springs=self.springs)
 
+    def _check_param_maps(self) -> None:
+        """Every type="map" parameter names an ElementData that covers each domain of its material."""
+        for ctx, el, name in self.param_maps:
+            mat = next((m for m in self.materials.values() if _uses_map(m.tree, name)), None)
+            doms = [d for d in self.domains if mat is not None and d.material == mat.name]
+            for d in doms:
+                v = d.maps.get(name)
+                if v is None:
+                    raise fail(ctx, el, f"no ElementData {name!r} on domain {d.name!r}")
+                if np.isnan(v).any():
+                    raise FebInputError(f"{self.path}: ElementData {name!r} does not cover every element of "
+                                        f"domain {d.name!r}")
+
     def _surface_facets(self) -> dict[str, list[np.ndarray]]:
         """Each <Surface>'s facets as 0-based node indices (the plot file's surface sections)."""
         out = {}
@@ -208,3 +223,12 @@ class Reader:
             except KeyError as exc:
                 raise FebInputError(f"{self.path}: Surface {name!r} refers to missing node {exc.args[0]}") from None
         return out
+
+
+def _uses_map(node, name: str) -> bool:
+    """True when a material tree has a parameter mapped to the ElementData ``name``."""
+    if node is None:
+        return False
+    if any(getattr(v, "name", None) == name for v, _ in node.params.values()):
+        return True
+    return any(_uses_map(c, name) for cs in node.props.values() for c in cs)

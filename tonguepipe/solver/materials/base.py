@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..fe_model import MappedValue
 from .tensors import I3
 
 
@@ -31,7 +32,7 @@ class Points:
     def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, Q: np.ndarray | None = None,
                  X0: np.ndarray | None = None, Xe: np.ndarray | None = None, fibre: np.ndarray | None = None,
                  t: float = 0.0, dt: float = 0.0, state: dict | None = None,
-                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5)):
+                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5), maps: dict | None = None):
         self.F = F
         self.J = np.linalg.det(F) if J is None else J
         self.n = len(F)
@@ -44,6 +45,7 @@ class Points:
         self.state = {} if state is None else state
         self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
         self.newmark_beta, self.newmark_gamma = newmark   # the solver's β, γ (FEBio's viscous tangents)
+        self.maps = {} if maps is None else maps   # named ElementData at each point: name -> (N, ...)
 
     def take(self, rows: np.ndarray, **changes) -> Points:
         """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""
@@ -53,6 +55,7 @@ class Points:
             v = getattr(self, k)
             if v is not None and k not in changes:
                 setattr(new, k, np.asarray(v)[rows])
+        new.maps = {k: np.asarray(v)[rows] for k, v in self.maps.items()}
         new.n = len(rows)
         new.state = {}
         new.__dict__.update(changes)
@@ -101,6 +104,24 @@ class Law:
             return float(default if default is not None else _registry_default(self.node.type, name))
         v, lc = p
         return float(v) if lc is None else float(v) * self._curve(lc, mp.t)
+
+    def field(self, name: str, mp: Points, default=None, node=None) -> np.ndarray:
+        """A parameter that may be mapped (``type="map"``): its value at each point, (N, ...) for a map
+        (named ElementData), else the constant (× lc(t)) broadcast over the points. ``node``: a property's
+        node (default this law's)."""
+        node = self.node if node is None else node
+        p = node.params.get(name)
+        if p is not None and isinstance(p[0], MappedValue):
+            if p[0].name not in mp.maps:
+                raise ValueError(f"{node.where}: no ElementData {p[0].name!r} for parameter {name!r}")
+            return mp.maps[p[0].name]
+        if p is None:
+            v = np.asarray(default if default is not None else _registry_default(node.type, name), float)
+        else:
+            v = np.asarray(p[0], dtype=float)
+            if p[1] is not None:
+                v = v * self._curve(p[1], mp.t)
+        return np.broadcast_to(v, (mp.n,) + v.shape)
 
     # -- geometry -----------------------------------------------------------------------------
     def local_axes(self, mp: Points) -> np.ndarray:

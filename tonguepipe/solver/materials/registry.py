@@ -28,6 +28,7 @@ class Param:
     ne: float | None = None
     enums: tuple = ()
     curve: bool = True           # may carry a load curve (FEBio: volatile parameters)
+    mapped: bool = False         # may be given as type="map" (named ElementData; FEParamDouble/FEParamMat3d)
 
     def check(self, v) -> str | None:
         """None if v is admissible, else FEBio's range in words (e.g. ">= -1 and < 0.5")."""
@@ -247,6 +248,17 @@ for _name in ("DC Simo", "DC strain energy density", "DC specific strain energy"
 _VISC = {"kappa": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0), "secant_tangent": Param(False, kind="bool", curve=False)}
 _register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid", {**DENSITY, **_VISC})
 _register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
+
+
+# --- prestrain (prestrain.py) -----------------------------------------------------------------------
+_register("prestrain elastic", "elastic", "prestrain:PrestrainElastic", DENSITY,
+          {"elastic": Prop(("elastic",)), "prestrain": Prop(("prestrain",), required=False), **MAT_AXIS})
+_register("uncoupled prestrain elastic", "uncoupled", "prestrain:PrestrainElastic", UNCOUPLED,
+          {"elastic": Prop(("uncoupled",)), "prestrain": Prop(("prestrain",), required=False), **MAT_AXIS})
+_register("prestrain gradient", "prestrain", "prestrain:PrestrainElastic",
+          {"ramp": Param(1.0), "F0": Param((1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), kind="mat3", curve=False, mapped=True)})
+_register("in-situ stretch", "prestrain", "prestrain:PrestrainElastic",
+          {"stretch": Param(1.0, mapped=True), "isochoric": Param(True, kind="bool", curve=False)})
 
 
 # --- kinematic growth (growth.py) ------------------------------------------------------------------
