@@ -95,6 +95,56 @@ def test_reactive_viscoelastic_tangent_is_the_linearisation():
     np.testing.assert_allclose(lhs, J * ddot4(c[0], 0.5 * (l + l.T)), atol=1e-6 * np.abs(lhs).max())
 
 
+def _rve_w(tau, wmin):
+    return build(node("reactive viscoelastic", {"elastic": [node("neo-Hookean", **NH)],
+                                                "bond": [node("neo-Hookean", E=2.0, v=0.3)],
+                                                "relaxation": [node("relaxation-exponential", tau=tau)]},
+                      kinetics=1, trigger=0, emin=1e-4, wmin=wmin))
+
+
+def test_reactive_viscoelastic_culls_relaxed_generations():
+    """FEBio's CullGenerations: a ramp makes a generation per step; with wmin > 0 the oldest, once its
+    weight f₀ g(t − v₀) is below wmin, merges into the next (weighted times), so the list stops growing."""
+    law = _rve_w(0.05, 0.05)
+    state = {}
+    law.init_state_tree(Points(np.eye(3)[None], state=state))
+    counts = []
+    for k in range(1, 13):
+        mp = Points(stretch(1 + 0.01 * k), t=0.1 * k, dt=0.1, state=state)
+        law.commit_tree(mp)
+        counts.append(int(state[law]["n"][0]))
+    assert counts[:2] == [1, 2] and max(counts) == 2   # the third generation culls the first at once
+    st = state[law]
+    n = st["n"][0]
+    assert np.all(np.diff(st["v"][0, :n]) > 0)          # merged times stay ordered
+    np.testing.assert_allclose(st["J"][0, :n], np.linalg.det(st["U"][0, :n]))
+    # without wmin every step keeps its generation
+    law0, state0 = _rve_w(0.05, 0.0), {}
+    law0.init_state_tree(Points(np.eye(3)[None], state=state0))
+    for k in range(1, 13):
+        law0.commit_tree(Points(stretch(1 + 0.01 * k), t=0.1 * k, dt=0.1, state=state0))
+    assert state0[law0]["n"][0] == 12
+
+
+def test_reactive_viscoelastic_generation_stays_within_a_step_attempt():
+    """As FEBio's material points: a generation born at one iterate of an attempt stays (following F) when
+    a later iterate of the same attempt would not trigger one; a new attempt starts from the committed list."""
+    law = _rve_w(0.5, 0.0)
+    state = {}
+    law.init_state_tree(Points(np.eye(3)[None], state=state))
+    law.commit_tree(Points(stretch(1.1), t=0.1, dt=0.1, state=state))
+    assert state[law]["n"][0] == 1
+    far, near = stretch(1.2), stretch(1.1 + 1e-6)               # near: below emin relative to gen 0
+    fresh = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=7))
+    law.stress(Points(far, t=0.2, dt=0.1, state=state, attempt=8))      # attempt 8 makes a generation
+    assert state[(law, "trial")][1]["n"][0] == 2
+    kept = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=8))
+    assert state[(law, "trial")][1]["n"][0] == 2 and not np.array_equal(kept, fresh)
+    again = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=9))
+    np.testing.assert_array_equal(again, fresh)
+    assert state[law]["n"][0] == 1                                      # nothing committed
+
+
 def test_damage_grows_on_loading_and_is_kept_on_unloading():
     """Log-normal CDF on the max normal Lagrange strain: D = ½ erfc(−ln(E1/μ)/(σ√2)) at the largest E1 so far."""
     from math import erfc, log, sqrt

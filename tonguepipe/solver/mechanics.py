@@ -29,6 +29,7 @@ one solve per core).
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,6 +40,8 @@ from .elements import NegativeJacobian
 from .materials import response, trans_iso, uncoupled
 from .materials.base import Law, Points
 from .materials.tensors import dev, to_voigt6
+
+_ATTEMPTS = itertools.count(1)   # step attempts, unique over every Mechanics (laws key trial state on them)
 
 __all__ = ["ActiveSpec", "MaterialSpec", "Domain", "Mechanics", "NegativeJacobian"]
 
@@ -245,6 +248,7 @@ class Mechanics:
         self.backend = backend
         self.domains = list(domains)
         self.time = (0.0, 0.0)      # (t, dt) of the evaluations: set_time()
+        self.attempt = next(_ATTEMPTS)  # the step attempt of the evaluations (set_time starts a new one)
         self.newmark = (0.25, 0.5)  # the solver's Newmark β, γ (FEBio's viscous-solid tangents)
         for d in self.domains:
             _check_domain(d, n)
@@ -329,7 +333,7 @@ class Mechanics:
         if nodal:
             return Points(F, t=t, dt=dt, state={})
         return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
-                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"])
+                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"], attempt=self.attempt)
 
     def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
         """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""
@@ -377,8 +381,10 @@ class Mechanics:
         np.add.at(data, pos[ok], Ke[ok])
 
     def set_time(self, t: float, dt: float) -> None:
-        """The time and step of the next evaluations (laws with time, rate or history)."""
+        """The time and step of the next evaluations (laws with time, rate or history); each call starts a
+        step attempt (laws that keep trial state from one evaluation to the next start it afresh)."""
         self.time = (float(t), float(dt))
+        self.attempt = next(_ATTEMPTS)
 
     def commit(self, u) -> None:
         """A step converged at u: history laws store their state, rate laws the deformation (F_prev)."""

@@ -32,7 +32,8 @@ class Points:
     def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, Q: np.ndarray | None = None,
                  X0: np.ndarray | None = None, Xe: np.ndarray | None = None, fibre: np.ndarray | None = None,
                  t: float = 0.0, dt: float = 0.0, state: dict | None = None,
-                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5), maps: dict | None = None):
+                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5), maps: dict | None = None,
+                 attempt: int | None = None):
         self.F = F
         self.J = np.linalg.det(F) if J is None else J
         self.n = len(F)
@@ -46,6 +47,7 @@ class Points:
         self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
         self.newmark_beta, self.newmark_gamma = newmark   # the solver's β, γ (FEBio's viscous tangents)
         self.maps = {} if maps is None else maps   # named ElementData at each point: name -> (N, ...)
+        self.attempt = attempt  # the step attempt (Mechanics.set_time): laws may keep trial state within one
 
     def take(self, rows: np.ndarray, **changes) -> Points:
         """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""

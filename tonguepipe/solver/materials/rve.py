@@ -11,11 +11,14 @@ w_v = 1). At every stress update (FEBio's UpdateSpecializedMaterialPoints) at ti
 * breaking fraction of generation i: kinetics 1 f_i g(t − v_i), kinetics 2 g(t − v_i) − g(t − v_(i−1)) (i > 0);
 * weak-bond stress Σ_i w_i σ_bond(F_i)/J_(v,i−1) with F_0 = F and F_i = F U_(v,i−1)⁻¹ (the bond stress of the
   generation's relative deformation); with no generation the bond stress at F; 0 at t = 0 (FEBio returns a
-  zero weak-bond stress then). Tangents the same sums of the bond tangents. σ = σ_strong + σ_weak.
+  zero weak-bond stress then). Tangents the same sums of the bond tangents. σ = σ_strong + (1 − D) σ_weak, D the
+damage of an ``elastic damage`` strong bond (FEBio's Damage(mp)), else 0.
 The state is the generation list at the end of the last converged step; an evaluation adds the current step's
 generation to it (our laws are functions of the committed state and F; FEBio creates it at the first update
-of the step that crosses the trigger and then updates it, which is the same state). Culling of generations
-(wmin > 0 with three or more generations) and damage/plastic strong bonds are not implemented: input errors.
+of the step that crosses the trigger and then updates it, which is the same state). With wmin > 0 a
+generation is born only while the reforming fraction is at least wmin, and FEBio's culling merges the oldest
+generation into the next (``_cull``). Damage/plastic strong bonds with generations and history bonds are not
+implemented: input errors.
 """
 
 from __future__ import annotations
@@ -23,6 +26,7 @@ from __future__ import annotations
 import numpy as np
 
 from .base import Law
+from .damage import ElasticDamage
 from .relaxation import Relaxation, distortion
 
 _EPS = np.finfo(float).eps
@@ -50,11 +54,10 @@ class ReactiveViscoelastic(Law):
         self.emin = self.param("emin", 0.0)
         if "recruitment" in node.props:
             raise ValueError("reactive viscoelastic recruitment is not supported")
-        if self.wmin > 0:
-            raise ValueError("reactive viscoelastic wmin > 0 (culling of generations) is not supported")
+        if any(c.has_state for c in self.bond.walk()):
+            raise ValueError(f"reactive viscoelastic with a history bond material ({self.bond.name}) is not "
+                             f"supported")
         for law in (self.base, self.bond):
-            if law.has_state or any(c.has_state for c in law.walk()):
-                raise ValueError(f"reactive viscoelastic with a history material ({law.name}) is not supported")
             if "fiber" in law.name:
                 raise ValueError("reactive viscoelastic fibre bonds (pre-stretch) are not supported")
         if self.uncoupled != self.base.uncoupled or self.uncoupled != self.bond.uncoupled:
@@ -68,10 +71,12 @@ class ReactiveViscoelastic(Law):
     def init_state(self, mp):
         N = mp.n
         mp.state[self] = {"n": np.zeros(N, dtype=np.int64), "v": np.zeros((N, 0)), "U": np.zeros((N, 0, 3, 3)),
-                          "J": np.zeros((N, 0)), "f": np.zeros((N, 0)), "w": np.zeros((N, 0))}
+                          "J": np.zeros((N, 0)), "f": np.zeros((N, 0)), "w": np.zeros((N, 0)),
+                          "nmax": 0}
 
     def commit(self, mp):
         mp.state[self] = self._trial(mp)
+        mp.state.pop((self, "trial"), None)
 
     # -- generations -----------------------------------------------------------------------------
     def _breaking_all(self, st, t) -> np.ndarray:
@@ -101,8 +106,24 @@ class ReactiveViscoelastic(Law):
         return 1.0 - np.where(older, w, 0.0).sum(axis=1)
 
     def _trial(self, mp):
-        """The generation list at F: the committed one plus, where triggered, a generation born now."""
-        st = mp.state[self]
+        """The generation list at F this evaluation (FEBio's UpdateSpecializedMaterialPoints).
+
+        Within a step attempt (``mp.attempt``, set by Mechanics.set_time) the list is kept from one
+        evaluation to the next, as FEBio's material points are: a generation born in one iteration stays
+        for the rest of the step (following F) even where a later iterate would not trigger it. Points
+        without an attempt (tests) start from the committed list every time."""
+        if mp.attempt is None:
+            return self._advance(mp.state[self], mp)
+        key = (self, "trial")
+        work = mp.state.get(key)
+        st = work[1] if work is not None and work[0] == mp.attempt else mp.state[self]
+        st = self._advance(st, mp)
+        mp.state[key] = (mp.attempt, st)
+        return st
+
+    def _advance(self, st, mp):
+        """One update at F: the generation born at this time follows F (U, J, f); where the last generation
+        is older, a new one is born when triggered."""
         t = mp.t
         n = st["n"]
         N = mp.n
@@ -111,11 +132,20 @@ class ReactiveViscoelastic(Law):
         has = n > 0
         last = np.maximum(n - 1, 0)
         if G:
+            vlast = st["v"][rows, np.minimum(last, G - 1)]
             Ulast = np.where(has[:, None, None], st["U"][rows, np.minimum(last, G - 1)], np.eye(3))
-            older = ~has | (st["v"][rows, np.minimum(last, G - 1)] < t)
+            older = ~has | (vlast < t)
+            now = has & (vlast == t)
         else:
             Ulast = np.broadcast_to(np.eye(3), (N, 3, 3))
             older = np.ones(N, dtype=bool)
+            now = np.zeros(N, dtype=bool)
+        if now.any():
+            st = {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in st.items()}
+            r, s_ = rows[now], last[now]
+            st["U"][r, s_] = right_stretch(mp.F[now])
+            st["J"][r, s_] = mp.J[now]
+            st["f"][r, s_] = self._reforming(st, t)[now]
         Fu = mp.F @ np.linalg.inv(Ulast)
         if self.trigger == 0:
             E = 0.5 * (np.swapaxes(Fu, -1, -2) @ Fu - np.eye(3))
@@ -125,11 +155,11 @@ class ReactiveViscoelastic(Law):
         else:
             d = np.abs(np.log(np.linalg.det(Fu)))
         eps = max(self.emin, 10 * _EPS)
-        new = older & (d > eps)
+        new = older & ~(self._reforming(st, t) < self.wmin) & (d > eps)
         if not new.any():
             return st
         width = max(G, int(n.max()) + 1)
-        out = {k: _pad(v, width) for k, v in st.items() if k != "n"}
+        out = {k: _pad(v, width) for k, v in st.items() if k not in ("n", "nmax")}
         slot = n
         r = rows[new]
         s = slot[new]
@@ -139,12 +169,52 @@ class ReactiveViscoelastic(Law):
         out["w"][r, s] = 1.0
         out["n"] = np.where(new, n + 1, n)
         out["f"][r, s] = self._reforming(out, t)[new]
+        out["nmax"] = st["nmax"]
+        if self.wmin > 0:
+            self._cull(out, new, t)
         return out
+
+    def _cull(self, st, new, t) -> None:
+        """FEBio's CullGenerations at each point that just made a generation (in point order): with three
+        or more generations and no fewer than the most any point has had (FEBio's material-wide m_nmax),
+        the oldest merges into the next when its weight w0 = breaking₀ w_v0 is below wmin (weighted means
+        of v, U, f and w_v; J = det U)."""
+        n = st["n"]
+        running = np.maximum.accumulate(np.where(new, n, 0))
+        nmax = np.maximum(st["nmax"], running)
+        st["nmax"] = int(nmax[-1]) if len(nmax) else st["nmax"]
+        cand = np.flatnonzero(new & (n >= 3) & (n >= nmax))
+        if not len(cand):
+            return
+        w = self._breaking_all({k: (v[cand] if k != "nmax" else v) for k, v in st.items()}, t)
+        w0 = w[:, 0] * st["w"][cand, 0]
+        cull = w0 < self.wmin
+        if not cull.any():
+            return
+        r, w0 = cand[cull], w0[cull]
+        w1 = w[cull, 1] * st["w"][r, 1]
+        tot = w0 + w1
+        st["v"][r, 1] = (w0 * st["v"][r, 0] + w1 * st["v"][r, 1]) / tot
+        U = (st["U"][r, 0] * w0[:, None, None] + st["U"][r, 1] * w1[:, None, None]) / tot[:, None, None]
+        st["U"][r, 1] = U
+        st["J"][r, 1] = np.linalg.det(U)
+        st["f"][r, 1] = (w0 * st["f"][r, 0] + w1 * st["f"][r, 1]) / tot
+        st["w"][r, 1] = (w0 * st["w"][r, 0] + w1 * st["w"][r, 1]) / tot
+        for k in ("v", "U", "J", "f", "w"):       # pop the front: shift the point's generations left
+            a = st[k]
+            a[r, :-1] = a[r, 1:].copy()
+            a[r, -1] = 0.0
+        st["n"] = n.copy()
+        st["n"][r] -= 1
 
     # -- the law ---------------------------------------------------------------------------------
     def stress_tangent(self, mp, want_c=True):
         sb_s, sb_c = self.base.stress_tangent(mp, want_c)
         weak_s, weak_c = self._weak(mp, want_c)
+        if isinstance(self.base, ElasticDamage):   # FEBio: the weak bonds carry (1 − D) of a damage base
+            keep = 1.0 - self.base.damage(mp)
+            weak_s = weak_s * keep[:, None, None]
+            weak_c = None if weak_c is None else weak_c * keep[:, None, None, None, None]
         s = sb_s + weak_s
         c = None if not want_c else sb_c + weak_c
         return s, c
