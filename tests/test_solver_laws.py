@@ -91,6 +91,7 @@ CASES = {
     "EFD Mooney-Rivlin": node("EFD Mooney-Rivlin", k=10.0, c1=0.5, c2=0.1, beta=(3.0, 3.0, 3.0), ksi=(3.0, 20.0, 20.0)),
     "EFD Veronda-Westmann": node("EFD Veronda-Westmann", k=10.0, c1=0.5, c2=0.5, beta=(3.0, 4.0, 5.0),
                                  ksi=(3.0, 2.0, 1.0)),
+    "natural neo-Hookean": node("natural neo-Hookean", E=2.0, v=0.3),
     "prestrain elastic (in-situ stretch)": node("prestrain elastic", {
         "elastic": [node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 1.0, 0.0)]}, c1=1.0, c2=0.2, c3=0.5,
                          c4=5.0, c5=20.0, lam_max=1.1, k=10.0)],

@@ -318,6 +318,7 @@ class Mechanics:
             "state": {}, "F_prev": np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy(),
             "maps": {k: np.ascontiguousarray(np.asarray(v)[rep]) for k, v in d.elem_maps.items()},
         }
+        P["upper_ke"] = any(getattr(x, "febio_upper_ke", False) for x in law.walk())
         if law.uncoupled:
             P["k"] = law.param("k", 0.0)
             P["pm"] = uncoupled.pressure_model_code(law.node.params.get("pressure_model", ("default",))[0])
@@ -467,6 +468,12 @@ class Mechanics:
                 s_int = alpha * sigma
                 c_int = None if c is None else alpha * c
         fe, Ke = elements.element_arrays_numpy(s_int, c_int, g, dv, K_dil=K_dil, want_K=want_K)
+        if Ke is not None and law and P.get("upper_ke"):   # FEBio keeps the upper triangle (ElementStiffness)
+            nd = Ke.shape[1] * 3
+            K2 = Ke.reshape(m, nd, nd)
+            iu = np.triu_indices(nd, 1)
+            K2[:, iu[1], iu[0]] = K2[:, iu[0], iu[1]]
+            Ke = K2.reshape(Ke.shape)
         return {"fe": fe, "Ke": Ke, "sigma": sigma, "J": J}
 
     def _evaluate_numpy(self, u, ascl, want_K: bool):

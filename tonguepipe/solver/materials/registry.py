@@ -98,6 +98,8 @@ MAT3 = {
 # --- the tongue model's laws (also the numba fast path) ---------------------------------------------
 _register("neo-Hookean", "elastic", "neo_hookean:NeoHookean",
           {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("natural neo-Hookean", "elastic", "natural_neo_hookean:NaturalNeoHookean",
+          {**DENSITY, "E": Param(0.0, ge=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
 _register("Mooney-Rivlin", "uncoupled", "mooney_rivlin:MooneyRivlin",
           {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0)})
 _register("trans iso Mooney-Rivlin", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
@@ -248,6 +250,19 @@ for _name in ("DC Simo", "DC strain energy density", "DC specific strain energy"
 _VISC = {"kappa": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0), "secant_tangent": Param(False, kind="bool", curve=False)}
 _register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid", {**DENSITY, **_VISC})
 _register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
+
+
+# --- reactive plasticity (plasticity.py) -------------------------------------------------------------
+_register("reactive plasticity", "elastic", "plasticity:ReactivePlasticity",
+          {**DENSITY, "isochoric": Param(True, kind="bool", curve=False), "rtol": Param(1e-4, ge=0.0),
+           "secant_tangent": Param(True, kind="bool", curve=False)},
+          {"elastic": Prop(("elastic",)), "yield_criterion": Prop(("criterion",)),
+           "flow_curve": Prop(("flow",))})
+_register("DC Deshpande-Fleck", "criterion", "plasticity:ReactivePlasticity", {"beta": Param(0.0)})
+_register("PFC paper", "flow", "plasticity:flow_curve",
+          {"Y0": Param(0.0, ge=0.0), "Ymax": Param(0.0, ge=0.0), "w0": Param(1.0, ge=0.0, le=1.0),
+           "we": Param(0.0, ge=0.0, le=1.0), "nf": Param(1, kind="int", gt=0), "r": Param(0.9, gt=0.0, le=1.0)})
+_register("PFC user", "flow", "plasticity:flow_curve", {}, {"plastic_response": Prop(("function",))})
 
 
 # --- prestrain (prestrain.py) -----------------------------------------------------------------------

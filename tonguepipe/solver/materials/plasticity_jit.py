@@ -1,0 +1,397 @@
+"""The reactive plasticity point update, stress and secant tangent of plasticity.py compiled by numba: the same
+steps in the same order (plasticity.py stays the reference; tests/test_solver_plasticity.py checks that both
+agree), for the base laws neo-Hookean (0), isotropic elastic (1) and natural neo-Hookean (2) and the yield
+criteria von Mises (0) and Deshpande-Fleck (1). FEBio's return map calls the base law thousands of times per
+step, which numpy's per-call overhead makes slow.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
+
+EPS = np.finfo(np.float64).eps
+
+
+@njit(**JIT)
+def _eye():
+    return np.eye(3)
+
+
+@njit(**JIT)
+def _sym(A):
+    return 0.5 * (A + A.T)
+
+
+@njit(**JIT)
+def right_stretch(F, inverse):
+    l2, v = np.linalg.eigh(F.T @ F)
+    U = np.zeros((3, 3))
+    for k in range(3):
+        f = 1.0 / math.sqrt(l2[k]) if inverse else math.sqrt(l2[k])
+        for i in range(3):
+            for j in range(3):
+                U[i, j] += v[i, k] * f * v[j, k]
+    return U
+
+
+@njit(**JIT)
+def _trace(A):
+    return A[0, 0] + A[1, 1] + A[2, 2]
+
+
+@njit(**JIT)
+def base_stress(F, kind, p1, p2):
+    """σ of the base law: 0 neo-Hookean (μ, λ), 1 isotropic elastic (λ, μ), 2 natural neo-Hookean (k, μ)."""
+    J = np.linalg.det(F)
+    I = _eye()
+    if kind == 0:
+        return (p1 / J) * (F @ F.T - I) + (p2 * math.log(J) / J) * I
+    if kind == 1:
+        Ji = 1.0 / J
+        B = F @ F.T
+        return B * (Ji * (p1 * (0.5 * (_trace(B) - 3.0)) - p2)) + (B @ B) * (Ji * p2)
+    l2, v = np.linalg.eigh(F @ F.T)
+    h = np.zeros((3, 3))
+    for k in range(3):
+        f = math.log(l2[k]) / 2
+        for i in range(3):
+            for j in range(3):
+                h[i, j] += v[i, k] * f * v[j, k]
+    K1 = _trace(h)
+    hdev = h - (K1 / 3) * I
+    K2 = math.sqrt(np.sum(hdev * hdev))
+    Phi = hdev / K2 if K2 != 0 else np.zeros((3, 3))
+    return (I * (p1 * K1) + Phi * (2 * p2 * K2)) / J
+
+
+@njit(**JIT)
+def _dyad(A, B, out, w):
+    for i in range(3):
+        for j in range(3):
+            for k in range(3):
+                for l in range(3):
+                    out[i, j, k, l] += w * A[i, j] * B[k, l]
+
+
+@njit(**JIT)
+def _odot(A, B, out, w):
+    for i in range(3):
+        for j in range(3):
+            for k in range(3):
+                for l in range(3):
+                    out[i, j, k, l] += w * 0.5 * (A[i, k] * B[j, l] + A[i, l] * B[j, k])
+
+
+@njit(**JIT)
+def base_tangent(F, kind, p1, p2):
+    J = np.linalg.det(F)
+    I = _eye()
+    c = np.zeros((3, 3, 3, 3))
+    if kind == 0:
+        lnJ = math.log(J)
+        _dyad(I, I, c, p2 / J)
+        _odot(I, I, c, 2.0 * (p1 - p2 * lnJ) / J)
+        return c
+    if kind == 1:
+        Ji = 1.0 / J
+        B = F @ F.T
+        _dyad(B, B, c, Ji * p1)
+        _odot(B, B, c, Ji * 2.0 * p2)
+        return c
+    k, mu = p1, p2
+    l2, v = np.linalg.eigh(F @ F.T)
+    l2 = l2.copy()
+    eps = 1e-12
+    d01 = abs(l2[0] - l2[1])
+    d12 = abs(l2[1] - l2[2])
+    d02 = abs(l2[0] - l2[2])
+    if d01 < eps:
+        l2[1] = l2[0]
+    if d02 < eps:
+        l2[2] = l2[0]
+    if d12 < eps:
+        l2[2] = l2[1]
+    lnl = np.log(np.sqrt(l2))
+    a = np.zeros((3, 3, 3))
+    for m in range(3):
+        for i in range(3):
+            for j in range(3):
+                a[m, i, j] = v[i, m] * v[j, m]
+    c1, c2, c3 = 3 * k + 4 * mu, 3 * k - 2 * mu, 3 * k + mu
+    s = np.zeros(3)
+    ss = np.zeros(3)
+    ds = np.zeros(3)
+    for i in range(3):
+        j, m = (i + 1) % 3, (i + 2) % 3
+        s[i] = (c1 * lnl[i] + c2 * (lnl[j] + lnl[m])) / (3 * J)
+        ss[i] = (c1 * (1 - 2 * lnl[i]) - 2 * c2 * (lnl[j] + lnl[m])) / (3 * J)
+    ddW = c2 / (3 * J)
+    for i in range(3):
+        j, m = (i + 1) % 3, (i + 2) % 3
+        if l2[j] != l2[m]:
+            ds[i] = 2 * (l2[m] * s[j] - l2[j] * s[m]) / (l2[j] - l2[m])
+        else:
+            ds[i] = (6 * mu - 4 * c3 * lnl[j] - 2 * c2 * lnl[i]) / (3 * J)
+    for i in range(3):
+        _dyad(a[i], a[i], c, ss[i])
+    for i in range(3):
+        j, m = (i + 1) % 3, (i + 2) % 3
+        _dyad(a[j], a[m], c, ddW)
+        _dyad(a[m], a[j], c, ddW)
+        _odot(a[j], a[m], c, ds[i])
+        _odot(a[m], a[j], c, ds[i])
+    return c
+
+
+@njit(**JIT)
+def _vms(s):
+    return math.sqrt(((s[0, 0] - s[1, 1]) ** 2 + (s[1, 1] - s[2, 2]) ** 2 + (s[2, 2] - s[0, 0]) ** 2
+                      + 6 * (s[0, 1] ** 2 + s[1, 2] ** 2 + s[0, 2] ** 2)) / 2)
+
+
+@njit(**JIT)
+def criterion(s, ctype, beta):
+    se = _vms(s)
+    if ctype == 0:
+        return se
+    sm = _trace(s) / 3
+    return math.sqrt((se * se + (3 * beta * sm) ** 2) / (1 + beta * beta))
+
+
+@njit(**JIT)
+def criterion_tangent(s, ctype, beta):
+    I = _eye()
+    se = _vms(s)
+    dev = s - _trace(s) / 3.0 * I
+    if ctype == 0:
+        return dev * (1.5 / se) if se > EPS else I
+    sm = _trace(s) / 3
+    return (dev / 2 + I * (beta * beta * sm)) * (3 / (math.sqrt(se * se + (3 * beta * sm) ** 2)
+                                                      * math.sqrt(1 + beta * beta)))
+
+
+@njit(**JIT)
+def normal(F, kind, p1, p2, ctype, beta):
+    s = base_stress(F, kind, p1, p2)
+    c = base_tangent(F, kind, p1, p2)
+    dPhi = criterion_tangent(s, ctype, beta)
+    dPs = dPhi @ s
+    M = dPs * 2 - _trace(dPs) * _eye()
+    for i in range(3):
+        for j in range(3):
+            acc = 0.0
+            for k in range(3):
+                for l in range(3):
+                    acc += c[i, j, k, l] * dPhi[k, l]
+            M[i, j] += acc
+    Ui = right_stretch(F, True)
+    R = F @ Ui
+    return _sym(R.T @ M @ R @ Ui)
+
+
+@njit(**JIT)
+def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
+    """FEBio's yield-surface iteration: (F_v, φ)."""
+    I = _eye()
+    conv = False
+    done = False
+    maxit = 20
+    it_n = 0
+    lam = 0.0
+    Fv = Fe.copy()
+    Nv = normal(Fv, kind, p1, p2, ctype, beta)
+    Nvmag = math.sqrt(np.sum(Nv * Nv))
+    bet = 1.0
+    ImN = I.copy()
+    phi0 = phi1 = phi2 = lam0 = lam1 = lam2 = 0.0
+    a = b = c = 0.0
+    mroot = False
+    lroot = 0.0
+    phi = 0.0
+    while not done:
+        phi = criterion(base_stress(Fv, kind, p1, p2), ctype, beta) - Ky
+        it = it_n % 3
+        if it == 0:
+            phi0 = phi
+            lam0 = lam
+        elif it == 1:
+            phi1 = phi
+            lam1 = lam
+        else:
+            phi2 = phi
+            lam2 = lam
+        dU = -(Ue @ Nv) * (bet / Nvmag)
+        if iso:
+            dU = dU + (Ue @ ImN) * (_trace(np.linalg.inv(ImN) @ Nv / Nvmag) * bet / 3.0)
+        dlam = -phi / _trace(Nv @ dU.T)
+        lam += dlam
+        if it == 2:
+            d = (lam0 - lam1) * (lam0 - lam2) * (lam1 - lam2)
+            if d == 0:
+                if lam0 == lam1:
+                    lam = lam1
+                elif lam1 == lam2:
+                    lam = lam2
+                else:
+                    lam = lam2
+            else:
+                a = (lam2 * (phi1 - phi0) + lam1 * (phi0 - phi2) + lam0 * (phi2 - phi1)) / d
+                b = (lam2 ** 2 * (phi0 - phi1) + lam0 ** 2 * (phi1 - phi2) + lam1 ** 2 * (phi2 - phi0)) / d
+                c = (lam0 * lam2 * (lam2 - lam0) * phi1 + lam1 ** 2 * (lam2 * phi0 - lam0 * phi2)
+                     + lam1 * (phi2 * lam0 ** 2 - phi0 * lam2 ** 2)) / d
+                d = b * b - 4 * a * c
+                if d >= 0:
+                    if a != 0:
+                        lam1 = (-b + math.sqrt(d)) / (2 * a)
+                        lam2 = (-b - math.sqrt(d)) / (2 * a)
+                        if lam1 * lam2 < 0:
+                            lam = max(lam1, lam2)
+                        else:
+                            mroot = True
+                            lam = lam1 if abs(lam1) < abs(lam2) else lam2
+                            lroot = lam1 if abs(lam1) >= abs(lam2) else lam2
+                    elif b != 0:
+                        lam = -c / b
+                    else:
+                        lam = 0.0
+                elif a != 0:
+                    sx = lam0 + lam1 + lam2
+                    sy = phi0 + phi1 + phi2
+                    sx2 = lam0 ** 2 + lam1 ** 2 + lam2 ** 2
+                    sxy = lam0 * phi0 + lam1 * phi1 + lam2 * phi2
+                    slope = (3 * sxy - sx * sy) / (3 * sx2 - sx ** 2)
+                    intercept = (sy - slope * sx) / 3
+                    lam = -intercept / slope
+                    if lam < 0:
+                        lam = -b / (2 * a)
+                else:
+                    lam = -c / b if abs(b) > 0 else 0.0
+            phi = a * lam ** 2 + b * lam + c
+            if abs(phi) < rtol:
+                conv = True
+                done = True
+        ImN = I - Nv * (lam / Nvmag)
+        if iso:
+            bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+        Uv = _sym(Ue @ ImN) * bet
+        Fv = R @ Uv
+        if abs(phi) <= rtol:
+            conv = True
+            done = True
+        it_n += 1
+        if it_n > maxit:
+            done = True
+        if done and not conv and mroot:
+            done = False
+            mroot = False
+            lam = lroot
+            ImN = I - Nv * (lam / Nvmag)
+            if iso:
+                bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+            Uv = _sym(Ue @ ImN) * bet
+            Fv = R @ Uv
+    return Fv, phi
+
+
+@njit(**JIT)
+def update(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    """FEBio's ElasticDeformationGradient at one point (state arrays of the point's families, mutated)."""
+    n = len(Ky)
+    R = F @ right_stretch(F, True)
+    Fsi = np.linalg.inv(F)
+    for i in range(n):
+        Fe = F @ Fus[i]
+        Ue = right_stretch(Fe, False)
+        K = criterion(base_stress(Fe, kind, p1, p2), ctype, beta)
+        Kv[i] = K
+        phi = K - Ky[i]
+        if phi <= rtol * Ky[i]:
+            Fvs[i] = Fus[i]
+            continue
+        if K > Ku[i] and Ku[i] < Ky[i] * (1 + rtol):
+            w[i] = fw[i]
+        Fv, phi = return_map(Fe, Ue, R, Fus[i], Ky[i], rtol, iso, kind, p1, p2, ctype, beta)
+        Kv[i] = phi + Ky[i]
+        Fvs[i] = Fsi @ Fv
+    for i in range(n):
+        if w[i] > 0 and not byld[i] and Kv[i] < Ky[i] / (1 + rtol):
+            w[i] = 0.0
+
+
+@njit(**JIT)
+def stress(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    update(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    s = base_stress(F, kind, p1, p2) * (1 - np.sum(w))
+    for i in range(len(Ky)):
+        if w[i] > 0:
+            s = s + base_stress(F @ Fvs[i], kind, p1, p2) * w[i]
+    return s
+
+
+@njit(**JIT)
+def pk2(Fus, Fvs, Ku, Kv, w, byld, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    l2, v = np.linalg.eigh(_eye() + E * 2)
+    lam = np.sqrt(l2)
+    U = np.zeros((3, 3))
+    Ui = np.zeros((3, 3))
+    for k in range(3):
+        for i in range(3):
+            for j in range(3):
+                U[i, j] += v[i, k] * lam[k] * v[j, k]
+                Ui[i, j] += v[i, k] / lam[k] * v[j, k]
+    J = lam[0] * lam[1] * lam[2]
+    s = stress(Fus, Fvs, Ku, Kv, w, byld, U, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    return _sym(Ui @ s @ Ui) * J
+
+
+@njit(**JIT)
+def secant(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    J = np.linalg.det(F)
+    E = 0.5 * (F.T @ F - _eye())
+    S = pk2(Fus, Fvs, Ku, Kv, w, byld, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    eps = 1e-9
+    C = np.zeros((3, 3, 3, 3))
+    for k in range(3):
+        for l in range(k, 3):
+            dE = np.zeros((3, 3))
+            dE[k, l] += eps / 2
+            dE[l, k] += eps / 2
+            dS = (pk2(Fus, Fvs, Ku, Kv, w, byld, E + dE, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta) - S) / eps
+            for i in range(3):
+                for j in range(3):
+                    C[i, j, k, l] = dS[i, j]
+                    C[i, j, l, k] = dS[i, j]
+    c = np.zeros((3, 3, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            for k in range(3):
+                for l in range(3):
+                    acc = 0.0
+                    for I_ in range(3):
+                        for J_ in range(3):
+                            for K_ in range(3):
+                                for L_ in range(3):
+                                    acc += F[i, I_] * F[j, J_] * F[k, K_] * F[l, L_] * C[I_, J_, K_, L_]
+                    c[i, j, k, l] = acc / J
+    return c
+
+
+@njit(**JIT)
+def points(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta, want_c):
+    """σ (N, 3, 3) and, with want_c, the secant tangents (N, 3, 3, 3, 3) of N points (state (N, n, ...))."""
+    N = F.shape[0]
+    s = np.empty((N, 3, 3))
+    c = np.empty((N if want_c else 0, 3, 3, 3, 3))
+    for p in range(N):
+        s[p] = stress(Fus[p], Fvs[p], Ku[p], Kv[p], w[p], byld[p], F[p].copy(), Ky, fw, rtol, iso, kind, p1,
+                      p2, ctype, beta)
+    if want_c:
+        for p in range(N):
+            c[p] = secant(Fus[p], Fvs[p], Ku[p], Kv[p], w[p], byld[p], F[p].copy(), Ky, fw, rtol, iso, kind,
+                          p1, p2, ctype, beta)
+    return s, c
