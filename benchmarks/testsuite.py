@@ -12,7 +12,8 @@ it writes no plot file (ours is a VTU, not an .xplt, so the gold plot-file size 
 
 FOLDER holds ``decks/*.feb`` (or ``*.feb``) and ``gold.json`` ({deck: {status, time_steps,
 equilibrium_iterations, rhs_evaluations, stiffness_reformations}}); default
-``../shared/reference/febio/testsuite-verify``. Prints one row per deck, the pass count, and the reasons of the
+``../shared/reference/febio/testsuite-verify``. The layout of ``../shared/reference/febio/testsuite`` (one folder
+``<deck>/deck.feb`` per deck, the gold standards under ``gold`` in ``summary.json``) is read as well. Prints one row per deck, the pass count, and the reasons of the
 decks that do not pass (an input error names the unsupported tag). Exit status 0 whatever the count.
 """
 
@@ -70,9 +71,9 @@ def _reason(stderr: str) -> str:
     return m.group(2) if m else msg
 
 
-def run_deck(deck: Path, work: Path, timeout: float) -> dict:
+def run_deck(deck: Path, work: Path, timeout: float, name: str | None = None) -> dict:
     """One deck through ``python -m tonguepipe.solver`` as FEBio's runner calls febio4."""
-    log = work / f"{deck.stem}.log"
+    log = work / f"{name or deck.stem}.log"
     log.unlink(missing_ok=True)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     cmd = [sys.executable, "-m", "tonguepipe.solver", "-i", str(deck), "-o", str(log), "-task=test",
@@ -103,9 +104,20 @@ def compare(result: dict, gold: dict) -> bool:
     return result["status"] == gold["status"] and result["counts"] == want
 
 
-def _decks(folder: Path) -> list[Path]:
+def _decks(folder: Path) -> dict[str, Path]:
+    """{deck name: .feb path}: ``decks/*.feb``, ``*.feb`` or ``<name>/deck.feb``."""
     sub = folder / "decks"
-    return sorted((sub if sub.is_dir() else folder).glob("*.feb"))
+    found = {p.stem: p for p in (sub if sub.is_dir() else folder).glob("*.feb")}
+    found.update({p.parent.name: p for p in folder.glob("*/deck.feb")})
+    return dict(sorted(found.items()))
+
+
+def _gold(folder: Path, path: str | None) -> dict:
+    """{deck: gold standard} from gold.json, or from the ``gold`` entries of a summary.json."""
+    if path is None and not (folder / "gold.json").is_file() and (folder / "summary.json").is_file():
+        summary = json.loads((folder / "summary.json").read_text())
+        return {name: entry["gold"] for name, entry in summary.items() if "gold" in entry}
+    return json.loads(Path(path or folder / "gold.json").read_text())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -118,15 +130,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--work", default=str(ROOT / "runs" / "testsuite"), help="folder for the logs")
     ap.add_argument("-task", dest="task", default="test", help="accepted for FEBio's runner syntax")
     args = ap.parse_args(argv)
-    folder = Path(args.folder)
+    folder = Path(args.folder).resolve()
     if not folder.is_dir():
         print(f"error: no TestSuite folder at {folder}", file=sys.stderr)
         return 1
-    gold = json.loads(Path(args.gold or folder / "gold.json").read_text())
-    decks = [d for d in _decks(folder) if d.stem in gold]
+    gold = _gold(folder, args.gold)
+    decks = [(name, d) for name, d in _decks(folder).items() if name in gold]
     if args.only:
         want = set(args.only.split(","))
-        decks = [d for d in decks if d.stem in want]
+        decks = [(name, d) for name, d in decks if name in want]
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
@@ -138,9 +150,9 @@ def main(argv: list[str] | None = None) -> int:
             f"{'deck':6s} {'pass':4s} {'status':11s} {'ours':>16s} {'gold':>16s} {'wall s':>7s}  reason"]
     print("\n".join(head), flush=True)
     rows, passed, reasons = [], 0, Counter()
-    for deck in decks:
-        g = gold[deck.stem]
-        r = run_deck(deck, work, args.timeout)
+    for name, deck in decks:
+        g = gold[name]
+        r = run_deck(deck, work, args.timeout, name)
         ok = compare(r, g)
         passed += ok
         ours = "/".join(map(str, r["counts"])) if r["counts"] else "-"
@@ -150,7 +162,7 @@ def main(argv: list[str] | None = None) -> int:
             reason = "counters differ" if r["status"] == g["status"] else f"gold status {g['status']}"
         if not ok:
             reasons[_family(reason)] += 1
-        row = f"{deck.stem:6s} {'yes' if ok else 'no':4s} {r['status']:11s} {ours:>16s} {ref:>16s} " \
+        row = f"{name:6s} {'yes' if ok else 'no':4s} {r['status']:11s} {ours:>16s} {ref:>16s} " \
               f"{r['wall']:7.1f}  {reason}"
         print(row, flush=True)
         rows.append(row)
