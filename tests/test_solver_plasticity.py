@@ -3,7 +3,8 @@ source states: the flow curves' bond families reproduce the homogenised yield cu
 point stays elastic below yield (stress and secant tangent of the base law), plastic flow returns the yielded
 family to its yield surface and is kept on unloading, the law is objective, FEBio's secant tangent is the
 linearisation of the stress (it is a finite-difference one), and the compiled kernels agree with the numpy
-reference step for step. The natural neo-Hookean base law is verified with the other laws in
+reference step for step; reactive plastic damage breaks yielded (and intact) bonds by its CDFs with the mass
+balance of FEBio's material point and keeps the damage on unloading. The natural neo-Hookean base law is verified with the other laws in
 test_solver_laws.py."""
 
 from __future__ import annotations
@@ -162,3 +163,77 @@ def test_numba_kernels_match_the_numpy_reference(base, crit):
             np.testing.assert_array_equal(st[key], st_ref[key])
         np.testing.assert_allclose(st["Fvs"], st_ref["Fvs"], rtol=1e-10, atol=1e-13)
     assert _vms(s) > 0
+
+
+# --- reactive plastic damage (plastic_damage.py) ------------------------------------------------------
+WEIBULL = node("CDF Weibull", Dmax=1.0, alpha=2.0, mu=0.1, ploc=0.0)
+
+
+def plastic_damage(base="neo-Hookean", crit="von Mises", flow=THREE_FAMILIES, damage=True, elastic_damage=False):
+    props = {"elastic": [BASES[base]], "yield_criterion": [CRITERIA[crit]], "flow_curve": [flow]}
+    if damage:
+        props |= {"plastic_damage": [WEIBULL], "plastic_damage_criterion": [node("DC octahedral shear strain")]}
+    if elastic_damage:
+        props |= {"elastic_damage": [node("CDF Weibull", Dmax=1.0, alpha=2.0, mu=0.5, ploc=0.0)],
+                  "elastic_damage_criterion": [node("DC octahedral shear strain")]}
+    return Builder(lambda lc, t: 1.0).law(node("reactive plastic damage", props))
+
+
+def test_plastic_damage_breaks_yielded_bonds_and_keeps_the_mass_balance():
+    """w_y,i = (1 − dy_i)(1 − d_i) w_i with dy_i = CDF(Ξ of F_p), and intact + Σ w_y + Σ damage = 1."""
+    law = plastic_damage(elastic_damage=True)
+    undamaged = plastic_damage(damage=False)
+    F = stretch(1.3)
+    s, _, st = evaluate(law, committed(law, []), F, want_c=False)
+    s0, _, st0 = evaluate(undamaged, committed(undamaged, []), F, want_c=False)
+    yielding = st["byldt"][0]
+    assert yielding.any() and (st["dy"][0][yielding] > 0).all()
+    np.testing.assert_allclose(st["wy"][0], (1 - st["dy"][0]) * (1 - st["di"][0, :-1]) * law.fw[:-1] * yielding,
+                               rtol=1e-14)
+    assert st["di"][0, -1] > 0                                        # the elastic bonds are damaged too
+    intact = 1 - st["wy"][0].sum() - st["d"][0].sum()
+    assert 0 < intact < 1
+    assert np.abs(s).max() < np.abs(s0).max()                         # broken bonds carry no stress
+    np.testing.assert_array_equal(st0["wy"][0] > 0, yielding)         # damage does not change who yields
+
+
+def test_plastic_damage_is_kept_on_unloading():
+    law = plastic_damage()
+    state = committed(law, [stretch(1.3)])
+    dy = state[law]["dy"][0].copy()
+    Eym = state[law]["Eym"][0].copy()
+    assert (Eym > 0).any()
+    st = evaluate(law, state, stretch(1.05), want_c=False)[2]
+    np.testing.assert_allclose(st["dy"][0], dy, rtol=1e-14)          # Ξ_y = max(now, committed maximum)
+
+
+def test_plastic_damage_return_map_reaches_the_yield_surface():
+    law = plastic_damage(flow=ONE_FAMILY, damage=False)
+    F = stretch(1.12)
+    st = evaluate(law, committed(law, []), F, want_c=False)[2]
+    Fv = F[0] @ st["Fvs"][0, 0]
+    assert abs(law._criterion(law._sb(Fv, None, 0)) - 0.05) <= 1e-3 * 0.05
+    assert abs(st["Kv"][0, 0] - law._criterion(law._sb(Fv, None, 0))) < 1e-15
+
+
+@pytest.mark.parametrize("lam", [1.01, 1.2])
+def test_plastic_damage_objectivity_and_secant_tangent(lam):
+    law = plastic_damage(damage=False)
+    state = committed(law, [stretch(1.0 + (lam - 1) / 2)])
+    F = stretch(lam)
+    s, c, _ = evaluate(law, state, F)
+    R, _ = np.linalg.qr(np.random.default_rng(5).standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    sr, cr, _ = evaluate(law, state, R @ F)
+    np.testing.assert_allclose(sr, R @ s @ R.T, atol=1e-10 * np.abs(s).max())
+    np.testing.assert_allclose(cr, np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c),
+                               atol=1e-5 * np.abs(c).max())
+    l = np.random.default_rng(3).standard_normal((3, 3))
+    h = 1e-6
+
+    def tau(G):
+        return np.linalg.det(G) * evaluate(law, state, G[None], want_c=False)[0]
+    dtau = (tau((I3 + h * l) @ F[0]) - tau((I3 - h * l) @ F[0])) / (2 * h)
+    J = np.linalg.det(F[0])
+    lhs = dtau - l @ (J * s) - (J * s) @ l.T
+    assert np.abs(lhs - J * ddot4(c, 0.5 * (l + l.T))).max() <= 1e-4 * np.abs(lhs).max()

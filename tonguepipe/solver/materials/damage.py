@@ -59,6 +59,31 @@ def _principal(A: np.ndarray) -> np.ndarray:
     return np.linalg.eigvalsh(A)      # ascending
 
 
+def criterion(c: str, base: Law, mp) -> np.ndarray:
+    """The damage criterion ``c`` (a ``DC …`` class name) at the points mp, W and σ those of the law ``base``."""
+    if c in ("DC Simo", "DC strain energy density", "DC specific strain energy"):
+        W = base.energy(mp)
+        if c == "DC Simo":
+            return np.sqrt(2 * np.maximum(W, 0.0))
+        if c == "DC specific strain energy":
+            return W / base.param("density", 1.0)
+        return W
+    if c in ("DC von Mises stress", "DC max shear stress", "DC max normal stress"):
+        s = base.stress(mp)
+        if c == "DC von Mises stress":
+            d = s - np.trace(s, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
+            return np.sqrt(1.5 * np.einsum("nij,nij->n", d, d))
+        ps = _principal(s)
+        return (ps[:, 2] - ps[:, 0]) / 2 if c == "DC max shear stress" else ps[:, 2]
+    E = 0.5 * (np.swapaxes(mp.F, -1, -2) @ mp.F - np.eye(3))
+    if c == "DC max normal Lagrange strain":
+        return _principal(E).max(axis=1)
+    if c == "DC octahedral shear strain":
+        d = E - np.trace(E, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
+        return np.sqrt(np.einsum("nij,nij->n", d, d) * (2.0 / 3.0))
+    raise ValueError(f"unsupported damage criterion {c!r}")
+
+
 class ElasticDamage(Law):
     has_state = True
     consistent_tangent = False
@@ -80,28 +105,7 @@ class ElasticDamage(Law):
         mp.state[self] = {"Emax": np.zeros(mp.n)}
 
     def criterion(self, mp) -> np.ndarray:
-        c = self.crit
-        if c in ("DC Simo", "DC strain energy density", "DC specific strain energy"):
-            W = self.base.energy(mp)
-            if c == "DC Simo":
-                return np.sqrt(2 * np.maximum(W, 0.0))
-            if c == "DC specific strain energy":
-                return W / self.base.param("density", 1.0)
-            return W
-        if c in ("DC von Mises stress", "DC max shear stress", "DC max normal stress"):
-            s = self.base.stress(mp)
-            if c == "DC von Mises stress":
-                d = s - np.trace(s, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
-                return np.sqrt(1.5 * np.einsum("nij,nij->n", d, d))
-            ps = _principal(s)
-            return (ps[:, 2] - ps[:, 0]) / 2 if c == "DC max shear stress" else ps[:, 2]
-        E = 0.5 * (np.swapaxes(mp.F, -1, -2) @ mp.F - np.eye(3))
-        if c == "DC max normal Lagrange strain":
-            return _principal(E).max(axis=1)
-        if c == "DC octahedral shear strain":
-            d = E - np.trace(E, axis1=1, axis2=2)[:, None, None] / 3 * np.eye(3)
-            return np.sqrt(np.einsum("nij,nij->n", d, d) * (2.0 / 3.0))
-        raise ValueError(f"unsupported damage criterion {c!r}")
+        return criterion(self.crit, self.base, mp)
 
     def damage(self, mp) -> np.ndarray:
         X = np.maximum(self.criterion(mp), mp.state[self]["Emax"])

@@ -252,12 +252,21 @@ _register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid",
 _register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
 
 
-# --- reactive plasticity (plasticity.py) -------------------------------------------------------------
+# --- reactive plasticity (plasticity.py) and reactive plastic damage (plastic_damage.py) ---------------
 _register("reactive plasticity", "elastic", "plasticity:ReactivePlasticity",
           {**DENSITY, "isochoric": Param(True, kind="bool", curve=False), "rtol": Param(1e-4, ge=0.0),
            "secant_tangent": Param(True, kind="bool", curve=False)},
           {"elastic": Prop(("elastic",)), "yield_criterion": Prop(("criterion",)),
            "flow_curve": Prop(("flow",))})
+_register("reactive plastic damage", "elastic", "plastic_damage:ReactivePlasticDamage",
+          {**DENSITY, "isochoric": Param(True, kind="bool", curve=False), "rtol": Param(1e-4, ge=0.0),
+           "secant_tangent": Param(True, kind="bool", curve=False)},
+          {"elastic": Prop(("elastic",)), "yield_criterion": Prop(("criterion",)),
+           "flow_curve": Prop(("flow",)),
+           "plastic_damage": Prop(("cdf",), required=False),
+           "plastic_damage_criterion": Prop(("criterion",), required=False),
+           "elastic_damage": Prop(("cdf",), required=False),
+           "elastic_damage_criterion": Prop(("criterion",), required=False)})
 _register("DC Deshpande-Fleck", "criterion", "plasticity:ReactivePlasticity", {"beta": Param(0.0)})
 _register("PFC paper", "flow", "plasticity:flow_curve",
           {"Y0": Param(0.0, ge=0.0), "Ymax": Param(0.0, ge=0.0), "w0": Param(1.0, ge=0.0, le=1.0),

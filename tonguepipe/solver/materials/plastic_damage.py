@@ -1,0 +1,212 @@
+"""FEBio's ``reactive plastic damage`` (FEReactivePlasticDamage.cpp, FEReactivePlasticDamageMaterialPoint.cpp of
+FEBio 4.11): reactive plasticity (plasticity.py: the same flow curves, yield criteria and yield-surface normal)
+whose bonds also break.
+
+Per point and bond family i FEBio keeps, beside plasticity's F_us⁻¹, F_vs⁻¹, K_u, K_v and the yielded flags
+(``byld`` committed, ``byldt`` this step), the yielded fraction w_y,i, the damage criteria of the yielded bonds
+(Ξ_y,i now and its committed maximum), the damage d_i of intact and dy_i of yielded bonds, and Ξ_e (now, and
+the committed maximum) of the intact bonds.
+
+* ElasticDeformationGradient (4.11's own return map, not plasticity's): F_e = F F_us⁻¹, K_v = Φ(σ(F_e)); no
+  yield when K_v − K_y ≤ rtol K_y; else a family that starts to yield (K_v > K_u, K_u < K_y(1 + rtol)) gets
+  ``byldt`` and w_y = (1 − d_i) w_i once, one that does not and never yielded loses them; then at most three
+  Newton steps on λ along the normal N (U_v = sym(U_e (I − λN/|N|)) β), the third replaced by the root of the
+  parabola through (0, φ0), (λ1, φ1), (λ2, φ2) nearer 0 (its vertex if no real root), stopping early when
+  |Δλ| ≤ rtol |λ| or |λ| ≤ rtol²;
+* UpdateSpecializedMaterialPoints (before the stress of every residual evaluation): the above, then
+  Ξ_e = elastic_damage_criterion(F), Es = max(Ξ_e, Ξ_e,max); a family not yielding gets d_i = CDF_e(Es),
+  damage d_i w_i; a yielding one Ξ_y,i = plastic_damage_criterion(F_p = F_vs⁻¹⁻¹) (with the total J, as FEBio
+  sets only F), dy_i = CDF_y(max(Ξ_y,i, Ξ_y,max,i)), w_y,i = (1 − dy_i)(1 − d_i) w_i, damage
+  (d_i + dy_i(1 − d_i)) w_i; the never-yielding fraction w_n is damaged by CDF_e(Es);
+* σ = σ_base(F)(1 − Σ(w_y,i + dam_i) − dam_n) + Σ w_y,i σ_base(F F_vs,i⁻¹);
+* FEBio's secant tangent as plasticity's (each perturbed stress runs ElasticDeformationGradient, not the
+  damage update); a converged step commits F_us⁻¹ = F_vs⁻¹, K_u = K_v, byld |= w_y > 0, the maxima of Ξ.
+
+CDFs are used without Dmax, as FEBio's ``cdf()`` calls are. numpy only (one point at a time, as FEBio).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .base import Points
+from .damage import cdf, criterion
+from .plasticity import ReactivePlasticity, _sym, right_stretch, right_stretch_inverse
+
+_I = np.eye(3)
+
+
+class ReactivePlasticDamage(ReactivePlasticity):
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self._jit = None
+        props = node.props
+
+        def one(name):
+            got = props.get(name)
+            return got[0] if got else None
+        self.y_cdf, self.y_crit = one("plastic_damage"), one("plastic_damage_criterion")
+        self.e_cdf, self.e_crit = one("elastic_damage"), one("elastic_damage_criterion")
+
+    # -- state ------------------------------------------------------------------------------------
+    def init_state(self, mp):
+        N, n = mp.n, self.n
+        eye = np.broadcast_to(_I, (N, n, 3, 3))
+        mp.state[self] = {"Fus": eye.copy(), "Fvs": eye.copy(), "Ku": np.zeros((N, n)), "Kv": np.zeros((N, n)),
+                          "wy": np.zeros((N, n)), "byld": np.zeros((N, n), dtype=bool),
+                          "byldt": np.zeros((N, n), dtype=bool), "Eyt": np.zeros((N, n)),
+                          "Eym": np.zeros((N, n)), "di": np.zeros((N, n + 1)), "dy": np.zeros((N, n)),
+                          "d": np.zeros((N, n + 1)), "Etrial": np.zeros(N), "Emax": np.zeros(N)}
+
+    def commit(self, mp):
+        key = (self, "trial")
+        got = mp.state.get(key)
+        if got is None or got[0] != mp.attempt:
+            st = self._work(mp)
+            self._run(st, mp, False)
+        else:
+            st = got[1]
+        new = {k: v.copy() for k, v in st.items()}
+        new["Fus"] = st["Fvs"].copy()
+        new["Ku"] = st["Kv"].copy()
+        new["byld"] = st["byld"] | (st["wy"] > 0)
+        new["Eym"] = np.maximum(st["Eym"], st["Eyt"])
+        new["Emax"] = np.maximum(st["Emax"], st["Etrial"])
+        mp.state[self] = new
+        mp.state.pop(key, None)
+
+    # -- FEBio 4.11's ElasticDeformationGradient of this material ------------------------------------
+    def _update(self, st, p, F, mp) -> None:
+        rtol = self.rtol
+        R = F @ right_stretch_inverse(F)
+        Fsi = np.linalg.inv(F)
+        for i in range(self.n):
+            Ky = self.Ky[i]
+            Fus = st["Fus"][p, i]
+            Fe = F @ Fus
+            Ue = right_stretch(Fe)
+            Kv = self._criterion(self._sb(Fe, mp, p))
+            st["Kv"][p, i] = Kv
+            if Kv - Ky <= rtol * Ky:
+                st["Fvs"][p, i] = Fus
+                continue
+            if Kv > st["Ku"][p, i] and st["Ku"][p, i] < Ky * (1 + rtol):
+                if not st["byldt"][p, i]:
+                    st["byldt"][p, i] = True
+                    st["wy"][p, i] = (1.0 - st["di"][p, i]) * self.fw[i]
+            elif not st["byld"][p, i]:
+                st["byldt"][p, i] = False
+                st["wy"][p, i] = 0.0
+            Fv = self._return_map_411(Fe, Ue, R, Fus, Ky, mp, p)
+            st["Kv"][p, i] = self._criterion(self._sb(Fv, mp, p))
+            st["Fvs"][p, i] = Fsi @ Fv
+
+    def _return_map_411(self, Fe, Ue, R, Fus, Ky, mp, p):
+        rtol = self.rtol
+        conv = False
+        it = 0
+        lam = 0.0
+        Fv = Fe
+        Nv = self._normal(Fv, mp)
+        Nvmag = math.sqrt(float(np.sum(Nv * Nv)))
+        beta = 1.0
+        ImN = _I.copy()
+        phi0 = phi1 = phi2 = lam1 = lam2 = c = 0.0
+        while not conv:
+            it += 1
+            phi = self._criterion(self._sb(Fv, mp, p)) - Ky
+            if it == 1:
+                phi0 = phi
+                c = phi0
+            elif it == 2:
+                phi1, lam1 = phi, lam
+            elif it == 3:
+                phi2, lam2 = phi, lam
+            dU = -Ue @ Nv * (beta / Nvmag)
+            if self.isochoric:
+                dU = dU + Ue @ ImN * (np.trace(np.linalg.inv(ImN) @ Nv / Nvmag) * beta / 3.0)
+            dlam = -phi / np.trace(Nv @ dU.T)
+            lam += dlam
+            if it == 3:
+                d = lam1 * lam2 * (lam1 - lam2)
+                if d == 0:
+                    lam = 0.0 if lam1 * lam2 == 0 else lam2
+                else:
+                    a = (lam2 * (phi1 - phi0) - lam1 * (phi2 - phi0)) / d
+                    b = ((phi2 - phi0) * lam1 * lam1 - (phi1 - phi0) * lam2 * lam2) / d
+                    d = b * b - 4 * a * c
+                    if d >= 0:
+                        if a != 0:
+                            r1 = (-b + math.sqrt(d)) / (2 * a)
+                            r2 = (-b - math.sqrt(d)) / (2 * a)
+                            lam = r1 if abs(r1) < abs(r2) else r2
+                        elif b != 0:
+                            lam = -c / b
+                        else:
+                            lam = 0.0
+                    elif a != 0:
+                        lam = -b / (2 * a)
+                    else:
+                        lam = 0.0
+                conv = True
+            ImN = _I - Nv * (lam / Nvmag)
+            if self.isochoric:
+                beta = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+            Fv = R @ (_sym(Ue @ ImN) * beta)
+            if abs(dlam) <= rtol * abs(lam):
+                conv = True
+            if abs(lam) <= rtol * rtol:
+                conv = True
+        return Fv
+
+    # -- FEBio's UpdateSpecializedMaterialPoints: the damage of intact and yielded bonds ----------------
+    def _damage_update(self, st, p, F, mp) -> None:
+        self._update(st, p, F, mp)
+        n = self.n
+        J = np.array([np.linalg.det(F)])
+        if self.e_crit is not None:
+            st["Etrial"][p] = criterion(self.e_crit.type, self.base, Points(F[None], t=mp.t, dt=mp.dt))[0]
+        Es = max(st["Etrial"][p], st["Emax"][p])
+        de = float(cdf(self.e_cdf, np.array([Es]))[0]) if self.e_cdf is not None else 0.0
+        for i in range(n):
+            if not st["byldt"][p, i]:
+                st["di"][p, i] = de
+                st["d"][p, i] = de * self.fw[i]
+            else:
+                Fp = np.linalg.inv(st["Fvs"][p, i])
+                if self.y_crit is not None:
+                    st["Eyt"][p, i] = criterion(self.y_crit.type, self.base,
+                                                Points(Fp[None], J=J, t=mp.t, dt=mp.dt))[0]
+                Ey = max(st["Eyt"][p, i], st["Eym"][p, i])
+                dy = float(cdf(self.y_cdf, np.array([Ey]))[0]) if self.y_cdf is not None else 0.0
+                st["dy"][p, i] = dy
+                di = st["di"][p, i]
+                st["wy"][p, i] = (1.0 - dy) * (1.0 - di) * self.fw[i]
+                st["d"][p, i] = (di + dy * (1.0 - di)) * self.fw[i]
+        st["di"][p, n] = de
+        st["d"][p, n] = de * self.fw[n]
+
+    # -- stress ----------------------------------------------------------------------------------
+    def _stress(self, st, p, F, mp):
+        self._update(st, p, F, mp)
+        wy = st["wy"][p]
+        intact = 1.0 - (float(np.sum(wy)) + float(np.sum(st["d"][p, :self.n]))) - st["d"][p, self.n]
+        s = self._sb(F, mp, p) * intact
+        for i in range(self.n):
+            s = s + self._sb(F @ st["Fvs"][p, i], mp, p) * wy[i]
+        return s
+
+    def _run(self, st, mp, want_c, *, reference=False):
+        N = mp.n
+        s = np.empty((N, 3, 3))
+        for p in range(N):
+            self._damage_update(st, p, mp.F[p], mp)
+            s[p] = self._stress(st, p, mp.F[p], mp)
+        if not want_c:
+            return s, None
+        c = np.empty((N, 3, 3, 3, 3))
+        for p in range(N):
+            c[p] = self._secant(st, p, mp.F[p], mp)
+        return s, c
