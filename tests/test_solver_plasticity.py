@@ -237,3 +237,21 @@ def test_plastic_damage_objectivity_and_secant_tangent(lam):
     J = np.linalg.det(F[0])
     lhs = dtau - l @ (J * s) - (J * s) @ l.T
     assert np.abs(lhs - J * ddot4(c, 0.5 * (l + l.T))).max() <= 1e-4 * np.abs(lhs).max()
+
+
+@pytest.mark.parametrize("elastic_damage", [False, True])
+@pytest.mark.parametrize("base", sorted(BASES))
+def test_plastic_damage_numba_kernels_match_the_numpy_reference(base, elastic_damage):
+    law = plastic_damage(base, "Deshpande-Fleck" if elastic_damage else "von Mises", elastic_damage=elastic_damage)
+    assert law._dmg is not None
+    Fs = [stretch(lam) for lam in (1.05, 1.2, 1.1, 0.95)]
+    for k in range(len(Fs)):
+        state = committed(law, Fs[:k])
+        s, c, st = evaluate(law, state, Fs[k])
+        s_ref, c_ref, st_ref = evaluate(law, state, Fs[k], reference=True)
+        np.testing.assert_allclose(s, s_ref, rtol=1e-10, atol=1e-13)
+        np.testing.assert_allclose(c, c_ref, atol=1e-5 * np.abs(c_ref).max())
+        for key in ("byld", "byldt"):
+            np.testing.assert_array_equal(st[key], st_ref[key])
+        for key in ("wy", "dy", "di", "d", "Eyt", "Etrial", "Fvs"):
+            np.testing.assert_allclose(st[key], st_ref[key], rtol=1e-10, atol=1e-13)

@@ -22,7 +22,8 @@ the committed maximum) of the intact bonds.
 * FEBio's secant tangent as plasticity's (each perturbed stress runs ElasticDeformationGradient, not the
   damage update); a converged step commits F_us⁻¹ = F_vs⁻¹, K_u = K_v, byld |= w_y > 0, the maxima of Ξ.
 
-CDFs are used without Dmax, as FEBio's ``cdf()`` calls are. numpy only (one point at a time, as FEBio).
+CDFs are used without Dmax, as FEBio's ``cdf()`` calls are. The numba kernels (plastic_damage_jit.py) run the
+same steps for the common base laws, criteria and CDFs; this module is their reference.
 """
 
 from __future__ import annotations
@@ -41,7 +42,6 @@ _I = np.eye(3)
 class ReactivePlasticDamage(ReactivePlasticity):
     def __init__(self, node, build):
         super().__init__(node, build)
-        self._jit = None
         props = node.props
 
         def one(name):
@@ -49,6 +49,27 @@ class ReactivePlasticDamage(ReactivePlasticity):
             return got[0] if got else None
         self.y_cdf, self.y_crit = one("plastic_damage"), one("plastic_damage_criterion")
         self.e_cdf, self.e_crit = one("elastic_damage"), one("elastic_damage_criterion")
+        self._dmg = self._jit_damage_args() if self._jit is not None else None
+
+    def _jit_damage_args(self):
+        """(y criterion, y cdf, e criterion, e cdf, qy, qe) codes of plastic_damage_jit, or None."""
+        from .plastic_damage_jit import CDFS, DAMAGE_CRITERIA
+        from .registry import info
+
+        out = []
+        for crit, dist in ((self.y_crit, self.y_cdf), (self.e_crit, self.e_cdf)):
+            if crit is not None and crit.type not in DAMAGE_CRITERIA or dist is not None and dist.type not in CDFS:
+                return None
+            if dist is not None and any(lc is not None for _, lc in dist.params.values()):
+                return None
+            code, names = CDFS[dist.type] if dist is not None else (0, ())
+            q = {n: float(prm.default) for n, prm in info(dist.type).params.items()} if dist is not None else {}
+            if dist is not None:
+                q.update({n: float(v) for n, (v, _) in dist.params.items()})
+            out.append((DAMAGE_CRITERIA[crit.type] if crit is not None else 0, code,
+                         np.array([q[n] for n in names] + [0.0] * (3 - len(names)))))
+        (yc, yd, qy), (ec, ed, qe) = out
+        return yc, yd, ec, ed, qy, qe
 
     # -- state ------------------------------------------------------------------------------------
     def init_state(self, mp):
@@ -199,6 +220,18 @@ class ReactivePlasticDamage(ReactivePlasticity):
         return s
 
     def _run(self, st, mp, want_c, *, reference=False):
+        """σ and the secant tangents of the points, updating the point state st (numba, or this module's
+        reference code with ``reference``)."""
+        if self._dmg is not None and not reference:
+            from . import plastic_damage_jit
+
+            kind, p1, p2 = self._jit
+            s, c = plastic_damage_jit.points(
+                st["Fus"], st["Fvs"], st["Ku"], st["Kv"], st["wy"], st["byld"], st["byldt"], st["di"], st["Eyt"],
+                st["Eym"], st["dy"], st["d"], st["Etrial"], st["Emax"], np.ascontiguousarray(mp.F, dtype=float),
+                self.Ky, self.fw, self.rtol, self.isochoric, kind, p1, p2,
+                0 if self.crit.type == "DC von Mises stress" else 1, self.dpf_beta, *self._dmg, want_c)
+            return s, (c if want_c else None)
         N = mp.n
         s = np.empty((N, 3, 3))
         for p in range(N):

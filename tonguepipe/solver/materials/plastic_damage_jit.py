@@ -1,0 +1,248 @@
+"""The reactive plastic damage point update, stress and secant tangent of plastic_damage.py compiled by numba: the
+same steps in the same order (plastic_damage.py stays the reference; tests/test_solver_plasticity.py checks
+that both agree), on plasticity_jit's base laws, yield criteria and yield-surface normal. Damage criteria:
+none (0), ``DC octahedral shear strain`` (1), ``DC max normal Lagrange strain`` (2); CDFs: none (0),
+``CDF Weibull`` (1: α, μ, ploc), ``CDF step`` (2: μ), ``CDF quintic`` (3: μmin, μmax). Other choices run the
+numpy reference.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ._jit import JIT
+from .plasticity_jit import _sym, _trace, base_stress, criterion, normal, right_stretch
+
+DAMAGE_CRITERIA = {"DC octahedral shear strain": 1, "DC max normal Lagrange strain": 2}
+CDFS = {"CDF Weibull": (1, ("alpha", "mu", "ploc")), "CDF step": (2, ("mu",)),
+        "CDF quintic": (3, ("mumin", "mumax"))}
+
+
+@njit(**JIT)
+def damage_criterion(F, kind):
+    E = 0.5 * (F.T @ F - np.eye(3))
+    if kind == 1:
+        d = E - _trace(E) / 3 * np.eye(3)
+        return math.sqrt(np.sum(d * d) * (2.0 / 3.0))
+    return np.linalg.eigvalsh(E)[2]
+
+
+@njit(**JIT)
+def cdf(X, kind, q):
+    if kind == 1:
+        if X > q[2]:
+            return 1 - math.exp(-((max(X - q[2], 0.0) / q[1]) ** q[0]))
+        return 0.0
+    if kind == 2:
+        return 1.0 if X > q[0] else 0.0
+    if X <= q[0]:
+        return 0.0
+    if X >= q[1]:
+        return 1.0
+    x = (X - q[0]) / (q[1] - q[0])
+    return x ** 3 * (10 - 15 * x + 6 * x * x)
+
+
+@njit(**JIT)
+def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
+    """FEBio 4.11's three-step return map of FEReactivePlasticDamage: F_v."""
+    I = np.eye(3)
+    conv = False
+    it = 0
+    lam = 0.0
+    Fv = Fe.copy()
+    Nv = normal(Fv, kind, p1, p2, ctype, beta)
+    Nvmag = math.sqrt(np.sum(Nv * Nv))
+    bet = 1.0
+    ImN = I.copy()
+    phi0 = phi1 = phi2 = lam1 = lam2 = c = 0.0
+    while not conv:
+        it += 1
+        phi = criterion(base_stress(Fv, kind, p1, p2), ctype, beta) - Ky
+        if it == 1:
+            phi0 = phi
+            c = phi0
+        elif it == 2:
+            phi1 = phi
+            lam1 = lam
+        elif it == 3:
+            phi2 = phi
+            lam2 = lam
+        dU = -(Ue @ Nv) * (bet / Nvmag)
+        if iso:
+            dU = dU + (Ue @ ImN) * (_trace(np.linalg.inv(ImN) @ Nv / Nvmag) * bet / 3.0)
+        dlam = -phi / _trace(Nv @ dU.T)
+        lam += dlam
+        if it == 3:
+            d = lam1 * lam2 * (lam1 - lam2)
+            if d == 0:
+                lam = 0.0 if lam1 * lam2 == 0 else lam2
+            else:
+                a = (lam2 * (phi1 - phi0) - lam1 * (phi2 - phi0)) / d
+                b = ((phi2 - phi0) * lam1 * lam1 - (phi1 - phi0) * lam2 * lam2) / d
+                d = b * b - 4 * a * c
+                if d >= 0:
+                    if a != 0:
+                        r1 = (-b + math.sqrt(d)) / (2 * a)
+                        r2 = (-b - math.sqrt(d)) / (2 * a)
+                        lam = r1 if abs(r1) < abs(r2) else r2
+                    elif b != 0:
+                        lam = -c / b
+                    else:
+                        lam = 0.0
+                elif a != 0:
+                    lam = -b / (2 * a)
+                else:
+                    lam = 0.0
+            conv = True
+        ImN = I - Nv * (lam / Nvmag)
+        if iso:
+            bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+        Fv = R @ (_sym(Ue @ ImN) * bet)
+        if abs(dlam) <= rtol * abs(lam):
+            conv = True
+        if abs(lam) <= rtol * rtol:
+            conv = True
+    return Fv
+
+
+@njit(**JIT)
+def update(S, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    """ElasticDeformationGradient at one point; S = (Fus, Fvs, Ku, Kv, wy, byld, byldt, di) of the point."""
+    Fus, Fvs, Ku, Kv, wy, byld, byldt, di = S
+    n = len(Ky)
+    R = F @ right_stretch(F, True)
+    Fsi = np.linalg.inv(F)
+    for i in range(n):
+        Fe = F @ Fus[i]
+        Ue = right_stretch(Fe, False)
+        K = criterion(base_stress(Fe, kind, p1, p2), ctype, beta)
+        Kv[i] = K
+        if K - Ky[i] <= rtol * Ky[i]:
+            Fvs[i] = Fus[i]
+            continue
+        if K > Ku[i] and Ku[i] < Ky[i] * (1 + rtol):
+            if not byldt[i]:
+                byldt[i] = True
+                wy[i] = (1.0 - di[i]) * fw[i]
+        elif not byld[i]:
+            byldt[i] = False
+            wy[i] = 0.0
+        Fv = return_map(Fe, Ue, R, Fus[i], Ky[i], rtol, iso, kind, p1, p2, ctype, beta)
+        Kv[i] = criterion(base_stress(Fv, kind, p1, p2), ctype, beta)
+        Fvs[i] = Fsi @ Fv
+
+
+@njit(**JIT)
+def damage_update(S, D, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta, dmg):
+    """UpdateSpecializedMaterialPoints; D = (Eyt, Eym, dy, d, E) with E = [Etrial, Emax] of the point;
+    dmg = (y criterion, y cdf, e criterion, e cdf) codes and the CDF parameters qy, qe."""
+    update(S, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    Fus, Fvs, Ku, Kv, wy, byld, byldt, di = S
+    Eyt, Eym, dy, d, E = D
+    ycrit, ycdf, ecrit, ecdf, qy, qe = dmg
+    n = len(Ky)
+    if ecrit != 0:
+        E[0] = damage_criterion(F, ecrit)
+    Es = max(E[0], E[1])
+    de = cdf(Es, ecdf, qe) if ecdf != 0 else 0.0
+    for i in range(n):
+        if not byldt[i]:
+            di[i] = de
+            d[i] = de * fw[i]
+        else:
+            if ycrit != 0:
+                Eyt[i] = damage_criterion(np.linalg.inv(Fvs[i]), ycrit)
+            Ey = max(Eyt[i], Eym[i])
+            dyi = cdf(Ey, ycdf, qy) if ycdf != 0 else 0.0
+            dy[i] = dyi
+            wy[i] = (1.0 - dyi) * (1.0 - di[i]) * fw[i]
+            d[i] = (di[i] + dyi * (1.0 - di[i])) * fw[i]
+    di[n] = de
+    d[n] = de * fw[n]
+
+
+@njit(**JIT)
+def stress(S, d, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    update(S, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    Fvs, wy = S[1], S[4]
+    n = len(Ky)
+    intact = 1.0 - (np.sum(wy) + np.sum(d[:n])) - d[n]
+    s = base_stress(F, kind, p1, p2) * intact
+    for i in range(n):
+        s = s + base_stress(F @ Fvs[i], kind, p1, p2) * wy[i]
+    return s
+
+
+@njit(**JIT)
+def pk2(S, d, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    l2, v = np.linalg.eigh(np.eye(3) + E * 2)
+    lam = np.sqrt(l2)
+    U = np.zeros((3, 3))
+    Ui = np.zeros((3, 3))
+    for k in range(3):
+        for i in range(3):
+            for j in range(3):
+                U[i, j] += v[i, k] * lam[k] * v[j, k]
+                Ui[i, j] += v[i, k] / lam[k] * v[j, k]
+    J = lam[0] * lam[1] * lam[2]
+    s = stress(S, d, U, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    return _sym(Ui @ s @ Ui) * J
+
+
+@njit(**JIT)
+def secant(S, d, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
+    J = np.linalg.det(F)
+    E = 0.5 * (F.T @ F - np.eye(3))
+    S0 = pk2(S, d, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    eps = 1e-9
+    C = np.zeros((3, 3, 3, 3))
+    for k in range(3):
+        for l in range(k, 3):
+            dE = np.zeros((3, 3))
+            dE[k, l] += eps / 2
+            dE[l, k] += eps / 2
+            dS = (pk2(S, d, E + dE, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta) - S0) / eps
+            for i in range(3):
+                for j in range(3):
+                    C[i, j, k, l] = dS[i, j]
+                    C[i, j, l, k] = dS[i, j]
+    c = np.zeros((3, 3, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            for k in range(3):
+                for l in range(3):
+                    acc = 0.0
+                    for I_ in range(3):
+                        for J_ in range(3):
+                            for K_ in range(3):
+                                for L_ in range(3):
+                                    acc += F[i, I_] * F[j, J_] * F[k, K_] * F[l, L_] * C[I_, J_, K_, L_]
+                    c[i, j, k, l] = acc / J
+    return c
+
+
+@njit(**JIT)
+def points(Fus, Fvs, Ku, Kv, wy, byld, byldt, di, Eyt, Eym, dy, d, Etrial, Emax, F, Ky, fw, rtol, iso, kind,
+           p1, p2, ctype, beta, ycrit, ycdf, ecrit, ecdf, qy, qe, want_c):
+    """σ (N, 3, 3) and, with want_c, the secant tangents of N points (state arrays (N, ...), mutated)."""
+    N = F.shape[0]
+    s = np.empty((N, 3, 3))
+    c = np.empty((N if want_c else 0, 3, 3, 3, 3))
+    dmg = (ycrit, ycdf, ecrit, ecdf, qy, qe)
+    for p in range(N):
+        S = (Fus[p], Fvs[p], Ku[p], Kv[p], wy[p], byld[p], byldt[p], di[p])
+        E = np.array([Etrial[p], Emax[p]])
+        Fp = F[p].copy()
+        damage_update(S, (Eyt[p], Eym[p], dy[p], d[p], E), Fp, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta,
+                      dmg)
+        Etrial[p] = E[0]
+        s[p] = stress(S, d[p], Fp, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    if want_c:
+        for p in range(N):
+            S = (Fus[p], Fvs[p], Ku[p], Kv[p], wy[p], byld[p], byldt[p], di[p])
+            c[p] = secant(S, d[p], F[p].copy(), Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    return s, c
