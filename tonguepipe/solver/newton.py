@@ -20,12 +20,15 @@ reformation; ``iterations`` counts completed iterations.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from .fe_model import SolverSettings
 from .mechanics import Mechanics, NegativeJacobian
+from .memory import InsufficientMemory
+from .timing import Timings
 
 
 class StepFailed(Exception):
@@ -48,6 +51,8 @@ class StepProblem:
     ascl: list
     reform_now: bool = True
     steps_in_analysis_step: int = 0     # time steps already completed in this analysis step (logSolve)
+    u_guess: np.ndarray | None = None      # fast strategy: start state (a predictor); FEBio starts at u_old
+    final: bool = False                    # fast strategy: the last load step (extra accuracy test)
 
 
 @dataclass
@@ -75,8 +80,23 @@ class NewtonSolver:
     """FEBio's Quasin loop for one Mechanics (one set of free/prescribed dofs)."""
 
     def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
-                 node_ids: np.ndarray):
+                 node_ids: np.ndarray, timings: Timings | None = None, raw_factor: bool = False,
+                 final_dtol: float = 0.0, reset_norms_on_divergence: bool = True,
+                 reform_below_s: float = 0.0, reform_after_short: int = 2, backtrack: int = 0):
+        """The fast strategy's knobs (FEBio's path uses none): ``raw_factor`` applies the factor as it is
+        (a single-precision one unrefined: BFGS corrects it); ``final_dtol``: in a step marked ``final``,
+        also require ‖sΔu‖ ≤ final_dtol·‖u‖ (u the total displacement); ``reset_norms_on_divergence``
+        False keeps the step's first norms as the reference after a divergence (FEBio resets them to the
+        diverged values, which can let a blown-up iterate pass the relative tests)."""
+        self.reset_norms_on_divergence = reset_norms_on_divergence
+        self.reform_below_s = reform_below_s
+        self.reform_after_short = reform_after_short
+        self.backtrack = backtrack
+        self._short = 0
         self.mech = mech
+        self.timings = timings if timings is not None else Timings()
+        self.raw_factor = raw_factor
+        self.final_dtol = final_dtol
         self.s = settings
         self.lin = linear_solver
         self.log = log
@@ -95,7 +115,8 @@ class NewtonSolver:
         return u
 
     def _residual(self, u: np.ndarray) -> np.ndarray:
-        f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
+        with self.timings("residual"):
+            f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
         self.n_rhs += 1
         return self._rhs(f)
 
@@ -120,11 +141,12 @@ class NewtonSolver:
         if self.n_ref >= self.s.max_refs:
             raise StepFailed("Max nr of reformations reached.")
         self.log.write(f"Reforming stiffness matrix: reformation #{self.n_ref + 1}\n\n")
-        if hasattr(self.mech, "force_and_stiffness"):
-            f, K_ff, K_fp = self.mech.force_and_stiffness(u, self._ascl)
-        else:
-            K_ff, K_fp = self.mech.stiffness(u, self._ascl)
-            f = None
+        with self.timings("stiffness"):
+            if hasattr(self.mech, "force_and_stiffness"):
+                f, K_ff, K_fp = self.mech.force_and_stiffness(u, self._ascl)
+            else:
+                K_ff, K_fp = self.mech.stiffness(u, self._ascl)
+                f = None
         if not self.first_reform_done:
             self.log.write("===== reforming stiffness matrix:\n"
                            f"\tNr of equations ........................... : {self.n_equations}\n"
@@ -135,15 +157,31 @@ class NewtonSolver:
         self._k_bad = not np.all(np.isfinite(K_ff.data))
         if not self._k_bad:
             try:
-                self.lin.factor(K_ff)
+                self._timed_factor(K_ff)
+            except InsufficientMemory:
+                raise
             except Exception as exc:   # singular matrix or backend failure: a failed attempt
                 raise StepFailed(f"Linear solver failed: {exc}") from None
         self.K_fp = K_fp
+        self._short = 0
         self.n_ref += 1
         self.n_ref_total_attempt += 1
         self.V: list[np.ndarray] = []
         self.W: list[np.ndarray] = []
         return f
+
+    def _timed_factor(self, K_ff) -> None:
+        """lin.factor(K), its seconds split into the symbolic analysis and the numeric factorisation."""
+        stats = getattr(self.lin, "stats", None)
+        a0 = stats.analyse_s if stats is not None else 0.0
+        t0 = time.perf_counter()
+        try:
+            self.lin.factor(K_ff)
+        finally:
+            da = (stats.analyse_s - a0) if stats is not None else 0.0
+            if da:
+                self.timings.add("analyse", da)
+            self.timings.add("factor", time.perf_counter() - t0 - da)
 
     # ------------------------------------------------------------------ BFGS
     def _solve(self, R: np.ndarray) -> np.ndarray:
@@ -153,7 +191,9 @@ class NewtonSolver:
         for v, w in zip(reversed(self.V), reversed(self.W), strict=False):
             tmp += (w @ tmp) * v
         try:
-            x = np.asarray(self.lin.solve(tmp), dtype=float).ravel()
+            with self.timings("solve"):
+                apply = self.lin.precondition if self.raw_factor else self.lin.solve
+                x = np.asarray(apply(tmp), dtype=float).ravel()
         except Exception:   # the linear solver refuses non-finite output: FEBio's NaN-in-solution case
             return np.full_like(R, np.nan)
         for v, w in zip(self.V, self.W, strict=False):
@@ -181,21 +221,16 @@ class NewtonSolver:
         s = 1.0
         lstol, lsmin, nmax = self.s.lstol, self.s.lsmin, self.s.lsiter
         if lstol <= 0:
-            x = x0 + du
-            return 1.0, self._residual(self._u_with(x)), x
+            return self._eval(x0, du, 1.0)
         r0 = du @ R0
         rmin = abs(r0)
         smin = s
         n = 0
         while True:
-            x = x0 + s * du
-            R1 = self._residual(self._u_with(x))
+            s, R1, x = self._eval(x0, du, s)
             if s < lsmin:
                 # NIKE3D's rule, as FEBio: take half a step and hope for the best
-                s = 0.5
-                x = x0 + s * du
-                R1 = self._residual(self._u_with(x))
-                return s, R1, x
+                return self._eval(x0, du, 0.5)
             r1 = du @ R1
             if n == 0 or abs(r1) < rmin:
                 smin = s
@@ -218,10 +253,20 @@ class NewtonSolver:
             if not (r > lstol and n < nmax):
                 break
         if n >= nmax:
-            s = smin
-            x = x0 + s * du
-            R1 = self._residual(self._u_with(x))
+            s, R1, x = self._eval(x0, du, smin)
         return s, R1, x
+
+    def _eval(self, x0: np.ndarray, du: np.ndarray, s: float):
+        """(s, R(x0 + s·du), x0 + s·du); with ``backtrack`` (fast strategy) s is halved while the
+        state inverts elements (FEBio fails the attempt at once)."""
+        for _ in range(self.backtrack):
+            x = x0 + s * du
+            try:
+                return s, self._residual(self._u_with(x)), x
+            except NegativeJacobian:
+                s *= 0.5
+        x = x0 + s * du
+        return s, self._residual(self._u_with(x)), x
 
     # ------------------------------------------------------------------ the step
     def solve_step(self, p: StepProblem) -> StepOutcome:
@@ -230,6 +275,11 @@ class NewtonSolver:
         self.n_ref = 0
         self.n_ref_total_attempt = 0
         self.n_iter = 0
+        # FEBio zeroes the BFGS update count at every step (FENewtonSolver::Quasin), reformed or not
+        self.V = []
+        self.W = []
+        self._short = 0
+        self._short_rule = self.reform_below_s > 0     # fast strategy: reform on short line searches
         self._ascl = p.ascl
         self._fext = p.f_ext
         self._log_residual = bool(self.s.log_solve and p.steps_in_analysis_step > 0)
@@ -258,34 +308,85 @@ class NewtonSolver:
         return (f"NAN detected in {what} vector at index {i}.\n"
                 f"Node id = {int(self.node_ids[node])}, dof = {comp} ('{'xyz'[comp]}')")
 
+    def _start_residual(self, p: StepProblem, u_start: np.ndarray, f: np.ndarray) -> np.ndarray:
+        """R0 = f_ext − f_int(u_start) − K_fp·(u_p,new − u_p,start) on the free equations (FEBio's F_d)."""
+        R0 = self._rhs(f)
+        if len(self.presc_dofs):
+            R0 = R0 - self.K_fp @ (p.presc_new - u_start.ravel()[self.presc_dofs])
+        return R0
+
+    def _guess_residual(self, p: StepProblem) -> np.ndarray | None:
+        try:
+            with self.timings("residual"):
+                f = self.mech.internal_force(p.u_guess, self._ascl)
+        except NegativeJacobian:
+            return None
+        self.n_rhs += 1
+        return self._start_residual(p, p.u_guess, f)
+
+    def _febio_start(self, p: StepProblem, u_old, x_old):
+        """FEBio's QNInit: reform at the start state (gives F_d), then the initial residual."""
+        if p.reform_now or self.s.max_ups == 0 or self.K_fp is None:
+            f = self._reform(u_old)
+            if f is None:
+                with self.timings("residual"):
+                    f = self.mech.internal_force(u_old, self._ascl)
+        else:
+            with self.timings("residual"):
+                f = self.mech.internal_force(u_old, self._ascl)
+        self.n_rhs += 1
+        return x_old.copy(), self._start_residual(p, u_old, f), None
+
+    def _guess_start(self, p: StepProblem, u_old, x_old):
+        """The fast strategy's start: the guess or u_old, whichever is closer to equilibrium in K's energy
+        norm (R·K̂⁻¹R estimates (u − u*)ᵀK(u − u*); a residual norm alone misjudges a guess whose error sits
+        in stiff, near-incompressible modes). A reform happens at u_old, a converged state: tangents of
+        states away from equilibrium (an extrapolated guess) made BFGS diverge on fi02 and the bar deck.
+        Only a guess given from outside with no factor yet (``SolveOptions.u0``, e.g. a neighbouring run's
+        answer) is reformed at."""
+        x_guess = p.u_guess.ravel()[self.free_dofs].copy()
+        if self.K_fp is None:
+            try:
+                f = self._reform(p.u_guess)
+            except NegativeJacobian:
+                self.log.write("FAST STRATEGY: start guess rejected (it inverts elements)\n")
+                return self._febio_start(p, u_old, x_old)
+            self.n_rhs += 1
+            return x_guess, self._start_residual(p, p.u_guess, f), None
+        x0, R_old, _ = self._febio_start(p, u_old, x_old)
+        R_guess = self._guess_residual(p)
+        du_old = self._solve(R_old)
+        if R_guess is None:
+            self.log.write("FAST STRATEGY: predictor rejected (it inverts elements)\n")
+            return x0, R_old, du_old
+        du_guess = self._solve(R_guess)
+        if abs(float(du_guess @ R_guess)) < abs(float(du_old @ R_old)):
+            return x_guess, R_guess, du_guess
+        self.log.write("FAST STRATEGY: predictor rejected (farther from equilibrium)\n")
+        return x0, R_old, du_old
+
     def _quasin(self, p: StepProblem, u_old: np.ndarray) -> StepOutcome:
         s_ = self.s
         presc = self.presc_dofs
         # the state used by every evaluation after the first update: prescribed dofs at their new value
         self._u_template = u_old.copy()
         self._u_template.ravel()[presc] = p.presc_new
-        du_p = p.presc_new - u_old.ravel()[presc]
-        x0 = u_old.ravel()[self.free_dofs].copy()
+        x_old = u_old.ravel()[self.free_dofs]
 
-        # QNInit: reform at the old state (gives F_d), then the initial residual
-        if p.reform_now or s_.max_ups == 0 or self.K_fp is None:
-            f = self._reform(u_old)
-            if f is None:
-                f = self.mech.internal_force(u_old, self._ascl)
-        else:
-            f = self.mech.internal_force(u_old, self._ascl)
-        self.n_rhs += 1
-        R0 = self._rhs(f)
-        if len(presc):
-            R0 = R0 - self.K_fp @ du_p
-        U = np.zeros_like(x0)
+        if p.u_guess is None:
+            x0, R0, du_first = self._febio_start(p, u_old, x_old)
+        else:                           # fast strategy: a predicted start, taken when it is closer
+            x0, R0, du_first = self._guess_start(p, u_old, x_old)
+        U = x0 - x_old        # the step's increment so far (zero on FEBio's path)
         x = x0
+        final_dtol2 = self.final_dtol ** 2 if p.final else 0.0
         normRi = normEi = normEm = normUi = 0.0
         while True:
             self.log.write(f" {self.n_iter + 1}\n")
             if not np.all(np.isfinite(R0)):
                 raise StepFailed(self._nan_message(R0, "residual"))
-            du = self._solve(R0)
+            du = self._solve(R0) if du_first is None else du_first
+            du_first = None
             if not np.all(np.isfinite(du)):
                 raise StepFailed(self._nan_message(du, "solution"))
             s, R1, x = self._line_search(x, du, R0)
@@ -312,6 +413,8 @@ class NewtonSolver:
                 conv = False
             if s_.diverge_reform and normE1 > normEm:
                 conv = False
+            if final_dtol2 > 0 and normu > final_dtol2 * float(x @ x):
+                conv = False
             self._print_status(p.t, s, normRi, normR1, normEi, normE1, normUi, normU, normu)
             if s_.max_residual > 0 and normR1 >= s_.max_residual:
                 raise StepFailed("Max residual exceeded.")
@@ -328,9 +431,16 @@ class NewtonSolver:
                     self.log.write(_box("WARNING", ["Problem is diverging. Stiffness matrix will now "
                                                     "be reformed"]))
                     normEm = normE1
-                    normEi = normE1
-                    normRi = normR1
+                    if self.reset_norms_on_divergence:     # FEBio; the fast strategy keeps the step's
+                        normEi = normE1
+                        normRi = normR1
                     force = True
+                self._short = self._short + 1 if 0 < s < self.reform_below_s else 0
+                if not force and self._short >= self.reform_after_short and self._short_rule:
+                    self.log.write("FAST STRATEGY: short line-search steps: reforming\n")
+                    force = True
+                    self._short_rule = False    # once per load step: reforms far from equilibrium
+                    # can be worse than the start's factor (overdriven decks thrash otherwise)
                 self._qn_update(force, s, du, R0, R1, x)
                 R0 = R1
             self.n_iter += 1

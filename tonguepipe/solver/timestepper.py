@@ -28,8 +28,10 @@ from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
+from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
 from .surface import SurfaceLoad
+from .timing import Timings
 
 #: the quasi-Newton strategies by FEBio's qn_method name (full Newton: BFGS's solver with max_ups = 0)
 QN_SOLVERS = {"BFGS": NewtonSolver, "full Newton": NewtonSolver, "Broyden": BroydenSolver}
@@ -111,8 +113,9 @@ class Analysis:
     """Runs all steps of a model; writes the iteration history and records to the log."""
 
     def __init__(self, model: FEModel, domains: list[Domain], log: LogWriter, recorder: DataRecorder,
-                 make_linear_solver, *, backend: str = "auto"):
+                 make_linear_solver, *, backend: str = "auto", timings: Timings | None = None):
         self.model = model
+        self.timings = timings if timings is not None else Timings()
         self.domains = domains
         self.log = log
         self.rec = recorder
@@ -131,6 +134,10 @@ class Analysis:
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
         if not self.model.outputs:
             return
+        with self.timings("records"):
+            self._write_record_now(t, u, ascl)
+
+    def _write_record_now(self, t: float, u: np.ndarray, ascl) -> None:
         elem_out = self.mech.element_output(u, ascl) if self.rec.needs_elements() else None
         reaction = None
         if any(r.kind == "node" and any(v.startswith("R") for v in r.variables)
@@ -144,24 +151,40 @@ class Analysis:
         settings = step.control.solver
         key = masks.key() + (settings.qn_method, settings.symmetric_stiffness)
         if key != self._mech_key:
-            kw = {"backend": self.backend} if self.backend != "auto" else {}
-            history = None if self.mech is None else self.mech.history()
-            facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
+            self._new_mechanics(masks)
+            lin = self.make_linear_solver(settings.linear_solver,
+                                          getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness,
+                                          self._node_of_eq())
+            self.solver = QN_SOLVERS[settings.qn_method](self.mech, settings, lin, self.log,
+                                                        node_ids=self.model.node_ids, timings=self.timings)
+            self._mech_key = key
+        else:
+            self.solver.s = settings
+        self._step_loads(step)
+        return self.solver
+
+    def _step_loads(self, step: StepDef) -> None:
+        """The step's surface loads and Newmark factors (viscous laws) on the mechanics."""
+        self.mech.set_surface_loads(surface_loads(self.model, step))
+        self.mech.newmark = (step.control.solver.beta, step.control.solver.gamma)
+
+    def _new_mechanics(self, masks: _Masks) -> None:
+        kw = {"backend": self.backend} if self.backend != "auto" else {}
+        history = None if self.mech is None else self.mech.history()
+        facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
+        if self.solver is not None:       # the old factorisation's memory goes before the new one's
+            self.solver.lin.release()     # (a caller's shared solver keeps nothing of a pattern it lost)
+        with self.timings("setup"):
             self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
                                   surface_facets=facets, curve=self.model.curve_value,
                                   springs=build_springs(self.model, self.model.curve_value), **kw)
             if history is not None:
                 self.mech.restore_history(history)   # history materials carry over into the next step
-            lin = self.make_linear_solver(settings.linear_solver,
-                                          getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness)
-            self.solver = QN_SOLVERS[settings.qn_method](self.mech, settings, lin, self.log,
-                                                        node_ids=self.model.node_ids)
-            self._mech_key = key
-        else:
-            self.solver.s = settings
-        self.mech.set_surface_loads(surface_loads(self.model, step))
-        self.mech.newmark = (settings.beta, settings.gamma)
-        return self.solver
+            release_free_heap()      # the pattern build's temporaries
+
+    def _node_of_eq(self) -> np.ndarray:
+        """The node of each free equation (Pardiso's 3×3 node blocks)."""
+        return np.flatnonzero(self.mech.free.ravel()) // 3
 
     # ------------------------------------------------------------------ the run
     def run(self) -> RunSummary:
