@@ -92,6 +92,8 @@ CASES = {
     "EFD Veronda-Westmann": node("EFD Veronda-Westmann", k=10.0, c1=0.5, c2=0.5, beta=(3.0, 4.0, 5.0),
                                  ksi=(3.0, 2.0, 1.0)),
     "natural neo-Hookean": node("natural neo-Hookean", E=2.0, v=0.3),
+    "2D trans iso Mooney-Rivlin": node("2D trans iso Mooney-Rivlin", {"fiber": [vec(0.3, 0.2, 1.0)]}, k=10.0,
+                                       c1=0.5, c2=0.1, w=(1.0, 2.0), c3=0.8, c4=5.0, c5=10.0, lam_max=1.2),
     "prestrain elastic (in-situ stretch)": node("prestrain elastic", {
         "elastic": [node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 1.0, 0.0)]}, c1=1.0, c2=0.2, c3=0.5,
                          c4=5.0, c5=20.0, lam_max=1.1, k=10.0)],
@@ -108,7 +110,7 @@ CASES = {
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
                         "prescribed trans iso active contraction",
                         "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
-                        "orthotropic CLE", "cubic CLE"}
+                        "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
@@ -208,3 +210,28 @@ def test_objectivity_and_stress_free_reference(name):
     if name not in ACTIVE:
         s0 = total(law, n, I3, want_c=False)[0]
         assert np.abs(s0).max() < 1e-12
+
+
+def test_2d_trans_iso_is_mooney_rivlin_plus_a_weighted_fan_of_fibres():
+    """FE2DTransIsoMooneyRivlin's 12 in-plane fibres each act as trans iso Mooney-Rivlin's exp-linear fibre
+    (σ̃ = MR + Σ w_n σ̃_f(a0_n)/Σ w_n, a0_n ⊥ r, unit); its tangent is that sum's linearisation without the
+    fibres' −(2/3)(σ̃_f⊗I + I⊗σ̃_f) term (FEBio's, reproduced)."""
+    from tonguepipe.solver.materials import mooney_rivlin, trans_iso, trans_iso_2d
+    from tonguepipe.solver.materials.tensors import dyad
+
+    law = build(CASES["2D trans iso Mooney-Rivlin"])
+    r = np.array([[0.3, 0.2, 1.0]]) / np.linalg.norm([0.3, 0.2, 1.0])
+    a0s = trans_iso_2d.reference_fibres(r)
+    for a0 in a0s:
+        assert abs(np.linalg.norm(a0) - 1) < 1e-15 and abs(float(a0[0] @ r[0])) < 1e-15
+    w = law._weights()
+    for _ in range(3):
+        F = random_F(0.15)[None]
+        s, c = law.stress_tangent(Points(F), True)
+        parts = [trans_iso.fibre_dev(F, a0, 0.8, 5.0, 10.0, 1.2) for a0 in a0s]
+        sf = sum(wn * p[0] for wn, p in zip(w, parts, strict=True)) / sum(w)
+        cf = sum(wn * p[1] for wn, p in zip(w, parts, strict=True)) / sum(w)
+        np.testing.assert_allclose(s, mooney_rivlin.dev_stress(F, 0.5, 0.1) + sf, atol=1e-14 * np.abs(s).max())
+        Ib = np.broadcast_to(I3, sf.shape)
+        c_ref = mooney_rivlin.dev_tangent(F, 0.5, 0.1) + cf + 2.0 / 3.0 * (dyad(sf, Ib) + dyad(Ib, sf))
+        np.testing.assert_allclose(c, c_ref, atol=1e-13 * np.abs(c).max())

@@ -137,6 +137,8 @@ def _param(r, ctx, el, p: registry.Param):
             raise fail(ctx, el, f"unknown {el.tag} {text(el)!r} (one of: {', '.join(p.enums)})")
     elif p.kind == "vec3":
         v = tuple(to_vector(ctx, el))
+    elif p.kind == "vec2":          # FEBio's double[2] parameters (ADD_PARAMETER(m_w, 2, "w"))
+        v = tuple(to_vector(ctx, el, 2))
     elif p.kind == "mat3":          # FEBio's mat3d: 9 numbers, row by row
         v = tuple(to_vector(ctx, el, 9))
     elif p.kind == "points":      # <points><pt>x,y</pt>...</points>, sorted by x

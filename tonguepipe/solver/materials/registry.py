@@ -20,7 +20,7 @@ class Param:
     """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
 
     default: object = 0.0
-    kind: str = "float"          # float | int | bool | enum | vec3 | ints | str | points
+    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | ints | str | points
     gt: float | None = None
     ge: float | None = None
     lt: float | None = None
@@ -112,6 +112,10 @@ _register("trans iso Veronda-Westmann", "uncoupled", "trans_iso:TransIsoVerondaW
            "c5": Param(0.0), "lam_max": Param(1.0)},
           {**FIBER, "active_contraction": Prop(("active",), required=False,
                                                 default_type="active_contraction")})
+_register("2D trans iso Mooney-Rivlin", "uncoupled", "trans_iso_2d:TransIso2DMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "w": Param((1.0, 1.0), kind="vec2", curve=False),
+           "c3": Param(0.0), "c4": Param(0.0), "c5": Param(0.0), "lam_max": Param(1.0, ge=1.0),
+           "a": Param((1.0, 1.0), kind="vec2", curve=False), "active_contraction": Param(0.0)}, FIBER)
 _ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
            "l0": Param(0.0), "refl": Param(0.0)}
 _register("active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
