@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .xml import MAX_ID, children, fail, parse_id_list, text, to_id, to_ids, to_vector
+from .xml import MAX_ID, children, fail, parse_id_list, set_name, text, to_id, to_ids, to_vector
 
 NODES_PER_ELEMENT = {"tet4": 4, "hex8": 8}
 SURFACE_FACE_NODES = {"tri3": 3, "quad4": 4, "tri6": 6, "quad8": 8, "quad9": 9}
@@ -78,13 +78,6 @@ def surface_nodes(r, ctx, el, name: str) -> np.ndarray:
     if name not in r.surface_node_ids:
         raise fail(ctx, el, f"unknown surface {name!r}")
     return np.sort(r.node_indices(ctx, el, r.surface_node_ids[name].tolist()))
-
-
-def set_name(ctx, el) -> str:
-    name = el.get("name")
-    if not name:
-        raise fail(ctx, el, "missing name attribute")
-    return name
 
 
 def set_ids(ctx, el, child_tags) -> list[int]:

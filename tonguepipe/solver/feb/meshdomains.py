@@ -6,15 +6,13 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import DomainDef
-from .xml import check_attrs, children, fail, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, set_name, to_bool, to_float, to_vector
 
 FORMULATIONS = {None: "auto", "elastic-solid": "displacement", "three-field-solid": "three-field",
                 "ut4-solid": "ut4"}
 
 
 def read_section(r, ctx, el) -> None:
-    from .mesh import set_name
-
     for d in children(el):
         if d.tag != "SolidDomain":
             raise fail(ctx, d, "unsupported domain (only SolidDomain)")

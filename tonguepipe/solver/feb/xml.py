@@ -202,3 +202,11 @@ def expand_sections(ctx: Ctx, root) -> list:
         else:
             out.append((ctx, resolve_from(ctx, el)))
     return out
+
+
+def set_name(ctx, el) -> str:
+    """The required ``name`` attribute of a set, domain or section."""
+    name = el.get("name")
+    if not name:
+        raise fail(ctx, el, "missing name attribute")
+    return name

@@ -19,6 +19,7 @@ from numba import njit
 
 from . import layout as L
 from ._jit import JIT, VI, VJ, kd
+from .base import Law
 from .tensors import I3, dyad, scal, scal4, sym_outer
 from .trans_iso import fibre_kinematics, fibre_like_dev, point_fibre_like
 
@@ -84,3 +85,16 @@ def point_active(lt, a, J, ascl, prm, want_D, s, D):
                     Aij = a[VI[I]] * a[VJ[I]]
                     for M in range(6):
                         D[I, M] += cA * Aij * a[VI[M]] * a[VJ[M]] + cI * Aij * kd(VI[M], VJ[M])
+
+
+class ActiveContraction(Law):
+    """FEBio's ``active_contraction`` (coupled, the default) and ``uncoupled active_contraction`` as a
+    property of trans iso Mooney-Rivlin (the laws above)."""
+
+    def stress_tangent(self, mp, a0):
+        args = [self.value(k, mp, d) for k, d in (("Tmax", 1.0), ("ca0", 1.0), ("camax", 0.0), ("beta", 0.0),
+                                                   ("l0", 0.0), ("refl", 0.0))]
+        ascl = np.full(mp.n, self.value("ascl", mp))
+        if self.name == "uncoupled active_contraction":
+            return uncoupled(mp.F, a0, ascl, *args)
+        return coupled(mp.F, a0, ascl, *args)

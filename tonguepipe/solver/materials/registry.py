@@ -118,8 +118,8 @@ _register("2D trans iso Mooney-Rivlin", "uncoupled", "trans_iso_2d:TransIso2DMoo
            "a": Param((1.0, 1.0), kind="vec2", curve=False), "active_contraction": Param(0.0)}, FIBER)
 _ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
            "l0": Param(0.0), "refl": Param(0.0)}
-_register("active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
-_register("uncoupled active_contraction", "active", "trans_iso:ActiveContraction", _ACTIVE)
+_register("active_contraction", "active", "active:ActiveContraction", _ACTIVE)
+_register("uncoupled active_contraction", "active", "active:ActiveContraction", _ACTIVE)
 
 # --- hyperelastic families ----------------------------------------------------------------------
 _OGDEN = {**{f"c{i}": Param(0.0) for i in range(1, 7)}, **{f"m{i}": Param(1.0, ne=0.0) for i in range(1, 7)}}

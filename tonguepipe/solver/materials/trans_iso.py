@@ -215,18 +215,3 @@ class TransIsoVerondaWestmann(TransIsoMooneyRivlin):
 
         _, _, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
         return c1 * (np.exp(c2 * (I1 - 3.0)) - 1.0) - c1 * c2 * (I2 - 3.0) / 2.0
-
-
-class ActiveContraction(Law):
-    """FEBio's ``active_contraction`` (coupled, the default) and ``uncoupled active_contraction`` as a
-    property of trans iso Mooney-Rivlin (materials/active.py)."""
-
-    def stress_tangent(self, mp, a0):
-        from . import active
-
-        args = [self.value(k, mp, d) for k, d in (("Tmax", 1.0), ("ca0", 1.0), ("camax", 0.0), ("beta", 0.0),
-                                                   ("l0", 0.0), ("refl", 0.0))]
-        ascl = np.full(mp.n, self.value("ascl", mp))
-        if self.name == "uncoupled active_contraction":
-            return active.uncoupled(mp.F, a0, ascl, *args)
-        return active.coupled(mp.F, a0, ascl, *args)
