@@ -139,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.only:
         want = set(args.only.split(","))
         decks = [(name, d) for name, d in decks if name in want]
-    work = Path(args.work)
+    work = Path(args.work).resolve()
     work.mkdir(parents=True, exist_ok=True)
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     head = [f"# benchmarks/testsuite.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "

@@ -48,3 +48,24 @@ def test_runner_reports_counter_mismatch_and_input_errors(tmp_path):
     assert "# passed 0 of 2" in out.read_text()
     assert "counters differ" in rows["good"]
     assert "input error" in rows["bad"] and "no such law" in rows["bad"] and "line " in rows["bad"]
+
+
+VERIFY = SHARED / "reference" / "febio" / "testsuite-verify"
+# one deck per feature family the solver gained for FEBio's verification suite (each a few seconds)
+FAMILIES = {"ma01": "Ogden", "ma05": "viscoelastic", "ma06": "pressure load", "te02": "traction load, UT4",
+            "ma51": "Broyden, solid mixture", "dm01": "elastic damage", "ma64": "fibre law in a solid mixture",
+            "ma66": "viscoelastic damage", "ma67": "reactive viscoelastic", "mi45": "kinematic growth",
+            "di01": "discrete springs", "ps01": "prestrain", "pl01": "reactive plasticity",
+            "pd01": "reactive plastic damage"}
+
+
+@pytest.mark.slow
+@pytest.mark.skipif(not VERIFY.is_dir(), reason=f"FEBio TestSuite verification decks not found at {VERIFY}")
+def test_feature_families_pass_febios_gold(tmp_path):
+    out = tmp_path / "table.txt"
+    runner.main([str(VERIFY), "--only", ",".join(FAMILIES), "--timeout", "600", "--out", str(out),
+                 "--work", str(tmp_path / "work")])
+    text = out.read_text()
+    failed = [line for line in text.splitlines() if line[:6].strip() in FAMILIES and " yes " not in line[:12]]
+    assert not failed, "\n".join(failed)
+    assert f"# passed {len(FAMILIES)} of {len(FAMILIES)}" in text
