@@ -93,4 +93,4 @@ def test_nan_direction_and_empty_region(phantom_dir, tmp_path, capsys):
 
 def test_bad_phantom_option(tmp_path, capsys):
     assert cli.main(["anatomy", "phantom", "--out", str(tmp_path / "p"), "--scale", "3"]) != 0
-    assert "error: phantom: scale 3.0 outside 0.6-1.3" in capsys.readouterr().err
+    assert "error: phantom: scale 3.0 outside 0.6-1.25" in capsys.readouterr().err

@@ -11,6 +11,7 @@ import hashlib
 import numpy as np
 import pytest
 from scipy import ndimage
+from scipy.spatial import cKDTree
 
 from tonguepipe.anatomy import formats
 from tonguepipe.anatomy.fibres import interpolate
@@ -97,8 +98,55 @@ def test_dorsal_sheet_and_inferior_bundles(coarse):
     gg = voxel_to_mm(np.argwhere(region_mask(coarse.labels, 1)), coarse.shape, coarse.spacing)
     assert sl[:, 2].mean() > gg[:, 2].mean() + 8  # SL on top
     assert il[:, 2].mean() < sl[:, 2].mean() - 8  # IL below
-    assert np.abs(il[:, 0] - MIDLINE_X).min() > 5  # IL lateral
     assert np.ptp(sl[:, 1]) > 60  # SL tip to root
+
+
+def test_inferior_longitudinalis_runs_low_and_lateral_from_root_to_tip(coarse):
+    """§3.1.0.7: IL lies beneath TV, its fibres run front to back; lateral to GG, from near the root to the
+    tip (it converges under the tip, so lateral is checked behind it)."""
+    il = voxel_to_mm(np.argwhere(region_mask(coarse.labels, 6)), coarse.shape, coarse.spacing)
+    body = voxel_to_mm(np.argwhere(consolidate(coarse.labels) > 0), coarse.shape, coarse.spacing)
+    tip_y, root_y = body[:, 1].max(), body[:, 1].min()
+    assert il[:, 1].max() > tip_y - 6  # reaches under the tip
+    assert il[:, 1].min() < root_y + 0.35 * (tip_y - root_y)  # and back into the root's third
+    oral = il[il[:, 1] < tip_y - 15]
+    assert np.abs(oral[:, 0] - MIDLINE_X).min() > 3  # lateral to GG's floor (|u| <= 4.5 mm)
+    # Low in the body: at every 5 mm along the tongue IL sits below the middle of the tissue column there.
+    for y in np.arange(root_y + 20, tip_y - 10, 5.0):
+        col = body[np.abs(body[:, 1] - y) < 1.0]
+        band = il[np.abs(il[:, 1] - y) < 1.0]
+        if len(band):
+            assert band[:, 2].mean() < 0.5 * (col[:, 2].min() + col[:, 2].max()), y
+
+
+def test_styloglossus_ends_at_its_junction_with_hyoglossus(coarse):
+    """§3.2.2.3, Fig. 3.16, §6.1.1: SG enters the posterior lateral tongue and ends about where it meets HG,
+    lateral to it; it does not run on to the tip."""
+    sg = voxel_to_mm(np.argwhere(region_mask(coarse.labels, 3)), coarse.shape, coarse.spacing)
+    hg = voxel_to_mm(np.argwhere(region_mask(coarse.labels, 2)), coarse.shape, coarse.spacing)
+    body = voxel_to_mm(np.argwhere(consolidate(coarse.labels) > 0), coarse.shape, coarse.spacing)
+    tip_y, root_y = body[:, 1].max(), body[:, 1].min()
+    assert sg[:, 1].max() < hg[:, 1].max() + 3  # no further forward than HG reaches
+    assert sg[:, 1].max() < root_y + 0.5 * (tip_y - root_y)  # in the posterior half of the tongue
+    front = sg[sg[:, 1] > sg[:, 1].max() - 5]  # its anterior end ...
+    near_hg = hg[(hg[:, 1] > front[:, 1].min() - 5) & (hg[:, 1] < front[:, 1].max() + 5)]
+    assert np.abs(front[:, 0] - MIDLINE_X).mean() > np.abs(near_hg[:, 0] - MIDLINE_X).mean()  # ... lateral to HG
+    gap = cKDTree(hg).query(front)[0]
+    assert gap.min() < 3 * coarse.spacing  # ... and touching it
+
+
+def test_hyoid_lies_below_and_behind_the_symphysis(coarse):
+    """The hyoid body sits well below and behind the GG origin, so the geniohyoid line (§6.2.3, the halle
+    scheme's hyoid shift) rises anteriorly: a geniohyoid shift moves the hyoid anterior-superior."""
+    lm = summarise(coarse)["landmarks"]
+    assert 35 <= lm["hyoid_behind_mm"] <= 55
+    assert lm["hyoid_below_mm"] >= 8
+    assert 8 <= lm["geniohyoid_rise_deg"] <= 30
+    from tonguepipe.assign.core import shift_directions
+    from tonguepipe.assign.schemes import load_scheme
+
+    d = np.array(shift_directions(load_scheme("halle"), coarse)["hyoid"])
+    assert d[0] == 0 and d[1] > 0 and d[2] > 0.1  # anterior and superior, no side shift
 
 
 def test_styloglossus_leaves_the_body_posterior_superior_lateral(coarse):
@@ -181,9 +229,15 @@ def test_asymmetry_and_scale():
     v0, v1 = summarise(sym)["tissue_volume_cm3"], summarise(small)["tissue_volume_cm3"]
     assert v1 / v0 == pytest.approx(0.8**3, rel=0.12)
     assert np.linalg.norm(np.array(summarise(small)["tip_mm"]) - TIP) < 2.5
+    # A larger phantom is lifted so that its hyoid stays inside the ROI: every site is still there.
+    big = make_phantom(spacing=1.0, scale=1.25)
+    lift = big.meta["phantom"]["lift_mm"]
+    assert lift > 0 and all(len(v) for v in big.attachments.values())
+    assert summarise(big)["tip_mm"][2] == pytest.approx(TIP[2] + lift, abs=2.0)
 
 
-@pytest.mark.parametrize("kw", [{"scale": 2.0}, {"asymmetry": -0.1}, {"spacing": 5.0}])
+@pytest.mark.parametrize("kw", [{"scale": 2.0}, {"scale": 1.3}, {"asymmetry": -0.1}, {"spacing": 5.0},
+                                {"overrides": {"no_such_parameter": 1.0}}])
 def test_bad_options(kw):
     with pytest.raises(AnatomyError, match="phantom"):
         make_phantom(**kw)

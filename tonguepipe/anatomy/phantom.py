@@ -12,27 +12,32 @@ Construction (all in mm, in the mesh frame of :mod:`tonguepipe.frame`; midline x
   dorsum is a smooth curve. The left half is (1 + asymmetry) wider, the right (1 − asymmetry).
 * **Mucosa.** The body voxels within 1 mm of its outside (exact Euclidean distance transform).
 * **Muscles** (inside the body below the mucosa unless stated): SL a 4 mm dorsal sheet tip to root;
-  IL paired inferior-lateral tubes (r ≈ 3.2 mm) along the tongue; GG a midline slab (|u| <= 4.5 mm at the
-  floor, widening to 7.8 mm under the dorsum) fanning
-  from the mandibular symphysis to the dorsum, plus a band below the body from the symphysis back to the
-  hyoid (its inferior fibres); HG paired 3 mm parasagittal sheets rising from the hyoid into the lateral
-  tongue; SG paired tubes from the styloid processes (posterior, superior, lateral: outside the body) to the
-  posterior lateral tongue, then forward along its side; TV everything else. The GG slab's upper part also
-  carries the TV bit (the GG∩TV interdigitation, consolidated value 8). Muscles are otherwise exclusive
-  (SG, HG, IL, SL, GG in that order of precedence) and each is kept as its largest connected piece.
-* **Bone** (bit 7): a rounded mandibular symphysis block (anterior-inferior), a U-shaped hyoid bar
-  (inferior-posterior), and two short styloid-process stubs where SG starts (so that the SG attachments,
-  like the others, touch bone). Bone voxels carry no other bit.
+  IL paired flat bundles (≈ 11 × 7 mm) in the inferior-lateral tongue under TV, from 1 mm behind the tip
+  to 10 mm before the root; GG a midline slab (|u| <= 4.5 mm at the floor, widening to 7.8 mm under the
+  dorsum) fanning from its origin on the mandibular symphysis to the dorsum, plus a band below the body
+  from the symphysis back to the body of the hyoid (its inferior fibres); HG paired 4 mm parasagittal
+  sheets rising, and fanning forward as they rise, from the greater horns of the hyoid into the lateral
+  tongue; SG paired tubes from the styloid processes (posterior, superior, lateral: outside the body) into
+  the posterior lateral tongue, then tapering a short way forward, lateral to HG, to end at its junction
+  with HG (Fig. 3.16); TV everything else. The GG slab's upper part also carries the TV bit (the GG∩TV
+  interdigitation, consolidated value 8). Muscles are otherwise exclusive (SG, HG, IL, SL, GG in that
+  order of precedence) and each is kept as its largest connected piece.
+* **Bone** (bit 7): the mandibular symphysis, a capsule leaning forward whose lingual face carries the GG
+  origin 16.5 mm below the tip; a U-shaped hyoid whose body lies 9.4 mm below and 48 mm behind the GG
+  origin and whose greater horns run back under the root (the ROI's floor bounds the depth); and two short
+  styloid-process stubs that end where SG starts (so that the SG attachments, like the others, touch
+  bone). Bone voxels carry no other bit; where the body meets the mandible or the hyoid, the bone wins.
 * **Attachments.** Site files hold the muscle voxels 26-adjacent to their bone (the dissertation's "regions
   of tongue muscle that are adjacent to bone", §3.2.2.9); the bone sets ``hyoid`` and ``mandible`` hold the
   bone voxels 26-adjacent to tongue tissue.
 * **Fibres.** Control points on a lattice (6 mm, 3.6 mm for thin muscles; 40-300 per field) inside each muscle; unit directions:
-  GG radial from the symphysis (the fan), HG rising and slightly anterior, SG along its path (from the
-  styloid forward), TV (``tr``) transverse (x), VE (``ve``, sampled in TV) along the dorsal normal N(s), SL
+  GG radial from the symphysis (the fan), HG rising and slightly anterior, SG along its path (styloid to
+  entry, entry to its end), TV (``tr``) transverse (x), VE (``ve``, sampled in TV) along the dorsal normal N(s), SL
   and IL along the centreline tangent.
 
 Options: ``seed`` perturbs the shape parameters by a few per cent (deterministically), ``asymmetry`` is the
-left/right width imbalance (fraction), ``scale`` scales the whole anatomy about the tip (0.6-1.3), and
+left/right width imbalance (fraction), ``scale`` scales the whole anatomy about the tip (0.6-1.25; above
+1.01 it is also lifted so that the hyoid stays inside the ROI, see :func:`scale_lift`), and
 ``spacing`` (an addition to the contract, default 0.33 mm) samples the same anatomy on a coarser grid that
 covers the same ROI in mm, for fast tests. Memory: the work is done on a box around the tongue in float32
 (≈ 1 GB peak at full resolution).
@@ -40,7 +45,7 @@ covers the same ROI in mm, for fast tests. Memory: the work is done on a box aro
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import ndimage
@@ -53,11 +58,12 @@ from tonguepipe.model import Anatomy, FibreField
 
 from .formats import BIT_BONE, BIT_GG, BIT_HG, BIT_IL, BIT_MUCOSA, BIT_SG, BIT_SL, BIT_TV
 
-GENERATOR_VERSION = "1"
+GENERATOR_VERSION = "2"
 MIDLINE_X = 172 * VOXEL_MM  # 56.76 mm: the centre sagittal slice of TV (SPEC §1)
 TIP_YZ = (102.6, 28.5)
 SUPERELLIPSE_P = 2.4
 MUCOSA_MM = 1.0
+MAX_SCALE = 1.25  # the largest phantom whose styloid processes and hyoid still fit the App. B ROI
 PAIRED = ("HG", "SG", "IL")
 ROI_EXTENT_MM = tuple(n * VOXEL_MM for n in ROI_SHAPE)
 # Box (mm, unscaled anatomy) that holds every structure: tongue, bones, styloid processes.
@@ -68,31 +74,55 @@ WORK_BOX_MM = ((MIDLINE_X - 38.0, MIDLINE_X + 38.0), (14.0, 111.0), (0.0, 84.0))
 class Params:
     """Shape parameters of the phantom (mm), before ``scale``; :func:`phantom_params` perturbs them."""
 
-    bezier: tuple = ((102.3, 26.0), (80.0, 35.0), (38.0, 42.0), (37.0, 9.0))
+    bezier: tuple = ((102.3, 26.0), (80.0, 35.0), (38.0, 42.0), (39.0, 7.0))
     width_knots: tuple = (0.0, 0.15, 0.45, 0.75, 1.0)  # in s/L
     half_width: tuple = (17.0, 22.0, 25.5, 24.0, 20.0)
     half_height_dorsal: tuple = (10.0, 12.0, 13.0, 12.0, 10.0)
-    half_height_ventral: tuple = (11.0, 14.0, 16.5, 14.0, 10.0)
+    # The free tip is thin underneath (the sublingual region lies below it), so the ventral half-height
+    # grows from the tip backwards; the floor of the oral tongue lies about 14-18 mm above the ROI floor.
+    half_height_ventral: tuple = (8.5, 12.5, 16.0, 14.0, 10.0)
     tip_cap: float = 14.0
     root_cap: float = 6.0
     asymmetry: float = 0.04
-    # bones
-    mandible_centre: tuple = (100.5, 6.5)  # (y, z); x on the midline
-    mandible_half: tuple = (16.0, 7.5, 7.0)  # half extents (x, y, z)
-    hyoid_y: float = 34.0
-    hyoid_z: float = 5.5
-    hyoid_half_length: float = 22.0
-    hyoid_radius: tuple = (3.5, 2.6)  # (y, z)
-    styloid_tip: tuple = (31.0, 22.0, 70.0)  # (|u|, y, z)
-    styloid_base: tuple = (34.0, 16.0, 82.0)
+    # bones. The mandibular symphysis is a capsule in the sagittal plane leaning forward (its lingual face
+    # slopes down and back from under the tip, as in a sagittal section of the chin), rounded in x. Its
+    # lingual face carries the GG origin (the genial tubercles).
+    gg_origin: tuple = (92.0, 12.0)  # (y, z) of the GG origin on the lingual face of the symphysis
+    symphysis_tilt_deg: float = 22.0  # the symphysis axis leans this far forward of vertical
+    symphysis_radius: float = 5.5  # half-thickness (lingual to labial) of the capsule, mm
+    symphysis_extent: tuple = (-11.0, 0.0)  # the axis runs from/to these distances of the GG-origin level
+    symphysis_half_width: float = 15.0  # x
+    # The hyoid: a body across the midline, 9.4 mm below and 48 mm behind the GG origin (the geniohyoid
+    # line rises 11 degrees anteriorly; the ROI's floor, 28.5 mm below the tip, bounds the depth), and
+    # greater horns that run back ~24 mm, out and slightly up, under the root (where HG rises from them).
+    hyoid_y: float = 44.0
+    hyoid_z: float = 2.6
+    hyoid_half_length: float = 22.0  # |u| of the horn tips
+    hyoid_horn_back: float = 0.05  # y of the axis = hyoid_y - hyoid_horn_back * u^2
+    hyoid_horn_rise: float = 0.006  # z of the axis = hyoid_z + hyoid_horn_rise * u^2
+    hyoid_radius: tuple = (3.5, 2.2)  # (y, z)
+    # The styloid processes: posterior, superior and lateral; SG leaves their tips (low enough that a
+    # phantom scaled by 1.25 still holds them inside the ROI).
+    styloid_tip: tuple = (31.0, 22.0, 66.0)  # (|u|, y, z)
+    styloid_base: tuple = (34.0, 16.0, 78.0)
     # muscles
     gg_half_width: float = 6.5
     sl_thickness: float = 4.0
-    il_radius: float = 3.2
-    il_offset: tuple = (0.5, -0.55)  # (u / W, n / Hv)
+    # IL: a flat bundle (half-axes lateral x ventral-dorsal) in the inferior-lateral tongue under TV,
+    # lateral to GG, from near the root to under the tip (§3.1.0.7). It is larger than a dissected IL
+    # because, as in the dissertation's segmentation (§3.2.2.3, §6.1.1), it also holds the voxels of
+    # SG's anterior bundle that runs along its inferior surface to the tip.
+    il_half_axes: tuple = (5.5, 3.5)
+    il_lateral: float = 0.55  # u / W of its axis
+    il_depth: float = 0.75  # its axis: this fraction of the way from the centreline to the ventral surface
+    il_gap: float = 0.4  # mm at least between the bundle and the mucosa
+    il_extent: tuple = (1.0, 10.0)  # starts this far behind the tip, ends this far before the root
     sg_radius: float = 3.0
     sg_entry: float = 0.72  # s/L where SG enters the lateral tongue
-    sg_front: float = 0.14  # s/L where it ends anteriorly
+    # SG ends where it meets HG (Fig. 3.16, §6.1.1: "terminating approximately in the place that it meets
+    # hyoglossus"): this s/L, lateral to the HG sheet, at the height of HG's upper edge.
+    sg_end: float = 0.58
+    sg_end_radius: float = 1.6  # the bundle tapers from sg_radius at the entry to this at its end
     sg_inset: float = 4.2  # mm inside the lateral surface
     hg_offset: float = 13.0  # |u| of the sheet's medial face
     hg_thickness: float = 4.0
@@ -116,9 +146,11 @@ def phantom_params(seed: int = 0, asymmetry: float = 0.04) -> Params:
         half_height_dorsal=jitter(base.half_height_dorsal, 0.03),
         half_height_ventral=jitter(base.half_height_ventral, 0.03),
         asymmetry=float(asymmetry),
-        il_offset=jitter(base.il_offset, 0.04),
+        il_lateral=jitter([base.il_lateral], 0.04)[0],
         hg_offset=jitter([base.hg_offset], 0.04)[0],
         sg_entry=jitter([base.sg_entry], 0.03)[0],
+        sg_end=jitter([base.sg_end], 0.03)[0],
+        hyoid_y=jitter([base.hyoid_y], 0.02)[0],
     )
 
 
@@ -201,14 +233,15 @@ class Box:
         return (self.x.size, self.y.size, self.z.size)
 
 
-def work_box(shape, spacing: float, scale: float) -> Box:
-    """The output voxels whose anatomy-space position (p - tip)/scale + tip lies in WORK_BOX_MM."""
+def work_box(shape, spacing: float, scale: float, lift: float = 0.0) -> Box:
+    """The output voxels whose anatomy-space position (p - lift·z - tip)/scale + tip lies in WORK_BOX_MM."""
     tip = np.array([MIDLINE_X, *TIP_YZ])
+    shift = np.array([0.0, 0.0, lift])
     lo, axes = [], []
     for axis in range(3):
         n = shape[axis]
         real = spacing * np.arange(n) if axis < 2 else spacing * (n - 1 - np.arange(n))
-        anat = tip[axis] + (real - tip[axis]) / scale
+        anat = tip[axis] + (real - shift[axis] - tip[axis]) / scale
         a0, a1 = WORK_BOX_MM[axis]
         inside = np.nonzero((anat >= a0) & (anat <= a1))[0]
         if inside.size == 0:
@@ -216,6 +249,23 @@ def work_box(shape, spacing: float, scale: float) -> Box:
         lo.append(int(inside[0]))
         axes.append(anat[inside[0] : inside[-1] + 1])
     return Box(tuple(lo), *(a.astype(np.float32) for a in axes), exact=tuple(axes))
+
+
+def scale_lift(params: Params, scale: float, spacing: float) -> float:
+    """How far (mm) the scaled anatomy must rise so that the hyoid stays above the ROI's floor (z = 0).
+
+    The anatomy is scaled about the tip (so the tip stays at Table 4.4's position); the hyoid sits near the
+    ROI's inferior bound (which includes it, §3.2.2), so a phantom larger than 1.0 would push it out. It is
+    then lifted, the tip with it. AnatomyError if the styloid end of SG would then leave the ROI's top.
+    """
+    tip_z = TIP_YZ[1]
+    lowest = params.hyoid_z - params.hyoid_radius[1]  # the mandible's lower border may be cut by the floor
+    lift = max(0.0, -(tip_z + scale * (lowest - tip_z)))
+    top = tip_z + scale * (params.styloid_tip[2] + params.sg_radius - tip_z) + lift
+    if top > ROI_EXTENT_MM[2] - spacing:
+        raise AnatomyError(f"phantom: at scale {scale} the anatomy does not fit the ROI's height (the styloid "
+                           f"end of SG would lie at z = {top:.1f} mm, the ROI ends at {ROI_EXTENT_MM[2]:.1f} mm)")
+    return float(lift)
 
 
 # ------------------------------------------------------------------------------------------ structures
@@ -308,15 +358,28 @@ class Builder:
         return self.Hd * (1 - a**p) ** (1 / p) - self.n
 
     # -- bones ------------------------------------------------------------------------------------
+    def symphysis_axis(self) -> tuple[np.ndarray, np.ndarray]:
+        """The two ends (y, z) of the symphysis capsule's axis (see Params)."""
+        p = self.p
+        t = np.radians(p.symphysis_tilt_deg)
+        along = np.array([np.sin(t), np.cos(t)])  # up, leaning forward
+        labial = np.array([np.cos(t), -np.sin(t)])  # from the lingual face into the bone
+        level = np.asarray(p.gg_origin) + p.symphysis_radius * labial
+        lo, hi = p.symphysis_extent
+        return level + lo * along, level + hi * along
+
     def mandible(self) -> np.ndarray:
         p = self.p
-        (cy, cz), (hx, hy, hz) = p.mandible_centre, p.mandible_half
+        a, b = self.symphysis_axis()
         y, z = self.box.y[None, :, None], self.box.z[None, None, :]
-        return (np.abs(self.u) / hx) ** 4 + (np.abs(y - cy) / hy) ** 4 + (np.abs(z - cz) / hz) ** 4 <= 1
+        d = segment_distance(np.float32(0), y, z, (0.0, *a), (0.0, *b))  # distance in the (y, z) plane
+        return (np.abs(self.u) / p.symphysis_half_width) ** 4 + (d / p.symphysis_radius) ** 4 <= 1
 
     def hyoid_axis(self, u):
-        """(y, z) of the hyoid's axis at lateral position u: a U opening posteriorly, ends raised."""
-        return self.p.hyoid_y - 0.012 * u**2, self.p.hyoid_z + 0.004 * u**2
+        """(y, z) of the hyoid's axis at lateral position u: the body across the midline, the greater horns
+        running back and slightly up (a U opening posteriorly)."""
+        p = self.p
+        return p.hyoid_y - p.hyoid_horn_back * u**2, p.hyoid_z + p.hyoid_horn_rise * u**2
 
     def hyoid(self) -> np.ndarray:
         ry, rz = self.p.hyoid_radius
@@ -366,11 +429,22 @@ class Builder:
         )
 
     def il(self, interior) -> np.ndarray:
-        fu, fn = self.p.il_offset
-        u0 = np.sign(self.u) * fu * self.W
-        n0 = fn * self.Hv
-        in_s = (self.s > 8.0) & (self.s < self.line.length - 14.0)
-        return interior & in_s & ((self.u - u0) ** 2 + (self.n - n0) ** 2 <= self.p.il_radius**2)
+        """Paired bundles in the inferior-lateral tongue (lateral to GG, medial to HG, under TV), from near
+        the root to under the tip; elliptical in cross-section, tapering with the body at the tip."""
+        p, L = self.p, self.line.length
+        au, an = p.il_half_axes
+        u0 = np.sign(self.u) * p.il_lateral * self.W
+        # The ventral surface at |u| = u0 lies at n = -Hv (1 - il_lateral^p)^(1/p); the bundle's axis sits
+        # il_depth of the way from the centreline down to it (never closer to the mucosa than il_gap).
+        floor = self.Hv * (1 - p.il_lateral**SUPERELLIPSE_P) ** (1 / SUPERELLIPSE_P)
+        an_s = np.minimum(an, 0.3 * floor)
+        au_s = np.minimum(au, 0.3 * self.W)
+        n0 = -np.minimum(p.il_depth * floor, floor - MUCOSA_MM - p.il_gap - an_s)
+        lo, hi = p.il_extent
+        in_s = (self.s > lo) & (self.s < L - hi)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            val = ((self.u - u0) / au_s) ** 2 + ((self.n - n0) / an_s) ** 2
+        return interior & in_s & (val <= 1.0)
 
     def sg_entry_point(self, sign: int) -> np.ndarray:
         p, L = self.p, self.line.length
@@ -380,17 +454,46 @@ class Builder:
         n0 = 0.1 * float(self.prof.dorsal(s_e))
         return np.array([MIDLINE_X + sign * (w - p.sg_inset), c[0] + n0 * N[0], c[1] + n0 * N[1]])
 
-    def sg(self, interior) -> np.ndarray:
+    def sg_end_point(self, sign: int) -> np.ndarray:
+        """Where SG ends inside the tongue: its junction with HG (lateral to the sheet, at its upper edge)."""
         p, L = self.p, self.line.length
-        u0 = np.sign(self.u) * (self.W - p.sg_inset)
-        n0 = 0.1 * self.Hd
-        in_s = (self.s > p.sg_front * L) & (self.s <= p.sg_entry * L)
-        intra = interior & in_s & ((self.u - u0) ** 2 + (self.n - n0) ** 2 <= p.sg_radius**2)
-        extra = np.zeros(self.box.shape, bool)
+        s_e = p.sg_end * L
+        c, _, N = self.line.at(s_e)
+        w = float(self.prof.width(s_e)) * (1 + sign * p.asymmetry)
+        n0 = 0.1 * float(self.prof.dorsal(s_e))
+        return np.array([MIDLINE_X + sign * (w - p.sg_inset), c[0] + n0 * N[0], c[1] + n0 * N[1]])
+
+    def sg(self, interior) -> np.ndarray:
+        """From the styloid process into the posterior lateral tongue, then a short way forward along its
+        side, tapering, to the junction with HG, where the segmented styloglossus of §3.2.2.3 ends."""
+        p = self.p
+        out = np.zeros(self.box.shape, bool)
         for sign in (-1, 1):
             tip, _ = self.styloid_points(sign)
-            self.tube(extra, tip, self.sg_entry_point(sign), p.sg_radius)
-        return intra | extra
+            entry, end = self.sg_entry_point(sign), self.sg_end_point(sign)
+            self.tube(out, tip, entry, p.sg_radius)
+            intra = np.zeros(self.box.shape, bool)
+            self.cone(intra, entry, end, p.sg_radius, p.sg_end_radius)
+            out |= intra & interior
+        return out
+
+    def cone(self, out: np.ndarray, a, b, ra: float, rb: float) -> None:
+        """Set ``out`` within a radius tapering linearly from ``ra`` at a to ``rb`` at b of the segment a-b."""
+        a, b = np.asarray(a, float), np.asarray(b, float)
+        r = max(ra, rb)
+        lo, hi = np.minimum(a, b) - r - 1, np.maximum(a, b) + r + 1
+        sl = []
+        for axis, coord in enumerate((self.box.x, self.box.y, self.box.z)):
+            idx = np.nonzero((coord >= lo[axis]) & (coord <= hi[axis]))[0]
+            if idx.size == 0:
+                return
+            sl.append(slice(idx[0], idx[-1] + 1))
+        x, y, z = self.box.x[sl[0], None, None], self.box.y[None, sl[1], None], self.box.z[None, None, sl[2]]
+        ab = (b - a).astype(np.float32)
+        t = ((x - a[0]) * ab[0] + (y - a[1]) * ab[1] + (z - a[2]) * ab[2]) / float(ab @ ab)
+        t = np.clip(t, 0.0, 1.0)
+        d = segment_distance(x, y, z, a, b)
+        out[tuple(sl)] |= d <= ra + (rb - ra) * t
 
     def hg(self, interior, body) -> np.ndarray:
         p = self.p
@@ -398,15 +501,17 @@ class Builder:
         hy, hz = self.hyoid_axis(self.u)
         y, z = self.box.y[None, :, None], self.box.z[None, None, :]
         plate = (au >= p.hg_offset) & (au <= p.hg_offset + p.hg_thickness)
-        plate = plate & (y >= hy - 2.0) & (y <= hy + p.hg_length) & (z >= hz)
+        # The sheet rises from the greater horn "superiorly and slightly anteriorly" (§3.1.0.2): its front
+        # edge runs forward as it rises, so it fans out from the horn to hg_length inside the tongue.
+        front = np.minimum(hy + 4.0 + 1.2 * (z - hz), hy + p.hg_length)
+        plate = plate & (y >= hy - 2.0) & (y <= front) & (z >= hz)
         # Inside the tongue the sheet reaches mid-height; outside it is kept only low, between the hyoid
         # and the body (tongue coordinates are undefined below the root, so this uses z).
-        return plate & ((interior & (self.n < 0.15 * self.Hd)) | (~interior & (z < hz + 14.0)))
+        return plate & ((interior & (self.n < 0.15 * self.Hd)) | (~interior & (z < hz + 18.0)))
 
     def gg_apex(self) -> np.ndarray:
-        """The GG origin on the posterior face of the mandibular symphysis, (x, y, z)."""
-        (cy, cz), (_, hy, _) = self.p.mandible_centre, self.p.mandible_half
-        return np.array([MIDLINE_X, cy - hy, cz + 2.0])
+        """The GG origin on the lingual face of the mandibular symphysis, (x, y, z)."""
+        return np.array([MIDLINE_X, *self.p.gg_origin])
 
     def gg(self, interior, body) -> np.ndarray:
         p, L = self.p, self.line.length
@@ -424,7 +529,8 @@ class Builder:
         # Below the root the tongue coordinates are undefined (beyond the centreline's end): there the band
         # is kept up to 6 mm above the line, so that it always reaches the hyoid.
         below = (self.n < 0) | (~self.valid & (z <= z_line + 6.0))
-        band = slab & ~interior & below & (z >= z_line) & (y >= hy - 3.0) & (y <= apex[1] + 0.5)
+        # (forward it runs up to the bone, which is carved out first, so it meets the lingual face)
+        band = slab & ~interior & below & (z >= z_line) & (y >= hy - 3.0) & (y <= apex[1] + 3.0)
         band &= ~body | (self.s > 3.0)
         return intra | band
 
@@ -437,17 +543,22 @@ class Builder:
 def build_labels(params: Params, box: Box, voxel_mm_anat: float):
     """Labels (box-shaped uint8, App. B bits) and the Builder (for fibres and attachments)."""
     b = Builder(params, box, voxel_mm_anat)
-    body = b.body()
+    bone_mand, bone_hyoid = b.mandible(), b.hyoid()
+    # Where the tongue meets the mandible or the hyoid the bone wins, and the mucosa covers the tongue there.
+    body = b.body() & ~(bone_mand | bone_hyoid)
     if not body.any():
         raise AnatomyError("phantom: empty tongue body (parameters out of range)")
     interior = b.interior(body)
-    bone_mand, bone_hyoid, bone_styl = b.mandible(), b.hyoid(), b.styloid()
+    sg = b.sg(interior) & ~(bone_mand | bone_hyoid)
+    # At the styloid the muscle wins: the stub stops at SG's rounded end instead of biting a notch into it
+    # (a notch there is a crease that coarse meshes fold on).
+    bone_styl = b.styloid() & ~sg
     bone = bone_mand | bone_hyoid | bone_styl
 
     taken = bone.copy()
     regions = {}
     for name, mask in (
-        ("SG", b.sg(interior)),
+        ("SG", sg),
         ("HG", b.hg(interior, body)),
         ("IL", b.il(interior)),
         ("SL", b.sl(interior)),
@@ -527,12 +638,14 @@ def fibre_fields(b: Builder, regions, box: Box, to_real) -> dict[str, FibreField
         elif prefix == "hg":
             d = np.tile([0.0, 0.3, 1.0], (len(p), 1))
         elif prefix == "sg":
-            d = -T.copy()  # forward along the side of the tongue
+            d = np.zeros_like(p)
             for sign in (-1, 1):
                 tip, _ = b.styloid_points(sign)
-                entry = b.sg_entry_point(sign)
-                # Outside the tongue's SG path (posterior to the entry), follow the styloid -> entry line.
-                extra = (np.sign(p[:, 0] - MIDLINE_X) == sign) & (p[:, 1] < entry[1] + 1.0)
+                entry, end = b.sg_entry_point(sign), b.sg_end_point(sign)
+                side = np.sign(p[:, 0] - MIDLINE_X) == sign
+                # Styloid -> entry outside the tongue (posterior to the entry), entry -> end inside it.
+                extra = side & (p[:, 1] < entry[1] + 1.0)
+                d[side & ~extra] = end - entry
                 d[extra] = entry - tip
         elif prefix == "tr":
             d = np.tile([1.0, 0.0, 0.0], (len(p), 1))
@@ -580,22 +693,33 @@ def phantom_shape(spacing: float) -> tuple[int, int, int]:
 
 
 def make_phantom(
-    *, seed: int = 0, asymmetry: float = 0.04, scale: float = 1.0, spacing: float = VOXEL_MM
+    *,
+    seed: int = 0,
+    asymmetry: float = 0.04,
+    scale: float = 1.0,
+    spacing: float = VOXEL_MM,
+    overrides: dict | None = None,
 ) -> Anatomy:
     """Generate the phantom :class:`Anatomy` (labels (I, J, K) uint8 App. B bits; fibres in mm).
 
     seed: shape perturbation; asymmetry: left/right width imbalance, 0 <= a <= 0.2; scale: size about the
-    tip, 0.6-1.3; spacing: voxel edge (mm), 0.33 gives the 434 x 339 x 277 ROI.
+    tip, 0.6-1.25; spacing: voxel edge (mm), 0.33 gives the 434 x 339 x 277 ROI.
     """
-    if not 0.6 <= scale <= 1.3:
-        raise AnatomyError(f"phantom: scale {scale} outside 0.6-1.3")
+    if not 0.6 <= scale <= MAX_SCALE:
+        raise AnatomyError(f"phantom: scale {scale} outside 0.6-{MAX_SCALE} (the App. B ROI holds no larger tongue)")
     if not 0.0 <= asymmetry <= 0.2:
         raise AnatomyError(f"phantom: asymmetry {asymmetry} outside 0-0.2")
     if not 0.2 <= spacing <= 2.0:
         raise AnatomyError(f"phantom: voxel spacing {spacing} mm outside 0.2-2.0")
     params = phantom_params(seed, asymmetry)
+    if overrides:
+        unknown = set(overrides) - set(Params.__dataclass_fields__)
+        if unknown:
+            raise AnatomyError(f"phantom: unknown shape parameter(s) {', '.join(sorted(unknown))}")
+        params = replace(params, **overrides)
     shape = phantom_shape(spacing)
-    box = work_box(shape, spacing, scale)
+    lift = scale_lift(params, scale, spacing)
+    box = work_box(shape, spacing, scale, lift)
     labels_box, builder, regions, bones = build_labels(params, box, spacing / scale)
 
     labels = np.zeros(shape, np.uint8, order="F")
@@ -606,7 +730,7 @@ def make_phantom(
     tip = np.array([MIDLINE_X, *TIP_YZ])
 
     def to_real(p_anat):
-        return tip + scale * (np.asarray(p_anat, float) - tip)
+        return tip + scale * (np.asarray(p_anat, float) - tip) + np.array([0.0, 0.0, lift])
 
     fibres = fibre_fields(builder, regions, box, to_real)
     attachments = attachment_sets(labels_box, regions, bones, box, shape)
@@ -621,9 +745,12 @@ def make_phantom(
             "seed": int(seed),
             "asymmetry": float(asymmetry),
             "scale": float(scale),
+            "lift_mm": round(lift, 3),
             "midline_x_mm": round(MIDLINE_X, 6),
             "centreline_length_mm": round(builder.line.length * scale, 3),
             "left": "x > midline (i runs right to left)",
         },
     }
+    if overrides:
+        meta["phantom_overrides"] = {k: (list(v) if isinstance(v, tuple) else v) for k, v in overrides.items()}
     return Anatomy(labels=labels, spacing=float(spacing), fibres=fibres, attachments=attachments, meta=meta)

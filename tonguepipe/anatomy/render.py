@@ -1,6 +1,8 @@
 """A picture of an anatomy: mid-sagittal, axial and coronal slices of the consolidated grid, regions
 coloured, bone grey, attachment voxels black, and the interpolated fibre directions drawn as short lines
-(projected on the slice plane) on a coarse lattice of each muscle region. matplotlib with the Agg backend.
+(projected on the slice plane) on a coarse lattice of each muscle region; and a fourth panel, the right
+half projected from the side, for the courses that no slice shows (IL, HG, SG, the geniohyoid line).
+matplotlib with the Agg backend.
 """
 
 from __future__ import annotations
@@ -59,7 +61,7 @@ def colour_image(grid2d: np.ndarray, bone2d: np.ndarray) -> np.ndarray:
 def render_anatomy(
     anatomy: Anatomy, out: str | os.PathLike, *, lattice_mm: float = 4.0, dpi: int = 130
 ) -> Path:
-    """Draw the three slices into ``out`` (PNG), atomically; returns the path."""
+    """Draw the three slices and the side projection into ``out`` (PNG), atomically; returns the path."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -83,8 +85,8 @@ def render_anatomy(
         ("axial  z = %.1f mm" % ((K - 1 - k0) * s), np.s_[:, :, k0], (0, 1)),
         ("coronal  y = %.1f mm" % (j0 * s), np.s_[:, j0, :], (0, 2)),
     ]
-    fig, axes = plt.subplots(1, 3, figsize=(16, 5.6))
-    for ax, (title, sl, (h_axis, v_axis)) in zip(axes, views, strict=True):
+    fig, axes = plt.subplots(1, 4, figsize=(21, 5.6))
+    for ax, (title, sl, (h_axis, v_axis)) in zip(axes[:3], views, strict=True):
         g2, b2, a2 = grid[sl], bone[sl], att[sl]
         rgba = colour_image(g2, b2)
         rgba[a2] = (0, 0, 0, 1)
@@ -114,6 +116,7 @@ def render_anatomy(
         ax.set_ylabel("xyz"[v_axis] + " (mm)")
         ax.set_aspect("equal")
         _zoom(ax, g2 | b2, s, v_axis == 2, K)
+    _side_projection(axes[3], anatomy, grid, bone, att, i0)
     handles = [Patch(color=c, label=n) for _, (n, c) in sorted(REGION_COLOURS.items())]
     handles.append(Patch(color="k", label="attachments"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), frameon=False)
@@ -127,6 +130,44 @@ def render_anatomy(
         fig.savefig(tmp, dpi=dpi, format="png")
     plt.close(fig)
     return out
+
+
+#: Drawn in the side projection, bottom to top: the muscles whose course the mid-sagittal slice misses.
+PROJECTED = (7, 3, 4)  # IL, HG, SG
+
+
+def _side_projection(ax, anatomy: Anatomy, grid, bone, att, i_mid: int) -> None:
+    """The right half (x below the midline) seen from the right: the tongue's outline, IL, HG and SG
+    projected along x (SG drawn over HG over IL), bone, attachment voxels, and the geniohyoid line from
+    GG's insertion on the hyoid to its origin on the symphysis (the direction of the §6.2.3 hyoid shift)."""
+    from matplotlib.colors import to_rgba
+
+    s, K = anatomy.spacing, anatomy.shape[2]
+    half = np.s_[:i_mid]
+    tissue = (grid[half] > 0).any(axis=0)
+    rgba = np.ones(tissue.shape + (4,))
+    rgba[tissue] = to_rgba(REGION_COLOURS[1][1], 0.45)
+    for value in PROJECTED:
+        rgba[(grid[half] == value).any(axis=0)] = to_rgba(REGION_COLOURS[value][1])
+    b2 = bone[half].any(axis=0)
+    rgba[b2] = to_rgba(REGION_COLOURS[9][1])
+    rgba[att[half].any(axis=0)] = (0, 0, 0, 1)
+    ax.imshow(np.transpose(rgba, (1, 0, 2)), origin="upper", extent=(-0.5 * s, (tissue.shape[0] - 0.5) * s,
+              -0.5 * s, (K - 0.5) * s), interpolation="nearest")
+    from tonguepipe.frame import voxel_to_mm
+
+    ends = [anatomy.attachments.get(site) for site in ("hyoid", "gg_mandible")]
+    if all(e is not None and len(e) for e in ends):
+        hy, md = (voxel_to_mm(np.asarray(e), anatomy.shape, s).mean(axis=0) for e in ends)
+        ax.plot([hy[1], md[1]], [hy[2], md[2]], "k--", lw=1.2)
+        ax.plot([hy[1], md[1]], [hy[2], md[2]], "ko", ms=4)
+        ax.annotate("geniohyoid line", ((hy[1] + md[1]) / 2, (hy[2] + md[2]) / 2), xytext=(0, -14),
+                    textcoords="offset points", ha="center", fontsize=8)
+    ax.set_title("right half, projected: IL, HG, SG, bone")
+    ax.set_xlabel("y (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_aspect("equal")
+    _zoom(ax, tissue | b2, s, True, K)
 
 
 def fibre_segments(anatomy: Anatomy, grid, sl, step, h_axis, v_axis):

@@ -1,6 +1,6 @@
 """What an anatomy holds, as plain data (for ``tonguepipe anatomy info`` and the README): shape, voxel
 counts and volumes per region (App. B bits and the consolidated grid), the tongue body's extent and tip,
-attachment sites and sizes, fibre control vectors per muscle.
+attachment sites and sizes, fibre control vectors per muscle, and the bone landmarks (GG origin, hyoid).
 """
 
 from __future__ import annotations
@@ -37,6 +37,26 @@ def body_measures(labels: np.ndarray, grid: np.ndarray, spacing: float) -> dict:
     return out
 
 
+def landmarks(anatomy: Anatomy) -> dict:
+    """Bone landmarks from the attachment sets, as AssignProperties uses them for the §6.2.3 geniohyoid
+    shift: the GG origin (centroid of ``gg_mandible``), the body of the hyoid (centroid of ``gg_hyoid``, GG's
+    insertion), and the geniohyoid line between them: its length, how far the hyoid lies behind and below
+    the GG origin, and the angle by which the line rises anteriorly. {} if either set is missing."""
+    sets = [anatomy.attachments.get(site) for site in ("gg_mandible", "gg_hyoid")]
+    if any(s is None or len(s) == 0 for s in sets):
+        return {}
+    origin, hyoid = (voxel_to_mm(np.asarray(s), anatomy.shape, anatomy.spacing).mean(axis=0) for s in sets)
+    behind, below = float(origin[1] - hyoid[1]), float(origin[2] - hyoid[2])
+    return {
+        "gg_origin_mm": [round(float(v), 2) for v in origin],
+        "hyoid_mm": [round(float(v), 2) for v in hyoid],
+        "hyoid_behind_mm": round(behind, 2),
+        "hyoid_below_mm": round(below, 2),
+        "geniohyoid_length_mm": round(float(np.hypot(behind, below)), 2),
+        "geniohyoid_rise_deg": round(float(np.degrees(np.arctan2(below, behind))), 2),
+    }
+
+
 def summarise(anatomy: Anatomy) -> dict:
     """A JSON-able summary of ``anatomy`` (volumes in cm³ = 1000 mm³)."""
     labels = anatomy.labels
@@ -70,6 +90,7 @@ def summarise(anatomy: Anatomy) -> dict:
         **body_measures(labels, grid, anatomy.spacing),
         "attachments": {site: int(len(ijk)) for site, ijk in anatomy.attachments.items()},
         "fibres": {prefix: int(len(f.loc)) for prefix, f in anatomy.fibres.items()},
+        "landmarks": landmarks(anatomy),
         "phantom": anatomy.meta.get("phantom"),
     }
 
@@ -97,6 +118,14 @@ def format_summary(info: dict) -> str:
         )
     lines.append("attachments  " + ("  ".join(f"{k} {v}" for k, v in info["attachments"].items()) or "none"))
     lines.append("fibres       " + ("  ".join(f"{k} {v}" for k, v in info["fibres"].items()) or "none"))
+    lm = info.get("landmarks")
+    if lm:
+        lines.append(
+            "hyoid        {:.1f} mm behind and {:.1f} mm below the GG origin ({}, {}, {}) mm; geniohyoid line "
+            "{:.1f} mm, rising {:.1f} deg anteriorly".format(
+                lm["hyoid_behind_mm"], lm["hyoid_below_mm"], *lm["gg_origin_mm"], lm["geniohyoid_length_mm"],
+                lm["geniohyoid_rise_deg"])
+        )
     if info.get("phantom"):
         p = info["phantom"]
         lines.append(

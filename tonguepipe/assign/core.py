@@ -98,8 +98,10 @@ def anatomy_geometry(anatomy: Anatomy, grid: np.ndarray) -> Geometry:
 def shift_directions(scheme: Scheme, anatomy: Anatomy) -> dict[str, list[float]]:
     """Displacement per mm of ``shift_mm`` for the hyoid and mandible node sets (SPEC §3, §6.1.1, §6.2.3)."""
     if scheme.shift == "geniohyoid":
-        hy = _centroid_mm(anatomy, "hyoid")
-        hy = _centroid_mm(anatomy, "gg_hyoid") if hy is None else hy
+        # The geniohyoid inserts on the body of the hyoid, where GG's inferior fibres insert too: the
+        # gg_hyoid site, not the whole hyoid bone set (whose greater horns pull its centroid back and up).
+        hy = _centroid_mm(anatomy, "gg_hyoid")
+        hy = _centroid_mm(anatomy, "hyoid") if hy is None else hy
         md = _centroid_mm(anatomy, "gg_mandible")
         if hy is None or md is None:
             raise AssignError(f"scheme {scheme.name!r}: the geniohyoid line needs the hyoid and gg_mandible sites")

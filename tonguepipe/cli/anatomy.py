@@ -18,7 +18,7 @@ def phantom_cmd(
     out: Path = typer.Option(..., "--out", help="Anatomy folder to write."),
     seed: int = typer.Option(0, help="Shape perturbation seed (deterministic)."),
     asymmetry: float = typer.Option(0.04, help="Left/right width imbalance, 0-0.2."),
-    scale: float = typer.Option(1.0, help="Size about the tip, 0.6-1.3."),
+    scale: float = typer.Option(1.0, help="Size about the tip, 0.6-1.25."),
     spacing: float = typer.Option(0.33, help="Voxel edge (mm); 0.33 = the 434x339x277 ROI."),
 ) -> None:
     """Generate the anatomical phantom in the App. B formats."""
