@@ -46,3 +46,8 @@ class StoreError(TonguepipeError):
 
 class AnalysisError(TonguepipeError):
     """An analysis cannot be done on the data given (too few runs, mismatched meshes)."""
+
+
+class ValidationError(TonguepipeError):
+    """A validation or reproduction job cannot go on (no series, nothing selected, a design the model
+    cannot express)."""

@@ -1,0 +1,414 @@
+"""The mesh validation of §4.8 as a resumable job: a mesh series, SL at full and half activation on each mesh,
+the three criteria, the selection of the working mesh, and its table, JSON and figures.
+
+Layout of the output folder (``tonguepipe validate mesh --out DIR``)::
+
+    DIR/meshes/n0046000/   a mesh folder (tonguepipe.mesh.series.write_folder) + key.json
+    DIR/models/n0046000/   its symmetric model (AssignProperties) + key.json
+    DIR/studies/n0046000/  the ``meshval`` study (SL 0.35 and 0.175 MPa, element stresses recorded)
+    DIR/meshval.json       rows, tolerances, the selected mesh (what `tonguepipe reproduce` reads)
+    DIR/meshval.csv, meshval.md, meshval-*.png
+
+Every step is content-addressed: a mesh is rebuilt only when its key (the anatomy's sha256, the target,
+the mesher's seed) changes, a model only when its mesh or anatomy changes, and the studies' runs are the
+studies' own content-addressed runs. So a killed job, rerun with the same command, does only what is
+missing, and a longer node list extends a finished series.
+"""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+import io
+import json
+import logging
+import os
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.atomic import atomic_write_text
+from tonguepipe.errors import TonguepipeError, ValidationError
+
+from . import criteria
+
+log = logging.getLogger(__name__)
+
+#: Table 4.3 (nodes, elements) and Table 4.4 (front-most node, mm) of the dissertation.
+DISSERTATION_MESHES = (
+    (988, 3952, (56.3476, 102.27, 26.9194)),
+    (1243, 5107, (57.8806, 102.52, 28.2275)),
+    (1673, 7086, (57.3365, 102.409, 27.3817)),
+    (2628, 11764, (56.2146, 102.526, 27.8359)),
+    (14830, 72766, (58.0992, 102.41, 27.6394)),
+    (15788, 75752, (57.1848, 102.561, 28.6808)),
+    (24237, 123484, (56.7764, 102.564, 28.0357)),
+    (29072, 149188, (57.1848, 102.555, 28.0583)),
+    (46490, 245223, (56.867, 102.582, 28.6478)),
+    (106449, 579383, (56.5081, 102.6, 28.3759)),
+    (181758, 995351, (56.6155, 102.583, 28.162)),
+    (211814, 1162878, (56.3621, 102.602, 28.4927)),
+    (347298, None, (56.0807, 102.596, 28.636)),
+)
+DISSERTATION_SELECTED_NODES = 46490
+#: The default series: the dissertation's densities from 1k to 180k nodes (Table 4.3).
+DEFAULT_TARGETS = (1000, 2600, 15000, 29000, 46000, 106000, 180000)
+LEVELS = {"full": "SL 0.35", "half": "SL 0.175"}  # the meshval design's labels
+RESULT_FILE = "meshval.json"
+KEY_FILE = "key.json"
+
+
+def folder_name(target: int) -> str:
+    return f"n{int(target):07d}"
+
+
+def anatomy_hash(anatomy_dir: str | os.PathLike) -> str:
+    """sha256 over every file of an anatomy folder (names and bytes, in sorted order)."""
+    root = Path(anatomy_dir)
+    if not root.is_dir():
+        raise ValidationError(f"{root}: anatomy folder not found")
+    h = hashlib.sha256()
+    for p in sorted(q for q in root.rglob("*") if q.is_file()):
+        h.update(str(p.relative_to(root)).encode() + b"\0")
+        with open(p, "rb") as fh:
+            while chunk := fh.read(1 << 20):
+                h.update(chunk)
+    return h.hexdigest()
+
+
+def _read_key(folder: Path) -> dict | None:
+    try:
+        return json.loads((folder / KEY_FILE).read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def _write_key(folder: Path, key: dict) -> None:
+    atomic_write_text(folder / KEY_FILE, json.dumps(key, indent=1, sort_keys=True) + "\n")
+
+
+# ------------------------------------------------------------------------------------------ the stages
+
+
+def ensure_mesh(anatomy, anatomy_dir: Path, anatomy_sha: str, target: int, folder: Path, *, seed: int = 1,
+                threads: int = 1) -> dict:
+    """The mesh of ``target`` nodes in ``folder``: reused when its key matches, else built. Returns mesh.json."""
+    from tonguepipe.mesh.build import BuildOptions, build
+    from tonguepipe.mesh.series import files_hash, write_folder
+
+    key = {"anatomy_sha256": anatomy_sha, "target_nodes": int(target), "seed": int(seed)}
+    meta = _mesh_meta(folder)
+    if meta is not None and _read_key(folder) == key and files_hash(folder / "mesh") == meta.get("mesh_hash"):
+        return meta
+    t0 = time.perf_counter()
+    result = build(anatomy, BuildOptions(target_nodes=int(target), seed=seed, threads=threads))
+    write_folder(result, folder, source={"anatomy": str(Path(anatomy_dir).resolve())})
+    _write_key(folder, key)
+    log.info("mesh %d: %d nodes in %.1f s", target, result.mesh.n_nodes, time.perf_counter() - t0)
+    return _mesh_meta(folder) or {}
+
+
+def _mesh_meta(folder: Path) -> dict | None:
+    try:
+        return json.loads((folder / "mesh.json").read_text())
+    except (OSError, json.JSONDecodeError):
+        return None
+
+
+def mesh_files_hash(mesh: Path) -> str:
+    """sha256 of a mesh's App. A.2 node and element files (a folder, a base or either file), or of the
+    file itself for a meshio format."""
+    from tonguepipe.mesh.io import resolve_base
+    from tonguepipe.mesh.series import files_hash
+
+    kind, path = resolve_base(mesh)
+    if kind == "ascii":
+        return files_hash(path)
+    h = hashlib.sha256()
+    h.update(Path(path).read_bytes())
+    return h.hexdigest()
+
+
+def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, *, scheme: str = "symmetric",
+                 hyoid: bool = False, n_laminae: int = 100) -> dict:
+    """The model of a mesh (AssignProperties) in ``folder``: reused when its key matches. Returns model.json."""
+    from tonguepipe.deck.model_dir import build_model_dir
+
+    key = {"anatomy_sha256": anatomy_sha, "mesh_sha256": mesh_files_hash(mesh), "scheme": scheme,
+           "hyoid": bool(hyoid), "n_laminae": int(n_laminae)}
+    if _read_key(folder) == key and (folder / "model.json").is_file() and (folder / "model.feb").is_file():
+        return json.loads((folder / "model.json").read_text())
+    tmp = folder.with_name(f".{folder.name}.{os.getpid()}.tmp")
+    info, _ = build_model_dir(mesh, anatomy_dir, scheme, tmp, hyoid=hyoid, n_laminae=n_laminae)
+    _write_key(tmp, key)
+    if folder.exists():
+        import shutil
+
+        shutil.rmtree(folder)
+    folder.parent.mkdir(parents=True, exist_ok=True)
+    os.replace(tmp, folder)
+    return info
+
+
+def fixed_nodes(model_dir: Path, node_ids: np.ndarray) -> np.ndarray:
+    """0-based indices (in the order of ``node_ids``, FEBio ids) of the model's ``fixed`` node set."""
+    from lxml import etree
+
+    feb = Path(model_dir) / "model.feb"
+    ids: list[int] = []
+    parser_opts = {"events": ("end",), "tag": "NodeSet", "resolve_entities": False, "no_network": True}
+    for _, el in etree.iterparse(str(feb), **parser_opts):
+        if el.get("name") == "fixed" and el.text:
+            ids = [int(v) for v in el.text.replace(",", " ").split()]
+        el.clear()
+    if not ids:
+        return np.zeros(0, np.int64)
+    lookup = {int(n): i for i, n in enumerate(np.asarray(node_ids))}
+    return np.array(sorted(lookup[i] for i in ids if i in lookup), dtype=np.int64)
+
+
+def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
+    """The §4.8 criteria and the diagnostics of one mesh's finished meshval study (a row of the table)."""
+    from tonguepipe.store import open_results
+    from tonguepipe.studies import load_study
+
+    st = load_study(study_dir)
+    model = json.loads((Path(model_dir) / "model.json").read_text())
+    row: dict = {"nodes": int(model["n_nodes"]), "elements": int(model["n_el"]),
+                 "sl_volume_mm3": float(model["muscle_volumes_mm3"].get("SL", float("nan")))}
+    with open_results(st.folder) as r:
+        points, tets = r.points, r.tets
+        fixed = fixed_nodes(model_dir, r.node_ids)
+        tip = criteria.front_node(points)
+        row["tip_xyz"] = [float(v) for v in points[tip]]
+        box = criteria.tip_box(points, tets, fixed, box or criteria.TIP_BOX)
+        row["box_elements"] = int(box.sum())
+        row["box_volume_mm3"] = float(criteria.tet_volumes(points, tets)[box].sum())
+        row["fixed_nodes"] = int(fixed.size)
+        for level, label in LEVELS.items():
+            try:
+                k = st.labels.index(label)
+            except ValueError:
+                raise ValidationError(f"{study_dir}: no run labelled {label!r} (not a meshval study)") from None
+            if not r.ok[k]:
+                row[level] = {"status": f"failed: {r.message[k]}"}
+                continue
+            u = r.displacements(runs=[k])[0].astype(np.float64)
+            s = r.stresses(runs=[k])[0].astype(np.float64) if r.has_stresses else None
+            entry = {"status": "ok", "tip_u": [float(v) for v in u[tip]]}
+            if s is not None:
+                entry.update({f"box_{k2}": v for k2, v in criteria.region_stress(points, tets, s, box).items()})
+            entry["diagnostics"] = criteria.diagnose(points, tets, u, fixed, s).as_dict()
+            entry["solver_wall_s"] = float(r.wall_time[k])
+            row[level] = entry
+    return row
+
+
+# ------------------------------------------------------------------------------------------ the series
+
+
+def run_mesh_validation(
+    anatomy_dir: str | os.PathLike,
+    out: str | os.PathLike,
+    *,
+    targets: Sequence[int] = DEFAULT_TARGETS,
+    meshes: Sequence[str | os.PathLike] | None = None,
+    tip_box: dict | None = None,
+    jobs: int = 2,
+    backend: str = "bundled",
+    timeout: float | None = None,
+    threads: int = 1,
+    seed: int = 1,
+    run: bool = True,
+    say: Callable[[str], None] | None = None,
+) -> dict:
+    """Build (or reuse) the series, run (or resume) SL at full and half activation on each mesh, measure,
+    select, and write the results. Returns the result dict (also in ``out/meshval.json``).
+
+    ``meshes``: validate these existing meshes (folders or bases, e.g. a series made elsewhere) instead of
+    building ``targets``. ``tip_box``: the stress region {x_min, x_max, y_min, z_min} mm (default §4.8's,
+    for anatomies in the dissertation's frame). ``run=False`` only measures what has finished.
+    """
+    from tonguepipe.anatomy.formats import read_anatomy
+    from tonguepipe.dispatch import run_study
+    from tonguepipe.harvest import harvest_study
+    from tonguepipe.studies import create_study, load_study
+
+    say = say or (lambda _m: None)
+    anatomy_dir, out = Path(anatomy_dir), Path(out)
+    if meshes:
+        sources = [(Path(m).with_suffix("").name if not Path(m).is_dir() else Path(m).name, Path(m), None)
+                   for m in meshes]
+        if len({n for n, _, _ in sources}) != len(sources):
+            raise ValidationError("mesh validation: the given meshes must have different folder/base names")
+        missing = [str(p) for _, p, _ in sources if not (p.exists() or Path(f"{p}_node.ascii").exists())]
+        if missing:
+            raise ValidationError(f"mesh validation: mesh not found: {', '.join(missing)}")
+    else:
+        wanted = sorted({int(t) for t in targets})
+        sources = [(folder_name(t), out / "meshes" / folder_name(t), t) for t in wanted]
+    if len(sources) < 2:
+        raise ValidationError("mesh validation needs at least two meshes (give two or more node counts or meshes)")
+    sha = anatomy_hash(anatomy_dir)
+    box = dict(criteria.TIP_BOX if tip_box is None else tip_box)
+    anatomy = None
+    rows: list[dict] = []
+    for name, mesh_dir, target in sources:
+        model_dir, study_dir = out / "models" / name, out / "studies" / name
+        row: dict = {"target_nodes": target, "folder": name, "mesh": str(mesh_dir)}
+        try:
+            if run:
+                t0 = time.perf_counter()
+                if target is not None:
+                    if anatomy is None:
+                        anatomy = read_anatomy(anatomy_dir)
+                    ensure_mesh(anatomy, anatomy_dir, sha, target, mesh_dir, seed=seed, threads=threads)
+                ensure_model(mesh_dir, anatomy_dir, sha, model_dir)
+                create_study(str(study_dir), design="meshval", model_dir=model_dir, stresses=True)
+                summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend, timeout=timeout,
+                                    threads=threads)
+                harvest_study(study_dir)
+                say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
+                    f"({time.perf_counter() - t0:.0f} s)")
+            if (study_dir / "results.h5").is_file() and (model_dir / "model.json").is_file():
+                row.update(measure(study_dir, model_dir, box))
+                row["status"] = "ok" if all(row.get(lv, {}).get("status") == "ok" for lv in LEVELS) else "failed"
+            else:
+                row["status"] = "pending"
+        except TonguepipeError as exc:
+            log.warning("mesh validation: %s: %s", name, exc)
+            row["status"] = f"failed: {exc}"
+        rows.append(row)
+        write_results(summarise(rows, box), out)  # after every mesh: watchable, and it survives a kill
+    result = summarise(rows, box)
+    write_results(result, out, plots=True)
+    return result
+
+
+def summarise(rows: list[dict], box: dict | None = None) -> dict:
+    """Add the tolerance checks against the finest finished mesh and the selection (§4.8)."""
+    done = [r for r in rows if r.get("status") == "ok"]
+    result = {"format": "tonguepipe-meshval/1", "tolerances_mm": criteria.TOLERANCES,
+              "tip_box_mm": box or criteria.TIP_BOX,
+              "rows": rows, "selected": None, "finest": None}
+    if len(done) < 2:
+        return result
+    nodes = np.array([r["nodes"] for r in done])
+    finest = done[int(np.argmax(nodes))]
+    ok_by_level = {}
+    for level in LEVELS:
+        u = np.array([r[level]["tip_u"] for r in done])
+        ref = np.array(finest[level]["tip_u"])
+        flags = criteria.within_tolerance(u, ref, criteria.TOLERANCES[level])
+        ok_by_level[level] = flags
+        for r, f, d in zip(done, flags, u - ref, strict=True):
+            r[level]["within_tolerance"] = bool(f)
+            r[level]["tip_u_minus_finest"] = [float(v) for v in d]
+    chosen = done[criteria.select_mesh(nodes, ok_by_level)]
+    for r in rows:
+        r["selected"] = r is chosen
+    result["selected"] = {"folder": chosen["folder"], "mesh": chosen["mesh"], "nodes": chosen["nodes"],
+                          "elements": chosen["elements"]}
+    result["finest"] = {"folder": finest["folder"], "nodes": finest["nodes"]}
+    return result
+
+
+# ------------------------------------------------------------------------------------------ output
+
+
+TABLE_COLUMNS = (
+    "nodes", "elements", "SL volume mm3", "tip x", "tip y", "tip z",
+    "full ux", "full uy", "full uz", "half ux", "half uy", "half uz",
+    "full vm MPa", "half vm MPa", "box elements", "box mm3",
+    "full J min", "full J max", "full dV %", "full vm peak MPa", "within tol", "selected",
+)
+
+
+def table_rows(result: dict) -> list[list[str]]:
+    """The rows of meshval.csv / meshval.md (finished meshes; others say their status)."""
+    out = []
+    for r in result["rows"]:
+        if "nodes" not in r:
+            out.append([f"{r['folder']}", r["status"]] + [""] * (len(TABLE_COLUMNS) - 2))
+            continue
+        full, half = r.get("full", {}), r.get("half", {})
+
+        def u(entry, k):
+            return f"{entry['tip_u'][k]:+.3f}" if "tip_u" in entry else entry.get("status", "")
+
+        def g(entry, key, fmt):
+            v = entry.get(key)
+            return "" if v is None or (isinstance(v, float) and np.isnan(v)) else fmt.format(v)
+
+        diag = full.get("diagnostics", {})
+        tol = [entry.get("within_tolerance") for entry in (full, half)]
+        out.append([
+            f"{r['nodes']}", f"{r['elements']}", f"{r['sl_volume_mm3']:.1f}",
+            *(f"{v:.3f}" for v in r["tip_xyz"]),
+            u(full, 0), u(full, 1), u(full, 2), u(half, 0), u(half, 1), u(half, 2),
+            g(full, "box_vm_mean", "{:.5f}"), g(half, "box_vm_mean", "{:.5f}"),
+            f"{r['box_elements']}", f"{r['box_volume_mm3']:.2f}",
+            g(diag, "j_min", "{:.4f}"), g(diag, "j_max", "{:.4f}"),
+            "" if "volume_change" not in diag else f"{100 * diag['volume_change']:+.4f}",
+            g(diag, "vm_peak", "{:.4f}"),
+            "/".join("" if t is None else ("yes" if t else "no") for t in tol),
+            "**yes**" if r.get("selected") else "",
+        ])
+    return out
+
+
+def format_markdown(result: dict) -> str:
+    lines = ["| " + " | ".join(TABLE_COLUMNS) + " |", "|" + "---|" * len(TABLE_COLUMNS)]
+    lines += ["| " + " | ".join(row) + " |" for row in table_rows(result)]
+    tol = criteria.TOLERANCES
+    sel = result.get("selected")
+    lines += [
+        "",
+        f"Tolerances (§4.8, of the finest mesh's front-most-node displacement): full {tol['full']} mm, "
+        f"half {tol['half']} mm (x, y, z); 'within tol' is full/half.",
+        "Selected (the coarsest mesh from which on every finer mesh is within both): "
+        + (f"{sel['nodes']} nodes ({sel['folder']})" if sel else "none yet (fewer than two meshes finished)"),
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def format_csv(result: dict) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(TABLE_COLUMNS)
+    w.writerows([[c.replace("*", "") for c in row] for row in table_rows(result)])
+    return buf.getvalue()
+
+
+def write_results(result: dict, out: Path, *, plots: bool = False) -> None:
+    out.mkdir(parents=True, exist_ok=True)
+    atomic_write_text(out / RESULT_FILE, json.dumps(result, indent=1) + "\n")
+    atomic_write_text(out / "meshval.csv", format_csv(result))
+    atomic_write_text(out / "meshval.md", format_markdown(result))
+    if plots and sum(r.get("status") == "ok" for r in result["rows"]) >= 1:
+        from .plots import plot_mesh_validation
+
+        plot_mesh_validation(result, out)
+
+
+def read_result(folder: str | os.PathLike) -> dict:
+    """meshval.json of a validation folder; ValidationError if there is none."""
+    p = Path(folder) / RESULT_FILE
+    try:
+        return json.loads(p.read_text())
+    except FileNotFoundError:
+        raise ValidationError(f"{p}: no mesh validation here (run `tonguepipe validate mesh` first)") from None
+    except (OSError, json.JSONDecodeError) as exc:
+        raise ValidationError(f"{p}: unreadable mesh validation result ({exc})") from None
+
+
+def selected_mesh(folder: str | os.PathLike) -> Path:
+    """The mesh folder the validation selected (§4.8). ValidationError if it has not selected one yet."""
+    result = read_result(folder)
+    sel = result.get("selected")
+    if not sel:
+        raise ValidationError(f"{folder}: the mesh validation has not selected a mesh yet (fewer than two "
+                              "meshes finished)")
+    return Path(sel["mesh"])
