@@ -395,6 +395,7 @@ def create_study(
         controls = list(model["controls"])
         des = make_design(design, controls, csv_path=csv_path, levels=levels, samples=samples, seed=seed,
                           from_study=from_study)
+        check_model_expresses(des, model, src)
         n_nodes, n_el = int(model.get("n_nodes", 0)), int(model.get("n_el", 0))
         est = estimate(des, n_nodes, n_el, stresses=stresses)
         plan = Plan(name, folder, des, n_nodes, n_el, est["store"], est["folders"], est["peak_logs"], est["cpu_s"])
@@ -410,9 +411,16 @@ def create_study(
                   "levels": des.levels.round(12).tolist(), "shift_mm": list(des.shift_mm), "options": options}
         inputs_hash = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16]
         _check_clash(folder, inputs_hash, force)
-        (folder / RUNS_DIR).mkdir(parents=True, exist_ok=True)
-        _install_model(src, folder / MODEL_DIR, model_hash)
-        run_ids, reused = _write_all_decks(folder, des, model_hash, stresses, deck_writer or _default_deck_writer(), say)
+        new_study = not folder.exists()
+        try:
+            (folder / RUNS_DIR).mkdir(parents=True, exist_ok=True)
+            _install_model(src, folder / MODEL_DIR, model_hash)
+            run_ids, reused = _write_all_decks(folder, des, model_hash, stresses,
+                                               deck_writer or _default_deck_writer(), say)
+        except BaseException:
+            if new_study:  # a failed create of a new study leaves no partial study behind
+                shutil.rmtree(folder, ignore_errors=True)
+            raise
         meta = {
             "name": name,
             "design": des.name,
@@ -434,6 +442,16 @@ def create_study(
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)
+
+
+def check_model_expresses(design: Design, model: dict, model_dir: Path) -> None:
+    """StudyError, before anything is written, if the model cannot run every row of ``design``: a bone shift
+    (hyoid/jaw phase, §6.1.1, §6.2.3) needs a model assigned with the hyoid and mandible node sets."""
+    shifted = [i for i, s in enumerate(design.shift_mm) if s is not None and s != 0]
+    if shifted and not model.get("hyoid"):
+        raise StudyError(f"design {design.name}: {len(shifted)} of its {design.n_runs} runs shift the hyoid/jaw "
+                         f"(e.g. run {shifted[0] + 1}: {design.shift_mm[shifted[0]]:g} mm), but the model "
+                         f"{model_dir} has no hyoid/mandible node sets; assign it with --hyoid")
 
 
 def _check_clash(folder: Path, inputs_hash: str, force: bool) -> None:
