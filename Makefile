@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
-.PHONY: help setup demo test test-all bench lint clean
+.PHONY: help setup demo test test-all bench lint clean reproduce
 
 help:  ## list the targets
 	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*## "} {printf "  make %-9s %s\n", $$1, $$2}'
@@ -20,6 +20,11 @@ setup: $(STAMP)  ## create .venv and install tonguepipe with its dependencies
 
 demo: $(STAMP)  ## the main job on the embedded default: phantom -> mesh -> decks -> runs -> store -> analysis
 	$(BIN)/tonguepipe demo --out runs/demo
+
+reproduce: $(STAMP)  ## phantom -> §4.8 mesh series -> the dissertation's studies on the selected mesh -> report (resumable; days at today's speed)
+	test -f runs/phantom/anatomy.toml || $(BIN)/tonguepipe anatomy phantom --out runs/phantom
+	$(BIN)/tonguepipe validate mesh --anatomy runs/phantom --out runs/meshval
+	$(BIN)/tonguepipe reproduce run --anatomy runs/phantom --meshval runs/meshval --out runs/reproduce
 
 test: $(STAMP)  ## the fast tests (a few minutes on 2 cores)
 	$(BIN)/pytest -q -m "not slow"

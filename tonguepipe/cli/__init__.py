@@ -13,7 +13,7 @@ import typer
 
 from tonguepipe.errors import TonguepipeError
 
-from . import analyse, anatomy, assign, deck, demo, export, harvest, mesh, study, validate, viewer
+from . import analyse, anatomy, assign, deck, demo, export, harvest, mesh, reproduce, study, validate, viewer
 
 app = typer.Typer(
     name="tonguepipe",
@@ -29,6 +29,7 @@ app.add_typer(deck.app, name="deck")
 app.add_typer(study.app, name="study")
 app.add_typer(analyse.app, name="analyse")
 app.add_typer(validate.app, name="validate")
+app.add_typer(reproduce.app, name="reproduce")
 app.add_typer(export.app, name="export")
 app.add_typer(viewer.app, name="viewer")
 harvest.register(app)

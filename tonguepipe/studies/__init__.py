@@ -8,6 +8,7 @@ from .study import (
     Plan,
     Study,
     atomic_write_text,
+    check_model_expresses,
     create_study,
     estimate,
     load_study,
@@ -17,6 +18,6 @@ from .study import (
 
 __all__ = [
     "DESIGNS", "DONE_FILE", "Design", "FALLBACK_DIR", "MAX_RUNS", "Plan", "Study", "atomic_write_text",
-    "create_study", "d3_from_patterns", "estimate", "factorial", "load_study", "make_design",
+    "check_model_expresses", "create_study", "d3_from_patterns", "estimate", "factorial", "load_study", "make_design",
     "read_csv_design", "read_done", "read_feb_mesh", "validate",
 ]

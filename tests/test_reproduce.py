@@ -1,0 +1,81 @@
+"""The reproduction job (tonguepipe reproduce): its plan, its bad-input rule, and a small end-to-end run on
+the block volume of block_model.py (two cheap parts, the bundled solver, the report)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from block_model import block_anatomy, box_mesh
+
+from tonguepipe import cli
+from tonguepipe.reproduce.parts import BY_NAME, PARTS, select
+
+
+@pytest.fixture(scope="module")
+def block(tmp_path_factory):
+    from tonguepipe.anatomy.formats import write_anatomy
+    from tonguepipe.mesh.io import write_ascii
+
+    root = tmp_path_factory.mktemp("reproduce")
+    write_anatomy(block_anatomy(), root / "anatomy")
+    (root / "mesh").mkdir()
+    write_ascii(box_mesh(n=(4, 8, 3)), root / "mesh" / "mesh")
+    return root
+
+
+def _args(root, *extra):
+    return ["reproduce", "run", "--anatomy", str(root / "anatomy"), "--mesh", str(root / "mesh"),
+            "--out", str(root / "out"), *extra]
+
+
+def test_parts_cover_the_dissertation_studies_in_a_cheap_first_order():
+    names = [p.name for p in PARTS]
+    assert {"d1", "test", "d2", "d3", "single", "hydrostat", "abd-el-malek", "halle", "styloglossus", "d4", "d5",
+            "inverse"} == set(names)
+    assert names.index("d1") < names.index("single") < names.index("d4") < names.index("d2")
+    assert BY_NAME["d3"].needs == ("d1", "d2") and BY_NAME["halle"].model == "halle"
+    assert [p.name for p in select(large=False)] == [n for n in names if not BY_NAME[n].large]
+
+
+def test_dry_run_plans_every_part_and_writes_nothing(block, capsys):
+    assert cli.main(_args(block, "--dry-run")) == 0
+    out = capsys.readouterr().out
+    assert "d1" in out and " 127 " in out and "waiting for d1, d2" in out and "2186" in out
+    assert not (block / "out").exists()
+
+
+def test_a_design_the_model_cannot_express_stops_before_anything_runs(block, tmp_path, capsys):
+    from tonguepipe.deck.model_dir import build_model_dir
+
+    build_model_dir(block / "mesh", block / "anatomy", "symmetric", tmp_path / "plain")  # no --hyoid sets
+    code = cli.main(_args(block, "--parts", "styloglossus", "--model", f"symmetric-hyoid={tmp_path / 'plain'}"))
+    err = capsys.readouterr().err
+    assert code != 0 and "nothing was run" in err and "assign it with --hyoid" in err and err.count("\n") == 1
+    assert not (block / "out").exists()
+
+
+@pytest.mark.parametrize("extra, message", [(["--parts", "d9"], "unknown part 'd9'"),
+                                            (["--model", "nokey"], "--model 'nokey'"),
+                                            (["--model", "other=x"], "unknown model key")])
+def test_bad_options_are_one_line(block, capsys, extra, message):
+    assert cli.main(_args(block, *extra)) != 0
+    assert message in capsys.readouterr().err
+
+
+def test_a_part_runs_and_reports_and_resumes(block, capsys):
+    assert cli.main(_args(block, "--parts", "hydrostat")) == 0
+    out = block / "out"
+    job = json.loads((out / "job.json").read_text())
+    assert job["parts"]["hydrostat"]["state"] == "done" and job["parts"]["hydrostat"]["ok"] == 4
+    assert job["parts"]["d1"]["state"] == "not created" and job["parts"]["d1"]["pending"] == 127
+    md = (out / "report.md").read_text()
+    assert "## Hydrostat predictions" in md and "TV+VR: elongation" in md
+    assert "Not run yet (abd-el-malek: not created, 3 runs to go)" in md  # the parts not run say so
+    html = (out / "report.html").read_text()
+    assert html.startswith("<!doctype html>") and "src='http" not in html
+    measures = json.loads((out / "analyses.json").read_text())["measures"]["hydrostat"]
+    assert measures["labels"] == ["TV+VR", "SL+IL", "SL+TV", "IL+TV"] and all(measures["measures"])
+    capsys.readouterr()
+    assert cli.main(_args(block, "--parts", "hydrostat")) == 0  # resumes: nothing to run again
+    assert "hydrostat: 0 ok, 0 failed, 4 already done" in capsys.readouterr().out

@@ -1,0 +1,114 @@
+"""`tonguepipe reproduce`: the dissertation's studies on the validated mesh and the report beside its numbers
+(tonguepipe.reproduce). Resumable: rerun the same command after a kill and it does only what is missing.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import typer
+
+app = typer.Typer(help="Reproduce the dissertation's studies on the mesh selected by `validate mesh`, and report.",
+                  no_args_is_help=True)
+
+
+def _names(text: str | None) -> list[str] | None:
+    return [t.strip() for t in text.split(",") if t.strip()] if text else None
+
+
+def _models(items: list[str] | None) -> dict[str, Path]:
+    from tonguepipe.errors import ValidationError
+
+    out = {}
+    for item in items or []:
+        key, sep, path = item.partition("=")
+        if not sep or not key or not path:
+            raise ValidationError(f"--model {item!r}: give KEY=MODEL_DIR, e.g. halle=runs/model_halle")
+        out[key.strip()] = Path(path.strip())
+    return out
+
+
+def _options():
+    return {
+        "anatomy": typer.Option(Path("runs/phantom"), "--anatomy", help="anatomy folder (the models are assigned from it)"),
+        "out": typer.Option(Path("runs/reproduce"), "--out", help="reproduction folder"),
+        "meshval": typer.Option(Path("runs/meshval"), "--meshval", help="`validate mesh` folder: its selected mesh"),
+        "mesh": typer.Option(None, "--mesh", help="use this mesh instead of the validation's selection"),
+    }
+
+
+@app.command("run")
+def run_cmd(
+    anatomy: Path = _options()["anatomy"],
+    out: Path = _options()["out"],
+    meshval: Path = _options()["meshval"],
+    mesh: Path = _options()["mesh"],
+    parts: str = typer.Option(None, "--parts", help="only these parts (comma-separated), e.g. d1,test,single"),
+    skip: str = typer.Option(None, "--skip", help="leave these parts out"),
+    large: bool = typer.Option(True, "--large/--no-large", help="--no-large: leave out D2, D3 and D5"),
+    model: list[str] = typer.Option(None, "--model", help="KEY=MODEL_DIR: run KEY's parts on an existing model "
+                                    "(keys: symmetric, antisymmetric, symmetric-hyoid, halle)"),
+    jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes"),
+    backend: str = typer.Option("bundled", "--backend", help="bundled or febio"),
+    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
+    threads: int = typer.Option(1, "--threads", help="solver threads per worker"),
+    dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
+) -> None:
+    """Models, studies, runs, analyses and report, in dependency order; continues where it stopped."""
+    from tonguepipe.reproduce.job import format_state, reproduce
+
+    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
+                      skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend,
+                      timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
+    typer.echo(format_state(state, _per_run(meshval, state), jobs))
+
+
+def _per_run(meshval: Path | None, state: dict) -> float | None:
+    """Seconds per run on the selected mesh, from the mesh validation's SL runs (for the estimates)."""
+    from tonguepipe.errors import TonguepipeError
+    from tonguepipe.validation.meshval import read_result
+
+    if meshval is None:
+        return None
+    try:
+        result = read_result(meshval)
+    except TonguepipeError:
+        return None
+    for r in result["rows"]:
+        if r.get("mesh") == state.get("mesh") and "full" in r:
+            return r["full"].get("solver_wall_s")
+    return None
+
+
+@app.command("status")
+def status_cmd(
+    anatomy: Path = _options()["anatomy"],
+    out: Path = _options()["out"],
+    meshval: Path = _options()["meshval"],
+    mesh: Path = _options()["mesh"],
+    jobs: int = typer.Option(2, "--jobs", help="workers assumed by the time estimate"),
+) -> None:
+    """Each part's runs (ok, failed, pending) and the hours the pending runs need at the measured speed."""
+    from tonguepipe.reproduce.job import format_state, reproduce
+
+    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True)
+    typer.echo(format_state(state, _per_run(meshval, state), jobs))
+
+
+@app.command("report")
+def report_cmd(
+    anatomy: Path = _options()["anatomy"],
+    out: Path = _options()["out"],
+    meshval: Path = _options()["meshval"],
+    mesh: Path = _options()["mesh"],
+) -> None:
+    """Redo the analyses of what has finished and rewrite report.md / report.html (runs nothing)."""
+    from tonguepipe.reproduce.analyses import run_analyses
+    from tonguepipe.reproduce.job import Context, reproduce
+    from tonguepipe.reproduce.report import write_report
+
+    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True)
+    ctx = Context(out, anatomy, Path(state["mesh"]))
+    state["analyses"] = run_analyses(ctx, typer.echo)
+    md, html = write_report(ctx, state)
+    typer.echo(f"written: {md}, {html}")

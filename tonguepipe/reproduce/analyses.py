@@ -1,0 +1,119 @@
+"""The analyses of the reproduction, each run when its studies are finished (Chapter 5's through
+``tonguepipe.analysis.commands``, Chapter 6's posture measures and the inverse loop here).
+
+Where D2 has not run yet, the analyses that the dissertation does on D2 run on D1 instead and say so
+(``"on": "d1"``); the report marks those numbers as stand-ins.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+
+import numpy as np
+
+from tonguepipe.atomic import atomic_write_text
+from tonguepipe.errors import TonguepipeError
+
+from .measures import study_measures
+
+RESULT_FILE = "analyses.json"
+CHAPTER6_PARTS = ("single", "hydrostat", "abd-el-malek", "halle", "styloglossus", "inverse", "d1")
+
+
+def _try(results: dict, name: str, fn: Callable[[], dict], say) -> None:
+    try:
+        results[name] = {"ok": fn()}
+    except TonguepipeError as exc:
+        results[name] = {"error": str(exc)}
+        say(f"analysis {name}: {exc}")
+
+
+def single_muscle_pca(d1) -> dict:
+    """§6.1.3: PCA of the postures in which one muscle alone is active (a subset of D1)."""
+    from tonguepipe.analysis.extremes import single_muscle
+    from tonguepipe.analysis.pca import fit_pca
+    from tonguepipe.analysis.postures import load_postures
+
+    data = load_postures(str(d1))
+    m = single_muscle(data.activations, data.controls)
+    basis = fit_pca(data.X[m])
+    return {"n_runs": int(m.sum()), "explained": basis.explained.tolist(), "n_for_99": basis.n_for(0.99),
+            "n_for_100": basis.n_for(1.0 - 1e-9)}
+
+
+def inverse_comparison(ctx) -> dict:
+    """The inverse loop (Tables 6.1-6.2): each target, the predicted activations, and the re-simulated
+    posture's parameters in P1 and its distance from the target."""
+    from tonguepipe.analysis.postures import basis_of, load_postures
+
+    info = json.loads((ctx.out / "derived" / "inverse.json").read_text())
+    runs = load_postures(str(ctx.study_dir("inverse")))
+    ref = load_postures(str(ctx.study_dir("d1")), subset=runs.subset, mesh_hash=runs.mesh_hash)
+    basis = basis_of(ref, 7)
+    from tonguepipe.studies import load_study
+
+    labels = load_study(ctx.study_dir("inverse")).labels
+    by_id = {rid: i for i, rid in enumerate(runs.run_ids)}
+    ids = load_study(ctx.study_dir("inverse")).run_ids
+    from .derived import target_measures
+
+    out = {}
+    for label, rid in zip(labels, ids, strict=True):
+        t = info["targets"].get(label)
+        if t is None or rid not in by_id:
+            continue
+        X = runs.X[by_id[rid]]
+        achieved = basis.scores(X[None], 7)[0]
+        target_X = basis.posture(np.array(t["params"]))
+        rms = float(np.sqrt(((X - target_X).reshape(-1, 3) ** 2).sum(axis=1).mean()))
+        meas = float(target_measures(X[None], runs.rest)[t["measure"]][0])
+        out[label] = {**t, "achieved_params": achieved.tolist(), "rms_distance_mm": rms, "measure_achieved": meas}
+    return out
+
+
+def run_analyses(ctx, say) -> dict:
+    """Run every analysis whose inputs are finished; returns {name: {"ok": result} | {"error": msg}} and
+    writes it to ``<out>/analyses.json``."""
+    from tonguepipe.analysis import commands as A
+
+    def s(name):
+        return str(ctx.study_dir(name))
+
+    done = {n: ctx.complete(n) for n in ("d1", "d2", "test", "single", "d3", "d4", "d5", "inverse")}
+    fit = "d2" if done["d2"] else "d1"
+    res: dict = {"_complete": done, "_fit": fit}
+    test = s("test") if done["test"] else None
+    if done["d1"]:
+        _try(res, "pca d1", lambda: A.pca(s("d1"), against=s("d2") if done["d2"] else None), say)
+        _try(res, "regress d1", lambda: A.regress(s("d1"), against=s("d2") if done["d2"] else None, test=test), say)
+        _try(res, f"nets {fit}", lambda: A.nets(s(fit), test=test, basis=s("d1")), say)
+        _try(res, f"hull {fit}", lambda: A.hull(s(fit), against=s("d1") if fit == "d2" else None, test=test,
+                                                basis=s("d1")), say)
+        _try(res, f"extremes {fit}", lambda: A.extremes(s(fit), basis=s("d1"),
+                                                        against=s("single") if done["single"] else None), say)
+        _try(res, "single-muscle pca", lambda: single_muscle_pca(s("d1")), say)
+    if done["d2"]:
+        _try(res, "pca d2", lambda: A.pca(s("d2")), say)
+        _try(res, "regress d2", lambda: A.regress(s("d2"), test=test, basis=s("d1")), say)
+    if done["d3"]:
+        _try(res, "pca d3", lambda: A.pca(s("d3"), n_components=14), say)
+    if done["d4"]:
+        _try(res, "pca d4", lambda: A.pca(s("d4"), against=s("d5") if done["d5"] else None), say)
+        _try(res, "regress d4", lambda: A.regress(s("d4"), against=s("d5") if done["d5"] else None), say)
+    if done["d2"] and done["d5"]:
+        _try(res, "regress d2 vs d5", lambda: A.regress(s("d2"), basis=s("d1"), compare=s("d5"),
+                                                        out=ctx.out / "analyses" / "hemiplegia"), say)
+    if done["inverse"] and done["d1"]:
+        _try(res, "inverse loop", lambda: inverse_comparison(ctx), say)
+    measures = {}
+    for part in CHAPTER6_PARTS:
+        if (ctx.study_dir(part) / "results.h5").is_file():
+            try:
+                labels, rows, status = study_measures(ctx.study_dir(part))
+                measures[part] = {"labels": labels, "measures": rows, "status": status}
+            except TonguepipeError as exc:
+                measures[part] = {"error": str(exc)}
+    res["measures"] = measures
+    atomic_write_text(ctx.out / RESULT_FILE, json.dumps(res, indent=1, default=float) + "\n")
+    return res

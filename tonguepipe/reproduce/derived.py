@@ -1,0 +1,147 @@
+"""Designs that the reproduction makes itself, as design CSVs for ``tonguepipe.studies`` (design ``csv``).
+
+Each builder takes the model's controls and the folders of the finished studies it needs, and returns
+(CSV text, notes): the notes are kept in ``<out>/derived/<part>.json`` for the report.
+
+* :func:`styloglossus_csv` (§6.1.1, Fig. 6.22): jaw and hyoid shifted {0, 5, 10} mm anterior and inferior,
+  then SG at {0, 0.35, 0.7} MPa (the shifted rest postures included, so SG's own effect after each shift
+  is a difference of two runs);
+* :func:`d3_csv` (§5.5): the 14 activation patterns at the extremes of D2 *projected on D1's basis P1*
+  (Table 5.7's rule), every left × right pair plus each pattern on one side only: 224 rows;
+* :func:`inverse_csv` (§6.2.2, Tables 6.1-6.2, Figs. 6.39-6.40): target postures chosen inside D2's range
+  in P1, the activations a 20-7 network trained on D2 predicts for them, to be re-simulated.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+from pathlib import Path
+
+import numpy as np
+
+from tonguepipe.errors import ValidationError
+
+FULL = 0.35
+#: §6.1.1: the jaw/hyoid shifts (mm, applied as (0, s, -s)) and the SG levels (MPa) of Fig. 6.22.
+SG_SHIFTS = (0.0, 5.0, 10.0)
+SG_LEVELS = (0.0, 0.35, 0.7)
+#: How far from D2's centre (in P1) towards the most extreme D2 posture an inverse-loop target lies: a
+#: linear measure is largest over the convex hull at one of its vertices (a D2 run), so the target is
+#: taken just inside the hull, where no run sits.
+TARGET_FRACTION = 0.9
+
+
+def design_csv(controls, rows: list[tuple[str, float | None, dict[str, float]]]) -> str:
+    """A design CSV: label, shift_mm, then one column per control (MPa)."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(["label", "shift_mm", *controls])
+    for label, shift, levels in rows:
+        w.writerow([label, "" if shift is None else repr(float(shift)),
+                    *(repr(float(levels.get(c, 0.0))) for c in controls)])
+    return buf.getvalue()
+
+
+def styloglossus_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
+    if "SG" not in controls:
+        raise ValidationError(f"styloglossus part: the model has no SG control ({', '.join(controls)})")
+    rows = []
+    for shift in SG_SHIFTS:
+        for level in SG_LEVELS:
+            if shift == 0 and level == 0:
+                continue  # the rest posture
+            rows.append((f"SG {level:g} MPa, shift {shift:g} mm", shift or None, {"SG": level}))
+    return design_csv(controls, rows), {"shifts_mm": SG_SHIFTS, "levels_mpa": SG_LEVELS}
+
+
+def d3_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
+    from tonguepipe.analysis.extremes import extreme_patterns
+    from tonguepipe.studies import d3_from_patterns
+
+    found = extreme_patterns(str(studies["d2"]), n_components=7, basis=str(studies["d1"]))
+    P = np.array([a for _, _, a in found])
+    tags = [f"{p} {side}" for p, side, _ in found]
+    design = d3_from_patterns(list(controls), P, tags)
+    rows = [(design.labels[i], None, design.row_levels(i)) for i in range(design.n_runs)]
+    distinct = len({tuple(np.round(r, 6)) for r in P})
+    return design_csv(controls, rows), {"patterns": {t: p.tolist() for t, p in zip(tags, P, strict=True)},
+                                        "distinct_patterns": distinct}
+
+
+# ------------------------------------------------------------------------------------------ inverse loop
+
+
+def _tip_and_body(subset_points: np.ndarray) -> tuple[int, np.ndarray, np.ndarray, np.ndarray]:
+    """In a surface subset (n, 3): the front-most node, the middle-third body nodes, and their dorsal
+    medial and lateral nodes (as in :mod:`.measures`)."""
+    y = subset_points[:, 1]
+    tip = int(np.argmax(y))
+    y0, y1 = y.min(), y.max()
+    body = np.flatnonzero((y > y0 + (y1 - y0) / 3) & (y < y0 + 2 * (y1 - y0) / 3))
+    B = subset_points[body]
+    xm, half = 0.5 * (B[:, 0].min() + B[:, 0].max()), 0.5 * np.ptp(B[:, 0])
+    upper = B[:, 2] > np.median(B[:, 2])
+    off = np.abs(B[:, 0] - xm) / half
+    return tip, body, body[upper & (off < 0.2)], body[upper & (off > 0.5) & (off < 0.8)]
+
+
+def target_measures(X: np.ndarray, rest: np.ndarray) -> dict[str, np.ndarray]:
+    """Per posture (rows of X, the stacked subset coordinates): the measures the targets maximise, as
+    changes from ``rest``: tip forward (elongation), tip up, tip forward with the tip not lowered, minus
+    the length (shortening), and the groove (Abd-El-Malek's preparatory stage)."""
+    R = rest.reshape(-1, 3)
+    tip, body, medial, lateral = _tip_and_body(R)
+    P = X.reshape(len(X), -1, 3)
+    U = P - R
+    length = P[:, :, 1].max(axis=1) - P[:, :, 1].min(axis=1)
+    groove = P[:, lateral, 2].mean(axis=1) - P[:, medial, 2].mean(axis=1)
+    rest_groove = R[lateral, 2].mean() - R[medial, 2].mean()
+    return {"tip_forward": U[:, tip, 1], "tip_up": U[:, tip, 2],
+            "minus_length": -(length - (R[:, 1].max() - R[:, 1].min())), "groove": groove - rest_groove}
+
+
+#: name -> (the measure maximised, a constraint (measure, lower bound) or None, description)
+INVERSE_TARGETS = {
+    "a": ("tip_forward", None, "maximum elongation"),
+    "b": ("tip_forward", ("tip_up", 0.0), "maximum elongation without tongue-tip lowering"),
+    "c": ("minus_length", None, "maximum shortening"),
+    "d": ("tip_up", None, "maximum upward bending"),
+    "prep": ("groove", None, "Abd-El-Malek's preparatory stage: lowered medial, raised lateral surface"),
+}
+
+
+def inverse_targets(d2: Path, d1: Path, *, seed: int = 0) -> dict:
+    """Target postures in P1 (D1's basis, 7 parameters), inside D2's range, and the activations that a
+    20-7 network trained on D2 (parameters -> activations, §5.3.2.2) predicts for them."""
+    from tonguepipe.analysis.nets import BACKWARD_HIDDEN, train_net
+    from tonguepipe.analysis.postures import basis_of, load_postures
+
+    data = load_postures(str(d2))
+    basis = basis_of(load_postures(str(d1), subset=data.subset, mesh_hash=data.mesh_hash), 7)
+    S = basis.scores(data.X, 7)
+    centre = S.mean(axis=0)
+    meas = target_measures(data.X, data.rest)
+    net = train_net(S, data.activations, BACKWARD_HIDDEN, seed=seed, restarts=5, max_iter=3000)
+    out = {}
+    for name, (key, constraint, text) in INVERSE_TARGETS.items():
+        ok = np.ones(len(S), bool) if constraint is None else meas[constraint[0]] >= constraint[1]
+        if not ok.any():
+            continue
+        best = int(np.flatnonzero(ok)[np.argmax(meas[key][ok])])
+        target = centre + TARGET_FRACTION * (S[best] - centre)
+        X_t = basis.posture(target)[None]
+        acts = np.clip(net.predict(target[None])[0], 0.0, FULL)
+        out[name] = {"description": text, "measure": key, "params": target.tolist(),
+                     "measure_target": float(target_measures(X_t, data.rest)[key][0]),
+                     "nearest_run": str(data.run_ids[best]), "activations": acts.tolist()}
+    return {"controls": list(data.controls), "targets": out, "fraction": TARGET_FRACTION,
+            "network": {"hidden": list(BACKWARD_HIDDEN), "seed": net.seed, "epochs": net.n_iter}}
+
+
+def inverse_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
+    info = inverse_targets(studies["d2"], studies["d1"])
+    if list(info["controls"]) != list(controls):
+        raise ValidationError(f"inverse part: D2's controls {info['controls']} are not the model's {controls}")
+    rows = [(name, None, dict(zip(controls, t["activations"], strict=True))) for name, t in info["targets"].items()]
+    return design_csv(controls, rows), info
