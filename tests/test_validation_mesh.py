@@ -103,3 +103,20 @@ def test_validate_mesh_bad_input_is_one_line(tiny_series, capsys, monkeypatch, e
     err = capsys.readouterr().err
     assert code != 0 and message in err and err.count("\n") == 1
     assert not (tiny_series / "bad").exists()  # nothing started
+
+
+def test_laminae_check_counts_populated_laminae_and_judges_thickness(tiny_series):
+    from tonguepipe.anatomy.formats import read_anatomy
+    from tonguepipe.assign import assign_properties, load_scheme
+    from tonguepipe.mesh.io import read_mesh
+    from tonguepipe.validation.laminae import MIN_THICKNESS_OVER_EDGE, lamina_stats
+
+    mesh = read_mesh(tiny_series / "fine" / "mesh")
+    anatomy = read_anatomy(tiny_series / "anatomy")
+    rows = [lamina_stats(assign_properties(anatomy, mesh, load_scheme("symmetric"), n_laminae=n), mesh, n)
+            for n in (4, 100)]
+    few, many = rows
+    assert few["laminae_with_elements"] == 4 and few["thickness_over_edge"] > many["thickness_over_edge"]
+    assert few["carries"] == (few["thickness_over_edge"] >= MIN_THICKNESS_OVER_EDGE)
+    assert not many["carries"]  # 100 laminae on a 4 mm mesh of a 40 mm block: far thinner than an element
+    assert many["laminae_with_elements"] <= 100

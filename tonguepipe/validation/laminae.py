@@ -5,8 +5,13 @@ practical mesh densities … it was possible to specify only 100". For each mesh
 cuts the TV region into N laminae along its centre line (§4.6, SPEC §3); this check reports the lamina
 thickness against the mesh's element size, how many laminae actually receive elements, how many
 elements the thinnest-populated ones get, and whether transversus and verticalis still split the region
-about evenly. A lamina is *resolved* when it holds at least ``MIN_ELEMENTS`` elements; a mesh carries N
-laminae when every one of them is resolved. No solve is needed.
+about evenly. A lamina is *populated* when it holds at least ``MIN_ELEMENTS`` elements. A mesh *carries* N
+laminae when every lamina is populated and a lamina is at least ``MIN_THICKNESS_OVER_EDGE`` of the mean
+element edge thick: thinner laminae still receive elements (each element takes the lamina of its centre),
+but the TV/VR pattern is then set by where the centres happen to fall, not by the laminae. The ratio 0.5
+is our choice where the dissertation judged by eye; it reproduces its finding on the phantom's 46k-node
+mesh (mean edge 1.51 mm): N = 100 (0.80 mm laminae, ratio 0.53) is carried, N = 200 (0.40 mm, 0.27) is
+not. No solve is needed.
 """
 
 from __future__ import annotations
@@ -20,7 +25,8 @@ import numpy as np
 from tonguepipe.atomic import atomic_write_text
 
 DEFAULT_COUNTS = (20, 100, 200)
-MIN_ELEMENTS = 2  # elements a lamina needs to count as represented by the mesh
+MIN_ELEMENTS = 2  # elements a lamina needs to count as populated
+MIN_THICKNESS_OVER_EDGE = 0.5  # lamina thickness / mean element edge below which the laminae alias
 
 
 def lamina_stats(assignment, mesh, n_laminae: int) -> dict:
@@ -39,7 +45,7 @@ def lamina_stats(assignment, mesh, n_laminae: int) -> dict:
     h = float(edges.mean())
     vol = assignment.volume
     v_tv, v_vr = float(vol[assignment.tissue == tv].sum()), float(vol[assignment.tissue == vr].sum())
-    resolved = int((counts >= MIN_ELEMENTS).sum())
+    populated = int((counts >= MIN_ELEMENTS).sum())
     return {
         "nodes": int(mesh.n_nodes),
         "laminae": int(n_laminae),
@@ -47,11 +53,11 @@ def lamina_stats(assignment, mesh, n_laminae: int) -> dict:
         "mean_edge_mm": h,
         "thickness_over_edge": float(thickness / h),
         "laminae_with_elements": int((counts > 0).sum()),
-        "laminae_resolved": resolved,
+        "laminae_populated": populated,
         "min_elements": int(counts.min()),
         "median_elements": float(np.median(counts)),
         "tv_vr_volume_ratio": v_tv / v_vr if v_vr else float("nan"),
-        "carries": resolved == n_laminae,
+        "carries": populated == n_laminae and thickness / h >= MIN_THICKNESS_OVER_EDGE,
     }
 
 
@@ -74,13 +80,14 @@ def check_laminae(meshes: Sequence[str | os.PathLike], anatomy_dir: str | os.Pat
     return rows
 
 
-HEADER = ("| mesh nodes | N | lamina mm | mean edge mm | thickness/edge | with elements | resolved (≥ "
-          f"{MIN_ELEMENTS}) | min / median elements | TV:VR volume | carries N |")
+HEADER = ("| mesh nodes | N | lamina mm | mean edge mm | thickness/edge | with elements | populated (≥ "
+          f"{MIN_ELEMENTS}) | min / median elements | TV:VR volume | carries N (thickness/edge ≥ "
+          f"{MIN_THICKNESS_OVER_EDGE}) |")
 
 
 def format_row(r: dict) -> str:
     return (f"| {r['nodes']} | {r['laminae']} | {r['lamina_thickness_mm']:.2f} | {r['mean_edge_mm']:.2f} | "
-            f"{r['thickness_over_edge']:.2f} | {r['laminae_with_elements']} | {r['laminae_resolved']} | "
+            f"{r['thickness_over_edge']:.2f} | {r['laminae_with_elements']} | {r['laminae_populated']} | "
             f"{r['min_elements']} / {r['median_elements']:.0f} | {r['tv_vr_volume_ratio']:.2f} | "
             f"{'yes' if r['carries'] else 'no'} |")
 

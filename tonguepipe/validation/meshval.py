@@ -322,7 +322,7 @@ TABLE_COLUMNS = (
     "nodes", "elements", "SL volume mm3", "tip x", "tip y", "tip z",
     "full ux", "full uy", "full uz", "half ux", "half uy", "half uz",
     "full vm MPa", "half vm MPa", "box elements", "box mm3",
-    "full J min", "full J max", "full dV %", "full vm peak MPa", "within tol", "selected",
+    "full J min*", "full J max*", "full dV %", "full vm peak* MPa", "within tol", "selected",
 )
 
 
@@ -350,7 +350,7 @@ def table_rows(result: dict) -> list[list[str]]:
             u(full, 0), u(full, 1), u(full, 2), u(half, 0), u(half, 1), u(half, 2),
             g(full, "box_vm_mean", "{:.5f}"), g(half, "box_vm_mean", "{:.5f}"),
             f"{r['box_elements']}", f"{r['box_volume_mm3']:.2f}",
-            g(diag, "j_min", "{:.4f}"), g(diag, "j_max", "{:.4f}"),
+            g(diag, "j_min_free", "{:.4f}"), g(diag, "j_max_free", "{:.4f}"),
             "" if "volume_change" not in diag else f"{100 * diag['volume_change']:+.4f}",
             g(diag, "vm_peak", "{:.4f}"),
             "/".join("" if t is None else ("yes" if t else "no") for t in tol),
@@ -367,7 +367,8 @@ def format_markdown(result: dict) -> str:
     lines += [
         "",
         f"Tolerances (§4.8, of the finest mesh's front-most-node displacement): full {tol['full']} mm, "
-        f"half {tol['half']} mm (x, y, z); 'within tol' is full/half.",
+        f"half {tol['half']} mm (x, y, z); 'within tol' is full/half. * over the elements that touch no "
+        "fixed node (the clamps' own values are in meshval.json); dV: the whole mesh's volume change.",
         "Selected (the coarsest mesh from which on every finer mesh is within both): "
         + (f"{sel['nodes']} nodes ({sel['folder']})" if sel else "none yet (fewer than two meshes finished)"),
     ]
