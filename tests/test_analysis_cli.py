@@ -195,6 +195,29 @@ def test_the_report_is_one_file_that_links_nothing_outside(studies):
         assert f"<img alt='{alt}' src='data:image/png;base64," in html
 
 
+def test_every_analyse_command_prints_its_result_as_json(studies, capsys):
+    import json
+
+    runs = [("pca", ["--against", studies["D2"], "-k", "2"], "explained"),
+            ("regress", ["--test", studies["test"], "-k", "2"], "forward"),
+            ("nets", ["-k", "2", "--restarts", "1"], "validation_scores"),
+            ("hull", ["--test", studies["test"], "-k", "2", "--method", "lp"], "sets"),
+            ("extremes", ["-k", "2"], "patterns")]
+    for cmd, extra, key in runs:
+        assert main(["analyse", cmd, studies["D1"], *extra, "--no-figures", "--json"]) == 0, cmd
+        doc = json.loads(capsys.readouterr().out)
+        assert key in doc and doc["out"], cmd
+    assert main(["analyse", "report", studies["D1"], "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["html"].endswith("report.html")
+
+
+def test_long_analyse_steps_show_their_stages_on_a_terminal(studies, capsys, monkeypatch):
+    monkeypatch.setenv("FORCE_COLOR", "1")  # progress is drawn on a terminal only; rich takes this as one
+    assert main(["analyse", "hull", studies["D1"], "--test", studies["test"], "-k", "2", "--no-figures"]) == 0
+    err = capsys.readouterr().err
+    assert "analyse hull: hull test of 30 points (auto) (" in err and "postures (" in err
+
+
 def test_failed_runs_are_excluded_and_counted(studies, capsys):
     r = commands.pca(studies["D1f"], n_components=7, figures=False)
     assert r["n_used"] == 12 and r["excluded"] == {"failed": 2, "pending": 1}

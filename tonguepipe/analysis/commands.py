@@ -270,7 +270,9 @@ def nets(study_dir, *, test=None, basis=None, n_components: int = DEFAULT_COMPON
     out_dir = _out_dir(data, out)
     P = _projected(pbasis, data, n_components)
     all_sets = {data.study: (data.activations, P), **sets}
+    log.info("training the 7-7-7 network (%d seeds)", restarts)
     fwd = train_net(data.activations, P, FORWARD_HIDDEN, seed=seed, restarts=restarts, max_iter=max_iter)
+    log.info("training the 20-7 network (%d seeds)", restarts)
     bwd = train_net(P, data.activations, BACKWARD_HIDDEN, seed=seed, restarts=restarts, max_iter=max_iter)
     params = _params(n_components)
     names = list(all_sets)
@@ -331,6 +333,7 @@ def hull(study_dir, *, against=None, test=None, basis=None, n_components: int = 
         o = load_postures(st, subset=data.subset, mesh_hash=data.mesh_hash)
         Q = basis.scores(o.X, n_components)
         inb = hull_mod.in_box(S, Q)
+        log.info("hull test of %d points (%s)", len(Q), method)
         inh = hull_mod.in_hull(S, Q, method=method)
         rows.append([o.study, o.n_ok, int(inb.sum()), int(inh.sum()), int((inb & ~inh).sum())])
         result_sets[o.study] = {"n": o.n_ok, "in_box": int(inb.sum()), "in_hull": int(inh.sum()),

@@ -21,6 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import AnalysisError
+from tonguepipe.layout.study import StudyDir
 
 from .pca import PCABasis, fit_pca, stack_postures
 from .subset import TARGET_FACES, SurfaceSubset, surface_subset
@@ -85,6 +86,7 @@ def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset
                     return SurfaceSubset(node_ids=z["node_ids"].astype(np.int64), faces=z["faces"].astype(np.int64))
         except (OSError, KeyError, ValueError):
             log.warning("ignoring unreadable surface-subset cache %s", cache)
+    log.info("surface subset of the mesh (decimation, once per mesh)")
     sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
     if cache is not None:
         cache.parent.mkdir(parents=True, exist_ok=True)
@@ -111,7 +113,7 @@ def _open(study_or_results):
         folder, h5 = p.parent, p
     else:
         folder = study_path(study_or_results)
-        h5 = folder / "results.h5"
+        h5 = StudyDir(folder).store
     if not h5.is_file():
         raise AnalysisError(f"{study_or_results}: no results store at {h5}")
     return open_results(h5), folder, True
@@ -148,6 +150,7 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
         idx = np.flatnonzero(ok)
         if idx.size == 0:
             raise AnalysisError(f"{name}: no completed runs (of {status.size}) to analyse")
+        log.info("%s: reading %d postures", name, idx.size)
         disp = np.asarray(res.displacements(runs=idx, nodes=subset.node_ids), dtype=np.float64)
         ref = points[subset.node_ids]
         X = stack_postures(ref, disp)
@@ -171,7 +174,7 @@ def _run_ids(res, folder: Path | None, n: int) -> np.ndarray:
         v = getattr(res, attr, None)
         if v is not None and len(v) == n:
             return np.asarray(v).astype(str)
-    path = getattr(res, "path", None) or (folder / "results.h5" if folder is not None else None)
+    path = getattr(res, "path", None) or (StudyDir(folder).store if folder is not None else None)
     if path is not None and Path(path).is_file():
         import h5py
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import typer
 
+from .output import echo_json
+
 
 def register(app: typer.Typer) -> None:
     """Add the `harvest` command to the main app."""
@@ -16,11 +18,30 @@ def register(app: typer.Typer) -> None:
                                           "move to final.npz, the store's source for --rebuild)"),
         no_compress: bool = typer.Option(False, "--no-compress", help="leave the logs as they are"),
         quiet: bool = typer.Option(False, "--quiet", "-q"),
+        json_out: bool = typer.Option(False, "--json", help="print the counts as JSON"),
     ) -> None:
-        """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run)."""
+        """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run).
+
+        Rows follow their run folders: a redone run is harvested again. A damaged store is rebuilt from the
+        run folders (as --rebuild does), into a temporary file that replaces it once complete.
+        """
         from tonguepipe.harvest import harvest_study
 
         counts = harvest_study(name, rebuild=rebuild, compress=not no_compress, strip_records=not keep_records)
-        if not quiet:
-            typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
-                       f"{counts['failed']} failed, {counts['pending']} pending")
+        if json_out:
+            echo_json(counts)
+        else:
+            print_counts(counts, quiet)
+
+
+def print_counts(counts: dict, quiet: bool) -> None:
+    """What a harvest did, in two lines at most (the rebuild reason, then the counts)."""
+    if counts["rebuilt"] and counts["rebuilt"] != "asked for":
+        typer.echo(f"rebuilt the store from the run folders: {counts['rebuilt']}", err=True)
+    if quiet:
+        return
+    extra = "".join([f", {counts['unreadable']} failed to harvest (unreadable files; rerun them with "
+                     "`tonguepipe study run`)" if counts["unreadable"] else "",
+                     f", {counts['busy']} being solved now" if counts["busy"] else ""])
+    typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
+               f"{counts['failed']} failed, {counts['pending']} pending{extra}")
