@@ -31,7 +31,7 @@ def test_single_muscles_move_the_tongue_as_in_section_6_1(tmp_path):
     harvest_study(st.folder)
     with open_results(st.folder) as r:
         assert r.ok.all()
-        tip = r.displacements(nodes=[int(st.model["tip_node"])])[:, 0, :]
+        tip = r.displacements(nodes=[int(st.model.tip_node)])[:, 0, :]
     u = dict(zip(st.labels, tip, strict=True))  # muscle -> (ux, uy, uz) of the front-most node, mm
     size = {m: float(np.linalg.norm(v)) for m, v in u.items()}
     assert u["GG"][1] > 1 and u["GG"][2] < -1  # forward and downward
