@@ -72,6 +72,12 @@ def inverse_comparison(ctx) -> dict:
     return out
 
 
+def _parts():
+    from .parts import PARTS
+
+    return PARTS
+
+
 def run_analyses(ctx, say) -> dict:
     """Run every analysis whose inputs are finished; returns {name: {"ok": result} | {"error": msg}} and
     writes it to ``<out>/analyses.json``."""
@@ -90,8 +96,8 @@ def run_analyses(ctx, say) -> dict:
         _try(res, f"nets {fit}", lambda: A.nets(s(fit), test=test, basis=s("d1")), say)
         _try(res, f"hull {fit}", lambda: A.hull(s(fit), against=s("d1") if fit == "d2" else None, test=test,
                                                 basis=s("d1")), say)
-        _try(res, f"extremes {fit}", lambda: A.extremes(s(fit), basis=s("d1"),
-                                                        against=s("single") if done["single"] else None), say)
+        # Fig. 6.35 compares the symmetric single-muscle postures (those of D1) with the full design's.
+        _try(res, f"extremes {fit}", lambda: A.extremes(s(fit), basis=s("d1")), say)
         _try(res, "single-muscle pca", lambda: single_muscle_pca(s("d1")), say)
     if done["d2"]:
         _try(res, "pca d2", lambda: A.pca(s("d2")), say)
@@ -115,5 +121,18 @@ def run_analyses(ctx, say) -> dict:
             except TonguepipeError as exc:
                 measures[part] = {"error": str(exc)}
     res["measures"] = measures
+    from tonguepipe.validation.diagnostics import FILE, study_diagnostics, summary, write_diagnostics
+
+    diags = {}
+    for part in sorted(p.name for p in _parts()):
+        folder = ctx.study_dir(part)
+        if (folder / "results.h5").is_file():
+            try:
+                if not (folder / FILE).is_file():
+                    write_diagnostics(folder)
+                diags[part] = summary(study_diagnostics(folder))
+            except TonguepipeError as exc:
+                diags[part] = {"error": str(exc)}
+    res["diagnostics"] = diags
     atomic_write_text(ctx.out / RESULT_FILE, json.dumps(res, indent=1, default=float) + "\n")
     return res

@@ -48,6 +48,16 @@ def _figure(ctx, src: Path, name: str, caption: str) -> list[str]:
     return [f"![{caption}]({FIG_DIR}/{name})", ""]
 
 
+def _reason(ctx) -> str:
+    """The one-line reason for a difference: the anatomy, and the mesh when it is not the working density."""
+    for key in ("symmetric", "antisymmetric"):
+        mj = ctx.model_dir(key) / "model.json"
+        if mj.is_file():
+            n = json.loads(mj.read_text())["n_nodes"]
+            return f"{ANATOMY}; mesh of {n:,} nodes (the dissertation's: 46,490)"
+    return ANATOMY
+
+
 def _ok(analyses: dict, name: str) -> dict | None:
     entry = analyses.get(name) or {}
     return entry.get("ok")
@@ -149,9 +159,9 @@ def section_pca(ctx, state: dict, an: dict) -> list[str]:
                      f"{diss['p1']} / {diss['first3']} / {diss['first7']} (Δ {diffs})", diss["n99"],
                      "" if res["n_for_99"] == diss["n99"] else reason])
 
-    row("D1 on P1", d1, T.PCA["D1 on P1"], ANATOMY)
-    row("D2 on P2", d2, T.PCA["D2 on P2"], ANATOMY)
-    row("D2 on P1", (d1 or {}).get("against"), T.PCA["D2 on P1"], ANATOMY)
+    row("D1 on P1", d1, T.PCA["D1 on P1"], _reason(ctx))
+    row("D2 on P2", d2, T.PCA["D2 on P2"], _reason(ctx))
+    row("D2 on P1", (d1 or {}).get("against"), T.PCA["D2 on P1"], _reason(ctx))
     lines += _table(["set", "p1 %", "first 3 %", "first 7 %", "for 99 %", "dissertation p1 / 3 / 7 %",
                      "diss. for 99 %", "reason / pending"], rows)
     if d1 and d1.get("against"):
@@ -220,9 +230,9 @@ def section_regressions(ctx, state: dict, an: dict) -> list[str]:
                      for n in res["sets"] if n == w or n.startswith(w)]
             if avail:
                 lines += _r2_table(title + " (partial)", list(names), res[key], [a[1] for a in avail], diss,
-                                   [a[2] for a in avail], ANATOMY, pend)
+                                   [a[2] for a in avail], _reason(ctx), pend)
                 continue
-        lines += _r2_table(title, list(names), r[key] if r else None, found, diss, dsets, ANATOMY, pend)
+        lines += _r2_table(title, list(names), r[key] if r else None, found, diss, dsets, _reason(ctx), pend)
     return lines
 
 
@@ -242,7 +252,7 @@ def section_extremes(ctx, state: dict, an: dict) -> list[str]:
         rows.append([f"{p} {side}", " ".join(f"{a:g}" for a in acts), " ".join(f"{b:g}" for b in d), f"{same}/7"])
     lines += _table(["", "ours GG HG SG TV VR SL IL", "dissertation", "equal"], rows)
     lines += [f"{equal} of 98 entries equal the dissertation's (a PCA sign is arbitrary, so a min and a max may "
-              f"swap). Reason for the rest: {ANATOMY}.", ""]
+              f"swap). Reason for the rest: {_reason(ctx)}.", ""]
     d3 = _ok(an, "pca d3")
     if d3:
         lines += [f"D3 (224 rows): {d3['n_for_99']} components for > 99 % (dissertation: {T.D3_N99}).", ""]
@@ -336,18 +346,25 @@ def section_styloglossus(ctx, state: dict, an: dict) -> list[str]:
         for level in SG_LEVELS[1:]:
             u = U.get(f"SG {level:g} MPa, shift {shift:g} mm")
             if u is None or (shift and base is None):
+                rows.append([f"{shift:g} mm", f"{level:g} MPa", "run failed", ""])
                 continue
             d = u - (base if base is not None else 0.0)
             rms = float(np.sqrt((np.linalg.norm(d[surf], axis=1) ** 2).mean()))
             effect[(shift, level)] = rms
             rows.append([f"{shift:g} mm", f"{level:g} MPa", f"{rms:.3f}", f"{np.linalg.norm(d[tip]):.3f}"])
     lines += _table(["jaw/hyoid shift", "SG", "SG's own effect: surface rms (mm)", "at the tip (mm)"], rows)
-    grows_shift = all(effect.get((b, lv), 0) > effect.get((a, lv), np.inf) for lv in SG_LEVELS[1:]
-                      for a, b in ((0.0, 5.0), (5.0, 10.0)))
-    grows_level = all(effect.get((s, 0.7), 0) > effect.get((s, 0.35), np.inf) for s in SG_SHIFTS)
+
+    def verdict(pairs):
+        have = [(a, b) for a, b in pairs if a in effect and b in effect]
+        if not have:
+            return "– (runs failed)"
+        ok = all(effect[b] > effect[a] for a, b in have)
+        return ("✓" if ok else "✗") + ("" if len(have) == len(pairs) else f" ({len(have)} of {len(pairs)} pairs ran)")
+
+    by_shift = [((a, lv), (b, lv)) for lv in SG_LEVELS[1:] for a, b in ((0.0, 5.0), (5.0, 10.0))]
+    by_level = [((sh, 0.35), (sh, 0.7)) for sh in SG_SHIFTS]
     lines += [f"Dissertation: SG has a greater effect after the 5 mm shift, more after 10 mm, and more at 0.7 than "
-              f"at 0.35 MPa. Ours: grows with the shift {'✓' if grows_shift else '✗'}, with the level "
-              f"{'✓' if grows_level else '✗'}.", ""]
+              f"at 0.35 MPa. Ours: grows with the shift {verdict(by_shift)}; with the level {verdict(by_level)}.", ""]
     return lines
 
 
@@ -468,7 +485,7 @@ def section_hemiplegia(ctx, state: dict, an: dict) -> list[str]:
     for title, key, names, diss in (("Table 6.4: activations -> P4 parameters, fitted on D4", "forward", T.PARAMS, T.TABLE_6_4),
                                     ("Table 6.5: P4 parameters -> activations, fitted on D4", "backward", T.MUSCLES, T.TABLE_6_5)):
         if rd4 is None:
-            lines += _r2_table(title, list(names), None, [], diss, list(diss), ANATOMY, _pending(state, "d4"))
+            lines += _r2_table(title, list(names), None, [], diss, list(diss), _reason(ctx), _pending(state, "d4"))
             continue
         sets = rd4["sets"]
         pairs = [(sets[0], "D4")] + [(s, "D5 - D4") for s in sets[1:] if "−" in s]
@@ -476,13 +493,33 @@ def section_hemiplegia(ctx, state: dict, an: dict) -> list[str]:
         if key == "backward":  # D4's controls are the 14 sided ones; the left side carries the activation
             idx = [rd4["controls"].index(c) for c in rd4["controls"] if c.endswith("_L")]
             vals = {s: [v[k] for k in idx] for s, v in vals.items()}
-        lines += _r2_table(title, list(names), vals, [p[0] for p in pairs], diss, [p[1] for p in pairs], ANATOMY, pend)
+        lines += _r2_table(title, list(names), vals, [p[0] for p in pairs], diss, [p[1] for p in pairs], _reason(ctx), pend)
     if _ok(an, "regress d2 vs d5"):
         out = Path(_ok(an, "regress d2 vs d5")["out"])
         for j in (1, 2, 3):
             lines += _figure(ctx, out / f"regress_coef_p{j}.png", f"hemiplegia-coef-p{j}.png",
                              f"normal against hemiplegic contributions to p{j} (Figs. 6.149-6.151)")
     return lines
+
+
+def section_diagnostics(ctx, state: dict, an: dict) -> list[str]:
+    lines = ["## Solid-mechanics diagnostics of the runs", ""]
+    diags = an.get("diagnostics") or {}
+    if not diags:
+        return lines + ["No finished study yet.", ""]
+    rows = []
+    for part, d in diags.items():
+        if "error" in d:
+            rows.append([part, d["error"], "", "", "", ""])
+        elif d.get("runs"):
+            rows.append([part, _f(d["runs"]), f"{d['j_min_free']:.4f}", f"{d['j_max_free']:.4f}",
+                         f"{100 * d['max_abs_volume_change']:.4f}", f"{d['j_min']:.4f}"])
+    lines += _table(["part", "ok runs", "lowest J min*", "highest J max*", "largest abs. ΔV %",
+                     "lowest J min, clamps too"],
+                    rows)
+    return lines + ["* over the elements that touch no fixed node. Per run: `studies/<part>/diagnostics.csv` "
+                    "(`tonguepipe.validation.diagnostics`); peak von Mises stresses are there where a study "
+                    "records stresses (the mesh validation's do).", ""]
 
 
 def write_report(ctx, state: dict) -> tuple[Path, Path]:
@@ -492,7 +529,8 @@ def write_report(ctx, state: dict) -> tuple[Path, Path]:
     an = state.get("analyses") or {}
     lines = section_provenance(ctx, state) + section_mesh(ctx, state)
     for section in (section_pca, section_regressions, section_extremes, section_single, section_styloglossus,
-                    section_hydrostat, section_abd, section_halle, section_intrinsic, section_hemiplegia):
+                    section_hydrostat, section_abd, section_halle, section_intrinsic, section_hemiplegia,
+                    section_diagnostics):
         if section is section_styloglossus and not (ctx.study_dir("styloglossus") / "results.h5").is_file():
             lines += ["## Styloglossus after a jaw/hyoid shift (§6.1.1, Fig. 6.22)", "",
                       f"Not run yet ({_pending(state, 'styloglossus')}).", ""]

@@ -270,6 +270,9 @@ def run_mesh_validation(
                 summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend, timeout=timeout,
                                     threads=threads)
                 harvest_study(study_dir)
+                from .diagnostics import write_diagnostics
+
+                write_diagnostics(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
                     f"({time.perf_counter() - t0:.0f} s)")
             if (study_dir / "results.h5").is_file() and (model_dir / "model.json").is_file():
