@@ -79,3 +79,35 @@ def test_a_part_runs_and_reports_and_resumes(block, capsys):
     capsys.readouterr()
     assert cli.main(_args(block, "--parts", "hydrostat")) == 0  # resumes: nothing to run again
     assert "hydrostat: 0 ok, 0 failed, 4 already done" in capsys.readouterr().out
+
+
+def test_posture_measures_on_a_known_deformation():
+    import numpy as np
+
+    from tonguepipe.reproduce.measures import Geometry, measure
+
+    g = np.stack(np.meshgrid(np.linspace(0, 20, 9), np.linspace(0, 60, 13), np.linspace(0, 10, 3),
+                             indexing="ij"), -1).reshape(-1, 3)
+    geom = Geometry(g, np.arange(len(g)))
+    u = np.zeros_like(g)
+    u[:, 1] = 0.1 * g[:, 1]  # stretch 10 % antero-posteriorly
+    m = measure(geom, u)
+    assert m["length"] == pytest.approx(6.0) and m["tip_u"][1] == pytest.approx(6.0)
+    assert m["height"] == pytest.approx(0.0) and m["width"] == pytest.approx(0.0)
+    u = np.zeros_like(g)
+    u[:, 2] = np.where(np.abs(g[:, 0] - 10) > 5, 1.0, 0.0)  # raise the sides: a groove
+    assert measure(geom, u)["groove"] == pytest.approx(1.0)
+
+
+def test_styloglossus_design_includes_the_shifted_rests():
+    import csv
+    import io
+
+    from tonguepipe.reproduce.derived import styloglossus_csv
+
+    text, notes = styloglossus_csv(["GG", "HG", "SG", "TV", "VR", "SL", "IL"], {})
+    rows = list(csv.DictReader(io.StringIO(text)))
+    assert len(rows) == 8 and notes["shifts_mm"] == (0.0, 5.0, 10.0)
+    rests = [r for r in rows if float(r["SG"]) == 0]
+    assert [r["shift_mm"] for r in rests] == ["5.0", "10.0"]
+    assert all(float(r[m]) == 0 for r in rows for m in ("GG", "TV", "SL"))
