@@ -167,8 +167,33 @@ def section_pca(ctx, state: dict, an: dict) -> list[str]:
     if d1 and d1.get("against"):
         r = d1["against"]["variance_ratio"]
         lines += [f"D2 projected on D1's full basis keeps {r:.8f} of its variance (dissertation: > 0.999999).", ""]
-    lines += _figure(ctx, Path(d1["out"]) / "pca_pareto.png", "pca-d1-pareto.png", "Pareto diagram of D1") if d1 else []
+    if d1:
+        lines += _figure(ctx, Path(d1["out"]) / "pca_pareto.png", "pca-d1-pareto.png", "Pareto diagram of D1")
+        fig = _study_figure(ctx, "d1", "postures", Path(d1["out"]))
+        lines += _figure(ctx, fig, "pca-d1-postures.png", "D1: rest and mean ± 2σ along each component of P1") if fig else []
     return lines
+
+
+def _study_figure(ctx, part: str, kind: str, analysis_dir: Path | None = None) -> Path | None:
+    """Issue 15's report figures for a study: ``postures`` (the components, from its pca_basis.npz) or
+    ``single`` (each single-control run beside the rest shape). None where it cannot be drawn."""
+    from tonguepipe.analysis import report as R
+    from tonguepipe.errors import TonguepipeError
+    from tonguepipe.store import open_results
+
+    folder = ctx.study_dir(part)
+    if not (folder / "results.h5").is_file():
+        return None
+    try:
+        with open_results(folder) as res:
+            if kind == "postures":
+                model = json.loads((folder / "model" / "model.json").read_text())
+                return R.posture_figure(analysis_dir, res, model)
+            out = ctx.out / FIG_DIR
+            out.mkdir(parents=True, exist_ok=True)
+            return R.single_muscle_figure(out, res)
+    except (TonguepipeError, OSError, ValueError):
+        return None
 
 
 def _r2_table(title: str, names: list[str], ours: dict | None, ours_sets: list[str], diss: dict,
@@ -315,6 +340,9 @@ def section_single(ctx, state: dict, an: dict) -> list[str]:
                      "§6.1 check (both sides)"], rows)
     lines += ["The dissertation (§6.1): " + "; ".join(f"**{k}** {v}" for k, v in T.SINGLE_MUSCLE.items()) + ". "
               "One-sided runs are \"the expected unilateral analogs\": compare the tip's x (left = +x).", ""]
+    fig = _study_figure(ctx, "d1", "single")
+    if fig is not None:  # drawn straight into figures/
+        lines += [f"![each muscle alone at 0.35 MPa (both sides, from D1), seen from the right]({FIG_DIR}/{fig.name})", ""]
     sp = _ok(an, "single-muscle pca")
     if sp:
         lines += [f"§6.1.3: the {sp['n_runs']} single-muscle postures of D1 need {sp['n_for_100']} components for "
