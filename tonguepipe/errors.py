@@ -71,3 +71,8 @@ class BusyError(TonguepipeError):
 
 class AnalysisError(TonguepipeError):
     """An analysis cannot be done on the data given (too few runs, mismatched meshes)."""
+
+
+class ValidationError(TonguepipeError):
+    """A validation or reproduction job cannot go on (no series, nothing selected, a design the model
+    cannot express)."""
