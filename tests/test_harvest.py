@@ -16,6 +16,7 @@ import pytest
 from _paths import DEV, DEV_CASES, logged_febio_run
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
+from tonguepipe.deformation import diagnose
 from tonguepipe.dispatch import run_study
 from tonguepipe.errors import InputFileError
 from tonguepipe.harvest import displacements_from, harvest_study, parse_log
@@ -94,6 +95,16 @@ def test_harvest_fills_the_store_gzips_logs_and_rebuilds_identically(tmp_path, m
         assert np.isnan(u[3]).all()
         np.testing.assert_array_equal(r.counters[0], [11, 82, 98, 13])
         points = r.points.copy()
+        # the model's fixed set and each ok run's diagnostics are in the store, measured at harvest
+        np.testing.assert_array_equal(r.fixed_nodes, st.mesh().fixed_nodes)
+        assert r.fixed_nodes.size > 0
+        d = r.diagnostics
+        again = diagnose(r.points, r.tets, u[0].astype(np.float64), r.fixed_nodes)
+        assert d["j_min"][0] == again.j_min and d["volume_change"][0] == again.volume_change
+        assert (0.5 < d["j_min_free"][:3]).all() and (d["j_max_free"][:3] < 1.5).all()
+        assert np.isnan(d["vm_peak"][:3]).all() and (d["vm_peak_element"] == -1).all()  # no stresses recorded
+        assert np.isnan(d["j_min"][3])  # the failed run has none
+        diagnostics = {k: v.copy() for k, v in d.items()}
     for rid in st.run_ids:
         d = st.run_dir(rid)
         assert not list(d.rglob("*.log")) and list(d.rglob("*.log.gz"))
@@ -104,6 +115,8 @@ def test_harvest_fills_the_store_gzips_logs_and_rebuilds_identically(tmp_path, m
         np.testing.assert_array_equal(r.displacements(), u)
         np.testing.assert_array_equal(r.points, points)
         assert list(r.status) == ["ok", "ok", "ok", "failed"]
+        for k, v in diagnostics.items():  # rebuilt from final.npz: the same diagnostics
+            np.testing.assert_array_equal(r.diagnostics[k], v)
 
 
 def test_harvest_of_a_partly_run_study_leaves_the_rest_pending(tmp_path, monkeypatch):

@@ -9,6 +9,7 @@ import h5py
 import numpy as np
 import pytest
 
+from tonguepipe.deformation import DIAGNOSTICS, diagnose
 from tonguepipe.errors import StoreError
 from tonguepipe.store import StoreWriter, open_results, write_results
 
@@ -126,3 +127,29 @@ def test_imports_follow_the_data_flow(module, forbidden):
     code = f"import sys, {module}; print(' '.join(m for m in sys.modules if m.startswith('tonguepipe')))"
     loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
     assert not [m for m in loaded if m.startswith(forbidden)]
+
+
+def test_fixed_nodes_and_diagnostics_are_self_describing_datasets(tmp_path):
+    a = _arrays(n_runs=2)
+    pts = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]], float)
+    a.update(points=pts, tets=np.array([[0, 1, 2, 3], [1, 2, 3, 4]]), surface_nodes=np.arange(5))
+    u = np.zeros((2, 5, 3), np.float32)
+    u[0, :, 2] = 0.1 * pts[:, 2]  # J = 1.1
+    s = np.zeros((2, 2, 6), np.float32)
+    s[0, :, 0] = [0.5, 3.0]
+    diag = diagnose(pts, a["tets"], u[0].astype(float), np.array([4]), s[0].astype(float))
+    p = write_results(tmp_path / "results.h5", displacements=u, stresses=s, status=["ok", "failed"],
+                      fixed_nodes=np.array([4]), diagnostics=[diag, None], **a)
+    with h5py.File(p) as f:
+        assert f["fixed_node"].is_scale and f["fixed_node"][...].tolist() == [4]
+        for name, long_name, units in DIAGNOSTICS:
+            ds = f[name]
+            assert ds.shape == (2,) and ds.dims[0][0].name == "/run" and ds.attrs["long_name"] == long_name
+            assert ds.attrs.get("units") == units
+    with open_results(p) as r:
+        np.testing.assert_array_equal(r.fixed_nodes, [4])
+        assert r.diagnostics["j_min"][0] == pytest.approx(1.1) and r.diagnostics["vm_peak"][0] == pytest.approx(0.5)
+        assert r.diagnostics["vm_peak_element"].tolist() == [0, -1]  # element 1 touches the clamp; run 2 failed
+        assert np.isnan(r.diagnostics["vm_peak_clamped"][1])
+    with pytest.raises(StoreError, match="fixed_nodes"):
+        write_results(tmp_path / "bad.h5", fixed_nodes=np.array([5]), **a)

@@ -56,8 +56,9 @@ TYPES = {"string": "S", "int64": np.int64, "int32": np.int32, "float32": np.floa
 def test_the_layout_table_is_the_store(store):
     documented = set()
     with h5py.File(store, "r") as f:
-        for name, dims, typ, units, _ in _table():
-            name = name.split()[0].strip("`")
+        rows = [(name, dims, typ, units) for cell, dims, typ, units, _ in _table()
+                for name in re.findall(r"`([^`]+)`", cell.split(" (")[0])]  # a row may name several
+        for name, dims, typ, units in rows:
             documented.add(name)
             assert name in f, name
             ds = f[name]
@@ -71,7 +72,7 @@ def test_the_layout_table_is_the_store(store):
             assert ds.attrs.get("units", "") == units, name
             assert ds.attrs["long_name"], name
         assert documented == set(f), set(f) ^ documented  # every dataset is in the table
-        assert f.attrs["layout"] == "tonguepipe results store 2"
+        assert f.attrs["layout"] == "tonguepipe results store 3"
 
 
 def test_the_h5py_snippet_runs(store, capsys):
@@ -88,7 +89,7 @@ def test_the_xarray_snippet_runs_with_named_dimensions(store, capsys):
     with xr.open_dataset(store, engine="h5netcdf") as ds:
         assert not [d for d in ds.dims if str(d).startswith("phony_dim")]
         assert set(ds.dims) == {"run", "control", "node", "xyz", "element", "corner", "counter", "surface_node",
-                                "component"}
+                                "fixed_node", "component"}
         assert list(ds.control.values) == ["SL", "TV", "VR", "GG"] and ds.run.size == 4
         assert ds.stresses.dims == ("run", "element", "component") and ds.stresses.attrs["units"] == "MPa"
         # the labels are in the store's element order: a GG element's stress is a GG element's

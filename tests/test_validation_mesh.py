@@ -88,6 +88,10 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
     capsys.readouterr()
     assert cli.main(args) == 0  # everything is reused: no solve runs again
     assert "0 ok, 0 failed, 2 reused" in capsys.readouterr().out
+    (root / "out" / "models" / "fine" / "mesh.npz").unlink()  # a model from before mesh.npz existed
+    assert cli.main(args) == 0  # the model is rebuilt, the same model.feb comes back: the runs are reused
+    assert (root / "out" / "models" / "fine" / "mesh.npz").is_file()
+    assert capsys.readouterr().out.count("0 ok, 0 failed, 2 reused") == 2
 
 
 @pytest.mark.parametrize("extra, message", [

@@ -3,8 +3,10 @@
 :func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, FEBIO.md §3d) with the
 solver's log reader (:mod:`tonguepipe.solver.logfile`, the project's one log parser): its data records,
 the end-of-run counters and how the run terminated. :func:`harvest_study` puts every finished run of a
-study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote) and gzips
-each harvested log; ``rebuild=True`` throws the store away and rebuilds it from the run folders.
+study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote), with each
+ok run's solid-mechanics diagnostics (:func:`tonguepipe.deformation.diagnose`: J, volume change, peak von
+Mises away from the clamps), and gzips each harvested log; ``rebuild=True`` throws the store away and
+rebuilds it from the run folders.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe import locks
+from tonguepipe.deformation import diagnose
 from tonguepipe.errors import BusyError, InputFileError
 from tonguepipe.layout.study import RunDir
 from tonguepipe.solver.logfile import ERROR, NORMAL, UNFINISHED, LogResult, Record
@@ -146,6 +149,7 @@ def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress
 def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, progress) -> None:
     """Bring every row of the store up to date with its run folder."""
     node_ids, n_el = writer.node_ids, writer.n_el
+    mesh = (writer.points, writer.tets, writer.fixed_nodes)  # what each run's diagnostics are measured on
     stored = writer.stamps
     total = len(st.run_ids)
     for idx, rid in enumerate(st.run_ids):
@@ -158,7 +162,8 @@ def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, prog
                     if stamp != stored[idx]:
                         done, stamp = run.read_done(), run.done_stamp()
                         if done is not None:
-                            counts["unreadable"] += _harvest_run(writer, idx, run, done, stamp, node_ids, n_el)
+                            counts["unreadable"] += _harvest_run(writer, idx, run, done, stamp, node_ids, n_el,
+                                                                 mesh)
                             counts["harvested"] += 1
                     if compress:
                         archive_run(run.folder, run.read_done() or {}, strip_records=strip_records)
@@ -186,6 +191,7 @@ def _create_store(st, path: Path):
         tets=mesh.tets,
         node_ids=mesh.node_ids,
         surface_nodes=mesh.surface_nodes,
+        fixed_nodes=mesh.fixed_nodes,
         element_label=[domains[k] for k in mesh.domain],
         fibres=mesh.fibres,
         element_order=mesh.element_order,
@@ -194,9 +200,11 @@ def _create_store(st, path: Path):
     )
 
 
-def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids: np.ndarray, n_el: int) -> int:
-    """Write one finished run (per its done.json) into the store; returns 1 if its files were unreadable
-    (the run is then failed, in the store and in its done.json: "failed to harvest: <why>"), else 0."""
+def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids: np.ndarray, n_el: int,
+                 mesh: tuple[np.ndarray, np.ndarray, np.ndarray]) -> int:
+    """Write one finished run (per its done.json) into the store, an ok run with its diagnostics on ``mesh``
+    (points, tets, fixed nodes); returns 1 if its files were unreadable (the run is then failed, in the
+    store and in its done.json: "failed to harvest: <why>"), else 0."""
     counters = tuple(done.get("counters") or (0, 0, 0, 0))
     wall = float(done.get("wall_time", float("nan")))
     if done.get("status") != "ok":
@@ -211,8 +219,10 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
         writer.write_run(idx, status="failed", message=reason, counters=counters, wall_time=wall,
                          stamp=run.done_stamp())
         return 1
+    points, tets, fixed = mesh
+    diagnostics = diagnose(points, tets, u.astype(np.float64), fixed, None if s is None else s.astype(np.float64))
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
-                     wall_time=wall, displacements=u, stresses=s, stamp=stamp)
+                     wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp)
     return 0
 
 

@@ -1,17 +1,24 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (``layout`` attribute "tonguepipe results store 2"; netCDF-4 conventions, so h5py, xarray
+Layout (``layout`` attribute "tonguepipe results store 3"; netCDF-4 conventions, so h5py, xarray
 (``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
 * dimensions, each an HDF5 dimension scale holding its coordinate: ``run`` (run ids), ``control``
   (control names), ``node`` (FEBio node ids), ``xyz``, ``element`` (FEBio element ids), ``corner`` (0-3),
-  ``counter`` (counter names), ``surface_node`` (0-based node rows of the boundary), ``component``
+  ``counter`` (counter names), ``surface_node`` (0-based node rows of the boundary), ``fixed_node``
+  (0-based node rows of the model's ``fixed`` set, the clamped attachment nodes), ``component``
   (stress components xx yy zz xy yz xz; stores with stresses).
 * per run: ``activations`` (run, control) float64 MPa; ``status`` (run) in {ok, failed, pending};
   ``message`` (run) UTF-8 (:data:`MESSAGE_BYTES`); ``done_stamp`` (run), the fingerprint of the
   done.json each row was harvested from; ``counters`` (run, counter) int32; ``wall_time`` (run) s;
   ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
   ``stresses`` (run, element, component) float32 MPa.
+* per run, the solid-mechanics diagnostics of the final state, computed at harvest
+  (:func:`tonguepipe.deformation.diagnose`; names, long names and units from
+  :data:`tonguepipe.deformation.DIAGNOSTICS`), each (run) float64, NaN until harvested ok: ``j_min``,
+  ``j_max``, ``j_min_free``, ``j_max_free`` (J = det F; *free*: elements that touch no fixed node),
+  ``volume_change`` (whole mesh, fraction), ``vm_peak`` MPa (away from the clamps; NaN without stresses),
+  ``vm_peak_element`` int64 (its 0-based row in element, -1 if none), ``vm_peak_clamped`` MPa.
 * the model: ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
   ``element_label`` (element) the element's domain (the control driving it, or mucosa); ``fibres``
   (element, xyz) unit fibre directions; ``element_order`` (element), each element's index in the mesh.
@@ -43,6 +50,7 @@ from typing import Any
 
 import numpy as np
 
+from tonguepipe.deformation import DIAGNOSTICS, Diagnostics
 from tonguepipe.errors import BusyError, StoreError
 from tonguepipe.layout.study import StudyDir
 
@@ -186,6 +194,7 @@ class StoreWriter:
         tets: np.ndarray,
         node_ids: np.ndarray | None = None,
         surface_nodes: np.ndarray | None = None,
+        fixed_nodes: np.ndarray | None = None,
         element_label: Sequence[str] | None = None,
         fibres: np.ndarray | None = None,
         element_order: np.ndarray | None = None,
@@ -197,8 +206,8 @@ class StoreWriter:
         """Create an empty store (every run ``pending``) atomically and return it open for writing.
 
         activations: (n_runs, n_controls) MPa; points: (n_nodes, 3) mm; tets: (n_el, 4) 0-based;
-        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes: 0-based ids (default none);
-        per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
+        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes, fixed_nodes: 0-based ids
+        (default none); per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
         element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el).
         """
         path = Path(path)
@@ -218,6 +227,7 @@ class StoreWriter:
                     tets=np.asarray(tets, dtype=np.int64),
                     node_ids=node_ids,
                     surface_nodes=surface_nodes,
+                    fixed_nodes=fixed_nodes,
                     element_label=element_label,
                     fibres=fibres,
                     element_order=element_order,
@@ -277,6 +287,18 @@ class StoreWriter:
         return int(self._f["tets"].shape[0])
 
     @property
+    def points(self) -> np.ndarray:
+        return self._f["points"][...]
+
+    @property
+    def tets(self) -> np.ndarray:
+        return self._f["tets"][...]
+
+    @property
+    def fixed_nodes(self) -> np.ndarray:
+        return self._f["fixed_node"][...]
+
+    @property
     def has_stresses(self) -> bool:
         return "stresses" in self._f
 
@@ -290,6 +312,7 @@ class StoreWriter:
         wall_time: float = float("nan"),
         displacements: np.ndarray | None = None,
         stresses: np.ndarray | None = None,
+        diagnostics: Diagnostics | None = None,
         stamp: str = "",
         flush: bool = True,
     ) -> None:
@@ -297,6 +320,7 @@ class StoreWriter:
 
         displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is written for
         runs without them). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
+        diagnostics: the run's :class:`~tonguepipe.deformation.Diagnostics` (NaN / -1 are written without).
         stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
         """
         if status not in STATUSES:
@@ -304,9 +328,11 @@ class StoreWriter:
         if not 0 <= index < self.n_runs:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
         with _writing(self.path):
-            self._write_run(index, status, message, counters, wall_time, displacements, stresses, stamp, flush)
+            self._write_run(index, status, message, counters, wall_time, displacements, stresses, diagnostics,
+                            stamp, flush)
 
-    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, stamp, flush) -> None:
+    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, diagnostics,
+                   stamp, flush) -> None:
         f = self._f
         n_nodes = f["points"].shape[0]
         if displacements is not None:
@@ -335,6 +361,8 @@ class StoreWriter:
             f["stresses"][index] = s
         f["counters"][index] = np.asarray(counters, dtype=np.int32)
         f["wall_time"][index] = float(wall_time)
+        for name, _, _ in DIAGNOSTICS:
+            f[name][index] = _NO_DIAGNOSTICS[name] if diagnostics is None else getattr(diagnostics, name)
         f["message"][index] = _text([message], MESSAGE_BYTES)[0]
         if flush:
             f.flush()
@@ -364,7 +392,10 @@ class StoreWriter:
 
 
 #: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
-LAYOUT = "tonguepipe results store 2"
+#: 3: the per-run diagnostics and the fixed_node dimension (issue 12).
+LAYOUT = "tonguepipe results store 3"
+#: What a row without diagnostics holds (a pending or failed run): NaN, and -1 for an element index.
+_NO_DIAGNOSTICS = {name: (-1 if name == "vm_peak_element" else np.nan) for name, _, _ in DIAGNOSTICS}
 STRESS_COMPONENTS = ("xx", "yy", "zz", "xy", "yz", "xz")
 
 
@@ -392,12 +423,13 @@ def _attach(ds, *dims) -> None:
 
 
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
-                 node_ids, surface_nodes, element_label, fibres, element_order, element_ids, with_stresses,
+                 node_ids, surface_nodes, fixed_nodes, element_label, fibres, element_order, element_ids, with_stresses,
                  versions, extra_attrs) -> None:
     """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN).
 
     Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
-    run, control, node, xyz, element, corner, component, counter and surface_node are HDF5 dimension scales
+    run, control, node, xyz, element, corner, component, counter, surface_node and fixed_node are HDF5
+    dimension scales
     holding their coordinates (run ids, control names, FEBio node and element ids, ...), every dataset has
     them attached, a ``long_name`` and, where it has one, ``units``.
     """
@@ -414,6 +446,9 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     eids = np.arange(1, n_el + 1, dtype=np.int64) if element_ids is None else np.asarray(element_ids, np.int64)
     nids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
     surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
+    fixed = np.zeros(0, np.int64) if fixed_nodes is None else np.asarray(fixed_nodes, np.int64)
+    if fixed.ndim != 1 or (fixed.size and (fixed.min() < 0 or fixed.max() >= n_nodes)):
+        raise StoreError(f"fixed_nodes must be 0-based rows of the {n_nodes} nodes")
     if len(labels) != n_el or fib.shape != (n_el, 3) or order.shape != (n_el,) or eids.shape != (n_el,):
         raise StoreError(f"element labels, fibres, order and ids must each have one row per element ({n_el})")
     if nids.shape != (n_nodes,):
@@ -432,6 +467,7 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     corner = _scale(f, "corner", np.arange(4, dtype=np.int64), "tet4 corner, FEBio node order")
     counter = _scale(f, "counter", _text(COUNTER_NAMES, 16), "solver counter")
     surface = _scale(f, "surface_node", surf, "0-based row in node of a boundary node")
+    _scale(f, "fixed_node", fixed, "0-based row in node of a fixed (clamped) node: the model's fixed set")
 
     def var(name, data, dims, long_name, units=None, **more):
         ds = f.create_dataset(name, data=data)
@@ -445,6 +481,10 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
     var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
     var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
+    for name, long_name, units in DIAGNOSTICS:
+        empty = _NO_DIAGNOSTICS[name]
+        var(name, np.full(n_runs, empty, np.int64 if name == "vm_peak_element" else np.float64), (run,),
+            long_name, units)
     _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
     _describe(f["displacements"], "nodal displacement at the final time (NaN: not harvested)", "mm")
     _attach(f["displacements"], run, node, xyz)
@@ -478,9 +518,9 @@ def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
     h5py.h5d.create(f.id, name.encode(), h5py.h5t.IEEE_F32LE, h5py.h5s.create_simple(shape), dcpl=dcpl)
 
 
-_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "activations", "status",
-             "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets", "element_label",
-             "fibres", "element_order")
+_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "fixed_node", "activations",
+             "status", "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets",
+             "element_label", "fibres", "element_order", *(name for name, _, _ in DIAGNOSTICS))
 _REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
 
 
@@ -515,15 +555,18 @@ def write_results(
     mesh_hash: str = "",
     node_ids: np.ndarray | None = None,
     surface_nodes: np.ndarray | None = None,
+    fixed_nodes: np.ndarray | None = None,
     element_label: Sequence[str] | None = None,
     fibres: np.ndarray | None = None,
     element_order: np.ndarray | None = None,
+    diagnostics: Sequence[Diagnostics | None] | None = None,
     versions: dict[str, str] | None = None,
 ) -> Path:
     """Build a whole store from arrays in one go (atomic: temp file then rename); returns its path.
 
     displacements: (n_runs, n_nodes, 3) mm; status defaults to ``ok`` where displacements are given
-    (``pending`` otherwise); counters (n_runs, 4); wall_time (n_runs,) s; stresses (n_runs, n_el, 6).
+    (``pending`` otherwise); counters (n_runs, 4); wall_time (n_runs,) s; stresses (n_runs, n_el, 6);
+    diagnostics: one :class:`~tonguepipe.deformation.Diagnostics` (or None) per run.
     """
     path = Path(path)
     n_runs = len(run_id)
@@ -544,6 +587,7 @@ def write_results(
             tets=tets,
             node_ids=node_ids,
             surface_nodes=surface_nodes,
+            fixed_nodes=fixed_nodes,
             element_label=element_label,
             fibres=fibres,
             element_order=element_order,
@@ -559,6 +603,7 @@ def write_results(
                     wall_time=float("nan") if wall_time is None else float(wall_time[i]),
                     displacements=None if displacements is None else displacements[i],
                     stresses=None if stresses is None else stresses[i],
+                    diagnostics=None if diagnostics is None else diagnostics[i],
                     flush=False,
                 )
         os.replace(tmp, path)
@@ -578,7 +623,9 @@ class Results:
     ``element_label`` (n_el,) str, ``fibres`` (n_el, 3), ``element_order`` (n_el,) (store -> mesh element),
     ``activations`` (n_runs, n_controls) MPa, ``status`` (n_runs,) str, ``ok`` (n_runs,) bool,
     ``message``, ``counters`` (n_runs, 4), ``wall_time`` (n_runs,) s, ``points`` (n_nodes, 3) mm,
-    ``tets`` (n_el, 4), ``node_ids``, ``surface_nodes``, ``completed``, ``attrs`` (dict, JSON decoded).
+    ``tets`` (n_el, 4), ``node_ids``, ``surface_nodes``, ``fixed_nodes`` (0-based), ``diagnostics``
+    ({name: (n_runs,) array}, :data:`~tonguepipe.deformation.DIAGNOSTICS`), ``completed``, ``attrs`` (dict,
+    JSON decoded).
     A design may repeat a pattern: its rows then share a run id (and a run folder).
     """
 
@@ -617,6 +664,8 @@ class Results:
         self.tets = f["tets"][...]
         self.node_ids = f["node"][...]
         self.surface_nodes = f["surface_node"][...]
+        self.fixed_nodes = f["fixed_node"][...]
+        self.diagnostics = {name: f[name][...] for name, _, _ in DIAGNOSTICS}
         self.element_label = _strings(f["element_label"])
         self.fibres = f["fibres"][...]
         self.element_order = f["element_order"][...]

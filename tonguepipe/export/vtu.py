@@ -26,6 +26,7 @@ from xml.sax.saxutils import escape, quoteattr
 import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
+from tonguepipe.deformation import von_mises  # one definition, beside the store's diagnostics
 from tonguepipe.errors import InputFileError
 
 VTU_DIR = Path("export") / "vtu"
@@ -37,13 +38,6 @@ class VtuExport:
     pvd: Path
     files: list[Path] = field(default_factory=list)
     skipped: dict[str, str] = field(default_factory=dict)   # run id -> why (not ok)
-
-
-def von_mises(stress: np.ndarray) -> np.ndarray:
-    """(m,) von Mises stress of (m, 6) Voigt stresses xx yy zz xy yz xz."""
-    s = np.asarray(stress, float)
-    xx, yy, zz, xy, yz, xz = s.T
-    return np.sqrt(0.5 * ((xx - yy) ** 2 + (yy - zz) ** 2 + (zz - xx) ** 2) + 3.0 * (xy**2 + yz**2 + xz**2))
 
 
 class RunFields:

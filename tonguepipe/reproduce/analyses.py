@@ -121,15 +121,13 @@ def run_analyses(ctx, say) -> dict:
             except TonguepipeError as exc:
                 measures[part] = {"error": str(exc)}
     res["measures"] = measures
-    from tonguepipe.validation.diagnostics import FILE, study_diagnostics, summary, write_diagnostics
+    from tonguepipe.validation.diagnostics import study_diagnostics, summary
 
     diags = {}
     for part in sorted(p.name for p in _parts()):
         folder = ctx.study_dir(part)
         if (folder / "results.h5").is_file():
             try:
-                if not (folder / FILE).is_file():
-                    write_diagnostics(folder)
                 diags[part] = summary(study_diagnostics(folder))
             except TonguepipeError as exc:
                 diags[part] = {"error": str(exc)}

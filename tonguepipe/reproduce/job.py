@@ -197,7 +197,6 @@ def reproduce(
     from tonguepipe.dispatch import run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
-    from tonguepipe.validation.diagnostics import write_diagnostics
     from tonguepipe.validation.meshval import selected_mesh
 
     say = say or (lambda _m: None)
@@ -233,8 +232,7 @@ def reproduce(
                 continue
             st = load_study(ctx.study_dir(part.name))
             summary = run_study(st, jobs=jobs, backend=backend, timeout=timeout, threads=threads)
-            harvest_study(st.folder)
-            write_diagnostics(st.folder)
+            harvest_study(st.folder)  # with each run's diagnostics
             say(f"{part.name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} already done "
                 f"({time.perf_counter() - t0:.0f} s)")
         except TonguepipeError as exc:

@@ -545,9 +545,10 @@ def section_diagnostics(ctx, state: dict, an: dict) -> list[str]:
     lines += _table(["part", "ok runs", "lowest J min*", "highest J max*", "largest abs. ΔV %",
                      "lowest J min, clamps too"],
                     rows)
-    return lines + ["* over the elements that touch no fixed node. Per run: `studies/<part>/diagnostics.csv` "
-                    "(`tonguepipe.validation.diagnostics`); peak von Mises stresses are there where a study "
-                    "records stresses (the mesh validation's do).", ""]
+    return lines + ["* over the elements that touch no fixed node. Per run: the datasets j_min, j_max, "
+                    "j_min_free, j_max_free, volume_change, vm_peak, vm_peak_element, vm_peak_clamped of "
+                    "`studies/<part>/results.h5` (computed at harvest); peak von Mises stresses are there "
+                    "where a study records stresses (the mesh validation's do).", ""]
 
 
 def write_report(ctx, state: dict) -> tuple[Path, Path]:

@@ -1,58 +1,36 @@
-"""Per-run solid-mechanics diagnostics of a whole study, from its store: ``<study>/diagnostics.csv``.
+"""Per-run solid-mechanics diagnostics of a whole study, read from its results store, and their extremes.
 
-One row per run: min/max J (all elements, and those that touch no fixed node), the mesh's volume change,
-and, where the study recorded element stresses, the peak von Mises stress away from clamp-adjacent
-elements and at them (:func:`tonguepipe.validation.criteria.diagnose`). The file sits beside the study's
-results store (whose format is issue 14's) and is rewritten from the store, so it is always rebuildable.
+The store holds them per run (computed at harvest by :func:`tonguepipe.deformation.diagnose`: min/max J
+over all elements and over those that touch no fixed node, the mesh's volume change, and, where the study
+recorded element stresses, the peak von Mises stress away from clamp-adjacent elements and at them), as
+the datasets named in :data:`tonguepipe.deformation.DIAGNOSTICS`; this module tabulates them.
 """
 
 from __future__ import annotations
 
-import csv
-import io
 import os
-from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.atomic import atomic_write_text
+from tonguepipe.deformation import DIAGNOSTICS
 
-from .criteria import diagnose
-
-FILE = "diagnostics.csv"
-COLUMNS = ("run_id", "label", "status", "j_min", "j_max", "j_min_free", "j_max_free", "volume_change",
-           "vm_peak", "vm_peak_element", "vm_peak_clamped")
+COLUMNS = ("run_id", "label", "status", *(name for name, _, _ in DIAGNOSTICS))
 
 
 def study_diagnostics(study_dir: str | os.PathLike) -> list[dict]:
-    """The diagnostics of every run of a harvested study (status only for runs that are not ok)."""
+    """One row per run of a harvested study (:data:`COLUMNS`; the diagnostics only for ok runs)."""
     from tonguepipe.store import open_results
     from tonguepipe.studies import load_study
-
-    from .meshval import fixed_nodes
 
     st = load_study(study_dir)
     rows = []
     with open_results(st.folder) as r:
-        fixed = fixed_nodes(st.folder / "model", r.node_ids)
         for k in range(r.n_runs):
             row = {"run_id": r.run_id[k], "label": st.labels[k] if k < len(st.labels) else "", "status": r.status[k]}
             if r.ok[k]:
-                u = r.displacements(runs=[k])[0].astype(np.float64)
-                s = r.stresses(runs=[k])[0].astype(np.float64) if r.has_stresses else None
-                row.update(diagnose(r.points, r.tets, u, fixed, s).as_dict())
+                row.update({name: r.diagnostics[name][k].item() for name, _, _ in DIAGNOSTICS})
             rows.append(row)
     return rows
-
-
-def write_diagnostics(study_dir: str | os.PathLike) -> Path:
-    """Write ``<study>/diagnostics.csv``; returns its path."""
-    rows = study_diagnostics(study_dir)
-    buf = io.StringIO()
-    w = csv.DictWriter(buf, fieldnames=COLUMNS, lineterminator="\n", extrasaction="ignore")
-    w.writeheader()
-    w.writerows(rows)
-    return atomic_write_text(Path(study_dir) / FILE, buf.getvalue())
 
 
 def summary(rows: list[dict]) -> dict:

@@ -30,7 +30,9 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
+from tonguepipe.deformation import DIAGNOSTICS
 from tonguepipe.errors import TonguepipeError, ValidationError
+from tonguepipe.layout.model import ModelFiles
 
 from . import criteria
 
@@ -138,7 +140,9 @@ def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, 
 
     key = {"anatomy_sha256": anatomy_sha, "mesh_sha256": mesh_files_hash(mesh), "scheme": scheme,
            "hyoid": bool(hyoid), "n_laminae": int(n_laminae)}
-    if _read_key(folder) == key and (folder / "model.json").is_file() and (folder / "model.feb").is_file():
+    # is_complete: a model folder from before mesh.npz existed is rebuilt (the same model.feb comes back, so
+    # the studies' content-addressed runs are still reused).
+    if _read_key(folder) == key and ModelFiles(folder).is_complete():
         return json.loads((folder / "model.json").read_text())
     tmp = folder.with_name(f".{folder.name}.{os.getpid()}.tmp")
     info, _ = build_model_dir(mesh, anatomy_dir, scheme, tmp, hyoid=hyoid, n_laminae=n_laminae)
@@ -152,23 +156,6 @@ def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, 
     return info
 
 
-def fixed_nodes(model_dir: Path, node_ids: np.ndarray) -> np.ndarray:
-    """0-based indices (in the order of ``node_ids``, FEBio ids) of the model's ``fixed`` node set."""
-    from lxml import etree
-
-    feb = Path(model_dir) / "model.feb"
-    ids: list[int] = []
-    parser_opts = {"events": ("end",), "tag": "NodeSet", "resolve_entities": False, "no_network": True}
-    for _, el in etree.iterparse(str(feb), **parser_opts):
-        if el.get("name") == "fixed" and el.text:
-            ids = [int(v) for v in el.text.replace(",", " ").split()]
-        el.clear()
-    if not ids:
-        return np.zeros(0, np.int64)
-    lookup = {int(n): i for i, n in enumerate(np.asarray(node_ids))}
-    return np.array(sorted(lookup[i] for i in ids if i in lookup), dtype=np.int64)
-
-
 def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
     """The §4.8 criteria and the diagnostics of one mesh's finished meshval study (a row of the table)."""
     from tonguepipe.store import open_results
@@ -179,8 +166,7 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
     row: dict = {"nodes": int(model["n_nodes"]), "elements": int(model["n_el"]),
                  "sl_volume_mm3": float(model["muscle_volumes_mm3"].get("SL", float("nan")))}
     with open_results(st.folder) as r:
-        points, tets = r.points, r.tets
-        fixed = fixed_nodes(model_dir, r.node_ids)
+        points, tets, fixed = r.points, r.tets, r.fixed_nodes
         tip = criteria.front_node(points)
         row["tip_xyz"] = [float(v) for v in points[tip]]
         box = criteria.tip_box(points, tets, fixed, box or criteria.TIP_BOX)
@@ -200,7 +186,7 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
             entry = {"status": "ok", "tip_u": [float(v) for v in u[tip]]}
             if s is not None:
                 entry.update({f"box_{k2}": v for k2, v in criteria.region_stress(points, tets, s, box).items()})
-            entry["diagnostics"] = criteria.diagnose(points, tets, u, fixed, s).as_dict()
+            entry["diagnostics"] = {name: r.diagnostics[name][k].item() for name, _, _ in DIAGNOSTICS}
             entry["solver_wall_s"] = float(r.wall_time[k])
             row[level] = entry
     return row
@@ -270,9 +256,6 @@ def run_mesh_validation(
                 summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend, timeout=timeout,
                                     threads=threads)
                 harvest_study(study_dir)
-                from .diagnostics import write_diagnostics
-
-                write_diagnostics(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
                     f"({time.perf_counter() - t0:.0f} s)")
             if (study_dir / "results.h5").is_file() and (model_dir / "model.json").is_file():
