@@ -29,7 +29,6 @@ def study_diagnostics(study_dir: str | os.PathLike) -> list[dict]:
     from tonguepipe.store import open_results
     from tonguepipe.studies import load_study
 
-    from .meshval import fixed_nodes
 
     st = load_study(study_dir)
     rows = []
@@ -69,3 +68,20 @@ def summary(rows: list[dict]) -> dict:
             "j_max_free": float(np.nanmax(col("j_max_free"))), "j_min": float(np.nanmin(col("j_min"))),
             "max_abs_volume_change": float(np.nanmax(np.abs(col("volume_change")))),
             "vm_peak": float(np.nanmax(col("vm_peak"))) if np.isfinite(col("vm_peak")).any() else float("nan")}
+
+
+def fixed_nodes(model_dir: Path, node_ids: np.ndarray) -> np.ndarray:
+    """0-based indices (in the order of ``node_ids``, FEBio ids) of the model's ``fixed`` node set."""
+    from lxml import etree
+
+    feb = Path(model_dir) / "model.feb"
+    ids: list[int] = []
+    parser_opts = {"events": ("end",), "tag": "NodeSet", "resolve_entities": False, "no_network": True}
+    for _, el in etree.iterparse(str(feb), **parser_opts):
+        if el.get("name") == "fixed" and el.text:
+            ids = [int(v) for v in el.text.replace(",", " ").split()]
+        el.clear()
+    if not ids:
+        return np.zeros(0, np.int64)
+    lookup = {int(n): i for i, n in enumerate(np.asarray(node_ids))}
+    return np.array(sorted(lookup[i] for i in ids if i in lookup), dtype=np.int64)

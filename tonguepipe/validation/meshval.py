@@ -33,6 +33,7 @@ from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import TonguepipeError, ValidationError
 
 from . import criteria
+from .diagnostics import fixed_nodes
 
 log = logging.getLogger(__name__)
 
@@ -150,23 +151,6 @@ def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, 
     folder.parent.mkdir(parents=True, exist_ok=True)
     os.replace(tmp, folder)
     return info
-
-
-def fixed_nodes(model_dir: Path, node_ids: np.ndarray) -> np.ndarray:
-    """0-based indices (in the order of ``node_ids``, FEBio ids) of the model's ``fixed`` node set."""
-    from lxml import etree
-
-    feb = Path(model_dir) / "model.feb"
-    ids: list[int] = []
-    parser_opts = {"events": ("end",), "tag": "NodeSet", "resolve_entities": False, "no_network": True}
-    for _, el in etree.iterparse(str(feb), **parser_opts):
-        if el.get("name") == "fixed" and el.text:
-            ids = [int(v) for v in el.text.replace(",", " ").split()]
-        el.clear()
-    if not ids:
-        return np.zeros(0, np.int64)
-    lookup = {int(n): i for i, n in enumerate(np.asarray(node_ids))}
-    return np.array(sorted(lookup[i] for i in ids if i in lookup), dtype=np.int64)
 
 
 def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
