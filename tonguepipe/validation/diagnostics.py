@@ -47,3 +47,4 @@ def summary(rows: list[dict]) -> dict:
             "j_max_free": float(np.nanmax(col("j_max_free"))), "j_min": float(np.nanmin(col("j_min"))),
             "max_abs_volume_change": float(np.nanmax(np.abs(col("volume_change")))),
             "vm_peak": float(np.nanmax(col("vm_peak"))) if np.isfinite(col("vm_peak")).any() else float("nan")}
+
