@@ -172,6 +172,8 @@ def test_reader_spec40_and_25_give_the_same_model(tmp_path):
     (lambda s: s.replace('<Mesh>', '<Mesh><Edge name="e"/>'), "<Edge>"),
     (lambda s: s.replace('lc="1"', 'lc="7"'), "load curve 7 is not defined"),
     (lambda s: s.replace('node_set="top"', 'node_set="nope"'), "unknown node_set 'nope'"),
+    (lambda s: s.replace("</Control>", "<use_three_field_hex>0</use_three_field_hex></Control>", 1),
+     "use_three_field_hex 0"),
 ])
 def test_reader_input_errors_name_the_problem(tmp_path, mutate, needle):
     p = write(tmp_path, mutate(cube_deck()))

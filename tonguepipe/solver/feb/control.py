@@ -12,7 +12,7 @@ from .xml import children, fail, text, to_bool, to_float, to_int, to_vector
 # Control settings accepted and ignored: they change output or performance, not the answer.
 IGNORED_CONTROL = {"adaptor_re_solve", "print_level",
                    "output_stride", "plot_level", "output_level", "optimize_bw", "title",
-                   "restart", "cmax", "use_three_field_hex"}
+                   "restart", "cmax"}
 IGNORED_SOLVER = {"equation_scheme", "equation_order", "optimize_bw",
                   "ls_check_jacobians", "check_zero_diagonal", "zero_diagonal_tol", "force_partition",
                   "reform_augment", "rhoi", "alpha", "arc_length_scale", "linear_solver",
@@ -63,6 +63,10 @@ def read_control(r, ctx, el, base: ControlSettings) -> ControlSettings:
             _integration_rules(r, ctx, ch)
         elif r.spec == "2.5" and t == "use_three_field_tet":
             raise fail(ctx, ch, "unsupported element formulation option (three-field tets)")
+        elif t == "use_three_field_hex":    # FEBio's default (1): hex8 + uncoupled law = three-field element
+            if not to_bool(ctx, ch):
+                raise fail(ctx, ch, "unsupported use_three_field_hex 0 (hex8 elements of uncoupled materials "
+                                    "run FEBio's three-field element)")
         elif t in IGNORED_CONTROL:
             pass
         else:
