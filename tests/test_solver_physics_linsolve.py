@@ -134,3 +134,66 @@ def test_single_precision_factor_is_refined_to_double_accuracy():
     x = ls.solve(b)                                # refined against the double K
     assert np.linalg.norm(K @ x - b) <= 1e-11 * np.linalg.norm(b)
     assert ls.stats.refine_steps >= 1
+
+
+# ------------------------------------------------------------------ run-to-run determinism
+
+def cholesky_trap(seed=6, n=30):
+    """A symmetric, not positive definite K in 3×3 node blocks, nodes 0 and 1 padded (1 and 2 free dofs).
+
+    MKL 2026.2's Cholesky (mtype 2) of its block input fails with −4 on some Pardiso handles and −13 on
+    others (5 of 16 fresh handles in one process; which one is decided by memory MKL does not initialise).
+    """
+    rng = np.random.default_rng(seed)
+    A = rng.standard_normal((n, n)) * (rng.random((n, n)) < 0.3)
+    A = A + A.T + np.diag(np.full(n, 3.0))
+    A[n // 2, n // 2] = -50.0
+    keep = np.ones(n, bool)
+    keep[[0, 1, 5]] = False
+    return sparse.csr_matrix(A[keep][:, keep]), np.flatnonzero(keep) // 3
+
+
+_SOLVE_TRAP = """
+import sys, numpy as np
+sys.path.insert(0, {tests!r})
+from test_solver_physics_linsolve import cholesky_trap
+from tonguepipe.solver import pardiso
+from tonguepipe.solver.linsolve import LinearSolver
+pardiso.set_threads(1)
+K, node_of_eq = cholesky_trap()
+xs = []
+for _ in range(4):
+    ls = LinearSolver("pardiso", node_of_eq=node_of_eq)
+    ls.factor(K)
+    xs.append(ls.solve(np.arange(K.shape[0], dtype=float)).tobytes().hex())
+print(xs[0] if len(set(xs)) == 1 else "differ")
+"""
+
+
+@needs_mkl
+def test_pardiso_is_deterministic_when_cholesky_fails():
+    """A failed Cholesky means LDLᵀ whatever code MKL reports: same answer, bit for bit, on every handle and
+    in every process (it used to be a failed factorisation when MKL said −13: dm13 cut steps in 2 of 5 runs)."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    from tonguepipe.solver import pardiso
+    from tonguepipe.solver.linsolve import PardisoOptions
+
+    pardiso.set_threads(1)
+    K, node_of_eq = cholesky_trap()
+    b = np.arange(K.shape[0], dtype=float)
+    ref = LinearSolver("pardiso", node_of_eq=node_of_eq, options=PardisoOptions(cholesky_first=False))
+    ref.factor(K)
+    x_ref = ref.solve(b)
+    assert np.linalg.norm(K @ x_ref - b) <= 1e-10 * np.linalg.norm(b)
+    for _ in range(16):                            # a fresh Pardiso handle each time
+        ls = LinearSolver("pardiso", node_of_eq=node_of_eq)
+        ls.factor(K)
+        assert ls.stats.mtypes == [-2] and ls.stats.failed_factorisations == 1
+        assert ls.solve(b).tobytes() == x_ref.tobytes()
+    code = _SOLVE_TRAP.format(tests=str(Path(__file__).parent))
+    for _ in range(2):                             # fresh processes
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        assert out.stdout.strip() == x_ref.tobytes().hex()

@@ -364,9 +364,14 @@ class _PardisoPattern:
             self._factor_obj = self._new_factor(data)
         try:
             self._factor_obj.factor(data)
-        except self._pardiso.PardisoError as exc:
-            if exc.code == -4 and self.mtype == 2:
-                # not positive definite: LDLᵀ from now on (FEBio's mtype), a new analysis
+        except self._pardiso.PardisoError:
+            if self.mtype == 2:
+                # Cholesky failed: K is not positive definite. LDLᵀ from now on (FEBio's mtype), a new
+                # analysis. Any error code counts, not only −4: with 3×3 block input MKL 2026.2 returns −4
+                # or −13 for the same matrix, at random from one Pardiso handle to the next (iparm[29] comes
+                # back with garbage too), and taking −13 for a failed factorisation made the Newton solver
+                # cut the time step in some runs only. A real problem (memory, singular K) fails again in
+                # LDLᵀ and is raised from there.
                 self.stats.failed_factorisations += 1
                 self._factor_obj.free()
                 self.mtype = -2

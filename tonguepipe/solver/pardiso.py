@@ -55,7 +55,8 @@ class PardisoError(RuntimeError):
                 -5: "unclassified (internal) error", -6: "reordering failed",
                 -7: "diagonal matrix is singular", -8: "32-bit integer overflow problem",
                 -9: "not enough memory for OOC", -10: "error opening OOC files",
-                -11: "read/write error with OOC files", -12: "pardiso_64 called from 32-bit library"}
+                -11: "read/write error with OOC files", -12: "pardiso_64 called from 32-bit library",
+                -13: "not in MKL's error table (seen from a failed Cholesky of block input)"}
 
     def __init__(self, code: int, phase: int):
         self.code = code
