@@ -122,8 +122,10 @@ def test_loadcurve_linear_step_and_extensions():
     lin = LoadCurve(pts)
     assert lin.value(0.5) == pytest.approx(1.0)
     assert lin.value(-1) == 0.0 and lin.value(5) == 2.0          # constant extension
-    assert LoadCurve(pts, "step").value(0.5) == 0.0
-    assert LoadCurve(pts, "step").value(1.0) == 2.0
+    # FEBio's STEP takes the value of the next point (PointCurve::value; TestSuite mi35 depends on it)
+    assert LoadCurve(np.array([[0, 1], [1, 3], [2, 5]]), "step").value(0.5) == 3.0
+    assert LoadCurve(np.array([[0, 1], [1, 3], [2, 5]]), "step").value(1.0) == 5.0
+    assert LoadCurve(pts, "smooth step").value(0.5) == pytest.approx(1.0)
     ex = LoadCurve(pts, extend="extrapolate")
     assert ex.value(-1) == pytest.approx(-2.0) and ex.value(3) == pytest.approx(2.0)
     rep = LoadCurve(pts, extend="repeat")
@@ -158,7 +160,7 @@ def test_reader_spec40_and_25_give_the_same_model(tmp_path):
 
 @pytest.mark.parametrize("mutate, needle", [
     (lambda s: s.replace("</Material>", ""), "malformed XML"),
-    (lambda s: s.replace('type="Mooney-Rivlin"', 'type="Ogden"'), "unknown material type 'Ogden'"),
+    (lambda s: s.replace('type="Mooney-Rivlin"', 'type="no such law"'), "unknown material type 'no such law'"),
     (lambda s: re.sub(r'(<elem id="1">)\d+', r'\g<1>99', s, count=1), "missing node 99"),
     (lambda s: s.replace("<SolidDomain name=\"cube\" mat=\"m\"/>",
                          "<SolidDomain name=\"cube\" mat=\"m\" type=\"ut4-solid\"><alpha>1.5</alpha>"
@@ -170,6 +172,8 @@ def test_reader_spec40_and_25_give_the_same_model(tmp_path):
     (lambda s: s.replace('<Mesh>', '<Mesh><Edge name="e"/>'), "<Edge>"),
     (lambda s: s.replace('lc="1"', 'lc="7"'), "load curve 7 is not defined"),
     (lambda s: s.replace('node_set="top"', 'node_set="nope"'), "unknown node_set 'nope'"),
+    (lambda s: s.replace("</Control>", "<use_three_field_hex>0</use_three_field_hex></Control>", 1),
+     "use_three_field_hex 0"),
 ])
 def test_reader_input_errors_name_the_problem(tmp_path, mutate, needle):
     p = write(tmp_path, mutate(cube_deck()))

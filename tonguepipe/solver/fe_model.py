@@ -1,4 +1,4 @@
-"""The solver's model objects, as read from a deck by :mod:`tonguepipe.solver.feb`.
+"""The solver's model objects, as read from a deck by :mod:`tonguepipe.solver.feb` (the reader package).
 
 Plain dataclasses with arrays inside; no I/O and no numerics. Ids inside are 0-based indices into
 ``FEModel.X`` (nodes) and into each domain's ``conn`` (elements); FEBio's 1-based ids are kept in
@@ -51,10 +51,16 @@ class SolverSettings:
     diverge_reform: bool = True
     min_residual: float = 1e-20
     max_residual: float = 0.0
-    qn_method: str = "BFGS"           # "BFGS" | "full Newton"
+    qn_method: str = "BFGS"           # "BFGS" | "full Newton" | "Broyden"
     max_ups: int = 10                 # 0 = full Newton
     cmax: float = 1e5
+    max_buffer_size: int = 0          # quasi-Newton update buffer (0: max_ups)
+    cycle_buffer: bool = True
+    symmetric_stiffness: bool = True  # False: FEBio's "non-symmetric" matrix (unsymmetric factorisation)
     linear_solver: str = "auto"
+    log_solve: bool = False           # FEBio's logSolve: Aggarwal's log transform of the residual
+    beta: float = 0.25                # Newmark β, γ: FEBio's Newtonian viscous solid tangent uses γ/(β Δt)
+    gamma: float = 0.5
 
 
 @dataclass
@@ -104,14 +110,37 @@ class NodalLoad:
     lc: int | None
 
 
+@dataclass(frozen=True)
+class MappedValue:
+    """A material parameter given as ``<p type="map">NAME</p>``: the values of the named ElementData."""
+
+    name: str
+
+
+@dataclass
+class MatNode:
+    """A ``<material>`` (or one of its properties: a sub-material, fibre, axes, ...) as read.
+
+    ``params`` maps a parameter to (value, load-curve id or None), the value being a float, an int, a
+    tuple (vectors, id lists) or a string (enums); ``props`` maps a property to its nodes in deck order.
+    ``where`` is ``file:line`` for messages.
+    """
+
+    type: str
+    tag: str
+    params: dict = field(default_factory=dict)
+    props: dict = field(default_factory=dict)
+    where: str = ""
+
+
 @dataclass
 class MaterialDef:
     """A material as read: FEBio's type, its parameters, fibre and active-contraction properties."""
 
     mat_id: int
     name: str
-    kind: str                          # "mooney-rivlin" | "trans-iso-mooney-rivlin" | "neo-hookean"
-    params: dict[str, float]
+    kind: str                          # "mooney-rivlin" | "trans-iso-mooney-rivlin" | "neo-hookean" | "law"
+    params: dict[str, float]           # the tongue laws' parameters as given (kind != "law")
     fibre: np.ndarray | None = None    # (3,) constant fibre (type="vector"), local coordinates
     fibre_user: bool = False           # type="user"/"map": per-element ElementData expected
     active: dict[str, float] | None = None
@@ -119,6 +148,7 @@ class MaterialDef:
     ascl: float = 0.0
     ascl_lc: int | None = None
     sourceline: int | None = None
+    tree: MatNode | None = None        # the whole material as read (every kind; "law" is built from it)
 
 
 @dataclass
@@ -136,6 +166,7 @@ class DomainDef:
     uniform_axis: np.ndarray | None = None  # (3, 3) Q from <mat_axis> inside <SolidDomain>
     ut4_alpha: float = 0.05            # ut4-solid <alpha>: weight of the element (stabilising) part
     ut4_iso_stab: bool = False         # ut4-solid <iso_stab>: stabilise the deviatoric stress only
+    maps: dict = field(default_factory=dict)  # named ElementData: name -> (m,), (m, 3) or (m, 3, 3) values
 
 
 @dataclass
@@ -170,7 +201,18 @@ class StepDef:
     control: ControlSettings
     fixed: list[FixedBC] = field(default_factory=list)
     prescribed: list[PrescribedBC] = field(default_factory=list)
-    loads: list[NodalLoad] = field(default_factory=list)
+    loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
+
+
+@dataclass
+class SpringDef:
+    """One ``<discrete>`` of the ``<Discrete>`` section: the node pairs of a ``<DiscreteSet>`` (0-based,
+    first node first) and their discrete material (a ``MatNode`` of the registry's "discrete" classes)."""
+
+    name: str
+    pairs: np.ndarray                  # (k, 2) node indices
+    material: MatNode
+    where: str = ""
 
 
 @dataclass
@@ -189,11 +231,12 @@ class FEModel:
     steps: list[StepDef]
     fixed: list[FixedBC] = field(default_factory=list)        # global (Boundary section)
     prescribed: list[PrescribedBC] = field(default_factory=list)
-    loads: list[NodalLoad] = field(default_factory=list)
+    loads: list = field(default_factory=list)         # NodalLoad and surface.SurfaceLoad
     outputs: list[OutputRequest] = field(default_factory=list)
     log_file: str | None = None        # <logfile file="..."> (main log override)
     plot: PlotRequest = field(default_factory=PlotRequest)
     surfaces: dict[str, list[np.ndarray]] = field(default_factory=dict)  # name -> facets (0-based nodes)
+    springs: list[SpringDef] = field(default_factory=list)    # discrete springs (Discrete section)
 
     @property
     def n_nodes(self) -> int:

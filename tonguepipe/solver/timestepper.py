@@ -23,12 +23,18 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .broyden import BroydenSolver
+from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
+from .surface import SurfaceLoad
 from .timing import Timings
+
+#: the quasi-Newton strategies by FEBio's qn_method name (full Newton: BFGS's solver with max_ups = 0)
+QN_SOLVERS = {"BFGS": NewtonSolver, "full Newton": NewtonSolver, "Broyden": BroydenSolver}
 
 
 @dataclass
@@ -83,8 +89,15 @@ def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
     """(n_nodes, 3) external nodal forces at time t."""
     f = np.zeros((model.n_nodes, 3))
     for ld in model.loads + step.loads:
+        if isinstance(ld, SurfaceLoad):
+            continue      # follower loads: evaluated with the internal force (Mechanics)
         np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
     return f
+
+
+def surface_loads(model: FEModel, step: StepDef) -> list[SurfaceLoad]:
+    """The surface loads active in a step."""
+    return [ld for ld in model.loads + step.loads if isinstance(ld, SurfaceLoad)]
 
 
 def activation(model: FEModel, t: float) -> list[float]:
@@ -135,24 +148,38 @@ class Analysis:
         self.record_times.append(t)
 
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
-        key = masks.key()
+        settings = step.control.solver
+        key = masks.key() + (settings.qn_method, settings.symmetric_stiffness)
         if key != self._mech_key:
             self._new_mechanics(masks)
-            lin = self.make_linear_solver(step.control.solver.linear_solver,
-                                          getattr(self.mech, "symmetric", True), self._node_of_eq())
-            self.solver = NewtonSolver(self.mech, step.control.solver, lin, self.log,
-                                       node_ids=self.model.node_ids, timings=self.timings)
+            lin = self.make_linear_solver(settings.linear_solver,
+                                          getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness,
+                                          self._node_of_eq())
+            self.solver = QN_SOLVERS[settings.qn_method](self.mech, settings, lin, self.log,
+                                                        node_ids=self.model.node_ids, timings=self.timings)
             self._mech_key = key
         else:
-            self.solver.s = step.control.solver
+            self.solver.s = settings
+        self._step_loads(step)
         return self.solver
+
+    def _step_loads(self, step: StepDef) -> None:
+        """The step's surface loads and Newmark factors (viscous laws) on the mechanics."""
+        self.mech.set_surface_loads(surface_loads(self.model, step))
+        self.mech.newmark = (step.control.solver.beta, step.control.solver.gamma)
 
     def _new_mechanics(self, masks: _Masks) -> None:
         kw = {"backend": self.backend} if self.backend != "auto" else {}
+        history = None if self.mech is None else self.mech.history()
+        facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
         if self.solver is not None:       # the old factorisation's memory goes before the new one's
             self.solver.lin.release()     # (a caller's shared solver keeps nothing of a pattern it lost)
         with self.timings("setup"):
-            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed, **kw)
+            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
+                                  surface_facets=facets, curve=self.model.curve_value,
+                                  springs=build_springs(self.model, self.model.curve_value), **kw)
+            if history is not None:
+                self.mech.restore_history(history)   # history materials carry over into the next step
             release_free_heap()      # the pattern build's temporaries
 
     def _node_of_eq(self) -> np.ndarray:
@@ -208,27 +235,32 @@ class Analysis:
         eps = abs(t_end) * 1e-7 if t_end != 0 else 1e-12
         dt = c.step_size
         must = _must_points(model, ts, t, t_end)
-        if ts is not None:
-            dt = min(max(dt, ts.dtmin), self._dtmax(ts, t))
         dt_prev = dt
+        if ts is not None:   # FEBio's AutoTimeStep(0) at the start of a step: dtmin/dtmax clamps
+            dt, dt_prev = self._next_dt(ts, 0, dt, dt, t, announce=False)
         if ts is not None:
             dt = self._clip_must(must, t, dt, eps, announce=False)
         retries = 0
         ddt = 0.0
         prev_failed = False
+        steps_here = 0
         while t_end - t > eps:
             t_new = t + dt
             self.log.write(f"\n===== beginning time step {self.steps_done + 1} : {t_new:g} =====\n\n\n")
             ascl = activation(model, t_new)
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
-                                  reform_now=c.solver.reform_each_time_step or prev_failed)
+                                  reform_now=c.solver.reform_each_time_step or prev_failed,
+                                  steps_in_analysis_step=steps_here)
+            self.mech.set_time(t_new, t_new - t)
             out = solver.solve_step(problem)
             if out.converged:
+                self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
                 u = out.u
                 t = t_new
                 self.steps_done += 1
+                steps_here += 1
                 self._add(out)
                 prev_failed = False
                 retries = 0
@@ -286,22 +318,33 @@ class Analysis:
             return self.model.load_curves[ts.dtmax_lc].value(t)
         return ts.dtmax
 
-    def _next_dt(self, ts: TimeStepperSettings, niter: int, dt: float, dt_prev: float, t: float):
+    def _next_dt(self, ts: TimeStepperSettings, niter: int, dt: float, dt_prev: float, t: float, *,
+                 announce: bool = True):
+        """FEBio's FETimeStepController::AutoTimeStep: a dtmin or dtmax that is not > 0 sets no bound
+        (a must-point curve can give dtmax(t) = 0)."""
         dtmax = self._dtmax(ts, t)
-        dtn = dt_prev
+        dtn = max(dt_prev, ts.dtmin)
         if ts.dtforce:
             dtn = dtmax
         elif niter > 0:
             scale = math.sqrt(ts.opt_iter / niter)
             if scale >= 1:
                 dtn = dtn + (dtmax - dtn) * min(0.2, scale - 1)
-                dtn = min(dtn, 5.0 * dt_prev, dtmax)
+                dtn = min(dtn, 5.0 * dt_prev)
             else:
                 dtn = dtn - (dtn - ts.dtmin) * (1.0 - scale)
-                dtn = min(max(dtn, ts.dtmin), dtmax)
-        if dtn > dt:
+                if ts.dtmin > 0:
+                    dtn = max(dtn, ts.dtmin)
+            if dtmax > 0:
+                dtn = min(dtn, dtmax)
+        else:
+            if ts.dtmin > 0:
+                dtn = max(dtn, ts.dtmin)
+            if dtmax > 0:
+                dtn = min(dtn, dtmax)
+        if announce and dtn > dt:
             self.log.write(f"\nAUTO STEPPER: increasing time step, dt = {dtn:g}\n\n")
-        elif dtn < dt:
+        elif announce and dtn < dt:
             self.log.write(f"\nAUTO STEPPER: decreasing time step, dt = {dtn:g}\n\n")
         return dtn, dtn
 
