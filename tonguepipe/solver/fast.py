@@ -105,6 +105,7 @@ class FastAnalysis(Analysis):
             self._mech_key = key
         else:
             self.solver.s = self.fast_settings(step.control.solver)
+        self._step_loads(step)
         return self.solver
 
     def _run_step(self, step, masks, solver, u, t, t_end, last_written):

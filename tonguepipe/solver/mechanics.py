@@ -29,6 +29,7 @@ one solve per core).
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -37,7 +38,10 @@ from scipy import sparse
 from . import elements
 from .elements import NegativeJacobian
 from .materials import response, trans_iso, uncoupled
+from .materials.base import Law, Points
 from .materials.tensors import dev, to_voigt6
+
+_ATTEMPTS = itertools.count(1)   # step attempts, unique over every Mechanics (laws key trial state on them)
 
 __all__ = ["ActiveSpec", "MaterialSpec", "Domain", "Mechanics", "NegativeJacobian"]
 
@@ -91,6 +95,9 @@ class Domain:
     ut4_alpha: float = 0.05
     ut4_iso_stab: bool = False
     ut4_node_fibre: np.ndarray | None = None
+    axes: np.ndarray | None = None          # law domains: (m, 3, 3) element local axes (mat_axis), or None
+    elem_fibres: np.ndarray | None = None   # law domains: (m, 3) fiber ElementData (type="user"/"map")
+    elem_maps: dict = field(default_factory=dict)  # law domains: named ElementData, name -> (m, ...) values
     _prep: dict = field(default_factory=dict, repr=False, compare=False)
 
 
@@ -103,6 +110,10 @@ def _check_domain(d: Domain, n_nodes: int) -> None:
         raise ValueError(f"domain {d.name!r}: conn must be (m, {nen}), got {d.conn.shape}")
     if d.conn.size and (d.conn.min() < 0 or d.conn.max() >= n_nodes):
         raise ValueError(f"domain {d.name!r}: node index out of range 0..{n_nodes - 1}")
+    if is_law(d.material):
+        if d.material.uncoupled and not d.material.param("k", 0.0) > 0:
+            raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
+        return
     if d.material.kind not in response.KINDS:
         raise ValueError(f"domain {d.name!r}: unknown material kind {d.material.kind!r}")
     if response.is_uncoupled(d.material) and not d.material.k > 0:
@@ -217,6 +228,9 @@ class Mechanics:
         prescribed: np.ndarray | None = None,
         *,
         backend: str = "auto",
+        surface_facets: list[np.ndarray] = (),
+        curve=None,
+        springs: list = (),
     ):
         self.X = np.ascontiguousarray(X, dtype=float)
         n = len(self.X)
@@ -233,6 +247,9 @@ class Mechanics:
             backend = "numba" if _kernels_available() else "numpy"
         self.backend = backend
         self.domains = list(domains)
+        self.time = (0.0, 0.0)      # (t, dt) of the evaluations: set_time()
+        self.attempt = next(_ATTEMPTS)  # the step attempt of the evaluations (set_time starts a new one)
+        self.newmark = (0.25, 0.5)  # the solver's Newmark β, γ (FEBio's viscous-solid tangents)
         for d in self.domains:
             _check_domain(d, n)
             self._prepare(d)
@@ -241,10 +258,19 @@ class Mechanics:
         self.n_free = len(self.free_dofs)
         self.n_prescribed = len(self.prescribed_dofs)
         self.symmetric = not any(
-            d.material.active is not None and d.material.active.consistent_tangent and not d.material.active.uncoupled
-            for d in self.domains
+            not is_law(d.material) and d.material.active is not None and d.material.active.consistent_tangent
+            and not d.material.active.uncoupled for d in self.domains
         )
         extra = [(d._prep["ut4"].pair_rows, d._prep["ut4"].pair_cols) for d in self.domains if "ut4" in d._prep]
+        for c in surface_facets:   # node pairs of the facets of follower surface loads
+            extra.append((np.repeat(c, c.shape[1], axis=1).ravel(), np.tile(c, (1, c.shape[1])).ravel()))
+        self.springs = list(springs)   # discrete.SpringSet: node-pair springs (the Discrete section)
+        for sp in self.springs:
+            c = sp.conn
+            extra.append((np.repeat(c, 2, axis=1).ravel(), np.tile(c, (1, 2)).ravel()))
+        self.curve = curve         # lc id, t -> value (load curves of surface loads)
+        self.surface_loads: list = []
+        self.surface_force = None  # (n_nodes, 3) the surface loads of the last evaluation (logSolve)
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
         if backend == "numba":
             from . import kernels
@@ -257,6 +283,9 @@ class Mechanics:
         conn = np.ascontiguousarray(d.conn, dtype=np.int64)
         G, w0 = elements.reference_gradients(self.X[conn], d.elem_type)
         mat = d.material
+        if is_law(mat):
+            self._prepare_law(d, conn, G, w0)
+            return
         unc = response.is_uncoupled(mat)
         a0 = None
         if mat.kind == "trans-iso-mooney-rivlin":
@@ -272,6 +301,111 @@ class Mechanics:
         }
         if d._prep["formulation"] == "ut4":
             d._prep["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
+
+    def _prepare_law(self, d: Domain, conn, G, w0) -> None:
+        """A domain of a numpy law: the point data its valuators read, its history state."""
+        law = d.material
+        m, ngp = w0.shape
+        Xe = self.X[conn]
+        N = elements.shape_values(d.elem_type)
+        rep = np.repeat(np.arange(m), ngp)
+        P = {
+            "conn": conn, "G": np.ascontiguousarray(G), "w0": np.ascontiguousarray(w0), "a0": None,
+            "formulation": elements.resolve_formulation(d.formulation, d.elem_type, law.uncoupled),
+            "law": law, "Xe": Xe[rep], "X0": np.einsum("qa,mai->mqi", N, Xe).reshape(-1, 3),
+            "Q": None if d.axes is None else np.ascontiguousarray(d.axes[rep]),
+            "fib": None if d.elem_fibres is None else np.ascontiguousarray(d.elem_fibres[rep]),
+            "state": {}, "F_prev": np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy(),
+            "maps": {k: np.ascontiguousarray(np.asarray(v)[rep]) for k, v in d.elem_maps.items()},
+        }
+        P["upper_ke"] = any(getattr(x, "febio_upper_ke", False) for x in law.walk())
+        if law.uncoupled:
+            P["k"] = law.param("k", 0.0)
+            P["pm"] = uncoupled.pressure_model_code(law.node.params.get("pressure_model", ("default",))[0])
+        d._prep = P
+        if P["formulation"] == "ut4":
+            P["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))
+        law.init_state_tree(self._points(d, P["F_prev"]))
+
+    def _points(self, d: Domain, F: np.ndarray, *, nodal: bool = False) -> Points:
+        """The material points of a law domain at F (m·ngp, 3, 3); ``nodal``: UT4 node points (no geometry)."""
+        P = d._prep
+        t, dt = self.time
+        if nodal:
+            return Points(F, t=t, dt=dt, state={})
+        return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
+                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"], attempt=self.attempt)
+
+    def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
+        """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""
+        law = d.material
+        s, c = law.stress_tangent(self._points(d, F, nodal=nodal), want_K)
+        if deviatoric or not law.uncoupled:
+            return s, c
+        P = d._prep
+        J = np.linalg.det(F)
+        if not want_K:
+            return s + uncoupled.dU(J, P["k"], P["pm"])[..., None, None] * np.eye(3), None
+        return uncoupled.add_pressure(s, c, J, P["k"], P["pm"])
+
+    def set_surface_loads(self, loads: list) -> None:
+        """The surface loads of the current step (their facets must have been given at construction)."""
+        self.surface_loads = list(loads)
+
+    def _add_surface_loads(self, x: np.ndarray, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+        """Discrete springs add to f_int and K as they are. Surface loads enter as −f_ext in the internal
+        force and with FEBio's K (−∂f_ext/∂x) in the stiffness, so the Newton driver sees FEBio's residual
+        R = f_nodal + f_surface − f_int."""
+        t = self.time[0]
+        for sp in self.springs:    # springs are internal forces: f_int and K as they are
+            self._add_pairs(sp.conn, *sp.forces(self.X, x, t, want_K), f, data)
+        self.surface_force = np.zeros_like(f) if self.surface_loads else None
+        for ld in self.surface_loads:
+            fe, Ke = ld.forces(self.X, x, self.curve, t, want_K)
+            np.add.at(f, ld.conn, -fe)
+            np.add.at(self.surface_force, ld.conn, fe)
+            if Ke is not None:   # (nf, a, i, b, j) -> (nf, a, b, i, j)
+                self._add_pairs(ld.conn, None, np.transpose(Ke, (0, 1, 3, 2, 4)), None, data)
+
+    def _add_pairs(self, conn, fe, Ke, f, data) -> None:
+        """Add the nodal forces fe (n, nen, 3) into f and the 3×3 blocks Ke (n, nen, nen, 3, 3) of node
+        groups conn (n, nen) into data."""
+        if fe is not None:
+            np.add.at(f, conn, fe)
+        if Ke is None:
+            return
+        nf, nen = conn.shape
+        rows = np.repeat(conn, nen, axis=1).ravel()
+        cols = np.tile(conn, (1, nen)).ravel()
+        pos = self.pattern.pair_positions(rows, cols).reshape(nf, nen, nen, 3, 3)
+        ok = pos >= 0
+        np.add.at(data, pos[ok], Ke[ok])
+
+    def set_time(self, t: float, dt: float) -> None:
+        """The time and step of the next evaluations (laws with time, rate or history); each call starts a
+        step attempt (laws that keep trial state from one evaluation to the next start it afresh)."""
+        self.time = (float(t), float(dt))
+        self.attempt = next(_ATTEMPTS)
+
+    def commit(self, u) -> None:
+        """A step converged at u: history laws store their state, rate laws the deformation (F_prev)."""
+        x = self.X + self._check_u(u)
+        for d in self.domains:
+            P = d._prep
+            if "law" not in P:
+                continue
+            F = elements.deformation_gradient(x[P["conn"]], P["G"]).reshape(-1, 3, 3)
+            d.material.commit_tree(self._points(d, F))
+            P["F_prev"] = F
+
+    def history(self) -> list:
+        """The committed history of the law domains (to carry into a Mechanics of the next analysis step)."""
+        return [(d._prep.get("state"), d._prep.get("F_prev")) for d in self.domains]
+
+    def restore_history(self, history: list) -> None:
+        for d, (state, F_prev) in zip(self.domains, history, strict=True):
+            if "law" in d._prep and state is not None:
+                d._prep["state"], d._prep["F_prev"] = state, F_prev
 
     def _ascl(self, ascl, di: int, m: int) -> np.ndarray:
         a = 0.0 if ascl is None else ascl[di]
@@ -298,21 +432,30 @@ class Mechanics:
         flat = F.reshape(-1, 3, 3)
         a0f = None if a0 is None else a0.reshape(-1, 3)
         ascf = asc.reshape(-1)
-        spec = _EffectiveSpec(mat, P["c3eff"])
+        law = "law" in P
+        spec = None if law else _EffectiveSpec(mat, P["c3eff"])
         K_dil = None
         if P["formulation"] == "three-field":
-            sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
+            if law:
+                sd, cd = self._law_response(d, flat, want_K, deviatoric=True)
+                k = P["k"]
+            else:
+                sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
+                k = mat.k
             V = w0.sum(axis=1)
             Jbar = dv.sum(axis=1) / V
-            pbar = uncoupled.dU(Jbar, mat.k, P["pm"])
+            pbar = uncoupled.dU(Jbar, k, P["pm"])
             sigma = sd.reshape(m, ngp, 3, 3) + elements.pressure_stress(pbar)
             c = None
             if want_K:
                 c = cd.reshape(m, ngp, 3, 3, 3, 3) + elements.pressure_tangent_three_field(pbar)
                 gh = np.einsum("mqai,mq->mai", g, dv)
-                K_dil = (uncoupled.ddU(Jbar, mat.k, P["pm"]) / V, gh)
+                K_dil = (uncoupled.ddU(Jbar, k, P["pm"]) / V, gh)
         else:
-            sigma, c = response.total(spec, flat, a0f, ascf, tangent=want_K)
+            if law:
+                sigma, c = self._law_response(d, flat, want_K, deviatoric=False)
+            else:
+                sigma, c = response.total(spec, flat, a0f, ascf, tangent=want_K)
             sigma = sigma.reshape(m, ngp, 3, 3)
             c = None if c is None else c.reshape(m, ngp, 3, 3, 3, 3)
         s_int, c_int = sigma, c
@@ -325,6 +468,12 @@ class Mechanics:
                 s_int = alpha * sigma
                 c_int = None if c is None else alpha * c
         fe, Ke = elements.element_arrays_numpy(s_int, c_int, g, dv, K_dil=K_dil, want_K=want_K)
+        if Ke is not None and law and P.get("upper_ke"):   # FEBio keeps the upper triangle (ElementStiffness)
+            nd = Ke.shape[1] * 3
+            K2 = Ke.reshape(m, nd, nd)
+            iu = np.triu_indices(nd, 1)
+            K2[:, iu[1], iu[0]] = K2[:, iu[0], iu[1]]
+            Ke = K2.reshape(Ke.shape)
         return {"fe": fe, "Ke": Ke, "sigma": sigma, "J": J}
 
     def _evaluate_numpy(self, u, ascl, want_K: bool):
@@ -334,6 +483,7 @@ class Mechanics:
         data = np.zeros(pat.nnz_ff + pat.nnz_fp)
         for di in range(len(self.domains)):
             self._add_domain_numpy(di, x, ascl, want_K, f, data)
+        self._add_surface_loads(x, want_K, f, data)
         if not want_K:
             return f, None, None
         return (f,) + pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])
@@ -365,7 +515,10 @@ class Mechanics:
             a0 = P["a0"][first] if d.ut4_node_fibre is None else np.broadcast_to(
                 np.asarray(d.ut4_node_fibre, float) / np.linalg.norm(d.ut4_node_fibre), (len(first), 3))
         asc = self._ascl(ascl, di, len(d.conn))[first]
-        sigma, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, asc, tangent=want_K)
+        if "law" in P:
+            sigma, c = self._law_response(d, F, want_K, deviatoric=False, nodal=True)
+        else:
+            sigma, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, asc, tangent=want_K)
         alpha = float(d.ut4_alpha)
         if d.ut4_iso_stab:
             s_n = sigma - alpha * dev(sigma)
@@ -397,7 +550,8 @@ class Mechanics:
         return self._kernels.evaluate(self, u, ascl, True)
 
     def internal_force(self, u, ascl=None) -> np.ndarray:
-        """Internal nodal forces f_int (n_nodes, 3), N; raises NegativeJacobian."""
+        """Internal nodal forces f_int (n_nodes, 3), N, less the current step's surface loads; raises
+        NegativeJacobian."""
         u = self._check_u(u)
         if self.backend == "numpy":
             return self._evaluate_numpy(u, ascl, False)[0]
@@ -414,7 +568,7 @@ class Mechanics:
         x = self.X + u
         out = []
         for di in range(len(self.domains)):
-            if self.backend == "numba" and "ut4" not in self.domains[di]._prep:
+            if self.backend == "numba" and not _numpy_only(self.domains[di]):
                 _, _, J, sigma = self._kernels.domain_arrays(self, di, x, ascl, False)
             else:
                 r = self._domain_numpy(di, x, ascl, want_K=False)
@@ -432,6 +586,16 @@ class _EffectiveSpec:
 
     def __getattr__(self, name):
         return getattr(self._spec, name)
+
+
+def is_law(material) -> bool:
+    """A numpy-framework law (materials.base.Law) rather than a MaterialSpec of the numba fast path."""
+    return isinstance(material, Law)
+
+
+def _numpy_only(d: Domain) -> bool:
+    """Domains the numba kernels do not handle: UT4 (node stars) and numpy laws."""
+    return "ut4" in d._prep or "law" in d._prep
 
 
 def _kernels_available() -> bool:

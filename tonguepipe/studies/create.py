@@ -216,6 +216,7 @@ def create_study(
         controls = list(model.controls)
         des = make_design(design, controls, csv_path=csv_path, levels=levels, samples=samples, seed=seed,
                           from_study=from_study, patterns=patterns)
+        check_model_expresses(des, {"hyoid": model.hyoid}, src)
         n_nodes, n_el = model.n_nodes, model.n_el
         est = estimate(des, n_nodes, n_el, stresses=stresses)
         plan = Plan(name, folder, des, n_nodes, n_el, est["store"], est["folders"], est["peak_logs"], est["cpu_s"])
@@ -230,14 +231,21 @@ def create_study(
         inputs = {"design": des.name, "controls": controls, "model_hash": model_hash,
                   "levels": des.levels.round(12).tolist(), "shift_mm": list(des.shift_mm), "options": options}
         inputs_hash = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16]
-        _claim(files)
-        with locks.hold(files.lock, f"study {name}"):
-            _check_clash(files, inputs_hash, force)
-            files.runs.mkdir(parents=True, exist_ok=True)
-            _install_model(model, files.model, model_hash)
-            run_ids, reused = _write_all_decks(files, des, model_hash, stresses,
-                                               deck_writer or _default_deck_writer(), say)
-            _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids, strategy)
+        new_study = not files.folder.exists()
+        try:
+            _claim(files)
+            with locks.hold(files.lock, f"study {name}"):
+                _check_clash(files, inputs_hash, force)
+                files.runs.mkdir(parents=True, exist_ok=True)
+                _install_model(model, files.model, model_hash)
+                run_ids, reused = _write_all_decks(files, des, model_hash, stresses,
+                                                   deck_writer or _default_deck_writer(), say)
+                _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids,
+                             strategy)
+        except Exception:
+            if new_study:  # a create that fails on a new study leaves no partial study behind (issue 12)
+                shutil.rmtree(files.folder, ignore_errors=True)
+            raise
         plan.created, plan.reused = True, reused
         return plan
     finally:
@@ -273,6 +281,16 @@ def _check_not_foreign(files: StudyDir) -> None:
     if files.folder.is_dir() and not files.is_ours() and any(files.folder.iterdir()):
         raise StudyError(f"{files.folder} exists and is not a study (no {files.study_json.name}): choose another "
                          "name; nothing there was changed")
+
+
+def check_model_expresses(design: Design, model: dict, model_dir: Path) -> None:
+    """StudyError, before anything is written, if the model cannot run every row of ``design``: a bone shift
+    (hyoid/jaw phase, §6.1.1, §6.2.3) needs a model assigned with the hyoid and mandible node sets."""
+    shifted = [i for i, s in enumerate(design.shift_mm) if s is not None and s != 0]
+    if shifted and not model.get("hyoid"):
+        raise StudyError(f"design {design.name}: {len(shifted)} of its {design.n_runs} runs shift the hyoid/jaw "
+                         f"(e.g. run {shifted[0] + 1}: {design.shift_mm[shifted[0]]:g} mm), but the model "
+                         f"{model_dir} has no hyoid/mandible node sets; assign it with --hyoid")
 
 
 def _claim(files: StudyDir) -> None:
