@@ -32,6 +32,7 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -norun         stop after reading the command line (with -info: print the version only)
   -info [file]   print the version information (to the file if given), then go on
   -task=solve    the only task there is (other FEBio tasks are a usage error)
+  -task=test     FEBio's TestSuite task (what FEBio's test runner passes): the same solve
   -time_limit S  stop the solve after S seconds of wall time: the log ends with E R R O R
                  T E R M I N A T I O N and the reason, exit status 1 (also --time-limit S)
   -strategy S    exact (default): FEBio 4.11's path (its time steps, iterations, RHS evaluations and
@@ -132,10 +133,13 @@ def parse_args(argv: list[str]) -> Options:
         elif a.startswith("-task"):
             if not a.startswith("-task="):
                 raise UsageError(f"option {a}: write it as -task=solve")
-            if a[6:] != "solve":
-                raise UsageError(f"task {a[6:]!r} is not supported: tonguepipe-solve only solves (-task=solve)")
+            # FEBio's TestSuite runner calls febio4 with -task=test: the ordinary solve (FEBio's test task
+            # only adds a solution-norm record when the deck has none, which changes no answer)
+            if a[6:] not in ("solve", "test"):
+                raise UsageError(f"task {a[6:]!r} is not supported: tonguepipe-solve only solves "
+                                 f"(-task=solve, or -task=test as FEBio's TestSuite runner passes it)")
             if i + 1 < len(argv) and not argv[i + 1].startswith("-"):
-                raise UsageError(f"-task=solve takes no control file (got {argv[i + 1]!r})")
+                raise UsageError(f"{a} takes no control file (got {argv[i + 1]!r})")
         elif a in _OTHER_TASKS:
             raise UsageError(f"option {a} ({_OTHER_TASKS[a]}) is not supported: tonguepipe-solve only solves")
         elif a in _IGNORED_WITH_VALUE:

@@ -50,6 +50,7 @@ class StepProblem:
     f_ext: np.ndarray
     ascl: list
     reform_now: bool = True
+    steps_in_analysis_step: int = 0     # time steps already completed in this analysis step (logSolve)
     u_guess: np.ndarray | None = None      # fast strategy: start state (a predictor); FEBio starts at u_old
     final: bool = False                    # fast strategy: the last load step (extra accuracy test)
 
@@ -124,7 +125,24 @@ class NewtonSolver:
         with self.timings("residual"):
             f = self.mech.internal_force(u, self._ascl)     # raises NegativeJacobian before counting
         self.n_rhs += 1
-        return (self._fext - f).ravel()[self.free_dofs]
+        return self._rhs(f)
+
+    def _rhs(self, f: np.ndarray) -> np.ndarray:
+        """R = f_ext − f on the free dofs; with ``logSolve`` from the second time step of an analysis step
+        on, FEBio's (Aggarwal's) log transform R_i ← f_i ln(e_i/f_i) where the external force e_i and the
+        internal force f_i (surface loads counted as external) have the same sign and both exceed 1e-8
+        (FESolidSolver2::Residual)."""
+        R = (self._fext - f).ravel()[self.free_dofs]
+        if not self._log_residual:
+            return R
+        fs = getattr(self.mech, "surface_force", None)
+        fint = (f if fs is None else f + fs).ravel()[self.free_dofs]
+        Fi = -fint                      # FEBio's m_Fint: the residual after the internal forces only
+        tol = 1e-8
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = (Fi - R) / Fi
+            use = (np.abs(R - Fi) > tol) & (np.abs(Fi) > tol) & (ratio > 0)
+            return np.where(use, -Fi * np.log(np.where(use, ratio, 1.0)), R)
 
     def _reform(self, u: np.ndarray, *, want_force: bool = False):
         if self.n_ref >= self.s.max_refs:
@@ -271,6 +289,7 @@ class NewtonSolver:
         self._short_rule = self.reform_below_s > 0     # fast strategy: reform on short line searches
         self._ascl = p.ascl
         self._fext = p.f_ext
+        self._log_residual = bool(self.s.log_solve and p.steps_in_analysis_step > 0)
         u_old = p.u_old
         try:
             return self._quasin(p, u_old)
@@ -298,7 +317,7 @@ class NewtonSolver:
 
     def _start_residual(self, p: StepProblem, u_start: np.ndarray, f: np.ndarray) -> np.ndarray:
         """R0 = f_ext − f_int(u_start) − K_fp·(u_p,new − u_p,start) on the free equations (FEBio's F_d)."""
-        R0 = (p.f_ext - f).ravel()[self.free_dofs]
+        R0 = self._rhs(f)
         if len(self.presc_dofs):
             R0 = R0 - self.K_fp @ (p.presc_new - u_start.ravel()[self.presc_dofs])
         return R0

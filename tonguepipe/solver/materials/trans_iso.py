@@ -4,13 +4,22 @@ Fibre function s(λ̃) = λ̃ dF2/dλ̃ of the deviatoric fibre stretch λ̃ = J
 0 below 1, c3 (exp(c4(λ̃−1)) − 1) on [1, lam_max), c5 λ̃ + c6 above (c6 makes s continuous).
 σ̃_f = (1/J) dev(s a⊗a) with a the current unit fibre. ``effective_c3`` applies FEBio 4.6+'s c3 = 0 rule
 (c3 := c5/c4·exp(−c4(lam_max − 1)); 0/0 gives NaN exactly as FEBio does).
+
+``point_fibre_like`` / ``point_fibre`` are the same law at one point for the numba element kernels (Voigt D);
+the numpy functions are the reference the tests check them against.
 """
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
+from numba import njit
 from scipy.special import expi
 
+from . import layout as L
+from ._jit import JIT, VI, VJ, kd
+from .base import Law
 from .tensors import I3, I4, IxI, dev, dyad, scal, scal4, sym_outer
 
 
@@ -79,3 +88,130 @@ def fibre_dev(F, a0, c3, c4, c5, lam_max):
     J, lt, a = fibre_kinematics(F, a0)
     s, cn = fibre_s_cn(lt, c3, c4, c5, lam_max)
     return fibre_like_dev(s, cn, a, J)
+
+
+@njit(**JIT)
+def point_fibre_like(sf, cn, a, J, want_D, s, D):
+    """Add (1/J) dev(sf a⊗a) into s and its consistent deviatoric tangent into D (cn = λ̃ sf′ − 2 sf)."""
+    for i in range(3):
+        for j in range(3):
+            s[i, j] += sf / J * (a[i] * a[j] - kd(i, j) / 3.0)
+    if not want_D:
+        return
+    for I in range(6):
+        i = VI[I]
+        j = VJ[I]
+        Aij = a[i] * a[j]
+        dij = kd(i, j)
+        for M in range(I, 6):
+            k = VI[M]
+            l = VJ[M]
+            Akl = a[k] * a[l]
+            dkl = kd(k, l)
+            i4 = 0.5 * (kd(i, k) * kd(j, l) + kd(i, l) * kd(j, k))
+            AI = Aij * dkl + dij * Akl
+            v = (cn * (Aij * Akl - AI / 3.0 + dij * dkl / 9.0) + 2.0 * sf / 3.0 * (i4 + dij * dkl / 3.0 - AI)) / J
+            D[I, M] += v
+            if M != I:
+                D[M, I] += v
+
+
+@njit(**JIT)
+def point_fibre(F, J, a0, prm, want_D, s, D, av):
+    """Passive exp-linear fibre at one point; leaves the current unit fibre a in av and returns λ̃."""
+    for i in range(3):
+        av[i] = F[i, 0] * a0[0] + F[i, 1] * a0[1] + F[i, 2] * a0[2]
+    lam = math.sqrt(av[0] * av[0] + av[1] * av[1] + av[2] * av[2])
+    for i in range(3):
+        av[i] = av[i] / lam
+    lt = J ** (-1.0 / 3.0) * lam
+    c3 = prm[L.C3]
+    c4 = prm[L.C4]
+    c5 = prm[L.C5]
+    lm = prm[L.LAM_MAX]
+    if lt >= 1.0:
+        c6 = c3 * (math.exp(c4 * (lm - 1.0)) - 1.0) - c5 * lm
+        if lt < lm:
+            e = math.exp(c4 * (lt - 1.0))
+            sf = c3 * (e - 1.0)
+            cn = c3 * (2.0 + e * (c4 * lt - 2.0))
+        else:
+            sf = c5 * lt + c6
+            cn = -c5 * lt - 2.0 * c6
+        point_fibre_like(sf, cn, av, J, want_D, s, D)
+    return lt
+
+
+class TransIsoMooneyRivlin(Law):
+    """``trans iso Mooney-Rivlin`` as a law of the numpy framework: any fibre valuator, parameters on load
+    curves, active contraction whose ascl is read at the time of the evaluation."""
+
+    uncoupled = True
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
+        act = node.props.get("active_contraction")
+        self.active = build.law(act[0]) if act else None
+
+    def fibre_direction(self, mp) -> np.ndarray:
+        """a0 = Q · unit(fiber) per point (FEBio's FEElasticFiberMaterial::FiberVector)."""
+        f = self.fiber(mp)
+        f = f / np.linalg.norm(f, axis=1, keepdims=True)
+        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
+
+    def isotropic(self, mp, c1, c2, want_c):
+        """The isotropic (matrix) part: Mooney-Rivlin."""
+        from . import mooney_rivlin
+
+        return (mooney_rivlin.dev_stress(mp.F, c1, c2),
+                mooney_rivlin.dev_tangent(mp.F, c1, c2) if want_c else None)
+
+    def stress_tangent(self, mp, want_c=True):
+        v = {k: self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                  ("c5", 0.0), ("lam_max", 1.0))}
+        F = mp.F
+        a0 = self.fibre_direction(mp)
+        s, c = self.isotropic(mp, v["c1"], v["c2"], want_c)
+        c3 = effective_c3(v["c3"], v["c4"], v["c5"], v["lam_max"])
+        sf, cf = fibre_dev(F, a0, c3, v["c4"], v["c5"], v["lam_max"])
+        s = s + sf
+        c = None if c is None else c + cf
+        if self.active is not None:
+            sa, ca = self.active.stress_tangent(mp, a0)
+            s = s + sa
+            c = None if c is None else c + ca
+        return s, c
+
+    def children(self):
+        return [] if self.active is None else [self.active]
+
+    def isotropic_energy(self, mp, c1, c2):
+        from . import mooney_rivlin
+
+        return mooney_rivlin.energy(mp.F, c1, c2)
+
+    def energy(self, mp):
+        v = {k: self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                  ("c5", 0.0), ("lam_max", 1.0))}
+        _, lt, _ = fibre_kinematics(mp.F, self.fibre_direction(mp))
+        c3 = effective_c3(v["c3"], v["c4"], v["c5"], v["lam_max"])
+        return self.isotropic_energy(mp, v["c1"], v["c2"]) + fibre_energy(lt, c3, v["c4"], v["c5"], v["lam_max"])
+
+
+class TransIsoVerondaWestmann(TransIsoMooneyRivlin):
+    """``trans iso Veronda-Westmann`` (FETransIsoVerondaWestmann): the Veronda-Westmann matrix with the same
+    exp-linear fibre (FEUncoupledFiberExpLinear) and optional active contraction as trans iso Mooney-Rivlin."""
+
+    def isotropic(self, mp, c1, c2, want_c):
+        from . import invariants
+
+        B, B2, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        W1 = c1 * c2 * np.exp(c2 * (I1 - 3.0))
+        return invariants.response(B, B2, I1, I2, mp.J, W1, -0.5 * c1 * c2, c2 * W1, want_c)
+
+    def isotropic_energy(self, mp, c1, c2):
+        from . import invariants
+
+        _, _, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
+        return c1 * (np.exp(c2 * (I1 - 3.0)) - 1.0) - c1 * c2 * (I2 - 3.0) / 2.0

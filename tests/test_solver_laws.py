@@ -1,0 +1,237 @@
+"""Verification of the numpy material laws (materials/registry.py), as test_solver_physics verifies the tongue
+laws: each law's stress derives from its strain energy (finite differences), its tangent is the linearisation
+of its stress (the FD Oldroyd rate of τ = Jσ equals J𝕔:d), it is objective (σ(RF) = RσRᵀ, 𝕔 rotates) and
+the reference state is stress free. Uncoupled laws are checked with their U(J) added (k of the case).
+
+Every case is a material as the deck reader builds it (type, parameters, properties), so a law enters this
+file with one line in CASES.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from tonguepipe.solver.fe_model import MatNode
+from tonguepipe.solver.materials import uncoupled
+from tonguepipe.solver.materials.base import Points
+from tonguepipe.solver.materials.build import Builder
+from tonguepipe.solver.materials.tensors import I3, ddot4
+
+RNG = np.random.default_rng(18)
+
+
+def node(type_, props=None, **params) -> MatNode:
+    """A MatNode as read from a deck: params name=value, props name=[MatNode, ...]."""
+    return MatNode(type=type_, tag="material", params={k: (v, None) for k, v in params.items()},
+                   props=dict(props or {}), where="test")
+
+
+def vec(x, y, z) -> MatNode:
+    return node("vector", vector=(x, y, z))
+
+
+def angles(theta, phi, tag="mat_axis") -> MatNode:
+    n = node("angles", theta=theta, phi=phi)
+    n.tag = tag
+    return n
+
+
+CASES = {
+    "Ogden": node("Ogden", k=20.0, c1=0.6, m1=2.5, c2=-0.2, m2=-1.5, c3=0.1, m3=4.0),
+    "Ogden unconstrained": node("Ogden unconstrained", cp=5.0, c1=0.6, m1=2.5, c2=0.3, m2=-2.0),
+    "Mooney-Rivlin (law)": node("Mooney-Rivlin", k=10.0, c1=0.4, c2=0.1),
+    "neo-Hookean (law)": node("neo-Hookean", E=1.0, v=0.3),
+    "trans iso Mooney-Rivlin (law, angles fibre)": node(
+        "trans iso Mooney-Rivlin", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0, c1=0.4, c2=0.1, c3=0.2,
+        c4=3.0, c5=4.0, lam_max=1.1),
+    "Veronda-Westmann": node("Veronda-Westmann", k=10.0, c1=0.3, c2=1.5),
+    "Arruda-Boyce": node("Arruda-Boyce", k=10.0, mu=0.5, N=4.0),
+    "Holmes-Mow": node("Holmes-Mow", E=1.0, v=0.3, beta=1.5),
+    "uncoupled Holmes-Mow": node("uncoupled Holmes-Mow", k=10.0, mu=0.4, beta=1.2),
+    # FEYeoh's stress misses the factor i+1 of ∂W̃/∂Ĩ1 beyond c1 (we reproduce FEBio): c1, c2 only here
+    "Yeoh (c1 only: FEBio's stress)": node("Yeoh", k=10.0, c1=0.5),
+    "orthotropic elastic": node("orthotropic elastic", {"mat_axis": [angles(30.0, 70.0)]}, E1=1.0, E2=2.0,
+                                E3=3.0, G12=0.6, G23=0.5, G31=0.4, v12=0.3, v23=0.2, v31=0.1),
+    "Fung orthotropic": node("Fung orthotropic", {"mat_axis": [angles(10.0, 80.0)]}, k=20.0, E1=1.0, E2=1.5,
+                             E3=1.2, G12=0.6, G23=0.5, G31=0.4, v12=0.2, v23=0.2, v31=0.2, c=1.0),
+    "Fung-ortho-compressible": node("Fung-ortho-compressible", E1=1.0, E2=1.5, E3=1.2, G12=0.6, G23=0.5,
+                                    G31=0.4, v12=0.2, v23=0.2, v31=0.2, c=1.0, k=5.0),
+    "isotropic elastic": node("isotropic elastic", E=1.0, v=0.3),
+    "isotropic Hencky (stress)": node("isotropic Hencky", E=1.0, v=0.3),
+    "coupled trans-iso Mooney-Rivlin": node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                            c1=0.4, c2=0.1, c3=0.2, c4=3.0, c5=4.0, lam_max=1.2, k=5.0),
+    "trans iso Veronda-Westmann": node(
+        "trans iso Veronda-Westmann", {"fiber": [angles(20.0, 50.0, "fiber")]}, k=10.0, c1=0.4, c2=1.1, c3=0.2,
+        c4=3.0, c5=4.0, lam_max=1.1),
+    "fiber-exp-linear": node("fiber-exp-linear", {"fiber": [vec(1.0, 0.3, 0.0)]}, c3=0.3, c4=4.0, c5=5.0,
+                             **{"lambda": 1.15}),
+    "uncoupled fiber-exp-linear": node("uncoupled fiber-exp-linear", {"fiber": [angles(40.0, 80.0, "fiber")]},
+                                       k=5.0, c3=0.0, c4=4.0, c5=5.0, **{"lambda": 1.1}),
+    "solid mixture (neo-Hookean + fiber-exp-linear, mat_axis)": node(
+        "solid mixture", {"solid": [node("neo-Hookean", E=1.0, v=0.3),
+                                    node("fiber-exp-linear", {"fiber": [vec(1.0, 0.0, 0.0)]}, c3=0.3, c4=4.0,
+                                         c5=5.0, **{"lambda": 1.15})],
+                          "mat_axis": [angles(30.0, 60.0)]}),
+    "uncoupled solid mixture (MR + uncoupled fiber-exp-linear)": node(
+        "uncoupled solid mixture", {"solid": [node("Mooney-Rivlin", c1=0.3, c2=0.1),
+                                              node("uncoupled fiber-exp-linear", {"fiber": [vec(0.0, 1.0, 1.0)]},
+                                                   c3=0.2, c4=3.0, c5=4.0, **{"lambda": 1.2})]}, k=8.0),
+    "prescribed uniaxial active contraction": node("prescribed uniaxial active contraction",
+                                                   {"mat_axis": [angles(0.0, 90.0)]}, T0=0.5),
+    "prescribed trans iso active contraction": node("prescribed trans iso active contraction", T0=0.5),
+    "uncoupled prescribed isotropic active contraction": node("uncoupled prescribed isotropic active contraction",
+                                                              k=5.0, T0=0.5),
+    "kinematic growth (area)": node("kinematic growth", {"elastic": [node("neo-Hookean", **{"E": 1.0, "v": 0.3})],
+                                                         "growth": [node("area growth", {"fiber": [vec(0, 0, 1)]},
+                                                                         multiplier=1.3)]}),
+    "orthotropic CLE": node("orthotropic CLE", {"mat_axis": [angles(20.0, 70.0)]}, lp11=2.0, lm11=0.2, lp22=1.0,
+                            lm22=0.1, lp33=1.0, lm33=0.1, l12=0.1, l23=0.1, l31=0.1, mu1=0.2, mu2=0.1, mu3=0.1),
+    "cubic CLE": node("cubic CLE", lp1=1.0, lm1=0.2, l2=0.1, mu=0.2),
+    "EFD Mooney-Rivlin": node("EFD Mooney-Rivlin", k=10.0, c1=0.5, c2=0.1, beta=(3.0, 3.0, 3.0), ksi=(3.0, 20.0, 20.0)),
+    "EFD Veronda-Westmann": node("EFD Veronda-Westmann", k=10.0, c1=0.5, c2=0.5, beta=(3.0, 4.0, 5.0),
+                                 ksi=(3.0, 2.0, 1.0)),
+    "natural neo-Hookean": node("natural neo-Hookean", E=2.0, v=0.3),
+    "2D trans iso Mooney-Rivlin": node("2D trans iso Mooney-Rivlin", {"fiber": [vec(0.3, 0.2, 1.0)]}, k=10.0,
+                                       c1=0.5, c2=0.1, w=(1.0, 2.0), c3=0.8, c4=5.0, c5=10.0, lam_max=1.2),
+    "prestrain elastic (in-situ stretch)": node("prestrain elastic", {
+        "elastic": [node("coupled trans-iso Mooney-Rivlin", {"fiber": [vec(1.0, 1.0, 0.0)]}, c1=1.0, c2=0.2, c3=0.5,
+                         c4=5.0, c5=20.0, lam_max=1.1, k=10.0)],
+        "prestrain": [node("in-situ stretch", stretch=1.05, isochoric=True)]}),
+    "prestrain elastic (gradient)": node("prestrain elastic", {
+        "elastic": [node("neo-Hookean", E=1.0, v=0.3)],
+        "prestrain": [node("prestrain gradient", ramp=0.7, F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]}),
+    "uncoupled prestrain elastic": node("uncoupled prestrain elastic", {
+        "elastic": [node("Mooney-Rivlin", c1=1.0, c2=0.2, k=10.0)],
+        "prestrain": [node("prestrain gradient", F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]},
+        k=10.0),
+}
+# FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
+                        "prescribed trans iso active contraction",
+                        "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
+                        "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
+# ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
+ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
+          "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
+          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic"}
+
+
+def build(n: MatNode):
+    return Builder(lambda lc, t: 1.0).law(n)
+
+
+def random_F(scale=0.2):
+    while True:
+        F = I3 + scale * RNG.standard_normal((3, 3))
+        if np.linalg.det(F) > 0.3:
+            return F
+
+
+def total(law, n, F, want_c=True):
+    """σ and 𝕔 of the displacement formulation (the pressure of an uncoupled law with the case's k)."""
+    F = np.asarray(F)[None] if np.ndim(F) == 2 else F
+    mp = Points(F, X0=np.zeros((len(F), 3)), Xe=np.zeros((len(F), 8, 3)))
+    s, c = law.stress_tangent(mp, want_c)
+    if law.uncoupled:
+        k = n.params["k"][0]
+        J = np.linalg.det(F)
+        if want_c:
+            s, c = uncoupled.add_pressure(s, c, J, k, 0)
+        else:
+            s = s + uncoupled.dU(J, k, 0)[:, None, None] * I3
+    return s, c
+
+
+def energy(law, n, F):
+    mp = Points(F[None], X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3)))
+    w = law.energy(mp)[0]
+    if law.uncoupled:
+        w = w + uncoupled.U(np.linalg.det(F), n.params["k"][0], 0)
+    return float(w)
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_stress_derives_from_energy(name):
+    n = CASES[name]
+    law = build(n)
+    try:
+        energy(law, n, I3)
+    except NotImplementedError:
+        pytest.skip(f"{name}: no strain energy")
+    h = 1e-6
+    for _ in range(3):
+        F = random_F()
+        dW = np.empty((3, 3))
+        for i in range(3):
+            for j in range(3):
+                E = np.zeros((3, 3))
+                E[i, j] = h
+                dW[i, j] = (energy(law, n, F + E) - energy(law, n, F - E)) / (2 * h)
+        sigma_fd = dW @ F.T / np.linalg.det(F)
+        sigma = total(law, n, F, want_c=False)[0][0]
+        np.testing.assert_allclose(sigma, sigma_fd, atol=1e-7 * max(1.0, np.abs(sigma).max()))
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_tangent_is_the_linearisation_of_the_stress(name):
+    if name in INCONSISTENT_TANGENT:
+        pytest.skip(f"{name}: FEBio's tangent is not the linearisation (reproduced)")
+    n = CASES[name]
+    law = build(n)
+    h = 1e-6
+    for _ in range(3):
+        F = random_F()
+        s, c = total(law, n, F)
+        s, c = s[0], c[0]
+        J = np.linalg.det(F)
+        tau = J * s
+        l = RNG.standard_normal((3, 3))
+        Fp, Fm = (I3 + h * l) @ F, (I3 - h * l) @ F
+        dtau = (np.linalg.det(Fp) * total(law, n, Fp, False)[0][0]
+                - np.linalg.det(Fm) * total(law, n, Fm, False)[0][0]) / (2 * h)
+        lhs = dtau - l @ tau - tau @ l.T
+        rhs = J * ddot4(c, 0.5 * (l + l.T))
+        assert np.abs(lhs - rhs).max() <= 1e-6 * max(1.0, np.abs(lhs).max()), name
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_objectivity_and_stress_free_reference(name):
+    n = CASES[name]
+    law = build(n)
+    F = random_F()
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    s, c = total(law, n, F)
+    sr, cr = total(law, n, R @ F)
+    np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-10 * np.abs(s).max())
+    np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
+                               atol=1e-10 * np.abs(c).max())
+    if name not in ACTIVE:
+        s0 = total(law, n, I3, want_c=False)[0]
+        assert np.abs(s0).max() < 1e-12
+
+
+def test_2d_trans_iso_is_mooney_rivlin_plus_a_weighted_fan_of_fibres():
+    """FE2DTransIsoMooneyRivlin's 12 in-plane fibres each act as trans iso Mooney-Rivlin's exp-linear fibre
+    (σ̃ = MR + Σ w_n σ̃_f(a0_n)/Σ w_n, a0_n ⊥ r, unit); its tangent is that sum's linearisation without the
+    fibres' −(2/3)(σ̃_f⊗I + I⊗σ̃_f) term (FEBio's, reproduced)."""
+    from tonguepipe.solver.materials import mooney_rivlin, trans_iso, trans_iso_2d
+    from tonguepipe.solver.materials.tensors import dyad
+
+    law = build(CASES["2D trans iso Mooney-Rivlin"])
+    r = np.array([[0.3, 0.2, 1.0]]) / np.linalg.norm([0.3, 0.2, 1.0])
+    a0s = trans_iso_2d.reference_fibres(r)
+    for a0 in a0s:
+        assert abs(np.linalg.norm(a0) - 1) < 1e-15 and abs(float(a0[0] @ r[0])) < 1e-15
+    w = law._weights()
+    for _ in range(3):
+        F = random_F(0.15)[None]
+        s, c = law.stress_tangent(Points(F), True)
+        parts = [trans_iso.fibre_dev(F, a0, 0.8, 5.0, 10.0, 1.2) for a0 in a0s]
+        sf = sum(wn * p[0] for wn, p in zip(w, parts, strict=True)) / sum(w)
+        cf = sum(wn * p[1] for wn, p in zip(w, parts, strict=True)) / sum(w)
+        np.testing.assert_allclose(s, mooney_rivlin.dev_stress(F, 0.5, 0.1) + sf, atol=1e-14 * np.abs(s).max())
+        Ib = np.broadcast_to(I3, sf.shape)
+        c_ref = mooney_rivlin.dev_tangent(F, 0.5, 0.1) + cf + 2.0 / 3.0 * (dyad(sf, Ib) + dyad(Ib, sf))
+        np.testing.assert_allclose(c, c_ref, atol=1e-13 * np.abs(c).max())

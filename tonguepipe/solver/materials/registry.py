@@ -1,0 +1,330 @@
+"""FEBio's material classes that the solver reads: type name, category, parameters (defaults and FEBio's
+admissible ranges, from the classes' ADD_PARAMETER lines) and properties (nested materials, fibre and axes
+valuators, ...), and where the law is implemented (imported only when a model is built).
+
+This is data, like FEBio's class registry: the deck reader (``feb/material.py``) reads any registered class
+generically and checks every parameter against its range; ``build.build_law`` instantiates the law.
+Categories: ``elastic`` (coupled solid), ``uncoupled`` (FEUncoupledMaterial: deviatoric part; the top level
+adds U(J) with its k), ``vec3`` (fibre valuators), ``mat3`` (mat_axis valuators), ``active`` (active
+contraction of trans iso Mooney-Rivlin).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True)
+class Param:
+    """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
+
+    default: object = 0.0
+    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | ints | str | points
+    gt: float | None = None
+    ge: float | None = None
+    lt: float | None = None
+    le: float | None = None
+    ne: float | None = None
+    enums: tuple = ()
+    curve: bool = True           # may carry a load curve (FEBio: volatile parameters)
+    mapped: bool = False         # may be given as type="map" (named ElementData; FEParamDouble/FEParamMat3d)
+
+    def check(self, v) -> str | None:
+        """None if v is admissible, else FEBio's range in words (e.g. ">= -1 and < 0.5")."""
+        if self.kind != "float" and self.kind != "int":
+            return None
+        bounds = [f"{op} {b:g}" for op, b in ((">", self.gt), (">=", self.ge), ("<", self.lt), ("<=", self.le))
+                  if b is not None]
+        if self.ne is not None:
+            bounds.append(f"!= {self.ne:g}")
+        ok = (math.isfinite(v) and (self.gt is None or v > self.gt) and (self.ge is None or v >= self.ge)
+              and (self.lt is None or v < self.lt) and (self.le is None or v <= self.le)
+              and (self.ne is None or v != self.ne))
+        if ok:
+            return None
+        return " and ".join(bounds) if bounds and math.isfinite(v) else "a finite number"
+
+
+@dataclass(frozen=True)
+class Prop:
+    """A property: the categories of the classes it takes, whether required, whether it repeats."""
+
+    categories: tuple
+    required: bool = True
+    many: bool = False
+    default_type: str | None = None   # the class when the tag has no type attribute
+
+
+@dataclass(frozen=True)
+class ClassInfo:
+    name: str
+    category: str
+    impl: str                          # "module:Class" inside tonguepipe.solver.materials
+    params: dict = field(default_factory=dict)
+    props: dict = field(default_factory=dict)
+
+
+PRESSURE_MODELS = ("default", "NIKE3D", "Abaqus", "Abaqus (GOH)")
+
+DENSITY = {"density": Param(1.0, curve=False)}
+UNCOUPLED = {**DENSITY, "k": Param(0.0, ge=0.0), "pressure_model": Param("default", kind="enum",
+                                                                         enums=PRESSURE_MODELS, curve=False)}
+MAT_AXIS = {"mat_axis": Prop(("mat3",), required=False)}
+FIBER = {"fiber": Prop(("vec3",), default_type="vector")}
+
+CLASSES: dict[str, ClassInfo] = {}
+
+
+def _register(name, category, impl, params=None, props=None):
+    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}))
+
+
+# --- valuators (FECore/FECore.cpp) -----------------------------------------------------------------
+_register("vector", "vec3", "valuators:Vec3", {"vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_register("local", "vec3", "valuators:Vec3", {"local": Param((0, 0), kind="ints", curve=False)})
+_register("angles", "vec3", "valuators:Vec3", {"theta": Param(0.0), "phi": Param(90.0)})
+_register("spherical", "vec3", "valuators:Vec3", {"center": Param((0.0, 0.0, 0.0), kind="vec3", curve=False),
+                                                   "vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_register("user", "vec3", "valuators:Vec3")
+_register("map", "vec3", "valuators:Vec3", {"map": Param("", kind="str", curve=False)})
+MAT3 = {
+    "vector": {"a": Param((1.0, 0.0, 0.0), kind="vec3", curve=False),
+               "d": Param((0.0, 1.0, 0.0), kind="vec3", curve=False)},
+    "angles": {"theta": Param(0.0), "phi": Param(90.0)},
+    "local": {"local": Param((0, 0, 0), kind="ints", curve=False)},
+}
+
+# --- the tongue model's laws (also the numba fast path) ---------------------------------------------
+_register("neo-Hookean", "elastic", "neo_hookean:NeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("natural neo-Hookean", "elastic", "natural_neo_hookean:NaturalNeoHookean",
+          {**DENSITY, "E": Param(0.0, ge=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("Mooney-Rivlin", "uncoupled", "mooney_rivlin:MooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0)})
+_register("trans iso Mooney-Rivlin", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0)},
+          {**FIBER, "active_contraction": Prop(("active",), required=False,
+                                                default_type="active_contraction")})
+_register("trans iso Veronda-Westmann", "uncoupled", "trans_iso:TransIsoVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0)},
+          {**FIBER, "active_contraction": Prop(("active",), required=False,
+                                                default_type="active_contraction")})
+_register("2D trans iso Mooney-Rivlin", "uncoupled", "trans_iso_2d:TransIso2DMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "w": Param((1.0, 1.0), kind="vec2", curve=False),
+           "c3": Param(0.0), "c4": Param(0.0), "c5": Param(0.0), "lam_max": Param(1.0, ge=1.0),
+           "a": Param((1.0, 1.0), kind="vec2", curve=False), "active_contraction": Param(0.0)}, FIBER)
+_ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
+           "l0": Param(0.0), "refl": Param(0.0)}
+_register("active_contraction", "active", "active:ActiveContraction", _ACTIVE)
+_register("uncoupled active_contraction", "active", "active:ActiveContraction", _ACTIVE)
+
+# --- hyperelastic families ----------------------------------------------------------------------
+_OGDEN = {**{f"c{i}": Param(0.0) for i in range(1, 7)}, **{f"m{i}": Param(1.0, ne=0.0) for i in range(1, 7)}}
+_register("Ogden", "uncoupled", "ogden:Ogden", {**UNCOUPLED, **_OGDEN})
+_register("Ogden unconstrained", "elastic", "ogden:OgdenUnconstrained", {**DENSITY, **_OGDEN, "cp": Param(0.0)})
+
+_register("Veronda-Westmann", "uncoupled", "veronda_westmann:VerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0), "c2": Param(0.0, gt=0.0)})
+_register("Arruda-Boyce", "uncoupled", "arruda_boyce:ArrudaBoyce",
+          {**UNCOUPLED, "mu": Param(0.0, gt=0.0), "N": Param(1.0, gt=0.0)})
+_register("Holmes-Mow", "elastic", "holmes_mow:HolmesMow",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5), "beta": Param(0.0, ge=0.0)})
+_register("uncoupled Holmes-Mow", "uncoupled", "holmes_mow:HolmesMowUncoupled",
+          {**UNCOUPLED, "mu": Param(0.0, gt=0.0), "beta": Param(0.0, ge=0.0)})
+_register("Yeoh", "uncoupled", "yeoh:Yeoh", {**UNCOUPLED, **{f"c{i}": Param(0.0) for i in range(1, 7)}})
+_ORTHO = {"E1": Param(0.0, gt=0.0), "E2": Param(0.0, gt=0.0), "E3": Param(0.0, gt=0.0),
+          "G12": Param(0.0, ge=0.0), "G23": Param(0.0, ge=0.0), "G31": Param(0.0, ge=0.0),
+          "v12": Param(0.0), "v23": Param(0.0), "v31": Param(0.0)}
+_register("orthotropic elastic", "elastic", "orthotropic:OrthoElastic", {**DENSITY, **_ORTHO}, MAT_AXIS)
+_register("Fung orthotropic", "uncoupled", "orthotropic:FungOrthotropic",
+          {**UNCOUPLED, **_ORTHO, "c": Param(0.0, gt=0.0, curve=False)}, MAT_AXIS)
+_register("Fung-ortho-compressible", "elastic", "orthotropic:FungOrthoCompressible",
+          {**DENSITY, **_ORTHO, "G12": Param(0.0), "G23": Param(0.0), "G31": Param(0.0),
+           "c": Param(0.0, gt=0.0, curve=False), "k": Param(0.0, gt=0.0, curve=False)}, MAT_AXIS)
+
+
+_ISO = {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)}
+_register("isotropic elastic", "elastic", "isotropic_elastic:IsotropicElastic", _ISO)
+_register("isotropic Hencky", "elastic", "isotropic_elastic:IsotropicHencky", _ISO)
+_register("coupled trans-iso Mooney-Rivlin", "elastic", "coupled_trans_iso:CoupledTransIsoMooneyRivlin",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lam_max": Param(1.0, ge=1.0), "k": Param(0.0, gt=0.0)}, FIBER)
+
+
+# --- mixtures and their components --------------------------------------------------------------
+_register("solid mixture", "elastic", "mixture:SolidMixture", DENSITY,
+          {"solid": Prop(("elastic",), many=True), **MAT_AXIS})
+_register("uncoupled solid mixture", "uncoupled", "mixture:UncoupledSolidMixture", UNCOUPLED,
+          {"solid": Prop(("uncoupled",), many=True), **MAT_AXIS})
+for _name, _cat in (("prescribed uniaxial active contraction", "elastic"),
+                    ("prescribed trans iso active contraction", "elastic"),
+                    ("prescribed isotropic active contraction", "elastic"),
+                    ("uncoupled prescribed uniaxial active contraction", "uncoupled"),
+                    ("uncoupled prescribed trans iso active contraction", "uncoupled"),
+                    ("uncoupled prescribed isotropic active contraction", "uncoupled")):
+    _register(_name, _cat, "prescribed_active:PrescribedActiveContraction",
+              {**(UNCOUPLED if _cat == "uncoupled" else DENSITY), "T0": Param(0.0)},
+              {} if "isotropic" in _name else MAT_AXIS)
+_FEL = {"c3": Param(0.0, ge=0.0), "c4": Param(0.0, ge=0.0), "c5": Param(0.0, ge=0.0), "lambda": Param(1.0, ge=1.0)}
+_register("fiber-exp-linear", "elastic", "fibres:FiberExpLinear", {**DENSITY, **_FEL}, {**FIBER, **MAT_AXIS})
+_register("uncoupled fiber-exp-linear", "uncoupled", "fibres:UncoupledFiberExpLinear", {**UNCOUPLED, **_FEL},
+          {**FIBER, **MAT_AXIS})
+
+
+# --- viscoelasticity ---------------------------------------------------------------------------
+_register("viscoelastic", "elastic", "viscoelastic:ViscoElastic",
+          {**DENSITY, "g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)},
+           **{f"t{i}": Param(1.0) for i in range(1, 7)}},
+          {"elastic": Prop(("elastic",))})
+_register("viscoelastic damage", "elastic", "viscoelastic:ViscoElasticDamage",
+          {**DENSITY, "g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)},
+           **{f"t{i}": Param(1.0) for i in range(1, 7)}},
+          {"elastic": Prop(("elastic",))})
+
+
+# --- reactive viscoelasticity (bond relaxation functions: relaxation.py) -------------------------
+_RVE = {"wmin": Param(0.0, ge=0.0, le=1.0), "kinetics": Param(1, kind="int", ge=1, le=2),
+        "trigger": Param(0, kind="int", ge=0, le=2), "emin": Param(0.0, ge=0.0)}
+_register("reactive viscoelastic", "elastic", "rve:ReactiveViscoelastic", {**DENSITY, **_RVE},
+          {"elastic": Prop(("elastic",)), "bond": Prop(("elastic",)), "relaxation": Prop(("relaxation",)),
+           "recruitment": Prop(("cdf",), required=False)})
+_register("uncoupled reactive viscoelastic", "uncoupled", "rve:UncoupledReactiveViscoelastic",
+          {**UNCOUPLED, **_RVE},
+          {"elastic": Prop(("uncoupled",)), "bond": Prop(("uncoupled",)), "relaxation": Prop(("relaxation",)),
+           "recruitment": Prop(("cdf",), required=False)})
+_FN = {"tau": Prop(("function",)), "tau1": Prop(("function",)), "tau2": Prop(("function",)),
+       "beta": Prop(("function",))}
+for _name, _params, _props in (
+        ("relaxation-exponential", {"tau": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-exp-distortion", {"tau0": Param(0.0, gt=0.0), "tau1": Param(0.0, ge=0.0),
+                                       "alpha": Param(1.0, ge=0.0)}, {}),
+        ("relaxation-Fung", {"tau1": Param(0.0, gt=0.0), "tau2": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-power", {"tau": Param(0.0, gt=0.0), "beta": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-CSexp", {"tau": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-CSexp-dist-user", {}, {"tau": _FN["tau"]}),
+        ("relaxation-Malkin-dist-user", {}, {k: _FN[k] for k in ("tau1", "tau2", "beta")})):
+    _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
+_register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
+# FECore/FEPointFunction.cpp: a point curve as a function of the deformation (the interpolations of
+# loadcurve.LoadCurve; FEBio's cubic spline, control points, approximation and C2-smooth are not built)
+_register("point", "function", "loadcurve:LoadCurve", {
+    "interpolate": Param("linear", kind="enum", enums=("linear", "step", "smooth", "smooth-step"), curve=False),
+    "extend": Param("constant", kind="enum", enums=("constant", "extrapolate", "repeat", "repeat offset"),
+                    curve=False),
+    "points": Param((), kind="points", curve=False)})
+
+
+# --- discrete springs (FEBioMech/FESpringMaterial.cpp, FENonlinearSpring.cpp; solver/discrete.py) -----------
+_register("linear spring", "discrete", "discrete:LinearSpring", {"E": Param(1.0, gt=0.0)})
+_register("tension-only linear spring", "discrete", "discrete:TensionOnlyLinearSpring", {"E": Param(0.0, gt=0.0)})
+_register("nonlinear spring", "discrete", "discrete:NonlinearSpring", {
+    "scale": Param(1.0), "measure": Param("elongation", kind="enum", enums=("elongation", "strain", "stretch"),
+                                          curve=False)},
+    {"force": Prop(("function",))})
+
+
+# --- damage (damage.py) and the fibre laws of the damage decks -----------------------------------
+_register("fiber-pow-linear", "elastic", "fibres:FiberPowLinear",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0),
+           "tension_only": Param(True, kind="bool", curve=False)}, {**FIBER, **MAT_AXIS})
+_register("fiber-pow-linear-uncoupled", "uncoupled", "fibres:FiberPowLinear",
+          {**UNCOUPLED, "E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0)},
+          {**FIBER, **MAT_AXIS})
+_DAMAGE_PROPS = {"damage": Prop(("cdf",)), "criterion": Prop(("criterion",))}
+_register("elastic damage", "elastic", "damage:ElasticDamage", DENSITY,
+          {"elastic": Prop(("elastic",)), **_DAMAGE_PROPS})
+_register("uncoupled elastic damage", "uncoupled", "damage:UncoupledElasticDamage", UNCOUPLED,
+          {"elastic": Prop(("uncoupled",)), **_DAMAGE_PROPS})
+_DMAX = {"Dmax": Param(1.0, ge=0.0, le=1.0)}
+for _name, _params in (("CDF Simo", {"a": Param(0.0, gt=0.0), "b": Param(0.0, ge=0.0, le=1.0)}),
+                       ("CDF log-normal", {"mu": Param(1.0, gt=0.0), "sigma": Param(1.0, gt=0.0)}),
+                       ("CDF Weibull", {"alpha": Param(1.0, ge=0.0), "mu": Param(1.0, ge=0.0), "ploc": Param(0.0)}),
+                       ("CDF step", {"mu": Param(1.0, ge=0.0)}),
+                       ("CDF quintic", {"mumin": Param(0.0, ge=0.0), "mumax": Param(1.0)})):
+    _register(_name, "cdf", "damage:cdf", {**_DMAX, **_params})
+for _name in ("DC Simo", "DC strain energy density", "DC specific strain energy", "DC von Mises stress",
+              "DC max shear stress", "DC max normal stress", "DC max normal Lagrange strain",
+              "DC octahedral shear strain"):
+    _register(_name, "criterion", "damage:ElasticDamage")
+
+
+_VISC = {"kappa": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0), "secant_tangent": Param(False, kind="bool", curve=False)}
+_register("Newtonian viscous solid", "elastic", "viscous:NewtonianViscousSolid", {**DENSITY, **_VISC})
+_register("Newtonian viscous solid uncoupled", "uncoupled", "viscous:NewtonianViscousSolid", {**UNCOUPLED, **_VISC})
+
+
+# --- reactive plasticity (plasticity.py) and reactive plastic damage (plastic_damage.py) ---------------
+_register("reactive plasticity", "elastic", "plasticity:ReactivePlasticity",
+          {**DENSITY, "isochoric": Param(True, kind="bool", curve=False), "rtol": Param(1e-4, ge=0.0),
+           "secant_tangent": Param(True, kind="bool", curve=False)},
+          {"elastic": Prop(("elastic",)), "yield_criterion": Prop(("criterion",)),
+           "flow_curve": Prop(("flow",))})
+_register("reactive plastic damage", "elastic", "plastic_damage:ReactivePlasticDamage",
+          {**DENSITY, "isochoric": Param(True, kind="bool", curve=False), "rtol": Param(1e-4, ge=0.0),
+           "secant_tangent": Param(True, kind="bool", curve=False)},
+          {"elastic": Prop(("elastic",)), "yield_criterion": Prop(("criterion",)),
+           "flow_curve": Prop(("flow",)),
+           "plastic_damage": Prop(("cdf",), required=False),
+           "plastic_damage_criterion": Prop(("criterion",), required=False),
+           "elastic_damage": Prop(("cdf",), required=False),
+           "elastic_damage_criterion": Prop(("criterion",), required=False)})
+_register("DC Deshpande-Fleck", "criterion", "plasticity:ReactivePlasticity", {"beta": Param(0.0)})
+_register("PFC paper", "flow", "plasticity:flow_curve",
+          {"Y0": Param(0.0, ge=0.0), "Ymax": Param(0.0, ge=0.0), "w0": Param(1.0, ge=0.0, le=1.0),
+           "we": Param(0.0, ge=0.0, le=1.0), "nf": Param(1, kind="int", gt=0), "r": Param(0.9, gt=0.0, le=1.0)})
+_register("PFC user", "flow", "plasticity:flow_curve", {}, {"plastic_response": Prop(("function",))})
+
+
+# --- prestrain (prestrain.py) -----------------------------------------------------------------------
+_register("prestrain elastic", "elastic", "prestrain:PrestrainElastic", DENSITY,
+          {"elastic": Prop(("elastic",)), "prestrain": Prop(("prestrain",), required=False), **MAT_AXIS})
+_register("uncoupled prestrain elastic", "uncoupled", "prestrain:PrestrainElastic", UNCOUPLED,
+          {"elastic": Prop(("uncoupled",)), "prestrain": Prop(("prestrain",), required=False), **MAT_AXIS})
+_register("prestrain gradient", "prestrain", "prestrain:PrestrainElastic",
+          {"ramp": Param(1.0), "F0": Param((1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), kind="mat3", curve=False, mapped=True)})
+_register("in-situ stretch", "prestrain", "prestrain:PrestrainElastic",
+          {"stretch": Param(1.0, mapped=True), "isochoric": Param(True, kind="bool", curve=False)})
+
+
+# --- kinematic growth (growth.py) ------------------------------------------------------------------
+_register("kinematic growth", "elastic", "growth:KinematicGrowth", DENSITY,
+          {"elastic": Prop(("elastic",)), "growth": Prop(("growth",)), **MAT_AXIS})
+_GFIB = {"fiber": Prop(("vec3",), required=False, default_type="vector")}
+_register("volume growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("area growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("fiber growth", "growth", "growth:KinematicGrowth", {"multiplier": Param(1.0)}, _GFIB)
+_register("general growth", "growth", "growth:KinematicGrowth", {"iso": Param(1.0), "ani": Param(1.0)}, _GFIB)
+
+
+# --- conewise linear elasticity (cle.py) ---------------------------------------------------------
+_register("orthotropic CLE", "elastic", "cle:OrthotropicCLE",
+          {**DENSITY, **{k: Param(0.0) for k in ("lp11", "lm11", "lp22", "lm22", "lp33", "lm33", "l12", "l23", "l31")},
+           **{k: Param(0.0, ge=0.0) for k in ("mu1", "mu2", "mu3")}}, MAT_AXIS)
+_register("cubic CLE", "elastic", "cle:CubicCLE",
+          {**DENSITY, "lp1": Param(0.0), "lm1": Param(0.0), "l2": Param(0.0), "mu": Param(0.0, ge=0.0)}, MAT_AXIS)
+
+
+# --- ellipsoidal fibre distributions (efd.py) ---------------------------------------------------------
+_EFDP = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3",
+                                                                                 curve=False)}
+_register("EFD Mooney-Rivlin", "uncoupled", "efd:EFDMooneyRivlin", {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0),
+                                                                   **_EFDP})
+_register("EFD Veronda-Westmann", "uncoupled", "efd:EFDVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), **_EFDP})
+
+
+_register("fiber-CDF", "elastic", "fibres:FiberCDF", {**DENSITY, "E": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
+_register("fiber-CDF-uncoupled", "uncoupled", "fibres:FiberCDF", {**UNCOUPLED, "E": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
+
+
+def info(type_name: str) -> ClassInfo | None:
+    return CLASSES.get(type_name)
+
+
+def known(category: str) -> list[str]:
+    return sorted(n for n, c in CLASSES.items() if c.category == category)
