@@ -222,7 +222,8 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
     points, tets, fixed = mesh
     diagnostics = diagnose(points, tets, u.astype(np.float64), fixed, None if s is None else s.astype(np.float64))
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
-                     wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp)
+                     wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp,
+                     path=str(done.get("path", "exact")))
     return 0
 
 

@@ -129,6 +129,7 @@ class Analysis:
         self.mech: Mechanics | None = None
         self.plot = None          # the -p output (solver.plot): told of each step start and converged state
         self.step_index = 0
+        self.cache = None         # a reuse.SolverCache kept across solves (the fast strategy's studies)
 
     # ------------------------------------------------------------------ output
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
@@ -175,12 +176,26 @@ class Analysis:
         if self.solver is not None:       # the old factorisation's memory goes before the new one's
             self.solver.lin.release()     # (a caller's shared solver keeps nothing of a pattern it lost)
         with self.timings("setup"):
-            self.mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
-                                  surface_facets=facets, curve=self.model.curve_value,
-                                  springs=build_springs(self.model, self.model.curve_value), **kw)
+            springs = build_springs(self.model, self.model.curve_value)
+
+            def build():
+                mech = Mechanics(self.model.X, self.domains, masks.free, masks.prescribed,
+                                 surface_facets=facets, curve=self.model.curve_value, springs=springs, **kw)
+                release_free_heap()      # the pattern build's temporaries
+                return mech
+
+            # a study worker's cache (the fast strategy) holds plain solid models only: surface loads and
+            # springs refer to this deck's load curves, history materials to this run's state
+            if self.cache is None or facets or springs or history is not None:
+                self.mech = build()
+            else:
+                self.mech = self.cache.mechanics(self.model.X, self.domains, masks.free, masks.prescribed, build)
+                if any(state is not None for state, _ in self.mech.history()):   # a history material: never
+                    # share its state between runs
+                    self.cache.forget()
+                    self.mech = build()
             if history is not None:
                 self.mech.restore_history(history)   # history materials carry over into the next step
-            release_free_heap()      # the pattern build's temporaries
 
     def _node_of_eq(self) -> np.ndarray:
         """The node of each free equation (Pardiso's 3×3 node blocks)."""
