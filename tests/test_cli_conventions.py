@@ -219,8 +219,9 @@ def test_solve_refuses_a_directory_as_log_before_solving(deck):
 
 
 def test_solve_wall_time_limit_ends_the_log_with_error_termination(deck):
-    p = _solve("-i", deck, "-o", "t.log", "-time_limit", "2", cwd=deck.parent)
-    assert p.returncode == 1 and "wall-time limit of 2 s reached" in p.stderr
+    # 0.3 s: well below c02's solve (~1.5 s on an idle machine with today's solver), so the limit always rings
+    p = _solve("-i", deck, "-o", "t.log", "-time_limit", "0.3", cwd=deck.parent)
+    assert p.returncode == 1 and "wall-time limit of 0.3 s reached" in p.stderr
     log = deck.parent / "t.log"
     if log.exists():  # the limit rang during the solve (on a loaded machine it may ring while the deck is read)
         text = log.read_text()
