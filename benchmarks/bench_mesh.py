@@ -88,7 +88,7 @@ def main() -> int:
         f"{'med rr':>6} {'vol err%':>8} {'sharp%':>6} {'tries':>5} {'wall s':>7} {'cpu s':>7} {'peak MB':>8}"
     )
     lines = [
-        f"# tonguepipe mesh build on {anatomy} ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
+        f"# tonguepipe mesh build on {os.path.relpath(anatomy, ROOT)} ({time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}, "
         f"{platform.machine()}, {os.cpu_count()} cores; one process per mesh, 1 gmsh thread)",
         f"# command: .venv/bin/python benchmarks/bench_mesh.py --nodes {args.nodes}",
         head,

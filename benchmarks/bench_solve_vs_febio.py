@@ -129,8 +129,8 @@ def main() -> None:
         f"# bench_solve_vs_febio.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
         f"{platform.machine()} {os.cpu_count()} cores  python {platform.python_version()}",
         f"# command: .venv/bin/python benchmarks/bench_solve_vs_febio.py {' '.join(sys.argv[1:])}".rstrip(),
-        f"# deck: {deck_src}",
-        f"# FEBio: {febio or 'not found (skipped; comparison against the deck folder febio.log.gz)'}",
+        f"# deck: {os.path.relpath(deck_src, ROOT)}",
+        f"# FEBio: {febio and os.path.relpath(febio, ROOT) or 'not found (skipped; comparison against the deck folder febio.log.gz)'}",
         f"# load average before: {load_before[0]:.2f} {load_before[1]:.2f} {load_before[2]:.2f}",
         "# one child process per run, one after the other; threads = OMP/MKL/TONGUEPIPE_SOLVER_THREADS",
     ]

@@ -145,7 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     head = [f"# benchmarks/testsuite.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
             f"{platform.machine()} python {platform.python_version()}  load {load:.1f} at start",
             f"# command: .venv/bin/python benchmarks/testsuite.py {' '.join(argv or sys.argv[1:])}".rstrip(),
-            f"# decks: {folder}  ({len(decks)} with a gold standard)",
+            f"# decks: {os.path.relpath(folder, ROOT)}  ({len(decks)} with a gold standard)",
             "# pass = status and steps/iterations/RHS evaluations/reformations equal FEBio 4.11's Linux gold",
             f"{'deck':6s} {'pass':4s} {'status':11s} {'ours':>16s} {'gold':>16s} {'wall s':>7s}  reason"]
     print("\n".join(head), flush=True)

@@ -32,14 +32,24 @@ needs_testsuite = pytest.mark.skipif(
 _unpacked: dict[str, Path] = {}
 
 
+# The 46k-node deck (7.6 MB) is not carried: only a slow test reads it, from the shared folder.
+NOT_CARRIED_DECKS = {"c02_sl_large"}
+SHARED_DEV = SHARED / "reference" / "febio" / "dev"
+
+
 def dev_deck(case: str) -> Path:
-    """The reference deck of a DEV case as a plain ``deck.feb`` (unpacked once per test process)."""
+    """The reference deck of a DEV case as a plain ``deck.feb`` (unpacked once per test process); the decks
+    of NOT_CARRIED_DECKS come from the shared folder and the test skips where it is absent."""
     if case not in _unpacked:
+        src = (SHARED_DEV if case in NOT_CARRIED_DECKS else DEV) / case / "deck.feb.gz"
+        if not src.is_file():
+            pytest.skip(f"{src} not found (the {case} deck is not carried; put the shared folder beside the "
+                        "checkout or set TONGUEPIPE_SHARED)")
         folder = Path(tempfile.mkdtemp(prefix=f"tonguepipe-{case}-"))
         atexit.register(shutil.rmtree, folder, True)
         deck = folder / "deck.feb"
-        with gzip.open(DEV / case / "deck.feb.gz", "rb") as src, open(deck, "wb") as dst:
-            shutil.copyfileobj(src, dst)
+        with gzip.open(src, "rb") as gz, open(deck, "wb") as dst:
+            shutil.copyfileobj(gz, dst)
         _unpacked[case] = deck
     return _unpacked[case]
 

@@ -27,6 +27,7 @@ HERE = Path(__file__).resolve().parent
 OUT = HERE / "febio" / "dev"
 ELEMENT_STRIDE = 10
 FULL_ELEMENTS = {"c02_sl"}          # the fast parity case compares every element
+NO_DECK = {"c02_sl_large"}          # 7.6 MB: only a slow test reads it, from the shared folder
 NO_ELEMENTS = {"c02_sl_large"}      # only the benchmark and the harvester read it: node records suffice
 _ROW = re.compile(r"^\d+(\s|$)")
 
@@ -89,7 +90,8 @@ def main() -> None:
     for case in sorted(p for p in src.iterdir() if p.is_dir()):
         dst = OUT / case.name
         dst.mkdir(parents=True, exist_ok=True)
-        write_gzip(dst / "deck.feb.gz", read_maybe_gzip(case / "deck.feb"))
+        if case.name not in NO_DECK:
+            write_gzip(dst / "deck.feb.gz", read_maybe_gzip(case / "deck.feb"))
         shutil.copyfile(case / "summary.json", dst / "summary.json")
         mode = ("all" if case.name in FULL_ELEMENTS else "none" if case.name in NO_ELEMENTS else "stride")
         log = gzip.decompress((case / "febio.log.gz").read_bytes()).decode()
