@@ -30,15 +30,16 @@ def chromium_path() -> str | None:
 def launch(playwright):
     exe = chromium_path()
     if exe is None:
-        pytest.skip("no Chromium: install Debian's chromium (apt-get install chromium) or set TONGUEPIPE_CHROMIUM")
+        why = "no Chromium: install Debian's chromium (apt-get install chromium) or set TONGUEPIPE_CHROMIUM"
+        if os.environ.get("TONGUEPIPE_REQUIRE_BROWSER"):  # CI installed it: a missing browser is a failure there
+            pytest.fail(why)
+        pytest.skip(why)
     return playwright.chromium.launch(executable_path=exe, args=CHROMIUM_FLAGS, headless=True)
 
 
 def sync_playwright():
-    try:
-        from playwright.sync_api import sync_playwright as sp
-    except ImportError:
-        pytest.skip("no Playwright for Python: pip install -e '.[dev]'")
+    from playwright.sync_api import sync_playwright as sp  # the dev extra: a broken install fails, not skips
+
     return sp()
 
 

@@ -245,7 +245,7 @@ def test_a_half_finished_study_resumes_with_only_its_unfinished_runs(cluster_stu
 
 
 def test_dask_workers_from_slurm_run_the_study(cluster_study, capsys):
-    pytest.importorskip("dask_jobqueue")  # the optional extra (installed by make setup)
+    import dask_jobqueue  # noqa: F401  the [dask] extra, which make setup installs: missing = a failure
     st = cluster_study
     code = main(["study", "run", str(st.folder), "--target", "dask", "--cluster", "slurm", "--jobs", "2",
                  "--backend", "febio", "--time", "15", "--mem", "800M", "--json"])

@@ -96,16 +96,16 @@ def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     create_study("v", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=dev_model(tmp_path / "m"),
                  root=tmp_path / "runs")
     st = load_study(tmp_path / "runs" / "v")
-    mesh = st.mesh_arrays()
-    modes = rng.normal(size=(8, mesh["points"].shape[0], 3))
-    make_study(st.folder, st.activations, mesh["points"], mesh["tets"], modes, controls=st.controls, name="v")
+    mesh = st.mesh()
+    modes = rng.normal(size=(8, mesh.n_nodes, 3))
+    make_study(st.folder, st.activations, mesh.points, mesh.tets, modes, controls=st.controls, name="v")
     commands.nets(st.folder, restarts=1, max_iter=200, figures=False)
     vm = load_viewer_model(st.folder)
     t = time.perf_counter()
     sol = solve_posture(vm, {"SL": 0.35})
     assert sol.source == "solver" and not sol.reused
     ref = parse_log(DEV / "c02_sl" / "febio.log.gz")
-    u_ref = displacements_from(ref, mesh["node_ids"][vm.node_ids])
+    u_ref = displacements_from(ref, mesh.node_ids[vm.node_ids])
     np.testing.assert_allclose(sol.positions - vm.rest, u_ref, atol=1e-4)
     again = solve_posture(vm, {"SL": 0.35})
     assert again.reused and again.run_id == sol.run_id and time.perf_counter() - t < 600
@@ -120,8 +120,7 @@ def test_the_shipped_page_is_built_from_the_committed_sources():
     from tonguepipe.viewer.site import STATIC
 
     src = Path(__file__).resolve().parents[1] / "viewer-src"
-    if not src.is_dir():
-        pytest.skip("no viewer-src beside the package (an installed copy)")
+    assert src.is_dir(), f"{src}: the viewer's sources belong to the checkout the tests run from"
     build = json.loads((STATIC / "BUILD.json").read_text())
     h = hashlib.sha256()
     for name in build["inputs"]:
