@@ -8,6 +8,8 @@ from pathlib import Path
 
 import typer
 
+from .choices import Backend
+
 app = typer.Typer(help="Reproduce the dissertation's studies on the mesh selected by `validate mesh`, and report.",
                   no_args_is_help=True)
 
@@ -48,17 +50,17 @@ def run_cmd(
     large: bool = typer.Option(True, "--large/--no-large", help="--no-large: leave out D2, D3 and D5"),
     model: list[str] = typer.Option(None, "--model", help="KEY=MODEL_DIR: run KEY's parts on an existing model "
                                     "(keys: symmetric, antisymmetric, symmetric-hyoid, halle)"),
-    jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes"),
-    backend: str = typer.Option("bundled", "--backend", help="bundled or febio"),
+    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes"),
+    backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
-    threads: int = typer.Option(1, "--threads", help="solver threads per worker"),
+    threads: int = typer.Option(1, "--threads", min=1, help="solver threads per worker"),
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
 ) -> None:
     """Models, studies, runs, analyses and report, in dependency order; continues where it stopped."""
     from tonguepipe.reproduce.job import format_state, reproduce
 
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
-                      skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend,
+                      skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
                       timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 

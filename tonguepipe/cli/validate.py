@@ -11,6 +11,8 @@ from pathlib import Path
 
 import typer
 
+from .choices import Backend
+
 app = typer.Typer(help="The dissertation's validation criteria: the §4.8 mesh series, the §4.6 laminae count.",
                   no_args_is_help=True)
 
@@ -55,17 +57,17 @@ def mesh_cmd(
                                "instead of building --nodes"),
     tip_box: str = typer.Option(None, "--tip-box", help="stress region x_min,x_max,y_min,z_min mm "
                                 "(default §4.8's 54.45,59.4,100.98,28.38, for the dissertation's frame)"),
-    jobs: int = typer.Option(2, "--jobs", "-j", help="worker processes per mesh (two runs per mesh)"),
-    backend: str = typer.Option("bundled", "--backend", help="bundled or febio"),
+    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes per mesh (two runs per mesh)"),
+    backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
-    threads: int = typer.Option(1, "--threads", help="solver and mesher threads per worker"),
+    threads: int = typer.Option(1, "--threads", min=1, help="solver and mesher threads per worker"),
     run: bool = typer.Option(True, "--run/--no-run", help="--no-run: only tabulate what has finished"),
 ) -> None:
     """§4.8: build the series, run SL at 0.35 and 0.175 MPa on each mesh, select the working mesh."""
     from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
 
     result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
-                                 tip_box=_box(tip_box), jobs=jobs, backend=backend, timeout=timeout,
+                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, timeout=timeout,
                                  threads=threads, run=run, say=typer.echo)
     typer.echo(format_markdown(result))
     typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png")
