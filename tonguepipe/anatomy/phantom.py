@@ -404,16 +404,23 @@ class Builder:
             self.tube(out, tip, base, 1.6)
         return out
 
-    def tube(self, out: np.ndarray, a, b, radius: float) -> None:
-        """Set ``out`` (box-shaped bool) within ``radius`` mm of the segment a-b, working on its bounding box."""
+    def window(self, a, b, radius: float):
+        """The box's index slices and broadcast x, y, z around segment a-b (radius + 1 mm), or None outside."""
         lo, hi = np.minimum(a, b) - radius - 1, np.maximum(a, b) + radius + 1
         sl = []
         for axis, coord in enumerate((self.box.x, self.box.y, self.box.z)):
             idx = np.nonzero((coord >= lo[axis]) & (coord <= hi[axis]))[0]
             if idx.size == 0:
-                return
+                return None
             sl.append(slice(idx[0], idx[-1] + 1))
-        x, y, z = self.box.x[sl[0], None, None], self.box.y[None, sl[1], None], self.box.z[None, None, sl[2]]
+        return sl, self.box.x[sl[0], None, None], self.box.y[None, sl[1], None], self.box.z[None, None, sl[2]]
+
+    def tube(self, out: np.ndarray, a, b, radius: float) -> None:
+        """Set ``out`` (box-shaped bool) within ``radius`` mm of the segment a-b, working on its bounding box."""
+        window = self.window(a, b, radius)
+        if window is None:
+            return
+        sl, x, y, z = window
         out[tuple(sl)] |= segment_distance(x, y, z, a, b) <= radius
 
     # -- muscles ----------------------------------------------------------------------------------
@@ -481,14 +488,10 @@ class Builder:
         """Set ``out`` within a radius tapering linearly from ``ra`` at a to ``rb`` at b of the segment a-b."""
         a, b = np.asarray(a, float), np.asarray(b, float)
         r = max(ra, rb)
-        lo, hi = np.minimum(a, b) - r - 1, np.maximum(a, b) + r + 1
-        sl = []
-        for axis, coord in enumerate((self.box.x, self.box.y, self.box.z)):
-            idx = np.nonzero((coord >= lo[axis]) & (coord <= hi[axis]))[0]
-            if idx.size == 0:
-                return
-            sl.append(slice(idx[0], idx[-1] + 1))
-        x, y, z = self.box.x[sl[0], None, None], self.box.y[None, sl[1], None], self.box.z[None, None, sl[2]]
+        window = self.window(a, b, r)
+        if window is None:
+            return
+        sl, x, y, z = window
         ab = (b - a).astype(np.float32)
         t = ((x - a[0]) * ab[0] + (y - a[1]) * ab[1] + (z - a[2]) * ab[2]) / float(ab @ ab)
         t = np.clip(t, 0.0, 1.0)
