@@ -521,6 +521,10 @@ def test_kill_9_of_harvest_at_random_moments_never_loses_a_completed_run(tmp_pat
     run_study(st, backend="febio", jobs=2, archive=False)  # harvest then parses and gzips the text logs
     rng = random.Random(14)
     cmd = [TONGUEPIPE, "harvest", str(st.folder), "-q"]
+    # kill within the time a whole harvest takes here (a faster machine or solver must not make kills rare)
+    t0 = time.perf_counter()
+    subprocess.run([*cmd, "--rebuild"], env=env, check=True, capture_output=True)
+    window = time.perf_counter() - t0
     kills, damaged = 0, []
     deadline = time.time() + 150
     for it in range(12):
@@ -529,7 +533,7 @@ def test_kill_9_of_harvest_at_random_moments_never_loses_a_completed_run(tmp_pat
         if it % 3 == 2:  # redo the runs: every row must be harvested again
             run_study(st, backend="febio", jobs=2, force=True, archive=it % 2 == 0)
         proc = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE)
-        time.sleep(rng.uniform(0.0, 2.0))
+        time.sleep(rng.uniform(0.0, 0.9 * window))
         if proc.poll() is None:
             os.kill(proc.pid, signal.SIGKILL)
             kills += 1
