@@ -1,7 +1,7 @@
 """A study solved as a family against FEBio's path, per run and per study (issue 11).
 
     .venv/bin/python benchmarks/bench_study_family.py --model runs/model_15k_sym --tag 15k --runs 240 \\
-        --jobs 2 --verify 20 [--strategy family|fast] [--reuse-factor] [--minutes 60]
+        --jobs 2 --verify 20 [--strategy family|fast] [--minutes 60]
 
 1. A D2-like sample (``--runs`` rows): the 14 single-muscle rows of D2 plus rows drawn at random (seed 0)
    from the rest of D2's factorial {0, 0.175, 0.35}^7, in a study on ``--model`` (created or reused:
@@ -52,8 +52,8 @@ def main() -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--verify", type=int, default=20)
     ap.add_argument("--strategy", default="family", choices=("family", "fast", "exact"))
-    ap.add_argument("--reuse-factor", action="store_true")
-    ap.add_argument("--predictor", default="auto")
+    ap.add_argument("--predictor", default="none", help="family: start guesses along the path")
+    ap.add_argument("--steps", type=int, default=2, help="family: load steps from the nearest solved run")
     ap.add_argument("--minutes", type=float, default=None, help="stop dispatching after this long")
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--study", default=None, help="study folder (default runs/bench-family-<tag>)")
@@ -75,10 +75,10 @@ def main() -> int:
                  strategy=a.strategy, force=True)
     st = load_study(folder)
     opts = {"strategy": a.strategy}
-    if a.reuse_factor:
-        opts["reuse_factor"] = True
-    if a.predictor != "auto":
+    if a.strategy == "family" and a.predictor != "none":
         opts["predictor"] = a.predictor
+    if a.strategy == "family" and a.steps != 2:
+        opts["steps"] = a.steps
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []
@@ -125,7 +125,7 @@ def summarise(st, records, ver, a, t_runs, loads, model) -> str:
         paths[r["path"]] = paths.get(r["path"], 0) + 1
     lines = [f"## {time.strftime('%Y-%m-%d %H:%M')} {st.name}: {model.n_nodes} nodes, {len(records)} of "
              f"{st.n_runs} runs (D2-like sample) with --strategy {a.strategy}"
-             f"{' --reuse-factor' if a.reuse_factor else ''}, {a.jobs} workers, 1 thread each",
+             f", {a.jobs} workers, 1 thread each",
              f"command: .venv/bin/python benchmarks/bench_study_family.py {' '.join(sys.argv[1:])}",
              f"load average before {load0[0]:.2f}/{load0[1]:.2f}/{load0[2]:.2f}, during mean "
              f"{np.mean(during) if during else float('nan'):.2f} (max {max(during) if during else float('nan'):.2f}), "

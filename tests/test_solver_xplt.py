@@ -72,10 +72,10 @@ def assert_same_plot(ours: Path, febio: Path, rtol: float = 1e-6) -> None:
         _walk(ca, cb, "", rtol)
 
 
-def _solve_plot(deck: Path, out: Path) -> Path:
+def _solve_plot(deck: Path, out: Path, *, ok: bool = True) -> Path:
     plot = out / f"{deck.stem}.xplt"
     res = solve(deck, log=out / f"{deck.stem}.log", plot=plot)
-    assert res.ok, res.message
+    assert res.ok == ok, res.message
     return plot
 
 
@@ -167,12 +167,13 @@ def test_reader_rejects_what_is_not_a_plot(tmp_path):
 febio = pytest.mark.skipif(_febio() is None, reason="FEBio not found (PATH, $TONGUEPIPE_FEBIO, ../shared/febio)")
 
 
-def _febio_plot(deck: Path, out: Path) -> Path:
+def _febio_plot(deck: Path, out: Path, *, ok: bool = True) -> Path:
     local = out / deck.name
     shutil.copy(deck, local)
     env = {**os.environ, "OMP_NUM_THREADS": "1"}
-    subprocess.run([_febio(), "-i", local.name, "-o", "febio.log", "-p", "febio.xplt", "-silent"], cwd=out,
-                   env=env, check=True, capture_output=True, timeout=600)
+    done = subprocess.run([_febio(), "-i", local.name, "-o", "febio.log", "-p", "febio.xplt", "-silent"],
+                          cwd=out, env=env, capture_output=True, timeout=600)
+    assert (done.returncode == 0) == ok, done.stdout[-2000:]
     return out / "febio.xplt"
 
 
@@ -186,5 +187,8 @@ def test_xplt_matches_febio_run_now(name, tmp_path):
 @pytest.mark.slow
 @pytest.mark.parametrize("case", ["c02_sl", "c09_sl_spec25", "c08c_sl_ascl100"])
 def test_xplt_matches_febio_reference_decks(case, tmp_path):
+    """c08c overdrives SL: FEBio ends it in error termination (and so do we: the parity test): the plot
+    files of the two failed runs must still agree (the states up to the last converged step)."""
     deck = dev_deck(case)
-    assert_same_plot(_solve_plot(deck, tmp_path), _febio_plot(deck, tmp_path))
+    ok = case != "c08c_sl_ascl100"
+    assert_same_plot(_solve_plot(deck, tmp_path, ok=ok), _febio_plot(deck, tmp_path, ok=ok))

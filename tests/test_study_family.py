@@ -1,10 +1,10 @@
 """The family strategy (issue 11): a study's runs solved together, checked against FEBio's path.
 
 One small study on the DEV model (c02, 1.9k nodes) solved with ``strategy="family"``: the first run by the
-per-run fast strategy, the next ones from the predictor of the runs already solved plus the full-order
-correction. Each must meet the deck's own convergence tests (read from its log) and match FEBio's path
-within 1e-5 · max |u| (``study run --verify``, recorded in verify.json and shown by `study status`); a
-predictor that is NaN falls back to the per-run fast strategy and says so; a new worker rebuilds the basis from disk.
+per-run fast strategy from zero, each next one by a continuation from the nearest solved run. Each must
+meet the deck's own convergence tests (read from its log) and match FEBio's path within 1e-5 · max |u|
+(``study run --verify``, recorded in verify.json and shown by `study status`); a start state that is NaN
+falls back to the per-run fast strategy and says so; a new worker rebuilds its solved runs from disk.
 """
 
 from __future__ import annotations
@@ -53,12 +53,18 @@ def test_family_runs_meet_the_deck_tolerances_and_match_febios_path(solved):
     st, summary = solved
     assert summary.ok == 3 and st.strategy == "family"
     done = [st.run(r).read_done() for r in st.run_ids]
-    assert [d["path"] for d in done] == ["fast", "family", "family"]   # schedule: lowest level first
-    assert done[2]["attempts"][0]["solve"]["basis"] == 2
-    assert done[2]["attempts"][0]["solve"]["cache"]["mechanics_reused"] >= 1
+    # schedule: lowest level first, from zero; each next run continues from the nearest solved one
+    assert [d["path"] for d in done] == ["fast", "family", "family"]
+    assert done[0]["attempts"][0]["solve"]["start"] == "no solved run nearer than zero"
+    for k in (1, 2):
+        detail = done[k]["attempts"][0]["solve"]
+        assert detail["start_from"] == st.run_ids[k - 1] and detail["distance"] == pytest.approx(0.05)
+        assert detail["cache"]["mechanics_reused"] >= 1
     for d in done:
         for cur, req in _last_norms(st.run(d["run_id"]).folder / "run.log.gz"):
             assert cur <= req
+    # the continuation takes fewer iterations than the run from zero
+    assert done[2]["counters"][1] < done[0]["counters"][1]
     rec = verify_study(st, 2, jobs=1, seed=0)
     assert rec["n_verified"] == 2 and rec["passed"] and rec["max_rel_du"] <= 1e-5
     assert json.loads(st.files.verify.read_text())["n_verified"] == 2
@@ -73,30 +79,48 @@ def test_a_new_worker_rebuilds_the_basis_from_the_runs_on_disk(solved):
     rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
                               seen=st.run(rid).done_stamp()))
     detail = rec["attempts"][0]["solve"]
-    assert detail["loaded"] == 2 and detail["predictor"] != "none"     # the other two runs, read from disk
-    # no factor of a converged state yet in this process: its first run is the per-run fast strategy ...
-    assert rec["status"] == "ok" and rec["path"] == "fast" and detail["start"] == "no factor to start from"
-    rid = st.run_ids[2]
-    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
-                              seen=st.run(rid).done_stamp()))
-    assert rec["status"] == "ok" and rec["path"] == "family"           # ... whose factor starts the next
-    assert rec["attempts"][0]["solve"]["shared_factor"]
+    assert detail["loaded"] == 2 and detail["basis"] == 2      # the other two runs, read from disk
+    assert rec["status"] == "ok" and rec["path"] == "family"
+    assert detail["start_from"] in (st.run_ids[0], st.run_ids[2])
 
 
-def test_a_nan_predictor_falls_back_to_the_per_run_solve_and_says_why(solved, monkeypatch):
+def test_a_bad_start_state_falls_back_to_the_per_run_solve_and_says_why(solved, monkeypatch):
     from tonguepipe.studies.family import SolvedRuns
 
     st, _ = solved
 
-    def bad(self, c, method="auto", exclude=None):
-        return np.full((len(self.U[0]) // 3, 3), np.nan), "nearest"
+    def bad(self, c, exclude=None):
+        return self.ids[0], np.full((len(self.U[0]) // 3, 3), np.nan), self.C[0]
 
-    monkeypatch.setattr(SolvedRuns, "predict", bad)
-    rid = st.run_ids[0]
+    monkeypatch.setattr(SolvedRuns, "nearest", bad)
+    rid = st.run_ids[2]
     rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
                               seen=st.run(rid).done_stamp()))
     assert rec["status"] == "ok" and rec["path"] == "fast-fallback"
     assert "not finite" in rec["attempts"][0]["solve"]["correction_failed"]
+
+
+def test_a_continuation_ramps_the_activations_from_the_start_state_and_refuses_other_loads():
+    from _paths import dev_deck
+
+    from tonguepipe.solver.fast import Continuation, FastAnalysis, continuation_problem
+    from tonguepipe.solver.feb import read_feb
+    from tonguepipe.solver.timestepper import activation
+
+    model = read_feb(dev_deck("c02_sl"))
+    assert continuation_problem(model) == ""
+    lcs = {md.ascl_lc for md in model.materials.values() if md.active is not None}
+    start = Continuation(u=np.zeros((model.n_nodes, 3)), curves={lc: 0.25 for lc in lcs})
+    ana = FastAnalysis(model, [], None, None, None, start=start)
+    t_end = model.steps[0].control.time_steps * model.steps[0].control.step_size
+    end = activation(model, t_end)
+    mats = [model.materials[d.material] for d in model.domains]
+    begin = [0.25 * md.ascl if md.active is not None else 0.0 for md in mats]
+    assert ana._activation(0.0, 0.0, t_end) == pytest.approx(begin)
+    assert ana._activation(t_end, 0.0, t_end) == pytest.approx(end)
+    assert ana._activation(t_end / 2, 0.0, t_end) == pytest.approx([(a + b) / 2 for a, b in zip(begin, end, strict=True)])
+    model.steps.append(model.steps[0])
+    assert "2 analysis steps" in continuation_problem(model)
 
 
 def test_an_inverting_guess_is_refused_before_any_solve():

@@ -74,8 +74,7 @@ class BundledBackend:
     name = "bundled"
 
     def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
-                 predictor: str = "auto", reuse_factor: bool = True, max_ups: int = 30,
-                 reform_near: float = 1e-3):
+                 predictor: str = "none", steps: int = 2, max_ups: int = 30):
         from .family import STRATEGIES
 
         if mode not in ("auto", "inprocess", "subprocess"):
@@ -85,10 +84,9 @@ class BundledBackend:
         self.mode = mode
         self.plot = plot   # write the deck's plot file beside it (run.xplt), as FEBio does
         self.strategy = strategy   # exact (FEBio's path) | fast (issue 10, per run) | family (issue 11)
-        self.predictor = predictor
-        self.reuse_factor = reuse_factor
+        self.predictor = predictor  # the family strategy's start guesses along its path ("none": none)
+        self.steps = steps          # the family strategy's load steps from the nearest solved run
         self.max_ups = max_ups      # the family strategy's BFGS updates before a refactorisation
-        self.reform_near = reform_near
 
     def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
             strategy: str | None = None) -> SolverRun:
@@ -129,13 +127,12 @@ class BundledBackend:
                 else:
                     from .family import FamilyOptions, plan
 
-                    fam = FamilyOptions(predictor=self.predictor, reuse_factor=self.reuse_factor,
-                                        max_ups=self.max_ups, reform_near=self.reform_near)
+                    fam = FamilyOptions(predictor=self.predictor, steps=self.steps, max_ups=self.max_ups)
                     opts, detail, worker = plan(deck_path, fam, strategy=strategy)
                 plot = deck.with_suffix(".xplt").name if self.plot else None
                 res = solve(deck.name, log=log.name, plot=plot, silent=True, options=opts)
-                if not res.ok and opts.u0 is not None and not opts.fallback:
-                    # the family correction failed: the per-run fast strategy from zero (then FEBio's path)
+                if not res.ok and opts.start is not None and not opts.fallback:
+                    # the continuation failed: the per-run fast strategy from zero (then FEBio's path)
                     from .family import fallback_options
 
                     detail["correction_failed"] = res.message
@@ -163,7 +160,7 @@ class BundledBackend:
             path = "exact-fallback"
             detail["fallback_reason"] = res.fallback_reason or detail.get("correction_failed", "")
         elif strategy == "family" and "start" in detail:
-            path = "fast"      # nothing to start a correction from yet: the per-run fast strategy ran
+            path = "fast"      # nothing to continue from (or a bone shift): the per-run fast strategy ran
         counters = tuple(int(getattr(res, k, 0) or 0) for k in
                          ("time_steps", "iterations", "rhs_evaluations", "reformations"))
         return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,

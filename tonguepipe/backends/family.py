@@ -1,18 +1,26 @@
 """The bundled solver's ``family`` strategy: a study's runs solved as one family, not one by one (issue 11).
 
+The runs of a study are quasi-static hyperelastic equilibria of one model that differ only in their
+activation levels, and such an equilibrium has no load-path memory: run B can be reached from run A's
+solved state by ramping the activations from A's levels to B's, a far shorter path than FEBio's ramp
+from zero. The family strategy solves each run that way from the *nearest solved run* in control space
+(:class:`tonguepipe.solver.fast.Continuation`): one load step of the fast strategy's BFGS (halved when it
+fails), its first tangent the one at that neighbour's equilibrium, to the deck's own convergence tests
+plus ‖sΔu‖ ≤ 1e-6‖u‖. The answer is therefore a converged FE solution of the run's own deck, not a
+surrogate. Measured on the 15k and 46k phantoms: 2–3× fewer factorisations and iterations than the
+per-run fast strategy from zero (docs/performance.md).
+
 A worker process keeps, per study (one at a time, so memory stays bounded):
 
-* a :class:`tonguepipe.solver.reuse.SolverCache`: the Mechanics (geometry, CSR pattern), the Pardiso
-  analysis and, with ``reuse_factor``, the last run's factor (shared factorisations);
+* a :class:`tonguepipe.solver.reuse.SolverCache`: the Mechanics (geometry, CSR pattern) and the Pardiso
+  analysis, built once for all its runs;
 * a :class:`tonguepipe.studies.family.SolvedRuns`: the displacement fields of the study's ok runs, read from
   their ``final.npz`` (so a killed and restarted worker, a second worker or a Slurm array task rebuilds it
   from disk) and grown with every run this worker solves.
 
-Each run then starts from the predictor's guess (``SolveOptions.u0``) and is solved on the full model in
-one load step (the fast strategy, BFGS) to the deck's own convergence tests plus ``final_dtol``; if that
-fails the solver reruns it on FEBio's path (``exact-fallback``) and the dispatcher then tries the
-fixed-step deck. A guess that is not finite or inverts an element never starts a solve (FEBio's path
-runs instead, and the record says why). Before any run is solved the fast strategy runs from zero.
+A run with no solved run yet (the study's first), one of a model with bone shifts (prescribed
+displacements: the continuation ramps activations only) or one whose continuation fails runs the per-run
+fast strategy from zero, which itself falls back to FEBio's path; each run records which path produced it.
 """
 
 from __future__ import annotations
@@ -30,14 +38,11 @@ STRATEGIES = ("exact", "fast", "family")
 
 @dataclass
 class FamilyOptions:
-    predictor: str = "auto"          # tonguepipe.studies.family.PREDICTORS
-    reuse_factor: bool = True        # start BFGS from the last run's factor (a converged state's tangent)
-    max_ups: int = 30                # BFGS updates before a refactorisation
-    steps: int = 1                   # load steps from the predictor to the final load
-    reform_near: float = 1e-3        # refactor once when an update moves u by less than this × |u|
-    refs_cap: int = 3                # a correction needing more factorisations gives up (fast from zero runs)
-    backtrack: int = 30              # line-search halvings on inverted elements (an inherited factor's first
-    #                                  step can be huge: 8 halvings, the fast strategy's, were not enough)
+    steps: int = 2          # load steps from the neighbour's activations to the run's
+    max_cuts: int = 3       # halvings of a failing load step before the per-run fast strategy runs instead
+    max_ups: int = 30       # BFGS updates before a refactorisation
+    predictor: str = "none"  # start guesses along the path (tonguepipe.studies.family.PREDICTORS); "none":
+    #                          each load step starts at the last converged state (measured best, see docs)
 
 
 @dataclass
@@ -45,6 +50,7 @@ class _Worker:
     folder: Path
     runs: object
     cache: object
+    model: object = None      # the study's ModelDir (activation curve numbering)
     solved: int = 0
     log: list = field(default_factory=list)
 
@@ -52,9 +58,10 @@ class _Worker:
 _WORKER: dict[str, _Worker] = {}     # at most one study per process
 
 
-def worker_for(deck: Path, options: FamilyOptions) -> _Worker | None:
+def worker_for(deck: Path) -> _Worker | None:
     """This process's family state for the study that ``deck`` (runs/<id>/run.feb) belongs to, or None if
     the deck is not in a study."""
+    from tonguepipe.layout.model import ModelDir
     from tonguepipe.layout.study import StudyDir
     from tonguepipe.solver.reuse import SolverCache
     from tonguepipe.studies.family import SolvedRuns
@@ -64,12 +71,11 @@ def worker_for(deck: Path, options: FamilyOptions) -> _Worker | None:
         return None
     key = str(folder)
     w = _WORKER.get(key)
-    if w is None or w.cache.reuse_factor != options.reuse_factor:
-        for old in _WORKER.values():
-            old.cache.forget()
-        _WORKER.clear()
-        w = _Worker(folder=folder, runs=SolvedRuns(folder),
-                    cache=SolverCache(single=True, reuse_factor=options.reuse_factor))
+    if w is None:
+        forget_all()
+        runs = SolvedRuns(folder)
+        w = _Worker(folder=folder, runs=runs, cache=SolverCache(single=True),
+                    model=ModelDir.read(runs.study.model_dir))
         _WORKER[key] = w
     return w
 
@@ -84,16 +90,15 @@ def forget_all() -> None:
 def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
     """(SolveOptions, detail dict, worker) for one run of the family (or per-run fast) strategy.
 
-    The family correction needs a factor of a converged state to start from (the last run's, kept in the
-    cache): a worker's first run, or one after a failed correction, runs the per-run fast strategy (its
-    last factor then serves the next runs). The correction itself has no fallback of its own
-    (``fallback=False``, no load-step cuts): :func:`fallback_options` says what runs when it fails.
+    The continuation has no fallback of its own (``fallback=False``): :func:`fallback_options` says what
+    runs when it fails.
     """
+    from tonguepipe.deck.run import activation_curve_values
     from tonguepipe.solver.api import SolveOptions
-    from tonguepipe.solver.fast import FastOptions
+    from tonguepipe.solver.fast import Continuation, FastOptions
 
-    w = worker_for(deck, options)
-    detail: dict = {"predictor": "none"}
+    w = worker_for(deck)
+    detail: dict = {}
     if w is None:     # a deck outside a study: the per-run fast strategy
         detail["start"] = "not in a study"
         return SolveOptions(strategy="fast"), detail, None
@@ -102,35 +107,35 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"):
     run_id = deck.resolve().parent.name
     t0 = time.perf_counter()
     added = w.runs.refresh()
-    u0, used = (None, "none")
+    detail.update(basis=len(w.runs) - (run_id in w.runs), loaded=added)
+    if w.model.hyoid or w.runs.has_shifts:
+        detail["start"] = "bone shifts: no continuation"
+        return SolveOptions(strategy="fast", cache=w.cache), detail, w
     try:
-        u0, used = w.runs.predict(w.runs.coords(run_id), options.predictor, exclude=run_id)
+        c = w.runs.coords(run_id)
     except KeyError:   # not a run of this study's design
-        pass
-    detail.update(predictor=used, basis=len(w.runs) - (run_id in w.runs), loaded=added,
-                  predict_s=round(time.perf_counter() - t0, 4))
-    if options.reuse_factor and not w.cache.has_factor():
-        detail["start"] = "no factor to start from"
+        detail["start"] = "not a run of the design"
         return SolveOptions(strategy="fast", cache=w.cache), detail, w
-    if u0 is None and not options.reuse_factor:
-        detail["start"] = "no basis yet"
+    near = w.runs.nearest(c, exclude=run_id)
+    if near is None:
+        detail["start"] = "no solved run nearer than zero"
         return SolveOptions(strategy="fast", cache=w.cache), detail, w
-    if u0 is None:        # nothing to predict from: the correction starts at zero on the inherited factor
-        u0 = np.zeros((w.runs.U.shape[1] // 3, 3)) if w.runs.U is not None else None
-        if u0 is None:
-            detail["start"] = "no basis yet"
-            return SolveOptions(strategy="fast", cache=w.cache), detail, w
-    detail["shared_factor"] = bool(options.reuse_factor)
-    fast = FastOptions(steps=options.steps, max_ups=options.max_ups, reform_each_step=not options.reuse_factor,
-                       max_cuts=0, reform_near=options.reform_near if options.reuse_factor else 0.0,
-                       refs_cap=options.refs_cap, backtrack=options.backtrack)
-    detail["u0"] = u0
-    return SolveOptions(strategy="fast", u0=u0, cache=w.cache, fast=fast, fallback=False), detail, w
+    from_id, u_from, c_from = near
+    levels = dict(zip(w.runs.study.controls, (float(x) for x in c_from), strict=True))
+    guess = None
+    if options.predictor != "none":
+        def guess(lam, c=c, c_from=c_from):
+            return w.runs.predict(c_from + lam * (c - c_from), options.predictor, exclude=run_id)[0]
+    start = Continuation(u=u_from, curves=activation_curve_values(w.model, levels), guess=guess)
+    detail.update(start_from=from_id, distance=round(float(np.linalg.norm(c - c_from)), 6),
+                  predictor=options.predictor, plan_s=round(time.perf_counter() - t0, 4))
+    fast = FastOptions(steps=options.steps, max_cuts=options.max_cuts, max_ups=options.max_ups)
+    return SolveOptions(strategy="fast", start=start, cache=w.cache, fast=fast, fallback=False), detail, w
 
 
 def fallback_options(w: _Worker | None):
-    """What runs after a failed family correction: the per-run fast strategy from zero (which falls back
-    to FEBio's path itself)."""
+    """What runs after a failed continuation: the per-run fast strategy from zero (which falls back to
+    FEBio's path itself)."""
     from tonguepipe.solver.api import SolveOptions
 
     return SolveOptions(strategy="fast", cache=None if w is None else w.cache)
@@ -138,16 +143,11 @@ def fallback_options(w: _Worker | None):
 
 def after_solve(w: _Worker | None, deck: Path, res, detail: dict) -> None:
     """Grow the worker's basis with a converged answer; finish the detail record."""
-    u0 = detail.pop("u0", None)
     if res is not None:     # where the time went (phase -> seconds): the benchmark's per-ingredient figures
         detail["timings"] = {k: round(v["s"], 3) for k, v in (res.timings or {}).items()}
     if res is None or not res.ok or res.displacements is None:
         return
-    u = np.asarray(res.displacements)
-    if u0 is not None:
-        scale = float(np.abs(u).max()) or 1.0
-        detail["prediction_error"] = float(np.abs(u0 - u).max() / scale)
     if w is not None:
-        w.runs.add(deck.resolve().parent.name, u, res.node_ids)
+        w.runs.add(deck.resolve().parent.name, np.asarray(res.displacements), res.node_ids)
         w.solved += 1
         detail["cache"] = w.cache.stats.as_dict()

@@ -107,6 +107,20 @@ def _control(n_steps: int, dt: float, stepping: str, stride: int, plot: bool) ->
     return render(el, 1)
 
 
+def _control_curves(model: ModelDir) -> dict[str, int]:
+    """The load-controller id of each control's activation curve (after the bone-shift curves)."""
+    first_lc = N_SHIFT_CURVES + 1 if model.hyoid else 1
+    return {name: first_lc + k for k, name in enumerate(model.controls)}
+
+
+def activation_curve_values(model: ModelDir, levels: Mapping[str, float]) -> dict[int, float]:
+    """{load-controller id: its value at the end of the activation ramp} of the run deck for ``levels``
+    (MPa per control): the state a solved run of these levels was at, as the solver's continuation start
+    (``tonguepipe.solver.fast.Continuation``) names it."""
+    lv = _levels(model, levels)
+    return {lc: lv[name] / FULL_ACTIVATION_MPA for name, lc in _control_curves(model).items()}
+
+
 def run_deck_text(
     model: ModelDir,
     levels: Mapping[str, float],
@@ -129,8 +143,7 @@ def run_deck_text(
     stride = 1 if record_every_step else FINAL_ONLY_STRIDE
     domains = model.domains
     hyoid = model.hyoid
-    first_lc = N_SHIFT_CURVES + 1 if hyoid else 1
-    lc_of = {name: first_lc + k for k, name in enumerate(model.controls)}
+    lc_of = _control_curves(model)
 
     desc = ", ".join(f"{k}={fmt(v)}" for k, v in lv.items() if v)
     head = (

@@ -177,6 +177,8 @@ class SolveOptions:
     * ``cache``: a :class:`tonguepipe.solver.reuse.SolverCache` kept across solves of one mesh (a study
       worker's): the fast strategy takes its Mechanics (pattern), linear solver and, if the cache says
       ``reuse_factor``, the last run's factor from it. FEBio's path ignores it.
+    * ``start``: a :class:`tonguepipe.solver.fast.Continuation` (the fast strategy only): solve from another
+      equilibrium of the same model, ramping the activations from its levels to the deck's.
     """
 
     strategy: str = "exact"
@@ -188,6 +190,7 @@ class SolveOptions:
     memory_limit: float | None = None
     linear_solver: object | None = None
     cache: object | None = None
+    start: object | None = None
 
 
 def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
@@ -230,6 +233,10 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     strategy_used = opts.strategy
     fallback_reason = ""
     bad_guess = check_guess(model, opts.u0) if opts.strategy == "fast" and opts.u0 is not None else ""
+    if not bad_guess and opts.strategy == "fast" and opts.start is not None:
+        from .fast import continuation_problem
+
+        bad_guess = continuation_problem(model) or check_guess(model, opts.start.u)
     run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
     if bad_guess:     # a predictor that is not finite or inverts elements never starts a run
         run.summary = _failed(None, f"predictor rejected: {bad_guess}")
@@ -304,7 +311,8 @@ class _Attempt:
             make = _linear_solver_factory(opts)
             if opts.strategy == "fast":
                 self.ana = FastAnalysis(model, self.domains, logw, self.rec, make, backend=self.backend,
-                                        timings=self.timings, options=opts.fast, u0=opts.u0)
+                                        timings=self.timings, options=opts.fast, u0=opts.u0,
+                                        start=opts.start)
             else:
                 self.ana = Analysis(model, self.domains, logw, self.rec, make, backend=self.backend,
                                     timings=self.timings)

@@ -42,6 +42,33 @@ from .timestepper import Analysis, _must_points, activation, nodal_loads
 STRATEGIES = ("exact", "fast")
 
 
+@dataclass
+class Continuation:
+    """Start the deck's (single) analysis step from another equilibrium of the same model (issue 11's
+    family strategy): ``u`` (n_nodes, 3), solved with the load controllers at the values ``curves``
+    ({load-controller id: value}; a controller not named keeps the deck's value at the step's start).
+    The step then ramps every controller linearly from there to its value at the step's end instead of
+    from the deck's start: the answer is the same equilibrium (a quasi-static hyperelastic solid has no
+    load-path memory), reached over a far shorter path. Only activation (``ascl``) curves are ramped this
+    way: a deck with prescribed displacements or loads is refused. ``guess(λ)`` (optional) predicts the
+    state at the fraction λ of the path: the load steps' start guesses."""
+
+    u: np.ndarray
+    curves: dict
+    guess: object | None = None
+
+
+def continuation_problem(model) -> str:
+    """Why a :class:`Continuation` cannot start this deck ("" when it can): it ramps activations only, so
+    the deck must have one analysis step and no prescribed displacements or loads."""
+    if len(model.steps) != 1:
+        return f"the deck has {len(model.steps)} analysis steps (a continuation needs one)"
+    step = model.steps[0]
+    if model.prescribed or step.prescribed or model.loads or step.loads:
+        return "the deck prescribes displacements or loads (a continuation ramps activations only)"
+    return ""
+
+
 class FastStrategyFailed(Exception):
     """The fast strategy gave up; the FEBio path should be run instead."""
 
@@ -69,10 +96,41 @@ class FastOptions:
 class FastAnalysis(Analysis):
     """Analysis (timestepper.py) with the fast strategy's settings and load stepping."""
 
-    def __init__(self, *args, options: FastOptions | None = None, u0: np.ndarray | None = None, **kw):
+    def __init__(self, *args, options: FastOptions | None = None, u0: np.ndarray | None = None,
+                 start: Continuation | None = None, **kw):
         super().__init__(*args, **kw)
         self.options = options or FastOptions()
         self.u0 = None if u0 is None else np.asarray(u0, dtype=float).reshape(self.model.n_nodes, 3)
+        self.start = start
+
+    def _activation(self, t: float, t0: float, t_end: float) -> list[float]:
+        """ascl per domain at t: the deck's, or on a continuation the ramp from the start's values."""
+        if self.start is None:
+            return activation(self.model, t)
+        model = self.model
+        lam = (t - t0) / (t_end - t0) if t_end != t0 else 1.0
+        out = []
+        for d in model.domains:
+            md = model.materials[d.material]
+            if md.active is None:
+                out.append(0.0)
+                continue
+            end = model.curve_value(md.ascl_lc, t_end)
+            begin = self.start.curves.get(md.ascl_lc, model.curve_value(md.ascl_lc, t0))
+            out.append(md.ascl * (begin + (end - begin) * lam))
+        return out
+
+    def _guess(self, t_new, t, t0, t_end, u, u_prev, dt_prev):
+        """A load step's start guess: the continuation's predictor, else the linear extrapolation of the
+        last two converged states, else (first step) ``u0``."""
+        o = self.options
+        if self.start is not None and self.start.guess is not None:
+            return self.start.guess((t_new - t0) / (t_end - t0))
+        if o.predictor and u_prev is not None and dt_prev > 0:
+            return u + (u - u_prev) * ((t_new - t) / dt_prev)
+        if self.u0 is not None and self.steps_done == 0:
+            return self.u0
+        return None
 
     def fast_settings(self, deck: SolverSettings) -> SolverSettings:
         """The deck's tolerances and line search; the fast strategy's BFGS and reformation policy."""
@@ -117,6 +175,9 @@ class FastAnalysis(Analysis):
         dt = dt_plan
         u_prev = None
         dt_prev = 0.0
+        t0 = t
+        if self.start is not None:
+            u = np.asarray(self.start.u, dtype=float).reshape(model.n_nodes, 3).copy()
         cuts = 0
         failed_before = False
         while t_end - t > eps:
@@ -126,12 +187,8 @@ class FastAnalysis(Analysis):
                 t_new = station
             final = last_step and t_end - t_new <= eps
             self.log.write(f"\n===== beginning time step {self.steps_done + 1} : {t_new:g} =====\n\n\n")
-            ascl = activation(model, t_new)
-            guess = None
-            if o.predictor and u_prev is not None and dt_prev > 0:
-                guess = u + (u - u_prev) * ((t_new - t) / dt_prev)
-            elif self.u0 is not None and self.steps_done == 0:
-                guess = self.u0
+            ascl = self._activation(t_new, t0, t_end)
+            guess = self._guess(t_new, t, t0, t_end, u, u_prev, dt_prev)
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
                                   reform_now=failed_before or o.reform_each_step,  # a failed attempt's

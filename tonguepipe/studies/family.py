@@ -126,6 +126,31 @@ class SolvedRuns:
             self.add(rid, raw["displacements"], raw.get("node_ids"))
         return len(self._seen) - n0
 
+    @property
+    def has_shifts(self) -> bool:
+        """Whether the design shifts bones (its coordinates then carry the shift as the last column)."""
+        return self.C.shape[1] != len(self.study.controls)
+
+    def nearest(self, c: np.ndarray, exclude: str | None = None):
+        """(run id, (n_nodes, 3) float64 displacements, coordinates) of the solved run to continue from
+        to reach ``c``, leaving out ``exclude``; None if the unloaded state (zero controls) is as near.
+
+        "Nearest" counts first the controls that would switch on or off on the way (a control ramped from
+        zero, or to zero), then the Euclidean distance (MPa): on the phantom a continuation that keeps the
+        set of active muscles and changes their levels converges in about half the iterations and
+        factorisations of one that switches a muscle on, even a nearer one (docs/performance.md)."""
+        c = np.asarray(c, dtype=float)
+        keep = np.array([r != exclude for r in self.ids], dtype=bool)
+        if not keep.any():
+            return None
+        switches = np.count_nonzero((self.C > 0) != (c > 0), axis=1)
+        dist = np.linalg.norm(self.C - c, axis=1)
+        order = np.lexsort((dist, switches))
+        j = int(next(k for k in order if keep[k]))
+        if (int(np.count_nonzero(c > 0)), float(np.linalg.norm(c))) <= (int(switches[j]), float(dist[j])):
+            return None      # as near to zero: the run starts unloaded, as FEBio's does
+        return self.ids[j], self.U[j].astype(np.float64).reshape(-1, 3), self.C[j].copy()
+
     # ------------------------------------------------------------------ prediction
     def predict(self, c: np.ndarray, method: str = "auto", exclude: str | None = None
                 ) -> tuple[np.ndarray | None, str]:
