@@ -67,6 +67,10 @@ def test_family_runs_meet_the_deck_tolerances_and_match_febios_path(solved):
     assert done[2]["counters"][1] < done[0]["counters"][1]
     rec = verify_study(st, 2, jobs=1, seed=0)
     assert rec["n_verified"] == 2 and rec["passed"] and rec["max_rel_du"] <= 1e-5
+    # the referee: both answers near the tight equilibrium, the accelerated one nearer than FEBio's path
+    for r in rec["runs"]:
+        assert r["equilibrium"]["counters"][3] >= 1 and r["rel_du_equilibrium"] <= 1e-6
+        assert r["rel_du_equilibrium"] <= r["plain_rel_du_equilibrium"]
     assert json.loads(st.files.verify.read_text())["n_verified"] == 2
     text = study_status(st).text()
     assert "solved by: 2 family, 1 fast" in text and "2 run(s) re-solved along FEBio's path" in text
@@ -135,3 +139,33 @@ def test_an_inverting_guess_is_refused_before_any_solve():
     u[model.domains[0].conn[0, 0]] = 1e3      # one node thrown far through its elements
     assert "inverts" in check_guess(model, u)
     assert "3 values" in check_guess(model, np.zeros(3))
+
+
+def test_the_run_to_continue_from_keeps_the_active_muscles_then_is_nearest():
+    from tonguepipe.studies.family import SolvedRuns
+
+    runs = SolvedRuns.__new__(SolvedRuns)       # the choice alone: coordinates and fields, no study folder
+    runs.ids = ["a", "b", "c"]
+    runs.C = np.array([[0.35, 0.0, 0.0], [0.175, 0.175, 0.0], [0.0, 0.175, 0.175]])
+    runs.U = np.arange(9, dtype=np.float32).reshape(3, 3)
+    # (0.175, 0.175, 0.175) is nearest to b and c (one control switches on) and farther from a (two)
+    assert runs.nearest(np.array([0.175, 0.175, 0.175]))[0] == "b"
+    # (0.35, 0.175, 0) keeps b's muscles (nearer, 0.175) and a's plus one: b
+    assert runs.nearest(np.array([0.35, 0.175, 0.0]))[0] == "b"
+    # (0.0, 0.35, 0.175): c keeps its muscles and is 0.175 away; b would switch two
+    rid, u, c = runs.nearest(np.array([0.0, 0.35, 0.175]))
+    assert rid == "c" and u.shape == (1, 3) and u.dtype == np.float64 and c.tolist() == [0.0, 0.175, 0.175]
+    # a single muscle at a low level: as near to the unloaded state as to any run -> None (start from zero)
+    assert runs.nearest(np.array([0.0, 0.0, 0.175])) is None
+    # without a: b switches one muscle off and is nearer (0.247) than zero (0.35), which switches one on
+    assert runs.nearest(np.array([0.35, 0.0, 0.0]), exclude="a")[0] == "b"
+
+
+def test_a_verified_run_passes_near_febios_path_or_nearer_the_equilibrium_than_it():
+    from tonguepipe.dispatch.verify import run_passes
+
+    assert run_passes({"max_rel_du": 5e-6})
+    assert not run_passes({"max_rel_du": 3e-5})                      # no referee: FEBio's path decides
+    assert run_passes({"max_rel_du": 3e-5, "rel_du_equilibrium": 1e-7, "plain_rel_du_equilibrium": 3e-5})
+    assert not run_passes({"max_rel_du": 3e-5, "rel_du_equilibrium": 2e-5, "plain_rel_du_equilibrium": 1e-5})
+    assert not run_passes({"max_rel_du": None})

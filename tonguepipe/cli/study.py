@@ -259,8 +259,10 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
         raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
                          f"tonguepipe study status {st.folder}")
     if checked is not None and not checked["passed"]:
-        raise RunsFailed(f"verification failed: max |Δu| {checked['max_rel_du']:.2e} of max |u| is over the "
-                         f"tolerance {checked['tolerance']:.0e} ({st.files.verify})")
+        eq = checked.get("max_rel_du_equilibrium")
+        referee = "" if eq is None else f", {eq:.2e} from the tight equilibrium"
+        raise RunsFailed(f"verification failed: max |Δu| {checked['max_rel_du']:.2e} of max |u| against FEBio's "
+                         f"path{referee} is over the tolerance {checked['tolerance']:.0e} ({st.files.verify})")
 
 
 def _report_submission(st, summary, json_out: bool) -> None:

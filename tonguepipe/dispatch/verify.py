@@ -4,9 +4,18 @@ A run solved by the fast or family strategy is a converged solution of the full 
 FEBio's own path (its time steps, its convergence history) would have produced. Verification picks N of
 the study's ok runs that another path produced, solves each again with the bundled solver's exact
 strategy (FEBio's path, nothing reused), and records max |u_run − u_exact| / max |u_exact| for each in
-``<study>/verify.json``; runs verified before stay in it, so N can be spent in installments. The study
-passes when every one is within :data:`TOLERANCE`; `study status` and the report show the result, and
-`study run --verify` exits 3 with a one-line error when it does not pass.
+``<study>/verify.json``; runs verified before stay in it, so N can be spent in installments.
+
+FEBio's path is itself an approximation: each of its time steps stops at the deck's tolerances (dtol 1e-3 of
+the step's increment), which leaves its answer 3e-6 … 3e-5 of max |u| from the equilibrium on the tongue
+decks, while the fast and family strategies also require ‖sΔu‖ ≤ 1e-6 ‖u‖ at the end. So each verified run
+also gets a referee: the equilibrium both approximate, solved tightly (Newton/BFGS from FEBio's answer, at
+the final load, until ‖sΔu‖ ≤ 1e-9 ‖u‖), and the record keeps both distances to it
+(``rel_du_equilibrium``: the run's, ``plain_rel_du_equilibrium``: FEBio's path's). A run passes when it is
+within :data:`TOLERANCE` of FEBio's path, or when it is within :data:`TOLERANCE` of the equilibrium and
+nearer to it than FEBio's path is (then the difference is FEBio's path's error, not the run's). The study
+passes when every verified run does; `study status` and the report show the result, and `study run
+--verify` exits 3 with a one-line error when it does not pass.
 """
 
 from __future__ import annotations
@@ -50,18 +59,33 @@ def verify_study(st: Study, n: int, *, jobs: int = 1, threads: int = 1, timeout:
     runs = [*done_before.values(), *results]
     rel = [r["max_rel_du"] for r in runs if r.get("max_rel_du") is not None]
     failed = [r for r in runs if r.get("max_rel_du") is None]
+    eq = [r["rel_du_equilibrium"] for r in runs if r.get("rel_du_equilibrium") is not None]
+    plain_eq = [r["plain_rel_du_equilibrium"] for r in runs if r.get("plain_rel_du_equilibrium") is not None]
     rec = {
         "tolerance": TOLERANCE,
         "n_verified": len(rel),
         "n_failed": len(failed),
         "max_rel_du": max(rel) if rel else None,
-        "passed": bool(rel) and not failed and max(rel) <= TOLERANCE,
+        "max_rel_du_equilibrium": max(eq) if eq else None,
+        "max_plain_rel_du_equilibrium": max(plain_eq) if plain_eq else None,
+        "passed": bool(rel) and not failed and all(run_passes(r) for r in runs),
         "candidates_left": len(pool) - len(chosen),
         "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
         "runs": runs,
     }
     atomic_write_text(st.files.verify, json.dumps(rec, indent=1))
     return rec
+
+
+def run_passes(r: dict) -> bool:
+    """A verified run is within TOLERANCE of FEBio's path, or within TOLERANCE of the tight equilibrium and
+    nearer to it than FEBio's path (the difference is then FEBio's path's own error)."""
+    if r.get("max_rel_du") is None:
+        return False
+    if r["max_rel_du"] <= TOLERANCE:
+        return True
+    eq, plain = r.get("rel_du_equilibrium"), r.get("plain_rel_du_equilibrium")
+    return eq is not None and plain is not None and eq <= TOLERANCE and eq < plain
 
 
 def _solve_all(st: Study, run_ids: list[str], *, jobs: int, threads: int, timeout: float | None) -> list[dict]:
@@ -104,4 +128,35 @@ def verify_run(run_dir: str, threads: int = 1) -> dict:
     scale = float(np.abs(u_exact).max()) or 1.0
     rec["max_rel_du"] = float(np.abs(u_run - u_exact).max() / scale)
     rec["max_u"] = scale
+    u_eq, eq_info = _equilibrium(run, res.displacements, threads)
+    rec["equilibrium"] = eq_info
+    if u_eq is not None:
+        u_eq = u_eq[[pos[int(i)] for i in ids]]
+        rec["rel_du_equilibrium"] = float(np.abs(u_run - u_eq).max() / scale)
+        rec["plain_rel_du_equilibrium"] = float(np.abs(u_exact - u_eq).max() / scale)
     return rec
+
+
+#: The referee's convergence: ‖sΔu‖ ≤ EQUILIBRIUM_DTOL · ‖u‖ at the final load.
+EQUILIBRIUM_DTOL = 1e-9
+
+
+def _equilibrium(run, u_plain, threads: int):
+    """(u, info) of the equilibrium at the deck's final load, solved tightly from FEBio's answer u_plain:
+    one load step of the fast strategy's BFGS in double precision, its first tangent at u_plain, until
+    ‖sΔu‖ ≤ EQUILIBRIUM_DTOL·‖u‖ (besides the deck's own tests); (None, why) if that fails."""
+    import contextlib
+
+    from tonguepipe.solver.api import SolveOptions, solve
+    from tonguepipe.solver.fast import FastOptions
+
+    fast = FastOptions(steps=1, max_cuts=0, single=False, final_dtol=EQUILIBRIUM_DTOL)
+    t0 = time.perf_counter()
+    with contextlib.chdir(run.folder):
+        res = solve(run.deck.name, log=None, threads=threads,
+                    options=SolveOptions(strategy="fast", u0=u_plain, fast=fast, fallback=False))
+    info = {"wall_time": round(time.perf_counter() - t0, 3), "dtol": EQUILIBRIUM_DTOL,
+            "counters": [res.time_steps, res.iterations, res.rhs_evaluations, res.reformations]}
+    if not res.ok or res.displacements is None:
+        return None, {**info, "reason": res.message}
+    return res.displacements, info

@@ -175,8 +175,8 @@ class SolveOptions:
       once for all of them, and the object is not released at the end (``.release()`` frees it). Its
       ``options`` (precision, blocks) are the caller's.
     * ``cache``: a :class:`tonguepipe.solver.reuse.SolverCache` kept across solves of one mesh (a study
-      worker's): the fast strategy takes its Mechanics (pattern), linear solver and, if the cache says
-      ``reuse_factor``, the last run's factor from it. FEBio's path ignores it.
+      worker's): the fast strategy takes its Mechanics (pattern) and linear solver (Pardiso analysis) from
+      it. FEBio's path ignores it.
     * ``start``: a :class:`tonguepipe.solver.fast.Continuation` (the fast strategy only): solve from another
       equilibrium of the same model, ramping the activations from its levels to the deck's.
     """
@@ -242,12 +242,6 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         run.summary = _failed(None, f"predictor rejected: {bad_guess}")
     else:
         run.go(opts)
-    if opts.strategy == "fast" and opts.cache is not None:
-        solver = getattr(run.ana, "solver", None)
-        if getattr(run.summary, "ok", False) and solver is not None:
-            opts.cache.keep_factor(opts.cache.key, solver.K_fp)
-        else:
-            opts.cache.drop_factor()
     if (opts.strategy == "fast" and opts.fallback and not run.summary.ok and not run.aborted
             and not isinstance(run.summary, InsufficientMemory)):
         # the fast strategy gave up (or its run failed): FEBio's path decides, from scratch

@@ -89,8 +89,6 @@ class FastOptions:
     reform_after_short: int = 1   # ... in this many iterations in a row (once per load step)
     reform_each_step: bool = True   # reform at every load step's start
     backtrack: int = 8            # line-search halvings on inverted elements (FEBio: none, the attempt fails)
-    reform_near: float = 0.0      # > 0: on an inherited factor, reform once when |sΔu| < this × |u|
-    refs_cap: int = 0             # > 0: at most this many reformations per load step (a cheap failure)
 
 
 class FastAnalysis(Analysis):
@@ -135,7 +133,7 @@ class FastAnalysis(Analysis):
     def fast_settings(self, deck: SolverSettings) -> SolverSettings:
         """The deck's tolerances and line search; the fast strategy's BFGS and reformation policy."""
         o = self.options
-        max_refs = o.refs_cap if o.refs_cap else max(deck.max_refs, o.max_refs)
+        max_refs = max(deck.max_refs, o.max_refs)
         return replace(deck, reform_each_time_step=False, qn_method="BFGS",
                        max_ups=max(deck.max_ups, o.max_ups), max_refs=max_refs)
 
@@ -155,11 +153,7 @@ class FastAnalysis(Analysis):
                                        reset_norms_on_divergence=False,
                                        reform_below_s=self.options.reform_below_s,
                                        reform_after_short=self.options.reform_after_short,
-                                       backtrack=self.options.backtrack,
-                                       reform_near=self.options.reform_near)
-            if self.cache is not None:
-                # a factor the last run of this mesh left (shared factorisations): BFGS starts from it
-                self.solver.K_fp = self.cache.factor_for(self.cache.key)
+                                       backtrack=self.options.backtrack)
             self._mech_key = key
         else:
             self.solver.s = self.fast_settings(step.control.solver)

@@ -82,23 +82,16 @@ class NewtonSolver:
     def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
                  node_ids: np.ndarray, timings: Timings | None = None, raw_factor: bool = False,
                  final_dtol: float = 0.0, reset_norms_on_divergence: bool = True,
-                 reform_below_s: float = 0.0, reform_after_short: int = 2, backtrack: int = 0,
-                 reform_near: float = 0.0):
+                 reform_below_s: float = 0.0, reform_after_short: int = 2, backtrack: int = 0):
         """The fast strategy's knobs (FEBio's path uses none): ``raw_factor`` applies the factor as it is
         (a single-precision one unrefined: BFGS corrects it); ``final_dtol``: in a step marked ``final``,
         also require ‖sΔu‖ ≤ final_dtol·‖u‖ (u the total displacement); ``reset_norms_on_divergence``
         False keeps the step's first norms as the reference after a divergence (FEBio resets them to the
-        diverged values, which can let a blown-up iterate pass the relative tests). ``reform_near`` > 0
-        (a step started on an inherited factor, issue 11's shared factorisations): reform once, as soon as
-        an update moves the solution by less than ``reform_near`` of itself (‖sΔu‖ < reform_near·‖u‖): the
-        iterate is then near equilibrium, where a new tangent makes the rest Newton-like (the inherited
-        factor alone gives long tails of half steps; a test on the energy norm is fooled by the inherited
-        factor's huge first step)."""
+        diverged values, which can let a blown-up iterate pass the relative tests)."""
         self.reset_norms_on_divergence = reset_norms_on_divergence
         self.reform_below_s = reform_below_s
         self.reform_after_short = reform_after_short
         self.backtrack = backtrack
-        self.reform_near = reform_near
         self._short = 0
         self.mech = mech
         self.timings = timings if timings is not None else Timings()
@@ -441,10 +434,6 @@ class NewtonSolver:
                     if self.reset_norms_on_divergence:     # FEBio; the fast strategy keeps the step's
                         normEi = normE1
                         normRi = normR1
-                    force = True
-                if (not force and self.reform_near > 0 and self.n_ref == 0
-                        and normu < self.reform_near ** 2 * float(x @ x)):
-                    self.log.write("FAST STRATEGY: near equilibrium on an inherited factor: reforming\n")
                     force = True
                 self._short = self._short + 1 if 0 < s < self.reform_below_s else 0
                 if not force and self._short >= self.reform_after_short and self._short_rule:

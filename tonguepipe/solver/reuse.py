@@ -8,12 +8,13 @@ activation levels differ. A worker that solves many of them with one ``SolverCac
   scatter maps: 2.9 s at 46k nodes), keyed by a hash of everything it is built from (coordinates,
   connectivity, fibres, material constants, free/prescribed masks), so a deck that differs in any of
   them gets its own;
-* one :class:`~tonguepipe.solver.linsolve.LinearSolver` (Pardiso's ordering and symbolic analysis once);
-* with ``reuse_factor``, the numeric factor the last solve left in it: the next run's BFGS starts from
-  it (the tangent of a neighbouring run's equilibrium) instead of factoring its own, and refactors only
-  when BFGS runs out of updates or its line search fails (issue 11's "shared factorisations").
+* one :class:`~tonguepipe.solver.linsolve.LinearSolver` (Pardiso's ordering and symbolic analysis once).
 
-Memory stays bounded: one Mechanics and one factor, of the last mesh seen (a new key replaces them).
+Every run still factors its own tangents: a factor inherited from the worker's last run (another run's
+equilibrium) was tried as the start of the next run's BFGS and measured slower than a fresh tangent at
+the run's own start state (its first steps overshoot into inverted elements; docs/performance.md).
+
+Memory stays bounded: one Mechanics and one linear solver, of the last mesh seen (a new key replaces them).
 Only the fast strategy uses a cache; FEBio's path (``strategy="exact"``) always starts afresh.
 """
 
@@ -31,24 +32,20 @@ class CacheStats:
 
     mechanics_built: int = 0
     mechanics_reused: int = 0
-    factors_reused: int = 0
 
     def as_dict(self) -> dict:
         return dict(self.__dict__)
 
 
 class SolverCache:
-    """A worker's Mechanics, linear solver and last factor, for one mesh at a time (see module docstring)."""
+    """A worker's Mechanics and linear solver, for one mesh at a time (see module docstring)."""
 
-    def __init__(self, *, single: bool = True, reuse_factor: bool = False):
+    def __init__(self, *, single: bool = True):
         self.single = single
-        self.reuse_factor = reuse_factor
         self.stats = CacheStats()
         self._key: str | None = None
         self._mech = None
         self._lin = None
-        self._factor_key: str | None = None   # the Mechanics key the factor in _lin belongs to
-        self._K_fp = None
 
     # ------------------------------------------------------------------ Mechanics
     def mechanics(self, X, domains, free, prescribed, build):
@@ -68,7 +65,7 @@ class SolverCache:
     def key(self) -> str | None:
         return self._key
 
-    # ------------------------------------------------------------------ linear solver and factor
+    # ------------------------------------------------------------------ linear solver
     def linear_solver(self, symmetric: bool, node_of_eq):
         """The cache's LinearSolver (made on first use; Pardiso, single precision if ``single``)."""
         from .linsolve import LinearSolver, PardisoOptions
@@ -78,35 +75,10 @@ class SolverCache:
                 self._lin.release()
             self._lin = LinearSolver("auto", symmetric=symmetric, node_of_eq=node_of_eq,
                                      options=PardisoOptions(single=self.single))
-            self._factor_key = None
         return self._lin
 
     def owns(self, lin) -> bool:
         return lin is not None and lin is self._lin
-
-    def has_factor(self) -> bool:
-        """True when the linear solver holds a factor of the current Mechanics that may be reused."""
-        return (self.reuse_factor and self._key is not None and self._factor_key == self._key
-                and self._lin is not None and bool(getattr(self._lin, "_factored", False)))
-
-    def factor_for(self, key: str | None):
-        """K_fp of a factor left by the last solve of this Mechanics (None: nothing to reuse)."""
-        if not self.reuse_factor or key is None or key != self._factor_key or self._lin is None:
-            return None
-        if not getattr(self._lin, "_factored", False):
-            return None
-        self.stats.factors_reused += 1
-        return self._K_fp
-
-    def keep_factor(self, key: str | None, K_fp) -> None:
-        """Remember that the linear solver now holds a factor of this Mechanics (with its K_fp)."""
-        if key is not None and K_fp is not None and key == self._key:
-            self._factor_key, self._K_fp = key, K_fp
-        else:
-            self._factor_key, self._K_fp = None, None
-
-    def drop_factor(self) -> None:
-        self._factor_key, self._K_fp = None, None
 
     def forget(self) -> None:
         """Drop everything (the memory goes now)."""
@@ -115,7 +87,6 @@ class SolverCache:
         self._lin = None
         self._mech = None
         self._key = None
-        self.drop_factor()
 
 
 def mechanics_key(X, domains, free, prescribed) -> str:

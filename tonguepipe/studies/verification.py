@@ -26,6 +26,9 @@ def verify_text(rec: dict | None) -> str:
     worst = "n/a" if rec.get("max_rel_du") is None else f"{rec['max_rel_du']:.2e}"
     head = (f"verification: {rec['n_verified']} run(s) re-solved along FEBio's path, max |Δu| = "
             f"{worst} of max |u| (tolerance {rec['tolerance']:.0e})")
+    if rec.get("max_rel_du_equilibrium") is not None:
+        head += (f"; from the tight equilibrium: runs {rec['max_rel_du_equilibrium']:.2e}, FEBio's path "
+                 f"{rec['max_plain_rel_du_equilibrium']:.2e}")
     if rec.get("n_failed"):
         head += f"; {rec['n_failed']} re-solve(s) failed"
     return head + (": passed" if rec.get("passed") else ": VERIFICATION FAILED")
