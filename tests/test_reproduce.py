@@ -55,6 +55,23 @@ def test_a_design_the_model_cannot_express_stops_before_anything_runs(block, tmp
     assert not (block / "out").exists()
 
 
+def test_strategy_reaches_the_solver_and_job_json(block):
+    out = block / "out-fast"
+    args = ["reproduce", "run", "--anatomy", str(block / "anatomy"), "--mesh", str(block / "mesh"), "--out", str(out),
+            "--parts", "hydrostat", "--strategy", "fast"]
+    assert cli.main(args) == 0
+    done = sorted((out / "studies" / "hydrostat").glob("runs/*/done.json"))
+    assert len(done) == 4 and {json.loads(p.read_text())["path"] for p in done} == {"fast"}
+    assert json.loads((out / "job.json").read_text())["strategy"] == "fast"
+
+
+def test_strategy_other_than_exact_with_febio_is_a_usage_error(block, capsys):
+    code = cli.main(_args(block, "--parts", "hydrostat", "--backend", "febio", "--strategy", "family"))
+    err = capsys.readouterr().err
+    assert code == 2 and "--strategy family needs the bundled solver" in err and err.count("\n") == 1
+    assert not (block / "out").exists()  # checked before anything is written
+
+
 @pytest.mark.parametrize("extra, message", [(["--parts", "d9"], "unknown part 'd9'"),
                                             (["--model", "nokey"], "--model 'nokey'"),
                                             (["--model", "other=x"], "unknown model key")])

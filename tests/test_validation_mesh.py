@@ -78,6 +78,7 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
     assert fine["full"]["within_tolerance"] and fine["half"]["within_tolerance"]  # the finest, of itself
     assert fine["box_elements"] > 0 and fine["full"]["box_vm_mean"] > 0
     for r in rows:
+        assert r["full"]["solve_path"] == r["half"]["solve_path"] == "exact"  # the default: FEBio's path
         d = r["full"]["diagnostics"]
         assert 0.5 < d["j_min"] <= 1.0 <= d["j_max"] < 1.5 and abs(d["volume_change"]) < 0.01
         # SL shortens its layer: the front-most node moves back, and half activation moves it less
@@ -94,11 +95,23 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
     assert capsys.readouterr().out.count("0 ok, 0 failed, 2 reused") == 2
 
 
+def test_validate_mesh_strategy_reaches_the_solver(tiny_series):
+    root = tiny_series
+    out = root / "out-fast"
+    assert cli.main(["validate", "mesh", "--anatomy", str(root / "anatomy"), "--out", str(out), "--meshes",
+                     f"{root / 'coarse'},{root / 'fine'}", "--tip-box", "12,18,44,10", "--strategy", "fast"]) == 0
+    done = sorted((out / "studies").glob("*/runs/*/done.json"))
+    assert len(done) == 4 and {json.loads(p.read_text())["path"] for p in done} == {"fast"}
+    rows = json.loads((out / "meshval.json").read_text())["rows"]
+    assert [(r["full"]["solve_path"], r["half"]["solve_path"]) for r in rows] == [("fast", "fast")] * 2
+
+
 @pytest.mark.parametrize("extra, message", [
     (["--meshes", "coarse"], "at least two meshes"),
     (["--meshes", "coarse,missing"], "mesh not found: missing"),
     (["--nodes", "1000", "--tip-box", "1,2,3"], "--tip-box"),
     (["--nodes", "10,x"], "--nodes"),
+    (["--meshes", "coarse,fine", "--backend", "febio", "--strategy", "fast"], "--strategy fast needs the bundled"),
 ])
 def test_validate_mesh_bad_input_is_one_line(tiny_series, capsys, monkeypatch, extra, message):
     monkeypatch.chdir(tiny_series)

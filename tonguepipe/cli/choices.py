@@ -35,9 +35,9 @@ class Strategy(StrEnum):
     family = "family"
 
 
-#: --strategy's help (study create, study run)
+#: --strategy's help (study create, study run, validate mesh, reproduce run)
 STRATEGY_HELP = ("how the bundled solver solves the runs: exact (FEBio's path, every run on its own), fast "
-                 "(issue 10's per-run fast strategy), family (runs solved together: predictor from the solved "
+                 "(the solver's fast strategy, each run on its own), family (runs solved together: predictor from the solved "
                  "runs + full-order correction to the deck's tolerances)")
 
 

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from .choices import Backend
+from .choices import STRATEGY_HELP, Backend, Strategy
 
 app = typer.Typer(help="Reproduce the dissertation's studies on the mesh selected by `validate mesh`, and report.",
                   no_args_is_help=True)
@@ -52,6 +52,8 @@ def run_cmd(
                                     "(keys: symmetric, antisymmetric, symmetric-hyoid, halle)"),
     jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes"),
     backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
+    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (for the runs still "
+                                      "to solve; finished runs are reused as they were solved)"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
     threads: int = typer.Option(1, "--threads", min=1, help="solver threads per worker"),
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
@@ -61,7 +63,7 @@ def run_cmd(
 
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
                       skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
-                      timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
+                      strategy=strategy.value, timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import typer
 
-from .choices import Backend
+from .choices import STRATEGY_HELP, Backend, Strategy
 
 app = typer.Typer(help="The dissertation's validation criteria: the §4.8 mesh series, the §4.6 laminae count.",
                   no_args_is_help=True)
@@ -59,6 +59,8 @@ def mesh_cmd(
                                 "(default §4.8's 54.45,59.4,100.98,28.38, for the dissertation's frame)"),
     jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes per mesh (two runs per mesh)"),
     backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
+    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (for the runs still "
+                                      "to solve; finished runs are reused as they were solved)"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
     threads: int = typer.Option(1, "--threads", min=1, help="solver and mesher threads per worker"),
     run: bool = typer.Option(True, "--run/--no-run", help="--no-run: only tabulate what has finished"),
@@ -67,8 +69,8 @@ def mesh_cmd(
     from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
 
     result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
-                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, timeout=timeout,
-                                 threads=threads, run=run, say=typer.echo)
+                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=strategy.value,
+                                 timeout=timeout, threads=threads, run=run, say=typer.echo)
     typer.echo(format_markdown(result))
     typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png")
 

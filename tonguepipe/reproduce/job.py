@@ -186,6 +186,7 @@ def reproduce(
     models: dict[str, Path] | None = None,
     jobs: int = 2,
     backend: str = "bundled",
+    strategy: str = "exact",
     timeout: float | None = None,
     threads: int = 1,
     dry_run: bool = False,
@@ -193,12 +194,18 @@ def reproduce(
     report: bool = True,
     say: Callable[[str], None] | None = None,
 ) -> dict:
-    """Run (or continue) the reproduction on the selected mesh; returns the job state (job.json)."""
-    from tonguepipe.dispatch import run_study
+    """Run (or continue) the reproduction on the selected mesh; returns the job state (job.json).
+
+    ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family; in job.json).
+    """
+    from tonguepipe.dispatch import check_options, run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
     from tonguepipe.validation.meshval import selected_mesh
 
+    # before anything: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a failed part
+    check_options(timeout=timeout, jobs=jobs, threads=threads, backend=backend, strategy=strategy)
+    backend_options = {"strategy": strategy} if strategy != "exact" else {}
     say = say or (lambda _m: None)
     if mesh is None:
         if meshval is None:
@@ -217,7 +224,7 @@ def reproduce(
     others = [p for p in PARTS if p not in parts]
     counts.update(preflight(ctx, others)[1])  # the parts not run now are still reported
     state = {"mesh": str(ctx.mesh), "anatomy": str(ctx.anatomy), "meshval": str(meshval) if meshval else None,
-             "selected": [p.name for p in parts],
+             "strategy": strategy, "selected": [p.name for p in parts],
              "parts": {p.name: part_state(ctx, p, counts.get(p.name, 0)) for p in PARTS}}
     if dry_run:
         return state
@@ -231,7 +238,8 @@ def reproduce(
                 say(f"{part.name}: {state['parts'][part.name]['state']}")
                 continue
             st = load_study(ctx.study_dir(part.name))
-            summary = run_study(st, jobs=jobs, backend=backend, timeout=timeout, threads=threads)
+            summary = run_study(st, jobs=jobs, backend=backend, backend_options=backend_options, timeout=timeout,
+                                threads=threads)
             harvest_study(st.folder)  # with each run's diagnostics
             say(f"{part.name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} already done "
                 f"({time.perf_counter() - t0:.0f} s)")

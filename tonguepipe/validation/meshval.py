@@ -188,6 +188,7 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
                 entry.update({f"box_{k2}": v for k2, v in criteria.region_stress(points, tets, s, box).items()})
             entry["diagnostics"] = {name: r.diagnostics[name][k].item() for name, _, _ in DIAGNOSTICS}
             entry["solver_wall_s"] = float(r.wall_time[k])
+            entry["solve_path"] = str(r.solve_path[k]) or None  # exact, fast, ..., fixed-step (None: older store)
             row[level] = entry
     return row
 
@@ -204,6 +205,7 @@ def run_mesh_validation(
     tip_box: dict | None = None,
     jobs: int = 2,
     backend: str = "bundled",
+    strategy: str = "exact",
     timeout: float | None = None,
     threads: int = 1,
     seed: int = 1,
@@ -216,12 +218,18 @@ def run_mesh_validation(
     ``meshes``: validate these existing meshes (folders or bases, e.g. a series made elsewhere) instead of
     building ``targets``. ``tip_box``: the stress region {x_min, x_max, y_min, z_min} mm (default §4.8's,
     for anatomies in the dissertation's frame). ``run=False`` only measures what has finished.
+    ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family); each run's
+    solution path is in the row's ``solve_path``.
     """
     from tonguepipe.anatomy.formats import read_anatomy
-    from tonguepipe.dispatch import run_study
+    from tonguepipe.dispatch import check_options, run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import create_study, load_study
 
+    # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
+    # failed row per mesh
+    check_options(timeout=timeout, jobs=jobs, threads=threads, backend=backend, strategy=strategy)
+    backend_options = {"strategy": strategy} if strategy != "exact" else {}
     say = say or (lambda _m: None)
     anatomy_dir, out = Path(anatomy_dir), Path(out)
     if meshes:
@@ -253,8 +261,8 @@ def run_mesh_validation(
                     ensure_mesh(anatomy, anatomy_dir, sha, target, mesh_dir, seed=seed, threads=threads)
                 ensure_model(mesh_dir, anatomy_dir, sha, model_dir)
                 create_study(str(study_dir), design="meshval", model_dir=model_dir, stresses=True)
-                summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend, timeout=timeout,
-                                    threads=threads)
+                summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend,
+                                    backend_options=backend_options, timeout=timeout, threads=threads)
                 harvest_study(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
                     f"({time.perf_counter() - t0:.0f} s)")
