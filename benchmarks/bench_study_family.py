@@ -3,8 +3,10 @@
     .venv/bin/python benchmarks/bench_study_family.py --model runs/model_15k_sym --tag 15k --runs 240 \\
         --jobs 2 --verify 20 [--strategy family|fast] [--minutes 60]
 
-1. A D2-like sample (``--runs`` rows): the 14 single-muscle rows of D2 plus rows drawn at random (seed 0)
-   from the rest of D2's factorial {0, 0.175, 0.35}^7, in a study on ``--model`` (created or reused:
+1. A D2-like sample: ``--sample random`` (``--runs`` rows: the 14 single-muscle rows of D2 plus rows drawn
+   at random, seed 0, from the rest of D2's factorial {0, 0.175, 0.35}^7) or ``--sample subfactorial``
+   (the 242 rows of D2 whose two controls outside a seeded choice of five are zero: a complete 3^5
+   factorial, which keeps D2's neighbourhoods), in a study on ``--model`` (created or reused:
    ``bench-family-<tag>``).
 2. ``study run`` with ``--strategy`` on ``--jobs`` workers, in chunks of 10 runs in the family schedule
    (the loky workers, and so their caches, live across chunks) until every run is done or ``--minutes``
@@ -33,10 +35,17 @@ ROOT = Path(__file__).resolve().parents[1]
 D2_RUNS = 2186
 
 
-def d2_sample(controls: list[str], n: int, seed: int = 0) -> np.ndarray:
+def d2_sample(controls: list[str], n: int, seed: int = 0, kind: str = "random") -> np.ndarray:
+    """``random``: D2's single-control rows plus random rows (n in all). ``subfactorial``: every D2 row
+    whose controls outside a random choice of five (seed) are zero: the complete {0, 0.175, 0.35}^5
+    factorial (242 runs, n ignored), which keeps D2's neighbourhoods (every run's neighbours one level
+    away are in it, as in D2 itself; a random sample of D2 has few of them)."""
     from tonguepipe.studies import make_design
 
     levels = make_design("D2", controls).levels
+    if kind == "subfactorial":
+        off = np.random.default_rng(seed).choice(len(controls), size=len(controls) - 5, replace=False)
+        return levels[np.all(levels[:, off] == 0, axis=1)]
     nz = np.count_nonzero(levels, axis=1)
     singles = np.flatnonzero(nz == 1)
     rest = np.flatnonzero(nz > 1)
@@ -49,6 +58,8 @@ def main() -> int:
     ap.add_argument("--model", required=True)
     ap.add_argument("--tag", required=True)
     ap.add_argument("--runs", type=int, default=240)
+    ap.add_argument("--sample", default="random", choices=("random", "subfactorial"))
+    ap.add_argument("--seed", type=int, default=0, help="the sample's seed")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--verify", type=int, default=20)
     ap.add_argument("--strategy", default="family", choices=("family", "fast", "exact"))
@@ -69,7 +80,7 @@ def main() -> int:
     folder = Path(a.study) if a.study else ROOT / "runs" / f"bench-family-{a.tag}"
     csv = folder.parent / f".{folder.name}.csv"
     folder.parent.mkdir(parents=True, exist_ok=True)
-    rows = d2_sample(list(model.controls), a.runs)
+    rows = d2_sample(list(model.controls), a.runs, seed=a.seed, kind=a.sample)
     csv.write_text(",".join(model.controls) + "\n" + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
     create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
                  strategy=a.strategy, force=True)
