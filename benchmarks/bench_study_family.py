@@ -68,6 +68,8 @@ def main() -> int:
     ap.add_argument("--minutes", type=float, default=None, help="stop dispatching after this long")
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--study", default=None, help="study folder (default runs/bench-family-<tag>)")
+    ap.add_argument("--summarise", action="store_true",
+                    help="only summarise the study's runs on disk and its verify.json (no solves)")
     a = ap.parse_args()
 
     from tonguepipe.dispatch import run_study
@@ -80,10 +82,12 @@ def main() -> int:
     folder = Path(a.study) if a.study else ROOT / "runs" / f"bench-family-{a.tag}"
     csv = folder.parent / f".{folder.name}.csv"
     folder.parent.mkdir(parents=True, exist_ok=True)
-    rows = d2_sample(list(model.controls), a.runs, seed=a.seed, kind=a.sample)
-    csv.write_text(",".join(model.controls) + "\n" + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
-    create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
-                 strategy=a.strategy, force=True)
+    if not a.summarise:
+        rows = d2_sample(list(model.controls), a.runs, seed=a.seed, kind=a.sample)
+        csv.write_text(",".join(model.controls) + "\n"
+                       + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
+        create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
+                     strategy=a.strategy, force=True)
     st = load_study(folder)
     opts = {"strategy": a.strategy}
     if a.strategy == "family" and a.predictor != "none":
@@ -93,7 +97,7 @@ def main() -> int:
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []
-    todo = [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts))]
+    todo = [] if a.summarise else [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts))]
     deadline = None if a.minutes is None else t0 + 60 * a.minutes
     for k in range(0, len(todo), a.chunk):
         if deadline is not None and time.perf_counter() > deadline:
@@ -104,9 +108,17 @@ def main() -> int:
         print(f"{len(records)} runs, {time.perf_counter() - t0:.0f} s, load {os.getloadavg()[0]:.2f}", flush=True)
     t_runs = time.perf_counter() - t0
     load1 = os.getloadavg()
-    ver = verify_study(st, a.verify, jobs=a.jobs, seed=0) if a.verify else None
+    if a.summarise:
+        from tonguepipe.studies.verification import read_verify
+
+        ver = read_verify(st)
+    else:
+        ver = verify_study(st, a.verify, jobs=a.jobs, seed=0) if a.verify else None
     load2 = os.getloadavg()
-    out = summarise(st, records, ver, a, t_runs, (load0, loads, load1, load2), model)
+    now = len(records)
+    # every run of the study on disk, in the order they finished: a resumed benchmark counts them all
+    records = on_disk(st)
+    out = summarise(st, records, ver, a, t_runs, (load0, loads, load1, load2), model, now)
     res = ROOT / "benchmarks" / "results"
     res.mkdir(parents=True, exist_ok=True)
     with open(res / f"study_family_{a.tag}.txt", "a") as fh:
@@ -117,18 +129,28 @@ def main() -> int:
     return 0
 
 
+def on_disk(st) -> list[dict]:
+    """The done.json records of the study's runs (with a status), in the order they finished."""
+    out = []
+    for rid in st.run_ids:
+        done = st.run(rid).read_done()
+        if done and done.get("status"):
+            out.append(done)
+    return sorted(out, key=lambda r: r.get("finished", ""))
+
+
 def _slim(r: dict) -> dict:
-    keep = ("run_id", "status", "path", "counters", "wall_time", "cpu_time", "t_done", "pid")
+    keep = ("run_id", "status", "path", "counters", "wall_time", "cpu_time", "finished", "pid")
     d = {k: r.get(k) for k in keep}
     a0 = (r.get("attempts") or [{}])[0]
     d["solve"] = a0.get("solve")
     return d
 
 
-def summarise(st, records, ver, a, t_runs, loads, model) -> str:
+def summarise(st, records, ver, a, t_runs, loads, model, now: int) -> str:
     load0, during, load1, load2 = loads
     ok = [r for r in records if r["status"] == "ok"]
-    order = sorted(records, key=lambda r: r["t_done"])
+    order = records
     wall = np.array([r["wall_time"] for r in order])
     cpu = np.array([r.get("cpu_time", np.nan) for r in order])
     paths: dict[str, int] = {}
@@ -143,8 +165,8 @@ def summarise(st, records, ver, a, t_runs, loads, model) -> str:
              f"after runs {load1[0]:.2f}, after verify {load2[0]:.2f}",
              f"ok {len(ok)} / failed {len(records) - len(ok)}; paths: "
              + ", ".join(f"{n} {p}" for p, n in sorted(paths.items())),
-             f"study wall {t_runs:.0f} s for {len(records)} runs = {t_runs / max(1, len(records)):.1f} s per run "
-             f"of study wall ({a.jobs} workers)"]
+             f"this invocation: {now} runs in {t_runs:.0f} s of study wall = {t_runs / max(1, now):.1f} s per run "
+             f"({a.jobs} workers); the figures below are over all {len(records)} runs on disk, in finishing order"]
     if len(wall):
         first, rest = wall[:50], wall[50:]
         lines.append(f"solver wall per run (one worker): mean {wall.mean():.1f} s, median {np.median(wall):.1f} s; "
@@ -159,6 +181,12 @@ def summarise(st, records, ver, a, t_runs, loads, model) -> str:
         if errs:
             lines.append(f"prediction error max|u0-u|/max|u| after 50: median {np.median(errs):.2e}, "
                          f"max {np.max(errs):.2e}")
+        by_path: dict[str, list] = {}
+        for r in order[50:]:
+            by_path.setdefault(r.get("path", "?"), []).append(r["wall_time"])
+        if by_path:
+            lines.append("after 50, by path: " + ", ".join(f"{p} {len(v)} runs, mean {np.mean(v):.1f} s"
+                                                         for p, v in sorted(by_path.items())))
         cnt = np.array([r["counters"] for r in order[50:]] or [[0, 0, 0, 0]])
         lines.append("counters after 50 (steps/iterations/RHS/factorisations), mean: "
                      + "/".join(f"{x:.1f}" for x in cnt.mean(axis=0)))
