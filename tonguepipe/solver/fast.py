@@ -18,6 +18,10 @@ with other settings:
   time; the last step also has to reach ``final_dtol`` (‖sΔu‖ ≤ final_dtol·‖u‖, u the total displacement),
   because a test relative to a large load step alone leaves a larger error than FEBio's small last step.
 
+A :class:`Continuation` (``SolveOptions.start``) starts the step from another equilibrium of the same model
+and ramps the activations from its levels instead of from zero: a study's family strategy solves each run
+from a neighbouring solved run that way (tonguepipe.backends.family).
+
 When the strategy fails (too many cuts or factorisations), :func:`tonguepipe.solver.api.solve` reruns the
 deck on FEBio's path. Counters in the log are the fast run's own: time steps = converged load steps,
 iterations, RHS evaluations, reformations (= numeric factorisations), failed attempts included.
