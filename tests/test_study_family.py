@@ -169,3 +169,16 @@ def test_a_verified_run_passes_near_febios_path_or_nearer_the_equilibrium_than_i
     assert run_passes({"max_rel_du": 3e-5, "rel_du_equilibrium": 1e-7, "plain_rel_du_equilibrium": 3e-5})
     assert not run_passes({"max_rel_du": 3e-5, "rel_du_equilibrium": 2e-5, "plain_rel_du_equilibrium": 1e-5})
     assert not run_passes({"max_rel_du": None})
+
+
+def test_past_its_bound_the_oldest_solved_run_makes_room():
+    from tonguepipe.studies.family import SolvedRuns
+
+    runs = SolvedRuns.__new__(SolvedRuns)
+    runs._coords_of = {k: np.array([v]) for k, v in (("a", 0.1), ("b", 0.2), ("c", 0.3), ("d", 0.4))}
+    runs.max_runs, runs.ids, runs.C, runs.U, runs.node_ids = 2, [], np.zeros((0, 1)), None, None
+    runs._seen, runs._replaced = set(), 0
+    for k in "abcd":
+        runs.add(k, np.full((1, 3), ord(k), dtype=float))
+    assert sorted(runs.ids) == ["c", "d"] and len(runs.U) == 2
+    assert runs.nearest(np.array([0.35]))[0] == "c"

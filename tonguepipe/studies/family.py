@@ -1,10 +1,13 @@
-"""A study's solved runs as a predictor of its unsolved ones (issue 11, the ``family`` strategy).
+"""A study's solved runs as the starts of its unsolved ones (issue 11, the ``family`` strategy).
 
 The runs of a study are quasi-static hyperelastic equilibria of one model, sampled in its control space
 (7 or 14 activations, a bone shift): the final displacement is a smooth function u(c) of the controls.
 :class:`SolvedRuns` holds the displacement fields of runs already solved (read from their ``final.npz``,
-so a restarted worker or a Slurm array task rebuilds it from the runs on disk) and predicts u(c) for a new
-run as a weighted sum of them, ``u ≈ Σ_j w_j u_j``, with weights from one of :data:`PREDICTORS`:
+so a restarted worker or a Slurm array task rebuilds it from the runs on disk). The family strategy
+continues each new run from :meth:`SolvedRuns.nearest` (the solved run that switches the fewest controls on
+or off, then the nearest). It can also predict u(c) as a weighted sum of the solved fields,
+``u ≈ Σ_j w_j u_j`` (start guesses along a continuation, off by default: measured no better), with weights
+from one of :data:`PREDICTORS`:
 
 * ``nearest``: the nearest solved run in control space (w = e_j);
 * ``superposition``: the single-control runs, each scaled to the new run's level of its control;
@@ -21,8 +24,10 @@ RBF is the best or near-best predictor at every stage (median max-norm error 12 
 after 50, against 24 % / 5.4 % for quadratic least squares, 61 % / 49 % for the nearest run). The predictor only starts the solve: the answer is always the full model solved to
 the deck's tolerances (``tonguepipe.solver``), so a poor prediction costs time, never accuracy.
 
-Memory is bounded: at most ``max_runs`` fields (float32) are kept; past that, new runs replace the most
-recent ones beyond the first half (the schedule puts the basis-building runs first, so those stay).
+Memory is bounded: at most ``max_runs`` fields (float32; 1,000 at 46k nodes is 0.55 GB) are kept; past
+that, a new run replaces the oldest one (the schedule solves runs in order of total activation, so the oldest
+are the least likely starts for the runs still to come; a run's same-support neighbour one level lower is at
+most ~800 runs back in D2's schedule).
 """
 
 from __future__ import annotations
@@ -38,14 +43,14 @@ from .archive import load_final
 
 PREDICTORS = ("auto", "nearest", "superposition", "linear", "quadratic", "rbf", "rbf-quadratic")
 #: Fields kept per worker at most (46k nodes: 0.55 MB each in float32).
-MAX_RUNS = 400
+MAX_FIELDS = 1000
 RIDGE = 1e-8
 
 
 class SolvedRuns:
     """Solved runs of one study: coordinates (n, d) and displacement fields (n, n_nodes·3) float32."""
 
-    def __init__(self, study_folder: Path, *, max_runs: int = MAX_RUNS):
+    def __init__(self, study_folder: Path, *, max_runs: int = MAX_FIELDS):
         from .study import load_study
 
         self.study = load_study(study_folder)
@@ -98,9 +103,8 @@ class SolvedRuns:
             self.ids.append(run_id)
             self.C = np.vstack([self.C, self.coords(run_id)])
             self.U = np.vstack([self.U, row])
-        else:       # bounded: replace the latest beyond the first half (basis-building runs stay)
-            half = self.max_runs // 2
-            k = half + self._replaced % (self.max_runs - half)
+        else:       # bounded: replace the oldest
+            k = self._replaced % self.max_runs
             self._replaced += 1
             self.ids[k] = run_id
             self.C[k] = self.coords(run_id)
