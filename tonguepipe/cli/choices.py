@@ -37,8 +37,8 @@ class Strategy(StrEnum):
 
 #: --strategy's help (study create, study run, validate mesh, reproduce run)
 STRATEGY_HELP = ("how the bundled solver solves the runs: exact (FEBio's path, every run on its own), fast "
-                 "(the solver's fast strategy, each run on its own), family (runs solved together: predictor from the solved "
-                 "runs + full-order correction to the deck's tolerances)")
+                 "(the solver's fast strategy, each run on its own), family (runs solved together: each one "
+                 "continued from the nearest solved run to the deck's own tolerances)")
 
 
 class Cluster(StrEnum):

@@ -17,7 +17,7 @@ from one of :data:`PREDICTORS`:
 * ``rbf``: interpolation with a cubic radial basis (r³) and a linear tail, over every solved run;
 * ``rbf-quadratic``: the same with a quadratic tail;
 * ``auto`` (default): ``rbf`` once there are dim + 2 solved runs, else ``superposition``, else no
-  guess (the correction then starts from zero on the inherited factor).
+  guess.
 
 Measured on the phantom (benchmarks/bench_predictors.py, docs/performance.md): on a D2-like sample the cubic
 RBF is the best or near-best predictor at every stage (median max-norm error 12 % over runs 14–49, 5 %
