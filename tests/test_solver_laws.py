@@ -107,10 +107,9 @@ CASES = {
         k=10.0),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
-INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "prescribed uniaxial active contraction",
-                        "prescribed trans iso active contraction",
-                        "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
-                        "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
+# (the prescribed active contractions and kinematic growth were listed here too, but at these random states
+# their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
@@ -151,14 +150,23 @@ def energy(law, n, F):
     return float(w)
 
 
-@pytest.mark.parametrize("name", sorted(CASES))
+#: Laws FEBio defines by their stress, with no strain energy (their stress and tangent are checked below).
+NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "cubic CLE", "kinematic growth (area)",
+             "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
+             "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
+             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic"}
+
+
+@pytest.mark.parametrize("name", sorted(NO_ENERGY))
+def test_laws_without_an_energy_say_so(name):
+    with pytest.raises(NotImplementedError):
+        energy(build(CASES[name]), CASES[name], I3)
+
+
+@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY))
 def test_stress_derives_from_energy(name):
     n = CASES[name]
     law = build(n)
-    try:
-        energy(law, n, I3)
-    except NotImplementedError:
-        pytest.skip(f"{name}: no strain energy")
     h = 1e-6
     for _ in range(3):
         F = random_F()
@@ -175,11 +183,12 @@ def test_stress_derives_from_energy(name):
 
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_tangent_is_the_linearisation_of_the_stress(name):
-    if name in INCONSISTENT_TANGENT:
-        pytest.skip(f"{name}: FEBio's tangent is not the linearisation (reproduced)")
+    """Consistent laws: c linearises τ. The INCONSISTENT_TANGENT laws reproduce FEBio's tangent, which is not
+    the linearisation: for them the gap must be there (a law made consistent by mistake would fail)."""
     n = CASES[name]
     law = build(n)
     h = 1e-6
+    gaps = []
     for _ in range(3):
         F = random_F()
         s, c = total(law, n, F)
@@ -192,7 +201,11 @@ def test_tangent_is_the_linearisation_of_the_stress(name):
                 - np.linalg.det(Fm) * total(law, n, Fm, False)[0][0]) / (2 * h)
         lhs = dtau - l @ tau - tau @ l.T
         rhs = J * ddot4(c, 0.5 * (l + l.T))
-        assert np.abs(lhs - rhs).max() <= 1e-6 * max(1.0, np.abs(lhs).max()), name
+        gaps.append(np.abs(lhs - rhs).max() / max(1.0, np.abs(lhs).max()))
+    if name in INCONSISTENT_TANGENT:
+        assert max(gaps) > 1e-6, f"{name}: FEBio's inconsistent tangent is no longer reproduced"
+    else:
+        assert max(gaps) <= 1e-6, name
 
 
 @pytest.mark.parametrize("name", sorted(CASES))
