@@ -26,7 +26,7 @@ fast strategy from zero, which itself falls back to FEBio's path; each run recor
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -51,8 +51,6 @@ class _Worker:
     runs: object
     cache: object
     model: object = None      # the study's ModelDir (activation curve numbering)
-    solved: int = 0
-    log: list = field(default_factory=list)
 
 
 _WORKER: dict[str, _Worker] = {}     # at most one study per process
@@ -149,5 +147,4 @@ def after_solve(w: _Worker | None, deck: Path, res, detail: dict) -> None:
         return
     if w is not None:
         w.runs.add(deck.resolve().parent.name, np.asarray(res.displacements), res.node_ids)
-        w.solved += 1
         detail["cache"] = w.cache.stats.as_dict()
