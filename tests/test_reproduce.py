@@ -128,3 +128,16 @@ def test_styloglossus_design_includes_the_shifted_rests():
     rests = [r for r in rows if float(r["SG"]) == 0]
     assert [r["shift_mm"] for r in rests] == ["5.0", "10.0"]
     assert all(float(r[m]) == 0 for r in rows for m in ("GG", "TV", "SL"))
+
+
+def test_status_estimates_unstarted_parts_from_the_parts_that_ran():
+    from tonguepipe.reproduce.job import format_state
+
+    state = {"mesh": "m", "parts": {
+        "d1": {"state": "running", "runs": 127, "ok": 27, "pending": 100, "median_solver_s": 36.0},
+        "test": {"state": "not created", "runs": 100, "pending": 100},
+    }}
+    rows = {line.split()[0]: line.split() for line in format_state(state, per_run_s=1000.0, jobs=2).splitlines()[2:]}
+    assert rows["d1"][-1] == rows["test"][-1] == "0.5"  # 100 runs x 36 s / 2 workers, not the 1000 s given
+    alone = format_state({"mesh": "m", "parts": {"test": state["parts"]["test"]}}, per_run_s=1000.0, jobs=2)
+    assert alone.splitlines()[-1].split()[-1] == "13.9"  # nothing measured yet: the given per-run time
