@@ -142,9 +142,10 @@ def test_an_inverting_guess_is_refused_before_any_solve():
 
 
 def test_the_run_to_continue_from_keeps_the_active_muscles_then_is_nearest():
-    from tonguepipe.studies.family import SolvedRuns
+    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
 
     runs = SolvedRuns.__new__(SolvedRuns)       # the choice alone: coordinates and fields, no study folder
+    runs.costs = SwitchCosts(3)
     runs.ids = ["a", "b", "c"]
     runs.C = np.array([[0.35, 0.0, 0.0], [0.175, 0.175, 0.0], [0.0, 0.175, 0.175]])
     runs.U = np.arange(9, dtype=np.float32).reshape(3, 3)
@@ -172,13 +173,51 @@ def test_a_verified_run_passes_near_febios_path_or_nearer_the_equilibrium_than_i
 
 
 def test_past_its_bound_the_oldest_solved_run_makes_room():
-    from tonguepipe.studies.family import SolvedRuns
+    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
 
     runs = SolvedRuns.__new__(SolvedRuns)
     runs._coords_of = {k: np.array([v]) for k, v in (("a", 0.1), ("b", 0.2), ("c", 0.3), ("d", 0.4))}
     runs.max_runs, runs.ids, runs.C, runs.U, runs.node_ids = 2, [], np.zeros((0, 1)), None, None
-    runs._seen, runs._replaced = set(), 0
+    runs._seen, runs._replaced, runs.costs = set(), 0, SwitchCosts(1)
     for k in "abcd":
         runs.add(k, np.full((1, 3), ord(k), dtype=float))
     assert sorted(runs.ids) == ["c", "d"] and len(runs.U) == 2
     assert runs.nearest(np.array([0.35]))[0] == "c"
+
+
+def test_equally_near_starts_switch_on_the_control_that_has_been_cheapest_to_switch_on():
+    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
+
+    runs = SolvedRuns.__new__(SolvedRuns)
+    runs.ids = ["g", "s"]                        # D1-like: (0.35, 0.35, 0) from GG alone or from SL alone
+    runs.C = np.array([[0.35, 0.0, 0.0], [0.0, 0.35, 0.0]])
+    runs.U = np.zeros((2, 3), dtype=np.float32)
+    runs.costs = SwitchCosts(3)
+    target = np.array([0.35, 0.35, 0.0])
+    assert runs.nearest(target)[0] == "g"        # nothing measured yet: the first of the tied starts
+    runs.costs.note(np.array([False, True, False]), 250.0)     # switching SL on was expensive ...
+    runs.costs.note(np.array([True, False, False]), 60.0)      # ... GG on cheap: start from SL, switch GG on
+    assert runs.nearest(target)[0] == "s"
+    runs.costs.note(np.array([True, True, False]), 1.0)        # a run that switched two on says nothing
+    assert runs.costs.count.tolist() == [1, 1, 0]
+    # a nearer start still wins over a cheaper switch (costs break ties only): to (0.35, 0.175, 0) both
+    # switch one control on, g (switching SL on, 250 s) is 0.175 away and s (GG on, 60 s) 0.35
+    runs.ids, runs.C = ["g", "s"], np.array([[0.35, 0.0, 0.0], [0.0, 0.175, 0.0]])
+    assert runs.nearest(np.array([0.35, 0.175, 0.0]))[0] == "g"
+    # a control never seen switched on counts as the median of the others
+    assert runs.costs.estimate(np.array([False, False, True])) == pytest.approx(155.0)
+
+
+def test_a_worker_learns_the_switch_costs_from_the_done_records_on_disk(solved):
+    from tonguepipe.studies.family import SolvedRuns
+
+    st, _ = solved
+    runs = SolvedRuns(st.folder)
+    runs.refresh()
+    # the three runs are SL alone; the first was solved from zero (SL switched on), the others continued
+    # from a run with SL on (nothing switched on): one cost is known, SL's, the first run's wall time
+    sl = list(st.controls).index("SL")
+    assert runs.costs.count[sl] == 1 and runs.costs.count.sum() == 1
+    assert runs.costs.total[sl] == pytest.approx(st.run(st.run_ids[0]).read_done()["wall_time"])
+    runs.refresh()                               # a second refresh counts nothing twice
+    assert runs.costs.count.sum() == 1

@@ -67,6 +67,8 @@ class SolvedRuns:
         self.node_ids: np.ndarray | None = None
         self._seen: set[str] = set()
         self._replaced = 0
+        self.costs = SwitchCosts(len(self.study.controls))
+        self._costed: set[str] = set()
 
     # ------------------------------------------------------------------ the runs
     def coords(self, run_id: str) -> np.ndarray:
@@ -115,7 +117,7 @@ class SolvedRuns:
         `study run`); returns how many were added."""
         n0 = len(self._seen)
         for rid in self.study.run_ids:
-            if rid in self._seen:
+            if rid in self._seen and rid in self._costed:
                 continue
             run = RunDir(self.files.run(rid).folder)
             if not run.final.is_file():
@@ -123,12 +125,28 @@ class SolvedRuns:
             done = _read_json(run.done)
             if not done or done.get("status") != "ok":
                 continue
+            if rid not in self._costed:     # this worker's own runs too: their done.json comes after add()
+                self._costed.add(rid)
+                self._note_cost(rid, done)
+            if rid in self._seen:
+                continue
             try:
                 raw = load_final(run.final)
             except Exception:  # noqa: BLE001 - an unreadable file only means one basis field fewer
                 continue
             self.add(rid, raw["displacements"], raw.get("node_ids"))
         return len(self._seen) - n0
+
+    def _note_cost(self, run_id: str, done: dict) -> None:
+        """Record what the run cost (its done.json wall time) against the controls it switched on."""
+        seconds = done.get("wall_time")
+        attempts = done.get("attempts") or [{}]
+        start = (attempts[0].get("solve") or {}).get("start_from")
+        if seconds is None or run_id not in self._coords_of:
+            return
+        c = self._coords_of[run_id][: len(self.study.controls)]
+        c0 = self._coords_of[start][: len(c)] if start in self._coords_of else np.zeros_like(c)
+        self.costs.note((c > 0) & (c0 <= 0), float(seconds))
 
     @property
     def has_shifts(self) -> bool:
@@ -142,15 +160,21 @@ class SolvedRuns:
         "Nearest" counts first the controls that would switch on or off on the way (a control ramped from
         zero, or to zero), then the Euclidean distance (MPa): on the phantom a continuation that keeps the
         set of active muscles and changes their levels converges in about half the iterations and
-        factorisations of one that switches a muscle on, even a nearer one (docs/performance.md)."""
+        factorisations of one that switches a muscle on, even a nearer one (docs/performance.md). Among
+        starts equally near by both counts, the one whose switched-on controls have cost least so far
+        (:class:`SwitchCosts`)."""
         c = np.asarray(c, dtype=float)
         keep = np.array([r != exclude for r in self.ids], dtype=bool)
         if not keep.any():
             return None
         switches = np.count_nonzero((self.C > 0) != (c > 0), axis=1)
         dist = np.linalg.norm(self.C - c, axis=1)
-        order = np.lexsort((dist, switches))
-        j = int(next(k for k in order if keep[k]))
+        order = [int(k) for k in np.lexsort((dist, switches)) if keep[k]]
+        j = order[0]
+        ties = [k for k in order if switches[k] == switches[j] and dist[k] <= dist[j] + 1e-9]
+        if len(ties) > 1 and self.costs.known():     # equally near: switch on what has been cheap to switch on
+            n = self.costs.total.size       # the activations (a shift, if any, is the last column)
+            j = min(ties, key=lambda k: self.costs.estimate((c[:n] > 0) & (self.C[k, :n] <= 0)))
         if (int(np.count_nonzero(c > 0)), float(np.linalg.norm(c))) <= (int(switches[j]), float(dist[j])):
             return None      # as near to zero: the run starts unloaded, as FEBio's does
         return self.ids[j], self.U[j].astype(np.float64).reshape(-1, 3), self.C[j].copy()
@@ -209,6 +233,38 @@ class SolvedRuns:
             return _rbf_weights(C, c, quadratic=method == "rbf-quadratic"), method
         F = _quadratic(C)
         return _ls_weights(F, _quadratic(c[None])[0]), method
+
+
+class SwitchCosts:
+    """What switching each control on has cost so far in a study: the mean wall time of the runs that
+    switched that control alone on (from a solved run, or from zero for its single-control run).
+
+    It breaks ties between equally near starts. In D1 every run has one start per active muscle, all one
+    switch and 0.35 MPa away, and which muscle is switched on matters: on the 46k phantom model a run that
+    switched GG on from a solved neighbour cost 162 s on average (11 runs), SL 254 s, SG 42 s, HG 54 s
+    (docs/performance.md)."""
+
+    def __init__(self, n_controls: int):
+        self.total = np.zeros(n_controls)
+        self.count = np.zeros(n_controls, dtype=int)
+
+    def note(self, switched_on: np.ndarray, seconds: float) -> None:
+        """Count ``seconds`` against the one control switched on (runs that switched several: not used)."""
+        on = np.flatnonzero(switched_on)
+        if on.size == 1 and np.isfinite(seconds):
+            self.total[on[0]] += seconds
+            self.count[on[0]] += 1
+
+    def known(self) -> bool:
+        return bool(self.count.any())
+
+    def estimate(self, switched_on: np.ndarray) -> float:
+        """Expected cost of switching these controls on: the sum of their means (a control never seen
+        switched on counts as the median of the others)."""
+        seen = self.count > 0
+        mean = np.where(seen, self.total / np.maximum(self.count, 1), 0.0)
+        unknown = float(np.median(mean[seen])) if seen.any() else 0.0
+        return float(np.where(seen, mean, unknown)[np.asarray(switched_on, dtype=bool)].sum())
 
 
 def _rbf_weights(C: np.ndarray, c: np.ndarray, *, quadratic: bool = False) -> np.ndarray:
