@@ -1,7 +1,7 @@
 """A headless Chromium for the viewer's browser tests: Debian's chromium driven by Playwright.
 
 Skips (with the reason) where Playwright or the browser is missing; `.ci/run` installs both. The flags are
-the ones that work on these machines as root with no network (/work/.library machines notes):
+the ones that work as root on a machine with no network:
 --no-sandbox for root, the background-networking ones so that Chromium does not try to reach Google, and
 SwiftShader for WebGL without a GPU.
 """
@@ -20,8 +20,7 @@ CHROMIUM_FLAGS = [
 
 
 def chromium_path() -> str | None:
-    for c in (os.environ.get("TONGUEPIPE_CHROMIUM"), "/usr/bin/chromium", shutil.which("chromium"),
-              shutil.which("chromium-browser")):
+    for c in (os.environ.get("TONGUEPIPE_CHROMIUM"), shutil.which("chromium"), shutil.which("chromium-browser")):
         if c and os.path.exists(c):
             return c
     return None

@@ -8,7 +8,7 @@ active-contraction tangent is the default, so the assembled K is symmetric, as w
 ``symmetric_stiffness``; ``ActiveSpec.consistent_tangent=True`` gives the exact, non-symmetric one
 (``Mechanics.symmetric`` then is False).
 
-Interface (docs: /work/prompts/solver_common.md):
+Interface (docs/solver.md):
     mech = Mechanics(X, domains, free, prescribed=None)
     f = mech.internal_force(u, ascl)                 # (n_nodes, 3); FEBio's residual is R = f_ext − f
     K_ff, K_fp = mech.stiffness(u, ascl)             # CSR, free dofs node-major (np.flatnonzero(free.ravel()))
