@@ -240,9 +240,9 @@ class SwitchCosts:
     switched that control alone on (from a solved run, or from zero for its single-control run).
 
     It breaks ties between equally near starts. In D1 every run has one start per active muscle, all one
-    switch and 0.35 MPa away, and which muscle is switched on matters: on the 46k phantom model a run that
-    switched GG on from a solved neighbour cost 162 s on average (11 runs), SL 254 s, SG 42 s, HG 54 s
-    (docs/performance.md)."""
+    switch and 0.35 MPa away, and which muscle is switched on matters: on the 46k phantom model switching GG
+    or SL on cost several times what switching SG on did (docs/performance.md, "Which of the equally near
+    starts")."""
 
     def __init__(self, n_controls: int):
         self.total = np.zeros(n_controls)
