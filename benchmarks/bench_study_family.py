@@ -7,7 +7,9 @@
    at random, seed 0, from the rest of D2's factorial {0, 0.175, 0.35}^7) or ``--sample subfactorial``
    (the 242 rows of D2 whose two controls outside a seeded choice of five are zero: a complete 3^5
    factorial, which keeps D2's neighbourhoods), in a study on ``--model`` (created or reused:
-   ``bench-family-<tag>``).
+   ``bench-family-<tag>``); or a real design: ``--sample d2`` (the whole D2, of which the first ``--runs``
+   runs in the study's own order are solved and summarised) or ``--sample lhs`` (``--runs`` LHS samples,
+   ``--seed``), as `study create --design D2 / --design lhs --samples N --seed S` makes them.
 2. ``study run`` with ``--strategy`` on ``--jobs`` workers, in chunks of 10 runs in the family schedule
    (the loky workers, and so their caches, live across chunks) until every run is done or ``--minutes``
    have passed; per run: wall and CPU seconds, path, counters, predictor and its error, phase timings.
@@ -58,7 +60,10 @@ def main() -> int:
     ap.add_argument("--model", required=True)
     ap.add_argument("--tag", required=True)
     ap.add_argument("--runs", type=int, default=240)
-    ap.add_argument("--sample", default="random", choices=("random", "subfactorial"))
+    ap.add_argument("--sample", default="random", choices=("random", "subfactorial", "d2", "lhs"),
+                    help="random/subfactorial: D2-like samples (below); d2: the whole D2 design, of which the first "
+                         "--runs in the study's own (family) order are solved; lhs: --runs Latin-hypercube "
+                         "samples (`study create --design lhs --samples N --seed S`)")
     ap.add_argument("--seed", type=int, default=0, help="the sample's seed")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--verify", type=int, default=20)
@@ -82,7 +87,13 @@ def main() -> int:
     folder = Path(a.study) if a.study else ROOT / "runs" / f"bench-family-{a.tag}"
     csv = folder.parent / f".{folder.name}.csv"
     folder.parent.mkdir(parents=True, exist_ok=True)
-    if not a.summarise:
+    if a.sample in ("d2", "lhs") and not a.summarise:
+        if a.sample == "d2":
+            create_study(folder.name, design="D2", model_dir=Path(a.model), root=folder.parent, strategy=a.strategy)
+        else:
+            create_study(folder.name, design="lhs", samples=a.runs, seed=a.seed, model_dir=Path(a.model),
+                         root=folder.parent, strategy=a.strategy)
+    elif not a.summarise:
         rows = d2_sample(list(model.controls), a.runs, seed=a.seed, kind=a.sample)
         csv.write_text(",".join(model.controls) + "\n"
                        + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
@@ -97,7 +108,9 @@ def main() -> int:
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []
-    todo = [] if a.summarise else [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts))]
+    first = [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts, force=True))][:a.runs]
+    open_ids = {t.run_id for t in select_tasks(st, backend_options=opts)}
+    todo = [] if a.summarise else [r for r in first if r in open_ids]
     deadline = None if a.minutes is None else t0 + 60 * a.minutes
     for k in range(0, len(todo), a.chunk):
         if deadline is not None and time.perf_counter() > deadline:
@@ -117,7 +130,7 @@ def main() -> int:
     load2 = os.getloadavg()
     now = len(records)
     # every run of the study on disk, in the order they finished: a resumed benchmark counts them all
-    records = on_disk(st)
+    records = on_disk(st, first if a.sample == "d2" else None)
     out = summarise(st, records, ver, a, t_runs, (load0, loads, load1, load2), model, now)
     res = ROOT / "benchmarks" / "results"
     res.mkdir(parents=True, exist_ok=True)
@@ -129,10 +142,11 @@ def main() -> int:
     return 0
 
 
-def on_disk(st) -> list[dict]:
-    """The done.json records of the study's runs (with a status), in the order they finished."""
+def on_disk(st, ids=None) -> list[dict]:
+    """The done.json records of the study's runs (with a status; of ``ids`` only, if given), in the order
+    they finished."""
     out = []
-    for rid in st.run_ids:
+    for rid in st.run_ids if ids is None else ids:
         done = st.run(rid).read_done()
         if done and done.get("status"):
             out.append(done)
@@ -157,7 +171,8 @@ def summarise(st, records, ver, a, t_runs, loads, model, now: int) -> str:
     for r in ok:
         paths[r["path"]] = paths.get(r["path"], 0) + 1
     lines = [f"## {time.strftime('%Y-%m-%d %H:%M')} {st.name}: {model.n_nodes} nodes, {len(records)} of "
-             f"{st.n_runs} runs (D2-like sample) with --strategy {a.strategy}"
+             f"{st.n_runs} runs ({ {'d2': 'D2 in its own order', 'lhs': 'LHS sample'}.get(a.sample, 'D2-like sample')}) "
+             f"with --strategy {a.strategy}"
              f", {a.jobs} workers, 1 thread each",
              f"command: .venv/bin/python benchmarks/bench_study_family.py {' '.join(sys.argv[1:])}",
              f"load average before {load0[0]:.2f}/{load0[1]:.2f}/{load0[2]:.2f}, during mean "

@@ -34,6 +34,15 @@ import numpy as np
 #: The strategies a study can choose (``study run --strategy``): FEBio's path, issue 10's per-run fast
 #: strategy, the family strategy (this module).
 STRATEGIES = ("exact", "fast", "family")
+#: What a study runs with when nobody says (issue 24): the fastest strategy whose answers are converged
+#: solutions of each run's own deck, checked by a verification sample (tonguepipe.dispatch.verify).
+DEFAULT_STRATEGY = "family"
+
+
+def default_strategy(backend: str = "bundled") -> str:
+    """The strategy of a study whose user named none: the family strategy on the bundled solver; FEBio
+    itself has only its own path."""
+    return DEFAULT_STRATEGY if backend == "bundled" else "exact"
 
 
 @dataclass

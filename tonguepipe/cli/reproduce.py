@@ -52,8 +52,9 @@ def run_cmd(
                                     "(keys: symmetric, antisymmetric, symmetric-hyoid, halle)"),
     jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes"),
     backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
-    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (for the runs still "
-                                      "to solve; finished runs are reused as they were solved)"),
+    strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to solve; "
+                                      "finished runs are reused as they were solved; default: family on the "
+                                      "bundled solver, exact with --backend febio)"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
     threads: int = typer.Option(1, "--threads", min=1, help="solver threads per worker"),
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
@@ -63,7 +64,7 @@ def run_cmd(
 
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
                       skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
-                      strategy=strategy.value, timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
+                      strategy=_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -116,3 +117,9 @@ def report_cmd(
     state["analyses"] = run_analyses(ctx, typer.echo)
     md, html = write_report(ctx, state)
     typer.echo(f"written: {md}, {html}")
+
+
+def _strategy(strategy: Strategy | None, backend: Backend) -> str:
+    from tonguepipe.backends.family import default_strategy
+
+    return strategy.value if strategy is not None else default_strategy(backend.value)

@@ -68,7 +68,7 @@ def create(
     dry_run: bool = typer.Option(False, "--dry-run", help="print run count, disk and time estimates only"),
     force: bool = typer.Option(False, "--force", help="allow a design over the size cap / replace a study's inputs"),
     jobs: int = typer.Option(2, "--jobs", min=1, help="workers assumed by the time estimate"),
-    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (the study's default "
+    strategy: Strategy = typer.Option(Strategy.family, "--strategy", help=STRATEGY_HELP + " (the study's default "
                                       "for `study run`)"),
     json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
 ) -> None:
@@ -169,9 +169,11 @@ def run(
     plot: bool = typer.Option(False, "--plot", help="keep each run's plot file, runs/<id>/run.xplt (FEBio Studio): "
                               "the states the deck's plot_level asks for"),
     strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (default: the study's, "
-                                      "set by `study create --strategy`, else exact)"),
-    verify: int = typer.Option(0, "--verify", min=0, help="afterwards re-solve N random runs solved by another "
-                               "strategy along FEBio's path and record the largest relative |Δu| (verify.json)"),
+                                      "set by `study create --strategy` (family unless told), exact with "
+                                      "--backend febio)"),
+    verify: int = typer.Option(None, "--verify", min=0, help="afterwards re-solve N random runs solved by another "
+                               "strategy along FEBio's path and record the largest relative |Δu| (verify.json); "
+                               "default: 1 in 200 of them, at least 2 (0: none)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
     json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
 ) -> None:
@@ -192,7 +194,7 @@ def run(
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   scheduler=scheduler, cluster=None if cluster is None else cluster.value)
     st = load_study(name)
-    strat = strategy.value if strategy is not None else st.strategy
+    strat = strategy.value if strategy is not None else (st.strategy if backend == Backend.bundled else "exact")
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   strategy=strat)
     run_ids = read_run_list(runs_from, st) if runs_from is not None else None
@@ -229,6 +231,11 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
         _report_submission(st, summary, json_out)
         return
     checked = None
+    if verify is None:   # the default sample of the accelerated runs, once per whole-study run (not per slice)
+        from tonguepipe.dispatch.verify import default_sample
+
+        whole = slice_ is None and run_ids is None
+        verify = default_sample(st) if whole and opts.get("strategy", "exact") != "exact" else 0
     if verify and target != Target.slurm:
         from tonguepipe.dispatch.verify import verify_study
 

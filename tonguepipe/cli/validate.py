@@ -59,8 +59,9 @@ def mesh_cmd(
                                 "(default §4.8's 54.45,59.4,100.98,28.38, for the dissertation's frame)"),
     jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes per mesh (two runs per mesh)"),
     backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
-    strategy: Strategy = typer.Option(Strategy.exact, "--strategy", help=STRATEGY_HELP + " (for the runs still "
-                                      "to solve; finished runs are reused as they were solved)"),
+    strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to solve; "
+                                      "finished runs are reused as they were solved; default: family on the "
+                                      "bundled solver, exact with --backend febio)"),
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
     threads: int = typer.Option(1, "--threads", min=1, help="solver and mesher threads per worker"),
     run: bool = typer.Option(True, "--run/--no-run", help="--no-run: only tabulate what has finished"),
@@ -69,7 +70,7 @@ def mesh_cmd(
     from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
 
     result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
-                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=strategy.value,
+                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=_strategy(strategy, backend),
                                  timeout=timeout, threads=threads, run=run, say=typer.echo)
     typer.echo(format_markdown(result))
     typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png")
@@ -97,3 +98,9 @@ def laminae_cmd(
     target = out or series
     if target is not None:
         typer.echo(f"written: {write_laminae(rows, target)}")
+
+
+def _strategy(strategy: Strategy | None, backend: Backend) -> str:
+    from tonguepipe.backends.family import default_strategy
+
+    return strategy.value if strategy is not None else default_strategy(backend.value)

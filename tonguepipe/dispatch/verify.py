@@ -29,7 +29,12 @@ from tonguepipe.atomic import atomic_write_text
 from tonguepipe.studies import Study
 from tonguepipe.studies.verification import TOLERANCE, read_verify, verify_text
 
-__all__ = ["TOLERANCE", "candidates", "read_verify", "verify_run", "verify_study", "verify_text"]
+__all__ = ["TOLERANCE", "candidates", "default_sample", "read_verify", "verify_run", "verify_study", "verify_text"]
+
+#: The default verification sample of `study run` (issue 24): one accelerated run in this many, ...
+SAMPLE_EVERY = 200
+#: ... and at least this many.
+SAMPLE_MIN = 2
 
 #: Paths that are FEBio's own (a fallback included): nothing to verify.
 PLAIN_PATHS = ("exact", "exact-fallback", "fixed-step")
@@ -44,6 +49,19 @@ def candidates(st: Study) -> list[str]:
                 and st.run(rid).final.is_file():
             out.append(rid)
     return out
+
+
+def default_sample(st: Study) -> int:
+    """How many more runs `study run` verifies when not told: a study's verified runs are kept at one in
+    :data:`SAMPLE_EVERY` of its accelerated ok runs and at least :data:`SAMPLE_MIN` (0 when it has none:
+    every run was solved along FEBio's path)."""
+    import math
+
+    n = len(candidates(st))
+    if n == 0:
+        return 0
+    verified = len((read_verify(st) or {}).get("runs", []))
+    return max(0, min(n, max(SAMPLE_MIN, math.ceil(n / SAMPLE_EVERY))) - verified)
 
 
 def verify_study(st: Study, n: int, *, jobs: int = 1, threads: int = 1, timeout: float | None = None,

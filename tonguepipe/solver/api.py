@@ -218,7 +218,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         if plot is not None:
             check_plot_name(plot)
         with timings("read"):
-            model = read_feb(deck)
+            model = opts.cache.decks.read(deck) if opts.cache is not None else read_feb(deck)
             domains = build_domains(model)
             _check_initial_state(model, domains)
             memory.release_free_heap()     # the parsed XML's freed pages

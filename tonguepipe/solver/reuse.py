@@ -8,7 +8,9 @@ activation levels differ. A worker that solves many of them with one ``SolverCac
   scatter maps: 2.9 s at 46k nodes), keyed by a hash of everything it is built from (coordinates,
   connectivity, fibres, material constants, free/prescribed masks), so a deck that differs in any of
   them gets its own;
-* one :class:`~tonguepipe.solver.linsolve.LinearSolver` (Pardiso's ordering and symbolic analysis once).
+* one :class:`~tonguepipe.solver.linsolve.LinearSolver` (Pardiso's ordering and symbolic analysis once);
+* a :class:`~tonguepipe.solver.feb.memo.DeckMemo`: a run deck that differs from the last one only in its
+  load curves is not parsed again (its ``from=`` model is checked by content digest).
 
 Every run still factors its own tangents: a factor inherited from the worker's last run (another run's
 equilibrium) was tried as the start of the next run's BFGS and measured slower than a fresh tangent at
@@ -24,6 +26,8 @@ import hashlib
 from dataclasses import dataclass
 
 import numpy as np
+
+from .feb.memo import DeckMemo
 
 
 @dataclass
@@ -46,6 +50,7 @@ class SolverCache:
         self._key: str | None = None
         self._mech = None
         self._lin = None
+        self.decks = DeckMemo()     # run decks that differ only in their load curves: read once
 
     # ------------------------------------------------------------------ Mechanics
     def mechanics(self, X, domains, free, prescribed, build):

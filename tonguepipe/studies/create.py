@@ -188,7 +188,7 @@ def create_study(
     root: str | os.PathLike | None = None,
     deck_writer: DeckWriter | None = None,
     log: Callable[[str], None] | None = None,
-    strategy: str = "exact",
+    strategy: str = "family",
 ) -> Plan:
     """Create (or complete) the study ``name``: its design, the shared model and two decks per run.
 
