@@ -1,6 +1,6 @@
 """Control schemes as data (SPEC §3): TOML files naming controls as muscles ∩ selectors.
 
-Built-in schemes live in ``templates/schemes/<name>.toml`` (testing, symmetric, antisymmetric, halle and
+Built-in schemes live in ``templates/schemes/<name>.toml`` (package data: ``tonguepipe.config``; testing, symmetric, antisymmetric, halle and
 an example of the user's compartments scheme); a user's scheme is any TOML file of the same form, given
 by path. A scheme file holds ``name``, ``description``, optional ``hyoid`` (the scheme needs the hyoid /
 mandible sets), ``shift`` (what ``shift_mm`` of a run deck means: "jaw_hyoid", the default, moves hyoid and
@@ -28,12 +28,11 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.config import TEMPLATES_DIR
+from tonguepipe.config import builtin_scheme_files
 from tonguepipe.errors import AssignError
 
 from .properties import MUCOSA, TISSUES
 
-SCHEMES_DIR = TEMPLATES_DIR / "schemes"
 MUSCLE_NAMES = TISSUES[:MUCOSA]
 _SELECTORS = {"name", "muscles", "side", "plane", "planes", "box", "boxes", "fan", "fibre"}
 _SCHEME_KEYS = {"name", "description", "hyoid", "shift", "fan_split_deg", "split_sides", "control"}
@@ -84,14 +83,15 @@ class Geometry:
 
 def builtin_schemes() -> list[str]:
     """Names of the schemes shipped in templates/schemes/, sorted."""
-    return sorted(p.stem for p in SCHEMES_DIR.glob("*.toml"))
+    return list(builtin_scheme_files())
 
 
 def load_scheme(name_or_path: str | Path) -> Scheme:
     """A built-in scheme by name, or a user's scheme file by path. Raises AssignError on bad input."""
     p = Path(name_or_path)
-    if not p.suffix and (SCHEMES_DIR / f"{p.name}.toml").is_file() and not p.is_file():
-        p = SCHEMES_DIR / f"{p.name}.toml"
+    builtin = builtin_scheme_files()
+    if not p.suffix and p.name in builtin and not p.is_file():
+        p = builtin[p.name]
     if not p.is_file():
         raise AssignError(f"unknown scheme {str(name_or_path)!r}: not a built-in ({', '.join(builtin_schemes())}) nor a file")
     try:

@@ -80,7 +80,8 @@ def schemes() -> None:
         s = load_scheme(name)
         typer.echo(f"{name}: {s.description}")
         typer.echo(f"  controls ({len(s.controls)}): {' '.join(s.control_names)}" + ("  [needs hyoid sets]" if s.hyoid else ""))
-    typer.echo("compartments: your own scheme file, `--scheme-file FILE.toml` (see templates/schemes/compartments_example.toml)")
+    example = load_scheme("compartments_example").source  # the installed file, to copy and edit
+    typer.echo(f"compartments: your own scheme file, `--scheme-file FILE.toml` (an example to copy: {example})")
 
 
 @app.command("info")

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import typer
 
-from tonguepipe.config import TEMPLATES_DIR
+from tonguepipe.config import builtin_scheme_files
 
 
 class Target(StrEnum):
@@ -58,8 +58,8 @@ class HullMethod(StrEnum):
 
 
 def builtin_schemes() -> list[str]:
-    """The scheme names shipped in templates/schemes/ (the same glob as tonguepipe.assign.schemes)."""
-    return sorted(p.stem for p in (TEMPLATES_DIR / "schemes").glob("*.toml"))
+    """The scheme names shipped in templates/schemes/ (the same list as tonguepipe.assign.schemes)."""
+    return list(builtin_scheme_files())
 
 
 def scheme_value(value: str) -> str:

@@ -1,7 +1,8 @@
-"""The small hand-edited XML pieces in templates/ (control, materials, load curves, boundary conditions).
+"""The small hand-edited XML pieces of the templates folder (control, materials, load curves, boundary conditions).
 
 Each is parsed once with lxml (comments dropped), copied, filled in and serialised with tab indentation,
-so the small structure of a deck is data that can be edited without touching code.
+so the small structure of a deck is data that can be edited without touching code. The folder is the
+checkout's top-level templates/, shipped in the wheel as package data (``tonguepipe.config.templates``).
 """
 
 from __future__ import annotations
@@ -11,22 +12,22 @@ from functools import cache
 
 from lxml import etree
 
-from tonguepipe.config import TEMPLATES_DIR
+from tonguepipe.config import templates
 from tonguepipe.errors import DeckError
 
 
 @cache
 def _parsed(name: str) -> etree._Element:
-    path = TEMPLATES_DIR / name
+    path = templates() / name
     if not path.is_file():
-        raise DeckError(f"{path}: deck template missing")
+        raise DeckError(f"{path}: deck template missing (a broken install: reinstall tonguepipe)")
     # explicit: no entity expansion, no network access, whatever lxml's defaults become
     parser = etree.XMLParser(remove_comments=True, remove_blank_text=True, resolve_entities=False, no_network=True)
-    return etree.parse(str(path), parser).getroot()
+    return etree.fromstring(path.read_bytes(), parser)
 
 
 def template(name: str) -> etree._Element:
-    """A fresh copy of the root element of templates/<name>."""
+    """A fresh copy of the root element of the template file ``name``."""
     return copy.deepcopy(_parsed(name))
 
 

@@ -11,18 +11,19 @@ from __future__ import annotations
 
 import base64
 import json
-import shutil
 from dataclasses import dataclass
+from importlib.resources import files
 from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.atomic import atomic_write_text
+from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
 from tonguepipe.export.viewer_files import HULL_TOLERANCE
 from tonguepipe.export.viewer_model import SITE_HULL_BYTES, ViewerModel
 
-STATIC = Path(__file__).resolve().parent / "static"
+#: The built page, package data of tonguepipe.viewer (pyproject.toml), found through importlib.resources.
+STATIC = files("tonguepipe.viewer") / "static"
 STATIC_FILES = ("index.html", "viewer.css", "viewer.js")
 DATA_FILE = "data.js"
 DATA_FORMAT = "tonguepipe-viewer"
@@ -111,7 +112,7 @@ def build_site(vm: ViewerModel, out) -> Site:
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     for f in STATIC_FILES:
-        shutil.copyfile(STATIC / f, out / f)
+        atomic_write_bytes(out / f, (STATIC / f).read_bytes())
     data = viewer_data(vm)
     text = "window.TONGUEPIPE_VIEWER_DATA = " + json.dumps(data, separators=(",", ":"), allow_nan=False) + ";\n"
     atomic_write_text(out / DATA_FILE, text)
