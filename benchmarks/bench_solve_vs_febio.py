@@ -8,7 +8,8 @@ final displacement record against FEBio's, the phase profile of our runs (from t
 assembly, residuals, analysis, factorisation, back-substitution, records), and the machine load
 (1-minute load average) before and after.
 
-FEBio is found as $TONGUEPIPE_FEBIO, on PATH (febio4), or ../shared/febio/bin/febio4; without it FEBio is
+FEBio is ``--febio``, else what tests/_paths.py finds ($TONGUEPIPE_FEBIO, febio4 on PATH, the developers'
+shared folder); without it FEBio is
 skipped and the deck's reference log (febio.log.gz beside the deck) gives the comparison values.
 
     .venv/bin/python benchmarks/bench_solve_vs_febio.py                       # c02_sl_large, 46k nodes
@@ -30,12 +31,16 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-SHARED = ROOT.parent / "shared"
-DEFAULT_DECK = SHARED / "reference/febio/dev/c02_sl_large/deck.feb.gz"
 OUT = ROOT / "benchmarks" / "results" / "solve_vs_febio.txt"
 
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder and FEBio are found by tests/_paths.py
+from _paths import SHARED_DEV  # noqa: E402
+from _paths import find_febio as _find_febio  # noqa: E402
+
 from tonguepipe.solver.logfile import read_log  # noqa: E402
+
+DEFAULT_DECK = SHARED_DEV / "c02_sl_large" / "deck.feb.gz"
 
 PHASES = ("initialisation (pattern)", "evaluating stiffness", "evaluating residual", "symbolic factorisation", "numeric factorisation",
           "time in linear solver",
@@ -43,11 +48,9 @@ PHASES = ("initialisation (pattern)", "evaluating stiffness", "evaluating residu
 
 
 def find_febio(explicit: str | None) -> str | None:
-    for cand in (explicit, os.environ.get("TONGUEPIPE_FEBIO"), shutil.which("febio4"),
-                 str(SHARED / "febio/bin/febio4")):
-        if cand and Path(cand).is_file() and os.access(cand, os.X_OK):
-            return cand
-    return None
+    if explicit:
+        return explicit if Path(explicit).is_file() and os.access(explicit, os.X_OK) else None
+    return _find_febio()
 
 
 def prepare_deck(deck: Path, work: Path) -> Path:
@@ -106,7 +109,7 @@ def main() -> None:
     ap.add_argument("--runs", default="febio,exact,fast",
                     help="comma list of febio, exact, fast; exact:2 / fast:2 = that many threads")
     ap.add_argument("--repeat", type=int, default=1, help="alternate the runs this many times")
-    ap.add_argument("--febio", default=None, help="the FEBio binary (else $TONGUEPIPE_FEBIO, PATH, shared/)")
+    ap.add_argument("--febio", default=None, help="the FEBio binary (else $TONGUEPIPE_FEBIO, PATH, the shared folder)")
     ap.add_argument("--skip-febio", action="store_true")
     ap.add_argument("--work", default=str(ROOT / "runs" / "bench_solve_vs_febio"))
     ap.add_argument("--out", default=str(OUT))

@@ -18,7 +18,9 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEV = Path(__file__).resolve().parents[2] / "shared/reference/febio/dev"
+sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder is found by tests/_paths.py
+from _paths import SHARED_DEV as DEV  # noqa: E402
+
 OUT = ROOT / "benchmarks" / "results" / "solver.txt"
 
 _HEADER_LINES: list[str] = []

@@ -7,7 +7,7 @@ active contraction at ascl 0.5 on random fibres; base z = 0 clamped; a small smo
 Writes benchmarks/results/solver_assembly.txt. Run: .venv/bin/python benchmarks/bench_solver_assembly.py
 With --figure it instead draws docs/img/solver-physics-verification.png (uniaxial Mooney-Rivlin against the
 closed form; the DEV case c02 against FEBio 4.11's log, node by node). With --parity [case ...] it solves the
-FEBio reference decks (../shared/reference/febio) and prints counts and max |u − u_FEBio| against FEBio's
+FEBio reference decks of the developers' shared folder (tests/_paths.py's REFERENCE) and prints counts and max |u − u_FEBio| against FEBio's
 logs (c07c with the UT4 options set on the Mechanics domains); about 6 minutes for all of them.
 """
 
@@ -24,6 +24,8 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder is found by tests/_paths.py
+from _paths import REFERENCE  # noqa: E402
 
 from tonguepipe.solver.linsolve import LinearSolver  # noqa: E402
 from tonguepipe.solver.mechanics import ActiveSpec, Domain, MaterialSpec, Mechanics  # noqa: E402
@@ -186,7 +188,7 @@ def figure() -> None:
     ax[0].plot(lam, sxx, "o", color="tab:red", label="bundled solver, tet4, k/c1 = 10^4")
     ax[0].set(xlabel="stretch λ", ylabel="Cauchy σ_xx (MPa)", title="uniaxial Mooney-Rivlin (c1 0.03, c2 0.01)")
     ax[0].legend(fontsize=8)
-    ref = Path(__file__).resolve().parents[2] / "shared/reference/febio/dev/c02_sl"
+    ref = REFERENCE / "dev" / "c02_sl"
     if ref.is_dir():
         with tempfile.TemporaryDirectory() as tmp:
             log = Path(tmp) / "c02.log"
@@ -243,7 +245,7 @@ def parity(cases: list[str]) -> None:
 
     import tonguepipe.solver.api as api
 
-    ref = Path(__file__).resolve().parents[2] / "shared/reference/febio"
+    ref = REFERENCE
     build = api.build_domains
     keys = ["Number of time steps completed", "Total number of equilibrium iterations",
             "Total number of right hand evaluations", "Total number of stiffness reformations"]

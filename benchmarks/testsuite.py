@@ -11,8 +11,8 @@ it writes no plot file (ours is a VTU, not an .xplt, so the gold plot-file size 
         [--out benchmarks/results/testsuite.txt] [--work runs/testsuite]
 
 FOLDER holds ``decks/*.feb`` (or ``*.feb``) and ``gold.json`` ({deck: {status, time_steps,
-equilibrium_iterations, rhs_evaluations, stiffness_reformations}}); default
-``../shared/reference/febio/testsuite-verify``. The layout of ``../shared/reference/febio/testsuite`` (one folder
+equilibrium_iterations, rhs_evaluations, stiffness_reformations}}); default: the ``testsuite-verify`` folder of
+the developers' shared reference (``TESTSUITE_VERIFY`` of tests/_paths.py). The layout of its ``testsuite`` folder (one folder
 ``<deck>/deck.feb`` per deck, the gold standards under ``gold`` in ``summary.json``) is read as well. Prints one row per deck, the pass count, and the reasons of the
 decks that do not pass (an input error names the unsupported tag). Exit status 0 whatever the count.
 """
@@ -31,7 +31,9 @@ from collections import Counter
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-DEFAULT = ROOT.parent / "shared" / "reference" / "febio" / "testsuite-verify"
+sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder is found by tests/_paths.py
+from _paths import TESTSUITE_VERIFY as DEFAULT  # noqa: E402
+
 COUNTERS = ("time_steps", "equilibrium_iterations", "rhs_evaluations", "stiffness_reformations")
 
 

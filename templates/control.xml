@@ -1,6 +1,6 @@
 <!-- Control of a tonguepipe run deck (FEBio spec 4.0), after reference/febio/dev/c02_sl. The deck writer
      sets time_steps, step_size, output_stride and plot_level, and removes time_stepper for fixed stepping
-     (no auto stepper: stepping="fixed", 20 x 0.005 s per phase, SPEC §5). -->
+     (no auto stepper: stepping="fixed", 20 x 0.005 s per phase, docs/design/deck-conventions.md §3). -->
 <Control>
 	<analysis>STATIC</analysis>
 	<time_steps>10</time_steps>

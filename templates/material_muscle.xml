@@ -1,5 +1,5 @@
 <!-- A muscle control's material (Table 4.2): uncoupled trans-iso Mooney-Rivlin with no passive fibre
-     (c3 = 1e-12, c4 = c5 = 0, lam_max = 1: c3 = 0 is NaN in FEBio >= 4.6, FEBIO.md §3g) and FEBio's default
+     (c3 = 1e-12, c4 = c5 = 0, lam_max = 1: c3 = 0 is NaN in FEBio >= 4.6, docs/design/deck-conventions.md §5) and FEBio's default
      (coupled) active contraction. The writer sets id, name, the ascl load curve and Tmax (full activation,
      tonguepipe.model.FULL_ACTIVATION_MPA). -->
 <material id="1" name="MUSCLE" type="trans iso Mooney-Rivlin">

@@ -2,9 +2,10 @@
 
 - The tongue reference cases (our own decks with FEBio 4.11's logs of them) are carried in ``tests/data/febio/dev``
   (see tests/data/README.md), so every tongue parity test runs on a clone of the project alone.
-- FEBio's TestSuite decks are not carried (their repository states no licence): they stay in the shared
-  folder beside the checkout (``<repo>/../shared``) or where ``TONGUEPIPE_SHARED`` points, and the tests on them
-  skip, saying so, where that folder is absent.
+- FEBio's TestSuite decks are not carried (their repository states no licence), nor is FEBio itself: they stay
+  in the developers' shared folder, looked for beside the checkout (a folder ``shared`` next to it) or where
+  ``TONGUEPIPE_SHARED`` points, and the tests on them skip, saying so, where that folder is absent. This module
+  is the one place that knows that folder; the benchmarks and ``tests/data/strip_reference.py`` import it too.
 """
 
 from __future__ import annotations
@@ -23,7 +24,22 @@ DEV = REPO / "tests" / "data" / "febio" / "dev"
 DEV_CASES = sorted(p.name for p in DEV.iterdir() if p.is_dir())
 
 SHARED = Path(os.environ.get("TONGUEPIPE_SHARED") or REPO.parent / "shared")
-TESTSUITE = SHARED / "reference" / "febio" / "testsuite"
+#: FEBio's reference results in the shared folder: dev/ (our decks run by FEBio 4.11), testsuite/ (5 TestSuite
+#: decks with FEBio's logs), testsuite-verify/ (FEBio's 108 in-scope verification decks).
+REFERENCE = SHARED / "reference" / "febio"
+TESTSUITE = REFERENCE / "testsuite"
+TESTSUITE_VERIFY = REFERENCE / "testsuite-verify"
+#: The FEBio 4.11 build of the shared folder (one of the places :func:`find_febio` looks).
+SHARED_FEBIO = SHARED / "febio" / "bin" / "febio4"
+
+
+def find_febio() -> str | None:
+    """FEBio's binary: $TONGUEPIPE_FEBIO, else ``febio4`` on PATH, else the shared folder's build; None if none runs."""
+    for c in (os.environ.get("TONGUEPIPE_FEBIO"), shutil.which("febio4"), str(SHARED_FEBIO)):
+        if c and Path(c).is_file() and os.access(c, os.X_OK):
+            return c
+    return None
+
 needs_testsuite = pytest.mark.skipif(
     not TESTSUITE.is_dir(),
     reason=f"FEBio TestSuite decks not found at {TESTSUITE} (not carried: their repository states no "
@@ -34,7 +50,7 @@ _unpacked: dict[str, Path] = {}
 
 # The 46k-node deck (7.6 MB) is not carried: only a slow test reads it, from the shared folder.
 NOT_CARRIED_DECKS = {"c02_sl_large"}
-SHARED_DEV = SHARED / "reference" / "febio" / "dev"
+SHARED_DEV = REFERENCE / "dev"
 
 
 def dev_deck(case: str) -> Path:

@@ -1,7 +1,7 @@
 """Small hand-built inputs with known answers: a box volume of labelled blocks and a structured tet mesh.
 
 Used by the assign, deck and CLI tests (and benchmarks/bench_assign.py). Spacing 1 mm, shape
-(30, 50, 24) voxels; z = K − 1 − k (SPEC §1 frame with K = 24). The blocks (voxel index ranges, inclusive):
+(30, 50, 24) voxels; z = K − 1 − k (the frame of docs/design/frame-and-units.md §2 with K = 24). The blocks (voxel index ranges, inclusive):
 
 * tongue body i 3..26, j 3..46, k 3..20; a one-voxel mucosa shell around it;
 * SL: the top interior layer k 4..6; IL: the bottom interior layer k 18..19 except the midline i 13..16;

@@ -1,4 +1,4 @@
-"""Fibre interpolation (SPEC §1, §3.2.3): weights, sign alignment, radius, fallback, unit output."""
+"""Fibre interpolation (docs/design/frame-and-units.md §5, dissertation §3.2.3): weights, sign alignment, radius, fallback, unit output."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The phantom looks and measures like a tongue (SPEC §1 "Phantom"), in the App. B formats.
+"""The phantom looks and measures like a tongue (docs/design/frame-and-units.md §7), in the App. B formats.
 
 Most checks run on the same anatomy sampled at 0.66 mm (1 s); the full 0.33 mm ROI is checked in the slow
 test at the end.

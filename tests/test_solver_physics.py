@@ -507,7 +507,7 @@ def test_reference_gradients_follow_febio_rounding():
 
 
 def test_three_field_tet4_equals_displacement_tet4():
-    """With one point the three-field tet is the displacement tet (FEBIO.md §3f: checked in FEBio)."""
+    """With one point the three-field tet is the displacement tet (docs/design/febio-reference.md §4: checked in FEBio)."""
     X, H = distorted_cube(2)
     T = fix_orientation(X, hex_to_tet(H))
     free = np.ones(X.shape, bool)

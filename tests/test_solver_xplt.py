@@ -1,7 +1,7 @@
 """`tonguepipe-solve -p`: FEBio's .xplt against FEBio's own, the VTU through meshio, unwritable plot names.
 
 The two block decks of tests/data/xplt carry the .xplt FEBio 4.11 wrote for them, so the chunk-by-chunk
-comparison runs without FEBio; where FEBio is found (PATH, $TONGUEPIPE_FEBIO or ../shared/febio) it also
+comparison runs without FEBio; where FEBio is found (``_paths.find_febio``: $TONGUEPIPE_FEBIO, PATH or the shared folder) it also
 writes them afresh, and the tongue deck c02 is compared under ``-m slow``.
 """
 
@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import SHARED, dev_deck
+from _paths import dev_deck, find_febio
 
 from tonguepipe.solver import cli
 from tonguepipe.solver import xplt as X
@@ -24,11 +24,7 @@ DATA = Path(__file__).parent / "data" / "xplt"
 DECKS = ("block_tet", "block_hex")
 
 
-def _febio() -> str | None:
-    for c in (os.environ.get("TONGUEPIPE_FEBIO"), shutil.which("febio4"), str(SHARED / "febio" / "bin" / "febio4")):
-        if c and Path(c).is_file() and os.access(c, os.X_OK):
-            return c
-    return None
+_febio = find_febio
 
 
 def _walk(a: X.Chunk, b: X.Chunk, path: str, rtol: float) -> None:
@@ -164,7 +160,7 @@ def test_reader_rejects_what_is_not_a_plot(tmp_path):
         X.read_xplt(cut)
 
 
-febio = pytest.mark.skipif(_febio() is None, reason="FEBio not found (PATH, $TONGUEPIPE_FEBIO, ../shared/febio)")
+febio = pytest.mark.skipif(_febio() is None, reason="FEBio not found ($TONGUEPIPE_FEBIO, PATH, the shared folder of tests/_paths.py)")
 
 
 def _febio_plot(deck: Path, out: Path, *, ok: bool = True) -> Path:

@@ -1,4 +1,4 @@
-"""Designs (SPEC §6) and study folders: counts, validation, content-addressed runs, name clashes."""
+"""Designs (docs/design/pipeline.md §4) and study folders: counts, validation, content-addressed runs, name clashes."""
 
 from __future__ import annotations
 

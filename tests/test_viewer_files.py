@@ -1,4 +1,4 @@
-"""The Tongue Viewer's file formats (App. C, SPEC §8): exact bytes, round trips and clear errors."""
+"""The Tongue Viewer's file formats (App. C, docs/design/pipeline.md §6): exact bytes, round trips and clear errors."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The voxel <-> mm frame of SPEC §1, in one place.
+"""The voxel <-> mm frame of docs/design/frame-and-units.md §2, in one place.
 
 Voxel indices (i, j, k) are left-right, antero-posterior and superior-inferior (slices stored superior
 to inferior, so k grows downwards). Mesh coordinates, in mm, are
@@ -39,7 +39,7 @@ def mm_to_voxel(xyz, shape=ROI_SHAPE, spacing: float = VOXEL_MM) -> np.ndarray:
 
 
 def nearest_voxel(xyz, shape=ROI_SHAPE, spacing: float = VOXEL_MM) -> np.ndarray:
-    """Mesh-frame mm (…, 3) -> the integer voxel (…, 3) whose centre is nearest (SPEC §3 step 1)."""
+    """Mesh-frame mm (…, 3) -> the integer voxel (…, 3) whose centre is nearest (docs/design/pipeline.md §2 step 1)."""
     return np.rint(mm_to_voxel(xyz, shape, spacing)).astype(np.int64)
 
 

@@ -1,6 +1,6 @@
 """Logfiles -> arrays -> the results store.
 
-:func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, FEBIO.md §3d) with the
+:func:`parse_log` reads a FEBio-format log (FEBio's own or the bundled solver's, docs/design/deck-conventions.md §4) with the
 solver's log reader (:mod:`tonguepipe.solver.logfile`, the project's one log parser): its data records,
 the end-of-run counters and how the run terminated. :func:`harvest_study` puts every finished run of a
 study into its ``results.h5`` (one flush per run, so a killed harvest loses nothing it wrote), with each

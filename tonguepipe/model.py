@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 
 # Region codes of the App. B bit-coded label file (bit r, 1 = least significant) and of the
-# consolidated grid (SPEC §1).
+# consolidated grid (docs/design/frame-and-units.md §4).
 BIT_REGIONS = {1: "GG", 2: "HG", 3: "SG", 4: "TV", 5: "SL", 6: "IL", 7: "bone", 8: "mucosa"}
 CONSOLIDATED = {0: "empty", 1: "mucosa", 2: "GG", 3: "HG", 4: "SG", 5: "TV", 6: "SL", 7: "IL", 8: "GG+TV"}
 # The seven fibre fields (App. B.2 file prefixes) and the muscles of the symmetric scheme.
@@ -43,7 +43,7 @@ class FibreField:
 
 @dataclass(frozen=True)
 class Anatomy:
-    """A labelled tongue volume (SPEC §1).
+    """A labelled tongue volume (docs/design/frame-and-units.md §4).
 
     labels: (I, J, K) uint8, bit-coded as App. B, indexed [i, j, k].
     fibres: fibre-file prefix (``gg``, ``tr``, …) -> FibreField (mm, mesh frame).

@@ -29,7 +29,7 @@ Layout (``layout`` attribute "tonguepipe results store 3"; netCDF-4 conventions,
 * attributes ``layout``, ``study``, ``design``, ``scheme``, ``mesh_hash``, ``versions`` (JSON), ``n_runs``,
   ``options`` (JSON); every dataset has ``long_name`` and, where it has one, ``units``.
 
-Why it is written this way (NUMERICS.md §6): a kill must not damage what is written. Every dataset gets
+Why it is written this way (docs/design/numerics.md §6): a kill must not damage what is written. Every dataset gets
 its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
 filled with NaN; strings fixed-length, never on HDF5's heap), and no attribute changes afterwards, so
 writing a run touches only that run's raw data: a writer killed at any moment leaves a file whose
@@ -65,7 +65,8 @@ PATH_BYTES = 16
 STAMP_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
-#: which NUMERICS.md §6 measured 3-4x faster than h5py's fancy indexing on chunked data.
+#: which docs/design/numerics.md §6 measured faster than h5py's fancy indexing on chunked data when the
+#: file is cached (2.9 s against 7.6 s for all runs of 12,000 nodes; alike from disk).
 _READ_BLOCK_BYTES = 64 * 2**20
 
 

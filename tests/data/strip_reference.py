@@ -11,16 +11,16 @@ the project carries them; this script keeps only what the tests read, gzip-compr
   every ``ELEMENT_STRIDE``-th element (ids 1, 11, 21, …: all five domains) except in ``FULL_ELEMENTS`` cases,
   which keep all rows. The large case keeps no element record: no test compares its stresses.
 
-    .venv/bin/python tests/data/strip_reference.py [--shared ../shared]
+    .venv/bin/python tests/data/strip_reference.py [--shared DIR]   # default: the shared folder of tests/_paths.py
 """
 
 from __future__ import annotations
 
 import argparse
 import gzip
-import os
 import re
 import shutil
+import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -81,7 +81,10 @@ def read_maybe_gzip(path: Path) -> bytes:
 
 
 def main() -> None:
-    default = os.environ.get("TONGUEPIPE_SHARED") or str(HERE.parents[2] / "shared")
+    sys.path.insert(0, str(HERE.parent))     # the shared folder's location belongs to tests/_paths.py
+    from _paths import SHARED
+
+    default = str(SHARED)
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--shared", default=default, help="the shared folder (holds reference/febio/dev)")
     src = Path(ap.parse_args().shared) / "reference" / "febio" / "dev"

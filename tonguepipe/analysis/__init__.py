@@ -1,4 +1,4 @@
-"""Analyses of tongue postures (dissertation §5.2-5.5, §6; SPEC §7): pure functions on arrays from the store.
+"""Analyses of tongue postures (dissertation §5.2-5.5, §6; docs/design/pipeline.md §5): pure functions on arrays from the store.
 
 Modules: ``subset`` (the decimated surface subset of real mesh nodes), ``pca`` (bases, projections,
 ranges), ``regression`` (linear models both ways, adjusted r²), ``nets`` (tanh networks), ``hull`` (box and

@@ -1,6 +1,6 @@
 """The range of a sample in parameter space (dissertation §5.4): min/max box and convex hull.
 
-Point-in-hull has two methods (NUMERICS.md §5):
+Point-in-hull has two methods (docs/design/numerics.md §5):
 
 - ``lp``: per query, is x a convex combination of the sample? Find λ ≥ 0, Σλ = 1, Pᵀλ = x
   (``scipy.optimize.linprog``, HiGHS). No precomputation, copes with degenerate samples; ~6-9 ms a query.
@@ -20,7 +20,7 @@ import numpy as np
 
 from tonguepipe.errors import AnalysisError
 
-#: Query count from which "auto" tries qhull. NUMERICS.md §5 measured the break-even near a few hundred
+#: Query count from which "auto" tries qhull. docs/design/numerics.md §5 measured the break-even near a few hundred
 #: queries on random 7-D samples, but a noise-free factorial sample gave 1.1 M facets and 68 s of qhull
 #: here (benchmarks/results/analysis.txt), so auto stays with the LP until thousands of queries.
 FACETS_FROM = 5000
@@ -92,7 +92,7 @@ class HullFacets:
         return out
 
     def viewer_rows(self) -> np.ndarray:
-        """(n_facets, k) rows a with a·x ≤ 1 inside (the Tongue Viewer's hull file, SPEC §8).
+        """(n_facets, k) rows a with a·x ≤ 1 inside (the Tongue Viewer's hull file, docs/design/pipeline.md §6).
 
         Needs the origin strictly inside, as it is for parameters centred on their own sample's mean.
         """
@@ -109,7 +109,7 @@ def hull_facets(P: np.ndarray) -> HullFacets:
     if P.ndim != 2 or P.shape[0] <= P.shape[1]:
         raise AnalysisError(f"hull: {P.shape[0]} points cannot span a {P.shape[1] if P.ndim == 2 else '?'}-D hull")
     # Qt: triangulated output; Qx: exact pre-merges in ≥ 5-D; Q12: allow the wide facets of grid designs
-    # (NUMERICS.md §5: the 3⁷ factorial needs them).
+    # (docs/design/numerics.md §5: the 3⁷ factorial needs them).
     opts = "Qt Qx Q12" if P.shape[1] >= 5 else "Qt"
     try:
         h = ConvexHull(P, qhull_options=opts)

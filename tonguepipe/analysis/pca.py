@@ -1,4 +1,4 @@
-"""Principal components of tongue postures (dissertation §5.2, SPEC §7).
+"""Principal components of tongue postures (dissertation §5.2, docs/design/pipeline.md §5).
 
 A posture is the deformed position (reference + displacement, mm) of the surface-subset nodes stacked as
 one row ``[x0 y0 z0 x1 y1 z1 …]``: a data set is ``X`` (n_runs, 3·n_sub). The basis is computed by a thin

@@ -1,8 +1,8 @@
-"""The surface subset of SPEC §7 (dissertation §5.2.2): real mesh nodes that represent the tongue's shape.
+"""The surface subset of docs/design/pipeline.md §5 (dissertation §5.2.2): real mesh nodes that represent the tongue's shape.
 
 The boundary of the tet mesh is decimated by quadric edge collapse (Garland & Heckbert 1997) to about
 2,000 triangles with vertex placement restricted to an endpoint of each collapsed edge, so every kept vertex
-is an original mesh node (NUMERICS.md §4: pymeshlab with ``optimalplacement=False``; the original node id
+is an original mesh node (docs/design/numerics.md §4: pymeshlab with ``optimalplacement=False``; the original node id
 travels through the decimation as a per-vertex scalar). On the dissertation's mesh this gives ~960 nodes.
 """
 
@@ -57,7 +57,7 @@ def decimate_surface(points: np.ndarray, faces: np.ndarray, target_faces: int = 
     if faces.shape[0] <= target_faces:
         return SurfaceSubset(node_ids=ids, faces=local)
     ms = pymeshlab.MeshSet()
-    # The original id rides along as a vertex scalar: it survives collapses unchanged (NUMERICS.md §4).
+    # The original id rides along as a vertex scalar: it survives collapses unchanged (docs/design/numerics.md §4).
     ms.add_mesh(pymeshlab.Mesh(np.asarray(points, float)[ids], local, v_scalar_array=ids.astype(np.float64)))
     ms.meshing_decimation_quadric_edge_collapse(
         targetfacenum=int(target_faces), optimalplacement=False, preservetopology=True, autoclean=True

@@ -1,4 +1,4 @@
-"""Fibre direction interpolation (§3.2.3, Verestóy et al. 1999; SPEC §1).
+"""Fibre direction interpolation (§3.2.3, Verestóy et al. 1999; docs/design/frame-and-units.md §5).
 
 For a query point p: the control points within ``radius_mm`` (100 voxels = 33 mm); d_i² their squared
 distances; d̄² the mean of d_i² over them; α_i = exp(−d_i²/d̄²); v = Σ α_i v_i / Σ α_i. Fibres have no sign,

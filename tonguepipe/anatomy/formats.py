@@ -1,4 +1,4 @@
-"""The anatomy folder of SPEC §1 (App. B): read, write, validate, consolidate.
+"""The anatomy folder of docs/design/frame-and-units.md §4 (App. B): read, write, validate, consolidate.
 
 Layout of an anatomy folder::
 
@@ -67,7 +67,7 @@ def bit_counts(labels: np.ndarray) -> dict[int, int]:
 
 
 def consolidation_table(counts: dict[int, int]) -> np.ndarray:
-    """(256,) uint8 look-up table byte -> consolidated value (SPEC §1 precedence).
+    """(256,) uint8 look-up table byte -> consolidated value (docs/design/frame-and-units.md §4 precedence).
 
     Bone -> 0 (not tongue tissue); no muscle bit -> 1 if mucosa else 0; one muscle bit -> its code
     (bit r -> r + 1); GG with TV -> 8; any other overlap -> the muscle with the fewest voxels in the whole
@@ -88,7 +88,7 @@ def consolidation_table(counts: dict[int, int]) -> np.ndarray:
 
 
 def consolidate(labels: np.ndarray) -> np.ndarray:
-    """The 0-8 grid of SPEC §1 from App. B bytes.
+    """The 0-8 grid of docs/design/frame-and-units.md §4 from App. B bytes.
 
     labels: (I, J, K) uint8 bit-coded. Returns (I, J, K) uint8 with 0 empty, 1 mucosa, 2 GG, 3 HG, 4 SG,
     5 TV, 6 SL, 7 IL, 8 GG∩TV (see :func:`consolidation_table` for the precedence).

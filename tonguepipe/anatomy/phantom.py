@@ -1,4 +1,4 @@
-"""The anatomical phantom of SPEC §1: a procedural, deterministic tongue in the App. B formats.
+"""The anatomical phantom of docs/design/frame-and-units.md §7: a procedural, deterministic tongue in the App. B formats.
 
 Construction (all in mm, in the mesh frame of :mod:`tonguepipe.frame`; midline x = 56.76 mm, i = 172):
 
@@ -59,7 +59,7 @@ from tonguepipe.model import Anatomy, FibreField
 from .formats import BIT_BONE, BIT_GG, BIT_HG, BIT_IL, BIT_MUCOSA, BIT_SG, BIT_SL, BIT_TV
 
 GENERATOR_VERSION = "2"
-MIDLINE_X = 172 * VOXEL_MM  # 56.76 mm: the centre sagittal slice of TV (SPEC §1)
+MIDLINE_X = 172 * VOXEL_MM  # 56.76 mm: the centre sagittal slice of TV (docs/design/frame-and-units.md §2)
 TIP_YZ = (102.6, 28.5)
 SUPERELLIPSE_P = 2.4
 MUCOSA_MM = 1.0

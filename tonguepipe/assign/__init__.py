@@ -1,4 +1,4 @@
-"""AssignProperties (SPEC §3): muscles, laminae, fibres, attachments and control schemes.
+"""AssignProperties (docs/design/pipeline.md §2): muscles, laminae, fibres, attachments and control schemes.
 
 Library: :func:`assign_properties` (arrays in, :class:`Assignment` out), :func:`load_scheme`,
 :func:`builtin_schemes`. The model folder is written by :func:`tonguepipe.deck.model_dir.write_model_dir`

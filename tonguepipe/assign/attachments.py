@@ -1,4 +1,4 @@
-"""Fixed and prescribed node sets from the attachment voxels (SPEC §1, §3 step 6).
+"""Fixed and prescribed node sets from the attachment voxels (docs/design/frame-and-units.md §6, docs/design/pipeline.md §2 step 6).
 
 A node is attached to a site when it lies within ``radius_mm`` (2 mm) of any of the site's voxels
 (voxel centres in the mesh frame; one cKDTree over the nodes, queried with every site's voxels).
@@ -56,7 +56,7 @@ def attachment_sets(
 ) -> NodeSets:
     """Fixed / hyoid / mandible node sets of a mesh (points (n_nodes, 3) mm) from the anatomy's sites.
 
-    Raises AssignError when one of the six attachment sites of SPEC §1 is missing or has no voxels, or
+    Raises AssignError when one of the six attachment sites of docs/design/frame-and-units.md §4 is missing or has no voxels, or
     when no node at all is fixed.
     """
     for site in ATTACHMENT_SITES:

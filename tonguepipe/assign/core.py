@@ -1,4 +1,4 @@
-"""AssignProperties (SPEC §3, dissertation §4.4, §4.6, App. A.2): tissue, control, fibre per element and
+"""AssignProperties (docs/design/pipeline.md §2, dissertation §4.4, §4.6, App. A.2): tissue, control, fibre per element and
 the attachment node sets, for a mesh in an anatomy. Pure computation on arrays; no files written here
 (``tonguepipe.deck.model_dir`` writes the model folder).
 """
@@ -96,7 +96,7 @@ def anatomy_geometry(anatomy: Anatomy, grid: np.ndarray) -> Geometry:
 
 
 def shift_directions(scheme: Scheme, anatomy: Anatomy) -> dict[str, list[float]]:
-    """Displacement per mm of ``shift_mm`` for the hyoid and mandible node sets (SPEC §3, §6.1.1, §6.2.3)."""
+    """Displacement per mm of ``shift_mm`` for the hyoid and mandible node sets (docs/design/pipeline.md §2 step 6, dissertation §6.1.1, §6.2.3)."""
     if scheme.shift == "geniohyoid":
         # The geniohyoid inserts on the body of the hyoid, where GG's inferior fibres insert too: the
         # gg_hyoid site, not the whole hyoid bone set (whose greater horns pull its centroid back and up).
@@ -140,7 +140,7 @@ def assign_properties(
     m_laminae: int = 20,
     radius_mm: float = 2.0,
 ) -> Assignment:
-    """Run AssignProperties (SPEC §3) on ``mesh`` in ``anatomy`` with the control ``scheme``.
+    """Run AssignProperties (docs/design/pipeline.md §2) on ``mesh`` in ``anatomy`` with the control ``scheme``.
 
     Raises AssignError on bad input (mesh outside the volume, empty attachment site, a scheme that does
     not partition the muscle elements, missing fibre field).

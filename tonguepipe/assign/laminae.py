@@ -1,4 +1,4 @@
-"""The laminae of transversus/verticalis and of the GG/VR interdigitation (SPEC §3 steps 3–4, §4.6).
+"""The laminae of transversus/verticalis and of the GG/VR interdigitation (docs/design/pipeline.md §2 steps 3–4, §4.6).
 
 TV/VR: on the centre sagittal slice of the TV label (the slice at the mean ``i`` of the TV voxels), the
 dissertation drew a centre line by hand (a cubic B-spline, Fig. 4.6). Here it is found automatically:

@@ -1,6 +1,6 @@
-"""Material of each element: the consolidated-grid voxel at its centre, with neighbour fallbacks (SPEC §3).
+"""Material of each element: the consolidated-grid voxel at its centre, with neighbour fallbacks (docs/design/pipeline.md §2).
 
-Grid codes (SPEC §1): 0 empty, 1 mucosa, 2 GG, 3 HG, 4 SG, 5 TV, 6 SL, 7 IL, 8 GG∩TV. Everything is
+Grid codes (docs/design/frame-and-units.md §4): 0 empty, 1 mucosa, 2 GG, 3 HG, 4 SG, 5 TV, 6 SL, 7 IL, 8 GG∩TV. Everything is
 vectorised over the elements; only the (rare) elements whose centre voxel is empty are looked at again.
 """
 
@@ -60,7 +60,7 @@ def _mode_in_cube(grid: np.ndarray, voxels: np.ndarray, radius: int) -> np.ndarr
 
 
 def centre_codes(grid: np.ndarray, centres_mm: np.ndarray, spacing: float) -> CentreCodes:
-    """Grid code at each element centre (SPEC §3 steps 1–2).
+    """Grid code at each element centre (docs/design/pipeline.md §2 steps 1–2).
 
     grid: (I, J, K) consolidated uint8. centres_mm: (n_el, 3) mesh-frame mm. Raises AssignError when a
     centre lies outside the volume or no tissue is found within MAX_SEARCH_VOXELS of it.

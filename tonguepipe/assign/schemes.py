@@ -1,4 +1,4 @@
-"""Control schemes as data (SPEC §3): TOML files naming controls as muscles ∩ selectors.
+"""Control schemes as data (docs/design/pipeline.md §3): TOML files naming controls as muscles ∩ selectors.
 
 Built-in schemes live in ``templates/schemes/<name>.toml`` (package data: ``tonguepipe.config``; testing, symmetric, antisymmetric, halle and
 an example of the user's compartments scheme); a user's scheme is any TOML file of the same form, given

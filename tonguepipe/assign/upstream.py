@@ -1,6 +1,6 @@
 """The calls this stage makes into the anatomy and mesh stages (docs/INTERFACES.md §1–2), in one place.
 
-``consolidate`` and ``interpolate`` are the anatomy stage's (SPEC §1 precedence and fibre interpolation);
+``consolidate`` and ``interpolate`` are the anatomy stage's (docs/design/frame-and-units.md §4 precedence and fibre interpolation);
 ``read_anatomy`` and ``read_mesh`` its and the mesh stage's readers. ``mesh_base`` / ``mesh_files`` name
 the App. A.2 files of a mesh argument (for the model's mesh hash and the fragments' base name).
 """
@@ -15,21 +15,21 @@ from tonguepipe.model import Anatomy, FibreField, Mesh
 
 
 def consolidate(labels: np.ndarray) -> np.ndarray:
-    """(I, J, K) bit-coded labels -> (I, J, K) uint8 consolidated grid 0–8 (SPEC §1 precedence)."""
+    """(I, J, K) bit-coded labels -> (I, J, K) uint8 consolidated grid 0–8 (docs/design/frame-and-units.md §4 precedence)."""
     from tonguepipe.anatomy.formats import consolidate as real
 
     return real(labels)
 
 
 def interpolate(field: FibreField, points_mm: np.ndarray) -> np.ndarray:
-    """Unit fibre directions (n, 3) at ``points_mm`` (n, 3) from one muscle's control vectors (SPEC §1)."""
+    """Unit fibre directions (n, 3) at ``points_mm`` (n, 3) from one muscle's control vectors (docs/design/frame-and-units.md §5)."""
     from tonguepipe.anatomy.fibres import interpolate as real
 
     return real(field, points_mm)
 
 
 def read_anatomy(folder: str | Path) -> Anatomy:
-    """The anatomy folder of SPEC §1."""
+    """The anatomy folder of docs/design/frame-and-units.md §4."""
     from tonguepipe.anatomy.formats import read_anatomy as real
 
     return real(folder)

@@ -1,4 +1,4 @@
-"""`tonguepipe assign`: AssignProperties (SPEC §3) -> a model folder; `schemes`, `info`, `render`.
+"""`tonguepipe assign`: AssignProperties (docs/design/pipeline.md §2) -> a model folder; `schemes`, `info`, `render`.
 
 `tonguepipe assign --mesh BASE --anatomy DIR --scheme NAME --out MODEL_DIR [--hyoid]` runs through the
 group's callback (invoke_without_command), so the sub-commands `schemes`, `info` and `render` sit beside it.
@@ -41,7 +41,7 @@ def print_summary(info: dict) -> None:
 def assign(
     ctx: typer.Context,
     mesh: Path = typer.Option(None, "--mesh", help="mesh base path (BASE_node.ascii, BASE_element.ascii) or mesh folder"),
-    anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (SPEC §1)"),
+    anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (from `tonguepipe anatomy phantom`, or real data in the App. B formats)"),
     scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
                                help=SCHEME_HELP + " (see `assign schemes`)"),
     scheme_file: Path = typer.Option(None, "--scheme-file", help="a compartments scheme file (same as --scheme FILE)"),

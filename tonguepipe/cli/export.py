@@ -23,7 +23,7 @@ def viewer_cmd(study: str,
                restarts: int = RESTARTS,
                no_static: bool = typer.Option(False, "--no-static", help="static postures: the rest shape only, not every run"),
                fps: int = typer.Option(30, "--fps", min=1, help="frames per second of the animation scores")) -> None:
-    """The Tongue Viewer's files of STUDY (App. C, SPEC §8): settings XML, connectivity, postures, PCA,
+    """The Tongue Viewer's files of STUDY (App. C, docs/design/pipeline.md §6): settings XML, connectivity, postures, PCA,
     ranges, hull, networks and animation scores."""
     from tonguepipe.export.viewer import export_viewer
 

@@ -56,7 +56,7 @@ def _echo_report(rep: dict, title: str) -> None:
 
 @app.command("build")
 def build_cmd(
-    anatomy: Path = typer.Option(..., "--anatomy", help="anatomy folder (SPEC §1)"),
+    anatomy: Path = typer.Option(..., "--anatomy", help="anatomy folder (from `tonguepipe anatomy phantom`, or real data in the App. B formats)"),
     out: Path = typer.Option(..., "--out", help="mesh folder to write"),
     nodes: int = typer.Option(None, "--nodes", help="target node count (hit within ±10 %)"),
     edge: float = typer.Option(None, "--edge", help="target edge length, mm"),

@@ -52,7 +52,7 @@ def plan_dict(plan, jobs: int) -> dict:
 @app.command("create")
 def create(
     name: str = typer.Argument(..., help="study name (a folder under runs/) or a path"),
-    design: Design = typer.Option(..., "--design", "-d", case_sensitive=False, help="the design (SPEC §6)"),
+    design: Design = typer.Option(..., "--design", "-d", case_sensitive=False, help="the design (docs/design/pipeline.md §4 lists them)"),
     mesh: Path = typer.Option(None, "--mesh", help="mesh folder or base (assigned now with --scheme)"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (default: the mesh's own)"),
     scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,

@@ -1,4 +1,4 @@
-"""One small run deck per activation pattern (SPEC §4–§5, FEBIO.md §3c): Control, Material, LoadData and
+"""One small run deck per activation pattern (docs/design/deck-conventions.md §2–§3): Control, Material, LoadData and
 Output written here; Mesh, MeshDomains, MeshData and Boundary pulled in from the shared model with FEBio's
 section include ``<Section from="REL/model.feb"/>``. FEBio opens ``from=`` paths relative to its working
 directory, so the path written is relative to the run folder: start FEBio (or tonguepipe-solve) there.

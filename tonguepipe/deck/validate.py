@@ -1,4 +1,4 @@
-"""``deck check``: is a deck one FEBio 4 runs as we mean it? (FEBIO.md §3c)
+"""``deck check``: is a deck one FEBio 4 runs as we mean it? (docs/design/deck-conventions.md §3)
 
 The deck is read by the solver's reader (:func:`tonguepipe.deck.reader.read_deck`), which rejects what
 FEBio rejects: malformed XML, unknown sections, tags and attributes, undefined materials, load curves,

@@ -1,5 +1,5 @@
 """The per-run function every dispatch target calls: run a deck, judge it from its log, retry once with
-the fallback stepping (SPEC §5: fixed 20 x 0.005 s), and write done.json last, atomically.
+the fallback stepping (docs/design/deck-conventions.md §3: fixed 20 x 0.005 s), and write done.json last, atomically.
 
 A failure keeps its reason (timeout, crash, negative Jacobian, error termination) in done.json and in the
 run's history.jsonl; nothing is dropped. A run folder without done.json is unfinished and reruns.

@@ -1,4 +1,4 @@
-"""`tonguepipe export viewer`: a study's Tongue Viewer files (App. C, SPEC §8) in one folder.
+"""`tonguepipe export viewer`: a study's Tongue Viewer files (App. C, docs/design/pipeline.md §6) in one folder.
 
 For study S (seen on basis B when given, named ``S`` or ``S_on_B``) the folder gets::
 

@@ -1,4 +1,4 @@
-"""The Tongue Viewer's files (dissertation App. C, SPEC §8): one writer and one reader per format, side by side.
+"""The Tongue Viewer's files (dissertation App. C, docs/design/pipeline.md §6): one writer and one reader per format, side by side.
 
 Every binary file is little-endian (the Tongue Viewer was a Windows x86 program) and has no header; its
 length is fixed by the settings file, and every reader checks it:

@@ -1,6 +1,6 @@
 """Everything a Tongue Viewer shows for one study, gathered from its results store and analyses.
 
-A :class:`ViewerModel` holds the study's surface subset (SPEC §7), the PCA basis its parameters come from
+A :class:`ViewerModel` holds the study's surface subset (docs/design/pipeline.md §5), the PCA basis its parameters come from
 (the study's own, or ``basis``'s as in the dissertation's D2 on P1), the study's parameters and activations,
 the two networks, the two linear regressions and the convex hull of the parameters. Both the App. C files
 (``viewer.py``) and the browser viewer's data (``tonguepipe.viewer.site``) are written from it, and its

@@ -1,6 +1,6 @@
-"""Labelled volume -> smooth closed surface -> linear tetrahedra (after NUMERICS.md §3).
+"""Labelled volume -> smooth closed surface -> linear tetrahedra (after docs/design/numerics.md §3).
 
-1. Tissue mask: every voxel whose consolidated value (SPEC §1) is > 0; the largest connected piece is
+1. Tissue mask: every voxel whose consolidated value (docs/design/frame-and-units.md §4) is > 0; the largest connected piece is
    kept and internal cavities are filled, so the mesh is one solid (the change in voxels is reported).
 2. Smooth surface: skimage marching cubes at level 0.5 on a Gaussian-smoothed float mask (σ = 1 voxel,
    or 0.33·h when larger, so coarse meshes do not try to follow features thinner than their elements),
@@ -11,10 +11,10 @@
    vertices within h/10 of the smooth surface.
 4. Tets: gmsh HXT (``Mesh.Algorithm3D = 10``) fills the closed triangulation, interior size h
    (``Mesh.MeshSizeMin = Max = h``), keeping the boundary triangles as they are.
-   NUMERICS.md §3 measured gmsh's own route (classifySurfaces + createGeometry, then gmsh remeshes the
+   docs/design/numerics.md §3 measured gmsh's own route (classifySurfaces + createGeometry, then gmsh remeshes the
    surface); on the phantom's 330k-triangle surface that took > 60 s to classify and hung in the 2-D
    mesher at coarse sizes, so the surface is remeshed by pymeshlab instead.
-5. Size targeting: gmsh gives tets ≈ 4.0·V/h³ and nodes ≈ tets/5.5 (NUMERICS.md says 5.3), so
+5. Size targeting: gmsh gives tets ≈ 4.0·V/h³ and nodes ≈ tets/5.5 (the selection measurement of docs/design/numerics.md §3 says 5.3), so
    ``h0 = (4.0·V/(5.5·N))^(1/3)``; steps 3-4 are repeated with ``h ← h·(n/N)^(1/3)`` until the node
    count lies within ``node_tolerance`` (±5 %, inside the ±10 % promised) or ``max_iterations`` runs.
 6. Volume: a polyhedron with its vertices on a curved surface lies inside it (chord error ~ h²·κ), so
@@ -43,7 +43,7 @@ from tonguepipe.model import Anatomy, Mesh
 
 log = logging.getLogger(__name__)
 
-#: gmsh HXT on a smooth tongue-like surface (NUMERICS.md §3): tets ≈ TETS_PER_H3·V/h³, nodes ≈ tets/5.5.
+#: gmsh HXT on a smooth tongue-like surface (docs/design/numerics.md §3): tets ≈ TETS_PER_H3·V/h³, nodes ≈ tets/5.5.
 TETS_PER_H3 = 4.0
 TETS_PER_NODE = 5.5
 #: Gaussian σ of the mask, per mm of element size (σ = 1 voxel at h ≈ 1 mm, the 46k-node mesh).
@@ -83,7 +83,7 @@ class BuildResult:
 
 # --------------------------------------------------------------------------------------------- mask
 def _consolidate(labels: np.ndarray) -> np.ndarray:
-    """The consolidated 0–8 grid of SPEC §1 (the anatomy stage's function)."""
+    """The consolidated 0–8 grid of docs/design/frame-and-units.md §4 (the anatomy stage's function)."""
     from tonguepipe.anatomy.formats import consolidate
 
     return consolidate(labels)
@@ -125,7 +125,7 @@ def extract_surface(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Smooth closed surface of a voxel mask: (vertices (n, 3) mm in the mesh frame, outward faces (m, 3)).
 
-    ``mask`` is indexed [i, j, k] with k growing downwards (SPEC §1); the frame is that of
+    ``mask`` is indexed [i, j, k] with k growing downwards (docs/design/frame-and-units.md §2); the frame is that of
     :func:`tonguepipe.frame.voxel_to_mm` for ``mask.shape``.
     """
     import trimesh

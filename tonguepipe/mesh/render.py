@@ -1,6 +1,6 @@
 """Pictures of a mesh's surface: views from the right, the front and the top (matplotlib, Agg).
 
-The mesh frame (SPEC §1) has x left-right, y anterior (+), z superior (+). Each view is an orthographic
+The mesh frame (docs/design/frame-and-units.md §2) has x left-right, y anterior (+), z superior (+). Each view is an orthographic
 projection drawn on plain 2-D axes in mm: "right" looks along −x (anterior to the right of the picture,
 as the dissertation's sagittal figures), "front" along −y (from the tip; x grows to the left), "top" along
 −z. Only boundary triangles facing the camera are drawn (the outward orientation makes back-face culling

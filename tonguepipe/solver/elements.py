@@ -4,7 +4,7 @@ Element types (FEBio node order):
 * ``tet4``: linear tetrahedron, ONE Gauss point at (¼, ¼, ¼), weight 1/6 (FEBio's FE_TET4G1 default).
 * ``hex8``: trilinear hexahedron on [−1, 1]³, 2×2×2 Gauss points ±1/√3, weights 1 (FE_HEX8G8).
 
-Formulations (resolved by ``resolve_formulation``, FEBio's defaults, FEBIO.md §3f):
+Formulations (resolved by ``resolve_formulation``, FEBio's defaults, docs/design/febio-reference.md §4):
 * ``displacement``: σ = σ(F) at each point, stiffness = material + geometric (FEElasticSolidDomain).
 * ``three-field``: FEBio's FE3FieldElasticSolidDomain for uncoupled materials. Per element the dilatation
   J̄ = v/V (current over reference volume, by the same quadrature) and the pressure p̄ = U′(J̄); at each point

@@ -13,7 +13,7 @@ with other settings:
   the factor as it is (no refinement): a slightly different first Hessian only, the residuals stay double;
 * **a predictor**: a load step starts from the linear extrapolation of the last two converged states
   (``SolveOptions.u0`` can give the first one, e.g. a neighbouring run's answer);
-* **the deck's own convergence test** (FEBIO.md §3e: energy, displacement, residual norms as FEBio defines
+* **the deck's own convergence test** (docs/design/febio-reference.md §3: energy, displacement, residual norms as FEBio defines
   them, relative to the load step) ends every load step, so the last one is that test passed at the final
   time; the last step also has to reach ``final_dtol`` (‖sΔu‖ ≤ final_dtol·‖u‖, u the total displacement),
   because a test relative to a large load step alone leaves a larger error than FEBio's small last step.

@@ -1,6 +1,6 @@
 """Sparse linear solver of the bundled solver: ``LinearSolver(kind).factor(K)`` then ``.solve(rhs)``.
 
-Kinds (NUMERICS.md Q1):
+Kinds (docs/design/numerics.md §1):
 * ``pardiso``: MKL Pardiso through ctypes (:mod:`.pardiso`). The sparsity pattern is analysed once (phase
   11) and every later ``factor`` with the same pattern does only the numeric factorisation (phase 22).
   Symmetric K: Cholesky (mtype 2) first, symmetric indefinite LDLᵀ (mtype −2, FEBio's choice) from the

@@ -1,6 +1,6 @@
 """FEBio-format log file: header, iteration history, Data Records and the end-of-run statistics.
 
-Layout as FEBio 4.11 writes it (FEBIO.md §3d), so that one harvester reads both solvers' logs:
+Layout as FEBio 4.11 writes it (docs/design/deck-conventions.md §4), so that one harvester reads both solvers' logs:
 
 * a Data Record: blank line, ``Data Record #k``, 75 ``=``, ``Step = n``, ``Time = t`` (``%.9g``),
   ``Data = <data or name>``, then ``<id> v1 v2 ...`` rows, values to 12 significant digits
@@ -459,7 +459,7 @@ def parse_log_text(text: str, path: Path | None = None) -> LogResult:
 
     A record is its 5 header lines then rows ``id v1 … vN``; it ends at the first line that is not a row
     (FEBio writes the last record after the end-of-run statistics with no closing blank line when the last
-    step is off the output stride, FEBIO.md §3g), so the whole text is scanned.
+    step is off the output stride, docs/design/deck-conventions.md §5), so the whole text is scanned.
     """
     lines = text.splitlines()
     records: list[Record] = []

@@ -1,6 +1,6 @@
 """Mechanics of the bundled solver: domains, kinematics, assembly (the interface between the physics and the solution driver).
 
-FEBio 4.11's definitions (FEBIO.md §3a, §3b, §3f): spatial Cauchy stress and FEBio's spatial tangent 𝕔 (the
+FEBio 4.11's definitions (docs/design/febio-reference.md §1, §2, §4): spatial Cauchy stress and FEBio's spatial tangent 𝕔 (the
 pressure terms p(I⊗I − 2𝕀) + J U″ I⊗I included), plus the geometric (initial-stress) stiffness; residual and
 stiffness integrated in the current configuration; tet4 with one Gauss point (it locks, as FEBio's does); hex8
 with 2×2×2 points, three-field for uncoupled materials (FEBio's default). FEBio's (inconsistent) coupled
@@ -21,7 +21,7 @@ UT4 (backward-compatible extension): ``Domain(..., formulation="ut4", ut4_alpha=
 ut4_node_fibre=None)`` on tet4 is FEBio's ``ut4-solid`` (nodally integrated tet with α-stabilisation, see
 ``elements.UT4Patch``; numpy path for both backends). The nodal material points take their fibre from the
 first element at the node unless ``ut4_node_fibre`` (3,) is given: FEBio 4.11 ignores ``mat_axis`` at the
-UT4 nodes (FEBIO.md §3g), so to reproduce it pass the unrotated local fibre (e.g. (1, 0, 0)).
+UT4 nodes (docs/design/deck-conventions.md §5), so to reproduce it pass the unrotated local fibre (e.g. (1, 0, 0)).
 ``ascl[d]`` is domain d's activation scale (float or (m,) array); domains without active contraction ignore it.
 Threads: numba kernels run single-threaded unless TONGUEPIPE_SOLVER_THREADS > 1 is set (the dispatcher runs
 one solve per core).

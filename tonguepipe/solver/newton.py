@@ -1,4 +1,4 @@
-"""One time step of FEBio's nonlinear solution strategy (FEBIO.md §3e): BFGS (Matthies-Strang) or full
+"""One time step of FEBio's nonlinear solution strategy (docs/design/febio-reference.md §3): BFGS (Matthies-Strang) or full
 Newton, FEBio's line search, its convergence tests and its counters.
 
 Vectors live on the free equations only (np.flatnonzero(free.ravel()) order). FEBio also numbers the

@@ -1,4 +1,4 @@
-"""The analysis loop: steps, FEBio's auto time stepper (FEBIO.md §3e), retries with state restore, output.
+"""The analysis loop: steps, FEBio's auto time stepper (docs/design/febio-reference.md §3), retries with state restore, output.
 
 Auto time stepper (present only when the deck has ``<time_stepper>``):
 * start with dt = step_size clamped to [dtmin, dtmax]; march to t_end = t_start + time_steps·step_size;

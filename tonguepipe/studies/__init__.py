@@ -1,4 +1,4 @@
-"""Studies: designs (SPEC §6) -> a study folder of content-addressed runs.
+"""Studies: designs (docs/design/pipeline.md §4) -> a study folder of content-addressed runs.
 
 :mod:`.designs` (the named designs), :mod:`.create` (``create_study``), :mod:`.study` (a study read back),
 :mod:`.status` (what its run folders say). File names: :mod:`tonguepipe.layout.study`.

@@ -1,4 +1,4 @@
-"""Designs: named activation patterns (SPEC §6) -> a table of runs (levels in MPa per control).
+"""Designs: named activation patterns (docs/design/pipeline.md §4) -> a table of runs (levels in MPa per control).
 
 Each design is a function registered by name in :data:`DESIGNS`; it takes the model's control names (in
 the scheme's order) and options, and returns a :class:`Design`. Levels are MPa in [0, 1]; a control

@@ -1,6 +1,6 @@
 """The §4.8 measures (the tip box and its stress, the tolerances, the selection), as functions of arrays.
 
-Frame: the mesh frame of SPEC §1 is the dissertation's own (its Table 4.4 tip near (56.9, 102.6, 28.6) mm
+Frame: the mesh frame of docs/design/frame-and-units.md §2 is the dissertation's own (its Table 4.4 tip near (56.9, 102.6, 28.6) mm
 and its stress region are numbers in it), so the §4.8 tip box is used as written: an element is in the
 box when its centroid in the *reference* configuration lies anterior of y = 100.98, superior to z = 28.38
 and within 54.45 ≤ x ≤ 59.4 mm; elements with a node on a fixed (clamped) node are left out (none lie near

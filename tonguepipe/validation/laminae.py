@@ -2,7 +2,7 @@
 
 The dissertation tried N = 20, 100 and 200 laminae (Takemoto counts about 200) and found that "at
 practical mesh densities … it was possible to specify only 100". For each mesh and N, AssignProperties
-cuts the TV region into N laminae along its centre line (§4.6, SPEC §3); this check reports the lamina
+cuts the TV region into N laminae along its centre line (§4.6, docs/design/pipeline.md §2 step 3); this check reports the lamina
 thickness against the mesh's element size, how many laminae actually receive elements, how many
 elements the thinnest-populated ones get, and whether transversus and verticalis still split the region
 about evenly. A lamina is *populated* when it holds at least ``MIN_ELEMENTS`` elements. A mesh *carries* N

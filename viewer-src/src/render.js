@@ -144,7 +144,7 @@ export class Renderer {
     this.resize();
   }
 
-  /** Standard views in the mesh frame of SPEC §1 (x left-right, y anterior +, z superior +). */
+  /** Standard views in the mesh frame of docs/design/frame-and-units.md §2 (x left-right, y anterior +, z superior +). */
   view(name) {
     // the bounding sphere (half the box diagonal, which overstates the tongue) fits the 30° field of view;
     // a panel narrower than 0.9 of its height zooms out in render()

@@ -1,4 +1,4 @@
-"""Reader of FEBio ``.feb`` decks: spec 4.0 (and 3.0) and spec 2.5 (FEBIO.md §3c), one module per deck
+"""Reader of FEBio ``.feb`` decks: spec 4.0 (and 3.0) and spec 2.5 (docs/design/deck-conventions.md §3), one module per deck
 section as FEBio's importer has one class per section.
 
 ``read_feb(path) -> FEModel``. Anything outside the supported subset raises :class:`FebInputError` naming the

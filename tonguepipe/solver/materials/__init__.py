@@ -1,4 +1,4 @@
-"""Material laws of the bundled solver, one module per law (FEBIO.md §3a, §3b).
+"""Material laws of the bundled solver, one module per law (docs/design/febio-reference.md §1, §2).
 
 Each module holds the law's numpy reference (batched over points, 4th-order tensors: what the tests verify
 by finite differences and objectivity) and, for the laws of the tongue model, the same law at one point as

@@ -1,4 +1,4 @@
-"""Guccione active contraction as FEBio 4.11 implements it (FEBIO.md §3b), reference numpy path.
+"""Guccione active contraction as FEBio 4.11 implements it (docs/design/febio-reference.md §2), reference numpy path.
 
 Tension T(λ̃) = Tmax·ascl·E/(E + r²), E = exp(β(refl·λ̃ − l0)) − 1, r = camax/ca0; T = 0 when ascl ≤ 0 or
 refl·λ̃ < l0. λ̃ = J^(-1/3)|F a0| is the deviatoric fibre stretch, a the current unit fibre.

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-# uncoupled laws (Mooney-Rivlin, trans iso Mooney-Rivlin): FEBIO.md §3a
+# uncoupled laws (Mooney-Rivlin, trans iso Mooney-Rivlin): docs/design/febio-reference.md §1
 C1 = 0
 C2 = 1
 K = 2
@@ -22,7 +22,7 @@ LAM_MAX = 7
 # neo-Hookean Lamé constants
 MU = 8
 LAMBDA = 9
-# Guccione active contraction (FEBIO.md §3b)
+# Guccione active contraction (docs/design/febio-reference.md §2)
 HAS_ACTIVE = 10
 TMAX = 11
 CA0 = 12

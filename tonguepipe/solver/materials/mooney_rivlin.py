@@ -1,4 +1,4 @@
-"""Uncoupled Mooney-Rivlin, FEBio's ``Mooney-Rivlin`` (FEBIO.md §3a), reference numpy path.
+"""Uncoupled Mooney-Rivlin, FEBio's ``Mooney-Rivlin`` (docs/design/febio-reference.md §1), reference numpy path.
 
 W̃ = c1 (Ĩ1 − 3) + c2 (Ĩ2 − 3); σ̃ = (2/J) dev[(c1 + c2 Ĩ1) B̃ − c2 B̃²];
 𝕔̃ = −(2/3)(σ̃⊗I + I⊗σ̃) + (4/(3J)) W_C (𝕀 − I⊗I/3) + 𝕔_w (exact tangent of W̃).

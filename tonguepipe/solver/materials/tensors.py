@@ -1,7 +1,7 @@
 """Batched tensor algebra for the reference (pure numpy) material path.
 
 Every function works on stacks: a "2-tensor" is an array (..., 3, 3), a "4-tensor" is (..., 3, 3, 3, 3).
-The spatial tangent of FEBio (FEBIO.md §3) is written with the same building blocks FEBio names:
+The spatial tangent of FEBio (docs/design/febio-reference.md §0) is written with the same building blocks FEBio names:
 ``dyad(A, B)`` = A⊗B, ``odot(A, B)`` = A⊙B (the symmetrised "4s" product), ``I4`` = 𝕀, ``IxI`` = I⊗I.
 Voigt order everywhere in the solver is FEBio's: [xx, yy, zz, xy, yz, xz].
 """

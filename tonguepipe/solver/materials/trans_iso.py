@@ -1,4 +1,4 @@
-"""Passive fibre of FEBio's ``trans iso Mooney-Rivlin`` (FEUncoupledFiberExpLinear, FEBIO.md §3a).
+"""Passive fibre of FEBio's ``trans iso Mooney-Rivlin`` (FEUncoupledFiberExpLinear, docs/design/febio-reference.md §1).
 
 Fibre function s(λ̃) = λ̃ dF2/dλ̃ of the deviatoric fibre stretch λ̃ = J^(-1/3)|F a0|:
 0 below 1, c3 (exp(c4(λ̃−1)) − 1) on [1, lam_max), c5 λ̃ + c6 above (c6 makes s continuous).
@@ -69,7 +69,7 @@ def fibre_energy(lt, c3, c4, c5, lam_max):
 
 
 def fibre_like_dev(s, cn, a, J):
-    """σ = (1/J) dev(s a⊗a) and its consistent deviatoric tangent, given s, cn = λ̃ s′ − 2 s (FEBIO.md §3a/b).
+    """σ = (1/J) dev(s a⊗a) and its consistent deviatoric tangent, given s, cn = λ̃ s′ − 2 s (docs/design/febio-reference.md §1–§2).
 
     Shared by the passive fibre and the uncoupled active contraction (s → T).
     """

@@ -1,4 +1,4 @@
-"""Volumetric energies U(J) of FEBio's uncoupled framework (FEBIO.md §3a) and the pressure terms.
+"""Volumetric energies U(J) of FEBio's uncoupled framework (docs/design/febio-reference.md §1) and the pressure terms.
 
 W = W̃(C̃) + U(J); σ = p I + σ̃ with p = U′(J); 𝕔 = 𝕔̃ + p (I⊗I − 2𝕀) + J U″(J) I⊗I.
 ``pressure_model`` is FEBio's enum, by name or number: 0 "default" K/2 (ln J)², 1 "NIKE3D",
