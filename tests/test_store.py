@@ -43,7 +43,12 @@ def test_write_results_roundtrip_has_the_contract_layout(tmp_path):
         assert f["counters"].dtype == np.int32 and f["activations"].dtype == np.float64
         assert f.attrs["n_runs"] == 5 and "completed" not in f.attrs  # no attribute changes after creation
         assert f["status"].dtype.kind == "S" and f["message"].dtype.kind == "S"  # fixed length: no heap
-        assert f["node"][0] == 1
+        np.testing.assert_array_equal(f["node"][...], np.arange(40))  # the node axis is the 0-based row
+        np.testing.assert_array_equal(f["febio_id"][...], np.arange(1, 41))  # FEBio's ids beside it
+        for name, of, base in (("node", "node", 0), ("tets", "node", 0), ("surface_node", "node", 0),
+                               ("fixed_node", "node", 0), ("vm_peak_element", "element", 0),
+                               ("febio_id", "FEBio node numbering", 1), ("febio_element_id", "FEBio element numbering", 1)):
+            assert (f[name].attrs["index_of"], f[name].attrs["index_base"]) == (of, base), name
     with open_results(p) as r:
         assert r.controls == ["C0", "C1", "C2"] and r.study == "s" and r.mesh_hash == "abc"
         assert r.ok.all() and list(r.status) == ["ok"] * 5

@@ -72,7 +72,7 @@ def test_the_layout_table_is_the_store(store):
             assert ds.attrs.get("units", "") == units, name
             assert ds.attrs["long_name"], name
         assert documented == set(f), set(f) ^ documented  # every dataset is in the table
-        assert f.attrs["layout"] == "tonguepipe results store 3"
+        assert f.attrs["layout"] == "tonguepipe results store 4"
 
 
 def test_the_h5py_snippet_runs(store, capsys):
@@ -94,6 +94,53 @@ def test_the_xarray_snippet_runs_with_named_dimensions(store, capsys):
         assert ds.stresses.dims == ("run", "element", "component") and ds.stresses.attrs["units"] == "MPa"
         # the labels are in the store's element order: a GG element's stress is a GG element's
         assert set(np.unique(ds.element_label.values)) == {"SL", "TV", "VR", "GG", "mucosa"}
+
+
+def test_the_tip_is_model_json_tip_node_in_xarray(store):
+    """One numbering: model.json's tip_node selects the tip on the store's node axis, the fixed nodes do not move,
+    and FEBio's id of the same node (febio_id) reads the same numbers from the run's own final arrays."""
+    import json
+
+    import xarray as xr
+
+    from tonguepipe.studies.archive import load_final
+
+    st = load_study(store.parent)
+    tip = json.loads((st.model_dir / "model.json").read_text())["tip_node"]
+    with xr.open_dataset(store, engine="h5netcdf") as ds:
+        assert "febio_id" in ds.coords and "febio_element_id" in ds.coords
+        ok = ds.status.values == "ok"
+        u = ds.displacements.isel(run=np.flatnonzero(ok))
+        u_tip = u.sel(node=tip).values                                     # (n_ok, 3) mm
+        assert (np.linalg.norm(u_tip, axis=1) > 1.0).all()                 # the tip moves millimetres
+        np.testing.assert_array_equal(u.swap_dims(node="febio_id").sel(febio_id=tip + 1).values, u_tip)
+        assert float(np.abs(u.sel(node=ds.fixed_node.values)).max()) == 0.0  # the clamped nodes stay put
+        # the log of the first ok run, row of FEBio id tip + 1: the same displacement
+        first = str(ds.run.values[np.flatnonzero(ok)[0]])
+    raw = load_final(st.run(first).final)                                  # keyed by FEBio ids, as the log is
+    row = int(np.flatnonzero(raw["node_ids"] == tip + 1)[0])
+    np.testing.assert_array_equal(u_tip[0], raw["displacements"][row])
+
+
+def test_a_store_with_the_old_numbering_says_so_in_one_line(store, tmp_path, capsys):
+    import shutil
+
+    from tonguepipe import cli
+    from tonguepipe.store import StoreOldNumbering, open_results
+
+    study = tmp_path / "old"
+    shutil.copytree(store.parent, study)
+    with h5py.File(study / "results.h5", "r+") as f:
+        f.attrs["layout"] = "tonguepipe results store 3"                   # as written before issue 27
+    with pytest.raises(StoreOldNumbering, match=r"FEBio's 1-based ids.*tonguepipe harvest .* --rebuild"):
+        open_results(study)
+    code = cli.main(["analyse", "pca", str(study), "--no-figures"])
+    err = capsys.readouterr().err
+    assert code != 0 and err.startswith("error: ") and err.count("\n") == 1 and "--rebuild" in err
+    counts = harvest_study(study)                                          # harvest rebuilds it
+    assert "numbers nodes by FEBio" in counts["rebuilt"]
+    with open_results(study) as r:
+        assert r.attrs["layout"] == "tonguepipe results store 4"
 
 
 MATLAB_SIZES = {"n_runs": "run", "n_nodes": "node", "n_controls": "control", "n_el": "element"}

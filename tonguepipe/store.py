@@ -1,10 +1,18 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (``layout`` attribute "tonguepipe results store 3"; netCDF-4 conventions, so h5py, xarray
+Layout (``layout`` attribute "tonguepipe results store 4"; netCDF-4 conventions, so h5py, xarray
 (``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
+* **One numbering of nodes and elements: the 0-based row.** The ``node`` and ``element`` dimensions hold
+  0..n-1, the rows of ``points`` / ``tets`` and of the per-run arrays, which is also what every index array
+  holds (``tets``, ``surface_node``, ``fixed_node``, ``vm_peak_element``, model.json's ``tip_node``), so
+  ``sel(node=tip_node)`` in xarray is the tip. FEBio's 1-based ids are the separate coordinates ``febio_id``
+  (node) and ``febio_element_id`` (element). Every index array says what it indexes in its attributes
+  ``index_of`` (the dimension, or what else it numbers) and ``index_base`` (0 or 1). Stores of layouts 1-3
+  held FEBio's ids on the node and element axes; opening one is a :class:`StoreOldNumbering` error naming
+  the command that rebuilds it, never an answer with shifted nodes.
 * dimensions, each an HDF5 dimension scale holding its coordinate: ``run`` (run ids), ``control``
-  (control names), ``node`` (FEBio node ids), ``xyz``, ``element`` (FEBio element ids), ``corner`` (0-3),
+  (control names), ``node`` (0-based rows), ``xyz``, ``element`` (0-based rows), ``corner`` (0-3),
   ``counter`` (counter names), ``surface_node`` (0-based node rows of the boundary), ``fixed_node``
   (0-based node rows of the model's ``fixed`` set, the clamped attachment nodes), ``component``
   (stress components xx yy zz xy yz xz; stores with stresses).
@@ -21,7 +29,8 @@ Layout (``layout`` attribute "tonguepipe results store 3"; netCDF-4 conventions,
   ``j_max``, ``j_min_free``, ``j_max_free`` (J = det F; *free*: elements that touch no fixed node),
   ``volume_change`` (whole mesh, fraction), ``vm_peak`` MPa (away from the clamps; NaN without stresses),
   ``vm_peak_element`` int64 (its 0-based row in element, -1 if none), ``vm_peak_clamped`` MPa.
-* the model: ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
+* the model: ``febio_id`` (node) int64 and ``febio_element_id`` (element) int64, FEBio's ids;
+  ``points`` (node, xyz) float64 mm; ``tets`` (element, corner) int64, 0-based rows of node;
   ``element_label`` (element) the element's domain (the control driving it, or mucosa); ``fibres``
   (element, xyz) unit fibre directions; ``element_order`` (element), each element's index in the mesh.
   Elements are in FEBio's order (grouped by domain, as model.feb and the logs number them), the map to
@@ -88,6 +97,10 @@ def store_file(study_or_h5: str | os.PathLike) -> Path:
 
 class StoreDamaged(StoreError):
     """The file is there but is not a whole results store (cut short, overwritten, a disk that filled up)."""
+
+
+class StoreOldNumbering(StoreDamaged):
+    """A store of layout 1-3, whose node and element axes hold FEBio's 1-based ids: harvest rebuilds it."""
 
 
 def _is_lock_error(exc: OSError) -> bool:
@@ -285,7 +298,8 @@ class StoreWriter:
 
     @property
     def node_ids(self) -> np.ndarray:
-        return self._f["node"][...]
+        """(n_nodes,) FEBio's node ids, row by row (the ``febio_id`` coordinate)."""
+        return self._f["febio_id"][...]
 
     @property
     def n_el(self) -> int:
@@ -402,8 +416,11 @@ class StoreWriter:
 
 
 #: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
-#: 3: the per-run diagnostics and the fixed_node dimension (issue 12).
-LAYOUT = "tonguepipe results store 3"
+#: 3: the per-run diagnostics and the fixed_node dimension (issue 12). 4: node and element axes are 0-based
+#: rows, FEBio's ids the coordinates febio_id and febio_element_id, index arrays say what they index (issue 27).
+LAYOUT = "tonguepipe results store 4"
+#: The layouts whose node and element axes held FEBio's 1-based ids.
+FEBIO_ID_LAYOUTS = ("tonguepipe results store 1", "tonguepipe results store 2", "tonguepipe results store 3")
 #: What a row without diagnostics holds (a pending or failed run): NaN, and -1 for an element index.
 _NO_DIAGNOSTICS = {name: (-1 if name == "vm_peak_element" else np.nan) for name, _, _ in DIAGNOSTICS}
 STRESS_COMPONENTS = ("xx", "yy", "zz", "xy", "yz", "xz")
@@ -415,6 +432,12 @@ def _scale(f, name: str, data: np.ndarray, long_name: str, units: str | None = N
     _describe(ds, long_name, units)
     ds.make_scale(name)
     return ds
+
+
+def _index(of: str, base: int) -> dict:
+    """The attributes that say what an index array indexes: ``index_of`` (a dimension, or another numbering)
+    and ``index_base`` (0: rows; 1: FEBio's ids)."""
+    return {"index_of": of, "index_base": np.int64(base)}
 
 
 def _describe(ds, long_name: str, units: str | None = None, **more) -> None:
@@ -439,9 +462,10 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
 
     Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
     run, control, node, xyz, element, corner, component, counter, surface_node and fixed_node are HDF5
-    dimension scales
-    holding their coordinates (run ids, control names, FEBio node and element ids, ...), every dataset has
-    them attached, a ``long_name`` and, where it has one, ``units``.
+    dimension scales holding their coordinates (run ids, control names, 0-based node and element rows, ...),
+    FEBio's ids are the coordinates febio_id and febio_element_id (named in the ``coordinates`` attribute of
+    the variables on those axes, as CF has it), every dataset has its dimensions attached, a ``long_name``
+    and, where it has one, ``units``; every index array has ``index_of`` and ``index_base``.
     """
     n_runs, n_nodes, n_el = len(run_id), points.shape[0], tets.shape[0]
     if activations.shape != (n_runs, len(controls)):
@@ -471,18 +495,30 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     run = _scale(f, "run", _text(run_id, id_bytes), "run id (content address of the run's decks and model)")
     control = _scale(f, "control", _text(controls, max([1, *(len(c.encode()) for c in controls)])),
                      "muscle control (activation input)")
-    node = _scale(f, "node", nids, "FEBio node id")
+    node = _scale(f, "node", np.arange(n_nodes, dtype=np.int64), "node: 0-based row (of points, tets' entries "
+                  "and the per-run arrays)")
+    node.attrs.update(_index("node", 0))
     xyz = _scale(f, "xyz", _text("xyz", 1), "Cartesian component (mesh frame)")
-    element = _scale(f, "element", eids, "FEBio element id (elements grouped by domain, as in model.feb)")
+    element = _scale(f, "element", np.arange(n_el, dtype=np.int64), "element: 0-based row (elements grouped by "
+                     "domain, in model.feb's order)")
+    element.attrs.update(_index("element", 0))
     corner = _scale(f, "corner", np.arange(4, dtype=np.int64), "tet4 corner, FEBio node order")
     counter = _scale(f, "counter", _text(COUNTER_NAMES, 16), "solver counter")
     surface = _scale(f, "surface_node", surf, "0-based row in node of a boundary node")
-    _scale(f, "fixed_node", fixed, "0-based row in node of a fixed (clamped) node: the model's fixed set")
+    surface.attrs.update(_index("node", 0))
+    fixed_ds = _scale(f, "fixed_node", fixed, "0-based row in node of a fixed (clamped) node: the model's fixed set")
+    fixed_ds.attrs.update(_index("node", 0))
 
     def var(name, data, dims, long_name, units=None, **more):
         ds = f.create_dataset(name, data=data)
         _describe(ds, long_name, units, **more)
         _attach(ds, *dims)
+
+    var("febio_id", nids, (node,), "FEBio node id (1-based, as in the .feb and .log files)",
+        **_index("FEBio node numbering", 1))
+    var("febio_element_id", eids, (element,), "FEBio element id (1-based, as in the .feb and .log files)",
+        **_index("FEBio element numbering", 1))
+    on_node, on_element = {"coordinates": "febio_id"}, {"coordinates": "febio_element_id"}
 
     var("activations", activations, (run, control), "activation level of each control", "MPa")
     var("status", _text(["pending"] * n_runs, STATUS_BYTES), (run,), "run status",
@@ -496,24 +532,25 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     for name, long_name, units in DIAGNOSTICS:
         empty = _NO_DIAGNOSTICS[name]
         var(name, np.full(n_runs, empty, np.int64 if name == "vm_peak_element" else np.float64), (run,),
-            long_name, units)
+            long_name, units, **(_index("element", 0) if name == "vm_peak_element" else {}))
     _per_run_dataset(f, "displacements", (n_runs, n_nodes, 3))
-    _describe(f["displacements"], "nodal displacement at the final time (NaN: not harvested)", "mm")
+    _describe(f["displacements"], "nodal displacement at the final time (NaN: not harvested)", "mm", **on_node)
     _attach(f["displacements"], run, node, xyz)
-    var("points", points, (node, xyz), "reference coordinates (mesh frame)", "mm")
-    var("tets", tets, (element, corner), "element connectivity: 0-based rows in node")
+    var("points", points, (node, xyz), "reference coordinates (mesh frame)", "mm", **on_node)
+    var("tets", tets, (element, corner), "element connectivity: 0-based rows in node", **on_element,
+        **_index("node", 0))
     var("element_label", _text(labels, max([1, *(len(x.encode()) for x in labels)])), (element,),
-        "domain of the element: the control driving it, or mucosa")
-    var("fibres", fib, (element, xyz), "unit fibre direction (0 for passive elements)", "1")
-    var("element_order", order, (element,), "0-based element index in the mesh (assignment.npz order)")
+        "domain of the element: the control driving it, or mucosa", **on_element)
+    var("fibres", fib, (element, xyz), "unit fibre direction (0 for passive elements)", "1", **on_element)
+    var("element_order", order, (element,), "0-based element index in the mesh (assignment.npz order)",
+        **on_element, **_index("mesh element (assignment.npz order)", 0))
     if with_stresses:
         _per_run_dataset(f, "stresses", (n_runs, n_el, 6))
         f.create_dataset("component", data=_text(STRESS_COMPONENTS, 2))
         _describe(f["component"], "symmetric tensor component")
         f["component"].make_scale("component")
-        _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa")
+        _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa", **on_element)
         _attach(f["stresses"], run, element, f["component"])
-    del surface  # surface_node is a dimension of its own: the coordinate is the data
 
 
 def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
@@ -530,7 +567,8 @@ def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
     h5py.h5d.create(f.id, name.encode(), h5py.h5t.IEEE_F32LE, h5py.h5s.create_simple(shape), dcpl=dcpl)
 
 
-_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "fixed_node", "activations",
+_REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "fixed_node", "febio_id",
+             "febio_element_id", "activations",
              "status", "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets",
              "element_label", "fibres", "element_order", *(name for name, _, _ in DIAGNOSTICS))
 _REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
@@ -538,6 +576,9 @@ _REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions
 
 def _check_layout(f, path: Path) -> None:
     layout = _decode_attr(f.attrs.get("layout", "tonguepipe results store 1"))
+    if layout in FEBIO_ID_LAYOUTS:
+        raise StoreOldNumbering(f"{path}: an older results store ({layout!r}) numbers nodes by FEBio's 1-based ids, "
+                                f"not 0-based rows; rebuild it: tonguepipe harvest {path.parent} --rebuild")
     if layout != LAYOUT:
         raise StoreDamaged(f"{path}: a results store of another layout ({layout!r}, this tonguepipe writes "
                            f"{LAYOUT!r}); `tonguepipe harvest` rebuilds it from the run folders")
@@ -635,7 +676,8 @@ class Results:
     ``element_label`` (n_el,) str, ``fibres`` (n_el, 3), ``element_order`` (n_el,) (store -> mesh element),
     ``activations`` (n_runs, n_controls) MPa, ``status`` (n_runs,) str, ``ok`` (n_runs,) bool,
     ``message``, ``counters`` (n_runs, 4), ``wall_time`` (n_runs,) s, ``points`` (n_nodes, 3) mm,
-    ``tets`` (n_el, 4), ``node_ids``, ``surface_nodes``, ``fixed_nodes`` (0-based), ``diagnostics``
+    ``tets`` (n_el, 4), ``node_ids`` (FEBio's ids of the rows), ``surface_nodes``, ``fixed_nodes`` (0-based
+    rows), ``diagnostics``
     ({name: (n_runs,) array}, :data:`~tonguepipe.deformation.DIAGNOSTICS`), ``completed``, ``attrs`` (dict,
     JSON decoded).
     A design may repeat a pattern: its rows then share a run id (and a run folder).
@@ -676,7 +718,7 @@ class Results:
         self.wall_time = f["wall_time"][...]
         self.points = f["points"][...]
         self.tets = f["tets"][...]
-        self.node_ids = f["node"][...]
+        self.node_ids = f["febio_id"][...]  # FEBio's ids, row by row (the rows themselves are 0..n-1)
         self.surface_nodes = f["surface_node"][...]
         self.fixed_nodes = f["fixed_node"][...]
         self.diagnostics = {name: f[name][...] for name, _, _ in DIAGNOSTICS}
