@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -105,7 +106,8 @@ def test_progress_is_drawn_only_after_validation_and_only_on_a_terminal(study4, 
     assert code == 3 and "failed 1" in err and "4/4" in err  # the bar, on stderr
     monkeypatch.delenv("FORCE_COLOR")
     code, out, err = _run(capsys, "study", "run", study4.folder, "--backend", "febio", "--force", "--jobs", "1")
-    assert code == 3 and "4/4" not in err  # not a terminal: no bar
+    assert code == 3 and "━" not in err  # not a terminal: no bar, but plain progress lines (batch logs)
+    assert re.search(r"^runs: 4/4 done \(1 failed\), .* elapsed, .*, done$", err, re.M)
 
 
 def test_json_outputs(study4, capsys):

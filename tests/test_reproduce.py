@@ -138,6 +138,6 @@ def test_status_estimates_unstarted_parts_from_the_parts_that_ran():
         "test": {"state": "not created", "runs": 100, "pending": 100},
     }}
     rows = {line.split()[0]: line.split() for line in format_state(state, per_run_s=1000.0, jobs=2).splitlines()[2:]}
-    assert rows["d1"][-1] == rows["test"][-1] == "0.5"  # 100 runs x 36 s / 2 workers, not the 1000 s given
+    assert rows["d1"][-2:] == rows["test"][-2:] == ["30", "min"]  # 100 runs x 36 s / 2 workers, not the 1000 s given
     alone = format_state({"mesh": "m", "parts": {"test": state["parts"]["test"]}}, per_run_s=1000.0, jobs=2)
-    assert alone.splitlines()[-1].split()[-1] == "13.9"  # nothing measured yet: the given per-run time
+    assert alone.splitlines()[-1].split()[-2:] == ["13.9", "h"]  # nothing measured yet: the given per-run time

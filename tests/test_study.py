@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 
 import numpy as np
 import pytest
@@ -137,7 +138,7 @@ def test_cli_dry_run_prints_counts_and_estimates_and_writes_nothing(tmp_path, ca
     code = main(["study", "create", str(tmp_path / "runs" / "s"), "--design", "levels", "--levels", "0,0.175,0.35",
                  "--model", str(model), "--dry-run"])
     out = capsys.readouterr().out
-    assert code == 0 and "80 runs" in out and "store" in out and "CPU-hours" in out
+    assert code == 0 and "80 runs" in out and "store" in out and re.search(r"time: about [\d.]+ (s|min|h|days) of CPU", out)
     assert not (tmp_path / "runs" / "s").exists()
 
 

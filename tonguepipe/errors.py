@@ -28,6 +28,12 @@ class RunsFailed(TonguepipeError):
     exit_code = 3
 
 
+class Interrupted(TonguepipeError):
+    """The user interrupted the command (Ctrl-C); the message says what was kept and how to go on."""
+
+    exit_code = 130
+
+
 class InputFileError(TonguepipeError):
     """A file is missing, unreadable or malformed. Say which file and what is wrong."""
 

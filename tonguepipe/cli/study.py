@@ -119,20 +119,124 @@ def _progress(total: int, quiet: bool):
     return prog, advance
 
 
+#: Outside a terminal (sbatch, nohup, output to a file), a progress line at least this often, in seconds ...
+LINE_EVERY_S = 60.0
+#: ... and each time this fraction of the runs more has finished.
+LINE_EVERY_FRACTION = 0.05
+
+
+def _rate_text(per_s: float) -> str:
+    """A rate of runs in the unit that reads best: ``3.5 runs/s``, ``2.1 runs/min``, ``0.4 runs/h``."""
+    unit, r = next(((u, per_s * k) for u, k in (("s", 1.0), ("min", 60.0)) if per_s * k >= 1.0), ("h", per_s * 3600))
+    return f"{r:.2g} runs/{unit}" if r < 10 else f"{r:.0f} runs/{unit}"
+
+
+class _Lines:
+    """Progress as plain lines on stderr, for batch jobs: runs done (and failed) of the total, the rate and the
+    time left, each time LINE_EVERY_FRACTION more of the runs has finished and at least every LINE_EVERY_S
+    seconds while nothing finishes (a background timer), so a log file shows a long study is alive."""
+
+    def __init__(self, total: int, *, every_s: float | None = None, fraction: float | None = None, write=None):
+        import math
+        import sys
+        import threading
+        import time
+
+        self.total, self.done, self.failed = total, 0, 0
+        self.every_s = LINE_EVERY_S if every_s is None else every_s
+        self.step = max(1, math.ceil(total * (LINE_EVERY_FRACTION if fraction is None else fraction)))
+        self._clock = time.monotonic
+        self._write = write or (lambda line: print(line, file=sys.stderr, flush=True))
+        self.t0 = self.last_t = self._clock()
+        self.last_done = 0
+        self._lock, self._stop = threading.Lock(), threading.Event()
+        self._thread = threading.Thread(target=self._tick, name="tonguepipe-progress", daemon=True)
+
+    def start(self) -> None:
+        self._write(f"runs: 0/{self.total} to do")
+        self._thread.start()
+
+    def advance(self, rec: dict) -> None:
+        with self._lock:
+            self.done += 1
+            self.failed += rec.get("status") == "failed"
+            if self.done - self.last_done >= self.step or self.done == self.total:
+                self._say()
+
+    def line(self) -> str:
+        from tonguepipe.studies.create import duration_text
+
+        elapsed = max(self._clock() - self.t0, 1e-9)
+        head = f"runs: {self.done}/{self.total} done ({self.failed} failed), {duration_text(elapsed)} elapsed"
+        if self.done == 0:
+            return head + ", time left unknown until a run finishes"
+        rate = self.done / elapsed
+        left = "done" if self.done >= self.total else f"about {duration_text((self.total - self.done) / rate)} left"
+        return f"{head}, {_rate_text(rate)}, {left}"
+
+    def _say(self) -> None:
+        self._write(self.line())
+        self.last_t, self.last_done = self._clock(), self.done
+
+    def _tick(self) -> None:
+        while True:
+            with self._lock:
+                wait = self.last_t + self.every_s - self._clock()
+                if wait <= 0:
+                    self._say()
+                    continue
+            if self._stop.wait(wait):
+                return
+
+    def stop(self) -> None:
+        self._stop.set()
+        if self._thread.is_alive():
+            self._thread.join(timeout=5)
+
+
 class _Bar:
-    """The run progress bar, drawn only once `run_study` has checked its options and chosen the runs."""
+    """The run progress, shown only once `run_study` has checked its options and chosen the runs: a bar on a
+    terminal, plain lines (:class:`_Lines`) otherwise. It also counts the runs that finished, for the message
+    of an interrupt."""
 
     def __init__(self, quiet: bool):
-        self.quiet, self.prog, self.advance = quiet, None, (lambda rec: None)
+        self.quiet, self.prog, self.lines = quiet, None, None
+        self.total, self.finished = None, {"ok": 0, "failed": 0}
+        self._advance = lambda rec: None
 
     def start(self, total: int) -> None:
-        self.prog, self.advance = _progress(total, self.quiet)
-        if self.prog is not None:
+        from .output import on_terminal
+
+        self.total = total
+        if self.quiet or total == 0:
+            return
+        if on_terminal():
+            self.prog, self._advance = _progress(total, self.quiet)
             self.prog.start()
+        else:
+            self.lines = _Lines(total)
+            self._advance = self.lines.advance
+            self.lines.start()
+
+    def advance(self, rec: dict) -> None:
+        status = rec.get("status", "failed")
+        self.finished[status] = self.finished.get(status, 0) + 1
+        self._advance(rec)
 
     def stop(self) -> None:
         if self.prog is not None:
             self.prog.stop()
+        if self.lines is not None:
+            self.lines.stop()
+
+    def interrupted(self, st) -> str:
+        """What an interrupt leaves behind and how to go on, in one line."""
+        n = sum(self.finished.values())
+        of = f" of {self.total}" if self.total is not None else ""
+        parts = ", ".join(f"{v} {k}" for k, v in self.finished.items() if v) or "none"
+        return (f"interrupted: {n}{of} runs finished before it ({parts}) and are kept; resume with "
+                f"`tonguepipe study run {st.folder}` (it runs only what is missing; its harvest brings "
+                f"results.h5 up to date, as does `tonguepipe harvest {st.folder}`)")
 
 
 @app.command("run")
@@ -172,7 +276,8 @@ def run(
                                       "set by `study create --strategy`, else exact)"),
     verify: int = typer.Option(0, "--verify", min=0, help="afterwards re-solve N random runs solved by another "
                                "strategy along FEBio's path and record the largest relative |Δu| (verify.json)"),
-    quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress bar"),
+    quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress (a bar on a terminal, else a line at "
+                               "least every 60 s and every 5 % of the runs, on stderr)"),
     json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
 ) -> None:
     """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
@@ -214,7 +319,7 @@ def run(
 def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, run_ids, scheduler, cluster,
                      resources, submit, harvest, archive, quiet, json_out, verify=0) -> None:
     from tonguepipe.dispatch import run_study
-    from tonguepipe.errors import RunsFailed
+    from tonguepipe.errors import Interrupted, RunsFailed
 
     bar = _Bar(quiet or json_out or target == Target.slurm)
     try:
@@ -222,7 +327,9 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
                             timeout=timeout, threads=threads, force=force, slice_=slice_, run_ids=run_ids,
                             scheduler=scheduler, cluster=None if cluster is None else cluster.value,
                             resources=resources, submit=submit, harvest_job=harvest, archive=archive,
-                            on_start=bar.start, on_result=lambda rec: bar.advance(rec))
+                            on_start=bar.start, on_result=bar.advance)
+    except KeyboardInterrupt:
+        raise Interrupted(bar.interrupted(st)) from None
     finally:
         bar.stop()
     if target == Target.slurm:

@@ -273,14 +273,16 @@ def format_state(state: dict, per_run_s: float | None = None, jobs: int = 2) -> 
     A part's estimate takes its own median solver time; a part not started takes the median over the parts
     that have run (the same mesh and, usually, strategy), and only without any the given ``per_run_s``.
     """
+    from tonguepipe.studies.create import duration_text
+
     lines = [f"mesh {state['mesh']}", f"{'part':<14}{'state':<28}{'runs':>6}{'ok':>6}{'failed':>7}{'pending':>8}"
-             f"{'est. h':>8}"]
+             f"{'est. time':>11}"]
     measured = [s["median_solver_s"] for s in state["parts"].values() if s.get("median_solver_s")]
     fallback = statistics.median(measured) if measured else per_run_s
     for name, s in state["parts"].items():
         pending = s.get("pending", s.get("runs", 0))
         per = s.get("median_solver_s") or fallback
-        est = "" if per is None or not pending else f"{pending * per / max(jobs, 1) / 3600:.1f}"
+        est = "" if per is None or not pending else duration_text(pending * per / max(jobs, 1))
         lines.append(f"{name:<14}{s['state'][:27]:<28}{s.get('runs', 0):>6}{s.get('ok', 0):>6}"
-                     f"{s.get('failed', 0):>7}{pending:>8}{est:>8}")
+                     f"{s.get('failed', 0):>7}{pending:>8}{est:>11}")
     return "\n".join(lines)

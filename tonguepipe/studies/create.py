@@ -111,9 +111,21 @@ class Plan:
             f"disk: store {_size(self.store_bytes)} (float32), run folders after harvest "
             f"{_size(self.run_folders_bytes)} (text logs, only if kept with --no-archive: up to "
             f"{_size(self.peak_log_bytes)})\n"
-            f"time: about {self.cpu_seconds / 3600:.2f} CPU-hours, {self.cpu_seconds / max(jobs, 1) / 3600:.2f} h "
+            f"time: about {duration_text(self.cpu_seconds)} of CPU, {duration_text(self.cpu_seconds / max(jobs, 1))} "
             f"on {jobs} workers (estimate: {SECONDS_PER_NODE * 1e3:.1f} ms per node per run)"
         )
+
+
+def duration_text(seconds: float) -> str:
+    """A duration in the unit that reads best: ``45 s``, ``12 min``, ``3.2 h``, ``4.5 days``."""
+    s = max(0.0, float(seconds))
+    if s < 59.5:
+        return f"{s:.0f} s" if s >= 9.5 else f"{s:.1f} s"
+    if s < 59.5 * 60:
+        return f"{s / 60:.0f} min"
+    if s < 48 * 3600:
+        return f"{s / 3600:.1f} h"
+    return f"{s / 86400:.1f} days"
 
 
 def _size(n: float) -> str:
