@@ -79,4 +79,28 @@ def test_ctrl_c_says_what_finished_and_how_to_resume(study, monkeypatch, capsys)
     err = capsys.readouterr().err
     assert code == 130 and err.count("\n") == 1
     assert err.startswith("error: interrupted: 2 of 3 runs finished before it (1 ok, 1 failed) and are kept; "
-                          f"resume with `tonguepipe study run {study}`")
+                          f"results.h5 is up to date with them; resume with `tonguepipe study run {study}`")
+    assert (study / "results.h5").is_file()  # harvested after the interrupt
+
+
+def test_status_says_where_the_store_differs_from_the_run_folders(study, tmp_path, capsys):
+    """After an interrupt: a finished run not yet harvested, and a run being redone (its done.json removed, as a
+    forced rerun does first) whose earlier row the store keeps, are both named, with the command for each."""
+    from tonguepipe.harvest import harvest_study
+    from tonguepipe.studies import load_study
+    from tonguepipe.studies.status import study_status
+
+    exe = fake_febio(tmp_path / "bin")
+    assert main(["study", "run", str(study), "--backend", "febio", "--febio", str(exe), "--jobs", "1", "-q"]) == 0
+    st = load_study(study)
+    assert study_status(st).store_differs == {}                   # all harvested: they agree
+    first, second = (st.run(r) for r in st.run_ids[:2])
+    first.done.unlink()                                            # being redone
+    second.done.write_text(second.done.read_text() + "\n")        # finished anew, not harvested
+    s = study_status(st)
+    assert s.store_differs == {"unharvested": 1, "rerun": 1} and s.counts["pending"] == 1
+    text = s.text()
+    assert f"1 finished run is not in results.h5 yet: tonguepipe harvest {study}" in text
+    assert "1 run is being redone: results.h5 keeps its earlier result" in text
+    harvest_study(study)
+    assert study_status(st).store_differs == {"rerun": 1}

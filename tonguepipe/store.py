@@ -712,6 +712,8 @@ class Results:
         self.status = _strings(f["status"])
         self.completed = int(np.count_nonzero(self.status != "pending"))
         self.message = _strings(f["message"])
+        #: (n_runs,) str: the fingerprint of the done.json each row was harvested from ("" = none)
+        self.done_stamp = _strings(f["done_stamp"])
         #: (n_runs,) str: exact, fast, family, fast-fallback, exact-fallback, fixed-step ("" in stores written before it)
         self.solve_path = _strings(f["solve_path"]) if "solve_path" in f else np.full(len(self.run_id), "")
         self.counters = f["counters"][...]

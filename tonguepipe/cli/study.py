@@ -228,15 +228,18 @@ class _Bar:
             self.prog.stop()
         if self.lines is not None:
             self.lines.stop()
+        self.prog = self.lines = None
 
-    def interrupted(self, st) -> str:
-        """What an interrupt leaves behind and how to go on, in one line."""
+    def interrupted(self, st, harvested: bool | None) -> str:
+        """What an interrupt leaves behind and how to go on, in one line. ``harvested``: whether results.h5
+        was brought up to date after it (None: not tried, as for a --slice run)."""
         n = sum(self.finished.values())
         of = f" of {self.total}" if self.total is not None else ""
         parts = ", ".join(f"{v} {k}" for k, v in self.finished.items() if v) or "none"
-        return (f"interrupted: {n}{of} runs finished before it ({parts}) and are kept; resume with "
-                f"`tonguepipe study run {st.folder}` (it runs only what is missing; its harvest brings "
-                f"results.h5 up to date, as does `tonguepipe harvest {st.folder}`)")
+        store = {True: "; results.h5 is up to date with them",
+                 False: f"; results.h5 is not (run `tonguepipe harvest {st.folder}`)", None: ""}[harvested]
+        return (f"interrupted: {n}{of} runs finished before it ({parts}) and are kept{store}; resume with "
+                f"`tonguepipe study run {st.folder}` (it runs only what is missing)")
 
 
 @app.command("run")
@@ -329,7 +332,18 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
                             resources=resources, submit=submit, harvest_job=harvest, archive=archive,
                             on_start=bar.start, on_result=bar.advance)
     except KeyboardInterrupt:
-        raise Interrupted(bar.interrupted(st)) from None
+        bar.stop()
+        harvested = None
+        if harvest and slice_ is None and run_ids is None and target != Target.slurm:
+            from tonguepipe.errors import TonguepipeError
+            from tonguepipe.harvest import harvest_study
+
+            try:  # what finished is harvested, so that results.h5 and `study status` agree
+                harvest_study(st.folder)
+                harvested = True
+            except (KeyboardInterrupt, TonguepipeError, OSError):
+                harvested = False
+        raise Interrupted(bar.interrupted(st, harvested)) from None
     finally:
         bar.stop()
     if target == Target.slurm:
@@ -397,7 +411,7 @@ def status_dict(s, slurm: dict | None) -> dict:
 
     w = s.wall_times
     return {"name": s.name, "total": s.total, "counts": dict(s.counts), "retried_ok": s.retried_ok,
-            "harvested": s.harvested,
+            "harvested": s.harvested, "store_differs": dict(s.store_differs),
             "wall_time": None if not w.size else {"mean": float(np.mean(w)), "median": float(np.median(w)),
                                                   "max": float(np.max(w)), "total": float(np.sum(w))},
             "failures": [{"run_id": rid, "label": label, "reason": why} for rid, label, why in s.failures],

@@ -1,4 +1,6 @@
-"""What a study's run folders say: counts by status, failures with reasons, wall time per run."""
+"""What a study's run folders say: counts by status, failures with reasons, wall time per run, and where the
+results store says otherwise (a finished run not harvested yet; a row kept from before a rerun that has not
+finished, as after an interrupted ``study run --force``)."""
 
 from __future__ import annotations
 
@@ -7,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from tonguepipe.layout.study import read_done
+from tonguepipe.layout.study import done_stamp, read_done
 
 from .study import Study, load_study
 
@@ -23,6 +25,10 @@ class StudyStatus:
     harvested: int | None = None
     paths: dict[str, int] = field(default_factory=dict)   # ok runs by solution path (done.json "path")
     verification: dict | None = None                       # verify.json (study run --verify N)
+    #: runs whose folder and store row differ: "unharvested" (finished, the row older or pending) and
+    #: "rerun" (no done.json now, the row holds an earlier result: a rerun that has not finished)
+    store_differs: dict[str, int] = field(default_factory=dict)
+    folder: str = ""
 
     def text(self, show: int = 20) -> str:
         c = self.counts
@@ -34,7 +40,15 @@ class StudyStatus:
             lines.append(f"wall time per run: mean {w.mean():.2f} s, median {np.median(w):.2f} s, "
                          f"max {w.max():.2f} s, total {w.sum():.1f} s")
         if self.harvested is not None:
+            d = self.store_differs
             lines.append(f"results.h5: {self.harvested} runs harvested")
+            if n := d.get("unharvested"):
+                lines.append(f"  {n} finished run{'s are' if n > 1 else ' is'} not in results.h5 yet: "
+                             f"tonguepipe harvest {self.folder}")
+            if n := d.get("rerun"):
+                lines.append(f"  {n} run{'s are' if n > 1 else ' is'} being redone: results.h5 keeps "
+                             f"{'their' if n > 1 else 'its'} earlier result (counted above as pending) until the "
+                             f"rerun finishes: tonguepipe study run {self.folder}")
         if self.paths and set(self.paths) != {"exact"}:
             lines.append("solved by: " + ", ".join(f"{n} {p}" for p, n in sorted(self.paths.items())))
         if self.verification is not None or set(self.paths) - {"exact", "fixed-step"}:
@@ -52,11 +66,12 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
     st = study if isinstance(study, Study) else load_study(study)
     counts = {"ok": 0, "failed": 0, "pending": 0}
     failures, walls, retried, paths = [], [], 0, {}
-    seen = set()
+    seen, stamps = set(), {}
     for k, rid in enumerate(st.run_ids):
         if rid in seen:
             continue
         seen.add(rid)
+        stamps[rid] = done_stamp(st.run(rid).done)
         done = read_done(st.run_dir(rid))
         if done is None:
             counts["pending"] += 1
@@ -70,7 +85,7 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
             path = str(done.get("path", "exact"))
             paths[path] = paths.get(path, 0) + 1
             retried += len(done.get("attempts", [])) > 1
-    harvested = None
+    harvested, differs = None, {}
     store = st.files.store
     if store.exists():
         try:
@@ -78,9 +93,16 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
 
             with open_results(store) as r:
                 harvested = r.completed
+                rows = {rid: (str(s), str(p)) for rid, s, p in zip(r.run_id, r.status, r.done_stamp, strict=True)}
         except Exception:  # status must work even when the store is being written
-            harvested = None
+            harvested, rows = None, {}
+        for rid, stamp in stamps.items():
+            row_status, row_stamp = rows.get(rid, ("pending", ""))
+            if stamp and stamp != row_stamp:
+                differs["unharvested"] = differs.get("unharvested", 0) + 1
+            elif not stamp and row_status != "pending":
+                differs["rerun"] = differs.get("rerun", 0) + 1
     from .verification import read_verify
 
     return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested,
-                       paths, read_verify(st))
+                       paths, read_verify(st), differs, str(st.folder))
