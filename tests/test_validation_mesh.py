@@ -78,7 +78,9 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
     assert fine["full"]["within_tolerance"] and fine["half"]["within_tolerance"]  # the finest, of itself
     assert fine["box_elements"] > 0 and fine["full"]["box_vm_mean"] > 0
     for r in rows:
-        assert r["full"]["solve_path"] == r["half"]["solve_path"] == "exact"  # the default: FEBio's path
+        # the default: the family strategy (a mesh's first run from zero by the fast strategy, the other one
+        # continued from it or, equally near zero, also from zero)
+        assert {r["full"]["solve_path"], r["half"]["solve_path"]} <= {"fast", "family"}
         d = r["full"]["diagnostics"]
         assert 0.5 < d["j_min"] <= 1.0 <= d["j_max"] < 1.5 and abs(d["volume_change"]) < 0.01
         # SL shortens its layer: the front-most node moves back, and half activation moves it less
