@@ -34,13 +34,14 @@ def write(
     every_step: bool = typer.Option(False, "--every-step", help="log displacements at every step, not just the final time"),
     stresses: bool = typer.Option(False, "--stresses", help="also log element stresses"),
     plot: bool = typer.Option(False, "--plot", help="plot file with every converged step (default: the final state)"),
+    standalone: bool = typer.Option(False, "--standalone", help="carry the model's mesh, domains, fibres and boundary inline (no from=): one file that runs from any folder"),
     out: Path = typer.Option(..., "--out", help="run folder; the deck is OUT/run.feb"),
 ) -> None:
-    """Write OUT/run.feb: `febio4 -i run.feb` (started in OUT) and tonguepipe-solve run it as it is."""
+    """Write OUT/run.feb: `febio4 -i run.feb` (started in OUT; from any folder with --standalone) and tonguepipe-solve run it as it is."""
     from tonguepipe.deck.run import write_run_deck
 
     path = write_run_deck(model, parse_levels(set_), out, stepping=stepping, shift_mm=shift,
-                          record_every_step=every_step, stresses=stresses, plot=plot)
+                          record_every_step=every_step, stresses=stresses, plot=plot, standalone=standalone)
     typer.echo(f"wrote {path} ({path.stat().st_size} bytes)")
 
 

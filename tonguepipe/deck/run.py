@@ -2,6 +2,8 @@
 Output written here; Mesh, MeshDomains, MeshData and Boundary pulled in from the shared model with FEBio's
 section include ``<Section from="REL/model.feb"/>``. FEBio opens ``from=`` paths relative to its working
 directory, so the path written is relative to the run folder: start FEBio (or tonguepipe-solve) there.
+A *standalone* deck (``standalone=True``, ``deck write --standalone``) carries those four sections inline,
+copied from model.feb, and runs from any folder: the one to move or send.
 
 Levels are MPa per control; a control's material has ``<ascl lc="n">1</ascl>`` and its curve ramps from
 0 to level/0.35 (full activation, 0.35 MPa, is ascl 1). With a bone shift, a first phase [0, 0.1] s moves
@@ -28,7 +30,7 @@ from tonguepipe.layout.model import ModelDir
 from tonguepipe.layout.study import RunDir
 from tonguepipe.model import FULL_ACTIVATION_MPA
 
-from .shared import N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD
+from .shared import MODEL_SECTIONS, N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD, model_sections
 from .templates import fmt, render, set_text, template
 
 PHASE_S = 0.1
@@ -124,15 +126,20 @@ def activation_curve_values(model: ModelDir, levels: Mapping[str, float]) -> dic
 def run_deck_text(
     model: ModelDir,
     levels: Mapping[str, float],
-    rel_model: str,
+    rel_model: str | None,
     *,
     stepping: str = "auto",
     shift_mm=None,
     record_every_step: bool = False,
     stresses: bool = False,
     plot: bool = False,
+    inline: Mapping[str, str] | None = None,
 ) -> str:
-    """The run deck as text (see the module docstring); ``rel_model`` is the path written in from=."""
+    """The run deck as text (see the module docstring); ``rel_model`` is the path written in from=, or
+    None with ``inline`` ({section: text}, :func:`tonguepipe.deck.shared.model_sections`) for a
+    standalone deck."""
+    if (rel_model is None) == (inline is None):
+        raise DeckError("a run deck needs either the model's path (from=) or its sections inline, not both")
     if stepping not in STEPPING:
         raise DeckError(f"stepping must be 'auto' or 'fixed', not {stepping!r}")
     lv = _levels(model, levels)
@@ -149,6 +156,7 @@ def run_deck_text(
     head = (
         f"tonguepipe run deck: scheme {model.scheme}, mesh sha256 {model.mesh_hash[:16]}, "
         f"levels (MPa) {desc or 'none'}, stepping {stepping}"
+        + (", standalone (the shared model's sections inline)" if inline is not None else "")
         + (f", shift {', '.join(f'{k}=' + ','.join(fmt(x) for x in v) for k, v in shifts.items())} mm" if two_phase else "")
     )
     out = [XML_HEAD, '<febio_spec version="4.0">\n', f"\t<!-- {head.replace('--', '- -')} -->\n", '\t<Module type="solid"/>\n']
@@ -167,8 +175,8 @@ def run_deck_text(
         mat_id += 1
         out.append(render(el, 2))
     out.append("\t</Material>\n")
-    for section in ("Mesh", "MeshDomains", "MeshData", "Boundary"):
-        out.append(f'\t<{section} from="{rel_model}"/>\n')
+    for section in MODEL_SECTIONS:
+        out.append(inline[section] if inline is not None else f'\t<{section} from="{rel_model}"/>\n')
     out.append("\t<LoadData>\n")
     if hyoid:
         for (bone, dof), lc in sorted(SHIFT_CURVES.items(), key=lambda kv: kv[1]):
@@ -199,6 +207,7 @@ def write_run_deck(
     record_every_step: bool = False,
     stresses: bool = False,
     plot: bool = False,
+    standalone: bool = False,
 ) -> Path:
     """Write the run deck ``out_dir/run.feb`` for the model folder ``model_dir`` (docs/INTERFACES.md §3).
 
@@ -206,13 +215,18 @@ def write_run_deck(
     (times the model's shift_per_mm: (0, s, −s) for hyoid and mandible, or s along the geniohyoid line
     for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: the plot file holds
     every converged step (default: the reference and the final state only, which keeps plotted studies small).
+    standalone: the model's Mesh, MeshDomains, MeshData and Boundary inline (no from=): the deck runs from
+    any folder, and is as large as model.feb.
     """
     model = ModelDir.read(model_dir)
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
-    rel = os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
+    if standalone:
+        rel, inline = None, model_sections(model.files.model_feb)
+    else:
+        rel, inline = os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/"), None
     text = run_deck_text(
         model, levels, rel, stepping=stepping, shift_mm=shift_mm,
-        record_every_step=record_every_step, stresses=stresses, plot=plot,
+        record_every_step=record_every_step, stresses=stresses, plot=plot, inline=inline,
     )
     return atomic_write_text(RunDir(out_dir).deck, text)

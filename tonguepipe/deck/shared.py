@@ -4,6 +4,8 @@ One file per model, ``model.feb`` (FEBio spec 4.0), that every run deck pulls in
 include (``<Mesh from="REL/model.feb"/>`` …), plus the dissertation's fragments (App. A.2) which are
 exactly the sections of that file: ``<base>_geometry.txt`` (Mesh and MeshDomains), ``_elementdata.txt``
 (MeshData: fibres), ``_boundaries.txt`` (Boundary) and ``_aux.txt`` (diagnostics as XML comments).
+:func:`model_sections` reads those four sections back out of a model.feb, for a standalone run deck that
+carries them inline instead of pointing at the file.
 
 Element ids are 1..n_el in domain order (each Elements part holds a contiguous id range, as in FEBio's
 reference decks); ``element_order`` maps them back to the mesh's element indices. Node ids are the
@@ -30,6 +32,8 @@ from tonguepipe.layout.model import FRAGMENT_ROLES, ModelFiles
 from .stream import element_block, fibre_block, id_list, node_block
 from .templates import render, template
 
+#: The sections a run deck takes from the shared model, in deck order.
+MODEL_SECTIONS = ("Mesh", "MeshDomains", "MeshData", "Boundary")
 XML_HEAD = '<?xml version="1.0" encoding="ISO-8859-1"?>\n'
 #: Load-curve ids of the bone shifts, by (set, dof).
 SHIFT_CURVES = {("hyoid", d): k + 1 for k, d in enumerate("xyz")} | {("mandible", d): k + 4 for k, d in enumerate("xyz")}
@@ -144,3 +148,29 @@ def write_shared_model(model: SharedModel, files: ModelFiles, base: str) -> dict
     for role, text in zip(FRAGMENT_ROLES, (geo, data, bnd, aux), strict=True):
         paths[role] = atomic_write_text(files.fragment(base, role), text)
     return paths
+
+
+def model_sections(path: Path) -> dict[str, str]:
+    """{section: its XML text, one tab in and ending in a newline} of MODEL_SECTIONS in the model file
+    ``path``, as the file holds them (the numbers' text is kept, so a deck carrying them inline solves
+    to the same numbers as one pointing at the file). DeckError, naming the file, when it cannot be read
+    or lacks one of them."""
+    from lxml import etree
+
+    parser = etree.XMLParser(resolve_entities=False, no_network=True, huge_tree=True, remove_comments=True)
+    try:
+        root = etree.parse(str(path), parser).getroot()
+    except OSError as exc:
+        raise DeckError(f"{path}: cannot read the shared model ({exc})") from None
+    except etree.XMLSyntaxError as exc:
+        raise DeckError(f"{path}: the shared model is not valid XML ({exc})") from None
+    out = {}
+    for name in MODEL_SECTIONS:
+        found = root.findall(name)
+        if len(found) != 1:
+            raise DeckError(f"{path}: the shared model has {len(found)} <{name}> sections, expected 1")
+        el = found[0]
+        if el.get("from") is not None:
+            raise DeckError(f"{path}: <{name}> points on with from={el.get('from')!r}; a shared model holds its sections itself")
+        out[name] = "\t" + etree.tostring(el, encoding="unicode", with_tail=False) + "\n"
+    return out
