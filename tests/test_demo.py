@@ -1,8 +1,10 @@
-"""`tonguepipe demo`: the whole chain (slow: phantom, mesh and 127 solver runs), and its resume."""
+"""`tonguepipe demo`: the whole chain (slow: phantom, mesh and 127 solver runs), its resume, and the numbers
+README.md and docs/ quote from it (tests/_demo_numbers.py) against this fresh demo."""
 
 from __future__ import annotations
 
 import pytest
+from _demo_numbers import QUOTES, Demo
 
 from tonguepipe.cli import main
 from tonguepipe.demo import run_demo
@@ -28,3 +30,6 @@ def test_demo_runs_the_chain_and_resumes(tmp_path, capsys):
     assert all(again.steps[s] == 0.0 for s in ("phantom", "mesh", "assign", "study"))
     assert again.ok >= n_ok and again.n_runs == 127
     assert len(again.tip) == 7  # one tip displacement per single-muscle run
+    # every number the documents quote from the demo, against this one (tests/_demo_numbers.py)
+    demo = Demo(out)
+    assert [m for q in QUOTES for m in q.compare(demo)] == []

@@ -82,24 +82,32 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     t = time.perf_counter()
     harvest_study(st.folder)
     steps["harvest"] = time.perf_counter() - t
-    tip_node = ModelDir.read(model).tip_node
+    tips, single_runs = single_muscle_tips(st.folder, ModelDir.read(model).tip_node)
     with open_results(st.folder) as r:
         ok, failed = int(r.ok.sum()), int((r.status == "failed").sum())
         failures = {rid: msg for rid, msg, s in zip(r.run_id, r.message, r.status, strict=True) if s == "failed"}
+        solver = float(np.nansum(r.wall_time))
+        n_runs = r.n_runs
+    return DemoResult(out=out, study=st.folder, n_runs=n_runs, ok=ok, failed=failed,
+                      wall_time=time.perf_counter() - t0, run_wall_time=summary.wall_time, solver_seconds=solver,
+                      tip=tips, failures=failures, steps=steps, single_runs=single_runs)
+
+
+def single_muscle_tips(study: Path, tip_node: int) -> tuple[list[tuple[str, float, np.ndarray]], list[str]]:
+    """The tongue-tip displacement of each single-muscle run of a harvested study, in the scheme's control
+    order (GG HG SG TV VR SL IL), not the design's row order: ([(muscle, |u| mm, u (3,) mm)], the run ids
+    of those that are ok). What the demo prints (and the docs quote)."""
+    from tonguepipe.store import open_results
+
+    with open_results(study) as r:
         single = np.flatnonzero(np.count_nonzero(r.activations, axis=1) == 1)
-        # in the scheme's control order (GG HG SG TV VR SL IL), not the design's row order
         single = single[np.argsort([int(np.flatnonzero(r.activations[i])[0]) for i in single], kind="stable")]
         tips = []
         u_tip = r.displacements(runs=single, nodes=[tip_node])[:, 0, :]
         for k, i in enumerate(single):
             muscle = r.controls[int(np.flatnonzero(r.activations[i])[0])]
             tips.append((muscle, float(np.linalg.norm(u_tip[k])), u_tip[k]))
-        solver = float(np.nansum(r.wall_time))
-        n_runs = r.n_runs
-        single_runs = [r.run_id[i] for i in single if r.ok[i]]
-    return DemoResult(out=out, study=st.folder, n_runs=n_runs, ok=ok, failed=failed,
-                      wall_time=time.perf_counter() - t0, run_wall_time=summary.wall_time, solver_seconds=solver,
-                      tip=tips, failures=failures, steps=steps, single_runs=single_runs)
+        return tips, [r.run_id[i] for i in single if r.ok[i]]
 
 
 def _phantom(folder: Path) -> None:
