@@ -145,6 +145,7 @@ def test_a_model_file_without_its_sections_is_a_deck_error(model, tmp_path):
     (broken / "model.feb").write_text(text[:start] + text[end:])
     with pytest.raises(DeckError, match=r"model\.feb: the shared model has 0 <Boundary> sections"):
         write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", standalone=True)
+    assert not (tmp_path / "o").exists()          # nothing written
     (broken / "model.feb").write_text(text[:start] + '\t<Boundary from="elsewhere.feb"/>' + text[end:])
     with pytest.raises(DeckError, match="points on with from="):
         write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", standalone=True)

@@ -139,7 +139,7 @@ def run_deck_text(
     None with ``inline`` ({section: text}, :func:`tonguepipe.deck.shared.model_sections`) for a
     standalone deck."""
     if (rel_model is None) == (inline is None):
-        raise DeckError("a run deck needs either the model's path (from=) or its sections inline, not both")
+        raise DeckError("a run deck takes exactly one of rel_model (the path in from=) and inline (the model's sections)")
     if stepping not in STEPPING:
         raise DeckError(f"stepping must be 'auto' or 'fixed', not {stepping!r}")
     lv = _levels(model, levels)
@@ -220,11 +220,9 @@ def write_run_deck(
     """
     model = ModelDir.read(model_dir)
     out_dir = Path(out_dir)
+    inline = model_sections(model.files.model_feb) if standalone else None   # before anything is written
     out_dir.mkdir(parents=True, exist_ok=True)
-    if standalone:
-        rel, inline = None, model_sections(model.files.model_feb)
-    else:
-        rel, inline = os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/"), None
+    rel = None if standalone else os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
     text = run_deck_text(
         model, levels, rel, stepping=stepping, shift_mm=shift_mm,
         record_every_step=record_every_step, stresses=stresses, plot=plot, inline=inline,
