@@ -147,7 +147,7 @@ def main() -> None:
             if name == "febio":
                 cmd = [febio, "-i", str(deck), "-o", str(log), "-p", str(work / f"{tag}.xplt"), "-silent"]
             else:
-                cmd = [*solver, "-i", str(deck), "-o", str(log), "-silent", "-strategy", name,
+                cmd = [*solver, "-i", str(deck), "-o", str(log), "-noplot", "-silent", "-strategy", name,
                        "-threads", str(threads)]
             r = run_child(cmd, threads, ROOT)
             text = log.read_text(errors="replace") if log.exists() else ""

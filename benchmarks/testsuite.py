@@ -79,7 +79,7 @@ def run_deck(deck: Path, work: Path, timeout: float, name: str | None = None) ->
     log.unlink(missing_ok=True)
     env = dict(os.environ, OMP_NUM_THREADS="1")
     cmd = [sys.executable, "-m", "tonguepipe.solver", "-i", str(deck), "-o", str(log), "-task=test",
-           "-silent"]
+           "-noplot", "-silent"]
     t0 = time.perf_counter()
     try:
         proc = subprocess.run(cmd, capture_output=True, text=True, cwd=work, env=env, timeout=timeout)

@@ -188,3 +188,75 @@ def test_xplt_matches_febio_reference_decks(case, tmp_path):
     deck = dev_deck(case)
     ok = case != "c08c_sl_ascl100"
     assert_same_plot(_solve_plot(deck, tmp_path, ok=ok), _febio_plot(deck, tmp_path, ok=ok))
+
+
+# ------------------------------------------------------------------ the default plot file (issue 27 item 5)
+def _deck_in(folder: Path, text: str | None = None, name: str = "block_tet.feb") -> Path:
+    folder.mkdir(parents=True, exist_ok=True)
+    deck = folder / name
+    deck.write_text((DATA / "block_tet.feb").read_text() if text is None else text)
+    return deck
+
+
+def test_without_p_the_plot_is_the_decks_name_beside_the_deck_as_febio(tmp_path, monkeypatch, capsys):
+    """febio4 -i ../d/block_tet.feb -silent (started in another folder) writes ../d/block_tet.xplt; so do we,
+    the same file as FEBio's; -p names it (relative to the working folder); -noplot writes none."""
+    deck = _deck_in(tmp_path / "d")
+    (tmp_path / "work").mkdir()
+    monkeypatch.chdir(tmp_path / "work")
+    assert cli.main(["-i", "../d/block_tet.feb", "-silent"]) == 0
+    assert sorted(p.name for p in deck.parent.iterdir()) == ["block_tet.feb", "block_tet.log", "block_tet.xplt"]
+    assert not list((tmp_path / "work").iterdir())
+    assert_same_plot(deck.with_suffix(".xplt"), DATA / "block_tet.febio.xplt")
+    assert cli.main(["-i", "../d/block_tet.feb", "-p", "named.xplt", "-silent"]) == 0
+    assert_same_plot(tmp_path / "work" / "named.xplt", DATA / "block_tet.febio.xplt")
+    deck.with_suffix(".xplt").unlink()
+    assert cli.main(["-i", "../d/block_tet.feb", "-noplot", "-silent"]) == 0
+    assert not deck.with_suffix(".xplt").exists() and deck.with_suffix(".log").exists()
+    capsys.readouterr()
+    assert cli.main(["-i", "../d/block_tet.feb", "-noplot", "-p", "x.xplt"]) == 2
+    assert "-noplot" in capsys.readouterr().err and not (tmp_path / "work" / "x.xplt").exists()
+
+
+def test_the_decks_plotfile_name_and_plot_level_govern_the_default(tmp_path):
+    text = (DATA / "block_tet.feb").read_text()
+    named = _deck_in(tmp_path / "a", text.replace('<plotfile type="febio">',
+                                                  '<plotfile type="febio" file="tongue.xplt">'))
+    assert cli.main(["-i", str(named), "-silent"]) == 0
+    assert (tmp_path / "a" / "tongue.xplt").exists() and not named.with_suffix(".xplt").exists()
+    never = _deck_in(tmp_path / "b", text.replace("PLOT_MAJOR_ITRS", "PLOT_NEVER"))
+    assert cli.main(["-i", str(never), "-silent"]) == 0
+    assert sorted(p.name for p in never.parent.iterdir()) == ["block_tet.feb", "block_tet.log"]
+
+
+def test_the_default_plot_leaves_out_what_it_cannot_write_with_a_note(tmp_path, capsys):
+    """-p with an unsupported <var> is an input error (above); the default plot never stops a solve."""
+    deck = _deck_in(tmp_path, (DATA / "block_tet.feb").read_text().replace(
+        '<var type="relative volume"/>', '<var type="relative volume"/><var type="strain energy density"/>'))
+    assert cli.main(["-i", str(deck), "-nosplash"]) == 0
+    err = capsys.readouterr().err.strip().splitlines()
+    assert [e for e in err if "strain energy density" in e] == [
+        "tonguepipe-solve: block_tet.xplt: left out plot variable(s) the .xplt writer does not support: "
+        "strain energy density"]
+    assert [v[1] for v in X.read_xplt(deck.with_suffix(".xplt")).variables] == [
+        "displacement", "stress", "relative volume"]
+    assert cli.main(["-i", str(deck), "-p", str(tmp_path / "x.xplt"), "-silent"]) == 1
+
+
+def test_solve_in_process_writes_no_plot_unless_asked(tmp_path):
+    """The pipeline's backends call solve() in-process: plot=None (the default) writes none; "auto" is the CLI's."""
+    deck = _deck_in(tmp_path)
+    res = solve(deck, log=tmp_path / "a.log")
+    assert res.ok and res.plot is None and not list(tmp_path.glob("*.xplt"))
+    res = solve(deck, log=tmp_path / "a.log", plot="auto")
+    assert res.ok and res.plot == str(deck.with_suffix(".xplt")) and deck.with_suffix(".xplt").exists()
+
+
+@pytest.mark.parametrize("plot", [False, True])
+def test_bundled_subprocess_runs_write_a_plot_only_with_plot(tmp_path, plot):
+    from tonguepipe.backends import get_backend
+
+    deck = _deck_in(tmp_path, name="run.feb")
+    sr = get_backend("bundled", mode="subprocess", plot=plot).run(deck, log=tmp_path / "run.log", timeout=300)
+    assert sr.returncode == 0, sr.message
+    assert (tmp_path / "run.xplt").exists() == plot

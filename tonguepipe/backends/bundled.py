@@ -101,8 +101,8 @@ class BundledBackend:
             cmd = [*solver_command(), "-i", deck.name, "-o", log.name, "-silent"]
             if strategy != "exact":
                 cmd[-1:-1] = ["-strategy", "fast"]
-            if self.plot:
-                cmd[-1:-1] = ["-p", deck.with_suffix(".xplt").name]
+            # tonguepipe-solve writes <deck>.xplt by default, as febio4: a study run writes one only with --plot
+            cmd[-1:-1] = ["-p", deck.with_suffix(".xplt").name] if self.plot else ["-noplot"]
             sr = run_process(cmd, cwd=deck.parent, log=log, timeout=timeout, env=thread_env(threads))
             sr.path = "fast" if strategy != "exact" else "exact"
             return sr

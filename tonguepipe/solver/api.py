@@ -4,7 +4,10 @@ Returns a :class:`SolveResult`; it never raises for a bad deck or a failed run (
 cases): ``ok`` is False, ``status`` says ``"input error"`` or ``"error termination"`` and ``message``
 says why. ``log=None`` writes no log file (the records are still in ``result.records``);
 ``log="auto"`` (the CLI without ``-o``) is FEBio's default: the deck's ``<logfile file="...">`` (relative to
-the deck's folder) or else the deck name with ``.log``. An input error writes no log and no plot.
+the deck's folder) or else the deck name with ``.log``. ``plot=None`` writes no plot file (what the
+pipeline's backends pass unless ``study run --plot``); ``plot="auto"`` (the CLI without ``-p``) is FEBio's
+default: the deck's ``<plotfile file="...">`` or else the deck name with ``.xplt`` (:func:`.plot.default_plot`).
+An input error writes no log and no plot.
 """
 
 from __future__ import annotations
@@ -42,6 +45,8 @@ class SolveResult:
     displacements: np.ndarray | None = None  # (n_nodes, 3) at the last converged time
     node_ids: np.ndarray | None = None      # (n_nodes,) FEBio node ids
     log: str | None = None
+    plot: str | None = None                 # the plot file written (None: none)
+    plot_note: str = ""                     # what the default plot file left out, one line ("" = nothing)
     records: list = field(default_factory=list)   # last record of each logfile request
     strategy: str = "exact"                 # the strategy that produced the answer
     fallback_reason: str = ""               # why the fast strategy handed over to the exact path
@@ -202,7 +207,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
 
     ``strategy`` (``"exact"`` | ``"fast"``) and ``threads`` override the fields of ``options``.
     """
-    from .plot import check_plot_name, open_plot
+    from .plot import AUTO, check_plot_name, default_plot, open_plot
 
     opts = options or SolveOptions()
     if strategy is not None:
@@ -214,8 +219,9 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         return SolveResult(False, f"unknown strategy {opts.strategy!r} ({', '.join(STRATEGIES)})",
                            status="input error")
     timings = Timings()
+    auto_plot, plot_note = plot == AUTO, ""
     try:
-        if plot is not None:
+        if plot is not None and not auto_plot:
             check_plot_name(plot)
         with timings("read"):
             model = opts.cache.decks.read(deck) if opts.cache is not None else read_feb(deck)
@@ -223,7 +229,10 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
             _check_initial_state(model, domains)
             memory.release_free_heap()     # the parsed XML's freed pages
             _check_memory(model, opts)
-            plot_out = None if plot is None else open_plot(plot, model, software=_software())
+            if auto_plot:
+                plot_out, plot, plot_note = default_plot(model, software=_software())
+            else:
+                plot_out = None if plot is None else open_plot(plot, model, software=_software())
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
@@ -248,7 +257,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         fallback_reason = run.summary.message
         run.discard()
         strategy_used = "exact (fast strategy fell back)"
-        plot_out = None if plot is None else open_plot(plot, model, software=_software())
+        plot_out = None if plot is None else open_plot(plot, model, software=_software(), strict=not auto_plot)
         run = _Attempt(model, domains, deck, log, plot, plot_out, silent, backend, timings)
         run.go(replace(opts, strategy="exact", linear_solver=None, cache=None),
                note=f"the fast strategy failed: {fallback_reason}")
@@ -265,8 +274,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall = time.perf_counter() - t0
         write_termination(logw, summary.ok, wall, input_s=input_s, timings=timings)
         logw.close(keep=True)
-    if plot_out is not None:
-        plot_out.close()
+    written = plot_out.close() if plot_out is not None else None
     lin = getattr(getattr(ana, "solver", None), "lin", None)
     return SolveResult(
         ok=summary.ok,
@@ -276,7 +284,8 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         wall_time=time.perf_counter() - t0,
         status="normal termination" if summary.ok else "error termination",
         time=summary.time, displacements=summary.u, node_ids=model.node_ids,
-        log=None if log is None else str(log), records=[] if rec is None else rec.records,
+        log=None if log is None else str(log), plot=None if written is None else str(written),
+        plot_note=plot_note, records=[] if rec is None else rec.records,
         strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
         timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict())
 

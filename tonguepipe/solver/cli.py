@@ -1,7 +1,10 @@
 """``tonguepipe-solve``: the bundled solver with FEBio's command-line interface, a drop-in for ``febio4``.
 
-    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash] [-time_limit S]
-                     [-strategy exact|fast] [-threads N] [-memory SIZE]
+    tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu | -noplot] [-silent] [-nosplash]
+                     [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
+
+Without ``-p`` it writes the plot file febio4 writes: the deck's ``<plotfile file=...>`` or ``<deck>.xplt``
+beside the deck; ``-noplot`` (ours, FEBio has none) writes none.
 
 It accepts every flag a script may pass to febio4 (``-i -o -p -silent -nosplash -noconfig -config F
 -noappend -no_log -task=solve -g -break B -norun -info [F] -version``), honours those that mean something
@@ -15,8 +18,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu] [-silent] [-nosplash]
-                        [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
+USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu | -noplot] [-silent]
+                        [-nosplash] [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scripts.
@@ -25,7 +28,10 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -o file        log file in FEBio's format (default: the deck's <logfile file=...>, else the deck
                  name with .log)
   -p file        plot file: .xplt = FEBio's binary plot file (FEBio Studio) with the states of the
-                 deck's plot_level; .vtu = the final state for ParaView; other suffixes are an error
+                 deck's plot_level; .vtu = the final state for ParaView; other suffixes are an error.
+                 Default, as febio4: the deck's <plotfile file=...>, else the deck name with .xplt,
+                 beside the deck (plot variables the writer lacks are left out, with a note)
+  -noplot        write no plot file (tonguepipe-solve only: febio4 always writes one)
   -silent        no screen output (an input error is still reported on stderr, one line)
   -nosplash      no banner
   -no_log        write no log file
@@ -69,6 +75,7 @@ class Options:
     input: str | None = None
     log: str | None = None
     plot: str | None = None
+    noplot: bool = False
     silent: bool = False
     nosplash: bool = False
     no_log: bool = False
@@ -123,6 +130,8 @@ def parse_args(argv: list[str]) -> Options:
             o.nosplash = True
         elif a == "-no_log":
             o.no_log = True
+        elif a == "-noplot":
+            o.noplot = True
         elif a == "-norun":
             o.norun = True
         elif a == "-info":
@@ -270,6 +279,9 @@ def _main(argv: list[str]) -> int:
         _info(o)
     if o.norun:
         return 0
+    if o.noplot and o.plot is not None:
+        print("error: -p and -noplot contradict each other: give one", file=sys.stderr)
+        return 2
     if o.input is None:
         print("error: no input file (-i deck.feb; see tonguepipe-solve -h)", file=sys.stderr)
         return 2
@@ -285,16 +297,19 @@ def _main(argv: list[str]) -> int:
     if not deck.exists() and deck.suffix != ".feb" and Path(str(deck) + ".feb").exists():
         deck = Path(str(deck) + ".feb")
     log = None if o.no_log else (o.log or "auto")  # FEBio's default: <logfile file=...> or the deck name with .log
+    plot = None if o.noplot else (o.plot or "auto")  # FEBio's default: <plotfile file=...> or the deck name with .xplt
     with guarded_stdout() as out:
         try:
             if not o.silent and not o.nosplash:
                 print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
             with wall_time_limit(o.time_limit):
                 options = SolveOptions(strategy=o.strategy, threads=o.threads, memory_limit=o.memory)
-                result = solve(deck, log=log, plot=o.plot, silent=o.silent, options=options)
+                result = solve(deck, log=log, plot=plot, silent=o.silent, options=options)
         except SolveAborted as exc:  # the limit rang before the log was opened (the deck being read)
             print(f"error: {exc}", file=sys.stderr)
             return 1
+    if result.plot_note and not (o.silent or out.closed_pipe):
+        print(f"tonguepipe-solve: {result.plot_note}", file=sys.stderr)
     if result.status == "input error":
         print(f"error: {result.message}", file=sys.stderr)
     elif not result.ok and not (o.silent or out.closed_pipe):

@@ -12,6 +12,12 @@
   whatever the plot level.
 
 Any other suffix is an input error: :func:`check_plot_name` says so before the solve starts.
+
+Without ``-p`` (``solve(plot="auto")``) the plot file is FEBio 4.11's default: the deck's ``<plotfile
+file="...">`` (relative to the deck's folder), else the deck's name with ``.xplt`` beside the deck (checked
+with ``febio4 -i ../deck.feb -silent`` from another folder: the plot lands beside the deck). That default is
+never an input error: a ``<var>`` or ``plot_level`` the writer does not support is left out and named in
+:func:`default_plot`'s note, where an explicit ``-p`` stops before the solve.
 """
 
 from __future__ import annotations
@@ -38,8 +44,20 @@ def check_plot_name(path: str | os.PathLike) -> str:
     return suffix
 
 
-def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve"):
-    """The plot output for ``path``: an :class:`XpltStates` or a :class:`FinalVtu` (FebInputError if unsupported)."""
+AUTO = "auto"   #: solve(plot=AUTO): FEBio's default plot file (tonguepipe-solve without -p)
+
+
+def default_plot_path(model: FEModel) -> Path:
+    """FEBio's plot file without ``-p``: the deck's ``<plotfile file=...>`` relative to the deck's folder,
+    else the deck's name with ``.xplt``."""
+    deck = Path(model.path)
+    return deck.parent / model.plot.file if model.plot.file else deck.with_suffix(".xplt")
+
+
+def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve",
+              strict: bool = True):
+    """The plot output for ``path``: an :class:`XpltStates` or a :class:`FinalVtu` (FebInputError if
+    unsupported). ``strict=False`` (the default plot file): unsupported variables are left out instead."""
     if check_plot_name(path) == ".xplt":
         for step in model.steps:
             if step.control.plot_level not in _LEVELS:
@@ -47,9 +65,25 @@ def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tongu
                                     f"with -p .xplt (supported: {', '.join(sorted(_LEVELS))})")
         from .xplt import plot_variables
 
-        plot_variables(model)   # an unsupported <var> fails now, before the solve
-        return XpltStates(path, model, software)
+        plot_variables(model, strict=strict)   # an unsupported <var> fails now, before the solve
+        return XpltStates(path, model, software, strict=strict)
     return FinalVtu(path, model)
+
+
+def default_plot(model: FEModel, *, software: str = "tonguepipe-solve"):
+    """FEBio's default plot file for ``model``: (plot output or None, its path or None, a note: "" or one
+    line saying what is left out and why). Never raises for what the writer does not support."""
+    from .xplt import unsupported_variables
+
+    path = default_plot_path(model)
+    try:
+        out = open_plot(path, model, software=software, strict=False)
+    except FebInputError as exc:   # a plot_level or a file name the writer cannot do: no plot, as a note
+        return None, None, f"no plot file: {exc}"
+    skipped = unsupported_variables(model)
+    note = (f"{path.name}: left out plot variable(s) the .xplt writer does not support: {', '.join(skipped)}"
+            if skipped else "")
+    return out, path, note
 
 
 def _element_output(analysis, u, ascl):
@@ -63,8 +97,8 @@ def _element_output(analysis, u, ascl):
 class XpltStates:
     """FEBio's choice of plotted states (``FEBioModel::WritePlot``), fed by the analysis loop's events."""
 
-    def __init__(self, path, model: FEModel, software: str):
-        self.path, self.model, self.software = Path(path), model, software
+    def __init__(self, path, model: FEModel, software: str, strict: bool = True):
+        self.path, self.model, self.software, self.strict = Path(path), model, software, strict
         self.writer = None
         self.analysis = None
         self.counter = 0          # converged time steps so far (FEBio's update counter)
@@ -133,7 +167,7 @@ class XpltStates:
     def _open(self) -> None:
         from .xplt import XpltWriter
 
-        self.writer = XpltWriter(self.path, self.model, software=self.software)
+        self.writer = XpltWriter(self.path, self.model, software=self.software, strict=self.strict)
 
     @staticmethod
     def _zero_wanted(c) -> bool:

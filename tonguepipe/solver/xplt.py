@@ -103,11 +103,19 @@ VARIABLES = {
 DEFAULT_VARIABLES = ("displacement", "stress")   # FEBioPlotFile::Dictionary::Defaults
 
 
-def plot_variables(model: FEModel) -> list[str]:
-    """The deck's plot variables (FEBio's defaults when it names none); FebInputError for one we cannot write."""
+def unsupported_variables(model: FEModel) -> list[str]:
+    """The deck's plot variables this writer cannot write, in deck order."""
+    return list(dict.fromkeys(name for name, _line in model.plot.variables if name not in VARIABLES))
+
+
+def plot_variables(model: FEModel, *, strict: bool = True) -> list[str]:
+    """The deck's plot variables (FEBio's defaults when it names none); FebInputError for one we cannot write
+    (``strict=False``: left out; FEBio's defaults when none is left)."""
     names = []
     for name, line in model.plot.variables:
         if name not in VARIABLES:
+            if not strict:
+                continue
             where = f"{model.path}:{line}" if line else model.path
             raise FebInputError(f"{where}: var: plot variable {name!r} is not supported by the .xplt writer "
                                 f"(supported: {', '.join(VARIABLES)})")
@@ -160,10 +168,11 @@ class XpltWriter:
     ever holds a complete file.
     """
 
-    def __init__(self, path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve"):
+    def __init__(self, path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve",
+                 strict: bool = True):
         self.path = Path(path)
         self.model = model
-        self.variables = plot_variables(model)
+        self.variables = plot_variables(model, strict=strict)
         self.compression = 1 if model.plot.compression else 0
         self.n_states = 0
         self.path.parent.mkdir(parents=True, exist_ok=True)
