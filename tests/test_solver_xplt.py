@@ -1,6 +1,7 @@
 """`tonguepipe-solve -p`: FEBio's .xplt against FEBio's own, the VTU through meshio, unwritable plot names.
 
-The two block decks of tests/data/xplt carry the .xplt FEBio 4.11 wrote for them, so the chunk-by-chunk
+The block decks of tests/data/xplt (two, and the same two with the strain and fibre variables) carry the
+.xplt FEBio 4.11 wrote for them, so the chunk-by-chunk
 comparison runs without FEBio; where FEBio is found (``_paths.find_febio``: $TONGUEPIPE_FEBIO, PATH or the shared folder) it also
 writes them afresh, and the tongue deck c02 is compared under ``-m slow``.
 """
@@ -21,7 +22,7 @@ from tonguepipe.solver import xplt as X
 from tonguepipe.solver.api import solve
 
 DATA = Path(__file__).parent / "data" / "xplt"
-DECKS = ("block_tet", "block_hex")
+DECKS = ("block_tet", "block_hex", "block_tet_strain", "block_hex_strain")
 
 
 _febio = find_febio
@@ -260,3 +261,49 @@ def test_bundled_subprocess_runs_write_a_plot_only_with_plot(tmp_path, plot):
     sr = get_backend("bundled", mode="subprocess", plot=plot).run(deck, log=tmp_path / "run.log", timeout=300)
     assert sr.returncode == 0, sr.message
     assert (tmp_path / "run.xplt").exists() == plot
+
+
+def test_strain_and_fibre_variables_carry_febios_names_and_meaning(tmp_path):
+    """block_tet_strain: the fibre variables only for the fibred domain (as FEBio, compared above), unit
+    fibres that start as the deck's, E = ½(C − I), and J² = det C; an isotropic hex domain has an empty block."""
+    x = X.read_xplt(_solve_plot(DATA / "block_tet_strain.feb", tmp_path))
+    assert [v[1] for v in x.variables] == ["displacement", "stress", "relative volume", "fiber vector",
+                                           "Lagrange strain", "right Cauchy-Green", "fiber stretch",
+                                           "infinitesimal strain"]
+    (f0,) = x.state_data(0, "fiber vector")
+    (f,) = x.state_data(-1, "fiber vector")
+    assert f.shape == (48, 3) and len(x.state_data(-1, "Lagrange strain")) == 2
+    i = np.arange(48)
+    a0 = np.column_stack([np.cos(0.1 * i).round(6), np.sin(0.1 * i).round(6), np.full(48, 0.1)])  # as written
+    np.testing.assert_allclose(f0, a0 / np.linalg.norm(a0, axis=1, keepdims=True), rtol=1e-6)
+    np.testing.assert_allclose(np.linalg.norm(f, axis=1), 1.0, rtol=1e-6)
+    assert np.abs(f - f0).max() > 1e-3          # the fibres turn with the deformation
+    for E, C, J in zip(x.state_data(-1, "Lagrange strain"), x.state_data(-1, "right Cauchy-Green"),
+                       x.state_data(-1, "relative volume"), strict=True):
+        np.testing.assert_allclose(E, 0.5 * (C - [1, 1, 1, 0, 0, 0]), atol=1e-6)
+        full = C[:, [0, 3, 5, 3, 1, 4, 5, 4, 2]].reshape(-1, 3, 3)
+        np.testing.assert_allclose(np.linalg.det(full), J.ravel() ** 2, rtol=1e-5)
+        assert np.abs(E).max() > 1e-3
+    hexa = X.read_xplt(_solve_plot(DATA / "block_hex_strain.feb", tmp_path))
+    assert hexa.state_data(-1, "fiber vector") == []
+
+
+def test_green_strain_is_not_a_febio_variable(tmp_path):
+    """FEBio 4.11 calls the Green-Lagrange strain "Lagrange strain"; "Green strain" is refused by both."""
+    deck = _deck_in(tmp_path, (DATA / "block_tet.feb").read_text().replace(
+        '<var type="relative volume"/>', '<var type="Green strain"/>'))
+    res = solve(deck, plot=tmp_path / "g.xplt")
+    assert res.status == "input error" and "'Green strain'" in res.message and "Lagrange strain" in res.message
+
+
+@febio
+@pytest.mark.slow
+def test_tongue_deck_strain_and_fibre_variables_match_febio(tmp_path):
+    """c02 (4 muscles with fibres, isotropic mucosa) asking for the tongue study's variables: FEBio's file
+    and ours (written by default, without -p) agree chunk by chunk."""
+    text = dev_deck("c02_sl").read_text().replace('<var type="relative volume"/>', '<var type="relative volume"/>' + "".join(
+        f'<var type="{v}"/>' for v in ("fiber vector", "Lagrange strain", "right Cauchy-Green", "fiber stretch")))
+    deck = _deck_in(tmp_path / "ours", text, "deck.feb")
+    assert cli.main(["-i", str(deck), "-silent"]) == 0
+    (tmp_path / "febio").mkdir()
+    assert_same_plot(deck.with_suffix(".xplt"), _febio_plot(deck, tmp_path / "febio"))

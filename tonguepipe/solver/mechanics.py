@@ -287,9 +287,7 @@ class Mechanics:
             self._prepare_law(d, conn, G, w0)
             return
         unc = response.is_uncoupled(mat)
-        a0 = None
-        if mat.kind == "trans-iso-mooney-rivlin":
-            a0 = np.ascontiguousarray(d.fibres, dtype=float)
+        a0 = reference_fibres(d)
         d._prep = {
             "conn": conn,
             "G": np.ascontiguousarray(G),
@@ -562,8 +560,9 @@ class Mechanics:
         _, K_ff, K_fp = self.force_and_stiffness(u, ascl)
         return K_ff, K_fp
 
-    def element_output(self, u, ascl=None) -> list[dict]:
-        """Per domain {"stress": (m, 6) Cauchy [xx,yy,zz,xy,yz,xz] point average, "J": (m,) point average}."""
+    def element_output(self, u, ascl=None, *, kinematics: bool = False) -> list[dict]:
+        """Per domain {"stress": (m, 6) Cauchy [xx,yy,zz,xy,yz,xz] point average, "J": (m,) point average};
+        ``kinematics=True`` adds :meth:`element_kinematics`'s entries."""
         u = self._check_u(u)
         x = self.X + u
         out = []
@@ -573,8 +572,36 @@ class Mechanics:
             else:
                 r = self._domain_numpy(di, x, ascl, want_K=False)
                 J, sigma = r["J"], r["sigma"]
-            out.append({"stress": to_voigt6(sigma.mean(axis=1)), "J": J.mean(axis=1)})
+            o = {"stress": to_voigt6(sigma.mean(axis=1)), "J": J.mean(axis=1)}
+            if kinematics:
+                o.update(self._kinematics(di, x))
+            out.append(o)
         return out
+
+    def element_kinematics(self, u) -> list[dict]:
+        """Per domain, point averages as FEBio's plot variables average them (equal weights over the
+        element's integration points, ``writeAverageElementValue``): "C" right Cauchy-Green C = FᵀF,
+        "E" Lagrange (Green-Lagrange) strain ½(C − I), "eps" infinitesimal strain ½(F + Fᵀ) − I, all (m, 6)
+        [xx,yy,zz,xy,yz,xz]; for a fibred domain (trans-iso Mooney-Rivlin) also "fibre" (m, 3), the
+        average of the unit deformed fibre F·a0/|F·a0|, and "fibre_stretch" (m,), the average of |F·a0|."""
+        x = self.X + self._check_u(u)
+        return [self._kinematics(di, x) for di in range(len(self.domains))]
+
+    def _kinematics(self, di: int, x: np.ndarray) -> dict:
+        P = self.domains[di]._prep
+        F = elements.deformation_gradient(x[P["conn"]], P["G"])          # (m, ngp, 3, 3)
+        C = np.einsum("mqki,mqkj->mqij", F, F).mean(axis=1)
+        Fm = F.mean(axis=1)
+        eye = np.eye(3)
+        out = {"C": to_voigt6(C), "E": to_voigt6(0.5 * (C - eye)),
+               "eps": to_voigt6(0.5 * (Fm + np.swapaxes(Fm, 1, 2)) - eye)}
+        if P["a0"] is not None:
+            a = np.einsum("mqij,mj->mqi", F, P["a0"])
+            lam = np.linalg.norm(a, axis=-1)
+            out["fibre"] = (a / lam[..., None]).mean(axis=1)
+            out["fibre_stretch"] = lam.mean(axis=1)
+        return out
+
 
 
 class _EffectiveSpec:
@@ -586,6 +613,14 @@ class _EffectiveSpec:
 
     def __getattr__(self, name):
         return getattr(self._spec, name)
+
+
+def reference_fibres(d: Domain) -> np.ndarray | None:
+    """The unit reference fibre a0 of each element of a domain (m, 3), None for a domain without one (the
+    fibre of a trans-iso Mooney-Rivlin material; numpy laws keep theirs per point)."""
+    if is_law(d.material) or d.material.kind != "trans-iso-mooney-rivlin":
+        return None
+    return np.ascontiguousarray(d.fibres, dtype=float)
 
 
 def is_law(material) -> bool:

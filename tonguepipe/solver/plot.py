@@ -86,10 +86,11 @@ def default_plot(model: FEModel, *, software: str = "tonguepipe-solve"):
     return out, path, note
 
 
-def _element_output(analysis, u, ascl):
-    """Per-domain stress and J at u, or None where the state cannot be evaluated (inverted elements)."""
+def _element_output(analysis, u, ascl, kinematics: bool = False):
+    """Per-domain stress and J (and, with ``kinematics``, strains and fibres) at u, or None where the state
+    cannot be evaluated (inverted elements)."""
     try:
-        return analysis.mech.element_output(u, ascl)
+        return analysis.mech.element_output(u, ascl, kinematics=kinematics)
     except Exception:   # an inverted final state of a failed run: keep the geometry
         return None
 
@@ -101,6 +102,7 @@ class XpltStates:
         self.path, self.model, self.software, self.strict = Path(path), model, software, strict
         self.writer = None
         self.analysis = None
+        self.kinematics = False   # strains or fibres asked for: element output with Mechanics' kinematics
         self.counter = 0          # converged time steps so far (FEBio's update counter)
         self.last_written = -1    # counter of the last state written after a time step
         self.n_in_step = 0
@@ -165,9 +167,13 @@ class XpltStates:
 
     # -- helpers
     def _open(self) -> None:
-        from .xplt import XpltWriter
+        from .mechanics import reference_fibres
+        from .xplt import KINEMATIC_VARIABLES, XpltWriter
 
-        self.writer = XpltWriter(self.path, self.model, software=self.software, strict=self.strict)
+        domains = getattr(self.analysis, "domains", None)
+        self.writer = XpltWriter(self.path, self.model, software=self.software, strict=self.strict,
+                                 fibres=None if domains is None else [reference_fibres(d) for d in domains])
+        self.kinematics = bool(KINEMATIC_VARIABLES & set(self.writer.variables))
 
     @staticmethod
     def _zero_wanted(c) -> bool:
@@ -196,13 +202,14 @@ class XpltStates:
     def _out(self, u, t):
         from .timestepper import activation
 
-        return _element_output(self.analysis, u, activation(self.model, t)) if self.analysis.mech else None
+        return (_element_output(self.analysis, u, activation(self.model, t), self.kinematics)
+                if self.analysis.mech else None)
 
     def _write(self, t, u, ascl, status: int) -> None:
         if self.counter == self.last_written:
             return
         self.last_written = self.counter
-        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl), status)
+        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl, self.kinematics), status)
 
 
 class FinalVtu:

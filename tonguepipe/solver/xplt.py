@@ -18,8 +18,15 @@ With ``<compression>1</compression>`` every state is its own zlib stream (FEBio'
 root and the mesh are never compressed. FEBio leaves stack bytes after the NUL of names and in unused facet
 slots; we write zeros (the reader and the tests compare names up to the NUL and facets up to their size).
 
-Variables: ``displacement`` (nodal vec3f), ``stress`` (Cauchy, element average, mat3fs xx yy zz xy yz xz)
-and ``relative volume`` (J, element average); no ``<var>`` means FEBio's defaults (displacement, stress).
+Variables (FEBio 4.11's names; each element value is the equal-weight average over the element's
+integration points, as FEBio's ``writeAverageElementValue``): ``displacement`` (nodal vec3f), ``stress``
+(Cauchy, mat3fs xx yy zz xy yz xz), ``relative volume`` (J), ``Lagrange strain`` (the Green-Lagrange strain
+E = ½(C − I), mat3fs; FEBio 4.11 has no variable called "Green strain": ``febio4`` stops with 'Output
+variable "Green strain" is not defined'), ``right Cauchy-Green`` (C = FᵀF, mat3fs), ``infinitesimal strain``
+(½(F + Fᵀ) − I, mat3fs), ``fiber vector`` (the unit deformed fibre F·a0/|F·a0|, vec3f) and ``fiber stretch``
+(|F·a0|). The two fibre variables have a block only for the domains whose material has a fibre (FEBio's
+``Save`` returns false for the others, and an isotropic domain gets no block); no ``<var>`` means FEBio's
+defaults (displacement, stress).
 """
 
 from __future__ import annotations
@@ -99,7 +106,17 @@ VARIABLES = {
     "displacement": ("node", VEC3F, FMT_NODE),
     "stress": ("domain", MAT3FS, FMT_ITEM),
     "relative volume": ("domain", FLOAT, FMT_ITEM),
+    "Lagrange strain": ("domain", MAT3FS, FMT_ITEM),
+    "right Cauchy-Green": ("domain", MAT3FS, FMT_ITEM),
+    "infinitesimal strain": ("domain", MAT3FS, FMT_ITEM),
+    "fiber vector": ("domain", VEC3F, FMT_ITEM),
+    "fiber stretch": ("domain", FLOAT, FMT_ITEM),
 }
+#: which entry of Mechanics.element_output(kinematics=True) each element variable is, and its reference value
+ELEMENT_KEYS = {"stress": "stress", "relative volume": "J", "Lagrange strain": "E", "right Cauchy-Green": "C",
+                "infinitesimal strain": "eps", "fiber vector": "fibre", "fiber stretch": "fibre_stretch"}
+FIBRE_VARIABLES = frozenset({"fiber vector", "fiber stretch"})   # written only for fibred domains
+KINEMATIC_VARIABLES = frozenset({"Lagrange strain", "right Cauchy-Green", "infinitesimal strain"} | FIBRE_VARIABLES)
 DEFAULT_VARIABLES = ("displacement", "stress")   # FEBioPlotFile::Dictionary::Defaults
 
 
@@ -117,8 +134,9 @@ def plot_variables(model: FEModel, *, strict: bool = True) -> list[str]:
             if not strict:
                 continue
             where = f"{model.path}:{line}" if line else model.path
+            hint = " (FEBio's name for the Green-Lagrange strain is 'Lagrange strain')" if "green" in name.lower() else ""
             raise FebInputError(f"{where}: var: plot variable {name!r} is not supported by the .xplt writer "
-                                f"(supported: {', '.join(VARIABLES)})")
+                                f"(supported: {', '.join(VARIABLES)}){hint}")
         if name not in names:
             names.append(name)
     return names or list(DEFAULT_VARIABLES)
@@ -169,10 +187,12 @@ class XpltWriter:
     """
 
     def __init__(self, path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve",
-                 strict: bool = True):
+                 strict: bool = True, fibres: list | None = None):
         self.path = Path(path)
         self.model = model
         self.variables = plot_variables(model, strict=strict)
+        #: per domain the unit reference fibres (m, 3) or None (no fibre: no fibre-variable block)
+        self.fibres = list(fibres) if fibres is not None else [None] * len(model.domains)
         self.compression = 1 if model.plot.compression else 0
         self.n_states = 0
         self.path.parent.mkdir(parents=True, exist_ok=True)
@@ -263,8 +283,9 @@ class XpltWriter:
             if region == "node":
                 blocks = [_floats(0, u)]
             else:
-                blocks = [_floats(j + 1, _element_values(v, d, None if elem_out is None else elem_out[j]))
-                          for j, d in enumerate(m.domains)]
+                blocks = [_floats(j + 1, _element_values(v, d, None if elem_out is None else elem_out[j],
+                                                         self.fibres[j]))
+                          for j, d in enumerate(m.domains) if v not in FIBRE_VARIABLES or self.fibres[j] is not None]
             var = _branch(STATE_VARIABLE, _uint(STATE_VAR_ID, self._var_id(v)), _branch(STATE_VAR_DATA, *blocks))
             (node_vars if region == "node" else dom_vars).append(var)
         data = []
@@ -304,11 +325,18 @@ def _padded(values: list[int], n: int) -> np.ndarray:
     return out
 
 
-def _element_values(name: str, d, out: dict | None) -> np.ndarray:
+def _element_values(name: str, d, out: dict | None, fibres) -> np.ndarray:
+    """The element values of one variable in one domain; ``out`` None: the reference state."""
+    if out is not None:
+        return out[ELEMENT_KEYS[name]]
     m = len(d.conn)
-    if name == "stress":
-        return np.zeros((m, 6)) if out is None else out["stress"]
-    return np.ones(m) if out is None else out["J"]
+    if name in ("relative volume", "fiber stretch"):
+        return np.ones(m)
+    if name == "right Cauchy-Green":
+        return np.tile([1.0, 1.0, 1.0, 0.0, 0.0, 0.0], (m, 1))
+    if name == "fiber vector":
+        return fibres
+    return np.zeros((m, 6))
 
 
 # ----------------------------------------------------------------------------------------------- reader

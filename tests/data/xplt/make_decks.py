@@ -8,6 +8,7 @@ block_tet: 96 tet4 in two domains (an active trans-iso "muscle" with per-element
 final state with status 2); plot variables displacement, stress, relative volume.
 block_hex: 16 hex8 (three-field) in one domain, two steps (a prescribed pull, then PLOT_FINAL), the
 default plot variables (an empty <plotfile>) and zlib compression of the states.
+block_tet_strain, block_hex_strain: the same with the strain and fibre variables (issue 27 item 5).
 """
 
 from __future__ import annotations
@@ -251,6 +252,29 @@ def block_hex() -> str:
 """
 
 
+#: the variables a tongue study reads (issue 27 item 5), FEBio 4.11's names
+STRAIN_VARIABLES = ("fiber vector", "Lagrange strain", "right Cauchy-Green", "fiber stretch", "infinitesimal strain")
+
+
+def _with_variables(text: str, anchor: str, names) -> str:
+    assert anchor in text
+    return text.replace(anchor, anchor + "".join(f'\n\t\t\t<var type="{v}"/>' for v in names), 1)
+
+
+def block_tet_strain() -> str:
+    """block_tet with the strain and fibre variables after its three."""
+    return _with_variables(block_tet(), '<var type="relative volume"/>', STRAIN_VARIABLES)
+
+
+def block_hex_strain() -> str:
+    """block_hex (8 integration points, one isotropic domain: an empty fiber-vector variable) with strains."""
+    return _with_variables(block_hex(), '<plotfile type="febio">',
+                           ("displacement", "Lagrange strain", "right Cauchy-Green", "relative volume",
+                            "fiber vector"))
+
+
 if __name__ == "__main__":
     (HERE / "block_tet.feb").write_text(block_tet())
     (HERE / "block_hex.feb").write_text(block_hex())
+    (HERE / "block_tet_strain.feb").write_text(block_tet_strain())
+    (HERE / "block_hex_strain.feb").write_text(block_hex_strain())
