@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from test_study_devmodel import DEV_CONTROLS, cli_env, dev_model, levels_csv
 
-from tonguepipe.export.vtu import read_pvd, von_mises, write_pvd
+from tonguepipe.export.vtu import read_pvd, read_pvd_labels, von_mises, write_pvd
 from tonguepipe.solver.xplt import read_xplt
 
 ROWS = [{"SL": 0.35}, {"GG": 0.2, "TV": 0.1}]
@@ -69,6 +69,66 @@ def test_export_vtu_matches_the_solvers_plot_file(plotted_study, tmp_path):
         assert np.bincount(muscle).tolist() == [len(d["ids"]) for d in x.domains()]
 
 
+def _deck_fibres(deck) -> dict[str, np.ndarray]:
+    """The unit fibres of each <ElementData type="fiber" elem_set=...> of a deck, read with lxml alone."""
+    from lxml import etree
+
+    out = {}
+    for ed in etree.parse(str(deck)).getroot().iter("ElementData"):
+        if ed.get("type") == "fiber":
+            rows = sorted((int(e.get("lid")), [float(v) for v in e.text.split(",")]) for e in ed.iter("e"))
+            a = np.array([r for _, r in rows])
+            out[ed.get("elem_set")] = a / np.linalg.norm(a, axis=1, keepdims=True)
+    return out
+
+
+def test_export_vtu_carries_strain_fibres_muscle_names_and_labelled_steps(plotted_study, tmp_path):
+    """Read back by meshio: E = ½(FᵀF − I) and F·a0/|F·a0| with F from the file's own points and displacement
+    (tet4: F = dx·dX⁻¹), a0 = the deck's fibres, zero fibres and NaN stretch in the mucosa, the muscle-name
+    table; the .pvd labels each step by design row, run id and activations."""
+    folder, env = plotted_study
+    out = tmp_path / "vtu"
+    r = subprocess.run([sys.executable, "-m", "tonguepipe", "export", "vtu", "p", "--out", str(out)], env=env,
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    sets = read_pvd(out / "p.pvd")
+    labels = read_pvd_labels(out / "p.pvd")
+    assert labels == [f"row 0, run {sets[0][1].stem}: SL 0.35 MPa", f"row 1, run {sets[1][1].stem}: GG 0.2, TV 0.1 MPa"]
+    text = (out / "p.pvd").read_text()
+    assert all(f"<!-- time step {k}: {label} -->" in text for k, label in enumerate(labels))
+    fibres = _deck_fibres(folder.parent.parent / "model" / "model.feb")
+    for _, path in sets:
+        m = meshio.read(path)
+        names = [k for k in m.field_data if k.startswith("muscle_")]
+        assert names == ["muscle_SL", "muscle_TV", "muscle_VR", "muscle_GG", "muscle_mucosa"]
+        assert [int(m.field_data[k][0]) for k in names] == [0, 1, 2, 3, 4]
+        X, u = m.points, np.asarray(m.point_data["displacement"], float)
+        conn = np.concatenate([b.data for b in m.cells])   # meshio joins the tet blocks into one
+        cd = {k: np.concatenate(v) for k, v in m.cell_data.items()}
+        dX = (X[conn[:, 1:]] - X[conn[:, :1]]).transpose(0, 2, 1)
+        dx = dX + (u[conn[:, 1:]] - u[conn[:, :1]]).transpose(0, 2, 1)
+        F = dx @ np.linalg.inv(dX)
+        E = 0.5 * (np.einsum("mki,mkj->mij", F, F) - np.eye(3))
+        E6 = E[:, [0, 1, 2, 0, 1, 0], [0, 1, 2, 1, 2, 2]]
+        assert np.abs(cd["lagrange_strain"] - E6).max() <= 1e-5 * np.abs(E6).max()
+        assert np.abs(E6).max() > 0.05
+        seen_turn = 0.0
+        for j, key in enumerate(names):
+            name, rows = key.removeprefix("muscle_"), cd["muscle"] == j
+            a0 = cd["fibre_reference"][rows]
+            if name == "mucosa":
+                assert not np.any(cd["fibre"][rows]) and not np.any(a0)
+                assert np.isnan(cd["fibre_stretch"][rows]).all()
+                continue
+            np.testing.assert_allclose(a0, fibres[name], atol=1e-6)
+            Fa = np.einsum("mij,mj->mi", F[rows], a0.astype(float))
+            lam = np.linalg.norm(Fa, axis=1)
+            np.testing.assert_allclose(cd["fibre"][rows], Fa / lam[:, None], atol=2e-6)
+            np.testing.assert_allclose(cd["fibre_stretch"][rows], lam, rtol=2e-6)
+            seen_turn = max(seen_turn, float(np.abs(cd["fibre"][rows] - a0).max()))
+        assert seen_turn > 1e-2   # the fibres turn with the tongue
+
+
 def test_export_of_unknown_run_is_a_one_line_error(plotted_study):
     _, env = plotted_study
     r = subprocess.run([sys.executable, "-m", "tonguepipe", "export", "vtu", "p", "--runs", "nosuchrun"], env=env,
@@ -92,6 +152,9 @@ def test_plot_on_a_study_whose_decks_never_plot_is_refused(tmp_path):
 def test_pvd_round_trip(tmp_path):
     p = write_pvd(tmp_path / "s.pvd", [(0, "a.vtu"), (1, "b b.vtu")], comment="runs -- two")
     assert read_pvd(p) == [(0.0, tmp_path / "a.vtu"), (1.0, tmp_path / "b b.vtu")]
+    assert read_pvd_labels(p) == ["", ""]
+    p = write_pvd(tmp_path / "l.pvd", [(0, "a.vtu", 'row 0, run a: SL 0.35 MPa <"--">')])
+    assert read_pvd_labels(p) == ['row 0, run a: SL 0.35 MPa <"--">'] and read_pvd(p) == [(0.0, tmp_path / "a.vtu")]
 
 
 def test_export_picture_draws_a_vtu_and_names_unknown_fields(plotted_study, tmp_path):

@@ -2,18 +2,25 @@
 
 ``tonguepipe export vtu STUDY [--runs ID,...] [--out DIR]`` writes ``DIR/<run_id>.vtu`` (default DIR:
 ``<study>/export/vtu``) and ``DIR/<study>.pvd``, whose time steps 0, 1, 2 ... are the runs in design
-order, so ParaView's time slider steps through the study. Each VTU (binary, zlib; :mod:`tonguepipe.solver.vtu`)
-is the shared model's mesh in FEBio's element order (one cell block per domain) with
+order, so ParaView's time slider steps through the study; each ``<DataSet>`` carries its label (design row,
+run id and the run's activations, e.g. ``row 1, run 3fa2…: GG 0.2, TV 0.1 MPa``) in a ``name`` attribute and a
+comment line before it. Each VTU (binary, zlib; :mod:`tonguepipe.solver.vtu`) is the shared model's mesh in
+FEBio's element order (one cell block per domain) with
 
 * point data ``displacement`` (mm, float32): the run's final displacement from the results store;
-* cell data ``stress`` (Cauchy, xx yy zz xy yz xz, MPa), ``von_mises`` (MPa), ``J`` (volume ratio), all
-  float32, and ``muscle`` (the domain's index in the model's ``domains``, listed in the .pvd's comment);
-* field data ``activation_<control>`` (MPa) for every control, and ``run`` (the row in the design).
+* cell data, float32: ``stress`` (Cauchy, xx yy zz xy yz xz, MPa), ``von_mises`` (MPa), ``J`` (volume
+  ratio), ``lagrange_strain`` (the Green-Lagrange strain E = ½(FᵀF − I), xx yy zz xy yz xz: VTK's order of a
+  6-component symmetric tensor), ``fibre`` (the unit deformed fibre F·a0/|F·a0|, FEBio's ``fiber vector``),
+  ``fibre_reference`` (a0) and ``fibre_stretch`` (|F·a0|); a domain without fibres (the mucosa) has zero
+  fibres and a NaN stretch; and ``muscle`` (int32, the domain's index in the model's ``domains``);
+* field data ``activation_<control>`` (MPa) for every control, ``run`` (the row in the design) and the muscle
+  names as a table ``muscle_<name>`` = the index used by ``muscle`` (meshio's reader takes numeric field data
+  only, so the names are the array names).
 
-Stress and J are the bundled solver's material laws evaluated at the stored final displacement with
-the run's activation levels (level / 0.35 MPa of full activation, as the deck writer ramps them), so
-every harvested run has them, whichever solver ran it. The displacement is the store's float32; that
-rounding moves the stress by about 1e-4 relative (see docs/export.md).
+Stress, J, strain and fibres are the bundled solver's material laws and kinematics evaluated at the stored
+final displacement with the run's activation levels (level / 0.35 MPa of full activation, as the deck writer
+ramps them), so every harvested run has them, whichever solver ran it. The displacement is the store's
+float32; that rounding moves the stress by about 1e-4 relative (see docs/export.md).
 """
 
 from __future__ import annotations
@@ -64,24 +71,43 @@ class RunFields:
         return out
 
     def fields(self, u: np.ndarray, levels: dict[str, float]) -> list[dict]:
-        return self.mech.element_output(np.asarray(u, float), self.ascl(levels))
+        """Per domain the element output with kinematics (Mechanics.element_output: stress, J, E, fibre...)."""
+        return self.mech.element_output(np.asarray(u, float), self.ascl(levels), kinematics=True)
 
     def write(self, path: Path, u: np.ndarray, levels: dict[str, float], extra: dict[str, float]) -> Path:
+        from tonguepipe.solver.mechanics import reference_fibres
         from tonguepipe.solver.vtu import VTK_CELL, write_vtu
 
         out = self.fields(u, levels)
         doms = self.model.domains
+        a0 = [reference_fibres(d) for d in self.mech.domains]
         f32 = np.float32   # the store's precision; halves the files
         cells = [(VTK_CELL[d.elem_type], d.conn.astype(np.int32)) for d in doms]
+
+        def fibred(key: str, j: int, shape: tuple, fill: float) -> np.ndarray:
+            return (out[j][key] if key in out[j] else np.full(shape, fill)).astype(f32)
+
         cell_data = {
             "stress": [o["stress"].astype(f32) for o in out],
             "von_mises": [von_mises(o["stress"]).astype(f32) for o in out],
             "J": [o["J"].astype(f32) for o in out],
+            "lagrange_strain": [o["E"].astype(f32) for o in out],
+            "fibre": [fibred("fibre", j, (len(d.conn), 3), 0.0) for j, d in enumerate(doms)],
+            "fibre_reference": [(np.zeros((len(d.conn), 3)) if a is None else a).astype(f32)
+                                for a, d in zip(a0, doms, strict=True)],
+            "fibre_stretch": [fibred("fibre_stretch", j, (len(d.conn),), np.nan) for j, d in enumerate(doms)],
             "muscle": [np.full(len(d.conn), i, dtype=np.int32) for i, d in enumerate(doms)],
         }
-        fields = {f"activation_{k}": v for k, v in levels.items()} | extra
+        fields = ({f"activation_{k}": v for k, v in levels.items()} | extra
+                  | {f"muscle_{name}": float(i) for i, name in enumerate(self.domain_names)})
         return write_vtu(path, self.model.X, cells, point_data={"displacement": np.asarray(u, f32)},
                          cell_data=cell_data, field_data=fields)
+
+
+def run_label(row: int, run_id: str, levels: dict[str, float]) -> str:
+    """A .pvd step's label: ``row 1, run 3fa2c1d0: GG 0.2, TV 0.1 MPa`` (active controls by name)."""
+    active = ", ".join(f"{k} {v:.4g}" for k, v in sorted(levels.items()) if v)
+    return f"row {row}, run {run_id}: {active + ' MPa' if active else 'no activation'}"
 
 
 def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
@@ -109,14 +135,16 @@ def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
         controls = list(res.controls)
         A = np.asarray(res.activations, float)
         folder.mkdir(parents=True, exist_ok=True)
+        labels = []
         for i in ok_rows:
             u = np.asarray(res.displacements(runs=[i])[0], float)[order]
             levels = dict(zip(controls, A[i].tolist(), strict=True))
             result.files.append(rf.write(folder / f"{run_ids[i]}.vtu", u, levels, {"run": float(i)}))
-    write_pvd(result.pvd, [(k, p.name) for k, p in enumerate(result.files)],
-              comment=f"tonguepipe study {st.name}: time step k = the k-th exported run "
-                      f"({', '.join(p.stem for p in result.files[:50])}{' ...' if len(result.files) > 50 else ''}); "
-                      f"cell data 'muscle' = index into [{', '.join(rf.domain_names)}]")
+            labels.append(run_label(i, run_ids[i], levels))
+    write_pvd(result.pvd, [(k, p.name, label) for k, (p, label) in enumerate(zip(result.files, labels, strict=True))],
+              comment=f"tonguepipe study {st.name}: time step k = the k-th exported run, labelled by its design "
+                      f"row, run id and activations; cell data 'muscle' = index into "
+                      f"[{', '.join(rf.domain_names)}] (also field data muscle_<name> in each VTU)")
     return result
 
 
@@ -129,13 +157,22 @@ def _node_order(store_ids: np.ndarray, model_ids: np.ndarray, deck: Path) -> np.
         raise InputFileError(f"{deck}: node {exc.args[0]} is not in the results store (another mesh?)") from None
 
 
-def write_pvd(path: str | os.PathLike, datasets: list[tuple[float, str]], *, comment: str = "") -> Path:
-    """A ParaView collection (.pvd): one ``<DataSet timestep=... file=...>`` per (time step, relative file)."""
+def _comment(text: str) -> str:
+    return f"<!-- {escape(text.replace('--', '- -'))} -->"
+
+
+def write_pvd(path: str | os.PathLike, datasets: list[tuple], *, comment: str = "") -> Path:
+    """A ParaView collection (.pvd): one ``<DataSet timestep=... file=...>`` per (time step, relative file) or
+    (time step, relative file, label); a label goes in the data set's ``name`` attribute and a comment."""
     lines = ['<?xml version="1.0"?>', '<VTKFile type="Collection" version="0.1" byte_order="LittleEndian">']
     if comment:
-        lines.append(f"<!-- {escape(comment.replace('--', '- -'))} -->")
+        lines.append(_comment(comment))
     lines.append("<Collection>")
-    lines += [f'<DataSet timestep="{t!r}" group="" part="0" file={quoteattr(f)}/>' for t, f in datasets]
+    for t, f, *label in datasets:
+        name = f" name={quoteattr(label[0])}" if label else ""
+        if label:
+            lines.append(_comment(f"time step {t!r}: {label[0]}"))
+        lines.append(f'<DataSet timestep="{t!r}" group="" part="0" file={quoteattr(f)}{name}/>')
     lines += ["</Collection>", "</VTKFile>", ""]
     return atomic_write_text(Path(path), "\n".join(lines))
 
@@ -147,3 +184,10 @@ def read_pvd(path: str | os.PathLike) -> list[tuple[float, Path]]:
     path = Path(path)
     root = etree.parse(str(path)).getroot()
     return [(float(d.get("timestep", "0")), path.parent / d.get("file")) for d in root.iter("DataSet")]
+
+
+def read_pvd_labels(path: str | os.PathLike) -> list[str]:
+    """The ``name`` label of each data set of a .pvd ("" where none)."""
+    from lxml import etree
+
+    return [d.get("name", "") for d in etree.parse(str(path)).getroot().iter("DataSet")]
