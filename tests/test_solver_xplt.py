@@ -148,6 +148,27 @@ def test_vtu_through_meshio_is_the_final_state(tmp_path):
     assert {c.type for c in m.cells} == {"tetra"}
     np.testing.assert_array_equal(np.concatenate(m.cell_data["domain"]), np.repeat([0, 1], 48))
     assert float(m.field_data["time"][0]) == pytest.approx(1.0)
+    assert {k: int(v[0]) for k, v in m.field_data.items() if k.startswith("domain_")} == {"domain_muscle": 0,
+                                                                                         "domain_mucosa": 1}
+
+
+def test_vtu_strain_and_fibres_equal_the_xplt_ones(tmp_path):
+    """-p run.vtu's lagrange_strain, fibre and fibre_stretch are the .xplt's final Lagrange strain, fiber
+    vector and fiber stretch (the .xplt's compared with FEBio's above); the mucosa has no fibre."""
+    import meshio
+
+    deck = DATA / "block_tet_strain.feb"
+    assert solve(deck, plot=tmp_path / "run.vtu").ok
+    m = meshio.read(tmp_path / "run.vtu")
+    cd = {k: np.concatenate(v) for k, v in m.cell_data.items()}
+    x = X.read_xplt(_solve_plot(deck, tmp_path))
+    np.testing.assert_allclose(cd["lagrange_strain"], np.concatenate(x.state_data(-1, "Lagrange strain")),
+                               rtol=1e-5, atol=1e-7)
+    (f,) = x.state_data(-1, "fiber vector")
+    (lam,) = x.state_data(-1, "fiber stretch")
+    np.testing.assert_allclose(cd["fibre"][:48], f, atol=1e-6)
+    np.testing.assert_allclose(cd["fibre_stretch"][:48], lam.ravel(), rtol=1e-6)
+    assert not cd["fibre"][48:].any() and np.isnan(cd["fibre_stretch"][48:]).all()
 
 
 def test_reader_rejects_what_is_not_a_plot(tmp_path):

@@ -8,8 +8,9 @@
   status 2 when the stride skipped it. ``PLOT_NEVER`` writes no file, as FEBio.
 * ``.vtu``: the final state as a VTK XML unstructured grid (:mod:`.vtu`: meshio, binary, zlib; tet4 ->
   VTK 10, hex8 -> VTK 12): point data ``displacement`` (mm), cell data ``stress`` (Cauchy xx yy zz xy yz
-  xz, MPa), ``J`` and ``domain`` (0-based index into the deck's domains), field data ``time``. Written
-  whatever the plot level.
+  xz, MPa), ``J``, ``lagrange_strain`` (xx yy zz xy yz xz), ``fibre`` (unit deformed fibre; 0 in a domain
+  without fibres), ``fibre_stretch`` (NaN there) and ``domain`` (0-based index into the deck's domains),
+  field data ``time`` and ``domain_<name>`` (the domain names' table). Written whatever the plot level.
 
 Any other suffix is an input error: :func:`check_plot_name` says so before the solve starts.
 
@@ -237,7 +238,7 @@ class FinalVtu:
 
     def close(self) -> Path:
         t, u, ascl = self.state
-        out = None if u is None or self.analysis is None else _element_output(self.analysis, u, ascl)
+        out = None if u is None or self.analysis is None else _element_output(self.analysis, u, ascl, True)
         return write_final_vtu(self.path, self.model, u, out, t)
 
 
@@ -250,5 +251,12 @@ def write_final_vtu(path, model: FEModel, u: np.ndarray | None, elem_out: list[d
     if elem_out is not None:
         cell_data["stress"] = [np.asarray(o["stress"], float) for o in elem_out]
         cell_data["J"] = [np.asarray(o["J"], float) for o in elem_out]
+        if all("E" in o for o in elem_out):
+            n = [len(d.conn) for d in model.domains]
+            cell_data["lagrange_strain"] = [np.asarray(o["E"], float) for o in elem_out]
+            cell_data["fibre"] = [o.get("fibre", np.zeros((k, 3))) for o, k in zip(elem_out, n, strict=True)]
+            cell_data["fibre_stretch"] = [o.get("fibre_stretch", np.full(k, np.nan))
+                                          for o, k in zip(elem_out, n, strict=True)]
+    names = {f"domain_{d.name}": float(i) for i, d in enumerate(model.domains)}
     return write_vtu(path, model.X, cells, point_data={"displacement": u}, cell_data=cell_data,
-                     field_data={"time": time})
+                     field_data={"time": time} | names)
