@@ -328,3 +328,14 @@ def test_tongue_deck_strain_and_fibre_variables_match_febio(tmp_path):
     assert cli.main(["-i", str(deck), "-silent"]) == 0
     (tmp_path / "febio").mkdir()
     assert_same_plot(deck.with_suffix(".xplt"), _febio_plot(deck, tmp_path / "febio"))
+
+
+def test_a_vtk_plotfile_deck_gets_no_default_plot_but_a_note(tmp_path, capsys):
+    """<plotfile type="vtk">: febio4 writes legacy .vtk files; tonguepipe-solve writes none and says so."""
+    deck = _deck_in(tmp_path, (DATA / "block_tet.feb").read_text().replace('<plotfile type="febio">',
+                                                                          '<plotfile type="vtk">'))
+    assert cli.main(["-i", str(deck), "-nosplash"]) == 0
+    assert any("no plot file" in e and "-p run.vtu" in e for e in capsys.readouterr().err.splitlines())
+    assert not list(tmp_path.glob("*.xplt")) and not list(tmp_path.glob("*.vtk"))
+    assert cli.main(["-i", str(deck), "-p", str(tmp_path / "asked.xplt"), "-silent"]) == 0   # asked for: written
+    assert (tmp_path / "asked.xplt").exists()

@@ -191,6 +191,7 @@ class PlotRequest:
     variables: list[tuple[str, int | None]] = field(default_factory=list)  # (type, deck line)
     compression: int = 0
     file: str | None = None
+    type: str = "febio"      # "vtk": FEBio's legacy VTK output, which the default plot file does not write
 
 
 @dataclass

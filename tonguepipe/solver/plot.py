@@ -76,6 +76,9 @@ def default_plot(model: FEModel, *, software: str = "tonguepipe-solve"):
     line saying what is left out and why). Never raises for what the writer does not support."""
     from .xplt import unsupported_variables
 
+    if model.plot.type != "febio":
+        return None, None, (f"no plot file: <plotfile type={model.plot.type!r}> (FEBio's legacy VTK files) is not "
+                            f"written by tonguepipe-solve; -p run.vtu writes the final state for ParaView")
     path = default_plot_path(model)
     try:
         out = open_plot(path, model, software=software, strict=False)

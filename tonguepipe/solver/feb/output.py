@@ -33,6 +33,7 @@ def _plotfile(r, ctx, el) -> None:
     if el.get("type", "febio") not in ("febio", "vtk"):
         raise fail(ctx, el, f"unsupported plotfile type {el.get('type')!r}")
     r.plot.file = el.get("file")
+    r.plot.type = el.get("type", "febio")
     for ch in children(el):
         if ch.tag == "var":
             check_attrs(ctx, ch, {"type"})
