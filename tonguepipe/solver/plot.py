@@ -8,10 +8,17 @@
   status 2 when the stride skipped it. ``PLOT_NEVER`` writes no file, as FEBio.
 * ``.vtu``: the final state as a VTK XML unstructured grid (:mod:`.vtu`: meshio, binary, zlib; tet4 ->
   VTK 10, hex8 -> VTK 12): point data ``displacement`` (mm), cell data ``stress`` (Cauchy xx yy zz xy yz
-  xz, MPa), ``J`` and ``domain`` (0-based index into the deck's domains), field data ``time``. Written
-  whatever the plot level.
+  xz, MPa), ``J``, ``lagrange_strain`` (xx yy zz xy yz xz), ``fibre`` (unit deformed fibre; 0 in a domain
+  without fibres), ``fibre_stretch`` (NaN there) and ``domain`` (0-based index into the deck's domains),
+  field data ``time`` and ``domain_<name>`` (the domain names' table). Written whatever the plot level.
 
 Any other suffix is an input error: :func:`check_plot_name` says so before the solve starts.
+
+Without ``-p`` (``solve(plot="auto")``) the plot file is FEBio 4.11's default: the deck's ``<plotfile
+file="...">`` (relative to the deck's folder), else the deck's name with ``.xplt`` beside the deck (checked
+with ``febio4 -i ../deck.feb -silent`` from another folder: the plot lands beside the deck). That default is
+never an input error: a ``<var>`` or ``plot_level`` the writer does not support is left out and named in
+:func:`default_plot`'s note, where an explicit ``-p`` stops before the solve.
 """
 
 from __future__ import annotations
@@ -38,8 +45,20 @@ def check_plot_name(path: str | os.PathLike) -> str:
     return suffix
 
 
-def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve"):
-    """The plot output for ``path``: an :class:`XpltStates` or a :class:`FinalVtu` (FebInputError if unsupported)."""
+AUTO = "auto"   #: solve(plot=AUTO): FEBio's default plot file (tonguepipe-solve without -p)
+
+
+def default_plot_path(model: FEModel) -> Path:
+    """FEBio's plot file without ``-p``: the deck's ``<plotfile file=...>`` relative to the deck's folder,
+    else the deck's name with ``.xplt``."""
+    deck = Path(model.path)
+    return deck.parent / model.plot.file if model.plot.file else deck.with_suffix(".xplt")
+
+
+def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tonguepipe-solve",
+              strict: bool = True):
+    """The plot output for ``path``: an :class:`XpltStates` or a :class:`FinalVtu` (FebInputError if
+    unsupported). ``strict=False`` (the default plot file): unsupported variables are left out instead."""
     if check_plot_name(path) == ".xplt":
         for step in model.steps:
             if step.control.plot_level not in _LEVELS:
@@ -47,15 +66,35 @@ def open_plot(path: str | os.PathLike, model: FEModel, *, software: str = "tongu
                                     f"with -p .xplt (supported: {', '.join(sorted(_LEVELS))})")
         from .xplt import plot_variables
 
-        plot_variables(model)   # an unsupported <var> fails now, before the solve
-        return XpltStates(path, model, software)
+        plot_variables(model, strict=strict)   # an unsupported <var> fails now, before the solve
+        return XpltStates(path, model, software, strict=strict)
     return FinalVtu(path, model)
 
 
-def _element_output(analysis, u, ascl):
-    """Per-domain stress and J at u, or None where the state cannot be evaluated (inverted elements)."""
+def default_plot(model: FEModel, *, software: str = "tonguepipe-solve"):
+    """FEBio's default plot file for ``model``: (plot output or None, its path or None, a note: "" or one
+    line saying what is left out and why). Never raises for what the writer does not support."""
+    from .xplt import unsupported_variables
+
+    if model.plot.type != "febio":
+        return None, None, (f"no plot file: <plotfile type={model.plot.type!r}> (FEBio's legacy VTK files) is not "
+                            f"written by tonguepipe-solve; -p run.vtu writes the final state for ParaView")
+    path = default_plot_path(model)
     try:
-        return analysis.mech.element_output(u, ascl)
+        out = open_plot(path, model, software=software, strict=False)
+    except FebInputError as exc:   # a plot_level or a file name the writer cannot do: no plot, as a note
+        return None, None, f"no plot file: {exc}"
+    skipped = unsupported_variables(model)
+    note = (f"{path.name}: left out plot variable(s) the .xplt writer does not support: {', '.join(skipped)}"
+            if skipped else "")
+    return out, path, note
+
+
+def _element_output(analysis, u, ascl, kinematics: bool = False):
+    """Per-domain stress and J (and, with ``kinematics``, strains and fibres) at u, or None where the state
+    cannot be evaluated (inverted elements)."""
+    try:
+        return analysis.mech.element_output(u, ascl, kinematics=kinematics)
     except Exception:   # an inverted final state of a failed run: keep the geometry
         return None
 
@@ -63,10 +102,11 @@ def _element_output(analysis, u, ascl):
 class XpltStates:
     """FEBio's choice of plotted states (``FEBioModel::WritePlot``), fed by the analysis loop's events."""
 
-    def __init__(self, path, model: FEModel, software: str):
-        self.path, self.model, self.software = Path(path), model, software
+    def __init__(self, path, model: FEModel, software: str, strict: bool = True):
+        self.path, self.model, self.software, self.strict = Path(path), model, software, strict
         self.writer = None
         self.analysis = None
+        self.kinematics = False   # strains or fibres asked for: element output with Mechanics' kinematics
         self.counter = 0          # converged time steps so far (FEBio's update counter)
         self.last_written = -1    # counter of the last state written after a time step
         self.n_in_step = 0
@@ -131,9 +171,13 @@ class XpltStates:
 
     # -- helpers
     def _open(self) -> None:
-        from .xplt import XpltWriter
+        from .mechanics import reference_fibres
+        from .xplt import KINEMATIC_VARIABLES, XpltWriter
 
-        self.writer = XpltWriter(self.path, self.model, software=self.software)
+        domains = getattr(self.analysis, "domains", None)
+        self.writer = XpltWriter(self.path, self.model, software=self.software, strict=self.strict,
+                                 fibres=None if domains is None else [reference_fibres(d) for d in domains])
+        self.kinematics = bool(KINEMATIC_VARIABLES & set(self.writer.variables))
 
     @staticmethod
     def _zero_wanted(c) -> bool:
@@ -162,13 +206,14 @@ class XpltStates:
     def _out(self, u, t):
         from .timestepper import activation
 
-        return _element_output(self.analysis, u, activation(self.model, t)) if self.analysis.mech else None
+        return (_element_output(self.analysis, u, activation(self.model, t), self.kinematics)
+                if self.analysis.mech else None)
 
     def _write(self, t, u, ascl, status: int) -> None:
         if self.counter == self.last_written:
             return
         self.last_written = self.counter
-        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl), status)
+        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl, self.kinematics), status)
 
 
 class FinalVtu:
@@ -196,7 +241,7 @@ class FinalVtu:
 
     def close(self) -> Path:
         t, u, ascl = self.state
-        out = None if u is None or self.analysis is None else _element_output(self.analysis, u, ascl)
+        out = None if u is None or self.analysis is None else _element_output(self.analysis, u, ascl, True)
         return write_final_vtu(self.path, self.model, u, out, t)
 
 
@@ -209,5 +254,12 @@ def write_final_vtu(path, model: FEModel, u: np.ndarray | None, elem_out: list[d
     if elem_out is not None:
         cell_data["stress"] = [np.asarray(o["stress"], float) for o in elem_out]
         cell_data["J"] = [np.asarray(o["J"], float) for o in elem_out]
+        if all("E" in o for o in elem_out):
+            n = [len(d.conn) for d in model.domains]
+            cell_data["lagrange_strain"] = [np.asarray(o["E"], float) for o in elem_out]
+            cell_data["fibre"] = [o.get("fibre", np.zeros((k, 3))) for o, k in zip(elem_out, n, strict=True)]
+            cell_data["fibre_stretch"] = [o.get("fibre_stretch", np.full(k, np.nan))
+                                          for o, k in zip(elem_out, n, strict=True)]
+    names = {f"domain_{d.name}": float(i) for i, d in enumerate(model.domains)}
     return write_vtu(path, model.X, cells, point_data={"displacement": u}, cell_data=cell_data,
-                     field_data={"time": time})
+                     field_data={"time": time} | names)
