@@ -71,6 +71,23 @@ def in_hull_lp(P: np.ndarray, X: np.ndarray, tol: float = 1e-9) -> np.ndarray:
     return out
 
 
+def gauge_lp(P: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """(m,) the hull's gauge about the origin for each query of X (m, k): the least t with x/t in the hull
+    of P (n, k), min Σλ over λ ≥ 0 with Pᵀλ = x (LP); inf where no t does. It equals max over facets of
+    a·x for the viewer rows a·x ≤ 1, so ``gauge ≤ t`` is the same test as ``rows @ x ≤ t``. Needs the
+    origin inside the hull (parameters centred on their sample's mean)."""
+    from scipy.optimize import linprog
+
+    P, X = _check(P, X)
+    s = np.where(P.std(axis=0) > 0, P.std(axis=0), 1.0)
+    Pn, Xn = P / s, X / s
+    out = np.empty(X.shape[0])
+    for i, x in enumerate(Xn):
+        res = linprog(np.ones(Pn.shape[0]), A_eq=Pn.T, b_eq=x, bounds=(0, None), method="highs")
+        out[i] = res.fun if res.status == 0 else np.inf
+    return out
+
+
 @dataclass(frozen=True)
 class HullFacets:
     """Facet inequalities of a convex hull: x is inside when ``normals @ x + offsets ≤ tol`` for all rows.

@@ -33,11 +33,25 @@ NETS_FILE = "nets.npz"
 @dataclass(frozen=True)
 class Hull:
     """The range of the study's parameters: facet rows a with a·x ≤ 1 inside (App. C), or none when qhull
-    could not make them (a flat sample); ``sample`` (n_runs, k) always, for the LP test."""
+    could not make them (a flat sample); ``sample`` (n_runs + 1, k) always, for the LP test: the study's
+    runs and the rest posture (zero activation gives the rest exactly, and it is where the viewer starts).
+
+    ``tolerance``: the t of ``a·x ≤ t`` (the hull scaled by t about the runs' mean, the origin) for each way
+    the point is made: "parameters" (set by hand: App. C's 1.0001) and, for a model's prediction from
+    activations, "network" / "linear": 1.0001 or the model's largest ``a·x`` over the study's own runs
+    and the rest, whichever is larger. Nearly every run of a design like D1 is a hull vertex (127 points
+    in 7-D), so without it any fitting error puts the run's own prediction outside.
+    """
 
     rows: np.ndarray | None
     sample: np.ndarray
     note: str = ""
+    tolerance: dict = field(default_factory=dict)
+
+    def tol(self, model: str | None = None) -> float:
+        from .viewer_files import HULL_TOLERANCE
+
+        return float(self.tolerance.get(model or "parameters", HULL_TOLERANCE))
 
     @property
     def n_facets(self) -> int:
@@ -121,18 +135,26 @@ class ViewerModel:
         """mm by which a parameter may pass the sample's min/max and still count as in the box."""
         return 1e-9 * max(1.0, float(np.abs(self.hull.sample).max()))
 
-    def inside(self, params) -> bool:
-        """Is the parameter point inside the study's hull (App. C facets, else LP)?"""
-        from tonguepipe.analysis.hull import in_box, in_hull_lp
+    def inside(self, params, model: str | None = None) -> bool:
+        """Is the parameter point inside the study's hull (App. C facets, else LP)? model: None for
+        parameters set by hand, "network" / "linear" for that model's prediction (its tolerance)."""
+        from tonguepipe.analysis.hull import gauge_lp
 
         from .viewer_files import inside_hull
 
         x = np.asarray(params, dtype=np.float64).reshape(1, -1)
-        if not in_box(self.hull.sample, x, tol=self.box_tolerance)[0]:
+        t = self.hull.tol(model)
+        lo, hi = self.hull_box
+        if np.any(x < t * lo - self.box_tolerance) or np.any(x > t * hi + self.box_tolerance):
             return False
         if self.hull.rows is not None:
-            return bool(inside_hull(self.hull.rows, x)[0])
-        return bool(in_hull_lp(self.hull.sample, x)[0])
+            return bool(inside_hull(self.hull.rows, x, tol=t)[0])
+        return bool(gauge_lp(self.hull.sample, x)[0] <= t)
+
+    @property
+    def hull_box(self) -> tuple[np.ndarray, np.ndarray]:
+        """(lo (k,), hi (k,)): the min/max box of the hull's sample (runs and rest); scaled by t with it."""
+        return self.hull.sample.min(axis=0), self.hull.sample.max(axis=0)
 
 
 def _nets_from_file(path: Path, A: np.ndarray, P: np.ndarray):
@@ -175,7 +197,7 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
     "train" (always train), or a path to a nets.npz. hull: compute the qhull facets (False: LP only).
     """
     from tonguepipe.analysis.commands import load_postures
-    from tonguepipe.analysis.hull import hull_facets
+    from tonguepipe.analysis.hull import gauge_lp, hull_facets
     from tonguepipe.analysis.nets import BACKWARD_HIDDEN, FORWARD_HIDDEN, train_net
     from tonguepipe.analysis.pca import DEFAULT_COMPONENTS, fit_pca
     from tonguepipe.analysis.regression import fit_linear
@@ -218,18 +240,27 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
                 train_net(P, A, BACKWARD_HIDDEN, seed=seed, restarts=restarts))
         notes.append(f"Networks trained for this export (seeds {pair[0].seed} / {pair[1].seed}).")
 
-    rows, hull_note = None, ""
+    from .viewer_files import HULL_TOLERANCE
+
+    lin_f, lin_b = fit_linear(A, P), fit_linear(P, A)
+    sample = np.vstack([P, rest_params[None, :k]])
+    rows, hull_note, tolerance = None, "", {"parameters": HULL_TOLERANCE}
     if hull:
         try:
-            rows = hull_facets(P).viewer_rows()
+            rows = hull_facets(sample).viewer_rows()
         except AnalysisError as exc:
             hull_note = f"no hull facets ({exc}); the range check uses the LP"
             notes.append(hull_note)
+    A0 = np.vstack([A, np.zeros((1, A.shape[1]))])
+    for name, m in (("network", pair[0]), ("linear", lin_f)):
+        Q = m.predict(A0)
+        worst = float((Q @ rows.T).max() if rows is not None else gauge_lp(sample, Q).max())
+        tolerance[name] = max(HULL_TOLERANCE, worst * (1 + 1e-9))
     return ViewerModel(
         study=data.study, basis_study=bdata.study, study_dir=data.folder, controls=list(data.controls),
         n_components=k, node_ids=data.subset.node_ids, faces=data.subset.faces,
         rest=data.rest.reshape(-1, 3), mean=pca.mean, components=pca.components, variances=pca.variances,
         total_variance=pca.total_variance, run_ids=data.run_ids, scores=P, activations=A, postures=data.X, rest_params=rest_params,
-        forward_net=pair[0], backward_net=pair[1], linear_forward=fit_linear(A, P), linear_backward=fit_linear(P, A),
-        hull=Hull(rows=rows, sample=P, note=hull_note), mesh_hash=data.mesh_hash, notes=notes,
+        forward_net=pair[0], backward_net=pair[1], linear_forward=lin_f, linear_backward=lin_b,
+        hull=Hull(rows=rows, sample=sample, note=hull_note, tolerance=tolerance), mesh_hash=data.mesh_hash, notes=notes,
     )

@@ -58,7 +58,10 @@ class ViewerServer(ThreadingHTTPServer):
         if not isinstance(p, list) or len(p) != self.vm.n_components or not all(
                 isinstance(v, int | float) and not isinstance(v, bool) for v in p):
             raise TonguepipeError(f"params: expected a list of {self.vm.n_components} numbers")
-        return {"inside": bool(self.vm.inside(np.array(p, dtype=np.float64)))}
+        model = body.get("model")
+        if model not in (None, "network", "linear"):
+            raise TonguepipeError(f"model: expected network, linear or none, got {model!r}")
+        return {"inside": bool(self.vm.inside(np.array(p, dtype=np.float64), model=model))}
 
     def solve(self, body: dict) -> dict:
         from .fe import solve_posture

@@ -19,7 +19,6 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
-from tonguepipe.export.viewer_files import HULL_TOLERANCE
 from tonguepipe.export.viewer_model import SITE_HULL_BYTES, ViewerModel
 
 #: The built page, package data of tonguepipe.viewer (pyproject.toml), found through importlib.resources.
@@ -80,11 +79,14 @@ def viewer_data(vm: ViewerModel) -> dict:
     span = np.where(hi > lo, hi - lo, 1.0)
     s_lo = np.minimum(lo - SLIDER_MARGIN * span, rest_p)
     s_hi = np.maximum(hi + SLIDER_MARGIN * span, rest_p)
+    box_lo, box_hi = vm.hull_box
+    tolerance = {m: vm.hull.tol(None if m == "parameters" else m) for m in ("parameters", "network", "linear")}
+    common = {"n_facets": vm.hull.n_facets, "tolerance": tolerance, "box_min": _floats(box_lo),
+              "box_max": _floats(box_hi), "n_sample": int(vm.hull.sample.shape[0])}
     if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= SITE_HULL_BYTES:
-        hull = {"method": "facets", "n_facets": vm.hull.n_facets, "rows": _b64(vm.hull.rows, "<f8"),
-                "tolerance": HULL_TOLERANCE}
+        hull = {"method": "facets", "rows": _b64(vm.hull.rows, "<f8"), **common}
     else:
-        hull = {"method": "lp", "n_facets": vm.hull.n_facets, "tolerance": HULL_TOLERANCE, "note": vm.hull.note}
+        hull = {"method": "lp", "note": vm.hull.note, **common}
     return {
         "format": DATA_FORMAT, "version": 1, "tonguepipe": __version__,
         "study": vm.study, "basis": vm.basis_study, "notes": vm.notes,
