@@ -50,6 +50,7 @@ function start() {
     colour: new Float64Array(n),
     inside: null,
     hullText: '',
+    rangeMs: 0,
     serve: null,
     fe: null,
     lastUpdateMs: 0,
@@ -136,28 +137,49 @@ function start() {
   // ------------------------------------------------------------------------------------- range check
   let hullRequest = 0;
   function rangeCheck() {
+    const t0 = performance.now();
+    rangeCheckNow();
+    state.rangeMs = performance.now() - t0;
+  }
+  function rangeCheckNow() {
     const x = state.params;
-    const box = outsideBox(D.param_min, D.param_max, x, D.box_tolerance);
+    // parameters set by hand are tested against the hull with App. C's tolerance; a model's prediction
+    // from activations with that model's (its largest a.x over the study's own runs and the rest)
+    const how = state.mode === 'inverse' ? 'parameters' : state.model;
+    const t = D.hull.tolerance[how];
+    const lo = D.hull.box_min.map((v) => t * v);
+    const hi = D.hull.box_max.map((v) => t * v);
+    const box = outsideBox(lo, hi, x, D.box_tolerance);
     if (box.length) return showRange(false, `outside the sampled range: ${box.map((j) => D.parameters[j]).join(', ')} beyond the min/max box`);
     if (hullRows) {
-      const h = hullCheck(hullRows, k, x, D.hull.tolerance);
-      return showRange(h.inside, h.inside ? `inside the sampled range (hull of ${D.n_runs} runs, ${D.hull.n_facets} facets)` : `outside the sampled range (beyond a hull facet: ${h.worst.toFixed(4)} > ${D.hull.tolerance})`);
+      const h = hullCheck(hullRows, k, x, t);
+      return showRange(h.inside, h.inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, ${D.hull.n_facets} facets, max a\u00b7x ${h.worst.toFixed(4)} \u2264 ${t.toFixed(4)})` : `outside the sampled range (beyond a hull facet: ${h.worst.toFixed(4)} > ${t.toFixed(4)})`);
     }
     if (state.serve && state.serve.hull) {
       const id = ++hullRequest;
       showRange(null, 'checking the hull (LP on the server) ...');
-      fetch('api/hull', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify({ params: Array.from(x) }) })
+      const body = { params: Array.from(x), model: how === 'parameters' ? null : how };
+      fetch('api/hull', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) })
         .then((r) => r.json())
         .then((r) => {
           if (id !== hullRequest) return;
           if (r.error) return showRange(null, `hull check failed: ${r.error}`);
-          showRange(r.inside, r.inside ? `inside the sampled range (hull of ${D.n_runs} runs, LP)` : 'outside the sampled range (hull, LP)');
+          showRange(r.inside, r.inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, LP)` : 'outside the sampled range (hull, LP)');
         })
         .catch((e) => showRange(null, `hull check failed: ${e}`));
       return;
     }
     return showRange(null, `inside the min/max box; the hull test (${D.hull.n_facets || 'too many'} facets) needs \`tonguepipe viewer serve\``);
   }
+
+  function rangeMeaning() {
+    const tol = D.hull.tolerance;
+    const tx = (v) => (v === undefined ? 'LP' : v.toFixed(4));
+    return `Range: the convex hull of the PCA parameters ${D.parameters[0]}\u2013${D.parameters[k - 1]} of the study's ${D.n_runs} runs and the rest posture, `
+      + `as facets a\u00b7x \u2264 t (x in mm, centred on the runs' mean). t = ${tx(tol.parameters)} for parameters set by hand (inverse mode); `
+      + `for a prediction from activations, the model's largest a\u00b7x on the study's own runs and the rest: network t = ${tx(tol.network)}, linear t = ${tx(tol.linear)}.`;
+  }
+  $('#range-meaning').textContent = rangeMeaning();
 
   function showRange(inside, text) {
     state.inside = inside;
@@ -377,6 +399,8 @@ function start() {
       positions: Array.from(state.positions),
       inside: state.inside,
       rangeText: state.hullText,
+      rangeMeaning: $('#range-meaning').textContent,
+      rangeMs: state.rangeMs,
       serve: !!state.serve,
       fe: state.fe && { max: state.fe.max, rms: state.fe.rms, positions: Array.from(state.fe.positions), source: state.fe.info.source, reused: !!state.fe.info.reused, seconds: state.fe.info.seconds, runId: state.fe.info.run_id },
       lastUpdateMs: state.lastUpdateMs,
