@@ -14,7 +14,6 @@ import pytest
 from _browser import launch, open_viewer, sync_playwright
 from _viewer_study import viewer_model
 
-from tonguepipe.export.viewer_model import Hull
 from tonguepipe.viewer.server import make_server
 from tonguepipe.viewer.site import build_site
 
@@ -183,7 +182,7 @@ def test_views_and_screenshot(fresh, tmp_path):
 @pytest.fixture(scope="module")
 def server(vm, tmp_path_factory):
     """`viewer serve` on a free port, for a model whose hull the page must ask the server about (LP)."""
-    lp = dataclasses.replace(vm, hull=Hull(rows=None, sample=vm.scores))
+    lp = dataclasses.replace(vm, hull=dataclasses.replace(vm.hull, rows=None))
     site = build_site(lp, tmp_path_factory.mktemp("served"))
     srv = make_server(lp, site.folder, port=0)
     t = threading.Thread(target=srv.serve_forever, daemon=True)
