@@ -111,7 +111,7 @@ class Demo:
 
     @cached_property
     def hull_facets(self) -> int:
-        """Facets of the convex hull of the parameters (what the viewer ships, tonguepipe.export.viewer_model)."""
+        """Facets of the convex hull of the runs' parameters (the viewer ships it with the rest posture added)."""
         from tonguepipe.analysis.hull import hull_facets
 
         return int(hull_facets(self.scores).viewer_rows().shape[0])
@@ -257,7 +257,7 @@ QUOTES: list[Quote] = [
     Quote("docs/export.md", "the demo's SL run: largest von Mises stress", r"a few elements reach {n} MPa",
           lambda d: [d.sl_von_mises_max], tol=0.01),
     # ------------------------------------------------------------------------------------- docs/viewer.md
-    Quote("docs/viewer.md", "the demo's hull facets", r"the demo's D1 has {n}\)", lambda d: [d.hull_facets]),
+    Quote("docs/viewer.md", "the demo's hull facets", r"the demo's D1 runs alone has {n}\)", lambda d: [d.hull_facets]),
 ]
 
 
