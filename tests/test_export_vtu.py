@@ -44,12 +44,19 @@ def test_study_run_plot_keeps_each_runs_plot_file(plotted_study):
         assert x.compression == 1 and [d["name"] for d in x.domains()] == ["SL", "TV", "VR", "GG", "mucosa"]
 
 
-def test_export_vtu_matches_the_solvers_plot_file(plotted_study, tmp_path):
+@pytest.fixture(scope="module")
+def exported(plotted_study, tmp_path_factory):
+    """The study exported once by `tonguepipe export vtu`: (study folder, output folder)."""
     folder, env = plotted_study
-    out = tmp_path / "vtu"
+    out = tmp_path_factory.mktemp("export") / "vtu"
     r = subprocess.run([sys.executable, "-m", "tonguepipe", "export", "vtu", "p", "--out", str(out)], env=env,
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
+    return folder, out
+
+
+def test_export_vtu_matches_the_solvers_plot_file(exported):
+    folder, out = exported
     sets = read_pvd(out / "p.pvd")
     assert [t for t, _ in sets] == [0.0, 1.0]
     for (_, path), levels in zip(sets, ROWS, strict=True):
@@ -82,15 +89,11 @@ def _deck_fibres(deck) -> dict[str, np.ndarray]:
     return out
 
 
-def test_export_vtu_carries_strain_fibres_muscle_names_and_labelled_steps(plotted_study, tmp_path):
+def test_export_vtu_carries_strain_fibres_muscle_names_and_labelled_steps(exported):
     """Read back by meshio: E = ½(FᵀF − I) and F·a0/|F·a0| with F from the file's own points and displacement
     (tet4: F = dx·dX⁻¹), a0 = the deck's fibres, zero fibres and NaN stretch in the mucosa, the muscle-name
     table; the .pvd labels each step by design row, run id and activations."""
-    folder, env = plotted_study
-    out = tmp_path / "vtu"
-    r = subprocess.run([sys.executable, "-m", "tonguepipe", "export", "vtu", "p", "--out", str(out)], env=env,
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
+    folder, out = exported
     sets = read_pvd(out / "p.pvd")
     labels = read_pvd_labels(out / "p.pvd")
     assert labels == [f"row 0, run {sets[0][1].stem}: SL 0.35 MPa", f"row 1, run {sets[1][1].stem}: GG 0.2, TV 0.1 MPa"]

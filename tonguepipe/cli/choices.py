@@ -35,6 +35,18 @@ class Strategy(StrEnum):
     family = "family"
 
 
+def chosen_strategy(strategy: Strategy | None, backend: Backend, default: str | None = None) -> str:
+    """The strategy a command runs with: the one given, else ``default`` (a study's own) on the bundled
+    solver, else tonguepipe.backends.family's default for the backend (FEBio has only its own path)."""
+    from tonguepipe.backends.family import default_strategy
+
+    if strategy is not None:
+        return strategy.value
+    if default is not None and backend == Backend.bundled:
+        return default
+    return default_strategy(backend.value)
+
+
 #: --strategy's help (study create, study run, validate mesh, reproduce run)
 STRATEGY_HELP = ("how the bundled solver solves the runs: exact (FEBio's path, every run on its own), fast "
                  "(the solver's fast strategy, each run on its own), family (runs solved together: each one "

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import typer
 
-from .choices import STRATEGY_HELP, Backend, Strategy
+from .choices import STRATEGY_HELP, Backend, Strategy, chosen_strategy
 
 app = typer.Typer(help="Reproduce the dissertation's studies on the mesh selected by `validate mesh`, and report.",
                   no_args_is_help=True)
@@ -64,7 +64,7 @@ def run_cmd(
 
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
                       skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
-                      strategy=_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
+                      strategy=chosen_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -117,9 +117,3 @@ def report_cmd(
     state["analyses"] = run_analyses(ctx, typer.echo)
     md, html = write_report(ctx, state)
     typer.echo(f"written: {md}, {html}")
-
-
-def _strategy(strategy: Strategy | None, backend: Backend) -> str:
-    from tonguepipe.backends.family import default_strategy
-
-    return strategy.value if strategy is not None else default_strategy(backend.value)

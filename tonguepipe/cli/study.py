@@ -14,6 +14,7 @@ from .choices import (
     Design,
     Strategy,
     Target,
+    chosen_strategy,
     complete_scheme,
     scheme_value,
 )
@@ -302,7 +303,7 @@ def run(
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   scheduler=scheduler, cluster=None if cluster is None else cluster.value)
     st = load_study(name)
-    strat = strategy.value if strategy is not None else (st.strategy if backend == Backend.bundled else "exact")
+    strat = chosen_strategy(strategy, backend, default=st.strategy)
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   strategy=strat)
     run_ids = read_run_list(runs_from, st) if runs_from is not None else None

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import typer
 
-from .choices import STRATEGY_HELP, Backend, Strategy
+from .choices import STRATEGY_HELP, Backend, Strategy, chosen_strategy
 
 app = typer.Typer(help="The dissertation's validation criteria: the §4.8 mesh series, the §4.6 laminae count.",
                   no_args_is_help=True)
@@ -70,7 +70,7 @@ def mesh_cmd(
     from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
 
     result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
-                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=_strategy(strategy, backend),
+                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=chosen_strategy(strategy, backend),
                                  timeout=timeout, threads=threads, run=run, say=typer.echo)
     typer.echo(format_markdown(result))
     typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png")
@@ -98,9 +98,3 @@ def laminae_cmd(
     target = out or series
     if target is not None:
         typer.echo(f"written: {write_laminae(rows, target)}")
-
-
-def _strategy(strategy: Strategy | None, backend: Backend) -> str:
-    from tonguepipe.backends.family import default_strategy
-
-    return strategy.value if strategy is not None else default_strategy(backend.value)

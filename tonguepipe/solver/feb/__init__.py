@@ -35,10 +35,15 @@ def read_feb(path: str | os.PathLike) -> FEModel:
         p = Path(str(p) + ".feb")   # FEBio adds .feb when it is missing
     if not p.is_file():
         raise FebInputError(f"{path}: input file not found")
+    return read_with(Reader(p))
+
+
+def read_with(reader: Reader) -> FEModel:
+    """``reader.read()``, with a malformed deck that slipped past the checks still an input error (never a
+    traceback)."""
     try:
-        return Reader(p).read()
+        return reader.read()
     except FebInputError:
         raise
     except (ValueError, TypeError, KeyError, IndexError, OverflowError, RecursionError, MemoryError) as exc:
-        # a malformed deck that slipped past the checks must still be an input error, never a traceback
-        raise FebInputError(f"{p}: unreadable deck ({type(exc).__name__}: {exc})") from None
+        raise FebInputError(f"{reader.path}: unreadable deck ({type(exc).__name__}: {exc})") from None

@@ -85,7 +85,7 @@ class DeckMemo:
         self.misses = 0
 
     def read(self, path: str | os.PathLike) -> FEModel:
-        from . import read_feb
+        from . import read_feb, read_with
 
         p = Path(path)
         if not p.is_file():
@@ -101,12 +101,7 @@ class DeckMemo:
             return model
         self.misses += 1
         reader = Reader(p)
-        try:
-            model = reader.read()
-        except FebInputError:
-            raise
-        except (ValueError, TypeError, KeyError, IndexError, OverflowError, RecursionError, MemoryError) as exc:
-            raise FebInputError(f"{p}: unreadable deck ({type(exc).__name__}: {exc})") from None
+        model = read_with(reader)
         if key is not None and set(reader.ctx.cache) == set(first_level):   # no from= chains
             files = {f: file_digest(f) for f in reader.ctx.cache}
             refs = [(n, f"{c.path}:{getattr(el, 'sourceline', '?')}") for c, el, n in reader.curve_refs]
