@@ -21,7 +21,7 @@ ANTI = [f"{m}_{s}" for m in SYMMETRIC for s in ("L", "R")]
 @pytest.mark.parametrize(
     "name, controls, n",
     [("D1", SYM, 127), ("D2", SYM, 2186), ("test", SYM, 100), ("single", SYM, 7), ("single", ANTI, 21),
-     ("hydrostat", SYM, 4), ("abd-el-malek", ANTI, 3), ("styloglossus", SYM, 6), ("meshval", SYM, 2),
+     ("hydrostat", SYM, 4), ("abd-el-malek", ANTI, 3), ("styloglossus", SYM, 6), ("meshval", SYM, 4),
      ("D4", ANTI, 127), ("D5", ANTI, 2186)],
 )
 def test_named_designs_have_the_run_counts_of_spec_table_6(name, controls, n):

@@ -85,16 +85,23 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
         assert 0.5 < d["j_min"] <= 1.0 <= d["j_max"] < 1.5 and abs(d["volume_change"]) < 0.01
         # SL shortens its layer: the front-most node moves back, and half activation moves it less
         assert r["full"]["tip_u"][1] < r["half"]["tip_u"][1] < 0
+    # IL and SG alone beside §4.8's SL runs: measured against the finest mesh, with the density each needs,
+    # and each mesh's solver time and the workers' memory
+    for m in ("IL", "SG"):
+        assert fine[m]["status"] == "ok" and fine[m]["within_tolerance"]
+        assert result["muscles"][m]["needs_nodes"] in [r["nodes"] for r in rows]
+    assert all(r["solver_wall_s"] > 0 and r["peak_rss_mb"] > 50 for r in rows)
+    assert "IL needs:" in (root / "out" / "meshval.md").read_text()
     for name in ("meshval.md", "meshval.csv", "meshval-sl-volume.png", "meshval-tip-displacement.png",
                  "meshval-tip-stress.png", "meshval-box-volume.png"):
         assert (root / "out" / name).stat().st_size > 0, name
     capsys.readouterr()
     assert cli.main(args) == 0  # everything is reused: no solve runs again
-    assert "0 ok, 0 failed, 2 reused" in capsys.readouterr().out
+    assert "0 ok, 0 failed, 4 reused" in capsys.readouterr().out
     (root / "out" / "models" / "fine" / "mesh.npz").unlink()  # a model from before mesh.npz existed
     assert cli.main(args) == 0  # the model is rebuilt, the same model.feb comes back: the runs are reused
     assert (root / "out" / "models" / "fine" / "mesh.npz").is_file()
-    assert capsys.readouterr().out.count("0 ok, 0 failed, 2 reused") == 2
+    assert capsys.readouterr().out.count("0 ok, 0 failed, 4 reused") == 2
 
 
 def test_validate_mesh_strategy_reaches_the_solver(tiny_series):
@@ -103,7 +110,7 @@ def test_validate_mesh_strategy_reaches_the_solver(tiny_series):
     assert cli.main(["validate", "mesh", "--anatomy", str(root / "anatomy"), "--out", str(out), "--meshes",
                      f"{root / 'coarse'},{root / 'fine'}", "--tip-box", "12,18,44,10", "--strategy", "fast"]) == 0
     done = sorted((out / "studies").glob("*/runs/*/done.json"))
-    assert len(done) == 4 and {json.loads(p.read_text())["path"] for p in done} == {"fast"}
+    assert len(done) == 8 and {json.loads(p.read_text())["path"] for p in done} == {"fast"}
     rows = json.loads((out / "meshval.json").read_text())["rows"]
     assert [(r["full"]["solve_path"], r["half"]["solve_path"]) for r in rows] == [("fast", "fast")] * 2
 

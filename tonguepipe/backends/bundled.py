@@ -161,6 +161,10 @@ class BundledBackend:
             detail["fallback_reason"] = res.fallback_reason or detail.get("correction_failed", "")
         elif strategy == "family" and "start" in detail:
             path = "fast"      # nothing to continue from (or a bone shift): the per-run fast strategy ran
+        # the worker's peak memory so far (it only grows over a worker's runs): what a mesh density costs
+        from tonguepipe.mesh.series import peak_rss_mb
+
+        detail["peak_rss_mb"] = round(peak_rss_mb(), 1)
         counters = tuple(int(getattr(res, k, 0) or 0) for k in
                          ("time_steps", "iterations", "rhs_evaluations", "reformations"))
         return SolverRun(log=log, returncode=0 if res.ok else 1, wall_time=time.perf_counter() - t0,

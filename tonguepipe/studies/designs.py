@@ -323,8 +323,10 @@ def _styloglossus(controls, **_):
 
 
 def _meshval(controls, **_):
-    """Mesh validation: SL at 0.35 and at 0.175 MPa (one study per mesh of the series)."""
-    combos = [("SL 0.35", _both(controls, ("SL",), FULL)), ("SL 0.175", _both(controls, ("SL",), HALF))]
+    """Mesh validation: SL at 0.35 and at 0.175 MPa (§4.8's two runs), and IL and SG alone at 0.35 MPa, whose
+    tip results also move with the mesh (one study per mesh of the series)."""
+    combos = [("SL 0.35", _both(controls, ("SL",), FULL)), ("SL 0.175", _both(controls, ("SL",), HALF)),
+              ("IL 0.35", _both(controls, ("IL",), FULL)), ("SG 0.35", _both(controls, ("SG",), FULL))]
     return _combos("meshval", controls, combos)
 
 

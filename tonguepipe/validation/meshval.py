@@ -57,7 +57,11 @@ DISSERTATION_MESHES = (
 DISSERTATION_SELECTED_NODES = 46490
 #: The default series: the dissertation's densities from 1k to 180k nodes (Table 4.3).
 DEFAULT_TARGETS = (1000, 2600, 15000, 29000, 46000, 106000, 180000)
-LEVELS = {"full": "SL 0.35", "half": "SL 0.175"}  # the meshval design's labels
+LEVELS = {"full": "SL 0.35", "half": "SL 0.175"}  # the meshval design's labels: §4.8's selection runs
+#: Single muscles beside SL whose tip results also move with the mesh: measured against the finest mesh at
+#: SL's full-activation tolerance and reported with the density each needs; not part of §4.8's selection.
+#: A meshval study made before they were added has no such runs (their entries say so).
+MUSCLES = {"IL": "IL 0.35", "SG": "SG 0.35"}
 RESULT_FILE = "meshval.json"
 KEY_FILE = "key.json"
 
@@ -173,10 +177,13 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
         row["box_elements"] = int(box.sum())
         row["box_volume_mm3"] = float(criteria.tet_volumes(points, tets)[box].sum())
         row["fixed_nodes"] = int(fixed.size)
-        for level, label in LEVELS.items():
+        for level, label in {**LEVELS, **MUSCLES}.items():
             try:
                 k = st.labels.index(label)
             except ValueError:
+                if level in MUSCLES:   # a meshval study from before the single muscles were added
+                    row[level] = {"status": "not in this study"}
+                    continue
                 raise ValidationError(f"{study_dir}: no run labelled {label!r} (not a meshval study)") from None
             if not r.ok[k]:
                 row[level] = {"status": f"failed: {r.message[k]}"}
@@ -189,8 +196,23 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
             entry["diagnostics"] = {name: r.diagnostics[name][k].item() for name, _, _ in DIAGNOSTICS}
             entry["solver_wall_s"] = float(r.wall_time[k])
             entry["solve_path"] = str(r.solve_path[k]) or None  # exact, fast, ..., fixed-step (None: older store)
+            entry["peak_rss_mb"] = _run_peak_rss_mb(st, str(r.run_id[k]))
             row[level] = entry
+    row["solver_wall_s"] = sum(e.get("solver_wall_s", 0.0) for e in row.values() if isinstance(e, dict))
+    peaks = [e["peak_rss_mb"] for e in row.values() if isinstance(e, dict) and e.get("peak_rss_mb")]
+    row["peak_rss_mb"] = max(peaks) if peaks else None
     return row
+
+
+def _run_peak_rss_mb(study, run_id: str) -> float | None:
+    """The solving worker's peak memory (MiB) at the end of a run, from its done.json (bundled backend only;
+    None when the run did not record it)."""
+    done = study.run(run_id).read_done() or {}
+    for attempt in reversed(done.get("attempts") or []):
+        peak = (attempt.get("solve") or {}).get("peak_rss_mb") if isinstance(attempt, dict) else None
+        if isinstance(peak, int | float):
+            return float(peak)
+    return None
 
 
 # ------------------------------------------------------------------------------------------ the series
@@ -300,6 +322,7 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
         for r, f, d in zip(done, flags, u - ref, strict=True):
             r[level]["within_tolerance"] = bool(f)
             r[level]["tip_u_minus_finest"] = [float(v) for v in d]
+    result["muscles"] = _muscle_densities(done, nodes, finest)
     chosen = done[criteria.select_mesh(nodes, ok_by_level)]
     for r in rows:
         r["selected"] = r is chosen
@@ -307,6 +330,28 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
                           "elements": chosen["elements"]}
     result["finest"] = {"folder": finest["folder"], "nodes": finest["nodes"]}
     return result
+
+
+def _muscle_densities(done: list[dict], nodes: np.ndarray, finest: dict) -> dict:
+    """For each of :data:`MUSCLES`: every mesh's tip displacement against the finest mesh's, at SL's
+    full-activation tolerance, and the coarsest mesh from which on every finer one is within it (the
+    density that muscle needs; §4.8's rule, applied to it alone). Meshes without that run are left out."""
+    out = {}
+    for m in MUSCLES:
+        have = [i for i, r in enumerate(done) if r.get(m, {}).get("status") == "ok"]
+        if len(have) < 2 or finest.get(m, {}).get("status") != "ok":
+            out[m] = {"needs_nodes": None, "meshes": len(have)}
+            continue
+        u = np.array([done[i][m]["tip_u"] for i in have])
+        ref = np.array(finest[m]["tip_u"])
+        flags = criteria.within_tolerance(u, ref, criteria.TOLERANCES["full"])
+        for i, f, d in zip(have, flags, u - ref, strict=True):
+            done[i][m]["within_tolerance"] = bool(f)
+            done[i][m]["tip_u_minus_finest"] = [float(v) for v in d]
+        pick = criteria.select_mesh(nodes[have], {m: flags})
+        out[m] = {"needs_nodes": int(nodes[have][pick]), "meshes": len(have),
+                  "finest_nodes": int(finest["nodes"])}
+    return out
 
 
 # ------------------------------------------------------------------------------------------ output
@@ -366,7 +411,40 @@ def format_markdown(result: dict) -> str:
         "Selected (the coarsest mesh from which on every finer mesh is within both): "
         + (f"{sel['nodes']} nodes ({sel['folder']})" if sel else "none yet (fewer than two meshes finished)"),
     ]
+    lines += ["", *format_muscles_markdown(result)]
     return "\n".join(lines) + "\n"
+
+
+def format_muscles_markdown(result: dict) -> list[str]:
+    """The second table: IL and SG alone (tip displacement, within SL's full tolerance of the finest mesh),
+    and each mesh's solver time and memory; then the density each muscle needs."""
+    names = list(MUSCLES)
+    head = ["nodes", *(f"{m} u{c}" for m in names for c in "xyz"), *(f"{m} within tol" for m in names),
+            "solver s (all runs)", "peak RSS MB", "paths"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in result["rows"]:
+        if "nodes" not in r:
+            continue
+        cells = [f"{r['nodes']}"]
+        for m in names:
+            e = r.get(m, {})
+            cells += [f"{e['tip_u'][k]:+.3f}" for k in range(3)] if "tip_u" in e else [e.get("status", ""), "", ""]
+        for m in names:
+            t = r.get(m, {}).get("within_tolerance")
+            cells.append("" if t is None else ("yes" if t else "no"))
+        paths = sorted({e.get("solve_path") or "" for e in r.values() if isinstance(e, dict) and "tip_u" in e} - {""})
+        cells += [f"{r.get('solver_wall_s', 0.0):.0f}",
+                  "" if not r.get("peak_rss_mb") else f"{r['peak_rss_mb']:.0f}", "/".join(paths)]
+        lines.append("| " + " | ".join(cells) + " |")
+    lines.append("")
+    lines.append("IL and SG alone at 0.35 MPa, against the finest mesh at SL's full-activation tolerance (not part of "
+                 "the selection). Peak RSS: the solving worker's, at the end of its runs on that mesh (it only "
+                 "grows over a worker's runs).")
+    for m, d in (result.get("muscles") or {}).items():
+        need = d.get("needs_nodes")
+        lines.append(f"{m} needs: " + (f"{need} nodes (from there on every finer mesh is within tolerance)"
+                                       if need else f"not known yet ({d.get('meshes', 0)} meshes with its run)"))
+    return lines
 
 
 def format_csv(result: dict) -> str:
