@@ -266,3 +266,19 @@ def test_subset_bad_input():
         surface_subset(np.zeros((4, 3)), np.zeros((0, 4)))
     with pytest.raises(AnalysisError, match="outside"):
         decimate_surface(np.zeros((3, 3)), np.array([[0, 1, 5]]))
+
+
+def test_adjusted_r2_counts_only_the_controls_that_vary():
+    """D4/D5 (§6.3): 14 sided controls with the right side always silent: p is the 7 that vary, not 14."""
+    from tonguepipe.analysis.regression import n_varying
+
+    rng = np.random.default_rng(2)
+    A7 = rng.uniform(0, 0.35, size=(40, 7))
+    P = A7 @ rng.normal(size=(7, 3)) + rng.normal(scale=0.05, size=(40, 3))
+    A14 = np.zeros((40, 14))
+    A14[:, 0::2] = A7  # left side active, right side silent
+    half, sided = regress_both(A7, P), regress_both(A14, P)
+    assert n_varying(A14) == 7 and fit_linear(A14, P).n_predictors == 7
+    np.testing.assert_allclose(sided.r2_forward["fit"], half.r2_forward["fit"], rtol=1e-12)
+    r2 = 1 - ((P - half.forward.predict(A7)) ** 2).sum(0) / ((P - P.mean(0)) ** 2).sum(0)
+    np.testing.assert_allclose(sided.r2_forward["fit"], 1 - (1 - r2) * 39 / (40 - 7 - 1), rtol=1e-12)

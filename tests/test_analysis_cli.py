@@ -108,6 +108,19 @@ def test_regress_adjusted_r2_follows_the_formula_on_the_test_set(studies):
     assert np.allclose(r["forward"]["test"], hand)
 
 
+def test_regress_on_a_hemiplegic_study_counts_the_left_controls_only(studies):
+    """D5-like (8 sided controls, the right side silent): adjusted r² with p = 4, the controls that vary."""
+    from tonguepipe.analysis.pca import fit_pca
+    from tonguepipe.analysis.regression import regress_both
+
+    r = commands.regress(studies["D5"], n_components=4, figures=False)
+    data = postures.load_postures(studies["D5"])
+    P = fit_pca(data.X).scores(data.X, 4)
+    left = regress_both(data.activations[:, 0::2], P)
+    np.testing.assert_allclose(r["forward"]["D5"], left.r2_forward["fit"], rtol=1e-9)
+    assert "p = the predictors that vary in D5 (4 controls, 4 parameters)" in open(f"{r['out']}/regress_forward.md").read()
+
+
 def test_nets_command(studies):
     r = commands.nets(studies["D2"], test=studies["test"], n_components=7, seed=1, restarts=1, max_iter=600,
                       figures=False)
@@ -233,7 +246,9 @@ def test_bad_input_gives_one_line_errors(studies, capsys, tmp_path):
     assert err.startswith("error: other: its mesh") and err.count("\n") == 1
     assert main(["analyse", "pca", studies["tiny"], "--no-figures"]) != 0
     assert "too few for 7 components" in capsys.readouterr().err
-    assert main(["analyse", "regress", studies["tiny"], "-k", "3", "--no-figures"]) != 0
+    # tiny = the first 5 runs of D1: GG is never active in them, so 3 controls vary (p = 3 forward); with 4
+    # parameters the backward model has p = 4 and 5 runs are too few
+    assert main(["analyse", "regress", studies["tiny"], "-k", "4", "--no-figures"]) != 0
     assert "5 runs for 4 predictors, need at least 6" in capsys.readouterr().err
     assert main(["analyse", "pca", str(tmp_path / "nowhere")]) != 0
     assert "no results store" in capsys.readouterr().err

@@ -10,7 +10,7 @@ import pytest
 from test_study_devmodel import DEV_CONTROLS, dev_model, levels_csv
 
 from tonguepipe.cli import main
-from tonguepipe.errors import StudyError
+from tonguepipe.errors import AnalysisError, StudyError
 from tonguepipe.studies import create_study, d3_from_patterns, load_study, make_design
 from tonguepipe.studies.designs import SYMMETRIC, split_side
 
@@ -187,3 +187,33 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     rows = {tuple(r) for r in d1.levels}
     left = [ANTI.index(f"{m}_L") for m in SYMMETRIC]
     assert all(tuple(r[left]) in rows for r in d3.levels[:196])
+
+
+def test_d3_from_a_d2_store_takes_its_extremes_in_p1_as_table_5_7_and_reproduce_do(tmp_path, capsys):
+    """`study create D3 --from-study D2` (issue 25 item 5): D2's extremes in D1's basis P1, not in D2's own P2;
+    the same patterns as `--basis D1` and as reproduce's D3 (one rule: analysis.extremes.d3_patterns)."""
+    from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+
+    from tonguepipe.analysis.extremes import extreme_patterns
+    from tonguepipe.reproduce.derived import d3_csv
+
+    points, tets = box_mesh()
+    modes = mode_fields(points, 14, seed=3)
+    d2 = make_study(tmp_path / "d2", factorial([0, 0.175, 0.35], 7), points, tets, modes, controls=SYM, quad=4.0)
+    d1 = make_study(tmp_path / "d1", factorial([0, 0.35], 7), points, tets, modes, controls=SYM, quad=4.0)
+    in_p1 = np.array([a for _, _, a in extreme_patterns(d2, basis=d1)])
+    in_p2 = np.array([a for _, _, a in extreme_patterns(d2)])
+    assert not np.allclose(in_p1, in_p2)  # the two bases give other extremes here, so the test can tell
+    from tonguepipe.cli.study import _extreme_patterns
+
+    P, tags, notes = _extreme_patterns(d2)  # no --basis: D2's own runs at D1's levels
+    np.testing.assert_allclose(P, in_p1)
+    assert tags[0] == "p1 min" and notes["basis"] == "d2's runs at D1's levels (127 runs)"
+    np.testing.assert_allclose(_extreme_patterns(d2, d1)[0], in_p1)
+    text, info = d3_csv(ANTI, {"d1": d1, "d2": d2})
+    np.testing.assert_allclose([info["patterns"][t] for t in tags], in_p1)
+    d3 = make_design("D3", ANTI, patterns=(P, tags, notes))
+    assert d3.notes == notes and d3.n_runs == 224
+    with pytest.raises(AnalysisError, match="give the D1 study"):  # no D1 levels inside: say what to give
+        _extreme_patterns(make_study(tmp_path / "t", np.random.default_rng(0).uniform(0.01, 0.3, (20, 7)),
+                                     points, tets, modes, controls=SYM))

@@ -21,7 +21,7 @@ from . import hull as hull_mod
 from . import plots
 from .pca import DEFAULT_COMPONENTS, PCABasis, align_signs, parameter_ranges, project
 from .postures import Postures, basis_of, load_postures, study_and_basis
-from .regression import adjusted_r2, fit_linear, new_patterns, regress_both, scale_to_unit
+from .regression import adjusted_r2, fit_linear, n_varying, new_patterns, regress_both, scale_to_unit
 from .tables import atomic_write_text, write_table
 
 log = logging.getLogger(__name__)
@@ -193,7 +193,9 @@ def regress(study_dir, *, against=None, test=None, basis=None, compare=None,
     params = _params(n_components)
     fwd_rows = [[p] + [rep.r2_forward[s][j] for s in set_names] for j, p in enumerate(params)]
     bwd_rows = [[c] + [rep.r2_backward[s][j] for s in set_names] for j, c in enumerate(data.controls)]
-    note = " ".join(notes) + " Adjusted r² = 1 − (1 − r²)(n − 1)/(n − p − 1) on each set, r² about that set's mean."
+    note = " ".join(notes) + (" Adjusted r² = 1 − (1 − r²)(n − 1)/(n − p − 1) on each set, r² about that set's mean;"
+                             f" p = the predictors that vary in {data.study} ({rep.forward.n_predictors} controls,"
+                             f" {rep.backward.n_predictors} parameters).")
     write_table(out_dir / "regress_forward", ["parameter"] + set_names, fwd_rows,
                 title=f"Adjusted r², linear regression of parameters on activations (fit: {data.study})", note=note)
     write_table(out_dir / "regress_backward", ["control"] + set_names, bwd_rows,
@@ -276,8 +278,10 @@ def nets(study_dir, *, test=None, basis=None, n_components: int = DEFAULT_COMPON
     bwd = train_net(P, data.activations, BACKWARD_HIDDEN, seed=seed, restarts=restarts, max_iter=max_iter)
     params = _params(n_components)
     names = list(all_sets)
-    r2f = {s: adjusted_r2(Pp, fwd.predict(A), A.shape[1]) for s, (A, Pp) in all_sets.items()}
-    r2b = {s: adjusted_r2(A, bwd.predict(Pp), Pp.shape[1]) for s, (A, Pp) in all_sets.items()}
+    # p of adjusted r²: the inputs that vary in the fitting set (a silent control adds nothing; regression.py)
+    p_fwd, p_bwd = n_varying(data.activations), n_varying(P)
+    r2f = {s: adjusted_r2(Pp, fwd.predict(A), p_fwd) for s, (A, Pp) in all_sets.items()}
+    r2b = {s: adjusted_r2(A, bwd.predict(Pp), p_bwd) for s, (A, Pp) in all_sets.items()}
     note = (" ".join(notes) + " Hidden layers tanh, output layer linear (scikit-learn); early stopping on a"
             f" random 15 % of {data.study}; best of {restarts} seeds from {seed} by validation score: seeds"
             f" {fwd.seed} / {bwd.seed}, {fwd.n_iter} / {bwd.n_iter} epochs.")

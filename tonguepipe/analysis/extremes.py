@@ -1,17 +1,20 @@
 """Extreme postures and range comparisons (dissertation Table 5.7, Figs. 6.35 and 6.61).
 
-- The activation patterns at each parameter's minimum and maximum (Table 5.7) feed design D3.
+- The activation patterns at each parameter's minimum and maximum (Table 5.7) feed design D3:
+  :func:`d3_patterns` is the one rule, used by `study create D3 --from-study` and by `reproduce`.
 - Single-muscle ranges as a fraction of the full design's (§6.1.3: "34 %-62 %").
 - Intrinsic-only (TV VR SL IL) against extrinsic-only (GG HG SG) ranges (§6.2.4).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import re
 
 import numpy as np
 
 from tonguepipe.errors import AnalysisError
+from tonguepipe.model import FULL_ACTIVATION_MPA
 
 INTRINSIC = ("TV", "VR", "SL", "IL")
 EXTRINSIC = ("GG", "HG", "SG")
@@ -43,6 +46,38 @@ def extreme_patterns(results, n_components: int = 7, *, basis=None) -> list[tupl
     data, pca_basis, _ = study_and_basis(results, basis, n_components)
     S = pca_basis.scores(data.X, n_components)
     return [(p, side, data.activations[i].copy()) for p, side, i in extreme_rows(S)]
+
+
+#: D1's levels (A1 = {0, full}^7, §5.1): the runs of a D2 store at these levels are D1 (A1 ⊂ A2).
+D1_LEVELS = (0.0, FULL_ACTIVATION_MPA)
+
+
+def d3_patterns(d2, basis=None, n_components: int = 7) -> tuple[np.ndarray, list[str], dict]:
+    """D3's 14 patterns by Table 5.7's rule: the runs of D2 at each parameter's min and max *in P1*, the PCA
+    basis of D1 (§5.5 builds D3 from "the extreme values of D2 in P1", not from D2's own basis P2).
+
+    d2: the D2 study (name, folder, results.h5 or Results). basis: the D1 study whose PCA is P1; None
+    takes P1 from the runs of D2 at D1's levels (every activation 0 or full: D1's patterns, A1 ⊂ A2).
+    Returns (patterns (14, n_controls) MPa, tags "p1 min" ..., notes {"patterns_from", "basis"}).
+    """
+    from .postures import basis_of, load_postures
+
+    data = load_postures(d2)
+    if basis is None:
+        a1 = np.all(np.isclose(data.activations[..., None], D1_LEVELS, atol=1e-9).any(axis=-1), axis=1)
+        name = f"{data.study}'s runs at D1's levels"
+        if a1.sum() < n_components + 1:
+            raise AnalysisError(f"{data.study}: {int(a1.sum())} of its ok runs have D1's levels (0, "
+                                f"{FULL_ACTIVATION_MPA:g} MPa), too few for P1; give the D1 study (--basis D1NAME)")
+        sub = dataclasses.replace(data, study=name, X=data.X[a1], activations=data.activations[a1],
+                                  run_ids=data.run_ids[a1])
+        pbasis, label = basis_of(sub, n_components), f"{name} ({int(a1.sum())} runs)"
+    else:
+        bdata = load_postures(basis, subset=data.subset, mesh_hash=data.mesh_hash)
+        pbasis, label = basis_of(bdata, n_components), f"{bdata.study} ({bdata.n_ok} runs)"
+    rows = extreme_rows(pbasis.scores(data.X, n_components))
+    P = np.array([data.activations[i] for _, _, i in rows])
+    return P, [f"{p} {side}" for p, side, _ in rows], {"patterns_from": data.study, "basis": label}
 
 
 def range_fraction(sub_scores: np.ndarray, full_scores: np.ndarray) -> np.ndarray:

@@ -7,7 +7,9 @@ Adjusted r² on any set (the fitting set, D2 − D1, the random test set) is, pe
     r² = 1 − SS_res / SS_tot,   adj r² = 1 − (1 − r²) · (n − 1) / (n − p − 1)
 
 with SS_res the squared prediction errors on that set, SS_tot the squared deviations from *that set's*
-mean, n the set's row count and p the number of predictors (not counting the intercept). The
+mean, n the set's row count and p the number of predictors that vary in the fitting set (not counting
+the intercept): a control that is always zero, as the silent right side of the hemiplegic D4/D5 (§6.3)
+is, adds nothing to the model and is not counted (the model's fit is the same with or without it). The
 dissertation does not write the formula down (§5.3 "Adjusted r² values are reported for each dependent
 variable"); this is the textbook definition applied to each set. On a non-fitting set it can fall
 below zero, as the dissertation's Table 5.6 does (−0.1711), which a squared correlation could not.
@@ -28,10 +30,12 @@ class LinearModel:
 
     coef: np.ndarray
     intercept: np.ndarray
+    n_varying: int | None = None  # predictors that vary in the fitting set (None: all of them)
 
     @property
     def n_predictors(self) -> int:
-        return int(self.coef.shape[0])
+        """The p of adjusted r²: the predictors that varied in the fitting set."""
+        return int(self.coef.shape[0]) if self.n_varying is None else int(self.n_varying)
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         """(n, p) -> (n, q)."""
@@ -50,20 +54,28 @@ def _as_2d(a: np.ndarray, name: str) -> np.ndarray:
     return a
 
 
+def n_varying(X: np.ndarray) -> int:
+    """The columns of X (n, p) that are not constant: the predictors an adjusted r² counts."""
+    X = _as_2d(X, "predictors")
+    return int((np.ptp(X, axis=0) > 0).sum()) if X.shape[0] else 0
+
+
 def fit_linear(X: np.ndarray, Y: np.ndarray) -> LinearModel:
     """Least squares with intercept. X: (n, p) predictors; Y: (n, q) outputs.
 
-    Needs n > p + 1 rows so that adjusted r² is defined on the fitting set.
+    Needs n > p + 1 rows (p: the predictors that vary) so that adjusted r² is defined on the fitting set. A
+    constant predictor gets a zero coefficient (the intercept carries it: lstsq's minimum-norm solution).
     """
     X, Y = _as_2d(X, "predictors"), _as_2d(Y, "outputs")
-    n, p = X.shape
+    n = X.shape[0]
+    p = n_varying(X)
     if Y.shape[0] != n:
         raise AnalysisError(f"linear model: {n} predictor rows but {Y.shape[0]} output rows")
     if n <= p + 1:
         raise AnalysisError(f"linear model: {n} runs for {p} predictors, need at least {p + 2}")
     A = np.hstack([np.ones((n, 1)), X])
     beta, *_ = np.linalg.lstsq(A, Y, rcond=None)
-    return LinearModel(coef=beta[1:], intercept=beta[0])
+    return LinearModel(coef=beta[1:], intercept=beta[0], n_varying=p)
 
 
 def adjusted_r2(y_true: np.ndarray, y_pred: np.ndarray, n_predictors: int) -> np.ndarray:

@@ -65,6 +65,8 @@ def create(
     samples: int = typer.Option(None, "--samples", min=1, help="run count for test/sobol/lhs"),
     seed: int = typer.Option(0, "--seed", help="seed for test/sobol/lhs"),
     from_study: str = typer.Option(None, "--from-study", help="D3: the D2 study whose store gives the patterns"),
+    basis: str = typer.Option(None, "--basis", help="D3: the D1 study whose PCA is P1, the basis of the extremes "
+                              "(default: the D2 study's own runs at D1's levels, A1 ⊂ A2)"),
     stresses: bool = typer.Option(False, "--stresses", help="also record element stresses"),
     dry_run: bool = typer.Option(False, "--dry-run", help="print run count, disk and time estimates only"),
     force: bool = typer.Option(False, "--force", help="allow a design over the size cap / replace a study's inputs"),
@@ -76,7 +78,7 @@ def create(
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
     from tonguepipe.studies import create_study
 
-    patterns = _extreme_patterns(from_study) if from_study and design.value.upper() == "D3" else None
+    patterns = _extreme_patterns(from_study, basis) if from_study and design.value.upper() == "D3" else None
     plan = create_study(name, design=design.value, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
                         hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
                         from_study=from_study, patterns=patterns, stresses=stresses, dry_run=dry_run, force=force,
@@ -89,14 +91,12 @@ def create(
         typer.echo(f"wrote {plan.folder} ({plan.design.n_runs} runs, {plan.reused} run folders reused)")
 
 
-def _extreme_patterns(store: str):
-    """D3's 14 patterns: each PCA parameter's min and max in the D2 store ``store`` (Table 5.7's rule)."""
-    import numpy as np
+def _extreme_patterns(store: str, basis: str | None = None):
+    """D3's 14 patterns: D2's runs at each parameter's min and max in P1 (Table 5.7's rule, the one shared
+    with `reproduce`: tonguepipe.analysis.extremes.d3_patterns)."""
+    from tonguepipe.analysis.extremes import d3_patterns
 
-    from tonguepipe.analysis.extremes import extreme_patterns
-
-    found = extreme_patterns(store, n_components=7)
-    return np.array([a for _, _, a in found]), [f"{p} {side}" for p, side, _ in found]
+    return d3_patterns(store, basis=basis)
 
 
 def _progress(total: int, quiet: bool):

@@ -56,17 +56,16 @@ def styloglossus_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
 
 
 def d3_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
-    from tonguepipe.analysis.extremes import extreme_patterns
-    from tonguepipe.studies import d3_from_patterns
+    from tonguepipe.analysis.extremes import d3_patterns
+    from tonguepipe.studies import make_design
 
-    found = extreme_patterns(str(studies["d2"]), n_components=7, basis=str(studies["d1"]))
-    P = np.array([a for _, _, a in found])
-    tags = [f"{p} {side}" for p, side, _ in found]
-    design = d3_from_patterns(list(controls), P, tags)
+    # the same rule and design as `study create D3 --from-study d2 --basis d1`
+    P, tags, notes = d3_patterns(str(studies["d2"]), basis=str(studies["d1"]))
+    design = make_design("D3", list(controls), patterns=(P, tags, notes))
     rows = [(design.labels[i], None, design.row_levels(i)) for i in range(design.n_runs)]
     distinct = len({tuple(np.round(r, 6)) for r in P})
     return design_csv(controls, rows), {"patterns": {t: p.tolist() for t, p in zip(tags, P, strict=True)},
-                                        "distinct_patterns": distinct}
+                                        "distinct_patterns": distinct, **notes}
 
 
 # ------------------------------------------------------------------------------------------ inverse loop

@@ -344,8 +344,10 @@ def _d5(controls, **_):
     return hemiplegic(controls, factorial(SYMMETRIC, (0.0, HALF, FULL)), "D5")
 
 
-def d3_from_patterns(controls, patterns: np.ndarray, tags: Sequence[str] | None = None) -> Design:
-    """D3 (§5.5): 14 symmetric patterns (14, 7) -> every left x right pair (196) + one side only (28)."""
+def d3_from_patterns(controls, patterns: np.ndarray, tags: Sequence[str] | None = None,
+                     notes: dict | None = None) -> Design:
+    """D3 (§5.5): 14 symmetric patterns (14, 7) -> every left x right pair (196) + one side only (28).
+    ``notes`` (kept in study.json): where the patterns come from and the basis of their extremes."""
     P = np.asarray(patterns, dtype=np.float64)
     if P.ndim != 2 or P.shape[1] != len(SYMMETRIC):
         raise StudyError(f"design D3: patterns must be (k, 7) over {', '.join(SYMMETRIC)}, got {P.shape}")
@@ -364,18 +366,18 @@ def d3_from_patterns(controls, patterns: np.ndarray, tags: Sequence[str] | None 
             row[cols] = P[i]
             rows.append(row)
             labels.append(f"{side} {tags[i]} only")
-    return Design("D3", tuple(controls), np.array(rows), tuple(labels))
+    return Design("D3", tuple(controls), np.array(rows), tuple(labels), notes=dict(notes or {}))
 
 
 def _d3(controls, *, patterns: tuple[np.ndarray, Sequence[str]] | None = None, from_study: str | None = None, **_):
-    """D3: ``patterns`` = (the 14 extreme patterns (14, 7) MPa, their tags), which an analysis of a D2
-    store gives (``tonguepipe.analysis.extremes.extreme_patterns``; `study create --from-study` runs it)."""
+    """D3: ``patterns`` = (the 14 extreme patterns (14, 7) MPa, their tags[, notes]), which an analysis of a
+    D2 store gives (``tonguepipe.analysis.extremes.d3_patterns``, in P1; `study create --from-study` runs it)."""
     if patterns is None:
         where = f" of {from_study}" if from_study else ""
         raise StudyError(f"design D3 takes its 14 extreme patterns from the PCA of a D2 results store{where}: give "
                          "--from-study D2NAME (library: patterns=, from tonguepipe.analysis.extremes)")
-    P, tags = patterns
-    return d3_from_patterns(controls, P, tags)
+    P, tags, *notes = patterns
+    return d3_from_patterns(controls, P, tags, notes[0] if notes else None)
 
 
 DESIGNS: dict[str, Callable[..., Design]] = {
