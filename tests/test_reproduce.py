@@ -87,7 +87,11 @@ def test_a_part_runs_and_reports_and_resumes(block, capsys):
     assert job["parts"]["hydrostat"]["state"] == "done" and job["parts"]["hydrostat"]["ok"] == 4
     assert job["parts"]["d1"]["state"] == "not created" and job["parts"]["d1"]["pending"] == 127
     md = (out / "report.md").read_text()
-    assert "## Hydrostat predictions" in md and "TV+VR: elongation" in md
+    assert "## Hydrostat predictions" in md and "muscles that shrink the cross-section (TV + VR)" in md
+    assert "## Chapter 6 against the dissertation's verdicts" in md and "calibration" in md
+    verdicts = json.loads((out / "verdicts.json").read_text())
+    bending = next(v for v in verdicts if v["id"] == "bending")
+    assert bending["held"] is False and bending["agrees"] is None  # needs the single-muscle runs too
     assert "Not run yet (abd-el-malek: not created, 3 runs to go)" in md  # the parts not run say so
     html = (out / "report.html").read_text()
     assert html.startswith("<!doctype html>") and "src='http" not in html

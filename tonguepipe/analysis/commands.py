@@ -378,7 +378,8 @@ def extremes(study_dir, *, against=None, basis=None, n_components: int = DEFAULT
         m = ext.only_active(data.activations, data.controls, muscles)
         if m.sum() >= 1:
             ranges[label] = parameter_ranges(S[m])
-            result[label] = {"n": int(m.sum()), "fraction": ext.range_fraction(S[m], S).tolist()}
+            result[label] = {"n": int(m.sum()), "fraction": ext.range_fraction(S[m], S).tolist(),
+                             "min": S[m].min(axis=0).tolist(), "max": S[m].max(axis=0).tolist()}
     singles = {}
     m = ext.single_muscle(data.activations, data.controls)
     if m.any():

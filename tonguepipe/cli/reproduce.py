@@ -50,6 +50,11 @@ def run_cmd(
     large: bool = typer.Option(True, "--large/--no-large", help="--no-large: leave out D2, D3 and D5"),
     model: list[str] = typer.Option(None, "--model", help="KEY=MODEL_DIR: run KEY's parts on an existing model "
                                     "(keys: symmetric, antisymmetric, symmetric-hyoid, halle)"),
+    archive: Path = typer.Option(None, "--archive", help="the reproduction archive (make reproduce: reproduction/): "
+                                 "each part archived as it finishes; parts archived from the same inputs are not "
+                                 "solved again"),
+    verify: bool = typer.Option(True, "--verify/--no-verify", help="re-solve a sample of each part's accelerated "
+                                "runs along FEBio's path (as study run does)"),
     jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes"),
     backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
     strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to solve; "
@@ -64,7 +69,8 @@ def run_cmd(
 
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
                       skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
-                      strategy=chosen_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run, say=typer.echo)
+                      strategy=chosen_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run,
+                      archive=archive, verify=verify, say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -92,11 +98,16 @@ def status_cmd(
     meshval: Path = _options()["meshval"],
     mesh: Path = _options()["mesh"],
     jobs: int = typer.Option(2, "--jobs", help="workers assumed by the time estimate"),
+    archive: Path = typer.Option(None, "--archive", help="the reproduction archive (its parts count as done)"),
+    strategy: Strategy = typer.Option(Strategy.family, "--strategy", help="the strategy whose measured per-run "
+                                      "times the estimate uses"),
 ) -> None:
-    """Each part's runs (ok, failed, pending) and the hours the pending runs need at the measured speed."""
+    """Each part's runs (ok, failed, pending) and the hours the pending runs need at the measured speed of the
+    strategy (the median solver time of the runs that strategy solved; the archive's parts count too)."""
     from tonguepipe.reproduce.job import format_state, reproduce
 
-    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True)
+    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True,
+                      archive=archive, strategy=strategy.value)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -106,8 +117,16 @@ def report_cmd(
     out: Path = _options()["out"],
     meshval: Path = _options()["meshval"],
     mesh: Path = _options()["mesh"],
+    from_archive: Path = typer.Option(None, "--from", help="rebuild report.md / report.html in this reproduction "
+                                      "archive from its own files alone (no runs/, no stores)"),
 ) -> None:
     """Redo the analyses of what has finished and rewrite report.md / report.html (runs nothing)."""
+    if from_archive is not None:
+        from tonguepipe.reproduce.archive import report_from_archive
+
+        md, html = report_from_archive(from_archive)
+        typer.echo(f"written: {md}, {html}")
+        return
     from tonguepipe.reproduce.analyses import run_analyses
     from tonguepipe.reproduce.job import Context, reproduce
     from tonguepipe.reproduce.report import write_report

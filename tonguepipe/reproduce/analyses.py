@@ -72,6 +72,43 @@ def inverse_comparison(ctx) -> dict:
     return out
 
 
+def styloglossus_effects(ctx) -> dict:
+    """§6.1.1, Fig. 6.22: SG's own effect after each jaw/hyoid shift, the shifted rest subtracted: surface rms
+    and tip displacement (mm) per "shift/level" (the runs that failed are left out)."""
+    from tonguepipe.store import open_results
+    from tonguepipe.studies import load_study
+
+    from .derived import SG_LEVELS, SG_SHIFTS
+
+    folder = ctx.study_dir("styloglossus")
+    labels = load_study(folder).labels
+    with open_results(folder) as r:
+        U = {lab: r.displacements(runs=[k])[0] for k, lab in enumerate(labels) if r.ok[k]}
+        surf, tip = r.surface_nodes, int(np.argmax(r.points[:, 1]))
+    out = {}
+    for shift in SG_SHIFTS:
+        base = 0.0 if shift == 0 else U.get(f"SG 0 MPa, shift {shift:g} mm")
+        for level in SG_LEVELS[1:]:
+            u = U.get(f"SG {level:g} MPa, shift {shift:g} mm")
+            if u is None or base is None:
+                continue
+            d = u - base
+            out[f"{shift:g}/{level:g}"] = {"rms": float(np.sqrt((np.linalg.norm(d[surf], axis=1) ** 2).mean())),
+                                           "tip": float(np.linalg.norm(d[tip]))}
+    return out
+
+
+def model_facts(ctx) -> dict:
+    """What the report needs of each model (its model.json): nodes, elements, the bone shift per mm."""
+    out = {}
+    for key in ("symmetric", "antisymmetric", "symmetric-hyoid", "halle"):
+        mj = ctx.model_dir(key) / "model.json"
+        if mj.is_file():
+            m = json.loads(mj.read_text())
+            out[key] = {k: m.get(k) for k in ("n_nodes", "n_el", "mesh_hash", "scheme", "hyoid", "shift_per_mm")}
+    return out
+
+
 def _parts():
     from .parts import PARTS
 
@@ -86,9 +123,13 @@ def run_analyses(ctx, say) -> dict:
     def s(name):
         return str(ctx.study_dir(name))
 
-    done = {n: ctx.complete(n) for n in ("d1", "d2", "test", "single", "d3", "d4", "d5", "inverse")}
-    fit = "d2" if done["d2"] else "d1"
-    res: dict = {"_complete": done, "_fit": fit}
+    # the analyses read the stores here; a part whose store is gone but which is archived keeps the archived
+    # results (merged below), and the networks and extremes stay D2's once D2 has finished anywhere
+    done = {n: ctx.has_store(n) for n in ("d1", "d2", "test", "single", "d3", "d4", "d5", "inverse")}
+    fit = "d2" if ctx.complete("d2") else "d1"
+    res: dict = {"_complete": {n: ctx.complete(n) for n in done}, "_fit": fit}
+    if fit == "d2" and not done["d2"]:
+        done["d1"] = False  # the D1-based analyses fitted on D2 come from the archive
     test = s("test") if done["test"] else None
     if done["d1"]:
         _try(res, "pca d1", lambda: A.pca(s("d1"), against=s("d2") if done["d2"] else None), say)
@@ -112,6 +153,9 @@ def run_analyses(ctx, say) -> dict:
                                                         out=ctx.out / "analyses" / "hemiplegia"), say)
     if done["inverse"] and done["d1"]:
         _try(res, "inverse loop", lambda: inverse_comparison(ctx), say)
+    if (ctx.study_dir("styloglossus") / "results.h5").is_file():
+        _try(res, "styloglossus effects", lambda: styloglossus_effects(ctx), say)
+    res["models"] = model_facts(ctx)
     measures = {}
     for part in CHAPTER6_PARTS:
         if (ctx.study_dir(part) / "results.h5").is_file():
@@ -132,5 +176,24 @@ def run_analyses(ctx, say) -> dict:
             except TonguepipeError as exc:
                 diags[part] = {"error": str(exc)}
     res["diagnostics"] = diags
+    if ctx.archive is not None:
+        res = merge_archived(res, ctx.archive.folder / RESULT_FILE)
     atomic_write_text(ctx.out / RESULT_FILE, json.dumps(res, indent=1, default=float) + "\n")
+    return res
+
+
+def merge_archived(res: dict, archived_file) -> dict:
+    """Keep the archived result of every analysis (and part's measures, diagnostics) not computed now, or
+    computed now only as an error (its inputs' stores are gone): a finished part's numbers are never lost."""
+    try:
+        old = json.loads(archived_file.read_text())
+    except (OSError, ValueError):
+        return res
+    for name, entry in old.items():
+        if name.startswith("_"):
+            continue
+        if name in ("measures", "diagnostics", "models"):
+            res[name] = {**entry, **{k: v for k, v in res.get(name, {}).items() if "error" not in v}}
+        elif name not in res or ("error" in res[name] and "ok" in entry):
+            res[name] = entry
     return res

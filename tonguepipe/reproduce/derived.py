@@ -68,6 +68,26 @@ def d3_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
                                         "distinct_patterns": distinct, **notes}
 
 
+def d3_csv_from_archive(controls, archive) -> tuple[str, dict]:
+    """D3 from an archived D2 (its store gone): the same rule on D2's archived scores in P1 and activations."""
+    from tonguepipe.analysis.extremes import extreme_rows
+    from tonguepipe.studies import make_design
+
+    if archive is None or archive.part("d2") is None or not (archive.part_dir("d2") / "scores_P1.csv").is_file():
+        raise ValidationError("d3: D2's store is gone and the archive holds no D2 scores in P1 to build D3 from")
+    ids, S = archive.scores("d2", "P1")
+    run_ids, _, A, _ = archive.runs("d2")
+    by_id = {rid: A[i] for i, rid in enumerate(run_ids)}
+    rows = extreme_rows(S)
+    P = np.array([by_id[ids[i]] for _, _, i in rows])
+    tags = [f"{p} {side}" for p, side, _ in rows]
+    notes = {"patterns_from": "d2 (archived scores in P1)", "basis": "d1 (archived)"}
+    design = make_design("D3", list(controls), patterns=(P, tags, notes))
+    out = [(design.labels[i], None, design.row_levels(i)) for i in range(design.n_runs)]
+    return design_csv(controls, out), {"patterns": {t: p.tolist() for t, p in zip(tags, P, strict=True)},
+                                       "distinct_patterns": len({tuple(np.round(r, 6)) for r in P}), **notes}
+
+
 # ------------------------------------------------------------------------------------------ inverse loop
 
 
@@ -113,33 +133,71 @@ INVERSE_TARGETS = {
 def inverse_targets(d2: Path, d1: Path, *, seed: int = 0) -> dict:
     """Target postures in P1 (D1's basis, 7 parameters), inside D2's range, and the activations that a
     20-7 network trained on D2 (parameters -> activations, §5.3.2.2) predicts for them."""
-    from tonguepipe.analysis.nets import BACKWARD_HIDDEN, train_net
     from tonguepipe.analysis.postures import basis_of, load_postures
 
     data = load_postures(str(d2))
     basis = basis_of(load_postures(str(d1), subset=data.subset, mesh_hash=data.mesh_hash), 7)
-    S = basis.scores(data.X, 7)
+    return targets_from_scores(basis.scores(data.X, 7), data.activations, target_measures(data.X, data.rest),
+                               data.run_ids, basis.mean, basis.components[:7], data.rest, data.controls, seed=seed)
+
+
+def targets_from_scores(S, activations, meas: dict, run_ids, mean, components, rest, controls, *,
+                        seed: int = 0) -> dict:
+    """The inverse loop's targets from D2's scores in P1 (S), activations and target measures, and P1 (mean,
+    components) with the rest posture on the surface subset: all the inverse loop needs of D2 and D1, which
+    the archive keeps (a run that lost ``runs/`` continues from it)."""
+    from tonguepipe.analysis.nets import BACKWARD_HIDDEN, train_net
+
+    S, mean, components = np.asarray(S, float), np.asarray(mean, float), np.asarray(components, float)
     centre = S.mean(axis=0)
-    meas = target_measures(data.X, data.rest)
-    net = train_net(S, data.activations, BACKWARD_HIDDEN, seed=seed, restarts=5, max_iter=3000)
+    net = train_net(S, np.asarray(activations, float), BACKWARD_HIDDEN, seed=seed, restarts=5, max_iter=3000)
     out = {}
     for name, (key, constraint, text) in INVERSE_TARGETS.items():
-        ok = np.ones(len(S), bool) if constraint is None else meas[constraint[0]] >= constraint[1]
+        ok = np.ones(len(S), bool) if constraint is None else np.asarray(meas[constraint[0]]) >= constraint[1]
         if not ok.any():
             continue
-        best = int(np.flatnonzero(ok)[np.argmax(meas[key][ok])])
+        best = int(np.flatnonzero(ok)[np.argmax(np.asarray(meas[key])[ok])])
         target = centre + TARGET_FRACTION * (S[best] - centre)
-        X_t = basis.posture(target)[None]
+        X_t = (mean + target @ components)[None]
         acts = np.clip(net.predict(target[None])[0], 0.0, FULL)
         out[name] = {"description": text, "measure": key, "params": target.tolist(),
-                     "measure_target": float(target_measures(X_t, data.rest)[key][0]),
-                     "nearest_run": str(data.run_ids[best]), "activations": acts.tolist()}
-    return {"controls": list(data.controls), "targets": out, "fraction": TARGET_FRACTION,
+                     "measure_target": float(target_measures(X_t, rest)[key][0]),
+                     "nearest_run": str(run_ids[best]), "activations": acts.tolist()}
+    return {"controls": list(controls), "targets": out, "fraction": TARGET_FRACTION,
             "network": {"hidden": list(BACKWARD_HIDDEN), "seed": net.seed, "epochs": net.n_iter}}
 
 
+def inverse_targets_from_archive(archive, *, seed: int = 0) -> dict:
+    """:func:`targets_from_scores` on the archived D2 (scores in P1, activations, target measures) and D1
+    (basis_P1.npz: P1 and the rest posture)."""
+    import csv as _csv
+
+    need = [archive.part_dir("d2") / "scores_P1.csv", archive.part_dir("d2") / "target_measures.csv",
+            archive.part_dir("d1") / "basis_P1.npz"]
+    missing = [str(p) for p in need if not p.is_file()]
+    if missing:
+        raise ValidationError(f"inverse part: D2's or D1's store is gone and the archive lacks {missing[0]}")
+    ids, S = archive.scores("d2", "P1")
+    run_ids, _, A, controls = archive.runs("d2")
+    by_id = {rid: A[i] for i, rid in enumerate(run_ids)}
+    with open(need[1], newline="") as f:
+        rows = list(_csv.reader(f))
+    meas_by = {r[0]: [float(v) for v in r[1:]] for r in rows[1:]}
+    meas = {n: np.array([meas_by[i][k] for i in ids]) for k, n in enumerate(rows[0][1:])}
+    with np.load(need[2]) as z:
+        mean, comps, rest = z["mean"], z["components"][:7], z["rest"]
+    return targets_from_scores(S, np.array([by_id[i] for i in ids]), meas, ids, mean, comps, rest, controls, seed=seed)
+
+
 def inverse_csv(controls, studies: dict[str, Path]) -> tuple[str, dict]:
-    info = inverse_targets(studies["d2"], studies["d1"])
+    return _inverse_design(controls, inverse_targets(studies["d2"], studies["d1"]))
+
+
+def inverse_csv_from_archive(controls, archive) -> tuple[str, dict]:
+    return _inverse_design(controls, inverse_targets_from_archive(archive))
+
+
+def _inverse_design(controls, info: dict) -> tuple[str, dict]:
     if list(info["controls"]) != list(controls):
         raise ValidationError(f"inverse part: D2's controls {info['controls']} are not the model's {controls}")
     rows = [(name, None, dict(zip(controls, t["activations"], strict=True))) for name, t in info["targets"].items()]

@@ -34,11 +34,14 @@ JOB_FILE = "job.json"
 
 
 class Context:
-    """Paths and state of one reproduction folder."""
+    """Paths and state of one reproduction folder (and the archive it continues from, if any)."""
 
-    def __init__(self, out: Path, anatomy: Path, mesh: Path, model_overrides: dict[str, Path] | None = None):
+    def __init__(self, out: Path, anatomy: Path, mesh: Path, model_overrides: dict[str, Path] | None = None,
+                 archive=None):
         self.out, self.anatomy, self.mesh = Path(out), Path(anatomy), Path(mesh)
         self.overrides = {k: Path(v) for k, v in (model_overrides or {}).items()}
+        self.archive = archive  # a tonguepipe.reproduce.archive.Archive, or None
+        self.archived_parts: set[str] = set()  # parts the archive holds from the current inputs
 
     def model_dir(self, key: str) -> Path:
         return self.overrides.get(key, self.out / "models" / key)
@@ -46,8 +49,8 @@ class Context:
     def study_dir(self, part: str) -> Path:
         return self.out / "studies" / part
 
-    def complete(self, part: str) -> bool:
-        """Every run of the part's study has finished (ok or failed) and is in its store."""
+    def has_store(self, part: str) -> bool:
+        """Every run of the part's study has finished (ok or failed) and is in its store here."""
         from tonguepipe.store import open_results
 
         folder = self.study_dir(part)
@@ -55,6 +58,14 @@ class Context:
             return False
         with open_results(folder) as r:
             return bool(r.n_runs) and not any(s == "pending" for s in r.status)
+
+    def archived(self, part: str) -> bool:
+        """The part is finished in the archive (checked against the current inputs when the job started)."""
+        return self.archive is not None and part in self.archived_parts
+
+    def complete(self, part: str) -> bool:
+        """Finished: in its store here, or in the archive."""
+        return self.has_store(part) or self.archived(part)
 
 
 def model_controls(ctx: Context, key: str) -> tuple[list[str], bool]:
@@ -126,6 +137,26 @@ def ensure_models(ctx: Context, parts: list[Part], say) -> None:
         say(f"model {key}: ready ({time.perf_counter() - t0:.0f} s)")
 
 
+def derived_design(ctx: Context, part: Part) -> Path:
+    """Write a derived part's design CSV (and its notes) under ``<out>/derived``: from the stores of the parts
+    it needs, or from the archive where those stores are gone (D3 and the inverse loop need D2's P1 scores,
+    activations and D1's basis, not their fields)."""
+    controls, _ = model_controls(ctx, part.model)
+    csv_path = ctx.out / "derived" / f"{part.name}.csv"
+    if all(ctx.has_store(n) for n in part.needs):
+        text, notes = getattr(derived, part.builder)(controls, {n: ctx.study_dir(n) for n in part.needs})
+    elif ctx.archive is not None and (ctx.archive.folder / "derived" / csv_path.name).is_file():
+        text = (ctx.archive.folder / "derived" / csv_path.name).read_text()  # made when D2 was here
+        notes = json.loads((ctx.archive.folder / "derived" / f"{part.name}.json").read_text())
+    else:
+        text, notes = getattr(derived, f"{part.builder}_from_archive")(controls, ctx.archive)
+    for folder in [csv_path.parent] + ([ctx.archive.folder / "derived"] if ctx.archive is not None else []):
+        # into the archive at once: a run that loses runs/ before the end still has the design
+        atomic_write_text(folder / csv_path.name, text)
+        atomic_write_text(folder / f"{part.name}.json", json.dumps(notes, indent=1, default=float) + "\n")
+    return csv_path
+
+
 def create_part(ctx: Context, part: Part) -> bool:
     """Create (or complete) the part's study; False when its inputs are not finished yet."""
     from tonguepipe.studies import create_study
@@ -134,22 +165,27 @@ def create_part(ctx: Context, part: Part) -> bool:
         return False
     kwargs = dict(part.options)
     if part.builder is not None:
-        controls, _ = model_controls(ctx, part.model)
-        text, notes = getattr(derived, part.builder)(controls, {n: ctx.study_dir(n) for n in part.needs})
-        csv_path = ctx.out / "derived" / f"{part.name}.csv"
-        atomic_write_text(csv_path, text)
-        atomic_write_text(csv_path.with_suffix(".json"), json.dumps(notes, indent=1, default=float) + "\n")
-        kwargs["csv_path"] = csv_path
+        kwargs["csv_path"] = derived_design(ctx, part)
     create_study(str(ctx.study_dir(part.name)), design=part.design, model_dir=ctx.model_dir(part.model),
                  force=part.builder is not None and bool(part.needs), **kwargs)
     return True
 
 
-def part_state(ctx: Context, part: Part, expected_runs: int = 0) -> dict:
-    """Runs done/failed/pending of a part's study (from its run folders), and median solver wall time."""
+#: The solve paths (done.json "path") that measure a strategy's per-run time.
+STRATEGY_PATHS = {"exact": ("exact",), "fast": ("fast",), "family": ("family",)}
+
+
+def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str | None = None) -> dict:
+    """Runs done/failed/pending of a part's study (from its run folders, or the archive where the part is
+    archived), and the median solver wall time of the runs solved by ``strategy`` (all ok runs if None)."""
     from tonguepipe.studies import load_study, read_done
 
     folder = ctx.study_dir(part.name)
+    if ctx.archived(part.name) and not ctx.has_store(part.name):
+        rec = ctx.archive.part(part.name)
+        times = rec.get("median_solver_s") or {}
+        per = [times[p] for p in STRATEGY_PATHS.get(strategy, ()) if p in times] if strategy else list(times.values())
+        return {**rec["state"], "state": "done (archived)", "median_solver_s": statistics.median(per) if per else None}
     if not (folder / "study.json").is_file():
         waiting = [n for n in part.needs if not ctx.complete(n)]
         return {"state": f"waiting for {', '.join(waiting)}" if waiting else "not created", "runs": expected_runs,
@@ -164,7 +200,7 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0) -> dict:
             continue
         if d.get("status") == "ok":
             ok += 1
-            if d.get("wall_time") is not None:
+            if d.get("wall_time") is not None and (strategy is None or d.get("path") in STRATEGY_PATHS.get(strategy, ())):
                 walls.append(float(d["wall_time"]))
         else:
             failed += 1
@@ -192,11 +228,16 @@ def reproduce(
     dry_run: bool = False,
     analyse: bool = True,
     report: bool = True,
+    archive: str | os.PathLike | None = None,
+    verify: bool = True,
     say: Callable[[str], None] | None = None,
 ) -> dict:
     """Run (or continue) the reproduction on the selected mesh; returns the job state (job.json).
 
     ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family; in job.json).
+    ``archive``: the reproduction archive (:mod:`.archive`): each part is archived as it finishes, and a part
+    archived from the same inputs is not solved again (one from other inputs stops the job, one line).
+    ``verify``: re-solve the default sample of each part's accelerated runs along FEBio's path (verify.json).
     """
     from tonguepipe.dispatch import check_options, run_study
     from tonguepipe.harvest import harvest_study
@@ -216,31 +257,40 @@ def reproduce(
     unknown = set(models or {}) - set(MODELS)
     if unknown:
         raise ValidationError(f"reproduce: unknown model key(s) {', '.join(sorted(unknown))}; known: {', '.join(MODELS)}")
-    ctx = Context(Path(out), Path(anatomy), Path(mesh), models)
+    from .archive import Archive
+
+    ctx = Context(Path(out), Path(anatomy), Path(mesh), models, Archive(archive) if archive is not None else None)
     parts = select(only, skip, large=large)
     problems, counts = preflight(ctx, parts)
     if problems:
         raise ValidationError("reproduce: designs the models cannot express, nothing was run: " + "; ".join(problems))
     others = [p for p in PARTS if p not in parts]
     counts.update(preflight(ctx, others)[1])  # the parts not run now are still reported
+    if ctx.archive is not None:  # which parts the archive holds from these inputs (others: refused, one line)
+        ctx.archived_parts = archived_parts(ctx, parts if not dry_run else PARTS, check=not dry_run)
     state = {"mesh": str(ctx.mesh), "anatomy": str(ctx.anatomy), "meshval": str(meshval) if meshval else None,
-             "strategy": strategy, "selected": [p.name for p in parts],
-             "parts": {p.name: part_state(ctx, p, counts.get(p.name, 0)) for p in PARTS}}
+             "strategy": strategy, "selected": [p.name for p in parts], "archive": str(archive) if archive else None,
+             "parts": {p.name: part_state(ctx, p, counts.get(p.name, 0), strategy) for p in PARTS}}
     if dry_run:
         return state
     ctx.out.mkdir(parents=True, exist_ok=True)
     ensure_models(ctx, parts, say)
     for part in parts:
         t0 = time.perf_counter()
+        if ctx.archived(part.name) and not ctx.has_store(part.name):
+            say(f"{part.name}: archived in {ctx.archive.folder}, not solved again")
+            continue
         try:
             if not create_part(ctx, part):
-                state["parts"][part.name] = part_state(ctx, part, counts.get(part.name, 0))
+                state["parts"][part.name] = part_state(ctx, part, counts.get(part.name, 0), strategy)
                 say(f"{part.name}: {state['parts'][part.name]['state']}")
                 continue
             st = load_study(ctx.study_dir(part.name))
             summary = run_study(st, jobs=jobs, backend=backend, backend_options=backend_options, timeout=timeout,
                                 threads=threads)
             harvest_study(st.folder)  # with each run's diagnostics
+            if verify and backend == "bundled" and strategy != "exact":
+                _verify(st, jobs, threads, timeout, say)
             say(f"{part.name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} already done "
                 f"({time.perf_counter() - t0:.0f} s)")
         except TonguepipeError as exc:
@@ -248,7 +298,10 @@ def reproduce(
             state["parts"][part.name] = {"state": f"failed: {exc}"}
             _write_state(ctx, state)
             continue
-        state["parts"][part.name] = part_state(ctx, part)
+        state["parts"][part.name] = part_state(ctx, part, strategy=strategy)
+        if ctx.archive is not None and state["parts"][part.name]["state"] == "done":
+            ctx.archive.archive_part(ctx, part, part_key(ctx, part), state["parts"][part.name],
+                                     time.perf_counter() - t0, strategy)
         _write_state(ctx, state)
     if analyse:
         from .analyses import run_analyses
@@ -260,7 +313,70 @@ def reproduce(
 
         md, html = write_report(ctx, state)
         say(f"report: {md} and {html}")
+    if ctx.archive is not None:
+        ctx.archive.archive_results(ctx, str(meshval) if meshval else None)
+        say(f"archive: {ctx.archive.folder}")
     return state
+
+
+def _verify(st, jobs: int, threads: int, timeout: float | None, say) -> None:
+    """The default verification sample of a part's accelerated runs (as `study run` does), into verify.json."""
+    from tonguepipe.dispatch.verify import default_sample, verify_study, verify_text
+
+    n = default_sample(st)
+    if n:
+        say(f"{st.name}: {verify_text(verify_study(st, n, jobs=jobs, threads=threads, timeout=timeout))}")
+
+
+def part_key(ctx: Context, part: Part) -> dict:
+    """What a part's numbers depend on: the anatomy, the mesh, the model and the design (hashes)."""
+    from tonguepipe.layout.model import ModelDir
+    from tonguepipe.studies import load_study
+    from tonguepipe.validation.meshval import anatomy_hash, mesh_files_hash
+
+    from .archive import design_hash
+
+    model = ModelDir.read(ctx.model_dir(part.model))
+    folder = ctx.study_dir(part.name)
+    if (folder / "study.json").is_file():
+        st = load_study(folder)
+        design = design_hash(st.controls, st.activations, st.shift_mm)
+    else:
+        des = current_design(ctx, part)
+        design = None if des is None else design_hash(des.controls, des.levels, des.shift_mm)
+    return {"anatomy": anatomy_hash(ctx.anatomy), "mesh": mesh_files_hash(ctx.mesh), "model": model.model_hash(),
+            "design": design}
+
+
+def current_design(ctx: Context, part: Part):
+    """The part's design now (None for a derived part whose inputs are not finished)."""
+    from tonguepipe.studies import make_design
+
+    controls, _ = model_controls(ctx, part.model)
+    if part.builder is None:
+        return make_design(part.design, controls, **part.options)
+    if any(not ctx.complete(n) for n in part.needs):
+        return None
+    if part.needs:
+        return _design_from_text(derived_design(ctx, part).read_text(), controls)
+    text, _ = getattr(derived, part.builder)(controls, {})
+    return _design_from_text(text, controls)
+
+
+def archived_parts(ctx: Context, parts: list[Part], *, check: bool = True) -> set[str]:
+    """The parts the archive holds, checked against the current inputs (anatomy, mesh, model, design): one
+    archived from other inputs stops the job with one line (``check``), before anything runs."""
+    held = set()
+    for part in parts:
+        rec = ctx.archive.part(part.name)
+        if rec is None:
+            continue
+        if check:
+            ensure_models(ctx, [part], lambda _m: None)
+            ctx.archive.check_key(part.name, part_key(ctx, part))
+        held.add(part.name)
+        ctx.archived_parts = held  # a later derived part's design may read the earlier archived ones
+    return held
 
 
 def _write_state(ctx: Context, state: dict) -> None:

@@ -39,12 +39,16 @@ def _table(headers: list[str], rows: list[list]) -> list[str]:
     return out + [""]
 
 
-def _figure(ctx, src: Path, name: str, caption: str) -> list[str]:
-    if not src.is_file():
-        return []
+def _figure(ctx, src: Path | None, name: str, caption: str) -> list[str]:
+    """Copy a figure into figures/ and cite it; where its source is gone (a report rebuilt from the archive)
+    the copy already there is cited."""
     dst = ctx.out / FIG_DIR / name
-    dst.parent.mkdir(parents=True, exist_ok=True)
-    shutil.copyfile(src, dst)
+    if src is not None and Path(src).is_file():
+        dst.parent.mkdir(parents=True, exist_ok=True)
+        if Path(src).resolve() != dst.resolve():
+            shutil.copyfile(src, dst)
+    elif not dst.is_file():
+        return []
     return [f"![{caption}]({FIG_DIR}/{name})", ""]
 
 
@@ -101,7 +105,31 @@ def section_provenance(ctx, state: dict) -> list[str]:
     for name, s in state["parts"].items():
         rows.append([name, s.get("state", ""), _f(s.get("runs", 0)), _f(s.get("ok", 0)), _f(s.get("failed", 0)),
                      _f(s.get("pending", 0)), _f(s.get("median_solver_s"), 1)])
-    return lines + _table(["part", "state", "runs", "ok", "failed", "pending", "median solver s"], rows)
+    return lines + _table(["part", "state", "runs", "ok", "failed", "pending", "median solver s"], rows) + \
+        _provenance(state)
+
+
+def _provenance(state: dict) -> list[str]:
+    """The archive's provenance (provenance.json): commit, command, date, machine, and per part its wall
+    time, solver strategy, the solve paths used and the verification."""
+    if not state.get("archive"):
+        return []
+    try:
+        prov = json.loads((Path(state["archive"]) / "provenance.json").read_text())
+    except (OSError, ValueError):
+        return []
+    m = prov.get("machine") or {}
+    mem = m.get("memory_bytes")
+    lines = ["## Provenance (`provenance.json`)", "",
+             f"Commit {prov.get('git_commit')}, tonguepipe {prov.get('tonguepipe')}, {prov.get('date')}; command "
+             f"`{prov.get('command')}`; machine: {m.get('cores')} cores, "
+             f"{'–' if mem is None else f'{mem / 2**30:.0f} GiB'} memory, {m.get('platform')}.", ""]
+    rows = []
+    for name, p in (prov.get("parts") or {}).items():
+        ver = (p.get("verification") or {}).get("text") or "none"
+        paths = ", ".join(f"{k or '?'} {v}" for k, v in (p.get("solve_paths") or {}).items())
+        rows.append([name, f"{p.get('wall_s', 0):.0f}", p.get("strategy", ""), paths, ver, p.get("archived", "")])
+    return lines + _table(["part", "wall s", "strategy", "solve paths (runs)", "verification", "archived"], rows)
 
 
 def section_mesh(ctx, state: dict) -> list[str]:
@@ -170,7 +198,7 @@ def section_pca(ctx, state: dict, an: dict) -> list[str]:
     if d1:
         lines += _figure(ctx, Path(d1["out"]) / "pca_pareto.png", "pca-d1-pareto.png", "Pareto diagram of D1")
         fig = _study_figure(ctx, "d1", "postures", Path(d1["out"]))
-        lines += _figure(ctx, fig, "pca-d1-postures.png", "D1: rest and mean ± 2σ along each component of P1") if fig else []
+        lines += _figure(ctx, fig, "pca-d1-postures.png", "D1: rest and mean ± 2σ along each component of P1")
     return lines
 
 
@@ -276,8 +304,8 @@ def section_extremes(ctx, state: dict, an: dict) -> list[str]:
         equal += same
         rows.append([f"{p} {side}", " ".join(f"{a:g}" for a in acts), " ".join(f"{b:g}" for b in d), f"{same}/7"])
     lines += _table(["", "ours GG HG SG TV VR SL IL", "dissertation", "equal"], rows)
-    lines += [f"{equal} of 98 entries equal the dissertation's (a PCA sign is arbitrary, so a min and a max may "
-              f"swap). Reason for the rest: {_reason(ctx)}.", ""]
+    lines += [f"{equal} of 98 entries equal the dissertation's as they stand. Reason for the rest: {_reason(ctx)}.", ""]
+    lines += _table_5_7_chance(res["patterns"], fit)
     d3 = _ok(an, "pca d3")
     if d3:
         lines += [f"D3 (224 rows): {d3['n_for_99']} components for > 99 % (dissertation: {T.D3_N99}).", ""]
@@ -292,6 +320,31 @@ def section_extremes(ctx, state: dict, an: dict) -> list[str]:
     return lines
 
 
+def _table_5_7_chance(patterns: list, fit: str) -> list[str]:
+    """Table 5.7 against a chance baseline: random runs of the same design, compared by the same rule."""
+    from tonguepipe.studies import make_design
+
+    from .verdicts import table_5_7_chance
+
+    c = table_5_7_chance(patterns, make_design(fit.upper(), T.MUSCLES).levels)
+    beats = c["ours"] > c["chance_p95"]
+    return [f"Against chance ({c['rule']}): ours {c['ours']} of 98; 14 runs drawn at random from "
+            f"{fit.upper()} ({c['draws']:,} draws) give {c['chance_mean']:.1f} on average, 95th percentile "
+            f"{c['chance_p95']:.0f}; {c['p_value']:.1%} of the draws do as well as ours. "
+            + ("**Above chance**" if beats else "**Not above chance**")
+            + f" (margin over the 95th percentile: {c['ours'] - c['chance_p95']:+.0f} entries).", ""]
+
+
+def _verdict(an: dict, statement: str) -> str:
+    """"✓"/"✗" (does our run reproduce the dissertation's finding) and the weakest margin, for a table cell."""
+    from .verdicts import chapter6
+
+    row = next((r for r in chapter6(an) if r["id"] == statement), None)
+    if row is None or row["agrees"] is None:
+        return "–"
+    return f"{'✓' if row['agrees'] else '✗'} {row['margin']}"
+
+
 def _measure_rows(an: dict, part: str) -> list[tuple[str, dict | None]]:
     m = an.get("measures", {}).get(part)
     if not m or "labels" not in m:
@@ -303,26 +356,11 @@ def _tip(m: dict) -> str:
     return "(" + ", ".join(f"{v:+.2f}" for v in m["tip_u"]) + ")"
 
 
-#: §6.1's statements as checks on the single-muscle measures (both sides): (muscle, check, what is checked).
-SINGLE_CHECKS = {
-    "GG": (lambda m: m["tip_u"][1] > 0.5 and m["tip_u"][2] < -0.5, "tip forward and down"),
-    "HG": (lambda m: m["tip_u"][2] > 0 and m["tip_u"][1] < 0 and m["dorsum"] < 0, "dorsum down, tip up and back"),
-    "SG": (lambda m: None, "tip moves < 20 % of SL's"),
-    "TV": (lambda m: m["width"] < 0 and m["height"] > 0 and m["tip_u"][1] > 0, "narrower, taller, tip forward"),
-    "VR": (lambda m: m["height"] < 0 and m["tip_u"][2] < -0.5, "flatter, tip down"),
-    "SL": (lambda m: m["tip_u"][2] > 0.5, "tip up"),
-    "IL": (lambda m: m["length"] < 0 and m["height"] > 0 and m["tip_u"][1] < 0 and m["tip_u"][2] < 0,
-           "shorter, taller, tip back and down"),
-}
-
-
 def section_single(ctx, state: dict, an: dict) -> list[str]:
     lines = ["## Single muscles (§6.1, Figs. 6.1-6.21)", ""]
     runs = _measure_rows(an, "single")
     if not runs:
         return lines + [f"Not run yet ({_pending(state, 'single')}).", ""]
-    both = {lab.split()[0]: m for lab, m in runs if lab.endswith("both") and m}
-    sl = np.linalg.norm(both["SL"]["tip_u"]) if "SL" in both else np.nan
     rows = []
     for lab, m in runs:
         if m is None:
@@ -331,96 +369,60 @@ def section_single(ctx, state: dict, an: dict) -> list[str]:
         muscle, side = lab.split()[0], lab.split()[-1]
         verdict = ""
         if side == "both":
-            check, what = SINGLE_CHECKS[muscle]
-            ok = (np.linalg.norm(m["tip_u"]) < 0.2 * sl) if muscle == "SG" else check(m)
-            verdict = f"{'✓' if ok else '✗'} {what}"
+            verdict = _verdict(an, f"{muscle} alone")
         rows.append([lab, _tip(m), f"{m['length']:+.2f}", f"{m['height']:+.2f}", f"{m['width']:+.2f}",
                      f"{m['dorsum']:+.2f}", f"{m['surface_rms']:.2f}", verdict])
     lines += _table(["run", "tip u (x, y, z) mm", "Δ length", "Δ height", "Δ width", "Δ dorsum", "surface rms",
-                     "§6.1 check (both sides)"], rows)
+                     "§6.1 check (both sides), weakest margin"], rows)
     lines += ["The dissertation (§6.1): " + "; ".join(f"**{k}** {v}" for k, v in T.SINGLE_MUSCLE.items()) + ". "
               "One-sided runs are \"the expected unilateral analogs\": compare the tip's x (left = +x).", ""]
     fig = _study_figure(ctx, "d1", "single")
-    if fig is not None:  # drawn straight into figures/
-        lines += [f"![each muscle alone at 0.35 MPa (both sides, from D1), seen from the right]({FIG_DIR}/{fig.name})", ""]
+    lines += _figure(ctx, fig, fig.name if fig else "report_single_muscle.png",
+                     "each muscle alone at 0.35 MPa (both sides, from D1), seen from the right")
+    lines += ["The check is the dissertation's statement; the phantom was calibrated on these seven (docs/anatomy.md), "
+              "so they are calibration, not validation.", ""]
     sp = _ok(an, "single-muscle pca")
     if sp:
         lines += [f"§6.1.3: the {sp['n_runs']} single-muscle postures of D1 need {sp['n_for_100']} components for "
-                  f"all their variance (dissertation: {T.SINGLE_PCA_N100}).", ""]
+                  f"all their variance (dissertation: {T.SINGLE_PCA_N100}). Not a check: {sp['n_runs']} postures "
+                  f"about their mean span at most {sp['n_runs'] - 1} directions, so this follows from arithmetic; "
+                  "§6.1.3's comparison is the range below.", ""]
     ext = _ok(an, f"extremes {an.get('_fit', 'd2')}")
     if ext and ext.get("single"):
         for name, frac in ext["single"].items():
             lines += [f"Range of {name} as a fraction of the full design's, p1-p7: "
                       + " ".join(f"{v:.2f}" for v in frac) + f" (dissertation, Fig. 6.35: "
-                      f"{T.SINGLE_RANGE_FRACTION[0]:.0%}-{T.SINGLE_RANGE_FRACTION[1]:.0%}).", ""]
+                      f"{T.SINGLE_RANGE_FRACTION[0]:.0%}-{T.SINGLE_RANGE_FRACTION[1]:.0%}). §6.1.3's finding, single "
+                      f"muscles reach only part of the range: {_verdict(an, 'synergies')}.", ""]
     return lines
 
 
 def section_styloglossus(ctx, state: dict, an: dict) -> list[str]:
     lines = ["## Styloglossus after a jaw/hyoid shift (§6.1.1, Fig. 6.22)", ""]
-    runs = _measure_rows(an, "styloglossus")
-    if not runs:
+    effect = _ok(an, "styloglossus effects")
+    if effect is None:
         return lines + [f"Not run yet ({_pending(state, 'styloglossus')}).", ""]
-    from tonguepipe.store import open_results
-
-    with open_results(ctx.study_dir("styloglossus")) as r:
-        U = {lab: r.displacements(runs=[k])[0] for k, lab in enumerate(r_labels(ctx)) if r.ok[k]}
-        surf = r.surface_nodes
-        tip = int(np.argmax(r.points[:, 1]))
     rows = []
-    effect = {}
     for shift in SG_SHIFTS:
-        base = None if shift == 0 else U.get(f"SG 0 MPa, shift {shift:g} mm")
         for level in SG_LEVELS[1:]:
-            u = U.get(f"SG {level:g} MPa, shift {shift:g} mm")
-            if u is None or (shift and base is None):
-                rows.append([f"{shift:g} mm", f"{level:g} MPa", "run failed", ""])
-                continue
-            d = u - (base if base is not None else 0.0)
-            rms = float(np.sqrt((np.linalg.norm(d[surf], axis=1) ** 2).mean()))
-            effect[(shift, level)] = rms
-            rows.append([f"{shift:g} mm", f"{level:g} MPa", f"{rms:.3f}", f"{np.linalg.norm(d[tip]):.3f}"])
+            e = effect.get(f"{shift:g}/{level:g}")
+            rows.append([f"{shift:g} mm", f"{level:g} MPa", *((f"{e['rms']:.3f}", f"{e['tip']:.3f}") if e else
+                                                              ("run failed", ""))])
     lines += _table(["jaw/hyoid shift", "SG", "SG's own effect: surface rms (mm)", "at the tip (mm)"], rows)
-
-    def verdict(pairs):
-        have = [(a, b) for a, b in pairs if a in effect and b in effect]
-        if not have:
-            return "– (runs failed)"
-        ok = all(effect[b] > effect[a] for a, b in have)
-        return ("✓" if ok else "✗") + ("" if len(have) == len(pairs) else f" ({len(have)} of {len(pairs)} pairs ran)")
-
-    by_shift = [((a, lv), (b, lv)) for lv in SG_LEVELS[1:] for a, b in ((0.0, 5.0), (5.0, 10.0))]
-    by_level = [((sh, 0.35), (sh, 0.7)) for sh in SG_SHIFTS]
-    lines += [f"Dissertation: SG has a greater effect after the 5 mm shift, more after 10 mm, and more at 0.7 than "
-              f"at 0.35 MPa. Ours: grows with the shift {verdict(by_shift)}; with the level {verdict(by_level)}.", ""]
-    return lines
-
-
-def r_labels(ctx) -> list[str]:
-    from tonguepipe.studies import load_study
-
-    return load_study(ctx.study_dir("styloglossus")).labels
+    return lines + ["Dissertation: SG has a greater effect after the 5 mm shift, more after 10 mm, and more at 0.7 "
+                    f"than at 0.35 MPa. Ours: {_verdict(an, 'SG after a shift')}.", ""]
 
 
 def section_hydrostat(ctx, state: dict, an: dict) -> list[str]:
     lines = ["## Hydrostat predictions (§6.2.2, Kier and Smith 1985) and the inverse loop (Tables 6.1-6.2)", ""]
     runs = dict((lab, m) for lab, m in _measure_rows(an, "hydrostat") if m)
-    single = {lab.split()[0]: m for lab, m in _measure_rows(an, "single") if m and lab.endswith("both")}
     if runs:
-        checks = []
-        if "TV+VR" in runs:
-            checks.append(("TV+VR: elongation (protrusion)", runs["TV+VR"]["length"] > 0, runs["TV+VR"]))
-        if "SL+IL" in runs:
-            checks.append(("SL+IL: shortening", runs["SL+IL"]["length"] < 0, runs["SL+IL"]))
-        for combo, alone in (("SL+TV", "SL"), ("IL+TV", "IL")):
-            if combo in runs and alone in single:
-                checks.append((f"{combo}: body raised relative to {alone} alone",
-                               runs[combo]["dorsum"] > single[alone]["dorsum"], runs[combo]))
-        rows = [[t, _tip(m), f"{m['length']:+.2f}", f"{m['dorsum']:+.2f}", f"{m['tip_rise']:+.2f}", "✓" if ok else "✗"]
-                for t, ok, m in checks]
-        lines += _table(["prediction", "tip u", "Δ length", "Δ dorsum", "Δ tip over dorsum", "holds"], rows)
-        lines += ["Dissertation: TV+VR protrude the tongue, SL+IL shorten it; SL and IL bend it even alone, TV "
-                  "raises the body (and with IL increases the curvature).", ""]
+        rows = [[lab, _tip(m), f"{m['length']:+.2f}", f"{m['dorsum']:+.2f}", f"{m['tip_rise']:+.2f}"]
+                for lab, m in runs.items()]
+        lines += _table(["activation", "tip u", "Δ length", "Δ dorsum", "Δ tip over dorsum"], rows)
+        lines += _table(["statement (Kier and Smith 1985)", "the dissertation found", "ours: its finding reproduced?"],
+                        [[st["prediction"], st["finding"], _verdict(an, st["id"])] for st in T.CHAPTER_6
+                         if st["id"] in ("elongation", "shortening", "bending", "TV with SL, IL")])
     else:
         lines += [f"Hydrostat runs: not run yet ({_pending(state, 'hydrostat')}).", ""]
     inv = _ok(an, "inverse loop")
@@ -449,17 +451,24 @@ def section_abd(ctx, state: dict, an: dict) -> list[str]:
     rows = [[lab, _tip(m), f"{m['groove']:+.2f}", f"{m['dorsum']:+.2f}", f"{m['tip_rise']:+.2f}"]
             for lab, m in runs if m]
     lines += _table(["activation", "tip u", "Δ groove (lateral over medial)", "Δ dorsum", "Δ tip over dorsum"], rows)
-    return lines + ["Dissertation: GG+HG+SG should lower the medial and raise the lateral surface, +SL make a "
-                    "trough, right SG + left IL throw the tip; the model reproduced only the preparatory stage, "
-                    "and that with VR, SL and TV (Figs. 6.36-6.40).", ""]
+    rows = [[st["prediction"], st["finding"], _verdict(an, st["id"])] for st in T.CHAPTER_6
+            if st["section"].startswith("§6.2.1")]
+    lines += _table(["Abd-El-Malek predicted", "the dissertation found", "ours: its finding reproduced?"], rows)
+    return lines + ["The dissertation found a substantial disparity: his patterns did not give his shapes, and the one "
+                    "shape it matched, the preparatory stage, came from the network's activations (mostly VR, SL, TV; "
+                    "Figs. 6.39-6.40), which the inverse loop's `prep` posture re-simulates here. A groove of "
+                    "GG+HG+SG above 0.5 mm is ours *not* reproducing the disparity.", ""]
+
+
+HALLE = "Halle's vowels"
 
 
 def section_halle(ctx, state: dict, an: dict) -> list[str]:
     lines = ["## Halle's vowels (§6.2.3, Table 6.3)", ""]
     runs = dict((lab, m) for lab, m in _measure_rows(an, "halle") if m)
-    mj = ctx.model_dir("halle") / "model.json"
-    if mj.is_file():
-        d = json.loads(mj.read_text()).get("shift_per_mm", {}).get("hyoid")
+    facts = (an.get("models") or {}).get("halle") or {}
+    if facts:
+        d = (facts.get("shift_per_mm") or {}).get("hyoid")
         if d:
             ang = np.degrees(np.arctan2(d[2], d[1]))
             lines += [f"Geniohyoid proxy: the hyoid moves 5 mm along ({d[0]:.3f}, {d[1]:.3f}, {d[2]:.3f}), "
@@ -469,18 +478,13 @@ def section_halle(ctx, state: dict, an: dict) -> list[str]:
         return lines + [f"Not run yet ({_pending(state, 'halle')}).", ""]
     rows = [[v, _tip(m), f"{m['dorsum']:+.2f}", f"{m['tip_rise']:+.2f}"] for v, m in runs.items()]
     lines += _table(["vowel", "tip u", "Δ dorsum", "Δ tip over dorsum"], rows)
-    checks = []
-    if {"u", "o", "i"} <= runs.keys():
-        checks.append(("[u]: tip lower than [o] (rest)", runs["u"]["tip_u"][2] < runs["o"]["tip_u"][2]))
-        checks.append(("[i]: tip lower than [u]", runs["i"]["tip_u"][2] < runs["u"]["tip_u"][2]))
-    if {"e", "i"} <= runs.keys():
-        checks.append(("[e]: body higher than [i]", runs["e"]["dorsum"] > runs["i"]["dorsum"]))
-    if {"a", "o"} <= runs.keys():
-        checks.append(("[a]: slightly back from [o]", runs["a"]["tip_u"][1] < runs["o"]["tip_u"][1]))
-    if runs and "ae" in runs:
-        checks.append(("[æ]: tip most depressed", min(runs, key=lambda v: runs[v]["tip_u"][2]) == "ae"))
-    lines += _table(["dissertation's description", "ours"], [[t, "✓" if ok else "✗"] for t, ok in checks])
-    return lines
+    from .verdicts import chapter6
+
+    row = next(r for r in chapter6(an) if r["id"] == "Halle's vowels")
+    lines += _table(["the dissertation's description of its runs", "ours"],
+                    [[c.split(" (margin")[0], c] for c in row["conditions"]])
+    return lines + [f"Halle predicted the vowels' postures; the dissertation found none closely resembles its vowel "
+                    f"and described its runs as above. Ours reproduce that description: {_verdict(an, HALLE)}.", ""]
 
 
 def section_intrinsic(ctx, state: dict, an: dict) -> list[str]:
@@ -493,7 +497,10 @@ def section_intrinsic(ctx, state: dict, an: dict) -> list[str]:
     rows = [[f"p{j + 1}", f"{a:.2f}", f"{b:.2f}", "✓" if a > b else "✗"] for j, (a, b) in enumerate(zip(i, e, strict=True))]
     lines += _table(["parameter", "intrinsic-only range / full", "extrinsic-only range / full", "intrinsic larger"], rows)
     note = "" if fit == "d2" else " (on D1: D2 has not run yet)"
-    return lines + [f"Dissertation: the intrinsic-only postures have the greater range in all seven parameters{note}.", ""]
+    return lines + [f"Dissertation{note}: both sets cover the same range in 6 of the 7 parameters (all but p5), so no "
+                    f"functional split (Perkell's prediction fails); ours: {_verdict(an, 'intrinsic/extrinsic split')}. "
+                    f"The intrinsic-only postures have the greater range in all seven; ours: "
+                    f"{_verdict(an, 'intrinsic range')}.", ""]
 
 
 def section_hemiplegia(ctx, state: dict, an: dict) -> list[str]:
@@ -551,20 +558,49 @@ def section_diagnostics(ctx, state: dict, an: dict) -> list[str]:
                     "where a study records stresses (the mesh validation's do).", ""]
 
 
+def section_verdicts(ctx, state: dict, an: dict) -> list[str]:
+    """Chapter 6, statement by statement: the prediction, the dissertation's own verdict, ours, the margin;
+    the statements the phantom was calibrated on counted apart."""
+    from .verdicts import chapter6, summary
+
+    rows = chapter6(an)
+    n = summary(rows)
+    v, c = n["validation"], n["calibration"]
+    lines = ["## Chapter 6 against the dissertation's verdicts", "",
+             f"**Validation** ({v['statements']} statements the phantom was not tuned on): our runs reproduce the "
+             f"dissertation's finding in {v['agree']}, not in {v['disagree']}; {v['waiting']} wait for runs. "
+             f"**Calibration** ({c['statements']} statements: {', '.join(r['id'] for r in rows if r['calibrated'])}): "
+             f"{c['agree']} reproduced, {c['disagree']} not, {c['waiting']} waiting. The phantom's generator was "
+             "changed until the calibration statements held (docs/anatomy.md, \"Calibration against the "
+             "dissertation\"), so they show the calibration worked, not that the model is right.", ""]
+    table = []
+    for r in rows:
+        ours = "waiting for runs" if r["agrees"] is None else (
+            ("reproduced" if r["agrees"] else "**not reproduced**") + "; the prediction "
+            + ("holds" if r["held_here"] else "fails") + " here")
+        table.append([r["id"], r["section"], f"{r['prediction']} ({r['by']})",
+                      ("holds: " if r["held"] else "fails: ") + r["finding"], ours, r["margin"] or "–",
+                      "calibration" if r["calibrated"] else "validation"])
+    lines += _table(["statement", "§", "predicted (by)", "the dissertation found", "we find", "weakest margin",
+                     "counts as"], table)
+    return lines + ["Each check's conditions are in `verdicts.json`; the thresholds are "
+                    "`tonguepipe/reproduce/verdicts.py`'s (0.5 mm for a movement, 20 % of SL's tip motion for "
+                    "\"practically no effect\", 0.1 MPa for a muscle involved in a posture).", ""]
+
+
 def write_report(ctx, state: dict) -> tuple[Path, Path]:
     """Write ``report.md`` and ``report.html`` into the reproduction folder."""
     from tonguepipe.analysis.report import markdown_to_html
 
     an = state.get("analyses") or {}
-    lines = section_provenance(ctx, state) + section_mesh(ctx, state)
+    from .verdicts import chapter6
+
+    lines = section_provenance(ctx, state) + section_verdicts(ctx, state, an) + section_mesh(ctx, state)
     for section in (section_pca, section_regressions, section_extremes, section_single, section_styloglossus,
                     section_hydrostat, section_abd, section_halle, section_intrinsic, section_hemiplegia,
                     section_diagnostics):
-        if section is section_styloglossus and not (ctx.study_dir("styloglossus") / "results.h5").is_file():
-            lines += ["## Styloglossus after a jaw/hyoid shift (§6.1.1, Fig. 6.22)", "",
-                      f"Not run yet ({_pending(state, 'styloglossus')}).", ""]
-            continue
         lines += section(ctx, state, an)
+    atomic_write_text(ctx.out / "verdicts.json", json.dumps(chapter6(an), indent=1, default=float) + "\n")
     md = "\n".join(lines) + "\n"
     md_path = atomic_write_text(ctx.out / "report.md", md)
     html_path = atomic_write_text(ctx.out / "report.html", markdown_to_html(md, "tonguepipe: reproduction report",
