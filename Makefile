@@ -21,7 +21,7 @@ setup: $(STAMP)  ## create .venv and install tonguepipe with its dependencies
 demo: $(STAMP)  ## the main job on the embedded default: phantom -> mesh -> decks -> runs -> store -> analysis
 	$(BIN)/tonguepipe demo --out runs/demo
 
-reproduce: $(STAMP)  ## phantom -> §4.8 mesh series -> the dissertation's studies on the selected mesh -> report (resumable; about a day on 2 cores at today's speed)
+reproduce: $(STAMP)  ## phantom -> §4.8 mesh series -> the dissertation's studies on the selected mesh -> report, archived in reproduction/ (resumable; about a day on 2 cores at today's speed)
 	test -f runs/phantom/anatomy.toml || $(BIN)/tonguepipe anatomy phantom --out runs/phantom
 	$(BIN)/tonguepipe validate mesh --anatomy runs/phantom --out runs/meshval --strategy fast
 	$(BIN)/tonguepipe reproduce run --anatomy runs/phantom --meshval runs/meshval --out runs/reproduce --strategy family --archive reproduction

@@ -81,7 +81,15 @@ def test_sg_passes_by_a_stated_margin_and_the_summary_counts_calibration_apart()
     n = summary(chapter6(an))
     assert n["calibration"]["statements"] == 8 and n["calibration"]["agree"] == 7  # GH line: no halle run
     assert n["validation"]["statements"] == len(T.CHAPTER_6) - 8
-    assert n["validation"]["agree"] + n["validation"]["disagree"] + n["validation"]["waiting"] == n["validation"]["statements"]
+    v = n["validation"]
+    assert v["agree"] + v["disagree"] + v["waiting"] + v["not_measurable"] == v["statements"]
+
+
+def test_a_measure_that_cannot_be_taken_judges_nothing():
+    an = _analyses()
+    an["measures"]["abd-el-malek"]["measures"][0]["groove"] = float("nan")  # no dorsal middle and sides
+    row = _row(an, "preparatory stage")
+    assert row["agrees"] is None and row["status"] == "not measurable" and row["margin"] is None
 
 
 def test_intrinsic_extrinsic_same_range_is_measured_by_overlap():
@@ -118,3 +126,16 @@ def test_table_5_7_at_chance_is_not_above_chance_and_the_dissertations_own_is():
     r = table_5_7_chance(rand, d1, draws=2000)
     assert r["ours"] <= r["chance_p95"] + 5 and r["p_value"] > 0.01
     assert 40 < r["chance_mean"] < 60  # entries are 0 or 0.35: about half match by chance (the issue's 44 of 98)
+
+
+def test_the_chance_baseline_of_d1_quoted_in_the_docs():
+    """docs/validation.md: random D1 runs match 56.6 of 98 (95th percentile 62) by the swap rule, 47.0 as is."""
+    from tonguepipe.studies import make_design
+
+    d1 = make_design("D1", T.MUSCLES).levels
+    keys = [(p, s) for s in ("min", "max") for p in T.PARAMS]
+    c = table_5_7_chance([(p, s, d1[0]) for p, s in keys], d1)
+    assert round(c["chance_mean"], 1) == 56.6 and c["chance_p95"] == 62
+    D = np.array([T.TABLE_5_7[k] for k in keys])
+    as_is = sum(np.isclose(d1[:, j], D[i, j]).mean() for i in range(14) for j in range(7))
+    assert round(as_is, 1) == 47.0

@@ -35,7 +35,8 @@ def _f(v, digits: int = 4) -> str:
 
 def _table(headers: list[str], rows: list[list]) -> list[str]:
     out = ["| " + " | ".join(headers) + " |", "|" + "---|" * len(headers)]
-    out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+    # a "|" inside a cell (|u|, max |Δu|) would split it: written as "‖"
+    out += ["| " + " | ".join(str(c).replace("|", "‖") for c in r) + " |" for r in rows]
     return out + [""]
 
 
@@ -341,7 +342,7 @@ def _verdict(an: dict, statement: str) -> str:
 
     row = next((r for r in chapter6(an) if r["id"] == statement), None)
     if row is None or row["agrees"] is None:
-        return "–"
+        return "–" if row is None or row["status"] == "waiting for runs" else row["status"]
     return f"{'✓' if row['agrees'] else '✗'} {row['margin']}"
 
 
@@ -568,14 +569,15 @@ def section_verdicts(ctx, state: dict, an: dict) -> list[str]:
     v, c = n["validation"], n["calibration"]
     lines = ["## Chapter 6 against the dissertation's verdicts", "",
              f"**Validation** ({v['statements']} statements the phantom was not tuned on): our runs reproduce the "
-             f"dissertation's finding in {v['agree']}, not in {v['disagree']}; {v['waiting']} wait for runs. "
+             f"dissertation's finding in {v['agree']}, not in {v['disagree']}; {v['waiting']} wait for runs"
+             + (f", {v['not_measurable']} cannot be measured on this mesh" if v["not_measurable"] else "") + ". "
              f"**Calibration** ({c['statements']} statements: {', '.join(r['id'] for r in rows if r['calibrated'])}): "
              f"{c['agree']} reproduced, {c['disagree']} not, {c['waiting']} waiting. The phantom's generator was "
              "changed until the calibration statements held (docs/anatomy.md, \"Calibration against the "
              "dissertation\"), so they show the calibration worked, not that the model is right.", ""]
     table = []
     for r in rows:
-        ours = "waiting for runs" if r["agrees"] is None else (
+        ours = r["status"] if r["agrees"] is None else (
             ("reproduced" if r["agrees"] else "**not reproduced**") + "; the prediction "
             + ("holds" if r["held_here"] else "fails") + " here")
         table.append([r["id"], r["section"], f"{r['prediction']} ({r['by']})",

@@ -80,7 +80,7 @@ def _single_checks(an: dict) -> dict[str, list[Cond] | None]:
         "GG alone": g("GG") and [Cond("tip y", _tip(b["GG"], 1), ">", MOVED_MM), Cond("tip z", _tip(b["GG"], 2), "<", -MOVED_MM)],
         "HG alone": g("HG") and [Cond("dorsum", b["HG"]["dorsum"], "<", 0), Cond("tip z", _tip(b["HG"], 2), ">", 0),
                                  Cond("tip y", _tip(b["HG"], 1), "<", 0)],
-        "SG alone": g("SG") and g("SL") and [Cond("tip |u| / SL's", float(np.linalg.norm(b["SG"]["tip_u"])) / sl, "<",
+        "SG alone": g("SG") and g("SL") and [Cond("tip ‖u‖ / SL's", float(np.linalg.norm(b["SG"]["tip_u"])) / sl, "<",
                                       SG_TIP_FRACTION, "")],
         "TV alone": g("TV") and [Cond("width", b["TV"]["width"], "<", 0), Cond("height", b["TV"]["height"], ">", 0),
                                  Cond("tip y", _tip(b["TV"], 1), ">", 0)],
@@ -135,7 +135,7 @@ def _abd(an: dict) -> dict[str, list[Cond] | None]:
     return {
         "preparatory stage": prep and [Cond("groove (sides over middle)", prep["groove"], "<", MOVED_MM)],
         "trough": trough and [Cond("groove (sides over middle)", trough["groove"], "<", MOVED_MM)],
-        "throwing": throw and [Cond("tip sideways |x| (with the tip lowered)",
+        "throwing": throw and [Cond("tip sideways ‖x‖ (with the tip lowered)",
                                     abs(_tip(throw, 0)) if _tip(throw, 2) < 0 else 0.0, "<", 1.0)],
     }
 
@@ -268,9 +268,12 @@ def chapter6(an: dict) -> list[dict]:
     rows = []
     for st in T.CHAPTER_6:
         conds = checks.get(st["id"]) or None
-        agrees = None if conds is None else all(c.ok for c in conds)
-        weakest = None if conds is None else min(conds, key=lambda c: c.margin if np.isfinite(c.margin) else -np.inf)
-        rows.append({**st, "agrees": agrees, "conditions": [c.text() for c in conds or []],
+        # a measure that cannot be taken on this mesh (NaN: e.g. no dorsal middle and sides) judges nothing
+        measurable = conds is not None and all(np.isfinite(c.value) for c in conds)
+        agrees = all(c.ok for c in conds) if measurable else None
+        weakest = min(conds, key=lambda c: c.margin) if measurable else None
+        status = "checked" if measurable else ("waiting for runs" if conds is None else "not measurable")
+        rows.append({**st, "agrees": agrees, "status": status, "conditions": [c.text() for c in conds or []],
                      "margin": None if weakest is None else weakest.text(),
                      # our verdict on the prediction itself: the dissertation's, or its opposite where we disagree
                      "held_here": None if agrees is None else (st["held"] if agrees else not st["held"])})
@@ -284,7 +287,8 @@ def summary(rows: list[dict]) -> dict:
         sel = [r for r in rows if r["calibrated"] == calibrated]
         out[kind] = {"statements": len(sel), "agree": sum(r["agrees"] is True for r in sel),
                      "disagree": sum(r["agrees"] is False for r in sel),
-                     "waiting": sum(r["agrees"] is None for r in sel)}
+                     "waiting": sum(r["status"] == "waiting for runs" for r in sel),
+                     "not_measurable": sum(r["status"] == "not measurable" for r in sel)}
     return out
 
 
