@@ -267,7 +267,9 @@ def reproduce(
     others = [p for p in PARTS if p not in parts]
     counts.update(preflight(ctx, others)[1])  # the parts not run now are still reported
     if ctx.archive is not None:  # which parts the archive holds from these inputs (others: refused, one line)
-        ctx.archived_parts = archived_parts(ctx, parts if not dry_run else PARTS, check=not dry_run)
+        needed = {p.name for p in parts} | {n for p in parts for n in p.needs}  # and what they need
+        ctx.archived_parts = archived_parts(ctx, [p for p in PARTS if p.name in needed or dry_run],
+                                            check=not dry_run)
     state = {"mesh": str(ctx.mesh), "anatomy": str(ctx.anatomy), "meshval": str(meshval) if meshval else None,
              "strategy": strategy, "selected": [p.name for p in parts], "archive": str(archive) if archive else None,
              "parts": {p.name: part_state(ctx, p, counts.get(p.name, 0), strategy) for p in PARTS}}
