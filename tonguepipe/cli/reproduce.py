@@ -99,15 +99,20 @@ def status_cmd(
     mesh: Path = _options()["mesh"],
     jobs: int = typer.Option(2, "--jobs", help="workers assumed by the time estimate"),
     archive: Path = typer.Option(None, "--archive", help="the reproduction archive (its parts count as done)"),
-    strategy: Strategy = typer.Option(Strategy.family, "--strategy", help="the strategy whose measured per-run "
-                                      "times the estimate uses"),
+    strategy: Strategy = typer.Option(None, "--strategy", help="the strategy whose measured per-run times the "
+                                      "estimate uses (default: the job's, from job.json; else family)"),
 ) -> None:
     """Each part's runs (ok, failed, pending) and the hours the pending runs need at the measured speed of the
     strategy (the median solver time of the runs that strategy solved; the archive's parts count too)."""
+    import json
+
     from tonguepipe.reproduce.job import format_state, reproduce
 
+    job = out / "job.json"
+    chosen = strategy.value if strategy is not None else (
+        json.loads(job.read_text()).get("strategy", "family") if job.is_file() else "family")
     state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True,
-                      archive=archive, strategy=strategy.value)
+                      archive=archive, strategy=chosen)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
