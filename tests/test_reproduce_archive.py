@@ -66,6 +66,10 @@ def test_a_run_that_lost_runs_continues_from_the_archive_without_solving(done, c
     assert "TV + VR" in (done / "lost" / "report.md").read_text()
     job = json.loads((done / "lost" / "job.json").read_text())
     assert job["parts"]["hydrostat"]["state"] == "done (archived)"
+    (done / "lost" / "report.md").unlink()  # `reproduce report` keeps the archived numbers too
+    assert cli.main(["reproduce", "report", "--anatomy", str(done / "anatomy"), "--mesh", str(done / "mesh"),
+                     "--out", str(done / "lost"), "--archive", str(done / "again")]) == 0
+    assert "TV + VR" in (done / "lost" / "report.md").read_text()
 
 
 def test_the_report_is_rebuilt_from_the_archive_alone(done, tmp_path):

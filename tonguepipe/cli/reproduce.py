@@ -124,6 +124,8 @@ def report_cmd(
     mesh: Path = _options()["mesh"],
     from_archive: Path = typer.Option(None, "--from", help="rebuild report.md / report.html in this reproduction "
                                       "archive from its own files alone (no runs/, no stores)"),
+    archive: Path = typer.Option(None, "--archive", help="the reproduction archive: the analyses of parts whose "
+                                 "stores are gone are kept from it"),
 ) -> None:
     """Redo the analyses of what has finished and rewrite report.md / report.html (runs nothing)."""
     if from_archive is not None:
@@ -133,11 +135,14 @@ def report_cmd(
         typer.echo(f"written: {md}, {html}")
         return
     from tonguepipe.reproduce.analyses import run_analyses
+    from tonguepipe.reproduce.archive import Archive
     from tonguepipe.reproduce.job import Context, reproduce
     from tonguepipe.reproduce.report import write_report
 
-    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True)
-    ctx = Context(out, anatomy, Path(state["mesh"]))
+    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True,
+                      archive=archive)
+    ctx = Context(out, anatomy, Path(state["mesh"]), archive=Archive(archive) if archive is not None else None)
+    ctx.archived_parts = {p for p, s in state["parts"].items() if s.get("state") == "done (archived)"}
     state["analyses"] = run_analyses(ctx, typer.echo)
     md, html = write_report(ctx, state)
     typer.echo(f"written: {md}, {html}")
