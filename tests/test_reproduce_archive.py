@@ -114,6 +114,15 @@ def test_mixing_is_refused_with_one_line(done, capsys, edit, message):
     assert not (done / f"o-{a.name}" / "studies").exists()
 
 
+def test_rerunning_with_the_runs_still_there_keeps_the_archived_record(done):
+    a = done / "kept"
+    shutil.copytree(done / "reproduction", a)
+    before = json.loads((a / "parts" / "hydrostat" / "part.json").read_text())
+    assert cli.main(_args(done, archive="kept")) == 0  # the same out/: every run already done
+    after = json.loads((a / "parts" / "hydrostat" / "part.json").read_text())
+    assert after["wall_s"] == before["wall_s"] and after["archived"] == before["archived"]
+
+
 def test_a_change_of_code_that_keeps_the_answers_keeps_the_archive(done, capsys):
     a = done / "newcode"
     shutil.copytree(done / "reproduction", a)

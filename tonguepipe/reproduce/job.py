@@ -301,7 +301,10 @@ def reproduce(
             _write_state(ctx, state)
             continue
         state["parts"][part.name] = part_state(ctx, part, strategy=strategy)
-        if ctx.archive is not None and state["parts"][part.name]["state"] == "done":
+        solved = summary.ok + summary.failed > 0
+        # a part archived before and not solved now keeps its record (its wall time is the real one)
+        if ctx.archive is not None and state["parts"][part.name]["state"] == "done" and (
+                solved or not ctx.archived(part.name)):
             ctx.archive.archive_part(ctx, part, part_key(ctx, part), state["parts"][part.name],
                                      time.perf_counter() - t0, strategy)
         _write_state(ctx, state)
