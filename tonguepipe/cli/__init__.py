@@ -10,13 +10,14 @@ from __future__ import annotations
 
 import errno
 import os
+import shutil
 import sys
 
 import typer
 from typer._click.exceptions import ClickException, UsageError
 
 from tonguepipe import __version__
-from tonguepipe.errors import TonguepipeError
+from tonguepipe.errors import Interrupted, TonguepipeError
 
 from . import analyse, anatomy, assign, deck, demo, export, harvest, mesh, reproduce, study, validate, viewer
 
@@ -76,8 +77,14 @@ def main(argv: list[str] | None = None) -> int:
     head``) ends the command quietly with 141, as a shell's SIGPIPE would.
     """
     try:
+        check_repeated_options(sys.argv[1:] if argv is None else argv)
         rv = app(args=argv, prog_name="tonguepipe", standalone_mode=False)
         code = rv if isinstance(rv, int) else 0
+        if code == Interrupted.exit_code:  # typer turns Ctrl-C inside a command into a bare return of 130
+            print("error: interrupted", file=sys.stderr)
+    except RepeatedOption as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        code = 2
     except UsageError as exc:
         print(usage_line(exc), file=sys.stderr)
         code = 2
@@ -106,13 +113,71 @@ def main(argv: list[str] | None = None) -> int:
     return code
 
 
+class RepeatedOption(Exception):
+    pass
+
+
+def check_repeated_options(argv: list[str]) -> None:
+    """RepeatedOption when a command's option that takes one value is given twice (``--set GG=0.1 --set GG=0.2``
+    is fine for click, which keeps the last; here it is an error), or with its opposite (``--harvest
+    --no-harvest``). Options declared repeatable (``--sbatch-opt``, ``--set``) may repeat."""
+    from typer.core import TyperOption
+
+    cmd, i, where = typer.main.get_command(app), 0, ["tonguepipe"]
+    while hasattr(cmd, "commands") and i < len(argv):   # down through the groups to the command itself
+        if argv[i] in cmd.commands:
+            cmd = cmd.commands[argv[i]]
+            where.append(argv[i])
+        elif not argv[i].startswith("-"):
+            return   # an unknown command: click says so
+        i += 1
+    if hasattr(cmd, "commands"):
+        return
+    by_name = {n: p for p in cmd.params if isinstance(p, TyperOption) for n in (*p.opts, *p.secondary_opts)}
+    seen: dict[str, str] = {}
+    while i < len(argv):
+        a = argv[i]
+        i += 1
+        if a == "--":
+            return
+        p = by_name.get(a.split("=", 1)[0]) if a.startswith("-") else None
+        if p is None:
+            continue
+        if not (p.is_flag or p.count or "=" in a):
+            i += 1   # its value, whatever it looks like
+        if p.multiple or p.count:
+            continue
+        if p.name in seen:
+            first = seen[p.name]
+            how = "twice" if first == a.split("=", 1)[0] else f"with {first}"
+            raise RepeatedOption(f"option {a.split('=', 1)[0]} given {how}: give it once (see "
+                                 f"`{' '.join(where)} --help`)")
+        seen[p.name] = a.split("=", 1)[0]
+
+
 def os_error_message(exc: OSError) -> str:
-    """One line for an OSError: what failed and on which file (a full disk says so plainly)."""
+    """One line for an OSError: what failed and on which file (a full disk says so plainly). shutil's copy
+    of a folder raises one error for all its files (a list): its first failure stands for them."""
+    if isinstance(exc, shutil.Error) and exc.args and isinstance(exc.args[0], list) and exc.args[0]:
+        return _copy_error_message(exc.args[0])
     what = exc.strerror or str(exc) or type(exc).__name__
     if exc.errno == errno.ENOSPC:
         what = "no space left on the device (free some and rerun: finished work is kept)"
     files = [f for f in (exc.filename, exc.filename2) if f]
     return f"{what}: {' -> '.join(map(str, files))}" if files else what
+
+
+def _copy_error_message(failures: list) -> str:
+    """shutil.Error's list of (source, destination, reason) as one line."""
+    first = failures[0]
+    src, dst, why = (list(first) + ["", "", ""])[:3] if isinstance(first, (tuple, list)) else ("", "", first)
+    why = str(why)
+    if "[Errno 28]" in why or "No space left" in why:
+        what = "no space left on the device (free some and rerun: finished work is kept)"
+    else:
+        what = why.split("] ", 1)[-1].split(": '", 1)[0]
+    more = f" (and {len(failures) - 1} more file(s))" if len(failures) > 1 else ""
+    return f"{what}: copying {src} -> {dst}{more}"
 
 
 def _silence_stdout() -> None:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import typer
 
-from tonguepipe.errors import DeckError
+from tonguepipe.errors import DeckError, UsageError
 
 app = typer.Typer(help="FEBio decks: one small run deck per activation pattern over a shared model.", no_args_is_help=True)
 
@@ -18,6 +18,9 @@ def parse_levels(items: list[str]) -> dict[str, float]:
         name, sep, val = it.partition("=")
         if not sep or not name:
             raise DeckError(f"--set {it!r}: expected CONTROL=MPa, e.g. SL=0.35")
+        if name.strip() in out:   # click keeps every --set: the same control twice is a mistake, not the last
+            raise UsageError(f"--set {name.strip()} given twice ({name.strip()}={out[name.strip()]:g} and {it}): "
+                            "give each control once")
         try:
             out[name.strip()] = float(val)
         except ValueError as exc:

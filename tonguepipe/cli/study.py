@@ -23,6 +23,12 @@ from .output import echo_json, progress_bar, say_to
 app = typer.Typer(help="Studies: a design of runs on a model, dispatched locally, on Dask or on Slurm.",
                   no_args_is_help=True)
 
+#: --samples beyond this is refused before a design is drawn (the runs cap, studies.create.MAX_RUNS, is checked
+#: only after: a draw of 1e8 lhs samples took 5.2 GB before it was refused).
+MAX_SAMPLES = 1_000_000
+#: The largest --runs-from file read (a run id is 17 bytes a line: 4 million runs).
+MAX_RUN_LIST_BYTES = 64 << 20
+
 
 def _levels(text: str | None) -> list[float] | None:
     if not text:
@@ -62,8 +68,8 @@ def create(
     model: Path = typer.Option(None, "--model", help="an existing model folder (from `tonguepipe assign`)"),
     csv: Path = typer.Option(None, "--csv", help="design csv: header of control names, one row per run (MPa)"),
     levels: str = typer.Option(None, "--levels", help="levels per control for --design levels, e.g. 0,0.35"),
-    samples: int = typer.Option(None, "--samples", min=1, help="run count for test/sobol/lhs"),
-    seed: int = typer.Option(0, "--seed", help="seed for test/sobol/lhs"),
+    samples: int = typer.Option(None, "--samples", min=1, max=MAX_SAMPLES, help="run count for test/sobol/lhs"),
+    seed: int = typer.Option(0, "--seed", min=0, help="seed for test/sobol/lhs (a whole number >= 0)"),
     from_study: str = typer.Option(None, "--from-study", help="D3: the D2 study whose store gives the patterns"),
     stresses: bool = typer.Option(False, "--stresses", help="also record element stresses"),
     dry_run: bool = typer.Option(False, "--dry-run", help="print run count, disk and time estimates only"),
@@ -306,7 +312,7 @@ def run(
     strat = chosen_strategy(strategy, backend, default=st.strategy)
     check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
                   strategy=strat)
-    run_ids = read_run_list(runs_from, st) if runs_from is not None else None
+    run_ids = read_run_list(_run_list_file(runs_from), st) if runs_from is not None else None
     opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
     if strat != "exact":
         opts["strategy"] = strat
@@ -320,6 +326,24 @@ def run(
                          force=force, slice_=slice_, run_ids=run_ids, scheduler=scheduler, cluster=cluster,
                          resources=resources, submit=submit, harvest=harvest, archive=archive, quiet=quiet,
                          json_out=json_out, verify=verify)
+
+
+def _run_list_file(path: Path) -> Path:
+    """--runs-from must name a regular file of sensible size (not /dev/zero, a FIFO or a folder)."""
+    import stat
+
+    from tonguepipe.errors import InputFileError
+
+    try:
+        st = path.stat()
+    except OSError as exc:
+        raise InputFileError(f"--runs-from {path}: cannot read the run list ({exc.strerror or exc})") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise InputFileError(f"--runs-from {path}: not a regular file (give a file of run ids, one per line)")
+    if st.st_size > MAX_RUN_LIST_BYTES:
+        raise InputFileError(f"--runs-from {path}: {st.st_size} bytes, more than a run list of "
+                             f"{MAX_RUN_LIST_BYTES >> 20} MiB can be (one run id per line)")
+    return path
 
 
 def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, run_ids, scheduler, cluster,

@@ -135,9 +135,11 @@ def submissions(st: Study) -> list[dict]:
         return []
     for ln in lines:
         try:
-            out.append(json.loads(ln))
-        except json.JSONDecodeError:
+            rec = json.loads(ln)
+        except (json.JSONDecodeError, RecursionError):
             continue  # a line cut by a kill; the others still count
+        if isinstance(rec, dict):  # anything else was not written by us (e.g. `[1,2]`): skipped as well
+            out.append(rec)
     return out
 
 
@@ -312,7 +314,8 @@ def slurm_status(st: Study) -> dict | None:
     if not subs:
         return None
     last = subs[-1]
-    aj, hj, n = str(last["array_job"]), last.get("harvest_job"), int(last.get("n_tasks", 0))
+    n = last.get("n_tasks", 0)
+    aj, hj, n = str(last["array_job"]), last.get("harvest_job"), n if isinstance(n, int) else 0
     ids = ",".join([aj] + ([str(hj)] if hj else []))
     out = {"submission": last.get("submission"), "array_job": aj, "harvest_job": hj, "n_tasks": n,
            "runs": last.get("runs"), "submitted": last.get("submitted"), "time": last.get("time"),

@@ -29,11 +29,14 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import InputFileError
+from tonguepipe.layout.output_dir import claim_output_dir
 
 from . import viewer_files as vf
 from .viewer_model import ViewerModel, load_viewer_model
 
 SCORE_SECONDS = 2.0  # each sweep of an illustration score: there and back in 2 s
+#: Written first into the export's folder: its files are ours to replace (a folder holding others is refused).
+EXPORT_MARKER = ".tonguepipe-export-viewer"
 
 
 @dataclass
@@ -79,8 +82,7 @@ def export_viewer(study, out, *, basis=None, n_components: int | None = None, st
 
     vm = model or load_viewer_model(study, basis=basis, n_components=n_components, nets=nets, seed=seed,
                                     restarts=restarts, say=say)
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = claim_output_dir(out, EXPORT_MARKER, "export viewer")
     name = vm.study if vm.basis_study == vm.study else f"{vm.study}_on_{vm.basis_study}"
     k, n = vm.n_components, vm.n_points
     if n > vf.MAX_POINTS:

@@ -207,6 +207,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
 
     ``strategy`` (``"exact"`` | ``"fast"``) and ``threads`` override the fields of ``options``.
     """
+    from .outputs import check_outputs, record_files
     from .plot import AUTO, check_plot_name, default_plot, open_plot
 
     opts = options or SolveOptions()
@@ -233,12 +234,14 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
                 plot_out, plot, plot_note = default_plot(model, software=_software())
             else:
                 plot_out = None if plot is None else open_plot(plot, model, software=_software())
+            if log == "auto":   # the CLI without -o: <logfile file="..."> if the deck names one, else deck.log
+                log = (Path(model.path).parent / model.log_file if model.log_file
+                       else Path(model.path).with_suffix(".log"))
+            check_outputs(model.path, {"log file": log, "plot file": plot, **record_files(model, log)})
         input_s = time.perf_counter() - t0
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
     n_threads = _apply_threads(opts.threads)
-    if log == "auto":   # the CLI without -o: <logfile file="..."> if the deck names one, else deck.log
-        log = (Path(model.path).parent / model.log_file) if model.log_file else Path(model.path).with_suffix(".log")
     strategy_used = opts.strategy
     fallback_reason = ""
     bad_guess = check_guess(model, opts.u0) if opts.strategy == "fast" and opts.u0 is not None else ""

@@ -9,7 +9,8 @@ beside the deck; ``-noplot`` (ours, FEBio has none) writes none.
 It accepts every flag a script may pass to febio4 (``-i -o -p -silent -nosplash -noconfig -config F
 -noappend -no_log -task=solve -g -break B -norun -info [F] -version``), honours those that mean something
 here and says once, on stderr, which it ignores. Exit status: 0 normal termination, 1 input error or error
-termination (as FEBio), 2 usage error (one ``error:`` line; FEBio itself exits 1 there).
+termination (as FEBio), 2 usage error (one ``error:`` line; FEBio itself exits 1 there), 130 interrupted
+(Ctrl-C: ``error: interrupted``).
 """
 
 from __future__ import annotations
@@ -39,8 +40,8 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -info [file]   print the version information (to the file if given), then go on
   -task=solve    the only task there is (other FEBio tasks are a usage error)
   -task=test     FEBio's TestSuite task (what FEBio's test runner passes): the same solve
-  -time_limit S  stop the solve after S seconds of wall time: the log ends with E R R O R
-                 T E R M I N A T I O N and the reason, exit status 1 (also --time-limit S)
+  -time_limit S  stop the solve after S seconds of wall time (at most a year): the log ends with
+                 E R R O R   T E R M I N A T I O N and the reason, exit status 1 (also --time-limit S)
   -strategy S    exact (default): FEBio 4.11's path (its time steps, iterations, RHS evaluations and
                  reformations, displacements equal to round-off); fast: the deck's convergence test at
                  the final time with few factorisations (large load steps, BFGS on a kept single-
@@ -55,7 +56,7 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -h, --help     this text
 
 Exit status: 0 = N O R M A L   T E R M I N A T I O N, 1 = input error or E R R O R   T E R M I N A T I O N,
-2 = usage error.
+2 = usage error, 130 = interrupted (Ctrl-C).
 """
 
 #: FEBio's flags that take the next argument and mean nothing here.
@@ -64,6 +65,10 @@ _IGNORED_WITH_VALUE = ("-config", "-cnf", "-break")
 _IGNORED = ("-noconfig", "-noappend", "-g", "-g1", "-g2", "-no_title")
 #: FEBio's tasks other than solve, which the bundled solver does not do.
 _OTHER_TASKS = {"-r": "restart", "-d": "diagnose", "-s": "optimize"}
+
+
+#: The longest -time_limit (a year, in seconds): longer is a typo, and the system's timer cannot hold 1e12 s.
+MAX_TIME_LIMIT = 365 * 24 * 3600.0
 
 
 class UsageError(Exception):
@@ -117,8 +122,9 @@ def parse_args(argv: list[str]) -> Options:
                 o.time_limit = float(text)
             except ValueError:
                 raise UsageError(f"{a.split('=')[0]} {text!r}: give seconds, e.g. 3600") from None
-            if not o.time_limit > 0:
-                raise UsageError(f"{a.split('=')[0]} {text!r}: must be a positive number of seconds")
+            if not 0 < o.time_limit <= MAX_TIME_LIMIT:
+                raise UsageError(f"{a.split('=')[0]} {text!r}: give a positive number of seconds, at most "
+                                 f"{MAX_TIME_LIMIT:.0f} (a year)")
         elif a.split("=", 1)[0] in ("-strategy", "--strategy", "-threads", "--threads", "-memory", "--memory"):
             flag = a.split("=", 1)[0]
             text = a.split("=", 1)[1] if "=" in a else _value(argv, i, a)
@@ -239,12 +245,16 @@ def _not_a_file(path: str | None, flag: str) -> str | None:
 
 
 def _info(o: Options) -> None:
+    from .fe_model import FebInputError
+    from .outputs import check_outputs
+
     text = version_text() + "\n"
     if o.info_file:
-        try:
+        try:   # never over the deck nor a device: the same rule as -o and -p
+            check_outputs(o.input or "", {"-info file": o.info_file})
             Path(o.info_file).write_text(text)
             return
-        except OSError:
+        except (OSError, FebInputError):
             pass  # as FEBio: an unwritable info file falls back to the screen
     sys.stdout.write(text)
 
@@ -253,6 +263,9 @@ def main(argv: list[str] | None = None) -> int:
     """The console script: FEBio's exit codes (0, 1), 2 for a usage error; a closed stdout is never a traceback."""
     try:
         return _main(sys.argv[1:] if argv is None else argv)
+    except KeyboardInterrupt:  # Ctrl-C: one line and the shell's code for SIGINT, not a traceback
+        print("error: interrupted", file=sys.stderr)
+        return 130
     except BrokenPipeError:  # `tonguepipe-solve -h | head`: the solve itself has its own guard (the echo stops)
         from .interrupt import GuardedStdout
 

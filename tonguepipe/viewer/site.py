@@ -20,12 +20,16 @@ import numpy as np
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
 from tonguepipe.export.viewer_model import SITE_HULL_BYTES, ViewerModel
+from tonguepipe.layout.output_dir import claim_output_dir
 
 #: The built page, package data of tonguepipe.viewer (pyproject.toml), found through importlib.resources.
 STATIC = files("tonguepipe.viewer") / "static"
 STATIC_FILES = ("index.html", "viewer.css", "viewer.js")
 DATA_FILE = "data.js"
 DATA_FORMAT = "tonguepipe-viewer"
+DATA_PREFIX = "window.TONGUEPIPE_VIEWER_DATA = "
+#: Written first into a site's folder: the folder is a viewer site, whose files `viewer build` may replace.
+SITE_MARKER = ".tonguepipe-viewer-site"
 #: Posture-parameter sliders reach this fraction of the sample's range beyond it, so that a user can
 #: leave the range and see the warning.
 SLIDER_MARGIN = 0.15
@@ -105,18 +109,27 @@ def viewer_data(vm: ViewerModel) -> dict:
     }
 
 
+def _earlier_site(folder: Path) -> bool:
+    """A site an earlier tonguepipe built (before SITE_MARKER): the site's files only, our data.js among them."""
+    names = {p.name for p in folder.iterdir()}
+    if not names <= {*STATIC_FILES, DATA_FILE} or DATA_FILE not in names:
+        return False
+    with open(folder / DATA_FILE, "rb") as fh:
+        return fh.read(len(DATA_PREFIX)) == DATA_PREFIX.encode()
+
+
 def build_site(vm: ViewerModel, out) -> Site:
-    """Write the site into ``out`` (created; the viewer's own files in it are replaced)."""
+    """Write the site into ``out``: a new or empty folder, or a site built before (whose files are replaced);
+    a folder holding anything else is refused (``layout.output_dir``)."""
     missing = [f for f in STATIC_FILES if not (STATIC / f).is_file()]
     if missing:
         raise InputFileError(f"{STATIC}: the built viewer is missing {', '.join(missing)} "
                              "(rebuild it: cd viewer-src && npm ci && npm run build)")
-    out = Path(out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = claim_output_dir(out, SITE_MARKER, "viewer build", legacy=_earlier_site)
     for f in STATIC_FILES:
         atomic_write_bytes(out / f, (STATIC / f).read_bytes())
     data = viewer_data(vm)
-    text = "window.TONGUEPIPE_VIEWER_DATA = " + json.dumps(data, separators=(",", ":"), allow_nan=False) + ";\n"
+    text = DATA_PREFIX + json.dumps(data, separators=(",", ":"), allow_nan=False) + ";\n"
     atomic_write_text(out / DATA_FILE, text)
     n_bytes = sum((out / f).stat().st_size for f in (*STATIC_FILES, DATA_FILE))
     return Site(folder=out, n_bytes=n_bytes, hull_method=data["hull"]["method"], n_facets=vm.hull.n_facets)

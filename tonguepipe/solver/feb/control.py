@@ -35,9 +35,9 @@ def read_control(r, ctx, el, base: ControlSettings) -> ControlSettings:
             if kind not in ("static", "0", ""):
                 raise fail(ctx, ch, f"unsupported analysis {kind!r} (only STATIC)")
         elif t == "time_steps":
-            c.time_steps = to_int(ctx, ch)
+            c.time_steps = _positive(ctx, ch, to_int(ctx, ch))
         elif t == "step_size":
-            c.step_size = to_float(ctx, ch)
+            c.step_size = _positive(ctx, ch, to_float(ctx, ch))
         elif t == "output_level":
             c.output_level = text(ch).upper()
         elif t == "output_stride":
@@ -72,6 +72,16 @@ def read_control(r, ctx, el, base: ControlSettings) -> ControlSettings:
         else:
             raise fail(ctx, ch, "unsupported Control setting")
     return c
+
+
+def _positive(ctx, el, v):
+    """``time_steps`` and ``step_size`` must be > 0. FEBio 4.11 refuses a negative one ("Invalid value for
+    parameter: .step_size", exit 1) but ends a deck with 0 as a normal termination that solved nothing (zero
+    displacement, exit 0), which a study would store as an ok answer: here 0 is refused too."""
+    if not v > 0:
+        raise fail(ctx, el, f"{text(el)!r} is not a positive number "
+                            f"(FEBio 4.11: Invalid value for parameter: .{el.tag})")
+    return v
 
 
 def _integration_rules(r, ctx, el) -> None:
