@@ -304,7 +304,7 @@ def _main(argv: list[str]) -> int:
             return 1
     _threads_env(o.threads)
     from .api import SolveOptions, solve
-    from .interrupt import SolveAborted, guarded_stdout, wall_time_limit
+    from .interrupt import INTERRUPTED, SolveAborted, ctrl_c_stops_solve, guarded_stdout, wall_time_limit
 
     deck = Path(o.input)
     if not deck.exists() and deck.suffix != ".feb" and Path(str(deck) + ".feb").exists():
@@ -315,12 +315,15 @@ def _main(argv: list[str]) -> int:
         try:
             if not o.silent and not o.nosplash:
                 print("tonguepipe-solve: FEBio-compatible solver (FEBio 4.11 definitions)")
-            with wall_time_limit(o.time_limit):
+            with wall_time_limit(o.time_limit), ctrl_c_stops_solve() as ctrl_c:
                 options = SolveOptions(strategy=o.strategy, threads=o.threads, memory_limit=o.memory)
                 result = solve(deck, log=log, plot=plot, silent=o.silent, options=options)
-        except SolveAborted as exc:  # the limit rang before the log was opened (the deck being read)
+        except SolveAborted as exc:  # the limit rang (or Ctrl-C came) before the log was opened
             print(f"error: {exc}", file=sys.stderr)
-            return 1
+            return 130 if str(exc) == INTERRUPTED else 1
+    if ctrl_c["hit"]:   # the log ends with E R R O R   T E R M I N A T I O N and "Stopped: interrupted"
+        print(f"error: {INTERRUPTED}", file=sys.stderr)
+        return 130
     if result.plot_note and not (o.silent or out.closed_pipe):
         print(f"tonguepipe-solve: {result.plot_note}", file=sys.stderr)
     if result.status == "input error":

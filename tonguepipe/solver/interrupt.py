@@ -49,6 +49,38 @@ def wall_time_limit(seconds: float | None):
         signal.signal(signal.SIGALRM, old)
 
 
+INTERRUPTED = "interrupted"
+
+
+@contextlib.contextmanager
+def ctrl_c_stops_solve():
+    """Ctrl-C (SIGINT) stops the solve as the wall-time limit does: :class:`SolveAborted` ("interrupted"), the
+    log finished with E R R O R   T E R M I N A T I O N. The stop is raised again every second until it is
+    acknowledged, because a KeyboardInterrupt that lands in a ``__del__`` (llvmlite's) is only printed and
+    the solve goes on. Yields a dict whose ``"hit"`` says whether it happened."""
+    state = {"hit": False}
+    if threading.current_thread() is not threading.main_thread():
+        yield state
+        return
+
+    def ring(signum, frame):
+        raise SolveAborted(INTERRUPTED)
+
+    def on_interrupt(signum, frame):
+        state["hit"] = True
+        signal.signal(signal.SIGALRM, ring)
+        signal.setitimer(signal.ITIMER_REAL, 1.0, 1.0)
+        raise SolveAborted(INTERRUPTED)
+
+    old = signal.signal(signal.SIGINT, on_interrupt)
+    try:
+        yield state
+    finally:
+        signal.signal(signal.SIGINT, old)
+        if state["hit"]:
+            signal.setitimer(signal.ITIMER_REAL, 0)
+
+
 class GuardedStdout:
     """sys.stdout for the log echo: once the reader has gone away (``| head``) everything written is
     dropped, instead of a BrokenPipeError traceback in the middle of the solve."""

@@ -100,8 +100,10 @@ class _Handler(BaseHTTPRequestHandler):
     malformed request); nothing else on disk is reachable."""
 
     server: ViewerServer
-    server_version = "tonguepipe-viewer"
-    sys_version = ""
+    default_request_version = "HTTP/1.0"   # so that the answer to a garbled request line has a status line
+
+    def version_string(self) -> str:
+        return "tonguepipe-viewer"
 
     def log_message(self, fmt, *args):  # quiet: the CLI prints the URL, not every request
         log.debug("%s " + fmt, self.address_string(), *args)
