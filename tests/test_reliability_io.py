@@ -33,6 +33,7 @@ from urllib.parse import urlsplit
 import pytest
 from _paths import dev_deck
 from _viewer_study import viewer_model, viewer_study
+from test_export_vtu import plotted_study  # noqa: F401 (a fixture)
 from test_reliability import _one_line_error, _small_disk
 from test_study_devmodel import dev_model, levels_csv
 
@@ -110,6 +111,30 @@ def test_solver_outputs_are_regular_files_and_never_the_deck(tmp_path, capsys):
     code, err = _solve(["-i", deck, "-o", tmp_path / "old.log", "-noplot", "-silent"], capsys)
     assert code == 0, err
     assert "N O R M A L   T E R M I N A T I O N" in (tmp_path / "old.log").read_text()
+
+
+def test_exports_write_only_regular_files_never_their_input(tmp_path, capsys, plotted_study):
+    """The exports' side of row 8: `export picture --out` is never its VTU nor a link, `export vtu --out`
+    never a folder of someone else's files."""
+    deck = _deck(tmp_path)
+    assert _solve(["-i", deck, "-p", tmp_path / "run.vtu", "-silent"], capsys)[0] == 0
+    vtu = tmp_path / "run.vtu"
+    before = vtu.read_bytes()
+    (tmp_path / "link.png").symlink_to(tmp_path / "elsewhere.png")
+    for out, why in ((vtu, "is the input"), (tmp_path / "link.png", "symbolic link"), (tmp_path, "a folder")):
+        capsys.readouterr()
+        code = main(["export", "picture", str(vtu), "--out", str(out)])
+        err = capsys.readouterr().err
+        assert code == 1 and err.count("\n") == 1 and why in err, err
+    assert vtu.read_bytes() == before and not (tmp_path / "elsewhere.png").exists()
+    folder, env = plotted_study
+    mine = tmp_path / "mine"
+    mine.mkdir()
+    (mine / "p.pvd").write_text("my own")
+    proc = subprocess.run([TONGUEPIPE, "export", "vtu", "p", "--out", str(mine)], env=env, capture_output=True,
+                          text=True)
+    assert proc.returncode == 1 and "did not write" in _one_line_error(proc)
+    assert [p.name for p in mine.iterdir()] == ["p.pvd"] and (mine / "p.pvd").read_text() == "my own"
 
 
 # --------------------------------------------------------------------------------- row 9: output folders
@@ -212,6 +237,40 @@ def test_a_page_of_another_origin_cannot_read_the_served_study(served):
     assert json.loads(_request(served, "GET", prefix + "api/info")[2])["mode"] == "serve"
     status, headers, _ = _request(served, "GET", prefix[:-1])
     assert status == 301 and headers["Location"] == prefix
+
+
+def test_a_script_include_from_another_origin_reads_nothing_in_a_real_browser(served, tmp_path):
+    """Row 11 as the probe did it: a page on another local origin includes the study's data.js (by its bare
+    name, and even by its full address with the token) and finds no study data."""
+    from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+
+    from _browser import launch, sync_playwright
+
+    base = f"http://127.0.0.1:{served.server_address[1]}"
+    (tmp_path / "evil.html").write_text(
+        f'<script src="{base}/data.js"></script>'
+        "<script>window.bare = typeof window.TONGUEPIPE_VIEWER_DATA;</script>"
+        f'<script src="{base}{_prefix(served)}data.js"></script>'
+        "<script>window.full = typeof window.TONGUEPIPE_VIEWER_DATA; window.done = true;</script>")
+    evil = ThreadingHTTPServer(("127.0.0.1", 0), lambda *a: SimpleHTTPRequestHandler(*a, directory=str(tmp_path)))
+    threading.Thread(target=evil.serve_forever, daemon=True).start()
+    try:
+        with sync_playwright() as pw:
+            browser = launch(pw)
+            try:
+                page = browser.new_page()
+                page.goto(f"http://127.0.0.1:{evil.server_address[1]}/evil.html")
+                page.wait_for_function("window.done === true", timeout=30_000)
+                assert page.evaluate("[window.bare, window.full]") == ["undefined", "undefined"]
+                # the page's own address still works in the same browser
+                own = browser.new_page()
+                own.goto(served.url)
+                assert own.evaluate("typeof window.TONGUEPIPE_VIEWER_DATA") == "object"
+            finally:
+                browser.close()
+    finally:
+        evil.shutdown()
+        evil.server_close()
 
 
 def test_the_server_serves_only_its_own_files(served, tmp_path):

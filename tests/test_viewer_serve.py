@@ -26,7 +26,7 @@ def test_cli_viewer_build_writes_a_static_site(study, tmp_path, capsys):
     out = capsys.readouterr().out
     assert "hull: facets" in out and "index.html" in out
     names = sorted(p.name for p in (tmp_path / "site").iterdir())
-    assert names == ["data.js", "index.html", "viewer.css", "viewer.js"]
+    assert names == [".tonguepipe-viewer-site", "data.js", "index.html", "viewer.css", "viewer.js"]  # the marker first
     html = (tmp_path / "site" / "index.html").read_text()
     # nothing from the network: every script and style sheet is a file of the folder
     assert "http" not in html and '<script src="data.js">' in html

@@ -48,10 +48,12 @@ def render_vtu(path: str | os.PathLike, out: str | os.PathLike, *, field: str = 
     import meshio
 
     from tonguepipe.analysis.plots import _plt, _save
+    from tonguepipe.layout.output_dir import check_output_file
     from tonguepipe.mesh.render import VIEWS, draw_surface
     from tonguepipe.mesh.surface import boundary_elements, boundary_faces
 
     path = Path(path)
+    check_output_file(out, path)
     try:
         m = meshio.read(path)
     except Exception as exc:   # meshio raises many kinds for a bad file

@@ -35,8 +35,11 @@ import numpy as np
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.deformation import von_mises  # one definition, beside the store's diagnostics
 from tonguepipe.errors import InputFileError
+from tonguepipe.layout.output_dir import claim_output_dir
 
 VTU_DIR = Path("export") / "vtu"
+#: Written first into an --out folder of `export vtu`: its files are ours to replace.
+VTU_MARKER = ".tonguepipe-export-vtu"
 
 
 @dataclass
@@ -134,7 +137,10 @@ def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
         order = _node_order(node_ids, rf.model.node_ids, deck)
         controls = list(res.controls)
         A = np.asarray(res.activations, float)
-        folder.mkdir(parents=True, exist_ok=True)
+        if out is None:   # the study's own folder
+            folder.mkdir(parents=True, exist_ok=True)
+        else:             # a folder of the user's: ours if new, empty or written by us before
+            claim_output_dir(folder, VTU_MARKER, "export vtu")
         labels = []
         for i in ok_rows:
             u = np.asarray(res.displacements(runs=[i])[0], float)[order]
