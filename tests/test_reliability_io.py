@@ -31,9 +31,9 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
+import test_export_vtu
 from _paths import dev_deck
 from _viewer_study import viewer_model, viewer_study
-from test_export_vtu import plotted_study  # noqa: F401 (a fixture)
 from test_reliability import _one_line_error, _small_disk
 from test_study_devmodel import dev_model, levels_csv
 
@@ -42,6 +42,7 @@ from tonguepipe.solver.cli import main as solve_main
 
 BIN = Path(sys.executable).parent
 TONGUEPIPE, SOLVE = str(BIN / "tonguepipe"), str(BIN / "tonguepipe-solve")
+plotted_study = test_export_vtu.plotted_study   # a two-run study run with --plot and harvested (the fixture)
 
 
 def _deck(tmp_path: Path, name: str = "run.feb", **control) -> Path:
@@ -113,7 +114,7 @@ def test_solver_outputs_are_regular_files_and_never_the_deck(tmp_path, capsys):
     assert "N O R M A L   T E R M I N A T I O N" in (tmp_path / "old.log").read_text()
 
 
-def test_exports_write_only_regular_files_never_their_input(tmp_path, capsys, plotted_study):
+def test_exports_write_only_regular_files_never_their_input(tmp_path, capsys, request):
     """The exports' side of row 8: `export picture --out` is never its VTU nor a link, `export vtu --out`
     never a folder of someone else's files."""
     deck = _deck(tmp_path)
@@ -123,11 +124,11 @@ def test_exports_write_only_regular_files_never_their_input(tmp_path, capsys, pl
     (tmp_path / "link.png").symlink_to(tmp_path / "elsewhere.png")
     for out, why in ((vtu, "is the input"), (tmp_path / "link.png", "symbolic link"), (tmp_path, "a folder")):
         capsys.readouterr()
-        code = main(["export", "picture", str(vtu), "--out", str(out)])
+        code = main(["export", "picture", str(vtu), "--field", "J", "--out", str(out)])
         err = capsys.readouterr().err
         assert code == 1 and err.count("\n") == 1 and why in err, err
     assert vtu.read_bytes() == before and not (tmp_path / "elsewhere.png").exists()
-    folder, env = plotted_study
+    folder, env = request.getfixturevalue("plotted_study")
     mine = tmp_path / "mine"
     mine.mkdir()
     (mine / "p.pvd").write_text("my own")
