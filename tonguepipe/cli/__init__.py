@@ -121,6 +121,8 @@ def check_repeated_options(argv: list[str]) -> None:
     """RepeatedOption when a command's option that takes one value is given twice (``--set GG=0.1 --set GG=0.2``
     is fine for click, which keeps the last; here it is an error), or with its opposite (``--harvest
     --no-harvest``). Options declared repeatable (``--sbatch-opt``, ``--set``) may repeat."""
+    if sum(a.startswith("-") for a in argv) < 2:   # nothing can repeat (--help, completion): stay fast
+        return
     from typer.core import TyperOption
 
     cmd, i, where = typer.main.get_command(app), 0, ["tonguepipe"]
@@ -144,7 +146,7 @@ def check_repeated_options(argv: list[str]) -> None:
         if p is None:
             continue
         if not (p.is_flag or p.count or "=" in a):
-            i += 1   # its value, whatever it looks like
+            i += max(p.nargs, 1)   # its value(s), whatever they look like
         if p.multiple or p.count:
             continue
         if p.name in seen:
