@@ -105,6 +105,13 @@ def test_solver_outputs_are_regular_files_and_never_the_deck(tmp_path, capsys):
         code, err = _solve(["-i", deck, *args, "-silent"], capsys)
         assert code in (1, 2) and err.count("\n") == 1 and why in err, (args, err)
     assert stat.S_ISFIFO(os.lstat(fifo).st_mode) and stat.S_ISFIFO(os.lstat(tmp_path / "p.xplt").st_mode)
+    # -info FILE over the deck or a FIFO falls back to the screen (as FEBio for an unwritable file)
+    for target in (deck, fifo):
+        capsys.readouterr()
+        assert solve_main(["-i", str(deck), "-info", str(target), "-norun"]) == 0
+        assert capsys.readouterr().out.startswith("tonguepipe-solve ")
+    assert solve_main(["-info", str(tmp_path / "version.txt"), "-norun"]) == 0
+    assert (tmp_path / "version.txt").read_text().startswith("tonguepipe-solve ")
     assert link.is_symlink() and outside.read_text() == "precious" and deck.read_bytes() == before
     assert not list(tmp_path.glob(".*.tmp")) and not (tmp_path / "run.log").exists()
     # a regular file (or a new name) is replaced as before: the log is written whole

@@ -50,7 +50,7 @@ def serve_cmd(study: str, port: int = typer.Option(8765, "--port", min=0, max=65
     from tonguepipe.viewer.site import build_site
 
     vm = load_model(study, basis, components, nets, seed, restarts)
-    site = build_site(vm, Path(vm.study_dir) / VIEWER_DIR / "site")
+    site = build_site(vm, Path(vm.study_dir) / VIEWER_DIR / "site", command="viewer serve")
     server = make_server(vm, site.folder, port, timeout)
     typer.echo(f"Tongue Viewer of {vm.study} at {server.url}  (Ctrl-C stops it)")
     if open_browser:

@@ -15,6 +15,8 @@ termination (as FEBio), 2 usage error (one ``error:`` line; FEBio itself exits 1
 
 from __future__ import annotations
 
+import contextlib
+import os
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -250,12 +252,16 @@ def _info(o: Options) -> None:
 
     text = version_text() + "\n"
     if o.info_file:
-        try:   # never over the deck nor a device: the same rule as -o and -p
-            check_outputs(o.input or "", {"-info file": o.info_file})
-            Path(o.info_file).write_text(text)
+        target = Path(o.info_file)
+        tmp = target.with_name(f".{target.name}.{os.getpid()}.tmp")
+        try:   # never over the deck nor a device, through a temporary file: the same rule as -o and -p
+            check_outputs(o.input or "", {"-info file": target})
+            tmp.write_text(text)
+            os.replace(tmp, target)
             return
         except (OSError, FebInputError):
-            pass  # as FEBio: an unwritable info file falls back to the screen
+            with contextlib.suppress(OSError):
+                tmp.unlink()   # as FEBio: an unwritable info file falls back to the screen
     sys.stdout.write(text)
 
 

@@ -118,14 +118,14 @@ def _earlier_site(folder: Path) -> bool:
         return fh.read(len(DATA_PREFIX)) == DATA_PREFIX.encode()
 
 
-def build_site(vm: ViewerModel, out) -> Site:
+def build_site(vm: ViewerModel, out, *, command: str = "viewer build") -> Site:
     """Write the site into ``out``: a new or empty folder, or a site built before (whose files are replaced);
     a folder holding anything else is refused (``layout.output_dir``)."""
     missing = [f for f in STATIC_FILES if not (STATIC / f).is_file()]
     if missing:
         raise InputFileError(f"{STATIC}: the built viewer is missing {', '.join(missing)} "
                              "(rebuild it: cd viewer-src && npm ci && npm run build)")
-    out = claim_output_dir(out, SITE_MARKER, "viewer build", legacy=_earlier_site)
+    out = claim_output_dir(out, SITE_MARKER, command, legacy=_earlier_site)
     for f in STATIC_FILES:
         atomic_write_bytes(out / f, (STATIC / f).read_bytes())
     data = viewer_data(vm)
