@@ -1,5 +1,6 @@
 """The viewer's range flag (issue 27 item 6): every run of a study is inside its own range, with both
-models and by hand, in Python and in the browser; the flag's meaning is in the panel.
+models and by hand, in Python and in the browser; the flag's meaning is in the panel. The hull's gauge by
+the small simplex (``analysis.hull.gauge`` and the page's ``HullGauge``) equals HiGHS's LP and the facets.
 
 Two synthetic stores (no solver), built as tests/_viewer_study.py builds its own: D1's design (the 127
 on/off patterns of 7 muscles) and a 300-run study of random activations, on the hand-made box mesh with a
@@ -16,7 +17,7 @@ import pytest
 from _browser import launch, open_viewer, sync_playwright
 from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
 
-from tonguepipe.analysis.hull import gauge_lp, hull_facets
+from tonguepipe.analysis.hull import gauge, gauge_lp, hull_facets
 from tonguepipe.export.viewer_files import HULL_TOLERANCE
 from tonguepipe.export.viewer_model import load_viewer_model
 from tonguepipe.viewer.site import build_site
@@ -24,11 +25,26 @@ from tonguepipe.viewer.site import build_site
 CONTROLS7 = ["GGa", "GGp", "HG", "SG", "TV", "SL", "IL"]
 
 
-def _study(root, name: str, A: np.ndarray):
-    points, tets = box_mesh()
+#: The gauge by the simplex against HiGHS (which stops at its feasibility tolerances) and against the
+#: facets' max a·x (the same number to round-off and analysis.hull.GAUGE_TOL).
+RTOL_LP, RTOL_FACETS = 1e-6, 1e-8
+
+
+def _study(root, name: str, A: np.ndarray, mesh=(6, 8, 5), hull: bool = True):
+    points, tets = box_mesh(*mesh)
     folder = make_study(root / name, A, points, tets, mode_fields(points, 14, seed=5), controls=CONTROLS7,
                         quad=1.5)
-    return load_viewer_model(folder, nets="train", restarts=1)
+    return load_viewer_model(folder, nets="train", restarts=1, hull=hull)
+
+
+def _probes(vm, rng) -> np.ndarray:
+    """Parameter points inside (half a run), at runs (the hull's vertices: gauge 1), outside (1.5 runs),
+    exactly on the boundary (random directions scaled to gauge 1 by HiGHS) and the rest."""
+    S = vm.hull.sample
+    runs = S[rng.choice(S.shape[0], 25, replace=False)]
+    dirs = rng.normal(size=(25, S.shape[1])) * S.std(axis=0)
+    on = dirs / gauge_lp(S, dirs)[:, None]
+    return np.vstack([0.5 * runs, runs, 1.5 * runs, on, vm.rest_params[None, : vm.n_components]])
 
 
 @pytest.fixture(scope="module")
@@ -110,3 +126,78 @@ def test_browser_flags_every_d1_run_inside_and_states_the_meaning(d1, tmp_path):
             assert st["inside"] is False and "outside the sampled range" in st["rangeText"]
         finally:
             b.close()
+
+
+def _check_gauge(vm, X, g):
+    np.testing.assert_allclose(g, gauge_lp(vm.hull.sample, X), rtol=RTOL_LP)
+    if vm.hull.rows is not None:
+        np.testing.assert_allclose(g, (X @ vm.hull.rows.T).max(axis=1), rtol=RTOL_FACETS)
+
+
+def test_the_simplex_gauge_equals_the_lp_and_the_facets(d1):
+    X = _probes(d1, np.random.default_rng(3))
+    g = gauge(d1.hull.sample, X)
+    _check_gauge(d1, X, g)
+    assert np.all(g[25:50] <= 1 + 1e-12) and np.all(g[50:75] > 1.4)  # runs inside, 1.5 runs outside
+
+
+def test_the_simplex_gauge_on_a_d2_sized_grid():
+    """3⁷ points (D2's 2,186 runs and the rest) through a separable quadratic map, as the synthetic stores
+    make them: the hull's faces are nearly coplanar, the simplex's degenerate case."""
+    import itertools
+
+    rng = np.random.default_rng(5)
+    F = np.array(list(itertools.product([0, 0.175, 0.35], repeat=7)))
+    S = F @ rng.normal(size=(7, 7)) + 1.5 * F**2 @ rng.normal(size=(7, 7)) + 1e-4 * rng.normal(size=F.shape)
+    S -= S[1:].mean(axis=0)
+    X = np.vstack([S[::97], 0.5 * S[::89], 1.5 * S[::83], rng.normal(size=(10, 7))])
+    np.testing.assert_allclose(gauge(S, X), gauge_lp(S, X), rtol=RTOL_LP)
+    assert np.all(gauge(S, S[::11]) <= 1 + 1e-9)
+
+
+def _browser_gauges(site, X, hows):
+    with sync_playwright() as pw:
+        b = launch(pw)
+        try:
+            page = open_viewer(b, site.index.as_uri())
+            return {h: page.evaluate("([X, how]) => tongueViewer.rangeGauge(X, how).values", [X.tolist(), h])
+                    for h in hows}, page.evaluate("tongueViewer.state()")
+        finally:
+            b.close()
+
+
+def test_browser_gauge_equals_the_lp_and_the_facets_on_d1(d1, tmp_path):
+    site = build_site(d1, tmp_path / "site")
+    X = _probes(d1, np.random.default_rng(4))
+    got, _ = _browser_gauges(site, X, ("simplex", "facets"))
+    _check_gauge(d1, X, np.array(got["simplex"]))
+    np.testing.assert_allclose(got["facets"], (X @ d1.hull.rows.T).max(axis=1), rtol=1e-12)
+    np.testing.assert_allclose(got["simplex"], gauge(d1.hull.sample, X), rtol=1e-12)
+
+
+@pytest.fixture(scope="module")
+def d2(tmp_path_factory):
+    """D2's size: the 2,186 patterns of {0, 0.175, 0.35}⁷ and the rest; no facets (qhull would take minutes
+    and give ~1 M of them), as for the real D2, whose page gets the sample."""
+    return _study(tmp_path_factory.mktemp("range"), "D2", factorial([0, 0.175, 0.35], 7), mesh=(3, 4, 3),
+                  hull=False)
+
+
+@pytest.mark.slow
+def test_browser_gauge_at_d2_size_equals_the_lp_and_every_run_is_inside(d2, tmp_path):
+    assert d2.scores.shape == (2186, 7) and d2.hull.rows is None
+    site = build_site(d2, tmp_path / "site")
+    assert site.hull_method == "gauge"
+    X = _probes(d2, np.random.default_rng(6))
+    preds = {m: np.array([d2.forward(a, m) for a in d2.activations]) for m in ("network", "linear")}
+    allx = np.vstack([X, d2.scores, preds["network"], preds["linear"]])
+    got, st = _browser_gauges(site, allx, ("simplex",))
+    g = np.array(got["simplex"])
+    np.testing.assert_allclose(g, gauge(d2.hull.sample, allx), rtol=1e-12)
+    _check_gauge(d2, X, g[: len(X)])
+    n = 2186
+    runs, net, lin = g[len(X) : len(X) + n], g[len(X) + n : len(X) + 2 * n], g[len(X) + 2 * n :]
+    assert np.all(runs <= HULL_TOLERANCE), "a run's own parameters are outside"
+    assert np.all(net <= d2.hull.tol("network")) and np.all(lin <= d2.hull.tol("linear"))
+    assert st["inside"] is True and "gauge" in st["rangeText"], st["rangeText"]  # green at start-up
+    assert "small simplex on the 2187 points" in st["rangeMeaning"]

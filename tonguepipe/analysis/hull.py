@@ -88,6 +88,103 @@ def gauge_lp(P: np.ndarray, X: np.ndarray) -> np.ndarray:
     return out
 
 
+#: The relative tolerance of :func:`gauge`'s small simplex (coordinates scaled by the sample's spread,
+#: so the rows and the iterate are O(1)). A row blocks a step d only where it rises by more than
+#: GAUGE_TOL · |d| · max|p|, and a multiplier is negative only below −GAUGE_TOL · Σ|λ|: smaller values are
+#: round-off on the nearly coplanar faces of grid designs (they made singular bases, and two bases that
+#: swap forever at λ ≈ −1e-12 on the synthetic 3⁷ study). What this lets pass moves the gauge by ~1e-9
+#: of itself; tests/test_viewer_range.py checks it against HiGHS and the facets.
+GAUGE_TOL = 1e-9
+#: A row whose slack 1 − p·a is below this counts as active in the ratio test (its step is 0), so that
+#: ties on a degenerate vertex go to the smallest index as Bland's rule needs; round-off in p·a is ~1e-15.
+SLACK_TOL = 1e-11
+#: Pivots after which :func:`gauge` gives up (a cycle through round-off; never seen: the synthetic 3⁷ study
+#: needs ≤ 50); in the browser 5,000 pivots at 2,187 points take about 0.2 s.
+GAUGE_MAX_PIVOTS = 5000
+
+
+def _solve(M: np.ndarray, b: np.ndarray) -> np.ndarray:
+    try:
+        return np.linalg.solve(M, b)
+    except np.linalg.LinAlgError as exc:
+        raise AnalysisError("hull gauge: a singular basis (the sample is flat)") from exc
+
+
+def _gauge_one(G: np.ndarray, c: np.ndarray, gmax: float) -> tuple[float, int]:
+    """The dual of ``gauge_lp``: max c·a over {a : G a ≤ 1}, by the simplex method on that LP started at
+    a = 0 (feasible: the origin is inside the hull). Returns (value, iterations).
+
+    First k "crash" steps reach a vertex: move along the part of c (or, where c lies in the active rows'
+    span, of a coordinate axis) orthogonal to the active rows until a row blocks, and add it. Then simplex
+    pivots between vertices (k active rows B, a = B⁻¹1): the multipliers λ = B⁻ᵀc are the primal's
+    weights on those k sample points; all λ ≥ 0 is optimal (value c·a = Σλ); else the row leaves whose
+    λ < 0 has the smallest sample index, and the entering row is the first to block on the edge, ties to
+    the smallest index (Bland's rule: no cycling on the degenerate vertices of grid designs).
+    """
+    k = G.shape[1]
+    if not np.any(c):
+        return 0.0, 0
+    a = np.zeros(k)
+    W: list[int] = []
+    it = 0
+
+    def block(d: np.ndarray) -> tuple[int, float]:
+        """The first row to block the move a + t·d (ties: the smallest index), and its t."""
+        gd = G @ d
+        s = 1.0 - G @ a
+        s[s < SLACK_TOL] = 0.0
+        ok = gd > GAUGE_TOL * gmax * np.sqrt(d @ d)
+        ok[W] = False
+        if not ok.any():
+            raise AnalysisError("hull gauge: unbounded (the origin is not inside the hull)")
+        idx = np.flatnonzero(ok)
+        t = s[idx] / gd[idx]
+        return int(idx[np.flatnonzero(t <= t.min())[0]]), float(t.min())
+
+    for _ in range(k):  # crash: one more active row each step
+        d = c.copy()
+        axis = 0
+        while True:
+            if W:
+                A = G[W]
+                d = d - A.T @ _solve(A @ A.T, A @ d)
+            if d @ d > GAUGE_TOL * (c @ c if axis == 0 else 1.0):
+                break
+            d = np.zeros(k)
+            d[axis] = 1.0
+            axis += 1
+        i, t = block(d)
+        a = a + t * d
+        W.append(i)
+        it += 1
+    while True:  # simplex pivots
+        B = G[W]
+        a = _solve(B, np.ones(k))
+        lam = _solve(B.T.copy(), c)
+        neg = np.flatnonzero(lam < -GAUGE_TOL * np.abs(lam).sum())
+        if neg.size == 0:
+            return float(c @ a), it
+        j = int(neg[np.argmin(np.asarray(W)[neg])])
+        e = np.zeros(k)
+        e[j] = -1.0
+        W[j] = block(_solve(B, e))[0]
+        it += 1
+        if it > GAUGE_MAX_PIVOTS:
+            raise AnalysisError("hull gauge: the simplex did not converge")
+
+
+def gauge(P: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """(m,) the hull's gauge about the origin for each query of X (m, k), as ``gauge_lp`` defines it, by a
+    small dense simplex on its dual (max a·x over the k-vector a with P a ≤ 1; ``_gauge_one``): exact to
+    round-off (HiGHS stops at its tolerances, ~1e-7) and several times faster. The Tongue Viewer runs the
+    same steps in the browser (viewer-src/src/model.js ``HullGauge``); ``gauge_lp`` stays as the check."""
+    P, X = _check(P, X)
+    s = np.where(P.std(axis=0) > 0, P.std(axis=0), 1.0)
+    G, Xn = P / s, X / s
+    gmax = float(np.abs(G).max()) or 1.0
+    return np.array([_gauge_one(G, x, gmax)[0] for x in Xn])
+
+
 @dataclass(frozen=True)
 class HullFacets:
     """Facet inequalities of a convex hull: x is inside when ``normals @ x + offsets ≤ tol`` for all rows.

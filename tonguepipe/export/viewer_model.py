@@ -24,8 +24,9 @@ from tonguepipe.errors import AnalysisError, InputFileError
 log = logging.getLogger(__name__)
 
 #: The browser viewer ships the hull facets while they take at most this many bytes of base64 float64
-#: (≈ 48,000 facets of 7 parameters: the 45,528 of the demo's D1 fit, D2's million do not); beyond, its
-#: range check asks the server's LP (`viewer serve`) and shows the min/max box alone from a plain folder.
+#: (≈ 48,000 facets of 7 parameters: the demo's D1 hull fits, D2's million facets do not); beyond, the page
+#: computes the hull's gauge from the sample itself (runs and rest, the same budget: ≈ 48,000 points), and
+#: beyond that too it asks the server (`viewer serve`) and shows the min/max box alone from a plain folder.
 SITE_HULL_BYTES = 3_600_000
 NETS_FILE = "nets.npz"
 
@@ -136,9 +137,9 @@ class ViewerModel:
         return 1e-9 * max(1.0, float(np.abs(self.hull.sample).max()))
 
     def inside(self, params, model: str | None = None) -> bool:
-        """Is the parameter point inside the study's hull (App. C facets, else LP)? model: None for
+        """Is the parameter point inside the study's hull (App. C facets, else its gauge)? model: None for
         parameters set by hand, "network" / "linear" for that model's prediction (its tolerance)."""
-        from tonguepipe.analysis.hull import gauge_lp
+        from tonguepipe.analysis.hull import gauge
 
         from .viewer_files import inside_hull
 
@@ -149,12 +150,18 @@ class ViewerModel:
             return False
         if self.hull.rows is not None:
             return bool(inside_hull(self.hull.rows, x, tol=t)[0])
-        return bool(gauge_lp(self.hull.sample, x)[0] <= t)
+        return bool(gauge(self.hull.sample, x)[0] <= t)
 
     @property
     def hull_box(self) -> tuple[np.ndarray, np.ndarray]:
         """(lo (k,), hi (k,)): the min/max box of the hull's sample (runs and rest); scaled by t with it."""
         return self.hull.sample.min(axis=0), self.hull.sample.max(axis=0)
+
+
+def _max_rows(rows: np.ndarray, Q: np.ndarray) -> float:
+    """max over queries and facets of a·x, in chunks: D2's million facets times its runs would not fit."""
+    step = max(1, 2_000_000 // max(1, rows.shape[0]))
+    return max(float((Q[i : i + step] @ rows.T).max()) for i in range(0, Q.shape[0], step))
 
 
 def _nets_from_file(path: Path, A: np.ndarray, P: np.ndarray):
@@ -197,7 +204,7 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
     "train" (always train), or a path to a nets.npz. hull: compute the qhull facets (False: LP only).
     """
     from tonguepipe.analysis.commands import load_postures
-    from tonguepipe.analysis.hull import gauge_lp, hull_facets
+    from tonguepipe.analysis.hull import gauge, hull_facets
     from tonguepipe.analysis.nets import BACKWARD_HIDDEN, FORWARD_HIDDEN, train_net
     from tonguepipe.analysis.pca import DEFAULT_COMPONENTS, fit_pca
     from tonguepipe.analysis.regression import fit_linear
@@ -254,7 +261,7 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
     A0 = np.vstack([A, np.zeros((1, A.shape[1]))])
     for name, m in (("network", pair[0]), ("linear", lin_f)):
         Q = m.predict(A0)
-        worst = float((Q @ rows.T).max() if rows is not None else gauge_lp(sample, Q).max())
+        worst = float(_max_rows(rows, Q) if rows is not None else gauge(sample, Q).max())
         tolerance[name] = max(HULL_TOLERANCE, worst * (1 + 1e-9))
     return ViewerModel(
         study=data.study, basis_study=bdata.study, study_dir=data.folder, controls=list(data.controls),

@@ -2,7 +2,7 @@
 // builds the sliders, evaluates the networks or regressions on every move and redraws the surface.
 // window.tongueViewer is the page's scripting interface (the browser tests use it).
 
-import { Network, Linear, f64, u32, posture, displacementMagnitude, hullCheck, outsideBox } from './model.js';
+import { Network, Linear, HullGauge, f64, u32, posture, displacementMagnitude, hullCheck, outsideBox } from './model.js';
 import { Renderer, cssGradient } from './render.js';
 import * as files from './export.js';
 
@@ -39,6 +39,8 @@ function start() {
     linear: { forward: new Linear(D.linear_forward), inverse: new Linear(D.linear_backward) },
   };
   const hullRows = D.hull.method === 'facets' ? f64(D.hull.rows) : null;
+  // the sample (runs and rest) for the gauge by a small simplex where the facets are too many to ship
+  const hullGauge = D.hull.sample ? new HullGauge(f64(D.hull.sample), k) : null;
 
   const state = {
     mode: 'forward',
@@ -155,6 +157,16 @@ function start() {
       const h = hullCheck(hullRows, k, x, t);
       return showRange(h.inside, h.inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, ${D.hull.n_facets} facets, max a\u00b7x ${h.worst.toFixed(4)} \u2264 ${t.toFixed(4)})` : `outside the sampled range (beyond a hull facet: ${h.worst.toFixed(4)} > ${t.toFixed(4)})`);
     }
+    if (hullGauge) {
+      let g;
+      try {
+        g = hullGauge.gauge(x);
+      } catch (err) {
+        return showRange(null, `hull check failed: ${err.message}`);
+      }
+      const inside = g <= t;
+      return showRange(inside, inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, gauge ${g.toFixed(4)} \u2264 ${t.toFixed(4)})` : `outside the sampled range (beyond the hull: gauge ${g.toFixed(4)} > ${t.toFixed(4)})`);
+    }
     if (state.serve && state.serve.hull) {
       const id = ++hullRequest;
       showRange(null, 'checking the hull (LP on the server) ...');
@@ -177,7 +189,8 @@ function start() {
     const tx = (v) => (v === undefined ? 'LP' : v.toFixed(4));
     return `Range: the convex hull of the PCA parameters ${D.parameters[0]}\u2013${D.parameters[k - 1]} of the study's ${D.n_runs} runs and the rest posture, `
       + `as facets a\u00b7x \u2264 t (x in mm, centred on the runs' mean). t = ${tx(tol.parameters)} for parameters set by hand (inverse mode); `
-      + `for a prediction from activations, the model's largest a\u00b7x on the study's own runs and the rest: network t = ${tx(tol.network)}, linear t = ${tx(tol.linear)}.`;
+      + `for a prediction from activations, the model's largest a\u00b7x on the study's own runs and the rest: network t = ${tx(tol.network)}, linear t = ${tx(tol.linear)}.`
+      + (hullRows || !hullGauge ? '' : ` With ${D.hull.n_facets ? `${D.hull.n_facets} facets, too many for the page` : 'no facets'}, the page tests the same inequalities by the hull's gauge (the least t with x/t in the hull, max a\u00b7x), a small simplex on the ${D.hull.n_sample} points.`);
   }
   $('#range-meaning').textContent = rangeMeaning();
 
@@ -387,7 +400,28 @@ function start() {
     });
   }
 
+  /**
+   * The hull's gauge of each parameter point (max a.x over the facets, or the simplex on the sample) with
+   * the ms each took: how = 'facets', 'simplex' or 'auto' (what the flag uses). For tests and benchmarks.
+   */
+  function rangeGauge(points, how = 'auto') {
+    const use = how === 'auto' ? (hullRows ? 'facets' : 'simplex') : how;
+    if (use === 'facets' && !hullRows) throw new Error('this page has no hull facets');
+    if (use === 'simplex' && !hullGauge) throw new Error('this page has no hull sample');
+    const values = [];
+    const ms = [];
+    const iterations = [];
+    for (const x of points) {
+      const t0 = performance.now();
+      values.push(use === 'facets' ? hullCheck(hullRows, k, x, 1.0).worst : hullGauge.gauge(x));
+      ms.push(performance.now() - t0);
+      iterations.push(use === 'facets' ? 0 : hullGauge.iterations);
+    }
+    return { how: use, values, ms, iterations };
+  }
+
   window.tongueViewer = {
+    rangeGauge,
     renderer, // the three.js side (render.js), for developers
     frameRate,
     data: D,

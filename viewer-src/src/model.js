@@ -120,3 +120,166 @@ export function outsideBox(lo, hi, x, tol) {
   for (let j = 0; j < x.length; j++) if (x[j] < lo[j] - tol || x[j] > hi[j] + tol) out.push(j);
   return out;
 }
+
+/** x with M x = b (M m x m row-major, copied), Gaussian elimination with partial pivoting; null if singular. */
+function solveSmall(M, b, m) {
+  const A = Float64Array.from(M);
+  const x = Float64Array.from(b);
+  for (let c = 0; c < m; c++) {
+    let r = c;
+    for (let i = c + 1; i < m; i++) if (Math.abs(A[i * m + c]) > Math.abs(A[r * m + c])) r = i;
+    if (A[r * m + c] === 0) return null;
+    if (r !== c) {
+      for (let j = 0; j < m; j++) { const t = A[c * m + j]; A[c * m + j] = A[r * m + j]; A[r * m + j] = t; }
+      const t = x[c]; x[c] = x[r]; x[r] = t;
+    }
+    for (let i = c + 1; i < m; i++) {
+      const f = A[i * m + c] / A[c * m + c];
+      for (let j = c; j < m; j++) A[i * m + j] -= f * A[c * m + j];
+      x[i] -= f * x[c];
+    }
+  }
+  for (let c = m - 1; c >= 0; c--) {
+    let s = x[c];
+    for (let j = c + 1; j < m; j++) s -= A[c * m + j] * x[j];
+    x[c] = s / A[c * m + c];
+  }
+  return x;
+}
+
+// tonguepipe.analysis.hull.GAUGE_TOL and SLACK_TOL (their comments say why)
+const GAUGE_TOL = 1e-9;
+const SLACK_TOL = 1e-11;
+const GAUGE_MAX_PIVOTS = 5000;
+
+/**
+ * The hull's gauge about the origin, as tonguepipe.analysis.hull.gauge (and gauge_lp): the least t with x/t
+ * in the hull of the sample, max a.x over {a : p_i.a <= 1 for every sample point p_i}, by the same small
+ * simplex (hull._gauge_one: k crash steps from a = 0 to a vertex, then pivots with Bland's rule).
+ * Built once per sample (n x k row-major, scaled here by its spread as Python does); gauge(x) per query.
+ */
+export class HullGauge {
+  constructor(sample, k) {
+    const n = sample.length / k;
+    this.n = n;
+    this.k = k;
+    this.scale = new Float64Array(k);
+    for (let j = 0; j < k; j++) {
+      let m = 0;
+      for (let i = 0; i < n; i++) m += sample[i * k + j];
+      m /= n;
+      let v = 0;
+      for (let i = 0; i < n; i++) v += (sample[i * k + j] - m) ** 2;
+      const sd = Math.sqrt(v / n);
+      this.scale[j] = sd > 0 ? sd : 1.0;
+    }
+    this.G = new Float64Array(n * k);
+    let gmax = 0;
+    for (let i = 0; i < n; i++) {
+      for (let j = 0; j < k; j++) {
+        const g = sample[i * k + j] / this.scale[j];
+        this.G[i * k + j] = g;
+        gmax = Math.max(gmax, Math.abs(g));
+      }
+    }
+    this.gmax = gmax || 1.0;
+    this.gd = new Float64Array(n);
+    this.iterations = 0;
+  }
+
+  /** The first row to block a move from a along d (ties: smallest index), {i, t}; active rows excluded. */
+  block(a, d, W) {
+    const { n, k, G, gd } = this;
+    let dd = 0;
+    for (let j = 0; j < k; j++) dd += d[j] * d[j];
+    const rise = GAUGE_TOL * this.gmax * Math.sqrt(dd);
+    let best = -1;
+    let tBest = Infinity;
+    for (let i = 0; i < n; i++) {
+      let sd = 0;
+      let sa = 0;
+      for (let j = 0; j < k; j++) { sd += G[i * k + j] * d[j]; sa += G[i * k + j] * a[j]; }
+      gd[i] = sd;
+      if (!(sd > rise) || W.includes(i)) continue;
+      let s = 1.0 - sa;
+      if (s < SLACK_TOL) s = 0.0;
+      const t = s / sd;
+      if (t < tBest) { tBest = t; best = i; }
+    }
+    if (best < 0) throw new Error('hull gauge: unbounded (the origin is not inside the hull)');
+    return { i: best, t: tBest };
+  }
+
+  rows(W) {
+    const { k, G } = this;
+    const B = new Float64Array(W.length * k);
+    W.forEach((i, r) => { for (let j = 0; j < k; j++) B[r * k + j] = G[i * k + j]; });
+    return B;
+  }
+
+  gauge(x) {
+    const { k } = this;
+    const c = new Float64Array(k);
+    let cc = 0;
+    for (let j = 0; j < k; j++) { c[j] = x[j] / this.scale[j]; cc += c[j] * c[j]; }
+    this.iterations = 0;
+    if (cc === 0) return 0.0;
+    let a = new Float64Array(k);
+    const W = [];
+    for (let step = 0; step < k; step++) { // crash: one more active row each step
+      let d = Float64Array.from(c);
+      let axis = 0;
+      for (;;) {
+        const m = W.length;
+        if (m) { // d minus its part in the span of the active rows: d - A^T (A A^T)^-1 A d
+          const A = this.rows(W);
+          const AAt = new Float64Array(m * m);
+          const Ad = new Float64Array(m);
+          for (let r = 0; r < m; r++) {
+            for (let q = 0; q < m; q++) { let s = 0; for (let j = 0; j < k; j++) s += A[r * k + j] * A[q * k + j]; AAt[r * m + q] = s; }
+            let s = 0;
+            for (let j = 0; j < k; j++) s += A[r * k + j] * d[j];
+            Ad[r] = s;
+          }
+          const mu = solveSmall(AAt, Ad, m);
+          if (!mu) throw new Error('hull gauge: a singular basis (the sample is flat)');
+          for (let r = 0; r < m; r++) for (let j = 0; j < k; j++) d[j] -= A[r * k + j] * mu[r];
+        }
+        let dd = 0;
+        for (let j = 0; j < k; j++) dd += d[j] * d[j];
+        if (dd > GAUGE_TOL * (axis === 0 ? cc : 1.0)) break;
+        d = new Float64Array(k);
+        d[axis] = 1.0;
+        axis += 1;
+      }
+      const { i, t } = this.block(a, d, W);
+      for (let j = 0; j < k; j++) a[j] += t * d[j];
+      W.push(i);
+      this.iterations += 1;
+    }
+    const ones = new Float64Array(k).fill(1.0);
+    for (;;) { // simplex pivots
+      const B = this.rows(W);
+      const Bt = new Float64Array(k * k);
+      for (let r = 0; r < k; r++) for (let q = 0; q < k; q++) Bt[r * k + q] = B[q * k + r];
+      a = solveSmall(B, ones, k);
+      const lam = solveSmall(Bt, c, k);
+      if (!a || !lam) throw new Error('hull gauge: a singular basis (the sample is flat)');
+      let sumAbs = 0;
+      for (let r = 0; r < k; r++) sumAbs += Math.abs(lam[r]);
+      let leave = -1;
+      for (let r = 0; r < k; r++) if (lam[r] < -GAUGE_TOL * sumAbs && (leave < 0 || W[r] < W[leave])) leave = r;
+      if (leave < 0) {
+        let v = 0;
+        for (let j = 0; j < k; j++) v += c[j] * a[j];
+        return v;
+      }
+      const e = new Float64Array(k);
+      e[leave] = -1.0;
+      const d = solveSmall(B, e, k);
+      W[leave] = this.block(a, d, W).i;
+      this.iterations += 1;
+      if (this.iterations > GAUGE_MAX_PIVOTS) throw new Error('hull gauge: the simplex did not converge');
+    }
+  }
+}
