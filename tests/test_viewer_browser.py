@@ -181,9 +181,10 @@ def test_views_and_screenshot(fresh, tmp_path):
 
 @pytest.fixture(scope="module")
 def server(vm, tmp_path_factory):
-    """`viewer serve` on a free port, for a model whose hull the page must ask the server about (LP)."""
+    """`viewer serve` on a free port, for a model whose hull the page must ask the server about (LP): no
+    facets, and a hull budget of 0 bytes stands for a sample too large for the page."""
     lp = dataclasses.replace(vm, hull=dataclasses.replace(vm.hull, rows=None))
-    site = build_site(lp, tmp_path_factory.mktemp("served"))
+    site = build_site(lp, tmp_path_factory.mktemp("served"), hull_bytes=0)
     srv = make_server(lp, site.folder, port=0)
     t = threading.Thread(target=srv.serve_forever, daemon=True)
     t.start()
@@ -200,7 +201,7 @@ def test_served_page_checks_the_hull_on_the_server_and_solves(browser, server, v
         page.click("#mode-inverse")
         set_sliders(page, "parameters", vm.scores.mean(axis=0))
         page.wait_for_function("document.querySelector('#range').dataset.inside === 'true'")
-        assert "LP" in page.inner_text("#range")
+        assert "on the server" in page.inner_text("#range")
         set_sliders(page, "parameters", _outside_in_box(vm))
         page.wait_for_function("document.querySelector('#range').dataset.inside === 'false'")
         # "solve this" for a pattern the study has run: the FE posture comes from its results store

@@ -69,8 +69,9 @@ def _linear(m) -> dict:
             "intercept": _floats(m.intercept)}
 
 
-def viewer_data(vm: ViewerModel) -> dict:
-    """The page's data: everything ``ViewerModel.forward/inverse/posture/inside`` need, and labels."""
+def viewer_data(vm: ViewerModel, hull_bytes: int = SITE_HULL_BYTES) -> dict:
+    """The page's data: everything ``ViewerModel.forward/inverse/posture/inside`` need, and labels.
+    hull_bytes: the most base64 the hull's facets, and apart from them its sample, may take."""
     from tonguepipe import __version__
 
     k = vm.n_components
@@ -85,9 +86,9 @@ def viewer_data(vm: ViewerModel) -> dict:
               "box_max": _floats(box_hi), "n_sample": int(vm.hull.sample.shape[0])}
     # The sample (runs and rest) travels whenever it fits, so the page can compute the gauge itself
     # (HullGauge in model.js) where the facets are too many to ship.
-    if 4 * vm.hull.sample.nbytes / 3 <= SITE_HULL_BYTES:
+    if 4 * vm.hull.sample.nbytes / 3 <= hull_bytes:
         common["sample"] = _b64(vm.hull.sample, "<f8")
-    if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= SITE_HULL_BYTES:
+    if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= hull_bytes:
         hull = {"method": "facets", "rows": _b64(vm.hull.rows, "<f8"), **common}
     elif "sample" in common:
         hull = {"method": "gauge", "note": vm.hull.note, **common}
@@ -111,8 +112,9 @@ def viewer_data(vm: ViewerModel) -> dict:
     }
 
 
-def build_site(vm: ViewerModel, out) -> Site:
-    """Write the site into ``out`` (created; the viewer's own files in it are replaced)."""
+def build_site(vm: ViewerModel, out, hull_bytes: int = SITE_HULL_BYTES) -> Site:
+    """Write the site into ``out`` (created; the viewer's own files in it are replaced); hull_bytes as
+    for :func:`viewer_data`."""
     missing = [f for f in STATIC_FILES if not (STATIC / f).is_file()]
     if missing:
         raise InputFileError(f"{STATIC}: the built viewer is missing {', '.join(missing)} "
@@ -121,7 +123,7 @@ def build_site(vm: ViewerModel, out) -> Site:
     out.mkdir(parents=True, exist_ok=True)
     for f in STATIC_FILES:
         atomic_write_bytes(out / f, (STATIC / f).read_bytes())
-    data = viewer_data(vm)
+    data = viewer_data(vm, hull_bytes)
     text = "window.TONGUEPIPE_VIEWER_DATA = " + json.dumps(data, separators=(",", ":"), allow_nan=False) + ";\n"
     atomic_write_text(out / DATA_FILE, text)
     n_bytes = sum((out / f).stat().st_size for f in (*STATIC_FILES, DATA_FILE))

@@ -169,14 +169,14 @@ function start() {
     }
     if (state.serve && state.serve.hull) {
       const id = ++hullRequest;
-      showRange(null, 'checking the hull (LP on the server) ...');
+      showRange(null, 'checking the hull on the server ...');
       const body = { params: Array.from(x), model: how === 'parameters' ? null : how };
       fetch('api/hull', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) })
         .then((r) => r.json())
         .then((r) => {
           if (id !== hullRequest) return;
           if (r.error) return showRange(null, `hull check failed: ${r.error}`);
-          showRange(r.inside, r.inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, LP)` : 'outside the sampled range (hull, LP)');
+          showRange(r.inside, r.inside ? `inside the sampled range (hull of ${D.n_runs} runs and rest, gauge on the server)` : 'outside the sampled range (hull, gauge on the server)');
         })
         .catch((e) => showRange(null, `hull check failed: ${e}`));
       return;
