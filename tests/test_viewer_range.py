@@ -143,16 +143,18 @@ def test_the_simplex_gauge_equals_the_lp_and_the_facets(d1):
 
 def test_the_simplex_gauge_on_a_d2_sized_grid():
     """3⁷ points (D2's 2,186 runs and the rest) through a separable quadratic map, as the synthetic stores
-    make them: the hull's faces are nearly coplanar, the simplex's degenerate case."""
+    make them but without their noise: the hull's faces hold many exactly coplanar points, the simplex's
+    degenerate case (with a tolerance of 1e-12 instead of GAUGE_TOL it meets a singular basis here)."""
     import itertools
 
     rng = np.random.default_rng(5)
     F = np.array(list(itertools.product([0, 0.175, 0.35], repeat=7)))
-    S = F @ rng.normal(size=(7, 7)) + 1.5 * F**2 @ rng.normal(size=(7, 7)) + 1e-4 * rng.normal(size=F.shape)
+    S = F @ rng.normal(size=(7, 7)) + 1.5 * F**2 @ rng.normal(size=(7, 7))
     S -= S[1:].mean(axis=0)
     X = np.vstack([S[::97], 0.5 * S[::89], 1.5 * S[::83], rng.normal(size=(10, 7))])
     np.testing.assert_allclose(gauge(S, X), gauge_lp(S, X), rtol=RTOL_LP)
-    assert np.all(gauge(S, S[::11]) <= 1 + 1e-9)
+    assert np.all(gauge(S, S[::3]) <= 1 + 1e-9)
+    assert np.all(np.isfinite(gauge(S, rng.normal(size=(100, 7)))))
 
 
 def _browser_gauges(site, X, hows):
