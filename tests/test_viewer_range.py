@@ -203,3 +203,14 @@ def test_browser_gauge_at_d2_size_equals_the_lp_and_every_run_is_inside(d2, tmp_
     assert np.all(net <= d2.hull.tol("network")) and np.all(lin <= d2.hull.tol("linear"))
     assert st["inside"] is True and "gauge" in st["rangeText"], st["rangeText"]  # green at start-up
     assert "small simplex on the 2187 points" in st["rangeMeaning"]
+
+
+def test_a_flat_sample_keeps_the_lp(d1, tmp_path):
+    """A sample that does not span the parameters (a small study on another's basis) has no interior
+    origin: the simplex does not apply, the LP answers (inf off the span), and the page gets no sample."""
+    S = d1.hull.sample.copy()
+    S[:, -1] = 0.0
+    flat = dataclasses.replace(d1, hull=dataclasses.replace(d1.hull, rows=None, sample=S))
+    assert d1.hull.full and not flat.hull.full
+    assert flat.inside(0.5 * S[3]) and not flat.inside(0.5 * S[3] + np.eye(7)[-1])
+    assert build_site(flat, tmp_path / "site").hull_method == "lp"

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -57,6 +58,20 @@ class Hull:
     @property
     def n_facets(self) -> int:
         return 0 if self.rows is None else int(self.rows.shape[0])
+
+    @cached_property
+    def full(self) -> bool:
+        """Does the sample span all k parameters? Then the origin (the runs' mean) is inside its hull and
+        ``analysis.hull.gauge`` (the page's ``HullGauge``) applies; a flat sample needs the LP."""
+        S = self.sample - self.sample.mean(axis=0)
+        return bool(np.linalg.matrix_rank(S) == S.shape[1])
+
+    def gauge(self, X: np.ndarray) -> np.ndarray:
+        """(m,) the hull's gauge of each point: the simplex (``analysis.hull.gauge``) on a full sample, else
+        HiGHS's LP (``gauge_lp``: inf off the flat sample's span)."""
+        from tonguepipe.analysis.hull import gauge, gauge_lp
+
+        return (gauge if self.full else gauge_lp)(self.sample, X)
 
 
 @dataclass(frozen=True)
@@ -139,8 +154,6 @@ class ViewerModel:
     def inside(self, params, model: str | None = None) -> bool:
         """Is the parameter point inside the study's hull (App. C facets, else its gauge)? model: None for
         parameters set by hand, "network" / "linear" for that model's prediction (its tolerance)."""
-        from tonguepipe.analysis.hull import gauge
-
         from .viewer_files import inside_hull
 
         x = np.asarray(params, dtype=np.float64).reshape(1, -1)
@@ -150,7 +163,7 @@ class ViewerModel:
             return False
         if self.hull.rows is not None:
             return bool(inside_hull(self.hull.rows, x, tol=t)[0])
-        return bool(gauge(self.hull.sample, x)[0] <= t)
+        return bool(self.hull.gauge(x)[0] <= t)
 
     @property
     def hull_box(self) -> tuple[np.ndarray, np.ndarray]:
@@ -204,7 +217,7 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
     "train" (always train), or a path to a nets.npz. hull: compute the qhull facets (False: LP only).
     """
     from tonguepipe.analysis.commands import load_postures
-    from tonguepipe.analysis.hull import gauge, hull_facets
+    from tonguepipe.analysis.hull import hull_facets
     from tonguepipe.analysis.nets import BACKWARD_HIDDEN, FORWARD_HIDDEN, train_net
     from tonguepipe.analysis.pca import DEFAULT_COMPONENTS, fit_pca
     from tonguepipe.analysis.regression import fit_linear
@@ -259,15 +272,16 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
             hull_note = f"no hull facets ({exc}); the range check uses the LP"
             notes.append(hull_note)
     A0 = np.vstack([A, np.zeros((1, A.shape[1]))])
+    the_hull = Hull(rows=rows, sample=sample, note=hull_note, tolerance=tolerance)
     for name, m in (("network", pair[0]), ("linear", lin_f)):
         Q = m.predict(A0)
-        worst = float(_max_rows(rows, Q) if rows is not None else gauge(sample, Q).max())
-        tolerance[name] = max(HULL_TOLERANCE, worst * (1 + 1e-9))
+        worst = float(_max_rows(rows, Q) if rows is not None else the_hull.gauge(Q).max())
+        tolerance[name] = max(HULL_TOLERANCE, worst * (1 + 1e-9))  # the_hull holds this dict
     return ViewerModel(
         study=data.study, basis_study=bdata.study, study_dir=data.folder, controls=list(data.controls),
         n_components=k, node_ids=data.subset.node_ids, faces=data.subset.faces,
         rest=data.rest.reshape(-1, 3), mean=pca.mean, components=pca.components, variances=pca.variances,
         total_variance=pca.total_variance, run_ids=data.run_ids, scores=P, activations=A, postures=data.X, rest_params=rest_params,
         forward_net=pair[0], backward_net=pair[1], linear_forward=lin_f, linear_backward=lin_b,
-        hull=Hull(rows=rows, sample=sample, note=hull_note, tolerance=tolerance), mesh_hash=data.mesh_hash, notes=notes,
+        hull=the_hull, mesh_hash=data.mesh_hash, notes=notes,
     )

@@ -84,9 +84,9 @@ def viewer_data(vm: ViewerModel, hull_bytes: int = SITE_HULL_BYTES) -> dict:
     tolerance = {m: vm.hull.tol(None if m == "parameters" else m) for m in ("parameters", "network", "linear")}
     common = {"n_facets": vm.hull.n_facets, "tolerance": tolerance, "box_min": _floats(box_lo),
               "box_max": _floats(box_hi), "n_sample": int(vm.hull.sample.shape[0])}
-    # The sample (runs and rest) travels whenever it fits, so the page can compute the gauge itself
-    # (HullGauge in model.js) where the facets are too many to ship.
-    if 4 * vm.hull.sample.nbytes / 3 <= hull_bytes:
+    # The sample (runs and rest) travels whenever it fits and spans the parameters, so the page can compute
+    # the gauge itself (HullGauge in model.js) where the facets are too many to ship.
+    if vm.hull.full and 4 * vm.hull.sample.nbytes / 3 <= hull_bytes:
         common["sample"] = _b64(vm.hull.sample, "<f8")
     if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= hull_bytes:
         hull = {"method": "facets", "rows": _b64(vm.hull.rows, "<f8"), **common}
