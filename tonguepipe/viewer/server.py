@@ -5,8 +5,8 @@ token drawn when it starts: ``http://127.0.0.1:PORT/<token>/`` is the page (the 
 and every other path is a 404. Three JSON endpoints sit beside the files:
 
 - ``GET api/info``: tells the page it is served (so it shows "Solve this" and asks the server for the hull);
-- ``POST api/hull`` ``{"params": [...]}``: the point-in-hull LP (``analysis.hull``) for a study whose hull
-  has too many facets to ship, ``{"inside": bool}``;
+- ``POST api/hull`` ``{"params": [...]}``: the point-in-hull test (the hull's gauge, ``ViewerModel.inside``) for a
+  study whose hull sample is too large to ship with the page, ``{"inside": bool}``;
 - ``POST api/solve`` ``{"activations": {control: MPa}}``: the FE posture (``fe.solve_posture``),
   ``{"positions": [3n mm], "source", "run_id", "seconds", "reused"}``; one solve at a time.
 

@@ -73,8 +73,9 @@ def _linear(m) -> dict:
             "intercept": _floats(m.intercept)}
 
 
-def viewer_data(vm: ViewerModel) -> dict:
-    """The page's data: everything ``ViewerModel.forward/inverse/posture/inside`` need, and labels."""
+def viewer_data(vm: ViewerModel, hull_bytes: int = SITE_HULL_BYTES) -> dict:
+    """The page's data: everything ``ViewerModel.forward/inverse/posture/inside`` need, and labels.
+    hull_bytes: the most base64 the hull's facets, and apart from them its sample, may take."""
     from tonguepipe import __version__
 
     k = vm.n_components
@@ -87,8 +88,14 @@ def viewer_data(vm: ViewerModel) -> dict:
     tolerance = {m: vm.hull.tol(None if m == "parameters" else m) for m in ("parameters", "network", "linear")}
     common = {"n_facets": vm.hull.n_facets, "tolerance": tolerance, "box_min": _floats(box_lo),
               "box_max": _floats(box_hi), "n_sample": int(vm.hull.sample.shape[0])}
-    if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= SITE_HULL_BYTES:
+    # The sample (runs and rest) travels whenever it fits and spans the parameters, so the page can compute
+    # the gauge itself (HullGauge in model.js) where the facets are too many to ship.
+    if vm.hull.full and 4 * vm.hull.sample.nbytes / 3 <= hull_bytes:
+        common["sample"] = _b64(vm.hull.sample, "<f8")
+    if vm.hull.rows is not None and 4 * vm.hull.rows.nbytes / 3 <= hull_bytes:
         hull = {"method": "facets", "rows": _b64(vm.hull.rows, "<f8"), **common}
+    elif "sample" in common:
+        hull = {"method": "gauge", "note": vm.hull.note, **common}
     else:
         hull = {"method": "lp", "note": vm.hull.note, **common}
     return {
@@ -118,9 +125,9 @@ def _earlier_site(folder: Path) -> bool:
         return fh.read(len(DATA_PREFIX)) == DATA_PREFIX.encode()
 
 
-def build_site(vm: ViewerModel, out, *, command: str = "viewer build") -> Site:
+def build_site(vm: ViewerModel, out, hull_bytes: int = SITE_HULL_BYTES, *, command: str = "viewer build") -> Site:
     """Write the site into ``out``: a new or empty folder, or a site built before (whose files are replaced);
-    a folder holding anything else is refused (``layout.output_dir``)."""
+    a folder holding anything else is refused (``layout.output_dir``). hull_bytes as for :func:`viewer_data`."""
     missing = [f for f in STATIC_FILES if not (STATIC / f).is_file()]
     if missing:
         raise InputFileError(f"{STATIC}: the built viewer is missing {', '.join(missing)} "
@@ -128,7 +135,7 @@ def build_site(vm: ViewerModel, out, *, command: str = "viewer build") -> Site:
     out = claim_output_dir(out, SITE_MARKER, command, legacy=_earlier_site)
     for f in STATIC_FILES:
         atomic_write_bytes(out / f, (STATIC / f).read_bytes())
-    data = viewer_data(vm)
+    data = viewer_data(vm, hull_bytes)
     text = DATA_PREFIX + json.dumps(data, separators=(",", ":"), allow_nan=False) + ";\n"
     atomic_write_text(out / DATA_FILE, text)
     n_bytes = sum((out / f).stat().st_size for f in (*STATIC_FILES, DATA_FILE))
