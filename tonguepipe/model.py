@@ -42,6 +42,20 @@ class FibreField:
 
 
 @dataclass(frozen=True)
+class FibreImage:
+    """Fibre directions from imaging (a diffusion MRI's principal eigenvectors), on the label grid.
+
+    dir: (I, J, K, 3) float32 unit vectors in the mesh frame (sign meaningless; 0 where there is none).
+    fa: (I, J, K) float32 fractional anisotropy 0..1, −1 where the image held no data (outside it).
+    fa_threshold: below it, AssignProperties takes the control-vector interpolation instead.
+    """
+
+    dir: np.ndarray
+    fa: np.ndarray
+    fa_threshold: float = 0.2
+
+
+@dataclass(frozen=True)
 class Anatomy:
     """A labelled tongue volume (docs/design/frame-and-units.md §4).
 
@@ -49,6 +63,7 @@ class Anatomy:
     fibres: fibre-file prefix (``gg``, ``tr``, …) -> FibreField (mm, mesh frame).
     attachments: site -> (n, 3) int voxel indices (i, j, k).
     meta: the contents of ``anatomy.toml``.
+    fibre_image: fibre directions from imaging (``anatomy import --fibres``), or None.
     """
 
     labels: np.ndarray
@@ -56,6 +71,7 @@ class Anatomy:
     fibres: dict[str, FibreField] = field(default_factory=dict)
     attachments: dict[str, np.ndarray] = field(default_factory=dict)
     meta: dict[str, Any] = field(default_factory=dict)
+    fibre_image: FibreImage | None = None
 
     @property
     def shape(self) -> tuple[int, int, int]:

@@ -142,3 +142,51 @@ def _kernel():
 
         _KERNEL = kernel
     return _KERNEL
+
+
+# --------------------------------------------------------------------------------- from an image
+#: corners of the trilinear cell, (8, 3)
+_CORNERS = np.array([[a, b, c] for a in (0, 1) for b in (0, 1) for c in (0, 1)])
+
+
+def interpolate_image(image, grid: np.ndarray, codes: np.ndarray, points_mm, spacing: float):
+    """Fibre directions at ``points_mm`` from a fibre image, in the tensor sense, within one region each.
+
+    image: a :class:`~tonguepipe.model.FibreImage` (unit directions ``dir`` (I, J, K, 3), ``fa``, −1 where
+    there is no data). grid: the (I, J, K) consolidated codes; codes: (m,) the code of each point's element;
+    points_mm: (m, 3) mesh-frame mm. Of the 8 voxels around a point, those of the same code with data are
+    weighted trilinearly; the weighted sum of their outer products d dᵀ is the interpolated tensor and its
+    principal eigenvector the direction (so d and −d count the same: no averaging of opposite vectors);
+    the FA is the same weighted mean. Returns ((m, 3) unit directions, (m,) FA, −1 where no voxel qualified).
+    """
+    from tonguepipe.frame import mm_to_voxel
+
+    q = np.asarray(points_mm, float).reshape(-1, 3)
+    codes = np.asarray(codes).reshape(-1)
+    shape = np.asarray(grid.shape)
+    f = mm_to_voxel(q, shape=tuple(shape), spacing=spacing)
+    base = np.floor(f).astype(np.int64)
+    frac = f - base
+    tensor = np.zeros((len(q), 3, 3))
+    fa_sum = np.zeros(len(q))
+    w_sum = np.zeros(len(q))
+    for corner in _CORNERS:
+        idx = base + corner
+        inside = ((idx >= 0) & (idx < shape)).all(axis=1)
+        idx = np.where(inside[:, None], idx, 0)
+        w = np.prod(np.where(corner == 1, frac, 1.0 - frac), axis=1)
+        d = np.asarray(image.dir[idx[:, 0], idx[:, 1], idx[:, 2]], float)
+        fa = np.asarray(image.fa[idx[:, 0], idx[:, 1], idx[:, 2]], float)
+        ok = inside & (grid[idx[:, 0], idx[:, 1], idx[:, 2]] == codes) & (fa >= 0) & (np.abs(d).sum(axis=1) > 0)
+        w = np.where(ok, w, 0.0)
+        tensor += w[:, None, None] * d[:, :, None] * d[:, None, :]
+        fa_sum += w * np.where(ok, fa, 0.0)
+        w_sum += w
+    out = np.zeros((len(q), 3))
+    fa_out = np.full(len(q), -1.0)
+    has = w_sum > 1e-12
+    if has.any():
+        _, vec = np.linalg.eigh(tensor[has])
+        out[has] = vec[:, :, 2]
+        fa_out[has] = fa_sum[has] / w_sum[has]
+    return out, fa_out

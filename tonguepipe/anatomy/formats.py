@@ -12,6 +12,12 @@ Layout of an anatomy folder::
     DIR/fibres/XX_dir.txt         directions v_i (same number of rows), for XX in gg hg sg tr ve sl il.
                                   Both in *voxel units of the mesh frame* (mesh-frame mm / voxel_mm, App.
                                   B.2); the library holds them in mm (``FibreField``) and converts here.
+    DIR/fibres/image_dir.raw      optional (``anatomy import --fibres``): fibre directions from imaging on the
+    DIR/fibres/image_fa.raw       label grid, float32 little-endian; image_dir.raw holds 3 components (x, y, z
+                                  of the mesh frame, unit, sign meaningless) per voxel at offset
+                                  3*(k*I*J + j*I + i) + c, image_fa.raw the fractional anisotropy at
+                                  k*I*J + j*I + i (-1 = no data there). Present when anatomy.toml has a
+                                  [fibre_image] table (fa_threshold, source).
     DIR/attachments/<site>.txt    one voxel per line, "i j k" (0-based integer voxel indices of the label
                                   volume, the same i, j, k as the byte offset above); "#" starts a comment.
                                   Sites: gg_mandible gg_hyoid hg_hyoid_left hg_hyoid_right sg_styloid_left
@@ -37,9 +43,11 @@ import numpy as np
 from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnatomyError, InputFileError
 from tonguepipe.frame import ROI_SHAPE, VOXEL_MM
-from tonguepipe.model import ATTACHMENT_SITES, BONE_SITES, FIBRE_FILES, Anatomy, FibreField
+from tonguepipe.model import ATTACHMENT_SITES, BONE_SITES, FIBRE_FILES, Anatomy, FibreField, FibreImage
 
 SEGMENTATION_FILE = "segmentation.raw"
+FIBRE_IMAGE_DIR_FILE = "image_dir.raw"
+FIBRE_IMAGE_FA_FILE = "image_fa.raw"
 META_FILE = "anatomy.toml"
 FIBRES_DIR = "fibres"
 ATTACHMENTS_DIR = "attachments"
@@ -197,6 +205,41 @@ def write_fibre_field(field: FibreField, folder: str | os.PathLike, prefix: str,
     _write_rows(folder / f"{prefix}_dir.txt", dirs / spacing, "%.8f")
 
 
+# ----------------------------------------------------------------------------------- fibre image
+def read_fibre_image(folder: Path, shape, table: dict[str, Any], meta_path: Path) -> FibreImage:
+    """The fibres/image_*.raw pair (see the module docstring); InputFileError naming the bad file."""
+    n = math.prod(shape)
+    arrays = []
+    for name, comps in ((FIBRE_IMAGE_DIR_FILE, 3), (FIBRE_IMAGE_FA_FILE, 1)):
+        path = folder / FIBRES_DIR / name
+        if not path.is_file():
+            raise InputFileError(f"{path}: fibre image file not found ({meta_path.name} has a [fibre_image] table)")
+        size = path.stat().st_size
+        if size != 4 * comps * n:
+            raise InputFileError(f"{path}: {size} bytes, expected {4 * comps * n} for {comps} float32 per voxel "
+                                 f"of {shape[0]}x{shape[1]}x{shape[2]}")
+        raw = np.fromfile(path, dtype="<f4")
+        if not np.isfinite(raw).all():
+            raise InputFileError(f"{path}: NaN or infinite value")
+        arrays.append(raw.reshape(shape[2], shape[1], shape[0], comps).transpose(2, 1, 0, 3))
+    threshold = table.get("fa_threshold", 0.2)
+    if not isinstance(threshold, int | float) or not 0 <= threshold <= 1:
+        raise InputFileError(f"{meta_path}: fibre_image.fa_threshold must be a number in 0..1, got {threshold!r}")
+    return FibreImage(dir=arrays[0], fa=arrays[1][..., 0], fa_threshold=float(threshold))
+
+
+def write_fibre_image(image: FibreImage, folder: Path) -> None:
+    """Write fibres/image_dir.raw and image_fa.raw (float32, the label volume's voxel order), atomically."""
+    vec = np.asarray(image.dir, dtype="<f4")
+    fa = np.asarray(image.fa, dtype="<f4")
+    if vec.ndim != 4 or vec.shape[3] != 3 or fa.shape != vec.shape[:3]:
+        raise AnatomyError(f"fibre image: directions {vec.shape} and FA {fa.shape} do not match")
+    with _atomic(folder / FIBRES_DIR / FIBRE_IMAGE_DIR_FILE, "wb") as fh:
+        np.ascontiguousarray(vec.transpose(2, 1, 0, 3)).tofile(fh)
+    with _atomic(folder / FIBRES_DIR / FIBRE_IMAGE_FA_FILE, "wb") as fh:
+        np.ascontiguousarray(fa.transpose(2, 1, 0)).tofile(fh)
+
+
 # ------------------------------------------------------------------------------------------ attachments
 def read_attachment(path: str | os.PathLike, shape=ROI_SHAPE) -> np.ndarray:
     """(n, 3) int64 voxel indices (i, j, k) of an attachment file; InputFileError if malformed/outside."""
@@ -295,7 +338,11 @@ def read_anatomy(folder: str | os.PathLike) -> Anatomy:
             p = att_dir / f"{site}.txt"
             if p.is_file():
                 attachments[site] = read_attachment(p, shape)
-    return Anatomy(labels=labels, spacing=spacing, fibres=fibres, attachments=attachments, meta=meta)
+    fibre_image = None
+    if isinstance(meta.get("fibre_image"), dict):
+        fibre_image = read_fibre_image(folder, shape, meta["fibre_image"], meta_path)
+    return Anatomy(labels=labels, spacing=spacing, fibres=fibres, attachments=attachments, meta=meta,
+                   fibre_image=fibre_image)
 
 
 #: ``anatomy check``'s tests that a label volume is a segmentation, not noise: at most this share of the
@@ -370,6 +417,14 @@ def write_anatomy(anatomy: Anatomy, folder: str | os.PathLike) -> Path:
         write_fibre_field(field, folder / FIBRES_DIR, prefix, anatomy.spacing)
     for site, ijk in anatomy.attachments.items():
         write_attachment(ijk, folder / ATTACHMENTS_DIR / f"{site}.txt")
+    if anatomy.fibre_image is not None:
+        write_fibre_image(anatomy.fibre_image, folder)
+        table = meta.setdefault("fibre_image", {})
+        table["fa_threshold"] = float(anatomy.fibre_image.fa_threshold)
+        table.setdefault("files", f"{FIBRES_DIR}/{FIBRE_IMAGE_DIR_FILE} (3 x float32), "
+                                  f"{FIBRES_DIR}/{FIBRE_IMAGE_FA_FILE} (float32)")
+    else:
+        meta.pop("fibre_image", None)
     with _atomic(folder / META_FILE, "w") as fh:
         fh.write(dumps_toml(meta))
     return folder

@@ -24,6 +24,12 @@ log = logging.getLogger(__name__)
 
 TV_CODES = (5, 8)
 OVERLAP_CODE = 8
+#: how each element's fibre was chosen (Assignment.fibre_source, model.json ``fibre_sources``). A fibre
+#: image serves the elements of one-muscle regions; the TV/VR and GG/VR laminae (codes 5, 8) alternate
+#: every ~0.7 mm, finer than any diffusion image resolves, so they keep the control vectors.
+FIBRE_SOURCES = ("control vectors", "fibre image", "control vectors: FA below the threshold",
+                 "control vectors: outside the fibre image", "control vectors: laminated region",
+                 "the scheme's fixed fibre", "none (mucosa)")
 
 
 @dataclass(frozen=True)
@@ -33,6 +39,7 @@ class Assignment:
     tissue: index into TISSUES (GG HG SG TV VR SL IL mucosa). code: consolidated grid code 1..8 used.
     how: 0 centre voxel, 1 26-neighbour mode, 2 wider search. tv_lamina / gg_lamina: lamina index or −1.
     control: index into scheme.controls, −1 for mucosa. fibre: (n_el, 3) unit vectors, 0 for mucosa.
+    fibre_source: (n_el,) index into FIBRE_SOURCES (where each fibre came from).
     nodes: fixed / hyoid / mandible sets. shift_per_mm: set name -> (3,) displacement per mm of shift.
     """
 
@@ -53,6 +60,12 @@ class Assignment:
     shift_per_mm: dict[str, list[float]] = field(default_factory=dict)
     n_laminae: int = 100
     m_laminae: int = 20
+    fibre_source: np.ndarray | None = None
+
+    def fibre_source_counts(self) -> dict[str, int]:
+        src = np.zeros(len(self.tissue), np.int64) if self.fibre_source is None else self.fibre_source
+        counts = np.bincount(src, minlength=len(FIBRE_SOURCES))
+        return {n: int(c) for n, c in zip(FIBRE_SOURCES, counts, strict=True) if c}
 
     @property
     def control_names(self) -> list[str]:
@@ -182,9 +195,14 @@ def assign_properties(
         if field_ is None or len(field_.loc) == 0:
             raise AssignError(f"anatomy: no fibre control vectors fibres/{FIBRE_FILE[muscle]}_loc.txt for {muscle}")
         fibre[sel] = upstream.interpolate(field_, centres[sel])
+    source = np.zeros(len(code), np.int64)
+    if anatomy.fibre_image is not None:
+        fibre, source = fibres_from_image(anatomy, grid, code, tissue, centres, fibre)
     for k, c in enumerate(scheme.controls):
         if c.fibre is not None:
             fibre[control == k] = c.fibre
+            source[control == k] = FIBRE_SOURCES.index("the scheme's fixed fibre")
+    source[tissue == MUCOSA] = FIBRE_SOURCES.index("none (mucosa)")
     norms = np.linalg.norm(fibre, axis=1)
     bad = (tissue != MUCOSA) & ~(norms > 0)
     if bad.any():
@@ -210,4 +228,24 @@ def assign_properties(
         shift_per_mm=shift_directions(scheme, anatomy) if hyoid else {},
         n_laminae=n_laminae,
         m_laminae=m_laminae,
+        fibre_source=source,
     )
+
+
+def fibres_from_image(anatomy: Anatomy, grid, code, tissue, centres, fibre):
+    """Step 5 with a fibre image: the image's direction (tensor-interpolated within the element's own
+    region) where its FA reaches the threshold; the control-vector fibre elsewhere. Returns (fibre, source)."""
+    image = anatomy.fibre_image
+    fibre = fibre.copy()
+    source = np.zeros(len(code), np.int64)
+    muscle = tissue != MUCOSA
+    laminated = np.isin(code, TV_CODES)
+    cand = np.flatnonzero(muscle & ~laminated)
+    d, fa = upstream.interpolate_image(image, grid, code[cand], centres[cand], anatomy.spacing)
+    use = fa >= image.fa_threshold
+    fibre[cand[use]] = d[use]
+    source[cand[use]] = FIBRE_SOURCES.index("fibre image")
+    source[cand[(fa >= 0) & ~use]] = FIBRE_SOURCES.index("control vectors: FA below the threshold")
+    source[cand[fa < 0]] = FIBRE_SOURCES.index("control vectors: outside the fibre image")
+    source[muscle & laminated] = FIBRE_SOURCES.index("control vectors: laminated region")
+    return fibre, source

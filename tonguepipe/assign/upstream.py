@@ -28,6 +28,13 @@ def interpolate(field: FibreField, points_mm: np.ndarray) -> np.ndarray:
     return real(field, points_mm)
 
 
+def interpolate_image(image, grid: np.ndarray, codes: np.ndarray, points_mm: np.ndarray, spacing: float):
+    """Directions (n, 3) and FA (n,) at ``points_mm`` from an anatomy's fibre image, each within its code's voxels."""
+    from tonguepipe.anatomy.fibres import interpolate_image as real
+
+    return real(image, grid, codes, points_mm, spacing)
+
+
 def read_anatomy(folder: str | Path) -> Anatomy:
     """The anatomy folder of docs/design/frame-and-units.md §4."""
     from tonguepipe.anatomy.formats import read_anatomy as real

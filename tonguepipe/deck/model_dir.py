@@ -144,6 +144,7 @@ def write_model_dir(
         "muscle_elements": a.tissue_counts(),
         "muscle_volumes_mm3": {k: round(v, 6) for k, v in a.tissue_volumes().items()},
         "fallback_elements": {"neighbours26": int((a.how == 1).sum()), "wider": int((a.how == 2).sum())},
+        "fibre_sources": a.fibre_source_counts(),
         "n_laminae": a.n_laminae,
         "m_laminae": a.m_laminae,
         "fragments": {k: p.name for k, p in paths.items() if k != "model"},
@@ -153,6 +154,8 @@ def write_model_dir(
     }
     assignment = {"tissue": a.tissue, "code": a.code, "how": a.how, "tv_lamina": a.tv_lamina,
                   "gg_lamina": a.gg_lamina, "control": a.control, "fibre": a.fibre, "centres": mesh.centroids}
+    if a.fibre_source is not None:
+        assignment["fibre_source"] = a.fibre_source  # index into tonguepipe.assign.core.FIBRE_SOURCES
     return ModelDir.write(files.folder, info, model_mesh(shared, boundary_nodes(mesh.tets)), assignment).info
 
 
