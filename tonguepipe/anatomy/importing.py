@@ -73,7 +73,8 @@ def plan_grid(affine: np.ndarray, shape3, voxel_mm: float | None) -> Grid:
     m0[:3, :3] = RAS_TO_MESH
     mesh0 = m0 @ affine  # image voxel -> mesh axes (not yet translated)
     spacing = np.linalg.norm(affine[:3, :3], axis=0)
-    h = float(voxel_mm) if voxel_mm else float(spacing.min())
+    # NIfTI keeps the affine in float32: an edge of 0.75 mm reads back as 0.7499999829 (rounded to 1 nm)
+    h = float(voxel_mm) if voxel_mm else round(float(spacing.min()), 6)
     corners = np.array([[a, b, c, 1.0] for a in (-0.5, shape3[0] - 0.5) for b in (-0.5, shape3[1] - 0.5)
                         for c in (-0.5, shape3[2] - 0.5)]) @ mesh0.T
     lo, hi = corners[:, :3].min(axis=0), corners[:, :3].max(axis=0)

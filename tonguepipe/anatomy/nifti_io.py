@@ -64,9 +64,12 @@ def write(path: Path, data: np.ndarray, affine: np.ndarray, *, vector: bool = Fa
 
     if vector:
         data = data[:, :, :, None, :]
-    img = nib.Nifti1Image(data, affine)
+    img = nib.Nifti1Image(data, None)  # (the constructor would decompose the affine into a quaternion)
     img.set_sform(affine, code=1)  # scanner-based world (RAS)
-    img.set_qform(affine, code=1)
+    try:
+        img.set_qform(affine, code=1)
+    except Exception:  # a singular or shearing affine has no quaternion form: the sform alone says it
+        img.set_qform(None, code=0)
     if vector:
         img.header.set_intent(INTENT_VECTOR)
     raw = img.to_bytes()

@@ -1,4 +1,5 @@
-"""`tonguepipe anatomy`: make the phantom, summarise and render an anatomy folder (tonguepipe.anatomy)."""
+"""`tonguepipe anatomy`: make the phantom, summarise, render and check an anatomy folder, import a segmented
+tongue from NIfTI/NRRD and export one (tonguepipe.anatomy)."""
 
 from __future__ import annotations
 
@@ -8,7 +9,7 @@ from pathlib import Path
 import typer
 
 app = typer.Typer(
-    help="Anatomy folders (App. B label volume, fibres, attachments): phantom, info, render, check.",
+    help="Anatomy folders (App. B label volume, fibres, attachments): phantom, info, render, check, import, export.",
     no_args_is_help=True,
 )
 
@@ -64,3 +65,58 @@ def check_cmd(folder: Path = typer.Argument(..., help="Anatomy folder.")) -> Non
 
     check_anatomy(read_anatomy(folder), str(folder))
     typer.echo(f"{folder}: ok")
+
+
+@app.command("import")
+def import_cmd(
+    labels: Path = typer.Argument(..., help="Label map: NIfTI (.nii, .nii.gz) or NRRD (.nrrd, .seg.nrrd, .nhdr)."),
+    mapping: Path = typer.Option(..., "--mapping", help="TOML: label value = region (GG HG SG TV VR SL IL, _left/_right, "
+                                 "tongue, mucosa, mandible, hyoid, styloid, bone, ignore); optional [control_vectors]."),
+    out: Path = typer.Option(..., "--out", help="Anatomy folder to write."),
+    fibres: Path = typer.Option(None, "--fibres", help="Fibre image on the label map's grid: 3-component vectors or a "
+                                "6-component diffusion tensor (its principal eigenvector and FA are taken)."),
+    fa: Path = typer.Option(None, "--fa", help="FA image for a vector fibre image (without it FA = 1)."),
+    bone: list[str] = typer.Option(None, "--bone", help="NAME=FILE: a bone surface (STL, OBJ) for the attachments; "
+                                   "NAME is mandible, hyoid, styloid or bone. Repeat for each."),
+    voxel_mm: float = typer.Option(None, "--voxel-mm", help="Voxel edge of the anatomy grid (default: the image's "
+                                   "smallest); labels are resampled by nearest voxel when needed."),
+    resample_fibres: bool = typer.Option(False, "--resample-fibres", help="Allow a fibre image on another grid "
+                                         "(nearest voxel by its affine; outside it the control vectors fill in)."),
+    fa_threshold: float = typer.Option(0.2, "--fa-threshold", help="Below this FA, assign takes the control vectors."),
+) -> None:
+    """Import a segmented tongue (label map + mapping, optional fibre image and bone surfaces) as an anatomy folder."""
+    from tonguepipe.anatomy.formats import write_anatomy
+    from tonguepipe.anatomy.importing import import_anatomy
+    from tonguepipe.errors import UsageError
+
+    bones = {}
+    for item in bone or []:
+        name, sep, file = item.partition("=")
+        if not sep or not file:
+            raise UsageError(f"--bone {item!r}: expected NAME=FILE")
+        bones[name] = Path(file)
+    anatomy = import_anatomy(labels, mapping, fibres_path=fibres, fa_path=fa, bones=bones, voxel_mm=voxel_mm,
+                             resample_fibres=resample_fibres, fa_threshold=fa_threshold)
+    write_anatomy(anatomy, out)
+    s, imp = anatomy.shape, anatomy.meta["import"]
+    how = "resampled (nearest voxel, labels kept)" if imp["resampled"] else "moved, not resampled"
+    typer.echo(f"wrote {out} ({s[0]}x{s[1]}x{s[2]} voxels, {anatomy.spacing:g} mm, {how}; "
+               f"fibres: {'image + control vectors' if anatomy.fibre_image is not None else 'control vectors'})")
+
+
+@app.command("export")
+def export_cmd(
+    folder: Path = typer.Argument(..., help="Anatomy folder (the phantom's, an imported one, App. B data)."),
+    fmt: str = typer.Option(..., "--format", help="nifti (.nii.gz) or nrrd (.nrrd)."),
+    out: Path = typer.Option(..., "--out", help="Folder for labels, mapping.toml, fibres (+ fa), control_vectors/."),
+) -> None:
+    """Export an anatomy folder as a label map, its mapping TOML and a fibre vector image (for Slicer, ITK-SNAP)."""
+    from tonguepipe.anatomy.exporting import FORMATS, export_anatomy
+    from tonguepipe.anatomy.formats import read_anatomy
+    from tonguepipe.errors import UsageError
+
+    if fmt not in FORMATS:
+        raise UsageError(f"--format {fmt!r}: nifti or nrrd")
+    files = export_anatomy(read_anatomy(folder), out, fmt, source=str(folder))
+    typer.echo(f"wrote {out}: " + ", ".join(p.relative_to(out).as_posix() for p in files
+                                             if p.parent == out))
