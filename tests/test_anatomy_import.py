@@ -456,3 +456,44 @@ def test_bad_input_gets_one_line_naming_the_file_and_writes_nothing(exported, tm
         assert err.startswith("error: ") and err.count("\n") == 1, (name, err)
         assert file in err and what in err, (name, err)
         assert not out.exists(), name
+
+
+# ------------------------------------------------------------------------------- the whole chain
+def _imported_chain(tmp_path, monkeypatch, *, spacing: float, nodes: int, design: list[str]):
+    """phantom -> export -> import -> mesh build -> assign -> study run -> harvest -> pca, through the CLI."""
+    monkeypatch.chdir(tmp_path)
+    steps = [
+        ["anatomy", "phantom", "--out", "ph", "--spacing", str(spacing)],
+        ["anatomy", "export", "ph", "--format", "nifti", "--out", "x"],
+        ["anatomy", "import", "x/labels.nii.gz", "--mapping", "x/mapping.toml", "--fibres", "x/fibres.nii.gz",
+         "--out", "mine"],
+        ["anatomy", "check", "mine"],
+        ["mesh", "build", "--anatomy", "mine", "--out", "mesh", "--nodes", str(nodes), "-q"],
+        ["assign", "--mesh", "mesh", "--anatomy", "mine", "--out", "model"],
+        ["study", "create", "s", *design, "--model", "model"],
+        ["study", "run", "s", "--jobs", "2", "--verify", "0"],
+        ["harvest", "s"],
+        ["analyse", "pca", "s"],
+    ]
+    for argv in steps:
+        assert main(argv) == 0, argv
+    from tonguepipe.store import open_results
+
+    with open_results(tmp_path / "runs" / "s") as r:
+        assert r.completed == r.n_runs and bool(r.ok.all())
+        n = r.n_runs
+    assert any((tmp_path / "runs" / "s" / "analysis").glob("*pca*"))
+    return n
+
+
+def test_an_imported_tongue_runs_to_a_store_and_a_pca(tmp_path, monkeypatch):
+    """The smallest chain that works: the 1.5 mm phantom through its export and import, a 900-node mesh and the
+    8 runs of the test design (PCA needs one more run than its 7 components)."""
+    assert _imported_chain(tmp_path, monkeypatch, spacing=1.5, nodes=900,
+                           design=["--design", "test", "--samples", "8"]) == 8
+
+
+@pytest.mark.slow
+def test_the_worked_example_of_docs_anatomy(tmp_path, monkeypatch):
+    """docs/anatomy.md's worked example at its size: the 0.66 mm phantom, 3,000 nodes, design D1 (127 runs)."""
+    assert _imported_chain(tmp_path, monkeypatch, spacing=0.66, nodes=3000, design=["--design", "d1"]) == 127
