@@ -1,12 +1,10 @@
 """A 3-D medical image as tonguepipe holds it: voxel array plus the affine to RAS mm; checks common to formats.
 
 The formats are read and written by their owners, ``nifti_io`` (NIfTI-1, ``.nii``/``.nii.gz``, through
-nibabel) and ``nrrd_io`` (``.nrrd``/``.seg.nrrd``/``.nhdr``, through pynrrd); this module picks the owner
-by the file name and holds what both share:
+nibabel) and ``nrrd_io`` (``.nrrd``/``.seg.nrrd``/``.nhdr``, through pynrrd), into the in-memory
+:class:`~tonguepipe.anatomy.volume.Image` of ``volume``; this module picks the owner by the file name and
+holds the checks both share:
 
-* :class:`Image`: ``data`` with the voxel axes first (i, j, k as stored; a 4th axis holds vector or
-  tensor components), ``affine`` (4, 4) voxel (i, j, k, 1) -> RAS mm (right, anterior, superior +, the
-  NIfTI world; an NRRD in LPS is converted on reading), ``path``.
 * :func:`check_affine`: a singular or shearing affine is refused (a label map has orthogonal axes).
 * :func:`check_memory`: a volume whose import would not fit the memory is refused from its header,
   before any voxel is read, with the estimate.
@@ -16,47 +14,19 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from tonguepipe.errors import InputFileError
 
+from .volume import LPS_TO_RAS, Header, Image
+
+__all__ = ["LPS_TO_RAS", "Header", "Image", "check_affine", "check_memory", "read_header", "read_image", "write_image"]
+
 #: Bytes the import needs per voxel of the label map: the labels as read (up to 8), the reoriented or
 #: resampled copy and its index arrays (about 3 x 8 when resampling), the bit-coded grid and masks.
 IMPORT_BYTES_PER_VOXEL = 48
-LPS_TO_RAS = np.diag([-1.0, -1.0, 1.0])
-
-
-@dataclass(frozen=True)
-class Image:
-    """data: (I, J, K) or (I, J, K, C) as stored; affine: (4, 4) voxel -> RAS mm; path: the file read."""
-
-    data: np.ndarray
-    affine: np.ndarray
-    path: Path
-
-    @property
-    def shape3(self) -> tuple[int, int, int]:
-        return tuple(int(n) for n in self.data.shape[:3])  # type: ignore[return-value]
-
-    @property
-    def spacing(self) -> np.ndarray:
-        """(3,) voxel edge lengths, mm (the lengths of the affine's columns)."""
-        return np.linalg.norm(self.affine[:3, :3], axis=0)
-
-
-@dataclass(frozen=True)
-class Header:
-    """What a file says before its voxels are read: shape (all axes), dtype, affine (voxel -> RAS)."""
-
-    shape: tuple[int, ...]
-    dtype: np.dtype
-    affine: np.ndarray
-    path: Path
-
-
 def _owner(path: Path):
     name = path.name.lower()
     if name.endswith((".nii", ".nii.gz")):

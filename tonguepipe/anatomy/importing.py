@@ -32,7 +32,18 @@ from tonguepipe.errors import AnatomyError, InputFileError
 from tonguepipe.model import Anatomy, FibreField, FibreImage
 
 from . import image as img
-from .formats import BIT_BONE, BIT_GG, BIT_HG, BIT_IL, BIT_MUCOSA, BIT_SG, BIT_SL, BIT_TV, MUSCLE_BITS, check_anatomy
+from .formats import (
+    BIT_BONE,
+    BIT_GG,
+    BIT_HG,
+    BIT_IL,
+    BIT_MUCOSA,
+    BIT_SG,
+    BIT_SL,
+    BIT_TV,
+    MUSCLE_BITS,
+    check_anatomy,
+)
 from .mapping import Mapping, read_control_vectors, read_mapping
 from .phantom import dilate26, lattice_points
 

@@ -27,10 +27,10 @@ from __future__ import annotations
 
 import os
 import tomllib
-
-import numpy as np
 from dataclasses import dataclass, field
 from pathlib import Path
+
+import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import InputFileError

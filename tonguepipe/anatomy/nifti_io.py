@@ -17,7 +17,7 @@ import numpy as np
 from tonguepipe.atomic import atomic_write_bytes
 from tonguepipe.errors import InputFileError
 
-from .image import Header, Image
+from .volume import Header, Image
 
 INTENT_SYMMATRIX, INTENT_VECTOR = 1005, 1007
 #: component order of a 6-component image -> index pairs (row, column) of the symmetric matrix
@@ -67,7 +67,8 @@ def write(path: Path, data: np.ndarray, affine: np.ndarray, *, vector: bool = Fa
     img = nib.Nifti1Image(data, None)  # (the constructor would decompose the affine into a quaternion)
     img.set_sform(affine, code=1)  # scanner-based world (RAS)
     try:
-        img.set_qform(affine, code=1)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            img.set_qform(affine, code=1)
     except Exception:  # a singular or shearing affine has no quaternion form: the sform alone says it
         img.set_qform(None, code=0)
     if vector:

@@ -18,7 +18,7 @@ import numpy as np
 from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import InputFileError
 
-from .image import LPS_TO_RAS, Header, Image
+from .volume import LPS_TO_RAS, Header, Image
 
 SPACES = {
     "left-posterior-superior": LPS_TO_RAS, "lps": LPS_TO_RAS,

@@ -2,7 +2,8 @@
 
 Elements whose centre lies within ``half_thickness_mm`` of the midsagittal plane are drawn as points at
 (y, z), coloured by tissue, with their fibre's (y, z) projection as short segments (passive mucosa has
-none); a second panel colours the same cut by control.
+none); a second panel colours the same cut by control; a model whose fibres came partly from a fibre image
+(``anatomy import --fibres``) gets a third panel coloured by where each element's fibre came from.
 """
 
 from __future__ import annotations
@@ -43,7 +44,9 @@ def render_model(model_dir: str | Path, out: str | Path, *, half_thickness_mm: f
     cut = np.abs(c[:, 0] - x_mid) <= half_thickness_mm
     if not cut.any():
         raise InputFileError(f"{model_dir}: no element centre within {half_thickness_mm} mm of x = {x_mid:.2f} mm")
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5.6), dpi=110)
+    source = a["fibre_source"] if "fibre_source" in a.files else None
+    from_image = source is not None and bool((source == 1).any())  # 1: "fibre image" (core.FIBRE_SOURCES)
+    fig, axes = plt.subplots(1, 3 if from_image else 2, figsize=(19.5 if from_image else 13, 5.6), dpi=110)
     ax = axes[0]
     for t, name in enumerate(TISSUES):
         sel = cut & (tissue == t)
@@ -68,6 +71,17 @@ def render_model(model_dir: str | Path, out: str | Path, *, half_thickness_mm: f
     ax2.scatter(c[sel, 1], c[sel, 2], s=5, c=COLOURS["mucosa"], label="mucosa", linewidths=0)
     ax2.set_title(f"controls of scheme {model['scheme']}")
     ax2.legend(fontsize=7, markerscale=2.5, loc="lower left", ncol=2)
+    if from_image:
+        from .core import FIBRE_SOURCES
+
+        ax3 = axes[2]
+        for k, name in enumerate(FIBRE_SOURCES):
+            sel = cut & (source == k)
+            if sel.any():
+                ax3.scatter(c[sel, 1], c[sel, 2], s=5, color=plt.get_cmap("Set1")(k), linewidths=0,
+                            label=f"{name} ({int((source == k).sum())})")
+        ax3.set_title("where each element's fibre came from")
+        ax3.legend(fontsize=7, markerscale=2.5, loc="lower left")
     for a_ in axes:
         a_.set_aspect("equal")
         a_.set_xlabel("y (mm, anterior +)")

@@ -33,6 +33,9 @@ def print_summary(info: dict) -> None:
                + (f"; hyoid set {info.get('hyoid_nodes')}, mandible set {info.get('mandible_nodes')} (prescribed)" if info["hyoid"] else ""))
     fb = info.get("fallback_elements", {})
     typer.echo(f"elements assigned by the 26-neighbour fallback: {fb.get('neighbours26', 0)}; by the wider search: {fb.get('wider', 0)}")
+    sources = info.get("fibre_sources", {})
+    if "fibre image" in sources:
+        typer.echo("fibres: " + ", ".join(f"{k} {n}" for k, n in sources.items()))
     if info.get("empty_controls"):
         typer.echo(f"warning: controls with no elements (left out of the deck): {' '.join(info['empty_controls'])}")
 
