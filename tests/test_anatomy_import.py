@@ -497,3 +497,29 @@ def test_an_imported_tongue_runs_to_a_store_and_a_pca(tmp_path, monkeypatch):
 def test_the_worked_example_of_docs_anatomy(tmp_path, monkeypatch):
     """docs/anatomy.md's worked example at its size: the 0.66 mm phantom, 3,000 nodes, design D1 (127 runs)."""
     assert _imported_chain(tmp_path, monkeypatch, spacing=0.66, nodes=3000, design=["--design", "d1"]) == 127
+
+
+def test_a_fibre_image_on_another_grid_is_resampled_when_asked(phantom, exported, mesh, scheme, reference, tmp_path):
+    """The fibre image cropped to the anterior half (another grid): refused without --resample-fibres (the
+    bad-input test); with it, the elements behind its edge record "outside the fibre image" and take the
+    control vectors, the others the image."""
+    import shutil
+
+    folder, _ = exported["nifti"]
+    fib = img.read_image(folder / "fibres.nii.gz")
+    half = fib.shape3[1] // 2
+    offset = np.eye(4)
+    offset[1, 3] = half
+    out = tmp_path / "half"
+    shutil.copytree(folder, out)
+    img.write_image(out / "fibres.nii.gz", np.ascontiguousarray(fib.data[:, half:]), fib.affine @ offset, vector=True)
+    back = import_anatomy(out / "labels.nii.gz", out / "mapping.toml", fibres_path=out / "fibres.nii.gz",
+                          resample_fibres=True)
+    a = assign_properties(back, mesh, scheme)
+    outside = a.fibre_source == FIBRE_SOURCES.index("control vectors: outside the fibre image")
+    inside = a.fibre_source == FIBRE_SOURCES.index("fibre image")
+    y_edge = SPACING * (half - 0.5)
+    # (a few boundary elements in front of it are "outside" too: no voxel of their own region around them)
+    assert outside.sum() > 100 and (mesh.centroids[outside, 1] < y_edge + SPACING).mean() > 0.95
+    assert inside.sum() > 100 and (mesh.centroids[inside, 1] > y_edge - SPACING).all()
+    assert angles(reference.fibre[outside], a.fibre[outside]).max() < 1e-4
