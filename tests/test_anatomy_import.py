@@ -523,3 +523,19 @@ def test_a_fibre_image_on_another_grid_is_resampled_when_asked(phantom, exported
     assert outside.sum() > 100 and (mesh.centroids[outside, 1] < y_edge + SPACING).mean() > 0.95
     assert inside.sum() > 100 and (mesh.centroids[inside, 1] > y_edge - SPACING).all()
     assert angles(reference.fibre[outside], a.fibre[outside]).max() < 1e-4
+
+
+def test_without_a_mucosa_label_the_outer_millimetre_becomes_mucosa(exported, tmp_path):
+    import shutil
+
+    from tonguepipe.anatomy.formats import bit_counts, check_anatomy
+
+    folder, _ = exported["nifti"]
+    out = tmp_path / "nomucosa"
+    shutil.copytree(folder, out)
+    text = (out / "mapping.toml").read_text().replace('"mucosa"', '"ignore"')
+    (out / "mapping.toml").write_text(text)
+    back = import_anatomy(out / "labels.nii.gz", out / "mapping.toml")
+    assert back.meta["import"]["mucosa"].startswith("derived")
+    assert bit_counts(back.labels)[8] > 0
+    check_anatomy(back)  # every site still has muscle voxels beside its bone

@@ -189,10 +189,12 @@ def check_sides(labels, side, index, values, mapping: Mapping, grid: Grid, path:
 
 
 def derive_mucosa(labels: np.ndarray, spacing: float, thickness: float = MUCOSA_MM) -> np.ndarray:
-    """Without a mucosa label: tongue voxels within ``thickness`` mm of its outside become mucosa."""
+    """Without a mucosa label: tongue voxels within ``thickness`` mm of its outside become mucosa, except
+    where the tongue touches bone (there the muscles attach: the attachment sites are muscle voxels)."""
     tissue = (labels & np.uint8(0xFF ^ BIT_BONE)) != 0
     depth = ndimage.distance_transform_edt(tissue, sampling=spacing)
-    outer = tissue & (depth <= thickness)
+    # depth is centre to the nearest outside voxel's centre; less half a voxel, centre to the surface
+    outer = tissue & (depth - spacing / 2 < thickness) & ~dilate26((labels & np.uint8(BIT_BONE)) != 0)
     out = labels.copy()
     out[outer] = BIT_MUCOSA
     return out
@@ -235,11 +237,18 @@ def principal_directions(tensor6: np.ndarray, order: str) -> tuple[np.ndarray, n
     """(…, 6) RAS tensors -> (…, 3) principal eigenvectors and (…,) FA."""
     from .nifti_io import TENSOR_ORDERS
 
-    t = np.zeros(tensor6.shape[:-1] + (3, 3))
-    for c, (r, s) in enumerate(TENSOR_ORDERS[order]):
-        t[..., r, s] = t[..., s, r] = tensor6[..., c]
-    ev, vec = np.linalg.eigh(t)
-    return vec[..., :, 2], fractional_anisotropy(ev)
+    flat = tensor6.reshape(-1, 6)
+    vec_out = np.zeros((len(flat), 3))
+    fa_out = np.zeros(len(flat))
+    for start in range(0, len(flat), 1_000_000):  # 3x3 float64 per voxel: in chunks, not the whole volume
+        chunk = flat[start : start + 1_000_000]
+        t = np.zeros((len(chunk), 3, 3))
+        for c, (r, s) in enumerate(TENSOR_ORDERS[order]):
+            t[:, r, s] = t[:, s, r] = chunk[:, c]
+        ev, vec = np.linalg.eigh(t)
+        vec_out[start : start + len(chunk)] = vec[:, :, 2]
+        fa_out[start : start + len(chunk)] = fractional_anisotropy(ev)
+    return vec_out.reshape(tensor6.shape[:-1] + (3,)), fa_out.reshape(tensor6.shape[:-1])
 
 
 def read_fibre_image(path: Path, labels_image: img.Image, fa_path: Path | None, resample_fibres: bool):
