@@ -23,7 +23,7 @@ demo: $(STAMP)  ## the main job on the embedded default: phantom -> mesh -> deck
 
 reproduce: $(STAMP)  ## phantom -> §4.8 mesh series -> the dissertation's studies on the selected mesh -> report, archived in reproduction/ (resumable; about a day on 2 cores at today's speed)
 	test -f runs/phantom/anatomy.toml || $(BIN)/tonguepipe anatomy phantom --out runs/phantom
-	$(BIN)/tonguepipe validate mesh --anatomy runs/phantom --out runs/meshval --strategy fast
+	$(BIN)/tonguepipe validate mesh --anatomy runs/phantom --out runs/meshval --archive reproduction
 	$(BIN)/tonguepipe reproduce run --anatomy runs/phantom --meshval runs/meshval --out runs/reproduce --strategy family --archive reproduction
 
 test: $(STAMP)  ## the fast tests (a few minutes on 2 cores)

@@ -67,9 +67,18 @@ def tiny_series(tmp_path_factory):
 def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, capsys):
     root = tiny_series
     args = ["validate", "mesh", "--anatomy", str(root / "anatomy"), "--out", str(root / "out"),
-            "--meshes", f"{root / 'coarse'},{root / 'fine'}", "--tip-box", "12,18,44,10"]
+            "--meshes", f"{root / 'coarse'},{root / 'fine'}", "--tip-box", "12,18,44,10",
+            "--archive", str(root / "archive")]
     assert cli.main(args) == 0
     result = json.loads((root / "out" / "meshval.json").read_text())
+    # the reproduction archive holds the series as it finished, with per-mesh time and memory in provenance
+    assert json.loads((root / "archive" / "meshval.json").read_text()) == result
+    assert (root / "archive" / "meshval.md").read_text() == (root / "out" / "meshval.md").read_text()
+    assert (root / "archive" / "figures" / "meshval-tip-displacement.png").stat().st_size > 0
+    prov = json.loads((root / "archive" / "provenance.json").read_text())
+    assert [m["folder"] for m in prov["meshval"]["meshes"]] == ["coarse", "fine"]
+    assert all(m["solver_wall_s"] > 0 and m["peak_rss_mb"] > 0 for m in prov["meshval"]["meshes"])
+    assert prov["machine"]["cores"] >= 1 and prov["git_commit"]
     rows = result["rows"]
     assert [r["status"] for r in rows] == ["ok", "ok"]
     assert result["finest"]["folder"] == "fine" and result["selected"]["folder"] in ("coarse", "fine")

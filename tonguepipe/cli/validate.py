@@ -65,15 +65,24 @@ def mesh_cmd(
     timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
     threads: int = typer.Option(1, "--threads", min=1, help="solver and mesher threads per worker"),
     run: bool = typer.Option(True, "--run/--no-run", help="--no-run: only tabulate what has finished"),
+    archive: Path = typer.Option(None, "--archive", help="also copy the results into this reproduction archive "
+                                 "after every mesh (make reproduce: reproduction)"),
 ) -> None:
-    """§4.8: build the series, run SL at 0.35 and 0.175 MPa on each mesh, select the working mesh."""
+    """§4.8: build the series, run SL at 0.35 and 0.175 MPa (and IL, SG alone) on each mesh, select the working
+    mesh."""
     from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
 
+    after_mesh = None
+    if archive is not None:
+        from tonguepipe.reproduce.archive import Archive
+
+        after_mesh = Archive(archive).archive_meshval
     result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
                                  tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=chosen_strategy(strategy, backend),
-                                 timeout=timeout, threads=threads, run=run, say=typer.echo)
+                                 timeout=timeout, threads=threads, run=run, say=typer.echo, after_mesh=after_mesh)
     typer.echo(format_markdown(result))
-    typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png")
+    typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png"
+               + (f"; archived in {archive}" if archive is not None else ""))
 
 
 @app.command("laminae")

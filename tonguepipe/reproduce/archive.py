@@ -208,6 +208,31 @@ class Archive:
         for part_dir in sorted((self.folder / "parts").glob("*")):
             if (ctx.study_dir(part_dir.name) / "results.h5").is_file():
                 self._archive_scores(ctx, part_dir.name)
+        self._check_size()
+
+    def archive_meshval(self, meshval_dir: str | os.PathLike) -> None:
+        """The §4.8 series as it stands (called after every mesh, so a finished mesh is never lost):
+        meshval.json, .md and .csv, its figures under figures/, and in provenance.json per mesh its node
+        count, state, solver seconds and the solving workers' peak memory."""
+        from tonguepipe.validation import meshval as mv
+
+        src = Path(meshval_dir)
+        result = mv.read_result(src)
+        for name in (mv.RESULT_FILE, "meshval.md", "meshval.csv"):
+            if (src / name).is_file():
+                _copy(src / name, self.folder / name)
+        for png in sorted(src.glob("meshval-*.png")):
+            _copy(png, self.folder / "figures" / png.name)
+        prov = self.provenance()
+        prov["meshval"] = {
+            "selected": result.get("selected"), "finest": result.get("finest"), "muscles": result.get("muscles"),
+            "meshes": [{k: r.get(k) for k in ("folder", "target_nodes", "nodes", "elements", "status",
+                                              "solver_wall_s", "peak_rss_mb")} for r in result.get("rows", [])],
+        }
+        self._write_provenance(prov)
+        self._check_size()
+
+    def _check_size(self) -> None:
         size = sum(p.stat().st_size for p in self.folder.rglob("*") if p.is_file())
         if size > MAX_BYTES:
             raise ValidationError(f"reproduce: the archive {self.folder} holds {size / 1e6:.1f} MB, over the "

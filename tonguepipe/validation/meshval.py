@@ -233,6 +233,7 @@ def run_mesh_validation(
     seed: int = 1,
     run: bool = True,
     say: Callable[[str], None] | None = None,
+    after_mesh: Callable[[Path], None] | None = None,
 ) -> dict:
     """Build (or reuse) the series, run (or resume) SL at full and half activation on each mesh, measure,
     select, and write the results. Returns the result dict (also in ``out/meshval.json``).
@@ -241,7 +242,8 @@ def run_mesh_validation(
     building ``targets``. ``tip_box``: the stress region {x_min, x_max, y_min, z_min} mm (default §4.8's,
     for anatomies in the dissertation's frame). ``run=False`` only measures what has finished.
     ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family); each run's
-    solution path is in the row's ``solve_path``.
+    solution path is in the row's ``solve_path``. ``after_mesh(out)``: called after each mesh's results are
+    written (e.g. to archive them as they finish).
     """
     from tonguepipe.anatomy.formats import read_anatomy
     from tonguepipe.dispatch import check_options, run_study
@@ -298,8 +300,12 @@ def run_mesh_validation(
             row["status"] = f"failed: {exc}"
         rows.append(row)
         write_results(summarise(rows, box), out)  # after every mesh: watchable, and it survives a kill
+        if after_mesh is not None:
+            after_mesh(out)
     result = summarise(rows, box)
     write_results(result, out, plots=True)
+    if after_mesh is not None:
+        after_mesh(out)
     return result
 
 
