@@ -72,7 +72,7 @@ def test_the_layout_table_is_the_store(store):
             assert ds.attrs.get("units", "") == units, name
             assert ds.attrs["long_name"], name
         assert documented == set(f), set(f) ^ documented  # every dataset is in the table
-        assert f.attrs["layout"] == "tonguepipe results store 4"
+        assert f.attrs["layout"] == "tonguepipe results store 5"
 
 
 def test_the_h5py_snippet_runs(store, capsys):
@@ -140,7 +140,7 @@ def test_a_store_with_the_old_numbering_says_so_in_one_line(store, tmp_path, cap
     counts = harvest_study(study)                                          # harvest rebuilds it
     assert "numbers nodes by FEBio" in counts["rebuilt"]
     with open_results(study) as r:
-        assert r.attrs["layout"] == "tonguepipe results store 4"
+        assert r.attrs["layout"] == "tonguepipe results store 5"
 
 
 MATLAB_SIZES = {"n_runs": "run", "n_nodes": "node", "n_controls": "control", "n_el": "element"}

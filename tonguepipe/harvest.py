@@ -7,23 +7,35 @@ study into its ``results.h5`` (one flush per run, so a killed harvest loses noth
 ok run's solid-mechanics diagnostics (:func:`tonguepipe.deformation.diagnose`: J, volume change, peak von
 Mises away from the clamps), and gzips each harvested log; ``rebuild=True`` throws the store away and
 rebuilds it from the run folders.
+
+Harvest trusts nothing it reads (issue 26): it refuses a study whose shared model changed (one line naming
+the file); a path in done.json must stay inside the run folder; final.npz must be this run's, from the
+deck in its folder; the values must be finite and physically possible (|u| under the mesh's size, J > 0),
+else the run fails with the reason. Every row of an existing store is verified against its checksums, and
+a damaged one is rebuilt from its run folder (or reported, when the run folder has nothing to give). A
+rebuild keeps the old store's verified rows of runs whose folders are gone or unfinished, says so, and
+never replaces a store another process has open. A run folder that is not a folder is reported and its
+row kept; temporary files left by a kill are removed.
 """
 
 from __future__ import annotations
 
+import contextlib
+import fcntl
 import os
 from pathlib import Path
 
 import numpy as np
 
 from tonguepipe import locks
-from tonguepipe.deformation import diagnose
+from tonguepipe.deformation import Diagnostics, diagnose
 from tonguepipe.errors import BusyError, InputFileError
-from tonguepipe.layout.study import RunDir
+from tonguepipe.layout.study import RunDir, member, real_folder
 from tonguepipe.solver.logfile import ERROR, NORMAL, UNFINISHED, LogResult, Record
 from tonguepipe.studies.archive import (
     FINAL_ARRAYS,
     archive_run,
+    check_final,
     final_arrays,
     gzip_log,
     load_final,
@@ -57,16 +69,19 @@ def _reorder(ids: np.ndarray, values: np.ndarray, want: np.ndarray, what: str, w
 def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_stresses: bool):
     """(displacements (n_nodes, 3) float32, stresses (n_el, 6) or None, counters or None) of a finished ok
     run, in the model's node order: from its log if still there, else final.npz (archived), else the
-    gzipped log. InputFileError if none has the final displacements or a file is unreadable."""
+    gzipped log. InputFileError if none has the final displacements, a file is unreadable, a path in
+    done.json leads out of the run folder, or final.npz is another run's (or from other decks)."""
     run = RunDir(run_dir)
-    log_path = run_dir / str(done.get("log", run.log.name))
+    log_path = member(run_dir, str(done.get("log", run.log.name)), "log named by done.json")
     gz = Path(str(log_path) + ".gz")
+    final = member(run_dir, run.final.name, "final arrays")
     counters = None
-    if log_path.exists() or (gz.exists() and not run.final.exists()):
+    if log_path.exists() or (gz.exists() and not gz.is_symlink() and not final.exists()):
         lg = parse_log(log_path if log_path.exists() else gz)
         raw, counters, where = final_arrays(lg), lg.counters, lg.path
-    elif run.final.exists():
-        raw, where = load_final(run.final), run.final
+    elif final.exists():
+        raw, where = load_final(final), final
+        check_final(raw, run, log_path.with_name(run.deck.name), final)
     else:
         raise InputFileError(f"{run_dir}: finished run has neither its log nor {run.final.name}")
     u = _reorder(raw["node_ids"], raw["displacements"], node_ids, "displacement", where).astype(np.float32)
@@ -79,7 +94,23 @@ def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_
             raise InputFileError(f"{where}: stress record has element ids outside 1..{n_el}")
         s = np.full((n_el, 6), np.nan, np.float32)
         s[ids - 1] = raw["stresses"]
+        if not np.isfinite(s[ids - 1]).all():
+            raise InputFileError(f"{where}: stresses that are not finite numbers")
     return u, s, counters
+
+
+def check_physical(u: np.ndarray, points: np.ndarray, j_min: float, where) -> None:
+    """InputFileError unless the displacements are finite, each under the mesh's size (its bounding box's
+    diagonal: no tongue moves further than it is long), and no element is inverted (J > 0)."""
+    if not np.isfinite(u).all():
+        raise InputFileError(f"{where}: {int((~np.isfinite(u)).any(axis=1).sum())} node(s) with a displacement "
+                             "that is not a finite number")
+    size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) if len(points) else 0.0
+    top = float(np.linalg.norm(u, axis=1).max(initial=0.0))
+    if top > size:
+        raise InputFileError(f"{where}: a displacement of {top:.3g} mm, more than the mesh's size ({size:.3g} mm)")
+    if not j_min > 0:
+        raise InputFileError(f"{where}: an inverted element (J min = {j_min:.3g}) in the final state")
 
 
 def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: bool = True,
@@ -106,12 +137,17 @@ def harvest_study(study: str | os.PathLike, *, rebuild: bool = False, compress: 
 def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress) -> dict:
     from tonguepipe.store import StoreDamaged, StoreWriter
 
+    st.check_model()
     path = st.files.store
+    if path.is_symlink():
+        raise InputFileError(f"{path}: the results store is a symbolic link; refused (nothing is followed out "
+                             "of a study)")
     for pattern in (f".{path.name}.*", f"..{path.name}.*"):
         for stale in path.parent.glob(pattern):
             stale.unlink()  # left by a harvest killed while it built a store (we hold the study: none is live)
     counts = {"harvested": 0, "ok": 0, "failed": 0, "pending": 0, "busy": 0, "unreadable": 0, "rebuilt": "",
-              "store": str(path)}
+              "store": str(path), "repaired": 0, "damaged": 0, "kept": 0, "lost": 0, "bad_folders": 0,
+              "temporaries": _remove_temporaries(st)}
     writer = None
     if path.exists() and not rebuild:
         try:
@@ -124,47 +160,138 @@ def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress
     elif rebuild and path.exists():
         counts["rebuilt"] = "asked for"
     target = path
-    if writer is None:
-        if path.exists():  # build the new store beside the old one; the old one stays until it is complete
-            target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
-        writer = _create_store(st, target)
-    try:
+    with contextlib.ExitStack() as stack:
+        if writer is None:
+            if path.exists():  # build the new store beside the old one; the old one stays until it is complete
+                stack.enter_context(_no_reader(path))
+                target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
+            writer = _create_store(st, target)
+        else:
+            _forget_damaged(writer, counts)
         try:
-            _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
-            final = writer.status
-        finally:
-            writer.close()
-        if target != path:
-            os.replace(target, path)
-    except BaseException:
-        if target != path:
-            target.unlink(missing_ok=True)  # the old store stays as it was
-        raise
+            try:
+                _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
+                if target != path:
+                    _keep_old_rows(st, path, writer, counts)
+                final = writer.status
+            finally:
+                writer.close()
+            if target != path:
+                os.replace(target, path)
+        except BaseException:
+            if target != path:
+                target.unlink(missing_ok=True)  # the old store stays as it was
+            raise
     counts["ok"] = int((final == "ok").sum())
     counts["failed"] = int((final == "failed").sum())
     counts["pending"] = int((final == "pending").sum())
     return counts
 
 
+@contextlib.contextmanager
+def _no_reader(path: Path):
+    """Hold an exclusive lock on the old store while a new one is built to replace it: BusyError if a reader
+    has it open (HDF5 readers hold a shared flock), so a reader is never left holding a deleted file."""
+    from tonguepipe.store import _busy
+
+    fd = os.open(path, os.O_RDONLY | os.O_CLOEXEC | os.O_NOFOLLOW)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise _busy(path) from None
+        yield
+    finally:
+        os.close(fd)
+
+
+def _remove_temporaries(st) -> int:
+    """Remove the temporary files that killed workers or harvests left in run folders (each run held while
+    its files go; a run being solved now is left alone)."""
+    gone = 0
+    for rid in dict.fromkeys(st.run_ids):
+        run = st.run(rid)
+        if not run.temporaries() or run.folder.is_symlink():
+            continue
+        try:
+            with locks.hold(run.lock, f"run {rid}"):
+                gone += run.remove_temporaries()
+        except (BusyError, InputFileError):
+            pass
+    return gone
+
+
+def _forget_damaged(writer, counts: dict) -> None:
+    """Rows that fail their checksums are made pending, so that _fill rebuilds them from their run folders."""
+    bad = writer.damaged_rows()
+    counts["damaged"] = len(bad)
+    for idx in bad:
+        writer.write_run(idx, status="pending", message="damaged in the store; rebuilt from its run folder")
+    counts["damaged_rows"] = sorted(bad)
+
+
+def _keep_old_rows(st, path: Path, writer, counts: dict) -> None:
+    """After a rebuild: the old store's verified rows of runs that have nothing to rebuild them from (the run
+    folder gone, or unfinished) are copied into the new store, not lost; rows that fail their checksums are
+    counted as lost."""
+    from tonguepipe.store import StoreError, open_results
+
+    pending = [i for i, s in enumerate(writer.status) if s == "pending"]
+    if not pending:
+        return
+    try:
+        old = open_results(path)
+    except StoreError:
+        return  # the old store cannot be read: the reason is in counts["rebuilt"]
+    with old:
+        if old.run_id != st.run_ids:
+            return
+        for i in pending:
+            if old.status[i] == "pending":
+                continue
+            try:
+                u = old.displacements(runs=[i])[0]
+                s = old.stresses(runs=[i])[0] if old.has_stresses and writer.has_stresses else None
+            except StoreError:
+                counts["lost"] += 1
+                continue
+            diag = Diagnostics(**{n: old.diagnostics[n][i].item() for n in old.diagnostics})
+            writer.write_run(i, status=str(old.status[i]), message=str(old.message[i]), counters=old.counters[i],
+                             wall_time=float(old.wall_time[i]), displacements=u, stresses=s,
+                             diagnostics=diag, stamp=str(old.done_stamp[i]), path=str(old.solve_path[i]))
+            counts["kept"] += 1
+
+
 def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, progress) -> None:
     """Bring every row of the store up to date with its run folder."""
     node_ids, n_el = writer.node_ids, writer.n_el
     mesh = (writer.points, writer.tets, writer.fixed_nodes)  # what each run's diagnostics are measured on
-    stored = writer.stamps
+    stored, rows = writer.stamps, writer.status
     total = len(st.run_ids)
     for idx, rid in enumerate(st.run_ids):
         run = st.run(rid)
+        try:
+            real_folder(run.folder, "run folder")
+        except InputFileError:
+            counts["bad_folders"] += 1  # its row keeps what it has; `study run` reports the run failed
+            counts.setdefault("bad_folder_runs", []).append(rid)
+            if progress is not None:
+                progress(idx + 1, total)
+            continue
         stamp = run.done_stamp()
+        # a row still pending with its stamp: a kill came between the two; harvest it again
+        redo = stamp != stored[idx] or rows[idx] == "pending"
         # no done.json: unfinished, or being redone (a forced rerun removes it first): the row keeps what it has
-        if stamp and (stamp != stored[idx] or (compress and run.logs())):
+        if stamp and (redo or (compress and run.logs())):
             try:
                 with locks.hold(run.lock, f"run {rid}"):
-                    if stamp != stored[idx]:
+                    if redo:
                         done, stamp = run.read_done(), run.done_stamp()
                         if done is not None:
                             counts["unreadable"] += _harvest_run(writer, idx, run, done, stamp, node_ids, n_el,
                                                                  mesh)
                             counts["harvested"] += 1
+                            counts["repaired"] += idx in counts.get("damaged_rows", ())
                     if compress:
                         archive_run(run.folder, run.read_done() or {}, strip_records=strip_records)
             except BusyError:  # a worker is solving it right now: its row waits for the next harvest
@@ -211,19 +338,19 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
         writer.write_run(idx, status="failed", message=done.get("reason") or "failed", counters=counters,
                          wall_time=wall, stamp=stamp)
         return 0
+    points, tets, fixed = mesh
     try:
         u, s, log_counters = run_arrays(run.folder, done, node_ids, n_el, writer.has_stresses)
+        diagnostics = diagnose(points, tets, np.nan_to_num(u.astype(np.float64)), fixed,
+                               None if s is None else s.astype(np.float64))
+        check_physical(u, points, diagnostics.j_min, run.folder)
     except InputFileError as exc:
         reason = f"failed to harvest: {exc}"
         run.write_done({**done, "status": "failed", "reason": reason, "harvest_failed": {"was": done.get("status")}})
         writer.write_run(idx, status="failed", message=reason, counters=counters, wall_time=wall,
                          stamp=run.done_stamp())
         return 1
-    points, tets, fixed = mesh
-    diagnostics = diagnose(points, tets, u.astype(np.float64), fixed, None if s is None else s.astype(np.float64))
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
                      wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp,
                      path=str(done.get("path", "exact")))
     return 0
-
-

@@ -6,21 +6,26 @@ host, command, since when) into it; a second taker gets :class:`~tonguepipe.erro
 included), so a lock is never stale; the file itself stays and is reused. Locks are per open file, so
 two threads of one process exclude each other too, but a process that already holds a path may take it
 again (nested calls, e.g. `study run` holding the study while it harvests).
+
+A lock file is opened without following a symbolic link (``O_NOFOLLOW``) and must be a regular file: a link
+planted as ``.lock`` would otherwise have its target truncated and overwritten (issue 26).
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
 import fcntl
 import os
 import socket
+import stat
 import sys
 import threading
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
-from tonguepipe.errors import BusyError
+from tonguepipe.errors import BusyError, InputFileError
 
 _held: dict[str, int] = {}  # lock path -> nesting depth, in this process
 _guard = threading.Lock()
@@ -58,7 +63,7 @@ def hold(path: str | os.PathLike, what: str) -> Iterator[None]:
             with _guard:
                 _held[key] -= 1
         return
-    fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o666)  # mode minus umask
+    fd = open_lock_file(path)
     try:
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
@@ -76,6 +81,26 @@ def hold(path: str | os.PathLike, what: str) -> Iterator[None]:
                 _held.pop(key, None)
     finally:
         os.close(fd)  # releases the flock
+
+
+def open_lock_file(path: Path) -> int:
+    """Open (creating) a lock file for writing, never through a symbolic link and only if it is a regular file;
+    InputFileError saying what is there instead (a link, a folder, a missing parent folder)."""
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC | os.O_NOFOLLOW | os.O_NONBLOCK, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise InputFileError(f"{path}: the lock file is a symbolic link; refused (nothing is followed out "
+                                 "of a study)") from None
+        if exc.errno in (errno.ENOENT, errno.ENOTDIR):
+            raise InputFileError(f"{path.parent}: not a folder (missing, or a file in its place)") from None
+        if exc.errno == errno.EISDIR:
+            raise InputFileError(f"{path}: the lock file is a folder; refused") from None
+        raise
+    if not stat.S_ISREG(os.fstat(fd).st_mode):
+        os.close(fd)
+        raise InputFileError(f"{path}: the lock file is not a regular file; refused")
+    return fd
 
 
 def describe_self() -> str:

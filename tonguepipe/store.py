@@ -1,6 +1,6 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (``layout`` attribute "tonguepipe results store 4"; netCDF-4 conventions, so h5py, xarray
+Layout (``layout`` attribute "tonguepipe results store 5"; netCDF-4 conventions, so h5py, xarray
 (``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
 * **One numbering of nodes and elements: the 0-based row.** The ``node`` and ``element`` dimensions hold
@@ -37,6 +37,13 @@ Layout (``layout`` attribute "tonguepipe results store 4"; netCDF-4 conventions,
   the mesh's order (assignment.npz, mesh files) stored beside them.
 * attributes ``layout``, ``study``, ``design``, ``scheme``, ``mesh_hash``, ``versions`` (JSON), ``n_runs``,
   ``options`` (JSON); every dataset has ``long_name`` and, where it has one, ``units``.
+* checksums (issue 26): ``checksum`` (run) of each harvested row's small values (run id, activations,
+  status, message, stamp, path, counters, wall time, diagnostics), ``displacements_checksum`` (run) and
+  ``stresses_checksum`` (run) of its arrays, 16 hex digits of blake2b each ("" while pending), and the
+  attribute ``model_checksum`` over every dataset that is not per run (the mesh, the run ids, ...) and the
+  other attributes. A reader refuses a store whose model or a row's small values do not match
+  (:class:`StoreDamaged`, at open) and a row whose arrays do not (when they are read); harvest verifies every
+  row and rebuilds a damaged one from its run folder; ``study status --verify-store`` verifies them all.
 
 Why it is written this way (docs/design/numerics.md §6): a kill must not damage what is written. Every dataset gets
 its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
@@ -52,6 +59,7 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -72,6 +80,7 @@ MESSAGE_BYTES = 240
 #: the solution path of a run (done.json "path": exact, fast, family, fast-fallback, exact-fallback, fixed-step)
 PATH_BYTES = 16
 STAMP_BYTES = 16
+DIGEST_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
 #: which docs/design/numerics.md §6 measured faster than h5py's fancy indexing on chunked data when the
@@ -388,6 +397,10 @@ class StoreWriter:
         f["message"][index] = _text([message], MESSAGE_BYTES)[0]
         if "solve_path" in f:
             f["solve_path"][index] = _text([path], PATH_BYTES)[0]
+        f["displacements_checksum"][index] = _text([_digest(u)], DIGEST_BYTES)[0]
+        if "stresses" in f:
+            f["stresses_checksum"][index] = _text([_digest(s)], DIGEST_BYTES)[0]
+        f["checksum"][index] = _text([_row_digest(f, index, status=status, stamp=stamp)], DIGEST_BYTES)[0]
         if flush:
             f.flush()
         f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
@@ -401,6 +414,10 @@ class StoreWriter:
     def flush(self) -> None:
         with _writing(self.path):
             self._f.flush()
+
+    def damaged_rows(self) -> dict[int, str]:
+        """Every harvested row whose values or arrays do not match their checksums: {row: why}."""
+        return damaged_rows(self._f)
 
     def close(self) -> None:
         f, self._f = self._f, None
@@ -418,7 +435,8 @@ class StoreWriter:
 #: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
 #: 3: the per-run diagnostics and the fixed_node dimension (issue 12). 4: node and element axes are 0-based
 #: rows, FEBio's ids the coordinates febio_id and febio_element_id, index arrays say what they index (issue 27).
-LAYOUT = "tonguepipe results store 4"
+#: 5: per-row checksums and the model checksum (issue 26).
+LAYOUT = "tonguepipe results store 5"
 #: The layouts whose node and element axes held FEBio's 1-based ids.
 FEBIO_ID_LAYOUTS = ("tonguepipe results store 1", "tonguepipe results store 2", "tonguepipe results store 3")
 #: What a row without diagnostics holds (a pending or failed run): NaN, and -1 for an element index.
@@ -527,6 +545,13 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
     var("solve_path", _text([""] * n_runs, PATH_BYTES), (run,), "solution path that produced the run",
         flag_meanings="exact fast family fast-fallback exact-fallback fixed-step")
+    var("checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's values (blake2b, hex; "
+        "'' while pending)")
+    var("displacements_checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's "
+        "displacements (blake2b of the float32 bytes, hex)")
+    if with_stresses:
+        var("stresses_checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's stresses "
+            "(blake2b of the float32 bytes, hex)")
     var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
     var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
     for name, long_name, units in DIAGNOSTICS:
@@ -551,6 +576,79 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         f["component"].make_scale("component")
         _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa", **on_element)
         _attach(f["stresses"], run, element, f["component"])
+    f.attrs["model_checksum"] = _model_digest(f)
+
+
+#: The datasets with one row per run that harvest writes (everything else is fixed when the store is made).
+_PER_RUN = ("activations", "status", "message", "done_stamp", "solve_path", "counters", "wall_time", "displacements",
+            "stresses", "checksum", "displacements_checksum", "stresses_checksum",
+            *(name for name, _, _ in DIAGNOSTICS))
+
+
+def _digest(*parts) -> str:
+    h = hashlib.blake2b(digest_size=8)
+    for p in parts:
+        h.update(np.ascontiguousarray(p).tobytes() if isinstance(p, np.ndarray) else bytes(p))
+    return h.hexdigest()
+
+
+def _row_digest(f, index: int, *, status: str | None = None, stamp: str | None = None) -> str:
+    """The checksum of row ``index``'s small values as stored (status and stamp as given, when they are
+    about to be written)."""
+    parts = [f["run"][index], f["activations"][index],
+             _text([status], STATUS_BYTES)[0] if status is not None else f["status"][index],
+             _text([stamp], STAMP_BYTES)[0] if stamp is not None else f["done_stamp"][index],
+             f["message"][index], f["counters"][index], np.float64(f["wall_time"][index]),
+             *(f[name][index] for name, _, _ in DIAGNOSTICS)]
+    if "solve_path" in f:
+        parts.append(f["solve_path"][index])
+    return _digest(*(np.asarray(p) for p in parts))
+
+
+def _model_digest(f) -> str:
+    """The checksum of everything fixed when the store was made: each dataset not per run, the attributes."""
+    parts = []
+    for name in sorted(k for k in f if k not in _PER_RUN):
+        parts += [name.encode(), f[name][...]]
+    for k in sorted(f.attrs):
+        if k != "model_checksum":
+            parts += [k.encode(), str(_decode_attr(f.attrs[k])).encode()]
+    return _digest(*(p if isinstance(p, bytes) else np.asarray(p) for p in parts))
+
+
+def _check_model_digest(f, path: Path) -> None:
+    if _decode_attr(f.attrs.get("model_checksum", "")) != _model_digest(f):
+        raise StoreDamaged(f"{path}: damaged results store (its mesh, run ids or attributes do not match their "
+                           "checksum); `tonguepipe harvest` rebuilds it from the run folders")
+
+
+def damaged_rows(f, *, arrays: bool = True) -> dict[int, str]:
+    """{row: why} for every harvested row (status not pending) whose small values, or (``arrays``) its
+    displacements and stresses, do not match their checksums; and every row whose status is not one."""
+    status = _strings(f["status"])
+    sums = _strings(f["checksum"])
+    out: dict[int, str] = {}
+    for i, st in enumerate(status):
+        if st == "pending":
+            continue
+        if st not in STATUSES:
+            out[i] = f"status {st!r} is not one"
+        elif sums[i] != _row_digest(f, i):
+            out[i] = "its values do not match their checksum"
+        elif arrays:
+            why = _array_problem(f, i, "displacements", f["displacements"][i])
+            if not why and "stresses" in f:
+                why = _array_problem(f, i, "stresses", f["stresses"][i])
+            if why:
+                out[i] = why
+    return out
+
+
+def _array_problem(f, index: int, name: str, values: np.ndarray) -> str:
+    want = f[f"{name}_checksum"][index].decode("utf-8", "replace")
+    if want != _digest(np.asarray(values, np.float32)):
+        return f"its {name} do not match their checksum"
+    return ""
 
 
 def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
@@ -568,10 +666,10 @@ def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
 
 
 _REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "fixed_node", "febio_id",
-             "febio_element_id", "activations",
+             "febio_element_id", "activations", "checksum", "displacements_checksum",
              "status", "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets",
              "element_label", "fibres", "element_order", *(name for name, _, _ in DIAGNOSTICS))
-_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
+_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs", "model_checksum")
 
 
 def _check_layout(f, path: Path) -> None:
@@ -586,6 +684,7 @@ def _check_layout(f, path: Path) -> None:
     if missing:
         raise StoreDamaged(f"{path}: not a whole tonguepipe results store (missing {', '.join(missing)}); "
                            "`tonguepipe harvest` rebuilds it from the run folders")
+    _check_model_digest(f, path)
 
 
 def write_results(
@@ -724,6 +823,11 @@ class Results:
         self.surface_nodes = f["surface_node"][...]
         self.fixed_nodes = f["fixed_node"][...]
         self.diagnostics = {name: f[name][...] for name, _, _ in DIAGNOSTICS}
+        bad = damaged_rows(f, arrays=False)
+        if bad:
+            raise StoreDamaged(_damage_text(self.path, bad, self.run_id))
+        self._sums = {name: _strings(f[f"{name}_checksum"]) for name in ("displacements", "stresses")
+                      if f"{name}_checksum" in f}
         self.element_label = _strings(f["element_label"])
         self.fibres = f["fibres"][...]
         self.element_order = f["element_order"][...]
@@ -801,8 +905,21 @@ class Results:
             else:
                 data = ds[np.unique(part)]
                 data = data[np.searchsorted(np.unique(part), part)]
+            self._verify(name, part, data)
             out[order[start : start + block]] = data[:, sel, :]
         return out
+
+    def _verify(self, name: str, rows: np.ndarray, data: np.ndarray) -> None:
+        """StoreDamaged if a harvested row read (whole, before any subset) does not match its checksum."""
+        for k, i in enumerate(rows.tolist()):
+            if self.status[i] != "pending" and self._sums[name][i] != _digest(np.asarray(data[k], np.float32)):
+                raise StoreDamaged(_damage_text(self.path, {i: f"its {name} do not match their checksum"},
+                                                self.run_id))
+
+    def damaged_rows(self) -> dict[int, str]:
+        """{row: why} for every harvested row of the store whose values or arrays do not match their checksums
+        (reads every row: `study status --verify-store`)."""
+        return damaged_rows(self._f)
 
     def close(self) -> None:
         if getattr(self, "_f", None):
@@ -819,6 +936,13 @@ class Results:
         n_ok = int(self.ok.sum())
         return (f"Results({self.study!r}, design={self.design!r}, runs={self.n_runs}, ok={n_ok}, "
                 f"nodes={self.n_nodes}, controls={self.controls})")
+
+
+def _damage_text(path: Path, bad: dict[int, str], run_ids: Sequence[str]) -> str:
+    first = min(bad)
+    more = f" and {len(bad) - 1} more row(s)" if len(bad) > 1 else ""
+    return (f"{path}: damaged results store: run {run_ids[first]} (row {first}): {bad[first]}{more}; "
+            "`tonguepipe harvest` rebuilds damaged rows from their run folders")
 
 
 def _decode_attr(value: Any) -> Any:

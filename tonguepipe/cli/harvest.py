@@ -38,6 +38,8 @@ def print_counts(counts: dict, quiet: bool) -> None:
     """What a harvest did, in two lines at most (the rebuild reason, then the counts)."""
     if counts["rebuilt"] and counts["rebuilt"] != "asked for":
         typer.echo(f"rebuilt the store from the run folders: {counts['rebuilt']}", err=True)
+    for line in warnings(counts):
+        typer.echo(line, err=True)
     if quiet:
         return
     extra = "".join([f", {counts['unreadable']} failed to harvest (unreadable files; rerun them with "
@@ -45,3 +47,26 @@ def print_counts(counts: dict, quiet: bool) -> None:
                      f", {counts['busy']} being solved now" if counts["busy"] else ""])
     typer.echo(f"{counts['store']}: harvested {counts['harvested']} runs now; {counts['ok']} ok, "
                f"{counts['failed']} failed, {counts['pending']} pending{extra}")
+
+
+def warnings(counts: dict) -> list[str]:
+    """What a harvest found wrong and did about it (issue 26): damaged rows, rows kept or lost in a rebuild,
+    run folders that are not folders."""
+    out = []
+    if n := counts.get("damaged"):
+        lost = n - counts.get("repaired", 0)
+        out.append(f"warning: {n} row(s) of the store did not match their checksums: {counts.get('repaired', 0)} "
+                   f"rebuilt from their run folders" + (f", {lost} left pending (their runs have no finished "
+                                                         "result to rebuild from: `tonguepipe study run`)"
+                                                         if lost else ""))
+    if n := counts.get("kept"):
+        out.append(f"warning: kept {n} row(s) of the old store whose run folders are gone or unfinished "
+                   "(their values verified against their checksums)")
+    if n := counts.get("lost"):
+        out.append(f"warning: {n} row(s) of the old store were damaged and have no run folder to rebuild from: "
+                   "now pending")
+    if n := counts.get("bad_folders"):
+        first = (counts.get("bad_folder_runs") or ["?"])[0]
+        out.append(f"warning: {n} run folder(s) are not folders (first runs/{first}): their rows are kept as they "
+                   "were; `tonguepipe study create` with the same arguments recreates them")
+    return out

@@ -23,6 +23,25 @@ from .runner import NOT_RUN
 from .selection import RunSummary, family_order, parse_slice, select_tasks
 
 TARGETS = ("local", "dask", "slurm")
+#: The longest --timeout accepted (seconds, 30 days): beyond it the solver's clocks overflow, and no run of
+#: a study is meant to take longer (issue 26).
+MAX_TIMEOUT = 30 * 86400.0
+
+
+def study_on_its_model(st: Study, *, new_model: bool = False) -> Study:
+    """The study, checked against its shared model: StudyError if the model changed after the runs were made
+    (:meth:`Study.check_model`), or, with ``new_model``, the study with its runs redone on the new model
+    (new run ids, old answers removed: :func:`tonguepipe.studies.create.adopt_new_model`). Hold the study's
+    lock for ``new_model``."""
+    if not new_model:
+        st.check_model()
+        return st
+    if not st.model_changes():
+        return st
+    from tonguepipe.studies.create import adopt_new_model
+
+    adopt_new_model(st)
+    return load_study(st.folder)
 
 
 def check_options(*, timeout: float | None, jobs: int, threads: int, target: str = "local",
@@ -47,6 +66,8 @@ def check_options(*, timeout: float | None, jobs: int, threads: int, target: str
     if timeout is not None and not (isinstance(timeout, int | float) and math.isfinite(timeout) and timeout > 0):
         shown = f"{timeout:g}" if isinstance(timeout, int | float) else repr(timeout)
         raise UsageError(f"--timeout {shown}: must be a positive number of seconds per solver attempt")
+    if timeout is not None and timeout > MAX_TIMEOUT:
+        raise UsageError(f"--timeout {timeout:g}: at most {MAX_TIMEOUT:g} s (30 days) per solver attempt")
     if int(jobs) < 1:
         raise UsageError(f"--jobs {jobs}: need at least 1 worker")
     if int(threads) < 1:
@@ -84,6 +105,7 @@ def run_study(
     archive: bool = True,
     on_start: Callable[[int], None] | None = None,
     on_result: Callable[[dict], None] | None = None,
+    new_model: bool = False,
 ) -> RunSummary:
     """Run the study's missing and failed runs on ``target``; returns a :class:`RunSummary`.
 
@@ -92,13 +114,18 @@ def run_study(
     ``archive``: each worker moves its run's final arrays to final.npz and gzips the logs as the run
     ends (harvest does it otherwise). Slurm: ``resources`` (time, memory, partition, ...) per array task,
     ``harvest_job`` submits the dependent harvest job; Dask: ``cluster="slurm"`` gets workers from Slurm.
+    A study whose shared model changed after its runs were made is refused (StudyError), or with
+    ``new_model`` has its runs redone on the new model (:func:`study_on_its_model`).
     """
     check_options(target=target, backend=backend, timeout=timeout, threads=threads, jobs=array_size or jobs,
                   scheduler=scheduler, cluster=cluster, strategy=strategy_of(backend_options))
     st = study if isinstance(study, Study) else load_study(study)
     sl = parse_slice(slice_) if isinstance(slice_, str) or slice_ is None else slice_
+    if new_model and sl is not None:
+        raise UsageError("--new-model redoes the whole study: not with --slice")
     hold = locks.hold(st.files.lock, f"study {st.name}") if sl is None else contextlib.nullcontext()
     with hold:
+        st = study_on_its_model(st, new_model=new_model)
         return _dispatch(st, target=target, jobs=jobs, backend=backend, backend_options=backend_options,
                          timeout=timeout, threads=threads, force=force, sl=sl, run_ids=run_ids, scheduler=scheduler,
                          cluster=cluster, resources=resources, submit=submit, harvest_job=harvest_job,

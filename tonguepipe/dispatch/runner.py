@@ -8,10 +8,15 @@ One solver per run: the worker holds the run folder's lock (flock) while it work
 given the same run (two `study run` at once, Slurm array tasks, a stray worker) reports it ``busy`` and
 leaves it alone; and a run finished by someone else since it was selected (its done.json changed) is
 ``skipped``, not solved twice.
+
+Nothing in a run folder is trusted (issue 26): a run folder that is not a folder (a file, a symbolic link,
+gone) fails that run alone, with a reason and no done.json; decks whose content no longer gives the run's id
+(edited since `study create`) fail the run; temporary files a kill left are removed once the run is held.
 """
 
 from __future__ import annotations
 
+import errno
 import json
 import os
 import socket
@@ -23,7 +28,7 @@ from tonguepipe import locks
 from tonguepipe.backends import get_backend
 from tonguepipe.backends.base import SolverRun
 from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
-from tonguepipe.layout.study import RunDir
+from tonguepipe.layout.study import RunDir, real_folder, run_id_of
 from tonguepipe.studies.archive import archive_run, parse_log
 
 #: Statuses of a record that did not run the solver: another process holds the run / has finished it.
@@ -47,6 +52,8 @@ class RunTask:
     #: the run's done.json as it was when the run was selected (RunDir.done_stamp; "" = none): if it has
     #: changed when the worker gets the run, another process has finished it meanwhile
     seen: str = ""
+    #: the study's model hash (study.json): with the decks it must give the run's id ("" = not checked)
+    model_hash: str = ""
 
 
 def judge(sr: SolverRun) -> dict:
@@ -92,12 +99,60 @@ def execute_run(task: RunTask) -> dict:
     """
     run = RunDir(Path(task.run_dir))
     try:
+        real_folder(run.folder, "run folder")
         with locks.hold(run.lock, f"run {task.run_id}"):
             if run.done_stamp() != task.seen:
                 return {"run_id": task.run_id, "status": "skipped", "reason": "finished meanwhile by another process"}
+            run.remove_temporaries()  # left by a kill or a full disk (we hold the run: none is live)
+            changed = _identity_problem(task, run)
+            if changed:
+                return _fail_without_solving(task, run, changed)
             return _execute(task, run)
     except BusyError as exc:  # the lock is taken: another process solves this run now
         return {"run_id": task.run_id, "status": "busy", "reason": str(exc)}
+    except InputFileError as exc:  # the run folder is not one: this run fails, the study goes on
+        return {"run_id": task.run_id, "status": "failed",
+                "reason": f"{exc}; recreate the run folder with `tonguepipe study create` (same arguments)"}
+
+
+def _identity_problem(task: RunTask, run: RunDir) -> str:
+    """Why the run's decks are not the run's any more ("" if they are): the id is their content address."""
+    for p in (*run.decks, run.fallback_deck.parent, run.log, run.fallback_deck.parent / run.log.name):
+        if p.is_symlink():
+            return f"{p.relative_to(run.folder)} is a symbolic link; refused (nothing is followed out of a study)"
+    if not task.model_hash:
+        return ""
+    try:
+        now = run_id_of(run.decks, task.model_hash)
+    except OSError as exc:
+        return f"a deck is unreadable ({exc.strerror or exc}: {exc.filename})"
+    if now != task.run_id:
+        return f"its decks changed after `study create` wrote them (they now give run id {now})"
+    return ""
+
+
+def _fail_without_solving(task: RunTask, run: RunDir, reason: str) -> dict:
+    done = {"run_id": task.run_id, "status": "failed", "reason": reason, "message": "", "counters": [0, 0, 0, 0],
+            "wall_time": 0.0, "attempts": [], "backend": task.backend,
+            "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
+    _append_history(run, done)
+    run.write_done(done)
+    return done
+
+
+def _append_history(run: RunDir, done: dict) -> None:
+    """One line in history.jsonl, never through a symbolic link (a planted link would write outside)."""
+    line = json.dumps({k: done.get(k) for k in ("status", "reason", "wall_time", "backend", "finished")}) + "\n"
+    try:
+        fd = os.open(run.history, os.O_WRONLY | os.O_APPEND | os.O_CREAT | os.O_NOFOLLOW | os.O_CLOEXEC, 0o666)
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise InputFileError(f"{run.history}: a symbolic link; refused") from None
+        raise
+    try:
+        os.write(fd, line.encode())
+    finally:
+        os.close(fd)
 
 
 def _execute(task: RunTask, run: RunDir) -> dict:
@@ -113,7 +168,7 @@ def _execute(task: RunTask, run: RunDir) -> dict:
     for stepping, deck in decks:
         log = run.log_of(deck)
         for old in (log, log.with_name(log.name + ".gz")):
-            if old.exists():
+            if old.exists() or old.is_symlink():
                 old.unlink()
         cpu0 = _cpu_seconds()
         # the fixed-step retry is the last resort: FEBio's path on the fixed-step deck, whatever the strategy
@@ -153,8 +208,7 @@ def _execute(task: RunTask, run: RunDir) -> dict:
     if task.archive:
         archive_run(run_dir, done, log=parsed[-1])
     done["overhead"] = round(time.perf_counter() - t_start - solver_wall, 4)
-    with open(run.history, "a") as fh:
-        fh.write(json.dumps({k: done[k] for k in ("status", "reason", "wall_time", "backend", "finished")}) + "\n")
+    _append_history(run, done)
     run.write_done(done)  # last: the run is now finished
     return done
 

@@ -83,15 +83,20 @@ def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | No
             continue
         run = st.run(rid)
         stamp = run.done_stamp()
+        if not run.folder.is_dir() or run.folder.is_symlink():
+            # not a run folder (a file, a link, gone): the worker fails this run alone (runner.execute_run)
+            stamp = "not a folder"
         done = run.read_done() if stamp else None
         if not force:
             if done is not None and done.get("status") == "ok":
                 continue
             if only_failed and done is None:
                 continue
-        tasks.append(RunTask(run_dir=str(run.folder.resolve()), run_id=rid, backend=backend,
+        # the study folder is resolved (workers may start elsewhere), the run folder itself never: a link
+        # there is refused by the worker, not followed
+        tasks.append(RunTask(run_dir=str(st.files.runs.resolve() / rid), run_id=rid, backend=backend,
                              backend_options=tuple(sorted((backend_options or {}).items())), timeout=timeout,
-                             threads=threads, archive=archive, seen=stamp))
+                             threads=threads, archive=archive, seen=stamp, model_hash=st.model_hash))
     return tasks
 
 

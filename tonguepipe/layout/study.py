@@ -24,19 +24,27 @@ A run folder::
     .lock                     held (flock) by the one worker solving the run
 
 A run's id is the first 16 hex digits of the sha256 of its two decks and of the shared model
-(:data:`RUN_ID_PATTERN`), so the same pattern on the same model is the same run.
+(:data:`RUN_ID_PATTERN`, :func:`run_id_of`), so the same pattern on the same model is the same run.
+
+Nothing inside a study is trusted to be what it claims (issue 26): a run folder or file that is a symbolic
+link is refused (:func:`real_folder`, :func:`member`), a path named in done.json must stay inside its run
+folder, and a done.json whose fields have the wrong types is a failed run (:func:`done_problem`), never a
+crash or an ok run. A file whose name starts with "." in a run folder (other than ``.lock``) is a temporary
+file of ours left by a kill (:meth:`RunDir.temporaries`); the next command that takes the run removes it.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
 from tonguepipe.atomic import atomic_write_text
-from tonguepipe.errors import StudyError
+from tonguepipe.errors import InputFileError, StudyError
 
 from .model import ModelFiles
 
@@ -68,6 +76,41 @@ STUDY_NAME_PATTERN = re.compile(r"[A-Za-z0-9][A-Za-z0-9._-]{0,99}")
 
 def is_run_id(text: str) -> bool:
     return isinstance(text, str) and RUN_ID_PATTERN.fullmatch(text) is not None
+
+
+def run_id_of(decks: tuple[Path, Path], model_hash: str) -> str:
+    """A run's content address: 16 hex digits of the sha256 of the model's hash and its two decks."""
+    h = hashlib.sha256(model_hash.encode())
+    for p in decks:
+        h.update(Path(p).read_bytes())
+    return h.hexdigest()[:RUN_ID_LENGTH]
+
+
+def real_folder(path: Path, what: str) -> Path:
+    """``path`` if it is a folder and not a symbolic link; InputFileError saying what it is instead."""
+    try:
+        st = os.lstat(path)
+    except FileNotFoundError:
+        raise InputFileError(f"{path}: the {what} is missing") from None
+    if stat.S_ISLNK(st.st_mode):
+        raise InputFileError(f"{path}: the {what} is a symbolic link; refused (nothing is followed out of a study)")
+    if not stat.S_ISDIR(st.st_mode):
+        raise InputFileError(f"{path}: the {what} is not a folder")
+    return path
+
+
+def member(folder: Path, rel: str, what: str) -> Path:
+    """The file ``rel`` inside ``folder``: a relative path without '..' and without a symbolic link on the
+    way (or at the end, if it exists). InputFileError otherwise: nothing named in a run's files may lead out."""
+    parts = Path(str(rel)).parts
+    if not isinstance(rel, str) or not rel or Path(rel).is_absolute() or ".." in parts or "\0" in rel:
+        raise InputFileError(f"{folder}: the {what} {rel!r} is not a path inside the run folder; refused")
+    p = folder
+    for part in parts:
+        p = p / part
+        if p.is_symlink():
+            raise InputFileError(f"{p}: the {what} is a symbolic link; refused (nothing is followed out of a study)")
+    return p
 
 
 def check_study_name(name: str) -> str:
@@ -128,8 +171,31 @@ class RunDir:
         return self.folder / LOCK
 
     def logs(self) -> list[Path]:
-        """Every plain-text log of the run (both decks' folders), sorted."""
-        return sorted(self.folder.rglob("*.log"))
+        """Every plain-text log of the run (both decks' folders), sorted; symbolic links left out."""
+        return sorted(p for p in (self.folder / LOG, self.folder / FALLBACK_DIR / LOG)
+                      if p.is_file() and not p.is_symlink())
+
+    def temporaries(self) -> list[Path]:
+        """Our temporary files left in the run folder by a kill or a full disk (hidden names, .lock aside)."""
+        out = []
+        for d in (self.folder, self.folder / FALLBACK_DIR):
+            try:
+                names = os.listdir(d) if not os.path.islink(d) else []
+            except (FileNotFoundError, NotADirectoryError):
+                continue
+            out += [d / n for n in names if n.startswith(".") and n != LOCK and not os.path.isdir(d / n)]
+        return sorted(out)
+
+    def remove_temporaries(self) -> int:
+        """Remove :meth:`temporaries` (call with the run's lock held); returns how many were removed."""
+        gone = 0
+        for p in self.temporaries():
+            try:
+                p.unlink()
+                gone += 1
+            except FileNotFoundError:
+                pass
+        return gone
 
     def read_done(self) -> dict | None:
         """The run's done.json, or None while it has not finished (or the marker is unreadable)."""
@@ -146,22 +212,60 @@ class RunDir:
 
 
 def read_done(run_dir: Path) -> dict | None:
-    """A run's done.json, or None while it has not finished (or the marker is unreadable)."""
+    """A run's done.json, or None while it has not finished (or the marker is unreadable).
+
+    A done.json whose fields are not what a worker writes (:func:`done_problem`) comes back as a failed
+    verdict naming the problem, so the run is reported failed and redone, never counted ok."""
     p = Path(run_dir) / DONE
     try:
+        if p.is_symlink():
+            return {"status": "failed", "reason": f"{DONE} is a symbolic link (refused)", "invalid": True}
         done = json.loads(p.read_text())
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):
         return None
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError):
         return None  # cannot happen with atomic writes; treat as unfinished so it reruns
-    return done if isinstance(done, dict) else None
+    if not isinstance(done, dict):
+        return None
+    why = done_problem(done)
+    if why:
+        return {"status": "failed", "reason": f"malformed {DONE} ({why})", "invalid": True}
+    return done
+
+
+#: done.json fields and the JSON types a worker writes them with (a missing optional field is fine).
+_DONE_TYPES = {"status": str, "reason": str, "message": str, "log": str, "path": str, "wall_time": (int, float),
+               "cpu_time": (int, float), "counters": list, "attempts": list, "run_id": str, "backend": str}
+
+
+def done_problem(done: dict) -> str:
+    """What is wrong with a done.json record ("" if nothing): a status other than ok/failed, a field of the
+    wrong type, counters that are not four non-negative integers, a wall time that is not finite."""
+    import math
+
+    if done.get("status") not in ("ok", "failed"):
+        return f"status {done.get('status')!r}"
+    for key, typ in _DONE_TYPES.items():
+        v = done.get(key)
+        if v is not None and (not isinstance(v, typ) or isinstance(v, bool)):
+            return f"{key} {v!r} is not a {typ.__name__ if isinstance(typ, type) else 'number'}"
+    c = done.get("counters")
+    if c is not None and (len(c) != 4 or not all(isinstance(x, int) and not isinstance(x, bool) and
+                                                 0 <= x < 2**31 for x in c)):
+        return f"counters {c!r} are not four non-negative integers"
+    for key in ("wall_time", "cpu_time"):
+        if key in done and not math.isfinite(done[key]):
+            return f"{key} {done[key]!r} is not finite"
+    return ""
 
 
 def done_stamp(done_json: Path) -> str:
     try:
         return hashlib.sha256(Path(done_json).read_bytes()).hexdigest()[:16]
-    except FileNotFoundError:
+    except (FileNotFoundError, NotADirectoryError):
         return ""
+    except OSError:  # a folder or unreadable file where done.json should be: a stamp that never matches
+        return "unreadable"
 
 
 @dataclass(frozen=True)

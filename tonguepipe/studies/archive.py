@@ -2,7 +2,9 @@
 
 As a run ends its worker (:mod:`tonguepipe.dispatch.runner`) keeps an ok run's final arrays in
 ``final.npz`` (compressed float32, byte-shuffled) and gzips its logs without their data rows; harvest does
-the same for any log left. :func:`parse_log` is the solver's log parser
+the same for any log left. final.npz records whose it is (``run_id``, and ``deck_sha256``, the sha256 of the
+deck that produced it), so harvest can refuse one copied from another run or left from other decks.
+:func:`parse_log` is the solver's log parser
 (:func:`tonguepipe.solver.logfile.parse_log`, the project's one) with its error as :class:`InputFileError`.
 """
 
@@ -17,7 +19,8 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import InputFileError
-from tonguepipe.layout.study import FINAL, RunDir
+from tonguepipe.layout.model import sha256_file
+from tonguepipe.layout.study import FINAL, RUN_DECK, RunDir, member
 from tonguepipe.solver.logfile import LogReadError, LogResult, is_data_row
 from tonguepipe.solver.logfile import parse_log as _solver_parse_log
 
@@ -77,11 +80,15 @@ def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
     return out
 
 
-def save_final(run_dir: Path, arrays: dict[str, np.ndarray]) -> Path:
-    """Write final.npz (compressed) atomically."""
-    path = RunDir(run_dir).final
+def save_final(run_dir: Path, arrays: dict[str, np.ndarray], *, deck: Path | None = None) -> Path:
+    """Write final.npz (compressed) atomically, with the run id (its folder's name) and the sha256 of
+    ``deck``, the deck that produced the arrays (default: the run's run.feb)."""
+    run = RunDir(Path(run_dir))
+    path = run.final
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
     arrays = dict(arrays)
+    arrays["run_id"] = np.array(run.run_id)
+    arrays["deck_sha256"] = np.array(sha256_file(deck or run.deck))
     for key in ("node_ids", "element_ids"):
         ids = arrays.get(key)
         # ids 1..n in order (FEBio's usual numbering) are kept as their count: 8 bytes, not 8 per row
@@ -111,6 +118,9 @@ def load_final(npz: Path) -> dict[str, np.ndarray]:
         for key in ("node_ids", "element_ids"):
             if raw.pop(key + "_is_range", False):
                 raw[key] = np.arange(1, int(raw[key][0]) + 1, dtype=np.int64)
+        for key in ("run_id", "deck_sha256"):
+            if key in raw:
+                raw[key] = str(raw[key][()])
         if "displacements" not in raw or "node_ids" not in raw:
             raise KeyError("displacements")
     except (OSError, EOFError, ValueError, KeyError, IndexError, TypeError, zipfile.BadZipFile, zlib.error) as exc:
@@ -127,10 +137,27 @@ def archive_run(run_dir: Path, done: dict, *, strip_records: bool = True, log: L
         return
     if done.get("status") == "ok" and strip_records:
         try:
+            log_path = member(Path(run_dir), str(done.get("log", run.log.name)), "log named by done.json")
             if log is None:
-                log = parse_log(run_dir / str(done.get("log", run.log.name)))
-            save_final(run_dir, final_arrays(log))
-        except InputFileError:
+                log = parse_log(log_path)
+            save_final(run_dir, final_arrays(log), deck=log_path.with_name(RUN_DECK))
+        except (InputFileError, OSError):
             strip_records = False  # keep the whole log: it is all there is
     for p in logs:
         gzip_log(p, strip_records=strip_records and done.get("status") == "ok")
+
+
+def check_final(raw: dict, run: RunDir, deck: Path, where: Path) -> None:
+    """InputFileError unless final.npz's arrays are this run's (its id) from ``deck`` (its sha256); a
+    final.npz written before it recorded them is taken as it is."""
+    rid = raw.get("run_id")
+    if rid is not None and rid != run.run_id:
+        raise InputFileError(f"{where}: holds run {rid}'s answer, not run {run.run_id}'s")
+    sha = raw.get("deck_sha256")
+    if sha is not None:
+        try:
+            now = sha256_file(deck)
+        except OSError:
+            now = "missing"
+        if now != sha:
+            raise InputFileError(f"{where}: was solved from another {deck.name} than the one in the run folder")

@@ -21,10 +21,10 @@ from tonguepipe import locks
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelFiles
-from tonguepipe.layout.study import RunDir, StudyDir, check_study_name
+from tonguepipe.layout.study import RunDir, StudyDir, check_study_name, run_id_of
 
 from .designs import Design, make_design
-from .study import design_csv_text
+from .study import design_csv_text, model_files_hashes
 
 #: Designs larger than this need --force (D2's 2,186 runs pass; a 3^14 factorial does not).
 MAX_RUNS = 3000
@@ -173,10 +173,7 @@ def _write_decks(writer: DeckWriter, model_dir: Path, levels: dict, out: RunDir,
 
 
 def _run_id(tmp: RunDir, model_hash: str) -> str:
-    h = hashlib.sha256(model_hash.encode())
-    for p in tmp.decks:
-        h.update(p.read_bytes())
-    return h.hexdigest()[:16]
+    return run_id_of(tmp.decks, model_hash)
 
 
 def create_study(
@@ -275,13 +272,18 @@ def _write_study(files: StudyDir, name: str, des: Design, model: ModelDir, contr
         "model": files.model.folder.name,
         "mesh_hash": model.mesh_hash,
         "model_hash": model_hash,
+        # what `study run` and `harvest` check before they trust a run (issue 26): the shared model's files
+        # and the design as written here
+        "model_files": model_files_hashes(files.model),
         "inputs_hash": inputs_hash,
         "n_runs": des.n_runs,
         "options": options,
         "strategy": strategy,
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
-    _durable(files.design_csv, design_csv_text(run_ids, des))
+    text = design_csv_text(run_ids, des)
+    _durable(files.design_csv, text)
+    meta["design_sha256"] = hashlib.sha256(text.encode()).hexdigest()
     # study.json last: a study without it is not a study, so a killed create leaves nothing to trust.
     _durable(files.study_json, json.dumps(meta, indent=1))
 
@@ -359,3 +361,46 @@ def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bo
         if (i + 1) % 500 == 0:
             say(f"{i + 1}/{des.n_runs} decks")
     return ids, reused
+
+
+def adopt_new_model(st, say: Callable[[str], None] | None = None) -> int:
+    """Redo a study on its changed shared model (`study run --new-model`): each run gets the id its decks
+    have on the new model, its old verdict and answer are removed (history.jsonl is kept), design.csv and
+    study.json are rewritten and results.h5 (the old model's answers) is removed. Returns the number of runs
+    whose id changed. Call it holding the study's lock."""
+    from .study import Study, load_study, model_files_hashes
+
+    assert isinstance(st, Study)
+    files = st.files
+    model = ModelDir.read(files.model.folder)
+    model_hash = model.model_hash()
+    mapping: dict[str, str] = {}
+    for rid in dict.fromkeys(st.run_ids):
+        run = st.run(rid)
+        new = run_id_of(run.decks, model_hash)
+        mapping[rid] = new
+        with locks.hold(run.lock, f"run {rid}"):
+            for p in (run.done, run.final, *run.logs(), *(Path(str(q) + ".gz") for q in (run.log, run.fallback_deck.parent / "run.log"))):
+                p.unlink(missing_ok=True)
+        if new != rid:
+            target = files.run(new).folder
+            if target.exists():
+                shutil.rmtree(target)
+            os.replace(run.folder, target)
+    meta = json.loads(files.study_json.read_text())
+    csv_text = files.design_csv.read_text()
+    for old, new in mapping.items():
+        csv_text = csv_text.replace(old, new)
+    inputs = {"design": st.design, "controls": st.controls, "model_hash": model_hash,
+              "levels": st.activations.round(12).tolist(), "shift_mm": list(st.shift_mm), "options": st.options}
+    files.store.unlink(missing_ok=True)
+    meta.update(model_hash=model_hash, mesh_hash=model.mesh_hash, model_files=model_files_hashes(files.model),
+                inputs_hash=hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16],
+                design_sha256=hashlib.sha256(csv_text.encode()).hexdigest())
+    _durable(files.design_csv, csv_text)
+    _durable(files.study_json, json.dumps(meta, indent=1))
+    changed = sum(old != new for old, new in mapping.items())
+    if say is not None:
+        say(f"study {st.name}: {len(mapping)} runs to redo on the new model ({changed} new run ids)")
+    load_study(files.folder)  # it reads back
+    return changed

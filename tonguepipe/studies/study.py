@@ -1,12 +1,16 @@
 """A study read back: its design rows, run ids, shared model and run folders (layout: tonguepipe.layout.study).
 
 A run's id is the first 16 hex digits of the sha256 of its two decks and of the shared model, so the
-same pattern on the same model is the same run, and any change of input is a new run.
+same pattern on the same model is the same run, and any change of input is a new run. study.json keeps
+the hashes of the shared model's files and of design.csv as `study create` wrote them: a design.csv
+changed since is refused when the study is read, and a changed model by :meth:`Study.check_model` before
+`study run` or `harvest` trusts a run (issue 26; `study run --new-model` redoes the runs on it).
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import os
@@ -17,7 +21,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.errors import StudyError
-from tonguepipe.layout.model import ModelDir, ModelMesh
+from tonguepipe.layout.model import ModelDir, ModelFiles, ModelMesh, sha256_file
 from tonguepipe.layout.study import RUN_ID_LENGTH, RunDir, StudyDir, is_run_id, read_done
 
 from .designs import Design
@@ -41,6 +45,8 @@ class Study:
     model_hash: str = ""
     inputs_hash: str = ""
     strategy: str = "exact"     # how `study run` solves by default (tonguepipe.backends.family.STRATEGIES)
+    #: sha256 of the shared model's files as `study create` installed them ({} in older studies)
+    model_files: dict = field(default_factory=dict)
 
     @property
     def n_runs(self) -> int:
@@ -73,6 +79,41 @@ class Study:
         """The shared model's mesh (its mesh.npz)."""
         return self.model.mesh()
 
+    def model_changes(self) -> list[str]:
+        """The shared model's files that differ from what the study's runs were made on ([] if none)."""
+        expected = dict(self.model_files) or ({MODEL_FEB: self.model_hash} if self.model_hash else {})
+        files = self.files.model
+        changed = []
+        for name, sha in expected.items():
+            p = files.folder / name
+            try:
+                now = sha256_file(p) if not p.is_symlink() else "symlink"
+            except OSError:
+                now = "missing"
+            if now != sha:
+                changed.append(f"{name} ({now if now in ('missing', 'symlink') else 'changed'})")
+        return changed
+
+    def check_model(self) -> None:
+        """StudyError in one line if the shared model changed after the study was made: its runs' ids and
+        answers belong to the old model, so nothing may be solved or harvested on the new one."""
+        changed = self.model_changes()
+        if changed:
+            raise StudyError(f"study {self.name}: its shared model changed after its runs were made "
+                             f"({', '.join(f'model/{c}' for c in changed)}); put the old model back, or redo "
+                             f"every run on the new one: tonguepipe study run {self.folder} --new-model")
+
+
+MODEL_FEB = "model.feb"
+#: the shared model's files a run's answer depends on: the deck read by every run, the mesh the store and
+#: the diagnostics are built on, the description (controls, domains, fixed nodes)
+MODEL_INPUTS = ("model.feb", "mesh.npz", "model.json")
+
+
+def model_files_hashes(files: ModelFiles) -> dict[str, str]:
+    """sha256 of each of :data:`MODEL_INPUTS` in a model folder (what study.json keeps)."""
+    return {name: sha256_file(files.folder / name) for name in MODEL_INPUTS if (files.folder / name).is_file()}
+
 
 def load_study(name_or_path: str | os.PathLike) -> Study:
     """Read a study folder (a name under ``runs/`` or a path); :class:`StudyError` if it is not one."""
@@ -89,6 +130,15 @@ def load_study(name_or_path: str | os.PathLike) -> Study:
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise StudyError(f"{files.study_json}: unreadable ({exc})") from None
     ids, labels, shifts, A = read_design_csv(files.design_csv, meta["controls"])
+    want = meta.get("design_sha256")
+    if want:
+        try:
+            now = hashlib.sha256(files.design_csv.read_bytes()).hexdigest()
+        except OSError:
+            now = ""
+        if now and now != want:
+            raise StudyError(f"{files.design_csv}: changed after `study create` wrote it (its runs' levels would no "
+                             "longer be their decks'); create the study again with the design you want")
     return Study(
         folder=files.folder,
         name=meta["name"],
@@ -104,6 +154,7 @@ def load_study(name_or_path: str | os.PathLike) -> Study:
         model_hash=meta.get("model_hash", ""),
         inputs_hash=meta.get("inputs_hash", ""),
         strategy=str(meta.get("strategy", "exact")),
+        model_files=meta.get("model_files") if isinstance(meta.get("model_files"), dict) else {},
     )
 
 
