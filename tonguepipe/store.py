@@ -165,6 +165,47 @@ def _writing(path: Path):
         raise StoreError(f"{path}: cannot write the results store ({type(exc).__name__}: {exc})") from None
 
 
+def _build_in_child(tmp: Path, build) -> None:
+    """Write a new HDF5 file ``tmp`` with ``build(h5file)`` in a forked child process.
+
+    Why: HDF5 that runs out of disk space while it creates a file leaves its objects in a state in which
+    freeing them later crashes the process (a segfault at exit, issue 26). In a child, the crash stays there:
+    the parent gets the child's one-line reason (OSError with its errno, else StoreError) through a pipe.
+    """
+    if not hasattr(os, "fork"):  # no fork (not POSIX): build here
+        with _writing(tmp), _h5py().File(tmp, "w") as f:
+            build(f)
+        return
+    _h5py()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: build, report, and leave without running any cleanup
+        code = 0
+        try:
+            os.close(r)
+            with _writing(tmp), _h5py().File(tmp, "w") as f:
+                build(f)
+        except BaseException as exc:  # everything is reported to the parent
+            code = 1
+            errno_ = exc.errno if isinstance(exc, OSError) and exc.errno else 0
+            os.write(w, json.dumps({"errno": errno_, "message": f"{type(exc).__name__}: {exc}"[:2000]}).encode())
+        finally:
+            os._exit(code)
+    os.close(w)
+    with os.fdopen(r, "rb") as fh:
+        report = fh.read()
+    _, status = os.waitpid(pid, 0)
+    if os.waitstatus_to_exitcode(status) == 0 and not report:
+        return
+    try:
+        why = json.loads(report.decode()) if report else {}
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        why = {}
+    if why.get("errno"):
+        raise OSError(why["errno"], os.strerror(why["errno"]), str(tmp))
+    raise StoreError(f"{tmp}: cannot write the results store ({why.get('message') or 'the writer crashed'})")
+
+
 def _text(values, nbytes: int) -> np.ndarray:
     """Strings -> fixed-length UTF-8 bytes (each cut to ``nbytes`` at a character boundary)."""
     out = [str(v).encode("utf-8")[:nbytes].decode("utf-8", "ignore").encode("utf-8") for v in values]
@@ -239,9 +280,8 @@ class StoreWriter:
         """
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        try:
-            with _writing(tmp), _h5py().File(tmp, "w") as f:
-                _init_layout(
+        def build(f) -> None:
+            _init_layout(
                     f,
                     study=study,
                     design=design,
@@ -263,6 +303,9 @@ class StoreWriter:
                     versions=versions if versions is not None else default_versions(),
                     extra_attrs=extra_attrs or {},
                 )
+
+        try:
+            _build_in_child(tmp, build)
             os.replace(tmp, path)
         finally:
             if tmp.exists():

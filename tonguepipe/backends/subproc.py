@@ -13,6 +13,27 @@ from .base import SolverRun
 
 _running: set[int] = set()  # process groups of the solvers this process is running now
 _guard = threading.Lock()
+PR_SET_PDEATHSIG = 1
+
+
+def _prctl():
+    """libc's prctl, looked up once (before any fork: nothing is loaded in a child between fork and exec)."""
+    try:
+        import ctypes
+
+        return ctypes.CDLL(None, use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+
+_PRCTL = _prctl() if os.uname().sysname == "Linux" else None
+
+
+def set_parent_death_signal() -> None:
+    """Have the kernel SIGKILL this process when the thread that started it dies (Linux; no-op elsewhere):
+    a solver or pool worker then never outlives a killed dispatcher, whatever it is doing."""
+    if _PRCTL is not None:
+        _PRCTL(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0)
 
 
 def kill_running() -> None:
@@ -31,8 +52,9 @@ def run_process(cmd: list[str], *, cwd: Path, log: Path, timeout: float | None, 
     out = log.with_name(log.name + ".out")
     t0 = time.perf_counter()
     with open(out, "wb") as fh:
+        # the solver dies with this process (kill -9 of a worker or of `study run`), not only on a timeout
         proc = subprocess.Popen(cmd, cwd=cwd, env=env, stdout=fh, stderr=subprocess.STDOUT,
-                                start_new_session=True)
+                                start_new_session=True, preexec_fn=set_parent_death_signal)
         with _guard:
             _running.add(proc.pid)
         try:

@@ -285,6 +285,8 @@ def run(
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress (a bar on a terminal, else a line at "
                                "least every 60 s and every 5 % of the runs, on stderr)"),
     json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
+    new_model: bool = typer.Option(False, "--new-model", help="the shared model (model/) was changed on purpose: "
+                                   "redo every run on it, under new run ids (without it such a study is refused)"),
 ) -> None:
     """Run the study's missing and failed runs (each failure is retried once with fixed stepping).
 
@@ -316,6 +318,13 @@ def run(
     # held over the runs and the harvest after them, so no other writer slips in between
     hold = locks.hold(st.files.lock, f"study {st.name}") if slice_ is None else contextlib.nullcontext()
     with hold:
+        from tonguepipe.dispatch.plan import study_on_its_model
+
+        if new_model and slice_ is not None:
+            from tonguepipe.errors import UsageError
+
+            raise UsageError("--new-model redoes the whole study: not with --slice")
+        st = study_on_its_model(st, new_model=new_model)
         _run_and_harvest(st, target=target, jobs=jobs, backend=backend, opts=opts, timeout=timeout, threads=threads,
                          force=force, slice_=slice_, run_ids=run_ids, scheduler=scheduler, cluster=cluster,
                          resources=resources, submit=submit, harvest=harvest, archive=archive, quiet=quiet,
@@ -387,7 +396,10 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
     if summary.failed:
         raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
                          f"tonguepipe study status {st.folder}")
-    if checked is not None and not checked["passed"]:
+    if checked is not None and not checked["passed"] and checked.get("max_rel_du") is None and checked["n_failed"]:
+        raise RunsFailed(f"verification failed: {checked['n_failed']} run(s) did not solve along FEBio's path "
+                         f"({st.files.verify})")
+    if checked is not None and not checked["passed"] and checked.get("max_rel_du") is not None:
         eq = checked.get("max_rel_du_equilibrium")
         referee = "" if eq is None else f", {eq:.2e} from the tight equilibrium"
         raise RunsFailed(f"verification failed: max |Δu| {checked['max_rel_du']:.2e} of max |u| against FEBio's "
@@ -419,7 +431,7 @@ def status_dict(s, slurm: dict | None) -> dict:
 
     w = s.wall_times
     return {"name": s.name, "total": s.total, "counts": dict(s.counts), "retried_ok": s.retried_ok,
-            "harvested": s.harvested, "store_differs": dict(s.store_differs),
+            "harvested": s.harvested, "store_differs": dict(s.store_differs), "model_changed": list(s.model_changed),
             "wall_time": None if not w.size else {"mean": float(np.mean(w)), "median": float(np.median(w)),
                                                   "max": float(np.max(w)), "total": float(np.sum(w))},
             "failures": [{"run_id": rid, "label": label, "reason": why} for rid, label, why in s.failures],
@@ -445,6 +457,8 @@ def status(
     name: str = typer.Argument(..., help="study name or folder"),
     show: int = typer.Option(20, "--failures", min=0, help="how many failures to list"),
     json_out: bool = typer.Option(False, "--json", help="print the status as JSON"),
+    verify_store: bool = typer.Option(False, "--verify-store", help="also check every row of results.h5 against "
+                                      "its checksums (reads the whole store); exit 1 if one is damaged"),
 ) -> None:
     """Counts by status, failures with their reasons, wall time per run; for a study submitted to Slurm,
     its jobs as sacct (or squeue) sees them."""
@@ -461,3 +475,20 @@ def status(
     typer.echo(s.text(show))
     if slurm is not None:
         typer.echo(status_text(slurm))
+    if verify_store:
+        _verify_store(st)
+
+
+def _verify_store(st) -> None:
+    """`study status --verify-store`: every row of results.h5 against its checksums, one line either way."""
+    from tonguepipe.store import StoreDamaged, open_results
+
+    with open_results(st.files.store) as r:
+        bad = r.damaged_rows()
+        n = r.completed
+    if bad:
+        first = min(bad)
+        raise StoreDamaged(f"{st.files.store}: {len(bad)} of {n} harvested rows are damaged (first: run "
+                           f"{st.run_ids[first]}, {bad[first]}); `tonguepipe harvest {st.folder}` rebuilds them "
+                           "from their run folders")
+    typer.echo(f"results.h5: {n} harvested rows verified against their checksums, none damaged")

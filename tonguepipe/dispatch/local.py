@@ -1,8 +1,10 @@
 """Local target: joblib worker processes (loky), one solver thread per worker unless told otherwise.
 
-Workers die with their dispatcher: each worker watches its parent and, once it is gone (kill -9 of
-`study run`), kills the solver it is running and exits, so an orphaned pool never keeps solving (and an
-immediate rerun is not a second, concurrent run).
+Workers die with their dispatcher: the kernel kills each worker the moment its dispatcher dies
+(``PR_SET_PDEATHSIG``, set as the worker takes its first run: a worker busy in compiled code that holds the
+GIL cannot delay it), a worker checks its dispatcher is alive before it starts each run, and a watcher
+thread kills a solver subprocess still running. So an orphaned pool never starts or finishes a run after
+kill -9 of `study run`, and an immediate rerun solves everything itself (issue 26).
 """
 
 from __future__ import annotations
@@ -35,16 +37,31 @@ def run_local(tasks: list[RunTask], *, jobs: int, threads: int, on_result: Calla
     par = Parallel(n_jobs=min(jobs, len(tasks)), backend="loky", return_as="generator_unordered",
                    batch_size=1, pre_dispatch="2*n_jobs")
     me = os.getpid()
-    for rec in par(delayed(run_in_worker)(t, me) for t in tasks):
+    # loky starts its workers from the thread that submits (this one); the death signal follows that thread,
+    # so it is asked for only when that thread lives as long as the process (the main thread)
+    tie = threading.current_thread() is threading.main_thread()
+    for rec in par(delayed(run_in_worker)(t, me, tie) for t in tasks):
         on_result(rec)
 
 
-def run_in_worker(task: RunTask, dispatcher: int) -> dict:
-    """:func:`execute_run` in a pool worker, which first starts watching the dispatcher (once per worker)."""
+def run_in_worker(task: RunTask, dispatcher: int, tie: bool = False) -> dict:
+    """:func:`execute_run` in a pool worker, which first ties its life to the dispatcher's (once per worker)
+    and, before every run, checks the dispatcher is still there (else it exits without starting the run)."""
     if not _watching and os.getppid() == dispatcher:  # watch only a parent we can see
         _watching.append(dispatcher)
+        if tie:
+            die_with_parent()
         threading.Thread(target=_watch, args=(dispatcher,), name="tonguepipe-parent-watch", daemon=True).start()
+    if _watching and os.getppid() != _watching[0]:  # the dispatcher died (before the kernel's signal came)
+        os._exit(70)
     return execute_run(task)
+
+
+def die_with_parent() -> None:
+    """Ask Linux to SIGKILL this process when its parent dies (no-op elsewhere)."""
+    from tonguepipe.backends.subproc import set_parent_death_signal
+
+    set_parent_death_signal()
 
 
 def _watch(dispatcher: int) -> None:

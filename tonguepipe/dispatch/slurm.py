@@ -182,6 +182,7 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     res["runs"] = len(todo)
     folder = st.files.slurm
     folder.mkdir(exist_ok=True)
+    _remove_leftovers(st)
     k = len(submissions(st)) + 1
     run_list = (folder / f"runs-{k}.txt").resolve()
     atomic_write_text(run_list, "".join(t.run_id + "\n" for t in todo))
@@ -208,6 +209,17 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     with open(folder / SUBMISSIONS, "a") as fh:
         fh.write(json.dumps(record) + "\n")
     return summary
+
+
+def _remove_leftovers(st: Study) -> None:
+    """What an earlier submission that was refused or killed left in slurm/ (issue 26): run lists that no
+    submission names, temporary files of the atomic writes. Called holding the study's lock."""
+    folder = st.files.slurm
+    named = {Path(str(r.get("run_list", ""))).name for r in submissions(st) if isinstance(r, dict)}
+    for p in folder.iterdir():
+        if (p.name.startswith(".") or (p.name.startswith("runs-") and p.suffix == ".txt" and p.name not in named)) \
+                and p.is_file():
+            p.unlink()
 
 
 # ------------------------------------------------------------------------------------ status (sacct)

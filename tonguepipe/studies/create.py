@@ -21,6 +21,7 @@ from tonguepipe import locks
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelFiles
+from tonguepipe.layout.study import MODEL_DIR as MODEL_DIR_NAME
 from tonguepipe.layout.study import RunDir, StudyDir, check_study_name, run_id_of
 
 from .designs import Design, make_design
@@ -244,6 +245,7 @@ def create_study(
         try:
             _claim(files)
             with locks.hold(files.lock, f"study {name}"):
+                _remove_leftovers(files)
                 _check_clash(files, inputs_hash, force)
                 files.runs.mkdir(parents=True, exist_ok=True)
                 _install_model(model, files.model, model_hash)
@@ -326,6 +328,32 @@ def _check_clash(files: StudyDir, inputs_hash: str, force: bool) -> None:
         files.store.unlink()  # its rows belong to the old design
 
 
+def _remove_leftovers(files: StudyDir) -> None:
+    """What a killed `study create` left (issue 26): deck staging folders, a half-copied model, temporary files
+    of atomic writes in the study folder, and model staging folders beside it whose creator is dead. Called
+    holding the study's lock (so no other create, run or harvest of the study is live)."""
+    for d in [*files.runs.glob(".staging-*"), *files.folder.glob(f".{MODEL_DIR_NAME}.*.tmp")]:
+        shutil.rmtree(d, ignore_errors=True)
+    keep = {files.lock.name, files.marker.name}
+    for p in files.folder.iterdir():
+        if p.name.startswith(".") and p.name not in keep and p.is_file() and not p.is_symlink():
+            p.unlink()
+    for d in files.folder.parent.glob(f".{files.name}.model.*"):
+        pid = d.name.rsplit(".", 1)[-1]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(d, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def _install_model(src: ModelDir, dst: ModelFiles, model_hash: str) -> None:
     if dst.is_complete() and ModelDir.read(dst.folder).model_hash() == model_hash:
         return
@@ -352,6 +380,8 @@ def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bo
                      stresses=stresses)
         rid = _run_id(RunDir(tmp), model_hash)
         target = files.run(rid).folder
+        if target.is_symlink() or target.is_file():
+            target.unlink()  # a file or a link where the run folder belongs: the run is written anew
         if target.exists():
             shutil.rmtree(tmp)
             reused += 1

@@ -29,12 +29,19 @@ class StudyStatus:
     #: "rerun" (no done.json now, the row holds an earlier result: a rerun that has not finished)
     store_differs: dict[str, int] = field(default_factory=dict)
     folder: str = ""
+    #: the shared model's files changed since the runs were made (Study.model_changes)
+    model_changed: list[str] = field(default_factory=list)
 
     def text(self, show: int = 20) -> str:
         c = self.counts
         lines = [f"study {self.name}: {self.total} runs: {c.get('ok', 0)} ok, {c.get('failed', 0)} failed, "
                  f"{c.get('pending', 0)} pending"
                  + (f" ({self.retried_ok} ok only after the fixed-stepping retry)" if self.retried_ok else "")]
+        if self.model_changed:
+            lines.append(f"warning: the shared model changed after these runs were made "
+                         f"({', '.join('model/' + c for c in self.model_changed)}): their results are the old "
+                         f"model's; `study run` and `harvest` refuse the study until the model is put back or "
+                         f"`tonguepipe study run {self.folder} --new-model` redoes the runs")
         if self.wall_times.size:
             w = self.wall_times
             lines.append(f"wall time per run: mean {w.mean():.2f} s, median {np.median(w):.2f} s, "
@@ -105,4 +112,4 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
     from .verification import read_verify
 
     return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested,
-                       paths, read_verify(st), differs, str(st.folder))
+                       paths, read_verify(st), differs, str(st.folder), st.model_changes())
