@@ -99,17 +99,17 @@ def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_
     return u, s, counters
 
 
-def check_physical(u: np.ndarray, points: np.ndarray, j_min: float, where) -> None:
+def check_physical(u: np.ndarray, points: np.ndarray, j_min: float | None, where) -> None:
     """InputFileError unless the displacements are finite, each under the mesh's size (its bounding box's
     diagonal: no tongue moves further than it is long), and no element is inverted (J > 0)."""
     if not np.isfinite(u).all():
         raise InputFileError(f"{where}: {int((~np.isfinite(u)).any(axis=1).sum())} node(s) with a displacement "
                              "that is not a finite number")
     size = float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) if len(points) else 0.0
-    top = float(np.linalg.norm(u, axis=1).max(initial=0.0))
+    top = float(np.linalg.norm(u.astype(np.float64), axis=1).max(initial=0.0))
     if top > size:
         raise InputFileError(f"{where}: a displacement of {top:.3g} mm, more than the mesh's size ({size:.3g} mm)")
-    if not j_min > 0:
+    if j_min is not None and not j_min > 0:
         raise InputFileError(f"{where}: an inverted element (J min = {j_min:.3g}) in the final state")
 
 
@@ -234,13 +234,13 @@ def _keep_old_rows(st, path: Path, writer, counts: dict) -> None:
     """After a rebuild: the old store's verified rows of runs that have nothing to rebuild them from (the run
     folder gone, or unfinished) are copied into the new store, not lost; rows that fail their checksums are
     counted as lost."""
-    from tonguepipe.store import StoreError, open_results
+    from tonguepipe.store import Results, StoreError
 
     pending = [i for i, s in enumerate(writer.status) if s == "pending"]
     if not pending:
         return
     try:
-        old = open_results(path)
+        old = Results(path, locking=False)  # we hold the old store's lock ourselves (_no_reader)
     except StoreError:
         return  # the old store cannot be read: the reason is in counts["rebuilt"]
     with old:
@@ -341,8 +341,8 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
     points, tets, fixed = mesh
     try:
         u, s, log_counters = run_arrays(run.folder, done, node_ids, n_el, writer.has_stresses)
-        diagnostics = diagnose(points, tets, np.nan_to_num(u.astype(np.float64)), fixed,
-                               None if s is None else s.astype(np.float64))
+        check_physical(u, points, None, run.folder)  # before anything computes with them
+        diagnostics = diagnose(points, tets, u.astype(np.float64), fixed, None if s is None else s.astype(np.float64))
         check_physical(u, points, diagnostics.j_min, run.folder)
     except InputFileError as exc:
         reason = f"failed to harvest: {exc}"

@@ -136,10 +136,11 @@ def _busy(path: Path) -> BusyError:
                      "`tonguepipe analyse`, or h5py/MATLAB); close it and retry")
 
 
-def open_h5(path: Path, mode: str):
-    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable)."""
+def open_h5(path: Path, mode: str, *, locking: bool = True):
+    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable).
+    ``locking=False``: without HDF5's file lock (for the one process that holds the file locked itself)."""
     try:
-        return _h5py().File(path, mode)
+        return _h5py().File(path, mode) if locking else _h5py().File(path, mode, locking=False)
     except OSError as exc:
         if _is_lock_error(exc):
             raise _busy(path) from None
@@ -825,11 +826,12 @@ class Results:
     A design may repeat a pattern: its rows then share a run id (and a run folder).
     """
 
-    def __init__(self, path: str | os.PathLike):
+    def __init__(self, path: str | os.PathLike, *, check_rows: bool = True, locking: bool = True):
         self.path = Path(path)
+        self._check_rows = check_rows  # False: open a store with damaged rows to list them (damaged_rows)
         if not self.path.is_file():
             raise StoreError(f"{self.path}: no results store here (run `tonguepipe harvest` first)")
-        self._f = open_h5(self.path, "r")
+        self._f = open_h5(self.path, "r", locking=locking)
         try:
             _check_layout(self._f, self.path)
             self._load_small()
@@ -866,7 +868,7 @@ class Results:
         self.surface_nodes = f["surface_node"][...]
         self.fixed_nodes = f["fixed_node"][...]
         self.diagnostics = {name: f[name][...] for name, _, _ in DIAGNOSTICS}
-        bad = damaged_rows(f, arrays=False)
+        bad = damaged_rows(f, arrays=False) if self._check_rows else {}
         if bad:
             raise StoreDamaged(_damage_text(self.path, bad, self.run_id))
         self._sums = {name: _strings(f[f"{name}_checksum"]) for name in ("displacements", "stresses")

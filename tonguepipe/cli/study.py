@@ -481,9 +481,9 @@ def status(
 
 def _verify_store(st) -> None:
     """`study status --verify-store`: every row of results.h5 against its checksums, one line either way."""
-    from tonguepipe.store import StoreDamaged, open_results
+    from tonguepipe.store import Results, StoreDamaged, store_file
 
-    with open_results(st.files.store) as r:
+    with Results(store_file(st.files.store), check_rows=False) as r:
         bad = r.damaged_rows()
         n = r.completed
     if bad:
