@@ -256,31 +256,40 @@ def test_row13_a_full_disk_while_harvest_creates_the_store_is_one_line(tmp_path)
 
 @pytest.mark.slow
 def test_row14_bundled_workers_die_with_study_run_and_the_rerun_solves_everything(tmp_path):
-    """kill -9 of `study run -j 2` (bundled solver, in-process) at random moments: no worker outlives it by
-    more than a second, and the immediate rerun solves every unfinished run itself (none busy, none skipped)."""
+    """kill -9 of `study run -j 2` (bundled solver, in-process), as soon as its pool starts (runs already
+    queued) and at a random moment while both workers solve: no worker outlives it by more than a second,
+    no run is finished after the kill, and the immediate rerun solves every unfinished run itself."""
     model = dev_model(tmp_path / "model")
-    csv = levels_csv(tmp_path / "d.csv", [{"SL": 0.35 * (i + 1) / 6} for i in range(6)])
+    csv = levels_csv(tmp_path / "d.csv", [{"SL": 0.35 * (i + 1) / 8} for i in range(8)])
     env = {**os.environ, "TONGUEPIPE_RUNS": str(tmp_path / "runs")}
     assert _cli(["study", "create", "s", "--design", "csv", "--csv", csv, "--model", model, "--strategy", "exact"],
                 env).returncode == 0
     study = tmp_path / "runs" / "s"
     rng = random.Random(26)
-    for attempt in range(2):
+    for attempt in ("as the pool starts", "while solving"):
         parent = subprocess.Popen([TONGUEPIPE, "study", "run", str(study), "-j", "2", "-q", "--no-harvest"], env=env)
         deadline = time.time() + 120
-        workers: set[int] = set()
-        while time.time() < deadline and len(workers) < 2:  # both workers solving a run (each holds a run lock)
+        pool: set[int] = set()
+        while time.time() < deadline:
             pool = {p for p in _pids() if _ppid_safe(p) == parent.pid and "LokyProcess" in _cmdline(p)}
-            workers = {p for p in pool if any(f"pid {p} " in locks.holder(lk) for lk in study.glob("runs/*/.lock"))}
-            time.sleep(0.1)
-        assert len(workers) == 2
-        time.sleep(rng.uniform(0.5, 4.0))
+            solving = {p for p in pool if any(f"pid {p} " in locks.holder(lk) for lk in study.glob("runs/*/.lock"))}
+            if pool and (attempt == "as the pool starts" or len(solving) == 2):
+                break
+            time.sleep(0.02)
+        assert pool, attempt
+        if attempt == "while solving":
+            time.sleep(rng.uniform(0.2, 3.0))
         os.kill(parent.pid, signal.SIGKILL)
         parent.wait()
         killed = time.time()
-        while time.time() - killed < 1.0 and any(_alive(p) for p in workers):
+        finished = {p for p in study.glob("runs/*/done.json")}
+        # a worker solving dies with it (the kernel's death signal); one still starting Python dies when it
+        # reaches our code, before it takes a run
+        grace = 1.0 if attempt == "while solving" else 15.0
+        while time.time() - killed < grace and any(_alive(p) for p in pool):
             time.sleep(0.05)
-        assert not [p for p in workers if _alive(p)], f"attempt {attempt}: workers outlived study run"
+        assert not [p for p in pool if _alive(p)], f"{attempt}: workers outlived study run by {grace} s"
+        assert {p for p in study.glob("runs/*/done.json")} == finished, f"{attempt}: runs finished after the kill"
     st = load_study(study)
     todo = [r for r in st.run_ids if (read_done(st.run_dir(r)) or {}).get("status") != "ok"]
     proc = _cli(["study", "run", study, "-j", "2", "--json", "--no-harvest"], env)

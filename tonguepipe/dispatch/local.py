@@ -34,12 +34,12 @@ def run_local(tasks: list[RunTask], *, jobs: int, threads: int, on_result: Calla
         return
     from joblib import Parallel, delayed
 
-    par = Parallel(n_jobs=min(jobs, len(tasks)), backend="loky", return_as="generator_unordered",
-                   batch_size=1, pre_dispatch="2*n_jobs")
     me = os.getpid()
     # loky starts its workers from the thread that submits (this one); the death signal follows that thread,
     # so it is asked for only when that thread lives as long as the process (the main thread)
     tie = threading.current_thread() is threading.main_thread()
+    par = Parallel(n_jobs=min(jobs, len(tasks)), backend="loky", return_as="generator_unordered",
+                   batch_size=1, pre_dispatch="2*n_jobs", initializer=start_worker, initargs=(me, tie))
     for rec in par(delayed(run_in_worker)(t, me, tie) for t in tasks):
         on_result(rec)
 
@@ -47,14 +47,26 @@ def run_local(tasks: list[RunTask], *, jobs: int, threads: int, on_result: Calla
 def run_in_worker(task: RunTask, dispatcher: int, tie: bool = False) -> dict:
     """:func:`execute_run` in a pool worker, which first ties its life to the dispatcher's (once per worker)
     and, before every run, checks the dispatcher is still there (else it exits without starting the run)."""
-    if not _watching and os.getppid() == dispatcher:  # watch only a parent we can see
+    if os.getppid() != dispatcher:
+        # the dispatcher is gone: this task was still queued in the pipe when it died (kill -9 before the
+        # workers started), so nothing may be solved from it
+        os._exit(70)
+    start_worker(dispatcher, tie)
+    return execute_run(task)
+
+
+def start_worker(dispatcher: int, tie: bool) -> None:
+    """A pool worker's start (loky's initializer, before it takes any task; again, harmlessly, per run): tie
+    its life to the dispatcher's, once, or exit at once if the dispatcher is already gone."""
+    if os.getppid() != dispatcher:
+        os._exit(70)
+    if not _watching:
         _watching.append(dispatcher)
         if tie:
             die_with_parent()
         threading.Thread(target=_watch, args=(dispatcher,), name="tonguepipe-parent-watch", daemon=True).start()
-    if _watching and os.getppid() != _watching[0]:  # the dispatcher died (before the kernel's signal came)
-        os._exit(70)
-    return execute_run(task)
+        if os.getppid() != dispatcher:  # it died between the first look and the death signal
+            os._exit(70)
 
 
 def die_with_parent() -> None:
