@@ -384,3 +384,142 @@ def test_row20_temporary_files_are_removed_at_the_next_start(tmp_path, monkeypat
     (run.folder / ".done.json.zz.json").write_text("{")
     run_study(st, backend="febio", jobs=1, force=True, run_ids=[run.run_id])
     assert run.temporaries() == []
+
+
+# ------------------------------------------------------------------ the kill loop over the whole chain
+
+
+def _chain(study: Path, csv: Path, model: Path) -> list[list[str]]:
+    """The whole chain as commands: create, run, harvest, analyse."""
+    return [["study", "create", str(study), "--design", "csv", "--csv", str(csv), "--model", str(model)],
+            ["study", "run", str(study), "--backend", "febio", "-j", "2", "-q", "--no-harvest"],
+            ["harvest", str(study), "-q"],
+            ["analyse", "pca", str(study), "--no-figures", "--json"]]
+
+
+def _store_values(study: Path) -> dict:
+    """What a store says about its runs (wall times, stamps and their checksums aside: they differ per run)."""
+    with open_results(study) as r:
+        return {"run_id": list(r.run_id), "status": list(r.status), "message": list(r.message),
+                "activations": r.activations, "counters": r.counters, "displacements": r.displacements(),
+                "points": r.points, "tets": r.tets, **{k: v for k, v in r.diagnostics.items()}}
+
+
+@pytest.mark.slow
+def test_kill_loop_over_create_run_harvest_analyse_ends_in_the_clean_store(tmp_path):
+    """30 kill -9 at random moments, each of a command of the chain (create, run, harvest, analyse) in turn;
+    then the chain once more without kills: the store equals that of a study made without any kill, and
+    every command along the way either ran or stopped with one line (never a traceback)."""
+    exe = fake_febio(tmp_path / "bin")
+    model = dev_model(tmp_path / "model")
+    rows = [{"SL": 0.35 * (i + 1) / 10} for i in range(9)] + [{"GG": 0.35}, {"TV": 0.35, "VR": 0.35}]
+    csv = levels_csv(tmp_path / "d.csv", rows)
+    env = {**_env(exe), "FAKE_FEBIO_SLEEP": "0.1"}
+    clean, killed = tmp_path / "clean" / "s", tmp_path / "killed" / "s"
+    windows, outcomes = [], []
+    for cmd in _chain(clean, csv, model):  # the clean chain, timed: each kill lands within its command's time
+        t0 = time.perf_counter()
+        proc = _cli(cmd, env)
+        windows.append(time.perf_counter() - t0)
+        # (the test double's runs all replay one log, so PCA finds no variance: its one-line error is the outcome)
+        assert proc.returncode in (0, 1, 3) and "Traceback" not in proc.stderr, (cmd, proc.stderr)
+        outcomes.append((proc.returncode, proc.stderr.splitlines()[-1:]))
+    rng = random.Random(2026)
+    chain, kills, stage = _chain(killed, csv, model), 0, 0
+    deadline = time.time() + 400
+    while kills < 30 and time.time() < deadline:
+        cmd = chain[stage % 4]
+        proc = subprocess.Popen([TONGUEPIPE, *cmd], env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
+                                text=True)
+        time.sleep(rng.uniform(0.0, windows[stage % 4]))
+        if proc.poll() is None:
+            os.kill(proc.pid, signal.SIGKILL)
+            kills += 1
+        err = proc.communicate()[1]
+        assert "Traceback" not in err, (cmd, err)
+        stage += 1
+    assert kills == 30
+    for cmd, outcome in zip(chain, outcomes, strict=True):  # once more, no kills: as the clean chain ended
+        proc = _cli(cmd, env)
+        assert proc.returncode == outcome[0] and "Traceback" not in proc.stderr, (cmd, proc.stderr)
+        if cmd[0] == "analyse":
+            assert proc.stderr.splitlines()[-1:] == [ln.replace(str(clean), str(killed)) for ln in outcome[1]]
+    want, got = _store_values(clean), _store_values(killed)
+    for key in want:
+        np.testing.assert_array_equal(np.asarray(got[key]), np.asarray(want[key]), err_msg=key)
+    assert main(["study", "status", str(killed), "--verify-store"]) == 0
+    leftovers = [p for p in killed.rglob(".*") if p.name not in (".lock", ".tonguepipe-study")]
+    assert not leftovers, leftovers
+
+
+# ------------------------------------------------------------------ the corruption sweep
+
+
+#: One file of each kind in a finished study (relative to the study; "RUN" is the first run's folder).
+FILE_KINDS = ("study.json", "design.csv", "model/model.feb", "model/model.json", "model/mesh.npz", "results.h5",
+              "RUN/run.feb", "RUN/fallback/run.feb", "RUN/done.json", "RUN/final.npz", "RUN/run.log.gz",
+              "RUN/history.jsonl")
+
+
+@pytest.fixture(scope="module")
+def finished_study(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sweep")
+    exe = fake_febio(tmp / "bin")
+    from tonguepipe.studies import create_study
+
+    rows = [{"SL": 0.35}, {"SL": 0.175}, {"TV": 0.35, "VR": 0.35}]  # two ok, one crash
+    create_study("s", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
+                 root=tmp / "runs")
+    st = load_study(tmp / "runs" / "s")
+    run_study(st, backend="febio", jobs=1, backend_options={"executable": str(exe)})
+    harvest_study(st.folder)
+    return st, exe, _store_values(st.folder)
+
+
+def _sweep(finished_study, tmp_path, capsys, flips_per_kind: int, seed: int) -> None:
+    st, exe, clean = finished_study
+    rng = random.Random(seed)
+    first = st.run_ids[0]
+    verdicts = []
+    for kind in FILE_KINDS:
+        for k in range(flips_per_kind):
+            study = tmp_path / f"{kind.replace('/', '_')}-{k}" / "s"
+            shutil.copytree(st.folder, study, symlinks=True)
+            target = study / kind.replace("RUN", f"runs/{first}")
+            data = bytearray(target.read_bytes())
+            at = rng.randrange(len(data))
+            data[at] ^= 1 << rng.randrange(8)  # one bit flipped
+            target.write_bytes(bytes(data))
+            codes = []
+            for args in (["study", "status", study, "--verify-store"], ["harvest", study],
+                         ["study", "run", study, "--backend", "febio", "--febio", exe, "-q"],
+                         ["harvest", study, "--rebuild"], ["study", "status", study, "--verify-store"]):
+                try:
+                    codes.append(main([str(a) for a in args]))
+                except SystemExit as exc:  # pragma: no cover - main never exits
+                    codes.append(exc.code)
+                out = capsys.readouterr()
+                assert "Traceback" not in out.err, (kind, at, args, out.err)
+                assert out.err.count("\n") <= 3, (kind, at, args, out.err)
+            # nothing wrong is ever reported as ok: every row the store calls ok holds the clean answer
+            try:
+                got = _store_values(study)
+            except (StoreDamaged, StudyError, Exception) as exc:  # a refused store or study is not an ok answer
+                verdicts.append((kind, at, codes, type(exc).__name__))
+                continue
+            for i in np.flatnonzero(np.asarray(got["status"]) == "ok"):
+                assert got["run_id"][i] == clean["run_id"][i], (kind, at)
+                np.testing.assert_array_equal(got["displacements"][i], clean["displacements"][i], err_msg=f"{kind} {at}")
+                np.testing.assert_array_equal(got["activations"][i], clean["activations"][i], err_msg=f"{kind} {at}")
+            np.testing.assert_array_equal(got["points"], clean["points"], err_msg=f"{kind} {at}")
+            verdicts.append((kind, at, codes, "store"))
+    assert len(verdicts) == len(FILE_KINDS) * flips_per_kind
+
+
+def test_corruption_sweep_one_bit_in_each_file_kind_is_never_an_ok_answer(finished_study, tmp_path, capsys):
+    _sweep(finished_study, tmp_path, capsys, flips_per_kind=1, seed=26)
+
+
+@pytest.mark.slow
+def test_corruption_sweep_many_bits_in_each_file_kind_is_never_an_ok_answer(finished_study, tmp_path, capsys):
+    _sweep(finished_study, tmp_path, capsys, flips_per_kind=6, seed=2612)

@@ -127,6 +127,12 @@ def load_study(name_or_path: str | os.PathLike) -> Study:
         meta = json.loads(files.study_json.read_text())
         if not isinstance(meta, dict) or not isinstance(meta.get("controls"), list):
             raise ValueError("not a study description")
+        for key, typ in (("name", str), ("design", str), ("scheme", str), ("options", dict), ("model_hash", str),
+                         ("inputs_hash", str), ("mesh_hash", str), ("strategy", str)):
+            if key in meta and not isinstance(meta[key], typ) or (key in ("name", "design") and key not in meta):
+                raise ValueError(f"{key!r} missing or not a {typ.__name__}")
+        if not all(isinstance(c, str) for c in meta["controls"]):
+            raise ValueError("'controls' must be names")
     except (OSError, UnicodeDecodeError, ValueError) as exc:
         raise StudyError(f"{files.study_json}: unreadable ({exc})") from None
     ids, labels, shifts, A = read_design_csv(files.design_csv, meta["controls"])
