@@ -1,8 +1,9 @@
 """Results-store benchmark: what the kill-safe layout costs (every chunk allocated and NaN-filled at creation).
 
 A store for N_RUNS runs on a mesh of N_NODES nodes (default 127 x 46,000: design D1 on the 46k-node mesh) is
-created (layout 2: dimension scales, fixed-length strings, early-allocated chunks), every run is written with
-its flushes, and the whole file is read back through ``Results.displacements``; for scale, the same arrays are
+created (dimension scales, fixed-length strings, early-allocated chunks, per-row checksums), every run is
+written with its flushes, the whole file is read back through ``Results.displacements`` and every row is
+verified against its checksums as each harvest does (``StoreWriter.damaged_rows``); for scale, the same arrays are
 also written once into a plain h5py dataset (default lazy allocation, one chunk per run).
 
 Usage: python benchmarks/bench_store.py [N_RUNS] [N_NODES]   -> benchmarks/results/store.txt
@@ -49,6 +50,10 @@ def main() -> None:
         with open_results(path) as r:
             total = float(r.displacements().sum())
         t_read = time.perf_counter() - t
+        t = time.perf_counter()
+        with StoreWriter.open(path) as w2:  # what every harvest does first (issue 26): all rows vs their checksums
+            bad = w2.damaged_rows()
+        t_verify = time.perf_counter() - t
         plain = Path(tmp) / "plain.h5"
         t = time.perf_counter()
         with h5py.File(plain, "w") as f:
@@ -66,9 +71,11 @@ def main() -> None:
         f"load average before/after: {load0[0]:.2f} / {load1[0]:.2f} (2 cores, shared machine)",
         f"create (all chunks allocated, NaN-filled): {t_create:.2f} s; file {size / 1e6:.1f} MB",
         f"write every run (3 flushes each): {t_write:.2f} s = {1e3 * t_write / n_runs:.1f} ms per run",
-        f"read all displacements back: {t_read:.2f} s (checksum {total:.3g})",
+        f"read all displacements back (each row checked against its checksum): {t_read:.2f} s (sum {total:.3g})",
+        f"verify every row against its checksums (StoreWriter.damaged_rows, as harvest does): {t_verify:.2f} s, "
+        f"{len(bad)} damaged",
         f"plain h5py dataset, lazy chunks, one flush per run (for scale): {t_plain:.2f} s",
-        f"layout-2 create + writes / plain writes: {(t_create + t_write) / t_plain:.2f}",
+        f"layout create + writes / plain writes: {(t_create + t_write) / t_plain:.2f}",
     ]
     out = ROOT / "benchmarks" / "results" / "store.txt"
     out.write_text("\n".join(lines) + "\n")

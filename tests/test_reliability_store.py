@@ -9,22 +9,32 @@ solver, as the issue did. Slow ones carry the marker.
 from __future__ import annotations
 
 import contextlib
-import gzip
 import json
 import os
 import random
 import shutil
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
 import h5py
 import numpy as np
 import pytest
-from test_reliability import TONGUEPIPE, _alive, _cli, _cmdline, _fill, _hold_in_subprocess, _one_line_error, \
-    _pids, _ppid, _ref_u, _small_disk, _study
+from test_reliability import (
+    TONGUEPIPE,
+    _alive,
+    _cli,
+    _cmdline,
+    _fill,
+    _hold_in_subprocess,
+    _one_line_error,
+    _pids,
+    _ppid,
+    _ref_u,
+    _small_disk,
+    _study,
+)
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import locks
