@@ -245,6 +245,7 @@ class StoreWriter:
         self._status = np.array(_strings(self._f["status"]), dtype=object)
         self._stamps = np.array(_strings(self._f["done_stamp"]), dtype=object)
         self.completed = int(np.count_nonzero(self._status != "pending"))
+        self._fixed: dict | None = None  # run ids and activations, read once for the row checksums
 
     # -- construction
     @classmethod
@@ -444,7 +445,8 @@ class StoreWriter:
         f["displacements_checksum"][index] = _text([_digest(u)], DIGEST_BYTES)[0]
         if "stresses" in f:
             f["stresses_checksum"][index] = _text([_digest(s)], DIGEST_BYTES)[0]
-        f["checksum"][index] = _text([_row_digest(f, index, status=status, stamp=stamp)], DIGEST_BYTES)[0]
+        f["checksum"][index] = _text([self._digest_of(index, status, stamp, message, counters, wall_time,
+                                                      diagnostics, path)], DIGEST_BYTES)[0]
         if flush:
             f.flush()
         f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
@@ -454,6 +456,24 @@ class StoreWriter:
         self._stamps[index] = stamp
         if flush:
             f.flush()
+
+    def _digest_of(self, index, status, stamp, message, counters, wall_time, diagnostics, path) -> str:
+        """The row checksum of the values being written, from memory, byte for byte what damaged_rows reads
+        back (a read-back of each small dataset costs ~1 ms a run)."""
+        f = self._f
+        if self._fixed is None:
+            self._fixed = {"run": f["run"][...], "activations": f["activations"][...]}
+        row = {"run": self._fixed["run"][index:index + 1], "activations": self._fixed["activations"][index:index + 1],
+               "status": _text([status], STATUS_BYTES), "done_stamp": _text([stamp], STAMP_BYTES),
+               "message": _text([message], MESSAGE_BYTES),
+               "counters": np.asarray(counters, dtype=np.int32).reshape(1, -1),
+               "wall_time": np.array([float(wall_time)], dtype=np.float64)}
+        for name, _, _ in DIAGNOSTICS:
+            value = _NO_DIAGNOSTICS[name] if diagnostics is None else getattr(diagnostics, name)
+            row[name] = np.array([value], dtype=f[name].dtype)
+        if "solve_path" in f:
+            row["solve_path"] = _text([path], PATH_BYTES)
+        return _row_digest(row, 0)
 
     def flush(self) -> None:
         with _writing(self.path):
@@ -671,28 +691,37 @@ def damaged_rows(f, *, arrays: bool = True) -> dict[int, str]:
     displacements and stresses, do not match their checksums; and every row whose status is not one."""
     status = _strings(f["status"])
     sums = _strings(f["checksum"])
+    # the small per-run datasets read whole, once (a row-by-row read costs ~1 s per thousand runs)
+    cols = {k: f[k][...] for k in ("run", "activations", "status", "done_stamp", "message", "counters", "wall_time",
+                                   "solve_path", *(name for name, _, _ in DIAGNOSTICS)) if k in f}
     out: dict[int, str] = {}
     for i, st in enumerate(status):
         if st == "pending":
             continue
         if st not in STATUSES:
             out[i] = f"status {st!r} is not one"
-        elif sums[i] != _row_digest(f, i):
+        elif sums[i] != _row_digest(cols, i):
             out[i] = "its values do not match their checksum"
-        elif arrays:
-            why = _array_problem(f, i, "displacements", f["displacements"][i])
-            if not why and "stresses" in f:
-                why = _array_problem(f, i, "stresses", f["stresses"][i])
-            if why:
-                out[i] = why
-    return out
+    if arrays:
+        for name in ("displacements", "stresses"):
+            if name in f:
+                _array_damage(f, name, status, out)
+    return dict(sorted(out.items()))
 
 
-def _array_problem(f, index: int, name: str, values: np.ndarray) -> str:
-    want = f[f"{name}_checksum"][index].decode("utf-8", "replace")
-    if want != _digest(np.asarray(values, np.float32)):
-        return f"its {name} do not match their checksum"
-    return ""
+def _array_damage(f, name: str, status: np.ndarray, out: dict[int, str]) -> None:
+    """Add to ``out`` the harvested rows of the per-run dataset ``name`` that fail their checksums (read in
+    blocks of whole rows, as Results reads them)."""
+    ds, want = f[name], _strings(f[f"{name}_checksum"])
+    block = max(1, _READ_BLOCK_BYTES // max(int(np.prod(ds.shape[1:])) * 4, 1))
+    for lo in range(0, ds.shape[0], block):
+        rows = [i for i in range(lo, min(lo + block, ds.shape[0])) if status[i] in STATUSES[:2] and i not in out]
+        if not rows:
+            continue
+        data = ds[rows[0]:rows[-1] + 1]
+        for i in rows:
+            if want[i] != _digest(np.asarray(data[i - rows[0]], np.float32)):
+                out[i] = f"its {name} do not match their checksum"
 
 
 def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
