@@ -159,17 +159,17 @@ def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress
             counts["rebuilt"] = str(exc)
     elif rebuild and path.exists():
         counts["rebuilt"] = "asked for"
-    target = path
+    target, reopened = path, writer is not None
     with contextlib.ExitStack() as stack:
         if writer is None:
             if path.exists():  # build the new store beside the old one; the old one stays until it is complete
                 stack.enter_context(_no_reader(path))
                 target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
             writer = _create_store(st, target)
-        else:
-            _forget_damaged(writer, counts)
         try:
             try:
+                if reopened:
+                    _forget_damaged(writer, counts)
                 _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
                 if target != path:
                     _keep_old_rows(st, path, writer, counts)
