@@ -527,8 +527,8 @@ def test_kill_9_of_harvest_at_random_moments_never_loses_a_completed_run(tmp_pat
     window = time.perf_counter() - t0
     kills, damaged = 0, []
     deadline = time.time() + 150
-    for it in range(12):
-        if time.time() > deadline:
+    for it in range(24):  # up to 24 tries: a harvest with nothing to do can end before its kill comes
+        if time.time() > deadline or kills >= 12:
             break
         if it % 3 == 2:  # redo the runs: every row must be harvested again
             run_study(st, backend="febio", jobs=2, force=True, archive=it % 2 == 0)
