@@ -98,6 +98,8 @@ def test_row02_damaged_rows_are_found_and_rebuilt_from_their_run_folders(tmp_pat
         f["status"][2] = b"failed"
     with pytest.raises(StoreDamaged, match=f"run {st.run_ids[2]}"):
         open_results(st.folder)  # the changed status: refused at open
+    assert main(["study", "status", str(st.folder)]) == 0
+    assert "warning: " in capsys.readouterr().out  # and said by status
     assert main(["study", "status", str(st.folder), "--verify-store"]) == StoreDamaged.exit_code
     err = capsys.readouterr().err
     assert "2 of 3 harvested rows are damaged" in err and err.count("\n") == 1, err

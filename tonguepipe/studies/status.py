@@ -31,6 +31,8 @@ class StudyStatus:
     folder: str = ""
     #: the shared model's files changed since the runs were made (Study.model_changes)
     model_changed: list[str] = field(default_factory=list)
+    #: why results.h5 could not be read as a whole store ("" if it could, or there is none)
+    store_damaged: str = ""
 
     def text(self, show: int = 20) -> str:
         c = self.counts
@@ -46,6 +48,8 @@ class StudyStatus:
             w = self.wall_times
             lines.append(f"wall time per run: mean {w.mean():.2f} s, median {np.median(w):.2f} s, "
                          f"max {w.max():.2f} s, total {w.sum():.1f} s")
+        if self.store_damaged:
+            lines.append(f"warning: {self.store_damaged}")
         if self.harvested is not None:
             d = self.store_differs
             lines.append(f"results.h5: {self.harvested} runs harvested")
@@ -92,7 +96,7 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
             path = str(done.get("path", "exact"))
             paths[path] = paths.get(path, 0) + 1
             retried += len(done.get("attempts", [])) > 1
-    harvested, differs = None, {}
+    harvested, differs, damaged = None, {}, ""
     store = st.files.store
     if store.exists():
         try:
@@ -101,8 +105,11 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
             with open_results(store) as r:
                 harvested = r.completed
                 rows = {rid: (str(s), str(p)) for rid, s, p in zip(r.run_id, r.status, r.done_stamp, strict=True)}
-        except Exception:  # status must work even when the store is being written
+        except Exception as exc:  # status must work even when the store is being written
+            from tonguepipe.store import StoreDamaged
+
             harvested, rows = None, {}
+            damaged = str(exc) if isinstance(exc, StoreDamaged) else ""
         for rid, stamp in stamps.items():
             row_status, row_stamp = rows.get(rid, ("pending", ""))
             if stamp and stamp != row_stamp:
@@ -112,4 +119,4 @@ def study_status(study: str | os.PathLike | Study) -> StudyStatus:
     from .verification import read_verify
 
     return StudyStatus(st.name, len(seen), counts, failures, np.array(walls, dtype=float), retried, harvested,
-                       paths, read_verify(st), differs, str(st.folder), st.model_changes())
+                       paths, read_verify(st), differs, str(st.folder), st.model_changes(), damaged)
