@@ -1,6 +1,6 @@
 """The results store: one HDF5 file per study (docs/INTERFACES.md §5; layout fixed there).
 
-Layout (``layout`` attribute "tonguepipe results store 4"; netCDF-4 conventions, so h5py, xarray
+Layout (``layout`` attribute "tonguepipe results store 5"; netCDF-4 conventions, so h5py, xarray
 (``engine="h5netcdf"``) and MATLAB's ``h5read`` all see named dimensions; docs/studies.md shows each):
 
 * **One numbering of nodes and elements: the 0-based row.** The ``node`` and ``element`` dimensions hold
@@ -37,6 +37,13 @@ Layout (``layout`` attribute "tonguepipe results store 4"; netCDF-4 conventions,
   the mesh's order (assignment.npz, mesh files) stored beside them.
 * attributes ``layout``, ``study``, ``design``, ``scheme``, ``mesh_hash``, ``versions`` (JSON), ``n_runs``,
   ``options`` (JSON); every dataset has ``long_name`` and, where it has one, ``units``.
+* checksums (issue 26): ``checksum`` (run) of each harvested row's small values (run id, activations,
+  status, message, stamp, path, counters, wall time, diagnostics), ``displacements_checksum`` (run) and
+  ``stresses_checksum`` (run) of its arrays, 16 hex digits of blake2b each ("" while pending), and the
+  attribute ``model_checksum`` over every dataset that is not per run (the mesh, the run ids, ...) and the
+  other attributes. A reader refuses a store whose model or a row's small values do not match
+  (:class:`StoreDamaged`, at open) and a row whose arrays do not (when they are read); harvest verifies every
+  row and rebuilds a damaged one from its run folder; ``study status --verify-store`` verifies them all.
 
 Why it is written this way (docs/design/numerics.md §6): a kill must not damage what is written. Every dataset gets
 its whole space when the store is created (the per-run arrays one chunk per run, allocated early and
@@ -52,6 +59,7 @@ from __future__ import annotations
 
 import contextlib
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -72,6 +80,7 @@ MESSAGE_BYTES = 240
 #: the solution path of a run (done.json "path": exact, fast, family, fast-fallback, exact-fallback, fixed-step)
 PATH_BYTES = 16
 STAMP_BYTES = 16
+DIGEST_BYTES = 16
 COUNTER_NAMES = ("time_steps", "iterations", "rhs_evaluations", "reformations")
 #: Runs read per block when a node subset is asked for: whole chunks are read and indexed in memory,
 #: which docs/design/numerics.md §6 measured faster than h5py's fancy indexing on chunked data when the
@@ -127,10 +136,11 @@ def _busy(path: Path) -> BusyError:
                      "`tonguepipe analyse`, or h5py/MATLAB); close it and retry")
 
 
-def open_h5(path: Path, mode: str):
-    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable)."""
+def open_h5(path: Path, mode: str, *, locking: bool = True):
+    """h5py.File(path, mode) with the two failures told apart: BusyError (locked), StoreDamaged (unreadable).
+    ``locking=False``: without HDF5's file lock (for the one process that holds the file locked itself)."""
     try:
-        return _h5py().File(path, mode)
+        return _h5py().File(path, mode) if locking else _h5py().File(path, mode, locking=False)
     except OSError as exc:
         if _is_lock_error(exc):
             raise _busy(path) from None
@@ -154,6 +164,47 @@ def _writing(path: Path):
             code = int(m.group(1))
             raise OSError(code, os.strerror(code), str(path)) from None
         raise StoreError(f"{path}: cannot write the results store ({type(exc).__name__}: {exc})") from None
+
+
+def _build_in_child(tmp: Path, build) -> None:
+    """Write a new HDF5 file ``tmp`` with ``build(h5file)`` in a forked child process.
+
+    Why: HDF5 that runs out of disk space while it creates a file leaves its objects in a state in which
+    freeing them later crashes the process (a segfault at exit, issue 26). In a child, the crash stays there:
+    the parent gets the child's one-line reason (OSError with its errno, else StoreError) through a pipe.
+    """
+    if not hasattr(os, "fork"):  # no fork (not POSIX): build here
+        with _writing(tmp), _h5py().File(tmp, "w") as f:
+            build(f)
+        return
+    _h5py()
+    r, w = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: build, report, and leave without running any cleanup
+        code = 0
+        try:
+            os.close(r)
+            with _writing(tmp), _h5py().File(tmp, "w") as f:
+                build(f)
+        except BaseException as exc:  # everything is reported to the parent
+            code = 1
+            errno_ = exc.errno if isinstance(exc, OSError) and exc.errno else 0
+            os.write(w, json.dumps({"errno": errno_, "message": f"{type(exc).__name__}: {exc}"[:2000]}).encode())
+        finally:
+            os._exit(code)
+    os.close(w)
+    with os.fdopen(r, "rb") as fh:
+        report = fh.read()
+    _, status = os.waitpid(pid, 0)
+    if os.waitstatus_to_exitcode(status) == 0 and not report:
+        return
+    try:
+        why = json.loads(report.decode()) if report else {}
+    except (UnicodeDecodeError, json.JSONDecodeError):
+        why = {}
+    if why.get("errno"):
+        raise OSError(why["errno"], os.strerror(why["errno"]), str(tmp))
+    raise StoreError(f"{tmp}: cannot write the results store ({why.get('message') or 'the writer crashed'})")
 
 
 def _text(values, nbytes: int) -> np.ndarray:
@@ -194,6 +245,7 @@ class StoreWriter:
         self._status = np.array(_strings(self._f["status"]), dtype=object)
         self._stamps = np.array(_strings(self._f["done_stamp"]), dtype=object)
         self.completed = int(np.count_nonzero(self._status != "pending"))
+        self._fixed: dict | None = None  # run ids and activations, read once for the row checksums
 
     # -- construction
     @classmethod
@@ -230,9 +282,8 @@ class StoreWriter:
         """
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        try:
-            with _writing(tmp), _h5py().File(tmp, "w") as f:
-                _init_layout(
+        def build(f) -> None:
+            _init_layout(
                     f,
                     study=study,
                     design=design,
@@ -254,6 +305,9 @@ class StoreWriter:
                     versions=versions if versions is not None else default_versions(),
                     extra_attrs=extra_attrs or {},
                 )
+
+        try:
+            _build_in_child(tmp, build)
             os.replace(tmp, path)
         finally:
             if tmp.exists():
@@ -388,6 +442,11 @@ class StoreWriter:
         f["message"][index] = _text([message], MESSAGE_BYTES)[0]
         if "solve_path" in f:
             f["solve_path"][index] = _text([path], PATH_BYTES)[0]
+        f["displacements_checksum"][index] = _text([_digest(u)], DIGEST_BYTES)[0]
+        if "stresses" in f:
+            f["stresses_checksum"][index] = _text([_digest(s)], DIGEST_BYTES)[0]
+        f["checksum"][index] = _text([self._digest_of(index, status, stamp, message, counters, wall_time,
+                                                      diagnostics, path)], DIGEST_BYTES)[0]
         if flush:
             f.flush()
         f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
@@ -398,9 +457,31 @@ class StoreWriter:
         if flush:
             f.flush()
 
+    def _digest_of(self, index, status, stamp, message, counters, wall_time, diagnostics, path) -> str:
+        """The row checksum of the values being written, from memory, byte for byte what damaged_rows reads
+        back (a read-back of each small dataset costs ~1 ms a run)."""
+        f = self._f
+        if self._fixed is None:
+            self._fixed = {"run": f["run"][...], "activations": f["activations"][...]}
+        row = {"run": self._fixed["run"][index:index + 1], "activations": self._fixed["activations"][index:index + 1],
+               "status": _text([status], STATUS_BYTES), "done_stamp": _text([stamp], STAMP_BYTES),
+               "message": _text([message], MESSAGE_BYTES),
+               "counters": np.asarray(counters, dtype=np.int32).reshape(1, -1),
+               "wall_time": np.array([float(wall_time)], dtype=np.float64)}
+        for name, _, _ in DIAGNOSTICS:
+            value = _NO_DIAGNOSTICS[name] if diagnostics is None else getattr(diagnostics, name)
+            row[name] = np.array([value], dtype=f[name].dtype)
+        if "solve_path" in f:
+            row["solve_path"] = _text([path], PATH_BYTES)
+        return _row_digest(row, 0)
+
     def flush(self) -> None:
         with _writing(self.path):
             self._f.flush()
+
+    def damaged_rows(self) -> dict[int, str]:
+        """Every harvested row whose values or arrays do not match their checksums: {row: why}."""
+        return damaged_rows(self._f)
 
     def close(self) -> None:
         f, self._f = self._f, None
@@ -418,7 +499,8 @@ class StoreWriter:
 #: The layout written here (root attribute ``layout``); a store with another one is rebuilt by harvest.
 #: 3: the per-run diagnostics and the fixed_node dimension (issue 12). 4: node and element axes are 0-based
 #: rows, FEBio's ids the coordinates febio_id and febio_element_id, index arrays say what they index (issue 27).
-LAYOUT = "tonguepipe results store 4"
+#: 5: per-row checksums and the model checksum (issue 26).
+LAYOUT = "tonguepipe results store 5"
 #: The layouts whose node and element axes held FEBio's 1-based ids.
 FEBIO_ID_LAYOUTS = ("tonguepipe results store 1", "tonguepipe results store 2", "tonguepipe results store 3")
 #: What a row without diagnostics holds (a pending or failed run): NaN, and -1 for an element index.
@@ -527,6 +609,13 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     var("done_stamp", _text([""] * n_runs, STAMP_BYTES), (run,), "fingerprint of the done.json harvested")
     var("solve_path", _text([""] * n_runs, PATH_BYTES), (run,), "solution path that produced the run",
         flag_meanings="exact fast family fast-fallback exact-fallback fixed-step")
+    var("checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's values (blake2b, hex; "
+        "'' while pending)")
+    var("displacements_checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's "
+        "displacements (blake2b of the float32 bytes, hex)")
+    if with_stresses:
+        var("stresses_checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's stresses "
+            "(blake2b of the float32 bytes, hex)")
     var("counters", np.zeros((n_runs, 4), np.int32), (run, counter), "end-of-run solver counters")
     var("wall_time", np.full(n_runs, np.nan), (run,), "solver wall time, all attempts", "s")
     for name, long_name, units in DIAGNOSTICS:
@@ -551,6 +640,88 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         f["component"].make_scale("component")
         _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa", **on_element)
         _attach(f["stresses"], run, element, f["component"])
+    f.attrs["model_checksum"] = _model_digest(f)
+
+
+#: The datasets with one row per run that harvest writes (everything else is fixed when the store is made).
+_PER_RUN = ("activations", "status", "message", "done_stamp", "solve_path", "counters", "wall_time", "displacements",
+            "stresses", "checksum", "displacements_checksum", "stresses_checksum",
+            *(name for name, _, _ in DIAGNOSTICS))
+
+
+def _digest(*parts) -> str:
+    h = hashlib.blake2b(digest_size=8)
+    for p in parts:
+        h.update(np.ascontiguousarray(p).tobytes() if isinstance(p, np.ndarray) else bytes(p))
+    return h.hexdigest()
+
+
+def _row_digest(f, index: int, *, status: str | None = None, stamp: str | None = None) -> str:
+    """The checksum of row ``index``'s small values as stored (status and stamp as given, when they are
+    about to be written)."""
+    parts = [f["run"][index], f["activations"][index],
+             _text([status], STATUS_BYTES)[0] if status is not None else f["status"][index],
+             _text([stamp], STAMP_BYTES)[0] if stamp is not None else f["done_stamp"][index],
+             f["message"][index], f["counters"][index], np.float64(f["wall_time"][index]),
+             *(f[name][index] for name, _, _ in DIAGNOSTICS)]
+    if "solve_path" in f:
+        parts.append(f["solve_path"][index])
+    return _digest(*(np.asarray(p) for p in parts))
+
+
+def _model_digest(f) -> str:
+    """The checksum of everything fixed when the store was made: each dataset not per run, the attributes."""
+    parts = []
+    for name in sorted(k for k in f if k not in _PER_RUN):
+        parts += [name.encode(), f[name][...]]
+    for k in sorted(f.attrs):
+        if k != "model_checksum":
+            parts += [k.encode(), str(_decode_attr(f.attrs[k])).encode()]
+    return _digest(*(p if isinstance(p, bytes) else np.asarray(p) for p in parts))
+
+
+def _check_model_digest(f, path: Path) -> None:
+    if _decode_attr(f.attrs.get("model_checksum", "")) != _model_digest(f):
+        raise StoreDamaged(f"{path}: damaged results store (its mesh, run ids or attributes do not match their "
+                           "checksum); `tonguepipe harvest` rebuilds it from the run folders")
+
+
+def damaged_rows(f, *, arrays: bool = True) -> dict[int, str]:
+    """{row: why} for every harvested row (status not pending) whose small values, or (``arrays``) its
+    displacements and stresses, do not match their checksums; and every row whose status is not one."""
+    status = _strings(f["status"])
+    sums = _strings(f["checksum"])
+    # the small per-run datasets read whole, once (a row-by-row read costs ~1 s per thousand runs)
+    cols = {k: f[k][...] for k in ("run", "activations", "status", "done_stamp", "message", "counters", "wall_time",
+                                   "solve_path", *(name for name, _, _ in DIAGNOSTICS)) if k in f}
+    out: dict[int, str] = {}
+    for i, st in enumerate(status):
+        if st == "pending":
+            continue
+        if st not in STATUSES:
+            out[i] = f"status {st!r} is not one"
+        elif sums[i] != _row_digest(cols, i):
+            out[i] = "its values do not match their checksum"
+    if arrays:
+        for name in ("displacements", "stresses"):
+            if name in f:
+                _array_damage(f, name, status, out)
+    return dict(sorted(out.items()))
+
+
+def _array_damage(f, name: str, status: np.ndarray, out: dict[int, str]) -> None:
+    """Add to ``out`` the harvested rows of the per-run dataset ``name`` that fail their checksums (read in
+    blocks of whole rows, as Results reads them)."""
+    ds, want = f[name], _strings(f[f"{name}_checksum"])
+    block = max(1, _READ_BLOCK_BYTES // max(int(np.prod(ds.shape[1:])) * 4, 1))
+    for lo in range(0, ds.shape[0], block):
+        rows = [i for i in range(lo, min(lo + block, ds.shape[0])) if status[i] in STATUSES[:2] and i not in out]
+        if not rows:
+            continue
+        data = ds[rows[0]:rows[-1] + 1]
+        for i in rows:
+            if want[i] != _digest(np.asarray(data[i - rows[0]], np.float32)):
+                out[i] = f"its {name} do not match their checksum"
 
 
 def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
@@ -568,10 +739,10 @@ def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
 
 
 _REQUIRED = ("run", "control", "node", "xyz", "element", "counter", "surface_node", "fixed_node", "febio_id",
-             "febio_element_id", "activations",
+             "febio_element_id", "activations", "checksum", "displacements_checksum",
              "status", "message", "done_stamp", "counters", "wall_time", "displacements", "points", "tets",
              "element_label", "fibres", "element_order", *(name for name, _, _ in DIAGNOSTICS))
-_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs")
+_REQUIRED_ATTRS = ("layout", "study", "design", "scheme", "mesh_hash", "versions", "n_runs", "model_checksum")
 
 
 def _check_layout(f, path: Path) -> None:
@@ -586,6 +757,7 @@ def _check_layout(f, path: Path) -> None:
     if missing:
         raise StoreDamaged(f"{path}: not a whole tonguepipe results store (missing {', '.join(missing)}); "
                            "`tonguepipe harvest` rebuilds it from the run folders")
+    _check_model_digest(f, path)
 
 
 def write_results(
@@ -683,11 +855,12 @@ class Results:
     A design may repeat a pattern: its rows then share a run id (and a run folder).
     """
 
-    def __init__(self, path: str | os.PathLike):
+    def __init__(self, path: str | os.PathLike, *, check_rows: bool = True, locking: bool = True):
         self.path = Path(path)
+        self._check_rows = check_rows  # False: open a store with damaged rows to list them (damaged_rows)
         if not self.path.is_file():
             raise StoreError(f"{self.path}: no results store here (run `tonguepipe harvest` first)")
-        self._f = open_h5(self.path, "r")
+        self._f = open_h5(self.path, "r", locking=locking)
         try:
             _check_layout(self._f, self.path)
             self._load_small()
@@ -724,6 +897,11 @@ class Results:
         self.surface_nodes = f["surface_node"][...]
         self.fixed_nodes = f["fixed_node"][...]
         self.diagnostics = {name: f[name][...] for name, _, _ in DIAGNOSTICS}
+        bad = damaged_rows(f, arrays=False) if self._check_rows else {}
+        if bad:
+            raise StoreDamaged(_damage_text(self.path, bad, self.run_id))
+        self._sums = {name: _strings(f[f"{name}_checksum"]) for name in ("displacements", "stresses")
+                      if f"{name}_checksum" in f}
         self.element_label = _strings(f["element_label"])
         self.fibres = f["fibres"][...]
         self.element_order = f["element_order"][...]
@@ -801,8 +979,21 @@ class Results:
             else:
                 data = ds[np.unique(part)]
                 data = data[np.searchsorted(np.unique(part), part)]
+            self._verify(name, part, data)
             out[order[start : start + block]] = data[:, sel, :]
         return out
+
+    def _verify(self, name: str, rows: np.ndarray, data: np.ndarray) -> None:
+        """StoreDamaged if a harvested row read (whole, before any subset) does not match its checksum."""
+        for k, i in enumerate(rows.tolist()):
+            if self.status[i] != "pending" and self._sums[name][i] != _digest(np.asarray(data[k], np.float32)):
+                raise StoreDamaged(_damage_text(self.path, {i: f"its {name} do not match their checksum"},
+                                                self.run_id))
+
+    def damaged_rows(self) -> dict[int, str]:
+        """{row: why} for every harvested row of the store whose values or arrays do not match their checksums
+        (reads every row: `study status --verify-store`)."""
+        return damaged_rows(self._f)
 
     def close(self) -> None:
         if getattr(self, "_f", None):
@@ -819,6 +1010,13 @@ class Results:
         n_ok = int(self.ok.sum())
         return (f"Results({self.study!r}, design={self.design!r}, runs={self.n_runs}, ok={n_ok}, "
                 f"nodes={self.n_nodes}, controls={self.controls})")
+
+
+def _damage_text(path: Path, bad: dict[int, str], run_ids: Sequence[str]) -> str:
+    first = min(bad)
+    more = f" and {len(bad) - 1} more row(s)" if len(bad) > 1 else ""
+    return (f"{path}: damaged results store: run {run_ids[first]} (row {first}): {bad[first]}{more}; "
+            "`tonguepipe harvest` rebuilds damaged rows from their run folders")
 
 
 def _decode_attr(value: Any) -> Any:

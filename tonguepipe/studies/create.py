@@ -21,10 +21,11 @@ from tonguepipe import locks
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelFiles
-from tonguepipe.layout.study import RunDir, StudyDir, check_study_name
+from tonguepipe.layout.study import MODEL_DIR as MODEL_DIR_NAME
+from tonguepipe.layout.study import RunDir, StudyDir, check_study_name, run_id_of
 
 from .designs import Design, make_design
-from .study import design_csv_text
+from .study import design_csv_text, model_files_hashes
 
 #: Designs larger than this need --force (D2's 2,186 runs pass; a 3^14 factorial does not).
 MAX_RUNS = 3000
@@ -173,10 +174,7 @@ def _write_decks(writer: DeckWriter, model_dir: Path, levels: dict, out: RunDir,
 
 
 def _run_id(tmp: RunDir, model_hash: str) -> str:
-    h = hashlib.sha256(model_hash.encode())
-    for p in tmp.decks:
-        h.update(p.read_bytes())
-    return h.hexdigest()[:16]
+    return run_id_of(tmp.decks, model_hash)
 
 
 def create_study(
@@ -247,6 +245,7 @@ def create_study(
         try:
             _claim(files)
             with locks.hold(files.lock, f"study {name}"):
+                _remove_leftovers(files)
                 _check_clash(files, inputs_hash, force)
                 files.runs.mkdir(parents=True, exist_ok=True)
                 _install_model(model, files.model, model_hash)
@@ -275,13 +274,18 @@ def _write_study(files: StudyDir, name: str, des: Design, model: ModelDir, contr
         "model": files.model.folder.name,
         "mesh_hash": model.mesh_hash,
         "model_hash": model_hash,
+        # what `study run` and `harvest` check before they trust a run (issue 26): the shared model's files
+        # and the design as written here
+        "model_files": model_files_hashes(files.model),
         "inputs_hash": inputs_hash,
         "n_runs": des.n_runs,
         "options": options,
         "strategy": strategy,
         "created": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
     }
-    _durable(files.design_csv, design_csv_text(run_ids, des))
+    text = design_csv_text(run_ids, des)
+    _durable(files.design_csv, text)
+    meta["design_sha256"] = hashlib.sha256(text.encode()).hexdigest()
     # study.json last: a study without it is not a study, so a killed create leaves nothing to trust.
     _durable(files.study_json, json.dumps(meta, indent=1))
 
@@ -324,6 +328,32 @@ def _check_clash(files: StudyDir, inputs_hash: str, force: bool) -> None:
         files.store.unlink()  # its rows belong to the old design
 
 
+def _remove_leftovers(files: StudyDir) -> None:
+    """What a killed `study create` left (issue 26): deck staging folders, a half-copied model, temporary files
+    of atomic writes in the study folder, and model staging folders beside it whose creator is dead. Called
+    holding the study's lock (so no other create, run or harvest of the study is live)."""
+    for d in [*files.runs.glob(".staging-*"), *files.folder.glob(f".{MODEL_DIR_NAME}.*.tmp")]:
+        shutil.rmtree(d, ignore_errors=True)
+    keep = {files.lock.name, files.marker.name}
+    for p in files.folder.iterdir():
+        if p.name.startswith(".") and p.name not in keep and p.is_file() and not p.is_symlink():
+            p.unlink()
+    for d in files.folder.parent.glob(f".{files.name}.model.*"):
+        pid = d.name.rsplit(".", 1)[-1]
+        if pid.isdigit() and not _alive(int(pid)):
+            shutil.rmtree(d, ignore_errors=True)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
 def _install_model(src: ModelDir, dst: ModelFiles, model_hash: str) -> None:
     if dst.is_complete() and ModelDir.read(dst.folder).model_hash() == model_hash:
         return
@@ -350,6 +380,8 @@ def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bo
                      stresses=stresses)
         rid = _run_id(RunDir(tmp), model_hash)
         target = files.run(rid).folder
+        if target.is_symlink() or target.is_file():
+            target.unlink()  # a file or a link where the run folder belongs: the run is written anew
         if target.exists():
             shutil.rmtree(tmp)
             reused += 1
@@ -359,3 +391,46 @@ def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bo
         if (i + 1) % 500 == 0:
             say(f"{i + 1}/{des.n_runs} decks")
     return ids, reused
+
+
+def adopt_new_model(st, say: Callable[[str], None] | None = None) -> int:
+    """Redo a study on its changed shared model (`study run --new-model`): each run gets the id its decks
+    have on the new model, its old verdict and answer are removed (history.jsonl is kept), design.csv and
+    study.json are rewritten and results.h5 (the old model's answers) is removed. Returns the number of runs
+    whose id changed. Call it holding the study's lock."""
+    from .study import Study, load_study, model_files_hashes
+
+    assert isinstance(st, Study)
+    files = st.files
+    model = ModelDir.read(files.model.folder)
+    model_hash = model.model_hash()
+    mapping: dict[str, str] = {}
+    for rid in dict.fromkeys(st.run_ids):
+        run = st.run(rid)
+        new = run_id_of(run.decks, model_hash)
+        mapping[rid] = new
+        with locks.hold(run.lock, f"run {rid}"):
+            for p in (run.done, run.final, *run.logs(), *(Path(str(q) + ".gz") for q in (run.log, run.fallback_deck.parent / "run.log"))):
+                p.unlink(missing_ok=True)
+        if new != rid:
+            target = files.run(new).folder
+            if target.exists():
+                shutil.rmtree(target)
+            os.replace(run.folder, target)
+    meta = json.loads(files.study_json.read_text())
+    csv_text = files.design_csv.read_text()
+    for old, new in mapping.items():
+        csv_text = csv_text.replace(old, new)
+    inputs = {"design": st.design, "controls": st.controls, "model_hash": model_hash,
+              "levels": st.activations.round(12).tolist(), "shift_mm": list(st.shift_mm), "options": st.options}
+    files.store.unlink(missing_ok=True)
+    meta.update(model_hash=model_hash, mesh_hash=model.mesh_hash, model_files=model_files_hashes(files.model),
+                inputs_hash=hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16],
+                design_sha256=hashlib.sha256(csv_text.encode()).hexdigest())
+    _durable(files.design_csv, csv_text)
+    _durable(files.study_json, json.dumps(meta, indent=1))
+    changed = sum(old != new for old, new in mapping.items())
+    if say is not None:
+        say(f"study {st.name}: {len(mapping)} runs to redo on the new model ({changed} new run ids)")
+    load_study(files.folder)  # it reads back
+    return changed
