@@ -1,0 +1,74 @@
+"""The reproduction archive kept in the repository (reproduction/) and the numbers the docs quote from it.
+
+The archive is the file behind the §4.8 numbers of README.md and docs/validation.md: these tests fail when a
+table or a quoted number drifts from it, or when the archive is not what its own writer would make of its
+meshval.json."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from tonguepipe.validation import meshval as mv
+
+ROOT = Path(__file__).resolve().parents[1]
+ARCHIVE = ROOT / "reproduction"
+
+pytestmark = pytest.mark.skipif(not (ARCHIVE / mv.RESULT_FILE).is_file(), reason="no reproduction archive")
+
+
+def _result() -> dict:
+    return mv.read_result(ARCHIVE)
+
+
+def test_the_archived_tables_are_what_the_archived_result_gives():
+    # meshval.md is format_markdown of meshval.json: the table was not edited by hand
+    assert (ARCHIVE / "meshval.md").read_text() == mv.format_markdown(_result())
+    assert (ARCHIVE / "meshval.csv").read_text() == mv.format_csv(_result())
+
+
+def test_docs_validation_holds_the_archived_table_verbatim():
+    doc = (ROOT / "docs" / "validation.md").read_text()
+    start = doc.index("<!-- the archive's meshval.md")
+    end = doc.index("<!-- end of the archive's meshval.md -->")
+    block = doc[doc.index("\n", start) + 1:end]
+    assert block == (ARCHIVE / "meshval.md").read_text()
+
+
+def _row(result: dict, nodes: int) -> dict:
+    return next(r for r in result["rows"] if r.get("nodes") == nodes)
+
+
+def test_the_numbers_quoted_in_readme_and_docs_are_the_archives():
+    result = _result()
+    finest = result["finest"]["nodes"]
+    r46, rfine = _row(result, 45902), _row(result, finest)
+    quoted = {
+        "finest nodes": f"{finest:,}",
+        "46k uy full": f"{-r46['full']['tip_u'][1]:.3f} mm back",
+        "finest uy full": f"{-rfine['full']['tip_u'][1]:.3f} mm",
+    }
+    readme = " ".join((ROOT / "README.md").read_text().split())          # prose wraps anywhere
+    doc = " ".join((ROOT / "docs" / "validation.md").read_text().split())
+    for what, text in quoted.items():
+        assert text in readme, what
+        assert text in doc, what
+    # what the prose concludes: the 46k mesh is outside the tolerance of the finest, by the quoted margin
+    gap = abs(r46["full"]["tip_u"][1] - rfine["full"]["tip_u"][1])
+    assert not r46["full"]["within_tolerance"] and f"({gap:.3f} mm, tolerance 0.029 mm)" in doc
+    assert result["selected"]["nodes"] == finest       # no coarser mesh qualifies (yet)
+
+
+def test_provenance_records_each_archived_mesh_with_time_and_memory():
+    prov = json.loads((ARCHIVE / "provenance.json").read_text())
+    meshes = {m["folder"]: m for m in prov["meshval"]["meshes"]}
+    assert set(meshes) == {r["folder"] for r in _result()["rows"]}
+    for m in meshes.values():
+        if m["status"] == "ok":
+            assert m["solver_wall_s"] > 0 and m["peak_rss_mb"] > 0
+    assert prov["machine"]["cores"] and prov["git_commit"] and prov["date"]
+    for png in ("meshval-tip-displacement.png", "meshval-sl-volume.png", "meshval-tip-stress.png",
+                "meshval-box-volume.png"):
+        assert (ARCHIVE / "figures" / png).stat().st_size > 1000
