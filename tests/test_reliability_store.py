@@ -535,3 +535,16 @@ def test_corruption_sweep_one_bit_in_each_file_kind_is_never_an_ok_answer(finish
 @pytest.mark.slow
 def test_corruption_sweep_many_bits_in_each_file_kind_is_never_an_ok_answer(finished_study, tmp_path, capsys):
     _sweep(finished_study, tmp_path, capsys, flips_per_kind=6, seed=2612)
+
+
+# ------------------------------------------------------------------ row 21: a deleted run folder is named as such
+
+
+def test_row21_a_deleted_run_folder_is_reported_as_missing_not_as_a_missing_lock(tmp_path, monkeypatch, capsys):
+    st, exe = _solved(tmp_path, monkeypatch)
+    gone = st.run_dir(st.run_ids[1])
+    shutil.rmtree(gone)
+    assert main(["study", "run", str(st.folder), "--backend", "febio", "-q", "--json"]) == 3
+    out = json.loads(capsys.readouterr().out)
+    reason = out["failures"][st.run_ids[1]]
+    assert ".lock" not in reason and "study create" in reason, reason
