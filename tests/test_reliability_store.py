@@ -548,3 +548,18 @@ def test_row21_a_deleted_run_folder_is_reported_as_missing_not_as_a_missing_lock
     out = json.loads(capsys.readouterr().out)
     reason = out["failures"][st.run_ids[1]]
     assert ".lock" not in reason and "study create" in reason, reason
+
+
+def test_row10_verification_does_not_follow_a_linked_run_folder(tmp_path, monkeypatch):
+    from tonguepipe.dispatch import verify
+
+    st, exe = _solved(tmp_path, monkeypatch)
+    rid = st.run_ids[0]
+    outside = tmp_path / "outside"
+    shutil.move(st.run_dir(rid), outside)
+    st.run_dir(rid).symlink_to(outside, target_is_directory=True)
+    called = []
+    monkeypatch.setattr(verify, "verify_run", lambda d, threads=1: called.append(d) or {})
+    (rec,) = verify._solve_all(st, [rid], jobs=1, threads=1, timeout=None)
+    assert called == [] and rec["max_rel_du"] is None and "symbolic link" in rec["reason"]
+    assert not verify.run_passes(rec)

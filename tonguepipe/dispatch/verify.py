@@ -21,7 +21,9 @@ passes when every verified run does; `study status` and the report show the resu
 from __future__ import annotations
 
 import json
+import os
 import time
+from pathlib import Path
 
 import numpy as np
 
@@ -107,14 +109,23 @@ def run_passes(r: dict) -> bool:
 
 
 def _solve_all(st: Study, run_ids: list[str], *, jobs: int, threads: int, timeout: float | None) -> list[dict]:
-    dirs = [str(st.run(r).folder.resolve()) for r in run_ids]
+    # absolute paths for the workers, but never through a link: a run folder that became a symbolic link
+    # since it was solved is a failed verification, not a folder outside the study solved and compared
+    folders = {r: st.run(r).folder for r in run_ids}
+    linked = {r: {"run_id": r, "max_rel_du": None, "reason": "the run folder is a symbolic link (refused: nothing "
+                  "is followed out of a study)"} for r, f in folders.items() if f.is_symlink()}
+    dirs = [str(Path(os.path.abspath(f))) for r, f in folders.items() if r not in linked]
     if not dirs:
-        return []
-    if jobs <= 1 or len(dirs) == 1:
-        return [verify_run(d, threads) for d in dirs]
-    from joblib import Parallel, delayed
+        solved = []
+    elif jobs <= 1 or len(dirs) == 1:
+        solved = [verify_run(d, threads) for d in dirs]
+    else:
+        from joblib import Parallel, delayed
 
-    return list(Parallel(n_jobs=min(jobs, len(dirs)), backend="loky")(delayed(verify_run)(d, threads) for d in dirs))
+        solved = list(Parallel(n_jobs=min(jobs, len(dirs)), backend="loky")(delayed(verify_run)(d, threads)
+                                                                             for d in dirs))
+    by_id = {rec["run_id"]: rec for rec in solved} | linked
+    return [by_id[r] for r in run_ids]
 
 
 def verify_run(run_dir: str, threads: int = 1) -> dict:
