@@ -40,6 +40,20 @@ def test_tip_box_uses_reference_centroids_and_drops_clamped_elements():
     np.testing.assert_array_equal(criteria.tip_box(pts, tets, fixed=np.array([3])), [False, False, False])
 
 
+def test_displacement_at_a_material_point_interpolates_linear_fields_exactly_and_clips_outside():
+    m = box_mesh(n=(3, 4, 3))
+    P, T = np.asarray(m.points, float), np.asarray(m.tets)
+    u = P @ np.array([[0.1, 0.0, 0.3], [0.0, -0.2, 0.0], [0.05, 0.0, 0.1]]) + np.array([1.0, 2.0, 3.0])
+    x = P.mean(axis=0) + 0.123
+    got, off = criteria.displacement_at(P, T, u, x)
+    assert off == 0.0 or off < 1e-12
+    np.testing.assert_allclose(got, x @ np.array([[0.1, 0.0, 0.3], [0.0, -0.2, 0.0], [0.05, 0.0, 0.1]])
+                               + np.array([1.0, 2.0, 3.0]), rtol=1e-12, atol=1e-12)
+    outside = P.max(axis=0) + np.array([0.0, 5.0, 0.0])
+    got, off = criteria.displacement_at(P, T, u, outside)
+    assert off > 4.0 and np.all(got >= u.min(axis=0) - 1e-12) and np.all(got <= u.max(axis=0) + 1e-12)
+
+
 def test_selection_is_the_coarsest_mesh_from_which_all_finer_are_within_tolerance():
     nodes = np.array([1000, 15000, 46000, 106000, 180000])
     full = np.array([False, True, True, False, True])  # 106k fails: only 180k qualifies from there on
@@ -101,6 +115,10 @@ def test_validate_mesh_runs_a_tiny_series_end_to_end_and_resumes(tiny_series, ca
         assert result["muscles"][m]["needs_nodes"] in [r["nodes"] for r in rows]
     assert all(r["solver_wall_s"] > 0 and r["peak_rss_mb"] > 50 for r in rows)
     assert "IL needs:" in (root / "out" / "meshval.md").read_text()
+    # the displacement at a fixed material point beside each mesh's own front-most node (a diagnostic)
+    assert all(len(r["full"]["reference_u"]) == 3 for r in rows)
+    assert result["reference_point"]["point_mm"] == list(criteria.TIP_REFERENCE_MM)
+    assert fine["full"]["reference_within_tolerance"]
     for name in ("meshval.md", "meshval.csv", "meshval-sl-volume.png", "meshval-tip-displacement.png",
                  "meshval-tip-stress.png", "meshval-box-volume.png"):
         assert (root / "out" / name).stat().st_size > 0, name

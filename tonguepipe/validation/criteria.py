@@ -17,7 +17,8 @@ import numpy as np
 
 from tonguepipe.deformation import Diagnostics, diagnose, elements_touching, jacobians, tet_volumes, von_mises
 
-__all__ = ["TIP_BOX", "TOLERANCES", "Diagnostics", "diagnose", "elements_touching", "front_node", "jacobians",
+__all__ = ["TIP_BOX", "TIP_REFERENCE_MM", "TOLERANCES", "Diagnostics", "diagnose", "displacement_at",
+           "elements_touching", "front_node", "jacobians",
            "region_stress", "select_mesh", "tet_volumes", "tip_box", "von_mises", "within_tolerance"]
 
 #: §4.8's stress region (mm, mesh frame): y > Y, z > Z, X0 <= x <= X1.
@@ -25,6 +26,38 @@ TIP_BOX = {"y_min": 100.98, "z_min": 28.38, "x_min": 54.45, "x_max": 59.4}
 #: §4.8: from the selected mesh on, the front-most node's displacement lies within these of the finest
 #: mesh's (mm): (x, y, z) at full (0.35 MPa) and at half (0.175 MPa) activation of SL.
 TOLERANCES = {"full": (0.029, 0.029, 0.79), "half": (0.18, 0.18, 0.95)}
+
+
+#: A material point for the tip that is the same on every mesh: the front-most node of the dissertation's
+#: selected 46,490-node mesh (Table 4.4), in the mesh frame. The front-most node itself is another point of
+#: the tip on each mesh (its position moves by up to 2 mm over the series), so its displacement mixes the
+#: mesh's convergence with where the node sits; the displacement interpolated at this fixed point does not.
+TIP_REFERENCE_MM = (56.867, 102.582, 28.6478)
+
+
+def displacement_at(points: np.ndarray, tets: np.ndarray, u: np.ndarray, x) -> tuple[np.ndarray, float]:
+    """(u (3,), distance mm): the linear (tet4) interpolation of the nodal field u (n_nodes, 3) at the
+    reference point x, in the element that contains it; for a point just outside the mesh (its surface is
+    another polygon on every mesh) the nearest element's barycentric weights clipped to it. ``distance``
+    is how far x lies outside that element's clipped point (0 inside)."""
+    from scipy.spatial import cKDTree
+
+    x = np.asarray(x, dtype=float)
+    centroids = points[tets].mean(axis=1)
+    k = min(64, len(tets))
+    _, near = cKDTree(centroids).query(x, k=k)
+    best, best_min, best_w = None, -np.inf, None
+    for e in np.atleast_1d(near):
+        v = points[tets[e]]
+        T = (v[1:] - v[0]).T
+        lam = np.linalg.solve(T, x - v[0])
+        w = np.array([1.0 - lam.sum(), *lam])
+        if w.min() > best_min:
+            best, best_min, best_w = e, w.min(), w
+    w = np.clip(best_w, 0.0, None)
+    w /= w.sum()
+    v = points[tets[best]]
+    return w @ u[tets[best]], float(np.linalg.norm(w @ v - x))
 
 
 def front_node(points: np.ndarray) -> int:

@@ -191,6 +191,9 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
             u = r.displacements(runs=[k])[0].astype(np.float64)
             s = r.stresses(runs=[k])[0].astype(np.float64) if r.has_stresses else None
             entry = {"status": "ok", "tip_u": [float(v) for v in u[tip]]}
+            u_ref, off = criteria.displacement_at(points, tets, u, criteria.TIP_REFERENCE_MM)
+            entry["reference_u"] = [float(v) for v in u_ref]
+            row["reference_outside_mm"] = off
             if s is not None:
                 entry.update({f"box_{k2}": v for k2, v in criteria.region_stress(points, tets, s, box).items()})
             entry["diagnostics"] = {name: r.diagnostics[name][k].item() for name, _, _ in DIAGNOSTICS}
@@ -329,6 +332,7 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
             r[level]["within_tolerance"] = bool(f)
             r[level]["tip_u_minus_finest"] = [float(v) for v in d]
     result["muscles"] = _muscle_densities(done, nodes, finest)
+    result["reference_point"] = _reference_point(done, nodes, finest)
     chosen = done[criteria.select_mesh(nodes, ok_by_level)]
     for r in rows:
         r["selected"] = r is chosen
@@ -336,6 +340,27 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
                           "elements": chosen["elements"]}
     result["finest"] = {"folder": finest["folder"], "nodes": finest["nodes"]}
     return result
+
+
+def _reference_point(done: list[dict], nodes: np.ndarray, finest: dict) -> dict:
+    """§4.8's tolerances applied to the displacement at the fixed material point
+    (:data:`criteria.TIP_REFERENCE_MM`) instead of at each mesh's own front-most node: which meshes are within
+    them of the finest and the coarsest from which on all are (a diagnostic beside the selection, which
+    stays §4.8's rule). Meshes measured before the point was added are left out."""
+    have = [i for i, r in enumerate(done) if all("reference_u" in r.get(lv, {}) for lv in LEVELS)]
+    if len(have) < 2 or not all("reference_u" in finest.get(lv, {}) for lv in LEVELS):
+        return {"point_mm": list(criteria.TIP_REFERENCE_MM), "coarsest_within": None, "meshes": len(have)}
+    ok_by_level = {}
+    for level in LEVELS:
+        u = np.array([done[i][level]["reference_u"] for i in have])
+        flags = criteria.within_tolerance(u, np.array(finest[level]["reference_u"]), criteria.TOLERANCES[level])
+        ok_by_level[level] = flags
+        for i, f, d in zip(have, flags, u - np.array(finest[level]["reference_u"]), strict=True):
+            done[i][level]["reference_within_tolerance"] = bool(f)
+            done[i][level]["reference_u_minus_finest"] = [float(v) for v in d]
+    pick = criteria.select_mesh(nodes[have], ok_by_level)
+    return {"point_mm": list(criteria.TIP_REFERENCE_MM), "coarsest_within": int(nodes[have][pick]),
+            "meshes": len(have)}
 
 
 def _muscle_densities(done: list[dict], nodes: np.ndarray, finest: dict) -> dict:
@@ -417,8 +442,34 @@ def format_markdown(result: dict) -> str:
         "Selected (the coarsest mesh from which on every finer mesh is within both): "
         + (f"{sel['nodes']} nodes ({sel['folder']})" if sel else "none yet (fewer than two meshes finished)"),
     ]
-    lines += ["", *format_muscles_markdown(result)]
+    lines += ["", *format_muscles_markdown(result), "", *format_reference_markdown(result)]
     return "\n".join(lines) + "\n"
+
+
+def format_reference_markdown(result: dict) -> list[str]:
+    """The third table: SL's displacement at the fixed material point of the tip on every mesh, against the
+    finest mesh's at §4.8's tolerances (a diagnostic: the selection above uses each mesh's front-most node)."""
+    ref = result.get("reference_point") or {}
+    point = ref.get("point_mm", list(criteria.TIP_REFERENCE_MM))
+    head = ["nodes", "outside mm", "full ux", "full uy", "full uz", "half ux", "half uy", "half uz", "within tol"]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in result["rows"]:
+        if "nodes" not in r or "reference_u" not in r.get("full", {}):
+            continue
+        cells = [f"{r['nodes']}", f"{r.get('reference_outside_mm', 0.0):.3f}"]
+        for lv in LEVELS:
+            cells += [f"{v:+.3f}" for v in r[lv]["reference_u"]] if "reference_u" in r.get(lv, {}) else ["", "", ""]
+        flags = [r.get(lv, {}).get("reference_within_tolerance") for lv in LEVELS]
+        cells.append("/".join("" if t is None else ("yes" if t else "no") for t in flags))
+        lines.append("| " + " | ".join(cells) + " |")
+    coarsest = ref.get("coarsest_within")
+    lines += ["", f"SL's displacement at the fixed material point ({point[0]:g}, {point[1]:g}, {point[2]:g}) mm (the "
+              "front-most node of the dissertation's selected mesh, Table 4.4), interpolated in the element holding "
+              "it ('outside': how far it lies outside a mesh whose surface misses it); 'within tol' is full/half "
+              "against the finest mesh. A diagnostic beside §4.8's rule, not the selection.",
+              "Coarsest mesh from which on every finer one is within both at this point: "
+              + (f"{coarsest} nodes" if coarsest else "not known yet")]
+    return lines
 
 
 def format_muscles_markdown(result: dict) -> list[str]:
