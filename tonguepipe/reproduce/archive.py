@@ -61,8 +61,9 @@ def _git_commit() -> str:
     here = Path(__file__).resolve().parent
     try:
         out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=here,
-                               capture_output=True, text=True, timeout=10)
+        # changes to the code that makes the answers (not to the archive, docs or notes beside it)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ":/tonguepipe",
+                                ":/templates"], cwd=here, capture_output=True, text=True, timeout=10)
     except (OSError, subprocess.SubprocessError):
         return "unknown (no git)"
     if out.returncode != 0:
