@@ -59,6 +59,14 @@ def test_the_numbers_quoted_in_readme_and_docs_are_the_archives():
     gap = abs(r46["full"]["tip_u"][1] - rfine["full"]["tip_u"][1])
     assert not r46["full"]["within_tolerance"] and f"({gap:.3f} mm, tolerance 0.029 mm)" in doc
     assert result["selected"]["nodes"] == finest       # no coarser mesh qualifies (yet)
+    # at the fixed material point: the gap quoted, and the one-way trend over the series the prose states
+    ref_gap = abs(r46["full"]["reference_u"][1] - rfine["full"]["reference_u"][1])
+    assert f"{ref_gap:.3f} mm" in readme and f"({ref_gap:.3f} mm, 9× the tolerance)" in doc
+    assert round(ref_gap / 0.029) == 9
+    uy = [-r["full"]["reference_u"][1] for r in sorted(result["rows"], key=lambda r: r["nodes"])]
+    assert all(a > b for a, b in zip(uy, uy[1:], strict=False))
+    assert ", ".join(f"{v:.3f}" for v in uy) + " mm from 1k to 101k" in doc
+    assert f"{uy[0]:.3f} mm at 1k to {uy[-1]:.3f} mm at 101k" in readme
 
 
 def test_provenance_records_each_archived_mesh_with_time_and_memory():
