@@ -3,6 +3,8 @@ README.md and docs/ quote from it (tests/_demo_numbers.py) against this fresh de
 
 from __future__ import annotations
 
+import re
+
 import pytest
 from _demo_numbers import QUOTES, Demo
 
@@ -18,7 +20,9 @@ def test_demo_runs_the_chain_and_resumes(tmp_path, capsys):
     text = capsys.readouterr().out
     assert "127 runs" in text and "tongue-tip displacement" in text and "report:" in text
     html = (out / "d1" / "analysis" / "report.html").read_text()
-    assert "One muscle at a time" in html and "Neural networks" in html and "http" not in html
+    assert "One muscle at a time" in html and "Neural networks" in html
+    # self-contained: nothing fetched from elsewhere (a bare "http" can occur inside the base64 of a picture)
+    assert re.search(r"""(?:src|href)\s*=\s*["']?\s*(?:https?:)?//""", html) is None
     assert len(list((out / "d1" / "runs").glob("*/run.xplt"))) >= 120          # FEBio Studio
     assert len(list((out / "d1" / "export" / "vtu").glob("*.vtu"))) == 7      # ParaView: the singles
     with open_results(out / "d1") as r:
