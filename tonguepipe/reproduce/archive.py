@@ -71,6 +71,11 @@ def _git_commit() -> str:
     return out.stdout.strip() + (" (with uncommitted changes)" if dirty.stdout.strip() else "")
 
 
+def _command() -> str:
+    """The command as typed: the program by its name, not by this machine's path to it."""
+    return " ".join([Path(sys.argv[0]).name, *sys.argv[1:]]) if sys.argv else ""
+
+
 def machine() -> dict:
     mem = None
     try:
@@ -185,7 +190,7 @@ class Archive:
             ver = version("tonguepipe")
         except PackageNotFoundError:
             ver = "unknown"
-        prov.update({"git_commit": _git_commit(), "tonguepipe": ver, "command": " ".join(sys.argv),
+        prov.update({"git_commit": _git_commit(), "tonguepipe": ver, "command": _command(),
                      "date": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ"), "machine": machine()})
         self.folder.mkdir(parents=True, exist_ok=True)
         atomic_write_text(self.folder / PROVENANCE, json.dumps(prov, indent=1, default=str) + "\n")

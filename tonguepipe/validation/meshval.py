@@ -324,13 +324,8 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
     finest = done[int(np.argmax(nodes))]
     ok_by_level = {}
     for level in LEVELS:
-        u = np.array([r[level]["tip_u"] for r in done])
-        ref = np.array(finest[level]["tip_u"])
-        flags = criteria.within_tolerance(u, ref, criteria.TOLERANCES[level])
-        ok_by_level[level] = flags
-        for r, f, d in zip(done, flags, u - ref, strict=True):
-            r[level]["within_tolerance"] = bool(f)
-            r[level]["tip_u_minus_finest"] = [float(v) for v in d]
+        ok_by_level[level] = _against_finest(done, range(len(done)), level, finest, "tip_u", "",
+                                             criteria.TOLERANCES[level])
     result["muscles"] = _muscle_densities(done, nodes, finest)
     result["reference_point"] = _reference_point(done, nodes, finest)
     chosen = done[criteria.select_mesh(nodes, ok_by_level)]
@@ -340,6 +335,19 @@ def summarise(rows: list[dict], box: dict | None = None) -> dict:
                           "elements": chosen["elements"]}
     result["finest"] = {"folder": finest["folder"], "nodes": finest["nodes"]}
     return result
+
+
+def _against_finest(done: list[dict], idx, level: str, finest: dict, field: str, prefix: str, tolerance):
+    """Flags (len(idx),): is ``done[i][level][field]`` within ``tolerance`` of the finest mesh's? Each entry
+    gets ``<prefix>within_tolerance`` and ``<field>_minus_finest``."""
+    idx = list(idx)
+    u = np.array([done[i][level][field] for i in idx])
+    ref = np.array(finest[level][field])
+    flags = criteria.within_tolerance(u, ref, tolerance)
+    for i, f, d in zip(idx, flags, u - ref, strict=True):
+        done[i][level][f"{prefix}within_tolerance"] = bool(f)
+        done[i][level][f"{field}_minus_finest"] = [float(v) for v in d]
+    return flags
 
 
 def _reference_point(done: list[dict], nodes: np.ndarray, finest: dict) -> dict:
@@ -352,12 +360,8 @@ def _reference_point(done: list[dict], nodes: np.ndarray, finest: dict) -> dict:
         return {"point_mm": list(criteria.TIP_REFERENCE_MM), "coarsest_within": None, "meshes": len(have)}
     ok_by_level = {}
     for level in LEVELS:
-        u = np.array([done[i][level]["reference_u"] for i in have])
-        flags = criteria.within_tolerance(u, np.array(finest[level]["reference_u"]), criteria.TOLERANCES[level])
-        ok_by_level[level] = flags
-        for i, f, d in zip(have, flags, u - np.array(finest[level]["reference_u"]), strict=True):
-            done[i][level]["reference_within_tolerance"] = bool(f)
-            done[i][level]["reference_u_minus_finest"] = [float(v) for v in d]
+        ok_by_level[level] = _against_finest(done, have, level, finest, "reference_u", "reference_",
+                                             criteria.TOLERANCES[level])
     pick = criteria.select_mesh(nodes[have], ok_by_level)
     return {"point_mm": list(criteria.TIP_REFERENCE_MM), "coarsest_within": int(nodes[have][pick]),
             "meshes": len(have)}
@@ -373,12 +377,7 @@ def _muscle_densities(done: list[dict], nodes: np.ndarray, finest: dict) -> dict
         if len(have) < 2 or finest.get(m, {}).get("status") != "ok":
             out[m] = {"needs_nodes": None, "meshes": len(have)}
             continue
-        u = np.array([done[i][m]["tip_u"] for i in have])
-        ref = np.array(finest[m]["tip_u"])
-        flags = criteria.within_tolerance(u, ref, criteria.TOLERANCES["full"])
-        for i, f, d in zip(have, flags, u - ref, strict=True):
-            done[i][m]["within_tolerance"] = bool(f)
-            done[i][m]["tip_u_minus_finest"] = [float(v) for v in d]
+        flags = _against_finest(done, have, m, finest, "tip_u", "", criteria.TOLERANCES["full"])
         pick = criteria.select_mesh(nodes[have], {m: flags})
         out[m] = {"needs_nodes": int(nodes[have][pick]), "meshes": len(have),
                   "finest_nodes": int(finest["nodes"])}
