@@ -61,12 +61,19 @@ def test_the_numbers_quoted_in_readme_and_docs_are_the_archives():
     assert result["selected"]["nodes"] == finest       # no coarser mesh qualifies (yet)
     # at the fixed material point: the gap quoted, and the one-way trend over the series the prose states
     ref_gap = abs(r46["full"]["reference_u"][1] - rfine["full"]["reference_u"][1])
-    assert f"{ref_gap:.3f} mm" in readme and f"({ref_gap:.3f} mm, 9× the tolerance)" in doc
-    assert round(ref_gap / 0.029) == 9
-    uy = [-r["full"]["reference_u"][1] for r in sorted(result["rows"], key=lambda r: r["nodes"])]
+    assert f"{ref_gap:.3f} mm" in readme and f"({ref_gap:.3f} mm, 14× the tolerance)" in doc
+    assert round(ref_gap / 0.029) == 14
+    rows = sorted(result["rows"], key=lambda r: r["nodes"])
+    uy = [-r["full"]["reference_u"][1] for r in rows]
     assert all(a > b for a, b in zip(uy, uy[1:], strict=False))
-    assert ", ".join(f"{v:.3f}" for v in uy) + " mm from 1k to 101k" in doc
-    assert f"{uy[0]:.3f} mm at 1k to {uy[-1]:.3f} mm at 101k" in readme
+    assert ", ".join(f"{v:.3f}" for v in uy) + " mm from 1k to 180k" in doc
+    assert f"{uy[0]:.3f} mm at 1k to {uy[-1]:.3f} mm at 180k" in readme
+    # the last two refinement steps, quoted in both: shrinking, but each still beyond the tolerance
+    steps = [uy[-3] - uy[-2], uy[-2] - uy[-1]]
+    assert steps[0] > steps[1] > 0.029
+    quoted = f"by {steps[0]:.3f} mm from 46k to 101k and {steps[1]:.3f} mm from 101k to 180k"
+    assert quoted in readme
+    assert f"({steps[0]:.3f} mm\nfrom 46k to 101k, {steps[1]:.3f} mm from 101k to 180k".replace("\n", " ") in doc
 
 
 def test_provenance_records_each_archived_mesh_with_time_and_memory():
