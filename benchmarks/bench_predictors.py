@@ -2,9 +2,9 @@
 
     .venv/bin/python benchmarks/bench_predictors.py runs/bench-family-15k [--start 14]
 
-For a solved study, in the family schedule (tonguepipe.studies.family.schedule), each ok run k from
+For a solved study, in the family schedule (tonguepipe.family.schedule), each ok run k from
 ``--start`` on is predicted from the ok runs before it with every predictor of
-tonguepipe.studies.family.PREDICTORS; prints the median and 90th percentile of max|u_pred - u|/max|u|
+tonguepipe.family.basis.PREDICTORS; prints the median and 90th percentile of max|u_pred - u|/max|u|
 (and the same in the L2 norm) per predictor, for runs 14-49 and 50+, and the seconds per prediction.
 """
 
@@ -17,9 +17,10 @@ import numpy as np
 
 
 def main() -> int:
+    from tonguepipe.family.basis import PREDICTORS, SolvedRuns
+    from tonguepipe.family.schedule import schedule
     from tonguepipe.studies import load_study
     from tonguepipe.studies.archive import load_final
-    from tonguepipe.studies.family import PREDICTORS, SolvedRuns, schedule
 
     folder = sys.argv[1]
     start = int(sys.argv[sys.argv.index("--start") + 1]) if "--start" in sys.argv else 14

@@ -78,8 +78,9 @@ def main() -> int:
     a = ap.parse_args()
 
     from tonguepipe.dispatch import run_study
-    from tonguepipe.dispatch.selection import family_order, select_tasks
+    from tonguepipe.dispatch.selection import select_tasks
     from tonguepipe.dispatch.verify import verify_study
+    from tonguepipe.family.schedule import family_order
     from tonguepipe.layout.model import ModelDir
     from tonguepipe.studies import create_study, load_study
 

@@ -135,10 +135,10 @@ def test_choice_lists_match_the_library_registries():
     from tonguepipe.analysis import hull
     from tonguepipe.assign.schemes import builtin_schemes
     from tonguepipe.backends import BACKENDS
-    from tonguepipe.backends.family import STRATEGIES
     from tonguepipe.cli import choices
     from tonguepipe.dispatch import TARGETS
     from tonguepipe.dispatch.dask_cluster import CLUSTERS
+    from tonguepipe.family import STRATEGIES
     from tonguepipe.studies import DESIGNS
 
     assert [m.value for m in choices.Target] == list(TARGETS)

@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 from test_study_devmodel import dev_model, levels_csv
 
-from tonguepipe.backends import family
 from tonguepipe.deck.run import activation_curve_values
 from tonguepipe.dispatch import run_study
+from tonguepipe.family import worker as family
 from tonguepipe.layout.model import ModelDir
 from tonguepipe.solver.api import SolveOptions, solve
 from tonguepipe.solver.fast import Continuation, FastOptions

@@ -17,10 +17,10 @@ import numpy as np
 import pytest
 from test_study_devmodel import dev_model, levels_csv
 
-from tonguepipe.backends import family
 from tonguepipe.dispatch import run_study
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.dispatch.verify import verify_study
+from tonguepipe.family import worker as family
 from tonguepipe.studies import create_study, load_study
 from tonguepipe.studies.status import study_status
 
@@ -89,7 +89,7 @@ def test_a_new_worker_rebuilds_the_basis_from_the_runs_on_disk(solved):
 
 
 def test_a_bad_start_state_falls_back_to_the_per_run_solve_and_says_why(solved, monkeypatch):
-    from tonguepipe.studies.family import SolvedRuns
+    from tonguepipe.family.basis import SolvedRuns
 
     st, _ = solved
 
@@ -142,7 +142,8 @@ def test_an_inverting_guess_is_refused_before_any_solve():
 
 
 def test_the_run_to_continue_from_keeps_the_active_muscles_then_is_nearest():
-    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
+    from tonguepipe.family.basis import SolvedRuns
+    from tonguepipe.family.costs import SwitchCosts
 
     runs = SolvedRuns.__new__(SolvedRuns)       # the choice alone: coordinates and fields, no study folder
     runs.costs = SwitchCosts(3)
@@ -173,7 +174,8 @@ def test_a_verified_run_passes_near_febios_path_or_nearer_the_equilibrium_than_i
 
 
 def test_past_its_bound_the_oldest_solved_run_makes_room():
-    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
+    from tonguepipe.family.basis import SolvedRuns
+    from tonguepipe.family.costs import SwitchCosts
 
     runs = SolvedRuns.__new__(SolvedRuns)
     runs._coords_of = {k: np.array([v]) for k, v in (("a", 0.1), ("b", 0.2), ("c", 0.3), ("d", 0.4))}
@@ -186,7 +188,8 @@ def test_past_its_bound_the_oldest_solved_run_makes_room():
 
 
 def test_equally_near_starts_switch_on_the_control_that_has_been_cheapest_to_switch_on():
-    from tonguepipe.studies.family import SolvedRuns, SwitchCosts
+    from tonguepipe.family.basis import SolvedRuns
+    from tonguepipe.family.costs import SwitchCosts
 
     runs = SolvedRuns.__new__(SolvedRuns)
     runs.ids = ["g", "s"]                        # D1-like: (0.35, 0.35, 0) from GG alone or from SL alone
@@ -209,7 +212,7 @@ def test_equally_near_starts_switch_on_the_control_that_has_been_cheapest_to_swi
 
 
 def test_a_worker_learns_the_switch_costs_from_the_done_records_on_disk(solved):
-    from tonguepipe.studies.family import SolvedRuns
+    from tonguepipe.family.basis import SolvedRuns
 
     st, _ = solved
     runs = SolvedRuns(st.folder)

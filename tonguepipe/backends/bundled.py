@@ -75,7 +75,7 @@ class BundledBackend:
 
     def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
                  predictor: str = "none", steps: int = 2, max_ups: int = 30):
-        from .family import STRATEGIES
+        from tonguepipe.family.strategies import STRATEGIES
 
         if mode not in ("auto", "inprocess", "subprocess"):
             raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
@@ -118,28 +118,20 @@ class BundledBackend:
         t0 = time.perf_counter()
         timed_out = SolverRun(log=log, returncode=-signal.SIGALRM, wall_time=0.0, timed_out=True,
                               message=f"timeout after {timeout:g} s" if timeout else "timeout", path=strategy)
-        worker, detail, res = None, {}, None
+        detail: dict = {}
         deck_path = deck.resolve()   # before the chdir: the family state is found from the study folder
         try:
             with _cwd(deck.parent), _alarm(timeout) as alarm:
+                plot = deck.with_suffix(".xplt").name if self.plot else None
                 if strategy == "exact":
-                    opts = SolveOptions()
+                    res = solve(deck.name, log=log.name, plot=plot, silent=True, options=SolveOptions())
                 else:
-                    from .family import FamilyOptions, plan
+                    from tonguepipe.family.plan import FamilyOptions
+                    from tonguepipe.family.solve import solve_run
 
                     fam = FamilyOptions(predictor=self.predictor, steps=self.steps, max_ups=self.max_ups)
-                    opts, detail, worker = plan(deck_path, fam, strategy=strategy)
-                plot = deck.with_suffix(".xplt").name if self.plot else None
-                res = solve(deck.name, log=log.name, plot=plot, silent=True, options=opts)
-                if not res.ok and opts.start is not None and not opts.fallback:
-                    # the continuation failed: the per-run fast strategy from zero (then FEBio's path)
-                    from .family import fallback_options
-
-                    detail["correction_failed"] = res.message
-                    detail["correction_counters"] = [res.time_steps, res.iterations, res.rhs_evaluations,
-                                                     res.reformations]
-                    res = solve(deck.name, log=log.name, plot=plot, silent=True, options=fallback_options(worker))
-                    res.strategy = "fast-fallback" if res.strategy == "fast" else res.strategy
+                    run = solve_run(deck_path, fam, strategy=strategy, log=log.name, plot=plot)
+                    res, detail = run.result, run.detail
         except _Timeout:
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out
@@ -149,18 +141,12 @@ class BundledBackend:
         if alarm["fired"]:  # the alarm rang but something swallowed it: the run still overran its time
             timed_out.wall_time = time.perf_counter() - t0
             return timed_out
-        if strategy != "exact":
-            from .family import after_solve
-
-            after_solve(worker, deck_path, res, detail)
         path = strategy
-        if strategy != "exact" and res.strategy == "fast-fallback":
-            path = "fast-fallback"
-        elif strategy != "exact" and res.strategy != "fast":
-            path = "exact-fallback"
-            detail["fallback_reason"] = res.fallback_reason or detail.get("correction_failed", "")
-        elif strategy == "family" and "start" in detail:
-            path = "fast"      # nothing to continue from (or a bone shift): the per-run fast strategy ran
+        if strategy != "exact":
+            from tonguepipe.family.solve import after_solve, solve_path
+
+            after_solve(run, deck_path)
+            path = solve_path(run, strategy)
         # the worker's peak memory so far (it only grows over a worker's runs): what a mesh density costs
         from tonguepipe.mesh.series import peak_rss_mb
 

@@ -1,7 +1,7 @@
 """The closed choice lists of the command line (``--target``, ``--backend``, ``--strategy``, ``--cluster``,
 ``--design``, ``--method``) as Enums, so help shows them, completion offers them and a wrong value is a usage error.
 
-They mirror the library's registries (``dispatch.TARGETS``, ``backends.BACKENDS``, ``backends.family.STRATEGIES``, ``dispatch.dask_cluster
+They mirror the library's registries (``dispatch.TARGETS``, ``backends.BACKENDS``, ``family.STRATEGIES``, ``dispatch.dask_cluster
 .CLUSTERS``, ``studies.DESIGNS`` + csv, the hull methods) instead of importing them, because those modules
 load numpy and scipy and ``tonguepipe --help`` (and every TAB of shell completion) must stay fast;
 tests/test_cli_conventions.py checks that each list equals its registry. ``--scheme`` takes a built-in
@@ -37,8 +37,8 @@ class Strategy(StrEnum):
 
 def chosen_strategy(strategy: Strategy | None, backend: Backend, default: str | None = None) -> str:
     """The strategy a command runs with: the one given, else ``default`` (a study's own) on the bundled
-    solver, else tonguepipe.backends.family's default for the backend (FEBio has only its own path)."""
-    from tonguepipe.backends.family import default_strategy
+    solver, else tonguepipe.family's default for the backend (FEBio has only its own path)."""
+    from tonguepipe.family import default_strategy
 
     if strategy is not None:
         return strategy.value

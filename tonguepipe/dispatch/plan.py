@@ -16,11 +16,12 @@ from collections.abc import Callable, Sequence
 
 from tonguepipe import locks
 from tonguepipe.errors import UsageError
+from tonguepipe.family.schedule import family_order
 from tonguepipe.studies import Study, load_study
 
 from .resources import ClusterResources
 from .runner import NOT_RUN
-from .selection import RunSummary, family_order, parse_slice, select_tasks
+from .selection import RunSummary, parse_slice, select_tasks
 
 TARGETS = ("local", "dask", "slurm")
 #: The longest --timeout accepted (seconds, 30 days): beyond it the solver's clocks overflow, and no run of
@@ -49,7 +50,7 @@ def check_options(*, timeout: float | None, jobs: int, threads: int, target: str
                   strategy: str = "exact") -> None:
     """Every option checked before any work (or progress bar) starts; :class:`UsageError` on the first bad one."""
     from tonguepipe.backends import BACKENDS
-    from tonguepipe.backends.family import STRATEGIES
+    from tonguepipe.family import STRATEGIES
 
     if strategy not in STRATEGIES:
         raise UsageError(f"unknown strategy {strategy!r}; known: {', '.join(STRATEGIES)}")

@@ -99,12 +99,3 @@ def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | No
                              threads=threads, archive=archive, seen=stamp, model_hash=st.model_hash))
     return tasks
 
-
-def family_order(st: Study, tasks: list[RunTask]) -> list[RunTask]:
-    """The tasks in the order that feeds the family predictor (tonguepipe.studies.family.schedule)."""
-    from tonguepipe.studies.family import schedule
-
-    row = {rid: i for i, rid in enumerate(st.run_ids)}
-    ids = [t.run_id for t in tasks]
-    order = schedule(ids, st.activations[[row[r] for r in ids]])
-    return [tasks[i] for i in order]

@@ -26,10 +26,11 @@ from pathlib import Path
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.backends.base import THREAD_VARIABLES
 from tonguepipe.errors import DispatchError
+from tonguepipe.family.schedule import family_order
 from tonguepipe.studies import Study
 
 from .resources import ClusterResources, check_value, directive_value, format_time
-from .selection import RunSummary, family_order, select_tasks
+from .selection import RunSummary, select_tasks
 
 SUBMISSIONS = "submissions.jsonl"
 #: States of a job that has ended (sacct's words); any other state means it is still queued or running.

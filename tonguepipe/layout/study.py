@@ -334,3 +334,14 @@ class StudyDir:
     def staging(self, tag: str) -> Path:
         """A hidden folder beside the run folders (same depth, so relative from= paths stay valid)."""
         return self.runs / f".staging-{tag}"
+
+
+def run_of_deck(deck: Path) -> tuple[StudyDir, RunDir] | None:
+    """The study and the run folder that a run deck (``<study>/runs/<run_id>/run.feb``) belongs to, the deck's
+    path resolved first; None for a deck that is not in a study's run folder (a fallback deck, a deck of
+    one's own). How a worker that is handed only a deck finds its study (the family strategy)."""
+    run = RunDir(Path(deck).resolve().parent)
+    study = StudyDir(run.folder.parent.parent)
+    if run.folder.parent.name != RUNS_DIR or not study.is_study():
+        return None
+    return study, run

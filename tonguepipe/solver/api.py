@@ -19,8 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import memory
-from .fast import STRATEGIES
+from . import STRATEGIES, memory
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
 from .interrupt import SolveAborted, acknowledge

@@ -182,8 +182,10 @@ def parse_args(argv: list[str]) -> Options:
 def _solve_option(o: Options, key: str, text: str) -> None:
     """-strategy / -threads / -memory (issue 10's solve options)."""
     if key == "strategy":
-        if text not in ("exact", "fast"):
-            raise UsageError(f"-strategy {text}: expected exact or fast")
+        from . import STRATEGIES
+
+        if text not in STRATEGIES:
+            raise UsageError(f"-strategy {text}: expected {' or '.join(STRATEGIES)}")
         o.strategy = text
     elif key == "threads":
         if not text.isdigit() or int(text) < 1:

@@ -20,7 +20,7 @@ with other settings:
 
 A :class:`Continuation` (``SolveOptions.start``) starts the step from another equilibrium of the same model
 and ramps the activations from its levels instead of from zero: a study's family strategy solves each run
-from a neighbouring solved run that way (tonguepipe.backends.family).
+from a neighbouring solved run that way (tonguepipe.family).
 
 When the strategy fails (too many cuts or factorisations), :func:`tonguepipe.solver.api.solve` reruns the
 deck on FEBio's path. Counters in the log are the fast run's own: time steps = converged load steps,
@@ -42,8 +42,6 @@ import numpy as np
 from .fe_model import SolverSettings
 from .newton import NewtonSolver, StepProblem
 from .timestepper import Analysis, _must_points, activation, nodal_loads
-
-STRATEGIES = ("exact", "fast")
 
 
 @dataclass

@@ -206,7 +206,7 @@ def create_study(
     inputs is a :class:`StudyError` unless ``force``. ``dry_run`` only returns the :class:`Plan`.
     ``patterns`` (D3): (patterns (14, 7) MPa, tags), e.g. from ``tonguepipe.analysis.extremes`` on the
     D2 store ``from_study``. ``strategy``: how `study run` solves the runs by default (exact: FEBio's path;
-    fast; family: tonguepipe.backends.family), kept in study.json outside the inputs (it does not change
+    fast; family: tonguepipe.family), kept in study.json outside the inputs (it does not change
     the decks, so re-creating with another strategy only changes the default).
     """
     from tonguepipe.config import study_path

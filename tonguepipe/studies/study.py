@@ -44,7 +44,7 @@ class Study:
     mesh_hash: str = ""
     model_hash: str = ""
     inputs_hash: str = ""
-    strategy: str = "exact"     # how `study run` solves by default (tonguepipe.backends.family.STRATEGIES)
+    strategy: str = "exact"     # how `study run` solves by default (tonguepipe.family.STRATEGIES)
     #: sha256 of the shared model's files as `study create` installed them ({} in older studies)
     model_files: dict = field(default_factory=dict)
 

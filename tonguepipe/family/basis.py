@@ -1,4 +1,4 @@
-"""A study's solved runs as the starts of its unsolved ones (issue 11, the ``family`` strategy).
+"""The solved-run basis: a study's solved runs as the starts of its unsolved ones (issue 11).
 
 The runs of a study are quasi-static hyperelastic equilibria of one model, sampled in its control space
 (7 or 14 activations, a bone shift): the final displacement is a smooth function u(c) of the controls.
@@ -32,14 +32,15 @@ most ~800 runs back in D2's schedule).
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.layout.study import RunDir, StudyDir
+from tonguepipe.layout.study import StudyDir
+from tonguepipe.studies import load_study
+from tonguepipe.studies.archive import load_final
 
-from .archive import load_final
+from .costs import SwitchCosts
 
 PREDICTORS = ("auto", "nearest", "superposition", "linear", "quadratic", "rbf", "rbf-quadratic")
 #: Fields kept per worker at most (46k nodes: 0.55 MB each in float32).
@@ -51,8 +52,6 @@ class SolvedRuns:
     """Solved runs of one study: coordinates (n, d) and displacement fields (n, n_nodes·3) float32."""
 
     def __init__(self, study_folder: Path, *, max_runs: int = MAX_FIELDS):
-        from .study import load_study
-
         self.study = load_study(study_folder)
         self.files = StudyDir(self.study.folder)
         shifts = np.array([0.0 if s is None else float(s) for s in self.study.shift_mm])
@@ -119,10 +118,10 @@ class SolvedRuns:
         for rid in self.study.run_ids:
             if rid in self._seen and rid in self._costed:
                 continue
-            run = RunDir(self.files.run(rid).folder)
+            run = self.files.run(rid)
             if not run.final.is_file():
                 continue
-            done = _read_json(run.done)
+            done = run.read_done()
             if not done or done.get("status") != "ok":
                 continue
             if rid not in self._costed:     # this worker's own runs too: their done.json comes after add()
@@ -235,38 +234,6 @@ class SolvedRuns:
         return _ls_weights(F, _quadratic(c[None])[0]), method
 
 
-class SwitchCosts:
-    """What switching each control on has cost so far in a study: the mean wall time of the runs that
-    switched that control alone on (from a solved run, or from zero for its single-control run).
-
-    It breaks ties between equally near starts. In D1 every run has one start per active muscle, all one
-    switch and 0.35 MPa away, and which muscle is switched on matters: on the 46k phantom model switching GG
-    or SL on cost several times what switching SG on did (docs/performance.md, "Which of the equally near
-    starts")."""
-
-    def __init__(self, n_controls: int):
-        self.total = np.zeros(n_controls)
-        self.count = np.zeros(n_controls, dtype=int)
-
-    def note(self, switched_on: np.ndarray, seconds: float) -> None:
-        """Count ``seconds`` against the one control switched on (runs that switched several: not used)."""
-        on = np.flatnonzero(switched_on)
-        if on.size == 1 and np.isfinite(seconds):
-            self.total[on[0]] += seconds
-            self.count[on[0]] += 1
-
-    def known(self) -> bool:
-        return bool(self.count.any())
-
-    def estimate(self, switched_on: np.ndarray) -> float:
-        """Expected cost of switching these controls on: the sum of their means (a control never seen
-        switched on counts as the median of the others)."""
-        seen = self.count > 0
-        mean = np.where(seen, self.total / np.maximum(self.count, 1), 0.0)
-        unknown = float(np.median(mean[seen])) if seen.any() else 0.0
-        return float(np.where(seen, mean, unknown)[np.asarray(switched_on, dtype=bool)].sum())
-
-
 def _rbf_weights(C: np.ndarray, c: np.ndarray, *, quadratic: bool = False) -> np.ndarray:
     """Interpolation weights of a cubic radial basis (φ(r) = r³) with a linear (or quadratic) polynomial
     tail without constant (u(0) = 0): u(c) = Σ λ_j φ(|c − c_j|) + P(c)·β, the system solved for the
@@ -311,27 +278,3 @@ def _superposition(C: np.ndarray, c: np.ndarray) -> np.ndarray | None:
         j = cand[np.argmin(np.abs(C[cand, k] - c[k]))]
         w[j] += c[k] / C[j, k]
     return w
-
-
-def schedule(run_ids: list[str], coords: np.ndarray) -> list[int]:
-    """An order of the runs that feeds the predictor: the single-control runs first (each muscle's own
-    response, lowest level first), then the rest by their total activation (sum of |c|), so that each
-    run's neighbours in control space, on the side of smaller loads, are mostly solved before it (a
-    continuation through the design). Returns indices into ``run_ids``."""
-    coords = np.asarray(coords, dtype=float)
-    if not len(run_ids):
-        return []
-    nz = np.count_nonzero(coords, axis=1)
-    total = np.abs(coords).sum(axis=1) if coords.size else np.zeros(len(run_ids))
-
-    def key(i: int):
-        return (0 if nz[i] == 1 else 1, float(total[i]), int(nz[i]), i)
-
-    return sorted(range(len(run_ids)), key=key)
-
-
-def _read_json(path: Path) -> dict | None:
-    try:
-        return json.loads(path.read_text())
-    except (OSError, ValueError):
-        return None
