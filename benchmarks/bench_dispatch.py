@@ -22,7 +22,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
 from tonguepipe.demo import _assign, _mesh, _phantom  # noqa: E402
-from tonguepipe.dispatch import run_study  # noqa: E402
+from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, run_study, solve_settings  # noqa: E402
 from tonguepipe.layout.model import ModelDir, ModelFiles  # noqa: E402
 from tonguepipe.studies import create_study, load_study  # noqa: E402
 
@@ -46,13 +46,13 @@ def main() -> None:
     st = load_study(root / "d1")
     stride = max(1, st.n_runs // n)
     sl = (0, stride)
-    run_study(st, target="local", jobs=1, backend="bundled", slice_=(1, stride * 8))  # warm caches (numba)
+    run_study(st, RunSettings(solve=solve_settings(backend="bundled"), target=TargetSettings("local"), runs=RunSelection(slice_=(1, stride * 8)), jobs=1))  # warm caches (numba)
     load0 = os.getloadavg()
     t = time.perf_counter()
-    s1 = run_study(st, target="local", jobs=1, backend="bundled", force=True, slice_=sl)
+    s1 = run_study(st, RunSettings(solve=solve_settings(backend="bundled"), target=TargetSettings("local"), runs=RunSelection(force=True, slice_=sl), jobs=1))
     t1 = time.perf_counter() - t
     t = time.perf_counter()
-    s2 = run_study(st, target="local", jobs=2, backend="bundled", force=True, slice_=sl)
+    s2 = run_study(st, RunSettings(solve=solve_settings(backend="bundled"), target=TargetSettings("local"), runs=RunSelection(force=True, slice_=sl), jobs=2))
     t2 = time.perf_counter() - t
     load1 = os.getloadavg()
     k = s1.selected

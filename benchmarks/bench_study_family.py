@@ -101,22 +101,22 @@ def main() -> int:
         create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
                      strategy=a.strategy, force=True)
     st = load_study(folder)
-    opts = {"strategy": a.strategy}
-    if a.strategy == "family" and a.predictor != "none":
-        opts["predictor"] = a.predictor
-    if a.strategy == "family" and a.steps != 2:
-        opts["steps"] = a.steps
+    from tonguepipe.backends.settings import SolveSettings, StrategySettings
+    from tonguepipe.dispatch import RunSelection, RunSettings
+
+    solve = SolveSettings(strategy=StrategySettings(a.strategy, predictor=a.predictor if a.strategy == "family"
+                                                    else "none", steps=a.steps if a.strategy == "family" else 2))
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []
-    first = [t.run_id for t in family_order(st, select_tasks(st, backend_options=opts, force=True))][:a.runs]
-    open_ids = {t.run_id for t in select_tasks(st, backend_options=opts)}
+    first = [t.run_id for t in family_order(st, select_tasks(st, solve, force=True))][:a.runs]
+    open_ids = {t.run_id for t in select_tasks(st, solve)}
     todo = [] if a.summarise else [r for r in first if r in open_ids]
     deadline = None if a.minutes is None else t0 + 60 * a.minutes
     for k in range(0, len(todo), a.chunk):
         if deadline is not None and time.perf_counter() > deadline:
             break
-        run_study(st, jobs=a.jobs, backend_options=opts, run_ids=todo[k:k + a.chunk], slice_=None,
+        run_study(st, RunSettings(solve=solve, jobs=a.jobs, runs=RunSelection(run_ids=tuple(todo[k:k + a.chunk]))),
                   on_result=lambda rec: (records.append({**rec, "t_done": time.perf_counter() - t0}),
                                          loads.append(os.getloadavg()[0])))
         print(f"{len(records)} runs, {time.perf_counter() - t0:.0f} s, load {os.getloadavg()[0]:.2f}", flush=True)

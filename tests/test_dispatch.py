@@ -16,7 +16,7 @@ import pytest
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe.cli import main
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, run_study, solve_settings
 from tonguepipe.errors import DispatchError
 from tonguepipe.store import open_results
 from tonguepipe.studies import create_study, load_study, read_done
@@ -40,7 +40,7 @@ def _by_levels(st, rows=ROWS):
 
 
 def test_local_runs_retry_with_fixed_stepping_and_keep_every_failure_reason(study4):
-    summary = run_study(study4, target="local", jobs=2, backend="febio")
+    summary = run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("local"), jobs=2))
     assert (summary.ok, summary.failed) == (3, 1)
     ok, retried, crashed, ok2 = _by_levels(study4)
     assert ok["status"] == "ok" and len(ok["attempts"]) == 1 and ok["counters"] == [11, 82, 98, 13]
@@ -53,15 +53,15 @@ def test_local_runs_retry_with_fixed_stepping_and_keep_every_failure_reason(stud
 def test_rerun_does_only_missing_or_failed_runs_and_force_reruns_all(study4, tmp_path, monkeypatch):
     rec = tmp_path / "calls.txt"
     monkeypatch.setenv("FAKE_FEBIO_RECORD", str(rec))
-    run_study(study4, target="local", jobs=1, backend="febio")
+    run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("local"), jobs=1))
     first = rec.read_text().splitlines()
     assert len(first) == 1 + 2 + 2 + 1  # the retried and the crashed run ran twice
     rec.unlink()
-    s2 = run_study(study4, target="local", jobs=1, backend="febio")
+    s2 = run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("local"), jobs=1))
     assert s2.selected == 1 and s2.skipped == 3  # only the failed one
     assert len(rec.read_text().splitlines()) == 2
     rec.unlink()
-    s3 = run_study(study4, target="local", jobs=2, backend="febio", force=True)
+    s3 = run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("local"), runs=RunSelection(force=True), jobs=2))
     assert s3.selected == 4
     hist = (study4.run_dir(study4.run_ids[0]) / "history.jsonl").read_text().splitlines()
     assert len(hist) == 2  # the forced rerun is recorded, the earlier verdict kept
@@ -70,7 +70,7 @@ def test_rerun_does_only_missing_or_failed_runs_and_force_reruns_all(study4, tmp
 def test_timeout_is_a_recorded_failure(study4, monkeypatch):
     monkeypatch.setenv("FAKE_FEBIO_SLEEP", "20")
     st = study4
-    s = run_study(st, target="local", jobs=1, backend="febio", timeout=0.5, slice_=(0, 4))
+    s = run_study(st, RunSettings(solve=solve_settings(backend="febio", timeout=0.5), target=TargetSettings("local"), runs=RunSelection(slice_=(0, 4)), jobs=1))
     assert s.failed == 1
     done = read_done(st.run_dir(st.run_ids[0]))
     assert done["reason"] == "auto: timeout; fixed: timeout"
@@ -85,7 +85,7 @@ def test_missing_febio_binary_is_one_clear_error(study4, monkeypatch, capsys):
     assert all(read_done(study4.run_dir(r)) is None for r in study4.run_ids)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", "/nonexistent/febio4")
     with pytest.raises(DispatchError, match="not found"):
-        run_study(study4, backend="febio")
+        run_study(study4, RunSettings(solve=solve_settings(backend="febio")))
 
 
 def test_febio_backend_sets_thread_count_explicitly(study4, tmp_path):
@@ -96,7 +96,7 @@ def test_febio_backend_sets_thread_count_explicitly(study4, tmp_path):
 
 
 def test_dask_localcluster_runs_the_same_function(study4):
-    s = run_study(study4, target="dask", jobs=2, backend="febio")
+    s = run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("dask"), jobs=2))
     assert (s.ok, s.failed) == (3, 1)
     assert all(read_done(study4.run_dir(r)) is not None for r in study4.run_ids)
 
@@ -111,7 +111,7 @@ def test_unreachable_dask_scheduler_is_one_clear_error(study4, monkeypatch, caps
 
 def test_slurm_array_script_tasks_run_by_hand_complete_the_study(study4, tmp_path):
     """No Slurm cluster in the test: the generated job-array script is run once per array task id."""
-    s = run_study(study4, target="slurm", jobs=3, backend="febio", submit=False)
+    s = run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("slurm", submit=False), jobs=3))
     script = Path(s.script)
     text = script.read_text()
     assert "#SBATCH --array=0-2" in text and "--slice" in text and "OMP_NUM_THREADS=1" in text
@@ -131,7 +131,7 @@ def test_slurm_array_script_tasks_run_by_hand_complete_the_study(study4, tmp_pat
 def test_slurm_submit_without_sbatch_names_the_script(study4, monkeypatch):
     monkeypatch.setenv("PATH", "/nonexistent")
     with pytest.raises(DispatchError, match="sbatch not found.*job.sh"):
-        run_study(study4, target="slurm", jobs=2, backend="febio")
+        run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("slurm"), jobs=2))
 
 
 @pytest.mark.slow
@@ -172,7 +172,7 @@ def test_kill_9_of_the_dispatcher_then_rerun_completes_every_run_once(tmp_path):
 def test_status_counts_runs_and_lists_failures_with_reasons(study4, capsys):
     assert main(["study", "status", str(study4.folder)]) == 0
     assert "4 runs: 0 ok, 0 failed, 4 pending" in capsys.readouterr().out
-    run_study(study4, target="local", jobs=1, backend="febio")
+    run_study(study4, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("local"), jobs=1))
     assert main(["study", "status", str(study4.folder)]) == 0
     out = capsys.readouterr().out
     assert "4 runs: 3 ok, 1 failed, 0 pending" in out and "1 ok only after the fixed-stepping retry" in out

@@ -7,7 +7,7 @@ import pytest
 from test_study_devmodel import dev_model, levels_csv
 
 from tonguepipe.backends import get_backend
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.errors import DispatchError
 from tonguepipe.store import open_results
@@ -25,7 +25,7 @@ def test_an_unreadable_deck_is_a_failed_run_with_the_solver_message(tmp_path):
     run = tmp_path / "r"
     run.mkdir()
     (run / "run.feb").write_text("<febio_spec version='4.0'><Control>")
-    done = execute_run(RunTask(run_dir=str(run), run_id="x", backend="bundled"))
+    done = execute_run(RunTask(run_dir=str(run), run_id="x"))
     assert done["status"] == "failed" and done["reason"].startswith("auto: ")
     assert read_done(run)["status"] == "failed"
 
@@ -39,7 +39,7 @@ def test_subprocess_mode_timeout_kills_the_solver(tmp_path):
 
 def test_in_process_timeout_stops_the_run(tmp_path):
     st = _study(tmp_path, [{"SL": 0.35}])
-    s = run_study(st, backend="bundled", jobs=1, timeout=1.0)
+    s = run_study(st, RunSettings(solve=solve_settings(backend="bundled", timeout=1.0), jobs=1))
     assert s.failed == 1 and s.failures[st.run_ids[0]] == "auto: timeout; fixed: timeout"
 
 
@@ -51,7 +51,7 @@ def test_unknown_backend_is_refused():
 @pytest.mark.slow
 def test_bundled_solver_reproduces_febio_on_the_dev_deck(tmp_path):
     st = _study(tmp_path, [{"SL": 0.35}])
-    s = run_study(st, backend="bundled", jobs=1)
+    s = run_study(st, RunSettings(solve=solve_settings(backend="bundled"), jobs=1))
     assert s.ok == 1
     from tonguepipe.harvest import harvest_study
 

@@ -11,7 +11,7 @@ import sys
 import pytest
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
-from tonguepipe.dispatch import ClusterResources, run_study
+from tonguepipe.dispatch import ClusterResources, RunSettings, TargetSettings, run_study, solve_settings
 from tonguepipe.dispatch.resources import format_time, parse_mem, parse_sbatch_opt, parse_time
 from tonguepipe.dispatch.slurm import parse_sacct, parse_squeue, status_text
 from tonguepipe.errors import DispatchError, UsageError
@@ -66,7 +66,7 @@ def test_resources_come_from_the_estimate_with_a_margin_unless_given(odd_study):
 def test_job_script_quotes_every_value_and_runs_under_bash(odd_study):
     res = ClusterResources.from_options(partition="debug", account="lab-1", sbatch_opts=["--comment=a b"],
                                         throttle=2)
-    s = run_study(odd_study, target="slurm", jobs=3, backend="febio", submit=False, resources=res)
+    s = run_study(odd_study, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("slurm", submit=False, resources=res), jobs=3))
     text = open(s.script).read()
     assert "#SBATCH --array=0-2%2" in text and "#SBATCH --partition=debug" in text and "#SBATCH --account=lab-1" in text
     assert '#SBATCH --comment="a b"' in text and "#SBATCH --time=" in text and "#SBATCH --mem=" in text
@@ -92,7 +92,7 @@ def test_job_script_quotes_every_value_and_runs_under_bash(odd_study):
 def test_a_name_or_path_that_could_inject_is_refused(odd_study):
     odd_study.name = "evil\nrm -rf ~"
     with pytest.raises(UsageError, match="control characters"):
-        run_study(odd_study, target="slurm", jobs=2, backend="febio", submit=False)
+        run_study(odd_study, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("slurm", submit=False), jobs=2))
     with pytest.raises(UsageError, match="control characters"):
         ClusterResources.from_options(sbatch_opts=["--comment=a\n#SBATCH --wrap=x"])
 
@@ -126,7 +126,7 @@ def test_sacct_and_squeue_output_read_back():
 def test_dask_without_the_extra_is_one_clear_error(odd_study, monkeypatch):
     monkeypatch.setitem(sys.modules, "distributed", None)  # as if `pip install tonguepipe` without [dask]
     with pytest.raises(DispatchError, match=r"pip install 'tonguepipe\[dask\]'"):
-        run_study(odd_study, target="dask", backend="febio")
+        run_study(odd_study, RunSettings(solve=solve_settings(backend="febio"), target=TargetSettings("dask")))
     assert all(read_done(odd_study.run_dir(r)) is None for r in odd_study.run_ids)
     monkeypatch.setitem(sys.modules, "dask_jobqueue", None)
     monkeypatch.delitem(sys.modules, "distributed")

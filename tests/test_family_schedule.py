@@ -16,7 +16,7 @@ import pytest
 from test_study_devmodel import dev_model, levels_csv
 
 from tonguepipe.deck.run import activation_curve_values
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_settings
 from tonguepipe.family import worker as family
 from tonguepipe.layout.model import ModelDir
 from tonguepipe.solver.api import SolveOptions, solve
@@ -69,12 +69,12 @@ def test_the_same_run_from_different_starts_agrees_to_1e_6(study):
 def test_a_study_solved_in_another_order_stores_the_same_answers(study, tmp_path):
     st, _ = study
     family.forget_all()
-    run_study(st, backend="bundled", jobs=1, backend_options={"strategy": "family"})
+    run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))
     first = {r: load_final(st.run(r).final)["displacements"] for r in st.run_ids}
     # the same study again with only the target run redone, after a worker solved the others in reverse
     family.forget_all()
     for r in reversed(st.run_ids):
-        run_study(st, backend="bundled", jobs=1, backend_options={"strategy": "family"}, run_ids=[r], force=True)
+        run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), runs=RunSelection(run_ids=tuple([r]), force=True), jobs=1))
     scale = max(np.abs(u).max() for u in first.values())
     for r in st.run_ids:
         again = load_final(st.run(r).final)["displacements"]

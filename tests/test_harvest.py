@@ -17,7 +17,7 @@ from _paths import DEV, DEV_CASES, logged_febio_run
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe.deformation import diagnose
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_settings
 from tonguepipe.errors import InputFileError
 from tonguepipe.harvest import displacements_from, harvest_study, parse_log
 from tonguepipe.store import open_results
@@ -83,7 +83,7 @@ def _study(tmp_path, n_rows):
 def test_harvest_fills_the_store_gzips_logs_and_rebuilds_identically(tmp_path, monkeypatch):
     st, exe = _study(tmp_path, 4)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1, archive=False)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1, archive=False))
     counts = harvest_study(st.folder)
     assert (counts["ok"], counts["failed"], counts["pending"]) == (3, 1, 0)
     ref = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
@@ -122,9 +122,9 @@ def test_harvest_fills_the_store_gzips_logs_and_rebuilds_identically(tmp_path, m
 def test_harvest_of_a_partly_run_study_leaves_the_rest_pending(tmp_path, monkeypatch):
     st, exe = _study(tmp_path, 4)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1, slice_=(0, 2))
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(slice_=(0, 2)), jobs=1))
     assert harvest_study(st.folder)["pending"] == 2
-    run_study(st, backend="febio", jobs=1)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))
     c = harvest_study(st.folder)
     assert c["harvested"] == 2 and c["pending"] == 0
 
@@ -133,7 +133,7 @@ def test_harvest_of_a_partly_run_study_leaves_the_rest_pending(tmp_path, monkeyp
 def test_kill_9_during_harvest_then_rerun_gives_each_run_once_and_a_readable_store(tmp_path, monkeypatch):
     st, exe = _study(tmp_path, 12)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=2, archive=False)  # the harvest then parses and gzips every log
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=2, archive=False))  # the harvest then parses and gzips every log
     cmd = [str(Path(sys.executable).with_name("tonguepipe")), "harvest", str(st.folder), "-q"]
     proc = subprocess.Popen(cmd)
     deadline = time.time() + 60
@@ -154,7 +154,7 @@ def test_kill_9_during_harvest_then_rerun_gives_each_run_once_and_a_readable_sto
 def test_runs_archived_by_the_workers_harvest_and_rebuild_from_final_npz(tmp_path, monkeypatch):
     st, exe = _study(tmp_path, 3)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1)  # archive=True: workers leave final.npz + stripped run.log.gz
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))  # archive=True: workers leave final.npz + stripped run.log.gz
     ok_dir = st.run_dir(st.run_ids[0])
     assert (ok_dir / "final.npz").is_file() and (ok_dir / "run.log.gz").is_file() and not (ok_dir / "run.log").exists()
     assert "data rows moved to final.npz" in gzip.open(ok_dir / "run.log.gz", "rt").read()

@@ -10,6 +10,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from tonguepipe.dispatch import RunSettings
+
 
 @pytest.mark.slow
 def test_single_muscles_move_the_tongue_as_in_section_6_1(tmp_path):
@@ -27,7 +29,7 @@ def test_single_muscles_move_the_tongue_as_in_section_6_1(tmp_path):
     write_folder(build(anatomy, BuildOptions(target_nodes=1000)), tmp_path / "mesh")
     create_study(str(tmp_path / "single"), design="single", mesh=tmp_path / "mesh", anatomy=tmp_path / "phantom")
     st = load_study(tmp_path / "single")
-    run_study(st, jobs=2)
+    run_study(st, RunSettings(jobs=2))
     harvest_study(st.folder)
     with open_results(st.folder) as r:
         assert r.ok.all()

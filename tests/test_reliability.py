@@ -28,7 +28,7 @@ from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import locks
 from tonguepipe.cli import main
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_settings
 from tonguepipe.errors import BusyError, StudyError, TonguepipeError, UsageError
 from tonguepipe.harvest import harvest_study, parse_log
 from tonguepipe.layout.study import StudyDir
@@ -75,10 +75,10 @@ def test_a_failed_run_redone_ok_reaches_the_store(tmp_path, monkeypatch):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
     monkeypatch.setenv("FAKE_FEBIO_SLEEP", "1")
-    run_study(st, backend="febio", jobs=1, timeout=0.2)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio", timeout=0.2), jobs=1))
     assert harvest_study(st.folder)["failed"] == 3
     monkeypatch.setenv("FAKE_FEBIO_SLEEP", "0")
-    summary = run_study(st, backend="febio", jobs=1)
+    summary = run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))
     assert summary.ok == 3
     counts = harvest_study(st.folder)
     assert (counts["ok"], counts["failed"], counts["harvested"]) == (3, 0, 3)
@@ -86,7 +86,7 @@ def test_a_failed_run_redone_ok_reaches_the_store(tmp_path, monkeypatch):
         assert list(r.status) == ["ok"] * 3 and all(m == "" for m in r.message)
         np.testing.assert_array_equal(r.displacements(runs=[0])[0], _ref_u())
     # --force redoes every run; each new done.json is harvested again (and only those)
-    run_study(st, backend="febio", jobs=1, force=True)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(force=True), jobs=1))
     assert harvest_study(st.folder)["harvested"] == 3
     assert harvest_study(st.folder)["harvested"] == 0
 
@@ -94,7 +94,7 @@ def test_a_failed_run_redone_ok_reaches_the_store(tmp_path, monkeypatch):
 def test_rebuild_with_a_truncated_final_npz_keeps_the_store_and_fails_that_run_only(tmp_path, monkeypatch):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1)  # workers archive: final.npz + stripped logs
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))  # workers archive: final.npz + stripped logs
     harvest_study(st.folder)
     bad = st.run(st.run_ids[1])
     bad.final.write_bytes(bad.final.read_bytes()[:300])
@@ -106,7 +106,7 @@ def test_rebuild_with_a_truncated_final_npz_keeps_the_store_and_fails_that_run_o
     done = read_done(bad.folder)
     assert done["status"] == "failed" and done["reason"].startswith("failed to harvest")
     assert harvest_study(st.folder)["harvested"] == 0  # later harvests neither crash nor redo it
-    assert run_study(st, backend="febio", jobs=1).ok == 1  # study run redoes the unreadable run...
+    assert run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1)).ok == 1  # study run redoes the unreadable run...
     harvest_study(st.folder)
     with open_results(st.folder) as r:  # ... and the store has it back
         assert list(r.status) == ["ok"] * 3
@@ -116,7 +116,7 @@ def test_rebuild_with_a_truncated_final_npz_keeps_the_store_and_fails_that_run_o
 def test_a_store_damaged_mid_file_is_rebuilt_by_the_next_harvest(tmp_path, monkeypatch):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))
     harvest_study(st.folder)
     store = st.files.store
     good = store.read_bytes()
@@ -143,7 +143,7 @@ def _hold_in_subprocess(code: str, ready: Path) -> subprocess.Popen:
 def test_a_locked_store_is_busy_not_damaged_and_is_never_replaced(tmp_path, monkeypatch):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))
     harvest_study(st.folder)
     store, ready = st.files.store, tmp_path / "ready"
     inode = store.stat().st_ino
@@ -153,7 +153,7 @@ def test_a_locked_store_is_busy_not_damaged_and_is_never_replaced(tmp_path, monk
         from tonguepipe.store import open_results
         r = open_results({str(store)!r}); pathlib.Path({str(ready)!r}).touch(); time.sleep(60)""", ready)
     try:
-        run_study(st, backend="febio", jobs=1, force=True)  # new verdicts for harvest to write
+        run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(force=True), jobs=1))  # new verdicts for harvest to write
         with pytest.raises(BusyError, match="open in another process"):
             harvest_study(st.folder)
         assert store.stat().st_ino == inode
@@ -317,7 +317,7 @@ def test_a_run_id_that_is_a_path_is_refused(tmp_path, monkeypatch):
 def test_timeout_must_be_positive_and_nothing_is_touched(tmp_path, monkeypatch, capsys):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1))
     before = {rid: st.run(rid).done.read_bytes() for rid in st.run_ids}
     for bad in ("-1", "0", "nan"):
         code = main(["study", "run", str(st.folder), "--backend", "febio", "--force", "--timeout", bad])
@@ -325,7 +325,7 @@ def test_timeout_must_be_positive_and_nothing_is_touched(tmp_path, monkeypatch, 
         # a malformed option value is a usage error (docs/cli.md: exit 2)
         assert code == UsageError.exit_code == 2 and "--timeout" in err and "positive" in err and err.count("\n") == 1
     with pytest.raises(UsageError, match="positive"):
-        run_study(st, backend="febio", force=True, timeout=-1)
+        run_study(st, RunSettings(solve=solve_settings(backend="febio", timeout=-1), runs=RunSelection(force=True)))
     assert {rid: st.run(rid).done.read_bytes() for rid in st.run_ids} == before
 
 
@@ -518,7 +518,7 @@ def test_kill_9_of_harvest_at_random_moments_never_loses_a_completed_run(tmp_pat
     st, exe = _study(tmp_path, rows=rows)
     env = {**os.environ, "TONGUEPIPE_FEBIO": str(exe)}
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=2, archive=False)  # harvest then parses and gzips the text logs
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=2, archive=False))  # harvest then parses and gzips the text logs
     rng = random.Random(14)
     cmd = [TONGUEPIPE, "harvest", str(st.folder), "-q"]
     # kill within the time a whole harvest takes here (a faster machine or solver must not make kills rare)
@@ -531,7 +531,7 @@ def test_kill_9_of_harvest_at_random_moments_never_loses_a_completed_run(tmp_pat
         if time.time() > deadline or kills >= 12:
             break
         if it % 3 == 2:  # redo the runs: every row must be harvested again
-            run_study(st, backend="febio", jobs=2, force=True, archive=it % 2 == 0)
+            run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(force=True), jobs=2, archive=it % 2 == 0))
         proc = subprocess.Popen(cmd, env=env, stderr=subprocess.PIPE)
         time.sleep(rng.uniform(0.0, 0.9 * window))
         if proc.poll() is None:

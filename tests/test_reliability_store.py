@@ -39,7 +39,7 @@ from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import locks
 from tonguepipe.cli import main
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_settings
 from tonguepipe.errors import BusyError, StudyError, UsageError
 from tonguepipe.harvest import harvest_study
 from tonguepipe.store import StoreDamaged, open_results
@@ -49,7 +49,7 @@ from tonguepipe.studies import load_study, read_done
 def _solved(tmp_path, monkeypatch, rows=None, archive=True):
     st, exe = _study(tmp_path, **({"rows": rows} if rows else {}))
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1, archive=archive)
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), jobs=1, archive=archive))
     harvest_study(st.folder, compress=archive)
     return st, exe
 
@@ -64,7 +64,7 @@ def _env(exe) -> dict:
 def test_row01_a_model_edited_mid_study_is_refused_and_redone_only_when_asked(tmp_path, monkeypatch, capsys):
     st, exe = _study(tmp_path)
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
-    run_study(st, backend="febio", jobs=1, run_ids=st.run_ids[:1])
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(run_ids=tuple(st.run_ids[:1])), jobs=1))
     feb = st.files.model.model_feb
     text = feb.read_text()
     i = text.index("<node id=\"5\">") + len("<node id=\"5\">")
@@ -394,7 +394,7 @@ def test_row20_temporary_files_are_removed_at_the_next_start(tmp_path, monkeypat
     assert not [d for d in leftovers if d.exists()] and not (st.folder / ".study.json.abcd.json").exists()
     # a run redone after a kill starts clean
     (run.folder / ".done.json.zz.json").write_text("{")
-    run_study(st, backend="febio", jobs=1, force=True, run_ids=[run.run_id])
+    run_study(st, RunSettings(solve=solve_settings(backend="febio"), runs=RunSelection(force=True, run_ids=tuple([run.run_id])), jobs=1))
     assert run.temporaries() == []
 
 
@@ -483,7 +483,7 @@ def finished_study(tmp_path_factory):
     create_study("s", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
                  root=tmp / "runs")
     st = load_study(tmp / "runs" / "s")
-    run_study(st, backend="febio", jobs=1, backend_options={"executable": str(exe)})
+    run_study(st, RunSettings(solve=solve_settings(backend="febio", executable=str(exe)), jobs=1))
     harvest_study(st.folder)
     return st, exe, _store_values(st.folder)
 

@@ -525,7 +525,7 @@ def test_three_field_tet4_equals_displacement_tet4():
 
 @pytest.mark.slow
 def test_threaded_kernels_equal_the_numpy_path(monkeypatch):
-    """TONGUEPIPE_SOLVER_THREADS=2 runs the prange element loop (compiles a second kernel: slow)."""
+    """threads=2 runs the prange element loop (compiles a second kernel: slow)."""
     from tonguepipe.solver import kernels
 
     X, H = distorted_cube(2)
@@ -534,12 +534,10 @@ def test_threaded_kernels_equal_the_numpy_path(monkeypatch):
     u = 0.05 * RNG.standard_normal(X.shape)
     doms = [Domain("h", "hex8", H, timr(ActiveSpec(**GUCCIONE)), fibres=random_fibres(len(H)))]
     ref = Mechanics(X, doms, free, backend="numpy").force_and_stiffness(u, [0.5])
-    monkeypatch.setenv("TONGUEPIPE_SOLVER_THREADS", "2")
     try:
-        f, K, _ = Mechanics(X, doms, free, backend="numba").force_and_stiffness(u, [0.5])
+        f, K, _ = Mechanics(X, doms, free, backend="numba", threads=2).force_and_stiffness(u, [0.5])
     finally:
-        monkeypatch.delenv("TONGUEPIPE_SOLVER_THREADS")
-        kernels.set_threads_from_env()
+        kernels.set_threads(1)
     assert np.allclose(f, ref[0], rtol=1e-12, atol=1e-14)
     assert abs(K - ref[1]).max() < 1e-12 * abs(K).max()
 

@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from test_study_devmodel import dev_model, fake_febio, levels_csv
 
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.harvest import harvest_study
 from tonguepipe.studies import create_study, load_study
 
@@ -32,7 +32,7 @@ def store(tmp_path_factory):
     create_study("d1", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
                  root=tmp / "runs", stresses=True)
     st = load_study(tmp / "runs" / "d1")
-    run_study(st, backend="febio", jobs=1, backend_options={"executable": str(exe)})
+    run_study(st, RunSettings(solve=solve_settings(backend="febio", executable=str(exe)), jobs=1))
     harvest_study(st.folder)
     return st.files.store
 

@@ -178,7 +178,7 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     write_results(tmp_path / "results.h5", study="d2", design="D1", controls=SYM,
                   run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh.points,
                   tets=mesh.tets, surface_nodes=mesh.surface_nodes, displacements=u)
-    from tonguepipe.cli.study import _extreme_patterns
+    from tonguepipe.analysis.extremes import d3_patterns as _extreme_patterns
 
     with pytest.raises(StudyError, match="--from-study"):
         make_design("D3", ANTI)
@@ -204,7 +204,7 @@ def test_d3_from_a_d2_store_takes_its_extremes_in_p1_as_table_5_7_and_reproduce_
     in_p1 = np.array([a for _, _, a in extreme_patterns(d2, basis=d1)])
     in_p2 = np.array([a for _, _, a in extreme_patterns(d2)])
     assert not np.allclose(in_p1, in_p2)  # the two bases give other extremes here, so the test can tell
-    from tonguepipe.cli.study import _extreme_patterns
+    from tonguepipe.analysis.extremes import d3_patterns as _extreme_patterns
 
     P, tags, notes = _extreme_patterns(d2)  # no --basis: D2's own runs at D1's levels
     np.testing.assert_allclose(P, in_p1)

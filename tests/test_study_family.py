@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 from test_study_devmodel import dev_model, levels_csv
 
-from tonguepipe.dispatch import run_study
+from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.dispatch.verify import verify_study
 from tonguepipe.family import worker as family
@@ -35,7 +35,7 @@ def solved(tmp_path_factory):
                  root=tmp / "runs", strategy="family")
     st = load_study(tmp / "runs" / "fam")
     family.forget_all()
-    summary = run_study(st, backend="bundled", jobs=1, backend_options=FAMILY)
+    summary = run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))
     return st, summary
 
 
@@ -80,7 +80,7 @@ def test_a_new_worker_rebuilds_the_basis_from_the_runs_on_disk(solved):
     st, _ = solved
     family.forget_all()       # a killed worker's memory is gone; its runs are on disk
     rid = st.run_ids[1]
-    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
+    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, solve=solve_settings(strategy="family"),
                               seen=st.run(rid).done_stamp()))
     detail = rec["attempts"][0]["solve"]
     assert detail["loaded"] == 2 and detail["basis"] == 2      # the other two runs, read from disk
@@ -98,7 +98,7 @@ def test_a_bad_start_state_falls_back_to_the_per_run_solve_and_says_why(solved, 
 
     monkeypatch.setattr(SolvedRuns, "nearest", bad)
     rid = st.run_ids[2]
-    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, backend_options=tuple(FAMILY.items()),
+    rec = execute_run(RunTask(run_dir=str(st.run(rid).folder), run_id=rid, solve=solve_settings(strategy="family"),
                               seen=st.run(rid).done_stamp()))
     assert rec["status"] == "ok" and rec["path"] == "fast-fallback"
     assert "not finite" in rec["attempts"][0]["solve"]["correction_failed"]

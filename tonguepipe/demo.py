@@ -70,14 +70,16 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     step("study", StudyDir(out / name).is_study(),
          lambda: create_study(name, design=design, model_dir=model, root=out))
     st = load_study(out / name)
+    from tonguepipe.dispatch import RunSettings, solve_settings
+
+    solve = solve_settings(backend=backend, timeout=timeout, plot=True)
     if on_start is not None:
         from tonguepipe.dispatch import select_tasks
 
-        on_start(len(select_tasks(st, backend=backend)))
+        on_start(len(select_tasks(st, solve)))
     t = time.perf_counter()
     # plot=True: every run keeps run.xplt (reference and final state) for FEBio Studio
-    summary = run_study(st, target="local", jobs=jobs, backend=backend, backend_options={"plot": True},
-                        timeout=timeout, on_result=on_result)
+    summary = run_study(st, RunSettings(solve=solve, jobs=jobs), on_result=on_result)
     steps["runs"] = time.perf_counter() - t
     t = time.perf_counter()
     harvest_study(st.folder)

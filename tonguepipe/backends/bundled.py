@@ -75,15 +75,11 @@ class BundledBackend:
 
     def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
                  predictor: str = "none", steps: int = 2, max_ups: int = 30):
-        from tonguepipe.family.strategies import STRATEGIES
-
         if mode not in ("auto", "inprocess", "subprocess"):
             raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
-        if strategy not in STRATEGIES:
-            raise DispatchError(f"bundled backend: unknown strategy {strategy!r} ({', '.join(STRATEGIES)})")
         self.mode = mode
         self.plot = plot   # write the deck's plot file beside it (run.xplt), as FEBio does
-        self.strategy = strategy   # exact (FEBio's path) | fast (issue 10, per run) | family (issue 11)
+        self.strategy = strategy   # exact | fast | family, checked by backends.settings.StrategySettings
         self.predictor = predictor  # the family strategy's start guesses along its path ("none": none)
         self.steps = steps          # the family strategy's load steps from the nearest solved run
         self.max_ups = max_ups      # the family strategy's BFGS updates before a refactorisation
@@ -124,13 +120,13 @@ class BundledBackend:
             with _cwd(deck.parent), _alarm(timeout) as alarm:
                 plot = deck.with_suffix(".xplt").name if self.plot else None
                 if strategy == "exact":
-                    res = solve(deck.name, log=log.name, plot=plot, silent=True, options=SolveOptions())
+                    res = solve(deck.name, log=log.name, plot=plot, silent=True, options=SolveOptions(threads=threads))
                 else:
                     from tonguepipe.family.plan import FamilyOptions
                     from tonguepipe.family.solve import solve_run
 
                     fam = FamilyOptions(predictor=self.predictor, steps=self.steps, max_ups=self.max_ups)
-                    run = solve_run(deck_path, fam, strategy=strategy, log=log.name, plot=plot)
+                    run = solve_run(deck_path, fam, strategy=strategy, log=log.name, plot=plot, threads=threads)
                     res, detail = run.result, run.detail
         except _Timeout:
             timed_out.wall_time = time.perf_counter() - t0

@@ -43,16 +43,15 @@ def _levels(text: str | None) -> list[float] | None:
 
 def plan_dict(plan, jobs: int) -> dict:
     """What `study create` (or its --dry-run) prints with --json."""
-    from tonguepipe.dispatch.resources import MEM_BASE_MB, MEM_PER_NODE_KB
-    from tonguepipe.studies.create import SECONDS_PER_NODE
+    from tonguepipe.dispatch.resources import run_estimate
 
+    seconds, mb = run_estimate(plan.n_nodes)
     return {"name": plan.name, "folder": str(plan.folder), "design": plan.design.name, "runs": plan.design.n_runs,
             "controls": list(plan.design.controls), "nodes": plan.n_nodes, "elements": plan.n_el,
             "store_bytes": plan.store_bytes, "run_folders_bytes": plan.run_folders_bytes,
             "peak_log_bytes": plan.peak_log_bytes, "cpu_seconds": round(plan.cpu_seconds, 1),
             "hours_on_workers": round(plan.cpu_seconds / max(jobs, 1) / 3600, 3), "workers": jobs,
-            "seconds_per_run": round(SECONDS_PER_NODE * plan.n_nodes, 2),
-            "memory_per_run_mb": MEM_BASE_MB + -(-plan.n_nodes * MEM_PER_NODE_KB // 1024),
+            "seconds_per_run": round(seconds, 2), "memory_per_run_mb": mb,
             "created": plan.created, "reused": plan.reused}
 
 
@@ -82,12 +81,11 @@ def create(
     json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
 ) -> None:
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
-    from tonguepipe.studies import create_study
+    from tonguepipe.workflow import create_study
 
-    patterns = _extreme_patterns(from_study, basis) if from_study and design.value.upper() == "D3" else None
-    plan = create_study(name, design=design.value, model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme,
-                        hyoid=hyoid, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
-                        from_study=from_study, patterns=patterns, stresses=stresses, dry_run=dry_run, force=force,
+    plan = create_study(name, design=design.value, from_study=from_study, basis=basis, model_dir=model, mesh=mesh,
+                        anatomy=anatomy, scheme=scheme, hyoid=hyoid, csv_path=csv, levels=_levels(levels),
+                        samples=samples, seed=seed, stresses=stresses, dry_run=dry_run, force=force,
                         log=say_to(json_out), strategy=strategy.value)
     if json_out:
         echo_json(plan_dict(plan, jobs))
@@ -95,14 +93,6 @@ def create(
     typer.echo(plan.summary(jobs))
     if plan.created:
         typer.echo(f"wrote {plan.folder} ({plan.design.n_runs} runs, {plan.reused} run folders reused)")
-
-
-def _extreme_patterns(store: str, basis: str | None = None):
-    """D3's 14 patterns: D2's runs at each parameter's min and max in P1 (Table 5.7's rule, the one shared
-    with `reproduce`: tonguepipe.analysis.extremes.d3_patterns)."""
-    from tonguepipe.analysis.extremes import d3_patterns
-
-    return d3_patterns(store, basis=basis)
 
 
 def _progress(total: int, quiet: bool):
@@ -300,41 +290,29 @@ def run(
     One `study run` (or `harvest`) per study at a time: a second one stops with "busy: held by pid N".
     A --slice run (a Slurm array task) shares the study with the other slices; each run is locked alone.
     """
-    import contextlib
+    from dataclasses import replace
 
-    from tonguepipe import locks
-    from tonguepipe.dispatch import ClusterResources, check_options, read_run_list
+    from tonguepipe.backends.settings import SolveSettings
+    from tonguepipe.dispatch import ClusterResources, RunSelection, RunSettings, TargetSettings, read_run_list
     from tonguepipe.studies import load_study
 
     resources = ClusterResources.from_options(time=time_, mem=mem, partition=partition, account=account,
                                               sbatch_opts=sbatch_opt, throttle=throttle)
-    check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
-                  scheduler=scheduler, cluster=None if cluster is None else cluster.value)
+    settings = RunSettings(   # every option checked here, before the study is read or any work starts
+        solve=SolveSettings(backend=backend.value, timeout=timeout, threads=threads, plot=plot,
+                            executable=febio if backend == Backend.febio else None),
+        target=TargetSettings(target.value, scheduler=scheduler, cluster=None if cluster is None else cluster.value,
+                              resources=resources, submit=submit),
+        runs=RunSelection(force=force, slice_=slice_, new_model=new_model),
+        jobs=jobs, archive=archive, verify=verify, harvest=harvest)
     st = load_study(name)
-    strat = chosen_strategy(strategy, backend, default=st.strategy)
-    check_options(timeout=timeout, jobs=jobs, threads=threads, target=target.value, backend=backend.value,
-                  strategy=strat)
-    run_ids = read_run_list(_run_list_file(runs_from), st) if runs_from is not None else None
-    opts = {"executable": febio} if (backend == Backend.febio and febio) else {}
-    if strat != "exact":
-        opts["strategy"] = strat
+    settings = settings.with_strategy(chosen_strategy(strategy, backend, default=st.strategy))
+    if runs_from is not None:
+        settings = replace(settings, runs=replace(settings.runs,
+                                                  run_ids=tuple(read_run_list(_run_list_file(runs_from), st))))
     if plot:
         _check_plots(st)
-        opts["plot"] = True
-    # held over the runs and the harvest after them, so no other writer slips in between
-    hold = locks.hold(st.files.lock, f"study {st.name}") if slice_ is None else contextlib.nullcontext()
-    with hold:
-        from tonguepipe.dispatch.plan import study_on_its_model
-
-        if new_model and slice_ is not None:
-            from tonguepipe.errors import UsageError
-
-            raise UsageError("--new-model redoes the whole study: not with --slice")
-        st = study_on_its_model(st, new_model=new_model)
-        _run_and_harvest(st, target=target, jobs=jobs, backend=backend, opts=opts, timeout=timeout, threads=threads,
-                         force=force, slice_=slice_, run_ids=run_ids, scheduler=scheduler, cluster=cluster,
-                         resources=resources, submit=submit, harvest=harvest, archive=archive, quiet=quiet,
-                         json_out=json_out, verify=verify)
+    _run_and_report(st, settings, quiet=quiet, json_out=json_out)
 
 
 def _run_list_file(path: Path) -> Path:
@@ -355,51 +333,23 @@ def _run_list_file(path: Path) -> Path:
     return path
 
 
-def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force, slice_, run_ids, scheduler, cluster,
-                     resources, submit, harvest, archive, quiet, json_out, verify=0) -> None:
-    from tonguepipe.dispatch import run_study
+def _run_and_report(st, settings, *, quiet: bool, json_out: bool) -> None:
+    """`study run`'s workflow (tonguepipe.workflow.run) with a progress bar, then its result printed."""
     from tonguepipe.errors import Interrupted, RunsFailed
+    from tonguepipe.workflow import RunInterrupted, run
 
-    bar = _Bar(quiet or json_out or target == Target.slurm)
+    bar = _Bar(quiet or json_out or settings.target.name == "slurm")
     try:
-        summary = run_study(st, target=target.value, jobs=jobs, backend=backend.value, backend_options=opts,
-                            timeout=timeout, threads=threads, force=force, slice_=slice_, run_ids=run_ids,
-                            scheduler=scheduler, cluster=None if cluster is None else cluster.value,
-                            resources=resources, submit=submit, harvest_job=harvest, archive=archive,
-                            on_start=bar.start, on_result=bar.advance)
-    except KeyboardInterrupt:
+        out = run(st, settings, on_start=bar.start, on_result=bar.advance)
+    except RunInterrupted as exc:
         bar.stop()
-        harvested = None
-        if harvest and slice_ is None and run_ids is None and target != Target.slurm:
-            from tonguepipe.errors import TonguepipeError
-            from tonguepipe.harvest import harvest_study
-
-            try:  # what finished is harvested, so that results.h5 and `study status` agree
-                harvest_study(st.folder)
-                harvested = True
-            except (KeyboardInterrupt, TonguepipeError, OSError):
-                harvested = False
-        raise Interrupted(bar.interrupted(st, harvested)) from None
+        raise Interrupted(bar.interrupted(st, exc.harvested)) from None
     finally:
         bar.stop()
-    if target == Target.slurm:
+    summary, counts, checked = out.summary, out.store, out.verify
+    if settings.target.name == "slurm":
         _report_submission(st, summary, json_out)
         return
-    checked = None
-    if verify is None:   # the default sample of the accelerated runs, once per whole-study run (not per slice)
-        from tonguepipe.dispatch.verify import default_sample
-
-        whole = slice_ is None and run_ids is None
-        verify = default_sample(st) if whole and opts.get("strategy", "exact") != "exact" else 0
-    if verify and target != Target.slurm:
-        from tonguepipe.dispatch.verify import verify_study
-
-        checked = verify_study(st, verify, jobs=jobs, threads=threads, timeout=timeout)
-    counts = None
-    if harvest and slice_ is None and run_ids is None:
-        from tonguepipe.harvest import harvest_study
-
-        counts = harvest_study(st.folder)
     if json_out:
         echo_json({**summary.as_dict(), "store": counts, "verify": checked})
     else:
@@ -417,17 +367,8 @@ def _run_and_harvest(st, *, target, jobs, backend, opts, timeout, threads, force
         from tonguepipe.dispatch.verify import verify_text
 
         typer.echo(verify_text(checked), err=not checked["passed"])
-    if summary.failed:
-        raise RunsFailed(f"{summary.failed} of {summary.selected} runs failed; reasons: "
-                         f"tonguepipe study status {st.folder}")
-    if checked is not None and not checked["passed"] and checked.get("max_rel_du") is None and checked["n_failed"]:
-        raise RunsFailed(f"verification failed: {checked['n_failed']} run(s) did not solve along FEBio's path "
-                         f"({st.files.verify})")
-    if checked is not None and not checked["passed"] and checked.get("max_rel_du") is not None:
-        eq = checked.get("max_rel_du_equilibrium")
-        referee = "" if eq is None else f", {eq:.2e} from the tight equilibrium"
-        raise RunsFailed(f"verification failed: max |Δu| {checked['max_rel_du']:.2e} of max |u| against FEBio's "
-                         f"path{referee} is over the tolerance {checked['tolerance']:.0e} ({st.files.verify})")
+    if out.problem:
+        raise RunsFailed(out.problem)
 
 
 def _report_submission(st, summary, json_out: bool) -> None:

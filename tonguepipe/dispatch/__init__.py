@@ -6,9 +6,10 @@ are missing or failed are dispatched (``force`` reruns all); ``slice_`` = (i, n)
 from the i-th (how a Slurm array task picks its share).
 """
 
-from .plan import TARGETS, check_options, run_study
+from .plan import run_study
 from .resources import ClusterResources
 from .selection import RunSummary, parse_slice, read_run_list, select_tasks
+from .settings import TARGETS, RunSelection, RunSettings, TargetSettings, solve_settings
 
-__all__ = ["TARGETS", "ClusterResources", "RunSummary", "check_options", "parse_slice", "read_run_list",
-           "run_study", "select_tasks"]
+__all__ = ["TARGETS", "ClusterResources", "RunSelection", "RunSettings", "RunSummary", "TargetSettings",
+           "parse_slice", "read_run_list", "run_study", "select_tasks", "solve_settings"]

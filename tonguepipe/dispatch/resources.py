@@ -81,10 +81,15 @@ def format_mem(mb: int) -> str:
 
 
 def per_run_estimate(st: Study) -> tuple[float, int]:
-    """(seconds, MB) one run of ``st`` costs: the dry-run time estimate and the memory model above."""
+    """(seconds, MB) one run of ``st`` costs (:func:`run_estimate` of its model's nodes)."""
+    return run_estimate(int(st.model.n_nodes or 0))
+
+
+def run_estimate(n_nodes: int) -> tuple[float, int]:
+    """(seconds, MB) one run of a model of ``n_nodes`` nodes costs: the dry-run time estimate and the memory
+    model above (the one place both are derived: Slurm's requests, `study create --json`)."""
     from tonguepipe.studies.create import SECONDS_PER_NODE
 
-    n_nodes = int(st.model.n_nodes or 0)
     return SECONDS_PER_NODE * n_nodes, MEM_BASE_MB + math.ceil(n_nodes * MEM_PER_NODE_KB / 1024)
 
 

@@ -21,12 +21,13 @@ import json
 import os
 import socket
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from pathlib import Path
 
 from tonguepipe import locks
 from tonguepipe.backends import get_backend
 from tonguepipe.backends.base import SolverRun
+from tonguepipe.backends.settings import SolveSettings
 from tonguepipe.errors import BusyError, InputFileError, TonguepipeError
 from tonguepipe.layout.study import RunDir, real_folder, run_id_of
 from tonguepipe.studies.archive import archive_run, parse_log
@@ -41,10 +42,8 @@ class RunTask:
 
     run_dir: str
     run_id: str
-    backend: str = "bundled"
-    backend_options: tuple = ()
-    timeout: float | None = None
-    threads: int = 1
+    #: how the run is solved: backend, strategy, timeout and threads per attempt, plot file
+    solve: SolveSettings = field(default_factory=SolveSettings)
     fallback: bool = True
     #: archive as the run ends: final arrays to final.npz, logs gzipped without their data rows, so a big
     #: study never holds every run's text log at once
@@ -133,7 +132,7 @@ def _identity_problem(task: RunTask, run: RunDir) -> str:
 
 def _fail_without_solving(task: RunTask, run: RunDir, reason: str) -> dict:
     done = {"run_id": task.run_id, "status": "failed", "reason": reason, "message": "", "counters": [0, 0, 0, 0],
-            "wall_time": 0.0, "attempts": [], "backend": task.backend,
+            "wall_time": 0.0, "attempts": [], "backend": task.solve.backend,
             "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
     _append_history(run, done)
     run.write_done(done)
@@ -158,7 +157,7 @@ def _append_history(run: RunDir, done: dict) -> None:
 def _execute(task: RunTask, run: RunDir) -> dict:
     t_start = time.perf_counter()
     run_dir = run.folder
-    backend = get_backend(task.backend, **dict(task.backend_options))
+    backend = get_backend(task.solve.backend, **task.solve.backend_options())
     if run.done.exists():
         run.done.unlink()  # a forced rerun: the new verdict replaces the old (both stay in history.jsonl)
     attempts = []
@@ -172,7 +171,7 @@ def _execute(task: RunTask, run: RunDir) -> dict:
                 old.unlink()
         cpu0 = _cpu_seconds()
         # the fixed-step retry is the last resort: FEBio's path on the fixed-step deck, whatever the strategy
-        sr = backend.run(deck, log=log, timeout=task.timeout, threads=task.threads,
+        sr = backend.run(deck, log=log, timeout=task.solve.timeout, threads=task.solve.threads,
                          strategy="exact" if stepping == "fixed" else None)
         cpu = _cpu_seconds() - cpu0
         verdict = judge(sr)
@@ -199,8 +198,8 @@ def _execute(task: RunTask, run: RunDir) -> dict:
         "cpu_time": round(sum(a["cpu_time"] for a in attempts), 4),
         "attempts": attempts,
         "path": last["path"],
-        "backend": task.backend,
-        "threads": task.threads,
+        "backend": task.solve.backend,
+        "threads": task.solve.threads,
         "host": socket.gethostname(),
         "pid": os.getpid(),
         "finished": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from tonguepipe.backends.settings import SolveSettings
 from tonguepipe.errors import DispatchError, UsageError
 from tonguepipe.studies import Study
 
@@ -65,14 +66,15 @@ def read_run_list(path: str | Path, st: Study) -> list[str]:
     return ids
 
 
-def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | None = None,
-                 backend: str = "bundled", backend_options: dict | None = None, timeout: float | None = None,
-                 threads: int = 1, only_failed: bool = False, archive: bool = True,
+def select_tasks(st: Study, solve: SolveSettings | None = None, *, force: bool = False,
+                 slice_: tuple[int, int] | None = None, only_failed: bool = False, archive: bool = True,
                  run_ids: Sequence[str] | None = None) -> list[RunTask]:
-    """The runs to dispatch: each unique run id once, unfinished or failed ones (all with ``force``).
+    """The runs to dispatch, each solved as ``solve`` says: each unique run id once, unfinished or failed
+    ones (all with ``force``).
 
     ``run_ids`` restricts the choice to those runs (default: the study's, in design order); ``slice_``
     = (i, n) then keeps every n-th of them from the i-th (how a Slurm array task picks its share)."""
+    solve = solve or SolveSettings()
     seen, tasks = set(), []
     candidates = st.run_ids if run_ids is None else run_ids
     for k, rid in enumerate(candidates):
@@ -94,8 +96,7 @@ def select_tasks(st: Study, *, force: bool = False, slice_: tuple[int, int] | No
                 continue
         # the study folder is resolved (workers may start elsewhere), the run folder itself never: a link
         # there is refused by the worker, not followed
-        tasks.append(RunTask(run_dir=str(st.files.runs.resolve() / rid), run_id=rid, backend=backend,
-                             backend_options=tuple(sorted((backend_options or {}).items())), timeout=timeout,
-                             threads=threads, archive=archive, seen=stamp, model_hash=st.model_hash))
+        tasks.append(RunTask(run_dir=str(st.files.runs.resolve() / rid), run_id=rid, solve=solve,
+                             archive=archive, seen=stamp, model_hash=st.model_hash))
     return tasks
 

@@ -25,6 +25,7 @@ from pathlib import Path
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.backends.base import THREAD_VARIABLES
+from tonguepipe.backends.settings import SolveSettings
 from tonguepipe.errors import DispatchError
 from tonguepipe.family.schedule import family_order
 from tonguepipe.studies import Study
@@ -69,9 +70,12 @@ def _resource_pairs(res: dict) -> list[tuple[str, str | None]]:
             ("account", res.get("account"))]
 
 
-def job_script(st: Study, *, n_tasks: int, run_list: Path, backend: str, timeout: float | None, threads: int,
-               resources: dict, force: bool = False, plot: bool = False, strategy: str = "exact") -> str:
-    """The text of the sbatch script for ``n_tasks`` array tasks over the runs listed in ``run_list``."""
+def job_script(st: Study, solve: SolveSettings, *, n_tasks: int, run_list: Path, resources: dict,
+               force: bool = False) -> str:
+    """The text of the sbatch script for ``n_tasks`` array tasks over the runs listed in ``run_list``, each
+    run solved as ``solve`` says."""
+    backend, timeout, threads = solve.backend, solve.timeout, solve.threads
+    plot, strategy = solve.plot, solve.strategy.name
     folder = st.folder.resolve()
     logs = st.files.slurm.resolve()
     cmd = [*tonguepipe_command(), "study", "run", str(folder), "--target", "local", "--jobs", "1",
@@ -168,13 +172,16 @@ def _sbatch(args: list[str], script: Path) -> str:
     return proc.stdout.strip().split(";")[0]
 
 
-def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, threads: int, force: bool,
-                 submit: bool = True, resources: ClusterResources | None = None,
-                 harvest: bool = True, plot: bool = False, strategy: str = "exact") -> RunSummary:
-    """Write the array script (array size = min(jobs, runs to do)), the harvest script and the run list
-    under ``<study>/slurm/``, and submit them with sbatch (the harvest job after the array)."""
-    todo = select_tasks(st, force=force, backend=backend)
-    if strategy == "family":   # basis-building runs first in the list, so every task's slice starts with some
+def submit_array(st: Study, settings) -> RunSummary:
+    """``settings``: a :class:`tonguepipe.dispatch.settings.RunSettings` (not imported here: the settings
+    check a Dask cluster's options, and dask_cluster uses this module). Write the array script (array size = min(jobs, runs to do): ``settings.target.array_size`` or
+    ``settings.jobs``), the harvest script and the run list under ``<study>/slurm/``, and submit them with
+    sbatch (the harvest job after the array) unless ``settings.target.submit`` is off."""
+    solve, target, force = settings.solve, settings.target, settings.runs.force
+    jobs, timeout, threads = target.array_size or settings.jobs, solve.timeout, solve.threads
+    resources, submit, harvest = target.resources, target.submit, settings.harvest
+    todo = select_tasks(st, solve, force=force)
+    if solve.strategy.name == "family":   # basis-building runs first in the list, so every task's slice starts with some
         todo = family_order(st, todo)
     summary = RunSummary(total=len(set(st.run_ids)), selected=len(todo))
     if not todo:
@@ -190,9 +197,8 @@ def submit_array(st: Study, *, jobs: int, backend: str, timeout: float | None, t
     run_list = (folder / f"runs-{k}.txt").resolve()
     atomic_write_text(run_list, "".join(t.run_id + "\n" for t in todo))
     script = folder / "job.sh"
-    atomic_write_text(script, job_script(st, n_tasks=n_tasks, run_list=run_list, backend=backend, timeout=timeout,
-                                         threads=threads, resources=res, force=force, plot=plot,
-                                         strategy=strategy))
+    atomic_write_text(script, job_script(st, solve, n_tasks=n_tasks, run_list=run_list, resources=res,
+                                         force=force))
     script.chmod(0o755)
     hscript = folder / "harvest.sh"
     atomic_write_text(hscript, harvest_script(st, res))

@@ -8,7 +8,7 @@ zero, which itself falls back to FEBio's path; :func:`solve_path` names the path
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -29,16 +29,18 @@ class FamilyRun:
     worker: Worker | None = None
 
 
-def solve_run(deck: Path, options: FamilyOptions, *, strategy: str, log: str, plot: str | None) -> FamilyRun:
+def solve_run(deck: Path, options: FamilyOptions, *, strategy: str, log: str, plot: str | None,
+              threads: int = 1) -> FamilyRun:
     """Solve the run deck ``deck`` (its resolved path; the current folder is the deck's, ``log`` and ``plot``
-    named relative to it) by ``strategy`` (fast or family)."""
+    named relative to it) by ``strategy`` (fast or family) with ``threads`` solver threads."""
     opts, detail, worker = plan(deck, options, strategy=strategy)
+    opts = replace(opts, threads=threads)
     res = solve(deck.name, log=log, plot=plot, silent=True, options=opts)
     if not res.ok and opts.start is not None and not opts.fallback:
         # the continuation failed: the per-run fast strategy from zero (then FEBio's path)
         detail["correction_failed"] = res.message
         detail["correction_counters"] = [res.time_steps, res.iterations, res.rhs_evaluations, res.reformations]
-        res = solve(deck.name, log=log, plot=plot, silent=True, options=fallback_options(worker))
+        res = solve(deck.name, log=log, plot=plot, silent=True, options=replace(fallback_options(worker), threads=threads))
         res.strategy = "fast-fallback" if res.strategy == "fast" else res.strategy
     return FamilyRun(res, detail, worker)
 

@@ -239,14 +239,14 @@ def reproduce(
     archived from the same inputs is not solved again (one from other inputs stops the job, one line).
     ``verify``: re-solve the default sample of each part's accelerated runs along FEBio's path (verify.json).
     """
-    from tonguepipe.dispatch import check_options, run_study
+    from tonguepipe.dispatch import RunSettings, run_study, solve_settings
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
     from tonguepipe.validation.meshval import selected_mesh
 
     # before anything: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a failed part
-    check_options(timeout=timeout, jobs=jobs, threads=threads, backend=backend, strategy=strategy)
-    backend_options = {"strategy": strategy} if strategy != "exact" else {}
+    settings = RunSettings(solve=solve_settings(backend=backend, strategy=strategy, timeout=timeout, threads=threads),
+                           jobs=jobs)
     say = say or (lambda _m: None)
     if mesh is None:
         if meshval is None:
@@ -288,8 +288,7 @@ def reproduce(
                 say(f"{part.name}: {state['parts'][part.name]['state']}")
                 continue
             st = load_study(ctx.study_dir(part.name))
-            summary = run_study(st, jobs=jobs, backend=backend, backend_options=backend_options, timeout=timeout,
-                                threads=threads)
+            summary = run_study(st, settings)
             harvest_study(st.folder)  # with each run's diagnostics
             if verify and backend == "bundled" and strategy != "exact":
                 _verify(st, jobs, threads, timeout, say)

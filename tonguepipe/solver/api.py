@@ -241,6 +241,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
     except (FebError, ValueError) as exc:
         return SolveResult(False, str(exc), status="input error", wall_time=time.perf_counter() - t0)
     n_threads = _apply_threads(opts.threads)
+    opts = replace(opts, threads=n_threads)    # passed to the element loop (Analysis -> Mechanics)
     strategy_used = opts.strategy
     fallback_reason = ""
     bad_guess = check_guess(model, opts.u0) if opts.strategy == "fast" and opts.u0 is not None else ""
@@ -316,11 +317,11 @@ class _Attempt:
             make = _linear_solver_factory(opts)
             if opts.strategy == "fast":
                 self.ana = FastAnalysis(model, self.domains, logw, self.rec, make, backend=self.backend,
-                                        timings=self.timings, options=opts.fast, u0=opts.u0,
-                                        start=opts.start)
+                                        timings=self.timings, threads=opts.threads, options=opts.fast,
+                                        u0=opts.u0, start=opts.start)
             else:
                 self.ana = Analysis(model, self.domains, logw, self.rec, make, backend=self.backend,
-                                    timings=self.timings)
+                                    timings=self.timings, threads=opts.threads)
             self.ana.plot = self.plot_out
             if opts.strategy == "fast":
                 self.ana.cache = opts.cache
@@ -370,7 +371,8 @@ def _software() -> str:
 
 
 def _apply_threads(threads: int | None) -> int:
-    """Set MKL's and numba's thread counts for this solve; returns the count."""
+    """Set MKL's thread count for this solve; returns the count, which the solve passes on to the element
+    loop (Mechanics(threads=...))."""
     n = threads
     if n is None:
         try:
@@ -378,7 +380,6 @@ def _apply_threads(threads: int | None) -> int:
         except ValueError:
             n = 1
     n = max(1, int(n))
-    os.environ["TONGUEPIPE_SOLVER_THREADS"] = str(n)      # read by the numba kernels at set-up
     try:
         from . import pardiso
 

@@ -4,7 +4,7 @@
 the same formulas as the numpy path, written in FEBio's Voigt form (D = 6×6 spatial tangent, stress order
 [xx, yy, zz, xy, yz, xz]). Single-threaded (the default) ``_elements_serial`` scatters each element at once
 into the force vector and the CSR data [K_ff.data | K_fp.data] through the map built once in
-``mechanics._Pattern`` (no per-element matrix buffer). With TONGUEPIPE_SOLVER_THREADS=n > 1 the element loop
+``mechanics._Pattern`` (no per-element matrix buffer). With ``Mechanics(threads=n)``, n > 1, the element loop
 runs on n threads (prange, ``_elements_parallel``, not cached) into a buffer that ``_scatter`` adds serially.
 ``@njit(cache=True)``, no fastmath (FEBio parity: F is formed in FEBio's floating-point order), numpy error
 model (0/0 gives NaN as in C++, e.g. FEBio's c3 = 0 rule). UT4 domains are not handled here (numpy path).
@@ -16,7 +16,6 @@ on the law code); each material's parameters are one float64 vector with the nam
 
 from __future__ import annotations
 
-import os
 import sys
 
 import numba
@@ -34,12 +33,9 @@ from .materials.uncoupled import point_dU as _dU
 _state = {"parallel": False}
 
 
-def set_threads_from_env() -> None:
-    """Use TONGUEPIPE_SOLVER_THREADS (default 1) threads for the element loop."""
-    try:
-        n = int(os.environ.get("TONGUEPIPE_SOLVER_THREADS", "1"))
-    except ValueError:
-        n = 1
+def set_threads(n: int) -> None:
+    """Use ``n`` threads for the element loop (a Mechanics passes its own; 1: the serial loop)."""
+    n = int(n)
     if n > 1:
         numba.set_num_threads(min(n, numba.config.NUMBA_NUM_THREADS))
         _state["parallel"] = True

@@ -23,8 +23,8 @@ ut4_node_fibre=None)`` on tet4 is FEBio's ``ut4-solid`` (nodally integrated tet 
 first element at the node unless ``ut4_node_fibre`` (3,) is given: FEBio 4.11 ignores ``mat_axis`` at the
 UT4 nodes (docs/design/deck-conventions.md §5), so to reproduce it pass the unrotated local fibre (e.g. (1, 0, 0)).
 ``ascl[d]`` is domain d's activation scale (float or (m,) array); domains without active contraction ignore it.
-Threads: numba kernels run single-threaded unless TONGUEPIPE_SOLVER_THREADS > 1 is set (the dispatcher runs
-one solve per core).
+Threads: numba kernels run single-threaded unless ``threads`` > 1 (``SolveOptions.threads`` passes it; the
+dispatcher runs one solve per core).
 """
 
 from __future__ import annotations
@@ -231,6 +231,7 @@ class Mechanics:
         surface_facets: list[np.ndarray] = (),
         curve=None,
         springs: list = (),
+        threads: int = 1,
     ):
         self.X = np.ascontiguousarray(X, dtype=float)
         n = len(self.X)
@@ -275,7 +276,7 @@ class Mechanics:
         if backend == "numba":
             from . import kernels
 
-            kernels.set_threads_from_env()
+            kernels.set_threads(threads)
             self._kernels = kernels
 
     # ------------------------------------------------------------------ setup

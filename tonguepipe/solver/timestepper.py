@@ -113,8 +113,9 @@ class Analysis:
     """Runs all steps of a model; writes the iteration history and records to the log."""
 
     def __init__(self, model: FEModel, domains: list[Domain], log: LogWriter, recorder: DataRecorder,
-                 make_linear_solver, *, backend: str = "auto", timings: Timings | None = None):
+                 make_linear_solver, *, backend: str = "auto", timings: Timings | None = None, threads: int = 1):
         self.model = model
+        self.threads = threads      # of the element loop (Mechanics)
         self.timings = timings if timings is not None else Timings()
         self.domains = domains
         self.log = log
@@ -171,6 +172,7 @@ class Analysis:
 
     def _new_mechanics(self, masks: _Masks) -> None:
         kw = {"backend": self.backend} if self.backend != "auto" else {}
+        kw["threads"] = self.threads
         history = None if self.mech is None else self.mech.history()
         facets = [ld.conn for st in self.model.steps for ld in surface_loads(self.model, st)]
         if self.solver is not None:       # the old factorisation's memory goes before the new one's

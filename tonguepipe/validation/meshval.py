@@ -249,14 +249,14 @@ def run_mesh_validation(
     written (e.g. to archive them as they finish).
     """
     from tonguepipe.anatomy.formats import read_anatomy
-    from tonguepipe.dispatch import check_options, run_study
+    from tonguepipe.dispatch import RunSettings, run_study, solve_settings
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import create_study, load_study
 
     # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
     # failed row per mesh
-    check_options(timeout=timeout, jobs=jobs, threads=threads, backend=backend, strategy=strategy)
-    backend_options = {"strategy": strategy} if strategy != "exact" else {}
+    settings = RunSettings(solve=solve_settings(backend=backend, strategy=strategy, timeout=timeout, threads=threads),
+                           jobs=min(jobs, 2))
     say = say or (lambda _m: None)
     anatomy_dir, out = Path(anatomy_dir), Path(out)
     if meshes:
@@ -288,8 +288,7 @@ def run_mesh_validation(
                     ensure_mesh(anatomy, anatomy_dir, sha, target, mesh_dir, seed=seed, threads=threads)
                 ensure_model(mesh_dir, anatomy_dir, sha, model_dir)
                 create_study(str(study_dir), design="meshval", model_dir=model_dir, stresses=True)
-                summary = run_study(load_study(study_dir), jobs=min(jobs, 2), backend=backend,
-                                    backend_options=backend_options, timeout=timeout, threads=threads)
+                summary = run_study(load_study(study_dir), settings)
                 harvest_study(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
                     f"({time.perf_counter() - t0:.0f} s)")

@@ -68,6 +68,7 @@ def solve_posture(vm, activations: dict, *, timeout: float | None = 900.0) -> FE
 
 
 def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolution:
+    from tonguepipe.backends.settings import SolveSettings
     from tonguepipe.deck import write_run_deck
     from tonguepipe.dispatch.runner import RunTask, execute_run
     from tonguepipe.harvest import run_arrays
@@ -95,7 +96,7 @@ def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolutio
     reused = done is not None and done.get("status") == "ok"
     t0 = time.perf_counter()
     if not reused:
-        done = execute_run(RunTask(run_dir=str(run_dir), run_id=run_id, backend="bundled", timeout=timeout,
+        done = execute_run(RunTask(run_dir=str(run_dir), run_id=run_id, solve=SolveSettings(timeout=timeout),
                                    archive=False))
     if done.get("status") != "ok":
         raise DispatchError(f"FE solve {run_id} failed: {done.get('reason') or 'unknown reason'} (see {run_dir})")
