@@ -66,15 +66,15 @@ def test_study_run_outside_a_terminal_prints_progress_lines(study, tmp_path, cap
 
 
 def test_ctrl_c_says_what_finished_and_how_to_resume(study, monkeypatch, capsys):
-    import tonguepipe.dispatch as dispatch
+    import tonguepipe.dispatch.plan as dispatch
 
-    def interrupted_run(st, *, on_start, on_result, **kw):
+    def interrupted_run(st, settings, *, on_start, on_result):   # the dispatch that workflow.run calls
         on_start(3)
         on_result({"status": "ok"})
         on_result({"status": "failed"})
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(dispatch, "run_study", interrupted_run)
+    monkeypatch.setattr(dispatch, "dispatch_runs", interrupted_run)
     code = main(["study", "run", str(study), "--quiet"])
     err = capsys.readouterr().err
     assert code == 130 and err.count("\n") == 1
