@@ -241,43 +241,31 @@ def _scatter(conn, cmap, fe, Ke, want_K, f, data):
                     data[q] += Ke[e, r, c]
 
 
-def _domain_setup(mech, di: int):
-    d = mech.domains[di]
-    P = d._prep
-    if "kprm" not in P:
-        m = len(P["conn"])
-        P["kprm"] = L.pack(d.material, P["c3eff"])
-        P["a0k"] = P["a0"] if P["a0"] is not None else np.zeros((m, 3))
-    return d, P
-
-
 def domain_arrays(mech, di: int, x: np.ndarray, ascl, want_K: bool):
     """Element arrays of domain di: (fe (m, nen, 3), Ke (m, 3nen, 3nen) or None, J (m, ngp), σ (m, ngp, 3, 3)).
 
     Element matrices are kept only on the threaded path; single-threaded, Ke is None (the serial kernel
     scatters each element at once, see ``evaluate``), which is all element output needs.
     """
-    d, P = _domain_setup(mech, di)
-    conn, G, w0 = P["conn"], P["G"], P["w0"]
-    m, ngp, nen, _ = G.shape
-    kind, prm = P["kprm"]
-    asc = mech._ascl(ascl, di, m)
+    k = mech.kernel_domain(di)
+    m, ngp, nen, _ = k.G.shape
+    asc = mech.domain_ascl(ascl, di, m)
     fe = np.empty((m, nen, 3))
     Ke = np.empty((m, 3 * nen, 3 * nen)) if (want_K and _state["parallel"]) else np.empty((1, 1, 1))
     J = np.empty((m, ngp))
     sig = np.empty((m, ngp, 3, 3))
     bad = np.zeros(m, np.int8)
-    tf = P["formulation"] == "three-field"
     if _state["parallel"]:
-        _elements_parallel(x, conn, G, w0, P["a0k"], asc, kind, prm, tf, want_K, fe, Ke, J, sig, bad)
+        _elements_parallel(x, k.conn, k.G, k.w0, k.a0, asc, k.kind, k.prm, k.three_field, want_K, fe, Ke, J, sig,
+                           bad)
     else:
         want_K = False
         f = np.zeros((mech.n_nodes, 3))
-        _elements_serial(x, conn, G, w0, P["a0k"], asc, kind, prm, tf, False, fe, J, sig, bad,
+        _elements_serial(x, k.conn, k.G, k.w0, k.a0, asc, k.kind, k.prm, k.three_field, False, fe, J, sig, bad,
                          np.zeros((1, 1), np.int32), f, np.zeros(0))
     nbad = int(bad.sum())
     if nbad:
-        raise NegativeJacobian(nbad, d.name)
+        raise NegativeJacobian(nbad, mech.domains[di].name)
     return fe, (Ke if want_K else None), J, sig
 
 
@@ -288,28 +276,26 @@ def evaluate(mech, u: np.ndarray, ascl, want_K: bool):
     pat = mech.pattern
     data = np.zeros(pat.nnz_ff + pat.nnz_fp if want_K else 0)
     for di, d in enumerate(mech.domains):
-        if "ut4" in d._prep or "law" in d._prep:  # UT4 (node stars) and numpy laws: the numpy path
-            mech._add_domain_numpy(di, x, ascl, want_K, f, data)
+        k = mech.kernel_domain(di)
+        if k.numpy_path:
+            mech.add_domain_numpy(di, x, ascl, want_K, f, data)
             continue
         cmap = pat.combined_map(di) if want_K else np.zeros((1, 1), np.int32)
         if _state["parallel"]:
             fe, Ke, _, _ = domain_arrays(mech, di, x, ascl, want_K)
-            _scatter(d._prep["conn"], cmap, fe, Ke if want_K else np.empty((1, 1, 1)), want_K, f, data)
+            _scatter(k.conn, cmap, fe, Ke if want_K else np.empty((1, 1, 1)), want_K, f, data)
             continue
-        _, P = _domain_setup(mech, di)
-        conn, G, w0 = P["conn"], P["G"], P["w0"]
-        m, ngp, nen, _ = G.shape
-        kind, prm = P["kprm"]
+        m, ngp, nen, _ = k.G.shape
         fe = np.empty((m, nen, 3))
         J = np.empty((m, ngp))
         sig = np.empty((m, ngp, 3, 3))
         bad = np.zeros(m, np.int8)
-        _elements_serial(x, conn, G, w0, P["a0k"], mech._ascl(ascl, di, m), kind, prm,
-                         P["formulation"] == "three-field", want_K, fe, J, sig, bad, cmap, f, data)
+        _elements_serial(x, k.conn, k.G, k.w0, k.a0, mech.domain_ascl(ascl, di, m), k.kind, k.prm,
+                         k.three_field, want_K, fe, J, sig, bad, cmap, f, data)
         nbad = int(bad.sum())
         if nbad:
             raise NegativeJacobian(nbad, d.name)
-    mech._add_surface_loads(x, want_K, f, data)
+    mech.add_surface_loads(x, want_K, f, data)
     if not want_K:
         return f, None, None
     K_ff, K_fp = pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])

@@ -37,13 +37,14 @@ from scipy import sparse
 
 from . import elements
 from .elements import NegativeJacobian
+from .materials import layout as material_layout
 from .materials import response, trans_iso, uncoupled
 from .materials.base import Law, Points
 from .materials.tensors import dev, to_voigt6
 
 _ATTEMPTS = itertools.count(1)   # step attempts, unique over every Mechanics (laws key trial state on them)
 
-__all__ = ["ActiveSpec", "MaterialSpec", "Domain", "Mechanics", "NegativeJacobian"]
+__all__ = ["ActiveSpec", "MaterialSpec", "Domain", "KernelDomain", "Mechanics", "NegativeJacobian"]
 
 
 @dataclass
@@ -217,6 +218,26 @@ class _Pattern:
         return K_ff, K_fp
 
 
+@dataclass(frozen=True)
+class KernelDomain:
+    """The arrays the numba element kernels (kernels.py) need of one domain, made once by
+    :meth:`Mechanics.kernel_domain`: the kernels read nothing else of a Mechanics, so what a domain is
+    made of (its setup dict, its material description) can change without the kernels knowing.
+
+    ``numpy_path``: the kernels do not handle this domain (UT4 node stars, numpy-framework laws) and
+    hand it back to :meth:`Mechanics.add_domain_numpy`; the other fields are then unused.
+    """
+
+    conn: np.ndarray          # (m, nen) int64 node indices
+    G: np.ndarray             # (m, ngp, nen, 3) reference shape-function gradients
+    w0: np.ndarray            # (m, ngp) reference integration weights (detJ0 · w)
+    a0: np.ndarray            # (m, 3) unit reference fibres (zeros without a fibre)
+    kind: int                 # the law code of materials.layout.pack
+    prm: np.ndarray           # the law's parameter vector (materials.layout slots)
+    three_field: bool         # FEBio's three-field (uncoupled) formulation
+    numpy_path: bool
+
+
 class Mechanics:
     """Internal force, tangent stiffness and element output of a set of domains (see module docstring)."""
 
@@ -253,6 +274,7 @@ class Mechanics:
         for d in self.domains:
             _check_domain(d, n)
             self._prepare(d)
+        self._kernel_domains: dict[int, KernelDomain] = {}
         self.free_dofs = np.flatnonzero(self.free.ravel())
         self.prescribed_dofs = np.flatnonzero(self.prescribed.ravel())
         self.n_free = len(self.free_dofs)
@@ -350,7 +372,7 @@ class Mechanics:
         """The surface loads of the current step (their facets must have been given at construction)."""
         self.surface_loads = list(loads)
 
-    def _add_surface_loads(self, x: np.ndarray, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+    def add_surface_loads(self, x: np.ndarray, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
         """Discrete springs add to f_int and K as they are. Surface loads enter as −f_ext in the internal
         force and with FEBio's K (−∂f_ext/∂x) in the stiffness, so the Newton driver sees FEBio's residual
         R = f_nodal + f_surface − f_int."""
@@ -405,7 +427,26 @@ class Mechanics:
             if "law" in d._prep and state is not None:
                 d._prep["state"], d._prep["F_prev"] = state, F_prev
 
-    def _ascl(self, ascl, di: int, m: int) -> np.ndarray:
+    # ------------------------------------------------------------------ the kernels' interface
+    def kernel_domain(self, di: int) -> KernelDomain:
+        """Domain di as the numba kernels see it (made on first use, then kept)."""
+        kd = self._kernel_domains.get(di)
+        if kd is None:
+            d = self.domains[di]
+            P = d._prep
+            if _numpy_only(d):
+                kd = KernelDomain(P["conn"], P["G"], P["w0"], np.zeros((len(P["conn"]), 3)), 0,
+                                  np.zeros(0), False, True)
+            else:
+                kind, prm = material_layout.pack(d.material, P["c3eff"])
+                a0 = P["a0"] if P["a0"] is not None else np.zeros((len(P["conn"]), 3))
+                kd = KernelDomain(P["conn"], P["G"], P["w0"], a0, kind, prm,
+                                  P["formulation"] == "three-field", False)
+            self._kernel_domains[di] = kd
+        return kd
+
+    def domain_ascl(self, ascl, di: int, m: int) -> np.ndarray:
+        """The activation scale of domain di's m elements (ascl: one value per domain, or None: zero)."""
         a = 0.0 if ascl is None else ascl[di]
         return np.ascontiguousarray(np.broadcast_to(np.asarray(a, dtype=float), (m,)))
 
@@ -425,7 +466,7 @@ class Mechanics:
         g = np.einsum("mqaJ,mqJj->mqaj", G, Finv)
         dv = J * w0
         a0 = None if P["a0"] is None else np.broadcast_to(P["a0"][:, None, :], (m, ngp, 3))
-        asc = np.broadcast_to(self._ascl(ascl, di, m)[:, None], (m, ngp))
+        asc = np.broadcast_to(self.domain_ascl(ascl, di, m)[:, None], (m, ngp))
         mat = d.material
         flat = F.reshape(-1, 3, 3)
         a0f = None if a0 is None else a0.reshape(-1, 3)
@@ -480,13 +521,13 @@ class Mechanics:
         pat = self.pattern
         data = np.zeros(pat.nnz_ff + pat.nnz_fp)
         for di in range(len(self.domains)):
-            self._add_domain_numpy(di, x, ascl, want_K, f, data)
-        self._add_surface_loads(x, want_K, f, data)
+            self.add_domain_numpy(di, x, ascl, want_K, f, data)
+        self.add_surface_loads(x, want_K, f, data)
         if not want_K:
             return f, None, None
         return (f,) + pat.matrices(data[: pat.nnz_ff], data[pat.nnz_ff :])
 
-    def _add_domain_numpy(self, di: int, x, ascl, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
+    def add_domain_numpy(self, di: int, x, ascl, want_K: bool, f: np.ndarray, data: np.ndarray) -> None:
         """Add domain di's internal forces into f and its stiffness into data = [K_ff.data | K_fp.data]."""
         d = self.domains[di]
         r = self._domain_numpy(di, x, ascl, want_K)
@@ -512,7 +553,7 @@ class Mechanics:
         if P["a0"] is not None:
             a0 = P["a0"][first] if d.ut4_node_fibre is None else np.broadcast_to(
                 np.asarray(d.ut4_node_fibre, float) / np.linalg.norm(d.ut4_node_fibre), (len(first), 3))
-        asc = self._ascl(ascl, di, len(d.conn))[first]
+        asc = self.domain_ascl(ascl, di, len(d.conn))[first]
         if "law" in P:
             sigma, c = self._law_response(d, F, want_K, deviatoric=False, nodal=True)
         else:
