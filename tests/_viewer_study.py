@@ -1,7 +1,7 @@
 """One synthetic study for every viewer test module, built once per test session (no solver).
 
 {0, 0.175, 0.35}⁴ (80 runs) on the hand-made box mesh (238 surface nodes), displacements a mildly
-non-linear function of the activations (test_analysis_synth), networks trained briefly by `analyse nets`.
+non-linear function of the activations (_fixtures.make_study), networks trained briefly by `analyse nets`.
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
-from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+from _fixtures import box_mesh, factorial, make_study, mode_fields
 
 
 @functools.cache

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_analysis_synth import box_mesh
+from _fixtures import box_mesh
 
 from tonguepipe.analysis import extremes as ext
 from tonguepipe.analysis.hull import hull_facets, in_box, in_hull, in_hull_lp

@@ -7,7 +7,7 @@ import json
 
 import numpy as np
 import pytest
-from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+from _fixtures import box_mesh, factorial, make_study, mode_fields
 
 from tonguepipe.analysis import commands, postures
 from tonguepipe.analysis.extremes import extreme_patterns

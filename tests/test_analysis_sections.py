@@ -1,7 +1,7 @@
 """Plane sections of a surface (the report's posture outlines)."""
 
 import numpy as np
-from test_analysis_synth import box_mesh
+from _fixtures import box_mesh
 
 from tonguepipe.analysis.sections import plane_section
 from tonguepipe.mesh.surface import boundary_faces

@@ -12,8 +12,8 @@ import sys
 from pathlib import Path
 
 import pytest
+from _fixtures import dev_model, fake_febio, levels_csv
 from _paths import dev_deck
-from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import __version__
 from tonguepipe.cli import main

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.dispatch import run_study

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, levels_csv
+from _fixtures import dev_model, levels_csv
 
 from tonguepipe.backends import get_backend
 from tonguepipe.dispatch import run_study

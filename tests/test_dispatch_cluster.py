@@ -9,7 +9,7 @@ import subprocess
 import sys
 
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import ClusterResources, run_study
 from tonguepipe.dispatch.resources import format_time, parse_mem, parse_sbatch_opt, parse_time

@@ -17,7 +17,7 @@ import time
 from pathlib import Path
 
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.dispatch.slurm import slurm_status

@@ -12,26 +12,12 @@ import sys
 import meshio
 import numpy as np
 import pytest
-from test_study_devmodel import DEV_CONTROLS, cli_env, dev_model, levels_csv
+from _fixtures import DEV_CONTROLS, PLOTTED_ROWS, cli_env, dev_model, levels_csv
 
 from tonguepipe.export.vtu import read_pvd, read_pvd_labels, von_mises, write_pvd
 from tonguepipe.solver.xplt import read_xplt
 
-ROWS = [{"SL": 0.35}, {"GG": 0.2, "TV": 0.1}]
-
-
-@pytest.fixture(scope="module")
-def plotted_study(tmp_path_factory):
-    """A two-run study run with --plot and harvested, through the CLI."""
-    tmp = tmp_path_factory.mktemp("plotted")
-    model = dev_model(tmp / "model")
-    env = cli_env(tmp)
-    cmd = [sys.executable, "-m", "tonguepipe"]
-    subprocess.run([*cmd, "study", "create", "p", "--design", "csv", "--csv", str(levels_csv(tmp / "d.csv", ROWS)),
-                    "--model", str(model)], env=env, check=True, capture_output=True)
-    r = subprocess.run([*cmd, "study", "run", "p", "--plot", "-j", "1", "-q"], env=env, capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
-    return tmp / "runs" / "p", env
+ROWS = PLOTTED_ROWS   # the runs of conftest.plotted_study
 
 
 def test_study_run_plot_keeps_each_runs_plot_file(plotted_study):

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, levels_csv
+from _fixtures import dev_model, levels_csv
 
 from tonguepipe.backends import family
 from tonguepipe.deck.run import activation_curve_values

@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from _fixtures import dev_model, fake_febio, levels_csv
 from _paths import DEV, DEV_CASES, logged_febio_run
-from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe.deformation import diagnose
 from tonguepipe.dispatch import run_study

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from test_mesh_surface import cube_mesh
+from _fixtures import cube_mesh
 
 from tonguepipe.errors import MeshError
 from tonguepipe.mesh import quality

@@ -1,34 +1,10 @@
 """Boundary faces and nodes of tet meshes (tonguepipe.mesh.surface)."""
 
 import numpy as np
+from _fixtures import cube_mesh
 
 from tonguepipe.mesh import surface
 from tonguepipe.model import Mesh
-
-
-def cube_mesh(n=3, size=1.0):
-    """A structured cube of n³ cells, 6 positively oriented tets per cell (Kuhn split): (points, tets)."""
-    g = np.arange(n + 1) * size / n
-    points = np.stack(np.meshgrid(g, g, g, indexing="ij"), axis=-1).reshape(-1, 3)
-    idx = np.arange((n + 1) ** 3).reshape(n + 1, n + 1, n + 1)
-    paths = [(0, 1, 2), (0, 2, 1), (1, 0, 2), (1, 2, 0), (2, 0, 1), (2, 1, 0)]
-    tets = []
-    for i in range(n):
-        for j in range(n):
-            for k in range(n):
-                for path in paths:
-                    v = np.zeros(3, dtype=int)
-                    chain = [idx[i, j, k]]
-                    for axis in path:
-                        v[axis] = 1
-                        chain.append(idx[i + v[0], j + v[1], k + v[2]])
-                    tets.append(chain)
-    tets = np.array(tets, dtype=np.int64)
-    # Make every tet positive in FEBio's order.
-    p = points[tets]
-    vol = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0])
-    tets[vol < 0] = tets[vol < 0][:, [0, 1, 3, 2]]
-    return points, tets
 
 
 def test_single_tet_faces_point_outward():

@@ -3,12 +3,11 @@
 Concurrency (study and run locks), kills (loky workers, harvest), the store following its run folders,
 damaged and locked stores, names and paths, and one-line errors for hostile input (full disks,
 unwritable outputs, bad CSVs, broken pipes, anatomy and mesh files). Studies run on the DEV model with
-the FEBio test double of test_study_devmodel (real processes, real files); slow ones carry the marker.
+the FEBio test double of _fixtures (real processes, real files); slow ones carry the marker.
 """
 
 from __future__ import annotations
 
-import contextlib
 import gzip
 import json
 import os
@@ -16,55 +15,39 @@ import random
 import shutil
 import signal
 import subprocess
-import sys
-import textwrap
 import time
 from pathlib import Path
 
 import numpy as np
 import pytest
-from _paths import DEV
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import (
+    STUDY_ROWS,
+    TONGUEPIPE,
+    _alive,
+    _cli,
+    _cmdline,
+    _fill,
+    _hold_in_subprocess,
+    _one_line_error,
+    _pids,
+    _ppid,
+    _ref_u,
+    _small_disk,
+    _study,
+    dev_model,
+    levels_csv,
+)
 
 from tonguepipe import locks
 from tonguepipe.cli import main
 from tonguepipe.dispatch import run_study
 from tonguepipe.errors import BusyError, StudyError, TonguepipeError, UsageError
-from tonguepipe.harvest import harvest_study, parse_log
+from tonguepipe.harvest import harvest_study
 from tonguepipe.layout.study import StudyDir
 from tonguepipe.store import StoreDamaged, open_results
 from tonguepipe.studies import create_study, load_study, read_done
 
-TONGUEPIPE = str(Path(sys.executable).with_name("tonguepipe"))
-ROWS = [{"SL": 0.35}, {"SL": 0.175}, {"SL": 0.1}]
-REF_U = None
-
-
-def _ref_u() -> np.ndarray:
-    global REF_U
-    if REF_U is None:
-        rec = parse_log(DEV / "c02_sl" / "febio.log.gz").final()
-        REF_U = rec.values[np.argsort(rec.ids)].astype(np.float32)
-    return REF_U
-
-
-def _study(tmp_path: Path, rows=ROWS, name="s"):
-    exe = fake_febio(tmp_path / "bin")
-    model = dev_model(tmp_path / "model")
-    create_study(name, design="csv", csv_path=levels_csv(tmp_path / f"{name}.csv", rows), model_dir=model,
-                 root=tmp_path / "runs")
-    return load_study(tmp_path / "runs" / name), exe
-
-
-def _cli(args, env, **kw) -> subprocess.CompletedProcess:
-    return subprocess.run([TONGUEPIPE, *map(str, args)], env=env, capture_output=True, text=True, **kw)
-
-
-def _one_line_error(proc: subprocess.CompletedProcess) -> str:
-    err = proc.stderr.strip()
-    assert proc.returncode != 0, proc
-    assert err.startswith("error: ") and "\n" not in err and "Traceback" not in err, err
-    return err
+ROWS = STUDY_ROWS   # _study's default runs
 
 
 # ------------------------------------------------------------------------------- the store follows runs
@@ -128,15 +111,6 @@ def test_a_store_damaged_mid_file_is_rebuilt_by_the_next_harvest(tmp_path, monke
     with open_results(st.folder) as r:
         np.testing.assert_array_equal(r.displacements(runs=[2])[0], _ref_u())
     assert not [p.name for p in st.folder.iterdir() if "results.h5." in p.name]  # no temporary left
-
-
-def _hold_in_subprocess(code: str, ready: Path) -> subprocess.Popen:
-    proc = subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)])
-    deadline = time.time() + 30
-    while not ready.exists() and time.time() < deadline:
-        time.sleep(0.02)
-    assert ready.exists()
-    return proc
 
 
 @pytest.mark.slow
@@ -248,28 +222,6 @@ def test_killing_study_run_takes_its_loky_workers_and_solvers_with_it(tmp_path):
     assert proc.returncode == 0, proc.stderr
 
 
-def _pids() -> list[int]:
-    return [int(p.name) for p in Path("/proc").iterdir() if p.name.isdigit()]
-
-
-def _cmdline(pid: int) -> str:
-    with contextlib.suppress(OSError):
-        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode(errors="replace")
-    return ""
-
-
-def _ppid(pid: int) -> int:
-    return int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
-
-
-def _alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
-
-
 # ---------------------------------------------------------------------------------- names and paths
 
 
@@ -369,26 +321,6 @@ def test_an_unwritable_output_is_one_line(tmp_path, capsys):
     code = main(["deck", "write", "--model", str(model), "--set", "SL=0.35", "--out", str(blocker / "run")])
     err = capsys.readouterr().err
     assert code == 74 and err.startswith("error: ") and str(blocker) in err and err.count("\n") == 1
-
-
-@contextlib.contextmanager
-def _small_disk(folder: Path, size: str):
-    """A tmpfs of ``size`` mounted at ``folder`` (root only; skips otherwise)."""
-    folder.mkdir(parents=True, exist_ok=True)
-    if os.geteuid() != 0 or subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(folder)],
-                                           capture_output=True).returncode != 0:
-        pytest.skip("needs to mount a small tmpfs (root)")
-    try:
-        yield folder
-    finally:
-        subprocess.run(["umount", "-l", str(folder)], capture_output=True)
-
-
-def _fill(disk: Path, leave: int) -> None:
-    st = os.statvfs(disk)
-    free = st.f_bavail * st.f_frsize
-    with open(disk / "filler", "wb") as fh:
-        fh.write(b"\0" * max(free - leave, 0))
 
 
 @pytest.mark.slow

@@ -31,18 +31,15 @@ from pathlib import Path
 from urllib.parse import urlsplit
 
 import pytest
-import test_export_vtu
+from _fixtures import _one_line_error, _small_disk, dev_model, levels_csv
 from _paths import dev_deck
 from _viewer_study import viewer_model, viewer_study
-from test_reliability import _one_line_error, _small_disk
-from test_study_devmodel import dev_model, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.solver.cli import main as solve_main
 
 BIN = Path(sys.executable).parent
 TONGUEPIPE, SOLVE = str(BIN / "tonguepipe"), str(BIN / "tonguepipe-solve")
-plotted_study = test_export_vtu.plotted_study   # a two-run study run with --plot and harvested (the fixture)
 
 
 def _deck(tmp_path: Path, name: str = "run.feb", **control) -> Path:

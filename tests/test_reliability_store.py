@@ -2,7 +2,7 @@
 kill loop over the whole chain and a corruption sweep.
 
 Each test names its row. Studies are the DEV model (1,886 nodes) solved by the FEBio test double of
-test_study_devmodel (real processes replaying FEBio's own logs); the worker-death test uses the bundled
+_fixtures (real processes replaying FEBio's own logs); the worker-death test uses the bundled
 solver, as the issue did. Slow ones carry the marker.
 """
 
@@ -21,7 +21,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
-from test_reliability import (
+from _fixtures import (
     TONGUEPIPE,
     _alive,
     _cli,
@@ -34,8 +34,10 @@ from test_reliability import (
     _ref_u,
     _small_disk,
     _study,
+    dev_model,
+    fake_febio,
+    levels_csv,
 )
-from test_study_devmodel import dev_model, fake_febio, levels_csv
 
 from tonguepipe import locks
 from tonguepipe.cli import main

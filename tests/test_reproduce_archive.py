@@ -137,8 +137,8 @@ def test_a_change_of_code_that_keeps_the_answers_keeps_the_archive(done, capsys)
 def test_d3_and_the_inverse_loop_are_made_from_an_archived_d2(tmp_path):
     """D3's design and the inverse loop's targets from the archive (D2's P1 scores, activations, target
     measures; D1's basis) equal those made from the stores."""
-    from test_analysis_synth import box_mesh as synth_mesh
-    from test_analysis_synth import factorial, make_study, mode_fields
+    from _fixtures import box_mesh as synth_mesh
+    from _fixtures import factorial, make_study, mode_fields
 
     from tonguepipe.analysis.postures import basis_of, load_postures
     from tonguepipe.reproduce import derived

@@ -7,15 +7,14 @@ log layout. Parity with FEBio's numbers is in test_solver_parity.py.
 from __future__ import annotations
 
 import gzip
-import itertools
 import math
 import re
 import subprocess
 import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
+from _fixtures import _cube_tets, cube_deck, write
 from _paths import DEV, TESTSUITE, needs_testsuite
 
 from tonguepipe.solver import cli
@@ -29,89 +28,6 @@ TE01 = TESTSUITE / "te01"
 
 # ------------------------------------------------------------------------------------------------
 # a small deck: the unit cube as six positively oriented tets (Kuhn), base fixed, top pulled in z
-
-def _cube_tets():
-    corners = np.array(list(itertools.product([0, 1], repeat=3)), float)[:, ::-1]  # (x,y,z) order
-    idx = {tuple(c): i for i, c in enumerate(corners.astype(int).tolist())}
-    tets = []
-    for perm in itertools.permutations(range(3)):
-        path = [np.zeros(3, int)]
-        for ax in perm:
-            p = path[-1].copy()
-            p[ax] = 1
-            path.append(p)
-        t = [idx[tuple(p.tolist())] for p in path]
-        x = corners[t]
-        if np.linalg.det((x[1:] - x[0]).T) < 0:
-            t[2], t[3] = t[3], t[2]
-        tets.append(t)
-    return corners, np.array(tets)
-
-
-def cube_deck(*, spec="4.0", pull=0.2, steps=4, auto=True, material="mr", extra_mesh="",
-              domain_type=None, tets=None, mat_type=None, include_from=None, dtmax=0.25):
-    X, T = _cube_tets()
-    if tets is not None:
-        T = tets
-    nodes = "\n".join(f'<node id="{i + 1}">{x[0]},{x[1]},{x[2]}</node>' for i, x in enumerate(X))
-    elems = "\n".join(f'<elem id="{i + 1}">{",".join(str(v + 1) for v in t)}</elem>' for i, t in enumerate(T))
-    base = [i + 1 for i, x in enumerate(X) if x[2] == 0]
-    top = [i + 1 for i, x in enumerate(X) if x[2] == 1]
-    if material == "mr":
-        mat = '<c1>1</c1><c2>0.5</c2><k>50</k>'
-        mtype = mat_type or "Mooney-Rivlin"
-    else:
-        mat = ('<c1>1</c1><c2>0</c2><c3>1e-12</c3><c4>0</c4><c5>0</c5><lam_max>1</lam_max><k>50</k>'
-               + ('<fiber type="vector"><vector>0,0,1</vector></fiber>' if spec == "4.0"
-                  else '<fiber type="vector">0,0,1</fiber>')
-               + '<active_contraction><ascl lc="2">1</ascl><Tmax>0.5</Tmax><ca0>4.35</ca0>'
-                 '<camax>4.35</camax><beta>4.75</beta><l0>1.58</l0><refl>2.04</refl></active_contraction>')
-        mtype = mat_type or "trans iso Mooney-Rivlin"
-    stepper = ('<time_stepper type="default"><max_retries>5</max_retries><opt_iter>10</opt_iter>'
-               f'<dtmin>0.01</dtmin><dtmax>{dtmax}</dtmax></time_stepper>') if auto else ""
-    if spec == "4.0":
-        dt = f' type="{domain_type}"' if domain_type else ""
-        mesh = f"""<Mesh><Nodes name="all">{nodes}</Nodes><Elements type="tet4" name="cube">{elems}</Elements>
-<NodeSet name="base">{",".join(map(str, base))}</NodeSet><NodeSet name="top">{",".join(map(str, top))}</NodeSet>{extra_mesh}</Mesh>"""
-        if include_from is not None:
-            mesh = f'<Mesh from="{include_from}"/>'
-        return f"""<?xml version="1.0"?>
-<febio_spec version="4.0"><Module type="solid"/>
-<Control><analysis>STATIC</analysis><time_steps>{steps}</time_steps><step_size>{1.0 / steps}</step_size>
-<output_stride>1</output_stride>{stepper}
-<solver type="solid"><dtol>0.001</dtol><etol>0.01</etol><rtol>0</rtol><lstol>0.9</lstol><max_refs>15</max_refs>
-<qn_method type="BFGS"><max_ups>10</max_ups></qn_method></solver></Control>
-<Material><material id="1" name="m" type="{mtype}">{mat}</material></Material>
-{mesh}
-<MeshDomains><SolidDomain name="cube" mat="m"{dt}/></MeshDomains>
-<Boundary><bc name="fix" node_set="base" type="zero displacement"><x_dof>1</x_dof><y_dof>1</y_dof><z_dof>1</z_dof></bc>
-<bc name="pull" node_set="top" type="prescribed displacement"><dof>z</dof><value lc="1">{pull}</value><relative>0</relative></bc></Boundary>
-<LoadData><load_controller id="1" name="ramp" type="loadcurve"><interpolate>LINEAR</interpolate><extend>CONSTANT</extend>
-<points><pt>0,0</pt><pt>1,1</pt></points></load_controller>
-<load_controller id="2" name="act" type="loadcurve"><points><pt>0,0</pt><pt>1,1</pt></points></load_controller></LoadData>
-<Output><plotfile type="febio"><var type="displacement"/></plotfile><logfile><node_data data="ux;uy;uz"/>
-<element_data data="sx;sy;sz;sxy;syz;sxz;J"/></logfile></Output></febio_spec>
-"""
-    nset = lambda ids: "".join(f'<node id="{i}"/>' for i in ids)  # noqa: E731
-    stepper25 = stepper.replace(' type="default"', "")
-    return f"""<?xml version="1.0"?>
-<febio_spec version="2.5"><Module type="solid"/>
-<Control><time_steps>{steps}</time_steps><step_size>{1.0 / steps}</step_size><max_refs>15</max_refs><max_ups>10</max_ups>
-<dtol>0.001</dtol><etol>0.01</etol><rtol>0</rtol><lstol>0.9</lstol>{stepper25}<analysis type="static"/></Control>
-<Material><material id="1" name="m" type="{mtype}">{mat}</material></Material>
-<Geometry><Nodes name="all">{nodes}</Nodes><Elements type="tet4" mat="1" name="cube">{elems}</Elements>
-<NodeSet name="base">{nset(base)}</NodeSet><NodeSet name="top">{nset(top)}</NodeSet></Geometry>
-<Boundary><fix bc="x,y,z" node_set="base"/><prescribe bc="z" node_set="top"><scale lc="1">{pull}</scale><relative>0</relative></prescribe></Boundary>
-<LoadData><loadcurve id="1" type="linear" extend="constant"><point>0,0</point><point>1,1</point></loadcurve>
-<loadcurve id="2" type="linear"><point>0,0</point><point>1,1</point></loadcurve></LoadData>
-<Output><logfile><node_data data="ux;uy;uz"/><element_data data="sx;sy;sz;sxy;syz;sxz;J"/></logfile></Output></febio_spec>
-"""
-
-
-def write(tmp_path: Path, text: str, name="deck.feb") -> Path:
-    p = tmp_path / name
-    p.write_text(text)
-    return p
 
 
 # ------------------------------------------------------------------------------------------------

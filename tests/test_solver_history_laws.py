@@ -6,7 +6,7 @@ unloading, and FD tangents where FEBio's tangent is the linearisation."""
 from __future__ import annotations
 
 import numpy as np
-from test_solver_laws import node
+from _fixtures import node
 
 from tonguepipe.solver.materials.base import Points
 from tonguepipe.solver.materials.build import Builder

@@ -7,7 +7,7 @@ import random
 import re
 
 import pytest
-from test_solver_driver import cube_deck, write
+from _fixtures import cube_deck, write
 
 from tonguepipe.solver.api import solve
 from tonguepipe.solver.check import check_deck

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _fixtures import node
 
 from tonguepipe.solver.fe_model import MatNode
 from tonguepipe.solver.materials import uncoupled
@@ -19,12 +20,6 @@ from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4
 
 RNG = np.random.default_rng(18)
-
-
-def node(type_, props=None, **params) -> MatNode:
-    """A MatNode as read from a deck: params name=value, props name=[MatNode, ...]."""
-    return MatNode(type=type_, tag="material", params={k: (v, None) for k, v in params.items()},
-                   props=dict(props or {}), where="test")
 
 
 def vec(x, y, z) -> MatNode:

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, levels_csv
+from _fixtures import dev_model, levels_csv
 
 from tonguepipe.solver.api import SolveOptions, solve
 from tonguepipe.solver.fe_model import FebInputError

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _fixtures import cholesky_trap
 from scipy import sparse
 
 from tonguepipe.solver.linsolve import LinearSolver, LinearSolverError, pardiso_available
@@ -138,25 +139,11 @@ def test_single_precision_factor_is_refined_to_double_accuracy():
 
 # ------------------------------------------------------------------ run-to-run determinism
 
-def cholesky_trap(seed=6, n=30):
-    """A symmetric, not positive definite K in 3×3 node blocks, nodes 0 and 1 padded (1 and 2 free dofs).
-
-    MKL 2026.2's Cholesky (mtype 2) of its block input fails with −4 on some Pardiso handles and −13 on
-    others (5 of 16 fresh handles in one process; which one is decided by memory MKL does not initialise).
-    """
-    rng = np.random.default_rng(seed)
-    A = rng.standard_normal((n, n)) * (rng.random((n, n)) < 0.3)
-    A = A + A.T + np.diag(np.full(n, 3.0))
-    A[n // 2, n // 2] = -50.0
-    keep = np.ones(n, bool)
-    keep[[0, 1, 5]] = False
-    return sparse.csr_matrix(A[keep][:, keep]), np.flatnonzero(keep) // 3
-
 
 _SOLVE_TRAP = """
 import sys, numpy as np
 sys.path.insert(0, {tests!r})
-from test_solver_physics_linsolve import cholesky_trap
+from _fixtures import cholesky_trap
 from tonguepipe.solver import pardiso
 from tonguepipe.solver.linsolve import LinearSolver
 pardiso.set_threads(1)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from test_solver_laws import node
+from _fixtures import node
 
 from tonguepipe.solver.materials.base import Points
 from tonguepipe.solver.materials.build import Builder

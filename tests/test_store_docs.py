@@ -14,7 +14,7 @@ from pathlib import Path
 import h5py
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import run_study
 from tonguepipe.harvest import harvest_study

@@ -7,7 +7,7 @@ import re
 
 import numpy as np
 import pytest
-from test_study_devmodel import DEV_CONTROLS, dev_model, levels_csv
+from _fixtures import DEV_CONTROLS, dev_model, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.errors import AnalysisError, StudyError
@@ -192,7 +192,7 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
 def test_d3_from_a_d2_store_takes_its_extremes_in_p1_as_table_5_7_and_reproduce_do(tmp_path, capsys):
     """`study create D3 --from-study D2` (issue 25 item 5): D2's extremes in D1's basis P1, not in D2's own P2;
     the same patterns as `--basis D1` and as reproduce's D3 (one rule: analysis.extremes.d3_patterns)."""
-    from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+    from _fixtures import box_mesh, factorial, make_study, mode_fields
 
     from tonguepipe.analysis.extremes import extreme_patterns
     from tonguepipe.reproduce.derived import d3_csv

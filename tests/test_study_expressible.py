@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from test_study_devmodel import dev_model
+from _fixtures import dev_model
 
 from tonguepipe.cli import main
 from tonguepipe.errors import StudyError

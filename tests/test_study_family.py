@@ -15,7 +15,7 @@ import re
 
 import numpy as np
 import pytest
-from test_study_devmodel import dev_model, levels_csv
+from _fixtures import dev_model, levels_csv
 
 from tonguepipe.backends import family
 from tonguepipe.dispatch import run_study

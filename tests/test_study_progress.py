@@ -6,7 +6,7 @@ import re
 import time
 
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.cli.study import _Lines

@@ -15,7 +15,7 @@ import json
 import numpy as np
 import pytest
 from _browser import launch, open_viewer, sync_playwright
-from test_analysis_synth import box_mesh, factorial, make_study, mode_fields
+from _fixtures import box_mesh, factorial, make_study, mode_fields
 
 from tonguepipe.analysis.hull import gauge, gauge_lp, hull_facets
 from tonguepipe.export.viewer_files import HULL_TOLERANCE

@@ -81,9 +81,8 @@ def test_serve_on_a_busy_port_is_a_one_line_error(study, capsys):
 def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     """A study on the DEV model (its store synthetic: the design's runs are not solved), then "solve this"
     for SL = 0.35, which the design lacks: the bundled solver's posture equals FEBio 4.11's log."""
+    from _fixtures import dev_model, levels_csv, make_study
     from _paths import DEV
-    from test_analysis_synth import make_study
-    from test_study_devmodel import dev_model, levels_csv
 
     from tonguepipe.analysis import commands
     from tonguepipe.export.viewer_model import load_viewer_model
