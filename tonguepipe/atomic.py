@@ -3,12 +3,16 @@
 A temporary file is written in the target's folder (same file system, same suffix so that writers that
 infer the format from it still work) and moved over the target with ``os.replace``; on any failure it is
 removed. ``durable=True`` also fsyncs the data before the move, for completion markers that must survive
-a machine dying right after the call.
+a machine dying right after the call. :func:`atomic_folder` does the same for a folder written whole (a
+model folder): it is the old one, none, or the whole new one. Every temporary is a hidden name beginning
+with ``.<target's name>.``, which is how the stages that clean up after a kill find them.
+(The solver, which imports nothing from tonguepipe, has its own few lines for its log and plot files.)
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -33,6 +37,30 @@ def atomic_path(target: str | os.PathLike) -> Iterator[Path]:
     finally:
         if tmp_path.exists():
             tmp_path.unlink()
+
+
+@contextmanager
+def atomic_folder(target: str | os.PathLike) -> Iterator[Path]:
+    """Yield an empty temp folder beside ``target``; when the block ends normally it takes ``target``'s place.
+
+    A folder cannot replace another in one step: an old ``target`` is removed just before the move, so a
+    kill in between leaves no folder (which its writer makes again), never a half-written one."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)   # mkdtemp makes 0700
+    try:
+        yield tmp
+        if target.is_symlink() or target.is_file():
+            target.unlink()
+        elif target.exists():
+            shutil.rmtree(target)
+        os.replace(tmp, target)
+    finally:
+        if tmp.exists():
+            shutil.rmtree(tmp, ignore_errors=True)
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes, *, durable: bool = False) -> Path:

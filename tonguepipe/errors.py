@@ -58,6 +58,11 @@ class StudyError(TonguepipeError):
     """A study or design is invalid (unknown control, levels out of range, name clash)."""
 
 
+class ActivationError(DeckError, StudyError):
+    """A value is not an activation level (tonguepipe.activation: a number in [0, 1] MPa), or a deck's
+    activation cannot be read back. Both a deck's and a study's error: the one check serves either."""
+
+
 class DispatchError(TonguepipeError):
     """Runs could not be dispatched (unreachable scheduler, missing solver binary)."""
 

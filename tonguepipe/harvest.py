@@ -28,6 +28,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe import locks
+from tonguepipe.atomic import atomic_path
 from tonguepipe.deformation import Diagnostics, diagnose
 from tonguepipe.errors import BusyError, InputFileError
 from tonguepipe.layout.study import RunDir, member, real_folder
@@ -164,24 +165,17 @@ def _harvest(st, *, rebuild: bool, compress: bool, strip_records: bool, progress
         if writer is None:
             if path.exists():  # build the new store beside the old one; the old one stays until it is complete
                 stack.enter_context(_no_reader(path))
-                target = path.with_name(f".{path.name}.{os.getpid()}.rebuild.h5")
+                target = stack.enter_context(atomic_path(path))   # replaces the store when the stack closes
             writer = _create_store(st, target)
-        try:
-            try:
-                if reopened:
-                    _forget_damaged(writer, counts)
-                _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
-                if target != path:
-                    _keep_old_rows(st, path, writer, counts)
-                final = writer.status
-            finally:
-                writer.close()
+        try:   # on an error the new store's temporary goes (atomic_path) and the old store stays as it was
+            if reopened:
+                _forget_damaged(writer, counts)
+            _fill(st, writer, counts, compress=compress, strip_records=strip_records, progress=progress)
             if target != path:
-                os.replace(target, path)
-        except BaseException:
-            if target != path:
-                target.unlink(missing_ok=True)  # the old store stays as it was
-            raise
+                _keep_old_rows(st, path, writer, counts)
+            final = writer.status
+        finally:
+            writer.close()
     counts["ok"] = int((final == "ok").sum())
     counts["failed"] = int((final == "failed").sum())
     counts["pending"] = int((final == "pending").sum())

@@ -28,9 +28,6 @@ ATTACHMENT_SITES = (
     "sg_styloid_right",
 )
 BONE_SITES = ("hyoid", "mandible")
-#: MPa: full activation of a muscle, the active contraction's Tmax (Table 4.2). A run deck's activation
-#: curve for a level L MPa ramps ascl to L / FULL_ACTIVATION_MPA; designs count levels in its multiples.
-FULL_ACTIVATION_MPA = 0.35
 
 
 @dataclass(frozen=True)

@@ -69,6 +69,7 @@ from typing import Any
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.deformation import DIAGNOSTICS, Diagnostics
 from tonguepipe.errors import BusyError, StoreError
 from tonguepipe.layout.study import StudyDir
@@ -281,7 +282,7 @@ class StoreWriter:
         element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el).
         """
         path = Path(path)
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+
         def build(f) -> None:
             _init_layout(
                     f,
@@ -306,12 +307,8 @@ class StoreWriter:
                     extra_attrs=extra_attrs or {},
                 )
 
-        try:
+        with atomic_path(path) as tmp:
             _build_in_child(tmp, build)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
         return cls.open(path)
 
     @classmethod
@@ -797,44 +794,38 @@ def write_results(
     n_runs = len(run_id)
     if status is None:
         status = ["ok" if displacements is not None else "pending"] * n_runs
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.build.h5")
-    try:
-        with StoreWriter.create(
-            tmp,
-            study=study,
-            design=design,
-            scheme=scheme,
-            mesh_hash=mesh_hash,
-            controls=controls,
-            run_id=run_id,
-            activations=activations,
-            points=points,
-            tets=tets,
-            node_ids=node_ids,
-            surface_nodes=surface_nodes,
-            fixed_nodes=fixed_nodes,
-            element_label=element_label,
-            fibres=fibres,
-            element_order=element_order,
-            with_stresses=stresses is not None,
-            versions=versions,
-        ) as w:
-            for i in range(n_runs):
-                w.write_run(
-                    i,
-                    status=status[i],
-                    message="" if message is None else message[i],
-                    counters=(0, 0, 0, 0) if counters is None else counters[i],
-                    wall_time=float("nan") if wall_time is None else float(wall_time[i]),
-                    displacements=None if displacements is None else displacements[i],
-                    stresses=None if stresses is None else stresses[i],
-                    diagnostics=None if diagnostics is None else diagnostics[i],
-                    flush=False,
-                )
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
+    with atomic_path(path) as tmp, StoreWriter.create(
+        tmp,
+        study=study,
+        design=design,
+        scheme=scheme,
+        mesh_hash=mesh_hash,
+        controls=controls,
+        run_id=run_id,
+        activations=activations,
+        points=points,
+        tets=tets,
+        node_ids=node_ids,
+        surface_nodes=surface_nodes,
+        fixed_nodes=fixed_nodes,
+        element_label=element_label,
+        fibres=fibres,
+        element_order=element_order,
+        with_stresses=stresses is not None,
+        versions=versions,
+    ) as w:
+        for i in range(n_runs):
+            w.write_run(
+                i,
+                status=status[i],
+                message="" if message is None else message[i],
+                counters=(0, 0, 0, 0) if counters is None else counters[i],
+                wall_time=float("nan") if wall_time is None else float(wall_time[i]),
+                displacements=None if displacements is None else displacements[i],
+                stresses=None if stresses is None else stresses[i],
+                diagnostics=None if diagnostics is None else diagnostics[i],
+                flush=False,
+            )
     return path
 
 

@@ -9,11 +9,11 @@ from __future__ import annotations
 import json
 import logging
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnalysisError
 
 from . import extremes as ext
@@ -45,16 +45,10 @@ def _params(k: int) -> list[str]:
 
 
 def _save_basis(path: Path, basis: PCABasis, data: Postures, k: int) -> None:
-    fd, tmp = tempfile.mkstemp(suffix=".npz", dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         np.savez(tmp, mean=basis.mean, components=basis.components[:k], variances=basis.variances,
                  total_variance=basis.total_variance, node_ids=data.subset.node_ids, faces=data.subset.faces,
                  mesh_hash=data.mesh_hash, study=data.study)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
 
 
 # ----------------------------------------------------------------------------------------------- pca
@@ -302,14 +296,8 @@ def nets(study_dir, *, test=None, basis=None, n_components: int = DEFAULT_COMPON
             arrays[f"{tag}_W{i}"], arrays[f"{tag}_b{i}"] = W, b
         arrays.update({f"{tag}_in_min": net.in_min, f"{tag}_in_max": net.in_max,
                        f"{tag}_out_min": net.out_min, f"{tag}_out_max": net.out_max})
-    fd, tmp = tempfile.mkstemp(suffix=".npz", dir=out_dir)
-    os.close(fd)
-    try:
+    with atomic_path(out_dir / "nets.npz") as tmp:
         np.savez(tmp, **arrays)
-        os.replace(tmp, out_dir / "nets.npz")
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     result = {"study": data.study, "sets": names, "forward": {s: r2f[s].tolist() for s in names},
               "backward": {s: r2b[s].tolist() for s in names}, "epochs": [fwd.n_iter, bwd.n_iter],
               "seed": seed, "restarts": restarts, "seeds_kept": [fwd.seed, bwd.seed],

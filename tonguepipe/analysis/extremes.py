@@ -13,8 +13,8 @@ import re
 
 import numpy as np
 
+from tonguepipe.activation import FULL_ACTIVATION_MPA
 from tonguepipe.errors import AnalysisError
-from tonguepipe.model import FULL_ACTIVATION_MPA
 
 INTRINSIC = ("TV", "VR", "SL", "IL")
 EXTRINSIC = ("GG", "HG", "SG")

@@ -13,13 +13,12 @@ from __future__ import annotations
 
 import hashlib
 import logging
-import os
-import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnalysisError
 from tonguepipe.layout.study import StudyDir
 
@@ -89,15 +88,8 @@ def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset
     log.info("surface subset of the mesh (decimation, once per mesh)")
     sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
     if cache is not None:
-        cache.parent.mkdir(parents=True, exist_ok=True)
-        fd, tmp = tempfile.mkstemp(suffix=".npz", dir=cache.parent)
-        os.close(fd)
-        try:
+        with atomic_path(cache) as tmp:
             np.savez(tmp, node_ids=sub.node_ids, faces=sub.faces, mesh_hash=key, target_faces=target_faces)
-            os.replace(tmp, cache)
-        finally:
-            if os.path.exists(tmp):
-                os.unlink(tmp)
     return sub
 
 

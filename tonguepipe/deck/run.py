@@ -5,8 +5,8 @@ directory, so the path written is relative to the run folder: start FEBio (or to
 A *standalone* deck (``standalone=True``, ``deck write --standalone``) carries those four sections inline,
 copied from model.feb, and runs from any folder: the one to move or send.
 
-Levels are MPa per control; a control's material has ``<ascl lc="n">1</ascl>`` and its curve ramps from
-0 to level/0.35 (full activation, 0.35 MPa, is ascl 1). With a bone shift, a first phase [0, 0.1] s moves
+Levels are MPa per control, checked and encoded by :mod:`tonguepipe.activation` (a control's material has
+``<ascl lc="n">`` and ``<Tmax>``, its curve ``act_<control>`` ramps to the level's curve value). With a bone shift, a first phase [0, 0.1] s moves
 the hyoid/mandible nodes along their curves and activation ramps over [0.1, 0.2] s (reference deck
 dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto stepper (max_retries 5,
 opt_iter 10, dtmin 0.001, dtmax 0.01); "fixed": 20 steps of 0.005 s per phase, no time_stepper.
@@ -24,11 +24,11 @@ import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+from tonguepipe import activation
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
 from tonguepipe.layout.model import ModelDir
 from tonguepipe.layout.study import RunDir
-from tonguepipe.model import FULL_ACTIVATION_MPA
 
 from .shared import MODEL_SECTIONS, N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD, model_sections
 from .templates import fmt, render, set_text, template
@@ -40,21 +40,7 @@ FINAL_ONLY_STRIDE = 100000
 
 
 def _levels(model: ModelDir, levels: Mapping[str, float]) -> dict[str, float]:
-    controls = model.controls
-    unknown = [k for k in levels if k not in controls]
-    if unknown:
-        raise DeckError(f"unknown control(s) {unknown} for scheme {model.scheme!r} (controls: {' '.join(controls)})")
-    out = {}
-    for name in controls:
-        v = levels.get(name, 0.0)
-        try:
-            v = float(v)
-        except (TypeError, ValueError) as exc:
-            raise DeckError(f"control {name}: level {v!r} is not a number") from exc
-        if not math.isfinite(v) or v < 0:
-            raise DeckError(f"control {name}: level {v} MPa must be finite and >= 0")
-        out[name] = v
-    return out
+    return activation.check_levels(model.controls, levels, f"scheme {model.scheme}")
 
 
 def _shift_vectors(model: ModelDir, shift_mm) -> dict[str, tuple[float, float, float]]:
@@ -120,7 +106,7 @@ def activation_curve_values(model: ModelDir, levels: Mapping[str, float]) -> dic
     (MPa per control): the state a solved run of these levels was at, as the solver's continuation start
     (``tonguepipe.solver.fast.Continuation``) names it."""
     lv = _levels(model, levels)
-    return {lc: lv[name] / FULL_ACTIVATION_MPA for name, lc in _control_curves(model).items()}
+    return {lc: activation.curve_end(lv[name]) for name, lc in _control_curves(model).items()}
 
 
 def run_deck_text(
@@ -170,7 +156,8 @@ def run_deck_text(
             el = template("material_muscle.xml")
             el.set("name", name)
             el.find("active_contraction/ascl").set("lc", str(lc_of[name]))
-            set_text(el, "active_contraction/Tmax", fmt(FULL_ACTIVATION_MPA))
+            set_text(el, "active_contraction/ascl", fmt(activation.DECK_ASCL))
+            set_text(el, "active_contraction/Tmax", fmt(activation.FULL_ACTIVATION_MPA))
         el.set("id", str(mat_id))
         mat_id += 1
         out.append(render(el, 2))
@@ -183,9 +170,9 @@ def run_deck_text(
             d = shifts.get(bone, (0.0, 0.0, 0.0))["xyz".index(dof)] if two_phase else 0.0
             out.append(_curve(lc, f"shift_{bone}_{dof}", [(0.0, 0.0), (PHASE_S, d)]))
     for name in model.controls:
-        a = lv[name] / FULL_ACTIVATION_MPA
+        a = activation.curve_end(lv[name])
         pts = [(0.0, 0.0), (PHASE_S, 0.0), (2 * PHASE_S, a)] if two_phase else [(0.0, 0.0), (PHASE_S, a)]
-        out.append(_curve(lc_of[name], f"act_{name}", pts))
+        out.append(_curve(lc_of[name], activation.curve_name(name), pts))
     out.append("\t</LoadData>\n")
     out.append("\t<Output>\n")
     out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'

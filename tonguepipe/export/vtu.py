@@ -18,8 +18,8 @@ FEBio's element order (one cell block per domain) with
   only, so the names are the array names).
 
 Stress, J, strain and fibres are the bundled solver's material laws and kinematics evaluated at the stored
-final displacement with the run's activation levels (level / 0.35 MPa of full activation, as the deck writer
-ramps them), so every harvested run has them, whichever solver ran it. The displacement is the store's
+final displacement with the run's activation levels (:mod:`tonguepipe.activation`, through the deck's own
+domain -> control mapping; the first run's deck is checked to apply its stored levels), so every harvested run has them, whichever solver ran it. The displacement is the store's
 float32; that rounding moves the stress by about 1e-4 relative (see docs/export.md).
 """
 
@@ -32,6 +32,7 @@ from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 
+from tonguepipe import activation
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.deformation import von_mises  # one definition, beside the store's diagnostics
 from tonguepipe.errors import InputFileError
@@ -54,24 +55,30 @@ class RunFields:
     """The shared model of a study read once; per run, the element fields at a given displacement."""
 
     def __init__(self, deck: Path):
+        from tonguepipe.deck.reader import read_deck
         from tonguepipe.solver.api import build_domains
-        from tonguepipe.solver.feb import read_feb
         from tonguepipe.solver.mechanics import Mechanics
 
-        self.model = read_feb(deck)
+        self.model = read_deck(deck)
         fixed = np.zeros((self.model.n_nodes, 3), bool)   # element output needs no boundary conditions
         self.mech = Mechanics(self.model.X, build_domains(self.model), fixed)
         self.domain_names = [d.name for d in self.model.domains]
 
     def ascl(self, levels: dict[str, float]) -> list[float]:
-        """Activation scale per domain for control levels (MPa), as the run deck's curves end."""
-        from tonguepipe.deck.run import FULL_ACTIVATION_MPA
+        """Activation scale per domain for control levels (MPa), through the deck's own domain -> control
+        mapping (:func:`tonguepipe.activation.domain_scales`)."""
+        return activation.domain_scales(self.model, levels)
 
-        out = []
-        for d in self.model.domains:
-            md = self.model.materials[d.material]
-            out.append(md.ascl * levels.get(d.name, 0.0) / FULL_ACTIVATION_MPA if md.active is not None else 0.0)
-        return out
+    def check_levels(self, levels: dict[str, float], run_id: str) -> None:
+        """The deck read is the run's own: the levels it applies (read back from it alone) are the store's.
+        A change of the deck encoding that export did not follow fails here instead of giving wrong stresses."""
+        applied = activation.deck_levels(self.model)
+        wrong = {c: (v, levels.get(c, 0.0)) for c, v in applied.items() if abs(v - levels.get(c, 0.0)) > 1e-9}
+        missing = sorted(c for c, v in levels.items() if v and c not in applied)
+        if wrong or missing:
+            what = "; ".join([f"{c} {a:g} MPa in the deck, {s:g} in the store" for c, (a, s) in wrong.items()]
+                             + [f"{c}: no domain of the deck" for c in missing])
+            raise InputFileError(f"{self.model.path}: run {run_id}'s deck does not apply the store's levels: {what}")
 
     def fields(self, u: np.ndarray, levels: dict[str, float]) -> list[dict]:
         """Per domain the element output with kinematics (Mechanics.element_output: stress, J, E, fibre...)."""
@@ -133,10 +140,11 @@ def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
                                  "run and harvest the study first")
         deck = st.run(run_ids[ok_rows[0]]).deck
         rf = RunFields(deck)
-        node_ids = np.asarray(res.node_ids, dtype=np.int64)
-        order = _node_order(node_ids, rf.model.node_ids, deck)
         controls = list(res.controls)
         A = np.asarray(res.activations, float)
+        rf.check_levels(dict(zip(controls, A[ok_rows[0]].tolist(), strict=True)), run_ids[ok_rows[0]])
+        node_ids = np.asarray(res.node_ids, dtype=np.int64)
+        order = _node_order(node_ids, rf.model.node_ids, deck)
         if out is None:   # the study's own folder
             folder.mkdir(parents=True, exist_ok=True)
         else:             # a folder of the user's: ours if new, empty or written by us before

@@ -20,12 +20,13 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.activation import FULL_ACTIVATION_MPA
 from tonguepipe.errors import ValidationError
 
-FULL = 0.35
-#: §6.1.1: the jaw/hyoid shifts (mm, applied as (0, s, -s)) and the SG levels (MPa) of Fig. 6.22.
+#: §6.1.1: the jaw/hyoid shifts (mm, applied as (0, s, -s)) and the SG levels (MPa) of Fig. 6.22: rest,
+#: full activation and twice it.
 SG_SHIFTS = (0.0, 5.0, 10.0)
-SG_LEVELS = (0.0, 0.35, 0.7)
+SG_LEVELS = (0.0, FULL_ACTIVATION_MPA, 2 * FULL_ACTIVATION_MPA)
 #: How far from D2's centre (in P1) towards the most extreme D2 posture an inverse-loop target lies: a
 #: linear measure is largest over the convex hull at one of its vertices (a D2 run), so the target is
 #: taken just inside the hull, where no run sits.
@@ -159,7 +160,7 @@ def targets_from_scores(S, activations, meas: dict, run_ids, mean, components, r
         best = int(np.flatnonzero(ok)[np.argmax(np.asarray(meas[key])[ok])])
         target = centre + TARGET_FRACTION * (S[best] - centre)
         X_t = (mean + target @ components)[None]
-        acts = np.clip(net.predict(target[None])[0], 0.0, FULL)
+        acts = np.clip(net.predict(target[None])[0], 0.0, FULL_ACTIVATION_MPA)
         out[name] = {"description": text, "measure": key, "params": target.tolist(),
                      "measure_target": float(target_measures(X_t, rest)[key][0]),
                      "nearest_run": str(run_ids[best]), "activations": acts.tolist()}

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import InputFileError
 from tonguepipe.layout.model import sha256_file
 from tonguepipe.layout.study import FINAL, RUN_DECK, RunDir, member
@@ -43,8 +44,7 @@ def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
     of log instead of ~1 MB.
     """
     gz = log.with_name(log.name + ".gz")
-    tmp = gz.with_name(f".{gz.name}.{os.getpid()}.tmp")
-    with open(log, errors="replace") as src, gzip.open(tmp, "wt", compresslevel=6) as dst:
+    with atomic_path(gz) as tmp, open(log, errors="replace") as src, gzip.open(tmp, "wt", compresslevel=6) as dst:
         dropped = 0
         for line in src:
             if strip_records and is_data_row(line):
@@ -56,7 +56,6 @@ def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
             dst.write(line)
         if dropped:
             dst.write(f"({dropped} data rows moved to {FINAL_ARRAYS})\n")
-    os.replace(tmp, gz)
     log.unlink()
     return gz
 
@@ -85,7 +84,6 @@ def save_final(run_dir: Path, arrays: dict[str, np.ndarray], *, deck: Path | Non
     ``deck``, the deck that produced the arrays (default: the run's run.feb)."""
     run = RunDir(Path(run_dir))
     path = run.final
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp.npz")
     arrays = dict(arrays)
     arrays["run_id"] = np.array(run.run_id)
     arrays["deck_sha256"] = np.array(sha256_file(deck or run.deck))
@@ -101,8 +99,8 @@ def save_final(run_dir: Path, arrays: dict[str, np.ndarray], *, deck: Path | Non
             a = np.ascontiguousarray(arrays.pop(key), dtype=np.float32)
             arrays[key + "_shuffled"] = a.view(np.uint8).reshape(-1, 4).T.copy()
             arrays[key + "_shape"] = np.array(a.shape, dtype=np.int64)
-    np.savez_compressed(tmp, **arrays)
-    os.replace(tmp, path)
+    with atomic_path(path) as tmp:   # keeps the .npz suffix: numpy adds none
+        np.savez_compressed(tmp, **arrays)
     return path
 
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from tonguepipe import locks
-from tonguepipe.atomic import atomic_write_text
+from tonguepipe.atomic import atomic_folder, atomic_write_text
 from tonguepipe.errors import StudyError
 from tonguepipe.layout.model import ModelDir, ModelFiles
 from tonguepipe.layout.study import MODEL_DIR as MODEL_DIR_NAME
@@ -357,13 +357,8 @@ def _alive(pid: int) -> bool:
 def _install_model(src: ModelDir, dst: ModelFiles, model_hash: str) -> None:
     if dst.is_complete() and ModelDir.read(dst.folder).model_hash() == model_hash:
         return
-    tmp = dst.folder.with_name(f".{dst.folder.name}.{os.getpid()}.tmp")
-    if tmp.exists():
-        shutil.rmtree(tmp)
-    shutil.copytree(src.folder, tmp)
-    if dst.folder.exists():
-        shutil.rmtree(dst.folder)
-    os.replace(tmp, dst.folder)
+    with atomic_folder(dst.folder) as tmp:
+        shutil.copytree(src.folder, tmp, dirs_exist_ok=True)
 
 
 def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bool, writer: DeckWriter,

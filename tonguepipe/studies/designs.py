@@ -1,7 +1,8 @@
 """Designs: named activation patterns (docs/design/pipeline.md §4) -> a table of runs (levels in MPa per control).
 
 Each design is a function registered by name in :data:`DESIGNS`; it takes the model's control names (in
-the scheme's order) and options, and returns a :class:`Design`. Levels are MPa in [0, 1]; a control
+the scheme's order) and options, and returns a :class:`Design`. Levels are MPa (limits:
+:mod:`tonguepipe.activation`, [0, 1]); a control
 missing from a run is 0 (rest).
 """
 
@@ -16,12 +17,11 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.errors import StudyError
-from tonguepipe.model import FULL_ACTIVATION_MPA
+from tonguepipe.activation import FULL_ACTIVATION_MPA as FULL
+from tonguepipe.activation import bad_levels, level_problem
+from tonguepipe.errors import ActivationError, StudyError
 
-FULL = FULL_ACTIVATION_MPA  # MPa: full activation (Tmax of Table 4.2)
 HALF = FULL / 2
-MAX_LEVEL = 1.0  # MPa: the largest level a design may ask for
 SYMMETRIC = ("GG", "HG", "SG", "TV", "VR", "SL", "IL")
 
 
@@ -57,19 +57,18 @@ class Design:
 
 
 def validate(design: Design) -> Design:
-    """Raise :class:`StudyError` if levels are outside [0, 1 MPa], not finite, or the design is empty."""
+    """Raise :class:`StudyError` if the design is empty, :class:`ActivationError` if a value is not a level
+    (:mod:`tonguepipe.activation`'s limits)."""
     L = design.levels
     if L.ndim != 2 or L.shape[1] != len(design.controls):
         raise StudyError(f"design {design.name}: levels {L.shape} do not match {len(design.controls)} controls")
     if L.shape[0] == 0:
         raise StudyError(f"design {design.name}: no runs")
-    bad = ~np.isfinite(L) | (L < 0) | (L > MAX_LEVEL)
+    bad = bad_levels(L)
     if bad.any():
         i, j = np.argwhere(bad)[0]
-        raise StudyError(
-            f"design {design.name}: run {i + 1}, control {design.controls[j]}: level {L[i, j]:g} MPa is "
-            f"outside [0, {MAX_LEVEL:g}] MPa ({int(bad.sum())} such values)"
-        )
+        raise ActivationError(f"design {design.name}: run {i + 1}, control {design.controls[j]}: "
+                              f"{level_problem(float(L[i, j]))} ({int(bad.sum())} such values)")
     return design
 
 

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.atomic import atomic_write_text
+from tonguepipe.atomic import atomic_folder, atomic_write_text
 from tonguepipe.deformation import DIAGNOSTICS
 from tonguepipe.errors import TonguepipeError, ValidationError
 from tonguepipe.layout.model import ModelFiles
@@ -148,15 +148,9 @@ def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, 
     # the studies' content-addressed runs are still reused).
     if _read_key(folder) == key and ModelFiles(folder).is_complete():
         return json.loads((folder / "model.json").read_text())
-    tmp = folder.with_name(f".{folder.name}.{os.getpid()}.tmp")
-    info, _ = build_model_dir(mesh, anatomy_dir, scheme, tmp, hyoid=hyoid, n_laminae=n_laminae)
-    _write_key(tmp, key)
-    if folder.exists():
-        import shutil
-
-        shutil.rmtree(folder)
-    folder.parent.mkdir(parents=True, exist_ok=True)
-    os.replace(tmp, folder)
+    with atomic_folder(folder) as tmp:
+        info, _ = build_model_dir(mesh, anatomy_dir, scheme, tmp, hyoid=hyoid, n_laminae=n_laminae)
+        _write_key(tmp, key)
     return info
 
 

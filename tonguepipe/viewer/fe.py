@@ -8,8 +8,6 @@ and both decks, so asking again for the same activations reuses the finished sol
 
 from __future__ import annotations
 
-import hashlib
-import math
 import shutil
 import time
 from dataclasses import dataclass
@@ -17,13 +15,12 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.activation import check_levels
 from tonguepipe.errors import DispatchError, StudyError
 
 from . import VIEWER_DIR
 
 SOLVES_DIR = "solves"
-#: Activations above this (MPa) are refused: the dissertation's range is 0-0.35 (0.7 for §6.1.1's SG).
-MAX_ACTIVATION = 1.0
 
 
 @dataclass(frozen=True)
@@ -36,19 +33,8 @@ class FESolution:
 
 
 def check_activations(controls: list[str], activations: dict) -> dict[str, float]:
-    """Every control named once with a finite level in [0, MAX_ACTIVATION]; missing controls are 0."""
-    if not isinstance(activations, dict):
-        raise StudyError("activations: expected {control: MPa}")
-    unknown = sorted(set(activations) - set(controls))
-    if unknown:
-        raise StudyError(f"activations: unknown control(s) {', '.join(map(str, unknown))}; the study has {', '.join(controls)}")
-    out = {}
-    for c in controls:
-        v = activations.get(c, 0.0)
-        if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v) or not 0 <= v <= MAX_ACTIVATION:
-            raise StudyError(f"activations: {c} = {v!r} is not a level in [0, {MAX_ACTIVATION}] MPa")
-        out[c] = float(v)
-    return out
+    """Every control with a level (:func:`tonguepipe.activation.check_levels`); missing controls are 0."""
+    return check_levels(controls, activations, "activations")
 
 
 def solve_posture(vm, activations: dict, *, timeout: float | None = 900.0) -> FESolution:
@@ -71,7 +57,7 @@ def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolutio
     from tonguepipe.deck import write_run_deck
     from tonguepipe.dispatch.runner import RunTask, execute_run
     from tonguepipe.harvest import run_arrays
-    from tonguepipe.layout.study import RunDir, read_done
+    from tonguepipe.layout.study import RunDir, read_done, run_id_of
     from tonguepipe.store import open_results
 
     root = Path(st.folder) / VIEWER_DIR / SOLVES_DIR
@@ -81,10 +67,7 @@ def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolutio
         decks = RunDir(staging).decks
         write_run_deck(st.model_dir, levels, decks[0].parent, stepping="auto")
         write_run_deck(st.model_dir, levels, decks[1].parent, stepping="fixed")
-        h = hashlib.sha256(st.model_hash.encode())
-        for p in decks:
-            h.update(p.read_bytes())
-        run_id = h.hexdigest()[:16]
+        run_id = run_id_of(decks, st.model_hash)   # a study's own rule: the same pattern is the same run
         run_dir = root / run_id
         if not run_dir.exists():
             staging.rename(run_dir)
