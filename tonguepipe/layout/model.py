@@ -172,6 +172,38 @@ class ModelMesh:
 _MESH_KEYS = ("points", "node_ids", "tets", "element_order", "domain", "fibres", "surface_nodes", "fixed_nodes")
 
 
+def _files_of(folder: str | os.PathLike) -> ModelFiles:
+    p = Path(folder)
+    return ModelFiles(p.parent if p.name == MODEL_JSON else p)
+
+
+def read_model_json(folder: str | os.PathLike) -> dict:
+    """A model folder's ``model.json`` (or the file itself), checked against the contract keys: the whole JSON.
+
+    For readers that hold the description without the model (a reproduction archive keeps ``model.json``
+    alone); :meth:`ModelDir.read` is the model itself. InputFileError naming the file and the problem."""
+    files = _files_of(folder)
+    path = files.model_json
+    if not path.is_file():
+        raise InputFileError(f"{path}: no {MODEL_JSON} (make one with `tonguepipe assign --out {files.folder}`)")
+    try:
+        data = json.loads(path.read_text())
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise InputFileError(f"{path}: not valid JSON ({exc})") from exc
+    if not isinstance(data, dict):
+        raise InputFileError(f"{path}: not a JSON object")
+    for key, typ in REQUIRED.items():
+        if key not in data:
+            raise InputFileError(f"{path}: missing key {key!r}")
+        if not isinstance(data[key], typ) or (typ is int and isinstance(data[key], bool)):
+            raise InputFileError(f"{path}: key {key!r} must be {typ.__name__}")
+    if set(data["control_elements"]) != set(data["controls"]):
+        raise InputFileError(f"{path}: control_elements does not name the same controls as controls")
+    if not 0 <= data["tip_node"] < data["n_nodes"]:
+        raise InputFileError(f"{path}: tip_node {data['tip_node']} is not a node of the mesh")
+    return data
+
+
 @dataclass(frozen=True)
 class ModelDir:
     """A model folder, read back from its model.json (validated) — see the module docstring.
@@ -200,26 +232,9 @@ class ModelDir:
     @classmethod
     def read(cls, folder: str | os.PathLike) -> ModelDir:
         """The model folder ``folder`` (or its model.json); InputFileError naming the file and the problem."""
-        p = Path(folder)
-        files = ModelFiles(p.parent if p.name == MODEL_JSON else p)
+        files = _files_of(folder)
         path = files.model_json
-        if not path.is_file():
-            raise InputFileError(f"{path}: no {MODEL_JSON} (make one with `tonguepipe assign --out {files.folder}`)")
-        try:
-            data = json.loads(path.read_text())
-        except (OSError, json.JSONDecodeError, UnicodeDecodeError) as exc:
-            raise InputFileError(f"{path}: not valid JSON ({exc})") from exc
-        if not isinstance(data, dict):
-            raise InputFileError(f"{path}: not a JSON object")
-        for key, typ in REQUIRED.items():
-            if key not in data:
-                raise InputFileError(f"{path}: missing key {key!r}")
-            if not isinstance(data[key], typ) or (typ is int and isinstance(data[key], bool)):
-                raise InputFileError(f"{path}: key {key!r} must be {typ.__name__}")
-        if set(data["control_elements"]) != set(data["controls"]):
-            raise InputFileError(f"{path}: control_elements does not name the same controls as controls")
-        if not 0 <= data["tip_node"] < data["n_nodes"]:
-            raise InputFileError(f"{path}: tip_node {data['tip_node']} is not a node of the mesh")
+        data = read_model_json(files.folder)
         if not files.model_feb.is_file():
             raise InputFileError(f"{files.model_feb}: the shared model named by {path} is missing")
         controls = tuple(str(c) for c in data["controls"])

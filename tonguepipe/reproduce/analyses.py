@@ -14,6 +14,8 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import TonguepipeError
+from tonguepipe.layout.model import ModelFiles, read_model_json
+from tonguepipe.layout.study import StudyDir
 
 from .measures import study_measures
 
@@ -102,9 +104,8 @@ def model_facts(ctx) -> dict:
     """What the report needs of each model (its model.json): nodes, elements, the bone shift per mm."""
     out = {}
     for key in ("symmetric", "antisymmetric", "symmetric-hyoid", "halle"):
-        mj = ctx.model_dir(key) / "model.json"
-        if mj.is_file():
-            m = json.loads(mj.read_text())
+        if ModelFiles(ctx.model_dir(key)).model_json.is_file():
+            m = read_model_json(ctx.model_dir(key))
             out[key] = {k: m.get(k) for k in ("n_nodes", "n_el", "mesh_hash", "scheme", "hyoid", "shift_per_mm")}
     return out
 
@@ -153,12 +154,12 @@ def run_analyses(ctx, say) -> dict:
                                                         out=ctx.out / "analyses" / "hemiplegia"), say)
     if done["inverse"] and done["d1"]:
         _try(res, "inverse loop", lambda: inverse_comparison(ctx), say)
-    if (ctx.study_dir("styloglossus") / "results.h5").is_file():
+    if StudyDir(ctx.study_dir("styloglossus")).store.is_file():
         _try(res, "styloglossus effects", lambda: styloglossus_effects(ctx), say)
     res["models"] = model_facts(ctx)
     measures = {}
     for part in CHAPTER6_PARTS:
-        if (ctx.study_dir(part) / "results.h5").is_file():
+        if StudyDir(ctx.study_dir(part)).store.is_file():
             try:
                 labels, rows, status = study_measures(ctx.study_dir(part))
                 measures[part] = {"labels": labels, "measures": rows, "status": status}
@@ -170,7 +171,7 @@ def run_analyses(ctx, say) -> dict:
     diags = {}
     for part in sorted(p.name for p in _parts()):
         folder = ctx.study_dir(part)
-        if (folder / "results.h5").is_file():
+        if StudyDir(folder).store.is_file():
             try:
                 diags[part] = summary(study_diagnostics(folder))
             except TonguepipeError as exc:

@@ -37,6 +37,8 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import ValidationError
+from tonguepipe.layout.model import MODEL_JSON, ModelFiles
+from tonguepipe.layout.study import StudyDir
 
 PROVENANCE = "provenance.json"
 PART_FILE = "part.json"
@@ -209,10 +211,10 @@ class Archive:
         if meshval and (Path(meshval) / mv.RESULT_FILE).is_file():
             _copy(Path(meshval) / mv.RESULT_FILE, self.folder / mv.RESULT_FILE)
         models = ctx.out / "models"
-        for mj in sorted(models.glob("*/model.json")) if models.is_dir() else []:
-            _copy(mj, self.folder / "models" / mj.parent.name / "model.json")
+        for mj in sorted(models.glob(f"*/{MODEL_JSON}")) if models.is_dir() else []:
+            _copy(mj, ModelFiles(self.folder / "models" / mj.parent.name).model_json)
         for part_dir in sorted((self.folder / "parts").glob("*")):
-            if (ctx.study_dir(part_dir.name) / "results.h5").is_file():
+            if StudyDir(ctx.study_dir(part_dir.name)).store.is_file():
                 self._archive_scores(ctx, part_dir.name)
         self._check_size()
 
@@ -258,7 +260,7 @@ class Archive:
         if (analysis / "pca_scores.csv").is_file():
             _copy(analysis / "pca_scores.csv", out / "scores_own.csv")
         d1 = ctx.study_dir("d1")
-        if not (d1 / "results.h5").is_file():
+        if not StudyDir(d1).store.is_file():
             return
         try:
             data = load_postures(str(ctx.study_dir(part)))

@@ -26,6 +26,8 @@ from pathlib import Path
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import TonguepipeError, ValidationError
+from tonguepipe.layout.model import ModelFiles, read_model_json
+from tonguepipe.layout.study import StudyDir
 
 from . import derived
 from .parts import MODELS, PARTS, Part, select
@@ -53,9 +55,10 @@ class Context:
         """Every run of the part's study has finished (ok or failed) and is in its store here."""
         from tonguepipe.store import open_results
 
-        folder = self.study_dir(part)
-        if not (folder / "results.h5").is_file() or not (folder / "study.json").is_file():
+        files = StudyDir(self.study_dir(part))
+        if not files.store.is_file() or not files.study_json.is_file():
             return False
+        folder = files.folder
         with open_results(folder) as r:
             return bool(r.n_runs) and not any(s == "pending" for s in r.status)
 
@@ -70,10 +73,9 @@ class Context:
 
 def model_controls(ctx: Context, key: str) -> tuple[list[str], bool]:
     """(controls, has hyoid sets) of a model: from its model.json when it exists, else from its scheme."""
-    mj = ctx.model_dir(key) / "model.json"
-    if mj.is_file():
-        m = json.loads(mj.read_text())
-        return list(m["controls"]), bool(m.get("hyoid"))
+    if ModelFiles(ctx.model_dir(key)).model_json.is_file():
+        m = read_model_json(ctx.model_dir(key))
+        return list(m["controls"]), bool(m["hyoid"])
     if key in ctx.overrides:
         raise ValidationError(f"reproduce: --model {key}={ctx.overrides[key]}: not a model folder (no model.json)")
     from tonguepipe.assign import load_scheme
@@ -186,7 +188,7 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str |
         times = rec.get("median_solver_s") or {}
         per = [times[p] for p in STRATEGY_PATHS.get(strategy, ()) if p in times] if strategy else list(times.values())
         return {**rec["state"], "state": "done (archived)", "median_solver_s": statistics.median(per) if per else None}
-    if not (folder / "study.json").is_file():
+    if not StudyDir(folder).study_json.is_file():
         waiting = [n for n in part.needs if not ctx.complete(n)]
         return {"state": f"waiting for {', '.join(waiting)}" if waiting else "not created", "runs": expected_runs,
                 "pending": expected_runs}
@@ -343,7 +345,7 @@ def part_key(ctx: Context, part: Part) -> dict:
 
     model = ModelDir.read(ctx.model_dir(part.model))
     folder = ctx.study_dir(part.name)
-    if (folder / "study.json").is_file():
+    if StudyDir(folder).study_json.is_file():
         st = load_study(folder)
         design = design_hash(st.controls, st.activations, st.shift_mm)
     else:

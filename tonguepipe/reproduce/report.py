@@ -16,6 +16,8 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
+from tonguepipe.layout.model import ModelFiles, read_model_json
+from tonguepipe.layout.study import StudyDir
 
 from . import dissertation as T
 from .derived import SG_LEVELS, SG_SHIFTS
@@ -56,9 +58,8 @@ def _figure(ctx, src: Path | None, name: str, caption: str) -> list[str]:
 def _reason(ctx) -> str:
     """The one-line reason for a difference: the anatomy, and the mesh when it is not the working density."""
     for key in ("symmetric", "antisymmetric"):
-        mj = ctx.model_dir(key) / "model.json"
-        if mj.is_file():
-            n = json.loads(mj.read_text())["n_nodes"]
+        if ModelFiles(ctx.model_dir(key)).model_json.is_file():
+            n = read_model_json(ctx.model_dir(key))["n_nodes"]
             return f"{ANATOMY}; mesh of {n:,} nodes (the dissertation's: 46,490)"
     return ANATOMY
 
@@ -91,9 +92,8 @@ def section_provenance(ctx, state: dict) -> list[str]:
         ver = "unknown"
     model = {}
     for key in ("symmetric", "antisymmetric"):
-        mj = ctx.model_dir(key) / "model.json"
-        if mj.is_file():
-            model = json.loads(mj.read_text())
+        if ModelFiles(ctx.model_dir(key)).model_json.is_file():
+            model = read_model_json(ctx.model_dir(key))
             break
     lines = ["# Reproduction of the dissertation's studies on the validated mesh", "",
              f"tonguepipe {ver}, {dt.datetime.now().strftime('%Y-%m-%d %H:%M')}. Mesh: `{ctx.mesh}` "
@@ -210,13 +210,13 @@ def _study_figure(ctx, part: str, kind: str, analysis_dir: Path | None = None) -
     from tonguepipe.errors import TonguepipeError
     from tonguepipe.store import open_results
 
-    folder = ctx.study_dir(part)
-    if not (folder / "results.h5").is_file():
+    files = StudyDir(ctx.study_dir(part))
+    if not files.store.is_file():
         return None
     try:
-        with open_results(folder) as res:
+        with open_results(files.folder) as res:
             if kind == "postures":
-                model = json.loads((folder / "model" / "model.json").read_text())
+                model = read_model_json(files.model.folder)
                 return R.posture_figure(analysis_dir, res, model)
             out = ctx.out / FIG_DIR
             out.mkdir(parents=True, exist_ok=True)

@@ -32,7 +32,8 @@ import numpy as np
 from tonguepipe.atomic import atomic_folder, atomic_write_text
 from tonguepipe.deformation import DIAGNOSTICS
 from tonguepipe.errors import TonguepipeError, ValidationError
-from tonguepipe.layout.model import ModelFiles
+from tonguepipe.layout.model import ModelFiles, read_model_json
+from tonguepipe.layout.study import StudyDir
 
 from . import criteria
 
@@ -117,9 +118,12 @@ def ensure_mesh(anatomy, anatomy_dir: Path, anatomy_sha: str, target: int, folde
 
 
 def _mesh_meta(folder: Path) -> dict | None:
+    from tonguepipe.errors import MeshError
+    from tonguepipe.mesh.series import read_folder_json
+
     try:
-        return json.loads((folder / "mesh.json").read_text())
-    except (OSError, json.JSONDecodeError):
+        return read_folder_json(folder)
+    except MeshError:
         return None
 
 
@@ -147,7 +151,7 @@ def ensure_model(mesh: Path, anatomy_dir: Path, anatomy_sha: str, folder: Path, 
     # is_complete: a model folder from before mesh.npz existed is rebuilt (the same model.feb comes back, so
     # the studies' content-addressed runs are still reused).
     if _read_key(folder) == key and ModelFiles(folder).is_complete():
-        return json.loads((folder / "model.json").read_text())
+        return read_model_json(folder)
     with atomic_folder(folder) as tmp:
         info, _ = build_model_dir(mesh, anatomy_dir, scheme, tmp, hyoid=hyoid, n_laminae=n_laminae)
         _write_key(tmp, key)
@@ -160,7 +164,7 @@ def measure(study_dir: Path, model_dir: Path, box: dict | None = None) -> dict:
     from tonguepipe.studies import load_study
 
     st = load_study(study_dir)
-    model = json.loads((Path(model_dir) / "model.json").read_text())
+    model = read_model_json(model_dir)
     row: dict = {"nodes": int(model["n_nodes"]), "elements": int(model["n_el"]),
                  "sl_volume_mm3": float(model["muscle_volumes_mm3"].get("SL", float("nan")))}
     with open_results(st.folder) as r:
@@ -287,7 +291,7 @@ def run_mesh_validation(
                 harvest_study(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
                     f"({time.perf_counter() - t0:.0f} s)")
-            if (study_dir / "results.h5").is_file() and (model_dir / "model.json").is_file():
+            if StudyDir(study_dir).store.is_file() and ModelFiles(model_dir).model_json.is_file():
                 row.update(measure(study_dir, model_dir, box))
                 row["status"] = "ok" if all(row.get(lv, {}).get("status") == "ok" for lv in LEVELS) else "failed"
             else:
