@@ -109,3 +109,21 @@ def test_export_refuses_a_store_whose_levels_the_deck_does_not_apply(solved):
     moved = dict(levels, SL=levels["SL"] + 0.05)
     with pytest.raises(InputFileError, match="does not apply the store's levels: SL"):
         rf.check_levels(moved, "r1")
+
+
+def test_the_domain_to_control_mapping_is_the_decks_own_not_the_domain_names(tmp_path):
+    """A deck whose SL domain and material are named otherwise still drives that domain by SL's curve."""
+    from tonguepipe.export.vtu import RunFields
+
+    levels = {"SL": 0.2, "GG": 0.1}
+    deck = write_run_deck(dev_model(tmp_path / "model"), levels, tmp_path / "a", standalone=True)
+    renamed = tmp_path / "b" / "run.feb"
+    renamed.parent.mkdir()
+    renamed.write_text(deck.read_text().replace('"SL"', '"lingualis"'))   # the curve stays act_SL
+    fa, fb = read_deck(deck), read_deck(renamed)
+    names = [d.name for d in fb.domains]
+    assert "lingualis" in names and "SL" not in names
+    assert activation.deck_levels(fb) == pytest.approx(activation.deck_levels(fa))
+    scales = RunFields(renamed).ascl(levels)
+    assert scales == pytest.approx(activation.domain_scales(fa, levels))
+    assert scales[names.index("lingualis")] == pytest.approx(levels["SL"] / activation.FULL_ACTIVATION_MPA)
