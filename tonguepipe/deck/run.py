@@ -6,9 +6,9 @@ A *standalone* deck (``standalone=True``, ``deck write --standalone``) carries t
 copied from model.feb, and runs from any folder: the one to move or send.
 
 Levels are MPa per control, checked and encoded by :mod:`tonguepipe.activation` (a control's material has
-``<ascl lc="n">`` and ``<Tmax>``, its curve ``act_<control>`` ramps to the level's curve value). With a bone shift, a first phase [0, 0.1] s moves
-the hyoid/mandible nodes along their curves and activation ramps over [0.1, 0.2] s (reference deck
-dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto stepper (max_retries 5,
+``<ascl lc="n">`` and ``<Tmax>``; its curve ``act_<control>`` ramps to the level's curve value). With a bone
+shift, a first phase [0, 0.1] s moves the hyoid/mandible nodes along their curves and activation ramps over
+[0.1, 0.2] s (reference deck dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto stepper (max_retries 5,
 opt_iter 10, dtmin 0.001, dtmax 0.01); "fixed": 20 steps of 0.005 s per phase, no time_stepper.
 The logfile records ``ux;uy;uz`` of every node (no set) at t = 0 and the final time (every step with
 ``record_every_step``), and Cauchy stresses of every element with ``stresses`` (element ids are FEBio's:

@@ -19,8 +19,9 @@ FEBio's element order (one cell block per domain) with
 
 Stress, J, strain and fibres are the bundled solver's material laws and kinematics evaluated at the stored
 final displacement with the run's activation levels (:mod:`tonguepipe.activation`, through the deck's own
-domain -> control mapping; the first run's deck is checked to apply its stored levels), so every harvested run has them, whichever solver ran it. The displacement is the store's
-float32; that rounding moves the stress by about 1e-4 relative (see docs/export.md).
+domain -> control mapping; the first run's deck is checked to apply its stored levels), so every harvested
+run has them, whichever solver ran it. The displacement is the store's float32; that rounding moves the
+stress by about 1e-4 relative (see docs/export.md).
 """
 
 from __future__ import annotations
