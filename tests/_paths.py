@@ -29,6 +29,7 @@ SHARED = Path(os.environ.get("TONGUEPIPE_SHARED") or REPO.parent / "shared")
 REFERENCE = SHARED / "reference" / "febio"
 TESTSUITE = REFERENCE / "testsuite"
 TESTSUITE_VERIFY = REFERENCE / "testsuite-verify"
+TESTSUITE_CONTACT = REFERENCE / "testsuite-contact"    # 28 of FEBio's contact verification decks
 #: The FEBio 4.11 build of the shared folder (one of the places :func:`find_febio` looks).
 SHARED_FEBIO = SHARED / "febio" / "bin" / "febio4"
 

@@ -66,7 +66,7 @@ def build_domains(model: FEModel):
     out = []
     for d in model.domains:
         md = model.materials[d.material]
-        if md.kind == "law":
+        if md.kind in ("law", "rigid"):     # a rigid body's elements: the zero-stress law (materials/rigid.py)
             out.append(_law_domain(model, d, md))
             continue
         p = dict(md.params)

@@ -203,6 +203,7 @@ class StepDef:
     fixed: list[FixedBC] = field(default_factory=list)
     prescribed: list[PrescribedBC] = field(default_factory=list)
     loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
+    rigid_bcs: list[RigidBCDef] = field(default_factory=list)   # the step's <Rigid> constraints
 
 
 @dataclass
@@ -213,6 +214,35 @@ class SpringDef:
     name: str
     pairs: np.ndarray                  # (k, 2) node indices
     material: MatNode
+    where: str = ""
+
+
+@dataclass
+class RigidBodyDef:
+    """A ``rigid body`` material and what moves with it: the nodes of its elements and of the ``<bc
+    type="rigid">`` node sets that name it (0-based, unique), its centre of mass (given or from the elements'
+    mass, as FEBio's FERigidBody::UpdateCOM) and its six dofs' constraints (``RigidBCDef``, in deck order)."""
+
+    name: str
+    mat_id: int
+    nodes: np.ndarray
+    center: np.ndarray                   # (3,) centre of mass in the reference configuration
+    where: str = ""
+
+
+@dataclass
+class RigidBCDef:
+    """One rigid constraint of the ``<Rigid>`` section (or a step's): ``rigid_fixed`` (``dofs``: the fixed
+    ones of 0..5 = Rx, Ry, Rz, Ru, Rv, Rw) or a prescribed dof (``rigid_displacement`` 0..2,
+    ``rigid_rotation`` 3..5) with value ``scale × lc(t)`` (+ the value at step activation when relative)."""
+
+    name: str
+    body: str                            # the rigid material's name
+    kind: str                            # "fixed" | "prescribed"
+    dofs: tuple[int, ...]
+    scale: float = 0.0
+    lc: int | None = None
+    relative: bool = False
     where: str = ""
 
 
@@ -238,6 +268,9 @@ class FEModel:
     plot: PlotRequest = field(default_factory=PlotRequest)
     surfaces: dict[str, list[np.ndarray]] = field(default_factory=dict)  # name -> facets (0-based nodes)
     springs: list[SpringDef] = field(default_factory=list)    # discrete springs (Discrete section)
+    rigid_bodies: dict[str, RigidBodyDef] = field(default_factory=dict)   # by material name
+    rigid_bcs: list[RigidBCDef] = field(default_factory=list)  # global <Rigid> constraints
+    contacts: list = field(default_factory=list)  # contact.ContactDef of the <Contact> section
 
     @property
     def n_nodes(self) -> int:

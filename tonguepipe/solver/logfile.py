@@ -221,11 +221,16 @@ class DataRecorder:
     def needs_elements(self) -> bool:
         return any(r.kind == "element" for r in self.model.outputs)
 
+    def needs_rigid(self) -> bool:
+        return any(r.kind == "rigid" for r in self.model.outputs)
+
     def record(self, step: int, time: float, u: np.ndarray, elem_out: list[dict] | None,
-               reaction: np.ndarray | None) -> None:
+               reaction: np.ndarray | None, rigid: dict | None = None) -> None:
+        """``rigid``: rigid body name -> (centre of mass (3,), reaction force and moment (6,))."""
         self.records = []
         for k, req in enumerate(self.model.outputs, start=1):
-            ids, table = self._table(req, u, elem_out, reaction)
+            ids, table = (self._rigid_table(req, rigid) if req.kind == "rigid"
+                          else self._table(req, u, elem_out, reaction))
             self.records.append({"step": step, "time": time, "ids": ids, "values": table})
             self._write(k, req, step, time, ids, table)
 
@@ -263,6 +268,16 @@ class DataRecorder:
             else:  # x y z: current element centroid
                 cols.append(self._centroids(u)[idx, "xyz".index(v)])
         return self.elem_ids[idx], np.column_stack(cols)
+
+    def _rigid_table(self, req: OutputRequest, rigid: dict):
+        names = [n for n in req.items if n in self.model.rigid_bodies]
+        cols = {"x": 0, "y": 1, "z": 2}
+        rows = []
+        for n in names:
+            c, fm = rigid[n]
+            rows.append([c[cols[v]] if v in cols else fm["FxFyFzMxMyMz".index(v) // 2] for v in req.variables])
+        ids = np.array([self.model.rigid_bodies[n].mat_id for n in names], dtype=np.int64)
+        return ids, np.array(rows, dtype=float).reshape(len(names), len(req.variables))
 
     def _centroids(self, u) -> np.ndarray:
         x = self.model.X + u

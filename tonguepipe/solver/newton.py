@@ -53,6 +53,8 @@ class StepProblem:
     steps_in_analysis_step: int = 0     # time steps already completed in this analysis step (logSolve)
     u_guess: np.ndarray | None = None      # fast strategy: start state (a predictor); FEBio starts at u_old
     final: bool = False                    # fast strategy: the last load step (extra accuracy test)
+    presc_step: np.ndarray | None = None   # the prescribed increment F_d is taken along (None: presc_new −
+    # u_p,old); rigid bodies give FEBio's linearised one, Δr + Δθ × (x − c) (solver/rigid.py)
 
 
 @dataclass
@@ -312,7 +314,10 @@ class NewtonSolver:
         """R0 = f_ext − f_int(u_start) − K_fp·(u_p,new − u_p,start) on the free equations (FEBio's F_d)."""
         R0 = self._rhs(f)
         if len(self.presc_dofs):
-            R0 = R0 - self.K_fp @ (p.presc_new - u_start.ravel()[self.presc_dofs])
+            step = p.presc_new - u_start.ravel()[self.presc_dofs]
+            if p.presc_step is not None and u_start is p.u_old:
+                step = p.presc_step
+            R0 = R0 - self.K_fp @ step
         return R0
 
     def _guess_residual(self, p: StepProblem) -> np.ndarray | None:

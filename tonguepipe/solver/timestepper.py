@@ -30,6 +30,7 @@ from .logfile import DataRecorder, LogWriter
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
+from .rigid import RigidMotion, reactions
 from .surface import SurfaceLoad
 from .timing import Timings
 
@@ -54,7 +55,7 @@ class RunSummary:
 class _Masks:
     """Fixed / prescribed dof masks and prescribed values of one analysis step."""
 
-    def __init__(self, model: FEModel, step: StepDef, u_start: np.ndarray):
+    def __init__(self, model: FEModel, step: StepDef, u_start: np.ndarray, rigid_start: dict | None = None):
         n = model.n_nodes
         self.fixed = np.zeros((n, 3), bool)
         self.prescribed = np.zeros((n, 3), bool)
@@ -64,6 +65,9 @@ class _Masks:
         self.bcs = model.prescribed + step.prescribed
         for bc in self.bcs:
             self.prescribed[bc.nodes, bc.dof] = True
+        # rigid nodes move with their body: prescribed in all three dofs (solver/rigid.py)
+        self.rigid = RigidMotion(model, step, rigid_start or {})
+        self.prescribed[self.rigid.nodes] = True
         self.fixed &= ~self.prescribed
         self.free = ~(self.fixed | self.prescribed)
         self.presc_dofs = np.flatnonzero(self.prescribed.ravel())
@@ -82,6 +86,19 @@ class _Masks:
         for bc in self.bcs:
             v = bc.scale * model.curve_value(bc.lc, t) + self.offset[id(bc)]
             out[self._pos[3 * bc.nodes + bc.dof]] = v
+        nodes, u = self.rigid.values(t)
+        if len(nodes):
+            out[self._pos[3 * nodes[:, None] + np.arange(3)]] = u
+        return out
+
+    def increment(self, model: FEModel, t_old: float, t: float, u_old: np.ndarray) -> np.ndarray | None:
+        """The prescribed increment of a step as FEBio hands it to the free equations: the values' change,
+        with the rigid nodes' linearised (solver/rigid.py); None when there are no rigid bodies."""
+        if not len(self.rigid.nodes):
+            return None
+        out = self.values(model, t) - u_old.ravel()[self.presc_dofs]
+        nodes, du = self.rigid.increment(t_old, t, u_old)
+        out[self._pos[3 * nodes[:, None] + np.arange(3)]] = du
         return out
 
 
@@ -130,6 +147,7 @@ class Analysis:
         self.plot = None          # the -p output (solver.plot): told of each step start and converged state
         self.step_index = 0
         self.cache = None         # a reuse.SolverCache kept across solves (the fast strategy's studies)
+        self.rigid_state: dict = {}   # rigid body -> its six dofs at the end of the last analysis step
 
     # ------------------------------------------------------------------ output
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
@@ -145,7 +163,13 @@ class Analysis:
                for r in self.model.outputs):
             # reaction forces live on the constrained dofs only (fixed and prescribed), as FEBio's Rx/Ry/Rz
             reaction = np.where(self.mech.free, 0.0, self.mech.internal_force(u, ascl))
-        self.rec.record(self.steps_done, t, u, elem_out, reaction)
+        rigid = None
+        if self.rec.needs_rigid():
+            motion = self._masks.rigid
+            f = self.mech.internal_force(u, ascl)
+            forces = reactions(self.model, f, u, motion, t)
+            rigid = {n: (b.center + motion.dofs(n, t)[:3], forces[n]) for n, b in self.model.rigid_bodies.items()}
+        self.rec.record(self.steps_done, t, u, elem_out, reaction, rigid)
         self.record_times.append(t)
 
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
@@ -214,7 +238,7 @@ class Analysis:
             self.step_index = i
             if self.plot is not None:
                 self.plot.step_active(i, t, u)
-            masks = _Masks(model, step, u)
+            masks = self._masks = _Masks(model, step, u, self.rigid_state)
             solver = self._solver_for(masks, step)
             c = step.control
             if first:
@@ -227,6 +251,7 @@ class Analysis:
                                                               last_written_step)
             if not ok:
                 return self._summary(False, msg, t, u, last_written_step)
+            self.rigid_state = masks.rigid.end_state(t)
             if self.plot is not None:
                 self.plot.step_solved(i, t, u, activation(model, t))
         if self.plot is not None:
@@ -266,7 +291,8 @@ class Analysis:
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
                                   reform_now=c.solver.reform_each_time_step or prev_failed,
-                                  steps_in_analysis_step=steps_here)
+                                  steps_in_analysis_step=steps_here,
+                                  presc_step=masks.increment(model, t, t_new, u))
             self.mech.set_time(t_new, t_new - t)
             out = solver.solve_step(problem)
             if out.converged:

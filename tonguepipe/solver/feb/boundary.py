@@ -46,9 +46,14 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
     check_attrs(ctx, bc, {"name", "node_set", "type"})
     btype = bc.get("type")
     name = bc.get("name", btype or "bc")
-    if btype not in ("zero displacement", "prescribed displacement"):
+    if btype not in ("zero displacement", "prescribed displacement", "rigid"):
         raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
     nodes = nodeset_attr(r, ctx, bc)
+    if btype == "rigid":      # deformable nodes that move with a rigid body (feb/rigid.py)
+        from .rigid import read_rigid_nodeset
+
+        read_rigid_nodeset(r, ctx, bc, nodes)
+        return
     if btype == "zero displacement":
         dofs = []
         for ch in children(bc):

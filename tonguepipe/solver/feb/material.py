@@ -41,7 +41,7 @@ def read_section(r, ctx, el) -> None:
 def _material(r, ctx, el) -> None:
     check_attrs(ctx, el, {"id", "name", "type"})
     ftype = (el.get("type") or "").strip()
-    ci = _lookup(ftype, ("elastic", "uncoupled"))
+    ci = _lookup(ftype, ("elastic", "uncoupled", "rigid"))
     if ci is None:
         raise fail(ctx, el, f"unknown material type {ftype!r}")
     mat_id = to_id(ctx, el, el.get("id", str(len(r.materials) + 1)), "material id")
@@ -49,7 +49,8 @@ def _material(r, ctx, el) -> None:
     node = read_node(r, ctx, el, ci)
     if ci.category == "uncoupled" and not node.params.get("k", (0.0, None))[0] > 0:
         raise fail(ctx, el, "the bulk modulus k must be > 0")
-    md = MaterialDef(mat_id=mat_id, name=name, kind="law", params={}, sourceline=el.sourceline, tree=node)
+    md = MaterialDef(mat_id=mat_id, name=name, kind="rigid" if ci.category == "rigid" else "law", params={},
+                     sourceline=el.sourceline, tree=node)
     _tongue_fields(r, md, node)
     if name in r.materials:
         raise fail(ctx, el, f"duplicate material name {name!r}")

@@ -10,6 +10,8 @@ from .xml import check_attrs, children, fail, parse_id_list, text, to_int
 
 NODE_VARIABLES = {"x", "y", "z", "ux", "uy", "uz", "vx", "vy", "vz", "ax", "ay", "az",
                   "Rx", "Ry", "Rz"}
+RIGID_VARIABLES = {"x", "y", "z", "Fx", "Fy", "Fz", "Mx", "My", "Mz"}   # FEBio's rigid_body_data (centre of
+# mass, reaction force and moment)
 ELEMENT_VARIABLES = {"sx", "sy", "sz", "sxy", "syz", "sxz", "s1", "s2", "s3", "effective stress",
                      "J", "x", "y", "z"}
 
@@ -45,8 +47,10 @@ def _plotfile(r, ctx, el) -> None:
 
 
 def _output_request(r, ctx, rec) -> OutputRequest:
+    if rec.tag == "rigid_body_data":
+        return _rigid_request(r, ctx, rec)
     if rec.tag not in ("node_data", "element_data"):
-        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data)")
+        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data, rigid_body_data)")
     kind = "node" if rec.tag == "node_data" else "element"
     setattr_name = "node_set" if kind == "node" else "elem_set"
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", setattr_name,
@@ -78,5 +82,31 @@ def _output_request(r, ctx, rec) -> OutputRequest:
                         comments=rec.get("comments", "on") not in ("off", "0", "false"),
                         fmt=rec.get("format"))
     req.items = items  # element ids resolved in Reader._finish (domains may come later)
+    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
+    return req
+
+
+def _rigid_request(r, ctx, rec) -> OutputRequest:
+    """``<rigid_body_data data="Fx;..">ids</rigid_body_data>``: rows by rigid material id (all when none)."""
+    check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format"})
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    for v in variables:
+        if v not in RIGID_VARIABLES:
+            raise fail(ctx, rec, f"unsupported rigid_body_data variable {v!r}")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    rigid = [name for name, m in r.materials.items() if m.kind == "rigid"]
+    if text(rec):
+        ids = parse_id_list(text(rec))
+        bad = [i for i in ids if r.mat_by_id.get(i) not in rigid]
+        if bad:
+            raise fail(ctx, rec, f"material {bad[0]} is not a rigid body")
+        rigid = [r.mat_by_id[i] for i in ids]
+    req = OutputRequest(kind="rigid", variables=variables, data=data, file=rec.get("file"),
+                        delim=rec.get("delim", " "), name=rec.get("name"),
+                        comments=rec.get("comments", "on") not in ("off", "0", "false"),
+                        fmt=rec.get("format"))
+    req.items = rigid      # rigid material names; bodies without nodes are dropped in Reader._finish
     req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
     return req

@@ -36,6 +36,7 @@ from . import (
     meshdata,
     meshdomains,
     output,
+    rigid,
     step,
 )
 from .xml import Ctx, expand_sections, fail, parse_file, to_id
@@ -60,7 +61,7 @@ SECTIONS = {
     "MeshDomains": meshdomains.read_section, "MeshData": meshdata.read_section,
     "Boundary": boundary.read_section, "Loads": loads.read_section, "Discrete": discrete.read_section,
     "LoadData": loaddata.read_section,
-    "Output": output.read_section, "Step": step.read_section,
+    "Output": output.read_section, "Step": step.read_section, "Rigid": rigid.read_section,
 }
 
 
@@ -105,6 +106,8 @@ class Reader:
         self.elementdata: list = []               # (ctx, el) deferred until domains exist
         self.curve_refs: list = []                # (ctx, el, lc id) to validate at the end
         self.log_file: str | None = None
+        self.rigid_bcs: list = []                 # fe_model.RigidBCDef of the <Rigid> section
+        self.rigid_nodesets: list = []            # (rigid material name, node indices) of <bc type="rigid">
 
     # -- entry --------------------------------------------------------------------------------
     def read(self) -> FEModel:
@@ -189,18 +192,23 @@ class Reader:
         for req in self.outputs:
             ctx, rec = req._ctx_el  # type: ignore[attr-defined]
             del req._ctx_el     # an lxml element keeps the whole parsed deck alive (400 MB at 46k nodes)
+            if req.kind == "rigid":
+                continue
             if isinstance(req.items, tuple):
                 try:
                     req.items = np.array([pos[int(i)] for i in req.items[1]], dtype=np.int64)
                 except KeyError as exc:
                     raise fail(ctx, rec, f"missing element {exc.args[0]}") from None
         steps = self.steps or [StepDef(name="Step1", control=self.control)]
-        return FEModel(path=str(self.path), spec=self.spec, X=X, node_ids=node_ids,
+        model = FEModel(path=str(self.path), spec=self.spec, X=X, node_ids=node_ids,
                        materials=self.materials, domains=self.domains, nodesets=self.nodesets,
                        elemsets=elemsets, load_curves=self.curves, steps=steps, fixed=self.fixed,
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
-                       springs=self.springs)
+                       springs=self.springs, rigid_bodies=rigid.rigid_bodies(self, X),
+                       rigid_bcs=self.rigid_bcs)
+        rigid.check_constraints(model)
+        return model
 
     def _check_param_maps(self) -> None:
         """Every type="map" parameter names an ElementData that covers each domain of its material."""

@@ -6,7 +6,7 @@ This is data, like FEBio's class registry: the deck reader (``feb/material.py``)
 generically and checks every parameter against its range; ``build.build_law`` instantiates the law.
 Categories: ``elastic`` (coupled solid), ``uncoupled`` (FEUncoupledMaterial: deviatoric part; the top level
 adds U(J) with its k), ``vec3`` (fibre valuators), ``mat3`` (mat_axis valuators), ``active`` (active
-contraction of trans iso Mooney-Rivlin).
+contraction of trans iso Mooney-Rivlin), ``rigid`` (FEBio's rigid body material).
 """
 
 from __future__ import annotations
@@ -94,6 +94,11 @@ MAT3 = {
     "angles": {"theta": Param(0.0), "phi": Param(90.0)},
     "local": {"local": Param((0, 0, 0), kind="ints", curve=False)},
 }
+
+# --- rigid bodies: the nodes move with the body (solver/rigid.py); the elements carry no stress --------
+_register("rigid body", "rigid", "rigid:RigidBody",
+          {**DENSITY, "E": Param(1.0, ge=0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
+           "center_of_mass": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)})
 
 # --- the tongue model's laws (also the numba fast path) ---------------------------------------------
 _register("neo-Hookean", "elastic", "neo_hookean:NeoHookean",
