@@ -247,6 +247,19 @@ class RigidBCDef:
 
 
 @dataclass
+class ContactDef:
+    """One ``<contact>`` of the ``<Contact>`` section: its type, the surface pair's primary and secondary
+    surfaces (names of ``FEModel.surfaces``) and its settings as read (``params``: name -> value)."""
+
+    name: str
+    type: str
+    primary: str
+    secondary: str
+    params: dict = field(default_factory=dict)
+    where: str = ""
+
+
+@dataclass
 class FEModel:
     """Everything the solver needs from a deck."""
 
@@ -270,7 +283,7 @@ class FEModel:
     springs: list[SpringDef] = field(default_factory=list)    # discrete springs (Discrete section)
     rigid_bodies: dict[str, RigidBodyDef] = field(default_factory=dict)   # by material name
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)  # global <Rigid> constraints
-    contacts: list = field(default_factory=list)  # contact.ContactDef of the <Contact> section
+    contacts: list[ContactDef] = field(default_factory=list)  # the <Contact> section
 
     @property
     def n_nodes(self) -> int:

@@ -269,6 +269,7 @@ class Mechanics:
             c = sp.conn
             extra.append((np.repeat(c, 2, axis=1).ravel(), np.tile(c, (1, 2)).ravel()))
         self.curve = curve         # lc id, t -> value (load curves of surface loads)
+        self.contacts = None       # contact.ContactSet (set_contacts): contact forces and stiffness
         self.surface_loads: list = []
         self.surface_force = None  # (n_nodes, 3) the surface loads of the last evaluation (logSolve)
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
@@ -378,6 +379,41 @@ class Mechanics:
         pos = self.pattern.pair_positions(rows, cols).reshape(nf, nen, nen, 3, 3)
         ok = pos >= 0
         np.add.at(data, pos[ok], Ke[ok])
+
+    def set_contacts(self, contacts, *, symmetric: bool) -> None:
+        """The contact interfaces (contact.ContactSet) whose forces and stiffness join every evaluation;
+        ``symmetric``: the solve keeps only one triangle (FEBio's symmetric matrix, equations in node order)."""
+        self.contacts = contacts if contacts is not None and len(contacts) else None
+        self._contact_symmetric = symmetric
+
+    def _with_contact(self, u, f, K_ff=None, K_fp=None):
+        """Add the contacts' forces (internal-force sign) and stiffness at u (their projection is updated)."""
+        if self.contacts is None:
+            return f, K_ff, K_fp
+        fc, C = self.contacts.evaluate(self.X + u, K_ff is not None)
+        f = f + fc
+        if C is None:
+            return f, K_ff, K_fp
+        C = C.tocsr()
+        C_ff = C[self.free_dofs][:, self.free_dofs]
+        if self._contact_symmetric:     # FEBio's symmetric matrix (CompactSymmMatrix) adds the lower
+            C_ff = sparse.tril(C_ff) + sparse.tril(C_ff, -1).T    # triangle of every block, I >= J
+
+        return f, (K_ff + C_ff).tocsr(), (K_fp + C[self.free_dofs][:, self.prescribed_dofs]).tocsr()
+
+    def reference_tangent(self, di: int, e: int) -> np.ndarray:
+        """𝕔 (3, 3, 3, 3) of domain di's material at F = I at the first point of element e (FEBio's
+        AutoPenalty evaluates the material's tangent there)."""
+        d = self.domains[di]
+        P = d._prep
+        m, ngp = P["w0"].shape
+        F = np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy()
+        if "law" in P:
+            _, c = self._law_response(d, F, True, deviatoric=False)
+        else:
+            a0 = None if P["a0"] is None else np.repeat(P["a0"], ngp, axis=0)
+            _, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, 0.0)
+        return np.asarray(c[e * ngp])
 
     def set_time(self, t: float, dt: float) -> None:
         """The time and step of the next evaluations (laws with time, rate or history); each call starts a
@@ -544,16 +580,20 @@ class Mechanics:
         """(f_int (n_nodes, 3), K_ff, K_fp) in one pass."""
         u = self._check_u(u)
         if self.backend == "numpy":
-            return self._evaluate_numpy(u, ascl, True)
-        return self._kernels.evaluate(self, u, ascl, True)
+            f, K_ff, K_fp = self._evaluate_numpy(u, ascl, True)
+        else:
+            f, K_ff, K_fp = self._kernels.evaluate(self, u, ascl, True)
+        return self._with_contact(u, f, K_ff, K_fp)
 
     def internal_force(self, u, ascl=None) -> np.ndarray:
         """Internal nodal forces f_int (n_nodes, 3), N, less the current step's surface loads; raises
         NegativeJacobian."""
         u = self._check_u(u)
         if self.backend == "numpy":
-            return self._evaluate_numpy(u, ascl, False)[0]
-        return self._kernels.evaluate(self, u, ascl, False)[0]
+            f = self._evaluate_numpy(u, ascl, False)[0]
+        else:
+            f = self._kernels.evaluate(self, u, ascl, False)[0]
+        return self._with_contact(u, f)[0]
 
     def stiffness(self, u, ascl=None):
         """(K_ff (n_free, n_free), K_fp (n_free, n_prescribed)) CSR tangent stiffness, N/mm."""

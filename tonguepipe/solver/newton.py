@@ -237,7 +237,7 @@ class NewtonSolver:
             if n == 0 or abs(r1) < rmin:
                 smin = s
                 rmin = abs(r1)
-            r = 0.0 if abs(r1) < 1e-20 else abs(r1 / r0)
+            r = 0.0 if abs(r1) < 1e-17 else abs(r1 / r0)   # FELineSearch::DoLineSearch (FEBio 4.11)
             if r > lstol:
                 a = r0 / r1
                 A = 1.0 + a * (s - 1.0)
@@ -277,6 +277,7 @@ class NewtonSolver:
         self.n_ref = 0
         self.n_ref_total_attempt = 0
         self.n_iter = 0
+        self._naug = 0
         # FEBio zeroes the BFGS update count at every step (FENewtonSolver::Quasin), reformed or not
         self.V = []
         self.W = []
@@ -301,7 +302,7 @@ class NewtonSolver:
             return self._failed(u_old, str(exc))
 
     def _failed(self, u_old, msg) -> StepOutcome:
-        return StepOutcome(False, u_old, self.n_iter, self.n_rhs, self.n_ref, msg)
+        return StepOutcome(False, u_old, self.n_iter, self.n_rhs, self.n_ref_total_attempt, msg)
 
     def _nan_message(self, R: np.ndarray, what: str) -> str:
         i = int(np.flatnonzero(~np.isfinite(R))[0])
@@ -448,11 +449,33 @@ class NewtonSolver:
                     # can be worse than the start's factor (overdriven decks thrash otherwise)
                 self._qn_update(force, s, du, R0, R1, x)
                 R0 = R1
+            elif self._augments():
+                conv, R0 = self._augment(x, R0)
             self.n_iter += 1
             if conv:
                 break
         self.log.write("\nconvergence summary\n")
-        return StepOutcome(True, self._u_with(x), self.n_iter, self.n_rhs, self.n_ref)
+        return StepOutcome(True, self._u_with(x), self.n_iter, self.n_rhs, self.n_ref_total_attempt)
+
+    def _augments(self) -> bool:
+        contacts = getattr(self.mech, "contacts", None)
+        return contacts is not None and contacts.augmented
+
+    def _augment(self, x: np.ndarray, R0: np.ndarray):
+        """FEBio's DoAugmentations after a converged iteration: (converged, the residual to go on with).
+        Not converged: the residual is evaluated again with the new multipliers (an RHS evaluation), the
+        reformation counter of max_refs restarts, the quasi-Newton updates are kept; full Newton reforms."""
+        self.log.write(f"\n........................ augmentation # {self._naug + 1}\n")
+        conv, text = self.mech.contacts.augment(self._naug, self.mech.X + self._u_with(x))
+        self.log.write(text)
+        self._naug += 1
+        self.n_ref = 0
+        if conv:
+            return True, R0
+        R = self._residual(self._u_with(x))
+        if self.s.max_ups == 0:
+            self._reform(self._u_with(x))
+        return False, R
 
     def _qn_update(self, force: bool, s, du, R0, R1, x) -> None:
         reform = force or self.s.max_ups == 0

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import contact
 from .broyden import BroydenSolver
 from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
@@ -148,6 +149,7 @@ class Analysis:
         self.step_index = 0
         self.cache = None         # a reuse.SolverCache kept across solves (the fast strategy's studies)
         self.rigid_state: dict = {}   # rigid body -> its six dofs at the end of the last analysis step
+        self.contacts = contact.build(model)   # the contact interfaces and their state across the run
 
     # ------------------------------------------------------------------ output
     def _write_record(self, t: float, u: np.ndarray, ascl) -> None:
@@ -177,6 +179,9 @@ class Analysis:
         key = masks.key() + (settings.qn_method, settings.symmetric_stiffness)
         if key != self._mech_key:
             self._new_mechanics(masks)
+            self.mech.set_contacts(self.contacts, symmetric=getattr(self.mech, "symmetric", True)
+                                   and settings.symmetric_stiffness)
+            self.contacts.attach(self.mech)
             lin = self.make_linear_solver(settings.linear_solver,
                                           getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness,
                                           self._node_of_eq())
@@ -210,7 +215,7 @@ class Analysis:
 
             # a study worker's cache (the fast strategy) holds plain solid models only: surface loads and
             # springs refer to this deck's load curves, history materials to this run's state
-            if self.cache is None or facets or springs or history is not None:
+            if self.cache is None or facets or springs or history is not None or len(self.contacts):
                 self.mech = build()
             else:
                 self.mech = self.cache.mechanics(self.model.X, self.domains, masks.free, masks.prescribed, build)
@@ -294,7 +299,10 @@ class Analysis:
                                   steps_in_analysis_step=steps_here,
                                   presc_step=masks.increment(model, t, t_new, u))
             self.mech.set_time(t_new, t_new - t)
+            snap = self.contacts.snapshot() if len(self.contacts) else None
             out = solver.solve_step(problem)
+            if not out.converged and snap is not None:
+                self.contacts.restore(snap)      # a retry starts from the step's contact state, as FEBio's
             if out.converged:
                 self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")

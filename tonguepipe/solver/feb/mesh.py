@@ -27,6 +27,10 @@ def read_section(r, ctx, el) -> None:
             _surface(r, ctx, ch)
         elif t == "DiscreteSet":
             _discrete_set(r, ctx, ch)
+        elif t == "SurfacePair":     # the contact pairs (feb/contact.py)
+            from .contact import read_surface_pair
+
+            read_surface_pair(r, ctx, ch)
         elif t == "PartList":
             r.partlists[set_name(ctx, ch)] = [p.strip() for p in text(ch).split(",") if p.strip()]
             r.elemset_order.append("@part_list:" + set_name(ctx, ch))

@@ -27,6 +27,7 @@ from ..fe_model import (
 from ..loadcurve import LoadCurve
 from . import (
     boundary,
+    contact,
     control,
     discrete,
     loaddata,
@@ -62,6 +63,7 @@ SECTIONS = {
     "Boundary": boundary.read_section, "Loads": loads.read_section, "Discrete": discrete.read_section,
     "LoadData": loaddata.read_section,
     "Output": output.read_section, "Step": step.read_section, "Rigid": rigid.read_section,
+    "Contact": contact.read_section,
 }
 
 
@@ -108,6 +110,8 @@ class Reader:
         self.log_file: str | None = None
         self.rigid_bcs: list = []                 # fe_model.RigidBCDef of the <Rigid> section
         self.rigid_nodesets: list = []            # (rigid material name, node indices) of <bc type="rigid">
+        self.surface_pairs: dict[str, tuple[str, str]] = {}   # <SurfacePair name>: (primary, secondary)
+        self.contacts: list = []                  # fe_model.ContactDef of the <Contact> section
 
     # -- entry --------------------------------------------------------------------------------
     def read(self) -> FEModel:
@@ -206,8 +210,11 @@ class Reader:
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
                        springs=self.springs, rigid_bodies=rigid.rigid_bodies(self, X),
-                       rigid_bcs=self.rigid_bcs)
+                       rigid_bcs=self.rigid_bcs, contacts=self.contacts)
         rigid.check_constraints(model)
+        from ..contact import build
+
+        build(model)     # the contact surfaces exist, are not empty and have supported facets
         return model
 
     def _check_param_maps(self) -> None:

@@ -1,0 +1,83 @@
+"""``<Contact>`` and the ``<SurfacePair>`` entries of ``<Mesh>`` (``FEBioContactSection``): each ``<contact
+type="..." surface_pair="...">`` with its parameters, checked against FEBio 4.11's parameter list of the
+type (``solver/contact/`` does the mechanics).
+
+Supported: ``sliding-elastic`` without friction. Settings that change nothing in FEBio 4.11's frictionless
+sliding-elastic are read and kept (``symmetric_stiffness``, ``update_penalty``); the ones the bundled solver
+does not implement are refused with the tag and the value, never ignored.
+"""
+
+from __future__ import annotations
+
+from ..fe_model import ContactDef
+from .xml import check_attrs, children, fail, text, to_bool, to_float, to_int, where
+
+# FEBio 4.11's FESlidingElasticInterface parameters: name -> kind
+SLIDING_ELASTIC = {
+    "laugon": "laugon", "tolerance": "float", "gaptol": "float", "penalty": "float", "auto_penalty": "bool",
+    "update_penalty": "bool", "two_pass": "bool", "knmult": "float", "search_tol": "float",
+    "symmetric_stiffness": "bool", "search_radius": "float", "seg_up": "int", "tension": "bool",
+    "minaug": "int", "maxaug": "int", "node_reloc": "bool", "fric_coeff": "float", "smooth_aug": "bool",
+    "flip_primary": "bool", "flip_secondary": "bool", "shell_bottom_primary": "bool",
+    "shell_bottom_secondary": "bool", "offset": "float",
+}
+TYPES = {"sliding-elastic": SLIDING_ELASTIC}
+# settings the bundled solver does not implement: parameter -> the value it supports
+UNSUPPORTED = {"fric_coeff": 0.0, "node_reloc": False, "smooth_aug": False, "seg_up": 0,
+               "shell_bottom_primary": False, "shell_bottom_secondary": False}
+LAUGON = {"PENALTY": "PENALTY", "0": "PENALTY", "AUGLAG": "AUGLAG", "1": "AUGLAG"}
+
+
+def read_surface_pair(r, ctx, el) -> None:
+    """``<SurfacePair name><primary>S</primary><secondary>T</secondary></SurfacePair>``."""
+    check_attrs(ctx, el, {"name"})
+    name = el.get("name", "")
+    pair = {}
+    for ch in children(el):
+        if ch.tag not in ("primary", "secondary"):
+            raise fail(ctx, ch, "unsupported SurfacePair entry (primary, secondary)")
+        if text(ch) not in r.surfaces:
+            raise fail(ctx, ch, f"unknown surface {text(ch)!r}")
+        pair[ch.tag] = text(ch)
+    for side in ("primary", "secondary"):
+        if side not in pair:
+            raise fail(ctx, el, f"SurfacePair {name!r} has no {side} surface")
+    r.surface_pairs[name] = (pair["primary"], pair["secondary"])
+
+
+def read_section(r, ctx, el) -> None:
+    for c in children(el):
+        if c.tag != "contact":
+            raise fail(ctx, c, "unsupported Contact entry")
+        check_attrs(ctx, c, {"name", "type", "surface_pair"})
+        ctype = c.get("type", "")
+        if ctype not in TYPES:
+            raise fail(ctx, c, f"unsupported contact type {ctype!r} (supported: {', '.join(TYPES)})")
+        pair = c.get("surface_pair")
+        if pair not in r.surface_pairs:
+            raise fail(ctx, c, f"unknown surface_pair {pair!r}")
+        params = {}
+        for p in children(c):
+            kind = TYPES[ctype].get(p.tag)
+            if kind is None:
+                raise fail(ctx, p, f"unrecognized tag for contact type {ctype!r}")
+            params[p.tag] = _value(ctx, p, kind)
+        for k, ok in UNSUPPORTED.items():
+            if k in params and params[k] != ok:
+                raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: {k} = {params[k]!r} is not supported by "
+                                   f"the bundled solver's {ctype} (only {ok!r})")
+        primary, secondary = r.surface_pairs[pair]
+        r.contacts.append(ContactDef(c.get("name", ctype), ctype, primary, secondary, params, where(ctx, c)))
+
+
+def _value(ctx, el, kind: str):
+    if kind == "float":
+        return to_float(ctx, el)
+    if kind == "int":
+        return to_int(ctx, el)
+    if kind == "bool":
+        return to_bool(ctx, el)
+    v = text(el).upper()
+    if v not in LAUGON:
+        raise fail(ctx, el, f"invalid laugon {text(el)!r} (PENALTY, AUGLAG)")
+    return LAUGON[v]
