@@ -294,4 +294,12 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 #: the cases tests/data/contact/ carries FEBio's answers for (name -> deck text)
 CASES = {
     "rigid_plate": rigid_deck,
+    # hex8 block, quad4 facets: symmetric and non-symmetric solver matrix, two-pass, augmented Lagrangian
+    "press_hex_sym": lambda: contact_deck("hex8"),
+    "press_hex": lambda: contact_deck("hex8", symmetric=False),
+    "press_hex_two_pass": lambda: contact_deck("hex8", two_pass=True),
+    "press_hex_auglag": lambda: contact_deck("hex8", symmetric=False, laugon="AUGLAG", tolerance=0.05, penalty=0.5),
+    # tet4 block, tri3 facets: auto penalty, and a fixed penalty
+    "press_tet": lambda: contact_deck("tet4", symmetric=False, press=0.1),
+    "press_tet_penalty": lambda: contact_deck("tet4", symmetric=False, press=0.15, auto_penalty=False, penalty=2.0),
 }

@@ -53,6 +53,7 @@ class SolveResult:
     threads: int = 1
     timings: dict = field(default_factory=dict)   # phase -> {"s": seconds, "calls": n} (timing.Timings)
     linear_stats: dict | None = None        # linsolve.LinearStats of the last linear solver
+    contact: list = field(default_factory=list)   # per <contact>, at the last converged time: contact.outputs
 
     @property
     def exit_code(self) -> int:
@@ -279,6 +280,7 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         logw.close(keep=True)
     written = plot_out.close() if plot_out is not None else None
     lin = getattr(getattr(ana, "solver", None), "lin", None)
+    contact_out = _contact_outputs(ana, model, summary)
     return SolveResult(
         ok=summary.ok,
         message="normal termination" if summary.ok else summary.message,
@@ -290,7 +292,16 @@ def solve(deck: str | os.PathLike, log: str | os.PathLike | None = None,
         log=None if log is None else str(log), plot=None if written is None else str(written),
         plot_note=plot_note, records=[] if rec is None else rec.records,
         strategy=strategy_used, fallback_reason=fallback_reason, threads=n_threads,
-        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict())
+        timings=timings.as_dict(), linear_stats=None if lin is None else lin.stats.as_dict(),
+        contact=contact_out)
+
+
+def _contact_outputs(ana, model: FEModel, summary) -> list:
+    """The contact outputs (contact.ContactSet.outputs) at the last converged state, [] without contact."""
+    contacts = getattr(ana, "contacts", None)
+    if contacts is None or not len(contacts) or summary.u is None:
+        return []
+    return contacts.outputs(model.X + summary.u)     # the last update was at the converged state
 
 
 class _Attempt:

@@ -99,6 +99,14 @@ def _element_output(analysis, u, ascl, kinematics: bool = False):
         return None
 
 
+def _surface_output(analysis, u):
+    """The contact surfaces' facet values at u (contact.ContactSet.facet_values), None without contact."""
+    contacts = getattr(analysis, "contacts", None)
+    if contacts is None or not len(contacts):
+        return None
+    return contacts.facet_values(analysis.model.X + u)
+
+
 class XpltStates:
     """FEBio's choice of plotted states (``FEBioModel::WritePlot``), fed by the analysis loop's events."""
 
@@ -213,7 +221,8 @@ class XpltStates:
         if self.counter == self.last_written:
             return
         self.last_written = self.counter
-        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl, self.kinematics), status)
+        self.writer.write_state(t, u, _element_output(self.analysis, u, ascl, self.kinematics), status,
+                                surface_out=_surface_output(self.analysis, u))
 
 
 class FinalVtu:

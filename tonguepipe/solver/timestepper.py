@@ -331,12 +331,13 @@ class Analysis:
             prev_failed = True
             if ts is None:
                 self._add(out)
-                return False, u, t, last_written, f"failed to converge at time {t_new:g}: {out.message}"
+                return False, u, t, last_written, (f"failed to converge at time {t_new:g}: {out.message}"
+                                                   + self.contacts.failure_note())
             if retries >= ts.max_retries:
                 self.log.write("Max. nr of retries reached.\n\n")
                 self._add(out)
                 return False, u, t, last_written, (f"Max. nr of retries reached at time {t_new:g} "
-                                                   f"({out.message})")
+                                                   f"({out.message})" + self.contacts.failure_note())
             if retries == 0:
                 ddt = dt / (ts.max_retries + 1)
             dt = dt - ddt if ts.aggressiveness == 0 else dt * ts.cutback

@@ -111,6 +111,11 @@ VARIABLES = {
     "infinitesimal strain": ("domain", MAT3FS, FMT_ITEM),
     "fiber vector": ("domain", VEC3F, FMT_ITEM),
     "fiber stretch": ("domain", FLOAT, FMT_ITEM),
+    # contact surfaces (FEBioMechPlot.cpp: the facet average of the points' m_Ln, m_gap, m_tr; one block per
+    # surface of a contact interface, none for other surfaces)
+    "contact pressure": ("surface", FLOAT, FMT_ITEM),
+    "contact gap": ("surface", FLOAT, FMT_ITEM),
+    "contact traction": ("surface", VEC3F, FMT_ITEM),
 }
 #: which entry of Mechanics.element_output(kinematics=True) each element variable is, and its reference value
 ELEMENT_KEYS = {"stress": "stress", "relative volume": "J", "Lagrange strain": "E", "right Cauchy-Green": "C",
@@ -194,6 +199,7 @@ class XpltWriter:
         #: per domain the unit reference fibres (m, 3) or None (no fibre: no fibre-variable block)
         self.fibres = list(fibres) if fibres is not None else [None] * len(model.domains)
         self.compression = 1 if model.plot.compression else 0
+        self.contact_surfaces = {n for c in model.contacts for n in (c.primary, c.secondary)}
         self.n_states = 0
         self.path.parent.mkdir(parents=True, exist_ok=True)
         fd, self._tmp = tempfile.mkstemp(prefix=f".{self.path.name}.", dir=str(self.path.parent))
@@ -207,7 +213,7 @@ class XpltWriter:
         header = _branch(HEADER, _uint(HDR_VERSION, VERSION), _int(HDR_COMPRESSION, self.compression),
                          _string(HDR_SOFTWARE, software))
         dic = []
-        for region, tag in (("node", DIC_NODAL), ("domain", DIC_DOMAIN)):
+        for region, tag in (("node", DIC_NODAL), ("domain", DIC_DOMAIN), ("surface", DIC_SURFACE)):
             items = [_branch(DIC_ITEM, _uint(DIC_ITEM_TYPE, VARIABLES[v][1]), _uint(DIC_ITEM_FMT, VARIABLES[v][2]),
                              _uint(DIC_ITEM_ARRAYSIZE, 0), _name(DIC_ITEM_NAME, v))
                      for v in self.variables if VARIABLES[v][0] == region]
@@ -270,35 +276,54 @@ class XpltWriter:
         return out
 
     # -- one state
-    def write_state(self, time: float, u: np.ndarray | None, elem_out: list[dict] | None, status: int = 0) -> None:
-        """Append the state at ``time``: displacement u (n_nodes, 3) (None = zero) and the per-domain element
-        output of ``Mechanics.element_output`` (None = the reference state: zero stress, J = 1)."""
+    def write_state(self, time: float, u: np.ndarray | None, elem_out: list[dict] | None, status: int = 0,
+                    surface_out: dict | None = None) -> None:
+        """Append the state at ``time``: displacement u (n_nodes, 3) (None = zero), the per-domain element
+        output of ``Mechanics.element_output`` (None = the reference state: zero stress, J = 1) and the
+        contact surfaces' facet values ``surface_out`` (surface name -> {variable: (nf[, 3])}; a contact
+        surface missing from it, or None, is written as zeros)."""
         m = self.model
         u = np.zeros((m.n_nodes, 3)) if u is None else u
         header = _branch(STATE_HEADER, _floats(STATE_HDR_TIME, [time]), _int(STATE_STATUS, status))
         flags = _leaf(ELEMENT_STATE, np.ones(m.n_elements, dtype="<u4").tobytes())
-        node_vars, dom_vars = [], []
+        node_vars, dom_vars, surf_vars = [], [], []
         for v in self.variables:
             region = VARIABLES[v][0]
             if region == "node":
                 blocks = [_floats(0, u)]
+            elif region == "surface":
+                blocks = self._surface_blocks(v, surface_out or {})
             else:
                 blocks = [_floats(j + 1, _element_values(v, d, None if elem_out is None else elem_out[j],
                                                          self.fibres[j]))
                           for j, d in enumerate(m.domains) if v not in FIBRE_VARIABLES or self.fibres[j] is not None]
             var = _branch(STATE_VARIABLE, _uint(STATE_VAR_ID, self._var_id(v)), _branch(STATE_VAR_DATA, *blocks))
-            (node_vars if region == "node" else dom_vars).append(var)
+            {"node": node_vars, "surface": surf_vars}.get(region, dom_vars).append(var)
         data = []
         if node_vars:
             data.append(_branch(NODE_DATA, *node_vars))
         if dom_vars:
             data.append(_branch(ELEMENT_DATA, *dom_vars))
+        if surf_vars:
+            data.append(_branch(FACE_DATA, *surf_vars))
         chunk = _branch(STATE, header, _branch(MESH_STATE, flags), _branch(STATE_DATA, *data))
         if self.compression:
             z = zlib.compressobj(-1)
             chunk = z.compress(chunk) + z.flush()
         self._fh.write(chunk)
         self.n_states += 1
+
+    def _surface_blocks(self, v: str, surface_out: dict) -> list[bytes]:
+        """One block per contact surface (block id = the surface's 1-based position in the mesh section)."""
+        k = VALUES[VARIABLES[v][1]]
+        out = []
+        for j, (name, facets) in enumerate(self.model.surfaces.items()):
+            if name not in self.contact_surfaces:
+                continue
+            vals = surface_out.get(name, {}).get(v)
+            vals = np.zeros((len(facets), k)) if vals is None else np.asarray(vals, float).reshape(len(facets), k)
+            out.append(_floats(j + 1, vals))
+        return out
 
     def _var_id(self, name: str) -> int:
         """1-based position among the variables of the same region (FEBio numbers each list from 1)."""
@@ -397,9 +422,10 @@ class Xplt:
         return out
 
     def state_data(self, index: int, name: str) -> list[np.ndarray]:
-        """A variable's blocks in state ``index``: [(n_nodes, k)] for nodal data, one (m, k) per domain else."""
+        """A variable's blocks in state ``index``: [(n_nodes, k)] for nodal data, one (m, k) per domain (per
+        contact surface, (nf, k), for surface data) else."""
         region, k = next((r, VALUES[t]) for r, n, t, _f in self.variables if n == name)
-        tag = NODE_DATA if region == "node" else ELEMENT_DATA
+        tag = {"node": NODE_DATA, "surface": FACE_DATA}.get(region, ELEMENT_DATA)
         pos = [n for r, n, _t, _f in self.variables if r == region].index(name) + 1
         var = next(v for v in self.states[index].first(STATE_DATA).first(tag).find(STATE_VARIABLE)
                    if int(v.first(STATE_VAR_ID).data[0]) == pos)

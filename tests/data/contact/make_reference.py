@@ -6,7 +6,7 @@ For each case: write the deck to a temporary folder, run ``febio4 -i deck.feb -o
 -silent`` (OMP_NUM_THREADS=1, as FEBio's test runner), and keep in ``<case>.json`` what the tests compare:
 FEBio's status and four counters, the final node displacements (the log's last ``ux;uy;uz`` record, by node
 id), the last rigid_body_data record where the deck has one, and the final contact pressure and gap of the
-primary surface's nodes where the plot file has them. The decks are ours and a log is FEBio's output for
+primary surface's facets (the plot file's float32 values). The decks are ours and a log is FEBio's output for
 our input (FEBio is MIT-licensed), so the project may carry these files.
 """
 
@@ -78,8 +78,8 @@ def run_case(name: str, febio: str) -> dict:
 
             p = read_xplt(xplt)
             for var in ("contact pressure", "contact gap"):
-                if any(n == var for _r, n, _t, _f in p.variables):
-                    out[var] = p.surface_node_values(len(p.states) - 1, var)
+                if any(n == var for _r, n, _t, _f in p.variables):     # the primary surface's block
+                    out[var] = [float(v) for v in p.state_data(len(p.states) - 1, var)[0].ravel()]
         return out
 
 

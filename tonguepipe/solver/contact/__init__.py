@@ -29,6 +29,8 @@ class ContactSet:
         self.model = model
         self.interfaces = interfaces
         self._attached = False
+        self.touched: set[str] = set()      # interfaces that have had a point in contact (failure_note)
+        self._last = None                   # (x, f, C) of the last evaluation
         self.augmented = any(getattr(c, "augmented", False) for c in interfaces)
 
     def __len__(self) -> int:
@@ -50,11 +52,21 @@ class ContactSet:
     # ------------------------------------------------------------------ evaluation
     def evaluate(self, x: np.ndarray, want_K: bool):
         """(f (n_nodes, 3) contact forces with the internal-force sign, C (3n, 3n) COO stiffness or None)."""
+        if self._last is not None and np.array_equal(x, self._last[0]) and (self._last[2] is not None or not want_K):
+            return self._last[1], self._last[2]      # the same state again (a reform after the line search,
+            # a record): FEBio does not update the contact there, and the projection would not change
+        f, C = self._evaluate(x, want_K)
+        self._last = (x.copy(), f, C)
+        return f, C
+
+    def _evaluate(self, x: np.ndarray, want_K: bool):
         n = len(x)
         f = np.zeros((n, 3))
         rows, cols, vals = [], [], []
         for c in self.interfaces:
             c.update(x)
+            if any((st.pme >= 0).any() for st in c.state):
+                self.touched.add(c.name)
             for nodes, fe, ke in c.assemble(x, want_K):
                 np.add.at(f, nodes, -fe)
                 if ke is not None:
@@ -78,13 +90,27 @@ class ContactSet:
             ok, lines = c.augment(naug, x)
             conv = ok and conv
             text += lines
+        if not conv:
+            self._last = None      # the multipliers changed: the next evaluation is FEBio's UpdateModel
         return conv, text
+
+    def failure_note(self) -> str:
+        """For the message of a run that failed while surfaces were in contact: which interface, surfaces
+        and penalty (a penalty far too stiff is the usual cause); "" when nothing touched."""
+        notes = []
+        for c in self.interfaces:
+            if c.name in self.touched:
+                eps = c.epsn * max(float(np.max(s.auto_eps)) for s in (c.primary, c.secondary))
+                notes.append(f"contact {c.name!r} (surface {c.primary.name!r} on {c.secondary.name!r}, "
+                             f"penalty up to {eps:g}) was in contact")
+        return f"; {self.model.path}: " + "; ".join(notes) if notes else ""
 
     # ------------------------------------------------------------------ state for retries
     def snapshot(self):
         return [[{k: v.copy() for k, v in vars(st).items()} for st in c.state] for c in self.interfaces]
 
     def restore(self, snap) -> None:
+        self._last = None
         for c, states in zip(self.interfaces, snap, strict=True):
             for st, saved in zip(c.state, states, strict=True):
                 for k, v in saved.items():
@@ -100,12 +126,25 @@ class ContactSet:
         return [interface_outputs(c, x, len(x)) for c in self.interfaces]
 
 
+    def facet_values(self, x: np.ndarray) -> dict:
+        """FEBio's plot variables of the contact surfaces: surface name -> {"contact pressure" (nf,),
+        "contact gap" (nf,), "contact traction" (nf, 3)}, each the average over the facet's points (the
+        secondary surface's are its own points' in two-pass mode, zeros otherwise)."""
+        out = {}
+        for c in self.interfaces:
+            for which, (ss, _ms) in enumerate(c.passes):
+                p = c.point_pressure(which)
+                out.setdefault(ss.name, {
+                    "contact pressure": p.mean(axis=1), "contact gap": c.point_gap(which).mean(axis=1),
+                    "contact traction": c.point_traction(which).mean(axis=1)})
+        return out
+
+
 def interface_outputs(c, x: np.ndarray, n_nodes: int) -> dict:
     ss = c.primary
     p = c.point_pressure(0)
     g = c.point_gap(0)
-    st = c.state[0]
-    tr = -p[..., None] * st.nu
+    tr = c.point_traction(0)
     out = {"name": c.name, "type": c.kind, "surface": ss.name}
     for key, v in (("pressure", p), ("gap", g), ("traction", tr)):
         nodal = _to_nodes(ss, v)                     # (nf, nen, ...) FEBio's project_to_nodes per facet
@@ -121,6 +160,8 @@ def interface_outputs(c, x: np.ndarray, n_nodes: int) -> dict:
     dA = np.linalg.norm(np.cross(gr, gs), axis=-1) * ss.w
     out["area"] = float((dA * (p > 0)).sum())
     out["force"] = np.einsum("fq,fqi->i", dA, tr)
+    out["pressure_faces"] = p.mean(axis=1)          # FEBio's plot/log "contact pressure" per facet
+    out["gap_faces"] = g.mean(axis=1)
     return out
 
 

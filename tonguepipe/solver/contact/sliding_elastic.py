@@ -63,6 +63,8 @@ class _PassState:
         self.nu = np.zeros((nf, ngp, 3))
         self.gap = np.zeros((nf, ngp))
         self.Lmd = np.zeros((nf, ngp))                       # the normal multiplier (augmented Lagrangian)
+        self.Ln = np.zeros((nf, ngp))                        # m_Ln, m_tr as of the last update (output)
+        self.tr = np.zeros((nf, ngp, 3))
         self.r = np.zeros((nf, ngp, 3))
         self.gr = np.zeros((nf, ngp, 3))
         self.gs = np.zeros((nf, ngp, 3))
@@ -97,6 +99,9 @@ class SlidingElastic:
         """FEBio's Update: project each pass's primary points onto its secondary surface at x."""
         for (ss, ms), st in zip(self.passes, self.state, strict=True):
             self._project(ss, ms, st, x)
+        for which, st in enumerate(self.state):     # UpdateContactPressures: what the log and plot show
+            st.Ln = self._point_pressure(which)
+            st.tr = self._point_traction(which)
 
     def _project(self, ss: Surface, ms: Surface, st: _PassState, x: np.ndarray) -> None:
         r, gr, gs = ss.points(x)
@@ -293,7 +298,8 @@ class SlidingElastic:
                  "                        CURRENT        REQUIRED\n"
                  f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
                  + f"    maximum gap  : {maxgap:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
-        self.update(x)
+        for (ss, ms), st in zip(self.passes, self.state, strict=True):   # ProjectSurface, not Update
+            self._project(ss, ms, st, x)
         return conv, lines
 
     def _surface_states(self):
@@ -306,10 +312,50 @@ class SlidingElastic:
 
     # ------------------------------------------------------------------ output
     def point_pressure(self, which: int = 0) -> np.ndarray:
-        """(nf, ngp) contact pressure at the points of pass ``which``'s primary surface (FEBio's m_Ln, one
-        pass: ⟨λ_d + εg⟩)."""
-        ss, _ = self.passes[which]
-        return self.pressure(self.state[which], ss)
+        """(nf, ngp) FEBio's m_Ln at the points of pass ``which``'s primary surface as of the last update
+        (an augmentation changes λ_d but not m_Ln until the next update, as in FEBio)."""
+        return self.state[which].Ln
+
+    def point_traction(self, which: int = 0) -> np.ndarray:
+        """(nf, ngp, 3) FEBio's m_tr as of the last update."""
+        return self.state[which].tr
+
+    def _point_pressure(self, which: int = 0) -> np.ndarray:
+        """(nf, ngp) contact pressure at the points of pass ``which``'s primary surface, FEBio's m_Ln
+        (UpdateContactPressures): ⟨λ_d + εg⟩, plus in two-pass mode the other pass's pressure interpolated
+        at the point's projection (the other surface's point values projected to its facet's nodes)."""
+        ss, ms = self.passes[which]
+        st = self.state[which]
+        p = self.pressure(st, ss)
+        if not self.two_pass:
+            return p
+        other = self.pressure(self.state[1 - which], ms)          # (nm, ngp_m) on the secondary facets
+        on = st.pme >= 0
+        if on.any():
+            nodal = np.einsum("aq,fq->fa", np.linalg.inv(ms.H), other)     # project_to_nodes per facet
+            H, _, _ = geometry.shape(ms.ftype, st.rs[on][:, 0], st.rs[on][:, 1])
+            add = np.einsum("ka,ka->k", H, nodal[st.pme[on]])
+            p = p.copy()
+            p[on] += add if self.tension else np.maximum(add, 0.0)
+        return p
+
+    def _point_traction(self, which: int = 0) -> np.ndarray:
+        """(nf, ngp, 3) FEBio's m_tr: −p ν with this pass's own p (two-pass: minus the other side's
+        interpolated traction)."""
+        ss, ms = self.passes[which]
+        st = self.state[which]
+        tr = -self.pressure(st, ss)[..., None] * st.nu
+        if not self.two_pass:
+            return tr
+        ost = self.state[1 - which]
+        otr = -self.pressure(ost, ms)[..., None] * ost.nu
+        on = st.pme >= 0
+        if on.any():
+            nodal = np.einsum("aq,fqi->fai", np.linalg.inv(ms.H), otr)
+            H, _, _ = geometry.shape(ms.ftype, st.rs[on][:, 0], st.rs[on][:, 1])
+            tr = tr.copy()
+            tr[on] -= np.einsum("ka,kai->ki", H, nodal[st.pme[on]])
+        return tr
 
     def point_gap(self, which: int = 0) -> np.ndarray:
         return np.where(self.state[which].pme >= 0, self.state[which].gap, 0.0)
