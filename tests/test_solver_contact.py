@@ -71,6 +71,7 @@ def _contact_state(tmp_path, elem: str, knmult: float):
     mech = Mechanics(model.X, build_domains(model), free)
     cs = contact.build(model)
     cs.attach(mech)
+    cs.set_step(0, model.X)
     rng = np.random.default_rng(3)
     u = np.zeros((model.n_nodes, 3))
     bottom = np.unique(np.concatenate(model.surfaces["block_bottom"]))

@@ -101,6 +101,8 @@ class FastAnalysis(Analysis):
     def __init__(self, *args, options: FastOptions | None = None, u0: np.ndarray | None = None,
                  start: Continuation | None = None, **kw):
         super().__init__(*args, **kw)
+        if len(self.contacts):   # contact states change along a run: FEBio's path decides (the fallback)
+            raise FastStrategyFailed("the deck has contact, which the fast strategy does not solve")
         self.options = options or FastOptions()
         self.u0 = None if u0 is None else np.asarray(u0, dtype=float).reshape(self.model.n_nodes, 3)
         self.start = start

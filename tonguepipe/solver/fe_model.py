@@ -257,6 +257,7 @@ class ContactDef:
     secondary: str
     params: dict = field(default_factory=dict)
     where: str = ""
+    step: int | None = None            # the analysis step (0-based) it is defined in; None: every step
 
 
 @dataclass

@@ -245,6 +245,8 @@ class Analysis:
                 self.plot.step_active(i, t, u)
             masks = self._masks = _Masks(model, step, u, self.rigid_state)
             solver = self._solver_for(masks, step)
+            if len(self.contacts):
+                self.contacts.set_step(i, model.X + u)
             c = step.control
             if first:
                 if c.output_level.upper() == "OUTPUT_MAJOR_ITRS":

@@ -7,7 +7,7 @@ contact stiffness (FEBio's blocks, in the full 3·n_nodes dof space); after a co
 :meth:`ContactSet.augment` does FEBio's augmentations. :meth:`ContactSet.outputs` gives the per-node
 contact pressure, gap and traction and the contact area and force of each interface (docs/solver.md).
 
-Interfaces: ``sliding-elastic`` (sliding_elastic.py).
+Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py).
 """
 
 from __future__ import annotations
@@ -18,8 +18,9 @@ from scipy import sparse
 from ..fe_model import FebInputError, FEModel
 from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
+from .tied_elastic import TiedElastic
 
-KINDS = {"sliding-elastic": SlidingElastic}
+KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic}
 
 
 class ContactSet:
@@ -28,26 +29,37 @@ class ContactSet:
     def __init__(self, model: FEModel, interfaces: list):
         self.model = model
         self.interfaces = interfaces
-        self._attached = False
+        self.active: list = []               # the interfaces of the current analysis step (set_step)
+        self._activated: set[int] = set()
+        self._mech = None
         self.touched: set[str] = set()      # interfaces that have had a point in contact (failure_note)
         self._last = None                   # (x, f, C) of the last evaluation
-        self.augmented = any(getattr(c, "augmented", False) for c in interfaces)
+
+    @property
+    def augmented(self) -> bool:
+        return any(getattr(c, "augmented", False) for c in self.active)
 
     def __len__(self) -> int:
         return len(self.interfaces)
 
     # ------------------------------------------------------------------ set-up
     def attach(self, mech) -> None:
-        """FEBio's Activate, once: the auto penalties (the materials' tangents at F = I) and the first
-        projection at the reference state."""
-        if self._attached:
-            return
-        self._attached = True
-        for c in self.interfaces:
+        """The mechanics whose materials give the auto penalties."""
+        self._mech = mech
+
+    def set_step(self, i: int, x: np.ndarray) -> None:
+        """The interfaces of analysis step i; one that becomes active is activated at x (FEBio's
+        Activate: its auto penalties, from the materials' tangents at F = I, and its first projection)."""
+        self.active = [c for c in self.interfaces if c.step is None or c.step == i]
+        self._last = None
+        for c in self.active:
+            if id(c) in self._activated:
+                continue
+            self._activated.add(id(c))
             if c.params.get("auto_penalty", False):
                 for s in (c.primary, c.secondary):
-                    s.auto_eps = auto_penalty(self.model, mech, s)
-            c.update(self.model.X)
+                    s.auto_eps = auto_penalty(self.model, self._mech, s)
+            c.update(x)
 
     # ------------------------------------------------------------------ evaluation
     def evaluate(self, x: np.ndarray, want_K: bool):
@@ -63,7 +75,7 @@ class ContactSet:
         n = len(x)
         f = np.zeros((n, 3))
         rows, cols, vals = [], [], []
-        for c in self.interfaces:
+        for c in self.active:
             c.update(x)
             if any((st.pme >= 0).any() for st in c.state):
                 self.touched.add(c.name)
@@ -86,7 +98,7 @@ class ContactSet:
     def augment(self, naug: int, x: np.ndarray) -> tuple[bool, str]:
         """FEBio's FESolver::Augment over the interfaces: (all converged, the log text)."""
         conv, text = True, ""
-        for c in self.interfaces:
+        for c in self.active:
             ok, lines = c.augment(naug, x)
             conv = ok and conv
             text += lines
@@ -123,7 +135,7 @@ class ContactSet:
         values, averaged over the facets that share a node; NaN off the surface), ``area`` (the area of
         the primary facets' points that press, FEBio's GetContactArea) and ``force`` (3,) (the resultant
         of the tractions on the primary surface, FEBio's m_Ft)."""
-        return [interface_outputs(c, x, len(x)) for c in self.interfaces]
+        return [interface_outputs(c, x, len(x)) for c in self.interfaces]   # inactive ones: their last state
 
 
     def facet_values(self, x: np.ndarray) -> dict:
@@ -181,6 +193,7 @@ def build(model: FEModel) -> ContactSet:
         sec = _surface(model, cd, cd.secondary, flip=cd.params.get("flip_secondary", False))
         c = KINDS[cd.type](cd.name, prim, sec, cd.params)
         c.params = cd.params
+        c.step = cd.step
         out.append(c)
     return ContactSet(model, out)
 

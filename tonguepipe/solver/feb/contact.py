@@ -2,7 +2,7 @@
 type="..." surface_pair="...">`` with its parameters, checked against FEBio 4.11's parameter list of the
 type (``solver/contact/`` does the mechanics).
 
-Supported: ``sliding-elastic`` without friction. Settings that change nothing in FEBio 4.11's frictionless
+Supported: ``sliding-elastic`` without friction, ``tied-elastic``. Settings that change nothing in FEBio 4.11's frictionless
 sliding-elastic are read and kept (``symmetric_stiffness``, ``update_penalty``); the ones the bundled solver
 does not implement are refused with the tag and the value, never ignored.
 """
@@ -21,7 +21,14 @@ SLIDING_ELASTIC = {
     "flip_primary": "bool", "flip_secondary": "bool", "shell_bottom_primary": "bool",
     "shell_bottom_secondary": "bool", "offset": "float",
 }
-TYPES = {"sliding-elastic": SLIDING_ELASTIC}
+# FEBio 4.11's FETiedElasticInterface parameters
+TIED_ELASTIC = {
+    "laugon": "laugon", "tolerance": "float", "gaptol": "float", "penalty": "float", "auto_penalty": "bool",
+    "update_penalty": "bool", "two_pass": "bool", "knmult": "float", "search_tol": "float",
+    "symmetric_stiffness": "bool", "search_radius": "float", "minaug": "int", "maxaug": "int",
+    "flip_primary": "bool", "flip_secondary": "bool",
+}
+TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC}
 # settings the bundled solver does not implement: parameter -> the value it supports
 UNSUPPORTED = {"fric_coeff": 0.0, "node_reloc": False, "smooth_aug": False, "seg_up": 0,
                "shell_bottom_primary": False, "shell_bottom_secondary": False}
@@ -45,7 +52,10 @@ def read_surface_pair(r, ctx, el) -> None:
     r.surface_pairs[name] = (pair["primary"], pair["secondary"])
 
 
-def read_section(r, ctx, el) -> None:
+def read_section(r, ctx, el, step=None) -> None:
+    """The section at the top level (active in every step) or inside a ``<step>`` (active in that step:
+    FEBio activates it when the step starts, in the configuration reached by then)."""
+    step_index = None if step is None else len(r.steps)     # the step being read is appended after it
     for c in children(el):
         if c.tag != "contact":
             raise fail(ctx, c, "unsupported Contact entry")
@@ -67,7 +77,8 @@ def read_section(r, ctx, el) -> None:
                 raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: {k} = {params[k]!r} is not supported by "
                                    f"the bundled solver's {ctype} (only {ok!r})")
         primary, secondary = r.surface_pairs[pair]
-        r.contacts.append(ContactDef(c.get("name", ctype), ctype, primary, secondary, params, where(ctx, c)))
+        r.contacts.append(ContactDef(c.get("name", ctype), ctype, primary, secondary, params, where(ctx, c),
+                                     step_index))
 
 
 def _value(ctx, el, kind: str):

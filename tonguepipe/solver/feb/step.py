@@ -4,7 +4,7 @@ spec 2.5 the section is one step)."""
 from __future__ import annotations
 
 from ..fe_model import StepDef
-from . import boundary, control, loads, rigid
+from . import boundary, contact, control, loads, rigid
 from .xml import children, fail, resolve_from
 
 
@@ -29,6 +29,8 @@ def read_section(r, ctx, el) -> None:
                 loads.read_section(r, ctx, ch, step)
             elif ch.tag == "Rigid":
                 rigid.read_section(r, ctx, ch, step)
+            elif ch.tag == "Contact":
+                contact.read_section(r, ctx, ch, step)
             else:
                 raise fail(ctx, ch, "unsupported section inside a step")
         r.steps.append(step)
