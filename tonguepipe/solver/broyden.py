@@ -36,6 +36,9 @@ class BroydenSolver(NewtonSolver):
         self._new_step = True        # FEBio's PreSolveUpdate at QNInit
         return super().solve_step(p)
 
+    def _pre_solve_update(self) -> None:
+        self._new_step = True        # and after an augmentation (FENewtonSolver::DoAugmentations)
+
     # -- the solve with the updated matrix --------------------------------------------------------
     def _solve(self, R: np.ndarray) -> np.ndarray:
         if self._k_bad:

@@ -403,17 +403,19 @@ class Mechanics:
 
     def reference_tangent(self, di: int, e: int) -> np.ndarray:
         """𝕔 (3, 3, 3, 3) of domain di's material at F = I at the first point of element e (FEBio's
-        AutoPenalty evaluates the material's tangent there)."""
+        AutoPenalty evaluates the material's tangent there). The domain's points are evaluated once."""
         d = self.domains[di]
         P = d._prep
         m, ngp = P["w0"].shape
-        F = np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy()
-        if "law" in P:
-            _, c = self._law_response(d, F, True, deviatoric=False)
-        else:
-            a0 = None if P["a0"] is None else np.repeat(P["a0"], ngp, axis=0)
-            _, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, 0.0)
-        return np.asarray(c[e * ngp])
+        if "c_ref" not in P:
+            F = np.broadcast_to(np.eye(3), (m * ngp, 3, 3)).copy()
+            if "law" in P:
+                _, c = self._law_response(d, F, True, deviatoric=False)
+            else:
+                a0 = None if P["a0"] is None else np.repeat(P["a0"], ngp, axis=0)
+                _, c = response.total(_EffectiveSpec(d.material, P["c3eff"]), F, a0, 0.0)
+            P["c_ref"] = np.asarray(c)
+        return P["c_ref"][e * ngp]
 
     def set_time(self, t: float, dt: float) -> None:
         """The time and step of the next evaluations (laws with time, rate or history); each call starts a

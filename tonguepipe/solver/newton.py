@@ -473,9 +473,13 @@ class NewtonSolver:
         if conv:
             return True, R0
         R = self._residual(self._u_with(x))
+        self._pre_solve_update()
         if self.s.max_ups == 0:
             self._reform(self._u_with(x))
         return False, R
+
+    def _pre_solve_update(self) -> None:
+        """FEBio's FENewtonStrategy::PreSolveUpdate after an augmentation (BFGS: nothing)."""
 
     def _qn_update(self, force: bool, s, du, R0, R1, x) -> None:
         reform = force or self.s.max_ups == 0
