@@ -280,6 +280,8 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 	<Output>
 		<logfile>
 			<node_data data="ux;uy;uz" delim=","/>
+			<face_data data="contact pressure;contact gap" surface="block_bottom" delim=","/>
+			<surface_data data="contact area" surface="block_bottom"/>
 		</logfile>
 		<plotfile type="febio">
 			<var type="displacement"/>

@@ -46,6 +46,10 @@ def test_contact_deck_matches_febio(tmp_path, case):
     for var in ("contact pressure", "contact gap"):
         mine = plot.state_data(len(plot.states) - 1, var)[0].ravel()
         np.testing.assert_allclose(mine, ref[var], rtol=0, atol=1e-6 * max(np.abs(ref[var]).max(), 1e-12))
+    log = {r["values"].shape[1]: r for r in res.records}      # face_data (2 columns), surface_data (1)
+    faces = np.array([ref["face_data"][str(i)] for i in log[2]["ids"]])
+    np.testing.assert_allclose(log[2]["values"], faces, rtol=1e-10, atol=1e-12)
+    np.testing.assert_allclose(log[1]["values"][0, 0], ref["contact area"], rtol=1e-10)
     c = res.contact[0]        # the in-process outputs agree with the plot file's facet values
     np.testing.assert_allclose(c["pressure_faces"], ref["contact pressure"], rtol=0,
                                atol=1e-6 * np.abs(ref["contact pressure"]).max())

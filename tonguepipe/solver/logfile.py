@@ -224,13 +224,21 @@ class DataRecorder:
     def needs_rigid(self) -> bool:
         return any(r.kind == "rigid" for r in self.model.outputs)
 
+    def needs_surfaces(self) -> bool:
+        return any(r.kind in ("face", "surface") for r in self.model.outputs)
+
     def record(self, step: int, time: float, u: np.ndarray, elem_out: list[dict] | None,
-               reaction: np.ndarray | None, rigid: dict | None = None) -> None:
-        """``rigid``: rigid body name -> (centre of mass (3,), reaction force and moment (6,))."""
+               reaction: np.ndarray | None, rigid: dict | None = None, surfaces: dict | None = None) -> None:
+        """``rigid``: rigid body name -> (centre of mass (3,), reaction force and moment (6,));
+        ``surfaces``: contact surface name -> its values (contact.ContactSet.surface_values)."""
         self.records = []
         for k, req in enumerate(self.model.outputs, start=1):
-            ids, table = (self._rigid_table(req, rigid) if req.kind == "rigid"
-                          else self._table(req, u, elem_out, reaction))
+            if req.kind == "rigid":
+                ids, table = self._rigid_table(req, rigid)
+            elif req.kind in ("face", "surface"):
+                ids, table = self._surface_table(req, surfaces or {})
+            else:
+                ids, table = self._table(req, u, elem_out, reaction)
             self.records.append({"step": step, "time": time, "ids": ids, "values": table})
             self._write(k, req, step, time, ids, table)
 
@@ -268,6 +276,19 @@ class DataRecorder:
             else:  # x y z: current element centroid
                 cols.append(self._centroids(u)[idx, "xyz".index(v)])
         return self.elem_ids[idx], np.column_stack(cols)
+
+    def _surface_table(self, req: OutputRequest, surfaces: dict):
+        """face_data: one row per facet (1-based position); surface_data: one row (the surface's 1-based
+        position among the deck's surfaces). A surface that is in no contact gives zeros, as FEBio's."""
+        name, ids = req.items
+        nf = len(self.model.surfaces[name])
+        vals = surfaces.get(name, {})
+        if req.kind == "surface":
+            pos = list(self.model.surfaces).index(name) + 1
+            return np.array([pos]), np.array([[float(vals.get(v, 0.0)) for v in req.variables]])
+        rows = np.arange(nf) if ids is None else np.array([i - 1 for i in ids if 1 <= i <= nf], dtype=np.int64)
+        cols = [np.asarray(vals.get(v, np.zeros(nf)))[rows] for v in req.variables]
+        return rows + 1, np.column_stack(cols)
 
     def _rigid_table(self, req: OutputRequest, rigid: dict):
         names = [n for n in req.items if n in self.model.rigid_bodies]

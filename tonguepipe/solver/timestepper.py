@@ -171,7 +171,8 @@ class Analysis:
             f = self.mech.internal_force(u, ascl)
             forces = reactions(self.model, f, u, motion, t)
             rigid = {n: (b.center + motion.dofs(n, t)[:3], forces[n]) for n, b in self.model.rigid_bodies.items()}
-        self.rec.record(self.steps_done, t, u, elem_out, reaction, rigid)
+        surfaces = self.contacts.surface_values(self.model.X + u) if self.rec.needs_surfaces() else None
+        self.rec.record(self.steps_done, t, u, elem_out, reaction, rigid, surfaces)
         self.record_times.append(t)
 
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:

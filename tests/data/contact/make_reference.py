@@ -5,7 +5,7 @@
 For each case: write the deck to a temporary folder, run ``febio4 -i deck.feb -o deck.log -p deck.xplt
 -silent`` (OMP_NUM_THREADS=1, as FEBio's test runner), and keep in ``<case>.json`` what the tests compare:
 FEBio's status and four counters, the final node displacements (the log's last ``ux;uy;uz`` record, by node
-id), the last rigid_body_data record where the deck has one, and the final contact pressure and gap of the
+id), the last rigid_body_data, face_data and surface_data records where the deck has them, and the final contact pressure and gap of the
 primary surface's facets (the plot file's float32 values). The decks are ours and a log is FEBio's output for
 our input (FEBio is MIT-licensed), so the project may carry these files.
 """
@@ -69,6 +69,12 @@ def run_case(name: str, febio: str) -> dict:
         nodes = [r for d, r in recs if d == "ux;uy;uz"]
         if nodes:
             out["displacement"] = {str(int(r[0])): r[1:] for r in nodes[-1]}
+        faces = [r for d, r in recs if d == "contact pressure;contact gap"]
+        if faces:
+            out["face_data"] = {str(int(r[0])): r[1:] for r in faces[-1]}
+        area = [r for d, r in recs if d == "contact area"]
+        if area:
+            out["contact area"] = area[-1][0][1]
         rigid = [r for d, r in recs if d.startswith("Fx")]
         if rigid:
             out["rigid_body_data"] = {str(int(r[0])): r[1:] for r in rigid[-1]}

@@ -152,6 +152,19 @@ class ContactSet:
         return out
 
 
+    def surface_values(self, x: np.ndarray) -> dict:
+        """:meth:`facet_values` plus, per surface, ``contact area`` (FEBio's GetContactArea: the area of
+        its points whose pressure m_Ln > 0) and ``max contact gap`` (the largest |gap| of its points)."""
+        out = self.facet_values(x)
+        for c in self.interfaces:
+            for which, (ss, _ms) in enumerate(c.passes):
+                _, gr, gs = ss.points(x)
+                dA = np.linalg.norm(np.cross(gr, gs), axis=-1) * ss.w
+                out[ss.name].setdefault("contact area", float((dA * (c.point_pressure(which) > 0)).sum()))
+                out[ss.name].setdefault("max contact gap", float(np.abs(c.point_gap(which)).max(initial=0.0)))
+        return out
+
+
 def interface_outputs(c, x: np.ndarray, n_nodes: int) -> dict:
     ss = c.primary
     p = c.point_pressure(0)

@@ -46,11 +46,20 @@ def _plotfile(r, ctx, el) -> None:
             raise fail(ctx, ch, "unsupported plotfile entry")
 
 
+# FEBio's FELogFaceData of contact surfaces (its contact_traction.x/y/z is the traction of the attached
+# elements' stress, FEContactSurface::GetSurfaceTraction, not the contact's: not supported)
+FACE_VARIABLES = {"contact gap", "contact pressure"}
+SURFACE_VARIABLES = {"contact area", "max contact gap"}   # FELogSurfaceData
+
+
 def _output_request(r, ctx, rec) -> OutputRequest:
     if rec.tag == "rigid_body_data":
         return _rigid_request(r, ctx, rec)
+    if rec.tag in ("face_data", "surface_data"):
+        return _surface_request(r, ctx, rec)
     if rec.tag not in ("node_data", "element_data"):
-        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data, rigid_body_data)")
+        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data, rigid_body_data, face_data, "
+                             "surface_data)")
     kind = "node" if rec.tag == "node_data" else "element"
     setattr_name = "node_set" if kind == "node" else "elem_set"
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", setattr_name,
@@ -108,5 +117,29 @@ def _rigid_request(r, ctx, rec) -> OutputRequest:
                         comments=rec.get("comments", "on") not in ("off", "0", "false"),
                         fmt=rec.get("format"))
     req.items = rigid      # rigid material names; bodies without nodes are dropped in Reader._finish
+    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
+    return req
+
+
+def _surface_request(r, ctx, rec) -> OutputRequest:
+    """``<face_data data="contact pressure;.." surface="S">ids</face_data>`` (one row per facet, by its
+    1-based position in the surface) and ``<surface_data data="contact area" surface="S"/>`` (one row)."""
+    check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", "surface"})
+    known = FACE_VARIABLES if rec.tag == "face_data" else SURFACE_VARIABLES
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    for v in variables:
+        if v not in known:
+            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r} (supported: {', '.join(sorted(known))})")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    surf = rec.get("surface")
+    if surf not in r.surfaces:
+        raise fail(ctx, rec, f"unknown surface {surf!r}")
+    ids = parse_id_list(text(rec)) if text(rec) else None
+    req = OutputRequest(kind="face" if rec.tag == "face_data" else "surface", variables=variables, data=data,
+                        file=rec.get("file"), delim=rec.get("delim", " "), name=rec.get("name"),
+                        comments=rec.get("comments", "on") not in ("off", "0", "false"), fmt=rec.get("format"))
+    req.items = (surf, ids)          # the surface and the facets asked for (None: all)
     req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
     return req

@@ -196,7 +196,7 @@ class Reader:
         for req in self.outputs:
             ctx, rec = req._ctx_el  # type: ignore[attr-defined]
             del req._ctx_el     # an lxml element keeps the whole parsed deck alive (400 MB at 46k nodes)
-            if req.kind == "rigid":
+            if req.kind in ("rigid", "face", "surface"):
                 continue
             if isinstance(req.items, tuple):
                 try:
