@@ -171,3 +171,12 @@ def test_an_empty_contact_surface_is_named(tmp_path):
     assert f"{deck}: contact 'press': surface 'plate_top' has no facets" in res.message
     with pytest.raises(FebInputError):
         read_feb(deck)
+
+
+def test_the_fast_strategy_hands_a_contact_deck_to_febios_path(tmp_path):
+    ref = json.loads((DATA / "press_hex.json").read_text())
+    res = solve(_deck(tmp_path, contact_decks.CASES["press_hex"]()), strategy="fast")
+    assert res.ok and res.strategy == "exact (fast strategy fell back)"
+    assert "the deck has contact" in res.fallback_reason
+    assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == tuple(
+        ref["counters"][k] for k in COUNTERS)
