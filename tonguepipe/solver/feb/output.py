@@ -10,6 +10,8 @@ from .xml import check_attrs, children, fail, parse_id_list, text, to_int
 
 NODE_VARIABLES = {"x", "y", "z", "ux", "uy", "uz", "vx", "vy", "vz", "ax", "ay", "az",
                   "Rx", "Ry", "Rz"}
+RIGID_VARIABLES = {"x", "y", "z", "Fx", "Fy", "Fz", "Mx", "My", "Mz"}   # FEBio's rigid_body_data (centre of
+# mass, reaction force and moment)
 ELEMENT_VARIABLES = {"sx", "sy", "sz", "sxy", "syz", "sxz", "s1", "s2", "s3", "effective stress",
                      "J", "x", "y", "z"}
 
@@ -44,9 +46,20 @@ def _plotfile(r, ctx, el) -> None:
             raise fail(ctx, ch, "unsupported plotfile entry")
 
 
+# FEBio's FELogFaceData of contact surfaces (its contact_traction.x/y/z is the traction of the attached
+# elements' stress, FEContactSurface::GetSurfaceTraction, not the contact's: not supported)
+FACE_VARIABLES = {"contact gap", "contact pressure"}
+SURFACE_VARIABLES = {"contact area", "max contact gap"}   # FELogSurfaceData
+
+
 def _output_request(r, ctx, rec) -> OutputRequest:
+    if rec.tag == "rigid_body_data":
+        return _rigid_request(r, ctx, rec)
+    if rec.tag in ("face_data", "surface_data"):
+        return _surface_request(r, ctx, rec)
     if rec.tag not in ("node_data", "element_data"):
-        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data)")
+        raise fail(ctx, rec, "unsupported logfile record (node_data, element_data, rigid_body_data, face_data, "
+                             "surface_data)")
     kind = "node" if rec.tag == "node_data" else "element"
     setattr_name = "node_set" if kind == "node" else "elem_set"
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", setattr_name,
@@ -78,5 +91,55 @@ def _output_request(r, ctx, rec) -> OutputRequest:
                         comments=rec.get("comments", "on") not in ("off", "0", "false"),
                         fmt=rec.get("format"))
     req.items = items  # element ids resolved in Reader._finish (domains may come later)
+    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
+    return req
+
+
+def _rigid_request(r, ctx, rec) -> OutputRequest:
+    """``<rigid_body_data data="Fx;..">ids</rigid_body_data>``: rows by rigid material id (all when none)."""
+    check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format"})
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    for v in variables:
+        if v not in RIGID_VARIABLES:
+            raise fail(ctx, rec, f"unsupported rigid_body_data variable {v!r}")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    rigid = [name for name, m in r.materials.items() if m.kind == "rigid"]
+    if text(rec):
+        ids = parse_id_list(text(rec))
+        bad = [i for i in ids if r.mat_by_id.get(i) not in rigid]
+        if bad:
+            raise fail(ctx, rec, f"material {bad[0]} is not a rigid body")
+        rigid = [r.mat_by_id[i] for i in ids]
+    req = OutputRequest(kind="rigid", variables=variables, data=data, file=rec.get("file"),
+                        delim=rec.get("delim", " "), name=rec.get("name"),
+                        comments=rec.get("comments", "on") not in ("off", "0", "false"),
+                        fmt=rec.get("format"))
+    req.items = rigid      # rigid material names; bodies without nodes are dropped in Reader._finish
+    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
+    return req
+
+
+def _surface_request(r, ctx, rec) -> OutputRequest:
+    """``<face_data data="contact pressure;.." surface="S">ids</face_data>`` (one row per facet, by its
+    1-based position in the surface) and ``<surface_data data="contact area" surface="S"/>`` (one row)."""
+    check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", "surface"})
+    known = FACE_VARIABLES if rec.tag == "face_data" else SURFACE_VARIABLES
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    for v in variables:
+        if v not in known:
+            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r} (supported: {', '.join(sorted(known))})")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    surf = rec.get("surface")
+    if surf not in r.surfaces:
+        raise fail(ctx, rec, f"unknown surface {surf!r}")
+    ids = parse_id_list(text(rec)) if text(rec) else None
+    req = OutputRequest(kind="face" if rec.tag == "face_data" else "surface", variables=variables, data=data,
+                        file=rec.get("file"), delim=rec.get("delim", " "), name=rec.get("name"),
+                        comments=rec.get("comments", "on") not in ("off", "0", "false"), fmt=rec.get("format"))
+    req.items = (surf, ids)          # the surface and the facets asked for (None: all)
     req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
     return req
