@@ -22,6 +22,9 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 DEV = REPO / "tests" / "data" / "febio" / "dev"
 DEV_CASES = sorted(p.name for p in DEV.iterdir() if p.is_dir())
+#: Small decks of single laws made by the project (tests/data/febio/laws/make_decks.py) with FEBio 4.11's logs.
+LAWS = REPO / "tests" / "data" / "febio" / "laws"
+LAW_CASES = sorted(p.name for p in LAWS.iterdir() if p.is_dir())
 
 SHARED = Path(os.environ.get("TONGUEPIPE_SHARED") or REPO.parent / "shared")
 #: FEBio's reference results in the shared folder: dev/ (our decks run by FEBio 4.11), testsuite/ (5 TestSuite

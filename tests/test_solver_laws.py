@@ -105,6 +105,12 @@ CASES = {
         "elastic": [node("Mooney-Rivlin", c1=1.0, c2=0.2, k=10.0)],
         "prestrain": [node("prestrain gradient", F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]},
         k=10.0),
+    # Blemker's active muscle: p1 = 0 has a closed-form energy; p1 > 0 (the passive fibre's toe and linear parts)
+    "muscle material": node("muscle material", {"fiber": [vec(1.0, 0.4, 0.2)]}, k=10.0, g1=0.3, g2=0.5, g3=0.2,
+                            p1=0.0, p2=3.0, Lofl=1.05, smax=0.4, lam_max=1.3, activation=0.6),
+    "muscle material (passive fibre)": node("muscle material", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0,
+                                            g1=0.3, g2=0.5, g3=0.2, p1=0.05, p2=3.0, Lofl=0.95, smax=0.4,
+                                            lam_max=1.1, activation=0.6),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
@@ -113,7 +119,8 @@ INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic C
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
-          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic"}
+          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
+          "muscle material", "muscle material (passive fibre)"}
 
 
 def build(n: MatNode):
@@ -154,7 +161,8 @@ def energy(law, n, F):
 NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "cubic CLE", "kinematic growth (area)",
              "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
-             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic"}
+             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic",
+             "muscle material (passive fibre)"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -316,6 +316,14 @@ _register("EFD Veronda-Westmann", "uncoupled", "efd:EFDVerondaWestmann",
           {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), **_EFDP})
 
 
+# --- issue 30b: muscle material, uncoupled viscoelastic (keep these grouped) -------------------------
+# FEBioMech/FEMuscleMaterial.cpp: Blemker's active muscle (muscle.py). FEBio leaves p1..lam_max
+# uninitialised in the constructor (a deck gives them); 0 here, as FEParamDouble's own default.
+_register("muscle material", "uncoupled", "muscle:MuscleMaterial",
+          {**UNCOUPLED, **{k: Param(0.0) for k in ("g1", "g2", "g3", "p1", "p2", "Lofl", "smax", "lam_max",
+                                                    "activation")}}, FIBER)
+
+
 _register("fiber-CDF", "elastic", "fibres:FiberCDF", {**DENSITY, "E": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
 _register("fiber-CDF-uncoupled", "uncoupled", "fibres:FiberCDF", {**UNCOUPLED, "E": Param(0.0, ge=0.0)},
