@@ -256,3 +256,22 @@ def test_2d_trans_iso_is_mooney_rivlin_plus_a_weighted_fan_of_fibres():
         Ib = np.broadcast_to(I3, sf.shape)
         c_ref = mooney_rivlin.dev_tangent(F, 0.5, 0.1) + cf + 2.0 / 3.0 * (dyad(sf, Ib) + dyad(Ib, sf))
         np.testing.assert_allclose(c, c_ref, atol=1e-13 * np.abs(c).max())
+
+
+def test_muscle_fibre_force_curves_and_their_derivatives():
+    """muscle material's fibre force smax (Fp + α Fa)/Lofl over every branch (below 0.4 Lofl, the ascending,
+    plateau and descending limbs of Fa, above 1.6 Lofl; Fp's toe and linear parts): continuous, its derivative
+    the finite difference of it, 1 at the optimal length, and zero outside (0.4, 1.6) Lofl without passive fibre."""
+    from tonguepipe.solver.materials.muscle import fibre_force
+
+    L, smax = 1.05, 0.3
+    lat = np.linspace(0.3, 1.9, 1601) * L
+    lat = lat[np.min(np.abs(lat[:, None] / L - np.array([0.4, 0.6, 1.0, 1.4, 1.6, 1.2 / L])), axis=1) > 1e-4]
+    f, df = fibre_force(lat, 0.02, 6.0, L, 1.2, 0.7, smax)
+    h = 1e-7
+    fd = (fibre_force(lat + h, 0.02, 6.0, L, 1.2, 0.7, smax)[0] - fibre_force(lat - h, 0.02, 6.0, L, 1.2, 0.7, smax)[0]) / (2 * h)
+    np.testing.assert_allclose(df, fd, atol=1e-6)
+    assert np.abs(np.diff(f)).max() < 0.02                      # no jump between the branches
+    fa = fibre_force(lat, 0.0, 6.0, L, 1.2, 1.0, smax)[0] * L / smax
+    assert np.all(fa[(lat < 0.4 * L) | (lat > 1.6 * L)] == 0.0)
+    assert fibre_force(np.array([L]), 0.0, 6.0, L, 1.2, 1.0, smax)[0][0] * L / smax == pytest.approx(1.0)
