@@ -6,7 +6,8 @@ by path. A scheme file holds ``name``, ``description``, optional ``hyoid`` (the 
 mandible sets), ``shift`` (what ``shift_mm`` of a run deck means: "jaw_hyoid", the default, moves hyoid and
 mandible nodes by (0, s, −s) mm, anterior plus inferior as in §6.1.1; "geniohyoid" moves the hyoid nodes
 s mm along the geniohyoid line), ``fan_split_deg``, ``split_sides`` (each control becomes _L and _R) and
-``[[control]]`` tables with ``name``, ``muscles`` and selectors, all ANDed:
+``muscle_law`` (the material of every muscle control, one of :data:`MUSCLE_LAWS`; ``assign --muscle-law``
+overrides it) and ``[[control]]`` tables with ``name``, ``muscles`` and selectors, all ANDed:
 
 * ``side = "left" | "right"``: of the midsagittal plane x = x_mid (the centre sagittal slice of TV);
   left is the side of the anatomy's ``*_left`` attachment sites (x < x_mid unless those sites lie at x > x_mid).
@@ -35,7 +36,14 @@ from .properties import MUCOSA, TISSUES
 
 MUSCLE_NAMES = TISSUES[:MUCOSA]
 _SELECTORS = {"name", "muscles", "side", "plane", "planes", "box", "boxes", "fan", "fibre"}
-_SCHEME_KEYS = {"name", "description", "hyoid", "shift", "fan_split_deg", "split_sides", "control"}
+_SCHEME_KEYS = {"name", "description", "hyoid", "shift", "fan_split_deg", "split_sides", "muscle_law", "control"}
+#: The muscle laws a scheme (or ``assign --muscle-law``) may choose for its controls' materials, the first the
+#: default: FEBio's ``trans iso Mooney-Rivlin`` with its (Guccione) active contraction, as the dissertation's
+#: Table 4.2, or FEBio's ``muscle material`` (Blemker's active muscle). The deck writer
+#: (``tonguepipe.deck.run``) owns the FEBio material each name becomes.
+MUSCLE_LAWS = {"trans-iso-mr": "FEBio's trans iso Mooney-Rivlin with active_contraction (Table 4.2)",
+               "muscle": "FEBio's muscle material (Blemker's active muscle)"}
+DEFAULT_MUSCLE_LAW = "trans-iso-mr"
 
 
 @dataclass(frozen=True)
@@ -61,6 +69,7 @@ class Scheme:
     shift: str = "jaw_hyoid"
     fan_split_deg: float = 30.0
     source: str = ""
+    muscle_law: str = DEFAULT_MUSCLE_LAW
 
     @property
     def control_names(self) -> list[str]:
@@ -139,6 +148,7 @@ def parse_scheme(data: dict, *, source: str = "<scheme>") -> Scheme:
     shift = data.get("shift", "jaw_hyoid")
     if shift not in ("jaw_hyoid", "geniohyoid"):
         raise AssignError(f"{source}: shift must be 'jaw_hyoid' or 'geniohyoid', not {shift!r}")
+    law = check_muscle_law(data.get("muscle_law", DEFAULT_MUSCLE_LAW), source)
     return Scheme(
         name=str(data.get("name", Path(source).stem)),
         description=str(data.get("description", "")),
@@ -147,7 +157,15 @@ def parse_scheme(data: dict, *, source: str = "<scheme>") -> Scheme:
         shift=shift,
         fan_split_deg=float(data.get("fan_split_deg", 30.0)),
         source=source,
+        muscle_law=law,
     )
+
+
+def check_muscle_law(law, source: str = "--muscle-law") -> str:
+    """``law`` if it is one of :data:`MUSCLE_LAWS`, else an AssignError naming them."""
+    if law not in MUSCLE_LAWS:
+        raise AssignError(f"{source}: muscle_law must be one of {', '.join(MUSCLE_LAWS)}, not {law!r}")
+    return law
 
 
 def _vec3(source, cname, what, v) -> np.ndarray:

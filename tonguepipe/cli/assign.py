@@ -22,6 +22,8 @@ app = typer.Typer(help="AssignProperties: muscles, laminae, fibres, attachments,
 def print_summary(info: dict) -> None:
     """Per-muscle element counts and volumes, controls, fixed nodes per site, fallback counts."""
     typer.echo(f"scheme {info['scheme']}: {len(info['controls'])} controls; mesh {info['n_nodes']} nodes, {info['n_el']} elements")
+    if info.get("muscle_law", "trans-iso-mr") != "trans-iso-mr":   # the default (Table 4.2) goes unsaid
+        typer.echo(f"muscle law: {info['muscle_law']} (the muscle controls' material)")
     typer.echo(f"{'tissue':8s} {'elements':>9s} {'volume mm3':>12s}")
     for t, n in info["muscle_elements"].items():
         typer.echo(f"{t:8s} {n:9d} {info['muscle_volumes_mm3'][t]:12.2f}")
@@ -52,6 +54,9 @@ def assign(
     hyoid: bool = typer.Option(False, "--hyoid", help="hyoid and mandible nodes get prescribed displacements instead of being fixed"),
     laminae: int = typer.Option(100, "--laminae", help="N, the number of TV/VR laminae"),
     interdigitation: int = typer.Option(20, "--interdigitation", help="M, the number of GG/VR laminae"),
+    muscle_law: str = typer.Option(None, "--muscle-law", help="the muscle controls' material: trans-iso-mr (FEBio's "
+                                   "trans iso Mooney-Rivlin with active contraction, Table 4.2) or muscle (FEBio's "
+                                   "muscle material, Blemker's); default: the scheme's muscle_law, else trans-iso-mr"),
 ) -> None:
     """Assign muscles, fibres and attachments to a mesh and write the model folder (model.feb, fragments, model.json)."""
     if ctx.invoked_subcommand is not None:
@@ -66,7 +71,8 @@ def assign(
 
     if scheme_file is not None:
         scheme = str(scheme_file)
-    info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation)
+    info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation,
+                               muscle_law=muscle_law)
     print_summary(info)
     from tonguepipe.layout.model import ModelFiles
 

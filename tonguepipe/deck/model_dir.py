@@ -140,6 +140,7 @@ def write_model_dir(
         "mandible_nodes": int(a.nodes.mandible.size) if a.hyoid else 0,
         "shift_per_mm": a.shift_per_mm,
         "shift": a.scheme.shift,
+        "muscle_law": a.scheme.muscle_law,
         "midsagittal_x_mm": a.geometry.x_mid,
         "muscle_elements": a.tissue_counts(),
         "muscle_volumes_mm3": {k: round(v, 6) for k, v in a.tissue_volumes().items()},
@@ -186,11 +187,18 @@ def build_model_dir(
     hyoid: bool = False,
     n_laminae: int = 100,
     m_laminae: int = 20,
+    muscle_law: str | None = None,
 ) -> tuple[dict, Assignment]:
-    """`tonguepipe assign`: read the mesh and anatomy, run AssignProperties, write the model folder."""
+    """`tonguepipe assign`: read the mesh and anatomy, run AssignProperties, write the model folder.
+    ``muscle_law``: the muscle controls' law (tonguepipe.assign.schemes.MUSCLE_LAWS), None for the scheme's."""
+    from dataclasses import replace
+
     from tonguepipe.assign import assign_properties, load_scheme, upstream
+    from tonguepipe.assign.schemes import check_muscle_law
 
     sch = load_scheme(scheme)
+    if muscle_law is not None:
+        sch = replace(sch, muscle_law=check_muscle_law(muscle_law))
     anatomy = upstream.read_anatomy(anatomy_dir)
     mesh = upstream.read_mesh(mesh_base)
     node_file, elem_file = upstream.mesh_files(mesh_base)

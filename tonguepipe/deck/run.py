@@ -5,8 +5,10 @@ directory, so the path written is relative to the run folder: start FEBio (or to
 A *standalone* deck (``standalone=True``, ``deck write --standalone``) carries those four sections inline,
 copied from model.feb, and runs from any folder: the one to move or send.
 
-Levels are MPa per control; a control's material has ``<ascl lc="n">1</ascl>`` and its curve ramps from
-0 to level/0.35 (full activation, 0.35 MPa, is ascl 1). With a bone shift, a first phase [0, 0.1] s moves
+Levels are MPa per control; a control's material (the model's muscle law, :func:`muscle_material`) has its
+activation on load curve n (``<ascl lc="n">1</ascl>`` of trans iso Mooney-Rivlin's active contraction, or
+``<activation lc="n">1</activation>`` of muscle material) and the curve ramps from 0 to level/0.35 (full
+activation, 0.35 MPa, is 1). With a bone shift, a first phase [0, 0.1] s moves
 the hyoid/mandible nodes along their curves and activation ramps over [0.1, 0.2] s (reference deck
 dev/c06). Stepping "auto": 10 steps of 0.01 s per phase with FEBio's auto stepper (max_retries 5,
 opt_iter 10, dtmin 0.001, dtmax 0.01); "fixed": 20 steps of 0.005 s per phase, no time_stepper.
@@ -109,6 +111,25 @@ def _control(n_steps: int, dt: float, stepping: str, stride: int, plot: bool) ->
     return render(el, 1)
 
 
+#: The template of each muscle law (tonguepipe.assign.schemes.MUSCLE_LAWS names them).
+MUSCLE_TEMPLATES = {"trans-iso-mr": "material_muscle.xml", "muscle": "material_muscle_blemker.xml"}
+
+
+def muscle_material(law: str, name: str, lc: int):
+    """The ``<material>`` element of control ``name`` under muscle law ``law``, its activation on load curve
+    ``lc`` at full scale FULL_ACTIVATION_MPA: the one place that knows how each law takes its activation
+    (trans iso Mooney-Rivlin: active_contraction's ascl and Tmax; muscle material: activation and smax)."""
+    if law not in MUSCLE_TEMPLATES:
+        raise DeckError(f"unknown muscle law {law!r} (known: {', '.join(MUSCLE_TEMPLATES)})")
+    el = template(MUSCLE_TEMPLATES[law])
+    el.set("name", name)
+    scale, full = ("active_contraction/ascl", "active_contraction/Tmax") if law == "trans-iso-mr" else \
+        ("activation", "smax")
+    el.find(scale).set("lc", str(lc))
+    set_text(el, full, fmt(FULL_ACTIVATION_MPA))
+    return el
+
+
 def _control_curves(model: ModelDir) -> dict[str, int]:
     """The load-controller id of each control's activation curve (after the bone-shift curves)."""
     first_lc = N_SHIFT_CURVES + 1 if model.hyoid else 1
@@ -167,10 +188,7 @@ def run_deck_text(
         if name == "mucosa":
             el = template("material_mucosa.xml")
         else:
-            el = template("material_muscle.xml")
-            el.set("name", name)
-            el.find("active_contraction/ascl").set("lc", str(lc_of[name]))
-            set_text(el, "active_contraction/Tmax", fmt(FULL_ACTIVATION_MPA))
+            el = muscle_material(model.muscle_law, name, lc_of[name])
         el.set("id", str(mat_id))
         mat_id += 1
         out.append(render(el, 2))

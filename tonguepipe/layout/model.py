@@ -192,6 +192,9 @@ class ModelDir:
     fixed_nodes: dict
     shift_per_mm: dict
     info: dict
+    #: the muscle controls' law (tonguepipe.assign.schemes.MUSCLE_LAWS); models from before it was a choice
+    #: have no key and were written with the default
+    muscle_law: str = "trans-iso-mr"
 
     @property
     def folder(self) -> Path:
@@ -237,6 +240,7 @@ class ModelDir:
             fixed_nodes=dict(data["fixed_nodes"]),
             shift_per_mm=dict(data.get("shift_per_mm") or {}),
             info=data,
+            muscle_law=str(data.get("muscle_law", "trans-iso-mr")),
         )
 
     @staticmethod
