@@ -43,3 +43,45 @@ def test_law_deck_matches_febio(case, tmp_path):
         scale = np.abs(b[:, 1:]).max()
         assert scale > 0
         assert np.abs(a[:, 1:] - b[:, 1:]).max() <= 1e-9 * scale, data
+
+
+def _febio_u(case: str) -> np.ndarray:
+    return last_record(gzip.open(LAWS / case / "febio.log.gz", "rt").read(), "ux;uy;uz")[:, 1:]
+
+
+def test_fast_strategy_and_continuation_see_a_laws_load_curved_parameters(tmp_path):
+    """The fast strategy (and a study's continuation from a neighbouring run) evaluates the numpy laws at the
+    load step's time, so a load-curved parameter (muscle material's activation) acts; a continuation ramps
+    it from the start's value. Both end at FEBio's answer within the strategy's tolerance."""
+    from tonguepipe.solver.api import SolveOptions
+    from tonguepipe.solver.fast import Continuation
+
+    theirs = _febio_u("muscle_contract")
+    scale = np.abs(theirs).max()
+    text = (LAWS / "muscle_contract" / "deck.feb").read_text()
+    (tmp_path / "deck.feb").write_text(text)
+    res = api.solve(tmp_path / "deck.feb", log=None, strategy="fast")
+    assert res.ok and res.strategy == "fast", res.message
+    assert np.abs(res.displacements - theirs).max() <= 1e-5 * scale
+    half = tmp_path / "half.feb"
+    half.write_text(text.replace('<activation lc="2">1</activation>', '<activation lc="2">0.5</activation>'))
+    u_half = api.solve(half, log=None, strategy="fast").displacements
+    assert np.abs(u_half - theirs).max() > 0.1 * scale      # another state
+    res = api.solve(tmp_path / "deck.feb", log=None,
+                    options=SolveOptions(strategy="fast", start=Continuation(u=u_half, curves={2: 0.5}), fallback=False))
+    assert res.ok, res.message
+    assert np.abs(res.displacements - theirs).max() <= 1e-5 * scale
+
+
+def test_a_continuation_ramps_every_load_curve_from_its_start_value():
+    from tonguepipe.solver.feb import read_feb
+    from tonguepipe.solver.loadcurve import LoadCurve
+
+    model = read_feb(LAWS / "muscle_contract" / "deck.feb")
+    assert model.curve_value(2, 0.5) == pytest.approx(0.5)
+    model.ramp = (0.0, 1.0, {2: 0.8})
+    assert model.curve_value(2, 0.0) == pytest.approx(0.8)      # the start's value ...
+    assert model.curve_value(2, 0.5) == pytest.approx(0.9)      # ... to the deck's at t_end
+    assert model.curve_value(1, 0.5) == pytest.approx(0.5)      # a curve not named starts at its deck value
+    assert model.curve_value(None, 0.5) == 1.0
+    assert isinstance(model.load_curves[2], LoadCurve)

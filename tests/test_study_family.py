@@ -115,14 +115,16 @@ def test_a_continuation_ramps_the_activations_from_the_start_state_and_refuses_o
     assert continuation_problem(model) == ""
     lcs = {md.ascl_lc for md in model.materials.values() if md.active is not None}
     start = Continuation(u=np.zeros((model.n_nodes, 3)), curves={lc: 0.25 for lc in lcs})
-    ana = FastAnalysis(model, [], None, None, None, start=start)
+    FastAnalysis(model, [], None, None, None, start=start)
     t_end = model.steps[0].control.time_steps * model.steps[0].control.step_size
     end = activation(model, t_end)
     mats = [model.materials[d.material] for d in model.domains]
     begin = [0.25 * md.ascl if md.active is not None else 0.0 for md in mats]
-    assert ana._activation(0.0, 0.0, t_end) == pytest.approx(begin)
-    assert ana._activation(t_end, 0.0, t_end) == pytest.approx(end)
-    assert ana._activation(t_end / 2, 0.0, t_end) == pytest.approx([(a + b) / 2 for a, b in zip(begin, end, strict=True)])
+    model.ramp = (0.0, t_end, start.curves)    # as FastAnalysis._run_step sets it for the continuation
+    assert activation(model, 0.0) == pytest.approx(begin)
+    assert activation(model, t_end) == pytest.approx(end)
+    assert activation(model, t_end / 2) == pytest.approx([(a + b) / 2 for a, b in zip(begin, end, strict=True)])
+    model.ramp = None
     model.steps.append(model.steps[0])
     assert "2 analysis steps" in continuation_problem(model)
 

@@ -105,23 +105,6 @@ class FastAnalysis(Analysis):
         self.u0 = None if u0 is None else np.asarray(u0, dtype=float).reshape(self.model.n_nodes, 3)
         self.start = start
 
-    def _activation(self, t: float, t0: float, t_end: float) -> list[float]:
-        """ascl per domain at t: the deck's, or on a continuation the ramp from the start's values."""
-        if self.start is None:
-            return activation(self.model, t)
-        model = self.model
-        lam = (t - t0) / (t_end - t0) if t_end != t0 else 1.0
-        out = []
-        for d in model.domains:
-            md = model.materials[d.material]
-            if md.active is None:
-                out.append(0.0)
-                continue
-            end = model.curve_value(md.ascl_lc, t_end)
-            begin = self.start.curves.get(md.ascl_lc, model.curve_value(md.ascl_lc, t0))
-            out.append(md.ascl * (begin + (end - begin) * lam))
-        return out
-
     def _guess(self, t_new, t, t0, t_end, u, u_prev, dt_prev):
         """A load step's start guess: the continuation's predictor, else the linear extrapolation of the
         last two converged states, else (first step) ``u0``."""
@@ -165,17 +148,26 @@ class FastAnalysis(Analysis):
         return self.solver
 
     def _run_step(self, step, masks, solver, u, t, t_end, last_written):
-        model, c, o = self.model, step.control, self.options
+        model, c = self.model, step.control
         eps = abs(t_end) * 1e-7 if t_end != 0 else 1e-12
         stations = _must_points(model, c.time_stepper, t, t_end)
         last_step = step is model.steps[-1]
+        if self.start is not None:
+            u = np.asarray(self.start.u, dtype=float).reshape(model.n_nodes, 3).copy()
+            model.ramp = (t, t_end, dict(self.start.curves))
+        try:
+            return self._load_steps(step, masks, solver, u, t, t_end, last_written, stations, last_step, eps)
+        finally:
+            model.ramp = None
+
+    def _load_steps(self, step, masks, solver, u, t, t_end, last_written, stations, last_step, eps):
+        """_run_step's loop of load steps from (u, t) to t_end."""
+        model, c, o = self.model, step.control, self.options
         dt_plan = (t_end - t) / max(1, o.steps)
         dt = dt_plan
         u_prev = None
         dt_prev = 0.0
         t0 = t
-        if self.start is not None:
-            u = np.asarray(self.start.u, dtype=float).reshape(model.n_nodes, 3).copy()
         cuts = 0
         failed_before = False
         while t_end - t > eps:
@@ -185,19 +177,21 @@ class FastAnalysis(Analysis):
                 t_new = station
             final = last_step and t_end - t_new <= eps
             self.log.write(f"\n===== beginning time step {self.steps_done + 1} : {t_new:g} =====\n\n\n")
-            ascl = self._activation(t_new, t0, t_end)
+            ascl = activation(model, t_new)   # on a continuation the model's ramp (set by _run_step)
             guess = self._guess(t_new, t, t0, t_end, u, u_prev, dt_prev)
             problem = StepProblem(t=t_new, u_old=u, presc_new=masks.values(model, t_new),
                                   f_ext=nodal_loads(model, step, t_new), ascl=ascl,
                                   reform_now=failed_before or o.reform_each_step,  # a failed attempt's
                                   # factor is suspect
                                   u_guess=guess, final=final)
+            self.mech.set_time(t_new, t_new - t)   # the numpy laws' time (load-curved parameters, rates)
             out = solver.solve_step(problem)
             self._add(out)
             if self.totals[2] > o.max_factorisations:
                 raise FastStrategyFailed(f"more than {o.max_factorisations} factorisations")
             failed_before = not out.converged
             if out.converged:
+                self.mech.commit(out.u)              # history laws keep the converged load step's state
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
                 u_prev, u = u, out.u
                 dt_prev = t_new - t

@@ -238,6 +238,9 @@ class FEModel:
     plot: PlotRequest = field(default_factory=PlotRequest)
     surfaces: dict[str, list[np.ndarray]] = field(default_factory=dict)  # name -> facets (0-based nodes)
     springs: list[SpringDef] = field(default_factory=list)    # discrete springs (Discrete section)
+    #: While a continuation solves (solver/fast.py): (t0, t_end, {lc: value at the start}); every load
+    #: controller then ramps linearly from its start value to its deck value at t_end (see curve_value).
+    ramp: tuple | None = None
 
     @property
     def n_nodes(self) -> int:
@@ -254,7 +257,15 @@ class FEModel:
         return np.concatenate([d.elem_ids for d in self.domains])
 
     def curve_value(self, lc: int | None, t: float) -> float:
-        """lc(t), or 1 when no curve is attached (a constant parameter)."""
+        """lc(t), or 1 when no curve is attached (a constant parameter). During a continuation (``ramp``)
+        the line from the controller's start value (the start's, else the deck's at t0) at t0 to the deck's
+        value at t_end: what every reader of a curve sees, the numpy laws' parameters included."""
         if lc is None:
             return 1.0
-        return self.load_curves[lc].value(t)
+        curve = self.load_curves[lc]
+        if self.ramp is None:
+            return curve.value(t)
+        t0, t1, begin = self.ramp
+        lam = (t - t0) / (t1 - t0) if t1 != t0 else 1.0
+        b = begin.get(lc, curve.value(t0))
+        return b + (curve.value(t1) - b) * lam

@@ -20,8 +20,8 @@ from __future__ import annotations
 import numpy as np
 
 from .base import Law
-from .tensors import I4 as SYM4
 from .tensors import I3, IxI, dev, dyad1s, dyad4s, scal, scal4, sym_outer, trace
+from .tensors import I4 as SYM4
 
 PARAMS = (("g1", 0.0), ("g2", 0.0), ("g3", 0.0), ("p1", 0.0), ("p2", 0.0), ("Lofl", 0.0), ("smax", 0.0),
           ("lam_max", 0.0), ("activation", 0.0))
