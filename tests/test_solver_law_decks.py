@@ -26,18 +26,27 @@ def last_record(text: str, data: str) -> np.ndarray:
     return np.column_stack([rec["ids"], rec["values"]])
 
 
-@pytest.mark.parametrize("case", LAW_CASES)
+#: The pipeline's decks kept here (deck.feb.gz: a 3k-node tongue) take a real solve: slow.
+CASES = [pytest.param(c, marks=pytest.mark.slow) if (LAWS / c / "deck.feb.gz").is_file() else c for c in LAW_CASES]
+
+
+@pytest.mark.parametrize("case", CASES)
 def test_law_deck_matches_febio(case, tmp_path):
     folder = LAWS / case
     ref = json.loads((folder / "summary.json").read_text())
     assert ref["normal_termination"], f"{case}: FEBio did not finish (regenerate with make_decks.py --febio)"
     deck = tmp_path / "deck.feb"
-    shutil.copy(folder / "deck.feb", deck)
+    if (folder / "deck.feb").is_file():
+        shutil.copy(folder / "deck.feb", deck)
+    else:
+        deck.write_bytes(gzip.decompress((folder / "deck.feb.gz").read_bytes()))
     res = api.solve(deck, log=tmp_path / "run.log")
     assert res.ok, res.message
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == tuple(ref[k] for k in KEYS)
     ours, theirs = (tmp_path / "run.log").read_text(), gzip.open(folder / "febio.log.gz", "rt").read()
-    for data in ("ux;uy;uz", "sx;sy;sz;sxy;syz;sxz"):
+    records = {r["data"] for r in read_log(theirs)["records"]}
+    assert "ux;uy;uz" in records
+    for data in sorted(records & {"ux;uy;uz", "sx;sy;sz;sxy;syz;sxz"}):
         a, b = last_record(ours, data), last_record(theirs, data)
         assert a.shape == b.shape and (a[:, 0] == b[:, 0]).all()
         scale = np.abs(b[:, 1:]).max()

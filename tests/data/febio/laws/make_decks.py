@@ -1,7 +1,7 @@
 """Write the small law decks of this folder (``<case>/deck.feb``): a 2×2×2 hex8 block, bottom face fixed,
 one material under test, FEBio's log of each carried beside it (see README.md). Deterministic: same bytes
 every run. ``python tests/data/febio/laws/make_decks.py`` rewrites the decks; with ``--febio PATH/febio4``
-it also runs FEBio on each (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``) and keeps its log
+it also runs FEBio on each, and on the pipeline's decks kept here (``deck.feb.gz``, see README.md) (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``) and keeps its log
 (gzip -9, no name or time in the header) and its counters (``summary.json``)."""
 
 from __future__ import annotations
@@ -105,7 +105,9 @@ def run_febio(febio: str, folder: Path) -> None:
     """FEBio's log (febio.log.gz) and counters (summary.json) of ``folder/deck.feb``."""
     with tempfile.TemporaryDirectory() as tmp:
         work = Path(tmp)
-        (work / "deck.feb").write_bytes((folder / "deck.feb").read_bytes())
+        plain = folder / "deck.feb"
+        (work / "deck.feb").write_bytes(plain.read_bytes() if plain.is_file()
+                                        else gzip.decompress((folder / "deck.feb.gz").read_bytes()))
         proc = subprocess.run([febio, "-i", "deck.feb", "-o", "febio.log", "-p", "febio.xplt", "-silent"], cwd=work,
                               env={**os.environ, "OMP_NUM_THREADS": "1"}, capture_output=True, text=True)
         text = (work / "febio.log").read_text()
@@ -129,6 +131,9 @@ def main() -> None:
         (HERE / case / "deck.feb").write_text(deck(material, pull, steps))
         if args.febio:
             run_febio(args.febio, HERE / case)
+    if args.febio:
+        for folder in sorted(p.parent for p in HERE.glob("*/deck.feb.gz")):
+            run_febio(args.febio, folder)
 
 
 if __name__ == "__main__":
