@@ -22,7 +22,7 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 DEV = REPO / "tests" / "data" / "febio" / "dev"
 DEV_CASES = sorted(p.name for p in DEV.iterdir() if p.is_dir())
-#: Small decks of single laws made by the project (tests/data/febio/laws/make_decks.py) with FEBio 4.11's logs.
+#: Small decks of single laws made by the project (tests/data/febio/muscle-visco/make_decks.py) with FEBio 4.11's logs.
 LAWS = REPO / "tests" / "data" / "febio" / "laws"
 LAW_CASES = sorted(p.name for p in LAWS.iterdir() if p.is_dir())
 

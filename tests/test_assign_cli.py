@@ -110,3 +110,15 @@ def test_model_vtu_round_trips_through_meshio(model):
         for key in ("control", "tissue", "fibre", "tv_lamina", "gg_lamina"):
             np.testing.assert_array_equal(np.concatenate(m.cell_data[key]), z[key], err_msg=key)
     assert int(m.point_data["fixed"].sum()) == info["fixed_total"]
+
+
+def test_assign_muscle_law_option(inputs, capsys):
+    code, out, err = _run(capsys, "assign", "--mesh", inputs / "box", "--anatomy", inputs / "anatomy",
+                          "--scheme", "symmetric", "--muscle-law", "muscle", "--out", inputs / "mus")
+    assert code == 0, err
+    assert "muscle law: muscle" in out
+    assert json.loads((inputs / "mus" / "model.json").read_text())["muscle_law"] == "muscle"
+    code, out, err = _run(capsys, "assign", "--mesh", inputs / "box", "--anatomy", inputs / "anatomy",
+                          "--muscle-law", "blemker", "--out", inputs / "bad")
+    assert code == 1 and not (inputs / "bad" / "model.json").exists()
+    assert err.count("\n") == 1 and "muscle_law must be one of trans-iso-mr, muscle" in err

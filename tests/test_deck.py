@@ -218,3 +218,46 @@ def test_validator_accepts_febios_own_reference_decks_and_flags_c3_zero():
 @pytest.mark.slow
 def test_validator_accepts_the_large_reference_deck():
     assert check_deck(dev_deck("c02_sl_large")) == []
+
+
+def test_muscle_law_muscle_writes_febios_muscle_material_with_the_activation_on_the_controls_curve(sym, tmp_path,
+                                                                                                  inputs):
+    """A scheme's muscle_law = "muscle": every control's material is FEBio's muscle material, its activation on
+    the control's curve (0 -> level/0.35) and smax the full activation; the mucosa and the rest are unchanged."""
+    from dataclasses import replace
+
+    from tonguepipe.solver.feb import read_feb
+
+    anatomy, mesh = inputs
+    a = assign_properties(anatomy, mesh, replace(load_scheme("symmetric"), muscle_law="muscle"))
+    info = write_model_dir(a, mesh, tmp_path / "model", base="box", mesh_hash_hex="0" * 64)
+    assert info["muscle_law"] == "muscle" and ModelDir.read(tmp_path / "model").muscle_law == "muscle"
+    assert ModelDir.read(sym[0] / "model").muscle_law == "trans-iso-mr"
+    p = write_run_deck(tmp_path / "model", {"SL": 0.35, "GG": 0.175}, tmp_path / "run")
+    assert check_deck(p) == []
+    text = p.read_text()
+    old = write_run_deck(sym[0] / "model", {"SL": 0.35, "GG": 0.175}, tmp_path / "run_tmr").read_text()
+    assert text.count('type="muscle material"') == len(info["controls"]) and "active_contraction" not in text
+    assert text.split("<LoadData>")[1] == old.split("<LoadData>")[1]      # the same curves
+    model = read_feb(p)
+    for name in info["controls"]:
+        node = model.materials[name].tree
+        assert node.type == "muscle material" and node.props["fiber"][0].type == "user"
+        assert node.params["smax"][0] == 0.35 and node.params["activation"][0] == 1.0
+        lc = node.params["activation"][1]
+        level = {"SL": 0.35, "GG": 0.175}.get(name, 0.0)
+        assert np.allclose(model.load_curves[lc].points, [[0, 0], [0.1, level / 0.35]])
+    assert model.materials["mucosa"].kind == "mooney-rivlin"
+
+
+def test_an_unknown_muscle_law_is_an_error(tmp_path):
+    from tonguepipe.assign.schemes import parse_scheme
+    from tonguepipe.deck.run import muscle_material
+    from tonguepipe.errors import AssignError
+
+    with pytest.raises(AssignError, match="muscle_law must be one of trans-iso-mr, muscle, not 'blemker'"):
+        parse_scheme({"name": "s", "muscle_law": "blemker", "control": [{"name": "A", "muscles": ["GG"]}]})
+    assert parse_scheme({"name": "s", "muscle_law": "muscle",
+                         "control": [{"name": "A", "muscles": ["GG"]}]}).muscle_law == "muscle"
+    with pytest.raises(DeckError, match="unknown muscle law"):
+        muscle_material("blemker", "SL", 1)

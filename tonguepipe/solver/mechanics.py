@@ -39,6 +39,7 @@ from . import elements
 from .elements import NegativeJacobian
 from .materials import response, trans_iso, uncoupled
 from .materials.base import Law, Points
+from .materials.registry import bulk_modulus
 from .materials.tensors import dev, to_voigt6
 
 _ATTEMPTS = itertools.count(1)   # step attempts, unique over every Mechanics (laws key trial state on them)
@@ -111,7 +112,7 @@ def _check_domain(d: Domain, n_nodes: int) -> None:
     if d.conn.size and (d.conn.min() < 0 or d.conn.max() >= n_nodes):
         raise ValueError(f"domain {d.name!r}: node index out of range 0..{n_nodes - 1}")
     if is_law(d.material):
-        if d.material.uncoupled and not d.material.param("k", 0.0) > 0:
+        if d.material.uncoupled and not bulk_modulus(d.material.node) > 0:
             raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
         return
     if d.material.kind not in response.KINDS:
@@ -318,7 +319,7 @@ class Mechanics:
         }
         P["upper_ke"] = any(getattr(x, "febio_upper_ke", False) for x in law.walk())
         if law.uncoupled:
-            P["k"] = law.param("k", 0.0)
+            P["k"] = bulk_modulus(law.node)
             P["pm"] = uncoupled.pressure_model_code(law.node.params.get("pressure_model", ("default",))[0])
         d._prep = P
         if P["formulation"] == "ut4":

@@ -47,7 +47,7 @@ def _material(r, ctx, el) -> None:
     mat_id = to_id(ctx, el, el.get("id", str(len(r.materials) + 1)), "material id")
     name = el.get("name") or f"Material{mat_id}"
     node = read_node(r, ctx, el, ci)
-    if ci.category == "uncoupled" and not node.params.get("k", (0.0, None))[0] > 0:
+    if ci.category == "uncoupled" and not registry.bulk_modulus(node) > 0:
         raise fail(ctx, el, "the bulk modulus k must be > 0")
     md = MaterialDef(mat_id=mat_id, name=name, kind="law", params={}, sourceline=el.sourceline, tree=node)
     _tongue_fields(r, md, node)

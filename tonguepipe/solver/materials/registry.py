@@ -195,6 +195,8 @@ _register("uncoupled reactive viscoelastic", "uncoupled", "rve:UncoupledReactive
           {**UNCOUPLED, **_RVE},
           {"elastic": Prop(("uncoupled",)), "bond": Prop(("uncoupled",)), "relaxation": Prop(("relaxation",)),
            "recruitment": Prop(("cdf",), required=False)})
+_DIST = {"tau0": Param(0.0, gt=0.0), "tau1": Param(0.0, ge=0.0), "beta0": Param(0.0, gt=0.0),
+         "beta1": Param(0.0, ge=0.0), "alpha": Param(1.0, ge=0.0)}
 _FN = {"tau": Prop(("function",)), "tau1": Prop(("function",)), "tau2": Prop(("function",)),
        "beta": Prop(("function",))}
 for _name, _params, _props in (
@@ -205,7 +207,20 @@ for _name, _params, _props in (
         ("relaxation-power", {"tau": Param(0.0, gt=0.0), "beta": Param(0.0, gt=0.0)}, {}),
         ("relaxation-CSexp", {"tau": Param(0.0, gt=0.0)}, {}),
         ("relaxation-CSexp-dist-user", {}, {"tau": _FN["tau"]}),
-        ("relaxation-Malkin-dist-user", {}, {k: _FN[k] for k in ("tau1", "tau2", "beta")})):
+        ("relaxation-Malkin-dist-user", {}, {k: _FN[k] for k in ("tau1", "tau2", "beta")}),
+        # issue 30b: the rest of FEBioMech/FEBondRelaxation.cpp but Carreau (its τ depends on the rate)
+        ("relaxation-exp-dist-user", {}, {"tau": _FN["tau"]}),
+        ("relaxation-Park", {"tau": Param(0.0, gt=0.0), "beta": Param(0.0, gt=0.0)}, {}),
+        ("relaxation-Park-distortion", _DIST, {}),
+        ("relaxation-Park-dist-user", {}, {"tau": _FN["tau"], "beta": _FN["beta"]}),
+        ("relaxation-power-distortion", _DIST, {}),
+        ("relaxation-power-dist-user", {}, {"tau": _FN["tau"], "beta": _FN["beta"]}),
+        ("relaxation-Prony", {**{f"t{i}": Param(1.0, ge=0.0) for i in range(1, 7)},
+                              **{f"g{i}": Param(0.0, ge=0.0, le=1.0) for i in range(1, 7)}}, {}),
+        ("relaxation-Malkin", {"tau1": Param(0.0, gt=0.0), "tau2": Param(0.0, gt=0.0), "beta": Param(0.0, ge=1.0)}, {}),
+        ("relaxation-Malkin-distortion", {"t1c0": Param(0.0, gt=0.0), "t1c1": Param(0.0), "t1s0": Param(1.0, gt=0.0),
+                                          "t2c0": Param(0.0, gt=0.0), "t2c1": Param(0.0), "t2s0": Param(1.0, gt=0.0),
+                                          "beta": Param(1.0, gt=0.0)}, {})):
     _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
 _register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
 # FECore/FEPointFunction.cpp: a point curve as a function of the deformation (the interpolations of
@@ -323,6 +338,23 @@ _register("muscle material", "uncoupled", "muscle:MuscleMaterial",
           {**UNCOUPLED, **{k: Param(0.0) for k in ("g1", "g2", "g3", "p1", "p2", "Lofl", "smax", "lam_max",
                                                     "activation")}}, FIBER)
 
+_VISCO = {"g0": Param(1.0), **{f"g{i}": Param(0.0) for i in range(1, 7)}, **{f"t{i}": Param(1.0) for i in range(1, 7)}}
+# FEBioMech/FEUncoupledViscoElasticMaterial.cpp: the Prony series on the base's deviatoric stress; its Init
+# adds the base's k to its own (K_FROM_BASE), the volumetric part stays elastic
+_register("uncoupled viscoelastic", "uncoupled", "viscoelastic:ViscoElastic", {**UNCOUPLED, **_VISCO},
+          {"elastic": Prop(("uncoupled",))})
+#: Uncoupled classes whose bulk modulus is their own k plus that of the named property's material.
+K_FROM_BASE = {"uncoupled viscoelastic": "elastic"}
+
+
+def bulk_modulus(node) -> float:
+    """The k a top-level uncoupled material (a MatNode as read) puts in U(J): its own, plus its base's for
+    the classes of K_FROM_BASE (FEBio adds them in Init)."""
+    k = float(node.params.get("k", (0.0, None))[0])
+    prop = K_FROM_BASE.get(node.type)
+    if prop and node.props.get(prop):
+        k += bulk_modulus(node.props[prop][0])
+    return k
 
 _register("fiber-CDF", "elastic", "fibres:FiberCDF", {**DENSITY, "E": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})

@@ -1,6 +1,6 @@
 """Write the small law decks of this folder (``<case>/deck.feb``): a 2×2×2 hex8 block, bottom face fixed,
 one material under test, FEBio's log of each carried beside it (see README.md). Deterministic: same bytes
-every run. ``python tests/data/febio/laws/make_decks.py`` rewrites the decks; with ``--febio PATH/febio4``
+every run. ``python tests/data/febio/muscle-visco/make_decks.py`` rewrites the decks; with ``--febio PATH/febio4``
 it also runs FEBio on each, and on the pipeline's decks kept here (``deck.feb.gz``, see README.md) (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``) and keeps its log
 (gzip -9, no name or time in the header) and its counters (``summary.json``)."""
 
@@ -32,10 +32,69 @@ MUSCLE = """\t\t<material id="1" name="muscle" type="muscle material">
 \t\t</material>
 """
 
-#: case -> (material block, top-face z displacement (None: top free), steps)
+UNCOUPLED_VISCO = """\t\t<material id="1" name="visco" type="uncoupled viscoelastic">
+\t\t\t<k>4</k>
+\t\t\t<g1>0.6</g1>
+\t\t\t<t1>0.2</t1>
+\t\t\t<g2>0.3</g2>
+\t\t\t<t2>2</t2>
+\t\t\t<elastic type="Mooney-Rivlin">
+\t\t\t\t<c1>0.4</c1>
+\t\t\t\t<c2>0.1</c2>
+\t\t\t\t<k>6</k>
+\t\t\t</elastic>
+\t\t</material>
+"""
+
+RVE = """\t\t<material id="1" name="rve" type="reactive viscoelastic">
+\t\t\t<kinetics>1</kinetics>
+\t\t\t<trigger>0</trigger>
+\t\t\t<elastic type="neo-Hookean">
+\t\t\t\t<E>1</E>
+\t\t\t\t<v>0.3</v>
+\t\t\t</elastic>
+\t\t\t<bond type="neo-Hookean">
+\t\t\t\t<E>2</E>
+\t\t\t\t<v>0.3</v>
+\t\t\t</bond>
+\t\t\t<relaxation type="{kind}">
+{params}\t\t\t</relaxation>
+\t\t</material>
+"""
+
+
+def rve(kind: str, **params) -> str:
+    """A reactive viscoelastic material with relaxation ``kind``; a str value is a math function of K2."""
+    rows = []
+    for k, v in params.items():
+        if isinstance(v, str):
+            rows.append(f'\t\t\t\t<{k} type="math">\n\t\t\t\t\t<math>{v}</math>\n\t\t\t\t</{k}>\n')
+        else:
+            rows.append(f"\t\t\t\t<{k}>{v:g}</{k}>\n")
+    return RVE.format(kind=kind, params="".join(rows))
+
+
+RAMP = ((0, 0), (1, 1))
+RAMP_HOLD = ((0, 0), (0.4, 1), (1, 1))
+
+#: case -> (material block, top-face z displacement (None: top free), steps, points of load curve 1)
 CASES = {
-    "muscle_pull": (MUSCLE.format(p1="0.02", fiber="0.3,0.2,1"), 0.3, 10),
-    "muscle_contract": (MUSCLE.format(p1="0", fiber="1,0.2,0.6"), None, 10),
+    "muscle_pull": (MUSCLE.format(p1="0.02", fiber="0.3,0.2,1"), 0.3, 10, RAMP),
+    "muscle_contract": (MUSCLE.format(p1="0", fiber="1,0.2,0.6"), None, 10, RAMP),
+    # the top pulled to 0.25 by t = 0.4, then held: the stress relaxes; k = 4 + the base's 6 (FEBio's Init)
+    "uncoupled_viscoelastic": (UNCOUPLED_VISCO, 0.25, 20, RAMP_HOLD),
+    # the relaxation functions of reactive viscoelasticity, each pulled 0.25 by t = 0.4 and held
+    **{f"relaxation_{name}": (rve(f"relaxation-{name}", **prm), 0.25, 20, RAMP_HOLD) for name, prm in (
+        ("exp-dist-user", {"tau": "0.1+2*K2"}),
+        ("Park", {"tau": 0.2, "beta": 0.7}),
+        ("Park-distortion", {"tau0": 0.1, "tau1": 0.5, "beta0": 0.6, "beta1": 0.4, "alpha": 1.5}),
+        ("Park-dist-user", {"tau": "0.1+0.5*K2", "beta": "0.6+K2"}),
+        ("power-distortion", {"tau0": 0.1, "tau1": 0.5, "beta0": 0.6, "beta1": 0.4, "alpha": 1.5}),
+        ("power-dist-user", {"tau": "0.1+0.5*K2", "beta": "0.6+K2"}),
+        ("Prony", {"g1": 0.5, "t1": 0.05, "g2": 0.3, "t2": 0.5, "g3": 0.2, "t3": 5}),
+        ("Malkin", {"tau1": 0.05, "tau2": 2, "beta": 1.5}),
+        ("Malkin-distortion", {"t1c0": 0.05, "t1c1": 0.1, "t1s0": 0.2, "t2c0": 1, "t2c1": 2, "t2s0": 0.3,
+                               "beta": 1.4}))},
 }
 
 
@@ -64,10 +123,10 @@ def block(n: int = 2):
     return nodes, elems, bottom, top
 
 
-def deck(material: str, pull: float | None, steps: int) -> str:
+def deck(material: str, pull: float | None, steps: int, curve1=RAMP) -> str:
     nodes, elems, bottom, top = block()
     out = ['<?xml version="1.0" encoding="ISO-8859-1"?>\n', '<febio_spec version="4.0">\n',
-           "\t<!-- tonguepipe law deck (tests/data/febio/laws/make_decks.py) -->\n", '\t<Module type="solid"/>\n',
+           "\t<!-- tonguepipe law deck (tests/data/febio/muscle-visco/make_decks.py) -->\n", '\t<Module type="solid"/>\n',
            "\t<Control>\n\t\t<analysis>STATIC</analysis>\n", f"\t\t<time_steps>{steps}</time_steps>\n",
            f"\t\t<step_size>{1.0 / steps:g}</step_size>\n",
            "\t\t<solver type=\"solid\">\n\t\t\t<max_refs>15</max_refs>\n\t\t\t<dtol>0.001</dtol>\n"
@@ -80,17 +139,18 @@ def deck(material: str, pull: float | None, steps: int) -> str:
     out.append("\t\t</Elements>\n")
     out.append(f'\t\t<NodeSet name="bottom">{",".join(map(str, bottom))}</NodeSet>\n')
     out.append(f'\t\t<NodeSet name="top">{",".join(map(str, top))}</NodeSet>\n')
-    out.append("\t</Mesh>\n\t<MeshDomains>\n\t\t<SolidDomain name=\"Part1\" mat=\"muscle\"/>\n\t</MeshDomains>\n")
+    mat = material.split('name="', 1)[1].split('"', 1)[0]
+    out.append(f'\t</Mesh>\n\t<MeshDomains>\n\t\t<SolidDomain name="Part1" mat="{mat}"/>\n\t</MeshDomains>\n')
     out.append('\t<Boundary>\n\t\t<bc name="fixed" type="zero displacement" node_set="bottom">\n'
                "\t\t\t<x_dof>1</x_dof>\n\t\t\t<y_dof>1</y_dof>\n\t\t\t<z_dof>1</z_dof>\n\t\t</bc>\n")
     if pull is not None:
         out.append('\t\t<bc name="pull" type="prescribed displacement" node_set="top">\n\t\t\t<dof>z</dof>\n'
                    f'\t\t\t<value lc="1">{pull:g}</value>\n\t\t\t<relative>0</relative>\n\t\t</bc>\n')
     out.append("\t</Boundary>\n\t<LoadData>\n")
-    for lc in (1, 2):
+    for lc, pts in ((1, curve1), (2, RAMP)):
         out.append(f'\t\t<load_controller id="{lc}" type="loadcurve">\n\t\t\t<interpolate>LINEAR</interpolate>\n'
-                   "\t\t\t<points>\n\t\t\t\t<pt>0,0</pt>\n\t\t\t\t<pt>1,1</pt>\n\t\t\t</points>\n"
-                   "\t\t</load_controller>\n")
+                   "\t\t\t<points>\n" + "".join(f"\t\t\t\t<pt>{t:g},{v:g}</pt>\n" for t, v in pts)
+                   + "\t\t\t</points>\n\t\t</load_controller>\n")
     out.append("\t</LoadData>\n\t<Output>\n\t\t<logfile>\n\t\t\t<node_data data=\"ux;uy;uz\"/>\n"
                "\t\t\t<element_data data=\"sx;sy;sz;sxy;syz;sxz\"/>\n\t\t</logfile>\n\t</Output>\n</febio_spec>\n")
     return "".join(out)
@@ -126,9 +186,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--febio", help="FEBio 4.11's febio4: also run it and keep its log and counters")
     args = ap.parse_args()
-    for case, (material, pull, steps) in CASES.items():
+    for case, (material, pull, steps, curve1) in CASES.items():
         (HERE / case).mkdir(exist_ok=True)
-        (HERE / case / "deck.feb").write_text(deck(material, pull, steps))
+        (HERE / case / "deck.feb").write_text(deck(material, pull, steps, curve1))
         if args.febio:
             run_febio(args.febio, HERE / case)
     if args.febio:
