@@ -22,9 +22,10 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 DEV = REPO / "tests" / "data" / "febio" / "dev"
 DEV_CASES = sorted(p.name for p in DEV.iterdir() if p.is_dir())
-#: Small decks of single laws made by the project (tests/data/febio/muscle-visco/make_decks.py) with FEBio 4.11's logs.
-LAWS = REPO / "tests" / "data" / "febio" / "laws"
-LAW_CASES = sorted(p.name for p in LAWS.iterdir() if p.is_dir())
+#: Decks of muscle material, viscoelasticity and relaxation made by the project (tests/data/febio/muscle-visco:
+#: make_decks.py's blocks and a tongue deck of the pipeline) with FEBio 4.11's logs.
+MUSCLE_VISCO = REPO / "tests" / "data" / "febio" / "muscle-visco"
+MUSCLE_VISCO_CASES = sorted(p.name for p in MUSCLE_VISCO.iterdir() if p.is_dir())
 
 SHARED = Path(os.environ.get("TONGUEPIPE_SHARED") or REPO.parent / "shared")
 #: FEBio's reference results in the shared folder: dev/ (our decks run by FEBio 4.11), testsuite/ (5 TestSuite
