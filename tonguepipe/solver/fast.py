@@ -191,6 +191,7 @@ class FastAnalysis(Analysis):
                 raise FastStrategyFailed(f"more than {o.max_factorisations} factorisations")
             failed_before = not out.converged
             if out.converged:
+                self.mech.commit(out.u)              # history laws keep the converged load step's state
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
                 u_prev, u = u, out.u
                 dt_prev = t_new - t
@@ -203,7 +204,6 @@ class FastAnalysis(Analysis):
                     last_written = self.steps_done
                 if self.plot is not None:
                     self.plot.converged(self.step_index, t, u, ascl)
-                self.mech.commit(out.u)   # history laws keep the load step's state (after its records)
                 dt = min(2.0 * dt_prev, dt_plan)
                 continue
             self.log.write(f"\n\n------- failed to converge at time : {t_new:g}\n\n")

@@ -270,6 +270,7 @@ class Analysis:
             self.mech.set_time(t_new, t_new - t)
             out = solver.solve_step(problem)
             if out.converged:
+                self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")
                 u = out.u
                 t = t_new
@@ -285,9 +286,6 @@ class Analysis:
                     last_written = self.steps_done
                 if self.plot is not None:
                     self.plot.converged(self.step_index, t, u, ascl)
-                # history laws store the step's state after its records: FEBio logs the stress of the last
-                # evaluation, and its material points update at the next step's start
-                self.mech.commit(out.u)
                 if ts is not None and not final:
                     dt, dt_prev = self._next_dt(ts, out.iterations, dt, dt_prev, t)
                     dt = self._clip_must(must, t, dt, eps, announce=True)
