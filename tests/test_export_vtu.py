@@ -176,3 +176,33 @@ def test_export_picture_draws_a_vtu_and_names_unknown_fields(plotted_study, tmp_
                        capture_output=True, text=True)
     assert r.returncode != 0 and "no field 'nope'" in r.stderr and "von_mises" in r.stderr
     assert not (tmp_path / "c.png").exists()
+
+
+def test_run_fields_of_a_muscle_material_model_carry_the_activation(tmp_path):
+    """A model of ``assign --muscle-law muscle``: its laws read the activation from the run deck's curves, so
+    the exported fields set them to the levels' values (at F = I: σ = dev(smax·activation a⊗a) in SL)."""
+    from dataclasses import replace
+
+    from block_model import block_anatomy, box_mesh
+
+    from tonguepipe.assign import assign_properties, load_scheme
+    from tonguepipe.deck.model_dir import write_model_dir
+    from tonguepipe.deck.run import write_run_deck
+    from tonguepipe.export.vtu import RunFields
+
+    mesh = box_mesh(n=(6, 11, 5))
+    a = assign_properties(block_anatomy(), mesh, replace(load_scheme("symmetric"), muscle_law="muscle"))
+    write_model_dir(a, mesh, tmp_path / "model", base="box", mesh_hash_hex="0" * 64)
+    deck = write_run_deck(tmp_path / "model", {"SL": 0.35}, tmp_path / "run")
+    rf = RunFields(deck, tmp_path / "model")
+    out = rf.fields(np.zeros((rf.model.n_nodes, 3)), {"SL": 0.175})
+    names = rf.domain_names
+    sl, gg = out[names.index("SL")]["stress"], out[names.index("GG")]["stress"]
+    fib = np.asarray(rf.mech.domains[names.index("SL")].elem_fibres, float)
+    fib = fib / np.linalg.norm(fib, axis=1, keepdims=True)
+    A = np.einsum("ni,nj->nij", fib, fib)
+    want = 0.175 * (A - np.eye(3) / 3.0)
+    voigt = np.stack([want[:, i, j] for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2))], axis=1)
+    np.testing.assert_allclose(sl, voigt, atol=1e-12)
+    assert np.abs(gg).max() < 1e-12
+    assert rf.model.ramp is None

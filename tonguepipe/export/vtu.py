@@ -53,11 +53,15 @@ class VtuExport:
 class RunFields:
     """The shared model of a study read once; per run, the element fields at a given displacement."""
 
-    def __init__(self, deck: Path):
+    def __init__(self, deck: Path, model_dir: Path | None = None):
+        from tonguepipe.layout.model import ModelDir
         from tonguepipe.solver.api import build_domains
         from tonguepipe.solver.feb import read_feb
         from tonguepipe.solver.mechanics import Mechanics
 
+        # the model folder names the run decks' activation curves (a numpy law, muscle material, reads its
+        # activation from them, not from the fast path's ascl)
+        self.model_dir = None if model_dir is None else ModelDir.read(model_dir)
         self.model = read_feb(deck)
         fixed = np.zeros((self.model.n_nodes, 3), bool)   # element output needs no boundary conditions
         self.mech = Mechanics(self.model.X, build_domains(self.model), fixed)
@@ -74,8 +78,18 @@ class RunFields:
         return out
 
     def fields(self, u: np.ndarray, levels: dict[str, float]) -> list[dict]:
-        """Per domain the element output with kinematics (Mechanics.element_output: stress, J, E, fibre...)."""
-        return self.mech.element_output(np.asarray(u, float), self.ascl(levels), kinematics=True)
+        """Per domain the element output with kinematics (Mechanics.element_output: stress, J, E, fibre...),
+        the activation curves at the values a run of these levels ends with."""
+        if self.model_dir is None:
+            return self.mech.element_output(np.asarray(u, float), self.ascl(levels), kinematics=True)
+        from tonguepipe.deck.run import activation_curve_values
+
+        self.model.ramp = (0.0, 1.0, activation_curve_values(self.model_dir, levels))   # curves at t = 0
+        self.mech.set_time(0.0, 0.0)
+        try:
+            return self.mech.element_output(np.asarray(u, float), self.ascl(levels), kinematics=True)
+        finally:
+            self.model.ramp = None
 
     def write(self, path: Path, u: np.ndarray, levels: dict[str, float], extra: dict[str, float]) -> Path:
         from tonguepipe.solver.mechanics import reference_fibres
@@ -132,7 +146,7 @@ def export_study_vtu(study, *, runs=None, out=None) -> VtuExport:
             raise InputFileError(f"{st.name}: no finished (ok) run among the {len(rows)} asked for; "
                                  "run and harvest the study first")
         deck = st.run(run_ids[ok_rows[0]]).deck
-        rf = RunFields(deck)
+        rf = RunFields(deck, st.files.model.folder)
         node_ids = np.asarray(res.node_ids, dtype=np.int64)
         order = _node_order(node_ids, rf.model.node_ids, deck)
         controls = list(res.controls)
