@@ -39,7 +39,8 @@ CLOSE = "relaxation_"
 #: Logged stresses of a viscoelastic law differ from FEBio's (0.45 % on this deck): the time stepper commits
 #: the history before it writes the step's records, where FEBio logs the stress of the last evaluation.
 #: Writing the records first made them equal (1e-13); it was put back (ma30 was one iteration off its gold
-#: then, and also with this order, so that was not the cause) until the TestSuite can be rerun on it. Only
+#: then, and also with this order and with main's code, so that was not the cause) until the TestSuite can
+#: be rerun on it. Only
 #: the displacements are compared on these decks meanwhile.
 STRESS_AFTER_COMMIT = {"uncoupled_viscoelastic"}
 
