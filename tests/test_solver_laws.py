@@ -100,6 +100,12 @@ CASES = {
         "elastic": [node("Mooney-Rivlin", c1=1.0, c2=0.2, k=10.0)],
         "prestrain": [node("prestrain gradient", F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]},
         k=10.0),
+    # Blemker's active muscle: p1 = 0 has a closed-form energy; p1 > 0 (the passive fibre's toe and linear parts)
+    "muscle material": node("muscle material", {"fiber": [vec(1.0, 0.4, 0.2)]}, k=10.0, g1=0.3, g2=0.5, g3=0.2,
+                            p1=0.0, p2=3.0, Lofl=1.05, smax=0.4, lam_max=1.3, activation=0.6),
+    "muscle material (passive fibre)": node("muscle material", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0,
+                                            g1=0.3, g2=0.5, g3=0.2, p1=0.05, p2=3.0, Lofl=0.95, smax=0.4,
+                                            lam_max=1.1, activation=0.6),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
@@ -108,7 +114,8 @@ INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic C
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
-          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic"}
+          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
+          "muscle material", "muscle material (passive fibre)"}
 
 
 def build(n: MatNode):
@@ -149,7 +156,8 @@ def energy(law, n, F):
 NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "cubic CLE", "kinematic growth (area)",
              "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
-             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic"}
+             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic",
+             "muscle material (passive fibre)"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))
@@ -243,3 +251,22 @@ def test_2d_trans_iso_is_mooney_rivlin_plus_a_weighted_fan_of_fibres():
         Ib = np.broadcast_to(I3, sf.shape)
         c_ref = mooney_rivlin.dev_tangent(F, 0.5, 0.1) + cf + 2.0 / 3.0 * (dyad(sf, Ib) + dyad(Ib, sf))
         np.testing.assert_allclose(c, c_ref, atol=1e-13 * np.abs(c).max())
+
+
+def test_muscle_fibre_force_curves_and_their_derivatives():
+    """muscle material's fibre force smax (Fp + α Fa)/Lofl over every branch (below 0.4 Lofl, the ascending,
+    plateau and descending limbs of Fa, above 1.6 Lofl; Fp's toe and linear parts): continuous, its derivative
+    the finite difference of it, 1 at the optimal length, and zero outside (0.4, 1.6) Lofl without passive fibre."""
+    from tonguepipe.solver.materials.muscle import fibre_force
+
+    L, smax = 1.05, 0.3
+    lat = np.linspace(0.3, 1.9, 1601) * L
+    lat = lat[np.min(np.abs(lat[:, None] / L - np.array([0.4, 0.6, 1.0, 1.4, 1.6, 1.2 / L])), axis=1) > 1e-4]
+    f, df = fibre_force(lat, 0.02, 6.0, L, 1.2, 0.7, smax)
+    h = 1e-7
+    fd = (fibre_force(lat + h, 0.02, 6.0, L, 1.2, 0.7, smax)[0] - fibre_force(lat - h, 0.02, 6.0, L, 1.2, 0.7, smax)[0]) / (2 * h)
+    np.testing.assert_allclose(df, fd, atol=1e-6)
+    assert np.abs(np.diff(f)).max() < 0.02                      # no jump between the branches
+    fa = fibre_force(lat, 0.0, 6.0, L, 1.2, 1.0, smax)[0] * L / smax
+    assert np.all(fa[(lat < 0.4 * L) | (lat > 1.6 * L)] == 0.0)
+    assert fibre_force(np.array([L]), 0.0, 6.0, L, 1.2, 1.0, smax)[0][0] * L / smax == pytest.approx(1.0)

@@ -103,27 +103,39 @@ def final_time(fe_model) -> float:
     return float(sum(s.control.time_steps * s.control.step_size for s in fe_model.steps))
 
 
+def _activation_of(md) -> tuple[int | None, float, float]:
+    """(load curve, scale, full MPa) of a read material's activation: trans iso Mooney-Rivlin's active
+    contraction (ascl on its curve, Tmax) or muscle material (activation on its curve, smax); (None, 0, 0)
+    for a passive material."""
+    if md.active is not None:
+        return md.ascl_lc, md.ascl, md.active["Tmax"]
+    tree = getattr(md, "tree", None)
+    if md.kind == "law" and tree is not None and tree.type == "muscle material":
+        value, lc = tree.params.get("activation", (0.0, None))
+        return lc, float(value), float(tree.params.get("smax", (0.0, None))[0])
+    return None, 0.0, 0.0
+
+
 def domain_controls(fe_model) -> list[str | None]:
     """Per domain of a read deck (``tonguepipe.deck.reader.read_deck``), the control driving it: the name of
-    the activation curve on its material's ascl; None for a passive domain (the mucosa)."""
+    the activation curve of its material; None for a passive domain (the mucosa)."""
     out = []
     for d in fe_model.domains:
-        md = fe_model.materials[d.material]
-        lc = md.ascl_lc if md.active is not None else None
+        lc = _activation_of(fe_model.materials[d.material])[0]
         out.append(None if lc is None else curve_control(fe_model.load_curves[lc].name))
     return out
 
 
 def deck_levels(fe_model, t: float | None = None) -> dict[str, float]:
     """{control: MPa} a read deck applies at time ``t`` (default: the end of its analysis), from the deck
-    alone: Tmax × ascl × lc(t) of each control's material. Two domains of one control must agree."""
+    alone: Tmax × ascl × lc(t) (muscle material: smax × activation × lc(t)) of each control's material. Two domains of one control must agree."""
     t = final_time(fe_model) if t is None else float(t)
     out: dict[str, float] = {}
     for d, control in zip(fe_model.domains, domain_controls(fe_model), strict=True):
         if control is None:
             continue
-        md = fe_model.materials[d.material]
-        level = md.active["Tmax"] * md.ascl * fe_model.curve_value(md.ascl_lc, t)
+        lc, scale, full = _activation_of(fe_model.materials[d.material])
+        level = full * scale * fe_model.curve_value(lc, t)
         if control in out and not math.isclose(out[control], level, rel_tol=1e-12, abs_tol=1e-15):
             raise ActivationError(f"{fe_model.path}: control {control} is at {out[control]:g} MPa in one domain "
                                   f"and {level:g} MPa in {d.name}")
@@ -137,6 +149,6 @@ def domain_scales(fe_model, levels: Mapping[str, float]) -> list[float]:
     (0 for passive domains)."""
     out = []
     for d, control in zip(fe_model.domains, domain_controls(fe_model), strict=True):
-        tmax = fe_model.materials[d.material].active["Tmax"] if control is not None else 0.0
-        out.append(float(levels.get(control, 0.0)) / tmax if tmax else 0.0)
+        full = _activation_of(fe_model.materials[d.material])[2] if control is not None else 0.0
+        out.append(float(levels.get(control, 0.0)) / full if full else 0.0)
     return out
