@@ -71,6 +71,14 @@ def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_
     run, in the model's node order: from its log if still there, else final.npz (archived), else the
     gzipped log. InputFileError if none has the final displacements, a file is unreadable, a path in
     done.json leads out of the run folder, or final.npz is another run's (or from other decks)."""
+    u, s, counters, _raw = _run_arrays(run_dir, done, node_ids, n_el, want_stresses)
+    return u, s, counters
+
+
+def _run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_stresses: bool,
+                palate_elements: int = 0):
+    """:func:`run_arrays` and the raw final arrays they came from (for the contact records); the stresses
+    of a model with a palate also hold its ``palate_elements`` (ids after the tongue's), dropped here."""
     run = RunDir(run_dir)
     log_path = member(run_dir, str(done.get("log", run.log.name)), "log named by done.json")
     gz = Path(str(log_path) + ".gz")
@@ -90,13 +98,40 @@ def run_arrays(run_dir: Path, done: dict, node_ids: np.ndarray, n_el: int, want_
     s = None
     if want_stresses and "stresses" in raw:
         ids = np.asarray(raw["element_ids"], np.int64)
-        if ids.size and (ids.min() < 1 or ids.max() > n_el):
+        if ids.size and (ids.min() < 1 or ids.max() > n_el + palate_elements):
             raise InputFileError(f"{where}: stress record has element ids outside 1..{n_el}")
+        tongue = ids <= n_el
+        ids = ids[tongue]
         s = np.full((n_el, 6), np.nan, np.float32)
-        s[ids - 1] = raw["stresses"]
+        s[ids - 1] = raw["stresses"][tongue]
         if not np.isfinite(s[ids - 1]).all():
             raise InputFileError(f"{where}: stresses that are not finite numbers")
-    return u, s, counters
+    return u, s, counters, raw
+
+
+def contact_of(raw: dict, dorsum: np.ndarray, points: np.ndarray, surface_nodes: np.ndarray, where) -> dict:
+    """The tongue-palate contact of a run with a palate (its final arrays ``raw``): {"area" mm², "peak" MPa,
+    "pressure" (n_surface,) MPa at ``surface_nodes``}, a node's pressure the area-weighted mean of its
+    ``dorsum`` facets' (0-based node triangles, the deck's dorsum surface in order). InputFileError when the
+    run's log has no contact records, or they do not fit the dorsum or are not finite and >= 0."""
+    if "contact_pressure" not in raw:
+        raise InputFileError(f"{where}: no contact records (contact pressure, contact area) in a run with a palate")
+    ids = np.asarray(raw["contact_face_ids"], np.int64)
+    p = np.asarray(raw["contact_pressure"], np.float64)
+    area = float(np.asarray(raw["contact_area"]).reshape(-1)[0])
+    if ids.size and (ids.min() < 1 or ids.max() > len(dorsum)):
+        raise InputFileError(f"{where}: contact record has facet ids outside 1..{len(dorsum)} (the dorsum surface)")
+    if not (np.isfinite(p).all() and np.isfinite(area)) or (p < 0).any() or area < 0:
+        raise InputFileError(f"{where}: contact pressures or area that are not finite numbers >= 0")
+    facet = np.zeros(len(dorsum))
+    facet[ids - 1] = p
+    v = points[dorsum]
+    w = 0.5 * np.linalg.norm(np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0]), axis=1)  # reference facet areas
+    n = len(points)
+    num = np.bincount(dorsum.ravel(), weights=np.repeat(facet * w, 3), minlength=n)
+    den = np.bincount(dorsum.ravel(), weights=np.repeat(w, 3), minlength=n)
+    node_p = np.divide(num, den, out=np.zeros(n), where=den > 0)
+    return {"area": area, "peak": float(facet.max(initial=0.0)), "pressure": node_p[surface_nodes]}
 
 
 def check_physical(u: np.ndarray, points: np.ndarray, j_min: float | None, where) -> None:
@@ -252,13 +287,18 @@ def _keep_old_rows(st, path: Path, writer, counts: dict) -> None:
             try:
                 u = old.displacements(runs=[i])[0]
                 s = old.stresses(runs=[i])[0] if old.has_stresses and writer.has_stresses else None
+                contact = None
+                if old.has_contact and writer.has_contact:
+                    contact = {"area": float(old.contact_area[i]), "peak": float(old.contact_peak[i]),
+                               "pressure": old.contact_pressure(runs=[i])[0]}
             except StoreError:
                 counts["lost"] += 1
                 continue
             diag = Diagnostics(**{n: old.diagnostics[n][i].item() for n in old.diagnostics})
             writer.write_run(i, status=str(old.status[i]), message=str(old.message[i]), counters=old.counters[i],
                              wall_time=float(old.wall_time[i]), displacements=u, stresses=s,
-                             diagnostics=diag, stamp=str(old.done_stamp[i]), path=str(old.solve_path[i]))
+                             diagnostics=diag, stamp=str(old.done_stamp[i]), path=str(old.solve_path[i]),
+                             contact=contact)
             counts["kept"] += 1
 
 
@@ -266,6 +306,7 @@ def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, prog
     """Bring every row of the store up to date with its run folder."""
     node_ids, n_el = writer.node_ids, writer.n_el
     mesh = (writer.points, writer.tets, writer.fixed_nodes)  # what each run's diagnostics are measured on
+    palate = st.model.palate_mesh() if writer.has_contact else None
     stored, rows = writer.stamps, writer.status
     total = len(st.run_ids)
     for idx, rid in enumerate(st.run_ids):
@@ -289,7 +330,7 @@ def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, prog
                         done, stamp = run.read_done(), run.done_stamp()
                         if done is not None:
                             counts["unreadable"] += _harvest_run(writer, idx, run, done, stamp, node_ids, n_el,
-                                                                 mesh)
+                                                                 mesh, palate)
                             counts["harvested"] += 1
                             counts["repaired"] += idx in counts.get("damaged_rows", ())
                     if compress:
@@ -305,6 +346,7 @@ def _create_store(st, path: Path):
 
     mesh = st.mesh()
     domains = st.model.domains
+    contact = st.model.palate_mesh().dorsum_nodes if st.model.palate is not None else None
     return StoreWriter.create(
         path,
         study=st.name,
@@ -324,14 +366,16 @@ def _create_store(st, path: Path):
         element_order=mesh.element_order,
         with_stresses=bool(st.options.get("stresses", False)),
         extra_attrs={"options": st.options},
+        contact_nodes=contact,
     )
 
 
 def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids: np.ndarray, n_el: int,
-                 mesh: tuple[np.ndarray, np.ndarray, np.ndarray]) -> int:
+                 mesh: tuple[np.ndarray, np.ndarray, np.ndarray], palate=None) -> int:
     """Write one finished run (per its done.json) into the store, an ok run with its diagnostics on ``mesh``
-    (points, tets, fixed nodes); returns 1 if its files were unreadable (the run is then failed, in the
-    store and in its done.json: "failed to harvest: <why>"), else 0."""
+    (points, tets, fixed nodes) and, in a study with a palate (``palate``: the model's
+    :class:`~tonguepipe.layout.model.PalateMesh`), its contact; returns 1 if its files were unreadable (the run is then failed, in the store and in its
+    done.json: "failed to harvest: <why>"), else 0."""
     counters = tuple(done.get("counters") or (0, 0, 0, 0))
     wall = float(done.get("wall_time", float("nan")))
     if done.get("status") != "ok":
@@ -340,8 +384,10 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
         return 0
     points, tets, fixed = mesh
     try:
-        u, s, log_counters = run_arrays(run.folder, done, node_ids, n_el, writer.has_stresses)
+        n_palate = 0 if palate is None else len(palate.tets)
+        u, s, log_counters, raw = _run_arrays(run.folder, done, node_ids, n_el, writer.has_stresses, n_palate)
         check_physical(u, points, None, run.folder)  # before anything computes with them
+        contact = None if palate is None else contact_of(raw, palate.dorsum, points, writer.surface_nodes, run.folder)
         diagnostics = diagnose(points, tets, u.astype(np.float64), fixed, None if s is None else s.astype(np.float64))
         check_physical(u, points, diagnostics.j_min, run.folder)
     except InputFileError as exc:
@@ -352,5 +398,5 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
         return 1
     writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
                      wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp,
-                     path=str(done.get("path", "exact")))
+                     path=str(done.get("path", "exact")), contact=contact)
     return 0

@@ -64,6 +64,7 @@ class Anatomy:
     attachments: site -> (n, 3) int voxel indices (i, j, k).
     meta: the contents of ``anatomy.toml``.
     fibre_image: fibre directions from imaging (``anatomy import --fibres``), or None.
+    palate: the hard palate and upper incisors as a surface facing the tongue (mesh-frame mm), or None.
     """
 
     labels: np.ndarray
@@ -72,10 +73,30 @@ class Anatomy:
     attachments: dict[str, np.ndarray] = field(default_factory=dict)
     meta: dict[str, Any] = field(default_factory=dict)
     fibre_image: FibreImage | None = None
+    palate: Surface | None = None
 
     @property
     def shape(self) -> tuple[int, int, int]:
         return tuple(self.labels.shape)  # type: ignore[return-value]
+
+
+@dataclass(frozen=True)
+class Surface:
+    """A triangulated surface (the palate of issue 31): vertices (n, 3) mm (mesh frame), faces (m, 3) 0-based vertex ids."""
+
+    vertices: np.ndarray
+    faces: np.ndarray
+
+    @property
+    def normals(self) -> np.ndarray:
+        """(m, 3) unit normals by the right-hand rule of each face's vertex order."""
+        v = self.vertices[self.faces]
+        n = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+        return n / np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+
+    @property
+    def centroids(self) -> np.ndarray:
+        return self.vertices[self.faces].mean(axis=1)
 
 
 @dataclass(frozen=True)

@@ -23,6 +23,12 @@ Layout (``layout`` attribute "tonguepipe results store 5"; netCDF-4 conventions,
   ``wall_time`` (run) s;
   ``displacements`` (run, node, xyz) float32 mm at the final time (NaN until harvested); optional
   ``stresses`` (run, element, component) float32 MPa.
+* per run, in the stores of studies whose model has a palate (``assign --palate``, issue 31; a store
+  without them reads as before): ``contact_area`` (run) float64 mm² and ``contact_pressure_peak`` (run)
+  float64 MPa of the tongue-palate contact at the final time, ``contact_pressure`` (run, surface_node)
+  float32 MPa, the contact pressure at each boundary node (the area-weighted mean of its dorsum facets'
+  pressures; 0 off the dorsum), with ``contact_pressure_checksum`` (run); the 0-based surface rows of the
+  dorsum contact surface are ``contact_surface_node`` (a mask over ``surface_node``).
 * per run, the solid-mechanics diagnostics of the final state, computed at harvest
   (:func:`tonguepipe.deformation.diagnose`; names, long names and units from
   :data:`tonguepipe.deformation.DIAGNOSTICS`), each (run) float64, NaN until harvested ok: ``j_min``,
@@ -272,13 +278,15 @@ class StoreWriter:
         with_stresses: bool = False,
         versions: dict[str, str] | None = None,
         extra_attrs: dict[str, Any] | None = None,
+        contact_nodes: np.ndarray | None = None,
     ) -> StoreWriter:
         """Create an empty store (every run ``pending``) atomically and return it open for writing.
 
         activations: (n_runs, n_controls) MPa; points: (n_nodes, 3) mm; tets: (n_el, 4) 0-based;
         node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes, fixed_nodes: 0-based ids
         (default none); per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
-        element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el).
+        element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el); contact_nodes: the
+        0-based nodes of the dorsum contact surface, for a study with a palate (the contact datasets), or None.
         """
         path = Path(path)
         tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
@@ -304,6 +312,7 @@ class StoreWriter:
                     with_stresses=with_stresses,
                     versions=versions if versions is not None else default_versions(),
                     extra_attrs=extra_attrs or {},
+                    contact_nodes=contact_nodes,
                 )
 
         try:
@@ -375,6 +384,14 @@ class StoreWriter:
     def has_stresses(self) -> bool:
         return "stresses" in self._f
 
+    @property
+    def has_contact(self) -> bool:
+        return "contact_pressure" in self._f
+
+    @property
+    def surface_nodes(self) -> np.ndarray:
+        return self._f["surface_node"][...]
+
     def write_run(
         self,
         index: int,
@@ -389,6 +406,7 @@ class StoreWriter:
         stamp: str = "",
         flush: bool = True,
         path: str = "",
+        contact: dict | None = None,
     ) -> None:
         """Write run ``index`` (0-based row of the design) and flush, so the run survives a kill.
 
@@ -398,6 +416,7 @@ class StoreWriter:
         stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
         path: which solution path produced the answer (done.json's ``path``; stores written before it
         existed have no ``solve_path`` dataset and keep none).
+        contact: {"area": mm², "peak": MPa, "pressure": (n_surface,) MPa} in a store with contact (NaN without).
         """
         if status not in STATUSES:
             raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
@@ -405,11 +424,12 @@ class StoreWriter:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
         with _writing(self.path):
             self._write_run(index, status, message, counters, wall_time, displacements, stresses, diagnostics,
-                            stamp, flush, path)
+                            stamp, flush, path, contact)
 
     def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, diagnostics,
-                   stamp, flush, path="") -> None:
+                   stamp, flush, path="", contact=None) -> None:
         f = self._f
+        small_contact = self._contact_row(index, contact)
         n_nodes = f["points"].shape[0]
         if displacements is not None:
             u = np.asarray(displacements, dtype=np.float32)
@@ -435,6 +455,11 @@ class StoreWriter:
         f["displacements"][index] = u
         if "stresses" in f:
             f["stresses"][index] = s
+        if small_contact is not None:
+            area, peak, pc = small_contact
+            f["contact_pressure"][index] = pc
+            f["contact_area"][index], f["contact_pressure_peak"][index] = area, peak
+            f["contact_pressure_checksum"][index] = _text([_digest(pc)], DIGEST_BYTES)[0]
         f["counters"][index] = np.asarray(counters, dtype=np.int32)
         f["wall_time"][index] = float(wall_time)
         for name, _, _ in DIAGNOSTICS:
@@ -446,7 +471,7 @@ class StoreWriter:
         if "stresses" in f:
             f["stresses_checksum"][index] = _text([_digest(s)], DIGEST_BYTES)[0]
         f["checksum"][index] = _text([self._digest_of(index, status, stamp, message, counters, wall_time,
-                                                      diagnostics, path)], DIGEST_BYTES)[0]
+                                                      diagnostics, path, small_contact)], DIGEST_BYTES)[0]
         if flush:
             f.flush()
         f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
@@ -457,7 +482,22 @@ class StoreWriter:
         if flush:
             f.flush()
 
-    def _digest_of(self, index, status, stamp, message, counters, wall_time, diagnostics, path) -> str:
+    def _contact_row(self, index: int, contact: dict | None):
+        """(area, peak, pressure (n_surface,) float32) to write in a store with contact (NaN without one), or
+        None in a store without; StoreError on a pressure row of the wrong length."""
+        f = self._f
+        if "contact_pressure" not in f:
+            return None
+        n = f["contact_pressure"].shape[1]
+        if contact is None:
+            return float("nan"), float("nan"), np.full(n, np.nan, np.float32)
+        pc = np.asarray(contact["pressure"], np.float32).reshape(-1)
+        if pc.shape != (n,):
+            raise StoreError(f"{self.path}: run {index}: {pc.shape[0]} contact pressures, store has {n} surface nodes")
+        return float(contact["area"]), float(contact["peak"]), pc
+
+    def _digest_of(self, index, status, stamp, message, counters, wall_time, diagnostics, path,
+                   small_contact=None) -> str:
         """The row checksum of the values being written, from memory, byte for byte what damaged_rows reads
         back (a read-back of each small dataset costs ~1 ms a run)."""
         f = self._f
@@ -473,6 +513,9 @@ class StoreWriter:
             row[name] = np.array([value], dtype=f[name].dtype)
         if "solve_path" in f:
             row["solve_path"] = _text([path], PATH_BYTES)
+        if small_contact is not None:
+            row["contact_area"] = np.array([small_contact[0]], np.float64)
+            row["contact_pressure_peak"] = np.array([small_contact[1]], np.float64)
         return _row_digest(row, 0)
 
     def flush(self) -> None:
@@ -539,7 +582,7 @@ def _attach(ds, *dims) -> None:
 
 def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
                  node_ids, surface_nodes, fixed_nodes, element_label, fibres, element_order, element_ids, with_stresses,
-                 versions, extra_attrs) -> None:
+                 versions, extra_attrs, contact_nodes=None) -> None:
     """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN).
 
     Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
@@ -640,13 +683,29 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
         f["component"].make_scale("component")
         _describe(f["stresses"], "element Cauchy stress at the final time (NaN: not harvested)", "MPa", **on_element)
         _attach(f["stresses"], run, element, f["component"])
+    if contact_nodes is not None:
+        mask = np.isin(surf, np.asarray(contact_nodes, np.int64)).astype(np.int8)
+        var("contact_surface_node", mask, (surface,), "1 where the boundary node is on the dorsum contact surface "
+            "(the tongue's side of the tongue-palate contact)", flag_values="0 1")
+        var("contact_area", np.full(n_runs, np.nan), (run,), "tongue-palate contact area at the final time", "mm2")
+        var("contact_pressure_peak", np.full(n_runs, np.nan), (run,), "peak tongue-palate contact pressure at the "
+            "final time (largest facet value)", "MPa")
+        var("contact_pressure_checksum", _text([""] * n_runs, DIGEST_BYTES), (run,), "checksum of the row's "
+            "contact pressures (blake2b of the float32 bytes, hex)")
+        _per_run_dataset(f, "contact_pressure", (n_runs, len(surf)))
+        _describe(f["contact_pressure"], "tongue-palate contact pressure at each boundary node at the final time "
+                  "(area-weighted mean of its dorsum facets; 0 off the dorsum; NaN: not harvested)", "MPa")
+        _attach(f["contact_pressure"], run, surface)
     f.attrs["model_checksum"] = _model_digest(f)
 
 
 #: The datasets with one row per run that harvest writes (everything else is fixed when the store is made).
 _PER_RUN = ("activations", "status", "message", "done_stamp", "solve_path", "counters", "wall_time", "displacements",
             "stresses", "checksum", "displacements_checksum", "stresses_checksum",
+            "contact_area", "contact_pressure_peak", "contact_pressure", "contact_pressure_checksum",
             *(name for name, _, _ in DIAGNOSTICS))
+#: The small per-run datasets of a store with contact, in its row checksums (absent in other stores).
+_CONTACT_SMALL = ("contact_area", "contact_pressure_peak")
 
 
 def _digest(*parts) -> str:
@@ -666,6 +725,7 @@ def _row_digest(f, index: int, *, status: str | None = None, stamp: str | None =
              *(f[name][index] for name, _, _ in DIAGNOSTICS)]
     if "solve_path" in f:
         parts.append(f["solve_path"][index])
+    parts += [np.float64(f[name][index]) for name in _CONTACT_SMALL if name in f]
     return _digest(*(np.asarray(p) for p in parts))
 
 
@@ -693,7 +753,7 @@ def damaged_rows(f, *, arrays: bool = True) -> dict[int, str]:
     sums = _strings(f["checksum"])
     # the small per-run datasets read whole, once (a row-by-row read costs ~1 s per thousand runs)
     cols = {k: f[k][...] for k in ("run", "activations", "status", "done_stamp", "message", "counters", "wall_time",
-                                   "solve_path", *(name for name, _, _ in DIAGNOSTICS)) if k in f}
+                                   "solve_path", *(name for name, _, _ in DIAGNOSTICS), *_CONTACT_SMALL) if k in f}
     out: dict[int, str] = {}
     for i, st in enumerate(status):
         if st == "pending":
@@ -703,7 +763,7 @@ def damaged_rows(f, *, arrays: bool = True) -> dict[int, str]:
         elif sums[i] != _row_digest(cols, i):
             out[i] = "its values do not match their checksum"
     if arrays:
-        for name in ("displacements", "stresses"):
+        for name in ("displacements", "stresses", "contact_pressure"):
             if name in f:
                 _array_damage(f, name, status, out)
     return dict(sorted(out.items()))
@@ -724,8 +784,8 @@ def _array_damage(f, name: str, status: np.ndarray, out: dict[int, str]) -> None
                 out[i] = f"its {name} do not match their checksum"
 
 
-def _per_run_dataset(f, name: str, shape: tuple[int, int, int]) -> None:
-    """A float32 (n_runs, n, k) dataset, one chunk per run, every chunk allocated (and NaN-filled) now:
+def _per_run_dataset(f, name: str, shape: tuple[int, ...]) -> None:
+    """A float32 (n_runs, n[, k]) dataset, one chunk per run, every chunk allocated (and NaN-filled) now:
     writing a run later changes no metadata (no chunk index to grow), so a kill cannot damage the file."""
     h5py = _h5py()
     if shape[0] == 0:
@@ -900,8 +960,13 @@ class Results:
         bad = damaged_rows(f, arrays=False) if self._check_rows else {}
         if bad:
             raise StoreDamaged(_damage_text(self.path, bad, self.run_id))
-        self._sums = {name: _strings(f[f"{name}_checksum"]) for name in ("displacements", "stresses")
+        self._sums = {name: _strings(f[f"{name}_checksum"]) for name in ("displacements", "stresses", "contact_pressure")
                       if f"{name}_checksum" in f}
+        #: (n_runs,) mm² and MPa of the tongue-palate contact; None in a store without a palate
+        self.contact_area = f["contact_area"][...] if "contact_area" in f else None
+        self.contact_peak = f["contact_pressure_peak"][...] if "contact_pressure_peak" in f else None
+        #: (n_surface,) bool: the surface nodes on the dorsum contact surface (None without a palate)
+        self.contact_surface = f["contact_surface_node"][...].astype(bool) if "contact_surface_node" in f else None
         self.element_label = _strings(f["element_label"])
         self.fibres = f["fibres"][...]
         self.element_order = f["element_order"][...]
@@ -922,6 +987,18 @@ class Results:
     @property
     def has_stresses(self) -> bool:
         return "stresses" in self._f
+
+    @property
+    def has_contact(self) -> bool:
+        """Whether the store holds tongue-palate contact results (a study whose model has a palate)."""
+        return "contact_pressure" in self._f
+
+    def contact_pressure(self, runs: Any = None) -> np.ndarray:
+        """Contact pressure (len(runs), n_surface) float32 MPa at the surface nodes (``surface_nodes``), if the
+        store has contact results."""
+        if not self.has_contact:
+            raise StoreError(f"{self.path}: this store holds no contact results (its model has no palate)")
+        return self._read_per_run("contact_pressure", runs, None)
 
     def run_index(self, runs: Any = None) -> np.ndarray:
         """Sorted-as-given 0-based row indices for ``runs``: None (all), a bool mask, ints or run ids."""
@@ -963,10 +1040,10 @@ class Results:
         idx = self.run_index(runs)
         sel = slice(None) if items is None else np.asarray(items, dtype=np.int64)
         n_items = ds.shape[1] if items is None else len(sel)
-        out = np.empty((len(idx), n_items, ds.shape[2]), dtype=np.float32)
+        out = np.empty((len(idx), n_items, *ds.shape[2:]), dtype=np.float32)
         if len(idx) == 0:
             return out
-        per_run = ds.shape[1] * ds.shape[2] * 4
+        per_run = int(np.prod(ds.shape[1:])) * 4
         block = max(1, _READ_BLOCK_BYTES // max(per_run, 1))
         order = np.argsort(idx, kind="stable")
         sorted_idx = idx[order]
@@ -980,7 +1057,7 @@ class Results:
                 data = ds[np.unique(part)]
                 data = data[np.searchsorted(np.unique(part), part)]
             self._verify(name, part, data)
-            out[order[start : start + block]] = data[:, sel, :]
+            out[order[start : start + block]] = data[:, sel, ...]
         return out
 
     def _verify(self, name: str, rows: np.ndarray, data: np.ndarray) -> None:

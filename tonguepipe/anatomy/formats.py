@@ -18,6 +18,9 @@ Layout of an anatomy folder::
                                   3*(k*I*J + j*I + i) + c, image_fa.raw the fractional anisotropy at
                                   k*I*J + j*I + i (-1 = no data there). Present when anatomy.toml has a
                                   [fibre_image] table (fa_threshold, source).
+    DIR/palate.stl                optional: the hard palate and upper incisors, a triangle surface in
+                                  mesh-frame mm, normals towards the tongue (tonguepipe.anatomy.palate);
+                                  present when anatomy.toml has a [palate] table (file, frame = "mesh").
     DIR/attachments/<site>.txt    one voxel per line, "i j k" (0-based integer voxel indices of the label
                                   volume, the same i, j, k as the byte offset above); "#" starts a comment.
                                   Sites: gg_mandible gg_hyoid hg_hyoid_left hg_hyoid_right sg_styloid_left
@@ -43,7 +46,17 @@ import numpy as np
 from tonguepipe.atomic import atomic_path
 from tonguepipe.errors import AnatomyError, InputFileError
 from tonguepipe.frame import ROI_SHAPE, VOXEL_MM
-from tonguepipe.model import ATTACHMENT_SITES, BONE_SITES, FIBRE_FILES, Anatomy, FibreField, FibreImage
+from tonguepipe.model import (
+    ATTACHMENT_SITES,
+    BONE_SITES,
+    FIBRE_FILES,
+    Anatomy,
+    FibreField,
+    FibreImage,
+    Surface,
+)
+
+from .palate import PALATE_FILE, check_palate_frame, read_palate, write_palate
 
 SEGMENTATION_FILE = "segmentation.raw"
 FIBRE_IMAGE_DIR_FILE = "image_dir.raw"
@@ -342,7 +355,30 @@ def read_anatomy(folder: str | os.PathLike) -> Anatomy:
     if isinstance(meta.get("fibre_image"), dict):
         fibre_image = read_fibre_image(folder, shape, meta["fibre_image"], meta_path)
     return Anatomy(labels=labels, spacing=spacing, fibres=fibres, attachments=attachments, meta=meta,
-                   fibre_image=fibre_image)
+                   fibre_image=fibre_image, palate=read_palate_entry(folder, meta, meta_path, shape, spacing))
+
+
+def read_palate_entry(folder: Path, meta: dict[str, Any], meta_path: Path, shape, spacing: float) -> Surface | None:
+    """The palate surface named by anatomy.toml's [palate] table (None without one), its frame checked."""
+    table = meta.get("palate")
+    if table is None:
+        return None
+    if not isinstance(table, dict):
+        raise InputFileError(f"{meta_path}: palate must be a table ([palate] file = ..., frame = \"mesh\")")
+    frame = table.get("frame", "mesh")
+    if frame != "mesh":
+        raise InputFileError(f"{meta_path}: palate.frame {frame!r}: the palate surface must be in the mesh frame "
+                             "(\"mesh\"; anatomy import converts RAS and LPS surfaces)")
+    name = table.get("file", PALATE_FILE)
+    path = folder / str(name)
+    if not isinstance(name, str) or Path(name).is_absolute() or path.resolve().parent != folder.resolve():
+        raise InputFileError(f"{meta_path}: palate.file {name!r} must name a file in the anatomy folder")
+    surface = read_palate(path)
+    try:
+        check_palate_frame(surface, shape, spacing, str(path))
+    except AnatomyError as exc:
+        raise InputFileError(str(exc)) from None
+    return surface
 
 
 #: ``anatomy check``'s tests that a label volume is a segmentation, not noise: at most this share of the
@@ -425,6 +461,12 @@ def write_anatomy(anatomy: Anatomy, folder: str | os.PathLike) -> Path:
                                   f"{FIBRES_DIR}/{FIBRE_IMAGE_FA_FILE} (float32)")
     else:
         meta.pop("fibre_image", None)
+    if anatomy.palate is not None:
+        write_palate(anatomy.palate, folder / PALATE_FILE)
+        table = meta.setdefault("palate", {})
+        table.update({"file": PALATE_FILE, "frame": "mesh"})
+    else:
+        meta.pop("palate", None)
     with _atomic(folder / META_FILE, "w") as fh:
         fh.write(dumps_toml(meta))
     return folder

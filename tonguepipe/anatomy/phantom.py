@@ -27,6 +27,9 @@ Construction (all in mm, in the mesh frame of :mod:`tonguepipe.frame`; midline x
   origin and whose greater horns run back under the root (the ROI's floor bounds the depth); and two short
   styloid-process stubs that end where SG starts (so that the SG attachments, like the others, touch
   bone). Bone voxels carry no other bit; where the body meets the mandible or the hyoid, the bone wins.
+* **Palate** (not a label: a surface, ``palate.stl``): the hard palate and the lingual faces of the upper
+  incisors over the tongue at rest, ``palate_gap`` (3 mm) from it at the narrowest point
+  (:mod:`tonguepipe.anatomy.palate`).
 * **Attachments.** Site files hold the muscle voxels 26-adjacent to their bone (the dissertation's "regions
   of tongue muscle that are adjacent to bone", §3.2.2.9); the bone sets ``hyoid`` and ``mandible`` hold the
   bone voxels 26-adjacent to tongue tissue.
@@ -57,6 +60,7 @@ from tonguepipe.frame import ROI_SHAPE, VOXEL_MM
 from tonguepipe.model import Anatomy, FibreField
 
 from .formats import BIT_BONE, BIT_GG, BIT_HG, BIT_IL, BIT_MUCOSA, BIT_SG, BIT_SL, BIT_TV
+from .palate import PALATE_GAP_MM, phantom_palate
 
 GENERATOR_VERSION = "2"
 MIDLINE_X = 172 * VOXEL_MM  # 56.76 mm: the centre sagittal slice of TV (docs/design/frame-and-units.md §2)
@@ -127,6 +131,8 @@ class Params:
     hg_offset: float = 13.0  # |u| of the sheet's medial face
     hg_thickness: float = 4.0
     hg_length: float = 22.0  # antero-posterior extent above the hyoid
+    # the hard palate's least distance to the tongue at rest, mm (not scaled; tonguepipe.anatomy.palate)
+    palate_gap: float = PALATE_GAP_MM
 
 
 def phantom_params(seed: int = 0, asymmetry: float = 0.04) -> Params:
@@ -737,6 +743,7 @@ def make_phantom(
 
     fibres = fibre_fields(builder, regions, box, to_real)
     attachments = attachment_sets(labels_box, regions, bones, box, shape)
+    palate = phantom_palate((labels & np.uint8(0xFF ^ BIT_BONE)) != 0, spacing, MIDLINE_X, params.palate_gap)
     meta = {
         "volume": {
             "shape": list(shape),
@@ -753,7 +760,9 @@ def make_phantom(
             "centreline_length_mm": round(builder.line.length * scale, 3),
             "left": "x > midline (i runs right to left)",
         },
+        "palate": {"gap_mm": float(params.palate_gap), "source": "phantom (tonguepipe.anatomy.palate)"},
     }
     if overrides:
         meta["phantom_overrides"] = {k: (list(v) if isinstance(v, tuple) else v) for k, v in overrides.items()}
-    return Anatomy(labels=labels, spacing=float(spacing), fibres=fibres, attachments=attachments, meta=meta)
+    return Anatomy(labels=labels, spacing=float(spacing), fibres=fibres, attachments=attachments, meta=meta,
+                   palate=palate)

@@ -63,3 +63,24 @@ def mesh_files(base: str | Path) -> tuple[Path | None, Path | None]:
     if p is None:
         return None, None
     return Path(f"{p}_node.ascii"), Path(f"{p}_element.ascii")
+
+
+def boundary_faces(tets: np.ndarray) -> np.ndarray:
+    """(n_faces, 3) outward boundary triangles of a tet mesh (0-based node ids)."""
+    from tonguepipe.mesh.surface import boundary_faces as real
+
+    return real(tets)
+
+
+def check_palate(surface, tongue_mm: np.ndarray, name: str) -> None:
+    """AnatomyError naming ``name`` unless the palate surface lies above the tongue and faces it."""
+    from tonguepipe.anatomy.palate import check_palate as real
+
+    real(surface, tongue_mm, name)
+
+
+def closest_points(surface, points: np.ndarray):
+    """(closest point (n, 3), distance (n,), face (n,)) on a palate surface of each of ``points``."""
+    from tonguepipe.anatomy.palate import closest_points as real
+
+    return real(surface, points)

@@ -36,6 +36,11 @@ def print_summary(info: dict) -> None:
     sources = info.get("fibre_sources", {})
     if "fibre image" in sources:
         typer.echo("fibres: " + ", ".join(f"{k} {n}" for k, n in sources.items()))
+    pal = info.get("palate")
+    if pal:
+        typer.echo(f"palate: {pal['palate_faces']} faces ({pal['palate_elements']} fixed tets behind them), "
+                   f"{pal['gap_mm']:.2f} mm from the tongue at rest; contact {pal['contact']} on {pal['dorsum_faces']} "
+                   f"dorsum faces ({pal['dorsum_nodes']} nodes)")
     if info.get("empty_controls"):
         typer.echo(f"warning: controls with no elements (left out of the deck): {' '.join(info['empty_controls'])}")
 
@@ -52,6 +57,10 @@ def assign(
     hyoid: bool = typer.Option(False, "--hyoid", help="hyoid and mandible nodes get prescribed displacements instead of being fixed"),
     laminae: int = typer.Option(100, "--laminae", help="N, the number of TV/VR laminae"),
     interdigitation: int = typer.Option(20, "--interdigitation", help="M, the number of GG/VR laminae"),
+    palate: bool = typer.Option(False, "--palate/--no-palate",
+                                help="put the anatomy's palate (palate.stl) into the model and a tongue-palate contact "
+                                     "(FEBio sliding-elastic) into its run decks; off by default, so existing models, "
+                                     "studies and the reproduction stay as they were"),
 ) -> None:
     """Assign muscles, fibres and attachments to a mesh and write the model folder (model.feb, fragments, model.json)."""
     if ctx.invoked_subcommand is not None:
@@ -66,7 +75,8 @@ def assign(
 
     if scheme_file is not None:
         scheme = str(scheme_file)
-    info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation)
+    info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation,
+                              palate=palate)
     print_summary(info)
     from tonguepipe.layout.model import ModelFiles
 

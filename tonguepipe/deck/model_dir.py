@@ -12,7 +12,7 @@ import numpy as np
 
 from tonguepipe.assign.core import Assignment
 from tonguepipe.assign.properties import MUCOSA, TISSUES
-from tonguepipe.layout.model import ModelDir, ModelFiles, ModelMesh
+from tonguepipe.layout.model import ModelDir, ModelFiles, ModelMesh, PalateMesh
 from tonguepipe.model import Mesh
 
 from .shared import Domain, SharedModel, write_shared_model
@@ -33,7 +33,7 @@ def mesh_hash(node_file: Path | None, element_file: Path | None, mesh: Mesh) -> 
     return h.hexdigest()
 
 
-def shared_model_of(a: Assignment, mesh: Mesh, comment: str = "") -> SharedModel:
+def shared_model_of(a: Assignment, mesh: Mesh, comment: str = "", palate: PalateMesh | None = None) -> SharedModel:
     """The domains (one per non-empty control, then mucosa) and node sets of an assignment."""
     domains = []
     for k, name in enumerate(a.control_names):
@@ -52,6 +52,7 @@ def shared_model_of(a: Assignment, mesh: Mesh, comment: str = "") -> SharedModel
         mandible=a.nodes.mandible if a.hyoid else None,
         comment=comment,
         aux=aux_lines(a),
+        palate=palate,
     )
 
 
@@ -107,14 +108,16 @@ def write_model_dir(
     mesh_hash_hex: str = "",
     mesh_source: str = "",
     anatomy_source: str = "",
+    palate: tuple[PalateMesh, dict] | None = None,
 ) -> dict:
-    """Write the model folder and return its model.json dict."""
+    """Write the model folder and return its model.json dict; ``palate``: the contact pair of
+    :func:`tonguepipe.assign.palate.palate_contact` and its summary (model.json's ``palate``)."""
     from tonguepipe.mesh.surface import boundary_nodes
 
     files = ModelFiles(Path(out_dir))
     files.folder.mkdir(parents=True, exist_ok=True)
     comment = f"tonguepipe shared model: scheme {a.scheme.name}, mesh sha256 {mesh_hash_hex[:16]}; run decks read these sections with from="
-    shared = shared_model_of(a, mesh, comment)
+    shared = shared_model_of(a, mesh, comment, palate[0] if palate else None)
     paths = write_shared_model(shared, files, base)
     write_model_vtu(a, mesh, files.vtu)
     y = mesh.points[:, 1]
@@ -152,11 +155,14 @@ def write_model_dir(
         "anatomy": anatomy_source,
         "tissues": list(TISSUES),
     }
+    if palate is not None:
+        info["palate"] = palate[1]
     assignment = {"tissue": a.tissue, "code": a.code, "how": a.how, "tv_lamina": a.tv_lamina,
                   "gg_lamina": a.gg_lamina, "control": a.control, "fibre": a.fibre, "centres": mesh.centroids}
     if a.fibre_source is not None:
         assignment["fibre_source"] = a.fibre_source  # index into tonguepipe.assign.core.FIBRE_SOURCES
-    return ModelDir.write(files.folder, info, model_mesh(shared, boundary_nodes(mesh.tets)), assignment).info
+    return ModelDir.write(files.folder, info, model_mesh(shared, boundary_nodes(mesh.tets)), assignment,
+                          palate[0] if palate else None).info
 
 
 def model_mesh(shared: SharedModel, surface_nodes: np.ndarray) -> ModelMesh:
@@ -186,19 +192,31 @@ def build_model_dir(
     hyoid: bool = False,
     n_laminae: int = 100,
     m_laminae: int = 20,
+    palate: bool = False,
 ) -> tuple[dict, Assignment]:
-    """`tonguepipe assign`: read the mesh and anatomy, run AssignProperties, write the model folder."""
+    """`tonguepipe assign`: read the mesh and anatomy, run AssignProperties, write the model folder; with
+    ``palate``, the anatomy's palate surface and the tongue-palate contact pair too (AssignError when the
+    anatomy has none)."""
     from tonguepipe.assign import assign_properties, load_scheme, upstream
+    from tonguepipe.assign.palate import palate_contact
+    from tonguepipe.errors import AssignError
 
     sch = load_scheme(scheme)
     anatomy = upstream.read_anatomy(anatomy_dir)
     mesh = upstream.read_mesh(mesh_base)
     node_file, elem_file = upstream.mesh_files(mesh_base)
+    contact = None
+    if palate:
+        if anatomy.palate is None:
+            raise AssignError(f"{anatomy_dir}: --palate, but the anatomy has no palate surface (anatomy.toml's [palate] "
+                              "table and its palate.stl; `tonguepipe anatomy phantom` writes one)")
+        name = str(Path(anatomy_dir) / str(anatomy.meta.get("palate", {}).get("file", "palate.stl")))
+        contact = palate_contact(mesh, anatomy.palate, name)
     a = assign_properties(anatomy, mesh, sch, hyoid=hyoid, n_laminae=n_laminae, m_laminae=m_laminae)
     resolved = upstream.mesh_base(mesh_base)
     base = (resolved or Path(mesh_base).with_suffix("")).name
     info = write_model_dir(
         a, mesh, out_dir, base=base, mesh_hash_hex=mesh_hash(node_file, elem_file, mesh),
-        mesh_source=str(mesh_base), anatomy_source=str(anatomy_dir),
+        mesh_source=str(mesh_base), anatomy_source=str(anatomy_dir), palate=contact,
     )
     return info, a

@@ -15,6 +15,12 @@ The logfile records ``ux;uy;uz`` of every node (no set) at t = 0 and the final t
 see the model's element_order.txt). The plot file (``<plotfile>``: displacement, stress, relative volume,
 zlib-compressed) holds the reference and the final state (``PLOT_FINAL``), every converged step with
 ``plot``; a solver writes it only when asked (``-p``, ``study run --plot``). Same inputs -> same bytes.
+
+A model with a palate (``assign --palate``) adds the palate's material (``templates/material_palate.xml``),
+the tongue-palate contact interface (``templates/contact_palate.xml``: FEBio's sliding-elastic on
+model.feb's SurfacePair) and, to the logfile, the contact pressure and gap of every dorsum facet
+(``face_data``, ids = facets of the dorsum surface) and the contact area (``surface_data``), recorded
+when the displacements are; the plot file gets the contact pressure and gap.
 """
 
 from __future__ import annotations
@@ -30,7 +36,15 @@ from tonguepipe.layout.model import ModelDir
 from tonguepipe.layout.study import RunDir
 from tonguepipe.model import FULL_ACTIVATION_MPA
 
-from .shared import MODEL_SECTIONS, N_SHIFT_CURVES, SHIFT_CURVES, XML_HEAD, model_sections
+from .shared import (
+    DORSUM_SURFACE,
+    MODEL_SECTIONS,
+    N_SHIFT_CURVES,
+    PALATE_DOMAIN,
+    SHIFT_CURVES,
+    XML_HEAD,
+    model_sections,
+)
 from .templates import fmt, render, set_text, template
 
 PHASE_S = 0.1
@@ -174,9 +188,17 @@ def run_deck_text(
         el.set("id", str(mat_id))
         mat_id += 1
         out.append(render(el, 2))
+    palate = model.palate is not None
+    if palate:
+        el = template("material_palate.xml")
+        el.set("id", str(mat_id))
+        el.set("name", PALATE_DOMAIN)
+        out.append(render(el, 2))
     out.append("\t</Material>\n")
     for section in MODEL_SECTIONS:
         out.append(inline[section] if inline is not None else f'\t<{section} from="{rel_model}"/>\n')
+    if palate:
+        out += ["\t<Contact>\n", render(template("contact_palate.xml"), 2), "\t</Contact>\n"]
     out.append("\t<LoadData>\n")
     if hyoid:
         for (bone, dof), lc in sorted(SHIFT_CURVES.items(), key=lambda kv: kv[1]):
@@ -188,11 +210,15 @@ def run_deck_text(
         out.append(_curve(lc_of[name], f"act_{name}", pts))
     out.append("\t</LoadData>\n")
     out.append("\t<Output>\n")
+    contact_vars = '\t\t\t<var type="contact pressure"/>\n\t\t\t<var type="contact gap"/>\n' if palate else ""
     out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'
-               '\t\t\t<var type="relative volume"/>\n\t\t\t<compression>1</compression>\n\t\t</plotfile>\n')
+               '\t\t\t<var type="relative volume"/>\n' + contact_vars + '\t\t\t<compression>1</compression>\n\t\t</plotfile>\n')
     out.append('\t\t<logfile>\n\t\t\t<node_data data="ux;uy;uz"/>\n')
     if stresses:
         out.append('\t\t\t<element_data data="sx;sy;sz;sxy;syz;sxz"/>\n')
+    if palate:
+        out.append(f'\t\t\t<face_data data="contact pressure;contact gap" surface="{DORSUM_SURFACE}"/>\n'
+                   f'\t\t\t<surface_data data="contact area" surface="{DORSUM_SURFACE}"/>\n')
     out.append("\t\t</logfile>\n\t</Output>\n</febio_spec>\n")
     return "".join(out)
 

@@ -11,8 +11,14 @@ Element ids are 1..n_el in domain order (each Elements part holds a contiguous i
 reference decks); ``element_order`` maps them back to the mesh's element indices. Node ids are the
 mesh's order, 1..n_nodes. Materials are not here: a run deck defines one per domain name.
 
+With a palate (``assign --palate``, :class:`~tonguepipe.layout.model.PalateMesh`), the Mesh also holds the
+palate's fixed layer, nodes ``n_nodes+1..`` (Nodes ``palate_layer``, NodeSet ``palate``) and tet4 elements
+``n_el+1..`` in a part and SolidDomain ``palate`` (material ``palate``, defined by the run deck), the contact surfaces ``dorsum`` (the tongue's
+boundary faces facing the palate) and ``palate_surface`` (its tongue-facing side), and the SurfacePair
+``tongue_palate`` (primary dorsum, secondary palate); the run deck holds the contact interface itself.
+
 Boundary (load-curve ids are fixed so that the shared file does not depend on a run):
-* ``fixed``: zero displacement of all three dofs.
+* ``fixed``: zero displacement of all three dofs; with a palate, ``palate`` (all its nodes) too.
 * with the hyoid option, node sets ``hyoid`` and ``mandible`` each get three prescribed displacements
   (dof x, y, z, value 1, absolute) on load curves 1–3 (hyoid) and 4–6 (mandible); a run deck defines
   those curves (all zero unless it shifts the bones) and numbers its activation curves from 7.
@@ -27,9 +33,9 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import DeckError
-from tonguepipe.layout.model import FRAGMENT_ROLES, ModelFiles
+from tonguepipe.layout.model import FRAGMENT_ROLES, ModelFiles, PalateMesh
 
-from .stream import element_block, fibre_block, id_list, node_block
+from .stream import element_block, face_block, fibre_block, id_list, node_block
 from .templates import render, template
 
 #: The sections a run deck takes from the shared model, in deck order.
@@ -38,6 +44,8 @@ XML_HEAD = '<?xml version="1.0" encoding="ISO-8859-1"?>\n'
 #: Load-curve ids of the bone shifts, by (set, dof).
 SHIFT_CURVES = {("hyoid", d): k + 1 for k, d in enumerate("xyz")} | {("mandible", d): k + 4 for k, d in enumerate("xyz")}
 N_SHIFT_CURVES = 6
+#: The names the palate's parts carry in model.feb (and a run deck's contact interface refers to).
+PALATE_DOMAIN, DORSUM_SURFACE, PALATE_SURFACE, CONTACT_PAIR = "palate", "dorsum", "palate_surface", "tongue_palate"
 
 
 @dataclass(frozen=True)
@@ -62,6 +70,7 @@ class SharedModel:
     mandible: np.ndarray | None = None
     comment: str = ""
     aux: list[str] = field(default_factory=list)
+    palate: PalateMesh | None = None
 
     @property
     def element_order(self) -> np.ndarray:
@@ -88,11 +97,25 @@ def geometry_text(model: SharedModel) -> str:
     for d in model.domains:
         out += [f'\t\t<Elements type="tet4" name="{d.name}">\n', element_block(model.tets[d.elements], first), "\t\t</Elements>\n"]
         first += len(d.elements)
+    pal = model.palate
+    if pal is not None:
+        n = len(model.points)
+        out += [f'\t\t<Nodes name="{PALATE_DOMAIN}_layer">\n', node_block(pal.points, first_id=n + 1), "\t\t</Nodes>\n",
+                f'\t\t<Elements type="tet4" name="{PALATE_DOMAIN}">\n', element_block(pal.tets + n, first), "\t\t</Elements>\n"]
     for name, ids in (("fixed", model.fixed), ("hyoid", model.hyoid), ("mandible", model.mandible)):
         if ids is not None and len(ids):
             out.append(f'\t\t<NodeSet name="{name}">{id_list(ids)}</NodeSet>\n')
+    if pal is not None:
+        n = len(model.points)
+        out += [f'\t\t<NodeSet name="{PALATE_DOMAIN}">{id_list(np.arange(n, n + len(pal.points)))}</NodeSet>\n',
+                f'\t\t<Surface name="{DORSUM_SURFACE}">\n', face_block(pal.dorsum), "\t\t</Surface>\n",
+                f'\t\t<Surface name="{PALATE_SURFACE}">\n', face_block(pal.faces + n), "\t\t</Surface>\n",
+                f'\t\t<SurfacePair name="{CONTACT_PAIR}">\n\t\t\t<primary>{DORSUM_SURFACE}</primary>\n'
+                f'\t\t\t<secondary>{PALATE_SURFACE}</secondary>\n\t\t</SurfacePair>\n']
     out.append("\t</Mesh>\n\t<MeshDomains>\n")
     out += [f'\t\t<SolidDomain name="{d.name}" mat="{d.name}"/>\n' for d in model.domains]
+    if pal is not None:
+        out.append(f'\t\t<SolidDomain name="{PALATE_DOMAIN}" mat="{PALATE_DOMAIN}"/>\n')
     out.append("\t</MeshDomains>\n")
     return "".join(out)
 
@@ -113,10 +136,11 @@ def elementdata_text(model: SharedModel) -> str:
 def boundary_text(model: SharedModel) -> str:
     """The Boundary section (the _boundaries fragment)."""
     out = ["\t<Boundary>\n"]
-    if len(model.fixed):
+    fixed = [("fix", "fixed")] if len(model.fixed) else []
+    for name, node_set in fixed + ([("fix_palate", PALATE_DOMAIN)] if model.palate is not None else []):
         bc = template("bc_fixed.xml")
-        bc.set("name", "fix")
-        bc.set("node_set", "fixed")
+        bc.set("name", name)
+        bc.set("node_set", node_set)
         out.append(render(bc, 2))
     for name, ids in (("hyoid", model.hyoid), ("mandible", model.mandible)):
         if ids is None or not len(ids):

@@ -37,10 +37,10 @@ def _clean(a: np.ndarray) -> np.ndarray:
     return np.asarray(a, dtype=np.float64) + 0.0
 
 
-def node_block(points: np.ndarray, depth: int = 3) -> str:
-    """``<node id="k">x,y,z</node>`` lines, ids 1..n_nodes, for points (n_nodes, 3) mm."""
+def node_block(points: np.ndarray, depth: int = 3, first_id: int = 1) -> str:
+    """``<node id="k">x,y,z</node>`` lines, ids first_id.. (1..n_nodes by default), for points (n, 3) mm."""
     p = _clean(points)
-    ids = np.arange(1, len(p) + 1)
+    ids = np.arange(first_id, first_id + len(p))
     fmt = INDENT * depth + '<node id="%d">%.12g,%.12g,%.12g</node>\n'
     return _block(fmt, [ids, p[:, 0], p[:, 1], p[:, 2]])
 
@@ -59,6 +59,14 @@ def fibre_block(fibres: np.ndarray, depth: int = 3) -> str:
     ids = np.arange(1, len(f) + 1)
     fmt = INDENT * depth + '<e lid="%d">%.12g,%.12g,%.12g</e>\n'
     return _block(fmt, [ids, f[:, 0], f[:, 1], f[:, 2]])
+
+
+def face_block(faces: np.ndarray, depth: int = 3) -> str:
+    """``<tri3 id="k">n1,n2,n3</tri3>`` lines (a Surface body; ids 1..m) for 0-based triangles (m, 3)."""
+    t = np.asarray(faces, dtype=np.int64) + 1
+    ids = np.arange(1, len(t) + 1)
+    fmt = INDENT * depth + '<tri3 id="%d">%d,%d,%d</tri3>\n'
+    return _block(fmt, [ids, t[:, 0], t[:, 1], t[:, 2]])
 
 
 def id_list(ids_0based: np.ndarray) -> str:

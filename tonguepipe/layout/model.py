@@ -11,6 +11,8 @@ App. A.2 fragments through these paths)::
     element_order.txt    FEBio element id k+1 -> 0-based mesh element, one per line
     assignment.npz       per-element arrays of AssignProperties, in mesh order
     model.vtu            the model for ParaView (written by the export stage)
+    palate.npz           with ``assign --palate`` only: the palate as model.feb holds it
+                         (:class:`PalateMesh`), and model.json's ``palate`` entry
     <base>_geometry.txt, _elementdata.txt, _boundaries.txt, _aux.txt   the dissertation's fragments
 
 ``model.json`` contract keys: scheme, controls, control_elements, n_nodes, n_el, mesh_hash, tip_node,
@@ -39,6 +41,7 @@ SURFACE_NODES = "surface_nodes.txt"
 ELEMENT_ORDER = "element_order.txt"
 ASSIGNMENT = "assignment.npz"
 MODEL_VTU = "model.vtu"
+PALATE_NPZ = "palate.npz"
 FRAGMENT_ROLES = ("geometry", "elementdata", "boundaries", "aux")
 
 #: model.json keys every model has, with their JSON types.
@@ -90,6 +93,10 @@ class ModelFiles:
     @property
     def vtu(self) -> Path:
         return self.folder / MODEL_VTU
+
+    @property
+    def palate(self) -> Path:
+        return self.folder / PALATE_NPZ
 
     def fragment(self, base: str, role: str) -> Path:
         """``<base>_<role>.txt``, role one of :data:`FRAGMENT_ROLES`."""
@@ -173,6 +180,47 @@ _MESH_KEYS = ("points", "node_ids", "tets", "element_order", "domain", "fibres",
 
 
 @dataclass(frozen=True)
+class PalateMesh:
+    """The palate of a model with one (``assign --palate``), as its model.feb holds it.
+
+    points (m, 3) mm: the palate's nodes, FEBio ids n_nodes+1..n_nodes+m (the first ``n_face_nodes`` are the
+    palate surface's vertices, the rest the layer behind it); tets (k, 4) 0-based rows of ``points``, FEBio
+    element ids n_el+1..n_el+k; faces (f, 3) rows of ``points``: the palate's contact surface (normals
+    towards the tongue); dorsum (g, 3) 0-based tongue node rows: the tongue's contact surface (boundary
+    faces facing the palate, outward normals).
+    """
+
+    points: np.ndarray
+    tets: np.ndarray
+    faces: np.ndarray
+    dorsum: np.ndarray
+
+    @property
+    def dorsum_nodes(self) -> np.ndarray:
+        """Sorted 0-based tongue node rows of the dorsum contact surface."""
+        return np.unique(self.dorsum)
+
+    def save(self, path: Path) -> Path:
+        buf = io.BytesIO()
+        np.savez_compressed(buf, **{k: getattr(self, k) for k in _PALATE_KEYS})
+        return atomic_write_bytes(path, buf.getvalue())
+
+    @classmethod
+    def load(cls, path: Path) -> PalateMesh:
+        try:
+            with np.load(path) as z:
+                return cls(**{k: z[k] for k in _PALATE_KEYS})
+        except FileNotFoundError:
+            raise InputFileError(f"{path}: the model's palate arrays are missing (run `tonguepipe assign --palate` "
+                                 "again)") from None
+        except (OSError, ValueError, KeyError, EOFError) as exc:
+            raise InputFileError(f"{path}: unreadable palate arrays ({type(exc).__name__}: {exc})") from None
+
+
+_PALATE_KEYS = ("points", "tets", "faces", "dorsum")
+
+
+@dataclass(frozen=True)
 class ModelDir:
     """A model folder, read back from its model.json (validated) — see the module docstring.
 
@@ -241,7 +289,7 @@ class ModelDir:
 
     @staticmethod
     def write(folder: str | os.PathLike, info: dict, mesh: ModelMesh,
-              assignment: dict[str, np.ndarray] | None = None) -> ModelDir:
+              assignment: dict[str, np.ndarray] | None = None, palate: PalateMesh | None = None) -> ModelDir:
         """Write the model's arrays and text files beside its model.feb, then model.json (last).
 
         ``info``: the model.json keys (the file-name keys are filled in here); ``mesh``: its
@@ -260,9 +308,26 @@ class ModelDir:
             np.savez_compressed(buf, **assignment)
             atomic_write_bytes(files.assignment, buf.getvalue())
             names["assignment_file"] = ASSIGNMENT
+        if palate is not None:
+            palate.save(files.palate)
+            names["palate_file"] = PALATE_NPZ
+        elif files.palate.exists():
+            files.palate.unlink()  # a model re-assigned without its palate
         data = {**info, **names}
         atomic_write_text(files.model_json, json.dumps(data, indent=1, sort_keys=False) + "\n")
         return ModelDir.read(files.folder)
+
+    @property
+    def palate(self) -> dict | None:
+        """model.json's ``palate`` entry (the contact pair's settings and counts), None without a palate."""
+        entry = self.info.get("palate")
+        return entry if isinstance(entry, dict) else None
+
+    def palate_mesh(self) -> PalateMesh:
+        """The palate arrays (palate.npz) of a model with a palate; InputFileError otherwise."""
+        if self.palate is None:
+            raise InputFileError(f"{self.files.model_json}: the model has no palate (`tonguepipe assign --palate`)")
+        return PalateMesh.load(self.files.palate)
 
     def mesh(self) -> ModelMesh:
         """The mesh arrays (mesh.npz); InputFileError if missing or not this model's."""

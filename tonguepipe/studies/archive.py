@@ -63,7 +63,8 @@ def gzip_log(log: Path, *, strip_records: bool = False) -> Path:
 
 def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
     """The final records of a log as raw arrays in log order: node_ids, displacements (n, 3) float32 and,
-    if recorded, element_ids, stresses (m, 6) float32. InputFileError if there is no displacement record."""
+    if recorded, element_ids, stresses (m, 6) float32, and the tongue-palate contact of a deck with a palate
+    (:func:`_contact_arrays`). InputFileError if there is no displacement record."""
     rec = log.final("ux;uy;uz")
     if rec is None:
         raise InputFileError(f"{log.path}: no 'ux;uy;uz' data record")
@@ -75,9 +76,32 @@ def final_arrays(log: LogResult) -> dict[str, np.ndarray]:
             if r.columns[:6] == ["sx", "sy", "sz", "sxy", "syz", "sxz"]:
                 out["element_ids"], out["stresses"] = r.ids, r.values[:, :6].astype(np.float32)
                 break
+        out |= _contact_arrays(log, rec.time)
     except LogReadError as exc:  # a record's rows are parsed on first use
         raise InputFileError(f"{log.path}: {exc}") from None
     return out
+
+
+#: The run deck's contact records (tonguepipe.deck.run: face_data on the dorsum, surface_data).
+CONTACT_FACES, CONTACT_AREA = "contact pressure;contact gap", "contact area"
+
+
+def _contact_arrays(log: LogResult, time: float) -> dict[str, np.ndarray]:
+    """contact_face_ids (f,) (1-based facets of the dorsum surface), contact_pressure and contact_gap (f,)
+    float32, contact_area (1,) float64 at ``time`` (the final displacements' time); {} for a log without
+    contact records. InputFileError when a deck with them has none at that time (a run whose contact is
+    not reported must not pass as a contact run)."""
+    faces, area = log.final(CONTACT_FACES), log.final(CONTACT_AREA)
+    if faces is None and area is None:
+        return {}
+    if faces is None or area is None or faces.time != time or area.time != time:
+        raise InputFileError(f"{log.path}: the contact records ({CONTACT_FACES!r}, {CONTACT_AREA!r}) are missing "
+                             f"or not at the final time {time:g}")
+    if faces.values.shape[1] != 2 or area.values.shape != (1, 1):
+        raise InputFileError(f"{log.path}: contact records of shapes {faces.values.shape} and {area.values.shape}, "
+                             "expected (facets, 2) and (1, 1)")
+    return {"contact_face_ids": faces.ids, "contact_pressure": faces.values[:, 0].astype(np.float32),
+            "contact_gap": faces.values[:, 1].astype(np.float32), "contact_area": area.values[0].astype(np.float64)}
 
 
 def save_final(run_dir: Path, arrays: dict[str, np.ndarray], *, deck: Path | None = None) -> Path:
