@@ -136,7 +136,7 @@ def contact(study_dir, *, out=None, figures: bool = True) -> dict:
                 title="Where the runs touch the palate",
                 note=f"dental: the upper incisors; alveolar: up to {ALVEOLAR_MM:g} mm behind them; post-alveolar: to "
                      f"{POSTALVEOLAR_MM:g} mm; palatal: the rest of the hard palate.")
-    summary = {"study": study, "ok_runs": n_ok, "touching": len(touching),
+    summary = {"study": study, "out": str(out_dir), "ok_runs": n_ok, "touching": len(touching),
                "zones": {z: n for z, n in zone_rows}, "max_area_mm2": max((r["area_mm2"] for r in rows), default=0.0),
                "max_peak_kpa": max((r["peak_kpa"] for r in rows), default=0.0)}
     atomic_write_text(out_dir / "contact.json", json.dumps(summary, indent=1) + "\n")

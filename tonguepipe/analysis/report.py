@@ -9,8 +9,9 @@ its model and whatever the analyses left in the analysis folder:
    the mean −2σ and +2σ along each kept component, coloured by the distance from rest (needs `analyse pca`);
 3. the single-muscle runs: each deformed tongue beside the rest shape, coloured by |u|;
 4. the analyses' tables and figures in the dissertation's order (variance and Pareto diagram, ranges,
-   projection, regressions, networks, range of the sample, extremes); a section whose files are absent is
-   skipped.
+   projection, regressions, networks, range of the sample, extremes), then, for a study whose model has a
+   palate, which runs touch it and where (the palatograms of ``analyse contact``, made here when the store
+   holds contact results); a section whose files are absent is skipped.
 
 The HTML holds its images as base64 ``data:`` URIs and links to nothing outside itself. The Markdown
 written by the analyses is headings, tables, paragraphs and images only, which :func:`markdown_to_html`
@@ -48,6 +49,7 @@ SECTIONS = [
     ("Range of the sample (§5.4)", ["hull_box", "hull_membership"], ["hull_p1p2.png"]),
     ("Extremes and range comparisons (Table 5.7, Figs. 6.35, 6.61)", ["extremes", "extremes_ranges"],
      ["extremes_ranges.png"]),
+    ("Contact with the palate: palatograms", ["contact_zones", "contact_runs"], ["palatograms.png"]),
 ]
 
 
@@ -237,6 +239,11 @@ def build_report(study, *, out=None, figures: bool = True) -> tuple[Path, Path]:
                 model = ModelDir.read(files.model.folder).info if files.model.model_json.is_file() else {}
                 posture_figure(folder, res, model)
                 single_muscle_figure(folder, res)
+            has_contact = res.has_contact
+        if has_contact:
+            from .contact import contact
+
+            contact(study_folder, out=folder, figures=figures)
     md = assemble_markdown(folder, name, rows)
     md_path = atomic_write_text(folder / "report.md", md)
     html_path = atomic_write_text(folder / "report.html", markdown_to_html(md, f"tonguepipe report: {name}", folder))

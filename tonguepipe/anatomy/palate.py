@@ -173,12 +173,13 @@ def check_palate_frame(surface: Surface, shape, spacing: float, name: str) -> No
 
 def check_palate(surface: Surface, tongue_mm: np.ndarray, name: str) -> None:
     """AnatomyError naming ``name`` unless the surface lies above the tongue (points ``tongue_mm`` (n, 3) of
-    its surface) and faces it (normals towards it: not flipped)."""
+    its surface: most faces above their middle height) and faces it (most normals towards their centre: not
+    flipped). Whether it cuts into the tongue is the assign stage's check, on the mesh."""
     c, n = surface.centroids, surface.normals
-    _, near = cKDTree(tongue_mm).query(c)
-    if np.median(c[:, 2] - tongue_mm[near][:, 2]) < 0:
+    if np.median(c[:, 2]) < float(np.mean(tongue_mm[:, 2])):  # under the tongue's middle height: not a palate
         raise AnatomyError(f"{name}: the palate surface lies below the tongue, not above it")
-    facing = np.einsum("ij,ij->i", tongue_mm[near] - c, n)
+    # towards the tongue's middle, not its nearest point: a palate cutting into the tongue still faces it
+    facing = np.einsum("ij,ij->i", tongue_mm.mean(axis=0) - c, n)
     if np.median(facing) < 0:
         raise AnatomyError(f"{name}: the palate surface's normals point away from the tongue (flipped; they "
                            "must point down into the mouth)")

@@ -152,6 +152,23 @@ def extremes_cmd(study: str, against: str = _AGAINST, basis: str = _BASIS, compo
     typer.echo(f"  written to {r['out']}")
 
 
+@app.command("contact")
+def contact_cmd(study: str, out: Path = _OUT, no_figures: bool = _NOFIG, json_out: bool = _JSON) -> None:
+    """Which of STUDY's runs touch the palate and where: the contact table, the zones and the palatograms
+    (a study whose model has a palate, `assign --palate`)."""
+    from tonguepipe.analysis.contact import contact
+
+    with steps("analyse contact", json_out):
+        r = contact(study, out=out, figures=not no_figures)
+    if json_out:
+        echo_json(r)
+        return
+    typer.echo(f"{r['touching']} of {r['ok_runs']} ok runs touch the palate (largest area {r['max_area_mm2']:.1f} mm², "
+               f"peak pressure {r['max_peak_kpa']:.1f} kPa)")
+    typer.echo("  runs touching each zone: " + ", ".join(f"{z} {n}" for z, n in r["zones"].items()))
+    typer.echo(f"  written to {r['out']}")
+
+
 @app.command("report")
 def report_cmd(study: str, out: Path = _OUT, json_out: bool = _JSON) -> None:
     """Assemble the tables and figures under <study>/analysis into report.md and report.html."""
