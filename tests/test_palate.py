@@ -13,7 +13,14 @@ import pytest
 from _paths import find_febio
 
 from tonguepipe.anatomy.formats import read_anatomy, write_anatomy
-from tonguepipe.anatomy.palate import PALATE_GAP_MM, check_palate, closest_points, read_palate, tongue_voxels_mm, write_palate
+from tonguepipe.anatomy.palate import (
+    PALATE_GAP_MM,
+    check_palate,
+    closest_points,
+    read_palate,
+    tongue_voxels_mm,
+    write_palate,
+)
 from tonguepipe.anatomy.phantom import make_phantom
 from tonguepipe.deck.model_dir import build_model_dir
 from tonguepipe.deck.run import write_run_deck

@@ -30,6 +30,12 @@ log = logging.getLogger(__name__)
 #: beyond that too it asks the server (`viewer serve`) and shows the min/max box alone from a plain folder.
 SITE_HULL_BYTES = 3_600_000
 NETS_FILE = "nets.npz"
+#: The viewer's footprint of a posture on the palate (a study whose model has one): a palate face is touched
+#: when a surface node of the posture lies within FOOTPRINT_REACH_MM of its centre across its normal and at
+#: most FOOTPRINT_TOUCH_MM in front of it (or behind it: a prediction is not held back by the palate, as a
+#: solve is). The subset's nodes are ~3 mm apart: the reach covers the gaps between them.
+FOOTPRINT_REACH_MM = 2.0
+FOOTPRINT_TOUCH_MM = 0.5
 
 
 @dataclass(frozen=True)
@@ -108,6 +114,8 @@ class ViewerModel:
     hull: Hull
     mesh_hash: str = ""
     notes: list[str] = field(default_factory=list)
+    #: the palate of the study's model, (vertices (m, 3) mm, faces (f, 3), normals towards the tongue), or None
+    palate: tuple[np.ndarray, np.ndarray] | None = None
 
     @property
     def parameters(self) -> list[str]:
@@ -129,6 +137,21 @@ class ViewerModel:
         return float(np.linalg.norm(d, axis=2).max())
 
     # -- the evaluation the browser reproduces ------------------------------------------------------
+    def footprint(self, positions: np.ndarray) -> np.ndarray:
+        """(f,) bool: the palate faces a posture (n, 3) mm touches (see FOOTPRINT_*); none without a palate."""
+        if self.palate is None:
+            return np.zeros(0, bool)
+        v, f = self.palate
+        tri = v[f]
+        c = tri.mean(axis=1)
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        n /= np.linalg.norm(n, axis=1, keepdims=True)
+        d = np.asarray(positions, float).reshape(1, -1, 3) - c[:, None, :]
+        along = np.einsum("fnk,fk->fn", d, n)
+        across = np.einsum("fnk,fnk->fn", d, d) - along**2
+        near = across <= FOOTPRINT_REACH_MM**2
+        return (near & (along <= FOOTPRINT_TOUCH_MM)).any(axis=1)
+
     def posture(self, params: np.ndarray) -> np.ndarray:
         """(k,) parameters -> (n, 3) mm: mean + Σ p_j · component_j."""
         p = np.asarray(params, dtype=np.float64).ravel()
@@ -277,11 +300,20 @@ def load_viewer_model(study, *, basis=None, n_components: int | None = None, net
         Q = m.predict(A0)
         worst = float(_max_rows(rows, Q) if rows is not None else the_hull.gauge(Q).max())
         tolerance[name] = max(HULL_TOLERANCE, worst * (1 + 1e-9))  # the_hull holds this dict
+    palate = None
+    if data.folder is not None:
+        from tonguepipe.layout.model import ModelDir
+        from tonguepipe.layout.study import StudyDir
+
+        model = StudyDir(data.folder).model
+        if model.model_json.is_file() and ModelDir.read(model.folder).palate is not None:
+            pal = ModelDir.read(model.folder).palate_mesh()
+            palate = (pal.points[: int(pal.faces.max()) + 1], pal.faces)
     return ViewerModel(
         study=data.study, basis_study=bdata.study, study_dir=data.folder, controls=list(data.controls),
         n_components=k, node_ids=data.subset.node_ids, faces=data.subset.faces,
         rest=data.rest.reshape(-1, 3), mean=pca.mean, components=pca.components, variances=pca.variances,
         total_variance=pca.total_variance, run_ids=data.run_ids, scores=P, activations=A, postures=data.X, rest_params=rest_params,
         forward_net=pair[0], backward_net=pair[1], linear_forward=lin_f, linear_backward=lin_b,
-        hull=the_hull, mesh_hash=data.mesh_hash, notes=notes,
+        hull=the_hull, mesh_hash=data.mesh_hash, notes=notes, palate=palate,
     )

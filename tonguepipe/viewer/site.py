@@ -19,7 +19,12 @@ import numpy as np
 
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
-from tonguepipe.export.viewer_model import SITE_HULL_BYTES, ViewerModel
+from tonguepipe.export.viewer_model import (
+    FOOTPRINT_REACH_MM,
+    FOOTPRINT_TOUCH_MM,
+    SITE_HULL_BYTES,
+    ViewerModel,
+)
 from tonguepipe.layout.output_dir import claim_output_dir
 
 #: The built page, package data of tonguepipe.viewer (pyproject.toml), found through importlib.resources.
@@ -113,6 +118,10 @@ def viewer_data(vm: ViewerModel, hull_bytes: int = SITE_HULL_BYTES) -> dict:
         "forward": _net(vm.forward_net), "backward": _net(vm.backward_net),
         "linear_forward": _linear(vm.linear_forward), "linear_backward": _linear(vm.linear_backward),
         "hull": hull,
+        "palate": None if vm.palate is None else {
+            "n_points": int(len(vm.palate[0])), "n_faces": int(len(vm.palate[1])),
+            "points": _b64(vm.palate[0], "<f8"), "faces": _b64(vm.palate[1], "<u4"),
+            "reach_mm": FOOTPRINT_REACH_MM, "touch_mm": FOOTPRINT_TOUCH_MM},
     }
 
 

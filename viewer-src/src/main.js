@@ -2,7 +2,7 @@
 // builds the sliders, evaluates the networks or regressions on every move and redraws the surface.
 // window.tongueViewer is the page's scripting interface (the browser tests use it).
 
-import { Network, Linear, HullGauge, f64, u32, posture, displacementMagnitude, hullCheck, outsideBox } from './model.js';
+import { Network, Linear, HullGauge, f64, u32, posture, displacementMagnitude, hullCheck, outsideBox, palateFaces, palateFootprint } from './model.js';
 import { Renderer, cssGradient } from './render.js';
 import * as files from './export.js';
 
@@ -57,7 +57,13 @@ function start() {
     fe: null,
     lastUpdateMs: 0,
     updates: 0,
+    footprint: null,
+    footprintArea: 0,
   };
+  // the palate of a study whose model has one: drawn, and the posture's footprint on it on every move
+  const palate = D.palate ? { points: f64(D.palate.points), faces: u32(D.palate.faces) } : null;
+  const pf = palate ? palateFaces(palate.points, palate.faces) : null;
+  if (pf) state.footprint = new Uint8Array(pf.n);
 
   // ------------------------------------------------------------------------------------------- sliders
   const actSliders = D.controls.map((name, i) => {
@@ -104,6 +110,10 @@ function start() {
   } catch (err) {
     $('#canvas').append(el('div', { class: 'nogl' }, `WebGL is not available here (${err.message}); the numbers still update.`));
   }
+  if (palate) {
+    document.body.classList.add('has-palate');
+    if (renderer) renderer.addPalate(palate.points, palate.faces);
+  }
   $('#colourbar .gradient').style.background = cssGradient();
   $('#colourbar .top').textContent = `${fmt(D.u_max, 1)} mm`;
   $('#colourbar .mid').textContent = `${fmt(D.u_max / 2, 1)}`;
@@ -117,8 +127,14 @@ function start() {
     posture(mean, components, state.params, state.positions);
     displacementMagnitude(state.positions, rest, state.magnitude);
     for (let i = 0; i < n; i++) state.colour[i] = state.magnitude[i] / D.u_max;
+    if (pf) {
+      state.footprintArea = palateFootprint(pf, state.positions, D.palate.reach_mm, D.palate.touch_mm, state.footprint);
+      $('#footprint').textContent = state.footprintArea > 0
+        ? `touches the palate: footprint ${fmt(state.footprintArea, 1)} mm²` : 'clear of the palate';
+    }
     if (renderer) {
       renderer.panels[0].update(state.positions, state.colour);
+      if (pf) renderer.panels[0].setFootprint(state.footprint);
       renderer.requestRender();
     }
     readouts();
@@ -245,6 +261,7 @@ function start() {
   // ----------------------------------------------------------------------------------------- views
   document.querySelectorAll('#views [data-view]').forEach((b) => b.addEventListener('click', () => renderer && renderer.view(b.dataset.view)));
   $('#ghost').addEventListener('change', (e) => renderer && renderer.setGhost(e.target.checked));
+  $('#palate').addEventListener('change', (e) => renderer && renderer.setPalate(e.target.checked));
 
   // ---------------------------------------------------------------------------------------- exports
   const stem = () => `${D.study}-${state.mode}`;
@@ -315,6 +332,11 @@ function start() {
     state.fe = { positions: fePositions, predicted, diff, max, rms, activations: acts, info };
     if (renderer) {
       renderer.second.update(fePositions, Array.from(diff, (d) => d / scale));
+      if (pf) {
+        const touched = new Uint8Array(pf.n);
+        palateFootprint(pf, fePositions, D.palate.reach_mm, D.palate.touch_mm, touched);
+        renderer.second.setFootprint(touched);
+      }
       renderer.setSplit(true);
     }
     document.body.classList.add('split');
@@ -439,6 +461,8 @@ function start() {
       fe: state.fe && { max: state.fe.max, rms: state.fe.rms, positions: Array.from(state.fe.positions), source: state.fe.info.source, reused: !!state.fe.info.reused, seconds: state.fe.info.seconds, runId: state.fe.info.run_id },
       lastUpdateMs: state.lastUpdateMs,
       updates: state.updates,
+      footprint: state.footprint && Array.from(state.footprint),
+      footprintArea: state.footprintArea,
       webgl: !!renderer,
     }),
     gpuPositions: () => (renderer ? Array.from(renderer.panels[0].geometry.attributes.position.array) : null),

@@ -88,6 +88,48 @@ export function posture(mean, components, params, out) {
   return out;
 }
 
+/** The palate's faces as centres, unit normals (towards the tongue) and areas, for palateFootprint. */
+export function palateFaces(points, faces) {
+  const f = faces.length / 3;
+  const centre = new Float64Array(3 * f);
+  const normal = new Float64Array(3 * f);
+  const area = new Float64Array(f);
+  for (let k = 0; k < f; k++) {
+    const a = 3 * faces[3 * k], b = 3 * faces[3 * k + 1], c = 3 * faces[3 * k + 2];
+    const e1 = [points[b] - points[a], points[b + 1] - points[a + 1], points[b + 2] - points[a + 2]];
+    const e2 = [points[c] - points[a], points[c + 1] - points[a + 1], points[c + 2] - points[a + 2]];
+    const n = [e1[1] * e2[2] - e1[2] * e2[1], e1[2] * e2[0] - e1[0] * e2[2], e1[0] * e2[1] - e1[1] * e2[0]];
+    const len = Math.hypot(n[0], n[1], n[2]) || 1;
+    area[k] = len / 2;
+    for (let i = 0; i < 3; i++) {
+      centre[3 * k + i] = (points[a + i] + points[b + i] + points[c + i]) / 3;
+      normal[3 * k + i] = n[i] / len;
+    }
+  }
+  return { centre, normal, area, n: f };
+}
+
+/** The posture's footprint on the palate (ViewerModel.footprint in Python): out[k] = 1 where a node of x
+ * (3n mm) lies within `reach` of face k's centre across its normal and at most `touch` in front of it. */
+export function palateFootprint(pf, x, reach, touch, out) {
+  const n = x.length / 3;
+  const r2 = reach * reach;
+  let area = 0;
+  for (let k = 0; k < pf.n; k++) {
+    const cx = pf.centre[3 * k], cy = pf.centre[3 * k + 1], cz = pf.centre[3 * k + 2];
+    const nx = pf.normal[3 * k], ny = pf.normal[3 * k + 1], nz = pf.normal[3 * k + 2];
+    let hit = 0;
+    for (let i = 0; i < n && !hit; i++) {
+      const dx = x[3 * i] - cx, dy = x[3 * i + 1] - cy, dz = x[3 * i + 2] - cz;
+      const along = dx * nx + dy * ny + dz * nz;
+      if (along <= touch && dx * dx + dy * dy + dz * dz - along * along <= r2) hit = 1;
+    }
+    out[k] = hit;
+    if (hit) area += pf.area[k];
+  }
+  return area;
+}
+
 /** |x - rest| per node (mm) into mag (n). */
 export function displacementMagnitude(x, rest, mag) {
   const n = mag.length;

@@ -113,6 +113,38 @@ class Panel {
   setGhost(visible) {
     this.ghost.visible = visible;
   }
+
+  /** The palate (points 3m float64, faces Uint32Array): a pale surface, drawn from both sides, its faces
+   * in the footprint (setFootprint) red. Flat-shaded: each face its own three vertices. */
+  addPalate(points, faces) {
+    const f = faces.length / 3;
+    const pos = new Float32Array(9 * f);
+    for (let k = 0; k < 3 * f; k++) for (let i = 0; i < 3; i++) pos[3 * k + i] = points[3 * faces[k] + i];
+    const g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+    g.setAttribute('tint', new THREE.BufferAttribute(new Float32Array(9 * f), 3));
+    g.computeVertexNormals();
+    const m = surfaceMaterial({ colour: 0xe8dcc4, tint: true, opacity: 0.85 });
+    m.side = THREE.DoubleSide;
+    this.palate = new THREE.Mesh(g, m);
+    this.scene.add(this.palate);
+    this.setFootprint(new Uint8Array(f));
+  }
+
+  /** touched (f, 0/1) -> the palate's face colours: red where touched, bone-white elsewhere. */
+  setFootprint(touched) {
+    if (!this.palate) return;
+    const col = this.palate.geometry.attributes.tint.array;
+    for (let k = 0; k < touched.length; k++) {
+      const c = touched[k] ? [0.85, 0.1, 0.1] : [0.91, 0.86, 0.77];
+      for (let v = 0; v < 3; v++) for (let i = 0; i < 3; i++) col[9 * k + 3 * v + i] = c[i];
+    }
+    this.palate.geometry.attributes.tint.needsUpdate = true;
+  }
+
+  setPalate(visible) {
+    if (this.palate) this.palate.visible = visible;
+  }
 }
 
 export class Renderer {
@@ -184,6 +216,19 @@ export class Renderer {
   setGhost(visible) {
     this.panels[0].setGhost(visible);
     this.second.setGhost(visible);
+    this.requestRender();
+  }
+
+  /** Show the palate in both panels (points 3m float64, faces Uint32Array 3f). */
+  addPalate(points, faces) {
+    this.panels[0].addPalate(points, faces);
+    this.second.addPalate(points, faces);
+    this.requestRender();
+  }
+
+  setPalate(visible) {
+    this.panels[0].setPalate(visible);
+    this.second.setPalate(visible);
     this.requestRender();
   }
 
