@@ -38,7 +38,9 @@ def test_a_3k_contact_study_touches_the_palate_and_draws_palatograms(tmp_path, m
         area = dict(zip((" ".join(m for m, a in zip(r.controls, row, strict=True) if a > 0) for row in r.activations),
                         r.contact_area, strict=True))
         assert area["TV"] > 0 and area["VR"] > 0 and area["TV VR"] > area["TV"]  # they raise the dorsum to it
-        assert area["SL"] == 0 and area["GG"] == 0  # the tip curls up short of it; GG pulls the tongue down
+        # the tip curls up short of it; hyoglossus pulls the tongue down and back (D1 on this model: GG, TV and VR
+        # alone touch; SL, IL, SG and HG alone do not)
+        assert area["SL"] == 0 and area["HG"] == 0 and area["GG"] > 0
         pc = r.contact_pressure()
         assert np.all((pc > 0).any(axis=1) == (r.contact_area > 0))
         assert np.all(r.contact_surface[(pc > 0).any(axis=0)])  # pressure only on the dorsum
