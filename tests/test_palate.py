@@ -265,3 +265,29 @@ def test_febio_runs_the_palate_deck_unmodified_and_tv_touches(model, tmp_path):
     c = contact_of(raw, pal.dorsum, model.mesh().points, model.mesh().surface_nodes, "febio")
     assert c["area"] > 0 and 0 < c["peak"] < 0.5  # TV raises the dorsum against the palate; kPa, not MPa, range
     assert np.isclose(c["pressure"].max(), raw["contact_pressure"].max(), rtol=0.8)
+
+
+def test_the_contact_table_of_the_docs_is_the_store(tmp_path):
+    import re
+    from pathlib import Path
+
+    import h5py
+
+    doc = (Path(__file__).resolve().parents[1] / "docs" / "palate.md").read_text().split("<!-- contact-layout:", 1)[1]
+    rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in doc.splitlines()[1:] if ln.startswith("|")][2:]
+    with _store(tmp_path / "c.h5", np.array([1, 2])) as w:
+        w.write_run(0, status="ok", displacements=np.zeros((4, 3)), contact={"area": 1.0, "peak": 0.1, "pressure": np.zeros(4)})
+    with _store(tmp_path / "plain.h5", None):
+        pass
+    types = {"string": "S", "int8": np.int8, "float32": np.float32, "float64": np.float64}
+    with h5py.File(tmp_path / "c.h5", "r") as f, h5py.File(tmp_path / "plain.h5", "r") as plain:
+        documented = set()
+        for cell, dims, typ, units, _ in rows:
+            name = re.findall(r"`([^`]+)`", cell)[0]
+            documented.add(name)
+            ds = f[name]
+            assert [d[0].name.lstrip("/") for d in ds.dims] == [d.strip() for d in dims.split(",")], name
+            assert ds.dtype.kind == "S" if typ == "string" else ds.dtype == types[typ], name
+            assert ds.attrs.get("units", "") == units and ds.attrs["long_name"], name
+        assert documented == set(f) - set(plain)  # exactly what a palate adds
+        assert f.attrs["layout"] == plain.attrs["layout"] == "tonguepipe results store 5"
