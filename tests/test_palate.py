@@ -291,3 +291,16 @@ def test_the_contact_table_of_the_docs_is_the_store(tmp_path):
             assert ds.attrs.get("units", "") == units and ds.attrs["long_name"], name
         assert documented == set(f) - set(plain)  # exactly what a palate adds
         assert f.attrs["layout"] == plain.attrs["layout"] == "tonguepipe results store 5"
+
+
+def test_anatomy_check_refuses_a_flipped_palate(folders, tmp_path, capsys):
+    from tonguepipe.cli import main
+
+    assert main(["anatomy", "check", str(folders[0])]) == 0
+    anat = _copy_anatomy(folders, tmp_path)
+    a = read_anatomy(folders[0])
+    write_palate(Surface(a.palate.vertices, a.palate.faces[:, [0, 2, 1]]), anat / "palate.stl")
+    capsys.readouterr()
+    assert main(["anatomy", "check", str(anat)]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "palate.stl" in err[0] and "flipped" in err[0]

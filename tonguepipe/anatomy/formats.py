@@ -56,7 +56,7 @@ from tonguepipe.model import (
     Surface,
 )
 
-from .palate import PALATE_FILE, check_palate_frame, read_palate, write_palate
+from .palate import PALATE_FILE, check_palate, check_palate_frame, read_palate, tongue_voxels_mm, write_palate
 
 SEGMENTATION_FILE = "segmentation.raw"
 FIBRE_IMAGE_DIR_FILE = "image_dir.raw"
@@ -392,7 +392,8 @@ MIN_COHERENCE = 0.5
 def check_anatomy(anatomy: Anatomy, name: str = "anatomy") -> None:
     """Stricter checks than reading (``tonguepipe anatomy check``): every muscle region (bits 1-6) and the
     mucosa hold voxels; the volume looks segmented (solid regions, bone apart from the tongue); the six
-    muscle attachment sites are all there, non-empty and inside the volume. Raises AnatomyError."""
+    muscle attachment sites are all there, non-empty and inside the volume; a palate lies above the tongue and
+    faces it. Raises AnatomyError."""
     from tonguepipe.model import BIT_REGIONS
 
     counts = bit_counts(anatomy.labels)
@@ -413,6 +414,9 @@ def check_anatomy(anatomy: Anatomy, name: str = "anatomy") -> None:
             raise AnatomyError(f"{name}: attachment site {site} is empty")
         if ((ijk < 0) | (ijk >= shape)).any():
             raise AnatomyError(f"{name}: attachment site {site} has voxels outside the volume")
+    if anatomy.palate is not None:  # above the tongue and facing it (penetration: `assign --palate`, on the mesh)
+        tissue = (anatomy.labels & np.uint8(0xFF ^ BIT_BONE)) != 0
+        check_palate(anatomy.palate, tongue_voxels_mm(tissue, anatomy.spacing), f"{name}: {PALATE_FILE}")
 
 
 def _check_segmented(labels: np.ndarray, name: str) -> None:
