@@ -38,6 +38,11 @@ def print_summary(info: dict) -> None:
     sources = info.get("fibre_sources", {})
     if "fibre image" in sources:
         typer.echo("fibres: " + ", ".join(f"{k} {n}" for k, n in sources.items()))
+    pal = info.get("palate")
+    if pal:
+        typer.echo(f"palate: {pal['palate_faces']} faces ({pal['palate_elements']} fixed tets behind them), "
+                   f"{pal['gap_mm']:.2f} mm from the tongue at rest; contact {pal['contact']} on {pal['dorsum_faces']} "
+                   f"dorsum faces ({pal['dorsum_nodes']} nodes)")
     if info.get("empty_controls"):
         typer.echo(f"warning: controls with no elements (left out of the deck): {' '.join(info['empty_controls'])}")
 
@@ -57,6 +62,10 @@ def assign(
     muscle_law: str = typer.Option(None, "--muscle-law", help="the muscle controls' material: trans-iso-mr (FEBio's "
                                    "trans iso Mooney-Rivlin with active contraction, Table 4.2) or muscle (FEBio's "
                                    "muscle material, Blemker's); default: the scheme's muscle_law, else trans-iso-mr"),
+    palate: bool = typer.Option(False, "--palate/--no-palate",
+                                help="put the anatomy's palate (palate.stl) into the model and a tongue-palate contact "
+                                     "(FEBio sliding-elastic) into its run decks; off by default, so existing models, "
+                                     "studies and the reproduction stay as they were"),
 ) -> None:
     """Assign muscles, fibres and attachments to a mesh and write the model folder (model.feb, fragments, model.json)."""
     if ctx.invoked_subcommand is not None:
@@ -72,7 +81,7 @@ def assign(
     if scheme_file is not None:
         scheme = str(scheme_file)
     info, _ = build_model_dir(mesh, anatomy, scheme, out, hyoid=hyoid, n_laminae=laminae, m_laminae=interdigitation,
-                               muscle_law=muscle_law)
+                               muscle_law=muscle_law, palate=palate)
     print_summary(info)
     from tonguepipe.layout.model import ModelFiles
 
