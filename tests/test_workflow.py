@@ -7,7 +7,7 @@ import ast
 from pathlib import Path
 
 import pytest
-from test_study_devmodel import dev_model, fake_febio, levels_csv
+from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.backends.settings import SolveSettings, StrategySettings
 from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, solve_settings
