@@ -2,6 +2,7 @@
 
     tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu | -noplot] [-silent] [-nosplash]
                      [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
+    tonguepipe-solve --check deck.feb        # every feature the deck uses and its state; solves nothing
 
 Without ``-p`` it writes the plot file febio4 writes: the deck's ``<plotfile file=...>`` or ``<deck>.xplt``
 beside the deck; ``-noplot`` (ours, FEBio has none) writes none.
@@ -23,6 +24,7 @@ from pathlib import Path
 
 USAGE = """usage: tonguepipe-solve -i deck.feb [-o deck.log] [-p plot.xplt|plot.vtu | -noplot] [-silent]
                         [-nosplash] [-time_limit S] [-strategy exact|fast] [-threads N] [-memory SIZE]
+       tonguepipe-solve --check deck.feb
 
 A FEBio-compatible nonlinear static solver (FEBio 4.11's materials, BFGS/Newton, line search and
 auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scripts.
@@ -51,6 +53,9 @@ auto time stepper) for spec-4.0 and spec-2.5 decks; a drop-in for febio4 in scri
   -threads N     threads for Pardiso and the element loop (default: $TONGUEPIPE_SOLVER_THREADS, else 1)
   -memory SIZE   refuse a model that needs more than SIZE (e.g. 2G, 1500M) before solving (default: the
                  machine's available memory, or $TONGUEPIPE_SOLVER_MEMORY)
+  --check        solve nothing: list every feature the deck uses (materials, loads, boundary
+                 conditions, ...) with its state in FEBio 4.11's registry (exact, close, unsupported,
+                 out of scope), then run the reader's checks; exit 0 when all is supported (also -check)
   -version, --version   print the version and exit
   -noconfig, -config file, -noappend, -g, -g1, -g2, -break B, -no_title, -dump[=n] [file],
   -dump_stride=n, -output_negative_jacobians[=n]
@@ -95,6 +100,7 @@ class Options:
     strategy: str = "exact"
     threads: int | None = None
     memory: float | None = None
+    check: bool = False
     ignored: list[str] = field(default_factory=list)
 
 
@@ -132,6 +138,8 @@ def parse_args(argv: list[str]) -> Options:
             text = a.split("=", 1)[1] if "=" in a else _value(argv, i, a)
             i += 0 if "=" in a else 1
             _solve_option(o, flag.lstrip("-"), text)
+        elif a in ("--check", "-check"):
+            o.check = True
         elif a == "-silent":
             o.silent = True
         elif a == "-nosplash":
@@ -246,6 +254,18 @@ def _not_a_file(path: str | None, flag: str) -> str | None:
     return None
 
 
+def _check(deck: str) -> int:
+    """--check: the per-deck verdict of features.py (FEBio's registry against the deck), nothing solved."""
+    from .fe_model import FebInputError
+    from .features import verdict
+
+    try:
+        return verdict(deck)
+    except FebInputError as exc:    # the deck cannot even be parsed: one line, as for a solve
+        print(f"error: {exc}", file=sys.stderr)
+        return 1
+
+
 def _info(o: Options) -> None:
     from .fe_model import FebInputError
     from .outputs import check_outputs
@@ -304,6 +324,8 @@ def _main(argv: list[str]) -> int:
     if o.input is None:
         print("error: no input file (-i deck.feb; see tonguepipe-solve -h)", file=sys.stderr)
         return 2
+    if o.check:
+        return _check(o.input)
     for why in (_not_a_file(o.log, "-o"), _not_a_file(o.plot, "-p")):
         if why:
             print(f"error: {why}", file=sys.stderr)

@@ -6,9 +6,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import check_attrs, children, fail, text, to_bool, to_float
+from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float
 
 DOF = {"x": 0, "y": 1, "z": 2}
+#: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
+#: checks febiomech.json against these, as against CONSTRAINT_TYPES and INITIAL_TYPES
+BC_TYPES = ("zero displacement", "prescribed displacement", "fix", "prescribe")
+CONSTRAINT_TYPES: tuple = ()        # no <Constraints> section is read
+INITIAL_TYPES: tuple = ()           # no <Initial> section is read
 
 
 def nodeset_attr(r, ctx, el) -> np.ndarray:
@@ -46,8 +51,8 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
     check_attrs(ctx, bc, {"name", "node_set", "type"})
     btype = bc.get("type")
     name = bc.get("name", btype or "bc")
-    if btype not in ("zero displacement", "prescribed displacement"):
-        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
+    if btype not in BC_TYPES[:2]:
+        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}" + nearest(btype, BC_TYPES[:2]))
     nodes = nodeset_attr(r, ctx, bc)
     if btype == "zero displacement":
         dofs = []

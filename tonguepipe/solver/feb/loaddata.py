@@ -6,14 +6,17 @@ from __future__ import annotations
 import numpy as np
 
 from ..loadcurve import LoadCurve
-from .xml import children, fail, text, to_id, to_vector
+from .xml import children, fail, nearest, text, to_id, to_vector
+
+CONTROLLER_TYPES = ("loadcurve",)     # the load controllers read (features.py)
 
 
 def read_section(r, ctx, el) -> None:
     for lc in children(el):
         if lc.tag == "load_controller":
-            if lc.get("type") != "loadcurve":
-                raise fail(ctx, lc, f"unsupported load controller type {lc.get('type')!r}")
+            if lc.get("type") not in CONTROLLER_TYPES:
+                raise fail(ctx, lc, f"unsupported load controller type {lc.get('type')!r}"
+                           + nearest(lc.get("type"), CONTROLLER_TYPES))
             interp, extend, pts = "linear", "constant", []
             for ch in children(lc):
                 if ch.tag == "interpolate":

@@ -11,7 +11,11 @@ import numpy as np
 
 from ..fe_model import NodalLoad, StepDef
 from .boundary import DOF, nodeset_attr
-from .xml import check_attrs, children, fail, text, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector
+
+#: the loads read (features.py checks febiomech.json against these and SURFACE_LOAD_SETTINGS)
+NODAL_LOAD_TYPES = ("nodal_force", "nodal_load")
+BODY_LOAD_TYPES: tuple = ()
 
 
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
@@ -57,7 +61,7 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
                 else:
                     raise fail(ctx, ch, "unsupported nodal_force setting")
         else:
-            raise fail(ctx, ld, f"unsupported nodal_load type {ltype!r}")
+            raise fail(ctx, ld, f"unsupported nodal_load type {ltype!r}" + nearest(ltype, NODAL_LOAD_TYPES))
         loads.append(NodalLoad(ld.get("name", "nodal_load"), nodes, value, lc))
 
 
@@ -75,7 +79,7 @@ def _surface_load(r, ctx, ld) -> list:
     check_attrs(ctx, ld, {"name", "surface", "type"})
     kind = ld.get("type")
     if kind not in SURFACE_LOAD_SETTINGS:
-        raise fail(ctx, ld, f"unsupported surface_load type {kind!r} (pressure, traction, force)")
+        raise fail(ctx, ld, f"unsupported surface_load type {kind!r}" + nearest(kind, SURFACE_LOAD_SETTINGS))
     sname = ld.get("surface")
     if sname not in r.surface_facets:
         raise fail(ctx, ld, f"unknown surface {sname!r}")

@@ -14,7 +14,23 @@ import numpy as np
 
 from ..fe_model import MappedValue, MaterialDef, MatNode
 from ..materials import registry
-from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_int, to_vector, where
+from .xml import (
+    check_attrs,
+    children,
+    fail,
+    nearest,
+    text,
+    to_bool,
+    to_float,
+    to_id,
+    to_int,
+    to_vector,
+    where,
+)
+
+#: FECore's scalar valuators a parameter may be given as: a constant, or type="map" (named ElementData)
+#: where FEBio allows it (features.py checks febiomech.json against this)
+SCALAR_VALUATORS = ("const", "map")
 
 # Admissibility beyond FEBio's declared ranges (FEBio would start such a run and fail or give nonsense):
 # the Mooney-Rivlin matrix needs a positive initial shear modulus 2(c1 + c2).
@@ -43,7 +59,8 @@ def _material(r, ctx, el) -> None:
     ftype = (el.get("type") or "").strip()
     ci = _lookup(ftype, ("elastic", "uncoupled"))
     if ci is None:
-        raise fail(ctx, el, f"unknown material type {ftype!r}")
+        raise fail(ctx, el, f"unknown material type {ftype!r}"
+                   + nearest(ftype, registry.known("elastic") + registry.known("uncoupled")))
     mat_id = to_id(ctx, el, el.get("id", str(len(r.materials) + 1)), "material id")
     name = el.get("name") or f"Material{mat_id}"
     node = read_node(r, ctx, el, ci)
@@ -79,7 +96,9 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             sub_type = ch.get("type") or prop.default_type or t
             sub = _lookup(sub_type, prop.categories)
             if sub is None:
-                raise fail(ctx, ch, f"unsupported {t} type {sub_type!r} of material type {ci.name!r}")
+                raise fail(ctx, ch, f"unsupported {t} type {sub_type!r} of material type {ci.name!r}"
+                           + nearest(sub_type, [n for c in prop.categories
+                                             for n in (registry.MAT3 if c == "mat3" else registry.known(c))]))
             check_attrs(ctx, ch, {"type", "name", "id"})
             if t in node.props and not prop.many:
                 raise fail(ctx, ch, f"property {t!r} given twice")

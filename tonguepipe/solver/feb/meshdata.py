@@ -11,6 +11,8 @@ from ..fibre_generators import surface_to_surface_vectors
 from .meshdomains import axes_from_a_d
 from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_vector
 
+GENERATORS = ("surface-to-surface vector",)    # the data generators read (features.py)
+
 
 def read_section(r, ctx, el) -> None:
     for ch in children(el):
@@ -21,7 +23,7 @@ def read_section(r, ctx, el) -> None:
 
 def element_data(r, ctx, el) -> None:
     kind = el.get("type") if r.spec == "4.0" else el.get("var")
-    if kind == "surface-to-surface vector" and r.spec == "4.0":
+    if kind in GENERATORS and r.spec == "4.0":
         _surface_to_surface_data(r, ctx, el)
         return
     if kind is None and r.spec == "4.0" and el.get("name"):

@@ -38,6 +38,15 @@ def fail(ctx: Ctx, el, msg: str) -> FebInputError:
     return FebInputError(f"{where(ctx, el)}: <{el.tag}>: {msg}")
 
 
+def nearest(name: str | None, names) -> str:
+    """``" (nearest supported: a, b)"`` for an unsupported name, from the supported ones (difflib)."""
+    import difflib
+
+    names = sorted(names)
+    close = difflib.get_close_matches(name or "", names, n=3, cutoff=0.5) or names[:3]
+    return f" (nearest supported: {', '.join(close)})" if close else ""
+
+
 def children(el):
     """Element children only (comments and processing instructions skipped)."""
     return [c for c in el if isinstance(c.tag, str)]
