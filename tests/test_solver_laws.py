@@ -105,6 +105,21 @@ CASES = {
         "elastic": [node("Mooney-Rivlin", c1=1.0, c2=0.2, k=10.0)],
         "prestrain": [node("prestrain gradient", F0=(1.04, -0.01, 0.0, 0.05, 0.98, 0.003, 0.02, 0.0, 0.99))]},
         k=10.0),
+    # issue 30a: further elastic and uncoupled laws and fibres
+    "coupled Mooney-Rivlin": node("coupled Mooney-Rivlin", c1=0.4, c2=0.15, k=5.0),
+    "coupled Veronda-Westmann": node("coupled Veronda-Westmann", c1=0.3, c2=1.2, k=5.0),
+    "St.Venant-Kirchhoff": node("St.Venant-Kirchhoff", E=1.0, v=0.3),
+    "incomp neo-Hookean": node("incomp neo-Hookean", G=0.7, k=10.0),
+    "neo-Hookean AD": node("neo-Hookean AD", E=1.0, v=0.3),
+    # fibres on I_n: a fibre in tension at these random states (the scale keeps I_n − 1 away from 0)
+    "fiber-exp-pow": node("fiber-exp-pow", {"fiber": [vec(1.0, 0.3, 0.0)]}, alpha=0.5, beta=2.5, ksi=0.8,
+                          mu=0.3, lam0=1.0),
+    "fiber-exp-pow (alpha 0, lam0 > 1)": node("fiber-exp-pow", {"fiber": [vec(0.0, 1.0, 0.2)]}, alpha=0.0,
+                                              beta=3.0, ksi=0.8, mu=0.0, lam0=1.02),
+    "fiber-exp-pow-uncoupled": node("fiber-exp-pow-uncoupled", {"fiber": [angles(30.0, 70.0, "fiber")]}, k=5.0,
+                                    alpha=0.4, beta=2.2, ksi=0.6, mu=0.2),
+    "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
+    "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from .base import Law
-from .tensors import dyad, scal, scal4
+from .tensors import I3, dyad, scal, scal4
 from .trans_iso import effective_c3, fibre_dev, fibre_energy
 
 
@@ -207,3 +207,98 @@ class FiberCDF(_Fibre):
     def commit(self, mp):
         _, _, In_1, _, sed, ds, d2s = self._trial(mp)
         mp.state[self] = {"In_1": In_1, "sed": sed, "ds": ds, "d2s": d2s}
+
+
+def febio_In(F: np.ndarray, n0: np.ndarray, Jm23: np.ndarray | None = None) -> np.ndarray:
+    """I_n = n0·(C n0) in FEBio's floating-point order (FEElasticMaterialPoint::RightCauchyGreen, or
+    DevRightCauchyGreen with J^(−2/3), then mat3ds × vec3d and the dot product): at F ≈ I a fibre switches on
+    I_n − 1 ≥ 0, which 1 ulp decides, and only FEBio's order takes FEBio's branch (else the first time step
+    of a deck differs from FEBio's by 1e-6 of its displacement)."""
+    f = [[F[:, i, j] for j in range(3)] for i in range(3)]
+
+    def cc(a, b):
+        v = f[0][a] * f[0][b] + f[1][a] * f[1][b] + f[2][a] * f[2][b]
+        return v if Jm23 is None else Jm23 * v
+
+    xx, yy, zz, xy, yz, xz = cc(0, 0), cc(1, 1), cc(2, 2), cc(0, 1), cc(1, 2), cc(0, 2)
+    x, y, z = n0[:, 0], n0[:, 1], n0[:, 2]
+    vx = x * xx + y * xy + z * xz
+    vy = x * xy + y * yy + z * yz
+    vz = x * xz + y * yz + z * zz
+    return x * vx + y * vy + z * vz
+
+
+class FiberInLaw(_Fibre):
+    """The fibres on I_n = n0·C n0 of FEBio's ``fiber-exp-pow`` (FEFiberExpPow), ``fiber-exp-pow-uncoupled``
+    (FEFiberExpPowUC), ``fiber-NH`` (FEFiberNH) and ``fiber-NH-uncoupled`` (FEFiberNHUC); n = F n0 (the uncoupled
+    laws on F̃ = J^(−1/3) F and C̃, then dev σ and FEBio's projection of the tangent), N = n⊗n, X = I_n − I0:
+
+    * exp-pow: X = I_n − lam0² (uncoupled: I0 = 1), W_l = ξ X^(β−1) exp(α X^β), σ = 2 W_l/J N + μ/J sym(N (B − I)),
+      𝕔 = 4 W_ll/J N⊗N + μ/J (N⊙B + B⊙N), W_ll = ξ X^(β−2) ((α X^β + 1) β − 1) exp(α X^β),
+      W = ξ/(αβ) (exp(α X^β) − 1) (ξ/β X^β for α = 0) + μ/4 (n0·C² n0 − 2(I_n − 1) − 1);
+    * NH: X = I_n − 1, σ = μ X/J N, 𝕔 = 2μ/J N⊗N, W = μ X²/4.
+
+    Each law is on where FEBio's is: coupled exp-pow for X ≥ machine epsilon, coupled NH for X > 0, the
+    uncoupled ones for X ≥ 0; zero otherwise (fibres take no compression).
+    """
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.kind = "nh" if node.type.startswith("fiber-NH") else "exp-pow"
+        self.uncoupled = node.type.endswith("uncoupled")
+
+    def _kin(self, mp):
+        F = mp.F * scal(mp.J ** (-1.0 / 3.0)) if self.uncoupled else mp.F
+        n0 = self.a0(mp)
+        nt = np.einsum("nij,nj->ni", F, n0)
+        In = febio_In(mp.F, n0, mp.J ** (-2.0 / 3.0) if self.uncoupled else None)
+        I0 = 1.0 if (self.uncoupled or self.kind == "nh") else self.value("lam0", mp, 1.0) ** 2
+        X = In - I0
+        if self.kind == "nh":
+            on = X >= 0.0 if self.uncoupled else X > 0.0
+        else:
+            on = X >= (0.0 if self.uncoupled else np.finfo(float).eps)
+        return F, n0, nt, In, X, on
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dev, deviatoric_tangent, dyad4s
+
+        F, n0, nt, In, X, on = self._kin(mp)
+        N = np.einsum("ni,nj->nij", nt, nt)
+        J = mp.J
+        Xp = np.where(on, X, 1.0)          # the off points: any admissible value, their terms are zeroed
+        if self.kind == "nh":
+            mu = self.value("mu", mp)
+            s = N * scal(np.where(on, mu * X / J, 0.0))
+            c = scal4(np.where(on, 2.0 * mu / J, 0.0)) * dyad(N, N) if want_c else None
+        else:
+            ksi, mu = self.value("ksi", mp), self.value("mu", mp)
+            alpha, beta = self.value("alpha", mp), self.value("beta", mp, 2.0)
+            tmp = alpha * Xp ** beta
+            Wl = ksi * Xp ** (beta - 1.0) * np.exp(tmp)
+            B = F @ np.swapaxes(F, -1, -2)
+            NB = N @ (B - I3)
+            s = (N * scal(2.0 * Wl / J) + 0.5 * (NB + np.swapaxes(NB, -1, -2)) * scal(mu / J))
+            s = s * scal(on.astype(float))
+            c = None
+            if want_c:
+                Wll = ksi * Xp ** (beta - 2.0) * ((tmp + 1.0) * beta - 1.0) * np.exp(tmp)
+                c = (scal4(4.0 * Wll / J) * dyad(N, N) + scal4(mu / J) * dyad4s(N, B)) * scal4(on.astype(float))
+        if self.uncoupled:
+            if not want_c:
+                return dev(s), None
+            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
+        return s, c
+
+    def energy(self, mp):
+        F, n0, nt, In, X, on = self._kin(mp)
+        Xp = np.where(on, X, 0.0)
+        if self.kind == "nh":
+            return np.where(on, 0.25 * self.value("mu", mp) * Xp * Xp, 0.0)
+        ksi, mu = self.value("ksi", mp), self.value("mu", mp)
+        alpha, beta = self.value("alpha", mp), self.value("beta", mp, 2.0)
+        w = (ksi / (alpha * beta) * (np.exp(alpha * Xp ** beta) - 1.0) if alpha > 0 else ksi / beta * Xp ** beta)
+        C = np.swapaxes(F, -1, -2) @ F
+        n0C2n0 = np.einsum("ni,nij,njk,nk->n", n0, C, C, n0)
+        w = w + mu * (n0C2n0 - 2.0 * (In - 1.0) - 1.0) / 4.0
+        return np.where(on, w, 0.0)

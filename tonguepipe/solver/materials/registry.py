@@ -322,6 +322,28 @@ _register("fiber-CDF-uncoupled", "uncoupled", "fibres:FiberCDF", {**UNCOUPLED, "
           {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
 
 
+# --- issue 30a: further elastic and uncoupled laws and fibres of FEBioMech (kept together) ---------------
+_register("coupled Mooney-Rivlin", "elastic", "hyperelastic:CoupledMooneyRivlin",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "k": Param(0.0, gt=0.0)})
+_register("coupled Veronda-Westmann", "elastic", "hyperelastic:CoupledVerondaWestmann",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "k": Param(0.0, gt=0.0)})
+_register("St.Venant-Kirchhoff", "elastic", "hyperelastic:StVenantKirchhoff",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("incomp neo-Hookean", "uncoupled", "hyperelastic:IncompNeoHookean", {**UNCOUPLED, "G": Param(0.0, gt=0.0)})
+# FEBio's automatic-differentiation twin of neo-Hookean: the same law, its tangent differentiated by FEBio's
+# ad2:: types (equal to the closed form to round-off). ("Mooney-Rivlin AD" is not registered: FEBio 4.11
+# crashes on it, exit -11, on the block deck of tests/data/febio/laws/make_decks.py, so nothing checks it.)
+_register("neo-Hookean AD", "elastic", "neo_hookean:NeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_EXPPOW = {"alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0)}
+_register("fiber-exp-pow", "elastic", "fibres:FiberInLaw", {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)},
+          {**FIBER, **MAT_AXIS})
+_register("fiber-exp-pow-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, **_EXPPOW}, {**FIBER, **MAT_AXIS})
+_register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
+_register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 

@@ -1,0 +1,164 @@
+"""The small decks of tests/test_solver_laws_febio.py: one block per law, and FEBio 4.11's logs of them.
+
+Each deck is a 2×2×2 hex8 block (the unit cube; uncoupled laws get FEBio's three-field hex8) clamped at z = 0,
+its top face pulled up by 0.3 and across by 0.15 along a load curve in 10 steps (BFGS, FEBio's default
+tolerances), so the field is not homogeneous and FEBio's iteration counts check each law's tangent. The logs
+record every node's ux;uy;uz and every element's stress at each step.
+
+    .venv/bin/python tests/data/febio/laws/make_decks.py            # write the decks
+    .venv/bin/python tests/data/febio/laws/make_decks.py --febio F  # and run FEBio 4.11 (F) on each: febio.log.gz
+
+FEBio is run as the TestSuite runner runs it (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``,
+in the case folder); its plot file is removed and the log kept as ``febio.log.gz``. The logs are FEBio's output for our decks (FEBio is MIT-licensed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import os
+import subprocess
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+#: case -> (the <material> body, element type): each law of issue 30a with a fibre out of the axes
+CASES = {
+    "coupled_mooney_rivlin": ('type="coupled Mooney-Rivlin"', "<c1>0.4</c1><c2>0.15</c2><k>5</k>"),
+    "coupled_veronda_westmann": ('type="coupled Veronda-Westmann"', "<c1>0.3</c1><c2>1.2</c2><k>5</k>"),
+    "st_venant_kirchhoff": ('type="St.Venant-Kirchhoff"', "<E>1</E><v>0.3</v>"),
+    "incomp_neo_hookean": ('type="incomp neo-Hookean"', "<G>0.7</G><k>10</k>"),
+    "neo_hookean_ad": ('type="neo-Hookean AD"', "<E>1</E><v>0.3</v>"),
+    "fiber_exp_pow": ('type="solid mixture"',
+                      '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                      '<solid type="fiber-exp-pow"><alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.3</mu>'
+                      '<lam0>1</lam0><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_exp_pow_uncoupled": ('type="uncoupled solid mixture"',
+                                '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                '<solid type="fiber-exp-pow-uncoupled"><alpha>0.4</alpha><beta>2.2</beta>'
+                                '<ksi>0.6</ksi><mu>0.2</mu><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_nh": ('type="solid mixture"',
+                 '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                 '<solid type="fiber-NH"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_nh_uncoupled": ('type="uncoupled solid mixture"',
+                           '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                           '<solid type="fiber-NH-uncoupled"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber>'
+                           '</solid>'),
+}
+
+
+def deck(mat_attr: str, body: str, n: int = 2) -> str:
+    h = 1.0 / n
+    nid = {}
+    nodes = []
+    for k in range(n + 1):
+        for j in range(n + 1):
+            for i in range(n + 1):
+                nid[i, j, k] = len(nid) + 1
+                nodes.append(f'\t\t\t<node id="{nid[i, j, k]}">{i * h:g},{j * h:g},{k * h:g}</node>')
+    elems = []
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                c = [nid[i, j, k], nid[i + 1, j, k], nid[i + 1, j + 1, k], nid[i, j + 1, k],
+                     nid[i, j, k + 1], nid[i + 1, j, k + 1], nid[i + 1, j + 1, k + 1], nid[i, j + 1, k + 1]]
+                elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
+    bottom = [v for (i, j, k), v in nid.items() if k == 0]
+    top = [v for (i, j, k), v in nid.items() if k == n]
+    return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
+<!-- tonguepipe tests/data/febio/laws/make_decks.py: a 2x2x2 hex8 block, clamped at z=0, top pulled and sheared -->
+<febio_spec version="4.0">
+	<Module type="solid"/>
+	<Control>
+		<analysis>STATIC</analysis>
+		<time_steps>10</time_steps>
+		<step_size>0.1</step_size>
+		<solver type="solid">
+			<symmetric_stiffness>symmetric</symmetric_stiffness>
+			<dtol>0.001</dtol>
+			<etol>0.01</etol>
+			<rtol>0</rtol>
+			<lstol>0.9</lstol>
+			<max_refs>15</max_refs>
+			<qn_method type="BFGS">
+				<max_ups>10</max_ups>
+			</qn_method>
+		</solver>
+	</Control>
+	<Material>
+		<material id="1" name="law" {mat_attr}>
+			{body}
+		</material>
+	</Material>
+	<Mesh>
+		<Nodes name="block">
+{chr(10).join(nodes)}
+		</Nodes>
+		<Elements type="hex8" name="block">
+{chr(10).join(elems)}
+		</Elements>
+		<NodeSet name="bottom">{",".join(map(str, bottom))}</NodeSet>
+		<NodeSet name="top">{",".join(map(str, top))}</NodeSet>
+	</Mesh>
+	<MeshDomains>
+		<SolidDomain name="block" mat="law"/>
+	</MeshDomains>
+	<Boundary>
+		<bc name="clamp" node_set="bottom" type="zero displacement">
+			<x_dof>1</x_dof>
+			<y_dof>1</y_dof>
+			<z_dof>1</z_dof>
+		</bc>
+		<bc name="pull" node_set="top" type="prescribed displacement">
+			<dof>z</dof>
+			<value lc="1">0.3</value>
+			<relative>0</relative>
+		</bc>
+		<bc name="shear" node_set="top" type="prescribed displacement">
+			<dof>x</dof>
+			<value lc="1">0.15</value>
+			<relative>0</relative>
+		</bc>
+	</Boundary>
+	<LoadData>
+		<load_controller id="1" name="ramp" type="loadcurve">
+			<interpolate>LINEAR</interpolate>
+			<points>
+				<pt>0,0</pt>
+				<pt>1,1</pt>
+			</points>
+		</load_controller>
+	</LoadData>
+	<Output>
+		<logfile>
+			<node_data data="ux;uy;uz"/>
+			<element_data data="sx;sy;sz;sxy;syz;sxz"/>
+		</logfile>
+	</Output>
+</febio_spec>
+"""
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--febio", help="FEBio 4.11's febio4: run it on each deck")
+    ap.add_argument("--only", help="comma-separated cases")
+    a = ap.parse_args()
+    for case, (attr, body) in CASES.items():
+        if a.only and case not in a.only.split(","):
+            continue
+        d = HERE / case
+        d.mkdir(exist_ok=True)
+        (d / "deck.feb").write_text(deck(attr, body))
+        if a.febio:
+            r = subprocess.run([a.febio, "-i", "deck.feb", "-o", "febio.log", "-silent"], cwd=d,
+                               env=dict(os.environ, OMP_NUM_THREADS="1"), capture_output=True, text=True)
+            (d / "deck.xplt").unlink(missing_ok=True)
+            log = d / "febio.log"       # carried gzip-compressed (-9, no name or time stamp in the header)
+            (d / "febio.log.gz").write_bytes(gzip.compress(log.read_bytes(), 9, mtime=0))
+            log.unlink()
+            print(case, "exit", r.returncode)
+
+
+if __name__ == "__main__":
+    main()

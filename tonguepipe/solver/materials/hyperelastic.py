@@ -1,0 +1,120 @@
+"""FEBio's further isotropic hyperelastic laws, each as FEBio 4.11 writes its stress and tangent (B = F Fᵀ,
+I1 = tr B, J = det F; ⊙ is FEBio's dyad4s, (A⊙A)_ijkl = ½(A_ik A_jl + A_il A_jk)):
+
+* ``coupled Mooney-Rivlin`` (FECoupledMooneyRivlin): W = c1 (I1 − 3) + c2 (I2 − 3) − 2(c1 + 2c2) ln J + k/2 ln²J;
+  σ = 2/J [(c1 + c2 I1) B − c2 B² − (c1 + 2c2) I] + k ln J/J I;
+  𝕔 = 4c2/J (B⊗B − B⊙B) + 4(c1 + 2c2)/J 𝕀 + k/J I⊗I − 2k ln J/J 𝕀.
+* ``coupled Veronda-Westmann`` (FECoupledVerondaWestmann): W = c1 (exp(c2 (I1 − 3)) − 1) − c1 c2 (I2 − 3)/2
+  + k/2 ln²J; σ = c1 c2/J [(2 exp(c2 (I1 − 3)) − I1) B + B²] + k ln J/J I;
+  𝕔 = 2 c1 c2 (2 c2 exp(c2 (I1 − 3)) − 1)/J B⊗B + 2 c1 c2/J B⊙B + k/J I⊗I − 2k ln J/J 𝕀.
+* ``St.Venant-Kirchhoff`` (FEStVenantKirchhoff): λ, μ from E, v; W = λ/2 (tr E)² + μ tr E²;
+  σ = λ tr E/J B + μ/J (B² − B); 𝕔 = λ/J B⊗B + 2μ/J B⊙B.
+* ``incomp neo-Hookean`` (FEIncompNeoHookean, uncoupled): W̃ = G/2 (Ĩ1 − 3); σ̃ = G/J^(5/3) dev B;
+  𝕔̃ = 2G/(3 J^(5/3)) (tr B 𝕀 − (B⊗I + I⊗B) + tr B/3 I⊗I).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .base import Law
+from .tensors import I3, I4, dev, dyad, dyad1s, odot, scal, scal4, trace
+
+IxI = dyad(I3, I3)
+
+
+def _B(mp):
+    return mp.F @ np.swapaxes(mp.F, -1, -2)
+
+
+def _I2(B, B2):
+    I1 = trace(B)
+    return 0.5 * (I1 * I1 - trace(B2))
+
+
+class CoupledMooneyRivlin(Law):
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        J = mp.J
+        B = _B(mp)
+        B2 = B @ B
+        I1 = trace(B)
+        lnJ = np.log(J)
+        s = (B * scal(c1 + I1 * c2) - B2 * c2 - I3 * (c1 + 2.0 * c2)) * scal(2.0 / J) + I3 * scal(k * lnJ / J)
+        if not want_c:
+            return s, None
+        c = (scal4(4.0 * c2 / J) * (dyad(B, B) - odot(B, B)) + I4 * scal4(4.0 * (c1 + 2.0 * c2) / J)
+             + IxI * scal4(k / J) - I4 * scal4(2.0 * k * lnJ / J))
+        return s, c
+
+    def energy(self, mp):
+        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        B = _B(mp)
+        lnJ = np.log(mp.J)
+        return c1 * (trace(B) - 3) + c2 * (_I2(B, B @ B) - 3) - 2 * (c1 + 2 * c2) * lnJ + k * lnJ * lnJ / 2
+
+
+class CoupledVerondaWestmann(Law):
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        J = mp.J
+        B = _B(mp)
+        I1 = trace(B)
+        e = np.exp(c2 * (I1 - 3.0))
+        lnJ = np.log(J)
+        s = B * scal(c1 * c2 * (2.0 * e - I1) / J) + (B @ B) * scal(c1 * c2 / J) + I3 * scal(k * lnJ / J)
+        if not want_c:
+            return s, None
+        c = (dyad(B, B) * scal4(2.0 * c1 * c2 * (2.0 * c2 * e - 1.0) / J) + odot(B, B) * scal4(2.0 * c1 * c2 / J)
+             + IxI * scal4(k / J) - I4 * scal4(2.0 * k * lnJ / J))
+        return s, c
+
+    def energy(self, mp):
+        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        B = _B(mp)
+        lnJ = np.log(mp.J)
+        return (c1 * (np.exp(c2 * (trace(B) - 3)) - 1) - c1 * c2 * (_I2(B, B @ B) - 3) / 2
+                + k * lnJ * lnJ / 2)
+
+
+class StVenantKirchhoff(Law):
+    def _lame(self, mp):
+        E, v = self.value("E", mp), self.value("v", mp)
+        return v * E / ((1 + v) * (1 - 2 * v)), 0.5 * E / (1 + v)
+
+    def stress_tangent(self, mp, want_c=True):
+        lam, mu = self._lame(mp)
+        J = mp.J
+        B = _B(mp)
+        trE = 0.5 * (trace(B) - 3.0)
+        s = B * scal(lam * trE / J) + (B @ B - B) * scal(mu / J)
+        if not want_c:
+            return s, None
+        return s, dyad(B, B) * scal4(lam / J) + odot(B, B) * scal4(2.0 * mu / J)
+
+    def energy(self, mp):
+        lam, mu = self._lame(mp)
+        C = np.swapaxes(mp.F, -1, -2) @ mp.F
+        E = 0.5 * (C - I3)
+        return lam * trace(E) ** 2 / 2 + mu * trace(E @ E)
+
+
+class IncompNeoHookean(Law):
+    uncoupled = True
+
+    def stress_tangent(self, mp, want_c=True):
+        G = self.value("G", mp)
+        J = mp.J
+        B = _B(mp)
+        muJ = G / J ** (5.0 / 3.0)
+        s = dev(B) * scal(muJ)
+        if not want_c:
+            return s, None
+        Ib = trace(B)
+        Ib_ = np.broadcast_to(I3, B.shape)
+        c = (I4 * scal4(Ib) - dyad1s(B, Ib_) + IxI * scal4(Ib / 3.0)) * scal4(2.0 * muJ / 3.0)
+        return s, c
+
+    def energy(self, mp):
+        C = np.swapaxes(mp.F, -1, -2) @ mp.F
+        return self.value("G", mp) / 2 * (trace(C) * mp.J ** (-2.0 / 3.0) - 3.0)
