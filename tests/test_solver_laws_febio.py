@@ -24,9 +24,9 @@ def test_every_case_of_the_generator_is_carried():
     spec = importlib.util.spec_from_file_location("make_decks", LAWS / "make_decks.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
-    assert sorted(mod.CASES) == CASES
-    for case, (attr, body) in mod.CASES.items():      # the carried deck is the generator's
-        assert (LAWS / case / "deck.feb").read_text() == mod.deck(attr, body)
+    assert sorted(mod.decks()) == CASES
+    for case, text in mod.decks().items():       # the carried deck is the generator's
+        assert (LAWS / case / "deck.feb").read_text() == text
 
 
 @pytest.mark.parametrize("case", CASES)

@@ -71,7 +71,7 @@ def code_supports(kind: str, name: str) -> bool:
         return ci is not None and ci.category == MATERIAL_KINDS[kind]
     readers = {
         "mat3 valuator": tuple(MAT3),
-        "scalar valuator": material.SCALAR_VALUATORS,
+        "scalar valuator": material.SCALAR_VALUATORS + loads.PRESSURE_VALUATORS,
         "boundary condition": boundary.BC_TYPES,
         "nodal load": loads.NODAL_LOAD_TYPES,
         "surface load": tuple(loads.SURFACE_LOAD_SETTINGS),

@@ -4,6 +4,11 @@ Grammar: numbers, names, + − * / ^ (power, right associative), unary minus, pa
 functions (sin cos tan asin acos atan sinh cosh tanh exp log ln log10 sqrt abs sign min max pow); ``pi`` and
 ``e`` are constants. Any other name is a variable. Evaluation is by numpy, so a variable may be an array.
 Nothing outside this grammar is evaluated (the text is parsed by Python's ``ast`` and each node is checked).
+
+This is the one evaluator of FEBio's math expressions in a deck: material functions (``<tau type="math">``),
+math pressures of surface loads (``<pressure type="math">``, X Y Z t: feb/loads.py) and the like. Its errors
+are :class:`MathError`, one line each (a syntax error, an unknown symbol via :meth:`Expression.check_symbols`,
+a division by zero or an invalid value at evaluation); the deck reader puts the deck line in front.
 """
 
 from __future__ import annotations
@@ -53,11 +58,24 @@ class Expression:
         else:
             raise MathError(f"unsupported math expression {self.text!r}")
 
+    def check_symbols(self, allowed) -> None:
+        """MathError naming the first symbol that is neither a function, a constant nor in ``allowed``."""
+        unknown = [v for v in self.variables if v not in allowed]
+        if unknown:
+            raise MathError(f"unknown symbol {unknown[0]!r} in math expression {self.text!r} "
+                            f"(known here: {', '.join(sorted(allowed))}, pi, e and FEBio's functions)")
+
     def __call__(self, **values):
         missing = [v for v in self.variables if v not in values]
         if missing:
             raise MathError(f"math expression {self.text!r}: no value for {', '.join(missing)}")
-        return self._eval(self._tree, values)
+        # a division by zero or an invalid value (log of a negative number, ...) is an error, not inf/nan
+        try:
+            with np.errstate(divide="raise", invalid="raise", over="raise"):
+                return self._eval(self._tree, values)
+        except (ZeroDivisionError, FloatingPointError) as exc:
+            what = "division by zero" if "divide" in str(exc) or isinstance(exc, ZeroDivisionError) else str(exc)
+            raise MathError(f"math expression {self.text!r}: {what}") from None
 
     def _eval(self, n, values):
         if isinstance(n, ast.BinOp):
@@ -75,7 +93,7 @@ class Expression:
             v = self._eval(n.operand, values)
             return -v if isinstance(n.op, ast.USub) else v
         if isinstance(n, ast.Constant):
-            return float(n.value)
+            return np.float64(n.value)     # numpy scalars: 1/0 is caught by errstate like an array's
         if isinstance(n, ast.Name):
             return CONSTANTS[n.id] if n.id in CONSTANTS else values[n.id]
         return FUNCTIONS[n.func.id](*(self._eval(a, values) for a in n.args))

@@ -4,7 +4,9 @@ Facets and rules (FECore/FEElementTraits.cpp): quad4 with 2×2 Gauss points ±1/
 tri3 with 3 points (1/6, 1/6), (2/3, 1/6), (1/6, 2/3) and weights 1/6 (FE_TRI3G3). At each point the tangents
 x_r = Σ ∂N_a/∂r x_a, x_s likewise, and n = x_r × x_s (|n| is the area factor). The nodal forces f_a = Σ_q w_q N_a
 t_q with (FESurface::LoadVector):
-* ``pressure`` p: t = −p n (a follower load: current coordinates unless ``linear``); its stiffness
+* ``pressure`` p: t = −p n (a follower load: current coordinates unless ``linear``); p may be FEBio's math
+  expression of X, Y, Z (the reference position of each integration point, FEBio's m_r0) and t
+  (``<pressure type="math">``, FEMathValue), times its load curve if it has one; its stiffness
   (FEPressureLoad::StiffnessMatrix, current coordinates, none when ``linear``) is K_ab = Σ_q w_q [v_ab]× with
   v_ab = −p/2 (x_r (N_b ∂_s N_a − N_a ∂_s N_b) − x_s (N_b ∂_r N_a − N_a ∂_r N_b)) (``symmetric_stiffness``, the
   default) or v_ab = −p N_a (x_s ∂_r N_b − x_r ∂_s N_b); [v]× b = v × b. K is FEBio's, −∂f/∂x.
@@ -66,9 +68,25 @@ class SurfaceLoad:
     lc: int | None = None        # load curve of the pressure or of the scale
     linear: bool = False
     symmetric: bool = True
+    expr: object = None          # pressure: a mathexpr.Expression of X, Y, Z, t (p = expr × lc), else None
+    where: str = ""              # deck:line of the load (for an error while evaluating expr)
 
     def __post_init__(self):
         self.rule = facet_rule(self.ftype)
+
+    def point_pressure(self, X: np.ndarray, curve, t: float) -> np.ndarray:
+        """The math pressure at every integration point, (nf, ngp): expr(X, Y, Z of the point's reference
+        position, t) × lc(t). A division by zero or an invalid value is a FebError naming the deck line."""
+        from .fe_model import FebError
+        from .mathexpr import MathError
+
+        Xq = np.einsum("qa,fai->fqi", self.rule[0], X[self.conn])
+        try:
+            p = self.expr(X=Xq[..., 0], Y=Xq[..., 1], Z=Xq[..., 2], t=np.float64(t))
+        except MathError as exc:
+            raise FebError(f"{self.where}: <pressure>: {exc} (at t = {t:g})") from None
+        p = np.broadcast_to(np.asarray(p, dtype=float), Xq.shape[:2])
+        return p if self.lc is None else p * curve(self.lc, t)
 
     def magnitude(self, curve, t: float) -> float:
         """p, or the scale of a traction/force, at time t."""
@@ -78,7 +96,7 @@ class SurfaceLoad:
     def forces(self, X: np.ndarray, x: np.ndarray, curve, t: float, want_K: bool):
         """(f (nf, nen, 3) external nodal forces, K (nf, nen, 3, nen, 3) FEBio's stiffness or None)."""
         H, Hr, Hs, w = self.rule
-        mag = self.magnitude(curve, t)
+        mag = self.magnitude(curve, t) if self.expr is None else self.point_pressure(X, curve, t)[..., None]
         ref = self.linear or self.kind == "force"
         xe = (X if ref else x)[self.conn]
         xr = np.einsum("qa,fai->fqi", Hr, xe)
@@ -96,7 +114,7 @@ class SurfaceLoad:
         xe = x[self.conn]    # the stiffness is always on the current facet
         xr = np.einsum("qa,fai->fqi", Hr, xe)
         xs = np.einsum("qa,fai->fqi", Hs, xe)
-        P = -mag
+        P = -mag if self.expr is None else -mag[:, :, 0, None, None, None]    # per point: (nf, ngp, 1, 1, 1)
         if self.symmetric:
             cr = H[:, None, :] * Hs[:, :, None] - H[:, :, None] * Hs[:, None, :]   # (q, a, b): N_b Gs_a − N_a Gs_b
             cs = H[:, None, :] * Hr[:, :, None] - H[:, :, None] * Hr[:, None, :]

@@ -11,11 +11,12 @@ import numpy as np
 
 from ..fe_model import NodalLoad, StepDef
 from .boundary import DOF, nodeset_attr
-from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector, where
 
 #: the loads read (features.py checks febiomech.json against these and SURFACE_LOAD_SETTINGS)
 NODAL_LOAD_TYPES = ("nodal_force", "nodal_load")
 BODY_LOAD_TYPES: tuple = ()
+PRESSURE_VALUATORS = ("const", "math")       # a surface load's pressure: a number or FEBio's math expression
 
 
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
@@ -84,11 +85,14 @@ def _surface_load(r, ctx, ld) -> list:
     if sname not in r.surface_facets:
         raise fail(ctx, ld, f"unknown surface {sname!r}")
     value = np.zeros(3) if kind != "pressure" else np.zeros(1)
-    scale, lc, linear, symmetric = 1.0, None, False, True
+    scale, lc, linear, symmetric, expr = 1.0, None, False, True, None
     for ch in children(ld):
         if ch.tag not in SURFACE_LOAD_SETTINGS[kind]:
             raise fail(ctx, ch, f"unsupported {kind} load setting")
-        if ch.tag == "pressure":
+        if ch.tag == "pressure" and ch.get("type") is not None:
+            value, expr = np.ones(1), _math_pressure(ctx, ch)
+            lc = r.lc_attr(ctx, ch)
+        elif ch.tag == "pressure":
             value = np.array([to_float(ctx, ch)])
             lc = r.lc_attr(ctx, ch)
         elif ch.tag == "scale":
@@ -110,5 +114,28 @@ def _surface_load(r, ctx, ld) -> list:
             sctx, sel = r.surface_where[sname]
             raise fail(sctx, sel, f"surface {sname!r}: {ftype} facets cannot carry a surface load (tri3, quad4)")
         conn = r.node_indices(ctx, ld, ids.ravel().tolist()).reshape(ids.shape)
-        out.append(SurfaceLoad(ld.get("name", kind), kind, ftype, conn, value, scale, lc, linear, symmetric))
+        out.append(SurfaceLoad(ld.get("name", kind), kind, ftype, conn, value, scale, lc, linear, symmetric,
+                               expr, where(ctx, ld)))
     return out
+
+
+#: the symbols of FEBio's math valuator (FEMathExpression::Init): the reference position and the time
+MATH_SYMBOLS = ("X", "Y", "Z", "t")
+
+
+def _math_pressure(ctx, ch):
+    """``<pressure type="math">expr</pressure>``: the expression, checked (syntax, symbols) at the deck line."""
+    from ..mathexpr import Expression, MathError
+
+    check_attrs(ctx, ch, {"type", "lc"})
+    if ch.get("type") not in PRESSURE_VALUATORS[1:]:
+        raise fail(ctx, ch, f"pressure of type {ch.get('type')!r} is not supported"
+                   + nearest(ch.get("type"), ("math",)))
+    try:
+        e = Expression(text(ch))
+        e.check_symbols(MATH_SYMBOLS)
+        if not e.variables:        # a constant (e.g. 1/0) is checked now; the others where they are evaluated
+            e()
+    except MathError as exc:
+        raise fail(ctx, ch, str(exc)) from None
+    return e

@@ -1,7 +1,7 @@
 """The small decks of tests/test_solver_laws_febio.py: one block per law, and FEBio 4.11's logs of them.
 
 Each deck is a 2×2×2 hex8 block (the unit cube; uncoupled laws get FEBio's three-field hex8) clamped at z = 0,
-its top face pulled up by 0.3 and across by 0.15 along a load curve in 10 steps (BFGS, FEBio's default
+its top face pulled up by 0.3 and across by 0.15 (LOAD_CASES: loaded by a surface load) along a load curve in 10 steps (BFGS, FEBio's default
 tolerances), so the field is not homogeneous and FEBio's iteration counts check each law's tangent. The logs
 record every node's ux;uy;uz and every element's stress at each step.
 
@@ -47,7 +47,19 @@ CASES = {
 }
 
 
-def deck(mat_attr: str, body: str, n: int = 2) -> str:
+#: case -> (material, body, <Loads> body): the top face loaded by a surface load instead of being pulled
+LOAD_CASES = {
+    # FEBio's math pressure (FEMathValue: X, Y, Z of the integration point's reference position, t) on a
+    # follower pressure with its load curve; negative: the face is pulled out, more at larger X and Y
+    "math_pressure": ('type="neo-Hookean"', "<E>1</E><v>0.3</v>",
+                      '<surface_load name="p" surface="topface" type="pressure">'
+                      '<pressure lc="1" type="math">-0.06*(1+X*Y)+0.02*sin(3*Y)*t</pressure>'
+                      '<symmetric_stiffness>1</symmetric_stiffness><linear>0</linear>'
+                      '<shell_bottom>0</shell_bottom></surface_load>'),
+}
+
+
+def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None) -> str:
     h = 1.0 / n
     nid = {}
     nodes = []
@@ -65,6 +77,11 @@ def deck(mat_attr: str, body: str, n: int = 2) -> str:
                 elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
     bottom = [v for (i, j, k), v in nid.items() if k == 0]
     top = [v for (i, j, k), v in nid.items() if k == n]
+    faces = [f'\t\t\t<quad4 id="{m + 1}">{nid[i, j, n]},{nid[i + 1, j, n]},{nid[i + 1, j + 1, n]},{nid[i, j + 1, n]}</quad4>'
+             for m, (i, j) in enumerate((i, j) for j in range(n) for i in range(n))]
+    surface = f'\t\t<Surface name="topface">\n{chr(10).join(faces)}\n\t\t</Surface>\n' if loads else ""
+    pull = "" if loads else PULL
+    loads_section = f"\t<Loads>\n\t\t{loads}\n\t</Loads>\n" if loads else ""
     return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
 <!-- tonguepipe tests/data/febio/laws/make_decks.py: a 2x2x2 hex8 block, clamped at z=0, top pulled and sheared -->
 <febio_spec version="4.0">
@@ -99,7 +116,7 @@ def deck(mat_attr: str, body: str, n: int = 2) -> str:
 		</Elements>
 		<NodeSet name="bottom">{",".join(map(str, bottom))}</NodeSet>
 		<NodeSet name="top">{",".join(map(str, top))}</NodeSet>
-	</Mesh>
+{surface}	</Mesh>
 	<MeshDomains>
 		<SolidDomain name="block" mat="law"/>
 	</MeshDomains>
@@ -109,18 +126,8 @@ def deck(mat_attr: str, body: str, n: int = 2) -> str:
 			<y_dof>1</y_dof>
 			<z_dof>1</z_dof>
 		</bc>
-		<bc name="pull" node_set="top" type="prescribed displacement">
-			<dof>z</dof>
-			<value lc="1">0.3</value>
-			<relative>0</relative>
-		</bc>
-		<bc name="shear" node_set="top" type="prescribed displacement">
-			<dof>x</dof>
-			<value lc="1">0.15</value>
-			<relative>0</relative>
-		</bc>
-	</Boundary>
-	<LoadData>
+{pull}	</Boundary>
+{loads_section}	<LoadData>
 		<load_controller id="1" name="ramp" type="loadcurve">
 			<interpolate>LINEAR</interpolate>
 			<points>
@@ -139,17 +146,37 @@ def deck(mat_attr: str, body: str, n: int = 2) -> str:
 """
 
 
+PULL = """		<bc name="pull" node_set="top" type="prescribed displacement">
+			<dof>z</dof>
+			<value lc="1">0.3</value>
+			<relative>0</relative>
+		</bc>
+		<bc name="shear" node_set="top" type="prescribed displacement">
+			<dof>x</dof>
+			<value lc="1">0.15</value>
+			<relative>0</relative>
+		</bc>
+"""
+
+
+def decks() -> dict:
+    """case -> the deck's text, every case."""
+    out = {case: deck(attr, body) for case, (attr, body) in CASES.items()}
+    out.update({case: deck(attr, body, loads=ld) for case, (attr, body, ld) in LOAD_CASES.items()})
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--febio", help="FEBio 4.11's febio4: run it on each deck")
     ap.add_argument("--only", help="comma-separated cases")
     a = ap.parse_args()
-    for case, (attr, body) in CASES.items():
+    for case, text in decks().items():
         if a.only and case not in a.only.split(","):
             continue
         d = HERE / case
         d.mkdir(exist_ok=True)
-        (d / "deck.feb").write_text(deck(attr, body))
+        (d / "deck.feb").write_text(text)
         if a.febio:
             r = subprocess.run([a.febio, "-i", "deck.feb", "-o", "febio.log", "-silent"], cwd=d,
                                env=dict(os.environ, OMP_NUM_THREADS="1"), capture_output=True, text=True)
