@@ -118,6 +118,10 @@ CASES = {
                                               beta=3.0, ksi=0.8, mu=0.0, lam0=1.02),
     "fiber-exp-pow-uncoupled": node("fiber-exp-pow-uncoupled", {"fiber": [angles(30.0, 70.0, "fiber")]}, k=5.0,
                                     alpha=0.4, beta=2.2, ksi=0.6, mu=0.2),
+    "Holzapfel-Gasser-Ogden": node("Holzapfel-Gasser-Ogden", {"mat_axis": [angles(20.0, 70.0)]}, k=10.0, c=0.5,
+                                   k1=2.0, k2=1.5, kappa=0.1, gamma=30.0),
+    "HGO unconstrained": node("HGO unconstrained", {"mat_axis": [angles(40.0, 60.0)]}, c=0.5, k1=2.0, k2=1.5,
+                              kappa=0.2, gamma=25.0, k=8.0),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
 }

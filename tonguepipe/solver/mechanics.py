@@ -37,7 +37,7 @@ from scipy import sparse
 
 from . import elements
 from .elements import NegativeJacobian
-from .materials import response, trans_iso, uncoupled
+from .materials import registry, response, trans_iso, uncoupled
 from .materials.base import Law, Points
 from .materials.tensors import dev, to_voigt6
 
@@ -319,7 +319,10 @@ class Mechanics:
         P["upper_ke"] = any(getattr(x, "febio_upper_ke", False) for x in law.walk())
         if law.uncoupled:
             P["k"] = law.param("k", 0.0)
-            P["pm"] = uncoupled.pressure_model_code(law.node.params.get("pressure_model", ("default",))[0])
+            # FEBio's default pressure model is the class's (Holzapfel-Gasser-Ogden: Abaqus (GOH))
+            pm_default = getattr(registry.info(law.node.type), "params", {}).get("pressure_model")
+            P["pm"] = uncoupled.pressure_model_code(law.node.params.get(
+                "pressure_model", (pm_default.default if pm_default else "default",))[0])
         d._prep = P
         if P["formulation"] == "ut4":
             P["ut4"] = elements.UT4Patch(conn, G[:, 0], w0[:, 0], len(self.X))

@@ -43,7 +43,7 @@ def nearest(name: str | None, names) -> str:
     import difflib
 
     names = sorted(names)
-    close = difflib.get_close_matches(name or "", names, n=3, cutoff=0.5) or names[:3]
+    close = difflib.get_close_matches(name or "", names, n=3, cutoff=0.3)
     return f" (nearest supported: {', '.join(close)})" if close else ""
 
 

@@ -118,3 +118,77 @@ class IncompNeoHookean(Law):
     def energy(self, mp):
         C = np.swapaxes(mp.F, -1, -2) @ mp.F
         return self.value("G", mp) / 2 * (trace(C) * mp.J ** (-2.0 / 3.0) - 3.0)
+
+
+class HolzapfelGasserOgden(Law):
+    """``Holzapfel-Gasser-Ogden`` (FEHolzapfelGasserOgden, uncoupled) and, as the coupled class,
+    ``HGO unconstrained`` (FEHolzapfelUnconstrained). Two fibre families in the plane of the local axes
+    n0 = Q e1, n1 = Q e2 at ±γ (degrees): ar = n0 cos γ ± n1 sin γ; with C (C̃ for the uncoupled law), I1 = tr C,
+    I4 = ar·C ar, E = κ (I1 − 3) + (1 − 3κ)(I4 − 1) and, where E ≥ 0, h = κ B + (1 − 3κ) a⊗a (a = F ar, F̃ ar):
+
+    * uncoupled: J σ̃ = dev(c B̃ + Σ 2 k1 E exp(k2 E²) h); J 𝕔̃ = ⅔((𝕀 − I⊗I/3) tr s − (dev s⊗I + I⊗dev s))
+      + Σ 4 k1 (1 + 2 k2 E²) exp(k2 E²) dev h ⊗ dev h, s = c B̃ + Σ 2 k1 E exp(k2 E²) h;
+      W̃ = c/2 (Ĩ1 − 3) + Σ k1/(2 k2) (exp(k2 E²) − 1);
+    * unconstrained: J σ = c (B − I) + k/2 (J² − 1) I + Σ 2 k1 E exp(k2 E²) h;
+      J 𝕔 = (2c − k (J² − 1)) 𝕀 + k J² I⊗I + Σ 4 k1 (1 + 2 k2 E²) exp(k2 E²) h⊗h;
+      W = c/2 (I1 − 3) − c ln J + k/2 ((J² − 1)/2 − ln J) + Σ k1/(2 k2) (exp(k2 E²) − 1).
+
+    I1 and I4 are formed in FEBio's floating-point order (fibres.febio_In): E ≥ 0 at F = I is decided by 1 ulp.
+    """
+
+    def _fibres(self, mp):
+        from .fibres import febio_In
+
+        c, k1, k2, kappa = (self.value(n, mp) for n in ("c", "k1", "k2", "kappa"))
+        g = self.value("gamma", mp, 0.0) * np.pi / 180
+        unc = self.uncoupled
+        Jm23 = mp.J ** (-2.0 / 3.0) if unc else None
+        F = mp.F * scal(mp.J ** (-1.0 / 3.0)) if unc else mp.F
+        B = F @ np.swapaxes(F, -1, -2)
+        Q = self.local_axes(mp)
+        n0, n1 = Q[:, :, 0], Q[:, :, 1]
+        f = [[mp.F[:, i, j] for j in range(3)] for i in range(3)]
+        I1 = sum(f[0][a] * f[0][a] + f[1][a] * f[1][a] + f[2][a] * f[2][a] for a in range(3)) if not unc else \
+            sum(Jm23 * (f[0][a] * f[0][a] + f[1][a] * f[1][a] + f[2][a] * f[2][a]) for a in range(3))
+        fam = []
+        for sgn in (1.0, -1.0):
+            ar = n0 * np.cos(g) + n1 * np.sin(g) if sgn > 0 else n0 * np.cos(g) - n1 * np.sin(g)
+            a = np.einsum("nij,nj->ni", F, ar)
+            E = kappa * (I1 - 3) + (1 - 3 * kappa) * (febio_In(mp.F, ar, Jm23) - 1)
+            h = kappa * B + (1 - 3 * kappa) * np.einsum("ni,nj->nij", a, a)
+            fam.append((E, h))
+        return c, k1, k2, kappa, B, I1, fam
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dyad1s as d1
+
+        c, k1, k2, kappa, B, I1, fam = self._fibres(mp)
+        J = mp.J
+        k = self.value("k", mp) if not self.uncoupled else 0.0
+        s = c * B if self.uncoupled else c * (B - I3) + I3 * scal(0.5 * k * (J * J - 1.0))
+        for E, h in fam:
+            on = E >= 0
+            s = s + h * scal(np.where(on, 2.0 * k1 * E * np.exp(k2 * E * E), 0.0))
+        if not want_c:
+            return (dev(s) if self.uncoupled else s) / J[:, None, None], None
+        if self.uncoupled:
+            sbar = dev(s)
+            ce = (scal4(trace(s)) * (I4 - IxI / 3.0) - d1(sbar, np.broadcast_to(I3, s.shape))) * (2.0 / 3.0)
+            for E, h in fam:
+                hd = dev(h)
+                ce = ce + d1(hd) * scal4(np.where(E >= 0, 4.0 * k1 * (1 + 2 * k2 * E * E) * np.exp(k2 * E * E), 0.0))
+            return sbar / J[:, None, None], ce / J[:, None, None, None, None]
+        ce = I4 * scal4(2 * c - (J * J - 1.0) * k) + IxI * scal4(J * J * k)
+        for E, h in fam:
+            ce = ce + d1(h) * scal4(np.where(E >= 0, 4.0 * k1 * (1 + 2 * k2 * E * E) * np.exp(k2 * E * E), 0.0))
+        return s / J[:, None, None], ce / J[:, None, None, None, None]
+
+    def energy(self, mp):
+        c, k1, k2, kappa, B, I1, fam = self._fibres(mp)
+        w = 0.5 * c * (I1 - 3)
+        if not self.uncoupled:
+            J, k = mp.J, self.value("k", mp)
+            w = w - c * np.log(J) + k / 2 * ((J * J - 1) / 2 - np.log(J))
+        for E, _ in fam:
+            w = w + np.where(E >= 0, 0.5 * k1 / k2 * (np.exp(k2 * E * E) - 1), 0.0)
+        return w

@@ -335,6 +335,14 @@ _register("incomp neo-Hookean", "uncoupled", "hyperelastic:IncompNeoHookean", {*
 # crashes on it, exit -11, on the block deck of tests/data/febio/laws/make_decks.py, so nothing checks it.)
 _register("neo-Hookean AD", "elastic", "neo_hookean:NeoHookean",
           {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_HGO = {"c": Param(0.0, ge=0.0), "k1": Param(0.0, ge=0.0), "k2": Param(0.0, ge=0.0),
+        "kappa": Param(0.0, ge=0.0, le=1.0 / 3.0), "gamma": Param(0.0)}
+# FEHolzapfelGasserOgden's constructor sets m_npmodel = 3: its U(J) is Abaqus (GOH) unless the deck says
+_register("Holzapfel-Gasser-Ogden", "uncoupled", "hyperelastic:HolzapfelGasserOgden",
+          {**UNCOUPLED, "pressure_model": Param("Abaqus (GOH)", kind="enum", enums=PRESSURE_MODELS, curve=False),
+           **_HGO}, MAT_AXIS)
+_register("HGO unconstrained", "elastic", "hyperelastic:HolzapfelGasserOgden",
+          {**DENSITY, **_HGO, "k": Param(0.0, ge=0.0)}, MAT_AXIS)
 _EXPPOW = {"alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0)}
 _register("fiber-exp-pow", "elastic", "fibres:FiberInLaw", {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)},
           {**FIBER, **MAT_AXIS})

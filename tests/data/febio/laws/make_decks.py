@@ -29,6 +29,12 @@ CASES = {
     "st_venant_kirchhoff": ('type="St.Venant-Kirchhoff"', "<E>1</E><v>0.3</v>"),
     "incomp_neo_hookean": ('type="incomp neo-Hookean"', "<G>0.7</G><k>10</k>"),
     "neo_hookean_ad": ('type="neo-Hookean AD"', "<E>1</E><v>0.3</v>"),
+    "holzapfel_gasser_ogden": ('type="Holzapfel-Gasser-Ogden"',
+                               "<c>0.5</c><k1>2</k1><k2>1.5</k2><kappa>0.1</kappa><gamma>30</gamma><k>10</k>"
+                               '<mat_axis type="vector"><a>0.2,0,1</a><d>0,1,0</d></mat_axis>'),
+    "hgo_unconstrained": ('type="HGO unconstrained"',
+                          "<c>0.5</c><k1>2</k1><k2>1.5</k2><kappa>0.2</kappa><gamma>25</gamma><k>8</k>"
+                          '<mat_axis type="vector"><a>0.2,0,1</a><d>0,1,0</d></mat_axis>'),
     "fiber_exp_pow": ('type="solid mixture"',
                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                       '<solid type="fiber-exp-pow"><alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.3</mu>'
