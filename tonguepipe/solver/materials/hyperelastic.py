@@ -192,3 +192,25 @@ class HolzapfelGasserOgden(Law):
         for E, _ in fam:
             w = w + np.where(E >= 0, 0.5 * k1 / k2 * (np.exp(k2 * E * E) - 1), 0.0)
         return w
+
+
+class Scaled(Law):
+    """``scaled elastic`` (FEScaledElasticMaterial) and ``scaled uncoupled`` (FEScaledUncoupledMaterial): the
+    ``solid`` inside, its stress, tangent and energy times ``scale`` (in [0, 1], may follow a load curve); the
+    uncoupled one scales the deviatoric part, its own k gives U(J)."""
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.base = build.law(node.props["solid"][0])
+        self.has_state = False
+
+    def children(self):
+        return [self.base]
+
+    def stress_tangent(self, mp, want_c=True):
+        f = self.value("scale", mp)
+        s, c = self.base.stress_tangent(mp, want_c)
+        return s * f, (c * f if want_c else None)
+
+    def energy(self, mp):
+        return self.value("scale", mp) * self.base.energy(mp)

@@ -347,6 +347,15 @@ _EXPPOW = {"alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param
 _register("fiber-exp-pow", "elastic", "fibres:FiberInLaw", {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)},
           {**FIBER, **MAT_AXIS})
 _register("fiber-exp-pow-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, **_EXPPOW}, {**FIBER, **MAT_AXIS})
+# the obsolete names of FEBio 2.x for the same laws (FEFiberExponentialPower: epsf 1; the uncoupled: epsf 0)
+_register("fiber-exponential-power-law", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)}, {**FIBER, **MAT_AXIS})
+_register("fiber-exponential-power-law-uncoupled", "uncoupled", "fibres:FiberInLaw",
+          {**UNCOUPLED, **_EXPPOW, "ksi": Param(0.0)}, {**FIBER, **MAT_AXIS})
+_register("scaled elastic", "elastic", "hyperelastic:Scaled", {**DENSITY, "scale": Param(0.0, ge=0.0, le=1.0)},
+          {"solid": Prop(("elastic",))})
+_register("scaled uncoupled", "uncoupled", "hyperelastic:Scaled", {**UNCOUPLED, "scale": Param(0.0, ge=0.0, le=1.0)},
+          {"solid": Prop(("uncoupled",))})
 _register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
 _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS})

@@ -43,6 +43,20 @@ CASES = {
                                 '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                                 '<solid type="fiber-exp-pow-uncoupled"><alpha>0.4</alpha><beta>2.2</beta>'
                                 '<ksi>0.6</ksi><mu>0.2</mu><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_exponential_power_law": ('type="solid mixture"',
+                                    '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                    '<solid type="fiber-exponential-power-law"><alpha>0.5</alpha><beta>2.5</beta>'
+                                    '<ksi>0.8</ksi><mu>0.3</mu><lam0>1</lam0><fiber type="vector">0.3,0.2,1</fiber>'
+                                    '</solid>'),
+    "fiber_exponential_power_law_uncoupled": ('type="uncoupled solid mixture"',
+                                              '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                              '<solid type="fiber-exponential-power-law-uncoupled"><alpha>0.4</alpha>'
+                                              '<beta>2.2</beta><ksi>0.6</ksi><mu>0.2</mu>'
+                                              '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "scaled_elastic": ('type="scaled elastic"', '<scale lc="1">0.6</scale>'
+                       '<solid type="coupled Mooney-Rivlin"><c1>0.4</c1><c2>0.15</c2><k>5</k></solid>'),
+    "scaled_uncoupled": ('type="scaled uncoupled"', '<k>10</k><scale>0.6</scale>'
+                         '<solid type="Mooney-Rivlin"><c1>0.4</c1><c2>0.1</c2><k>1</k></solid>'),
     "fiber_nh": ('type="solid mixture"',
                  '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                  '<solid type="fiber-NH"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber></solid>'),
