@@ -131,6 +131,8 @@ CASES = {
                            scale=0.6),
     "scaled uncoupled": node("scaled uncoupled", {"solid": [node("Mooney-Rivlin", c1=0.4, c2=0.1, k=1.0)]}, k=10.0,
                              scale=0.3),
+    "fiber-pow": node("fiber-pow", {"fiber": [vec(1.0, 0.5, 0.5)]}, ksi=0.8, beta=2.5),
+    "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
 }

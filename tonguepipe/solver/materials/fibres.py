@@ -236,7 +236,11 @@ class FiberInLaw(_Fibre):
     * exp-pow: X = I_n − lam0² (uncoupled: I0 = 1), W_l = ξ X^(β−1) exp(α X^β), σ = 2 W_l/J N + μ/J sym(N (B − I)),
       𝕔 = 4 W_ll/J N⊗N + μ/J (N⊙B + B⊙N), W_ll = ξ X^(β−2) ((α X^β + 1) β − 1) exp(α X^β),
       W = ξ/(αβ) (exp(α X^β) − 1) (ξ/β X^β for α = 0) + μ/4 (n0·C² n0 − 2(I_n − 1) − 1);
-    * NH: X = I_n − 1, σ = μ X/J N, 𝕔 = 2μ/J N⊗N, W = μ X²/4.
+    * NH: X = I_n − 1, σ = μ X/J N, 𝕔 = 2μ/J N⊗N, W = μ X²/4;
+    * ``fiber-pow`` (FEFiberPow): X = I_n − 1, W = ξ X^β, σ = 2ξβ X^(β−1)/J N, 𝕔 = 4ξβ(β−1) X^(β−2)/J N⊗N, on for
+      X ≥ 0 (always when ``tension_only`` is false);
+    * ``fiber-natural-NH`` (FEFiberNaturalNH): ε = ln(λ/lam0), λ = |F n0|, n = F n0/λ; σ = ξ ε/J n⊗n,
+      𝕔 = ξ (1 − 2ε)/J n⊗n⊗n⊗n, W = ξ ε²/2, on for ε > machine epsilon.
 
     Each law is on where FEBio's is: coupled exp-pow for X ≥ machine epsilon, coupled NH for X > 0, the
     uncoupled ones for X ≥ 0; zero otherwise (fibres take no compression).
@@ -244,7 +248,8 @@ class FiberInLaw(_Fibre):
 
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.kind = "nh" if node.type.startswith("fiber-NH") else "exp-pow"
+        self.kind = {"fiber-NH": "nh", "fiber-NH-uncoupled": "nh", "fiber-pow": "pow",
+                     "fiber-natural-NH": "natural"}.get(node.type, "exp-pow")
         self.uncoupled = node.type.endswith("uncoupled")
 
     def _kin(self, mp):
@@ -252,9 +257,17 @@ class FiberInLaw(_Fibre):
         n0 = self.a0(mp)
         nt = np.einsum("nij,nj->ni", F, n0)
         In = febio_In(mp.F, n0, mp.J ** (-2.0 / 3.0) if self.uncoupled else None)
-        I0 = 1.0 if (self.uncoupled or self.kind == "nh") else self.value("lam0", mp, 1.0) ** 2
+        if self.kind == "natural":        # FEBio: nt = F n0 (mat3d × vec3d), λ = nt.unit()
+            f = [[F[:, i, j] for j in range(3)] for i in range(3)]
+            x, y, z = n0[:, 0], n0[:, 1], n0[:, 2]
+            lam = np.sqrt(sum((f[i][0] * x + f[i][1] * y + f[i][2] * z) ** 2 for i in range(3)))
+            X = np.log(lam / self.value("lam0", mp, 1.0))
+            return F, n0, nt / lam[:, None], In, X, X > np.finfo(float).eps
+        I0 = 1.0 if (self.uncoupled or self.kind in ("nh", "pow")) else self.value("lam0", mp, 1.0) ** 2
         X = In - I0
-        if self.kind == "nh":
+        if self.kind == "pow":
+            on = (X >= 0.0) | (not self.param("tension_only", 1.0))
+        elif self.kind == "nh":
             on = X >= 0.0 if self.uncoupled else X > 0.0
         else:
             on = X >= (0.0 if self.uncoupled else np.finfo(float).eps)
@@ -271,6 +284,16 @@ class FiberInLaw(_Fibre):
             mu = self.value("mu", mp)
             s = N * scal(np.where(on, mu * X / J, 0.0))
             c = scal4(np.where(on, 2.0 * mu / J, 0.0)) * dyad(N, N) if want_c else None
+        elif self.kind == "natural":
+            ksi = self.value("ksi", mp)
+            s = N * scal(np.where(on, ksi * X / J, 0.0))
+            c = scal4(np.where(on, ksi * (1 - 2 * X) / J, 0.0)) * dyad(N, N) if want_c else None
+        elif self.kind == "pow":
+            ksi, beta = self.value("ksi", mp), self.value("beta", mp, 2.0)
+            with np.errstate(invalid="ignore"):
+                s = N * scal(np.where(on, 2 * ksi * beta * X ** (beta - 1) / J, 0.0))
+                c = (scal4(np.where(on, 4 * ksi * beta * (beta - 1) * X ** (beta - 2) / J, 0.0)) * dyad(N, N)
+                     if want_c else None)
         else:
             ksi, mu = self.value("ksi", mp), self.value("mu", mp)
             alpha, beta = self.value("alpha", mp), self.value("beta", mp, 2.0)
@@ -295,6 +318,11 @@ class FiberInLaw(_Fibre):
         Xp = np.where(on, X, 0.0)
         if self.kind == "nh":
             return np.where(on, 0.25 * self.value("mu", mp) * Xp * Xp, 0.0)
+        if self.kind == "natural":
+            return np.where(on, 0.5 * self.value("ksi", mp) * Xp * Xp, 0.0)
+        if self.kind == "pow":
+            with np.errstate(invalid="ignore"):     # X < 0 off: its power is discarded
+                return np.where(on, self.value("ksi", mp) * X ** self.value("beta", mp, 2.0), 0.0)
         ksi, mu = self.value("ksi", mp), self.value("mu", mp)
         alpha, beta = self.value("alpha", mp), self.value("beta", mp, 2.0)
         w = (ksi / (alpha * beta) * (np.exp(alpha * Xp ** beta) - 1.0) if alpha > 0 else ksi / beta * Xp ** beta)

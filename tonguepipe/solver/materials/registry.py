@@ -356,6 +356,11 @@ _register("scaled elastic", "elastic", "hyperelastic:Scaled", {**DENSITY, "scale
           {"solid": Prop(("elastic",))})
 _register("scaled uncoupled", "uncoupled", "hyperelastic:Scaled", {**UNCOUPLED, "scale": Param(0.0, ge=0.0, le=1.0)},
           {"solid": Prop(("uncoupled",))})
+_register("fiber-pow", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, "ksi": Param(0.0, gt=0.0), "beta": Param(2.0, ge=2.0),
+           "tension_only": Param(True, kind="bool", curve=False)}, {**FIBER, **MAT_AXIS})
+_register("fiber-natural-NH", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, "ksi": Param(0.0, ge=0.0), "lam0": Param(1.0, ge=1.0)}, {**FIBER, **MAT_AXIS})
 _register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
 _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS})

@@ -57,6 +57,13 @@ CASES = {
                        '<solid type="coupled Mooney-Rivlin"><c1>0.4</c1><c2>0.15</c2><k>5</k></solid>'),
     "scaled_uncoupled": ('type="scaled uncoupled"', '<k>10</k><scale>0.6</scale>'
                          '<solid type="Mooney-Rivlin"><c1>0.4</c1><c2>0.1</c2><k>1</k></solid>'),
+    "fiber_pow": ('type="solid mixture"',
+                  '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                  '<solid type="fiber-pow"><ksi>0.8</ksi><beta>2.5</beta><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_natural_nh": ('type="solid mixture"',
+                         '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                         '<solid type="fiber-natural-NH"><ksi>0.9</ksi><lam0>1.01</lam0>'
+                         '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
     "fiber_nh": ('type="solid mixture"',
                  '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                  '<solid type="fiber-NH"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber></solid>'),
