@@ -131,19 +131,24 @@ CASES = {
                            scale=0.6),
     "scaled uncoupled": node("scaled uncoupled", {"solid": [node("Mooney-Rivlin", c1=0.4, c2=0.1, k=1.0)]}, k=10.0,
                              scale=0.3),
+    "trace-free neo-Hookean": node("trace-free neo-Hookean", mu=0.8),
+    "Gent": node("Gent", k=10.0, G=0.7, Jm=2.5),
+    "compressible Gent": node("compressible Gent", G=0.7, K=3.0, Jm=2.5),
     "fiber-pow": node("fiber-pow", {"fiber": [vec(1.0, 0.5, 0.5)]}, ksi=0.8, beta=2.5),
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
-INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
+                        "trace-free neo-Hookean", "Gent"}
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
-          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic"}
+          "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
+          "compressible Gent"}     # FECompressibleGentMaterial: σ(I) = G I
 
 
 def build(n: MatNode):
@@ -184,7 +189,8 @@ def energy(law, n, F):
 NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "cubic CLE", "kinematic growth (area)",
              "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
-             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic"}
+             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
+             "compressible Gent"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

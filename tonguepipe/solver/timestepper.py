@@ -140,6 +140,10 @@ class Analysis:
 
     def _write_record_now(self, t: float, u: np.ndarray, ascl) -> None:
         elem_out = self.mech.element_output(u, ascl) if self.rec.needs_elements() else None
+        if elem_out is not None and self.steps_done == 0:
+            # FEBio's record of the zero state shows its material points' initial stress, zero, even where
+            # the law's σ(I) is not (compressible Gent, a prestrain): no stress is evaluated before step 1
+            elem_out = [{**d, "stress": np.zeros_like(d["stress"])} if "stress" in d else d for d in elem_out]
         reaction = None
         if any(r.kind == "node" and any(v.startswith("R") for v in r.variables)
                for r in self.model.outputs):

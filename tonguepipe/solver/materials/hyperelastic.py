@@ -214,3 +214,52 @@ class Scaled(Law):
 
     def energy(self, mp):
         return self.value("scale", mp) * self.base.energy(mp)
+
+
+class TraceFreeNeoHookean(Law):
+    """``trace-free neo-Hookean`` (FETraceFreeNeoHookean): W = μ ln((I1/3)^(3/2)/J), σ = μ/J (3 B/I1 − I);
+    FEBio's tangent is 2μ/J 𝕀 (it leaves out −6μ/(J I1²) B⊗B: not the linearisation; reproduced)."""
+
+    def stress_tangent(self, mp, want_c=True):
+        mu, J = self.value("mu", mp), mp.J
+        B = _B(mp)
+        s = (B * scal(3.0 / trace(B)) - I3) * scal(mu / J)
+        return s, (I4 * scal4(2.0 * mu / J) if want_c else None)
+
+    def energy(self, mp):
+        return self.value("mu", mp) * np.log((trace(_B(mp)) / 3.0) ** 1.5 / mp.J)
+
+
+class Gent(Law):
+    """``Gent`` (FEGentMaterial, uncoupled): W1 = G Jm/(2 (Jm − Ĩ1 + 3)), σ̃ = 2/J dev(W1 B̃); FEBio's tangent
+    −⅔ (σ̃⊗I + I⊗σ̃) + 4/(3J) W1 Ĩ1 (𝕀 − I⊗I/3) has no W11 term (not the linearisation; reproduced).
+    ``compressible Gent`` (FECompressibleGentMaterial): σ = 2 W1/J B + W_J I with W1 on I1, h = (J² − 1)/2 − ln J,
+    W_J = 2K h³ (J − 1/J); 𝕔 = 4 W11/J B⊗B + (W_J + J W_JJ) I⊗I − 2 W_J 𝕀 (consistent; its σ(I) = G I, as in
+    FEBio). FEBio gives neither an energy."""
+
+    def stress_tangent(self, mp, want_c=True):
+        G, Jm, J = self.value("G", mp), self.value("Jm", mp), mp.J
+        if self.uncoupled:
+            F = mp.F * scal(J ** (-1.0 / 3.0))
+            B = F @ np.swapaxes(F, -1, -2)
+            I1 = trace(B)
+            W1 = 0.5 * G * Jm / (Jm - I1 + 3.0)
+            s = dev(B * scal(W1)) * scal(2.0 / J)
+            if not want_c:
+                return s, None
+            c = (dyad1s(s, np.broadcast_to(I3, s.shape)) * (-2.0 / 3.0)
+                 + (I4 - IxI / 3.0) * scal4(4.0 / 3.0 / J * W1 * I1))
+            return s, c
+        K = self.value("K", mp)
+        B = _B(mp)
+        I1 = trace(B)
+        W1 = 0.5 * G * Jm / (Jm - I1 + 3.0)
+        h = 0.5 * (J * J - 1.0) - np.log(J)
+        WJ = 2.0 * K * h ** 3 * (J - 1.0 / J)
+        s = B * scal(2.0 * W1 / J) + I3 * scal(WJ)
+        if not want_c:
+            return s, None
+        W11 = 0.5 * G * Jm / ((Jm - I1 + 3) * (Jm - I1 + 3))
+        WJJ = 6 * K * h * h * (J - 1.0 / J) ** 2 + 2 * K * h ** 3 * (1.0 + 1.0 / (J * J))
+        c = dyad(B, B) * scal4(4.0 * W11 / J) + IxI * scal4(WJ + J * WJJ) - I4 * scal4(2 * WJ)
+        return s, c

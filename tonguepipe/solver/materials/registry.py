@@ -335,6 +335,10 @@ _register("incomp neo-Hookean", "uncoupled", "hyperelastic:IncompNeoHookean", {*
 # crashes on it, exit -11, on the block deck of tests/data/febio/laws/make_decks.py, so nothing checks it.)
 _register("neo-Hookean AD", "elastic", "neo_hookean:NeoHookean",
           {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("trace-free neo-Hookean", "elastic", "hyperelastic:TraceFreeNeoHookean", {**DENSITY, "mu": Param(0.0, gt=0.0)})
+_register("Gent", "uncoupled", "hyperelastic:Gent", {**UNCOUPLED, "G": Param(0.0, gt=0.0), "Jm": Param(0.0, gt=0.0)})
+_register("compressible Gent", "elastic", "hyperelastic:Gent",
+          {**DENSITY, "G": Param(0.0, gt=0.0), "K": Param(0.0, gt=0.0), "Jm": Param(0.0, gt=0.0)})
 _HGO = {"c": Param(0.0, ge=0.0), "k1": Param(0.0, ge=0.0), "k2": Param(0.0, ge=0.0),
         "kappa": Param(0.0, ge=0.0, le=1.0 / 3.0), "gamma": Param(0.0)}
 # FEHolzapfelGasserOgden's constructor sets m_npmodel = 3: its U(J) is Abaqus (GOH) unless the deck says

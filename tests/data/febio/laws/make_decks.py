@@ -35,6 +35,9 @@ CASES = {
     "hgo_unconstrained": ('type="HGO unconstrained"',
                           "<c>0.5</c><k1>2</k1><k2>1.5</k2><kappa>0.2</kappa><gamma>25</gamma><k>8</k>"
                           '<mat_axis type="vector"><a>0.2,0,1</a><d>0,1,0</d></mat_axis>'),
+    "trace_free_neo_hookean": ('type="trace-free neo-Hookean"', "<mu>0.8</mu>"),
+    "gent": ('type="Gent"', "<G>0.7</G><Jm>2.5</Jm><k>10</k>"),
+    "compressible_gent": ('type="compressible Gent"', "<G>0.7</G><K>3</K><Jm>2.5</Jm>"),
     "fiber_exp_pow": ('type="solid mixture"',
                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                       '<solid type="fiber-exp-pow"><alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.3</mu>'
