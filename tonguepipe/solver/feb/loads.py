@@ -15,7 +15,7 @@ from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, 
 
 #: the loads read (features.py checks febiomech.json against these and SURFACE_LOAD_SETTINGS)
 NODAL_LOAD_TYPES = ("nodal_force", "nodal_load")
-BODY_LOAD_TYPES: tuple = ()
+BODY_LOAD_TYPES = ("body force",)
 PRESSURE_VALUATORS = ("const", "math")       # a surface load's pressure: a number or FEBio's math expression
 
 
@@ -24,6 +24,9 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
     for ld in children(el):
         if ld.tag == "surface_load" and r.spec == "4.0":
             loads.extend(_surface_load(r, ctx, ld))
+            continue
+        if ld.tag == "body_load" and r.spec == "4.0":
+            loads.append(_body_load(r, ctx, ld))
             continue
         if ld.tag != "nodal_load":
             raise fail(ctx, ld, "unsupported load (nodal_load, surface_load)")
@@ -117,6 +120,44 @@ def _surface_load(r, ctx, ld) -> list:
         out.append(SurfaceLoad(ld.get("name", kind), kind, ftype, conn, value, scale, lc, linear, symmetric,
                                expr, where(ctx, ld)))
     return out
+
+
+def _body_load(r, ctx, ld) -> NodalLoad:
+    """``<body_load type="body force">`` (FEGenericBodyForce): a force per unit mass ``<force lc>`` on the
+    elements of ``elem_set`` (default: every domain), integrated as FEElasticSolidDomain::BodyForce does over the
+    reference volume, f_a = −Σ_q N_a ρ b det(J0) w_q (FEBio's sign: b = (0, 0, g) pulls towards −z for g > 0, as
+    the block deck of tests/data/febio/laws/body_force checks); ρ is the material's ``density``. FEBio assembles
+    no stiffness for it (FEGenericBodyForce::stiffness is zero), so it is a constant nodal load × lc(t)."""
+    from ..elements import reference_gradients, shape_values
+
+    check_attrs(ctx, ld, {"name", "type", "elem_set"})
+    kind = ld.get("type")
+    if kind not in BODY_LOAD_TYPES:
+        raise fail(ctx, ld, f"unsupported body_load type {kind!r}" + nearest(kind, BODY_LOAD_TYPES))
+    b, lc = np.zeros(3), None
+    for ch in children(ld):
+        if ch.tag != "force":
+            raise fail(ctx, ch, "unsupported body force setting")
+        if ch.get("type") is not None:
+            raise fail(ctx, ch, f"a force of type {ch.get('type')!r} is not supported (a constant vector)")
+        b, lc = to_vector(ctx, ch), r.lc_attr(ctx, ch)
+    if not r.domains:
+        raise fail(ctx, ld, "a body load needs the mesh domains first (<MeshDomains> before <Loads>)")
+    where_set = ld.get("elem_set")
+    doms = [d for d in r.domains if where_set is None or d.name == where_set]
+    if not doms:
+        raise fail(ctx, ld, f"elem_set {where_set!r} is not a domain")
+    X = np.concatenate(r.coords) if isinstance(r.coords, list) else r.coords
+    f = np.zeros((len(X), 3))
+    for d in doms:
+        md = r.materials.get(d.material)
+        rho = float(md.tree.params.get("density", (1.0, None))[0]) if md is not None and md.tree else 1.0
+        _, w0 = reference_gradients(X[d.conn], d.elem_type)      # det(J0)·w, (m, ngp)
+        H = shape_values(d.elem_type)                               # (ngp, nen)
+        fe = -rho * np.einsum("qa,mq,i->mai", H, w0, b)
+        np.add.at(f, d.conn.ravel(), fe.reshape(-1, 3))
+    nodes = np.flatnonzero(np.abs(f).sum(axis=1) > 0)
+    return NodalLoad(ld.get("name", kind), nodes, f[nodes], lc)
 
 
 #: the symbols of FEBio's math valuator (FEMathExpression::Init): the reference position and the time

@@ -86,6 +86,9 @@ LOAD_CASES = {
                       '<pressure lc="1" type="math">-0.06*(1+X*Y)+0.02*sin(3*Y)*t</pressure>'
                       '<symmetric_stiffness>1</symmetric_stiffness><linear>0</linear>'
                       '<shell_bottom>0</shell_bottom></surface_load>'),
+    # FEBio's generic body force (per unit mass; density 2) on the clamped block, along a load curve
+    "body_force": ('type="neo-Hookean"', "<density>2</density><E>1</E><v>0.3</v>",
+                   '<body_load name="g" type="body force"><force lc="1">0.05,0,-0.1</force></body_load>'),
 }
 
 
