@@ -134,6 +134,10 @@ CASES = {
     "trace-free neo-Hookean": node("trace-free neo-Hookean", mu=0.8),
     "Gent": node("Gent", k=10.0, G=0.7, Jm=2.5),
     "compressible Gent": node("compressible Gent", G=0.7, K=3.0, Jm=2.5),
+    "prescribed fiber active contraction": node("prescribed fiber active contraction",
+                                                {"fiber": [vec(1.0, 0.4, 0.1)]}, T0=0.3),
+    "uncoupled prescribed fiber active contraction": node("uncoupled prescribed fiber active contraction",
+                                                          k=5.0, T0=0.3, fiber=(0.2, 1.0, 0.0)),
     "fiber-pow": node("fiber-pow", {"fiber": [vec(1.0, 0.5, 0.5)]}, ksi=0.8, beta=2.5),
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
@@ -148,7 +152,8 @@ INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic C
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
           "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
-          "compressible Gent"}     # FECompressibleGentMaterial: σ(I) = G I
+          "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
+          "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction"}
 
 
 def build(n: MatNode):
@@ -190,7 +195,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
-             "compressible Gent"}
+             "compressible Gent", "prescribed fiber active contraction",
+             "uncoupled prescribed fiber active contraction"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

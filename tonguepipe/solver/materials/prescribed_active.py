@@ -35,3 +35,27 @@ class PrescribedActiveContraction(Law):
             N = np.einsum("ni,nj->nij", n, n)
             s = N * scal(T0 / J) if self.kind == "uniaxial" else (F @ np.swapaxes(F, -1, -2) - N) * scal(T0 / J)
         return s, (np.zeros(s.shape + (3, 3)) if want_c else None)
+
+
+class PrescribedFiberActiveContraction(Law):
+    """``prescribed fiber active contraction`` (FEPrescribedActiveContractionFiber: a ``fiber`` valuator) and
+    ``uncoupled prescribed fiber active contraction`` (FEPrescribedActiveContractionFiberUC: a ``fiber`` vector
+    parameter, default x): n0 = Q · unit(fiber), n = F n0, σ = T0 n⊗n / J (the uncoupled one returns it as its
+    deviatoric stress, without dev(), as FEBio); no stiffness, as FEBio."""
+
+    consistent_tangent = False
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber") if "fiber" in node.props else None
+
+    def stress_tangent(self, mp, want_c=True):
+        if self.fiber is not None:
+            f = self.fiber(mp)
+        else:
+            f = np.broadcast_to(np.asarray(self.node.params.get("fiber", ((1.0, 0.0, 0.0), None))[0], float),
+                                (mp.n, 3))
+        f = f / np.linalg.norm(f, axis=1, keepdims=True)
+        n = np.einsum("nij,nj->ni", mp.F, np.einsum("nij,nj->ni", self.local_axes(mp), f))
+        s = np.einsum("ni,nj->nij", n, n) * scal(self.value("T0", mp) / mp.J)
+        return s, (np.zeros(s.shape + (3, 3)) if want_c else None)

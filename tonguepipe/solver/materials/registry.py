@@ -365,6 +365,11 @@ _register("fiber-pow", "elastic", "fibres:FiberInLaw",
            "tension_only": Param(True, kind="bool", curve=False)}, {**FIBER, **MAT_AXIS})
 _register("fiber-natural-NH", "elastic", "fibres:FiberInLaw",
           {**DENSITY, "ksi": Param(0.0, ge=0.0), "lam0": Param(1.0, ge=1.0)}, {**FIBER, **MAT_AXIS})
+_register("prescribed fiber active contraction", "elastic", "prescribed_active:PrescribedFiberActiveContraction",
+          {**DENSITY, "T0": Param(0.0)}, {**FIBER, **MAT_AXIS})
+_register("uncoupled prescribed fiber active contraction", "uncoupled",
+          "prescribed_active:PrescribedFiberActiveContraction",
+          {**UNCOUPLED, "T0": Param(0.0), "fiber": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)}, MAT_AXIS)
 _register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
 _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS})

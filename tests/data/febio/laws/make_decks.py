@@ -38,6 +38,15 @@ CASES = {
     "trace_free_neo_hookean": ('type="trace-free neo-Hookean"', "<mu>0.8</mu>"),
     "gent": ('type="Gent"', "<G>0.7</G><Jm>2.5</Jm><k>10</k>"),
     "compressible_gent": ('type="compressible Gent"', "<G>0.7</G><K>3</K><Jm>2.5</Jm>"),
+    "prescribed_fiber_active_contraction": ('type="solid mixture"',
+                                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                            '<solid type="prescribed fiber active contraction"><T0 lc="1">0.2</T0>'
+                                            '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "uncoupled_prescribed_fiber_active_contraction": (
+        'type="uncoupled solid mixture"',
+        '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+        '<solid type="uncoupled prescribed fiber active contraction"><T0 lc="1">0.2</T0><fiber>0.3,0.2,1</fiber>'
+        '</solid>'),
     "fiber_exp_pow": ('type="solid mixture"',
                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                       '<solid type="fiber-exp-pow"><alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.3</mu>'
