@@ -138,6 +138,8 @@ CASES = {
                                                 {"fiber": [vec(1.0, 0.4, 0.1)]}, T0=0.3),
     "uncoupled prescribed fiber active contraction": node("uncoupled prescribed fiber active contraction",
                                                           k=5.0, T0=0.3, fiber=(0.2, 1.0, 0.0)),
+    "uncoupled active contraction": node("uncoupled active contraction", {"mat_axis": [angles(30.0, 70.0)]},
+                                         k=5.0, Tmax=0.5, ca0=4.35, camax=4.35, beta=4.75, l0=1.58, refl=2.04),
     "fiber-pow": node("fiber-pow", {"fiber": [vec(1.0, 0.5, 0.5)]}, ksi=0.8, beta=2.5),
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
@@ -145,7 +147,7 @@ CASES = {
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
-                        "trace-free neo-Hookean", "Gent"}
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction"}
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
@@ -153,7 +155,8 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
           "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
-          "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction"}
+          "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
+          "uncoupled active contraction"}
 
 
 def build(n: MatNode):
@@ -196,7 +199,7 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "compressible Gent", "prescribed fiber active contraction",
-             "uncoupled prescribed fiber active contraction"}
+             "uncoupled prescribed fiber active contraction", "uncoupled active contraction"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

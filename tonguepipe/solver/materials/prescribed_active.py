@@ -59,3 +59,28 @@ class PrescribedFiberActiveContraction(Law):
         n = np.einsum("nij,nj->ni", mp.F, np.einsum("nij,nj->ni", self.local_axes(mp), f))
         s = np.einsum("ni,nj->nij", n, n) * scal(self.value("T0", mp) / mp.J)
         return s, (np.zeros(s.shape + (3, 3)) if want_c else None)
+
+
+class UncoupledActiveContraction(Law):
+    """``uncoupled active contraction`` (FEUncoupledActiveContraction, not the ``uncoupled active_contraction``
+    of trans iso Mooney-Rivlin): a0 = Q e1, a = F a0, λ = |a|, â = a/λ, λ̃ = J^(−1/3) λ, dl = refl λ̃ − l0; for
+    dl ≥ 0, e = exp(β dl) − 1 and σ̃ = Tmax e/(e + (camax/ca0)²) â⊗â (FEBio returns it without dev() or 1/J) and
+    no stiffness, as FEBio."""
+
+    consistent_tangent = False
+
+    def stress_tangent(self, mp, want_c=True):
+        Tmax, ca0, camax, beta, l0, refl = (self.value(k, mp) for k in ("Tmax", "ca0", "camax", "beta", "l0", "refl"))
+        F = mp.F
+        a0 = self.local_axes(mp)[:, :, 0]
+        f = [[F[:, i, j] for j in range(3)] for i in range(3)]
+        a = np.stack([f[i][0] * a0[:, 0] + f[i][1] * a0[:, 1] + f[i][2] * a0[:, 2] for i in range(3)], axis=1)
+        lam = np.sqrt(a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2])
+        a = a / lam[:, None]
+        dl = refl * (lam * mp.J ** (-1.0 / 3.0)) - l0
+        with np.errstate(divide="ignore", invalid="ignore"):
+            e = np.exp(beta * dl) - 1.0
+            rca = camax / ca0
+            saf = np.where(dl >= 0, Tmax * (e / (e + rca * rca)), 0.0)
+        s = np.einsum("ni,nj->nij", a, a) * scal(saf)
+        return s, (np.zeros(s.shape + (3, 3)) if want_c else None)

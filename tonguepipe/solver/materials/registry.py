@@ -370,6 +370,8 @@ _register("prescribed fiber active contraction", "elastic", "prescribed_active:P
 _register("uncoupled prescribed fiber active contraction", "uncoupled",
           "prescribed_active:PrescribedFiberActiveContraction",
           {**UNCOUPLED, "T0": Param(0.0), "fiber": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)}, MAT_AXIS)
+_register("uncoupled active contraction", "uncoupled", "prescribed_active:UncoupledActiveContraction",
+          {**UNCOUPLED, **{k: Param(0.0) for k in ("Tmax", "ca0", "camax", "beta", "l0", "refl")}}, MAT_AXIS)
 _register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
 _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
           {**FIBER, **MAT_AXIS})

@@ -47,6 +47,12 @@ CASES = {
         '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
         '<solid type="uncoupled prescribed fiber active contraction"><T0 lc="1">0.2</T0><fiber>0.3,0.2,1</fiber>'
         '</solid>'),
+    "uncoupled_active_contraction": (
+        'type="uncoupled solid mixture"',
+        '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+        '<solid type="uncoupled active contraction"><Tmax lc="1">0.2</Tmax><ca0>4.35</ca0><camax>4.35</camax>'
+        '<beta>4.75</beta><l0>1.58</l0><refl>2.04</refl></solid>'
+        '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
     "fiber_exp_pow": ('type="solid mixture"',
                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                       '<solid type="fiber-exp-pow"><alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.3</mu>'
