@@ -106,16 +106,59 @@ CASES = {
     "muscle material (passive fibre)": node("muscle material", {"fiber": [angles(30.0, 60.0, "fiber")]}, k=10.0,
                                             g1=0.3, g2=0.5, g3=0.2, p1=0.05, p2=3.0, Lofl=0.95, smax=0.4,
                                             lam_max=1.1, activation=0.6),
+    # issue 30a: further elastic and uncoupled laws and fibres
+    "coupled Mooney-Rivlin": node("coupled Mooney-Rivlin", c1=0.4, c2=0.15, k=5.0),
+    "coupled Veronda-Westmann": node("coupled Veronda-Westmann", c1=0.3, c2=1.2, k=5.0),
+    "St.Venant-Kirchhoff": node("St.Venant-Kirchhoff", E=1.0, v=0.3),
+    "incomp neo-Hookean": node("incomp neo-Hookean", G=0.7, k=10.0),
+    "neo-Hookean AD": node("neo-Hookean AD", E=1.0, v=0.3),
+    # fibres on I_n: a fibre in tension at these random states (the scale keeps I_n − 1 away from 0)
+    "fiber-exp-pow": node("fiber-exp-pow", {"fiber": [vec(1.0, 0.3, 0.0)]}, alpha=0.5, beta=2.5, ksi=0.8,
+                          mu=0.3, lam0=1.0),
+    "fiber-exp-pow (alpha 0, lam0 > 1)": node("fiber-exp-pow", {"fiber": [vec(0.0, 1.0, 0.2)]}, alpha=0.0,
+                                              beta=3.0, ksi=0.8, mu=0.0, lam0=1.02),
+    "fiber-exp-pow-uncoupled": node("fiber-exp-pow-uncoupled", {"fiber": [angles(30.0, 70.0, "fiber")]}, k=5.0,
+                                    alpha=0.4, beta=2.2, ksi=0.6, mu=0.2),
+    "Holzapfel-Gasser-Ogden": node("Holzapfel-Gasser-Ogden", {"mat_axis": [angles(20.0, 70.0)]}, k=10.0, c=0.5,
+                                   k1=2.0, k2=1.5, kappa=0.1, gamma=30.0),
+    "HGO unconstrained": node("HGO unconstrained", {"mat_axis": [angles(40.0, 60.0)]}, c=0.5, k1=2.0, k2=1.5,
+                              kappa=0.2, gamma=25.0, k=8.0),
+    "fiber-exponential-power-law": node("fiber-exponential-power-law", {"fiber": [vec(1.0, 0.3, 0.0)]}, alpha=0.5,
+                                        beta=2.5, ksi=0.8, mu=0.3, lam0=1.0),
+    "fiber-exponential-power-law-uncoupled": node("fiber-exponential-power-law-uncoupled",
+                                                  {"fiber": [vec(0.3, 1.0, 0.0)]}, k=5.0, alpha=0.4, beta=2.2,
+                                                  ksi=0.6, mu=0.2),
+    "scaled elastic": node("scaled elastic", {"solid": [node("coupled Mooney-Rivlin", c1=0.4, c2=0.15, k=5.0)]},
+                           scale=0.6),
+    "scaled uncoupled": node("scaled uncoupled", {"solid": [node("Mooney-Rivlin", c1=0.4, c2=0.1, k=1.0)]}, k=10.0,
+                             scale=0.3),
+    "trace-free neo-Hookean": node("trace-free neo-Hookean", mu=0.8),
+    "Gent": node("Gent", k=10.0, G=0.7, Jm=2.5),
+    "compressible Gent": node("compressible Gent", G=0.7, K=3.0, Jm=2.5),
+    "prescribed fiber active contraction": node("prescribed fiber active contraction",
+                                                {"fiber": [vec(1.0, 0.4, 0.1)]}, T0=0.3),
+    "uncoupled prescribed fiber active contraction": node("uncoupled prescribed fiber active contraction",
+                                                          k=5.0, T0=0.3, fiber=(0.2, 1.0, 0.0)),
+    "uncoupled active contraction": node("uncoupled active contraction", {"mat_axis": [angles(30.0, 70.0)]},
+                                         k=5.0, Tmax=0.5, ca0=4.35, camax=4.35, beta=4.75, l0=1.58, refl=2.04),
+    "fiber-pow": node("fiber-pow", {"fiber": [vec(1.0, 0.5, 0.5)]}, ksi=0.8, beta=2.5),
+    "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
+    "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
+    "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
-INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin"}
+INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction"}
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
 ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active contraction",
           "uncoupled prescribed isotropic active contraction", "kinematic growth (area)",
           "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
-          "muscle material", "muscle material (passive fibre)"}
+          "muscle material", "muscle material (passive fibre)",
+          "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
+          "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
+          "uncoupled active contraction"}
 
 
 def build(n: MatNode):
@@ -156,8 +199,9 @@ def energy(law, n, F):
 NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "cubic CLE", "kinematic growth (area)",
              "orthotropic CLE", "prescribed trans iso active contraction", "prescribed uniaxial active contraction",
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
-             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic",
-             "muscle material (passive fibre)"}
+             "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
+             "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
+             "uncoupled prescribed fiber active contraction", "uncoupled active contraction"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -18,6 +18,10 @@ DISPLACEMENT_DOFS = {"x": 0, "y": 1, "z": 2, "Rx": 0, "Ry": 1, "Rz": 2}
 ROTATION_DOFS = {"Ru": 3, "Rv": 4, "Rw": 5, "u": 3, "v": 4, "w": 5}
 
 
+#: the rigid constraints read; features.py checks febiomech.json's "rigid boundary condition" rows against it
+RIGID_BC_TYPES = ("rigid_fixed", "rigid_displacement", "rigid_rotation")
+
+
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
     out = step.rigid_bcs if step is not None else r.rigid_bcs
     for bc in children(el):
@@ -31,8 +35,7 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
         elif btype in ("rigid_displacement", "rigid_rotation"):
             out.append(_prescribed(r, ctx, bc, name, btype))
         else:
-            raise fail(ctx, bc, f"unsupported rigid constraint type {btype!r} (rigid_fixed, "
-                                "rigid_displacement, rigid_rotation)")
+            raise fail(ctx, bc, f"unsupported rigid constraint type {btype!r} ({', '.join(RIGID_BC_TYPES)})")
 
 
 def body_name(r, ctx, el) -> str:

@@ -367,6 +367,61 @@ _register("fiber-CDF-uncoupled", "uncoupled", "fibres:FiberCDF", {**UNCOUPLED, "
           {**FIBER, **MAT_AXIS, "cdf": Prop(("cdf",))})
 
 
+# --- issue 30a: further elastic and uncoupled laws and fibres of FEBioMech (kept together) ---------------
+_register("coupled Mooney-Rivlin", "elastic", "hyperelastic:CoupledMooneyRivlin",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "k": Param(0.0, gt=0.0)})
+_register("coupled Veronda-Westmann", "elastic", "hyperelastic:CoupledVerondaWestmann",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "k": Param(0.0, gt=0.0)})
+_register("St.Venant-Kirchhoff", "elastic", "hyperelastic:StVenantKirchhoff",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("incomp neo-Hookean", "uncoupled", "hyperelastic:IncompNeoHookean", {**UNCOUPLED, "G": Param(0.0, gt=0.0)})
+# FEBio's automatic-differentiation twin of neo-Hookean: the same law, its tangent differentiated by FEBio's
+# ad2:: types (equal to the closed form to round-off). ("Mooney-Rivlin AD" is not registered: FEBio 4.11
+# crashes on it, exit -11, on the block deck of tests/data/febio/laws/make_decks.py, so nothing checks it.)
+_register("neo-Hookean AD", "elastic", "neo_hookean:NeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+_register("trace-free neo-Hookean", "elastic", "hyperelastic:TraceFreeNeoHookean", {**DENSITY, "mu": Param(0.0, gt=0.0)})
+_register("Gent", "uncoupled", "hyperelastic:Gent", {**UNCOUPLED, "G": Param(0.0, gt=0.0), "Jm": Param(0.0, gt=0.0)})
+_register("compressible Gent", "elastic", "hyperelastic:Gent",
+          {**DENSITY, "G": Param(0.0, gt=0.0), "K": Param(0.0, gt=0.0), "Jm": Param(0.0, gt=0.0)})
+_HGO = {"c": Param(0.0, ge=0.0), "k1": Param(0.0, ge=0.0), "k2": Param(0.0, ge=0.0),
+        "kappa": Param(0.0, ge=0.0, le=1.0 / 3.0), "gamma": Param(0.0)}
+# FEHolzapfelGasserOgden's constructor sets m_npmodel = 3: its U(J) is Abaqus (GOH) unless the deck says
+_register("Holzapfel-Gasser-Ogden", "uncoupled", "hyperelastic:HolzapfelGasserOgden",
+          {**UNCOUPLED, "pressure_model": Param("Abaqus (GOH)", kind="enum", enums=PRESSURE_MODELS, curve=False),
+           **_HGO}, MAT_AXIS)
+_register("HGO unconstrained", "elastic", "hyperelastic:HolzapfelGasserOgden",
+          {**DENSITY, **_HGO, "k": Param(0.0, ge=0.0)}, MAT_AXIS)
+_EXPPOW = {"alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param(0.0, ge=0.0), "mu": Param(0.0, ge=0.0)}
+_register("fiber-exp-pow", "elastic", "fibres:FiberInLaw", {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)},
+          {**FIBER, **MAT_AXIS})
+_register("fiber-exp-pow-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, **_EXPPOW}, {**FIBER, **MAT_AXIS})
+# the obsolete names of FEBio 2.x for the same laws (FEFiberExponentialPower: epsf 1; the uncoupled: epsf 0)
+_register("fiber-exponential-power-law", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, **_EXPPOW, "lam0": Param(1.0, ge=1.0)}, {**FIBER, **MAT_AXIS})
+_register("fiber-exponential-power-law-uncoupled", "uncoupled", "fibres:FiberInLaw",
+          {**UNCOUPLED, **_EXPPOW, "ksi": Param(0.0)}, {**FIBER, **MAT_AXIS})
+_register("scaled elastic", "elastic", "hyperelastic:Scaled", {**DENSITY, "scale": Param(0.0, ge=0.0, le=1.0)},
+          {"solid": Prop(("elastic",))})
+_register("scaled uncoupled", "uncoupled", "hyperelastic:Scaled", {**UNCOUPLED, "scale": Param(0.0, ge=0.0, le=1.0)},
+          {"solid": Prop(("uncoupled",))})
+_register("fiber-pow", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, "ksi": Param(0.0, gt=0.0), "beta": Param(2.0, ge=2.0),
+           "tension_only": Param(True, kind="bool", curve=False)}, {**FIBER, **MAT_AXIS})
+_register("fiber-natural-NH", "elastic", "fibres:FiberInLaw",
+          {**DENSITY, "ksi": Param(0.0, ge=0.0), "lam0": Param(1.0, ge=1.0)}, {**FIBER, **MAT_AXIS})
+_register("prescribed fiber active contraction", "elastic", "prescribed_active:PrescribedFiberActiveContraction",
+          {**DENSITY, "T0": Param(0.0)}, {**FIBER, **MAT_AXIS})
+_register("uncoupled prescribed fiber active contraction", "uncoupled",
+          "prescribed_active:PrescribedFiberActiveContraction",
+          {**UNCOUPLED, "T0": Param(0.0), "fiber": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)}, MAT_AXIS)
+_register("uncoupled active contraction", "uncoupled", "prescribed_active:UncoupledActiveContraction",
+          {**UNCOUPLED, **{k: Param(0.0) for k in ("Tmax", "ca0", "camax", "beta", "l0", "refl")}}, MAT_AXIS)
+_register("fiber-NH", "elastic", "fibres:FiberInLaw", {**DENSITY, "mu": Param(0.0, ge=0.0)}, {**FIBER, **MAT_AXIS})
+_register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, "mu": Param(0.0, ge=0.0)},
+          {**FIBER, **MAT_AXIS})
+
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 
