@@ -128,10 +128,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gold", default=None, help="gold standards (default FOLDER/gold.json)")
     ap.add_argument("--only", default="", help="comma-separated deck names")
     ap.add_argument("--timeout", type=float, default=900.0, help="seconds per deck")
-    ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "testsuite.txt"))
+    ap.add_argument("--out", default=None, help="results file (default benchmarks/results/testsuite.txt, or "
+                    "testsuite_only.txt with --only, so that a partial run never replaces the whole one)")
     ap.add_argument("--work", default=str(ROOT / "runs" / "testsuite"), help="folder for the logs")
     ap.add_argument("-task", dest="task", default="test", help="accepted for FEBio's runner syntax")
     args = ap.parse_args(argv)
+    if args.out is None:
+        name = "testsuite_only.txt" if args.only else "testsuite.txt"
+        args.out = str(ROOT / "benchmarks" / "results" / name)
     folder = Path(args.folder).resolve()
     if not folder.is_dir():
         print(f"error: no TestSuite folder at {folder}", file=sys.stderr)
