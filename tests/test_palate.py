@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import shutil
 import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -304,3 +305,56 @@ def test_anatomy_check_refuses_a_flipped_palate(folders, tmp_path, capsys):
     assert main(["anatomy", "check", str(anat)]) == 1
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "palate.stl" in err[0] and "flipped" in err[0]
+
+
+def _solve_bundled(deck, log="run.log"):
+    proc = subprocess.run([sys.executable, "-m", "tonguepipe.solver", "-i", deck.name, "-o", log, "-silent", "-noplot"], cwd=deck.parent,
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-2000:]
+    from tonguepipe.solver.logfile import parse_log as solver_log
+
+    return solver_log(deck.parent / log)
+
+
+def test_the_bundled_solver_runs_the_palate_deck_unmodified_and_tv_touches(model, tmp_path):
+    from tonguepipe.studies.archive import final_arrays, parse_log
+
+    deck = write_run_deck(model.folder, {"TV": 0.35}, tmp_path / "run", standalone=True)
+    _solve_bundled(deck)
+    log = parse_log(deck.parent / "run.log")       # the log harvest reads, with FEBio's contact records
+    assert log.ok
+    raw = final_arrays(log)
+    pal = model.palate_mesh()
+    c = contact_of(raw, pal.dorsum, model.mesh().points, model.mesh().surface_nodes, "bundled")
+    assert c["area"] > 0 and 0 < c["peak"] < 0.5
+
+
+@pytest.mark.skipif(find_febio() is None, reason="FEBio 4.11 not found ($TONGUEPIPE_FEBIO, febio4 on PATH or the "
+                    "shared folder): the bundled solver is compared with it on the same deck")
+def test_the_bundled_solver_agrees_with_febio_on_a_palate_deck(model, tmp_path):
+    deck = write_run_deck(model.folder, {"TV": 0.35, "GG": 0.175}, tmp_path / "run", standalone=True)
+    subprocess.run([find_febio(), "-i", deck.name, "-o", "febio.log", "-silent"], cwd=deck.parent,
+                   capture_output=True, timeout=600, check=True)
+    from tonguepipe.solver.logfile import parse_log as solver_log
+
+    ours, febio = _solve_bundled(deck, "ours.log"), solver_log(deck.parent / "febio.log")
+    assert ours.counters == febio.counters
+    u, uf = ours.final().values, febio.final().values
+    assert np.abs(u - uf).max() <= 1e-6 * np.abs(uf).max()          # issue 31: ≤ 1e-6 of max|u|
+    p, pf = (x.final("contact pressure;contact gap").values[:, 0] for x in (ours, febio))
+    assert pf.max() > 0 and np.abs(p - pf).max() <= 1e-5 * pf.max()
+    assert np.isclose(ours.final("contact area").values[0, 0], febio.final("contact area").values[0, 0], rtol=1e-6)
+
+
+def test_a_palate_study_runs_exact_and_says_why(model, tmp_path):
+    from tonguepipe.dispatch import RunSettings, solve_settings
+    from tonguepipe.studies import create_study, load_study, read_done
+    from tonguepipe.workflow import run
+
+    csv = tmp_path / "d.csv"
+    csv.write_text("TV\n0.35\n")
+    create_study("p", design="csv", csv_path=csv, model_dir=model.folder, root=tmp_path, strategy="family")
+    st = load_study(tmp_path / "p")
+    out = run(st, RunSettings(solve=solve_settings(strategy="family"), jobs=1))
+    assert out.exit_status == 0 and len(out.notes) == 1 and "palate" in out.notes[0]
+    assert read_done(st.run_dir(st.run_ids[0]))["attempts"][-1]["path"] == "exact"

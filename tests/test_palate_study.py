@@ -1,7 +1,8 @@
 """A contact study at 3k nodes (issue 31's "Done when"; slow, in `make test-all`): the phantom with its palate,
 a 3,000-node mesh, `assign --palate`, D1-style runs (each muscle alone at full activation, and three pairs)
-on FEBio 4.11, harvested with their contact, then `analyse contact` and the report's palatograms, all
-through the CLI. Skipped without FEBio (the bundled solver's logs do not yet carry the contact records)."""
+on the bundled solver (FEBio's path; its logs carry the contact records FEBio's do), harvested with their
+contact, then `analyse contact` and the report's palatograms, all through the CLI. The same decks on FEBio
+4.11: tests/test_palate.py and benchmarks/bench_palate.py."""
 
 from __future__ import annotations
 
@@ -9,7 +10,6 @@ import json
 
 import numpy as np
 import pytest
-from _paths import find_febio
 
 from tonguepipe.cli import main
 from tonguepipe.store import open_results
@@ -19,8 +19,6 @@ PAIRS = (("TV", "VR"), ("TV", "IL"), ("SL", "IL"))
 
 
 @pytest.mark.slow
-@pytest.mark.skipif(find_febio() is None, reason="FEBio 4.11 not found ($TONGUEPIPE_FEBIO, febio4 on PATH or the "
-                    "shared folder): the 3k contact study runs on it")
 def test_a_3k_contact_study_touches_the_palate_and_draws_palatograms(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     assert main(["anatomy", "phantom", "--out", "phantom"]) == 0
@@ -31,7 +29,7 @@ def test_a_3k_contact_study_touches_the_palate_and_draws_palatograms(tmp_path, m
     (tmp_path / "d.csv").write_text(",".join(MUSCLES) + "\n" + "".join(",".join(map(str, r)) + "\n" for r in rows))
     assert main(["study", "create", "./d1p", "--design", "csv", "--csv", "d.csv", "--model", "model",
                  "--strategy", "exact"]) == 0
-    assert main(["study", "run", "./d1p", "--backend", "febio", "--febio", find_febio(), "--jobs", "2", "-q"]) == 0
+    assert main(["study", "run", "./d1p", "--jobs", "2", "-q"]) == 0
     capsys.readouterr()
     with open_results(tmp_path / "d1p") as r:
         assert r.ok.all() and r.has_contact

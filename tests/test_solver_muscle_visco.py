@@ -33,7 +33,8 @@ def last_record(text: str, data: str) -> np.ndarray:
 #: max|u| from FEBio and the same time steps, the equilibrium iterations equal in 6 of the 9 and one apart in
 #: Park-dist-user, power-dist-user and Prony. The reactive viscoelastic framework (rve.py) gives the same 1e-7
 #: with FEBio's relaxation-exponential on this deck (one of the checks of issue 30b), so the gap is there, not
-#: in the functions.
+#: in the functions. The iteration count is that sensitive: Malkin took FEBio's 75 on the machine where the
+#: decks were made and takes 73 on another with the same code (2026-12-22), so two apart are allowed.
 CLOSE = "relaxation_"
 
 #: Logged stresses of a viscoelastic law differ from FEBio's (0.45 % on this deck): the time stepper commits
@@ -63,7 +64,7 @@ def test_law_deck_matches_febio(case, tmp_path):
     counts = (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations)
     close = case.startswith(CLOSE)
     if close:   # see CLOSE
-        assert counts[0] == ref["time_steps"] and abs(counts[1] - ref["equilibrium_iterations"]) <= 1, counts
+        assert counts[0] == ref["time_steps"] and abs(counts[1] - ref["equilibrium_iterations"]) <= 2, counts
     else:
         assert counts == tuple(ref[k] for k in KEYS)
     tol = 1e-6 if close else 1e-9

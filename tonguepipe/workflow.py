@@ -17,7 +17,7 @@ from __future__ import annotations
 import contextlib
 import os
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from tonguepipe import locks
 from tonguepipe.dispatch import RunSettings, RunSummary
@@ -44,6 +44,8 @@ class StudyRun:
     store: dict | None = None
     verify: dict | None = None
     problem: str = ""
+    #: what the run changed of the settings and why (e.g. a contact model solved on FEBio's path)
+    notes: list[str] = field(default_factory=list)
 
     @property
     def exit_status(self) -> int:
@@ -73,11 +75,12 @@ def run(study: str | os.PathLike | Study, settings: RunSettings | None = None, *
     hold = locks.hold(st.files.lock, f"study {st.name}") if settings.runs.slice_ is None else contextlib.nullcontext()
     with hold:
         st = study_on_its_model(st, new_model=settings.runs.new_model)
+        settings, notes = _strategy_for_contact(st, settings)
         try:
             summary = dispatch_runs(st, settings, on_start=on_start, on_result=on_result)
         except KeyboardInterrupt:
             raise RunInterrupted(_harvest_after_interrupt(st, settings)) from None
-        out = StudyRun(st, summary)
+        out = StudyRun(st, summary, notes=notes)
         if settings.target.name == "slurm":
             return out
         out.verify = _verify(st, settings)
@@ -87,6 +90,21 @@ def run(study: str | os.PathLike | Study, settings: RunSettings | None = None, *
             out.store = harvest_study(st.folder)
     out.problem = _problem(out)
     return out
+
+
+def _strategy_for_contact(st: Study, settings: RunSettings) -> tuple[RunSettings, list[str]]:
+    """A model with contact (``assign --palate``) is solved on FEBio's path: the fast and family strategies do
+    not continue a contact state from one run to the next (the contact set changes between neighbours), so
+    rather than let every run try them and fall back, the study runs exact and says so once."""
+    from tonguepipe.layout.model import read_model_json
+
+    if settings.strategy == "exact" or settings.solve.backend != "bundled":
+        return settings, []
+    if not read_model_json(st.model_dir).get("palate"):
+        return settings, []
+    note = (f"the model has a palate (contact): its runs are solved on FEBio's path (exact), not by the "
+            f"{settings.strategy} strategy, which does not continue contact between runs")
+    return settings.with_strategy("exact"), [note]
 
 
 def _harvest_after_interrupt(st: Study, settings: RunSettings) -> bool | None:

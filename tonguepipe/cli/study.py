@@ -347,6 +347,8 @@ def _run_and_report(st, settings, *, quiet: bool, json_out: bool) -> None:
     finally:
         bar.stop()
     summary, counts, checked = out.summary, out.store, out.verify
+    for note in out.notes:
+        typer.echo(f"note: {note}", err=True)
     if settings.target.name == "slurm":
         _report_submission(st, summary, json_out)
         return
