@@ -30,8 +30,8 @@ VALIDATION_FRACTION = 0.15
 
 
 @dataclass(frozen=True)
-class Net:
-    """A trained network with its scaling.
+class Network:
+    """A network with its scaling: what App. C's Table C.1 file holds (``export.viewer_files``).
 
     weights: per layer (n_in, n_out) arrays; biases: per layer (n_out,). Hidden layers tanh, output linear.
     in_min/in_max (p,), out_min/out_max (q,): the [−1, 1] scaling of inputs and outputs.
@@ -43,9 +43,14 @@ class Net:
     in_max: np.ndarray
     out_min: np.ndarray
     out_max: np.ndarray
-    n_iter: int
-    seed: int = 0
-    validation_score: float = float("nan")
+
+    @property
+    def n_inputs(self) -> int:
+        return int(self.weights[0].shape[0])
+
+    @property
+    def layer_sizes(self) -> list[int]:
+        return [int(w.shape[1]) for w in self.weights]
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         """(n, p) -> (n, q), in the outputs' own units."""
@@ -58,6 +63,15 @@ class Net:
             if i < len(self.weights) - 1:
                 h = np.tanh(h)
         return _unscale(h, self.out_min, self.out_max)
+
+
+@dataclass(frozen=True)
+class Net(Network):
+    """A trained :class:`Network` with how its training went: iterations, the seed kept, its validation score."""
+
+    n_iter: int
+    seed: int = 0
+    validation_score: float = float("nan")
 
 
 def _span(lo: np.ndarray, hi: np.ndarray) -> np.ndarray:

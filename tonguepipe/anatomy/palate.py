@@ -31,6 +31,8 @@ from tonguepipe.errors import AnatomyError, InputFileError
 from tonguepipe.frame import voxel_to_mm
 from tonguepipe.model import Surface
 
+from .surfaces import load_triangles
+
 PALATE_FILE = "palate.stl"
 #: mm: the least tongue-palate distance of the phantom at rest (a choice: see the module docstring).
 PALATE_GAP_MM = 3.0
@@ -143,15 +145,7 @@ def write_palate(surface: Surface, path: Path) -> None:
 def read_palate(path: Path) -> Surface:
     """The palate surface of an STL or OBJ file in mesh-frame mm; InputFileError naming the file when it
     is missing, unreadable or empty (the frame and the orientation are checked by :func:`check_palate`)."""
-    import trimesh
-
-    if not path.is_file():
-        raise InputFileError(f"{path}: palate surface not found")
-    try:
-        mesh = trimesh.load(str(path), force="mesh", process=True)  # merges STL's per-face vertices
-    except Exception as exc:  # trimesh raises several types on a bad file
-        raise InputFileError(f"{path}: not a readable surface ({exc})") from None
-    v, f = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), float), np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), np.int64)
+    v, f = load_triangles(path, "palate surface")
     if len(f) == 0:
         raise InputFileError(f"{path}: palate surface has no triangles")
     if not np.isfinite(v).all():

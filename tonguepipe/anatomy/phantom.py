@@ -460,17 +460,17 @@ class Builder:
         return interior & in_s & (val <= 1.0)
 
     def sg_entry_point(self, sign: int) -> np.ndarray:
-        p, L = self.p, self.line.length
-        s_e = p.sg_entry * L
-        c, _, N = self.line.at(s_e)
-        w = float(self.prof.width(s_e)) * (1 + sign * p.asymmetry)
-        n0 = 0.1 * float(self.prof.dorsal(s_e))
-        return np.array([MIDLINE_X + sign * (w - p.sg_inset), c[0] + n0 * N[0], c[1] + n0 * N[1]])
+        """Where SG enters the tongue from the styloid process."""
+        return self._sg_point(self.p.sg_entry, sign)
 
     def sg_end_point(self, sign: int) -> np.ndarray:
         """Where SG ends inside the tongue: its junction with HG (lateral to the sheet, at its upper edge)."""
+        return self._sg_point(self.p.sg_end, sign)
+
+    def _sg_point(self, fraction: float, sign: int) -> np.ndarray:
+        """SG's point at ``fraction`` of the centre line: inset from the side, a tenth of the way to the dorsum."""
         p, L = self.p, self.line.length
-        s_e = p.sg_end * L
+        s_e = fraction * L
         c, _, N = self.line.at(s_e)
         w = float(self.prof.width(s_e)) * (1 + sign * p.asymmetry)
         n0 = 0.1 * float(self.prof.dorsal(s_e))

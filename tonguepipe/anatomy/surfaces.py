@@ -29,17 +29,25 @@ def surface_space(path: Path) -> str:
     return "LPS" if b"SPACE=LPS" in head else "RAS"
 
 
-def read_surface(path: Path) -> tuple[np.ndarray, np.ndarray]:
-    """(vertices (n, 3) RAS mm, faces (m, 3)) of a triangle surface; InputFileError if unreadable."""
+def load_triangles(path: Path, what: str) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices (n, 3) as the file has them, faces (m, 3)) of a surface file trimesh reads (STL, OBJ, ...);
+    InputFileError "``what`` not found" or "not a readable surface". The bone and palate readers' one loader."""
     import trimesh
 
     if not path.is_file():
-        raise InputFileError(f"{path}: bone surface not found")
+        raise InputFileError(f"{path}: {what} not found")
     try:
         mesh = trimesh.load(str(path), force="mesh", process=True)  # merges STL's per-face vertices
     except Exception as exc:  # trimesh raises several types on a bad file
         raise InputFileError(f"{path}: not a readable surface ({exc})") from None
-    v, f = np.asarray(mesh.vertices, float), np.asarray(mesh.faces, np.int64)
+    # an empty file can load as a mesh without vertex or face arrays: read it as no triangles
+    return (np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), float),
+            np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), np.int64))
+
+
+def read_surface(path: Path) -> tuple[np.ndarray, np.ndarray]:
+    """(vertices (n, 3) RAS mm, faces (m, 3)) of a triangle surface; InputFileError if unreadable."""
+    v, f = load_triangles(path, "bone surface")
     if len(f) == 0 or not np.isfinite(v).all():
         raise InputFileError(f"{path}: no triangles, or NaN coordinates")
     if surface_space(path) == "LPS":

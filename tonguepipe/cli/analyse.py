@@ -84,11 +84,7 @@ def regress_cmd(study: str, against: str = _AGAINST, test: str = _TEST, basis: s
 def print_regress(r: dict) -> None:
     """The adjusted r² tables of a regression result (also printed by the demo)."""
     _excluded(r)
-    for direction, label in (("forward", "activations -> parameters"), ("backward", "parameters -> activations")):
-        typer.echo(f"adjusted r², {label}:")
-        for s in r["sets"]:
-            typer.echo(f"  {s}: {_fmt(r[direction][s])}")
-    typer.echo(f"  written to {r['out']}")
+    _print_r2(r, "activations -> parameters", "parameters -> activations")
 
 
 @app.command("nets")
@@ -110,7 +106,12 @@ def nets_cmd(study: str, test: str = _TEST, basis: str = _BASIS, components: int
 
 def print_nets(r: dict) -> None:
     """The adjusted r² tables of a networks result (also printed by the demo)."""
-    for direction, label in (("forward", "7-7-7 activations -> parameters"), ("backward", "20-7 parameters -> activations")):
+    _print_r2(r, "7-7-7 activations -> parameters", "20-7 parameters -> activations")
+
+
+def _print_r2(r: dict, forward: str, backward: str) -> None:
+    """A regression's or the networks' adjusted r² per set, forward and backward, and where they were written."""
+    for direction, label in (("forward", forward), ("backward", backward)):
         typer.echo(f"adjusted r², {label}:")
         for s in r["sets"]:
             typer.echo(f"  {s}: {_fmt(r[direction][s])}")

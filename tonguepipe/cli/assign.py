@@ -12,7 +12,7 @@ import typer
 
 from tonguepipe.errors import UsageError
 
-from .choices import SCHEME_HELP, complete_scheme, scheme_value
+from .choices import scheme_option
 from .output import echo_json
 
 app = typer.Typer(help="AssignProperties: muscles, laminae, fibres, attachments, control schemes -> model folder.",
@@ -52,8 +52,7 @@ def assign(
     ctx: typer.Context,
     mesh: Path = typer.Option(None, "--mesh", help="mesh base path (BASE_node.ascii, BASE_element.ascii) or mesh folder"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (from `tonguepipe anatomy phantom`, or real data in the App. B formats)"),
-    scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
-                               help=SCHEME_HELP + " (see `assign schemes`)"),
+    scheme: str = scheme_option(" (see `assign schemes`)"),
     scheme_file: Path = typer.Option(None, "--scheme-file", help="a compartments scheme file (same as --scheme FILE)"),
     out: Path = typer.Option(None, "--out", help="model folder to write"),
     hyoid: bool = typer.Option(False, "--hyoid", help="hyoid and mandible nodes get prescribed displacements instead of being fixed"),

@@ -86,3 +86,10 @@ def complete_scheme(incomplete: str) -> list[str]:
 
 
 SCHEME_HELP = "control scheme: " + ", ".join(builtin_schemes()) + ", or a scheme .toml file"
+
+
+def scheme_option(help_tail: str):
+    """The ``--scheme`` option (default ``symmetric``), checked and completed: one declaration for `assign` and
+    `study create`; ``help_tail`` is what the option means to that command."""
+    return typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
+                        help=SCHEME_HELP + help_tail)

@@ -7,7 +7,6 @@ from pathlib import Path
 import typer
 
 from .choices import (
-    SCHEME_HELP,
     STRATEGY_HELP,
     Backend,
     Cluster,
@@ -15,8 +14,7 @@ from .choices import (
     Strategy,
     Target,
     chosen_strategy,
-    complete_scheme,
-    scheme_value,
+    scheme_option,
 )
 from .output import echo_json, progress_bar, say_to
 
@@ -61,8 +59,7 @@ def create(
     design: Design = typer.Option(..., "--design", "-d", case_sensitive=False, help="the design (docs/design/pipeline.md §4 lists them)"),
     mesh: Path = typer.Option(None, "--mesh", help="mesh folder or base (assigned now with --scheme)"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (default: the mesh's own)"),
-    scheme: str = typer.Option("symmetric", "--scheme", parser=scheme_value, autocompletion=complete_scheme,
-                               help=SCHEME_HELP + " (for --mesh)"),
+    scheme: str = scheme_option(" (for --mesh)"),
     hyoid: bool = typer.Option(False, "--hyoid", help="prescribed hyoid/jaw sets (for shift designs)"),
     model: Path = typer.Option(None, "--model", help="an existing model folder (from `tonguepipe assign`)"),
     csv: Path = typer.Option(None, "--csv", help="design csv: header of control names, one row per run (MPa)"),

@@ -32,6 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
+from tonguepipe.analysis.nets import Network
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
 
@@ -149,29 +150,9 @@ def inside_hull(rows: np.ndarray, x: np.ndarray, tol: float = HULL_TOLERANCE) ->
 
 
 # ------------------------------------------------------------------------------------------ networks
-@dataclass(frozen=True)
-class NetworkFile:
-    """The content of a Table C.1 file. weights[i]: (n_in_i, n_out_i) as tonguepipe's ``Net`` holds them."""
-
-    weights: list[np.ndarray]
-    biases: list[np.ndarray]
-    in_min: np.ndarray
-    in_max: np.ndarray
-    out_min: np.ndarray
-    out_max: np.ndarray
-
-    @property
-    def n_inputs(self) -> int:
-        return int(self.weights[0].shape[0])
-
-    @property
-    def layer_sizes(self) -> list[int]:
-        return [int(w.shape[1]) for w in self.weights]
-
-
 def write_network(path: str | os.PathLike, net) -> Path:
     """Any object with ``weights``, ``biases``, ``in_min``, ``in_max``, ``out_min``, ``out_max`` (an
-    ``analysis.nets.Net``) -> Table C.1 bytes."""
+    ``analysis.nets.Network`` or ``Net``) -> Table C.1 bytes; :func:`read_network` gives the ``Network`` back."""
     W = [np.asarray(w, dtype=np.float64) for w in net.weights]
     b = [np.asarray(v, dtype=np.float64).ravel() for v in net.biases]
     if not W or len(W) != len(b):
@@ -185,7 +166,7 @@ def write_network(path: str | os.PathLike, net) -> Path:
     return atomic_write_bytes(path, header.tobytes() + np.concatenate(body).astype(_F64).tobytes())
 
 
-def read_network(path: str | os.PathLike) -> NetworkFile:
+def read_network(path: str | os.PathLike) -> Network:
     data = _read(path, "network")
     if len(data) < 8:
         raise InputFileError(f"{path}: network file too short ({len(data)} bytes)")
@@ -208,7 +189,7 @@ def read_network(path: str | os.PathLike) -> NetworkFile:
     weights = [take(dims[i] * dims[i + 1]).reshape(dims[i + 1], dims[i]).T.copy() for i in range(n_layers)]
     biases = [take(s).copy() for s in sizes]
     lo_in, hi_in, lo_out, hi_out = take(n_in), take(n_in), take(sizes[-1]), take(sizes[-1])
-    return NetworkFile(weights, biases, lo_in.copy(), hi_in.copy(), lo_out.copy(), hi_out.copy())
+    return Network(weights, biases, lo_in.copy(), hi_in.copy(), lo_out.copy(), hi_out.copy())
 
 
 # ------------------------------------------------------------------------------------------ settings

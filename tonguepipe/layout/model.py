@@ -159,20 +159,12 @@ class ModelMesh:
         return self
 
     def save(self, path: Path) -> Path:
-        buf = io.BytesIO()
-        np.savez_compressed(buf, **{k: getattr(self, k) for k in _MESH_KEYS})
-        return atomic_write_bytes(path, buf.getvalue())
+        return _save_arrays(path, self, _MESH_KEYS)
 
     @classmethod
     def load(cls, path: Path) -> ModelMesh:
-        try:
-            with np.load(path) as z:
-                arrays = {k: z[k] for k in _MESH_KEYS}
-        except FileNotFoundError:
-            raise InputFileError(f"{path}: the model has no {MESH_NPZ} (a model folder from an older "
-                                 "tonguepipe: run `tonguepipe assign` again)") from None
-        except (OSError, ValueError, KeyError, EOFError) as exc:  # zip errors are OSError/ValueError
-            raise InputFileError(f"{path}: unreadable mesh arrays ({type(exc).__name__}: {exc})") from None
+        arrays = _load_arrays(path, _MESH_KEYS, "mesh", f"the model has no {MESH_NPZ} (a model folder from an "
+                              "older tonguepipe: run `tonguepipe assign` again)")
         return cls(**arrays).check(path)
 
 
@@ -233,23 +225,34 @@ class PalateMesh:
         return np.unique(self.dorsum)
 
     def save(self, path: Path) -> Path:
-        buf = io.BytesIO()
-        np.savez_compressed(buf, **{k: getattr(self, k) for k in _PALATE_KEYS})
-        return atomic_write_bytes(path, buf.getvalue())
+        return _save_arrays(path, self, _PALATE_KEYS)
 
     @classmethod
     def load(cls, path: Path) -> PalateMesh:
-        try:
-            with np.load(path) as z:
-                return cls(**{k: z[k] for k in _PALATE_KEYS})
-        except FileNotFoundError:
-            raise InputFileError(f"{path}: the model's palate arrays are missing (run `tonguepipe assign --palate` "
-                                 "again)") from None
-        except (OSError, ValueError, KeyError, EOFError) as exc:
-            raise InputFileError(f"{path}: unreadable palate arrays ({type(exc).__name__}: {exc})") from None
+        return cls(**_load_arrays(path, _PALATE_KEYS, "palate", "the model's palate arrays are missing (run "
+                                  "`tonguepipe assign --palate` again)"))
 
 
 _PALATE_KEYS = ("points", "tets", "faces", "dorsum")
+
+
+def _save_arrays(path: Path, obj, keys: tuple[str, ...]) -> Path:
+    """The arrays ``keys`` of ``obj`` as one compressed .npz, written atomically (the model's mesh, its palate)."""
+    buf = io.BytesIO()
+    np.savez_compressed(buf, **{k: getattr(obj, k) for k in keys})
+    return atomic_write_bytes(path, buf.getvalue())
+
+
+def _load_arrays(path: Path, keys: tuple[str, ...], what: str, missing: str) -> dict[str, np.ndarray]:
+    """The arrays ``keys`` of the .npz at ``path``; InputFileError ``missing`` when there is none, and one naming
+    ``what`` and the cause when it cannot be read."""
+    try:
+        with np.load(path) as z:
+            return {k: z[k] for k in keys}
+    except FileNotFoundError:
+        raise InputFileError(f"{path}: {missing}") from None
+    except (OSError, ValueError, KeyError, EOFError) as exc:  # zip errors are OSError/ValueError
+        raise InputFileError(f"{path}: unreadable {what} arrays ({type(exc).__name__}: {exc})") from None
 
 
 @dataclass(frozen=True)

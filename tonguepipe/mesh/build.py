@@ -174,12 +174,7 @@ def remesh_surface(
         featuredeg=180.0,  # a smooth surface: no feature edges to keep
         maxsurfdist=pymeshlab.PureValue(h / 10),
     )
-    m = ms.current_mesh()
-    v = np.asarray(m.vertex_matrix(), dtype=float)
-    f = np.asarray(m.face_matrix(), dtype=np.int64)
-    if surface.enclosed_volume(v, f) < 0:
-        f = f[:, [0, 2, 1]]
-    return v, f
+    return _outward_surface(ms)
 
 
 def decimate_surface(points: np.ndarray, faces: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
@@ -199,6 +194,12 @@ def decimate_surface(points: np.ndarray, faces: np.ndarray, h: float) -> tuple[n
     ms.meshing_decimation_quadric_edge_collapse(
         targetfacenum=wanted, preservenormal=True, preservetopology=True
     )
+    return _outward_surface(ms)
+
+
+def _outward_surface(ms) -> tuple[np.ndarray, np.ndarray]:
+    """(points, faces) of a pymeshlab MeshSet's current mesh, the faces turned outward (positive enclosed
+    volume) where pymeshlab left them inward."""
     m = ms.current_mesh()
     v = np.asarray(m.vertex_matrix(), dtype=float)
     f = np.asarray(m.face_matrix(), dtype=np.int64)
