@@ -20,6 +20,9 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the analysis tests' gmsh mesh
+from _fixtures import gmsh_mesh  # noqa: E402
+
 
 def timed(fn, *a, **k):
     t0, c0 = time.perf_counter(), time.process_time()
@@ -28,23 +31,8 @@ def timed(fn, *a, **k):
 
 
 def sphere_mesh(size: float):
-    import gmsh
-
-    gmsh.initialize()
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.model.add("s")
-        gmsh.model.occ.addSphere(0, 0, 0, 20)
-        gmsh.model.occ.synchronize()
-        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
-        gmsh.model.mesh.generate(2)
-        tags, coords, _ = gmsh.model.mesh.getNodes()
-        _, conn = gmsh.model.mesh.getElementsByType(2)
-    finally:
-        gmsh.finalize()
-    lookup = np.empty(int(tags.max()) + 1, dtype=np.int64)
-    lookup[tags.astype(np.int64)] = np.arange(tags.size)
-    return coords.reshape(-1, 3), lookup[conn.astype(np.int64).reshape(-1, 3)]
+    """A gmsh sphere's surface triangles (radius 20 mm) at mesh size ``size``."""
+    return gmsh_mesh("s", lambda occ: occ.addSphere(0, 0, 0, 20), size, 2)
 
 
 def main() -> None:

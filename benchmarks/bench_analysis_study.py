@@ -20,40 +20,26 @@ from pathlib import Path
 
 import numpy as np
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))  # the analysis tests' gmsh mesh
+from _fixtures import gmsh_mesh  # noqa: E402
+
 ROOT = Path("runs/bench-analysis")
 CONTROLS = ["GG", "HG", "SG", "TV", "VR", "SL", "IL"]
 
 
 def ellipsoid_mesh(radii=(25.0, 37.0, 17.0), size=3.0):
     """A positively oriented tet mesh of an ellipsoid (mm), centred near the tongue tip's frame values."""
-    import gmsh
 
-    gmsh.initialize()
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.model.add("tongue-ish")
-        s = gmsh.model.occ.addSphere(0, 0, 0, 1.0)
-        gmsh.model.occ.dilate([(3, s)], 0, 0, 0, *radii)
-        gmsh.model.occ.synchronize()
-        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
-        gmsh.model.mesh.generate(3)
-        tags, coords, _ = gmsh.model.mesh.getNodes()
-        _, conn = gmsh.model.mesh.getElementsByType(4)
-    finally:
-        gmsh.finalize()
-    lookup = np.empty(int(tags.max()) + 1, dtype=np.int64)
-    lookup[tags.astype(np.int64)] = np.arange(tags.size)
-    pts = coords.reshape(-1, 3) + np.array([56.8, 70.0, 20.0])
-    tets = lookup[conn.astype(np.int64).reshape(-1, 4)]
+    def ellipsoid(occ):
+        occ.dilate([(3, occ.addSphere(0, 0, 0, 1.0))], 0, 0, 0, *radii)
+
+    pts, tets = gmsh_mesh("tongue-ish", ellipsoid, size, 3)
+    pts = pts + np.array([56.8, 70.0, 20.0])
     # Keep only nodes used by tets (gmsh also returns surface-only/geometry nodes).
     used = np.unique(tets)
     remap = np.full(pts.shape[0], -1)
     remap[used] = np.arange(used.size)
-    pts, tets = pts[used], remap[tets]
-    p = pts[tets]
-    neg = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0]) < 0
-    tets[neg] = tets[neg][:, [0, 2, 1, 3]]
-    return pts, tets
+    return pts[used], remap[tets]
 
 
 def modes(points, n, seed):

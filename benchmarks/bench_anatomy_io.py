@@ -69,21 +69,16 @@ def main() -> None:
         lines.append("")
         lines.append(f"{'library':10s} {'format':6s} {'import s':>9s} {'size MB':>8s} {'write labels s':>15s} "
                      f"{'read labels s':>14s} {'read fibres s':>14s}")
-        if importlib.util.find_spec("nibabel"):
-            from tonguepipe.anatomy import nifti_io
-
-            _, tw = timed(lambda: nifti_io.write(tmp / "a.nii.gz", labels.data, labels.affine))
-            _, tr = timed(lambda: nifti_io.read(tmp / "a.nii.gz"))
-            _, tf = timed(lambda: nifti_io.read(tmp / "nii" / "fibres.nii.gz"))
-            lines.append(f"{'nibabel':10s} {'NIfTI':6s} {import_time('nibabel'):9.3f} {folder_size('nibabel'):8.1f} "
-                         f"{tw:15.2f} {tr:14.2f} {tf:14.2f}")
-        if importlib.util.find_spec("nrrd"):
-            from tonguepipe.anatomy import nrrd_io
-
-            _, tw = timed(lambda: nrrd_io.write(tmp / "a.nrrd", labels.data, labels.affine))
-            _, tr = timed(lambda: nrrd_io.read(tmp / "a.nrrd"))
-            _, tf = timed(lambda: nrrd_io.read(tmp / "nrrd" / "fibres.nrrd"))
-            lines.append(f"{'pynrrd':10s} {'NRRD':6s} {import_time('nrrd'):9.3f} {folder_size('nrrd'):8.1f} "
+        # tonguepipe's two readers/writers, each timed where its library is installed
+        for module, io_name, library, fmt, ext, folder in (("nibabel", "nifti_io", "nibabel", "NIfTI", ".nii.gz", "nii"),
+                                                          ("nrrd", "nrrd_io", "pynrrd", "NRRD", ".nrrd", "nrrd")):
+            if not importlib.util.find_spec(module):
+                continue
+            io = importlib.import_module(f"tonguepipe.anatomy.{io_name}")
+            _, tw = timed(lambda io=io, ext=ext: io.write(tmp / f"a{ext}", labels.data, labels.affine))
+            _, tr = timed(lambda io=io, ext=ext: io.read(tmp / f"a{ext}"))
+            _, tf = timed(lambda io=io, ext=ext, folder=folder: io.read(tmp / folder / f"fibres{ext}"))
+            lines.append(f"{library:10s} {fmt:6s} {import_time(module):9.3f} {folder_size(module):8.1f} "
                          f"{tw:15.2f} {tr:14.2f} {tf:14.2f}")
         if importlib.util.find_spec("SimpleITK"):
             import SimpleITK as sitk

@@ -22,6 +22,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from _results import write_results  # noqa: E402  (benchmarks/, this script's folder)
 
 REPO = Path(__file__).resolve().parents[1]
 MOVES = 300
@@ -88,10 +89,7 @@ def main() -> int:
             lines.append(_solve(browser, vm, site, open_viewer))
         browser.close()
     lines.append(f"load after: {os.getloadavg()[0]:.2f}")
-    text = "\n".join(lines) + "\n"
-    print(text, end="")
-    (REPO / "benchmarks" / "results" / "viewer.txt").write_text(text)
-    return 0
+    return write_results(lines, "viewer.txt")
 
 
 def _browser_cpu() -> float:

@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tests"))
+from _results import write_results  # noqa: E402  (benchmarks/, this script's folder)
 
 REPO = Path(__file__).resolve().parents[1]
 CONTROLS7 = ["GGa", "GGp", "HG", "SG", "TV", "SL", "IL"]
@@ -123,10 +124,7 @@ def main() -> int:
             page.close()
         browser.close()
     lines.append(f"\nload after: {os.getloadavg()[0]:.2f}; Chromium {_chromium_version()} headless")
-    text = "\n".join(lines) + "\n"
-    print(text, end="")
-    (REPO / "benchmarks" / "results" / "viewer_range.txt").write_text(text)
-    return 0
+    return write_results(lines, "viewer_range.txt")
 
 
 def _chromium_version() -> str:

@@ -145,6 +145,34 @@ def box_mesh(nx: int = 6, ny: int = 8, nz: int = 5, size=(20.0, 30.0, 15.0)) -> 
     return points, tets
 
 
+def gmsh_mesh(name: str, add_geometry, size: float, dim: int) -> tuple[np.ndarray, np.ndarray]:
+    """What gmsh makes of the OCC geometry ``add_geometry(gmsh.model.occ)`` adds, at mesh size ``size``: (points
+    (n, 3), 0-based triangles (dim 2) or positively oriented tets (dim 3)); for the analysis tests and
+    benchmarks/bench_analysis*.py (which put tests/ on their path)."""
+    import gmsh  # a base dependency: a broken install must fail here, not skip
+
+    gmsh.initialize()
+    try:
+        gmsh.option.setNumber("General.Terminal", 0)
+        gmsh.model.add(name)
+        add_geometry(gmsh.model.occ)
+        gmsh.model.occ.synchronize()
+        gmsh.option.setNumber("Mesh.MeshSizeMax", size)
+        gmsh.model.mesh.generate(dim)
+        tags, coords, _ = gmsh.model.mesh.getNodes()
+        _, conn = gmsh.model.mesh.getElementsByType(2 if dim == 2 else 4)
+    finally:
+        gmsh.finalize()
+    lookup = np.empty(int(tags.max()) + 1, dtype=np.int64)
+    lookup[tags.astype(np.int64)] = np.arange(tags.size)
+    points, cells = coords.reshape(-1, 3), lookup[conn.astype(np.int64).reshape(-1, dim + 1)]
+    if dim == 3:
+        p = points[cells]
+        neg = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0]) < 0
+        cells[neg] = cells[neg][:, [0, 2, 1, 3]]
+    return points, cells
+
+
 def mode_fields(points: np.ndarray, n_modes: int, seed: int = 0) -> np.ndarray:
     """(n_modes, n_nodes, 3) smooth displacement fields (mm per MPa), random but deterministic."""
     rng = np.random.default_rng(seed)

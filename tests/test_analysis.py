@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from _fixtures import box_mesh
+from _fixtures import box_mesh, gmsh_mesh
 
 from tonguepipe.analysis import extremes as ext
 from tonguepipe.analysis.hull import hull_facets, in_box, in_hull, in_hull_lp
@@ -234,26 +234,7 @@ def test_decimated_surface_is_a_subset_of_mesh_nodes():
 
 
 def test_surface_subset_of_a_gmsh_sphere_keeps_real_vertices():
-    import gmsh  # a base dependency: a broken install must fail here, not skip
-    gmsh.initialize()
-    try:
-        gmsh.option.setNumber("General.Terminal", 0)
-        gmsh.model.add("sphere")
-        gmsh.model.occ.addSphere(0, 0, 0, 10)
-        gmsh.model.occ.synchronize()
-        gmsh.option.setNumber("Mesh.MeshSizeMax", 2.0)
-        gmsh.model.mesh.generate(3)
-        tags, coords, _ = gmsh.model.mesh.getNodes()
-        _, conn = gmsh.model.mesh.getElementsByType(4)
-    finally:
-        gmsh.finalize()
-    points = coords.reshape(-1, 3)
-    lookup = np.empty(int(tags.max()) + 1, dtype=np.int64)
-    lookup[tags.astype(np.int64)] = np.arange(tags.size)
-    tets = lookup[conn.astype(np.int64).reshape(-1, 4)]
-    p = points[tets]
-    neg = np.einsum("ij,ij->i", np.cross(p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]), p[:, 3] - p[:, 0]) < 0
-    tets[neg] = tets[neg][:, [0, 2, 1, 3]]
+    points, tets = gmsh_mesh("sphere", lambda occ: occ.addSphere(0, 0, 0, 10), 2.0, 3)
     sub = surface_subset(points, tets, target_faces=300)
     assert sub.faces.shape[0] <= 300
     radius = np.linalg.norm(points[sub.node_ids], axis=1)
