@@ -130,3 +130,19 @@ def test_unsupported_names_are_one_line_with_the_nearest_supported(tmp_path):
 def test_the_registry_file_ships_with_the_package():
     assert (Path(features.__file__).parent / "febiomech.json").is_file()
     assert features.source()["tag"] == "v4.11"
+
+
+def test_check_lists_contact_and_rigid_bodies_as_read(tmp_path):
+    from contact_decks import contact_deck, rigid_deck
+
+    for name, text in (("press.feb", contact_deck("hex8")), ("rigid.feb", rigid_deck())):
+        deck = tmp_path / name
+        deck.write_text(text)
+        uses = features.deck_features(deck)
+        assert all(u.state in features.SUPPORTED for u in uses), [u for u in uses if u.state not in features.SUPPORTED]
+    kinds = {(u.kind, u.name) for u in features.deck_features(tmp_path / "press.feb")}
+    assert ("contact", "sliding-elastic") in kinds
+    other = tmp_path / "node_on_facet.feb"
+    other.write_text(contact_deck("hex8").replace('type="sliding-elastic"', 'type="sliding-node-on-facet"', 1))
+    [use] = [u for u in features.deck_features(other) if u.kind == "contact"]
+    assert use.state == "unsupported" and "sliding-elastic" in use.why

@@ -202,10 +202,14 @@ def deck_features(path: str | os.PathLike) -> list[Use]:
         if not isinstance(sec.tag, str):
             continue
         if sec.tag in ("Contact",):
+            from .feb.contact import TYPES as CONTACT_TYPES
+
             for c in sec.iter():
                 if isinstance(c.tag, str) and c.tag == "contact":
-                    uses.append(Use(_where(c), "contact", c.get("type", "?"), "unsupported",
-                                    "contact is not built (issue 31)"))
+                    t = c.get("type", "?")
+                    uses.append(Use(_where(c), "contact", t, "exact", "") if t in CONTACT_TYPES else
+                                Use(_where(c), "contact", t, "unsupported",
+                                    f"not built (contact read: {', '.join(CONTACT_TYPES)}, frictionless)"))
             continue
         if sec.tag == "MeshAdaptor":
             uses.append(Use(_where(sec), "section", "MeshAdaptor", "unsupported", "mesh adaptors are not built"))
