@@ -81,3 +81,22 @@ def test_kernel_domain_holds_the_arrays_and_the_kernels_agree_with_the_numpy_pat
         f0, K0, _ = ref.force_and_stiffness(u, ascl)
         assert np.allclose(f, f0, rtol=1e-10, atol=1e-14)
         assert np.allclose(K.toarray(), K0.toarray(), rtol=1e-10, atol=1e-12)
+
+
+def test_the_fast_path_material_is_the_registry_description():
+    """MaterialSpec and ActiveSpec take every registry parameter of the fast-path classes (the deck reader
+    passes them by name), and every slot of the kernels' vector is a parameter or a derived value."""
+    from dataclasses import fields
+
+    from tonguepipe.solver.materials import layout, registry
+
+    spec_fields = {f.name for f in fields(MaterialSpec)}
+    for kind, info in registry.kernel_laws().items():
+        assert info.kernel.kind == kind and layout.KIND_CODES[kind] == info.kernel.code
+        assert set(info.params) - {"density"} <= spec_fields, (info.name, set(info.params) - spec_fields)
+        for name in info.kernel.slots:
+            assert name in info.params or name in layout.DERIVED
+    active_fields = {f.name for f in fields(ActiveSpec)}
+    for name in ("active_contraction", "uncoupled active_contraction"):
+        assert set(registry.CLASSES[name].params) - {"ascl"} <= active_fields
+    assert sorted(layout.SLOTS.values()) == list(range(layout.SIZE))

@@ -61,6 +61,7 @@ class SolveResult:
 
 def build_domains(model: FEModel):
     """The Mechanics domains of a model: MaterialSpec per domain, unit reference fibres a0 = Q·f̂."""
+    from .materials import layout as material_layout
     from .mechanics import ActiveSpec, Domain, MaterialSpec
 
     out = []
@@ -76,7 +77,7 @@ def build_domains(model: FEModel):
             active = ActiveSpec(uncoupled=md.active_uncoupled, **md.active)
         spec = MaterialSpec(kind=md.kind, active=active, **p)
         fibres = node_fibre = None
-        if md.kind == "trans-iso-mooney-rivlin":
+        if md.kind in material_layout.FIBRE_KINDS:
             fibres = _reference_fibres(d, md)
             if d.formulation == "ut4":
                 node_fibre = _ut4_node_fibre(d, md)

@@ -64,7 +64,9 @@ class ActiveSpec:
 
 @dataclass
 class MaterialSpec:
-    """One material: kind 'mooney-rivlin' | 'trans-iso-mooney-rivlin' | 'neo-hookean' (MPa)."""
+    """One material of the numba fast path: kind 'mooney-rivlin' | 'trans-iso-mooney-rivlin' | 'neo-hookean'
+    (``registry.Kernel.kind`` of FEBio's Mooney-Rivlin, trans iso Mooney-Rivlin, neo-Hookean) and the
+    registry's parameters of that class, by name (MPa); ``materials/layout.pack`` makes the kernels' vector."""
 
     kind: str
     c1: float = 0.0
@@ -120,7 +122,7 @@ def _check_domain(d: Domain, n_nodes: int) -> None:
         raise ValueError(f"domain {d.name!r}: unknown material kind {d.material.kind!r}")
     if response.is_uncoupled(d.material) and not d.material.k > 0:
         raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
-    if d.material.kind == "trans-iso-mooney-rivlin":
+    if d.material.kind in material_layout.FIBRE_KINDS:
         if d.fibres is None or np.shape(d.fibres) != (len(d.conn), 3):
             raise ValueError(f"domain {d.name!r}: trans-iso material needs fibres (m, 3)")
 
@@ -706,7 +708,7 @@ class _EffectiveSpec:
 def reference_fibres(d: Domain) -> np.ndarray | None:
     """The unit reference fibre a0 of each element of a domain (m, 3), None for a domain without one (the
     fibre of a trans-iso Mooney-Rivlin material; numpy laws keep theirs per point)."""
-    if is_law(d.material) or d.material.kind != "trans-iso-mooney-rivlin":
+    if is_law(d.material) or d.material.kind not in material_layout.FIBRE_KINDS:
         return None
     return np.ascontiguousarray(d.fibres, dtype=float)
 

@@ -14,6 +14,7 @@ import numpy as np
 
 from ..fe_model import MappedValue, MaterialDef, MatNode
 from ..materials import registry
+from ..materials.layout import FIBRE_KINDS
 from .xml import (
     check_attrs,
     children,
@@ -40,8 +41,7 @@ ADMISSIBLE = {
     "trans iso Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be > 0 (the "
                                 "initial shear modulus is 2(c1 + c2))"),
 }
-TONGUE_KINDS = {"Mooney-Rivlin": "mooney-rivlin", "trans iso Mooney-Rivlin": "trans-iso-mooney-rivlin",
-                "neo-Hookean": "neo-hookean"}
+TONGUE_KINDS = {info.name: kind for kind, info in registry.kernel_laws().items()}   # FEBio type -> fast kind
 PRESSURE_MODELS = {"default": "default", "0": "default", "nike3d": "NIKE3D", "1": "NIKE3D",
                    "abaqus": "Abaqus", "2": "Abaqus", "abaqus (goh)": "Abaqus (GOH)",
                    "3": "Abaqus (GOH)"}
@@ -193,7 +193,7 @@ def _tongue_fields(r, md: MaterialDef, node: MatNode) -> None:
     if kind is None or any(lc is not None for _, lc in node.params.values()):
         return
     fibre = fibre_user = None
-    if kind == "trans-iso-mooney-rivlin":
+    if kind in FIBRE_KINDS:
         (fib,) = node.props["fiber"]
         if fib.type == "vector":
             fibre = np.asarray(fib.params.get("vector", ((1.0, 0.0, 0.0), None))[0], dtype=float)

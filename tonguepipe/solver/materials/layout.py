@@ -1,59 +1,108 @@
 """The parameter vector the numba point laws read: one float64 array per material, slots named here.
 
-The kernels index it with these module constants (numba freezes module-level ints at compile time, so a
+The slots, their order and which law fills which come from the registry (``registry.Kernel`` of each fast
+law, in law-code order, then the active contraction's), so a law's parameters have one table. The kernels
+index the vector with the module constants below (numba freezes module-level ints at compile time, so a
 named slot costs nothing). ``pack(spec, c3eff)`` fills it from a ``mechanics.MaterialSpec``; every slot a
-law does not use stays 0.
+law does not fill stays 0.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from . import registry
+
+#: the fast path's laws, kind -> registry class (law-code order), and its active contraction
+LAWS = registry.kernel_laws()
+ACTIVE = registry.CLASSES["active_contraction"].kernel
+
+#: slots whose value is not a parameter of the same name: name -> (spec, c3eff) -> value
+#: (c3 after FEBio's c3 = 0 rule, the neo-Hookean Lamé constants, FEBio's pressure model by number, and the
+#: active contraction's switches)
+DERIVED = {
+    "pressure_model": lambda spec, c3eff: _pressure_model_code(spec.pressure_model),
+    "c3": lambda spec, c3eff: c3eff,
+    "mu": lambda spec, c3eff: _lame(spec.E, spec.v)[0],
+    "lambda": lambda spec, c3eff: _lame(spec.E, spec.v)[1],
+    "has_active": lambda act, c3eff: 1.0,
+    "uncoupled": lambda act, c3eff: float(bool(act.uncoupled)),           # "uncoupled active_contraction"
+    "consistent_tangent": lambda act, c3eff: float(bool(act.consistent_tangent)),   # exact, non-symmetric
+}
+
+
+def _slot_table() -> dict[str, int]:
+    """name -> index: the fast laws' slots in law-code order, then the active contraction's, each once."""
+    slots: dict[str, int] = {}
+    for info in [*LAWS.values(), registry.CLASSES["active_contraction"]]:
+        for name in info.kernel.slots:
+            if name not in info.params and name not in DERIVED:
+                raise ValueError(f"registry: fast-path slot {name!r} of {info.name!r} is neither a parameter "
+                                 "of the class nor a derived value (layout.DERIVED)")
+            slots.setdefault(name, len(slots))
+    return slots
+
+
+SLOTS = _slot_table()
+SIZE = len(SLOTS)
+
 # uncoupled laws (Mooney-Rivlin, trans iso Mooney-Rivlin): docs/design/febio-reference.md §1
-C1 = 0
-C2 = 1
-K = 2
-PRESSURE_MODEL = 3          # uncoupled.pressure_model_code
+C1 = SLOTS["c1"]
+C2 = SLOTS["c2"]
+K = SLOTS["k"]
+PRESSURE_MODEL = SLOTS["pressure_model"]        # uncoupled.pressure_model_code
 # passive exp-linear fibre of trans iso Mooney-Rivlin (c3 after FEBio's c3 = 0 rule)
-C3 = 4
-C4 = 5
-C5 = 6
-LAM_MAX = 7
+C3 = SLOTS["c3"]
+C4 = SLOTS["c4"]
+C5 = SLOTS["c5"]
+LAM_MAX = SLOTS["lam_max"]
 # neo-Hookean Lamé constants
-MU = 8
-LAMBDA = 9
+MU = SLOTS["mu"]
+LAMBDA = SLOTS["lambda"]
 # Guccione active contraction (docs/design/febio-reference.md §2)
-HAS_ACTIVE = 10
-TMAX = 11
-CA0 = 12
-CAMAX = 13
-BETA = 14
-L0 = 15
-REFL = 16
-ACTIVE_UNCOUPLED = 17       # 1: "uncoupled active_contraction", (1/J) dev(T a⊗a)
-ACTIVE_CONSISTENT = 18      # 1: the exact (non-symmetric) tangent of the coupled class
-SIZE = 19
+HAS_ACTIVE = SLOTS["has_active"]
+TMAX = SLOTS["Tmax"]
+CA0 = SLOTS["ca0"]
+CAMAX = SLOTS["camax"]
+BETA = SLOTS["beta"]
+L0 = SLOTS["l0"]
+REFL = SLOTS["refl"]
+ACTIVE_UNCOUPLED = SLOTS["uncoupled"]           # 1: "uncoupled active_contraction", (1/J) dev(T a⊗a)
+ACTIVE_CONSISTENT = SLOTS["consistent_tangent"]  # 1: the exact (non-symmetric) tangent of the coupled class
 
 #: law codes of the point dispatcher (materials.point.material)
-KIND_CODES = {"mooney-rivlin": 0, "trans-iso-mooney-rivlin": 1, "neo-hookean": 2}
+KIND_CODES = {kind: info.kernel.code for kind, info in LAWS.items()}
+MOONEY_RIVLIN = KIND_CODES["mooney-rivlin"]
+TRANS_ISO_MOONEY_RIVLIN = KIND_CODES["trans-iso-mooney-rivlin"]
+NEO_HOOKEAN = KIND_CODES["neo-hookean"]
+#: kinds of FEBio's uncoupled materials (W = W̃(C̃) + U(J)), and those with a fibre (and active contraction)
+UNCOUPLED_KINDS = tuple(kind for kind, info in LAWS.items() if info.category == "uncoupled")
+FIBRE_KINDS = tuple(kind for kind, info in LAWS.items() if "fiber" in info.props)
+ACTIVE_KINDS = tuple(kind for kind, info in LAWS.items() if "active_contraction" in info.props)
+
+
+def _pressure_model_code(name) -> int:
+    from .uncoupled import pressure_model_code
+
+    return pressure_model_code(name)
+
+
+def _lame(E: float, v: float) -> tuple[float, float]:
+    from .neo_hookean import lame
+
+    return lame(E, v)
+
+
+def _fill(prm: np.ndarray, slots: tuple[str, ...], source, c3eff: float) -> None:
+    for name in slots:
+        prm[SLOTS[name]] = DERIVED[name](source, c3eff) if name in DERIVED else getattr(source, name)
 
 
 def pack(spec, c3eff: float) -> tuple[int, np.ndarray]:
     """(law code, parameter vector) of a MaterialSpec; c3eff is FEBio's effective c3."""
-    from . import neo_hookean, uncoupled
-
+    law = LAWS[spec.kind].kernel
     prm = np.zeros(SIZE)
-    prm[C1], prm[C2], prm[K] = spec.c1, spec.c2, spec.k
-    if spec.kind != "neo-hookean":
-        prm[PRESSURE_MODEL] = uncoupled.pressure_model_code(spec.pressure_model)
-    prm[C3], prm[C4], prm[C5], prm[LAM_MAX] = c3eff, spec.c4, spec.c5, spec.lam_max
-    if spec.kind == "neo-hookean":
-        prm[MU], prm[LAMBDA] = neo_hookean.lame(spec.E, spec.v)
-    act = spec.active
-    if act is not None and spec.kind == "trans-iso-mooney-rivlin":
-        prm[HAS_ACTIVE] = 1.0
-        prm[TMAX], prm[CA0], prm[CAMAX] = act.Tmax, act.ca0, act.camax
-        prm[BETA], prm[L0], prm[REFL] = act.beta, act.l0, act.refl
-        prm[ACTIVE_UNCOUPLED] = float(bool(act.uncoupled))
-        prm[ACTIVE_CONSISTENT] = float(bool(act.consistent_tangent))
-    return KIND_CODES[spec.kind], prm
+    _fill(prm, law.slots, spec, c3eff)
+    if spec.active is not None and spec.kind in ACTIVE_KINDS:
+        _fill(prm, ACTIVE.slots, spec.active, c3eff)
+    return law.code, prm

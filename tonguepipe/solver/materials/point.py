@@ -24,11 +24,11 @@ def material(F, J, a0, ascl, kind, prm, three_field, pbar, want_D, s, D, w, av):
     s[:, :] = 0.0
     if want_D:
         D[:, :] = 0.0
-    if kind == 2:
+    if kind == L.NEO_HOOKEAN:
         point_stress_tangent(F, J, prm[L.MU], prm[L.LAMBDA], want_D, s, D)
         return
     point_dev(F, J, prm[L.C1], prm[L.C2], want_D, s, D, w)
-    if kind == 1:
+    if kind == L.TRANS_ISO_MOONEY_RIVLIN:
         lt = point_fibre(F, J, a0, prm, want_D, s, D, av)
         if prm[L.HAS_ACTIVE] != 0.0:
             point_active(lt, av, J, ascl, prm, want_D, s, D)

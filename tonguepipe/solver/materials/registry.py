@@ -7,6 +7,11 @@ generically and checks every parameter against its range; ``build.build_law`` in
 Categories: ``elastic`` (coupled solid), ``uncoupled`` (FEUncoupledMaterial: deviatoric part; the top level
 adds U(J) with its k), ``vec3`` (fibre valuators), ``mat3`` (mat_axis valuators), ``active`` (active
 contraction of trans iso Mooney-Rivlin), ``rigid`` (FEBio's rigid body material).
+
+The classes the numba fast path also runs carry a :class:`Kernel`: their kind name there, law code and the
+slots of the parameter vector they fill. ``layout.py`` (the vector), ``feb/material.py`` (which materials
+take the fast path) and ``response.py`` (its numpy reference) read these, so the fast path's table of a law
+is this one.
 """
 
 from __future__ import annotations
@@ -57,12 +62,25 @@ class Prop:
 
 
 @dataclass(frozen=True)
+class Kernel:
+    """A class the numba fast path runs: its kind there (``mechanics.MaterialSpec.kind``), its law code in
+    the point dispatcher (``materials/point.py``; None for a property of a law, e.g. active contraction) and
+    the slots of the parameter vector it fills (``materials/layout.py``), in order: each a parameter of the
+    class or a value derived from them (``layout.DERIVED``)."""
+
+    kind: str
+    code: int | None
+    slots: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class ClassInfo:
     name: str
     category: str
     impl: str                          # "module:Class" inside tonguepipe.solver.materials
     params: dict = field(default_factory=dict)
     props: dict = field(default_factory=dict)
+    kernel: Kernel | None = None       # the numba fast path's view (None: numpy laws only)
 
 
 PRESSURE_MODELS = ("default", "NIKE3D", "Abaqus", "Abaqus (GOH)")
@@ -76,8 +94,8 @@ FIBER = {"fiber": Prop(("vec3",), default_type="vector")}
 CLASSES: dict[str, ClassInfo] = {}
 
 
-def _register(name, category, impl, params=None, props=None):
-    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}))
+def _register(name, category, impl, params=None, props=None, kernel=None):
+    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}), kernel)
 
 
 # --- valuators (FECore/FECore.cpp) -----------------------------------------------------------------
@@ -100,18 +118,21 @@ _register("rigid body", "rigid", "rigid:RigidBody",
           {**DENSITY, "E": Param(1.0, ge=0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
            "center_of_mass": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)})
 
-# --- the tongue model's laws (also the numba fast path) ---------------------------------------------
+# --- the tongue model's laws (also the numba fast path: law codes 0, 1, 2 and the active contraction) -----
+_MR_SLOTS = ("c1", "c2", "k", "pressure_model")
 _register("neo-Hookean", "elastic", "neo_hookean:NeoHookean",
-          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
+          {**DENSITY, "E": Param(0.0, gt=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)},
+          kernel=Kernel("neo-hookean", 2, ("mu", "lambda")))
 _register("natural neo-Hookean", "elastic", "natural_neo_hookean:NaturalNeoHookean",
           {**DENSITY, "E": Param(0.0, ge=0.0), "v": Param(0.0, ge=-1.0, lt=0.5)})
 _register("Mooney-Rivlin", "uncoupled", "mooney_rivlin:MooneyRivlin",
-          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0)})
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0)}, kernel=Kernel("mooney-rivlin", 0, _MR_SLOTS))
 _register("trans iso Mooney-Rivlin", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
           {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
            "c5": Param(0.0), "lam_max": Param(1.0)},
           {**FIBER, "active_contraction": Prop(("active",), required=False,
-                                                default_type="active_contraction")})
+                                                default_type="active_contraction")},
+          kernel=Kernel("trans-iso-mooney-rivlin", 1, _MR_SLOTS + ("c3", "c4", "c5", "lam_max")))
 _register("trans iso Veronda-Westmann", "uncoupled", "trans_iso:TransIsoVerondaWestmann",
           {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
            "c5": Param(0.0), "lam_max": Param(1.0)},
@@ -123,8 +144,12 @@ _register("2D trans iso Mooney-Rivlin", "uncoupled", "trans_iso_2d:TransIso2DMoo
            "a": Param((1.0, 1.0), kind="vec2", curve=False), "active_contraction": Param(0.0)}, FIBER)
 _ACTIVE = {"ascl": Param(0.0), "Tmax": Param(1.0), "ca0": Param(1.0), "camax": Param(0.0), "beta": Param(0.0),
            "l0": Param(0.0), "refl": Param(0.0)}
-_register("active_contraction", "active", "active:ActiveContraction", _ACTIVE)
-_register("uncoupled active_contraction", "active", "active:ActiveContraction", _ACTIVE)
+# the fast path's active contraction: the coupled class, or the uncoupled one ("uncoupled" = 1), in one set of slots
+_ACTIVE_SLOTS = ("has_active", "Tmax", "ca0", "camax", "beta", "l0", "refl", "uncoupled", "consistent_tangent")
+_register("active_contraction", "active", "active:ActiveContraction", _ACTIVE,
+          kernel=Kernel("active_contraction", None, _ACTIVE_SLOTS))
+_register("uncoupled active_contraction", "active", "active:ActiveContraction", _ACTIVE,
+          kernel=Kernel("active_contraction", None, _ACTIVE_SLOTS))
 
 # --- hyperelastic families ----------------------------------------------------------------------
 _OGDEN = {**{f"c{i}": Param(0.0) for i in range(1, 7)}, **{f"m{i}": Param(1.0, ne=0.0) for i in range(1, 7)}}
@@ -424,6 +449,13 @@ _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, 
 
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
+
+
+def kernel_laws() -> dict[str, ClassInfo]:
+    """The laws of the numba fast path, kind -> class, in law-code order."""
+    laws = sorted((c for c in CLASSES.values() if c.kernel is not None and c.kernel.code is not None),
+                  key=lambda c: c.kernel.code)
+    return {c.kernel.kind: c for c in laws}
 
 
 def known(category: str) -> list[str]:

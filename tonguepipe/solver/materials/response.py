@@ -8,10 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import active, mooney_rivlin, neo_hookean, trans_iso, uncoupled
+from . import active, layout, mooney_rivlin, neo_hookean, trans_iso, uncoupled
 
-UNCOUPLED_KINDS = ("mooney-rivlin", "trans-iso-mooney-rivlin")
-KINDS = UNCOUPLED_KINDS + ("neo-hookean",)
+UNCOUPLED_KINDS = layout.UNCOUPLED_KINDS    # the registry's fast-path laws (registry.Kernel)
+KINDS = tuple(layout.KIND_CODES)
 
 
 def is_uncoupled(spec) -> bool:
