@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from _fixtures import node
 
-from tonguepipe.solver.materials.base import Points
+from tonguepipe.solver.materials.base import Placement, Points, StepContext
 from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4
 
@@ -30,7 +30,8 @@ def run(law, Fs, times):
     law.init_state_tree(Points(np.eye(3)[None], state=state))
     out, t_prev = [], 0.0
     for F, t in zip(Fs, times, strict=True):
-        mp = Points(F, t=t, dt=t - t_prev, state=state, X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3)))
+        mp = Points(F, t=t, dt=t - t_prev, state=state,
+                    place=Placement(X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3))))
         out.append(law.stress_tangent(mp, False)[0][0])
         law.commit_tree(mp)
         t_prev = t
@@ -135,12 +136,12 @@ def test_reactive_viscoelastic_generation_stays_within_a_step_attempt():
     law.commit_tree(Points(stretch(1.1), t=0.1, dt=0.1, state=state))
     assert state[law]["n"][0] == 1
     far, near = stretch(1.2), stretch(1.1 + 1e-6)               # near: below emin relative to gen 0
-    fresh = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=7))
-    law.stress(Points(far, t=0.2, dt=0.1, state=state, attempt=8))      # attempt 8 makes a generation
+    fresh = law.stress(Points(near, t=0.2, dt=0.1, state=state, step=StepContext(attempt=7)))
+    law.stress(Points(far, t=0.2, dt=0.1, state=state, step=StepContext(attempt=8)))      # attempt 8 makes a generation
     assert state[(law, "trial")][1]["n"][0] == 2
-    kept = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=8))
+    kept = law.stress(Points(near, t=0.2, dt=0.1, state=state, step=StepContext(attempt=8)))
     assert state[(law, "trial")][1]["n"][0] == 2 and not np.array_equal(kept, fresh)
-    again = law.stress(Points(near, t=0.2, dt=0.1, state=state, attempt=9))
+    again = law.stress(Points(near, t=0.2, dt=0.1, state=state, step=StepContext(attempt=9)))
     np.testing.assert_array_equal(again, fresh)
     assert state[law]["n"][0] == 1                                      # nothing committed
 

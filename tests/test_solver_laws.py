@@ -15,7 +15,7 @@ from _fixtures import node
 
 from tonguepipe.solver.fe_model import MatNode
 from tonguepipe.solver.materials import uncoupled
-from tonguepipe.solver.materials.base import Points
+from tonguepipe.solver.materials.base import Placement, Points
 from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4
 
@@ -175,7 +175,7 @@ def random_F(scale=0.2):
 def total(law, n, F, want_c=True):
     """σ and 𝕔 of the displacement formulation (the pressure of an uncoupled law with the case's k)."""
     F = np.asarray(F)[None] if np.ndim(F) == 2 else F
-    mp = Points(F, X0=np.zeros((len(F), 3)), Xe=np.zeros((len(F), 8, 3)))
+    mp = Points(F, place=Placement(X0=np.zeros((len(F), 3)), Xe=np.zeros((len(F), 8, 3))))
     s, c = law.stress_tangent(mp, want_c)
     if law.uncoupled:
         k = n.params["k"][0]
@@ -188,7 +188,7 @@ def total(law, n, F, want_c=True):
 
 
 def energy(law, n, F):
-    mp = Points(F[None], X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3)))
+    mp = Points(F[None], place=Placement(X0=np.zeros((1, 3)), Xe=np.zeros((1, 8, 3))))
     w = law.energy(mp)[0]
     if law.uncoupled:
         w = w + uncoupled.U(np.linalg.det(F), n.params["k"][0], 0)

@@ -40,7 +40,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .fe_model import SolverSettings
-from .newton import NewtonSolver, StepProblem
+from .newton import Departures, NewtonSolver, StepProblem
 from .timestepper import Analysis, _must_points, activation, nodal_loads
 
 
@@ -134,13 +134,12 @@ class FastAnalysis(Analysis):
             else:
                 lin = self.make_linear_solver(step.control.solver.linear_solver, symmetric, self._node_of_eq(),
                                               single=self.options.single)
+            o = self.options
+            departures = Departures(raw_factor=True, final_dtol=o.final_dtol, reset_norms_on_divergence=False,
+                                    reform_below_s=o.reform_below_s, reform_after_short=o.reform_after_short,
+                                    backtrack=o.backtrack)
             self.solver = NewtonSolver(self.mech, self.fast_settings(step.control.solver), lin, self.log,
-                                       node_ids=self.model.node_ids, timings=self.timings,
-                                       raw_factor=True, final_dtol=self.options.final_dtol,
-                                       reset_norms_on_divergence=False,
-                                       reform_below_s=self.options.reform_below_s,
-                                       reform_after_short=self.options.reform_after_short,
-                                       backtrack=self.options.backtrack)
+                                       node_ids=self.model.node_ids, timings=self.timings, departures=departures)
             self._mech_key = key
         else:
             self.solver.s = self.fast_settings(step.control.solver)

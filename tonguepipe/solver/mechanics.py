@@ -39,7 +39,7 @@ from . import elements
 from .elements import NegativeJacobian
 from .materials import layout as material_layout
 from .materials import registry, response, trans_iso, uncoupled
-from .materials.base import Law, Points
+from .materials.base import Law, Placement, Points, StepContext
 from .materials.registry import bulk_modulus
 from .materials.tensors import dev, to_voigt6
 
@@ -361,8 +361,9 @@ class Mechanics:
         t, dt = self.time
         if nodal:
             return Points(F, t=t, dt=dt, state={})
-        return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
-                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"], attempt=self.attempt)
+        return Points(F, t=t, dt=dt, state=P["state"],
+                      place=Placement(Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], maps=P["maps"]),
+                      step=StepContext(F_prev=P["F_prev"], newmark=self.newmark, attempt=self.attempt))
 
     def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
         """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""

@@ -78,27 +78,45 @@ def _box(kind: str, lines: list[str]) -> str:
     return "\n".join(out) + "\n"
 
 
+@dataclass(frozen=True)
+class Departures:
+    """The fast strategy's departures from FEBio's iteration (the defaults are FEBio's: none).
+
+    Linear solve: ``raw_factor`` applies the factor as it is (a single-precision one unrefined: BFGS
+    corrects it). Convergence: ``final_dtol``: in a step marked ``final``, also require
+    ‖sΔu‖ ≤ final_dtol·‖u‖ (u the total displacement); ``reset_norms_on_divergence`` False keeps the step's
+    first norms as the reference after a divergence (FEBio resets them to the diverged values, which can
+    let a blown-up iterate pass the relative tests). Reformation: reform when the line search cuts the step
+    below ``reform_below_s`` (> 0) in ``reform_after_short`` iterations in a row. Line search: halve the
+    step up to ``backtrack`` times on inverted elements (FEBio: none, the attempt fails).
+    """
+
+    raw_factor: bool = False
+    final_dtol: float = 0.0
+    reset_norms_on_divergence: bool = True
+    reform_below_s: float = 0.0
+    reform_after_short: int = 2
+    backtrack: int = 0
+
+
+FEBIO = Departures()
+
+
 class NewtonSolver:
     """FEBio's Quasin loop for one Mechanics (one set of free/prescribed dofs)."""
 
     def __init__(self, mech: Mechanics, settings: SolverSettings, linear_solver, log, *,
-                 node_ids: np.ndarray, timings: Timings | None = None, raw_factor: bool = False,
-                 final_dtol: float = 0.0, reset_norms_on_divergence: bool = True,
-                 reform_below_s: float = 0.0, reform_after_short: int = 2, backtrack: int = 0):
-        """The fast strategy's knobs (FEBio's path uses none): ``raw_factor`` applies the factor as it is
-        (a single-precision one unrefined: BFGS corrects it); ``final_dtol``: in a step marked ``final``,
-        also require ‖sΔu‖ ≤ final_dtol·‖u‖ (u the total displacement); ``reset_norms_on_divergence``
-        False keeps the step's first norms as the reference after a divergence (FEBio resets them to the
-        diverged values, which can let a blown-up iterate pass the relative tests)."""
-        self.reset_norms_on_divergence = reset_norms_on_divergence
-        self.reform_below_s = reform_below_s
-        self.reform_after_short = reform_after_short
-        self.backtrack = backtrack
+                 node_ids: np.ndarray, timings: Timings | None = None, departures: Departures = FEBIO):
+        """``departures``: the fast strategy's knobs (FEBio's path uses none)."""
+        self.reset_norms_on_divergence = departures.reset_norms_on_divergence
+        self.reform_below_s = departures.reform_below_s
+        self.reform_after_short = departures.reform_after_short
+        self.backtrack = departures.backtrack
         self._short = 0
         self.mech = mech
         self.timings = timings if timings is not None else Timings()
-        self.raw_factor = raw_factor
-        self.final_dtol = final_dtol
+        self.raw_factor = departures.raw_factor
+        self.final_dtol = departures.final_dtol
         self.s = settings
         self.lin = linear_solver
         self.log = log

@@ -20,34 +20,57 @@ from the same state, as FEBio's restore from its dump).
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from ..fe_model import MappedValue
 from .tensors import I3
 
 
+@dataclass(frozen=True, eq=False)
+class Placement:
+    """Where a domain's points are and the element data there (each (N, ...) or None)."""
+
+    Q: np.ndarray | None = None       # (N, 3, 3) local axes of the parent (None: the identity)
+    X0: np.ndarray | None = None      # (N, 3) reference position of each point (FEBio m_r0)
+    Xe: np.ndarray | None = None      # (N, nen, 3) reference coordinates of each point's element nodes
+    fibre: np.ndarray | None = None   # (N, 3) the domain's fiber ElementData at each point (type="user"/"map")
+    maps: dict | None = None          # named ElementData at each point: name -> (N, ...)
+
+
+@dataclass(frozen=True, eq=False)
+class StepContext:
+    """What the solver's step tells the laws beside the time: the last converged F, the integrator, the attempt."""
+
+    F_prev: np.ndarray | None = None  # (N, 3, 3) F at the end of the last converged step (rate laws)
+    newmark: tuple = (0.25, 0.5)      # the solver's β, γ (FEBio's viscous tangents)
+    attempt: int | None = None        # the step attempt (Mechanics.set_time): laws may keep trial state within one
+
+
+_NOWHERE = Placement()
+_NO_STEP = StepContext()
+
+
 class Points:
     """A stack of N material points of one domain (see the module docstring)."""
 
-    def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, Q: np.ndarray | None = None,
-                 X0: np.ndarray | None = None, Xe: np.ndarray | None = None, fibre: np.ndarray | None = None,
-                 t: float = 0.0, dt: float = 0.0, state: dict | None = None,
-                 F_prev: np.ndarray | None = None, newmark: tuple = (0.25, 0.5), maps: dict | None = None,
-                 attempt: int | None = None):
+    def __init__(self, F: np.ndarray, *, J: np.ndarray | None = None, t: float = 0.0, dt: float = 0.0,
+                 state: dict | None = None, place: Placement = _NOWHERE, step: StepContext = _NO_STEP):
         self.F = F
         self.J = np.linalg.det(F) if J is None else J
         self.n = len(F)
-        self.Q = np.broadcast_to(I3, F.shape) if Q is None else Q
-        self.X0 = X0            # (N, 3) reference position of each point (FEBio m_r0)
-        self.Xe = Xe            # (N, nen, 3) reference coordinates of each point's element nodes
-        self.fibre = fibre      # (N, 3) the domain's fiber ElementData at each point (type="user"/"map")
+        self.Q = np.broadcast_to(I3, F.shape) if place.Q is None else place.Q
+        self.X0 = place.X0
+        self.Xe = place.Xe
+        self.fibre = place.fibre
         self.t = t
         self.dt = dt
         self.state = {} if state is None else state
-        self.F_prev = F_prev    # (N, 3, 3) F at the end of the last converged step (rate laws)
-        self.newmark_beta, self.newmark_gamma = newmark   # the solver's β, γ (FEBio's viscous tangents)
-        self.maps = {} if maps is None else maps   # named ElementData at each point: name -> (N, ...)
-        self.attempt = attempt  # the step attempt (Mechanics.set_time): laws may keep trial state within one
+        self.F_prev = step.F_prev
+        self.newmark_beta, self.newmark_gamma = step.newmark
+        self.maps = {} if place.maps is None else place.maps
+        self.attempt = step.attempt
 
     def take(self, rows: np.ndarray, **changes) -> Points:
         """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""
