@@ -23,21 +23,15 @@ from . import STRATEGIES, memory
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
 from .interrupt import SolveAborted, acknowledge
-from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
+from .logfile import DataRecorder, LogWriter, RunOutcome, write_header, write_statistics, write_termination
 from .memory import InsufficientMemory
 from .timing import Timings
 
 
 @dataclass
-class SolveResult:
+class SolveResult(RunOutcome):
     """Outcome of one run (docs/INTERFACES.md §4), plus the final state for in-process callers."""
 
-    ok: bool
-    message: str
-    time_steps: int = 0
-    iterations: int = 0
-    rhs_evaluations: int = 0
-    reformations: int = 0
     wall_time: float = 0.0
     status: str = "normal termination"      # | "error termination" | "input error"
     time: float = 0.0                       # last converged time

@@ -104,6 +104,12 @@ class Options:
     ignored: list[str] = field(default_factory=list)
 
 
+#: the flags that switch one option on, flag -> Options field
+_SWITCHES = {"-h": "help", "--help": "help", "-help": "help", "-version": "version", "--version": "version",
+             "--check": "check", "-check": "check", "-silent": "silent", "-nosplash": "nosplash",
+             "-no_log": "no_log", "-noplot": "noplot", "-norun": "norun"}
+
+
 def _value(argv: list[str], i: int, flag: str) -> str:
     if i + 1 >= len(argv):
         raise UsageError(f"option {flag} needs a value")
@@ -116,10 +122,8 @@ def parse_args(argv: list[str]) -> Options:
     i = 0
     while i < len(argv):
         a = argv[i]
-        if a in ("-h", "--help", "-help"):
-            o.help = True
-        elif a in ("-version", "--version"):
-            o.version = True
+        if a in _SWITCHES:
+            setattr(o, _SWITCHES[a], True)
         elif a in ("-i", "-o", "-p"):
             setattr(o, {"-i": "input", "-o": "log", "-p": "plot"}[a], _value(argv, i, a))
             i += 1
@@ -138,18 +142,6 @@ def parse_args(argv: list[str]) -> Options:
             text = a.split("=", 1)[1] if "=" in a else _value(argv, i, a)
             i += 0 if "=" in a else 1
             _solve_option(o, flag.lstrip("-"), text)
-        elif a in ("--check", "-check"):
-            o.check = True
-        elif a == "-silent":
-            o.silent = True
-        elif a == "-nosplash":
-            o.nosplash = True
-        elif a == "-no_log":
-            o.no_log = True
-        elif a == "-noplot":
-            o.noplot = True
-        elif a == "-norun":
-            o.norun = True
         elif a == "-info":
             o.info = True
             if i + 1 < len(argv) and not argv[i + 1].startswith("-"):

@@ -169,6 +169,13 @@ def _element(e, x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, Ke
 
 
 @njit(**_JIT)
+def _scratch(nen):
+    """The work arrays of one thread's ``_element`` calls: w, D, g, DB, gh, av (all overwritten before use)."""
+    return (np.empty((11, 3, 3)), np.empty((6, 6)), np.empty((nen, 3)), np.empty((6, 3)), np.empty((nen, 3)),
+            np.empty(3))
+
+
+@njit(**_JIT)
 def _elements_serial(x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, J_out, s_out, bad,
                      cmap, f, data):
     """Element loop, one thread, scratch allocated once; each element is scattered as soon as it is done
@@ -176,12 +183,7 @@ def _elements_serial(x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, f
     (m, 3nen, 3nen) buffer is needed."""
     nen = G.shape[2]
     nd = 3 * nen
-    w = np.empty((11, 3, 3))
-    D = np.empty((6, 6))
-    g = np.empty((nen, 3))
-    DB = np.empty((6, 3))
-    gh = np.empty((nen, 3))
-    av = np.empty(3)
+    w, D, g, DB, gh, av = _scratch(nen)
     Ke = np.empty((1, nd, nd))
     for e in range(G.shape[0]):
         _element(e, x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, Ke, J_out, s_out, bad,
@@ -207,12 +209,7 @@ def _elements_parallel(x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K,
     m = G.shape[0]
     nchunk = 64
     for c in prange(nchunk):
-        w = np.empty((11, 3, 3))
-        D = np.empty((6, 6))
-        g = np.empty((nen, 3))
-        DB = np.empty((6, 3))
-        gh = np.empty((nen, 3))
-        av = np.empty(3)
+        w, D, g, DB, gh, av = _scratch(nen)
         for e in range(c * m // nchunk, (c + 1) * m // nchunk):
             _element(e, x, conn, G, w0, a0, ascl, kind, prm, three_field, want_K, fe, Ke, J_out, s_out, bad,
                      w, D, g, DB, gh, av, e if want_K else 0)
@@ -299,12 +296,25 @@ def evaluate(mech, u: np.ndarray, ascl, want_K: bool):
 
 
 def _cached_dispatchers():
-    """Every cached numba function of the kernels and the point laws (for the stale-cache check)."""
+    """Every cached numba function of the kernels and the point laws (for the stale-cache check), and the
+    sources they depend on: the laws' modules, and the slot numbers and law codes compiled into them
+    (layout.py, made from registry.py)."""
     import inspect
 
-    from .materials import _jit, active, mooney_rivlin, neo_hookean, point, trans_iso, uncoupled
+    from .materials import (
+        _jit,
+        active,
+        layout,
+        mooney_rivlin,
+        neo_hookean,
+        point,
+        registry,
+        trans_iso,
+        uncoupled,
+    )
 
-    mods = [_jit, active, mooney_rivlin, neo_hookean, point, trans_iso, uncoupled, sys.modules[__name__]]
+    mods = [_jit, active, mooney_rivlin, neo_hookean, point, trans_iso, uncoupled, sys.modules[__name__],
+            layout, registry]
     out = []
     for m in mods:
         out += [f for _, f in inspect.getmembers(m) if isinstance(f, numba.core.dispatcher.Dispatcher)

@@ -156,6 +156,18 @@ def _param(label: str, value) -> str:
     return head + "." * max(52 - len(head), 1) + " : " + str(value) + "\n"
 
 
+@dataclass
+class RunOutcome:
+    """How a run ended and FEBio's counters of it (the log's nonlinear iteration information)."""
+
+    ok: bool
+    message: str
+    time_steps: int = 0
+    iterations: int = 0
+    rhs_evaluations: int = 0
+    reformations: int = 0
+
+
 def write_statistics(log: LogWriter, steps: int, iters: int, rhs: int, reforms: int) -> None:
     avg = iters / steps if steps else 0
     log.write("\n\n N O N L I N E A R   I T E R A T I O N   I N F O R M A T I O N\n\n")

@@ -27,7 +27,7 @@ from . import contact
 from .broyden import BroydenSolver
 from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
-from .logfile import DataRecorder, LogWriter
+from .logfile import DataRecorder, LogWriter, RunOutcome
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
@@ -40,13 +40,9 @@ QN_SOLVERS = {"BFGS": NewtonSolver, "full Newton": NewtonSolver, "Broyden": Broy
 
 
 @dataclass
-class RunSummary:
-    ok: bool
-    message: str
-    time_steps: int = 0
-    iterations: int = 0
-    rhs_evaluations: int = 0
-    reformations: int = 0
+class RunSummary(RunOutcome):
+    """The analysis' outcome and its final state (``api.solve`` makes the SolveResult of it)."""
+
     time: float = 0.0
     u: np.ndarray | None = None
     last_record_written: bool = True

@@ -70,28 +70,37 @@ class _PassState:
         self.gs = np.zeros((nf, ngp, 3))
 
 
-class SlidingElastic:
-    """One sliding-elastic interface (see the module docstring). ``params``: the deck's settings."""
+class Interface:
+    """The settings a sliding-elastic and a tied-elastic interface share (FEBio's contact interface with its
+    penalty or augmented Lagrangian and its projection search), and its passes: (primary, secondary), and
+    the reverse with ``two_pass``. ``gaptol``: FEBio's default of the interface's class."""
 
-    kind = "sliding-elastic"
-
-    def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
+    def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict, *, gaptol: float):
         self.name = name
         self.primary, self.secondary = primary, secondary
         p = params
         self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
         self.atol = float(p.get("tolerance", 0.1))
-        self.gtol = float(p.get("gaptol", 0.0))
+        self.gtol = float(p.get("gaptol", gaptol))
         self.epsn = float(p.get("penalty", 1.0))
         self.two_pass = bool(p.get("two_pass", False))
-        self.knmult = float(p.get("knmult", 0.0))
         self.stol = float(p.get("search_tol", 0.01))
         self.srad = float(p.get("search_radius", 1.0))
-        self.tension = bool(p.get("tension", False))
         self.naugmin = int(p.get("minaug", 0))
         self.naugmax = int(p.get("maxaug", 10))
-        self.offset = float(p.get("offset", 0.0))
         self.passes = [(primary, secondary)] + ([(secondary, primary)] if self.two_pass else [])
+
+
+class SlidingElastic(Interface):
+    """One sliding-elastic interface (see the module docstring). ``params``: the deck's settings."""
+
+    kind = "sliding-elastic"
+
+    def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
+        super().__init__(name, primary, secondary, params, gaptol=0.0)
+        self.knmult = float(params.get("knmult", 0.0))
+        self.tension = bool(params.get("tension", False))
+        self.offset = float(params.get("offset", 0.0))
         self.state = [_PassState(len(s.conn), s.ngp) for s, _ in self.passes]
 
     # ------------------------------------------------------------------ projection

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from . import geometry
-from .sliding_elastic import Surface
+from .sliding_elastic import Interface, Surface
 
 
 class _TiedState:
@@ -37,24 +37,12 @@ class _TiedState:
         self.tr = np.zeros((nf, ngp, 3))
 
 
-class TiedElastic:
+class TiedElastic(Interface):
     kind = "tied-elastic"
 
     def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
-        self.name = name
-        self.primary, self.secondary = primary, secondary
-        p = params
-        self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
-        self.atol = float(p.get("tolerance", 0.1))
-        self.gtol = float(p.get("gaptol", -1.0))
-        self.epsn = float(p.get("penalty", 1.0))
-        self.two_pass = bool(p.get("two_pass", False))
-        self.stol = float(p.get("search_tol", 0.01))
-        self.srad = float(p.get("search_radius", 1.0))
-        self.symmetric = bool(p.get("symmetric_stiffness", True))      # FEBio's default here
-        self.naugmin = int(p.get("minaug", 0))
-        self.naugmax = int(p.get("maxaug", 10))
-        self.passes = [(primary, secondary)] + ([(secondary, primary)] if self.two_pass else [])
+        super().__init__(name, primary, secondary, params, gaptol=-1.0)
+        self.symmetric = bool(params.get("symmetric_stiffness", True))      # FEBio's default here
         self.state = [_TiedState(len(s.conn), s.ngp) for s, _ in self.passes]
         self._initialised = False
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float
+from .xml import Prescription, check_attrs, children, fail, nearest, to_bool, to_float
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
@@ -68,22 +68,13 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
                 dofs.append("xyz".index(ch.tag[0]))
         fixed.append(FixedBC(name, nodes, tuple(sorted(dofs))))
     elif btype == "prescribed displacement":
-        dof, scale, lc, rel = None, 0.0, None, False
+        p = Prescription()
         for ch in children(bc):
-            if ch.tag == "dof":
-                if text(ch) not in DOF:
-                    raise fail(ctx, ch, f"unsupported dof {text(ch)!r} (x, y, z)")
-                dof = DOF[text(ch)]
-            elif ch.tag == "value":
-                scale = to_float(ctx, ch)
-                lc = r.lc_attr(ctx, ch)
-            elif ch.tag == "relative":
-                rel = to_bool(ctx, ch)
-            else:
+            if not p.read(r, ctx, ch, DOF):
                 raise fail(ctx, ch, "unsupported prescribed displacement setting")
-        if dof is None:
+        if p.dof is None:
             raise fail(ctx, bc, "missing <dof>")
-        presc.append(PrescribedBC(name, nodes, dof, scale, lc, rel))
+        presc.append(PrescribedBC(name, nodes, p.dof, p.scale, p.lc, p.relative))
     else:
         raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
 

@@ -18,6 +18,14 @@ IGNORED_SOLVER = {"equation_scheme", "equation_order", "optimize_bw",
                   "reform_augment", "rhoi", "alpha", "arc_length_scale", "linear_solver",
                   "output_level"}
 SYMMETRY = {"symmetric": True, "1": True, "preferred": True, "non-symmetric": False, "0": False}
+# the settings that are one typed value, tag (= the settings field) -> reader
+TIME_STEPPER = {"max_retries": to_int, "opt_iter": to_int, "dtmin": to_float, "aggressiveness": to_int,
+                "cutback": to_float, "dtforce": to_bool}
+SOLVER = {**dict.fromkeys(("dtol", "etol", "rtol", "lstol", "lsmin", "min_residual", "max_residual", "cmax", "beta",
+                           "gamma"), to_float),
+          **dict.fromkeys(("lsiter", "max_refs", "max_ups"), to_int),
+          **dict.fromkeys(("reform_each_time_step", "diverge_reform"), to_bool)}
+QN_METHOD = {"max_ups": to_int, "cmax": to_float, "max_buffer_size": to_int, "cycle_buffer": to_bool}
 
 
 def read_section(r, ctx, el) -> None:
@@ -116,27 +124,25 @@ def _time_stepper(r, ctx, el) -> TimeStepperSettings:
     if el.get("type", "default") != "default":
         raise fail(ctx, el, f"unsupported time_stepper type {el.get('type')!r}")
     for ch in children(el):
-        t = ch.tag
-        if t == "max_retries":
-            ts.max_retries = to_int(ctx, ch)
-        elif t == "opt_iter":
-            ts.opt_iter = to_int(ctx, ch)
-        elif t == "dtmin":
-            ts.dtmin = to_float(ctx, ch)
-        elif t == "dtmax":
-            if ch.get("lc") is not None:
-                ts.dtmax_lc = r.lc_attr(ctx, ch)
-            if text(ch):
-                ts.dtmax = to_float(ctx, ch)
-        elif t == "aggressiveness":
-            ts.aggressiveness = to_int(ctx, ch)
-        elif t == "cutback":
-            ts.cutback = to_float(ctx, ch)
-        elif t == "dtforce":
-            ts.dtforce = to_bool(ctx, ch)
-        else:
+        if _set_typed(ctx, ch, ts, TIME_STEPPER):
+            continue
+        if ch.tag != "dtmax":
             raise fail(ctx, ch, "unsupported time_stepper setting")
+        if ch.get("lc") is not None:
+            ts.dtmax_lc = r.lc_attr(ctx, ch)
+        if text(ch):
+            ts.dtmax = to_float(ctx, ch)
     return ts
+
+
+def _set_typed(ctx, ch, target, readers: dict) -> bool:
+    """Set the field of ``target`` named as the tag to its value as ``readers[tag]`` reads it; False if
+    the tag is not one of ``readers``."""
+    read = readers.get(ch.tag)
+    if read is None:
+        return False
+    setattr(target, ch.tag, read(ctx, ch))
+    return True
 
 
 def _solver(ctx, el, s: SolverSettings) -> None:
@@ -147,17 +153,9 @@ def _solver(ctx, el, s: SolverSettings) -> None:
 
 def _solver_item(ctx, ch, s: SolverSettings) -> bool:
     t = ch.tag
-    floats = {"dtol", "etol", "rtol", "lstol", "lsmin", "min_residual", "max_residual", "cmax", "beta", "gamma"}
-    ints = {"lsiter", "max_refs", "max_ups"}
-    bools = {"reform_each_time_step", "diverge_reform"}
-    if t in floats:
-        setattr(s, t, to_float(ctx, ch))
-    elif t in ints:
-        setattr(s, t, to_int(ctx, ch))
+    if _set_typed(ctx, ch, s, SOLVER):
         if t == "max_ups" and s.max_ups == 0:
             s.qn_method = "full Newton"
-    elif t in bools:
-        setattr(s, t, to_bool(ctx, ch))
     elif t == "qn_method":
         kind = ch.get("type", "BFGS")
         if kind in ("BFGS", "Broyden"):
@@ -168,15 +166,7 @@ def _solver_item(ctx, ch, s: SolverSettings) -> bool:
         else:
             raise fail(ctx, ch, f"unsupported qn_method {kind!r} (BFGS, Broyden, full Newton)")
         for q in children(ch):
-            if q.tag == "max_ups":
-                s.max_ups = to_int(ctx, q)
-            elif q.tag == "cmax":
-                s.cmax = to_float(ctx, q)
-            elif q.tag == "max_buffer_size":
-                s.max_buffer_size = to_int(ctx, q)
-            elif q.tag == "cycle_buffer":
-                s.cycle_buffer = to_bool(ctx, q)
-            else:
+            if not _set_typed(ctx, q, s, QN_METHOD):
                 raise fail(ctx, q, "unsupported qn_method setting")
         if s.qn_method == "BFGS" and 0 < s.max_buffer_size < s.max_ups - 1:
             raise fail(ctx, ch, "a BFGS max_buffer_size smaller than max_ups - 1 is not supported")

@@ -24,20 +24,13 @@ def read_section(r, ctx, el) -> None:
                 elif ch.tag == "extend":
                     extend = text(ch)
                 elif ch.tag == "points":
-                    for p in children(ch):
-                        if p.tag != "pt":
-                            raise fail(ctx, p, "unsupported points entry")
-                        pts.append(to_vector(ctx, p, 2))
+                    pts += _points(ctx, ch, "pt", "points")
                 else:
                     raise fail(ctx, ch, "unsupported load curve setting")
         elif lc.tag == "loadcurve":
             interp = lc.get("type", "linear")
             extend = lc.get("extend", "constant")
-            pts = []
-            for p in children(lc):
-                if p.tag != "point":
-                    raise fail(ctx, p, "unsupported loadcurve entry")
-                pts.append(to_vector(ctx, p, 2))
+            pts = _points(ctx, lc, "point", "loadcurve")
         else:
             raise fail(ctx, lc, "unsupported LoadData entry")
         cid = lc.get("id")
@@ -53,3 +46,13 @@ def read_section(r, ctx, el) -> None:
             r.curves[n] = LoadCurve(values, interp, extend, lc.get("name", ""))
         except ValueError as exc:
             raise fail(ctx, lc, str(exc)) from None
+
+
+def _points(ctx, el, tag: str, entry: str) -> list:
+    """The (x, y) points of a curve: the <tag> children of el (spec 4.0 <pt>, spec 2.5 <point>)."""
+    pts = []
+    for p in children(el):
+        if p.tag != tag:
+            raise fail(ctx, p, f"unsupported {entry} entry")
+        pts.append(to_vector(ctx, p, 2))
+    return pts

@@ -100,18 +100,24 @@ def set_ids(ctx, el, child_tags) -> list[int]:
     return ids
 
 
-def _nodes(r, ctx, el) -> None:
-    kids = children(el)
+def _rows(ctx, kids, tag: str, section: str, what: str, *, name_missing_id: bool = False):
+    """The ids (int64) and texts of a section's rows, ``<node id="..">x,y,z</node>`` or ``<elem id="..">n1,..
+    </elem>``; ``name_missing_id``: a row without an id says so (FEBio's message for nodes)."""
     ids = np.empty(len(kids), dtype=np.int64)
     texts = []
-    for i, n in enumerate(kids):
-        if n.tag != "node":
-            raise fail(ctx, n, "unsupported Nodes entry")
-        nid = n.get("id")
-        if nid is None:
-            raise fail(ctx, n, "missing id attribute")
-        ids[i] = to_id(ctx, n, nid, "node id")
-        texts.append(n.text or "")
+    for i, row in enumerate(kids):
+        if row.tag != tag:
+            raise fail(ctx, row, f"unsupported {section} entry")
+        if name_missing_id and row.get("id") is None:
+            raise fail(ctx, row, "missing id attribute")
+        ids[i] = to_id(ctx, row, row.get("id"), what)
+        texts.append(row.text or "")
+    return ids, texts
+
+
+def _nodes(r, ctx, el) -> None:
+    kids = children(el)
+    ids, texts = _rows(ctx, kids, "node", "Nodes", "node id", name_missing_id=True)
     try:
         xyz = np.array(",".join(texts).split(","), dtype=float).reshape(len(kids), 3)
     except ValueError:
@@ -146,13 +152,7 @@ def _elements(r, ctx, el) -> None:
     name = el.get("name") or f"Part{len(r.parts) + 1}"
     nen = NODES_PER_ELEMENT[etype]
     kids = children(el)
-    ids = np.empty(len(kids), dtype=np.int64)
-    texts = []
-    for i, e in enumerate(kids):
-        if e.tag != "elem":
-            raise fail(ctx, e, "unsupported Elements entry")
-        ids[i] = to_id(ctx, e, e.get("id"), "element id")
-        texts.append(e.text or "")
+    ids, texts = _rows(ctx, kids, "elem", "Elements", "element id")
     try:
         conn = np.array(",".join(texts).split(","), dtype=np.int64).reshape(len(kids), nen)
         if len(kids) and (conn.min() < 1 or conn.max() > MAX_ID):

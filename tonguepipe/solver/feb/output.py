@@ -64,14 +64,7 @@ def _output_request(r, ctx, rec) -> OutputRequest:
     setattr_name = "node_set" if kind == "node" else "elem_set"
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", setattr_name,
                            "set", "elset"})
-    data = rec.get("data", "")
-    variables = [v.strip() for v in data.split(";") if v.strip()]
-    known = NODE_VARIABLES if kind == "node" else ELEMENT_VARIABLES
-    for v in variables:
-        if v not in known:
-            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r}")
-    if not variables:
-        raise fail(ctx, rec, "empty data attribute")
+    data, variables = _variables(ctx, rec, NODE_VARIABLES if kind == "node" else ELEMENT_VARIABLES)
     items = None
     setname = rec.get(setattr_name) or rec.get("set") or rec.get("elset")
     if setname is not None:
@@ -86,11 +79,28 @@ def _output_request(r, ctx, rec) -> OutputRequest:
     elif text(rec):
         ids = parse_id_list(text(rec))
         items = r.node_indices(ctx, rec, ids) if kind == "node" else ("ids", np.array(ids))
+    return _request(ctx, rec, kind, data, variables, items)  # element ids resolved in Reader._finish
+
+
+def _variables(ctx, rec, known, hint: str = "") -> tuple[str, list[str]]:
+    """A record's data attribute and its ';'-separated variables, each one of ``known``."""
+    data = rec.get("data", "")
+    variables = [v.strip() for v in data.split(";") if v.strip()]
+    for v in variables:
+        if v not in known:
+            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r}{hint}")
+    if not variables:
+        raise fail(ctx, rec, "empty data attribute")
+    return data, variables
+
+
+def _request(ctx, rec, kind: str, data: str, variables: list[str], items) -> OutputRequest:
+    """The OutputRequest of a record: the attributes every record has, and its items as ``kind`` has them."""
     req = OutputRequest(kind=kind, variables=variables, data=data, file=rec.get("file"),
                         delim=rec.get("delim", " "), name=rec.get("name"),
                         comments=rec.get("comments", "on") not in ("off", "0", "false"),
                         fmt=rec.get("format"))
-    req.items = items  # element ids resolved in Reader._finish (domains may come later)
+    req.items = items
     req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
     return req
 
@@ -98,13 +108,7 @@ def _output_request(r, ctx, rec) -> OutputRequest:
 def _rigid_request(r, ctx, rec) -> OutputRequest:
     """``<rigid_body_data data="Fx;..">ids</rigid_body_data>``: rows by rigid material id (all when none)."""
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format"})
-    data = rec.get("data", "")
-    variables = [v.strip() for v in data.split(";") if v.strip()]
-    for v in variables:
-        if v not in RIGID_VARIABLES:
-            raise fail(ctx, rec, f"unsupported rigid_body_data variable {v!r}")
-    if not variables:
-        raise fail(ctx, rec, "empty data attribute")
+    data, variables = _variables(ctx, rec, RIGID_VARIABLES)
     rigid = [name for name, m in r.materials.items() if m.kind == "rigid"]
     if text(rec):
         ids = parse_id_list(text(rec))
@@ -112,13 +116,7 @@ def _rigid_request(r, ctx, rec) -> OutputRequest:
         if bad:
             raise fail(ctx, rec, f"material {bad[0]} is not a rigid body")
         rigid = [r.mat_by_id[i] for i in ids]
-    req = OutputRequest(kind="rigid", variables=variables, data=data, file=rec.get("file"),
-                        delim=rec.get("delim", " "), name=rec.get("name"),
-                        comments=rec.get("comments", "on") not in ("off", "0", "false"),
-                        fmt=rec.get("format"))
-    req.items = rigid      # rigid material names; bodies without nodes are dropped in Reader._finish
-    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
-    return req
+    return _request(ctx, rec, "rigid", data, variables, rigid)   # bodies without nodes: dropped in Reader._finish
 
 
 def _surface_request(r, ctx, rec) -> OutputRequest:
@@ -126,20 +124,10 @@ def _surface_request(r, ctx, rec) -> OutputRequest:
     1-based position in the surface) and ``<surface_data data="contact area" surface="S"/>`` (one row)."""
     check_attrs(ctx, rec, {"data", "file", "delim", "name", "comments", "format", "surface"})
     known = FACE_VARIABLES if rec.tag == "face_data" else SURFACE_VARIABLES
-    data = rec.get("data", "")
-    variables = [v.strip() for v in data.split(";") if v.strip()]
-    for v in variables:
-        if v not in known:
-            raise fail(ctx, rec, f"unsupported {rec.tag} variable {v!r} (supported: {', '.join(sorted(known))})")
-    if not variables:
-        raise fail(ctx, rec, "empty data attribute")
+    data, variables = _variables(ctx, rec, known, f" (supported: {', '.join(sorted(known))})")
     surf = rec.get("surface")
     if surf not in r.surfaces:
         raise fail(ctx, rec, f"unknown surface {surf!r}")
     ids = parse_id_list(text(rec)) if text(rec) else None
-    req = OutputRequest(kind="face" if rec.tag == "face_data" else "surface", variables=variables, data=data,
-                        file=rec.get("file"), delim=rec.get("delim", " "), name=rec.get("name"),
-                        comments=rec.get("comments", "on") not in ("off", "0", "false"), fmt=rec.get("format"))
-    req.items = (surf, ids)          # the surface and the facets asked for (None: all)
-    req._ctx_el = (ctx, rec)  # type: ignore[attr-defined]
-    return req
+    # the surface and the facets asked for (None: all)
+    return _request(ctx, rec, "face" if rec.tag == "face_data" else "surface", data, variables, (surf, ids))

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import RigidBCDef, RigidBodyDef, StepDef
-from .xml import check_attrs, children, fail, text, to_bool, to_float, where
+from .xml import Prescription, check_attrs, children, fail, text, to_bool, where
 
 FIXED_DOFS = ("Rx_dof", "Ry_dof", "Rz_dof", "Ru_dof", "Rv_dof", "Rw_dof")
 DISPLACEMENT_DOFS = {"x": 0, "y": 1, "z": 2, "Rx": 0, "Ry": 1, "Rz": 2}
@@ -65,27 +65,18 @@ def _fixed(r, ctx, bc, name) -> RigidBCDef:
 
 
 def _prescribed(r, ctx, bc, name, btype) -> RigidBCDef:
-    body, dof, scale, lc, rel = None, None, 0.0, None, False
+    body, p = None, Prescription()
     names = DISPLACEMENT_DOFS if btype == "rigid_displacement" else ROTATION_DOFS
     for ch in children(bc):
         if ch.tag == "rb":
             body = body_name(r, ctx, ch)
-        elif ch.tag == "dof":
-            if text(ch) not in names:
-                raise fail(ctx, ch, f"unsupported dof {text(ch)!r} of {btype} ({', '.join(names)})")
-            dof = names[text(ch)]
-        elif ch.tag == "value":
-            scale = to_float(ctx, ch)
-            lc = r.lc_attr(ctx, ch)
-        elif ch.tag == "relative":
-            rel = to_bool(ctx, ch)
-        else:
+        elif not p.read(r, ctx, ch, names, of=f" of {btype}"):
             raise fail(ctx, ch, f"unsupported {btype} setting")
     if body is None:
         raise fail(ctx, bc, "missing <rb>")
-    if dof is None:
+    if p.dof is None:
         raise fail(ctx, bc, "missing <dof>")
-    return RigidBCDef(name, body, "prescribed", (dof,), scale, lc, rel, where=where(ctx, bc))
+    return RigidBCDef(name, body, "prescribed", (p.dof,), p.scale, p.lc, p.relative, where=where(ctx, bc))
 
 
 def read_rigid_nodeset(r, ctx, bc, nodes: np.ndarray) -> None:

@@ -7,6 +7,7 @@ The parser neither resolves entities nor reaches the network (a deck is data, no
 from __future__ import annotations
 
 import re
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -114,6 +115,31 @@ def to_vector(ctx, el, n: int = 3, s: str | None = None) -> np.ndarray:
     if not np.isfinite(v).all():
         raise fail(ctx, el, f"expected {n} finite numbers, got {s[:60]!r}")
     return v
+
+
+@dataclass
+class Prescription:
+    """The settings every prescribed dof has (prescribed displacement, rigid displacement and rotation)."""
+
+    dof: int | None = None
+    scale: float = 0.0
+    lc: int | None = None
+    relative: bool = False
+
+    def read(self, r, ctx, ch, dofs: dict, of: str = "") -> bool:
+        """Read <dof> (a key of ``dofs``), <value lc=...> or <relative>; False if ch is none of them."""
+        if ch.tag == "dof":
+            if text(ch) not in dofs:
+                raise fail(ctx, ch, f"unsupported dof {text(ch)!r}{of} ({', '.join(dofs)})")
+            self.dof = dofs[text(ch)]
+        elif ch.tag == "value":
+            self.scale = to_float(ctx, ch)
+            self.lc = r.lc_attr(ctx, ch)
+        elif ch.tag == "relative":
+            self.relative = to_bool(ctx, ch)
+        else:
+            return False
+        return True
 
 
 def check_attrs(ctx, el, allowed: set[str]) -> None:

@@ -201,6 +201,20 @@ class Law:
             yield from c.walk()
 
 
+
+class FibreLaw(Law):
+    """A law with a ``fiber`` property (a vec3 valuator): its unit reference fibre a0 = Q · unit(fiber)."""
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
+
+    def fibre_direction(self, mp: Points) -> np.ndarray:
+        """a0 = Q · unit(fiber) per point (FEBio's FEElasticFiberMaterial::FiberVector, with GetLocalCS)."""
+        f = self.fiber(mp)
+        f = f / np.linalg.norm(f, axis=1, keepdims=True)
+        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
+
 def _registry_default(type_name: str, param: str) -> float:
     """FEBio's default of a parameter the deck leaves out (materials/registry.py)."""
     from .registry import info

@@ -11,20 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Law
+from .base import FibreLaw
 from .tensors import I3, dyad, scal, scal4
 from .trans_iso import effective_c3, fibre_dev, fibre_energy
 
 
-class _Fibre(Law):
-    def __init__(self, node, build):
-        super().__init__(node, build)
-        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
-
-    def a0(self, mp) -> np.ndarray:
-        f = self.fiber(mp)
-        f = f / np.linalg.norm(f, axis=1, keepdims=True)
-        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
+class _Fibre(FibreLaw):
+    a0 = FibreLaw.fibre_direction
 
     def _c(self, mp):
         c3, c4, c5, lam1 = (self.value(k, mp, d) for k, d in (("c3", 0.0), ("c4", 0.0), ("c5", 0.0), ("lambda", 1.0)))

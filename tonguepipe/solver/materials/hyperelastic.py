@@ -32,23 +32,36 @@ def _I2(B, B2):
     return 0.5 * (I1 * I1 - trace(B2))
 
 
+def _c1_c2_k(law: Law, mp):
+    return law.value("c1", mp), law.value("c2", mp), law.value("k", mp)
+
+
+def _plus_lnJ_stress(s, k, J, lnJ):
+    """s + the stress of FEBio's volumetric term of the coupled laws, U = k (ln J)²/2."""
+    return s + I3 * scal(k * lnJ / J)
+
+
+def _plus_lnJ_tangent(c, k, J, lnJ):
+    """c + the tangent of U = k (ln J)²/2 (added in the order the laws wrote it, so the sums are the same)."""
+    return c + IxI * scal4(k / J) - I4 * scal4(2.0 * k * lnJ / J)
+
+
 class CoupledMooneyRivlin(Law):
     def stress_tangent(self, mp, want_c=True):
-        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        c1, c2, k = _c1_c2_k(self, mp)
         J = mp.J
         B = _B(mp)
         B2 = B @ B
         I1 = trace(B)
         lnJ = np.log(J)
-        s = (B * scal(c1 + I1 * c2) - B2 * c2 - I3 * (c1 + 2.0 * c2)) * scal(2.0 / J) + I3 * scal(k * lnJ / J)
+        s = _plus_lnJ_stress((B * scal(c1 + I1 * c2) - B2 * c2 - I3 * (c1 + 2.0 * c2)) * scal(2.0 / J), k, J, lnJ)
         if not want_c:
             return s, None
-        c = (scal4(4.0 * c2 / J) * (dyad(B, B) - odot(B, B)) + I4 * scal4(4.0 * (c1 + 2.0 * c2) / J)
-             + IxI * scal4(k / J) - I4 * scal4(2.0 * k * lnJ / J))
-        return s, c
+        return s, _plus_lnJ_tangent(scal4(4.0 * c2 / J) * (dyad(B, B) - odot(B, B))
+                                    + I4 * scal4(4.0 * (c1 + 2.0 * c2) / J), k, J, lnJ)
 
     def energy(self, mp):
-        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        c1, c2, k = _c1_c2_k(self, mp)
         B = _B(mp)
         lnJ = np.log(mp.J)
         return c1 * (trace(B) - 3) + c2 * (_I2(B, B @ B) - 3) - 2 * (c1 + 2 * c2) * lnJ + k * lnJ * lnJ / 2
@@ -56,21 +69,20 @@ class CoupledMooneyRivlin(Law):
 
 class CoupledVerondaWestmann(Law):
     def stress_tangent(self, mp, want_c=True):
-        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        c1, c2, k = _c1_c2_k(self, mp)
         J = mp.J
         B = _B(mp)
         I1 = trace(B)
         e = np.exp(c2 * (I1 - 3.0))
         lnJ = np.log(J)
-        s = B * scal(c1 * c2 * (2.0 * e - I1) / J) + (B @ B) * scal(c1 * c2 / J) + I3 * scal(k * lnJ / J)
+        s = _plus_lnJ_stress(B * scal(c1 * c2 * (2.0 * e - I1) / J) + (B @ B) * scal(c1 * c2 / J), k, J, lnJ)
         if not want_c:
             return s, None
-        c = (dyad(B, B) * scal4(2.0 * c1 * c2 * (2.0 * c2 * e - 1.0) / J) + odot(B, B) * scal4(2.0 * c1 * c2 / J)
-             + IxI * scal4(k / J) - I4 * scal4(2.0 * k * lnJ / J))
-        return s, c
+        return s, _plus_lnJ_tangent(dyad(B, B) * scal4(2.0 * c1 * c2 * (2.0 * c2 * e - 1.0) / J)
+                                    + odot(B, B) * scal4(2.0 * c1 * c2 / J), k, J, lnJ)
 
     def energy(self, mp):
-        c1, c2, k = self.value("c1", mp), self.value("c2", mp), self.value("k", mp)
+        c1, c2, k = _c1_c2_k(self, mp)
         B = _B(mp)
         lnJ = np.log(mp.J)
         return (c1 * (np.exp(c2 * (trace(B) - 3)) - 1) - c1 * c2 * (_I2(B, B @ B) - 3) / 2

@@ -46,29 +46,22 @@ def _slot_table() -> dict[str, int]:
 SLOTS = _slot_table()
 SIZE = len(SLOTS)
 
-# uncoupled laws (Mooney-Rivlin, trans iso Mooney-Rivlin): docs/design/febio-reference.md §1
-C1 = SLOTS["c1"]
-C2 = SLOTS["c2"]
-K = SLOTS["k"]
-PRESSURE_MODEL = SLOTS["pressure_model"]        # uncoupled.pressure_model_code
+
+def _at(*names: str) -> tuple[int, ...]:
+    return tuple(SLOTS[n] for n in names)
+
+
+# uncoupled laws (Mooney-Rivlin, trans iso Mooney-Rivlin): docs/design/febio-reference.md §1; the pressure
+# model is uncoupled.pressure_model_code
+C1, C2, K, PRESSURE_MODEL = _at("c1", "c2", "k", "pressure_model")
 # passive exp-linear fibre of trans iso Mooney-Rivlin (c3 after FEBio's c3 = 0 rule)
-C3 = SLOTS["c3"]
-C4 = SLOTS["c4"]
-C5 = SLOTS["c5"]
-LAM_MAX = SLOTS["lam_max"]
+C3, C4, C5, LAM_MAX = _at("c3", "c4", "c5", "lam_max")
 # neo-Hookean Lamé constants
-MU = SLOTS["mu"]
-LAMBDA = SLOTS["lambda"]
-# Guccione active contraction (docs/design/febio-reference.md §2)
-HAS_ACTIVE = SLOTS["has_active"]
-TMAX = SLOTS["Tmax"]
-CA0 = SLOTS["ca0"]
-CAMAX = SLOTS["camax"]
-BETA = SLOTS["beta"]
-L0 = SLOTS["l0"]
-REFL = SLOTS["refl"]
-ACTIVE_UNCOUPLED = SLOTS["uncoupled"]           # 1: "uncoupled active_contraction", (1/J) dev(T a⊗a)
-ACTIVE_CONSISTENT = SLOTS["consistent_tangent"]  # 1: the exact (non-symmetric) tangent of the coupled class
+MU, LAMBDA = _at("mu", "lambda")
+# Guccione active contraction (docs/design/febio-reference.md §2); ACTIVE_UNCOUPLED 1: "uncoupled
+# active_contraction", (1/J) dev(T a⊗a); ACTIVE_CONSISTENT 1: the exact (non-symmetric) tangent of the coupled class
+HAS_ACTIVE, TMAX, CA0, CAMAX, BETA, L0, REFL = _at("has_active", "Tmax", "ca0", "camax", "beta", "l0", "refl")
+ACTIVE_UNCOUPLED, ACTIVE_CONSISTENT = _at("uncoupled", "consistent_tangent")
 
 #: law codes of the point dispatcher (materials.point.material)
 KIND_CODES = {kind: info.kernel.code for kind, info in LAWS.items()}

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Law
+from .base import FibreLaw
 from .tensors import I3, IxI, dev, dyad1s, dyad4s, scal, scal4, sym_outer, trace
 from .tensors import I4 as SYM4
 
@@ -134,20 +134,10 @@ def energy(F, J, a0, v):
     return v["g1"] * b1sq + v["g2"] * b2 * b2 + 9.0 / 16.0 * v["g3"] * np.log(I4) ** 2 + Wf
 
 
-class MuscleMaterial(Law):
+class MuscleMaterial(FibreLaw):
     """``muscle material``: parameters read at the time of the evaluation (``activation`` on its load curve)."""
 
     uncoupled = True
-
-    def __init__(self, node, build):
-        super().__init__(node, build)
-        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
-
-    def fibre_direction(self, mp) -> np.ndarray:
-        """a0 = Q · unit(fiber) per point (FEBio's m_fiber->unitVector with GetLocalCS)."""
-        f = self.fiber(mp)
-        f = f / np.linalg.norm(f, axis=1, keepdims=True)
-        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
 
     def values(self, mp) -> dict:
         return {k: self.value(k, mp, d) for k, d in PARAMS}

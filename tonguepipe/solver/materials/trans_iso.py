@@ -19,7 +19,7 @@ from scipy.special import expi
 
 from . import layout as L
 from ._jit import JIT, VI, VJ, kd
-from .base import Law
+from .base import FibreLaw
 from .tensors import I3, I4, IxI, dev, dyad, scal, scal4, sym_outer
 
 
@@ -142,7 +142,7 @@ def point_fibre(F, J, a0, prm, want_D, s, D, av):
     return lt
 
 
-class TransIsoMooneyRivlin(Law):
+class TransIsoMooneyRivlin(FibreLaw):
     """``trans iso Mooney-Rivlin`` as a law of the numpy framework: any fibre valuator, parameters on load
     curves, active contraction whose ascl is read at the time of the evaluation."""
 
@@ -150,15 +150,8 @@ class TransIsoMooneyRivlin(Law):
 
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
         act = node.props.get("active_contraction")
         self.active = build.law(act[0]) if act else None
-
-    def fibre_direction(self, mp) -> np.ndarray:
-        """a0 = Q · unit(fiber) per point (FEBio's FEElasticFiberMaterial::FiberVector)."""
-        f = self.fiber(mp)
-        f = f / np.linalg.norm(f, axis=1, keepdims=True)
-        return np.einsum("nij,nj->ni", self.local_axes(mp), f)
 
     def isotropic(self, mp, c1, c2, want_c):
         """The isotropic (matrix) part: Mooney-Rivlin."""

@@ -59,18 +59,25 @@ class ViscoElastic(Law):
         se, ce = self.base.stress_tangent(mp, want_c)
         if dt == 0:
             return np.zeros_like(se), ce
-        Se = pull_back(mp.F, mp.J, se)
+        s = push_forward(mp.F, mp.J, self._series(mp, pull_back(mp.F, mp.J, se)))
+        if not want_c:
+            return s, None
+        return s, ce * self._tangent_factor(dt)
+
+    def _series(self, mp, Se):
+        """S = g0 Se + Σ gi Hi: the Prony series on the elastic PK2 stress Se."""
         S = Se * self.g0
         for gi, Hi in zip(self.g, self._history(mp, Se), strict=True):
             S = S + Hi * gi
-        s = push_forward(mp.F, mp.J, S)
-        if not want_c:
-            return s, None
+        return S
+
+    def _tangent_factor(self, dt):
+        """g0 + Σ gi (1 − exp(−dt/τi))/(dt/τi): the factor on the elastic tangent."""
         f = self.g0
         for i in range(MAX_TERMS):
             g = np.exp(-dt / self.t[i])
             f += self.g[i] * (1.0 - g) / (dt / self.t[i])
-        return s, ce * f
+        return f
 
     def commit(self, mp):
         if mp.dt == 0:
@@ -101,18 +108,10 @@ class ViscoElasticDamage(ViscoElastic):
         if dt == 0:
             return np.zeros_like(se), ce
         D = self.damaged.damage(mp)
-        Se = pull_back(mp.F, mp.J, se)
-        S = Se * self.g0
-        for gi, Hi in zip(self.g, self._history(mp, Se), strict=True):
-            S = S + Hi * gi
-        s = push_forward(mp.F, mp.J, S) * (1 - D)[:, None, None]
+        s = push_forward(mp.F, mp.J, self._series(mp, pull_back(mp.F, mp.J, se))) * (1 - D)[:, None, None]
         if not want_c:
             return s, None
-        f = self.g0
-        for i in range(MAX_TERMS):
-            g = np.exp(-dt / self.t[i])
-            f += self.g[i] * (1.0 - g) / (dt / self.t[i])
-        return s, ce * (f * (1 - D))[:, None, None, None, None]
+        return s, ce * (self._tangent_factor(dt) * (1 - D))[:, None, None, None, None]
 
     def commit(self, mp):
         if mp.dt == 0:
