@@ -90,6 +90,26 @@ class Interface:
         self.naugmax = int(p.get("maxaug", 10))
         self.passes = [(primary, secondary)] + ([(secondary, primary)] if self.two_pass else [])
 
+    def augmentation_test(self, naug: int, normL0: float, normL1: float, maxgap: float) -> tuple[bool, str]:
+        """FEBio's verdict on an augmentation and its log lines: the relative change of the multipliers'
+        norm (normL0 before, normL1 after) and the largest gap against their tolerances, with at least
+        minaug and at most maxaug augmentations (a tied interface has no fluid: FEBio's pressure norm is 0)."""
+        lnorm = abs((normL1 - normL0) / normL1) if normL1 != 0 else abs(normL1 - normL0)
+        conv = True
+        if self.gtol > 0 and maxgap > self.gtol:
+            conv = False
+        if self.atol > 0 and lnorm > self.atol:
+            conv = False
+        if naug < self.naugmin:
+            conv = False
+        if naug >= self.naugmax:
+            conv = True
+        lines = (f" sliding interface # {self.name}\n"
+                 "                        CURRENT        REQUIRED\n"
+                 f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
+                 + f"    maximum gap  : {maxgap:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
+        return conv, lines
+
 
 class SlidingElastic(Interface):
     """One sliding-elastic interface (see the module docstring). ``params``: the deck's settings."""
@@ -293,20 +313,7 @@ class SlidingElastic(Interface):
             pressed = np.ones_like(Ln, dtype=bool) if self.tension else Ln > 0
             if pressed.any():
                 maxgap = max(maxgap, float(np.abs(st.gap[pressed]).max()))
-        lnorm = abs((normL1 - normL0) / normL1) if normL1 != 0 else abs(normL1 - normL0)
-        conv = True
-        if self.gtol > 0 and maxgap > self.gtol:
-            conv = False
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if naug < self.naugmin:
-            conv = False
-        if naug >= self.naugmax:
-            conv = True
-        lines = (f" sliding interface # {self.name}\n"
-                 "                        CURRENT        REQUIRED\n"
-                 f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
-                 + f"    maximum gap  : {maxgap:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
+        conv, lines = self.augmentation_test(naug, normL0, normL1, maxgap)
         for (ss, ms), st in zip(self.passes, self.state, strict=True):   # ProjectSurface, not Update
             self._project(ss, ms, st, x)
         return conv, lines

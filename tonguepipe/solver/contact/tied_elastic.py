@@ -149,21 +149,7 @@ class TiedElastic(Interface):
             normL1 += float((st.Lmd ** 2).sum())
             if st.dg.size:
                 maxgap = max(maxgap, float(np.linalg.norm(st.dg, axis=-1).max()))
-        lnorm = abs((normL1 - normL0) / normL1) if normL1 != 0 else abs(normL1 - normL0)
-        conv = True         # (FEBio's pressure norm is 0 here: no fluid)
-        if self.gtol > 0 and maxgap > self.gtol:
-            conv = False
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if naug < self.naugmin:
-            conv = False
-        if naug >= self.naugmax:
-            conv = True
-        lines = (f" sliding interface # {self.name}\n"
-                 "                        CURRENT        REQUIRED\n"
-                 f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
-                 + f"    maximum gap  : {maxgap:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
-        return conv, lines
+        return self.augmentation_test(naug, normL0, normL1, maxgap)   # (no fluid: FEBio's pressure norm is 0)
 
     # ------------------------------------------------------------------ output
     def point_pressure(self, which: int = 0) -> np.ndarray:

@@ -202,6 +202,18 @@ class Law:
 
 
 
+class HistoryLaw(Law):
+    """A law with history around its ``elastic`` law (``self.base``): viscoelastic, damage, reactive
+    viscoelastic, reactive plasticity; its tangent is FEBio's, not the consistent one."""
+
+    has_state = True
+    consistent_tangent = False
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.base = build.law(node.props["elastic"][0])
+
+
 class FibreLaw(Law):
     """A law with a ``fiber`` property (a vec3 valuator): its unit reference fibre a0 = Q · unit(fiber)."""
 

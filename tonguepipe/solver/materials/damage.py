@@ -18,7 +18,7 @@ import math
 
 import numpy as np
 
-from .base import Law
+from .base import HistoryLaw, Law
 
 _erfc = np.vectorize(math.erfc, otypes=[float])
 
@@ -84,13 +84,9 @@ def criterion(c: str, base: Law, mp) -> np.ndarray:
     raise ValueError(f"unsupported damage criterion {c!r}")
 
 
-class ElasticDamage(Law):
-    has_state = True
-    consistent_tangent = False
-
+class ElasticDamage(HistoryLaw):
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.base = build.law(node.props["elastic"][0])
         self.cdf_node = node.props["damage"][0]
         self.crit = node.props["criterion"][0].type
         self.Dmax = float(self.cdf_node.params.get("Dmax", (1.0, None))[0])

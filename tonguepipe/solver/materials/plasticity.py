@@ -31,7 +31,7 @@ import math
 
 import numpy as np
 
-from .base import Law
+from .base import HistoryLaw
 from .tensors import I4, IxI, dyad, odot
 
 _I = np.eye(3)
@@ -142,14 +142,11 @@ def _flow_curve(node):
     raise ValueError(f"unsupported flow curve {node.type!r} (PFC paper, PFC user)")
 
 
-class ReactivePlasticity(Law):
-    has_state = True
-    consistent_tangent = False
+class ReactivePlasticity(HistoryLaw):
     febio_upper_ke = True        # FEBio's element keeps the upper triangle of the secant stiffness
 
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.base = build.law(node.props["elastic"][0])
         if self.base.uncoupled or self.base.has_state or any(c.has_state for c in self.base.walk()):
             raise ValueError("the elastic material of reactive plasticity must be a coupled elastic law "
                              "without history")

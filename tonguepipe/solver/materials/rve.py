@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Law
+from .base import HistoryLaw
 from .damage import ElasticDamage
 from .relaxation import Relaxation, distortion
 
@@ -39,13 +39,9 @@ def right_stretch(F: np.ndarray) -> np.ndarray:
     return np.einsum("nik,nk,njk->nij", v, np.sqrt(l2), v)
 
 
-class ReactiveViscoelastic(Law):
-    has_state = True
-    consistent_tangent = False
-
+class ReactiveViscoelastic(HistoryLaw):
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.base = build.law(node.props["elastic"][0])
         self.bond = build.law(node.props["bond"][0])
         self.relax = Relaxation(node.props["relaxation"][0])
         self.wmin = self.param("wmin", 0.0)

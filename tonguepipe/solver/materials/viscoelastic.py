@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Law
+from .base import HistoryLaw
 
 MAX_TERMS = 6
 
@@ -26,13 +26,9 @@ def push_forward(F, J, S):
     return F @ S @ np.swapaxes(F, -1, -2) / J[:, None, None]
 
 
-class ViscoElastic(Law):
-    has_state = True
-    consistent_tangent = False
-
+class ViscoElastic(HistoryLaw):
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.base = build.law(node.props["elastic"][0])
         self.g0 = self.param("g0", 1.0)
         self.g = [self.param(f"g{i + 1}", 0.0) for i in range(MAX_TERMS)]
         self.t = [self.param(f"t{i + 1}", 1.0) for i in range(MAX_TERMS)]
