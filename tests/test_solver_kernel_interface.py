@@ -84,19 +84,24 @@ def test_kernel_domain_holds_the_arrays_and_the_kernels_agree_with_the_numpy_pat
 
 
 def test_the_fast_path_material_is_the_registry_description():
-    """MaterialSpec and ActiveSpec take every registry parameter of the fast-path classes (the deck reader
-    passes them by name), and every slot of the kernels' vector is a parameter or a derived value."""
+    """MaterialSpec and ActiveSpec take every registry parameter of the fast-path classes, with the registry's
+    default (the deck reader passes them by name), and every slot of the kernels' vector is a parameter or a
+    derived value."""
     from dataclasses import fields
 
     from tonguepipe.solver.materials import layout, registry
 
-    spec_fields = {f.name for f in fields(MaterialSpec)}
+    spec_defaults = {f.name: f.default for f in fields(MaterialSpec)}
     for kind, info in registry.kernel_laws().items():
         assert info.kernel.kind == kind and layout.KIND_CODES[kind] == info.kernel.code
-        assert set(info.params) - {"density"} <= spec_fields, (info.name, set(info.params) - spec_fields)
+        for name, param in info.params.items():
+            if name != "density":
+                assert spec_defaults.get(name, "missing") == param.default, (info.name, name)
         for name in info.kernel.slots:
             assert name in info.params or name in layout.DERIVED
-    active_fields = {f.name for f in fields(ActiveSpec)}
+    active_defaults = {f.name: f.default for f in fields(ActiveSpec)}
     for name in ("active_contraction", "uncoupled active_contraction"):
-        assert set(registry.CLASSES[name].params) - {"ascl"} <= active_fields
+        for pname, param in registry.CLASSES[name].params.items():
+            if pname != "ascl":
+                assert active_defaults.get(pname, "missing") == param.default, (name, pname)
     assert sorted(layout.SLOTS.values()) == list(range(layout.SIZE))
