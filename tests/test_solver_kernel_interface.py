@@ -81,3 +81,27 @@ def test_kernel_domain_holds_the_arrays_and_the_kernels_agree_with_the_numpy_pat
         f0, K0, _ = ref.force_and_stiffness(u, ascl)
         assert np.allclose(f, f0, rtol=1e-10, atol=1e-14)
         assert np.allclose(K.toarray(), K0.toarray(), rtol=1e-10, atol=1e-12)
+
+
+def test_the_fast_path_material_is_the_registry_description():
+    """MaterialSpec and ActiveSpec take every registry parameter of the fast-path classes, with the registry's
+    default (the deck reader passes them by name), and every slot of the kernels' vector is a parameter or a
+    derived value."""
+    from dataclasses import fields
+
+    from tonguepipe.solver.materials import layout, registry
+
+    spec_defaults = {f.name: f.default for f in fields(MaterialSpec)}
+    for kind, info in registry.kernel_laws().items():
+        assert info.kernel.kind == kind and layout.KIND_CODES[kind] == info.kernel.code
+        for name, param in info.params.items():
+            if name != "density":
+                assert spec_defaults.get(name, "missing") == param.default, (info.name, name)
+        for name in info.kernel.slots:
+            assert name in info.params or name in layout.DERIVED
+    active_defaults = {f.name: f.default for f in fields(ActiveSpec)}
+    for name in ("active_contraction", "uncoupled active_contraction"):
+        for pname, param in registry.CLASSES[name].params.items():
+            if pname != "ascl":
+                assert active_defaults.get(pname, "missing") == param.default, (name, pname)
+    assert sorted(layout.SLOTS.values()) == list(range(layout.SIZE))

@@ -23,21 +23,15 @@ from . import STRATEGIES, memory
 from .fe_model import FebError, FebInputError, FEModel
 from .feb import read_feb
 from .interrupt import SolveAborted, acknowledge
-from .logfile import DataRecorder, LogWriter, write_header, write_statistics, write_termination
+from .logfile import DataRecorder, LogWriter, RunOutcome, write_header, write_statistics, write_termination
 from .memory import InsufficientMemory
 from .timing import Timings
 
 
 @dataclass
-class SolveResult:
+class SolveResult(RunOutcome):
     """Outcome of one run (docs/INTERFACES.md §4), plus the final state for in-process callers."""
 
-    ok: bool
-    message: str
-    time_steps: int = 0
-    iterations: int = 0
-    rhs_evaluations: int = 0
-    reformations: int = 0
     wall_time: float = 0.0
     status: str = "normal termination"      # | "error termination" | "input error"
     time: float = 0.0                       # last converged time
@@ -61,6 +55,7 @@ class SolveResult:
 
 def build_domains(model: FEModel):
     """The Mechanics domains of a model: MaterialSpec per domain, unit reference fibres a0 = Q·f̂."""
+    from .materials import layout as material_layout
     from .mechanics import ActiveSpec, Domain, MaterialSpec
 
     out = []
@@ -76,7 +71,7 @@ def build_domains(model: FEModel):
             active = ActiveSpec(uncoupled=md.active_uncoupled, **md.active)
         spec = MaterialSpec(kind=md.kind, active=active, **p)
         fibres = node_fibre = None
-        if md.kind == "trans-iso-mooney-rivlin":
+        if md.kind in material_layout.FIBRE_KINDS:
             fibres = _reference_fibres(d, md)
             if d.formulation == "ut4":
                 node_fibre = _ut4_node_fibre(d, md)

@@ -39,7 +39,7 @@ from . import elements
 from .elements import NegativeJacobian
 from .materials import layout as material_layout
 from .materials import registry, response, trans_iso, uncoupled
-from .materials.base import Law, Points
+from .materials.base import Law, Placement, Points, StepContext
 from .materials.registry import bulk_modulus
 from .materials.tensors import dev, to_voigt6
 
@@ -64,7 +64,9 @@ class ActiveSpec:
 
 @dataclass
 class MaterialSpec:
-    """One material: kind 'mooney-rivlin' | 'trans-iso-mooney-rivlin' | 'neo-hookean' (MPa)."""
+    """One material of the numba fast path: kind 'mooney-rivlin' | 'trans-iso-mooney-rivlin' | 'neo-hookean'
+    (``registry.Kernel.kind`` of FEBio's Mooney-Rivlin, trans iso Mooney-Rivlin, neo-Hookean) and the
+    registry's parameters of that class, by name (MPa); ``materials/layout.pack`` makes the kernels' vector."""
 
     kind: str
     c1: float = 0.0
@@ -120,7 +122,7 @@ def _check_domain(d: Domain, n_nodes: int) -> None:
         raise ValueError(f"domain {d.name!r}: unknown material kind {d.material.kind!r}")
     if response.is_uncoupled(d.material) and not d.material.k > 0:
         raise ValueError(f"domain {d.name!r}: uncoupled material needs k > 0")
-    if d.material.kind == "trans-iso-mooney-rivlin":
+    if d.material.kind in material_layout.FIBRE_KINDS:
         if d.fibres is None or np.shape(d.fibres) != (len(d.conn), 3):
             raise ValueError(f"domain {d.name!r}: trans-iso material needs fibres (m, 3)")
 
@@ -359,8 +361,9 @@ class Mechanics:
         t, dt = self.time
         if nodal:
             return Points(F, t=t, dt=dt, state={})
-        return Points(F, Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], t=t, dt=dt, state=P["state"],
-                      F_prev=P["F_prev"], newmark=self.newmark, maps=P["maps"], attempt=self.attempt)
+        return Points(F, t=t, dt=dt, state=P["state"],
+                      place=Placement(Q=P["Q"], X0=P["X0"], Xe=P["Xe"], fibre=P["fib"], maps=P["maps"]),
+                      step=StepContext(F_prev=P["F_prev"], newmark=self.newmark, attempt=self.attempt))
 
     def _law_response(self, d: Domain, F: np.ndarray, want_K: bool, *, deviatoric: bool, nodal: bool = False):
         """σ and 𝕔 of a law domain's points: total (pointwise pressure for uncoupled laws) or deviatoric."""
@@ -706,7 +709,7 @@ class _EffectiveSpec:
 def reference_fibres(d: Domain) -> np.ndarray | None:
     """The unit reference fibre a0 of each element of a domain (m, 3), None for a domain without one (the
     fibre of a trans-iso Mooney-Rivlin material; numpy laws keep theirs per point)."""
-    if is_law(d.material) or d.material.kind != "trans-iso-mooney-rivlin":
+    if is_law(d.material) or d.material.kind not in material_layout.FIBRE_KINDS:
         return None
     return np.ascontiguousarray(d.fibres, dtype=float)
 

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from . import geometry
-from .sliding_elastic import Surface
+from .sliding_elastic import Interface, Surface
 
 
 class _TiedState:
@@ -37,24 +37,12 @@ class _TiedState:
         self.tr = np.zeros((nf, ngp, 3))
 
 
-class TiedElastic:
+class TiedElastic(Interface):
     kind = "tied-elastic"
 
     def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
-        self.name = name
-        self.primary, self.secondary = primary, secondary
-        p = params
-        self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
-        self.atol = float(p.get("tolerance", 0.1))
-        self.gtol = float(p.get("gaptol", -1.0))
-        self.epsn = float(p.get("penalty", 1.0))
-        self.two_pass = bool(p.get("two_pass", False))
-        self.stol = float(p.get("search_tol", 0.01))
-        self.srad = float(p.get("search_radius", 1.0))
-        self.symmetric = bool(p.get("symmetric_stiffness", True))      # FEBio's default here
-        self.naugmin = int(p.get("minaug", 0))
-        self.naugmax = int(p.get("maxaug", 10))
-        self.passes = [(primary, secondary)] + ([(secondary, primary)] if self.two_pass else [])
+        super().__init__(name, primary, secondary, params, gaptol=-1.0)
+        self.symmetric = bool(params.get("symmetric_stiffness", True))      # FEBio's default here
         self.state = [_TiedState(len(s.conn), s.ngp) for s, _ in self.passes]
         self._initialised = False
 
@@ -161,21 +149,7 @@ class TiedElastic:
             normL1 += float((st.Lmd ** 2).sum())
             if st.dg.size:
                 maxgap = max(maxgap, float(np.linalg.norm(st.dg, axis=-1).max()))
-        lnorm = abs((normL1 - normL0) / normL1) if normL1 != 0 else abs(normL1 - normL0)
-        conv = True         # (FEBio's pressure norm is 0 here: no fluid)
-        if self.gtol > 0 and maxgap > self.gtol:
-            conv = False
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if naug < self.naugmin:
-            conv = False
-        if naug >= self.naugmax:
-            conv = True
-        lines = (f" sliding interface # {self.name}\n"
-                 "                        CURRENT        REQUIRED\n"
-                 f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
-                 + f"    maximum gap  : {maxgap:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
-        return conv, lines
+        return self.augmentation_test(naug, normL0, normL1, maxgap)   # (no fluid: FEBio's pressure norm is 0)
 
     # ------------------------------------------------------------------ output
     def point_pressure(self, which: int = 0) -> np.ndarray:
