@@ -76,7 +76,7 @@ def displacements(A, M_lin, M_pair):
 
 
 def build(points, tets) -> dict[str, Path]:
-    from tonguepipe.store import write_results
+    from tonguepipe.store import StoreMesh, StoreResults, StoreRuns, write_results
 
     M_lin, M_pair = modes(points, 7, 1), modes(points, 21, 2)
     d1 = np.array(list(itertools.product([0, 0.35], repeat=7)))[1:]
@@ -86,10 +86,10 @@ def build(points, tets) -> dict[str, Path]:
     for name, A in (("D1", d1), ("D2", d2), ("test", test)):
         folder = ROOT / name
         folder.mkdir(parents=True, exist_ok=True)
-        write_results(folder / "results.h5", study=name, controls=CONTROLS,
-                      run_id=[f"{name}-{i:05d}" for i in range(A.shape[0])], activations=A, points=points,
-                      tets=tets, displacements=displacements(A, M_lin, M_pair).astype(np.float32),
-                      mesh_hash="bench-ellipsoid", design=name, scheme="symmetric")
+        runs = StoreRuns(name, CONTROLS, [f"{name}-{i:05d}" for i in range(A.shape[0])], A, design=name,
+                         scheme="symmetric")
+        write_results(folder / "results.h5", runs, StoreMesh(points, tets, mesh_hash="bench-ellipsoid"),
+                      StoreResults(displacements=displacements(A, M_lin, M_pair).astype(np.float32)))
         out[name] = folder
     return out
 

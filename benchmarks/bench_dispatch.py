@@ -24,7 +24,7 @@ sys.path.insert(0, str(ROOT))
 from tonguepipe.demo import _assign, _mesh, _phantom  # noqa: E402
 from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, run_study, solve_settings  # noqa: E402
 from tonguepipe.layout.model import ModelDir, ModelFiles  # noqa: E402
-from tonguepipe.studies import create_study, load_study  # noqa: E402
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study  # noqa: E402
 
 
 def model_dir() -> Path:
@@ -42,7 +42,7 @@ def main() -> None:
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 16
     model = model_dir()
     root = ROOT / "runs" / "bench_dispatch"
-    create_study("d1", design="D1", model_dir=model, root=root)
+    create_study("d1", CreateSettings(DesignChoice("D1"), ModelSource(model_dir=model)), root=root)
     st = load_study(root / "d1")
     stride = max(1, st.n_runs // n)
     sl = (0, stride)

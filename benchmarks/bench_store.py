@@ -23,7 +23,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from tonguepipe.store import StoreWriter, open_results  # noqa: E402
+from tonguepipe.store import RunArrays, RunRow, StoreMesh, StoreRuns, StoreWriter, open_results  # noqa: E402
 
 
 def main() -> None:
@@ -36,13 +36,13 @@ def main() -> None:
     with tempfile.TemporaryDirectory(dir=ROOT / "runs") as tmp:
         path = Path(tmp) / "results.h5"
         t = time.perf_counter()
-        w = StoreWriter.create(path, study="b", design="bench", scheme="s", mesh_hash="", controls=list("ABCDEFG"),
-                               run_id=[f"{i:016x}" for i in range(n_runs)], activations=np.zeros((n_runs, 7)),
-                               points=rng.normal(size=(n_nodes, 3)), tets=rng.integers(0, n_nodes, (n_el, 4)))
+        runs = StoreRuns("b", list("ABCDEFG"), [f"{i:016x}" for i in range(n_runs)], np.zeros((n_runs, 7)),
+                         design="bench", scheme="s")
+        w = StoreWriter.create(path, runs, StoreMesh(rng.normal(size=(n_nodes, 3)), rng.integers(0, n_nodes, (n_el, 4))))
         t_create = time.perf_counter() - t
         t = time.perf_counter()
         for i in range(n_runs):
-            w.write_run(i, status="ok", displacements=u, counters=(10, 20, 30, 4), wall_time=1.0, stamp=f"{i:016x}")
+            w.write_run(i, RunRow("ok", counters=(10, 20, 30, 4), wall_time=1.0, stamp=f"{i:016x}"), RunArrays(u))
         t_write = time.perf_counter() - t
         w.close()
         size = path.stat().st_size

@@ -82,7 +82,7 @@ def main() -> int:
     from tonguepipe.dispatch.verify import verify_study
     from tonguepipe.family.schedule import family_order
     from tonguepipe.layout.model import ModelDir
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
     model = ModelDir.read(Path(a.model))
     folder = Path(a.study) if a.study else ROOT / "runs" / f"bench-family-{a.tag}"
@@ -90,16 +90,20 @@ def main() -> int:
     folder.parent.mkdir(parents=True, exist_ok=True)
     if a.sample in ("d2", "lhs") and not a.summarise:
         if a.sample == "d2":
-            create_study(folder.name, design="D2", model_dir=Path(a.model), root=folder.parent, strategy=a.strategy)
+            create_study(folder.name, CreateSettings(DesignChoice("D2"),
+                                                     ModelSource(model_dir=Path(a.model)),
+                                                     strategy=a.strategy), root=folder.parent)
         else:
-            create_study(folder.name, design="lhs", samples=a.runs, seed=a.seed, model_dir=Path(a.model),
-                         root=folder.parent, strategy=a.strategy)
+            create_study(folder.name, CreateSettings(DesignChoice("lhs", samples=a.runs, seed=a.seed),
+                                                     ModelSource(model_dir=Path(a.model)),
+                                                     strategy=a.strategy), root=folder.parent)
     elif not a.summarise:
         rows = d2_sample(list(model.controls), a.runs, seed=a.seed, kind=a.sample)
         csv.write_text(",".join(model.controls) + "\n"
                        + "".join(",".join(repr(float(v)) for v in r) + "\n" for r in rows))
-        create_study(folder.name, design="csv", csv_path=csv, model_dir=Path(a.model), root=folder.parent,
-                     strategy=a.strategy, force=True)
+        create_study(folder.name, CreateSettings(DesignChoice("csv", csv_path=csv),
+                                                 ModelSource(model_dir=Path(a.model)), strategy=a.strategy,
+                                                 force=True), root=folder.parent)
     st = load_study(folder)
     from tonguepipe.backends.settings import SolveSettings, StrategySettings
     from tonguepipe.dispatch import RunSelection, RunSettings

@@ -175,7 +175,7 @@ def displacements(A: np.ndarray, modes: np.ndarray, quad: float = 0.0) -> np.nda
 def make_study(folder, A: np.ndarray, points, tets, modes, *, controls=CONTROLS4, quad: float = 0.0,
                status=None, name=None, mesh_hash="meshA", noise: float = 1e-3, seed: int = 0) -> str:
     """Write ``folder/results.h5`` for activations A (plus ``noise`` mm of Gaussian noise); returns the folder."""
-    from tonguepipe.store import write_results
+    from tonguepipe.store import StoreMesh, StoreResults, StoreRuns, write_results
 
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -190,9 +190,10 @@ def make_study(folder, A: np.ndarray, points, tets, modes, *, controls=CONTROLS4
     if status is not None:
         u = u.copy()
         u[np.asarray(status) != "ok"] = np.nan
-    write_results(folder / "results.h5", study=name or folder.name, controls=controls,
-                  run_id=[f"r{i:04d}" for i in range(A.shape[0])], activations=A, points=points, tets=tets,
-                  displacements=u, status=status, mesh_hash=mesh_hash, design="synthetic", scheme="symmetric")
+    runs = StoreRuns(name or folder.name, controls, [f"r{i:04d}" for i in range(A.shape[0])], A, design="synthetic",
+                     scheme="symmetric")
+    write_results(folder / "results.h5", runs, StoreMesh(points, tets, mesh_hash=mesh_hash),
+                  StoreResults(displacements=u, status=status))
     return str(folder)
 
 
@@ -357,12 +358,13 @@ def _ref_u() -> np.ndarray:
 
 
 def _study(tmp_path: Path, rows=STUDY_ROWS, name="s"):
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
     exe = fake_febio(tmp_path / "bin")
     model = dev_model(tmp_path / "model")
-    create_study(name, design="csv", csv_path=levels_csv(tmp_path / f"{name}.csv", rows), model_dir=model,
-                 root=tmp_path / "runs")
+    create_study(name,
+                 CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / f"{name}.csv", rows)),
+                                      ModelSource(model_dir=model)), root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / name), exe
 
 

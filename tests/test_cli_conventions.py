@@ -17,7 +17,7 @@ from _paths import dev_deck
 
 from tonguepipe import __version__
 from tonguepipe.cli import main
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 BIN = Path(sys.executable).parent
 ROWS = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]
@@ -27,8 +27,9 @@ ROWS = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]
 def study4(tmp_path, monkeypatch):
     """4 runs on the DEV model with the FEBio test double: one of them crashes."""
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(fake_febio(tmp_path / "bin")))
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS),
-                 model_dir=dev_model(tmp_path / "model"), root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "model"))),
+                 root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / "s")
 
 

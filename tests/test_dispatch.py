@@ -19,7 +19,7 @@ from tonguepipe.cli import main
 from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, run_study, solve_settings
 from tonguepipe.errors import DispatchError
 from tonguepipe.store import open_results
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 ROWS = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]
 
@@ -30,8 +30,8 @@ def study4(tmp_path, monkeypatch):
     exe = fake_febio(tmp_path / "bin")
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(exe))
     model = dev_model(tmp_path / "model")
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS), model_dir=model,
-                 root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS)),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / "s")
 
 
@@ -140,8 +140,8 @@ def test_kill_9_of_the_dispatcher_then_rerun_completes_every_run_once(tmp_path):
     exe = fake_febio(tmp_path / "bin")
     model = dev_model(tmp_path / "model")
     rows = [{"SL": a, "TV": b, "GG": c} for a in (0, 0.175, 0.35) for b in (0, 0.35) for c in (0, 0.175)][1:]
-    create_study("k", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=model,
-                 root=tmp_path / "runs")
+    create_study("k", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     st = load_study(tmp_path / "runs" / "k")
     rec = tmp_path / "calls.txt"
     env = {**os.environ, "TONGUEPIPE_FEBIO": str(exe), "FAKE_FEBIO_SLEEP": "0.3", "FAKE_FEBIO_RECORD": str(rec)}

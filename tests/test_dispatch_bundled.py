@@ -11,13 +11,13 @@ from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.errors import DispatchError
 from tonguepipe.store import open_results
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 
 def _study(tmp_path, rows):
     model = dev_model(tmp_path / "model")
-    create_study("b", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=model,
-                 root=tmp_path / "runs")
+    create_study("b", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / "b")
 
 

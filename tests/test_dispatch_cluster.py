@@ -15,7 +15,7 @@ from tonguepipe.dispatch import ClusterResources, RunSettings, TargetSettings, r
 from tonguepipe.dispatch.resources import format_time, parse_mem, parse_sbatch_opt, parse_time
 from tonguepipe.dispatch.slurm import parse_sacct, parse_squeue, status_text
 from tonguepipe.errors import DispatchError, UsageError
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 ROWS = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]
 
@@ -25,8 +25,8 @@ def odd_study(tmp_path, monkeypatch):
     """A 4-run DEV study in a folder whose path has spaces, quotes, a $ and a backtick."""
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(fake_febio(tmp_path / "bin")))
     root = tmp_path / "my runs" / "it's \"$(touch pwned)` x"
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS),
-                 model_dir=dev_model(tmp_path / "model"), root=root)
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "model"))), root=root)
     return load_study(root / "s")
 
 

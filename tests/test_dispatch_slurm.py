@@ -22,7 +22,7 @@ from _fixtures import dev_model, fake_febio, levels_csv
 from tonguepipe.cli import main
 from tonguepipe.dispatch.slurm import slurm_status
 from tonguepipe.store import open_results
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 DAEMONS = ("munged", "slurmctld", "slurmd", "sbatch")
 ACCOUNTING = ("slurmdbd", "mariadbd", "mariadb-install-db", "sacct")
@@ -158,7 +158,8 @@ def cluster_study(slurm_cluster, tmp_path, monkeypatch):
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(fake_febio(tmp_path / "bin")))
     root = tmp_path / "shared fs" / "it's here"
     model = dev_model(tmp_path / "model")
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS), model_dir=model, root=root)
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", ROWS)),
+                                     ModelSource(model_dir=model)), root=root)
     return load_study(root / "s")
 
 

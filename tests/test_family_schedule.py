@@ -21,7 +21,7 @@ from tonguepipe.family import worker as family
 from tonguepipe.layout.model import ModelDir
 from tonguepipe.solver.api import SolveOptions, solve
 from tonguepipe.solver.fast import Continuation, FastOptions
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 from tonguepipe.studies.archive import load_final
 
 ROWS = [{"SL": 0.15}, {"SL": 0.3}, {"SL": 0.2, "VR": 0.15}, {"SL": 0.3, "VR": 0.1}]
@@ -32,8 +32,8 @@ TARGET = 3      # SL 0.3 + VR 0.1: one neighbour keeps VR off (run 1), one has i
 def study(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("schedule")
     model = dev_model(tmp / "model")
-    create_study("sched", design="csv", csv_path=levels_csv(tmp / "d.csv", ROWS), model_dir=model,
-                 root=tmp / "runs", strategy="family")
+    create_study("sched", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", ROWS)),
+                                         ModelSource(model_dir=model), strategy="family"), root=tmp / "runs")
     return load_study(tmp / "runs" / "sched"), ModelDir.read(model)
 
 

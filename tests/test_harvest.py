@@ -21,7 +21,7 @@ from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_sett
 from tonguepipe.errors import InputFileError
 from tonguepipe.harvest import displacements_from, harvest_study, parse_log
 from tonguepipe.store import open_results
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
 
 @pytest.mark.parametrize("case", DEV_CASES)
@@ -74,8 +74,8 @@ def _study(tmp_path, n_rows):
     exe = fake_febio(tmp_path / "bin")
     model = dev_model(tmp_path / "model")
     rows = [{"SL": 0.35 * (i + 1) / n_rows} for i in range(n_rows - 1)] + [{"TV": 0.35, "VR": 0.35}]
-    create_study("h", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=model,
-                 root=tmp_path / "runs")
+    create_study("h", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     st = load_study(tmp_path / "runs" / "h")
     return st, exe
 

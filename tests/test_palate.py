@@ -30,7 +30,7 @@ from tonguepipe.layout.model import ModelDir
 from tonguepipe.mesh.build import build_mesh
 from tonguepipe.mesh.io import write_mesh
 from tonguepipe.model import Surface
-from tonguepipe.store import StoreWriter, open_results
+from tonguepipe.store import RunArrays, RunRow, StoreMesh, StoreRuns, StoreWriter, open_results
 
 SPACING = 1.5
 
@@ -206,25 +206,26 @@ def test_contact_of_spreads_facet_pressures_to_nodes_by_area():
 
 def _store(path, contact_nodes):
     pts = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]])
-    return StoreWriter.create(path, study="s", design="csv", scheme="symmetric", mesh_hash="h", controls=["A"],
-                              run_id=["r0", "r1"], activations=np.array([[0.0], [0.35]]), points=pts,
-                              tets=np.array([[0, 1, 2, 3]]), surface_nodes=np.arange(4), contact_nodes=contact_nodes)
+    runs = StoreRuns("s", ["A"], ["r0", "r1"], np.array([[0.0], [0.35]]), design="csv", scheme="symmetric")
+    mesh = StoreMesh(pts, np.array([[0, 1, 2, 3]]), mesh_hash="h", surface_nodes=np.arange(4),
+                     contact_nodes=contact_nodes)
+    return StoreWriter.create(path, runs, mesh)
 
 
 def test_the_store_keeps_contact_per_run_and_old_stores_read_as_before(tmp_path):
     u = np.zeros((4, 3))
     with _store(tmp_path / "c.h5", np.array([1, 2])) as w:
-        w.write_run(0, status="ok", displacements=u, contact={"area": 0.0, "peak": 0.0, "pressure": np.zeros(4)})
-        w.write_run(1, status="ok", displacements=u, contact={"area": 2.5, "peak": 0.03,
-                                                              "pressure": [0, 0.02, 0.01, 0]})
+        w.write_run(0, RunRow("ok"), RunArrays(u, contact={"area": 0.0, "peak": 0.0, "pressure": np.zeros(4)}))
+        w.write_run(1, RunRow("ok"), RunArrays(u, contact={"area": 2.5, "peak": 0.03,
+                                                                    "pressure": [0, 0.02, 0.01, 0]}))
         with pytest.raises(StoreError, match="3 contact pressures, store has 4 surface nodes"):
-            w.write_run(1, status="ok", displacements=u, contact={"area": 1, "peak": 1, "pressure": [0, 0, 0]})
+            w.write_run(1, RunRow("ok"), RunArrays(u, contact={"area": 1, "peak": 1, "pressure": [0, 0, 0]}))
     with open_results(tmp_path / "c.h5") as r:
         assert r.has_contact and list(r.contact_surface) == [False, True, True, False]
         assert r.contact_area.tolist() == [0.0, 2.5] and r.contact_peak[1] == pytest.approx(0.03)
         assert np.allclose(r.contact_pressure(runs=[1])[0], [0, 0.02, 0.01, 0])
     with _store(tmp_path / "old.h5", None) as w:  # a store without a palate: no contact datasets at all
-        w.write_run(0, status="ok", displacements=u)
+        w.write_run(0, RunRow("ok"), RunArrays(u))
     with open_results(tmp_path / "old.h5") as r:
         assert not r.has_contact and r.contact_area is None
         with pytest.raises(StoreError, match="holds no contact results"):
@@ -238,7 +239,8 @@ def test_a_damaged_contact_row_is_caught(tmp_path):
 
     u = np.zeros((4, 3))
     with _store(tmp_path / "c.h5", np.array([1, 2])) as w:
-        w.write_run(1, status="ok", displacements=u, contact={"area": 2.5, "peak": 0.03, "pressure": [0, .02, .01, 0]})
+        w.write_run(1, RunRow("ok"), RunArrays(u, contact={"area": 2.5, "peak": 0.03,
+                                                            "pressure": [0, .02, .01, 0]}))
     with h5py.File(tmp_path / "c.h5", "r+") as f:
         f["contact_pressure"][1, 1] = 5.0
     with open_results(tmp_path / "c.h5") as r, pytest.raises(StoreDamaged, match="contact_pressure do not match"):
@@ -276,7 +278,8 @@ def test_the_contact_table_of_the_docs_is_the_store(tmp_path):
     doc = (Path(__file__).resolve().parents[1] / "docs" / "palate.md").read_text().split("<!-- contact-layout:", 1)[1]
     rows = [[c.strip() for c in ln.strip("|").split("|")] for ln in doc.splitlines()[1:] if ln.startswith("|")][2:]
     with _store(tmp_path / "c.h5", np.array([1, 2])) as w:
-        w.write_run(0, status="ok", displacements=np.zeros((4, 3)), contact={"area": 1.0, "peak": 0.1, "pressure": np.zeros(4)})
+        w.write_run(0, RunRow("ok"), RunArrays(np.zeros((4, 3)), contact={"area": 1.0, "peak": 0.1,
+                                                                           "pressure": np.zeros(4)}))
     with _store(tmp_path / "plain.h5", None):
         pass
     types = {"string": "S", "int8": np.int8, "float32": np.float32, "float64": np.float64}

@@ -22,12 +22,13 @@ def test_single_muscles_move_the_tongue_as_in_section_6_1(tmp_path):
     from tonguepipe.mesh.build import BuildOptions, build
     from tonguepipe.mesh.series import write_folder
     from tonguepipe.store import open_results
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
     anatomy = make_phantom()
     write_anatomy(anatomy, tmp_path / "phantom")
     write_folder(build(anatomy, BuildOptions(target_nodes=1000)), tmp_path / "mesh")
-    create_study(str(tmp_path / "single"), design="single", mesh=tmp_path / "mesh", anatomy=tmp_path / "phantom")
+    create_study(str(tmp_path / "single"), CreateSettings(DesignChoice("single"),
+                                                          ModelSource(mesh=tmp_path / "mesh", anatomy=tmp_path / "phantom")))
     st = load_study(tmp_path / "single")
     run_study(st, RunSettings(jobs=2))
     harvest_study(st.folder)

@@ -45,7 +45,7 @@ from tonguepipe.errors import BusyError, StudyError, TonguepipeError, UsageError
 from tonguepipe.harvest import harvest_study
 from tonguepipe.layout.study import StudyDir
 from tonguepipe.store import StoreDamaged, open_results
-from tonguepipe.studies import create_study, load_study, read_done
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study, read_done
 
 ROWS = STUDY_ROWS   # _study's default runs
 
@@ -231,7 +231,8 @@ def test_unsafe_study_names_are_refused_before_anything_is_written(tmp_path, mon
     before = sorted(p.name for p in tmp_path.iterdir())
     for name in (".", "..", "", "a\nb", "two words", "x;rm -rf ~", "-dash", "a/..", "q'uote"):
         with pytest.raises(StudyError, match="study name"):
-            create_study(name, design="single", model_dir=model, root=tmp_path)
+            create_study(name, CreateSettings(DesignChoice("single"), ModelSource(model_dir=model)),
+                         root=tmp_path)
     assert sorted(p.name for p in tmp_path.iterdir()) == before
 
 
@@ -246,9 +247,11 @@ def test_a_folder_that_is_not_a_study_is_never_overwritten(tmp_path, capsys):
     assert code == StudyError.exit_code and "is not a study" in err and err.count("\n") == 1
     assert {p: p.read_bytes() for p in (mine / "model").rglob("*") if p.is_file()} == before
     # a study (or one whose creation was killed) is completed as before
-    create_study("s", design="csv", csv_path=tmp_path / "d.csv", model_dir=model, root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=tmp_path / "d.csv"),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     StudyDir(tmp_path / "runs" / "s").study_json.unlink()  # as if killed before its last write
-    create_study("s", design="csv", csv_path=tmp_path / "d.csv", model_dir=model, root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=tmp_path / "d.csv"),
+                                     ModelSource(model_dir=model)), root=tmp_path / "runs")
     assert load_study(tmp_path / "runs" / "s").n_runs == 3
 
 

@@ -365,9 +365,10 @@ def test_row19_a_run_folder_replaced_by_a_file_fails_that_run_not_the_study(tmp_
     with open_results(st.folder) as r:
         assert list(r.status) == ["ok"] * 3  # the row was kept from the old store
     # `study create` with the same arguments writes the run folder again
-    from tonguepipe.studies import create_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 
-    create_study("s", design="csv", csv_path=tmp_path / "s.csv", model_dir=tmp_path / "model", root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=tmp_path / "s.csv"),
+                                     ModelSource(model_dir=tmp_path / "model")), root=tmp_path / "runs")
     assert bad.is_dir() and main(["study", "run", str(st.folder), "--backend", "febio", "-q"]) == 0
 
 
@@ -390,9 +391,10 @@ def test_row20_temporary_files_are_removed_at_the_next_start(tmp_path, monkeypat
         d.mkdir()
         (d / "x").write_text("x")
     (st.folder / ".study.json.abcd.json").write_text("{")
-    from tonguepipe.studies import create_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 
-    create_study("s", design="csv", csv_path=tmp_path / "s.csv", model_dir=tmp_path / "model", root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=tmp_path / "s.csv"),
+                                     ModelSource(model_dir=tmp_path / "model")), root=tmp_path / "runs")
     assert not [d for d in leftovers if d.exists()] and not (st.folder / ".study.json.abcd.json").exists()
     # a run redone after a kill starts clean
     (run.folder / ".done.json.zz.json").write_text("{")
@@ -479,11 +481,11 @@ FILE_KINDS = ("study.json", "design.csv", "model/model.feb", "model/model.json",
 def finished_study(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("sweep")
     exe = fake_febio(tmp / "bin")
-    from tonguepipe.studies import create_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 
     rows = [{"SL": 0.35}, {"SL": 0.175}, {"TV": 0.35, "VR": 0.35}]  # two ok, one crash
-    create_study("s", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
-                 root=tmp / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
+                                     ModelSource(model_dir=dev_model(tmp / "model"))), root=tmp / "runs")
     st = load_study(tmp / "runs" / "s")
     run_study(st, RunSettings(solve=solve_settings(backend="febio", executable=str(exe)), jobs=1))
     harvest_study(st.folder)

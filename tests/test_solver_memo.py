@@ -21,15 +21,15 @@ from tonguepipe.solver.fe_model import FebInputError
 from tonguepipe.solver.feb import read_feb
 from tonguepipe.solver.feb.memo import DeckMemo
 from tonguepipe.solver.reuse import SolverCache
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
 
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("memo")
     rows = [{"SL": 0.1}, {"SL": 0.2, "GG": 0.05}, {"TV": 0.15}]
-    create_study("memo", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
-                 root=tmp / "runs")
+    create_study("memo", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
+                                        ModelSource(model_dir=dev_model(tmp / "model"))), root=tmp / "runs")
     return load_study(tmp / "runs" / "memo")
 
 

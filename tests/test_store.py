@@ -11,7 +11,16 @@ import pytest
 
 from tonguepipe.deformation import DIAGNOSTICS, diagnose
 from tonguepipe.errors import StoreError
-from tonguepipe.store import StoreWriter, open_results, write_results
+from tonguepipe.store import (
+    RunArrays,
+    RunRow,
+    StoreMesh,
+    StoreResults,
+    StoreRuns,
+    StoreWriter,
+    open_results,
+    write_results,
+)
 
 
 def _arrays(n_runs=5, n_nodes=40, n_el=30, n_controls=3, seed=0):
@@ -30,10 +39,17 @@ def _arrays(n_runs=5, n_nodes=40, n_el=30, n_controls=3, seed=0):
     )
 
 
+def _spec(a, **mesh):
+    """The store's StoreRuns and StoreMesh from an _arrays() dict (``mesh``: more StoreMesh fields)."""
+    runs = StoreRuns(a["study"], a["controls"], a["run_id"], a["activations"], design=a["design"], scheme=a["scheme"])
+    return runs, StoreMesh(a["points"], a["tets"], mesh_hash=a["mesh_hash"], surface_nodes=a["surface_nodes"], **mesh)
+
+
 def test_write_results_roundtrip_has_the_contract_layout(tmp_path):
     a = _arrays()
     u = np.random.default_rng(1).normal(size=(5, 40, 3)).astype(np.float32)
-    p = write_results(tmp_path / "results.h5", displacements=u, counters=np.ones((5, 4)), wall_time=np.arange(5.0), **a)
+    p = write_results(tmp_path / "results.h5", *_spec(a),
+                      StoreResults(displacements=u, counters=np.ones((5, 4)), wall_time=np.arange(5.0)))
     with h5py.File(p) as f:
         for name in ("run", "control", "node", "xyz", "element", "counter", "surface_node", "activations",
                      "status", "message", "counters", "wall_time", "displacements", "points", "tets", "element_label",
@@ -64,10 +80,10 @@ def test_write_results_roundtrip_has_the_contract_layout(tmp_path):
 
 def test_writer_counts_completed_runs_once_and_leaves_pending_as_nan(tmp_path):
     p = tmp_path / "results.h5"
-    with StoreWriter.create(p, **_arrays()) as w:
-        w.write_run(1, status="ok", displacements=np.ones((40, 3)), counters=(10, 20, 30, 2), wall_time=1.5)
-        w.write_run(1, status="ok", displacements=np.ones((40, 3)))  # a rewrite is not a second run
-        w.write_run(3, status="failed", message="error termination")
+    with StoreWriter.create(p, *_spec(_arrays())) as w:
+        w.write_run(1, RunRow("ok", counters=(10, 20, 30, 2), wall_time=1.5), RunArrays(np.ones((40, 3))))
+        w.write_run(1, RunRow("ok"), RunArrays(np.ones((40, 3))))  # a rewrite is not a second run
+        w.write_run(3, RunRow("failed", message="error termination"))
     with open_results(p) as r:
         assert r.completed == 2
         assert list(r.status) == ["pending", "ok", "pending", "failed", "pending"]
@@ -85,15 +101,15 @@ def test_bad_inputs_raise_store_errors(tmp_path):
     with pytest.raises(StoreError, match="cannot read"):
         open_results(tmp_path / "junk.h5")
     p = tmp_path / "results.h5"
-    with StoreWriter.create(p, **_arrays()) as w:
+    with StoreWriter.create(p, *_spec(_arrays())) as w:
         with pytest.raises(StoreError, match="displacements"):
-            w.write_run(0, status="ok", displacements=np.ones((7, 3)))
+            w.write_run(0, RunRow("ok"), RunArrays(np.ones((7, 3))))
         with pytest.raises(StoreError, match="status"):
-            w.write_run(0, status="done")
+            w.write_run(0, RunRow("done"))
     bad = _arrays()
     bad["activations"] = bad["activations"][:, :2]
     with pytest.raises(StoreError, match="activations"):
-        write_results(tmp_path / "bad.h5", **bad)
+        write_results(tmp_path / "bad.h5", *_spec(bad))
     assert not (tmp_path / "bad.h5").exists()
     assert [q.name for q in tmp_path.iterdir() if q.name.startswith(".")] == []
 
@@ -101,14 +117,14 @@ def test_bad_inputs_raise_store_errors(tmp_path):
 def test_a_killed_writer_leaves_every_flushed_run_readable(tmp_path):
     """kill -9 of a writer between runs: the flushed runs are intact, the file opens."""
     p = tmp_path / "results.h5"
-    with StoreWriter.create(p, **_arrays(n_runs=50, n_nodes=2000)):
+    with StoreWriter.create(p, *_spec(_arrays(n_runs=50, n_nodes=2000))):
         pass
     code = textwrap.dedent(f"""
         import os, signal, numpy as np
-        from tonguepipe.store import StoreWriter
+        from tonguepipe.store import RunArrays, RunRow, StoreWriter
         w = StoreWriter.open({str(p)!r})
         for i in range(50):
-            w.write_run(i, status="ok", displacements=np.full((2000, 3), i, np.float32))
+            w.write_run(i, RunRow("ok"), RunArrays(np.full((2000, 3), i, np.float32)))
             if i == 30:
                 os.kill(os.getpid(), signal.SIGKILL)
     """)
@@ -143,8 +159,8 @@ def test_fixed_nodes_and_diagnostics_are_self_describing_datasets(tmp_path):
     s = np.zeros((2, 2, 6), np.float32)
     s[0, :, 0] = [0.5, 3.0]
     diag = diagnose(pts, a["tets"], u[0].astype(float), np.array([4]), s[0].astype(float))
-    p = write_results(tmp_path / "results.h5", displacements=u, stresses=s, status=["ok", "failed"],
-                      fixed_nodes=np.array([4]), diagnostics=[diag, None], **a)
+    p = write_results(tmp_path / "results.h5", *_spec(a, fixed_nodes=np.array([4])),
+                      StoreResults(displacements=u, stresses=s, status=["ok", "failed"], diagnostics=[diag, None]))
     with h5py.File(p) as f:
         assert f["fixed_node"].is_scale and f["fixed_node"][...].tolist() == [4]
         for name, long_name, units in DIAGNOSTICS:
@@ -157,4 +173,4 @@ def test_fixed_nodes_and_diagnostics_are_self_describing_datasets(tmp_path):
         assert r.diagnostics["vm_peak_element"].tolist() == [0, -1]  # element 1 touches the clamp; run 2 failed
         assert np.isnan(r.diagnostics["vm_peak_clamped"][1])
     with pytest.raises(StoreError, match="fixed_nodes"):
-        write_results(tmp_path / "bad.h5", fixed_nodes=np.array([5]), **a)
+        write_results(tmp_path / "bad.h5", *_spec(a, fixed_nodes=np.array([5])))

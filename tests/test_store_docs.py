@@ -18,7 +18,7 @@ from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.harvest import harvest_study
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
 DOC = Path(__file__).resolve().parents[1] / "docs" / "studies.md"
 DOC_STORE = "runs/d1/results.h5"
@@ -29,8 +29,9 @@ def store(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("docs")
     exe = fake_febio(tmp / "bin")
     rows = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}, {"SL": 0.175}]  # ok, retried ok, crash, ok
-    create_study("d1", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
-                 root=tmp / "runs", stresses=True)
+    create_study("d1", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
+                                      ModelSource(model_dir=dev_model(tmp / "model")), stresses=True),
+                 root=tmp / "runs")
     st = load_study(tmp / "runs" / "d1")
     run_study(st, RunSettings(solve=solve_settings(backend="febio", executable=str(exe)), jobs=1))
     harvest_study(st.folder)

@@ -11,7 +11,15 @@ from _fixtures import DEV_CONTROLS, dev_model, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.errors import AnalysisError, StudyError
-from tonguepipe.studies import create_study, d3_from_patterns, load_study, make_design
+from tonguepipe.studies import (
+    CreateSettings,
+    DesignChoice,
+    ModelSource,
+    create_study,
+    d3_from_patterns,
+    load_study,
+    make_design,
+)
 from tonguepipe.studies.designs import SYMMETRIC, split_side
 
 SYM = list(SYMMETRIC)
@@ -105,7 +113,8 @@ def _csv(path, text):
 def test_create_study_writes_content_addressed_runs_and_reuses_them(tmp_path):
     model = dev_model(tmp_path / "model")
     csv = levels_csv(tmp_path / "d.csv", [{"SL": 0.35}, {"GG": 0.175}, {"SL": 0.35}])
-    plan = create_study("s", design="csv", csv_path=csv, model_dir=model, root=tmp_path / "runs")
+    plan = create_study("s", CreateSettings(DesignChoice("csv", csv_path=csv), ModelSource(model_dir=model)),
+                        root=tmp_path / "runs")
     st = load_study(tmp_path / "runs" / "s")
     assert st.controls == DEV_CONTROLS and st.n_runs == 3
     assert st.run_ids[0] == st.run_ids[2] != st.run_ids[1]  # same deck + model -> same run
@@ -113,7 +122,8 @@ def test_create_study_writes_content_addressed_runs_and_reuses_them(tmp_path):
         assert (st.run_dir(rid) / "run.feb").is_file() and (st.run_dir(rid) / "fallback" / "run.feb").is_file()
     assert "stepping fixed" in (st.run_dir(st.run_ids[0]) / "fallback" / "run.feb").read_text()
     assert plan.created
-    again = create_study("s", design="csv", csv_path=csv, model_dir=model, root=tmp_path / "runs")
+    again = create_study("s", CreateSettings(DesignChoice("csv", csv_path=csv), ModelSource(model_dir=model)),
+                         root=tmp_path / "runs")
     assert again.reused == 3 and load_study(tmp_path / "runs" / "s").run_ids == st.run_ids
     meta = json.loads((tmp_path / "runs" / "s" / "study.json").read_text())
     assert meta["design"] == "csv" and meta["controls"] == DEV_CONTROLS
@@ -123,12 +133,15 @@ def test_a_study_name_with_different_inputs_is_refused(tmp_path):
     model = dev_model(tmp_path / "model")
     a = levels_csv(tmp_path / "a.csv", [{"SL": 0.35}])
     b = levels_csv(tmp_path / "b.csv", [{"SL": 0.175}])
-    create_study("s", design="csv", csv_path=a, model_dir=model, root=tmp_path / "runs")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=a), ModelSource(model_dir=model)),
+                 root=tmp_path / "runs")
     before = (tmp_path / "runs" / "s" / "design.csv").read_text()
     with pytest.raises(StudyError, match="exists .* different inputs"):
-        create_study("s", design="csv", csv_path=b, model_dir=model, root=tmp_path / "runs")
+        create_study("s", CreateSettings(DesignChoice("csv", csv_path=b), ModelSource(model_dir=model)),
+                     root=tmp_path / "runs")
     assert (tmp_path / "runs" / "s" / "design.csv").read_text() == before  # nothing half-written
-    create_study("s", design="csv", csv_path=b, model_dir=model, root=tmp_path / "runs", force=True)
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=b), ModelSource(model_dir=model),
+                                     force=True), root=tmp_path / "runs")
     assert load_study(tmp_path / "runs" / "s").activations[0, 0] == 0.175
 
 
@@ -159,7 +172,8 @@ def test_a_design_over_the_size_cap_needs_force(tmp_path, monkeypatch):
     monkeypatch.setattr(study_mod, "MAX_RUNS", 10)
     model = dev_model(tmp_path / "model")
     with pytest.raises(StudyError, match="over the cap"):
-        create_study("s", design="levels", levels=[0, 0.35], model_dir=model, root=tmp_path)
+        create_study("s", CreateSettings(DesignChoice("levels", levels=[0, 0.35]),
+                                         ModelSource(model_dir=model)), root=tmp_path)
     assert not (tmp_path / "s" / "study.json").exists()
 
 
@@ -168,16 +182,16 @@ def test_d3_takes_its_patterns_from_a_symmetric_store(tmp_path):
     from _paths import dev_deck
 
     from tonguepipe.deck.reader import model_mesh_of_deck
-    from tonguepipe.store import write_results
+    from tonguepipe.store import StoreMesh, StoreResults, StoreRuns, write_results
 
     mesh = model_mesh_of_deck(dev_deck("c02_sl"))
     d1 = make_design("D1", SYM)
     rng = np.random.default_rng(0)
     fields = rng.normal(size=(7, mesh.n_nodes, 3))
     u = np.einsum("rk,knc->rnc", d1.levels, fields).astype(np.float32)
-    write_results(tmp_path / "results.h5", study="d2", design="D1", controls=SYM,
-                  run_id=[f"r{i}" for i in range(d1.n_runs)], activations=d1.levels, points=mesh.points,
-                  tets=mesh.tets, surface_nodes=mesh.surface_nodes, displacements=u)
+    write_results(tmp_path / "results.h5", StoreRuns("d2", SYM, [f"r{i}" for i in range(d1.n_runs)], d1.levels,
+                                                     design="D1"),
+                  StoreMesh(mesh.points, mesh.tets, surface_nodes=mesh.surface_nodes), StoreResults(displacements=u))
     from tonguepipe.analysis.extremes import d3_patterns as _extreme_patterns
 
     with pytest.raises(StudyError, match="--from-study"):

@@ -7,7 +7,7 @@ from _fixtures import dev_model
 
 from tonguepipe.cli import main
 from tonguepipe.errors import StudyError
-from tonguepipe.studies import create_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 
 
 def test_a_bone_shift_on_a_model_without_hyoid_sets_fails_first_and_leaves_nothing(tmp_path):
@@ -15,7 +15,8 @@ def test_a_bone_shift_on_a_model_without_hyoid_sets_fails_first_and_leaves_nothi
     csv = tmp_path / "shift.csv"
     csv.write_text("label,shift_mm,SL\nrest then SL,,0.35\nshift then SL,5,0.35\n")
     with pytest.raises(StudyError, match=r"1 of its 2 runs shift the hyoid/jaw .* assign it with --hyoid"):
-        create_study(str(tmp_path / "s"), design="csv", csv_path=csv, model_dir=model)
+        create_study(str(tmp_path / "s"), CreateSettings(DesignChoice("csv", csv_path=csv),
+                                                         ModelSource(model_dir=model)))
     assert not (tmp_path / "s").exists()
 
 
@@ -39,6 +40,7 @@ def test_a_failing_deck_writer_removes_the_new_study_it_started(tmp_path):
         raise StudyError("deck writer failed")
 
     with pytest.raises(StudyError, match="deck writer failed"):
-        create_study(str(tmp_path / "s"), design="levels", levels=[0.0, 0.35], model_dir=model,
+        create_study(str(tmp_path / "s"), CreateSettings(DesignChoice("levels", levels=[0.0, 0.35]),
+                                                         ModelSource(model_dir=model)),
                      deck_writer=failing_writer)
     assert calls and not (tmp_path / "s").exists()

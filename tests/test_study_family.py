@@ -21,7 +21,7 @@ from tonguepipe.dispatch import RunSettings, run_study, solve_settings
 from tonguepipe.dispatch.runner import RunTask, execute_run
 from tonguepipe.dispatch.verify import verify_study
 from tonguepipe.family import worker as family
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 from tonguepipe.studies.status import study_status
 
 FAMILY = {"strategy": "family"}
@@ -31,8 +31,9 @@ FAMILY = {"strategy": "family"}
 def solved(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("family")
     rows = [{"SL": 0.1}, {"SL": 0.15}, {"SL": 0.2}]
-    create_study("fam", design="csv", csv_path=levels_csv(tmp / "d.csv", rows), model_dir=dev_model(tmp / "model"),
-                 root=tmp / "runs", strategy="family")
+    create_study("fam", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
+                                       ModelSource(model_dir=dev_model(tmp / "model")), strategy="family"),
+                 root=tmp / "runs")
     st = load_study(tmp / "runs" / "fam")
     family.forget_all()
     summary = run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))

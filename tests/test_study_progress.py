@@ -10,7 +10,7 @@ from _fixtures import dev_model, fake_febio, levels_csv
 
 from tonguepipe.cli import main
 from tonguepipe.cli.study import _Lines
-from tonguepipe.studies import create_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 from tonguepipe.studies.create import duration_text
 
 
@@ -50,7 +50,8 @@ def test_lines_keep_coming_while_no_run_finishes():
 @pytest.fixture
 def study(tmp_path):
     rows = [{"SL": 0.35}, {"GG": 0.35}, {"SL": 0.175}]
-    create_study("p", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=dev_model(tmp_path / "m"),
+    create_study("p", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "m"))),
                  root=tmp_path / "runs")
     return tmp_path / "runs" / "p"
 

@@ -87,12 +87,13 @@ def test_solve_this_runs_the_bundled_solver_and_matches_febio(tmp_path):
     from tonguepipe.analysis import commands
     from tonguepipe.export.viewer_model import load_viewer_model
     from tonguepipe.harvest import displacements_from, parse_log
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
     from tonguepipe.viewer.fe import solve_posture
 
     rng = np.random.default_rng(0)
     rows = [dict(zip(["SL", "TV", "VR", "GG"], r, strict=True)) for r in rng.uniform(0, 0.35, size=(24, 4)).round(3)]
-    create_study("v", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows), model_dir=dev_model(tmp_path / "m"),
+    create_study("v", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "m"))),
                  root=tmp_path / "runs")
     st = load_study(tmp_path / "runs" / "v")
     mesh = st.mesh()

@@ -12,7 +12,7 @@ from _fixtures import dev_model, fake_febio, levels_csv
 from tonguepipe.backends.settings import SolveSettings, StrategySettings
 from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, solve_settings
 from tonguepipe.errors import RunsFailed, UsageError
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 from tonguepipe.workflow import StudyRun, run
 
 PACKAGE = Path(__file__).resolve().parents[1] / "tonguepipe"
@@ -75,8 +75,9 @@ def study3(tmp_path, monkeypatch):
     """A 3-run study on the DEV model, solved by the FEBio test double: ok, ok, crash."""
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(fake_febio(tmp_path / "bin")))
     rows = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}]
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows),
-                 model_dir=dev_model(tmp_path / "model"), root=tmp_path / "runs", strategy="exact")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "model")), strategy="exact"),
+                 root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / "s")
 
 

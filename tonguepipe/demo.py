@@ -64,11 +64,11 @@ def run_demo(out: str | Path = "runs/demo", *, jobs: int = 2, nodes: int = COARS
     from tonguepipe.dispatch import run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.store import open_results
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
     name = design.lower()
     step("study", StudyDir(out / name).is_study(),
-         lambda: create_study(name, design=design, model_dir=model, root=out))
+         lambda: create_study(name, CreateSettings(DesignChoice(design), ModelSource(model_dir=model)), root=out))
     st = load_study(out / name)
     from tonguepipe.dispatch import RunSettings, solve_settings
 

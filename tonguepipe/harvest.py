@@ -33,6 +33,7 @@ from tonguepipe.deformation import Diagnostics, diagnose
 from tonguepipe.errors import BusyError, InputFileError
 from tonguepipe.layout.study import RunDir, member, real_folder
 from tonguepipe.solver.logfile import ERROR, NORMAL, UNFINISHED, LogResult, Record
+from tonguepipe.store import RunArrays, RunRow
 from tonguepipe.studies.archive import (
     FINAL_ARRAYS,
     archive_run,
@@ -255,7 +256,7 @@ def _forget_damaged(writer, counts: dict) -> None:
     bad = writer.damaged_rows()
     counts["damaged"] = len(bad)
     for idx in bad:
-        writer.write_run(idx, status="pending", message="damaged in the store; rebuilt from its run folder")
+        writer.write_run(idx, RunRow("pending", message="damaged in the store; rebuilt from its run folder"))
     counts["damaged_rows"] = sorted(bad)
 
 
@@ -289,10 +290,10 @@ def _keep_old_rows(st, path: Path, writer, counts: dict) -> None:
                 counts["lost"] += 1
                 continue
             diag = Diagnostics(**{n: old.diagnostics[n][i].item() for n in old.diagnostics})
-            writer.write_run(i, status=str(old.status[i]), message=str(old.message[i]), counters=old.counters[i],
-                             wall_time=float(old.wall_time[i]), displacements=u, stresses=s,
-                             diagnostics=diag, stamp=str(old.done_stamp[i]), path=str(old.solve_path[i]),
-                             contact=contact)
+            row = RunRow(str(old.status[i]), message=str(old.message[i]), counters=old.counters[i],
+                         wall_time=float(old.wall_time[i]), diagnostics=diag, stamp=str(old.done_stamp[i]),
+                         path=str(old.solve_path[i]))
+            writer.write_run(i, row, RunArrays(u, s, contact))
             counts["kept"] += 1
 
 
@@ -336,32 +337,18 @@ def _fill(st, writer, counts: dict, *, compress: bool, strip_records: bool, prog
 
 
 def _create_store(st, path: Path):
-    from tonguepipe.store import StoreWriter
+    from tonguepipe.store import StoreElements, StoreMesh, StoreRuns, StoreWriter
 
     mesh = st.mesh()
     domains = st.model.domains
     contact = st.model.palate_mesh().dorsum_nodes if st.model.palate is not None else None
-    return StoreWriter.create(
-        path,
-        study=st.name,
-        design=st.design,
-        scheme=st.scheme,
-        mesh_hash=st.mesh_hash,
-        controls=st.controls,
-        run_id=st.run_ids,
-        activations=st.activations,
-        points=mesh.points,
-        tets=mesh.tets,
-        node_ids=mesh.node_ids,
-        surface_nodes=mesh.surface_nodes,
-        fixed_nodes=mesh.fixed_nodes,
-        element_label=[domains[k] for k in mesh.domain],
-        fibres=mesh.fibres,
-        element_order=mesh.element_order,
-        with_stresses=bool(st.options.get("stresses", False)),
-        extra_attrs={"options": st.options},
-        contact_nodes=contact,
-    )
+    runs = StoreRuns(st.name, st.controls, st.run_ids, st.activations, design=st.design, scheme=st.scheme)
+    elements = StoreElements(label=[domains[k] for k in mesh.domain], fibres=mesh.fibres, order=mesh.element_order)
+    model = StoreMesh(mesh.points, mesh.tets, mesh_hash=st.mesh_hash, node_ids=mesh.node_ids,
+                      surface_nodes=mesh.surface_nodes, fixed_nodes=mesh.fixed_nodes, contact_nodes=contact,
+                      elements=elements)
+    return StoreWriter.create(path, runs, model, with_stresses=bool(st.options.get("stresses", False)),
+                              extra_attrs={"options": st.options})
 
 
 def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids: np.ndarray, n_el: int,
@@ -373,8 +360,8 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
     counters = tuple(done.get("counters") or (0, 0, 0, 0))
     wall = float(done.get("wall_time", float("nan")))
     if done.get("status") != "ok":
-        writer.write_run(idx, status="failed", message=done.get("reason") or "failed", counters=counters,
-                         wall_time=wall, stamp=stamp)
+        writer.write_run(idx, RunRow("failed", message=done.get("reason") or "failed", counters=counters,
+                                     wall_time=wall, stamp=stamp))
         return 0
     points, tets, fixed = mesh
     try:
@@ -387,10 +374,10 @@ def _harvest_run(writer, idx: int, run: RunDir, done: dict, stamp: str, node_ids
     except InputFileError as exc:
         reason = f"failed to harvest: {exc}"
         run.write_done({**done, "status": "failed", "reason": reason, "harvest_failed": {"was": done.get("status")}})
-        writer.write_run(idx, status="failed", message=reason, counters=counters, wall_time=wall,
-                         stamp=run.done_stamp())
+        writer.write_run(idx, RunRow("failed", message=reason, counters=counters, wall_time=wall,
+                                     stamp=run.done_stamp()))
         return 1
-    writer.write_run(idx, status="ok", message=done.get("message", ""), counters=log_counters or counters,
-                     wall_time=wall, displacements=u, stresses=s, diagnostics=diagnostics, stamp=stamp,
-                     path=str(done.get("path", "exact")), contact=contact)
+    row = RunRow("ok", message=done.get("message", ""), counters=log_counters or counters, wall_time=wall,
+                 diagnostics=diagnostics, stamp=stamp, path=str(done.get("path", "exact")))
+    writer.write_run(idx, row, RunArrays(u, s, contact))
     return 0

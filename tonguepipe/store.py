@@ -70,6 +70,7 @@ import json
 import os
 import re
 from collections.abc import Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -237,10 +238,179 @@ def default_versions() -> dict[str, str]:
     return out
 
 
+
+# --------------------------------------------------------------------------------------------- records
+# What a store is made from and what a row holds, each a frozen value checked once when it is made (as
+# tonguepipe.dispatch.settings checks a run's settings): a bad shape is a StoreError before any file exists.
+
+
+@dataclass(frozen=True, eq=False)
+class StoreRuns:
+    """The study a store is made for: its name, design, control scheme, the controls and, per run (in design
+    order), its id and activations (n_runs, n_controls) MPa."""
+
+    study: str
+    controls: Sequence[str]
+    run_id: Sequence[str]
+    activations: np.ndarray
+    design: str = ""
+    scheme: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "controls", [str(c) for c in self.controls])
+        object.__setattr__(self, "run_id", list(self.run_id))
+        a = np.asarray(self.activations, dtype=np.float64)
+        object.__setattr__(self, "activations", a)
+        if a.shape != (len(self.run_id), len(self.controls)):
+            raise StoreError(f"activations {a.shape} do not match {len(self.run_id)} runs x {len(self.controls)} "
+                             "controls")
+
+
+@dataclass(frozen=True, eq=False)
+class StoreElements:
+    """Per element, in the store's (FEBio's) element order: its domain (``label``), unit fibre direction
+    (n_el, 3), index in the mesh (``order``) and FEBio id (``ids``); None: "", 0, the row, row + 1."""
+
+    label: Sequence[str] | None = None
+    fibres: np.ndarray | None = None
+    order: np.ndarray | None = None
+    ids: np.ndarray | None = None
+
+    def filled(self, n_el: int) -> tuple[list[str], np.ndarray, np.ndarray, np.ndarray]:
+        """(labels, fibres, order, ids) for ``n_el`` elements, the defaults filled in; StoreError unless each
+        has one row per element."""
+        labels = [""] * n_el if self.label is None else [str(x) for x in self.label]
+        fib = np.zeros((n_el, 3)) if self.fibres is None else np.asarray(self.fibres, np.float64)
+        order = np.arange(n_el, dtype=np.int64) if self.order is None else np.asarray(self.order, np.int64)
+        eids = np.arange(1, n_el + 1, dtype=np.int64) if self.ids is None else np.asarray(self.ids, np.int64)
+        if len(labels) != n_el or fib.shape != (n_el, 3) or order.shape != (n_el,) or eids.shape != (n_el,):
+            raise StoreError(f"element labels, fibres, order and ids must each have one row per element ({n_el})")
+        return labels, fib, order, eids
+
+
+@dataclass(frozen=True, eq=False)
+class StoreMesh:
+    """The model a store's runs share: points (n_nodes, 3) mm, tets (n_el, 4) 0-based, the mesh's hash, FEBio's
+    node ids (None: 1..n_nodes), the 0-based boundary and fixed (clamped) nodes (None: none), the 0-based nodes
+    of the dorsum contact surface for a study with a palate (the contact datasets; None: no contact), and the
+    per-element data (:class:`StoreElements`)."""
+
+    points: np.ndarray
+    tets: np.ndarray
+    mesh_hash: str = ""
+    node_ids: np.ndarray | None = None
+    surface_nodes: np.ndarray | None = None
+    fixed_nodes: np.ndarray | None = None
+    contact_nodes: np.ndarray | None = None
+    elements: StoreElements = field(default_factory=StoreElements)
+
+    def __post_init__(self) -> None:
+        points, tets = np.asarray(self.points, dtype=np.float64), np.asarray(self.tets, dtype=np.int64)
+        object.__setattr__(self, "points", points)
+        object.__setattr__(self, "tets", tets)
+        if points.ndim != 2 or points.shape[1] != 3:
+            raise StoreError(f"points must be (n_nodes, 3), got {points.shape}")
+        if tets.ndim != 2 or tets.shape[1] != 4:
+            raise StoreError(f"tets must be (n_el, 4), got {tets.shape}")
+        n_nodes = points.shape[0]
+        fixed = self.fixed
+        if fixed.ndim != 1 or (fixed.size and (fixed.min() < 0 or fixed.max() >= n_nodes)):
+            raise StoreError(f"fixed_nodes must be 0-based rows of the {n_nodes} nodes")
+        self.elements.filled(tets.shape[0])
+        if self.febio_ids.shape != (n_nodes,):
+            raise StoreError(f"node_ids must be (n_nodes,) = ({n_nodes},), got {self.febio_ids.shape}")
+
+    @property
+    def febio_ids(self) -> np.ndarray:
+        n = self.points.shape[0]
+        return np.arange(1, n + 1, dtype=np.int64) if self.node_ids is None else np.asarray(self.node_ids, np.int64)
+
+    @property
+    def surface(self) -> np.ndarray:
+        return np.zeros(0, np.int64) if self.surface_nodes is None else np.asarray(self.surface_nodes, np.int64)
+
+    @property
+    def fixed(self) -> np.ndarray:
+        return np.zeros(0, np.int64) if self.fixed_nodes is None else np.asarray(self.fixed_nodes, np.int64)
+
+
+@dataclass(frozen=True)
+class RunRow:
+    """A run's small values as a store row holds them: status (ok, failed, pending), message, the solver
+    counters, wall time s, the :class:`~tonguepipe.deformation.Diagnostics` (None: NaN / -1), the fingerprint
+    of the done.json it comes from (``stamp``, see RunDir.done_stamp) and the solution path that produced it
+    (done.json's ``path``; stores written before it existed keep none)."""
+
+    status: str
+    message: str = ""
+    counters: Sequence[int] = (0, 0, 0, 0)
+    wall_time: float = float("nan")
+    diagnostics: Diagnostics | None = None
+    stamp: str = ""
+    path: str = ""
+
+    def __post_init__(self) -> None:
+        if self.status not in STATUSES:
+            raise StoreError(f"run status {self.status!r} is not one of {STATUSES}")
+
+
+@dataclass(frozen=True, eq=False)
+class RunArrays:
+    """A run's arrays at the final time: displacements (n_nodes, 3) mm (required for an ok row; NaN is written
+    without), stresses (n_el, 6) MPa (a store made with stresses; NaN without) and, in a store with contact,
+    ``contact`` = {"area": mm², "peak": MPa, "pressure": (n_surface,) MPa} (NaN without)."""
+
+    displacements: np.ndarray | None = None
+    stresses: np.ndarray | None = None
+    contact: dict | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class StoreResults:
+    """Every run's values at once, one entry per run (for :func:`write_results`): displacements
+    (n_runs, n_nodes, 3) mm, status (default ``ok`` where displacements are given, ``pending`` otherwise),
+    message, counters (n_runs, 4), wall_time (n_runs,) s, stresses (n_runs, n_el, 6) MPa and diagnostics (a
+    :class:`~tonguepipe.deformation.Diagnostics` or None per run)."""
+
+    displacements: np.ndarray | None = None
+    status: Sequence[str] | None = None
+    message: Sequence[str] | None = None
+    counters: np.ndarray | None = None
+    wall_time: np.ndarray | None = None
+    stresses: np.ndarray | None = None
+    diagnostics: Sequence[Diagnostics | None] | None = None
+
+    def row(self, i: int) -> tuple[RunRow, RunArrays]:
+        """Run ``i``'s row and arrays."""
+        status = self.status[i] if self.status is not None else ("ok" if self.displacements is not None else "pending")
+        row = RunRow(status, message="" if self.message is None else self.message[i],
+                     counters=(0, 0, 0, 0) if self.counters is None else self.counters[i],
+                     wall_time=float("nan") if self.wall_time is None else float(self.wall_time[i]),
+                     diagnostics=None if self.diagnostics is None else self.diagnostics[i])
+        return row, RunArrays(None if self.displacements is None else self.displacements[i],
+                              None if self.stresses is None else self.stresses[i])
+
+
 # --------------------------------------------------------------------------------------------- writing
 
 
-class StoreWriter:
+class _OpenStore:
+    """What the writer and the reader of an open store (``self._f``) both say about the file."""
+
+    _f: Any
+
+    @property
+    def has_stresses(self) -> bool:
+        """Whether the store holds each run's element stresses (a study created with them)."""
+        return "stresses" in self._f
+
+    @property
+    def has_contact(self) -> bool:
+        """Whether the store holds tongue-palate contact results (a study whose model has a palate)."""
+        return "contact_pressure" in self._f
+
+
+class StoreWriter(_OpenStore):
     """An open store that harvested runs are written into, one at a time, each followed by a flush.
 
     Build a new one with :meth:`create`, reopen an existing one with :meth:`open`.
@@ -256,65 +426,17 @@ class StoreWriter:
 
     # -- construction
     @classmethod
-    def create(
-        cls,
-        path: str | os.PathLike,
-        *,
-        study: str,
-        design: str,
-        scheme: str,
-        mesh_hash: str,
-        controls: Sequence[str],
-        run_id: Sequence[str],
-        activations: np.ndarray,
-        points: np.ndarray,
-        tets: np.ndarray,
-        node_ids: np.ndarray | None = None,
-        surface_nodes: np.ndarray | None = None,
-        fixed_nodes: np.ndarray | None = None,
-        element_label: Sequence[str] | None = None,
-        fibres: np.ndarray | None = None,
-        element_order: np.ndarray | None = None,
-        element_ids: np.ndarray | None = None,
-        with_stresses: bool = False,
-        versions: dict[str, str] | None = None,
-        extra_attrs: dict[str, Any] | None = None,
-        contact_nodes: np.ndarray | None = None,
-    ) -> StoreWriter:
-        """Create an empty store (every run ``pending``) atomically and return it open for writing.
-
-        activations: (n_runs, n_controls) MPa; points: (n_nodes, 3) mm; tets: (n_el, 4) 0-based;
-        node_ids: (n_nodes,) FEBio ids (default 1..n_nodes); surface_nodes, fixed_nodes: 0-based ids
-        (default none); per element, in the store's (FEBio's) element order: element_label (its domain), fibres (n_el, 3),
-        element_order (its index in the mesh), element_ids (FEBio ids, default 1..n_el); contact_nodes: the
-        0-based nodes of the dorsum contact surface, for a study with a palate (the contact datasets), or None.
-        """
+    def create(cls, path: str | os.PathLike, runs: StoreRuns, mesh: StoreMesh, *, with_stresses: bool = False,
+               versions: dict[str, str] | None = None, extra_attrs: dict[str, Any] | None = None) -> StoreWriter:
+        """Create an empty store (every run ``pending``) of ``runs`` on ``mesh`` atomically and return it open
+        for writing; ``with_stresses``: with the per-run stresses; ``versions``: the packages recorded (default
+        :func:`default_versions`); ``extra_attrs``: more root attributes (dicts and lists as JSON)."""
         path = Path(path)
+        versions = versions if versions is not None else default_versions()
 
         def build(f) -> None:
-            _init_layout(
-                    f,
-                    study=study,
-                    design=design,
-                    scheme=scheme,
-                    mesh_hash=mesh_hash,
-                    controls=list(controls),
-                    run_id=list(run_id),
-                    activations=np.asarray(activations, dtype=np.float64),
-                    points=np.asarray(points, dtype=np.float64),
-                    tets=np.asarray(tets, dtype=np.int64),
-                    node_ids=node_ids,
-                    surface_nodes=surface_nodes,
-                    fixed_nodes=fixed_nodes,
-                    element_label=element_label,
-                    fibres=fibres,
-                    element_order=element_order,
-                    element_ids=element_ids,
-                    with_stresses=with_stresses,
-                    versions=versions if versions is not None else default_versions(),
-                    extra_attrs=extra_attrs or {},
-                    contact_nodes=contact_nodes,
-                )
+            _init_layout(f, runs, mesh, with_stresses=with_stresses, versions=versions,
+                         extra_attrs=extra_attrs or {})
 
         with atomic_path(path) as tmp:
             _build_in_child(tmp, build)
@@ -378,58 +500,24 @@ class StoreWriter:
         return self._f["fixed_node"][...]
 
     @property
-    def has_stresses(self) -> bool:
-        return "stresses" in self._f
-
-    @property
-    def has_contact(self) -> bool:
-        return "contact_pressure" in self._f
-
-    @property
     def surface_nodes(self) -> np.ndarray:
         return self._f["surface_node"][...]
 
-    def write_run(
-        self,
-        index: int,
-        *,
-        status: str,
-        message: str = "",
-        counters: Sequence[int] = (0, 0, 0, 0),
-        wall_time: float = float("nan"),
-        displacements: np.ndarray | None = None,
-        stresses: np.ndarray | None = None,
-        diagnostics: Diagnostics | None = None,
-        stamp: str = "",
-        flush: bool = True,
-        path: str = "",
-        contact: dict | None = None,
-    ) -> None:
-        """Write run ``index`` (0-based row of the design) and flush, so the run survives a kill.
-
-        displacements: (n_nodes, 3) mm at the final time (required for ``ok``; NaN is written for
-        runs without them). stresses: (n_el, 6) MPa, only if the store was created ``with_stresses``.
-        diagnostics: the run's :class:`~tonguepipe.deformation.Diagnostics` (NaN / -1 are written without).
-        stamp: the fingerprint of the done.json the row comes from (see RunDir.done_stamp).
-        path: which solution path produced the answer (done.json's ``path``; stores written before it
-        existed have no ``solve_path`` dataset and keep none).
-        contact: {"area": mm², "peak": MPa, "pressure": (n_surface,) MPa} in a store with contact (NaN without).
-        """
-        if status not in STATUSES:
-            raise StoreError(f"{self.path}: run status {status!r} is not one of {STATUSES}")
+    def write_run(self, index: int, row: RunRow, arrays: RunArrays | None = None, *, flush: bool = True) -> None:
+        """Write run ``index`` (0-based row of the design): its small values ``row`` and its ``arrays`` (None:
+        none, NaN written), and flush, so the run survives a kill."""
         if not 0 <= index < self.n_runs:
             raise StoreError(f"{self.path}: run index {index} outside 0..{self.n_runs - 1}")
         with _writing(self.path):
-            self._write_run(index, status, message, counters, wall_time, displacements, stresses, diagnostics,
-                            stamp, flush, path, contact)
+            self._write_run(index, row, arrays or RunArrays(), flush)
 
-    def _write_run(self, index, status, message, counters, wall_time, displacements, stresses, diagnostics,
-                   stamp, flush, path="", contact=None) -> None:
+    def _write_run(self, index: int, row: RunRow, arrays: RunArrays, flush: bool) -> None:
         f = self._f
-        small_contact = self._contact_row(index, contact)
+        status = row.status
+        small_contact = self._contact_row(index, arrays.contact)
         n_nodes = f["points"].shape[0]
-        if displacements is not None:
-            u = np.asarray(displacements, dtype=np.float32)
+        if arrays.displacements is not None:
+            u = np.asarray(arrays.displacements, dtype=np.float32)
             if u.shape != (n_nodes, 3):
                 raise StoreError(
                     f"{self.path}: run {self.run_ids[index]}: displacements {u.shape}, store has ({n_nodes}, 3)"
@@ -439,8 +527,8 @@ class StoreWriter:
         else:
             u = np.full((n_nodes, 3), np.nan, np.float32)  # a redone run's old values must not linger
         if "stresses" in f:
-            s = np.full(f["stresses"].shape[1:], np.nan, np.float32) if stresses is None else \
-                np.asarray(stresses, dtype=np.float32)
+            s = np.full(f["stresses"].shape[1:], np.nan, np.float32) if arrays.stresses is None else \
+                np.asarray(arrays.stresses, dtype=np.float32)
             if s.shape != f["stresses"].shape[1:]:
                 raise StoreError(f"{self.path}: run {index}: stresses {s.shape}, store has {f['stresses'].shape[1:]}")
         # The status and the stamp vouch for the arrays: they are written after them, in a flush of their
@@ -457,25 +545,24 @@ class StoreWriter:
             f["contact_pressure"][index] = pc
             f["contact_area"][index], f["contact_pressure_peak"][index] = area, peak
             f["contact_pressure_checksum"][index] = _text([_digest(pc)], DIGEST_BYTES)[0]
-        f["counters"][index] = np.asarray(counters, dtype=np.int32)
-        f["wall_time"][index] = float(wall_time)
+        f["counters"][index] = np.asarray(row.counters, dtype=np.int32)
+        f["wall_time"][index] = float(row.wall_time)
         for name, _, _ in DIAGNOSTICS:
-            f[name][index] = _NO_DIAGNOSTICS[name] if diagnostics is None else getattr(diagnostics, name)
-        f["message"][index] = _text([message], MESSAGE_BYTES)[0]
+            f[name][index] = _NO_DIAGNOSTICS[name] if row.diagnostics is None else getattr(row.diagnostics, name)
+        f["message"][index] = _text([row.message], MESSAGE_BYTES)[0]
         if "solve_path" in f:
-            f["solve_path"][index] = _text([path], PATH_BYTES)[0]
+            f["solve_path"][index] = _text([row.path], PATH_BYTES)[0]
         f["displacements_checksum"][index] = _text([_digest(u)], DIGEST_BYTES)[0]
         if "stresses" in f:
             f["stresses_checksum"][index] = _text([_digest(s)], DIGEST_BYTES)[0]
-        f["checksum"][index] = _text([self._digest_of(index, status, stamp, message, counters, wall_time,
-                                                      diagnostics, path, small_contact)], DIGEST_BYTES)[0]
+        f["checksum"][index] = _text([self._digest_of(index, row, small_contact)], DIGEST_BYTES)[0]
         if flush:
             f.flush()
-        f["done_stamp"][index] = _text([stamp], STAMP_BYTES)[0]
+        f["done_stamp"][index] = _text([row.stamp], STAMP_BYTES)[0]
         f["status"][index] = _text([status], STATUS_BYTES)[0]
         self.completed += (status != "pending") - (self._status[index] != "pending")
         self._status[index] = status
-        self._stamps[index] = stamp
+        self._stamps[index] = row.stamp
         if flush:
             f.flush()
 
@@ -493,27 +580,26 @@ class StoreWriter:
             raise StoreError(f"{self.path}: run {index}: {pc.shape[0]} contact pressures, store has {n} surface nodes")
         return float(contact["area"]), float(contact["peak"]), pc
 
-    def _digest_of(self, index, status, stamp, message, counters, wall_time, diagnostics, path,
-                   small_contact=None) -> str:
+    def _digest_of(self, index: int, row: RunRow, small_contact=None) -> str:
         """The row checksum of the values being written, from memory, byte for byte what damaged_rows reads
         back (a read-back of each small dataset costs ~1 ms a run)."""
         f = self._f
         if self._fixed is None:
             self._fixed = {"run": f["run"][...], "activations": f["activations"][...]}
-        row = {"run": self._fixed["run"][index:index + 1], "activations": self._fixed["activations"][index:index + 1],
-               "status": _text([status], STATUS_BYTES), "done_stamp": _text([stamp], STAMP_BYTES),
-               "message": _text([message], MESSAGE_BYTES),
-               "counters": np.asarray(counters, dtype=np.int32).reshape(1, -1),
-               "wall_time": np.array([float(wall_time)], dtype=np.float64)}
+        cols = {"run": self._fixed["run"][index:index + 1], "activations": self._fixed["activations"][index:index + 1],
+                "status": _text([row.status], STATUS_BYTES), "done_stamp": _text([row.stamp], STAMP_BYTES),
+                "message": _text([row.message], MESSAGE_BYTES),
+                "counters": np.asarray(row.counters, dtype=np.int32).reshape(1, -1),
+                "wall_time": np.array([float(row.wall_time)], dtype=np.float64)}
         for name, _, _ in DIAGNOSTICS:
-            value = _NO_DIAGNOSTICS[name] if diagnostics is None else getattr(diagnostics, name)
-            row[name] = np.array([value], dtype=f[name].dtype)
+            value = _NO_DIAGNOSTICS[name] if row.diagnostics is None else getattr(row.diagnostics, name)
+            cols[name] = np.array([value], dtype=f[name].dtype)
         if "solve_path" in f:
-            row["solve_path"] = _text([path], PATH_BYTES)
+            cols["solve_path"] = _text([row.path], PATH_BYTES)
         if small_contact is not None:
-            row["contact_area"] = np.array([small_contact[0]], np.float64)
-            row["contact_pressure_peak"] = np.array([small_contact[1]], np.float64)
-        return _row_digest(row, 0)
+            cols["contact_area"] = np.array([small_contact[0]], np.float64)
+            cols["contact_pressure_peak"] = np.array([small_contact[1]], np.float64)
+        return _row_digest(cols, 0)
 
     def flush(self) -> None:
         with _writing(self.path):
@@ -577,9 +663,8 @@ def _attach(ds, *dims) -> None:
         ds.dims[i].attach_scale(scale)
 
 
-def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activations, points, tets,
-                 node_ids, surface_nodes, fixed_nodes, element_label, fibres, element_order, element_ids, with_stresses,
-                 versions, extra_attrs, contact_nodes=None) -> None:
+def _init_layout(f, runs: StoreRuns, mesh: StoreMesh, *, with_stresses: bool, versions: dict[str, str],
+                 extra_attrs: dict[str, Any]) -> None:
     """Create every dataset and attribute of a fresh store (all runs pending, arrays NaN).
 
     Self-describing (netCDF-4 conventions, so xarray and MATLAB see named dimensions): the dimensions
@@ -589,26 +674,12 @@ def _init_layout(f, *, study, design, scheme, mesh_hash, controls, run_id, activ
     the variables on those axes, as CF has it), every dataset has its dimensions attached, a ``long_name``
     and, where it has one, ``units``; every index array has ``index_of`` and ``index_base``.
     """
+    study, design, scheme, mesh_hash = runs.study, runs.design, runs.scheme, mesh.mesh_hash
+    controls, run_id, activations = runs.controls, runs.run_id, runs.activations
+    points, tets, contact_nodes = mesh.points, mesh.tets, mesh.contact_nodes
     n_runs, n_nodes, n_el = len(run_id), points.shape[0], tets.shape[0]
-    if activations.shape != (n_runs, len(controls)):
-        raise StoreError(f"activations {activations.shape} do not match {n_runs} runs x {len(controls)} controls")
-    if points.ndim != 2 or points.shape[1] != 3:
-        raise StoreError(f"points must be (n_nodes, 3), got {points.shape}")
-    if tets.ndim != 2 or tets.shape[1] != 4:
-        raise StoreError(f"tets must be (n_el, 4), got {tets.shape}")
-    labels = [""] * n_el if element_label is None else [str(x) for x in element_label]
-    fib = np.zeros((n_el, 3)) if fibres is None else np.asarray(fibres, np.float64)
-    order = np.arange(n_el, dtype=np.int64) if element_order is None else np.asarray(element_order, np.int64)
-    eids = np.arange(1, n_el + 1, dtype=np.int64) if element_ids is None else np.asarray(element_ids, np.int64)
-    nids = np.arange(1, n_nodes + 1, dtype=np.int64) if node_ids is None else np.asarray(node_ids, np.int64)
-    surf = np.zeros(0, np.int64) if surface_nodes is None else np.asarray(surface_nodes, np.int64)
-    fixed = np.zeros(0, np.int64) if fixed_nodes is None else np.asarray(fixed_nodes, np.int64)
-    if fixed.ndim != 1 or (fixed.size and (fixed.min() < 0 or fixed.max() >= n_nodes)):
-        raise StoreError(f"fixed_nodes must be 0-based rows of the {n_nodes} nodes")
-    if len(labels) != n_el or fib.shape != (n_el, 3) or order.shape != (n_el,) or eids.shape != (n_el,):
-        raise StoreError(f"element labels, fibres, order and ids must each have one row per element ({n_el})")
-    if nids.shape != (n_nodes,):
-        raise StoreError(f"node_ids must be (n_nodes,) = ({n_nodes},), got {nids.shape}")
+    labels, fib, order, eids = mesh.elements.filled(n_el)
+    nids, surf, fixed = mesh.febio_ids, mesh.surface, mesh.fixed
     f.attrs.update({"layout": LAYOUT, "study": study, "design": design, "scheme": scheme, "mesh_hash": mesh_hash,
                     "versions": json.dumps(versions), "n_runs": n_runs})
     for k, v in extra_attrs.items():
@@ -817,82 +888,23 @@ def _check_layout(f, path: Path) -> None:
     _check_model_digest(f, path)
 
 
-def write_results(
-    path: str | os.PathLike,
-    *,
-    study: str,
-    controls: Sequence[str],
-    run_id: Sequence[str],
-    activations: np.ndarray,
-    points: np.ndarray,
-    tets: np.ndarray,
-    displacements: np.ndarray | None = None,
-    status: Sequence[str] | None = None,
-    message: Sequence[str] | None = None,
-    counters: np.ndarray | None = None,
-    wall_time: np.ndarray | None = None,
-    stresses: np.ndarray | None = None,
-    design: str = "",
-    scheme: str = "",
-    mesh_hash: str = "",
-    node_ids: np.ndarray | None = None,
-    surface_nodes: np.ndarray | None = None,
-    fixed_nodes: np.ndarray | None = None,
-    element_label: Sequence[str] | None = None,
-    fibres: np.ndarray | None = None,
-    element_order: np.ndarray | None = None,
-    diagnostics: Sequence[Diagnostics | None] | None = None,
-    versions: dict[str, str] | None = None,
-) -> Path:
-    """Build a whole store from arrays in one go (atomic: temp file then rename); returns its path.
-
-    displacements: (n_runs, n_nodes, 3) mm; status defaults to ``ok`` where displacements are given
-    (``pending`` otherwise); counters (n_runs, 4); wall_time (n_runs,) s; stresses (n_runs, n_el, 6);
-    diagnostics: one :class:`~tonguepipe.deformation.Diagnostics` (or None) per run.
-    """
+def write_results(path: str | os.PathLike, runs: StoreRuns, mesh: StoreMesh, results: StoreResults | None = None,
+                  *, versions: dict[str, str] | None = None) -> Path:
+    """Build a whole store of ``runs`` on ``mesh`` with every run's ``results`` (None: all pending) in one go
+    (atomic: temp file then rename); returns its path. The store has stresses if ``results`` has them."""
     path = Path(path)
-    n_runs = len(run_id)
-    if status is None:
-        status = ["ok" if displacements is not None else "pending"] * n_runs
-    with atomic_path(path) as tmp, StoreWriter.create(
-        tmp,
-        study=study,
-        design=design,
-        scheme=scheme,
-        mesh_hash=mesh_hash,
-        controls=controls,
-        run_id=run_id,
-        activations=activations,
-        points=points,
-        tets=tets,
-        node_ids=node_ids,
-        surface_nodes=surface_nodes,
-        fixed_nodes=fixed_nodes,
-        element_label=element_label,
-        fibres=fibres,
-        element_order=element_order,
-        with_stresses=stresses is not None,
-        versions=versions,
-    ) as w:
-        for i in range(n_runs):
-            w.write_run(
-                i,
-                status=status[i],
-                message="" if message is None else message[i],
-                counters=(0, 0, 0, 0) if counters is None else counters[i],
-                wall_time=float("nan") if wall_time is None else float(wall_time[i]),
-                displacements=None if displacements is None else displacements[i],
-                stresses=None if stresses is None else stresses[i],
-                diagnostics=None if diagnostics is None else diagnostics[i],
-                flush=False,
-            )
+    results = results or StoreResults()
+    with atomic_path(path) as tmp, StoreWriter.create(tmp, runs, mesh, with_stresses=results.stresses is not None,
+                                                      versions=versions) as w:
+        for i in range(len(runs.run_id)):
+            w.write_run(i, *results.row(i), flush=False)
     return path
 
 
 # --------------------------------------------------------------------------------------------- reading
 
 
-class Results:
+class Results(_OpenStore):
     """A results store opened for reading. Small arrays are loaded at once; displacements on demand.
 
     Attributes: ``study``, ``design``, ``scheme``, ``mesh_hash``, ``controls`` (list), ``run_id`` (list),
@@ -974,15 +986,6 @@ class Results:
     @property
     def n_nodes(self) -> int:
         return int(self.points.shape[0])
-
-    @property
-    def has_stresses(self) -> bool:
-        return "stresses" in self._f
-
-    @property
-    def has_contact(self) -> bool:
-        """Whether the store holds tongue-palate contact results (a study whose model has a palate)."""
-        return "contact_pressure" in self._f
 
     def contact_pressure(self, runs: Any = None) -> np.ndarray:
         """Contact pressure (len(runs), n_surface) float32 MPa at the surface nodes (``surface_nodes``), if the

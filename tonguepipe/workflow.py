@@ -5,8 +5,10 @@
   status; the CLI only parses the options into a :class:`~tonguepipe.dispatch.settings.RunSettings` and
   prints the result;
 * :func:`create_study`: `study create`, with D3's composition: its 14 patterns from a D2 study's store
-  (tonguepipe.analysis.extremes.d3_patterns), so ``create_study("d3", design="D3", from_study="d2")`` works
-  from Python as it does on the command line.
+  (tonguepipe.analysis.extremes.d3_patterns), so
+  ``create_study("d3", CreateSettings(DesignChoice("D3", from_study="d2"), ModelSource(model_dir=...)))``
+  works from Python as it does on the command line; the CLI only parses the options into a
+  :class:`~tonguepipe.studies.settings.CreateSettings`.
 
 A layer above analysis (D3 needs the extremes analysis) and harvest (a run is harvested afterwards), below
 export and the CLI (pyproject.toml's import-linter contract).
@@ -17,12 +19,12 @@ from __future__ import annotations
 import contextlib
 import os
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from tonguepipe import locks
 from tonguepipe.dispatch import RunSettings, RunSummary
 from tonguepipe.errors import RunsFailed
-from tonguepipe.studies import Study, load_study
+from tonguepipe.studies import CreateSettings, Plan, Study, load_study
 
 
 class RunInterrupted(KeyboardInterrupt):
@@ -134,16 +136,17 @@ def _problem(out: StudyRun) -> str:
     return ""
 
 
-def create_study(name: str, *, design: str, from_study: str | None = None, basis: str | None = None, **options):
-    """`study create`: :func:`tonguepipe.studies.create_study` (its keywords in ``options``), with D3's
-    14 patterns composed from the D2 study ``from_study`` (its runs at each parameter's min and max in P1,
-    Table 5.7's rule; ``basis``: the D1 study whose PCA is P1, default the D2 study's own runs at D1's
-    levels). Returns the creation's Plan."""
+def create_study(name: str, settings: CreateSettings, *, basis: str | None = None,
+                 root: str | os.PathLike | None = None, log: Callable[[str], None] | None = None) -> Plan:
+    """`study create`: :func:`tonguepipe.studies.create_study`, with D3's 14 patterns composed from the D2
+    study ``settings.design.from_study`` (its runs at each parameter's min and max in P1, Table 5.7's rule;
+    ``basis``: the D1 study whose PCA is P1, default the D2 study's own runs at D1's levels). Returns the
+    creation's Plan."""
     from tonguepipe.studies import create_study as create
 
-    patterns = None
-    if from_study and design.upper() == "D3":
+    d = settings.design
+    if d.from_study and d.name.upper() == "D3":
         from tonguepipe.analysis.extremes import d3_patterns
 
-        patterns = d3_patterns(from_study, basis=basis)
-    return create(name, design=design, from_study=from_study, patterns=patterns, **options)
+        settings = replace(settings, design=replace(d, patterns=d3_patterns(d.from_study, basis=basis)))
+    return create(name, settings, root=root, log=log)

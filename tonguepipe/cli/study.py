@@ -81,12 +81,15 @@ def create(
     json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
 ) -> None:
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource
     from tonguepipe.workflow import create_study
 
-    plan = create_study(name, design=design.value, from_study=from_study, basis=basis, model_dir=model, mesh=mesh,
-                        anatomy=anatomy, scheme=scheme, hyoid=hyoid, csv_path=csv, levels=_levels(levels),
-                        samples=samples, seed=seed, stresses=stresses, dry_run=dry_run, force=force,
-                        log=say_to(json_out), strategy=strategy.value)
+    settings = CreateSettings(
+        DesignChoice(design.value, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
+                     from_study=from_study),
+        ModelSource(model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme, hyoid=hyoid),
+        stresses=stresses, strategy=strategy.value, dry_run=dry_run, force=force)
+    plan = create_study(name, settings, basis=basis, log=say_to(json_out))
     if json_out:
         echo_json(plan_dict(plan, jobs))
         return

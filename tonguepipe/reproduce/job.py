@@ -161,15 +161,14 @@ def derived_design(ctx: Context, part: Part) -> Path:
 
 def create_part(ctx: Context, part: Part) -> bool:
     """Create (or complete) the part's study; False when its inputs are not finished yet."""
-    from tonguepipe.studies import create_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study
 
     if any(not ctx.complete(n) for n in part.needs):
         return False
-    kwargs = dict(part.options)
-    if part.builder is not None:
-        kwargs["csv_path"] = derived_design(ctx, part)
-    create_study(str(ctx.study_dir(part.name)), design=part.design, model_dir=ctx.model_dir(part.model),
-                 force=part.builder is not None and bool(part.needs), **kwargs)
+    csv_path = derived_design(ctx, part) if part.builder is not None else None
+    design = DesignChoice(part.design, csv_path=csv_path, **part.options)
+    create_study(str(ctx.study_dir(part.name)), CreateSettings(design, ModelSource(model_dir=ctx.model_dir(part.model)),
+                                                               force=part.builder is not None and bool(part.needs)))
     return True
 
 

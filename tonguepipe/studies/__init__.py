@@ -8,9 +8,11 @@ from tonguepipe.layout.study import read_done
 
 from .create import MAX_RUNS, Plan, check_model_expresses, create_study, estimate
 from .designs import DESIGNS, Design, d3_from_patterns, factorial, make_design, read_csv_design, validate
+from .settings import CreateSettings, DesignChoice, ModelSource
 from .study import Study, load_study
 
 __all__ = [
-    "DESIGNS", "Design", "MAX_RUNS", "Plan", "Study", "check_model_expresses", "create_study", "d3_from_patterns", "estimate",
+    "DESIGNS", "CreateSettings", "Design", "DesignChoice", "MAX_RUNS", "ModelSource", "Plan", "Study",
+    "check_model_expresses", "create_study", "d3_from_patterns", "estimate",
     "factorial", "load_study", "make_design", "read_csv_design", "read_done", "validate",
 ]

@@ -24,7 +24,8 @@ from tonguepipe.layout.model import ModelDir, ModelFiles
 from tonguepipe.layout.study import MODEL_DIR as MODEL_DIR_NAME
 from tonguepipe.layout.study import RunDir, StudyDir, check_study_name, run_id_of
 
-from .designs import Design, make_design
+from .designs import Design
+from .settings import CreateSettings, ModelSource
 from .study import design_csv_text, model_files_hashes
 
 #: Designs larger than this need --force (D2's 2,186 runs pass; a 3^14 factorial does not).
@@ -40,9 +41,10 @@ def _durable(path: Path, text: str) -> None:
     atomic_write_text(path, text, durable=True)
 
 
-def resolve_model(*, model_dir: str | os.PathLike | None, mesh: str | os.PathLike | None,
-                  anatomy: str | os.PathLike | None, scheme: str, hyoid: bool, out: Path) -> Path:
-    """The model to copy into the study: ``model_dir`` as is, or one assigned now from ``mesh``."""
+def resolve_model(source: ModelSource, out: Path) -> Path:
+    """The model to copy into the study: ``source.model_dir`` as is, or one assigned now from its mesh into
+    ``out``."""
+    model_dir, mesh, anatomy = source.model_dir, source.mesh, source.anatomy
     if model_dir is not None:
         src = ModelFiles(Path(model_dir))
         if not src.is_complete():
@@ -56,7 +58,7 @@ def resolve_model(*, model_dir: str | os.PathLike | None, mesh: str | os.PathLik
         raise StudyError(f"{mesh_p}: mesh not found")
     if anatomy is None:
         anatomy = _anatomy_of_mesh(mesh_p)
-    return assign_model(mesh_p, Path(anatomy), scheme, hyoid, out)
+    return assign_model(mesh_p, Path(anatomy), source.scheme, source.hyoid, out)
 
 
 def _anatomy_of_mesh(mesh: Path) -> Path:
@@ -177,39 +179,20 @@ def _run_id(tmp: RunDir, model_hash: str) -> str:
     return run_id_of(tmp.decks, model_hash)
 
 
-def create_study(
-    name: str,
-    *,
-    design: str,
-    model_dir: str | os.PathLike | None = None,
-    mesh: str | os.PathLike | None = None,
-    anatomy: str | os.PathLike | None = None,
-    scheme: str = "symmetric",
-    hyoid: bool = False,
-    csv_path: str | os.PathLike | None = None,
-    levels: list[float] | None = None,
-    samples: int | None = None,
-    seed: int = 0,
-    from_study: str | None = None,
-    patterns: tuple | None = None,
-    stresses: bool = False,
-    dry_run: bool = False,
-    force: bool = False,
-    root: str | os.PathLike | None = None,
-    deck_writer: DeckWriter | None = None,
-    log: Callable[[str], None] | None = None,
-    strategy: str = "family",
-) -> Plan:
+def create_study(name: str, settings: CreateSettings, *, root: str | os.PathLike | None = None,
+                 deck_writer: DeckWriter | None = None, log: Callable[[str], None] | None = None) -> Plan:
     """Create (or complete) the study ``name``: its design, the shared model and two decks per run.
 
-    Re-creating a study with the same inputs only writes what is missing; the same name with different
-    inputs is a :class:`StudyError` unless ``force``. ``dry_run`` only returns the :class:`Plan`.
-    ``patterns`` (D3): (patterns (14, 7) MPa, tags), e.g. from ``tonguepipe.analysis.extremes`` on the
-    D2 store ``from_study``. ``strategy``: how `study run` solves the runs by default (exact: FEBio's path;
-    fast; family: tonguepipe.family), kept in study.json outside the inputs (it does not change
-    the decks, so re-creating with another strategy only changes the default).
+    ``settings`` (:class:`~tonguepipe.studies.settings.CreateSettings`): the design, the model and the
+    options. Re-creating a study with the same inputs only writes what is missing; the same name with
+    different inputs is a :class:`StudyError` unless ``settings.force``. ``settings.dry_run`` only returns the
+    :class:`Plan`. ``root``: the folder of a relative ``name`` (default: the configured runs folder);
+    ``deck_writer``: what writes a run's decks (default tonguepipe.deck.write_run_deck); ``log``: progress
+    lines.
     """
     from tonguepipe.config import study_path
+
+    stresses, force = settings.stresses, settings.force
 
     given = str(name)
     check_study_name(given if given in ("", ".", "..") else Path(given).name)
@@ -220,24 +203,21 @@ def create_study(
     say = log or (lambda _msg: None)
     staging = folder.parent / f".{name}.model.{os.getpid()}"
     try:
-        src = resolve_model(model_dir=model_dir, mesh=mesh, anatomy=anatomy, scheme=scheme, hyoid=hyoid,
-                            out=staging)
+        src = resolve_model(settings.model, staging)
         model = ModelDir.read(src)
         controls = list(model.controls)
-        des = make_design(design, controls, csv_path=csv_path, levels=levels, samples=samples, seed=seed,
-                          from_study=from_study, patterns=patterns)
+        des = settings.design.make(controls)
         check_model_expresses(des, {"hyoid": model.hyoid}, src)
         n_nodes, n_el = model.n_nodes, model.n_el
         est = estimate(des, n_nodes, n_el, stresses=stresses)
         plan = Plan(name, folder, des, n_nodes, n_el, est["store"], est["folders"], est["peak_logs"], est["cpu_s"])
-        if dry_run:
+        if settings.dry_run:
             return plan
         if des.n_runs > MAX_RUNS and not force:
             raise StudyError(f"design {des.name} has {des.n_runs} runs, over the cap of {MAX_RUNS}: "
                              "check it with --dry-run, then pass --force")
         model_hash = model.model_hash()
-        options = {"stresses": bool(stresses), "hyoid": bool(hyoid), "seed": seed, "samples": samples,
-                   "levels": levels, "from_study": from_study, "notes": des.notes}
+        options = settings.recorded_options(des.notes)
         inputs = {"design": des.name, "controls": controls, "model_hash": model_hash,
                   "levels": des.levels.round(12).tolist(), "shift_mm": list(des.shift_mm), "options": options}
         inputs_hash = hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:16]
@@ -252,7 +232,7 @@ def create_study(
                 run_ids, reused = _write_all_decks(files, des, model_hash, stresses,
                                                    deck_writer or _default_deck_writer(), say)
                 _write_study(files, name, des, model, controls, model_hash, inputs_hash, options, run_ids,
-                             strategy)
+                             settings.strategy)
         except Exception:
             if new_study:  # a create that fails on a new study leaves no partial study behind (issue 12)
                 shutil.rmtree(files.folder, ignore_errors=True)

@@ -249,7 +249,7 @@ def run_mesh_validation(
     from tonguepipe.anatomy.formats import read_anatomy
     from tonguepipe.dispatch import RunSettings, run_study, solve_settings
     from tonguepipe.harvest import harvest_study
-    from tonguepipe.studies import create_study, load_study
+    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
     # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
     # failed row per mesh
@@ -285,7 +285,8 @@ def run_mesh_validation(
                         anatomy = read_anatomy(anatomy_dir)
                     ensure_mesh(anatomy, anatomy_dir, sha, target, mesh_dir, seed=seed, threads=threads)
                 ensure_model(mesh_dir, anatomy_dir, sha, model_dir)
-                create_study(str(study_dir), design="meshval", model_dir=model_dir, stresses=True)
+                create_study(str(study_dir), CreateSettings(DesignChoice("meshval"), ModelSource(model_dir=model_dir),
+                                                            stresses=True))
                 summary = run_study(load_study(study_dir), settings)
                 harvest_study(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
