@@ -85,13 +85,16 @@ def test_the_report_is_rebuilt_from_the_archive_alone(done, tmp_path):
 
 
 def test_status_estimates_from_the_current_strategys_measured_times(done):
+    from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.reproduce.job import reproduce
+    from tonguepipe.reproduce.settings import ReproducePlaces, ReproduceSteps
 
-    kw = {"mesh": done / "mesh", "dry_run": True, "archive": done / "reproduction"}
-    fast = reproduce(done / "anatomy", done / "elsewhere", strategy="fast", **kw)
+    places = ReproducePlaces(done / "anatomy", done / "elsewhere", mesh=done / "mesh", archive=done / "reproduction")
+    kw = {"steps": ReproduceSteps(dry_run=True)}
+    fast = reproduce(places, run=RunSettings(solve=solve_settings(strategy="fast")), **kw)
     rec = json.loads((done / "reproduction" / "parts" / "hydrostat" / "part.json").read_text())
     assert fast["parts"]["hydrostat"]["median_solver_s"] == pytest.approx(rec["median_solver_s"]["fast"])
-    exact = reproduce(done / "anatomy", done / "elsewhere", strategy="exact", **kw)
+    exact = reproduce(places, run=RunSettings(solve=solve_settings(strategy="exact")), **kw)
     assert exact["parts"]["hydrostat"]["median_solver_s"] is None  # no run of FEBio's path measured
 
 

@@ -30,6 +30,15 @@ def _models(items: list[str] | None) -> dict[str, Path]:
     return out
 
 
+def _places(anatomy: Path, out: Path, meshval: Path | None, mesh: Path | None, *,
+            models: dict[str, Path] | None = None, archive: Path | None = None):
+    """The reproduction's ReproducePlaces from the options (a mesh given: the validation's selection unused)."""
+    from tonguepipe.reproduce.settings import ReproducePlaces
+
+    return ReproducePlaces(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, models=models,
+                           archive=archive)
+
+
 def _options():
     return {
         "anatomy": typer.Option(Path("runs/phantom"), "--anatomy", help="anatomy folder (the models are assigned from it)"),
@@ -65,12 +74,16 @@ def run_cmd(
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
 ) -> None:
     """Models, studies, runs, analyses and report, in dependency order; continues where it stopped."""
+    from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.reproduce.job import format_state, reproduce
+    from tonguepipe.reproduce.settings import PartChoice, ReproduceSteps
 
-    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, only=_names(parts),
-                      skip=_names(skip), large=large, models=_models(model), jobs=jobs, backend=backend.value,
-                      strategy=chosen_strategy(strategy, backend), timeout=timeout, threads=threads, dry_run=dry_run,
-                      archive=archive, verify=verify, say=typer.echo)
+    # first: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a failed part
+    settings = RunSettings(solve=solve_settings(backend=backend.value, strategy=chosen_strategy(strategy, backend),
+                                                timeout=timeout, threads=threads), jobs=jobs)
+    state = reproduce(_places(anatomy, out, meshval, mesh, models=_models(model), archive=archive),
+                      parts=PartChoice(_names(parts), _names(skip), large=large), run=settings,
+                      steps=ReproduceSteps(dry_run=dry_run, verify=verify), say=typer.echo)
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -111,8 +124,11 @@ def status_cmd(
     job = out / "job.json"
     chosen = strategy.value if strategy is not None else (
         json.loads(job.read_text()).get("strategy", "family") if job.is_file() else "family")
-    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True,
-                      archive=archive, strategy=chosen)
+    from tonguepipe.dispatch import RunSettings, solve_settings
+    from tonguepipe.reproduce.settings import ReproduceSteps
+
+    state = reproduce(_places(anatomy, out, meshval, mesh, archive=archive),
+                      run=RunSettings(solve=solve_settings(strategy=chosen)), steps=ReproduceSteps(dry_run=True))
     typer.echo(format_state(state, _per_run(meshval, state), jobs))
 
 
@@ -138,9 +154,9 @@ def report_cmd(
     from tonguepipe.reproduce.archive import Archive
     from tonguepipe.reproduce.job import Context, reproduce
     from tonguepipe.reproduce.report import write_report
+    from tonguepipe.reproduce.settings import ReproduceSteps
 
-    state = reproduce(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, dry_run=True,
-                      archive=archive)
+    state = reproduce(_places(anatomy, out, meshval, mesh, archive=archive), steps=ReproduceSteps(dry_run=True))
     ctx = Context(out, anatomy, Path(state["mesh"]), archive=Archive(archive) if archive is not None else None)
     ctx.archived_parts = {p for p, s in state["parts"].items() if s.get("state") == "done (archived)"}
     state["analyses"] = run_analyses(ctx, typer.echo)

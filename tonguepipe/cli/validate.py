@@ -70,16 +70,22 @@ def mesh_cmd(
 ) -> None:
     """§4.8: build the series, run SL at 0.35 and 0.175 MPa (and IL, SG alone) on each mesh, select the working
     mesh."""
-    from tonguepipe.validation.meshval import format_markdown, run_mesh_validation
+    from tonguepipe.dispatch import RunSettings, solve_settings
+    from tonguepipe.validation.meshval import MeshSeries, format_markdown, run_mesh_validation
 
     after_mesh = None
     if archive is not None:
         from tonguepipe.reproduce.archive import Archive
 
         after_mesh = Archive(archive).archive_meshval
-    result = run_mesh_validation(anatomy, out, targets=_counts(nodes, "nodes"), meshes=_paths(meshes),
-                                 tip_box=_box(tip_box), jobs=jobs, backend=backend.value, strategy=chosen_strategy(strategy, backend),
-                                 timeout=timeout, threads=threads, run=run, say=typer.echo, after_mesh=after_mesh)
+    targets, given, box = _counts(nodes, "nodes"), _paths(meshes), _box(tip_box)
+    # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
+    # failed row per mesh
+    settings = RunSettings(solve=solve_settings(backend=backend.value, strategy=chosen_strategy(strategy, backend),
+                                                timeout=timeout, threads=threads), jobs=jobs)
+    series = MeshSeries(targets=targets, meshes=given)
+    result = run_mesh_validation(anatomy, out, series=series, tip_box=box, settings=settings, run=run,
+                                 say=typer.echo, after_mesh=after_mesh)
     typer.echo(format_markdown(result))
     typer.echo(f"written: {out}/meshval.md, meshval.csv, meshval.json and meshval-*.png"
                + (f"; archived in {archive}" if archive is not None else ""))

@@ -74,14 +74,17 @@ def _local_faces(tets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return ids, np.searchsorted(ids, faces)
 
 
-def export_viewer(study, out, *, basis=None, n_components: int | None = None, static: bool = True,
-                  nets: str = "auto", seed: int = 0, restarts: int = 5, fps: int = 30,
-                  model: ViewerModel | None = None, say=lambda _m: None) -> ViewerExport:
-    """Write the App. C files of ``study`` into ``out``; returns what was written."""
+def export_viewer(study, out, *, model: ViewerModel | None = None, static: bool = True, fps: int = 30,
+                  say=lambda _m: None) -> ViewerExport:
+    """Write the App. C files of ``study`` into ``out``; returns what was written.
+
+    ``model``: the study's viewer model (:func:`load_viewer_model`, which owns its options: the basis, the
+    components, the networks); default: the study's own, loaded with the defaults. ``static``: a static
+    posture per ok run (False: the rest shape only); ``fps``: frames per second of the animation scores.
+    """
     from tonguepipe.store import open_results
 
-    vm = model or load_viewer_model(study, basis=basis, n_components=n_components, nets=nets, seed=seed,
-                                    restarts=restarts, say=say)
+    vm = model or load_viewer_model(study, say=say)
     out = claim_output_dir(out, EXPORT_MARKER, "export viewer")
     name = vm.study if vm.basis_study == vm.study else f"{vm.study}_on_{vm.basis_study}"
     k, n = vm.n_components, vm.n_points

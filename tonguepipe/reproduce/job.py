@@ -18,11 +18,11 @@ same command continues where it stopped.
 from __future__ import annotations
 
 import json
-import os
 import statistics
 import time
 from collections.abc import Callable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import TonguepipeError, ValidationError
@@ -30,7 +30,11 @@ from tonguepipe.layout.model import ModelFiles, read_model_json
 from tonguepipe.layout.study import StudyDir
 
 from . import derived
-from .parts import MODELS, PARTS, Part, select
+from .parts import MODELS, PARTS, Part
+from .settings import PartChoice, ReproducePlaces, ReproduceSteps
+
+if TYPE_CHECKING:
+    from tonguepipe.dispatch import RunSettings
 
 JOB_FILE = "job.json"
 
@@ -211,57 +215,34 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str |
             "median_solver_s": statistics.median(walls) if walls else None}
 
 
-def reproduce(
-    anatomy: str | os.PathLike,
-    out: str | os.PathLike,
-    *,
-    meshval: str | os.PathLike | None = None,
-    mesh: str | os.PathLike | None = None,
-    only: list[str] | None = None,
-    skip: list[str] | None = None,
-    large: bool = True,
-    models: dict[str, Path] | None = None,
-    jobs: int = 2,
-    backend: str = "bundled",
-    strategy: str = "exact",
-    timeout: float | None = None,
-    threads: int = 1,
-    dry_run: bool = False,
-    analyse: bool = True,
-    report: bool = True,
-    archive: str | os.PathLike | None = None,
-    verify: bool = True,
-    say: Callable[[str], None] | None = None,
-) -> dict:
+def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: RunSettings | None = None,
+              steps: ReproduceSteps | None = None, say: Callable[[str], None] | None = None) -> dict:
     """Run (or continue) the reproduction on the selected mesh; returns the job state (job.json).
 
-    ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family; in job.json).
-    ``archive``: the reproduction archive (:mod:`.archive`): each part is archived as it finishes, and a part
-    archived from the same inputs is not solved again (one from other inputs stops the job, one line).
-    ``verify``: re-solve the default sample of each part's accelerated runs along FEBio's path (verify.json).
+    ``places``: the anatomy, the folder, the mesh, existing models, the archive (:mod:`.archive`: each part is
+    archived as it finishes, and a part archived from the same inputs is not solved again; one from other
+    inputs stops the job, one line). ``parts``: which (default all). ``run``: how the runs still to do are
+    solved (default :class:`~tonguepipe.dispatch.settings.RunSettings`: two workers, the bundled solver,
+    FEBio's path; the strategy is recorded in job.json). ``steps``: plan only, or run, verify, analyse,
+    report (default: all of them).
     """
-    from tonguepipe.dispatch import RunSettings, run_study, solve_settings
+    from tonguepipe.dispatch import RunSettings, run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
     from tonguepipe.validation.meshval import selected_mesh
 
-    # before anything: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a failed part
-    settings = RunSettings(solve=solve_settings(backend=backend, strategy=strategy, timeout=timeout, threads=threads),
-                           jobs=jobs)
+    run = run or RunSettings()
+    steps = steps or ReproduceSteps()
+    strategy, meshval, archive = run.strategy, places.meshval, places.archive
     say = say or (lambda _m: None)
-    if mesh is None:
-        if meshval is None:
-            raise ValidationError("reproduce: give the mesh validation folder (--meshval) or a mesh (--mesh)")
-        mesh = selected_mesh(meshval)
+    mesh = places.mesh if places.mesh is not None else selected_mesh(meshval)
     if not (Path(mesh).exists() or Path(f"{mesh}_node.ascii").exists()):
         raise ValidationError(f"reproduce: mesh {mesh} not found")
-    unknown = set(models or {}) - set(MODELS)
-    if unknown:
-        raise ValidationError(f"reproduce: unknown model key(s) {', '.join(sorted(unknown))}; known: {', '.join(MODELS)}")
     from .archive import Archive
 
-    ctx = Context(Path(out), Path(anatomy), Path(mesh), models, Archive(archive) if archive is not None else None)
-    parts = select(only, skip, large=large)
+    ctx = Context(Path(places.out), Path(places.anatomy), Path(mesh), places.models,
+                  Archive(archive) if archive is not None else None)
+    parts = (parts or PartChoice()).parts()
     problems, counts = preflight(ctx, parts)
     if problems:
         raise ValidationError("reproduce: designs the models cannot express, nothing was run: " + "; ".join(problems))
@@ -269,12 +250,12 @@ def reproduce(
     counts.update(preflight(ctx, others)[1])  # the parts not run now are still reported
     if ctx.archive is not None:  # which parts the archive holds from these inputs (others: refused, one line)
         needed = {p.name for p in parts} | {n for p in parts for n in p.needs}  # and what they need
-        ctx.archived_parts = archived_parts(ctx, [p for p in PARTS if p.name in needed or dry_run],
-                                            check=not dry_run)
+        ctx.archived_parts = archived_parts(ctx, [p for p in PARTS if p.name in needed or steps.dry_run],
+                                            check=not steps.dry_run)
     state = {"mesh": str(ctx.mesh), "anatomy": str(ctx.anatomy), "meshval": str(meshval) if meshval else None,
              "strategy": strategy, "selected": [p.name for p in parts], "archive": str(archive) if archive else None,
              "parts": {p.name: part_state(ctx, p, counts.get(p.name, 0), strategy) for p in PARTS}}
-    if dry_run:
+    if steps.dry_run:
         return state
     ctx.out.mkdir(parents=True, exist_ok=True)
     ensure_models(ctx, parts, say)
@@ -289,10 +270,10 @@ def reproduce(
                 say(f"{part.name}: {state['parts'][part.name]['state']}")
                 continue
             st = load_study(ctx.study_dir(part.name))
-            summary = run_study(st, settings)
+            summary = run_study(st, run)
             harvest_study(st.folder)  # with each run's diagnostics
-            if verify and backend == "bundled" and strategy != "exact":
-                _verify(st, jobs, threads, timeout, say)
+            if steps.verify and run.solve.backend == "bundled" and strategy != "exact":
+                _verify(st, run.jobs, run.solve.threads, run.solve.timeout, say)
             say(f"{part.name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} already done "
                 f"({time.perf_counter() - t0:.0f} s)")
         except TonguepipeError as exc:
@@ -308,12 +289,12 @@ def reproduce(
             ctx.archive.archive_part(ctx, part, part_key(ctx, part), state["parts"][part.name],
                                      time.perf_counter() - t0, strategy)
         _write_state(ctx, state)
-    if analyse:
+    if steps.analyse:
         from .analyses import run_analyses
 
         state["analyses"] = run_analyses(ctx, say)
     _write_state(ctx, state)
-    if report:
+    if steps.report:
         from .report import write_report
 
         md, html = write_report(ctx, state)

@@ -25,7 +25,9 @@ import logging
 import os
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -36,6 +38,9 @@ from tonguepipe.layout.model import ModelFiles, read_model_json
 from tonguepipe.layout.study import StudyDir
 
 from . import criteria
+
+if TYPE_CHECKING:
+    from tonguepipe.dispatch import RunSettings
 
 log = logging.getLogger(__name__)
 
@@ -219,57 +224,62 @@ def _run_peak_rss_mb(study, run_id: str) -> float | None:
 # ------------------------------------------------------------------------------------------ the series
 
 
-def run_mesh_validation(
-    anatomy_dir: str | os.PathLike,
-    out: str | os.PathLike,
-    *,
-    targets: Sequence[int] = DEFAULT_TARGETS,
-    meshes: Sequence[str | os.PathLike] | None = None,
-    tip_box: dict | None = None,
-    jobs: int = 2,
-    backend: str = "bundled",
-    strategy: str = "exact",
-    timeout: float | None = None,
-    threads: int = 1,
-    seed: int = 1,
-    run: bool = True,
-    say: Callable[[str], None] | None = None,
-    after_mesh: Callable[[Path], None] | None = None,
-) -> dict:
+@dataclass(frozen=True)
+class MeshSeries:
+    """The meshes of a validation: built at the node counts ``targets`` (with the mesher's ``seed``), or the
+    existing ``meshes`` (folders or bases, e.g. a series made elsewhere) instead; at least two, of different
+    folder/base names, each there when the series is made."""
+
+    targets: Sequence[int] = DEFAULT_TARGETS
+    meshes: Sequence[str | os.PathLike] | None = None
+    seed: int = 1
+
+    def __post_init__(self) -> None:
+        names = [n for n, _, _ in self.sources(Path("."))]
+        if self.meshes and len(set(names)) != len(names):
+            raise ValidationError("mesh validation: the given meshes must have different folder/base names")
+        missing = [str(p) for p in map(Path, self.meshes or ()) if not (p.exists() or Path(f"{p}_node.ascii").exists())]
+        if missing:
+            raise ValidationError(f"mesh validation: mesh not found: {', '.join(missing)}")
+        if len(names) < 2:
+            raise ValidationError("mesh validation needs at least two meshes (give two or more node counts or meshes)")
+
+    def sources(self, out: Path) -> list[tuple[str, Path, int | None]]:
+        """(name, mesh folder or base, target node count or None) of each mesh, a built one under ``out``."""
+        if self.meshes:
+            return [(Path(m).with_suffix("").name if not Path(m).is_dir() else Path(m).name, Path(m), None)
+                    for m in self.meshes]
+        return [(folder_name(t), out / "meshes" / folder_name(t), t) for t in sorted({int(t) for t in self.targets})]
+
+
+def run_mesh_validation(anatomy_dir: str | os.PathLike, out: str | os.PathLike, *,
+                        series: MeshSeries | None = None, tip_box: dict | None = None,
+                        settings: RunSettings | None = None, run: bool = True,
+                        say: Callable[[str], None] | None = None,
+                        after_mesh: Callable[[Path], None] | None = None) -> dict:
     """Build (or reuse) the series, run (or resume) SL at full and half activation on each mesh, measure,
     select, and write the results. Returns the result dict (also in ``out/meshval.json``).
 
-    ``meshes``: validate these existing meshes (folders or bases, e.g. a series made elsewhere) instead of
-    building ``targets``. ``tip_box``: the stress region {x_min, x_max, y_min, z_min} mm (default §4.8's,
-    for anatomies in the dissertation's frame). ``run=False`` only measures what has finished.
-    ``strategy``: how the bundled solver solves the runs still to do (exact, fast, family); each run's
-    solution path is in the row's ``solve_path``. ``after_mesh(out)``: called after each mesh's results are
-    written (e.g. to archive them as they finish).
+    ``series``: the meshes (default :class:`MeshSeries`: the dissertation's densities, built here).
+    ``tip_box``: the stress region {x_min, x_max, y_min, z_min} mm (default §4.8's, for anatomies in the
+    dissertation's frame). ``settings``: how the runs still to do are solved (default
+    :class:`~tonguepipe.dispatch.settings.RunSettings`: the bundled solver along FEBio's path; at most two
+    workers, one per run of a mesh; its threads also the mesher's); each run's solution path is in the row's
+    ``solve_path``. ``run=False`` only measures what has finished. ``after_mesh(out)``: called after each
+    mesh's results are written (e.g. to archive them as they finish).
     """
     from tonguepipe.anatomy.formats import read_anatomy
-    from tonguepipe.dispatch import RunSettings, run_study, solve_settings
+    from tonguepipe.dispatch import RunSettings, run_study
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 
-    # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
-    # failed row per mesh
-    settings = RunSettings(solve=solve_settings(backend=backend, strategy=strategy, timeout=timeout, threads=threads),
-                           jobs=min(jobs, 2))
+    settings = settings or RunSettings()
+    settings = replace(settings, jobs=min(settings.jobs, 2))
+    series = series or MeshSeries()
+    threads, seed = settings.solve.threads, series.seed
     say = say or (lambda _m: None)
     anatomy_dir, out = Path(anatomy_dir), Path(out)
-    if meshes:
-        sources = [(Path(m).with_suffix("").name if not Path(m).is_dir() else Path(m).name, Path(m), None)
-                   for m in meshes]
-        if len({n for n, _, _ in sources}) != len(sources):
-            raise ValidationError("mesh validation: the given meshes must have different folder/base names")
-        missing = [str(p) for _, p, _ in sources if not (p.exists() or Path(f"{p}_node.ascii").exists())]
-        if missing:
-            raise ValidationError(f"mesh validation: mesh not found: {', '.join(missing)}")
-    else:
-        wanted = sorted({int(t) for t in targets})
-        sources = [(folder_name(t), out / "meshes" / folder_name(t), t) for t in wanted]
-    if len(sources) < 2:
-        raise ValidationError("mesh validation needs at least two meshes (give two or more node counts or meshes)")
+    sources = series.sources(out)
     sha = anatomy_hash(anatomy_dir)
     box = dict(criteria.TIP_BOX if tip_box is None else tip_box)
     anatomy = None
