@@ -56,17 +56,34 @@ def _params(fn: ast.FunctionDef) -> int:
     return n - (bool(a.args) and a.args[0].arg in ("self", "cls"))
 
 
-def test_no_public_function_on_the_run_path_takes_more_than_ten_parameters():
-    files = [*(PACKAGE / "dispatch").glob("*.py"), *(PACKAGE / "backends").glob("*.py"),
-             *(PACKAGE / "family").glob("*.py"), PACKAGE / "workflow.py", PACKAGE / "cli" / "study.py"]
+def _exempt(node: ast.FunctionDef) -> bool:
+    """A typer command or callback (its options are the command line's), or a numba kernel (@njit, @jit,
+    @numba.*: its arguments are arrays passed as they are, a record type would not compile)."""
+    for d in node.decorator_list:
+        f = d.func if isinstance(d, ast.Call) else d
+        name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", "")
+        if name in ("command", "callback", "njit", "jit"):
+            return True
+        if isinstance(f, ast.Attribute) and getattr(f.value, "id", "") == "numba":
+            return True
+    return False
+
+
+def test_no_public_function_takes_more_than_ten_parameters():
+    """Issue 28: outside the CLI command functions and the numba kernels, options travel as settings objects
+    (frozen, checked once), not as long keyword lists. The solver package (tonguepipe/solver/) is left out
+    here for now: its two constructors (NewtonSolver.__init__, materials' Law.__init__) are another part of
+    issue 28; scan it too once they take settings objects."""
     wide = []
-    for f in files:
+    for f in sorted(PACKAGE.rglob("*.py")):
+        if f.relative_to(PACKAGE).parts[0] == "solver":  # for now: see the docstring
+            continue
         for node in ast.walk(ast.parse(f.read_text())):
-            if isinstance(node, ast.FunctionDef) and not node.name.startswith("_") and _params(node) > 10:
-                is_command = any(isinstance(d, ast.Call) and getattr(d.func, "attr", "") == "command"
-                                 for d in node.decorator_list)
-                if not is_command:
-                    wide.append(f"{f.relative_to(PACKAGE)}:{node.lineno} {node.name} ({_params(node)})")
+            if not isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                continue
+            public = not node.name.startswith("_") or (node.name.startswith("__") and node.name.endswith("__"))
+            if public and _params(node) > 10 and not _exempt(node):
+                wide.append(f"{f.relative_to(PACKAGE)}:{node.lineno} {node.name} ({_params(node)})")
     assert wide == []
 
 
