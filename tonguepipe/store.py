@@ -394,6 +394,11 @@ class StoreResults:
 # --------------------------------------------------------------------------------------------- writing
 
 
+def _whole(name: str, doc: str) -> property:
+    """A property that reads the whole dataset ``name`` of the open store."""
+    return property(lambda self: self._f[name][...], doc=doc)
+
+
 class _OpenStore:
     """What the writer and the reader of an open store (``self._f``) both say about the file."""
 
@@ -479,29 +484,14 @@ class StoreWriter(_OpenStore):
         return self._stamps.copy()
 
     @property
-    def node_ids(self) -> np.ndarray:
-        """(n_nodes,) FEBio's node ids, row by row (the ``febio_id`` coordinate)."""
-        return self._f["febio_id"][...]
-
-    @property
     def n_el(self) -> int:
         return int(self._f["tets"].shape[0])
 
-    @property
-    def points(self) -> np.ndarray:
-        return self._f["points"][...]
-
-    @property
-    def tets(self) -> np.ndarray:
-        return self._f["tets"][...]
-
-    @property
-    def fixed_nodes(self) -> np.ndarray:
-        return self._f["fixed_node"][...]
-
-    @property
-    def surface_nodes(self) -> np.ndarray:
-        return self._f["surface_node"][...]
+    node_ids = _whole("febio_id", "(n_nodes,) FEBio's node ids, row by row (the ``febio_id`` coordinate).")
+    points = _whole("points", "(n_nodes, 3) reference coordinates, mm.")
+    tets = _whole("tets", "(n_el, 4) connectivity, 0-based node rows.")
+    fixed_nodes = _whole("fixed_node", "0-based rows of the fixed (clamped) nodes.")
+    surface_nodes = _whole("surface_node", "0-based rows of the boundary nodes.")
 
     def write_run(self, index: int, row: RunRow, arrays: RunArrays | None = None, *, flush: bool = True) -> None:
         """Write run ``index`` (0-based row of the design): its small values ``row`` and its ``arrays`` (None:

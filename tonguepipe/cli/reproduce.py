@@ -4,11 +4,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from .choices import STRATEGY_HELP, Backend, Strategy, chosen_strategy
+from .choices import Strategy
+from .options import GATHERED, gathered, run_settings, solve_options
+
+if TYPE_CHECKING:
+    from tonguepipe.dispatch import RunSettings
+    from tonguepipe.reproduce.settings import ReproducePlaces
+
 
 app = typer.Typer(help="Reproduce the dissertation's studies on the mesh selected by `validate mesh`, and report.",
                   no_args_is_help=True)
@@ -30,30 +38,28 @@ def _models(items: list[str] | None) -> dict[str, Path]:
     return out
 
 
-def _places(anatomy: Path, out: Path, meshval: Path | None, mesh: Path | None, *,
-            models: dict[str, Path] | None = None, archive: Path | None = None):
-    """The reproduction's ReproducePlaces from the options (a mesh given: the validation's selection unused)."""
+def _places(anatomy: Path, out: Path, meshval: Path, mesh: Path | None):
     from tonguepipe.reproduce.settings import ReproducePlaces
 
-    return ReproducePlaces(anatomy, out, meshval=meshval if mesh is None else None, mesh=mesh, models=models,
-                           archive=archive)
+    return ReproducePlaces(anatomy, out, meshval=meshval, mesh=mesh)
 
 
-def _options():
-    return {
-        "anatomy": typer.Option(Path("runs/phantom"), "--anatomy", help="anatomy folder (the models are assigned from it)"),
-        "out": typer.Option(Path("runs/reproduce"), "--out", help="reproduction folder"),
-        "meshval": typer.Option(Path("runs/meshval"), "--meshval", help="`validate mesh` folder: its selected mesh"),
-        "mesh": typer.Option(None, "--mesh", help="use this mesh instead of the validation's selection"),
-    }
+#: --anatomy, --out, --meshval, --mesh: where every reproduce command reads and writes, as a ReproducePlaces
+with_places = gathered("places", {
+    "anatomy": (Path, typer.Option(Path("runs/phantom"), "--anatomy",
+                                   help="anatomy folder (the models are assigned from it)")),
+    "out": (Path, typer.Option(Path("runs/reproduce"), "--out", help="reproduction folder")),
+    "meshval": (Path, typer.Option(Path("runs/meshval"), "--meshval",
+                                   help="`validate mesh` folder: its selected mesh")),
+    "mesh": (Path, typer.Option(None, "--mesh", help="use this mesh instead of the validation's selection")),
+}, _places)
 
 
 @app.command("run")
+@with_places
+@gathered("settings", solve_options(jobs_help="worker processes", threads_help="solver threads per worker"), run_settings)
 def run_cmd(
-    anatomy: Path = _options()["anatomy"],
-    out: Path = _options()["out"],
-    meshval: Path = _options()["meshval"],
-    mesh: Path = _options()["mesh"],
+    places: ReproducePlaces = GATHERED,  # --anatomy, --out, --meshval, --mesh (with_places)
     parts: str = typer.Option(None, "--parts", help="only these parts (comma-separated), e.g. d1,test,single"),
     skip: str = typer.Option(None, "--skip", help="leave these parts out"),
     large: bool = typer.Option(True, "--large/--no-large", help="--no-large: leave out D2, D3 and D5"),
@@ -64,27 +70,17 @@ def run_cmd(
                                  "solved again"),
     verify: bool = typer.Option(True, "--verify/--no-verify", help="re-solve a sample of each part's accelerated "
                                 "runs along FEBio's path (as study run does)"),
-    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes"),
-    backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
-    strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to solve; "
-                                      "finished runs are reused as they were solved; default: family on the "
-                                      "bundled solver, exact with --backend febio)"),
-    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
-    threads: int = typer.Option(1, "--threads", min=1, help="solver threads per worker"),
+    settings: RunSettings = GATHERED,  # --jobs, --backend, --strategy, --timeout, --threads
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
 ) -> None:
     """Models, studies, runs, analyses and report, in dependency order; continues where it stopped."""
-    from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.reproduce.job import format_state, reproduce
     from tonguepipe.reproduce.settings import PartChoice, ReproduceSteps
 
-    # first: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a failed part
-    settings = RunSettings(solve=solve_settings(backend=backend.value, strategy=chosen_strategy(strategy, backend),
-                                                timeout=timeout, threads=threads), jobs=jobs)
-    state = reproduce(_places(anatomy, out, meshval, mesh, models=_models(model), archive=archive),
+    state = reproduce(replace(places, models=_models(model), archive=archive),
                       parts=PartChoice(_names(parts), _names(skip), large=large), run=settings,
                       steps=ReproduceSteps(dry_run=dry_run, verify=verify), say=typer.echo)
-    typer.echo(format_state(state, _per_run(meshval, state), jobs))
+    typer.echo(format_state(state, _per_run(places.meshval, state), settings.jobs))
 
 
 def _per_run(meshval: Path | None, state: dict) -> float | None:
@@ -105,11 +101,9 @@ def _per_run(meshval: Path | None, state: dict) -> float | None:
 
 
 @app.command("status")
+@with_places
 def status_cmd(
-    anatomy: Path = _options()["anatomy"],
-    out: Path = _options()["out"],
-    meshval: Path = _options()["meshval"],
-    mesh: Path = _options()["mesh"],
+    places: ReproducePlaces = GATHERED,  # --anatomy, --out, --meshval, --mesh (with_places)
     jobs: int = typer.Option(2, "--jobs", help="workers assumed by the time estimate"),
     archive: Path = typer.Option(None, "--archive", help="the reproduction archive (its parts count as done)"),
     strategy: Strategy = typer.Option(None, "--strategy", help="the strategy whose measured per-run times the "
@@ -121,23 +115,21 @@ def status_cmd(
 
     from tonguepipe.reproduce.job import format_state, reproduce
 
-    job = out / "job.json"
+    job = places.out / "job.json"
     chosen = strategy.value if strategy is not None else (
         json.loads(job.read_text()).get("strategy", "family") if job.is_file() else "family")
     from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.reproduce.settings import ReproduceSteps
 
-    state = reproduce(_places(anatomy, out, meshval, mesh, archive=archive),
-                      run=RunSettings(solve=solve_settings(strategy=chosen)), steps=ReproduceSteps(dry_run=True))
-    typer.echo(format_state(state, _per_run(meshval, state), jobs))
+    state = reproduce(replace(places, archive=archive), run=RunSettings(solve=solve_settings(strategy=chosen)),
+                      steps=ReproduceSteps(dry_run=True))
+    typer.echo(format_state(state, _per_run(places.meshval, state), jobs))
 
 
 @app.command("report")
+@with_places
 def report_cmd(
-    anatomy: Path = _options()["anatomy"],
-    out: Path = _options()["out"],
-    meshval: Path = _options()["meshval"],
-    mesh: Path = _options()["mesh"],
+    places: ReproducePlaces = GATHERED,  # --anatomy, --out, --meshval, --mesh (with_places)
     from_archive: Path = typer.Option(None, "--from", help="rebuild report.md / report.html in this reproduction "
                                       "archive from its own files alone (no runs/, no stores)"),
     archive: Path = typer.Option(None, "--archive", help="the reproduction archive: the analyses of parts whose "
@@ -156,8 +148,9 @@ def report_cmd(
     from tonguepipe.reproduce.report import write_report
     from tonguepipe.reproduce.settings import ReproduceSteps
 
-    state = reproduce(_places(anatomy, out, meshval, mesh, archive=archive), steps=ReproduceSteps(dry_run=True))
-    ctx = Context(out, anatomy, Path(state["mesh"]), archive=Archive(archive) if archive is not None else None)
+    state = reproduce(replace(places, archive=archive), steps=ReproduceSteps(dry_run=True))
+    ctx = Context(places.out, places.anatomy, Path(state["mesh"]),
+                  archive=Archive(archive) if archive is not None else None)
     ctx.archived_parts = {p for p, s in state["parts"].items() if s.get("state") == "done (archived)"}
     state["analyses"] = run_analyses(ctx, typer.echo)
     md, html = write_report(ctx, state)

@@ -8,10 +8,15 @@ Both are resumable: rerun the same command after a kill and it does only what is
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
-from .choices import STRATEGY_HELP, Backend, Strategy, chosen_strategy
+from .options import GATHERED, gathered, run_settings, solve_options
+
+if TYPE_CHECKING:
+    from tonguepipe.dispatch import RunSettings
+
 
 app = typer.Typer(help="The dissertation's validation criteria: the §4.8 mesh series, the §4.6 laminae count.",
                   no_args_is_help=True)
@@ -48,6 +53,7 @@ def _box(text: str | None) -> dict | None:
 
 
 @app.command("mesh")
+@gathered("settings", solve_options(jobs_help="worker processes per mesh (two runs per mesh)", threads_help="solver and mesher threads per worker"), run_settings)
 def mesh_cmd(
     anatomy: Path = typer.Option(..., "--anatomy", help="anatomy folder the meshes are built from"),
     out: Path = typer.Option(Path("runs/meshval"), "--out", help="validation folder (meshes, models, studies, tables)"),
@@ -57,20 +63,13 @@ def mesh_cmd(
                                "instead of building --nodes"),
     tip_box: str = typer.Option(None, "--tip-box", help="stress region x_min,x_max,y_min,z_min mm "
                                 "(default §4.8's 54.45,59.4,100.98,28.38, for the dissertation's frame)"),
-    jobs: int = typer.Option(2, "--jobs", "-j", min=1, help="worker processes per mesh (two runs per mesh)"),
-    backend: Backend = typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio"),
-    strategy: Strategy = typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to solve; "
-                                      "finished runs are reused as they were solved; default: family on the "
-                                      "bundled solver, exact with --backend febio)"),
-    timeout: float = typer.Option(None, "--timeout", help="seconds per solver attempt"),
-    threads: int = typer.Option(1, "--threads", min=1, help="solver and mesher threads per worker"),
+    settings: RunSettings = GATHERED,  # --jobs, --backend, --strategy, --timeout, --threads
     run: bool = typer.Option(True, "--run/--no-run", help="--no-run: only tabulate what has finished"),
     archive: Path = typer.Option(None, "--archive", help="also copy the results into this reproduction archive "
                                  "after every mesh (make reproduce: reproduction)"),
 ) -> None:
     """§4.8: build the series, run SL at 0.35 and 0.175 MPa (and IL, SG alone) on each mesh, select the working
     mesh."""
-    from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.validation.meshval import MeshSeries, format_markdown, run_mesh_validation
 
     after_mesh = None
@@ -79,10 +78,6 @@ def mesh_cmd(
 
         after_mesh = Archive(archive).archive_meshval
     targets, given, box = _counts(nodes, "nodes"), _paths(meshes), _box(tip_box)
-    # before any mesh is built: a bad combination (e.g. --strategy fast with FEBio) is a usage error, not a
-    # failed row per mesh
-    settings = RunSettings(solve=solve_settings(backend=backend.value, strategy=chosen_strategy(strategy, backend),
-                                                timeout=timeout, threads=threads), jobs=jobs)
     series = MeshSeries(targets=targets, meshes=given)
     result = run_mesh_validation(anatomy, out, series=series, tip_box=box, settings=settings, run=run,
                                  say=typer.echo, after_mesh=after_mesh)

@@ -233,7 +233,8 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
 
     run = run or RunSettings()
     steps = steps or ReproduceSteps()
-    strategy, meshval, archive = run.strategy, places.meshval, places.archive
+    strategy, archive = run.strategy, places.archive
+    meshval = places.meshval if places.mesh is None else None  # a mesh given: the validation's selection unused
     say = say or (lambda _m: None)
     mesh = places.mesh if places.mesh is not None else selected_mesh(meshval)
     if not (Path(mesh).exists() or Path(f"{mesh}_node.ascii").exists()):
