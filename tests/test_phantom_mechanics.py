@@ -27,8 +27,8 @@ def test_single_muscles_move_the_tongue_as_in_section_6_1(tmp_path):
     anatomy = make_phantom()
     write_anatomy(anatomy, tmp_path / "phantom")
     write_folder(build(anatomy, BuildOptions(target_nodes=1000)), tmp_path / "mesh")
-    create_study(str(tmp_path / "single"), CreateSettings(DesignChoice("single"),
-                                                          ModelSource(mesh=tmp_path / "mesh", anatomy=tmp_path / "phantom")))
+    source = ModelSource(mesh=tmp_path / "mesh", anatomy=tmp_path / "phantom")
+    create_study(str(tmp_path / "single"), CreateSettings(DesignChoice("single"), source))
     st = load_study(tmp_path / "single")
     run_study(st, RunSettings(jobs=2))
     harvest_study(st.folder)

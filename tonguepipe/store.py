@@ -382,7 +382,8 @@ class StoreResults:
 
     def row(self, i: int) -> tuple[RunRow, RunArrays]:
         """Run ``i``'s row and arrays."""
-        status = self.status[i] if self.status is not None else ("ok" if self.displacements is not None else "pending")
+        given = self.displacements is not None
+        status = self.status[i] if self.status is not None else ("ok" if given else "pending")
         row = RunRow(status, message="" if self.message is None else self.message[i],
                      counters=(0, 0, 0, 0) if self.counters is None else self.counters[i],
                      wall_time=float("nan") if self.wall_time is None else float(self.wall_time[i]),
@@ -576,7 +577,8 @@ class StoreWriter(_OpenStore):
         f = self._f
         if self._fixed is None:
             self._fixed = {"run": f["run"][...], "activations": f["activations"][...]}
-        cols = {"run": self._fixed["run"][index:index + 1], "activations": self._fixed["activations"][index:index + 1],
+        fixed = {k: v[index:index + 1] for k, v in self._fixed.items()}
+        cols = {"run": fixed["run"], "activations": fixed["activations"],
                 "status": _text([row.status], STATUS_BYTES), "done_stamp": _text([row.stamp], STAMP_BYTES),
                 "message": _text([row.message], MESSAGE_BYTES),
                 "counters": np.asarray(row.counters, dtype=np.int32).reshape(1, -1),

@@ -31,7 +31,8 @@ def gathered(param: str, options: dict[str, tuple[Any, Any]], build: Callable[..
         params = []
         for p in sig.parameters.values():
             if p.name == param:
-                params += [inspect.Parameter(n, p.kind, default=opt, annotation=t) for n, (t, opt) in options.items()]
+                params += [inspect.Parameter(n, p.kind, default=opt, annotation=t)
+                           for n, (t, opt) in options.items()]
             else:
                 params.append(p)
 
@@ -53,10 +54,11 @@ def solve_options(*, jobs_help: str, threads_help: str) -> dict[str, tuple[Any, 
     --jobs, --backend, --strategy, --timeout, --threads (--jobs and --threads say what they mean there)."""
     return {
         "jobs": (int, typer.Option(2, "--jobs", "-j", min=1, help=jobs_help)),
-        "backend": (Backend, typer.Option(Backend.bundled, "--backend", help="bundled (tonguepipe-solve) or febio")),
+        "backend": (Backend, typer.Option(Backend.bundled, "--backend",
+                                          help="bundled (tonguepipe-solve) or febio")),
         "strategy": (Strategy, typer.Option(None, "--strategy", help=STRATEGY_HELP + " (for the runs still to "
-                                            "solve; finished runs are reused as they were solved; default: family "
-                                            "on the bundled solver, exact with --backend febio)")),
+                                            "solve; finished runs are reused as they were solved; default: "
+                                            "family on the bundled solver, exact with --backend febio)")),
         "timeout": (float, typer.Option(None, "--timeout", help="seconds per solver attempt")),
         "threads": (int, typer.Option(1, "--threads", min=1, help=threads_help)),
     }

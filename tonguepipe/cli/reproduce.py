@@ -57,7 +57,8 @@ with_places = gathered("places", {
 
 @app.command("run")
 @with_places
-@gathered("settings", solve_options(jobs_help="worker processes", threads_help="solver threads per worker"), run_settings)
+@gathered("settings", solve_options(jobs_help="worker processes", threads_help="solver threads per worker"),
+          run_settings)
 def run_cmd(
     places: ReproducePlaces = GATHERED,  # --anatomy, --out, --meshval, --mesh (with_places)
     parts: str = typer.Option(None, "--parts", help="only these parts (comma-separated), e.g. d1,test,single"),
@@ -113,13 +114,13 @@ def status_cmd(
     strategy (the median solver time of the runs that strategy solved; the archive's parts count too)."""
     import json
 
+    from tonguepipe.dispatch import RunSettings, solve_settings
     from tonguepipe.reproduce.job import format_state, reproduce
+    from tonguepipe.reproduce.settings import ReproduceSteps
 
     job = places.out / "job.json"
     chosen = strategy.value if strategy is not None else (
         json.loads(job.read_text()).get("strategy", "family") if job.is_file() else "family")
-    from tonguepipe.dispatch import RunSettings, solve_settings
-    from tonguepipe.reproduce.settings import ReproduceSteps
 
     state = reproduce(replace(places, archive=archive), run=RunSettings(solve=solve_settings(strategy=chosen)),
                       steps=ReproduceSteps(dry_run=True))

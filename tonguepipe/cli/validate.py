@@ -53,7 +53,8 @@ def _box(text: str | None) -> dict | None:
 
 
 @app.command("mesh")
-@gathered("settings", solve_options(jobs_help="worker processes per mesh (two runs per mesh)", threads_help="solver and mesher threads per worker"), run_settings)
+@gathered("settings", solve_options(jobs_help="worker processes per mesh (two runs per mesh)",
+                                    threads_help="solver and mesher threads per worker"), run_settings)
 def mesh_cmd(
     anatomy: Path = typer.Option(..., "--anatomy", help="anatomy folder the meshes are built from"),
     out: Path = typer.Option(Path("runs/meshval"), "--out", help="validation folder (meshes, models, studies, tables)"),

@@ -170,9 +170,10 @@ def create_part(ctx: Context, part: Part) -> bool:
     if any(not ctx.complete(n) for n in part.needs):
         return False
     csv_path = derived_design(ctx, part) if part.builder is not None else None
-    design = DesignChoice(part.design, csv_path=csv_path, **part.options)
-    create_study(str(ctx.study_dir(part.name)), CreateSettings(design, ModelSource(model_dir=ctx.model_dir(part.model)),
-                                                               force=part.builder is not None and bool(part.needs)))
+    settings = CreateSettings(DesignChoice(part.design, csv_path=csv_path, **part.options),
+                              ModelSource(model_dir=ctx.model_dir(part.model)),
+                              force=part.builder is not None and bool(part.needs))
+    create_study(str(ctx.study_dir(part.name)), settings)
     return True
 
 

@@ -25,8 +25,9 @@ from .parts import MODELS, Part, select
 class ReproducePlaces:
     """Where a reproduction reads and writes: ``anatomy`` (the models are assigned from it), ``out`` (the
     reproduction folder), the mesh: ``mesh`` if given (``meshval`` is then only read for the time estimates),
-    else the selection of the `validate mesh` folder ``meshval``; ``models``: existing model folders by key (tonguepipe.reproduce.parts.MODELS) used instead of
-    assigning them; ``archive``: the reproduction archive (tonguepipe.reproduce.archive), or None."""
+    else the selection of the `validate mesh` folder ``meshval``; ``models``: existing model folders by key
+    (tonguepipe.reproduce.parts.MODELS) used instead of assigning them; ``archive``: the reproduction archive
+    (tonguepipe.reproduce.archive), or None."""
 
     anatomy: Path
     out: Path

@@ -238,7 +238,8 @@ class MeshSeries:
         names = [n for n, _, _ in self.sources(Path("."))]
         if self.meshes and len(set(names)) != len(names):
             raise ValidationError("mesh validation: the given meshes must have different folder/base names")
-        missing = [str(p) for p in map(Path, self.meshes or ()) if not (p.exists() or Path(f"{p}_node.ascii").exists())]
+        missing = [str(p) for p in map(Path, self.meshes or ())
+                   if not (p.exists() or Path(f"{p}_node.ascii").exists())]
         if missing:
             raise ValidationError(f"mesh validation: mesh not found: {', '.join(missing)}")
         if len(names) < 2:
@@ -249,7 +250,8 @@ class MeshSeries:
         if self.meshes:
             return [(Path(m).with_suffix("").name if not Path(m).is_dir() else Path(m).name, Path(m), None)
                     for m in self.meshes]
-        return [(folder_name(t), out / "meshes" / folder_name(t), t) for t in sorted({int(t) for t in self.targets})]
+        wanted = sorted({int(t) for t in self.targets})
+        return [(folder_name(t), out / "meshes" / folder_name(t), t) for t in wanted]
 
 
 def run_mesh_validation(anatomy_dir: str | os.PathLike, out: str | os.PathLike, *,
@@ -295,8 +297,8 @@ def run_mesh_validation(anatomy_dir: str | os.PathLike, out: str | os.PathLike, 
                         anatomy = read_anatomy(anatomy_dir)
                     ensure_mesh(anatomy, anatomy_dir, sha, target, mesh_dir, seed=seed, threads=threads)
                 ensure_model(mesh_dir, anatomy_dir, sha, model_dir)
-                create_study(str(study_dir), CreateSettings(DesignChoice("meshval"), ModelSource(model_dir=model_dir),
-                                                            stresses=True))
+                create = CreateSettings(DesignChoice("meshval"), ModelSource(model_dir=model_dir), stresses=True)
+                create_study(str(study_dir), create)
                 summary = run_study(load_study(study_dir), settings)
                 harvest_study(study_dir)
                 say(f"mesh {name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} reused "
