@@ -12,7 +12,7 @@ from _fixtures import dev_model, fake_febio, levels_csv
 from tonguepipe.backends.settings import SolveSettings, StrategySettings
 from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, solve_settings
 from tonguepipe.errors import RunsFailed, UsageError
-from tonguepipe.studies import create_study, load_study
+from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource, create_study, load_study
 from tonguepipe.workflow import StudyRun, run
 
 PACKAGE = Path(__file__).resolve().parents[1] / "tonguepipe"
@@ -56,17 +56,31 @@ def _params(fn: ast.FunctionDef) -> int:
     return n - (bool(a.args) and a.args[0].arg in ("self", "cls"))
 
 
-def test_no_public_function_on_the_run_path_takes_more_than_ten_parameters():
-    files = [*(PACKAGE / "dispatch").glob("*.py"), *(PACKAGE / "backends").glob("*.py"),
-             *(PACKAGE / "family").glob("*.py"), PACKAGE / "workflow.py", PACKAGE / "cli" / "study.py"]
+def _exempt(node: ast.FunctionDef) -> bool:
+    """A typer command or callback (its options are the command line's), or a numba kernel (@njit, @jit,
+    @numba.*: its arguments are arrays passed as they are, a record type would not compile)."""
+    for d in node.decorator_list:
+        f = d.func if isinstance(d, ast.Call) else d
+        name = f.attr if isinstance(f, ast.Attribute) else getattr(f, "id", "")
+        if name in ("command", "callback", "njit", "jit"):
+            return True
+        if isinstance(f, ast.Attribute) and getattr(f.value, "id", "") == "numba":
+            return True
+    return False
+
+
+def test_no_public_function_takes_more_than_ten_parameters():
+    """Issue 28: outside the CLI command functions and the numba kernels, options travel as settings objects
+    (frozen, checked once), not as long keyword lists; the solver package too (its Newton solver and
+    integration points take frozen groups: newton.Departures, materials.base.Placement/StepContext)."""
     wide = []
-    for f in files:
+    for f in sorted(PACKAGE.rglob("*.py")):
         for node in ast.walk(ast.parse(f.read_text())):
-            if isinstance(node, ast.FunctionDef) and not node.name.startswith("_") and _params(node) > 10:
-                is_command = any(isinstance(d, ast.Call) and getattr(d.func, "attr", "") == "command"
-                                 for d in node.decorator_list)
-                if not is_command:
-                    wide.append(f"{f.relative_to(PACKAGE)}:{node.lineno} {node.name} ({_params(node)})")
+            if not isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                continue
+            public = not node.name.startswith("_") or (node.name.startswith("__") and node.name.endswith("__"))
+            if public and _params(node) > 10 and not _exempt(node):
+                wide.append(f"{f.relative_to(PACKAGE)}:{node.lineno} {node.name} ({_params(node)})")
     assert wide == []
 
 
@@ -75,8 +89,9 @@ def study3(tmp_path, monkeypatch):
     """A 3-run study on the DEV model, solved by the FEBio test double: ok, ok, crash."""
     monkeypatch.setenv("TONGUEPIPE_FEBIO", str(fake_febio(tmp_path / "bin")))
     rows = [{"SL": 0.35}, {"GG": 0.35}, {"TV": 0.35, "VR": 0.35}]
-    create_study("s", design="csv", csv_path=levels_csv(tmp_path / "d.csv", rows),
-                 model_dir=dev_model(tmp_path / "model"), root=tmp_path / "runs", strategy="exact")
+    create_study("s", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                     ModelSource(model_dir=dev_model(tmp_path / "model")), strategy="exact"),
+                 root=tmp_path / "runs")
     return load_study(tmp_path / "runs" / "s")
 
 
