@@ -1,0 +1,25 @@
+"""Numbers the README and docs quote from the benchmark results files in benchmarks/results/: a test fails
+when a quote drifts from the file behind it (the brief: every number we publish has a file behind it)."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "benchmarks" / "results"
+
+
+def _flat(path: Path) -> str:
+    return " ".join(path.read_text().split())        # prose wraps anywhere
+
+
+def test_the_testsuite_count_is_the_results_files():
+    text = (RESULTS / "testsuite.txt").read_text()
+    passed, total = map(int, re.search(r"^# passed (\d+) of (\d+)$", text, re.M).groups())
+    rows = re.findall(r"^[a-z]{2}\d{2}\s+(yes|no)\s", text, re.M)
+    assert len(rows) == total and rows.count("yes") == passed       # the whole 108, not a partial run
+    assert f"passes {passed} of FEBio's {total} TestSuite verification decks" in _flat(ROOT / "README.md")
+    assert f"it passes {passed} of FEBio's {total} in-scope verification decks" in _flat(ROOT / "README.md")
+    for doc in ("solver.md", "validation.md"):
+        assert f"**{passed} of {total} pass**" in _flat(ROOT / "docs" / doc), doc
