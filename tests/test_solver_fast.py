@@ -206,3 +206,18 @@ def test_a_shared_linear_solver_keeps_its_analysis_across_solves(bar):
     assert lin.stats.analyses == 1 and lin.stats.factorisations == sum(r.reformations for r in runs)
     assert rel_diff(runs[0].displacements, runs[1].displacements) <= 1e-10
     lin.release()
+
+
+def test_fast_strategy_takes_an_unloaded_step_as_it_stands(tmp_path):
+    """The rest posture (no activation): the start already passes FEBio's "no force acting" test, so the fast
+    strategy takes it without an update (solving round-off made a 46k rest deck iterate for ever: its
+    final_dtol is relative to a displacement of round-off). FEBio's path is unchanged: it updates first."""
+    deck = tmp_path / "rest.feb"
+    deck.write_text(bar_deck(tmax=0.0))
+    fast = solve(deck, log=tmp_path / "fast.log", strategy="fast")
+    assert fast.ok and fast.strategy == "fast" and fast.iterations == 0
+    assert np.abs(fast.displacements).max() == 0.0
+    assert "No force acting on the system." in (tmp_path / "fast.log").read_text()
+    exact = solve(deck, log=tmp_path / "exact.log")
+    assert exact.ok and exact.iterations >= exact.time_steps
+    assert np.abs(exact.displacements).max() < 1e-12

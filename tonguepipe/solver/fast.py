@@ -137,7 +137,7 @@ class FastAnalysis(Analysis):
             o = self.options
             departures = Departures(raw_factor=True, final_dtol=o.final_dtol, reset_norms_on_divergence=False,
                                     reform_below_s=o.reform_below_s, reform_after_short=o.reform_after_short,
-                                    backtrack=o.backtrack)
+                                    backtrack=o.backtrack, zero_force_start=True)
             self.solver = NewtonSolver(self.mech, self.fast_settings(step.control.solver), lin, self.log,
                                        node_ids=self.model.node_ids, timings=self.timings, departures=departures)
             self._mech_key = key

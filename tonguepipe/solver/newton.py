@@ -88,7 +88,11 @@ class Departures:
     first norms as the reference after a divergence (FEBio resets them to the diverged values, which can
     let a blown-up iterate pass the relative tests). Reformation: reform when the line search cuts the step
     below ``reform_below_s`` (> 0) in ``reform_after_short`` iterations in a row. Line search: halve the
-    step up to ``backtrack`` times on inverted elements (FEBio: none, the attempt fails).
+    step up to ``backtrack`` times on inverted elements (FEBio: none, the attempt fails). Start:
+    ``zero_force_start``: a step that starts with ‖R0‖² below min_residual is converged as it stands
+    (FEBio applies its "no force acting" test only after an update; on a deck with no load, such as the rest
+    posture, the update solves round-off: at 46k nodes ‖R0‖² = 5.5e-21 became 1.8e-20 after it, above
+    min_residual, and ``final_dtol`` against a total displacement of round-off never passed).
     """
 
     raw_factor: bool = False
@@ -97,6 +101,7 @@ class Departures:
     reform_below_s: float = 0.0
     reform_after_short: int = 2
     backtrack: int = 0
+    zero_force_start: bool = False
 
 
 FEBIO = Departures()
@@ -117,6 +122,7 @@ class NewtonSolver:
         self.timings = timings if timings is not None else Timings()
         self.raw_factor = departures.raw_factor
         self.final_dtol = departures.final_dtol
+        self.zero_force_start = departures.zero_force_start
         self.s = settings
         self.lin = linear_solver
         self.log = log
@@ -403,6 +409,10 @@ class NewtonSolver:
             x0, R0, du_first = self._guess_start(p, u_old, x_old)
         U = x0 - x_old        # the step's increment so far (zero on FEBio's path)
         x = x0
+        if self.zero_force_start and float(R0 @ R0) < s_.min_residual:
+            self.log.write(_box("WARNING", ["No force acting on the system."]))
+            self.log.write("\nconvergence summary\n")
+            return StepOutcome(True, self._u_with(x), self.n_iter, self.n_rhs, self.n_ref_total_attempt)
         final_dtol2 = self.final_dtol ** 2 if p.final else 0.0
         normRi = normEi = normEm = normUi = 0.0
         while True:
