@@ -227,3 +227,21 @@ def test_a_worker_learns_the_switch_costs_from_the_done_records_on_disk(solved):
     assert runs.costs.total[sl] == pytest.approx(st.run(st.run_ids[0]).read_done()["wall_time"])
     runs.refresh()                               # a second refresh counts nothing twice
     assert runs.costs.count.sum() == 1
+
+
+def test_the_rest_posture_is_taken_as_it_stands_and_left_out_of_the_verification(tmp_path):
+    from tonguepipe.dispatch.verify import candidates
+    from tonguepipe.studies.archive import load_final
+
+    rows = [{"SL": 0.0}, {"SL": 0.1}]
+    create_study("rest", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
+                                        ModelSource(model_dir=dev_model(tmp_path / "model")), strategy="family"),
+                 root=tmp_path / "runs")
+    st = load_study(tmp_path / "runs" / "rest")
+    family.forget_all()
+    summary = run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))
+    assert summary.ok == 2
+    rest, sl = (st.run(rid).read_done() for rid in st.run_ids)
+    assert rest["path"] != "exact" and rest["counters"][1] == 0          # no update: no force acting
+    assert np.abs(load_final(st.run(st.run_ids[0]).final)["displacements"]).max() == 0.0
+    assert candidates(st) == [st.run_ids[1]] and sl["counters"][1] > 0

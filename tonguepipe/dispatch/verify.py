@@ -43,14 +43,21 @@ PLAIN_PATHS = ("exact", "exact-fallback", "fixed-step")
 
 
 def candidates(st: Study) -> list[str]:
-    """The study's ok runs solved by another path than FEBio's (family, fast)."""
+    """The study's ok runs solved by another path than FEBio's (family, fast), less those taken as they
+    started (no iteration: the start already passed FEBio's "no force acting" test, as the rest posture does;
+    FEBio's path iterates in round-off there, so re-solving it checks nothing)."""
     out = []
     for rid in dict.fromkeys(st.run_ids):
         done = st.run(rid).read_done()
         if done and done.get("status") == "ok" and done.get("path", "exact") not in PLAIN_PATHS \
-                and st.run(rid).final.is_file():
+                and st.run(rid).final.is_file() and _iterated(done):
             out.append(rid)
     return out
+
+
+def _iterated(done: dict) -> bool:
+    counters = done.get("counters") or []
+    return len(counters) < 2 or counters[1] > 0
 
 
 def default_sample(st: Study) -> int:
