@@ -7,6 +7,7 @@ meshval.json."""
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -87,3 +88,40 @@ def test_provenance_records_each_archived_mesh_with_time_and_memory():
     for png in ("meshval-tip-displacement.png", "meshval-sl-volume.png", "meshval-tip-stress.png",
                 "meshval-box-volume.png"):
         assert (ARCHIVE / "figures" / png).stat().st_size > 1000
+
+
+def _readme_part_rows() -> dict[str, list[str]]:
+    text = (ROOT / "README.md").read_text()
+    head = text.index("| part | runs ok / failed | solve paths (runs) |")
+    rows = {}
+    for line in text[head:].splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        rows[cells[0]] = cells
+    return rows
+
+
+def test_the_readme_reproduction_rows_are_the_archived_parts():
+    labels = {"single": "single muscles (§6.1)", "hydrostat": "hydrostat (§6.2.2)",
+              "abd-el-malek": "Abd-El-Malek (§6.2.1)", "halle": "Halle's vowels (§6.2.3)"}
+    rows = _readme_part_rows()
+    assert set(rows) == set(labels.values())
+    for part, label in labels.items():
+        rec = json.loads((ARCHIVE / "parts" / part / "part.json").read_text())
+        cells = rows[label]
+        assert cells[1] == f"{rec['state']['ok']} / {rec['state']['failed']}", part
+        assert cells[2] == ", ".join(f"{k} {v}" for k, v in rec["solve_paths"].items()), part
+        assert cells[3] == ", ".join(f"{k} {v:.0f}" for k, v in rec["median_solver_s"].items()), part
+        ver = re.search(r"max \|Δu\| = (\S+) of max \|u\| \(tolerance \S+\); from the tight equilibrium: "
+                        r"runs (\S+), FEBio's path (\S+): (\w+)", rec["verification"]["text"]).groups()
+        assert rec["verification"]["passed"] and cells[4] == (
+            f"max ‖Δu‖ {ver[0]} of max ‖u‖; from the tight equilibrium: ours {ver[1]}, FEBio's path {ver[2]}: "
+            f"{ver[3]}"), part
+    halle = next(v for v in json.loads((ARCHIVE / "verdicts.json").read_text()) if v["id"] == "Halle's vowels")
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert not halle["agrees"] and "Halle's vowels, **not reproduced**" in readme
+    for cond in halle["conditions"]:
+        if "(margin -" in cond:       # the failing conditions, quoted with their margins
+            margin = cond.split("(margin -")[1].rstrip(")")
+            assert f"by {margin} mm" in readme or f"{margin} mm above" in readme, cond
