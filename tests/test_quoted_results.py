@@ -23,3 +23,16 @@ def test_the_testsuite_count_is_the_results_files():
     assert f"it passes {passed} of FEBio's {total} in-scope verification decks" in _flat(ROOT / "README.md")
     for doc in ("solver.md", "validation.md"):
         assert f"**{passed} of {total} pass**" in _flat(ROOT / "docs" / doc), doc
+
+
+def test_the_palate_numbers_at_46k_are_the_results_files():
+    text = (RESULTS / "palate_46k.txt").read_text()
+    febio = re.search(r"FEBio 4\.11 ([\d.]+) s, counters \(([\d, ]+)\)", text)
+    ours = re.search(r"tonguepipe-solve ([\d.]+) s, counters \(([\d, ]+)\); max\|u\| ([\d.]+) mm, .* = (\S+) of max\|u\|",
+                     text)
+    assert febio and ours and febio.group(2) == ours.group(2)          # FEBio's counters
+    doc = _flat(ROOT / "docs" / "palate.md")
+    assert f"FEBio 4.11 {float(febio.group(1)):.0f} s, tonguepipe-solve {float(ours.group(1)):.0f} s" in doc
+    assert f"the same counters ({ours.group(2)})" in doc
+    assert f"displacements {float(ours.group(4)):.1e} of max|u| ({float(ours.group(3)):.2f} mm)" in doc
+    assert float(ours.group(4)) <= 1e-6                                   # issue 31: ≤ 1e-6 of max|u|
