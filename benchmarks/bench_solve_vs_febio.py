@@ -35,8 +35,10 @@ OUT = ROOT / "benchmarks" / "results" / "solve_vs_febio.txt"
 
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder and FEBio are found by tests/_paths.py
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # benchmarks/_results.py, also when loaded by a test
 from _paths import SHARED_DEV  # noqa: E402
 from _paths import find_febio as _find_febio  # noqa: E402
+from _results import command_line  # noqa: E402
 
 from tonguepipe.solver.logfile import read_log  # noqa: E402
 
@@ -131,7 +133,7 @@ def main() -> None:
     header = [
         f"# bench_solve_vs_febio.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
         f"{platform.machine()} {os.cpu_count()} cores  python {platform.python_version()}",
-        f"# command: .venv/bin/python benchmarks/bench_solve_vs_febio.py {' '.join(sys.argv[1:])}".rstrip(),
+        command_line("bench_solve_vs_febio.py"),
         f"# deck: {os.path.relpath(deck_src, ROOT)}",
         f"# FEBio: {febio and os.path.relpath(febio, ROOT) or 'not found (skipped; comparison against the deck folder febio.log.gz)'}",
         f"# load average before: {load_before[0]:.2f} {load_before[1]:.2f} {load_before[2]:.2f}",

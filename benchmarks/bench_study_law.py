@@ -29,7 +29,9 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # benchmarks/_results.py, also when loaded by a test
 from _paths import find_febio  # noqa: E402
+from _results import command_line  # noqa: E402
 
 from tonguepipe.layout.study import RunDir  # noqa: E402
 from tonguepipe.solver.logfile import read_log  # noqa: E402
@@ -76,7 +78,7 @@ def main() -> None:
     febio = args.febio or find_febio()
     lines = [f"# bench_study_law.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  {platform.machine()} "
              f"{os.cpu_count()} cores  python {platform.python_version()}",
-             "# command: " + " ".join([Path(sys.executable).name, *sys.argv]),
+             command_line("bench_study_law.py"),
              f"# load average before: {load()}"]
     tp = str(BIN / "tonguepipe")
     _, proc = timed([tp, "study", "create", args.study, "--design", "csv", "--csv", args.csv, "--model", args.model],

@@ -25,7 +25,9 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # benchmarks/_results.py, also when loaded by a test
 from _paths import REFERENCE, find_febio  # noqa: E402
+from _results import command_line  # noqa: E402
 
 from tonguepipe.solver.xplt import read_xplt  # noqa: E402
 
@@ -90,7 +92,7 @@ def main() -> None:
     load = os.getloadavg()[0]
     head = [f"# benchmarks/compare_contact.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
             f"{platform.machine()}  load {load:.1f} at start",
-            f"# command: .venv/bin/python benchmarks/compare_contact.py {a.folder} --only {a.only}",
+            command_line("compare_contact.py", [a.folder, "--only", a.only]),
             "# last plotted state of each run; float32 plot values (~6e-8 relative is round-off)"]
     print("\n".join(head), flush=True)
     lines = []

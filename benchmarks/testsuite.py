@@ -32,7 +32,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))     # the shared reference folder is found by tests/_paths.py
+sys.path.insert(0, str(Path(__file__).resolve().parent))   # benchmarks/_results.py, also when loaded by a test
 from _paths import TESTSUITE_VERIFY as DEFAULT  # noqa: E402
+from _results import command_line  # noqa: E402
 
 COUNTERS = ("time_steps", "equilibrium_iterations", "rhs_evaluations", "stiffness_reformations")
 
@@ -150,7 +152,7 @@ def main(argv: list[str] | None = None) -> int:
     load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
     head = [f"# benchmarks/testsuite.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
             f"{platform.machine()} python {platform.python_version()}  load {load:.1f} at start",
-            f"# command: .venv/bin/python benchmarks/testsuite.py {' '.join(argv or sys.argv[1:])}".rstrip(),
+            command_line("testsuite.py", argv),
             f"# decks: {os.path.relpath(folder, ROOT)}  ({len(decks)} with a gold standard)",
             "# pass = status and steps/iterations/RHS evaluations/reformations equal FEBio 4.11's Linux gold",
             f"{'deck':6s} {'pass':4s} {'status':11s} {'ours':>16s} {'gold':>16s} {'wall s':>7s}  reason"]

@@ -36,3 +36,10 @@ def test_the_palate_numbers_at_46k_are_the_results_files():
     assert f"the same counters ({ours.group(2)})" in doc
     assert f"displacements {float(ours.group(4)):.1e} of max|u| ({float(ours.group(3)):.2f} mm)" in doc
     assert float(ours.group(4)) <= 1e-6                                   # issue 31: ≤ 1e-6 of max|u|
+
+
+def test_no_results_file_names_a_path_of_the_machine_it_was_made_on():
+    machine = re.compile(r"(?<![\w.])/(?:tmp|work|root|home)/")
+    found = [f"{p.name}: {m.group(0)}" for p in sorted(RESULTS.glob("*.txt"))
+             for m in [machine.search(p.read_text(errors="replace"))] if m]
+    assert found == []

@@ -62,10 +62,6 @@ def _cube_mechanics(backend: str) -> Mechanics:
 
 
 def test_kernel_domain_holds_the_arrays_and_the_kernels_agree_with_the_numpy_path():
-    try:
-        from tonguepipe.solver import kernels  # noqa: F401
-    except ImportError:
-        pytest.skip("numba kernels not available")
     mech = _cube_mechanics("numba")
     kd = mech.kernel_domain(0)
     assert isinstance(kd, KernelDomain) and kd is mech.kernel_domain(0)    # made once, then kept
