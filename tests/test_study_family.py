@@ -27,17 +27,20 @@ from tonguepipe.studies.status import study_status
 FAMILY = {"strategy": "family"}
 
 
-@pytest.fixture(scope="module")
-def solved(tmp_path_factory):
-    tmp = tmp_path_factory.mktemp("family")
-    rows = [{"SL": 0.1}, {"SL": 0.15}, {"SL": 0.2}]
-    create_study("fam", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
-                                       ModelSource(model_dir=dev_model(tmp / "model")), strategy="family"),
+def _family_study(tmp, name: str, rows: list[dict]):
+    """(study, summary): ``rows`` on the DEV model, created and solved with the family strategy, 1 worker."""
+    create_study(name, CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp / "d.csv", rows)),
+                                      ModelSource(model_dir=dev_model(tmp / "model")), strategy="family"),
                  root=tmp / "runs")
-    st = load_study(tmp / "runs" / "fam")
+    st = load_study(tmp / "runs" / name)
     family.forget_all()
     summary = run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))
     return st, summary
+
+
+@pytest.fixture(scope="module")
+def solved(tmp_path_factory):
+    return _family_study(tmp_path_factory.mktemp("family"), "fam", [{"SL": 0.1}, {"SL": 0.15}, {"SL": 0.2}])
 
 
 def _last_norms(log_gz) -> list[tuple[float, float]]:
@@ -233,13 +236,7 @@ def test_the_rest_posture_is_taken_as_it_stands_and_left_out_of_the_verification
     from tonguepipe.dispatch.verify import candidates
     from tonguepipe.studies.archive import load_final
 
-    rows = [{"SL": 0.0}, {"SL": 0.1}]
-    create_study("rest", CreateSettings(DesignChoice("csv", csv_path=levels_csv(tmp_path / "d.csv", rows)),
-                                        ModelSource(model_dir=dev_model(tmp_path / "model")), strategy="family"),
-                 root=tmp_path / "runs")
-    st = load_study(tmp_path / "runs" / "rest")
-    family.forget_all()
-    summary = run_study(st, RunSettings(solve=solve_settings(backend="bundled", strategy="family"), jobs=1))
+    st, summary = _family_study(tmp_path, "rest", [{"SL": 0.0}, {"SL": 0.1}])
     assert summary.ok == 2
     rest, sl = (st.run(rid).read_done() for rid in st.run_ids)
     assert rest["path"] != "exact" and rest["counters"][1] == 0          # no update: no force acting
