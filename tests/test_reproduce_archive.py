@@ -189,3 +189,22 @@ def test_d3_and_the_inverse_loop_are_made_from_an_archived_d2(tmp_path):
     for k, t in live["targets"].items():
         np.testing.assert_allclose(again["targets"][k]["activations"], t["activations"], atol=1e-9)
         assert again["targets"][k]["nearest_run"] == t["nearest_run"]
+
+
+def test_a_parts_measures_are_archived_with_it_and_need_no_analyses_file(done, capsys):
+    """The measures the verdicts judge travel with the part: a job that lost runs/ and whose archive has no
+    analyses.json (a job stopped before its analyses) still judges the part."""
+    a = done / "reproduction"
+    kept = json.loads((a / "parts" / "hydrostat" / "measures.json").read_text())
+    an = json.loads((a / "analyses.json").read_text())
+    assert kept == json.loads(json.dumps(an["measures"]["hydrostat"]))
+    assert kept["labels"] == ["TV+VR", "SL+IL", "SL+TV", "IL+TV"] and all(kept["measures"])
+    shutil.copytree(a, done / "bare")
+    (done / "bare" / "analyses.json").unlink()
+    capsys.readouterr()
+    assert cli.main(_args(done, out="bare-out", archive="bare")) == 0
+    assert "not solved again" in capsys.readouterr().out
+    again = json.loads((done / "bare-out" / "analyses.json").read_text())["measures"]["hydrostat"]
+    assert again == kept
+    verdicts = json.loads((done / "bare-out" / "verdicts.json").read_text())
+    assert any(v["status"] == "checked" for v in verdicts)

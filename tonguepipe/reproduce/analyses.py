@@ -157,15 +157,7 @@ def run_analyses(ctx, say) -> dict:
     if StudyDir(ctx.study_dir("styloglossus")).store.is_file():
         _try(res, "styloglossus effects", lambda: styloglossus_effects(ctx), say)
     res["models"] = model_facts(ctx)
-    measures = {}
-    for part in CHAPTER6_PARTS:
-        if StudyDir(ctx.study_dir(part)).store.is_file():
-            try:
-                labels, rows, status = study_measures(ctx.study_dir(part))
-                measures[part] = {"labels": labels, "measures": rows, "status": status}
-            except TonguepipeError as exc:
-                measures[part] = {"error": str(exc)}
-    res["measures"] = measures
+    res["measures"] = part_measures(ctx)
     from tonguepipe.validation.diagnostics import study_diagnostics, summary
 
     diags = {}
@@ -181,6 +173,21 @@ def run_analyses(ctx, say) -> dict:
         res = merge_archived(res, ctx.archive.folder / RESULT_FILE)
     atomic_write_text(ctx.out / RESULT_FILE, json.dumps(res, indent=1, default=float) + "\n")
     return res
+
+
+def part_measures(ctx) -> dict:
+    """Chapter 6's posture measures per part: from its store, else from the archive's part (its store gone)."""
+    measures = {}
+    for part in CHAPTER6_PARTS:
+        if StudyDir(ctx.study_dir(part)).store.is_file():
+            try:
+                labels, rows, status = study_measures(ctx.study_dir(part))
+                measures[part] = {"labels": labels, "measures": rows, "status": status}
+            except TonguepipeError as exc:
+                measures[part] = {"error": str(exc)}
+        elif ctx.archive is not None and ctx.archived(part) and (kept := ctx.archive.measures(part)):
+            measures[part] = kept
+    return measures
 
 
 def merge_archived(res: dict, archived_file) -> dict:

@@ -11,6 +11,7 @@ Layout (this module owns it)::
     derived/<part>.csv|json   designs made from other parts (D3, the inverse loop)
     parts/<part>/part.json    the part's key (anatomy, mesh, model, design hashes), state, verification
     parts/<part>/runs.csv     run id, label, status, message, solve path, solver seconds, activations (MPa)
+    parts/<part>/measures.json  Chapter 6's posture measures of each run (the parts the verdicts judge)
     parts/<part>/scores_P1.csv, scores_own.csv, basis_P1.npz (D1), target_measures.csv (D2), tables/*.csv
 
 A part is archived when it finishes (all its runs ok or failed and harvested) and again after the analyses
@@ -42,6 +43,7 @@ from tonguepipe.layout.study import StudyDir
 
 PROVENANCE = "provenance.json"
 PART_FILE = "part.json"
+MEASURES_FILE = "measures.json"
 #: The archive's size cap (bytes): it lives in git.
 MAX_BYTES = 30_000_000
 #: Files of a study's analysis folder copied into parts/<part>/tables/ (the r² tables, variances, extremes).
@@ -139,6 +141,14 @@ class Archive:
         A = np.array([[float(v) for v in r[first:]] for r in rows[1:]]).reshape(len(rows) - 1, len(head) - first)
         return [r[0] for r in rows[1:]], [r[2] for r in rows[1:]], A, head[first:]
 
+    def measures(self, part: str) -> dict | None:
+        """An archived part's posture measures ({labels, measures, status}, as ``analyses.json`` keeps them),
+        or None."""
+        try:
+            return json.loads((self.part_dir(part) / MEASURES_FILE).read_text())
+        except (OSError, ValueError):
+            return None
+
     def scores(self, part: str, basis: str = "P1") -> tuple[list[str], np.ndarray]:
         """(run ids, (n, k) scores) of an archived part's ok runs in ``basis``."""
         with open(self.part_dir(part) / f"scores_{basis}.csv", newline="") as f:
@@ -179,6 +189,7 @@ class Archive:
                                                           "n_verified": ver.get("n_verified")},
                "wall_s": wall_s, "archived": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
         atomic_write_text(out / PART_FILE, json.dumps(rec, indent=1, default=str) + "\n")
+        self._archive_measures(ctx, part.name)
         prov = self.provenance()
         prov.setdefault("parts", {})[part.name] = {k: rec[k] for k in ("wall_s", "strategy", "solve_paths",
                                                                         "median_solver_s", "verification", "archived")}
@@ -215,6 +226,7 @@ class Archive:
             _copy(mj, ModelFiles(self.folder / "models" / mj.parent.name).model_json)
         for part_dir in sorted((self.folder / "parts").glob("*")):
             if StudyDir(ctx.study_dir(part_dir.name)).store.is_file():
+                self._archive_measures(ctx, part_dir.name)
                 self._archive_scores(ctx, part_dir.name)
         self._check_size()
 
@@ -245,6 +257,23 @@ class Archive:
         if size > MAX_BYTES:
             raise ValidationError(f"reproduce: the archive {self.folder} holds {size / 1e6:.1f} MB, over the "
                                   f"{MAX_BYTES / 1e6:.0f} MB it may hold in git")
+
+    def _archive_measures(self, ctx, part: str) -> None:
+        """The part's posture measures beside its runs, written when it finishes: the verdicts need them, and
+        they must not wait for the analyses at the end of a job that may never get there."""
+        from tonguepipe.errors import TonguepipeError
+
+        from .analyses import CHAPTER6_PARTS
+        from .measures import study_measures
+
+        if part not in CHAPTER6_PARTS or not StudyDir(ctx.study_dir(part)).store.is_file():
+            return
+        try:
+            labels, rows, status = study_measures(ctx.study_dir(part))
+        except TonguepipeError:
+            return  # the analyses record the error; the part's runs are archived all the same
+        text = json.dumps({"labels": labels, "measures": rows, "status": status}, indent=1, default=float)
+        atomic_write_text(self.part_dir(part) / MEASURES_FILE, text + "\n")
 
     def _archive_scores(self, ctx, part: str) -> None:
         """A part's PCA scores in P1 (D1's basis; symmetric parts) and in its own basis, its analysis tables,
