@@ -3,14 +3,18 @@ specialised one, one thread, in the same process.
 
     .venv/bin/python benchmarks/bench_kernels.py [--deck runs/sl46k/run.feb] [--repeat 7] [--profile]
         [--out kernels.txt]
+    .venv/bin/python benchmarks/bench_kernels.py --solve [--strategy fast] --deck DECK --out NAME
 
 The deck's Mechanics is built as the solver builds it (its first step's fixed and prescribed dofs); it is
 evaluated at a smooth displacement field of about 1 mm (``u = 0.02 sin(X/7) (z − z_min)``, the field of
 bench_solver_assembly.py) and at the deck's activation at the end of its first step. Timings on this
 machine vary by ±40 % with the load, so the two kernels alternate A, B per repeat; the best wall and CPU of
 each are reported with the load. The two kernels' forces and matrix entries are compared bit for bit.
-``--profile`` adds where the generic kernel's residual goes (gather and scatter alone, the point law alone,
-the Python between domains). Writes benchmarks/results/NAME (default kernels.txt).
+``--profile`` adds where the generic kernel's time goes (gather and scatter alone, the point law alone with
+and without its tangent, the scatter of the matrix alone, the Python between domains). ``--solve`` instead
+solves the whole deck once with each kernel (generic first, one process, no log) and reports the counts, the
+wall, the residual and stiffness phases and max |Δu| / max |u| between the two answers. Writes
+benchmarks/results/NAME (default kernels.txt).
 """
 
 from __future__ import annotations
@@ -172,6 +176,27 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
     rows["tangent: scatter through the position map only"] = lambda: [
         scatter_only(pat.combined_map(di), data) for di in range(len(mech.domains))]
     rows["tangent: whole (Mechanics.force_and_stiffness)"] = lambda: mech.force_and_stiffness(u, ascl)
+
+    def tet4_calls(want_K):
+        out = np.zeros((mech.n_nodes, 3))
+        for di in range(len(mech.domains)):
+            k = mech.kernel_domain(di)
+            m = len(k.conn)
+            kernels._tet4_serial(x, k.conn, k.G, k.w0, k.a0, mech.domain_ascl(ascl, di, m), k.kind, k.prm, want_K,
+                                 np.zeros(m, np.int8), pat.combined_map(di) if want_K else np.zeros((1, 1), np.int32),
+                                 out, data)
+
+    def specialised(fn):
+        kernels.set_specialised(True)
+        try:
+            return fn()
+        finally:
+            kernels.set_specialised(False)
+
+    rows["specialised: whole residual"] = lambda: specialised(lambda: mech.internal_force(u, ascl))
+    rows["specialised: kernel calls only (_tet4_serial per domain)"] = lambda: tet4_calls(False)
+    rows["specialised: whole tangent"] = lambda: specialised(lambda: mech.force_and_stiffness(u, ascl))
+    rows["specialised: tangent kernel calls only"] = lambda: tet4_calls(True)
     for fn in rows.values():
         fn()                       # compile
     lines = [f"profile of the generic kernel ({len(mech.domains)} domains, {n_el:,} elements), best of "
@@ -196,23 +221,57 @@ def _serial(mech, di, x, ascl, f):
                              np.zeros(0))
 
 
+def solve_both(deck: Path, strategy: str) -> list[str]:
+    """The deck solved with the generic kernel, then with the specialised one: counts, phases, the gap."""
+    from tonguepipe.solver.api import solve
+
+    lines = [f"whole solve, strategy {strategy}, generic kernel first; wall s, residual / stiffness phase s "
+             "(calls)"]
+    out = {}
+    for name, spec in (("generic", False), ("specialised", True)):
+        kernels.set_specialised(spec)
+        t = time.perf_counter()
+        r = solve(deck, log=None, strategy=strategy, threads=1)
+        wall = time.perf_counter() - t
+        ph = {k: r.timings.get(k, {"s": 0.0, "calls": 0}) for k in ("residual", "stiffness")}
+        lines.append(f"  {name:12s} {r.status}: {r.time_steps}/{r.iterations}/{r.rhs_evaluations}/{r.reformations} "
+                     f"steps/iterations/RHS/reforms, wall {wall:.1f} s, residual {ph['residual']['s']:.2f} s "
+                     f"({ph['residual']['calls']}), stiffness {ph['stiffness']['s']:.2f} s "
+                     f"({ph['stiffness']['calls']}), load {os.getloadavg()[0]:.2f}")
+        out[name] = r.displacements
+    kernels.set_specialised(True)
+    a, b = out["generic"], out["specialised"]
+    if a is None or b is None:
+        lines.append("  (a solve failed: no comparison)")
+    else:
+        same = "bit-identical" if np.array_equal(a, b) else "differ"
+        lines.append(f"  answers {same}: max |du| / max |u| = {np.abs(a - b).max() / np.abs(a).max():.2e} "
+                     f"(max |u| {np.abs(a).max():.3f} mm)")
+    return lines
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--deck", type=Path, default=ROOT / "runs" / "sl46k" / "run.feb")
     ap.add_argument("--repeat", type=int, default=7)
     ap.add_argument("--profile", action="store_true")
+    ap.add_argument("--solve", action="store_true", help="solve the deck with each kernel instead")
+    ap.add_argument("--strategy", default="exact", help="the solves' strategy (exact, fast)")
     ap.add_argument("--out", default="kernels.txt")
     args = ap.parse_args(argv)
     if not args.deck.is_file():
         raise SystemExit(f"error: no deck {args.deck} (make one with `tonguepipe deck write`, see the docstring "
                          "of benchmarks/bench_kernels.py)")
     os.environ.setdefault("TONGUEPIPE_SOLVER_THREADS", "1")
+    head = [f"# bench_kernels.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
+            f"load {os.getloadavg()[0]:.2f} at start", command_line("bench_kernels.py", argv)]
+    if args.solve:
+        lines = head + [f"# deck {args.deck.name}; one thread"] + solve_both(args.deck, args.strategy)
+        return write_results(lines + [f"# load {os.getloadavg()[0]:.2f} at end"], args.out)
     t0 = time.perf_counter()
     mech, u, ascl = deck_mechanics(args.deck)
     n_el = sum(len(mech.kernel_domain(di).conn) for di in range(len(mech.domains)))
-    lines = [f"# bench_kernels.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
-             f"load {os.getloadavg()[0]:.2f} at start",
-             command_line("bench_kernels.py", argv),
+    lines = head + [
              f"# deck {args.deck.name}: {mech.n_nodes:,} nodes, {n_el:,} elements in {len(mech.domains)} domains, "
              f"{mech.n_free:,} free dofs; read + setup {time.perf_counter() - t0:.1f} s; one thread",
              f"# max |u| {np.abs(u).max():.3f} mm; ascl per domain {[round(a, 3) for a in ascl]}"]

@@ -43,3 +43,20 @@ def test_no_results_file_names_a_path_of_the_machine_it_was_made_on():
     found = [f"{p.name}: {m.group(0)}" for p in sorted(RESULTS.glob("*.txt"))
              for m in [machine.search(p.read_text(errors="replace"))] if m]
     assert found == []
+
+
+def test_the_kernel_numbers_at_46k_are_the_results_files():
+    """docs/performance.md's specialised tet4 kernel (issue 24): the timings, and that it changes no bit."""
+    text = (RESULTS / "kernels.txt").read_text()
+    doc = _flat(ROOT / "docs" / "performance.md")
+    for what, label in (("residual", "residual (`Mechanics.internal_force`)"),
+                        ("tangent", "tangent (`Mechanics.force_and_stiffness`: forces, K_ff, K_fp)")):
+        a, b = map(float, re.search(rf"^{what}\s+[\d.]+ /\s+([\d.]+)\s+[\d.]+ /\s+([\d.]+)", text, re.M).groups())
+        generic = f"{a:.3f}"
+        special = f"{b:.4f}" if b < 0.1 else f"{b:.3f}"
+        assert f"| {label} | {generic} | {special} | {b / a:.2f} |" in doc, what
+    assert text.count(": bit-identical") == 4                    # residual, forces, K_ff, K_fp
+    for name in ("kernels_solve_46k.txt", "kernels_solve_c02.txt"):
+        solve = (RESULTS / name).read_text()
+        counts = re.findall(r"termination: (\d+/\d+/\d+/\d+) steps", solve)
+        assert len(counts) == 2 and counts[0] == counts[1] and "answers bit-identical" in solve, name
