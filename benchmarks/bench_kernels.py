@@ -94,7 +94,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
     calls; for the tangent, the point law with D alone and the scatter of the matrix entries alone."""
     from numba import njit
 
-    @njit(cache=False)
+    @njit(cache=False, error_model="numpy")
     def no_law(x, conn, G, w0, f):
         """The generic kernel's gather / F / F⁻¹ / g / force / scatter with σ = I (no material law)."""
         F = np.empty((3, 3))
@@ -113,7 +113,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
                 for i in range(3):
                     f[n, i] += g[a, i] * dv
 
-    @njit(cache=False)
+    @njit(cache=False, error_model="numpy")
     def law_only(Fs, a0, ascl, kind, prm, out):
         """The point law alone on a stack of deformation gradients (no gather, no scatter)."""
         w = np.empty((11, 3, 3))
@@ -145,7 +145,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
         law_only(Fs[di], mech.kernel_domain(di).a0, mech.domain_ascl(ascl, di, len(Fs[di])),
                  mech.kernel_domain(di).kind, mech.kernel_domain(di).prm, np.empty(len(Fs[di])))
         for di in range(len(mech.domains))]
-    @njit(cache=False)
+    @njit(cache=False, error_model="numpy")
     def law_D_only(Fs, a0, ascl, kind, prm, out):
         """The point law with its tangent D alone on a stack of deformation gradients."""
         w = np.empty((11, 3, 3))
@@ -158,7 +158,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
             kernels._material(F, J, a0[e], ascl[e], kind, prm, False, 0.0, True, s, D, w, av)
             out[e] = D[0, 0]
 
-    @njit(cache=False)
+    @njit(cache=False, error_model="numpy")
     def scatter_only(cmap, data):
         """The tangent's scatter alone: every element's 144 entries added through the position map."""
         for e in range(cmap.shape[0]):
@@ -167,6 +167,33 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
                 if q >= 0:
                     data[q] += 1.0
 
+    @njit(cache=False, error_model="numpy")
+    def tet4_law_only(Fs, a0, ascl, kind, prm, want_D, out):
+        """The specialised point law (kernels._tet4_law) alone on the same stack, with or without D."""
+        c6 = prm[kernels.L.C3] * (np.exp(prm[kernels.L.C4] * (prm[kernels.L.LAM_MAX] - 1.0)) - 1.0) \
+            - prm[kernels.L.C5] * prm[kernels.L.LAM_MAX]
+        camax = prm[kernels.L.CAMAX] if prm[kernels.L.CAMAX] > 0.0 else prm[kernels.L.CA0]
+        r2 = (camax / prm[kernels.L.CA0]) ** 2
+        s = np.empty((3, 3))
+        D = np.empty((6, 6))
+        Bm = np.empty((3, 3))
+        Mm = np.empty((3, 3))
+        Sd = np.empty((3, 3))
+        av = np.empty(3)
+        for e in range(Fs.shape[0]):
+            F = Fs[e]
+            J = kernels._det(F)
+            kernels._tet4_law(F, J, a0, e, ascl[e], kind, prm, c6, r2, want_D, s, D, Bm, Mm, Sd, av)
+            out[e] = s[0, 0] + D[0, 0]
+
+    def tet4_laws(want_D):
+        for di in range(len(mech.domains)):
+            k = mech.kernel_domain(di)
+            tet4_law_only(Fs[di], k.a0, mech.domain_ascl(ascl, di, len(Fs[di])), k.kind, k.prm, want_D,
+                          np.empty(len(Fs[di])))
+
+    rows["specialised: point law only (_tet4_law, no D)"] = lambda: tet4_laws(False)
+    rows["specialised: point law with D (_tet4_law)"] = lambda: tet4_laws(True)
     pat = mech.pattern
     data = np.zeros(pat.nnz_ff + pat.nnz_fp)
     rows["tangent: point law with D only"] = lambda: [
