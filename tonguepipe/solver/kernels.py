@@ -7,14 +7,17 @@ into the force vector and the CSR data [K_ff.data | K_fp.data] through the map b
 ``mechanics._Pattern`` (no per-element matrix buffer). With ``Mechanics(threads=n)``, n > 1, the element loop
 runs on n threads (prange, ``_elements_parallel``, not cached) into a buffer that ``_scatter`` adds serially.
 
+``@njit(cache=True)``, no fastmath (FEBio parity: F is formed in FEBio's floating-point order), numpy error
+model (0/0 gives NaN as in C++, e.g. FEBio's c3 = 0 rule). UT4 domains are not handled here (numpy path).
+
 The tongue's case, one-point tet4 of (trans iso) Mooney-Rivlin with the active contraction in the displacement
 formulation, has its own serial loop, ``_tet4_serial`` with the point law ``_tet4_law`` written out: the same
 operations in the same order as the generic path (the tests check the forces and matrices are equal, value
 for value), without the generic path's second F, point output and scratch views: about 3x faster for a
 residual and 1.6x for a tangent on the 46k tongue (benchmarks/results/kernels.txt). ``set_specialised(False)``
-makes every domain take the generic loop.
-``@njit(cache=True)``, no fastmath (FEBio parity: F is formed in FEBio's floating-point order), numpy error
-model (0/0 gives NaN as in C++, e.g. FEBio's c3 = 0 rule). UT4 domains are not handled here (numpy path).
+makes every domain take the generic loop. It is a second copy of those laws' arithmetic: a change to
+``mooney_rivlin``, ``trans_iso``, ``active`` or ``uncoupled`` in ``materials/`` must be made here too
+(tests/test_solver_kernels_tet4.py fails until it is).
 
 The point laws live beside their numpy references in ``materials/`` (``materials.point.material`` dispatches
 on the law code); each material's parameters are one float64 vector with the named slots of
