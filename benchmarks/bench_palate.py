@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from tonguepipe.analysis.contact import contact
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 from tonguepipe.layout.model import ModelDir
 from tonguepipe.layout.study import StudyDir
 from tonguepipe.solver.logfile import parse_log
@@ -66,7 +66,7 @@ def main() -> None:
           f"largest peak {s['max_peak_kpa']:.1f} kPa; runs touching each zone {s['zones']}")
     levels = {k: float(v) for k, v in (kv.split("=") for kv in args.set.split(","))}
     with tempfile.TemporaryDirectory() as tmp:
-        deck = write_run_deck(StudyDir(study).model.folder, levels, Path(tmp) / "run", standalone=True)
+        deck = write_run_deck(StudyDir(study).model.folder, levels, Path(tmp) / "run", DeckOptions(standalone=True))
         env = {**os.environ, "OMP_NUM_THREADS": str(args.threads)}
         t = time.perf_counter()
         subprocess.run([args.febio, "-i", deck.name, "-o", "febio.log", "-silent"], cwd=deck.parent, check=True,

@@ -11,7 +11,7 @@ from _fixtures import DEV_CONTROLS, dev_model
 
 from tonguepipe import activation
 from tonguepipe.deck.reader import read_deck
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 from tonguepipe.errors import ActivationError, DeckError, InputFileError, StudyError
 
 
@@ -61,7 +61,7 @@ def solved(tmp_path_factory):
     row = next(i for i in range(design.n_runs)
                if len({float(v) for v in design.levels[i]}) == 4)   # every level once: no control mistaken for another
     levels = design.row_levels(row)
-    deck = write_run_deck(model, levels, tmp / "run", stresses=True)
+    deck = write_run_deck(model, levels, tmp / "run", DeckOptions(stresses=True))
     res = solve(deck, tmp / "run" / "run.log")
     assert res.ok, res.message
     return deck, levels, res
@@ -116,7 +116,7 @@ def test_the_domain_to_control_mapping_is_the_decks_own_not_the_domain_names(tmp
     from tonguepipe.export.vtu import RunFields
 
     levels = {"SL": 0.2, "GG": 0.1}
-    deck = write_run_deck(dev_model(tmp_path / "model"), levels, tmp_path / "a", standalone=True)
+    deck = write_run_deck(dev_model(tmp_path / "model"), levels, tmp_path / "a", DeckOptions(standalone=True))
     renamed = tmp_path / "b" / "run.feb"
     renamed.parent.mkdir()
     renamed.write_text(deck.read_text().replace('"SL"', '"lingualis"'))   # the curve stays act_SL

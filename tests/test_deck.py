@@ -13,7 +13,7 @@ from block_model import block_anatomy, box_mesh
 from tonguepipe.assign import TISSUES, assign_properties, load_scheme
 from tonguepipe.deck.model_dir import write_model_dir
 from tonguepipe.deck.reader import read_deck
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 from tonguepipe.deck.validate import check_deck, validate_deck
 from tonguepipe.errors import DeckError, InputFileError
 from tonguepipe.layout.model import ModelDir
@@ -119,7 +119,8 @@ def test_run_deck_is_valid_small_and_reads_the_model(sym):
 
 def test_fixed_stepping_and_every_step_and_stresses(sym):
     out, _, _ = sym
-    p = write_run_deck(out / "model", {"TV": 0.35}, out / "runs" / "fixed", stepping="fixed", record_every_step=True, stresses=True)
+    p = write_run_deck(out / "model", {"TV": 0.35}, out / "runs" / "fixed",
+                       DeckOptions(stepping="fixed", record_every_step=True, stresses=True))
     d = read_deck(p)
     c = d.steps[0].control
     assert c.time_steps == 20 and c.step_size == 0.005 and c.time_stepper is None
@@ -142,7 +143,7 @@ def test_same_inputs_give_the_same_bytes(sym, tmp_path, inputs):
 
 def test_hyoid_shift_is_a_first_phase_before_activation(halle):
     out, a, info = halle
-    p = write_run_deck(out / "model", {"SG": 0.35}, out / "runs" / "gh", shift_mm=5.0)
+    p = write_run_deck(out / "model", {"SG": 0.35}, out / "runs" / "gh", DeckOptions(shift_mm=5.0))
     assert check_deck(p) == []
     d = read_deck(p)
     assert d.steps[0].control.time_steps == 20
@@ -167,9 +168,9 @@ def test_unknown_control_and_bad_level_are_errors(sym, halle):
     with pytest.raises(DeckError, match=">= 0"):
         write_run_deck(out / "model", {"SL": -1}, out / "runs" / "bad")
     with pytest.raises(DeckError, match="--hyoid"):
-        write_run_deck(out / "model", {"SL": 0.1}, out / "runs" / "bad", shift_mm=5)
+        write_run_deck(out / "model", {"SL": 0.1}, out / "runs" / "bad", DeckOptions(shift_mm=5))
     with pytest.raises(DeckError, match="stepping"):
-        write_run_deck(out / "model", {"SL": 0.1}, out / "runs" / "bad", stepping="slow")
+        write_run_deck(out / "model", {"SL": 0.1}, out / "runs" / "bad", DeckOptions(stepping="slow"))
 
 
 def test_validator_catches_broken_decks(sym, tmp_path):

@@ -11,7 +11,7 @@ from block_model import block_anatomy, box_mesh
 
 from tonguepipe.assign import assign_properties, load_scheme
 from tonguepipe.deck.model_dir import write_model_dir
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 
 
 @pytest.mark.slow
@@ -20,7 +20,7 @@ def test_bundled_solver_runs_our_deck_in_the_run_folder(tmp_path, shift):
     mesh = box_mesh(n=(6, 11, 5))
     a = assign_properties(block_anatomy(), mesh, load_scheme("symmetric"), hyoid=True)
     write_model_dir(a, mesh, tmp_path / "model", base="box", mesh_hash_hex="0" * 64)
-    deck = write_run_deck(tmp_path / "model", {"SL": 0.35}, tmp_path / "run", shift_mm=shift)
+    deck = write_run_deck(tmp_path / "model", {"SL": 0.35}, tmp_path / "run", DeckOptions(shift_mm=shift))
     exe = Path(sys.executable).with_name("tonguepipe-solve")
     proc = subprocess.run([str(exe), "-i", "run.feb", "-o", "run.log", "-silent"], cwd=deck.parent,
                           capture_output=True, text=True, timeout=600)

@@ -15,7 +15,7 @@ from block_model import block_anatomy, box_mesh
 
 from tonguepipe.assign import assign_properties, load_scheme
 from tonguepipe.deck.model_dir import write_model_dir
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 from tonguepipe.deck.shared import MODEL_SECTIONS
 from tonguepipe.errors import DeckError
 from tonguepipe.solver.logfile import parse_log
@@ -44,10 +44,10 @@ def _solve(cmd: list[str], cwd: Path, log: Path) -> np.ndarray:
     return np.column_stack([rec.ids, rec.values])
 
 
-def _standalone_in(model: Path, tmp_path: Path, levels: dict, **kw) -> tuple[Path, Path]:
+def _standalone_in(model: Path, tmp_path: Path, levels: dict, shift_mm=None) -> tuple[Path, Path]:
     """(the deck with from= in its run folder, the standalone deck moved to a folder with no model near it)."""
-    linked = write_run_deck(model, levels, tmp_path / "runs" / "r1", **kw)
-    alone = write_run_deck(model, levels, tmp_path / "pack", standalone=True, **kw)
+    linked = write_run_deck(model, levels, tmp_path / "runs" / "r1", DeckOptions(shift_mm=shift_mm))
+    alone = write_run_deck(model, levels, tmp_path / "pack", DeckOptions(shift_mm=shift_mm, standalone=True))
     moved = tmp_path / "colleague" / "inbox" / "deck.feb"
     moved.parent.mkdir(parents=True)
     shutil.move(alone, moved)
@@ -56,7 +56,7 @@ def _standalone_in(model: Path, tmp_path: Path, levels: dict, **kw) -> tuple[Pat
 
 def test_a_standalone_deck_holds_the_model_sections_and_no_from(model, tmp_path):
     linked = write_run_deck(model, {"SL": 0.35}, tmp_path / "a")
-    alone = write_run_deck(model, {"SL": 0.35}, tmp_path / "b", standalone=True)
+    alone = write_run_deck(model, {"SL": 0.35}, tmp_path / "b", DeckOptions(standalone=True))
     text, model_text = alone.read_text(), (model / "model.feb").read_text()
     assert "from=" not in text and linked.read_text().count("from=") == len(MODEL_SECTIONS)
     for name in MODEL_SECTIONS:   # each section exactly as model.feb holds it (same digits, same solve)
@@ -67,7 +67,7 @@ def test_a_standalone_deck_holds_the_model_sections_and_no_from(model, tmp_path)
     rest = [x for x in linked.read_text().splitlines() if "from=" not in x and "tonguepipe run deck" not in x]
     assert [x for x in rest if x not in text.splitlines()] == []
     assert "standalone" in text.splitlines()[2]
-    again = write_run_deck(model, {"SL": 0.35}, tmp_path / "c", standalone=True)
+    again = write_run_deck(model, {"SL": 0.35}, tmp_path / "c", DeckOptions(standalone=True))
     assert again.read_bytes() == alone.read_bytes()
 
 
@@ -144,8 +144,8 @@ def test_a_model_file_without_its_sections_is_a_deck_error(model, tmp_path):
     end = text.index("</Boundary>") + len("</Boundary>")
     (broken / "model.feb").write_text(text[:start] + text[end:])
     with pytest.raises(DeckError, match=r"model\.feb: the shared model has 0 <Boundary> sections"):
-        write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", standalone=True)
+        write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", DeckOptions(standalone=True))
     assert not (tmp_path / "o").exists()          # nothing written
     (broken / "model.feb").write_text(text[:start] + '\t<Boundary from="elsewhere.feb"/>' + text[end:])
     with pytest.raises(DeckError, match="points on with from="):
-        write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", standalone=True)
+        write_run_deck(broken, {"SL": 0.1}, tmp_path / "o", DeckOptions(standalone=True))

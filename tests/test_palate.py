@@ -24,7 +24,7 @@ from tonguepipe.anatomy.palate import (
 )
 from tonguepipe.anatomy.phantom import make_phantom
 from tonguepipe.deck.model_dir import build_model_dir
-from tonguepipe.deck.run import write_run_deck
+from tonguepipe.deck.run import DeckOptions, write_run_deck
 from tonguepipe.errors import AnatomyError, AssignError, InputFileError, StoreError
 from tonguepipe.harvest import contact_of
 from tonguepipe.layout.model import ModelDir
@@ -258,7 +258,7 @@ def test_a_damaged_contact_row_is_caught(tmp_path):
 def test_febio_runs_the_palate_deck_unmodified_and_tv_touches(model, tmp_path):
     from tonguepipe.studies.archive import final_arrays, parse_log
 
-    deck = write_run_deck(model.folder, {"TV": 0.35}, tmp_path / "run", standalone=True)
+    deck = write_run_deck(model.folder, {"TV": 0.35}, tmp_path / "run", DeckOptions(standalone=True))
     proc = subprocess.run([find_febio(), "-i", deck.name, "-o", "run.log", "-p", "run.xplt", "-silent"],
                           cwd=deck.parent, capture_output=True, text=True, timeout=600)
     log = parse_log(deck.parent / "run.log")
@@ -322,7 +322,7 @@ def _solve_bundled(deck, log="run.log"):
 def test_the_bundled_solver_runs_the_palate_deck_unmodified_and_tv_touches(model, tmp_path):
     from tonguepipe.studies.archive import final_arrays, parse_log
 
-    deck = write_run_deck(model.folder, {"TV": 0.35}, tmp_path / "run", standalone=True)
+    deck = write_run_deck(model.folder, {"TV": 0.35}, tmp_path / "run", DeckOptions(standalone=True))
     _solve_bundled(deck)
     log = parse_log(deck.parent / "run.log")       # the log harvest reads, with FEBio's contact records
     assert log.ok
@@ -335,7 +335,7 @@ def test_the_bundled_solver_runs_the_palate_deck_unmodified_and_tv_touches(model
 @pytest.mark.skipif(find_febio() is None, reason="FEBio 4.11 not found ($TONGUEPIPE_FEBIO, febio4 on PATH or the "
                     "shared folder): the bundled solver is compared with it on the same deck")
 def test_the_bundled_solver_agrees_with_febio_on_a_palate_deck(model, tmp_path):
-    deck = write_run_deck(model.folder, {"TV": 0.35, "GG": 0.175}, tmp_path / "run", standalone=True)
+    deck = write_run_deck(model.folder, {"TV": 0.35, "GG": 0.175}, tmp_path / "run", DeckOptions(standalone=True))
     subprocess.run([find_febio(), "-i", deck.name, "-o", "febio.log", "-silent"], cwd=deck.parent,
                    capture_output=True, timeout=600, check=True)
     from tonguepipe.solver.logfile import parse_log as solver_log

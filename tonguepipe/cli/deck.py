@@ -41,10 +41,11 @@ def write(
     out: Path = typer.Option(..., "--out", help="run folder; the deck is OUT/run.feb"),
 ) -> None:
     """Write OUT/run.feb: `febio4 -i run.feb` (started in OUT; from any folder with --standalone) and tonguepipe-solve run it as it is."""
-    from tonguepipe.deck.run import write_run_deck
+    from tonguepipe.deck.run import DeckOptions, write_run_deck
 
-    path = write_run_deck(model, parse_levels(set_), out, stepping=stepping, shift_mm=shift,
-                          record_every_step=every_step, stresses=stresses, plot=plot, standalone=standalone)
+    options = DeckOptions(stepping=stepping, shift_mm=shift, record_every_step=every_step, stresses=stresses, plot=plot,
+                          standalone=standalone)
+    path = write_run_deck(model, parse_levels(set_), out, options)
     typer.echo(f"wrote {path} ({path.stat().st_size} bytes)")
 
 

@@ -2,7 +2,7 @@
 Output written here; Mesh, MeshDomains, MeshData and Boundary pulled in from the shared model with FEBio's
 section include ``<Section from="REL/model.feb"/>``. FEBio opens ``from=`` paths relative to its working
 directory, so the path written is relative to the run folder: start FEBio (or tonguepipe-solve) there.
-A *standalone* deck (``standalone=True``, ``deck write --standalone``) carries those four sections inline,
+A *standalone* deck (``DeckOptions(standalone=True)``, ``deck write --standalone``) carries those four sections inline,
 copied from model.feb, and runs from any folder: the one to move or send.
 
 Levels are MPa per control, checked and encoded by :mod:`tonguepipe.activation`; a control's material (the
@@ -30,6 +30,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from tonguepipe import activation
@@ -145,31 +146,54 @@ def activation_curve_values(model: ModelDir, levels: Mapping[str, float]) -> dic
     return {lc: activation.curve_end(lv[name]) for name, lc in _control_curves(model).items()}
 
 
+@dataclass(frozen=True)
+class DeckOptions:
+    """How a run deck is written, beside its levels (the module docstring says what each does), checked once.
+
+    stepping: "auto" or "fixed". shift_mm: None, a number (times the model's shift_per_mm: (0, s, −s) for
+    hyoid and mandible, or s along the geniohyoid line for the halle scheme) or {"hyoid": (dx, dy, dz),
+    "mandible": (...)} mm. record_every_step: log every step, not only the final time. stresses: log element
+    stresses. plot: the plot file holds every converged step (default: the reference and the final state
+    only, which keeps plotted studies small). standalone: the model's Mesh, MeshDomains, MeshData and Boundary
+    inline (no from=): the deck runs from any folder, and is as large as model.feb.
+    """
+
+    stepping: str = "auto"
+    shift_mm: float | Mapping[str, Sequence[float]] | None = None
+    record_every_step: bool = False
+    stresses: bool = False
+    plot: bool = False
+    standalone: bool = False
+
+    def __post_init__(self) -> None:
+        if self.stepping not in STEPPING:
+            raise DeckError(f"stepping must be 'auto' or 'fixed', not {self.stepping!r}")
+
+
+#: The options of a plain run deck (auto stepping, no shift, displacements at the final time).
+PLAIN = DeckOptions()
+
+
 def run_deck_text(
     model: ModelDir,
     levels: Mapping[str, float],
     rel_model: str | None,
-    *,
-    stepping: str = "auto",
-    shift_mm=None,
-    record_every_step: bool = False,
-    stresses: bool = False,
-    plot: bool = False,
+    options: DeckOptions = PLAIN,
     inline: Mapping[str, str] | None = None,
 ) -> str:
     """The run deck as text (see the module docstring); ``rel_model`` is the path written in from=, or
     None with ``inline`` ({section: text}, :func:`tonguepipe.deck.shared.model_sections`) for a
     standalone deck."""
-    if (rel_model is None) == (inline is None):
-        raise DeckError("a run deck takes exactly one of rel_model (the path in from=) and inline (the model's sections)")
-    if stepping not in STEPPING:
-        raise DeckError(f"stepping must be 'auto' or 'fixed', not {stepping!r}")
+    if (rel_model is None) == (inline is None) or options.standalone != (inline is not None):
+        raise DeckError("a run deck takes exactly one of rel_model (the path in from=) and inline (the model's "
+                        "sections), inline exactly when it is standalone")
+    stepping = options.stepping
     lv = _levels(model, levels)
-    shifts = _shift_vectors(model, shift_mm)
+    shifts = _shift_vectors(model, options.shift_mm)
     two_phase = any(any(v != 0 for v in vec) for vec in shifts.values())
     per_phase, dt = STEPPING[stepping]
     n_steps = per_phase * (2 if two_phase else 1)
-    stride = 1 if record_every_step else FINAL_ONLY_STRIDE
+    stride = 1 if options.record_every_step else FINAL_ONLY_STRIDE
     domains = model.domains
     hyoid = model.hyoid
     lc_of = _control_curves(model)
@@ -182,7 +206,7 @@ def run_deck_text(
         + (f", shift {', '.join(f'{k}=' + ','.join(fmt(x) for x in v) for k, v in shifts.items())} mm" if two_phase else "")
     )
     out = [XML_HEAD, '<febio_spec version="4.0">\n', f"\t<!-- {head.replace('--', '- -')} -->\n", '\t<Module type="solid"/>\n']
-    out.append(_control(n_steps, dt, stepping, stride, plot))
+    out.append(_control(n_steps, dt, stepping, stride, options.plot))
     out.append("\t<Material>\n")
     mat_id = 1
     for name in domains:
@@ -219,7 +243,7 @@ def run_deck_text(
     out.append('\t\t<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t\t<var type="stress"/>\n'
                '\t\t\t<var type="relative volume"/>\n' + contact_vars + '\t\t\t<compression>1</compression>\n\t\t</plotfile>\n')
     out.append('\t\t<logfile>\n\t\t\t<node_data data="ux;uy;uz"/>\n')
-    if stresses:
+    if options.stresses:
         out.append('\t\t\t<element_data data="sx;sy;sz;sxy;syz;sxz"/>\n')
     if palate:
         out.append(f'\t\t\t<face_data data="contact pressure;contact gap" surface="{DORSUM_SURFACE}"/>\n'
@@ -228,34 +252,16 @@ def run_deck_text(
     return "".join(out)
 
 
-def write_run_deck(
-    model_dir: str | Path,
-    levels: Mapping[str, float],
-    out_dir: str | Path,
-    *,
-    stepping: str = "auto",
-    shift_mm=None,
-    record_every_step: bool = False,
-    stresses: bool = False,
-    plot: bool = False,
-    standalone: bool = False,
-) -> Path:
+def write_run_deck(model_dir: str | Path, levels: Mapping[str, float], out_dir: str | Path,
+                   options: DeckOptions = PLAIN) -> Path:
     """Write the run deck ``out_dir/run.feb`` for the model folder ``model_dir`` (docs/INTERFACES.md §3).
 
-    levels: MPa per control name (missing = 0; unknown names raise DeckError). shift_mm: None, a number
-    (times the model's shift_per_mm: (0, s, −s) for hyoid and mandible, or s along the geniohyoid line
-    for the halle scheme) or {"hyoid": (dx, dy, dz), "mandible": (...)} mm. plot: the plot file holds
-    every converged step (default: the reference and the final state only, which keeps plotted studies small).
-    standalone: the model's Mesh, MeshDomains, MeshData and Boundary inline (no from=): the deck runs from
-    any folder, and is as large as model.feb.
+    levels: MPa per control name (missing = 0; unknown names raise DeckError); options: :class:`DeckOptions`.
     """
     model = ModelDir.read(model_dir)
     out_dir = Path(out_dir)
+    standalone = options.standalone
     inline = model_sections(model.files.model_feb) if standalone else None   # before anything is written
     out_dir.mkdir(parents=True, exist_ok=True)
     rel = None if standalone else os.path.relpath(model.files.model_feb.resolve(), out_dir.resolve()).replace(os.sep, "/")
-    text = run_deck_text(
-        model, levels, rel, stepping=stepping, shift_mm=shift_mm,
-        record_every_step=record_every_step, stresses=stresses, plot=plot, inline=inline,
-    )
-    return atomic_write_text(RunDir(out_dir).deck, text)
+    return atomic_write_text(RunDir(out_dir).deck, run_deck_text(model, levels, rel, options, inline))

@@ -14,7 +14,7 @@ import os
 import shutil
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tonguepipe import locks
@@ -166,13 +166,11 @@ def _default_deck_writer() -> DeckWriter:
 
 
 def _write_decks(writer: DeckWriter, model_dir: Path, levels: dict, out: RunDir, *, shift, stresses) -> None:
-    kwargs = {}
-    if shift is not None:
-        kwargs["shift_mm"] = shift
-    if stresses:
-        kwargs["stresses"] = True
-    writer(model_dir, levels, out.deck.parent, stepping="auto", **kwargs)
-    writer(model_dir, levels, out.fallback_deck.parent, stepping="fixed", **kwargs)
+    from tonguepipe.deck.run import DeckOptions
+
+    auto = DeckOptions(stepping="auto", shift_mm=shift, stresses=stresses)
+    writer(model_dir, levels, out.deck.parent, options=auto)
+    writer(model_dir, levels, out.fallback_deck.parent, options=replace(auto, stepping="fixed"))
 
 
 def _run_id(tmp: RunDir, model_hash: str) -> str:

@@ -55,7 +55,7 @@ def solve_posture(vm, activations: dict, *, timeout: float | None = 900.0) -> FE
 
 def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolution:
     from tonguepipe.backends.settings import SolveSettings
-    from tonguepipe.deck import write_run_deck
+    from tonguepipe.deck.run import DeckOptions, write_run_deck
     from tonguepipe.dispatch.runner import RunTask, execute_run
     from tonguepipe.harvest import run_arrays
     from tonguepipe.layout.study import RunDir, read_done, run_id_of
@@ -66,8 +66,8 @@ def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolutio
     staging = root / f".staging-{time.monotonic_ns()}"
     try:
         decks = RunDir(staging).decks
-        write_run_deck(st.model_dir, levels, decks[0].parent, stepping="auto")
-        write_run_deck(st.model_dir, levels, decks[1].parent, stepping="fixed")
+        write_run_deck(st.model_dir, levels, decks[0].parent, DeckOptions(stepping="auto"))
+        write_run_deck(st.model_dir, levels, decks[1].parent, DeckOptions(stepping="fixed"))
         run_id = run_id_of(decks, st.model_hash)   # a study's own rule: the same pattern is the same run
         run_dir = root / run_id
         if not run_dir.exists():
