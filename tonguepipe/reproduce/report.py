@@ -143,8 +143,8 @@ def section_mesh(ctx, state: dict) -> list[str]:
     result = mv.read_result(folder)
     ours = [r for r in result["rows"] if "nodes" in r]
     rows = []
-    for i in range(max(len(ours), len(mv.DISSERTATION_MESHES))):
-        d = mv.DISSERTATION_MESHES[i] if i < len(mv.DISSERTATION_MESHES) else None
+    for i in range(max(len(ours), len(T.MESHES))):
+        d = T.MESHES[i] if i < len(T.MESHES) else None
         o = ours[i] if i < len(ours) else None
         rows.append([
             _f(d[0]) if d else "", _f(d[1]) if d and d[1] else "", " ".join(f"{v:.2f}" for v in d[2]) if d else "",

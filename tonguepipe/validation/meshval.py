@@ -44,24 +44,8 @@ if TYPE_CHECKING:
 
 log = logging.getLogger(__name__)
 
-#: Table 4.3 (nodes, elements) and Table 4.4 (front-most node, mm) of the dissertation.
-DISSERTATION_MESHES = (
-    (988, 3952, (56.3476, 102.27, 26.9194)),
-    (1243, 5107, (57.8806, 102.52, 28.2275)),
-    (1673, 7086, (57.3365, 102.409, 27.3817)),
-    (2628, 11764, (56.2146, 102.526, 27.8359)),
-    (14830, 72766, (58.0992, 102.41, 27.6394)),
-    (15788, 75752, (57.1848, 102.561, 28.6808)),
-    (24237, 123484, (56.7764, 102.564, 28.0357)),
-    (29072, 149188, (57.1848, 102.555, 28.0583)),
-    (46490, 245223, (56.867, 102.582, 28.6478)),
-    (106449, 579383, (56.5081, 102.6, 28.3759)),
-    (181758, 995351, (56.6155, 102.583, 28.162)),
-    (211814, 1162878, (56.3621, 102.602, 28.4927)),
-    (347298, None, (56.0807, 102.596, 28.636)),
-)
-DISSERTATION_SELECTED_NODES = 46490
-#: The default series: the dissertation's densities from 1k to 180k nodes (Table 4.3).
+#: The default series: the dissertation's densities from 1k to 180k nodes (Table 4.3, in
+#: tonguepipe.reproduce.dissertation.MESHES).
 DEFAULT_TARGETS = (1000, 2600, 15000, 29000, 46000, 106000, 180000)
 LEVELS = {"full": "SL 0.35", "half": "SL 0.175"}  # the meshval design's labels: §4.8's selection runs
 #: Single muscles beside SL whose tip results also move with the mesh: measured against the finest mesh at
