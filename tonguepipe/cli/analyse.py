@@ -11,6 +11,7 @@ from pathlib import Path
 import typer
 
 from .choices import HullMethod
+from .options import json_option
 from .output import echo_json, steps
 
 app = typer.Typer(help="Analyses of tongue postures: PCA, regressions, networks, hull, extremes, report.",
@@ -22,7 +23,7 @@ _BASIS = typer.Option(None, "--basis", help="take the parameters from this study
 _K = typer.Option(7, "--components", "-k", min=1, help="PCA components kept")
 _OUT = typer.Option(None, "--out", help="output folder (default <study>/analysis)")
 _NOFIG = typer.Option(False, "--no-figures", help="tables only, no PNG figures")
-_JSON = typer.Option(False, "--json", help="print the result (the numbers of the tables) as JSON")
+_JSON = json_option("the result (the numbers of the tables)")
 
 
 def _fmt(values, digits: int = 4) -> str:

@@ -13,6 +13,7 @@ import typer
 from tonguepipe.errors import UsageError
 
 from .choices import scheme_option
+from .options import json_option
 from .output import echo_json
 
 app = typer.Typer(help="AssignProperties: muscles, laminae, fibres, attachments, control schemes -> model folder.",
@@ -103,7 +104,7 @@ def schemes() -> None:
 
 @app.command("info")
 def info(model_dir: Path = typer.Argument(..., help="a model folder written by `tonguepipe assign`"),
-         json_out: bool = typer.Option(False, "--json", help="print the model's summary as JSON")) -> None:
+         json_out: bool = json_option("the model's summary")) -> None:
     """List a model's controls and their element counts (and the rest of its summary)."""
     from tonguepipe.layout.model import ModelDir
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import typer
 
+from .options import json_option
 from .output import echo_json
 
 
@@ -18,7 +19,7 @@ def register(app: typer.Typer) -> None:
                                           "move to final.npz, the store's source for --rebuild)"),
         no_compress: bool = typer.Option(False, "--no-compress", help="leave the logs as they are"),
         quiet: bool = typer.Option(False, "--quiet", "-q"),
-        json_out: bool = typer.Option(False, "--json", help="print the counts as JSON"),
+        json_out: bool = json_option("the counts"),
     ) -> None:
         """Parse the finished runs' FEBio-format logs into <study>/results.h5 (flushed after each run).
 

@@ -12,6 +12,7 @@ import typer
 
 from tonguepipe.errors import MeshError, RunsFailed, UsageError
 
+from .options import json_option
 from .output import echo_json, steps
 
 app = typer.Typer(
@@ -117,7 +118,7 @@ def series_cmd(
 def info_cmd(
     mesh: Path = typer.Argument(..., help="mesh folder, base path or any meshio file"),
     anatomy: Path = typer.Option(None, "--anatomy", help="anatomy to check the volume against"),
-    json_out: bool = typer.Option(False, "--json", help="print the report as JSON"),
+    json_out: bool = json_option("the report"),
 ) -> None:
     """Check a mesh and print its quality report; exits non-zero if the mesh is invalid."""
 

@@ -49,6 +49,12 @@ def gathered(param: str, options: dict[str, tuple[Any, Any]], build: Callable[..
     return decorate
 
 
+def json_option(what: str) -> Any:
+    """``--json``: print ``what`` (the command's result) as JSON instead of text; one declaration and one
+    phrasing of its help for every command that has it."""
+    return typer.Option(False, "--json", help=f"print {what} as JSON")
+
+
 def solve_options(*, jobs_help: str, threads_help: str) -> dict[str, tuple[Any, Any]]:
     """How the runs of a command that runs studies of its own (validate mesh, reproduce run) are solved:
     --jobs, --backend, --strategy, --timeout, --threads (--jobs and --threads say what they mean there)."""

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import typer
 
@@ -16,7 +17,12 @@ from .choices import (
     chosen_strategy,
     scheme_option,
 )
+from .options import GATHERED, gathered, json_option
 from .output import echo_json, progress_bar, say_to
+
+if TYPE_CHECKING:
+    from tonguepipe.dispatch import ClusterResources
+    from tonguepipe.studies import ModelSource
 
 app = typer.Typer(help="Studies: a design of runs on a model, dispatched locally, on Dask or on Slurm.",
                   no_args_is_help=True)
@@ -39,6 +45,46 @@ def _levels(text: str | None) -> list[float] | None:
         raise UsageError(f"--levels {text!r}: give numbers in MPa separated by commas, e.g. 0,0.175,0.35") from None
 
 
+# ------------------------------------------------------------------- option groups (cli.options.gathered)
+
+def _model_source(mesh: Path | None, anatomy: Path | None, scheme: str, hyoid: bool, model: Path | None):
+    from tonguepipe.studies import ModelSource
+
+    return ModelSource(model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme, hyoid=hyoid)
+
+
+#: --mesh, --anatomy, --scheme, --hyoid, --model: where `study create`'s model comes from, as a ModelSource
+#: (an existing model folder, or a mesh assigned now).
+with_model_source = gathered("source", {
+    "mesh": (Path, typer.Option(None, "--mesh", help="mesh folder or base (assigned now with --scheme)")),
+    "anatomy": (Path, typer.Option(None, "--anatomy", help="anatomy folder (default: the mesh's own)")),
+    "scheme": (str, scheme_option(" (for --mesh)")),
+    "hyoid": (bool, typer.Option(False, "--hyoid", help="prescribed hyoid/jaw sets (for shift designs)")),
+    "model": (Path, typer.Option(None, "--model", help="an existing model folder (from `tonguepipe assign`)")),
+}, _model_source)
+
+
+def _cluster_resources(**options):
+    from tonguepipe.dispatch import ClusterResources
+
+    return ClusterResources.from_options(**options)
+
+
+#: --time, --mem, --partition, --account, --sbatch-opt, --throttle: what a Slurm task (or a Dask worker on
+#: Slurm) asks for, as ClusterResources (checked when the command starts).
+with_cluster_resources = gathered("resources", {
+    "time": (str, typer.Option(None, "--time", help="slurm, dask --cluster slurm: time limit per task, minutes "
+                               "or [D-]HH:MM:SS (default: the estimate with a margin)")),
+    "mem": (str, typer.Option(None, "--mem", help="slurm, dask --cluster slurm: memory per task, e.g. 3G "
+                              "(default: the estimate with a margin)")),
+    "partition": (str, typer.Option(None, "--partition", "-p", help="slurm: partition (queue)")),
+    "account": (str, typer.Option(None, "--account", "-A", help="slurm: account to charge")),
+    "sbatch_opts": (list[str], typer.Option([], "--sbatch-opt", help="slurm: one more sbatch option, e.g. "
+                                            "--sbatch-opt=--qos=long (repeatable)")),
+    "throttle": (int, typer.Option(None, "--throttle", help="slurm: at most N array tasks running at once (%N)")),
+}, _cluster_resources)
+
+
 def plan_dict(plan, jobs: int) -> dict:
     """What `study create` (or its --dry-run) prints with --json."""
     from tonguepipe.dispatch.resources import run_estimate
@@ -54,14 +100,11 @@ def plan_dict(plan, jobs: int) -> dict:
 
 
 @app.command("create")
+@with_model_source
 def create(
     name: str = typer.Argument(..., help="study name (a folder under runs/) or a path"),
     design: Design = typer.Option(..., "--design", "-d", case_sensitive=False, help="the design (docs/design/pipeline.md §4 lists them)"),
-    mesh: Path = typer.Option(None, "--mesh", help="mesh folder or base (assigned now with --scheme)"),
-    anatomy: Path = typer.Option(None, "--anatomy", help="anatomy folder (default: the mesh's own)"),
-    scheme: str = scheme_option(" (for --mesh)"),
-    hyoid: bool = typer.Option(False, "--hyoid", help="prescribed hyoid/jaw sets (for shift designs)"),
-    model: Path = typer.Option(None, "--model", help="an existing model folder (from `tonguepipe assign`)"),
+    source: ModelSource = GATHERED,  # --mesh, --anatomy, --scheme, --hyoid, --model (with_model_source)
     csv: Path = typer.Option(None, "--csv", help="design csv: header of control names, one row per run (MPa)"),
     levels: str = typer.Option(None, "--levels", help="levels per control for --design levels, e.g. 0,0.35"),
     samples: int = typer.Option(None, "--samples", min=1, max=MAX_SAMPLES, help="run count for test/sobol/lhs"),
@@ -75,17 +118,16 @@ def create(
     jobs: int = typer.Option(2, "--jobs", min=1, help="workers assumed by the time estimate"),
     strategy: Strategy = typer.Option(Strategy.family, "--strategy", help=STRATEGY_HELP + " (the study's default "
                                       "for `study run`)"),
-    json_out: bool = typer.Option(False, "--json", help="print the plan (counts, estimates) as JSON"),
+    json_out: bool = json_option("the plan (counts, estimates)"),
 ) -> None:
     """Write a study: design.csv, the shared model and two decks (auto + fallback stepping) per run."""
-    from tonguepipe.studies import CreateSettings, DesignChoice, ModelSource
+    from tonguepipe.studies import CreateSettings, DesignChoice
     from tonguepipe.workflow import create_study
 
     settings = CreateSettings(
         DesignChoice(design.value, csv_path=csv, levels=_levels(levels), samples=samples, seed=seed,
                      from_study=from_study),
-        ModelSource(model_dir=model, mesh=mesh, anatomy=anatomy, scheme=scheme, hyoid=hyoid),
-        stresses=stresses, strategy=strategy.value, dry_run=dry_run, force=force)
+        source, stresses=stresses, strategy=strategy.value, dry_run=dry_run, force=force)
     plan = create_study(name, settings, basis=basis, log=say_to(json_out))
     if json_out:
         echo_json(plan_dict(plan, jobs))
@@ -240,6 +282,7 @@ class _Bar:
 
 
 @app.command("run")
+@with_cluster_resources
 def run(
     name: str = typer.Argument(..., help="study name or folder"),
     target: Target = typer.Option(Target.local, "--target", "-t", help="local (joblib), dask or slurm (job array)"),
@@ -256,15 +299,7 @@ def run(
     scheduler: str = typer.Option(None, "--scheduler", help="dask: a scheduler address, e.g. tcp://head:8786"),
     cluster: Cluster = typer.Option(None, "--cluster", help="dask: where the workers come from: local "
                                     "(a LocalCluster, the default) or slurm (dask-jobqueue)"),
-    time_: str = typer.Option(None, "--time", help="slurm, dask --cluster slurm: time limit per task, minutes "
-                              "or [D-]HH:MM:SS (default: the estimate with a margin)"),
-    mem: str = typer.Option(None, "--mem", help="slurm, dask --cluster slurm: memory per task, e.g. 3G "
-                            "(default: the estimate with a margin)"),
-    partition: str = typer.Option(None, "--partition", "-p", help="slurm: partition (queue)"),
-    account: str = typer.Option(None, "--account", "-A", help="slurm: account to charge"),
-    sbatch_opt: list[str] = typer.Option([], "--sbatch-opt", help="slurm: one more sbatch option, e.g. "
-                                         "--sbatch-opt=--qos=long (repeatable)"),
-    throttle: int = typer.Option(None, "--throttle", help="slurm: at most N array tasks running at once (%N)"),
+    resources: ClusterResources = GATHERED,  # --time, --mem, --partition, --account, --sbatch-opt, --throttle
     submit: bool = typer.Option(True, "--submit/--no-submit", help="slurm: submit the scripts with sbatch"),
     harvest: bool = typer.Option(True, "--harvest/--no-harvest", help="harvest into results.h5 afterwards "
                                  "(slurm: a harvest job after the array, --dependency=afterany)"),
@@ -280,7 +315,7 @@ def run(
                                "default: 1 in 200 of them, at least 2 (0: none)"),
     quiet: bool = typer.Option(False, "--quiet", "-q", help="no progress (a bar on a terminal, else a line at "
                                "least every 60 s and every 5 % of the runs, on stderr)"),
-    json_out: bool = typer.Option(False, "--json", help="print the summary (or the submission) as JSON"),
+    json_out: bool = json_option("the summary (or the submission)"),
     new_model: bool = typer.Option(False, "--new-model", help="the shared model (model/) was changed on purpose: "
                                    "redo every run on it, under new run ids (without it such a study is refused)"),
 ) -> None:
@@ -293,11 +328,9 @@ def run(
     from dataclasses import replace
 
     from tonguepipe.backends.settings import SolveSettings
-    from tonguepipe.dispatch import ClusterResources, RunSelection, RunSettings, TargetSettings, read_run_list
+    from tonguepipe.dispatch import RunSelection, RunSettings, TargetSettings, read_run_list
     from tonguepipe.studies import load_study
 
-    resources = ClusterResources.from_options(time=time_, mem=mem, partition=partition, account=account,
-                                              sbatch_opts=sbatch_opt, throttle=throttle)
     settings = RunSettings(   # every option checked here, before the study is read or any work starts
         solve=SolveSettings(backend=backend.value, timeout=timeout, threads=threads, plot=plot,
                             executable=febio if backend == Backend.febio else None),
@@ -423,7 +456,7 @@ def _check_plots(st) -> None:
 def status(
     name: str = typer.Argument(..., help="study name or folder"),
     show: int = typer.Option(20, "--failures", min=0, help="how many failures to list"),
-    json_out: bool = typer.Option(False, "--json", help="print the status as JSON"),
+    json_out: bool = json_option("the status"),
     verify_store: bool = typer.Option(False, "--verify-store", help="also check every row of results.h5 against "
                                       "its checksums (reads the whole store); exit 1 if one is damaged"),
 ) -> None:
