@@ -47,8 +47,7 @@ class SolverCache:
     def __init__(self, *, single: bool = True):
         self.single = single
         self.stats = CacheStats()
-        self._key: str | None = None
-        self._mech = None
+        self._built: tuple[str, object] | None = None   # (mechanics_key, the Mechanics built from it)
         self._lin = None
         self.decks = DeckMemo()     # run decks that differ only in their load curves: read once
 
@@ -56,19 +55,20 @@ class SolverCache:
     def mechanics(self, X, domains, free, prescribed, build):
         """The Mechanics of these inputs: the cached one when its key matches, else ``build()`` (kept)."""
         key = mechanics_key(X, domains, free, prescribed)
-        if key == self._key and self._mech is not None:
+        if self._built is not None and self._built[0] == key:
             self.stats.mechanics_reused += 1
             # the domains were prepared on the cached objects; the new run's Domain objects are equal
-            return self._mech
+            return self._built[1]
         self.forget()
-        self._mech = build()
-        self._key = key
+        mech = build()
+        self._built = (key, mech)
         self.stats.mechanics_built += 1
-        return self._mech
+        return mech
 
     @property
     def key(self) -> str | None:
-        return self._key
+        """The key of the cached Mechanics (None when there is none)."""
+        return None if self._built is None else self._built[0]
 
     # ------------------------------------------------------------------ linear solver
     def linear_solver(self, symmetric: bool, node_of_eq):
@@ -90,8 +90,7 @@ class SolverCache:
         if self._lin is not None:
             self._lin.release()
         self._lin = None
-        self._mech = None
-        self._key = None
+        self._built = None
 
 
 def mechanics_key(X, domains, free, prescribed) -> str:

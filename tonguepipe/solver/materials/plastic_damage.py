@@ -34,7 +34,7 @@ import numpy as np
 
 from .base import Points
 from .damage import cdf, criterion
-from .plasticity import ReactivePlasticity, _sym, right_stretch, right_stretch_inverse
+from .plasticity import ReactivePlasticity, right_stretch_inverse
 
 _I = np.eye(3)
 
@@ -81,22 +81,15 @@ class ReactivePlasticDamage(ReactivePlasticity):
                           "Eym": np.zeros((N, n)), "di": np.zeros((N, n + 1)), "dy": np.zeros((N, n)),
                           "d": np.zeros((N, n + 1)), "Etrial": np.zeros(N), "Emax": np.zeros(N)}
 
-    def commit(self, mp):
-        key = (self, "trial")
-        got = mp.state.get(key)
-        if got is None or got[0] != mp.attempt:
-            st = self._work(mp)
-            self._run(st, mp, False)
-        else:
-            st = got[1]
+    def _committed(self, st: dict) -> dict:
+        """ReactivePlasticity's, plus the damage state: the largest yield and trial energies so far."""
         new = {k: v.copy() for k, v in st.items()}
         new["Fus"] = st["Fvs"].copy()
         new["Ku"] = st["Kv"].copy()
         new["byld"] = st["byld"] | (st["wy"] > 0)
         new["Eym"] = np.maximum(st["Eym"], st["Eyt"])
         new["Emax"] = np.maximum(st["Emax"], st["Etrial"])
-        mp.state[self] = new
-        mp.state.pop(key, None)
+        return new
 
     # -- FEBio 4.11's ElasticDeformationGradient of this material ------------------------------------
     def _update(self, st, p, F, mp) -> None:
@@ -106,9 +99,7 @@ class ReactivePlasticDamage(ReactivePlasticity):
         for i in range(self.n):
             Ky = self.Ky[i]
             Fus = st["Fus"][p, i]
-            Fe = F @ Fus
-            Ue = right_stretch(Fe)
-            Kv = self._criterion(self._sb(Fe, mp, p))
+            Fe, Ue, Kv = self._trial(F, Fus, mp, p)
             st["Kv"][p, i] = Kv
             if Kv - Ky <= rtol * Ky:
                 st["Fvs"][p, i] = Fus
@@ -129,11 +120,7 @@ class ReactivePlasticDamage(ReactivePlasticity):
         conv = False
         it = 0
         lam = 0.0
-        Fv = Fe
-        Nv = self._normal(Fv, mp)
-        Nvmag = math.sqrt(float(np.sum(Nv * Nv)))
-        beta = 1.0
-        ImN = _I.copy()
+        Fv, Nv, Nvmag, beta, ImN = self._return_start(Fe, mp)
         phi0 = phi1 = phi2 = lam1 = lam2 = c = 0.0
         while not conv:
             it += 1
@@ -145,10 +132,7 @@ class ReactivePlasticDamage(ReactivePlasticity):
                 phi1, lam1 = phi, lam
             elif it == 3:
                 phi2, lam2 = phi, lam
-            dU = -Ue @ Nv * (beta / Nvmag)
-            if self.isochoric:
-                dU = dU + Ue @ ImN * (np.trace(np.linalg.inv(ImN) @ Nv / Nvmag) * beta / 3.0)
-            dlam = -phi / np.trace(Nv @ dU.T)
+            dlam = self._multiplier_step(phi, Ue, Nv, Nvmag, ImN, beta)
             lam += dlam
             if it == 3:
                 d = lam1 * lam2 * (lam1 - lam2)
@@ -172,10 +156,7 @@ class ReactivePlasticDamage(ReactivePlasticity):
                     else:
                         lam = 0.0
                 conv = True
-            ImN = _I - Nv * (lam / Nvmag)
-            if self.isochoric:
-                beta = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-            Fv = R @ (_sym(Ue @ ImN) * beta)
+            ImN, beta, Fv = self._viscous(Nv, lam, Nvmag, Fus, Ue, R, beta)
             if abs(dlam) <= rtol * abs(lam):
                 conv = True
             if abs(lam) <= rtol * rtol:
@@ -232,14 +213,9 @@ class ReactivePlasticDamage(ReactivePlasticity):
                 self.Ky, self.fw, self.rtol, self.isochoric, kind, p1, p2,
                 0 if self.crit.type == "DC von Mises stress" else 1, self.dpf_beta, *self._dmg, want_c)
             return s, (c if want_c else None)
-        N = mp.n
-        s = np.empty((N, 3, 3))
-        for p in range(N):
-            self._damage_update(st, p, mp.F[p], mp)
-            s[p] = self._stress(st, p, mp.F[p], mp)
-        if not want_c:
-            return s, None
-        c = np.empty((N, 3, 3, 3, 3))
-        for p in range(N):
-            c[p] = self._secant(st, p, mp.F[p], mp)
-        return s, c
+        return self._reference(st, mp, want_c)
+
+    def _point_stress(self, st, p, F, mp):
+        """ReactivePlasticity's, after the point's damage update (FEBio's UpdateSpecializedMaterialPoints)."""
+        self._damage_update(st, p, F, mp)
+        return self._stress(st, p, F, mp)

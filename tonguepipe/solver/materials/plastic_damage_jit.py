@@ -14,7 +14,20 @@ import numpy as np
 from numba import njit
 
 from ._jit import JIT
-from .plasticity_jit import _sym, _trace, base_stress, criterion, normal, right_stretch
+from .plasticity_jit import (
+    _sym,
+    _trace,
+    base_stress,
+    criterion,
+    multiplier_step,
+    return_start,
+    right_stretch,
+    spatial_secant,
+    strain_perturbations,
+    stretch_of_strain,
+    trial,
+    viscous,
+)
 
 DAMAGE_CRITERIA = {"DC octahedral shear strain": 1, "DC max normal Lagrange strain": 2}
 CDFS = {"CDF Weibull": (1, ("alpha", "mu", "ploc")), "CDF step": (2, ("mu",)),
@@ -53,11 +66,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     conv = False
     it = 0
     lam = 0.0
-    Fv = Fe.copy()
-    Nv = normal(Fv, kind, p1, p2, ctype, beta)
-    Nvmag = math.sqrt(np.sum(Nv * Nv))
-    bet = 1.0
-    ImN = I.copy()
+    Fv, Nv, Nvmag, bet, ImN = return_start(Fe, kind, p1, p2, ctype, beta)
     phi0 = phi1 = phi2 = lam1 = lam2 = c = 0.0
     while not conv:
         it += 1
@@ -71,10 +80,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
         elif it == 3:
             phi2 = phi
             lam2 = lam
-        dU = -(Ue @ Nv) * (bet / Nvmag)
-        if iso:
-            dU = dU + (Ue @ ImN) * (_trace(np.linalg.inv(ImN) @ Nv / Nvmag) * bet / 3.0)
-        dlam = -phi / _trace(Nv @ dU.T)
+        dlam = multiplier_step(phi, Ue, Nv, Nvmag, ImN, bet, iso)
         lam += dlam
         if it == 3:
             d = lam1 * lam2 * (lam1 - lam2)
@@ -98,10 +104,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
                 else:
                     lam = 0.0
             conv = True
-        ImN = I - Nv * (lam / Nvmag)
-        if iso:
-            bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-        Fv = R @ (_sym(Ue @ ImN) * bet)
+        ImN, bet, Fv = viscous(I, Nv, lam, Nvmag, iso, Fus, Ue, R, bet)
         if abs(dlam) <= rtol * abs(lam):
             conv = True
         if abs(lam) <= rtol * rtol:
@@ -117,9 +120,7 @@ def update(S, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
     R = F @ right_stretch(F, True)
     Fsi = np.linalg.inv(F)
     for i in range(n):
-        Fe = F @ Fus[i]
-        Ue = right_stretch(Fe, False)
-        K = criterion(base_stress(Fe, kind, p1, p2), ctype, beta)
+        Fe, Ue, K = trial(F, Fus[i], kind, p1, p2, ctype, beta)
         Kv[i] = K
         if K - Ky[i] <= rtol * Ky[i]:
             Fvs[i] = Fus[i]
@@ -179,16 +180,7 @@ def stress(S, d, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
 
 @njit(**JIT)
 def pk2(S, d, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
-    l2, v = np.linalg.eigh(np.eye(3) + E * 2)
-    lam = np.sqrt(l2)
-    U = np.zeros((3, 3))
-    Ui = np.zeros((3, 3))
-    for k in range(3):
-        for i in range(3):
-            for j in range(3):
-                U[i, j] += v[i, k] * lam[k] * v[j, k]
-                Ui[i, j] += v[i, k] / lam[k] * v[j, k]
-    J = lam[0] * lam[1] * lam[2]
+    U, Ui, J = stretch_of_strain(E)
     s = stress(S, d, U, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
     return _sym(Ui @ s @ Ui) * J
 
@@ -198,31 +190,10 @@ def secant(S, d, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
     J = np.linalg.det(F)
     E = 0.5 * (F.T @ F - np.eye(3))
     S0 = pk2(S, d, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
-    eps = 1e-9
-    C = np.zeros((3, 3, 3, 3))
-    for k in range(3):
-        for l in range(k, 3):
-            dE = np.zeros((3, 3))
-            dE[k, l] += eps / 2
-            dE[l, k] += eps / 2
-            dS = (pk2(S, d, E + dE, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta) - S0) / eps
-            for i in range(3):
-                for j in range(3):
-                    C[i, j, k, l] = dS[i, j]
-                    C[i, j, l, k] = dS[i, j]
-    c = np.zeros((3, 3, 3, 3))
-    for i in range(3):
-        for j in range(3):
-            for k in range(3):
-                for l in range(3):
-                    acc = 0.0
-                    for I_ in range(3):
-                        for J_ in range(3):
-                            for K_ in range(3):
-                                for L_ in range(3):
-                                    acc += F[i, I_] * F[j, J_] * F[k, K_] * F[l, L_] * C[I_, J_, K_, L_]
-                    c[i, j, k, l] = acc / J
-    return c
+    S_kl = np.empty((6, 3, 3))
+    for m, Em in enumerate(strain_perturbations(E)):   # in this order: each pk2 updates the point state
+        S_kl[m] = pk2(S, d, Em, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    return spatial_secant(F, J, S0, S_kl)
 
 
 @njit(**JIT)

@@ -306,6 +306,8 @@ class ReactivePlasticity(HistoryLaw):
         return st
 
     def commit(self, mp):
+        """The converged state becomes the committed one: this attempt's trial state (solved now if the
+        attempt never evaluated the points), turned by :meth:`_committed`."""
         key = (self, "trial")
         got = mp.state.get(key)
         if got is None or got[0] != mp.attempt:
@@ -313,9 +315,14 @@ class ReactivePlasticity(HistoryLaw):
             self._run(st, mp, False)
         else:
             st = got[1]
-        mp.state[self] = {"Fus": st["Fvs"].copy(), "Fvs": st["Fvs"].copy(), "Ku": st["Kv"].copy(),
-                          "Kv": st["Kv"].copy(), "w": st["w"].copy(), "byld": st["byld"] | (st["w"] > 0)}
+        mp.state[self] = self._committed(st)
         mp.state.pop(key, None)
+
+    def _committed(self, st: dict) -> dict:
+        """The committed state after a converged step with trial state ``st``: the last converged yield
+        state (Fvs, Kv) becomes the one the next step starts from (Fus, Ku)."""
+        return {"Fus": st["Fvs"].copy(), "Fvs": st["Fvs"].copy(), "Ku": st["Kv"].copy(),
+                "Kv": st["Kv"].copy(), "w": st["w"].copy(), "byld": st["byld"] | (st["w"] > 0)}
 
     # -- FEBio's ElasticDeformationGradient at one point ----------------------------------------------
     def _update(self, st, p, F, mp) -> None:
@@ -325,9 +332,7 @@ class ReactivePlasticity(HistoryLaw):
         for i in range(self.n):
             Ky = self.Ky[i]
             Fus = st["Fus"][p, i]
-            Fe = Fs @ Fus
-            Ue = right_stretch(Fe)
-            Kv = self._criterion(self._sb(Fe, mp, p))
+            Fe, Ue, Kv = self._trial(Fs, Fus, mp, p)
             st["Kv"][p, i] = Kv
             phi = Kv - Ky
             if phi <= rtol * Ky:
@@ -341,16 +346,39 @@ class ReactivePlasticity(HistoryLaw):
             if st["w"][p, i] > 0 and not st["byld"][p, i] and st["Kv"][p, i] < self.Ky[i] / (1 + rtol):
                 st["w"][p, i] = 0.0
 
+    # -- the steps both return maps share (FEBio's FEReactivePlasticity and FEReactivePlasticDamage) ------
+    def _return_start(self, Fe, mp):
+        """The return map's state at λ = 0: F_v = F_e, the yield-surface normal N_v there (its direction
+        for every λ) and |N_v|, β = 1 and I − λ N̂ = I."""
+        Nv = self._normal(Fe, mp)
+        return Fe, Nv, math.sqrt(float(np.sum(Nv * Nv))), 1.0, _I.copy()
+
+    def _trial(self, F, Fu, mp, p):
+        """A family's elastic trial at F from its last yield state F_u: F_e = F·F_u, U_e and the criterion K."""
+        Fe = F @ Fu
+        return Fe, right_stretch(Fe), self._criterion(self._sb(Fe, mp, p))
+
+    def _multiplier_step(self, phi, Ue, Nv, Nvmag, ImN, beta):
+        """The Newton correction dλ of the return map's multiplier at φ (FEBio's dU and its trace)."""
+        dU = -Ue @ Nv * (beta / Nvmag)
+        if self.isochoric:
+            dU = dU + Ue @ ImN * (np.trace(np.linalg.inv(ImN) @ Nv / Nvmag) * beta / 3.0)
+        return -phi / np.trace(Nv @ dU.T)
+
+    def _viscous(self, Nv, lam, Nvmag, Fus, Ue, R, beta):
+        """(I − λ N_v/|N_v|, β, F_v = R·sym(U_e·(I − λ N̂))·β) for a multiplier λ; β is recomputed (volume
+        preserving) when isochoric, else kept."""
+        ImN = _I - Nv * (lam / Nvmag)
+        if self.isochoric:
+            beta = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+        return ImN, beta, R @ (_sym(Ue @ ImN) * beta)
+
     def _return_map(self, Fe, Ue, R, Fus, Ky, mp, p, st, i):
         rtol = self.rtol
         conv = done = False
         maxit, it_n = 20, 0
         lam = 0.0
-        Fv = Fe
-        Nv = self._normal(Fv, mp)
-        Nvmag = math.sqrt(float(np.sum(Nv * Nv)))
-        beta = 1.0
-        ImN = _I.copy()
+        Fv, Nv, Nvmag, beta, ImN = self._return_start(Fe, mp)
         phi0 = phi1 = phi2 = lam0 = lam1 = lam2 = 0.0
         a = b = c = 0.0
         mroot = False
@@ -365,11 +393,7 @@ class ReactivePlasticity(HistoryLaw):
                 phi1, lam1 = phi, lam
             else:
                 phi2, lam2 = phi, lam
-            dU = -Ue @ Nv * (beta / Nvmag)
-            if self.isochoric:
-                dU = dU + Ue @ ImN * (np.trace(np.linalg.inv(ImN) @ Nv / Nvmag) * beta / 3.0)
-            dlam = -phi / np.trace(Nv @ dU.T)
-            lam += dlam
+            lam += self._multiplier_step(phi, Ue, Nv, Nvmag, ImN, beta)
             if it == 2:
                 d = (lam0 - lam1) * (lam0 - lam2) * (lam1 - lam2)
                 if d == 0:
@@ -414,11 +438,7 @@ class ReactivePlasticity(HistoryLaw):
                 phi = a * lam ** 2 + b * lam + c
                 if abs(phi) < rtol:
                     conv = done = True
-            ImN = _I - Nv * (lam / Nvmag)
-            if self.isochoric:
-                beta = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-            Uv = _sym(Ue @ ImN) * beta
-            Fv = R @ Uv
+            ImN, beta, Fv = self._viscous(Nv, lam, Nvmag, Fus, Ue, R, beta)
             if abs(phi) <= rtol:
                 conv = done = True
             it_n += 1
@@ -427,11 +447,7 @@ class ReactivePlasticity(HistoryLaw):
             if done and not conv and mroot:
                 done = mroot = False
                 lam = lroot
-                ImN = _I - Nv * (lam / Nvmag)
-                if self.isochoric:
-                    beta = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-                Uv = _sym(Ue @ ImN) * beta
-                Fv = R @ Uv
+                ImN, beta, Fv = self._viscous(Nv, lam, Nvmag, Fus, Ue, R, beta)
         st["Kv"][p, i] = phi + Ky
         return Fv
 
@@ -485,10 +501,18 @@ class ReactivePlasticity(HistoryLaw):
                                          0 if self.crit.type == "DC von Mises stress" else 1, self.dpf_beta,
                                          want_c)
             return s, (c if want_c else None)
+        return self._reference(st, mp, want_c)
+
+    def _point_stress(self, st, p, F, mp):
+        """σ at point p by the reference code (updating its state)."""
+        return self._stress(st, p, F, mp)
+
+    def _reference(self, st, mp, want_c):
+        """σ of every point, then (with want_c) the secant tangents, by this module's reference code."""
         N = mp.n
         s = np.empty((N, 3, 3))
         for p in range(N):
-            s[p] = self._stress(st, p, mp.F[p], mp)
+            s[p] = self._point_stress(st, p, mp.F[p], mp)
         if not want_c:
             return s, None
         c = np.empty((N, 3, 3, 3, 3))

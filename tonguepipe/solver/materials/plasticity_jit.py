@@ -195,6 +195,104 @@ def normal(F, kind, p1, p2, ctype, beta):
 
 
 @njit(**JIT)
+def return_start(Fe, kind, p1, p2, ctype, beta):
+    """The return map's state at λ = 0: F_v = F_e, the yield-surface normal N_v there (its direction for
+    every λ) and |N_v|, β = 1 and I − λ N̂ = I."""
+    Nv = normal(Fe, kind, p1, p2, ctype, beta)
+    return Fe.copy(), Nv, math.sqrt(np.sum(Nv * Nv)), 1.0, _eye()
+
+
+@njit(**JIT)
+def trial(F, Fu, kind, p1, p2, ctype, beta):
+    """A family's elastic trial at F from its last yield state F_u: F_e = F·F_u, U_e and the criterion K."""
+    Fe = F @ Fu
+    return Fe, right_stretch(Fe, False), criterion(base_stress(Fe, kind, p1, p2), ctype, beta)
+
+
+@njit(**JIT)
+def multiplier_step(phi, Ue, Nv, Nvmag, ImN, bet, iso):
+    """The Newton correction dλ of the return map's multiplier at φ (FEBio's dU and its trace)."""
+    dU = -(Ue @ Nv) * (bet / Nvmag)
+    if iso:
+        dU = dU + (Ue @ ImN) * (_trace(np.linalg.inv(ImN) @ Nv / Nvmag) * bet / 3.0)
+    return -phi / _trace(Nv @ dU.T)
+
+
+@njit(**JIT)
+def viscous(I, Nv, lam, Nvmag, iso, Fus, Ue, R, bet):
+    """(I − λ N_v/|N_v|, β, F_v = R·sym(U_e·(I − λ N̂))·β) for a multiplier λ; β is recomputed (volume
+    preserving) when ``iso``, else kept."""
+    ImN = I - Nv * (lam / Nvmag)
+    if iso:
+        bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
+    return ImN, bet, R @ (_sym(Ue @ ImN) * bet)
+
+
+@njit(**JIT)
+def stretch_of_strain(E):
+    """U, U⁻¹ and J = det U of the right stretch with U² = I + 2E (how pk2 evaluates σ at a strain)."""
+    l2, v = np.linalg.eigh(_eye() + E * 2)
+    lam = np.sqrt(l2)
+    U = np.zeros((3, 3))
+    Ui = np.zeros((3, 3))
+    for k in range(3):
+        for i in range(3):
+            for j in range(3):
+                U[i, j] += v[i, k] * lam[k] * v[j, k]
+                Ui[i, j] += v[i, k] / lam[k] * v[j, k]
+    return U, Ui, lam[0] * lam[1] * lam[2]
+
+
+#: The step of the secant tangent's finite differences in E.
+SECANT_EPS = 1e-9
+
+
+@njit(**JIT)
+def strain_perturbations(E):
+    """The six strains E + dE_kl, k ≤ l in row order, dE_kl = ε/2 (e_k⊗e_l + e_l⊗e_k): the points of the
+    secant tangent's finite differences."""
+    out = np.empty((6, 3, 3))
+    m = 0
+    for k in range(3):
+        for l in range(k, 3):
+            dE = np.zeros((3, 3))
+            dE[k, l] += SECANT_EPS / 2
+            dE[l, k] += SECANT_EPS / 2
+            out[m] = E + dE
+            m += 1
+    return out
+
+
+@njit(**JIT)
+def spatial_secant(F, J, S, S_kl):
+    """The secant tangent c (3, 3, 3, 3): C_IJkl = (S(E + dE_kl) − S)/ε from :func:`strain_perturbations`'
+    stresses ``S_kl`` (symmetric in kl), pushed forward, c_ijkl = F_iI F_jJ F_kK F_lL C_IJKL / J."""
+    C = np.zeros((3, 3, 3, 3))
+    m = 0
+    for k in range(3):
+        for l in range(k, 3):
+            dS = (S_kl[m] - S) / SECANT_EPS
+            m += 1
+            for i in range(3):
+                for j in range(3):
+                    C[i, j, k, l] = dS[i, j]
+                    C[i, j, l, k] = dS[i, j]
+    c = np.zeros((3, 3, 3, 3))
+    for i in range(3):
+        for j in range(3):
+            for k in range(3):
+                for l in range(3):
+                    acc = 0.0
+                    for I_ in range(3):
+                        for J_ in range(3):
+                            for K_ in range(3):
+                                for L_ in range(3):
+                                    acc += F[i, I_] * F[j, J_] * F[k, K_] * F[l, L_] * C[I_, J_, K_, L_]
+                    c[i, j, k, l] = acc / J
+    return c
+
+
+@njit(**JIT)
 def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     """FEBio's yield-surface iteration: (F_v, φ)."""
     I = _eye()
@@ -203,11 +301,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     maxit = 20
     it_n = 0
     lam = 0.0
-    Fv = Fe.copy()
-    Nv = normal(Fv, kind, p1, p2, ctype, beta)
-    Nvmag = math.sqrt(np.sum(Nv * Nv))
-    bet = 1.0
-    ImN = I.copy()
+    Fv, Nv, Nvmag, bet, ImN = return_start(Fe, kind, p1, p2, ctype, beta)
     phi0 = phi1 = phi2 = lam0 = lam1 = lam2 = 0.0
     a = b = c = 0.0
     mroot = False
@@ -225,11 +319,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
         else:
             phi2 = phi
             lam2 = lam
-        dU = -(Ue @ Nv) * (bet / Nvmag)
-        if iso:
-            dU = dU + (Ue @ ImN) * (_trace(np.linalg.inv(ImN) @ Nv / Nvmag) * bet / 3.0)
-        dlam = -phi / _trace(Nv @ dU.T)
-        lam += dlam
+        lam += multiplier_step(phi, Ue, Nv, Nvmag, ImN, bet, iso)
         if it == 2:
             d = (lam0 - lam1) * (lam0 - lam2) * (lam1 - lam2)
             if d == 0:
@@ -275,11 +365,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
             if abs(phi) < rtol:
                 conv = True
                 done = True
-        ImN = I - Nv * (lam / Nvmag)
-        if iso:
-            bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-        Uv = _sym(Ue @ ImN) * bet
-        Fv = R @ Uv
+        ImN, bet, Fv = viscous(I, Nv, lam, Nvmag, iso, Fus, Ue, R, bet)
         if abs(phi) <= rtol:
             conv = True
             done = True
@@ -290,11 +376,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
             done = False
             mroot = False
             lam = lroot
-            ImN = I - Nv * (lam / Nvmag)
-            if iso:
-                bet = np.linalg.det(Fus @ ImN) ** (-1.0 / 3.0)
-            Uv = _sym(Ue @ ImN) * bet
-            Fv = R @ Uv
+            ImN, bet, Fv = viscous(I, Nv, lam, Nvmag, iso, Fus, Ue, R, bet)
     return Fv, phi
 
 
@@ -305,9 +387,7 @@ def update(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype,
     R = F @ right_stretch(F, True)
     Fsi = np.linalg.inv(F)
     for i in range(n):
-        Fe = F @ Fus[i]
-        Ue = right_stretch(Fe, False)
-        K = criterion(base_stress(Fe, kind, p1, p2), ctype, beta)
+        Fe, Ue, K = trial(F, Fus[i], kind, p1, p2, ctype, beta)
         Kv[i] = K
         phi = K - Ky[i]
         if phi <= rtol * Ky[i]:
@@ -335,16 +415,7 @@ def stress(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype,
 
 @njit(**JIT)
 def pk2(Fus, Fvs, Ku, Kv, w, byld, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
-    l2, v = np.linalg.eigh(_eye() + E * 2)
-    lam = np.sqrt(l2)
-    U = np.zeros((3, 3))
-    Ui = np.zeros((3, 3))
-    for k in range(3):
-        for i in range(3):
-            for j in range(3):
-                U[i, j] += v[i, k] * lam[k] * v[j, k]
-                Ui[i, j] += v[i, k] / lam[k] * v[j, k]
-    J = lam[0] * lam[1] * lam[2]
+    U, Ui, J = stretch_of_strain(E)
     s = stress(Fus, Fvs, Ku, Kv, w, byld, U, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
     return _sym(Ui @ s @ Ui) * J
 
@@ -354,31 +425,10 @@ def secant(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype,
     J = np.linalg.det(F)
     E = 0.5 * (F.T @ F - _eye())
     S = pk2(Fus, Fvs, Ku, Kv, w, byld, E, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
-    eps = 1e-9
-    C = np.zeros((3, 3, 3, 3))
-    for k in range(3):
-        for l in range(k, 3):
-            dE = np.zeros((3, 3))
-            dE[k, l] += eps / 2
-            dE[l, k] += eps / 2
-            dS = (pk2(Fus, Fvs, Ku, Kv, w, byld, E + dE, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta) - S) / eps
-            for i in range(3):
-                for j in range(3):
-                    C[i, j, k, l] = dS[i, j]
-                    C[i, j, l, k] = dS[i, j]
-    c = np.zeros((3, 3, 3, 3))
-    for i in range(3):
-        for j in range(3):
-            for k in range(3):
-                for l in range(3):
-                    acc = 0.0
-                    for I_ in range(3):
-                        for J_ in range(3):
-                            for K_ in range(3):
-                                for L_ in range(3):
-                                    acc += F[i, I_] * F[j, J_] * F[k, K_] * F[l, L_] * C[I_, J_, K_, L_]
-                    c[i, j, k, l] = acc / J
-    return c
+    S_kl = np.empty((6, 3, 3))
+    for m, Em in enumerate(strain_perturbations(E)):   # in this order: each pk2 updates the point state
+        S_kl[m] = pk2(Fus, Fvs, Ku, Kv, w, byld, Em, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta)
+    return spatial_secant(F, J, S, S_kl)
 
 
 @njit(**JIT)

@@ -17,37 +17,33 @@ _JIT = {"cache": True, "error_model": "numpy"}
 
 _EPS = sys.float_info.epsilon
 _EULER = 0.5772156649015328606065120900824024310421
+_EI_MAXITER = 100   # FEBio's MAXITER in expint_Ei.cpp
 
 
 @njit(**_JIT)
 def expint_Ei(x: float) -> float:
     """FEBio's Ei(x) for x ≠ 0 (series below |ln(10 eps)|, asymptotic above)."""
-    MAXITER = 100
     if x == 0:
         return -math.inf
     eps = 10 * _EPS
     if abs(x) < abs(math.log(eps)):
-        ei = _EULER
-        ei += math.log(x) if x > 0 else math.log(-x)
-        d = x
-        i = 0
-        while True:
-            i += 1
-            ei += d
-            if abs(d) < eps * abs(ei) or i > MAXITER:
-                break
-            d *= (i * x) / float(i + 1) ** 2
-        return ei
-    ei = 1.0
-    d = 1.0 / x
+        return _ei_sum(x, _EULER + (math.log(x) if x > 0 else math.log(-x)), x, False, eps)
+    return _ei_sum(x, 1.0, 1.0 / x, True, eps) * math.exp(x) / x
+
+
+@njit(**_JIT)
+def _ei_sum(x: float, ei: float, d: float, asymptotic: bool, eps: float) -> float:
+    """expint_Ei's one loop: ``ei`` plus the terms from ``d`` on until a term is below eps·|sum| (at most 101),
+    each term the last times (i+1)/x (the asymptotic series) or i·x/(i+1)² (the power series), as FEBio's two
+    loops add them."""
     i = 0
     while True:
         i += 1
         ei += d
-        if abs(d) < eps * abs(ei) or i > MAXITER:
+        if abs(d) < eps * abs(ei) or i > _EI_MAXITER:
             break
-        d *= (i + 1) / x
-    return ei * math.exp(x) / x
+        d *= (i + 1) / x if asymptotic else (i * x) / float(i + 1) ** 2
+    return ei
 
 
 @njit(**_JIT)
