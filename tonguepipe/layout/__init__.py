@@ -4,6 +4,7 @@
   here, with its mesh as arrays (``mesh.npz``, :class:`~.model.ModelMesh`).
 * :mod:`.study`: a study folder and its run folders: :class:`~.study.StudyDir`, :class:`~.study.RunDir`,
   the run-id and study-name rules, ``done.json``.
+* :mod:`.folder`: :class:`~.folder.Inside`, how those folder records name a file (one line a file).
 
 A shared leaf like :mod:`tonguepipe.errors`: every stage may import it; it imports no stage.
 """

@@ -34,6 +34,8 @@ import numpy as np
 from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError
 
+from .folder import Inside
+
 MODEL_FEB = "model.feb"
 MODEL_JSON = "model.json"
 MESH_NPZ = "mesh.npz"
@@ -66,37 +68,16 @@ class ModelFiles:
 
     folder: Path
 
-    @property
-    def model_feb(self) -> Path:
-        return self.folder / MODEL_FEB
-
-    @property
-    def model_json(self) -> Path:
-        return self.folder / MODEL_JSON
-
-    @property
-    def mesh_npz(self) -> Path:
-        return self.folder / MESH_NPZ
-
-    @property
-    def surface_nodes(self) -> Path:
-        return self.folder / SURFACE_NODES
-
-    @property
-    def element_order(self) -> Path:
-        return self.folder / ELEMENT_ORDER
-
-    @property
-    def assignment(self) -> Path:
-        return self.folder / ASSIGNMENT
-
-    @property
-    def vtu(self) -> Path:
-        return self.folder / MODEL_VTU
-
-    @property
-    def palate(self) -> Path:
-        return self.folder / PALATE_NPZ
+    # the shared deck the run decks include, and the model's description (written last)
+    model_feb = Inside(MODEL_FEB)
+    model_json = Inside(MODEL_JSON)
+    # the mesh and what was assigned to it, as arrays and lists
+    mesh_npz = Inside(MESH_NPZ)
+    surface_nodes = Inside(SURFACE_NODES)
+    element_order = Inside(ELEMENT_ORDER)
+    assignment = Inside(ASSIGNMENT)
+    palate = Inside(PALATE_NPZ)
+    vtu = Inside(MODEL_VTU)   # the model for ParaView
 
     def fragment(self, base: str, role: str) -> Path:
         """``<base>_<role>.txt``, role one of :data:`FRAGMENT_ROLES`."""

@@ -46,6 +46,7 @@ from pathlib import Path
 from tonguepipe.atomic import atomic_write_text
 from tonguepipe.errors import InputFileError, StudyError
 
+from .folder import Inside
 from .model import ModelFiles
 
 STUDY_JSON = "study.json"
@@ -129,17 +130,19 @@ class RunDir:
 
     folder: Path
 
+    # the decks: the run's own, and the fixed-stepping one its retry solves
+    deck = Inside(RUN_DECK)
+    fallback_deck = Inside(FALLBACK_DIR, RUN_DECK)
+    # what a solve leaves: its log, the stamp of a finished run, the attempts, the final arrays
+    log = Inside(LOG)
+    done = Inside(DONE)
+    history = Inside(HISTORY)
+    final = Inside(FINAL)
+    lock = Inside(LOCK)   # held while a process works on the run
+
     @property
     def run_id(self) -> str:
         return self.folder.name
-
-    @property
-    def deck(self) -> Path:
-        return self.folder / RUN_DECK
-
-    @property
-    def fallback_deck(self) -> Path:
-        return self.folder / FALLBACK_DIR / RUN_DECK
 
     @property
     def decks(self) -> tuple[Path, Path]:
@@ -149,26 +152,6 @@ class RunDir:
     def log_of(deck: Path) -> Path:
         """The log a deck's solver writes: ``run.log`` beside the deck."""
         return deck.parent / LOG
-
-    @property
-    def log(self) -> Path:
-        return self.folder / LOG
-
-    @property
-    def done(self) -> Path:
-        return self.folder / DONE
-
-    @property
-    def history(self) -> Path:
-        return self.folder / HISTORY
-
-    @property
-    def final(self) -> Path:
-        return self.folder / FINAL
-
-    @property
-    def lock(self) -> Path:
-        return self.folder / LOCK
 
     def logs(self) -> list[Path]:
         """Every plain-text log of the run (both decks' folders), sorted; symbolic links left out."""
@@ -274,49 +257,26 @@ class StudyDir:
 
     folder: Path
 
+    # what `study create` writes: the study's settings and its design
+    study_json = Inside(STUDY_JSON)
+    design_csv = Inside(DESIGN_CSV)
+    # what runs and harvests add: the run folders, the store, Slurm's scripts, analyses, the verification
+    runs = Inside(RUNS_DIR)
+    store = Inside(STORE)
+    slurm = Inside(SLURM_DIR)
+    analysis = Inside(ANALYSIS_DIR)
+    verify = Inside(VERIFY)
+    # held by `study run`/`harvest`; the marker of a creation that started here
+    lock = Inside(LOCK)
+    marker = Inside(MARKER)
+
     @property
     def name(self) -> str:
         return self.folder.name
 
     @property
-    def study_json(self) -> Path:
-        return self.folder / STUDY_JSON
-
-    @property
-    def design_csv(self) -> Path:
-        return self.folder / DESIGN_CSV
-
-    @property
     def model(self) -> ModelFiles:
         return ModelFiles(self.folder / MODEL_DIR)
-
-    @property
-    def runs(self) -> Path:
-        return self.folder / RUNS_DIR
-
-    @property
-    def store(self) -> Path:
-        return self.folder / STORE
-
-    @property
-    def slurm(self) -> Path:
-        return self.folder / SLURM_DIR
-
-    @property
-    def analysis(self) -> Path:
-        return self.folder / ANALYSIS_DIR
-
-    @property
-    def lock(self) -> Path:
-        return self.folder / LOCK
-
-    @property
-    def marker(self) -> Path:
-        return self.folder / MARKER
-
-    @property
-    def verify(self) -> Path:
-        return self.folder / VERIFY
 
     def is_study(self) -> bool:
         return self.study_json.is_file()
