@@ -246,7 +246,6 @@ def parity(cases: list[str]) -> None:
     import tonguepipe.solver.api as api
 
     ref = REFERENCE
-    build = api.build_domains
     keys = ["Number of time steps completed", "Total number of equilibrium iterations",
             "Total number of right hand evaluations", "Total number of stiffness reformations"]
     for case in cases or PARITY_CASES:
@@ -254,27 +253,9 @@ def parity(cases: list[str]) -> None:
         deck = folder / "deck.feb"
         febio_log = gzip.open(folder / "febio.log.gz", "rt").read()
         theirs_counts = tuple(int(re.search(k + r".*:\s*(\d+)", febio_log).group(1)) for k in keys)
-        with tempfile.TemporaryDirectory() as tmp:
-            if "ut4" in case:  # plain domains in the deck, UT4 options on the Mechanics domains
-                text = re.sub(r'<SolidDomain name="(\w+)" mat="(\w+)" type="ut4-solid">\s*<alpha>0.05</alpha>\s*'
-                              r'<iso_stab>0</iso_stab>\s*</SolidDomain>', r'<SolidDomain name="\1" mat="\2"/>',
-                              deck.read_text())
-                deck = Path(tmp) / "deck.feb"
-                deck.write_text(text)
-
-                def ut4(model):
-                    doms = build(model)
-                    for d in doms:
-                        d.formulation, d.ut4_alpha, d.ut4_iso_stab = "ut4", 0.05, False
-                        d.ut4_node_fibre = None if d.fibres is None else np.array([1.0, 0.0, 0.0])
-                    return doms
-
-                api.build_domains = ut4
+        with tempfile.TemporaryDirectory() as tmp:   # c07c: its ut4-solid domains as the reader reads them
             log = Path(tmp) / "run.log"
-            try:
-                res = api.solve(deck, log=log)
-            finally:
-                api.build_domains = build
+            res = api.solve(deck, log=log)
             ours = _last_u(log.read_text()) if res.ok else None
         theirs = _last_u(febio_log)
         counts = (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations)
