@@ -165,16 +165,20 @@ def _default_deck_writer() -> DeckWriter:
     return write_run_deck
 
 
-def _write_decks(writer: DeckWriter, model_dir: Path, levels: dict, out: RunDir, *, shift, stresses) -> None:
+def write_run_decks(model_dir: Path, levels: dict, run: RunDir, model_hash: str, *, shift=None,
+                    stresses: bool = False, writer: DeckWriter | None = None) -> str:
+    """A run's two decks in ``run``'s folder, run.feb (auto stepping) and fallback/run.feb (fixed stepping,
+    what a failed run is retried with), both with the run's bone shift and stress output; returns the run id
+    they make (:func:`~tonguepipe.layout.study.run_id_of`: the same pattern on the same model is the same
+    run, in a study and in the viewer's solves alike). ``writer``: what writes one deck (default
+    tonguepipe.deck.write_run_deck)."""
     from tonguepipe.deck.run import DeckOptions
 
+    writer = writer or _default_deck_writer()
     auto = DeckOptions(stepping="auto", shift_mm=shift, stresses=stresses)
-    writer(model_dir, levels, out.deck.parent, options=auto)
-    writer(model_dir, levels, out.fallback_deck.parent, options=replace(auto, stepping="fixed"))
-
-
-def _run_id(tmp: RunDir, model_hash: str) -> str:
-    return run_id_of(tmp.decks, model_hash)
+    writer(model_dir, levels, run.deck.parent, options=auto)
+    writer(model_dir, levels, run.fallback_deck.parent, options=replace(auto, stepping="fixed"))
+    return run_id_of(run.decks, model_hash)
 
 
 def create_study(name: str, settings: CreateSettings, *, root: str | os.PathLike | None = None,
@@ -349,9 +353,8 @@ def _write_all_decks(files: StudyDir, des: Design, model_hash: str, stresses: bo
         if tmp.exists():
             shutil.rmtree(tmp)
         tmp.mkdir()
-        _write_decks(writer, files.model.folder, des.row_levels(i), RunDir(tmp), shift=des.shift_mm[i],
-                     stresses=stresses)
-        rid = _run_id(RunDir(tmp), model_hash)
+        rid = write_run_decks(files.model.folder, des.row_levels(i), RunDir(tmp), model_hash,
+                              shift=des.shift_mm[i], stresses=stresses, writer=writer)
         target = files.run(rid).folder
         if target.is_symlink() or target.is_file():
             target.unlink()  # a file or a link where the run folder belongs: the run is written anew

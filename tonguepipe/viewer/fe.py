@@ -55,20 +55,18 @@ def solve_posture(vm, activations: dict, *, timeout: float | None = 900.0) -> FE
 
 def _solve(st, vm, levels: dict[str, float], timeout: float | None) -> FESolution:
     from tonguepipe.backends.settings import SolveSettings
-    from tonguepipe.deck.run import DeckOptions, write_run_deck
     from tonguepipe.dispatch.runner import RunTask, execute_run
     from tonguepipe.harvest import run_arrays
-    from tonguepipe.layout.study import RunDir, read_done, run_id_of
+    from tonguepipe.layout.study import RunDir, read_done
     from tonguepipe.store import open_results
+    from tonguepipe.studies.create import write_run_decks
 
     root = Path(st.folder) / VIEWER_DIR / SOLVES_DIR
     root.mkdir(parents=True, exist_ok=True)
     staging = root / f".staging-{time.monotonic_ns()}"
     try:
-        decks = RunDir(staging).decks
-        write_run_deck(st.model_dir, levels, decks[0].parent, DeckOptions(stepping="auto"))
-        write_run_deck(st.model_dir, levels, decks[1].parent, DeckOptions(stepping="fixed"))
-        run_id = run_id_of(decks, st.model_hash)   # a study's own rule: the same pattern is the same run
+        # a study run's own decks and run id: the same pattern is the same run
+        run_id = write_run_decks(Path(st.model_dir), levels, RunDir(staging), st.model_hash)
         run_dir = root / run_id
         if not run_dir.exists():
             staging.rename(run_dir)
