@@ -4,7 +4,8 @@ A temporary file is written in the target's folder (same file system, same suffi
 infer the format from it still work) and moved over the target with ``os.replace``; on any failure it is
 removed. ``durable=True`` also fsyncs the data before the move, for completion markers that must survive
 a machine dying right after the call. :func:`atomic_folder` does the same for a folder written whole (a
-model folder): it is the old one, none, or the whole new one. Every temporary is a hidden name beginning
+model folder): it is the old one, none, or the whole new one; :func:`atomic_files` for a file and the files
+it names that its writer makes beside it (an XDMF and its HDF5). Every temporary is a hidden name beginning
 with ``.<target's name>.``, which is how the stages that clean up after a kill find them.
 (The solver, which imports nothing from tonguepipe, has its own few lines for its log and plot files.)
 """
@@ -14,7 +15,7 @@ from __future__ import annotations
 import os
 import shutil
 import tempfile
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -61,6 +62,26 @@ def atomic_folder(target: str | os.PathLike) -> Iterator[Path]:
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
+
+
+def atomic_files(target: str | os.PathLike, write: Callable[[Path], None]) -> list[Path]:
+    """``write(path)`` writes ``target`` under the name ``path`` in an empty temp folder beside it, with
+    whatever files it names there too (an XDMF's HDF5); then each moves into ``target``'s folder, ``target``
+    last, so a reader that finds it finds the files it names. Returns the paths moved, ``target`` last."""
+    target = Path(target)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", dir=target.parent))
+    try:
+        write(tmp / target.name)
+        umask = os.umask(0)
+        os.umask(umask)
+        files = sorted(tmp.iterdir(), key=lambda f: f.name == target.name)
+        for f in files:
+            os.chmod(f, 0o666 & ~umask)   # the usual mode of a new file, whatever the writer made
+            os.replace(f, target.parent / f.name)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return [target.parent / f.name for f in files]
 
 
 def atomic_write_bytes(path: str | os.PathLike, data: bytes, *, durable: bool = False) -> Path:

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.atomic import atomic_path
+from tonguepipe.atomic import atomic_files, atomic_path
 from tonguepipe.errors import InputFileError, MeshError
 from tonguepipe.model import Mesh
 
@@ -272,29 +272,17 @@ def write_meshio(mesh: Mesh, path: str | os.PathLike, *, cell_data=None) -> Path
 
 
 def _write_with_sidecars(mesh: Mesh, path: Path, cell_data) -> list[Path]:
-    """Write ``path`` and the files it refers to (XDMF's HDF5) in a temp folder, then move each into place;
+    """Write ``path`` and the files it refers to (XDMF's HDF5) through :func:`tonguepipe.atomic.atomic_files`;
     returns the files written, ``path`` last."""
-    import shutil
-    import tempfile
-
     import meshio
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", dir=path.parent))
-    try:
+    def write(tmp: Path) -> None:
         try:
-            meshio.write(tmp / path.name, to_meshio(mesh, cell_data=cell_data), file_format="xdmf")
+            meshio.write(tmp, to_meshio(mesh, cell_data=cell_data), file_format="xdmf")
         except (meshio.WriteError, KeyError, ValueError) as exc:
             raise InputFileError(f"{path}: cannot write mesh ({exc})") from None
-        umask = os.umask(0)
-        os.umask(umask)
-        files = sorted(tmp.iterdir(), key=lambda f: f.name == path.name)   # the XDMF itself last
-        for f in files:
-            os.chmod(f, 0o666 & ~umask)
-            os.replace(f, path.parent / f.name)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    return [path.parent / f.name for f in files]
+
+    return atomic_files(path, write)
 
 
 def write_mesh(mesh: Mesh, base: str | os.PathLike) -> list[Path]:
