@@ -64,10 +64,12 @@ with_model_source = gathered("source", {
 }, _model_source)
 
 
-def _cluster_resources(**options):
+def _cluster_resources(time: str | None, mem: str | None, partition: str | None, account: str | None,
+                       sbatch_opts: list[str], throttle: int | None):
     from tonguepipe.dispatch import ClusterResources
 
-    return ClusterResources.from_options(**options)
+    return ClusterResources.from_options(time=time, mem=mem, partition=partition, account=account,
+                                         sbatch_opts=sbatch_opts, throttle=throttle)
 
 
 #: --time, --mem, --partition, --account, --sbatch-opt, --throttle: what a Slurm task (or a Dask worker on
