@@ -10,17 +10,13 @@ ones), which these springs do too.
 
 * ``linear spring``: f = E Δℓ; ``tension-only linear spring``: f = E Δℓ for Δℓ ≥ 0, else 0.
 * ``nonlinear spring``: f = scale · g(s) with s the ``measure`` (elongation Δℓ, strain Δℓ/L, stretch ℓ/L) and g a
-  ``<force type="point">`` curve; E = scale · g′(s) ds/dΔℓ with g′ by FEBio's finite difference
-  (``LoadCurve.derive``).
+  ``<force>`` function (materials/functions.py: a point curve, const, linear ramp or step); E = scale · g′(s)
+  ds/dΔℓ, g′ of a point curve by FEBio's finite difference (``LoadCurve.derive``).
 """
 
 from __future__ import annotations
 
 import numpy as np
-
-from .loadcurve import LoadCurve
-
-INTERPOLATION_NAMES = {"smooth-step": "smooth step"}
 
 
 class LinearSpring:
@@ -48,13 +44,13 @@ class NonlinearSpring:
     def __init__(self, node, curve):
         self.scale = node.params.get("scale", (1.0, None))
         self.measure = node.params.get("measure", ("elongation", None))[0]
+        from .materials.functions import function
+
         (fn,) = node.props["force"]
-        if fn.type != "point":
-            raise ValueError(f"{fn.where}: unsupported force function type {fn.type!r} (point)")
-        p = fn.params
-        interp = p.get("interpolate", ("linear", None))[0]
-        self.g = LoadCurve(np.array(p["points"][0], dtype=float).reshape(-1, 2),
-                           INTERPOLATION_NAMES.get(interp, interp), p.get("extend", ("constant", None))[0])
+        self.g = function(fn)
+        if self.g.derive is None:     # the tangent needs f′, which FEBio derives symbolically
+            raise ValueError(f"{fn.where}: unsupported force function type {fn.type!r} "
+                             "(point, const, linear ramp, step)")
         self.curve = curve
 
     def force_stiffness(self, dl, L0, Lt, t):
@@ -66,8 +62,8 @@ class NonlinearSpring:
             s, ds = dl / L0, 1.0 / L0
         else:
             s, ds = Lt / L0, 1.0 / L0
-        f = np.array([sc * self.g.value(float(v)) for v in s])
-        E = np.array([sc * self.g.derive(float(v)) for v in s]) * ds
+        f = sc * np.asarray(self.g.value(s), dtype=float)
+        E = sc * np.asarray(self.g.derive(s), dtype=float) * ds
         return f, E
 
 

@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import contact
+from .bodyload import BodyLoad
 from .broyden import BroydenSolver
 from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TimeStepperSettings
@@ -99,19 +100,23 @@ class _Masks:
         return out
 
 
+#: the loads Mechanics evaluates with the internal force (their ``forces(X, x, curve, t, want_K)``)
+FOLLOWER_LOADS = (SurfaceLoad, BodyLoad)
+
+
 def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
     """(n_nodes, 3) external nodal forces at time t."""
     f = np.zeros((model.n_nodes, 3))
     for ld in model.loads + step.loads:
-        if isinstance(ld, SurfaceLoad):
-            continue      # follower loads: evaluated with the internal force (Mechanics)
+        if isinstance(ld, FOLLOWER_LOADS):
+            continue      # evaluated with the internal force (Mechanics)
         np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
     return f
 
 
-def surface_loads(model: FEModel, step: StepDef) -> list[SurfaceLoad]:
-    """The surface loads active in a step."""
-    return [ld for ld in model.loads + step.loads if isinstance(ld, SurfaceLoad)]
+def surface_loads(model: FEModel, step: StepDef) -> list:
+    """The surface and body loads active in a step (Mechanics evaluates them with the internal force)."""
+    return [ld for ld in model.loads + step.loads if isinstance(ld, FOLLOWER_LOADS)]
 
 
 def activation(model: FEModel, t: float) -> list[float]:

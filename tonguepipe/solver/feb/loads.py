@@ -1,8 +1,9 @@
-"""``<Loads>``: nodal loads and surface loads (``FEBioLoadsSection3``; spec 2.5's ``<nodal_load bc=..>``).
+"""``<Loads>``: nodal, surface and body loads (``FEBioLoadsSection3``; spec 2.5's ``<nodal_load bc=..>``).
 
 Surface loads (solver/surface.py): ``pressure`` (``<pressure lc>``, ``symmetric_stiffness``, ``linear``),
 ``traction`` (``<scale lc>``, ``<traction>``, ``linear``) and ``force`` (``<scale lc>``, ``<force>``) on the
-tri3/quad4 facets of a ``<Surface>``; ``shell_bottom`` must be 0 (no shells).
+tri3/quad4 facets of a ``<Surface>``; ``shell_bottom`` must be 0 (no shells). Body loads (solver/bodyload.py):
+``body force``, ``const``, ``non-const`` and ``centrifugal`` on the domains of ``elem_set``.
 """
 
 from __future__ import annotations
@@ -15,7 +16,10 @@ from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, 
 
 #: the loads read (features.py checks febiomech.json against these and SURFACE_LOAD_SETTINGS)
 NODAL_LOAD_TYPES = ("nodal_force", "nodal_load")
-BODY_LOAD_TYPES = ("body force",)
+#: the body loads read (solver/bodyload.py) and their settings
+BODY_LOAD_SETTINGS = {"body force": {"force"}, "const": {"x", "y", "z"}, "non-const": {"x", "y", "z"},
+                      "centrifugal": {"angular_speed", "rotation_axis", "rotation_center"}}
+BODY_LOAD_TYPES = tuple(BODY_LOAD_SETTINGS)
 PRESSURE_VALUATORS = ("const", "math")       # a surface load's pressure: a number or FEBio's math expression
 
 
@@ -26,7 +30,7 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
             loads.extend(_surface_load(r, ctx, ld))
             continue
         if ld.tag == "body_load" and r.spec == "4.0":
-            loads.append(_body_load(r, ctx, ld))
+            loads.extend(_body_load(r, ctx, ld))
             continue
         if ld.tag != "nodal_load":
             raise fail(ctx, ld, "unsupported load (nodal_load, surface_load)")
@@ -122,42 +126,60 @@ def _surface_load(r, ctx, ld) -> list:
     return out
 
 
-def _body_load(r, ctx, ld) -> NodalLoad:
-    """``<body_load type="body force">`` (FEGenericBodyForce): a force per unit mass ``<force lc>`` on the
-    elements of ``elem_set`` (default: every domain), integrated as FEElasticSolidDomain::BodyForce does over the
-    reference volume, f_a = −Σ_q N_a ρ b det(J0) w_q (FEBio's sign: b = (0, 0, g) pulls towards −z for g > 0, as
-    the block deck of tests/data/febio/laws/body_force checks); ρ is the material's ``density``. FEBio assembles
-    no stiffness for it (FEGenericBodyForce::stiffness is zero), so it is a constant nodal load × lc(t)."""
-    from ..elements import reference_gradients, shape_values
+def _body_load(r, ctx, ld) -> list:
+    """``<body_load>`` (solver/bodyload.py): one BodyLoad per domain of ``elem_set`` (default: every domain),
+    each with its material's ``density``."""
+    from ..bodyload import BodyLoad, Component
 
     check_attrs(ctx, ld, {"name", "type", "elem_set"})
     kind = ld.get("type")
-    if kind not in BODY_LOAD_TYPES:
+    if kind not in BODY_LOAD_SETTINGS:
         raise fail(ctx, ld, f"unsupported body_load type {kind!r}" + nearest(kind, BODY_LOAD_TYPES))
-    b, lc = np.zeros(3), None
+    comps = [Component(), Component(), Component()] if kind != "centrifugal" else []
+    extra = {"omega": Component(), "axis": np.array([0.0, 0.0, 1.0]), "center": np.zeros(3)}
     for ch in children(ld):
-        if ch.tag != "force":
-            raise fail(ctx, ch, "unsupported body force setting")
-        if ch.get("type") is not None:
-            raise fail(ctx, ch, f"a force of type {ch.get('type')!r} is not supported (a constant vector)")
-        b, lc = to_vector(ctx, ch), r.lc_attr(ctx, ch)
+        if ch.tag not in BODY_LOAD_SETTINGS[kind]:
+            raise fail(ctx, ch, f"unsupported {kind} body load setting")
+        if ch.tag == "force":
+            if ch.get("type") is not None:
+                raise fail(ctx, ch, f"a force of type {ch.get('type')!r} is not supported (a constant vector)")
+            b, lc = to_vector(ctx, ch), r.lc_attr(ctx, ch)
+            comps = [Component(float(v), lc) for v in b]
+        elif ch.tag in ("x", "y", "z"):
+            comps["xyz".index(ch.tag)] = _component(r, ctx, ch, math=kind == "non-const")
+        elif ch.tag == "angular_speed":
+            check_attrs(ctx, ch, {"lc"})
+            extra["omega"] = Component(to_float(ctx, ch), r.lc_attr(ctx, ch))
+        elif ch.tag in ("rotation_axis", "rotation_center"):
+            check_attrs(ctx, ch, set())
+            extra["axis" if ch.tag == "rotation_axis" else "center"] = to_vector(ctx, ch)
     if not r.domains:
         raise fail(ctx, ld, "a body load needs the mesh domains first (<MeshDomains> before <Loads>)")
     where_set = ld.get("elem_set")
     doms = [d for d in r.domains if where_set is None or d.name == where_set]
     if not doms:
         raise fail(ctx, ld, f"elem_set {where_set!r} is not a domain")
-    X = np.concatenate(r.coords) if isinstance(r.coords, list) else r.coords
-    f = np.zeros((len(X), 3))
+    out = []
     for d in doms:
         md = r.materials.get(d.material)
         rho = float(md.tree.params.get("density", (1.0, None))[0]) if md is not None and md.tree else 1.0
-        _, w0 = reference_gradients(X[d.conn], d.elem_type)      # det(J0)·w, (m, ngp)
-        H = shape_values(d.elem_type)                               # (ngp, nen)
-        fe = -rho * np.einsum("qa,mq,i->mai", H, w0, b)
-        np.add.at(f, d.conn.ravel(), fe.reshape(-1, 3))
-    nodes = np.flatnonzero(np.abs(f).sum(axis=1) > 0)
-    return NodalLoad(ld.get("name", kind), nodes, f[nodes], lc)
+        out.append(BodyLoad(ld.get("name", kind), kind, d.elem_type, d.conn, np.full(len(d.conn), rho), comps,
+                            where=where(ctx, ld), **extra))
+    return out
+
+
+def _component(r, ctx, ch, *, math: bool):
+    """``<x lc>`` of a const / non-const body force: a number, or (non-const) FEBio's math expression."""
+    from ..bodyload import Component
+
+    check_attrs(ctx, ch, {"lc", "type"} if math else {"lc"})
+    lc = r.lc_attr(ctx, ch)
+    if ch.get("type") is None:
+        return Component(to_float(ctx, ch), lc)
+    if ch.get("type") != "math":
+        raise fail(ctx, ch, f"a component of type {ch.get('type')!r} is not supported" + nearest(ch.get("type"),
+                                                                                             ("math",)))
+    return Component(1.0, lc, _expression(ctx, ch))
 
 
 #: the symbols of FEBio's math valuator (FEMathExpression::Init): the reference position and the time
@@ -166,16 +188,22 @@ MATH_SYMBOLS = ("X", "Y", "Z", "t")
 
 def _math_pressure(ctx, ch):
     """``<pressure type="math">expr</pressure>``: the expression, checked (syntax, symbols) at the deck line."""
-    from ..mathexpr import Expression, MathError
-
     check_attrs(ctx, ch, {"type", "lc"})
     if ch.get("type") not in PRESSURE_VALUATORS[1:]:
         raise fail(ctx, ch, f"pressure of type {ch.get('type')!r} is not supported"
                    + nearest(ch.get("type"), ("math",)))
+    return _expression(ctx, ch)
+
+
+def _expression(ctx, ch):
+    """FEBio's math valuator at ``ch``: the expression of X, Y, Z, t, checked (syntax, symbols) at the deck
+    line; a constant one is evaluated now (1/0), the others where they are evaluated."""
+    from ..mathexpr import Expression, MathError
+
     try:
         e = Expression(text(ch))
         e.check_symbols(MATH_SYMBOLS)
-        if not e.variables:        # a constant (e.g. 1/0) is checked now; the others where they are evaluated
+        if not e.variables:
             e()
     except MathError as exc:
         raise fail(ctx, ch, str(exc)) from None

@@ -168,6 +168,9 @@ class Reader:
         for ctx, el, n in self.curve_refs:
             if n not in self.curves:
                 raise fail(ctx, el, f"load curve {n} is not defined")
+            if el.tag == "dtmax" and not isinstance(self.curves[n], LoadCurve):
+                # FEBio's time stepper takes its must points and dtmax from a point curve only
+                raise fail(ctx, el, f"load controller {n} is not a load curve (a must-point curve must be one)")
         for part in self.parts:
             if not any(d.name == part for d in self.domains):
                 raise FebInputError(f"{self.path}: Elements part {part!r} has no SolidDomain")

@@ -252,10 +252,16 @@ for _name, _params, _props in (
                                           "t2c0": Param(0.0, gt=0.0), "t2c1": Param(0.0), "t2s0": Param(1.0, gt=0.0),
                                           "beta": Param(1.0, gt=0.0)}, {})):
     _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
-_register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
+_register("math", "function", "functions:function", {"math": Param("", kind="str", curve=False)})
+# issue 30d: FECore/FEFunction1D.cpp's const, linear ramp and step (functions.py)
+_register("const", "function", "functions:function", {"value": Param(0.0, curve=False)})
+_register("linear ramp", "function", "functions:function",
+          {"slope": Param(0.0, curve=False), "intercept": Param(0.0, curve=False)})
+_register("step", "function", "functions:function",
+          {"x0": Param(0.0, curve=False), "left_val": Param(0.0, curve=False), "right_val": Param(1.0, curve=False)})
 # FECore/FEPointFunction.cpp: a point curve as a function of the deformation (the interpolations of
 # loadcurve.LoadCurve; FEBio's cubic spline, control points, approximation and C2-smooth are not built)
-_register("point", "function", "loadcurve:LoadCurve", {
+_register("point", "function", "functions:function", {
     "interpolate": Param("linear", kind="enum", enums=("linear", "step", "smooth", "smooth-step"), curve=False),
     "extend": Param("constant", kind="enum", enums=("constant", "extrapolate", "repeat", "repeat offset"),
                     curve=False),

@@ -126,10 +126,7 @@ class Relaxation:
 
 
 def _function(node):
-    """A function-valued property (FEBio's FEFunction1D): type "math" with a <math> expression."""
-    from ..mathexpr import Expression
+    """A function-valued property (FEBio's FEFunction1D, materials/functions.py): its value."""
+    from .functions import function
 
-    if node.type != "math":
-        raise ValueError(f"unsupported function type {node.type!r} (math)")
-    expr = Expression(str(node.params["math"][0]))
-    return expr.of
+    return function(node).value

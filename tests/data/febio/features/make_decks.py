@@ -1,0 +1,199 @@
+"""The small decks of tests/test_solver_features_febio.py: one per registry entry of issue 30d (load
+controllers, functions, valuators, body and nodal loads, ...), and FEBio 4.11's logs of them.
+
+Each deck is a 2×2×2 hex8 block (the unit cube, neo-Hookean E = 1, v = 0.3, density 2) with its bottom face
+clamped, loaded or moved through the entry under test in 10 steps (BFGS, FEBio's default tolerances), so
+FEBio's iteration counts check the entry's stiffness too. The logs record every node's ux;uy;uz and every
+element's stress at each step.
+
+    .venv/bin/python tests/data/febio/features/make_decks.py            # write the decks
+    .venv/bin/python tests/data/febio/features/make_decks.py --febio F  # and run FEBio 4.11 (F) on each
+
+FEBio is run as the TestSuite runner runs it (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``,
+in the case folder); its plot file is removed and the log kept as ``febio.log.gz`` (FEBio is MIT-licensed).
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import os
+import subprocess
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+NEO = '<material id="1" name="law" type="neo-Hookean"><density>2</density><E>1</E><v>0.3</v></material>'
+CLAMP = ('<bc name="clamp" node_set="bottom" type="zero displacement"><x_dof>1</x_dof><y_dof>1</y_dof>'
+         '<z_dof>1</z_dof></bc>')
+RAMP = '<load_controller id="1" name="ramp" type="loadcurve"><points><pt>0,0</pt><pt>1,1</pt></points></load_controller>'
+
+RAMP2 = ('<load_controller id="2" name="late" type="loadcurve"><points><pt>0,0</pt><pt>0.5,0</pt><pt>1,1</pt></points>'
+         '</load_controller>')
+
+
+def pull(lc_z: int = 1, lc_x: int = 1) -> str:
+    return (f'<bc name="pull" node_set="top" type="prescribed displacement"><dof>z</dof><value lc="{lc_z}">0.3</value>'
+            f'<relative>0</relative></bc><bc name="shear" node_set="top" type="prescribed displacement"><dof>x</dof>'
+            f'<value lc="{lc_x}">0.15</value><relative>0</relative></bc>')
+
+
+def spring(name: str, force: str, pairs: str) -> tuple[str, str]:
+    """(the <Discrete> entries, the <DiscreteSet>) of a nonlinear spring set with a force function."""
+    mid = {"ramp": 1, "const": 2, "step": 3}[name]
+    return (f'<discrete_material id="{mid}" name="{name}" type="nonlinear spring"><scale>1</scale>'
+            f'<measure>elongation</measure><force {force}</force></discrete_material>'
+            f'<discrete dmat="{mid}" discrete_set="{name}"/>',
+            f'<DiscreteSet name="{name}">{pairs}</DiscreteSet>')
+
+
+_SPRINGS = [spring("ramp", 'type="linear ramp"><slope>0.5</slope><intercept>0.01</intercept>',
+                   "<delem>10,28</delem><delem>18,29</delem>"),
+            spring("const", 'type="const"><value>-0.02</value>', "<delem>16,28</delem>"),
+            spring("step", 'type="step"><x0>10</x0><left_val>0.03</left_val><right_val>1</right_val>',
+                   "<delem>12,29</delem>")]
+
+#: case -> the deck's parts (keys of deck()); every case is one registry entry or a few of one kind
+CASES = {
+    # FEBio's math controllers: the pull along t² (math), the shear along a sine on [0, 0.6] then held
+    "math_controllers": dict(
+        boundary=CLAMP + pull(1, 2),
+        loaddata='<load_controller id="1" type="math"><math>t^2</math></load_controller>'
+                 '<load_controller id="2" type="math-interval"><interval>0,0.6</interval>'
+                 '<left_extend>zero</left_extend><right_extend>constant</right_extend>'
+                 '<math>sin(pi*t/1.2)</math></load_controller>'),
+    # nonlinear springs with FECore's const, linear ramp and step functions, from mid-height corners to fixed anchors
+    "spring_functions": dict(
+        boundary=CLAMP + pull() + '<bc name="anchors" node_set="anchors" type="zero displacement"><x_dof>1</x_dof>'
+                 '<y_dof>1</y_dof><z_dof>1</z_dof></bc>',
+        extra_nodes='<node id="28">-0.5,-0.5,1.5</node><node id="29">1.5,1.5,1.5</node>',
+        mesh='<NodeSet name="anchors">28,29</NodeSet>' + "".join(s for _, s in _SPRINGS),
+        discrete="".join(d for d, _ in _SPRINGS)),
+    # the obsolete const body force: each component with its own load curve
+    "body_const": dict(
+        boundary=CLAMP,
+        loads='<body_load name="g" type="const"><x lc="1">0.05</x><y lc="2">0.03</y><z lc="1">-0.12</z></body_load>',
+        loaddata=RAMP + RAMP2),
+    # the obsolete non-const body force: math components of X, Y, Z, t (one with a load curve) and a number
+    "body_non_const": dict(
+        boundary=CLAMP,
+        loads='<body_load name="g" type="non-const"><x type="math">0.06*Z</x><y>0.01</y>'
+              '<z type="math" lc="1">-0.1*(1+X*Y)-0.05*t</z></body_load>'),
+    # the centrifugal body force about a tilted axis off the block (its stiffness is FEBio's)
+    "centrifugal": dict(
+        boundary=CLAMP,
+        loads='<body_load name="spin" type="centrifugal"><angular_speed lc="1">0.3</angular_speed>'
+              '<rotation_axis>0,0.6,0.8</rotation_axis><rotation_center>-0.5,0.2,0</rotation_center></body_load>'),
+}
+
+
+def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", loaddata: str = RAMP,
+         extra_nodes: str = "", mesh: str = "", meshdata: str = "", discrete: str = "", rigid: str = "",
+         constraints: str = "", n: int = 2, domains: str = '<SolidDomain name="block" mat="law"/>') -> str:
+    h = 1.0 / n
+    nid = {}
+    nodes = []
+    for k in range(n + 1):
+        for j in range(n + 1):
+            for i in range(n + 1):
+                nid[i, j, k] = len(nid) + 1
+                nodes.append(f'\t\t\t<node id="{nid[i, j, k]}">{i * h:g},{j * h:g},{k * h:g}</node>')
+    elems = []
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                c = [nid[i, j, k], nid[i + 1, j, k], nid[i + 1, j + 1, k], nid[i, j + 1, k],
+                     nid[i, j, k + 1], nid[i + 1, j, k + 1], nid[i + 1, j + 1, k + 1], nid[i, j + 1, k + 1]]
+                elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
+    bottom = [v for (i, j, k), v in nid.items() if k == 0]
+    top = [v for (i, j, k), v in nid.items() if k == n]
+    faces = [f'<quad4 id="{m + 1}">{nid[i, j, n]},{nid[i + 1, j, n]},{nid[i + 1, j + 1, n]},{nid[i, j + 1, n]}</quad4>'
+             for m, (i, j) in enumerate((i, j) for j in range(n) for i in range(n))]
+
+    def section(tag, body):
+        return f"\t<{tag}>\n\t\t{body}\n\t</{tag}>\n" if body else ""
+
+    return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
+<!-- tonguepipe tests/data/febio/features/make_decks.py: a 2x2x2 hex8 block, clamped at z=0 -->
+<febio_spec version="4.0">
+	<Module type="solid"/>
+	<Control>
+		<analysis>STATIC</analysis>
+		<time_steps>10</time_steps>
+		<step_size>0.1</step_size>
+		<solver type="solid">
+			<symmetric_stiffness>symmetric</symmetric_stiffness>
+			<dtol>0.001</dtol>
+			<etol>0.01</etol>
+			<rtol>0</rtol>
+			<lstol>0.9</lstol>
+			<max_refs>15</max_refs>
+			<qn_method type="BFGS">
+				<max_ups>10</max_ups>
+			</qn_method>
+		</solver>
+	</Control>
+	<Material>
+		{material}
+	</Material>
+	<Mesh>
+		<Nodes name="block">
+{chr(10).join(nodes)}
+			{extra_nodes}
+		</Nodes>
+		<Elements type="hex8" name="block">
+{chr(10).join(elems)}
+		</Elements>
+		<NodeSet name="bottom">{",".join(map(str, bottom))}</NodeSet>
+		<NodeSet name="top">{",".join(map(str, top))}</NodeSet>
+		<Surface name="topface">{"".join(faces)}</Surface>
+		{mesh}
+	</Mesh>
+	<MeshDomains>
+		{domains}
+	</MeshDomains>
+{section("MeshData", meshdata)}	<Boundary>
+		{boundary}
+	</Boundary>
+{section("Rigid", rigid)}{section("Loads", loads)}{section("Constraints", constraints)}{section("Discrete", discrete)}	<LoadData>
+		{loaddata}
+	</LoadData>
+	<Output>
+		<logfile>
+			<node_data data="ux;uy;uz"/>
+			<element_data data="sx;sy;sz;sxy;syz;sxz" elem_set="block"/>
+		</logfile>
+	</Output>
+</febio_spec>
+"""
+
+
+def decks() -> dict:
+    """case -> the deck's text, every case."""
+    return {case: deck(**parts) for case, parts in CASES.items()}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--febio", help="FEBio 4.11's febio4: run it on each deck")
+    ap.add_argument("--only", help="comma-separated cases")
+    a = ap.parse_args()
+    for case, text in decks().items():
+        if a.only and case not in a.only.split(","):
+            continue
+        d = HERE / case
+        d.mkdir(exist_ok=True)
+        (d / "deck.feb").write_text(text)
+        if a.febio:
+            r = subprocess.run([a.febio, "-i", "deck.feb", "-o", "febio.log", "-silent"], cwd=d,
+                               env=dict(os.environ, OMP_NUM_THREADS="1"), capture_output=True, text=True)
+            (d / "deck.xplt").unlink(missing_ok=True)
+            log = d / "febio.log"       # carried gzip-compressed (-9, no name or time stamp in the header)
+            if log.is_file():
+                (d / "febio.log.gz").write_bytes(gzip.compress(log.read_bytes(), 9, mtime=0))
+                log.unlink()
+            print(case, "exit", r.returncode, r.stdout[-300:] if r.returncode else "")
+
+
+if __name__ == "__main__":
+    main()

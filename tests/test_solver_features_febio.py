@@ -1,0 +1,50 @@
+"""The registry entries of issue 30d (load controllers, functions, valuators, loads, ...) against FEBio 4.11
+itself: each entry's block deck (tests/data/febio/features/make_decks.py: a clamped 2×2×2 hex8 block loaded
+through the entry in 10 steps) solved by the bundled solver with FEBio's four counters (its Newton path
+checks the entry's stiffness) and FEBio's displacements and stresses at every step. FEBio's logs are
+carried, gzip-compressed, beside the decks."""
+
+from __future__ import annotations
+
+import gzip
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import tonguepipe.solver.api as api
+from tonguepipe.solver.logfile import read_log
+
+DECKS = Path(__file__).parent / "data" / "febio" / "features"
+CASES = sorted(p.name for p in DECKS.iterdir() if (p / "febio.log.gz").is_file())
+
+
+def test_every_case_of_the_generator_is_carried():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("make_decks", DECKS / "make_decks.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    assert sorted(mod.decks()) == CASES
+    for case, text in mod.decks().items():       # the carried deck is the generator's
+        assert (DECKS / case / "deck.feb").read_text() == text
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_feature_deck_matches_febio(case, tmp_path):
+    theirs = read_log(gzip.open(DECKS / case / "febio.log.gz", "rt").read())
+    assert theirs["normal"]
+    log = tmp_path / "run.log"
+    res = api.solve(DECKS / case / "deck.feb", log=log)
+    assert res.ok, res.message
+    c = theirs["counters"]
+    assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (
+        c["time_steps"], c["iterations"], c["rhs"], c["reforms"])
+    ours = read_log(log.read_text())
+    for data in ("ux;uy;uz", "sx;sy;sz;sxy;syz;sxz"):
+        mine = [r for r in ours["records"] if r["data"] == data]
+        ref = [r for r in theirs["records"] if r["data"] == data]
+        assert [r["time"] for r in mine] == [r["time"] for r in ref]
+        scale = max(np.abs(r["values"]).max() for r in ref)      # the largest value of the whole run
+        for a, b in zip(mine, ref, strict=True):
+            assert np.abs(a["values"] - b["values"]).max() <= 1e-8 * scale, (data, a["time"])
