@@ -104,6 +104,8 @@ _register("local", "vec3", "valuators:Vec3", {"local": Param((0, 0), kind="ints"
 _register("angles", "vec3", "valuators:Vec3", {"theta": Param(0.0), "phi": Param(90.0)})
 _register("spherical", "vec3", "valuators:Vec3", {"center": Param((0.0, 0.0, 0.0), kind="vec3", curve=False),
                                                    "vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_V0, _VX, _VZ = (Param(v, kind="vec3", curve=False) for v in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)))
+_register("cylindrical", "vec3", "valuators:Vec3", {"center": _V0, "axis": _VZ, "vector": _VX})
 _register("user", "vec3", "valuators:Vec3")
 _register("map", "vec3", "valuators:Vec3", {"map": Param("", kind="str", curve=False)})
 MAT3 = {
@@ -111,6 +113,13 @@ MAT3 = {
                "d": Param((0.0, 1.0, 0.0), kind="vec3", curve=False)},
     "angles": {"theta": Param(0.0), "phi": Param(90.0)},
     "local": {"local": Param((0, 0, 0), kind="ints", curve=False)},
+    # issue 30d: FECore/FEMat3dValuator.cpp's const, map, spherical, cylindrical and polar maps
+    "const": {"const": Param((0.0,) * 9, kind="mat3", curve=False)},
+    "map": {"map": Param("", kind="str", curve=False)},
+    "spherical": {"center": _V0, "vector": _VX},
+    "cylindrical": {"center": _V0, "axis": _VZ, "vector": _VX},
+    "polar": {"center": _V0, "axis": _VZ, "vector1": _VX, "vector2": _VX, "radius1": Param(0.0, curve=False),
+              "radius2": Param(1.0, curve=False)},
 }
 
 # --- rigid bodies: the nodes move with the body (solver/rigid.py); the elements carry no stress --------

@@ -31,6 +31,32 @@ RAMP = '<load_controller id="1" name="ramp" type="loadcurve"><points><pt>0,0</pt
 RAMP2 = ('<load_controller id="2" name="late" type="loadcurve"><points><pt>0,0</pt><pt>0.5,0</pt><pt>1,1</pt></points>'
          '</load_controller>')
 
+#: mat_axis kind -> (the <mat_axis> element, the MeshData it needs)
+MAT_AXES = {
+    "const": ('<mat_axis type="const"><const>0.36,0.48,-0.8,-0.8,0.6,0,0.48,0.64,0.6</const></mat_axis>', ""),
+    "spherical": ('<mat_axis type="spherical"><center>-0.4,0.3,-0.2</center><vector>0.3,0.9,0.2</vector></mat_axis>', ""),
+    "cylindrical": ('<mat_axis type="cylindrical"><center>-0.3,0.4,0</center><axis>0.2,1,0.3</axis>'
+                    '<vector>0.5,0.8,0.3</vector></mat_axis>', ""),
+    "polar": ('<mat_axis type="polar"><center>-0.3,0.4,0</center><axis>0.2,1,0.3</axis><vector1>1,0.2,0</vector1>'
+              '<vector2>0.1,0.3,1</vector2><radius1>0.3</radius1><radius2>1.6</radius2></mat_axis>', ""),
+    "map": ('<mat_axis type="map"><map>axes</map></mat_axis>',
+            '<ElementData name="axes" elem_set="block" data_type="mat3">' + "".join(
+                f'<e lid="{i + 1}">{q}</e>' for i, q in enumerate(
+                    ["1,0,0,0,1,0,0,0,1", "0,1,0,-1,0,0,0,0,1", "0.6,0,0.8,0,1,0,-0.8,0,0.6",
+                     "1,0,0,0,0.8,-0.6,0,0.6,0.8", "0.36,0.48,-0.8,-0.8,0.6,0,0.48,0.64,0.6",
+                     "0,0,1,1,0,0,0,1,0", "0.8,0.6,0,-0.6,0.8,0,0,0,1", "1,0,0,0,1,0,0,0,1"])) + "</ElementData>"),
+}
+
+
+def ortho(mat_axis: str) -> str:
+    return ('<material id="1" name="law" type="orthotropic elastic"><density>2</density><E1>1</E1><E2>0.4</E2>'
+            '<E3>2</E3><G12>0.3</G12><G23>0.5</G23><G31>0.6</G31><v12>0.2</v12><v23>0.15</v23><v31>0.3</v31>'
+            f'{mat_axis}</material>')
+
+
+FIBRE_MIX = ('<material id="1" name="law" type="solid mixture"><solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+             '<solid type="fiber-NH"><mu>0.7</mu>{}</solid></material>')
+
 
 def pull(lc_z: int = 1, lc_x: int = 1) -> str:
     return (f'<bc name="pull" node_set="top" type="prescribed displacement"><dof>z</dof><value lc="{lc_z}">0.3</value>'
@@ -84,6 +110,11 @@ CASES = {
         boundary=CLAMP,
         loads='<body_load name="spin" type="centrifugal"><angular_speed lc="1">0.3</angular_speed>'
               '<rotation_axis>0,0.6,0.8</rotation_axis><rotation_center>-0.5,0.2,0</rotation_center></body_load>'),
+    # FECore's mat3 valuators as an orthotropic law's mat_axis (each makes the axes vary over the block)
+    **{f"mat_axis_{k}": dict(material=ortho(v), meshdata=md) for k, (v, md) in MAT_AXES.items()},
+    # the cylindrical vec3 valuator as a fibre (fibres of a neo-Hookean solid mixture)
+    "fiber_cylindrical": dict(material=FIBRE_MIX.format(
+        '<fiber type="cylindrical"><center>-0.3,0.4,0</center><axis>0.2,1,0.3</axis><vector>0.5,0.8,0.3</vector></fiber>')),
 }
 
 
