@@ -110,6 +110,25 @@ class NodalLoad:
     lc: int | None
 
 
+@dataclass
+class TargetForce:
+    """FEBio's ``nodal_target_force`` (FEBioMech/FENodalTargetForce.cpp): on each node of ``nodes`` the force
+    r (1 − w) + w f with w = ``scale`` × lc(t) and r the node's load when its step starts (``start``, set by the
+    time stepper: FEBio's −node.get_load(), the internal force of the converged state), so the load moves from
+    what held the node to the target ``force``."""
+
+    name: str
+    nodes: np.ndarray
+    force: np.ndarray                  # (3,) the target f
+    scale: float = 1.0
+    lc: int | None = None
+    start: np.ndarray | None = None    # (len(nodes), 3) r, the loads at the step's activation
+
+    def value_at(self, w: float) -> np.ndarray:
+        r = np.zeros((len(self.nodes), 3)) if self.start is None else self.start
+        return r * (1.0 - w) + w * self.force
+
+
 @dataclass(frozen=True)
 class MappedValue:
     """A material parameter given as ``<p type="map">NAME</p>``: the values of the named ElementData."""

@@ -27,7 +27,7 @@ from . import contact
 from .bodyload import BodyLoad
 from .broyden import BroydenSolver
 from .discrete import build_springs
-from .fe_model import FEModel, StepDef, TimeStepperSettings
+from .fe_model import FEModel, StepDef, TargetForce, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter, RunOutcome
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
@@ -110,6 +110,9 @@ def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
     for ld in model.loads + step.loads:
         if isinstance(ld, FOLLOWER_LOADS):
             continue      # evaluated with the internal force (Mechanics)
+        if isinstance(ld, TargetForce):
+            np.add.at(f, ld.nodes, ld.value_at(ld.scale * model.curve_value(ld.lc, t)))
+            continue
         np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
     return f
 
@@ -251,6 +254,7 @@ class Analysis:
             self.step_index = i
             if self.plot is not None:
                 self.plot.step_active(i, t, u)
+            self._activate_target_forces(step, u, t)
             masks = self._masks = _Masks(model, step, u, self.rigid_state)
             solver = self._solver_for(masks, step)
             if len(self.contacts):
@@ -272,6 +276,14 @@ class Analysis:
         if self.plot is not None:
             self.plot.solved(len(model.steps) - 1, t, u, activation(model, t))
         return self._summary(True, "", t, u, last_written_step)
+
+    def _activate_target_forces(self, step: StepDef, u: np.ndarray, t: float) -> None:
+        """FENodalTargetForce::Activate: each target force of the step starts from the nodes' loads of the
+        converged state, −node.get_load() (FEBio's m_Fr: the internal force there); zero before the first step."""
+        for ld in step.loads:
+            if isinstance(ld, TargetForce):
+                f = np.zeros_like(u) if self.mech is None else self.mech.internal_force(u, activation(self.model, t))
+                ld.start = f[ld.nodes].copy()
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
         return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,

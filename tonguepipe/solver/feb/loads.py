@@ -15,7 +15,7 @@ from .boundary import DOF, nodeset_attr
 from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector, where
 
 #: the loads read (features.py checks febiomech.json against these and SURFACE_LOAD_SETTINGS)
-NODAL_LOAD_TYPES = ("nodal_force", "nodal_load")
+NODAL_LOAD_TYPES = ("nodal_force", "nodal_load", "nodal_target_force")
 #: the body loads read (solver/bodyload.py) and their settings
 BODY_LOAD_SETTINGS = {"body force": {"force"}, "const": {"x", "y", "z"}, "non-const": {"x", "y", "z"},
                       "centrifugal": {"angular_speed", "rotation_axis", "rotation_center"}}
@@ -56,6 +56,9 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
             if dof is None:
                 raise fail(ctx, ld, f"bad nodal load dof {dof_txt!r}")
             value[dof] = scale
+        elif ltype == "nodal_target_force":
+            loads.append(_target_force(r, ctx, ld, nodes))
+            continue
         elif ltype == "nodal_force":
             for ch in children(ld):
                 if ch.tag == "value":
@@ -71,6 +74,26 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
         else:
             raise fail(ctx, ld, f"unsupported nodal_load type {ltype!r}" + nearest(ltype, NODAL_LOAD_TYPES))
         loads.append(NodalLoad(ld.get("name", "nodal_load"), nodes, value, lc))
+
+
+def _target_force(r, ctx, ld, nodes):
+    """``<nodal_load type="nodal_target_force">``: ``<scale lc>`` (1), ``<force>`` (0,0,0), ``shell_bottom`` 0."""
+    from ..fe_model import TargetForce
+
+    scale, lc, force = 1.0, None, np.zeros(3)
+    for ch in children(ld):
+        if ch.tag == "scale":
+            check_attrs(ctx, ch, {"lc"})
+            scale, lc = to_float(ctx, ch), r.lc_attr(ctx, ch)
+        elif ch.tag == "force":
+            check_attrs(ctx, ch, set())
+            force = to_vector(ctx, ch)
+        elif ch.tag == "shell_bottom":
+            if to_bool(ctx, ch):
+                raise fail(ctx, ch, "shell_bottom loads are not supported (no shells)")
+        else:
+            raise fail(ctx, ch, "unsupported nodal_target_force setting")
+    return TargetForce(ld.get("name", "nodal_load"), nodes, force, scale, lc)
 
 
 SURFACE_LOAD_SETTINGS = {

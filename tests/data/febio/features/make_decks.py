@@ -23,6 +23,9 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
+CONTROL = ('<analysis>STATIC</analysis><time_steps>10</time_steps><step_size>0.1</step_size><solver type="solid">'
+           '<symmetric_stiffness>symmetric</symmetric_stiffness><dtol>0.001</dtol><etol>0.01</etol><rtol>0</rtol>'
+           '<lstol>0.9</lstol><max_refs>15</max_refs><qn_method type="BFGS"><max_ups>10</max_ups></qn_method></solver>')
 NEO = '<material id="1" name="law" type="neo-Hookean"><density>2</density><E>1</E><v>0.3</v></material>'
 CLAMP = ('<bc name="clamp" node_set="bottom" type="zero displacement"><x_dof>1</x_dof><y_dof>1</y_dof>'
          '<z_dof>1</z_dof></bc>')
@@ -56,6 +59,13 @@ def ortho(mat_axis: str) -> str:
 
 FIBRE_MIX = ('<material id="1" name="law" type="solid mixture"><solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
              '<solid type="fiber-NH"><mu>0.7</mu>{}</solid></material>')
+RAMP_STEP2 = ('<load_controller id="2" name="step2" type="loadcurve"><points><pt>1,0</pt><pt>2,1</pt></points>'
+              '</load_controller>')
+
+
+def step(sid: str, body: str) -> str:
+    """One <step> with the deck's control block (a deck with steps has no global one)."""
+    return f'<step id="{sid}" name="Step{sid}"><Control>{CONTROL}</Control>{body}</step>'
 
 
 def pull(lc_z: int = 1, lc_x: int = 1) -> str:
@@ -115,12 +125,19 @@ CASES = {
     # the cylindrical vec3 valuator as a fibre (fibres of a neo-Hookean solid mixture)
     "fiber_cylindrical": dict(material=FIBRE_MIX.format(
         '<fiber type="cylindrical"><center>-0.3,0.4,0</center><axis>0.2,1,0.3</axis><vector>0.5,0.8,0.3</vector></fiber>')),
+    # step 1 pulls the top (prescribed); step 2 releases it to a target force that starts from the reaction
+    "nodal_target_force": dict(
+        boundary=CLAMP, loaddata=RAMP + RAMP_STEP2,
+        steps=step("1", f"<Boundary>{pull()}</Boundary>")
+        + step("2", '<Loads><nodal_load name="target" node_set="top" type="nodal_target_force"><scale lc="2">1</scale>'
+                    '<force>0.02,0,-0.03</force><shell_bottom>0</shell_bottom></nodal_load></Loads>')),
 }
 
 
 def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", loaddata: str = RAMP,
          extra_nodes: str = "", mesh: str = "", meshdata: str = "", discrete: str = "", rigid: str = "",
-         constraints: str = "", n: int = 2, domains: str = '<SolidDomain name="block" mat="law"/>') -> str:
+         constraints: str = "", steps: str = "", n: int = 2,
+         domains: str = '<SolidDomain name="block" mat="law"/>') -> str:
     h = 1.0 / n
     nid = {}
     nodes = []
@@ -148,23 +165,7 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
 <!-- tonguepipe tests/data/febio/features/make_decks.py: a 2x2x2 hex8 block, clamped at z=0 -->
 <febio_spec version="4.0">
 	<Module type="solid"/>
-	<Control>
-		<analysis>STATIC</analysis>
-		<time_steps>10</time_steps>
-		<step_size>0.1</step_size>
-		<solver type="solid">
-			<symmetric_stiffness>symmetric</symmetric_stiffness>
-			<dtol>0.001</dtol>
-			<etol>0.01</etol>
-			<rtol>0</rtol>
-			<lstol>0.9</lstol>
-			<max_refs>15</max_refs>
-			<qn_method type="BFGS">
-				<max_ups>10</max_ups>
-			</qn_method>
-		</solver>
-	</Control>
-	<Material>
+{"" if steps else chr(9) + "<Control>" + CONTROL + "</Control>" + chr(10)}	<Material>
 		{material}
 	</Material>
 	<Mesh>
@@ -186,7 +187,7 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
 {section("MeshData", meshdata)}	<Boundary>
 		{boundary}
 	</Boundary>
-{section("Rigid", rigid)}{section("Loads", loads)}{section("Constraints", constraints)}{section("Discrete", discrete)}	<LoadData>
+{section("Rigid", rigid)}{section("Loads", loads)}{section("Constraints", constraints)}{section("Discrete", discrete)}{section("Step", steps)}	<LoadData>
 		{loaddata}
 	</LoadData>
 	<Output>
