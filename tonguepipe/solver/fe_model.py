@@ -90,7 +90,9 @@ class FixedBC:
 
 @dataclass
 class PrescribedBC:
-    """u[nodes, dof] = scale × lc(t) (+ the value at step activation when ``relative``)."""
+    """u[nodes, dof] = scale × lc(t) (+ the value at step activation when ``relative``); with ``motion``
+    (solver/prescribed.py: a vector per node, FEBio's prescribed deformation, normal and rigid deformation)
+    u[nodes, dof] = motion(curve, t)[:, dof] instead."""
 
     name: str
     nodes: np.ndarray
@@ -98,6 +100,7 @@ class PrescribedBC:
     scale: float
     lc: int | None
     relative: bool = False
+    motion: object = None
 
 
 @dataclass

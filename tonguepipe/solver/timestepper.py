@@ -32,6 +32,7 @@ from .logfile import DataRecorder, LogWriter, RunOutcome
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
+from .prescribed import RigidDeformation
 from .rigid import RigidMotion, reactions
 from .surface import SurfaceLoad
 from .timing import Timings
@@ -82,7 +83,9 @@ class _Masks:
         """(n_presc,) prescribed dof values at time t."""
         out = np.zeros(len(self.presc_dofs))
         for bc in self.bcs:
-            v = bc.scale * model.curve_value(bc.lc, t) + self.offset[id(bc)]
+            base = (bc.scale * model.curve_value(bc.lc, t) if bc.motion is None
+                    else bc.motion(model.curve_value, t)[:, bc.dof])
+            v = base + self.offset[id(bc)]
             out[self._pos[3 * bc.nodes + bc.dof]] = v
         nodes, u = self.rigid.values(t)
         if len(nodes):
@@ -254,7 +257,7 @@ class Analysis:
             self.step_index = i
             if self.plot is not None:
                 self.plot.step_active(i, t, u)
-            self._activate_target_forces(step, u, t)
+            self._activate(step, u, t)
             masks = self._masks = _Masks(model, step, u, self.rigid_state)
             solver = self._solver_for(masks, step)
             if len(self.contacts):
@@ -277,13 +280,17 @@ class Analysis:
             self.plot.solved(len(model.steps) - 1, t, u, activation(model, t))
         return self._summary(True, "", t, u, last_written_step)
 
-    def _activate_target_forces(self, step: StepDef, u: np.ndarray, t: float) -> None:
-        """FENodalTargetForce::Activate: each target force of the step starts from the nodes' loads of the
-        converged state, −node.get_load() (FEBio's m_Fr: the internal force there); zero before the first step."""
+    def _activate(self, step: StepDef, u: np.ndarray, t: float) -> None:
+        """What FEBio's Activate of a step's components fixes at the step's start: each target force starts
+        from the nodes' loads of the converged state, −node.get_load() (FEBio's m_Fr: the internal force
+        there; zero before the first step); each rigid deformation turns about its position at that time."""
         for ld in step.loads:
             if isinstance(ld, TargetForce):
                 f = np.zeros_like(u) if self.mech is None else self.mech.internal_force(u, activation(self.model, t))
                 ld.start = f[ld.nodes].copy()
+        for bc in step.prescribed:
+            if isinstance(bc.motion, RigidDeformation):
+                bc.motion.r0 = bc.motion.position(self.model.curve_value, t)
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
         return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,

@@ -1,17 +1,25 @@
 """``<Boundary>``: zero and prescribed displacements (``FEBioBoundarySection3``; spec 2.5's ``<fix>`` and
-``<prescribe>``)."""
+``<prescribe>``), and the BCs that prescribe a vector per node (``prescribed deformation``, ``normal
+displacement``, ``rigid deformation``: solver/prescribed.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import Prescription, check_attrs, children, fail, nearest, to_bool, to_float
+from .xml import Prescription, check_attrs, children, fail, nearest, to_bool, to_float, to_vector
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
 #: checks febiomech.json against these, as against CONSTRAINT_TYPES and INITIAL_TYPES
-BC_TYPES = ("zero displacement", "prescribed displacement", "rigid", "fix", "prescribe")
+BC_TYPES = ("zero displacement", "prescribed displacement", "rigid", "prescribed deformation",
+            "normal displacement", "rigid deformation", "fix", "prescribe")
+#: the spec-4.0 <bc type> names (the last two are spec 2.5's tags)
+BC4_TYPES = BC_TYPES[:-2]
+#: the settings of the BCs that prescribe a vector per node (solver/prescribed.py)
+MOTION_SETTINGS = {"prescribed deformation": {"scale", "F", "relative"},
+                   "normal displacement": {"scale", "surface_hint", "relative"},
+                   "rigid deformation": {"pos", "rot", "relative"}}
 CONSTRAINT_TYPES: tuple = ()        # no <Constraints> section is read
 INITIAL_TYPES: tuple = ()           # no <Initial> section is read
 
@@ -48,11 +56,14 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
 def _bc4(r, ctx, bc, fixed, presc) -> None:
     if bc.tag != "bc":
         raise fail(ctx, bc, "unsupported Boundary entry")
-    check_attrs(ctx, bc, {"name", "node_set", "type"})
+    check_attrs(ctx, bc, {"name", "node_set", "type", "surface"})
     btype = bc.get("type")
     name = bc.get("name", btype or "bc")
-    if btype not in BC_TYPES[:3]:
-        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}" + nearest(btype, BC_TYPES[:3]))
+    if btype not in BC4_TYPES:
+        raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}" + nearest(btype, BC4_TYPES))
+    if btype in MOTION_SETTINGS:
+        presc.extend(_motion(r, ctx, bc, btype, name))
+        return
     nodes = nodeset_attr(r, ctx, bc)
     if btype == "rigid":      # deformable nodes that move with a rigid body (feb/rigid.py)
         from .rigid import read_rigid_nodeset
@@ -77,6 +88,57 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
         presc.append(PrescribedBC(name, nodes, p.dof, p.scale, p.lc, p.relative))
     else:
         raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
+
+
+def _motion(r, ctx, bc, btype: str, name: str) -> list:
+    """A BC prescribing all three displacements by a vector per node: three PrescribedBC sharing its motion."""
+    from .. import prescribed
+    from .mesh import surface_nodes
+
+    got = {}
+    for ch in children(bc):
+        if ch.tag not in MOTION_SETTINGS[btype]:
+            raise fail(ctx, ch, f"unsupported {btype} setting")
+        got[ch.tag] = ch
+
+    def number(tag, default):
+        if tag not in got:
+            return default, None
+        check_attrs(ctx, got[tag], {"lc"})
+        return to_float(ctx, got[tag]), r.lc_attr(ctx, got[tag])
+
+    def vector(tag, n=3):
+        if tag not in got:
+            return np.zeros(n), None
+        check_attrs(ctx, got[tag], {"lc"} if n == 3 else set())
+        return to_vector(ctx, got[tag], n), (r.lc_attr(ctx, got[tag]) if n == 3 else None)
+
+    X = np.concatenate(r.coords)
+    if btype == "normal displacement":
+        sname = bc.get("surface")
+        if sname is None or sname not in r.surface_facets:
+            raise fail(ctx, bc, f"normal displacement needs surface=\"NAME\" of a <Surface> (got {sname!r})")
+        nodes = surface_nodes(r, ctx, bc, sname)
+        hint = int(number("surface_hint", 0)[0])
+        if hint == 0:
+            ftypes = r.surface_facets[sname]
+            if set(ftypes) - {"tri3", "quad4"}:
+                raise fail(ctx, bc, f"surface {sname!r}: normal displacement takes tri3 and quad4 facets")
+            facets = [r.node_indices(ctx, bc, f.tolist()) for ids in ftypes.values() for f in ids]
+            normals = prescribed.node_normals(X, facets, nodes)
+        else:
+            normals = prescribed.unit_rows(-X[nodes])
+        motion = prescribed.NormalDisplacement(normals, *number("scale", 0.0))
+    else:
+        nodes = nodeset_attr(r, ctx, bc)
+        if btype == "prescribed deformation":
+            F = to_vector(ctx, got["F"], 9).reshape(3, 3) if "F" in got else np.eye(3)
+            motion = prescribed.Deformation(X[nodes], F, *number("scale", 1.0))
+        else:
+            (pos, pos_lc), (rot, rot_lc) = vector("pos"), vector("rot")
+            motion = prescribed.RigidDeformation(X[nodes], pos, rot, pos_lc, rot_lc)
+    relative = to_bool(ctx, got["relative"]) if "relative" in got else False
+    return [PrescribedBC(name, nodes, dof, 0.0, None, relative, motion) for dof in range(3)]
 
 
 def _bc25(r, ctx, bc, fixed, presc) -> None:

@@ -131,6 +131,20 @@ CASES = {
         steps=step("1", f"<Boundary>{pull()}</Boundary>")
         + step("2", '<Loads><nodal_load name="target" node_set="top" type="nodal_target_force"><scale lc="2">1</scale>'
                     '<force>0.02,0,-0.03</force><shell_bottom>0</shell_bottom></nodal_load></Loads>')),
+    # the BCs that prescribe a vector per node: a homogeneous deformation, a normal displacement of a bent
+    # surface (top and the upper half of a side), a rigid rotation about a point
+    "prescribed_deformation": dict(
+        boundary=CLAMP + '<bc name="F" node_set="top" type="prescribed deformation"><scale lc="1">1</scale>'
+                         '<F>1.1,0.1,0,0,0.95,0.05,0.02,0,1.2</F><relative>0</relative></bc>'),
+    "normal_displacement": dict(
+        boundary=CLAMP + '<bc name="n" surface="topside" type="normal displacement"><scale lc="1">0.12</scale>'
+                         '<surface_hint>0</surface_hint><relative>0</relative></bc>',
+        mesh='<Surface name="topside"><quad4 id="1">19,20,23,22</quad4><quad4 id="2">20,21,24,23</quad4>'
+             '<quad4 id="3">22,23,26,25</quad4><quad4 id="4">23,24,27,26</quad4><quad4 id="5">12,15,24,21</quad4>'
+             '<quad4 id="6">15,18,27,24</quad4></Surface>'),
+    "rigid_deformation": dict(
+        boundary=CLAMP + '<bc name="turn" node_set="top" type="rigid deformation"><pos>0.5,0.5,1</pos>'
+                         '<rot lc="1">0,0.3,0.2</rot><relative>0</relative></bc>'),
 }
 
 
