@@ -6,8 +6,9 @@ f_a = −Σ_q N_a ρ b det(J0) w_q over the reference volume (its sign: b = (0, 
 and its stiffness block K_ab = −Σ_q N_a N_b ρ k det(J0) w_q with k = ∂b/∂x, added to the stiffness as FEBio
 adds it. The kinds (``kind``):
 
-* ``body force`` (FEGenericBodyForce) and ``const`` (FEConstBodyForceOld, obsolete): a constant vector, each
-  component with its own load curve for ``const`` (``<x lc>``, ``<y lc>``, ``<z lc>``); k = 0;
+* ``body force`` (FEGenericBodyForce): ``<force lc>`` a constant vector or (``type="math"``) three expressions
+  of X, Y, Z, t; ``const`` (FEConstBodyForceOld, obsolete): a constant vector, each component with its own
+  load curve (``<x lc>``, ``<y lc>``, ``<z lc>``); k = 0;
 * ``non-const`` (FENonConstBodyForceOld, obsolete): each component a number (× its lc) or FEBio's math
   expression of X, Y, Z (the point's reference position) and t (× its lc); k = 0;
 * ``centrifugal`` (FECentrifugalBodyForce): b = k (x − c) with k = −ω² (I − n⊗n), x the point's current

@@ -67,6 +67,8 @@ def code_supports(kind: str, name: str) -> bool:
     from .feb import boundary, loaddata, loads, material, meshdata, rigid
     from .materials.registry import CLASSES, MAT3
 
+    if kind == "vec3 valuator" and name in loads.VECTOR_VALUATORS:
+        return True
     if kind in MATERIAL_KINDS:
         ci = CLASSES.get(name)
         return ci is not None and ci.category == MATERIAL_KINDS[kind]

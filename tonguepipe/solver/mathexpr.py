@@ -106,3 +106,34 @@ class Expression:
         if not self.variables:
             return np.broadcast_to(np.asarray(self(), dtype=float), np.shape(x)).copy()
         return np.asarray(self(**{self.variables[0]: x}), dtype=float)
+
+
+def split_components(text: str) -> list[str]:
+    """A vector expression's components, split at the commas outside brackets (FEMathValueVec3::Init):
+    ``"X, sin(Y), max(X,Z)"`` → three expressions. MathError unless there are exactly three."""
+    parts, depth, cur = [], 0, []
+    for ch in text:
+        if ch == "," and depth == 0:
+            parts.append("".join(cur))
+            cur = []
+            continue
+        depth += ch in "([{"
+        depth -= ch in ")]}"
+        cur.append(ch)
+    parts.append("".join(cur))
+    if len(parts) != 3:
+        raise MathError(f"a vector math expression needs three components separated by commas, got {text!r}")
+    return parts
+
+
+def vector_expression(text: str, symbols) -> list[Expression]:
+    """The three checked expressions of FEBio's vec3 math valuator (syntax, symbols; a constant component is
+    evaluated now, so 1/0 is caught)."""
+    out = []
+    for part in split_components(text):
+        e = Expression(part)
+        e.check_symbols(symbols)
+        if not e.variables:
+            e()
+        out.append(e)
+    return out

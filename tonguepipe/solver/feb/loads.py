@@ -21,6 +21,9 @@ BODY_LOAD_SETTINGS = {"body force": {"force"}, "const": {"x", "y", "z"}, "non-co
                       "centrifugal": {"angular_speed", "rotation_axis", "rotation_center"}}
 BODY_LOAD_TYPES = tuple(BODY_LOAD_SETTINGS)
 PRESSURE_VALUATORS = ("const", "math")       # a surface load's pressure: a number or FEBio's math expression
+#: a vector load parameter's valuators beside a constant vector (a body force's <force type="math">: FEBio's
+#: FEMathValueVec3, which FEBio 4.11 cannot initialise as a material's fiber property)
+VECTOR_VALUATORS = ("math",)
 
 
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
@@ -164,10 +167,7 @@ def _body_load(r, ctx, ld) -> list:
         if ch.tag not in BODY_LOAD_SETTINGS[kind]:
             raise fail(ctx, ch, f"unsupported {kind} body load setting")
         if ch.tag == "force":
-            if ch.get("type") is not None:
-                raise fail(ctx, ch, f"a force of type {ch.get('type')!r} is not supported (a constant vector)")
-            b, lc = to_vector(ctx, ch), r.lc_attr(ctx, ch)
-            comps = [Component(float(v), lc) for v in b]
+            comps = _force_vector(r, ctx, ch)
         elif ch.tag in ("x", "y", "z"):
             comps["xyz".index(ch.tag)] = _component(r, ctx, ch, math=kind == "non-const")
         elif ch.tag == "angular_speed":
@@ -189,6 +189,25 @@ def _body_load(r, ctx, ld) -> list:
         out.append(BodyLoad(ld.get("name", kind), kind, d.elem_type, d.conn, np.full(len(d.conn), rho), comps,
                             where=where(ctx, ld), **extra))
     return out
+
+
+def _force_vector(r, ctx, ch) -> list:
+    """``<force lc>`` of a body force: a constant vector, or (``type="math"``) three expressions of X, Y, Z, t
+    (FEBio's vec3 math valuator), each × the lc."""
+    from ..bodyload import Component
+    from ..mathexpr import MathError, vector_expression
+
+    check_attrs(ctx, ch, {"lc", "type"})
+    lc = r.lc_attr(ctx, ch)
+    if ch.get("type") is None:
+        return [Component(float(v), lc) for v in to_vector(ctx, ch)]
+    if ch.get("type") != "math":
+        raise fail(ctx, ch, f"a force of type {ch.get('type')!r} is not supported" + nearest(ch.get("type"),
+                                                                                         ("math",)))
+    try:
+        return [Component(1.0, lc, e) for e in vector_expression(text(ch), MATH_SYMBOLS)]
+    except MathError as exc:
+        raise fail(ctx, ch, str(exc)) from None
 
 
 def _component(r, ctx, ch, *, math: bool):

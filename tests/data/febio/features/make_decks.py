@@ -145,6 +145,11 @@ CASES = {
     "rigid_deformation": dict(
         boundary=CLAMP + '<bc name="turn" node_set="top" type="rigid deformation"><pos>0.5,0.5,1</pos>'
                          '<rot lc="1">0,0.3,0.2</rot><relative>0</relative></bc>'),
+    # FEBio's vec3 math valuator: a body force of the position and time
+    "body_force_math": dict(
+        boundary=CLAMP,
+        loads='<body_load name="g" type="body force"><force lc="1" type="math">0.04*Z,0.02*(X-Y),-0.1*(1+t*X)</force>'
+              '</body_load>'),
 }
 
 
