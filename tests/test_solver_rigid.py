@@ -70,17 +70,10 @@ def _edit(text: str, old: str, new: str) -> str:
     ("<Ry_dof>1</Ry_dof>", "<Ry_dof>0</Ry_dof>", "rigid body 'plate': dof(s) Ry are free"),
     ("<rb>plate</rb>\n\t\t\t<dof>x</dof>", "<rb>block</rb>\n\t\t\t<dof>x</dof>", "material 'block' is not a rigid body"),
     ("<rb>plate</rb>\n\t\t\t<dof>x</dof>", "<rb>lid</rb>\n\t\t\t<dof>x</dof>", "unknown rigid body 'lid'"),
-    ("<Ru_dof>1</Ru_dof>", "", "rotation prescribed about 2 axes (Ru, Rw)"),
     ('type="rigid_rotation">', 'type="rigid_spin">', "unsupported rigid constraint type 'rigid_spin'"),
 ])
 def test_bad_rigid_input_is_one_line_naming_the_deck_and_body(tmp_path, old, new, message):
-    text = contact_decks.rigid_deck()
-    if message.startswith("rotation"):      # a second prescribed rotation instead of the fixed Ru
-        text = _edit(text, old, new)
-        text = _edit(text, "</Rigid>", '\t<rigid_bc name="tilt" type="rigid_rotation">\n\t\t\t<rb>plate</rb>\n'
-                     '\t\t\t<dof>Ru</dof>\n\t\t\t<value lc="1">0.1</value>\n\t\t</rigid_bc>\n\t</Rigid>')
-    else:
-        text = _edit(text, old, new)
+    text = _edit(contact_decks.rigid_deck(), old, new)
     deck = _write(tmp_path, text)
     res = solve(deck)
     assert not res.ok and res.status == "input error"

@@ -256,7 +256,8 @@ class RigidBodyDef:
 class RigidBCDef:
     """One rigid constraint of the ``<Rigid>`` section (or a step's): ``rigid_fixed`` (``dofs``: the fixed
     ones of 0..5 = Rx, Ry, Rz, Ru, Rv, Rw) or a prescribed dof (``rigid_displacement`` 0..2,
-    ``rigid_rotation`` 3..5) with value ``scale × lc(t)`` (+ the value at step activation when relative)."""
+    ``rigid_rotation`` 3..5) with value ``scale × lc(t)`` (+ the value at step activation when relative), or
+    ``value(curve, t)`` when given (a component of ``rigid_euler_angles``' rotation vector: rigid.EulerAngles)."""
 
     name: str
     body: str                            # the rigid material's name
@@ -266,6 +267,7 @@ class RigidBCDef:
     lc: int | None = None
     relative: bool = False
     where: str = ""
+    value: object = None
 
 
 @dataclass

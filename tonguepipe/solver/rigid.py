@@ -11,8 +11,10 @@ a body whose six dofs are all fixed or prescribed is, for the free equations, ex
 nodal displacements: that is how this module drives it, and why the counters are FEBio's.
 
 A body with a free dof (its motion an unknown of the solve) is refused with a one-line error naming the
-deck, the body and the dofs; so is a rotation prescribed about more than one axis (FEBio composes the
-increments as quaternions, which a total rotation vector does not reproduce).
+deck, the body and the dofs. A rotation prescribed about several axes (``rigid_rotation`` per axis,
+``rigid_rotation_vector``, ``rigid_euler_angles``) is the total rotation vector θ: FEBio's FERigidSolverNew
+sets a body whose three rotations are all prescribed or fixed to quatd(θ) at every update (its m_bpofr), so
+R(θ) above is FEBio's rotation (tests/data/febio/features/rigid_rotation_vector).
 
 Reaction force and moment of a body (FEBio's ``m_Fr``, ``m_Mr``): the sum of the internal forces at its
 nodes and their moment about the body's current centre of mass (:func:`reactions`).
@@ -82,7 +84,8 @@ class RigidMotion:
         q = np.zeros(6)
         for j, c in enumerate(self.presc[name]):
             if c is not None:
-                q[j] = c.scale * self.model.curve_value(c.lc, t) + (self.start[name][j] if c.relative else 0.0)
+                v = c.scale * self.model.curve_value(c.lc, t) if c.value is None else c.value(self.model.curve_value, t)
+                q[j] = v + (self.start[name][j] if c.relative else 0.0)
         return q
 
     def values(self, t: float) -> tuple[np.ndarray, np.ndarray]:
@@ -132,11 +135,31 @@ def _dof_constraints(model: FEModel, name: str, bcs: list[RigidBCDef]) -> list[R
     if free:
         raise FebInputError(f"{model.path}: rigid body {name!r}: dof(s) {', '.join(free)} are free; the "
                             "bundled solver moves rigid bodies whose six dofs are all fixed or prescribed")
-    rot = [DOF_NAMES[j] for j in range(3, 6) if presc[j] is not None]
-    if len(rot) > 1:
-        raise FebInputError(f"{model.path}: rigid body {name!r}: rotation prescribed about {len(rot)} axes "
-                            f"({', '.join(rot)}); the bundled solver prescribes one rigid rotation axis")
     return [None if presc[j] is None else presc[j] for j in range(6)]
+
+
+class EulerAngles:
+    """FEBio's ``rigid_euler_angles`` (FERigidEulerAngles, convention ZXY): the rotation vector of
+    quatd::SetEuler(Ex, Ey, Ez) (degrees, each × its lc), component ``i`` of it (FEBio prescribes the three)."""
+
+    def __init__(self, angles, lcs, i: int):
+        self.angles, self.lcs, self.i = angles, lcs, i
+
+    def __call__(self, curve, t: float) -> float:
+        X, Y, Z = (a * (1.0 if lc is None else curve(lc, t)) * (np.pi / 180.0)
+                   for a, lc in zip(self.angles, self.lcs, strict=True))
+        return float(euler_rotation_vector(X, Y, Z)[self.i])
+
+
+def euler_rotation_vector(X: float, Y: float, Z: float) -> np.ndarray:
+    """quatd::SetEuler(X, Y, Z) (radians), then GetRotationVector: unit(x, y, z) × 2 atan2(|(x, y, z)|, w)."""
+    cz, sz = np.cos(Z * 0.5), np.sin(Z * 0.5)
+    cx, sx = np.cos(X * 0.5), np.sin(X * 0.5)
+    cy, sy = np.cos(Y * 0.5), np.sin(Y * 0.5)
+    w = cz * cx * cy + sz * sx * sy
+    v = np.array([cz * sx * cy - sz * cx * sy, cz * cx * sy + sz * sx * cy, sz * cx * cy - cz * sx * sy])
+    n = np.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
+    return (v / n if n != 0 else v) * (np.arctan2(n, w) * 2.0)
 
 
 def reactions(model: FEModel, f_int: np.ndarray, u: np.ndarray, motion: RigidMotion, t: float) -> dict:

@@ -1,5 +1,5 @@
 """``<Rigid>``: rigid constraints (FEBio 4's ``rigid_bc`` entries ``rigid_fixed``, ``rigid_displacement``,
-``rigid_rotation``, as ``FEBioRigidSection`` reads them), and the ``<bc type="rigid">`` node sets of
+``rigid_rotation``, ``rigid_rotation_vector`` and ``rigid_euler_angles``, as ``FEBioRigidSection`` reads them), and the ``<bc type="rigid">`` node sets of
 ``<Boundary>`` that attach deformable nodes to a rigid body (FEBio's ``FERigidNodeSet``).
 
 The rigid bodies themselves (nodes, centre of mass) are assembled by :func:`rigid_bodies` once the mesh
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import RigidBCDef, RigidBodyDef, StepDef
-from .xml import Prescription, check_attrs, children, fail, text, to_bool, where
+from .xml import Prescription, check_attrs, children, fail, text, to_bool, to_float, where
 
 FIXED_DOFS = ("Rx_dof", "Ry_dof", "Rz_dof", "Ru_dof", "Rv_dof", "Rw_dof")
 DISPLACEMENT_DOFS = {"x": 0, "y": 1, "z": 2, "Rx": 0, "Ry": 1, "Rz": 2}
@@ -19,7 +19,11 @@ ROTATION_DOFS = {"Ru": 3, "Rv": 4, "Rw": 5, "u": 3, "v": 4, "w": 5}
 
 
 #: the rigid constraints read; features.py checks febiomech.json's "rigid boundary condition" rows against it
-RIGID_BC_TYPES = ("rigid_fixed", "rigid_displacement", "rigid_rotation")
+RIGID_BC_TYPES = ("rigid_fixed", "rigid_displacement", "rigid_rotation", "rigid_rotation_vector",
+                  "rigid_euler_angles")
+#: the settings of the constraints that prescribe the three rotations at once (FERigidRotationVector,
+#: FERigidEulerAngles: degrees, convention ZXY)
+ROTATION_SETS = {"rigid_rotation_vector": ("vx", "vy", "vz"), "rigid_euler_angles": ("Ex", "Ey", "Ez")}
 
 
 def read_section(r, ctx, el, step: StepDef | None = None) -> None:
@@ -34,6 +38,8 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
             out.append(_fixed(r, ctx, bc, name))
         elif btype in ("rigid_displacement", "rigid_rotation"):
             out.append(_prescribed(r, ctx, bc, name, btype))
+        elif btype in ROTATION_SETS:
+            out.extend(_rotations(r, ctx, bc, name, btype))
         else:
             raise fail(ctx, bc, f"unsupported rigid constraint type {btype!r} ({', '.join(RIGID_BC_TYPES)})")
 
@@ -77,6 +83,34 @@ def _prescribed(r, ctx, bc, name, btype) -> RigidBCDef:
     if p.dof is None:
         raise fail(ctx, bc, "missing <dof>")
     return RigidBCDef(name, body, "prescribed", (p.dof,), p.scale, p.lc, p.relative, where=where(ctx, bc))
+
+
+def _rotations(r, ctx, bc, name, btype) -> list[RigidBCDef]:
+    """``rigid_rotation_vector`` <vx lc>, <vy lc>, <vz lc> (radians) or ``rigid_euler_angles`` <Ex lc>, <Ey lc>,
+    <Ez lc> (degrees) and <convention>ZXY: the three rotation dofs prescribed (default values 0)."""
+    from ..rigid import EulerAngles
+
+    keys = ROTATION_SETS[btype]
+    body, vals, lcs = None, [0.0, 0.0, 0.0], [None, None, None]
+    for ch in children(bc):
+        if ch.tag == "rb":
+            body = body_name(r, ctx, ch)
+        elif ch.tag in keys:
+            check_attrs(ctx, ch, {"lc"})
+            i = keys.index(ch.tag)
+            vals[i], lcs[i] = to_float(ctx, ch), r.lc_attr(ctx, ch)
+        elif ch.tag == "convention" and btype == "rigid_euler_angles":
+            if text(ch) != "ZXY":
+                raise fail(ctx, ch, f"unsupported Euler angle convention {text(ch)!r} (ZXY)")
+        else:
+            raise fail(ctx, ch, f"unsupported {btype} setting")
+    if body is None:
+        raise fail(ctx, bc, "missing <rb>")
+    w = where(ctx, bc)
+    if btype == "rigid_rotation_vector":
+        return [RigidBCDef(name, body, "prescribed", (3 + i,), vals[i], lcs[i], where=w) for i in range(3)]
+    return [RigidBCDef(name, body, "prescribed", (3 + i,), where=w, value=EulerAngles(tuple(vals), tuple(lcs), i))
+            for i in range(3)]
 
 
 def read_rigid_nodeset(r, ctx, bc, nodes: np.ndarray) -> None:

@@ -67,6 +67,20 @@ def step(sid: str, body: str) -> str:
     """One <step> with the deck's control block (a deck with steps has no global one)."""
     return f'<step id="{sid}" name="Step{sid}"><Control>{CONTROL}</Control>{body}</step>'
 
+PLATE = ('<material id="2" name="plate" type="rigid body"><density>1</density><center_of_mass>0.5,0.5,0.75'
+         '</center_of_mass></material>')
+RIGID_FIX = ('<rigid_bc name="fix" type="rigid_fixed"><rb>plate</rb><Rx_dof>1</Rx_dof><Ry_dof>1</Ry_dof></rigid_bc>'
+             '<rigid_bc name="lift" type="rigid_displacement"><rb>plate</rb><dof>z</dof><value lc="1">0.1</value>'
+             '</rigid_bc>')
+ROTATIONS = {
+    "rotation_vector": '<rigid_bc name="turn" type="rigid_rotation_vector"><rb>plate</rb><vx lc="1">0.15</vx>'
+                       '<vy lc="1">-0.1</vy><vz lc="1">0.3</vz></rigid_bc>',
+    "euler_angles": '<rigid_bc name="turn" type="rigid_euler_angles"><rb>plate</rb><convention>ZXY</convention>'
+                    '<Ex lc="1">8</Ex><Ey lc="1">-6</Ey><Ez lc="1">17</Ez></rigid_bc>',
+    "rotations": "".join(f'<rigid_bc name="turn_{d}" type="rigid_rotation"><rb>plate</rb><dof>{d}</dof>'
+                         f'<value lc="1">{v}</value></rigid_bc>' for d, v in (("Ru", 0.15), ("Rv", -0.1), ("Rw", 0.3))),
+}
+
 
 def pull(lc_z: int = 1, lc_x: int = 1) -> str:
     return (f'<bc name="pull" node_set="top" type="prescribed displacement"><dof>z</dof><value lc="{lc_z}">0.3</value>'
@@ -150,12 +164,15 @@ CASES = {
         boundary=CLAMP,
         loads='<body_load name="g" type="body force"><force lc="1" type="math">0.04*Z,0.02*(X-Y),-0.1*(1+t*X)</force>'
               '</body_load>'),
+    # a rigid top layer turned about three axes at once: rotation vector, Euler angles, three rigid_rotation
+    **{f"rigid_{k}": dict(material=NEO + PLATE, rigid_top=True, boundary=CLAMP, rigid=RIGID_FIX + v)
+       for k, v in ROTATIONS.items()},
 }
 
 
 def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", loaddata: str = RAMP,
          extra_nodes: str = "", mesh: str = "", meshdata: str = "", discrete: str = "", rigid: str = "",
-         constraints: str = "", steps: str = "", n: int = 2,
+         constraints: str = "", steps: str = "", n: int = 2, rigid_top: bool = False,
          domains: str = '<SolidDomain name="block" mat="law"/>') -> str:
     h = 1.0 / n
     nid = {}
@@ -166,12 +183,17 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
                 nid[i, j, k] = len(nid) + 1
                 nodes.append(f'\t\t\t<node id="{nid[i, j, k]}">{i * h:g},{j * h:g},{k * h:g}</node>')
     elems = []
+    if rigid_top:       # the top layer of elements is the rigid body "plate" (material 2)
+        domains += '<SolidDomain name="top" mat="plate"/>'
     for k in range(n):
         for j in range(n):
             for i in range(n):
                 c = [nid[i, j, k], nid[i + 1, j, k], nid[i + 1, j + 1, k], nid[i, j + 1, k],
                      nid[i, j, k + 1], nid[i + 1, j, k + 1], nid[i + 1, j + 1, k + 1], nid[i, j + 1, k + 1]]
                 elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
+    split = n * n * (n - 1) if rigid_top else len(elems)
+    top_part = "" if split == len(elems) else (
+        '\t\t<Elements type="hex8" name="top">\n' + "\n".join(elems[split:]) + "\n\t\t</Elements>\n")
     bottom = [v for (i, j, k), v in nid.items() if k == 0]
     top = [v for (i, j, k), v in nid.items() if k == n]
     faces = [f'<quad4 id="{m + 1}">{nid[i, j, n]},{nid[i + 1, j, n]},{nid[i + 1, j + 1, n]},{nid[i, j + 1, n]}</quad4>'
@@ -193,8 +215,9 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
 			{extra_nodes}
 		</Nodes>
 		<Elements type="hex8" name="block">
-{chr(10).join(elems)}
+{chr(10).join(elems[:split])}
 		</Elements>
+{top_part}
 		<NodeSet name="bottom">{",".join(map(str, bottom))}</NodeSet>
 		<NodeSet name="top">{",".join(map(str, top))}</NodeSet>
 		<Surface name="topface">{"".join(faces)}</Surface>
