@@ -48,3 +48,22 @@ def test_feature_deck_matches_febio(case, tmp_path):
         scale = max(np.abs(r["values"]).max() for r in ref)      # the largest value of the whole run
         for a, b in zip(mine, ref, strict=True):
             assert np.abs(a["values"] - b["values"]).max() <= 1e-8 * scale, (data, a["time"])
+
+
+@pytest.mark.parametrize("case", CASES)
+def test_check_lists_every_entry_of_the_deck_as_supported(case):
+    """``tonguepipe-solve --check`` on each deck: every feature it names is exact (the vector math force as a
+    vec3 valuator), and the verdict is 0."""
+    import io
+
+    from tonguepipe.solver.features import deck_features, verdict
+
+    out = io.StringIO()
+    assert verdict(DECKS / case / "deck.feb", out=out) == 0, out.getvalue()
+    uses = deck_features(DECKS / case / "deck.feb")
+    assert all(u.state == "exact" or (u.kind, u.name) in CLOSE_HERE for u in uses), \
+        [(u.kind, u.name, u.state) for u in uses if u.state != "exact"]
+
+
+#: rows used by these decks that stay close for other uses (their why says which)
+CLOSE_HERE = {("scalar valuator", "math"), ("body load", "body force")}

@@ -256,7 +256,8 @@ def _element_uses(section: str, el, spec: str) -> list[Use]:
             return [_use(w, name, SECTION_KINDS[el.tag])]
         return []
     if t in ("math", "map") and section in ("Loads", "Boundary", "Step"):
-        return [_use(w, t, ("scalar valuator",))]
+        vector = el.tag == "force" and el.getparent() is not None and el.getparent().tag == "body_load"
+        return [_use(w, t, ("vec3 valuator",) if vector else ("scalar valuator",))]
     return []
 
 
