@@ -52,6 +52,11 @@ DECK_TEXT = _decks()
     ("rigid_deformation", "<pos>0.5,0.5,1</pos>", "<position>0.5,0.5,1</position>",
      "unsupported rigid deformation setting"),
     ("mat_axis_polar", "<radius2>1.6</radius2>", "<radius3>1.6</radius3>", "unrecognized tag"),
+    ("node_data_math", "0.2+0.1*X-0.05*Y*X", "0.2+t", "unknown symbol 't'"),
+    ("node_data_math", 'type="math"><math>', 'type="random"><math>', "unsupported NodeData generator 'random'"),
+    ("node_data_math", 'type="map">lift</value>', 'type="map">lifts</value>', "no NodeData 'lifts' above"),
+    ("node_data_math", '<NodeData name="lift" node_set="top" type="math"><math>0.2+0.1*X-0.05*Y*X</math></NodeData>',
+     '<NodeData name="lift" node_set="top"><node lid="1">0.1</node></NodeData>', "does not give every node"),
 ])
 def test_bad_input_is_one_line_naming_the_deck_line(tmp_path, case, old, new, needle):
     text = DECK_TEXT[case]

@@ -85,6 +85,8 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
                 raise fail(ctx, ch, "unsupported prescribed displacement setting")
         if p.dof is None:
             raise fail(ctx, bc, "missing <dof>")
+        if np.ndim(p.scale) and len(p.scale) != len(nodes):     # a mapped value: one per node, by local index
+            raise fail(ctx, bc, f"the mapped <value> has {len(p.scale)} values for {len(nodes)} nodes")
         presc.append(PrescribedBC(name, nodes, p.dof, p.scale, p.lc, p.relative))
     else:
         raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")

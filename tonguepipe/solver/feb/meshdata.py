@@ -1,5 +1,5 @@
-"""``<MeshData>``: per-element ``fiber`` and ``mat_axis`` data and the generated "surface-to-surface
-vector" fibres (``FEBioMeshDataSection4``). Read after all domains exist (the section may come first
+"""``<MeshData>``: per-element ``fiber`` and ``mat_axis`` data, the generated "surface-to-surface
+vector" fibres and scalar ``NodeData`` (given, or FEBio's math generator) (``FEBioMeshDataSection4``). Read after all domains exist (the section may come first
 through ``from=``)."""
 
 from __future__ import annotations
@@ -11,14 +11,59 @@ from ..fibre_generators import surface_to_surface_vectors
 from .meshdomains import axes_from_a_d
 from .xml import check_attrs, children, fail, text, to_bool, to_float, to_id, to_vector
 
-GENERATORS = ("surface-to-surface vector",)    # the data generators read (features.py)
+GENERATORS = ("surface-to-surface vector", "math")    # the data generators read (features.py)
 
 
 def read_section(r, ctx, el) -> None:
     for ch in children(el):
-        if ch.tag != "ElementData":
+        if ch.tag == "NodeData":
+            _node_data(r, ctx, ch)
+        elif ch.tag == "ElementData":
+            r.elementdata.append((ctx, ch))
+        else:
             raise fail(ctx, ch, "unsupported MeshData entry")
-        r.elementdata.append((ctx, ch))
+
+
+def _node_data(r, ctx, el) -> None:
+    """``<NodeData name node_set>``: scalar values per node of the set, in its order (``<node lid>``), or made
+    by FEBio's ``type="math"`` generator (FEDataMathGenerator: ``<math>`` of the node's X, Y, Z). Kept as
+    ``r.nodedata[name]`` for ``type="map"`` nodal values (a prescribed displacement's ``<value>``)."""
+    from ..mathexpr import Expression, MathError
+
+    check_attrs(ctx, el, {"name", "node_set", "type", "data_type"})
+    name, setname = el.get("name"), el.get("node_set")
+    if not name:
+        raise fail(ctx, el, "NodeData needs a name")
+    if setname not in r.nodesets:
+        raise fail(ctx, el, f"unknown node_set {setname!r}")
+    nodes = r.nodesets[setname]
+    if el.get("type") is not None:
+        if el.get("type") != "math":
+            raise fail(ctx, el, f"unsupported NodeData generator {el.get('type')!r} (math)")
+        src = [c for c in children(el) if c.tag == "math"]
+        if len(src) != 1 or len(children(el)) != 1:
+            raise fail(ctx, el, "the math generator takes one <math>")
+        X = np.concatenate(r.coords)[nodes]
+        try:
+            e = Expression(text(src[0]))
+            e.check_symbols(("X", "Y", "Z"))
+            vals = np.broadcast_to(np.asarray(e(X=X[:, 0], Y=X[:, 1], Z=X[:, 2]), dtype=float), (len(nodes),))
+        except MathError as exc:
+            raise fail(ctx, src[0], str(exc)) from None
+    else:
+        if el.get("data_type", "scalar") != "scalar":
+            raise fail(ctx, el, f"unsupported NodeData data_type {el.get('data_type')!r} (scalar)")
+        vals = np.full(len(nodes), np.nan)
+        for row in children(el):
+            if row.tag != "node" or row.get("lid") is None:
+                raise fail(ctx, row, "NodeData entries are <node lid=\"..\">")
+            k = to_id(ctx, row, row.get("lid"), "lid") - 1
+            if k >= len(nodes):
+                raise fail(ctx, row, f"lid out of range 1..{len(nodes)}")
+            vals[k] = to_float(ctx, row)
+        if np.isnan(vals).any():
+            raise fail(ctx, el, f"NodeData {name!r} does not give every node of {setname!r}")
+    r.nodedata[name] = np.array(vals, dtype=float)
 
 
 def element_data(r, ctx, el) -> None:

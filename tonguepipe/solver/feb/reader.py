@@ -89,6 +89,7 @@ class Reader:
         self.discrete_sets: dict[str, np.ndarray] = {}  # <DiscreteSet name>: (k, 2) node indices
         self.springs: list = []                   # fe_model.SpringDef of the <Discrete> section
         self.param_maps: list = []                # (ctx, el, ElementData name) of type="map" parameters
+        self.nodedata: dict[str, np.ndarray] = {}    # <NodeData name>: a value per node of its node set
         self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
         self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names

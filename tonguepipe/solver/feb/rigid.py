@@ -82,6 +82,8 @@ def _prescribed(r, ctx, bc, name, btype) -> RigidBCDef:
         raise fail(ctx, bc, "missing <rb>")
     if p.dof is None:
         raise fail(ctx, bc, "missing <dof>")
+    if np.ndim(p.scale):
+        raise fail(ctx, bc, f"a mapped <value> is a nodal value, not one of {btype}")
     return RigidBCDef(name, body, "prescribed", (p.dof,), p.scale, p.lc, p.relative, where=where(ctx, bc))
 
 

@@ -132,6 +132,12 @@ class Prescription:
             if text(ch) not in dofs:
                 raise fail(ctx, ch, f"unsupported dof {text(ch)!r}{of} ({', '.join(dofs)})")
             self.dof = dofs[text(ch)]
+        elif ch.tag == "value" and ch.get("type") == "map":
+            # FEBio's mapped nodal value: the NodeData's values by local index (FENodeDataMap by m_index)
+            if text(ch) not in r.nodedata:
+                raise fail(ctx, ch, f"no NodeData {text(ch)!r} above (type=\"map\" names a <NodeData>)")
+            self.scale = r.nodedata[text(ch)]
+            self.lc = r.lc_attr(ctx, ch)
         elif ch.tag == "value":
             self.scale = to_float(ctx, ch)
             self.lc = r.lc_attr(ctx, ch)

@@ -167,6 +167,11 @@ CASES = {
     # a rigid top layer turned about three axes at once: rotation vector, Euler angles, three rigid_rotation
     **{f"rigid_{k}": dict(material=NEO + PLATE, rigid_top=True, boundary=CLAMP, rigid=RIGID_FIX + v)
        for k, v in ROTATIONS.items()},
+    # FEBio's math data generator: a NodeData of the top nodes' X, Y as a prescribed displacement's mapped value
+    "node_data_math": dict(
+        meshdata='<NodeData name="lift" node_set="top" type="math"><math>0.2+0.1*X-0.05*Y*X</math></NodeData>',
+        boundary=CLAMP + '<bc name="lift" node_set="top" type="prescribed displacement"><dof>z</dof>'
+                         '<value lc="1" type="map">lift</value><relative>0</relative></bc>'),
 }
 
 
