@@ -45,6 +45,8 @@ DECK_TEXT = _decks()
     ("body_const", '<y lc="2">0.03</y>', '<y lc="2">0.03</y><w>1</w>', "unsupported const body load setting"),
     ("body_force_math", "0.04*Z,0.02*(X-Y),-0.1*(1+t*X)", "0.04*Z,0.02*(X-Y)", "three components"),
     ("centrifugal", 'type="centrifugal"', 'type="centripetal"', "unsupported body_load type 'centripetal'"),
+    ("radial_force", "<p>1</p>", "<p>1</p><q>2</q>", "unsupported radial force body load setting"),
+    ("axial_force", "<axis>0.2,0.3,1</axis>", "<axis>0.2,0.3</axis>", "<axis>"),
     ("nodal_target_force", "<force>0.02,0,-0.03</force>", "<target>1</target>",
      "unsupported nodal_target_force setting"),
     ("normal_displacement", 'surface="topside"', 'surface="nowhere"', "needs surface="),

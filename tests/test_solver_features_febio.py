@@ -66,4 +66,4 @@ def test_check_lists_every_entry_of_the_deck_as_supported(case):
 
 
 #: rows used by these decks that stay close for other uses (their why says which)
-CLOSE_HERE = {("scalar valuator", "math"), ("body load", "body force")}
+CLOSE_HERE = {("scalar valuator", "math"), ("body load", "body force"), ("body load", "radial force")}

@@ -3,7 +3,8 @@
 Surface loads (solver/surface.py): ``pressure`` (``<pressure lc>``, ``symmetric_stiffness``, ``linear``),
 ``traction`` (``<scale lc>``, ``<traction>``, ``linear``) and ``force`` (``<scale lc>``, ``<force>``) on the
 tri3/quad4 facets of a ``<Surface>``; ``shell_bottom`` must be 0 (no shells). Body loads (solver/bodyload.py):
-``body force``, ``const``, ``non-const`` and ``centrifugal`` on the domains of ``elem_set``.
+``body force``, ``const``, ``non-const``, ``centrifugal``, ``radial force`` and ``axial force`` on the domains of
+``elem_set``.
 """
 
 from __future__ import annotations
@@ -18,7 +19,10 @@ from .xml import check_attrs, children, fail, nearest, text, to_bool, to_float, 
 NODAL_LOAD_TYPES = ("nodal_force", "nodal_load", "nodal_target_force")
 #: the body loads read (solver/bodyload.py) and their settings
 BODY_LOAD_SETTINGS = {"body force": {"force"}, "const": {"x", "y", "z"}, "non-const": {"x", "y", "z"},
-                      "centrifugal": {"angular_speed", "rotation_axis", "rotation_center"}}
+                      "centrifugal": {"angular_speed", "rotation_axis", "rotation_center"},
+                      "radial force": {"p", "c", "sx", "sy", "sz"}, "axial force": {"scale", "p", "c", "axis"}}
+#: the scale components of the radial and axial forces, in order, with FEBio's defaults (1)
+BODY_SCALES = {"radial force": ("sx", "sy", "sz"), "axial force": ("scale",)}
 BODY_LOAD_TYPES = tuple(BODY_LOAD_SETTINGS)
 PRESSURE_VALUATORS = ("const", "math")       # a surface load's pressure: a number or FEBio's math expression
 #: a vector load parameter's valuators beside a constant vector (a body force's <force type="math">: FEBio's
@@ -161,8 +165,9 @@ def _body_load(r, ctx, ld) -> list:
     kind = ld.get("type")
     if kind not in BODY_LOAD_SETTINGS:
         raise fail(ctx, ld, f"unsupported body_load type {kind!r}" + nearest(kind, BODY_LOAD_TYPES))
-    comps = [Component(), Component(), Component()] if kind != "centrifugal" else []
-    extra = {"omega": Component(), "axis": np.array([0.0, 0.0, 1.0]), "center": np.zeros(3)}
+    comps = [Component(), Component(), Component()] if kind in ("body force", "const", "non-const") else []
+    extra = {"omega": Component(), "axis": np.array([0.0, 0.0, 1.0]), "center": np.zeros(3), "power": 0.0,
+             "scales": [Component(1.0) for _ in BODY_SCALES.get(kind, ())]}
     for ch in children(ld):
         if ch.tag not in BODY_LOAD_SETTINGS[kind]:
             raise fail(ctx, ch, f"unsupported {kind} body load setting")
@@ -173,9 +178,15 @@ def _body_load(r, ctx, ld) -> list:
         elif ch.tag == "angular_speed":
             check_attrs(ctx, ch, {"lc"})
             extra["omega"] = Component(to_float(ctx, ch), r.lc_attr(ctx, ch))
-        elif ch.tag in ("rotation_axis", "rotation_center"):
+        elif ch.tag in ("rotation_axis", "rotation_center", "axis", "c"):
             check_attrs(ctx, ch, set())
-            extra["axis" if ch.tag == "rotation_axis" else "center"] = to_vector(ctx, ch)
+            extra["axis" if ch.tag in ("rotation_axis", "axis") else "center"] = to_vector(ctx, ch)
+        elif ch.tag == "p":
+            check_attrs(ctx, ch, set())
+            extra["power"] = to_float(ctx, ch)
+        elif ch.tag in BODY_SCALES.get(kind, ()):
+            check_attrs(ctx, ch, {"lc"})
+            extra["scales"][BODY_SCALES[kind].index(ch.tag)] = Component(to_float(ctx, ch), r.lc_attr(ctx, ch))
     if not r.domains:
         raise fail(ctx, ld, "a body load needs the mesh domains first (<MeshDomains> before <Loads>)")
     where_set = ld.get("elem_set")

@@ -119,6 +119,16 @@ CASES = {
         extra_nodes='<node id="28">-0.5,-0.5,1.5</node><node id="29">1.5,1.5,1.5</node>',
         mesh='<NodeSet name="anchors">28,29</NodeSet>' + "".join(s for _, s in _SPRINGS),
         discrete="".join(d for d, _ in _SPRINGS)),
+    # the radial (p = 1; equal scales: FEBio's symmetric solve keeps one triangle of its stiffness, which is
+    # not symmetric for unequal ones) and axial (p = 0.5, about a tilted axis) body forces
+    "radial_force": dict(
+        boundary=CLAMP,
+        loads='<body_load name="r" type="radial force"><p>1</p><c>-0.3,0.2,-0.5</c><sx lc="1">0.04</sx>'
+              '<sy lc="1">0.04</sy><sz lc="1">0.04</sz></body_load>'),
+    "axial_force": dict(
+        boundary=CLAMP,
+        loads='<body_load name="a" type="axial force"><scale lc="1">0.08</scale><p>0.5</p><c>-0.2,0.3,0</c>'
+              '<axis>0.2,0.3,1</axis></body_load>'),
     # the obsolete const body force: each component with its own load curve
     "body_const": dict(
         boundary=CLAMP,
