@@ -1,6 +1,6 @@
 """Bad input to the registry entries of issue 30d (math controllers, functions, valuators, body and target
 loads, the BCs prescribing a vector per node): one FebInputError line naming the deck line, never a traceback
-or a run; and the units of functions.py, loadcurve's math controllers and valuators' quaternions."""
+or a run; and the units of functions.py, controllers.py's math controllers and valuators' quaternions."""
 
 from __future__ import annotations
 
@@ -92,7 +92,7 @@ def test_a_dtmax_curve_must_be_a_point_curve(tmp_path):
 
 
 def test_math_interval_extends_as_febio():
-    from tonguepipe.solver.loadcurve import MathIntervalController
+    from tonguepipe.solver.controllers import MathIntervalController
     from tonguepipe.solver.mathexpr import Expression
 
     c = MathIntervalController(Expression("t*t"), (1.0, 3.0), "zero", "repeat")

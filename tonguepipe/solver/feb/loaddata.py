@@ -1,12 +1,13 @@
 """``<LoadData>``: load curves (spec 4.0 ``<load_controller type="loadcurve">``, spec 2.5 ``<loadcurve>``;
 ``FEBioLoadDataSection3``) and FEBio's math controllers (``type="math"``, ``"math-interval"``: an expression of
-t, loadcurve.MathController)."""
+t, solver/controllers.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..loadcurve import LoadCurve, MathController, MathIntervalController
+from ..controllers import MathController, MathIntervalController
+from ..loadcurve import LoadCurve
 from .xml import children, fail, nearest, text, to_id, to_vector, where
 
 CONTROLLER_TYPES = ("loadcurve", "math", "math-interval")     # the load controllers read (features.py)
