@@ -68,6 +68,8 @@ def continuation_problem(model) -> str:
     step = model.steps[0]
     if model.prescribed or step.prescribed or model.loads or step.loads:
         return "the deck prescribes displacements or loads (a continuation ramps activations only)"
+    if model.constraints or step.constraints:
+        return "the deck has surface constraints (a continuation ramps activations only)"
     return ""
 
 

@@ -226,6 +226,7 @@ class StepDef:
     prescribed: list[PrescribedBC] = field(default_factory=list)
     loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)   # the step's <Rigid> constraints
+    constraints: list = field(default_factory=list)   # the step's <Constraints> (constraints.LinearConstraintSet)
 
 
 @dataclass
@@ -309,6 +310,7 @@ class FEModel:
     rigid_bodies: dict[str, RigidBodyDef] = field(default_factory=dict)   # by material name
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)  # global <Rigid> constraints
     contacts: list[ContactDef] = field(default_factory=list)  # the <Contact> section
+    constraints: list = field(default_factory=list)   # the <Constraints> section (constraints.LinearConstraintSet)
     #: While a continuation solves (solver/fast.py): (t0, t_end, {lc: value at the start}); every load
     #: controller then ramps linearly from its start value to its deck value at t_end (see curve_value).
     ramp: tuple | None = None

@@ -297,6 +297,7 @@ class Mechanics:
         self.curve = curve         # lc id, t -> value (load curves of surface loads)
         self.contacts = None       # contact.ContactSet (set_contacts): contact forces and stiffness
         self.surface_loads: list = []
+        self.constraint_sets: list = []   # the step's surface constraints (constraints.LinearConstraintSet)
         self.surface_force = None  # (n_nodes, 3) the surface loads of the last evaluation (logSolve)
         self.pattern = _Pattern(n, [d._prep["conn"] for d in self.domains], self.free, self.prescribed, extra)
         if backend == "numba":
@@ -430,6 +431,19 @@ class Mechanics:
             C_ff = sparse.tril(C_ff) + sparse.tril(C_ff, -1).T    # triangle of every block, I >= J
 
         return f, (K_ff + C_ff).tocsr(), (K_fp + C[self.free_dofs][:, self.prescribed_dofs]).tocsr()
+
+    def _with_constraints(self, u, f, K_ff=None, K_fp=None):
+        """Add the step's surface constraints' forces (internal-force sign) and stiffness (constraints.py)."""
+        if not self.constraint_sets:
+            return f, K_ff, K_fp
+        from .constraints import evaluate
+
+        fc, C = evaluate(self.constraint_sets, u, K_ff is not None)
+        if C is None:
+            return f + fc, K_ff, K_fp
+        C = C.tocsr()
+        return (f + fc, (K_ff + C[self.free_dofs][:, self.free_dofs]).tocsr(),
+                (K_fp + C[self.free_dofs][:, self.prescribed_dofs]).tocsr())
 
     def reference_tangent(self, di: int, e: int) -> np.ndarray:
         """𝕔 (3, 3, 3, 3) of domain di's material at F = I at the first point of element e (FEBio's
@@ -634,7 +648,7 @@ class Mechanics:
             f, K_ff, K_fp = self._evaluate_numpy(u, ascl, True)
         else:
             f, K_ff, K_fp = self._kernels.evaluate(self, u, ascl, True)
-        return self._with_contact(u, f, K_ff, K_fp)
+        return self._with_constraints(u, *self._with_contact(u, f, K_ff, K_fp))
 
     def internal_force(self, u, ascl=None) -> np.ndarray:
         """Internal nodal forces f_int (n_nodes, 3), N, less the current step's surface loads; raises
@@ -644,7 +658,7 @@ class Mechanics:
             f = self._evaluate_numpy(u, ascl, False)[0]
         else:
             f = self._kernels.evaluate(self, u, ascl, False)[0]
-        return self._with_contact(u, f)[0]
+        return self._with_constraints(u, self._with_contact(u, f)[0])[0]
 
     def stiffness(self, u, ascl=None):
         """(K_ff (n_free, n_free), K_fp (n_free, n_prescribed)) CSR tangent stiffness, N/mm."""

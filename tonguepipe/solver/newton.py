@@ -487,14 +487,21 @@ class NewtonSolver:
 
     def _augments(self) -> bool:
         contacts = getattr(self.mech, "contacts", None)
-        return contacts is not None and contacts.augmented
+        return (contacts is not None and contacts.augmented) or any(
+            c.augmented for c in getattr(self.mech, "constraint_sets", ()))
 
     def _augment(self, x: np.ndarray, R0: np.ndarray):
         """FEBio's DoAugmentations after a converged iteration: (converged, the residual to go on with).
         Not converged: the residual is evaluated again with the new multipliers (an RHS evaluation), the
         reformation counter of max_refs restarts, the quasi-Newton updates are kept; full Newton reforms."""
         self.log.write(f"\n........................ augmentation # {self._naug + 1}\n")
-        conv, text = self.mech.contacts.augment(self._naug, self.mech.X + self._u_with(x))
+        conv, text = True, ""
+        contacts = getattr(self.mech, "contacts", None)
+        if contacts is not None:          # FESolver::Augment: the contact interfaces, then the constraints
+            conv, text = contacts.augment(self._naug, self.mech.X + self._u_with(x))
+        for c in getattr(self.mech, "constraint_sets", ()):
+            ok, lines = c.augment(self._naug, self._u_with(x))
+            conv, text = ok and conv, text + lines
         self.log.write(text)
         self._naug += 1
         self.n_ref = 0

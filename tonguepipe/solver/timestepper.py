@@ -209,6 +209,7 @@ class Analysis:
     def _step_loads(self, step: StepDef) -> None:
         """The step's surface loads and Newmark factors (viscous laws) on the mechanics."""
         self.mech.set_surface_loads(surface_loads(self.model, step))
+        self.mech.constraint_sets = self.model.constraints + step.constraints
         self.mech.newmark = (step.control.solver.beta, step.control.solver.gamma)
 
     def _new_mechanics(self, masks: _Masks) -> None:
@@ -291,6 +292,8 @@ class Analysis:
         for bc in step.prescribed:
             if isinstance(bc.motion, RigidDeformation):
                 bc.motion.r0 = bc.motion.position(self.model.curve_value, t)
+        for c in self.model.constraints + step.constraints:     # normals at the current positions, once
+            c.activate(self.model.X + u)
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
         return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,
@@ -329,9 +332,13 @@ class Analysis:
                                   presc_step=masks.increment(model, t, t_new, u))
             self.mech.set_time(t_new, t_new - t)
             snap = self.contacts.snapshot() if len(self.contacts) else None
+            lams = [(c, c.lam.copy()) for c in self.mech.constraint_sets]
             out = solver.solve_step(problem)
             if not out.converged and snap is not None:
                 self.contacts.restore(snap)      # a retry starts from the step's contact state, as FEBio's
+            if not out.converged:
+                for c, lam in lams:             # and from the constraints' multipliers
+                    c.lam = lam
             if out.converged:
                 self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")

@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import Prescription, check_attrs, children, fail, nearest, to_bool, to_float, to_vector
+from .xml import Prescription, check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
@@ -20,7 +20,12 @@ BC4_TYPES = BC_TYPES[:-2]
 MOTION_SETTINGS = {"prescribed deformation": {"scale", "F", "relative"},
                    "normal displacement": {"scale", "surface_hint", "relative"},
                    "rigid deformation": {"pos", "rot", "relative"}}
-CONSTRAINT_TYPES: tuple = ()        # no <Constraints> section is read
+#: the <Constraints> read (solver/constraints.py) and their settings
+CONSTRAINT_SETTINGS = {"symmetry plane": {"laugon", "tol", "penalty", "rhs", "minaug", "maxaug"},
+                       "fixed normal displacement": {"laugon", "tol", "penalty", "rhs", "minaug", "maxaug",
+                                                     "shell_bottom"}}
+CONSTRAINT_TYPES = tuple(CONSTRAINT_SETTINGS)
+LAUGON = {"0": 0, "PENALTY": 0, "1": 1, "AUGLAG": 1, "2": 2, "LAGMULT": 2}
 INITIAL_TYPES: tuple = ()           # no <Initial> section is read
 
 
@@ -169,3 +174,46 @@ def _bc25(r, ctx, bc, fixed, presc) -> None:
         presc.append(PrescribedBC(f"prescribe {dofs_txt}", nodes, dofs[0], scale, lc, rel))
     else:
         raise fail(ctx, bc, "unsupported Boundary entry")
+
+
+def read_constraints(r, ctx, el, step: StepDef | None = None) -> None:
+    """``<Constraints>``: ``<constraint type="symmetry plane" surface="NAME">`` and ``"fixed normal
+    displacement"`` (solver/constraints.py), with FEBio's defaults (laugon 1, tol 0.1, penalty 1, rhs 0,
+    minaug 0, maxaug 50)."""
+    from ..constraints import LinearConstraintSet
+
+    out = step.constraints if step is not None else r.constraints
+    for c in children(el):
+        if c.tag != "constraint":
+            raise fail(ctx, c, "unsupported Constraints entry (constraint)")
+        check_attrs(ctx, c, {"name", "type", "surface"})
+        kind = c.get("type")
+        if kind not in CONSTRAINT_SETTINGS:
+            raise fail(ctx, c, f"unsupported constraint type {kind!r}" + nearest(kind, CONSTRAINT_TYPES))
+        sname = c.get("surface")
+        if sname is None or sname not in r.surface_facets:
+            raise fail(ctx, c, f"{kind} needs surface=\"NAME\" of a <Surface> (got {sname!r})")
+        opts = {"laugon": 1, "tol": 0.1, "eps": 1.0, "rhs": 0.0, "minaug": 0, "maxaug": 50}
+        for ch in children(c):
+            if ch.tag not in CONSTRAINT_SETTINGS[kind]:
+                raise fail(ctx, ch, f"unsupported {kind} setting")
+            if ch.tag == "laugon":
+                v = LAUGON.get(text(ch).upper())
+                if v is None or v == 2:
+                    raise fail(ctx, ch, f"laugon {text(ch)!r}: 0 (PENALTY) or 1 (AUGLAG); FEBio's Lagrange "
+                                        "multipliers are not built")
+                opts["laugon"] = v
+            elif ch.tag in ("minaug", "maxaug"):
+                opts[ch.tag] = int(to_float(ctx, ch))
+            elif ch.tag == "shell_bottom":
+                if to_bool(ctx, ch):
+                    raise fail(ctx, ch, "shell_bottom constraints are not supported (no shells)")
+            else:
+                opts["eps" if ch.tag == "penalty" else ch.tag] = to_float(ctx, ch)
+        from .mesh import surface_nodes
+
+        ftypes = r.surface_facets[sname]
+        facets = [r.node_indices(ctx, c, f.tolist()) for ids in ftypes.values() for f in ids]
+        out.append(LinearConstraintSet(c.get("name", kind), surface_nodes(r, ctx, c, sname), facets,
+                                       set_id=len(r.constraints) + sum(len(s.constraints) for s in r.steps)
+                                       + (len(step.constraints) if step is not None else 0) + 1, **opts))

@@ -63,7 +63,7 @@ SECTIONS = {
     "Boundary": boundary.read_section, "Loads": loads.read_section, "Discrete": discrete.read_section,
     "LoadData": loaddata.read_section,
     "Output": output.read_section, "Step": step.read_section, "Rigid": rigid.read_section,
-    "Contact": contact.read_section,
+    "Contact": contact.read_section, "Constraints": boundary.read_constraints,
 }
 
 
@@ -113,6 +113,7 @@ class Reader:
         self.rigid_nodesets: list = []            # (rigid material name, node indices) of <bc type="rigid">
         self.surface_pairs: dict[str, tuple[str, str]] = {}   # <SurfacePair name>: (primary, secondary)
         self.contacts: list = []                  # fe_model.ContactDef of the <Contact> section
+        self.constraints: list = []               # constraints.LinearConstraintSet of <Constraints>
 
     # -- entry --------------------------------------------------------------------------------
     def read(self) -> FEModel:
@@ -214,7 +215,7 @@ class Reader:
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
                        springs=self.springs, rigid_bodies=rigid.rigid_bodies(self, X),
-                       rigid_bcs=self.rigid_bcs, contacts=self.contacts)
+                       rigid_bcs=self.rigid_bcs, contacts=self.contacts, constraints=self.constraints)
         rigid.check_constraints(model)
         from ..contact import build
 

@@ -31,6 +31,8 @@ def read_section(r, ctx, el) -> None:
                 rigid.read_section(r, ctx, ch, step)
             elif ch.tag == "Contact":
                 contact.read_section(r, ctx, ch, step)
+            elif ch.tag == "Constraints":
+                boundary.read_constraints(r, ctx, ch, step)
             else:
                 raise fail(ctx, ch, "unsupported section inside a step")
         r.steps.append(step)

@@ -82,6 +82,21 @@ ROTATIONS = {
 }
 
 
+def face_surface(name: str, side: int, n: int = 2) -> str:
+    """A <Surface> of the block's x = 0 face (side 0) or y = 1 face (side 1), outward quads."""
+    nid = lambda i, j, k: 1 + i + (n + 1) * j + (n + 1) ** 2 * k      # noqa: E731 (the deck's numbering)
+    quads = []
+    for a in range(n):
+        for k in range(n):
+            if side == 0:      # x = 0, outward −x
+                q = (nid(0, a, k), nid(0, a, k + 1), nid(0, a + 1, k + 1), nid(0, a + 1, k))
+            else:              # y = 1, outward +y
+                q = (nid(a, n, k), nid(a, n, k + 1), nid(a + 1, n, k + 1), nid(a + 1, n, k))
+            quads.append(q)
+    body = "".join(f'<quad4 id="{m + 1}">{",".join(map(str, q))}</quad4>' for m, q in enumerate(quads))
+    return f'<Surface name="{name}">{body}</Surface>'
+
+
 def pull(lc_z: int = 1, lc_x: int = 1) -> str:
     return (f'<bc name="pull" node_set="top" type="prescribed displacement"><dof>z</dof><value lc="{lc_z}">0.3</value>'
             f'<relative>0</relative></bc><bc name="shear" node_set="top" type="prescribed displacement"><dof>x</dof>'
@@ -129,6 +144,16 @@ CASES = {
         boundary=CLAMP,
         loads='<body_load name="a" type="axial force"><scale lc="1">0.08</scale><p>0.5</p><c>-0.2,0.3,0</c>'
               '<axis>0.2,0.3,1</axis></body_load>'),
+    # the surface constraints: a symmetry plane on x = 0 (augmented Lagrangian) and a fixed normal
+    # displacement on y = 1 (a penalty), the block pulled and sheared as the others
+    "symmetry_plane": dict(
+        mesh=face_surface("xzero", 0),
+        constraints='<constraint name="sym" type="symmetry plane" surface="xzero"><laugon>1</laugon><tol>0.01</tol>'
+                    '<penalty>5</penalty><minaug>0</minaug><maxaug>10</maxaug></constraint>'),
+    "fixed_normal_displacement": dict(
+        mesh=face_surface("yone", 1),
+        constraints='<constraint name="fnd" type="fixed normal displacement" surface="yone"><laugon>0</laugon>'
+                    '<penalty>20</penalty></constraint>'),
     # the obsolete const body force: each component with its own load curve
     "body_const": dict(
         boundary=CLAMP,
