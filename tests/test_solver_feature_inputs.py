@@ -157,3 +157,4 @@ def test_math_runtime_errors_of_a_body_force_name_the_load(tmp_path):
     r = solve(p, log=tmp_path / "x.log")
     assert not r.ok and re.search(rf"{re.escape(str(p))}:\d+: <x>: .*invalid value", r.message), r.message
     assert issubclass(FebInputError, FebError)
+

@@ -43,12 +43,20 @@ class LinearConstraintSet:
     def augmented(self) -> bool:
         return self.laugon == 1
 
-    def activate(self, x: np.ndarray) -> None:
-        """FEBio's Activate (once): the node normals at the current positions x, λ = 0."""
+    def reset(self) -> None:
+        """Before a run: not yet activated (a model solved again starts from λ = 0)."""
+        self.normals = None
+        self.lam = np.zeros(0)
+
+    def activate(self, x: np.ndarray, rigid_nodes: np.ndarray) -> None:
+        """FEBio's Activate (once): the node normals at the current positions x, λ = 0; the nodes of rigid
+        bodies get no constraint (FEBio skips a node whose m_rid is set)."""
         from .prescribed import node_normals
 
         if self.normals is None:
-            self.normals = node_normals(x, self.facets, self.nodes)
+            normals = node_normals(x, self.facets, self.nodes)
+            keep = ~np.isin(self.nodes, rigid_nodes)
+            self.nodes, self.normals = self.nodes[keep], normals[keep]
             self.lam = np.zeros(len(self.nodes))
 
     def _c(self, u: np.ndarray) -> np.ndarray:

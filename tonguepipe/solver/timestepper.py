@@ -254,6 +254,8 @@ class Analysis:
         last_written_step = -1
         if self.plot is not None:
             self.plot.begin(self)
+        for c in model.constraints + [c for st in model.steps for c in st.constraints]:
+            c.reset()
         for i, step in enumerate(model.steps):
             self.step_index = i
             if self.plot is not None:
@@ -292,8 +294,9 @@ class Analysis:
         for bc in step.prescribed:
             if isinstance(bc.motion, RigidDeformation):
                 bc.motion.r0 = bc.motion.position(self.model.curve_value, t)
+        rigid_nodes = np.concatenate([b.nodes for b in self.model.rigid_bodies.values()] + [np.zeros(0, np.int64)])
         for c in self.model.constraints + step.constraints:     # normals at the current positions, once
-            c.activate(self.model.X + u)
+            c.activate(self.model.X + u, rigid_nodes)
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
         return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,
