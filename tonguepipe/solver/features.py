@@ -246,6 +246,10 @@ def _element_uses(section: str, el, spec: str) -> list[Use]:
         return []
     if section == "LoadData" and el.tag == "loadcurve":
         return [_use(w, "loadcurve", ("load controller",))]
+    if el.tag in ("fixed", "prescribed") and el.getparent() is not None and el.getparent().tag == "rigid_body":
+        # spec 2.5's rigid constraints, which FEBio reads into these obsolete classes
+        return [_use(w, "rigid_fixed_old" if el.tag == "fixed" else "rigid_prescribed_old",
+                     ("rigid boundary condition",))]
     if el.tag in SECTION_KINDS:
         name = t
         if el.tag in ("fix", "prescribe"):

@@ -52,7 +52,11 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
     fixed = step.fixed if step else r.fixed
     presc = step.prescribed if step else r.prescribed
     for bc in children(el):
-        if r.spec == "2.5":
+        if r.spec == "2.5" and bc.tag == "rigid_body":      # spec 2.5's rigid constraints (feb/rigid.py)
+            from .rigid import read_rigid_body25
+
+            read_rigid_body25(r, ctx, bc, step)
+        elif r.spec == "2.5":
             _bc25(r, ctx, bc, fixed, presc)
         else:
             _bc4(r, ctx, bc, fixed, presc)

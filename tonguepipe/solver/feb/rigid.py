@@ -20,7 +20,9 @@ ROTATION_DOFS = {"Ru": 3, "Rv": 4, "Rw": 5, "u": 3, "v": 4, "w": 5}
 
 #: the rigid constraints read; features.py checks febiomech.json's "rigid boundary condition" rows against it
 RIGID_BC_TYPES = ("rigid_fixed", "rigid_displacement", "rigid_rotation", "rigid_rotation_vector",
-                  "rigid_euler_angles")
+                  "rigid_euler_angles", "rigid_fixed_old", "rigid_prescribed_old")   # the last two: spec 2.5's
+#: the names a spec-4.0 <rigid_bc type> may give (FEBio 4.11 crashes on the two obsolete ones there)
+RIGID_BC4_TYPES = RIGID_BC_TYPES[:-2]
 #: the settings of the constraints that prescribe the three rotations at once (FERigidRotationVector,
 #: FERigidEulerAngles: degrees, convention ZXY)
 ROTATION_SETS = {"rigid_rotation_vector": ("vx", "vy", "vz"), "rigid_euler_angles": ("Ex", "Ey", "Ez")}
@@ -41,7 +43,7 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
         elif btype in ROTATION_SETS:
             out.extend(_rotations(r, ctx, bc, name, btype))
         else:
-            raise fail(ctx, bc, f"unsupported rigid constraint type {btype!r} ({', '.join(RIGID_BC_TYPES)})")
+            raise fail(ctx, bc, f"unsupported rigid constraint type {btype!r} ({', '.join(RIGID_BC4_TYPES)})")
 
 
 def body_name(r, ctx, el) -> str:
@@ -113,6 +115,37 @@ def _rotations(r, ctx, bc, name, btype) -> list[RigidBCDef]:
         return [RigidBCDef(name, body, "prescribed", (3 + i,), vals[i], lcs[i], where=w) for i in range(3)]
     return [RigidBCDef(name, body, "prescribed", (3 + i,), where=w, value=EulerAngles(tuple(vals), tuple(lcs), i))
             for i in range(3)]
+
+
+#: spec 2.5's rigid dof names (FEBioBoundarySection25::ParseRigidBody; Rx, Ry, Rz are the rotations there)
+DOFS25 = {"x": 0, "y": 1, "z": 2, "Rx": 3, "Ry": 4, "Rz": 5}
+
+
+def read_rigid_body25(r, ctx, el, step: StepDef | None = None) -> None:
+    """Spec 2.5's ``<Boundary><rigid_body mat="ID">`` with ``<fixed bc="x"/>`` and ``<prescribed bc="Rz"
+    lc="1" type="relative|absolute">v</prescribed>``: FEBio makes each a ``rigid_fixed_old`` /
+    ``rigid_prescribed_old`` (FERigidFixedBCOld, FERigidPrescribedOld); here RigidBCDefs as the 4.0 ones."""
+    out = step.rigid_bcs if step is not None else r.rigid_bcs
+    check_attrs(ctx, el, {"mat"})
+    mat = el.get("mat", "")
+    body = r.mat_by_id.get(int(mat)) if mat.isdigit() else None
+    if body is None or r.materials[body].kind != "rigid":
+        raise fail(ctx, el, f"mat {mat!r} is not a rigid body material")
+    for ch in children(el):
+        dof = DOFS25.get(ch.get("bc", ""))
+        if ch.tag not in ("fixed", "prescribed") or dof is None:
+            raise fail(ctx, ch, "unsupported rigid_body entry (fixed or prescribed with bc x|y|z|Rx|Ry|Rz; a rigid "
+                                "force needs free rigid dofs, not built)")
+        if ch.tag == "fixed":
+            check_attrs(ctx, ch, {"bc"})
+            out.append(RigidBCDef(f"fix {ch.get('bc')}", body, "fixed", (dof,), where=where(ctx, ch)))
+            continue
+        check_attrs(ctx, ch, {"bc", "lc", "type"})
+        kind = ch.get("type", "absolute")
+        if kind not in ("absolute", "relative"):
+            raise fail(ctx, ch, f"invalid type {kind!r} (absolute, relative)")
+        out.append(RigidBCDef(f"prescribe {ch.get('bc')}", body, "prescribed", (dof,), to_float(ctx, ch),
+                              r.lc_attr(ctx, ch), kind == "relative", where=where(ctx, ch)))
 
 
 def read_rigid_nodeset(r, ctx, bc, nodes: np.ndarray) -> None:

@@ -282,9 +282,45 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
 """
 
 
+def deck25_rigid() -> str:
+    """Spec 2.5's rigid constraints (<Boundary><rigid_body mat>: FEBio's rigid_fixed_old and
+    rigid_prescribed_old) on the block with a rigid top layer, in 2.5's syntax."""
+    text = deck(material=NEO + PLATE, rigid_top=True, boundary="", rigid="x")
+    nodes = text[text.index("<Nodes"):text.index("</Nodes>") + len("</Nodes>")]
+    elems = text[text.index('<Elements type="hex8" name="block">'):text.rindex("</Elements>") + len("</Elements>")]
+    elems = elems.replace('name="block">', 'name="block" mat="1">').replace('name="top">', 'name="top" mat="2">')
+    return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
+<!-- tonguepipe tests/data/febio/features/make_decks.py: spec 2.5 rigid constraints on a rigid top layer -->
+<febio_spec version="2.5">
+	<Module type="solid"/>
+	<Control><time_steps>10</time_steps><step_size>0.1</step_size><max_refs>15</max_refs><max_ups>10</max_ups>
+		<dtol>0.001</dtol><etol>0.01</etol><rtol>0</rtol><lstol>0.9</lstol><analysis type="static"/></Control>
+	<Material>
+		{NEO}
+		{PLATE}
+	</Material>
+	<Geometry>
+		{nodes}
+		{elems}
+		<NodeSet name="bottom">{",".join(str(i) for i in range(1, 10))}</NodeSet>
+	</Geometry>
+	<Boundary>
+		<fix bc="x,y,z" node_set="bottom"/>
+		<rigid_body mat="2"><fixed bc="x"/><fixed bc="y"/><fixed bc="Rx"/><fixed bc="Ry"/>
+			<prescribed bc="z" lc="1">0.1</prescribed><prescribed bc="Rz" lc="1">0.3</prescribed></rigid_body>
+	</Boundary>
+	<LoadData><loadcurve id="1" type="linear"><point>0,0</point><point>1,1</point></loadcurve></LoadData>
+	<Output><logfile><node_data data="ux;uy;uz"/><element_data data="sx;sy;sz;sxy;syz;sxz" elem_set="block"/></logfile>
+	</Output>
+</febio_spec>
+"""
+
+
 def decks() -> dict:
     """case -> the deck's text, every case."""
-    return {case: deck(**parts) for case, parts in CASES.items()}
+    out = {case: deck(**parts) for case, parts in CASES.items()}
+    out["rigid_old_spec25"] = deck25_rigid()
+    return out
 
 
 def main() -> None:
