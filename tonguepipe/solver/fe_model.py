@@ -90,7 +90,9 @@ class FixedBC:
 
 @dataclass
 class PrescribedBC:
-    """u[nodes, dof] = scale × lc(t) (+ the value at step activation when ``relative``)."""
+    """u[nodes, dof] = scale × lc(t) (+ the value at step activation when ``relative``); with ``motion``
+    (solver/prescribed.py: a vector per node, FEBio's prescribed deformation, normal and rigid deformation)
+    u[nodes, dof] = motion(curve, t)[:, dof] instead."""
 
     name: str
     nodes: np.ndarray
@@ -98,6 +100,7 @@ class PrescribedBC:
     scale: float
     lc: int | None
     relative: bool = False
+    motion: object = None
 
 
 @dataclass
@@ -108,6 +111,25 @@ class NodalLoad:
     nodes: np.ndarray
     value: np.ndarray
     lc: int | None
+
+
+@dataclass
+class TargetForce:
+    """FEBio's ``nodal_target_force`` (FEBioMech/FENodalTargetForce.cpp): on each node of ``nodes`` the force
+    r (1 − w) + w f with w = ``scale`` × lc(t) and r the node's load when its step starts (``start``, set by the
+    time stepper: FEBio's −node.get_load(), the internal force of the converged state), so the load moves from
+    what held the node to the target ``force``."""
+
+    name: str
+    nodes: np.ndarray
+    force: np.ndarray                  # (3,) the target f
+    scale: float = 1.0
+    lc: int | None = None
+    start: np.ndarray | None = None    # (len(nodes), 3) r, the loads at the step's activation
+
+    def value_at(self, w: float) -> np.ndarray:
+        r = np.zeros((len(self.nodes), 3)) if self.start is None else self.start
+        return r * (1.0 - w) + w * self.force
 
 
 @dataclass(frozen=True)
@@ -204,6 +226,7 @@ class StepDef:
     prescribed: list[PrescribedBC] = field(default_factory=list)
     loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)   # the step's <Rigid> constraints
+    constraints: list = field(default_factory=list)   # the step's <Constraints> (constraints.LinearConstraintSet)
 
 
 @dataclass
@@ -234,7 +257,8 @@ class RigidBodyDef:
 class RigidBCDef:
     """One rigid constraint of the ``<Rigid>`` section (or a step's): ``rigid_fixed`` (``dofs``: the fixed
     ones of 0..5 = Rx, Ry, Rz, Ru, Rv, Rw) or a prescribed dof (``rigid_displacement`` 0..2,
-    ``rigid_rotation`` 3..5) with value ``scale × lc(t)`` (+ the value at step activation when relative)."""
+    ``rigid_rotation`` 3..5) with value ``scale × lc(t)`` (+ the value at step activation when relative), or
+    ``value(curve, t)`` when given (a component of ``rigid_euler_angles``' rotation vector: rigid.EulerAngles)."""
 
     name: str
     body: str                            # the rigid material's name
@@ -244,6 +268,7 @@ class RigidBCDef:
     lc: int | None = None
     relative: bool = False
     where: str = ""
+    value: object = None
 
 
 @dataclass
@@ -285,6 +310,7 @@ class FEModel:
     rigid_bodies: dict[str, RigidBodyDef] = field(default_factory=dict)   # by material name
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)  # global <Rigid> constraints
     contacts: list[ContactDef] = field(default_factory=list)  # the <Contact> section
+    constraints: list = field(default_factory=list)   # the <Constraints> section (constraints.LinearConstraintSet)
     #: While a continuation solves (solver/fast.py): (t0, t_end, {lc: value at the start}); every load
     #: controller then ramps linearly from its start value to its deck value at t_end (see curve_value).
     ramp: tuple | None = None

@@ -67,6 +67,8 @@ def code_supports(kind: str, name: str) -> bool:
     from .feb import boundary, loaddata, loads, material, meshdata, rigid
     from .materials.registry import CLASSES, MAT3
 
+    if kind == "vec3 valuator" and name in loads.VECTOR_VALUATORS:
+        return True
     if kind in MATERIAL_KINDS:
         ci = CLASSES.get(name)
         return ci is not None and ci.category == MATERIAL_KINDS[kind]
@@ -244,6 +246,10 @@ def _element_uses(section: str, el, spec: str) -> list[Use]:
         return []
     if section == "LoadData" and el.tag == "loadcurve":
         return [_use(w, "loadcurve", ("load controller",))]
+    if el.tag in ("fixed", "prescribed") and el.getparent() is not None and el.getparent().tag == "rigid_body":
+        # spec 2.5's rigid constraints, which FEBio reads into these obsolete classes
+        return [_use(w, "rigid_fixed_old" if el.tag == "fixed" else "rigid_prescribed_old",
+                     ("rigid boundary condition",))]
     if el.tag in SECTION_KINDS:
         name = t
         if el.tag in ("fix", "prescribe"):
@@ -254,7 +260,8 @@ def _element_uses(section: str, el, spec: str) -> list[Use]:
             return [_use(w, name, SECTION_KINDS[el.tag])]
         return []
     if t in ("math", "map") and section in ("Loads", "Boundary", "Step"):
-        return [_use(w, t, ("scalar valuator",))]
+        vector = el.tag == "force" and el.getparent() is not None and el.getparent().tag == "body_load"
+        return [_use(w, t, ("vec3 valuator",) if vector else ("scalar valuator",))]
     return []
 
 

@@ -15,6 +15,8 @@ Outside [t_0, t_N] (extend): ``CONSTANT`` holds the end values; ``EXTRAPOLATE`` 
 (LINEAR), holds the ends (STEP, SMOOTH STEP) or continues the secant over the last 0.1 % of the range
 (SMOOTH); ``REPEAT`` shifts t by the period until inside; ``REPEAT OFFSET`` also adds the rise y_N − y_0 per period.
 FEBio scales a parameter as ``value × lc(t)``; the curve itself knows nothing of the parameter.
+
+The other load controllers read (controllers.py: FEBio's math controllers) answer the same ``value(t)``.
 """
 
 from __future__ import annotations
@@ -148,3 +150,4 @@ def _qerp(t, t0, f0, t1, f1, t2, f2):
     q1 = ((t2 - t) * (t - t0)) / ((t2 - t1) * (t1 - t0))
     q2 = ((t - t1) * (t - t0)) / ((t2 - t1) * (t2 - t0))
     return f0 * q0 + f1 * q1 + f2 * q2
+

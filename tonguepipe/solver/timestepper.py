@@ -24,13 +24,15 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import contact
+from .bodyload import BodyLoad
 from .broyden import BroydenSolver
 from .discrete import build_springs
-from .fe_model import FEModel, StepDef, TimeStepperSettings
+from .fe_model import FEModel, StepDef, TargetForce, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter, RunOutcome
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
+from .prescribed import RigidDeformation
 from .rigid import RigidMotion, reactions
 from .surface import SurfaceLoad
 from .timing import Timings
@@ -81,7 +83,9 @@ class _Masks:
         """(n_presc,) prescribed dof values at time t."""
         out = np.zeros(len(self.presc_dofs))
         for bc in self.bcs:
-            v = bc.scale * model.curve_value(bc.lc, t) + self.offset[id(bc)]
+            base = (bc.scale * model.curve_value(bc.lc, t) if bc.motion is None
+                    else bc.motion(model.curve_value, t)[:, bc.dof])
+            v = base + self.offset[id(bc)]
             out[self._pos[3 * bc.nodes + bc.dof]] = v
         nodes, u = self.rigid.values(t)
         if len(nodes):
@@ -99,19 +103,26 @@ class _Masks:
         return out
 
 
+#: the loads Mechanics evaluates with the internal force (their ``forces(X, x, curve, t, want_K)``)
+FOLLOWER_LOADS = (SurfaceLoad, BodyLoad)
+
+
 def nodal_loads(model: FEModel, step: StepDef, t: float) -> np.ndarray:
     """(n_nodes, 3) external nodal forces at time t."""
     f = np.zeros((model.n_nodes, 3))
     for ld in model.loads + step.loads:
-        if isinstance(ld, SurfaceLoad):
-            continue      # follower loads: evaluated with the internal force (Mechanics)
+        if isinstance(ld, FOLLOWER_LOADS):
+            continue      # evaluated with the internal force (Mechanics)
+        if isinstance(ld, TargetForce):
+            np.add.at(f, ld.nodes, ld.value_at(ld.scale * model.curve_value(ld.lc, t)))
+            continue
         np.add.at(f, ld.nodes, ld.value * model.curve_value(ld.lc, t))
     return f
 
 
-def surface_loads(model: FEModel, step: StepDef) -> list[SurfaceLoad]:
-    """The surface loads active in a step."""
-    return [ld for ld in model.loads + step.loads if isinstance(ld, SurfaceLoad)]
+def surface_loads(model: FEModel, step: StepDef) -> list:
+    """The surface and body loads active in a step (Mechanics evaluates them with the internal force)."""
+    return [ld for ld in model.loads + step.loads if isinstance(ld, FOLLOWER_LOADS)]
 
 
 def activation(model: FEModel, t: float) -> list[float]:
@@ -198,6 +209,7 @@ class Analysis:
     def _step_loads(self, step: StepDef) -> None:
         """The step's surface loads and Newmark factors (viscous laws) on the mechanics."""
         self.mech.set_surface_loads(surface_loads(self.model, step))
+        self.mech.constraint_sets = self.model.constraints + step.constraints
         self.mech.newmark = (step.control.solver.beta, step.control.solver.gamma)
 
     def _new_mechanics(self, masks: _Masks) -> None:
@@ -242,10 +254,13 @@ class Analysis:
         last_written_step = -1
         if self.plot is not None:
             self.plot.begin(self)
+        for c in model.constraints + [c for st in model.steps for c in st.constraints]:
+            c.reset()
         for i, step in enumerate(model.steps):
             self.step_index = i
             if self.plot is not None:
                 self.plot.step_active(i, t, u)
+            self._activate(step, u, t)
             masks = self._masks = _Masks(model, step, u, self.rigid_state)
             solver = self._solver_for(masks, step)
             if len(self.contacts):
@@ -267,6 +282,21 @@ class Analysis:
         if self.plot is not None:
             self.plot.solved(len(model.steps) - 1, t, u, activation(model, t))
         return self._summary(True, "", t, u, last_written_step)
+
+    def _activate(self, step: StepDef, u: np.ndarray, t: float) -> None:
+        """What FEBio's Activate of a step's components fixes at the step's start: each target force starts
+        from the nodes' loads of the converged state, −node.get_load() (FEBio's m_Fr: the internal force
+        there; zero before the first step); each rigid deformation turns about its position at that time."""
+        for ld in step.loads:
+            if isinstance(ld, TargetForce):
+                f = np.zeros_like(u) if self.mech is None else self.mech.internal_force(u, activation(self.model, t))
+                ld.start = f[ld.nodes].copy()
+        for bc in step.prescribed:
+            if isinstance(bc.motion, RigidDeformation):
+                bc.motion.r0 = bc.motion.position(self.model.curve_value, t)
+        rigid_nodes = np.concatenate([b.nodes for b in self.model.rigid_bodies.values()] + [np.zeros(0, np.int64)])
+        for c in self.model.constraints + step.constraints:     # normals at the current positions, once
+            c.activate(self.model.X + u, rigid_nodes)
 
     def _summary(self, ok, msg, t, u, last_written_step) -> RunSummary:
         return RunSummary(ok, msg, self.steps_done, *self.totals, time=t, u=u,
@@ -305,9 +335,13 @@ class Analysis:
                                   presc_step=masks.increment(model, t, t_new, u))
             self.mech.set_time(t_new, t_new - t)
             snap = self.contacts.snapshot() if len(self.contacts) else None
+            lams = [(c, c.lam.copy()) for c in self.mech.constraint_sets]
             out = solver.solve_step(problem)
             if not out.converged and snap is not None:
                 self.contacts.restore(snap)      # a retry starts from the step's contact state, as FEBio's
+            if not out.converged:
+                for c, lam in lams:             # and from the constraints' multipliers
+                    c.lam = lam
             if out.converged:
                 self.mech.commit(out.u)
                 self.log.write(f"\n------- converged at time : {t_new:g}\n\n")

@@ -63,7 +63,7 @@ SECTIONS = {
     "Boundary": boundary.read_section, "Loads": loads.read_section, "Discrete": discrete.read_section,
     "LoadData": loaddata.read_section,
     "Output": output.read_section, "Step": step.read_section, "Rigid": rigid.read_section,
-    "Contact": contact.read_section,
+    "Contact": contact.read_section, "Constraints": boundary.read_constraints,
 }
 
 
@@ -89,6 +89,7 @@ class Reader:
         self.discrete_sets: dict[str, np.ndarray] = {}  # <DiscreteSet name>: (k, 2) node indices
         self.springs: list = []                   # fe_model.SpringDef of the <Discrete> section
         self.param_maps: list = []                # (ctx, el, ElementData name) of type="map" parameters
+        self.nodedata: dict[str, np.ndarray] = {}    # <NodeData name>: a value per node of its node set
         self.elemset_order: list[str] = []        # element sets as FEBio lists them (parts, sets, part lists)
         self.plot = PlotRequest()
         self.partlists: dict[str, list[str]] = {}      # <PartList name>: part names
@@ -112,6 +113,7 @@ class Reader:
         self.rigid_nodesets: list = []            # (rigid material name, node indices) of <bc type="rigid">
         self.surface_pairs: dict[str, tuple[str, str]] = {}   # <SurfacePair name>: (primary, secondary)
         self.contacts: list = []                  # fe_model.ContactDef of the <Contact> section
+        self.constraints: list = []               # constraints.LinearConstraintSet of <Constraints>
 
     # -- entry --------------------------------------------------------------------------------
     def read(self) -> FEModel:
@@ -168,6 +170,9 @@ class Reader:
         for ctx, el, n in self.curve_refs:
             if n not in self.curves:
                 raise fail(ctx, el, f"load curve {n} is not defined")
+            if el.tag == "dtmax" and not isinstance(self.curves[n], LoadCurve):
+                # FEBio's time stepper takes its must points and dtmax from a point curve only
+                raise fail(ctx, el, f"load controller {n} is not a load curve (a must-point curve must be one)")
         for part in self.parts:
             if not any(d.name == part for d in self.domains):
                 raise FebInputError(f"{self.path}: Elements part {part!r} has no SolidDomain")
@@ -210,7 +215,7 @@ class Reader:
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
                        springs=self.springs, rigid_bodies=rigid.rigid_bodies(self, X),
-                       rigid_bcs=self.rigid_bcs, contacts=self.contacts)
+                       rigid_bcs=self.rigid_bcs, contacts=self.contacts, constraints=self.constraints)
         rigid.check_constraints(model)
         from ..contact import build
 

@@ -104,6 +104,8 @@ _register("local", "vec3", "valuators:Vec3", {"local": Param((0, 0), kind="ints"
 _register("angles", "vec3", "valuators:Vec3", {"theta": Param(0.0), "phi": Param(90.0)})
 _register("spherical", "vec3", "valuators:Vec3", {"center": Param((0.0, 0.0, 0.0), kind="vec3", curve=False),
                                                    "vector": Param((1.0, 0.0, 0.0), kind="vec3", curve=False)})
+_V0, _VX, _VZ = (Param(v, kind="vec3", curve=False) for v in ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0)))
+_register("cylindrical", "vec3", "valuators:Vec3", {"center": _V0, "axis": _VZ, "vector": _VX})
 _register("user", "vec3", "valuators:Vec3")
 _register("map", "vec3", "valuators:Vec3", {"map": Param("", kind="str", curve=False)})
 MAT3 = {
@@ -111,6 +113,13 @@ MAT3 = {
                "d": Param((0.0, 1.0, 0.0), kind="vec3", curve=False)},
     "angles": {"theta": Param(0.0), "phi": Param(90.0)},
     "local": {"local": Param((0, 0, 0), kind="ints", curve=False)},
+    # issue 30d: FECore/FEMat3dValuator.cpp's const, map, spherical, cylindrical and polar maps
+    "const": {"const": Param((0.0,) * 9, kind="mat3", curve=False)},
+    "map": {"map": Param("", kind="str", curve=False)},
+    "spherical": {"center": _V0, "vector": _VX},
+    "cylindrical": {"center": _V0, "axis": _VZ, "vector": _VX},
+    "polar": {"center": _V0, "axis": _VZ, "vector1": _VX, "vector2": _VX, "radius1": Param(0.0, curve=False),
+              "radius2": Param(1.0, curve=False)},
 }
 
 # --- rigid bodies: the nodes move with the body (solver/rigid.py); the elements carry no stress --------
@@ -252,10 +261,16 @@ for _name, _params, _props in (
                                           "t2c0": Param(0.0, gt=0.0), "t2c1": Param(0.0), "t2s0": Param(1.0, gt=0.0),
                                           "beta": Param(1.0, gt=0.0)}, {})):
     _register(_name, "relaxation", "relaxation:Relaxation", _params, _props)
-_register("math", "function", "mathexpr:Expression", {"math": Param("", kind="str", curve=False)})
+_register("math", "function", "functions:function", {"math": Param("", kind="str", curve=False)})
+# issue 30d: FECore/FEFunction1D.cpp's const, linear ramp and step (functions.py)
+_register("const", "function", "functions:function", {"value": Param(0.0, curve=False)})
+_register("linear ramp", "function", "functions:function",
+          {"slope": Param(0.0, curve=False), "intercept": Param(0.0, curve=False)})
+_register("step", "function", "functions:function",
+          {"x0": Param(0.0, curve=False), "left_val": Param(0.0, curve=False), "right_val": Param(1.0, curve=False)})
 # FECore/FEPointFunction.cpp: a point curve as a function of the deformation (the interpolations of
 # loadcurve.LoadCurve; FEBio's cubic spline, control points, approximation and C2-smooth are not built)
-_register("point", "function", "loadcurve:LoadCurve", {
+_register("point", "function", "functions:function", {
     "interpolate": Param("linear", kind="enum", enums=("linear", "step", "smooth", "smooth-step"), curve=False),
     "extend": Param("constant", kind="enum", enums=("constant", "extrapolate", "repeat", "repeat offset"),
                     curve=False),
