@@ -145,10 +145,37 @@ CASES = {
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
+    # issue 30e: the remaining elastic and uncoupled laws
+    "Arruda-Boyce unconstrained": node("Arruda-Boyce unconstrained", ksi=0.5, N=8.0, kappa=5.0),
+    "Arruda-Boyce unconstrained (5 terms)": node("Arruda-Boyce unconstrained", ksi=0.5, N=3.0, n_term=5,
+                                                 kappa=2.0),
+    "isotropic Lee-Sacks": node("isotropic Lee-Sacks", c0=0.5, c1=0.3, c2=1.5, k=5.0),
+    "isotropic Lee-Sacks (tangent_scale 0.5)": node("isotropic Lee-Sacks", c0=0.5, c1=0.3, c2=1.5, k=5.0,
+                                                    tangent_scale=0.5),
+    "uncoupled isotropic Lee-Sacks": node("uncoupled isotropic Lee-Sacks", k=10.0, c0=0.5, c1=0.3, c2=1.5),
+    "coupled trans-iso Veronda-Westmann": node("coupled trans-iso Veronda-Westmann", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                               c1=0.3, c2=1.2, c3=0.2, c4=3.0, c5=4.0, k=5.0, **{"lambda": 1.2}),
+    "polynomial": node("polynomial", c10=0.3, c01=0.1, c11=0.05, c20=0.1, c02=0.05, c21=0.02, c12=0.01, c22=0.01,
+                       D1=2.0, D2=1.0),
+    "neo-Hookean transiso": node("neo-Hookean transiso", {"mat_axis": [angles(30.0, 60.0)]}, Ep=1.0, Ez=2.0,
+                                 vp=0.3, vz=0.25, gz=0.5),
+    # W as a math expression (symbolic derivatives); c2, c3 stand for a deck's add_param
+    "hyperelastic": node("hyperelastic", W="mu = 0.4; lam = 0.6; mu*((I1-3)/2 - ln(J)) + lam*ln(J)^2/2"
+                                           " + c2*(I2-3) - 4*c2*ln(J) + c3*(I1-3)*(I2-3) + 0.01*(exp(0.5*(I1-3)) - 0.5*(I1-3))",
+                         c2=0.05, c3=0.02),
+    # FEBio's coupled tangent leaves out W_1J, W_2J: with a term in I1 and J together it is not the linearisation
+    "hyperelastic (W_1J: FEBio's tangent)": node("hyperelastic", W="0.3*(I1-3)*J - 0.6*ln(J) + 2*(J-1)^2"),
+    "uncoupled hyperelastic": node("uncoupled hyperelastic", W="c1*(I1-3) + c2*(I2-3) + c3*(I1-3)^2 + "
+                                                               "0.02*sqrt(I2)*I1", k=10.0, c1=0.3, c2=0.05, c3=0.1),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
-                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction"}
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
+                        "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)"}
+# ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
+# Voigt matrix agrees with its stress's linearisation at F = I only
+NON_OBJECTIVE_TANGENT = {"neo-Hookean transiso"}
+INCONSISTENT_TANGENT |= NON_OBJECTIVE_TANGENT
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
@@ -201,7 +228,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
-             "uncoupled prescribed fiber active contraction", "uncoupled active contraction"}
+             "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
+             "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))
@@ -265,8 +293,11 @@ def test_objectivity_and_stress_free_reference(name):
     s, c = total(law, n, F)
     sr, cr = total(law, n, R @ F)
     np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-10 * np.abs(s).max())
-    np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
-                               atol=1e-10 * np.abs(c).max())
+    c_rotated = np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0])
+    if name in NON_OBJECTIVE_TANGENT:
+        assert np.abs(cr[0] - c_rotated).max() > 1e-6 * np.abs(c).max(), f"{name}: FEBio's tangent is no longer reproduced"
+    else:
+        np.testing.assert_allclose(cr[0], c_rotated, atol=1e-10 * np.abs(c).max())
     if name not in ACTIVE:
         s0 = total(law, n, I3, want_c=False)[0]
         assert np.abs(s0).max() < 1e-12

@@ -92,6 +92,9 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             if t in node.params:
                 raise fail(ctx, ch, f"parameter {t!r} given twice")
             node.params[t] = _param(r, ctx, ch, ci.params[t])
+        elif t == "add_param" and ci.name in registry.USER_PARAMS:
+            name = _user_param(ctx, ch, ci, node)
+            node.params[name] = (to_float(ctx, ch), r.lc_attr(ctx, ch))
         elif t in ci.props:
             prop = ci.props[t]
             sub_type = ch.get("type") or prop.default_type or t
@@ -129,6 +132,17 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
                 continue
             raise fail(ctx, el, f"{ci.name} needs to have property {t}")
     return node
+
+
+def _user_param(ctx, el, ci: registry.ClassInfo, node: MatNode) -> str:
+    """The name of a user parameter ``<add_param name="...">`` (FEBio's FE_PARAM_USER: a new name)."""
+    check_attrs(ctx, el, {"name", "lc"})
+    name = (el.get("name") or "").strip()
+    if not name.isidentifier():
+        raise fail(ctx, el, f"add_param needs a name that can be used in W, got {name!r}")
+    if name in ci.params or name in node.params:
+        raise fail(ctx, el, f"add_param: parameter {name!r} exists already")
+    return name
 
 
 def _param(r, ctx, el, p: registry.Param):

@@ -58,3 +58,60 @@ class CoupledTransIsoMooneyRivlin(Law):
         UJ = K * np.log(J) / J
         UJJ = K * (1 - np.log(J)) / (J * J)
         return s, c + scal4(UJ + J * UJJ) * IxI - scal4(2.0 * UJ) * I4
+
+
+class CoupledTransIsoVerondaWestmann(CoupledTransIsoMooneyRivlin):
+    """``coupled trans-iso Veronda-Westmann`` (FECoupledTransIsoVerondaWestmann, coupled): the fibre of the
+    Mooney-Rivlin class above (its lam_max is called ``lambda`` here) on Veronda-Westmann's matrix,
+    W1 = c1 c2 exp(c2 (I1 − 3)), W2 = −c1 c2/2: σ = (2/J)[(W1 + I1 W2) B − W2 B²] + fibre + k ln J/J I;
+    𝕔 = 4 (W11 + W2)/J B⊗B − 4 W2/J B⊙B + fibre + (U′ + J U″) I⊗I − 2U′ 𝕀, W11 = c2 W1.
+    W = c1 (exp(c2 (I1 − 3)) − 1) − c1 c2 (I2 − 3)/2 + the fibre's (FEBio's, with Ei) + k/2 ln²J."""
+
+    def _p(self, mp):
+        return [self.value(k, mp, d) for k, d in (("c1", 0.0), ("c2", 0.0), ("c3", 0.0), ("c4", 0.0),
+                                                   ("c5", 0.0), ("lambda", 1.0), ("k", 0.0))]
+
+    def stress_tangent(self, mp, want_c=True):
+        c1, c2, c3, c4, c5, flam, K = self._p(mp)
+        J = mp.J
+        B = mp.F @ np.swapaxes(mp.F, -1, -2)
+        B2 = B @ B
+        I1 = trace(B)
+        a, l = self._fibre(mp)
+        A = np.einsum("ni,nj->nij", a, a)
+        W1 = c1 * c2 * np.exp(c2 * (I1 - 3))
+        W2 = -0.5 * c1 * c2
+        s = (B * scal(W1 + I1 * W2) - B2 * W2) * scal(2.0 / J)
+        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
+        toe = l < flam
+        on = l > 1.0
+        Wl = np.where(toe, c3 * (np.exp(c4 * (l - 1.0)) - 1.0), c5 * l + c6)
+        s = s + A * scal(np.where(on, Wl / J, 0.0))
+        s = s + I3 * scal(K * np.log(J) / J)
+        if not want_c:
+            return s, None
+        c = dyad(B, B) * scal4(4.0 * (c2 * W1 + W2) / J) - odot(B, B) * scal4(4.0 * W2 / J)
+        e = np.exp(c4 * (l - 1.0))
+        Fl = np.where(toe, c3 * (e - 1.0) / l, c5 + c6 / l)
+        Fll = np.where(toe, -c3 * (e - 1.0) / (l * l) + c3 * c4 * e / l, -c6 / (l * l))
+        W44 = (Fll - Fl / l) / (4 * l * l)
+        I4f = l * l
+        c = c + dyad(A, A) * scal4(np.where(on, 4.0 * W44 * I4f * I4f / J, 0.0))
+        UJ = K * np.log(J) / J
+        UJJ = K * (1 - np.log(J)) / (J * J)
+        return s, c + IxI * scal4(UJ + J * UJJ) - I4 * scal4(2.0 * UJ)
+
+    def energy(self, mp):
+        from scipy.special import expi
+
+        c1, c2, c3, c4, c5, flam, K = self._p(mp)
+        B = mp.F @ np.swapaxes(mp.F, -1, -2)
+        I1 = trace(B)
+        I2 = 0.5 * (I1 * I1 - trace(B @ B))
+        _, l = self._fibre(mp)
+        lnJ = np.log(mp.J)
+        w = c1 * (np.exp(c2 * (I1 - 3)) - 1) - c1 * c2 * (I2 - 3) / 2 + K * lnJ * lnJ / 2
+        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
+        toe = c3 * (np.exp(-c4) * (expi(c4 * l) - expi(c4)) - np.log(l))
+        lin = c5 * (l - 1) + c6 * np.log(l)
+        return w + np.where(l > 1.0, np.where(l < flam, toe, lin), 0.0)

@@ -447,6 +447,33 @@ _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, 
           {**FIBER, **MAT_AXIS})
 
 
+
+# --- issue 30e: the remaining elastic and uncoupled laws of FEBioMech (kept together) ---------------------
+_register("Arruda-Boyce unconstrained", "elastic", "arruda_boyce:ArrudaBoyceUnconstrained",
+          {**DENSITY, "ksi": Param(0.00001, gt=0.0), "N": Param(100.0, gt=0.0),
+           "n_term": Param(30, kind="int", ge=3, le=30, curve=False), "kappa": Param(0.0, gt=0.0)})
+_LEE_SACKS = {"c0": Param(0.0), "c1": Param(0.0), "c2": Param(0.0), "tangent_scale": Param(1.0)}
+_register("isotropic Lee-Sacks", "elastic", "lee_sacks:IsotropicLeeSacks", {**DENSITY, **_LEE_SACKS, "k": Param(0.0)})
+_register("uncoupled isotropic Lee-Sacks", "uncoupled", "lee_sacks:IsotropicLeeSacks", {**UNCOUPLED, **_LEE_SACKS})
+_register("coupled trans-iso Veronda-Westmann", "elastic", "coupled_trans_iso:CoupledTransIsoVerondaWestmann",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lambda": Param(1.0, ge=1.0), "k": Param(0.0, gt=0.0)}, FIBER)
+# FEPolynomialHyperElastic: c00 is not a parameter (always 0); D1, D2 are plain doubles (no load curve)
+_register("polynomial", "elastic", "polynomial:Polynomial",
+          {**DENSITY, **{n: Param(0.0) for n in ("c01", "c02", "c10", "c11", "c12", "c20", "c21", "c22")},
+           "D1": Param(0.0, curve=False), "D2": Param(0.0, curve=False)})
+# FENeoHookeanTransIso leaves its five doubles uninitialised (a deck gives them): 0 here, no ranges in FEBio
+_register("neo-Hookean transiso", "elastic", "neo_hookean_transiso:NeoHookeanTransIso",
+          {**DENSITY, **{k: Param(0.0, curve=False) for k in ("Ep", "Ez", "vz", "vp", "gz")}}, MAT_AXIS)
+# FEGenericHyperelastic(UC): W is a math expression (generic.py); a deck adds the parameters it names with
+# <add_param name="...">value</add_param> (FEBio's user parameters; only these classes read them)
+_register("hyperelastic", "elastic", "generic:GenericHyperelastic", {**DENSITY, "W": Param("", kind="str", curve=False)})
+_register("uncoupled hyperelastic", "uncoupled", "generic:GenericHyperelastic",
+          {**UNCOUPLED, "W": Param("", kind="str", curve=False),
+           "print_derivs": Param(False, kind="bool", curve=False)})
+#: Classes that read a deck's user parameters (<add_param>).
+USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic"}
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 

@@ -89,6 +89,27 @@ CASES = {
                            '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                            '<solid type="fiber-NH-uncoupled"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber>'
                            '</solid>'),
+    # issue 30e: the remaining elastic and uncoupled laws
+    "arruda_boyce_unconstrained": ('type="Arruda-Boyce unconstrained"', "<ksi>0.5</ksi><N>8</N><kappa>5</kappa>"),
+    "isotropic_lee_sacks": ('type="isotropic Lee-Sacks"', "<c0>0.5</c0><c1>0.3</c1><c2>1.5</c2><k>5</k>"),
+    "uncoupled_isotropic_lee_sacks": ('type="uncoupled isotropic Lee-Sacks"',
+                                      "<c0>0.5</c0><c1>0.3</c1><c2>1.5</c2><k>10</k>"),
+    "coupled_trans_iso_veronda_westmann": ('type="coupled trans-iso Veronda-Westmann"',
+                                           "<c1>0.3</c1><c2>1.2</c2><c3>0.2</c3><c4>3</c4><c5>4</c5>"
+                                           '<lambda>1.2</lambda><k>5</k><fiber type="vector">0.3,0.2,1</fiber>'),
+    "polynomial": ('type="polynomial"', "<c10>0.3</c10><c01>0.1</c01><c11>0.05</c11><c20>0.1</c20><c02>0.05</c02>"
+                   "<c21>0.02</c21><c12>0.01</c12><c22>0.01</c22><D1>2</D1><D2>1</D2>"),
+    "neo_hookean_transiso": ('type="neo-Hookean transiso"',
+                             "<Ep>1</Ep><Ez>2</Ez><vp>0.3</vp><vz>0.25</vz><gz>0.5</gz>"
+                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # W as a math expression: FEBio's string definitions (mu, lam) and user parameters (add_param)
+    "hyperelastic": ('type="hyperelastic"',
+                     "<W>mu = 0.4; lam = 0.6; mu*((I1-3)/2 - ln(J)) + lam*ln(J)^2/2 + c2*(I2-3) + c3*(I1-3)*(I2-3)"
+                     '</W><add_param name="c2">0.05</add_param><add_param name="c3">0.02</add_param>'),
+    "uncoupled_hyperelastic": ('type="uncoupled hyperelastic"',
+                               "<W>c1*(1+0.5*Z)*(I1-3) + c2*(I2-3) + c3*(I1-3)^2</W><k>10</k>"
+                               '<add_param name="c1">0.3</add_param><add_param name="c2">0.05</add_param>'
+                               '<add_param name="c3">0.1</add_param>'),
 }
 
 
