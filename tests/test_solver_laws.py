@@ -167,6 +167,12 @@ CASES = {
     "hyperelastic (W_1J: FEBio's tangent)": node("hyperelastic", W="0.3*(I1-3)*J - 0.6*ln(J) + 2*(J-1)^2"),
     "uncoupled hyperelastic": node("uncoupled hyperelastic", W="c1*(I1-3) + c2*(I2-3) + c3*(I1-3)^2 + "
                                                                "0.02*sqrt(I2)*I1", k=10.0, c1=0.3, c2=0.05, c3=0.1),
+    "trans-iso hyperelastic": node("trans-iso hyperelastic", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                   W="mu = 0.4; mu*((I1-3)/2 - ln(J)) + 0.3*ln(J)^2 + c4*(I4-1)^2 + c5*(I5-I4^2)",
+                                   c4=0.5, c5=0.1),
+    "uncoupled trans-iso hyperelastic": node("uncoupled trans-iso hyperelastic", {"fiber": [vec(0.2, 1.0, 0.5)]},
+                                             W="c1*(I1-3) + 0.05*(I2-3) + c4*(I4-1)^2 + 0.1*(I5-I4^2)", k=10.0,
+                                             c1=0.3, c4=0.5),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",

@@ -471,8 +471,13 @@ _register("hyperelastic", "elastic", "generic:GenericHyperelastic", {**DENSITY, 
 _register("uncoupled hyperelastic", "uncoupled", "generic:GenericHyperelastic",
           {**UNCOUPLED, "W": Param("", kind="str", curve=False),
            "print_derivs": Param(False, kind="bool", curve=False)})
+_register("trans-iso hyperelastic", "elastic", "generic:GenericTransIsoHyperelastic",
+          {**DENSITY, "W": Param("", kind="str", curve=False)}, FIBER)
+_register("uncoupled trans-iso hyperelastic", "uncoupled", "generic:GenericTransIsoHyperelastic",
+          {**UNCOUPLED, "W": Param("", kind="str", curve=False),
+           "print_derivs": Param(False, kind="bool", curve=False)}, FIBER)
 #: Classes that read a deck's user parameters (<add_param>).
-USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic"}
+USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)

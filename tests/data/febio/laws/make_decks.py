@@ -110,6 +110,16 @@ CASES = {
                                "<W>c1*(1+0.5*Z)*(I1-3) + c2*(I2-3) + c3*(I1-3)^2</W><k>10</k>"
                                '<add_param name="c1">0.3</add_param><add_param name="c2">0.05</add_param>'
                                '<add_param name="c3">0.1</add_param>'),
+    "trans_iso_hyperelastic": ('type="trans-iso hyperelastic"',
+                               "<W>mu = 0.4; mu*((I1-3)/2 - ln(J)) + 0.3*ln(J)^2 + c4*(I4-1)^2 + c5*(I5-I4^2)"
+                               "+ 0.02*(I4-1)*(I5-1)</W>"
+                               '<add_param name="c4">0.5</add_param><add_param name="c5">0.1</add_param>'
+                               '<fiber type="vector">0.3,0.2,1</fiber>'),
+    "uncoupled_trans_iso_hyperelastic": ('type="uncoupled trans-iso hyperelastic"',
+                                         "<W>c1*(I1-3) + 0.05*(I2-3) + c4*(I4-1)^2 + 0.1*(I5-I4^2)"
+                                         "+ 0.02*(I1-3)*(I4-1)</W><k>10</k>"
+                                         '<add_param name="c1">0.3</add_param><add_param name="c4">0.5</add_param>'
+                                         '<fiber type="vector">0.3,0.2,1</fiber>'),
 }
 
 
