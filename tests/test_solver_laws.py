@@ -351,3 +351,53 @@ def test_muscle_fibre_force_curves_and_their_derivatives():
     fa = fibre_force(lat, 0.0, 6.0, L, 1.2, 1.0, smax)[0] * L / smax
     assert np.all(fa[(lat < 0.4 * L) | (lat > 1.6 * L)] == 0.0)
     assert fibre_force(np.array([L]), 0.0, 6.0, L, 1.2, 1.0, smax)[0][0] * L / smax == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("n", [node("damage neo-Hookean", E=1.0, v=0.3, a=0.05, b=0.4),
+                               node("damage Mooney-Rivlin", k=10.0, c1=0.3, c2=0.05, beta=0.2, smin=0.0, smax=0.3)],
+                         ids=lambda n: n.type)
+def test_laws_with_their_own_damage(n):
+    """FEDamageNeoHookean / FEDamageMooneyRivlin: g × the undamaged law, g of Ξ = max(√(2Ψ), Ξ_max) where Ξ_max
+    is the largest Ξ of the committed steps; with Ξ_max above the trial value the law is g × a hyperelastic law
+    (its tangent linearises the stress, it is objective); commit keeps the largest Ξ."""
+    from tonguepipe.solver.materials import mooney_rivlin, neo_hookean
+
+    law = build(n)
+    F = random_F(0.15)
+    mp = Points(F[None])
+    law.init_state_tree(mp)
+    psi = law.psi(mp)[0]
+    Es = np.sqrt(2 * abs(psi))
+    if n.type == "damage neo-Hookean":
+        g_want = 0.4 + 0.6 * (1 - np.exp(-Es / 0.05)) / (Es / 0.05)
+        s0 = neo_hookean.stress_tangent(F[None], 1.0, 0.3)[0]
+    else:
+        f = (Es - 0.0) / (0.0 - 0.3)
+        g_want = 1 - (1 - 0.2 + 0.2 * f * f) * f * f
+        s0 = mooney_rivlin.dev_stress(F[None], 0.3, 0.05)
+    s, _ = law.stress_tangent(mp, False)
+    np.testing.assert_allclose(s[0], g_want * s0[0], rtol=1e-13, atol=1e-15)
+    assert 0.2 < g_want < 0.95                        # the state is in the damage function, not at its ends
+    law.commit_tree(mp)
+    assert mp.state[law]["Emax"][0] == Es
+    mp.state[law]["Emax"][:] = 2 * Es                 # a larger past: the damage is frozen at g(2Ξ)
+    h = 1e-6
+    s, c = law.stress_tangent(mp)
+    l = RNG.standard_normal((3, 3))
+    taus = []
+    for sign in (1, -1):
+        Fp = (I3 + sign * h * l) @ F
+        sp = law.stress_tangent(Points(Fp[None], state=mp.state), False)[0][0]
+        if law.uncoupled:
+            sp = sp + uncoupled.dU(np.linalg.det(Fp), 10.0, 0) * I3
+        taus.append(np.linalg.det(Fp) * sp)
+    if law.uncoupled:
+        s, c = uncoupled.add_pressure(s, c, np.linalg.det(F[None]), 10.0, 0)
+    J = np.linalg.det(F)
+    tau = J * s[0]
+    lhs = (taus[0] - taus[1]) / (2 * h) - l @ tau - tau @ l.T
+    np.testing.assert_allclose(lhs, J * ddot4(c[0], 0.5 * (l + l.T)), atol=1e-7 * np.abs(lhs).max())
+    mp2 = Points(F[None], state=mp.state)
+    mp2.state[law]["Emax"][:] = 0.0
+    law.commit_tree(mp2)
+    assert mp2.state[law]["Emax"][0] == Es            # commit keeps the largest Ξ

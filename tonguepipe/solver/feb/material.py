@@ -40,6 +40,8 @@ ADMISSIBLE = {
                       "shear modulus is 2(c1 + c2))"),
     "trans iso Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be > 0 (the "
                                 "initial shear modulus is 2(c1 + c2))"),
+    # FEDamageMooneyRivlin::Validate
+    "damage Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be a positive number"),
 }
 TONGUE_KINDS = {info.name: kind for kind, info in registry.kernel_laws().items()}   # FEBio type -> fast kind
 PRESSURE_MODELS = {"default": "default", "0": "default", "nike3d": "NIKE3D", "1": "NIKE3D",

@@ -476,6 +476,13 @@ _register("trans-iso hyperelastic", "elastic", "generic:GenericTransIsoHyperelas
 _register("uncoupled trans-iso hyperelastic", "uncoupled", "generic:GenericTransIsoHyperelastic",
           {**UNCOUPLED, "W": Param("", kind="str", curve=False),
            "print_derivs": Param(False, kind="bool", curve=False)}, FIBER)
+# FEDamageNeoHookean, FEDamageMooneyRivlin: the law with its own damage (damage_hyperelastic.py); plain doubles
+_register("damage neo-Hookean", "elastic", "damage_hyperelastic:DamageNeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "a": Param(0.014, ge=0.0, curve=False), "b": Param(0.34, ge=0.0, le=1.0, curve=False)})
+_register("damage Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
+           "beta": Param(0.1, curve=False), "smin": Param(0.0, curve=False), "smax": Param(0.5, curve=False)})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -120,6 +120,10 @@ CASES = {
                                          "+ 0.02*(I1-3)*(I4-1)</W><k>10</k>"
                                          '<add_param name="c1">0.3</add_param><add_param name="c4">0.5</add_param>'
                                          '<fiber type="vector">0.3,0.2,1</fiber>'),
+    # their own damage: the pull of the block takes Ξ = √(2Ψ) well into the damage function
+    "damage_neo_hookean": ('type="damage neo-Hookean"', "<E>1</E><v>0.3</v><a>0.05</a><b>0.4</b>"),
+    "damage_mooney_rivlin": ('type="damage Mooney-Rivlin"',
+                             "<c1>0.3</c1><c2>0.05</c2><k>10</k><beta>0.2</beta><smin>0.05</smin><smax>2</smax>"),
 }
 
 
