@@ -15,7 +15,7 @@ from _fixtures import node
 
 from tonguepipe.solver.fe_model import MatNode
 from tonguepipe.solver.materials import uncoupled
-from tonguepipe.solver.materials.base import Placement, Points
+from tonguepipe.solver.materials.base import Placement, Points, StepContext
 from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4
 
@@ -401,3 +401,33 @@ def test_laws_with_their_own_damage(n):
     mp2.state[law]["Emax"][:] = 0.0
     law.commit_tree(mp2)
     assert mp2.state[law]["Emax"][0] == Es            # commit keeps the largest Ξ
+
+
+def test_von_mises_plasticity_returns_to_the_hardened_yield_surface():
+    """FEVonMisesPlasticity on e = sym(F) − I: elastic (isotropic linear) below the yield stress; beyond it the
+    stress is on the yield surface |dev σ| = √(2/3) Y of the hardened Y (linear in the plastic multiplier, H);
+    the history carries the step's strain, stress and Y (committed ones only)."""
+    E, v, Y, H = 1.0, 0.3, 0.05, 0.1
+    law = build(node("von-Mises plasticity", E=E, v=v, Y=Y, H=H))
+    K, G = E / (3 * (1 - 2 * v)), E / (2 * (1 + v))
+    F = I3 + np.diag([0.01, -0.003, -0.003])[None]
+    mp = Points(F, step=StepContext(attempt=1))
+    law.init_state_tree(mp)
+    s, c = law.stress_tangent(mp)
+    e = F[0] - I3
+    np.testing.assert_allclose(s[0], 2 * G * (e - np.trace(e) / 3 * I3) + K * np.trace(e) * I3, atol=1e-15)
+    np.testing.assert_allclose(ddot4(c[0], e), s[0], atol=1e-15)        # the elastic tangent
+    law.commit_tree(mp)
+    F2 = I3 + np.diag([0.2, -0.06, -0.06])[None]
+    mp2 = Points(F2, state=mp.state, step=StepContext(attempt=2))
+    s2, _ = law.stress_tangent(mp2, False)
+    d = s2[0] - np.trace(s2[0]) / 3 * I3
+    Y1 = mp2.state[(law, "trial")][1]["Y1"][0]
+    assert Y1 > Y
+    np.testing.assert_allclose(np.sqrt(np.sum(d * d)), np.sqrt(2 / 3) * Y1, rtol=1e-13)
+    law.commit_tree(mp2)
+    assert mp2.state[law]["Y0"][0] == Y1
+    # unloading from there is elastic again: the yield stress does not change
+    mp3 = Points(I3 + np.diag([0.19, -0.057, -0.057])[None], state=mp2.state, step=StepContext(attempt=3))
+    law.stress_tangent(mp3, False)
+    assert mp3.state[(law, "trial")][1]["Y1"][0] == Y1

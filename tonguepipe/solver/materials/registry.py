@@ -483,6 +483,10 @@ _register("damage neo-Hookean", "elastic", "damage_hyperelastic:DamageNeoHookean
 _register("damage Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageMooneyRivlin",
           {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
            "beta": Param(0.1, curve=False), "smin": Param(0.0, curve=False), "smax": Param(0.5, curve=False)})
+# FEVonMisesPlasticity (von_mises.py): plain doubles
+_register("von-Mises plasticity", "elastic", "von_mises:VonMisesPlasticity",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "Y": Param(0.0, gt=0.0, curve=False), "H": Param(0.0, ge=0.0, curve=False)})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -124,6 +124,8 @@ CASES = {
     "damage_neo_hookean": ('type="damage neo-Hookean"', "<E>1</E><v>0.3</v><a>0.05</a><b>0.4</b>"),
     "damage_mooney_rivlin": ('type="damage Mooney-Rivlin"',
                              "<c1>0.3</c1><c2>0.05</c2><k>10</k><beta>0.2</beta><smin>0.05</smin><smax>2</smax>"),
+    # J2 plasticity on e = sym(F) - I: the block yields in the first steps
+    "von_mises_plasticity": ('type="von-Mises plasticity"', "<E>1</E><v>0.3</v><Y>0.05</Y><H>0.1</H>"),
 }
 
 
