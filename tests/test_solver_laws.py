@@ -173,9 +173,13 @@ CASES = {
     "uncoupled trans-iso hyperelastic": node("uncoupled trans-iso hyperelastic", {"fiber": [vec(0.2, 1.0, 0.5)]},
                                              W="c1*(I1-3) + 0.05*(I2-3) + c4*(I4-1)^2 + 0.1*(I5-I4^2)", k=10.0,
                                              c1=0.3, c4=0.5),
+    "2D trans iso Veronda-Westmann": node("2D trans iso Veronda-Westmann", {"mat_axis": [angles(30.0, 60.0)]},
+                                          k=10.0, c1=0.3, c2=1.2, w=(1.0, 2.0), c3=0.2, c4=4.0, c5=5.0,
+                                          lam_max=1.15),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
+                        "2D trans iso Veronda-Westmann",
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
                         "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)"}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
@@ -235,7 +239,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
-             "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso"}
+             "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
+             "2D trans iso Veronda-Westmann"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -487,6 +487,11 @@ _register("damage Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageMooney
 _register("von-Mises plasticity", "elastic", "von_mises:VonMisesPlasticity",
           {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
            "Y": Param(0.0, gt=0.0, curve=False), "H": Param(0.0, ge=0.0, curve=False)})
+# FE2DTransIsoVerondaWestmann (trans_iso_2d.py): c3..lam_max are left uninitialised by FEBio (a deck gives them)
+_register("2D trans iso Veronda-Westmann", "uncoupled", "trans_iso_2d:TransIso2DVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, gt=0.0, curve=False),
+           "w": Param((1.0, 1.0), kind="vec2", curve=False),
+           **{k: Param(0.0, curve=False) for k in ("c3", "c4", "c5", "lam_max")}}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

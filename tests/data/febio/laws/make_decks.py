@@ -126,6 +126,11 @@ CASES = {
                              "<c1>0.3</c1><c2>0.05</c2><k>10</k><beta>0.2</beta><smin>0.05</smin><smax>2</smax>"),
     # J2 plasticity on e = sym(F) - I: the block yields in the first steps
     "von_mises_plasticity": ('type="von-Mises plasticity"', "<E>1</E><v>0.3</v><Y>0.05</Y><H>0.1</H>"),
+    # the fan of fibres in the plane of the local e2, e3: the pull stretches most of them
+    "trans_iso_2d_veronda_westmann": ('type="2D trans iso Veronda-Westmann"',
+                                      "<c1>0.3</c1><c2>1.2</c2><w>1,2</w><c3>0.2</c3><c4>4</c4><c5>5</c5>"
+                                      "<lam_max>1.15</lam_max><k>10</k>"
+                                      '<mat_axis type="vector"><a>1,0,0</a><d>0,1,0</d></mat_axis>'),
 }
 
 
