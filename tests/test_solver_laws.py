@@ -176,6 +176,7 @@ CASES = {
     "2D trans iso Veronda-Westmann": node("2D trans iso Veronda-Westmann", {"mat_axis": [angles(30.0, 60.0)]},
                                           k=10.0, c1=0.3, c2=1.2, w=(1.0, 2.0), c3=0.2, c4=4.0, c5=5.0,
                                           lam_max=1.15),
+    "Shenoy": node("Shenoy", mu=0.5, k=5.0, Ef=3.0, lam_c=1.07, lam_t=0.1, n=3.0, m=1.5),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
@@ -240,7 +241,7 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
-             "2D trans iso Veronda-Westmann"}
+             "2D trans iso Veronda-Westmann", "Shenoy"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -492,6 +492,12 @@ _register("2D trans iso Veronda-Westmann", "uncoupled", "trans_iso_2d:TransIso2D
           {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, gt=0.0, curve=False),
            "w": Param((1.0, 1.0), kind="vec2", curve=False),
            **{k: Param(0.0, curve=False) for k in ("c3", "c4", "c5", "lam_max")}}, MAT_AXIS)
+# FEShenoyMaterial (shenoy.py): plain doubles
+_register("Shenoy", "elastic", "shenoy:Shenoy",
+          {**DENSITY, "mu": Param(0.0, ge=0.0, curve=False), "k": Param(0.0, ge=0.0, curve=False),
+           "Ef": Param(0.0, ge=0.0, curve=False), "lam_c": Param(1.0, ge=1.0, curve=False),
+           "lam_t": Param(0.0, ne=0.0, curve=False), "n": Param(5.0, ge=1.0, curve=False),
+           "m": Param(1.0, ge=1.0, curve=False)})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

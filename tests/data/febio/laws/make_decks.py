@@ -131,6 +131,9 @@ CASES = {
                                       "<c1>0.3</c1><c2>1.2</c2><w>1,2</w><c3>0.2</c3><c4>4</c4><c5>5</c5>"
                                       "<lam_max>1.15</lam_max><k>10</k>"
                                       '<mat_axis type="vector"><a>1,0,0</a><d>0,1,0</d></mat_axis>'),
+    # fibres along the principal stretches: past lam_c - lam_t/2 = 1.02 they take load, beyond 1.12 linearly
+    "shenoy": ('type="Shenoy"', "<mu>0.5</mu><k>5</k><Ef>3</Ef><lam_c>1.07</lam_c><lam_t>0.1</lam_t><n>3</n>"
+               "<m>1.5</m>"),
 }
 
 
