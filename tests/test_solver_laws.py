@@ -177,6 +177,8 @@ CASES = {
                                           k=10.0, c1=0.3, c2=1.2, w=(1.0, 2.0), c3=0.2, c4=4.0, c5=5.0,
                                           lam_max=1.15),
     "Shenoy": node("Shenoy", mu=0.5, k=5.0, Ef=3.0, lam_c=1.07, lam_t=0.1, n=3.0, m=1.5),
+    "trans iso MR-Estrada": node("trans iso MR-Estrada", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, c1=0.4, c2=0.1,
+                                 c3=0.2, c4=3.0, c5=4.0, lam_max=1.1),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",

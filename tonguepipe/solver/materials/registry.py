@@ -498,6 +498,13 @@ _register("Shenoy", "elastic", "shenoy:Shenoy",
            "Ef": Param(0.0, ge=0.0, curve=False), "lam_c": Param(1.0, ge=1.0, curve=False),
            "lam_t": Param(0.0, ne=0.0, curve=False), "n": Param(5.0, ge=1.0, curve=False),
            "m": Param(1.0, ge=1.0, curve=False)})
+# FETransIsoMREstrada is FETransIsoMooneyRivlin line for line (the same FEFiberExpLinearUC fibre, a0 = Q fiber,
+# the same optional active contraction) but for the fibre's default type (none: a deck names it)
+_register("trans iso MR-Estrada", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0), "c5": Param(0.0),
+           "lam_max": Param(1.0)},
+          {"fiber": Prop(("vec3",)), "active_contraction": Prop(("active",), required=False,
+                                                                default_type="active_contraction")})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

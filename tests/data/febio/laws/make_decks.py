@@ -134,6 +134,9 @@ CASES = {
     # fibres along the principal stretches: past lam_c - lam_t/2 = 1.02 they take load, beyond 1.12 linearly
     "shenoy": ('type="Shenoy"', "<mu>0.5</mu><k>5</k><Ef>3</Ef><lam_c>1.07</lam_c><lam_t>0.1</lam_t><n>3</n>"
                "<m>1.5</m>"),
+    "trans_iso_mr_estrada": ('type="trans iso MR-Estrada"',
+                             "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><k>10</k>"
+                             '<fiber type="vector">0.3,0.2,1</fiber>'),
 }
 
 
