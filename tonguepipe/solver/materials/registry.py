@@ -505,6 +505,10 @@ _register("trans iso MR-Estrada", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
            "lam_max": Param(1.0)},
           {"fiber": Prop(("vec3",)), "active_contraction": Prop(("active",), required=False,
                                                                 default_type="active_contraction")})
+# FETendonMaterial (tendon.py): FEBio leaves its parameters uninitialised (a deck gives them)
+_register("tendon material", "uncoupled", "tendon:TendonMaterial",
+          {**UNCOUPLED, **{k: Param(0.0) for k in ("g1", "g2", "l1", "l2", "lam_max")}},
+          {"fiber": Prop(("vec3",)), **MAT_AXIS})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -137,6 +137,8 @@ CASES = {
     "trans_iso_mr_estrada": ('type="trans iso MR-Estrada"',
                              "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><k>10</k>"
                              '<fiber type="vector">0.3,0.2,1</fiber>'),
+    "tendon_material": ('type="tendon material"', "<g1>0.2</g1><g2>0.3</g2><l1>0.1</l1><l2>5</l2><lam_max>1.15</lam_max>"
+                        '<k>10</k><fiber type="vector">0.3,0.2,1</fiber>'),
 }
 
 
