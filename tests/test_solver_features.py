@@ -94,13 +94,13 @@ def test_check_names_the_unsupported_features(tmp_path):
     text = dev_deck("c11_passive_pull_plain_mr").read_text()
     assert 'type="Mooney-Rivlin"' in text
     bad = tmp_path / "bad.feb"
-    bad.write_text(text.replace('type="Mooney-Rivlin"', 'type="tendon material"', 1))
+    bad.write_text(text.replace('type="Mooney-Rivlin"', 'type="uncoupled reactive fatigue"', 1))
     r = _solve_cli("-check", str(bad))
     assert r.returncode == 1
-    line = next(ln for ln in r.stdout.splitlines() if "'tendon material'" in ln)
-    assert line.startswith(f"{bad}:") and line.endswith("uncoupled 'tendon material': unsupported: not built")
+    line = next(ln for ln in r.stdout.splitlines() if "'uncoupled reactive fatigue'" in ln)
+    assert line.startswith(f"{bad}:") and line.endswith("uncoupled 'uncoupled reactive fatigue': unsupported: not built")
     last = r.stdout.strip().splitlines()[-1]
-    assert "1 not; reader check: error:" in last and "unknown material type 'tendon material'" in last
+    assert "1 not; reader check: error:" in last and "unknown material type 'uncoupled reactive fatigue'" in last
     assert "nearest supported:" in last
     junk = tmp_path / "junk.feb"
     junk.write_text(text.replace('type="Mooney-Rivlin"', 'type="no such law"', 1))
