@@ -181,6 +181,7 @@ CASES = {
                                  c3=0.2, c4=3.0, c5=4.0, lam_max=1.1),
     "tendon material": node("tendon material", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, g1=0.2, g2=0.3, l1=0.1,
                             l2=5.0, lam_max=1.15),
+    "PRLig": node("PRLig", {"mat_axis": [angles(30.0, 60.0)]}, c1=0.2, c2=5.0, mu=0.5, v0=0.3, m=1.5, k=2.0),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
@@ -245,7 +246,7 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
-             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material"}
+             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

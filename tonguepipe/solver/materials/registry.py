@@ -509,6 +509,9 @@ _register("trans iso MR-Estrada", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
 _register("tendon material", "uncoupled", "tendon:TendonMaterial",
           {**UNCOUPLED, **{k: Param(0.0) for k in ("g1", "g2", "l1", "l2", "lam_max")}},
           {"fiber": Prop(("vec3",)), **MAT_AXIS})
+# FEPRLig (prlig.py): FEBio leaves its parameters uninitialised (a deck gives them)
+_register("PRLig", "elastic", "prlig:PRLig",
+          {**DENSITY, **{k: Param(0.0) for k in ("c1", "c2", "mu", "v0", "m", "k")}}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -139,6 +139,8 @@ CASES = {
                              '<fiber type="vector">0.3,0.2,1</fiber>'),
     "tendon_material": ('type="tendon material"', "<g1>0.2</g1><g2>0.3</g2><l1>0.1</l1><l2>5</l2><lam_max>1.15</lam_max>"
                         '<k>10</k><fiber type="vector">0.3,0.2,1</fiber>'),
+    "prlig": ('type="PRLig"', "<c1>0.2</c1><c2>5</c2><mu>0.5</mu><v0>0.3</v0><m>1.5</m><k>2</k>"
+              '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
