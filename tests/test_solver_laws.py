@@ -182,6 +182,8 @@ CASES = {
     "tendon material": node("tendon material", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, g1=0.2, g2=0.3, l1=0.1,
                             l2=5.0, lam_max=1.15),
     "PRLig": node("PRLig", {"mat_axis": [angles(30.0, 60.0)]}, c1=0.2, c2=5.0, mu=0.5, v0=0.3, m=1.5, k=2.0),
+    "TC nonlinear orthotropic": node("TC nonlinear orthotropic", {"mat_axis": [angles(30.0, 60.0)]}, k=10.0, c1=0.3,
+                                     c2=0.05, beta=(2.5, 3.0, 2.2), ksi=(0.5, 0.3, 0.4)),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
@@ -189,8 +191,9 @@ INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic C
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
                         "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)"}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
-# Voigt matrix agrees with its stress's linearisation at F = I only
-NON_OBJECTIVE_TANGENT = {"neo-Hookean transiso"}
+# Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
+# term in three shear components
+NON_OBJECTIVE_TANGENT = {"neo-Hookean transiso", "TC nonlinear orthotropic"}
 INCONSISTENT_TANGENT |= NON_OBJECTIVE_TANGENT
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)

@@ -512,6 +512,11 @@ _register("tendon material", "uncoupled", "tendon:TendonMaterial",
 # FEPRLig (prlig.py): FEBio leaves its parameters uninitialised (a deck gives them)
 _register("PRLig", "elastic", "prlig:PRLig",
           {**DENSITY, **{k: Param(0.0) for k in ("c1", "c2", "mu", "v0", "m", "k")}}, MAT_AXIS)
+# FETCNonlinearOrthotropic (tc_orthotropic.py): beta >= 2 and ksi >= 0 for each axis
+_register("TC nonlinear orthotropic", "uncoupled", "tc_orthotropic:TCNonlinearOrthotropic",
+          {**UNCOUPLED, "c1": Param(0.0, curve=False), "c2": Param(0.0, curve=False),
+           "beta": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)},
+          MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

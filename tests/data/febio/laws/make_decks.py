@@ -141,6 +141,9 @@ CASES = {
                         '<k>10</k><fiber type="vector">0.3,0.2,1</fiber>'),
     "prlig": ('type="PRLig"', "<c1>0.2</c1><c2>5</c2><mu>0.5</mu><v0>0.3</v0><m>1.5</m><k>2</k>"
               '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "tc_nonlinear_orthotropic": ('type="TC nonlinear orthotropic"',
+                                 "<c1>0.3</c1><c2>0.05</c2><beta>2.5,3,2.2</beta><ksi>0.5,0.3,0.4</ksi><k>10</k>"
+                                 '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
