@@ -184,12 +184,16 @@ CASES = {
     "PRLig": node("PRLig", {"mat_axis": [angles(30.0, 60.0)]}, c1=0.2, c2=5.0, mu=0.5, v0=0.3, m=1.5, k=2.0),
     "TC nonlinear orthotropic": node("TC nonlinear orthotropic", {"mat_axis": [angles(30.0, 60.0)]}, k=10.0, c1=0.3,
                                      c2=0.05, beta=(2.5, 3.0, 2.2), ksi=(0.5, 0.3, 0.4)),
+    "fiber neo-Hookean (passive)": node("fiber neo-Hookean", E=1.0, v=0.3),
+    "fiber neo-Hookean (active)": node("fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                       a=(1.0, 0.5, 2.0), active_contraction=0.002),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
                         "2D trans iso Veronda-Westmann",
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
-                        "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)"}
+                        "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)",
+                        "fiber neo-Hookean (active)"}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
 # Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
 # term in three shear components
@@ -204,7 +208,7 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
-          "uncoupled active contraction"}
+          "uncoupled active contraction", "fiber neo-Hookean (active)"}
 
 
 def build(n: MatNode):
@@ -249,7 +253,7 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
-             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig"}
+             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -517,6 +517,10 @@ _register("TC nonlinear orthotropic", "uncoupled", "tc_orthotropic:TCNonlinearOr
           {**UNCOUPLED, "c1": Param(0.0, curve=False), "c2": Param(0.0, curve=False),
            "beta": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)},
           MAT_AXIS)
+# FEFiberEFDNeoHookean (fiber_neo_hookean.py)
+_register("fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "a": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "active_contraction": Param(0.0)}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

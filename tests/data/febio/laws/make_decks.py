@@ -144,6 +144,10 @@ CASES = {
     "tc_nonlinear_orthotropic": ('type="TC nonlinear orthotropic"',
                                  "<c1>0.3</c1><c2>0.05</c2><beta>2.5,3,2.2</beta><ksi>0.5,0.3,0.4</ksi><k>10</k>"
                                  '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # an active stress over FEBio's 320 sphere directions, along its load curve
+    "fiber_neo_hookean": ('type="fiber neo-Hookean"', '<E>1</E><v>0.3</v><a>1,0.5,2</a>'
+                          '<active_contraction lc="1">0.002</active_contraction>'
+                          '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
