@@ -187,13 +187,16 @@ CASES = {
     "fiber neo-Hookean (passive)": node("fiber neo-Hookean", E=1.0, v=0.3),
     "fiber neo-Hookean (active)": node("fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
                                        a=(1.0, 0.5, 2.0), active_contraction=0.002),
+    "Mooney-Rivlin von Mises Fibers": node("Mooney-Rivlin von Mises Fibers", {"mat_axis": [angles(30.0, 60.0)]},
+                                           k=10.0, c1=0.3, c2=0.05, c3=0.2, c4=5.0, c5=4.0, lam_max=1.2, kf=2.0,
+                                           tp=0.3, gipt=20, vmc=2, var_n=1.5),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
                         "2D trans iso Veronda-Westmann",
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
                         "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)",
-                        "fiber neo-Hookean (active)"}
+                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers"}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
 # Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
 # term in three shear components
@@ -253,7 +256,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
-             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)"}
+             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
+             "Mooney-Rivlin von Mises Fibers"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))
@@ -449,3 +453,11 @@ def test_von_mises_plasticity_returns_to_the_hardened_yield_surface():
     mp3 = Points(I3 + np.diag([0.19, -0.057, -0.057])[None], state=mp2.state, step=StepContext(attempt=3))
     law.stress_tangent(mp3, False)
     assert mp3.state[(law, "trial")][1]["Y1"][0] == Y1
+
+
+@pytest.mark.parametrize("params, want", [({"gipt": 15, "vmc": 1}, "gipt must be a positive multiple of 10"),
+                                          ({"gipt": 20, "vmc": 3}, "vmc must be 1")])
+def test_mooney_rivlin_von_mises_fibers_needs_febios_rule_and_density(params, want):
+    """FEBio leaves gipt and vmc uninitialised and has no density for other vmc: a one-line input error here."""
+    with pytest.raises(ValueError, match=want):
+        build(node("Mooney-Rivlin von Mises Fibers", k=10.0, c1=0.3, kf=2.0, **params))

@@ -20,10 +20,11 @@ CASES = sorted(p.name for p in LAWS.iterdir() if (p / "febio.log.gz").is_file())
 #: FEVonMisesPlasticity re-evaluates each point at its committed strain at the start of a step, where
 #: |dev s| = √(2/3) Y holds to the last bit, so the yield flag its tangent uses there is round-off's
 #: (the counters are still FEBio's; the state "close" in febiomech.json says so)
-#: FE2DTransIsoVerondaWestmann and FETransIsoMREstrada (FEFiberExpLinearUC): at F ≈ I each fibre has λ̃ = 1 to
-#: the last bit, and the first tangent takes the fibre's stiffness c3 c4 for λ̃ ≥ 1: step 1 is ~1e-6 of max|u|
-#: off, the later steps 1e-10
-ROUND_OFF_DECIDED = {"von_mises_plasticity": 1e-5, "trans_iso_2d_veronda_westmann": 1e-5, "trans_iso_mr_estrada": 1e-5}
+#: FE2DTransIsoVerondaWestmann, FETransIsoMREstrada and FEMRVonMisesFibers (FEFiberExpLinearUC): at F ≈ I each
+#: fibre has λ̃ = 1 to the last bit, and the first tangent takes the fibre's stiffness c3 c4 for λ̃ ≥ 1: step 1 is
+#: ~1e-6 of max|u| off, the later steps 1e-10
+ROUND_OFF_DECIDED = {"von_mises_plasticity": 1e-5, "trans_iso_2d_veronda_westmann": 1e-5, "trans_iso_mr_estrada": 1e-5,
+                     "mr_von_mises_fibers": 1e-5}
 
 
 def test_every_case_of_the_generator_is_carried():

@@ -521,6 +521,13 @@ _register("TC nonlinear orthotropic", "uncoupled", "tc_orthotropic:TCNonlinearOr
 _register("fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean",
           {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
            "a": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "active_contraction": Param(0.0)}, MAT_AXIS)
+# FEMRVonMisesFibers (mr_von_mises.py): FEBio leaves c1, c2, kf, tp, gipt, vmc, var_n uninitialised (a deck
+# gives them); the fibre's c3..lam_max are FEFiberExpLinearUC's
+_register("Mooney-Rivlin von Mises Fibers", "uncoupled", "mr_von_mises:MRVonMisesFibers",
+          {**UNCOUPLED, "c1": Param(0.0, curve=False), "c2": Param(0.0, curve=False), "c3": Param(0.0),
+           "c4": Param(0.0), "c5": Param(0.0), "lam_max": Param(1.0), "kf": Param(0.0, curve=False),
+           "tp": Param(0.0, curve=False), "gipt": Param(0, kind="int", curve=False),
+           "vmc": Param(0, kind="int", curve=False), "var_n": Param(0.0, curve=False)}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -148,6 +148,10 @@ CASES = {
     "fiber_neo_hookean": ('type="fiber neo-Hookean"', '<E>1</E><v>0.3</v><a>1,0.5,2</a>'
                           '<active_contraction lc="1">0.002</active_contraction>'
                           '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "mr_von_mises_fibers": ('type="Mooney-Rivlin von Mises Fibers"',
+                            "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><kf>2</kf>"
+                            "<tp>0.3</tp><gipt>20</gipt><vmc>2</vmc><var_n>1.5</var_n><k>10</k>"
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
