@@ -461,3 +461,42 @@ def test_mooney_rivlin_von_mises_fibers_needs_febios_rule_and_density(params, wa
     """FEBio leaves gipt and vmc uninitialised and has no density for other vmc: a one-line input error here."""
     with pytest.raises(ValueError, match=want):
         build(node("Mooney-Rivlin von Mises Fibers", k=10.0, c1=0.3, kf=2.0, **params))
+
+
+@pytest.mark.parametrize("c3", [0.0, 0.5])
+def test_damage_trans_iso_mooney_rivlin_with_frozen_damage_is_damaged_hyperelasticity(c3):
+    """FEDamageTransIsoMooneyRivlin: with Ξ_max above both trial values the damage is frozen, and the law is
+    g_m × Mooney-Rivlin + g_f × the exponential fibre: objective, its matrix tangent linearises the stress (FEBio's
+    fibre tangent lacks the fibre's −⅔(σ̃_f⊗I + I⊗σ̃_f), so with a fibre it does not: reproduced); commit keeps
+    the largest Ξ of each part."""
+    n = node("damage trans iso Mooney-Rivlin", {"mat_axis": [angles(30.0, 60.0)]}, k=10.0, c1=0.3, c2=0.05, c3=c3,
+             c4=2.0, Mbeta=0.2, Msmin=0.0, Msmax=1.0, Fbeta=0.3, Fsmin=0.0, Fsmax=1.0)
+    law = build(n)
+    F = random_F(0.15)
+    mp = Points(F[None])
+    law.init_state_tree(mp)
+    Mt, Ft, _ = law._trials(mp)
+    law.commit_tree(mp)
+    assert mp.state[law]["Mmax"][0] == Mt[0] and mp.state[law]["Fmax"][0] == Ft[0]
+    mp.state[law] = {"Mmax": 2 * Mt + 0.1, "Fmax": 2 * Ft + 0.1}
+    state = mp.state
+    s1, _ = law.stress_tangent(Points(F[None], state=state), False)
+    s_und = law.stress_tangent(Points(F[None], state={law: {"Mmax": np.zeros(1), "Fmax": np.zeros(1)}}), False)[0]
+    assert np.abs(s1 - s_und).max() > 1e-6          # the damage changes the stress
+    h = 1e-6
+    l = RNG.standard_normal((3, 3))
+    taus = []
+    for sign in (1, -1):
+        Fp = (I3 + sign * h * l) @ F
+        sp = law.stress_tangent(Points(Fp[None], state=state), False)[0][0] + uncoupled.dU(np.linalg.det(Fp), 10.0, 0) * I3
+        taus.append(np.linalg.det(Fp) * sp)
+    s, c = law.stress_tangent(Points(F[None], state=state))
+    s, c = uncoupled.add_pressure(s, c, np.linalg.det(F[None]), 10.0, 0)
+    J = np.linalg.det(F)
+    lhs = (taus[0] - taus[1]) / (2 * h) - l @ (J * s[0]) - (J * s[0]) @ l.T
+    gap = np.abs(lhs - J * ddot4(c[0], 0.5 * (l + l.T))).max() / np.abs(lhs).max()
+    assert (gap < 1e-7) if c3 == 0.0 else (gap > 1e-4), gap
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    sr = law.stress_tangent(Points((R @ F)[None], state=state), False)[0]
+    np.testing.assert_allclose(sr[0], R @ s1[0] @ R.T, atol=1e-12)

@@ -528,6 +528,10 @@ _register("Mooney-Rivlin von Mises Fibers", "uncoupled", "mr_von_mises:MRVonMise
            "c4": Param(0.0), "c5": Param(0.0), "lam_max": Param(1.0), "kf": Param(0.0, curve=False),
            "tp": Param(0.0, curve=False), "gipt": Param(0, kind="int", curve=False),
            "vmc": Param(0, kind="int", curve=False), "var_n": Param(0.0, curve=False)}, MAT_AXIS)
+_register("damage trans iso Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageTransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
+           "c3": Param(0.0, curve=False), "c4": Param(0.0, gt=0.0, curve=False),
+           **{k: Param(0.0, curve=False) for k in ("Mbeta", "Msmin", "Msmax", "Fbeta", "Fsmin", "Fsmax")}}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -152,6 +152,11 @@ CASES = {
                             "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><kf>2</kf>"
                             "<tp>0.3</tp><gipt>20</gipt><vmc>2</vmc><var_n>1.5</var_n><k>10</k>"
                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "damage_trans_iso_mooney_rivlin": ('type="damage trans iso Mooney-Rivlin"',
+                                       "<c1>0.3</c1><c2>0.05</c2><c3>0.5</c3><c4>2</c4><k>10</k>"
+                                       "<Mbeta>0.2</Mbeta><Msmin>0.05</Msmin><Msmax>2</Msmax>"
+                                       "<Fbeta>0.3</Fbeta><Fsmin>0.02</Fsmin><Fsmax>2</Fsmax>"
+                                       '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
