@@ -532,6 +532,9 @@ _register("damage trans iso Mooney-Rivlin", "uncoupled", "damage_hyperelastic:Da
           {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
            "c3": Param(0.0, curve=False), "c4": Param(0.0, gt=0.0, curve=False),
            **{k: Param(0.0, curve=False) for k in ("Mbeta", "Msmin", "Msmax", "Fbeta", "Fsmin", "Fsmax")}}, MAT_AXIS)
+# FELungMaterial (lung.py): plain doubles, each > 0
+_register("lung", "elastic", "lung:Lung",
+          {**DENSITY, **{k: Param(0.0, gt=0.0, curve=False) for k in ("E", "v", "c1", "c3", "d1", "d3")}})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -157,6 +157,7 @@ CASES = {
                                        "<Mbeta>0.2</Mbeta><Msmin>0.05</Msmin><Msmax>2</Msmax>"
                                        "<Fbeta>0.3</Fbeta><Fsmin>0.02</Fsmin><Fsmax>2</Fsmax>"
                                        '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "lung": ('type="lung"', "<E>1</E><v>0.3</v><c1>0.2</c1><c3>0.5</c3><d1>3</d1><d3>3</d3>"),
 }
 
 
