@@ -191,6 +191,7 @@ CASES = {
                                            k=10.0, c1=0.3, c2=0.05, c3=0.2, c4=5.0, c5=4.0, lam_max=1.2, kf=2.0,
                                            tp=0.3, gipt=20, vmc=2, var_n=1.5),
     "lung": node("lung", E=1.0, v=0.3, c1=0.2, c3=0.5, d1=3.0, d3=3.0),
+    "HGO-coronary": node("HGO-coronary", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, rho=0.4, k1=0.3, k2=2.0),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",

@@ -535,6 +535,10 @@ _register("damage trans iso Mooney-Rivlin", "uncoupled", "damage_hyperelastic:Da
 # FELungMaterial (lung.py): plain doubles, each > 0
 _register("lung", "elastic", "lung:Lung",
           {**DENSITY, **{k: Param(0.0, gt=0.0, curve=False) for k in ("E", "v", "c1", "c3", "d1", "d3")}})
+# FEHGOCoronary (hgo_coronary.py): plain doubles
+_register("HGO-coronary", "uncoupled", "hgo_coronary:HGOCoronary",
+          {**UNCOUPLED, "rho": Param(0.0, curve=False), "k1": Param(0.0, curve=False), "k2": Param(1.0, curve=False)},
+          {"fiber": Prop(("vec3",)), **MAT_AXIS})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

@@ -158,6 +158,11 @@ CASES = {
                                        "<Fbeta>0.3</Fbeta><Fsmin>0.02</Fsmin><Fsmax>2</Fsmax>"
                                        '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
     "lung": ('type="lung"', "<E>1</E><v>0.3</v><c1>0.2</c1><c3>0.5</c3><d1>3</d1><d3>3</d3>"),
+    # its W̃ has no stiffness at F = I (k1/k2 (e^w − 1), w quadratic): on a Mooney-Rivlin matrix
+    "hgo_coronary": ('type="uncoupled solid mixture"',
+                     '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                     '<solid type="HGO-coronary"><rho>0.4</rho><k1>0.3</k1><k2>2</k2>'
+                     '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
 }
 
 
