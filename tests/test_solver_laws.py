@@ -192,13 +192,16 @@ CASES = {
                                            tp=0.3, gipt=20, vmc=2, var_n=1.5),
     "lung": node("lung", E=1.0, v=0.3, c1=0.2, c3=0.5, d1=3.0, d3=3.0),
     "HGO-coronary": node("HGO-coronary", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, rho=0.4, k1=0.3, k2=2.0),
+    "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
+    "2D fiber neo-Hookean (active)": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                          a=(1.0, 2.0), active_contraction=0.05),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
                         "2D trans iso Veronda-Westmann",
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
                         "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)",
-                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers"}
+                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)"}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
 # Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
 # term in three shear components
@@ -213,7 +216,7 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
-          "uncoupled active contraction", "fiber neo-Hookean (active)"}
+          "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)"}
 
 
 def build(n: MatNode):
@@ -259,7 +262,7 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
              "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
-             "Mooney-Rivlin von Mises Fibers"}
+             "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -49,3 +49,46 @@ class FiberNeoHookean(Law):
         lnJ = np.log(mp.J)
         I1 = np.einsum("nij,nij->n", mp.F, mp.F)
         return mu * ((I1 - 3) / 2.0 - lnJ) + lam * lnJ * lnJ / 2.0
+
+
+_CTH2 = [math.cos(2.0 * math.pi * n / 12) for n in range(12)]
+_STH2 = [math.sin(2.0 * math.pi * n / 12) for n in range(12)]
+
+
+class FiberNeoHookean2D(FiberNeoHookean):
+    """``2D fiber neo-Hookean`` (FE2DFiberNeoHookean): neo-Hookean plus, for a_c > 0, an active stress of 12
+    directions v_n = (cos θ_n, sin θ_n, 0) of the local e1-e2 plane: with a = unit(F Q v_n),
+    σ += Σ_n a_c/12 √((a1 v_x)² + (a2 v_y)²) a⊗a; the tangent is neo-Hookean's."""
+
+    def _lame(self, mp=None):
+        E, v = self.value("E", mp), self.value("v", mp)
+        return v * E / ((1 + v) * (1 - 2 * v)), 0.5 * E / (1 + v)
+
+    def stress_tangent(self, mp, want_c=True):
+        lam, mu = self._lame(mp)
+        F, J = mp.F, mp.J
+        lnJ = np.log(J)
+        b = F @ np.swapaxes(F, -1, -2)
+        s = ((b - I3) * mu + I3 * scal(lam * lnJ)) * scal(1.0 / J)
+        ac = self.param("active_contraction")
+        if ac > 0:
+            a = [float(x) for x in self.node.params.get("a", ((0.0, 0.0), None))[0]]
+            Q = self.local_axes(mp)
+            for c, sn in zip(_CTH2, _STH2, strict=True):
+                n = np.einsum("pij,pj->pi", F, Q[:, :, 0] * c + Q[:, :, 1] * sn)
+                n = n / np.linalg.norm(n, axis=1, keepdims=True)
+                at = 1.0 / 12 * ac * math.sqrt((a[0] * c) ** 2 + (a[1] * sn) ** 2)
+                s = s + np.einsum("pi,pj->pij", n, n) * at
+        if not want_c:
+            return s, None
+        lam1 = lam / J
+        mu1 = (mu - lam * lnJ) / J
+        return s, IxI * scal4(lam1) + I4 * scal4(2.0 * mu1)
+
+    def energy(self, mp):
+        if self.param("active_contraction") > 0:
+            raise NotImplementedError("2D fiber neo-Hookean: the active stress has no strain energy")
+        lam, mu = self._lame(mp)
+        lnJ = np.log(mp.J)
+        I1 = np.einsum("nij,nij->n", mp.F, mp.F)
+        return mu * ((I1 - 3) / 2.0 - lnJ) + lam * lnJ * lnJ / 2.0

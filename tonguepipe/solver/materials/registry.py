@@ -539,6 +539,9 @@ _register("lung", "elastic", "lung:Lung",
 _register("HGO-coronary", "uncoupled", "hgo_coronary:HGOCoronary",
           {**UNCOUPLED, "rho": Param(0.0, curve=False), "k1": Param(0.0, curve=False), "k2": Param(1.0, curve=False)},
           {"fiber": Prop(("vec3",)), **MAT_AXIS})
+_register("2D fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean2D",
+          {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
+           "a": Param((0.0, 0.0), kind="vec2", curve=False), "active_contraction": Param(0.0, curve=False)}, MAT_AXIS)
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

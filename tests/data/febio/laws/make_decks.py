@@ -163,6 +163,9 @@ CASES = {
                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                      '<solid type="HGO-coronary"><rho>0.4</rho><k1>0.3</k1><k2>2</k2>'
                      '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"', "<E>1</E><v>0.3</v><a>1,2</a>"
+                             "<active_contraction>0.05</active_contraction>"
+                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
 }
 
 
