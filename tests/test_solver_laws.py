@@ -390,7 +390,7 @@ def test_laws_with_their_own_damage(n):
     from tonguepipe.solver.materials import mooney_rivlin, neo_hookean
 
     law = build(n)
-    F = random_F(0.15)
+    F = I3 + np.array([[0.12, -0.05, 0.08], [0.03, -0.1, 0.06], [-0.04, 0.09, 0.15]])   # in the damage function
     mp = Points(F[None])
     law.init_state_tree(mp)
     psi = law.psi(mp)[0]
