@@ -505,3 +505,25 @@ def test_damage_trans_iso_mooney_rivlin_with_frozen_damage_is_damaged_hyperelast
     R *= np.sign(np.linalg.det(R))
     sr = law.stress_tangent(Points((R @ F)[None], state=state), False)[0]
     np.testing.assert_allclose(sr[0], R @ s1[0] @ R.T, atol=1e-12)
+
+
+def test_carreau_yasuda_viscous_solid_is_shear_thinning_in_the_rate_of_deformation():
+    """FECarreauYasudaViscousSolid: σ = 2 μ(γ̇) D with D from the step's ΔF/Δt, μ from μ0 (slow) to μ∞ (fast);
+    no stress and no tangent at Δt = 0."""
+    law = build(node("Carreau-Yasuda viscous solid", mu0=0.5, mui=0.05, **{"lambda": 2.0}, n=0.4, a=2.5))
+    F_prev = I3 + np.array([[0.02, 0.01, 0.0], [0.0, -0.01, 0.0], [0.0, 0.0, 0.01]])
+    F = F_prev + np.array([[0.01, 0.003, 0.0], [0.002, -0.004, 0.001], [0.0, 0.0, 0.002]])
+    mus = []
+    for dt in (10.0, 1.0, 0.01):
+        mp = Points(F[None], dt=dt, step=StepContext(F_prev=F_prev[None]))
+        s, c = law.stress_tangent(mp)
+        L = (F - F_prev) @ np.linalg.inv(F) / dt
+        D = 0.5 * (L + L.T)
+        gdot = np.sqrt(2 * np.trace(D @ D))
+        mu = 0.05 + 0.45 * (1 + (2 * gdot) ** 2.5) ** ((0.4 - 1) / 2.5)
+        np.testing.assert_allclose(s[0], 2 * mu * D, rtol=1e-12)
+        assert np.all(np.isfinite(c))
+        mus.append(mu)
+    assert mus[0] > mus[1] > mus[2] > 0.05 and mus[0] > 0.49
+    s0, c0 = law.stress_tangent(Points(F[None], dt=0.0, step=StepContext(F_prev=F_prev[None])))
+    assert not s0.any() and not c0.any()

@@ -542,6 +542,9 @@ _register("HGO-coronary", "uncoupled", "hgo_coronary:HGOCoronary",
 _register("2D fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean2D",
           {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
            "a": Param((0.0, 0.0), kind="vec2", curve=False), "active_contraction": Param(0.0, curve=False)}, MAT_AXIS)
+_register("Carreau-Yasuda viscous solid", "elastic", "carreau_yasuda:CarreauYasudaViscousSolid",
+          {**DENSITY, "mu0": Param(0.0, ge=0.0), "mui": Param(0.0, ge=0.0), "lambda": Param(0.0, ge=0.0),
+           "n": Param(0.0, ge=0.0), "a": Param(2.0, ge=2.0)})
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

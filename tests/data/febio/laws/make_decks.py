@@ -166,6 +166,10 @@ CASES = {
     "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"', "<E>1</E><v>0.3</v><a>1,2</a>"
                              "<active_contraction>0.05</active_contraction>"
                              '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # a shear-thinning viscous solid beside a neo-Hookean matrix (rate = the step's ΔF/Δt)
+    "carreau_yasuda_viscous_solid": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                     '<solid type="Carreau-Yasuda viscous solid"><mu0>0.5</mu0><mui>0.05</mui>'
+                                     '<lambda>2</lambda><n>0.4</n><a>2.5</a></solid>'),
 }
 
 
