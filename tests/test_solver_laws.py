@@ -192,6 +192,12 @@ CASES = {
                                            tp=0.3, gipt=20, vmc=2, var_n=1.5),
     "lung": node("lung", E=1.0, v=0.3, c1=0.2, c3=0.5, d1=3.0, d3=3.0),
     "HGO-coronary": node("HGO-coronary", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, rho=0.4, k1=0.3, k2=2.0),
+    # R and T as the deck reader puts the global constants into the law's parameters
+    "perfect osmometer": node("perfect osmometer", phiw0=0.8, iosm=320.0, bosm=300.0, R=8.314e-6, T=298.0),
+    "Donnan equilibrium": node("Donnan equilibrium", phiw0=0.8, cF0=100.0, bosm=300.0, Phi=0.9, R=8.314e-6, T=298.0),
+    "Donnan equilibrium (phis0)": node("Donnan equilibrium", phiw0=0.8, phis0=0.3, cF0=100.0, bosm=300.0,
+                                       R=8.314e-6, T=298.0),
+    "osmotic virial expansion": node("osmotic virial expansion", phiw0=0.8, cr=100.0, c1=1e-4, c2=2e-6, c3=1e-9),
     "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
     "2D fiber neo-Hookean (active)": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
                                           a=(1.0, 2.0), active_contraction=0.05),
@@ -216,7 +222,8 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
-          "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)"}
+          "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)",
+          "perfect osmometer", "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion"}
 
 
 def build(n: MatNode):
@@ -262,7 +269,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
              "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
-             "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)"}
+             "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)", "perfect osmometer",
+             "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -61,3 +61,21 @@ def test_law_deck_matches_febio(case, tmp_path):
         for a, b in zip(mine, ref, strict=True):
             assert np.abs(a["values"] - b["values"]).max() <= ROUND_OFF_DECIDED.get(case, 1e-8) * scale, (
                 data, a["time"])
+
+
+@pytest.mark.parametrize("drop", ["<R>8.314e-06</R>", "<T>298</T>"])
+def test_osmotic_laws_need_febios_global_constants(tmp_path, drop):
+    """FEBio's Init of perfect osmometer / Donnan equilibrium: a positive R and T in <Globals><Constants>; without
+    one the deck is a one-line input error naming the material's line (as FEBio refuses it)."""
+    from tonguepipe.solver.check import check_deck
+    from tonguepipe.solver.fe_model import FebInputError
+
+    text = (LAWS / "donnan_equilibrium" / "deck.feb").read_text()
+    assert drop in text
+    p = tmp_path / "d.feb"
+    p.write_text(text.replace(drop, ""))
+    with pytest.raises(FebInputError) as e:
+        check_deck(p)
+    name = drop[1]
+    assert f"Donnan equilibrium needs a positive global constant {name} in the Globals section" in str(e.value)
+    assert "\n" not in str(e.value)

@@ -121,6 +121,12 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             if bad is not None:
                 raise fail(ctx, el, f"{ci.name} needs parameter {t} ({t} must be {bad}; FEBio's default is "
                                     f"{prm.default:g})")
+    for name in registry.GLOBAL_CONSTANTS.get(ci.name, ()):     # FEBio's GetGlobalConstant, checked in Init
+        value = r.constants.get(name, 0.0)
+        if not value > 0:
+            raise fail(ctx, el, f"{ci.name} needs a positive global constant {name} in the Globals section "
+                                f"(<Constants><{name}>)")
+        node.params[name] = (value, None)
     rule = ADMISSIBLE.get(ci.name)
     if rule is not None:
         values = {k: v for k, (v, _) in node.params.items() if isinstance(v, (int, float))}

@@ -49,11 +49,15 @@ def _module(r: Reader, ctx, el) -> None:
 
 
 def _globals(r: Reader, ctx, el) -> None:
-    from .xml import children
+    """<Globals><Constants>: FEBio's global constants (R, T, Fc, ...), read by the laws that ask for them
+    (materials/registry.GLOBAL_CONSTANTS; e.g. the osmotic laws' R and T)."""
+    from .xml import children, to_float
 
     for c in children(el):
         if c.tag != "Constants":
             raise fail(ctx, c, "unsupported Globals entry")
+        for k in children(c):
+            r.constants[k.tag] = to_float(ctx, k)
 
 
 SECTIONS = {
@@ -98,6 +102,7 @@ class Reader:
         self.domains: list[DomainDef] = []
         self.tet4_ut4: dict | None = None         # spec 2.5 <integration> UT4 rule: {"ut4_alpha", "ut4_iso_stab"}
         self.curves: dict[int, LoadCurve] = {}
+        self.constants: dict[str, float] = {}        # <Globals><Constants>: name -> value
         self.control = ControlSettings()
         self.control_seen = False
         self.fixed: list[FixedBC] = []

@@ -545,6 +545,18 @@ _register("2D fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean2
 _register("Carreau-Yasuda viscous solid", "elastic", "carreau_yasuda:CarreauYasudaViscousSolid",
           {**DENSITY, "mu0": Param(0.0, ge=0.0), "mui": Param(0.0, ge=0.0), "lambda": Param(0.0, ge=0.0),
            "n": Param(0.0, ge=0.0), "a": Param(2.0, ge=2.0)})
+# FEBio's osmotic swelling laws of a solid (osmotic.py); R and T are the deck's global constants (GLOBAL_CONSTANTS)
+_register("perfect osmometer", "elastic", "osmotic:PerfectOsmometer",
+          {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "iosm": Param(0.0, ge=0.0, curve=False),
+           "bosm": Param(0.0, ge=0.0, curve=False)})
+_register("Donnan equilibrium", "elastic", "osmotic:DonnanEquilibrium",
+          {**DENSITY, "phiw0": Param(-1.0, gt=0.0, le=1.0, curve=False), "phis0": Param(-1.0, curve=False),
+           "cF0": Param(0.0), "bosm": Param(0.0, ge=0.0, curve=False), "Phi": Param(1.0, ge=0.0, curve=False)})
+_register("osmotic virial expansion", "elastic", "osmotic:OsmoticVirialExpansion",
+          {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "cr": Param(0.0, ge=0.0, curve=False),
+           **{k: Param(0.0, curve=False) for k in ("c1", "c2", "c3")}})
+#: Classes whose law reads FEBio's global constants (<Globals><Constants>), by name.
+GLOBAL_CONSTANTS = {"perfect osmometer": ("R", "T"), "Donnan equilibrium": ("R", "T")}
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

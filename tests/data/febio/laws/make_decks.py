@@ -188,7 +188,29 @@ LOAD_CASES = {
 }
 
 
-def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None) -> str:
+#: case -> (material, body): laws that read FEBio's global constants R and T (the deck gets a <Globals> section)
+CONSTANTS_CASES = {
+    # the osmotic laws have no shear stiffness of their own: beside neo-Hookean
+    "perfect_osmometer": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                          '<solid type="perfect osmometer"><phiw0>0.8</phiw0><iosm>320</iosm><bosm>300</bosm></solid>'),
+    "donnan_equilibrium": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                           '<solid type="Donnan equilibrium"><phiw0>0.8</phiw0><cF0 lc="1">100</cF0><bosm>300</bosm>'
+                           '<Phi>0.9</Phi></solid>'),
+    "osmotic_virial_expansion": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                 '<solid type="osmotic virial expansion"><phiw0>0.8</phiw0><cr>100</cr>'
+                                 '<c1>1e-4</c1><c2>2e-6</c2><c3>1e-9</c3></solid>'),
+}
+GLOBALS = """	<Globals>
+		<Constants>
+			<R>8.314e-06</R>
+			<T>298</T>
+			<Fc>0</Fc>
+		</Constants>
+	</Globals>
+"""
+
+
+def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None, constants: bool = False) -> str:
     h = 1.0 / n
     nid = {}
     nodes = []
@@ -231,7 +253,7 @@ def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None) -> str:
 			</qn_method>
 		</solver>
 	</Control>
-	<Material>
+{GLOBALS if constants else ""}	<Material>
 		<material id="1" name="law" {mat_attr}>
 			{body}
 		</material>
@@ -292,6 +314,7 @@ def decks() -> dict:
     """case -> the deck's text, every case."""
     out = {case: deck(attr, body) for case, (attr, body) in CASES.items()}
     out.update({case: deck(attr, body, loads=ld) for case, (attr, body, ld) in LOAD_CASES.items()})
+    out.update({case: deck(attr, body, constants=True) for case, (attr, body) in CONSTANTS_CASES.items()})
     return out
 
 
