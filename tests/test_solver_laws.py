@@ -198,6 +198,14 @@ CASES = {
     "Donnan equilibrium (phis0)": node("Donnan equilibrium", phiw0=0.8, phis0=0.3, cF0=100.0, bosm=300.0,
                                        R=8.314e-6, T=298.0),
     "osmotic virial expansion": node("osmotic virial expansion", phiw0=0.8, cr=100.0, c1=1e-4, c2=2e-6, c3=1e-9),
+    "ellipsoidal fiber distribution": node("ellipsoidal fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
+                                           beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "ellipsoidal fiber distribution (old)": node("ellipsoidal fiber distribution (old)", beta=(2.5, 3.0, 3.5),
+                                                 ksi=(0.3, 0.2, 0.1)),
+    "EFD neo-Hookean (new)": node("EFD neo-Hookean (new)", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "EFD neo-Hookean": node("EFD neo-Hookean", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "EFD Donnan equilibrium": node("EFD Donnan equilibrium", phiw0=0.8, cF0=100.0, bosm=300.0, Phi=1.0,
+                                   beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1), R=8.314e-6, T=298.0),
     "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
     "2D fiber neo-Hookean (active)": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
                                           a=(1.0, 2.0), active_contraction=0.05),
@@ -223,7 +231,10 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
           "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)",
-          "perfect osmometer", "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion"}
+          "perfect osmometer", "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
+          "EFD Donnan equilibrium",
+          # FEBio's 7-digit 45-point table has directions with |n0|² = 1 + 3e-8: at F = I those fibres carry ~1e-12
+          "ellipsoidal fiber distribution", "EFD neo-Hookean (new)"}
 
 
 def build(n: MatNode):
@@ -270,7 +281,9 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
              "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
              "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)", "perfect osmometer",
-             "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion"}
+             "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
+             "ellipsoidal fiber distribution", "ellipsoidal fiber distribution (old)", "EFD neo-Hookean (new)",
+             "EFD neo-Hookean", "EFD Donnan equilibrium"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

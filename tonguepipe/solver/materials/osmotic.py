@@ -44,7 +44,7 @@ class PerfectOsmometer(_Osmotic):
 
 class DonnanEquilibrium(_Osmotic):
     def pressure(self, mp):
-        phisr = self.param("phis0")
+        phisr = self.param("phis0", -1.0)      # not a parameter of EFD Donnan equilibrium: FEBio's -1
         new = phisr >= 0
         phiwr = 1 - phisr if new else self.value("phiw0", mp)
         cFr, bosm, Phi = self.value("cF0", mp), self.value("bosm", mp), self.value("Phi", mp)

@@ -555,8 +555,20 @@ _register("Donnan equilibrium", "elastic", "osmotic:DonnanEquilibrium",
 _register("osmotic virial expansion", "elastic", "osmotic:OsmoticVirialExpansion",
           {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "cr": Param(0.0, ge=0.0, curve=False),
            **{k: Param(0.0, curve=False) for k in ("c1", "c2", "c3")}})
+# the coupled ellipsoidal fibre distributions (efd_coupled.py): beta >= 2, ksi >= 0 per axis (FEBio's ranges)
+_EFD3 = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)}
+_register("ellipsoidal fiber distribution", "elastic", "efd_coupled:EllipsoidalFiberDistribution", {**DENSITY, **_EFD3},
+          MAT_AXIS)
+_register("ellipsoidal fiber distribution (old)", "elastic", "efd_coupled:EllipsoidalFiberDistribution",
+          {**DENSITY, **_EFD3})
+for _name in ("EFD neo-Hookean (new)", "EFD neo-Hookean"):
+    _register(_name, "elastic", "efd_coupled:EFDNeoHookean", {**DENSITY, "E": Param(0.0), "v": Param(0.0), **_EFD3})
+_register("EFD Donnan equilibrium", "elastic", "efd_coupled:EFDDonnanEquilibrium",
+          {**DENSITY, "phiw0": Param(0.0, curve=False), "cF0": Param(0.0), "bosm": Param(0.0, curve=False),
+           "Phi": Param(1.0, curve=False), **_EFD3}, MAT_AXIS)
 #: Classes whose law reads FEBio's global constants (<Globals><Constants>), by name.
-GLOBAL_CONSTANTS = {"perfect osmometer": ("R", "T"), "Donnan equilibrium": ("R", "T")}
+GLOBAL_CONSTANTS = {"perfect osmometer": ("R", "T"), "Donnan equilibrium": ("R", "T"),
+                    "EFD Donnan equilibrium": ("R", "T")}
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 

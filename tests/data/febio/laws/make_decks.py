@@ -199,6 +199,24 @@ CONSTANTS_CASES = {
     "osmotic_virial_expansion": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                                  '<solid type="osmotic virial expansion"><phiw0>0.8</phiw0><cr>100</cr>'
                                  '<c1>1e-4</c1><c2>2e-6</c2><c3>1e-9</c3></solid>'),
+    "efd_donnan_equilibrium": ('type="solid mixture"', '<solid type="neo-Hookean"><E>0.5</E><v>0.3</v></solid>'
+                               '<solid type="EFD Donnan equilibrium"><phiw0>0.8</phiw0><cF0 lc="1">100</cF0>'
+                               '<bosm>300</bosm><Phi>1</Phi><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>'
+                               '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+}
+#: case -> (material, body): the coupled ellipsoidal fibre distributions
+EFD_CASES = {
+    "efd_neo_hookean_new": ('type="EFD neo-Hookean (new)"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta>"
+                            "<ksi>0.3,0.2,0.1</ksi>"),
+    "efd_neo_hookean": ('type="EFD neo-Hookean"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>"),
+    "ellipsoidal_fiber_distribution": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                       '<solid type="ellipsoidal fiber distribution"><beta>2.5,3,3.5</beta>'
+                                       '<ksi>0.3,0.2,0.1</ksi><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                       '</mat_axis></solid>'),
+    "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
+                                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                           '<solid type="ellipsoidal fiber distribution (old)"><beta>2.5,3,3.5</beta>'
+                                           '<ksi>0.3,0.2,0.1</ksi></solid>'),
 }
 GLOBALS = """	<Globals>
 		<Constants>
@@ -315,6 +333,7 @@ def decks() -> dict:
     out = {case: deck(attr, body) for case, (attr, body) in CASES.items()}
     out.update({case: deck(attr, body, loads=ld) for case, (attr, body, ld) in LOAD_CASES.items()})
     out.update({case: deck(attr, body, constants=True) for case, (attr, body) in CONSTANTS_CASES.items()})
+    out.update({case: deck(attr, body) for case, (attr, body) in EFD_CASES.items()})
     return out
 
 
