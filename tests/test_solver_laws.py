@@ -15,7 +15,7 @@ from _fixtures import node
 
 from tonguepipe.solver.fe_model import MatNode
 from tonguepipe.solver.materials import uncoupled
-from tonguepipe.solver.materials.base import Placement, Points
+from tonguepipe.solver.materials.base import Placement, Points, StepContext
 from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4
 
@@ -145,10 +145,82 @@ CASES = {
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
+    # issue 30e: the remaining elastic and uncoupled laws
+    "Arruda-Boyce unconstrained": node("Arruda-Boyce unconstrained", ksi=0.5, N=8.0, kappa=5.0),
+    "Arruda-Boyce unconstrained (5 terms)": node("Arruda-Boyce unconstrained", ksi=0.5, N=3.0, n_term=5,
+                                                 kappa=2.0),
+    "isotropic Lee-Sacks": node("isotropic Lee-Sacks", c0=0.5, c1=0.3, c2=1.5, k=5.0),
+    "isotropic Lee-Sacks (tangent_scale 0.5)": node("isotropic Lee-Sacks", c0=0.5, c1=0.3, c2=1.5, k=5.0,
+                                                    tangent_scale=0.5),
+    "uncoupled isotropic Lee-Sacks": node("uncoupled isotropic Lee-Sacks", k=10.0, c0=0.5, c1=0.3, c2=1.5),
+    "coupled trans-iso Veronda-Westmann": node("coupled trans-iso Veronda-Westmann", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                               c1=0.3, c2=1.2, c3=0.2, c4=3.0, c5=4.0, k=5.0, **{"lambda": 1.2}),
+    "polynomial": node("polynomial", c10=0.3, c01=0.1, c11=0.05, c20=0.1, c02=0.05, c21=0.02, c12=0.01, c22=0.01,
+                       D1=2.0, D2=1.0),
+    "neo-Hookean transiso": node("neo-Hookean transiso", {"mat_axis": [angles(30.0, 60.0)]}, Ep=1.0, Ez=2.0,
+                                 vp=0.3, vz=0.25, gz=0.5),
+    # W as a math expression (symbolic derivatives); c2, c3 stand for a deck's add_param
+    "hyperelastic": node("hyperelastic", W="mu = 0.4; lam = 0.6; mu*((I1-3)/2 - ln(J)) + lam*ln(J)^2/2"
+                                           " + c2*(I2-3) - 4*c2*ln(J) + c3*(I1-3)*(I2-3) + 0.01*(exp(0.5*(I1-3)) - 0.5*(I1-3))",
+                         c2=0.05, c3=0.02),
+    # FEBio's coupled tangent leaves out W_1J, W_2J: with a term in I1 and J together it is not the linearisation
+    "hyperelastic (W_1J: FEBio's tangent)": node("hyperelastic", W="0.3*(I1-3)*J - 0.6*ln(J) + 2*(J-1)^2"),
+    "uncoupled hyperelastic": node("uncoupled hyperelastic", W="c1*(I1-3) + c2*(I2-3) + c3*(I1-3)^2 + "
+                                                               "0.02*sqrt(I2)*I1", k=10.0, c1=0.3, c2=0.05, c3=0.1),
+    "trans-iso hyperelastic": node("trans-iso hyperelastic", {"fiber": [vec(1.0, 0.5, 0.2)]},
+                                   W="mu = 0.4; mu*((I1-3)/2 - ln(J)) + 0.3*ln(J)^2 + c4*(I4-1)^2 + c5*(I5-I4^2)",
+                                   c4=0.5, c5=0.1),
+    "uncoupled trans-iso hyperelastic": node("uncoupled trans-iso hyperelastic", {"fiber": [vec(0.2, 1.0, 0.5)]},
+                                             W="c1*(I1-3) + 0.05*(I2-3) + c4*(I4-1)^2 + 0.1*(I5-I4^2)", k=10.0,
+                                             c1=0.3, c4=0.5),
+    "2D trans iso Veronda-Westmann": node("2D trans iso Veronda-Westmann", {"mat_axis": [angles(30.0, 60.0)]},
+                                          k=10.0, c1=0.3, c2=1.2, w=(1.0, 2.0), c3=0.2, c4=4.0, c5=5.0,
+                                          lam_max=1.15),
+    "Shenoy": node("Shenoy", mu=0.5, k=5.0, Ef=3.0, lam_c=1.07, lam_t=0.1, n=3.0, m=1.5),
+    "trans iso MR-Estrada": node("trans iso MR-Estrada", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, c1=0.4, c2=0.1,
+                                 c3=0.2, c4=3.0, c5=4.0, lam_max=1.1),
+    "tendon material": node("tendon material", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, g1=0.2, g2=0.3, l1=0.1,
+                            l2=5.0, lam_max=1.15),
+    "PRLig": node("PRLig", {"mat_axis": [angles(30.0, 60.0)]}, c1=0.2, c2=5.0, mu=0.5, v0=0.3, m=1.5, k=2.0),
+    "TC nonlinear orthotropic": node("TC nonlinear orthotropic", {"mat_axis": [angles(30.0, 60.0)]}, k=10.0, c1=0.3,
+                                     c2=0.05, beta=(2.5, 3.0, 2.2), ksi=(0.5, 0.3, 0.4)),
+    "fiber neo-Hookean (passive)": node("fiber neo-Hookean", E=1.0, v=0.3),
+    "fiber neo-Hookean (active)": node("fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                       a=(1.0, 0.5, 2.0), active_contraction=0.002),
+    "Mooney-Rivlin von Mises Fibers": node("Mooney-Rivlin von Mises Fibers", {"mat_axis": [angles(30.0, 60.0)]},
+                                           k=10.0, c1=0.3, c2=0.05, c3=0.2, c4=5.0, c5=4.0, lam_max=1.2, kf=2.0,
+                                           tp=0.3, gipt=20, vmc=2, var_n=1.5),
+    "lung": node("lung", E=1.0, v=0.3, c1=0.2, c3=0.5, d1=3.0, d3=3.0),
+    "HGO-coronary": node("HGO-coronary", {"fiber": [vec(1.0, 0.5, 0.2)]}, k=10.0, rho=0.4, k1=0.3, k2=2.0),
+    # R and T as the deck reader puts the global constants into the law's parameters
+    "perfect osmometer": node("perfect osmometer", phiw0=0.8, iosm=320.0, bosm=300.0, R=8.314e-6, T=298.0),
+    "Donnan equilibrium": node("Donnan equilibrium", phiw0=0.8, cF0=100.0, bosm=300.0, Phi=0.9, R=8.314e-6, T=298.0),
+    "Donnan equilibrium (phis0)": node("Donnan equilibrium", phiw0=0.8, phis0=0.3, cF0=100.0, bosm=300.0,
+                                       R=8.314e-6, T=298.0),
+    "osmotic virial expansion": node("osmotic virial expansion", phiw0=0.8, cr=100.0, c1=1e-4, c2=2e-6, c3=1e-9),
+    "ellipsoidal fiber distribution": node("ellipsoidal fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
+                                           beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "ellipsoidal fiber distribution (old)": node("ellipsoidal fiber distribution (old)", beta=(2.5, 3.0, 3.5),
+                                                 ksi=(0.3, 0.2, 0.1)),
+    "EFD neo-Hookean (new)": node("EFD neo-Hookean (new)", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "EFD neo-Hookean": node("EFD neo-Hookean", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
+    "EFD Donnan equilibrium": node("EFD Donnan equilibrium", phiw0=0.8, cF0=100.0, bosm=300.0, Phi=1.0,
+                                   beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1), R=8.314e-6, T=298.0),
+    "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
+    "2D fiber neo-Hookean (active)": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                          a=(1.0, 2.0), active_contraction=0.05),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
-                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction"}
+                        "2D trans iso Veronda-Westmann",
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
+                        "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)",
+                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)"}
+# ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
+# Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
+# term in three shear components
+NON_OBJECTIVE_TANGENT = {"neo-Hookean transiso", "TC nonlinear orthotropic"}
+INCONSISTENT_TANGENT |= NON_OBJECTIVE_TANGENT
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
@@ -158,7 +230,11 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
-          "uncoupled active contraction"}
+          "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)",
+          "perfect osmometer", "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
+          "EFD Donnan equilibrium",
+          # FEBio's 7-digit 45-point table has directions with |n0|² = 1 + 3e-8: at F = I those fibres carry ~1e-12
+          "ellipsoidal fiber distribution", "EFD neo-Hookean (new)"}
 
 
 def build(n: MatNode):
@@ -201,7 +277,13 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
-             "uncoupled prescribed fiber active contraction", "uncoupled active contraction"}
+             "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
+             "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
+             "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
+             "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)", "perfect osmometer",
+             "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
+             "ellipsoidal fiber distribution", "ellipsoidal fiber distribution (old)", "EFD neo-Hookean (new)",
+             "EFD neo-Hookean", "EFD Donnan equilibrium"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))
@@ -265,8 +347,11 @@ def test_objectivity_and_stress_free_reference(name):
     s, c = total(law, n, F)
     sr, cr = total(law, n, R @ F)
     np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-10 * np.abs(s).max())
-    np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
-                               atol=1e-10 * np.abs(c).max())
+    c_rotated = np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0])
+    if name in NON_OBJECTIVE_TANGENT:
+        assert np.abs(cr[0] - c_rotated).max() > 1e-6 * np.abs(c).max(), f"{name}: FEBio's tangent is no longer reproduced"
+    else:
+        np.testing.assert_allclose(cr[0], c_rotated, atol=1e-10 * np.abs(c).max())
     if name not in ACTIVE:
         s0 = total(law, n, I3, want_c=False)[0]
         assert np.abs(s0).max() < 1e-12
@@ -314,3 +399,152 @@ def test_muscle_fibre_force_curves_and_their_derivatives():
     fa = fibre_force(lat, 0.0, 6.0, L, 1.2, 1.0, smax)[0] * L / smax
     assert np.all(fa[(lat < 0.4 * L) | (lat > 1.6 * L)] == 0.0)
     assert fibre_force(np.array([L]), 0.0, 6.0, L, 1.2, 1.0, smax)[0][0] * L / smax == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("n", [node("damage neo-Hookean", E=1.0, v=0.3, a=0.05, b=0.4),
+                               node("damage Mooney-Rivlin", k=10.0, c1=0.3, c2=0.05, beta=0.2, smin=0.0, smax=0.3)],
+                         ids=lambda n: n.type)
+def test_laws_with_their_own_damage(n):
+    """FEDamageNeoHookean / FEDamageMooneyRivlin: g × the undamaged law, g of Ξ = max(√(2Ψ), Ξ_max) where Ξ_max
+    is the largest Ξ of the committed steps; with Ξ_max above the trial value the law is g × a hyperelastic law
+    (its tangent linearises the stress, it is objective); commit keeps the largest Ξ."""
+    from tonguepipe.solver.materials import mooney_rivlin, neo_hookean
+
+    law = build(n)
+    F = I3 + np.array([[0.12, -0.05, 0.08], [0.03, -0.1, 0.06], [-0.04, 0.09, 0.15]])   # in the damage function
+    mp = Points(F[None])
+    law.init_state_tree(mp)
+    psi = law.psi(mp)[0]
+    Es = np.sqrt(2 * abs(psi))
+    if n.type == "damage neo-Hookean":
+        g_want = 0.4 + 0.6 * (1 - np.exp(-Es / 0.05)) / (Es / 0.05)
+        s0 = neo_hookean.stress_tangent(F[None], 1.0, 0.3)[0]
+    else:
+        f = (Es - 0.0) / (0.0 - 0.3)
+        g_want = 1 - (1 - 0.2 + 0.2 * f * f) * f * f
+        s0 = mooney_rivlin.dev_stress(F[None], 0.3, 0.05)
+    s, _ = law.stress_tangent(mp, False)
+    np.testing.assert_allclose(s[0], g_want * s0[0], rtol=1e-13, atol=1e-15)
+    assert 0.2 < g_want < 0.95                        # the state is in the damage function, not at its ends
+    law.commit_tree(mp)
+    assert mp.state[law]["Emax"][0] == Es
+    mp.state[law]["Emax"][:] = 2 * Es                 # a larger past: the damage is frozen at g(2Ξ)
+    h = 1e-6
+    s, c = law.stress_tangent(mp)
+    l = RNG.standard_normal((3, 3))
+    taus = []
+    for sign in (1, -1):
+        Fp = (I3 + sign * h * l) @ F
+        sp = law.stress_tangent(Points(Fp[None], state=mp.state), False)[0][0]
+        if law.uncoupled:
+            sp = sp + uncoupled.dU(np.linalg.det(Fp), 10.0, 0) * I3
+        taus.append(np.linalg.det(Fp) * sp)
+    if law.uncoupled:
+        s, c = uncoupled.add_pressure(s, c, np.linalg.det(F[None]), 10.0, 0)
+    J = np.linalg.det(F)
+    tau = J * s[0]
+    lhs = (taus[0] - taus[1]) / (2 * h) - l @ tau - tau @ l.T
+    np.testing.assert_allclose(lhs, J * ddot4(c[0], 0.5 * (l + l.T)), atol=1e-7 * np.abs(lhs).max())
+    mp2 = Points(F[None], state=mp.state)
+    mp2.state[law]["Emax"][:] = 0.0
+    law.commit_tree(mp2)
+    assert mp2.state[law]["Emax"][0] == Es            # commit keeps the largest Ξ
+
+
+def test_von_mises_plasticity_returns_to_the_hardened_yield_surface():
+    """FEVonMisesPlasticity on e = sym(F) − I: elastic (isotropic linear) below the yield stress; beyond it the
+    stress is on the yield surface |dev σ| = √(2/3) Y of the hardened Y (linear in the plastic multiplier, H);
+    the history carries the step's strain, stress and Y (committed ones only)."""
+    E, v, Y, H = 1.0, 0.3, 0.05, 0.1
+    law = build(node("von-Mises plasticity", E=E, v=v, Y=Y, H=H))
+    K, G = E / (3 * (1 - 2 * v)), E / (2 * (1 + v))
+    F = I3 + np.diag([0.01, -0.003, -0.003])[None]
+    mp = Points(F, step=StepContext(attempt=1))
+    law.init_state_tree(mp)
+    s, c = law.stress_tangent(mp)
+    e = F[0] - I3
+    np.testing.assert_allclose(s[0], 2 * G * (e - np.trace(e) / 3 * I3) + K * np.trace(e) * I3, atol=1e-15)
+    np.testing.assert_allclose(ddot4(c[0], e), s[0], atol=1e-15)        # the elastic tangent
+    law.commit_tree(mp)
+    F2 = I3 + np.diag([0.2, -0.06, -0.06])[None]
+    mp2 = Points(F2, state=mp.state, step=StepContext(attempt=2))
+    s2, _ = law.stress_tangent(mp2, False)
+    d = s2[0] - np.trace(s2[0]) / 3 * I3
+    Y1 = mp2.state[(law, "trial")][1]["Y1"][0]
+    assert Y1 > Y
+    np.testing.assert_allclose(np.sqrt(np.sum(d * d)), np.sqrt(2 / 3) * Y1, rtol=1e-13)
+    law.commit_tree(mp2)
+    assert mp2.state[law]["Y0"][0] == Y1
+    # unloading from there is elastic again: the yield stress does not change
+    mp3 = Points(I3 + np.diag([0.19, -0.057, -0.057])[None], state=mp2.state, step=StepContext(attempt=3))
+    law.stress_tangent(mp3, False)
+    assert mp3.state[(law, "trial")][1]["Y1"][0] == Y1
+
+
+@pytest.mark.parametrize("params, want", [({"gipt": 15, "vmc": 1}, "gipt must be a positive multiple of 10"),
+                                          ({"gipt": 20, "vmc": 3}, "vmc must be 1")])
+def test_mooney_rivlin_von_mises_fibers_needs_febios_rule_and_density(params, want):
+    """FEBio leaves gipt and vmc uninitialised and has no density for other vmc: a one-line input error here."""
+    with pytest.raises(ValueError, match=want):
+        build(node("Mooney-Rivlin von Mises Fibers", k=10.0, c1=0.3, kf=2.0, **params))
+
+
+@pytest.mark.parametrize("c3", [0.0, 0.5])
+def test_damage_trans_iso_mooney_rivlin_with_frozen_damage_is_damaged_hyperelasticity(c3):
+    """FEDamageTransIsoMooneyRivlin: with Ξ_max above both trial values the damage is frozen, and the law is
+    g_m × Mooney-Rivlin + g_f × the exponential fibre: objective, its matrix tangent linearises the stress (FEBio's
+    fibre tangent lacks the fibre's −⅔(σ̃_f⊗I + I⊗σ̃_f), so with a fibre it does not: reproduced); commit keeps
+    the largest Ξ of each part."""
+    n = node("damage trans iso Mooney-Rivlin", {"mat_axis": [angles(30.0, 60.0)]}, k=10.0, c1=0.3, c2=0.05, c3=c3,
+             c4=2.0, Mbeta=0.2, Msmin=0.0, Msmax=1.0, Fbeta=0.3, Fsmin=0.0, Fsmax=1.0)
+    law = build(n)
+    F = random_F(0.15)
+    mp = Points(F[None])
+    law.init_state_tree(mp)
+    Mt, Ft, _ = law._trials(mp)
+    law.commit_tree(mp)
+    assert mp.state[law]["Mmax"][0] == Mt[0] and mp.state[law]["Fmax"][0] == Ft[0]
+    mp.state[law] = {"Mmax": 2 * Mt + 0.1, "Fmax": 2 * Ft + 0.1}
+    state = mp.state
+    s1, _ = law.stress_tangent(Points(F[None], state=state), False)
+    s_und = law.stress_tangent(Points(F[None], state={law: {"Mmax": np.zeros(1), "Fmax": np.zeros(1)}}), False)[0]
+    assert np.abs(s1 - s_und).max() > 1e-6          # the damage changes the stress
+    h = 1e-6
+    l = RNG.standard_normal((3, 3))
+    taus = []
+    for sign in (1, -1):
+        Fp = (I3 + sign * h * l) @ F
+        sp = law.stress_tangent(Points(Fp[None], state=state), False)[0][0] + uncoupled.dU(np.linalg.det(Fp), 10.0, 0) * I3
+        taus.append(np.linalg.det(Fp) * sp)
+    s, c = law.stress_tangent(Points(F[None], state=state))
+    s, c = uncoupled.add_pressure(s, c, np.linalg.det(F[None]), 10.0, 0)
+    J = np.linalg.det(F)
+    lhs = (taus[0] - taus[1]) / (2 * h) - l @ (J * s[0]) - (J * s[0]) @ l.T
+    gap = np.abs(lhs - J * ddot4(c[0], 0.5 * (l + l.T))).max() / np.abs(lhs).max()
+    assert (gap < 1e-7) if c3 == 0.0 else (gap > 1e-4), gap
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    sr = law.stress_tangent(Points((R @ F)[None], state=state), False)[0]
+    np.testing.assert_allclose(sr[0], R @ s1[0] @ R.T, atol=1e-12)
+
+
+def test_carreau_yasuda_viscous_solid_is_shear_thinning_in_the_rate_of_deformation():
+    """FECarreauYasudaViscousSolid: σ = 2 μ(γ̇) D with D from the step's ΔF/Δt, μ from μ0 (slow) to μ∞ (fast);
+    no stress and no tangent at Δt = 0."""
+    law = build(node("Carreau-Yasuda viscous solid", mu0=0.5, mui=0.05, **{"lambda": 2.0}, n=0.4, a=2.5))
+    F_prev = I3 + np.array([[0.02, 0.01, 0.0], [0.0, -0.01, 0.0], [0.0, 0.0, 0.01]])
+    F = F_prev + np.array([[0.01, 0.003, 0.0], [0.002, -0.004, 0.001], [0.0, 0.0, 0.002]])
+    mus = []
+    for dt in (10.0, 1.0, 0.01):
+        mp = Points(F[None], dt=dt, step=StepContext(F_prev=F_prev[None]))
+        s, c = law.stress_tangent(mp)
+        L = (F - F_prev) @ np.linalg.inv(F) / dt
+        D = 0.5 * (L + L.T)
+        gdot = np.sqrt(2 * np.trace(D @ D))
+        mu = 0.05 + 0.45 * (1 + (2 * gdot) ** 2.5) ** ((0.4 - 1) / 2.5)
+        np.testing.assert_allclose(s[0], 2 * mu * D, rtol=1e-12)
+        assert np.all(np.isfinite(c))
+        mus.append(mu)
+    assert mus[0] > mus[1] > mus[2] > 0.05 and mus[0] > 0.49
+    s0, c0 = law.stress_tangent(Points(F[None], dt=0.0, step=StepContext(F_prev=F_prev[None])))
+    assert not s0.any() and not c0.any()

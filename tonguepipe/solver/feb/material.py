@@ -40,6 +40,8 @@ ADMISSIBLE = {
                       "shear modulus is 2(c1 + c2))"),
     "trans iso Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be > 0 (the "
                                 "initial shear modulus is 2(c1 + c2))"),
+    # FEDamageMooneyRivlin::Validate
+    "damage Mooney-Rivlin": (lambda p: p.get("c1", 0.0) + p.get("c2", 0.0) > 0, "c1 + c2 must be a positive number"),
 }
 TONGUE_KINDS = {info.name: kind for kind, info in registry.kernel_laws().items()}   # FEBio type -> fast kind
 PRESSURE_MODELS = {"default": "default", "0": "default", "nike3d": "NIKE3D", "1": "NIKE3D",
@@ -92,6 +94,9 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             if t in node.params:
                 raise fail(ctx, ch, f"parameter {t!r} given twice")
             node.params[t] = _param(r, ctx, ch, ci.params[t])
+        elif t == "add_param" and ci.name in registry.USER_PARAMS:
+            name = _user_param(ctx, ch, ci, node)
+            node.params[name] = (to_float(ctx, ch), r.lc_attr(ctx, ch))
         elif t in ci.props:
             prop = ci.props[t]
             sub_type = ch.get("type") or prop.default_type or t
@@ -116,6 +121,12 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
             if bad is not None:
                 raise fail(ctx, el, f"{ci.name} needs parameter {t} ({t} must be {bad}; FEBio's default is "
                                     f"{prm.default:g})")
+    for name in registry.GLOBAL_CONSTANTS.get(ci.name, ()):     # FEBio's GetGlobalConstant, checked in Init
+        value = r.constants.get(name, 0.0)
+        if not value > 0:
+            raise fail(ctx, el, f"{ci.name} needs a positive global constant {name} in the Globals section "
+                                f"(<Constants><{name}>)")
+        node.params[name] = (value, None)
     rule = ADMISSIBLE.get(ci.name)
     if rule is not None:
         values = {k: v for k, (v, _) in node.params.items() if isinstance(v, (int, float))}
@@ -129,6 +140,17 @@ def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
                 continue
             raise fail(ctx, el, f"{ci.name} needs to have property {t}")
     return node
+
+
+def _user_param(ctx, el, ci: registry.ClassInfo, node: MatNode) -> str:
+    """The name of a user parameter ``<add_param name="...">`` (FEBio's FE_PARAM_USER: a new name)."""
+    check_attrs(ctx, el, {"name", "lc"})
+    name = (el.get("name") or "").strip()
+    if not name.isidentifier():
+        raise fail(ctx, el, f"add_param needs a name that can be used in W, got {name!r}")
+    if name in ci.params or name in node.params:
+        raise fail(ctx, el, f"add_param: parameter {name!r} exists already")
+    return name
 
 
 def _param(r, ctx, el, p: registry.Param):

@@ -462,6 +462,131 @@ _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, 
           {**FIBER, **MAT_AXIS})
 
 
+
+# --- issue 30e: the remaining elastic and uncoupled laws of FEBioMech (kept together) ---------------------
+_register("Arruda-Boyce unconstrained", "elastic", "arruda_boyce:ArrudaBoyceUnconstrained",
+          {**DENSITY, "ksi": Param(0.00001, gt=0.0), "N": Param(100.0, gt=0.0),
+           "n_term": Param(30, kind="int", ge=3, le=30, curve=False), "kappa": Param(0.0, gt=0.0)})
+_LEE_SACKS = {"c0": Param(0.0), "c1": Param(0.0), "c2": Param(0.0), "tangent_scale": Param(1.0)}
+_register("isotropic Lee-Sacks", "elastic", "lee_sacks:IsotropicLeeSacks", {**DENSITY, **_LEE_SACKS, "k": Param(0.0)})
+_register("uncoupled isotropic Lee-Sacks", "uncoupled", "lee_sacks:IsotropicLeeSacks", {**UNCOUPLED, **_LEE_SACKS})
+_register("coupled trans-iso Veronda-Westmann", "elastic", "coupled_trans_iso:CoupledTransIsoVerondaWestmann",
+          {**DENSITY, "c1": Param(0.0, gt=0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0),
+           "c5": Param(0.0), "lambda": Param(1.0, ge=1.0), "k": Param(0.0, gt=0.0)}, FIBER)
+# FEPolynomialHyperElastic: c00 is not a parameter (always 0); D1, D2 are plain doubles (no load curve)
+_register("polynomial", "elastic", "polynomial:Polynomial",
+          {**DENSITY, **{n: Param(0.0) for n in ("c01", "c02", "c10", "c11", "c12", "c20", "c21", "c22")},
+           "D1": Param(0.0, curve=False), "D2": Param(0.0, curve=False)})
+# FENeoHookeanTransIso leaves its five doubles uninitialised (a deck gives them): 0 here, no ranges in FEBio
+_register("neo-Hookean transiso", "elastic", "neo_hookean_transiso:NeoHookeanTransIso",
+          {**DENSITY, **{k: Param(0.0, curve=False) for k in ("Ep", "Ez", "vz", "vp", "gz")}}, MAT_AXIS)
+# FEGenericHyperelastic(UC): W is a math expression (generic.py); a deck adds the parameters it names with
+# <add_param name="...">value</add_param> (FEBio's user parameters; only these classes read them)
+_register("hyperelastic", "elastic", "generic:GenericHyperelastic", {**DENSITY, "W": Param("", kind="str", curve=False)})
+_register("uncoupled hyperelastic", "uncoupled", "generic:GenericHyperelastic",
+          {**UNCOUPLED, "W": Param("", kind="str", curve=False),
+           "print_derivs": Param(False, kind="bool", curve=False)})
+_register("trans-iso hyperelastic", "elastic", "generic:GenericTransIsoHyperelastic",
+          {**DENSITY, "W": Param("", kind="str", curve=False)}, FIBER)
+_register("uncoupled trans-iso hyperelastic", "uncoupled", "generic:GenericTransIsoHyperelastic",
+          {**UNCOUPLED, "W": Param("", kind="str", curve=False),
+           "print_derivs": Param(False, kind="bool", curve=False)}, FIBER)
+# FEDamageNeoHookean, FEDamageMooneyRivlin: the law with its own damage (damage_hyperelastic.py); plain doubles
+_register("damage neo-Hookean", "elastic", "damage_hyperelastic:DamageNeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "a": Param(0.014, ge=0.0, curve=False), "b": Param(0.34, ge=0.0, le=1.0, curve=False)})
+_register("damage Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
+           "beta": Param(0.1, curve=False), "smin": Param(0.0, curve=False), "smax": Param(0.5, curve=False)})
+# FEVonMisesPlasticity (von_mises.py): plain doubles
+_register("von-Mises plasticity", "elastic", "von_mises:VonMisesPlasticity",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "Y": Param(0.0, gt=0.0, curve=False), "H": Param(0.0, ge=0.0, curve=False)})
+# FE2DTransIsoVerondaWestmann (trans_iso_2d.py): c3..lam_max are left uninitialised by FEBio (a deck gives them)
+_register("2D trans iso Veronda-Westmann", "uncoupled", "trans_iso_2d:TransIso2DVerondaWestmann",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, gt=0.0, curve=False),
+           "w": Param((1.0, 1.0), kind="vec2", curve=False),
+           **{k: Param(0.0, curve=False) for k in ("c3", "c4", "c5", "lam_max")}}, MAT_AXIS)
+# FEShenoyMaterial (shenoy.py): plain doubles
+_register("Shenoy", "elastic", "shenoy:Shenoy",
+          {**DENSITY, "mu": Param(0.0, ge=0.0, curve=False), "k": Param(0.0, ge=0.0, curve=False),
+           "Ef": Param(0.0, ge=0.0, curve=False), "lam_c": Param(1.0, ge=1.0, curve=False),
+           "lam_t": Param(0.0, ne=0.0, curve=False), "n": Param(5.0, ge=1.0, curve=False),
+           "m": Param(1.0, ge=1.0, curve=False)})
+# FETransIsoMREstrada is FETransIsoMooneyRivlin line for line (the same FEFiberExpLinearUC fibre, a0 = Q fiber,
+# the same optional active contraction) but for the fibre's default type (none: a deck names it)
+_register("trans iso MR-Estrada", "uncoupled", "trans_iso:TransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0), "c2": Param(0.0), "c3": Param(0.0), "c4": Param(0.0), "c5": Param(0.0),
+           "lam_max": Param(1.0)},
+          {"fiber": Prop(("vec3",)), "active_contraction": Prop(("active",), required=False,
+                                                                default_type="active_contraction")})
+# FETendonMaterial (tendon.py): FEBio leaves its parameters uninitialised (a deck gives them)
+_register("tendon material", "uncoupled", "tendon:TendonMaterial",
+          {**UNCOUPLED, **{k: Param(0.0) for k in ("g1", "g2", "l1", "l2", "lam_max")}},
+          {"fiber": Prop(("vec3",)), **MAT_AXIS})
+# FEPRLig (prlig.py): FEBio leaves its parameters uninitialised (a deck gives them)
+_register("PRLig", "elastic", "prlig:PRLig",
+          {**DENSITY, **{k: Param(0.0) for k in ("c1", "c2", "mu", "v0", "m", "k")}}, MAT_AXIS)
+# FETCNonlinearOrthotropic (tc_orthotropic.py): beta >= 2 and ksi >= 0 for each axis
+_register("TC nonlinear orthotropic", "uncoupled", "tc_orthotropic:TCNonlinearOrthotropic",
+          {**UNCOUPLED, "c1": Param(0.0, curve=False), "c2": Param(0.0, curve=False),
+           "beta": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)},
+          MAT_AXIS)
+# FEFiberEFDNeoHookean (fiber_neo_hookean.py)
+_register("fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean",
+          {**DENSITY, "E": Param(0.0, gt=0.0, curve=False), "v": Param(0.0, ge=-1.0, lt=0.5, curve=False),
+           "a": Param((0.0, 0.0, 0.0), kind="vec3", curve=False), "active_contraction": Param(0.0)}, MAT_AXIS)
+# FEMRVonMisesFibers (mr_von_mises.py): FEBio leaves c1, c2, kf, tp, gipt, vmc, var_n uninitialised (a deck
+# gives them); the fibre's c3..lam_max are FEFiberExpLinearUC's
+_register("Mooney-Rivlin von Mises Fibers", "uncoupled", "mr_von_mises:MRVonMisesFibers",
+          {**UNCOUPLED, "c1": Param(0.0, curve=False), "c2": Param(0.0, curve=False), "c3": Param(0.0),
+           "c4": Param(0.0), "c5": Param(0.0), "lam_max": Param(1.0), "kf": Param(0.0, curve=False),
+           "tp": Param(0.0, curve=False), "gipt": Param(0, kind="int", curve=False),
+           "vmc": Param(0, kind="int", curve=False), "var_n": Param(0.0, curve=False)}, MAT_AXIS)
+_register("damage trans iso Mooney-Rivlin", "uncoupled", "damage_hyperelastic:DamageTransIsoMooneyRivlin",
+          {**UNCOUPLED, "c1": Param(0.0, gt=0.0, curve=False), "c2": Param(0.0, curve=False),
+           "c3": Param(0.0, curve=False), "c4": Param(0.0, gt=0.0, curve=False),
+           **{k: Param(0.0, curve=False) for k in ("Mbeta", "Msmin", "Msmax", "Fbeta", "Fsmin", "Fsmax")}}, MAT_AXIS)
+# FELungMaterial (lung.py): plain doubles, each > 0
+_register("lung", "elastic", "lung:Lung",
+          {**DENSITY, **{k: Param(0.0, gt=0.0, curve=False) for k in ("E", "v", "c1", "c3", "d1", "d3")}})
+# FEHGOCoronary (hgo_coronary.py): plain doubles
+_register("HGO-coronary", "uncoupled", "hgo_coronary:HGOCoronary",
+          {**UNCOUPLED, "rho": Param(0.0, curve=False), "k1": Param(0.0, curve=False), "k2": Param(1.0, curve=False)},
+          {"fiber": Prop(("vec3",)), **MAT_AXIS})
+_register("2D fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean2D",
+          {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
+           "a": Param((0.0, 0.0), kind="vec2", curve=False), "active_contraction": Param(0.0, curve=False)}, MAT_AXIS)
+_register("Carreau-Yasuda viscous solid", "elastic", "carreau_yasuda:CarreauYasudaViscousSolid",
+          {**DENSITY, "mu0": Param(0.0, ge=0.0), "mui": Param(0.0, ge=0.0), "lambda": Param(0.0, ge=0.0),
+           "n": Param(0.0, ge=0.0), "a": Param(2.0, ge=2.0)})
+# FEBio's osmotic swelling laws of a solid (osmotic.py); R and T are the deck's global constants (GLOBAL_CONSTANTS)
+_register("perfect osmometer", "elastic", "osmotic:PerfectOsmometer",
+          {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "iosm": Param(0.0, ge=0.0, curve=False),
+           "bosm": Param(0.0, ge=0.0, curve=False)})
+_register("Donnan equilibrium", "elastic", "osmotic:DonnanEquilibrium",
+          {**DENSITY, "phiw0": Param(-1.0, gt=0.0, le=1.0, curve=False), "phis0": Param(-1.0, curve=False),
+           "cF0": Param(0.0), "bosm": Param(0.0, ge=0.0, curve=False), "Phi": Param(1.0, ge=0.0, curve=False)})
+_register("osmotic virial expansion", "elastic", "osmotic:OsmoticVirialExpansion",
+          {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "cr": Param(0.0, ge=0.0, curve=False),
+           **{k: Param(0.0, curve=False) for k in ("c1", "c2", "c3")}})
+# the coupled ellipsoidal fibre distributions (efd_coupled.py): beta >= 2, ksi >= 0 per axis (FEBio's ranges)
+_EFD3 = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)}
+_register("ellipsoidal fiber distribution", "elastic", "efd_coupled:EllipsoidalFiberDistribution", {**DENSITY, **_EFD3},
+          MAT_AXIS)
+_register("ellipsoidal fiber distribution (old)", "elastic", "efd_coupled:EllipsoidalFiberDistribution",
+          {**DENSITY, **_EFD3})
+for _name in ("EFD neo-Hookean (new)", "EFD neo-Hookean"):
+    _register(_name, "elastic", "efd_coupled:EFDNeoHookean", {**DENSITY, "E": Param(0.0), "v": Param(0.0), **_EFD3})
+_register("EFD Donnan equilibrium", "elastic", "efd_coupled:EFDDonnanEquilibrium",
+          {**DENSITY, "phiw0": Param(0.0, curve=False), "cF0": Param(0.0), "bosm": Param(0.0, curve=False),
+           "Phi": Param(1.0, curve=False), **_EFD3}, MAT_AXIS)
+#: Classes whose law reads FEBio's global constants (<Globals><Constants>), by name.
+GLOBAL_CONSTANTS = {"perfect osmometer": ("R", "T"), "Donnan equilibrium": ("R", "T"),
+                    "EFD Donnan equilibrium": ("R", "T")}
+#: Classes that read a deck's user parameters (<add_param>).
+USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
+
 def info(type_name: str) -> ClassInfo | None:
     return CLASSES.get(type_name)
 

@@ -89,6 +89,87 @@ CASES = {
                            '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                            '<solid type="fiber-NH-uncoupled"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber>'
                            '</solid>'),
+    # issue 30e: the remaining elastic and uncoupled laws
+    "arruda_boyce_unconstrained": ('type="Arruda-Boyce unconstrained"', "<ksi>0.5</ksi><N>8</N><kappa>5</kappa>"),
+    "isotropic_lee_sacks": ('type="isotropic Lee-Sacks"', "<c0>0.5</c0><c1>0.3</c1><c2>1.5</c2><k>5</k>"),
+    "uncoupled_isotropic_lee_sacks": ('type="uncoupled isotropic Lee-Sacks"',
+                                      "<c0>0.5</c0><c1>0.3</c1><c2>1.5</c2><k>10</k>"),
+    "coupled_trans_iso_veronda_westmann": ('type="coupled trans-iso Veronda-Westmann"',
+                                           "<c1>0.3</c1><c2>1.2</c2><c3>0.2</c3><c4>3</c4><c5>4</c5>"
+                                           '<lambda>1.2</lambda><k>5</k><fiber type="vector">0.3,0.2,1</fiber>'),
+    "polynomial": ('type="polynomial"', "<c10>0.3</c10><c01>0.1</c01><c11>0.05</c11><c20>0.1</c20><c02>0.05</c02>"
+                   "<c21>0.02</c21><c12>0.01</c12><c22>0.01</c22><D1>2</D1><D2>1</D2>"),
+    "neo_hookean_transiso": ('type="neo-Hookean transiso"',
+                             "<Ep>1</Ep><Ez>2</Ez><vp>0.3</vp><vz>0.25</vz><gz>0.5</gz>"
+                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # W as a math expression: FEBio's string definitions (mu, lam) and user parameters (add_param)
+    "hyperelastic": ('type="hyperelastic"',
+                     "<W>mu = 0.4; lam = 0.6; mu*((I1-3)/2 - ln(J)) + lam*ln(J)^2/2 + c2*(I2-3) + c3*(I1-3)*(I2-3)"
+                     '</W><add_param name="c2">0.05</add_param><add_param name="c3">0.02</add_param>'),
+    "uncoupled_hyperelastic": ('type="uncoupled hyperelastic"',
+                               "<W>c1*(1+0.5*Z)*(I1-3) + c2*(I2-3) + c3*(I1-3)^2</W><k>10</k>"
+                               '<add_param name="c1">0.3</add_param><add_param name="c2">0.05</add_param>'
+                               '<add_param name="c3">0.1</add_param>'),
+    "trans_iso_hyperelastic": ('type="trans-iso hyperelastic"',
+                               "<W>mu = 0.4; mu*((I1-3)/2 - ln(J)) + 0.3*ln(J)^2 + c4*(I4-1)^2 + c5*(I5-I4^2)"
+                               "+ 0.02*(I4-1)*(I5-1)</W>"
+                               '<add_param name="c4">0.5</add_param><add_param name="c5">0.1</add_param>'
+                               '<fiber type="vector">0.3,0.2,1</fiber>'),
+    "uncoupled_trans_iso_hyperelastic": ('type="uncoupled trans-iso hyperelastic"',
+                                         "<W>c1*(I1-3) + 0.05*(I2-3) + c4*(I4-1)^2 + 0.1*(I5-I4^2)"
+                                         "+ 0.02*(I1-3)*(I4-1)</W><k>10</k>"
+                                         '<add_param name="c1">0.3</add_param><add_param name="c4">0.5</add_param>'
+                                         '<fiber type="vector">0.3,0.2,1</fiber>'),
+    # their own damage: the pull of the block takes Ξ = √(2Ψ) well into the damage function
+    "damage_neo_hookean": ('type="damage neo-Hookean"', "<E>1</E><v>0.3</v><a>0.05</a><b>0.4</b>"),
+    "damage_mooney_rivlin": ('type="damage Mooney-Rivlin"',
+                             "<c1>0.3</c1><c2>0.05</c2><k>10</k><beta>0.2</beta><smin>0.05</smin><smax>2</smax>"),
+    # J2 plasticity on e = sym(F) - I: the block yields in the first steps
+    "von_mises_plasticity": ('type="von-Mises plasticity"', "<E>1</E><v>0.3</v><Y>0.05</Y><H>0.1</H>"),
+    # the fan of fibres in the plane of the local e2, e3: the pull stretches most of them
+    "trans_iso_2d_veronda_westmann": ('type="2D trans iso Veronda-Westmann"',
+                                      "<c1>0.3</c1><c2>1.2</c2><w>1,2</w><c3>0.2</c3><c4>4</c4><c5>5</c5>"
+                                      "<lam_max>1.15</lam_max><k>10</k>"
+                                      '<mat_axis type="vector"><a>1,0,0</a><d>0,1,0</d></mat_axis>'),
+    # fibres along the principal stretches: past lam_c - lam_t/2 = 1.02 they take load, beyond 1.12 linearly
+    "shenoy": ('type="Shenoy"', "<mu>0.5</mu><k>5</k><Ef>3</Ef><lam_c>1.07</lam_c><lam_t>0.1</lam_t><n>3</n>"
+               "<m>1.5</m>"),
+    "trans_iso_mr_estrada": ('type="trans iso MR-Estrada"',
+                             "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><k>10</k>"
+                             '<fiber type="vector">0.3,0.2,1</fiber>'),
+    "tendon_material": ('type="tendon material"', "<g1>0.2</g1><g2>0.3</g2><l1>0.1</l1><l2>5</l2><lam_max>1.15</lam_max>"
+                        '<k>10</k><fiber type="vector">0.3,0.2,1</fiber>'),
+    "prlig": ('type="PRLig"', "<c1>0.2</c1><c2>5</c2><mu>0.5</mu><v0>0.3</v0><m>1.5</m><k>2</k>"
+              '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "tc_nonlinear_orthotropic": ('type="TC nonlinear orthotropic"',
+                                 "<c1>0.3</c1><c2>0.05</c2><beta>2.5,3,2.2</beta><ksi>0.5,0.3,0.4</ksi><k>10</k>"
+                                 '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # an active stress over FEBio's 320 sphere directions, along its load curve
+    "fiber_neo_hookean": ('type="fiber neo-Hookean"', '<E>1</E><v>0.3</v><a>1,0.5,2</a>'
+                          '<active_contraction lc="1">0.002</active_contraction>'
+                          '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "mr_von_mises_fibers": ('type="Mooney-Rivlin von Mises Fibers"',
+                            "<c1>0.3</c1><c2>0.05</c2><c3>0.2</c3><c4>5</c4><c5>4</c5><lam_max>1.2</lam_max><kf>2</kf>"
+                            "<tp>0.3</tp><gipt>20</gipt><vmc>2</vmc><var_n>1.5</var_n><k>10</k>"
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "damage_trans_iso_mooney_rivlin": ('type="damage trans iso Mooney-Rivlin"',
+                                       "<c1>0.3</c1><c2>0.05</c2><c3>0.5</c3><c4>2</c4><k>10</k>"
+                                       "<Mbeta>0.2</Mbeta><Msmin>0.05</Msmin><Msmax>2</Msmax>"
+                                       "<Fbeta>0.3</Fbeta><Fsmin>0.02</Fsmin><Fsmax>2</Fsmax>"
+                                       '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "lung": ('type="lung"', "<E>1</E><v>0.3</v><c1>0.2</c1><c3>0.5</c3><d1>3</d1><d3>3</d3>"),
+    # its W̃ has no stiffness at F = I (k1/k2 (e^w − 1), w quadratic): on a Mooney-Rivlin matrix
+    "hgo_coronary": ('type="uncoupled solid mixture"',
+                     '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                     '<solid type="HGO-coronary"><rho>0.4</rho><k1>0.3</k1><k2>2</k2>'
+                     '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"', "<E>1</E><v>0.3</v><a>1,2</a>"
+                             "<active_contraction>0.05</active_contraction>"
+                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # a shear-thinning viscous solid beside a neo-Hookean matrix (rate = the step's ΔF/Δt)
+    "carreau_yasuda_viscous_solid": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                     '<solid type="Carreau-Yasuda viscous solid"><mu0>0.5</mu0><mui>0.05</mui>'
+                                     '<lambda>2</lambda><n>0.4</n><a>2.5</a></solid>'),
 }
 
 
@@ -107,7 +188,47 @@ LOAD_CASES = {
 }
 
 
-def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None) -> str:
+#: case -> (material, body): laws that read FEBio's global constants R and T (the deck gets a <Globals> section)
+CONSTANTS_CASES = {
+    # the osmotic laws have no shear stiffness of their own: beside neo-Hookean
+    "perfect_osmometer": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                          '<solid type="perfect osmometer"><phiw0>0.8</phiw0><iosm>320</iosm><bosm>300</bosm></solid>'),
+    "donnan_equilibrium": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                           '<solid type="Donnan equilibrium"><phiw0>0.8</phiw0><cF0 lc="1">100</cF0><bosm>300</bosm>'
+                           '<Phi>0.9</Phi></solid>'),
+    "osmotic_virial_expansion": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                 '<solid type="osmotic virial expansion"><phiw0>0.8</phiw0><cr>100</cr>'
+                                 '<c1>1e-4</c1><c2>2e-6</c2><c3>1e-9</c3></solid>'),
+    "efd_donnan_equilibrium": ('type="solid mixture"', '<solid type="neo-Hookean"><E>0.5</E><v>0.3</v></solid>'
+                               '<solid type="EFD Donnan equilibrium"><phiw0>0.8</phiw0><cF0 lc="1">100</cF0>'
+                               '<bosm>300</bosm><Phi>1</Phi><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>'
+                               '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+}
+#: case -> (material, body): the coupled ellipsoidal fibre distributions
+EFD_CASES = {
+    "efd_neo_hookean_new": ('type="EFD neo-Hookean (new)"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta>"
+                            "<ksi>0.3,0.2,0.1</ksi>"),
+    "efd_neo_hookean": ('type="EFD neo-Hookean"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>"),
+    "ellipsoidal_fiber_distribution": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                       '<solid type="ellipsoidal fiber distribution"><beta>2.5,3,3.5</beta>'
+                                       '<ksi>0.3,0.2,0.1</ksi><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                       '</mat_axis></solid>'),
+    "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
+                                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                           '<solid type="ellipsoidal fiber distribution (old)"><beta>2.5,3,3.5</beta>'
+                                           '<ksi>0.3,0.2,0.1</ksi></solid>'),
+}
+GLOBALS = """	<Globals>
+		<Constants>
+			<R>8.314e-06</R>
+			<T>298</T>
+			<Fc>0</Fc>
+		</Constants>
+	</Globals>
+"""
+
+
+def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None, constants: bool = False) -> str:
     h = 1.0 / n
     nid = {}
     nodes = []
@@ -150,7 +271,7 @@ def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None) -> str:
 			</qn_method>
 		</solver>
 	</Control>
-	<Material>
+{GLOBALS if constants else ""}	<Material>
 		<material id="1" name="law" {mat_attr}>
 			{body}
 		</material>
@@ -211,6 +332,8 @@ def decks() -> dict:
     """case -> the deck's text, every case."""
     out = {case: deck(attr, body) for case, (attr, body) in CASES.items()}
     out.update({case: deck(attr, body, loads=ld) for case, (attr, body, ld) in LOAD_CASES.items()})
+    out.update({case: deck(attr, body, constants=True) for case, (attr, body) in CONSTANTS_CASES.items()})
+    out.update({case: deck(attr, body) for case, (attr, body) in EFD_CASES.items()})
     return out
 
 
