@@ -1,4 +1,5 @@
-"""Rebuild FEBio 4.11's answers for the project's own rigid-body and contact decks (tests/contact_decks.py).
+"""Rebuild FEBio 4.11's answers for the project's own rigid-body and contact decks (tests/contact_decks.py,
+tests/contact_decks_facet.py).
 
     .venv/bin/python tests/data/contact/make_reference.py [--febio PATH]
 
@@ -25,9 +26,10 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parents[1]))          # tests/: contact_decks
 
 import contact_decks  # noqa: E402
+import contact_decks_facet  # noqa: E402
 from _paths import find_febio  # noqa: E402
 
-CASES = contact_decks.CASES
+CASES = {**contact_decks.CASES, **contact_decks_facet.CASES}
 
 
 def records(log: str) -> list[tuple[str, list[list[float]]]]:
@@ -83,7 +85,7 @@ def run_case(name: str, febio: str) -> dict:
             from tonguepipe.solver.xplt import read_xplt
 
             p = read_xplt(xplt)
-            for var in ("contact pressure", "contact gap"):
+            for var in ("contact pressure", "contact gap", "contact traction"):
                 if any(n == var for _r, n, _t, _f in p.variables):     # the primary surface's block
                     out[var] = [float(v) for v in p.state_data(len(p.states) - 1, var)[0].ravel()]
         return out

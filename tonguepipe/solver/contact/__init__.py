@@ -7,7 +7,8 @@ contact stiffness (FEBio's blocks, in the full 3·n_nodes dof space); after a co
 :meth:`ContactSet.augment` does FEBio's augmentations. :meth:`ContactSet.outputs` gives the per-node
 contact pressure, gap and traction and the contact area and force of each interface (docs/solver.md).
 
-Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py).
+Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py),
+``sliding-facet-on-facet`` (facet_on_facet.py), ``sticky`` (sticky.py).
 """
 
 from __future__ import annotations
@@ -16,11 +17,14 @@ import numpy as np
 from scipy import sparse
 
 from ..fe_model import FebInputError, FEModel
+from .facet_on_facet import FacetOnFacet
 from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
+from .sticky import Sticky
 from .tied_elastic import TiedElastic
 
-KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic}
+KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic, "sliding-facet-on-facet": FacetOnFacet,
+         "sticky": Sticky}
 
 
 class ContactSet:
@@ -207,6 +211,8 @@ def build(model: FEModel) -> ContactSet:
         c = KINDS[cd.type](cd.name, prim, sec, cd.params)
         c.params = cd.params
         c.step = cd.step
+        if hasattr(c, "bind"):          # interfaces that integrate over the reference surface
+            c.bind(model.X)
         out.append(c)
     return ContactSet(model, out)
 

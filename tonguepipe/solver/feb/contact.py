@@ -2,7 +2,7 @@
 type="..." surface_pair="...">`` with its parameters, checked against FEBio 4.11's parameter list of the
 type (``solver/contact/`` does the mechanics).
 
-Supported: ``sliding-elastic`` without friction, ``tied-elastic``. Settings that change nothing in FEBio 4.11's frictionless
+Supported: ``sliding-elastic`` without friction, ``tied-elastic``, ``sliding-facet-on-facet``, ``sticky``. Settings that change nothing in FEBio 4.11's frictionless
 sliding-elastic are read and kept (``symmetric_stiffness``, ``update_penalty``); the ones the bundled solver
 does not implement are refused with the tag and the value, never ignored.
 """
@@ -28,10 +28,27 @@ TIED_ELASTIC = {
     "symmetric_stiffness": "bool", "search_radius": "float", "minaug": "int", "maxaug": "int",
     "flip_primary": "bool", "flip_secondary": "bool",
 }
-TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC}
+# FEBio 4.11's FEFacet2FacetSliding parameters (fric_coeff, fric_penalty, dxtol are hidden there)
+FACET_ON_FACET = {
+    "laugon": "laugon", "penalty": "float", "auto_penalty": "bool", "update_penalty": "bool",
+    "tolerance": "float", "two_pass": "bool", "gaptol": "float", "minaug": "int", "maxaug": "int",
+    "smooth_aug": "bool", "search_tol": "float", "search_radius": "float", "seg_up": "int",
+    "node_reloc": "bool", "dxtol": "float", "fric_coeff": "float", "fric_penalty": "float", "knmult": "float",
+}
+# FEBio 4.11's FEStickyInterface parameters
+STICKY = {
+    "laugon": "laugon", "tolerance": "float", "penalty": "float", "minaug": "int", "maxaug": "int",
+    "search_tolerance": "float", "max_traction": "float", "snap_tol": "float", "flip_secondary": "bool",
+    "gap_offset": "float",
+}
+TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC,
+         "sliding-facet-on-facet": FACET_ON_FACET, "sticky": STICKY}
 # settings the bundled solver does not implement: parameter -> the value it supports
 UNSUPPORTED = {"fric_coeff": 0.0, "node_reloc": False, "smooth_aug": False, "seg_up": 0,
                "shell_bottom_primary": False, "shell_bottom_secondary": False}
+# per type: FEBio ignores friction in facet-on-facet (it warns and sets it to 0), so its value is kept
+TYPE_UNSUPPORTED = {"sliding-facet-on-facet": {"node_reloc": False, "smooth_aug": False, "seg_up": 0, "dxtol": 0.0},
+                    "sticky": {"gap_offset": 0.0, "flip_secondary": False}}
 LAUGON = {"PENALTY": "PENALTY", "0": "PENALTY", "AUGLAG": "AUGLAG", "1": "AUGLAG"}
 
 
@@ -72,10 +89,13 @@ def read_section(r, ctx, el, step=None) -> None:
             if kind is None:
                 raise fail(ctx, p, f"unrecognized tag for contact type {ctype!r}")
             params[p.tag] = _value(ctx, p, kind)
-        for k, ok in UNSUPPORTED.items():
+        for k, ok in TYPE_UNSUPPORTED.get(ctype, UNSUPPORTED).items():
             if k in params and params[k] != ok:
                 raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: {k} = {params[k]!r} is not supported by "
                                    f"the bundled solver's {ctype} (only {ok!r})")
+        if ctype == "sliding-facet-on-facet" and params.get("knmult", 1.0) < 0:
+            raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: knmult = {params['knmult']!r} < 0 (FEBio's "
+                               "higher-order terms after n reformations) is not supported by the bundled solver")
         primary, secondary = r.surface_pairs[pair]
         r.contacts.append(ContactDef(c.get("name", ctype), ctype, primary, secondary, params, where(ctx, c),
                                      step_index))
