@@ -19,6 +19,7 @@ approach from the facet's centre.
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from . import geometry
 
@@ -43,67 +44,98 @@ def _project_tri(y: np.ndarray, x: np.ndarray):
     return np.stack([np.einsum("ki,ki->k", t, E1), np.einsum("ki,ki->k", t, E2)], axis=1), q
 
 
-def _project2quad(y: np.ndarray, x: np.ndarray, rs: np.ndarray):
-    """FEBio's project2quad for pairs from the start rs (k, 2): (converged (k,), rs (k, 2), q (k, 3))."""
-    k = len(x)
-    r, s = rs[:, 0].copy(), rs[:, 1].copy()
-    xy = np.einsum("ki,kai->ka", x, y)
-    yy = np.einsum("kai,kbi->kab", y, y)
-    conv = np.zeros(k, dtype=bool)
-    live = np.ones(k, dtype=bool)
-    n = np.zeros(k, dtype=np.int64)
-    Hrs = 0.25 * _GR * _GS
-    while live.any():
-        i = np.flatnonzero(live)
-        H = 0.25 * (1 + _GR * r[i, None]) * (1 + _GS * s[i, None])
-        Hr = 0.25 * _GR * (1 + _GS * s[i, None])
-        Hs = 0.25 * _GS * (1 + _GR * r[i, None])
-        X, Y = xy[i], yy[i]
-        R0 = -(X * Hr).sum(1) + np.einsum("ka,kb,kab->k", Hr, H, Y)
-        R1 = -(X * Hs).sum(1) + np.einsum("ka,kb,kab->k", Hs, H, Y)
-        A00 = -np.einsum("kab,ka,kb->k", Y, Hr, Hr)
-        A11 = -np.einsum("kab,ka,kb->k", Y, Hs, Hs)
-        A01 = (X * Hrs).sum(1) - np.einsum("kab,ka,kb->k", Y, Hr, Hs) - np.einsum("kab,a,kb->k", Y, Hrs, H)
-        A10 = (X * Hrs).sum(1) - np.einsum("kab,ka,kb->k", Y, Hs, Hr) - np.einsum("kab,a,kb->k", Y, Hrs, H)
-        D = A00 * A11 - A01 * A10
-        with np.errstate(divide="ignore", invalid="ignore"):
-            u0 = (A11 * R0 - A01 * R1) / D
-            u1 = (A00 * R1 - A10 * R0) / D
-        c = u0 * u0 + u1 * u1 < 1e-10
-        conv[i] = c
-        step = ~c & (n[i] <= 50)
-        j = i[step]
-        r[j] += u0[step]
-        s[j] += u1[step]
-        n[j] += 1
-        live[i[~step]] = False
-    H = 0.25 * (1 + _GR * r[:, None]) * (1 + _GS * s[:, None])
-    return conv, np.stack([r, s], axis=1), np.einsum("ka,kai->ki", H, y)
-
-
-def _quad_incremental(y: np.ndarray, x: np.ndarray):
-    """FEBio's fallback when project2quad fails from the given start: walk from the centre towards x."""
-    x0 = y.mean(axis=0)
-    rs = np.zeros((1, 2))
-    _, rs, q = _project2quad(y[None], x0[None], rs)
-    w, level, count = 0.5, 1, 0
+@njit(cache=True, error_model="numpy")
+def _project2quad(y, x, r, s):
+    """FEBio's project2quad, its arithmetic in its order, for one facet y (4, 3) and point x (3,) from the
+    start (r, s): (converged, r, s, q (3,))."""
+    xy = np.empty(4)
+    yy = np.empty((4, 4))
+    for i in range(4):
+        xy[i] = x[0] * y[i, 0] + x[1] * y[i, 1] + x[2] * y[i, 2]
+        for j in range(4):
+            yy[i, j] = y[i, 0] * y[j, 0] + y[i, 1] * y[j, 1] + y[i, 2] * y[j, 2]
+    H = np.empty(4)
+    Hr = np.empty(4)
+    Hs = np.empty(4)
+    Hrs = np.empty(4)
+    n = 0
+    conv = False
     while True:
-        xi = x0 * (1.0 - w) + x * w
-        ok, rs_i, q_i = _project2quad(y[None], xi[None], rs)
-        rs, q = rs_i, q_i
-        if ok[0]:
-            level -= 1
-            if level == 0:
-                x0, w = xi, 1.0
-            else:
-                w *= 2.0
+        for i in range(4):
+            H[i] = 0.25 * (1 + _GR[i] * r) * (1 + _GS[i] * s)
+            Hr[i] = 0.25 * _GR[i] * (1 + _GS[i] * s)
+            Hs[i] = 0.25 * _GS[i] * (1 + _GR[i] * r)
+            Hrs[i] = 0.25 * _GR[i] * _GS[i]
+        R0 = 0.0
+        R1 = 0.0
+        A00 = 0.0
+        A01 = 0.0
+        A10 = 0.0
+        A11 = 0.0
+        for i in range(4):
+            R0 -= xy[i] * Hr[i]
+            R1 -= xy[i] * Hs[i]
+            A01 += xy[i] * Hrs[i]
+            A10 += xy[i] * Hrs[i]
+            for j in range(4):
+                yij = yy[i, j]
+                R0 -= -H[j] * Hr[i] * yij
+                R1 -= -H[j] * Hs[i] * yij
+                A00 -= yij * (Hr[i] * Hr[j])
+                A11 -= yij * (Hs[i] * Hs[j])
+                A01 -= yij * (Hr[i] * Hs[j] + Hrs[i] * H[j])
+                A10 -= yij * (Hs[i] * Hr[j] + Hrs[i] * H[j])
+        D = A00 * A11 - A01 * A10
+        u0 = (A11 * R0 - A01 * R1) / D
+        u1 = (A00 * R1 - A10 * R0) / D
+        conv = u0 * u0 + u1 * u1 < 1e-10
+        if not conv and n <= 50:       # the last (converged) step is not applied
+            r += u0
+            s += u1
+            n += 1
         else:
-            level += 1
-            w *= 0.5
-        count += 1
-        if not (level >= 0 and count <= 20 and w > 0.1):
             break
-    return rs[0], q[0]
+    q = np.zeros(3)
+    for i in range(4):
+        q += y[i] * H[i]
+    return conv, r, s, q
+
+
+@njit(cache=True, error_model="numpy")
+def _project_quads(y, x, rs0):
+    """FESurface::ProjectToSurface for quad4 pairs: project2quad from the start, and FEBio's incremental
+    walk from the facet's centre where that fails."""
+    k = x.shape[0]
+    rs = np.empty((k, 2))
+    q = np.empty((k, 3))
+    for p in range(k):
+        ok, r, s, qp = _project2quad(y[p], x[p], rs0[p, 0], rs0[p, 1])
+        if not ok:
+            x0 = (y[p, 0] + y[p, 1] + y[p, 2] + y[p, 3]) * 0.25
+            ok, r, s, qp = _project2quad(y[p], x0, 0.0, 0.0)
+            w = 0.5
+            level = 1
+            count = 0
+            while True:
+                xi = x0 * (1.0 - w) + x[p] * w
+                ok, r, s, qp = _project2quad(y[p], xi, r, s)
+                if ok:
+                    level -= 1
+                    if level == 0:
+                        x0 = xi
+                        w = 1.0
+                    else:
+                        w *= 2.0
+                else:
+                    level += 1
+                    w *= 0.5
+                count += 1
+                if not (level >= 0 and count <= 20 and w > 0.1):
+                    break
+        rs[p, 0] = r
+        rs[p, 1] = s
+        q[p] = qp
+    return rs, q
 
 
 def project_to_facet(ftype: str, y: np.ndarray, x: np.ndarray, rs0: np.ndarray | None = None):
@@ -112,10 +144,8 @@ def project_to_facet(ftype: str, y: np.ndarray, x: np.ndarray, rs0: np.ndarray |
     if ftype == "tri3":
         return _project_tri(y, x)
     rs0 = np.zeros((len(x), 2)) if rs0 is None else rs0
-    ok, rs, q = _project2quad(y, x, rs0)
-    for i in np.flatnonzero(~ok):
-        rs[i], q[i] = _quad_incremental(y[i], x[i])
-    return rs, q
+    return _project_quads(np.ascontiguousarray(y, dtype=float), np.ascontiguousarray(x, dtype=float),
+                          np.ascontiguousarray(rs0, dtype=float))
 
 
 def inside(ftype: str, rs: np.ndarray, tol: float) -> np.ndarray:
@@ -138,118 +168,146 @@ class ClosestPoint:
     special cases, tolerance ``tol`` and search radius ``radius`` (0: none)."""
 
     def __init__(self, ftype: str, conn: np.ndarray, tol: float, radius: float = 0.0):
-        self.ftype, self.conn, self.tol, self.radius = ftype, conn, tol, radius
+        self.ftype, self.tol, self.radius = ftype, tol, radius
+        self.conn = np.ascontiguousarray(conn, dtype=np.int64)
         # local node numbers in FEBio's order (FESurface::InitSurface: first appearance in the facets)
-        nodes, first = np.unique(conn.ravel(), return_index=True)
+        nodes, first = np.unique(self.conn.ravel(), return_index=True)
         self.nodes = nodes[np.argsort(first)]
-        local = {int(g): i for i, g in enumerate(self.nodes)}
-        self.lconn = np.vectorize(local.__getitem__, otypes=[np.int64])(conn) if conn.size else conn
-        # FENodeElemList: the facets of each local node, in facet order
-        self.patch: list[list[int]] = [[] for _ in self.nodes]
-        for f, row in enumerate(self.lconn.tolist()):
-            for a in row:
-                self.patch[a].append(f)
+        local = np.full(int(self.conn.max(initial=-1)) + 1, -1, dtype=np.int64)
+        local[self.nodes] = np.arange(len(self.nodes))
+        self.lconn = local[self.conn]
+        # FENodeElemList: the facets of each local node, in facet order (CSR: ptr, idx)
+        nen = self.conn.shape[1]
+        owner = np.repeat(np.arange(len(self.conn)), nen)
+        order = np.argsort(self.lconn.ravel(), kind="stable")
+        self.patch_idx = owner[order]
+        self.patch_ptr = np.concatenate([[0], np.cumsum(np.bincount(self.lconn.ravel(), minlength=len(self.nodes)))])
         # FEElemElemList: does edge k (nodes k, k+1) of facet f have a neighbour facet
-        nen = conn.shape[1]
-        count: dict[frozenset, int] = {}
-        for row in self.lconn.tolist():
-            for k in range(nen):
-                e = frozenset((row[k], row[(k + 1) % nen]))
-                count[e] = count.get(e, 0) + 1
-        self.neighbour = np.array([[count[frozenset((row[k], row[(k + 1) % nen]))] > 1 for k in range(nen)]
-                                   for row in self.lconn.tolist()], dtype=bool).reshape(len(conn), nen)
-
-    def closest_nodes(self, x: np.ndarray, pts: np.ndarray, *, radius_on_node: bool) -> np.ndarray:
-        """The local index of each point's closest surface node (ties to the lowest index), −1 where it
-        is beyond the search radius (``radius_on_node``: FEBio compares the squared distance with the
-        squared radius while searching; otherwise the distance with the radius after it)."""
-        y = x[self.nodes]
-        out = np.empty(len(pts), dtype=np.int64)
-        for a in range(0, len(pts), 2048):
-            d2 = ((pts[a:a + 2048, None, :] - y[None]) ** 2).sum(-1)
-            if radius_on_node and self.radius > 0:
-                d2 = np.where(d2 <= self.radius ** 2, d2, np.inf)
-            i = np.argmin(d2, axis=1)
-            dmin = d2[np.arange(len(i)), i]
-            i[~np.isfinite(dmin)] = -1
-            out[a:a + 2048] = i
-        if not radius_on_node and self.radius > 0:
-            far = np.linalg.norm(pts - y[np.maximum(out, 0)], axis=1) > self.radius
-            out[far] = -1
-        return out
+        a, b = self.lconn, np.roll(self.lconn, -1, axis=1)
+        key = np.minimum(a, b) * len(self.nodes) + np.maximum(a, b)
+        _, inv, cnt = np.unique(key.ravel(), return_inverse=True, return_counts=True)
+        self.neighbour = (cnt[inv] > 1).reshape(key.shape)
 
     def project(self, x: np.ndarray, pts: np.ndarray):
-        """Project points pts (k, 3) onto the surface at positions x (n_nodes, 3): (facet (k,) or −1,
-        rs (k, 2), q (k, 3)). ``x`` is indexed by global node number."""
-        k = len(pts)
-        facet = np.full(k, -1, dtype=np.int64)
-        rs_out = np.zeros((k, 2))
-        q_out = np.zeros((k, 3))
-        if not k or not len(self.conn):
-            return facet, rs_out, q_out
-        mn = self.closest_nodes(x, pts, radius_on_node=True)
-        ok = np.flatnonzero(mn >= 0)
-        pi = np.repeat(ok, [len(self.patch[m]) for m in mn[ok]])
-        fj = np.fromiter((f for m in mn[ok] for f in self.patch[m]), dtype=np.int64, count=len(pi))
-        if len(pi):
-            order = np.arange(len(pi))
-            rs, q = project_to_facet(self.ftype, x[self.conn[fj]], pts[pi])
-            d2 = ((q - pts[pi]) ** 2).sum(-1)
-            good = inside(self.ftype, rs, self.tol)
-            pi, fj, rs, q, d2, order = pi[good], fj[good], rs[good], q[good], d2[good], order[good]
-            sel = np.lexsort((order, d2, pi))
-            first = np.ones(len(sel), dtype=bool)
-            first[1:] = pi[sel][1:] != pi[sel][:-1]
-            win = sel[first]
-            facet[pi[win]], rs_out[pi[win]], q_out[pi[win]] = fj[win], rs[win], q[win]
-        for i in ok[facet[ok] < 0]:
-            facet[i], rs_out[i], q_out[i] = self._special(x, int(mn[i]), pts[i])
-        return facet, rs_out, q_out
+        """Project points pts (k, 3) onto the surface at positions x (n_nodes, 3), indexed by global node
+        number: (facet (k,) or −1, rs (k, 2), q (k, 3))."""
+        pts = np.ascontiguousarray(pts, dtype=float).reshape(-1, 3)
+        if not len(pts) or not len(self.conn):
+            return np.full(len(pts), -1, dtype=np.int64), np.zeros((len(pts), 2)), np.zeros((len(pts), 3))
+        return _project_points(np.ascontiguousarray(x, dtype=float), self.nodes, self.conn, self.lconn,
+                               self.neighbour, self.patch_ptr, self.patch_idx, pts, float(self.tol),
+                               float(self.radius), self.ftype == "quad4")
 
-    def _special(self, x: np.ndarray, m: int, p: np.ndarray):
-        """FEClosestPointProjection::ProjectSpecial for one point p whose closest node is m (local)."""
-        none = (-1, np.zeros(2), np.zeros(3))
-        rm = x[self.nodes[m]]
-        d2min = float(((p - rm) ** 2).sum())
-        best = None
-        for f in self.patch[m]:                  # 1. the facets of the patch's nodes' patches
-            for a in self.lconn[f]:
-                cand = self.patch[a]
-                rs, q = project_to_facet(self.ftype, x[self.conn[cand]], np.repeat(p[None], len(cand), 0))
-                for c, rs_c, q_c in zip(cand, rs, q, strict=True):
-                    if inside(self.ftype, rs_c, self.tol):
-                        d2 = float(((p - q_c) ** 2).sum())
-                        if d2 < d2min:
-                            best, d2min = (c, rs_c, q_c), d2
-        if best is not None:
-            return best
-        nen = self.conn.shape[1]
-        for f in self.patch[m]:                  # 2. an edge at m that has a neighbour facet
-            for k in range(nen):
-                if not self.neighbour[f, k]:
+
+@njit(cache=True, error_model="numpy")
+def _one(y, x, r, s, quad):
+    """ProjectToSurface of one point onto one facet: (r, s, q)."""
+    if quad:
+        rs, q = _project_quads(y.reshape(1, 4, 3), x.reshape(1, 3), np.array([[r, s]]))
+        return rs[0, 0], rs[0, 1], q[0]
+    e1 = y[1] - y[0]
+    e2 = y[2] - y[0]
+    n = np.cross(e1, e2)
+    n = n / np.sqrt(n @ n)
+    q = x - n * ((x - y[0]) @ n)
+    G00, G01, G11 = e1 @ e1, e1 @ e2, e2 @ e2
+    D = G00 * G11 - G01 * G01
+    E1 = e1 * (G11 / D) + e2 * (-G01 / D)
+    E2 = e1 * (-G01 / D) + e2 * (G00 / D)
+    t = q - y[0]
+    return t @ E1, t @ E2, q
+
+
+@njit(cache=True)
+def _inside(r, s, tol, quad):
+    if quad:
+        return r >= -1 - tol and r <= 1 + tol and s >= -1 - tol and s <= 1 + tol
+    return r >= -tol and s >= -tol and r + s <= 1 + tol
+
+
+@njit(cache=True, error_model="numpy")
+def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad, quad):
+    """FEClosestPointProjection::Project(pse, n, q, r) for each point (see the module docstring)."""
+    k = pts.shape[0]
+    nen = conn.shape[1]
+    facet = np.full(k, -1, dtype=np.int64)
+    rs_out = np.zeros((k, 2))
+    q_out = np.zeros((k, 3))
+    for p in range(k):
+        pt = pts[p]
+        mn = -1                                   # the closest node (within the radius), ties to the first
+        d2min = 0.0
+        for i in range(len(nodes)):
+            d = x[nodes[i]] - pt
+            d2 = d @ d
+            if rad == 0 or d2 <= rad * rad:
+                if mn == -1 or d2 < d2min:
+                    mn = i
+                    d2min = d2
+        if mn < 0:
+            continue
+        rm = x[nodes[mn]]
+        if rad > 0 and np.sqrt((pt - rm) @ (pt - rm)) > rad:
+            continue
+        best = -1                                 # the patch: the nearest inside projection, ties to the first
+        bd2 = 0.0
+        br, bs = 0.0, 0.0
+        bq = np.zeros(3)
+        for t in range(pptr[mn], pptr[mn + 1]):
+            f = pidx[t]
+            r, s, q = _one(x[conn[f]], pt, 0.0, 0.0, quad)
+            d2 = (q - pt) @ (q - pt)
+            if _inside(r, s, tol, quad) and (best == -1 or d2 < bd2):
+                best, bd2, br, bs, bq = f, d2, r, s, q
+        if best < 0:                              # FEBio's special cases
+            D2min = (pt - rm) @ (pt - rm)
+            for t in range(pptr[mn], pptr[mn + 1]):          # 1. the patches of the patch's nodes
+                f = pidx[t]
+                for j in range(nen):
+                    mj = lconn[f, j]
+                    for u in range(pptr[mj], pptr[mj + 1]):
+                        ek = pidx[u]
+                        r, s, q = _one(x[conn[ek]], pt, 0.0, 0.0, quad)
+                        if _inside(r, s, tol, quad):
+                            d2 = (pt - q) @ (pt - q)
+                            if d2 < D2min:
+                                best, D2min, br, bs, bq = ek, d2, r, s, q
+            if best < 0:                                     # 2. an edge at the node with a neighbour
+                for t in range(pptr[mn], pptr[mn + 1]):
+                    f = pidx[t]
+                    for e in range(nen):
+                        if not neighbour[f, e]:
+                            continue
+                        a, b = lconn[f, e], lconn[f, (e + 1) % nen]
+                        if a != mn and b != mn:
+                            continue
+                        p0, p1 = x[nodes[a]], x[nodes[b]]
+                        ed = p1 - p0
+                        D = ed @ ed
+                        if D == 0.0:
+                            continue
+                        lam = (ed @ (pt - p0)) / D
+                        if lam < 0.0 or lam > 1.0:
+                            continue
+                        r, s, q = _one(x[conn[f]], p0 + ed * lam, 0.0, 0.0, quad)
+                        if _inside(r, s, tol, quad):
+                            d2 = (pt - q) @ (pt - q)
+                            if d2 < D2min:
+                                best, D2min, br, bs, bq = f, d2, r, s, q
+            if best < 0:                                     # 3. the node itself, unless on the boundary
+                boundary = False
+                for t in range(pptr[mn], pptr[mn + 1]):
+                    f = pidx[t]
+                    for e in range(nen):
+                        if not neighbour[f, e] and (lconn[f, e] == mn or lconn[f, (e + 1) % nen] == mn):
+                            boundary = True
+                if boundary:
                     continue
-                a, b = self.lconn[f, k], self.lconn[f, (k + 1) % nen]
-                if m not in (a, b):
-                    continue
-                p0, p1 = x[self.nodes[a]], x[self.nodes[b]]
-                e = p1 - p0
-                D = float(e @ e)
-                if D == 0.0:
-                    continue
-                lam = float(e @ (p - p0)) / D
-                if not 0.0 <= lam <= 1.0:
-                    continue
-                rs, q = project_to_facet(self.ftype, x[self.conn[f]][None], (p0 + e * lam)[None])
-                if inside(self.ftype, rs[0], self.tol):
-                    d2 = float(((p - q[0]) ** 2).sum())
-                    if d2 < d2min:
-                        best, d2min = (f, rs[0], q[0]), d2
-        if best is not None:
-            return best
-        for f in self.patch[m]:                  # 3. the node itself, unless on the boundary
-            if any(not self.neighbour[f, k] and m in (self.lconn[f, k], self.lconn[f, (k + 1) % nen])
-                   for k in range(nen)):
-                return none
-        # FEBio returns the first facet of the patch and q = the node, leaving (r, s) as the caller set
-        # them: (0, 0) for every caller here (so the contact then evaluates the facet at (0, 0))
-        return self.patch[m][0], np.zeros(2), rm.copy()
+                # FEBio returns the first facet of the patch and q = the node, leaving (r, s) as the
+                # caller set them: (0, 0) for every caller here
+                best, br, bs, bq = pidx[pptr[mn]], 0.0, 0.0, rm.copy()
+        facet[p] = best
+        rs_out[p, 0] = br
+        rs_out[p, 1] = bs
+        q_out[p] = bq
+    return facet, rs_out, q_out
