@@ -5,6 +5,7 @@ and rigid plate with the contact block replaced.
 * ``facet_deck(elem, ...)``: the plate pushed into the block's bottom, which slides on it
   (``sliding-facet-on-facet``); with ``plate_primary`` the plate's top is the primary surface (its points
   beyond the block's edges exercise FEBio's special cases of the closest-point projection);
+* ``tied_deck(elem)``: the block's bottom tied to the plate (``tied-node-on-facet``), pulled down;
 * ``sticky_deck(elem)``: the plate pushed up until the block's bottom nodes stick to it, then pulled back
   down below the block's rest: the nodes hold on until the normal pull exceeds ``max_traction``.
 """
@@ -66,6 +67,20 @@ def sticky_deck(elem: str = "hex8", *, max_traction: float = 0.02, end: float = 
     return text.replace('<var type="contact gap"/>', '<var type="contact gap"/>\n\t\t\t<var type="contact traction"/>')
 
 
+def tied_deck(elem: str = "hex8", *, laugon: str = "PENALTY", gap: float = 0.0) -> str:
+    """The block's bottom tied to the plate (``tied-node-on-facet``), which then pulls it down by 0.1."""
+    text = contact_decks.contact_deck(elem, symmetric=True, gap=gap, press=-0.1 - gap)
+    block = f"""		<contact name="press" surface_pair="press" type="tied-node-on-facet">
+			<laugon>{laugon}</laugon>
+			<tolerance>0.05</tolerance>
+			<penalty>20</penalty>
+			<search_tolerance>0.0001</search_tolerance>
+		</contact>
+"""
+    text = re.sub(r"\t\t\t<face_data .*?/>\n\t\t\t<surface_data .*?/>\n", "", _with_contact(text, block))
+    return text.replace('<var type="contact gap"/>', '<var type="contact gap"/>\n\t\t\t<var type="contact traction"/>')
+
+
 #: the cases tests/data/contact/ carries FEBio's answers for (name -> deck text)
 CASES = {
     "f2f_hex": lambda: facet_deck("hex8"),
@@ -79,4 +94,7 @@ CASES = {
     "sticky_tet": lambda: sticky_deck("tet4"),
     "sticky_hex_release": lambda: sticky_deck("hex8", max_traction=0.0178),
     "sticky_tet_release": lambda: sticky_deck("tet4", max_traction=0.0178, laugon="AUGLAG"),
+    # tied where the block touches the plate, and 0.02 above it (the gap vector is kept)
+    "tied_nf_hex": lambda: tied_deck("hex8"),
+    "tied_nf_tet_auglag": lambda: tied_deck("tet4", laugon="AUGLAG", gap=0.02),
 }

@@ -1,4 +1,5 @@
-"""sliding-facet-on-facet and sticky contact (solver/contact/facet_on_facet.py, sticky.py, closest_point.py):
+"""sliding-facet-on-facet, sticky and tied-node-on-facet contact (solver/contact/facet_on_facet.py, sticky.py,
+tied_node_on_facet.py, closest_point.py):
 our own decks (tests/contact_decks_facet.py) against FEBio 4.11's answers carried in tests/data/contact/
 (counters, displacements, the plot file's contact variables, the log's face and surface data), the
 closest-point projection's special cases, and the one-line errors."""
@@ -57,6 +58,8 @@ def test_the_decks_exercise_what_they_are_for():
     assert (stuck[:, 2] > 0.01).all()
     released = json.loads((DATA / "sticky_hex_release.json").read_text())
     assert not np.any(released["contact traction"]) and max(released["contact gap"]) < 0
+    tied = np.array(json.loads((DATA / "tied_nf_hex.json").read_text())["contact traction"]).reshape(-1, 3)
+    assert (tied[:, 2] > 0.01).all()        # the plate pulls the block's bottom down: tension on the tie
 
 
 def _square(n=2):
@@ -115,6 +118,14 @@ def test_bad_facet_input_is_one_line(tmp_path, old, new, message):
     res = solve(deck)
     assert not res.ok and res.status == "input error"
     assert message in res.message and str(deck) in res.message and "\n" not in res.message
+
+
+def test_lagrange_multipliers_are_refused_in_one_line(tmp_path):
+    deck = tmp_path / "deck.feb"
+    deck.write_text(contact_decks_facet.tied_deck("hex8").replace("<laugon>PENALTY</laugon>", "<laugon>LAGMULT</laugon>"))
+    res = solve(deck)
+    assert res.status == "input error" and "laugon LAGMULT" in res.message and str(deck) in res.message
+    assert "\n" not in res.message
 
 
 def test_bad_sticky_input_is_one_line(tmp_path):

@@ -8,7 +8,8 @@ contact stiffness (FEBio's blocks, in the full 3·n_nodes dof space); after a co
 contact pressure, gap and traction and the contact area and force of each interface (docs/solver.md).
 
 Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py),
-``sliding-facet-on-facet`` (facet_on_facet.py), ``sticky`` (sticky.py).
+``sliding-facet-on-facet`` (facet_on_facet.py), ``sticky`` (sticky.py), ``tied-node-on-facet``
+(tied_node_on_facet.py).
 """
 
 from __future__ import annotations
@@ -22,9 +23,10 @@ from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
 from .sticky import Sticky
 from .tied_elastic import TiedElastic
+from .tied_node_on_facet import TiedNodeOnFacet
 
 KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic, "sliding-facet-on-facet": FacetOnFacet,
-         "sticky": Sticky}
+         "sticky": Sticky, "tied-node-on-facet": TiedNodeOnFacet}
 
 
 class ContactSet:

@@ -165,10 +165,10 @@ def facet_normal(ftype: str, y: np.ndarray, rs: np.ndarray) -> np.ndarray:
 # ---------------------------------------------------------------------------- a surface
 class ClosestPoint:
     """FEClosestPointProjection of one surface (facets ``conn`` (nf, nen) of type ``ftype``), with FEBio's
-    special cases, tolerance ``tol`` and search radius ``radius`` (0: none)."""
+    special cases (unless ``special`` is false), tolerance ``tol`` and search radius ``radius`` (0: none)."""
 
-    def __init__(self, ftype: str, conn: np.ndarray, tol: float, radius: float = 0.0):
-        self.ftype, self.tol, self.radius = ftype, tol, radius
+    def __init__(self, ftype: str, conn: np.ndarray, tol: float, radius: float = 0.0, special: bool = True):
+        self.ftype, self.tol, self.radius, self.special = ftype, tol, radius, special
         self.conn = np.ascontiguousarray(conn, dtype=np.int64)
         # local node numbers in FEBio's order (FESurface::InitSurface: first appearance in the facets)
         nodes, first = np.unique(self.conn.ravel(), return_index=True)
@@ -196,7 +196,7 @@ class ClosestPoint:
             return np.full(len(pts), -1, dtype=np.int64), np.zeros((len(pts), 2)), np.zeros((len(pts), 3))
         return _project_points(np.ascontiguousarray(x, dtype=float), self.nodes, self.conn, self.lconn,
                                self.neighbour, self.patch_ptr, self.patch_idx, pts, float(self.tol),
-                               float(self.radius), self.ftype == "quad4")
+                               float(self.radius), self.ftype == "quad4", self.special)
 
 
 @njit(cache=True, error_model="numpy")
@@ -226,7 +226,7 @@ def _inside(r, s, tol, quad):
 
 
 @njit(cache=True, error_model="numpy")
-def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad, quad):
+def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad, quad, special):
     """FEClosestPointProjection::Project(pse, n, q, r) for each point (see the module docstring)."""
     k = pts.shape[0]
     nen = conn.shape[1]
@@ -259,6 +259,8 @@ def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad,
             d2 = (q - pt) @ (q - pt)
             if _inside(r, s, tol, quad) and (best == -1 or d2 < bd2):
                 best, bd2, br, bs, bq = f, d2, r, s, q
+        if best < 0 and not special:
+            continue
         if best < 0:                              # FEBio's special cases
             D2min = (pt - rm) @ (pt - rm)
             for t in range(pptr[mn], pptr[mn + 1]):          # 1. the patches of the patch's nodes

@@ -57,7 +57,7 @@ class Sticky:
     kind = "sticky"
     two_pass = False
 
-    def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
+    def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict, *, special: bool = True):
         p = params
         self.name = name
         nodal_rule(primary)
@@ -70,7 +70,8 @@ class Sticky:
         self.naugmax = int(p.get("maxaug", 10))
         self.tmax = float(p.get("max_traction", 0.0))
         self.snap = float(p.get("snap_tol", 0.0))
-        self._cpp = ClosestPoint(secondary.ftype, secondary.conn, float(p.get("search_tolerance", 0.0001)))
+        self._cpp = ClosestPoint(secondary.ftype, secondary.conn, float(p.get("search_tolerance", 0.0001)),
+                                 special=special)
         nodes, first = np.unique(primary.conn.ravel(), return_index=True)
         self.nodes = nodes[np.argsort(first)]                 # FEBio's local node order
         local = {int(g): i for i, g in enumerate(self.nodes)}

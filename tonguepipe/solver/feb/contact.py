@@ -2,7 +2,8 @@
 type="..." surface_pair="...">`` with its parameters, checked against FEBio 4.11's parameter list of the
 type (``solver/contact/`` does the mechanics).
 
-Supported: ``sliding-elastic`` without friction, ``tied-elastic``, ``sliding-facet-on-facet``, ``sticky``. Settings that change nothing in FEBio 4.11's frictionless
+Supported: ``sliding-elastic`` without friction, ``tied-elastic``, ``sliding-facet-on-facet``, ``sticky``,
+``tied-node-on-facet``. Settings that change nothing in FEBio 4.11's frictionless
 sliding-elastic are read and kept (``symmetric_stiffness``, ``update_penalty``); the ones the bundled solver
 does not implement are refused with the tag and the value, never ignored.
 """
@@ -41,15 +42,23 @@ STICKY = {
     "search_tolerance": "float", "max_traction": "float", "snap_tol": "float", "flip_secondary": "bool",
     "gap_offset": "float",
 }
+# FEBio 4.11's FETiedInterface parameters
+TIED_NODE_ON_FACET = {
+    "laugon": "laugon", "tolerance": "float", "penalty": "float", "minaug": "int", "maxaug": "int",
+    "search_tolerance": "float", "offset_shells": "bool", "max_distance": "float", "special": "bool",
+    "node_reloc": "bool",
+}
 TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC,
-         "sliding-facet-on-facet": FACET_ON_FACET, "sticky": STICKY}
+         "sliding-facet-on-facet": FACET_ON_FACET, "sticky": STICKY, "tied-node-on-facet": TIED_NODE_ON_FACET}
 # settings the bundled solver does not implement: parameter -> the value it supports
 UNSUPPORTED = {"fric_coeff": 0.0, "node_reloc": False, "smooth_aug": False, "seg_up": 0,
                "shell_bottom_primary": False, "shell_bottom_secondary": False}
 # per type: FEBio ignores friction in facet-on-facet (it warns and sets it to 0), so its value is kept
 TYPE_UNSUPPORTED = {"sliding-facet-on-facet": {"node_reloc": False, "smooth_aug": False, "seg_up": 0, "dxtol": 0.0},
-                    "sticky": {"gap_offset": 0.0, "flip_secondary": False}}
-LAUGON = {"PENALTY": "PENALTY", "0": "PENALTY", "AUGLAG": "AUGLAG", "1": "AUGLAG"}
+                    "sticky": {"gap_offset": 0.0, "flip_secondary": False},
+                    "tied-node-on-facet": {"offset_shells": False, "node_reloc": False}}
+LAUGON = {"PENALTY": "PENALTY", "0": "PENALTY", "AUGLAG": "AUGLAG", "1": "AUGLAG", "LAGMULT": "LAGMULT",
+          "2": "LAGMULT"}
 
 
 def read_surface_pair(r, ctx, el) -> None:
@@ -93,6 +102,9 @@ def read_section(r, ctx, el, step=None) -> None:
             if k in params and params[k] != ok:
                 raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: {k} = {params[k]!r} is not supported by "
                                    f"the bundled solver's {ctype} (only {ok!r})")
+        if params.get("laugon") == "LAGMULT":
+            raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: laugon LAGMULT (Lagrange multipliers as "
+                               "unknowns) is not supported by the bundled solver")
         if ctype == "sliding-facet-on-facet" and params.get("knmult", 1.0) < 0:
             raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: knmult = {params['knmult']!r} < 0 (FEBio's "
                                "higher-order terms after n reformations) is not supported by the bundled solver")
