@@ -62,8 +62,6 @@ def sticky_deck(elem: str = "hex8", *, max_traction: float = 0.02, end: float = 
     # up to gap + 0.1 at t = 0.5, then down to ``end`` × that at t = 1 (0.2: 0.02 below the block's rest)
     text = text.replace("\t\t\t\t<pt>0,0</pt>\n\t\t\t\t<pt>1,1</pt>",
                         f"\t\t\t\t<pt>0,0</pt>\n\t\t\t\t<pt>0.5,1</pt>\n\t\t\t\t<pt>1,{end}</pt>")
-    # FEBio's log keeps no sticky gap or pressure at the material points (0 there); the plot's are compared
-    text = re.sub(r"\t\t\t<face_data .*?/>\n\t\t\t<surface_data .*?/>\n", "", text)
     return text.replace('<var type="contact gap"/>', '<var type="contact gap"/>\n\t\t\t<var type="contact traction"/>')
 
 
@@ -77,7 +75,7 @@ def tied_deck(elem: str = "hex8", *, laugon: str = "PENALTY", gap: float = 0.0) 
 			<search_tolerance>0.0001</search_tolerance>
 		</contact>
 """
-    text = re.sub(r"\t\t\t<face_data .*?/>\n\t\t\t<surface_data .*?/>\n", "", _with_contact(text, block))
+    text = _with_contact(text, block)
     return text.replace('<var type="contact gap"/>', '<var type="contact gap"/>\n\t\t\t<var type="contact traction"/>')
 
 

@@ -163,6 +163,11 @@ class ContactSet:
         its points whose pressure m_Ln > 0) and ``max contact gap`` (the largest |gap| of its points)."""
         out = self.facet_values(x)
         for c in self.interfaces:
+            if getattr(c, "nodal_data", False):    # FEBio's log reads the facets' material points, which a
+                nf = len(c.primary.conn)            # node-based interface (sticky, tied-node-on-facet) leaves 0
+                out[c.primary.name] = {"contact pressure": np.zeros(nf), "contact gap": np.zeros(nf),
+                                       "contact area": 0.0, "max contact gap": 0.0}
+                continue
             for which, (ss, _ms) in enumerate(c.passes):
                 _, gr, gs = ss.points(x)
                 dA = np.linalg.norm(np.cross(gr, gs), axis=-1) * ss.w

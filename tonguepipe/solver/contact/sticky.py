@@ -16,7 +16,9 @@ FE_QUAD4NI / FE_TRI3NI with weights 1 and 1/6):
 * **augmentation** (AUGLAG): λ ← λ + εg unless |‖λ + εg‖ − ‖λ‖|/‖λ + εg‖ < ``tolerance``.
 
 Outputs as FEBio's plot: ``contact gap`` the facet's mean scalar gap, ``contact traction`` its mean t, and
-``contact pressure`` 0 (FEBio's sticky surface keeps no pressure at its material points).
+``contact pressure`` 0 (FEBio's sticky surface keeps no pressure at its material points); the log's
+face_data ``contact pressure``, ``contact gap`` and surface_data ``contact area`` are 0, as FEBio's (it
+reads them from the facets' material points).
 Refused by the reader: ``gap_offset`` ≠ 0, ``flip_secondary``.
 """
 
@@ -56,6 +58,7 @@ class Sticky:
 
     kind = "sticky"
     two_pass = False
+    nodal_data = True           # its data are per node: FEBio's log face data read 0 (ContactSet.surface_values)
 
     def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict, *, special: bool = True):
         p = params
