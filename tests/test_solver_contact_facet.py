@@ -13,8 +13,11 @@ import contact_decks_facet
 import numpy as np
 import pytest
 
-from tonguepipe.solver.api import solve
+from tonguepipe.solver import contact
+from tonguepipe.solver.api import build_domains, solve
 from tonguepipe.solver.contact.closest_point import ClosestPoint, project_to_facet
+from tonguepipe.solver.feb import read_feb
+from tonguepipe.solver.mechanics import Mechanics
 from tonguepipe.solver.xplt import read_xplt
 
 DATA = Path(__file__).parent / "data" / "contact"
@@ -135,3 +138,39 @@ def test_bad_sticky_input_is_one_line(tmp_path):
     res = solve(deck)
     assert res.status == "input error" and "gap_offset = 0.1 is not supported" in res.message
     assert str(deck) in res.message and "\n" not in res.message
+
+
+@pytest.mark.parametrize("elem", ["hex8", "tet4"])
+def test_facet_tangent_is_febios(tmp_path, elem):
+    """FEBio's facet-on-facet tangent (knmult = 1) is symmetric; on the primary–primary block (the plate's
+    normal does not turn with the primary nodes) it is the exact derivative of the contact forces (central
+    differences, projections re-evaluated). Elsewhere FEBio's symmetric form differs from the exact,
+    non-symmetric derivative (measured 7 % of max|K| here, at the plate's tilt terms)."""
+    deck = tmp_path / "deck.feb"
+    deck.write_text(contact_decks_facet.facet_deck(elem, symmetric=False))
+    model = read_feb(deck)
+    mech = Mechanics(model.X, build_domains(model), np.ones((model.n_nodes, 3), bool))
+    cs = contact.build(model)
+    cs.attach(mech)
+    cs.set_step(0, model.X)
+    u = np.zeros((model.n_nodes, 3))
+    bottom = np.unique(np.concatenate(model.surfaces["block_bottom"]))
+    u[bottom, 2] = -0.08                                    # 0.03 into the plate
+    u[bottom] += 0.004 * np.random.default_rng(3).standard_normal((len(bottom), 3))
+    x0 = model.X + u
+    _, C = cs.evaluate(x0, True)
+    K = C.toarray()
+    assert np.abs(K - K.T).max() <= 1e-12 * np.abs(K).max()
+    snap = cs.snapshot()
+    dofs = (3 * bottom[:, None] + np.arange(3)).ravel()
+    fd = np.zeros((len(dofs), len(dofs)))
+    for j, d in enumerate(dofs):
+        cols = []
+        for sgn in (1, -1):
+            cs.restore(snap)
+            x = x0.copy()
+            x.ravel()[d] += sgn * 1e-7
+            cols.append(cs.evaluate(x, False)[0].ravel()[dofs])
+        fd[:, j] = (cols[0] - cols[1]) / 2e-7
+    block = K[np.ix_(dofs, dofs)]
+    assert np.abs(fd - block).max() <= 1e-6 * np.abs(block).max()
