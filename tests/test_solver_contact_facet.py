@@ -112,6 +112,8 @@ def test_project_to_facet_is_the_orthogonal_projection():
      "node_reloc = True is not supported by the bundled solver's sliding-facet-on-facet"),
     ("<knmult>1.0</knmult>", "<knmult>1.0</knmult>\n\t\t\t<symmetric_stiffness>1</symmetric_stiffness>",
      "unrecognized tag for contact type 'sliding-facet-on-facet'"),
+    ("<secondary>plate_top</secondary>", "<secondary>block_bottom</secondary>",
+     "self-contact (surface 'block_bottom' on itself) is not supported"),
 ])
 def test_bad_facet_input_is_one_line(tmp_path, old, new, message):
     text = contact_decks_facet.facet_deck("hex8")

@@ -109,6 +109,10 @@ def read_section(r, ctx, el, step=None) -> None:
             raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: knmult = {params['knmult']!r} < 0 (FEBio's "
                                "higher-order terms after n reformations) is not supported by the bundled solver")
         primary, secondary = r.surface_pairs[pair]
+        # self-contact: FEBio keeps a point's projection off its own facet's neighbourhood; not built here
+        if ctype == "sliding-facet-on-facet" and primary == secondary:
+            raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: self-contact (surface {primary!r} on "
+                               "itself) is not supported by the bundled solver")
         r.contacts.append(ContactDef(c.get("name", ctype), ctype, primary, secondary, params, where(ctx, c),
                                      step_index))
 
