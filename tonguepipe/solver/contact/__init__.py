@@ -7,7 +7,9 @@ contact stiffness (FEBio's blocks, in the full 3·n_nodes dof space); after a co
 :meth:`ContactSet.augment` does FEBio's augmentations. :meth:`ContactSet.outputs` gives the per-node
 contact pressure, gap and traction and the contact area and force of each interface (docs/solver.md).
 
-Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py).
+Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py),
+``sliding-facet-on-facet`` (facet_on_facet.py), ``sticky`` (sticky.py), ``tied-node-on-facet``
+(tied_node_on_facet.py).
 """
 
 from __future__ import annotations
@@ -16,11 +18,15 @@ import numpy as np
 from scipy import sparse
 
 from ..fe_model import FebInputError, FEModel
+from .facet_on_facet import FacetOnFacet
 from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
+from .sticky import Sticky
 from .tied_elastic import TiedElastic
+from .tied_node_on_facet import TiedNodeOnFacet
 
-KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic}
+KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic, "sliding-facet-on-facet": FacetOnFacet,
+         "sticky": Sticky, "tied-node-on-facet": TiedNodeOnFacet}
 
 
 class ContactSet:
@@ -157,6 +163,11 @@ class ContactSet:
         its points whose pressure m_Ln > 0) and ``max contact gap`` (the largest |gap| of its points)."""
         out = self.facet_values(x)
         for c in self.interfaces:
+            if getattr(c, "nodal_data", False):    # FEBio's log reads the facets' material points, which a
+                nf = len(c.primary.conn)            # node-based interface (sticky, tied-node-on-facet) leaves 0
+                out[c.primary.name] = {"contact pressure": np.zeros(nf), "contact gap": np.zeros(nf),
+                                       "contact area": 0.0, "max contact gap": 0.0}
+                continue
             for which, (ss, _ms) in enumerate(c.passes):
                 _, gr, gs = ss.points(x)
                 dA = np.linalg.norm(np.cross(gr, gs), axis=-1) * ss.w
@@ -207,6 +218,8 @@ def build(model: FEModel) -> ContactSet:
         c = KINDS[cd.type](cd.name, prim, sec, cd.params)
         c.params = cd.params
         c.step = cd.step
+        if hasattr(c, "bind"):          # interfaces that integrate over the reference surface
+            c.bind(model.X)
         out.append(c)
     return ContactSet(model, out)
 
