@@ -12,7 +12,7 @@ from _paths import REPO, dev_deck
 
 from tonguepipe.solver import features
 from tonguepipe.solver.feb import boundary, loaddata, loads, material, meshdata
-from tonguepipe.solver.materials.registry import CLASSES, MAT3
+from tonguepipe.solver.materials.registry import BY_CATEGORY, MAT3
 
 
 def test_rows_are_well_formed():
@@ -39,7 +39,7 @@ def test_state_follows_the_code():
 def test_everything_the_code_reads_has_a_row():
     have = {(r.kind, r.name) for r in features.registry()}
     cat_kind = {c: k for k, c in features.MATERIAL_KINDS.items()}
-    missing = [(ci.category, n) for n, ci in CLASSES.items() if (cat_kind.get(ci.category), n) not in have]
+    missing = [(c, n) for c, n in BY_CATEGORY if (cat_kind.get(c), n) not in have]
     # elastic-category fibre laws etc. are rows of kind "elastic" too; "active" laws are rows of kind "active"
     assert not missing, f"registered in materials/registry.py but not in febiomech.json: {missing}"
     for kind, names in (("mat3 valuator", MAT3), ("scalar valuator", material.SCALAR_VALUATORS),

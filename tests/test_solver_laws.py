@@ -32,6 +32,17 @@ def angles(theta, phi, tag="mat_axis") -> MatNode:
     return n
 
 
+def cfd(fibre, params, distribution, scheme, uncoupled=False, axis=False) -> MatNode:
+    """A continuous fibre distribution (its fibres, density and scheme as (type, params))."""
+    props = {"fibers": [node(fibre, **params)], "distribution": [node(distribution[0], **distribution[1])],
+             "scheme": [node(scheme[0], **scheme[1])]}
+    if axis:
+        props["mat_axis"] = [angles(30.0, 60.0)]
+    if uncoupled:
+        return node("continuous fiber distribution uncoupled", props, k=5.0)
+    return node("continuous fiber distribution", props)
+
+
 CASES = {
     "Ogden": node("Ogden", k=20.0, c1=0.6, m1=2.5, c2=-0.2, m2=-1.5, c3=0.1, m3=4.0),
     "Ogden unconstrained": node("Ogden unconstrained", cp=5.0, c1=0.6, m1=2.5, c2=0.3, m2=-2.0),
@@ -145,10 +156,46 @@ CASES = {
     "fiber-natural-NH": node("fiber-natural-NH", {"fiber": [vec(0.5, 1.0, 0.2)]}, ksi=0.9, lam0=1.01),
     "fiber-NH": node("fiber-NH", {"fiber": [vec(1.0, 0.0, 1.0)]}, mu=0.7),
     "fiber-NH-uncoupled": node("fiber-NH-uncoupled", {"fiber": [vec(0.2, 1.0, 0.0)]}, k=5.0, mu=0.7),
+    # issue 30c: continuous fibre distributions (each fibre law, density and scheme at least once)
+    "CFD fiber-exp-pow, von-Mises-3d, geodesic": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8, mu=0.1),
+                                                     ("von-Mises-3d", dict(b=3.0)),
+                                                     ("fibers-3d-geodesic", dict(resolution="low")), axis=True),
+    "CFD fiber-NH, ellipsoidal, fei 60": cfd("fiber-NH", dict(mu=0.7), ("ellipsoidal", dict(spa=(1.0, 2.0, 0.5))),
+                                             ("fibers-3d-fei", dict(resolution="60"))),
+    "CFD fiber-pow, spherical, fei 20": cfd("fiber-pow", dict(ksi=0.8, beta=2.5), ("spherical", {}),
+                                            ("fibers-3d-fei", dict(resolution="20"))),
+    "CFD fiber-exp-linear, two-axisym, geodesic high": cfd(
+        "fiber-exp-linear", {"c3": 0.3, "c4": 4.0, "c5": 5.0, "lambda": 1.1},
+        ("von-Mises-3d-two-axisym", dict(b=2.0, cosg=0.8)), ("fibers-3d-geodesic", dict(resolution="high"))),
+    "CFD fiber-natural-NH, von-Mises-2d, trapezoidal": cfd("fiber-natural-NH", dict(ksi=0.9, lam0=1.01),
+                                                           ("von-Mises-2d", dict(b=1.5)),
+                                                           ("fibers-2d-trapezoidal", dict(nth=12)), axis=True),
+    "CFD fiber-pow-linear, elliptical, trapezoidal": cfd("fiber-pow-linear", dict(E=2.0, lam0=1.05, beta=2.5),
+                                                         ("elliptical", dict(spa1=1.0, spa2=0.5)),
+                                                         ("fibers-2d-trapezoidal", dict(nth=9))),
+    "CFD uncoupled fiber-exp-pow-uncoupled, circular, trapezoidal": cfd(
+        "fiber-exp-pow-uncoupled", dict(alpha=0.4, beta=2.2, ksi=0.6, mu=0.1), ("circular", {}),
+        ("fibers-2d-trapezoidal", dict(nth=7)), uncoupled=True, axis=True),
+    "CFD uncoupled fiber-NH-uncoupled, von-Mises-3d, geodesic": cfd(
+        "fiber-NH-uncoupled", dict(mu=0.7), ("von-Mises-3d", dict(b=1.0)), ("fibers-3d-geodesic", {}),
+        uncoupled=True),
+    "CFD uncoupled fiber-exp-linear, spherical, fei 34": cfd(
+        "uncoupled fiber-exp-linear", {"c3": 0.2, "c4": 3.0, "c5": 4.0, "lambda": 1.15}, ("spherical", {}),
+        ("fibers-3d-fei", dict(resolution="34")), uncoupled=True),
+    "CFD uncoupled fiber-pow-linear-uncoupled, ellipsoidal, geodesic": cfd(
+        "fiber-pow-linear-uncoupled", dict(E=2.0, lam0=1.05, beta=2.5), ("ellipsoidal", dict(spa=(1.0, 0.6, 2.0))),
+        ("fibers-3d-geodesic", {}), uncoupled=True),
+    # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
+    "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
+                                                ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
+                                                axis=True),
+    "CFD uncoupled fiber-NH-uncoupled, spherical, gauss": cfd("fiber-NH-uncoupled", dict(mu=0.7), ("spherical", {}),
+                                                              ("fibers-3d-gauss", {}), uncoupled=True),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
+MOVING_RULE = {"CFD fiber-exp-pow, von-Mises-3d, gkt", "CFD uncoupled fiber-NH-uncoupled, spherical, gauss"}
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
-                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction"}
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction", *MOVING_RULE}
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
@@ -210,7 +257,7 @@ def test_laws_without_an_energy_say_so(name):
         energy(build(CASES[name]), CASES[name], I3)
 
 
-@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY))
+@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY - MOVING_RULE))
 def test_stress_derives_from_energy(name):
     n = CASES[name]
     law = build(n)

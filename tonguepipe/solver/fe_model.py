@@ -123,7 +123,8 @@ class MatNode:
 
     ``params`` maps a parameter to (value, load-curve id or None), the value being a float, an int, a
     tuple (vectors, id lists) or a string (enums); ``props`` maps a property to its nodes in deck order.
-    ``where`` is ``file:line`` for messages.
+    ``where`` is ``file:line`` for messages; ``category`` is the registry category the type was read in
+    (materials/registry.py; "" for the first class of that name), as FEBio registers some names twice.
     """
 
     type: str
@@ -131,6 +132,7 @@ class MatNode:
     params: dict = field(default_factory=dict)
     props: dict = field(default_factory=dict)
     where: str = ""
+    category: str = ""
 
 
 @dataclass

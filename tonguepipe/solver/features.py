@@ -65,11 +65,10 @@ def source() -> dict:
 def code_supports(kind: str, name: str) -> bool:
     """Whether the solver's own code reads this (kind, name): the material registry or the deck readers."""
     from .feb import boundary, loaddata, loads, material, meshdata, rigid
-    from .materials.registry import CLASSES, MAT3
+    from .materials.registry import MAT3, info
 
     if kind in MATERIAL_KINDS:
-        ci = CLASSES.get(name)
-        return ci is not None and ci.category == MATERIAL_KINDS[kind]
+        return info(name, MATERIAL_KINDS[kind]) is not None
     readers = {
         "mat3 valuator": tuple(MAT3),
         "scalar valuator": material.SCALAR_VALUATORS + loads.PRESSURE_VALUATORS,

@@ -79,13 +79,12 @@ def _lookup(type_name: str, categories) -> registry.ClassInfo | None:
     if "mat3" in categories:
         params = registry.MAT3.get(type_name)
         return None if params is None else registry.ClassInfo(type_name, "mat3", "valuators:Mat3", params)
-    ci = registry.info(type_name)
-    return ci if ci is not None and ci.category in categories else None
+    return registry.info(type_name, tuple(categories))
 
 
 def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
     """One registered class at ``el``: its parameters and (recursively) its properties."""
-    node = MatNode(type=ci.name, tag=el.tag, where=where(ctx, el))
+    node = MatNode(type=ci.name, tag=el.tag, where=where(ctx, el), category=ci.category)
     for ch in children(el):
         t = ch.tag
         if t in ci.params:

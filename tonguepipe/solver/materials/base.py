@@ -71,12 +71,13 @@ class Points:
         self.newmark_beta, self.newmark_gamma = step.newmark
         self.maps = {} if place.maps is None else place.maps
         self.attempt = step.attempt
+        self.n0 = None      # (N, 3) global fibre of each point, set by a continuous fibre distribution
 
     def take(self, rows: np.ndarray, **changes) -> Points:
         """The points ``rows`` (indices, repeats allowed) with some fields replaced (e.g. F of each row)."""
         new = object.__new__(Points)
         new.__dict__.update(self.__dict__)
-        for k in ("F", "J", "Q", "X0", "Xe", "fibre", "F_prev"):
+        for k in ("F", "J", "Q", "X0", "Xe", "fibre", "F_prev", "n0"):
             v = getattr(self, k)
             if v is not None and k not in changes:
                 setattr(new, k, np.asarray(v)[rows])
@@ -118,7 +119,7 @@ class Law:
         p = self.node.params.get(name)
         if p is None:
             if default is None:
-                default = _registry_default(self.node.type, name)
+                default = _registry_default(self.node, name)
             return float(default)
         return float(p[0])
 
@@ -126,7 +127,7 @@ class Law:
         """A parameter at the time of the evaluation: nominal × lc(t) when it carries a load curve."""
         p = self.node.params.get(name)
         if p is None:
-            return float(default if default is not None else _registry_default(self.node.type, name))
+            return float(default if default is not None else _registry_default(self.node, name))
         v, lc = p
         return float(v) if lc is None else float(v) * self._curve(lc, mp.t)
 
@@ -141,7 +142,7 @@ class Law:
                 raise ValueError(f"{node.where}: no ElementData {p[0].name!r} for parameter {name!r}")
             return mp.maps[p[0].name]
         if p is None:
-            v = np.asarray(default if default is not None else _registry_default(node.type, name), float)
+            v = np.asarray(default if default is not None else _registry_default(node, name), float)
         else:
             v = np.asarray(p[0], dtype=float)
             if p[1] is not None:
@@ -215,23 +216,29 @@ class HistoryLaw(Law):
 
 
 class FibreLaw(Law):
-    """A law with a ``fiber`` property (a vec3 valuator): its unit reference fibre a0 = Q · unit(fiber)."""
+    """A law with a ``fiber`` property (a vec3 valuator): its unit reference fibre a0 = Q · unit(fiber). As the
+    fibre of a continuous fibre distribution (categories ``fiber``, ``uncoupled fiber``: FEBio's FEFiberMaterial,
+    no fiber property) its fibre is the distribution's direction of each point, ``mp.n0``."""
 
     def __init__(self, node, build):
         super().__init__(node, build)
-        self.fiber = build.valuator(node.props["fiber"][0], "fiber")
+        self.fiber = build.valuator(node.props["fiber"][0], "fiber") if "fiber" in node.props else None
 
     def fibre_direction(self, mp: Points) -> np.ndarray:
         """a0 = Q · unit(fiber) per point (FEBio's FEElasticFiberMaterial::FiberVector, with GetLocalCS)."""
+        if self.fiber is None:
+            if mp.n0 is None:
+                raise ValueError(f"{self.node.where}: {self.name} has no fiber (it is a fibre of a distribution)")
+            return mp.n0
         f = self.fiber(mp)
         f = f / np.linalg.norm(f, axis=1, keepdims=True)
         return np.einsum("nij,nj->ni", self.local_axes(mp), f)
 
-def _registry_default(type_name: str, param: str) -> float:
+def _registry_default(node, param: str) -> float:
     """FEBio's default of a parameter the deck leaves out (materials/registry.py)."""
     from .registry import info
 
-    ci = info(type_name)
+    ci = info(node.type, node.category or None)
     if ci is None or param not in ci.params:
-        raise KeyError(f"{type_name}: no parameter {param!r}")
+        raise KeyError(f"{node.type}: no parameter {param!r}")
     return float(ci.params[param].default)

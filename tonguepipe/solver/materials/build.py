@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import importlib
 
 from . import registry
@@ -15,13 +16,17 @@ class Builder:
     def __init__(self, curve):
         self.curve = curve
 
-    def law(self, node) -> Law:
-        ci = registry.info(node.type)
+    def law(self, node, category: str | None = None) -> Law:
+        """The law of a node, of the node's own category (or ``category`` for a node built by hand)."""
+        if category and not node.category:
+            node = dataclasses.replace(node, category=category)
+        ci = registry.info(node.type, node.category or None)
         if ci is None or ci.category in ("vec3", "mat3"):
             raise ValueError(f"{node.where}: no law for material type {node.type!r}")
         module, cls = ci.impl.split(":")
         law = getattr(importlib.import_module(f"{__package__}.{module}"), cls)(node, self)
-        law.uncoupled = ci.category == "uncoupled" if ci.category in ("elastic", "uncoupled") else law.uncoupled
+        if ci.category in ("elastic", "uncoupled", "fiber", "uncoupled fiber"):
+            law.uncoupled = ci.category in ("uncoupled", "uncoupled fiber")
         return law
 
     def valuator(self, node, kind: str):

@@ -27,8 +27,8 @@ class _Fibre(FibreLaw):
 class FiberExpLinear(_Fibre):
     def stress_tangent(self, mp, want_c=True):
         c3, c4, c5, lam1 = self._c(mp)
-        a = np.einsum("nij,nj->ni", mp.F, self.a0(mp))
-        l = np.linalg.norm(a, axis=1)
+        a = febio_Fa(mp.F, self.a0(mp))         # FEBio: a = F a0, l = a.unit() (l ≥ 1 decided by 1 ulp at F = I)
+        l = np.sqrt(a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2])
         a = a / l[:, None]
         A = np.einsum("ni,nj->nij", a, a)
         J = mp.J
@@ -92,7 +92,7 @@ class FiberPowLinear(_Fibre):
         F = self._F(mp)
         n0 = self.a0(mp)
         nt = np.einsum("nij,nj->ni", F, n0)
-        In = np.einsum("ni,ni->n", nt, nt)
+        In = febio_In(mp.F, n0, mp.J ** (-2.0 / 3.0) if self.uncoupled else None)   # FEBio: n0·(C n0)
         on = (In - 1 >= 0) if (self.uncoupled or self.param("tension_only", 1.0)) else np.ones(len(In), bool)
         nt = nt / np.sqrt(In)[:, None]
         N = np.einsum("ni,nj->nij", nt, nt)
@@ -200,6 +200,12 @@ class FiberCDF(_Fibre):
     def commit(self, mp):
         _, _, In_1, _, sed, ds, d2s = self._trial(mp)
         mp.state[self] = {"In_1": In_1, "sed": sed, "ds": ds, "d2s": d2s}
+
+
+def febio_Fa(F: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """F a per point in FEBio's order (mat3d × vec3d: each row F_i0 a_x + F_i1 a_y + F_i2 a_z, left to right)."""
+    x, y, z = a[..., 0], a[..., 1], a[..., 2]
+    return np.stack([F[..., i, 0] * x + F[..., i, 1] * y + F[..., i, 2] * z for i in range(3)], axis=-1)
 
 
 def febio_In(F: np.ndarray, n0: np.ndarray, Jm23: np.ndarray | None = None) -> np.ndarray:

@@ -91,11 +91,19 @@ UNCOUPLED = {**DENSITY, "k": Param(0.0, ge=0.0), "pressure_model": Param("defaul
 MAT_AXIS = {"mat_axis": Prop(("mat3",), required=False)}
 FIBER = {"fiber": Prop(("vec3",), default_type="vector")}
 
+#: name -> class, the first registration of a name (FEBio registers some names in two categories: the
+#: ``fiber-*`` laws as an elastic material and as the fibre of a continuous fibre distribution, ``spherical`` as a
+#: vec3 valuator and a fibre density); (category, name) -> class holds them all (``info(name, category)``)
 CLASSES: dict[str, ClassInfo] = {}
+BY_CATEGORY: dict[tuple[str, str], ClassInfo] = {}
 
 
 def _register(name, category, impl, params=None, props=None, kernel=None):
-    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}), kernel)
+    ci = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}), kernel)
+    if (category, name) in BY_CATEGORY:
+        raise ValueError(f"{category} {name!r} registered twice")
+    BY_CATEGORY[(category, name)] = ci
+    CLASSES.setdefault(name, ci)
 
 
 # --- valuators (FECore/FECore.cpp) -----------------------------------------------------------------
@@ -447,8 +455,61 @@ _register("fiber-NH-uncoupled", "uncoupled", "fibres:FiberInLaw", {**UNCOUPLED, 
           {**FIBER, **MAT_AXIS})
 
 
-def info(type_name: str) -> ClassInfo | None:
-    return CLASSES.get(type_name)
+# --- issue 30c: continuous fibre distributions (cfd.py) and their fibres, densities and schemes (kept together) ----
+# FEBio's FEFiberMaterial twins of the elastic fibres (FEBioMech/FEFiber*.cpp): the same laws (fibres.py) with
+# no density and no fiber property; the distribution gives each its direction
+_CFD_FIBRES = {
+    "fiber": (("fiber-NH", "fibres:FiberInLaw", {"mu": Param(0.0, ge=0.0)}),
+              ("fiber-exp-pow", "fibres:FiberInLaw", {**_EXPPOW, "lam0": Param(1.0, ge=1.0)}),
+              ("fiber-exp-linear", "fibres:FiberExpLinear", _FEL),
+              ("fiber-pow", "fibres:FiberInLaw", {"ksi": Param(0.0, gt=0.0), "beta": Param(2.0, ge=2.0),
+                                                  "tension_only": Param(True, kind="bool", curve=False)}),
+              ("fiber-pow-linear", "fibres:FiberPowLinear",
+               {"E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0),
+                "tension_only": Param(True, kind="bool", curve=False)}),
+              ("fiber-natural-NH", "fibres:FiberInLaw", {"ksi": Param(0.0, ge=0.0), "lam0": Param(1.0, ge=1.0)})),
+    "uncoupled fiber": (("fiber-NH-uncoupled", "fibres:FiberInLaw", {"mu": Param(0.0, ge=0.0)}),
+                        ("fiber-exp-pow-uncoupled", "fibres:FiberInLaw", _EXPPOW),
+                        ("uncoupled fiber-exp-linear", "fibres:UncoupledFiberExpLinear", _FEL),
+                        ("fiber-pow-linear-uncoupled", "fibres:FiberPowLinear",
+                         {"E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0)})),
+}
+for _cat, _fibres in _CFD_FIBRES.items():
+    for _name, _impl, _params in _fibres:
+        _register(_name, _cat, _impl, _params)
+_CFD_PROPS = {"distribution": Prop(("distribution",)), "scheme": Prop(("fiber integration",)), **MAT_AXIS}
+_register("continuous fiber distribution", "elastic", "cfd:ContinuousFibreDistribution", DENSITY,
+          {"fibers": Prop(("fiber",)), **_CFD_PROPS})
+_register("continuous fiber distribution uncoupled", "uncoupled", "cfd:ContinuousFibreDistribution", UNCOUPLED,
+          {"fibers": Prop(("uncoupled fiber",)), **_CFD_PROPS})
+# FEBioMech/FEFiberDensityDistribution.cpp (evaluated by cfd.density)
+for _name, _params in (("spherical", {}), ("circular", {}),
+                       ("ellipsoidal", {"spa": Param((1.0, 1.0, 1.0), kind="vec3", curve=False)}),
+                       ("elliptical", {"spa1": Param(1.0, ge=0.0), "spa2": Param(1.0, ge=0.0)}),
+                       ("von-Mises-3d", {"b": Param(0.0, ge=0.0)}), ("von-Mises-2d", {"b": Param(0.0, ge=0.0)}),
+                       ("von-Mises-3d-two-axisym", {"b": Param(0.0, ge=0.0), "cosg": Param(1.0, ge=0.0, le=1.0)})):
+    _register(_name, "distribution", "cfd:density", _params)
+# FEBioMech/FEFiberIntegration*.cpp (cfd.SCHEMES; the rules' tables: fibre_rules.json.gz)
+_register("fibers-3d-gauss", "fiber integration", "cfd:GaussRule",
+          {"nph": Param(5, kind="int", gt=0, curve=False), "nth": Param(10, kind="int", gt=0, curve=False)})
+_register("fibers-3d-gkt", "fiber integration", "cfd:GaussRule",
+          {"nph": Param(7, kind="int", curve=False), "nth": Param(31, kind="int", curve=False)})
+_register("fibers-3d-geodesic", "fiber integration", "cfd:SphereTable",
+          {"resolution": Param("low", kind="str", curve=False)})
+_register("fibers-3d-fei", "fiber integration", "cfd:SphereTable", {"resolution": Param("", kind="str", curve=False)})
+_register("fibers-2d-trapezoidal", "fiber integration", "cfd:Trapezoidal",
+          {"nth": Param(12, kind="int", gt=0, curve=False)})
+
+
+def info(type_name: str, category: str | tuple[str, ...] | None = None) -> ClassInfo | None:
+    """The class of a name (its first registration), or of a name in one of the categories given."""
+    if category is None:
+        return CLASSES.get(type_name)
+    for c in (category,) if isinstance(category, str) else category:
+        ci = BY_CATEGORY.get((c, type_name))
+        if ci is not None:
+            return ci
+    return None
 
 
 def kernel_laws() -> dict[str, ClassInfo]:
@@ -459,4 +520,4 @@ def kernel_laws() -> dict[str, ClassInfo]:
 
 
 def known(category: str) -> list[str]:
-    return sorted(n for n, c in CLASSES.items() if c.category == category)
+    return sorted(n for c, n in BY_CATEGORY if c == category)

@@ -22,6 +22,17 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
+
+def _cfd_case(kind, fibre, params, distribution, scheme, axis):
+    """A block of neo-Hookean (uncoupled: Mooney-Rivlin, k 10) + a continuous fibre distribution."""
+    uc = kind == "uc"
+    cfd = (f'<solid type="continuous fiber distribution{" uncoupled" if uc else ""}">'
+           f'<fibers type="{fibre}">{params}</fibers>{distribution}{scheme}{axis}</solid>')
+    if uc:
+        return 'type="uncoupled solid mixture"', f'<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>{cfd}'
+    return 'type="solid mixture"', f'<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>{cfd}'
+
+
 #: case -> (the <material> body, element type): each law of issue 30a with a fibre out of the axes
 CASES = {
     "coupled_mooney_rivlin": ('type="coupled Mooney-Rivlin"', "<c1>0.4</c1><c2>0.15</c2><k>5</k>"),
@@ -89,7 +100,55 @@ CASES = {
                            '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                            '<solid type="fiber-NH-uncoupled"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber>'
                            '</solid>'),
+    # issue 30c: continuous fibre distributions, one of each fibre law, density and integration scheme
+    **{f"cfd_{name}": _cfd_case(*spec) for name, spec in (
+        ("gkt_von_mises_3d_exp_pow", ("exp-pow", "fiber-exp-pow",
+                                      "<alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.1</mu><lam0>1</lam0>",
+                                      '<distribution type="von-Mises-3d"><b>3</b></distribution>',
+                                      '<scheme type="fibers-3d-gkt"><nph>11</nph><nth>31</nth></scheme>',
+                                      '<mat_axis type="vector"><a>0,0,1</a><d>1,0,0</d></mat_axis>')),
+        ("gauss_ellipsoidal_nh", ("nh", "fiber-NH", "<mu>0.7</mu>",
+                                  '<distribution type="ellipsoidal"><spa>1,2,0.5</spa></distribution>',
+                                  '<scheme type="fibers-3d-gauss"><nph>5</nph><nth>10</nth></scheme>',
+                                  '<mat_axis type="vector"><a>1,0.3,0.2</a><d>0,1,0</d></mat_axis>')),
+        ("geodesic_spherical_pow", ("pow", "fiber-pow", "<ksi>0.8</ksi><beta>2.5</beta>",
+                                    '<distribution type="spherical"/>',
+                                    '<scheme type="fibers-3d-geodesic"><resolution>low</resolution></scheme>', "")),
+        ("fei_two_axisym_exp_linear", ("exp-linear", "fiber-exp-linear",
+                                       "<c3>0.3</c3><c4>4</c4><c5>5</c5><lambda>1.1</lambda>",
+                                       '<distribution type="von-Mises-3d-two-axisym"><b>2</b><cosg>0.8</cosg>'
+                                       '</distribution>',
+                                       '<scheme type="fibers-3d-fei"><resolution>60</resolution></scheme>',
+                                       '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("trapezoidal_von_mises_2d_natural_nh", ("natural", "fiber-natural-NH", "<ksi>0.9</ksi><lam0>1.01</lam0>",
+                                                 '<distribution type="von-Mises-2d"><b>1.5</b></distribution>',
+                                                 '<scheme type="fibers-2d-trapezoidal"><nth>12</nth></scheme>',
+                                                 '<mat_axis type="vector"><a>0.3,0,1</a><d>0,1,0</d></mat_axis>')),
+        ("trapezoidal_elliptical_pow_linear", ("pow-linear", "fiber-pow-linear",
+                                               "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
+                                               '<distribution type="elliptical"><spa1>1</spa1><spa2>0.5</spa2>'
+                                               '</distribution>',
+                                               '<scheme type="fibers-2d-trapezoidal"><nth>9</nth></scheme>',
+                                               '<mat_axis type="vector"><a>1,0,0.4</a><d>0,0,1</d></mat_axis>')),
+        ("uc_gkt_exp_pow", ("uc", "fiber-exp-pow-uncoupled", "<alpha>0.4</alpha><beta>2.2</beta><ksi>0.6</ksi>"
+                                                             "<mu>0.1</mu>",
+                            '<distribution type="von-Mises-3d"><b>2</b></distribution>',
+                            '<scheme type="fibers-3d-gkt"/>',
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("uc_geodesic_nh", ("uc", "fiber-NH-uncoupled", "<mu>0.7</mu>",
+                            '<distribution type="ellipsoidal"><spa>1,0.6,2</spa></distribution>',
+                            '<scheme type="fibers-3d-geodesic"><resolution>high</resolution></scheme>', "")),
+        ("uc_gauss_exp_linear", ("uc", "uncoupled fiber-exp-linear",
+                                 "<c3>0.2</c3><c4>3</c4><c5>4</c5><lambda>1.15</lambda>",
+                                 '<distribution type="spherical"/>', '<scheme type="fibers-3d-gauss"/>', "")),
+        ("uc_trapezoidal_circular_pow_linear", ("uc", "fiber-pow-linear-uncoupled",
+                                                "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
+                                                '<distribution type="circular"/>',
+                                                '<scheme type="fibers-2d-trapezoidal"><nth>7</nth></scheme>',
+                                                '<mat_axis type="vector"><a>0,0.3,1</a><d>1,0,0</d></mat_axis>')),
+    )},
 }
+
 
 
 #: case -> (material, body, <Loads> body): the top face loaded by a surface load instead of being pulled
