@@ -162,8 +162,8 @@ CASES = {
                                                      ("fibers-3d-geodesic", dict(resolution="low")), axis=True),
     "CFD fiber-NH, ellipsoidal, fei 60": cfd("fiber-NH", dict(mu=0.7), ("ellipsoidal", dict(spa=(1.0, 2.0, 0.5))),
                                              ("fibers-3d-fei", dict(resolution="60"))),
-    "CFD fiber-pow, spherical, fei 20": cfd("fiber-pow", dict(ksi=0.8, beta=2.5), ("spherical", {}),
-                                            ("fibers-3d-fei", dict(resolution="20"))),
+    "CFD fiber-pow, spherical, fei 74": cfd("fiber-pow", dict(ksi=0.8, beta=2.5), ("spherical", {}),
+                                            ("fibers-3d-fei", dict(resolution="74"))),
     "CFD fiber-exp-linear, two-axisym, geodesic high": cfd(
         "fiber-exp-linear", {"c3": 0.3, "c4": 4.0, "c5": 5.0, "lambda": 1.1},
         ("von-Mises-3d-two-axisym", dict(b=2.0, cosg=0.8)), ("fibers-3d-geodesic", dict(resolution="high"))),
@@ -185,6 +185,21 @@ CASES = {
     "CFD uncoupled fiber-pow-linear-uncoupled, ellipsoidal, geodesic": cfd(
         "fiber-pow-linear-uncoupled", dict(E=2.0, lam0=1.05, beta=2.5), ("ellipsoidal", dict(spa=(1.0, 0.6, 2.0))),
         ("fibers-3d-geodesic", {}), uncoupled=True),
+    "fiber-exp-pow-linear": node("fiber-exp-pow-linear", {"fiber": [vec(1.0, 0.4, 0.2)]}, E=2.0, alpha=0.5,
+                                 beta=2.5, lam0=1.06),
+    "fiber-exp-pow-linear (alpha 0)": node("fiber-exp-pow-linear", {"fiber": [vec(0.2, 1.0, 0.4)]}, E=2.0,
+                                           beta=3.0, lam0=1.04),
+    "fiber-entropy-chain": node("fiber-entropy-chain", {"fiber": [vec(1.0, 0.4, 0.2)]}, N=8.0, ksi=0.6, mu=0.2),
+    "uncoupled fiber-entropy-chain": node("uncoupled fiber-entropy-chain", {"fiber": [vec(0.3, 0.2, 1.0)]}, k=5.0,
+                                          N=6.0, ksi=0.6, n_term=12),
+    "CFD fiber-entropy-chain, von-Mises-3d, geodesic": cfd("fiber-entropy-chain", dict(N=8.0, ksi=0.6),
+                                                           ("von-Mises-3d", dict(b=1.0)), ("fibers-3d-geodesic", {})),
+    "CFD fiber-exp-pow-linear, spherical, fei 74": cfd("fiber-exp-pow-linear", dict(E=2.0, alpha=0.5, beta=2.5,
+                                                                                    lam0=1.06),
+                                                       ("spherical", {}), ("fibers-3d-fei", dict(resolution="74"))),
+    "CFD uncoupled fiber-entropy-chain, spherical, geodesic": cfd("uncoupled fiber-entropy-chain",
+                                                                  dict(N=6.0, ksi=0.6), ("spherical", {}),
+                                                                  ("fibers-3d-geodesic", {}), uncoupled=True),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
@@ -257,7 +272,39 @@ def test_laws_without_an_energy_say_so(name):
         energy(build(CASES[name]), CASES[name], I3)
 
 
-@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY - MOVING_RULE))
+#: FEBio's energy of the entropy chain uses another approximation of the inverse Langevin function than its
+#: stress (and the uncoupled one evaluates it on C): the stress is not its derivative, and must not become it
+APPROXIMATE_ENERGY = {"fiber-entropy-chain", "uncoupled fiber-entropy-chain",
+                      "CFD fiber-entropy-chain, von-Mises-3d, geodesic",
+                      "CFD uncoupled fiber-entropy-chain, spherical, geodesic"}
+
+
+def _energy_gap(name):
+    """The largest relative gap, over three random F, between σ and the FD derivative of the energy."""
+    n = CASES[name]
+    law = build(n)
+    h = 1e-6
+    gaps = []
+    for _ in range(3):
+        F = random_F()
+        dW = np.empty((3, 3))
+        for i in range(3):
+            for j in range(3):
+                E = np.zeros((3, 3))
+                E[i, j] = h
+                dW[i, j] = (energy(law, n, F + E) - energy(law, n, F - E)) / (2 * h)
+        sigma_fd = dW @ F.T / np.linalg.det(F)
+        sigma = total(law, n, F, want_c=False)[0][0]
+        gaps.append(np.abs(sigma - sigma_fd).max() / max(1.0, np.abs(sigma).max()))
+    return max(gaps)
+
+
+@pytest.mark.parametrize("name", sorted(APPROXIMATE_ENERGY))
+def test_febios_approximate_energies_stay_approximate(name):
+    assert _energy_gap(name) > 1e-6
+
+
+@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY - MOVING_RULE - APPROXIMATE_ENERGY))
 def test_stress_derives_from_energy(name):
     n = CASES[name]
     law = build(n)

@@ -143,9 +143,10 @@ class SphereTable(Scheme):
 
     @staticmethod
     def _fei_points(node, res: str) -> int:
-        """FEBio: the text names one of the enum's entries (its point count), else it is a number; a number
-        above 21 is the point count, 0 … 20 the index into the enum."""
-        if res.isdigit() and int(res) in FEI_RESOLUTIONS:
+        """FEBio's reading: the enum's entries carry leading spaces ("  20", …, " 1796"), so a deck's number is
+        read as a number, and FEFiberIntegrationTriangle::Init takes one above 21 as the point count and 0 … 20 as
+        the index into the enum: ``<resolution>20</resolution>`` is the 1796-point rule, 60 the 60-point one."""
+        if res.isdigit() and int(res) > 21 and int(res) in FEI_RESOLUTIONS:
             return int(res)
         if res.isdigit() and int(res) < len(FEI_RESOLUTIONS):
             return FEI_RESOLUTIONS[int(res)]

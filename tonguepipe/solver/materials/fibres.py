@@ -329,3 +329,176 @@ class FiberInLaw(_Fibre):
         n0C2n0 = np.einsum("ni,nij,njk,nk->n", n0, C, C, n0)
         w = w + mu * (n0C2n0 - 2.0 * (In - 1.0) - 1.0) / 4.0
         return np.where(on, w, 0.0)
+
+
+#: FEFiberEntropyChain's f_a: the coefficients of the series of the inverse Langevin function, each the quotient
+#: of two double literals as C evaluates it (float(a) / float(b); Python's exact int quotient would differ)
+_F_A_TEXT = (("3.0", None),
+             ("9.0", "5.0"),
+             ("297.0", "175.0"),
+             ("1539.0", "875.0"),
+             ("126117.0", "67373.0"),
+             ("43733439.0", "21896875.0"),
+             ("231321177.0", "109484375.0"),
+             ("20495009043.0", "9306171875.0"),
+             ("1073585186448381.0", "476522530859375.0"),
+             ("4387445039583.0", "1944989921875.0"),
+             ("1000263375846831627.0", "453346207767578125.0"),
+             ("280865021365240713.0", "133337119931640625.0"),
+             ("148014872740758343473.0", "75350125192138671875.0"),
+             ("137372931237386537808993.0", "76480377070020751953125.0"),
+             ("41722474198742657618857192737.0", "25674386102028896409912109375.0"),
+             ("12348948373636682700768301125723.0", "8344175483159391333221435546875.0"),
+             ("5001286000741585238340074032091091.0", "3590449627018291035442047119140625.0"),
+             ("185364329915163811141785118512534489.0", "132846636199676768311355743408203125.0"),
+             ("6292216384025878939310787532157558451.0", "4160197291516193533960877227783203125.0"),
+             ("299869254759556271677902570230858640837.0", "170568088952163934892395966339111328125.0"),
+             ("316689568216860631885141475537178451746044283.0", "148810301691076651811854156590061187744140625.0"),
+             ("670194310437429598283653289122392937145371137.0", "258140319260030926612400067554187774658203125.0"),
+             ("19697015384373759058671314622426656486031717197919.0", "6332687088594936951180328352888571262359619140625.0"),
+             ("178793788985653424246012689916144867915861856840849.0", "49756827124674504616416865629838774204254150390625.0"),
+             ("323844166067349737493036492206152479344269351967043143667.0", "82039106319990447886052744467343800746748447418212890625.0"),
+             ("200808116689754604893460969866238617668631975356485302537199.0", "49409916306357883385918130190559334540655314922332763671875.0"),
+             ("27506481209689719715275759452624078040221544551995885750037973.0", "7164437864421893090958128877631103508395020663738250732421875.0"),
+             ("16356939619211770477227805130221533318985185730316048281126247721.0", "5122573073061653560035062147506239008502439774572849273681640625.0"),
+             ("30976199222209837888906735596203249520053107250807132769871859115868101.0", "14801698741072505317694781203956860833766632412399612367153167724609375.0"),
+             ("519588001407316958447129785511020819131555326399179970047767492196701159.0", "902903623205422824379381653441368510859764577156376354396343231201171875.0"))
+F_A = tuple(float(a) / float(b) if b else float(a) for a, b in _F_A_TEXT)
+
+
+class FiberEntropyChain(_Fibre):
+    """``fiber-entropy-chain`` (FEFiberEntropyChain, coupled: on (F, C), plus μ/J sym(N(B − I)) as fiber-exp-pow)
+    and ``uncoupled fiber-entropy-chain`` (FEFiberEntropyChainUC: on F̃ and C̃, dev σ and FEBio's projection, no μ):
+    a freely jointed chain of N links. With α = √I_n/√N, α0 = 1/√N and β(α) the n_term-term series of the inverse
+    Langevin function L⁻¹(α) (F_A, in FEBio's Horner order), for I_n − 1 > machine epsilon:
+    W_l = ξ N β(α)/(2√(N I_n)) − ξ √N/2 β(α0), σ = 2 W_l/J n⊗n (n = F n0),
+    W_ll = ξ N (β′(α) α_I² + β(α) α_II), 𝕔 = 4 W_ll/J n⊗n⊗n⊗n.
+    FEBio's strain energy uses a closed-form approximation of L⁻¹ instead of the series (so the stress is not
+    exactly its derivative), and the uncoupled one evaluates it on C, not C̃: both reproduced as FEBio has them."""
+
+    def _terms(self):
+        m = min(int(self.param("n_term", 30)), len(F_A))
+        return m
+
+    def _series(self, a2, m):
+        beta = 1 + F_A[m - 1] / F_A[m - 2] * a2
+        for i in range(2, m):
+            beta = 1 + F_A[m - i] / F_A[m - i - 1] * a2 * beta
+        return beta
+
+    def _series_derivative(self, a2, m):
+        b = 1 + F_A[m - 1] / F_A[m - 2] * a2 * (2 * m - 1) / (2 * m - 3)
+        for i in range(2, m):
+            b = 1 + F_A[m - i] / F_A[m - i - 1] * a2 * b * (2 * m - 2 * i + 1) / (2 * m - 2 * i - 1)
+        return F_A[0] * b
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dev, deviatoric_tangent, dyad4s
+
+        ksi, Nl = self.value("ksi", mp), self.param("N")
+        mu = 0.0 if self.uncoupled else self.value("mu", mp, 0.0)
+        m = self._terms()
+        F = mp.F * scal(mp.J ** (-1.0 / 3.0)) if self.uncoupled else mp.F
+        n0 = self.a0(mp)
+        In = febio_In(mp.F, n0, mp.J ** (-2.0 / 3.0) if self.uncoupled else None)
+        on = (In - 1.0) > np.finfo(float).eps
+        Ip = np.where(on, In, 2.0)
+        nt = febio_Fa(F, n0)
+        N = np.einsum("ni,nj->nij", nt, nt)
+        J = mp.J
+        alpha = np.sqrt(Ip) / np.sqrt(Nl)
+        alpha0 = 1 / np.sqrt(Nl)
+        alphaI = 1 / np.sqrt(Ip) / (2.0 * np.sqrt(Nl))
+        a2, a02 = alpha * alpha, alpha0 * alpha0
+        beta = F_A[0] * alpha * self._series(a2, m)
+        beta0 = F_A[0] * alpha0 * self._series(a02, m)
+        Wl = ksi * Nl * alphaI * beta - ksi * np.sqrt(Nl) / 2 * beta0
+        s = N * scal(2.0 * Wl / J)
+        if mu != 0.0:
+            B = F @ np.swapaxes(F, -1, -2)
+            NB = N @ (B - I3)
+            s = s + 0.5 * (NB + np.swapaxes(NB, -1, -2)) * scal(mu / J)
+        s = s * scal(on.astype(float))
+        if not want_c:
+            return (dev(s) if self.uncoupled else s), None
+        alphaII = -Ip ** (-3.0 / 2.0) / (4.0 * np.sqrt(Nl))
+        Wll = ksi * Nl * (self._series_derivative(a2, m) * alphaI * alphaI + beta * alphaII)
+        c = scal4(4.0 * Wll / J) * dyad(N, N)
+        if mu != 0.0:
+            c = c + scal4(mu / J) * dyad4s(N, F @ np.swapaxes(F, -1, -2))
+        c = c * scal4(on.astype(float))
+        if self.uncoupled:
+            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
+        return s, c
+
+    def energy(self, mp):
+        ksi, Nl = self.value("ksi", mp), self.param("N")
+        mu = 0.0 if self.uncoupled else self.value("mu", mp, 0.0)
+        n0 = self.a0(mp)
+        In = febio_In(mp.F, n0)          # FEBio: both laws on C here
+        on = (In - 1.0) > np.finfo(float).eps
+        Ip = np.where(on, In, 2.0)
+
+        def approx(a):      # FEBio's closed-form inverse Langevin of the energy
+            return a * (3.0 - a * a) / (1.0 - a * a) - 0.5 * a ** (10.0 / 3.0) + 3.0 * a ** 5.0 * (a - 0.76) * (a - 1.0)
+
+        alpha = np.sqrt(Ip) / np.sqrt(Nl)
+        beta = approx(alpha)
+        alpha0 = 1 / np.sqrt(Nl)
+        beta0 = approx(alpha0)
+        alpha00 = ksi * np.sqrt(Nl) / 2 * beta0 + ksi * Nl * np.log(beta0 / np.sinh(beta0))
+        w = ksi * Nl * (alpha * beta + np.log(beta / np.sinh(beta))) - ksi * np.sqrt(Nl) / 2 * beta0 * Ip - alpha00
+        if mu != 0.0:
+            C = np.swapaxes(mp.F, -1, -2) @ mp.F
+            w = w + mu * (np.einsum("ni,nij,njk,nk->n", n0, C, C, n0) - 2.0 * (Ip - 1.0) - 1.0) / 4.0
+        return np.where(on, w, 0.0)
+
+
+class FiberExpPowLinear(_Fibre):
+    """``fiber-exp-pow-linear`` (FEFiberExpPowLinear): an exponential-power toe up to I_n = I0 = lam0², then
+    linear in the stretch. X = I_n − 1, ξ = E X0^(2−β) exp(−α X0^β) / (4 I0^1.5 (β − 1 + αβ X0^β)) and
+    b = E (2 I0 (β − ½ + αβ X0^β) − 1) / (4 I0^1.5 (β − 1 + αβ X0^β)) (X0 = I0 − 1); for I_n ≥ 1:
+    s_n = 2 I_n ξ exp(α X^β) X^(β−1) below I0, 2b I_n − E √I_n above; σ = s_n/J N, N = n⊗n, n = F n0/√I_n;
+    c_n = 4ξ I_n² exp(α X^β) X^(β−2) (β − 1 + αβ X^β) below, E √I_n above, 𝕔 = c_n/J N⊗N;
+    W = ξ/(αβ)(exp(α X^β) − 1) (ξ/β X^β for α = 0) below, b(I_n − I0) − E(√I_n − √I0) + W(I0) above."""
+
+    def _consts(self, mp):
+        E, lam0 = self.value("E", mp), self.value("lam0", mp)
+        alpha, beta = self.value("alpha", mp), self.value("beta", mp)
+        I0 = lam0 * lam0
+        d = 4 * I0 ** 1.5 * (beta - 1 + alpha * beta * (I0 - 1) ** beta)
+        ksi = E * (I0 - 1) ** (2 - beta) * np.exp(-alpha * (I0 - 1) ** beta) / d
+        b = E * (2 * I0 * (beta - 0.5 + alpha * beta * (I0 - 1) ** beta) - 1) / d
+        return E, alpha, beta, I0, ksi, b
+
+    def stress_tangent(self, mp, want_c=True):
+        E, alpha, beta, I0, ksi, b = self._consts(mp)
+        n0 = self.a0(mp)
+        In = febio_In(mp.F, n0)
+        on = In - 1 >= 0
+        Ip = np.where(on, In, 2.0)
+        nt = febio_Fa(mp.F, n0) / np.sqrt(Ip)[:, None]
+        N = np.einsum("ni,nj->nij", nt, nt)
+        J = mp.J
+        X = Ip - 1
+        with np.errstate(divide="ignore", invalid="ignore"):
+            toe = Ip < I0
+            sn = np.where(toe, 2 * Ip * np.exp(alpha * X ** beta) * ksi * X ** (beta - 1), 2 * b * Ip - E * np.sqrt(Ip))
+            s = N * scal(np.where(on, sn / J, 0.0))
+            if not want_c:
+                return s, None
+            cn = np.where(toe, 4 * ksi * Ip * Ip * np.exp(alpha * X ** beta) * X ** (beta - 2)
+                          * (beta - 1 + alpha * beta * X ** beta), E * np.sqrt(Ip))
+        return s, scal4(np.where(on, cn / J, 0.0)) * dyad(N, N)
+
+    def energy(self, mp):
+        E, alpha, beta, I0, ksi, b = self._consts(mp)
+        In = febio_In(mp.F, self.a0(mp))
+        on = In - 1 >= 0
+        X = np.where(on, In - 1, 0.0)
+
+        def toe(x):
+            return ksi / beta * x ** beta if alpha == 0 else ksi / (alpha * beta) * (np.exp(alpha * x ** beta) - 1)
+
+        w = np.where(In < I0, toe(X), b * (In - I0) - E * (np.sqrt(np.maximum(In, 0)) - np.sqrt(I0)) + toe(I0 - 1))
+        return np.where(on, w, 0.0)

@@ -474,6 +474,24 @@ _CFD_FIBRES = {
                         ("fiber-pow-linear-uncoupled", "fibres:FiberPowLinear",
                          {"E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0)})),
 }
+# FEBioMech/FEFiberPowLinear.cpp (FEFiberExpPowLinear: lam0's default 1 is outside its range, a deck gives it)
+# and FEFiberEntropyChain(UC).cpp (m_N and m_ksi are not initialised by FEBio: 0 here)
+_EXPPOWLIN = {"E": Param(0.0, ge=0.0), "alpha": Param(0.0, ge=0.0), "beta": Param(3.0, ge=2.0),
+              "lam0": Param(1.0, gt=1.0)}
+_ENTROPY = {"N": Param(0.0, ge=0.0, curve=False), "ksi": Param(0.0, ge=0.0)}
+_CFD_FIBRES["fiber"] += (("fiber-exp-pow-linear", "fibres:FiberExpPowLinear", _EXPPOWLIN),
+                         ("fiber-entropy-chain", "fibres:FiberEntropyChain",
+                          {**_ENTROPY, "mu": Param(0.0, ge=0.0),
+                           "n_term": Param(30, kind="int", ge=3, le=30, curve=False)}))
+_CFD_FIBRES["uncoupled fiber"] += (("uncoupled fiber-entropy-chain", "fibres:FiberEntropyChain",
+                                    {**_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}),)
+_register("fiber-exp-pow-linear", "elastic", "fibres:FiberExpPowLinear", {**DENSITY, **_EXPPOWLIN},
+          {**FIBER, **MAT_AXIS})
+_register("fiber-entropy-chain", "elastic", "fibres:FiberEntropyChain",
+          {**DENSITY, **_ENTROPY, "mu": Param(0.0, ge=0.0), "n_term": Param(30, kind="int", ge=3, curve=False)},
+          {**FIBER, **MAT_AXIS})
+_register("uncoupled fiber-entropy-chain", "uncoupled", "fibres:FiberEntropyChain",
+          {**UNCOUPLED, **_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}, {**FIBER, **MAT_AXIS})
 for _cat, _fibres in _CFD_FIBRES.items():
     for _name, _impl, _params in _fibres:
         _register(_name, _cat, _impl, _params)

@@ -100,6 +100,19 @@ CASES = {
                            '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                            '<solid type="fiber-NH-uncoupled"><mu>0.7</mu><fiber type="vector">0.3,0.2,1</fiber>'
                            '</solid>'),
+    # issue 30c: the last fibres of FEBioMech, then continuous fibre distributions
+    "fiber_exp_pow_linear": ('type="solid mixture"',
+                             '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                             '<solid type="fiber-exp-pow-linear"><E>2</E><alpha>0.5</alpha><beta>2.5</beta>'
+                             '<lam0>1.06</lam0><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_entropy_chain": ('type="solid mixture"',
+                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                            '<solid type="fiber-entropy-chain"><N>8</N><ksi>0.6</ksi><mu>0.1</mu>'
+                            '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "uncoupled_fiber_entropy_chain": ('type="uncoupled solid mixture"',
+                                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                      '<solid type="uncoupled fiber-entropy-chain"><N>6</N><ksi>0.6</ksi>'
+                                      '<n_term>12</n_term><fiber type="vector">0.3,0.2,1</fiber></solid>'),
     # issue 30c: continuous fibre distributions, one of each fibre law, density and integration scheme
     **{f"cfd_{name}": _cfd_case(*spec) for name, spec in (
         ("gkt_von_mises_3d_exp_pow", ("exp-pow", "fiber-exp-pow",
@@ -141,6 +154,17 @@ CASES = {
         ("uc_gauss_exp_linear", ("uc", "uncoupled fiber-exp-linear",
                                  "<c3>0.2</c3><c4>3</c4><c5>4</c5><lambda>1.15</lambda>",
                                  '<distribution type="spherical"/>', '<scheme type="fibers-3d-gauss"/>', "")),
+        ("geodesic_entropy_chain", ("entropy", "fiber-entropy-chain", "<N>8</N><ksi>0.6</ksi><mu>0.1</mu>",
+                                    '<distribution type="von-Mises-3d"><b>1</b></distribution>',
+                                    '<scheme type="fibers-3d-geodesic"/>',
+                                    '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("fei_exp_pow_linear", ("exp-pow-linear", "fiber-exp-pow-linear",
+                                "<E>2</E><alpha>0.5</alpha><beta>2.5</beta><lam0>1.06</lam0>",
+                                '<distribution type="spherical"/>',
+                                '<scheme type="fibers-3d-fei"><resolution>20</resolution></scheme>', "")),
+        ("uc_fei_entropy_chain", ("uc", "uncoupled fiber-entropy-chain", "<N>6</N><ksi>0.6</ksi><n_term>12</n_term>",
+                                  '<distribution type="ellipsoidal"><spa>1,0.6,2</spa></distribution>',
+                                  '<scheme type="fibers-3d-fei"><resolution>34</resolution></scheme>', "")),
         ("uc_trapezoidal_circular_pow_linear", ("uc", "fiber-pow-linear-uncoupled",
                                                 "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
                                                 '<distribution type="circular"/>',
