@@ -34,13 +34,14 @@ import numpy as np
 from .base import Law, Points
 from .febio_eigen import jacobi, tred2_tql2
 from .fibres import febio_Fa
+from .tensors import dev, deviatoric_tangent
 
 PI = 4 * math.atan(1.0)
 #: FEFiberIntegrationTriangle's resolution enum ("  20", ..., " 1796": the number of points)
 FEI_RESOLUTIONS = (20, 34, 60, 74, 196, 210, 396, 410, 596, 610, 796, 810, 996, 1010, 1196, 1210, 1396, 1410,
                    1596, 1610, 1796)
 #: points of the fibre laws evaluated at once (a chunk of material points times the scheme's directions)
-CHUNK = 4096
+CHUNK = 16384
 
 
 @lru_cache(maxsize=1)
@@ -305,21 +306,28 @@ class ContinuousFibreDistribution(Law):
         n0 = febio_Fa(Q[:, None], N)                  # Q N in FEBio's order (a fibre switches on by 1 ulp)
         s = np.zeros((mp.n, 3, 3)) if what != "w" else np.zeros(mp.n)
         c = np.zeros((mp.n, 3, 3, 3, 3)) if what == "sc" else None
+        # an uncoupled fibre's projection is linear: sum its fictitious parts and project once (FEBio projects
+        # each direction; the same to round-off, and the projection is most of the cost)
+        project = self.uncoupled and hasattr(self.fibre, "fictitious")
+        evaluate = self.fibre.fictitious if project else self.fibre.stress_tangent
         step = max(1, CHUNK // max(M, 1))
         idx = np.flatnonzero(valid)
+        # the fibre law sees F, J, the time and the maps of each point, repeated over the directions
+        bare = mp.derive(Q=None, X0=None, Xe=None, fibre=None, F_prev=None)
         for lo in range(0, len(idx), step):
             pts = idx[lo:lo + step]
-            rows = np.repeat(pts, M)
-            sub = mp.take(rows)
+            sub = bare.take(np.repeat(pts, M))
             sub.n0 = n0[pts].reshape(-1, 3)
-            rw = Rw[pts]
+            rw = Rw[pts][:, None, :]                  # (p, 1, M): Σ_m R w f_m as one product per point
             if what == "w":
-                s[pts] = np.sum(self.fibre.energy(sub).reshape(len(pts), M) * rw, axis=1)
+                s[pts] = (rw @ self.fibre.energy(sub).reshape(len(pts), M, 1))[:, 0, 0]
                 continue
-            si, ci = self.fibre.stress_tangent(sub, what == "sc")
-            s[pts] = np.einsum("pm,pmij->pij", rw, si.reshape(len(pts), M, 3, 3))
+            si, ci = evaluate(sub, what == "sc")
+            s[pts] = (rw @ si.reshape(len(pts), M, 9)).reshape(-1, 3, 3)
             if c is not None:
-                c[pts] = np.einsum("pm,pmijkl->pijkl", rw, ci.reshape(len(pts), M, 3, 3, 3, 3))
+                c[pts] = (rw @ ci.reshape(len(pts), M, 81)).reshape(-1, 3, 3, 3, 3)
+        if project and what != "w":
+            s, c = dev(s), (None if c is None else deviatoric_tangent(c, s))
         s = s / (ifd[:, None, None] if what != "w" else ifd)
         return s, (None if c is None else c / ifd[:, None, None, None, None])
 

@@ -24,6 +24,23 @@ class _Fibre(FibreLaw):
         return effective_c3(c3, c4, c5, lam1), c4, c5, lam1
 
 
+class _Projected(_Fibre):
+    """A fibre whose uncoupled form is dev σ and FEBio's projection of its fictitious (σ, 𝕔): ``fictitious``
+    gives those before the projection (zero where the fibre is off). Both are linear in (σ, 𝕔), so a
+    continuous fibre distribution sums the fictitious parts over its directions and projects once."""
+
+    def fictitious(self, mp, want_c=True):
+        raise NotImplementedError
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import dev, deviatoric_tangent
+
+        s, c = self.fictitious(mp, want_c)
+        if not self.uncoupled:
+            return s, c
+        return dev(s), (None if c is None else deviatoric_tangent(c, s))
+
+
 class FiberExpLinear(_Fibre):
     def stress_tangent(self, mp, want_c=True):
         c3, c4, c5, lam1 = self._c(mp)
@@ -67,7 +84,7 @@ class UncoupledFiberExpLinear(_Fibre):
         return fibre_energy(lt, c3, c4, c5, lam1)
 
 
-class FiberPowLinear(_Fibre):
+class FiberPowLinear(_Projected):
     """``fiber-pow-linear`` (FEFiberPowLinear, coupled) and, as ``uncoupled = True``, ``fiber-pow-linear-uncoupled``
     (FEFiberPowLinearUC, on C̃ and F̃): with I_n = n0·C n0, I0 = lam0², ξ = E/(4(β−1)) I0^(−3/2) (I0−1)^(2−β),
     b = ξ (I0−1)^(β−1) + E/(2√I0): for I_n ≥ 1 (``tension_only``, the default) σ = s_n N/J, N = n⊗n,
@@ -85,9 +102,7 @@ class FiberPowLinear(_Fibre):
     def _F(self, mp):
         return mp.F * scal(mp.J ** (-1.0 / 3.0)) if self.uncoupled else mp.F
 
-    def stress_tangent(self, mp, want_c=True):
-        from .tensors import dev, deviatoric_tangent
-
+    def fictitious(self, mp, want_c=True):
         E, beta, I0, ksi, b = self._consts(mp)
         F = self._F(mp)
         n0 = self.a0(mp)
@@ -103,11 +118,9 @@ class FiberPowLinear(_Fibre):
             sn = np.where(toe, 2 * In * ksi * x ** (beta - 1), 2 * b * In - E * np.sqrt(In))
             s = N * scal(np.where(on, sn / J, 0.0))
             if not want_c:
-                return (dev(s) if self.uncoupled else s), None
+                return s, None
             cn = np.where(toe, 4 * In * In * ksi * (beta - 1) * x ** (beta - 2), E * np.sqrt(In))
             c = scal4(np.where(on, cn / J, 0.0)) * dyad(N, N)
-        if self.uncoupled:
-            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
         return s, c
 
     def energy(self, mp):
@@ -227,7 +240,7 @@ def febio_In(F: np.ndarray, n0: np.ndarray, Jm23: np.ndarray | None = None) -> n
     return x * vx + y * vy + z * vz
 
 
-class FiberInLaw(_Fibre):
+class FiberInLaw(_Projected):
     """The fibres on I_n = n0·C n0 of FEBio's ``fiber-exp-pow`` (FEFiberExpPow), ``fiber-exp-pow-uncoupled``
     (FEFiberExpPowUC), ``fiber-NH`` (FEFiberNH) and ``fiber-NH-uncoupled`` (FEFiberNHUC); n = F n0 (the uncoupled
     laws on F̃ = J^(−1/3) F and C̃, then dev σ and FEBio's projection of the tangent), N = n⊗n, X = I_n − I0:
@@ -272,8 +285,8 @@ class FiberInLaw(_Fibre):
             on = X >= (0.0 if self.uncoupled else np.finfo(float).eps)
         return F, n0, nt, In, X, on
 
-    def stress_tangent(self, mp, want_c=True):
-        from .tensors import dev, deviatoric_tangent, dyad4s
+    def fictitious(self, mp, want_c=True):
+        from .tensors import dyad4s
 
         F, n0, nt, In, X, on = self._kin(mp)
         N = np.einsum("ni,nj->nij", nt, nt)
@@ -298,18 +311,18 @@ class FiberInLaw(_Fibre):
             alpha, beta = self.value("alpha", mp), self.value("beta", mp, 2.0)
             tmp = alpha * Xp ** beta
             Wl = ksi * Xp ** (beta - 1.0) * np.exp(tmp)
-            B = F @ np.swapaxes(F, -1, -2)
-            NB = N @ (B - I3)
-            s = (N * scal(2.0 * Wl / J) + 0.5 * (NB + np.swapaxes(NB, -1, -2)) * scal(mu / J))
+            s = N * scal(2.0 * Wl / J)
+            if mu != 0.0:              # FEBio adds the shear term only then (so may we: it is zero)
+                B = F @ np.swapaxes(F, -1, -2)
+                NB = N @ (B - I3)
+                s = s + 0.5 * (NB + np.swapaxes(NB, -1, -2)) * scal(mu / J)
             s = s * scal(on.astype(float))
             c = None
             if want_c:
                 Wll = ksi * Xp ** (beta - 2.0) * ((tmp + 1.0) * beta - 1.0) * np.exp(tmp)
-                c = (scal4(4.0 * Wll / J) * dyad(N, N) + scal4(mu / J) * dyad4s(N, B)) * scal4(on.astype(float))
-        if self.uncoupled:
-            if not want_c:
-                return dev(s), None
-            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
+                c = scal4(on * (4.0 * Wll / J)) * dyad(N, N)
+                if mu != 0.0:
+                    c = c + scal4(on * (mu / J)) * dyad4s(N, B)
         return s, c
 
     def energy(self, mp):
@@ -366,7 +379,7 @@ _F_A_TEXT = (("3.0", None),
 F_A = tuple(float(a) / float(b) if b else float(a) for a, b in _F_A_TEXT)
 
 
-class FiberEntropyChain(_Fibre):
+class FiberEntropyChain(_Projected):
     """``fiber-entropy-chain`` (FEFiberEntropyChain, coupled: on (F, C), plus μ/J sym(N(B − I)) as fiber-exp-pow)
     and ``uncoupled fiber-entropy-chain`` (FEFiberEntropyChainUC: on F̃ and C̃, dev σ and FEBio's projection, no μ):
     a freely jointed chain of N links. With α = √I_n/√N, α0 = 1/√N and β(α) the n_term-term series of the inverse
@@ -392,8 +405,8 @@ class FiberEntropyChain(_Fibre):
             b = 1 + F_A[m - i] / F_A[m - i - 1] * a2 * b * (2 * m - 2 * i + 1) / (2 * m - 2 * i - 1)
         return F_A[0] * b
 
-    def stress_tangent(self, mp, want_c=True):
-        from .tensors import dev, deviatoric_tangent, dyad4s
+    def fictitious(self, mp, want_c=True):
+        from .tensors import dyad4s
 
         ksi, Nl = self.value("ksi", mp), self.param("N")
         mu = 0.0 if self.uncoupled else self.value("mu", mp, 0.0)
@@ -420,16 +433,13 @@ class FiberEntropyChain(_Fibre):
             s = s + 0.5 * (NB + np.swapaxes(NB, -1, -2)) * scal(mu / J)
         s = s * scal(on.astype(float))
         if not want_c:
-            return (dev(s) if self.uncoupled else s), None
+            return s, None
         alphaII = -Ip ** (-3.0 / 2.0) / (4.0 * np.sqrt(Nl))
         Wll = ksi * Nl * (self._series_derivative(a2, m) * alphaI * alphaI + beta * alphaII)
         c = scal4(4.0 * Wll / J) * dyad(N, N)
         if mu != 0.0:
             c = c + scal4(mu / J) * dyad4s(N, F @ np.swapaxes(F, -1, -2))
-        c = c * scal4(on.astype(float))
-        if self.uncoupled:
-            return dev(s), np.where(on[:, None, None, None, None], deviatoric_tangent(c, s), 0.0)
-        return s, c
+        return s, c * scal4(on.astype(float))
 
     def energy(self, mp):
         ksi, Nl = self.value("ksi", mp), self.param("N")
