@@ -85,3 +85,37 @@ def test_one_name_in_two_categories():
     assert registry.info("spherical").category == "vec3"
     assert registry.info("spherical", ("fiber", "distribution")).category == "distribution"
     assert registry.info("spherical", "fiber") is None
+
+
+def _block(tmp_path, cfd_body: str):
+    """The laws' block deck (tests/data/febio/laws/make_decks.py) with a distribution of the given body."""
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location(
+        "make_decks", Path(__file__).parent / "data" / "febio" / "laws" / "make_decks.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    body = ('<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+            f'<solid type="continuous fiber distribution">{cfd_body}</solid>')
+    deck = tmp_path / "deck.feb"
+    deck.write_text(mod.deck('type="solid mixture"', body))
+    return deck
+
+
+@pytest.mark.parametrize("body, message", [
+    ('<fibers type="fiber-NH"><mu>1</mu></fibers><distribution type="spherical"/>'
+     '<scheme type="fibers-3d-gaus"/>', "unsupported scheme type 'fibers-3d-gaus'"),
+    ('<fibers type="fiber-NH"><mu>1</mu></fibers><distribution type="structure-tensor"><spd>1,2,3</spd>'
+     '</distribution><scheme type="fibers-3d-gauss"/>', "<spd>"),
+    ('<fibers type="fiber-Kiousis"/><distribution type="spherical"/><scheme type="fibers-3d-gauss"/>',
+     "unsupported fibers type 'fiber-Kiousis'"),
+    ('<fibers type="fiber-NH"><mu>1</mu></fibers><distribution type="spherical"/>', "needs to have property scheme"),
+    ('<fibers type="fiber-NH"><mu>1</mu></fibers><distribution type="spherical"/>'
+     '<scheme type="fibers-3d-gkt"><nph>8</nph></scheme>', "fibers-3d-gkt nph must be 7, 11, 15, 19, 23, or 27"),
+])
+def test_a_bad_distribution_is_a_one_line_input_error(tmp_path, body, message):
+    import tonguepipe.solver.api as api
+
+    res = api.solve(_block(tmp_path, body))
+    assert res.status == "input error" and message in res.message and "\n" not in res.message, res.message

@@ -170,7 +170,7 @@ CASES = {
     "CFD fiber-natural-NH, von-Mises-2d, trapezoidal": cfd("fiber-natural-NH", dict(ksi=0.9, lam0=1.01),
                                                            ("von-Mises-2d", dict(b=1.5)),
                                                            ("fibers-2d-trapezoidal", dict(nth=12)), axis=True),
-    "CFD fiber-pow-linear, elliptical, trapezoidal": cfd("fiber-pow-linear", dict(E=2.0, lam0=1.05, beta=2.5),
+    "CFD fiber-pow-linear, elliptical, trapezoidal": cfd("fiber-pow-linear", dict(E=2.0, lam0=1.05, beta=3.0),
                                                          ("elliptical", dict(spa1=1.0, spa2=0.5)),
                                                          ("fibers-2d-trapezoidal", dict(nth=9))),
     "CFD uncoupled fiber-exp-pow-uncoupled, circular, trapezoidal": cfd(
@@ -200,6 +200,9 @@ CASES = {
     "CFD uncoupled fiber-entropy-chain, spherical, geodesic": cfd("uncoupled fiber-entropy-chain",
                                                                   dict(N=6.0, ksi=0.6), ("spherical", {}),
                                                                   ("fibers-3d-geodesic", {}), uncoupled=True),
+    "CFD fiber-NH, structure-tensor, geodesic": cfd("fiber-NH", dict(mu=0.7),
+                                                    ("structure-tensor", dict(spd=(1.0, 0.5, 2.0, 0.3, 0.1, -0.2))),
+                                                    ("fibers-3d-geodesic", {}), axis=True),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),

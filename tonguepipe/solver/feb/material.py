@@ -160,6 +160,8 @@ def _param(r, ctx, el, p: registry.Param):
         v = tuple(to_vector(ctx, el, 2))
     elif p.kind == "mat3":          # FEBio's mat3d: 9 numbers, row by row
         v = tuple(to_vector(ctx, el, 9))
+    elif p.kind == "mat3ds":        # FEBio's mat3ds: 6 numbers xx, yy, zz, xy, yz, xz (FEFileSection::value)
+        v = tuple(to_vector(ctx, el, 6))
     elif p.kind == "points":      # <points><pt>x,y</pt>...</points>, sorted by x
         pts = []
         for pt in children(el):

@@ -78,6 +78,9 @@ def density(law: Law, dnode, N: np.ndarray, mp: Points) -> np.ndarray:
         cp = cphi * c - sphi * sing
         cm = cphi * c + sphi * sing
         return np.exp(b * (2 * (cp * cp) - 1)) + np.exp(b * (2 * (cm * cm) - 1))
+    if t == "structure-tensor":     # n·(SPD n), mat3ds × vec3d in FEBio's order
+        xx, yy, zz, xy, yz, xz = (law.field("spd", mp, node=dnode)[:, k:k + 1] for k in range(6))
+        return x * (xx * x + xy * y + xz * z) + y * (xy * x + yy * y + yz * z) + z * (xz * x + yz * y + zz * z)
     raise ValueError(f"{dnode.where}: no fibre density {t!r}")
 
 

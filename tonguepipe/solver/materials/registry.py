@@ -25,7 +25,7 @@ class Param:
     """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
 
     default: object = 0.0
-    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | ints | str | points
+    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | mat3 | mat3ds | ints | str | points
     gt: float | None = None
     ge: float | None = None
     lt: float | None = None
@@ -507,6 +507,8 @@ for _name, _params in (("spherical", {}), ("circular", {}),
                        ("von-Mises-3d", {"b": Param(0.0, ge=0.0)}), ("von-Mises-2d", {"b": Param(0.0, ge=0.0)}),
                        ("von-Mises-3d-two-axisym", {"b": Param(0.0, ge=0.0), "cosg": Param(1.0, ge=0.0, le=1.0)})):
     _register(_name, "distribution", "cfd:density", _params)
+_register("structure-tensor", "distribution", "cfd:density",
+          {"spd": Param((1.0, 1.0, 1.0, 0.0, 0.0, 0.0), kind="mat3ds", curve=False)})
 # FEBioMech/FEFiberIntegration*.cpp (cfd.SCHEMES; the rules' tables: fibre_rules.json.gz)
 _register("fibers-3d-gauss", "fiber integration", "cfd:GaussRule",
           {"nph": Param(5, kind="int", gt=0, curve=False), "nth": Param(10, kind="int", gt=0, curve=False)})

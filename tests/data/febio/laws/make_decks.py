@@ -165,6 +165,9 @@ CASES = {
         ("uc_fei_entropy_chain", ("uc", "uncoupled fiber-entropy-chain", "<N>6</N><ksi>0.6</ksi><n_term>12</n_term>",
                                   '<distribution type="ellipsoidal"><spa>1,0.6,2</spa></distribution>',
                                   '<scheme type="fibers-3d-fei"><resolution>34</resolution></scheme>', "")),
+        ("geodesic_structure_tensor_nh", ("nh", "fiber-NH", "<mu>0.7</mu>",
+                                          '<distribution type="structure-tensor"><spd>1,0.5,2,0.3,0.1,-0.2</spd>'
+                                          '</distribution>', '<scheme type="fibers-3d-geodesic"/>', "")),
         ("uc_trapezoidal_circular_pow_linear", ("uc", "fiber-pow-linear-uncoupled",
                                                 "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
                                                 '<distribution type="circular"/>',
