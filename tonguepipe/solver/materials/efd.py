@@ -143,3 +143,96 @@ class EFDVerondaWestmann(_EFD):
         c1, c2 = self.value("c1", mp), self.value("c2", mp)
         _, _, I1, I2 = invariants.dev_cauchy_green(mp.F, mp.J)
         return (c1 * (np.exp(c2 * (I1 - 3.0)) - 1.0) - c1 * c2 * (I2 - 3.0) / 2.0) + self.distribution_energy(mp)
+
+
+def _ellipsoid(v, a):
+    """1/√Σ(a_i/v_i)²: an ellipsoidal coefficient along the local direction(s) a (FEBio's SQR(n0a.x / ksi0) …)."""
+    return 1.0 / np.sqrt((a[..., 0] / v[0]) ** 2 + (a[..., 1] / v[1]) ** 2 + (a[..., 2] / v[2]) ** 2)
+
+
+class EllipsoidalFiberDistribution(_EFD):
+    """``ellipsoidal fiber distribution`` (FEEllipsoidalFiberDistribution, coupled): the fibres of the 45-point
+    octant rule mirrored into four quadrants as above, on F (not F̃), n = F Q n0, I_n = n·n; for I_n > 1:
+    σ = 4/J Σ w_n W_λ n⊗n, 𝕔 = 8/J Σ w_n W_λλ n⊗n⊗n⊗n, W = 2 Σ w_n ξ_n (I_n − 1)^β_n."""
+
+    uncoupled = False
+
+    def _fibres(self, mp):
+        from .fibres import febio_Fa
+
+        ksi, beta = self._vec("ksi"), self._vec("beta")
+        Q = self.local_axes(mp)
+        for x, y, z, wn in XYZ2:
+            a = np.array([x, y, z])
+            ksi_n, beta_n = _ellipsoid(ksi, a), _ellipsoid(beta, a)
+            for sgn in QUADRANTS:
+                nt = febio_Fa(mp.F, febio_Fa(Q, np.broadcast_to(sgn * a, (mp.n, 3))))
+                In = nt[:, 0] * nt[:, 0] + nt[:, 1] * nt[:, 1] + nt[:, 2] * nt[:, 2]
+                on = In > 1.0
+                yield nt, np.where(on, In - 1.0, 1.0), on, ksi_n, beta_n, wn
+
+    def stress_tangent(self, mp, want_c=True):
+        J = mp.J
+        s = np.zeros((mp.n, 3, 3))
+        c = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
+        for nt, x1, on, ksi_n, beta_n, wn in self._fibres(mp):
+            N = np.einsum("ni,nj->nij", nt, nt)
+            s = s + N * scal(np.where(on, beta_n * ksi_n * x1 ** (beta_n - 1.0), 0.0) * wn)
+            if want_c:
+                Wll = np.where(on, beta_n * (beta_n - 1.0) * ksi_n * x1 ** (beta_n - 2.0), 0.0)
+                c = c + dyad(N, N) * scal4(Wll * wn)
+        return s * scal(4.0 / J), (None if c is None else c * scal4(2.0 * 4.0 / J))
+
+    def energy(self, mp):
+        w = np.zeros(mp.n)
+        for _, x1, on, ksi_n, beta_n, wn in self._fibres(mp):
+            w = w + np.where(on, ksi_n * x1 ** beta_n, 0.0) * wn
+        return 2.0 * w
+
+
+class EllipsoidalFiberDistributionOld(_EFD):
+    """``ellipsoidal fiber distribution (old)`` (FEEllipsoidalFiberDistributionOld, coupled): the fibres n0 of the
+    320-point geodesic rule in global axes (cfd's table), the coefficients at Qᵀ n0, I_n = n0·C n0, n = F n0/√I_n;
+    for I_n > 1: σ = Σ 2/J I_n W_λ w n⊗n, 𝕔 = Σ 4/J I_n² W_λλ w n⊗n⊗n⊗n, W = Σ w ξ (I_n − 1)^β (W_λ, W_λλ as
+    above)."""
+
+    uncoupled = False
+
+    def _fibres(self, mp):
+        import math
+
+        from .cfd import rules
+        from .fibres import febio_Fa, febio_In
+
+        ksi, beta = self._vec("ksi"), self._vec("beta")
+        Q = self.local_axes(mp)
+        QT = np.swapaxes(Q, -1, -2)
+        th, ph, area = rules()["geodesic"]["low"]
+        for t, p, wn in zip(th, ph, area, strict=True):
+            n0 = np.broadcast_to(np.array([math.cos(t) * math.sin(p), math.sin(t) * math.sin(p), math.cos(p)]),
+                                 (mp.n, 3))
+            In = febio_In(mp.F, n0)
+            on = In > 1.0
+            Ip = np.where(on, In, 2.0)
+            nt = febio_Fa(mp.F, n0) / np.sqrt(Ip)[:, None]
+            n0a = febio_Fa(QT, n0)
+            yield nt, Ip, on, _ellipsoid(ksi, n0a), _ellipsoid(beta, n0a), wn
+
+    def stress_tangent(self, mp, want_c=True):
+        J = mp.J
+        s = np.zeros((mp.n, 3, 3))
+        c = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
+        for nt, In, on, ksi_n, beta_n, wn in self._fibres(mp):
+            N = np.einsum("ni,nj->nij", nt, nt)
+            Wl = beta_n * ksi_n * (In - 1.0) ** (beta_n - 1.0)
+            s = s + N * scal(np.where(on, 2.0 / J * In * Wl * wn, 0.0))
+            if want_c:
+                Wll = beta_n * (beta_n - 1.0) * ksi_n * (In - 1.0) ** (beta_n - 2.0)
+                c = c + dyad(N, N) * scal4(np.where(on, 4.0 / J * In * In * Wll * wn, 0.0))
+        return s, c
+
+    def energy(self, mp):
+        w = np.zeros(mp.n)
+        for _, In, on, ksi_n, beta_n, wn in self._fibres(mp):
+            w = w + np.where(on, ksi_n * (In - 1.0) ** beta_n * wn, 0.0)
+        return w

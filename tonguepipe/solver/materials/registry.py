@@ -510,6 +510,11 @@ for _name, _params in (("spherical", {}), ("circular", {}),
 _register("structure-tensor", "distribution", "cfd:density",
           {"spd": Param((1.0, 1.0, 1.0, 0.0, 0.0, 0.0), kind="mat3ds", curve=False)})
 # FEBioMech/FEFiberIntegration*.cpp (cfd.SCHEMES; the rules' tables: fibre_rules.json.gz)
+# FEBioMech/FEEllipsoidalFiberDistribution.cpp: the older, self-contained distributions (efd.py)
+_register("ellipsoidal fiber distribution", "elastic", "efd:EllipsoidalFiberDistribution", {**DENSITY, **_EFDP},
+          MAT_AXIS)
+_register("ellipsoidal fiber distribution (old)", "elastic", "efd:EllipsoidalFiberDistributionOld",
+          {**DENSITY, **_EFDP})
 _register("fibers-3d-gauss", "fiber integration", "cfd:GaussRule",
           {"nph": Param(5, kind="int", gt=0, curve=False), "nth": Param(10, kind="int", gt=0, curve=False)})
 _register("fibers-3d-gkt", "fiber integration", "cfd:GaussRule",

@@ -113,6 +113,16 @@ CASES = {
                                       '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                                       '<solid type="uncoupled fiber-entropy-chain"><N>6</N><ksi>0.6</ksi>'
                                       '<n_term>12</n_term><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "ellipsoidal_fiber_distribution": ('type="solid mixture"',
+                                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                       '<solid type="ellipsoidal fiber distribution"><ksi>0.5,1,2</ksi>'
+                                       '<beta>2.5,3,2.2</beta><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                       '</mat_axis></solid>'),
+    "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
+                                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                           '<solid type="ellipsoidal fiber distribution (old)"><ksi>0.5,1,2</ksi>'
+                                           '<beta>2.5,3,2.2</beta></solid>'
+                                           '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
     # issue 30c: continuous fibre distributions, one of each fibre law, density and integration scheme
     **{f"cfd_{name}": _cfd_case(*spec) for name, spec in (
         ("gkt_von_mises_3d_exp_pow", ("exp-pow", "fiber-exp-pow",
