@@ -207,6 +207,8 @@ CASES = {
                                            ksi=(0.5, 1.0, 2.0), beta=(2.5, 3.0, 2.2)),
     "ellipsoidal fiber distribution (old)": node("ellipsoidal fiber distribution (old)",
                                                  ksi=(0.5, 1.0, 2.0), beta=(2.5, 3.0, 2.2)),
+    "spherical fiber distribution": node("spherical fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
+                                         alpha=0.5, beta=2.5, ksi=0.8),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
@@ -227,7 +229,7 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           # FEBio's 45-point octant rule has 7-digit directions: some |n0|² exceed 1 by ~1e-7, so σ(I) ~ 1e-9
-          "ellipsoidal fiber distribution",
+          "ellipsoidal fiber distribution", "spherical fiber distribution",
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
           "uncoupled active contraction"}
 

@@ -171,23 +171,47 @@ class EllipsoidalFiberDistribution(_EFD):
                 on = In > 1.0
                 yield nt, np.where(on, In - 1.0, 1.0), on, ksi_n, beta_n, wn
 
+    def _W(self, x, ksi, beta, mp):
+        """W, W_λ = dW/dI_n, W_λλ of one fibre at x = I_n − 1: the power law ξ x^β."""
+        return ksi * x ** beta, beta * ksi * x ** (beta - 1.0), beta * (beta - 1.0) * ksi * x ** (beta - 2.0)
+
     def stress_tangent(self, mp, want_c=True):
         J = mp.J
         s = np.zeros((mp.n, 3, 3))
         c = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
         for nt, x1, on, ksi_n, beta_n, wn in self._fibres(mp):
+            _, Wl, Wll = self._W(x1, ksi_n, beta_n, mp)
             N = np.einsum("ni,nj->nij", nt, nt)
-            s = s + N * scal(np.where(on, beta_n * ksi_n * x1 ** (beta_n - 1.0), 0.0) * wn)
+            s = s + N * scal(np.where(on, Wl, 0.0) * wn)
             if want_c:
-                Wll = np.where(on, beta_n * (beta_n - 1.0) * ksi_n * x1 ** (beta_n - 2.0), 0.0)
-                c = c + dyad(N, N) * scal4(Wll * wn)
+                c = c + dyad(N, N) * scal4(np.where(on, Wll, 0.0) * wn)
         return s * scal(4.0 / J), (None if c is None else c * scal4(2.0 * 4.0 / J))
 
     def energy(self, mp):
         w = np.zeros(mp.n)
         for _, x1, on, ksi_n, beta_n, wn in self._fibres(mp):
-            w = w + np.where(on, ksi_n * x1 ** beta_n, 0.0) * wn
+            w = w + np.where(on, self._W(x1, ksi_n, beta_n, mp)[0], 0.0) * wn
         return 2.0 * w
+
+
+class SphericalFiberDistribution(EllipsoidalFiberDistribution):
+    """``spherical fiber distribution`` (FESphericalFiberDistribution): the same rule with constant ξ, β and an
+    exponential-power fibre, W = ξ/α (exp(α x^β) − 1) (ξ x^β for α = 0), W_λ = β ξ x^(β−1) exp(α x^β),
+    W_λλ = β ξ x^(β−2) (αβ x^β + β − 1) exp(α x^β)."""
+
+    def _fibres(self, mp):
+        ksi, beta = self.value("ksi", mp), self.value("beta", mp)
+        for nt, x1, on, _, _, wn in super()._fibres(mp):
+            yield nt, x1, on, ksi, beta, wn
+
+    def _vec(self, name):
+        return np.ones(3)          # the parent's ξ_n, β_n: replaced by the constants above
+
+    def _W(self, x, ksi, beta, mp):
+        alpha = self.value("alpha", mp)
+        p = alpha * x ** beta
+        W = ksi / alpha * (np.exp(p) - 1) if alpha > 0 else ksi * x ** beta
+        return W, beta * ksi * x ** (beta - 1.0) * np.exp(p), beta * ksi * x ** (beta - 2.0) * (beta * p + beta - 1.0) * np.exp(p)
 
 
 class EllipsoidalFiberDistributionOld(_EFD):

@@ -513,6 +513,8 @@ _register("structure-tensor", "distribution", "cfd:density",
 # FEBioMech/FEEllipsoidalFiberDistribution.cpp: the older, self-contained distributions (efd.py)
 _register("ellipsoidal fiber distribution", "elastic", "efd:EllipsoidalFiberDistribution", {**DENSITY, **_EFDP},
           MAT_AXIS)
+_register("spherical fiber distribution", "elastic", "efd:SphericalFiberDistribution",
+          {**DENSITY, "alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param(0.0, ge=0.0)}, MAT_AXIS)
 _register("ellipsoidal fiber distribution (old)", "elastic", "efd:EllipsoidalFiberDistributionOld",
           {**DENSITY, **_EFDP})
 _register("fibers-3d-gauss", "fiber integration", "cfd:GaussRule",

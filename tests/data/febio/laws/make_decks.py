@@ -118,6 +118,11 @@ CASES = {
                                        '<solid type="ellipsoidal fiber distribution"><ksi>0.5,1,2</ksi>'
                                        '<beta>2.5,3,2.2</beta><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
                                        '</mat_axis></solid>'),
+    "spherical_fiber_distribution": ('type="solid mixture"',
+                                     '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                     '<solid type="spherical fiber distribution"><alpha>0.5</alpha><beta>2.5</beta>'
+                                     '<ksi>0.8</ksi><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                     '</mat_axis></solid>'),
     "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
                                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                                            '<solid type="ellipsoidal fiber distribution (old)"><ksi>0.5,1,2</ksi>'
