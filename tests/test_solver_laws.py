@@ -209,6 +209,8 @@ CASES = {
                                                  ksi=(0.5, 1.0, 2.0), beta=(2.5, 3.0, 2.2)),
     "spherical fiber distribution": node("spherical fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
                                          alpha=0.5, beta=2.5, ksi=0.8),
+    "fiber-Kiousis-uncoupled": node("fiber-Kiousis-uncoupled", {"fiber": [vec(0.3, 1.0, 0.2)]}, k=5.0, d1=0.7,
+                                    d2=1.0, n=3.0),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),

@@ -512,3 +512,30 @@ class FiberExpPowLinear(_Fibre):
 
         w = np.where(In < I0, toe(X), b * (In - I0) - E * (np.sqrt(np.maximum(In, 0)) - np.sqrt(I0)) + toe(I0 - 1))
         return np.where(on, w, 0.0)
+
+
+class FiberKiousisUncoupled(_Projected):
+    """``fiber-Kiousis-uncoupled`` (FEUncoupledFiberKiousis): on C̃ and F̃, X = Ĩ_n − d2; for X ≥ 0
+    W̃ = d1/n X^n, σ̃ = dev(2 d1 X^(n−1)/J ñ⊗ñ), 𝕔̃ = FEBio's projection of 4(n − 1) d1 X^(n−2)/J ñ⊗ñ⊗ñ⊗ñ
+    (ñ = F̃ n0, not normalised)."""
+
+    def _x(self, mp):
+        n0 = self.a0(mp)
+        X = febio_In(mp.F, n0, mp.J ** (-2.0 / 3.0)) - self.value("d2", mp)
+        return n0, X, X >= 0
+
+    def fictitious(self, mp, want_c=True):
+        d1, n = self.value("d1", mp), self.value("n", mp)
+        n0, X, on = self._x(mp)
+        Xp = np.where(on, X, 1.0)
+        nt = febio_Fa(mp.F * scal(mp.J ** (-1.0 / 3.0)), n0)
+        N = np.einsum("ni,nj->nij", nt, nt)
+        s = N * scal(np.where(on, 2.0 * d1 * Xp ** (n - 1) / mp.J, 0.0))
+        if not want_c:
+            return s, None
+        return s, scal4(np.where(on, 4.0 * (n - 1) * d1 * Xp ** (n - 2) / mp.J, 0.0)) * dyad(N, N)
+
+    def energy(self, mp):
+        d1, n = self.value("d1", mp), self.value("n", mp)
+        _, X, on = self._x(mp)
+        return np.where(on, d1 / n * np.where(on, X, 0.0) ** n, 0.0)

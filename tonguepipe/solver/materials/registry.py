@@ -490,6 +490,9 @@ _register("fiber-exp-pow-linear", "elastic", "fibres:FiberExpPowLinear", {**DENS
 _register("fiber-entropy-chain", "elastic", "fibres:FiberEntropyChain",
           {**DENSITY, **_ENTROPY, "mu": Param(0.0, ge=0.0), "n_term": Param(30, kind="int", ge=3, curve=False)},
           {**FIBER, **MAT_AXIS})
+# FEBioMech/FEFiberKiousisUncoupled.cpp (no ranges in FEBio)
+_register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled",
+          {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})
 _register("uncoupled fiber-entropy-chain", "uncoupled", "fibres:FiberEntropyChain",
           {**UNCOUPLED, **_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}, {**FIBER, **MAT_AXIS})
 for _cat, _fibres in _CFD_FIBRES.items():
