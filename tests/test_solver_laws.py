@@ -211,6 +211,9 @@ CASES = {
                                          alpha=0.5, beta=2.5, ksi=0.8),
     "fiber-Kiousis-uncoupled": node("fiber-Kiousis-uncoupled", {"fiber": [vec(0.3, 1.0, 0.2)]}, k=5.0, d1=0.7,
                                     d2=1.0, n=3.0),
+    "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
+    "2D fiber neo-Hookean": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                 a=(1.0, 0.5), active_contraction=0.2),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
@@ -221,7 +224,8 @@ CASES = {
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
 MOVING_RULE = {"CFD fiber-exp-pow, von-Mises-3d, gkt", "CFD uncoupled fiber-NH-uncoupled, spherical, gauss"}
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
-                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction", *MOVING_RULE}
+                        "trace-free neo-Hookean", "Gent", "uncoupled active contraction", "2D fiber neo-Hookean",
+                        *MOVING_RULE}
 # (the prescribed active contractions and kinematic growth were listed here too, but at these random states
 # their tangents do linearise the stress to 1e-10: the test now checks them like the others)
 # ... and these have no reference-state-free stress or energy by design (an active stress, a prestrain)
@@ -231,7 +235,7 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           # FEBio's 45-point octant rule has 7-digit directions: some |n0|² exceed 1 by ~1e-7, so σ(I) ~ 1e-9
-          "ellipsoidal fiber distribution", "spherical fiber distribution",
+          "ellipsoidal fiber distribution", "spherical fiber distribution", "2D fiber neo-Hookean",
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
           "uncoupled active contraction"}
 
@@ -276,7 +280,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "prestrain elastic (gradient)", "prestrain elastic (in-situ stretch)",
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
-             "uncoupled prescribed fiber active contraction", "uncoupled active contraction"}
+             "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
+             "2D fiber neo-Hookean (passive)", "2D fiber neo-Hookean"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import FibreLaw
+from .base import FibreLaw, Law
 from .tensors import I3, dyad, scal, scal4
 from .trans_iso import effective_c3, fibre_dev, fibre_energy
 
@@ -539,3 +539,56 @@ class FiberKiousisUncoupled(_Projected):
         d1, n = self.value("d1", mp), self.value("n", mp)
         _, X, on = self._x(mp)
         return np.where(on, d1 / n * np.where(on, X, 0.0) ** n, 0.0)
+
+
+class FiberNeoHookean2D(Law):
+    """``2D fiber neo-Hookean`` (FE2DFiberNeoHookean): FEBio's neo-Hookean (E, v; b = F Fᵀ) plus, for
+    ``active_contraction`` a_c > 0, an active stress along 12 directions v_n = (cos θ_n, sin θ_n, 0) of the local
+    x-y plane (θ_n = 2πn/12): σ += Σ_n (a_c/12) √((a_1 v_x)² + (a_2 v_y)²) â⊗â, â = unit(F Q v_n). As in FEBio
+    the tangent is the neo-Hookean one alone (the active term's is commented out there), and FEBio defines no
+    strain energy for it."""
+
+    NSTEPS = 12
+
+    def stress_tangent(self, mp, want_c=True):
+        import math
+
+        E, v = self.value("E", mp), self.value("v", mp)
+        lam = v * E / ((1 + v) * (1 - 2 * v))
+        mu = 0.5 * E / (1 + v)
+        F, J = mp.F, mp.J
+        detFi = 1.0 / J
+        lndetF = np.log(J)
+        f = [[F[:, i, j] for j in range(3)] for i in range(3)]
+
+        def b(i, j):
+            return f[i][0] * f[j][0] + f[i][1] * f[j][1] + f[i][2] * f[j][2]
+
+        s = np.empty((mp.n, 3, 3))
+        for i in range(3):
+            s[:, i, i] = (mu * (b(i, i) - 1) + lam * lndetF) * detFi
+        for i, j in ((0, 1), (1, 2), (0, 2)):
+            s[:, i, j] = s[:, j, i] = mu * b(i, j) * detFi
+        ac = self.value("active_contraction", mp)
+        if ac > 0:
+            a1, a2 = self.param_vec("a")
+            Q = self.local_axes(mp)
+            wa = 1.0 / self.NSTEPS
+            for n in range(self.NSTEPS):
+                ph = 2.0 * 3.141592653589793 * n / float(self.NSTEPS)
+                vx, vy = math.cos(ph), math.sin(ph)
+                a = febio_Fa(F, febio_Fa(Q, np.broadcast_to(np.array([vx, vy, 0.0]), (mp.n, 3))))
+                a = a / np.sqrt(a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2])[:, None]
+                at = wa * ac * math.sqrt((a1 * vx) * (a1 * vx) + (a2 * vy) * (a2 * vy))
+                s = s + (at * a)[:, :, None] * a[:, None, :]
+        if not want_c:
+            return s, None
+        from .tensors import I4, IxI
+
+        lam1 = lam / J
+        mu1 = (mu - lam * lndetF) / J
+        return s, scal4(lam1) * IxI + scal4(2.0 * mu1) * I4
+
+    def param_vec(self, name):
+        p = self.node.params.get(name)
+        return tuple(float(x) for x in (p[0] if p is not None else (0.0, 0.0)))

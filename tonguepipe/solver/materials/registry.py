@@ -490,6 +490,10 @@ _register("fiber-exp-pow-linear", "elastic", "fibres:FiberExpPowLinear", {**DENS
 _register("fiber-entropy-chain", "elastic", "fibres:FiberEntropyChain",
           {**DENSITY, **_ENTROPY, "mu": Param(0.0, ge=0.0), "n_term": Param(30, kind="int", ge=3, curve=False)},
           {**FIBER, **MAT_AXIS})
+# FEBioMech/FE2DFiberNeoHookean.cpp
+_register("2D fiber neo-Hookean", "elastic", "fibres:FiberNeoHookean2D",
+          {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5), "a": Param((0.0, 0.0), kind="vec2", curve=False),
+           "active_contraction": Param(0.0)}, MAT_AXIS)
 # FEBioMech/FEFiberKiousisUncoupled.cpp (no ranges in FEBio)
 _register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled",
           {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})
