@@ -214,6 +214,11 @@ CASES = {
     "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
     "2D fiber neo-Hookean": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
                                  a=(1.0, 0.5), active_contraction=0.2),
+    "active fiber stress": node("active fiber stress", {"mat_axis": [angles(30.0, 60.0)],
+                                                       "stl": [node("point", points=((0.5, 0.0), (1.0, 1.0), (1.5, 0.5)))]},
+                                smax=0.6, activation=0.5),
+    "uncoupled active fiber stress": node("uncoupled active fiber stress", {"mat_axis": [angles(30.0, 60.0)]},
+                                          k=5.0, smax=0.6, activation=0.5),
     # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
     "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
                                                 ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
@@ -236,6 +241,7 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
           # FEBio's 45-point octant rule has 7-digit directions: some |n0|² exceed 1 by ~1e-7, so σ(I) ~ 1e-9
           "ellipsoidal fiber distribution", "spherical fiber distribution", "2D fiber neo-Hookean",
+          "active fiber stress", "uncoupled active fiber stress",
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
           "uncoupled active contraction"}
 
@@ -281,7 +287,8 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "uncoupled prescribed isotropic active contraction", "uncoupled prestrain elastic", "Gent",
              "muscle material (passive fibre)", "compressible Gent", "prescribed fiber active contraction",
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
-             "2D fiber neo-Hookean (passive)", "2D fiber neo-Hookean"}
+             "2D fiber neo-Hookean (passive)", "2D fiber neo-Hookean", "active fiber stress",
+             "uncoupled active fiber stress"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))

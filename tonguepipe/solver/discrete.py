@@ -18,9 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .loadcurve import LoadCurve
-
-INTERPOLATION_NAMES = {"smooth-step": "smooth step"}
+from .loadcurve import point_function
 
 
 class LinearSpring:
@@ -51,10 +49,7 @@ class NonlinearSpring:
         (fn,) = node.props["force"]
         if fn.type != "point":
             raise ValueError(f"{fn.where}: unsupported force function type {fn.type!r} (point)")
-        p = fn.params
-        interp = p.get("interpolate", ("linear", None))[0]
-        self.g = LoadCurve(np.array(p["points"][0], dtype=float).reshape(-1, 2),
-                           INTERPOLATION_NAMES.get(interp, interp), p.get("extend", ("constant", None))[0])
+        self.g = point_function(fn.params)
         self.curve = curve
 
     def force_stiffness(self, dl, L0, Lt, t):

@@ -27,6 +27,17 @@ INTERPOLATIONS = ("linear", "step", "smooth", "smooth step")
 EXTENSIONS = ("constant", "extrapolate", "repeat", "repeat offset")
 
 
+#: FEPointFunction's interpolation names that differ from a load curve's
+POINT_INTERPOLATIONS = {"smooth-step": "smooth step"}
+
+
+def point_function(params: dict) -> LoadCurve:
+    """A ``point`` function (FEBio's FEPointFunction, a MatNode's params as read) as a LoadCurve."""
+    interp = params.get("interpolate", ("linear", None))[0]
+    return LoadCurve(np.array(params["points"][0], dtype=float).reshape(-1, 2),
+                     POINT_INTERPOLATIONS.get(interp, interp), params.get("extend", ("constant", None))[0])
+
+
 @dataclass
 class LoadCurve:
     """One load curve. ``points`` is (n, 2) float64 [t, y], sorted by t (n >= 1)."""

@@ -592,3 +592,56 @@ class FiberNeoHookean2D(Law):
     def param_vec(self, name):
         p = self.node.params.get(name)
         return tuple(float(x) for x in (p[0] if p is not None else (0.0, 0.0)))
+
+
+class ActiveFiberStress(Law):
+    """``active fiber stress`` (FEActiveFiberStress) and ``uncoupled active fiber stress`` (FEActiveFiberStressUC):
+    an active stress along the first local axis a0 = Q e1, a = unit(F a0), λ = |F a0| (the uncoupled: J^(−1/3)|F a0|),
+    s_f = activation · smax · stl(λ) · stv(0) (the optional ``stl``/``stv`` point functions; 1 without; FEBio
+    evaluates stv at a zero fibre velocity):
+    σ = s_f/J a⊗a, 𝕔 = (λ s_f′ − 2 s_f)/J a⊗a⊗a⊗a with s_f′ = activation · smax · (stl′ stv + stl stv′);
+    uncoupled: σ̃ = s_f/J dev(a⊗a), 𝕔̃ = [(λ s_f′ − 2 s_f) dev(a⊗a)⊗dev(a⊗a) − (2 s_f/3)(a⊗a⊗I + I⊗a⊗a − 𝕀
+    − I⊗I/3)]/J (both linearise the stress)."""
+
+    def __init__(self, node, build):
+        super().__init__(node, build)
+        self.curves = {k: _point_function(node.props[k][0]) for k in ("stl", "stv") if node.props.get(k)}
+
+    def _f(self, name, x):
+        """(value, derivative) of the stl or stv function at x (1, 0 without one)."""
+        c = self.curves.get(name)
+        return (1.0, 0.0) if c is None else (c.value(x), c.derive(x))
+
+    def stress_tangent(self, mp, want_c=True):
+        from .tensors import I4, IxI, dev, dyad1s
+
+        Q = self.local_axes(mp)
+        a = febio_Fa(mp.F, Q[:, :, 0])
+        lam = np.sqrt(a[:, 0] * a[:, 0] + a[:, 1] * a[:, 1] + a[:, 2] * a[:, 2])
+        a = a / lam[:, None]
+        J = mp.J
+        if self.uncoupled:
+            lam = lam / J ** (1.0 / 3.0)
+        ac, smax = self.value("activation", mp), self.value("smax", mp)
+        stl = np.array([self._f("stl", float(x)) for x in lam]).reshape(-1, 2)
+        stv, dstv = self._f("stv", 0.0)
+        sf = ac * smax * stl[:, 0] * stv
+        A = np.einsum("ni,nj->nij", a, a)
+        if not want_c:
+            return (dev(A) if self.uncoupled else A) * scal(sf / J), None
+        sf_l = ac * smax * (stl[:, 1] * stv + stl[:, 0] * dstv)
+        if not self.uncoupled:
+            return A * scal(sf / J), dyad(A, A) * scal4((lam * sf_l - 2.0 * sf) / J)
+        Ad = dev(A)
+        cff = dyad(Ad, Ad) * scal4(lam * sf_l - 2.0 * sf)
+        cf = (dyad1s(A, np.broadcast_to(I3, A.shape)) - I4 - IxI / 3.0) * scal4(2.0 * sf / 3.0)
+        return Ad * scal(sf / J), (cff - cf) * scal4(1.0 / J)
+
+
+def _point_function(node):
+    """A ``point`` function property (FEBio's FEPointFunction): its value and derivative (loadcurve.LoadCurve)."""
+    from ..loadcurve import point_function
+
+    if node.type != "point":
+        raise ValueError(f"{node.where}: unsupported {node.tag} function type {node.type!r} (point)")
+    return point_function(node.params)

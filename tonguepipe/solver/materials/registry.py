@@ -494,6 +494,12 @@ _register("fiber-entropy-chain", "elastic", "fibres:FiberEntropyChain",
 _register("2D fiber neo-Hookean", "elastic", "fibres:FiberNeoHookean2D",
           {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5), "a": Param((0.0, 0.0), kind="vec2", curve=False),
            "active_contraction": Param(0.0)}, MAT_AXIS)
+# FEBioMech/FEActiveFiberStress(UC).cpp: stl, stv are point functions here (FEBio: any FEFunction1D)
+_AFS = {"smax": Param(0.0), "activation": Param(0.0)}
+_AFS_PROPS = {"stl": Prop(("function",), required=False), "stv": Prop(("function",), required=False), **MAT_AXIS}
+_register("active fiber stress", "elastic", "fibres:ActiveFiberStress", {**DENSITY, **_AFS}, _AFS_PROPS)
+_register("uncoupled active fiber stress", "uncoupled", "fibres:ActiveFiberStress", {**UNCOUPLED, **_AFS},
+          _AFS_PROPS)
 # FEBioMech/FEFiberKiousisUncoupled.cpp (no ranges in FEBio)
 _register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled",
           {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})

@@ -116,6 +116,17 @@ CASES = {
     "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"',
                              '<E>1</E><v>0.3</v><a>1,0.5</a><active_contraction lc="1">0.2</active_contraction>'
                              '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "active_fiber_stress": ('type="solid mixture"',
+                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                            '<solid type="active fiber stress"><smax>0.6</smax><activation lc="1">0.5</activation>'
+                            '<stl type="point"><interpolate>linear</interpolate><extend>extrapolate</extend>'
+                            '<points><pt>0.5,0</pt><pt>1,1</pt><pt>1.5,0.5</pt></points></stl>'
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+    "uncoupled_active_fiber_stress": ('type="uncoupled solid mixture"',
+                                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                      '<solid type="uncoupled active fiber stress"><smax>0.6</smax>'
+                                      '<activation lc="1">0.5</activation>'
+                                      '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
     "fiber_kiousis_uncoupled": ('type="uncoupled solid mixture"',
                                 '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                                 '<solid type="fiber-Kiousis-uncoupled"><d1>0.7</d1><d2>1</d2><n>3</n>'
