@@ -433,3 +433,33 @@ def test_muscle_fibre_force_curves_and_their_derivatives():
     fa = fibre_force(lat, 0.0, 6.0, L, 1.2, 1.0, smax)[0] * L / smax
     assert np.all(fa[(lat < 0.4 * L) | (lat > 1.6 * L)] == 0.0)
     assert fibre_force(np.array([L]), 0.0, 6.0, L, 1.2, 1.0, smax)[0][0] * L / smax == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("kind, params", [
+    ("power", dict(a1=2.0, a2=2.5, kappa=0.1)), ("exponential", dict(k1=2.0, k2=1.0, kappa=0.1)),
+    ("exp-linear", {"c3": 0.5, "c4": 5.0, "c5": 6.0, "lambda": 1.1})])
+def test_damage_fibres_are_objective_and_damage_only_from_t0(kind, params):
+    """FEBio's continuous-damage fibres (fibre_damage.py; their FEBio decks check the values): objective, and
+    the damage D is 0 before t0, 0 at the state of the first evaluation from t0 on (its reference), and grows
+    when the fibre is stretched further."""
+    n = node(f"damage fiber {kind}", {"fiber": [vec(0.3, 0.2, 1.0)]}, t0=0.5, Dmax=0.5, beta_s=0.3,
+             gamma_max=0.5, **params)
+    law = build(n)
+    F = np.diag([1.04, 0.98, 1.02]) @ (I3 + 0.02 * RNG.standard_normal((3, 3)))
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    states = [{}, {}]
+    for k, G in enumerate((F, R @ F)):
+        law.init_state(Points(G[None], state=states[k]))
+    damage = []
+    for t, stretch in ((0.2, 1.0), (0.8, 1.0), (0.9, 1.1)):
+        G = np.diag([1.0, 1.0, stretch]) @ F
+        mps = [Points(H[None], t=t, state=states[k]) for k, H in enumerate((G, R @ G))]
+        (s, c), (sr, cr) = (law.stress_tangent(mp) for mp in mps)
+        np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-12 * max(1.0, np.abs(s).max()))
+        np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
+                                   atol=1e-11 * max(1.0, np.abs(c).max()))
+        for mp in mps:
+            law.commit(mp)
+        damage.append(float(states[0][law]["D"][0]))
+    assert damage[0] == damage[1] == 0.0 and damage[2] > 0.0, damage

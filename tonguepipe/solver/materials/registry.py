@@ -500,6 +500,21 @@ _AFS_PROPS = {"stl": Prop(("function",), required=False), "stv": Prop(("function
 _register("active fiber stress", "elastic", "fibres:ActiveFiberStress", {**DENSITY, **_AFS}, _AFS_PROPS)
 _register("uncoupled active fiber stress", "uncoupled", "fibres:ActiveFiberStress", {**UNCOUPLED, **_AFS},
           _AFS_PROPS)
+# FEBioMech/FEContinuousElasticDamage.cpp (fibre_damage.py); FEBio's defaults of beta_s, a2, k2 and lambda are
+# outside their ranges, so a deck gives them
+_DMG_FIBRE = {**DENSITY, "t0": Param(1e9, ge=0.0), "Dmax": Param(1.0, ge=0.0, le=1.0), "beta_s": Param(0.0, gt=0.0),
+              "gamma_max": Param(0.0, ge=0.0), **{k: Param(0.0) for k in ("D2_a", "D2_b", "D2_c", "D2_d", "D3_inf",
+                                                                          "D3_g0")},
+              "D3_rg": Param(1.0)}
+_register("damage fiber power", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "a1": Param(0.0, ge=0.0), "a2": Param(0.0, gt=1.0),
+           "kappa": Param(0.0, ge=0.0, le=2.0 / 3.0)}, {**FIBER, **MAT_AXIS})
+_register("damage fiber exponential", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "k1": Param(0.0, ge=0.0), "k2": Param(0.0, gt=0.0),
+           "kappa": Param(0.0, ge=0.0, le=1.0 / 3.0)}, {**FIBER, **MAT_AXIS})
+_register("damage fiber exp-linear", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "c3": Param(0.0, ge=0.0), "c4": Param(0.0, ge=0.0), "c5": Param(0.0, ge=0.0),
+           "lambda": Param(0.0, gt=0.0)}, {**FIBER, **MAT_AXIS})
 # FEBioMech/FEFiberKiousisUncoupled.cpp (no ranges in FEBio)
 _register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled",
           {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})

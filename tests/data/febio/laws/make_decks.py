@@ -127,6 +127,24 @@ CASES = {
                                       '<solid type="uncoupled active fiber stress"><smax>0.6</smax>'
                                       '<activation lc="1">0.5</activation>'
                                       '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+    "damage_fiber_power": ('type="solid mixture"',
+                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                           '<solid type="damage fiber power"><t0>0</t0><Dmax>0.5</Dmax><beta_s>0.3</beta_s>'
+                           '<gamma_max>0.5</gamma_max><a1>2</a1><a2>2.5</a2><kappa>0.1</kappa>'
+                           '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "damage_fiber_exponential": ('type="solid mixture"',
+                                 '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                 '<solid type="damage fiber exponential"><t0>0</t0><Dmax>0.5</Dmax>'
+                                 '<beta_s>0.3</beta_s><gamma_max>0.5</gamma_max><D2_a>0.01</D2_a><D2_b>1</D2_b>'
+                                 '<D3_inf>0.5</D3_inf><D3_g0>0.2</D3_g0><D3_rg>0.1</D3_rg>'
+                                 '<k1>2</k1><k2>1</k2><kappa>0.1</kappa><fiber type="vector">0.3,0.2,1</fiber>'
+                                 '</solid>'),
+    "damage_fiber_exp_linear": ('type="solid mixture"',
+                                '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                '<solid type="damage fiber exp-linear"><t0>0</t0><Dmax>0.5</Dmax>'
+                                '<beta_s>0.1</beta_s><gamma_max>0.2</gamma_max>'
+                                '<c3>0.5</c3><c4>5</c4><c5>6</c5><lambda>1.1</lambda>'
+                                '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
     "fiber_kiousis_uncoupled": ('type="uncoupled solid mixture"',
                                 '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                                 '<solid type="fiber-Kiousis-uncoupled"><d1>0.7</d1><d2>1</d2><n>3</n>'
