@@ -282,9 +282,10 @@ class ContinuousFibreDistribution(Law):
         super().__init__(node, build)
         uc = node.type == "continuous fiber distribution uncoupled"
         self.fibre = build.law(node.props["fibers"][0], "uncoupled fiber" if uc else "fiber")
-        if self.fibre.has_state:
-            raise ValueError(f"{node.props['fibers'][0].where}: fibre {self.fibre.name!r} keeps a history, "
-                             "which a continuous fibre distribution here does not carry")
+        # a fibre with history (fiber-CDF) keeps ONE history per point for all directions, as FEBio's
+        # FEFiberCDFMaterialPoint does: each direction integrates from it, and the converged step leaves in it
+        # what the last directions left (see commit)
+        self.has_state = self.fibre.has_state
         self.dnode = _with_category(node.props["distribution"][0], "distribution")
         snode = _with_category(node.props["scheme"][0], "fiber integration")
         self.scheme = SCHEMES[snode.type](snode)
@@ -321,6 +322,8 @@ class ContinuousFibreDistribution(Law):
             pts = idx[lo:lo + step]
             sub = bare.take(np.repeat(pts, M))
             sub.n0 = n0[pts].reshape(-1, 3)
+            if self.has_state:
+                sub.state = {self.fibre: {k: np.repeat(v[pts], M) for k, v in mp.state[self.fibre].items()}}
             rw = Rw[pts][:, None, :]                  # (p, 1, M): Σ_m R w f_m as one product per point
             if what == "w":
                 s[pts] = (rw @ self.fibre.energy(sub).reshape(len(pts), M, 1))[:, 0, 0]
@@ -342,6 +345,40 @@ class ContinuousFibreDistribution(Law):
 
     def children(self):
         return [self.fibre]
+
+    # -- a fibre with history: one per point, as FEBio's ----------------------------------------------------
+    def init_state_tree(self, mp):
+        if self.has_state:
+            self.fibre.init_state(mp)
+
+    def commit_tree(self, mp):
+        if self.has_state:
+            self.commit(mp)
+
+    def commit(self, mp):
+        """FEBio's FEFiberCDFMaterialPoint after the last stress loop over the directions: each direction sets
+        I_n − 1 (and d2s = 0 when I_n − 1 ≤ 0) and, when on, integrates from the committed state; what the
+        loop leaves is committed: I_n − 1 of the last direction, sed and ds of the last direction on, d2s of
+        the last direction on or with I_n − 1 ≤ 0 (a point without directions keeps its state)."""
+        C = _febio_C(mp.F, mp.J if self.uncoupled else None) if self.scheme.moving else None
+        N, _, valid = self.scheme.at(C, mp.n)
+        N = np.asarray(N)
+        M = N.shape[1]
+        n0 = febio_Fa(self.local_axes(mp)[:, None], N)
+        old = mp.state[self.fibre]
+        new = {k: v.copy() for k, v in old.items()}
+        idx = np.flatnonzero(valid)
+        if len(idx):
+            sub = mp.derive(Q=None, X0=None, Xe=None, fibre=None, F_prev=None).take(np.repeat(idx, M))
+            sub.n0 = n0[idx].reshape(-1, 3)
+            sub.state = {self.fibre: {k: np.repeat(v[idx], M) for k, v in old.items()}}
+            _, _, In_1, on, sed, ds, d2s = self.fibre._trial(sub)
+            In_1, on, sed, ds, d2s = (x.reshape(len(idx), M) for x in (In_1, on, sed, ds, d2s))
+            new["In_1"][idx] = In_1[:, -1]
+            for key, val, mask in (("sed", sed, on), ("ds", ds, on), ("d2s", d2s, on | (In_1 <= 0))):
+                last = M - 1 - np.argmax(mask[:, ::-1], axis=1)
+                new[key][idx] = np.where(mask.any(axis=1), val[np.arange(len(idx)), last], old[key][idx])
+        mp.state[self.fibre] = new
 
 
 def _with_category(node, category):

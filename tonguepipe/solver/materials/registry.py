@@ -520,9 +520,12 @@ _register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled"
           {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})
 _register("uncoupled fiber-entropy-chain", "uncoupled", "fibres:FiberEntropyChain",
           {**UNCOUPLED, **_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}, {**FIBER, **MAT_AXIS})
+_CFD_FIBRES["fiber"] += (("fiber-CDF", "fibres:FiberCDF", {"E": Param(0.0, ge=0.0)}),)
+_CFD_FIBRES["uncoupled fiber"] += (("fiber-CDF-uncoupled", "fibres:FiberCDF", {"E": Param(0.0, ge=0.0)}),)
+_CFD_CDF = {"cdf": Prop(("cdf",))}
 for _cat, _fibres in _CFD_FIBRES.items():
     for _name, _impl, _params in _fibres:
-        _register(_name, _cat, _impl, _params)
+        _register(_name, _cat, _impl, _params, _CFD_CDF if _name.startswith("fiber-CDF") else None)
 _CFD_PROPS = {"distribution": Prop(("distribution",)), "scheme": Prop(("fiber integration",)), **MAT_AXIS}
 _register("continuous fiber distribution", "elastic", "cfd:ContinuousFibreDistribution", DENSITY,
           {"fibers": Prop(("fiber",)), **_CFD_PROPS})

@@ -219,6 +219,16 @@ CASES = {
         ("geodesic_structure_tensor_nh", ("nh", "fiber-NH", "<mu>0.7</mu>",
                                           '<distribution type="structure-tensor"><spd>1,0.5,2,0.3,0.1,-0.2</spd>'
                                           '</distribution>', '<scheme type="fibers-3d-geodesic"/>', "")),
+        ("geodesic_cdf", ("cdf", "fiber-CDF", '<E>15</E><cdf type="CDF Weibull"><Dmax>1</Dmax><alpha>1.5</alpha>'
+                                                 '<mu>0.05</mu><ploc>0</ploc></cdf>',
+                          '<distribution type="von-Mises-3d"><b>2</b></distribution>',
+                          '<scheme type="fibers-3d-geodesic"/>',
+                          '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("uc_trapezoidal_cdf", ("uc", "fiber-CDF-uncoupled", '<E>15</E><cdf type="CDF Weibull"><Dmax>1</Dmax>'
+                                                             '<alpha>1.5</alpha><mu>0.05</mu><ploc>0</ploc></cdf>',
+                                '<distribution type="spherical"/>',
+                                '<scheme type="fibers-2d-trapezoidal"><nth>9</nth></scheme>',
+                                '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
         ("uc_trapezoidal_circular_pow_linear", ("uc", "fiber-pow-linear-uncoupled",
                                                 "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
                                                 '<distribution type="circular"/>',
