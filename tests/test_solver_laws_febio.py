@@ -21,9 +21,6 @@ CASES = sorted(p.name for p in LAWS.iterdir() if (p / "febio.log.gz").is_file())
 #: distribution shares one history over its directions, so the re-evaluated stress differs from FEBio's
 #: (up to 1.5e-4 of the run's largest); counters and displacements are FEBio's, and are compared.
 STRESS_AFTER_COMMIT = {"cfd_geodesic_cdf", "cfd_uc_trapezoidal_cdf"}
-#: Decks of minutes: fibres.FiberCDF integrates a large increment in Python steps per fibre, and a
-#: distribution has a fibre per direction (320 × 64 on cfd_geodesic_cdf)
-SLOW = {"cfd_geodesic_cdf", "cfd_uc_trapezoidal_cdf"}
 
 
 def test_every_case_of_the_generator_is_carried():
@@ -37,7 +34,7 @@ def test_every_case_of_the_generator_is_carried():
         assert (LAWS / case / "deck.feb").read_text() == text
 
 
-@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.slow) if c in SLOW else c for c in CASES])
+@pytest.mark.parametrize("case", CASES)
 def test_law_deck_matches_febio(case, tmp_path):
     theirs = read_log(gzip.open(LAWS / case / "febio.log.gz", "rt").read())
     assert theirs["normal"]

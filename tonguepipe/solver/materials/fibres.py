@@ -167,17 +167,18 @@ class FiberCDF(_Fibre):
         dIn = In_1 - I_p
         sed_t = sed_p + ds_p * dIn + 0.25 * dIn * dIn * (d2s_t + d2s_p)
         ds_t = ds_p + 0.5 * dIn * (d2s_t + d2s_p)
-        for i in np.flatnonzero(big):       # sub-steps of DI_MAX (FEFiberCDF::Integrate)
-            Ip, d2p, dsp, sp = I_p[i], d2s_p[i], ds_p[i], sed_p[i]
-            while True:
-                It = min(Ip + self.DI_MAX, In_1[i]) if In_1[i] > Ip else In_1[i]
+        i = np.flatnonzero(big)             # sub-steps of DI_MAX (FEFiberCDF::Integrate), all points at once
+        if len(i):
+            Ip, d2p, dsp, sp, target = I_p[i], d2s_p[i], ds_p[i], sed_p[i], In_1[i]
+            going = np.ones(len(i), bool)
+            while going.any():
+                It = np.where(target > Ip, np.minimum(Ip + self.DI_MAX, target), target)
                 d = It - Ip
-                d2t = float(self._cdf(np.array([It]))[0])
-                sp = sp + dsp * d + 0.25 * d * d * (d2t + d2p)
-                dsp = dsp + 0.5 * d * (d2t + d2p)
-                Ip, d2p = It, d2t
-                if not It < In_1[i]:
-                    break
+                d2t = self._cdf(It)
+                sp = np.where(going, sp + dsp * d + 0.25 * d * d * (d2t + d2p), sp)
+                dsp = np.where(going, dsp + 0.5 * d * (d2t + d2p), dsp)
+                Ip, d2p = np.where(going, It, Ip), np.where(going, d2t, d2p)
+                going = going & (It < target)
             sed_t[i], ds_t[i], d2s_t[i] = sp, dsp, d2p
         return sed_t, ds_t, d2s_t
 
