@@ -32,6 +32,17 @@ def angles(theta, phi, tag="mat_axis") -> MatNode:
     return n
 
 
+def cfd(fibre, params, distribution, scheme, uncoupled=False, axis=False) -> MatNode:
+    """A continuous fibre distribution (its fibres, density and scheme as (type, params))."""
+    props = {"fibers": [node(fibre, **params)], "distribution": [node(distribution[0], **distribution[1])],
+             "scheme": [node(scheme[0], **scheme[1])]}
+    if axis:
+        props["mat_axis"] = [angles(30.0, 60.0)]
+    if uncoupled:
+        return node("continuous fiber distribution uncoupled", props, k=5.0)
+    return node("continuous fiber distribution", props)
+
+
 CASES = {
     "Ogden": node("Ogden", k=20.0, c1=0.6, m1=2.5, c2=-0.2, m2=-1.5, c3=0.1, m3=4.0),
     "Ogden unconstrained": node("Ogden unconstrained", cp=5.0, c1=0.6, m1=2.5, c2=0.3, m2=-2.0),
@@ -198,24 +209,88 @@ CASES = {
     "Donnan equilibrium (phis0)": node("Donnan equilibrium", phiw0=0.8, phis0=0.3, cF0=100.0, bosm=300.0,
                                        R=8.314e-6, T=298.0),
     "osmotic virial expansion": node("osmotic virial expansion", phiw0=0.8, cr=100.0, c1=1e-4, c2=2e-6, c3=1e-9),
-    "ellipsoidal fiber distribution": node("ellipsoidal fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
-                                           beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
-    "ellipsoidal fiber distribution (old)": node("ellipsoidal fiber distribution (old)", beta=(2.5, 3.0, 3.5),
-                                                 ksi=(0.3, 0.2, 0.1)),
     "EFD neo-Hookean (new)": node("EFD neo-Hookean (new)", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
     "EFD neo-Hookean": node("EFD neo-Hookean", E=1.0, v=0.3, beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1)),
     "EFD Donnan equilibrium": node("EFD Donnan equilibrium", phiw0=0.8, cF0=100.0, bosm=300.0, Phi=1.0,
                                    beta=(2.5, 3.0, 3.5), ksi=(0.3, 0.2, 0.1), R=8.314e-6, T=298.0),
+    # issue 30c: continuous fibre distributions (each fibre law, density and scheme at least once)
+    "CFD fiber-exp-pow, von-Mises-3d, geodesic": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8, mu=0.1),
+                                                     ("von-Mises-3d", dict(b=3.0)),
+                                                     ("fibers-3d-geodesic", dict(resolution="low")), axis=True),
+    "CFD fiber-NH, ellipsoidal, fei 60": cfd("fiber-NH", dict(mu=0.7), ("ellipsoidal", dict(spa=(1.0, 2.0, 0.5))),
+                                             ("fibers-3d-fei", dict(resolution="60"))),
+    "CFD fiber-pow, spherical, fei 74": cfd("fiber-pow", dict(ksi=0.8, beta=2.5), ("spherical", {}),
+                                            ("fibers-3d-fei", dict(resolution="74"))),
+    "CFD fiber-exp-linear, two-axisym, geodesic high": cfd(
+        "fiber-exp-linear", {"c3": 0.3, "c4": 4.0, "c5": 5.0, "lambda": 1.1},
+        ("von-Mises-3d-two-axisym", dict(b=2.0, cosg=0.8)), ("fibers-3d-geodesic", dict(resolution="high"))),
+    "CFD fiber-natural-NH, von-Mises-2d, trapezoidal": cfd("fiber-natural-NH", dict(ksi=0.9, lam0=1.01),
+                                                           ("von-Mises-2d", dict(b=1.5)),
+                                                           ("fibers-2d-trapezoidal", dict(nth=12)), axis=True),
+    "CFD fiber-pow-linear, elliptical, trapezoidal": cfd("fiber-pow-linear", dict(E=2.0, lam0=1.05, beta=3.0),
+                                                         ("elliptical", dict(spa1=1.0, spa2=0.5)),
+                                                         ("fibers-2d-trapezoidal", dict(nth=9))),
+    "CFD uncoupled fiber-exp-pow-uncoupled, circular, trapezoidal": cfd(
+        "fiber-exp-pow-uncoupled", dict(alpha=0.4, beta=2.2, ksi=0.6, mu=0.1), ("circular", {}),
+        ("fibers-2d-trapezoidal", dict(nth=7)), uncoupled=True, axis=True),
+    "CFD uncoupled fiber-NH-uncoupled, von-Mises-3d, geodesic": cfd(
+        "fiber-NH-uncoupled", dict(mu=0.7), ("von-Mises-3d", dict(b=1.0)), ("fibers-3d-geodesic", {}),
+        uncoupled=True),
+    "CFD uncoupled fiber-exp-linear, spherical, fei 34": cfd(
+        "uncoupled fiber-exp-linear", {"c3": 0.2, "c4": 3.0, "c5": 4.0, "lambda": 1.15}, ("spherical", {}),
+        ("fibers-3d-fei", dict(resolution="34")), uncoupled=True),
+    "CFD uncoupled fiber-pow-linear-uncoupled, ellipsoidal, geodesic": cfd(
+        "fiber-pow-linear-uncoupled", dict(E=2.0, lam0=1.05, beta=2.5), ("ellipsoidal", dict(spa=(1.0, 0.6, 2.0))),
+        ("fibers-3d-geodesic", {}), uncoupled=True),
+    "fiber-exp-pow-linear": node("fiber-exp-pow-linear", {"fiber": [vec(1.0, 0.4, 0.2)]}, E=2.0, alpha=0.5,
+                                 beta=2.5, lam0=1.06),
+    "fiber-exp-pow-linear (alpha 0)": node("fiber-exp-pow-linear", {"fiber": [vec(0.2, 1.0, 0.4)]}, E=2.0,
+                                           beta=3.0, lam0=1.04),
+    "fiber-entropy-chain": node("fiber-entropy-chain", {"fiber": [vec(1.0, 0.4, 0.2)]}, N=8.0, ksi=0.6, mu=0.2),
+    "uncoupled fiber-entropy-chain": node("uncoupled fiber-entropy-chain", {"fiber": [vec(0.3, 0.2, 1.0)]}, k=5.0,
+                                          N=6.0, ksi=0.6, n_term=12),
+    "CFD fiber-entropy-chain, von-Mises-3d, geodesic": cfd("fiber-entropy-chain", dict(N=8.0, ksi=0.6),
+                                                           ("von-Mises-3d", dict(b=1.0)), ("fibers-3d-geodesic", {})),
+    "CFD fiber-exp-pow-linear, spherical, fei 74": cfd("fiber-exp-pow-linear", dict(E=2.0, alpha=0.5, beta=2.5,
+                                                                                    lam0=1.06),
+                                                       ("spherical", {}), ("fibers-3d-fei", dict(resolution="74"))),
+    "CFD uncoupled fiber-entropy-chain, spherical, geodesic": cfd("uncoupled fiber-entropy-chain",
+                                                                  dict(N=6.0, ksi=0.6), ("spherical", {}),
+                                                                  ("fibers-3d-geodesic", {}), uncoupled=True),
+    "CFD fiber-NH, structure-tensor, geodesic": cfd("fiber-NH", dict(mu=0.7),
+                                                    ("structure-tensor", dict(spd=(1.0, 0.5, 2.0, 0.3, 0.1, -0.2))),
+                                                    ("fibers-3d-geodesic", {}), axis=True),
+    "ellipsoidal fiber distribution": node("ellipsoidal fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
+                                           ksi=(0.5, 1.0, 2.0), beta=(2.5, 3.0, 2.2)),
+    "ellipsoidal fiber distribution (old)": node("ellipsoidal fiber distribution (old)",
+                                                 ksi=(0.5, 1.0, 2.0), beta=(2.5, 3.0, 2.2)),
+    "spherical fiber distribution": node("spherical fiber distribution", {"mat_axis": [angles(30.0, 60.0)]},
+                                         alpha=0.5, beta=2.5, ksi=0.8),
+    "fiber-Kiousis-uncoupled": node("fiber-Kiousis-uncoupled", {"fiber": [vec(0.3, 1.0, 0.2)]}, k=5.0, d1=0.7,
+                                    d2=1.0, n=3.0),
     "2D fiber neo-Hookean (passive)": node("2D fiber neo-Hookean", E=1.0, v=0.3),
-    "2D fiber neo-Hookean (active)": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
-                                          a=(1.0, 2.0), active_contraction=0.05),
+    "2D fiber neo-Hookean": node("2D fiber neo-Hookean", {"mat_axis": [angles(30.0, 60.0)]}, E=1.0, v=0.3,
+                                 a=(1.0, 0.5), active_contraction=0.2),
+    "active fiber stress": node("active fiber stress", {"mat_axis": [angles(30.0, 60.0)],
+                                                       "stl": [node("point", points=((0.5, 0.0), (1.0, 1.0), (1.5, 0.5)))]},
+                                smax=0.6, activation=0.5),
+    "uncoupled active fiber stress": node("uncoupled active fiber stress", {"mat_axis": [angles(30.0, 60.0)]},
+                                          k=5.0, smax=0.6, activation=0.5),
+    # the Gauss rules follow C's eigenvectors: FEBio's tangent (and the energy) leave the moving rule out
+    "CFD fiber-exp-pow, von-Mises-3d, gkt": cfd("fiber-exp-pow", dict(alpha=0.5, beta=2.5, ksi=0.8),
+                                                ("von-Mises-3d", dict(b=3.0)), ("fibers-3d-gkt", dict(nph=11)),
+                                                axis=True),
+    "CFD uncoupled fiber-NH-uncoupled, spherical, gauss": cfd("fiber-NH-uncoupled", dict(mu=0.7), ("spherical", {}),
+                                                              ("fibers-3d-gauss", {}), uncoupled=True),
 }
 # FEBio's tangent of these is not the linearisation of their stress (reproduced on purpose; see the laws)
+MOVING_RULE = {"CFD fiber-exp-pow, von-Mises-3d, gkt", "CFD uncoupled fiber-NH-uncoupled, spherical, gauss"}
 INCONSISTENT_TANGENT = {"isotropic Hencky (stress)", "orthotropic CLE", "cubic CLE", "2D trans iso Mooney-Rivlin",
                         "2D trans iso Veronda-Westmann",
                         "trace-free neo-Hookean", "Gent", "uncoupled active contraction",
                         "isotropic Lee-Sacks (tangent_scale 0.5)", "hyperelastic (W_1J: FEBio's tangent)",
-                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)"}
+                        "fiber neo-Hookean (active)", "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean",
+                        *MOVING_RULE}
 # ... and of these FEBio's tangent is not even objective (its stress is): FENeoHookeanTransIso's computer-algebra
 # Voigt matrix agrees with its stress's linearisation at F = I only; FETCNonlinearOrthotropic keeps one fibre's
 # term in three shear components
@@ -229,12 +304,15 @@ ACTIVE = {"prescribed uniaxial active contraction", "prescribed trans iso active
           "prestrain elastic (in-situ stretch)", "prestrain elastic (gradient)", "uncoupled prestrain elastic",
           "muscle material", "muscle material (passive fibre)",
           "compressible Gent",     # FECompressibleGentMaterial: σ(I) = G I
+          # FEBio's 45-point octant rule has 7-digit directions: some |n0|² exceed 1 by ~1e-7, so σ(I) ~ 1e-9
+          "ellipsoidal fiber distribution", "spherical fiber distribution", "2D fiber neo-Hookean",
+          "active fiber stress", "uncoupled active fiber stress",
           "prescribed fiber active contraction", "uncoupled prescribed fiber active contraction",
-          "uncoupled active contraction", "fiber neo-Hookean (active)", "2D fiber neo-Hookean (active)",
+          "uncoupled active contraction", "fiber neo-Hookean (active)",
           "perfect osmometer", "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
           "EFD Donnan equilibrium",
           # FEBio's 7-digit 45-point table has directions with |n0|² = 1 + 3e-8: at F = I those fibres carry ~1e-12
-          "ellipsoidal fiber distribution", "EFD neo-Hookean (new)"}
+          "EFD neo-Hookean (new)"}
 
 
 def build(n: MatNode):
@@ -280,10 +358,11 @@ NO_ENERGY = {"2D trans iso Mooney-Rivlin", "coupled trans-iso Mooney-Rivlin", "c
              "uncoupled prescribed fiber active contraction", "uncoupled active contraction",
              "Arruda-Boyce unconstrained", "Arruda-Boyce unconstrained (5 terms)", "neo-Hookean transiso",
              "2D trans iso Veronda-Westmann", "Shenoy", "tendon material", "PRLig", "fiber neo-Hookean (active)",
-             "Mooney-Rivlin von Mises Fibers", "2D fiber neo-Hookean (active)", "perfect osmometer",
+             "Mooney-Rivlin von Mises Fibers", "perfect osmometer",
              "Donnan equilibrium", "Donnan equilibrium (phis0)", "osmotic virial expansion",
-             "ellipsoidal fiber distribution", "ellipsoidal fiber distribution (old)", "EFD neo-Hookean (new)",
-             "EFD neo-Hookean", "EFD Donnan equilibrium"}
+             "EFD neo-Hookean (new)", "EFD neo-Hookean", "EFD Donnan equilibrium",
+             "2D fiber neo-Hookean (passive)", "2D fiber neo-Hookean", "active fiber stress",
+             "uncoupled active fiber stress"}
 
 
 @pytest.mark.parametrize("name", sorted(NO_ENERGY))
@@ -292,7 +371,39 @@ def test_laws_without_an_energy_say_so(name):
         energy(build(CASES[name]), CASES[name], I3)
 
 
-@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY))
+#: FEBio's energy of the entropy chain uses another approximation of the inverse Langevin function than its
+#: stress (and the uncoupled one evaluates it on C): the stress is not its derivative, and must not become it
+APPROXIMATE_ENERGY = {"fiber-entropy-chain", "uncoupled fiber-entropy-chain",
+                      "CFD fiber-entropy-chain, von-Mises-3d, geodesic",
+                      "CFD uncoupled fiber-entropy-chain, spherical, geodesic"}
+
+
+def _energy_gap(name):
+    """The largest relative gap, over three random F, between σ and the FD derivative of the energy."""
+    n = CASES[name]
+    law = build(n)
+    h = 1e-6
+    gaps = []
+    for _ in range(3):
+        F = random_F()
+        dW = np.empty((3, 3))
+        for i in range(3):
+            for j in range(3):
+                E = np.zeros((3, 3))
+                E[i, j] = h
+                dW[i, j] = (energy(law, n, F + E) - energy(law, n, F - E)) / (2 * h)
+        sigma_fd = dW @ F.T / np.linalg.det(F)
+        sigma = total(law, n, F, want_c=False)[0][0]
+        gaps.append(np.abs(sigma - sigma_fd).max() / max(1.0, np.abs(sigma).max()))
+    return max(gaps)
+
+
+@pytest.mark.parametrize("name", sorted(APPROXIMATE_ENERGY))
+def test_febios_approximate_energies_stay_approximate(name):
+    assert _energy_gap(name) > 1e-6
+
+
+@pytest.mark.parametrize("name", sorted(set(CASES) - NO_ENERGY - MOVING_RULE - APPROXIMATE_ENERGY))
 def test_stress_derives_from_energy(name):
     n = CASES[name]
     law = build(n)
@@ -548,3 +659,31 @@ def test_carreau_yasuda_viscous_solid_is_shear_thinning_in_the_rate_of_deformati
     assert mus[0] > mus[1] > mus[2] > 0.05 and mus[0] > 0.49
     s0, c0 = law.stress_tangent(Points(F[None], dt=0.0, step=StepContext(F_prev=F_prev[None])))
     assert not s0.any() and not c0.any()
+@pytest.mark.parametrize("kind, params", [
+    ("power", dict(a1=2.0, a2=2.5, kappa=0.1)), ("exponential", dict(k1=2.0, k2=1.0, kappa=0.1)),
+    ("exp-linear", {"c3": 0.5, "c4": 5.0, "c5": 6.0, "lambda": 1.1})])
+def test_damage_fibres_are_objective_and_damage_only_from_t0(kind, params):
+    """FEBio's continuous-damage fibres (fibre_damage.py; their FEBio decks check the values): objective, and
+    the damage D is 0 before t0, 0 at the state of the first evaluation from t0 on (its reference), and grows
+    when the fibre is stretched further."""
+    n = node(f"damage fiber {kind}", {"fiber": [vec(0.3, 0.2, 1.0)]}, t0=0.5, Dmax=0.5, beta_s=0.3,
+             gamma_max=0.5, **params)
+    law = build(n)
+    F = np.diag([1.04, 0.98, 1.02]) @ (I3 + 0.02 * RNG.standard_normal((3, 3)))
+    R, _ = np.linalg.qr(RNG.standard_normal((3, 3)))
+    R *= np.sign(np.linalg.det(R))
+    states = [{}, {}]
+    for k, G in enumerate((F, R @ F)):
+        law.init_state(Points(G[None], state=states[k]))
+    damage = []
+    for t, stretch in ((0.2, 1.0), (0.8, 1.0), (0.9, 1.1)):
+        G = np.diag([1.0, 1.0, stretch]) @ F
+        mps = [Points(H[None], t=t, state=states[k]) for k, H in enumerate((G, R @ G))]
+        (s, c), (sr, cr) = (law.stress_tangent(mp) for mp in mps)
+        np.testing.assert_allclose(sr[0], R @ s[0] @ R.T, atol=1e-12 * max(1.0, np.abs(s).max()))
+        np.testing.assert_allclose(cr[0], np.einsum("ia,jb,kc,ld,abcd->ijkl", R, R, R, R, c[0]),
+                                   atol=1e-11 * max(1.0, np.abs(c).max()))
+        for mp in mps:
+            law.commit(mp)
+        damage.append(float(states[0][law]["D"][0]))
+    assert damage[0] == damage[1] == 0.0 and damage[2] > 0.0, damage

@@ -23,12 +23,14 @@ CASES = sorted(p.name for p in LAWS.iterdir() if (p / "febio.log.gz").is_file())
 #: FE2DTransIsoVerondaWestmann, FETransIsoMREstrada and FEMRVonMisesFibers (FEFiberExpLinearUC): at F ≈ I each
 #: fibre has λ̃ = 1 to the last bit, and the first tangent takes the fibre's stiffness c3 c4 for λ̃ ≥ 1: step 1 is
 #: ~1e-6 of max|u| off, the later steps 1e-10
-#: case -> why the logged stress is not compared: the time stepper writes a step's records after the history and
-#: rate laws committed it, so a rate law's recorded stress has ΔF = 0 (tests/test_solver_muscle_visco.py says
-#: the same of the viscoelastic decks; the displacements and counters check the law)
-STRESS_AFTER_COMMIT = {"carreau_yasuda_viscous_solid"}
 ROUND_OFF_DECIDED = {"von_mises_plasticity": 1e-5, "trans_iso_2d_veronda_westmann": 1e-5, "trans_iso_mr_estrada": 1e-5,
                      "mr_von_mises_fibers": 1e-5}
+#: Decks whose logged stresses are re-evaluated after the step's commit (the time stepper commits history laws
+#: before it writes the records; tests/test_solver_muscle_visco.py's STRESS_AFTER_COMMIT says more): a fibre-CDF
+#: distribution shares one history over its directions, so the re-evaluated stress differs from FEBio's
+#: (up to 1.5e-4 of the run's largest); counters and displacements are FEBio's, and are compared.
+#: carreau_yasuda_viscous_solid: a rate law, whose recorded stress has ΔF = 0 for the same reason.
+STRESS_AFTER_COMMIT = {"cfd_geodesic_cdf", "cfd_uc_trapezoidal_cdf", "carreau_yasuda_viscous_solid"}
 
 
 def test_every_case_of_the_generator_is_carried():

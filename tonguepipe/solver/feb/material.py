@@ -81,13 +81,12 @@ def _lookup(type_name: str, categories) -> registry.ClassInfo | None:
     if "mat3" in categories:
         params = registry.MAT3.get(type_name)
         return None if params is None else registry.ClassInfo(type_name, "mat3", "valuators:Mat3", params)
-    ci = registry.info(type_name)
-    return ci if ci is not None and ci.category in categories else None
+    return registry.info(type_name, tuple(categories))
 
 
 def read_node(r, ctx, el, ci: registry.ClassInfo) -> MatNode:
     """One registered class at ``el``: its parameters and (recursively) its properties."""
-    node = MatNode(type=ci.name, tag=el.tag, where=where(ctx, el))
+    node = MatNode(type=ci.name, tag=el.tag, where=where(ctx, el), category=ci.category)
     for ch in children(el):
         t = ch.tag
         if t in ci.params:
@@ -183,6 +182,8 @@ def _param(r, ctx, el, p: registry.Param):
         v = tuple(to_vector(ctx, el, 2))
     elif p.kind == "mat3":          # FEBio's mat3d: 9 numbers, row by row
         v = tuple(to_vector(ctx, el, 9))
+    elif p.kind == "mat3ds":        # FEBio's mat3ds: 6 numbers xx, yy, zz, xy, yz, xz (FEFileSection::value)
+        v = tuple(to_vector(ctx, el, 6))
     elif p.kind == "points":      # <points><pt>x,y</pt>...</points>, sorted by x
         pts = []
         for pt in children(el):

@@ -81,13 +81,6 @@ def efd_old(law: Law, mp, Q, want_c):
     return s, c
 
 
-class EllipsoidalFiberDistribution(Law):
-    """``ellipsoidal fiber distribution`` (new rule) and ``(old)`` (the 320-point one): the distribution alone."""
-
-    def stress_tangent(self, mp, want_c=True):
-        return (efd_old if self.name.endswith("(old)") else efd_new)(self, mp, self.local_axes(mp), want_c)
-
-
 class EFDNeoHookean(Law):
     """``EFD neo-Hookean (new)`` (new rule) and ``EFD neo-Hookean`` (FEEFDNeoHookeanOld: the old rule)."""
 

@@ -25,7 +25,7 @@ class Param:
     """A parameter: kind, FEBio's default and admissible range (open/closed bounds, or ``ne`` a value)."""
 
     default: object = 0.0
-    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | ints | str | points
+    kind: str = "float"          # float | int | bool | enum | vec2 | vec3 | mat3 | mat3ds | ints | str | points
     gt: float | None = None
     ge: float | None = None
     lt: float | None = None
@@ -91,11 +91,19 @@ UNCOUPLED = {**DENSITY, "k": Param(0.0, ge=0.0), "pressure_model": Param("defaul
 MAT_AXIS = {"mat_axis": Prop(("mat3",), required=False)}
 FIBER = {"fiber": Prop(("vec3",), default_type="vector")}
 
+#: name -> class, the first registration of a name (FEBio registers some names in two categories: the
+#: ``fiber-*`` laws as an elastic material and as the fibre of a continuous fibre distribution, ``spherical`` as a
+#: vec3 valuator and a fibre density); (category, name) -> class holds them all (``info(name, category)``)
 CLASSES: dict[str, ClassInfo] = {}
+BY_CATEGORY: dict[tuple[str, str], ClassInfo] = {}
 
 
 def _register(name, category, impl, params=None, props=None, kernel=None):
-    CLASSES[name] = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}), kernel)
+    ci = ClassInfo(name, category, impl, dict(params or {}), dict(props or {}), kernel)
+    if (category, name) in BY_CATEGORY:
+        raise ValueError(f"{category} {name!r} registered twice")
+    BY_CATEGORY[(category, name)] = ci
+    CLASSES.setdefault(name, ci)
 
 
 # --- valuators (FECore/FECore.cpp) -----------------------------------------------------------------
@@ -554,9 +562,6 @@ _register("lung", "elastic", "lung:Lung",
 _register("HGO-coronary", "uncoupled", "hgo_coronary:HGOCoronary",
           {**UNCOUPLED, "rho": Param(0.0, curve=False), "k1": Param(0.0, curve=False), "k2": Param(1.0, curve=False)},
           {"fiber": Prop(("vec3",)), **MAT_AXIS})
-_register("2D fiber neo-Hookean", "elastic", "fiber_neo_hookean:FiberNeoHookean2D",
-          {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5),
-           "a": Param((0.0, 0.0), kind="vec2", curve=False), "active_contraction": Param(0.0, curve=False)}, MAT_AXIS)
 _register("Carreau-Yasuda viscous solid", "elastic", "carreau_yasuda:CarreauYasudaViscousSolid",
           {**DENSITY, "mu0": Param(0.0, ge=0.0), "mui": Param(0.0, ge=0.0), "lambda": Param(0.0, ge=0.0),
            "n": Param(0.0, ge=0.0), "a": Param(2.0, ge=2.0)})
@@ -570,12 +575,9 @@ _register("Donnan equilibrium", "elastic", "osmotic:DonnanEquilibrium",
 _register("osmotic virial expansion", "elastic", "osmotic:OsmoticVirialExpansion",
           {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "cr": Param(0.0, ge=0.0, curve=False),
            **{k: Param(0.0, curve=False) for k in ("c1", "c2", "c3")}})
-# the coupled ellipsoidal fibre distributions (efd_coupled.py): beta >= 2, ksi >= 0 per axis (FEBio's ranges)
+# the EFD laws (efd_coupled.py: neo-Hookean or Donnan plus FEBio's 320-point ellipsoidal fibre sum); beta >= 2,
+# ksi >= 0 per axis (FEBio's ranges); the distributions alone are efd.py's (below)
 _EFD3 = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)}
-_register("ellipsoidal fiber distribution", "elastic", "efd_coupled:EllipsoidalFiberDistribution", {**DENSITY, **_EFD3},
-          MAT_AXIS)
-_register("ellipsoidal fiber distribution (old)", "elastic", "efd_coupled:EllipsoidalFiberDistribution",
-          {**DENSITY, **_EFD3})
 for _name in ("EFD neo-Hookean (new)", "EFD neo-Hookean"):
     _register(_name, "elastic", "efd_coupled:EFDNeoHookean", {**DENSITY, "E": Param(0.0), "v": Param(0.0), **_EFD3})
 _register("EFD Donnan equilibrium", "elastic", "efd_coupled:EFDDonnanEquilibrium",
@@ -587,8 +589,119 @@ GLOBAL_CONSTANTS = {"perfect osmometer": ("R", "T"), "Donnan equilibrium": ("R",
 #: Classes that read a deck's user parameters (<add_param>).
 USER_PARAMS = {"hyperelastic", "uncoupled hyperelastic", "trans-iso hyperelastic", "uncoupled trans-iso hyperelastic"}
 
-def info(type_name: str) -> ClassInfo | None:
-    return CLASSES.get(type_name)
+# --- issue 30c: continuous fibre distributions (cfd.py) and their fibres, densities and schemes (kept together) ----
+# FEBio's FEFiberMaterial twins of the elastic fibres (FEBioMech/FEFiber*.cpp): the same laws (fibres.py) with
+# no density and no fiber property; the distribution gives each its direction
+_CFD_FIBRES = {
+    "fiber": (("fiber-NH", "fibres:FiberInLaw", {"mu": Param(0.0, ge=0.0)}),
+              ("fiber-exp-pow", "fibres:FiberInLaw", {**_EXPPOW, "lam0": Param(1.0, ge=1.0)}),
+              ("fiber-exp-linear", "fibres:FiberExpLinear", _FEL),
+              ("fiber-pow", "fibres:FiberInLaw", {"ksi": Param(0.0, gt=0.0), "beta": Param(2.0, ge=2.0),
+                                                  "tension_only": Param(True, kind="bool", curve=False)}),
+              ("fiber-pow-linear", "fibres:FiberPowLinear",
+               {"E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0),
+                "tension_only": Param(True, kind="bool", curve=False)}),
+              ("fiber-natural-NH", "fibres:FiberInLaw", {"ksi": Param(0.0, ge=0.0), "lam0": Param(1.0, ge=1.0)})),
+    "uncoupled fiber": (("fiber-NH-uncoupled", "fibres:FiberInLaw", {"mu": Param(0.0, ge=0.0)}),
+                        ("fiber-exp-pow-uncoupled", "fibres:FiberInLaw", _EXPPOW),
+                        ("uncoupled fiber-exp-linear", "fibres:UncoupledFiberExpLinear", _FEL),
+                        ("fiber-pow-linear-uncoupled", "fibres:FiberPowLinear",
+                         {"E": Param(0.0, gt=0.0), "lam0": Param(1.0, gt=1.0), "beta": Param(2.0, ge=2.0)})),
+}
+# FEBioMech/FEFiberPowLinear.cpp (FEFiberExpPowLinear: lam0's default 1 is outside its range, a deck gives it)
+# and FEFiberEntropyChain(UC).cpp (m_N and m_ksi are not initialised by FEBio: 0 here)
+_EXPPOWLIN = {"E": Param(0.0, ge=0.0), "alpha": Param(0.0, ge=0.0), "beta": Param(3.0, ge=2.0),
+              "lam0": Param(1.0, gt=1.0)}
+_ENTROPY = {"N": Param(0.0, ge=0.0, curve=False), "ksi": Param(0.0, ge=0.0)}
+_CFD_FIBRES["fiber"] += (("fiber-exp-pow-linear", "fibres:FiberExpPowLinear", _EXPPOWLIN),
+                         ("fiber-entropy-chain", "fibres:FiberEntropyChain",
+                          {**_ENTROPY, "mu": Param(0.0, ge=0.0),
+                           "n_term": Param(30, kind="int", ge=3, le=30, curve=False)}))
+_CFD_FIBRES["uncoupled fiber"] += (("uncoupled fiber-entropy-chain", "fibres:FiberEntropyChain",
+                                    {**_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}),)
+_register("fiber-exp-pow-linear", "elastic", "fibres:FiberExpPowLinear", {**DENSITY, **_EXPPOWLIN},
+          {**FIBER, **MAT_AXIS})
+_register("fiber-entropy-chain", "elastic", "fibres:FiberEntropyChain",
+          {**DENSITY, **_ENTROPY, "mu": Param(0.0, ge=0.0), "n_term": Param(30, kind="int", ge=3, curve=False)},
+          {**FIBER, **MAT_AXIS})
+# FEBioMech/FE2DFiberNeoHookean.cpp
+_register("2D fiber neo-Hookean", "elastic", "fibres:FiberNeoHookean2D",
+          {**DENSITY, "E": Param(0.0), "v": Param(0.0, ge=-1.0, lt=0.5), "a": Param((0.0, 0.0), kind="vec2", curve=False),
+           "active_contraction": Param(0.0)}, MAT_AXIS)
+# FEBioMech/FEActiveFiberStress(UC).cpp: stl, stv are point functions here (FEBio: any FEFunction1D)
+_AFS = {"smax": Param(0.0), "activation": Param(0.0)}
+_AFS_PROPS = {"stl": Prop(("function",), required=False), "stv": Prop(("function",), required=False), **MAT_AXIS}
+_register("active fiber stress", "elastic", "fibres:ActiveFiberStress", {**DENSITY, **_AFS}, _AFS_PROPS)
+_register("uncoupled active fiber stress", "uncoupled", "fibres:ActiveFiberStress", {**UNCOUPLED, **_AFS},
+          _AFS_PROPS)
+# FEBioMech/FEContinuousElasticDamage.cpp (fibre_damage.py); FEBio's defaults of beta_s, a2, k2 and lambda are
+# outside their ranges, so a deck gives them
+_DMG_FIBRE = {**DENSITY, "t0": Param(1e9, ge=0.0), "Dmax": Param(1.0, ge=0.0, le=1.0), "beta_s": Param(0.0, gt=0.0),
+              "gamma_max": Param(0.0, ge=0.0), **{k: Param(0.0) for k in ("D2_a", "D2_b", "D2_c", "D2_d", "D3_inf",
+                                                                          "D3_g0")},
+              "D3_rg": Param(1.0)}
+_register("damage fiber power", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "a1": Param(0.0, ge=0.0), "a2": Param(0.0, gt=1.0),
+           "kappa": Param(0.0, ge=0.0, le=2.0 / 3.0)}, {**FIBER, **MAT_AXIS})
+_register("damage fiber exponential", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "k1": Param(0.0, ge=0.0), "k2": Param(0.0, gt=0.0),
+           "kappa": Param(0.0, ge=0.0, le=1.0 / 3.0)}, {**FIBER, **MAT_AXIS})
+_register("damage fiber exp-linear", "elastic", "fibre_damage:DamageFiber",
+          {**_DMG_FIBRE, "c3": Param(0.0, ge=0.0), "c4": Param(0.0, ge=0.0), "c5": Param(0.0, ge=0.0),
+           "lambda": Param(0.0, gt=0.0)}, {**FIBER, **MAT_AXIS})
+# FEBioMech/FEFiberKiousisUncoupled.cpp (no ranges in FEBio)
+_register("fiber-Kiousis-uncoupled", "uncoupled", "fibres:FiberKiousisUncoupled",
+          {**UNCOUPLED, "d1": Param(0.0), "d2": Param(1.0), "n": Param(2.0)}, {**FIBER, **MAT_AXIS})
+_register("uncoupled fiber-entropy-chain", "uncoupled", "fibres:FiberEntropyChain",
+          {**UNCOUPLED, **_ENTROPY, "n_term": Param(30, kind="int", gt=3, curve=False)}, {**FIBER, **MAT_AXIS})
+_CFD_FIBRES["fiber"] += (("fiber-CDF", "fibres:FiberCDF", {"E": Param(0.0, ge=0.0)}),)
+_CFD_FIBRES["uncoupled fiber"] += (("fiber-CDF-uncoupled", "fibres:FiberCDF", {"E": Param(0.0, ge=0.0)}),)
+_CFD_CDF = {"cdf": Prop(("cdf",))}
+for _cat, _fibres in _CFD_FIBRES.items():
+    for _name, _impl, _params in _fibres:
+        _register(_name, _cat, _impl, _params, _CFD_CDF if _name.startswith("fiber-CDF") else None)
+_CFD_PROPS = {"distribution": Prop(("distribution",)), "scheme": Prop(("fiber integration",)), **MAT_AXIS}
+_register("continuous fiber distribution", "elastic", "cfd:ContinuousFibreDistribution", DENSITY,
+          {"fibers": Prop(("fiber",)), **_CFD_PROPS})
+_register("continuous fiber distribution uncoupled", "uncoupled", "cfd:ContinuousFibreDistribution", UNCOUPLED,
+          {"fibers": Prop(("uncoupled fiber",)), **_CFD_PROPS})
+# FEBioMech/FEFiberDensityDistribution.cpp (evaluated by cfd.density)
+for _name, _params in (("spherical", {}), ("circular", {}),
+                       ("ellipsoidal", {"spa": Param((1.0, 1.0, 1.0), kind="vec3", curve=False)}),
+                       ("elliptical", {"spa1": Param(1.0, ge=0.0), "spa2": Param(1.0, ge=0.0)}),
+                       ("von-Mises-3d", {"b": Param(0.0, ge=0.0)}), ("von-Mises-2d", {"b": Param(0.0, ge=0.0)}),
+                       ("von-Mises-3d-two-axisym", {"b": Param(0.0, ge=0.0), "cosg": Param(1.0, ge=0.0, le=1.0)})):
+    _register(_name, "distribution", "cfd:density", _params)
+_register("structure-tensor", "distribution", "cfd:density",
+          {"spd": Param((1.0, 1.0, 1.0, 0.0, 0.0, 0.0), kind="mat3ds", curve=False)})
+# FEBioMech/FEFiberIntegration*.cpp (cfd.SCHEMES; the rules' tables: fibre_rules.json.gz)
+# FEBioMech/FEEllipsoidalFiberDistribution.cpp: the older, self-contained distributions (efd.py)
+_register("ellipsoidal fiber distribution", "elastic", "efd:EllipsoidalFiberDistribution", {**DENSITY, **_EFDP},
+          MAT_AXIS)
+_register("spherical fiber distribution", "elastic", "efd:SphericalFiberDistribution",
+          {**DENSITY, "alpha": Param(0.0, ge=0.0), "beta": Param(2.0, ge=2.0), "ksi": Param(0.0, ge=0.0)}, MAT_AXIS)
+_register("ellipsoidal fiber distribution (old)", "elastic", "efd:EllipsoidalFiberDistributionOld",
+          {**DENSITY, **_EFDP})
+_register("fibers-3d-gauss", "fiber integration", "cfd:GaussRule",
+          {"nph": Param(5, kind="int", gt=0, curve=False), "nth": Param(10, kind="int", gt=0, curve=False)})
+_register("fibers-3d-gkt", "fiber integration", "cfd:GaussRule",
+          {"nph": Param(7, kind="int", curve=False), "nth": Param(31, kind="int", curve=False)})
+_register("fibers-3d-geodesic", "fiber integration", "cfd:SphereTable",
+          {"resolution": Param("low", kind="str", curve=False)})
+_register("fibers-3d-fei", "fiber integration", "cfd:SphereTable", {"resolution": Param("", kind="str", curve=False)})
+_register("fibers-2d-trapezoidal", "fiber integration", "cfd:Trapezoidal",
+          {"nth": Param(12, kind="int", gt=0, curve=False)})
+
+
+def info(type_name: str, category: str | tuple[str, ...] | None = None) -> ClassInfo | None:
+    """The class of a name (its first registration), or of a name in one of the categories given."""
+    if category is None:
+        return CLASSES.get(type_name)
+    for c in (category,) if isinstance(category, str) else category:
+        ci = BY_CATEGORY.get((c, type_name))
+        if ci is not None:
+            return ci
+    return None
 
 
 def kernel_laws() -> dict[str, ClassInfo]:
@@ -599,4 +712,4 @@ def kernel_laws() -> dict[str, ClassInfo]:
 
 
 def known(category: str) -> list[str]:
-    return sorted(n for n, c in CLASSES.items() if c.category == category)
+    return sorted(n for c, n in BY_CATEGORY if c == category)

@@ -22,6 +22,17 @@ from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 
+
+def _cfd_case(kind, fibre, params, distribution, scheme, axis):
+    """A block of neo-Hookean (uncoupled: Mooney-Rivlin, k 10) + a continuous fibre distribution."""
+    uc = kind == "uc"
+    cfd = (f'<solid type="continuous fiber distribution{" uncoupled" if uc else ""}">'
+           f'<fibers type="{fibre}">{params}</fibers>{distribution}{scheme}{axis}</solid>')
+    if uc:
+        return 'type="uncoupled solid mixture"', f'<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>{cfd}'
+    return 'type="solid mixture"', f'<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>{cfd}'
+
+
 #: case -> (the <material> body, element type): each law of issue 30a with a fibre out of the axes
 CASES = {
     "coupled_mooney_rivlin": ('type="coupled Mooney-Rivlin"', "<c1>0.4</c1><c2>0.15</c2><k>5</k>"),
@@ -163,14 +174,147 @@ CASES = {
                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
                      '<solid type="HGO-coronary"><rho>0.4</rho><k1>0.3</k1><k2>2</k2>'
                      '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
-    "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"', "<E>1</E><v>0.3</v><a>1,2</a>"
-                             "<active_contraction>0.05</active_contraction>"
-                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
     # a shear-thinning viscous solid beside a neo-Hookean matrix (rate = the step's ΔF/Δt)
     "carreau_yasuda_viscous_solid": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                                      '<solid type="Carreau-Yasuda viscous solid"><mu0>0.5</mu0><mui>0.05</mui>'
                                      '<lambda>2</lambda><n>0.4</n><a>2.5</a></solid>'),
+    # issue 30c: the last fibres of FEBioMech, then continuous fibre distributions
+    "fiber_exp_pow_linear": ('type="solid mixture"',
+                             '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                             '<solid type="fiber-exp-pow-linear"><E>2</E><alpha>0.5</alpha><beta>2.5</beta>'
+                             '<lam0>1.06</lam0><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_entropy_chain": ('type="solid mixture"',
+                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                            '<solid type="fiber-entropy-chain"><N>8</N><ksi>0.6</ksi><mu>0.1</mu>'
+                            '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "uncoupled_fiber_entropy_chain": ('type="uncoupled solid mixture"',
+                                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                      '<solid type="uncoupled fiber-entropy-chain"><N>6</N><ksi>0.6</ksi>'
+                                      '<n_term>12</n_term><fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_neo_hookean_2d": ('type="2D fiber neo-Hookean"',
+                             '<E>1</E><v>0.3</v><a>1,0.5</a><active_contraction lc="1">0.2</active_contraction>'
+                             '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    "active_fiber_stress": ('type="solid mixture"',
+                            '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                            '<solid type="active fiber stress"><smax>0.6</smax><activation lc="1">0.5</activation>'
+                            '<stl type="point"><interpolate>linear</interpolate><extend>extrapolate</extend>'
+                            '<points><pt>0.5,0</pt><pt>1,1</pt><pt>1.5,0.5</pt></points></stl>'
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+    "uncoupled_active_fiber_stress": ('type="uncoupled solid mixture"',
+                                      '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                      '<solid type="uncoupled active fiber stress"><smax>0.6</smax>'
+                                      '<activation lc="1">0.5</activation>'
+                                      '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
+    "damage_fiber_power": ('type="solid mixture"',
+                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                           '<solid type="damage fiber power"><t0>0</t0><Dmax>0.5</Dmax><beta_s>0.3</beta_s>'
+                           '<gamma_max>0.5</gamma_max><a1>2</a1><a2>2.5</a2><kappa>0.1</kappa>'
+                           '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "damage_fiber_exponential": ('type="solid mixture"',
+                                 '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                 '<solid type="damage fiber exponential"><t0>0</t0><Dmax>0.5</Dmax>'
+                                 '<beta_s>0.3</beta_s><gamma_max>0.5</gamma_max><D2_a>0.01</D2_a><D2_b>1</D2_b>'
+                                 '<D3_inf>0.5</D3_inf><D3_g0>0.2</D3_g0><D3_rg>0.1</D3_rg>'
+                                 '<k1>2</k1><k2>1</k2><kappa>0.1</kappa><fiber type="vector">0.3,0.2,1</fiber>'
+                                 '</solid>'),
+    "damage_fiber_exp_linear": ('type="solid mixture"',
+                                '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                '<solid type="damage fiber exp-linear"><t0>0</t0><Dmax>0.5</Dmax>'
+                                '<beta_s>0.1</beta_s><gamma_max>0.2</gamma_max>'
+                                '<c3>0.5</c3><c4>5</c4><c5>6</c5><lambda>1.1</lambda>'
+                                '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "fiber_kiousis_uncoupled": ('type="uncoupled solid mixture"',
+                                '<k>10</k><solid type="Mooney-Rivlin"><c1>0.3</c1><c2>0.05</c2></solid>'
+                                '<solid type="fiber-Kiousis-uncoupled"><d1>0.7</d1><d2>1</d2><n>3</n>'
+                                '<fiber type="vector">0.3,0.2,1</fiber></solid>'),
+    "ellipsoidal_fiber_distribution": ('type="solid mixture"',
+                                       '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                       '<solid type="ellipsoidal fiber distribution"><ksi>0.5,1,2</ksi>'
+                                       '<beta>2.5,3,2.2</beta><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                       '</mat_axis></solid>'),
+    "spherical_fiber_distribution": ('type="solid mixture"',
+                                     '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                     '<solid type="spherical fiber distribution"><alpha>0.5</alpha><beta>2.5</beta>'
+                                     '<ksi>0.8</ksi><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
+                                     '</mat_axis></solid>'),
+    "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
+                                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
+                                           '<solid type="ellipsoidal fiber distribution (old)"><ksi>0.5,1,2</ksi>'
+                                           '<beta>2.5,3,2.2</beta></solid>'
+                                           '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>'),
+    # issue 30c: continuous fibre distributions, one of each fibre law, density and integration scheme
+    **{f"cfd_{name}": _cfd_case(*spec) for name, spec in (
+        ("gkt_von_mises_3d_exp_pow", ("exp-pow", "fiber-exp-pow",
+                                      "<alpha>0.5</alpha><beta>2.5</beta><ksi>0.8</ksi><mu>0.1</mu><lam0>1</lam0>",
+                                      '<distribution type="von-Mises-3d"><b>3</b></distribution>',
+                                      '<scheme type="fibers-3d-gkt"><nph>11</nph><nth>31</nth></scheme>',
+                                      '<mat_axis type="vector"><a>0,0,1</a><d>1,0,0</d></mat_axis>')),
+        ("gauss_ellipsoidal_nh", ("nh", "fiber-NH", "<mu>0.7</mu>",
+                                  '<distribution type="ellipsoidal"><spa>1,2,0.5</spa></distribution>',
+                                  '<scheme type="fibers-3d-gauss"><nph>5</nph><nth>10</nth></scheme>',
+                                  '<mat_axis type="vector"><a>1,0.3,0.2</a><d>0,1,0</d></mat_axis>')),
+        ("geodesic_spherical_pow", ("pow", "fiber-pow", "<ksi>0.8</ksi><beta>2.5</beta>",
+                                    '<distribution type="spherical"/>',
+                                    '<scheme type="fibers-3d-geodesic"><resolution>low</resolution></scheme>', "")),
+        ("fei_two_axisym_exp_linear", ("exp-linear", "fiber-exp-linear",
+                                       "<c3>0.3</c3><c4>4</c4><c5>5</c5><lambda>1.1</lambda>",
+                                       '<distribution type="von-Mises-3d-two-axisym"><b>2</b><cosg>0.8</cosg>'
+                                       '</distribution>',
+                                       '<scheme type="fibers-3d-fei"><resolution>60</resolution></scheme>',
+                                       '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("trapezoidal_von_mises_2d_natural_nh", ("natural", "fiber-natural-NH", "<ksi>0.9</ksi><lam0>1.01</lam0>",
+                                                 '<distribution type="von-Mises-2d"><b>1.5</b></distribution>',
+                                                 '<scheme type="fibers-2d-trapezoidal"><nth>12</nth></scheme>',
+                                                 '<mat_axis type="vector"><a>0.3,0,1</a><d>0,1,0</d></mat_axis>')),
+        ("trapezoidal_elliptical_pow_linear", ("pow-linear", "fiber-pow-linear",
+                                               "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
+                                               '<distribution type="elliptical"><spa1>1</spa1><spa2>0.5</spa2>'
+                                               '</distribution>',
+                                               '<scheme type="fibers-2d-trapezoidal"><nth>9</nth></scheme>',
+                                               '<mat_axis type="vector"><a>1,0,0.4</a><d>0,0,1</d></mat_axis>')),
+        ("uc_gkt_exp_pow", ("uc", "fiber-exp-pow-uncoupled", "<alpha>0.4</alpha><beta>2.2</beta><ksi>0.6</ksi>"
+                                                             "<mu>0.1</mu>",
+                            '<distribution type="von-Mises-3d"><b>2</b></distribution>',
+                            '<scheme type="fibers-3d-gkt"/>',
+                            '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("uc_geodesic_nh", ("uc", "fiber-NH-uncoupled", "<mu>0.7</mu>",
+                            '<distribution type="ellipsoidal"><spa>1,0.6,2</spa></distribution>',
+                            '<scheme type="fibers-3d-geodesic"><resolution>high</resolution></scheme>', "")),
+        ("uc_gauss_exp_linear", ("uc", "uncoupled fiber-exp-linear",
+                                 "<c3>0.2</c3><c4>3</c4><c5>4</c5><lambda>1.15</lambda>",
+                                 '<distribution type="spherical"/>', '<scheme type="fibers-3d-gauss"/>', "")),
+        ("geodesic_entropy_chain", ("entropy", "fiber-entropy-chain", "<N>8</N><ksi>0.6</ksi><mu>0.1</mu>",
+                                    '<distribution type="von-Mises-3d"><b>1</b></distribution>',
+                                    '<scheme type="fibers-3d-geodesic"/>',
+                                    '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("fei_exp_pow_linear", ("exp-pow-linear", "fiber-exp-pow-linear",
+                                "<E>2</E><alpha>0.5</alpha><beta>2.5</beta><lam0>1.06</lam0>",
+                                '<distribution type="spherical"/>',
+                                '<scheme type="fibers-3d-fei"><resolution>20</resolution></scheme>', "")),
+        ("uc_fei_entropy_chain", ("uc", "uncoupled fiber-entropy-chain", "<N>6</N><ksi>0.6</ksi><n_term>12</n_term>",
+                                  '<distribution type="ellipsoidal"><spa>1,0.6,2</spa></distribution>',
+                                  '<scheme type="fibers-3d-fei"><resolution>34</resolution></scheme>', "")),
+        ("geodesic_structure_tensor_nh", ("nh", "fiber-NH", "<mu>0.7</mu>",
+                                          '<distribution type="structure-tensor"><spd>1,0.5,2,0.3,0.1,-0.2</spd>'
+                                          '</distribution>', '<scheme type="fibers-3d-geodesic"/>', "")),
+        ("geodesic_cdf", ("cdf", "fiber-CDF", '<E>15</E><cdf type="CDF Weibull"><Dmax>1</Dmax><alpha>1.5</alpha>'
+                                                 '<mu>0.05</mu><ploc>0</ploc></cdf>',
+                          '<distribution type="von-Mises-3d"><b>2</b></distribution>',
+                          '<scheme type="fibers-3d-geodesic"/>',
+                          '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("uc_trapezoidal_cdf", ("uc", "fiber-CDF-uncoupled", '<E>15</E><cdf type="CDF Weibull"><Dmax>1</Dmax>'
+                                                             '<alpha>1.5</alpha><mu>0.05</mu><ploc>0</ploc></cdf>',
+                                '<distribution type="spherical"/>',
+                                '<scheme type="fibers-2d-trapezoidal"><nth>9</nth></scheme>',
+                                '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis>')),
+        ("uc_trapezoidal_circular_pow_linear", ("uc", "fiber-pow-linear-uncoupled",
+                                                "<E>2</E><lam0>1.05</lam0><beta>2.5</beta>",
+                                                '<distribution type="circular"/>',
+                                                '<scheme type="fibers-2d-trapezoidal"><nth>7</nth></scheme>',
+                                                '<mat_axis type="vector"><a>0,0.3,1</a><d>1,0,0</d></mat_axis>')),
+    )},
 }
+
 
 
 #: case -> (material, body, <Loads> body): the top face loaded by a surface load instead of being pulled
@@ -204,19 +348,11 @@ CONSTANTS_CASES = {
                                '<bosm>300</bosm><Phi>1</Phi><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>'
                                '<mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d></mat_axis></solid>'),
 }
-#: case -> (material, body): the coupled ellipsoidal fibre distributions
+#: case -> (material, body): the EFD laws (the distributions alone are among the cases above)
 EFD_CASES = {
     "efd_neo_hookean_new": ('type="EFD neo-Hookean (new)"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta>"
                             "<ksi>0.3,0.2,0.1</ksi>"),
     "efd_neo_hookean": ('type="EFD neo-Hookean"', "<E>1</E><v>0.3</v><beta>2.5,3,3.5</beta><ksi>0.3,0.2,0.1</ksi>"),
-    "ellipsoidal_fiber_distribution": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
-                                       '<solid type="ellipsoidal fiber distribution"><beta>2.5,3,3.5</beta>'
-                                       '<ksi>0.3,0.2,0.1</ksi><mat_axis type="vector"><a>0.3,0.2,1</a><d>0,1,0</d>'
-                                       '</mat_axis></solid>'),
-    "ellipsoidal_fiber_distribution_old": ('type="solid mixture"',
-                                           '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
-                                           '<solid type="ellipsoidal fiber distribution (old)"><beta>2.5,3,3.5</beta>'
-                                           '<ksi>0.3,0.2,0.1</ksi></solid>'),
 }
 GLOBALS = """	<Globals>
 		<Constants>
