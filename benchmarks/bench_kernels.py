@@ -34,6 +34,7 @@ from _results import command_line, write_results  # noqa: E402
 from tonguepipe.solver import kernels  # noqa: E402
 from tonguepipe.solver.api import build_domains  # noqa: E402
 from tonguepipe.solver.feb import read_feb  # noqa: E402
+from tonguepipe.solver.materials.point import tet4_constants, tet4_law  # noqa: E402
 from tonguepipe.solver.mechanics import Mechanics  # noqa: E402
 from tonguepipe.solver.timestepper import _Masks, activation  # noqa: E402
 
@@ -104,9 +105,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
             kernels._defgrad(x, conn, G, e, 0, F)
             J = kernels._det(F)
             kernels._inv(F, J, Fi)
-            for a in range(4):
-                for j in range(3):
-                    g[a, j] = G[e, 0, a, 0] * Fi[0, j] + G[e, 0, a, 1] * Fi[1, j] + G[e, 0, a, 2] * Fi[2, j]
+            kernels._gradients(G, e, 0, Fi, g)
             dv = J * w0[e, 0]
             for a in range(4):
                 n = conn[e, a]
@@ -114,8 +113,9 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
                     f[n, i] += g[a, i] * dv
 
     @njit(cache=False, error_model="numpy")
-    def law_only(Fs, a0, ascl, kind, prm, out):
-        """The point law alone on a stack of deformation gradients (no gather, no scatter)."""
+    def law_only(Fs, a0, ascl, kind, prm, want_D, out):
+        """The point law alone (with its tangent D if want_D) on a stack of deformation gradients (no
+        gather, no scatter)."""
         w = np.empty((11, 3, 3))
         D = np.empty((6, 6))
         s = np.empty((3, 3))
@@ -123,8 +123,8 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
         for e in range(Fs.shape[0]):
             F = Fs[e]
             J = kernels._det(F)
-            kernels._material(F, J, a0[e], ascl[e], kind, prm, False, 0.0, False, s, D, w, av)
-            out[e] = s[0, 0]
+            kernels._material(F, J, a0[e], ascl[e], kind, prm, False, 0.0, want_D, s, D, w, av)
+            out[e] = D[0, 0] if want_D else s[0, 0]
 
     x = mech.X + u
     kernels.set_specialised(False)
@@ -141,22 +141,12 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
         k = mech.kernel_domain(di)
         xe = x[k.conn]
         Fs[di] = np.ascontiguousarray(np.einsum("mai,maJ->miJ", xe, k.G[:, 0]))
-    rows["point law only (materials.point.material, no D)"] = lambda: [
-        law_only(Fs[di], mech.kernel_domain(di).a0, mech.domain_ascl(ascl, di, len(Fs[di])),
-                 mech.kernel_domain(di).kind, mech.kernel_domain(di).prm, np.empty(len(Fs[di])))
-        for di in range(len(mech.domains))]
-    @njit(cache=False, error_model="numpy")
-    def law_D_only(Fs, a0, ascl, kind, prm, out):
-        """The point law with its tangent D alone on a stack of deformation gradients."""
-        w = np.empty((11, 3, 3))
-        D = np.empty((6, 6))
-        s = np.empty((3, 3))
-        av = np.empty(3)
-        for e in range(Fs.shape[0]):
-            F = Fs[e]
-            J = kernels._det(F)
-            kernels._material(F, J, a0[e], ascl[e], kind, prm, False, 0.0, True, s, D, w, av)
-            out[e] = D[0, 0]
+    def laws(fn, want_D):
+        for di in range(len(mech.domains)):
+            k = mech.kernel_domain(di)
+            fn(Fs[di], k.a0, mech.domain_ascl(ascl, di, len(Fs[di])), k.kind, k.prm, want_D, np.empty(len(Fs[di])))
+
+    rows["point law only (materials.point.material, no D)"] = lambda: laws(law_only, False)
 
     @njit(cache=False, error_model="numpy")
     def scatter_only(cmap, data):
@@ -169,11 +159,8 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
 
     @njit(cache=False, error_model="numpy")
     def tet4_law_only(Fs, a0, ascl, kind, prm, want_D, out):
-        """The specialised point law (kernels._tet4_law) alone on the same stack, with or without D."""
-        c6 = prm[kernels.L.C3] * (np.exp(prm[kernels.L.C4] * (prm[kernels.L.LAM_MAX] - 1.0)) - 1.0) \
-            - prm[kernels.L.C5] * prm[kernels.L.LAM_MAX]
-        camax = prm[kernels.L.CAMAX] if prm[kernels.L.CAMAX] > 0.0 else prm[kernels.L.CA0]
-        r2 = (camax / prm[kernels.L.CA0]) ** 2
+        """The specialised point law (materials.point.tet4_law) alone on the same stack, with or without D."""
+        c6, r2 = tet4_constants(prm)
         s = np.empty((3, 3))
         D = np.empty((6, 6))
         Bm = np.empty((3, 3))
@@ -183,23 +170,14 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
         for e in range(Fs.shape[0]):
             F = Fs[e]
             J = kernels._det(F)
-            kernels._tet4_law(F, J, a0, e, ascl[e], kind, prm, c6, r2, want_D, s, D, Bm, Mm, Sd, av)
+            tet4_law(F, J, a0, e, ascl[e], kind, prm, c6, r2, want_D, s, D, Bm, Mm, Sd, av)
             out[e] = s[0, 0] + D[0, 0]
 
-    def tet4_laws(want_D):
-        for di in range(len(mech.domains)):
-            k = mech.kernel_domain(di)
-            tet4_law_only(Fs[di], k.a0, mech.domain_ascl(ascl, di, len(Fs[di])), k.kind, k.prm, want_D,
-                          np.empty(len(Fs[di])))
-
-    rows["specialised: point law only (_tet4_law, no D)"] = lambda: tet4_laws(False)
-    rows["specialised: point law with D (_tet4_law)"] = lambda: tet4_laws(True)
+    rows["specialised: point law only (tet4_law, no D)"] = lambda: laws(tet4_law_only, False)
+    rows["specialised: point law with D (tet4_law)"] = lambda: laws(tet4_law_only, True)
     pat = mech.pattern
     data = np.zeros(pat.nnz_ff + pat.nnz_fp)
-    rows["tangent: point law with D only"] = lambda: [
-        law_D_only(Fs[di], mech.kernel_domain(di).a0, mech.domain_ascl(ascl, di, len(Fs[di])),
-                   mech.kernel_domain(di).kind, mech.kernel_domain(di).prm, np.empty(len(Fs[di])))
-        for di in range(len(mech.domains))]
+    rows["tangent: point law with D only"] = lambda: laws(law_only, True)
     rows["tangent: scatter through the position map only"] = lambda: [
         scatter_only(pat.combined_map(di), data) for di in range(len(mech.domains))]
     rows["tangent: whole (Mechanics.force_and_stiffness)"] = lambda: mech.force_and_stiffness(u, ascl)

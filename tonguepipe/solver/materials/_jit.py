@@ -21,6 +21,17 @@ def kd(i, j):
     return 1.0 if i == j else 0.0
 
 
+@njit(**JIT)
+def sym3(A, a00, a11, a22, a01, a02, a12):
+    """Fill the symmetric 3×3 A from its six components."""
+    A[0, 0] = a00
+    A[1, 1] = a11
+    A[2, 2] = a22
+    A[0, 1] = A[1, 0] = a01
+    A[0, 2] = A[2, 0] = a02
+    A[1, 2] = A[2, 1] = a12
+
+
 def drop_stale_caches(dispatchers, sources) -> None:
     """Delete numba's cached machine code of ``dispatchers`` when any file in ``sources`` changed.
 

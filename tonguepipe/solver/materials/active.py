@@ -60,18 +60,9 @@ def uncoupled(F, a0, ascl, Tmax, ca0, camax, beta, l0, refl):
 @njit(**JIT)
 def point_active(lt, a, J, ascl, prm, want_D, s, D):
     """Add the active stress and tangent at one point, given λ̃ and the current unit fibre a."""
-    Tmax = prm[L.TMAX]
-    ca0 = prm[L.CA0]
-    camax = prm[L.CAMAX]
-    if camax <= 0.0:
-        camax = ca0
-    beta = prm[L.BETA]
     dl = prm[L.REFL] * lt - prm[L.L0]
     if ascl > 0.0 and dl >= 0.0:
-        r2 = (camax / ca0) ** 2
-        E = math.expm1(beta * dl)
-        T = Tmax * ascl * E / (E + r2)
-        dT = Tmax * ascl * beta * prm[L.REFL] * (E + 1.0) * r2 / ((E + r2) * (E + r2))
+        T, dT = point_tension(dl, ascl, prm, point_r2(prm), True)
         if prm[L.ACTIVE_UNCOUPLED] != 0.0:
             point_fibre_like(T, lt * dT - 2.0 * T, a, J, want_D, s, D)
         else:
@@ -85,6 +76,40 @@ def point_active(lt, a, J, ascl, prm, want_D, s, D):
                     Aij = a[VI[I]] * a[VJ[I]]
                     for M in range(6):
                         D[I, M] += cA * Aij * a[VI[M]] * a[VJ[M]] + cI * Aij * kd(VI[M], VJ[M])
+
+
+@njit(**JIT)
+def point_r2(prm):
+    """(camax / ca0)² of the material parameters ``prm``; camax ≤ 0 means camax = ca0 (FEBio's Init)."""
+    camax = prm[L.CAMAX]
+    if camax <= 0.0:
+        camax = prm[L.CA0]
+    return (camax / prm[L.CA0]) ** 2
+
+
+@njit(**JIT)
+def point_tension(dl, ascl, prm, r2, want_dT):
+    """T and (if want_dT, else 0) dT/dλ̃ of an active fibre (``tension`` at one point), given
+    dl = refl λ̃ − l0 ≥ 0, ascl > 0 and r2 = point_r2(prm)."""
+    E = math.expm1(prm[L.BETA] * dl)
+    T = prm[L.TMAX] * ascl * E / (E + r2)
+    dT = 0.0
+    if want_dT:
+        dT = prm[L.TMAX] * ascl * prm[L.BETA] * prm[L.REFL] * (E + 1.0) * r2 / ((E + r2) * (E + r2))
+    return T, dT
+
+
+@njit(**JIT)
+def point_active_tangent(cA, cI, a, D):
+    """``point_active``'s coupled tangent loop with its Kronecker factor resolved (the specialised tet4 law,
+    ``point.tet4_law``): D += cA (a⊗a)⊗(a⊗a) + cI (a⊗a)⊗I, the same sums, so the same values."""
+    for I in range(6):
+        Aij = a[VI[I]] * a[VJ[I]]
+        for M in range(6):
+            v = cA * Aij * a[VI[M]] * a[VJ[M]]
+            if cI != 0.0 and M < 3:
+                v = v + cI * Aij
+            D[I, M] += v
 
 
 class ActiveContraction(Law):

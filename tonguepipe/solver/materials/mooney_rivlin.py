@@ -113,6 +113,32 @@ def point_dev(F, J, c1, c2, want_D, s, D, w):
                 D[L, I] += v
 
 
+@njit(**JIT)
+def point_dev_tangent(a1, a2, a3, a4, Bt, M, sd, D):
+    """D = 𝕔̃ (set, not added): ``point_dev``'s tangent loop with its Kronecker factors resolved, for the
+    specialised tet4 law (``point.tet4_law``): the same sums wherever a factor is not an exact 0 or 1, so the
+    same values. a1..a4 and the 3×3 B̃, M, σ̃ as in ``point_dev``; Voigt pairs I ≤ M: both normal,
+    normal-shear, shear-shear."""
+    for I in range(6):
+        i = VI[I]
+        j = VJ[I]
+        for L in range(I, 6):
+            k = VI[L]
+            l = VJ[L]
+            t3 = a2 * (Bt[i, j] * Bt[k, l] - 0.5 * (Bt[i, k] * Bt[j, l] + Bt[i, l] * Bt[j, k]))
+            if L < 3:
+                v = (-2.0 / 3.0 * (sd[i, i] + sd[k, k]) + a1 * ((1.0 if i == k else 0.0) - 1.0 / 3.0) + t3
+                     - a3 * (M[i, i] + M[k, k]) + a4)
+            elif I < 3:
+                v = -2.0 / 3.0 * sd[k, l] + t3 - a3 * M[k, l]
+            elif I == L:
+                v = a1 * 0.5 + t3
+            else:
+                v = t3
+            D[I, L] = v
+            D[L, I] = v
+
+
 class MooneyRivlin(Law):
     """``Mooney-Rivlin`` as a law of the numpy framework (sub-materials, parameters on load curves)."""
 

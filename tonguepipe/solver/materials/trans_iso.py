@@ -125,21 +125,51 @@ def point_fibre(F, J, a0, prm, want_D, s, D, av):
     for i in range(3):
         av[i] = av[i] / lam
     lt = J ** (-1.0 / 3.0) * lam
+    if lt >= 1.0:
+        sf, cn = point_s_cn(lt, prm, point_c6(prm))
+        point_fibre_like(sf, cn, av, J, want_D, s, D)
+    return lt
+
+
+@njit(**JIT)
+def point_c6(prm):
+    """c6 of the material parameters ``prm`` (``c6_of`` at one point)."""
+    return prm[L.C3] * (math.exp(prm[L.C4] * (prm[L.LAM_MAX] - 1.0)) - 1.0) - prm[L.C5] * prm[L.LAM_MAX]
+
+
+@njit(**JIT)
+def point_s_cn(lt, prm, c6):
+    """s(λ̃) and cn = λ̃ s′ − 2 s of a stretched fibre (λ̃ ≥ 1; ``fibre_s_cn`` at one point), c6 = point_c6."""
     c3 = prm[L.C3]
     c4 = prm[L.C4]
     c5 = prm[L.C5]
-    lm = prm[L.LAM_MAX]
-    if lt >= 1.0:
-        c6 = c3 * (math.exp(c4 * (lm - 1.0)) - 1.0) - c5 * lm
-        if lt < lm:
-            e = math.exp(c4 * (lt - 1.0))
-            sf = c3 * (e - 1.0)
-            cn = c3 * (2.0 + e * (c4 * lt - 2.0))
-        else:
-            sf = c5 * lt + c6
-            cn = -c5 * lt - 2.0 * c6
-        point_fibre_like(sf, cn, av, J, want_D, s, D)
-    return lt
+    if lt < prm[L.LAM_MAX]:
+        e = math.exp(c4 * (lt - 1.0))
+        return c3 * (e - 1.0), c3 * (2.0 + e * (c4 * lt - 2.0))
+    return c5 * lt + c6, -c5 * lt - 2.0 * c6
+
+
+@njit(**JIT)
+def point_fibre_like_tangent(sf, cn, a, J, D):
+    """``point_fibre_like``'s tangent loop with its Kronecker factors resolved (the specialised tet4 law,
+    ``point.tet4_law``): the same sums wherever a factor is not an exact 0 or 1, so the same values.
+    Voigt pairs I ≤ M: both normal, normal-shear, shear-shear."""
+    c2s = 2.0 * sf / 3.0
+    for I in range(6):
+        Aij = a[VI[I]] * a[VJ[I]]
+        i = VI[I]
+        for M in range(I, 6):
+            Akl = a[VI[M]] * a[VJ[M]]
+            if M < 3:
+                AI = Aij + Akl
+                v = (cn * (Aij * Akl - AI / 3.0 + 1.0 / 9.0) + c2s * ((1.0 if i == VI[M] else 0.0) + 1.0 / 3.0 - AI)) / J
+            elif I < 3:
+                v = (cn * (Aij * Akl - Akl / 3.0) + c2s * (0.0 - Akl)) / J
+            else:
+                v = (cn * (Aij * Akl) + c2s * (0.5 if I == M else 0.0)) / J
+            D[I, M] += v
+            if M != I:
+                D[M, I] += v
 
 
 class TransIsoMooneyRivlin(FibreLaw):

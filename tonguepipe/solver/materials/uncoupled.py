@@ -97,8 +97,13 @@ def point_add_pressure(p, Jupp, want_D, s, D):
     """σ += p I; 𝕔 += p (I⊗I − 2𝕀) + Jupp I⊗I (Voigt D)."""
     for i in range(3):
         s[i, i] += p
-    if not want_D:
-        return
+    if want_D:
+        point_pressure_tangent(p, Jupp, D)
+
+
+@njit(**JIT)
+def point_pressure_tangent(p, Jupp, D):
+    """𝕔 += p (I⊗I − 2𝕀) + Jupp I⊗I (Voigt D)."""
     for I in range(3):
         for M in range(3):
             D[I, M] += p + Jupp
