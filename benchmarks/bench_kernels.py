@@ -34,7 +34,7 @@ from _results import command_line, write_results  # noqa: E402
 from tonguepipe.solver import kernels  # noqa: E402
 from tonguepipe.solver.api import build_domains  # noqa: E402
 from tonguepipe.solver.feb import read_feb  # noqa: E402
-from tonguepipe.solver.materials.point import tet4_constants, tet4_law  # noqa: E402
+from tonguepipe.solver.materials.point import tet4_constants, tet4_law, tet4_scratch  # noqa: E402
 from tonguepipe.solver.mechanics import Mechanics  # noqa: E402
 from tonguepipe.solver.timestepper import _Masks, activation  # noqa: E402
 
@@ -116,10 +116,8 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
     def law_only(Fs, a0, ascl, kind, prm, want_D, out):
         """The point law alone (with its tangent D if want_D) on a stack of deformation gradients (no
         gather, no scatter)."""
-        w = np.empty((11, 3, 3))
-        D = np.empty((6, 6))
+        w, D, _, _, _, av = kernels._scratch(4)
         s = np.empty((3, 3))
-        av = np.empty(3)
         for e in range(Fs.shape[0]):
             F = Fs[e]
             J = kernels._det(F)
@@ -161,12 +159,7 @@ def profile(mech, u, ascl, repeat: int) -> list[str]:
     def tet4_law_only(Fs, a0, ascl, kind, prm, want_D, out):
         """The specialised point law (materials.point.tet4_law) alone on the same stack, with or without D."""
         c6, r2 = tet4_constants(prm)
-        s = np.empty((3, 3))
-        D = np.empty((6, 6))
-        Bm = np.empty((3, 3))
-        Mm = np.empty((3, 3))
-        Sd = np.empty((3, 3))
-        av = np.empty(3)
+        s, D, Bm, Mm, Sd, av = tet4_scratch()
         for e in range(Fs.shape[0]):
             F = Fs[e]
             J = kernels._det(F)

@@ -38,7 +38,7 @@ from .materials import layout as L
 from .materials._jit import JIT as _JIT
 from .materials._jit import drop_stale_caches
 from .materials.point import material as _material
-from .materials.point import tet4_constants, tet4_law
+from .materials.point import tet4_constants, tet4_law, tet4_scratch
 from .materials.uncoupled import point_ddU as _ddU
 from .materials.uncoupled import point_dU as _dU
 
@@ -247,14 +247,9 @@ def _tet4_serial(x, conn, G, w0, a0, ascl, kind, prm, want_K, bad, cmap, f, data
     elements (flagged in bad)."""
     c6, r2 = tet4_constants(prm)
     F = np.empty((3, 3))
-    s = np.empty((3, 3))
-    D = np.empty((6, 6))
     g = np.empty((4, 3))
     DB = np.empty((6, 3))
-    Bm = np.empty((3, 3))
-    Mm = np.empty((3, 3))
-    Sd = np.empty((3, 3))
-    av = np.empty(3)
+    s, D, Bm, Mm, Sd, av = tet4_scratch()
     nbad = 0
     for e in range(conn.shape[0]):
         n0 = conn[e, 0]

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 from numba import njit
 
 from . import layout as L
@@ -39,6 +40,21 @@ def material(F, J, a0, ascl, kind, prm, three_field, pbar, want_D, s, D, w, av):
         point_add_pressure(pbar, 0.0, want_D, s, D)
     else:
         point_add_pressure(point_dU(J, prm[L.K], pm), J * point_ddU(J, prm[L.K], pm), want_D, s, D)
+
+
+@njit(**JIT)
+def tet4_scratch():
+    """The work arrays of ``tet4_law``'s callers: s, D and its scratch Bm, Mm, Sd, av (overwritten before use)."""
+    return (np.empty((3, 3)), np.empty((6, 6)), np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3)),
+            np.empty(3))
+
+
+@njit(inline="always", **JIT)
+def _add_fibre_dev(s00, s11, s22, s01, s02, s12, s10, s20, s21, t, vx, vy, vz):
+    """σ + t dev(a⊗a) by components (a = (vx, vy, vz)): ``trans_iso.point_fibre_like``'s stress, written out."""
+    return (s00 + t * (vx * vx - 1.0 / 3.0), s11 + t * (vy * vy - 1.0 / 3.0), s22 + t * (vz * vz - 1.0 / 3.0),
+            s01 + t * (vx * vy), s02 + t * (vx * vz), s12 + t * (vy * vz),
+            s10 + t * (vy * vx), s20 + t * (vz * vx), s21 + t * (vz * vy))
 
 
 @njit(**JIT)
@@ -114,32 +130,16 @@ def tet4_law(F, J, a0, e, asc, kind, prm, c6, r2, want_D, s, D, Bm, Mm, Sd, av):
         lt = J ** (-1.0 / 3.0) * lam
         if lt >= 1.0:       # passive fibre (trans_iso.point_fibre)
             sf, cn = point_s_cn(lt, prm, c6)
-            t = sf / J
-            s00 += t * (vx * vx - 1.0 / 3.0)
-            s11 += t * (vy * vy - 1.0 / 3.0)
-            s22 += t * (vz * vz - 1.0 / 3.0)
-            s01 += t * (vx * vy)
-            s02 += t * (vx * vz)
-            s12 += t * (vy * vz)
-            s10 += t * (vy * vx)
-            s20 += t * (vz * vx)
-            s21 += t * (vz * vy)
+            s00, s11, s22, s01, s02, s12, s10, s20, s21 = _add_fibre_dev(
+                s00, s11, s22, s01, s02, s12, s10, s20, s21, sf / J, vx, vy, vz)
             if want_D:
                 point_fibre_like_tangent(sf, cn, av, J, D)
         dl = prm[L.REFL] * lt - prm[L.L0]
         if prm[L.HAS_ACTIVE] != 0.0 and asc > 0.0 and dl >= 0.0:   # active.point_active
             T, dT = point_tension(dl, asc, prm, r2, want_D)
             if prm[L.ACTIVE_UNCOUPLED] != 0.0:
-                t = T / J
-                s00 += t * (vx * vx - 1.0 / 3.0)
-                s11 += t * (vy * vy - 1.0 / 3.0)
-                s22 += t * (vz * vz - 1.0 / 3.0)
-                s01 += t * (vx * vy)
-                s02 += t * (vx * vz)
-                s12 += t * (vy * vz)
-                s10 += t * (vy * vx)
-                s20 += t * (vz * vx)
-                s21 += t * (vz * vy)
+                s00, s11, s22, s01, s02, s12, s10, s20, s21 = _add_fibre_dev(
+                    s00, s11, s22, s01, s02, s12, s10, s20, s21, T / J, vx, vy, vz)
                 if want_D:
                     point_fibre_like_tangent(T, lt * dT - 2.0 * T, av, J, D)
             else:
