@@ -122,17 +122,13 @@ def fit_pca(X: np.ndarray, *, min_runs: int = 2) -> PCABasis:
 
 @dataclass(frozen=True)
 class Projection:
-    """A data set projected onto another's full basis (§5.2.5).
+    """A data set projected onto another's full basis (§5.2.5)."""
 
-    variance_ratio: variance of the projected data over the data's own total variance (≤ 1; the
-    dissertation reports > 0.999999 for D2 onto P1). variances: (k_all,) mm² per basis component.
-    explained: (k_all,) fraction of the data's total variance per component. scores: (n, k_all).
-    """
-
-    variance_ratio: float
-    variances: np.ndarray
-    explained: np.ndarray
-    scores: np.ndarray
+    variance_ratio: float       # projected variance / the data's own total variance (≤ 1; the dissertation
+                                # reports > 0.999999 for D2 onto P1)
+    variances: np.ndarray       # (k_all,) mm² per basis component
+    explained: np.ndarray       # (k_all,) fraction of the data's total variance per component
+    scores: np.ndarray          # (n, k_all) mm, each row's coordinates in the basis
 
     @property
     def cumulative(self) -> np.ndarray:

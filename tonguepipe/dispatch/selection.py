@@ -20,12 +20,12 @@ class RunSummary:
     A Slurm submission fills ``script``, ``job_id`` (the array), ``harvest_job_id`` and ``resources``
     instead of the counts of finished runs."""
 
-    total: int
-    selected: int
-    ok: int = 0
-    failed: int = 0
-    skipped: int = 0
-    wall_time: float = 0.0
+    total: int                        # runs of the study
+    selected: int                     # runs this call was to solve
+    ok: int = 0                       # of the selected: solved
+    failed: int = 0                   # of the selected: failed (their reasons in ``failures``)
+    skipped: int = 0                  # not solved: outside the selection, finished meanwhile, or held by another process
+    wall_time: float = 0.0            # seconds of the whole call
     failures: dict[str, str] = field(default_factory=dict)
     busy: int = 0  # of the skipped: held by another process when their turn came (per-run locks)
     script: str | None = None

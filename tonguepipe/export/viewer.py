@@ -41,15 +41,15 @@ EXPORT_MARKER = ".tonguepipe-export-viewer"
 
 @dataclass
 class ViewerExport:
-    settings: Path
-    files: list[Path] = field(default_factory=list)
-    n_points: int = 0
-    n_triangles: int = 0
-    n_static_points: int = 0
-    n_static_postures: int = 0
-    n_facets: int = 0
-    n_bytes: int = 0
-    notes: list[str] = field(default_factory=list)
+    settings: Path                                   # the viewer's settings XML
+    files: list[Path] = field(default_factory=list)  # every file written, the settings first
+    n_points: int = 0                                # points of the dynamic (PCA) surface
+    n_triangles: int = 0                             # its triangles
+    n_static_points: int = 0                         # points of the static mode's mesh surface
+    n_static_postures: int = 0                       # static postures: the rest posture and every ok run
+    n_facets: int = 0                                # facets of the parameter space's hull
+    n_bytes: int = 0                                 # the files' total size, bytes
+    notes: list[str] = field(default_factory=list)   # the viewer model's notes
 
 
 def full_basis(components: np.ndarray) -> np.ndarray:

@@ -68,16 +68,14 @@ class ModelFiles:
 
     folder: Path
 
-    # the shared deck the run decks include, and the model's description (written last)
-    model_feb = Inside(MODEL_FEB)
-    model_json = Inside(MODEL_JSON)
-    # the mesh and what was assigned to it, as arrays and lists
-    mesh_npz = Inside(MESH_NPZ)
-    surface_nodes = Inside(SURFACE_NODES)
-    element_order = Inside(ELEMENT_ORDER)
-    assignment = Inside(ASSIGNMENT)
-    palate = Inside(PALATE_NPZ)
-    vtu = Inside(MODEL_VTU)   # the model for ParaView
+    model_feb = Inside(MODEL_FEB)            # Mesh, MeshDomains, MeshData, Boundary: the run decks include it
+    model_json = Inside(MODEL_JSON)          # the model's description (written last)
+    mesh_npz = Inside(MESH_NPZ)              # the mesh as model.feb holds it, as arrays (``ModelDir.mesh()``)
+    surface_nodes = Inside(SURFACE_NODES)    # the surface nodes, 0-based ids, one a line
+    element_order = Inside(ELEMENT_ORDER)    # the 0-based mesh element of each FEBio element id
+    assignment = Inside(ASSIGNMENT)          # the per-element arrays of the assignment, mesh order
+    palate = Inside(PALATE_NPZ)              # the palate's mesh (``PalateMesh``), with --palate only
+    vtu = Inside(MODEL_VTU)                  # the model for ParaView
 
     def fragment(self, base: str, role: str) -> Path:
         """``<base>_<role>.txt``, role one of :data:`FRAGMENT_ROLES`."""

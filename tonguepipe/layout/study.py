@@ -257,18 +257,15 @@ class StudyDir:
 
     folder: Path
 
-    # what `study create` writes: the study's settings and its design
-    study_json = Inside(STUDY_JSON)
-    design_csv = Inside(DESIGN_CSV)
-    # what runs and harvests add: the run folders, the store, Slurm's scripts, analyses, the verification
-    runs = Inside(RUNS_DIR)
-    store = Inside(STORE)
-    slurm = Inside(SLURM_DIR)
-    analysis = Inside(ANALYSIS_DIR)
-    verify = Inside(VERIFY)
-    # held by `study run`/`harvest`; the marker of a creation that started here
-    lock = Inside(LOCK)
-    marker = Inside(MARKER)
+    study_json = Inside(STUDY_JSON)      # the study's settings (`study create`)
+    design_csv = Inside(DESIGN_CSV)      # its design (`study create`)
+    runs = Inside(RUNS_DIR)              # the run folders (``RunDir``)
+    store = Inside(STORE)                # the harvested results store
+    slurm = Inside(SLURM_DIR)            # Slurm's scripts and logs of a submission
+    analysis = Inside(ANALYSIS_DIR)      # what the analyses write
+    verify = Inside(VERIFY)              # the verification's report
+    lock = Inside(LOCK)                  # held by `study run` and `harvest`
+    marker = Inside(MARKER)              # the marker of a creation that started here
 
     @property
     def name(self) -> str:

@@ -62,13 +62,13 @@ class BuildOptions:
     edge_length: float | None = None
     seed: int = 1
     threads: int = 1
-    sigma_voxels: float | None = None  # None: max(1, SIGMA_PER_H·h/spacing)
-    taubin_iterations: int = 10
-    remesh_iterations: int = 10
-    node_tolerance: float = 0.05
-    max_iterations: int = 4
-    volume_correct_above: float = 0.005
-    volume_corrections: int = 2
+    sigma_voxels: float | None = None  # Gaussian smoothing of the mask, voxels; None: max(1, SIGMA_PER_H·h/spacing)
+    taubin_iterations: int = 10        # Taubin smoothing passes of the marching-cubes surface
+    remesh_iterations: int = 10        # pymeshlab's isotropic remeshing passes
+    node_tolerance: float = 0.05       # accepted |nodes / target_nodes − 1| of the size targeting
+    max_iterations: int = 4            # size-targeting rounds at most
+    volume_correct_above: float = 0.005  # |mesh / tissue volume − 1| above which the surface is offset
+    volume_corrections: int = 2        # volume corrections at most
 
 
 @dataclass

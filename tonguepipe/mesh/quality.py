@@ -40,13 +40,13 @@ _FACE_PAIRS = np.array([[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]])
 class Thresholds:
     """Failure thresholds of :func:`check` (angles in degrees, volume as a fraction)."""
 
-    min_dihedral_deg: float = 1.0
-    min_radius_ratio: float = 0.01
-    volume_tolerance: float = 0.02
-    sharp_angle_deg: float = 60.0
-    max_sharp_fraction: float = 0.02
-    fold_angle_deg: float = 150.0
-    max_pieces: int = 1
+    min_dihedral_deg: float = 1.0       # smallest dihedral angle of any tet, degrees
+    min_radius_ratio: float = 0.01      # smallest radius ratio (3 r_in / r_circ, 1 for a regular tet)
+    volume_tolerance: float = 0.02      # largest |mesh volume / tissue voxel volume − 1| (if known)
+    sharp_angle_deg: float = 60.0       # a surface edge whose normals part by more than this is sharp, degrees
+    max_sharp_fraction: float = 0.02    # largest fraction of sharp surface edges
+    fold_angle_deg: float = 150.0       # a surface edge whose normals part by more than this is a fold, degrees
+    max_pieces: int = 1                 # most connected pieces of the mesh
 
 
 def dihedral_angles(points: np.ndarray, tets: np.ndarray) -> np.ndarray:

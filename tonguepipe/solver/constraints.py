@@ -29,12 +29,12 @@ class LinearConstraintSet:
     name: str
     nodes: np.ndarray                    # (k,) the surface's nodes (0-based)
     facets: list                         # the surface's facets (0-based node rows), for the normals
-    eps: float = 1.0
-    tol: float = 0.1
-    rhs: float = 0.0
-    minaug: int = 0
-    maxaug: int = 50
-    laugon: int = 1
+    eps: float = 1.0                     # penalty ε (force per length)
+    tol: float = 0.1                     # augmentation tolerance on |L1 − L0| / L1
+    rhs: float = 0.0                     # the constraint's right-hand side (c' = c − rhs in augmentations)
+    minaug: int = 0                      # augmentations at least
+    maxaug: int = 50                     # augmentations at most
+    laugon: int = 1                      # 1: augmented Lagrangian, 0: penalty only
     set_id: int = 1                      # FEBio's running number of the set (its augmentation log line)
     normals: np.ndarray | None = None    # (k, 3), fixed at activation
     lam: np.ndarray = field(default_factory=lambda: np.zeros(0))

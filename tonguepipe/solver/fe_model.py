@@ -26,34 +26,34 @@ class FebInputError(FebError):
 class TimeStepperSettings:
     """``<time_stepper>``: FEBio's auto time stepper (defaults = FEBio's when the tag is present)."""
 
-    max_retries: int = 5
-    opt_iter: int = 11
-    dtmin: float = 0.0
-    dtmax: float = 0.1
+    max_retries: int = 5             # retries of a failed step before the run ends in error
+    opt_iter: int = 11               # Newton iterations per step aimed at: fewer grow dt, more shrink it
+    dtmin: float = 0.0               # smallest time step (model time; not enforced on retries)
+    dtmax: float = 0.1               # largest time step (model time)
     dtmax_lc: int | None = None      # must-point curve id (``<dtmax lc="n">``)
-    aggressiveness: int = 0
-    cutback: float = 0.5
-    dtforce: bool = False
+    aggressiveness: int = 0          # retry cut-back: 0 linear (dt − dt_fail/(max_retries + 1)), 1 cutback·dt
+    cutback: float = 0.5             # factor of dt per retry when aggressiveness is 1
+    dtforce: bool = False            # True: every step takes dtmax
 
 
 @dataclass
 class SolverSettings:
     """``<solver type="solid">``: Newton/BFGS and convergence settings (FEBio 4.11 defaults)."""
 
-    dtol: float = 0.001
-    etol: float = 0.01
-    rtol: float = 0.0
-    lstol: float = 0.9
-    lsmin: float = 0.01
-    lsiter: int = 5
-    max_refs: int = 15
-    reform_each_time_step: bool = True
-    diverge_reform: bool = True
-    min_residual: float = 1e-20
-    max_residual: float = 0.0
+    dtol: float = 0.001               # displacement tolerance (relative, on the squared norm's root)
+    etol: float = 0.01                # energy tolerance (relative to the step's first iteration)
+    rtol: float = 0.0                 # residual tolerance on the squared norm (0: test off)
+    lstol: float = 0.9                # line search tolerance |r1/r0| (0: no line search)
+    lsmin: float = 0.01               # smallest line search step; below it K is reformed
+    lsiter: int = 5                   # line search passes at most
+    max_refs: int = 15                # stiffness reformations per time step at most
+    reform_each_time_step: bool = True  # reform K at the start of every time step
+    diverge_reform: bool = True       # reform K when the energy norm grows (divergence)
+    min_residual: float = 1e-20       # ‖R‖² below this: converged ("No force acting"), N²
+    max_residual: float = 0.0         # ‖R‖² at or above this: the step fails (0: test off), N²
     qn_method: str = "BFGS"           # "BFGS" | "full Newton" | "Broyden"
     max_ups: int = 10                 # 0 = full Newton
-    cmax: float = 1e5
+    cmax: float = 1e5                 # largest BFGS condition factor c; above it K is reformed instead
     max_buffer_size: int = 0          # quasi-Newton update buffer (0: max_ups)
     cycle_buffer: bool = True
     symmetric_stiffness: bool = True  # False: FEBio's "non-symmetric" matrix (unsymmetric factorisation)

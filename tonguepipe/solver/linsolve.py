@@ -51,15 +51,15 @@ def pardiso_available() -> bool:
 class LinearStats:
     """Counts and seconds (wall) of the linear solver's phases over its life."""
 
-    analyses: int = 0
-    factorisations: int = 0
-    failed_factorisations: int = 0
-    solves: int = 0
-    analyse_s: float = 0.0
-    factor_s: float = 0.0
-    solve_s: float = 0.0
-    refine_steps: int = 0
-    mtypes: list = field(default_factory=list)
+    analyses: int = 0                 # symbolic analyses (orderings) of a sparsity pattern
+    factorisations: int = 0           # numeric factorisations that succeeded
+    failed_factorisations: int = 0    # numeric factorisations that failed (singular, backend error)
+    solves: int = 0                   # back-substitutions
+    analyse_s: float = 0.0            # wall seconds in the analyses
+    factor_s: float = 0.0             # wall seconds in the factorisations
+    solve_s: float = 0.0              # wall seconds in the back-substitutions
+    refine_steps: int = 0             # mixed-precision iterative-refinement steps
+    mtypes: list = field(default_factory=list)  # the matrix types factorised, in order (Pardiso's mtype)
 
     def as_dict(self) -> dict:
         return {k: getattr(self, k) for k in self.__dataclass_fields__}

@@ -160,12 +160,12 @@ def _param(label: str, value) -> str:
 class RunOutcome:
     """How a run ended and FEBio's counters of it (the log's nonlinear iteration information)."""
 
-    ok: bool
-    message: str
-    time_steps: int = 0
-    iterations: int = 0
-    rhs_evaluations: int = 0
-    reformations: int = 0
+    ok: bool                          # normal termination
+    message: str                      # the termination line, or why the run failed
+    time_steps: int = 0               # converged time steps
+    iterations: int = 0               # equilibrium (Newton/BFGS) iterations, all steps
+    rhs_evaluations: int = 0          # residual evaluations, all steps
+    reformations: int = 0             # stiffness reformations, all steps
 
 
 def write_statistics(log: LogWriter, steps: int, iters: int, rhs: int, reforms: int) -> None:

@@ -52,14 +52,14 @@ __all__ = ["ActiveSpec", "MaterialSpec", "Domain", "KernelDomain", "Mechanics", 
 class ActiveSpec:
     """FEBio's active_contraction block (Guccione); ``uncoupled`` selects 'uncoupled active_contraction'."""
 
-    Tmax: float = 1.0
-    ca0: float = 1.0
-    camax: float = 0.0
-    beta: float = 0.0
-    l0: float = 0.0
-    refl: float = 0.0
-    uncoupled: bool = False
-    consistent_tangent: bool = False
+    Tmax: float = 1.0                 # peak isometric tension at full activation, MPa
+    ca0: float = 1.0                  # peak intracellular calcium concentration, µM
+    camax: float = 0.0                # maximum calcium concentration, µM (≤ 0: ca0, FEBio's rule)
+    beta: float = 0.0                 # shape of the length-tension curve (1/µm)
+    l0: float = 0.0                   # sarcomere length below which there is no tension, µm
+    refl: float = 0.0                 # unloaded sarcomere length, µm (λ̃·refl is the current one)
+    uncoupled: bool = False           # True: 'uncoupled active_contraction' (deviatoric stress)
+    consistent_tangent: bool = False  # True: the coupled law's consistent tangent, not FEBio's default
 
 
 @dataclass
@@ -69,17 +69,17 @@ class MaterialSpec:
     registry's parameters of that class, by name (MPa); ``materials/layout.pack`` makes the kernels' vector."""
 
     kind: str
-    c1: float = 0.0
-    c2: float = 0.0
-    k: float = 0.0
-    pressure_model: str = "default"
-    c3: float = 0.0
-    c4: float = 0.0
-    c5: float = 0.0
-    lam_max: float = 1.0
-    E: float = 0.0
-    v: float = 0.0
-    active: ActiveSpec | None = None
+    c1: float = 0.0                   # Mooney-Rivlin: the Ĩ1 coefficient, MPa
+    c2: float = 0.0                   # Mooney-Rivlin: the Ĩ2 coefficient, MPa
+    k: float = 0.0                    # bulk modulus of the uncoupled laws, MPa
+    pressure_model: str = "default"   # FEBio's volumetric energy U(J) (``uncoupled.PRESSURE_MODELS``)
+    c3: float = 0.0                   # fibre: exponential stress scale, MPa (0: FEBio's toe rule)
+    c4: float = 0.0                   # fibre: exponential rate (dimensionless)
+    c5: float = 0.0                   # fibre: modulus of the linear part, MPa
+    lam_max: float = 1.0              # fibre: stretch where the linear part starts
+    E: float = 0.0                    # neo-Hookean: Young's modulus, MPa
+    v: float = 0.0                    # neo-Hookean: Poisson's ratio
+    active: ActiveSpec | None = None  # trans iso: the active contraction, or None
 
 
 @dataclass
