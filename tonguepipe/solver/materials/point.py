@@ -42,7 +42,7 @@ def material(F, J, a0, ascl, kind, prm, three_field, pbar, want_D, s, D, w, av):
         point_add_pressure(point_dU(J, prm[L.K], pm), J * point_ddU(J, prm[L.K], pm), want_D, s, D)
 
 
-@njit(**JIT)
+@njit(inline="always", **JIT)
 def tet4_scratch():
     """The work arrays of ``tet4_law``'s callers: s, D and its scratch Bm, Mm, Sd, av (overwritten before use)."""
     return (np.empty((3, 3)), np.empty((6, 6)), np.empty((3, 3)), np.empty((3, 3)), np.empty((3, 3)),
