@@ -195,8 +195,9 @@ def rigid_deck() -> str:
 def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float = 1.0,
                  auto_penalty: bool = True, two_pass: bool = False, symmetric: bool = True,
                  press: float = 0.2, gap: float = 0.05, steps: int = 10, extra: str = "",
-                 flip_primary: bool = False, tolerance: float = 0.05) -> str:
-    """The block pressed onto the rigid plate (see the module docstring)."""
+                 flip_primary: bool = False, tolerance: float = 0.05, ctype: str = "sliding-elastic") -> str:
+    """The block pressed onto the rigid plate (see the module docstring); ``ctype``: the contact type
+    (``sliding-elastic`` or ``sliding-node-on-facet``, which has no ``symmetric_stiffness``)."""
     n = (3, 3, 2)
     ids, coords = _grid((0.1, 0.1, gap), (1.1, 1.1, 1.0 + gap), n, 1)
     pn = (4, 4, 1)
@@ -206,6 +207,8 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
     primary = _bottom_facets(ids, n, elem, outward_down=not flip_primary)
     secondary = _top_facets(pids, pn)
     top = sorted({int(v) for v in ids[:, :, n[2]].ravel()})
+    sym_line = (f"\t\t\t<symmetric_stiffness>{int(symmetric)}</symmetric_stiffness>\n"
+                if ctype == "sliding-elastic" else "")
     return f"""<?xml version="1.0" encoding="ISO-8859-1"?>
 <febio_spec version="4.0">
 	<Module type="solid"/>
@@ -258,15 +261,14 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 		</rigid_bc>
 	</Rigid>
 	<Contact>
-		<contact name="press" surface_pair="press" type="sliding-elastic">
+		<contact name="press" surface_pair="press" type="{ctype}">
 			<laugon>{laugon}</laugon>
 			<tolerance>{tolerance}</tolerance>
 			<penalty>{penalty}</penalty>
 			<auto_penalty>{int(auto_penalty)}</auto_penalty>
 			<two_pass>{int(two_pass)}</two_pass>
 			<search_tol>0.01</search_tol>
-			<symmetric_stiffness>{int(symmetric)}</symmetric_stiffness>
-{extra}		</contact>
+{sym_line}{extra}		</contact>
 	</Contact>
 	<LoadData>
 		<load_controller id="1" type="loadcurve">

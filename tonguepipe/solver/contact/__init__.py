@@ -7,7 +7,8 @@ contact stiffness (FEBio's blocks, in the full 3·n_nodes dof space); after a co
 :meth:`ContactSet.augment` does FEBio's augmentations. :meth:`ContactSet.outputs` gives the per-node
 contact pressure, gap and traction and the contact area and force of each interface (docs/solver.md).
 
-Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py).
+Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py),
+``sliding-node-on-facet`` (sliding_node_facet.py).
 """
 
 from __future__ import annotations
@@ -18,9 +19,11 @@ from scipy import sparse
 from ..fe_model import FebInputError, FEModel
 from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
+from .sliding_node_facet import SlidingNodeOnFacet
 from .tied_elastic import TiedElastic
 
-KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic}
+KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic,
+         "sliding-node-on-facet": SlidingNodeOnFacet}
 
 
 class ContactSet:
@@ -207,6 +210,8 @@ def build(model: FEModel) -> ContactSet:
         c = KINDS[cd.type](cd.name, prim, sec, cd.params)
         c.params = cd.params
         c.step = cd.step
+        if hasattr(c, "bind"):       # an interface that needs the reference configuration
+            c.bind(model)
         out.append(c)
     return ContactSet(model, out)
 

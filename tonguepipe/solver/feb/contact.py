@@ -2,7 +2,8 @@
 type="..." surface_pair="...">`` with its parameters, checked against FEBio 4.11's parameter list of the
 type (``solver/contact/`` does the mechanics).
 
-Supported: ``sliding-elastic`` without friction, ``tied-elastic``. Settings that change nothing in FEBio 4.11's frictionless
+Supported: ``sliding-elastic`` without friction, ``tied-elastic``, ``sliding-node-on-facet`` (with friction,
+``ktmult`` = 0). Settings that change nothing in FEBio 4.11's frictionless
 sliding-elastic are read and kept (``symmetric_stiffness``, ``update_penalty``); the ones the bundled solver
 does not implement are refused with the tag and the value, never ignored.
 """
@@ -28,10 +29,20 @@ TIED_ELASTIC = {
     "symmetric_stiffness": "bool", "search_radius": "float", "minaug": "int", "maxaug": "int",
     "flip_primary": "bool", "flip_secondary": "bool",
 }
-TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC}
+# FEBio 4.11's FESlidingInterface (sliding-node-on-facet) parameters
+SLIDING_NODE_ON_FACET = {
+    "laugon": "laugon", "tolerance": "float", "penalty": "float", "auto_penalty": "bool", "two_pass": "bool",
+    "gaptol": "float", "fric_coeff": "float", "fric_penalty": "float", "minaug": "int", "maxaug": "int",
+    "search_tol": "float", "ktmult": "float", "knmult": "float", "node_reloc": "bool", "seg_up": "int",
+    "search_radius": "float", "update_penalty": "bool",
+}
+TYPES = {"sliding-elastic": SLIDING_ELASTIC, "tied-elastic": TIED_ELASTIC,
+         "sliding-node-on-facet": SLIDING_NODE_ON_FACET}
 # settings the bundled solver does not implement: parameter -> the value it supports
 UNSUPPORTED = {"fric_coeff": 0.0, "node_reloc": False, "smooth_aug": False, "seg_up": 0,
-               "shell_bottom_primary": False, "shell_bottom_secondary": False}
+               "shell_bottom_primary": False, "shell_bottom_secondary": False, "ktmult": 0.0}
+# per type, settings of UNSUPPORTED that it does implement
+IMPLEMENTED = {"sliding-node-on-facet": {"fric_coeff"}}
 LAUGON = {"PENALTY": "PENALTY", "0": "PENALTY", "AUGLAG": "AUGLAG", "1": "AUGLAG"}
 
 
@@ -73,7 +84,7 @@ def read_section(r, ctx, el, step=None) -> None:
                 raise fail(ctx, p, f"unrecognized tag for contact type {ctype!r}")
             params[p.tag] = _value(ctx, p, kind)
         for k, ok in UNSUPPORTED.items():
-            if k in params and params[k] != ok:
+            if k in params and params[k] != ok and k not in IMPLEMENTED.get(ctype, ()):
                 raise fail(ctx, c, f"contact {c.get('name', ctype)!r}: {k} = {params[k]!r} is not supported by "
                                    f"the bundled solver's {ctype} (only {ok!r})")
         primary, secondary = r.surface_pairs[pair]

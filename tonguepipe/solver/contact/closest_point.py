@@ -1,0 +1,273 @@
+"""FEBio 4.11's closest-point projection of a node onto a surface (FECore/FEClosestPointProjection.cpp,
+FESurface::ProjectToSurface and IsInsideElement), as the node-on-facet contact uses it.
+
+* :func:`project_to_facets`: the normal projection of points onto facets, pairwise (project2tri; for quad4
+  project2quad, Newton on (x − y)·y,α = 0 from a given start, at most 51 steps, converged when |Δrs|² <
+  1e-10, and FEBio's incremental fallback when it does not converge);
+* :class:`ClosestPoint`: ``FEClosestPointProjection::Project(nodeIndex, q, r)`` with ``HandleSpecialCases``:
+  the closest surface node (not the node itself, not a node whose facets contain it, within the search
+  radius when one is set), the facets around it (the one whose projection is inside and nearest, FEBio's
+  order breaking ties), else FEBio's special cases: the facets around the neighbours, the edges with a
+  neighbour through the closest node, and finally the closest node itself when it is not on the boundary.
+
+Everything runs on all points at once except the special cases, which are rare (points off the surface).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy import sparse
+
+from .geometry import shape
+
+_GR = np.array([-1.0, 1.0, 1.0, -1.0])
+_GS = np.array([-1.0, -1.0, 1.0, 1.0])
+
+
+def is_inside(ftype: str, rs: np.ndarray, tol: float) -> np.ndarray:
+    """FESurface::IsInsideElement for points rs (k, 2)."""
+    r, s = rs[..., 0], rs[..., 1]
+    if ftype == "quad4":
+        return (r >= -1 - tol) & (r <= 1 + tol) & (s >= -1 - tol) & (s <= 1 + tol)
+    return (r >= -tol) & (s >= -tol) & (r + s <= 1 + tol)
+
+
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """FEBio's vec3d product a*b = ax·bx + ay·by + az·bz, in that order."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def _project_tri(y: np.ndarray, x: np.ndarray):
+    """project2tri: (rs (k, 2), q (k, 3))."""
+    e1 = y[:, 1] - y[:, 0]
+    e2 = y[:, 2] - y[:, 0]
+    n = np.cross(e1, e2)
+    n = n / np.sqrt(_dot(n, n))[:, None]
+    q = x - n * _dot(x - y[:, 0], n)[:, None]
+    G00, G01, G11 = _dot(e1, e1), _dot(e1, e2), _dot(e2, e2)
+    D = G00 * G11 - G01 * G01
+    i00, i11, i01 = G11 / D, G00 / D, -G01 / D
+    E1 = e1 * i00[:, None] + e2 * i01[:, None]
+    E2 = e1 * i01[:, None] + e2 * i11[:, None]
+    t = q - y[:, 0]
+    return np.stack([_dot(t, E1), _dot(t, E2)], axis=1), q
+
+
+def _project_quad(y: np.ndarray, x: np.ndarray, rs0: np.ndarray):
+    """project2quad from rs0: (rs (k, 2), q (k, 3), converged (k,))."""
+    k = len(x)
+    r = rs0[:, 0].copy()
+    s = rs0[:, 1].copy()
+    xy = np.stack([_dot(x, y[:, i]) for i in range(4)], axis=1)                    # (k, 4)
+    yy = np.stack([np.stack([_dot(y[:, i], y[:, j]) for j in range(4)], axis=1) for i in range(4)], axis=1)
+    conv = np.zeros(k, dtype=bool)
+    active = np.ones(k, dtype=bool)
+    H = np.zeros((k, 4))
+    Hrs = 0.25 * _GR * _GS
+    n = 0
+    while active.any():
+        idx = np.flatnonzero(active)
+        ri, si = r[idx], s[idx]
+        Hi = 0.25 * (1 + _GR * ri[:, None]) * (1 + _GS * si[:, None])
+        Hr = 0.25 * _GR * (1 + _GS * si[:, None])
+        Hs = 0.25 * _GS * (1 + _GR * ri[:, None])
+        H[idx] = Hi
+        xyi, yyi = xy[idx], yy[idx]
+        R0 = -np.einsum("ki,ki->k", xyi, Hr)
+        R1 = -np.einsum("ki,ki->k", xyi, Hs)
+        A01 = xyi @ Hrs
+        A10 = A01.copy()
+        # the j-sums: R -= −H_j Hr_i y_ij etc. (FEBio's double loop, summed here per term)
+        HyH = np.einsum("kj,kij->ki", Hi, yyi)                                       # Σ_j H_j y_ij
+        R0 = R0 + np.einsum("ki,ki->k", Hr, HyH)
+        R1 = R1 + np.einsum("ki,ki->k", Hs, HyH)
+        A00 = -np.einsum("kij,ki,kj->k", yyi, Hr, Hr)
+        A11 = -np.einsum("kij,ki,kj->k", yyi, Hs, Hs)
+        A01 = A01 - np.einsum("kij,ki,kj->k", yyi, Hr, Hs) - np.einsum("i,ki->k", Hrs, HyH)
+        A10 = A10 - np.einsum("kij,ki,kj->k", yyi, Hs, Hr) - np.einsum("i,ki->k", Hrs, HyH)
+        D = A00 * A11 - A01 * A10
+        u0 = (A11 * R0 - A01 * R1) / D
+        u1 = (A00 * R1 - A10 * R0) / D
+        c = (u0 * u0 + u1 * u1) < 1e-10
+        conv[idx] = c
+        step = ~c & (n <= 50)
+        r[idx[step]] += u0[step]
+        s[idx[step]] += u1[step]
+        active[idx[~step]] = False
+        n += 1
+    q = np.einsum("ka,kai->ki", H, y)
+    return np.stack([r, s], axis=1), q, conv
+
+
+def project_to_facets(ftype: str, y: np.ndarray, x: np.ndarray, rs0: np.ndarray | None = None):
+    """FESurface::ProjectToSurface of points x (k, 3) onto facets y (k, nen, 3), pairwise, from rs0 (k, 2)
+    (quad4 only; default (0, 0)): (rs (k, 2), q (k, 3))."""
+    if ftype == "tri3":
+        return _project_tri(y, x)
+    rs0 = np.zeros((len(x), 2)) if rs0 is None else rs0
+    rs, q, conv = _project_quad(y, x, rs0)
+    for i in np.flatnonzero(~conv):          # the direct projection failed: FEBio goes there in steps
+        rs[i], q[i] = _project_quad_incremental(y[i], x[i])
+    return rs, q
+
+
+def _project_quad_incremental(y: np.ndarray, x: np.ndarray):
+    x0 = (y[0] + y[1] + y[2] + y[3]) * 0.25
+    rs = np.zeros((1, 2))
+    rs, q, _ = _project_quad(y[None], x0[None], rs)
+    w, level, count = 0.5, 1, 0
+    while True:
+        xi = x0 * (1.0 - w) + x * w
+        rs_i, q_i, ok = _project_quad(y[None], xi[None], rs)
+        rs, q = rs_i, q_i               # FEBio's r, s and q are updated by every attempt
+        if ok[0]:
+            level -= 1
+            if level == 0:
+                x0, w = xi, 1.0
+            else:
+                w *= 2.0
+        else:
+            level += 1
+            w *= 0.5
+        count += 1
+        if not (level >= 0 and count <= 20 and w > 0.1):
+            break
+    return rs[0], q[0]
+
+
+class ClosestPoint:
+    """FEClosestPointProjection of one surface (facets ``conn`` (nf, nen), global nodes) with its search
+    tolerance and radius (0: none) and FEBio's special cases."""
+
+    def __init__(self, ftype: str, conn: np.ndarray, n_nodes: int, tol: float, radius: float):
+        self.ftype = ftype
+        self.conn = conn
+        self.tol = tol
+        self.radius = radius
+        nodes, inv = np.unique(conn.ravel(), return_index=True)
+        self.nodes = nodes[np.argsort(inv)]                 # FEBio's local order: first appearance
+        local = np.full(n_nodes, -1, dtype=np.int64)
+        local[self.nodes] = np.arange(len(self.nodes))
+        self.lconn = local[conn]
+        nn, nf, nen = len(self.nodes), len(conn), conn.shape[1]
+        self.nel = [[] for _ in range(nn)]                  # FENodeElemList: facets of a node, facet order
+        for f in range(nf):
+            for a in self.lconn[f]:
+                self.nel[a].append(f)
+        width = max(len(v) for v in self.nel)
+        self.nel_pad = np.full((nn, width), -1, dtype=np.int64)
+        for a, v in enumerate(self.nel):
+            self.nel_pad[a, :len(v)] = v
+        # FEElemElemList: facet f has a neighbour across its edge (a_e, a_e+1)
+        self.neighbor = np.zeros((nf, nen), dtype=bool)
+        for f in range(nf):
+            for e in range(nen):
+                a, b = self.lconn[f, e], self.lconn[f, (e + 1) % nen]
+                self.neighbor[f, e] = any(g != f and a in self.lconn[g] and b in self.lconn[g]
+                                          for g in self.nel[a])
+        # the star of a surface node: the global nodes of its facets (a node in it is never its own target)
+        rows = np.repeat(np.arange(nn), [len(v) * nen for v in self.nel])
+        cols = np.concatenate([conn[v].ravel() for v in self.nel])
+        self.star = sparse.csc_matrix((np.ones(len(rows), dtype=bool), (rows, cols)), shape=(nn, n_nodes))
+
+    def project(self, g: np.ndarray, x: np.ndarray, xall: np.ndarray):
+        """Project the nodes g (k,) at x (k, 3) with the surface at positions xall: (facet (k,) or −1,
+        rs (k, 2), q (k, 3)); rs stays (0, 0) where nothing is found."""
+        k = len(g)
+        pme = np.full(k, -1, dtype=np.int64)
+        rs = np.zeros((k, 2))
+        q = np.zeros((k, 3))
+        if not k:
+            return pme, rs, q
+        ym = xall[self.nodes]
+        d = ym[None, :, :] - x[:, None, :]
+        d2 = d[..., 0] * d[..., 0] + d[..., 1] * d[..., 1] + d[..., 2] * d[..., 2]       # (k, nn)
+        bad = (self.nodes[None, :] == g[:, None]) | self.star[:, g].T.toarray()
+        if self.radius > 0:
+            bad |= d2 > self.radius * self.radius
+        d2 = np.where(bad, np.inf, d2)
+        mn = np.argmin(d2, axis=1)                      # the first of equals, as FEBio's strict <
+        ok = np.isfinite(d2[np.arange(k), mn])
+        y = xall[self.conn]
+        best = np.full(k, np.inf)
+        for j in range(self.nel_pad.shape[1]):          # projectToPatch, in the node's facet order
+            f = self.nel_pad[mn, j]
+            cand = np.flatnonzero(ok & (f >= 0))
+            if not len(cand):
+                continue
+            rs_c, q_c = project_to_facets(self.ftype, y[f[cand]], x[cand])
+            dq = q_c - x[cand]
+            dd = _dot(dq, dq)
+            better = is_inside(self.ftype, rs_c, self.tol) & ((pme[cand] < 0) | (dd < best[cand]))
+            c = cand[better]
+            pme[c], rs[c], q[c], best[c] = f[cand][better], rs_c[better], q_c[better], dd[better]
+        for i in np.flatnonzero(ok & (pme < 0)):
+            pme[i], rs[i], q[i] = self._special(int(mn[i]), x[i], xall, y)
+        return pme, rs, q
+
+    def _special(self, cp: int, x: np.ndarray, xall: np.ndarray, y: np.ndarray):
+        """FEClosestPointProjection::ProjectSpecial around the closest node cp (local): (facet, rs, q)."""
+        rm = xall[self.nodes[cp]]
+        d0 = rm - x
+        D2min = float(_dot(d0, d0))
+        nel = self.nel[cp]
+        # 1. the facets around the nodes of the facets around cp, nearest projection inside (and nearer than cp)
+        ring = [ek for f in nel for a in self.lconn[f] for ek in self.nel[a]]
+        ring = np.array(ring, dtype=np.int64)
+        rs_c, q_c = project_to_facets(self.ftype, y[ring], np.broadcast_to(x, (len(ring), 3)))
+        dq = x - q_c
+        D2 = _dot(dq, dq)
+        inside = is_inside(self.ftype, rs_c, self.tol)
+        hit = -1
+        for i in range(len(ring)):
+            if inside[i] and D2[i] < D2min:
+                hit, D2min = i, D2[i]
+        if hit >= 0:
+            return int(ring[hit]), rs_c[hit], q_c[hit]
+        # 2. the edges through cp that have a neighbour facet
+        nen = self.conn.shape[1]
+        best = None
+        for f in nel:
+            for e in range(nen):
+                if not self.neighbor[f, e]:
+                    continue
+                a, b = self.lconn[f, e], self.lconn[f, (e + 1) % nen]
+                if cp not in (a, b):
+                    continue
+                p0, p1 = xall[self.nodes[a]], xall[self.nodes[b]]
+                ed = p1 - p0
+                D = float(_dot(ed, ed))
+                if D == 0.0:
+                    continue
+                lam = float(_dot(ed, x - p0)) / D
+                qk = p0 + ed * lam
+                if not (0.0 <= lam <= 1.0):
+                    continue
+                rs_e, q_e = project_to_facets(self.ftype, y[f][None], qk[None])
+                if not is_inside(self.ftype, rs_e, self.tol)[0]:
+                    continue
+                dq = x - q_e[0]
+                D2e = float(_dot(dq, dq))
+                if D2e < D2min:
+                    best, D2min = (f, rs_e[0], q_e[0]), D2e
+        if best is not None:
+            return best
+        # 3. cp itself, unless it lies on a boundary edge (boundary projections are off)
+        m = self.nodes[cp]
+        for f in nel:
+            for e in range(nen):
+                if not self.neighbor[f, e] and m in (self.conn[f, e], self.conn[f, (e + 1) % nen]):
+                    return -1, np.zeros(2), np.zeros(3)
+        for f in nel:
+            if m in self.conn[f]:
+                return f, np.zeros(2), rm.copy()
+        return -1, np.zeros(2), np.zeros(3)
+
+
+def facet_normal(ftype: str, y: np.ndarray, rs: np.ndarray) -> np.ndarray:
+    """FESurface::SurfaceNormal(el, r, s): unit(x,r × x,s) of facets y (k, nen, 3) at rs (k, 2)."""
+    _, Hr, Hs = shape(ftype, rs[:, 0], rs[:, 1])
+    xr = np.einsum("ka,kai->ki", Hr, y)
+    xs = np.einsum("ka,kai->ki", Hs, y)
+    n = np.cross(xr, xs)
+    return n / np.sqrt(_dot(n, n))[:, None]
