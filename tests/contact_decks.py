@@ -195,9 +195,11 @@ def rigid_deck() -> str:
 def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float = 1.0,
                  auto_penalty: bool = True, two_pass: bool = False, symmetric: bool = True,
                  press: float = 0.2, gap: float = 0.05, steps: int = 10, extra: str = "",
-                 flip_primary: bool = False, tolerance: float = 0.05, ctype: str = "sliding-elastic") -> str:
+                 flip_primary: bool = False, tolerance: float = 0.05, ctype: str = "sliding-elastic",
+                 slide: float = 0.0) -> str:
     """The block pressed onto the rigid plate (see the module docstring); ``ctype``: the contact type
-    (``sliding-elastic`` or ``sliding-node-on-facet``, which has no ``symmetric_stiffness``)."""
+    (``sliding-elastic`` or ``sliding-node-on-facet``, which has no ``symmetric_stiffness``); ``slide``: the
+    plate also moves this far in x (its x dof prescribed instead of fixed), for friction."""
     n = (3, 3, 2)
     ids, coords = _grid((0.1, 0.1, gap), (1.1, 1.1, 1.0 + gap), n, 1)
     pn = (4, 4, 1)
@@ -248,8 +250,7 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 	<Rigid>
 		<rigid_bc name="fix_plate" type="rigid_fixed">
 			<rb>plate</rb>
-			<Rx_dof>1</Rx_dof>
-			<Ry_dof>1</Ry_dof>
+{"" if slide else chr(9) * 3 + "<Rx_dof>1</Rx_dof>" + chr(10)}			<Ry_dof>1</Ry_dof>
 			<Ru_dof>1</Ru_dof>
 			<Rv_dof>1</Rv_dof>
 			<Rw_dof>1</Rw_dof>
@@ -259,7 +260,7 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 			<dof>z</dof>
 			<value lc="1">{gap + press}</value>
 		</rigid_bc>
-	</Rigid>
+{_slide_bc(slide)}	</Rigid>
 	<Contact>
 		<contact name="press" surface_pair="press" type="{ctype}">
 			<laugon>{laugon}</laugon>
@@ -295,6 +296,20 @@ def contact_deck(elem: str = "hex8", *, laugon: str = "PENALTY", penalty: float 
 """
 
 
+def _slide_bc(slide: float) -> str:
+    if not slide:
+        return ""
+    return f"""		<rigid_bc name="slide" type="rigid_displacement">
+			<rb>plate</rb>
+			<dof>x</dof>
+			<value lc="1">{slide}</value>
+		</rigid_bc>
+"""
+
+
+_NOF = "sliding-node-on-facet"
+_FRICTION = "\t\t\t<fric_coeff>0.3</fric_coeff>\n\t\t\t<fric_penalty>1</fric_penalty>\n"
+
 #: the cases tests/data/contact/ carries FEBio's answers for (name -> deck text)
 CASES = {
     "rigid_plate": rigid_deck,
@@ -306,4 +321,11 @@ CASES = {
     # tet4 block, tri3 facets: auto penalty, and a fixed penalty
     "press_tet": lambda: contact_deck("tet4", symmetric=False, press=0.1),
     "press_tet_penalty": lambda: contact_deck("tet4", symmetric=False, press=0.15, auto_penalty=False, penalty=2.0),
+    # sliding-node-on-facet: hex8 penalty (symmetric solver), tet4 augmented Lagrangian, hex8 two-pass, and
+    # hex8 with friction while the plate slides 0.1 in x
+    "press_nof_hex": lambda: contact_deck("hex8", ctype=_NOF),
+    "press_nof_tet_auglag": lambda: contact_deck("tet4", symmetric=False, ctype=_NOF, laugon="AUGLAG", press=0.1),
+    "press_nof_hex_two_pass": lambda: contact_deck("hex8", symmetric=False, ctype=_NOF, two_pass=True),
+    "press_nof_hex_friction": lambda: contact_deck("hex8", symmetric=False, ctype=_NOF, laugon="AUGLAG",
+                                                   slide=0.1, extra=_FRICTION),
 }
