@@ -5,6 +5,7 @@ tonguepipe.solver`` with the same arguments, in fresh folders; from both plot fi
 displacement and, per contact surface, the facet ``contact pressure`` (float32, as both write them).
 
     .venv/bin/python benchmarks/compare_contact.py [FOLDER] --only co32,co34 [--out FILE] [--timeout S]
+        [--plot-pressure]
 
 FOLDER: the contact decks (default: ``testsuite-contact`` of the shared reference, tests/_paths.py). Prints
 and writes one row per deck: max|u_ours − u_FEBio| / max|u_FEBio| and, per surface with contact pressure,
@@ -52,12 +53,24 @@ def _fields(path: Path):
     return p.times()[last], u, pressure
 
 
-def compare(deck: Path, work: Path, febio: str, timeout: float) -> str:
+def with_pressure_plot(text: str) -> str:
+    """The deck with ``contact pressure`` added to its plot file (when it does not plot it): the same
+    solve, one more plot variable (--plot-pressure)."""
+    if 'type="contact pressure"' in text or "</plotfile>" not in text:
+        return text
+    return text.replace("</plotfile>", '\t<var type="contact pressure"/>\n\t\t</plotfile>', 1)
+
+
+def compare(deck: Path, work: Path, febio: str, timeout: float, plot_pressure: bool = False) -> str:
     rows = {}
+    text = deck.read_text(errors="replace")
     for who, cmd in (("febio", [febio]), ("ours", [sys.executable, "-m", "tonguepipe.solver"])):
         d = work / who
         d.mkdir(parents=True, exist_ok=True)
-        (d / deck.name).write_bytes(deck.read_bytes())
+        if plot_pressure:
+            (d / deck.name).write_text(with_pressure_plot(text))
+        else:
+            (d / deck.name).write_bytes(deck.read_bytes())
         wall = _run(cmd + ["-i", deck.name, "-o", deck.stem + ".log", "-p", deck.stem + ".xplt", "-silent"],
                     d, timeout)
         if wall is None or not (d / (deck.stem + ".xplt")).exists():
@@ -83,6 +96,8 @@ def main() -> None:
     ap.add_argument("--out", default=str(ROOT / "benchmarks" / "results" / "testsuite_contact_fields.txt"))
     ap.add_argument("--work", default=str(ROOT / "runs" / "compare_contact"))
     ap.add_argument("--timeout", type=float, default=900.0)
+    ap.add_argument("--plot-pressure", action="store_true",
+                    help="add 'contact pressure' to the plot file of decks that do not plot it (both runs)")
     a = ap.parse_args()
     febio = find_febio()
     if febio is None:
@@ -92,12 +107,13 @@ def main() -> None:
     load = os.getloadavg()[0]
     head = [f"# benchmarks/compare_contact.py  {time.strftime('%Y-%m-%d %H:%M UTC', time.gmtime())}  "
             f"{platform.machine()}  load {load:.1f} at start",
-            command_line("compare_contact.py", [a.folder, "--only", a.only]),
+            command_line("compare_contact.py", [a.folder, "--only", a.only]
+                         + (["--plot-pressure"] if a.plot_pressure else [])),
             "# last plotted state of each run; float32 plot values (~6e-8 relative is round-off)"]
     print("\n".join(head), flush=True)
     lines = []
     for name in a.only.split(","):
-        line = compare(decks / f"{name}.feb", Path(a.work) / name, febio, a.timeout)
+        line = compare(decks / f"{name}.feb", Path(a.work) / name, febio, a.timeout, a.plot_pressure)
         print(line, flush=True)
         lines.append(line)
     Path(a.out).write_text("\n".join(head + lines) + "\n")

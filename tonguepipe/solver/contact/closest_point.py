@@ -38,11 +38,10 @@ def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def _project_tri(y: np.ndarray, x: np.ndarray):
-    """project2tri: (rs (k, 2), q (k, 3))."""
+    """project2tri: (rs (k, 2), q (k, 3)), in FEBio's order of operations."""
     e1 = y[:, 1] - y[:, 0]
     e2 = y[:, 2] - y[:, 0]
-    n = np.cross(e1, e2)
-    n = n / np.sqrt(_dot(n, n))[:, None]
+    n = _unit_vec(_cross(e1, e2))
     q = x - n * _dot(x - y[:, 0], n)[:, None]
     G00, G01, G11 = _dot(e1, e1), _dot(e1, e2), _dot(e2, e2)
     D = G00 * G11 - G01 * G01
@@ -53,13 +52,34 @@ def _project_tri(y: np.ndarray, x: np.ndarray):
     return np.stack([_dot(t, E1), _dot(t, E2)], axis=1), q
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """vec3d::operator^."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
+def _unit_vec(v: np.ndarray) -> np.ndarray:
+    """vec3d::unit(): v / sqrt(x² + y² + z²) (unchanged where the length is 0)."""
+    d = np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2])
+    return np.where((d != 0)[:, None], v / np.where(d != 0, d, 1.0)[:, None], v)
+
+
+def _combine(w: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Σ_a y_a w_a summed in node order from 0, as FEBio's loops (w (k, n), y (k, n, 3))."""
+    out = np.zeros((len(w), 3))
+    for a in range(w.shape[1]):
+        out = out + y[:, a] * w[:, a, None]
+    return out
+
+
 def _project_quad(y: np.ndarray, x: np.ndarray, rs0: np.ndarray):
-    """project2quad from rs0: (rs (k, 2), q (k, 3), converged (k,))."""
+    """project2quad from rs0: (rs (k, 2), q (k, 3), converged (k,)), FEBio's arithmetic in its order (the
+    sign of a zero gap's round-off decides FEBio's contact stiffness at first touch)."""
     k = len(x)
     r = rs0[:, 0].copy()
     s = rs0[:, 1].copy()
-    xy = np.stack([_dot(x, y[:, i]) for i in range(4)], axis=1)                    # (k, 4)
-    yy = np.stack([np.stack([_dot(y[:, i], y[:, j]) for j in range(4)], axis=1) for i in range(4)], axis=1)
+    xy = [_dot(x, y[:, i]) for i in range(4)]
+    yy = [[_dot(y[:, i], y[:, j]) for j in range(4)] for i in range(4)]
     conv = np.zeros(k, dtype=bool)
     active = np.ones(k, dtype=bool)
     H = np.zeros((k, 4))
@@ -68,23 +88,27 @@ def _project_quad(y: np.ndarray, x: np.ndarray, rs0: np.ndarray):
     while active.any():
         idx = np.flatnonzero(active)
         ri, si = r[idx], s[idx]
-        Hi = 0.25 * (1 + _GR * ri[:, None]) * (1 + _GS * si[:, None])
-        Hr = 0.25 * _GR * (1 + _GS * si[:, None])
-        Hs = 0.25 * _GS * (1 + _GR * ri[:, None])
-        H[idx] = Hi
-        xyi, yyi = xy[idx], yy[idx]
-        R0 = -np.einsum("ki,ki->k", xyi, Hr)
-        R1 = -np.einsum("ki,ki->k", xyi, Hs)
-        A01 = xyi @ Hrs
-        A10 = A01.copy()
-        # the j-sums: R -= −H_j Hr_i y_ij etc. (FEBio's double loop, summed here per term)
-        HyH = np.einsum("kj,kij->ki", Hi, yyi)                                       # Σ_j H_j y_ij
-        R0 = R0 + np.einsum("ki,ki->k", Hr, HyH)
-        R1 = R1 + np.einsum("ki,ki->k", Hs, HyH)
-        A00 = -np.einsum("kij,ki,kj->k", yyi, Hr, Hr)
-        A11 = -np.einsum("kij,ki,kj->k", yyi, Hs, Hs)
-        A01 = A01 - np.einsum("kij,ki,kj->k", yyi, Hr, Hs) - np.einsum("i,ki->k", Hrs, HyH)
-        A10 = A10 - np.einsum("kij,ki,kj->k", yyi, Hs, Hr) - np.einsum("i,ki->k", Hrs, HyH)
+        Hi = [0.25 * (1 + _GR[i] * ri) * (1 + _GS[i] * si) for i in range(4)]
+        Hr = [0.25 * _GR[i] * (1 + _GS[i] * si) for i in range(4)]
+        Hs = [0.25 * _GS[i] * (1 + _GR[i] * ri) for i in range(4)]
+        H[idx] = np.stack(Hi, axis=1)
+        R0 = np.zeros(len(idx))
+        R1 = np.zeros(len(idx))
+        A00, A01, A10, A11 = (np.zeros(len(idx)) for _ in range(4))
+        for i in range(4):
+            xi = xy[i][idx]
+            R0 = R0 - xi * Hr[i]
+            R1 = R1 - xi * Hs[i]
+            A01 = A01 + xi * Hrs[i]
+            A10 = A10 + xi * Hrs[i]
+            for j in range(4):
+                yij = yy[i][j][idx]
+                R0 = R0 - (-Hi[j]) * Hr[i] * yij
+                R1 = R1 - (-Hi[j]) * Hs[i] * yij
+                A00 = A00 - yij * (Hr[i] * Hr[j])
+                A11 = A11 - yij * (Hs[i] * Hs[j])
+                A01 = A01 - yij * (Hr[i] * Hs[j] + Hrs[i] * Hi[j])
+                A10 = A10 - yij * (Hs[i] * Hr[j] + Hrs[i] * Hi[j])
         D = A00 * A11 - A01 * A10
         u0 = (A11 * R0 - A01 * R1) / D
         u1 = (A00 * R1 - A10 * R0) / D
@@ -95,7 +119,7 @@ def _project_quad(y: np.ndarray, x: np.ndarray, rs0: np.ndarray):
         s[idx[step]] += u1[step]
         active[idx[~step]] = False
         n += 1
-    q = np.einsum("ka,kai->ki", H, y)
+    q = _combine(H, y)
     return np.stack([r, s], axis=1), q, conv
 
 
@@ -267,7 +291,4 @@ class ClosestPoint:
 def facet_normal(ftype: str, y: np.ndarray, rs: np.ndarray) -> np.ndarray:
     """FESurface::SurfaceNormal(el, r, s): unit(x,r × x,s) of facets y (k, nen, 3) at rs (k, 2)."""
     _, Hr, Hs = shape(ftype, rs[:, 0], rs[:, 1])
-    xr = np.einsum("ka,kai->ki", Hr, y)
-    xs = np.einsum("ka,kai->ki", Hs, y)
-    n = np.cross(xr, xs)
-    return n / np.sqrt(_dot(n, n))[:, None]
+    return _unit_vec(_cross(_combine(Hr, y), _combine(Hs, y)))
