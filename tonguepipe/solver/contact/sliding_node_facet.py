@@ -93,7 +93,6 @@ class SlidingNodeOnFacet(Interface):
     """One sliding-node-on-facet interface (see the module docstring); ``params``: the deck's settings."""
 
     kind = "sliding-node-on-facet"
-    _count = 0
 
     def __init__(self, name: str, primary: Surface, secondary: Surface, params: dict):
         super().__init__(name, NodalSurface(primary), NodalSurface(secondary), params, gaptol=0.0)
@@ -104,8 +103,7 @@ class SlidingNodeOnFacet(Interface):
         self.epsf = float(params.get("fric_penalty", 0.0))
         self.state = [_NodeState(len(s.nodes)) for s, _ in self.passes]
         self._normg0 = 0.0
-        SlidingNodeOnFacet._count += 1
-        self.id = SlidingNodeOnFacet._count      # FEBio's "sliding interface # n"
+        self.id = 1                               # FEBio's "sliding interface # n" (bind: its place)
 
     @property
     def friction(self) -> bool:
@@ -114,6 +112,8 @@ class SlidingNodeOnFacet(Interface):
     def bind(self, model) -> None:
         """The reference configuration: the nodes' area weights and the closest-point searches."""
         self.X = model.X
+        mine = [cd.name for cd in model.contacts if cd.type == self.kind]
+        self.id = mine.index(self.name) + 1 if self.name in mine else 1   # FEBio counts this class's objects
         for s in (self.primary, self.secondary):
             s.area0 = s.node_area0(model.X)
             s.cp = ClosestPoint(s.ftype, s.conn, len(model.X), self.stol, self.srad)
