@@ -6,7 +6,10 @@ tests/test_solver_contact.py's ``test_contact_deck_matches_febio``."""
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import re
+from pathlib import Path
 
 import contact_decks
 import numpy as np
@@ -158,3 +161,29 @@ def test_febios_co04_reaches_its_gold_counters():
     assert res.ok
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (
         gold["time_steps"], gold["equilibrium_iterations"], gold["rhs_evaluations"], gold["stiffness_reformations"])
+
+
+NOF_DECKS = ("co04", "co11", "co12", "co15", "co16", "co18", "co19", "co21", "co22", "co28", "mi32")
+
+
+def test_the_node_on_facet_count_in_the_docs_is_the_results_file():
+    """docs/solver.md quotes how many of FEBio's 11 node-on-facet decks pass: the results file's rows (the
+    last row of a deck that was run twice counts)."""
+    root = Path(__file__).resolve().parents[1]
+    text = (root / "benchmarks" / "results" / "testsuite_contact_nof.txt").read_text()
+    rows = {m.group(1): m.group(2) for m in re.finditer(r"^([a-z]{2}\d{2})\s+(yes|no)\s", text, re.M)}
+    assert set(rows) == set(NOF_DECKS)
+    passed = sum(v == "yes" for v in rows.values())
+    doc = " ".join((root / "docs" / "solver.md").read_text().split())
+    assert f"**{passed} of the 11 `sliding-node-on-facet` decks pass**" in doc
+
+
+def test_compare_contact_adds_the_pressure_plot_only_where_missing():
+    spec = importlib.util.spec_from_file_location(
+        "compare_contact", Path(__file__).resolve().parents[1] / "benchmarks" / "compare_contact.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    deck = '<plotfile type="febio">\n\t\t\t<var type="displacement"/>\n\t\t</plotfile>'
+    out = mod.with_pressure_plot(deck)
+    assert out.count('type="contact pressure"') == 1 and out.index("contact pressure") < out.index("</plotfile>")
+    assert mod.with_pressure_plot(out) == out

@@ -10,7 +10,8 @@ FESurface::ProjectToSurface and IsInsideElement), as the node-on-facet contact u
   order breaking ties), else FEBio's special cases: the facets around the neighbours, the edges with a
   neighbour through the closest node, and finally the closest node itself when it is not on the boundary.
 
-Everything runs on all points at once except the special cases, which are rare (points off the surface).
+Everything runs on all points at once, the special cases too (points off the surface's edge, for which
+FEBio retries every update).
 """
 
 from __future__ import annotations
@@ -193,6 +194,24 @@ class ClosestPoint:
         rows = np.repeat(np.arange(nn), [len(v) * nen for v in self.nel])
         cols = np.concatenate([conn[v].ravel() for v in self.nel])
         self.star = sparse.csc_matrix((np.ones(len(rows), dtype=bool), (rows, cols)), shape=(nn, n_nodes))
+        # ProjectSpecial's candidates per local node, in FEBio's loop order: the facets around the nodes of
+        # its facets, the edges through it that have a neighbour (facet, end a, end b), and
+        # whether it lies on a boundary edge
+        # (a repeated facet gives the same projection, never strictly nearer: the first of each is kept)
+        self.ring = [np.array(list(dict.fromkeys(ek for f in self.nel[a] for b in self.lconn[f]
+                                                 for ek in self.nel[b])), dtype=np.int64) for a in range(nn)]
+        self.edges = []
+        self.on_boundary = np.zeros(nn, dtype=bool)
+        for a in range(nn):
+            cand = []
+            for f in self.nel[a]:
+                for e in range(nen):
+                    ea, eb = self.lconn[f, e], self.lconn[f, (e + 1) % nen]
+                    if self.neighbor[f, e] and a in (ea, eb):
+                        cand.append((f, ea, eb))
+                    if not self.neighbor[f, e] and a in (ea, eb):
+                        self.on_boundary[a] = True
+            self.edges.append(np.array(cand, dtype=np.int64).reshape(-1, 3))
 
     def project(self, g: np.ndarray, x: np.ndarray, xall: np.ndarray):
         """Project the nodes g (k,) at x (k, 3) with the surface at positions xall: (facet (k,) or −1,
@@ -225,67 +244,75 @@ class ClosestPoint:
             better = is_inside(self.ftype, rs_c, self.tol) & ((pme[cand] < 0) | (dd < best[cand]))
             c = cand[better]
             pme[c], rs[c], q[c], best[c] = f[cand][better], rs_c[better], q_c[better], dd[better]
-        for i in np.flatnonzero(ok & (pme < 0)):
-            pme[i], rs[i], q[i] = self._special(int(mn[i]), x[i], xall, y)
+        left = np.flatnonzero(ok & (pme < 0))
+        if len(left):
+            pme[left], rs[left], q[left] = self._special(mn[left], x[left], xall, y)
         return pme, rs, q
 
-    def _special(self, cp: int, x: np.ndarray, xall: np.ndarray, y: np.ndarray):
-        """FEClosestPointProjection::ProjectSpecial around the closest node cp (local): (facet, rs, q)."""
+    def _special(self, cp: np.ndarray, x: np.ndarray, xall: np.ndarray, y: np.ndarray):
+        """FEClosestPointProjection::ProjectSpecial for points x (n, 3) around their closest nodes cp (n,)
+        (local): (facet (n,) or −1, rs (n, 2), q (n, 3)). Each stage keeps, as FEBio's scans with a strict
+        <, the nearest candidate and of equals the first, and only one nearer than the closest node."""
+        n = len(cp)
+        pme = np.full(n, -1, dtype=np.int64)
+        rs = np.zeros((n, 2))
+        q = np.zeros((n, 3))
         rm = xall[self.nodes[cp]]
-        d0 = rm - x
-        D2min = float(_dot(d0, d0))
-        nel = self.nel[cp]
-        # 1. the facets around the nodes of the facets around cp, nearest projection inside (and nearer than cp)
-        ring = [ek for f in nel for a in self.lconn[f] for ek in self.nel[a]]
-        ring = np.array(ring, dtype=np.int64)
-        rs_c, q_c = project_to_facets(self.ftype, y[ring], np.broadcast_to(x, (len(ring), 3)))
-        dq = x - q_c
+        d0 = x - rm
+        D2min = _dot(d0, d0)
+        # 1. the facets around the nodes of the facets around cp
+        pi = np.repeat(np.arange(n), [len(self.ring[a]) for a in cp])
+        fj = np.concatenate([self.ring[a] for a in cp])
+        rs_c, q_c = project_to_facets(self.ftype, y[fj], x[pi])
+        dq = x[pi] - q_c
         D2 = _dot(dq, dq)
-        inside = is_inside(self.ftype, rs_c, self.tol)
-        hit = -1
-        for i in range(len(ring)):
-            if inside[i] and D2[i] < D2min:
-                hit, D2min = i, D2[i]
-        if hit >= 0:
-            return int(ring[hit]), rs_c[hit], q_c[hit]
-        # 2. the edges through cp that have a neighbour facet
-        nen = self.conn.shape[1]
-        best = None
-        for f in nel:
-            for e in range(nen):
-                if not self.neighbor[f, e]:
-                    continue
-                a, b = self.lconn[f, e], self.lconn[f, (e + 1) % nen]
-                if cp not in (a, b):
-                    continue
-                p0, p1 = xall[self.nodes[a]], xall[self.nodes[b]]
-                ed = p1 - p0
-                D = float(_dot(ed, ed))
-                if D == 0.0:
-                    continue
-                lam = float(_dot(ed, x - p0)) / D
-                qk = p0 + ed * lam
-                if not (0.0 <= lam <= 1.0):
-                    continue
-                rs_e, q_e = project_to_facets(self.ftype, y[f][None], qk[None])
-                if not is_inside(self.ftype, rs_e, self.tol)[0]:
-                    continue
-                dq = x - q_e[0]
-                D2e = float(_dot(dq, dq))
-                if D2e < D2min:
-                    best, D2min = (f, rs_e[0], q_e[0]), D2e
-        if best is not None:
-            return best
-        # 3. cp itself, unless it lies on a boundary edge (boundary projections are off)
-        m = self.nodes[cp]
-        for f in nel:
-            for e in range(nen):
-                if not self.neighbor[f, e] and m in (self.conn[f, e], self.conn[f, (e + 1) % nen]):
-                    return -1, np.zeros(2), np.zeros(3)
-        for f in nel:
-            if m in self.conn[f]:
-                return f, np.zeros(2), rm.copy()
-        return -1, np.zeros(2), np.zeros(3)
+        best = _first_nearest(pi, D2, is_inside(self.ftype, rs_c, self.tol) & (D2 < D2min[pi]), n)
+        hit = best >= 0
+        pme[hit], rs[hit], q[hit] = fj[best[hit]], rs_c[best[hit]], q_c[best[hit]]
+        # 2. the edges through cp that have a neighbour facet: x's foot on the edge, projected on the facet
+        rest = np.flatnonzero(~hit)
+        if len(rest):
+            ei = np.repeat(rest, [len(self.edges[a]) for a in cp[rest]])
+            cand = np.concatenate([self.edges[a] for a in cp[rest]]) if len(ei) else np.zeros((0, 3), np.int64)
+            if len(ei):
+                p0 = xall[self.nodes[cand[:, 1]]]
+                ed = xall[self.nodes[cand[:, 2]]] - p0
+                D = _dot(ed, ed)
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    lam = _dot(ed, x[ei] - p0) / D
+                qk = p0 + ed * lam[:, None]
+                valid = (D != 0.0) & (lam >= 0.0) & (lam <= 1.0)
+                rs_e, q_e = project_to_facets(self.ftype, y[cand[:, 0]], np.where(valid[:, None], qk, x[ei]))
+                dq = x[ei] - q_e
+                D2e = _dot(dq, dq)
+                okk = valid & is_inside(self.ftype, rs_e, self.tol) & (D2e < D2min[ei])
+                local = np.searchsorted(rest, ei)
+                best = _first_nearest(local, D2e, okk, len(rest))
+                got = best >= 0
+                tgt = rest[got]
+                pme[tgt], rs[tgt], q[tgt] = cand[best[got], 0], rs_e[best[got]], q_e[best[got]]
+                rest = rest[~got]
+        # 3. cp itself (its first facet, (r, s) left at (0, 0)), unless it lies on a boundary edge
+        last = rest[~self.on_boundary[cp[rest]]]
+        pme[last] = self.nel_pad[cp[last], 0]
+        q[last] = rm[last]
+        return pme, rs, q
+
+
+def _first_nearest(group: np.ndarray, d2: np.ndarray, ok: np.ndarray, n: int) -> np.ndarray:
+    """Per group 0..n−1 the index of its candidate with the smallest d2 among those ok, the first of
+    equals (candidates are in scan order within a group); −1 where none is ok."""
+    out = np.full(n, -1, dtype=np.int64)
+    idx = np.flatnonzero(ok)
+    if not len(idx):
+        return out
+    order = np.lexsort((idx, d2[idx], group[idx]))
+    idx = idx[order]
+    g = group[idx]
+    first = np.ones(len(idx), dtype=bool)
+    first[1:] = g[1:] != g[:-1]
+    out[g[first]] = idx[first]
+    return out
 
 
 def facet_normal(ftype: str, y: np.ndarray, rs: np.ndarray) -> np.ndarray:

@@ -150,8 +150,8 @@ class SlidingNodeOnFacet(Interface):
         st.pme, st.rs = pme, rs
         if len(search) and self.friction:
             moved = f[:len(left)] >= 0
-            for i, eo in zip(left[moved], old[moved], strict=True):
-                self._map_friction(st, ms, i, int(eo), int(pme[i]), x)
+            if moved.any():
+                self._map_friction(st, ms, left[moved], old[moved], x)
         on = pme >= 0
         if on.any():
             ym = y[pme[on]]
@@ -165,19 +165,20 @@ class SlidingNodeOnFacet(Interface):
         st.Lm[off] = 0.0
         st.Lt[off] = 0.0
 
-    def _map_friction(self, st: _NodeState, ms: NodalSurface, i: int, eo: int, en: int, x: np.ndarray):
-        """FEBio's MapFrictionData: the previous point and the friction multipliers onto the new facet."""
-        r, s = st.rs[i]
-        ro, so = st.rsp[i]
-        H, _, _ = geometry.shape(ms.ftype, np.array([ro]), np.array([so]))
-        xn = H[0] @ x[ms.conn[eo]]
-        rsp, _ = project_to_facets(ms.ftype, x[ms.conn[en]][None], xn[None], st.rsp[i][None])
-        st.rsp[i] = rsp[0]
+    def _map_friction(self, st: _NodeState, ms: NodalSurface, i: np.ndarray, eo: np.ndarray, x: np.ndarray):
+        """FEBio's MapFrictionData for the nodes i that moved from facets eo to st.pme[i]: the previous
+        point projected onto the new facet, the friction multipliers turned into its base (reference)."""
+        en = st.pme[i]
+        r, s = st.rs[i, 0], st.rs[i, 1]
+        ro, so = st.rsp[i, 0].copy(), st.rsp[i, 1].copy()
+        H, _, _ = geometry.shape(ms.ftype, ro, so)
+        xn = np.einsum("ka,kai->ki", H, x[ms.conn[eo]])
+        st.rsp[i], _ = project_to_facets(ms.ftype, x[ms.conn[en]], xn, st.rsp[i])
         X = self.X
-        to = np.array(geometry.contravariant(*_base(ms.ftype, X[ms.conn[eo]][None], np.array([[ro, so]]))))
-        tn = np.array(_base(ms.ftype, X[ms.conn[en]][None], np.array([[r, s]])))
-        t = to[0, 0] * st.Lt[i, 0] + to[1, 0] * st.Lt[i, 1]
-        st.Lt[i] = [t @ tn[0, 0], t @ tn[1, 0]]
+        to0, to1 = geometry.contravariant(*_base(ms.ftype, X[ms.conn[eo]], np.stack([ro, so], axis=1)))
+        tn0, tn1 = _base(ms.ftype, X[ms.conn[en]], np.stack([r, s], axis=1))
+        t = to0 * st.Lt[i, 0, None] + to1 * st.Lt[i, 1, None]
+        st.Lt[i] = np.stack([_d(t, tn0), _d(t, tn1)], axis=1)
 
     def _node_pressure(self, which: int) -> np.ndarray:
         """FEBio's m_Ln: ⟨λ + εg⟩, plus with two passes the other pass's pressure at the projection."""
