@@ -142,7 +142,7 @@ def test_check_lists_contact_and_rigid_bodies_as_read(tmp_path):
         assert all(u.state in features.SUPPORTED for u in uses), [u for u in uses if u.state not in features.SUPPORTED]
     kinds = {(u.kind, u.name) for u in features.deck_features(tmp_path / "press.feb")}
     assert ("contact", "sliding-elastic") in kinds
-    other = tmp_path / "node_on_facet.feb"
-    other.write_text(contact_deck("hex8").replace('type="sliding-elastic"', 'type="sliding-node-on-facet"', 1))
+    other = tmp_path / "potential.feb"  # a contact type of FEBio's that the bundled solver does not read
+    other.write_text(contact_deck("hex8").replace('type="sliding-elastic"', 'type="contact potential"', 1))
     [use] = [u for u in features.deck_features(other) if u.kind == "contact"]
     assert use.state == "unsupported" and "sliding-elastic" in use.why

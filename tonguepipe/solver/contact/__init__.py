@@ -9,7 +9,7 @@ contact pressure, gap and traction and the contact area and force of each interf
 
 Interfaces: ``sliding-elastic`` (sliding_elastic.py), ``tied-elastic`` (tied_elastic.py),
 ``sliding-facet-on-facet`` (facet_on_facet.py), ``sticky`` (sticky.py), ``tied-node-on-facet``
-(tied_node_on_facet.py).
+(tied_node_on_facet.py), ``sliding-node-on-facet`` (sliding_node_facet.py).
 """
 
 from __future__ import annotations
@@ -21,12 +21,13 @@ from ..fe_model import FebInputError, FEModel
 from .facet_on_facet import FacetOnFacet
 from .geometry import shape
 from .sliding_elastic import SlidingElastic, Surface
+from .sliding_node_facet import SlidingNodeOnFacet
 from .sticky import Sticky
 from .tied_elastic import TiedElastic
 from .tied_node_on_facet import TiedNodeOnFacet
 
 KINDS = {"sliding-elastic": SlidingElastic, "tied-elastic": TiedElastic, "sliding-facet-on-facet": FacetOnFacet,
-         "sticky": Sticky, "tied-node-on-facet": TiedNodeOnFacet}
+         "sticky": Sticky, "tied-node-on-facet": TiedNodeOnFacet, "sliding-node-on-facet": SlidingNodeOnFacet}
 
 
 class ContactSet:
@@ -218,8 +219,8 @@ def build(model: FEModel) -> ContactSet:
         c = KINDS[cd.type](cd.name, prim, sec, cd.params)
         c.params = cd.params
         c.step = cd.step
-        if hasattr(c, "bind"):          # interfaces that integrate over the reference surface
-            c.bind(model.X)
+        if hasattr(c, "bind"):       # an interface that needs the reference configuration
+            c.bind(model)
         out.append(c)
     return ContactSet(model, out)
 

@@ -71,11 +71,11 @@ class FacetOnFacet:
         self._cpp = [ClosestPoint(ms.ftype, ms.conn, self.stol, self.srad) for _, ms in self.passes]
         self._detJ0 = None
 
-    def bind(self, X: np.ndarray) -> None:
+    def bind(self, model) -> None:
         """The reference positions: FEBio integrates the traction over the reference surface."""
         self._detJ0 = []
         for ss, _ in self.passes:
-            _, gr, gs = ss.points(X)
+            _, gr, gs = ss.points(model.X)
             self._detJ0.append(np.linalg.norm(np.cross(gr, gs), axis=-1))
 
     def _eps(self, ss: Surface) -> np.ndarray:

@@ -83,9 +83,9 @@ class Sticky:
         self._active = False
         self._detJ0 = None
 
-    def bind(self, X: np.ndarray) -> None:
+    def bind(self, model) -> None:
         """FESurface::jac0 at each facet's nodes (the integration points), from the reference positions."""
-        _, gr, gs = self.primary.points(X)
+        _, gr, gs = self.primary.points(model.X)
         self._detJ0 = np.linalg.norm(np.cross(gr, gs), axis=-1)
 
     # ------------------------------------------------------------------ projection
