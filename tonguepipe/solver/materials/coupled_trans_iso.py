@@ -31,30 +31,41 @@ class CoupledTransIsoMooneyRivlin(Law):
         lam = np.linalg.norm(a, axis=1)
         return a / lam[:, None], lam
 
+    def _fibre_stress(self, mp, J, c3, c4, c5, flam):
+        """The fibre's (W_λ/J) A for λ > 1, and what its tangent needs; shared by both matrices."""
+        a, l = self._fibre(mp)
+        A = np.einsum("ni,nj->nij", a, a)
+        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
+        toe = l < flam
+        on = l > 1.0
+        Wl = np.where(toe, c3 * (np.exp(c4 * (l - 1.0)) - 1.0), c5 * l + c6)
+        return A * scal(np.where(on, Wl / J, 0.0)), (A, l, c6, toe, on)
+
+    @staticmethod
+    def _fibre_tangent(fib, J, c3, c4, c5):
+        """The fibre's (4 W44 λ⁴/J) A⊗A for λ > 1, from the data ``_fibre_stress`` returned."""
+        A, l, c6, toe, on = fib
+        e = np.exp(c4 * (l - 1.0))
+        Fl = np.where(toe, c3 * (e - 1.0) / l, c5 + c6 / l)
+        Fll = np.where(toe, -c3 * (e - 1.0) / (l * l) + c3 * c4 * e / l, -c6 / (l * l))
+        W44 = (Fll - Fl / l) / (4 * l * l)
+        I4f = l * l
+        return scal4(np.where(on, 4.0 * W44 * I4f * I4f / J, 0.0)) * dyad(A, A)
+
     def stress_tangent(self, mp, want_c=True):
         c1, c2, c3, c4, c5, flam, K = self._p(mp)
         J = mp.J
         B = mp.F @ np.swapaxes(mp.F, -1, -2)
         B2 = B @ B
         I1 = trace(B)
-        a, l = self._fibre(mp)
-        A = np.einsum("ni,nj->nij", a, a)
         s = (B * scal(c1 + I1 * c2) - c2 * B2 - (c1 + 2.0 * c2) * I3) * scal(2.0 / J)
-        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
-        toe = l < flam
-        on = l > 1.0
-        Wl = np.where(toe, c3 * (np.exp(c4 * (l - 1.0)) - 1.0), c5 * l + c6)
-        s = s + A * scal(np.where(on, Wl / J, 0.0))
+        sf, fib = self._fibre_stress(mp, J, c3, c4, c5, flam)
+        s = s + sf
         s = s + scal(K * np.log(J) / J) * I3
         if not want_c:
             return s, None
         c = scal4(4.0 * c2 / J) * (dyad(B, B) - odot(B, B)) + scal4(4.0 * (c1 + 2.0 * c2) / J) * I4
-        e = np.exp(c4 * (l - 1.0))
-        Fl = np.where(toe, c3 * (e - 1.0) / l, c5 + c6 / l)
-        Fll = np.where(toe, -c3 * (e - 1.0) / (l * l) + c3 * c4 * e / l, -c6 / (l * l))
-        W44 = (Fll - Fl / l) / (4 * l * l)
-        I4f = l * l
-        c = c + scal4(np.where(on, 4.0 * W44 * I4f * I4f / J, 0.0)) * dyad(A, A)
+        c = c + self._fibre_tangent(fib, J, c3, c4, c5)
         UJ = K * np.log(J) / J
         UJJ = K * (1 - np.log(J)) / (J * J)
         return s, c + scal4(UJ + J * UJJ) * IxI - scal4(2.0 * UJ) * I4
@@ -77,26 +88,16 @@ class CoupledTransIsoVerondaWestmann(CoupledTransIsoMooneyRivlin):
         B = mp.F @ np.swapaxes(mp.F, -1, -2)
         B2 = B @ B
         I1 = trace(B)
-        a, l = self._fibre(mp)
-        A = np.einsum("ni,nj->nij", a, a)
         W1 = c1 * c2 * np.exp(c2 * (I1 - 3))
         W2 = -0.5 * c1 * c2
         s = (B * scal(W1 + I1 * W2) - B2 * W2) * scal(2.0 / J)
-        c6 = c3 * (np.exp(c4 * (flam - 1.0)) - 1.0) - c5 * flam
-        toe = l < flam
-        on = l > 1.0
-        Wl = np.where(toe, c3 * (np.exp(c4 * (l - 1.0)) - 1.0), c5 * l + c6)
-        s = s + A * scal(np.where(on, Wl / J, 0.0))
+        sf, fib = self._fibre_stress(mp, J, c3, c4, c5, flam)
+        s = s + sf
         s = s + I3 * scal(K * np.log(J) / J)
         if not want_c:
             return s, None
         c = dyad(B, B) * scal4(4.0 * (c2 * W1 + W2) / J) - odot(B, B) * scal4(4.0 * W2 / J)
-        e = np.exp(c4 * (l - 1.0))
-        Fl = np.where(toe, c3 * (e - 1.0) / l, c5 + c6 / l)
-        Fll = np.where(toe, -c3 * (e - 1.0) / (l * l) + c3 * c4 * e / l, -c6 / (l * l))
-        W44 = (Fll - Fl / l) / (4 * l * l)
-        I4f = l * l
-        c = c + dyad(A, A) * scal4(np.where(on, 4.0 * W44 * I4f * I4f / J, 0.0))
+        c = c + self._fibre_tangent(fib, J, c3, c4, c5)
         UJ = K * np.log(J) / J
         UJJ = K * (1 - np.log(J)) / (J * J)
         return s, c + IxI * scal4(UJ + J * UJJ) - I4 * scal4(2.0 * UJ)
