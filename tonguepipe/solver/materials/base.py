@@ -234,6 +234,20 @@ class FibreLaw(Law):
         f = f / np.linalg.norm(f, axis=1, keepdims=True)
         return np.einsum("nij,nj->ni", self.local_axes(mp), f)
 
+def trial_state(law: Law, mp: Points, fresh):
+    """The state a law with history works on in this step attempt: built by ``fresh()`` at the attempt's first
+    evaluation and kept (under ``(law, "trial")``) for its later ones; points without an attempt (tests) get a
+    fresh one every time."""
+    key = (law, "trial")
+    got = mp.state.get(key)
+    if mp.attempt is not None and got is not None and got[0] == mp.attempt:
+        return got[1]
+    work = fresh()
+    if mp.attempt is not None:
+        mp.state[key] = (mp.attempt, work)
+    return work
+
+
 def _registry_default(node, param: str) -> float:
     """FEBio's default of a parameter the deck leaves out (materials/registry.py)."""
     from .registry import info

@@ -22,7 +22,7 @@ import math
 
 import numpy as np
 
-from .base import FibreLaw
+from .base import FibreLaw, trial_state
 from .fibres import febio_In
 from .tensors import dyad, scal, scal4
 
@@ -147,14 +147,7 @@ class DamageFiber(FibreLaw):
                           "psi_ini": c.copy(), "bt_ini": z.copy()}
 
     def _work(self, mp):
-        key = (self, "trial")
-        got = mp.state.get(key)
-        if mp.attempt is not None and got is not None and got[0] == mp.attempt:
-            return got[1]
-        st = {k: v.copy() for k, v in mp.state[self].items()}
-        if mp.attempt is not None:
-            mp.state[key] = (mp.attempt, st)
-        return st
+        return trial_state(self, mp, lambda: {k: v.copy() for k, v in mp.state[self].items()})
 
     def _damage(self, st, psi0, t):
         """FiberStress's update of the point (in place): D, b_t, γ, ψ0 from t0 on."""

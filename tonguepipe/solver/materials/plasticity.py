@@ -31,7 +31,7 @@ import math
 
 import numpy as np
 
-from .base import HistoryLaw
+from .base import HistoryLaw, trial_state
 from .tensors import I4, IxI, dyad, odot
 
 _I = np.eye(3)
@@ -296,14 +296,7 @@ class ReactivePlasticity(HistoryLaw):
 
     def _work(self, mp):
         """The point state of this step attempt (copied from the committed one at the attempt's start)."""
-        key = (self, "trial")
-        got = mp.state.get(key)
-        if mp.attempt is not None and got is not None and got[0] == mp.attempt:
-            return got[1]
-        st = {k: v.copy() for k, v in mp.state[self].items()}
-        if mp.attempt is not None:
-            mp.state[key] = (mp.attempt, st)
-        return st
+        return trial_state(self, mp, lambda: {k: v.copy() for k, v in mp.state[self].items()})
 
     def commit(self, mp):
         """The converged state becomes the committed one: this attempt's trial state (solved now if the

@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .base import Law
+from .base import Law, trial_state
 from .tensors import I3, I4, IxI, dev, odot, scal, scal4, trace
 
 
@@ -64,14 +64,7 @@ class VonMisesPlasticity(Law):
     def _work(self, mp):
         """FEBio's Y1 of this step attempt: set by every evaluation where the point yields, kept otherwise (so
         a point that yielded at an iterate and not at convergence still hardens, as in FEBio)."""
-        key = (self, "trial")
-        got = mp.state.get(key)
-        if mp.attempt is not None and got is not None and got[0] == mp.attempt:
-            return got[1]
-        work = {"Y1": mp.state[self]["Y0"].copy()}
-        if mp.attempt is not None:
-            mp.state[key] = (mp.attempt, work)
-        return work
+        return trial_state(self, mp, lambda: {"Y1": mp.state[self]["Y0"].copy()})
 
     def stress_tangent(self, mp, want_c=True):
         # FEBio's Tangent reads the stress and flag of the point's last Stress call; the solver evaluates
