@@ -61,27 +61,20 @@ class NeoHookeanTransIso(Law):
         I1 = B00 + B11 + B22
         I3 = J * J
         I4 = lam * lam
-        s_xx = (2*(B00*(gp/2.0 + (alpha*(-1 + I4))/4.0) + ax*(ax*B00 + ay*B01 + az*B02)*(-gp + gz)*I4 +
-             I3*(-gp/(2.0*I3) + ((-1 + J)*lamp)/(2.0*J)) + ax*ax*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 -
-             gz/(2.0*I4) - (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
-        s_xy = (2*(B01*(gp/2.0 + (alpha*(-1 + I4))/4.0) + ((ay*(ax*B00 + ay*B01 + az*B02) + ax*(ax*B01 +
-             ay*B11 + az*B12))*(-gp + gz)*I4)/2.0 + ax*ay*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 - gz/(2.0*I4) -
-             (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
-        s_xz = (2*(B02*(gp/2.0 + (alpha*(-1 + I4))/4.0) + ((az*(ax*B00 + ay*B01 + az*B02) + ax*(ax*B02 +
-             ay*B12 + az*B22))*(-gp + gz)*I4)/2.0 + ax*az*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 - gz/(2.0*I4) -
-             (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
-        s_yy = (2*(B11*(gp/2.0 + (alpha*(-1 + I4))/4.0) + ay*(ax*B01 + ay*B11 + az*B12)*(-gp + gz)*I4 +
-             I3*(-gp/(2.0*I3) + ((-1 + J)*lamp)/(2.0*J)) + ay*ay*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 -
-             gz/(2.0*I4) - (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
-        s_yz = (2*(B12*(gp/2.0 + (alpha*(-1 + I4))/4.0) + ((az*(ax*B01 + ay*B11 + az*B12) + ay*(ax*B02 +
-             ay*B12 + az*B22))*(-gp + gz)*I4)/2.0 + ay*az*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 - gz/(2.0*I4) -
-             (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
-        s_zz = (2*(B22*(gp/2.0 + (alpha*(-1 + I4))/4.0) + az*(ax*B02 + ay*B12 + az*B22)*(-gp + gz)*I4 +
-             I3*(-gp/(2.0*I3) + ((-1 + J)*lamp)/(2.0*J)) + az*az*I4*(gz/2.0 + (alpha*(-3 + I1))/4.0 -
-             gz/(2.0*I4) - (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))))/J
+        # the six components of FEBio's expression share their factors: P on B, the fibre's (a·B) terms, X on
+        # a⊗a, and V on the diagonal (each evaluated as FEBio's expression groups it)
+        P = gp/2.0 + (alpha*(-1 + I4))/4.0
+        X = (gz/2.0 + (alpha*(-3 + I1))/4.0 - gz/(2.0*I4) - (-gp + gz)*I4 + ((-1 + lam)*lamz)/(2.0*lam))
+        V = I3*(-gp/(2.0*I3) + ((-1 + J)*lamp)/(2.0*J))
+        Bm = ((B00, B01, B02), (B01, B11, B12), (B02, B12, B22))
+        av = (ax, ay, az)
+        aB = [ax*Bm[i][0] + ay*Bm[i][1] + az*Bm[i][2] for i in range(3)]
         s = np.empty((mp.n, 3, 3))
-        for (i, j), v in (((0, 0), s_xx), ((0, 1), s_xy), ((0, 2), s_xz), ((1, 1), s_yy), ((1, 2), s_yz),
-                          ((2, 2), s_zz)):
+        for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)):
+            if i == j:
+                v = (2*(Bm[i][i]*P + av[i]*aB[i]*(-gp + gz)*I4 + V + av[i]*av[i]*I4*X))/J
+            else:
+                v = (2*(Bm[i][j]*P + ((av[j]*aB[i] + av[i]*aB[j])*(-gp + gz)*I4)/2.0 + av[i]*av[j]*I4*X))/J
             s[:, i, j] = s[:, j, i] = v
         if not want_c:
             return s, None
