@@ -29,7 +29,7 @@ import numpy as np
 
 from . import geometry
 from .closest_point import ClosestPoint, facet_normal, inside, project_to_facet
-from .sliding_elastic import Surface
+from .sliding_elastic import Surface, read_augmentation
 
 # FEBio's FEQuad4::shape_deriv2: H_rr = H_ss = 0, H_rs = ¼ gr gs; a triangle's are 0
 _QUAD_HRS = 0.25 * np.array([1.0, -1.0, 1.0, -1.0])
@@ -56,12 +56,8 @@ class FacetOnFacet:
         p = params
         self.name = name
         self.primary, self.secondary = primary, secondary
-        self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
-        self.epsn = float(p.get("penalty", 1.0))
-        self.atol = float(p.get("tolerance", 0.01))
+        read_augmentation(self, p, 0.01)
         self.gtol = float(p.get("gaptol", 0.0))
-        self.naugmin = int(p.get("minaug", 0))
-        self.naugmax = int(p.get("maxaug", 10))
         self.stol = float(p.get("search_tol", 0.01))
         self.srad = float(p.get("search_radius", 0.0))
         self.knmult = float(p.get("knmult", 1.0))

@@ -70,6 +70,17 @@ class _PassState:
         self.gs = np.zeros((nf, ngp, 3))
 
 
+def read_augmentation(iface, p: dict, tolerance: float) -> None:
+    """The penalty and augmentation settings every interface reads from its deck parameters ``p`` (FEBio's
+    ``laugon``, ``penalty``, ``tolerance``, ``minaug``, ``maxaug``); ``tolerance``: the interface class's
+    default, the one of these that differs between FEBio's classes."""
+    iface.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
+    iface.atol = float(p.get("tolerance", tolerance))
+    iface.epsn = float(p.get("penalty", 1.0))
+    iface.naugmin = int(p.get("minaug", 0))
+    iface.naugmax = int(p.get("maxaug", 10))
+
+
 class Interface:
     """The settings a sliding-elastic and a tied-elastic interface share (FEBio's contact interface with its
     penalty or augmented Lagrangian and its projection search), and its passes: (primary, secondary), and
@@ -79,15 +90,11 @@ class Interface:
         self.name = name
         self.primary, self.secondary = primary, secondary
         p = params
-        self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
-        self.atol = float(p.get("tolerance", 0.1))
+        read_augmentation(self, p, 0.1)
         self.gtol = float(p.get("gaptol", gaptol))
-        self.epsn = float(p.get("penalty", 1.0))
         self.two_pass = bool(p.get("two_pass", False))
         self.stol = float(p.get("search_tol", 0.01))
         self.srad = float(p.get("search_radius", 1.0))
-        self.naugmin = int(p.get("minaug", 0))
-        self.naugmax = int(p.get("maxaug", 10))
         self.passes = [(primary, secondary)] + ([(secondary, primary)] if self.two_pass else [])
 
     def augmentation_test(self, naug: int, normL0: float, normL1: float, maxgap: float) -> tuple[bool, str]:

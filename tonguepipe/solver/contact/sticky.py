@@ -28,7 +28,7 @@ import numpy as np
 
 from .closest_point import ClosestPoint, facet_normal
 from .geometry import shape
-from .sliding_elastic import Surface
+from .sliding_elastic import Surface, read_augmentation
 
 _NODAL = {"quad4": (np.array([-1.0, 1.0, 1.0, -1.0]), np.array([-1.0, -1.0, 1.0, 1.0]), 1.0),
           "tri3": (np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0]), 1.0 / 6.0)}
@@ -66,11 +66,7 @@ class Sticky:
         nodal_rule(primary)
         self.primary, self.secondary = primary, secondary
         self.passes = [(primary, secondary)]
-        self.augmented = p.get("laugon", "PENALTY") == "AUGLAG"
-        self.atol = float(p.get("tolerance", 0.01))
-        self.epsn = float(p.get("penalty", 1.0))
-        self.naugmin = int(p.get("minaug", 0))
-        self.naugmax = int(p.get("maxaug", 10))
+        read_augmentation(self, p, 0.01)
         self.tmax = float(p.get("max_traction", 0.0))
         self.snap = float(p.get("snap_tol", 0.0))
         self._cpp = ClosestPoint(secondary.ftype, secondary.conn, float(p.get("search_tolerance", 0.0001)),
