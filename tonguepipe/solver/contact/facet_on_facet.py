@@ -29,7 +29,7 @@ import numpy as np
 
 from . import geometry
 from .closest_point import ClosestPoint, facet_normal, inside, project_to_facet
-from .sliding_elastic import Surface, read_augmentation
+from .sliding_elastic import Surface, paired_points, read_augmentation
 
 # FEBio's FEQuad4::shape_deriv2: H_rr = H_ss = 0, H_rs = ¼ gr gs; a triangle's are 0
 _QUAD_HRS = 0.25 * np.array([1.0, -1.0, 1.0, -1.0])
@@ -125,12 +125,10 @@ class FacetOnFacet:
         secondary facet: FEBio's residual contribution and stiffness block."""
         out = []
         for which, ((ss, ms), st) in enumerate(zip(self.passes, self.state, strict=True)):
-            act = np.argwhere(st.pme >= 0)
-            if not len(act):
+            got = paired_points(st)
+            if got is None:
                 continue
-            f, j = act[:, 0], act[:, 1]
-            me = st.pme[f, j]
-            rs = st.rs[f, j]
+            f, j, me, rs = got
             Hm, Hmr, Hms = geometry.shape(ms.ftype, rs[:, 0], rs[:, 1])
             Hs = ss.H[j]
             nu = st.nu[f, j]

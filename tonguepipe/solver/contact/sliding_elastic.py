@@ -81,6 +81,16 @@ def read_augmentation(iface, p: dict, tolerance: float) -> None:
     iface.naugmax = int(p.get("maxaug", 10))
 
 
+def paired_points(st):
+    """(f, q, facet, rs) of the integration points with a secondary facet (``st.pme`` ≥ 0): their facet and
+    point indices, the secondary facet and the (r, s) on it; None where no point has one."""
+    act = np.argwhere(st.pme >= 0)
+    if not len(act):
+        return None
+    f, q = act[:, 0], act[:, 1]
+    return f, q, st.pme[f, q], st.rs[f, q]
+
+
 class Interface:
     """The settings a sliding-elastic and a tied-elastic interface share (FEBio's contact interface with its
     penalty or augmented Lagrangian and its projection search), and its passes: (primary, secondary), and

@@ -20,7 +20,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from . import geometry
-from .sliding_elastic import Interface, Surface
+from .sliding_elastic import Interface, Surface, paired_points
 
 
 class _TiedState:
@@ -100,12 +100,10 @@ class TiedElastic(Interface):
     def assemble(self, x: np.ndarray, want_K: bool):
         out = []
         for (ss, ms), st in zip(self.passes, self.state, strict=True):
-            act = np.argwhere(st.pme >= 0)
-            if not len(act):
+            got = paired_points(st)
+            if got is None:
                 continue
-            f, q = act[:, 0], act[:, 1]
-            me = st.pme[f, q]
-            rs = st.rs[f, q]
+            f, q, me, rs = got
             Hs = ss.H[q]
             Hm, _, _ = geometry.shape(ms.ftype, rs[:, 0], rs[:, 1])
             gr, gs = st.gr[f, q], st.gs[f, q]
