@@ -31,6 +31,12 @@ class CoupledTransIsoMooneyRivlin(Law):
         lam = np.linalg.norm(a, axis=1)
         return a / lam[:, None], lam
 
+    @staticmethod
+    def _matrix_kinematics(mp):
+        """J, B = F Fᵀ, B² and I1 = tr B: what both matrices read."""
+        B = mp.F @ np.swapaxes(mp.F, -1, -2)
+        return mp.J, B, B @ B, trace(B)
+
     def _fibre_stress(self, mp, J, c3, c4, c5, flam):
         """The fibre's (W_λ/J) A for λ > 1, and what its tangent needs; shared by both matrices."""
         a, l = self._fibre(mp)
@@ -54,10 +60,7 @@ class CoupledTransIsoMooneyRivlin(Law):
 
     def stress_tangent(self, mp, want_c=True):
         c1, c2, c3, c4, c5, flam, K = self._p(mp)
-        J = mp.J
-        B = mp.F @ np.swapaxes(mp.F, -1, -2)
-        B2 = B @ B
-        I1 = trace(B)
+        J, B, B2, I1 = self._matrix_kinematics(mp)
         s = (B * scal(c1 + I1 * c2) - c2 * B2 - (c1 + 2.0 * c2) * I3) * scal(2.0 / J)
         sf, fib = self._fibre_stress(mp, J, c3, c4, c5, flam)
         s = s + sf
@@ -84,10 +87,7 @@ class CoupledTransIsoVerondaWestmann(CoupledTransIsoMooneyRivlin):
 
     def stress_tangent(self, mp, want_c=True):
         c1, c2, c3, c4, c5, flam, K = self._p(mp)
-        J = mp.J
-        B = mp.F @ np.swapaxes(mp.F, -1, -2)
-        B2 = B @ B
-        I1 = trace(B)
+        J, B, B2, I1 = self._matrix_kinematics(mp)
         W1 = c1 * c2 * np.exp(c2 * (I1 - 3))
         W2 = -0.5 * c1 * c2
         s = (B * scal(W1 + I1 * W2) - B2 * W2) * scal(2.0 / J)
