@@ -93,31 +93,31 @@ class TCNonlinearOrthotropic(Law):
         W1, W2 = c1, c2
         WC = W1*I1 + 2*W2*I2 + W4a*I4a + W4b*I4b + W4c*I4c
         CWWC = 2*I2*W2 + W44a*I4a*I4a + W44b*I4b*I4b + W44c*I4c*I4c
+        axes = ((W44a, I4a, a), (W44b, I4b, b), (W44c, I4c, c))
+
+        def quartic(D, i, j, k, m):
+            """D + 4 W44 Ĩ4² f_i f_j f_k f_m of each fibre in turn (FEBio's three += lines)."""
+            for W44, I4, f in axes:
+                D = D + 4.0*Ji*W44*I4*I4*f[:, i]*f[:, j]*f[:, k]*f[:, m]
+            return D
+
         D00 =  -(4.0/3.0)*s00 + (8.0/9.0)*Ji*WC
-        D00 += 4.0*Ji*W44a*I4a*I4a*ax*ax*ax*ax
-        D00 += 4.0*Ji*W44b*I4b*I4b*bx*bx*bx*bx
-        D00 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cx*cx
+        D00 = quartic(D00, 0, 0, 0, 0)
         D00 += (4.0/9.0)*Ji*CWWC
         D00 -= (8.0/3.0)*Ji*(W2*I1*B00 - W2*B200 + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
              W44c*I4c*I4c*cx*cx)
         D11 = -(4.0/3.0)*s11 + 8.0/9.0*Ji*WC
-        D11 += 4.0*Ji*W44a*I4a*I4a*ay*ay*ay*ay
-        D11 += 4.0*Ji*W44b*I4b*I4b*by*by*by*by
-        D11 += 4.0*Ji*W44c*I4c*I4c*cy*cy*cy*cy
+        D11 = quartic(D11, 1, 1, 1, 1)
         D11 += (4.0/9.0)*Ji*CWWC
         D11 -= (8.0/3.0)*Ji*(W2*I1*B11 - W2*B211 + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
              W44c*I4c*I4c*cy*cy)
         D22 = -(4.0/3.0)*s22 + (8.0/9.0)*Ji*WC
-        D22 += 4.0*Ji*W44a*I4a*I4a*az*az*az*az
-        D22 += 4.0*Ji*W44b*I4b*I4b*bz*bz*bz*bz
-        D22 += 4.0*Ji*W44c*I4c*I4c*cz*cz*cz*cz
+        D22 = quartic(D22, 2, 2, 2, 2)
         D22 += (4.0/9.0)*Ji*CWWC
         D22 -= (8.0/3.0)*Ji*(W2*I1*B22 - W2*B222 + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
              W44c*I4c*I4c*cz*cz)
         D01 = -(2.0/3.0)*(s00 + s11) - (4.0/9.0)*Ji*WC
-        D01 += 4.0*Ji*W44a*I4a*I4a*ax*ax*ay*ay
-        D01 += 4.0*Ji*W44b*I4b*I4b*bx*bx*by*by
-        D01 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cy*cy
+        D01 = quartic(D01, 0, 0, 1, 1)
         D01 += 4.0*Ji*W2*(B00*B11 - B01*B01)
         D01 += (4.0/9.0)*Ji*CWWC
         D01 -= (4.0/3.0)*Ji*(W2*(I1*B00 - B200) + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
@@ -125,9 +125,7 @@ class TCNonlinearOrthotropic(Law):
         D01 -= (4.0/3.0)*Ji*(W2*(I1*B11 - B211) + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
              W44c*I4c*I4c*cy*cy)
         D12 = -(2.0/3.0)*(s11 + s22) - (4.0/9.0)*Ji*WC
-        D12 += 4.0*Ji*W44a*I4a*I4a*ay*ay*az*az
-        D12 += 4.0*Ji*W44b*I4b*I4b*by*by*bz*bz
-        D12 += 4.0*Ji*W44c*I4c*I4c*cy*cy*cz*cz
+        D12 = quartic(D12, 1, 1, 2, 2)
         D12 += 4.0*Ji*W2*(B11*B22 - B12*B12)
         D12 += (4.0/9.0)*Ji*CWWC
         D12 -= (4.0/3.0)*Ji*(W2*(I1*B11 - B211) + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
@@ -135,9 +133,7 @@ class TCNonlinearOrthotropic(Law):
         D12 -= (4.0/3.0)*Ji*(W2*(I1*B22 - B222) + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
              W44c*I4c*I4c*cz*cz)
         D02 = -(2.0/3.0)*(s00 + s22) - (4.0/9.0)*Ji*WC
-        D02 += 4.0*Ji*W44a*I4a*I4a*ax*ax*az*az
-        D02 += 4.0*Ji*W44b*I4b*I4b*bx*bx*bz*bz
-        D02 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cz*cz
+        D02 = quartic(D02, 0, 0, 2, 2)
         D02 += 4.0*Ji*W2*(B00*B22 - B02*B02)
         D02 += (4.0/9.0)*Ji*CWWC
         D02 -= (4.0/3.0)*Ji*(W2*(I1*B00 - B200) + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
@@ -145,75 +141,51 @@ class TCNonlinearOrthotropic(Law):
         D02 -= (4.0/3.0)*Ji*(W2*(I1*B22 - B222) + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
              W44c*I4c*I4c*cz*cz)
         D33 = (2.0/3.0)*Ji*WC
-        D33 += 4.0*Ji*W44a*I4a*I4a*ax*ay*ax*ay
-        D33 += 4.0*Ji*W44b*I4b*I4b*bx*by*bx*by
-        D33 += 4.0*Ji*W44c*I4c*I4c*cx*cy*cx*cy
+        D33 = quartic(D33, 0, 1, 0, 1)
         D33 += 2.0*Ji*W2*(B01*B01 - B00*B11)
         D44 = (2.0/3.0)*Ji*WC
-        D44 += 4.0*Ji*W44a*I4a*I4a*ay*az*ay*az
-        D44 += 4.0*Ji*W44b*I4b*I4b*by*bz*by*bz
-        D44 += 4.0*Ji*W44c*I4c*I4c*cy*cz*cy*cz
+        D44 = quartic(D44, 1, 2, 1, 2)
         D44 += 2.0*Ji*W2*(B12*B12 - B11*B22)
         D55 = (2.0/3.0)*Ji*WC
-        D55 += 4.0*Ji*W44a*I4a*I4a*ax*az*ax*az
-        D55 += 4.0*Ji*W44b*I4b*I4b*bx*bz*bx*bz
-        D55 += 4.0*Ji*W44c*I4c*I4c*cx*cz*cx*cz
+        D55 = quartic(D55, 0, 2, 0, 2)
         D55 += 2.0*Ji*W2*(B02*B02 - B00*B22)
         D03 =  -(2.0/3.0)*s01
-        D03 += 4.0*Ji*W44a*I4a*I4a*ax*ax*ax*ay
-        D03 += 4.0*Ji*W44b*I4b*I4b*bx*bx*bx*by
-        D03 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cx*cy
+        D03 = quartic(D03, 0, 0, 0, 1)
         D03 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
              W44c*I4c*I4c*cx*cy)
         D04 =  -(2.0/3.0)*s12
-        D04 += 4.0*Ji*W44a*I4a*I4a*ax*ax*ay*az
-        D04 += 4.0*Ji*W44b*I4b*I4b*bx*bx*by*bz
-        D04 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cy*cz
+        D04 = quartic(D04, 0, 0, 1, 2)
         D04 += 4.0*Ji*W2*(B00*B12 - B01*B02)
         D04 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
              W44c*I4c*I4c*cy*cz)
         D05 =  -(2.0/3.0)*s02
-        D05 += 4.0*Ji*W44a*I4a*I4a*ax*ax*ax*az
-        D05 += 4.0*Ji*W44b*I4b*I4b*bx*bx*bx*bz
-        D05 += 4.0*Ji*W44c*I4c*I4c*cx*cx*cx*cz
+        D05 = quartic(D05, 0, 0, 0, 2)
         D05 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
              W44c*I4c*I4c*cx*cz)
         D13 =  -(2.0/3.0)*s01
-        D13 += 4.0*Ji*W44a*I4a*I4a*ay*ay*ax*ay
-        D13 += 4.0*Ji*W44b*I4b*I4b*by*by*bx*by
-        D13 += 4.0*Ji*W44c*I4c*I4c*cy*cy*cx*cy
+        D13 = quartic(D13, 1, 1, 0, 1)
         D13 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
              W44c*I4c*I4c*cx*cy)
         D14 =  -(2.0/3.0)*s12
-        D14 += 4.0*Ji*W44a*I4a*I4a*ay*ay*ay*az
-        D14 += 4.0*Ji*W44b*I4b*I4b*by*by*by*bz
-        D14 += 4.0*Ji*W44c*I4c*I4c*cy*cy*cy*cz
+        D14 = quartic(D14, 1, 1, 1, 2)
         D14 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
              W44c*I4c*I4c*cy*cz)
         D15 =  -(2.0/3.0)*s02
-        D15 += 4.0*Ji*W44a*I4a*I4a*ay*ay*ax*az
-        D15 += 4.0*Ji*W44b*I4b*I4b*by*by*bx*bz
-        D15 += 4.0*Ji*W44c*I4c*I4c*cy*cy*cx*cz
+        D15 = quartic(D15, 1, 1, 0, 2)
         D15 += 4.0*Ji*W2*(B11*B02 - B01*B12)
         D15 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
              W44c*I4c*I4c*cx*cz)
         D23 =  -(2.0/3.0)*s01
-        D23 += 4.0*Ji*W44a*I4a*I4a*az*az*ax*ay
-        D23 += 4.0*Ji*W44b*I4b*I4b*bz*bz*bx*by
-        D23 += 4.0*Ji*W44c*I4c*I4c*cz*cz*cx*cy
+        D23 = quartic(D23, 2, 2, 0, 1)
         D23 += 4.0*Ji*W2*(B22*B01 - B02*B12)
         D23 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
              W44c*I4c*I4c*cx*cy)
         D24 =  -(2.0/3.0)*s12
-        D24 += 4.0*Ji*W44a*I4a*I4a*az*az*ay*az
-        D24 += 4.0*Ji*W44b*I4b*I4b*bz*bz*by*bz
-        D24 += 4.0*Ji*W44c*I4c*I4c*cz*cz*cy*cz
+        D24 = quartic(D24, 2, 2, 1, 2)
         D24 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
              W44c*I4c*I4c*cy*cz)
         D25 =  -(2.0/3.0)*s02
-        D25 += 4.0*Ji*W44a*I4a*I4a*az*az*ax*az
-        D25 += 4.0*Ji*W44b*I4b*I4b*bz*bz*bx*bz
-        D25 += 4.0*Ji*W44c*I4c*I4c*cz*cz*cx*cz
+        D25 = quartic(D25, 2, 2, 0, 2)
         D25 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
              W44c*I4c*I4c*cx*cz)
         # FEBio assigns D[3][4], D[3][5], D[4][5] once per fibre (=, not +=): the third fibre's term stays
