@@ -83,9 +83,7 @@ class TCNonlinearOrthotropic(Law):
         I1 = B00 + B11 + B22
         I2 = 0.5 * (I1 * I1 - (B200 + B211 + B222))
         (a, lat), (b, lbt), (c, lct) = fib
-        ax, ay, az = a[:, 0], a[:, 1], a[:, 2]
-        bx, by, bz = b[:, 0], b[:, 1], b[:, 2]
-        cx, cy, cz = c[:, 0], c[:, 1], c[:, 2]
+        cx, cy, cz = c[:, 0], c[:, 1], c[:, 2]      # FEBio's three assigning lines read the third fibre
         I4a, I4b, I4c = lat * lat, lbt * lbt, lct * lct
         W4a, W44a = self._fibre(0, lat, True)
         W4b, W44b = self._fibre(1, lbt, True)
@@ -101,45 +99,42 @@ class TCNonlinearOrthotropic(Law):
                 D = D + 4.0*Ji*W44*I4*I4*f[:, i]*f[:, j]*f[:, k]*f[:, m]
             return D
 
+        def quadratic(D, i, j):
+            """D + W44 Ĩ4² f_i f_j of each fibre in turn (the fibres' terms of FEBio's deviatoric brackets)."""
+            for W44, I4, f in axes:
+                D = D + W44*I4*I4*f[:, i]*f[:, j]
+            return D
+
         D00 =  -(4.0/3.0)*s00 + (8.0/9.0)*Ji*WC
         D00 = quartic(D00, 0, 0, 0, 0)
         D00 += (4.0/9.0)*Ji*CWWC
-        D00 -= (8.0/3.0)*Ji*(W2*I1*B00 - W2*B200 + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
-             W44c*I4c*I4c*cx*cx)
+        D00 -= (8.0/3.0)*Ji*quadratic(W2*I1*B00 - W2*B200, 0, 0)
         D11 = -(4.0/3.0)*s11 + 8.0/9.0*Ji*WC
         D11 = quartic(D11, 1, 1, 1, 1)
         D11 += (4.0/9.0)*Ji*CWWC
-        D11 -= (8.0/3.0)*Ji*(W2*I1*B11 - W2*B211 + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
-             W44c*I4c*I4c*cy*cy)
+        D11 -= (8.0/3.0)*Ji*quadratic(W2*I1*B11 - W2*B211, 1, 1)
         D22 = -(4.0/3.0)*s22 + (8.0/9.0)*Ji*WC
         D22 = quartic(D22, 2, 2, 2, 2)
         D22 += (4.0/9.0)*Ji*CWWC
-        D22 -= (8.0/3.0)*Ji*(W2*I1*B22 - W2*B222 + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
-             W44c*I4c*I4c*cz*cz)
+        D22 -= (8.0/3.0)*Ji*quadratic(W2*I1*B22 - W2*B222, 2, 2)
         D01 = -(2.0/3.0)*(s00 + s11) - (4.0/9.0)*Ji*WC
         D01 = quartic(D01, 0, 0, 1, 1)
         D01 += 4.0*Ji*W2*(B00*B11 - B01*B01)
         D01 += (4.0/9.0)*Ji*CWWC
-        D01 -= (4.0/3.0)*Ji*(W2*(I1*B00 - B200) + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
-             W44c*I4c*I4c*cx*cx)
-        D01 -= (4.0/3.0)*Ji*(W2*(I1*B11 - B211) + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
-             W44c*I4c*I4c*cy*cy)
+        D01 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B00 - B200), 0, 0)
+        D01 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B11 - B211), 1, 1)
         D12 = -(2.0/3.0)*(s11 + s22) - (4.0/9.0)*Ji*WC
         D12 = quartic(D12, 1, 1, 2, 2)
         D12 += 4.0*Ji*W2*(B11*B22 - B12*B12)
         D12 += (4.0/9.0)*Ji*CWWC
-        D12 -= (4.0/3.0)*Ji*(W2*(I1*B11 - B211) + W44a*I4a*I4a*ay*ay + W44b*I4b*I4b*by*by +
-             W44c*I4c*I4c*cy*cy)
-        D12 -= (4.0/3.0)*Ji*(W2*(I1*B22 - B222) + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
-             W44c*I4c*I4c*cz*cz)
+        D12 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B11 - B211), 1, 1)
+        D12 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B22 - B222), 2, 2)
         D02 = -(2.0/3.0)*(s00 + s22) - (4.0/9.0)*Ji*WC
         D02 = quartic(D02, 0, 0, 2, 2)
         D02 += 4.0*Ji*W2*(B00*B22 - B02*B02)
         D02 += (4.0/9.0)*Ji*CWWC
-        D02 -= (4.0/3.0)*Ji*(W2*(I1*B00 - B200) + W44a*I4a*I4a*ax*ax + W44b*I4b*I4b*bx*bx +
-             W44c*I4c*I4c*cx*cx)
-        D02 -= (4.0/3.0)*Ji*(W2*(I1*B22 - B222) + W44a*I4a*I4a*az*az + W44b*I4b*I4b*bz*bz +
-             W44c*I4c*I4c*cz*cz)
+        D02 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B00 - B200), 0, 0)
+        D02 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B22 - B222), 2, 2)
         D33 = (2.0/3.0)*Ji*WC
         D33 = quartic(D33, 0, 1, 0, 1)
         D33 += 2.0*Ji*W2*(B01*B01 - B00*B11)
@@ -151,43 +146,34 @@ class TCNonlinearOrthotropic(Law):
         D55 += 2.0*Ji*W2*(B02*B02 - B00*B22)
         D03 =  -(2.0/3.0)*s01
         D03 = quartic(D03, 0, 0, 0, 1)
-        D03 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
-             W44c*I4c*I4c*cx*cy)
+        D03 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
         D04 =  -(2.0/3.0)*s12
         D04 = quartic(D04, 0, 0, 1, 2)
         D04 += 4.0*Ji*W2*(B00*B12 - B01*B02)
-        D04 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
-             W44c*I4c*I4c*cy*cz)
+        D04 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
         D05 =  -(2.0/3.0)*s02
         D05 = quartic(D05, 0, 0, 0, 2)
-        D05 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
-             W44c*I4c*I4c*cx*cz)
+        D05 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
         D13 =  -(2.0/3.0)*s01
         D13 = quartic(D13, 1, 1, 0, 1)
-        D13 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
-             W44c*I4c*I4c*cx*cy)
+        D13 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
         D14 =  -(2.0/3.0)*s12
         D14 = quartic(D14, 1, 1, 1, 2)
-        D14 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
-             W44c*I4c*I4c*cy*cz)
+        D14 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
         D15 =  -(2.0/3.0)*s02
         D15 = quartic(D15, 1, 1, 0, 2)
         D15 += 4.0*Ji*W2*(B11*B02 - B01*B12)
-        D15 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
-             W44c*I4c*I4c*cx*cz)
+        D15 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
         D23 =  -(2.0/3.0)*s01
         D23 = quartic(D23, 2, 2, 0, 1)
         D23 += 4.0*Ji*W2*(B22*B01 - B02*B12)
-        D23 -= (4.0/3.0)*Ji*(W2*(I1*B01 - B201) + W44a*I4a*I4a*ax*ay + W44b*I4b*I4b*bx*by +
-             W44c*I4c*I4c*cx*cy)
+        D23 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
         D24 =  -(2.0/3.0)*s12
         D24 = quartic(D24, 2, 2, 1, 2)
-        D24 -= (4.0/3.0)*Ji*(W2*(I1*B12 - B212) + W44a*I4a*I4a*ay*az + W44b*I4b*I4b*by*bz +
-             W44c*I4c*I4c*cy*cz)
+        D24 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
         D25 =  -(2.0/3.0)*s02
         D25 = quartic(D25, 2, 2, 0, 2)
-        D25 -= (4.0/3.0)*Ji*(W2*(I1*B02 - B202) + W44a*I4a*I4a*ax*az + W44b*I4b*I4b*bx*bz +
-             W44c*I4c*I4c*cx*cz)
+        D25 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
         # FEBio assigns D[3][4], D[3][5], D[4][5] once per fibre (=, not +=): the third fibre's term stays
         D34 = 4.0*Ji*W44c*I4c*I4c*cx*cy*cy*cz
         D34 += 2.0*Ji*W2*(B01*B12 - B02*B11)
