@@ -121,6 +121,13 @@ def test_the_readme_reproduction_rows_are_the_archived_parts():
     halle = next(v for v in json.loads((ARCHIVE / "verdicts.json").read_text()) if v["id"] == "Halle's vowels")
     readme = " ".join((ROOT / "README.md").read_text().split())
     assert not halle["agrees"] and "Halle's vowels, **not reproduced**" in readme
+    verdicts = json.loads((ARCHIVE / "verdicts.json").read_text())
+    checked = [v for v in verdicts if v["status"] == "checked"]
+    validation = [v for v in verdicts if not v["calibrated"]]
+    assert f"the archive now judges {len(checked)}" in readme
+    assert f"of the {len(validation)} it was not tuned on, {sum(v['agrees'] is True for v in validation)} reproduce" in readme
+    assert f"{sum(v['agrees'] is False for v in validation)} do not, and " \
+           f"{sum(v['status'] == 'waiting for runs' for v in validation)} wait for runs" in readme
     for cond in halle["conditions"]:
         if "(margin -" in cond:       # the failing conditions, quoted with their margins
             margin = cond.split("(margin -")[1].rstrip(")")
