@@ -29,7 +29,7 @@ import numpy as np
 
 from . import geometry
 from .closest_point import ClosestPoint, facet_normal, inside, project_to_facet
-from .sliding_elastic import Surface, paired_points, read_augmentation
+from .sliding_elastic import Surface, augmentation_converged, paired_points, read_augmentation
 
 # FEBio's FEQuad4::shape_deriv2: H_rr = H_ss = 0, H_rs = ¼ gr gs; a triangle's are 0
 _QUAD_HRS = 0.25 * np.array([1.0, -1.0, 1.0, -1.0])
@@ -210,15 +210,7 @@ class FacetOnFacet:
         normL1 = np.sqrt(normL1)
         gnorm = np.sqrt(normg1 / max(n, 1))
         lnorm = abs(normL1 - normL0) / normL1 if normL1 != 0 else abs(normL1 - normL0)
-        conv = True
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if self.gtol > 0 and gnorm > self.gtol:
-            conv = False
-        if self.naugmin > naug:
-            conv = False
-        if self.naugmax <= naug:
-            conv = True
+        conv = augmentation_converged(self, naug, lnorm, gnorm)
         if not conv:
             for st, Lm in zip(self.state, new, strict=True):
                 st.Lm = Lm

@@ -81,6 +81,18 @@ def read_augmentation(iface, p: dict, tolerance: float) -> None:
     iface.naugmax = int(p.get("maxaug", 10))
 
 
+def augmentation_converged(iface, naug: int, lnorm: float, gnorm: float) -> bool:
+    """FEBio's verdict on an augmentation (every interface class the same): the multipliers' change
+    ``lnorm`` and the gap measure ``gnorm`` within their tolerances (0: not tested), with at least
+    ``minaug`` and at most ``maxaug`` augmentations."""
+    conv = not ((iface.atol > 0 and lnorm > iface.atol) or (iface.gtol > 0 and gnorm > iface.gtol))
+    if naug < iface.naugmin:
+        conv = False
+    if naug >= iface.naugmax:
+        conv = True
+    return conv
+
+
 def paired_points(st):
     """(f, q, facet, rs) of the integration points with a secondary facet (``st.pme`` ≥ 0): their facet and
     point indices, the secondary facet and the (r, s) on it; None where no point has one."""
@@ -112,15 +124,7 @@ class Interface:
         norm (normL0 before, normL1 after) and the largest gap against their tolerances, with at least
         minaug and at most maxaug augmentations (a tied interface has no fluid: FEBio's pressure norm is 0)."""
         lnorm = abs((normL1 - normL0) / normL1) if normL1 != 0 else abs(normL1 - normL0)
-        conv = True
-        if self.gtol > 0 and maxgap > self.gtol:
-            conv = False
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if naug < self.naugmin:
-            conv = False
-        if naug >= self.naugmax:
-            conv = True
+        conv = augmentation_converged(self, naug, lnorm, maxgap)
         lines = (f" sliding interface # {self.name}\n"
                  "                        CURRENT        REQUIRED\n"
                  f"    D multiplier : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")

@@ -34,7 +34,7 @@ import numpy as np
 
 from . import geometry
 from .node_projection import ClosestPoint, facet_normal, is_inside, project_to_facets
-from .sliding_elastic import Interface, Surface
+from .sliding_elastic import Interface, Surface, augmentation_converged
 
 _NI = {"quad4": (np.array([-1.0, 1.0, 1.0, -1.0]), np.array([-1.0, -1.0, 1.0, 1.0]), np.ones(4)),
        "tri3": (np.array([0.0, 1.0, 0.0]), np.array([0.0, 0.0, 1.0]), np.full(3, 1.0 / 6.0))}
@@ -316,15 +316,7 @@ class SlidingNodeOnFacet(Interface):
                  "                        CURRENT        REQUIRED\n"
                  f"    normal force : {lnorm:15e}" + (f"{self.atol:15e}\n" if self.atol > 0 else "       ***\n")
                  + f"    gap function : {gnorm:15e}" + (f"{self.gtol:15e}\n" if self.gtol > 0 else "       ***\n"))
-        conv = True
-        if self.atol > 0 and lnorm > self.atol:
-            conv = False
-        if self.gtol > 0 and gnorm > self.gtol:
-            conv = False
-        if self.naugmin > naug:
-            conv = False
-        if self.naugmax <= naug:
-            conv = True
+        conv = augmentation_converged(self, naug, lnorm, gnorm)
         if not conv:
             for (_ss, ms), st, e in zip(self.passes, self.state, eps, strict=True):
                 st.Lm = _bracket(st.Lm + e * st.gap)
