@@ -456,3 +456,29 @@ def _fill(disk: Path, leave: int) -> None:
     free = st.f_bavail * st.f_frsize
     with open(disk / "filler", "wb") as fh:
         fh.write(b"\0" * max(free - leave, 0))
+
+
+def contact_fd_columns(cs, x0: np.ndarray, dofs, h: float) -> np.ndarray:
+    """Central differences of a contact set's forces at the positions ``x0``, one column per dof of ``dofs``
+    (step ``h``); the contact state is restored before each evaluation and after the last."""
+    snap = cs.snapshot()
+    fd = np.zeros((x0.size, len(dofs)))
+    for j, d in enumerate(dofs):
+        cols = []
+        for sgn in (1, -1):
+            cs.restore(snap)
+            x = x0.copy()
+            x.ravel()[d] += sgn * h
+            cols.append(cs.evaluate(x, False)[0].ravel())
+        fd[:, j] = (cols[0] - cols[1]) / (2 * h)
+    cs.restore(snap)
+    return fd
+
+
+def reference_displacements(res, ref: dict) -> tuple[np.ndarray, np.ndarray]:
+    """(ours, FEBio's) final displacements of the nodes a carried FEBio reference (``ref["displacement"]``:
+    node id -> u) lists, in node-id order."""
+    index = {int(i): k for k, i in enumerate(res.node_ids)}
+    ids = sorted(int(i) for i in ref["displacement"])
+    want = np.array([ref["displacement"][str(i)] for i in ids])
+    return res.displacements[[index[i] for i in ids]], want

@@ -10,6 +10,7 @@ from pathlib import Path
 import contact_decks
 import numpy as np
 import pytest
+from _fixtures import contact_fd_columns, reference_displacements
 
 from tonguepipe.solver import contact
 from tonguepipe.solver.api import build_domains, solve
@@ -37,10 +38,7 @@ def test_contact_deck_matches_febio(tmp_path, case):
     assert res.ok, res.message
     ours = (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations)
     assert ours == tuple(ref["counters"][k] for k in COUNTERS)
-    index = {int(i): k for k, i in enumerate(res.node_ids)}
-    ids = sorted(int(i) for i in ref["displacement"])
-    want = np.array([ref["displacement"][str(i)] for i in ids])
-    got = res.displacements[[index[i] for i in ids]]
+    got, want = reference_displacements(res, ref)
     assert np.abs(got - want).max() <= 1e-10 * np.abs(want).max()
     plot = read_xplt(tmp_path / "deck.xplt")
     for var in ("contact pressure", "contact gap"):
@@ -97,20 +95,9 @@ def test_contact_tangent_against_finite_differences(tmp_path, elem, knmult):
     x0 = model.X + u
     f0, C = cs.evaluate(x0, True)
     K = C.toarray()
-    snap = cs.snapshot()
-    h = 1e-7
     dofs = np.flatnonzero(np.abs(K).sum(axis=0) > 0)
     assert len(dofs) > 20
-    fd = np.zeros((K.shape[0], len(dofs)))
-    for j, d in enumerate(dofs):
-        cols = []
-        for sgn in (1, -1):
-            cs.restore(snap)
-            x = x0.copy()
-            x.ravel()[d] += sgn * h
-            cols.append(cs.evaluate(x, False)[0].ravel())
-        fd[:, j] = (cols[0] - cols[1]) / (2 * h)
-    cs.restore(snap)
+    fd = contact_fd_columns(cs, x0, dofs, 1e-7)
     err = np.abs(fd - K[:, dofs]).max() / np.abs(K[:, dofs]).max()
     if knmult == 1.0:
         assert err < 1e-7, err

@@ -12,6 +12,7 @@ from pathlib import Path
 import contact_decks_facet
 import numpy as np
 import pytest
+from _fixtures import reference_displacements
 
 from tonguepipe.solver import contact
 from tonguepipe.solver.api import build_domains, solve
@@ -35,10 +36,7 @@ def test_facet_contact_deck_matches_febio(tmp_path, case):
     assert res.ok, res.message
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == \
         tuple(ref["counters"][k] for k in COUNTERS)
-    index = {int(i): k for k, i in enumerate(res.node_ids)}
-    ids = sorted(int(i) for i in ref["displacement"])
-    want = np.array([ref["displacement"][str(i)] for i in ids])
-    got = res.displacements[[index[i] for i in ids]]
+    got, want = reference_displacements(res, ref)
     assert np.abs(got - want).max() <= 1e-10 * np.abs(want).max()
     plot = read_xplt(tmp_path / "deck.xplt")
     for var in ("contact pressure", "contact gap", "contact traction"):

@@ -14,6 +14,7 @@ from pathlib import Path
 import contact_decks
 import numpy as np
 import pytest
+from _fixtures import contact_fd_columns
 from _paths import TESTSUITE_CONTACT
 
 from tonguepipe.solver import contact
@@ -105,19 +106,9 @@ def test_the_tangent_is_the_derivative_of_the_forces(tmp_path, elem):
     x0 = model.X + u
     _, C = cs.evaluate(x0, True)
     K = C.toarray()
-    snap = cs.snapshot()
-    h = 1e-4
     dofs = np.flatnonzero(np.abs(K).sum(axis=0) > 0)
     assert len(dofs) > 20
-    fd = np.zeros((K.shape[0], len(dofs)))
-    for j, d in enumerate(dofs):
-        cols = []
-        for sgn in (1, -1):
-            cs.restore(snap)
-            x = x0.copy()
-            x.ravel()[d] += sgn * h
-            cols.append(cs.evaluate(x, False)[0].ravel())
-        fd[:, j] = (cols[0] - cols[1]) / (2 * h)
+    fd = contact_fd_columns(cs, x0, dofs, 1e-4)
     err = np.abs(fd - K[:, dofs]).max() / np.abs(K[:, dofs]).max()
     assert err < 1e-6, err
 
