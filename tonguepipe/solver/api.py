@@ -57,6 +57,7 @@ def build_domains(model: FEModel):
     """The Mechanics domains of a model: MaterialSpec per domain, unit reference fibres a0 = Q·f̂."""
     from .materials import layout as material_layout
     from .mechanics import ActiveSpec, Domain, MaterialSpec
+    from .pressure_lagrange import PressureLagrange
 
     out = []
     for d in model.domains:
@@ -78,6 +79,10 @@ def build_domains(model: FEModel):
         out.append(Domain(name=d.name, elem_type=d.elem_type, conn=d.conn, material=spec,
                           fibres=fibres, formulation=d.formulation, ut4_alpha=d.ut4_alpha,
                           ut4_iso_stab=d.ut4_iso_stab, ut4_node_fibre=node_fibre))
+    for dom, d in zip(out, model.domains, strict=True):   # three-field-solid <laugon>1: fresh multipliers
+        if d.pressure_lagrange is not None:
+            dom.pressure_lagrange = PressureLagrange(mat_id=model.materials[d.material].mat_id,
+                                                     **d.pressure_lagrange)
     return out
 
 

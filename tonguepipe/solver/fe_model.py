@@ -190,6 +190,7 @@ class DomainDef:
     uniform_axis: np.ndarray | None = None  # (3, 3) Q from <mat_axis> inside <SolidDomain>
     ut4_alpha: float = 0.05            # ut4-solid <alpha>: weight of the element (stabilising) part
     ut4_iso_stab: bool = False         # ut4-solid <iso_stab>: stabilise the deviatoric stress only
+    pressure_lagrange: dict | None = None  # three-field-solid <laugon>1: its atol, minaug, maxaug (if given)
     maps: dict = field(default_factory=dict)  # named ElementData: name -> (m,), (m, 3) or (m, 3, 3) values
 
 

@@ -42,6 +42,7 @@ from .materials import registry, response, trans_iso, uncoupled
 from .materials.base import Law, Placement, Points, StepContext
 from .materials.registry import bulk_modulus
 from .materials.tensors import dev, to_voigt6
+from .pressure_lagrange import PressureLagrange
 
 _ATTEMPTS = itertools.count(1)   # step attempts, unique over every Mechanics (laws key trial state on them)
 
@@ -102,6 +103,7 @@ class Domain:
     axes: np.ndarray | None = None          # law domains: (m, 3, 3) element local axes (mat_axis), or None
     elem_fibres: np.ndarray | None = None   # law domains: (m, 3) fiber ElementData (type="user"/"map")
     elem_maps: dict = field(default_factory=dict)  # law domains: named ElementData, name -> (m, ...) values
+    pressure_lagrange: PressureLagrange | None = None   # three-field with FEBio's augmented Lagrangian
     _prep: dict = field(default_factory=dict, repr=False, compare=False)
 
 
@@ -445,6 +447,25 @@ class Mechanics:
         return (f + fc, (K_ff + C[self.free_dofs][:, self.free_dofs]).tocsr(),
                 (K_fp + C[self.free_dofs][:, self.prescribed_dofs]).tocsr())
 
+    def augmented(self) -> bool:
+        """Whether a domain has augmentations to make (the three-field pressure's augmented Lagrangian)."""
+        return any(d.pressure_lagrange is not None for d in self.domains)
+
+    def augment_domains(self, naug: int, u: np.ndarray) -> tuple[bool, str]:
+        """FEBio's domain augmentations at u (FESolver::Augment does them after contacts and constraints):
+        (all converged, their log lines)."""
+        x = self.X + self._check_u(u)
+        conv, text = True, ""
+        for d in self.domains:
+            if d.pressure_lagrange is None:
+                continue
+            P = d._prep
+            J = np.linalg.det(elements.deformation_gradient(x[P["conn"]], P["G"]))
+            Jbar = (J * P["w0"]).sum(axis=1) / P["w0"].sum(axis=1)
+            ok, t = d.pressure_lagrange.augment(naug, Jbar, _bulk_modulus(d))
+            conv, text = ok and conv, text + t
+        return conv, text
+
     def reference_tangent(self, di: int, e: int) -> np.ndarray:
         """𝕔 (3, 3, 3, 3) of domain di's material at F = I at the first point of element e (FEBio's
         AutoPenalty evaluates the material's tangent there). The domain's points are evaluated once."""
@@ -537,19 +558,22 @@ class Mechanics:
         if P["formulation"] == "three-field":
             if law:
                 sd, cd = self._law_response(d, flat, want_K, deviatoric=True)
-                k = P["k"]
             else:
                 sd, cd = response.deviatoric(spec, flat, a0f, ascf, tangent=want_K)
-                k = mat.k
+            k = _bulk_modulus(d)
             V = w0.sum(axis=1)
             Jbar = dv.sum(axis=1) / V
             pbar = uncoupled.dU(Jbar, k, P["pm"])
+            kbar = uncoupled.ddU(Jbar, k, P["pm"])
+            if d.pressure_lagrange is not None:     # FEBio: ep = Lk h'(J̄) + U'(J̄), k = U''(J̄) + Lk h''(J̄)
+                dp, dk = d.pressure_lagrange.pressure_terms(Jbar)
+                pbar, kbar = dp + pbar, kbar + dk
             sigma = sd.reshape(m, ngp, 3, 3) + elements.pressure_stress(pbar)
             c = None
             if want_K:
                 c = cd.reshape(m, ngp, 3, 3, 3, 3) + elements.pressure_tangent_three_field(pbar)
                 gh = np.einsum("mqai,mq->mai", g, dv)
-                K_dil = (uncoupled.ddU(Jbar, k, P["pm"]) / V, gh)
+                K_dil = (kbar / V, gh)
         else:
             if law:
                 sigma, c = self._law_response(d, flat, want_K, deviatoric=False)
@@ -734,8 +758,14 @@ def is_law(material) -> bool:
 
 
 def _numpy_only(d: Domain) -> bool:
-    """Domains the numba kernels do not handle: UT4 (node stars) and numpy laws."""
-    return "ut4" in d._prep or "law" in d._prep
+    """Domains the numba kernels do not handle: UT4 (node stars), numpy laws and the augmented three-field
+    pressure (pressure_lagrange.py)."""
+    return "ut4" in d._prep or "law" in d._prep or d.pressure_lagrange is not None
+
+
+def _bulk_modulus(d: Domain) -> float:
+    """The bulk modulus k of an uncoupled domain's U(J)."""
+    return d._prep["k"] if "law" in d._prep else d.material.k
 
 
 def _kernels_available() -> bool:

@@ -487,8 +487,9 @@ class NewtonSolver:
 
     def _augments(self) -> bool:
         contacts = getattr(self.mech, "contacts", None)
-        return (contacts is not None and contacts.augmented) or any(
-            c.augmented for c in getattr(self.mech, "constraint_sets", ()))
+        return ((contacts is not None and contacts.augmented)
+                or any(c.augmented for c in getattr(self.mech, "constraint_sets", ()))
+                or (hasattr(self.mech, "augmented") and self.mech.augmented()))
 
     def _augment(self, x: np.ndarray, R0: np.ndarray):
         """FEBio's DoAugmentations after a converged iteration: (converged, the residual to go on with).
@@ -501,6 +502,9 @@ class NewtonSolver:
             conv, text = contacts.augment(self._naug, self.mech.X + self._u_with(x))
         for c in getattr(self.mech, "constraint_sets", ()):
             ok, lines = c.augment(self._naug, self._u_with(x))
+            conv, text = ok and conv, text + lines
+        if hasattr(self.mech, "augment_domains"):    # then the domains (the three-field pressure)
+            ok, lines = self.mech.augment_domains(self._naug, self._u_with(x))
             conv, text = ok and conv, text + lines
         self.log.write(text)
         self._naug += 1

@@ -336,11 +336,13 @@ class Analysis:
             self.mech.set_time(t_new, t_new - t)
             snap = self.contacts.snapshot() if len(self.contacts) else None
             lams = [(c, c.lam.copy()) for c in self.mech.constraint_sets]
+            lams += [(d.pressure_lagrange, d.pressure_lagrange.lam) for d in self.domains
+                     if d.pressure_lagrange is not None]     # augment() replaces lam, never edits it
             out = solver.solve_step(problem)
             if not out.converged and snap is not None:
                 self.contacts.restore(snap)      # a retry starts from the step's contact state, as FEBio's
             if not out.converged:
-                for c, lam in lams:             # and from the constraints' multipliers
+                for c, lam in lams:             # and from the constraints' and domains' multipliers
                     c.lam = lam
             if out.converged:
                 self.mech.commit(out.u)

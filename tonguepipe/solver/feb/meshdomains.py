@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import DomainDef
-from .xml import check_attrs, children, fail, set_name, to_bool, to_float, to_vector
+from .xml import check_attrs, children, fail, set_name, to_bool, to_float, to_int, to_vector
 
 FORMULATIONS = {None: "auto", "elastic-solid": "displacement", "three-field-solid": "three-field",
                 "ut4-solid": "ut4"}
@@ -28,17 +28,33 @@ def read_section(r, ctx, el) -> None:
         if d.get("elem_type") is not None:
             raise fail(ctx, d, f"unsupported elem_type {d.get('elem_type')!r}")
         axis = None
-        ut4 = {}
+        options = {}           # DomainDef fields: ut4_alpha, ut4_iso_stab, pressure_lagrange
+        augmentation = {}
         for ch in children(d):
             if ch.tag == "mat_axis":
                 axis = mat_axis(ctx, ch)
             elif formulation == "ut4" and ch.tag == "alpha":
-                ut4["ut4_alpha"] = ut4_alpha(ctx, ch)
+                options["ut4_alpha"] = ut4_alpha(ctx, ch)
             elif formulation == "ut4" and ch.tag == "iso_stab":
-                ut4["ut4_iso_stab"] = to_bool(ctx, ch)
+                options["ut4_iso_stab"] = to_bool(ctx, ch)
+            elif formulation == "three-field" and ch.tag in AUGMENTATION:
+                augmentation[ch.tag] = AUGMENTATION[ch.tag](ctx, ch)
             else:
                 raise fail(ctx, ch, "unsupported SolidDomain setting")
-        add_domain(r, ctx, d, name, mat, formulation, axis, **ut4)
+        if augmentation.pop("laugon", False):
+            options["pressure_lagrange"] = augmentation
+        add_domain(r, ctx, d, name, mat, formulation, axis, **options)
+
+
+def _count(ctx, el) -> int:
+    n = to_int(ctx, el)
+    if n < 0:
+        raise fail(ctx, el, f"expected a count >= 0, got {n}")
+    return n
+
+
+#: FE3FieldElasticSolidDomain's augmented Lagrangian settings (pressure_lagrange.py): their readers
+AUGMENTATION = {"laugon": to_bool, "atol": to_float, "minaug": _count, "maxaug": _count}
 
 
 def ut4_alpha(ctx, el) -> float:
@@ -87,7 +103,7 @@ def material_by_id(r, ctx, el, mat) -> str:
         raise fail(ctx, el, f"unknown material {mat!r}") from None
 
 
-def add_domain(r, ctx, el, name, mat, formulation, axis, **ut4) -> None:
+def add_domain(r, ctx, el, name, mat, formulation, axis, **options) -> None:
     part = r.parts.get(name)
     if part is None:
         raise fail(ctx, el, f"no Elements part named {name!r}")
@@ -102,4 +118,4 @@ def add_domain(r, ctx, el, name, mat, formulation, axis, **ut4) -> None:
     except KeyError as exc:
         raise fail(part["ctx"], part["el"], f"element refers to missing node {exc.args[0]}") from None
     r.domains.append(DomainDef(name=name, elem_type=part["type"], conn=conn, elem_ids=part["ids"],
-                               material=mat, formulation=formulation, uniform_axis=axis, **ut4))
+                               material=mat, formulation=formulation, uniform_axis=axis, **options))

@@ -195,7 +195,7 @@ class Mat3:
             self.Q = np.asarray(_param(node, "const", (0.0,) * 9), dtype=float).reshape(3, 3)
         elif self.kind == "map":
             self.Q = np.eye(3)
-        elif self.kind not in POINT_KINDS:
+        elif self.kind not in POINT_KINDS and self.kind != "local":   # local: per element, in __call__
             raise ValueError(f"unsupported mat_axis type {self.kind!r}")
 
     def __call__(self, mp) -> np.ndarray:

@@ -42,6 +42,7 @@ MAT_AXES = {
                     '<vector>0.5,0.8,0.3</vector></mat_axis>', ""),
     "polar": ('<mat_axis type="polar"><center>-0.3,0.4,0</center><axis>0.2,1,0.3</axis><vector1>1,0.2,0</vector1>'
               '<vector2>0.1,0.3,1</vector2><radius1>0.3</radius1><radius2>1.6</radius2></mat_axis>', ""),
+    "local": ('<mat_axis type="local"><local>1,7,4</local></mat_axis>', ""),   # per element from its nodes
     "map": ('<mat_axis type="map"><map>axes</map></mat_axis>',
             '<ElementData name="axes" elem_set="block" data_type="mat3">' + "".join(
                 f'<e lid="{i + 1}">{q}</e>' for i, q in enumerate(
@@ -154,6 +155,13 @@ CASES = {
         mesh=face_surface("yone", 1),
         constraints='<constraint name="fnd" type="fixed normal displacement" surface="yone"><laugon>0</laugon>'
                     '<penalty>20</penalty></constraint>'),
+    # the three-field element's augmented Lagrangian pressure (FE3FieldElasticSolidDomain laugon): a Mooney-Rivlin
+    # block of low bulk modulus pulled and sheared, so each step takes a few augmentations (at least one)
+    "three_field_laugon": dict(
+        material='<material id="1" name="law" type="Mooney-Rivlin"><density>2</density><c1>0.3</c1><c2>0.1</c2>'
+                 '<k>2</k></material>',
+        domains='<SolidDomain name="block" mat="law" type="three-field-solid"><laugon>1</laugon><atol>0.01</atol>'
+                '<minaug>1</minaug><maxaug>6</maxaug></SolidDomain>'),
     # the obsolete const body force: each component with its own load curve
     "body_const": dict(
         boundary=CLAMP,
