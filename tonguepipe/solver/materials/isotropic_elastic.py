@@ -9,9 +9,12 @@ linearisation of the stress away from F = I (we reproduce FEBio).
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from .base import Law
+from .febio_eigen import tred2_tql2
 from .tensors import I3, I4, IxI, dyad, odot, scal, scal4, trace
 
 
@@ -42,13 +45,36 @@ def _hencky(M: np.ndarray) -> np.ndarray:
     return np.einsum("nik,nk,njk->nij", v, 0.5 * np.log(l2), v)
 
 
+def left_hencky(F: np.ndarray) -> np.ndarray:
+    """h = ½ ln B (N, 3, 3) as FEBio's LeftHencky forms it: B = F Fᵀ in FEElasticMaterialPoint's order,
+    FEBio's eigen2 (Householder and QL, febio_eigen.py) and Σ_k (v_k⊗v_k ln l_k)/2 in eigenvector order.
+    LAPACK's eigenvectors differ in the last bits where eigenvalues repeat (uniaxial stretch), enough to
+    change a Newton iteration's line search late in a run (ma73); one matrix at a time, in Python."""
+    out = np.empty((len(F), 3, 3))
+    for n, f in enumerate(F.tolist()):
+        r0, r1, r2 = f
+        b = (r0[0] * r0[0] + r0[1] * r0[1] + r0[2] * r0[2], r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2],
+             r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2], r0[0] * r1[0] + r0[1] * r1[1] + r0[2] * r1[2],
+             r1[0] * r2[0] + r1[1] * r2[1] + r1[2] * r2[2], r0[0] * r2[0] + r0[1] * r2[1] + r0[2] * r2[2])
+        lams, vecs = tred2_tql2(*b)
+        h = [0.0] * 6        # xx, yy, zz, xy, yz, xz
+        for k in range(3):
+            x, y, z = vecs[k]
+            g = math.log(lams[k])
+            for i, d in enumerate((x * x, y * y, z * z, x * y, y * z, x * z)):
+                h[i] += d * g * 0.5
+        xx, yy, zz, xy, yz, xz = h
+        out[n] = ((xx, xy, xz), (xy, yy, yz), (xz, yz, zz))
+    return out
+
+
 class IsotropicHencky(Law):
     consistent_tangent = False     # FEBio's tangent is the small-strain one (see the module docstring)
 
     def stress_tangent(self, mp, want_c=True):
         lam, mu = _lame(self.value("E", mp), self.value("v", mp))
         J = mp.J
-        h = _hencky(mp.F @ np.swapaxes(mp.F, -1, -2))
+        h = left_hencky(mp.F)
         s = h * scal(2 * mu / J) + scal(lam * np.log(J) / J) * I3
         if not want_c:
             return s, None
