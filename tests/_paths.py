@@ -50,6 +50,26 @@ needs_testsuite = pytest.mark.skipif(
     reason=f"FEBio TestSuite decks not found at {TESTSUITE} (not carried: their repository states no "
            "licence; put the shared folder beside the checkout or set TONGUEPIPE_SHARED)")
 
+def needs_verify_deck(name: str):
+    """Skip unless FEBio's TestSuite verification deck ``name`` is in the shared folder (not carried)."""
+    return pytest.mark.skipif(not (TESTSUITE_VERIFY / "decks" / f"{name}.feb").is_file(),
+                              reason=f"FEBio's TestSuite deck {name} not found under {TESTSUITE_VERIFY} (not carried)")
+
+
+def solve_verify_deck(name: str, folder: Path):
+    """FEBio's TestSuite verification deck ``name`` solved in folder: (the result, its counters, the gold
+    counters), counters as (time steps, iterations, RHS evaluations, reformations)."""
+    import json
+
+    import tonguepipe.solver.api as api
+
+    gold = json.loads((TESTSUITE_VERIFY / "gold.json").read_text())[name]
+    shutil.copy(TESTSUITE_VERIFY / "decks" / f"{name}.feb", folder / f"{name}.feb")
+    res = api.solve(folder / f"{name}.feb", log=folder / f"{name}.log")
+    keys = ("time_steps", "equilibrium_iterations", "rhs_evaluations", "stiffness_reformations")
+    return res, (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations), tuple(gold[k] for k in keys)
+
+
 _unpacked: dict[str, Path] = {}
 
 

@@ -6,14 +6,9 @@ present."""
 
 from __future__ import annotations
 
-import json
-import shutil
-
 import numpy as np
-import pytest
-from _paths import TESTSUITE_VERIFY
+from _paths import needs_verify_deck, solve_verify_deck
 
-import tonguepipe.solver.api as api
 from tonguepipe.solver.materials.isotropic_elastic import left_hencky
 
 
@@ -34,16 +29,11 @@ def test_left_hencky_of_a_uniaxial_stretch_is_exact():
     assert np.abs(h[0] - np.diag(np.log([1.7, 0.8, 0.8]))).max() < 4e-16
 
 
-@pytest.mark.skipif(not (TESTSUITE_VERIFY / "decks" / "ma73.feb").is_file(),
-                    reason=f"FEBio's TestSuite deck ma73 not found under {TESTSUITE_VERIFY} (not carried)")
+@needs_verify_deck("ma73")
 def test_febios_hencky_deck_ma73_keeps_febios_path(tmp_path):
-    gold = json.loads((TESTSUITE_VERIFY / "gold.json").read_text())["ma73"]
-    shutil.copy(TESTSUITE_VERIFY / "decks" / "ma73.feb", tmp_path / "ma73.feb")
-    res = api.solve(tmp_path / "ma73.feb", log=tmp_path / "ma73.log")
+    res, counts, gold = solve_verify_deck("ma73", tmp_path)
     assert res.ok, res.message
     # FEBio's gold: 100/300/440/100; one line search more here (the path is round-off sensitive: FEBio 4.11
     # built here gives 101/339/645/105 on it); LAPACK's Hencky gave 101/379/844/111
-    assert (res.time_steps, res.iterations, res.reformations) == (gold["time_steps"],
-                                                                  gold["equilibrium_iterations"],
-                                                                  gold["stiffness_reformations"])
-    assert abs(res.rhs_evaluations - gold["rhs_evaluations"]) <= 1
+    assert (counts[0], counts[1], counts[3]) == (gold[0], gold[1], gold[3])
+    assert abs(counts[2] - gold[2]) <= 1

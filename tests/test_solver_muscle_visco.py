@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 from _paths import MUSCLE_VISCO as LAWS
 from _paths import MUSCLE_VISCO_CASES as LAW_CASES
-from _paths import TESTSUITE_VERIFY
+from _paths import needs_verify_deck, solve_verify_deck
 
 import tonguepipe.solver.api as api
 from tonguepipe.solver.logfile import read_log
@@ -122,12 +122,9 @@ def test_a_continuation_ramps_every_load_curve_from_its_start_value():
     assert isinstance(model.load_curves[2], LoadCurve)
 
 
-@pytest.mark.skipif(not (TESTSUITE_VERIFY / "decks" / "mu03.feb").is_file(),
-                    reason=f"FEBio's TestSuite deck mu03 not found under {TESTSUITE_VERIFY} (not carried)")
+@needs_verify_deck("mu03")
 def test_febios_muscle_material_deck_mu03_takes_febios_path(tmp_path):
     """FEBio's own muscle material deck (TestSuite mu03, read from the shared folder): its gold counters."""
-    gold = json.loads((TESTSUITE_VERIFY / "gold.json").read_text())["mu03"]
-    shutil.copy(TESTSUITE_VERIFY / "decks" / "mu03.feb", tmp_path / "mu03.feb")
-    res = api.solve(tmp_path / "mu03.feb", log=tmp_path / "mu03.log")
+    res, counts, gold = solve_verify_deck("mu03", tmp_path)
     assert res.ok, res.message
-    assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == tuple(gold[k] for k in KEYS)
+    assert counts == gold
