@@ -16,6 +16,9 @@ class SolidMixture(Law):
         self.parts = [build.law(n) for n in node.props.get("solid", [])]
         if any(isinstance(p, SolidMixture) for p in self.parts):
             raise ValueError("solids in a solid mixture cannot be solid mixtures")
+        for p in self.parts:     # FEBio updates a component's generations before it copies F into it
+            if hasattr(p, "lagging_update"):
+                p.lagging_update = True
         self.has_state = False
 
     def children(self):

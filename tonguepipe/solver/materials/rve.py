@@ -17,15 +17,19 @@ The state is the generation list at the end of the last converged step; an evalu
 generation to it (our laws are functions of the committed state and F; FEBio creates it at the first update
 of the step that crosses the trigger and then updates it, which is the same state). With wmin > 0 a
 generation is born only while the reforming fraction is at least wmin, and FEBio's culling merges the oldest
-generation into the next (``_cull``). Damage/plastic strong bonds with generations and history bonds are not
-implemented: input errors.
+generation into the next (``_cull``). Elastic fibre laws as the strong and weak bonds: FEBio 4.11 sets a
+pre-stretch U_(v,i−1) on the bond's fibre material point, which only the fibre distributions read (an elastic
+fibre keeps a0 = Q fiber), so the generations' bond stresses are those above; and with fibres as both bonds
+FEBio makes no generation update (neither a new one nor the current one) at a point whose base fibre stress is
+zero (a fibre in compression). Fibre distributions as bonds, damage/plastic strong bonds with generations and
+history bonds are not implemented: input errors.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from .base import HistoryLaw
+from .base import FibreLaw, HistoryLaw
 from .damage import ElasticDamage
 from .relaxation import Relaxation, distortion
 
@@ -40,6 +44,8 @@ def right_stretch(F: np.ndarray) -> np.ndarray:
 
 
 class ReactiveViscoelastic(HistoryLaw):
+    lagging_update = False     # set by a solid mixture holding the law (see _update_points)
+
     def __init__(self, node, build):
         super().__init__(node, build)
         self.bond = build.law(node.props["bond"][0])
@@ -54,8 +60,11 @@ class ReactiveViscoelastic(HistoryLaw):
             raise ValueError(f"reactive viscoelastic with a history bond material ({self.bond.name}) is not "
                              f"supported")
         for law in (self.base, self.bond):
-            if "fiber" in law.name:
-                raise ValueError("reactive viscoelastic fibre bonds (pre-stretch) are not supported")
+            if "fiber" in law.name and not isinstance(law, FibreLaw):
+                raise ValueError("reactive viscoelastic with a fibre distribution (its pre-stretch) is not "
+                                 "supported")
+        # FEBio skips the generation update where an elastic fibre base and bond have a fibre in compression
+        self.fibre_pair = isinstance(self.base, FibreLaw) and isinstance(self.bond, FibreLaw)
         if self.uncoupled != self.base.uncoupled or self.uncoupled != self.bond.uncoupled:
             raise ValueError("the elastic and bond materials of a reactive viscoelastic material must be "
                              + ("uncoupled" if self.uncoupled else "coupled (not uncoupled)"))
@@ -71,7 +80,12 @@ class ReactiveViscoelastic(HistoryLaw):
                           "nmax": 0}
 
     def commit(self, mp):
-        mp.state[self] = self._trial(mp)
+        work = mp.state.get((self, "trial"))
+        if self.lagging_update and work is not None and work[0] == mp.attempt:
+            mp.state[self] = work[1]       # FEBio's last update of the step ran on the F before the last one
+            mp.state[(self, "F_step")] = np.array(mp.F)   # and the point holds the converged F from then on
+        else:
+            mp.state[self] = self._trial(mp)
         mp.state.pop((self, "trial"), None)
 
     # -- generations -----------------------------------------------------------------------------
@@ -113,9 +127,25 @@ class ReactiveViscoelastic(HistoryLaw):
         key = (self, "trial")
         work = mp.state.get(key)
         st = work[1] if work is not None and work[0] == mp.attempt else mp.state[self]
-        st = self._advance(st, mp)
+        st = self._advance(st, self._update_points(mp))
         mp.state[key] = (mp.attempt, st)
         return st
+
+    def _update_points(self, mp):
+        """The points the generation update sees. In a solid mixture FEBio calls the update with the mixture's
+        component point before the mixture's Stress copies the current F into it, so the update sees the F
+        of the previous evaluation: the attempt's last one, at an attempt's start the F the last step
+        converged at (a retry restores the point), at the first step the identity."""
+        if not self.lagging_update:
+            return mp
+        seen = mp.state.get((self, "F_seen"))
+        if seen is not None and seen[0] == mp.attempt:
+            F = seen[1]
+        else:
+            F = mp.state.get((self, "F_step"))
+            F = np.broadcast_to(np.eye(3), mp.F.shape) if F is None else F
+        mp.state[(self, "F_seen")] = (mp.attempt, np.array(mp.F))
+        return mp.derive(F=F)
 
     def _advance(self, st, mp):
         """One update at F: the generation born at this time follows F (U, J, f); where the last generation
@@ -124,6 +154,10 @@ class ReactiveViscoelastic(HistoryLaw):
         n = st["n"]
         N = mp.n
         rows = np.arange(N)
+        update = np.ones(N, dtype=bool)
+        if self.fibre_pair:      # FEBio: no update where the base fibre's (deviatoric) stress is zero
+            sb, _ = self.base.stress_tangent(mp, False)
+            update = np.einsum("nij,nij->n", sb, sb) != 0.0
         G = st["v"].shape[1]
         has = n > 0
         last = np.maximum(n - 1, 0)
@@ -131,7 +165,7 @@ class ReactiveViscoelastic(HistoryLaw):
             vlast = st["v"][rows, np.minimum(last, G - 1)]
             Ulast = np.where(has[:, None, None], st["U"][rows, np.minimum(last, G - 1)], np.eye(3))
             older = ~has | (vlast < t)
-            now = has & (vlast == t)
+            now = has & (vlast == t) & update
         else:
             Ulast = np.broadcast_to(np.eye(3), (N, 3, 3))
             older = np.ones(N, dtype=bool)
@@ -151,7 +185,7 @@ class ReactiveViscoelastic(HistoryLaw):
         else:
             d = np.abs(np.log(np.linalg.det(Fu)))
         eps = max(self.emin, 10 * _EPS)
-        new = older & ~(self._reforming(st, t) < self.wmin) & (d > eps)
+        new = older & ~(self._reforming(st, t) < self.wmin) & (d > eps) & update
         if not new.any():
             return st
         width = max(G, int(n.max()) + 1)

@@ -52,6 +52,19 @@ MAT_AXES = {
 }
 
 
+def _fep(ksi: float, theta: float) -> str:
+    return (f'type="fiber-exp-pow-uncoupled"><alpha>0</alpha><beta>2.5</beta><ksi>{ksi}</ksi><mu>0</mu>'
+            f'<fiber type="angles"><theta>{theta}</theta><phi>45</phi></fiber>')
+
+
+RVE_FIBRES = ('<material id="1" name="law" type="uncoupled solid mixture"><density>2</density><k>20</k>'
+              '<solid type="Mooney-Rivlin"><c1>0.4</c1><c2>0</c2></solid>' + "".join(
+                  f'<solid type="uncoupled reactive viscoelastic"><wmin>0.001</wmin><kinetics>1</kinetics>'
+                  f'<trigger>0</trigger><emin>0.001</emin><elastic {_fep(2, th)}</elastic><bond {_fep(6, th)}</bond>'
+                  f'<relaxation type="relaxation-CSexp"><tau>0.3</tau></relaxation></solid>' for th in (0, 180))
+              + '</material>')
+
+
 def ortho(mat_axis: str) -> str:
     return ('<material id="1" name="law" type="orthotropic elastic"><density>2</density><E1>1</E1><E2>0.4</E2>'
             '<E3>2</E3><G12>0.3</G12><G23>0.5</G23><G31>0.6</G31><v12>0.2</v12><v23>0.15</v23><v31>0.3</v31>'
@@ -162,6 +175,9 @@ CASES = {
                  '<k>2</k></material>',
         domains='<SolidDomain name="block" mat="law" type="three-field-solid"><laugon>1</laugon><atol>0.01</atol>'
                 '<minaug>1</minaug><maxaug>6</maxaug></SolidDomain>'),
+    # uncoupled reactive viscoelastic with elastic fibres as both bonds, one fibre family stretched and one
+    # shortened by the pull and shear: FEBio makes no generation where the base fibre is in compression
+    "rve_fibre_bonds": dict(material=RVE_FIBRES),
     # the obsolete const body force: each component with its own load curve
     "body_const": dict(
         boundary=CLAMP,
