@@ -166,6 +166,14 @@ def _slim(r: dict) -> dict:
     return d
 
 
+def _sample_label(st, a) -> str:
+    """What the summarised runs are: a summarised study (``--summarise``) is named by its own design, since
+    it may be any study (a reproduction part, for one), not the sample this script would have made."""
+    if a.summarise:
+        return f"the study's design {st.design}"
+    return {"d2": "D2 in its own order", "lhs": "LHS sample"}.get(a.sample, "D2-like sample")
+
+
 def summarise(st, records, ver, a, t_runs, loads, model, now: int) -> str:
     load0, during, load1, load2 = loads
     ok = [r for r in records if r["status"] == "ok"]
@@ -176,7 +184,7 @@ def summarise(st, records, ver, a, t_runs, loads, model, now: int) -> str:
     for r in ok:
         paths[r["path"]] = paths.get(r["path"], 0) + 1
     lines = [f"## {time.strftime('%Y-%m-%d %H:%M')} {st.name}: {model.n_nodes} nodes, {len(records)} of "
-             f"{st.n_runs} runs ({ {'d2': 'D2 in its own order', 'lhs': 'LHS sample'}.get(a.sample, 'D2-like sample')}) "
+             f"{st.n_runs} runs ({_sample_label(st, a)}) "
              f"with --strategy {a.strategy}"
              f", {a.jobs} workers, 1 thread each",
              f"command: .venv/bin/python benchmarks/bench_study_family.py {' '.join(sys.argv[1:])}",
