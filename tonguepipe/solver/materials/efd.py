@@ -150,6 +150,40 @@ def _ellipsoid(v, a):
     return 1.0 / np.sqrt((a[..., 0] / v[0]) ** 2 + (a[..., 1] / v[1]) ** 2 + (a[..., 2] / v[2]) ** 2)
 
 
+def coupled_fibres(F, Q, ksi, beta):
+    """The fibres of the coupled 45-point rule (FEEllipsoidalFiberDistribution): per direction and quadrant
+    n = F Q n0 in FEBio's order, x = I_n − 1 (1 where off), on = I_n > 1, ξ_n, β_n at n0 and the weight."""
+    from .fibres import febio_Fa
+
+    for x, y, z, wn in XYZ2:
+        a = np.array([x, y, z])
+        ksi_n, beta_n = _ellipsoid(ksi, a), _ellipsoid(beta, a)
+        for sgn in QUADRANTS:
+            nt = febio_Fa(F, febio_Fa(Q, np.broadcast_to(sgn * a, (len(F), 3))))
+            In = nt[:, 0] * nt[:, 0] + nt[:, 1] * nt[:, 1] + nt[:, 2] * nt[:, 2]
+            on = In > 1.0
+            yield nt, np.where(on, In - 1.0, 1.0), on, ksi_n, beta_n, wn
+
+
+def power_fibre(x, ksi, beta):
+    """W, W_λ = dW/dI_n, W_λλ of one fibre at x = I_n − 1: the power law ξ x^β."""
+    return ksi * x ** beta, beta * ksi * x ** (beta - 1.0), beta * (beta - 1.0) * ksi * x ** (beta - 2.0)
+
+
+def coupled_response(fibres, J, W, want_c):
+    """σ = 4/J Σ w_n W_λ n⊗n and 𝕔 = 8/J Σ w_n W_λλ n⊗n⊗n⊗n over ``coupled_fibres``, W(x, ξ_n, β_n) the fibre's
+    (W, W_λ, W_λλ)."""
+    s = np.zeros((len(J), 3, 3))
+    c = np.zeros((len(J), 3, 3, 3, 3)) if want_c else None
+    for nt, x1, on, ksi_n, beta_n, wn in fibres:
+        _, Wl, Wll = W(x1, ksi_n, beta_n)
+        N = np.einsum("ni,nj->nij", nt, nt)
+        s = s + N * scal(np.where(on, Wl, 0.0) * wn)
+        if want_c:
+            c = c + dyad(N, N) * scal4(np.where(on, Wll, 0.0) * wn)
+    return s * scal(4.0 / J), (None if c is None else c * scal4(2.0 * 4.0 / J))
+
+
 class EllipsoidalFiberDistribution(_EFD):
     """``ellipsoidal fiber distribution`` (FEEllipsoidalFiberDistribution, coupled): the fibres of the 45-point
     octant rule mirrored into four quadrants as above, on F (not F̃), n = F Q n0, I_n = n·n; for I_n > 1:
@@ -158,34 +192,13 @@ class EllipsoidalFiberDistribution(_EFD):
     uncoupled = False
 
     def _fibres(self, mp):
-        from .fibres import febio_Fa
-
-        ksi, beta = self._vec("ksi"), self._vec("beta")
-        Q = self.local_axes(mp)
-        for x, y, z, wn in XYZ2:
-            a = np.array([x, y, z])
-            ksi_n, beta_n = _ellipsoid(ksi, a), _ellipsoid(beta, a)
-            for sgn in QUADRANTS:
-                nt = febio_Fa(mp.F, febio_Fa(Q, np.broadcast_to(sgn * a, (mp.n, 3))))
-                In = nt[:, 0] * nt[:, 0] + nt[:, 1] * nt[:, 1] + nt[:, 2] * nt[:, 2]
-                on = In > 1.0
-                yield nt, np.where(on, In - 1.0, 1.0), on, ksi_n, beta_n, wn
+        return coupled_fibres(mp.F, self.local_axes(mp), self._vec("ksi"), self._vec("beta"))
 
     def _W(self, x, ksi, beta, mp):
-        """W, W_λ = dW/dI_n, W_λλ of one fibre at x = I_n − 1: the power law ξ x^β."""
-        return ksi * x ** beta, beta * ksi * x ** (beta - 1.0), beta * (beta - 1.0) * ksi * x ** (beta - 2.0)
+        return power_fibre(x, ksi, beta)
 
     def stress_tangent(self, mp, want_c=True):
-        J = mp.J
-        s = np.zeros((mp.n, 3, 3))
-        c = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
-        for nt, x1, on, ksi_n, beta_n, wn in self._fibres(mp):
-            _, Wl, Wll = self._W(x1, ksi_n, beta_n, mp)
-            N = np.einsum("ni,nj->nij", nt, nt)
-            s = s + N * scal(np.where(on, Wl, 0.0) * wn)
-            if want_c:
-                c = c + dyad(N, N) * scal4(np.where(on, Wll, 0.0) * wn)
-        return s * scal(4.0 / J), (None if c is None else c * scal4(2.0 * 4.0 / J))
+        return coupled_response(self._fibres(mp), mp.J, lambda x, k, b: self._W(x, k, b, mp), want_c)
 
     def energy(self, mp):
         w = np.zeros(mp.n)
@@ -214,6 +227,42 @@ class SphericalFiberDistribution(EllipsoidalFiberDistribution):
         return W, beta * ksi * x ** (beta - 1.0) * np.exp(p), beta * ksi * x ** (beta - 2.0) * (beta * p + beta - 1.0) * np.exp(p)
 
 
+def old_fibres(F, Q, ksi, beta):
+    """The fibres of the old 320-point rule (FEEllipsoidalFiberDistributionOld): n0 of the geodesic rule in global
+    axes, I_n = n0·C n0 in FEBio's order (2 where off), on = I_n > 1, n = F n0/√I_n, ξ_n, β_n at Qᵀ n0, the
+    weight."""
+    import math
+
+    from .cfd import rules
+    from .fibres import febio_Fa, febio_In
+
+    QT = np.swapaxes(Q, -1, -2)
+    th, ph, area = rules()["geodesic"]["low"]
+    for t, p, wn in zip(th, ph, area, strict=True):
+        n0 = np.broadcast_to(np.array([math.cos(t) * math.sin(p), math.sin(t) * math.sin(p), math.cos(p)]),
+                             (len(F), 3))
+        In = febio_In(F, n0)
+        on = In > 1.0
+        Ip = np.where(on, In, 2.0)
+        nt = febio_Fa(F, n0) / np.sqrt(Ip)[:, None]
+        n0a = febio_Fa(QT, n0)
+        yield nt, Ip, on, _ellipsoid(ksi, n0a), _ellipsoid(beta, n0a), wn
+
+
+def old_response(fibres, J, want_c):
+    """σ = Σ 2/J I_n W_λ w n⊗n and 𝕔 = Σ 4/J I_n² W_λλ w n⊗n⊗n⊗n over ``old_fibres`` (the power law)."""
+    s = np.zeros((len(J), 3, 3))
+    c = np.zeros((len(J), 3, 3, 3, 3)) if want_c else None
+    for nt, In, on, ksi_n, beta_n, wn in fibres:
+        N = np.einsum("ni,nj->nij", nt, nt)
+        Wl = beta_n * ksi_n * (In - 1.0) ** (beta_n - 1.0)
+        s = s + N * scal(np.where(on, 2.0 / J * In * Wl * wn, 0.0))
+        if want_c:
+            Wll = beta_n * (beta_n - 1.0) * ksi_n * (In - 1.0) ** (beta_n - 2.0)
+            c = c + dyad(N, N) * scal4(np.where(on, 4.0 / J * In * In * Wll * wn, 0.0))
+    return s, c
+
+
 class EllipsoidalFiberDistributionOld(_EFD):
     """``ellipsoidal fiber distribution (old)`` (FEEllipsoidalFiberDistributionOld, coupled): the fibres n0 of the
     320-point geodesic rule in global axes (cfd's table), the coefficients at Qᵀ n0, I_n = n0·C n0, n = F n0/√I_n;
@@ -223,37 +272,10 @@ class EllipsoidalFiberDistributionOld(_EFD):
     uncoupled = False
 
     def _fibres(self, mp):
-        import math
-
-        from .cfd import rules
-        from .fibres import febio_Fa, febio_In
-
-        ksi, beta = self._vec("ksi"), self._vec("beta")
-        Q = self.local_axes(mp)
-        QT = np.swapaxes(Q, -1, -2)
-        th, ph, area = rules()["geodesic"]["low"]
-        for t, p, wn in zip(th, ph, area, strict=True):
-            n0 = np.broadcast_to(np.array([math.cos(t) * math.sin(p), math.sin(t) * math.sin(p), math.cos(p)]),
-                                 (mp.n, 3))
-            In = febio_In(mp.F, n0)
-            on = In > 1.0
-            Ip = np.where(on, In, 2.0)
-            nt = febio_Fa(mp.F, n0) / np.sqrt(Ip)[:, None]
-            n0a = febio_Fa(QT, n0)
-            yield nt, Ip, on, _ellipsoid(ksi, n0a), _ellipsoid(beta, n0a), wn
+        return old_fibres(mp.F, self.local_axes(mp), self._vec("ksi"), self._vec("beta"))
 
     def stress_tangent(self, mp, want_c=True):
-        J = mp.J
-        s = np.zeros((mp.n, 3, 3))
-        c = np.zeros((mp.n, 3, 3, 3, 3)) if want_c else None
-        for nt, In, on, ksi_n, beta_n, wn in self._fibres(mp):
-            N = np.einsum("ni,nj->nij", nt, nt)
-            Wl = beta_n * ksi_n * (In - 1.0) ** (beta_n - 1.0)
-            s = s + N * scal(np.where(on, 2.0 / J * In * Wl * wn, 0.0))
-            if want_c:
-                Wll = beta_n * (beta_n - 1.0) * ksi_n * (In - 1.0) ** (beta_n - 2.0)
-                c = c + dyad(N, N) * scal4(np.where(on, 4.0 / J * In * In * Wll * wn, 0.0))
-        return s, c
+        return old_response(self._fibres(mp), mp.J, want_c)
 
     def energy(self, mp):
         w = np.zeros(mp.n)
