@@ -3,9 +3,10 @@ orthotropic): Mooney-Rivlin (c1, c2) plus three fibres along the local axes a0, 
 in tension only: with λ̃ = |F a0| J^(−1/3), W = ξ (λ̃ − 1)^β (β ≥ 2, ξ ≥ 0 per axis);
 σ̃ = (2/J) dev[(c1 + c2 Ĩ1) B̃ − c2 B̃² + Σ W4 Ĩ4 a⊗a], W4 = β ξ (λ̃ − 1)^(β−1)/(2λ̃) for λ̃ > 1.
 
-FEBio writes the tangent as a Voigt matrix component by component (transcribed here line for line), from the
-deviatoric part of the point's stress and with its quirks: D[3][4], D[3][5], D[4][5] keep only the third fibre's
-term (each line assigns instead of adding) and the tangent takes a fibre for λ̃ ≥ 1. So it is neither the
+FEBio writes the tangent as a Voigt matrix component by component (here each kind of entry is one loop over
+FEBio's index pairs, the terms added in FEBio's order, so the numbers stay FEBio's to the bit), from the
+deviatoric part of the point's stress and with its quirks: D[3][4], D[3][5], D[4][5] keep only the third
+fibre's term (each line assigns instead of adding) and the tangent takes a fibre for λ̃ ≥ 1. So it is neither the
 linearisation nor objective; reproduced.
 """
 
@@ -14,7 +15,7 @@ from __future__ import annotations
 import numpy as np
 
 from .base import Law
-from .neo_hookean_transiso import _UPPER, _tensor
+from .neo_hookean_transiso import _tensor
 from .tensors import dev, scal, trace
 
 
@@ -74,14 +75,27 @@ class TCNonlinearOrthotropic(Law):
         return w
 
     def _tangent(self, mp, sdev, fib, Bm, B2m, c1, c2):
+        """FEBio's Voigt tangent D[I][J], its lines grouped by kind of entry (normal-normal, shear-shear,
+        normal-shear), each group one loop over FEBio's index pairs with FEBio's terms in FEBio's order."""
         J = mp.J
         Ji = 1.0 / J
-        s = dev(sdev)          # FEBio takes the deviator of the point's stress again
-        s00, s11, s22, s01, s12, s02 = (s[:, i, j] for i, j in ((0, 0), (1, 1), (2, 2), (0, 1), (1, 2), (0, 2)))
-        B00, B01, B02, B11, B12, B22 = (Bm[:, i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))
-        B200, B201, B202, B211, B212, B222 = (B2m[:, i, j] for i, j in ((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2)))
-        I1 = B00 + B11 + B22
-        I2 = 0.5 * (I1 * I1 - (B200 + B211 + B222))
+        sd = dev(sdev)          # FEBio takes the deviator of the point's stress again
+
+        def up(T, i, j):
+            """Component (i, j) of a symmetric tensor as FEBio reads it: the upper triangle."""
+            return T[:, min(i, j), max(i, j)]
+
+        def s(i, j):
+            return up(sd, i, j)
+
+        def B(i, j):
+            return up(Bm, i, j)
+
+        def B2(i, j):
+            return up(B2m, i, j)
+
+        I1 = B(0, 0) + B(1, 1) + B(2, 2)
+        I2 = 0.5 * (I1 * I1 - (B2(0, 0) + B2(1, 1) + B2(2, 2)))
         (a, lat), (b, lbt), (c, lct) = fib
         cx, cy, cz = c[:, 0], c[:, 1], c[:, 2]      # FEBio's three assigning lines read the third fibre
         I4a, I4b, I4c = lat * lat, lbt * lbt, lct * lct
@@ -105,82 +119,35 @@ class TCNonlinearOrthotropic(Law):
                 D = D + W44*I4*I4*f[:, i]*f[:, j]
             return D
 
-        D00 =  -(4.0/3.0)*s00 + (8.0/9.0)*Ji*WC
-        D00 = quartic(D00, 0, 0, 0, 0)
-        D00 += (4.0/9.0)*Ji*CWWC
-        D00 -= (8.0/3.0)*Ji*quadratic(W2*I1*B00 - W2*B200, 0, 0)
-        D11 = -(4.0/3.0)*s11 + 8.0/9.0*Ji*WC
-        D11 = quartic(D11, 1, 1, 1, 1)
-        D11 += (4.0/9.0)*Ji*CWWC
-        D11 -= (8.0/3.0)*Ji*quadratic(W2*I1*B11 - W2*B211, 1, 1)
-        D22 = -(4.0/3.0)*s22 + (8.0/9.0)*Ji*WC
-        D22 = quartic(D22, 2, 2, 2, 2)
-        D22 += (4.0/9.0)*Ji*CWWC
-        D22 -= (8.0/3.0)*Ji*quadratic(W2*I1*B22 - W2*B222, 2, 2)
-        D01 = -(2.0/3.0)*(s00 + s11) - (4.0/9.0)*Ji*WC
-        D01 = quartic(D01, 0, 0, 1, 1)
-        D01 += 4.0*Ji*W2*(B00*B11 - B01*B01)
-        D01 += (4.0/9.0)*Ji*CWWC
-        D01 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B00 - B200), 0, 0)
-        D01 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B11 - B211), 1, 1)
-        D12 = -(2.0/3.0)*(s11 + s22) - (4.0/9.0)*Ji*WC
-        D12 = quartic(D12, 1, 1, 2, 2)
-        D12 += 4.0*Ji*W2*(B11*B22 - B12*B12)
-        D12 += (4.0/9.0)*Ji*CWWC
-        D12 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B11 - B211), 1, 1)
-        D12 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B22 - B222), 2, 2)
-        D02 = -(2.0/3.0)*(s00 + s22) - (4.0/9.0)*Ji*WC
-        D02 = quartic(D02, 0, 0, 2, 2)
-        D02 += 4.0*Ji*W2*(B00*B22 - B02*B02)
-        D02 += (4.0/9.0)*Ji*CWWC
-        D02 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B00 - B200), 0, 0)
-        D02 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B22 - B222), 2, 2)
-        D33 = (2.0/3.0)*Ji*WC
-        D33 = quartic(D33, 0, 1, 0, 1)
-        D33 += 2.0*Ji*W2*(B01*B01 - B00*B11)
-        D44 = (2.0/3.0)*Ji*WC
-        D44 = quartic(D44, 1, 2, 1, 2)
-        D44 += 2.0*Ji*W2*(B12*B12 - B11*B22)
-        D55 = (2.0/3.0)*Ji*WC
-        D55 = quartic(D55, 0, 2, 0, 2)
-        D55 += 2.0*Ji*W2*(B02*B02 - B00*B22)
-        D03 =  -(2.0/3.0)*s01
-        D03 = quartic(D03, 0, 0, 0, 1)
-        D03 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
-        D04 =  -(2.0/3.0)*s12
-        D04 = quartic(D04, 0, 0, 1, 2)
-        D04 += 4.0*Ji*W2*(B00*B12 - B01*B02)
-        D04 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
-        D05 =  -(2.0/3.0)*s02
-        D05 = quartic(D05, 0, 0, 0, 2)
-        D05 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
-        D13 =  -(2.0/3.0)*s01
-        D13 = quartic(D13, 1, 1, 0, 1)
-        D13 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
-        D14 =  -(2.0/3.0)*s12
-        D14 = quartic(D14, 1, 1, 1, 2)
-        D14 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
-        D15 =  -(2.0/3.0)*s02
-        D15 = quartic(D15, 1, 1, 0, 2)
-        D15 += 4.0*Ji*W2*(B11*B02 - B01*B12)
-        D15 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
-        D23 =  -(2.0/3.0)*s01
-        D23 = quartic(D23, 2, 2, 0, 1)
-        D23 += 4.0*Ji*W2*(B22*B01 - B02*B12)
-        D23 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B01 - B201), 0, 1)
-        D24 =  -(2.0/3.0)*s12
-        D24 = quartic(D24, 2, 2, 1, 2)
-        D24 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B12 - B212), 1, 2)
-        D25 =  -(2.0/3.0)*s02
-        D25 = quartic(D25, 2, 2, 0, 2)
-        D25 -= (4.0/3.0)*Ji*quadratic(W2*(I1*B02 - B202), 0, 2)
+        D = {}
+        for i in range(3):                              # D[0][0], D[1][1], D[2][2]
+            d = -(4.0/3.0)*s(i, i) + (8.0/9.0)*Ji*WC
+            d = quartic(d, i, i, i, i)
+            d += (4.0/9.0)*Ji*CWWC
+            d -= (8.0/3.0)*Ji*quadratic(W2*I1*B(i, i) - W2*B2(i, i), i, i)
+            D[i, i] = d
+        for i, j in ((0, 1), (1, 2), (0, 2)):           # D[0][1], D[1][2], D[0][2]
+            d = -(2.0/3.0)*(s(i, i) + s(j, j)) - (4.0/9.0)*Ji*WC
+            d = quartic(d, i, i, j, j)
+            d += 4.0*Ji*W2*(B(i, i)*B(j, j) - B(i, j)*B(i, j))
+            d += (4.0/9.0)*Ji*CWWC
+            d -= (4.0/3.0)*Ji*quadratic(W2*(I1*B(i, i) - B2(i, i)), i, i)
+            d -= (4.0/3.0)*Ji*quadratic(W2*(I1*B(j, j) - B2(j, j)), j, j)
+            D[i, j] = d
+        for v, (p, q) in zip((3, 4, 5), ((0, 1), (1, 2), (0, 2)), strict=True):
+            d = (2.0/3.0)*Ji*WC                         # D[3][3], D[4][4], D[5][5]
+            d = quartic(d, p, q, p, q)
+            d += 2.0*Ji*W2*(B(p, q)*B(p, q) - B(p, p)*B(q, q))
+            D[v, v] = d
+            for n in range(3):                          # D[n][3], D[n][4], D[n][5]
+                d = -(2.0/3.0)*s(p, q)
+                d = quartic(d, n, n, p, q)
+                if n not in (p, q):                     # FEBio's cofactor term, on the three entries off the pair
+                    d += 4.0*Ji*W2*(B(n, n)*B(p, q) - B(n, p)*B(n, q))
+                d -= (4.0/3.0)*Ji*quadratic(W2*(I1*B(p, q) - B2(p, q)), p, q)
+                D[n, v] = d
         # FEBio assigns D[3][4], D[3][5], D[4][5] once per fibre (=, not +=): the third fibre's term stays
-        D34 = 4.0*Ji*W44c*I4c*I4c*cx*cy*cy*cz
-        D34 += 2.0*Ji*W2*(B01*B12 - B02*B11)
-        D35 = 4.0*Ji*W44c*I4c*I4c*cx*cy*cx*cz
-        D35 += 2.0*Ji*W2*(B01*B02 - B00*B12)
-        D45 = 4.0*Ji*W44c*I4c*I4c*cy*cz*cx*cz
-        D45 += 2.0*Ji*W2*(B12*B02 - B01*B22)
-        D = dict(zip(_UPPER, (D00, D01, D02, D03, D04, D05, D11, D12, D13, D14, D15,
-                              D22, D23, D24, D25, D33, D34, D35, D44, D45, D55), strict=True))
+        D[3, 4] = 4.0*Ji*W44c*I4c*I4c*cx*cy*cy*cz + 2.0*Ji*W2*(B(0, 1)*B(1, 2) - B(0, 2)*B(1, 1))
+        D[3, 5] = 4.0*Ji*W44c*I4c*I4c*cx*cy*cx*cz + 2.0*Ji*W2*(B(0, 1)*B(0, 2) - B(0, 0)*B(1, 2))
+        D[4, 5] = 4.0*Ji*W44c*I4c*I4c*cy*cz*cx*cz + 2.0*Ji*W2*(B(1, 2)*B(0, 2) - B(0, 1)*B(2, 2))
         return _tensor(D, mp.n)
