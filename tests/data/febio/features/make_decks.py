@@ -9,16 +9,13 @@ element's stress at each step.
     .venv/bin/python tests/data/febio/features/make_decks.py            # write the decks
     .venv/bin/python tests/data/febio/features/make_decks.py --febio F  # and run FEBio 4.11 (F) on each
 
-FEBio is run as the TestSuite runner runs it (``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``,
+FEBio is run (by ../deck_writer.py, the generators' shared command line) as the TestSuite runner runs it
+(``OMP_NUM_THREADS=1 febio4 -i deck.feb -o febio.log -silent``,
 in the case folder); its plot file is removed and the log kept as ``febio.log.gz`` (FEBio is MIT-licensed).
 """
 
 from __future__ import annotations
 
-import argparse
-import gzip
-import os
-import subprocess
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -324,25 +321,12 @@ def decks() -> dict:
 
 
 def main() -> None:
-    ap = argparse.ArgumentParser()
-    ap.add_argument("--febio", help="FEBio 4.11's febio4: run it on each deck")
-    ap.add_argument("--only", help="comma-separated cases")
-    a = ap.parse_args()
-    for case, text in decks().items():
-        if a.only and case not in a.only.split(","):
-            continue
-        d = HERE / case
-        d.mkdir(exist_ok=True)
-        (d / "deck.feb").write_text(text)
-        if a.febio:
-            r = subprocess.run([a.febio, "-i", "deck.feb", "-o", "febio.log", "-silent"], cwd=d,
-                               env=dict(os.environ, OMP_NUM_THREADS="1"), capture_output=True, text=True)
-            (d / "deck.xplt").unlink(missing_ok=True)
-            log = d / "febio.log"       # carried gzip-compressed (-9, no name or time stamp in the header)
-            if log.is_file():
-                (d / "febio.log.gz").write_bytes(gzip.compress(log.read_bytes(), 9, mtime=0))
-                log.unlink()
-            print(case, "exit", r.returncode, r.stdout[-300:] if r.returncode else "")
+    import sys
+
+    sys.path.insert(0, str(HERE.parent))        # tests/data/febio: the generators' shared command line
+    from deck_writer import main as write
+
+    write(decks(), HERE)
 
 
 if __name__ == "__main__":
