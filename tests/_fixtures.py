@@ -482,3 +482,38 @@ def reference_displacements(res, ref: dict) -> tuple[np.ndarray, np.ndarray]:
     ids = sorted(int(i) for i in ref["displacement"])
     want = np.array([ref["displacement"][str(i)] for i in ids])
     return res.displacements[[index[i] for i in ids]], want
+
+
+#: The block decks of tests/data/febio/ (laws/, features/) and their generators, make_decks.py.
+FEBIO_DECKS = Path(__file__).parent / "data" / "febio"
+
+
+def deck_generator(kind: str):
+    """tests/data/febio/<kind>/make_decks.py as a module (its ``decks()``, ``deck(...)``)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(f"make_decks_{kind}", FEBIO_DECKS / kind / "make_decks.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def solve_beside_febio(folder: Path, case: str, tmp_path: Path):
+    """(our result, FEBio's log, our log) of the carried block deck ``folder/case/deck.feb`` solved by the
+    bundled solver; the logs as ``tonguepipe.solver.logfile.read_log`` reads them."""
+    import gzip
+
+    import tonguepipe.solver.api as api
+    from tonguepipe.solver.logfile import read_log
+
+    theirs = read_log(gzip.open(folder / case / "febio.log.gz", "rt").read())
+    log = tmp_path / "run.log"
+    res = api.solve(folder / case / "deck.feb", log=log)
+    return res, theirs, (read_log(log.read_text()) if log.is_file() else None)
+
+
+def paired_records(ours: dict, theirs: dict, data: str):
+    """(our records, FEBio's records, the largest |value| of FEBio's whole run) of the log data ``data``."""
+    mine = [r for r in ours["records"] if r["data"] == data]
+    ref = [r for r in theirs["records"] if r["data"] == data]
+    return mine, ref, max(np.abs(r["values"]).max() for r in ref)

@@ -89,13 +89,9 @@ def test_one_name_in_two_categories():
 
 def _block(tmp_path, cfd_body: str):
     """The laws' block deck (tests/data/febio/laws/make_decks.py) with a distribution of the given body."""
-    import importlib.util
-    from pathlib import Path
+    from _fixtures import deck_generator
 
-    spec = importlib.util.spec_from_file_location(
-        "make_decks", Path(__file__).parent / "data" / "febio" / "laws" / "make_decks.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    mod = deck_generator("laws")
     body = ('<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
             f'<solid type="continuous fiber distribution">{cfd_body}</solid>')
     deck = tmp_path / "deck.feb"

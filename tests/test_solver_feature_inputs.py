@@ -4,13 +4,13 @@ or a run; and the units of functions.py, controllers.py's math controllers and v
 
 from __future__ import annotations
 
-import importlib.util
 import math
 import re
 from pathlib import Path
 
 import numpy as np
 import pytest
+from _fixtures import deck_generator
 
 from tonguepipe.solver.api import solve
 from tonguepipe.solver.check import check_deck
@@ -20,10 +20,7 @@ DECKS = Path(__file__).parent / "data" / "febio" / "features"
 
 
 def _decks() -> dict:
-    spec = importlib.util.spec_from_file_location("feature_decks", DECKS / "make_decks.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.decks()
+    return deck_generator("features").decks()
 
 
 DECK_TEXT = _decks()

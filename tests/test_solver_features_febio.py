@@ -6,46 +6,32 @@ carried, gzip-compressed, beside the decks."""
 
 from __future__ import annotations
 
-import gzip
-from pathlib import Path
-
 import numpy as np
 import pytest
+from _fixtures import FEBIO_DECKS, deck_generator, paired_records, solve_beside_febio
 
-import tonguepipe.solver.api as api
-from tonguepipe.solver.logfile import read_log
-
-DECKS = Path(__file__).parent / "data" / "febio" / "features"
+DECKS = FEBIO_DECKS / "features"
 CASES = sorted(p.name for p in DECKS.iterdir() if (p / "febio.log.gz").is_file())
 
 
 def test_every_case_of_the_generator_is_carried():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("make_decks", DECKS / "make_decks.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    assert sorted(mod.decks()) == CASES
-    for case, text in mod.decks().items():       # the carried deck is the generator's
+    decks = deck_generator("features").decks()
+    assert sorted(decks) == CASES
+    for case, text in decks.items():       # the carried deck is the generator's
         assert (DECKS / case / "deck.feb").read_text() == text
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_feature_deck_matches_febio(case, tmp_path):
-    theirs = read_log(gzip.open(DECKS / case / "febio.log.gz", "rt").read())
+    res, theirs, ours = solve_beside_febio(DECKS, case, tmp_path)
     assert theirs["normal"]
-    log = tmp_path / "run.log"
-    res = api.solve(DECKS / case / "deck.feb", log=log)
     assert res.ok, res.message
     c = theirs["counters"]
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (
         c["time_steps"], c["iterations"], c["rhs"], c["reforms"])
-    ours = read_log(log.read_text())
     for data in ("ux;uy;uz", "sx;sy;sz;sxy;syz;sxz"):
-        mine = [r for r in ours["records"] if r["data"] == data]
-        ref = [r for r in theirs["records"] if r["data"] == data]
+        mine, ref, scale = paired_records(ours, theirs, data)      # scale: the largest value of the whole run
         assert [r["time"] for r in mine] == [r["time"] for r in ref]
-        scale = max(np.abs(r["values"]).max() for r in ref)      # the largest value of the whole run
         for a, b in zip(mine, ref, strict=True):
             assert np.abs(a["values"] - b["values"]).max() <= 1e-8 * scale, (data, a["time"])
 

@@ -5,16 +5,11 @@ counters (its Newton path checks the law's tangent) and FEBio's displacements an
 
 from __future__ import annotations
 
-import gzip
-from pathlib import Path
-
 import numpy as np
 import pytest
+from _fixtures import FEBIO_DECKS, deck_generator, paired_records, solve_beside_febio
 
-import tonguepipe.solver.api as api
-from tonguepipe.solver.logfile import read_log
-
-LAWS = Path(__file__).parent / "data" / "febio" / "laws"
+LAWS = FEBIO_DECKS / "laws"
 CASES = sorted(p.name for p in LAWS.iterdir() if (p / "febio.log.gz").is_file())
 #: case -> the tolerance (of the run's largest value) where FEBio's own answer is decided by round-off:
 #: FEVonMisesPlasticity re-evaluates each point at its committed strain at the start of a step, where
@@ -34,32 +29,23 @@ STRESS_AFTER_COMMIT = {"cfd_geodesic_cdf", "cfd_uc_trapezoidal_cdf", "carreau_ya
 
 
 def test_every_case_of_the_generator_is_carried():
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location("make_decks", LAWS / "make_decks.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    assert sorted(mod.decks()) == CASES
-    for case, text in mod.decks().items():       # the carried deck is the generator's
+    decks = deck_generator("laws").decks()
+    assert sorted(decks) == CASES
+    for case, text in decks.items():       # the carried deck is the generator's
         assert (LAWS / case / "deck.feb").read_text() == text
 
 
 @pytest.mark.parametrize("case", CASES)
 def test_law_deck_matches_febio(case, tmp_path):
-    theirs = read_log(gzip.open(LAWS / case / "febio.log.gz", "rt").read())
+    res, theirs, ours = solve_beside_febio(LAWS, case, tmp_path)
     assert theirs["normal"]
-    log = tmp_path / "run.log"
-    res = api.solve(LAWS / case / "deck.feb", log=log)
     assert res.ok, res.message
     c = theirs["counters"]
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (
         c["time_steps"], c["iterations"], c["rhs"], c["reforms"])
-    ours = read_log(log.read_text())
     for data in ("ux;uy;uz",) if case in STRESS_AFTER_COMMIT else ("ux;uy;uz", "sx;sy;sz;sxy;syz;sxz"):
-        mine = [r for r in ours["records"] if r["data"] == data]
-        ref = [r for r in theirs["records"] if r["data"] == data]
+        mine, ref, scale = paired_records(ours, theirs, data)      # scale: the largest value of the whole run
         assert [r["time"] for r in mine] == [r["time"] for r in ref]
-        scale = max(np.abs(r["values"]).max() for r in ref)      # the largest value of the whole run
         for a, b in zip(mine, ref, strict=True):
             assert np.abs(a["values"] - b["values"]).max() <= ROUND_OFF_DECIDED.get(case, 1e-8) * scale, (
                 data, a["time"])
