@@ -15,6 +15,7 @@ in the case folder); its plot file is removed and the log kept as ``febio.log.gz
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -470,14 +471,8 @@ def decks() -> dict:
     return out
 
 
-def main() -> None:
-    import sys
-
-    sys.path.insert(0, str(HERE.parent))        # tests/data/febio: the generators' shared command line
-    from deck_writer import main as write
-
-    write(decks(), HERE)
-
-
 if __name__ == "__main__":
-    main()
+    sys.path.insert(0, str(HERE.parent))        # tests/data/febio: the generators' shared command line
+    from deck_writer import main
+
+    main(decks(), HERE)
