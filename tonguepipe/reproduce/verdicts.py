@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import dissertation as T
+from .derived import SG_LEVELS, SG_SHIFTS
 
 #: mm: a tip or dorsum movement smaller than this is "not moved" (about a tenth of SL's tip motion).
 MOVED_MM = 0.5
@@ -106,15 +107,18 @@ def _sg_shift(an: dict) -> list[Cond] | None:
     if not e:
         return None
     conds = []
-    for lv in ("0.35", "0.7"):
-        for a, b in (("0", "5"), ("5", "10")):
+    # the analysis's keys "shift/level" (analyses.styloglossus_effects) of the design's SG levels and shifts
+    full, double = (f"{lv:g}" for lv in SG_LEVELS[1:])
+    shifts = [f"{sh:g}" for sh in SG_SHIFTS]
+    for lv in (full, double):
+        for a, b in zip(shifts, shifts[1:], strict=False):      # consecutive shifts
             if f"{a}/{lv}" in e and f"{b}/{lv}" in e:
                 conds.append(Cond(f"{lv} MPa: effect after {b} mm / after {a} mm",
                                   e[f"{b}/{lv}"]["rms"] / e[f"{a}/{lv}"]["rms"], ">", 1.0, ""))
-    for sh in ("0", "5", "10"):
-        if f"{sh}/0.35" in e and f"{sh}/0.7" in e:
-            conds.append(Cond(f"shift {sh} mm: effect at 0.7 / at 0.35 MPa", e[f"{sh}/0.7"]["rms"] / e[f"{sh}/0.35"]["rms"],
-                              ">", 1.0, ""))
+    for sh in shifts:
+        if f"{sh}/{full}" in e and f"{sh}/{double}" in e:
+            conds.append(Cond(f"shift {sh} mm: effect at {double} / at {full} MPa",
+                              e[f"{sh}/{double}"]["rms"] / e[f"{sh}/{full}"]["rms"], ">", 1.0, ""))
     return conds or None
 
 
