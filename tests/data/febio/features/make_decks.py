@@ -16,10 +16,13 @@ in the case folder); its plot file is removed and the log kept as ``febio.log.gz
 
 from __future__ import annotations
 
-import sys
+import importlib.util
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+_spec = importlib.util.spec_from_file_location("deck_writer", HERE.parent / "deck_writer.py")
+deck_writer = importlib.util.module_from_spec(_spec)       # the generators' shared block and command line
+_spec.loader.exec_module(deck_writer)
 
 CONTROL = ('<analysis>STATIC</analysis><time_steps>10</time_steps><step_size>0.1</step_size><solver type="solid">'
            '<symmetric_stiffness>symmetric</symmetric_stiffness><dtol>0.001</dtol><etol>0.01</etol><rtol>0</rtol>'
@@ -212,23 +215,9 @@ def deck(material: str = NEO, boundary: str = CLAMP + pull(), loads: str = "", l
          extra_nodes: str = "", mesh: str = "", meshdata: str = "", discrete: str = "", rigid: str = "",
          constraints: str = "", steps: str = "", n: int = 2, rigid_top: bool = False,
          domains: str = '<SolidDomain name="block" mat="law"/>') -> str:
-    h = 1.0 / n
-    nid = {}
-    nodes = []
-    for k in range(n + 1):
-        for j in range(n + 1):
-            for i in range(n + 1):
-                nid[i, j, k] = len(nid) + 1
-                nodes.append(f'\t\t\t<node id="{nid[i, j, k]}">{i * h:g},{j * h:g},{k * h:g}</node>')
-    elems = []
+    nid, nodes, elems = deck_writer.block(n)
     if rigid_top:       # the top layer of elements is the rigid body "plate" (material 2)
         domains += '<SolidDomain name="top" mat="plate"/>'
-    for k in range(n):
-        for j in range(n):
-            for i in range(n):
-                c = [nid[i, j, k], nid[i + 1, j, k], nid[i + 1, j + 1, k], nid[i, j + 1, k],
-                     nid[i, j, k + 1], nid[i + 1, j, k + 1], nid[i + 1, j + 1, k + 1], nid[i, j + 1, k + 1]]
-                elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
     split = n * n * (n - 1) if rigid_top else len(elems)
     top_part = "" if split == len(elems) else (
         '\t\t<Elements type="hex8" name="top">\n' + "\n".join(elems[split:]) + "\n\t\t</Elements>\n")
@@ -322,7 +311,4 @@ def decks() -> dict:
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(HERE.parent))        # tests/data/febio: the generators' shared command line
-    from deck_writer import main
-
-    main(decks(), HERE)
+    deck_writer.main(decks(), HERE)

@@ -15,10 +15,13 @@ in the case folder); its plot file is removed and the log kept as ``febio.log.gz
 
 from __future__ import annotations
 
-import sys
+import importlib.util
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+_spec = importlib.util.spec_from_file_location("deck_writer", HERE.parent / "deck_writer.py")
+deck_writer = importlib.util.module_from_spec(_spec)       # the generators' shared block and command line
+_spec.loader.exec_module(deck_writer)
 
 
 def _cfd_case(kind, fibre, params, distribution, scheme, axis):
@@ -363,21 +366,7 @@ GLOBALS = """	<Globals>
 
 
 def deck(mat_attr: str, body: str, n: int = 2, loads: str | None = None, constants: bool = False) -> str:
-    h = 1.0 / n
-    nid = {}
-    nodes = []
-    for k in range(n + 1):
-        for j in range(n + 1):
-            for i in range(n + 1):
-                nid[i, j, k] = len(nid) + 1
-                nodes.append(f'\t\t\t<node id="{nid[i, j, k]}">{i * h:g},{j * h:g},{k * h:g}</node>')
-    elems = []
-    for k in range(n):
-        for j in range(n):
-            for i in range(n):
-                c = [nid[i, j, k], nid[i + 1, j, k], nid[i + 1, j + 1, k], nid[i, j + 1, k],
-                     nid[i, j, k + 1], nid[i + 1, j, k + 1], nid[i + 1, j + 1, k + 1], nid[i, j + 1, k + 1]]
-                elems.append(f'\t\t\t<elem id="{len(elems) + 1}">{",".join(map(str, c))}</elem>')
+    nid, nodes, elems = deck_writer.block(n)
     bottom = [v for (i, j, k), v in nid.items() if k == 0]
     top = [v for (i, j, k), v in nid.items() if k == n]
     faces = [f'\t\t\t<quad4 id="{m + 1}">{nid[i, j, n]},{nid[i + 1, j, n]},{nid[i + 1, j + 1, n]},{nid[i, j + 1, n]}</quad4>'
@@ -472,7 +461,4 @@ def decks() -> dict:
 
 
 if __name__ == "__main__":
-    sys.path.insert(0, str(HERE.parent))        # tests/data/febio: the generators' shared command line
-    from deck_writer import main
-
-    main(decks(), HERE)
+    deck_writer.main(decks(), HERE)
