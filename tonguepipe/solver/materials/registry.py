@@ -575,8 +575,8 @@ _register("Donnan equilibrium", "elastic", "osmotic:DonnanEquilibrium",
 _register("osmotic virial expansion", "elastic", "osmotic:OsmoticVirialExpansion",
           {**DENSITY, "phiw0": Param(0.0, ge=0.0, le=1.0, curve=False), "cr": Param(0.0, ge=0.0, curve=False),
            **{k: Param(0.0, curve=False) for k in ("c1", "c2", "c3")}})
-# the EFD laws (efd_coupled.py: neo-Hookean or Donnan plus FEBio's 320-point ellipsoidal fibre sum); beta >= 2,
-# ksi >= 0 per axis (FEBio's ranges); the distributions alone are efd.py's (below)
+# the EFD laws (efd_coupled.py: neo-Hookean or Donnan plus efd.py's ellipsoidal fibre sums, FEBio's new 45-point
+# or old 320-point rule); beta >= 2, ksi >= 0 per axis (FEBio's ranges); the distributions alone are efd.py's (below)
 _EFD3 = {"beta": Param((2.0, 2.0, 2.0), kind="vec3", curve=False), "ksi": Param((0.0, 0.0, 0.0), kind="vec3", curve=False)}
 for _name in ("EFD neo-Hookean (new)", "EFD neo-Hookean"):
     _register(_name, "elastic", "efd_coupled:EFDNeoHookean", {**DENSITY, "E": Param(0.0), "v": Param(0.0), **_EFD3})
