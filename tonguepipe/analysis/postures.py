@@ -149,7 +149,7 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
         if not np.all(np.isfinite(X)):
             bad = int((~np.isfinite(X).all(axis=1)).sum())
             raise AnalysisError(f"{name}: {bad} runs marked ok have non-finite displacements")
-        run_ids = _run_ids(res, folder, status.size)
+        run_ids = _run_ids(res, status.size)
         return Postures(
             study=name, folder=folder, controls=list(res.controls), run_ids=run_ids[idx],
             activations=np.asarray(res.activations, dtype=np.float64)[idx], X=X, rest=ref.reshape(-1),
@@ -160,22 +160,13 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
             res.close()
 
 
-def _run_ids(res, folder: Path | None, n: int) -> np.ndarray:
-    """(n,) run ids: the Results attribute if it has one, else the store's ``run_id`` dataset, else numbers."""
+def _run_ids(res, n: int) -> np.ndarray:
+    """(n,) run ids: the Results attribute (the store's reader, ``tonguepipe.store``) if it has one, else
+    numbers."""
     for attr in ("run_id", "run_ids"):
         v = getattr(res, attr, None)
         if v is not None and len(v) == n:
             return np.asarray(v).astype(str)
-    path = getattr(res, "path", None) or (StudyDir(folder).store if folder is not None else None)
-    if path is not None and Path(path).is_file():
-        import h5py
-
-        try:
-            with h5py.File(path, "r") as f:
-                if "run_id" in f and f["run_id"].shape[0] == n:
-                    return f["run_id"].asstr()[...] if f["run_id"].dtype.kind == "O" else np.asarray(f["run_id"]).astype(str)
-        except OSError:
-            pass
     return np.array([f"run{i:05d}" for i in range(n)])
 
 
