@@ -20,12 +20,13 @@ from .plasticity_jit import (
     base_stress,
     criterion,
     multiplier_step,
+    quadratic_roots,
     return_start,
-    right_stretch,
     spatial_secant,
     strain_perturbations,
     stretch_of_strain,
     trial,
+    update_start,
     viscous,
 )
 
@@ -67,22 +68,18 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     it = 0
     lam = 0.0
     Fv, Nv, Nvmag, bet, ImN = return_start(Fe, kind, p1, p2, ctype, beta)
-    phi0 = phi1 = phi2 = lam1 = lam2 = c = 0.0
+    phis, lams = np.zeros(3), np.zeros(3)          # (φ, λ) of the first three iterations
     while not conv:
         it += 1
         phi = criterion(base_stress(Fv, kind, p1, p2), ctype, beta) - Ky
-        if it == 1:
-            phi0 = phi
-            c = phi0
-        elif it == 2:
-            phi1 = phi
-            lam1 = lam
-        elif it == 3:
-            phi2 = phi
-            lam2 = lam
+        if it <= 3:
+            phis[it - 1], lams[it - 1] = phi, lam
         dlam = multiplier_step(phi, Ue, Nv, Nvmag, ImN, bet, iso)
         lam += dlam
         if it == 3:
+            phi0, phi1, phi2 = phis
+            _, lam1, lam2 = lams
+            c = phi0
             d = lam1 * lam2 * (lam1 - lam2)
             if d == 0:
                 lam = 0.0 if lam1 * lam2 == 0 else lam2
@@ -92,8 +89,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
                 d = b * b - 4 * a * c
                 if d >= 0:
                     if a != 0:
-                        r1 = (-b + math.sqrt(d)) / (2 * a)
-                        r2 = (-b - math.sqrt(d)) / (2 * a)
+                        r1, r2 = quadratic_roots(a, b, d)
                         lam = r1 if abs(r1) < abs(r2) else r2
                     elif b != 0:
                         lam = -c / b
@@ -117,8 +113,7 @@ def update(S, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
     """ElasticDeformationGradient at one point; S = (Fus, Fvs, Ku, Kv, wy, byld, byldt, di) of the point."""
     Fus, Fvs, Ku, Kv, wy, byld, byldt, di = S
     n = len(Ky)
-    R = F @ right_stretch(F, True)
-    Fsi = np.linalg.inv(F)
+    R, Fsi = update_start(F)
     for i in range(n):
         Fe, Ue, K = trial(F, Fus[i], kind, p1, p2, ctype, beta)
         Kv[i] = K

@@ -70,21 +70,16 @@ def base_stress(F, kind, p1, p2):
 
 
 @njit(**JIT)
-def _dyad(A, B, out, w):
+def _add4(A, B, out, w, odot):
+    """out += w A⊗B (A_ij B_kl), or where ``odot`` w A⊙B (½(A_ik B_jl + A_il B_jk))."""
     for i in range(3):
         for j in range(3):
             for k in range(3):
                 for l in range(3):
-                    out[i, j, k, l] += w * A[i, j] * B[k, l]
-
-
-@njit(**JIT)
-def _odot(A, B, out, w):
-    for i in range(3):
-        for j in range(3):
-            for k in range(3):
-                for l in range(3):
-                    out[i, j, k, l] += w * 0.5 * (A[i, k] * B[j, l] + A[i, l] * B[j, k])
+                    if odot:
+                        out[i, j, k, l] += w * 0.5 * (A[i, k] * B[j, l] + A[i, l] * B[j, k])
+                    else:
+                        out[i, j, k, l] += w * A[i, j] * B[k, l]
 
 
 @njit(**JIT)
@@ -94,14 +89,14 @@ def base_tangent(F, kind, p1, p2):
     c = np.zeros((3, 3, 3, 3))
     if kind == 0:
         lnJ = math.log(J)
-        _dyad(I, I, c, p2 / J)
-        _odot(I, I, c, 2.0 * (p1 - p2 * lnJ) / J)
+        _add4(I, I, c, p2 / J, False)
+        _add4(I, I, c, 2.0 * (p1 - p2 * lnJ) / J, True)
         return c
     if kind == 1:
         Ji = 1.0 / J
         B = F @ F.T
-        _dyad(B, B, c, Ji * p1)
-        _odot(B, B, c, Ji * 2.0 * p2)
+        _add4(B, B, c, Ji * p1, False)
+        _add4(B, B, c, Ji * 2.0 * p2, True)
         return c
     k, mu = p1, p2
     l2, v = np.linalg.eigh(F @ F.T)
@@ -138,13 +133,13 @@ def base_tangent(F, kind, p1, p2):
         else:
             ds[i] = (6 * mu - 4 * c3 * lnl[j] - 2 * c2 * lnl[i]) / (3 * J)
     for i in range(3):
-        _dyad(a[i], a[i], c, ss[i])
+        _add4(a[i], a[i], c, ss[i], False)
     for i in range(3):
         j, m = (i + 1) % 3, (i + 2) % 3
-        _dyad(a[j], a[m], c, ddW)
-        _dyad(a[m], a[j], c, ddW)
-        _odot(a[j], a[m], c, ds[i])
-        _odot(a[m], a[j], c, ds[i])
+        _add4(a[j], a[m], c, ddW, False)
+        _add4(a[m], a[j], c, ddW, False)
+        _add4(a[j], a[m], c, ds[i], True)
+        _add4(a[m], a[j], c, ds[i], True)
     return c
 
 
@@ -293,6 +288,13 @@ def spatial_secant(F, J, S, S_kl):
 
 
 @njit(**JIT)
+def quadratic_roots(a, b, d):
+    """(−b ± √d)/(2a): the roots of a λ² + b λ + c with d = b² − 4ac ≥ 0, a ≠ 0 (FEBio's return maps fit φ(λ)
+    by a parabola through three iterates)."""
+    return (-b + math.sqrt(d)) / (2 * a), (-b - math.sqrt(d)) / (2 * a)
+
+
+@njit(**JIT)
 def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     """FEBio's yield-surface iteration: (F_v, φ)."""
     I = _eye()
@@ -302,7 +304,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     it_n = 0
     lam = 0.0
     Fv, Nv, Nvmag, bet, ImN = return_start(Fe, kind, p1, p2, ctype, beta)
-    phi0 = phi1 = phi2 = lam0 = lam1 = lam2 = 0.0
+    phis, lams = np.zeros(3), np.zeros(3)          # the last three (φ, λ), by it_n mod 3
     a = b = c = 0.0
     mroot = False
     lroot = 0.0
@@ -310,17 +312,11 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
     while not done:
         phi = criterion(base_stress(Fv, kind, p1, p2), ctype, beta) - Ky
         it = it_n % 3
-        if it == 0:
-            phi0 = phi
-            lam0 = lam
-        elif it == 1:
-            phi1 = phi
-            lam1 = lam
-        else:
-            phi2 = phi
-            lam2 = lam
+        phis[it], lams[it] = phi, lam
         lam += multiplier_step(phi, Ue, Nv, Nvmag, ImN, bet, iso)
         if it == 2:
+            phi0, phi1, phi2 = phis
+            lam0, lam1, lam2 = lams
             d = (lam0 - lam1) * (lam0 - lam2) * (lam1 - lam2)
             if d == 0:
                 if lam0 == lam1:
@@ -337,8 +333,7 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
                 d = b * b - 4 * a * c
                 if d >= 0:
                     if a != 0:
-                        lam1 = (-b + math.sqrt(d)) / (2 * a)
-                        lam2 = (-b - math.sqrt(d)) / (2 * a)
+                        lam1, lam2 = quadratic_roots(a, b, d)
                         if lam1 * lam2 < 0:
                             lam = max(lam1, lam2)
                         else:
@@ -381,11 +376,17 @@ def return_map(Fe, Ue, R, Fus, Ky, rtol, iso, kind, p1, p2, ctype, beta):
 
 
 @njit(**JIT)
+def update_start(F):
+    """(R, F⁻¹) at a point: the rotation of F's polar decomposition and the inverse every family's update of
+    FEBio's ElasticDeformationGradient takes."""
+    return F @ right_stretch(F, True), np.linalg.inv(F)
+
+
+@njit(**JIT)
 def update(Fus, Fvs, Ku, Kv, w, byld, F, Ky, fw, rtol, iso, kind, p1, p2, ctype, beta):
     """FEBio's ElasticDeformationGradient at one point (state arrays of the point's families, mutated)."""
     n = len(Ky)
-    R = F @ right_stretch(F, True)
-    Fsi = np.linalg.inv(F)
+    R, Fsi = update_start(F)
     for i in range(n):
         Fe, Ue, K = trial(F, Fus[i], kind, p1, p2, ctype, beta)
         Kv[i] = K
