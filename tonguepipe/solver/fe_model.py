@@ -229,6 +229,7 @@ class StepDef:
     loads: list = field(default_factory=list)        # NodalLoad and surface.SurfaceLoad
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)   # the step's <Rigid> constraints
     constraints: list = field(default_factory=list)   # the step's <Constraints> (constraints.LinearConstraintSet)
+    linear_constraints: list = field(default_factory=list)   # the step's linear_constraints.LinearConstraint
 
 
 @dataclass
@@ -313,6 +314,7 @@ class FEModel:
     rigid_bcs: list[RigidBCDef] = field(default_factory=list)  # global <Rigid> constraints
     contacts: list[ContactDef] = field(default_factory=list)  # the <Contact> section
     constraints: list = field(default_factory=list)   # the <Constraints> section (constraints.LinearConstraintSet)
+    linear_constraints: list = field(default_factory=list)   # <bc type="linear constraint"> (linear_constraints.py)
     #: While a continuation solves (solver/fast.py): (t0, t_end, {lc: value at the start}); every load
     #: controller then ramps linearly from its start value to its deck value at t_end (see curve_value).
     ramp: tuple | None = None

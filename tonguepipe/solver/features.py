@@ -37,6 +37,7 @@ MATERIAL_KINDS = {
     "uncoupled fiber": "uncoupled fiber", "fiber distribution": "distribution",
     "fiber integration": "fiber integration", "fiber ODF": "fiber ODF", "recruitment": "recruitment",
     "rigid material": "rigid",
+    "generation": "generation",
 }
 
 

@@ -133,11 +133,15 @@ class NewtonSolver:
         self.K_fp = None
         self._k_bad = False
         self.n_equations = len(self.free_dofs) + len(self.presc_dofs)
+        # dofs that follow others (linear_constraints.Condensed): set after every update, as FEBio's Update
+        self._complete = getattr(mech, "complete", None)
 
     # ------------------------------------------------------------------ evaluations
     def _u_with(self, x_free: np.ndarray) -> np.ndarray:
         u = self._u_template.copy()
         u.ravel()[self.free_dofs] = x_free
+        if self._complete is not None:
+            self._complete(u)
         return u
 
     def _residual(self, u: np.ndarray) -> np.ndarray:

@@ -29,6 +29,7 @@ from .broyden import BroydenSolver
 from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TargetForce, TimeStepperSettings
 from .logfile import DataRecorder, LogWriter, RunOutcome
+from .linear_constraints import Condensed
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem
@@ -189,16 +190,19 @@ class Analysis:
 
     def _solver_for(self, masks: _Masks, step: StepDef) -> NewtonSolver:
         settings = step.control.solver
-        key = masks.key() + (settings.qn_method, settings.symmetric_stiffness)
+        links = self.model.linear_constraints + step.linear_constraints
+        key = masks.key() + (settings.qn_method, settings.symmetric_stiffness, tuple(map(id, links)))
         if key != self._mech_key:
             self._new_mechanics(masks)
             self.mech.set_contacts(self.contacts, symmetric=getattr(self.mech, "symmetric", True)
                                    and settings.symmetric_stiffness)
             self.contacts.attach(self.mech)
+            # the solver's equations: the parents of linear constraints condensed out (linear_constraints.py)
+            solved = Condensed(self.mech, links, self.model.curve_value) if links else self.mech
             lin = self.make_linear_solver(settings.linear_solver,
                                           getattr(self.mech, "symmetric", True) and settings.symmetric_stiffness,
-                                          self._node_of_eq())
-            self.solver = QN_SOLVERS[settings.qn_method](self.mech, settings, lin, self.log,
+                                          np.flatnonzero(solved.free.ravel()) // 3)
+            self.solver = QN_SOLVERS[settings.qn_method](solved, settings, lin, self.log,
                                                         node_ids=self.model.node_ids, timings=self.timings)
             self._mech_key = key
         else:
@@ -438,9 +442,13 @@ class Analysis:
         return dtn, dtn
 
     def _clip_must(self, must: list[float], t: float, dt: float, eps: float, *, announce: bool) -> float:
+        """FEBio's CheckMustPoints: the step ends at the next must point tm when t + dt reaches it within
+        FEBio's t_end·1e-12 (so 0.9 + 0.1 = 0.9999999999999999 steps to 1.0 exactly, as FEBio's time does:
+        a multigeneration's birth at t = 1 sees it)."""
+        t_end = must[-1]
         for tm in must:
             if tm > t + eps:
-                if t + dt > tm:
+                if tm < t + dt + t_end * 1e-12:
                     dt = tm - t
                     if announce:
                         self.log.write(f"MUST POINT CONTROLLER: adjusting time step. dt = {dt:g}\n\n")

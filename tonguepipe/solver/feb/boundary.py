@@ -7,13 +7,13 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import Prescription, check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector
+from .xml import Prescription, check_attrs, children, fail, nearest, text, to_bool, to_float, to_id, to_vector, where
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
 #: checks febiomech.json against these, as against CONSTRAINT_TYPES and INITIAL_TYPES
 BC_TYPES = ("zero displacement", "prescribed displacement", "rigid", "prescribed deformation",
-            "normal displacement", "rigid deformation", "fix", "prescribe")
+            "normal displacement", "rigid deformation", "linear constraint", "fix", "prescribe")
 #: the spec-4.0 <bc type> names (the last two are spec 2.5's tags)
 BC4_TYPES = BC_TYPES[:-2]
 #: the settings of the BCs that prescribe a vector per node (solver/prescribed.py)
@@ -58,6 +58,8 @@ def read_section(r, ctx, el, step: StepDef | None = None) -> None:
             read_rigid_body25(r, ctx, bc, step)
         elif r.spec == "2.5":
             _bc25(r, ctx, bc, fixed, presc)
+        elif bc.tag == "bc" and bc.get("type") == "linear constraint":
+            (step.linear_constraints if step else r.linear_constraints).append(_linear_constraint(r, ctx, bc))
         else:
             _bc4(r, ctx, bc, fixed, presc)
 
@@ -99,6 +101,60 @@ def _bc4(r, ctx, bc, fixed, presc) -> None:
         presc.append(PrescribedBC(name, nodes, p.dof, p.scale, p.lc, p.relative))
     else:
         raise fail(ctx, bc, f"unsupported boundary condition type {btype!r}")
+
+
+def _linear_constraint(r, ctx, bc):
+    """``<bc type="linear constraint">``: the parent's <dof> and <node>, an <offset>, and its <child_dof>s,
+    each a <dof>, <node> and <value> (FEBio's default 1), the values and the offset possibly with a load curve
+    (solver/linear_constraints.py)."""
+    from ..linear_constraints import LinearConstraint
+
+    check_attrs(ctx, bc, {"name", "type"})
+
+    def dof_node(el, got):
+        if el.tag == "dof":
+            if text(el) not in DOF:
+                raise fail(ctx, el, f"unsupported dof {text(el)!r} of a linear constraint (x, y, z)")
+            got["dof"] = DOF[text(el)]
+        elif el.tag == "node":
+            got["node"] = int(r.node_indices(ctx, el, [to_id(ctx, el, text(el), "node")])[0])
+        else:
+            return False
+        return True
+
+    parent: dict = {}
+    children_: list = []
+    offset, offset_lc = 0.0, None
+    for ch in children(bc):
+        if dof_node(ch, parent):
+            continue
+        if ch.tag == "offset":
+            offset, offset_lc = to_float(ctx, ch), r.lc_attr(ctx, ch)
+        elif ch.tag == "child_dof":
+            check_attrs(ctx, ch, set())
+            got = {"value": 1.0, "lc": None}
+            for g in children(ch):
+                if dof_node(g, got):
+                    continue
+                if g.tag != "value":
+                    raise fail(ctx, g, "unsupported child_dof setting (dof, node, value)")
+                got["value"], got["lc"] = to_float(ctx, g), r.lc_attr(ctx, g)
+            if "dof" not in got or "node" not in got:
+                raise fail(ctx, ch, "a child_dof needs a <dof> and a <node>")
+            children_.append(got)
+        else:
+            raise fail(ctx, ch, "unsupported linear constraint setting (dof, node, offset, child_dof)")
+    if "dof" not in parent or "node" not in parent:
+        raise fail(ctx, bc, "a linear constraint needs a <dof> and a <node>")
+    if not children_:
+        raise fail(ctx, bc, "a linear constraint needs at least one <child_dof>")
+    pdof = 3 * parent["node"] + parent["dof"]
+    cdofs = np.array([3 * c["node"] + c["dof"] for c in children_], np.int64)
+    if pdof in cdofs:
+        raise fail(ctx, bc, "the parent dof of a linear constraint cannot be one of its children")
+    return LinearConstraint(bc.get("name", "linear constraint"), pdof, cdofs,
+                            np.array([c["value"] for c in children_]), tuple(c["lc"] for c in children_),
+                            offset, offset_lc, where(ctx, bc))
 
 
 def _motion(r, ctx, bc, btype: str, name: str) -> list:

@@ -119,6 +119,7 @@ class Reader:
         self.surface_pairs: dict[str, tuple[str, str]] = {}   # <SurfacePair name>: (primary, secondary)
         self.contacts: list = []                  # fe_model.ContactDef of the <Contact> section
         self.constraints: list = []               # constraints.LinearConstraintSet of <Constraints>
+        self.linear_constraints: list = []        # linear_constraints.LinearConstraint of <Boundary>
 
     # -- entry --------------------------------------------------------------------------------
     def read(self) -> FEModel:
@@ -220,7 +221,8 @@ class Reader:
                        prescribed=self.prescribed, loads=self.loads, outputs=self.outputs,
                        log_file=self.log_file, plot=self.plot, surfaces=self._surface_facets(),
                        springs=self.springs, rigid_bodies=rigid.rigid_bodies(self, X),
-                       rigid_bcs=self.rigid_bcs, contacts=self.contacts, constraints=self.constraints)
+                       rigid_bcs=self.rigid_bcs, contacts=self.contacts, constraints=self.constraints,
+                       linear_constraints=self.linear_constraints)
         rigid.check_constraints(model)
         from ..contact import build
 

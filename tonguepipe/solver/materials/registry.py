@@ -206,6 +206,11 @@ _register("solid mixture", "elastic", "mixture:SolidMixture", DENSITY,
           {"solid": Prop(("elastic",), many=True), **MAT_AXIS})
 _register("uncoupled solid mixture", "uncoupled", "mixture:UncoupledSolidMixture", UNCOUPLED,
           {"solid": Prop(("uncoupled",), many=True), **MAT_AXIS})
+# issue 30g: FEElasticMultigeneration and its FEGenerationMaterial (a property class of its own base)
+_register("multigeneration", "elastic", "multigeneration:Multigeneration", DENSITY,
+          {"generation": Prop(("generation",), many=True, default_type="generation")})
+_register("generation", "generation", "multigeneration:Multigeneration", {"start_time": Param(0.0, curve=False)},
+          {"solid": Prop(("elastic",))})
 for _name, _cat in (("prescribed uniaxial active contraction", "elastic"),
                     ("prescribed trans iso active contraction", "elastic"),
                     ("prescribed isotropic active contraction", "elastic"),
