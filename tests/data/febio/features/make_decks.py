@@ -202,6 +202,19 @@ CASES = {
     # a rigid top layer turned about three axes at once: rotation vector, Euler angles, three rigid_rotation
     **{f"rigid_{k}": dict(material=NEO + PLATE, rigid_top=True, boundary=CLAMP, rigid=RIGID_FIX + v)
        for k, v in ROTATIONS.items()},
+    # issue 30g: FEBio's linear constraint BC, u_parent = sum of a_k u_child + offset: a mid-height corner's ux
+    # follows half of another's plus an offset along a curve, the centre's uy follows the top centre's
+    # (prescribed) ux by a coefficient along a curve, a corner's uz the mean of two free nodes' uz
+    "linear_constraint": dict(
+        boundary=CLAMP + pull()
+        + '<bc name="lc1" type="linear constraint"><dof>x</dof><node>12</node><offset lc="2">0.02</offset>'
+          '<child_dof><dof>x</dof><node>16</node><value>0.5</value></child_dof></bc>'
+          '<bc name="lc2" type="linear constraint"><dof>y</dof><node>14</node>'
+          '<child_dof><dof>x</dof><node>23</node><value lc="2">1</value></child_dof></bc>'
+          '<bc name="lc3" type="linear constraint"><dof>z</dof><node>10</node>'
+          '<child_dof><dof>z</dof><node>17</node><value>0.5</value></child_dof>'
+          '<child_dof><dof>z</dof><node>15</node><value>0.5</value></child_dof></bc>',
+        loaddata=RAMP + RAMP2),
     # FEBio's math data generator: a NodeData of the top nodes' X, Y as a prescribed displacement's mapped value
     "node_data_math": dict(
         meshdata='<NodeData name="lift" node_set="top" type="math"><math>0.2+0.1*X-0.05*Y*X</math></NodeData>',
