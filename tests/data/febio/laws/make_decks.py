@@ -178,6 +178,12 @@ CASES = {
     "carreau_yasuda_viscous_solid": ('type="solid mixture"', '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
                                      '<solid type="Carreau-Yasuda viscous solid"><mu0>0.5</mu0><mui>0.05</mui>'
                                      '<lambda>2</lambda><n>0.4</n><a>2.5</a></solid>'),
+    # issue 30g: two generations, the second (a stiffer Holmes-Mow) born at t = 0.5 in the pulled state
+    "multigeneration": ('type="multigeneration"',
+                        '<generation><start_time>0</start_time><solid type="Holmes-Mow"><E>1</E><v>0.3</v>'
+                        '<beta>0.2</beta></solid></generation>'
+                        '<generation><start_time>0.45</start_time><solid type="Holmes-Mow"><E>2</E><v>0.2</v>'
+                        '<beta>0.5</beta></solid></generation>'),
     # issue 30c: the last fibres of FEBioMech, then continuous fibre distributions
     "fiber_exp_pow_linear": ('type="solid mixture"',
                              '<solid type="neo-Hookean"><E>1</E><v>0.3</v></solid>'
