@@ -23,6 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import sparse
 
+from .fe_model import FebInputError
+
 
 @dataclass
 class LinearConstraint:
@@ -38,6 +40,33 @@ class LinearConstraint:
     where: str = ""
 
 
+def check(model) -> None:
+    """What FEBio's Activate refuses, as a deck error at reading: in each step, a parent that another
+    boundary condition fixes or prescribes (or a rigid body moves), two constraints on one parent, a child
+    that is a parent."""
+    rigid = [3 * b.nodes[:, None] + np.arange(3) for b in model.rigid_bodies.values()]
+    for step in model.steps:
+        links = model.linear_constraints + step.linear_constraints
+        if not links:
+            continue
+        held = set(np.concatenate(rigid + [np.zeros((0, 3), np.int64)]).ravel().tolist())
+        for bc in model.fixed + step.fixed:
+            held.update((3 * bc.nodes[:, None] + np.array(bc.dofs, np.int64)).ravel().tolist())
+        for bc in model.prescribed + step.prescribed:
+            held.update((3 * bc.nodes + bc.dof).tolist())
+        parents = [lc.parent for lc in links]
+        for lc in links:
+            if lc.parent in held:
+                raise FebInputError(f"{lc.where}: linear constraint {lc.name!r}: its parent dof is fixed or "
+                                    "prescribed by another boundary condition")
+            if parents.count(lc.parent) > 1:
+                raise FebInputError(f"{lc.where}: linear constraint {lc.name!r}: another linear constraint has "
+                                    "the same parent dof")
+            if np.isin(lc.children, parents).any():
+                raise FebInputError(f"{lc.where}: linear constraint {lc.name!r}: a child dof is the parent of a "
+                                    "linear constraint")
+
+
 class Condensed:
     """The Newton solver's view of a Mechanics whose parent dofs follow their children (module docstring):
     its free equations are the Mechanics' free dofs less the parents; forces and stiffness are condensed."""
@@ -49,16 +78,6 @@ class Condensed:
         n3 = 3 * mech.n_nodes
         self.parents = np.array([lc.parent for lc in links], np.int64)
         free = mech.free.ravel()
-        presc = mech.prescribed.ravel()
-        if len(set(self.parents.tolist())) != len(self.parents):
-            raise ValueError("two linear constraints have the same parent dof")
-        for lc in links:
-            if not free[lc.parent]:
-                raise ValueError(f"{lc.where}: linear constraint {lc.name!r}: its parent dof is fixed or "
-                                 "prescribed by another boundary condition")
-            if np.isin(lc.children, self.parents).any() or lc.parent in lc.children:
-                raise ValueError(f"{lc.where}: linear constraint {lc.name!r}: a child dof is the parent of a "
-                                 "linear constraint")
         q = free.copy()
         q[self.parents] = False
         self.free = q.reshape(mech.free.shape)
@@ -71,7 +90,6 @@ class Condensed:
         p_pos = np.full(n3, -1, np.int64)
         p_pos[mech.prescribed_dofs] = np.arange(len(mech.prescribed_dofs))
         self._e_pos, self._q_pos, self._p_pos, self._q_dofs = e_pos, q_pos, p_pos, q_dofs
-        self._presc = presc
         self._shape = (len(mech.free_dofs), len(q_dofs), len(mech.prescribed_dofs))
         self._rows = np.concatenate([np.full(len(lc.children), i) for i, lc in enumerate(links)])
         self._cols = np.concatenate([lc.children for lc in links])

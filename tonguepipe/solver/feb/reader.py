@@ -24,6 +24,7 @@ from ..fe_model import (
     PrescribedBC,
     StepDef,
 )
+from .. import linear_constraints
 from ..loadcurve import LoadCurve
 from . import (
     boundary,
@@ -224,6 +225,7 @@ class Reader:
                        rigid_bcs=self.rigid_bcs, contacts=self.contacts, constraints=self.constraints,
                        linear_constraints=self.linear_constraints)
         rigid.check_constraints(model)
+        linear_constraints.check(model)
         from ..contact import build
 
         build(model)     # the contact surfaces exist, are not empty and have supported facets
