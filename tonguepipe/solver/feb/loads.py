@@ -107,6 +107,9 @@ SURFACE_LOAD_SETTINGS = {
     "pressure": {"pressure", "symmetric_stiffness", "linear", "shell_bottom"},
     "traction": {"scale", "traction", "linear", "shell_bottom"},
     "force": {"scale", "force", "shell_bottom"},
+    # FEBioMix's FEMixtureNormalTraction, which FEBio also reads in a solid deck: with effective 0 (no fluid
+    # pressure) its load and stiffness are FEPressureLoad's with pressure = −traction
+    "normal_traction": {"traction", "linear", "shell_bottom", "effective"},
 }
 
 
@@ -121,12 +124,18 @@ def _surface_load(r, ctx, ld) -> list:
     sname = ld.get("surface")
     if sname not in r.surface_facets:
         raise fail(ctx, ld, f"unknown surface {sname!r}")
-    value = np.zeros(3) if kind != "pressure" else np.zeros(1)
+    value = np.zeros(3) if kind not in ("pressure", "normal_traction") else np.zeros(1)
     scale, lc, linear, symmetric, expr = 1.0, None, False, True, None
     for ch in children(ld):
         if ch.tag not in SURFACE_LOAD_SETTINGS[kind]:
             raise fail(ctx, ch, f"unsupported {kind} load setting")
-        if ch.tag == "pressure" and ch.get("type") is not None:
+        if kind == "normal_traction" and ch.tag == "traction":
+            check_attrs(ctx, ch, {"lc"})
+            value = np.array([-to_float(ctx, ch)])
+            lc = r.lc_attr(ctx, ch)
+        elif ch.tag == "effective" and to_bool(ctx, ch):
+            raise fail(ctx, ch, "an effective normal traction needs a fluid pressure (biphasic analysis)")
+        elif ch.tag == "pressure" and ch.get("type") is not None:
             value, expr = np.ones(1), _math_pressure(ctx, ch)
             lc = r.lc_attr(ctx, ch)
         elif ch.tag == "pressure":
@@ -151,8 +160,8 @@ def _surface_load(r, ctx, ld) -> list:
             sctx, sel = r.surface_where[sname]
             raise fail(sctx, sel, f"surface {sname!r}: {ftype} facets cannot carry a surface load (tri3, quad4)")
         conn = r.node_indices(ctx, ld, ids.ravel().tolist()).reshape(ids.shape)
-        out.append(SurfaceLoad(ld.get("name", kind), kind, ftype, conn, value, scale, lc, linear, symmetric,
-                               expr, where(ctx, ld)))
+        out.append(SurfaceLoad(ld.get("name", kind), "pressure" if kind == "normal_traction" else kind, ftype,
+                               conn, value, scale, lc, linear, symmetric, expr, where(ctx, ld)))
     return out
 
 

@@ -215,6 +215,11 @@ CASES = {
           '<child_dof><dof>z</dof><node>17</node><value>0.5</value></child_dof>'
           '<child_dof><dof>z</dof><node>15</node><value>0.5</value></child_dof></bc>',
         loaddata=RAMP + RAMP2),
+    # issue 30g: FEBioMix's normal traction (effective 0), which FEBio reads in a solid deck, on the top face
+    "normal_traction": dict(
+        boundary=CLAMP,
+        loads='<surface_load name="nt" surface="topface" type="normal_traction"><traction lc="1">0.25</traction>'
+              '<linear>0</linear><shell_bottom>0</shell_bottom><effective>0</effective></surface_load>'),
     # FEBio's math data generator: a NodeData of the top nodes' X, Y as a prescribed displacement's mapped value
     "node_data_math": dict(
         meshdata='<NodeData name="lift" node_set="top" type="math"><math>0.2+0.1*X-0.05*Y*X</math></NodeData>',
