@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 from _fixtures import node
 
-from tonguepipe.solver.feb import read_feb
 from tonguepipe.solver.fe_model import FebInputError, MatNode
+from tonguepipe.solver.feb import read_feb
 from tonguepipe.solver.materials.base import Points, StepContext
 from tonguepipe.solver.materials.build import Builder
 from tonguepipe.solver.materials.tensors import I3, ddot4

@@ -28,8 +28,8 @@ from .bodyload import BodyLoad
 from .broyden import BroydenSolver
 from .discrete import build_springs
 from .fe_model import FEModel, StepDef, TargetForce, TimeStepperSettings
-from .logfile import DataRecorder, LogWriter, RunOutcome
 from .linear_constraints import Condensed
+from .logfile import DataRecorder, LogWriter, RunOutcome
 from .mechanics import Domain, Mechanics
 from .memory import release_free_heap
 from .newton import NewtonSolver, StepProblem

@@ -7,7 +7,19 @@ from __future__ import annotations
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import Prescription, check_attrs, children, fail, nearest, text, to_bool, to_float, to_id, to_vector, where
+from .xml import (
+    Prescription,
+    check_attrs,
+    children,
+    fail,
+    nearest,
+    text,
+    to_bool,
+    to_float,
+    to_id,
+    to_vector,
+    where,
+)
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py

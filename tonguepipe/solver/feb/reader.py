@@ -11,6 +11,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import linear_constraints
 from ..fe_model import (
     ControlSettings,
     DomainDef,
@@ -24,7 +25,6 @@ from ..fe_model import (
     PrescribedBC,
     StepDef,
 )
-from .. import linear_constraints
 from ..loadcurve import LoadCurve
 from . import (
     boundary,
