@@ -6,11 +6,12 @@ refuses as one-line input errors."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import numpy as np
 import pytest
-from _fixtures import node
+from _fixtures import node, write
 
 from tonguepipe.solver.fe_model import FebInputError, MatNode
 from tonguepipe.solver.feb import read_feb
@@ -184,9 +185,6 @@ def test_complete_sets_each_parent_from_its_children_at_the_time():
      "unsupported child_dof setting"),
 ])
 def test_bad_linear_constraints_are_one_line_input_errors(tmp_path, mutate, needle):
-    p = tmp_path / "deck.feb"
-    p.write_text(mutate(LC_DECK.read_text()))
-    with pytest.raises(FebInputError) as exc:
-        read_feb(p)
-    msg = str(exc.value)
-    assert needle in msg and "\n" not in msg and "deck.feb:" in msg, msg
+    with pytest.raises(FebInputError, match=re.escape(needle)) as exc:
+        read_feb(write(tmp_path, mutate(LC_DECK.read_text())))
+    assert "\n" not in str(exc.value) and "deck.feb:" in str(exc.value)

@@ -67,6 +67,10 @@ def check(model) -> None:
                                     "linear constraint")
 
 
+def _of_mechanics(name: str) -> property:
+    return property(lambda self: getattr(self.mech, name), doc=f"the Mechanics' {name}")
+
+
 class Condensed:
     """The Newton solver's view of a Mechanics whose parent dofs follow their children (module docstring):
     its free equations are the Mechanics' free dofs less the parents; forces and stiffness are condensed."""
@@ -97,21 +101,10 @@ class Condensed:
         self._A = None
 
     # the Mechanics' state the Newton solver reads as it is
-    @property
-    def X(self):
-        return self.mech.X
-
-    @property
-    def surface_force(self):
-        return self.mech.surface_force
-
-    @property
-    def contacts(self):
-        return self.mech.contacts
-
-    @property
-    def constraint_sets(self):
-        return self.mech.constraint_sets
+    X = _of_mechanics("X")
+    surface_force = _of_mechanics("surface_force")
+    contacts = _of_mechanics("contacts")
+    constraint_sets = _of_mechanics("constraint_sets")
 
     # ------------------------------------------------------------------ the constraints at the time
     def _coefficients(self):
