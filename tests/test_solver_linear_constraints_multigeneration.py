@@ -188,3 +188,13 @@ def test_bad_linear_constraints_are_one_line_input_errors(tmp_path, mutate, need
     with pytest.raises(FebInputError, match=re.escape(needle)) as exc:
         read_feb(write(tmp_path, mutate(LC_DECK.read_text())))
     assert "\n" not in str(exc.value) and "deck.feb:" in str(exc.value)
+
+
+def test_the_fast_strategy_hands_a_linear_constraint_deck_to_febios_path():
+    """The fast strategy's solver sees no condensation: such a deck goes to FEBio's path, with its counters."""
+    from tonguepipe.solver.api import solve
+
+    res = solve(LC_DECK, strategy="fast")
+    assert res.ok and res.strategy == "exact (fast strategy fell back)"
+    assert "linear constraints" in res.fallback_reason
+    assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (10, 44, 54, 10)

@@ -103,6 +103,8 @@ class FastAnalysis(Analysis):
         super().__init__(*args, **kw)
         if len(self.contacts):   # contact states change along a run: FEBio's path decides (the fallback)
             raise FastStrategyFailed("the deck has contact, which the fast strategy does not solve")
+        if self.model.linear_constraints or any(st.linear_constraints for st in self.model.steps):
+            raise FastStrategyFailed("the deck has linear constraints, which the fast strategy does not solve")
         self.options = options or FastOptions()
         self.u0 = None if u0 is None else np.asarray(u0, dtype=float).reshape(self.model.n_nodes, 3)
         self.start = start
