@@ -198,3 +198,28 @@ def test_the_fast_strategy_hands_a_linear_constraint_deck_to_febios_path():
     assert res.ok and res.strategy == "exact (fast strategy fell back)"
     assert "linear constraints" in res.fallback_reason
     assert (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (10, 44, 54, 10)
+
+
+MUST_POINT = Path(__file__).parent / "data" / "febio" / "must-point"
+
+
+def test_steps_of_0_1_end_on_the_must_point_as_febios_and_the_birth_sees_it(tmp_path):
+    """tests/data/febio/must-point (FEBio 4.11's log beside it): dt = 0.1 held, so the tenth step ends at
+    0.9999999999999999 + FEBio's clip (t_end·1e-12) = 1.0 exactly and the second generation (start_time 1) is
+    born there, as in TestSuite mg01. FEBio's counters, times and displacements every step."""
+    import gzip
+
+    import tonguepipe.solver.api as api
+    from tonguepipe.solver.logfile import read_log
+
+    theirs = read_log(gzip.open(MUST_POINT / "febio.log.gz", "rt").read())
+    log = tmp_path / "run.log"
+    res = api.solve(MUST_POINT / "deck.feb", log=log)
+    c = theirs["counters"]
+    assert res.ok and (res.time_steps, res.iterations, res.rhs_evaluations, res.reformations) == (
+        c["time_steps"], c["iterations"], c["rhs"], c["reforms"])
+    mine = [r for r in read_log(log.read_text())["records"] if r["data"] == "ux;uy;uz"]
+    ref = [r for r in theirs["records"] if r["data"] == "ux;uy;uz"]
+    assert [r["time"] for r in mine] == [r["time"] for r in ref]
+    for a, b in zip(mine, ref, strict=True):
+        assert np.abs(a["values"] - b["values"]).max() <= 1e-10 * 0.3, a["time"]
