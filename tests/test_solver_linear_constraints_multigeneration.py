@@ -172,21 +172,25 @@ def test_complete_sets_each_parent_from_its_children_at_the_time():
     assert u[n[10], 2] == pytest.approx(0.5 * u[n[17], 2] + 0.5 * u[n[15], 2])
 
 
-@pytest.mark.parametrize("mutate, needle", [
-    (lambda s: s.replace("<node>12</node><offset", "<node>22</node><offset"), "parent dof is fixed or prescribed"),
-    (lambda s: s.replace("<node>12</node><offset", "<node>2</node><offset"), "parent dof is fixed or prescribed"),
-    (lambda s: s.replace("<child_dof><dof>x</dof><node>23</node>", "<child_dof><dof>x</dof><node>12</node>"),
-     "a child dof is the parent"),
-    (lambda s: s.replace("<dof>y</dof><node>14</node>", "<dof>x</dof><node>12</node>"), "same parent dof"),
-    (lambda s: s.replace("<dof>x</dof><node>16</node>", "<dof>w</dof><node>16</node>"), "unsupported dof 'w'"),
-    (lambda s: s.replace("<dof>x</dof><node>16</node>", "<dof>x</dof><node>99</node>"), "missing node 99"),
-    (lambda s: s.replace("<dof>z</dof><node>10</node>", "<node>10</node>"), "needs a <dof> and a <node>"),
-    (lambda s: s.replace("<value>0.5</value></child_dof></bc><bc", "<scale>0.5</scale></child_dof></bc><bc", 1),
-     "unsupported child_dof setting"),
-])
-def test_bad_linear_constraints_are_one_line_input_errors(tmp_path, mutate, needle):
+#: (the carried deck's text, what replaces it, the words of the error)
+BAD_DECKS = [
+    ("<node>12</node><offset", "<node>22</node><offset", "parent dof is fixed or prescribed"),   # on the top
+    ("<node>12</node><offset", "<node>2</node><offset", "parent dof is fixed or prescribed"),    # clamped
+    ("<child_dof><dof>x</dof><node>23</node>", "<child_dof><dof>x</dof><node>12</node>", "a child dof is the parent"),
+    ("<dof>y</dof><node>14</node>", "<dof>x</dof><node>12</node>", "same parent dof"),
+    ("<dof>x</dof><node>16</node>", "<dof>w</dof><node>16</node>", "unsupported dof 'w'"),
+    ("<dof>x</dof><node>16</node>", "<dof>x</dof><node>99</node>", "missing node 99"),
+    ("<dof>z</dof><node>10</node>", "<node>10</node>", "needs a <dof> and a <node>"),
+    ("<value>0.5</value></child_dof></bc><bc", "<scale>0.5</scale></child_dof></bc><bc", "unsupported child_dof"),
+]
+
+
+@pytest.mark.parametrize("old, new, needle", BAD_DECKS)
+def test_bad_linear_constraints_are_one_line_input_errors(tmp_path, old, new, needle):
+    text = LC_DECK.read_text()
+    assert old in text
     with pytest.raises(FebInputError, match=re.escape(needle)) as exc:
-        read_feb(write(tmp_path, mutate(LC_DECK.read_text())))
+        read_feb(write(tmp_path, text.replace(old, new, 1)))
     assert "\n" not in str(exc.value) and "deck.feb:" in str(exc.value)
 
 
