@@ -1,25 +1,14 @@
 """``<Boundary>``: zero and prescribed displacements (``FEBioBoundarySection3``; spec 2.5's ``<fix>`` and
 ``<prescribe>``), and the BCs that prescribe a vector per node (``prescribed deformation``, ``normal
-displacement``, ``rigid deformation``: solver/prescribed.py)."""
+displacement``, ``rigid deformation``: solver/prescribed.py), and FEBio's ``linear constraint``
+(solver/linear_constraints.py)."""
 
 from __future__ import annotations
 
 import numpy as np
 
 from ..fe_model import FixedBC, PrescribedBC, StepDef
-from .xml import (
-    Prescription,
-    check_attrs,
-    children,
-    fail,
-    nearest,
-    text,
-    to_bool,
-    to_float,
-    to_id,
-    to_vector,
-    where,
-)
+from .xml import Prescription, check_attrs, children, fail, nearest, text, to_bool, to_float, to_vector
 
 DOF = {"x": 0, "y": 1, "z": 2}
 #: the boundary conditions read (spec 4.0 <bc type>; spec 2.5's <fix> and <prescribe> tags); features.py
@@ -120,6 +109,7 @@ def _linear_constraint(r, ctx, bc):
     each a <dof>, <node> and <value> (FEBio's default 1), the values and the offset possibly with a load curve
     (solver/linear_constraints.py)."""
     from ..linear_constraints import LinearConstraint
+    from .xml import to_id, where
 
     check_attrs(ctx, bc, {"name", "type"})
 
