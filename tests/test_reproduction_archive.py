@@ -104,7 +104,7 @@ def _readme_part_rows() -> dict[str, list[str]]:
 
 def test_the_readme_reproduction_rows_are_the_archived_parts():
     labels = {"single": "single muscles (§6.1)", "hydrostat": "hydrostat (§6.2.2)",
-              "abd-el-malek": "Abd-El-Malek (§6.2.1)", "halle": "Halle's vowels (§6.2.3)"}
+              "abd-el-malek": "Abd-El-Malek (§6.2.1)", "halle": "Halle's vowels (§6.2.3)", "d1": "D1 (§5.1-5.3)"}
     rows = _readme_part_rows()
     assert set(rows) == set(labels.values())
     for part, label in labels.items():
@@ -132,3 +132,11 @@ def test_the_readme_reproduction_rows_are_the_archived_parts():
         if "(margin -" in cond:       # the failing conditions, quoted with their margins
             margin = cond.split("(margin -")[1].rstrip(")")
             assert f"by {margin} mm" in readme or f"{margin} mm above" in readme, cond
+
+
+def test_the_d1_components_quoted_in_readme_are_the_archived_analysis():
+    pca = json.loads((ARCHIVE / "analyses.json").read_text())["pca d1"]["ok"]
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    p1, first7 = 100 * pca["explained"][0], 100 * pca["cumulative"][6]
+    assert f"p1 explains {p1:.2f} %" in readme and f"the first 7 {first7:.2f} %" in readme
+    assert f"and {pca['n_for_99']} components reach 99 %" in readme
