@@ -7,6 +7,11 @@ the deformed positions of the surface subset (``subset.py``), computed once per 
 ``analysis/surface_subset.npz``; a second study (``against``, ``test``, ``basis``) must share the mesh
 (same ``mesh_hash``) and is read on the first study's subset. :func:`study_and_basis` adds the PCA basis
 a study's parameters come from (its own, or another study's).
+
+Runs solved elsewhere and kept only on the surface subset (the reproduction's progress archive, after
+``runs/`` was lost) are read from ``analysis/kept_postures.npz`` (:func:`write_kept`): a run that the store
+has not finished takes its status and posture from there, so every analysis sees store and kept runs as one
+study.
 """
 
 from __future__ import annotations
@@ -28,6 +33,8 @@ from .subset import TARGET_FACES, SurfaceSubset, surface_subset
 log = logging.getLogger(__name__)
 
 SUBSET_FILE = "surface_subset.npz"
+#: Runs of the study kept elsewhere on the surface subset (:func:`write_kept`), merged by :func:`load_postures`.
+KEPT_FILE = "kept_postures.npz"
 
 @dataclass(frozen=True)
 class Postures:
@@ -74,9 +81,9 @@ def _mesh_key(res) -> str:
     return "arrays:" + d.hexdigest()
 
 
-def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset:
-    """The surface subset of a store's mesh, read from / written to ``<folder>/analysis`` when known."""
-    key = _mesh_key(res)
+def cached_subset(points: np.ndarray, tets: np.ndarray, key: str, folder: Path | None,
+                  target_faces: int = TARGET_FACES) -> SurfaceSubset:
+    """The surface subset of the mesh ``key`` (points, tets), read from / written to ``<folder>/analysis``."""
     cache = folder / "analysis" / SUBSET_FILE if folder is not None else None
     if cache is not None and cache.is_file():
         try:
@@ -86,11 +93,60 @@ def _cached_subset(res, folder: Path | None, target_faces: int) -> SurfaceSubset
         except (OSError, KeyError, ValueError):
             log.warning("ignoring unreadable surface-subset cache %s", cache)
     log.info("surface subset of the mesh (decimation, once per mesh)")
-    sub = surface_subset(np.asarray(res.points), np.asarray(res.tets), target_faces)
+    sub = surface_subset(np.asarray(points), np.asarray(tets), target_faces)
     if cache is not None:
         with atomic_path(cache) as tmp:
             np.savez(tmp, node_ids=sub.node_ids, faces=sub.faces, mesh_hash=key, target_faces=target_faces)
     return sub
+
+
+def write_kept(folder: Path, run_ids, status, node_ids: np.ndarray, mesh_hash: str, U: np.ndarray) -> None:
+    """Keep runs of the study at ``folder`` that its store lacks: ``U`` (n, n_sub, 3) displacements (mm) on
+    the subset nodes ``node_ids`` of the mesh ``mesh_hash`` (rows of a run that is not ok are ignored)."""
+    with atomic_path(Path(folder) / "analysis" / KEPT_FILE) as tmp:
+        np.savez(tmp, run_id=np.asarray(run_ids, str), status=np.asarray(status, str),
+                 node_ids=np.asarray(node_ids, np.int64), mesh_hash=mesh_hash, U=np.asarray(U, np.float64))
+
+
+def kept_run_ids(folder: Path) -> set[str]:
+    """The run ids of a study folder's kept runs (empty without any)."""
+    path = Path(folder) / "analysis" / KEPT_FILE
+    if not path.is_file():
+        return set()
+    with np.load(path) as z:
+        return {str(r) for r in z["run_id"]}
+
+
+def _kept(folder: Path | None, key: str, name: str) -> dict | None:
+    """The kept runs of a study folder ({run_id, status, node_ids, U}), or None; AnalysisError when they are
+    from another mesh."""
+    path = folder / "analysis" / KEPT_FILE if folder is not None else None
+    if path is None or not path.is_file():
+        return None
+    with np.load(path) as z:
+        kept = {k: z[k] for k in ("run_id", "status", "node_ids", "U")}
+        if str(z["mesh_hash"]) != key:
+            raise AnalysisError(f"{name}: its kept runs ({path.name}) are from another mesh "
+                                f"({str(z['mesh_hash'])[:12]}… against {key[:12]}…)")
+    return kept
+
+
+def _merge_kept(kept: dict, run_ids: np.ndarray, status: np.ndarray, nodes: np.ndarray, name: str):
+    """(status, {store row: kept row}) with the store's unfinished runs taken from ``kept``."""
+    have = kept["node_ids"]
+    col = np.searchsorted(have, nodes)
+    if (col >= have.size).any() or (have[col] != nodes).any():
+        raise AnalysisError(f"{name}: its kept runs lack some of the surface subset's nodes")
+    where = {str(r): i for i, r in enumerate(kept["run_id"])}
+    status = status.copy()
+    rows = {}
+    for k, rid in enumerate(run_ids):
+        j = where.get(str(rid))
+        if status[k] != "ok" and j is not None:
+            status[k] = str(kept["status"][j])
+            if status[k] == "ok":
+                rows[k] = j
+    return status, rows, col
 
 
 def _open(study_or_results):
@@ -127,11 +183,16 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
                 "postures on different meshes cannot be compared"
             )
         if subset is None:
-            subset = _cached_subset(res, folder, target_faces)
+            subset = cached_subset(res.points, res.tets, key, folder, target_faces)
         points = np.asarray(res.points, dtype=np.float64)
         if subset.node_ids.size and subset.node_ids.max() >= points.shape[0]:
             raise AnalysisError(f"{name}: surface subset refers to node {subset.node_ids.max()}, mesh has {points.shape[0]}")
         status = np.asarray(res.status).astype(str)
+        run_ids = _run_ids(res, folder, status.size)
+        kept = _kept(folder, key, name)
+        rows, col = {}, None
+        if kept is not None:
+            status, rows, col = _merge_kept(kept, run_ids, status, subset.node_ids, name)
         ok = status == "ok"
         excluded: dict[str, int] = {}
         for s in np.unique(status[~ok]):
@@ -143,13 +204,17 @@ def load_postures(study_or_results, *, subset: SurfaceSubset | None = None, mesh
         if idx.size == 0:
             raise AnalysisError(f"{name}: no completed runs (of {status.size}) to analyse")
         log.info("%s: reading %d postures", name, idx.size)
-        disp = np.asarray(res.displacements(runs=idx, nodes=subset.node_ids), dtype=np.float64)
+        in_store = ~np.isin(idx, list(rows))
+        disp = np.empty((idx.size, subset.n_nodes, 3))
+        if in_store.any():
+            disp[in_store] = res.displacements(runs=idx[in_store], nodes=subset.node_ids)
+        for pos in np.flatnonzero(~in_store):
+            disp[pos] = kept["U"][rows[idx[pos]]][col]
         ref = points[subset.node_ids]
         X = stack_postures(ref, disp)
         if not np.all(np.isfinite(X)):
             bad = int((~np.isfinite(X).all(axis=1)).sum())
             raise AnalysisError(f"{name}: {bad} runs marked ok have non-finite displacements")
-        run_ids = _run_ids(res, folder, status.size)
         return Postures(
             study=name, folder=folder, controls=list(res.controls), run_ids=run_ids[idx],
             activations=np.asarray(res.activations, dtype=np.float64)[idx], X=X, rest=ref.reshape(-1),

@@ -10,6 +10,8 @@ from typing import TYPE_CHECKING
 
 import typer
 
+from tonguepipe.reproduce.progress import EVERY_RUNS, EVERY_S
+
 from .choices import Strategy
 from .options import GATHERED, gathered, run_settings, solve_options
 
@@ -73,14 +75,21 @@ def run_cmd(
                                 "runs along FEBio's path (as study run does)"),
     settings: RunSettings = GATHERED,  # --jobs, --backend, --strategy, --timeout, --threads
     dry_run: bool = typer.Option(False, "--dry-run", help="check every design and print the plan; run nothing"),
+    checkpoint_runs: int = typer.Option(EVERY_RUNS, "--checkpoint-runs", help="with --archive: archive a part's "
+                                        "finished runs every this many runs (a killed job loses at most that)"),
+    checkpoint_minutes: float = typer.Option(EVERY_S / 60, "--checkpoint-minutes", help="... or every this many "
+                                             "minutes, whichever comes first"),
 ) -> None:
-    """Models, studies, runs, analyses and report, in dependency order; continues where it stopped."""
+    """Models, studies, runs, analyses and report, in dependency order; continues where it stopped, also on a
+    fresh folder from the archive (a part's runs archived by its checkpoints are not solved again)."""
     from tonguepipe.reproduce.job import format_state, reproduce
     from tonguepipe.reproduce.settings import PartChoice, ReproduceSteps
 
+    steps = ReproduceSteps(dry_run=dry_run, verify=verify, checkpoint_runs=checkpoint_runs,
+                           checkpoint_s=checkpoint_minutes * 60)
     state = reproduce(replace(places, models=_models(model), archive=archive),
                       parts=PartChoice(_names(parts), _names(skip), large=large), run=settings,
-                      steps=ReproduceSteps(dry_run=dry_run, verify=verify), say=typer.echo)
+                      steps=steps, say=typer.echo)
     typer.echo(format_state(state, _per_run(places.meshval, state), settings.jobs))
 
 
@@ -99,6 +108,22 @@ def _per_run(meshval: Path | None, state: dict) -> float | None:
         if r.get("mesh") == state.get("mesh") and "full" in r:
             return r["full"].get("solver_wall_s")
     return None
+
+
+@app.command("checkpoint")
+def checkpoint_cmd(
+    out: Path = typer.Option(Path("runs/reproduce"), "--out", help="reproduction folder"),
+    archive: Path = typer.Option(..., "--archive", help="the reproduction archive (make reproduce: reproduction/)"),
+    parts: str = typer.Option(None, "--parts", help="only these parts (comma-separated)"),
+) -> None:
+    """Archive the finished runs of every unfinished part now (run it before a session ends, while or after
+    `reproduce run` runs): a later run on a fresh folder solves only the runs the archive does not hold."""
+    from tonguepipe.reproduce.job import checkpoint_parts
+    from tonguepipe.reproduce.parts import select
+
+    names = [p.name for p in select(_names(parts))] if parts else None
+    for name, n in checkpoint_parts(out, archive, names).items():
+        typer.echo(f"{name}: {n} runs archived now")
 
 
 @app.command("status")

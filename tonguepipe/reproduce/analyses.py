@@ -181,7 +181,7 @@ def part_measures(ctx) -> dict:
     for part in CHAPTER6_PARTS:
         if StudyDir(ctx.study_dir(part)).store.is_file():
             try:
-                labels, rows, status = study_measures(ctx.study_dir(part))
+                labels, rows, status = study_measures(ctx.study_dir(part), ctx.progress(part))
                 measures[part] = {"labels": labels, "measures": rows, "status": status}
             except TonguepipeError as exc:
                 measures[part] = {"error": str(exc)}

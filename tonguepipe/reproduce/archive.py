@@ -169,8 +169,13 @@ class Archive:
         w.writerow(["run_id", "label", "status", "message", "solve_path", "wall_s", *st.controls])
         paths: dict[str, int] = {}
         walls: dict[str, list[float]] = {}
+        held = ctx.progress(part.name)
         for i, rid in enumerate(st.run_ids):
-            d = read_done(st.run_dir(rid)) or {}
+            d = read_done(st.run_dir(rid))
+            if d is None and held is not None and rid in held.runs:  # solved in an earlier session
+                r = held.runs[rid]
+                d = {"status": r["status"], "message": r["message"], "path": r["path"], "wall_time": r["wall_s"]}
+            d = d or {}
             path = str(d.get("path") or "")
             paths[path] = paths.get(path, 0) + 1
             if d.get("status") == "ok" and d.get("wall_time") is not None:
@@ -228,7 +233,7 @@ class Archive:
             if StudyDir(ctx.study_dir(part_dir.name)).store.is_file():
                 self._archive_measures(ctx, part_dir.name)
                 self._archive_scores(ctx, part_dir.name)
-        self._check_size()
+        self.check_size()
 
     def archive_meshval(self, meshval_dir: str | os.PathLike) -> None:
         """The §4.8 series as it stands (called after every mesh, so a finished mesh is never lost):
@@ -250,9 +255,9 @@ class Archive:
                                               "solver_wall_s", "peak_rss_mb")} for r in result.get("rows", [])],
         }
         self._write_provenance(prov)
-        self._check_size()
+        self.check_size()
 
-    def _check_size(self) -> None:
+    def check_size(self) -> None:
         size = sum(p.stat().st_size for p in self.folder.rglob("*") if p.is_file())
         if size > MAX_BYTES:
             raise ValidationError(f"reproduce: the archive {self.folder} holds {size / 1e6:.1f} MB, over the "
@@ -269,7 +274,7 @@ class Archive:
         if part not in CHAPTER6_PARTS or not StudyDir(ctx.study_dir(part)).store.is_file():
             return
         try:
-            labels, rows, status = study_measures(ctx.study_dir(part))
+            labels, rows, status = study_measures(ctx.study_dir(part), ctx.progress(part))
         except TonguepipeError:
             return  # the analyses record the error; the part's runs are archived all the same
         text = json.dumps({"labels": labels, "measures": rows, "status": status}, indent=1, default=float)

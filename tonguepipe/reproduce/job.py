@@ -48,6 +48,21 @@ class Context:
         self.overrides = {k: Path(v) for k, v in (model_overrides or {}).items()}
         self.archive = archive  # a tonguepipe.reproduce.archive.Archive, or None
         self.archived_parts: set[str] = set()  # parts the archive holds from the current inputs
+        self._progress: dict = {}  # part -> its archived runs (progress.Progress) or None, read once
+
+    def progress(self, part: str):
+        """The runs of an unfinished part that the archive's progress chunks hold (checked against the
+        current inputs: other inputs are refused, one line), or None."""
+        if self.archive is None:
+            return None
+        if part not in self._progress:
+            if not StudyDir(self.study_dir(part)).study_json.is_file():
+                return None  # its key needs the study (made first when the part runs)
+            from .parts import BY_NAME
+            from .progress import read_progress
+
+            self._progress[part] = read_progress(self.archive, part, part_key(self, BY_NAME[part]))
+        return self._progress[part]
 
     def model_dir(self, key: str) -> Path:
         return self.overrides.get(key, self.out / "models" / key)
@@ -56,15 +71,19 @@ class Context:
         return self.out / "studies" / part
 
     def has_store(self, part: str) -> bool:
-        """Every run of the part's study has finished (ok or failed) and is in its store here."""
+        """Every run of the part's study has finished (ok or failed) and is in its store here, or in the
+        study's kept runs (archived runs of a part resumed after ``runs/`` was lost)."""
+        from tonguepipe.analysis.postures import kept_run_ids
         from tonguepipe.store import open_results
 
         files = StudyDir(self.study_dir(part))
         if not files.store.is_file() or not files.study_json.is_file():
             return False
         folder = files.folder
+        kept = kept_run_ids(folder)
         with open_results(folder) as r:
-            return bool(r.n_runs) and not any(s == "pending" for s in r.status)
+            return bool(r.n_runs) and all(s != "pending" or str(i) in kept for s, i in zip(r.status, r.run_id,
+                                                                                            strict=True))
 
     def archived(self, part: str) -> bool:
         """The part is finished in the archive (checked against the current inputs when the job started)."""
@@ -200,8 +219,11 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str |
     ids = list(dict.fromkeys(st.run_ids))
     ok = failed = 0
     walls = []
+    held = ctx.progress(part.name)
     for rid in ids:
         d = read_done(st.run_dir(rid))
+        if d is None and held is not None and rid in held.runs:  # solved in an earlier session, archived
+            d = {**held.runs[rid], "wall_time": held.runs[rid]["wall_s"]}
         if d is None:
             continue
         if d.get("status") == "ok":
@@ -227,7 +249,7 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
     FEBio's path; the strategy is recorded in job.json). ``steps``: plan only, or run, verify, analyse,
     report (default: all of them).
     """
-    from tonguepipe.dispatch import RunSettings, run_study
+    from tonguepipe.dispatch import RunSettings
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
     from tonguepipe.validation.meshval import selected_mesh
@@ -272,7 +294,7 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
                 say(f"{part.name}: {state['parts'][part.name]['state']}")
                 continue
             st = load_study(ctx.study_dir(part.name))
-            summary = run_study(st, run)
+            summary = _solve_part(ctx, part, st, run, steps, say)
             harvest_study(st.folder)  # with each run's diagnostics
             if steps.verify and run.solve.backend == "bundled" and strategy != "exact":
                 _verify(st, run.jobs, run.solve.threads, run.solve.timeout, say)
@@ -307,6 +329,54 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
     return state
 
 
+def _solve_part(ctx: Context, part: Part, st, run: RunSettings, steps: ReproduceSteps, say):
+    """Run the part's runs that neither its run folders nor the archive's progress chunks hold, checkpointing
+    the finished ones into the archive as they come (:mod:`.progress`); the archived runs become the study's
+    kept postures, so the analyses read them beside the store."""
+    from dataclasses import replace
+
+    from tonguepipe.dispatch import run_study
+
+    if ctx.archive is None:
+        return run_study(st, run)
+    from .progress import Checkpoints
+
+    held = ctx.progress(part.name)
+    if held is not None:
+        held.write_kept(st.folder)
+        todo = tuple(r for r in dict.fromkeys(st.run_ids) if r not in held.runs)
+        say(f"{part.name}: {len(held.runs)} runs archived in {ctx.archive.part_dir(part.name)}, "
+            f"{len(todo)} to solve")
+        run = replace(run, runs=replace(run.runs, run_ids=todo))
+    ckpt = Checkpoints(ctx.archive, st, part_key(ctx, part), steps.checkpoint_runs, steps.checkpoint_s)
+    summary = run_study(st, run, on_result=ckpt)
+    ckpt.flush()
+    return summary
+
+
+def checkpoint_parts(out: Path, archive: Path, names: list[str] | None = None) -> dict[str, int]:
+    """`reproduce checkpoint`: archive the finished runs of every part (or ``names``) whose study is in the
+    reproduction folder ``out`` and that no progress chunk holds yet, while or after the job runs; returns
+    part -> runs archived now."""
+    from tonguepipe.studies import load_study
+
+    from .archive import Archive
+    from .progress import checkpoint
+
+    try:
+        job = json.loads((Path(out) / JOB_FILE).read_text())
+    except (OSError, ValueError) as exc:
+        raise ValidationError(f"reproduce checkpoint: {out} is not a reproduction folder ({exc})") from None
+    ctx = Context(Path(out), Path(job["anatomy"]), Path(job["mesh"]), archive=Archive(archive))
+    written = {}
+    for part in PARTS:
+        if (names and part.name not in names) or not StudyDir(ctx.study_dir(part.name)).study_json.is_file():
+            continue
+        written[part.name] = checkpoint(ctx.archive, load_study(ctx.study_dir(part.name)), part_key(ctx, part))
+    ctx.archive.check_size()
+    return written
+
+
 def _verify(st, jobs: int, threads: int, timeout: float | None, say) -> None:
     """The default verification sample of a part's accelerated runs (as `study run` does), into verify.json."""
     from tonguepipe.dispatch.verify import default_sample, verify_study, verify_text
@@ -324,12 +394,13 @@ def part_key(ctx: Context, part: Part) -> dict:
 
     from .archive import design_hash
 
-    model = ModelDir.read(ctx.model_dir(part.model))
     folder = ctx.study_dir(part.name)
     if StudyDir(folder).study_json.is_file():
         st = load_study(folder)
+        model = st.model  # the model its runs were made on (`reproduce checkpoint` is told no --model)
         design = design_hash(st.controls, st.activations, st.shift_mm)
     else:
+        model = ModelDir.read(ctx.model_dir(part.model))
         des = current_design(ctx, part)
         design = None if des is None else design_hash(des.controls, des.levels, des.shift_mm)
     return {"anatomy": anatomy_hash(ctx.anatomy), "mesh": mesh_files_hash(ctx.mesh), "model": model.model_hash(),

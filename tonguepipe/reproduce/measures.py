@@ -58,16 +58,23 @@ def measure(geom: Geometry, displacements: np.ndarray) -> dict:
     return out
 
 
-def study_measures(study_dir) -> tuple[list[str], list[dict], list[str]]:
-    """(labels, measures per run (None for a run that is not ok), statuses) of a study's store."""
+def study_measures(study_dir, held=None) -> tuple[list[str], list[dict], list[str]]:
+    """(labels, measures per run (None for a run that is not ok), statuses) of a study's store, a run that
+    the store has not finished taken from ``held`` (:class:`.progress.Progress`: archived in an earlier
+    session) where it holds it."""
     from tonguepipe.store import open_results
     from tonguepipe.studies import load_study
 
     st = load_study(study_dir)
+    kept = held.runs if held is not None else {}
     with open_results(st.folder) as r:
         geom = Geometry(r.points, r.surface_nodes)
-        rows = []
-        for k in range(r.n_runs):
+        rows, status = [], []
+        for k, rid in enumerate(r.run_id):
+            if str(r.status[k]) == "pending" and rid in kept:
+                rows.append(kept[rid]["measures"])
+                status.append(kept[rid]["status"])
+                continue
             rows.append(measure(geom, r.displacements(runs=[k])[0]) if r.ok[k] else None)
-        status = [str(s) for s in r.status]
+            status.append(str(r.status[k]))
     return list(st.labels), rows, status
