@@ -111,8 +111,9 @@ def _per_run(meshval: Path | None, state: dict) -> float | None:
 
 
 @app.command("checkpoint")
+@with_places
 def checkpoint_cmd(
-    out: Path = typer.Option(Path("runs/reproduce"), "--out", help="reproduction folder"),
+    places: ReproducePlaces = GATHERED,  # --anatomy, --out, --meshval, --mesh (with_places)
     archive: Path = typer.Option(..., "--archive", help="the reproduction archive (make reproduce: reproduction/)"),
     parts: str = typer.Option(None, "--parts", help="only these parts (comma-separated)"),
 ) -> None:
@@ -122,7 +123,7 @@ def checkpoint_cmd(
     from tonguepipe.reproduce.parts import select
 
     names = [p.name for p in select(_names(parts))] if parts else None
-    for name, n in checkpoint_parts(out, archive, names).items():
+    for name, n in checkpoint_parts(replace(places, archive=archive), names).items():
         typer.echo(f"{name}: {n} runs archived now")
 
 

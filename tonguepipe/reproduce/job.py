@@ -205,6 +205,8 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str |
     archived), and the median solver wall time of the runs solved by ``strategy`` (all ok runs if None)."""
     from tonguepipe.studies import load_study, read_done
 
+    from .progress import archived_statuses
+
     folder = ctx.study_dir(part.name)
     if ctx.archived(part.name) and not ctx.has_store(part.name):
         rec = ctx.archive.part(part.name)
@@ -213,8 +215,13 @@ def part_state(ctx: Context, part: Part, expected_runs: int = 0, strategy: str |
         return {**rec["state"], "state": "done (archived)", "median_solver_s": statistics.median(per) if per else None}
     if not StudyDir(folder).study_json.is_file():
         waiting = [n for n in part.needs if not ctx.complete(n)]
-        return {"state": f"waiting for {', '.join(waiting)}" if waiting else "not created", "runs": expected_runs,
-                "pending": expected_runs}
+        state = f"waiting for {', '.join(waiting)}" if waiting else "not created"
+        held = {} if ctx.archive is None else archived_statuses(ctx.archive, part.name)  # checked when it runs
+        if held:
+            ok = sum(s == "ok" for s in held.values())
+            return {"state": f"{state} ({len(held)} archived)", "runs": expected_runs, "ok": ok,
+                    "failed": len(held) - ok, "pending": max(expected_runs - len(held), 0)}
+        return {"state": state, "runs": expected_runs, "pending": expected_runs}
     st = load_study(folder)
     ids = list(dict.fromkeys(st.run_ids))
     ok = failed = 0
@@ -252,19 +259,15 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
     from tonguepipe.dispatch import RunSettings
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
-    from tonguepipe.validation.meshval import selected_mesh
 
     run = run or RunSettings()
     steps = steps or ReproduceSteps()
     strategy, archive = run.strategy, places.archive
     meshval = places.meshval if places.mesh is None else None  # a mesh given: the validation's selection unused
     say = say or (lambda _m: None)
-    mesh = places.mesh if places.mesh is not None else selected_mesh(meshval)
-    if not (Path(mesh).exists() or Path(f"{mesh}_node.ascii").exists()):
-        raise ValidationError(f"reproduce: mesh {mesh} not found")
     from .archive import Archive
 
-    ctx = Context(Path(places.out), Path(places.anatomy), Path(mesh), places.models,
+    ctx = Context(Path(places.out), Path(places.anatomy), _mesh(places), places.models,
                   Archive(archive) if archive is not None else None)
     parts = (parts or PartChoice()).parts()
     problems, counts = preflight(ctx, parts)
@@ -329,6 +332,16 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
     return state
 
 
+def _mesh(places: ReproducePlaces) -> Path:
+    """The mesh the parts run on: the one given, else the mesh validation's selection."""
+    from tonguepipe.validation.meshval import selected_mesh
+
+    mesh = places.mesh if places.mesh is not None else selected_mesh(places.meshval)
+    if not (Path(mesh).exists() or Path(f"{mesh}_node.ascii").exists()):
+        raise ValidationError(f"reproduce: mesh {mesh} not found")
+    return Path(mesh)
+
+
 def _solve_part(ctx: Context, part: Part, st, run: RunSettings, steps: ReproduceSteps, say):
     """Run the part's runs that neither its run folders nor the archive's progress chunks hold, checkpointing
     the finished ones into the archive as they come (:mod:`.progress`); the archived runs become the study's
@@ -354,20 +367,18 @@ def _solve_part(ctx: Context, part: Part, st, run: RunSettings, steps: Reproduce
     return summary
 
 
-def checkpoint_parts(out: Path, archive: Path, names: list[str] | None = None) -> dict[str, int]:
-    """`reproduce checkpoint`: archive the finished runs of every part (or ``names``) whose study is in the
-    reproduction folder ``out`` and that no progress chunk holds yet, while or after the job runs; returns
-    part -> runs archived now."""
+def checkpoint_parts(places: ReproducePlaces, names: list[str] | None = None) -> dict[str, int]:
+    """`reproduce checkpoint`: archive (``places.archive``) the finished runs of every part (or ``names``)
+    whose study is in the reproduction folder that no progress chunk holds yet, while or after the job runs;
+    returns part -> runs archived now."""
     from tonguepipe.studies import load_study
 
     from .archive import Archive
     from .progress import checkpoint
 
-    try:
-        job = json.loads((Path(out) / JOB_FILE).read_text())
-    except (OSError, ValueError) as exc:
-        raise ValidationError(f"reproduce checkpoint: {out} is not a reproduction folder ({exc})") from None
-    ctx = Context(Path(out), Path(job["anatomy"]), Path(job["mesh"]), archive=Archive(archive))
+    if places.archive is None:
+        raise ValidationError("reproduce checkpoint: give the archive (--archive)")
+    ctx = Context(Path(places.out), Path(places.anatomy), _mesh(places), places.models, Archive(places.archive))
     written = {}
     for part in PARTS:
         if (names and part.name not in names) or not StudyDir(ctx.study_dir(part.name)).study_json.is_file():
@@ -425,10 +436,15 @@ def current_design(ctx: Context, part: Part):
 def archived_parts(ctx: Context, parts: list[Part], *, check: bool = True) -> set[str]:
     """The parts the archive holds, checked against the current inputs (anatomy, mesh, model, design): one
     archived from other inputs stops the job with one line (``check``), before anything runs."""
+    from .progress import chunks, read_progress
+
     held = set()
     for part in parts:
         rec = ctx.archive.part(part.name)
         if rec is None:
+            if check and chunks(ctx.archive, part.name):  # an unfinished part's runs: the same check
+                ensure_models(ctx, [part], lambda _m: None)
+                read_progress(ctx.archive, part.name, part_key(ctx, part))
             continue
         if check:
             ensure_models(ctx, [part], lambda _m: None)

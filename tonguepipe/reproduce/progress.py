@@ -83,6 +83,20 @@ def chunks(archive, part: str) -> list[Path]:
     return sorted((archive.part_dir(part) / PROGRESS).glob("chunk-*.npz"))
 
 
+def archived_statuses(archive, part: str) -> dict[str, str]:
+    """run id -> status of the runs the part's chunks hold, read without their postures or a key check
+    (for `reproduce status`'s counts; :func:`read_progress` checks the key before any run is used)."""
+    out: dict[str, str] = {}
+    for path in chunks(archive, part):
+        try:
+            with np.load(path, allow_pickle=False) as z:
+                for rid, status in zip(z["run_id"].astype(str), z["status"].astype(str), strict=True):
+                    out.setdefault(rid, status)
+        except (OSError, ValueError, KeyError):
+            continue  # read_progress names it when the part runs
+    return out
+
+
 def read_progress(archive, part: str, key: dict) -> Progress | None:
     """The part's archived runs, or None if it has no chunks; ValidationError (one line) if a chunk was
     written from other inputs than ``key`` or on another surface subset."""
