@@ -39,10 +39,12 @@ def _args(root, out, archive, *extra, mesh="mesh"):
             "--no-verify", *extra]
 
 
-def _interrupted(root, out, archive, n_solved=2):
+def _interrupted(root, out, archive, n_solved=2, verify=0):
     """The hydrostat part's study made in ``out`` and only its first ``n_solved`` runs solved (a job killed
-    there), then `reproduce checkpoint` as a user runs it before the session ends."""
+    there; ``verify`` of them re-solved along FEBio's path), then `reproduce checkpoint` as a user runs it
+    before the session ends."""
     from tonguepipe.dispatch import RunSelection, RunSettings, run_study, solve_settings
+    from tonguepipe.dispatch.verify import verify_study
     from tonguepipe.reproduce.archive import Archive
     from tonguepipe.reproduce.job import Context, create_part, ensure_models
     from tonguepipe.reproduce.parts import BY_NAME
@@ -55,6 +57,8 @@ def _interrupted(root, out, archive, n_solved=2):
     first = tuple(st.run_ids[:n_solved])
     summary = run_study(st, RunSettings(solve=solve_settings(strategy="fast"), runs=RunSelection(run_ids=first)))
     assert summary.ok == n_solved
+    if verify:
+        assert verify_study(st, verify)["passed"]
     (root / out / "job.json").write_text("{}")  # not needed by checkpoint: the places say where
     assert cli.main(["reproduce", "checkpoint", "--anatomy", str(root / "anatomy"), "--mesh", str(root / "mesh"),
                      "--out", str(root / out), "--archive", str(root / archive)]) == 0
@@ -66,17 +70,23 @@ def _solved_here(study):
     return sorted(p.parent.name for p in (study / "runs").glob("*/done.json"))
 
 
-def test_the_quantised_postures_are_within_the_stated_error():
-    from tonguepipe.reproduce.progress import dequantise, quantise
+def test_the_archived_postures_are_within_the_stated_error():
+    from tonguepipe.reproduce.progress import Q, decode, encode, spatial_order
 
     rng = np.random.default_rng(0)
-    U = rng.normal(size=(5, 300, 3)) * np.array([0.01, 1.0, 30.0, 5.0, 0.0])[:, None, None]
-    q, scale = quantise(U)
-    assert q.dtype == np.int16
-    err = np.abs(dequantise(q, scale) - U).reshape(5, -1).max(axis=1)
-    top = np.abs(U).reshape(5, -1).max(axis=1)
-    assert np.all(err <= top / 65534 * (1 + 1e-9)) and np.all(err <= 1e-4 * top)
-    assert err[-1] == 0.0  # a run at rest stays at rest
+    P = rng.uniform(0, 60, size=(300, 3))
+    smooth = np.stack([np.sin(P[:, 0] / 9), P[:, 1] ** 2 / 900, np.cos(P[:, 2] / 7)], axis=1)
+    U = np.stack([smooth * a for a in (0.01, 1.0, 30.0, 0.0)] + [rng.normal(size=(300, 3))])  # and a rough one
+    U = U[:, spatial_order(P)]
+    c = encode(U)
+    assert c["hi"].dtype == c["lo"].dtype == np.uint8
+    err = np.abs(decode(**c) - U).reshape(len(U), -1).max(axis=1)
+    top = np.abs(U).reshape(len(U), -1).max(axis=1)
+    assert np.all(err <= top / (2 * Q) * (1 + 1e-9)) and np.all(err <= 1e-4 * top)
+    assert err[3] == 0.0  # a run at rest stays at rest
+    order = spatial_order(P)
+    assert sorted(order) == list(range(300))
+    assert np.linalg.norm(np.diff(P[order], axis=0), axis=1).mean() < 0.5 * np.linalg.norm(np.diff(P, axis=0), axis=1).mean()
 
 
 def test_the_job_checkpoints_every_n_runs(root):
@@ -91,14 +101,14 @@ def test_the_job_checkpoints_every_n_runs(root):
 def test_a_resumed_part_solves_only_what_the_archive_lacks_and_equals_the_whole(root, capsys):
     from tonguepipe.analysis.postures import load_postures
 
-    first = _interrupted(root, "cut", "archive")
+    first = _interrupted(root, "cut", "archive", verify=1)
     shutil.rmtree(root / "cut")  # the session ends, runs/ is lost
     capsys.readouterr()
     assert cli.main(["reproduce", "status", "--anatomy", str(root / "anatomy"), "--mesh", str(root / "mesh"),
                      "--out", str(root / "cut"), "--archive", str(root / "archive")]) == 0
     row = next(line for line in capsys.readouterr().out.splitlines() if line.startswith("hydrostat"))
     assert re.search(r"\(2 archived\)\s+4\s+2\s+0\s+2\b", row), row  # runs 4, ok 2, failed 0, pending 2
-    assert cli.main(_args(root, "cut", "archive")) == 0
+    assert cli.main([a for a in _args(root, "cut", "archive") if a != "--no-verify"]) == 0
     out = capsys.readouterr().out
     assert "hydrostat: 2 runs archived in" in out and "2 to solve" in out
     study = root / "cut" / "studies" / "hydrostat"
@@ -109,6 +119,9 @@ def test_a_resumed_part_solves_only_what_the_archive_lacks_and_equals_the_whole(
     assert job["parts"]["hydrostat"]["state"] == "done" and job["parts"]["hydrostat"]["ok"] == 4
     rec = json.loads((root / "archive" / "parts" / "hydrostat" / "part.json").read_text())
     assert rec["state"]["ok"] == 4  # the part counts as finished: archived whole
+    ver = rec["verification"]  # each session verified a sample of its own runs; both are reported
+    assert ver["sessions"] == 2 and ver["passed"] is True and ver["n_verified"] >= 2 and " | " in ver["text"]
+    assert set(first) & set(ver["runs"]) and set(ver["runs"]) - set(first)
     runs = (root / "archive" / "parts" / "hydrostat" / "runs.csv").read_text().splitlines()[1:]
     assert [r.split(",")[2] for r in runs] == ["ok"] * 4 and all(r.split(",")[4] == "fast" for r in runs)
 

@@ -61,6 +61,32 @@ def design_hash(controls, levels, shift_mm) -> str:
     return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
 
 
+def verification_summary(ver: dict | None) -> dict | None:
+    """What the archive keeps of a study's verify.json: passed, its one line, the worst relative |Δu|, the
+    tolerance, how many runs and which."""
+    from tonguepipe.studies.verification import verify_text
+
+    if ver is None:
+        return None
+    return {"passed": ver.get("passed"), "text": verify_text(ver), "max_rel_du": ver.get("max_rel_du"),
+            "tolerance": ver.get("tolerance"), "n_verified": ver.get("n_verified"),
+            "runs": sorted(str(r.get("run_id")) for r in ver.get("runs", []))}
+
+
+def combined_verification(sessions: list[dict]) -> dict | None:
+    """One verification record of a part solved over several sessions (each verified its own sample): passed
+    only if every session passed, the worst |Δu|, every session's line."""
+    if not sessions:
+        return None
+    if len(sessions) == 1:
+        return sessions[0]
+    worst = [v["max_rel_du"] for v in sessions if v.get("max_rel_du") is not None]
+    return {"passed": all(v.get("passed") for v in sessions), "text": " | ".join(v["text"] for v in sessions),
+            "max_rel_du": max(worst) if worst else None, "tolerance": sessions[0].get("tolerance"),
+            "n_verified": sum(int(v.get("n_verified") or 0) for v in sessions),
+            "runs": sorted(r for v in sessions for r in v.get("runs", [])), "sessions": len(sessions)}
+
+
 def _git_commit() -> str:
     here = Path(__file__).resolve().parent
     try:
@@ -159,7 +185,7 @@ class Archive:
     def archive_part(self, ctx, part, key: dict, state: dict, wall_s: float, strategy: str) -> None:
         """Archive a finished part: its runs (activations, statuses, paths, times), key, verification."""
         from tonguepipe.studies import load_study, read_done
-        from tonguepipe.studies.verification import read_verify, verify_text
+        from tonguepipe.studies.verification import read_verify
 
         st = load_study(ctx.study_dir(part.name))
         out = self.part_dir(part.name)
@@ -184,14 +210,14 @@ class Archive:
                         str(d.get("message") or "")[:300], path, d.get("wall_time", ""),
                         *(repr(float(v)) for v in st.activations[i])])
         atomic_write_text(out / "runs.csv", buf.getvalue())
-        ver = read_verify(st)
+        from .progress import read_verifications
+
+        ver = verification_summary(read_verify(st))
+        earlier = [v for v in read_verifications(self, part.name) if ver is None or v["runs"] != ver["runs"]]
         rec = {"part": part.name, "section": part.section, "key": key, "state": state,
                "strategy": strategy, "solve_paths": paths,
                "median_solver_s": {p: float(np.median(v)) for p, v in walls.items()},
-               "verification": None if ver is None else {"passed": ver.get("passed"), "text": verify_text(ver),
-                                                          "max_rel_du": ver.get("max_rel_du"),
-                                                          "tolerance": ver.get("tolerance"),
-                                                          "n_verified": ver.get("n_verified")},
+               "verification": combined_verification([v for v in (ver, *earlier) if v is not None]),
                "wall_s": wall_s, "archived": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
         atomic_write_text(out / PART_FILE, json.dumps(rec, indent=1, default=str) + "\n")
         self._archive_measures(ctx, part.name)

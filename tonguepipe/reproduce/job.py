@@ -260,6 +260,8 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
     from tonguepipe.harvest import harvest_study
     from tonguepipe.studies import load_study
 
+    from .progress import archive_verification
+
     run = run or RunSettings()
     steps = steps or ReproduceSteps()
     strategy, archive = run.strategy, places.archive
@@ -301,6 +303,8 @@ def reproduce(places: ReproducePlaces, *, parts: PartChoice | None = None, run: 
             harvest_study(st.folder)  # with each run's diagnostics
             if steps.verify and run.solve.backend == "bundled" and strategy != "exact":
                 _verify(st, run.jobs, run.solve.threads, run.solve.timeout, say)
+                if ctx.archive is not None:
+                    archive_verification(ctx.archive, st)
             say(f"{part.name}: {summary.ok} ok, {summary.failed} failed, {summary.skipped} already done "
                 f"({time.perf_counter() - t0:.0f} s)")
         except TonguepipeError as exc:

@@ -11,9 +11,9 @@ chunk holds, and hands the archived runs to the analyses through the study's kep
 
 Per run a chunk keeps: run id, design row, label, status and message, solve path, solver wall seconds, the
 solver's counters, the posture measures (:mod:`.measures`) and the displacements on the analyses' surface
-subset (:mod:`tonguepipe.analysis.subset`, about 1,000 nodes × 3) as int16 with a per-run scale
-``max|u| / 32767``: the rounding error is at most half a step, ``max|u| / 65534`` (1.6e-5 of the run's
-largest displacement). Each chunk also keeps the subset's node ids and the part's key (anatomy, mesh, model,
+subset (:mod:`tonguepipe.analysis.subset`, about 1,000 nodes × 3) rounded to a per-run step
+``max|u| / 16383``: the error is at most half a step, ``max|u| / 32766`` (3.1e-5 of the run's largest
+displacement), kept as int16 differences between neighbouring nodes (:func:`encode`; about 4.5 kB a run). Each chunk also keeps the subset's node ids and the part's key (anatomy, mesh, model,
 design: :func:`tonguepipe.reproduce.job.part_key`); a chunk from other inputs is refused with one line, as a
 finished part from other inputs is. Two writers at once (the job and `reproduce checkpoint`) may archive a run
 twice: the first chunk that holds a run wins, the copies are equal.
@@ -31,28 +31,52 @@ from pathlib import Path
 
 import numpy as np
 
-from tonguepipe.atomic import atomic_write_bytes
+from tonguepipe.atomic import atomic_write_bytes, atomic_write_text
 from tonguepipe.errors import InputFileError, ValidationError
 
 PROGRESS = "progress"
-#: int16's largest magnitude: a run's displacements are stored as round(u / scale), scale = max|u| / Q.
-Q = 32767
+#: A run's displacements are stored as q = round(u / scale), scale = max|u| / Q, as int16 differences between
+#: consecutive nodes (|Δq| ≤ 2Q < 2^15), split into high and low bytes: neighbouring nodes move alike, so the
+#: high bytes compress well (the nodes are kept in a space-filling order, :func:`spatial_order`).
+Q = 16383
 #: Checkpoint defaults of `reproduce run`: every this many finished runs, or this many seconds.
 EVERY_RUNS = 50
 EVERY_S = 600.0
 
 
 def quantise(U: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(int16 (n, m, 3), scale (n,)) of displacements U (n, m, 3): U ≈ q · scale, |error| ≤ scale / 2."""
+    """(q (n, m, 3) int32 in [-Q, Q], scale (n,)) of displacements U (n, m, 3): U ≈ q · scale,
+    |error| ≤ scale / 2 = max|u| / (2Q)."""
     U = np.asarray(U, np.float64)
     top = np.abs(U).reshape(len(U), -1).max(axis=1, initial=0.0)
     scale = top / Q
     safe = np.where(scale > 0, scale, 1.0)
-    return np.rint(U / safe[:, None, None]).astype(np.int16), scale
+    return np.rint(U / safe[:, None, None]).astype(np.int32), scale
 
 
-def dequantise(q: np.ndarray, scale: np.ndarray) -> np.ndarray:
-    return q.astype(np.float64) * np.asarray(scale, np.float64)[:, None, None]
+def encode(U: np.ndarray) -> dict[str, np.ndarray]:
+    """Displacements (n, m, 3), nodes in :func:`spatial_order` -> {hi, lo (uint8), scale} for a chunk."""
+    q, scale = quantise(U)
+    v = np.diff(q, axis=1, prepend=0).astype(np.int16).view(np.uint16)
+    return {"hi": (v >> 8).astype(np.uint8), "lo": (v & 0xFF).astype(np.uint8), "scale": scale}
+
+
+def decode(hi: np.ndarray, lo: np.ndarray, scale: np.ndarray) -> np.ndarray:
+    """:func:`encode`'s inverse: displacements (n, m, 3), mm, within max|u| / (2Q) of the encoded ones."""
+    d = ((hi.astype(np.uint16) << 8) | lo).view(np.int16)
+    return np.cumsum(d, axis=1, dtype=np.int64) * np.asarray(scale, np.float64)[:, None, None]
+
+
+def spatial_order(points: np.ndarray, bits: int = 10) -> np.ndarray:
+    """An order of the points along a Z-order (Morton) curve: consecutive points are mostly neighbours."""
+    P = np.asarray(points, np.float64)
+    span = max(float(np.ptp(P, axis=0).max(initial=0.0)), 1e-300)
+    g = ((P - P.min(axis=0)) / span * (2**bits - 1)).astype(np.int64)
+    code = np.zeros(len(P), np.int64)
+    for b in range(bits):
+        for k in range(3):
+            code |= ((g[:, k] >> b) & 1) << (3 * b + k)
+    return np.argsort(code, kind="stable")
 
 
 def key_difference(key: dict, old: dict) -> str | None:
@@ -63,7 +87,8 @@ def key_difference(key: dict, old: dict) -> str | None:
 @dataclass
 class Progress:
     """The runs a part's chunks hold: ``runs`` run id -> record (row, label, status, message, path, wall_s,
-    counters, measures), ``node_ids`` the surface subset, ``mesh_hash``, and the runs' subset displacements."""
+    counters, measures), ``node_ids`` the surface subset (in the chunks' order), ``mesh_hash``, and the runs'
+    displacements on it."""
 
     runs: dict[str, dict]
     node_ids: np.ndarray
@@ -74,13 +99,44 @@ class Progress:
         """The archived runs as the study's kept postures (read by every analysis beside its store)."""
         from tonguepipe.analysis.postures import write_kept
 
-        ids = list(self.runs)
-        U = np.stack([self.U[r] for r in ids]) if ids else np.zeros((0, len(self.node_ids), 3))
-        write_kept(study_folder, ids, [self.runs[r]["status"] for r in ids], self.node_ids, self.mesh_hash, U)
+        ids, by_id = list(self.runs), np.argsort(self.node_ids)
+        U = np.stack([self.U[r][by_id] for r in ids]) if ids else np.zeros((0, len(self.node_ids), 3))
+        write_kept(study_folder, ids, [self.runs[r]["status"] for r in ids], self.node_ids[by_id], self.mesh_hash, U)
 
 
 def chunks(archive, part: str) -> list[Path]:
     return sorted((archive.part_dir(part) / PROGRESS).glob("chunk-*.npz"))
+
+
+def archive_verification(archive, st) -> None:
+    """Keep the study's verification (verify.json: the sample of its accelerated runs re-solved along FEBio's
+    path) beside its chunks, as ``verify-<time>-<pid>.json``, unless one with the same runs is there: a
+    session that loses ``runs/`` loses verify.json too, and the finished part reports every session's."""
+    from tonguepipe.studies.verification import read_verify
+
+    from .archive import verification_summary
+
+    ver = verification_summary(read_verify(st))
+    if ver is None or any(v["runs"] == ver["runs"] for v in read_verifications(archive, st.name)):
+        return
+    atomic_write_text(archive.part_dir(st.name) / PROGRESS / f"verify-{_stamp()}.json",
+                      json.dumps(ver, indent=1, default=float) + "\n")
+
+
+def read_verifications(archive, part: str) -> list[dict]:
+    """The verification summaries kept beside a part's chunks (:func:`archive_verification`)."""
+    out = []
+    for path in sorted((archive.part_dir(part) / PROGRESS).glob("verify-*.json")):
+        try:
+            out.append(json.loads(path.read_text()))
+        except (OSError, ValueError) as exc:
+            raise InputFileError(f"reproduce: {path}: unreadable ({exc})") from None
+    return out
+
+
+def _stamp() -> str:
+    """A file name's unique part: UTC time to the microsecond and the writer's pid."""
+    return f"{dt.datetime.now(dt.UTC).strftime('%Y%m%dT%H%M%S%fZ')}-{os.getpid()}"
 
 
 def archived_statuses(archive, part: str) -> dict[str, str]:
@@ -123,7 +179,7 @@ def read_progress(archive, part: str, key: dict) -> Progress | None:
             raise ValidationError(f"reproduce: {path} holds part {part}'s runs on another surface subset than "
                                   f"{files[0].name}; not mixing")
         measures = json.loads(str(c["measures"]))
-        disp = dequantise(c["q"], c["scale"])
+        disp = decode(c["hi"], c["lo"], c["scale"])
         for i, rid in enumerate(c["run_id"].astype(str)):
             if rid in runs:
                 continue
@@ -131,6 +187,11 @@ def read_progress(archive, part: str, key: dict) -> Progress | None:
                          "message": str(c["message"][i]), "path": str(c["path"][i]), "wall_s": float(c["wall_s"][i]),
                          "counters": [int(v) for v in c["counters"][i]], "measures": measures[i]}
             U[rid] = disp[i]
+    for ver in read_verifications(archive, part):
+        if ver.get("passed") is False:
+            raise ValidationError(f"reproduce: part {part}'s runs archived in {files[0].parent} were solved by a "
+                                  f"path whose answers differ beyond the verification tolerance ({ver.get('text')}); "
+                                  "not mixing")
     return Progress(runs, node_ids, mesh_hash, U)
 
 
@@ -144,6 +205,7 @@ def checkpoint(archive, st, key: dict) -> int:
 
     from .measures import Geometry, measure
 
+    archive_verification(archive, st)
     held = read_progress(archive, st.name, key)
     have = set(held.runs) if held is not None else set()
     new = []
@@ -157,8 +219,11 @@ def checkpoint(archive, st, key: dict) -> int:
     if not new:
         return 0
     mesh = st.mesh()
-    node_ids = held.node_ids if held is not None else cached_subset(mesh.points, mesh.tets, st.mesh_hash,
-                                                                     st.folder).node_ids
+    if held is not None:
+        node_ids = held.node_ids
+    else:
+        node_ids = cached_subset(mesh.points, mesh.tets, st.mesh_hash, st.folder).node_ids
+        node_ids = node_ids[spatial_order(mesh.points[node_ids])]
     geom = Geometry(mesh.points, mesh.surface_nodes)
     U = np.zeros((len(new), len(node_ids), 3))
     cols = {k: [] for k in ("status", "message", "path", "wall_s", "counters", "measures")}
@@ -178,7 +243,6 @@ def checkpoint(archive, st, key: dict) -> int:
         cols["wall_s"].append(float(done.get("wall_time", float("nan"))))
         cols["counters"].append([int(v) for v in (counters or (0, 0, 0, 0))][:4])
         cols["measures"].append(meas)
-    q, scale = quantise(U)
     buf = io.BytesIO()
     np.savez_compressed(buf, key=json.dumps(key, sort_keys=True), mesh_hash=st.mesh_hash,
                         node_ids=np.asarray(node_ids, np.int32), run_id=np.array([r for r, _, _ in new], str),
@@ -187,9 +251,8 @@ def checkpoint(archive, st, key: dict) -> int:
                         status=np.array(cols["status"], str), message=np.array(cols["message"], str),
                         path=np.array(cols["path"], str), wall_s=np.array(cols["wall_s"]),
                         counters=np.array(cols["counters"], np.int64).reshape(len(new), 4),
-                        measures=json.dumps(cols["measures"]), q=q, scale=scale)
-    stamp = dt.datetime.now(dt.UTC).strftime("%Y%m%dT%H%M%S%fZ")
-    atomic_write_bytes(archive.part_dir(st.name) / PROGRESS / f"chunk-{stamp}-{os.getpid()}.npz", buf.getvalue())
+                        measures=json.dumps(cols["measures"]), **encode(U))
+    atomic_write_bytes(archive.part_dir(st.name) / PROGRESS / f"chunk-{_stamp()}.npz", buf.getvalue())
     return len(new)
 
 
