@@ -181,3 +181,18 @@ def test_a_chunk_from_another_mesh_is_refused(root, capsys):
     assert len(err) == 1 and "from other inputs (mesh" in err[0] and "progress" in err[0]
     assert not (root / "other" / "studies" / "hydrostat" / "runs").exists() or not _solved_here(
         root / "other" / "studies" / "hydrostat")
+
+
+def test_each_sessions_verification_counts_once():
+    from tonguepipe.reproduce.archive import combined_verification
+
+    def rec(runs, passed=True, worst=1e-6):
+        return {"passed": passed, "text": f"{len(runs)} run(s)", "max_rel_du": worst, "tolerance": 1e-4,
+                "n_verified": len(runs), "runs": runs}
+
+    first, grown, second = rec(["a"]), rec(["a", "b"], worst=2e-6), rec(["c"], worst=5e-7)
+    both = combined_verification([second, first, grown])  # the first session's verify.json grew from a to a, b
+    assert both["sessions"] == 2 and both["n_verified"] == 3 and both["runs"] == ["a", "b", "c"]
+    assert both["max_rel_du"] == 2e-6 and both["passed"] is True
+    assert combined_verification([grown, rec(["c"], passed=False)])["passed"] is False
+    assert combined_verification([first]) == first and combined_verification([]) is None

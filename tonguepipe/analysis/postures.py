@@ -132,7 +132,8 @@ def _kept(folder: Path | None, key: str, name: str) -> dict | None:
 
 
 def _merge_kept(kept: dict, run_ids: np.ndarray, status: np.ndarray, nodes: np.ndarray, name: str):
-    """(status, {store row: kept row}) with the store's unfinished runs taken from ``kept``."""
+    """(status, {store row: kept row of an ok run}, the subset's columns in the kept nodes) with the store's
+    pending runs taken from ``kept``."""
     have = kept["node_ids"]
     col = np.searchsorted(have, nodes)
     if (col >= have.size).any() or (have[col] != nodes).any():
@@ -142,7 +143,7 @@ def _merge_kept(kept: dict, run_ids: np.ndarray, status: np.ndarray, nodes: np.n
     rows = {}
     for k, rid in enumerate(run_ids):
         j = where.get(str(rid))
-        if status[k] != "ok" and j is not None:
+        if status[k] == "pending" and j is not None:
             status[k] = str(kept["status"][j])
             if status[k] == "ok":
                 rows[k] = j

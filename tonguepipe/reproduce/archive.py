@@ -76,6 +76,12 @@ def verification_summary(ver: dict | None) -> dict | None:
 def combined_verification(sessions: list[dict]) -> dict | None:
     """One verification record of a part solved over several sessions (each verified its own sample): passed
     only if every session passed, the worst |Δu|, every session's line."""
+    # one runs/ folder's verify.json grows as it verifies more: keep each session's latest (largest) record
+    kept: list[dict] = []
+    for v in sorted(sessions, key=lambda v: -len(v.get("runs", []))):
+        if not any(set(v.get("runs", [])) <= set(k.get("runs", [])) for k in kept):
+            kept.append(v)
+    sessions = kept
     if not sessions:
         return None
     if len(sessions) == 1:
@@ -213,11 +219,10 @@ class Archive:
         from .progress import read_verifications
 
         ver = verification_summary(read_verify(st))
-        earlier = [v for v in read_verifications(self, part.name) if ver is None or v["runs"] != ver["runs"]]
         rec = {"part": part.name, "section": part.section, "key": key, "state": state,
                "strategy": strategy, "solve_paths": paths,
                "median_solver_s": {p: float(np.median(v)) for p, v in walls.items()},
-               "verification": combined_verification([v for v in (ver, *earlier) if v is not None]),
+               "verification": combined_verification([v for v in (ver, *read_verifications(self, part.name)) if v]),
                "wall_s": wall_s, "archived": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
         atomic_write_text(out / PART_FILE, json.dumps(rec, indent=1, default=str) + "\n")
         self._archive_measures(ctx, part.name)
