@@ -184,7 +184,7 @@ def test_a_chunk_from_another_mesh_is_refused(root, capsys):
 
 
 def test_each_sessions_verification_counts_once():
-    from tonguepipe.reproduce.archive import combined_verification
+    from tonguepipe.reproduce.progress import combined_verification
 
     def rec(runs, passed=True, worst=1e-6):
         return {"passed": passed, "text": f"{len(runs)} run(s)", "max_rel_du": worst, "tolerance": 1e-4,

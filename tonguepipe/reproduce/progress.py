@@ -114,13 +114,43 @@ def archive_verification(archive, st) -> None:
     session that loses ``runs/`` loses verify.json too, and the finished part reports every session's."""
     from tonguepipe.studies.verification import read_verify
 
-    from .archive import verification_summary
-
     ver = verification_summary(read_verify(st))
     if ver is None or any(v["runs"] == ver["runs"] for v in read_verifications(archive, st.name)):
         return
     atomic_write_text(archive.part_dir(st.name) / PROGRESS / f"verify-{_stamp()}.json",
                       json.dumps(ver, indent=1, default=float) + "\n")
+
+
+def verification_summary(ver: dict | None) -> dict | None:
+    """What the archive keeps of a study's verify.json: passed, its one line, the worst relative |Δu|, the
+    tolerance, how many runs and which."""
+    from tonguepipe.studies.verification import verify_text
+
+    if ver is None:
+        return None
+    return {"passed": ver.get("passed"), "text": verify_text(ver), "max_rel_du": ver.get("max_rel_du"),
+            "tolerance": ver.get("tolerance"), "n_verified": ver.get("n_verified"),
+            "runs": sorted(str(r.get("run_id")) for r in ver.get("runs", []))}
+
+
+def combined_verification(sessions: list[dict]) -> dict | None:
+    """One verification record of a part solved over several sessions (each verified its own sample): passed
+    only if every session passed, the worst |Δu|, every session's line."""
+    # one runs/ folder's verify.json grows as it verifies more: keep each session's latest (largest) record
+    kept: list[dict] = []
+    for v in sorted(sessions, key=lambda v: -len(v.get("runs", []))):
+        if not any(set(v.get("runs", [])) <= set(k.get("runs", [])) for k in kept):
+            kept.append(v)
+    sessions = kept
+    if not sessions:
+        return None
+    if len(sessions) == 1:
+        return sessions[0]
+    worst = [v["max_rel_du"] for v in sessions if v.get("max_rel_du") is not None]
+    return {"passed": all(v.get("passed") for v in sessions), "text": " | ".join(v["text"] for v in sessions),
+            "max_rel_du": max(worst) if worst else None, "tolerance": sessions[0].get("tolerance"),
+            "n_verified": sum(int(v.get("n_verified") or 0) for v in sessions),
+            "runs": sorted(r for v in sessions for r in v.get("runs", [])), "sessions": len(sessions)}
 
 
 def read_verifications(archive, part: str) -> list[dict]:
