@@ -159,7 +159,7 @@ class Archive:
     def archive_part(self, ctx, part, key: dict, state: dict, wall_s: float, strategy: str) -> None:
         """Archive a finished part: its runs (activations, statuses, paths, times), key, verification."""
         from tonguepipe.studies import load_study, read_done
-        from tonguepipe.studies.verification import read_verify, verify_text
+        from tonguepipe.studies.verification import read_verify
 
         st = load_study(ctx.study_dir(part.name))
         out = self.part_dir(part.name)
@@ -169,8 +169,13 @@ class Archive:
         w.writerow(["run_id", "label", "status", "message", "solve_path", "wall_s", *st.controls])
         paths: dict[str, int] = {}
         walls: dict[str, list[float]] = {}
+        held = ctx.progress(part.name)
         for i, rid in enumerate(st.run_ids):
-            d = read_done(st.run_dir(rid)) or {}
+            d = read_done(st.run_dir(rid))
+            if d is None and held is not None and rid in held.runs:  # solved in an earlier session
+                r = held.runs[rid]
+                d = {"status": r["status"], "message": r["message"], "path": r["path"], "wall_time": r["wall_s"]}
+            d = d or {}
             path = str(d.get("path") or "")
             paths[path] = paths.get(path, 0) + 1
             if d.get("status") == "ok" and d.get("wall_time") is not None:
@@ -179,14 +184,13 @@ class Archive:
                         str(d.get("message") or "")[:300], path, d.get("wall_time", ""),
                         *(repr(float(v)) for v in st.activations[i])])
         atomic_write_text(out / "runs.csv", buf.getvalue())
-        ver = read_verify(st)
+        from .progress import combined_verification, read_verifications, verification_summary
+
+        ver = verification_summary(read_verify(st))
         rec = {"part": part.name, "section": part.section, "key": key, "state": state,
                "strategy": strategy, "solve_paths": paths,
                "median_solver_s": {p: float(np.median(v)) for p, v in walls.items()},
-               "verification": None if ver is None else {"passed": ver.get("passed"), "text": verify_text(ver),
-                                                          "max_rel_du": ver.get("max_rel_du"),
-                                                          "tolerance": ver.get("tolerance"),
-                                                          "n_verified": ver.get("n_verified")},
+               "verification": combined_verification([v for v in (ver, *read_verifications(self, part.name)) if v]),
                "wall_s": wall_s, "archived": dt.datetime.now(dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")}
         atomic_write_text(out / PART_FILE, json.dumps(rec, indent=1, default=str) + "\n")
         self._archive_measures(ctx, part.name)
@@ -228,7 +232,7 @@ class Archive:
             if StudyDir(ctx.study_dir(part_dir.name)).store.is_file():
                 self._archive_measures(ctx, part_dir.name)
                 self._archive_scores(ctx, part_dir.name)
-        self._check_size()
+        self.check_size()
 
     def archive_meshval(self, meshval_dir: str | os.PathLike) -> None:
         """The §4.8 series as it stands (called after every mesh, so a finished mesh is never lost):
@@ -250,9 +254,9 @@ class Archive:
                                               "solver_wall_s", "peak_rss_mb")} for r in result.get("rows", [])],
         }
         self._write_provenance(prov)
-        self._check_size()
+        self.check_size()
 
-    def _check_size(self) -> None:
+    def check_size(self) -> None:
         size = sum(p.stat().st_size for p in self.folder.rglob("*") if p.is_file())
         if size > MAX_BYTES:
             raise ValidationError(f"reproduce: the archive {self.folder} holds {size / 1e6:.1f} MB, over the "
@@ -269,7 +273,7 @@ class Archive:
         if part not in CHAPTER6_PARTS or not StudyDir(ctx.study_dir(part)).store.is_file():
             return
         try:
-            labels, rows, status = study_measures(ctx.study_dir(part))
+            labels, rows, status = study_measures(ctx.study_dir(part), ctx.progress(part))
         except TonguepipeError:
             return  # the analyses record the error; the part's runs are archived all the same
         text = json.dumps({"labels": labels, "measures": rows, "status": status}, indent=1, default=float)
