@@ -1,4 +1,4 @@
-"""sliding-node-on-facet (solver/contact/sliding_node_facet.py, node_projection.py): the closest-point search
+"""sliding-node-on-facet (solver/contact/sliding_node_facet.py, closest_point.py): the closest-point search
 and its special cases on small surfaces, the exact tangent, FEBio's behaviour on an initially penetrating
 block, the one-line errors, and one of FEBio's own decks (co04) with its gold counters. Our decks against
 FEBio 4.11's answers (press_nof_*: penalty, tet4 AUGLAG, two-pass, friction) are cases of
@@ -19,7 +19,7 @@ from _paths import TESTSUITE_CONTACT
 
 from tonguepipe.solver import contact
 from tonguepipe.solver.api import build_domains, solve
-from tonguepipe.solver.contact.node_projection import ClosestPoint
+from tonguepipe.solver.contact.closest_point import ClosestPoint
 from tonguepipe.solver.feb import read_feb
 from tonguepipe.solver.mechanics import Mechanics
 
@@ -41,10 +41,10 @@ def _grid_surface():
 
 
 def _project(conn, X, points, ftype="quad4"):
-    cp = ClosestPoint(ftype, conn, len(X) + len(points), 0.01, 0.0)
+    cp = ClosestPoint(ftype, conn, 0.01, 0.0)
     xall = np.vstack([X, points])
     g = np.arange(len(X), len(X) + len(points))
-    return cp.project(g, points, xall)
+    return cp.project(xall, points, exclude=g)
 
 
 def test_a_point_above_the_surface_finds_its_facet_and_foot():
@@ -76,8 +76,8 @@ def test_a_point_over_a_convex_ridge_projects_onto_the_edge():
 def test_a_surface_node_is_not_its_own_closest_point():
     """A node of the surface itself (self contact) skips itself and the nodes whose facets hold it."""
     X, conn = _grid_surface()
-    cp = ClosestPoint("quad4", conn, len(X), 0.01, 0.0)
-    f, _, _ = cp.project(np.array([4]), X[[4]] + [0, 0, 0.5], X)
+    cp = ClosestPoint("quad4", conn, 0.01, 0.0)
+    f, _, _ = cp.project(X, X[[4]] + [0, 0, 0.5], exclude=np.array([4]))
     assert f[0] == -1      # every node of the grid is in node 4's star: nothing to project onto
 
 

@@ -1,9 +1,10 @@
 """FEBio 4.11's closest-point projection onto a contact surface (FECore/FEClosestPointProjection.cpp,
-FESurface::ProjectToSurface, IsInsideElement, SurfaceNormal), as ``sliding-facet-on-facet`` and ``sticky``
-use it.
+FESurface::ProjectToSurface, IsInsideElement, SurfaceNormal): the one copy every contact type that searches
+a surface uses (``sliding-node-on-facet``, ``sliding-facet-on-facet``, ``sticky``, ``tied-node-on-facet``).
 
 A point x is projected by: the closest node of the surface (FEBio's linear search over the surface's nodes
-in their local order, or its nearest-node query, which finds the same node), then the facets around that
+in their local order, or its nearest-node query, which finds the same node; for a node of the model,
+``Project(nodeIndex)`` skips the node itself and every surface node whose facets hold it), then the facets around that
 node (the node's "patch", in facet order): each facet's closest point (``project_to_facet`` from (r, s) =
 (0, 0)), kept when inside the facet within ``tol``, the nearest winning (ties to the first). When no facet
 of the patch takes it, FEBio's special cases (``HandleSpecialCases(true)``): the facets of the patch's
@@ -14,6 +15,10 @@ at the closest node; then the closest node itself, unless it lies on the surface
 plane; for quad4 Newton's method on the bilinear facet from the given (r, s) (``project2quad``: stops when
 |Δ|² < 1e-10 without applying that last Δ, at most 51 steps) and, when that fails, FEBio's incremental
 approach from the facet's centre.
+
+The arithmetic is FEBio's, in its order (vec3d's a·b = ax·bx + ay·by + az·bz, unit() dividing by
+sqrt(x² + y² + z²), sums over a facet's nodes from node 0): the sign of a zero gap's round-off decides
+FEBio's contact stiffness at first touch, and its counters with it.
 """
 
 from __future__ import annotations
@@ -28,20 +33,44 @@ _GS = np.array([-1.0, -1.0, 1.0, 1.0])
 
 
 # ---------------------------------------------------------------------------- one facet
+def _dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """FEBio's vec3d product a*b = ax·bx + ay·by + az·bz, in that order."""
+    return a[..., 0] * b[..., 0] + a[..., 1] * b[..., 1] + a[..., 2] * b[..., 2]
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """vec3d::operator^ for (k, 3) arrays."""
+    return np.stack([a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1], a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+                     a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]], axis=1)
+
+
+def _unit_vec(v: np.ndarray) -> np.ndarray:
+    """vec3d::unit(): v / sqrt(x² + y² + z²) (unchanged where the length is 0)."""
+    d = np.sqrt(_dot(v, v))
+    return np.where((d != 0)[:, None], v / np.where(d != 0, d, 1.0)[:, None], v)
+
+
+def _combine(w: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Σ_a y_a w_a summed in node order from 0, as FEBio's loops (w (k, n), y (k, n, 3))."""
+    out = np.zeros((len(w), 3))
+    for a in range(w.shape[1]):
+        out = out + y[:, a] * w[:, a, None]
+    return out
+
+
 def _project_tri(y: np.ndarray, x: np.ndarray):
     """project2tri for pairs: y (k, 3, 3), x (k, 3) -> (rs (k, 2), q (k, 3))."""
     e1 = y[:, 1] - y[:, 0]
     e2 = y[:, 2] - y[:, 0]
-    n = geometry._unit(np.cross(e1, e2))
-    q = x - n * np.einsum("ki,ki->k", x - y[:, 0], n)[:, None]
-    G00 = np.einsum("ki,ki->k", e1, e1)
-    G01 = np.einsum("ki,ki->k", e1, e2)
-    G11 = np.einsum("ki,ki->k", e2, e2)
+    n = _unit_vec(_cross(e1, e2))
+    q = x - n * _dot(x - y[:, 0], n)[:, None]
+    G00, G01, G11 = _dot(e1, e1), _dot(e1, e2), _dot(e2, e2)
     D = G00 * G11 - G01 * G01
-    E1 = e1 * (G11 / D)[:, None] + e2 * (-G01 / D)[:, None]
-    E2 = e1 * (-G01 / D)[:, None] + e2 * (G00 / D)[:, None]
+    i00, i11, i01 = G11 / D, G00 / D, -G01 / D
+    E1 = e1 * i00[:, None] + e2 * i01[:, None]
+    E2 = e1 * i01[:, None] + e2 * i11[:, None]
     t = q - y[:, 0]
-    return np.stack([np.einsum("ki,ki->k", t, E1), np.einsum("ki,ki->k", t, E2)], axis=1), q
+    return np.stack([_dot(t, E1), _dot(t, E2)], axis=1), q
 
 
 @njit(cache=True, error_model="numpy")
@@ -157,9 +186,9 @@ def inside(ftype: str, rs: np.ndarray, tol: float) -> np.ndarray:
 
 
 def facet_normal(ftype: str, y: np.ndarray, rs: np.ndarray) -> np.ndarray:
-    """FESurface::SurfaceNormal at (r, s): the unit g_r × g_s of facets y (k, nen, 3)."""
+    """FESurface::SurfaceNormal(el, r, s): unit(x,r × x,s) of facets y (k, nen, 3) at rs (k, 2)."""
     _, Hr, Hs = geometry.shape(ftype, rs[:, 0], rs[:, 1])
-    return geometry._unit(np.cross(np.einsum("ka,kai->ki", Hr, y), np.einsum("ka,kai->ki", Hs, y)))
+    return _unit_vec(_cross(_combine(Hr, y), _combine(Hs, y)))
 
 
 # ---------------------------------------------------------------------------- a surface
@@ -188,15 +217,33 @@ class ClosestPoint:
         _, inv, cnt = np.unique(key.ravel(), return_inverse=True, return_counts=True)
         self.neighbour = (cnt[inv] > 1).reshape(key.shape)
 
-    def project(self, x: np.ndarray, pts: np.ndarray):
+    def project(self, x: np.ndarray, pts: np.ndarray, exclude: np.ndarray | None = None):
         """Project points pts (k, 3) onto the surface at positions x (n_nodes, 3), indexed by global node
-        number: (facet (k,) or −1, rs (k, 2), q (k, 3))."""
+        number: (facet (k,) or −1, rs (k, 2), q (k, 3)); rs stays (0, 0) where nothing is found.
+        ``exclude`` (k,): the points are these nodes of the model (FEBio's ``Project(nodeIndex)``, as the
+        node-on-facet contact calls it), whose closest node is never the node itself nor a surface node
+        whose facets hold it (self contact)."""
         pts = np.ascontiguousarray(pts, dtype=float).reshape(-1, 3)
         if not len(pts) or not len(self.conn):
             return np.full(len(pts), -1, dtype=np.int64), np.zeros((len(pts), 2)), np.zeros((len(pts), 3))
+        skip = np.full(len(pts), -1, dtype=np.int64) if exclude is None else np.asarray(exclude, dtype=np.int64)
         return _project_points(np.ascontiguousarray(x, dtype=float), self.nodes, self.conn, self.lconn,
-                               self.neighbour, self.patch_ptr, self.patch_idx, pts, float(self.tol),
+                               self.neighbour, self.patch_ptr, self.patch_idx, pts, skip, float(self.tol),
                                float(self.radius), self.ftype == "quad4", self.special)
+
+
+@njit(cache=True)
+def _d2(a, b):
+    """|a − b|² in FEBio's order."""
+    d0 = a[0] - b[0]
+    d1 = a[1] - b[1]
+    d2 = a[2] - b[2]
+    return d0 * d0 + d1 * d1 + d2 * d2
+
+
+@njit(cache=True)
+def _dot3(a, b):
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 
 
 @njit(cache=True, error_model="numpy")
@@ -207,15 +254,31 @@ def _one(y, x, r, s, quad):
         return rs[0, 0], rs[0, 1], q[0]
     e1 = y[1] - y[0]
     e2 = y[2] - y[0]
-    n = np.cross(e1, e2)
-    n = n / np.sqrt(n @ n)
-    q = x - n * ((x - y[0]) @ n)
-    G00, G01, G11 = e1 @ e1, e1 @ e2, e2 @ e2
+    n = np.empty(3)
+    n[0] = e1[1] * e2[2] - e1[2] * e2[1]
+    n[1] = e1[2] * e2[0] - e1[0] * e2[2]
+    n[2] = e1[0] * e2[1] - e1[1] * e2[0]
+    d = np.sqrt(_dot3(n, n))
+    if d != 0.0:
+        n = n / d
+    q = x - n * _dot3(x - y[0], n)
+    G00, G01, G11 = _dot3(e1, e1), _dot3(e1, e2), _dot3(e2, e2)
     D = G00 * G11 - G01 * G01
-    E1 = e1 * (G11 / D) + e2 * (-G01 / D)
-    E2 = e1 * (-G01 / D) + e2 * (G00 / D)
+    i00, i11, i01 = G11 / D, G00 / D, -G01 / D
+    E1 = e1 * i00 + e2 * i01
+    E2 = e1 * i01 + e2 * i11
     t = q - y[0]
-    return t @ E1, t @ E2, q
+    return _dot3(t, E1), _dot3(t, E2), q
+
+
+@njit(cache=True)
+def _holds(conn, pptr, pidx, i, g):
+    """Is global node g a node of a facet around local node i (its patch)?"""
+    for t in range(pptr[i], pptr[i + 1]):
+        for a in range(conn.shape[1]):
+            if conn[pidx[t], a] == g:
+                return True
+    return False
 
 
 @njit(cache=True)
@@ -226,7 +289,7 @@ def _inside(r, s, tol, quad):
 
 
 @njit(cache=True, error_model="numpy")
-def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad, quad, special):
+def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, skip, tol, rad, quad, special):
     """FEClosestPointProjection::Project(pse, n, q, r) for each point (see the module docstring)."""
     k = pts.shape[0]
     nen = conn.shape[1]
@@ -237,17 +300,18 @@ def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad,
         pt = pts[p]
         mn = -1                                   # the closest node (within the radius), ties to the first
         d2min = 0.0
+        g = skip[p]
         for i in range(len(nodes)):
-            d = x[nodes[i]] - pt
-            d2 = d @ d
-            if rad == 0 or d2 <= rad * rad:
-                if mn == -1 or d2 < d2min:
-                    mn = i
-                    d2min = d2
+            d2 = _d2(x[nodes[i]], pt)
+            if (rad == 0 or d2 <= rad * rad) and (mn == -1 or d2 < d2min):
+                if g >= 0 and _holds(conn, pptr, pidx, i, g):
+                    continue
+                mn = i
+                d2min = d2
         if mn < 0:
             continue
         rm = x[nodes[mn]]
-        if rad > 0 and np.sqrt((pt - rm) @ (pt - rm)) > rad:
+        if rad > 0 and np.sqrt(_d2(pt, rm)) > rad:
             continue
         best = -1                                 # the patch: the nearest inside projection, ties to the first
         bd2 = 0.0
@@ -256,13 +320,13 @@ def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad,
         for t in range(pptr[mn], pptr[mn + 1]):
             f = pidx[t]
             r, s, q = _one(x[conn[f]], pt, 0.0, 0.0, quad)
-            d2 = (q - pt) @ (q - pt)
+            d2 = _d2(q, pt)
             if _inside(r, s, tol, quad) and (best == -1 or d2 < bd2):
                 best, bd2, br, bs, bq = f, d2, r, s, q
         if best < 0 and not special:
             continue
         if best < 0:                              # FEBio's special cases
-            D2min = (pt - rm) @ (pt - rm)
+            D2min = _d2(pt, rm)
             for t in range(pptr[mn], pptr[mn + 1]):          # 1. the patches of the patch's nodes
                 f = pidx[t]
                 for j in range(nen):
@@ -271,7 +335,7 @@ def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad,
                         ek = pidx[u]
                         r, s, q = _one(x[conn[ek]], pt, 0.0, 0.0, quad)
                         if _inside(r, s, tol, quad):
-                            d2 = (pt - q) @ (pt - q)
+                            d2 = _d2(pt, q)
                             if d2 < D2min:
                                 best, D2min, br, bs, bq = ek, d2, r, s, q
             if best < 0:                                     # 2. an edge at the node with a neighbour
@@ -285,15 +349,15 @@ def _project_points(x, nodes, conn, lconn, neighbour, pptr, pidx, pts, tol, rad,
                             continue
                         p0, p1 = x[nodes[a]], x[nodes[b]]
                         ed = p1 - p0
-                        D = ed @ ed
+                        D = _dot3(ed, ed)
                         if D == 0.0:
                             continue
-                        lam = (ed @ (pt - p0)) / D
+                        lam = _dot3(ed, pt - p0) / D
                         if lam < 0.0 or lam > 1.0:
                             continue
                         r, s, q = _one(x[conn[f]], p0 + ed * lam, 0.0, 0.0, quad)
                         if _inside(r, s, tol, quad):
-                            d2 = (pt - q) @ (pt - q)
+                            d2 = _d2(pt, q)
                             if d2 < D2min:
                                 best, D2min, br, bs, bq = f, d2, r, s, q
             if best < 0:                                     # 3. the node itself, unless on the boundary

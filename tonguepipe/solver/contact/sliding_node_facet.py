@@ -4,7 +4,7 @@ The contact points are the nodes of the primary surface (FEBio integrates these 
 FE_QUAD4NI/FE_TRI3NI: weights 1 for quad4, 1/6 for tri3). Per primary node, at every update:
 * **projection** (ProjectSurface): a node with a secondary facet is projected onto it again (Newton from
   its last (r, s)); when the projection falls outside the facet (``search_tol``), or the node had none, the
-  closest-point search of :mod:`.node_projection` finds one. There is no out-of-contact test: a projected
+  closest-point search of :mod:`.closest_point` finds one. There is no out-of-contact test: a projected
   node keeps its facet whatever its gap. The normal ν is the secondary facet's at (r, s), the gap
   g = −ν·(x − q) (> 0: penetration); a node without a facet has g = 0 and its multiplier reset to 0;
 * **force** (ContactNodalForce): t_n = ⟨λ + εg⟩ with ε = ``penalty`` × the node's auto penalty (the mean
@@ -33,7 +33,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import geometry
-from .node_projection import ClosestPoint, facet_normal, is_inside, project_to_facets
+from .closest_point import ClosestPoint, facet_normal, inside, project_to_facet
 from .sliding_elastic import Interface, Surface, augmentation_converged
 
 _NI = {"quad4": (np.array([-1.0, 1.0, 1.0, -1.0]), np.array([-1.0, -1.0, 1.0, 1.0]), np.ones(4)),
@@ -116,7 +116,7 @@ class SlidingNodeOnFacet(Interface):
         self.id = mine.index(self.name) + 1 if self.name in mine else 1   # FEBio counts this class's objects
         for s in (self.primary, self.secondary):
             s.area0 = s.node_area0(model.X)
-            s.cp = ClosestPoint(s.ftype, s.conn, len(model.X), self.stol, self.srad)
+            s.cp = ClosestPoint(s.ftype, s.conn, self.stol, self.srad)
 
     # ------------------------------------------------------------------ projection
     def update(self, x: np.ndarray) -> None:
@@ -137,13 +137,13 @@ class SlidingNodeOnFacet(Interface):
         keep = np.flatnonzero(pme >= 0)
         left = keep[:0]
         if len(keep):                                  # the node's facet again, from its last (r, s)
-            rs[keep], q[keep] = project_to_facets(ms.ftype, y[pme[keep]], xs[keep], rs[keep])
-            left = keep[~is_inside(ms.ftype, rs[keep], self.stol)]
+            rs[keep], q[keep] = project_to_facet(ms.ftype, y[pme[keep]], xs[keep], rs[keep])
+            left = keep[~inside(ms.ftype, rs[keep], self.stol)]
         new = np.flatnonzero(pme < 0)
         search = np.concatenate([left, new])
         if len(search):
             old = pme[left].copy()
-            f, rs_s, q_s = ms.cp.project(ss.nodes[search], xs[search], x)
+            f, rs_s, q_s = ms.cp.project(x, xs[search], exclude=ss.nodes[search])
             pme[search], rs[search], q[search] = f, rs_s, q_s
             came = new[f[len(left):] >= 0]
             st.rsp[came] = rs[came]                     # a new contact: friction starts from here
@@ -173,7 +173,7 @@ class SlidingNodeOnFacet(Interface):
         ro, so = st.rsp[i, 0].copy(), st.rsp[i, 1].copy()
         H, _, _ = geometry.shape(ms.ftype, ro, so)
         xn = np.einsum("ka,kai->ki", H, x[ms.conn[eo]])
-        st.rsp[i], _ = project_to_facets(ms.ftype, x[ms.conn[en]], xn, st.rsp[i])
+        st.rsp[i], _ = project_to_facet(ms.ftype, x[ms.conn[en]], xn, st.rsp[i])
         X = self.X
         to0, to1 = geometry.contravariant(*_base(ms.ftype, X[ms.conn[eo]], np.stack([ro, so], axis=1)))
         tn0, tn1 = _base(ms.ftype, X[ms.conn[en]], np.stack([r, s], axis=1))
