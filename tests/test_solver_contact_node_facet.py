@@ -157,15 +157,18 @@ def test_febios_co04_reaches_its_gold_counters():
 NOF_DECKS = ("co04", "co11", "co12", "co15", "co16", "co18", "co19", "co21", "co22", "co28", "mi32")
 
 
-def test_the_node_on_facet_count_in_the_docs_is_the_results_file():
-    """docs/solver.md quotes how many of FEBio's 11 node-on-facet decks pass: the results file's rows (the
-    last row of a deck that was run twice counts)."""
+def test_the_contact_counts_in_the_docs_are_the_results_file():
+    """docs/solver.md quotes how many of FEBio's 28 contact decks pass in the whole run, and how many of its
+    11 node-on-facet decks: the rows of the run's results file (a deck run twice: its last row), whose
+    ``# stopped:`` line names the decks stopped without a row."""
     root = Path(__file__).resolve().parents[1]
-    text = (root / "benchmarks" / "results" / "testsuite_contact_nof.txt").read_text()
+    text = (root / "benchmarks" / "results" / "testsuite_contact.txt").read_text()
     rows = {m.group(1): m.group(2) for m in re.finditer(r"^([a-z]{2}\d{2})\s+(yes|no)\s", text, re.M)}
-    assert set(rows) == set(NOF_DECKS)
-    passed = sum(v == "yes" for v in rows.values())
+    stopped = set(re.search(r"^# stopped: (.*)$", text, re.M).group(1).replace(",", " ").split())
+    assert not stopped & set(rows) and len(rows) + len(stopped) == 28
     doc = " ".join((root / "docs" / "solver.md").read_text().split())
+    assert f"**{sum(v == 'yes' for v in rows.values())} of the 28 decks pass**" in doc
+    passed = sum(rows.get(d) == "yes" for d in NOF_DECKS)
     assert f"**{passed} of the 11 `sliding-node-on-facet` decks pass**" in doc
 
 
