@@ -1,4 +1,4 @@
-"""sliding-node-on-facet (solver/contact/sliding_node_facet.py, node_projection.py): the closest-point search
+"""sliding-node-on-facet (solver/contact/sliding_node_facet.py, closest_point.py): the closest-point search
 and its special cases on small surfaces, the exact tangent, FEBio's behaviour on an initially penetrating
 block, the one-line errors, and one of FEBio's own decks (co04) with its gold counters. Our decks against
 FEBio 4.11's answers (press_nof_*: penalty, tet4 AUGLAG, two-pass, friction) are cases of
@@ -19,7 +19,7 @@ from _paths import TESTSUITE_CONTACT
 
 from tonguepipe.solver import contact
 from tonguepipe.solver.api import build_domains, solve
-from tonguepipe.solver.contact.node_projection import ClosestPoint
+from tonguepipe.solver.contact.closest_point import ClosestPoint
 from tonguepipe.solver.feb import read_feb
 from tonguepipe.solver.mechanics import Mechanics
 
@@ -41,10 +41,10 @@ def _grid_surface():
 
 
 def _project(conn, X, points, ftype="quad4"):
-    cp = ClosestPoint(ftype, conn, len(X) + len(points), 0.01, 0.0)
+    cp = ClosestPoint(ftype, conn, 0.01, 0.0)
     xall = np.vstack([X, points])
     g = np.arange(len(X), len(X) + len(points))
-    return cp.project(g, points, xall)
+    return cp.project(xall, points, exclude=g)
 
 
 def test_a_point_above_the_surface_finds_its_facet_and_foot():
@@ -76,8 +76,8 @@ def test_a_point_over_a_convex_ridge_projects_onto_the_edge():
 def test_a_surface_node_is_not_its_own_closest_point():
     """A node of the surface itself (self contact) skips itself and the nodes whose facets hold it."""
     X, conn = _grid_surface()
-    cp = ClosestPoint("quad4", conn, len(X), 0.01, 0.0)
-    f, _, _ = cp.project(np.array([4]), X[[4]] + [0, 0, 0.5], X)
+    cp = ClosestPoint("quad4", conn, 0.01, 0.0)
+    f, _, _ = cp.project(X, X[[4]] + [0, 0, 0.5], exclude=np.array([4]))
     assert f[0] == -1      # every node of the grid is in node 4's star: nothing to project onto
 
 
@@ -157,15 +157,18 @@ def test_febios_co04_reaches_its_gold_counters():
 NOF_DECKS = ("co04", "co11", "co12", "co15", "co16", "co18", "co19", "co21", "co22", "co28", "mi32")
 
 
-def test_the_node_on_facet_count_in_the_docs_is_the_results_file():
-    """docs/solver.md quotes how many of FEBio's 11 node-on-facet decks pass: the results file's rows (the
-    last row of a deck that was run twice counts)."""
+def test_the_contact_counts_in_the_docs_are_the_results_file():
+    """docs/solver.md quotes how many of FEBio's 28 contact decks pass in the whole run, and how many of its
+    11 node-on-facet decks: the rows of the run's results file (a deck run twice: its last row), whose
+    ``# stopped:`` line names the decks stopped without a row."""
     root = Path(__file__).resolve().parents[1]
-    text = (root / "benchmarks" / "results" / "testsuite_contact_nof.txt").read_text()
+    text = (root / "benchmarks" / "results" / "testsuite_contact.txt").read_text()
     rows = {m.group(1): m.group(2) for m in re.finditer(r"^([a-z]{2}\d{2})\s+(yes|no)\s", text, re.M)}
-    assert set(rows) == set(NOF_DECKS)
-    passed = sum(v == "yes" for v in rows.values())
+    stopped = set(re.search(r"^# stopped: (.*)$", text, re.M).group(1).replace(",", " ").split())
+    assert not stopped & set(rows) and len(rows) + len(stopped) == 28
     doc = " ".join((root / "docs" / "solver.md").read_text().split())
+    assert f"**{sum(v == 'yes' for v in rows.values())} of the 28 decks pass**" in doc
+    passed = sum(rows.get(d) == "yes" for d in NOF_DECKS)
     assert f"**{passed} of the 11 `sliding-node-on-facet` decks pass**" in doc
 
 
