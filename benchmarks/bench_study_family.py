@@ -70,6 +70,8 @@ def main() -> int:
     ap.add_argument("--strategy", default="family", choices=("family", "fast", "exact"))
     ap.add_argument("--predictor", default="none", help="family: start guesses along the path")
     ap.add_argument("--steps", type=int, default=2, help="family: load steps from the nearest solved run")
+    ap.add_argument("--steps-kept", type=int, default=None,
+                    help="family: load steps where no control switches on or off (default: --steps)")
     ap.add_argument("--minutes", type=float, default=None, help="stop dispatching after this long")
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--study", default=None, help="study folder (default runs/bench-family-<tag>)")
@@ -109,7 +111,8 @@ def main() -> int:
     from tonguepipe.dispatch import RunSelection, RunSettings
 
     solve = SolveSettings(strategy=StrategySettings(a.strategy, predictor=a.predictor if a.strategy == "family"
-                                                    else "none", steps=a.steps if a.strategy == "family" else 2))
+                                                    else "none", steps=a.steps if a.strategy == "family" else 2,
+                                                    steps_kept=a.steps_kept if a.strategy == "family" else None))
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []

@@ -74,7 +74,8 @@ class BundledBackend:
     name = "bundled"
 
     def __init__(self, mode: str = "auto", plot: bool = False, strategy: str = "exact",
-                 predictor: str = "none", steps: int = 2, max_ups: int = 30):
+                 predictor: str = "none", steps: int = 2, max_ups: int = 30,
+                 steps_kept: int | None = None):
         if mode not in ("auto", "inprocess", "subprocess"):
             raise DispatchError(f"bundled backend: unknown mode {mode!r} (auto, inprocess, subprocess)")
         self.mode = mode
@@ -83,6 +84,7 @@ class BundledBackend:
         self.predictor = predictor  # the family strategy's start guesses along its path ("none": none)
         self.steps = steps          # the family strategy's load steps from the nearest solved run
         self.max_ups = max_ups      # the family strategy's BFGS updates before a refactorisation
+        self.steps_kept = steps_kept  # ... its load steps where no control switches (None: steps)
 
     def run(self, deck: Path, *, log: Path, timeout: float | None = None, threads: int = 1,
             strategy: str | None = None) -> SolverRun:
@@ -125,7 +127,8 @@ class BundledBackend:
                     from tonguepipe.family.plan import FamilyOptions
                     from tonguepipe.family.solve import solve_run
 
-                    fam = FamilyOptions(predictor=self.predictor, steps=self.steps, max_ups=self.max_ups)
+                    fam = FamilyOptions(predictor=self.predictor, steps=self.steps, max_ups=self.max_ups,
+                                        steps_kept=self.steps_kept)
                     run = solve_run(deck_path, fam, strategy=strategy, log=log.name, plot=plot, threads=threads)
                     res, detail = run.result, run.detail
         except _Timeout:

@@ -24,6 +24,7 @@ class StrategySettings:
     name: str = "exact"
     predictor: str = "none"   # start guesses along a continuation (tonguepipe.family.basis.PREDICTORS)
     steps: int = 2            # load steps from the nearest solved run's activations to the run's
+    steps_kept: int | None = None   # ... where no control switches on or off (None: steps)
     max_ups: int = 30         # BFGS updates before a refactorisation
 
     def __post_init__(self) -> None:
@@ -36,9 +37,10 @@ class StrategySettings:
 
             if self.predictor not in PREDICTORS:
                 raise UsageError(f"unknown predictor {self.predictor!r}; known: none, {', '.join(PREDICTORS)}")
-        if int(self.steps) < 1 or int(self.max_ups) < 1:
-            raise UsageError(f"the family strategy needs steps >= 1 and max_ups >= 1 (got {self.steps}, "
-                             f"{self.max_ups})")
+        kept = 1 if self.steps_kept is None else int(self.steps_kept)
+        if int(self.steps) < 1 or int(self.max_ups) < 1 or kept < 1:
+            raise UsageError(f"the family strategy needs steps, steps_kept and max_ups >= 1 (got steps {self.steps}, "
+                             f"steps_kept {self.steps_kept}, max_ups {self.max_ups})")
 
 
 @dataclass(frozen=True)
@@ -77,4 +79,4 @@ class SolveSettings:
             return {"executable": self.executable, "plot": self.plot}
         s = self.strategy
         return {"plot": self.plot, "strategy": s.name, "predictor": s.predictor, "steps": s.steps,
-                "max_ups": s.max_ups}
+                "steps_kept": s.steps_kept, "max_ups": s.max_ups}

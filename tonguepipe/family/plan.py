@@ -27,6 +27,8 @@ from .worker import Worker, worker_for
 @dataclass
 class FamilyOptions:
     steps: int = 2          # load steps from the neighbour's activations to the run's
+    steps_kept: int | None = None   # ... where the continuation switches no control on or off (None: steps);
+    #                                 1 saves a factorisation there (docs/performance.md, issue 24)
     max_cuts: int = 3       # halvings of a failing load step before the per-run fast strategy runs instead
     max_ups: int = 30       # BFGS updates before a refactorisation
     predictor: str = "none"  # start guesses along the path (tonguepipe.family.basis.PREDICTORS); "none":
@@ -72,8 +74,19 @@ def plan(deck: Path, options: FamilyOptions, *, strategy: str = "family"
     start = Continuation(u=u_from, curves=activation_curve_values(w.model, levels), guess=guess)
     detail.update(start_from=from_id, distance=round(float(np.linalg.norm(c - c_from)), 6),
                   predictor=options.predictor, plan_s=round(time.perf_counter() - t0, 4))
-    fast = FastOptions(steps=options.steps, max_cuts=options.max_cuts, max_ups=options.max_ups)
+    steps = load_steps(c, c_from, options)
+    if steps != options.steps:
+        detail["steps"] = steps
+    fast = FastOptions(steps=steps, max_cuts=options.max_cuts, max_ups=options.max_ups)
     return SolveOptions(strategy="fast", start=start, cache=w.cache, fast=fast, fallback=False), detail, w
+
+
+def load_steps(c: np.ndarray, c_from: np.ndarray, options: FamilyOptions) -> int:
+    """The continuation's load steps from the controls ``c_from`` to ``c``: ``options.steps_kept`` when no
+    control switches on or off on the way (then one load step on a fresh factor at the start state took
+    about the iterations of two: docs/performance.md), else ``options.steps``."""
+    kept = not np.any((np.asarray(c) > 0) != (np.asarray(c_from) > 0))
+    return options.steps_kept if kept and options.steps_kept is not None else options.steps
 
 
 def fallback_options(w: Worker | None) -> SolveOptions:
