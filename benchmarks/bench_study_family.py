@@ -72,6 +72,7 @@ def main() -> int:
     ap.add_argument("--steps", type=int, default=2, help="family: load steps from the nearest solved run")
     ap.add_argument("--steps-kept", type=int, default=None,
                     help="family: load steps where no control switches on or off (default: --steps)")
+    ap.add_argument("--max-ups", type=int, default=30, help="family: BFGS updates before a refactorisation")
     ap.add_argument("--minutes", type=float, default=None, help="stop dispatching after this long")
     ap.add_argument("--chunk", type=int, default=10)
     ap.add_argument("--study", default=None, help="study folder (default runs/bench-family-<tag>)")
@@ -112,7 +113,8 @@ def main() -> int:
 
     solve = SolveSettings(strategy=StrategySettings(a.strategy, predictor=a.predictor if a.strategy == "family"
                                                     else "none", steps=a.steps if a.strategy == "family" else 2,
-                                                    steps_kept=a.steps_kept if a.strategy == "family" else None))
+                                                    steps_kept=a.steps_kept if a.strategy == "family" else None,
+                                                    max_ups=a.max_ups))
     load0 = os.getloadavg()
     t0 = time.perf_counter()
     records, loads = [], []
