@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 
 import typer
 
-from tonguepipe.reproduce.progress import EVERY_RUNS, EVERY_S
+from tonguepipe.reproduce.progress import EVERY_RUNS, EVERY_S, CheckpointEvery
 
 from .choices import Strategy
 from .options import GATHERED, gathered, run_settings, solve_options
@@ -85,8 +85,8 @@ def run_cmd(
     from tonguepipe.reproduce.job import format_state, reproduce
     from tonguepipe.reproduce.settings import PartChoice, ReproduceSteps
 
-    steps = ReproduceSteps(dry_run=dry_run, verify=verify, checkpoint_runs=checkpoint_runs,
-                           checkpoint_s=checkpoint_minutes * 60)
+    steps = ReproduceSteps(dry_run=dry_run, verify=verify,
+                           checkpoint=CheckpointEvery(runs=checkpoint_runs, seconds=checkpoint_minutes * 60))
     state = reproduce(replace(places, models=_models(model), archive=archive),
                       parts=PartChoice(_names(parts), _names(skip), large=large), run=settings,
                       steps=steps, say=typer.echo)

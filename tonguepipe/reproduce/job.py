@@ -365,7 +365,7 @@ def _solve_part(ctx: Context, part: Part, st, run: RunSettings, steps: Reproduce
         say(f"{part.name}: {len(held.runs)} runs archived in {ctx.archive.part_dir(part.name)}, "
             f"{len(todo)} to solve")
         run = replace(run, runs=replace(run.runs, run_ids=todo))
-    ckpt = Checkpoints(ctx.archive, st, part_key(ctx, part), steps.checkpoint_runs, steps.checkpoint_s)
+    ckpt = Checkpoints(ctx.archive, st, part_key(ctx, part), steps.checkpoint)
     summary = run_study(st, run, on_result=ckpt)
     ckpt.flush()
     return summary

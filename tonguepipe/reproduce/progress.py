@@ -286,14 +286,28 @@ def checkpoint(archive, st, key: dict) -> int:
     return len(new)
 
 
+@dataclass(frozen=True)
+class CheckpointEvery:
+    """How often `reproduce run` checkpoints a part's finished runs into the archive: every ``runs`` finished
+    runs or ``seconds``, whichever comes first, so a killed job loses at most that."""
+
+    runs: int = EVERY_RUNS
+    seconds: float = EVERY_S
+
+    def __post_init__(self) -> None:
+        if int(self.runs) < 1 or not float(self.seconds) > 0:
+            raise ValidationError(f"reproduce: checkpoint every {self.runs} runs or {self.seconds} s: both must "
+                                  "be positive")
+
+
 class Checkpoints:
     """`reproduce run`'s periodic checkpoint of one part: called with each finished run's record (the
-    dispatch's ``on_result``), it archives the finished runs every ``every_runs`` runs or ``every_s``
-    seconds; :meth:`flush` archives the rest."""
+    dispatch's ``on_result``), it archives the finished runs as ``every`` says; :meth:`flush` archives the
+    rest."""
 
-    def __init__(self, archive, st, key: dict, every_runs: int = EVERY_RUNS, every_s: float = EVERY_S):
+    def __init__(self, archive, st, key: dict, every: CheckpointEvery = CheckpointEvery()):
         self.archive, self.st, self.key = archive, st, key
-        self.every_runs, self.every_s = every_runs, every_s
+        self.every_runs, self.every_s = every.runs, every.seconds
         self.since, self.t0, self.written = 0, time.monotonic(), 0
 
     def __call__(self, _record: dict) -> None:

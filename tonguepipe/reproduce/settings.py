@@ -19,7 +19,7 @@ from pathlib import Path
 from tonguepipe.errors import ValidationError
 
 from .parts import MODELS, Part, select
-from .progress import EVERY_RUNS, EVERY_S
+from .progress import CheckpointEvery
 
 
 @dataclass(frozen=True)
@@ -68,19 +68,11 @@ class PartChoice:
 class ReproduceSteps:
     """What a reproduction does: ``dry_run`` only checks every design and returns the plan; else it runs the
     parts and, with ``verify``, re-solves the default sample of each part's accelerated runs along FEBio's
-    path (verify.json), then the ``analyse`` and the ``report`` steps; with an archive, the finished runs
-    are checkpointed every ``checkpoint_runs`` runs or ``checkpoint_s`` seconds."""
+    path (verify.json), then the ``analyse`` and the ``report`` steps; with an archive, each part's finished
+    runs are checkpointed into it as ``checkpoint`` says (tonguepipe.reproduce.progress)."""
 
     dry_run: bool = False
     analyse: bool = True
     report: bool = True
     verify: bool = True
-    #: With an archive: a part's finished runs are checkpointed into it (tonguepipe.reproduce.progress) every
-    #: this many runs or seconds, whichever comes first, so a killed job loses at most that.
-    checkpoint_runs: int = EVERY_RUNS
-    checkpoint_s: float = EVERY_S
-
-    def __post_init__(self) -> None:
-        if int(self.checkpoint_runs) < 1 or not float(self.checkpoint_s) > 0:
-            raise ValidationError(f"reproduce: checkpoint every {self.checkpoint_runs} runs or "
-                                  f"{self.checkpoint_s} s: both must be positive")
+    checkpoint: CheckpointEvery = CheckpointEvery()
