@@ -140,3 +140,14 @@ def test_the_d1_components_quoted_in_readme_are_the_archived_analysis():
     p1, first7 = 100 * pca["explained"][0], 100 * pca["cumulative"][6]
     assert f"p1 explains {p1:.2f} %" in readme and f"the first 7 {first7:.2f} %" in readme
     assert f"and {pca['n_for_99']} components reach 99 %" in readme
+
+
+def test_the_test_sets_failed_verification_quoted_in_readme_is_its_record():
+    rec = ROOT / "dev-notes" / "2026-12-22" / "test-part-46k" / "verify.json"
+    ver = json.loads(rec.read_text())
+    worst = max(ver["runs"], key=lambda r: r["rel_du_equilibrium"])
+    readme = " ".join((ROOT / "README.md").read_text().split())
+    assert not ver["passed"] and worst["rel_du_equilibrium"] > ver["tolerance"]
+    assert (f"{worst['rel_du_equilibrium']:.2e} of max ‖u‖ from the tight equilibrium (tolerance "
+            f"{ver['tolerance']:.0e}; FEBio's path {worst['plain_rel_du_equilibrium']:.2e})") in readme
+    assert not (ARCHIVE / "parts" / "test").exists()   # refused, not mixed into the archive
