@@ -307,12 +307,12 @@ class Checkpoints:
 
     def __init__(self, archive, st, key: dict, every: CheckpointEvery = CheckpointEvery()):
         self.archive, self.st, self.key = archive, st, key
-        self.every_runs, self.every_s = every.runs, every.seconds
+        self.every = every
         self.since, self.t0, self.written = 0, time.monotonic(), 0
 
     def __call__(self, _record: dict) -> None:
         self.since += 1
-        if self.since >= self.every_runs or time.monotonic() - self.t0 >= self.every_s:
+        if self.since >= self.every.runs or time.monotonic() - self.t0 >= self.every.seconds:
             self.flush()
 
     def flush(self) -> None:
